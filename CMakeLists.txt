@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.20)
+project(inkbetween LANGUAGES CXX)
+
+# One project, two targets: configured natively it builds the core, the GoogleTest suites and
+# the benchmarks; configured with the Emscripten toolchain it builds the app module (wasm/).
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+include(cmake/dependencies.cmake)
+
+# Each folder of core/ is one module library; a module links only the modules below it.
+function(ink_module name)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/${name}/*.cpp)
+  add_library(ink_${name} STATIC ${sources})
+  target_include_directories(ink_${name} PUBLIC ${CMAKE_SOURCE_DIR})
+  target_compile_options(ink_${name} PRIVATE -Wall -Wextra -Wpedantic)
+  target_link_libraries(ink_${name} PUBLIC ink_third_party ${M_DEPS})
+endfunction()
+
+ink_module(geom)
+ink_module(stroke DEPS ink_geom)
+ink_module(doc DEPS ink_stroke)
+ink_module(render DEPS ink_doc)
+ink_module(io DEPS ink_doc)
+ink_module(edit DEPS ink_doc ink_render)
+
+add_library(ink_core INTERFACE)
+target_link_libraries(ink_core INTERFACE ink_edit ink_io ink_render ink_doc ink_stroke ink_geom)
+
+if(EMSCRIPTEN)
+  include(cmake/wasm.cmake)
+else()
+  include(cmake/native.cmake)
+endif()

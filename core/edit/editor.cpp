@@ -1,0 +1,2 @@
+// Placeholder until core/edit lands.
+#include "core/edit/editor.hpp"

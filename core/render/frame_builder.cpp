@@ -1,0 +1,2 @@
+// Placeholder until core/render lands.
+#include "core/render/frame_builder.hpp"

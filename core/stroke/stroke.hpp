@@ -1,0 +1,25 @@
+#pragma once
+// A stroke: what the pen did (samples), what it became (path), and how it looks (style).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/stroke/fit_settings.hpp"
+#include "core/stroke/sample.hpp"
+#include "core/stroke/stroke_path.hpp"
+#include "core/stroke/stroke_style.hpp"
+
+namespace ink {
+
+struct Stroke {
+  std::string id;                // stable, unique in the document
+  Device device = Device::Pen;   // what drew it (a mouse stroke has constant width)
+  std::vector<Sample> samples;   // raw samples as drawn (scene px, ms)
+  FitSettings fit;               // settings the path was fitted with
+  StrokePath path;               // the fitted curve
+  StrokeStyle style;
+  bool closed = false;           // end meets start; only closed strokes are filled
+  bool operator==(const Stroke&) const = default;
+};
+
+}  // namespace ink
