@@ -1,0 +1,70 @@
+# Shared steps of scripts/run, scripts/test and scripts/bench: install what is missing, build.
+# Sourced, not run.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export NODE_PATH=/usr/share/nodejs  # Emscripten's JS optimiser needs Debian's acorn
+JOBS="${JOBS:-2}"
+
+log() { printf '\033[1m==> %s\033[0m\n' "$*"; }
+
+as_root() {
+  if [ "$(id -u)" = 0 ]; then "$@"; elif command -v sudo >/dev/null; then sudo "$@"; else
+    echo "need root to install Debian packages: $*" >&2; return 1; fi
+}
+
+# Debian packages the build and the tests need, each checked by a file it installs.
+install_packages() {
+  local want=(
+    "emscripten:/usr/bin/emcc"
+    "cmake:/usr/bin/cmake"
+    "g++:/usr/bin/g++"
+    "make:/usr/bin/make"
+    "libeigen3-dev:/usr/include/eigen3/Eigen/Core"
+    "libglm-dev:/usr/include/glm/glm.hpp"
+    "nlohmann-json3-dev:/usr/include/nlohmann/json.hpp"
+    "libgtest-dev:/usr/include/gtest/gtest.h"
+    "libgmock-dev:/usr/include/gmock/gmock.h"
+    "nodejs:/usr/bin/node"
+    "npm:/usr/bin/npm"
+    "chromium:/usr/bin/chromium"
+    "gzip:/bin/gzip"
+  )
+  local missing=()
+  for pair in "${want[@]}"; do
+    [ -e "${pair#*:}" ] || missing+=("${pair%%:*}")
+  done
+  # npm may come with node from elsewhere; only ask Debian for it when there is no npm at all.
+  if command -v npm >/dev/null; then missing=("${missing[@]/npm}"); fi
+  if command -v node >/dev/null; then missing=("${missing[@]/nodejs}"); fi
+  local list=()
+  for m in "${missing[@]}"; do [ -n "$m" ] && list+=("$m"); done
+  if [ ${#list[@]} -gt 0 ]; then
+    log "installing Debian packages: ${list[*]}"
+    as_root apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -qq "${list[@]}"
+  fi
+}
+
+install_npm() {
+  cd "$ROOT"
+  if [ ! -d node_modules/playwright-core ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
+    log "installing npm packages"
+    npm ci --no-audit --no-fund --loglevel=error
+  fi
+}
+
+build_native() {
+  log "building native (build/native)"
+  cmake -S "$ROOT" -B "$ROOT/build/native" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$ROOT/build/native" -j"$JOBS" "$@"
+}
+
+build_wasm() {
+  log "building wasm (build/wasm)"
+  if [ ! -f "$ROOT/build/wasm/CMakeCache.txt" ]; then
+    # emcmake's default emulator passes a flag node 20 rejects: name node itself.
+    emcmake cmake -S "$ROOT" -B "$ROOT/build/wasm" -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_CROSSCOMPILING_EMULATOR=/usr/bin/node >/dev/null
+  fi
+  cmake --build "$ROOT/build/wasm" -j"$JOBS" "$@"
+}
