@@ -1,6 +1,7 @@
 # Emscripten build of the app module: a CommonJS MODULARIZE build that loads both in the
 # browser (<script> + locateFile) and in Node (createRequire + wasmBinary).
 file(GLOB INK_WASM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/wasm/*.cpp)
+if(INK_WASM_SOURCES)
 add_executable(inkbetween ${INK_WASM_SOURCES})
 target_link_libraries(inkbetween PRIVATE ink_core)
 target_link_options(inkbetween PRIVATE
@@ -21,3 +22,40 @@ add_custom_command(TARGET inkbetween POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy
     ${CMAKE_BINARY_DIR}/inkbetween.js ${CMAKE_BINARY_DIR}/inkbetween.wasm
     ${CMAKE_SOURCE_DIR}/public/build/)
+endif()
+
+# The same benchmark kernels as a node program (scripts/bench compares it with native).
+file(GLOB INK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+file(GLOB INK_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/native_tests/support/*.cpp)
+add_executable(ink_bench ${INK_BENCH_SOURCES} ${INK_SUPPORT_SOURCES})
+target_link_libraries(ink_bench PRIVATE ink_core)
+target_compile_definitions(ink_bench PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_options(ink_bench PRIVATE -fno-exceptions -sENVIRONMENT=node -sALLOW_MEMORY_GROWTH=1
+  -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sSINGLE_FILE=1)
+set_target_properties(ink_bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
+
+# The native GoogleTest suites compiled to wasm and run under node (ctest in build/wasm): the
+# same assertions on 32-bit size_t and the wasm float path. Built by the target wasm_tests.
+enable_testing()
+set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+set(gtest_disable_pthreads ON CACHE BOOL "" FORCE)
+add_subdirectory(/usr/src/googletest/googletest ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+target_compile_options(gtest PRIVATE -fno-exceptions)
+target_compile_options(gtest_main PRIVATE -fno-exceptions)
+add_custom_target(wasm_tests)
+file(GLOB INK_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/native_tests/*)
+foreach(dir ${INK_TEST_DIRS})
+  get_filename_component(module ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND TARGET ink_${module})
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp ${CMAKE_SOURCE_DIR}/native_tests/support/*.cpp)
+    add_executable(test_${module} EXCLUDE_FROM_ALL ${sources})
+    target_link_libraries(test_${module} PRIVATE ink_core gtest gtest_main)
+    target_compile_definitions(test_${module} PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    target_link_options(test_${module} PRIVATE -fno-exceptions -sENVIRONMENT=node
+      -sALLOW_MEMORY_GROWTH=1 -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sTOTAL_STACK=5MB
+      -sSINGLE_FILE=1)
+    add_dependencies(wasm_tests test_${module})
+    add_test(NAME wasm.${module} COMMAND /usr/bin/node ${CMAKE_BINARY_DIR}/test_${module}.js)
+  endif()
+endforeach()
