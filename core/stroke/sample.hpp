@@ -9,6 +9,7 @@ struct Sample {
   float pressure = 0.5f;    // 0..1 (mouse and touch report no real pressure)
   float tiltX = 0, tiltY = 0;  // degrees, -90..90, as Pointer Events report them
   double time = 0;          // ms since the stroke began
+  bool operator==(const Sample&) const = default;
 };
 
 }  // namespace ink

@@ -1,0 +1,49 @@
+#include "core/doc/history.hpp"
+
+#include <algorithm>
+
+namespace ink {
+
+History::History(std::size_t depth) : depth_(std::max<std::size_t>(depth, 1)) {}
+
+void History::commit(Document& doc, Edit edit) {
+  if (edit.empty() && edit.nextIdBefore == edit.nextIdAfter) return;
+  applyEdit(doc, edit);
+  record(std::move(edit));
+}
+
+void History::record(Edit edit) {
+  ++revision_;
+  redo_.clear();
+  undo_.push_back(std::move(edit));
+  while (undo_.size() > depth_) undo_.pop_front();
+}
+
+bool History::undo(Document& doc) {
+  if (undo_.empty()) return false;
+  revertEdit(doc, undo_.back());
+  redo_.push_back(std::move(undo_.back()));
+  undo_.pop_back();
+  ++revision_;
+  return true;
+}
+
+bool History::redo(Document& doc) {
+  if (redo_.empty()) return false;
+  applyEdit(doc, redo_.back());
+  undo_.push_back(std::move(redo_.back()));
+  redo_.pop_back();
+  ++revision_;
+  return true;
+}
+
+std::string History::undoLabel() const { return undo_.empty() ? std::string() : undo_.back().label; }
+std::string History::redoLabel() const { return redo_.empty() ? std::string() : redo_.back().label; }
+
+void History::clear() {
+  undo_.clear();
+  redo_.clear();
+  ++revision_;
+}
+
+}  // namespace ink

@@ -1,0 +1,51 @@
+#pragma once
+// The undoable command history, kept in the core: a bounded undo stack of Edits and a redo
+// stack, plus the document revision counter that render caches and autosave watch.
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "core/doc/edit.hpp"
+
+namespace ink {
+
+class History {
+ public:
+  static constexpr std::size_t kDefaultDepth = 500;
+  explicit History(std::size_t depth = kDefaultDepth);
+
+  /// Applies `edit` to `doc` and makes it the newest undo step; clears the redo stack.
+  /// An empty edit changes nothing and is not recorded.
+  void commit(Document& doc, Edit edit);
+  /// Records an edit that the caller has already applied to the document (a gesture that
+  /// previewed its change live); clears the redo stack.
+  void record(Edit edit);
+
+  bool undo(Document& doc);
+  bool redo(Document& doc);
+  bool canUndo() const { return !undo_.empty(); }
+  bool canRedo() const { return !redo_.empty(); }
+  std::size_t undoCount() const { return undo_.size(); }
+  std::size_t redoCount() const { return redo_.size(); }
+  /// Label of the step undo() would take back ("" when none).
+  std::string undoLabel() const;
+  std::string redoLabel() const;
+
+  /// Forgets every step (New, Open); the revision still moves on.
+  void clear();
+  /// Bumped on every change of the document, through the history or not.
+  std::uint64_t revision() const { return revision_; }
+  /// For changes made outside commit/undo/redo (live previews while dragging, replacing the
+  /// document), so caches still see them.
+  void noteChange() { ++revision_; }
+
+ private:
+  std::size_t depth_;
+  std::deque<Edit> undo_;
+  std::vector<Edit> redo_;
+  std::uint64_t revision_ = 1;
+};
+
+}  // namespace ink
