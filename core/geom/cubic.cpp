@@ -54,24 +54,44 @@ double adaptiveLength(const Cubic& c, double t0, double t1, double whole, int de
 
 double Cubic::length() const { return adaptiveLength(*this, 0.0, 1.0, gaussLength(*this, 0.0, 1.0), 0); }
 
-double Cubic::nearestT(Vec2 q) const {
-  // Coarse samples find the basin; Newton on d/dt |B(t)-q|^2 polishes it.
-  constexpr int kSteps = 16;
-  double bestT = 0.0, bestD = lengthSquared(at(0.0) - q);
-  for (int i = 1; i <= kSteps; ++i) {
-    double t = double(i) / kSteps, d = lengthSquared(at(t) - q);
-    if (d < bestD) bestD = d, bestT = t;
-  }
-  double t = bestT;
-  for (int it = 0; it < 6; ++it) {
-    Vec2 r = at(t) - q, d1 = derivative(t), d2 = secondDerivative(t);
-    double num = glm::dot(r, d1), den = glm::dot(d1, d1) + glm::dot(r, d2);
-    if (std::abs(den) < 1e-18) break;
-    double next = std::clamp(t - num / den, 0.0, 1.0);
-    if (std::abs(next - t) < 1e-12) { t = next; break; }
+namespace {
+
+// Local minimum of |c(t) - q| inside [lo, hi] near t: bisection on the sign of
+// d/dt |c(t)-q|^2 / 2, sped up by Newton steps whenever they stay inside the bracket.
+double refineNearest(const Cubic& c, Vec2 q, double t, double lo, double hi) {
+  for (int it = 0; it < 60; ++it) {
+    Vec2 r = c.at(t) - q, d1 = c.derivative(t), d2 = c.secondDerivative(t);
+    double f = glm::dot(r, d1), fp = glm::dot(d1, d1) + glm::dot(r, d2);
+    if (f > 0) hi = t;
+    else lo = t;
+    double next = fp > 0 ? t - f / fp : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - t) < 1e-14 || hi - lo < 1e-14) return next;
     t = next;
   }
-  return lengthSquared(at(t) - q) <= bestD ? t : bestT;
+  return t;
+}
+
+}  // namespace
+
+double Cubic::nearestT(Vec2 q) const {
+  // Coarse samples find the basins; each discrete local minimum is refined within its bracket
+  // (a single Newton run from the best sample can settle in the wrong basin).
+  constexpr int kSteps = 32;
+  double d[kSteps + 1];
+  for (int i = 0; i <= kSteps; ++i) d[i] = lengthSquared(at(double(i) / kSteps) - q);
+  double bestT = 0.0, bestD = d[0];
+  for (int i = 0; i <= kSteps; ++i) {
+    bool localMin = (i == 0 || d[i] <= d[i - 1]) && (i == kSteps || d[i] <= d[i + 1]);
+    if (!localMin) continue;
+    double t0 = double(i) / kSteps;
+    double lo = std::max(0.0, t0 - 1.0 / kSteps), hi = std::min(1.0, t0 + 1.0 / kSteps);
+    double t = refineNearest(*this, q, t0, lo, hi);
+    double dt = lengthSquared(at(t) - q);
+    if (d[i] < dt) t = t0, dt = d[i];
+    if (dt < bestD) bestD = dt, bestT = t;
+  }
+  return bestT;
 }
 
 }  // namespace ink

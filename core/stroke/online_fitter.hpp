@@ -1,16 +1,34 @@
 #pragma once
-// Fits cubic Bézier segments to pen samples while the stroke is being drawn.
+// Fits cubic Bézier segments to pen samples while the stroke is being drawn (fitter version
+// kFitterVersion; docs/fitting.md has the full story).
 //
 // Greedy and incremental, in the manner of Schneider's least-squares fit with Newton
-// reparameterisation: the open tail segment is refitted as samples arrive and grows as long as
-// every sample of it stays within tolerance; when it cannot, the last good fit is committed and a
-// new tail starts at its end with the same tangent (G1). Corners (sharp turns) end a segment with
-// free tangents on both sides. Committed segments never change.
+// reparameterisation. The open tail segment runs from the end of the committed curve to the
+// newest sample. Each sample whose corner status is settled (the line has gone a few px past
+// it, see fit/corners.hpp) extends the tail by one: the tail is refitted with its start tangent
+// fixed and its end tangent estimated at that sample, and it keeps growing as long as every
+// sample of it stays within tolerance. When it cannot, the last good fit is committed and a new
+// tail starts at its end with exactly that end tangent (G1). A settled corner ends a segment,
+// and the next starts with a free tangent; so does a join where even a tail of a few px cannot
+// follow the G1 tangent (the turn was sharper than the corner scale shows). Committed segments
+// never change, so what the animator sees only ever changes at the tip of the line.
+//
+// Why it is stable: a commit depends only on settled samples, and a settled sample's corner
+// status, tangent and the samples around it never change as more samples arrive. Everything is
+// computed relative to the first sample, so enormous coordinates keep their precision. A tail
+// holds at most fit::kMaxSegmentPoints samples, so one sample costs O(that) at worst.
+//
+// Widths and opacities come from pressure through the pressure curve (a mouse or touch stroke
+// has constant width) and are fitted per segment as 1D cubics over the same parameters.
 #include <cstddef>
 #include <vector>
 
+#include "core/stroke/fit/corners.hpp"
+#include "core/stroke/fit/fit_points.hpp"
+#include "core/stroke/fit/segment_fit.hpp"
 #include "core/stroke/fit_settings.hpp"
 #include "core/stroke/sample.hpp"
+#include "core/stroke/stabiliser.hpp"
 #include "core/stroke/stroke_path.hpp"
 #include "core/stroke/stroke_style.hpp"
 
@@ -20,10 +38,12 @@ class OnlineFitter {
  public:
   OnlineFitter(FitSettings settings, PressureCurve pressure, Device device);
 
-  /// Adds one sample (scene px). Non-finite positions are dropped, non-finite or out-of-range
-  /// pressure is clamped; returns false if the sample was dropped.
+  /// Adds one sample (scene px). Non-finite positions are dropped; non-finite pressure becomes
+  /// fit::kDefaultPressure (0.5) and pressure is clamped to 0..1; returns false if the sample was
+  /// dropped. A sample at the position of the previous one is accepted but adds no point.
   bool add(const Sample& s);
-  /// Ends the stroke: every remaining sample is committed.
+  /// Ends the stroke: every remaining sample is committed. With the stabiliser on, the line is
+  /// first extended to where the pen really lifted.
   void finish();
 
   /// Committed segments only (stable while drawing).
@@ -32,18 +52,44 @@ class OnlineFitter {
   std::size_t committedSegments() const { return committed_.segmentCount(); }
   /// Committed segments followed by the current fit of the open tail (what to draw now).
   StrokePath current() const;
-  /// Samples accepted so far (after dropping bad ones), in order.
+  /// Samples accepted so far (after dropping bad ones), in order, as fitted: with the
+  /// stabiliser on these are the smoothed positions (the caller keeps the raw ones).
   const std::vector<Sample>& samples() const { return samples_; }
+  /// For each join between committed segments i and i+1: true if it is a corner (free
+  /// tangents), false if it is smooth (G1).
+  const std::vector<bool>& cornerJoins() const { return cornerJoins_; }
+  const FitSettings& settings() const { return settings_; }
 
  private:
-  struct Impl;
+  void accept(const Sample& s);
+  void advance();
+  void extendTo(std::size_t e);
+  bool fitTail(std::size_t e, Vec2 startTangent, Vec2 endTangent);
+  void commitGood(bool cornerAtEnd);
+  Vec2 tailStartTangent() const;
+  Vec2 endTangentAt(std::size_t e) const;
+  void appendFit(StrokePath& path, const fit::SegmentFit& f) const;
+
   FitSettings settings_;
-  PressureCurve pressure_;
+  PressureCurve pressure_;  // as the device has it (constant width without a pen)
   Device device_;
   std::vector<Sample> samples_;
   StrokePath committed_;
-  // Private state of the algorithm lives in online_fitter.cpp.
-  std::size_t tailStart_ = 0;
+  std::vector<bool> cornerJoins_;
+
+  Stabiliser stabiliser_;
+  Sample lastRaw_;              // last accepted pen sample before smoothing
+  fit::FitPoints pts_;
+  fit::CornerDetector corners_;
+  std::size_t tailStart_ = 0;   // point index where the open tail starts
+  std::size_t advanced_ = 0;    // settled points the greedy commit has passed over
+  bool tailFree_ = true;        // tail start tangent free (stroke start or corner)
+  Vec2 tailTangent_{1, 0};      // fixed start tangent otherwise (end tangent of the last commit)
+  fit::SegmentFit good_;        // last fit of the tail within tolerance, ending at good_.last
+  Vec2 goodEndTangent_{1, 0};
+  bool hasGood_ = false;
+  fit::SegmentFit trial_;       // scratch
+  bool finished_ = false;
 };
 
 /// Whole-stroke (batch) fit of the same samples with the same tolerance: recursive Schneider.
