@@ -1,0 +1,56 @@
+// Brush settings as the panel shows them, and how they reach the core.
+export const DEFAULT_BRUSH = Object.freeze({
+  color: '#1c1c22',
+  minWidth: 0.5,
+  maxWidth: 6,
+  pressure: true,       // pressure drives width (pen only; a mouse draws at maxWidth)
+  gamma: 1,             // pressure curve: width = min + (max - min) * p^gamma
+  pressureOpacity: false,
+  minOpacity: 0.2,
+  stabiliser: 0,        // 0 off .. 1 strongest
+  tolerance: 1,         // scene px
+  fillClosed: false,
+  fillColor: '#f2c14e',
+  eraserMode: 'whole',  // 'whole' | 'partial'
+  eraserSize: 12,       // CSS px radius
+  showStructure: false,
+});
+
+/// '#rrggbb' -> [r, g, b] in 0..1.
+export function hexToRgb(hex) {
+  const m = /^#?([0-9a-f]{6})$/i.exec(String(hex).trim());
+  if (!m) return null;
+  const n = parseInt(m[1], 16);
+  return [(n >> 16) / 255, ((n >> 8) & 255) / 255, (n & 255) / 255];
+}
+
+/// Merges `changes` into `brush`, keeping values in range; returns the new settings.
+export function mergeBrush(brush, changes) {
+  const b = { ...brush, ...changes };
+  const num = (v, lo, hi, fallback) => (Number.isFinite(+v) ? Math.min(hi, Math.max(lo, +v)) : fallback);
+  b.minWidth = num(b.minWidth, 0.05, 200, brush.minWidth);
+  b.maxWidth = num(b.maxWidth, 0.05, 200, brush.maxWidth);
+  if (b.minWidth > b.maxWidth) [b.minWidth, b.maxWidth] = [b.maxWidth, b.minWidth];
+  b.gamma = num(b.gamma, 0.1, 5, brush.gamma);
+  b.minOpacity = num(b.minOpacity, 0, 1, brush.minOpacity);
+  b.stabiliser = num(b.stabiliser, 0, 1, brush.stabiliser);
+  b.tolerance = num(b.tolerance, 0.05, 20, brush.tolerance);
+  b.eraserSize = num(b.eraserSize, 1, 200, brush.eraserSize);
+  if (!hexToRgb(b.color)) b.color = brush.color;
+  if (!hexToRgb(b.fillColor)) b.fillColor = brush.fillColor;
+  if (b.eraserMode !== 'partial') b.eraserMode = 'whole';
+  for (const k of ['pressure', 'pressureOpacity', 'fillClosed', 'showStructure']) b[k] = Boolean(b[k]);
+  return b;
+}
+
+export function applyBrush(core, b) {
+  core.setBrushColor(...hexToRgb(b.color), 1);
+  core.setWidthRange(b.minWidth, b.maxWidth);
+  core.setPressure(b.pressure, b.gamma);
+  core.setPressureOpacity(b.pressureOpacity, b.minOpacity);
+  core.setStabiliser(b.stabiliser);
+  core.setTolerance(b.tolerance);
+  core.setFill(b.fillClosed, ...hexToRgb(b.fillColor), 1);
+  core.setEraser(b.eraserMode, b.eraserSize);
+  core.setShowCurveStructure(b.showStructure);
+}

@@ -1,0 +1,35 @@
+// Named commands shared by the toolbar, the File menu, keyboard shortcuts and automation.
+export function makeCommands(studio, view, files, panels) {
+  const core = studio.core;
+  const act = (f) => () => { f(); studio.requestFrame(); };
+  return {
+    'tool.pen': () => panels.setTool('pen'),
+    'tool.eraser': () => panels.setTool('eraser'),
+    'tool.select': () => panels.setTool('select'),
+    'edit.undo': act(() => core.undo()),
+    'edit.redo': act(() => core.redo()),
+    'selection.all': act(() => { panels.setTool('select'); core.selectAll(); }),
+    'selection.clear': act(() => core.clearSelection()),
+    'selection.delete': act(() => core.deleteSelection()),
+    'selection.duplicate': act(() => core.duplicateSelection()),
+    'view.fit': () => view.fitToDrawing(),
+    'view.zoomIn': () => view.zoomBy(1.25),
+    'view.zoomOut': () => view.zoomBy(1 / 1.25),
+    'file.new': () => studio.newProject(),
+    'file.open': () => files.chooseFile(),
+    'file.save': () => files.save(),
+  };
+}
+
+/// Binds keyboard shortcuts (see shortcuts.js) to the commands.
+export function bindShortcuts(commands, commandForKey) {
+  window.addEventListener('keydown', (e) => {
+    const t = e.target;
+    const typing = t && (t.isContentEditable || /^(TEXTAREA|SELECT)$/.test(t.tagName) ||
+      (t.tagName === 'INPUT' && !/^(range|checkbox|color|button)$/.test(t.type)));
+    const name = commandForKey(e);
+    if (!name || (typing && !(e.ctrlKey || e.metaKey))) return;
+    e.preventDefault();
+    commands[name]?.();
+  });
+}

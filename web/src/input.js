@@ -1,0 +1,54 @@
+// Wires the canvas's Pointer Events, wheel and the space bar to a PointerRouter. The router's
+// queued records are handed to the core once per animation frame (see main.js).
+import { PointerRouter } from './pointer_router.js';
+import { wheelZoomFactor } from './view.js';
+
+export function attachInput(canvas, view, requestFrame) {
+  canvas.style.touchAction = 'none';
+  const router = new PointerRouter(view);
+  let rect = canvas.getBoundingClientRect();
+  const at = (e) => ({ x: e.clientX - rect.left, y: e.clientY - rect.top });
+
+  const on = (type, handler) => canvas.addEventListener(type, (e) => {
+    rect = canvas.getBoundingClientRect();
+    const what = handler(e);
+    if (what !== 'ignored') {
+      e.preventDefault();
+      requestFrame();
+    }
+  });
+  on('pointerdown', (e) => {
+    const what = router.down(e, at);
+    if (what !== 'ignored') canvas.setPointerCapture?.(e.pointerId);
+    return what;
+  });
+  on('pointermove', (e) => router.move(e, at));
+  on('pointerup', (e) => router.up(e, at));
+  on('pointercancel', (e) => router.cancel(e, at));
+  canvas.addEventListener('lostpointercapture', (e) => {
+    if (router.stroke && router.stroke.id === e.pointerId) { router.cancel(e, at); requestFrame(); }
+  });
+  canvas.addEventListener('contextmenu', (e) => e.preventDefault());
+
+  canvas.addEventListener('wheel', (e) => {
+    e.preventDefault();
+    rect = canvas.getBoundingClientRect();
+    const p = at(e);
+    if (e.shiftKey && !e.ctrlKey) view.pan(-e.deltaY, -e.deltaX);
+    else view.zoomAbout(p.x, p.y, wheelZoomFactor(e));
+  }, { passive: false });
+
+  const editable = (t) => t && (t.isContentEditable || /^(INPUT|TEXTAREA|SELECT)$/.test(t.tagName));
+  window.addEventListener('keydown', (e) => {
+    if (e.code === 'Space' && !editable(e.target)) {
+      router.spaceHeld = true;
+      canvas.classList.add('panning');
+      e.preventDefault();
+    }
+  });
+  window.addEventListener('keyup', (e) => {
+    if (e.code === 'Space') { router.spaceHeld = false; canvas.classList.remove('panning'); }
+  });
+  window.addEventListener('blur', () => { router.spaceHeld = false; canvas.classList.remove('panning'); });
+  return router;
+}

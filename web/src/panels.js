@@ -1,0 +1,140 @@
+// The toolbar, tool rail and properties panel: each control shows a setting and changes it.
+import { applyBrush, DEFAULT_BRUSH, hexToRgb, mergeBrush } from './brush.js';
+
+const SETTINGS_KEY = 'inkbetween.brush';
+const $ = (id) => document.querySelector(`[data-testid="${id}"]`);
+
+export class Panels {
+  constructor(studio) {
+    this.studio = studio;
+    this.core = studio.core;
+    this.brush = mergeBrush(DEFAULT_BRUSH, readSaved());
+    this.tool = 'pen';
+  }
+
+  bind(commands, examples) {
+    for (const b of document.querySelectorAll('[data-tool]')) {
+      b.addEventListener('click', () => this.setTool(b.dataset.tool));
+    }
+    const clickable = {
+      undo: 'edit.undo', redo: 'edit.redo', 'zoom-in': 'view.zoomIn', 'zoom-out': 'view.zoomOut',
+      fit: 'view.fit', 'selection-all': 'selection.all', 'selection-delete': 'selection.delete',
+      'selection-duplicate': 'selection.duplicate',
+    };
+    for (const [id, name] of Object.entries(clickable)) $(id).addEventListener('click', commands[name]);
+    $('selection-thinner').addEventListener('click', () => this.#scaleSelection(0.8));
+    $('selection-thicker').addEventListener('click', () => this.#scaleSelection(1.25));
+    $('selection-color').addEventListener('input', (e) => {
+      this.core.setSelectionColor(...hexToRgb(e.target.value), 1);
+      this.studio.requestFrame();
+    });
+
+    const inputs = {
+      'brush-color': ['color', 'value'], 'width-min': ['minWidth', 'number'],
+      'width-max': ['maxWidth', 'number'], 'pressure-enabled': ['pressure', 'checked'],
+      'pressure-gamma': ['gamma', 'number'], 'pressure-opacity': ['pressureOpacity', 'checked'],
+      stabiliser: ['stabiliser', 'number'], tolerance: ['tolerance', 'number'],
+      'fill-closed': ['fillClosed', 'checked'], 'fill-color': ['fillColor', 'value'],
+      'eraser-size': ['eraserSize', 'number'], 'show-structure': ['showStructure', 'checked'],
+    };
+    this.inputs = inputs;
+    for (const [id, [key, kind]] of Object.entries(inputs)) {
+      $(id).addEventListener('input', (e) => {
+        const v = kind === 'checked' ? e.target.checked : kind === 'number' ? +e.target.value : e.target.value;
+        this.setBrush({ [key]: v });
+      });
+    }
+    for (const b of document.querySelectorAll('.segmented [data-mode]')) {
+      b.addEventListener('click', () => this.setBrush({ eraserMode: b.dataset.mode }));
+    }
+    this.#bindFileMenu(commands, examples);
+    this.setBrush({});
+    this.setTool(this.tool);
+    this.studio.onFrame(() => this.refresh());
+  }
+
+  setTool(name) {
+    if (!['pen', 'eraser', 'select'].includes(name)) return false;
+    this.tool = name;
+    this.core.setTool(name);
+    document.body.dataset.tool = name;
+    for (const b of document.querySelectorAll('[data-tool]')) {
+      b.setAttribute('aria-pressed', String(b.dataset.tool === name));
+    }
+    this.studio.requestFrame();
+    return true;
+  }
+
+  setBrush(changes) {
+    this.brush = mergeBrush(this.brush, changes);
+    applyBrush(this.core, this.brush);
+    try { localStorage.setItem(SETTINGS_KEY, JSON.stringify(this.brush)); } catch { /* private mode */ }
+    this.#showBrush();
+    this.studio.requestFrame();
+    return { ...this.brush };
+  }
+
+  /// Undo/redo availability, selection, zoom and stats after each frame.
+  refresh() {
+    $('undo').disabled = !this.core.canUndo();
+    $('redo').disabled = !this.core.canRedo();
+    const n = this.core.selectionCount();
+    $('selection-count').textContent = n ? `${n} selected` : '';
+    for (const id of ['selection-delete', 'selection-duplicate', 'selection-thinner', 'selection-thicker']) {
+      $(id).disabled = n === 0;
+    }
+    $('selection-color').disabled = n === 0;
+    $('zoom-level').textContent = `${Math.round(this.core.getView().zoom * 100)}%`;
+    const s = this.core.stats();
+    $('stats').textContent = `${s.strokes} strokes · ${s.drawCalls} draw calls · core ${s.coreFrameMs.toFixed(2)} ms`;
+    $('project-name').textContent = this.studio.name;
+  }
+
+  #scaleSelection(f) { this.core.scaleSelectionWidth(f); this.studio.requestFrame(); }
+
+  #showBrush() {
+    const b = this.brush;
+    for (const [id, [key, kind]] of Object.entries(this.inputs ?? {})) {
+      const el = $(id);
+      if (kind === 'checked') el.checked = b[key]; else el.value = b[key];
+      const label = document.querySelector(`[data-for="${id}"]`);
+      if (label) label.textContent = kind === 'number' ? formatValue(id, b[key]) : '';
+    }
+    for (const btn of document.querySelectorAll('.segmented [data-mode]')) {
+      btn.setAttribute('aria-checked', String(btn.dataset.mode === b.eraserMode));
+    }
+    $('pressure-gamma').disabled = !b.pressure;
+    $('fill-color').disabled = !b.fillClosed;
+  }
+
+  #bindFileMenu(commands, examples) {
+    const button = $('file-menu-button');
+    const items = button.nextElementSibling;
+    const show = (open) => { items.hidden = !open; button.setAttribute('aria-expanded', String(open)); };
+    button.addEventListener('click', (e) => { e.stopPropagation(); show(items.hidden); });
+    document.addEventListener('pointerdown', (e) => { if (!items.contains(e.target) && e.target !== button) show(false); });
+    document.addEventListener('keydown', (e) => { if (e.key === 'Escape') show(false); });
+    const entries = { 'file-new': 'file.new', 'file-open': 'file.open', 'file-save': 'file.save' };
+    for (const [id, name] of Object.entries(entries)) {
+      $(id).addEventListener('click', () => { show(false); commands[name](); });
+    }
+    examples.forEach((ex, i) => {
+      const b = Object.assign(document.createElement('button'), { textContent: ex.title });
+      b.setAttribute('role', 'menuitem');
+      b.dataset.testid = `file-example-${i}`;
+      b.addEventListener('click', () => { show(false); ex.open(); });
+      $('file-examples').append(b);
+    });
+  }
+}
+
+function formatValue(id, v) {
+  if (id === 'stabiliser') return v === 0 ? 'off' : `${Math.round(v * 100)}%`;
+  if (id === 'pressure-gamma') return `γ ${v.toFixed(2)}`;
+  if (id === 'tolerance') return `${v.toFixed(1)} px`;
+  return `${+v.toFixed(1)} px`;
+}
+
+function readSaved() {
+  try { return JSON.parse(localStorage.getItem(SETTINGS_KEY) ?? '{}') ?? {}; } catch { return {}; }
+}

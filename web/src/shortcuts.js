@@ -1,0 +1,24 @@
+// Keyboard shortcuts as data: which command a key press means. Bound in main.js.
+const plain = {
+  p: 'tool.pen', e: 'tool.eraser', v: 'tool.select',
+  delete: 'selection.delete', backspace: 'selection.delete',
+  0: 'view.fit', f: 'view.fit', '+': 'view.zoomIn', '=': 'view.zoomIn', '-': 'view.zoomOut',
+  escape: 'selection.clear',
+};
+const withCommand = {
+  z: 'edit.undo', y: 'edit.redo', d: 'selection.duplicate', s: 'file.save', o: 'file.open',
+  a: 'selection.all',
+};
+
+/// The command for a keydown event ({key, ctrlKey, metaKey, shiftKey, altKey}), or null.
+export function commandForKey(e) {
+  const key = String(e.key).toLowerCase();
+  const command = e.ctrlKey || e.metaKey;
+  if (e.altKey) return null;
+  if (command) {
+    if (key === 'z' && e.shiftKey) return 'edit.redo';
+    if (key === '=' || key === '+' || key === '-' || key === '0') return null;  // browser zoom
+    return withCommand[key] ?? null;
+  }
+  return plain[key] ?? null;
+}

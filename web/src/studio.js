@@ -1,0 +1,85 @@
+// The running studio: the core, the frame loop, the open project's name, autosave and the
+// status line. Panels, shortcuts and window.inkbetween all act through it.
+import { Autosave } from './autosave.js';
+
+export class Studio {
+  constructor(core, canvas, status) {
+    this.core = core;
+    this.canvas = canvas;
+    this.status = status;
+    this.name = 'untitled';
+    this.router = null;  // set by main.js once input is attached
+    this.listeners = new Set();
+    this.framePending = false;
+    this.autosave = new Autosave(() => ({
+      revision: this.core.documentRevision(), text: this.core.saveProject(), name: this.name,
+    }));
+    this.requestFrame = this.requestFrame.bind(this);
+  }
+
+  /// Asks for one frame at the next animation frame (many requests, one frame).
+  requestFrame() {
+    if (this.framePending) return;
+    this.framePending = true;
+    requestAnimationFrame(() => this.renderNow());
+  }
+
+  /// Hands the queued pointer records to the core (one call) and draws a frame.
+  renderNow() {
+    this.framePending = false;
+    if (this.router) {
+      const batch = this.router.take();
+      this.core.pointer(batch.data, batch.count);
+    }
+    this.core.frame();
+    this.autosave.changed(this.core.documentRevision());
+    for (const f of this.listeners) f();
+    return this.core.stats();
+  }
+
+  /// `f` runs after every frame (panels refresh undo state, stats...).
+  onFrame(f) { this.listeners.add(f); }
+
+  getProject() { return JSON.parse(this.core.saveProject()); }
+
+  /// Opens a project from text or an object; on failure the open project is untouched and the
+  /// reason is shown. Returns {ok:true} or {ok:false, error}.
+  open(textOrObject, fileName) {
+    let text = textOrObject;
+    if (typeof text !== 'string') {
+      try { text = JSON.stringify(textOrObject); } catch (e) { text = null; }
+      if (typeof text !== 'string') return this.#refuse(fileName, 'not a JSON value');
+    }
+    const r = this.core.loadProject(text);
+    if (!r.ok) return this.#refuse(fileName, r.error);
+    this.name = projectName(fileName, this.#nameInFile());
+    this.status.info(`Opened ${this.name}`);
+    this.requestFrame();
+    return { ok: true };
+  }
+
+  newProject() {
+    this.core.newProject();
+    this.name = 'untitled';
+    this.requestFrame();
+  }
+
+  #nameInFile() {
+    try { return this.getProject().name; } catch { return undefined; }
+  }
+
+  #refuse(fileName, error) {
+    const what = fileName ? `“${fileName}”` : 'The file';
+    this.status.error(`${what} could not be opened: ${error}. Your drawing is unchanged.`);
+    return { ok: false, error };
+  }
+}
+
+/// The project's name from its file name ("walk.inkbetween.json" -> "walk"), else from the file.
+export function projectName(fileName, nameInFile) {
+  if (fileName) {
+    const base = String(fileName).split(/[\\/]/).pop().replace(/(\.inkbetween)?\.json$/i, '');
+    if (base) return base;
+  }
+  return typeof nameInFile === 'string' && nameInFile ? nameInFile : 'untitled';
+}
