@@ -25,3 +25,8 @@ file(GLOB INK_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/native_tests
 add_executable(ink_bench ${INK_BENCH_SOURCES} ${INK_SUPPORT_SOURCES})
 target_link_libraries(ink_bench PRIVATE ink_core)
 target_compile_definitions(ink_bench PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Corpus fits through the Editor as JSON, for the wasm parity test (web/test/parity.test.mjs).
+add_executable(ink_fit_dump ${CMAKE_SOURCE_DIR}/native_tests/parity/fit_dump.cpp ${INK_SUPPORT_SOURCES})
+target_link_libraries(ink_fit_dump PRIVATE ink_core)
+target_compile_definitions(ink_fit_dump PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
