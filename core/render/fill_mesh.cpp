@@ -1,0 +1,142 @@
+#include "core/render/fill_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace ink {
+
+namespace {
+
+struct Edge {
+  double x0, y0, x1, y1;  // y0 < y1
+  double xAt(double y) const {
+    if (y <= y0) return x0;
+    if (y >= y1) return x1;
+    return x0 + (x1 - x0) * ((y - y0) / (y1 - y0));
+  }
+};
+
+bool finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+std::vector<Edge> collectEdges(const std::vector<std::vector<Vec2>>& rings, std::size_t stride) {
+  std::vector<Edge> edges;
+  std::vector<Vec2> pts;
+  for (const auto& ring : rings) {
+    pts.clear();
+    for (std::size_t i = 0; i < ring.size(); i += stride)
+      if (finite(ring[i])) pts.push_back(ring[i]);
+    if (pts.size() < 3) continue;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      Vec2 a = pts[i], b = pts[(i + 1) % pts.size()];
+      if (a.y == b.y) continue;  // horizontal edges bound no slab
+      if (a.y < b.y)
+        edges.push_back({a.x, a.y, b.x, b.y});
+      else
+        edges.push_back({b.x, b.y, a.x, a.y});
+    }
+  }
+  return edges;
+}
+
+// Where edges a and b (both spanning [y, yTop]) cross, if they swap order before yTop.
+double crossingY(const Edge& a, const Edge& b, double y, double yTop) {
+  double da0 = a.xAt(y) - b.xAt(y), da1 = a.xAt(yTop) - b.xAt(yTop);
+  if (da0 == da1) return yTop;
+  double s = da0 / (da0 - da1);
+  return y + (yTop - y) * std::clamp(s, 0.0, 1.0);
+}
+
+struct Active {
+  const Edge* e;
+  double xLow, xHigh;  // x at the bottom and top of the current slab
+};
+
+// Sweeps the slabs bottom to top. Gives up (returning false) once more than `workBudget`
+// edge-in-slab visits were needed: the slab method can cost edges x slabs on wound shapes.
+bool sweep(std::vector<Edge>& edges, std::uint32_t rgba, MeshWriter& out, std::size_t workBudget,
+           std::size_t& trapezoids) {
+  trapezoids = 0;
+  if (edges.size() < 2) return true;
+  std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.y0 < b.y0; });
+  std::vector<double> ys;
+  ys.reserve(edges.size() * 2);
+  for (const Edge& e : edges) {
+    ys.push_back(e.y0);
+    ys.push_back(e.y1);
+  }
+  std::sort(ys.begin(), ys.end());
+  ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+
+  // Crossing cuts are bounded too: past the budget a slab is paired by its midline order.
+  std::size_t cutBudget = 8 * edges.size() + 4096;
+  std::size_t next = 0, work = 0;
+  std::vector<const Edge*> live;
+  std::vector<Active> act;
+  for (std::size_t s = 0; s + 1 < ys.size(); ++s) {
+    const double yBottom = ys[s], yEnd = ys[s + 1];
+    live.erase(std::remove_if(live.begin(), live.end(), [&](const Edge* e) { return e->y1 <= yBottom; }), live.end());
+    while (next < edges.size() && edges[next].y0 <= yBottom) live.push_back(&edges[next++]);
+    if (live.size() < 2) continue;
+    double y = yBottom;
+    while (y < yEnd) {
+      work += live.size();
+      if (work > workBudget) return false;
+      act.clear();
+      for (const Edge* e : live) act.push_back({e, e->xAt(y), e->xAt(yEnd)});
+      std::sort(act.begin(), act.end(), [](const Active& a, const Active& b) {
+        return a.xLow != b.xLow ? a.xLow < b.xLow : a.xHigh < b.xHigh;
+      });
+      // The first crossing above y is between neighbours in this order.
+      double yTop = yEnd;
+      if (cutBudget > 0) {
+        for (std::size_t k = 0; k + 1 < act.size(); ++k)
+          if (act[k].xHigh > act[k + 1].xHigh) yTop = std::min(yTop, crossingY(*act[k].e, *act[k + 1].e, y, yEnd));
+        double minStep = 1e-9 * (1.0 + std::abs(y));
+        if (yTop < yEnd) {
+          --cutBudget;
+          yTop = std::min(yEnd, std::max(yTop, y + minStep));
+        }
+      }
+      if (yTop < yEnd || cutBudget == 0) {
+        double yMid = 0.5 * (y + yTop);
+        for (Active& a : act) a.xHigh = a.e->xAt(yTop);
+        std::sort(act.begin(), act.end(), [&](const Active& a, const Active& b) { return a.e->xAt(yMid) < b.e->xAt(yMid); });
+        for (Active& a : act) a.xLow = a.e->xAt(y);
+      }
+      for (std::size_t k = 0; k + 1 < act.size(); k += 2) {
+        const Active &l = act[k], &r = act[k + 1];
+        if (r.xLow - l.xLow <= 0 && r.xHigh - l.xHigh <= 0) continue;
+        std::uint32_t a = out.vertex({l.xLow, y}, {0, 0}, rgba);
+        std::uint32_t b = out.vertex({r.xLow, y}, {0, 0}, rgba);
+        std::uint32_t c = out.vertex({r.xHigh, yTop}, {0, 0}, rgba);
+        std::uint32_t d = out.vertex({l.xHigh, yTop}, {0, 0}, rgba);
+        out.quad(a, b, c, d);
+        ++trapezoids;
+      }
+      y = yTop;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::size_t appendEvenOddFill(const std::vector<std::vector<Vec2>>& rings, std::uint32_t rgba, MeshWriter& out) {
+  std::size_t total = 0;
+  for (const auto& r : rings) total += r.size();
+  std::size_t stride = total > kMaxFillEdges ? (total + kMaxFillEdges - 1) / kMaxFillEdges : 1;
+  const std::size_t vertices0 = out.vertices.size(), indices0 = out.indices.size();
+  for (;;) {
+    std::vector<Edge> edges = collectEdges(rings, stride);
+    bool last = edges.size() <= 64;
+    std::size_t trapezoids = 0;
+    if (sweep(edges, rgba, out, last ? SIZE_MAX : kMaxFillWork, trapezoids)) return trapezoids;
+    // Too wound for the budget: start again from a thinner outline.
+    out.vertices.resize(vertices0);
+    out.indices.resize(indices0);
+    stride *= 2;
+  }
+}
+
+}  // namespace ink

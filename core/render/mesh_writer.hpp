@@ -1,0 +1,33 @@
+#pragma once
+// Appends vertices and triangles to a vertex/index array pair. `base` is the index the pair's
+// first vertex will have in the final mesh (when the pair is spliced onto a longer one).
+#include <cstdint>
+#include <vector>
+
+#include "core/geom/vec2.hpp"
+#include "core/render/render_data.hpp"
+
+namespace ink {
+
+struct MeshWriter {
+  std::vector<InkVertex>& vertices;
+  std::vector<std::uint32_t>& indices;
+  std::uint32_t base = 0;
+
+  std::uint32_t vertex(Vec2 at, Vec2 extrudeDevicePx, std::uint32_t rgba) {
+    vertices.push_back({float(at.x), float(at.y), float(extrudeDevicePx.x), float(extrudeDevicePx.y), rgba});
+    return base + std::uint32_t(vertices.size() - 1);
+  }
+  void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    indices.push_back(a);
+    indices.push_back(b);
+    indices.push_back(c);
+  }
+  /// Quad a-b-c-d in order around its boundary.
+  void quad(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+    triangle(a, b, c);
+    triangle(a, c, d);
+  }
+};
+
+}  // namespace ink

@@ -1,0 +1,34 @@
+#pragma once
+// Tessellation of one stroke's outline: a variable-width strip along the flattened centre line,
+// round caps, round joins at corners, and a one-device-pixel anti-aliasing feather.
+#include <vector>
+
+#include "core/render/flatten.hpp"
+#include "core/render/mesh_writer.hpp"
+#include "core/stroke/stroke_style.hpp"
+
+namespace ink {
+
+/// Chord tolerance of flattening, in device px at the zoom tessellated for.
+inline constexpr double kFlattenToleranceDevicePx = 0.3;
+/// A turn sharper than this between two chords is a corner (round join); gentler turns share
+/// one mitred cross-section, so translucent ink never doubles up along smooth curves.
+inline constexpr double kCornerTurnDeg = 35.0;
+
+struct TessellationScale {
+  double devicePxPerScenePx = 1.0;  // zoom * devicePixelRatio
+  double toleranceDevicePx = kFlattenToleranceDevicePx;
+  double toleranceScene() const { return toleranceDevicePx / devicePxPerScenePx; }
+};
+
+/// Appends the outline of `path` in `colour` (straight sRGB; each point's alpha multiplies it).
+/// Body vertices sit at the true outline (centre +- normal * width/2) and are pulled in by half
+/// a device px through their extrusion; feather vertices sit at the same place pushed out by
+/// half a device px, with alpha 0. Hairlines (< 1 device px wide) become 1 device px wide with
+/// their coverage as alpha. A single point (or a path that never moves) is a round dot.
+/// `closed` strokes whose ends meet are joined at the seam instead of capped.
+/// `scratch` is reused between calls to avoid allocation.
+void appendStrokeOutline(const StrokePath& path, bool closed, const Rgba& colour, const TessellationScale& scale,
+                         MeshWriter& out, std::vector<FlatPoint>& scratch);
+
+}  // namespace ink

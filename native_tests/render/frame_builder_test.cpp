@@ -1,0 +1,188 @@
+#include "core/render/frame_builder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "core/render/ink_colour.hpp"
+#include "native_tests/render/render_fixtures.hpp"
+
+namespace ink {
+namespace {
+
+Document documentOf(int strokes) {
+  Document d;
+  for (int k = 0; k < strokes; ++k) {
+    Stroke s = test::strokeOf(test::curvePath({double(k % 40) * 25, double(k / 40) * 30}, 3));
+    s.id = d.newStrokeId();
+    d.strokes.push_back(s);
+  }
+  return d;
+}
+
+TEST(FrameBuilder, draw_calls_do_not_grow_with_the_number_of_strokes) {
+  Overlay overlay;
+  overlay.handles.push_back({{5, 5}});
+  Stroke live = test::strokeOf(test::linePath({0, 0}, {50, 50}, 3, 3));
+  FrameBuilder one, many;
+  const RenderFrame& a = one.build(documentOf(1), 1, &live, overlay, View{});
+  const RenderFrame& b = many.build(documentOf(1000), 1, &live, overlay, View{});
+  EXPECT_EQ(a.commands.size(), 3u);
+  EXPECT_EQ(b.commands.size(), a.commands.size());
+  EXPECT_GT(b.document.indices.size(), 500 * a.document.indices.size());
+  EXPECT_EQ(b.commands[0].indexCount, b.document.indices.size());
+}
+
+TEST(FrameBuilder, an_empty_frame_draws_nothing_on_paper) {
+  FrameBuilder fb;
+  Document d;
+  d.paper = {1, 0.9f, 0.8f, 1};
+  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  EXPECT_TRUE(f.commands.empty());
+  EXPECT_FLOAT_EQ(f.paper[1], 0.9f);
+}
+
+TEST(FrameBuilder, appending_a_stroke_dirties_only_the_tail) {
+  Document d = documentOf(10);
+  FrameBuilder fb;
+  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  std::vector<InkVertex> before = f.document.vertices;
+  std::size_t indicesBefore = f.document.indices.size();
+  std::uint64_t generation = f.document.generation;
+  d.strokes.push_back(test::strokeOf(test::curvePath({500, 500}, 6)));
+  fb.build(d, 2, nullptr, Overlay{}, View{});
+  EXPECT_EQ(f.document.generation, generation + 1);
+  EXPECT_EQ(f.document.dirtyVertexFrom, before.size());
+  EXPECT_EQ(f.document.dirtyIndexFrom, indicesBefore);
+  ASSERT_GT(f.document.vertices.size(), before.size());
+  EXPECT_EQ(0, std::memcmp(before.data(), f.document.vertices.data(), before.size() * sizeof(InkVertex)));
+}
+
+TEST(FrameBuilder, an_unchanged_document_keeps_its_generation) {
+  Document d = documentOf(20);
+  FrameBuilder fb;
+  View v;
+  std::uint64_t g = fb.build(d, 1, nullptr, Overlay{}, v).document.generation;
+  EXPECT_EQ(fb.build(d, 1, nullptr, Overlay{}, v).document.generation, g);
+  EXPECT_EQ(fb.build(d, 2, nullptr, Overlay{}, v).document.generation, g);  // new revision, same content
+  v.panX = 300;
+  v.panY = -40;
+  EXPECT_EQ(fb.build(d, 2, nullptr, Overlay{}, v).document.generation, g);  // panning never re-tessellates
+}
+
+TEST(FrameBuilder, drawing_a_live_stroke_leaves_the_document_alone) {
+  Document d = documentOf(50);
+  FrameBuilder fb;
+  Stroke live = test::strokeOf(test::linePath({0, 0}, {10, 0}, 3, 3));
+  const RenderFrame& f = fb.build(d, 1, &live, Overlay{}, View{});
+  std::uint64_t docGen = f.document.generation, liveGen = f.live.generation;
+  live.path = test::linePath({0, 0}, {40, 0}, 3, 3);
+  fb.build(d, 1, &live, Overlay{}, View{});
+  EXPECT_EQ(f.document.generation, docGen);
+  EXPECT_EQ(f.live.generation, liveGen + 1);
+  EXPECT_FALSE(f.live.vertices.empty());
+  fb.build(d, 1, nullptr, Overlay{}, View{});
+  EXPECT_TRUE(f.live.vertices.empty());
+}
+
+TEST(FrameBuilder, zoom_beyond_the_bucket_retessellates) {
+  Document d = documentOf(5);
+  FrameBuilder fb;
+  View v;
+  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, v);
+  std::uint64_t g = f.document.generation;
+  std::size_t coarse = f.document.vertices.size();
+  v.zoom = 1.3;  // within the bucket
+  fb.build(d, 1, nullptr, Overlay{}, v);
+  EXPECT_EQ(f.document.generation, g);
+  v.zoom = 4;
+  fb.build(d, 1, nullptr, Overlay{}, v);
+  EXPECT_EQ(f.document.generation, g + 1);
+  EXPECT_EQ(f.document.dirtyVertexFrom, 0u);
+  EXPECT_GT(f.document.vertices.size(), coarse);  // finer flattening up close
+  v.zoom = 1;
+  fb.build(d, 1, nullptr, Overlay{}, v);
+  EXPECT_EQ(f.document.vertices.size(), coarse);
+}
+
+TEST(FrameBuilder, deleting_a_stroke_matches_a_fresh_build) {
+  Document d = documentOf(30);
+  FrameBuilder incremental;
+  const RenderFrame& f = incremental.build(d, 1, nullptr, Overlay{}, View{});
+  std::size_t firstChanged = 0;
+  {
+    FrameBuilder prefix;
+    Document head = d;
+    head.strokes.resize(12);
+    firstChanged = prefix.build(head, 1, nullptr, Overlay{}, View{}).document.vertices.size();
+  }
+  d.strokes.erase(d.strokes.begin() + 12);
+  std::swap(d.strokes[20], d.strokes[25]);
+  incremental.build(d, 2, nullptr, Overlay{}, View{});
+  FrameBuilder fresh;
+  const RenderFrame& g = fresh.build(d, 1, nullptr, Overlay{}, View{});
+  EXPECT_EQ(f.document.dirtyVertexFrom, firstChanged);
+  ASSERT_EQ(f.document.vertices.size(), g.document.vertices.size());
+  EXPECT_EQ(0, std::memcmp(f.document.vertices.data(), g.document.vertices.data(), g.document.vertices.size() * sizeof(InkVertex)));
+  EXPECT_EQ(f.document.indices, g.document.indices);
+}
+
+TEST(FrameBuilder, a_filled_stroke_has_holes_where_closed_strokes_lie_inside) {
+  Rgba red{1, 0, 0, 1};
+  std::uint32_t redPacked = packPremultiplied(red);
+  Document d;
+  d.strokes.push_back(test::filledSquare({0, 0}, 100, red));
+  FrameBuilder fb;
+  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  EXPECT_NEAR(test::areaOfColour(f.document.vertices, f.document.indices, redPacked), 10000.0, 1e-3);
+  Stroke inner = test::strokeOf(test::polygonPath({{30, 30}, {70, 30}, {70, 70}, {30, 70}}, 2));
+  inner.closed = true;  // closed but unfilled: it still cuts the hole
+  d.strokes.push_back(inner);
+  fb.build(d, 2, nullptr, Overlay{}, View{});
+  EXPECT_EQ(f.document.dirtyVertexFrom, 0u);  // the outer fill changed too
+  EXPECT_NEAR(test::areaOfColour(f.document.vertices, f.document.indices, redPacked), 10000.0 - 1600.0, 1e-3);
+  // An open stroke inside cuts nothing.
+  d.strokes[1].closed = false;
+  fb.build(d, 3, nullptr, Overlay{}, View{});
+  EXPECT_NEAR(test::areaOfColour(f.document.vertices, f.document.indices, redPacked), 10000.0, 1e-3);
+}
+
+TEST(FrameBuilder, fills_are_drawn_before_their_outline) {
+  Document d;
+  d.strokes.push_back(test::filledSquare({0, 0}, 50, {0, 0, 1, 1}));
+  FrameBuilder fb;
+  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  std::uint32_t fill = packPremultiplied({0, 0, 1, 1});
+  std::size_t lastFill = 0, firstInk = f.document.indices.size();
+  for (std::size_t k = 0; k < f.document.indices.size(); k += 3) {
+    std::uint32_t c = f.document.vertices[f.document.indices[k]].rgba;
+    if (c == fill) lastFill = k;
+    else firstInk = std::min(firstInk, k);
+  }
+  EXPECT_LT(lastFill, firstInk);
+}
+
+TEST(FrameBuilder, overlay_sizes_are_constant_on_screen) {
+  Overlay o;
+  o.lines.push_back({{{0, 0}, {100, 0}}, false, 2.0f});
+  o.handles.push_back({{50, 50}, 10.0f, HandleShape::Square});
+  FrameBuilder fb;
+  View v;
+  v.devicePixelRatio = 2;
+  const RenderFrame& f = fb.build(Document{}, 1, nullptr, o, v);
+  ASSERT_FALSE(f.overlay.vertices.empty());
+  float maxExtrude = 0;
+  for (const InkVertex& x : f.overlay.vertices)
+    if (x.y > 40) maxExtrude = std::max(maxExtrude, std::abs(x.extrudeX));
+  EXPECT_NEAR(maxExtrude, 10.0f + 0.5f, 1e-4f);  // half of 10 CSS px at 2 device px per CSS px, plus feather
+  std::uint64_t g = f.overlay.generation;
+  v.panX = 20;
+  fb.build(Document{}, 1, nullptr, o, v);
+  EXPECT_EQ(f.overlay.generation, g);
+  o.lines[0].dashed = true;
+  fb.build(Document{}, 1, nullptr, o, v);
+  EXPECT_EQ(f.overlay.generation, g + 1);
+}
+
+}  // namespace
+}  // namespace ink
