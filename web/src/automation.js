@@ -36,6 +36,7 @@ export function completeAutomation(api, { studio, panels, view, commands, files 
     },
     revision: () => core.documentRevision(),
     autosaveNow: () => studio.autosave.flush(),
+    autosavePending: () => studio.autosave.pending,
     message: () => ({ text: studio.status.text, kind: studio.status.kind }),
     openExample: (i = 0) => files.openExample(files.examples[i].url),
     projectName: () => studio.name,

@@ -1,0 +1,71 @@
+// Drawing with a pen in the real browser: ink appears where the pen went, width follows
+// pressure, a mouse draws at constant width, and draw calls do not grow with the drawing.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+
+import { inkCount, inkHeightAt, line, startStudio } from './support/studio_page.mjs';
+
+let run, studio;
+before(async () => { run = await startStudio(); studio = run.studio; });
+after(async () => { await run?.close(); });
+
+test('the page opens on white paper with nothing drawn', async () => {
+  const img = await studio.pixels();
+  assert.equal(inkCount(img), 0);
+  const o = (10 * img.width + 10) * 4;
+  assert.deepEqual([...img.data.subarray(o, o + 3)], [255, 255, 255]);
+  assert.equal((await studio.stats()).strokes, 0);
+  assert.deepEqual(studio.errors, []);
+});
+
+test('a pen stroke leaves ink where the pen went and nowhere else', async () => {
+  await studio.call((ib) => { ib.newProject(); ib.setTool('pen'); ib.setBrush({ minWidth: 2, maxWidth: 8 }); });
+  await studio.stroke(line([100, 150], [400, 150], 60, 0.6));
+  const img = await studio.pixels();
+  assert.equal((await studio.stats()).strokes, 1);
+  assert.ok(inkCount(img, 110, 140, 390, 160) > 300, 'ink along the stroke');
+  assert.equal(inkCount(img, 0, 0, img.width, 120), 0, 'nothing above it');
+  assert.equal(inkCount(img, 0, 180, img.width, img.height), 0, 'nothing below it');
+  assert.equal(inkCount(img, 420, 0, img.width, img.height), 0, 'nothing beyond its end');
+});
+
+test('the stroke is as wide as the pen pressed: light start thin, heavy end wide', async () => {
+  await studio.call((ib) => { ib.newProject(); ib.setBrush({ minWidth: 1, maxWidth: 24, pressure: true, gamma: 1 }); });
+  await studio.stroke(line([100, 300], [600, 300], 100, 0.05, 1));
+  const img = await studio.pixels();
+  const light = inkHeightAt(img, 150, 260, 340);
+  const heavy = inkHeightAt(img, 550, 260, 340);
+  assert.ok(light >= 1, `some ink at the light end (${light})`);
+  assert.ok(heavy >= light + 8, `heavy end ${heavy}px wider than light end ${light}px`);
+});
+
+test('a mouse draws at constant width whatever pressure it reports', async () => {
+  await studio.call((ib) => { ib.newProject(); ib.setBrush({ minWidth: 1, maxWidth: 12 }); });
+  await studio.stroke(line([100, 400], [600, 400], 100, 0.05, 1), { pointerType: 'mouse' });
+  const img = await studio.pixels();
+  const a = inkHeightAt(img, 150, 370, 430);
+  const b = inkHeightAt(img, 550, 370, 430);
+  assert.ok(a >= 8, `mouse stroke is max width (${a})`);
+  assert.ok(Math.abs(a - b) <= 1, `constant width: ${a} vs ${b}`);
+});
+
+test('draw calls stay within 8 however many strokes there are', async () => {
+  await studio.call((ib) => ib.newProject());
+  for (let i = 0; i < 60; i++) {
+    const y = 40 + (i % 30) * 18, x = i < 30 ? 60 : 480;
+    await studio.stroke(line([x, y], [x + 380, y + 6], 8, 0.5));
+  }
+  const s = await studio.call((ib) => ib.renderNow());
+  assert.equal(s.strokes, 60);
+  assert.ok(s.drawCalls >= 1 && s.drawCalls <= 8, `drawCalls ${s.drawCalls}`);
+});
+
+test('zooming doubles the drawn size about the cursor', async () => {
+  await studio.call((ib) => { ib.newProject(); ib.setView({ panX: 0, panY: 0, zoom: 1 }); ib.setBrush({ minWidth: 4, maxWidth: 4 }); });
+  await studio.stroke(line([100, 100], [200, 100], 20, 0.5));
+  await studio.call((ib) => ib.setView({ panX: 0, panY: 0, zoom: 2 }));
+  const img = await studio.pixels();
+  assert.ok(inkCount(img, 300, 180, 400, 220) > 100, 'at zoom 2 the stroke reaches x = 400');
+  assert.equal(inkCount(img, 0, 0, img.width, 150), 0);
+  await studio.call((ib) => ib.setView({ panX: 0, panY: 0, zoom: 1 }));
+});
