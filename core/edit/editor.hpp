@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "core/doc/document.hpp"
 #include "core/render/overlay.hpp"
@@ -61,6 +63,18 @@ class Editor {
   bool redo();
   bool canUndo() const;
   bool canRedo() const;
+  /// What undo / redo would take back or do again ("Draw", "Erase", ...; "" when nothing).
+  std::string undoLabel() const;
+  std::string redoLabel() const;
+
+  // Document-level edits (undoable).
+  void setPaper(Rgba paper);
+  void rename(std::string name);
+
+  EraserMode eraserMode() const;
+  double eraserRadius() const;  // CSS px
+  /// True while a gesture (stroke, erase, drag) is in progress.
+  bool gestureActive() const;
 
   // Selection (ids of selected strokes) and what can be done with it.
   const std::vector<std::string>& selection() const;

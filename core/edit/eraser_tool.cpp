@@ -1,0 +1,85 @@
+#include "core/edit/eraser_tool.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/edit/hit_test.hpp"
+#include "core/edit/stroke_cut.hpp"
+#include "core/edit/stroke_geometry.hpp"
+
+namespace ink {
+
+void EraserTool::down(EditContext& ctx, const PointerEvent& e) {
+  pending_.emplace(ctx.doc, "Erase");
+  cursor_ = e.scene;
+  sweep(ctx, e.scene, e.scene);
+}
+
+void EraserTool::move(EditContext& ctx, const PointerEvent& e) {
+  if (!e.positionOk) return;
+  Vec2 from = cursor_.value_or(e.scene);
+  cursor_ = e.scene;
+  if (pending_) sweep(ctx, from, e.scene);
+}
+
+void EraserTool::hover(EditContext&, const PointerEvent& e) {
+  if (e.positionOk) cursor_ = e.scene;
+}
+
+void EraserTool::sweep(EditContext& ctx, Vec2 from, Vec2 to) {
+  double radius = ctx.cssToScene(ctx.eraserRadiusCss);
+  bool changed = false;
+  Box reach;
+  reach.add(from), reach.add(to);
+  for (std::size_t i = ctx.doc.strokes.size(); i-- > 0;) {
+    const Stroke& s = ctx.doc.strokes[i];
+    if (!pathBounds(s.path, true).intersects(reach.grown(radius))) continue;
+    if (ctx.eraserMode == EraserMode::WholeStroke) {
+      if (!sweepTouches(s.path, from, to, radius)) continue;
+      pending_->replace(ctx.doc, i, {});
+      changed = true;
+      continue;
+    }
+    std::vector<Stroke> pieces = cutStroke(s, EraserSweep{from, to, radius});
+    if (pieces.size() == 1 && pieces[0] == s) continue;
+    for (Stroke& p : pieces) p.id = ctx.doc.newStrokeId();
+    pending_->replace(ctx.doc, i, std::move(pieces));
+    changed = true;
+  }
+  if (changed) ctx.history.noteChange();
+}
+
+void EraserTool::up(EditContext& ctx, const PointerEvent& e) {
+  if (!pending_) return;
+  if (e.positionOk) move(ctx, e);
+  if (pending_->changed()) {
+    ctx.history.record(pending_->finish(ctx.doc));
+    ctx.setSelection(ctx.selection);  // erased strokes leave the selection
+  }
+  pending_.reset();
+}
+
+void EraserTool::cancel(EditContext& ctx) {
+  if (!pending_) return;
+  if (pending_->changed()) {
+    pending_->revert(ctx.doc);
+    ctx.history.noteChange();
+  }
+  pending_.reset();
+}
+
+void EraserTool::drawOverlay(const EditContext& ctx, Overlay& out) const {
+  if (!cursor_) return;
+  double r = ctx.cssToScene(ctx.eraserRadiusCss);
+  OverlayLine circle;
+  circle.closed = true;
+  circle.color = Rgba{0.3f, 0.3f, 0.3f, 0.9f};
+  constexpr int kSides = 40;
+  for (int k = 0; k < kSides; ++k) {
+    double a = 2.0 * std::numbers::pi * k / kSides;
+    circle.points.push_back(*cursor_ + r * Vec2(std::cos(a), std::sin(a)));
+  }
+  out.lines.push_back(std::move(circle));
+}
+
+}  // namespace ink

@@ -1,0 +1,16 @@
+#pragma once
+// Fit-to-drawing: the view that shows every stroke with a margin.
+#include "core/doc/document.hpp"
+#include "core/render/render_data.hpp"
+
+namespace ink {
+
+/// Margin around the drawing, CSS px.
+inline constexpr double kFitMarginCss = 24.0;
+inline constexpr double kMinZoom = 0.01, kMaxZoom = 64.0;
+
+/// `view` with pan and zoom changed so the bounds of all paths (widths included) sit centred
+/// in the canvas with a margin; an empty drawing gives the identity pan and zoom.
+View fittedView(const Document& doc, View view);
+
+}  // namespace ink
