@@ -52,7 +52,7 @@ test('a mouse draws at constant width whatever pressure it reports', async () =>
 test('draw calls stay within 8 however many strokes there are', async () => {
   await studio.call((ib) => ib.newProject());
   for (let i = 0; i < 60; i++) {
-    const y = 40 + (i % 30) * 18, x = i < 30 ? 60 : 480;
+    const y = 30 + (i % 30) * 19, x = i < 30 ? 60 : 480;
     await studio.stroke(line([x, y], [x + 380, y + 6], 8, 0.5));
   }
   const s = await studio.call((ib) => ib.renderNow());

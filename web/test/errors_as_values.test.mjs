@@ -71,7 +71,7 @@ test('undo and redo of a stroke go through the bindings', async () => {
 
 test('stats report the last frame: strokes, draw calls and core time', async () => {
   const core = await loadCore();
-  for (let i = 0; i < 40; i++) drawLine(core, 10, 10 + i * 8, 300, 20 + i * 8, 10);
+  for (let i = 0; i < 40; i++) drawLine(core, 10, 10 + i * 40, 300, 20 + i * 40, 10);
   const s = core.stats();
   assert.equal(s.strokes, 40);
   assert.ok(s.drawCalls >= 1 && s.drawCalls <= 8, `drawCalls ${s.drawCalls}`);

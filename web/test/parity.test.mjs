@@ -27,6 +27,7 @@ test('wasm fits of the recorded strokes match the native fits', async () => {
   const golden = JSON.parse(execFileSync(dumpTool, { maxBuffer: 64 << 20 }).toString());
   assert.ok(golden.strokes.length >= 6);
   const core = await loadCore();
+  let segments = 0;
   for (const g of golden.strokes) {
     core.newProject();
     const records = Float64Array.from(g.records);
@@ -42,6 +43,8 @@ test('wasm fits of the recorded strokes match the native fits', async () => {
     assertClose(p.points, g.points, `${g.name} points`);
     assertClose(p.widths, g.widths, `${g.name} widths`);
     assertClose(p.alphas, g.alphas, `${g.name} alphas`);
+    segments += (p.points.length / 2 - 1) / 3;
   }
+  assert.ok(segments > 100, `compared ${segments} segments`);
   core.dispose();
 });

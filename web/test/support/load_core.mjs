@@ -7,7 +7,8 @@ import { fileURLToPath } from 'node:url';
 import { Core } from '../../src/core.js';
 
 export const root = fileURLToPath(new URL('../../../', import.meta.url));
-const buildDir = `${root}public/build/`;
+// INK_APP_BUILD overrides where the built inkbetween.{js,wasm} are (default public/build).
+const buildDir = `${process.env.INK_APP_BUILD ?? `${root}public/build`}/`;
 
 export async function loadModule() {
   const require = createRequire(import.meta.url);
