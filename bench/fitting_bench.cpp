@@ -17,34 +17,38 @@ namespace {
 constexpr int kSamplesPerFrame = 4;  // a 240 Hz pen at 60 frames per second
 
 struct Timing {
-  double meanPerSample = 0;  // us
+  double meanPerSample = 0;  // us, median over passes
+  double bestMean = 0;       // us, the fastest pass (the machine's least disturbed run)
   double worstSample = 0;    // us: the slowest add() (plus the frame's current() if due)
 };
 
-// Several passes; the worst sample is the median over passes of each pass's worst, so one
-// preemption by the OS does not pass for the fitter's worst case.
-Timing timeOnline(const std::vector<Sample>& samples, int passes = 7) {
-  std::vector<double> means, worsts;
+// Several passes over the same samples. The fitter is deterministic, so sample i costs the same
+// work in every pass: its time is the minimum over passes, which filters out the moments the OS
+// took the core away (on a loaded machine nearly every pass has one). The mean is the median of
+// the passes' means.
+Timing timeOnline(const std::vector<Sample>& samples, int passes = 15) {
+  std::vector<double> means, best(samples.size() + 1, 1e300);
   double sink = 0;
   for (int pass = 0; pass < passes; ++pass) {
     OnlineFitter fitter(FitSettings{}, PressureCurve{}, Device::Pen);
-    double worst = 0, total = 0;
+    double total = 0;
     for (std::size_t i = 0; i < samples.size(); ++i) {
       double t0 = nowMicros();
       fitter.add(samples[i]);
       if ((i + 1) % kSamplesPerFrame == 0) sink += double(fitter.current().points.size());
       double dt = nowMicros() - t0;
       total += dt;
-      worst = std::max(worst, dt);
+      best[i] = std::min(best[i], dt);
     }
     double t0 = nowMicros();
     fitter.finish();
-    total += nowMicros() - t0;
+    double dt = nowMicros() - t0;
+    total += dt;
+    best.back() = std::min(best.back(), dt);
     means.push_back(total / double(samples.size()));
-    worsts.push_back(worst);
   }
   if (sink < 0) std::printf("%g\n", sink);
-  return {median(means), median(worsts)};
+  return {median(means), *std::min_element(means.begin(), means.end()), maxOf(best)};
 }
 
 // A corpus stroke repeated (shifted along) until it has about n samples.
@@ -68,14 +72,16 @@ Register online("fit.online", [](std::vector<Figure>& out) {
   Timing t = timeOnline(test::longStroke(2000));
   out.push_back({"fit.online.long2000.mean_per_sample", t.meanPerSample, "us",
                  "longStroke(2000), add() per sample + current() per 4 samples"});
+  out.push_back({"fit.online.long2000.mean_per_sample_best_pass", t.bestMean, "us",
+                 "the same, fastest of 15 passes (least disturbed by other processes)"});
   out.push_back({"fit.online.long2000.worst_sample", t.worstSample, "us",
-                 "slowest single add() (+ frame current()), median of 7 passes"});
+                 "slowest single add() (+ frame current(), or finish()), min over 15 passes"});
   for (const auto& name : test::drawnStrokeNames()) {
     Timing c = timeOnline(repeatedTo(test::corpus().at(name), 2000));
     out.push_back({"fit.online." + name + ".mean_per_sample", c.meanPerSample, "us",
                    "corpus stroke repeated to 2000 samples"});
     out.push_back({"fit.online." + name + ".worst_sample", c.worstSample, "us",
-                   "slowest single add() (+ frame current())"});
+                   "slowest single add() (+ frame current(), or finish())"});
   }
 });
 

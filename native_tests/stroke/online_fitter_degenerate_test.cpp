@@ -1,6 +1,7 @@
 // Input the pen should never produce but sometimes does: taps, repeats, NaN, huge coordinates,
 // absurd lengths. Each gives a sensible path and never NaN.
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <limits>
 
