@@ -1,0 +1,44 @@
+#pragma once
+// Every real number in a project file is a quantity with a range and a decimal grid. The writer
+// clamps into the range and rounds to the grid, so it needs only integer formatting (the same on
+// wasm, whose libc++ has no floating-point to_chars) and never writes what the reader refuses;
+// the reader accepts any number inside the range. docs/file-format.md lists them.
+#include <cstdint>
+
+namespace ink {
+struct Document;
+}
+
+namespace ink::io {
+
+struct Quantity {
+  double lo, hi;  // accepted range, inclusive
+  int decimals;   // grid step 10^-decimals
+};
+
+// Measured in scene px, ms or degrees: three decimals. Unitless fractions: four decimals.
+inline constexpr Quantity kPosition{-1e9, 1e9, 3};    // scene px
+inline constexpr Quantity kTime{-1e9, 1e9, 3};        // ms since the stroke began
+inline constexpr Quantity kWidth{0, 1e4, 3};          // scene px, full width
+inline constexpr Quantity kTilt{-90, 90, 3};          // degrees
+inline constexpr Quantity kFraction{0, 1, 4};         // colour channels, opacity, pressure
+inline constexpr Quantity kGamma{0.1, 10, 4};         // pressure curve exponent
+inline constexpr Quantity kTolerance{0.001, 1000, 3}; // scene px
+inline constexpr Quantity kAngle{0, 180, 3};          // degrees
+
+/// 10^decimals as a double (exact for decimals <= 22).
+double gridScale(int decimals);
+
+/// The value clamped into range (NaN becomes 0, or lo if 0 is outside) in grid steps.
+std::int64_t gridSteps(double v, Quantity q);
+
+/// The value a saved file gives back: the nearest double (or float) to steps / 10^decimals,
+/// computed exactly as the reader converts the written decimal.
+double onGrid(double v, Quantity q);
+float onGrid(float v, Quantity q);
+
+/// The document as save-then-load returns it: every quantity on its grid and the name made
+/// valid UTF-8 of at most kMaxNameBytes. loadProject(saveProject(d)).document == onFileGrid(d).
+Document onFileGrid(const Document& doc);
+
+}  // namespace ink::io

@@ -1,0 +1,274 @@
+// The project's top level: header (format, version), name, paper, nextId and the stroke list,
+// plus the path-naming error helpers every part of the reader uses.
+#include "core/io/project_reader.hpp"
+
+#include <cstdio>
+#include <utility>
+
+#include "core/io/stroke_ids.hpp"
+
+namespace ink::io {
+
+std::string rangeText(Quantity q) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g..%.10g", q.lo, q.hi);
+  return buf;
+}
+
+std::string shown(std::string_view text) {
+  return text.size() <= 40 ? std::string(text) : std::string(text.substr(0, 37)) + "...";
+}
+
+ProjectReader::ProjectReader(std::string_view text, const LoadLimits& limits, int oldestVersion,
+                             int currentVersion)
+    : in_(text, limits.maxDepth), limits_(limits), oldestVersion_(oldestVersion),
+      currentVersion_(currentVersion) {}
+
+std::string ProjectReader::pathText() const {
+  if (path_.empty()) return "top level";
+  std::string out;
+  for (const Step& s : path_) {
+    if (s.key.empty()) {
+      out += '[';
+      out += std::to_string(s.index);
+      out += ']';
+    } else {
+      if (!out.empty()) out += '.';
+      out += s.key;
+    }
+  }
+  return out;
+}
+
+bool ProjectReader::fail(const std::string& what) {
+  if (error_.empty()) error_ = pathText() + ": " + what;
+  return false;
+}
+
+bool ProjectReader::failAt(std::size_t index, const std::string& what) {
+  Scope s(*this, index);
+  return fail(what);
+}
+
+bool ProjectReader::check(bool cursorOk) {
+  if (!cursorOk && error_.empty()) error_ = pathText() + ": " + in_.textError();
+  return cursorOk;
+}
+
+bool ProjectReader::expectKind(JsonKind kind, const char* expected) {
+  JsonKind k = in_.peek();
+  if (k == kind) return true;
+  if (k == JsonKind::Invalid || k == JsonKind::End) return check(in_.skipValue());
+  return fail(std::string("expected ") + expected + ", got " + describe(k));
+}
+
+bool ProjectReader::expectElementNumber(std::size_t index) {
+  JsonKind k = in_.peek();
+  if (k == JsonKind::Number) [[likely]]
+    return true;
+  if (k == JsonKind::Invalid || k == JsonKind::End) return check(in_.skipValue());
+  return failAt(index, std::string("expected a number, got ") + describe(k));
+}
+
+bool ProjectReader::skipUnknown(const std::string& key) {
+  Scope s(*this, key);
+  return check(in_.skipValue());
+}
+
+bool ProjectReader::duplicate(const std::string& key) {
+  Scope s(*this, key);
+  return fail("appears twice in the same object");
+}
+
+bool ProjectReader::missing(const char* key) {
+  Scope s(*this, key);
+  return fail("required field is missing");
+}
+
+bool ProjectReader::refuse(const JsonNumber& n, Quantity q, bool finite, std::size_t index,
+                           const std::string& what) {
+  std::string message = shown(n.text) + (finite ? " is outside " + rangeText(q) : " is not a finite number");
+  if (!what.empty()) message += " (" + what + ")";
+  return index == std::size_t(-1) ? fail(message) : failAt(index, message);
+}
+
+bool ProjectReader::readBool(bool& out) {
+  return expectKind(JsonKind::Boolean, "true or false") && check(in_.readBoolean(out));
+}
+
+bool ProjectReader::readColor(Rgba& out) {
+  if (!expectKind(JsonKind::Array, "a colour [r, g, b, a] of numbers 0..1")) return false;
+  float c[4];
+  std::size_t count = 0;
+  bool ok = in_.elements([&](std::size_t i) {
+    if (i >= 4) return fail("expected 4 numbers [r, g, b, a], got more");
+    JsonNumber n;
+    count = i + 1;
+    return expectElementNumber(i) && check(in_.readNumber(n)) && value(n, kFraction, c[i], i);
+  });
+  if (!check(ok)) return false;
+  if (count != 4) return fail("expected 4 numbers [r, g, b, a], got " + std::to_string(count));
+  out = {c[0], c[1], c[2], c[3]};
+  return true;
+}
+
+// --- top level ---------------------------------------------------------------------------
+
+namespace {
+enum TopField { kFormat, kVersion, kName, kPaper, kNextId, kSampleLayout, kStrokes, kTopFields };
+constexpr std::string_view kTopNames[kTopFields] = {"format", "version", "name", "paper",
+                                                    "nextId", "sampleLayout", "strokes"};
+
+int topField(const std::string& key) {
+  for (int i = 0; i < kTopFields; ++i)
+    if (key == kTopNames[i]) return i;
+  return -1;
+}
+}  // namespace
+
+struct ProjectReader::Header {
+  JsonKind formatKind = JsonKind::End, versionKind = JsonKind::End;  // End: not seen
+  std::string format;
+  JsonNumber version;
+};
+
+bool ProjectReader::checkHeader(const Header& h) {
+  {
+    Scope s(*this, "format");
+    if (h.formatKind == JsonKind::End)
+      return fail("missing, so this is not an Inkbetween project (expected \"inkbetween\")");
+    if (h.formatKind != JsonKind::String)
+      return fail(std::string("not an Inkbetween project (expected \"inkbetween\", got ") +
+                  describe(h.formatKind) + ")");
+    if (h.format != "inkbetween")
+      return fail("not an Inkbetween project (expected \"inkbetween\", got \"" + shown(h.format) + "\")");
+  }
+  Scope s(*this, "version");
+  if (h.versionKind == JsonKind::End) return fail("required field is missing");
+  if (h.versionKind != JsonKind::Number)
+    return fail(std::string("expected an integer format version, got ") + describe(h.versionKind));
+  std::int64_t v;
+  bool hugeInteger = h.version.integer && !h.version.negative;
+  if (!toInteger(h.version, v) && !hugeInteger)
+    return fail("expected an integer format version, got " + shown(h.version.text));
+  if (hugeInteger && !toInteger(h.version, v)) v = INT64_MAX;
+  if (v > currentVersion_)
+    return fail("file is from a newer Inkbetween (format " + shown(h.version.text) +
+                "); this version reads up to " + std::to_string(currentVersion_));
+  if (v < oldestVersion_)
+    return fail("format " + std::to_string(v) + " is older than any this Inkbetween reads (oldest " +
+                std::to_string(oldestVersion_) + ")");
+  if (v < currentVersion_) {
+    fileVersion_ = int(v);
+    needsMigration_ = true;
+    return false;
+  }
+  fileVersion_ = int(v);
+  return true;
+}
+
+ProjectReader::Outcome ProjectReader::read(Document& out) {
+  auto refused = [&] { return needsMigration_ ? Outcome::NeedsMigration : Outcome::Refused; };
+  JsonKind root = in_.peek();
+  if (root == JsonKind::End) return fail("the file is empty"), Outcome::Refused;
+  if (!expectKind(JsonKind::Object, "an object (an Inkbetween project)")) return Outcome::Refused;
+
+  Document doc;
+  Header header;
+  bool headerChecked = false;
+  std::uint32_t seen = 0;
+  std::vector<std::pair<int, std::size_t>> deferred;  // fields met before the header: offsets
+  bool ok = in_.members([&](const std::string& key) {
+    int field = topField(key);
+    if (field < 0) return skipUnknown(key);
+    if (seen & (1u << field)) return duplicate(key);
+    seen |= 1u << field;
+    if (field == kFormat) {
+      header.formatKind = in_.peek();
+      return header.formatKind == JsonKind::String ? check(in_.readString(&header.format))
+                                                   : skipUnknown(key);
+    }
+    if (field == kVersion) {
+      header.versionKind = in_.peek();
+      return header.versionKind == JsonKind::Number ? check(in_.readNumber(header.version))
+                                                    : skipUnknown(key);
+    }
+    // What a field means depends on the version, so nothing is read before the header is known.
+    if (!headerChecked && header.formatKind != JsonKind::End && header.versionKind != JsonKind::End) {
+      if (!checkHeader(header)) return false;
+      headerChecked = true;
+    }
+    if (headerChecked) return readTopField(field, doc);
+    deferred.emplace_back(field, in_.offset());
+    return skipUnknown(key);
+  });
+  if (!check(ok)) return refused();
+  if (!in_.atEnd()) {
+    fail("malformed JSON at byte " + std::to_string(in_.offset()) + ": text after the project object");
+    return Outcome::Refused;
+  }
+  if (!headerChecked && !checkHeader(header)) return refused();
+  for (auto [field, offset] : deferred) {
+    in_.seek(offset);
+    if (!readTopField(field, doc)) return Outcome::Refused;
+  }
+  if (!(seen & (1u << kStrokes))) return missing("strokes"), Outcome::Refused;
+  doc.nextId = safeNextId(doc.strokes, doc.nextId);
+  out = std::move(doc);
+  return Outcome::Read;
+}
+
+bool ProjectReader::readTopField(int field, Document& doc) {
+  Scope s(*this, kTopNames[field]);
+  switch (field) {
+    case kName:
+      if (!expectKind(JsonKind::String, "a string") || !check(in_.readString(&doc.name))) return false;
+      if (doc.name.size() > kMaxNameBytes)
+        return fail("longer than " + std::to_string(kMaxNameBytes) + " bytes");
+      return true;
+    case kPaper: return readColor(doc.paper);
+    case kNextId: return readNextId(doc.nextId);
+    case kSampleLayout: return readSampleLayout();
+    case kStrokes: return readStrokes(doc.strokes);
+    default: return check(in_.skipValue());
+  }
+}
+
+bool ProjectReader::readNextId(std::uint64_t& out) {
+  if (!expectKind(JsonKind::Number, "an integer")) return false;
+  JsonNumber n;
+  if (!check(in_.readNumber(n))) return false;
+  std::int64_t v;
+  if (!toInteger(n, v) || v < 1 || std::uint64_t(v) > kMaxNextId)
+    return fail("expected an integer from 1 to 2^53, got " + shown(n.text));
+  out = std::uint64_t(v);
+  return true;
+}
+
+bool ProjectReader::readSampleLayout() {
+  static constexpr std::string_view kLayout[] = {"x", "y", "pressure", "tiltX", "tiltY", "timeMs"};
+  const char* expected = "this version reads samples as [\"x\", \"y\", \"pressure\", \"tiltX\", \"tiltY\", \"timeMs\"]";
+  if (!expectKind(JsonKind::Array, "an array of names")) return false;
+  std::size_t count = 0;
+  std::string name;
+  bool ok = in_.elements([&](std::size_t i) {
+    count = i + 1;
+    if (i >= 6 || in_.peek() != JsonKind::String) return fail(expected);
+    return check(in_.readString(&name)) && (name == kLayout[i] || fail(expected));
+  });
+  return check(ok) && (count == 6 || fail(expected));
+}
+
+bool ProjectReader::readStrokes(std::vector<Stroke>& out) {
+  if (!expectKind(JsonKind::Array, "an array of strokes")) return false;
+  bool ok = in_.elements([&](std::size_t i) {
+    if (i >= limits_.maxStrokes)
+      return fail("more than " + std::to_string(limits_.maxStrokes) + " strokes (the limit)");
+    Scope s(*this, i);
+    out.emplace_back();
+    return readStroke(out.back(), i);
+  });
+  return check(ok);
+}
+
+}  // namespace ink::io

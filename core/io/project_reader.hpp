@@ -1,0 +1,144 @@
+#pragma once
+// Reads project text of the current format version straight into a fresh Document, checking
+// every value as it goes (docs/file-format.md). The first problem stops reading and is reported
+// as "<path in the file>: <what is wrong>", e.g. "strokes[3].path.points: expected 3n+1 control
+// points (x, y pairs), got 8 points". Older versions are recognised and handed back for
+// migration; the caller only ever sees a complete Document or an error.
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "core/doc/document.hpp"
+#include "core/io/file_quantities.hpp"
+#include "core/io/json_cursor.hpp"
+#include "core/io/load_limits.hpp"
+
+namespace ink::io {
+
+class ProjectReader {
+ public:
+  /// Files from oldestVersion up to currentVersion are accepted; only currentVersion is read.
+  ProjectReader(std::string_view text, const LoadLimits& limits, int oldestVersion,
+                int currentVersion);
+
+  enum class Outcome { Read, NeedsMigration, Refused };
+  Outcome read(Document& out);
+  const std::string& error() const { return error_; }  // when Refused
+  int fileVersion() const { return fileVersion_; }     // when NeedsMigration
+
+ private:
+  struct Step {
+    std::string key;  // empty for an array index
+    std::size_t index;
+  };
+  // Names the part of the file being read, for as long as it is in scope.
+  class Scope {
+   public:
+    Scope(ProjectReader& r, std::string_view key) : r_(r) { r.path_.push_back({std::string(key), 0}); }
+    Scope(ProjectReader& r, std::size_t index) : r_(r) { r.path_.push_back({{}, index}); }
+    ~Scope() { r_.path_.pop_back(); }
+    Scope(const Scope&) = delete;
+    Scope& operator=(const Scope&) = delete;
+
+   private:
+    ProjectReader& r_;
+  };
+  struct Header;
+
+  std::string pathText() const;
+  bool fail(const std::string& what);
+  bool failAt(std::size_t index, const std::string& what);
+  bool check(bool cursorOk);
+  bool expectKind(JsonKind kind, const char* expected);
+  bool expectElementNumber(std::size_t index);
+  bool skipUnknown(const std::string& key);
+  bool duplicate(const std::string& key);
+  bool missing(const char* key);
+
+  template <std::size_t N, class F>
+  bool readFields(const std::string_view (&names)[N], std::uint32_t& seen, F&& onField);
+  template <class T>
+  static bool convert(const JsonNumber& n, Quantity q, T& out, bool& finite);
+  bool refuse(const JsonNumber& n, Quantity q, bool finite, std::size_t index, const std::string& what);
+  template <class T>
+  bool value(const JsonNumber& n, Quantity q, T& out, std::size_t index);
+  template <class T>
+  bool readScalar(T& out, Quantity q);
+  bool readBool(bool& out);
+  bool readColor(Rgba& out);
+
+  bool checkHeader(const Header& h);
+  bool readTopField(int field, Document& doc);
+  bool readNextId(std::uint64_t& out);
+  bool readSampleLayout();
+  bool readStrokes(std::vector<Stroke>& out);
+  bool readStroke(Stroke& s, std::size_t index);
+  bool readId(std::string& out, std::size_t strokeIndex);
+  bool readDevice(Device& out);
+  bool readSamples(std::vector<Sample>& out);
+  bool readFit(FitSettings& out);
+  bool readPath(StrokePath& out);
+  bool readPoints(std::vector<Vec2>& out);
+  bool readPerPoint(std::vector<float>& out, Quantity q);
+  bool checkPathCounts(const StrokePath& p);
+  bool readStyle(StrokeStyle& out);
+  bool readPressure(PressureCurve& out);
+
+  JsonCursor in_;
+  LoadLimits limits_;
+  int oldestVersion_, currentVersion_;
+  int fileVersion_ = 0;
+  bool needsMigration_ = false;
+  std::vector<Step> path_;
+  std::string error_;
+  std::unordered_map<std::string, std::size_t> ids_;  // stroke id -> index of its stroke
+};
+
+/// "0..1", "-1000000000..1000000000": the range of a quantity for messages.
+std::string rangeText(Quantity q);
+/// The number as written, shortened for messages.
+std::string shown(std::string_view text);
+
+/// Reads an object whose fields are `names`: onField(field) reads one, with the path naming
+/// it. Unknown fields are skipped, a repeated one is refused, `seen` gets a bit per field met.
+template <std::size_t N, class F>
+bool ProjectReader::readFields(const std::string_view (&names)[N], std::uint32_t& seen, F&& onField) {
+  static_assert(N <= 32);
+  return check(in_.members([&](const std::string& key) {
+    std::size_t field = 0;
+    while (field < N && key != names[field]) ++field;
+    if (field == N) return skipUnknown(key);
+    if (seen & (1u << field)) return duplicate(key);
+    seen |= 1u << field;
+    Scope s(*this, names[field]);
+    return onField(int(field));
+  }));
+}
+
+template <class T>
+bool ProjectReader::convert(const JsonNumber& n, Quantity q, T& out, bool& finite) {
+  if constexpr (sizeof(T) == sizeof(float))
+    finite = toFloat(n, out);
+  else
+    finite = toDouble(n, out);
+  return finite && double(out) >= q.lo && double(out) <= q.hi;
+}
+
+template <class T>
+bool ProjectReader::value(const JsonNumber& n, Quantity q, T& out, std::size_t index) {
+  bool finite;
+  if (convert(n, q, out, finite)) [[likely]]
+    return true;
+  return refuse(n, q, finite, index, {});
+}
+
+template <class T>
+bool ProjectReader::readScalar(T& out, Quantity q) {
+  if (!expectKind(JsonKind::Number, "a number")) return false;
+  JsonNumber n;
+  return check(in_.readNumber(n)) && value(n, q, out, std::size_t(-1));
+}
+
+}  // namespace ink::io

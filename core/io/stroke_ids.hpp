@@ -1,0 +1,18 @@
+#pragma once
+// Fresh stroke ids are "s<nextId>" (Document::newStrokeId). A file whose nextId would hand out
+// an id already in use is not refused: nextId is raised past every such id, on save and load.
+#include <cstdint>
+#include <vector>
+
+#include "core/stroke/stroke.hpp"
+
+namespace ink::io {
+
+/// Largest nextId a file holds: 2^53, exact as a JavaScript number.
+inline constexpr std::uint64_t kMaxNextId = std::uint64_t(1) << 53;
+
+/// The smallest next id >= claimed (and >= 1) that no "s<N>" id among strokes could collide with,
+/// capped at kMaxNextId (ids numbered beyond it are left out).
+std::uint64_t safeNextId(const std::vector<Stroke>& strokes, std::uint64_t claimed);
+
+}  // namespace ink::io

@@ -1,0 +1,109 @@
+#include "io_fixtures.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace ink::test {
+
+namespace {
+Stroke penStroke() {
+  Stroke s;
+  s.id = "s1";
+  s.device = Device::Pen;
+  for (int i = 0; i < 10; ++i)
+    // Binary fractions with few decimals, so every value is already on the file grid.
+    s.samples.push_back({10.5 + i * 3.25, 20.125 - i * 1.5, 0.25f + 0.0625f * float(i), -12.5f,
+                         33.0f, i * 4.125});
+  s.fit = {0.75, 60.5, 0.3, 1};
+  s.path.points = {{10.5, 20.125}, {14, 19}, {18.25, 17.5}, {22, 16}, {26.125, 14.5}, {30, 13}, {39.75, 6.625}};
+  s.path.widths = {1.5f, 2.25f, 3.125f, 4.0f, 4.5f, 3.75f, 2.0f};
+  s.path.alphas = {1.0f, 0.95f, 0.9f, 0.85f, 0.8f, 0.75f, 0.7f};
+  s.style.color = {0.2f, 0.1f, 0.05f, 0.9f};
+  s.style.pressure = {true, 0.75f, 8.5f, 1.6f, true, 0.35f};
+  return s;
+}
+
+Stroke dot() {
+  Stroke s;
+  s.id = "s2";
+  s.samples = {{100, 200, 0.5f, 0, 0, 0}};
+  s.path.points = {{100, 200}};
+  s.path.widths = {3.5f};
+  s.path.alphas = {1};
+  return s;
+}
+
+Stroke closedFilledMouseStroke() {
+  Stroke s;
+  s.id = "outline-of-the-head";
+  s.device = Device::Mouse;
+  s.closed = true;
+  s.style.fill = Rgba{0.98f, 0.8f, 0.6f, 1};
+  s.style.pressure.enabled = false;
+  s.path.points = {{0, 0}, {50, -20}, {100, 20}, {100, 60}, {60, 110}, {-10, 70}, {0, 0}};
+  s.path.widths.assign(7, 6.0f);
+  s.path.alphas.assign(7, 1.0f);
+  for (int i = 0; i < 8; ++i) s.samples.push_back({i * 12.5, -i * 0.5, 0.5f, 0, 0, i * 16.5});
+  return s;
+}
+
+Stroke touchStrokeWithoutSamples() {
+  Stroke s;
+  s.id = "s7";
+  s.device = Device::Touch;
+  s.path.points = {{-1e9, 1e9}, {-5.5, 3}, {7, 8}, {1e9, -1e9}};
+  s.path.widths = {0, 10000, 0.001f, 2};
+  s.path.alphas = {0, 0.0001f, 1, 0.5f};
+  return s;
+}
+}  // namespace
+
+Document everyFieldDocument() {
+  Document d;
+  d.name = "Walk cycle \xE2\x80\x94 key 1 \"left\" \\ tab\t";
+  d.paper = {0.96f, 0.94f, 0.88f, 1};
+  d.strokes = {penStroke(), dot(), closedFilledMouseStroke(), touchStrokeWithoutSamples()};
+  d.nextId = 9;
+  return d;
+}
+
+Document syntheticDocument(int strokes, int samples, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Document d;
+  d.name = "synthetic";
+  for (int k = 0; k < strokes; ++k) {
+    Stroke s;
+    s.id = d.newStrokeId();
+    double x = 1920 * unit(rng), y = 1080 * unit(rng), heading = 6.283 * unit(rng), t = 0;
+    for (int i = 0; i < samples; ++i) {
+      heading += 0.2 * (unit(rng) - 0.5);
+      x += 2.7 * std::cos(heading);
+      y += 2.7 * std::sin(heading);
+      t += 4.0 + 0.37 * unit(rng);
+      float p = float(0.3 + 0.6 * std::sin(3.14159 * i / samples));
+      s.samples.push_back({x, y, p, float(20 * unit(rng) - 10), float(20 * unit(rng) - 10), t});
+    }
+    // About 20 segments: every 10th sample is a joint, with control points between them.
+    const int segments = std::max(1, samples / 10);
+    for (int j = 0; j <= 3 * segments; ++j) {
+      const Sample& at = s.samples[std::size_t(std::min(samples - 1, j * samples / (3 * segments)))];
+      s.path.points.push_back({at.x + 0.3 * unit(rng), at.y - 0.3 * unit(rng)});
+      s.path.widths.push_back(s.style.pressure.width(at.pressure));
+      s.path.alphas.push_back(1.0f);
+    }
+    d.strokes.push_back(std::move(s));
+  }
+  return d;
+}
+
+std::string readTestFile(const std::string& name) {
+  std::ifstream in(std::string(INK_SOURCE_DIR) + "/native_tests/io/files/" + name, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace ink::test

@@ -1,0 +1,21 @@
+#pragma once
+// Documents for the file-format tests: one that exercises every field with values already on
+// the file's grids (so a round trip must give it back exactly), and synthetic drawings.
+#include <string>
+
+#include "core/doc/document.hpp"
+
+namespace ink::test {
+
+/// A pen stroke, a dot, a closed filled mouse stroke and a touch stroke without samples, with
+/// every style and fit field away from its default.
+Document everyFieldDocument();
+
+/// n strokes of `samples` samples each, ~20 segments per stroke, positions and times at full
+/// double precision (not on the file grid).
+Document syntheticDocument(int strokes, int samples, unsigned seed = 7);
+
+/// Text of a test file in native_tests/io/files/.
+std::string readTestFile(const std::string& name);
+
+}  // namespace ink::test
