@@ -79,6 +79,15 @@ std::vector<Sample> after(const std::vector<Sample>& s, const Polyline& line, do
   return out;
 }
 
+// Whether at least kAlongFraction of the drawn samples lie within `reach` of S (stops as soon
+// as too many are off it: most candidates fail fast).
+bool runsAlong(const Polyline& s, const std::vector<Sample>& drawn, double reach) {
+  std::size_t allowedOff = std::size_t((1.0 - kAlongFraction) * double(drawn.size())), off = 0;
+  for (const Sample& x : drawn)
+    if (s.project(pos(x)).distance > reach && ++off > allowedOff) return false;
+  return true;
+}
+
 std::optional<Oversketch> tryStroke(const Stroke& old, std::size_t index,
                                     const std::vector<Sample>& drawn, double drawnLength,
                                     double nearScenePx) {
@@ -89,21 +98,17 @@ std::optional<Oversketch> tryStroke(const Stroke& old, std::size_t index,
   bool nearA = pa.distance <= D, nearB = pb.distance <= D;
   double ramp = std::min(3.0 * D, drawnLength / 3.0);
 
-  if (nearA && nearB) {
-    std::size_t along = 0;
-    for (const Sample& s : drawn) along += line.project(pos(s)).distance <= 3.0 * D;
-    double span = std::abs(pb.arc - pa.arc);
-    if (along >= kAlongFraction * double(drawn.size()) && span >= 0.5 * drawnLength && span > D) {
-      bool forward = pa.arc <= pb.arc;
-      std::vector<Sample> middle = forward ? drawn : reversed(drawn);
-      double s0 = std::min(pa.arc, pb.arc), s1 = std::max(pa.arc, pb.arc);
-      blendEnds(middle, line, ramp, true, true);
-      Oversketch o{index, OversketchKind::Replace, {}};
-      appendTimed(o.samples, before(old.samples, line, s0));
-      appendTimed(o.samples, middle);
-      appendTimed(o.samples, after(old.samples, line, s1));
-      return o;
-    }
+  double span = std::abs(pb.arc - pa.arc);
+  if (nearA && nearB && span >= 0.5 * drawnLength && span > D && runsAlong(line, drawn, 3.0 * D)) {
+    bool forward = pa.arc <= pb.arc;
+    std::vector<Sample> middle = forward ? drawn : reversed(drawn);
+    double s0 = std::min(pa.arc, pb.arc), s1 = std::max(pa.arc, pb.arc);
+    blendEnds(middle, line, ramp, true, true);
+    Oversketch o{index, OversketchKind::Replace, {}};
+    appendTimed(o.samples, before(old.samples, line, s0));
+    appendTimed(o.samples, middle);
+    appendTimed(o.samples, after(old.samples, line, s1));
+    return o;
   }
 
   Vec2 startS = pos(old.samples.front()), endS = pos(old.samples.back());

@@ -1,0 +1,88 @@
+// Core work for one animation frame while drawing in a 10,000-stroke document: four pen
+// samples into the editor, the live stroke refitted, and the render frame built (only the live
+// stroke is re-tessellated). Budget: 1 ms in wasm.
+#include <cmath>
+#include <vector>
+
+#include "bench/harness.hpp"
+#include "core/edit/editor.hpp"
+#include "core/render/frame_builder.hpp"
+#include "core/stroke/online_fitter.hpp"
+#include "native_tests/support/corpus.hpp"
+
+namespace {
+
+using namespace ink;
+
+// 10,000 strokes of 200 samples each: a few fitted shapes, copied across a large sheet.
+Document bigDocument() {
+  std::vector<Stroke> shapes;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    std::vector<Sample> raw = test::longStroke(200, seed);
+    OnlineFitter f(FitSettings{}, PressureCurve{}, Device::Pen);
+    for (const Sample& s : raw) f.add(s);
+    f.finish();
+    Stroke s;
+    s.samples = raw;
+    s.path = f.committed();
+    shapes.push_back(std::move(s));
+  }
+  Document doc;
+  for (int i = 0; i < 10000; ++i) {
+    Stroke s = shapes[i % shapes.size()];
+    Vec2 off{double(i % 100) * 60.0, double(i / 100) * 60.0};
+    for (Vec2& p : s.path.points) p += off;
+    for (Sample& x : s.samples) x.x += off.x, x.y += off.y;
+    s.id = doc.newStrokeId();
+    doc.strokes.push_back(std::move(s));
+  }
+  return doc;
+}
+
+void frameWhileDrawing(std::vector<bench::Figure>& out) {
+  Editor ed;
+  ed.replaceDocument(bigDocument());
+  FrameBuilder fb;
+  fb.build(ed.document(), ed.documentRevision(), nullptr, ed.overlay(), ed.view());
+
+  // A 2,000-sample stroke drawn over the middle of the sheet, 4 samples per frame.
+  std::vector<Sample> stroke = test::longStroke(2000, 11);
+  std::vector<double> frameEdit, frameAll;
+  std::vector<double> rec;
+  for (std::size_t i = 0; i < stroke.size(); i += 4) {
+    rec.clear();
+    for (std::size_t k = i; k < std::min(stroke.size(), i + 4); ++k) {
+      const Sample& s = stroke[k];
+      int phase = k == 0 ? pointer_record::Down : pointer_record::Move;
+      rec.insert(rec.end(), {double(phase), 1.0, 0.0, s.x + 2500, s.y + 2500, s.pressure, 0, 0, s.time});
+    }
+    double t0 = bench::nowMicros();
+    ed.pointer(rec.data(), rec.size() / pointer_record::kSize);
+    const Stroke* live = ed.liveStroke();
+    double t1 = bench::nowMicros();
+    fb.build(ed.document(), ed.documentRevision(), live, ed.overlay(), ed.view());
+    double t2 = bench::nowMicros();
+    frameEdit.push_back(t1 - t0);
+    frameAll.push_back(t2 - t0);
+  }
+  const Sample& last = stroke.back();
+  rec = {double(pointer_record::Up), 1.0, 0.0, last.x + 2500, last.y + 2500, 0.5, 0, 0, last.time + 4};
+  double t0 = bench::nowMicros();
+  ed.pointer(rec.data(), 1);
+  double upEdit = bench::nowMicros() - t0;
+  fb.build(ed.document(), ed.documentRevision(), nullptr, ed.overlay(), ed.view());
+  double up = bench::nowMicros() - t0;
+
+  out.push_back({"editor.frame.mean", bench::mean(frameAll), "us",
+                 "4 pen samples in, live stroke refitted, render frame built; 10,000-stroke document"});
+  out.push_back({"editor.frame.max", bench::maxOf(frameAll), "us", "worst frame of the same stroke"});
+  out.push_back({"editor.frame.edit_only.mean", bench::mean(frameEdit), "us",
+                 "the editor's share: pointer batch + live stroke"});
+  out.push_back({"editor.pen_up", up, "us",
+                 "pen-up frame: finish, oversketch search over 10,000 strokes, commit, render"});
+  out.push_back({"editor.pen_up.edit_only", upEdit, "us", "the editor's share of the pen-up frame"});
+}
+
+bench::Register r("editor", frameWhileDrawing);
+
+}  // namespace
