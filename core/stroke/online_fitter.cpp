@@ -84,11 +84,12 @@ bool OnlineFitter::fitTail(std::size_t e, Vec2 startTangent, Vec2 endTangent) {
 void OnlineFitter::extendTo(std::size_t e) {
   Vec2 endTangent = endTangentAt(e);
   bool ok = fitTail(e, tailStartTangent(), endTangent);
-  if (!ok && !tailFree_ &&
-      pts_.arc[e] - pts_.arc[tailStart_] < cornerScale(settings_.tolerance)) {
-    // Even a few px of line cannot leave the join along the G1 tangent: the join is a corner
-    // that the turn-angle scale did not resolve. Free the tangent rather than commit a run of
-    // tiny segments.
+  bool tinyTail = e - tailStart_ <= 2 ||
+                  pts_.arc[e] - pts_.arc[tailStart_] < cornerScale(settings_.tolerance);
+  if (!ok && !tailFree_ && tinyTail) {
+    // Not even three samples or a few px of line can leave the join along the G1 tangent: the
+    // join is a corner that the turn-angle scale did not resolve. Free the tangent rather than
+    // commit a run of tiny segments.
     tailFree_ = true;
     ok = fitTail(e, tailStartTangent(), endTangent);
     if (!ok) tailFree_ = false;

@@ -93,6 +93,22 @@ TEST(OnlineFitter, corners_stay_sharp) {
   EXPECT_GE(sharp, 3);
 }
 
+TEST(OnlineFitter, a_join_the_g1_tangent_cannot_leave_becomes_a_corner) {
+  // Turn-angle detection switched off: where a tail of a few samples cannot leave a join along
+  // the G1 tangent, the join becomes a corner (free tangent) instead of starting a run of tiny
+  // segments, so the segment count stays that of the fit with corner detection on.
+  const auto& samples = test::corpus().at("corners");
+  FitSettings settings;
+  settings.cornerAngle = 180;
+  OnlineFitter blind = test::fitOnline(samples, settings);
+  OnlineFitter seeing = test::fitOnline(samples);
+  int freed = 0;
+  for (bool corner : blind.cornerJoins()) freed += corner;
+  EXPECT_GE(freed, 3);
+  EXPECT_LE(double(blind.committedSegments()), 1.1 * double(seeing.committedSegments()));
+  EXPECT_LE(test::worstDistance(blind.committed(), samples), 1.0 + 1e-6);
+}
+
 TEST(OnlineFitter, a_smooth_circle_has_no_corners) {
   std::vector<Sample> circle;
   for (int i = 0; i <= 400; ++i) {
