@@ -91,7 +91,8 @@ Register economy("fit.economy", [](std::vector<Figure>& out) {
     OnlineFitter fitter(FitSettings{}, PressureCurve{}, Device::Pen);
     for (const Sample& s : samples) fitter.add(s);
     fitter.finish();
-    std::size_t batch = fitBatch(samples, FitSettings{}, PressureCurve{}, Device::Pen).segmentCount();
+    std::size_t batch =
+        fitBatch(samples, FitSettings{}, PressureCurve{}, Device::Pen).segmentCount();
     out.push_back({"fit.economy." + name, double(fitter.committedSegments()) / double(batch),
                    "ratio", "online/batch segment count at tolerance 1 (budget <= 1.25)"});
   }

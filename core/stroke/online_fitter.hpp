@@ -9,9 +9,10 @@
 // fixed and its end tangent estimated at that sample, and it keeps growing as long as every
 // sample of it stays within tolerance. When it cannot, the last good fit is committed and a new
 // tail starts at its end with exactly that end tangent (G1). A settled corner ends a segment,
-// and the next starts with a free tangent; so does a join where even a tail of three samples or a few px cannot
-// follow the G1 tangent (the turn was sharper than the corner scale shows). Committed segments
-// never change, so what the animator sees only ever changes at the tip of the line.
+// and the next starts with a free tangent; so does a join where even a tail of three samples
+// or a few px cannot follow the G1 tangent (the turn was sharper than the corner scale shows).
+// Committed segments never change, so what the animator sees only changes at the tip of the
+// line.
 //
 // Why it is stable: a commit depends only on settled samples, and a settled sample's corner
 // status, tangent and the samples around it never change as more samples arrive. Everything is

@@ -60,7 +60,8 @@ TEST(OnlineFitter, current_starts_with_the_committed_segments) {
     StrokePath shown = fitter.current();
     const StrokePath& fixed = fitter.committed();
     ASSERT_GE(shown.points.size(), fixed.points.size());
-    for (std::size_t i = 0; i < fixed.points.size(); ++i) ASSERT_EQ(shown.points[i], fixed.points[i]);
+    for (std::size_t i = 0; i < fixed.points.size(); ++i)
+      ASSERT_EQ(shown.points[i], fixed.points[i]);
     ASSERT_LE(test::worstDistance(shown, fitter.samples()), 1.0 + 1e-6);
   }
 }
