@@ -1,7 +1,6 @@
 #include "core/io/file_quantities.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include "core/doc/document.hpp"
 #include "core/io/load_limits.hpp"
@@ -9,19 +8,6 @@
 #include "core/io/utf8.hpp"
 
 namespace ink::io {
-
-double gridScale(int decimals) {
-  static constexpr double kPow10[] = {1, 10, 100, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
-                                      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20,
-                                      1e21, 1e22};
-  return kPow10[std::clamp(decimals, 0, 22)];
-}
-
-std::int64_t gridSteps(double v, Quantity q) {
-  if (std::isnan(v)) v = (q.lo <= 0 && 0 <= q.hi) ? 0.0 : q.lo;
-  v = std::clamp(v, q.lo, q.hi);
-  return std::llround(v * gridScale(q.decimals));
-}
 
 double onGrid(double v, Quantity q) { return double(gridSteps(v, q)) / gridScale(q.decimals); }
 

@@ -26,11 +26,20 @@ inline constexpr Quantity kGamma{0.1, 10, 4};         // pressure curve exponent
 inline constexpr Quantity kTolerance{0.001, 1000, 3}; // scene px
 inline constexpr Quantity kAngle{0, 180, 3};          // degrees
 
-/// 10^decimals as a double (exact for decimals <= 22).
-double gridScale(int decimals);
+/// 10^decimals as a double, for decimals 0..8.
+inline double gridScale(int decimals) {
+  constexpr double kPow10[] = {1, 10, 100, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8};
+  return kPow10[decimals];
+}
 
-/// The value clamped into range (NaN becomes 0, or lo if 0 is outside) in grid steps.
-std::int64_t gridSteps(double v, Quantity q);
+/// The value clamped into range (NaN becomes 0, or lo if 0 is outside) in grid steps, halves
+/// rounded away from zero. Inline: the writer calls it for every number it writes.
+inline std::int64_t gridSteps(double v, Quantity q) {
+  if (!(v >= q.lo)) v = (v != v && q.lo <= 0 && 0 <= q.hi) ? 0.0 : q.lo;  // below, or NaN
+  if (v > q.hi) v = q.hi;
+  double x = v * gridScale(q.decimals);  // |x| <= 1e12, so x + 0.5 is exact
+  return std::int64_t(x + (x >= 0 ? 0.5 : -0.5));
+}
 
 /// The value a saved file gives back: the nearest double (or float) to steps / 10^decimals,
 /// computed exactly as the reader converts the written decimal.

@@ -26,8 +26,11 @@ struct JsonNumber {
 };
 
 /// Nearest double / float to the number; false if it is out of range (such as 1e999).
-bool toDouble(const JsonNumber& n, double& out);
-bool toFloat(const JsonNumber& n, float& out);
+inline bool toDouble(const JsonNumber& n, double& out);
+inline bool toFloat(const JsonNumber& n, float& out);
+/// The correctly rounded conversions for numbers the fast paths do not cover.
+bool toDoubleSlow(std::string_view text, double& out);
+bool toFloatSlow(std::string_view text, float& out);
 /// The number as an integer; false unless written as an integer within int64.
 bool toInteger(const JsonNumber& n, std::int64_t& out);
 
@@ -38,14 +41,14 @@ class JsonCursor {
   std::size_t offset() const { return pos_; }
   void seek(std::size_t offset) { pos_ = offset; }
   /// Kind of the next value (after whitespace), without consuming it.
-  JsonKind peek();
+  inline JsonKind peek();
   /// True when only whitespace remains.
   bool atEnd() { return peek() == JsonKind::End; }
 
   // Each reader consumes one value of its kind; on malformed text it returns false and sets
   // textError().
   bool readString(std::string* out);  // nullptr: check and skip
-  bool readNumber(JsonNumber& out);
+  inline bool readNumber(JsonNumber& out);
   bool readBoolean(bool& out);
   bool readNull();
   bool skipValue();
@@ -65,7 +68,11 @@ class JsonCursor {
  private:
   bool malformed(const char* what);
   bool enter(char open);
-  bool consume(char c);
+  bool consume(char c) {
+    if (peek() == JsonKind::End || text_[pos_] != c) return false;
+    ++pos_;
+    return true;
+  }
   bool readEscape(std::string* out);
   bool readLiteral(std::string_view word);
 
@@ -75,6 +82,93 @@ class JsonCursor {
   int maxDepth_;
   std::string textError_;
 };
+
+// The number path is inline: a drawing is mostly numbers, and the loader reads millions.
+
+inline bool toDouble(const JsonNumber& n, double& out) {
+  // Clinger's fast path: digits and 10^k are exact doubles, so one division rounds correctly.
+  constexpr double kPow10[] = {1, 10, 100, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12,
+                               1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  if (n.plain && n.digits <= (std::uint64_t(1) << 53) && n.fractionDigits <= 22) [[likely]] {
+    double v = double(n.digits) / kPow10[n.fractionDigits];
+    out = n.negative ? -v : v;
+    return true;
+  }
+  return toDoubleSlow(n.text, out);
+}
+
+inline bool toFloat(const JsonNumber& n, float& out) {
+  constexpr float kPow10[] = {1, 10, 100, 1e3f, 1e4f, 1e5f, 1e6f, 1e7f, 1e8f, 1e9f, 1e10f};
+  if (n.plain && n.digits <= (std::uint64_t(1) << 24) && n.fractionDigits <= 10) [[likely]] {
+    float v = float(n.digits) / kPow10[n.fractionDigits];
+    out = n.negative ? -v : v;
+    return true;
+  }
+  return toFloatSlow(n.text, out);
+}
+
+inline JsonKind JsonCursor::peek() {
+  const std::size_t end = text_.size();
+  while (pos_ < end) {
+    char c = text_[pos_];
+    if (c != ' ' && c != '\n' && c != '\r' && c != '\t') break;
+    ++pos_;
+  }
+  if (pos_ >= end) return JsonKind::End;
+  switch (text_[pos_]) {
+    case '{': return JsonKind::Object;
+    case '[': return JsonKind::Array;
+    case '"': return JsonKind::String;
+    case 't':
+    case 'f': return JsonKind::Boolean;
+    case 'n': return JsonKind::Null;
+    case '-': return JsonKind::Number;
+    default: return unsigned(text_[pos_] - '0') < 10 ? JsonKind::Number : JsonKind::Invalid;
+  }
+}
+
+inline bool JsonCursor::readNumber(JsonNumber& out) {
+  peek();
+  const char* const begin = text_.data();
+  const char* const end = begin + text_.size();
+  const char* p = begin + pos_;
+  const char* const start = p;
+  auto digit = [&] { return p < end && unsigned(*p - '0') < 10; };
+  auto stop = [&](const char* what) { pos_ = std::size_t(p - begin); return malformed(what); };
+  std::uint64_t digits = 0;
+  int count = 0, fraction = 0;
+  out.negative = p < end && *p == '-';
+  if (out.negative) ++p;
+  if (p < end && *p == '0') {
+    ++p;
+    if (digit()) return stop("leading zero in a number");
+  } else if (digit()) {
+    do digits = digits * 10 + unsigned(*p++ - '0'), ++count;
+    while (digit());
+  } else {
+    return stop("expected a digit");
+  }
+  if (p < end && *p == '.') {
+    ++p;
+    if (!digit()) return stop("expected a digit after '.'");
+    do digits = digits * 10 + unsigned(*p++ - '0'), ++count, ++fraction;
+    while (digit());
+  }
+  bool exponent = p < end && (*p == 'e' || *p == 'E');
+  if (exponent) {
+    ++p;
+    if (p < end && (*p == '+' || *p == '-')) ++p;
+    if (!digit()) return stop("expected a digit in the exponent");
+    while (digit()) ++p;
+  }
+  out.text = std::string_view(start, std::size_t(p - start));
+  out.digits = digits;
+  out.fractionDigits = fraction;
+  out.integer = fraction == 0 && !exponent;
+  out.plain = !exponent && count <= 19;  // 19 digits always fit 64 bits
+  pos_ = std::size_t(p - begin);
+  return true;
+}
 
 template <class F>
 bool JsonCursor::members(F&& onMember) {

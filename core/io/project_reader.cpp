@@ -50,9 +50,9 @@ bool ProjectReader::failAt(std::size_t index, const std::string& what) {
   return fail(what);
 }
 
-bool ProjectReader::check(bool cursorOk) {
-  if (!cursorOk && error_.empty()) error_ = pathText() + ": " + in_.textError();
-  return cursorOk;
+bool ProjectReader::recordTextError() {
+  if (error_.empty()) error_ = pathText() + ": " + in_.textError();
+  return false;
 }
 
 bool ProjectReader::expectKind(JsonKind kind, const char* expected) {
@@ -62,10 +62,8 @@ bool ProjectReader::expectKind(JsonKind kind, const char* expected) {
   return fail(std::string("expected ") + expected + ", got " + describe(k));
 }
 
-bool ProjectReader::expectElementNumber(std::size_t index) {
+bool ProjectReader::refuseElement(std::size_t index) {
   JsonKind k = in_.peek();
-  if (k == JsonKind::Number) [[likely]]
-    return true;
   if (k == JsonKind::Invalid || k == JsonKind::End) return check(in_.skipValue());
   return failAt(index, std::string("expected a number, got ") + describe(k));
 }

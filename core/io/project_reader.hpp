@@ -50,9 +50,13 @@ class ProjectReader {
   std::string pathText() const;
   bool fail(const std::string& what);
   bool failAt(std::size_t index, const std::string& what);
-  bool check(bool cursorOk);
+  bool check(bool cursorOk) { return cursorOk || recordTextError(); }
+  bool recordTextError();
   bool expectKind(JsonKind kind, const char* expected);
-  bool expectElementNumber(std::size_t index);
+  bool expectElementNumber(std::size_t index) {
+    return in_.peek() == JsonKind::Number || refuseElement(index);
+  }
+  bool refuseElement(std::size_t index);
   bool skipUnknown(const std::string& key);
   bool duplicate(const std::string& key);
   bool missing(const char* key);

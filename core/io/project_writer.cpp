@@ -110,10 +110,19 @@ void stroke(TextOut& out, const Stroke& s) {
   });
   out.raw("}");
 }
+
+// Typical file size: ~7 bytes per number written on the grids, plus the fixed fields.
+std::size_t expectedBytes(const Document& doc) {
+  std::size_t bytes = 1024 + doc.name.size();
+  for (const Stroke& s : doc.strokes)
+    bytes += 600 + s.id.size() + 7 * (6 * s.samples.size() + 4 * s.path.points.size());
+  return bytes;
+}
 }  // namespace
 
 std::string saveProject(const Document& doc) {
   TextOut out;
+  out.reserve(expectedBytes(doc));
   out.raw("{\"format\":\"inkbetween\",\"version\":");
   out.integer(kFormatVersion);
   out.raw(",\"name\":");

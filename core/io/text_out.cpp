@@ -6,8 +6,12 @@
 
 namespace ink::io {
 
+void TextOut::reserve(std::size_t n) {
+  if (n > buf_.size()) buf_.resize(n);
+}
+
 char* TextOut::room(std::size_t n) {
-  if (len_ + n > buf_.size()) buf_.resize(std::max(buf_.size() * 2, len_ + n));
+  if (len_ + n > buf_.size()) buf_.resize(std::max(buf_.size() + buf_.size() / 2, len_ + n));
   return buf_.data() + len_;
 }
 
@@ -52,7 +56,7 @@ std::string TextOut::take() {
   return std::move(buf_);
 }
 
-char* TextOut::writeGrid(char* p, std::int64_t steps, int decimals) {
+char* TextOut::writeFixedSlow(char* p, std::int64_t steps, int decimals) {
   std::uint64_t a = std::uint64_t(steps);
   if (steps < 0) {
     *p++ = '-';

@@ -1,0 +1,67 @@
+// Project files: save and load of 10,000 strokes x 200 samples (~20 segments each), the
+// budget of issue 2 (save + load <= 1 s natively), and the file's bytes per sample.
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "bench/harness.hpp"
+#include "core/io/project_json.hpp"
+
+namespace {
+using namespace ink;
+
+// Pen-like strokes at full double precision (what the fitter and the view transform produce),
+// so every number takes its full width on the file grid.
+Document drawing(int strokes, int samples) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Document d;
+  for (int k = 0; k < strokes; ++k) {
+    Stroke s;
+    s.id = d.newStrokeId();
+    double x = 1920 * unit(rng), y = 1080 * unit(rng), heading = 6.283 * unit(rng), t = 0;
+    for (int i = 0; i < samples; ++i) {
+      heading += 0.2 * (unit(rng) - 0.5);
+      x += 2.7 * std::cos(heading);
+      y += 2.7 * std::sin(heading);
+      t += 1000.0 / 240.0;
+      float p = float(0.3 + 0.6 * std::sin(3.14159 * i / samples) + 0.01 * unit(rng));
+      s.samples.push_back({x, y, p, float(std::round(20 * unit(rng) - 10)), 0.0f, t});
+    }
+    const int segments = 20;
+    for (int j = 0; j <= 3 * segments; ++j) {
+      const Sample& at = s.samples[std::size_t(std::min(samples - 1, j * samples / (3 * segments)))];
+      s.path.points.push_back({at.x + 0.3 * unit(rng), at.y - 0.3 * unit(rng)});
+      s.path.widths.push_back(s.style.pressure.width(at.pressure));
+      s.path.alphas.push_back(1.0f);
+    }
+    d.strokes.push_back(std::move(s));
+  }
+  return d;
+}
+
+ink::bench::Register files("io", [](std::vector<ink::bench::Figure>& out) {
+  using namespace ink::bench;
+  const int kStrokes = 10'000, kSamples = 200;
+  Document doc = drawing(kStrokes, kSamples);
+  std::string text;
+  auto save = timeRuns([&] { text = saveProject(doc); }, 500, 3);
+  bool ok = true;
+  auto load = timeRuns([&] { ok = ok && loadProject(text).ok; }, 500, 3);
+  const double samples = double(kStrokes) * kSamples;
+  const double sampleBytes = [&] {
+    // Bytes of the "samples" arrays alone, measured from a one-stroke file with and without them.
+    Document one;
+    one.strokes.push_back(doc.strokes[0]);
+    std::size_t with = saveProject(one).size();
+    one.strokes[0].samples.clear();
+    return double(with - saveProject(one).size()) / kSamples;
+  }();
+  out.push_back({"io.save.10k_strokes", median(save) / 1000, "ms", "10,000 strokes x 200 samples, 61 control points each"});
+  out.push_back({"io.load.10k_strokes", median(load) / 1000, "ms", ok ? "same document, fully validated" : "LOAD FAILED"});
+  out.push_back({"io.save_load.10k_strokes", (median(save) + median(load)) / 1000, "ms", "budget 1000 ms natively"});
+  out.push_back({"io.file_bytes", double(text.size()), "bytes", "whole file"});
+  out.push_back({"io.bytes_per_sample", double(text.size()) / samples, "bytes", "whole file / samples (paths and style included)"});
+  out.push_back({"io.sample_bytes_per_sample", sampleBytes, "bytes", "the samples array alone"});
+});
+}  // namespace
