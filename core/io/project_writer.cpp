@@ -131,7 +131,7 @@ std::string saveProject(const Document& doc) {
   color(out, doc.paper);
   out.raw(",\"nextId\":");
   out.integer(std::int64_t(io::safeNextId(doc.strokes, doc.nextId)));
-  out.raw(",\"sampleLayout\":[\"x\",\"y\",\"pressure\",\"tiltX\",\"tiltY\",\"timeMs\"],\n\"strokes\":[");
+  out.raw(",\n\"sampleLayout\":[\"x\",\"y\",\"pressure\",\"tiltX\",\"tiltY\",\"timeMs\"],\n\"strokes\":[");
   for (std::size_t i = 0; i < doc.strokes.size(); ++i) {
     out.raw(i ? ",\n" : "\n");
     stroke(out, doc.strokes[i]);

@@ -1,0 +1,80 @@
+// Real files under native_tests/io/files/: what an animator might be sent, good and broken.
+#include <sys/mman.h>
+
+#include <gtest/gtest.h>
+
+#include "core/io/project_json.hpp"
+#include "io_fixtures.hpp"
+
+namespace ink {
+
+TEST(ExampleFiles, the_example_opens_with_what_it_shows) {
+  LoadResult r = loadProject(test::readTestFile("example.inkbetween.json"));
+  ASSERT_TRUE(r.ok) << r.error;
+  const Document& d = r.document;
+  EXPECT_EQ(d.name, "ball bounce, key 1");
+  ASSERT_EQ(d.strokes.size(), 2u);
+  const Stroke& pen = d.strokes[0];
+  EXPECT_EQ(pen.path.segmentCount(), 1u);
+  EXPECT_EQ(pen.samples.size(), 4u);
+  EXPECT_EQ(pen.samples[1].x, 135.0);
+  EXPECT_EQ(pen.samples[1].time, 8.333);
+  EXPECT_EQ(pen.samples[1].tiltX, -12.0f);
+  const Stroke& shape = d.strokes[1];
+  EXPECT_EQ(shape.device, Device::Mouse);
+  EXPECT_TRUE(shape.closed);
+  ASSERT_TRUE(shape.style.fill.has_value());
+  EXPECT_EQ(shape.style.fill->g, 0.85f);
+  EXPECT_FALSE(shape.style.pressure.enabled);
+  EXPECT_EQ(d.nextId, 3u);
+}
+
+TEST(ExampleFiles, the_example_is_what_saving_it_writes) {
+  std::string text = test::readTestFile("example.inkbetween.json");
+  LoadResult r = loadProject(text);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(saveProject(r.document), text);
+}
+
+TEST(ExampleFiles, a_file_from_a_later_version_with_unknown_fields_opens) {
+  LoadResult r = loadProject(test::readTestFile("unknown-fields.inkbetween.json"));
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_EQ(r.document.strokes.size(), 1u);
+  EXPECT_EQ(r.document.strokes[0].path.widths[1], 2.0f);
+}
+
+TEST(ExampleFiles, broken_files_are_refused_with_their_reason) {
+  struct Case {
+    const char* file;
+    const char* error;
+  };
+  const Case cases[] = {
+      {"newer-version.inkbetween.json", "version: file is from a newer Inkbetween (format 7); this version reads up to 1"},
+      {"not-inkbetween.json", "format: missing, so this is not an Inkbetween project (expected \"inkbetween\")"},
+      {"duplicate-ids.inkbetween.json", "strokes[1].id: duplicate id \"s1\" (also strokes[0].id)"},
+      {"points-not-3n+1.inkbetween.json", "strokes[1].path.points: expected 3n+1 control points (x, y pairs), got 3 points"},
+      {"infinite-fill.inkbetween.json", "strokes[1].style.fill[2]: 1e999 is not a finite number"},
+      {"truncated.inkbetween.json", "strokes[1].style: malformed JSON at byte 700: unterminated string"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.file);
+    std::string text = test::readTestFile(c.file);
+    ASSERT_FALSE(text.empty());
+    LoadResult r = loadProject(text);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.error, c.error);
+  }
+}
+
+TEST(HugeFiles, a_200_MB_text_is_refused_by_its_size_without_a_byte_being_read) {
+  // 200 MB of address space that may not be read at all: touching it would crash the test.
+  const std::size_t size = std::size_t(200) << 20;
+  void* pages = mmap(nullptr, size, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+  ASSERT_NE(pages, MAP_FAILED);
+  LoadResult r = loadProject(std::string_view(static_cast<const char*>(pages), size));
+  munmap(pages, size);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.error, "top level: the text is 209715200 bytes, more than the limit of 134217728");
+}
+
+}  // namespace ink

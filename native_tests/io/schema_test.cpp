@@ -1,0 +1,108 @@
+// docs/file-format.schema.json describes what the writer writes: saved files, the example
+// file and the example in docs/file-format.md all validate (valijson, draft 7 semantics: the
+// schema keeps to keywords that mean the same in draft 7 and 2020-12), broken ones do not.
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <valijson/adapters/nlohmann_json_adapter.hpp>
+#include <valijson/schema.hpp>
+#include <valijson/schema_parser.hpp>
+#include <valijson/validator.hpp>
+
+#include "core/io/project_json.hpp"
+#include "io_fixtures.hpp"
+
+namespace ink {
+
+namespace {
+using nlohmann::json;
+
+std::string readDoc(const std::string& name) {
+  std::ifstream in(std::string(INK_SOURCE_DIR) + "/docs/" + name, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+json parsed(const std::string& text) { return json::parse(text, nullptr, false); }
+
+class ProjectSchema : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    schemaJson_ = parsed(readDoc("file-format.schema.json"));
+    ASSERT_FALSE(schemaJson_.is_discarded()) << "the schema is not valid JSON";
+    valijson::SchemaParser parser(valijson::SchemaParser::kDraft7);
+    valijson::adapters::NlohmannJsonAdapter adapter(schemaJson_);
+    parser.populateSchema(adapter, schema_);
+  }
+  // Empty when valid, else the validator's first complaints.
+  std::string problems(const std::string& text) {
+    json doc = parsed(text);
+    if (doc.is_discarded()) return "not JSON";
+    valijson::Validator validator;
+    valijson::ValidationResults results;
+    valijson::adapters::NlohmannJsonAdapter target(doc);
+    if (validator.validate(schema_, target, &results)) return {};
+    std::string out;
+    valijson::ValidationResults::Error e;
+    for (int i = 0; i < 3 && results.popError(e); ++i) {
+      for (const auto& c : e.context) out += c;
+      out += ": " + e.description + "\n";
+    }
+    return out.empty() ? "invalid" : out;
+  }
+  json schemaJson_;
+  valijson::Schema schema_;
+};
+
+// The first ```json block of docs/file-format.md.
+std::string docExample() {
+  std::string md = readDoc("file-format.md");
+  std::size_t start = md.find("```json\n");
+  if (start == std::string::npos) return {};
+  start += 8;
+  return md.substr(start, md.find("```", start) - start);
+}
+}  // namespace
+
+TEST_F(ProjectSchema, saved_files_validate) {
+  EXPECT_EQ(problems(saveProject(test::everyFieldDocument())), "");
+  EXPECT_EQ(problems(saveProject(test::syntheticDocument(5, 200))), "");
+  EXPECT_EQ(problems(saveProject(Document{})), "");
+}
+
+TEST_F(ProjectSchema, the_example_file_and_the_documented_example_validate_and_load) {
+  EXPECT_EQ(problems(test::readTestFile("example.inkbetween.json")), "");
+  std::string example = docExample();
+  ASSERT_FALSE(example.empty()) << "docs/file-format.md has no ```json example";
+  EXPECT_EQ(problems(example), "");
+  LoadResult r = loadProject(example);
+  EXPECT_TRUE(r.ok) << r.error;
+}
+
+TEST_F(ProjectSchema, files_the_reader_refuses_for_their_shape_fail_the_schema_too) {
+  for (const char* file : {"newer-version.inkbetween.json", "not-inkbetween.json", "infinite-fill.inkbetween.json"}) {
+    SCOPED_TRACE(file);
+    EXPECT_NE(problems(test::readTestFile(file)), "");
+  }
+  EXPECT_NE(problems(R"({"format":"inkbetween","version":1,"strokes":[{"id":"s1"}]})"), "");
+  EXPECT_NE(problems(R"({"format":"inkbetween","version":1,"strokes":[],"paper":[2,0,0,1]})"), "");
+}
+
+TEST_F(ProjectSchema, every_key_the_writer_writes_is_described) {
+  json saved = parsed(saveProject(test::everyFieldDocument()));
+  const json& props = schemaJson_["properties"];
+  for (auto& [key, value] : saved.items()) EXPECT_TRUE(props.contains(key)) << key;
+  for (const auto& key : schemaJson_["required"]) EXPECT_TRUE(saved.contains(key.get<std::string>())) << key;
+  const json& defs = schemaJson_["$defs"];
+  for (auto& [key, value] : saved["strokes"][0].items())
+    EXPECT_TRUE(defs["stroke"]["properties"].contains(key)) << "stroke." << key;
+  for (auto& [key, value] : saved["strokes"][0]["style"]["pressure"].items())
+    EXPECT_TRUE(defs["style"]["properties"]["pressure"]["properties"].contains(key)) << "pressure." << key;
+  for (auto& [key, value] : saved["strokes"][0]["fit"].items())
+    EXPECT_TRUE(defs["fit"]["properties"].contains(key)) << "fit." << key;
+}
+
+}  // namespace ink
