@@ -60,6 +60,7 @@ class OnlineFitter {
   /// tangents), false if it is smooth (G1).
   const std::vector<bool>& cornerJoins() const { return cornerJoins_; }
   const FitSettings& settings() const { return settings_; }
+  Device device() const { return device_; }
 
  private:
   void accept(const Sample& s);
