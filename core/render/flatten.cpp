@@ -14,20 +14,41 @@ bool finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 float cleanWidth(float w) { return std::isfinite(w) ? std::clamp(w, 0.0f, 1e6f) : 0.0f; }
 float cleanAlpha(float a) { return std::isfinite(a) ? std::clamp(a, 0.0f, 1.0f) : 1.0f; }
 
-// Total turning of the control polygon: bounds the turning of the curve itself.
+// Total turning of the control polygon (radians): bounds the turning of the curve itself.
+// The angle between unit legs u, v is 2 asin(|u - v| / 2); below ~30 degrees |u - v| itself is
+// within 1%, which saves a transcendental call per leg on the common gentle curves.
 double controlTurn(const Cubic& c) {
   double turn = 0;
   Vec2 prev{0, 0};
   bool havePrev = false;
   for (int k = 0; k < 3; ++k) {
     Vec2 leg = c.p[k + 1] - c.p[k];
-    if (lengthSquared(leg) < 1e-18) continue;
-    if (havePrev) turn += std::abs(std::atan2(cross(prev, leg), glm::dot(prev, leg)));
+    double len2 = lengthSquared(leg);
+    if (len2 < 1e-18) continue;
+    leg /= std::sqrt(len2);
+    if (havePrev) {
+      double d = glm::length(leg - prev);
+      turn += d < 0.5 ? d * (1.0 + d * d / 24.0) : 2.0 * std::asin(std::min(d * 0.5, 1.0));
+    }
     prev = leg;
     havePrev = true;
   }
   return turn;
 }
+
+// acos(1 - x) for small x >= 0, from below (so steps derived from it err on the fine side).
+double acosOneMinus(double x) { return x < 0.1 ? std::sqrt(2.0 * x) : std::acos(std::max(1.0 - x, -1.0)); }
+
+// The cubic in power form, for cheap evaluation at many t.
+struct PowerCubic {
+  Vec2 a, b, c, d;
+  explicit PowerCubic(const Cubic& q)
+      : a(q.p[3] - q.p[0] + 3.0 * (q.p[1] - q.p[2])),
+        b(3.0 * (q.p[0] - 2.0 * q.p[1] + q.p[2])),
+        c(3.0 * (q.p[1] - q.p[0])),
+        d(q.p[0]) {}
+  Vec2 at(double t) const { return ((a * t + b) * t + c) * t + d; }
+};
 
 }  // namespace
 
@@ -46,7 +67,7 @@ int flattenSteps(const Cubic& c, const float widths[4], double toleranceScene) {
   // turning `step`: keep that within tolerance too.
   double hMax = std::max({h[0], h[1], h[2], h[3]});
   if (hMax > tol) {
-    double maxTurnPerStep = 2.0 * std::acos(1.0 - tol / hMax);
+    double maxTurnPerStep = 2.0 * acosOneMinus(tol / hMax);
     steps = std::max(steps, controlTurn(c) / maxTurnPerStep);
   }
   if (!std::isfinite(steps)) return kMaxStepsPerSegment;
@@ -86,11 +107,14 @@ void flattenPath(const StrokePath& path, double toleranceScene, std::vector<Flat
       continue;
     }
     int steps = flattenSteps(c, w, toleranceScene);
-    for (int k = 1; k <= steps; ++k) {
+    PowerCubic pc(c);
+    bool constantAlpha = a[0] == a[1] && a[1] == a[2] && a[2] == a[3];
+    for (int k = 1; k < steps; ++k) {
       double t = double(k) / steps;
-      push(c.at(t), float(bernstein3(w[0], w[1], w[2], w[3], t)), float(bernstein3(a[0], a[1], a[2], a[3], t)),
-           std::uint32_t(i), float(t));
+      float alpha = constantAlpha ? a[0] : float(bernstein3(a[0], a[1], a[2], a[3], t));
+      push(pc.at(t), float(bernstein3(w[0], w[1], w[2], w[3], t)), alpha, std::uint32_t(i), float(t));
     }
+    push(c.p[3], w[3], a[3], std::uint32_t(i), 1.0f);  // exactly the end point, shared with the next
   }
 }
 

@@ -1,5 +1,6 @@
 #include "core/render/frame_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -14,6 +15,8 @@ namespace {
 /// Committed strokes are re-tessellated only when the zoom has moved this far (either way)
 /// since they were tessellated; panning never re-tessellates.
 constexpr double kZoomBucket = 1.5;
+// Measured on pen strokes (bench/render_bench.cpp) at the default tolerance, with headroom.
+constexpr std::size_t kVerticesPerSegmentEstimate = 20, kIndicesPerSegmentEstimate = 90;
 
 bool sameOverlay(const Overlay& a, const Overlay& b) {
   if (a.lines.size() != b.lines.size() || a.handles.size() != b.handles.size()) return false;
@@ -130,11 +133,28 @@ void FrameBuilder::Cache::rebuildDocument(const Document& doc, bool retessellate
     for (std::size_t k = first; k < entries.size(); ++k) reusable.emplace(entries[k].key, k);
   tailVertices.clear();
   tailIndices.clear();
+  // With nothing to copy from the old mesh, tessellate straight into it.
+  const bool direct = reusable.empty();
+  if (direct) {
+    mesh.vertices.resize(vFrom);
+    mesh.indices.resize(iFrom);
+  }
+  std::vector<InkVertex>& outV = direct ? mesh.vertices : tailVertices;
+  std::vector<std::uint32_t>& outI = direct ? mesh.indices : tailIndices;
+  // Growing by doubling would copy (and fault in) the mesh several times over: reserve about
+  // what typical strokes need per cubic at the working tolerance.
+  std::size_t segments = 0;
+  for (std::size_t i = first; i < n; ++i) segments += doc.strokes[i].path.segmentCount() + 1;
+  // Flattening steps grow with the square root of the zoom (Wang's formula).
+  double perSegment = std::max(1.0, std::sqrt(tessScale));
+  outV.reserve(outV.size() + std::size_t(double(segments * kVerticesPerSegmentEstimate) * perSegment));
+  outI.reserve(outI.size() + std::size_t(double(segments * kIndicesPerSegmentEstimate) * perSegment));
+  const std::uint32_t outBase = direct ? 0 : vFrom, outIndexBase = direct ? 0 : iFrom;
   std::vector<Entry> next(entries.begin(), entries.begin() + std::ptrdiff_t(first));
   next.reserve(n);
   TessellationScale scale{tessScale, kFlattenToleranceDevicePx};
   for (std::size_t i = first; i < n; ++i) {
-    Entry e{keys[i], vFrom + std::uint32_t(tailVertices.size()), 0, iFrom + std::uint32_t(tailIndices.size()), 0};
+    Entry e{keys[i], outBase + std::uint32_t(outV.size()), 0, outIndexBase + std::uint32_t(outI.size()), 0};
     auto found = reusable.find(keys[i]);
     if (found != reusable.end()) {
       const Entry& old = entries[found->second];
@@ -142,17 +162,19 @@ void FrameBuilder::Cache::rebuildDocument(const Document& doc, bool retessellate
                           mesh.vertices.begin() + old.vFirst + old.vCount);
       for (std::uint32_t k = 0; k < old.iCount; ++k) tailIndices.push_back(mesh.indices[old.iFirst + k] - old.vFirst + e.vFirst);
     } else {
-      MeshWriter w{tailVertices, tailIndices, vFrom};
+      MeshWriter w{outV, outI, outBase};
       appendStroke(doc.strokes[i], holes[i], scale, w, flat);
     }
-    e.vCount = vFrom + std::uint32_t(tailVertices.size()) - e.vFirst;
-    e.iCount = iFrom + std::uint32_t(tailIndices.size()) - e.iFirst;
+    e.vCount = outBase + std::uint32_t(outV.size()) - e.vFirst;
+    e.iCount = outIndexBase + std::uint32_t(outI.size()) - e.iFirst;
     next.push_back(e);
   }
-  mesh.vertices.resize(vFrom);
-  mesh.indices.resize(iFrom);
-  mesh.vertices.insert(mesh.vertices.end(), tailVertices.begin(), tailVertices.end());
-  mesh.indices.insert(mesh.indices.end(), tailIndices.begin(), tailIndices.end());
+  if (!direct) {
+    mesh.vertices.resize(vFrom);
+    mesh.indices.resize(iFrom);
+    mesh.vertices.insert(mesh.vertices.end(), tailVertices.begin(), tailVertices.end());
+    mesh.indices.insert(mesh.indices.end(), tailIndices.begin(), tailIndices.end());
+  }
   entries = std::move(next);
   ++mesh.generation;
   mesh.dirtyVertexFrom = vFrom;

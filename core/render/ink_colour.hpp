@@ -19,10 +19,12 @@ inline std::uint32_t packPremultiplied(const Rgba& c, float alpha = 1.0f) {
 
 /// Scales a packed premultiplied colour by `k` in 0..1 (coverage of hairlines, per-point opacity).
 inline std::uint32_t scalePremultiplied(std::uint32_t rgba, float k) {
+  if (k >= 1.0f) return rgba;
+  if (!(k > 0.0f)) return 0;
   std::uint32_t out = 0;
   for (int shift = 0; shift < 32; shift += 8) {
     float v = float((rgba >> shift) & 0xFFu) * k;
-    out |= std::uint32_t(std::lround(std::clamp(v, 0.0f, 255.0f))) << shift;
+    out |= std::uint32_t(v + 0.5f) << shift;  // v is in 0..255: rounding without lround
   }
   return out;
 }

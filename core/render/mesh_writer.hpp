@@ -19,14 +19,18 @@ struct MeshWriter {
     return base + std::uint32_t(vertices.size() - 1);
   }
   void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    indices.push_back(a);
-    indices.push_back(b);
-    indices.push_back(c);
+    const std::uint32_t t[3] = {a, b, c};
+    indices.insert(indices.end(), t, t + 3);
   }
   /// Quad a-b-c-d in order around its boundary.
   void quad(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
-    triangle(a, b, c);
-    triangle(a, c, d);
+    const std::uint32_t t[6] = {a, b, c, a, c, d};
+    indices.insert(indices.end(), t, t + 6);
+  }
+  /// Several triangles at once (one capacity check instead of one per index).
+  template <std::size_t N>
+  void triangles(const std::uint32_t (&t)[N]) {
+    indices.insert(indices.end(), t, t + N);
   }
 };
 

@@ -36,32 +36,35 @@ void polyline(const std::vector<Vec2>& pts, double hw, std::uint32_t rgba, MeshW
   }
 }
 
-// Splits a polyline into dashes of constant length on screen.
+// Splits a polyline into dashes of constant length on screen. The dash state is carried
+// explicitly (not recomputed by fmod) so rounding can never stall the walk.
 void dashed(const std::vector<Vec2>& pts, double zoom, double hw, std::uint32_t rgba, MeshWriter& out) {
-  const double on = kDashCssPx / zoom, period = (kDashCssPx + kDashGapCssPx) / zoom;
+  const double on = kDashCssPx / zoom, off = kDashGapCssPx / zoom;
   std::vector<Vec2> dash;
-  double along = 0;  // position in the dash period at pts[i]
+  bool drawing = true;
+  double left = on;  // scene px left in the current dash or gap
   for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
     Vec2 a = pts[i], b = pts[i + 1];
     double len = glm::length(b - a), s = 0;
-    while (s < len) {
-      double phase = std::fmod(along + s, period);
-      bool drawing = phase < on;
-      double step = std::min(len - s, drawing ? on - phase : period - phase);
-      if (step <= 0) step = len - s;
+    if (!(len > 0)) continue;
+    if (drawing && dash.empty()) dash.push_back(a);
+    while (len - s > left) {
+      s += left;
+      Vec2 p = a + (b - a) * (s / len);
       if (drawing) {
-        if (dash.empty()) dash.push_back(a + (b - a) * (s / len));
-        dash.push_back(a + (b - a) * ((s + step) / len));
-        if (phase + step >= on) {
-          polyline(dash, hw, rgba, out);
-          dash.clear();
-        }
+        dash.push_back(p);
+        polyline(dash, hw, rgba, out);
+        dash.clear();
+      } else {
+        dash.push_back(p);
       }
-      s += step;
+      drawing = !drawing;
+      left = drawing ? on : off;
     }
-    along += len;
+    left -= len - s;
+    if (drawing) dash.push_back(b);
   }
-  polyline(dash, hw, rgba, out);
+  if (drawing) polyline(dash, hw, rgba, out);
 }
 
 // A convex shape around `at` with corner directions `dirs` at device radius r (feathered).

@@ -11,10 +11,6 @@ namespace ink {
 namespace {
 
 Vec2 perp(Vec2 d) { return {-d.y, d.x}; }
-Vec2 rotate(Vec2 v, double a) {
-  double c = std::cos(a), s = std::sin(a);
-  return {c * v.x - s * v.y, s * v.x + c * v.y};
-}
 
 // One place on the outline: the body vertex (inner edge of the feather) and the feather vertex.
 struct Rim {
@@ -35,10 +31,11 @@ class OutlineWriter {
     return {rim(p, n * miter), rim(p, -n * miter)};
   }
 
+  // Three quads: left feather, body, right feather.
   void connect(const Section& a, const Section& b) {
-    out_.quad(a.left.feather, a.left.body, b.left.body, b.left.feather);
-    out_.quad(a.left.body, a.right.body, b.right.body, b.left.body);
-    out_.quad(a.right.body, a.right.feather, b.right.feather, b.right.body);
+    const std::uint32_t lf0 = a.left.feather, lb0 = a.left.body, rb0 = a.right.body, rf0 = a.right.feather;
+    const std::uint32_t lf1 = b.left.feather, lb1 = b.left.body, rb1 = b.right.body, rf1 = b.right.feather;
+    out_.triangles({lf0, lb0, lb1, lf0, lb1, lf1, lb0, rb0, rb1, lb0, rb1, lb1, rb0, rf0, rf1, rb0, rf1, rb1});
   }
 
   // A fan around p from direction u0 turning by `sweep` radians, its first and last rims given
@@ -46,9 +43,12 @@ class OutlineWriter {
   void arc(const FlatPoint& p, Vec2 u0, double sweep, Rim first, Rim last) {
     std::uint32_t centre = out_.vertex(p.at, {0, 0}, bodyColour(p));
     int steps = arcSteps(p, std::abs(sweep), 2);
+    Vec2 u = u0;
+    const double c = std::cos(sweep / steps), s = std::sin(sweep / steps);
     Rim prev = first;
     for (int k = 1; k <= steps; ++k) {
-      Rim next = k == steps ? last : rim(p, rotate(u0, sweep * k / steps));
+      u = {c * u.x - s * u.y, s * u.x + c * u.y};
+      Rim next = k == steps ? last : rim(p, u);
       out_.triangle(centre, prev.body, next.body);
       out_.quad(prev.body, prev.feather, next.feather, next.body);
       prev = next;
@@ -61,7 +61,8 @@ class OutlineWriter {
     Rim first = rim(p, {1, 0});
     Rim prev = first;
     for (int k = 1; k <= steps; ++k) {
-      Rim next = k == steps ? first : rim(p, rotate({1, 0}, 2.0 * std::numbers::pi * k / steps));
+      double a = 2.0 * std::numbers::pi * k / steps;
+      Rim next = k == steps ? first : rim(p, {std::cos(a), std::sin(a)});
       out_.triangle(centre, prev.body, next.body);
       out_.quad(prev.body, prev.feather, next.feather, next.body);
       prev = next;
@@ -71,10 +72,14 @@ class OutlineWriter {
  private:
   double deviceHalfWidth(const FlatPoint& p) const { return p.halfWidth * scale_.devicePxPerScenePx; }
 
-  std::uint32_t bodyColour(const FlatPoint& p) const {
+  // Memoised per point: each point makes several rims.
+  std::uint32_t bodyColour(const FlatPoint& p) {
+    if (&p == lastPoint_) return lastColour_;
     double hd = deviceHalfWidth(p);
     float coverage = hd < 0.5 ? float(2.0 * hd) : 1.0f;
-    return scalePremultiplied(colour_, p.alpha * coverage);
+    lastPoint_ = &p;
+    lastColour_ = scalePremultiplied(colour_, p.alpha * coverage);
+    return lastColour_;
   }
 
   // `u` is the outward direction (unit, or longer for a mitre).
@@ -90,12 +95,15 @@ class OutlineWriter {
   int arcSteps(const FlatPoint& p, double sweep, int minSteps) const {
     double radius = p.halfWidth + 0.5 / scale_.devicePxPerScenePx;
     double tol = scale_.toleranceScene();
-    double step = tol < radius ? 2.0 * std::acos(1.0 - tol / radius) : std::numbers::pi / 2;
+    double x = tol / radius;  // chord sagitta r (1 - cos(step / 2)) = tol
+    double step = x >= 1 ? std::numbers::pi / 2 : 2.0 * (x < 0.1 ? std::sqrt(2.0 * x) : std::acos(1.0 - x));
     int steps = std::clamp(int(std::ceil(sweep / step)), minSteps, 96);
     return steps + (steps & 1);  // even, so a cap's tip lies exactly on the stroke's axis
   }
 
   std::uint32_t colour_;
+  const FlatPoint* lastPoint_ = nullptr;
+  std::uint32_t lastColour_ = 0;
   TessellationScale scale_;
   MeshWriter& out_;
 };
@@ -116,16 +124,15 @@ void appendStrokeOutline(const StrokePath& path, bool closed, const Rgba& colour
   if (loop) pts.pop_back();
   const std::size_t m = pts.size();
   // Chord directions; chord i goes from point i to i+1 (wrapping for a loop).
-  std::vector<Vec2> dir(m);
-  for (std::size_t i = 0; i < m; ++i) {
-    std::size_t j = (i + 1) % m;
-    Vec2 d = pts[j].at - pts[i].at;
+  // (flattening merged coincident points, so chords have a length.)
+  auto dir = [&](std::size_t i) {
+    Vec2 d = pts[(i + 1) % m].at - pts[i].at;
     double len = glm::length(d);
-    dir[i] = len > 0 ? d / len : (i > 0 ? dir[i - 1] : Vec2{1, 0});
-  }
+    return len > 0 ? d / len : Vec2{1, 0};
+  };
   const double cosCorner = std::cos(kCornerTurnDeg * std::numbers::pi / 180.0);
-  auto dirIn = [&](std::size_t i) { return dir[(i + m - 1) % m]; };
-  auto isCorner = [&](std::size_t i) { return glm::dot(dirIn(i), dir[i]) < cosCorner; };
+  auto dirIn = [&](std::size_t i) { return dir((i + m - 1) % m); };
+  auto isCorner = [&](std::size_t i) { return glm::dot(dirIn(i), dir(i)) < cosCorner; };
 
   // Visiting order: open strokes run end to end; loops start at a corner (so every run
   // begins and ends at one) or, with none, wrap around onto their first section.
@@ -146,19 +153,19 @@ void appendStrokeOutline(const StrokePath& path, bool closed, const Rgba& colour
     const FlatPoint& p = pts[i];
     bool openStart = !loop && j == 0, openEnd = !loop && j == m - 1;
     if (openStart) {
-      Vec2 n = perp(dir[0]);
+      Vec2 n = perp(dir(0));
       prev = w.section(p, n, 1.0);
       w.arc(p, n, std::numbers::pi, prev.left, prev.right);
       continue;
     }
     if (openEnd) {
-      Vec2 n = perp(dir[m - 2]);
+      Vec2 n = perp(dir(m - 2));
       OutlineWriter::Section s = w.section(p, n, 1.0);
       w.connect(prev, s);
       w.arc(p, -n, std::numbers::pi, s.right, s.left);
       continue;
     }
-    Vec2 din = dirIn(i), dout = dir[i];
+    Vec2 din = dirIn(i), dout = dir(i);
     if (loop && loopCorner && j == 0) {
       prev = first = w.section(p, perp(dout), 1.0);
       continue;

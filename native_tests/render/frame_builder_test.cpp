@@ -179,9 +179,11 @@ TEST(FrameBuilder, overlay_sizes_are_constant_on_screen) {
   v.panX = 20;
   fb.build(Document{}, 1, nullptr, o, v);
   EXPECT_EQ(f.overlay.generation, g);
+  std::size_t solid = f.overlay.vertices.size();
   o.lines[0].dashed = true;
   fb.build(Document{}, 1, nullptr, o, v);
   EXPECT_EQ(f.overlay.generation, g + 1);
+  EXPECT_GT(f.overlay.vertices.size(), solid + 4 * 8);  // ten dashes of 6 CSS px, each its own piece
 }
 
 }  // namespace

@@ -1,0 +1,103 @@
+// Render data budgets: re-tessellating a 10,000-stroke document from scratch, and the frame
+// build while drawing in it (only the live stroke changes).
+#include <cmath>
+#include <random>
+
+#include "bench/harness.hpp"
+#include "core/render/frame_builder.hpp"
+
+namespace {
+
+using namespace ink;
+
+// A wandering pen stroke of `segments` G1-joined cubics (as the fitter would make from about
+// 200 samples), widths 2-8 px swelling with a fake pressure.
+Stroke syntheticStroke(std::mt19937& rng, Vec2 start, int segments) {
+  std::uniform_real_distribution<double> turn(-0.9, 0.9), length(8, 30), width(2, 8);
+  Stroke s;
+  double heading = std::uniform_real_distribution<double>(0, 6.283)(rng);
+  Vec2 p = start, tangent{std::cos(heading), std::sin(heading)};
+  float w = float(width(rng));
+  for (int k = 0; k < segments; ++k) {
+    double len = length(rng);
+    heading += turn(rng);
+    Vec2 dir{std::cos(heading), std::sin(heading)};
+    Vec2 end = p + dir * len;
+    float wEnd = float(width(rng));
+    float ws[4] = {w, w + (wEnd - w) / 3, w + 2 * (wEnd - w) / 3, wEnd}, as[4] = {1, 1, 1, 1};
+    s.path.append({{p, p + tangent * (len / 3), end - dir * (len / 3), end}}, ws, as);
+    p = end;
+    tangent = dir;
+    w = wEnd;
+  }
+  return s;
+}
+
+Document syntheticDocument(int strokes, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> x(0, 4000), y(0, 3000);
+  std::uniform_int_distribution<int> segments(8, 20);
+  Document d;
+  for (int i = 0; i < strokes; ++i) {
+    d.strokes.push_back(syntheticStroke(rng, {x(rng), y(rng)}, segments(rng)));
+    d.strokes.back().id = d.newStrokeId();
+  }
+  return d;
+}
+
+static bench::Register retessellate("render", [](std::vector<bench::Figure>& out) {
+  Document doc = syntheticDocument(10000, 42);
+  View view;
+  std::size_t vertices = 0, indices = 0;
+  auto runs = bench::timeRuns([&] {
+    FrameBuilder fb;
+    const RenderFrame& f = fb.build(doc, 1, nullptr, Overlay{}, view);
+    vertices = f.document.vertices.size();
+    indices = f.document.indices.size();
+  }, 500, 3);
+  out.push_back({"render.retessellate_10k", bench::median(runs) / 1000.0, "ms", "10,000 strokes of 8-20 cubics, widths 2-8 px, from scratch (median)"});
+  out.push_back({"render.document_vertices", double(vertices), "count", "vertices of that document at zoom 1"});
+  out.push_back({"render.document_indices", double(indices), "count", "indices of that document at zoom 1"});
+
+  // Drawing: the live stroke grows by one segment a frame while the document stays as it is.
+  FrameBuilder fb;
+  fb.build(doc, 1, nullptr, Overlay{}, view);
+  std::mt19937 rng(7);
+  Stroke full = syntheticStroke(rng, {500, 500}, 60);
+  Stroke live;
+  std::size_t segment = 0, drawCalls = 0;
+  Overlay overlay;
+  auto frames = bench::timeRuns([&] {
+    segment = segment % full.path.segmentCount() + 1;
+    std::size_t n = 3 * segment + 1;
+    live.path.points.assign(full.path.points.begin(), full.path.points.begin() + std::ptrdiff_t(n));
+    live.path.widths.assign(full.path.widths.begin(), full.path.widths.begin() + std::ptrdiff_t(n));
+    live.path.alphas.assign(full.path.alphas.begin(), full.path.alphas.begin() + std::ptrdiff_t(n));
+    drawCalls = fb.build(doc, 1, &live, overlay, view).commands.size();
+  }, 300, 200);
+  out.push_back({"render.live_frame_10k", bench::mean(frames), "us", "frame build while drawing (live stroke of 1-60 cubics) in a 10,000-stroke document, mean"});
+  out.push_back({"render.live_frame_10k_max", bench::maxOf(frames), "us", "worst frame of the same"});
+  out.push_back({"render.draw_calls", double(drawCalls), "count", "draw calls per frame (document + live)"});
+
+  // Committing a stroke: the whole document is re-keyed, only the new stroke tessellated.
+  std::uint64_t revision = 2;
+  Document grown = doc;
+  grown.strokes.push_back(full);
+  auto commit = bench::timeRuns([&] {
+    fb.build(doc, revision++, nullptr, overlay, view);
+    fb.build(grown, revision++, nullptr, overlay, view);
+  }, 300, 5);
+  out.push_back({"render.commit_stroke_10k", bench::median(commit) / 2000.0, "ms", "document rebuild after appending (or removing) one stroke of 10,000 (median)"});
+
+  // Zooming in past the bucket re-tessellates everything once.
+  View zoomed = view;
+  zoomed.zoom = 4;
+  FrameBuilder zb;
+  zb.build(doc, 1, nullptr, overlay, view);
+  double t0 = bench::nowMicros();
+  const RenderFrame& z = zb.build(doc, 1, nullptr, overlay, zoomed);
+  out.push_back({"render.rezoom_10k", (bench::nowMicros() - t0) / 1000.0, "ms", "re-tessellation of 10,000 strokes after zooming in 4x"});
+  out.push_back({"render.document_vertices_zoom4", double(z.document.vertices.size()), "count", "vertices of the document at zoom 4"});
+});
+
+}  // namespace
