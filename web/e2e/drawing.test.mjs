@@ -69,3 +69,21 @@ test('zooming doubles the drawn size about the cursor', async () => {
   assert.equal(inkCount(img, 0, 0, img.width, 150), 0);
   await studio.call((ib) => ib.setView({ panX: 0, panY: 0, zoom: 1 }));
 });
+
+test('every pen sample reaches the core once, with its pressure and tilt', async () => {
+  await studio.call((ib) => { ib.newProject(); ib.setBrush({ stabiliser: 0 }); });
+  const sent = line([100, 500], [700, 520], 80, 0.1, 0.9);
+  await studio.stroke(sent);
+  const project = await studio.call((ib) => ib.getProject());
+  const layout = project.sampleLayout ?? ['x', 'y', 'pressure', 'tiltX', 'tiltY', 'timeMs'];
+  const flat = project.strokes[0].samples;
+  const at = (i, key) => flat[i * layout.length + layout.indexOf(key)];
+  const n = flat.length / layout.length;
+  assert.ok(n === sent.length || n === sent.length + 1, `${n} samples stored for ${sent.length} sent`);
+  for (let i = 0; i < sent.length; i++) {
+    assert.ok(Math.abs(at(i, 'x') - sent[i].x) < 0.51, `sample ${i} x ${at(i, 'x')} vs ${sent[i].x}`);
+    assert.ok(Math.abs(at(i, 'pressure') - sent[i].pressure) < 0.01, `sample ${i} pressure`);
+    assert.equal(Math.round(at(i, 'tiltX')), 20);
+    assert.equal(Math.round(at(i, 'tiltY')), -10);
+  }
+});

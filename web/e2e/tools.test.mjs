@@ -26,6 +26,7 @@ test('the whole-stroke eraser removes the strokes the pen rubs over', async () =
   assert.equal(await studio.call((ib) => ib.getTool()), 'eraser');
   await studio.call((ib) => ib.setBrush({ eraserMode: 'whole' }));
   await studio.stroke(line([250, 60], [250, 140], 20, 0.5));
+  await studio.call((ib) => ib.setTool('pen'));  // hides the eraser's cursor ring
   const img = await studio.pixels();
   assert.equal((await studio.stats()).strokes, 1);
   assert.equal(inkCount(img, 0, 0, img.width, 400), 0, 'the upper stroke is gone');
@@ -37,6 +38,7 @@ test('the partial eraser splits a stroke where the pen rubs', async () => {
   await studio.stroke(line([100, 200], [500, 200], 60, 0.6));
   await studio.call((ib) => { ib.setTool('eraser'); ib.setBrush({ eraserMode: 'partial', eraserSize: 15 }); });
   await studio.stroke(line([300, 150], [300, 250], 20, 0.5));
+  await studio.call((ib) => ib.setTool('pen'));
   const img = await studio.pixels();
   assert.equal((await studio.stats()).strokes, 2, 'one stroke became two');
   assert.equal(inkCount(img, 2 * 295, 2 * 180, 2 * 305, 2 * 220), 0, 'a gap where the eraser went');

@@ -90,7 +90,8 @@ export class StudioPage {
     return decodePng(png);
   }
 
-  stats() { return this.call((ib) => ib.stats()); }
+  /// Stats of the frame drawn after everything sent so far.
+  async stats() { await this.settle(); return this.call((ib) => ib.stats()); }
 }
 
 /// Pixels darker than `threshold` (0..255 luminance) in [x0, x1) x [y0, y1) of an image.
