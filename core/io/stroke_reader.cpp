@@ -3,10 +3,6 @@
 
 namespace ink::io {
 
-namespace {
-constexpr std::size_t kNoIndex = std::size_t(-1);
-}  // namespace
-
 bool ProjectReader::readStroke(Stroke& s, std::size_t index) {
   static constexpr std::string_view kNames[] = {"id", "device", "closed", "style",
                                                 "fit", "path", "samples"};
