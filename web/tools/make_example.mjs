@@ -44,23 +44,30 @@ colour('#6b6f78');
 core.setWidthRange(0.6, 3);
 pen(path((t) => [80 + 840 * t, 560 + 2 * Math.sin(t * 9)]));
 
-// The arc of the bounce, as an animator's light guide line.
+// The arc of the bounce through the ball's centres, as an animator's light guide line: a fall
+// from the top at the left, contact on the ground, a lower rise to the right.
+const arc = (x) => (x < 490 ? 200 + 338 * ((x - 150) / 340) ** 2 : 300 + 238 * ((800 - x) / 310) ** 2);
 colour('#9aa7c7');
 core.setWidthRange(0.4, 1.6);
-pen(path((t) => [140 + 700 * t, 560 - 36 - 380 * 4 * t * (1 - t) * (t < 0.5 ? 1 : 0.62 + 0.38 * (1 - t) / 0.5)], 120));
+pen(path((t) => { const x = 150 + 650 * t; return [x, arc(x)]; }, 160));
 
-// The ball's extremes: up high round, falling stretched, squashed on contact.
+// The ball's extremes: round at the top, stretched along the arc while falling and rising,
+// squashed on contact with the ground.
 colour('#1c1c22');
 core.setWidthRange(0.8, 5.5);
 pen(ellipse(150, 200, 36, 36));
-pen(ellipse(300, 380, 30, 42, -28));
+pen(ellipse(360, arc(360), 29, 43, -39));
 pen(ellipse(490, 538, 50, 22));
-pen(ellipse(650, 390, 31, 40, 25));
+pen(ellipse(660, arc(660), 30, 41, 55));
 pen(ellipse(800, 300, 36, 36));
 
-// Speed lines behind the falling ball.
+// Speed lines trailing the falling ball.
 core.setWidthRange(0.4, 2.5);
-for (const [x, y] of [[262, 320], [250, 345], [270, 300]]) pen(path((t) => [x - 40 * t, y - 60 * t], 20));
+const back = [-0.63, -0.77];  // unit vector back along the fall at x = 360
+for (const off of [-16, 0, 16]) {
+  const x0 = 360 + back[0] * 58 + back[1] * off, y0 = arc(360) + back[1] * 58 - back[0] * off;
+  pen(path((t) => [x0 + back[0] * 50 * t, y0 + back[1] * 50 * t], 20));
+}
 
 const project = JSON.parse(core.saveProject());
 project.name = 'bouncing-ball';
