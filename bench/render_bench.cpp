@@ -55,7 +55,20 @@ static bench::Register retessellate("render", [](std::vector<bench::Figure>& out
     vertices = f.document.vertices.size();
     indices = f.document.indices.size();
   }, 500, 3);
-  out.push_back({"render.retessellate_10k", bench::median(runs) / 1000.0, "ms", "10,000 strokes of 8-20 cubics, widths 2-8 px, from scratch (median)"});
+  out.push_back({"render.retessellate_10k_cold", bench::median(runs) / 1000.0, "ms", "10,000 strokes of 8-20 cubics, widths 2-8 px, from scratch in a new FrameBuilder (fresh memory; median)"});
+  // The app keeps one FrameBuilder: crossing a zoom bucket re-tessellates everything into
+  // memory it already has.
+  FrameBuilder warm;
+  View away = view;
+  away.zoom = 0.6;
+  std::vector<double> warmRuns;
+  for (int k = 0; k < 5; ++k) {
+    warm.build(doc, 1, nullptr, Overlay{}, away);
+    double t0 = bench::nowMicros();
+    warm.build(doc, 1, nullptr, Overlay{}, view);
+    warmRuns.push_back(bench::nowMicros() - t0);
+  }
+  out.push_back({"render.retessellate_10k", bench::median(warmRuns) / 1000.0, "ms", "the same, every stroke re-tessellated by a FrameBuilder in use (zoom bucket change; median)"});
   out.push_back({"render.document_vertices", double(vertices), "count", "vertices of that document at zoom 1"});
   out.push_back({"render.document_indices", double(indices), "count", "indices of that document at zoom 1"});
 
