@@ -1,3 +1,7 @@
+# The repository's package.json says "type": "module" (web/ is ES modules); Emscripten's glue
+# is CommonJS, so the build dir declares itself CommonJS for node.
+file(WRITE ${CMAKE_BINARY_DIR}/package.json "{ \"type\": \"commonjs\" }\n")
+
 # Emscripten build of the app module: a CommonJS MODULARIZE build that loads both in the
 # browser (<script> + locateFile) and in Node (createRequire + wasmBinary).
 file(GLOB INK_WASM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/wasm/*.cpp)
@@ -49,6 +53,8 @@ foreach(dir ${INK_TEST_DIRS})
   get_filename_component(module ${dir} NAME)
   if(IS_DIRECTORY ${dir} AND TARGET ink_${module})
     file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp ${CMAKE_SOURCE_DIR}/native_tests/support/*.cpp)
+    # The schema check uses valijson, which throws; it tests the file format, not the platform.
+    list(FILTER sources EXCLUDE REGEX "schema_test\\.cpp$")
     add_executable(test_${module} EXCLUDE_FROM_ALL ${sources})
     target_link_libraries(test_${module} PRIVATE ink_core gtest gtest_main)
     target_compile_definitions(test_${module} PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -24,6 +24,7 @@ install_packages() {
     "nlohmann-json3-dev:/usr/include/nlohmann/json.hpp"
     "libgtest-dev:/usr/include/gtest/gtest.h"
     "libgmock-dev:/usr/include/gmock/gmock.h"
+    "libvalijson-dev:/usr/include/valijson/validator.hpp"
     "nodejs:/usr/bin/node"
     "npm:/usr/bin/npm"
     "chromium:/usr/bin/chromium"

@@ -1,7 +1,9 @@
 // The JSON cursor: numbers convert exactly as a correctly rounded parser would, strings decode
 // escapes and refuse malformed UTF-8, nesting is bounded.
-#include <charconv>
 #include <random>
+
+#include <cstdlib>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -29,7 +31,9 @@ bool readsAsString(std::string_view json) {
 }
 }  // namespace
 
-TEST(JsonCursor, fast_number_path_agrees_with_from_chars) {
+// The reference is strtod/strtof (correctly rounded in glibc and musl); emscripten 3.1.6's
+// libc++ has no floating-point from_chars.
+TEST(JsonCursor, fast_number_path_agrees_with_strtod) {
   std::mt19937 rng(3);
   std::uniform_int_distribution<long long> steps(-2'000'000'000'000LL, 2'000'000'000'000LL);
   char buf[32];
@@ -40,10 +44,11 @@ TEST(JsonCursor, fast_number_path_agrees_with_from_chars) {
       double fast = 0, reference = 0;
       float fastF = 0, referenceF = 0;
       ASSERT_TRUE(toDouble(number(text), fast));
-      std::from_chars(text.data(), text.data() + text.size(), reference);
+      std::string copy(text);
+      reference = std::strtod(copy.c_str(), nullptr);
       ASSERT_EQ(fast, reference) << text;
       ASSERT_TRUE(toFloat(number(text), fastF));
-      std::from_chars(text.data(), text.data() + text.size(), referenceF);
+      referenceF = std::strtof(copy.c_str(), nullptr);
       ASSERT_EQ(fastF, referenceF) << text;
     }
   }
