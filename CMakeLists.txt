@@ -24,13 +24,15 @@ endfunction()
 
 ink_module(geom)
 ink_module(stroke DEPS ink_geom)
-ink_module(doc DEPS ink_stroke)
+ink_module(model DEPS ink_stroke)
+ink_module(anim DEPS ink_model)
+ink_module(doc DEPS ink_anim ink_model ink_stroke)
 ink_module(render DEPS ink_doc)
 ink_module(io DEPS ink_doc)
 ink_module(edit DEPS ink_doc ink_render)
 
 add_library(ink_core INTERFACE)
-target_link_libraries(ink_core INTERFACE ink_edit ink_io ink_render ink_doc ink_stroke ink_geom)
+target_link_libraries(ink_core INTERFACE ink_edit ink_io ink_render ink_doc ink_anim ink_model ink_stroke ink_geom)
 
 if(EMSCRIPTEN)
   include(cmake/wasm.cmake)

@@ -1,10 +1,14 @@
 #pragma once
-// The open project: strokes in drawing order (back to front) and the paper they sit on.
+// The open project: the sketch layer (loose strokes in drawing order, back to front), the 2.5D
+// models with their extreme frames, the scene and its timeline, and the paper.
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/anim/scene.hpp"
+#include "core/anim/timeline.hpp"
+#include "core/model/model.hpp"
 #include "core/stroke/stroke.hpp"
 
 namespace ink {
@@ -13,9 +17,14 @@ struct Document {
   std::string name = "untitled";
   Rgba paper{1, 1, 1, 1};
   std::vector<Stroke> strokes;  // drawing order: later strokes cover earlier ones
-  std::uint64_t nextId = 1;     // source of fresh stroke ids ("s<N>")
+  std::vector<Model> models;    // level 1: models with their extremes
+  Scene scene;                  // instances of models and the camera
+  Timeline timeline;            // keys for channels, instances and the camera
+  std::uint64_t nextId = 1;     // source of fresh ids: "s<N>" strokes, "m<N>" models, ...
 
   std::string newStrokeId() { return "s" + std::to_string(nextId++); }
+  /// A fresh id with a prefix: 'm' model, 'p' part, 'e' extreme, 'c' channel, 'i' instance.
+  std::string newId(char prefix) { return prefix + std::to_string(nextId++); }
   /// Index of the stroke with this id, if any.
   std::optional<std::size_t> indexOf(const std::string& id) const;
   bool operator==(const Document&) const = default;

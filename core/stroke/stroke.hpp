@@ -19,6 +19,7 @@ struct Stroke {
   StrokePath path;               // the fitted curve
   StrokeStyle style;
   bool closed = false;           // end meets start; only closed strokes are filled
+  bool visible = true;           // false: kept (e.g. in an extreme where the part is hidden) but not drawn
   bool operator==(const Stroke&) const = default;
 };
 

@@ -1,0 +1,27 @@
+#pragma once
+// A track animates one property of one object over time with keys.
+#include <string>
+#include <vector>
+
+#include "core/anim/key.hpp"
+
+namespace ink {
+
+/// What a track animates. `object` is an instance id or "camera"; `property` is one of
+/// "position.x", "position.y", "position.z" (scene px), "yaw", "pitch", "roll" (degrees),
+/// "zoom" (camera only), or "channel:<channelId>" (a custom channel of an instance's model).
+struct TrackTarget {
+  std::string object;
+  std::string property;
+  bool operator==(const TrackTarget&) const = default;
+};
+
+struct Track {
+  TrackTarget target;
+  std::vector<Key> keys;  // sorted by frame, no two at the same frame
+  /// Value at `frame` (before the first key: its value; after the last: the last value).
+  double valueAt(double frame) const;
+  bool operator==(const Track&) const = default;
+};
+
+}  // namespace ink
