@@ -96,11 +96,32 @@ static bench::Register retessellate("render", [](std::vector<bench::Figure>& out
   std::uint64_t revision = 2;
   Document grown = doc;
   grown.strokes.push_back(full);
-  auto commit = bench::timeRuns([&] {
-    fb.build(doc, revision++, nullptr, overlay, view);
-    fb.build(grown, revision++, nullptr, overlay, view);
-  }, 300, 5);
-  out.push_back({"render.commit_stroke_10k", bench::median(commit) / 2000.0, "ms", "document rebuild after appending (or removing) one stroke of 10,000 (median)"});
+  auto timeBuild = [&](const Document& d) {
+    double t0 = bench::nowMicros();
+    fb.build(d, revision++, nullptr, overlay, view);
+    return bench::nowMicros() - t0;
+  };
+  std::vector<double> rekey, append, remove, change, erase;
+  for (int k = 0; k < 30; ++k) {
+    rekey.push_back(timeBuild(doc));
+    append.push_back(timeBuild(grown));
+    remove.push_back(timeBuild(doc));
+  }
+  out.push_back({"render.rekey_10k", bench::median(rekey) / 1000.0, "ms", "document rebuild after a revision change that changed no stroke (median)"});
+  out.push_back({"render.commit_stroke_10k", bench::median(append) / 1000.0, "ms", "document rebuild after appending one stroke to 10,000 (pen-up; median)"});
+  out.push_back({"render.remove_last_10k", bench::median(remove) / 1000.0, "ms", "document rebuild after removing the last stroke (undo of a pen-up; median)"});
+  // An edit in the middle of the drawing order: one stroke recoloured, or deleted.
+  Document recoloured = doc, erased = doc;
+  recoloured.strokes[5000].style.color = {0.8f, 0.1f, 0.1f, 1};
+  erased.strokes.erase(erased.strokes.begin() + 5000);
+  for (int k = 0; k < 10; ++k) {
+    change.push_back(timeBuild(recoloured));
+    timeBuild(doc);
+    erase.push_back(timeBuild(erased));
+    timeBuild(doc);
+  }
+  out.push_back({"render.change_middle_10k", bench::median(change) / 1000.0, "ms", "document rebuild after recolouring stroke 5,000 of 10,000 (median)"});
+  out.push_back({"render.delete_middle_10k", bench::median(erase) / 1000.0, "ms", "document rebuild after deleting stroke 5,000 of 10,000 (median)"});
 
   // Zooming in past the bucket re-tessellates everything once.
   View zoomed = view;

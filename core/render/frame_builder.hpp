@@ -1,10 +1,11 @@
 #pragma once
 // Builds a RenderFrame from the document, the live stroke and the overlay, re-tessellating
-// only what changed: committed strokes are cached per stroke; the live stroke is rebuilt every
-// frame.
+// only what changed: committed strokes are cached per stroke (document_mesh.hpp); the live
+// stroke is rebuilt whenever it changes.
 #include <memory>
 
 #include "core/doc/document.hpp"
+#include "core/render/document_mesh.hpp"
 #include "core/render/overlay.hpp"
 #include "core/render/render_data.hpp"
 
@@ -18,6 +19,8 @@ class FrameBuilder {
   const RenderFrame& build(const Document& doc, std::uint64_t documentRevision, const Stroke* live,
                            const Overlay& overlay, const View& view);
   const RenderFrame& frame() const;
+  /// What the last document update re-tessellated, copied and kept.
+  const DocumentRebuild& lastDocumentRebuild() const;
 
  private:
   struct Cache;

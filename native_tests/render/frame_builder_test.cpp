@@ -127,6 +127,90 @@ TEST(FrameBuilder, deleting_a_stroke_matches_a_fresh_build) {
   EXPECT_EQ(f.document.indices, g.document.indices);
 }
 
+// The render data of `f`'s document equals a fresh build of `d`, byte for byte.
+void expectSameAsFreshBuild(const RenderFrame& f, const Document& d) {
+  FrameBuilder fresh;
+  const RenderFrame& g = fresh.build(d, 1, nullptr, Overlay{}, f.view);
+  ASSERT_EQ(f.document.vertices.size(), g.document.vertices.size());
+  EXPECT_EQ(0, std::memcmp(f.document.vertices.data(), g.document.vertices.data(), g.document.vertices.size() * sizeof(InkVertex)));
+  EXPECT_EQ(f.document.indices, g.document.indices);
+}
+
+TEST(FrameBuilder, pen_up_tessellates_only_the_new_stroke) {
+  Document d = documentOf(200);
+  FrameBuilder fb;
+  fb.build(d, 1, nullptr, Overlay{}, View{});
+  EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 200u);
+  d.strokes.push_back(test::strokeOf(test::curvePath({300, 300}, 5)));
+  const RenderFrame& f = fb.build(d, 2, nullptr, Overlay{}, View{});
+  EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 1u);
+  EXPECT_EQ(fb.lastDocumentRebuild().copied, 0u);
+  EXPECT_EQ(fb.lastDocumentRebuild().kept, 200u);
+  expectSameAsFreshBuild(f, d);
+}
+
+TEST(FrameBuilder, changing_a_stroke_in_the_middle_tessellates_only_that_stroke) {
+  Document d = documentOf(100);
+  FrameBuilder fb;
+  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  std::size_t firstChanged = 0;
+  {
+    FrameBuilder prefix;
+    Document head = d;
+    head.strokes.resize(40);
+    firstChanged = prefix.build(head, 1, nullptr, Overlay{}, View{}).document.vertices.size();
+  }
+  // Wider: more vertices, so everything after it moves.
+  d.strokes[40].path = test::curvePath({0, 0}, 30);
+  fb.build(d, 2, nullptr, Overlay{}, View{});
+  EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 1u);
+  EXPECT_EQ(fb.lastDocumentRebuild().kept, 99u);
+  EXPECT_EQ(f.document.dirtyVertexFrom, firstChanged);
+  expectSameAsFreshBuild(f, d);
+  // Recoloured in place: same sizes, nothing moves.
+  d.strokes[70].style.color = {0.2f, 0.6f, 0.1f, 0.5f};
+  fb.build(d, 3, nullptr, Overlay{}, View{});
+  EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 1u);
+  expectSameAsFreshBuild(f, d);
+  // Deleted: nothing is tessellated.
+  d.strokes.erase(d.strokes.begin() + 10);
+  fb.build(d, 4, nullptr, Overlay{}, View{});
+  EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 0u);
+  EXPECT_EQ(fb.lastDocumentRebuild().kept, 99u);
+  expectSameAsFreshBuild(f, d);
+}
+
+TEST(FrameBuilder, a_stroke_changed_in_place_never_renders_stale) {
+  Document d = documentOf(30);
+  FrameBuilder fb;
+  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  // One control point nudged in place (same vector, same size), then one width.
+  d.strokes[12].path.points[4].y += 0.25;
+  fb.build(d, 2, nullptr, Overlay{}, View{});
+  EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 1u);
+  expectSameAsFreshBuild(f, d);
+  d.strokes[29].path.widths[6] += 0.5f;
+  fb.build(d, 3, nullptr, Overlay{}, View{});
+  EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 1u);
+  expectSameAsFreshBuild(f, d);
+}
+
+TEST(FrameBuilder, undoing_a_pen_up_removes_only_the_tail) {
+  Document d = documentOf(50);
+  FrameBuilder fb;
+  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  std::size_t vertices = f.document.vertices.size(), indices = f.document.indices.size();
+  Document grown = d;
+  grown.strokes.push_back(test::strokeOf(test::curvePath({300, 300}, 5)));
+  fb.build(grown, 2, nullptr, Overlay{}, View{});
+  fb.build(d, 3, nullptr, Overlay{}, View{});
+  EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 0u);
+  EXPECT_EQ(f.document.vertices.size(), vertices);
+  EXPECT_EQ(f.document.indices.size(), indices);
+  EXPECT_EQ(f.document.dirtyVertexFrom, vertices);
+  expectSameAsFreshBuild(f, d);
+}
+
 TEST(FrameBuilder, a_filled_stroke_has_holes_where_closed_strokes_lie_inside) {
   Rgba red{1, 0, 0, 1};
   std::uint32_t redPacked = packPremultiplied(red);
