@@ -8,7 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "core/anim/key.hpp"
+#include "core/anim/scene.hpp"
+#include "core/anim/track.hpp"
 #include "core/doc/document.hpp"
+#include "core/doc/drawing_ref.hpp"
+#include "core/model/model.hpp"
 #include "core/render/overlay.hpp"
 #include "core/render/render_data.hpp"
 #include "core/stroke/fit_settings.hpp"
@@ -28,6 +33,14 @@ enum class Tool { Pen, Eraser, Select };
 enum class EraserMode { WholeStroke, Partial };
 
 /// Settings for the next strokes drawn.
+/// What a model, scene or timeline operation did: ok, or why it was refused (nothing changed);
+/// `id` names what it created (model, channel, part, extreme, instance) when it created one.
+struct EditResult {
+  bool ok = false;
+  std::string error;
+  std::string id;
+};
+
 struct Brush {
   StrokeStyle style;
   FitSettings fit;
@@ -42,7 +55,8 @@ class Editor {
   const Document& document() const;
   /// Replaces the whole document (New, Open); clears the undo history and the selection.
   void replaceDocument(Document doc);
-  /// Bumped on every change to the document's strokes (for render caches and autosave).
+  /// Bumped on every change to the document: strokes of any drawing, models, extremes,
+  /// channels, parts, sorting order, scene and timeline (for render caches and autosave).
   std::uint64_t documentRevision() const;
 
   /// Feeds `count` records of pointer_record::kSize doubles; positions are canvas CSS px and
@@ -89,6 +103,90 @@ class Editor {
   void transformSelection(double dx, double dy, double rotateDeg, double scaleX, double scaleY);
   Vec2 pivot() const;
   void setPivot(Vec2 scenePoint);
+
+  // ---- Drawing target (2.5D models) ----
+  // The tools edit one drawing at a time: the sketch layer (DrawingRef{}) or one extreme of one
+  // model. Every tool (pen with oversketch, eraser, select and its commands) works on the
+  // target. Curves hidden in the target extreme (visible == false) are neither hit nor
+  // selected; hiddenCurves() lists them so the app can show them faintly.
+  // Undo/redo of a drawing edit applies it to the drawing where it was made and makes that
+  // drawing the target again (so the change is seen); structural edits (models, channels,
+  // parts, extremes, scene, timeline) keep the target unless its drawing no longer exists, in
+  // which case the target falls back to the sketch layer.
+
+  /// Makes `ref` the drawing the tools edit; refused (false, target unchanged) if it does not
+  /// exist. Ends any gesture and clears the selection.
+  bool setTarget(const DrawingRef& ref);
+  const DrawingRef& target() const;
+  /// Every curve of the target drawing, back to front, hidden ones included.
+  const std::vector<Stroke>& targetCurves() const;
+  /// Ids of the target's hidden curves (empty for the sketch layer).
+  std::vector<std::string> hiddenCurves() const;
+  /// The part new curves drawn in an extreme join ("" = none). Ignored for the sketch layer.
+  void setCurrentPart(std::string partId);
+  const std::string& currentPart() const;
+
+  // ---- Models (each call is one undoable edit; refusals change nothing) ----
+  /// A new model named `name` with its first extreme at the default coords (yaw 0, pitch 0):
+  /// holding the selected sketch-layer strokes (moved out of the sketch layer) when
+  /// `fromSelection` and the target is the sketch layer, else empty. The target becomes that
+  /// extreme. id = the model's id.
+  EditResult createModel(std::string name, bool fromSelection);
+  EditResult renameModel(const std::string& modelId, std::string name);
+  /// Removes the model, its instances and their tracks.
+  EditResult deleteModel(const std::string& modelId);
+  EditResult setModelBlend(const std::string& modelId, BlendMode blend);
+
+  // Channels. Yaw and pitch are built in and can't be removed. A custom channel can be removed
+  // only while every extreme has the same value on it (else refused with a message: the
+  // extremes would collapse onto each other); instance values and tracks of it go with it.
+  EditResult addChannel(const std::string& modelId, std::string name, double min, double max,
+                        double defaultValue);
+  EditResult renameChannel(const std::string& modelId, const std::string& channelId, std::string name);
+  EditResult removeChannel(const std::string& modelId, const std::string& channelId);
+
+  // Parts. Deleting a part leaves its curves part-less.
+  EditResult addPart(const std::string& modelId, std::string name);
+  EditResult renamePart(const std::string& modelId, const std::string& partId, std::string name);
+  EditResult deletePart(const std::string& modelId, const std::string& partId);
+  /// Puts the selected curves of the target extreme into `partId` ("" = out of any part).
+  EditResult assignSelectionToPart(const std::string& partId);
+
+  // Extremes.
+  /// A new extreme at `coords` (one per channel): a copy of the nearest existing extreme
+  /// (fresh extreme id, same curve ids). Refused when an extreme already sits there. The target
+  /// becomes the new extreme. id = the extreme's id.
+  EditResult createExtreme(const std::string& modelId, std::vector<double> coords);
+  /// Refused when another extreme sits at `coords`.
+  EditResult moveExtreme(const std::string& modelId, const std::string& extremeId,
+                         std::vector<double> coords);
+  /// Refused for the model's last extreme.
+  EditResult deleteExtreme(const std::string& modelId, const std::string& extremeId);
+
+  // Sorting order of one extreme (indices into its drawing order, back to front).
+  /// Moves the part's curves as one block so its first curve lands at `position` (clamped).
+  EditResult movePartInOrder(const DrawingRef& extreme, const std::string& partId, std::size_t position);
+  /// Moves one curve to `position` (clamped).
+  EditResult moveCurveInOrder(const DrawingRef& extreme, const std::string& curveId, std::size_t position);
+  /// Shows or hides a curve in one extreme (the curve stays in the model either way).
+  EditResult setCurveVisible(const DrawingRef& extreme, const std::string& curveId, bool visible);
+
+  // ---- Scene and timeline ----
+  /// id = the instance's id.
+  EditResult addInstance(const std::string& modelId, glm::dvec3 position, Orientation orientation);
+  EditResult placeInstance(const std::string& instanceId, glm::dvec3 position, Orientation orientation);
+  /// Removes the instance and its tracks.
+  EditResult removeInstance(const std::string& instanceId);
+  /// Inserts `key` in the target's track (creating the track), or replaces the key at key.frame.
+  EditResult setKey(const TrackTarget& target, Key key);
+  EditResult deleteKey(const TrackTarget& target, double frame);
+  /// Retimes a key; refused if another key sits at `toFrame`.
+  EditResult moveKey(const TrackTarget& target, double fromFrame, double toFrame);
+  /// 12, 24, 25 or 30.
+  EditResult setFps(int fps);
+  /// 1 .. 100000 frames.
+  EditResult setFrameCount(int frames);
+  EditResult setCamera(const Camera& camera);
 
   /// The stroke being drawn right now (committed segments + open tail + predicted tail), if any.
   const Stroke* liveStroke() const;
