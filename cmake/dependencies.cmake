@@ -17,7 +17,9 @@ if(EMSCRIPTEN)
     endif()
   endforeach()
   target_include_directories(ink_third_party SYSTEM INTERFACE ${INK_WASM_INCLUDE})
-  target_compile_options(ink_third_party INTERFACE -fno-exceptions)
+  # Wasm SIMD (Chrome 91+, Firefox 89+, Safari 16.4+): lets clang vectorise the fitting and
+  # tessellation loops; measured about 10% faster on the fitter (docs/performance.md).
+  target_compile_options(ink_third_party INTERFACE -fno-exceptions -msimd128)
 else()
   find_package(Eigen3 3.3 REQUIRED NO_MODULE)
   find_package(glm REQUIRED)
