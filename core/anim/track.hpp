@@ -19,8 +19,11 @@ struct TrackTarget {
 struct Track {
   TrackTarget target;
   std::vector<Key> keys;  // sorted by frame, no two at the same frame
-  /// Value at `frame` (before the first key: its value; after the last: the last value).
+  /// Value at `frame` (before the first key: its value; after the last: the last value). An
+  /// empty track returns 0: callers ask animates() first.
   double valueAt(double frame) const;
+  /// Whether the track has any key (and so overrides the scene's value).
+  bool animates() const { return !keys.empty(); }
   bool operator==(const Track&) const = default;
 };
 
