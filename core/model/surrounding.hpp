@@ -1,0 +1,62 @@
+#pragma once
+// Which extremes surround a point of channel space, precomputed per model: the active axes
+// (channels along which the extremes differ), and either a grid of them (1 axis, or every
+// combination of the values present: multilinear), a Delaunay triangulation (2 irregular axes:
+// barycentric) or, for irregular sets in 3+ axes, slices (see docs/inbetweening.md).
+#include <cstddef>
+#include <vector>
+
+#include "core/model/channel_axis.hpp"
+#include "core/model/delaunay.hpp"
+#include "core/model/inbetween.hpp"
+
+namespace ink {
+
+class Surroundings {
+ public:
+  void build(const Model& model);
+  /// The linear blend (weights >= 0 summing to 1) and the nearest extreme.
+  Blend linear(const std::vector<double>& coords) const;
+  /// The Smooth mode's weights: Catmull-Rom/Hermite per axis on grids (weights may be negative,
+  /// still summing to 1), linear otherwise.
+  std::vector<ExtremeWeight> smooth(const std::vector<double>& coords) const;
+
+  const std::vector<std::size_t>& activeAxes() const { return active_; }
+  bool isGrid() const { return mode_ == Mode::Grid; }
+
+ private:
+  enum class Mode { Empty, Single, Grid, Triangles, Line, Slices };
+  using Point = std::vector<double>;  // one value per channel
+
+  void buildFrom(const std::vector<Point>& points, const std::vector<std::size_t>& extremes);
+  std::vector<double> sanitised(const std::vector<double>& coords) const;
+  std::vector<ExtremeWeight> weights(const Point& q, bool smooth) const;
+  std::vector<ExtremeWeight> gridWeights(const Point& q, bool smooth) const;
+  std::vector<ExtremeWeight> triangleWeights(const Point& q) const;
+  std::vector<ExtremeWeight> lineWeights(const Point& q) const;
+  std::vector<ExtremeWeight> sliceWeights(const Point& q, bool smooth) const;
+  Vec2 plane(const Point& q) const;  // the two active axes, normalised, for triangles/lines
+
+  Mode mode_ = Mode::Empty;
+  std::vector<bool> periodic_;
+  std::vector<double> defaults_;
+  std::vector<Point> repPoints_;          // distinct points of the extremes
+  std::vector<std::size_t> repExtremes_;  // the first extreme at each
+  std::vector<std::size_t> active_;       // channel indices
+  std::vector<ChannelAxis> axes_;         // per channel (all channels)
+  // Grid: flat index over the active axes' nodes -> extreme.
+  std::vector<std::size_t> corners_;
+  // Triangles / Line: the reps in the normalised plane of the two active axes.
+  Triangulation triangulation_;
+  std::vector<std::pair<std::size_t, std::size_t>> boundary_;
+  Vec2 planeScale_{1, 1};
+  Vec2 lineOrigin_{0, 0}, lineDirection_{1, 0};
+  ChannelAxis line_;
+  std::vector<std::size_t> lineNodes_;  // line node -> rep
+  // Slices: the other active axes fixed at each group's values.
+  std::vector<std::size_t> sliceAxes_;
+  std::vector<Point> sliceKeys_;
+  std::vector<Surroundings> slices_;
+};
+
+}  // namespace ink
