@@ -10,28 +10,39 @@ namespace ink {
 
 namespace {
 
+static_assert(offsetof(InkVertex, side) == offsetof(InkVertex, halfWidth) + sizeof(float), "aEdge reads both");
+
 // Scene px -> clip space: device = (scene * zoom + pan) * dpr, clip = device / size * 2 - 1
 // (y flipped). The extrusion is in device px and scaled into scene px here, so anti-aliasing
-// feathers and overlay widths stay the same on screen at any zoom.
+// ramps and overlay widths stay the same on screen at any zoom. Strokes are anti-aliased per
+// fragment (core/render/render_data.hpp, InkVertex): `edge` is the distance in device px from
+// the centre line to the outer end of the one-pixel ramp, `across` where the fragment sits.
 const char* kVertexShader = R"(#version 300 es
 uniform vec4 uSceneToClip;     // xy: scale, zw: offset
 uniform float uDevicePxToScene;
 layout(location = 0) in vec2 aPosition;
 layout(location = 1) in vec2 aExtrude;
-layout(location = 2) in vec4 aColour;  // premultiplied
+layout(location = 2) in vec2 aEdge;    // x: half-width in scene px (< 0: no edge), y: side -1..1
+layout(location = 3) in vec4 aColour;  // premultiplied
 out vec4 vColour;
+out float vEdge, vAcross;
 void main() {
   vec2 scene = aPosition + aExtrude * uDevicePxToScene;
   gl_Position = vec4(scene * uSceneToClip.xy + uSceneToClip.zw, 0.0, 1.0);
   vColour = aColour;
+  vEdge = aEdge.x < 0.0 ? 1.0 : aEdge.x / uDevicePxToScene + 0.5;
+  vAcross = aEdge.y * vEdge;
 }
 )";
 
+// highp: a wide stroke seen up close has an edge of thousands of device px, and the coverage
+// is a small difference of two such numbers.
 const char* kFragmentShader = R"(#version 300 es
-precision mediump float;
+precision highp float;
 in vec4 vColour;
+in float vEdge, vAcross;
 out vec4 outColour;
-void main() { outColour = vColour; }
+void main() { outColour = vColour * clamp(vEdge - abs(vAcross), 0.0, 1.0); }
 )";
 
 unsigned compile(GLenum type, const char* source, std::string& error) {
@@ -71,7 +82,7 @@ bool GlBackend::init(const char* canvasSelector) {
   attrs.majorVersion = 2;
   attrs.minorVersion = 0;
   attrs.alpha = false;
-  attrs.antialias = false;  // the feather anti-aliases ink; MSAA would only cost
+  attrs.antialias = false;  // the fragment shader anti-aliases ink; MSAA would only cost
   attrs.depth = false;
   attrs.stencil = false;
   attrs.premultipliedAlpha = true;
@@ -115,7 +126,10 @@ bool GlBackend::init(const char* canvasSelector) {
     glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(InkVertex),
                           reinterpret_cast<void*>(offsetof(InkVertex, extrudeX)));
     glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(InkVertex), reinterpret_cast<void*>(offsetof(InkVertex, rgba)));
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(InkVertex),
+                          reinterpret_cast<void*>(offsetof(InkVertex, halfWidth)));
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(InkVertex), reinterpret_cast<void*>(offsetof(InkVertex, rgba)));
   }
   glBindVertexArray(0);
   glDisable(GL_DEPTH_TEST);

@@ -4,7 +4,7 @@
 //
 // Use from the app: init("#canvas") once; resize(w, h) whenever the canvas's device-pixel size
 // changes (it also sets the canvas's drawing-buffer size); draw(frame) once per animation frame.
-// The context is WebGL2 with antialias off (ink is anti-aliased by its own feather), an opaque
+// The context is WebGL2 with antialias off (ink is anti-aliased by the fragment shader), an opaque
 // drawing buffer cleared to the paper colour, premultiplied alpha blending, and
 // preserveDrawingBuffer on so tests can read pixels back after the frame.
 #include <array>

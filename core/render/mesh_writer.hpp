@@ -14,8 +14,14 @@ struct MeshWriter {
   std::vector<std::uint32_t>& indices;
   std::uint32_t base = 0;
 
+  /// A vertex without an edge of its own (fills, overlay): fully covered.
   std::uint32_t vertex(Vec2 at, Vec2 extrudeDevicePx, std::uint32_t rgba) {
-    vertices.push_back({float(at.x), float(at.y), float(extrudeDevicePx.x), float(extrudeDevicePx.y), rgba});
+    vertices.push_back({float(at.x), float(at.y), float(extrudeDevicePx.x), float(extrudeDevicePx.y), kNoEdge, 0.0f, rgba});
+    return base + std::uint32_t(vertices.size() - 1);
+  }
+  /// A stroke vertex: `halfWidth` of its cross-section in scene px, `side` across it (-1..1).
+  std::uint32_t edgeVertex(Vec2 at, Vec2 extrudeDevicePx, std::uint32_t rgba, float halfWidth, float side) {
+    vertices.push_back({float(at.x), float(at.y), float(extrudeDevicePx.x), float(extrudeDevicePx.y), halfWidth, side, rgba});
     return base + std::uint32_t(vertices.size() - 1);
   }
   void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {

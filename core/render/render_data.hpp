@@ -7,15 +7,27 @@
 
 namespace ink {
 
-/// One vertex of ink: a position in scene px, an anti-aliasing extrusion in device px (the
-/// shader adds extrude * devicePxToScene so edges stay one device pixel soft at any zoom), and a
-/// premultiplied RGBA8 colour packed as 0xAABBGGRR (byte order r,g,b,a in memory).
+/// One vertex of ink: a position in scene px, an extrusion in device px (the shader draws at
+/// position + extrude * devicePxToScene, so what must keep its size on screen stays so at any
+/// zoom), the stroke's edge for anti-aliasing, and a premultiplied RGBA8 colour packed as
+/// 0xAABBGGRR (byte order r,g,b,a in memory).
+///
+/// Anti-aliasing is computed per fragment: a stroke vertex knows the half-width of the stroke
+/// at its cross-section (`halfWidth`, scene px) and where it sits across it (`side`: +-1 on the
+/// outer rim, half a device px beyond the true edge; 0 on the centre line). The shader turns
+/// that into `edge` = halfWidth * devicePxPerScenePx + 0.5 and `across` = side * edge (device
+/// px, both interpolated) and multiplies the colour by the coverage clamp(edge - |across|, 0, 1):
+/// a one-device-pixel ramp centred on the true edge. Vertices with `halfWidth` = kNoEdge (fills,
+/// overlay) are fully covered and anti-alias, if at all, through their colours.
 struct InkVertex {
   float x, y;
   float extrudeX, extrudeY;
+  float halfWidth;
+  float side;
   std::uint32_t rgba;
 };
-static_assert(sizeof(InkVertex) == 20);
+static_assert(sizeof(InkVertex) == 28);
+inline constexpr float kNoEdge = -1.0f;
 
 /// A growable mesh with a change counter, so the backend re-uploads only what changed.
 struct Mesh {

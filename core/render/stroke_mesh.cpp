@@ -12,88 +12,90 @@ namespace {
 
 Vec2 perp(Vec2 d) { return {-d.y, d.x}; }
 
-// One place on the outline: the body vertex (inner edge of the feather) and the feather vertex.
-struct Rim {
-  std::uint32_t body, feather;
-};
-
 class OutlineWriter {
  public:
   OutlineWriter(const Rgba& colour, const TessellationScale& scale, MeshWriter& out)
       : colour_(packPremultiplied(colour)), scale_(scale), out_(out) {}
 
-  // A cross-section at p with unit normal n, both sides scaled by `miter`.
+  // A cross-section at p with unit normal n, both sides scaled by `miter`: one vertex on each
+  // rim (the fragment shader anti-aliases across it, see InkVertex).
   struct Section {
-    Rim left, right;
+    std::uint32_t left, right;
   };
 
-  Section section(const FlatPoint& p, Vec2 n, double miter) {
-    return {rim(p, n * miter), rim(p, -n * miter)};
-  }
+  Section section(const FlatPoint& p, Vec2 n, double miter) { return {rim(p, n * miter, 1), rim(p, -n * miter, -1)}; }
 
-  // Three quads: left feather, body, right feather.
-  void connect(const Section& a, const Section& b) {
-    const std::uint32_t lf0 = a.left.feather, lb0 = a.left.body, rb0 = a.right.body, rf0 = a.right.feather;
-    const std::uint32_t lf1 = b.left.feather, lb1 = b.left.body, rb1 = b.right.body, rf1 = b.right.feather;
-    out_.triangles({lf0, lb0, lb1, lf0, lb1, lf1, lb0, rb0, rb1, lb0, rb1, lb1, rb0, rf0, rf1, rb0, rf1, rb1});
-  }
+  // One quad from rim to rim.
+  void connect(const Section& a, const Section& b) { out_.quad(a.left, a.right, b.right, b.left); }
 
-  // A fan around p from direction u0 turning by `sweep` radians, its first and last rims given
-  // (or made here when `closeRing` asks for a whole disc).
-  void arc(const FlatPoint& p, Vec2 u0, double sweep, Rim first, Rim last) {
-    std::uint32_t centre = out_.vertex(p.at, {0, 0}, bodyColour(p));
+  // A fan around p from direction u0 turning by `sweep` radians between the rims `first` and
+  // `last`, all on one `side` (a triangle whose rims had opposite sides would be covered along
+  // its outer chord).
+  void arc(const FlatPoint& p, Vec2 u0, double sweep, std::uint32_t first, std::uint32_t last, float side) {
+    std::uint32_t centre = centreOf(p);
     int steps = arcSteps(p, std::abs(sweep), 2);
     Vec2 u = u0;
     const double c = std::cos(sweep / steps), s = std::sin(sweep / steps);
-    Rim prev = first;
+    std::uint32_t prev = onSide(first, side);
     for (int k = 1; k <= steps; ++k) {
       u = {c * u.x - s * u.y, s * u.x + c * u.y};
-      Rim next = k == steps ? last : rim(p, u);
-      out_.triangle(centre, prev.body, next.body);
-      out_.quad(prev.body, prev.feather, next.feather, next.body);
+      std::uint32_t next = k == steps ? onSide(last, side) : rim(p, u, side);
+      out_.triangle(centre, prev, next);
       prev = next;
     }
   }
 
   void dot(const FlatPoint& p) {
-    std::uint32_t centre = out_.vertex(p.at, {0, 0}, bodyColour(p));
+    std::uint32_t centre = centreOf(p);
     int steps = arcSteps(p, 2.0 * std::numbers::pi, 8);
-    Rim first = rim(p, {1, 0});
-    Rim prev = first;
+    std::uint32_t first = rim(p, {1, 0}, 1);
+    std::uint32_t prev = first;
     for (int k = 1; k <= steps; ++k) {
       double a = 2.0 * std::numbers::pi * k / steps;
-      Rim next = k == steps ? first : rim(p, {std::cos(a), std::sin(a)});
-      out_.triangle(centre, prev.body, next.body);
-      out_.quad(prev.body, prev.feather, next.feather, next.body);
+      std::uint32_t next = k == steps ? first : rim(p, {std::cos(a), std::sin(a)}, 1);
+      out_.triangle(centre, prev, next);
       prev = next;
     }
   }
 
  private:
-  double deviceHalfWidth(const FlatPoint& p) const { return p.halfWidth * scale_.devicePxPerScenePx; }
+  // Hairlines (narrower than one device px) are drawn half a device px wide either side, which
+  // with the ramp makes a tent one device px to either side of the centre; their coverage is in
+  // the alpha.
+  float halfWidthOf(const FlatPoint& p) const {
+    return std::max(p.halfWidth, float(0.5 / scale_.devicePxPerScenePx));
+  }
 
-  // Memoised per point: each point makes several rims.
+  // Memoised per point: each point makes several vertices.
   std::uint32_t bodyColour(const FlatPoint& p) {
     if (&p == lastPoint_) return lastColour_;
-    double hd = deviceHalfWidth(p);
+    double hd = p.halfWidth * scale_.devicePxPerScenePx;
     float coverage = hd < 0.5 ? float(2.0 * hd) : 1.0f;
     lastPoint_ = &p;
     lastColour_ = scalePremultiplied(colour_, p.alpha * coverage);
     return lastColour_;
   }
 
-  // `u` is the outward direction (unit, or longer for a mitre).
-  Rim rim(const FlatPoint& p, Vec2 u) {
-    if (deviceHalfWidth(p) < 0.5) {
-      // Hairline: a tent one device px to either side of the centre; coverage is in the alpha.
-      return {out_.vertex(p.at, {0, 0}, bodyColour(p)), out_.vertex(p.at, u, 0)};
-    }
-    Vec2 edge = p.at + u * double(p.halfWidth);
-    return {out_.vertex(edge, -0.5 * u, bodyColour(p)), out_.vertex(edge, 0.5 * u, 0)};
+  // `u` is the outward direction (unit, or longer for a mitre): the vertex sits on the true
+  // outline and is pushed out by half a device px, where the coverage ramp ends.
+  std::uint32_t rim(const FlatPoint& p, Vec2 u, float side) {
+    float h = halfWidthOf(p);
+    return out_.edgeVertex(p.at + u * double(h), 0.5 * u, bodyColour(p), h, side);
+  }
+
+  std::uint32_t centreOf(const FlatPoint& p) { return out_.edgeVertex(p.at, {0, 0}, bodyColour(p), halfWidthOf(p), 0); }
+
+  // The rim vertex `v`, or a copy of it on `side`.
+  std::uint32_t onSide(std::uint32_t v, float side) {
+    InkVertex copy = out_.vertices[v - out_.base];
+    if (copy.side == side) return v;
+    copy.side = side;
+    out_.vertices.push_back(copy);
+    return out_.base + std::uint32_t(out_.vertices.size() - 1);
   }
 
   int arcSteps(const FlatPoint& p, double sweep, int minSteps) const {
-    double radius = p.halfWidth + 0.5 / scale_.devicePxPerScenePx;
+    double radius = halfWidthOf(p) + 0.5 / scale_.devicePxPerScenePx;
     double tol = scale_.toleranceScene();
     double x = tol / radius;  // chord sagitta r (1 - cos(step / 2)) = tol
     double step = x >= 1 ? std::numbers::pi / 2 : 2.0 * (x < 0.1 ? std::sqrt(2.0 * x) : std::acos(1.0 - x));
@@ -155,14 +157,14 @@ void appendStrokeOutline(const StrokePath& path, bool closed, const Rgba& colour
     if (openStart) {
       Vec2 n = perp(dir(0));
       prev = w.section(p, n, 1.0);
-      w.arc(p, n, std::numbers::pi, prev.left, prev.right);
+      w.arc(p, n, std::numbers::pi, prev.left, prev.right, 1);
       continue;
     }
     if (openEnd) {
       Vec2 n = perp(dir(m - 2));
       OutlineWriter::Section s = w.section(p, n, 1.0);
       w.connect(prev, s);
-      w.arc(p, -n, std::numbers::pi, s.right, s.left);
+      w.arc(p, -n, std::numbers::pi, s.right, s.left, -1);
       continue;
     }
     Vec2 din = dirIn(i), dout = dir(i);
@@ -176,9 +178,9 @@ void appendStrokeOutline(const StrokePath& path, bool closed, const Rgba& colour
       OutlineWriter::Section startOut = (loop && j == count - 1) ? first : w.section(p, perp(dout), 1.0);
       double turn = std::atan2(cross(din, dout), glm::dot(din, dout));
       if (turn > 0)
-        w.arc(p, -perp(din), turn, endIn.right, startOut.right);
+        w.arc(p, -perp(din), turn, endIn.right, startOut.right, -1);
       else
-        w.arc(p, perp(din), turn, endIn.left, startOut.left);
+        w.arc(p, perp(din), turn, endIn.left, startOut.left, 1);
       prev = startOut;
       continue;
     }

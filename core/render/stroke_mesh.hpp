@@ -1,6 +1,6 @@
 #pragma once
 // Tessellation of one stroke's outline: a variable-width strip along the flattened centre line,
-// round caps, round joins at corners, and a one-device-pixel anti-aliasing feather.
+// round caps, round joins at corners; the fragment shader anti-aliases its edges.
 #include <vector>
 
 #include "core/render/flatten.hpp"
@@ -22,10 +22,10 @@ struct TessellationScale {
 };
 
 /// Appends the outline of `path` in `colour` (straight sRGB; each point's alpha multiplies it).
-/// Body vertices sit at the true outline (centre +- normal * width/2) and are pulled in by half
-/// a device px through their extrusion; feather vertices sit at the same place pushed out by
-/// half a device px, with alpha 0. Hairlines (< 1 device px wide) become 1 device px wide with
-/// their coverage as alpha. A single point (or a path that never moves) is a round dot.
+/// Each cross-section is two rim vertices at the true outline (centre +- normal * width/2),
+/// pushed out by half a device px through their extrusion, where the shader's coverage ramp
+/// ends (InkVertex). Hairlines (< 1 device px wide) become 1 device px wide with their coverage
+/// as alpha. A single point (or a path that never moves) is a round dot.
 /// `closed` strokes whose ends meet are joined at the seam instead of capped.
 /// `scratch` is reused between calls to avoid allocation.
 void appendStrokeOutline(const StrokePath& path, bool closed, const Rgba& colour, const TessellationScale& scale,

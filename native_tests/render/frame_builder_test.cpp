@@ -244,6 +244,9 @@ TEST(FrameBuilder, fills_are_drawn_before_their_outline) {
     else firstInk = std::min(firstInk, k);
   }
   EXPECT_LT(lastFill, firstInk);
+  // The fill has no edge of its own (its outline covers it): fully covered inside.
+  EXPECT_EQ(f.document.vertices[f.document.indices[0]].halfWidth, kNoEdge);
+  EXPECT_NEAR(test::inkAlphaAt(f.document.vertices, std::vector<std::uint32_t>(f.document.indices.begin(), f.document.indices.begin() + std::ptrdiff_t(firstInk)), {20.3, 30.1}, 1), 1.0, 1e-9);
 }
 
 TEST(FrameBuilder, overlay_sizes_are_constant_on_screen) {

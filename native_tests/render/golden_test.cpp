@@ -25,7 +25,7 @@ json summarise(const Mesh& m) {
   for (const InkVertex& v : m.vertices) {
     lo[0] = std::min(lo[0], double(v.x)), lo[1] = std::min(lo[1], double(v.y));
     hi[0] = std::max(hi[0], double(v.x)), hi[1] = std::max(hi[1], double(v.y));
-    for (float f : {v.x, v.y, v.extrudeX, v.extrudeY}) mix(std::llround(double(f) * 100.0));
+    for (float f : {v.x, v.y, v.extrudeX, v.extrudeY, v.halfWidth, v.side}) mix(std::llround(double(f) * 100.0));
     mix(v.rgba);
   }
   for (std::uint32_t i : m.indices) mix(i);

@@ -1,5 +1,6 @@
 #pragma once
 // Small builders of paths and strokes for the render tests, and measurements of meshes.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -72,5 +73,37 @@ inline double areaOfColour(const std::vector<InkVertex>& v, const std::vector<st
 }
 
 inline std::uint8_t alphaOf(std::uint32_t rgba) { return std::uint8_t(rgba >> 24); }
+
+/// What the GL backend's shaders draw at scene point `q` when the view has `devicePxPerScenePx`:
+/// the alpha of every triangle covering q, blended one over the other in drawing order
+/// (premultiplied "over"), 0..1. Pick q off the triangles' shared edges.
+inline double inkAlphaAt(const std::vector<InkVertex>& v, const std::vector<std::uint32_t>& idx, Vec2 q,
+                         double devicePxPerScenePx) {
+  double total = 0;
+  auto placed = [&](const InkVertex& x) {
+    return Vec2{x.x + x.extrudeX / devicePxPerScenePx, x.y + x.extrudeY / devicePxPerScenePx};
+  };
+  for (std::size_t k = 0; k + 2 < idx.size(); k += 3) {
+    const InkVertex* t[3] = {&v[idx[k]], &v[idx[k + 1]], &v[idx[k + 2]]};
+    Vec2 a = placed(*t[0]), b = placed(*t[1]), c = placed(*t[2]);
+    double d = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+    if (std::abs(d) < 1e-12) continue;
+    double l1 = ((q.x - a.x) * (c.y - a.y) - (c.x - a.x) * (q.y - a.y)) / d;
+    double l2 = ((b.x - a.x) * (q.y - a.y) - (q.x - a.x) * (b.y - a.y)) / d;
+    double l0 = 1 - l1 - l2;
+    if (l0 < 0 || l1 < 0 || l2 < 0) continue;
+    const double w[3] = {l0, l1, l2};
+    double alpha = 0, edge = 0, across = 0;
+    for (int i = 0; i < 3; ++i) {
+      double e = t[i]->halfWidth < 0 ? 1.0 : t[i]->halfWidth * devicePxPerScenePx + 0.5;
+      alpha += w[i] * alphaOf(t[i]->rgba) / 255.0;
+      edge += w[i] * e;
+      across += w[i] * t[i]->side * e;
+    }
+    double a0 = alpha * std::clamp(edge - std::abs(across), 0.0, 1.0);
+    total = a0 + total * (1 - a0);
+  }
+  return total;
+}
 
 }  // namespace ink::test

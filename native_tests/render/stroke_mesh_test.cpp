@@ -76,7 +76,7 @@ TEST(StrokeMesh, a_dot_is_a_disc_of_its_width) {
     EXPECT_TRUE(r < 1e-4 || std::abs(r - 4.0) < 1e-4) << r;
     if (r > 1) ++rim;
   }
-  EXPECT_GE(rim, 16);  // body and feather vertex per rim point
+  EXPECT_GE(rim, 8);  // one vertex per rim point
   double area = 0;
   for (std::size_t k = 0; k < b.i.size(); k += 3)
     if (test::alphaOf(b.v[b.i[k]].rgba) == 255 && test::alphaOf(b.v[b.i[k + 1]].rgba) == 255 &&
@@ -88,27 +88,59 @@ TEST(StrokeMesh, a_dot_is_a_disc_of_its_width) {
   EXPECT_GE(area, std::numbers::pi * (4 - tol) * (4 - tol));
 }
 
-TEST(StrokeMesh, feather_vertices_are_transparent_and_body_vertices_premultiplied) {
+TEST(StrokeMesh, rim_vertices_sit_half_a_device_px_out_and_carry_the_premultiplied_colour) {
   Rgba colour{1.0f, 0.5f, 0.0f, 0.5f};
   Built b = outline(test::linePath({0, 0}, {100, 0}, 10, 10), 2, colour);
   std::uint32_t expected = 128u | 64u << 8 | 0u << 16 | 128u << 24;  // (1*.5, .5*.5, 0, .5) * 255
   EXPECT_EQ(packPremultiplied(colour), expected);
-  int feather = 0, body = 0;
+  int rims = 0, centres = 0;
   for (const InkVertex& v : b.v) {
+    EXPECT_EQ(v.rgba, expected);
+    EXPECT_FLOAT_EQ(v.halfWidth, 5.0f);
     double out = std::hypot(v.extrudeX, v.extrudeY);
-    if (v.rgba == 0) {
-      ++feather;
+    if (v.side == 0) {
+      ++centres;  // the centre of a cap's fan
+      EXPECT_EQ(out, 0.0);
+    } else {
+      ++rims;
+      EXPECT_EQ(std::abs(v.side), 1.0f);
       EXPECT_NEAR(out, 0.5, 1e-6);  // half a device px outside the true edge
       double radial = (v.x - std::clamp(v.x, 0.0f, 100.0f)) * v.extrudeX + v.y * v.extrudeY;
-      EXPECT_GT(radial, 0) << "feather points outwards";
-    } else {
-      ++body;
-      EXPECT_EQ(v.rgba, expected);
-      EXPECT_LE(out, 0.5 + 1e-6);
+      EXPECT_GT(radial, 0) << "extrusion points outwards";
     }
   }
-  EXPECT_GT(feather, 8);
-  EXPECT_GT(body, 8);
+  EXPECT_EQ(centres, 2);
+  EXPECT_GT(rims, 8);
+}
+
+TEST(StrokeMesh, the_coverage_ramp_is_one_device_px_centred_on_the_true_edge) {
+  Built b = outline(test::linePath({0, 0}, {100, 0}, 10, 10));
+  auto at = [&](double x, double y, double scale) { return test::inkAlphaAt(b.v, b.i, {x, y}, scale); };
+  EXPECT_NEAR(at(50.3, 0.1, 1), 1.0, 1e-6);
+  EXPECT_NEAR(at(50.3, 4.4, 1), 1.0, 1e-6);
+  EXPECT_NEAR(at(50.3, 5.0, 1), 0.5, 1e-3);
+  EXPECT_NEAR(at(50.3, -5.25, 1), 0.25, 1e-3);
+  EXPECT_NEAR(at(50.3, 5.6, 1), 0.0, 1e-6);
+  EXPECT_NEAR(at(105.0, 0.01, 1), 0.5, 0.05);  // the round cap's tip
+  // Zoomed within the bucket (tessellated at 1, seen at 1.4 device px per scene px): the ramp
+  // stays one device px wide and centred on the true edge.
+  EXPECT_NEAR(at(50.3, 5.0, 1.4), 0.5, 1e-3);
+  EXPECT_NEAR(at(50.3, 5.0 + 0.25 / 1.4, 1.4), 0.25, 1e-3);
+  EXPECT_NEAR(at(50.3, 5.0 - 0.5 / 1.4, 1.4), 1.0, 1e-3);
+}
+
+TEST(StrokeMesh, translucent_ink_never_doubles_up_along_a_smooth_curve) {
+  Built b = outline(test::curvePath({0, 0}, 6), 1, {0, 0, 0, 0.5f});
+  // Points on the centre line, away from the caps.
+  StrokePath p = test::curvePath({0, 0}, 6);
+  int checked = 0;
+  for (std::size_t seg = 0; seg < 2; ++seg)
+    for (double t = 0.13; t < 1; t += 0.17) {
+      Vec2 q = p.segment(seg).at(t) + Vec2{0.013, 0.007};
+      EXPECT_NEAR(test::inkAlphaAt(b.v, b.i, q, 1), 128.0 / 255.0, 1e-3) << "segment " << seg << " t " << t;
+      ++checked;
+    }
+  EXPECT_GT(checked, 8);
 }
 
 TEST(StrokeMesh, per_point_alpha_multiplies_the_colour) {
@@ -124,10 +156,13 @@ TEST(StrokeMesh, hairlines_are_one_device_px_wide_with_coverage_as_alpha) {
   StrokePath thin = test::linePath({0, 0}, {100, 0}, 0.5, 0.5);
   Built atZoom1 = outline(thin, 1.0);
   for (const InkVertex& v : atZoom1.v) {
-    EXPECT_NEAR(v.y, 0.0f, 1e-5f);  // no width in the scene: all of it is the tent
-    if (v.rgba != 0) EXPECT_NEAR(test::alphaOf(v.rgba), 128, 1);
-    else EXPECT_NEAR(std::hypot(v.extrudeX, v.extrudeY), 1.0, 1e-6);
+    EXPECT_NEAR(test::alphaOf(v.rgba), 128, 1);  // a quarter px either side covers half a pixel
+    if (v.side != 0 && v.x > 0.01f && v.x < 99.99f) EXPECT_NEAR(std::abs(v.y) + std::abs(v.extrudeY), 1.0, 1e-5);
   }
+  // A tent one device px to either side of the centre line.
+  EXPECT_NEAR(test::inkAlphaAt(atZoom1.v, atZoom1.i, {50.3, 0.001}, 1), 128.0 / 255.0, 2e-3);
+  EXPECT_NEAR(test::inkAlphaAt(atZoom1.v, atZoom1.i, {50.3, 0.5}, 1), 64.0 / 255.0, 2e-3);
+  EXPECT_NEAR(test::inkAlphaAt(atZoom1.v, atZoom1.i, {50.3, -1.01}, 1), 0.0, 1e-6);
   Built atZoom4 = outline(thin, 4.0);  // 2 device px wide: a solid body again
   bool opaque = false;
   for (const InkVertex& v : atZoom4.v) opaque |= test::alphaOf(v.rgba) == 255;
