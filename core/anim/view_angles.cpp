@@ -1,0 +1,44 @@
+#include "core/anim/view_angles.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "core/anim/rotation.hpp"
+
+namespace ink {
+
+double wrapDegrees360(double degrees) {
+  double a = std::fmod(degrees, 360.0);
+  if (a < 0) a += 360;
+  return a >= 360 ? 0 : a;
+}
+
+ViewAngles viewAngles(const Instance& instance, const Camera& camera) {
+  // The instance's roll stays in the picture plane, so only yaw and pitch turn it in 3D.
+  const glm::dmat3 toInstance = glm::transpose(
+      rotateY(instance.orientation.yaw) * rotateX(instance.orientation.pitch));
+  const glm::dmat3 cameraInInstance = toInstance * rotationOf(camera.orientation);
+
+  // Direction from the instance to the camera, in the instance's frame (at rest: -z).
+  glm::dvec3 toCamera = toInstance * (camera.position - instance.position);
+  const double distance = glm::length(toCamera);
+  toCamera = distance > 1e-9 ? toCamera / distance : -cameraInInstance[2];
+
+  ViewAngles a;
+  a.yaw = wrapDegrees360(glm::degrees(std::atan2(toCamera.x, -toCamera.z)));
+  a.pitch = glm::degrees(std::asin(std::clamp(-toCamera.y, -1.0, 1.0)));
+
+  // The camera that sees the model's drawing at (yaw, pitch) upright orbits the rest camera
+  // by -yaw and -pitch. What the real camera adds is a turn about the line of sight: the
+  // drawing's x axis, seen by the real camera, gives the picture-plane roll.
+  const glm::dmat3 upright = rotateY(-a.yaw) * rotateX(-a.pitch);
+  const glm::dvec3 drawingX = glm::transpose(cameraInInstance) * upright[0];
+  a.roll = glm::degrees(std::atan2(drawingX.y, drawingX.x)) + instance.orientation.roll;
+  return a;
+}
+
+}  // namespace ink
