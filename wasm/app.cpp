@@ -30,7 +30,7 @@ bool App::init(const std::string& canvasSelector) {
 }
 
 void App::pointer(std::uintptr_t records, int count) {
-  if (count <= 0) return;
+  if (count <= 0 || !canDraw()) return;
   double start = nowMs();
   editor_.pointer(reinterpret_cast<const double*>(records), std::size_t(count));
   pendingCoreMs_ += nowMs() - start;
@@ -38,13 +38,90 @@ void App::pointer(std::uintptr_t records, int count) {
 
 void App::frame() {
   double start = nowMs();
-  const RenderFrame& f = frames_.build(editor_.document(), editor_.documentRevision(),
-                                       editor_.liveStroke(), editor_.overlay(), editor_.view());
+  sync();
+  std::uint64_t revision = 0;
+  evaluateMs_ = 0;
+  const Document& shown = shownDocument(revision);
+  shownDoc_ = &shown;
+  const Stroke* live = canDraw() ? editor_.liveStroke() : nullptr;
+  static const Overlay kNoOverlay;
+  const Overlay& overlay = canDraw() ? editor_.overlay() : kNoOverlay;
+  const RenderFrame& f = frames_.build(shown, revision, live, overlay, editor_.view());
   last_.coreFrameMs = pendingCoreMs_ + (nowMs() - start);
+  last_.evaluateMs = evaluateMs_;
   pendingCoreMs_ = 0;
   last_.drawCalls = int(f.commands.size());
   last_.strokes = int(editor_.document().strokes.size());
+  last_.shownStrokes = int(shown.strokes.size());
   if (gl_) gl_->draw(f);
+}
+
+bool App::canDraw() const {
+  if (cameraView_) return false;
+  if (selected_.empty()) return true;
+  return editor_.target().modelId == selected_;
+}
+
+const Stroke* App::shownStroke(int i) const {
+  if (!shownDoc_ || i < 0 || std::size_t(i) >= shownDoc_->strokes.size()) return nullptr;
+  return &shownDoc_->strokes[std::size_t(i)];
+}
+
+const Document& App::shownDocument(std::uint64_t& revision) {
+  const Document& doc = editor_.document();
+  Shown now;
+  now.revision = editor_.documentRevision();
+  now.target = editor_.target();
+  const Model* m = model(selected_);
+  if (cameraView_) {
+    now.mode = 3;
+    now.frame = frame_;
+    now.onionBefore = onionBefore_;
+    now.onionAfter = onionAfter_;
+    now.onionOpacity = onionOpacity_;
+  } else if (!m) {
+    now.mode = 0;
+  } else {
+    now.model = selected_;
+    now.mode = now.target.modelId == selected_ ? 1 : 2;
+    if (now.mode == 2) now.coords = coords_[selected_];
+  }
+  if (!(now == shown_)) {
+    shown_ = now;
+    ++renderRevision_;
+    double start = nowMs();
+    if (now.mode == 1) {
+      // The extreme being edited: its visible curves, hidden ones faint so they can be found.
+      scratch_.strokes.clear();
+      for (const Stroke& c : editor_.targetCurves()) {
+        scratch_.strokes.push_back(c);
+        if (!c.visible) {
+          Stroke& faint = scratch_.strokes.back();
+          faint.visible = true;
+          faint.style.color.a *= 0.15f;
+          if (faint.style.fill) faint.style.fill->a *= 0.15f;
+        }
+      }
+    } else if (now.mode == 2) {
+      showInbetween(*m);
+    } else if (now.mode == 3) {
+      showAnimation();
+    }
+    evaluateMs_ = nowMs() - start;
+  }
+  revision = renderRevision_;
+  if (now.mode == 0) return doc;
+  scratch_.paper = doc.paper;
+  return scratch_;
+}
+
+void App::showInbetween(const Model& m) {
+  if (cachedModel_ != m.id || cachedRevision_ != editor_.documentRevision()) {
+    inbetweens_.build(m);
+    cachedModel_ = m.id;
+    cachedRevision_ = editor_.documentRevision();
+  }
+  inbetweens_.evaluate(coords_[m.id], scratch_.strokes);
 }
 
 void App::resize(double cssWidth, double cssHeight, double devicePixelRatio) {
@@ -95,10 +172,23 @@ AppLoadResult App::loadProject(const std::string& text) {
   LoadResult r = ink::loadProject(text);
   if (!r.ok) return {false, r.error.empty() ? "the file could not be read" : r.error};
   editor_.replaceDocument(std::move(r.document));
+  resetView();
   return {true, {}};
 }
 
-void App::newProject() { editor_.replaceDocument(Document{}); }
+void App::newProject() {
+  editor_.replaceDocument(Document{});
+  resetView();
+}
+
+void App::resetView() {
+  selected_.clear();
+  coords_.clear();
+  cameraView_ = false;
+  frame_ = 0;
+  cachedModel_.clear();
+  shown_ = Shown{};
+}
 std::uint64_t App::documentRevision() const { return editor_.documentRevision(); }
 const Document& App::document() const { return editor_.document(); }
 

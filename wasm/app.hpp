@@ -2,11 +2,20 @@
 // The app module: one Editor, its FrameBuilder, the WebGL2 backend and the project file, behind
 // the small surface the embind bindings expose to the page (wasm/bindings.cpp). Composition
 // only: every algorithm lives in core/.
+//
+// What the paper shows: the sketch layer; or, with a model selected, the extreme being edited
+// (the editor's target) or the in-between at the channel sliders' values (view only); or, in
+// camera view, the animation frame through the camera (view only), with onion skins. Drawings
+// other than the sketch layer are copied into a scratch Document the FrameBuilder renders.
+// Model, scene and timeline calls live in app_model.cpp and app_timeline.cpp.
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/edit/editor.hpp"
+#include "core/model/inbetween_cache.hpp"
 #include "core/render/frame_builder.hpp"
 
 namespace ink {
@@ -22,7 +31,24 @@ struct AppStats {
   int strokes = 0;
   int drawCalls = 0;       // draw commands of the last frame
   double coreFrameMs = 0;  // core work of the last frame: pointer batches since the frame
-                           // before, plus building its render data (not the GL calls)
+                           // before, evaluating the drawing shown, building its render data
+                           // (not the GL calls)
+  double evaluateMs = 0;   // of which: the in-between or animation frame (with onion skins)
+  int shownStrokes = 0;    // strokes in the drawing shown
+};
+
+/// Where the channel sliders of the selected model stand and what that means.
+struct PoseState {
+  std::string modelId;
+  std::vector<double> coords;  // one per channel
+  std::string editing;         // extreme being edited ("" = viewing an in-between)
+  std::string nearest;         // nearest extreme (drawing order of the in-between)
+};
+
+/// One entry of the edited extreme's drawing order.
+struct OrderEntry {
+  std::string curveId, partId;
+  bool visible = true;
 };
 
 class App {
@@ -70,13 +96,112 @@ class App {
   const Document& document() const;
 
   AppStats stats() const;
+  /// Whether pen, eraser and select have a drawing to work on (not an in-between or the camera).
+  bool canDraw() const;
+  /// Path of stroke i of the drawing shown now (after the last frame()), or null.
+  const Stroke* shownStroke(int i) const;
+  /// The last refusal's message ("" after a success).
+  const std::string& lastError() const { return lastError_; }
+
+  // ---- Models (app_model.cpp). Ids are returned on success, "" on refusal. ----
+  std::string createModel(const std::string& name, bool fromSelection);
+  bool renameModel(const std::string& modelId, const std::string& name);
+  bool deleteModel(const std::string& modelId);
+  std::string addPart(const std::string& modelId, const std::string& name);
+  bool renamePart(const std::string& modelId, const std::string& partId, const std::string& name);
+  bool deletePart(const std::string& modelId, const std::string& partId);
+  bool assignSelectionToPart(const std::string& partId);
+  void setCurrentPart(const std::string& partId);
+  const std::string& currentPart() const;
+  std::string addChannel(const std::string& modelId, const std::string& name, double min,
+                         double max, double defaultValue);
+  bool removeChannel(const std::string& modelId, const std::string& channelId);
+
+  /// "" = none (the sketch layer is edited). The model's extreme at its slider values (or its
+  /// first) becomes the drawing edited.
+  bool selectModel(const std::string& modelId);
+  const std::string& selectedModel() const { return selected_; }
+  const Model* model(const std::string& modelId) const;
+  /// Moves one slider of the selected model (clamped to the channel's range, yaw wrapped):
+  /// onto an extreme's values that extreme is edited, elsewhere the in-between is shown.
+  bool setChannel(const std::string& channelId, double value);
+  PoseState poseState() const;
+  /// At the sliders' values: a copy of the nearest extreme, which becomes the one edited.
+  std::string createExtreme();
+  bool editExtreme(const std::string& extremeId);
+  bool deleteExtreme(const std::string& extremeId);
+  /// Drawing order of the extreme being edited, back to front (empty when none).
+  std::vector<OrderEntry> sortingOrder() const;
+  bool moveCurve(const std::string& curveId, int position);
+  bool movePart(const std::string& partId, int position);
+  bool setCurveVisible(const std::string& curveId, bool visible);
+
+  // ---- Scene and timeline (app_timeline.cpp) ----
+  std::string addInstance(const std::string& modelId);
+  bool deleteInstance(const std::string& instanceId);
+  /// Value in the scene (not animated); an instance's custom channel gets a key at this frame.
+  bool setProperty(const std::string& object, const std::string& property, double value);
+  /// Value at the current frame: the track's if it has keys, else the scene's.
+  double propertyValue(const std::string& object, const std::string& property) const;
+  bool setKey(const std::string& object, const std::string& property, double frame, Key key);
+  bool deleteKey(const std::string& object, const std::string& property, double frame);
+  bool moveKey(const std::string& object, const std::string& property, double from, double to);
+  bool setFps(int fps);
+  bool setFrameCount(int frames);
+  void goToFrame(double frame);
+  double currentFrame() const { return frame_; }
+  /// On: the paper shows the animation at the current frame through the camera.
+  void setCameraView(bool on);
+  bool cameraView() const { return cameraView_; }
+  /// Onion skin: `before`/`after` frames tinted at `opacity` (0 frames = off).
+  void setOnion(int before, int after, double opacity);
 
  private:
+  /// Keeps the selection, sliders and target consistent after undo/redo or a refusal.
+  void sync();
+  /// After New / Open: no model selected, frame 0, not in camera view.
+  void resetView();
+  bool done(const EditResult& r);
+  /// Brings the scratch drawing up to date; returns the document to render and its revision.
+  const Document& shownDocument(std::uint64_t& revision);
+  void showInbetween(const Model& m);
+  void showAnimation();
+  void editExtremeAt(const Model& m);
+
   Editor editor_;
   FrameBuilder frames_;
   std::unique_ptr<GlBackend> gl_;
   double pendingCoreMs_ = 0;
+  double evaluateMs_ = 0;
   AppStats last_;
+  std::string lastError_;
+
+  std::string selected_;                              // selected model ("" = none)
+  std::map<std::string, std::vector<double>> coords_;  // slider values per model
+  bool cameraView_ = false;
+  double frame_ = 0;
+  int onionBefore_ = 0, onionAfter_ = 0;
+  double onionOpacity_ = 0.35;
+
+  // What the paper shows and the state it was made from.
+  struct Shown {
+    int mode = -1;  // 0 sketch, 1 extreme, 2 in-between, 3 camera
+    std::uint64_t revision = 0;
+    std::string model;
+    DrawingRef target;
+    std::vector<double> coords;
+    double frame = 0;
+    int onionBefore = 0, onionAfter = 0;
+    double onionOpacity = 0;
+    bool operator==(const Shown&) const = default;
+  };
+  Shown shown_;
+  Document scratch_;
+  std::uint64_t renderRevision_ = 1;
+  InbetweenCache inbetweens_;
+  std::string cachedModel_;
+  std::uint64_t cachedRevision_ = 0;
+  const Document* shownDoc_ = nullptr;
 };
 
 }  // namespace ink

@@ -62,6 +62,217 @@ val stats(const App& a) {
   o.set("strokes", s.strokes);
   o.set("drawCalls", s.drawCalls);
   o.set("coreFrameMs", s.coreFrameMs);
+  o.set("evaluateMs", s.evaluateMs);
+  o.set("shownStrokes", s.shownStrokes);
+  return o;
+}
+
+val doubles(const std::vector<double>& v) {
+  val a = val::array();
+  for (double x : v) a.call<void>("push", x);
+  return a;
+}
+
+val strings(const std::vector<std::string>& v) {
+  val a = val::array();
+  for (const std::string& x : v) a.call<void>("push", x);
+  return a;
+}
+
+val vec3(const glm::dvec3& p) { return doubles({p.x, p.y, p.z}); }
+val angles(const Orientation& o) { return doubles({o.yaw, o.pitch, o.roll}); }
+
+const char* kindName(ChannelKind k) {
+  switch (k) {
+    case ChannelKind::Yaw: return "yaw";
+    case ChannelKind::Pitch: return "pitch";
+    case ChannelKind::Custom: break;
+  }
+  return "custom";
+}
+
+const char* interpolationName(KeyInterpolation i) {
+  switch (i) {
+    case KeyInterpolation::Hold: return "hold";
+    case KeyInterpolation::EaseInOut: return "ease";
+    case KeyInterpolation::KochanekBartels: return "tcb";
+    case KeyInterpolation::Linear: break;
+  }
+  return "linear";
+}
+
+KeyInterpolation interpolationFromName(const std::string& n) {
+  if (n == "hold") return KeyInterpolation::Hold;
+  if (n == "ease") return KeyInterpolation::EaseInOut;
+  if (n == "tcb") return KeyInterpolation::KochanekBartels;
+  return KeyInterpolation::Linear;
+}
+
+val models(const App& a) {
+  val list = val::array();
+  for (const Model& m : a.document().models) {
+    val o = val::object();
+    o.set("id", m.id);
+    o.set("name", m.name);
+    list.call<void>("push", o);
+  }
+  return list;
+}
+
+val modelInfo(const App& a, const std::string& id) {
+  const Model* m = a.model(id);
+  if (!m) return val::null();
+  val o = val::object();
+  o.set("id", m->id);
+  o.set("name", m->name);
+  o.set("blend", std::string(m->blend == BlendMode::Smooth ? "smooth" : "linear"));
+  val channels = val::array();
+  for (const Channel& c : m->channels) {
+    val x = val::object();
+    x.set("id", c.id);
+    x.set("name", c.name);
+    x.set("kind", std::string(kindName(c.kind)));
+    x.set("min", c.min);
+    x.set("max", c.max);
+    x.set("defaultValue", c.defaultValue);
+    channels.call<void>("push", x);
+  }
+  o.set("channels", channels);
+  val parts = val::array();
+  for (const Part& p : m->parts) {
+    val x = val::object();
+    x.set("id", p.id);
+    x.set("name", p.name);
+    x.set("curveIds", strings(p.curveIds));
+    parts.call<void>("push", x);
+  }
+  o.set("parts", parts);
+  val extremes = val::array();
+  for (const Extreme& e : m->extremes) {
+    val x = val::object();
+    x.set("id", e.id);
+    x.set("coords", doubles(e.coords));
+    x.set("curves", int(e.curves.size()));
+    extremes.call<void>("push", x);
+  }
+  o.set("extremes", extremes);
+  return o;
+}
+
+val poseState(const App& a) {
+  PoseState p = a.poseState();
+  val o = val::object();
+  o.set("model", p.modelId);
+  o.set("coords", doubles(p.coords));
+  o.set("editing", p.editing);
+  o.set("nearest", p.nearest);
+  return o;
+}
+
+val getChannels(const App& a) {
+  PoseState p = a.poseState();
+  const Model* m = a.model(p.modelId);
+  val o = val::object();
+  if (!m) return o;
+  for (std::size_t i = 0; i < m->channels.size() && i < p.coords.size(); ++i) o.set(m->channels[i].id, p.coords[i]);
+  return o;
+}
+
+val sortingOrder(const App& a) {
+  std::vector<OrderEntry> order = a.sortingOrder();
+  const Model* m = a.model(a.poseState().modelId);
+  if (order.empty() || !m) return val::null();
+  val o = val::object();
+  o.set("extreme", a.poseState().editing);
+  val parts = val::array();
+  for (const Part& p : m->parts) {
+    val x = val::object();
+    x.set("id", p.id);
+    x.set("name", p.name);
+    parts.call<void>("push", x);
+  }
+  o.set("parts", parts);
+  val curves = val::array();
+  for (const OrderEntry& e : order) {
+    val x = val::object();
+    x.set("id", e.curveId);
+    x.set("partId", e.partId);
+    x.set("visible", e.visible);
+    curves.call<void>("push", x);
+  }
+  o.set("curves", curves);
+  return o;
+}
+
+val sceneInfo(const App& a) {
+  const Scene& s = a.document().scene;
+  val o = val::object();
+  val list = val::array();
+  for (const Instance& i : s.instances) {
+    val x = val::object();
+    x.set("id", i.id);
+    x.set("modelId", i.modelId);
+    x.set("position", vec3(i.position));
+    x.set("orientation", angles(i.orientation));
+    list.call<void>("push", x);
+  }
+  o.set("instances", list);
+  val cam = val::object();
+  cam.set("position", vec3(s.camera.position));
+  cam.set("orientation", angles(s.camera.orientation));
+  cam.set("zoom", s.camera.zoom);
+  o.set("camera", cam);
+  return o;
+}
+
+val timelineInfo(const App& a) {
+  const Timeline& t = a.document().timeline;
+  val o = val::object();
+  o.set("fps", t.fps);
+  o.set("frameCount", t.frameCount);
+  val tracks = val::array();
+  for (const Track& tr : t.tracks) {
+    val x = val::object();
+    x.set("object", tr.target.object);
+    x.set("property", tr.target.property);
+    val keys = val::array();
+    for (const Key& k : tr.keys) {
+      val y = val::object();
+      y.set("frame", k.frame);
+      y.set("value", k.value);
+      y.set("interpolation", std::string(interpolationName(k.interpolation)));
+      y.set("tension", k.tension);
+      y.set("continuity", k.continuity);
+      y.set("bias", k.bias);
+      keys.call<void>("push", y);
+    }
+    x.set("keys", keys);
+    tracks.call<void>("push", x);
+  }
+  o.set("tracks", tracks);
+  return o;
+}
+
+bool setKey(App& a, const std::string& object, const std::string& property, double frame, double value,
+            const std::string& interpolation, double tension, double continuity, double bias) {
+  Key k;
+  k.value = value;
+  k.interpolation = interpolationFromName(interpolation);
+  k.tension = tension;
+  k.continuity = continuity;
+  k.bias = bias;
+  return a.setKey(object, property, frame, k);
+}
+
+val pathOf(const Stroke& s) {
+  const StrokePath& p = s.path;
+  val o = val::object();
+  o.set("points", copyOf(reinterpret_cast<const double*>(p.points.data()), p.points.size() * 2,
+                         "Float64Array"));
+  o.set("widths", copyOf(p.widths.data(), p.widths.size(), "Float32Array"));
+  o.set("alphas", copyOf(p.alphas.data(), p.alphas.size(), "Float32Array"));
+  o.set("id", s.id);
+  o.set("opacity", s.style.color.a);
   return o;
 }
 
@@ -69,14 +280,13 @@ val stats(const App& a) {
 val strokePath(const App& a, int i) {
   const auto& strokes = a.document().strokes;
   if (i < 0 || std::size_t(i) >= strokes.size()) return val::null();
-  const StrokePath& p = strokes[std::size_t(i)].path;
-  val o = val::object();
-  o.set("points", copyOf(reinterpret_cast<const double*>(p.points.data()), p.points.size() * 2,
-                         "Float64Array"));
-  o.set("widths", copyOf(p.widths.data(), p.widths.size(), "Float32Array"));
-  o.set("alphas", copyOf(p.alphas.data(), p.alphas.size(), "Float32Array"));
-  o.set("id", strokes[std::size_t(i)].id);
-  return o;
+  return pathOf(strokes[std::size_t(i)]);
+}
+
+// The same for stroke i of the drawing shown by the last frame (extreme, in-between, camera).
+val drawingPath(const App& a, int i) {
+  const Stroke* s = a.shownStroke(i);
+  return s ? pathOf(*s) : val::null();
 }
 
 }  // namespace
@@ -136,5 +346,53 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
       .function("newProject", &App::newProject)
       .function("documentRevision", +[](const App& a) { return double(a.documentRevision()); })
       .function("stats", &stats)
-      .function("strokePath", &strokePath);
+      .function("strokePath", &strokePath)
+      .function("lastError", +[](const App& a) { return a.lastError(); })
+      .function("canDraw", &App::canDraw)
+      .function("drawingPath", &drawingPath)
+      // 2.5D models
+      .function("models", &models)
+      .function("modelInfo", &modelInfo)
+      .function("createModel", &App::createModel)
+      .function("renameModel", &App::renameModel)
+      .function("deleteModel", &App::deleteModel)
+      .function("addPart", &App::addPart)
+      .function("renamePart", &App::renamePart)
+      .function("deletePart", &App::deletePart)
+      .function("assignSelectionToPart", +[](App& a, std::string, std::string part) {
+        return a.assignSelectionToPart(part);
+      })
+      .function("setCurrentPart", &App::setCurrentPart)
+      .function("currentPart", +[](const App& a) { return a.currentPart(); })
+      .function("addChannel", &App::addChannel)
+      .function("removeChannel", &App::removeChannel)
+      .function("selectModel", &App::selectModel)
+      .function("selectedModel", +[](const App& a) { return a.selectedModel(); })
+      .function("setChannel", &App::setChannel)
+      .function("getChannels", &getChannels)
+      .function("poseState", &poseState)
+      .function("createExtreme", &App::createExtreme)
+      .function("editExtreme", &App::editExtreme)
+      .function("deleteExtreme", &App::deleteExtreme)
+      .function("sortingOrder", &sortingOrder)
+      .function("moveCurve", &App::moveCurve)
+      .function("movePart", &App::movePart)
+      .function("setCurveVisible", &App::setCurveVisible)
+      // Scene and timeline
+      .function("sceneInfo", &sceneInfo)
+      .function("addInstance", &App::addInstance)
+      .function("deleteInstance", &App::deleteInstance)
+      .function("setProperty", &App::setProperty)
+      .function("propertyValue", &App::propertyValue)
+      .function("timelineInfo", &timelineInfo)
+      .function("setFps", &App::setFps)
+      .function("setFrameCount", &App::setFrameCount)
+      .function("setKey", &setKey)
+      .function("deleteKey", &App::deleteKey)
+      .function("moveKey", &App::moveKey)
+      .function("goToFrame", &App::goToFrame)
+      .function("currentFrame", &App::currentFrame)
+      .function("setCameraView", &App::setCameraView)
+      .function("cameraView", &App::cameraView)
+      .function("setOnion", &App::setOnion);
 }

@@ -5,7 +5,7 @@ export function makeAutomation({ ready, canvas }) {
 }
 
 /// Fills in the members once the core is running.
-export function completeAutomation(api, { studio, panels, view, commands, files }) {
+export function completeAutomation(api, { studio, panels, view, commands, files, animator, pose, models, timeline }) {
   const core = studio.core;
   const frame = () => studio.renderNow();
   Object.assign(api, {
@@ -40,6 +40,44 @@ export function completeAutomation(api, { studio, panels, view, commands, files 
     message: () => ({ text: studio.status.text, kind: studio.status.kind }),
     openExample: (i = 0) => files.openExample(files.examples[i].url),
     projectName: () => studio.name,
+    // 2.5D models and animation
+    models: () => core.models(),
+    modelInfo: (id) => core.modelInfo(id ?? core.selectedModel()),
+    createModel: (name) => { const id = models.newModel(name); frame(); return id; },
+    selectModel: (id) => { const ok = core.selectModel(id ?? ''); frame(); return ok; },
+    selectedModel: () => core.selectedModel(),
+    setChannel: (id, value) => { const ok = pose.setChannel(id, value); frame(); return ok; },
+    getChannels: () => core.getChannels(),
+    poseState: () => core.poseState(),
+    createExtreme: () => { const id = pose.createExtreme(); frame(); return id; },
+    editExtreme: (id) => { const ok = pose.editExtreme(id); frame(); return ok; },
+    sortingOrder: () => core.sortingOrder(),
+    drawingPath: (i) => {
+      const p = core.drawingPath(i);
+      return p && { id: p.id, points: [...p.points], widths: [...p.widths], alphas: [...p.alphas] };
+    },
+    addInstance: () => { const id = timeline.addInstance(); frame(); return id; },
+    scene: () => core.sceneInfo(),
+    timeline: () => core.timelineInfo(),
+    goToFrame: (n) => { const f = animator.goToFrame(n); frame(); return f; },
+    frame: () => animator.frame,
+    play: () => { animator.play(); },
+    pause: () => { animator.pause(); frame(); return animator.frame; },
+    playing: () => animator.playing,
+    setLoop: (on) => animator.setLoop(on),
+    setKey: ({ object, property, frame: f, value, interpolation = 'linear', tension = 0, continuity = 0, bias = 0 }) => {
+      const ok = core.setKey(object, property, f ?? animator.frame, value, interpolation, tension, continuity, bias);
+      frame();
+      return ok;
+    },
+    deleteKey: (object, property, f) => { const ok = core.deleteKey(object, property, f); frame(); return ok; },
+    moveKey: (object, property, from, to) => { const ok = core.moveKey(object, property, from, to); frame(); return ok; },
+    setFps: (fps) => { const ok = core.setFps(fps); frame(); return ok; },
+    setFrameCount: (n) => { const ok = core.setFrameCount(n); frame(); return ok; },
+    setCameraView: (on) => { core.setCameraView(Boolean(on)); frame(); },
+    cameraView: () => core.cameraView(),
+    propertyValue: (object, property) => core.propertyValue(object, property),
+    setProperty: (object, property, value) => { const ok = animator.setValue(object, property, value); frame(); return ok; },
   });
   return api;
 }

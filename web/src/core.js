@@ -1,6 +1,7 @@
 // The wasm core behind a small JS wrapper: loads the module (browser or node), owns the one
 // App instance and the wasm buffer pointer batches are copied into (malloc'ed once, grown when
 // needed). Everything else is a direct call of the App method of the same name.
+import { APP_METHODS } from './core_names.js';
 import { RECORD_SIZE } from './records.js';
 
 export class Core {
@@ -9,13 +10,8 @@ export class Core {
     this.app = new module.App();
     this.bufferPtr = 0;
     this.bufferRecords = 0;
-    for (const name of ['frame', 'resize', 'setView', 'getView', 'fitToDrawing', 'setTool',
-      'getTool', 'setBrushColor', 'setWidthRange', 'setPressure', 'setPressureOpacity',
-      'setStabiliser', 'setTolerance', 'setFill', 'setEraser', 'setShowCurveStructure', 'undo',
-      'redo', 'canUndo', 'canRedo', 'selectionCount', 'selectAll', 'clearSelection',
-      'deleteSelection', 'duplicateSelection', 'setSelectionColor', 'scaleSelectionWidth',
-      'saveProject', 'loadProject', 'newProject', 'documentRevision', 'stats', 'strokePath',
-      'init']) {
+    for (const name of APP_METHODS) {
+      if (name === 'pointer') continue;
       this[name] = (...args) => this.app[name](...args);
     }
   }

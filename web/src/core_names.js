@@ -10,7 +10,18 @@ export const APP_METHODS = Object.freeze([
   'selectionCount', 'selectAll', 'clearSelection', 'deleteSelection', 'duplicateSelection',
   'setSelectionColor', 'scaleSelectionWidth',
   'saveProject', 'loadProject', 'newProject', 'documentRevision',
-  'stats', 'strokePath',
+  'stats', 'strokePath', 'lastError',
+  // 2.5D models (wasm/app_model.cpp)
+  'models', 'modelInfo', 'createModel', 'renameModel', 'deleteModel',
+  'addPart', 'renamePart', 'deletePart', 'assignSelectionToPart', 'setCurrentPart', 'currentPart',
+  'addChannel', 'removeChannel',
+  'selectModel', 'selectedModel', 'setChannel', 'getChannels', 'poseState', 'canDraw',
+  'createExtreme', 'editExtreme', 'deleteExtreme',
+  'sortingOrder', 'moveCurve', 'movePart', 'setCurveVisible', 'drawingPath',
+  // Scene and timeline (wasm/app_timeline.cpp)
+  'sceneInfo', 'addInstance', 'deleteInstance', 'setProperty', 'propertyValue',
+  'timelineInfo', 'setFps', 'setFrameCount', 'setKey', 'deleteKey', 'moveKey',
+  'goToFrame', 'currentFrame', 'setCameraView', 'cameraView', 'setOnion',
 ]);
 
 /// Module-level names the page and the tests rely on (besides the App class).

@@ -4,7 +4,12 @@ import { makeAutomation, completeAutomation } from './automation.js';
 import { readAutosave } from './autosave.js';
 import { bindShortcuts, makeCommands } from './commands.js';
 import { loadCoreInBrowser } from './core.js';
+import { Animator } from './animator.js';
 import { attachInput } from './input.js';
+import { ModelPanel } from './model_panel.js';
+import { PosePanel } from './pose_panel.js';
+import { SortingPanel } from './sorting_panel.js';
+import { TimelinePanel } from './timeline_panel.js';
 import { Panels } from './panels.js';
 import { EXAMPLES, ProjectFiles } from './project_files.js';
 import { shortcutsHelp } from './shortcuts_help.js';
@@ -33,6 +38,27 @@ async function start() {
   files.examples = EXAMPLES;
   const commands = makeCommands(studio, view, files, panels);
   panels.bind(commands, EXAMPLES.map((ex) => ({ title: ex.title, open: () => files.openExample(ex.url) })));
+  const animator = new Animator(studio);
+  const pose = new PosePanel(studio);
+  const models = new ModelPanel(studio, () => pose.refresh());
+  const sorting = new SortingPanel(studio);
+  const timeline = new TimelinePanel(studio, animator);
+  pose.leaveCameraView = () => { animator.pause(); core.setCameraView(false); };
+  models.bind();
+  pose.bind();
+  timeline.bind();
+  studio.onFrame(() => { models.refresh(); pose.refresh(); sorting.refresh(); timeline.refresh(); });
+  let hinted = 0;
+  studio.onRefusedDrawing = () => {
+    if (performance.now() - hinted < 3000) return;
+    hinted = performance.now();
+    status.info(core.cameraView() ? 'This is the camera’s picture: pick an extreme (Pose) to draw.'
+      : 'Viewing an in-between: Create extreme here to draw at these values.');
+  };
+  Object.assign(commands, {
+    'anim.play': () => animator.toggle(), 'anim.prevFrame': () => animator.step(-1),
+    'anim.nextFrame': () => animator.step(1),
+  });
   bindShortcuts(commands, commandForKey);
   files.acceptDrops(document.body, document.body);
 
@@ -48,7 +74,7 @@ async function start() {
     if (document.visibilityState === 'hidden') studio.autosave.flush();
   });
 
-  completeAutomation(window.inkbetween, { studio, panels, view, commands, files });
+  completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, pose, models, sorting, timeline });
   studio.renderNow();
   document.body.classList.add('ready');
   status.info(saved?.text ? 'Restored your last drawing.' : shortcutsHelp);

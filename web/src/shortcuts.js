@@ -3,7 +3,7 @@ const plain = {
   p: 'tool.pen', e: 'tool.eraser', v: 'tool.select',
   delete: 'selection.delete', backspace: 'selection.delete',
   0: 'view.fit', f: 'view.fit', '+': 'view.zoomIn', '=': 'view.zoomIn', '-': 'view.zoomOut',
-  escape: 'selection.clear',
+  escape: 'selection.clear', k: 'anim.play', ',': 'anim.prevFrame', '.': 'anim.nextFrame',
 };
 const withCommand = {
   z: 'edit.undo', y: 'edit.redo', d: 'selection.duplicate', s: 'file.save', o: 'file.open',

@@ -10,6 +10,8 @@ export class Studio {
     this.name = 'untitled';
     this.router = null;  // set by main.js once input is attached
     this.listeners = new Set();
+    this.beforeFrame = new Set();  // run before each frame (playback advances the frame here)
+    this.onRefusedDrawing = () => {};
     this.framePending = false;
     this.autosave = new Autosave(() => ({
       revision: this.core.documentRevision(), text: this.core.saveProject(), name: this.name,
@@ -27,9 +29,12 @@ export class Studio {
   /// Hands the queued pointer records to the core (one call) and draws a frame.
   renderNow() {
     this.framePending = false;
+    for (const f of this.beforeFrame) f();
     if (this.router) {
       const batch = this.router.take();
-      this.core.pointer(batch.data, batch.count);
+      // Viewing an in-between or the camera's picture: there is no drawing to draw into.
+      if (batch.count > 0 && !this.core.canDraw()) this.onRefusedDrawing();
+      else this.core.pointer(batch.data, batch.count);
     }
     this.core.frame();
     this.autosave.changed(this.core.documentRevision());

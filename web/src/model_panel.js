@@ -1,0 +1,125 @@
+// The Models section: the project's 2.5D models (new from the selection or empty, rename,
+// delete), the parts of the selected model (add, rename, delete, assign the selection, the
+// current part for new curves) and its custom channels (add with name, range, default; remove).
+import { $, editInline, el, fmt, RenderGate } from './dom.js';
+
+export class ModelPanel {
+  constructor(studio, onChange) {
+    this.studio = studio;
+    this.core = studio.core;
+    this.onChange = onChange;  // the pose panel refreshes when the model changes
+    this.gate = new RenderGate();
+  }
+
+  bind() {
+    $('model-new').addEventListener('click', () => this.newModel());
+    $('model-rename').addEventListener('click', () => {
+      const li = document.querySelector('[data-testid="model-list"] [aria-selected="true"] .name');
+      const m = this.#model();
+      if (li && m) editInline(li, m.name, (name) => this.#act(() => this.core.renameModel(m.id, name)));
+    });
+    $('model-delete').addEventListener('click', () => {
+      const m = this.#model();
+      if (m && window.confirm(`Delete the model “${m.name}” with its ${m.extremes.length} extremes?`)) {
+        this.#act(() => this.core.deleteModel(m.id));
+      }
+    });
+    $('part-add').addEventListener('click', () => {
+      const m = this.#model();
+      if (!m) return;
+      const id = this.core.addPart(m.id, `part ${m.parts.length + 1}`);
+      if (id) this.core.setCurrentPart(id);
+      this.#act(() => id);
+    });
+    $('part-assign').addEventListener('click', () => {
+      const m = this.#model();
+      const part = this.core.currentPart();
+      if (!m || !part) { this.studio.status.info('Choose a part first (click its name).'); return; }
+      if (!this.core.assignSelectionToPart(m.id, part)) this.studio.status.info('Select curves of the extreme being edited first.');
+      this.#act(() => true);
+    });
+    $('channel-add').addEventListener('click', () => this.#addChannel());
+  }
+
+  /// New model from the selected sketch strokes (they become its first extreme), or empty.
+  newModel(name) {
+    const fromSelection = this.core.selectionCount() > 0;
+    const n = this.core.models().length + 1;
+    const id = this.core.createModel(name ?? `model ${n}`, fromSelection);
+    if (!id) { this.studio.status.error('The model could not be created.'); return ''; }
+    this.core.selectModel(id);
+    this.studio.status.info(fromSelection
+      ? 'New model: the selected strokes are its first extreme.'
+      : 'New model: draw its first extreme (Create extreme here, then draw).');
+    this.#act(() => id);
+    return id;
+  }
+
+  refresh() {
+    const models = this.core.models();
+    const selected = this.core.selectedModel();
+    const m = selected ? this.core.modelInfo(selected) : null;
+    const signature = JSON.stringify([models, selected, m, this.core.currentPart()]);
+    if (!this.gate.changed('models', signature)) return;
+    $('model-list').replaceChildren(...models.map((x) => el('li', {
+      testid: `model-${x.id}`, 'aria-selected': String(x.id === selected), 'data-model-id': x.id,
+      onclick: () => { if (x.id !== selected) this.#act(() => this.core.selectModel(x.id)); },
+    }, el('span', { class: 'name' }, x.name))));
+    if (models.length === 0) $('model-list').append(el('li', { class: 'empty' }, 'No models yet'));
+    for (const id of ['model-rename', 'model-delete', 'part-add', 'part-assign', 'channel-add']) $(id).disabled = !m;
+    this.#showParts(m);
+    this.#showChannels(m);
+  }
+
+  #showParts(m) {
+    const current = this.core.currentPart();
+    const parts = m?.parts ?? [];
+    $('part-list').replaceChildren(...parts.map((p) => {
+      const name = el('span', { class: 'name' }, p.name);
+      return el('li', {
+        testid: `part-${p.id}`, 'aria-selected': String(p.id === current),
+        onclick: (e) => { if (e.target.tagName !== 'BUTTON') this.#act(() => this.core.setCurrentPart(p.id === current ? '' : p.id)); },
+        ondblclick: () => editInline(name, p.name, (v) => this.#act(() => this.core.renamePart(m.id, p.id, v))),
+        title: 'Click: new curves go into this part · double-click: rename',
+      }, name, el('span', { class: 'count' }, `${p.curveIds.length}`),
+      el('button', { class: 'mini', testid: `part-delete-${p.id}`, title: 'Delete part (its curves stay in the model)',
+        onclick: () => this.#act(() => this.core.deletePart(m.id, p.id)) }, '×'));
+    }));
+  }
+
+  #showChannels(m) {
+    const custom = (m?.channels ?? []).filter((c) => c.kind === 'custom');
+    $('channel-list').replaceChildren(...custom.map((c) => el('li', { testid: `channel-${c.id}` },
+      el('span', { class: 'name' }, c.name),
+      el('span', { class: 'count' }, `${fmt(c.min)}…${fmt(c.max)} (${fmt(c.defaultValue)})`),
+      el('button', { class: 'mini', testid: `channel-remove-${c.id}`, title: 'Remove channel',
+        onclick: () => this.#act(() => this.core.removeChannel(m.id, c.id)) }, '×'))));
+  }
+
+  #addChannel() {
+    const m = this.#model();
+    if (!m) return;
+    const name = $('channel-name').value.trim() || `channel ${m.channels.length - 1}`;
+    const [min, max, def] = ['channel-min', 'channel-max', 'channel-default'].map((id) => Number($(id).value));
+    if (![min, max, def].every(Number.isFinite) || !(max > min) || def < min || def > max) {
+      this.studio.status.error('A channel needs min < max and a default between them.');
+      return;
+    }
+    const id = this.core.addChannel(m.id, name, min, max, def);
+    if (!id) this.studio.status.error('The channel could not be added.');
+    $('channel-name').value = '';
+    this.#act(() => id);
+  }
+
+  #model() {
+    const id = this.core.selectedModel();
+    return id ? this.core.modelInfo(id) : null;
+  }
+
+  #act(f) {
+    const r = f();
+    this.onChange();
+    this.studio.requestFrame();
+    return r;
+  }
+}

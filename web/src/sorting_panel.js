@@ -1,0 +1,114 @@
+// The Sorting order section: the drawing order of the extreme being edited, back (top) to
+// front (bottom). Parts are blocks of curves; drag a block's title to move the part, drag a
+// curve to move it within its part (curves without a part move among the blocks). The eye
+// hides a curve in this extreme.
+import { $, el, RenderGate } from './dom.js';
+
+/// Drawing order as blocks: runs of curves of one part; a curve in no part is a block alone.
+export function blocksOf(order) {
+  const blocks = [];
+  for (const c of order.curves) {
+    const last = blocks.at(-1);
+    if (c.partId && last && last.partId === c.partId) last.curves.push(c);
+    else blocks.push({ partId: c.partId, curves: [c] });
+  }
+  return blocks;
+}
+
+/// What dropping `dragged` ({kind: 'part'|'curve', id}) at slot `slot` (0 = before the first
+/// sibling, among the siblings without the dragged one) means: a core call as [name, id, index].
+export function dropAction(order, dragged, slot) {
+  const blocks = blocksOf(order);
+  if (dragged.kind === 'part') {
+    return ['movePart', dragged.id, slot];
+  }
+  const curve = order.curves.find((c) => c.id === dragged.id);
+  if (!curve) return null;
+  const block = blocks.find((b) => b.curves.includes(curve));
+  if (curve.partId) {
+    const start = order.curves.indexOf(block.curves[0]);
+    return ['moveCurve', curve.id, start + slot];
+  }
+  const others = blocks.filter((b) => b !== block);
+  const index = others.slice(0, slot).reduce((n, b) => n + b.curves.length, 0);
+  return ['moveCurve', curve.id, index];
+}
+
+export class SortingPanel {
+  constructor(studio) {
+    this.studio = studio;
+    this.core = studio.core;
+    this.gate = new RenderGate();
+    this.drag = null;
+  }
+
+  refresh() {
+    const order = this.core.sortingOrder();
+    if (!this.gate.changed('order', JSON.stringify(order))) return;
+    this.order = order;
+    const box = $('sorting-order');
+    if (!order) {
+      box.replaceChildren(el('div', { class: 'empty' }, 'Edit an extreme to see its drawing order.'));
+      return;
+    }
+    const names = new Map(order.parts.map((p) => [p.id, p.name]));
+    const blocks = blocksOf(order).map((b) => {
+      const curves = b.curves.map((c) => this.#curveRow(c));
+      if (!b.partId) return curves[0];
+      const title = el('div', { class: 'sort-title', testid: `sort-part-${b.partId}` }, names.get(b.partId) ?? b.partId);
+      this.#draggable(title, { kind: 'part', id: b.partId });
+      return el('div', { class: 'sort-block', 'data-part': b.partId }, title, ...curves);
+    });
+    box.replaceChildren(el('div', { class: 'sort-end' }, 'back'), ...blocks, el('div', { class: 'sort-end' }, 'front'));
+  }
+
+  #curveRow(c) {
+    const eye = el('button', {
+      class: 'eye', testid: `eye-${c.id}`, 'aria-pressed': String(c.visible),
+      title: c.visible ? 'Hide in this extreme' : 'Show in this extreme',
+      onclick: () => { this.core.setCurveVisible(c.id, !c.visible); this.studio.requestFrame(); },
+    }, c.visible ? '◉' : '○');
+    const row = el('div', { class: 'sort-curve', testid: `sort-curve-${c.id}`, 'data-curve': c.id },
+      eye, el('span', { class: 'name' }, c.id));
+    this.#draggable(row, { kind: 'curve', id: c.id });
+    return row;
+  }
+
+  /// Pointer-driven drag: the row follows the pointer; on release the slot under it decides.
+  #draggable(handle, what) {
+    handle.addEventListener('pointerdown', (e) => {
+      if (e.target.closest('.eye') || e.button !== 0) return;
+      e.preventDefault();
+      handle.setPointerCapture?.(e.pointerId);
+      const item = what.kind === 'part' ? handle.parentElement : handle;
+      this.drag = { what, item, y0: e.clientY, moved: false };
+      item.classList.add('dragging');
+    });
+    handle.addEventListener('pointermove', (e) => {
+      const d = this.drag;
+      if (!d || d.what !== what) return;
+      d.moved = d.moved || Math.abs(e.clientY - d.y0) > 3;
+      d.item.style.transform = `translateY(${e.clientY - d.y0}px)`;
+    });
+    const end = (e, commit) => {
+      const d = this.drag;
+      if (!d || d.what !== what) return;
+      this.drag = null;
+      d.item.classList.remove('dragging');
+      d.item.style.transform = '';
+      if (!commit || !d.moved) return;
+      const slot = this.#slotAt(d.item, e.clientY);
+      const action = dropAction(this.order, what, slot);
+      if (action && this.core[action[0]](action[1], action[2])) this.studio.requestFrame();
+    };
+    handle.addEventListener('pointerup', (e) => end(e, true));
+    handle.addEventListener('pointercancel', (e) => end(e, false));
+  }
+
+  /// Index among the dragged item's siblings (without it) whose middle is above `y`.
+  #slotAt(item, y) {
+    const siblings = [...item.parentElement.children].filter((s) => s !== item &&
+      (s.classList.contains('sort-block') || s.classList.contains('sort-curve')));
+    return siblings.filter((s) => { const r = s.getBoundingClientRect(); return r.top + r.height / 2 < y; }).length;
+  }
+}

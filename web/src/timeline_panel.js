@@ -1,0 +1,251 @@
+// The Timeline panel: transport (play/pause, loop, step, previous/next key, frame, length, fps,
+// camera view, onion skin), the scene rows (the shown instance's transform and custom channels,
+// the camera's transform and zoom: value fields with a key button each) with their keys as
+// diamonds on a frame ruler (click to choose, drag to retime), scrubbing on the ruler, and the
+// chosen key's interpolation.
+import { $, el, fmt, RenderGate } from './dom.js';
+import { FRAME_RATES } from './playback.js';
+
+const HEAD_PX = 236;  // width of the row heads (label, value, key button) before the lanes
+const INSTANCE_PROPS = ['position.x', 'position.y', 'position.z', 'yaw', 'pitch', 'roll'];
+const CAMERA_PROPS = [...INSTANCE_PROPS, 'zoom'];
+const LABELS = { 'position.x': 'x', 'position.y': 'y', 'position.z': 'z (depth)', yaw: 'Y rotation',
+  pitch: 'X rotation', roll: 'roll', zoom: 'zoom' };
+export const INTERPOLATIONS = Object.freeze(['hold', 'linear', 'ease', 'tcb']);
+const ONION_KEY = 'inkbetween.onion';
+
+/// Lane x (px) of frame f, and the frame under lane x, for `count` frames across `width` px.
+export const frameX = (f, count, width) => ((f + 0.5) * width) / Math.max(1, count);
+export const xFrame = (x, count, width) => Math.min(count - 1, Math.max(0, Math.floor((x / width) * count)));
+
+export class TimelinePanel {
+  constructor(studio, animator) {
+    this.studio = studio;
+    this.core = studio.core;
+    this.animator = animator;
+    this.gate = new RenderGate();
+    this.selectedKey = null;  // {object, property, frame}
+    this.onion = readOnion();
+  }
+
+  bind() {
+    const click = { 'tl-play': () => this.animator.toggle(), 'tl-prev-frame': () => this.animator.step(-1),
+      'tl-next-frame': () => this.animator.step(1), 'tl-prev-key': () => this.animator.goToKey(-1),
+      'tl-next-key': () => this.animator.goToKey(1),
+      'tl-loop': () => this.animator.setLoop(!this.animator.playback.loop),
+      'tl-camera-view': () => { this.core.setCameraView(!this.core.cameraView()); this.studio.requestFrame(); },
+      'scene-add-instance': () => this.addInstance(), 'key-delete': () => this.#deleteKey() };
+    for (const [id, f] of Object.entries(click)) $(id).addEventListener('click', f);
+    $('tl-frame').addEventListener('change', (e) => this.animator.goToFrame(+e.target.value));
+    $('tl-frame-count').addEventListener('change', (e) => {
+      if (!this.core.setFrameCount(Math.round(+e.target.value))) this.studio.status.error('Frame count: 1 to 100000.');
+      this.studio.requestFrame();
+    });
+    $('tl-fps').replaceChildren(...FRAME_RATES.map((f) => el('option', { value: f }, `${f} fps`)));
+    $('tl-fps').addEventListener('change', (e) => { this.core.setFps(+e.target.value); this.studio.requestFrame(); });
+    $('scene-instance').addEventListener('change', (e) => { this.animator.instance = e.target.value; this.studio.requestFrame(); });
+    for (const id of ['onion-toggle', 'onion-before', 'onion-after', 'onion-opacity']) {
+      $(id).addEventListener('input', () => this.#readOnionControls());
+    }
+    for (const id of ['key-value', 'key-interp', 'key-tension', 'key-continuity', 'key-bias']) {
+      $(id).addEventListener('change', () => this.#editKey());
+    }
+    this.#bindScrub();
+    this.#showOnion();
+  }
+
+  addInstance() {
+    const model = this.core.selectedModel() || this.core.models()[0]?.id;
+    if (!model) { this.studio.status.info('Make a model first (Models → New).'); return ''; }
+    const id = this.core.addInstance(model);
+    if (id) this.animator.instance = id;
+    this.studio.requestFrame();
+    return id;
+  }
+
+  refresh() {
+    const tl = this.animator.timeline();
+    const scene = this.core.sceneInfo();
+    const inst = this.animator.currentInstance();
+    const rows = this.#rows(inst);
+    const signature = JSON.stringify([tl, scene, inst?.id, this.selectedKey, $('tl-lanes').clientWidth]);
+    if (this.gate.changed('rows', signature)) this.#render(tl, scene, inst, rows);
+    this.#showFrame(tl, rows);
+  }
+
+  #rows(inst) {
+    const rows = [];
+    if (inst) {
+      const m = this.core.modelInfo(inst.modelId);
+      rows.push({ header: `${m?.name ?? inst.modelId} (${inst.id})` });
+      for (const p of INSTANCE_PROPS) rows.push({ object: inst.id, property: p, label: LABELS[p] });
+      for (const c of (m?.channels ?? []).filter((x) => x.kind === 'custom')) {
+        rows.push({ object: inst.id, property: `channel:${c.id}`, label: c.name });
+      }
+    }
+    rows.push({ header: 'Camera' });
+    for (const p of CAMERA_PROPS) rows.push({ object: 'camera', property: p, label: LABELS[p] });
+    return rows;
+  }
+
+  #render(tl, scene, inst, rows) {
+    $('tl-fps').value = String(tl.fps);
+    if (document.activeElement !== $('tl-frame-count')) $('tl-frame-count').value = tl.frameCount;
+    $('scene-instance').replaceChildren(...scene.instances.map((i) =>
+      el('option', { value: i.id, selected: i.id === inst?.id }, `${i.id} · ${this.core.modelInfo(i.modelId)?.name ?? i.modelId}`)));
+    $('scene-instance').disabled = scene.instances.length === 0;
+    const width = $('tl-lanes').clientWidth - HEAD_PX;
+    this.laneWidth = Math.max(50, width);
+    this.#renderRuler(tl);
+    const body = rows.map((r) => (r.header ? el('div', { class: 'tl-row tl-header' }, r.header) : this.#trackRow(r, tl)));
+    $('tl-rows').replaceChildren(...body);
+    this.#showKeyEditor(tl);
+  }
+
+  #renderRuler(tl) {
+    const n = tl.frameCount, w = this.laneWidth;
+    const every = [1, 2, 5, 10, 12, 24, 25, 30, 50, 100, 250, 500, 1000].find((s) => (w / n) * s >= 28) ?? 1000;
+    const ticks = [];
+    for (let f = 0; f < n; f += every) ticks.push(el('span', { class: 'tick', style: `left:${frameX(f, n, w)}px` }, `${f}`));
+    $('tl-ruler').replaceChildren(...ticks);
+  }
+
+  #trackRow(r, tl) {
+    const track = tl.tracks.find((t) => t.object === r.object && t.property === r.property);
+    const id = `${r.object}-${r.property}`;
+    const input = el('input', { type: 'number', step: 'any', class: 'tl-value', testid: `prop-${id}`,
+      onchange: (e) => this.animator.setValue(r.object, r.property, +e.target.value) });
+    const keyButton = el('button', { class: 'mini key-button', testid: `setkey-${id}`, title: 'Set a key at this frame',
+      onclick: () => this.animator.setValue(r.object, r.property, +input.value, { key: true }) }, '◆');
+    const lane = el('div', { class: 'tl-lane' },
+      ...(track?.keys ?? []).map((k) => this.#keyDiamond(r, k, tl)));
+    const row = el('div', { class: 'tl-row', 'data-object': r.object, 'data-property': r.property },
+      el('span', { class: 'tl-label' }, r.label), input, keyButton, lane);
+    row.valueInput = input;
+    row.animated = Boolean(track?.keys.length);
+    return row;
+  }
+
+  #keyDiamond(r, k, tl) {
+    const selected = this.selectedKey && this.selectedKey.object === r.object &&
+      this.selectedKey.property === r.property && this.selectedKey.frame === k.frame;
+    const d = el('div', { class: `key key-${k.interpolation}`, testid: `key-${r.object}-${r.property}-${k.frame}`,
+      'aria-selected': String(Boolean(selected)), title: `frame ${k.frame}: ${fmt(k.value, 2)} (${k.interpolation})`,
+      style: `left:${frameX(k.frame, tl.frameCount, this.laneWidth)}px` });
+    d.addEventListener('pointerdown', (e) => {
+      e.stopPropagation();
+      d.setPointerCapture?.(e.pointerId);
+      const lane = d.parentElement.getBoundingClientRect();
+      let to = k.frame;
+      const move = (ev) => {
+        to = xFrame(ev.clientX - lane.left, tl.frameCount, this.laneWidth);
+        d.style.left = `${frameX(to, tl.frameCount, this.laneWidth)}px`;
+      };
+      const up = () => {
+        d.removeEventListener('pointermove', move);
+        d.removeEventListener('pointerup', up);
+        if (to !== k.frame && !this.core.moveKey(r.object, r.property, k.frame, to)) {
+          this.studio.status.info(`There is already a key at frame ${to}.`);
+          to = k.frame;
+        }
+        this.selectedKey = { object: r.object, property: r.property, frame: to };
+        this.gate.last.clear();
+        this.studio.requestFrame();
+      };
+      d.addEventListener('pointermove', move);
+      d.addEventListener('pointerup', up);
+    });
+    return d;
+  }
+
+  #showKeyEditor(tl) {
+    const s = this.selectedKey;
+    const key = s && tl.tracks.find((t) => t.object === s.object && t.property === s.property)?.keys.find((k) => k.frame === s.frame);
+    $('key-editor').hidden = !key;
+    if (!key) { this.selectedKey = null; return; }
+    $('key-title').textContent = `${s.object} ${LABELS[s.property] ?? s.property.replace('channel:', '')} · frame ${key.frame}`;
+    $('key-value').value = fmt(key.value, 3);
+    $('key-interp').value = key.interpolation;
+    $('key-tension').value = key.tension;
+    $('key-continuity').value = key.continuity;
+    $('key-bias').value = key.bias;
+    $('key-tcb').hidden = key.interpolation !== 'tcb';
+  }
+
+  #editKey() {
+    const s = this.selectedKey;
+    if (!s) return;
+    const num = (id, lo, hi) => Math.min(hi, Math.max(lo, Number($(id).value) || 0));
+    this.core.setKey(s.object, s.property, s.frame, Number($('key-value').value), $('key-interp').value,
+      num('key-tension', -1, 1), num('key-continuity', -1, 1), num('key-bias', -1, 1));
+    this.studio.requestFrame();
+  }
+
+  #deleteKey() {
+    const s = this.selectedKey;
+    if (s && this.core.deleteKey(s.object, s.property, s.frame)) this.selectedKey = null;
+    this.studio.requestFrame();
+  }
+
+  /// Per frame: the frame number, the playhead, play state and the values at this frame.
+  #showFrame(tl, rows) {
+    const f = this.animator.frame;
+    if (document.activeElement !== $('tl-frame')) $('tl-frame').value = f;
+    $('tl-playhead').style.left = `${HEAD_PX + frameX(f, tl.frameCount, this.laneWidth ?? 50)}px`;
+    $('tl-play').textContent = this.animator.playing ? '❚❚' : '▶';
+    $('tl-play').setAttribute('aria-pressed', String(this.animator.playing));
+    $('tl-loop').setAttribute('aria-pressed', String(this.animator.playback.loop));
+    $('tl-camera-view').setAttribute('aria-pressed', String(this.core.cameraView()));
+    for (const row of $('tl-rows').children) {
+      if (!row.valueInput || document.activeElement === row.valueInput) continue;
+      const v = this.core.propertyValue(row.dataset.object, row.dataset.property);
+      row.valueInput.value = fmt(v, 2);
+      row.classList.toggle('animated', row.animated);
+    }
+  }
+
+  #bindScrub() {
+    const ruler = $('tl-ruler');
+    const at = (e) => xFrame(e.clientX - ruler.getBoundingClientRect().left, this.animator.timeline().frameCount, this.laneWidth ?? 50);
+    ruler.addEventListener('pointerdown', (e) => {
+      ruler.setPointerCapture?.(e.pointerId);
+      this.animator.pause();
+      this.animator.goToFrame(at(e));
+      const move = (ev) => this.animator.goToFrame(at(ev));
+      const up = () => { ruler.removeEventListener('pointermove', move); ruler.removeEventListener('pointerup', up); };
+      ruler.addEventListener('pointermove', move);
+      ruler.addEventListener('pointerup', up);
+    });
+    $('tl-rows').addEventListener('click', (e) => {
+      const d = e.target.closest('.key');
+      if (!d) return;
+      const row = d.closest('.tl-row');
+      const frame = Number(d.dataset.testid.split('-').at(-1));
+      this.selectedKey = { object: row.dataset.object, property: row.dataset.property, frame };
+      this.gate.last.clear();
+      this.studio.requestFrame();
+    });
+  }
+
+  #readOnionControls() {
+    this.onion = { on: $('onion-toggle').checked, before: Math.round(+$('onion-before').value || 0),
+      after: Math.round(+$('onion-after').value || 0), opacity: +$('onion-opacity').value };
+    this.#showOnion();
+  }
+
+  #showOnion() {
+    const o = this.onion;
+    $('onion-toggle').checked = o.on;
+    $('onion-before').value = o.before;
+    $('onion-after').value = o.after;
+    $('onion-opacity').value = o.opacity;
+    this.core.setOnion(o.on ? o.before : 0, o.on ? o.after : 0, o.opacity);
+    try { localStorage.setItem(ONION_KEY, JSON.stringify(o)); } catch { /* private mode */ }
+    this.studio.requestFrame();
+  }
+}
+
+function readOnion() {
+  const fallback = { on: false, before: 2, after: 2, opacity: 0.35 };
+  try { return { ...fallback, ...JSON.parse(localStorage.getItem(ONION_KEY) ?? '{}') }; } catch { return fallback; }
+}
