@@ -16,22 +16,20 @@ export function blocksOf(order) {
 }
 
 /// What dropping `dragged` ({kind: 'part'|'curve', id}) at slot `slot` (0 = before the first
-/// sibling, among the siblings without the dragged one) means: a core call as [name, id, index].
+/// sibling, among the siblings without the dragged one) means: a core call as [name, id,
+/// position], position = where the moved curve (a part's first curve) lands in the order.
 export function dropAction(order, dragged, slot) {
   const blocks = blocksOf(order);
-  if (dragged.kind === 'part') {
-    return ['movePart', dragged.id, slot];
-  }
-  const curve = order.curves.find((c) => c.id === dragged.id);
-  if (!curve) return null;
-  const block = blocks.find((b) => b.curves.includes(curve));
-  if (curve.partId) {
-    const start = order.curves.indexOf(block.curves[0]);
-    return ['moveCurve', curve.id, start + slot];
+  const block = dragged.kind === 'part'
+    ? blocks.find((b) => b.partId === dragged.id)
+    : blocks.find((b) => b.curves.some((c) => c.id === dragged.id));
+  if (!block) return null;
+  if (dragged.kind === 'curve' && block.partId) {
+    return ['moveCurve', dragged.id, order.curves.indexOf(block.curves[0]) + slot];
   }
   const others = blocks.filter((b) => b !== block);
-  const index = others.slice(0, slot).reduce((n, b) => n + b.curves.length, 0);
-  return ['moveCurve', curve.id, index];
+  const position = others.slice(0, slot).reduce((n, b) => n + b.curves.length, 0);
+  return [dragged.kind === 'part' ? 'movePart' : 'moveCurve', dragged.id, position];
 }
 
 export class SortingPanel {
