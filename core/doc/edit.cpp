@@ -6,17 +6,17 @@ namespace ink {
 
 namespace {
 
-void removeAt(Document& doc, const std::vector<IndexedStroke>& list) {
+void removeAt(std::vector<Stroke>& strokes, const std::vector<IndexedStroke>& list) {
   for (auto it = list.rbegin(); it != list.rend(); ++it) {
-    assert(it->index < doc.strokes.size() && doc.strokes[it->index].id == it->stroke.id);
-    doc.strokes.erase(doc.strokes.begin() + std::ptrdiff_t(it->index));
+    assert(it->index < strokes.size() && strokes[it->index].id == it->stroke.id);
+    if (it->index < strokes.size()) strokes.erase(strokes.begin() + std::ptrdiff_t(it->index));
   }
 }
 
-void insertAt(Document& doc, const std::vector<IndexedStroke>& list) {
+void insertAt(std::vector<Stroke>& strokes, const std::vector<IndexedStroke>& list) {
   for (const auto& item : list) {
-    assert(item.index <= doc.strokes.size());
-    doc.strokes.insert(doc.strokes.begin() + std::ptrdiff_t(item.index), item.stroke);
+    assert(item.index <= strokes.size());
+    strokes.insert(strokes.begin() + std::ptrdiff_t(std::min(item.index, strokes.size())), item.stroke);
   }
 }
 
@@ -26,40 +26,92 @@ void setProps(Document& doc, const std::optional<DocumentProps>& props) {
   doc.paper = props->paper;
 }
 
+std::size_t strokeBytes(const Stroke& s) {
+  return sizeof(IndexedStroke) + s.id.capacity() + s.samples.capacity() * sizeof(Sample) +
+         s.path.points.capacity() * sizeof(Vec2) +
+         (s.path.widths.capacity() + s.path.alphas.capacity()) * sizeof(float);
+}
+
 }  // namespace
 
 void applyEdit(Document& doc, const Edit& edit) {
-  removeAt(doc, edit.removed);
-  insertAt(doc, edit.added);
+  if (std::vector<Stroke>* d = drawingOf(doc, edit.target)) {
+    removeAt(*d, edit.removed);
+    insertAt(*d, edit.added);
+  }
+  bool stepsOk = applySteps(doc.models, edit.modelSteps);
+  assert(stepsOk);
+  (void)stepsOk;
+  if (edit.sceneAfter) doc.scene = *edit.sceneAfter;
+  if (edit.timelineAfter) doc.timeline = *edit.timelineAfter;
   setProps(doc, edit.propsAfter);
   doc.nextId = edit.nextIdAfter;
 }
 
 void revertEdit(Document& doc, const Edit& edit) {
-  removeAt(doc, edit.added);
-  insertAt(doc, edit.removed);
   setProps(doc, edit.propsBefore);
+  if (edit.timelineBefore) doc.timeline = *edit.timelineBefore;
+  if (edit.sceneBefore) doc.scene = *edit.sceneBefore;
+  revertSteps(doc.models, edit.modelSteps);
+  if (std::vector<Stroke>* d = drawingOf(doc, edit.target)) {
+    removeAt(*d, edit.added);
+    insertAt(*d, edit.removed);
+  }
   doc.nextId = edit.nextIdBefore;
 }
 
+std::size_t Edit::bytes() const {
+  std::size_t n = sizeof(Edit) + label.capacity() + target.modelId.capacity() + target.extremeId.capacity();
+  for (const auto& r : removed) n += strokeBytes(r.stroke);
+  for (const auto& a : added) n += strokeBytes(a.stroke);
+  for (const auto& s : modelSteps) n += stepBytes(s);
+  if (sceneBefore) n += 2 * sceneBefore->instances.capacity() * sizeof(Instance);
+  if (timelineBefore)
+    for (const Track& t : timelineBefore->tracks) n += 2 * (sizeof(Track) + t.keys.capacity() * sizeof(Key));
+  return n;
+}
+
 Edit addStrokeEdit(const Document& doc, Stroke stroke, std::string label) {
+  return addStrokeEdit(doc, DrawingRef{}, std::move(stroke), std::move(label));
+}
+
+Edit addStrokeEdit(const Document& doc, const DrawingRef& target, Stroke stroke, std::string label) {
   Edit e;
   e.label = std::move(label);
+  e.target = target;
   e.nextIdBefore = e.nextIdAfter = doc.nextId;
-  e.added.push_back({doc.strokes.size(), std::move(stroke)});
+  const std::vector<Stroke>* d = drawingOf(doc, target);
+  e.added.push_back({d ? d->size() : 0, std::move(stroke)});
   return e;
 }
 
 Edit replaceStrokesEdit(const Document& doc, const std::vector<std::size_t>& indices,
                         std::vector<Stroke> replacements, std::string label) {
+  return replaceStrokesEdit(doc, DrawingRef{}, indices, std::move(replacements), std::move(label));
+}
+
+Edit replaceStrokesEdit(const Document& doc, const DrawingRef& target,
+                        const std::vector<std::size_t>& indices, std::vector<Stroke> replacements,
+                        std::string label) {
   assert(indices.size() == replacements.size());
   Edit e;
   e.label = std::move(label);
+  e.target = target;
   e.nextIdBefore = e.nextIdAfter = doc.nextId;
-  for (std::size_t k = 0; k < indices.size(); ++k) {
-    e.removed.push_back({indices[k], doc.strokes[indices[k]]});
+  const std::vector<Stroke>* d = drawingOf(doc, target);
+  if (!d) return e;
+  for (std::size_t k = 0; k < indices.size() && k < replacements.size(); ++k) {
+    e.removed.push_back({indices[k], (*d)[indices[k]]});
     e.added.push_back({indices[k], std::move(replacements[k])});
   }
+  return e;
+}
+
+Edit modelEdit(const Document& doc, std::vector<ModelStep> steps, std::string label) {
+  Edit e;
+  e.label = std::move(label);
+  e.nextIdBefore = e.nextIdAfter = doc.nextId;
+  e.modelSteps = std::move(steps);
   return e;
 }
 

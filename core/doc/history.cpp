@@ -40,6 +40,13 @@ bool History::redo(Document& doc) {
 std::string History::undoLabel() const { return undo_.empty() ? std::string() : undo_.back().label; }
 std::string History::redoLabel() const { return redo_.empty() ? std::string() : redo_.back().label; }
 
+std::size_t History::bytes() const {
+  std::size_t n = 0;
+  for (const Edit& e : undo_) n += e.bytes();
+  for (const Edit& e : redo_) n += e.bytes();
+  return n;
+}
+
 void History::clear() {
   undo_.clear();
   redo_.clear();

@@ -32,6 +32,11 @@ class History {
   /// Label of the step undo() would take back ("" when none).
   std::string undoLabel() const;
   std::string redoLabel() const;
+  /// The step undo() / redo() would take, if any (e.g. to see which drawing it touched).
+  const Edit* undoEdit() const { return undo_.empty() ? nullptr : &undo_.back(); }
+  const Edit* redoEdit() const { return redo_.empty() ? nullptr : &redo_.back(); }
+  /// Heap bytes held by the undo and redo steps (for memory figures).
+  std::size_t bytes() const;
 
   /// Forgets every step (New, Open); the revision still moves on.
   void clear();

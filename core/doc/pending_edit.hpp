@@ -13,8 +13,10 @@ namespace ink {
 
 class PendingEdit {
  public:
-  /// Remembers the drawing order as the gesture begins.
+  /// Remembers the drawing order (of the sketch layer, or of `target`) as the gesture begins.
   PendingEdit(const Document& doc, std::string label);
+  PendingEdit(const Document& doc, DrawingRef target, std::string label);
+  const DrawingRef& target() const { return target_; }
 
   /// Replaces the stroke at `index` by `replacement` (none, one or several strokes, in place).
   void replace(Document& doc, std::size_t index, std::vector<Stroke> replacement);
@@ -29,6 +31,7 @@ class PendingEdit {
 
  private:
   std::string label_;
+  DrawingRef target_;
   std::vector<std::string> startOrder_;
   std::uint64_t startNextId_;
   std::unordered_map<std::string, Stroke> originals_;  // changed strokes as they were

@@ -22,8 +22,9 @@ void drawPath(const StrokePath& path, Overlay& out) {
 
 }  // namespace
 
-void drawCurveStructure(const Document& doc, const Stroke* live, Overlay& out) {
-  for (const Stroke& s : doc.strokes) drawPath(s.path, out);
+void drawCurveStructure(const std::vector<Stroke>& strokes, const Stroke* live, Overlay& out) {
+  for (const Stroke& s : strokes)
+    if (s.visible) drawPath(s.path, out);
   if (live) drawPath(live->path, out);
 }
 

@@ -7,6 +7,6 @@
 
 namespace ink {
 
-void drawCurveStructure(const Document& doc, const Stroke* live, Overlay& out);
+void drawCurveStructure(const std::vector<Stroke>& strokes, const Stroke* live, Overlay& out);
 
 }  // namespace ink

@@ -3,22 +3,89 @@
 #include <algorithm>
 #include <unordered_set>
 
+#include "core/model/ops/reconcile.hpp"
+
 namespace ink {
+
+std::vector<Stroke>& EditContext::drawing() {
+  std::vector<Stroke>* d = drawingOf(doc, target);
+  return d ? *d : doc.strokes;
+}
+
+const std::vector<Stroke>& EditContext::drawing() const {
+  const std::vector<Stroke>* d = drawingOf(doc, target);
+  return d ? *d : doc.strokes;
+}
+
+void EditContext::validateTarget() {
+  if (!drawingOf(doc, target)) target = {};
+}
+
+namespace {
+
+std::vector<std::string> idsOf(const std::vector<Stroke>& strokes) {
+  std::vector<std::string> ids;
+  ids.reserve(strokes.size());
+  for (const Stroke& s : strokes) ids.push_back(s.id);
+  return ids;
+}
+
+/// The target's ids before an edit that is already applied.
+std::vector<std::string> idsBefore(const std::vector<Stroke>& after, const Edit& e) {
+  std::vector<std::string> ids = idsOf(after);
+  for (auto it = e.added.rbegin(); it != e.added.rend(); ++it)
+    if (it->index < ids.size()) ids.erase(ids.begin() + std::ptrdiff_t(it->index));
+  for (const auto& r : e.removed)
+    ids.insert(ids.begin() + std::ptrdiff_t(std::min(r.index, ids.size())), r.stroke.id);
+  return ids;
+}
+
+}  // namespace
+
+void EditContext::commit(Edit e) {
+  e.target = target;
+  if (target.isSketch()) {
+    history.commit(doc, std::move(e));
+    return;
+  }
+  if (e.empty() && e.nextIdBefore == e.nextIdAfter) return;
+  std::vector<std::string> before = idsOf(drawing());
+  applyEdit(doc, e);
+  DrawingDelta d{std::move(before), {}, {}, std::move(pieceOf)};
+  pieceOf.clear();
+  for (const auto& r : e.removed) d.removed.push_back(&r.stroke);
+  for (const auto& a : e.added) d.added.push_back(a.stroke.id);
+  e.modelSteps = reconcile(doc.models, target.modelId, target.extremeId, d, currentPart);
+  history.record(std::move(e));
+}
+
+void EditContext::record(Edit e) {
+  e.target = target;
+  if (!target.isSketch()) {
+    DrawingDelta d{idsBefore(drawing(), e), {}, {}, std::move(pieceOf)};
+    for (const auto& r : e.removed) d.removed.push_back(&r.stroke);
+    for (const auto& a : e.added) d.added.push_back(a.stroke.id);
+    e.modelSteps = reconcile(doc.models, target.modelId, target.extremeId, d, currentPart);
+  }
+  pieceOf.clear();
+  history.record(std::move(e));
+}
 
 std::vector<std::size_t> EditContext::selectedIndices() const {
   std::unordered_set<std::string> ids(selection.begin(), selection.end());
   std::vector<std::size_t> out;
-  for (std::size_t i = 0; i < doc.strokes.size() && out.size() < ids.size(); ++i)
-    if (ids.count(doc.strokes[i].id)) out.push_back(i);
+  const std::vector<Stroke>& d = drawing();
+  for (std::size_t i = 0; i < d.size() && out.size() < ids.size(); ++i)
+    if (ids.count(d[i].id)) out.push_back(i);
   return out;
 }
 
 void EditContext::setSelection(std::vector<std::string> ids) {
-  // Keep only ids in the document, once each, in drawing order.
+  // Keep only visible curves of the target, once each, in drawing order.
   std::unordered_set<std::string> wanted(ids.begin(), ids.end());
   selection.clear();
-  for (const Stroke& s : doc.strokes)
-    if (wanted.count(s.id)) selection.push_back(s.id);
+  for (const Stroke& s : drawing())
+    if (s.visible && wanted.count(s.id)) selection.push_back(s.id);
   pivot.reset();
 }
 

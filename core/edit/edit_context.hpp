@@ -3,6 +3,7 @@
 // settings, and the selection. Owned by the Editor; tools get it by reference.
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/doc/history.hpp"
@@ -20,11 +21,25 @@ struct EditContext {
   std::vector<std::string> selection;
   std::optional<Vec2> pivot;  // explicit pivot; none: the selection box centre
   bool showCurveStructure = false;
+  DrawingRef target;        // the drawing the tools edit (kept valid: falls back to the sketch layer)
+  std::string currentPart;  // part new curves drawn in an extreme join
+  /// Pieces cut by the gesture in progress -> the curve they were cut from (for reconciliation).
+  std::unordered_map<std::string, std::string> pieceOf;
 
   /// CSS px on screen → scene px at the current zoom.
   double cssToScene(double css) const { return css / (view.zoom > 0 ? view.zoom : 1.0); }
-  void commit(Edit e) { history.commit(doc, std::move(e)); }
-  /// Selection ids that still exist, as document indices in drawing order.
+  /// The target drawing's curves (hidden ones included).
+  std::vector<Stroke>& drawing();
+  const std::vector<Stroke>& drawing() const;
+  /// Applies a drawing edit made on the target (not yet applied) as one undo step; in an extreme
+  /// it is reconciled with the model's other extremes within the same step.
+  void commit(Edit e);
+  /// Records a drawing edit on the target that the gesture has already applied (reconciled
+  /// likewise).
+  void record(Edit e);
+  /// Falls back to the sketch layer if the target drawing no longer exists.
+  void validateTarget();
+  /// Selection ids that still exist, as indices in the target drawing's order.
   std::vector<std::size_t> selectedIndices() const;
   void setSelection(std::vector<std::string> ids);
 };

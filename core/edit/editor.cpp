@@ -3,54 +3,12 @@
 #include <cmath>
 
 #include "core/edit/curve_structure.hpp"
-#include "core/edit/edit_context.hpp"
-#include "core/edit/eraser_tool.hpp"
-#include "core/edit/pen_tool.hpp"
-#include "core/edit/select_tool.hpp"
+#include "core/edit/editor_state.hpp"
 #include "core/edit/selection_frame.hpp"
 #include "core/edit/stroke_transform.hpp"
 #include "core/edit/view_fit.hpp"
 
 namespace ink {
-
-/// Offset of a duplicate from its original, CSS px.
-inline constexpr double kDuplicateOffsetCss = 12.0;
-
-struct Editor::State {
-  EditContext ctx;
-  Tool tool = Tool::Pen;
-  PenTool pen;
-  EraserTool eraser;
-  SelectTool select;
-  ToolState* gesture = nullptr;  // the tool running the current gesture, if any
-  mutable Overlay overlay;
-
-  ToolState& toolFor(Tool t) {
-    switch (t) {
-      case Tool::Eraser: return eraser;
-      case Tool::Select: return select;
-      default: return pen;
-    }
-  }
-  const ToolState& toolFor(Tool t) const { return const_cast<State*>(this)->toolFor(t); }
-  void cancelGesture() {
-    if (gesture) gesture->cancel(ctx);
-    gesture = nullptr;
-  }
-  /// Replaces each selected stroke by f(stroke), as one undoable edit.
-  template <class F>
-  void editSelection(const char* label, F f) {
-    cancelGesture();
-    std::vector<std::size_t> idx = ctx.selectedIndices();
-    if (idx.empty()) return;
-    std::vector<Stroke> changed;
-    for (std::size_t i : idx) changed.push_back(f(ctx.doc.strokes[i]));
-    ctx.commit(replaceStrokesEdit(ctx.doc, idx, std::move(changed), label));
-  }
-  void afterHistoryStep() {
-    ctx.setSelection(ctx.selection);
-  }
-};
 
 Editor::Editor() : s_(std::make_unique<State>()) {}
 Editor::~Editor() = default;
@@ -61,6 +19,7 @@ void Editor::replaceDocument(Document doc) {
   s_->cancelGesture();
   s_->ctx.doc = std::move(doc);
   s_->ctx.history.clear();
+  s_->ctx.validateTarget();
   s_->ctx.setSelection({});
 }
 
@@ -132,18 +91,18 @@ void Editor::setView(const View& view) {
   s_->ctx.view = v;
 }
 const View& Editor::view() const { return s_->ctx.view; }
-void Editor::fitToDrawing() { s_->ctx.view = fittedView(s_->ctx.doc, s_->ctx.view); }
+void Editor::fitToDrawing() { s_->ctx.view = fittedView(s_->ctx.drawing(), s_->ctx.view); }
 
 bool Editor::undo() {
   s_->cancelGesture();
   bool ok = s_->ctx.history.undo(s_->ctx.doc);
-  if (ok) s_->afterHistoryStep();
+  if (ok) s_->afterHistoryStep(s_->ctx.history.redoEdit());
   return ok;
 }
 bool Editor::redo() {
   s_->cancelGesture();
   bool ok = s_->ctx.history.redo(s_->ctx.doc);
-  if (ok) s_->afterHistoryStep();
+  if (ok) s_->afterHistoryStep(s_->ctx.history.undoEdit());
   return ok;
 }
 bool Editor::canUndo() const { return s_->ctx.history.canUndo(); }
@@ -175,7 +134,7 @@ void Editor::select(std::vector<std::string> ids) { s_->ctx.setSelection(std::mo
 
 void Editor::selectAll() {
   std::vector<std::string> ids;
-  for (const Stroke& s : s_->ctx.doc.strokes) ids.push_back(s.id);
+  for (const Stroke& s : s_->ctx.drawing()) ids.push_back(s.id);
   s_->ctx.setSelection(std::move(ids));
 }
 
@@ -184,8 +143,9 @@ void Editor::deleteSelection() {
   s.cancelGesture();
   Edit e;
   e.label = "Delete";
+  e.target = s.ctx.target;
   e.nextIdBefore = e.nextIdAfter = s.ctx.doc.nextId;
-  for (std::size_t i : s.ctx.selectedIndices()) e.removed.push_back({i, s.ctx.doc.strokes[i]});
+  for (std::size_t i : s.ctx.selectedIndices()) e.removed.push_back({i, s.ctx.drawing()[i]});
   s.ctx.commit(std::move(e));
   s.ctx.setSelection({});
 }
@@ -199,9 +159,10 @@ void Editor::duplicateSelection() {
   double off = s.ctx.cssToScene(kDuplicateOffsetCss);
   Affine shift = Affine::translation({off, off});
   std::vector<std::string> ids;
-  std::size_t at = s.ctx.doc.strokes.size();
+  e.target = s.ctx.target;
+  std::size_t at = s.ctx.drawing().size();
   for (std::size_t i : s.ctx.selectedIndices()) {
-    Stroke copy = transformed(s.ctx.doc.strokes[i], shift);
+    Stroke copy = transformed(s.ctx.drawing()[i], shift);
     copy.id = s.ctx.doc.newStrokeId();
     ids.push_back(copy.id);
     e.added.push_back({at++, std::move(copy)});
@@ -240,7 +201,7 @@ void Editor::transformSelection(double dx, double dy, double rotateDeg, double s
 Vec2 Editor::pivot() const {
   const EditContext& c = s_->ctx;
   if (c.pivot) return *c.pivot;
-  auto f = selectionFrame(c.doc, c.selectedIndices(), std::nullopt, c.cssToScene(1.0));
+  auto f = selectionFrame(c.drawing(), c.selectedIndices(), std::nullopt, c.cssToScene(1.0));
   return f ? f->pivot : Vec2(0);
 }
 
@@ -256,9 +217,9 @@ const Overlay& Editor::overlay() const {
   const State& s = *s_;
   const EditContext& c = s.ctx;
   s.overlay.clear();
-  if (c.showCurveStructure) drawCurveStructure(c.doc, liveStroke(), s.overlay);
+  if (c.showCurveStructure) drawCurveStructure(c.drawing(), liveStroke(), s.overlay);
   if (s.tool == Tool::Select) {
-    if (auto f = selectionFrame(c.doc, c.selectedIndices(), c.pivot, c.cssToScene(1.0)))
+    if (auto f = selectionFrame(c.drawing(), c.selectedIndices(), c.pivot, c.cssToScene(1.0)))
       drawFrame(*f, s.overlay);
   }
   const ToolState* shown = s.gesture ? s.gesture : &s.toolFor(s.tool);

@@ -10,7 +10,8 @@
 namespace ink {
 
 void EraserTool::down(EditContext& ctx, const PointerEvent& e) {
-  pending_.emplace(ctx.doc, "Erase");
+  pending_.emplace(ctx.doc, ctx.target, "Erase");
+  ctx.pieceOf.clear();
   cursor_ = e.scene;
   sweep(ctx, e.scene, e.scene);
 }
@@ -31,8 +32,10 @@ void EraserTool::sweep(EditContext& ctx, Vec2 from, Vec2 to) {
   bool changed = false;
   Box reach;
   reach.add(from), reach.add(to);
-  for (std::size_t i = ctx.doc.strokes.size(); i-- > 0;) {
-    const Stroke& s = ctx.doc.strokes[i];
+  std::vector<Stroke>& strokes = ctx.drawing();
+  for (std::size_t i = strokes.size(); i-- > 0;) {
+    const Stroke& s = strokes[i];
+    if (!s.visible) continue;  // hidden curves of an extreme are not erased
     if (!pathBounds(s.path, true).intersects(reach.grown(radius))) continue;
     if (ctx.eraserMode == EraserMode::WholeStroke) {
       if (!sweepTouches(s.path, from, to, radius)) continue;
@@ -42,7 +45,13 @@ void EraserTool::sweep(EditContext& ctx, Vec2 from, Vec2 to) {
     }
     std::vector<Stroke> pieces = cutStroke(s, EraserSweep{from, to, radius});
     if (pieces.size() == 1 && pieces[0] == s) continue;
-    for (Stroke& p : pieces) p.id = ctx.doc.newStrokeId();
+    // A piece of a piece still comes from the curve the gesture first cut.
+    auto from = ctx.pieceOf.find(s.id);
+    std::string origin = from != ctx.pieceOf.end() ? from->second : s.id;
+    for (Stroke& p : pieces) {
+      p.id = ctx.doc.newStrokeId();
+      ctx.pieceOf[p.id] = origin;
+    }
     pending_->replace(ctx.doc, i, std::move(pieces));
     changed = true;
   }
@@ -53,7 +62,7 @@ void EraserTool::up(EditContext& ctx, const PointerEvent& e) {
   if (!pending_) return;
   if (e.positionOk) move(ctx, e);
   if (pending_->changed()) {
-    ctx.history.record(pending_->finish(ctx.doc));
+    ctx.record(pending_->finish(ctx.doc));
     ctx.setSelection(ctx.selection);  // erased strokes leave the selection
   }
   pending_.reset();
@@ -65,6 +74,7 @@ void EraserTool::cancel(EditContext& ctx) {
     pending_->revert(ctx.doc);
     ctx.history.noteChange();
   }
+  ctx.pieceOf.clear();
   pending_.reset();
 }
 

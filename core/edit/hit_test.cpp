@@ -4,9 +4,10 @@
 
 namespace ink {
 
-std::optional<std::size_t> strokeAt(const Document& doc, Vec2 q, double slack) {
-  for (std::size_t i = doc.strokes.size(); i-- > 0;) {
-    const StrokePath& path = doc.strokes[i].path;
+std::optional<std::size_t> strokeAt(const std::vector<Stroke>& strokes, Vec2 q, double slack) {
+  for (std::size_t i = strokes.size(); i-- > 0;) {
+    if (!strokes[i].visible) continue;  // hidden curves of an extreme are not hit
+    const StrokePath& path = strokes[i].path;
     if (!pathBounds(path, true).grown(slack).contains(q)) continue;
     PathHit h = nearestOnPath(path, q);
     if (h.distance <= 0.5 * maxWidth(path) + slack) return i;

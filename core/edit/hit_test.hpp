@@ -8,7 +8,7 @@
 namespace ink {
 
 /// Index of the topmost stroke whose centre line passes within half its width + `slack` of q.
-std::optional<std::size_t> strokeAt(const Document& doc, Vec2 q, double slack);
+std::optional<std::size_t> strokeAt(const std::vector<Stroke>& strokes, Vec2 q, double slack);
 
 /// Even-odd point in polygon (the polygon is closed implicitly).
 bool insidePolygon(const std::vector<Vec2>& polygon, Vec2 q);

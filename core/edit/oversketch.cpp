@@ -144,15 +144,15 @@ std::optional<Oversketch> tryStroke(const Stroke& old, std::size_t index,
 
 }  // namespace
 
-std::optional<Oversketch> findOversketch(const Document& doc, const std::vector<Sample>& drawn,
+std::optional<Oversketch> findOversketch(const std::vector<Stroke>& strokes, const std::vector<Sample>& drawn,
                                          double nearScenePx) {
   if (drawn.size() < 2) return std::nullopt;
   double drawnLength = polyLength(drawn);
   if (drawnLength <= 0) return std::nullopt;
   Vec2 first = pos(drawn.front()), last = pos(drawn.back());
-  for (std::size_t i = doc.strokes.size(); i-- > 0;) {
-    const Stroke& s = doc.strokes[i];
-    if (s.samples.size() < 2) continue;
+  for (std::size_t i = strokes.size(); i-- > 0;) {
+    const Stroke& s = strokes[i];
+    if (!s.visible || s.samples.size() < 2) continue;
     Box near = pathBounds(s.path, true).grown(std::max(nearScenePx, maxWidth(s.path)));
     if (!near.contains(first) && !near.contains(last)) continue;
     if (auto o = tryStroke(s, i, drawn, drawnLength, nearScenePx)) return o;

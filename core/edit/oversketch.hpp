@@ -32,7 +32,7 @@ struct Oversketch {
 };
 
 /// `drawn`: the new stroke's raw samples (scene px); `nearScenePx`: 10 CSS px in scene px.
-std::optional<Oversketch> findOversketch(const Document& doc, const std::vector<Sample>& drawn,
+std::optional<Oversketch> findOversketch(const std::vector<Stroke>& strokes, const std::vector<Sample>& drawn,
                                          double nearScenePx);
 
 }  // namespace ink

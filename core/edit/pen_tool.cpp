@@ -135,14 +135,14 @@ void PenTool::up(EditContext& ctx, const PointerEvent& e) {
   Stroke drawn = finishedStroke(*fitter_, raw_, ctx.brush, device_, close);
   std::vector<Sample> raw = std::move(raw_);
   reset();
-  if (auto o = findOversketch(ctx.doc, raw, ctx.cssToScene(kOversketchNearCss))) {
-    Stroke corrected = refitted(ctx.doc.strokes[o->strokeIndex], std::move(o->samples), close);
-    ctx.commit(replaceStrokesEdit(ctx.doc, {o->strokeIndex}, {std::move(corrected)}, "Oversketch"));
+  if (auto o = findOversketch(ctx.drawing(), raw, ctx.cssToScene(kOversketchNearCss))) {
+    Stroke corrected = refitted(ctx.drawing()[o->strokeIndex], std::move(o->samples), close);
+    ctx.commit(replaceStrokesEdit(ctx.doc, ctx.target, {o->strokeIndex}, {std::move(corrected)}, "Oversketch"));
     return;
   }
   std::uint64_t before = ctx.doc.nextId;
   drawn.id = ctx.doc.newStrokeId();
-  Edit edit = addStrokeEdit(ctx.doc, std::move(drawn), "Draw");
+  Edit edit = addStrokeEdit(ctx.doc, ctx.target, std::move(drawn), "Draw");
   edit.nextIdBefore = before;
   ctx.commit(std::move(edit));
 }

@@ -11,13 +11,13 @@ void SelectTool::down(EditContext& ctx, const PointerEvent& e) {
   downCss_ = e.css;
   lasso_ = {e.scene};
   double k = ctx.cssToScene(1.0);
-  frameAtDown_ = selectionFrame(ctx.doc, ctx.selectedIndices(), ctx.pivot, k);
+  frameAtDown_ = selectionFrame(ctx.drawing(), ctx.selectedIndices(), ctx.pivot, k);
   hit_ = frameAtDown_ ? frameHit(*frameAtDown_, e.scene, k) : FrameHit{};
   if (hit_.part != FramePart::None) return;
   // Pressing on an unselected stroke selects it, ready to be dragged along.
-  if (auto i = strokeAt(ctx.doc, e.scene, ctx.cssToScene(kTapSlackCss))) {
-    ctx.setSelection({ctx.doc.strokes[*i].id});
-    frameAtDown_ = selectionFrame(ctx.doc, ctx.selectedIndices(), ctx.pivot, k);
+  if (auto i = strokeAt(ctx.drawing(), e.scene, ctx.cssToScene(kTapSlackCss))) {
+    ctx.setSelection({ctx.drawing()[*i].id});
+    frameAtDown_ = selectionFrame(ctx.drawing(), ctx.selectedIndices(), ctx.pivot, k);
     if (frameAtDown_) hit_ = {FramePart::Inside, -1};
   }
 }
@@ -32,7 +32,7 @@ void SelectTool::move(EditContext& ctx, const PointerEvent& e) {
       const char* label = hit_.part == FramePart::Inside ? "Move"
                           : hit_.part == FramePart::Rotate ? "Rotate"
                                                            : "Scale";
-      if (hit_.part != FramePart::Pivot) pending_.emplace(ctx.doc, label);
+      if (hit_.part != FramePart::Pivot) pending_.emplace(ctx.doc, ctx.target, label);
     }
   }
   if (mode_ == Mode::Lasso) lasso_.push_back(e.scene);
@@ -47,8 +47,8 @@ void SelectTool::preview(EditContext& ctx, Vec2 to) {
   if (!pending_ || !frameAtDown_) return;
   current_ = dragTransform(*frameAtDown_, hit_, downScene_, to);
   for (std::size_t i : ctx.selectedIndices()) {
-    const Stroke* original = pending_->original(ctx.doc.strokes[i].id);
-    Stroke moved = transformed(original ? *original : ctx.doc.strokes[i], current_);
+    const Stroke* original = pending_->original(ctx.drawing()[i].id);
+    Stroke moved = transformed(original ? *original : ctx.drawing()[i], current_);
     pending_->replace(ctx.doc, i, {std::move(moved)});
   }
   ctx.pivot = current_(frameAtDown_->pivot);
@@ -56,8 +56,8 @@ void SelectTool::preview(EditContext& ctx, Vec2 to) {
 }
 
 void SelectTool::tap(EditContext& ctx) {
-  auto i = strokeAt(ctx.doc, downScene_, ctx.cssToScene(kTapSlackCss));
-  if (i) ctx.setSelection({ctx.doc.strokes[*i].id});
+  auto i = strokeAt(ctx.drawing(), downScene_, ctx.cssToScene(kTapSlackCss));
+  if (i) ctx.setSelection({ctx.drawing()[*i].id});
   else if (hit_.part == FramePart::None) ctx.setSelection({});
 }
 
@@ -67,11 +67,11 @@ void SelectTool::up(EditContext& ctx, const PointerEvent& e) {
     if (hit_.part != FramePart::Pivot) tap(ctx);
   } else if (mode_ == Mode::Lasso) {
     std::vector<std::string> ids;
-    for (const Stroke& s : ctx.doc.strokes)
-      if (fractionInside(s.path, lasso_) > kLassoShare) ids.push_back(s.id);
+    for (const Stroke& s : ctx.drawing())
+      if (s.visible && fractionInside(s.path, lasso_) > kLassoShare) ids.push_back(s.id);
     ctx.setSelection(std::move(ids));
   } else if (mode_ == Mode::Dragging && pending_ && pending_->changed()) {
-    ctx.history.record(pending_->finish(ctx.doc));
+    ctx.record(pending_->finish(ctx.doc));
   }
   pending_.reset();
   lasso_.clear();

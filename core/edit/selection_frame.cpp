@@ -7,11 +7,11 @@
 
 namespace ink {
 
-std::optional<SelectionFrame> selectionFrame(const Document& doc, const std::vector<std::size_t>& indices,
+std::optional<SelectionFrame> selectionFrame(const std::vector<Stroke>& strokes, const std::vector<std::size_t>& indices,
                                              std::optional<Vec2> pivot, double cssToScene) {
   SelectionFrame f;
   for (std::size_t i : indices)
-    for (Vec2 p : sampleCurve(doc.strokes[i].path, 8)) f.box.add(p);
+    for (Vec2 p : sampleCurve(strokes[i].path, 8)) f.box.add(p);
   if (f.box.empty()) return std::nullopt;
   Vec2 a = f.box.min, b = f.box.max, c = f.box.centre();
   f.handles = {Vec2{a.x, a.y}, Vec2{c.x, a.y}, Vec2{b.x, a.y}, Vec2{b.x, c.y},

@@ -34,7 +34,7 @@ struct FrameHit {
 };
 
 /// The frame of the strokes at `indices`; none if they have no geometry.
-std::optional<SelectionFrame> selectionFrame(const Document& doc, const std::vector<std::size_t>& indices,
+std::optional<SelectionFrame> selectionFrame(const std::vector<Stroke>& strokes, const std::vector<std::size_t>& indices,
                                              std::optional<Vec2> pivot, double cssToScene);
 FrameHit frameHit(const SelectionFrame& f, Vec2 q, double cssToScene);
 /// The transform of dragging `hit` from `from` to `to` (scene px) with the frame as it was at

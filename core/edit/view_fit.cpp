@@ -6,9 +6,10 @@
 
 namespace ink {
 
-View fittedView(const Document& doc, View view) {
+View fittedView(const std::vector<Stroke>& strokes, View view) {
   Box all;
-  for (const Stroke& s : doc.strokes) all.add(pathBounds(s.path, true));
+  for (const Stroke& s : strokes)
+    if (s.visible) all.add(pathBounds(s.path, true));
   view.panX = view.panY = 0;
   view.zoom = 1;
   if (all.empty()) return view;

@@ -11,6 +11,6 @@ inline constexpr double kMinZoom = 0.01, kMaxZoom = 64.0;
 
 /// `view` with pan and zoom changed so the bounds of all paths (widths included) sit centred
 /// in the canvas with a margin; an empty drawing gives the identity pan and zoom.
-View fittedView(const Document& doc, View view);
+View fittedView(const std::vector<Stroke>& strokes, View view);
 
 }  // namespace ink

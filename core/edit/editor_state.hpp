@@ -1,0 +1,63 @@
+#pragma once
+// The editor's private state, shared by the files that implement Editor.
+#include "core/doc/edit_plan.hpp"
+#include "core/edit/edit_context.hpp"
+#include "core/edit/editor.hpp"
+#include "core/edit/eraser_tool.hpp"
+#include "core/edit/pen_tool.hpp"
+#include "core/edit/select_tool.hpp"
+
+namespace ink {
+
+/// Offset of a duplicate from its original, CSS px.
+inline constexpr double kDuplicateOffsetCss = 12.0;
+
+struct Editor::State {
+  EditContext ctx;
+  Tool tool = Tool::Pen;
+  PenTool pen;
+  EraserTool eraser;
+  SelectTool select;
+  ToolState* gesture = nullptr;  // the tool running the current gesture, if any
+  mutable Overlay overlay;
+
+  ToolState& toolFor(Tool t) {
+    switch (t) {
+      case Tool::Eraser: return eraser;
+      case Tool::Select: return select;
+      default: return pen;
+    }
+  }
+  const ToolState& toolFor(Tool t) const { return const_cast<State*>(this)->toolFor(t); }
+  void cancelGesture() {
+    if (gesture) gesture->cancel(ctx);
+    gesture = nullptr;
+  }
+  /// Replaces each selected stroke by f(stroke), as one undoable edit.
+  template <class F>
+  void editSelection(const char* label, F f) {
+    cancelGesture();
+    std::vector<std::size_t> idx = ctx.selectedIndices();
+    if (idx.empty()) return;
+    std::vector<Stroke> changed;
+    for (std::size_t i : idx) changed.push_back(f(ctx.drawing()[i]));
+    ctx.commit(replaceStrokesEdit(ctx.doc, ctx.target, idx, std::move(changed), label));
+  }
+  /// After undo/redo of `e`: a drawing edit brings its drawing back as the target.
+  void afterHistoryStep(const Edit* e) {
+    if (e && e->drawsOnTarget() && drawingOf(ctx.doc, e->target)) ctx.target = e->target;
+    ctx.validateTarget();
+    ctx.setSelection(ctx.selection);
+  }
+  /// Commits a planned model/scene/timeline edit; the result says what happened.
+  EditResult commitPlan(EditPlan plan) {
+    cancelGesture();
+    if (!plan.ok) return {false, std::move(plan.error), {}};
+    ctx.history.commit(ctx.doc, std::move(plan.edit));
+    ctx.validateTarget();
+    ctx.setSelection(ctx.selection);
+    return {true, {}, std::move(plan.id)};
+  }
+};
+
+}  // namespace ink
