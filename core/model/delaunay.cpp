@@ -11,9 +11,11 @@ bool inCircumcircle(Vec2 a, Vec2 b, Vec2 c, Vec2 p) {
   Vec2 A = a - p, B = b - p, C = c - p;
   double a2 = glm::dot(A, A), b2 = glm::dot(B, B), c2 = glm::dot(C, C);
   double det = A.x * (B.y * c2 - b2 * C.y) - A.y * (B.x * c2 - b2 * C.x) + a2 * (B.x * C.y - B.y * C.x);
-  // Relative tolerance: cocircular points (a square grid) count as outside, so insertion
-  // order decides their diagonal without creating slivers.
-  double scale = (a2 + b2 + c2) * (a2 + b2 + c2);
+  // Relative to the size of the terms (the permanent): cocircular points (a square grid) count
+  // as outside, so insertion order decides their diagonal without creating slivers.
+  double scale = std::abs(A.x) * (std::abs(B.y) * c2 + b2 * std::abs(C.y)) +
+                 std::abs(A.y) * (std::abs(B.x) * c2 + b2 * std::abs(C.x)) +
+                 a2 * (std::abs(B.x * C.y) + std::abs(B.y * C.x));
   return det > 1e-12 * scale;
 }
 
