@@ -28,15 +28,52 @@ ProjectedPoint project(const CameraView& view, const glm::dvec3& point) {
   return out;
 }
 
+namespace {
+
+// Drawing point q → origin + scale · rotate(roll) · q, as one 2×2 matrix.
+struct PlaceTransform {
+  explicit PlaceTransform(const Placement& p)
+      : origin(p.origin),
+        c(std::cos(glm::radians(p.roll)) * p.scale),
+        s(std::sin(glm::radians(p.roll)) * p.scale),
+        widthScale(float(p.scale)) {}
+  Vec2 operator()(Vec2 q) const { return origin + Vec2{c * q.x - s * q.y, s * q.x + c * q.y}; }
+  Vec2 origin;
+  double c, s;
+  float widthScale;
+};
+
+}  // namespace
+
 void placeDrawing(std::vector<Stroke>& drawing, const Placement& placement) {
-  const double c = std::cos(glm::radians(placement.roll)) * placement.scale;
-  const double s = std::sin(glm::radians(placement.roll)) * placement.scale;
-  const float widthScale = float(placement.scale);
+  const PlaceTransform place(placement);
   for (Stroke& stroke : drawing) {
     stroke.samples.clear();
-    for (Vec2& q : stroke.path.points)
-      q = placement.origin + Vec2{c * q.x - s * q.y, s * q.x + c * q.y};
-    for (float& w : stroke.path.widths) w *= widthScale;
+    for (Vec2& q : stroke.path.points) q = place(q);
+    for (float& w : stroke.path.widths) w *= place.widthScale;
+  }
+}
+
+void placeDrawingInto(const std::vector<Stroke>& drawing, const Placement& placement,
+                      std::vector<Stroke>& out, std::size_t at) {
+  const PlaceTransform place(placement);
+  for (std::size_t i = 0; i < drawing.size(); ++i) {
+    const Stroke& from = drawing[i];
+    Stroke& to = out[at + i];
+    to.id = from.id;
+    to.device = from.device;
+    to.fit = from.fit;
+    to.style = from.style;
+    to.closed = from.closed;
+    to.visible = from.visible;
+    to.samples.clear();
+    const std::size_t n = from.path.points.size();
+    to.path.points.resize(n);
+    for (std::size_t k = 0; k < n; ++k) to.path.points[k] = place(from.path.points[k]);
+    to.path.widths.resize(from.path.widths.size());
+    for (std::size_t k = 0; k < from.path.widths.size(); ++k)
+      to.path.widths[k] = from.path.widths[k] * place.widthScale;
+    to.path.alphas = from.path.alphas;
   }
 }
 

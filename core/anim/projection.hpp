@@ -50,4 +50,9 @@ struct Placement {
 /// Raw samples are dropped: they belong to the extreme the animator drew, not to this frame.
 void placeDrawing(std::vector<Stroke>& drawing, const Placement& placement);
 
+/// The same, writing the placed copy of `drawing` into out[at ..] (out must be large enough);
+/// reuses the memory of the strokes already there.
+void placeDrawingInto(const std::vector<Stroke>& drawing, const Placement& placement,
+                      std::vector<Stroke>& out, std::size_t at);
+
 }  // namespace ink

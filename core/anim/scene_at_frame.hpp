@@ -1,0 +1,30 @@
+#pragma once
+// The scene as the timeline animates it at one frame, and each instance's channel coordinates.
+#include <string>
+#include <vector>
+
+#include "core/anim/scene.hpp"
+#include "core/anim/timeline.hpp"
+#include "core/anim/view_angles.hpp"
+#include "core/model/model.hpp"
+
+namespace ink {
+
+/// Prefix of a track property that animates a custom channel: "channel:<channelId>".
+inline constexpr const char* kChannelPropertyPrefix = "channel:";
+
+/// `scene` with every animating track of `timeline` applied at `frame`. Tracks for unknown
+/// objects or properties are ignored; a "channel:<id>" track sets (or adds) the instance's
+/// channelValues entry; untracked properties keep the scene's values.
+Scene sceneAtFrame(const Scene& scene, const Timeline& timeline, double frame);
+
+/// Applies one value to a target of the scene; false if the target does not exist there.
+bool applyTrackValue(Scene& scene, const TrackTarget& target, double value);
+
+/// A model's channel coordinates (one per entry of `channels`) for an instance seen at
+/// `angles`: yaw and pitch channels from the view, custom channels from the instance's channelValues, else the channel's
+/// default, clamped to the channel's range.
+std::vector<double> instanceCoords(const std::vector<Channel>& channels, const Instance& instance,
+                                   const ViewAngles& angles);
+
+}  // namespace ink
