@@ -165,6 +165,10 @@ void App::deleteSelection() { editor_.deleteSelection(); }
 void App::duplicateSelection() { editor_.duplicateSelection(); }
 void App::setSelectionColor(Rgba color) { editor_.setSelectionColor(color); }
 void App::scaleSelectionWidth(double factor) { editor_.scaleSelectionWidth(factor); }
+void App::transformSelection(double dx, double dy, double rotateDeg, double scaleX, double scaleY) {
+  if (!canDraw()) return;
+  editor_.transformSelection(dx, dy, rotateDeg, scaleX, scaleY);
+}
 
 std::string App::saveProject() const { return ink::saveProject(editor_.document()); }
 

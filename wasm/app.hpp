@@ -87,6 +87,8 @@ class App {
   void duplicateSelection();
   void setSelectionColor(Rgba color);
   void scaleSelectionWidth(double factor);
+  /// Moves, rotates (degrees) and scales the selection about the pivot (scene px).
+  void transformSelection(double dx, double dy, double rotateDeg, double scaleX, double scaleY);
 
   std::string saveProject() const;
   /// On failure nothing changes.

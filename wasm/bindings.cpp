@@ -341,6 +341,7 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
         a.setSelectionColor(rgba(r, g, b, al));
       })
       .function("scaleSelectionWidth", &App::scaleSelectionWidth)
+      .function("transformSelection", &App::transformSelection)
       .function("saveProject", &App::saveProject)
       .function("loadProject", &loadProject)
       .function("newProject", &App::newProject)

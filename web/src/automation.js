@@ -30,6 +30,10 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     selectionCount: () => core.selectionCount(),
     deleteSelection: () => { core.deleteSelection(); frame(); },
     duplicateSelection: () => { core.duplicateSelection(); frame(); },
+    transformSelection: ({ dx = 0, dy = 0, rotate = 0, scaleX = 1, scaleY = 1 } = {}) => {
+      core.transformSelection(dx, dy, rotate, scaleX, scaleY);
+      frame();
+    },
     strokePath: (i) => {
       const p = core.strokePath(i);
       return p && { id: p.id, points: [...p.points], widths: [...p.widths], alphas: [...p.alphas] };

@@ -8,7 +8,7 @@ export const APP_METHODS = Object.freeze([
   'setTolerance', 'setFill', 'setEraser', 'setShowCurveStructure',
   'undo', 'redo', 'canUndo', 'canRedo',
   'selectionCount', 'selectAll', 'clearSelection', 'deleteSelection', 'duplicateSelection',
-  'setSelectionColor', 'scaleSelectionWidth',
+  'setSelectionColor', 'scaleSelectionWidth', 'transformSelection',
   'saveProject', 'loadProject', 'newProject', 'documentRevision',
   'stats', 'strokePath', 'lastError',
   // 2.5D models (wasm/app_model.cpp)

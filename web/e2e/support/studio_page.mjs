@@ -13,7 +13,7 @@ const FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', 
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 
 /// Starts server + browser; `close()` stops both.
-export async function startStudio({ width = 1000, height = 700, deviceScaleFactor = 1 } = {}) {
+export async function startStudio({ width = 1000, height = 920, deviceScaleFactor = 1 } = {}) {
   const server = await startServer(0);
   const base = `http://127.0.0.1:${server.address().port}/`;
   const profile = mkdtempSync(join(tmpdir(), 'inkbetween-e2e-'));
@@ -125,4 +125,20 @@ export function samePixels(a, b) {
   if (a.width !== b.width || a.height !== b.height) return false;
   for (let i = 0; i < a.data.length; i++) if (a.data[i] !== b.data[i]) return false;
   return true;
+}
+
+/// RGB of the pixel at (x, y).
+export function rgbAt(img, x, y) {
+  const o = (Math.round(y) * img.width + Math.round(x)) * 4;
+  return [img.data[o], img.data[o + 1], img.data[o + 2]];
+}
+
+/// Pixels whose channels differ by more than `tolerance` between two images of one size.
+export function differingPixels(a, b, tolerance = 8) {
+  let n = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    if (Math.abs(a.data[i] - b.data[i]) > tolerance || Math.abs(a.data[i + 1] - b.data[i + 1]) > tolerance ||
+      Math.abs(a.data[i + 2] - b.data[i + 2]) > tolerance) n++;
+  }
+  return n;
 }

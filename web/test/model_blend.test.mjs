@@ -1,0 +1,165 @@
+// In-betweening through the wasm module, driven as the page drives it: a model made with the
+// App's calls, a stroke drawn with pointer records, a second extreme made by "copy and
+// re-edit" (the copy moved with the select tool's numeric transform). On an extreme the drawing shown is that
+// extreme exactly; midway the control points and widths are the averages; the animation
+// through the camera at rest ends on its last key's extreme. Refusals are values.
+import { before, test } from 'node:test';
+import assert from 'node:assert/strict';
+
+import { Phase, RecordQueue } from '../src/records.js';
+import { loadCore } from './support/load_core.mjs';
+
+let core;
+before(async () => { core = await loadCore(); core.resize(800, 600, 1); });
+
+function gesture(points, device = 1) {
+  const q = new RecordQueue();
+  points.forEach(([x, y, p = 0.6], i) => q.push(i === 0 ? Phase.Down : Phase.Move, device, 0, x, y, p, 0, 0, i * 4));
+  const [x, y, p = 0.6] = points.at(-1);
+  q.push(Phase.Up, device, 0, x, y, p, 0, 0, points.length * 4);
+  const { data, count } = q.take();
+  core.pointer(data, count);
+  core.frame();
+}
+
+const wave = (dy = 0) => Array.from({ length: 61 }, (_, i) =>
+  [100 + i * 5, 200 + dy + 30 * Math.sin(i / 9), 0.3 + 0.5 * (i / 60)]);
+
+/// Paths of the drawing shown by the last frame.
+function shown() {
+  const out = [];
+  for (let i = 0; ; i++) {
+    const p = core.drawingPath(i);
+    if (!p) return out;
+    out.push({ id: p.id, points: [...p.points], widths: [...p.widths] });
+  }
+}
+
+function assertClose(actual, expected, tol, what) {
+  assert.equal(actual.length, expected.length, `${what}: length`);
+  for (let i = 0; i < expected.length; i++) {
+    assert.ok(Math.abs(actual[i] - expected[i]) <= tol, `${what}[${i}]: ${actual[i]} vs ${expected[i]}`);
+  }
+}
+
+let modelId, front, side, frontPaths, sidePaths;
+
+test('a model drawn in two extremes: front at yaw 0, the copy moved down at yaw 90', () => {
+  core.newProject();
+  modelId = core.createModel('wave', false);
+  assert.ok(modelId, core.lastError());
+  assert.equal(core.selectedModel(), modelId);
+  front = core.poseState().editing;
+  assert.ok(front, 'the first extreme is edited');
+  assert.equal(core.canDraw(), true);
+  core.setTool('pen');
+  gesture(wave());
+  frontPaths = shown();
+  assert.equal(frontPaths.length, 1);
+
+  assert.equal(core.setChannel('yaw', 90), true);
+  core.frame();
+  assert.equal(core.poseState().editing, '', 'off the extreme: viewing an in-between');
+  assert.equal(core.canDraw(), false);
+  side = core.createExtreme();
+  assert.ok(side, core.lastError());
+  assert.equal(core.poseState().editing, side);
+  core.setTool('select');
+  core.selectAll();
+  assert.equal(core.selectionCount(), 1);
+  core.transformSelection(0, 100, 0, 1, 1);
+  core.frame();
+  sidePaths = shown();
+  assert.equal(sidePaths[0].id, frontPaths[0].id, 'the same curve, matched by id');
+  assert.ok(Math.abs(sidePaths[0].points[1] - frontPaths[0].points[1] - 100) < 1e-6, 'moved 100 px down');
+  assert.deepEqual(core.modelInfo(modelId).extremes.map((e) => e.coords), [[0, 0], [90, 0]]);
+});
+
+test('on each extreme the in-between is that extreme exactly', () => {
+  core.setChannel('yaw', 1);  // leave the extreme, then come back onto it from the in-between side
+  core.setChannel('yaw', 0);
+  core.frame();
+  assertClose(shown()[0].points, frontPaths[0].points, 1e-9, 'front');
+  core.setChannel('yaw', 90);
+  core.frame();
+  assertClose(shown()[0].points, sidePaths[0].points, 1e-9, 'side');
+});
+
+test('midway between the two extremes control points and widths are the averages', () => {
+  core.setChannel('yaw', 45);
+  core.frame();
+  const mid = shown();
+  assert.equal(mid.length, 1);
+  const avg = (a, b) => a.map((v, i) => (v + b[i]) / 2);
+  assertClose(mid[0].points, avg(frontPaths[0].points, sidePaths[0].points), 1e-4, 'points');
+  assertClose(mid[0].widths, avg(frontPaths[0].widths, sidePaths[0].widths), 1e-4, 'widths');
+  core.setChannel('yaw', 22.5);
+  core.frame();
+  const quarter = shown()[0].points;
+  assert.ok(Math.abs(quarter[1] - (frontPaths[0].points[1] + 25)) < 1e-4, 'a quarter of the way: 25 px down');
+});
+
+test('keys on the instance yaw animate between the extremes through the camera at rest', () => {
+  const inst = core.addInstance(modelId);
+  assert.ok(inst, core.lastError());
+  assert.equal(core.setKey(inst, 'yaw', 0, 0, 'linear', 0, 0, 0), true);
+  assert.equal(core.setKey(inst, 'yaw', 23, 90, 'linear', 0, 0, 0), true);
+  assert.deepEqual(core.timelineInfo().tracks.find((t) => t.object === inst).keys.map((k) => [k.frame, k.value]),
+    [[0, 0], [23, 90]]);
+  core.setCameraView(true);
+  core.goToFrame(0);
+  core.frame();
+  assert.equal(core.canDraw(), false, 'the camera view is not a drawing');
+  assertClose(shown()[0].points, frontPaths[0].points, 1e-6, 'frame 0');
+  core.goToFrame(23);
+  core.frame();
+  assertClose(shown()[0].points, sidePaths[0].points, 1e-6, 'frame 23 (the last key)');
+  assert.equal(core.propertyValue(inst, 'yaw'), 90);
+  core.goToFrame(11.5);
+  core.frame();
+  assert.ok(Math.abs(shown()[0].points[1] - (frontPaths[0].points[1] + 50)) < 1e-3, 'midway in time, midway in shape');
+  assert.ok(core.stats().evaluateMs >= 0);
+  core.setCameraView(false);
+});
+
+test('refused calls return false or "" with a reason and change nothing', () => {
+  const revision = core.documentRevision();
+  const project = core.saveProject();
+  const refusals = [
+    () => core.setChannel('no-such-channel', 3),
+    () => core.editExtreme('no-such-extreme'),
+    () => core.selectModel('no-such-model'),
+    () => core.setFps(13),
+    () => core.setFrameCount(0),
+    () => core.moveKey('camera', 'zoom', 5, 6),
+    () => core.deleteKey('camera', 'zoom', 5),
+    () => core.setProperty('camera', 'zoom', -1),
+    () => core.setProperty('nobody', 'yaw', 10),
+    () => core.addInstance('no-such-model'),
+    () => { core.setChannel('yaw', 90); return core.createExtreme(); },  // one sits there already
+  ];
+  for (const [i, f] of refusals.entries()) {
+    const r = f();
+    assert.ok(r === false || r === '', `refusal ${i} returned ${JSON.stringify(r)}`);
+    assert.ok(core.lastError().length > 0, `refusal ${i} says why`);
+  }
+  assert.equal(core.documentRevision(), revision);
+  assert.equal(core.saveProject(), project);
+});
+
+test('the project saves the model, scene and keys and loads back to the same animation', () => {
+  const text = core.saveProject();
+  core.setCameraView(true);
+  core.goToFrame(7);
+  core.frame();
+  const before7 = shown();
+  assert.equal(core.loadProject(text).ok, true);
+  assert.equal(core.selectedModel(), '', 'opening a project selects no model');
+  core.setCameraView(true);
+  core.goToFrame(7);
+  core.frame();
+  const after7 = shown();
+  assert.deepEqual(after7.map((p) => p.id), before7.map((p) => p.id));
+  // The file stores positions on a 0.001 px grid.
+  after7.forEach((p, i) => assertClose(p.points, before7[i].points, 1e-3, `stroke ${i} after loading`));
+});
