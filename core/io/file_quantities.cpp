@@ -4,6 +4,7 @@
 
 #include "core/doc/document.hpp"
 #include "core/io/load_limits.hpp"
+#include "core/io/project_writer_parts.hpp"
 #include "core/io/stroke_ids.hpp"
 #include "core/io/utf8.hpp"
 
@@ -48,15 +49,71 @@ Stroke onGrid(Stroke s) {
   pc.minOpacity = onGrid(pc.minOpacity, kFraction);
   return s;
 }
+
+std::string nameOnFile(const std::string& name) { return validUtf8Prefix(name, kMaxNameBytes); }
+
+glm::dvec3 onGrid(glm::dvec3 v, Quantity q) { return {onGrid(v.x, q), onGrid(v.y, q), onGrid(v.z, q)}; }
+
+Orientation onGrid(Orientation o) {
+  return {onGrid(o.yaw, kDegrees), onGrid(o.pitch, kDegrees), onGrid(o.roll, kDegrees)};
+}
+
+Model onGrid(Model m) {
+  m.name = nameOnFile(m.name);
+  for (Channel& c : m.channels) {
+    c.name = nameOnFile(c.name);
+    c.min = onGrid(c.min, kChannelValue);
+    c.max = onGrid(c.max, kChannelValue);
+    c.defaultValue = onGrid(c.defaultValue, kChannelValue);
+  }
+  for (Part& p : m.parts) p.name = nameOnFile(p.name);
+  for (Extreme& e : m.extremes) {
+    for (double& c : e.coords) c = onGrid(c, kChannelValue);
+    for (Stroke& s : e.curves) s = onGrid(std::move(s));
+  }
+  return m;
+}
+
+Scene onGrid(Scene s) {
+  for (Instance& i : s.instances) {
+    i.position = onGrid(i.position, kPosition);
+    i.orientation = onGrid(i.orientation);
+    for (auto& [id, v] : i.channelValues) v = onGrid(v, kChannelValue);
+  }
+  s.camera.position = onGrid(s.camera.position, kPosition);
+  s.camera.orientation = onGrid(s.camera.orientation);
+  s.camera.zoom = onGrid(s.camera.zoom, kZoom);
+  return s;
+}
+
+Timeline onGrid(Timeline t) {
+  if (t.fps != 12 && t.fps != 25 && t.fps != 30) t.fps = 24;
+  t.frameCount = std::clamp(t.frameCount, 1, kMaxFrameCount);
+  for (Track& track : t.tracks) {
+    track.keys = keysInFileOrder(track.keys);
+    for (Key& k : track.keys) {
+      k.frame = onGrid(k.frame, kFrame);
+      k.value = onGrid(k.value, kKeyValue);
+      k.tension = onGrid(k.tension, kTcb);
+      k.continuity = onGrid(k.continuity, kTcb);
+      k.bias = onGrid(k.bias, kTcb);
+    }
+  }
+  return t;
+}
 }  // namespace
 
 Document onFileGrid(const Document& doc) {
   Document out;
-  out.name = validUtf8Prefix(doc.name, kMaxNameBytes);
+  out.name = nameOnFile(doc.name);
   out.paper = onGrid(doc.paper);
-  out.nextId = safeNextId(doc.strokes, doc.nextId);
+  out.nextId = safeNextId(doc, doc.nextId);
   out.strokes.reserve(doc.strokes.size());
   for (const Stroke& s : doc.strokes) out.strokes.push_back(onGrid(s));
+  out.models.reserve(doc.models.size());
+  for (const Model& m : doc.models) out.models.push_back(onGrid(m));
+  out.scene = onGrid(doc.scene);
+  out.timeline = onGrid(doc.timeline);
   return out;
 }
 

@@ -25,6 +25,13 @@ inline constexpr Quantity kFraction{0, 1, 4};         // colour channels, opacit
 inline constexpr Quantity kGamma{0.1, 10, 4};         // pressure curve exponent
 inline constexpr Quantity kTolerance{0.001, 1000, 3}; // scene px
 inline constexpr Quantity kAngle{0, 180, 3};          // degrees
+// Format 2: models, scene and timeline.
+inline constexpr Quantity kChannelValue{-1e6, 1e6, 4};  // channel units (yaw, pitch: degrees)
+inline constexpr Quantity kDegrees{-1e6, 1e6, 3};       // instance and camera orientation
+inline constexpr Quantity kZoom{0.01, 100, 4};          // camera screen scale
+inline constexpr Quantity kFrame{-1e6, 1e6, 3};         // key frame number
+inline constexpr Quantity kKeyValue{-1e9, 1e9, 4};      // the animated property's unit
+inline constexpr Quantity kTcb{-1, 1, 4};               // tension, continuity, bias
 
 /// 10^decimals as a double, for decimals 0..8.
 inline double gridScale(int decimals) {
@@ -37,7 +44,7 @@ inline double gridScale(int decimals) {
 inline std::int64_t gridSteps(double v, Quantity q) {
   if (!(v >= q.lo)) v = (v != v && q.lo <= 0 && 0 <= q.hi) ? 0.0 : q.lo;  // below, or NaN
   if (v > q.hi) v = q.hi;
-  double x = v * gridScale(q.decimals);  // |x| <= 1e12, so x + 0.5 is exact
+  double x = v * gridScale(q.decimals);  // |x| <= 1e13 < 2^52, so x + 0.5 is exact
   return std::int64_t(x + (x >= 0 ? 0.5 : -0.5));
 }
 

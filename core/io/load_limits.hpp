@@ -5,16 +5,25 @@
 
 namespace ink::io {
 
-inline constexpr std::size_t kMaxNameBytes = 4096;  // project name, UTF-8
-inline constexpr std::size_t kMaxIdBytes = 256;     // stroke id, UTF-8
+inline constexpr std::size_t kMaxNameBytes = 4096;  // project, model, part and channel names, UTF-8
+inline constexpr std::size_t kMaxIdBytes = 256;     // every id, UTF-8
 inline constexpr int kMaxFitterVersion = 1'000'000'000;
+inline constexpr int kMaxFrameCount = 100'000;      // timeline length in frames
 
 struct LoadLimits {
   std::size_t maxTextBytes = std::size_t(128) << 20;  // 128 MiB of JSON text
   int maxDepth = 64;                                  // nesting of arrays and objects
+  /// Strokes in the whole file: the sketch layer plus every curve of every extreme.
   std::size_t maxStrokes = 1'000'000;
   std::size_t maxSamplesPerStroke = 1'000'000;
   std::size_t maxControlPointsPerStroke = 1'000'000;
+  std::size_t maxModels = 1000;
+  std::size_t maxChannelsPerModel = 100;
+  std::size_t maxPartsPerModel = 10'000;
+  std::size_t maxExtremesPerModel = 1000;
+  std::size_t maxInstances = 10'000;
+  std::size_t maxTracks = 100'000;
+  std::size_t maxKeys = 1'000'000;  // in the whole timeline
 };
 
 }  // namespace ink::io

@@ -2,8 +2,36 @@
 
 namespace ink::io {
 
+namespace {
+using nlohmann::json;
+
+// 1 -> 2: format 2 adds the 2.5D models, the scene and the timeline, and lets a stroke be
+// hidden. A version-1 file has none of them; a field of those names in it was unknown to its
+// readers and meant nothing, so it is replaced, not interpreted. The defaults are spelt out
+// here, not taken from the structs, so the step means the same forever.
+std::string oneToTwo(json& p) {
+  if (auto strokes = p.find("strokes"); strokes != p.end() && strokes->is_array())
+    for (json& s : *strokes)
+      if (s.is_object()) s.erase("visible");
+  p["models"] = json::array();
+  json camera = json::object();
+  camera["position"] = json::array({0, 0, -1000});
+  camera["orientation"] = json::array({0, 0, 0});
+  camera["zoom"] = 1;
+  p["scene"] = json::object();
+  p["scene"]["instances"] = json::array();
+  p["scene"]["camera"] = camera;
+  p["timeline"] = json::object();
+  p["timeline"]["fps"] = 24;
+  p["timeline"]["frameCount"] = 48;
+  p["timeline"]["tracks"] = json::array();
+  return {};
+}
+}  // namespace
+
 const Migrations& projectMigrations() {
-  static const Migrations table{1, {}};
+  static const Migrations table{
+      1, {{1, "models, scene and timeline added; strokes may be hidden", oneToTwo}}};
   return table;
 }
 

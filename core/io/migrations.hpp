@@ -23,8 +23,9 @@ struct Migrations {
   int current() const { return oldest + int(steps.size()); }
 };
 
-/// The format's migration table: version 1 is the first published format, so it has no steps
-/// yet. A format bump adds one step here (with its own test) and raises kFormatVersion.
+/// The format's migration table, from version 1 (the first published format): 1 -> 2 adds
+/// empty models, a default scene and a 24 fps timeline. A format bump adds one step here (with
+/// its own test) and raises kFormatVersion.
 const Migrations& projectMigrations();
 
 struct MigrationResult {

@@ -2,8 +2,8 @@
 // migration table (as a JSON tree) and are then read like current ones.
 #include "core/io/project_json.hpp"
 
-#include "core/io/json_cursor.hpp"
 #include "core/io/migrations.hpp"
+#include "core/io/old_file_check.hpp"
 #include "core/io/project_reader.hpp"
 
 namespace ink {
@@ -13,12 +13,10 @@ LoadResult refused(std::string error) { return {false, std::move(error), {}}; }
 
 LoadResult loadMigrated(std::string_view text, int fromVersion, const LoadOptions& options,
                         const io::Migrations& table) {
-  // The reader stopped at the header: check the whole text (syntax and nesting depth) before
-  // nlohmann builds a tree of it.
-  io::JsonCursor whole(text, options.limits.maxDepth);
-  if (!whole.skipValue()) return refused("top level: " + whole.textError());
-  if (!whole.atEnd()) return refused("top level: malformed JSON at byte " + std::to_string(whole.offset()) +
-                                     ": text after the project object");
+  // The reader stopped at the header: check the whole text (syntax, nesting depth, numbers,
+  // repeated fields) before nlohmann builds a tree of it.
+  std::string problem = io::checkOldFileText(text, options.limits.maxDepth);
+  if (!problem.empty()) return refused(problem);
   nlohmann::json tree = nlohmann::json::parse(text, nullptr, false);
   if (tree.is_discarded()) return refused("top level: malformed JSON");
   io::MigrationResult m = io::migrate(tree, fromVersion, table);

@@ -19,6 +19,12 @@ std::string shown(std::string_view text) {
   return text.size() <= 40 ? std::string(text) : std::string(text.substr(0, 37)) + "...";
 }
 
+std::string shownNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
 ProjectReader::ProjectReader(std::string_view text, const LoadLimits& limits, int oldestVersion,
                              int currentVersion)
     : in_(text, limits.maxDepth), limits_(limits), oldestVersion_(oldestVersion),
@@ -113,9 +119,13 @@ bool ProjectReader::readColor(Rgba& out) {
 // --- top level ---------------------------------------------------------------------------
 
 namespace {
-enum TopField { kFormat, kVersion, kName, kPaper, kNextId, kSampleLayout, kStrokes, kTopFields };
-constexpr std::string_view kTopNames[kTopFields] = {"format", "version", "name", "paper",
-                                                    "nextId", "sampleLayout", "strokes"};
+enum TopField {
+  kFormat, kVersion, kName, kPaper, kNextId, kSampleLayout, kStrokes, kModels, kScene, kTimeline,
+  kTopFields
+};
+constexpr std::string_view kTopNames[kTopFields] = {"format", "version", "name", "paper", "nextId",
+                                                    "sampleLayout", "strokes", "models", "scene",
+                                                    "timeline"};
 
 int topField(const std::string& key) {
   for (int i = 0; i < kTopFields; ++i)
@@ -211,7 +221,10 @@ ProjectReader::Outcome ProjectReader::read(Document& out) {
     if (!readTopField(field, doc)) return Outcome::Refused;
   }
   if (!(seen & (1u << kStrokes))) return missing("strokes"), Outcome::Refused;
-  doc.nextId = safeNextId(doc.strokes, doc.nextId);
+  // References may point forwards in the text (an instance before its model), so they are
+  // checked once everything is read.
+  if (!checkDocument(doc)) return Outcome::Refused;
+  doc.nextId = safeNextId(doc, doc.nextId);
   out = std::move(doc);
   return Outcome::Read;
 }
@@ -219,15 +232,14 @@ ProjectReader::Outcome ProjectReader::read(Document& out) {
 bool ProjectReader::readTopField(int field, Document& doc) {
   Scope s(*this, kTopNames[field]);
   switch (field) {
-    case kName:
-      if (!expectKind(JsonKind::String, "a string") || !check(in_.readString(&doc.name))) return false;
-      if (doc.name.size() > kMaxNameBytes)
-        return fail("longer than " + std::to_string(kMaxNameBytes) + " bytes");
-      return true;
+    case kName: return readText(doc.name, kMaxNameBytes);
     case kPaper: return readColor(doc.paper);
     case kNextId: return readNextId(doc.nextId);
     case kSampleLayout: return readSampleLayout();
     case kStrokes: return readStrokes(doc.strokes);
+    case kModels: return readModels(doc.models);
+    case kScene: return readScene(doc.scene);
+    case kTimeline: return readTimeline(doc.timeline);
     default: return check(in_.skipValue());
   }
 }
@@ -257,14 +269,30 @@ bool ProjectReader::readSampleLayout() {
   return check(ok) && (count == 6 || fail(expected));
 }
 
+bool ProjectReader::readText(std::string& out, std::size_t maxBytes) {
+  if (!expectKind(JsonKind::String, "a string") || !check(in_.readString(&out))) return false;
+  if (out.size() > maxBytes) return fail("longer than " + std::to_string(maxBytes) + " bytes");
+  return true;
+}
+
+bool ProjectReader::readIdText(std::string& out) {
+  if (!readText(out, kMaxIdBytes)) return false;
+  return !out.empty() || fail("an id must not be empty");
+}
+
+// One limit for the whole file: the sketch layer and every extreme's curves.
+bool ProjectReader::countStroke() {
+  return ++strokesRead_ <= limits_.maxStrokes ||
+         fail("more than " + std::to_string(limits_.maxStrokes) + " strokes (the limit)");
+}
+
 bool ProjectReader::readStrokes(std::vector<Stroke>& out) {
   if (!expectKind(JsonKind::Array, "an array of strokes")) return false;
   bool ok = in_.elements([&](std::size_t i) {
-    if (i >= limits_.maxStrokes)
-      return fail("more than " + std::to_string(limits_.maxStrokes) + " strokes (the limit)");
+    if (!countStroke()) return false;
     Scope s(*this, i);
     out.emplace_back();
-    return readStroke(out.back(), i);
+    return readStroke(out.back(), i, ids_, "strokes");
   });
   return check(ok);
 }

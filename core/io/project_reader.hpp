@@ -5,6 +5,7 @@
 // points (x, y pairs), got 8 points". Older versions are recognised and handed back for
 // migration; the caller only ever sees a complete Document or an error.
 #include <cstddef>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -73,13 +74,21 @@ class ProjectReader {
   bool readBool(bool& out);
   bool readColor(Rgba& out);
 
+  using IdIndex = std::unordered_map<std::string, std::size_t>;  // id -> index in its list
+
   bool checkHeader(const Header& h);
   bool readTopField(int field, Document& doc);
   bool readNextId(std::uint64_t& out);
   bool readSampleLayout();
+  bool readText(std::string& out, std::size_t maxBytes);
+  bool readIdText(std::string& out);
+  template <class F>
+  bool readList(std::size_t limit, const char* what, const char* expected, F&& onElement);
   bool readStrokes(std::vector<Stroke>& out);
-  bool readStroke(Stroke& s, std::size_t index);
-  bool readId(std::string& out, std::size_t strokeIndex);
+  // `ids` holds the ids met so far in the same list, named `list` in messages.
+  bool readStroke(Stroke& s, std::size_t index, IdIndex& ids, const char* list);
+  bool readStrokeId(std::string& out, std::size_t index, IdIndex& ids, const char* list);
+  bool countStroke();
   bool readDevice(Device& out);
   bool readSamples(std::vector<Sample>& out);
   bool readFit(FitSettings& out);
@@ -90,6 +99,36 @@ class ProjectReader {
   bool readStyle(StrokeStyle& out);
   bool readPressure(PressureCurve& out);
 
+  // Format 2 (model_reader.cpp, scene_reader.cpp, timeline_reader.cpp, document_checks.cpp).
+  bool readModels(std::vector<Model>& out);
+  bool readModel(Model& m);
+  bool readChannel(Channel& c);
+  bool readPart(Part& p);
+  bool readExtreme(Extreme& e);
+  bool readNumbers(std::vector<double>& out, Quantity q, std::size_t limit, const char* what);
+  bool checkModel(const Model& m);
+  bool checkChannels(const Model& m);
+  bool checkCurveCorrespondence(const Model& m);
+  bool checkParts(const Model& m);
+  bool checkCoords(const Model& m);
+  bool readScene(Scene& out);
+  bool readInstance(Instance& out);
+  bool readVec3(glm::dvec3& out, Quantity q);
+  bool readOrientation(Orientation& out);
+  bool readChannelValues(std::vector<std::pair<std::string, double>>& out);
+  bool readCamera(Camera& out);
+  bool readTimeline(Timeline& out);
+  bool readTrack(Track& out);
+  bool readKey(Key& out);
+  bool readChoice(int& out, std::initializer_list<std::string_view> names);
+  bool readInteger(std::int64_t& out, std::int64_t lo, std::int64_t hi);
+  bool checkDocument(const Document& doc);
+  bool checkIdsAcrossModels(const Document& doc);
+  bool checkInstances(const Document& doc);
+  bool checkTracks(const Document& doc);
+  /// "<value> is outside lo..hi" for a value already read (the text is gone).
+  bool failRange(double v, double lo, double hi, const std::string& what = {});
+
   JsonCursor in_;
   LoadLimits limits_;
   int oldestVersion_, currentVersion_;
@@ -97,13 +136,30 @@ class ProjectReader {
   bool needsMigration_ = false;
   std::vector<Step> path_;
   std::string error_;
-  std::unordered_map<std::string, std::size_t> ids_;  // stroke id -> index of its stroke
+  IdIndex ids_;            // sketch-layer stroke id -> index in "strokes"
+  IdIndex extremeIds_;     // curve id -> index in the extreme being read
+  std::size_t strokesRead_ = 0;  // sketch layer and extremes, against limits_.maxStrokes
+  std::size_t keysRead_ = 0;     // every track's keys, against limits_.maxKeys
 };
 
 /// "0..1", "-1000000000..1000000000": the range of a quantity for messages.
 std::string rangeText(Quantity q);
 /// The number as written, shortened for messages.
 std::string shown(std::string_view text);
+/// A value already read, for messages ("12.5", "1e+06").
+std::string shownNumber(double v);
+
+/// Reads an array of at most `limit` elements (refused as "more than N <what> (the limit)");
+/// onElement(index) reads one, with the path naming it.
+template <class F>
+bool ProjectReader::readList(std::size_t limit, const char* what, const char* expected, F&& onElement) {
+  if (!expectKind(JsonKind::Array, expected)) return false;
+  return check(in_.elements([&](std::size_t i) {
+    if (i >= limit) return fail("more than " + std::to_string(limit) + " " + what + " (the limit)");
+    Scope s(*this, i);
+    return onElement(i);
+  }));
+}
 
 /// Reads an object whose fields are `names`: onField(field) reads one, with the path naming
 /// it. Unknown fields are skipped, a repeated one is refused, `seen` gets a bit per field met.

@@ -1,17 +1,19 @@
 // Saving: the Document as compact JSON, one stroke per line. Field order puts format and
-// version first, so readers know what they read before they read it.
+// version first, so readers know what they read before they read it; format 2's models, scene
+// and timeline follow the sketch layer (model_writer.cpp).
 #include <algorithm>
 
 #include "core/io/load_limits.hpp"
 #include "core/io/project_json.hpp"
+#include "core/io/project_writer_parts.hpp"
 #include "core/io/stroke_ids.hpp"
 #include "core/io/text_out.hpp"
 #include "core/io/utf8.hpp"
 
 namespace ink {
 
+namespace io {
 namespace {
-using io::TextOut;
 
 void color(TextOut& out, const Rgba& c) {
   char* p = out.room(4 * TextOut::kMaxNumberChars + 5);
@@ -54,14 +56,16 @@ const char* deviceName(Device d) {
   return "pen";
 }
 
-void stroke(TextOut& out, const Stroke& s) {
-  using namespace io;
+}  // namespace
+
+void writeStroke(TextOut& out, const Stroke& s) {
   out.raw("{\"id\":");
   out.string(s.id);
   out.raw(",\"device\":\"");
   out.raw(deviceName(s.device));
   out.raw("\",\"closed\":");
   boolean(out, s.closed);
+  if (!s.visible) out.raw(",\"visible\":false");  // written only when hidden: v1 strokes look the same
 
   out.raw(",\"style\":{\"color\":");
   color(out, s.style.color);
@@ -111,32 +115,46 @@ void stroke(TextOut& out, const Stroke& s) {
   out.raw("}");
 }
 
+namespace {
 // Typical file size: ~7 bytes per number written on the grids, plus the fixed fields.
 std::size_t expectedBytes(const Document& doc) {
   std::size_t bytes = 1024 + doc.name.size();
-  for (const Stroke& s : doc.strokes)
+  auto add = [&](const Stroke& s) {
     bytes += 600 + s.id.size() + 7 * (6 * s.samples.size() + 4 * s.path.points.size());
+  };
+  for (const Stroke& s : doc.strokes) add(s);
+  for (const Model& m : doc.models)
+    for (const Extreme& e : m.extremes)
+      for (const Stroke& s : e.curves) add(s);
+  for (const Track& t : doc.timeline.tracks) bytes += 64 + 48 * t.keys.size();
   return bytes;
 }
 }  // namespace
+}  // namespace io
 
 std::string saveProject(const Document& doc) {
-  TextOut out;
-  out.reserve(expectedBytes(doc));
+  io::TextOut out;
+  out.reserve(io::expectedBytes(doc));
   out.raw("{\"format\":\"inkbetween\",\"version\":");
   out.integer(kFormatVersion);
   out.raw(",\"name\":");
   out.string(io::validUtf8Prefix(doc.name, io::kMaxNameBytes));
   out.raw(",\"paper\":");
-  color(out, doc.paper);
+  io::color(out, doc.paper);
   out.raw(",\"nextId\":");
-  out.integer(std::int64_t(io::safeNextId(doc.strokes, doc.nextId)));
+  out.integer(std::int64_t(io::safeNextId(doc, doc.nextId)));
   out.raw(",\n\"sampleLayout\":[\"x\",\"y\",\"pressure\",\"tiltX\",\"tiltY\",\"timeMs\"],\n\"strokes\":[");
   for (std::size_t i = 0; i < doc.strokes.size(); ++i) {
     out.raw(i ? ",\n" : "\n");
-    stroke(out, doc.strokes[i]);
+    io::writeStroke(out, doc.strokes[i]);
   }
-  out.raw("\n]}\n");
+  out.raw("\n],\n\"models\":");
+  io::writeModels(out, doc.models);
+  out.raw(",\n\"scene\":");
+  io::writeScene(out, doc.scene);
+  out.raw(",\n\"timeline\":");
+  io::writeTimeline(out, doc.timeline);
+  out.raw("}\n");
   return out.take();
 }
 

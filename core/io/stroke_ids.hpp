@@ -1,18 +1,22 @@
 #pragma once
-// Fresh stroke ids are "s<nextId>" (Document::newStrokeId). A file whose nextId would hand out
-// an id already in use is not refused: nextId is raised past every such id, on save and load.
+// Fresh ids are "<letter><nextId>" (Document::newStrokeId "s12", Document::newId 'm', 'p', 'e',
+// 'c', 'i'). A file whose nextId would hand out an id already in use is not refused: nextId is
+// raised past every such id, on save and load.
 #include <cstdint>
 #include <vector>
 
-#include "core/stroke/stroke.hpp"
+#include "core/doc/document.hpp"
 
 namespace ink::io {
 
 /// Largest nextId a file holds: 2^53, exact as a JavaScript number.
 inline constexpr std::uint64_t kMaxNextId = std::uint64_t(1) << 53;
 
-/// The smallest next id >= claimed (and >= 1) that no "s<N>" id among strokes could collide with,
-/// capped at kMaxNextId (ids numbered beyond it are left out).
+/// The smallest next id >= claimed (and >= 1) that no "<letter><N>" id among strokes could
+/// collide with, capped at kMaxNextId (ids numbered beyond it are left out).
 std::uint64_t safeNextId(const std::vector<Stroke>& strokes, std::uint64_t claimed);
+/// The same over every id of the document: sketch strokes, models, their channels, parts,
+/// extremes and curves, and the scene's instances.
+std::uint64_t safeNextId(const Document& doc, std::uint64_t claimed);
 
 }  // namespace ink::io

@@ -3,20 +3,21 @@
 
 namespace ink::io {
 
-bool ProjectReader::readStroke(Stroke& s, std::size_t index) {
+bool ProjectReader::readStroke(Stroke& s, std::size_t index, IdIndex& ids, const char* list) {
   static constexpr std::string_view kNames[] = {"id", "device", "closed", "style",
-                                                "fit", "path", "samples"};
+                                                "fit", "path", "samples", "visible"};
   if (!expectKind(JsonKind::Object, "a stroke object")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
     switch (field) {
-      case 0: return readId(s.id, index);
+      case 0: return readStrokeId(s.id, index, ids, list);
       case 1: return readDevice(s.device);
       case 2: return readBool(s.closed);
       case 3: return readStyle(s.style);
       case 4: return readFit(s.fit);
       case 5: return readPath(s.path);
-      default: return readSamples(s.samples);
+      case 6: return readSamples(s.samples);
+      default: return readBool(s.visible);
     }
   };
   if (!readFields(kNames, seen, onField)) return false;
@@ -25,13 +26,13 @@ bool ProjectReader::readStroke(Stroke& s, std::size_t index) {
   return true;
 }
 
-bool ProjectReader::readId(std::string& out, std::size_t strokeIndex) {
+bool ProjectReader::readStrokeId(std::string& out, std::size_t index, IdIndex& ids, const char* list) {
   if (!expectKind(JsonKind::String, "a string") || !check(in_.readString(&out))) return false;
   if (out.empty()) return fail("a stroke id must not be empty");
   if (out.size() > kMaxIdBytes) return fail("longer than " + std::to_string(kMaxIdBytes) + " bytes");
-  auto [it, fresh] = ids_.emplace(out, strokeIndex);
+  auto [it, fresh] = ids.emplace(out, index);
   if (!fresh)
-    return fail("duplicate id \"" + shown(out) + "\" (also strokes[" + std::to_string(it->second) + "].id)");
+    return fail("duplicate id \"" + shown(out) + "\" (also " + list + "[" + std::to_string(it->second) + "].id)");
   return true;
 }
 

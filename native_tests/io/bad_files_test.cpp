@@ -13,7 +13,7 @@ namespace {
 const std::string kPath = R"("path":{"points":[0,0,1,1,2,2,3,3],"widths":[1,1,1,1],"alphas":[1,1,1,1]})";
 
 std::string project(const std::string& strokes, const std::string& extra = "") {
-  return R"({"format":"inkbetween","version":1,)" + extra + R"("strokes":[)" + strokes + "]}";
+  return R"({"format":"inkbetween","version":2,)" + extra + R"("strokes":[)" + strokes + "]}";
 }
 // One stroke with id s1 and a valid path, plus `fields` (which may replace the path).
 std::string stroke(const std::string& fields = "", bool withPath = true) {
@@ -51,7 +51,7 @@ std::vector<BadFile> badFiles() {
       {"wrong format", R"({"format":"svg","version":1,"strokes":[]})", R"(format: not an Inkbetween project (expected "inkbetween", got "svg"))"},
       {"format missing", R"({"version":1,"strokes":[]})", "format: missing, so this is not an Inkbetween project"},
       {"format not a string", R"({"format":1,"version":1,"strokes":[]})", "format: not an Inkbetween project (expected \"inkbetween\", got a number)"},
-      {"newer version", R"({"format":"inkbetween","version":9,"strokes":[]})", "version: file is from a newer Inkbetween (format 9); this version reads up to 1"},
+      {"newer version", R"({"format":"inkbetween","version":9,"strokes":[]})", "version: file is from a newer Inkbetween (format 9); this version reads up to 2"},
       {"version far in the future", R"({"format":"inkbetween","version":123456789012345678901234,"strokes":[]})", "version: file is from a newer Inkbetween (format 123456789012345678901234)"},
       {"version not an integer", R"({"format":"inkbetween","version":1.5,"strokes":[]})", "version: expected an integer format version, got 1.5"},
       {"version as a string", R"({"format":"inkbetween","version":"1","strokes":[]})", "version: expected an integer format version, got a string"},
@@ -62,6 +62,9 @@ std::vector<BadFile> badFiles() {
       {"stroke not an object", project("7"), "strokes[0]: expected a stroke object, got a number"},
       {"missing id", project(R"({)" + kPath + "}"), "strokes[0].id: required field is missing"},
       {"empty id", project(R"({"id":"",)" + kPath + "}"), "strokes[0].id: a stroke id must not be empty"},
+      {"a format-1 file's errors say it was migrated", R"({"format":"inkbetween","version":1,"strokes":[{"id":"s1"}]})", "strokes[0].path: required field is missing (after migrating from format 1)"},
+      {"a format-1 file's text errors name their path", R"({"format":"inkbetween","version":1,"strokes":[{"id":"s1","path":{"points":[0,1e999]}}]})", "strokes[0].path.points[1]: 1e999 is not a finite number"},
+      {"a format-1 file's repeated field", R"({"format":"inkbetween","version":1,"strokes":[{"id":"s1","id":"s2"}]})", "strokes[0].id: appears twice in the same object"},
       {"duplicate id", project(stroke() + "," + stroke()), R"(strokes[1].id: duplicate id "s1" (also strokes[0].id))"},
       {"field twice", project(R"({"id":"s1","id":"s2",)" + kPath + "}"), "strokes[0].id: appears twice in the same object"},
       {"missing path", project(R"({"id":"s1"})"), "strokes[0].path: required field is missing"},

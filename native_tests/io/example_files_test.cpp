@@ -1,6 +1,9 @@
 // Real files under native_tests/io/files/: what an animator might be sent, good and broken.
 #include <sys/mman.h>
 
+#include <cstdlib>
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "core/io/project_json.hpp"
@@ -29,11 +32,30 @@ TEST(ExampleFiles, the_example_opens_with_what_it_shows) {
   EXPECT_EQ(d.nextId, 3u);
 }
 
-TEST(ExampleFiles, the_example_is_what_saving_it_writes) {
-  std::string text = test::readTestFile("example.inkbetween.json");
+TEST(ExampleFiles, the_format_2_example_is_what_saving_it_writes) {
+  // INK_REBASELINE=1 rewrites the file from the fixture (after a deliberate format change).
+  if (std::getenv("INK_REBASELINE"))
+    std::ofstream(std::string(INK_SOURCE_DIR) + "/native_tests/io/files/example-v2.inkbetween.json", std::ios::binary)
+        << saveProject(test::modelDocument());
+  std::string text = test::readTestFile("example-v2.inkbetween.json");
   LoadResult r = loadProject(text);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(saveProject(r.document), text);
+  EXPECT_EQ(r.document, test::modelDocument());
+}
+
+TEST(ExampleFiles, the_format_1_example_saves_as_format_2_with_the_same_drawing) {
+  std::string v1 = test::readTestFile("example.inkbetween.json");
+  LoadResult r = loadProject(v1);
+  ASSERT_TRUE(r.ok) << r.error;
+  std::string v2 = saveProject(r.document);
+  EXPECT_EQ(v2.substr(0, 35), R"({"format":"inkbetween","version":2,)");
+  // The strokes are written exactly as format 1 wrote them.
+  auto strokes = [](const std::string& t) { return t.substr(t.find("\"strokes\""), t.find("\n]") - t.find("\"strokes\"")); };
+  EXPECT_EQ(strokes(v2), strokes(v1));
+  LoadResult again = loadProject(v2);
+  ASSERT_TRUE(again.ok) << again.error;
+  EXPECT_EQ(again.document, r.document);
 }
 
 TEST(ExampleFiles, a_file_from_a_later_version_with_unknown_fields_opens) {
@@ -49,10 +71,10 @@ TEST(ExampleFiles, broken_files_are_refused_with_their_reason) {
     const char* error;
   };
   const Case cases[] = {
-      {"newer-version.inkbetween.json", "version: file is from a newer Inkbetween (format 7); this version reads up to 1"},
+      {"newer-version.inkbetween.json", "version: file is from a newer Inkbetween (format 7); this version reads up to 2"},
       {"not-inkbetween.json", "format: missing, so this is not an Inkbetween project (expected \"inkbetween\")"},
-      {"duplicate-ids.inkbetween.json", "strokes[1].id: duplicate id \"s1\" (also strokes[0].id)"},
-      {"points-not-3n+1.inkbetween.json", "strokes[1].path.points: expected 3n+1 control points (x, y pairs), got 3 points"},
+      {"duplicate-ids.inkbetween.json", "strokes[1].id: duplicate id \"s1\" (also strokes[0].id) (after migrating from format 1)"},
+      {"points-not-3n+1.inkbetween.json", "strokes[1].path.points: expected 3n+1 control points (x, y pairs), got 3 points (after migrating from format 1)"},
       {"infinite-fill.inkbetween.json", "strokes[1].style.fill[2]: 1e999 is not a finite number"},
       {"truncated.inkbetween.json", "strokes[1].style: malformed JSON at byte 700: unterminated string"},
   };

@@ -69,6 +69,61 @@ Document everyFieldDocument() {
   return d;
 }
 
+namespace {
+// A curve of `segments` cubic segments (0: a dot) with binary-fraction coordinates.
+Stroke curve(const std::string& id, int segments, double x, double y, bool visible = true) {
+  Stroke s;
+  s.id = id;
+  s.visible = visible;
+  for (int i = 0; i <= 3 * segments; ++i) {
+    s.path.points.push_back({x + 4.5 * i, y - 1.25 * i * (i % 2)});
+    s.path.widths.push_back(1.5f + 0.25f * float(i));
+    s.path.alphas.push_back(1.0f - 0.125f * float(i % 4));
+  }
+  s.samples = {{x, y, 0.5f, 0, 0, 0}, {x + 1, y + 1, 0.75f, 10, -5, 8.5}};
+  return s;
+}
+
+Key key(double frame, double value, KeyInterpolation how, double t = 0, double c = 0, double b = 0) {
+  return Key{frame, value, how, t, c, b};
+}
+}  // namespace
+
+Document modelDocument() {
+  Document d;
+  d.name = "head turn";
+  d.strokes = {penStroke()};
+
+  Model head = makeModel("m2", "head");
+  head.blend = BlendMode::Smooth;
+  head.channels.push_back({"c3", "smile", ChannelKind::Custom, 0, 1, 0.25});
+  head.channels.push_back({"c4", "jaw", ChannelKind::Custom, -1, 1, 0});
+  head.parts = {{"p5", "face", {"s10", "s11"}}, {"p6", "eyes", {"s12"}}};
+  head.extremes.push_back({"e7", {0, 0, 0, 0}, {curve("s10", 1, 10, 10), curve("s11", 0, 20, 20), curve("s12", 2, 30, 30, false)}});
+  head.extremes.push_back({"e8", {90, 0, 0.5, 0}, {curve("s12", 1, 35, 30), curve("s10", 3, 12, 10), curve("s11", 0, 22, 20, false)}});
+  head.extremes.push_back({"e9", {0, 30, 1, -0.5}, {curve("s11", 1, 21, 24), curve("s12", 2, 30, 33), curve("s10", 2, 10, 14)}});
+
+  Model ball = makeModel("m13", "ball");
+  ball.extremes.push_back({"e14", {0, 0}, {curve("s15", 4, 100, 100)}});
+  d.models = {head, ball};
+
+  d.scene.instances.push_back({"i16", "m2", {100, 200.5, 50}, {30, -10, 5.25}, {{"c3", 0.75}, {"c4", -0.125}}});
+  d.scene.instances.push_back({"i17", "m13", {-40, 0, 400}, {}, {}});
+  d.scene.camera = {{0, 0, -1200}, {5, 0, 0}, 1.5};
+
+  d.timeline.fps = 25;
+  d.timeline.frameCount = 120;
+  using K = KeyInterpolation;
+  d.timeline.tracks.push_back({{"i16", "yaw"}, {key(0, 0, K::Linear), key(12, 90, K::EaseInOut), key(24, 180, K::Hold),
+                                                key(36, 270, K::KochanekBartels, 0.5, -0.25, 1), key(48.5, 360, K::KochanekBartels)}});
+  d.timeline.tracks.push_back({{"i16", "channel:c3"}, {key(0, 0, K::KochanekBartels, -1, 1, -0.5), key(30, 1, K::KochanekBartels, 0, 0.75, 0)}});
+  d.timeline.tracks.push_back({{"camera", "zoom"}, {key(0, 1, K::EaseInOut), key(100, 2.5, K::Linear)}});
+  d.timeline.tracks.push_back({{"camera", "position.x"}, {key(10, -50.25, K::Hold)}});
+  d.timeline.tracks.push_back({{"i17", "position.y"}, {}});
+  d.nextId = 18;
+  return d;
+}
+
 Document syntheticDocument(int strokes, int samples, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);

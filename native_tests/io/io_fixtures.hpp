@@ -11,6 +11,12 @@ namespace ink::test {
 /// every style and fit field away from its default.
 Document everyFieldDocument();
 
+/// Format 2 in full: a sketch stroke; a model with two custom channels, parts and three
+/// extremes whose curves differ in segment count, drawing order and visibility; a second model;
+/// a scene with two instances and a moved camera; a 25 fps timeline with every interpolation
+/// kind. Every number is on the file grid.
+Document modelDocument();
+
 /// n strokes of `samples` samples each, ~20 segments per stroke, positions and times at full
 /// double precision (not on the file grid).
 Document syntheticDocument(int strokes, int samples, unsigned seed = 7);

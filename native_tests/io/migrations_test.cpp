@@ -1,5 +1,5 @@
-// The migration mechanism, with test-local tables: format 1 is the first published version, so
-// the real table has no steps yet. Each real step added later gets its own test here.
+// The migration mechanism, with test-local tables. The real steps have their own tests
+// (format 1 -> 2: migration_1_to_2_test.cpp).
 #include <gtest/gtest.h>
 
 #include "core/io/migrations.hpp"
@@ -23,7 +23,7 @@ io::Migrations toyTable() {
 }
 
 // A made-up early draft, "format 0": strokes had flat "points"/"widths"/"alphas" beside the id
-// instead of a "path" object. Its step moves them into "path".
+// instead of a "path" object. Its step moves them into "path"; the real steps follow.
 io::Migrations draftTable() {
   io::MigrationStep pathObject{0, "stroke geometry moves into \"path\"", [](json& p) {
                                  auto strokes = p.find("strokes");
@@ -41,7 +41,9 @@ io::Migrations draftTable() {
                                  }
                                  return std::string();
                                }};
-  return {0, {pathObject}};
+  io::Migrations table{0, {pathObject}};
+  for (const io::MigrationStep& step : io::projectMigrations().steps) table.steps.push_back(step);
+  return table;
 }
 
 const char* kDraft = R"({"format":"inkbetween","version":0,"name":"draft",

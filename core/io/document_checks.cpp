@@ -1,0 +1,154 @@
+// Rules across the whole document, checked once every field is read (a reference may point
+// forwards in the text): ids unique within their kind, curve ids owned by one drawing, instances
+// naming models, tracks naming the camera or an instance and a property it has.
+#include <string_view>
+#include <unordered_map>
+
+#include "core/io/project_reader.hpp"
+
+namespace ink::io {
+
+namespace {
+using Index = std::unordered_map<std::string_view, std::size_t>;
+std::string quoted(const std::string& id) { return "\"" + shown(id) + "\""; }
+std::string at(std::size_t i) { return "[" + std::to_string(i) + "]"; }
+}  // namespace
+
+bool ProjectReader::checkDocument(const Document& doc) {
+  return checkIdsAcrossModels(doc) && checkInstances(doc) && checkTracks(doc);
+}
+
+bool ProjectReader::checkIdsAcrossModels(const Document& doc) {
+  Index models, parts, extremes;
+  std::unordered_map<std::string_view, std::size_t> curveOwner;  // curve id -> model index
+  std::vector<std::string> partPlace, extremePlace;               // for "also ..." messages
+  Scope list(*this, "models");
+  for (std::size_t mi = 0; mi < doc.models.size(); ++mi) {
+    const Model& m = doc.models[mi];
+    Scope model(*this, mi);
+    if (auto [it, fresh] = models.emplace(m.id, mi); !fresh) {
+      Scope s(*this, "id");
+      return fail("duplicate model id " + quoted(m.id) + " (also models" + at(it->second) + ".id)");
+    }
+    for (std::size_t p = 0; p < m.parts.size(); ++p) {
+      if (auto [it, fresh] = parts.emplace(m.parts[p].id, partPlace.size()); !fresh) {
+        Scope a(*this, "parts"), b(*this, p), c(*this, "id");
+        return fail("duplicate part id " + quoted(m.parts[p].id) + " (also " + partPlace[it->second] + ".id)");
+      }
+      partPlace.push_back("models" + at(mi) + ".parts" + at(p));
+    }
+    for (std::size_t e = 0; e < m.extremes.size(); ++e) {
+      if (auto [it, fresh] = extremes.emplace(m.extremes[e].id, extremePlace.size()); !fresh) {
+        Scope a(*this, "extremes"), b(*this, e), c(*this, "id");
+        return fail("duplicate extreme id " + quoted(m.extremes[e].id) + " (also " + extremePlace[it->second] + ".id)");
+      }
+      extremePlace.push_back("models" + at(mi) + ".extremes" + at(e));
+    }
+    if (m.extremes.empty()) continue;
+    // Every extreme holds the same curve ids (checkModel), so the first one names them all.
+    const auto& curves = m.extremes[0].curves;
+    for (std::size_t c = 0; c < curves.size(); ++c) {
+      const std::string& id = curves[c].id;
+      std::string clash;
+      if (auto s = ids_.find(id); s != ids_.end()) clash = "a sketch-layer stroke, strokes" + at(s->second);
+      else if (auto [it, fresh] = curveOwner.emplace(id, mi); !fresh) clash = "a curve of models" + at(it->second);
+      if (clash.empty()) continue;
+      Scope a(*this, "extremes"), b(*this, std::size_t(0)), d(*this, "curves"), e(*this, c), f(*this, "id");
+      return fail("id " + quoted(id) + " is also " + clash + " (a curve belongs to one drawing)");
+    }
+  }
+  return true;
+}
+
+bool ProjectReader::checkInstances(const Document& doc) {
+  Index models, instances;
+  for (std::size_t i = 0; i < doc.models.size(); ++i) models.emplace(doc.models[i].id, i);
+  Scope scene(*this, "scene");
+  Scope list(*this, "instances");
+  for (std::size_t i = 0; i < doc.scene.instances.size(); ++i) {
+    const Instance& inst = doc.scene.instances[i];
+    Scope here(*this, i);
+    if (auto [it, fresh] = instances.emplace(inst.id, i); !fresh) {
+      Scope s(*this, "id");
+      return fail("duplicate instance id " + quoted(inst.id) + " (also scene.instances" + at(it->second) + ".id)");
+    }
+    auto model = models.find(inst.modelId);
+    if (model == models.end()) {
+      Scope s(*this, "model");
+      return fail("no model " + quoted(inst.modelId) + " in models");
+    }
+    const Model& m = doc.models[model->second];
+    Scope field(*this, "channels");
+    for (const auto& [id, v] : inst.channelValues) {
+      Scope s(*this, id);
+      auto c = m.channelIndex(id);
+      if (!c) return fail("no channel " + quoted(id) + " in model " + quoted(m.id));
+      const Channel& ch = m.channels[*c];
+      if (ch.kind != ChannelKind::Custom)
+        return fail(quoted(id) + " is not a custom channel (yaw and pitch follow from the orientation)");
+      if (v < ch.min || v > ch.max) return failRange(v, ch.min, ch.max);
+    }
+  }
+  return true;
+}
+
+bool ProjectReader::checkTracks(const Document& doc) {
+  Index models, instances;
+  for (std::size_t i = 0; i < doc.models.size(); ++i) models.emplace(doc.models[i].id, i);
+  for (std::size_t i = 0; i < doc.scene.instances.size(); ++i) instances.emplace(doc.scene.instances[i].id, i);
+  std::unordered_map<std::string, std::size_t> targets;  // "object\nproperty" -> track index
+  Scope timeline(*this, "timeline");
+  Scope list(*this, "tracks");
+  for (std::size_t t = 0; t < doc.timeline.tracks.size(); ++t) {
+    const Track& track = doc.timeline.tracks[t];
+    const TrackTarget& target = track.target;
+    Scope here(*this, t);
+    const bool camera = target.object == "camera";
+    const Model* model = nullptr;
+    if (!camera) {
+      auto it = instances.find(target.object);
+      if (it == instances.end()) {
+        Scope s(*this, "object");
+        return fail("no instance " + quoted(target.object) + " in the scene (expected \"camera\" or an instance id)");
+      }
+      auto m = models.find(doc.scene.instances[it->second].modelId);
+      model = &doc.models[m->second];  // checkInstances made sure it exists
+    }
+    // The range of the property's values, and its name for messages.
+    double lo = kPosition.lo, hi = kPosition.hi;
+    const std::string& p = target.property;
+    {
+      Scope s(*this, "property");
+      if (p == "position.x" || p == "position.y" || p == "position.z") {
+      } else if (p == "yaw" || p == "pitch" || p == "roll") {
+        lo = kDegrees.lo, hi = kDegrees.hi;
+      } else if (p == "zoom") {
+        if (!camera) return fail("\"zoom\" is a property of the camera only");
+        lo = kZoom.lo, hi = kZoom.hi;
+      } else if (p.rfind("channel:", 0) == 0) {
+        if (camera) return fail("the camera has no channels");
+        const std::string id = p.substr(8);
+        auto c = model->channelIndex(id);
+        if (!c || model->channels[*c].kind != ChannelKind::Custom)
+          return fail("no custom channel " + quoted(id) + " in model " + quoted(model->id) + " of instance " +
+                      quoted(target.object));
+        lo = model->channels[*c].min, hi = model->channels[*c].max;
+      } else {
+        return fail("unknown property " + quoted(p) +
+                    " (expected position.x, position.y, position.z, yaw, pitch, roll, zoom or channel:<id>)");
+      }
+    }
+    if (auto [it, fresh] = targets.emplace(target.object + '\n' + p, t); !fresh)
+      return fail("another track animates " + quoted(target.object) + " " + p + " (tracks" + at(it->second) + ")");
+    Scope keys(*this, "keys");
+    for (std::size_t k = 0; k < track.keys.size(); ++k) {
+      double v = track.keys[k].value;
+      if (v >= lo && v <= hi) continue;
+      Scope a(*this, k), b(*this, "value");
+      return failRange(v, lo, hi, p);
+    }
+  }
+  return true;
+}
+
+}  // namespace ink::io

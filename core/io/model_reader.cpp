@@ -1,0 +1,161 @@
+// Format 2: the models, with their channels, parts and extremes (whose curves are strokes read
+// exactly as the sketch layer's). Each model is checked as a whole once read
+// (model_checks.cpp): its fields may come in any order.
+#include "core/io/project_reader.hpp"
+
+namespace ink::io {
+
+bool ProjectReader::readChoice(int& out, std::initializer_list<std::string_view> names) {
+  std::string name;
+  if (!expectKind(JsonKind::String, "a string") || !check(in_.readString(&name))) return false;
+  int i = 0;
+  for (std::string_view n : names) {
+    if (name == n) return out = i, true;
+    ++i;
+  }
+  std::string expected;
+  i = 0;
+  for (std::string_view n : names) {
+    if (i++) expected += i == int(names.size()) ? " or " : ", ";
+    expected += "\"" + std::string(n) + "\"";
+  }
+  return fail("expected " + expected + ", got \"" + shown(name) + "\"");
+}
+
+bool ProjectReader::readInteger(std::int64_t& out, std::int64_t lo, std::int64_t hi) {
+  if (!expectKind(JsonKind::Number, "an integer")) return false;
+  JsonNumber n;
+  if (!check(in_.readNumber(n))) return false;
+  if (!toInteger(n, out) || out < lo || out > hi)
+    return fail("expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                ", got " + shown(n.text));
+  return true;
+}
+
+bool ProjectReader::readNumbers(std::vector<double>& out, Quantity q, std::size_t limit, const char* what) {
+  if (!expectKind(JsonKind::Array, "an array of numbers")) return false;
+  return check(in_.elements([&](std::size_t i) {
+    if (i >= limit) return fail("more than " + std::to_string(limit) + " " + what + " (the limit)");
+    JsonNumber n;
+    double v;
+    if (!expectElementNumber(i) || !check(in_.readNumber(n)) || !value(n, q, v, i)) return false;
+    out.push_back(v);
+    return true;
+  }));
+}
+
+bool ProjectReader::readModels(std::vector<Model>& out) {
+  return readList(limits_.maxModels, "models", "an array of models", [&](std::size_t) {
+    out.emplace_back();
+    return readModel(out.back());
+  });
+}
+
+bool ProjectReader::readModel(Model& m) {
+  static constexpr std::string_view kNames[] = {"id", "name", "blend", "channels", "parts", "extremes"};
+  if (!expectKind(JsonKind::Object, "a model object")) return false;
+  std::uint32_t seen = 0;
+  auto onField = [&](int field) {
+    switch (field) {
+      case 0: return readIdText(m.id);
+      case 1: return readText(m.name, kMaxNameBytes);
+      case 2: {
+        int blend = 0;
+        if (!readChoice(blend, {"linear", "smooth"})) return false;
+        m.blend = blend == 0 ? BlendMode::Linear : BlendMode::Smooth;
+        return true;
+      }
+      case 3:
+        return readList(limits_.maxChannelsPerModel, "channels", "an array of channels", [&](std::size_t) {
+          m.channels.emplace_back();
+          return readChannel(m.channels.back());
+        });
+      case 4:
+        return readList(limits_.maxPartsPerModel, "parts", "an array of parts", [&](std::size_t) {
+          m.parts.emplace_back();
+          return readPart(m.parts.back());
+        });
+      default:
+        return readList(limits_.maxExtremesPerModel, "extremes", "an array of extremes", [&](std::size_t) {
+          m.extremes.emplace_back();
+          return readExtreme(m.extremes.back());
+        });
+    }
+  };
+  if (!readFields(kNames, seen, onField)) return false;
+  if (!(seen & 1u)) return missing("id");
+  if (!(seen & (1u << 3))) return missing("channels");
+  return checkModel(m);
+}
+
+bool ProjectReader::readChannel(Channel& c) {
+  static constexpr std::string_view kNames[] = {"id", "name", "kind", "min", "max", "default"};
+  if (!expectKind(JsonKind::Object, "a channel object")) return false;
+  std::uint32_t seen = 0;
+  auto onField = [&](int field) {
+    switch (field) {
+      case 0: return readIdText(c.id);
+      case 1: return readText(c.name, kMaxNameBytes);
+      case 2: {
+        int kind = 0;
+        if (!readChoice(kind, {"yaw", "pitch", "custom"})) return false;
+        c.kind = kind == 0 ? ChannelKind::Yaw : kind == 1 ? ChannelKind::Pitch : ChannelKind::Custom;
+        return true;
+      }
+      case 3: return readScalar(c.min, kChannelValue);
+      case 4: return readScalar(c.max, kChannelValue);
+      default: return readScalar(c.defaultValue, kChannelValue);
+    }
+  };
+  if (!readFields(kNames, seen, onField)) return false;
+  for (int f : {0, 2, 3, 4, 5})
+    if (!(seen & (1u << f))) return missing(kNames[f].data());
+  return true;
+}
+
+bool ProjectReader::readPart(Part& p) {
+  static constexpr std::string_view kNames[] = {"id", "name", "curves"};
+  if (!expectKind(JsonKind::Object, "a part object")) return false;
+  std::uint32_t seen = 0;
+  auto onField = [&](int field) {
+    switch (field) {
+      case 0: return readIdText(p.id);
+      case 1: return readText(p.name, kMaxNameBytes);
+      default:
+        return readList(limits_.maxStrokes, "curves", "an array of curve ids", [&](std::size_t) {
+          p.curveIds.emplace_back();
+          return readIdText(p.curveIds.back());
+        });
+    }
+  };
+  if (!readFields(kNames, seen, onField)) return false;
+  return (seen & 1u) || missing("id");
+}
+
+bool ProjectReader::readExtreme(Extreme& e) {
+  static constexpr std::string_view kNames[] = {"id", "coords", "curves"};
+  if (!expectKind(JsonKind::Object, "an extreme object")) return false;
+  std::uint32_t seen = 0;
+  auto onField = [&](int field) {
+    switch (field) {
+      case 0: return readIdText(e.id);
+      case 1: return readNumbers(e.coords, kChannelValue, limits_.maxChannelsPerModel, "coordinates");
+      default: {
+        extremeIds_.clear();
+        if (!expectKind(JsonKind::Array, "an array of strokes")) return false;
+        return check(in_.elements([&](std::size_t i) {
+          if (!countStroke()) return false;
+          Scope s(*this, i);
+          e.curves.emplace_back();
+          return readStroke(e.curves.back(), i, extremeIds_, "curves");
+        }));
+      }
+    }
+  };
+  if (!readFields(kNames, seen, onField)) return false;
+  if (!(seen & 1u)) return missing("id");
+  if (!(seen & 2u)) return missing("coords");
+  return true;
+}
+
+}  // namespace ink::io

@@ -1,0 +1,95 @@
+// Format 2: the scene (instances of models placed in 3D) and its camera. References to models
+// are checked once the whole file is read (document_checks.cpp).
+#include "core/io/project_reader.hpp"
+
+namespace ink::io {
+
+bool ProjectReader::readScene(Scene& out) {
+  static constexpr std::string_view kNames[] = {"instances", "camera"};
+  if (!expectKind(JsonKind::Object, "an object {instances, camera}")) return false;
+  std::uint32_t seen = 0;
+  auto onField = [&](int field) {
+    if (field == 1) return readCamera(out.camera);
+    return readList(limits_.maxInstances, "instances", "an array of instances", [&](std::size_t) {
+      out.instances.emplace_back();
+      return readInstance(out.instances.back());
+    });
+  };
+  return readFields(kNames, seen, onField);
+}
+
+bool ProjectReader::readInstance(Instance& out) {
+  static constexpr std::string_view kNames[] = {"id", "model", "position", "orientation", "channels"};
+  if (!expectKind(JsonKind::Object, "an instance object")) return false;
+  std::uint32_t seen = 0;
+  auto onField = [&](int field) {
+    switch (field) {
+      case 0:
+        if (!readIdText(out.id)) return false;
+        return out.id != "camera" || fail("\"camera\" names the camera in tracks; an instance cannot have it as id");
+      case 1: return readIdText(out.modelId);
+      case 2: return readVec3(out.position, kPosition);
+      case 3: return readOrientation(out.orientation);
+      default: return readChannelValues(out.channelValues);
+    }
+  };
+  if (!readFields(kNames, seen, onField)) return false;
+  if (!(seen & 1u)) return missing("id");
+  if (!(seen & 2u)) return missing("model");
+  return true;
+}
+
+bool ProjectReader::readVec3(glm::dvec3& out, Quantity q) {
+  if (!expectKind(JsonKind::Array, "an array of 3 numbers")) return false;
+  double v[3];
+  std::size_t count = 0;
+  bool ok = in_.elements([&](std::size_t i) {
+    if (i >= 3) return fail("expected 3 numbers, got more");
+    JsonNumber n;
+    count = i + 1;
+    return expectElementNumber(i) && check(in_.readNumber(n)) && value(n, q, v[i], i);
+  });
+  if (!check(ok)) return false;
+  if (count != 3) return fail("expected 3 numbers, got " + std::to_string(count));
+  out = {v[0], v[1], v[2]};
+  return true;
+}
+
+bool ProjectReader::readOrientation(Orientation& out) {
+  glm::dvec3 v;
+  if (!readVec3(v, kDegrees)) return false;
+  out = {v.x, v.y, v.z};
+  return true;
+}
+
+bool ProjectReader::readChannelValues(std::vector<std::pair<std::string, double>>& out) {
+  if (!expectKind(JsonKind::Object, "an object {channelId: value}")) return false;
+  return check(in_.members([&](const std::string& key) {
+    Scope s(*this, key);
+    if (out.size() >= limits_.maxChannelsPerModel)
+      return fail("more than " + std::to_string(limits_.maxChannelsPerModel) + " channels (the limit)");
+    for (const auto& [id, v] : out)
+      if (id == key) return fail("appears twice in the same object");
+    if (key.empty() || key.size() > kMaxIdBytes) return fail("a channel id is 1.." + std::to_string(kMaxIdBytes) + " bytes");
+    double v;
+    if (!readScalar(v, kChannelValue)) return false;
+    out.emplace_back(key, v);
+    return true;
+  }));
+}
+
+bool ProjectReader::readCamera(Camera& out) {
+  static constexpr std::string_view kNames[] = {"position", "orientation", "zoom"};
+  if (!expectKind(JsonKind::Object, "an object {position, orientation, zoom}")) return false;
+  std::uint32_t seen = 0;
+  auto onField = [&](int field) {
+    switch (field) {
+      case 0: return readVec3(out.position, kPosition);
+      case 1: return readOrientation(out.orientation);
+      default: return readScalar(out.zoom, kZoom);
+    }
+  };
+  return readFields(kNames, seen, onField);
+}
+
+}  // namespace ink::io
