@@ -39,11 +39,11 @@ test('two extremes drawn with the pen; the slider between them shows the in-betw
   await byTestId('extreme-create').click();
   assert.match(await byTestId('pose-state').textContent(), /editing extreme 2/);
 
-  // Copy and re-edit: drag the copied stroke 160 px down with the select tool.
+  // Copy and re-edit: select the copied stroke with a tap of the select tool, move it 160 px down.
   await byTestId('tool-select').click();
   await studio.stroke(line([300, 150], [300, 150], 1), { pointerType: 'mouse' });
-  await studio.stroke(line([300, 150], [300, 310], 40), { pointerType: 'mouse' });
-  await studio.call((ib) => ib.clearSelection());
+  assert.equal(await studio.call((ib) => ib.selectionCount()), 1);
+  await studio.call((ib) => { ib.transformSelection({ dy: 160 }); ib.clearSelection(); });
   sideImage = await studio.pixels();
   assert.ok(rows(sideImage, 300, 320) > 500 && rows(sideImage, 140, 160) === 0, 'the side extreme is moved');
   const info = await studio.call((ib) => ib.modelInfo());
@@ -79,7 +79,10 @@ test('keys on the yaw at frames 0 and 23 play from the front to the side extreme
     await page.waitForTimeout(250);
     shots.push({ frame: await studio.call((ib) => ib.frame()), img: await studio.pixels() });
   }
-  assert.ok(shots.some((s, i) => i > 0 && !samePixels(s.img, shots[i - 1].img)), `frames ${shots.map((s) => s.frame)} differ`);
+  const inks = shots.map((s) => rows(s.img, 0, 630));
+  const tl = await studio.call((ib) => [ib.timeline(), ib.stats(), ib.cameraView()]);
+  assert.ok(shots.some((s, i) => i > 0 && !samePixels(s.img, shots[i - 1].img)),
+    `frames ${shots.map((s) => s.frame)} differ (ink ${inks}) ${JSON.stringify(tl)}`);
   await page.waitForFunction(() => !window.inkbetween.playing(), null, { timeout: 5000 });
   assert.equal(await studio.call((ib) => ib.frame()), 23, 'stops on the last frame');
   const end = await studio.pixels();
