@@ -105,6 +105,7 @@ bool Editor::redo() {
   if (ok) s_->afterHistoryStep(s_->ctx.history.undoEdit());
   return ok;
 }
+std::size_t Editor::undoMemoryBytes() const { return s_->ctx.history.bytes(); }
 bool Editor::canUndo() const { return s_->ctx.history.canUndo(); }
 bool Editor::canRedo() const { return s_->ctx.history.canRedo(); }
 std::string Editor::undoLabel() const { return s_->ctx.history.undoLabel(); }

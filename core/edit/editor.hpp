@@ -80,6 +80,8 @@ class Editor {
   /// What undo / redo would take back or do again ("Draw", "Erase", ...; "" when nothing).
   std::string undoLabel() const;
   std::string redoLabel() const;
+  /// Heap bytes the undo/redo steps hold (for memory figures).
+  std::size_t undoMemoryBytes() const;
 
   // Document-level edits (undoable).
   void setPaper(Rgba paper);
