@@ -2,6 +2,8 @@
 // is one, else a download), and the examples shipped in public/examples/.
 export const EXAMPLES = [
   { title: 'Bouncing ball (extremes)', url: 'examples/bouncing-ball.inkbetween.json' },
+  { title: 'House: four extremes, camera orbit', url: 'examples/house.inkbetween.json' },
+  { title: 'Head turning to profile', url: 'examples/head.inkbetween.json' },
 ];
 
 export function saveFileName(name) { return `${name || 'untitled'}.inkbetween.json`; }

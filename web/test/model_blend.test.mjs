@@ -163,3 +163,36 @@ test('the project saves the model, scene and keys and loads back to the same ani
   // The file stores positions on a 0.001 px grid.
   after7.forEach((p, i) => assertClose(p.points, before7[i].points, 1e-3, `stroke ${i} after loading`));
 });
+
+test('the shipped 2.5D examples open, and their keyed frames show their extremes', async () => {
+  const { readFileSync } = await import('node:fs');
+  const { root } = await import('./support/load_core.mjs');
+  const cases = { house: [[0, [0, 0]], [18, [30, 0]], [36, [30, 45]], [54, [0, 45]]], head: [[0, [0, 0]], [20, [45, 0]], [32, [90, 0]]] };
+  for (const [name, checks] of Object.entries(cases)) {
+    assert.equal(core.loadProject(readFileSync(`${root}public/examples/${name}.inkbetween.json`, 'utf8')).ok, true, name);
+    const m = core.modelInfo(core.models()[0].id);
+    assert.deepEqual(m.extremes.map((e) => e.coords), checks.map(([, c]) => c).sort((a, b) => a[0] - b[0] || a[1] - b[1])
+      .filter((c, i, all) => name !== 'house' || all.findIndex((d) => d[0] === c[0] && d[1] === c[1]) === i));
+    for (const [frame, coords] of checks) {
+      core.setCameraView(true);
+      core.goToFrame(frame);
+      core.frame();
+      const picture = shown();
+      const extreme = m.extremes.find((e) => e.coords[0] === coords[0] && e.coords[1] === coords[1]);
+      assert.ok(core.editExtreme(extreme.id));
+      core.frame();
+      // The extreme as edited also shows its hidden curves, faintly: compare the visible ones.
+      const visible = shown().filter((p) => picture.some((q) => q.id === p.id));
+      assert.equal(picture.length, visible.length, `${name} frame ${frame}: the same curves`);
+      // In-betweens refine curves to a common segment structure without changing their shape:
+      // every anchor of the extreme's curve is an anchor of the picture's.
+      for (const p of visible) {
+        const q = picture.find((x) => x.id === p.id).points;
+        for (let k = 0; k < p.points.length; k += 6) {
+          const found = q.some((_, j) => j % 6 === 0 && Math.hypot(q[j] - p.points[k], q[j + 1] - p.points[k + 1]) < 1e-3);
+          assert.ok(found, `${name} frame ${frame} ${p.id}: anchor ${k / 6} (${p.points[k]}, ${p.points[k + 1]})`);
+        }
+      }
+    }
+  }
+});
