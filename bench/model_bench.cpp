@@ -69,7 +69,7 @@ static bench::Register inbetweening("model", [](std::vector<bench::Figure>& out)
   out.push_back({"model.inbetween_frame", bench::median(frames) / 1000.0, "ms", "one in-between of 200 curves (2,000 segments), 8 extremes, bilinear (4 corners), cache warm, median"});
   std::vector<double> sorted = frames;
   std::sort(sorted.begin(), sorted.end());
-  out.push_back({"model.inbetween_frame_p99", sorted[sorted.size() * 99 / 100] / 1000.0, "ms", "99th percentile of the same (after one warm-up frame)"});
+  out.push_back({"model.inbetween_frame_p99", sorted[sorted.size() * 99 / 100] / 1000.0, "ms", "99th percentile wall clock of the same (after one warm-up frame; on a loaded shared machine this is mostly preemption)"});
   out.push_back({"model.inbetween_segments", double(segments), "count", "segments in the last in-between (after refinement)"});
 
   model.blend = BlendMode::Smooth;
