@@ -1,5 +1,6 @@
 // Project files: save and load of 10,000 strokes x 200 samples (~20 segments each), the
-// budget of issue 2 (save + load <= 1 s natively), and the file's bytes per sample.
+// budget of issue 2 (save + load <= 1 s natively), and the file's bytes per sample; the same
+// volume as one model's extremes (format 2: correspondence and id checks included).
 #include <cmath>
 #include <random>
 #include <string>
@@ -40,6 +41,25 @@ Document drawing(int strokes, int samples) {
   return d;
 }
 
+// The same strokes as 10 extremes of one model, 1,000 corresponding curves each.
+Document asModel(const Document& sketch) {
+  Document d;
+  Model m = makeModel("m1", "crowd");
+  const std::size_t perExtreme = sketch.strokes.size() / 10;
+  for (std::size_t k = 0; k < 10; ++k) {
+    Extreme e{"e" + std::to_string(k + 2), {36.0 * double(k), 0}, {}};
+    for (std::size_t i = 0; i < perExtreme; ++i) {
+      Stroke s = sketch.strokes[k * perExtreme + i];
+      s.id = "s" + std::to_string(i + 20);
+      s.visible = (i + k) % 7 != 0;
+      e.curves.push_back(std::move(s));
+    }
+    m.extremes.push_back(std::move(e));
+  }
+  d.models.push_back(std::move(m));
+  return d;
+}
+
 ink::bench::Register files("io", [](std::vector<ink::bench::Figure>& out) {
   using namespace ink::bench;
   const int kStrokes = 10'000, kSamples = 200;
@@ -60,6 +80,13 @@ ink::bench::Register files("io", [](std::vector<ink::bench::Figure>& out) {
   out.push_back({"io.save.10k_strokes", median(save) / 1000, "ms", "10,000 strokes x 200 samples, 61 control points each"});
   out.push_back({"io.load.10k_strokes", median(load) / 1000, "ms", ok ? "same document, fully validated" : "LOAD FAILED"});
   out.push_back({"io.save_load.10k_strokes", (median(save) + median(load)) / 1000, "ms", "budget 1000 ms natively"});
+  Document model = asModel(doc);
+  std::string modelText;
+  auto saveModel = timeRuns([&] { modelText = saveProject(model); }, 500, 3);
+  bool modelOk = true;
+  auto loadModel = timeRuns([&] { modelOk = modelOk && loadProject(modelText).ok; }, 500, 3);
+  out.push_back({"io.save_load.model_10k_curves", (median(saveModel) + median(loadModel)) / 1000, "ms",
+                 modelOk ? "the same strokes as 10 extremes x 1,000 curves of one model" : "LOAD FAILED"});
   out.push_back({"io.file_bytes", double(text.size()), "bytes", "whole file"});
   out.push_back({"io.bytes_per_sample", double(text.size()) / samples, "bytes", "whole file / samples (paths and style included)"});
   out.push_back({"io.sample_bytes_per_sample", sampleBytes, "bytes", "the samples array alone"});

@@ -68,13 +68,19 @@ std::string docExample() {
 }  // namespace
 
 TEST_F(ProjectSchema, saved_files_validate) {
+  EXPECT_EQ(problems(saveProject(test::modelDocument())), "");
   EXPECT_EQ(problems(saveProject(test::everyFieldDocument())), "");
   EXPECT_EQ(problems(saveProject(test::syntheticDocument(5, 200))), "");
   EXPECT_EQ(problems(saveProject(Document{})), "");
 }
 
 TEST_F(ProjectSchema, the_example_file_and_the_documented_example_validate_and_load) {
-  EXPECT_EQ(problems(test::readTestFile("example.inkbetween.json")), "");
+  EXPECT_EQ(problems(test::readTestFile("example-v2.inkbetween.json")), "");
+  // A format-1 file is not a format-2 file: it opens through the migration, not as it stands.
+  EXPECT_NE(problems(test::readTestFile("example.inkbetween.json")), "");
+  LoadResult v1 = loadProject(test::readTestFile("example.inkbetween.json"));
+  ASSERT_TRUE(v1.ok) << v1.error;
+  EXPECT_EQ(problems(saveProject(v1.document)), "");
   std::string example = docExample();
   ASSERT_FALSE(example.empty()) << "docs/file-format.md has no ```json example";
   EXPECT_EQ(problems(example), "");
@@ -87,12 +93,28 @@ TEST_F(ProjectSchema, files_the_reader_refuses_for_their_shape_fail_the_schema_t
     SCOPED_TRACE(file);
     EXPECT_NE(problems(test::readTestFile(file)), "");
   }
-  EXPECT_NE(problems(R"({"format":"inkbetween","version":1,"strokes":[{"id":"s1"}]})"), "");
-  EXPECT_NE(problems(R"({"format":"inkbetween","version":1,"strokes":[],"paper":[2,0,0,1]})"), "");
+  EXPECT_NE(problems(R"({"format":"inkbetween","version":2,"strokes":[{"id":"s1"}]})"), "");
+  EXPECT_NE(problems(R"({"format":"inkbetween","version":2,"strokes":[],"paper":[2,0,0,1]})"), "");
+  const char* shapes[] = {
+      R"("models":[{"id":"m1"}])",                                             // no channels
+      R"("models":[{"id":"m1","channels":[],"blend":"cubic"}])",
+      R"("scene":{"instances":[{"id":"camera","model":"m1"}]})",
+      R"("scene":{"camera":{"zoom":0}})",
+      R"("timeline":{"fps":60})",
+      R"("timeline":{"tracks":[{"object":"camera","property":"scale"}]})",
+      R"("timeline":{"tracks":[{"object":"camera","property":"zoom","keys":[{"frame":0,"value":1,"tension":2}]}]})",
+      R"("timeline":{"tracks":[{"object":"camera","property":"zoom","keys":[{"frame":0,"value":1,"interpolation":"bezier"}]}]})",
+  };
+  for (const char* shape : shapes) {
+    SCOPED_TRACE(shape);
+    std::string text = std::string(R"({"format":"inkbetween","version":2,"strokes":[],)") + shape + "}";
+    EXPECT_NE(problems(text), "");
+    EXPECT_FALSE(loadProject(text).ok);
+  }
 }
 
 TEST_F(ProjectSchema, every_key_the_writer_writes_is_described) {
-  json saved = parsed(saveProject(test::everyFieldDocument()));
+  json saved = parsed(saveProject(test::modelDocument()));
   const json& props = schemaJson_["properties"];
   for (auto& [key, value] : saved.items()) EXPECT_TRUE(props.contains(key)) << key;
   for (const auto& key : schemaJson_["required"]) EXPECT_TRUE(saved.contains(key.get<std::string>())) << key;
@@ -103,6 +125,21 @@ TEST_F(ProjectSchema, every_key_the_writer_writes_is_described) {
     EXPECT_TRUE(defs["style"]["properties"]["pressure"]["properties"].contains(key)) << "pressure." << key;
   for (auto& [key, value] : saved["strokes"][0]["fit"].items())
     EXPECT_TRUE(defs["fit"]["properties"].contains(key)) << "fit." << key;
+  // Format 2: every object kind, with the hidden curve's "visible".
+  const json& model = saved["models"][0];
+  const std::pair<const json*, const char*> objects[] = {
+      {&model, "model"}, {&model["channels"][2], "channel"}, {&model["parts"][0], "part"},
+      {&model["extremes"][0], "extreme"}, {&model["extremes"][0]["curves"][2], "stroke"},
+      {&saved["scene"], "scene"}, {&saved["scene"]["instances"][0], "instance"},
+      {&saved["scene"]["camera"], "camera"}, {&saved["timeline"], "timeline"},
+      {&saved["timeline"]["tracks"][0], "track"}, {&saved["timeline"]["tracks"][0]["keys"][3], "key"}};
+  for (auto [object, def] : objects) {
+    ASSERT_TRUE(object->is_object()) << def;
+    for (auto& [key, value] : object->items())
+      EXPECT_TRUE(defs[def]["properties"].contains(key)) << def << "." << key;
+  }
+  EXPECT_TRUE(model["extremes"][0]["curves"][2].contains("visible"));
+  EXPECT_TRUE(saved["timeline"]["tracks"][0]["keys"][3].contains("bias"));
 }
 
 }  // namespace ink
