@@ -14,12 +14,9 @@ namespace {
 // Measured on pen strokes (bench/render_bench.cpp) at the default tolerance, with headroom.
 constexpr std::size_t kVerticesPerSegmentEstimate = 20, kIndicesPerSegmentEstimate = 90;
 
-// reserve() allocates exactly what it is asked for: growing by small steps that way would copy
-// the whole mesh at every edit. Grow by half again instead.
 template <class T>
 void makeRoom(std::vector<T>& v, std::size_t extra) {
-  std::size_t need = v.size() + extra;
-  if (need > v.capacity()) v.reserve(std::max(need, v.capacity() + v.capacity() / 2));
+  MeshWriter::grow(v, extra);
 }
 
 // Replaces v[from, to) by `with`, moving the tail once.

@@ -1,6 +1,7 @@
 #pragma once
 // Appends vertices and triangles to a vertex/index array pair. `base` is the index the pair's
 // first vertex will have in the final mesh (when the pair is spliced onto a longer one).
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +33,18 @@ struct MeshWriter {
   void quad(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
     const std::uint32_t t[6] = {a, b, c, a, c, d};
     indices.insert(indices.end(), t, t + 6);
+  }
+  /// Makes room for `v` more vertices and `i` more indices without reallocating on the way.
+  /// Capacity grows by half again, never to the exact size: reserve() alone would copy the
+  /// whole array at every small growth.
+  void makeRoom(std::size_t v, std::size_t i) {
+    grow(vertices, v);
+    grow(indices, i);
+  }
+  template <class T>
+  static void grow(std::vector<T>& a, std::size_t extra) {
+    std::size_t need = a.size() + extra;
+    if (need > a.capacity()) a.reserve(std::max(need, a.capacity() + a.capacity() / 2));
   }
   /// Several triangles at once (one capacity check instead of one per index).
   template <std::size_t N>

@@ -149,30 +149,36 @@ void appendStrokeOutline(const StrokePath& path, bool closed, const Rgba& colour
       }
     if (!loopCorner) count = m;
   }
+  // Two rim vertices and one quad per point, plus caps and joins: room for all of it at once.
+  out.makeRoom(2 * m + 64, 6 * m + 192);
   OutlineWriter::Section prev{}, first{};
+  // Each chord's direction is computed once: `din` carries over as the next point's way in.
+  Vec2 din = dir((start + m - 1) % m);
   for (std::size_t j = 0; j < count; ++j) {
     std::size_t i = (start + j) % m;
     const FlatPoint& p = pts[i];
     bool openStart = !loop && j == 0, openEnd = !loop && j == m - 1;
-    if (openStart) {
-      Vec2 n = perp(dir(0));
-      prev = w.section(p, n, 1.0);
-      w.arc(p, n, std::numbers::pi, prev.left, prev.right, 1);
-      continue;
-    }
     if (openEnd) {
-      Vec2 n = perp(dir(m - 2));
+      Vec2 n = perp(din);
       OutlineWriter::Section s = w.section(p, n, 1.0);
       w.connect(prev, s);
       w.arc(p, -n, std::numbers::pi, s.right, s.left, -1);
       continue;
     }
-    Vec2 din = dirIn(i), dout = dir(i);
-    if (loop && loopCorner && j == 0) {
-      prev = first = w.section(p, perp(dout), 1.0);
+    Vec2 dout = dir(i);
+    if (openStart) {
+      Vec2 n = perp(dout);
+      prev = w.section(p, n, 1.0);
+      w.arc(p, n, std::numbers::pi, prev.left, prev.right, 1);
+      din = dout;
       continue;
     }
-    if (isCorner(i)) {
+    if (loop && loopCorner && j == 0) {
+      prev = first = w.section(p, perp(dout), 1.0);
+      din = dout;
+      continue;
+    }
+    if (glm::dot(din, dout) < cosCorner) {
       OutlineWriter::Section endIn = w.section(p, perp(din), 1.0);
       w.connect(prev, endIn);
       OutlineWriter::Section startOut = (loop && j == count - 1) ? first : w.section(p, perp(dout), 1.0);
@@ -182,6 +188,7 @@ void appendStrokeOutline(const StrokePath& path, bool closed, const Rgba& colour
       else
         w.arc(p, perp(din), turn, endIn.left, startOut.left, 1);
       prev = startOut;
+      din = dout;
       continue;
     }
     // Smooth: one shared section on the bisector, mitred so both chords keep their width.
@@ -195,6 +202,7 @@ void appendStrokeOutline(const StrokePath& path, bool closed, const Rgba& colour
     else
       w.connect(prev, s);
     prev = s;
+    din = dout;
   }
   if (loop && !loopCorner) w.connect(prev, first);
 }
