@@ -1,5 +1,6 @@
 // Render data budgets: re-tessellating a 10,000-stroke document from scratch, and the frame
 // build while drawing in it (only the live stroke changes).
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -90,6 +91,9 @@ static bench::Register retessellate("render", [](std::vector<bench::Figure>& out
   }, 300, 200);
   out.push_back({"render.live_frame_10k", bench::mean(frames), "us", "frame build while drawing (live stroke of 1-60 cubics) in a 10,000-stroke document, mean"});
   out.push_back({"render.live_frame_10k_max", bench::maxOf(frames), "us", "worst frame of the same"});
+  std::vector<double> sorted = frames;
+  std::sort(sorted.begin(), sorted.end());
+  out.push_back({"render.live_frame_10k_p99", sorted[sorted.size() * 99 / 100], "us", "99th percentile frame of the same (the worst is usually a one-off: the first frames, a page fault or the OS)"});
   out.push_back({"render.draw_calls", double(drawCalls), "count", "draw calls per frame (document + live)"});
 
   // Committing a stroke: the whole document is re-keyed, only the new stroke tessellated.
