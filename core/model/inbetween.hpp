@@ -15,7 +15,7 @@ struct ExtremeWeight {
 };
 
 struct Blend {
-  std::vector<ExtremeWeight> weights;  // 1 (on an extreme or clamped), 2, 3 or 4 entries
+  std::vector<ExtremeWeight> weights;  // 1 (on an extreme or clamped), 2, 3 (triangle) or up to 2^k (grid of k axes)
   std::size_t nearest = 0;             // extreme whose drawing order is used
 };
 
@@ -29,7 +29,8 @@ Blend surroundingExtremes(const Model& model, const std::vector<double>& coords)
 /// The in-between drawing: every curve visible in any contributing extreme, with control points,
 /// widths, colours and opacity interpolated (after refining the curves to a common segment
 /// structure), curves hidden in some extremes fading, in the nearest extreme's drawing order.
-/// Curves fully transparent are left out.
+/// Curves fully transparent are left out. Builds an InbetweenCache (inbetween_cache.hpp) each
+/// call: keep one per model when evaluating many frames. Rules: docs/inbetweening.md.
 std::vector<Stroke> inbetween(const Model& model, const std::vector<double>& coords);
 
 }  // namespace ink
