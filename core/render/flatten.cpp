@@ -14,9 +14,16 @@ bool finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 float cleanWidth(float w) { return std::isfinite(w) ? std::clamp(w, 0.0f, 1e6f) : 0.0f; }
 float cleanAlpha(float a) { return std::isfinite(a) ? std::clamp(a, 0.0f, 1.0f) : 1.0f; }
 
+// asin(x) for 0 <= x <= 1: its Taylor series below 0.5 (within 0.1%; the first-order 1% of
+// earlier versions was not worth the difference), the library call above.
+double asinBound(double x) {
+  if (x >= 0.5) return std::asin(std::min(x, 1.0));
+  double x2 = x * x;
+  return x * (1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0))));
+}
+
 // Total turning of the control polygon (radians): bounds the turning of the curve itself.
-// The angle between unit legs u, v is 2 asin(|u - v| / 2); below ~30 degrees |u - v| itself is
-// within 1%, which saves a transcendental call per leg on the common gentle curves.
+// The angle between unit legs u, v is 2 asin(|u - v| / 2).
 double controlTurn(const Cubic& c) {
   double turn = 0;
   Vec2 prev{0, 0};
@@ -28,7 +35,7 @@ double controlTurn(const Cubic& c) {
     leg /= std::sqrt(len2);
     if (havePrev) {
       double d = glm::length(leg - prev);
-      turn += d < 0.5 ? d * (1.0 + d * d / 24.0) : 2.0 * std::asin(std::min(d * 0.5, 1.0));
+      turn += 2.0 * asinBound(d * 0.5);
     }
     prev = leg;
     havePrev = true;
@@ -36,8 +43,9 @@ double controlTurn(const Cubic& c) {
   return turn;
 }
 
-// acos(1 - x) for small x >= 0, from below (so steps derived from it err on the fine side).
-double acosOneMinus(double x) { return x < 0.1 ? std::sqrt(2.0 * x) : std::acos(std::max(1.0 - x, -1.0)); }
+// acos(1 - x) for x >= 0, from below (so steps derived from it err on the fine side): with
+// t = sqrt(x / 2), acos(1 - x) = 2 asin(t), and the truncated series of asin lies below it.
+double acosOneMinus(double x) { return x < 0.5 ? 2.0 * asinBound(std::sqrt(0.5 * x)) : std::acos(std::max(1.0 - x, -1.0)); }
 
 // The cubic in power form, for cheap evaluation at many t.
 struct PowerCubic {
