@@ -39,7 +39,20 @@ void splice(std::vector<T>& v, std::size_t from, std::size_t to, const std::vect
 void DocumentMesh::computeKeys(const Document& doc, double toleranceScene) {
   const std::size_t n = doc.strokes.size();
   keys_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) keys_[i] = strokeRenderKey(doc.strokes[i]);
+  // Each stroke's path arrays lie apart in memory (between its samples): ask for the ones a few
+  // strokes ahead while hashing this one, so the cache misses overlap instead of queueing.
+  constexpr std::size_t kAhead = 6;
+  auto prefetch = [&](std::size_t i) {
+    const StrokePath& p = doc.strokes[i].path;
+    for (const void* a : {static_cast<const void*>(p.points.data()), static_cast<const void*>(p.widths.data()),
+                          static_cast<const void*>(p.alphas.data())})
+      if (a) __builtin_prefetch(a);
+  };
+  for (std::size_t i = 0; i < std::min(n, kAhead); ++i) prefetch(i);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) prefetch(i + kAhead);
+    keys_[i] = strokeRenderKey(doc.strokes[i]);
+  }
   holes_.clear();
   closed_.clear();
   for (std::size_t i = 0; i < n; ++i)
