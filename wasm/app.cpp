@@ -191,6 +191,7 @@ void App::resetView() {
   cameraView_ = false;
   frame_ = 0;
   cachedModel_.clear();
+  evaluatorReady_ = false;
   shown_ = Shown{};
 }
 std::uint64_t App::documentRevision() const { return editor_.documentRevision(); }

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/anim/frame_evaluator.hpp"
 #include "core/edit/editor.hpp"
 #include "core/model/inbetween_cache.hpp"
 #include "core/render/frame_builder.hpp"
@@ -118,6 +119,10 @@ class App {
   std::string addChannel(const std::string& modelId, const std::string& name, double min,
                          double max, double defaultValue);
   bool removeChannel(const std::string& modelId, const std::string& channelId);
+  bool renameChannel(const std::string& modelId, const std::string& channelId, const std::string& name);
+  /// How in-betweens blend the extremes: "linear", or "smooth" (Catmull-Rom through the
+  /// neighbouring extremes along an axis). One undoable edit, saved in the file.
+  bool setModelBlend(const std::string& modelId, const std::string& blend);
 
   /// "" = none (the sketch layer is edited). The model's extreme at its slider values (or its
   /// first) becomes the drawing edited.
@@ -204,6 +209,9 @@ class App {
   std::string cachedModel_;
   std::uint64_t cachedRevision_ = 0;
   const Document* shownDoc_ = nullptr;
+  FrameEvaluator evaluator_;  // camera view: rebuilt when the document revision changes
+  std::uint64_t evaluatorRevision_ = 0;
+  bool evaluatorReady_ = false;
 };
 
 }  // namespace ink

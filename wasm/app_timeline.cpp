@@ -2,7 +2,7 @@
 // length, the current frame) and the animation frame the camera view shows.
 #include <cmath>
 
-#include "core/anim/frame_eval.hpp"
+#include "core/anim/onion_skin.hpp"
 #include "wasm/app.hpp"
 
 namespace ink {
@@ -35,15 +35,6 @@ const Instance* findInstance(const Scene& s, const std::string& id) {
     if (i.id == id) return &i;
   }
   return nullptr;
-}
-
-/// Onion skins are the neighbouring frames' drawings in one colour: earlier frames reddish,
-/// later ones greenish, fainter with distance.
-void tint(std::vector<Stroke>& strokes, Rgba colour, double opacity) {
-  for (Stroke& s : strokes) {
-    s.style.color = Rgba{colour.r, colour.g, colour.b, float(s.style.color.a * opacity)};
-    if (s.style.fill) s.style.fill = Rgba{colour.r, colour.g, colour.b, float(s.style.fill->a * opacity * 0.5)};
-  }
 }
 
 }  // namespace
@@ -146,23 +137,31 @@ void App::setOnion(int before, int after, double opacity) {
 
 void App::showAnimation() {
   const Document& doc = editor_.document();
+  // One cache build per edit, not one per onion frame.
+  if (!evaluatorReady_ || evaluatorRevision_ != editor_.documentRevision()) {
+    evaluator_.setModels(doc.models);
+    evaluatorRevision_ = editor_.documentRevision();
+    evaluatorReady_ = true;
+  }
   scratch_.strokes.clear();
-  double last = std::max(0, doc.timeline.frameCount - 1);
-  auto skin = [&](int offset, Rgba colour) {
-    double f = frame_ + offset;
-    if (f < 0 || f > last) return;
-    std::vector<Stroke> d = evaluateFrame(doc.models, doc.scene, doc.timeline, f).drawing;
-    int count = offset < 0 ? onionBefore_ : onionAfter_;
-    tint(d, colour, onionOpacity_ * (1.0 - (std::abs(offset) - 1.0) / double(count + 1)));
+  const double last = std::max(0, doc.timeline.frameCount - 1);
+  OnionSkin skin;
+  skin.opacity = float(onionOpacity_);
+  for (double f : onionFrames(frame_, onionBefore_, onionAfter_)) {
+    if (f > last) continue;
+    const bool before = f < frame_;
+    const int distance = int(std::lround(std::abs(f - frame_)));
+    std::vector<Stroke> d = evaluator_.evaluate(doc.scene, doc.timeline, f).drawing;
+    tintDrawing(d, before ? skin.beforeTint : skin.afterTint, skin.tintAmount,
+                onionOpacity(skin, distance, before ? onionBefore_ : onionAfter_));
+    const std::string prefix = "onion" + std::to_string(before ? -distance : distance) + ":";
     for (Stroke& s : d) {
-      s.id = "onion" + std::to_string(offset) + ":" + s.id;
+      s.id = prefix + s.id;
       scratch_.strokes.push_back(std::move(s));
     }
-  };
-  for (int k = onionBefore_; k >= 1; --k) skin(-k, Rgba{0.85f, 0.25f, 0.2f, 1});
-  for (int k = onionAfter_; k >= 1; --k) skin(k, Rgba{0.2f, 0.6f, 0.3f, 1});
-  std::vector<Stroke> now = evaluateFrame(doc.models, doc.scene, doc.timeline, frame_).drawing;
-  for (Stroke& s : now) scratch_.strokes.push_back(std::move(s));
+  }
+  const EvaluatedFrame& now = evaluator_.evaluate(doc.scene, doc.timeline, frame_);
+  scratch_.strokes.insert(scratch_.strokes.end(), now.drawing.begin(), now.drawing.end());
 }
 
 }  // namespace ink
