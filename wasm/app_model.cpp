@@ -89,6 +89,17 @@ bool App::removeChannel(const std::string& modelId, const std::string& channelId
   return done(editor_.removeChannel(modelId, channelId));
 }
 
+bool App::renameChannel(const std::string& modelId, const std::string& channelId, const std::string& name) {
+  return done(editor_.renameChannel(modelId, channelId, name));
+}
+bool App::setModelBlend(const std::string& modelId, const std::string& blend) {
+  if (blend != "linear" && blend != "smooth") {
+    lastError_ = "the blend is 'linear' or 'smooth', not '" + blend + "'";
+    return false;
+  }
+  return done(editor_.setModelBlend(modelId, blend == "smooth" ? BlendMode::Smooth : BlendMode::Linear));
+}
+
 bool App::selectModel(const std::string& modelId) {
   if (modelId.empty()) {
     selected_.clear();

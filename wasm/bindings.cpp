@@ -367,6 +367,8 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
       .function("currentPart", +[](const App& a) { return a.currentPart(); })
       .function("addChannel", &App::addChannel)
       .function("removeChannel", &App::removeChannel)
+      .function("renameChannel", &App::renameChannel)
+      .function("setModelBlend", &App::setModelBlend)
       .function("selectModel", &App::selectModel)
       .function("selectedModel", +[](const App& a) { return a.selectedModel(); })
       .function("setChannel", &App::setChannel)

@@ -14,7 +14,7 @@ export const APP_METHODS = Object.freeze([
   // 2.5D models (wasm/app_model.cpp)
   'models', 'modelInfo', 'createModel', 'renameModel', 'deleteModel',
   'addPart', 'renamePart', 'deletePart', 'assignSelectionToPart', 'setCurrentPart', 'currentPart',
-  'addChannel', 'removeChannel',
+  'addChannel', 'removeChannel', 'renameChannel', 'setModelBlend',
   'selectModel', 'selectedModel', 'setChannel', 'getChannels', 'poseState', 'canDraw',
   'createExtreme', 'editExtreme', 'deleteExtreme',
   'sortingOrder', 'moveCurve', 'movePart', 'setCurveVisible', 'drawingPath',

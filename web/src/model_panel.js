@@ -39,6 +39,10 @@ export class ModelPanel {
       this.#act(() => true);
     });
     $('channel-add').addEventListener('click', () => this.#addChannel());
+    $('model-blend').addEventListener('change', (e) => {
+      const m = this.#model();
+      if (m) this.#act(() => this.#report(this.core.setModelBlend(m.id, e.target.value)));
+    });
   }
 
   /// New model from the selected sketch strokes (they become its first extreme), or empty.
@@ -66,7 +70,8 @@ export class ModelPanel {
       onclick: () => { if (x.id !== selected) this.#act(() => this.core.selectModel(x.id)); },
     }, el('span', { class: 'name' }, x.name))));
     if (models.length === 0) $('model-list').append(el('li', { class: 'empty' }, 'No models yet'));
-    for (const id of ['model-rename', 'model-delete', 'part-add', 'part-assign', 'channel-add']) $(id).disabled = !m;
+    for (const id of ['model-rename', 'model-delete', 'model-blend', 'part-add', 'part-assign', 'channel-add']) $(id).disabled = !m;
+    $('model-blend').value = m?.blend ?? 'linear';
     this.#showParts(m);
     this.#showChannels(m);
   }
@@ -89,11 +94,23 @@ export class ModelPanel {
 
   #showChannels(m) {
     const custom = (m?.channels ?? []).filter((c) => c.kind === 'custom');
-    $('channel-list').replaceChildren(...custom.map((c) => el('li', { testid: `channel-${c.id}` },
-      el('span', { class: 'name' }, c.name),
+    $('channel-list').replaceChildren(...custom.map((c) => {
+      const name = el('span', { class: 'name' }, c.name);
+      return el('li', {
+        testid: `channel-${c.id}`, title: 'Double-click: rename',
+        ondblclick: () => editInline(name, c.name, (v) => this.#act(() => this.#report(this.core.renameChannel(m.id, c.id, v)))),
+      }, name,
       el('span', { class: 'count' }, `${fmt(c.min)}…${fmt(c.max)} (${fmt(c.defaultValue)})`),
       el('button', { class: 'mini', testid: `channel-remove-${c.id}`, title: 'Remove channel',
-        onclick: () => this.#act(() => this.core.removeChannel(m.id, c.id)) }, '×'))));
+        onclick: () => this.#act(() => this.#report(this.core.removeChannel(m.id, c.id))) }, '×'));
+    }));
+    if (m && custom.length === 0) $('channel-list').append(el('li', { class: 'empty' }, 'None (yaw and pitch are built in)'));
+  }
+
+  /// A refusal's reason goes to the status line.
+  #report(ok) {
+    if (!ok) this.studio.status.error(this.core.lastError() || 'Not possible.');
+    return ok;
   }
 
   #addChannel() {
