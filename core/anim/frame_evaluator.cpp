@@ -24,11 +24,8 @@ const EvaluatedFrame& FrameEvaluator::evaluate(const Scene& scene, const Timelin
   const CameraView view = cameraView(animated.camera);
 
   // Poses first (cheap), so the drawing can be built back to front in one pass.
-  struct Pending {
-    std::size_t instance, model;
-  };
-  std::vector<Pending> pending;
-  frame_.poses.clear();
+  std::size_t posed = 0;
+  posedModel_.clear();
   for (std::size_t i = 0; i < animated.instances.size(); ++i) {
     const Instance& instance = animated.instances[i];
     auto m = modelIndex_.find(instance.modelId);
@@ -36,35 +33,38 @@ const EvaluatedFrame& FrameEvaluator::evaluate(const Scene& scene, const Timelin
     const ProjectedPoint origin = project(view, instance.position);
     if (!origin.inFront) continue;
     const ViewAngles angles = viewAngles(instance, animated.camera);
-    InstancePose pose;
+    if (posed == posed_.size()) posed_.emplace_back();
+    InstancePose& pose = posed_[posed++];
     pose.instanceId = instance.id;
     pose.coords = instanceCoords(models_[m->second]->channels, instance, angles);
     pose.depth = origin.depth;
     pose.placement = {origin.picture, origin.scale, angles.roll, origin.depth};
-    frame_.poses.push_back(std::move(pose));
-    pending.push_back({i, m->second});
+    posedModel_.push_back(m->second);
   }
-  std::vector<std::size_t> order(pending.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  order_.resize(posed);
+  for (std::size_t k = 0; k < posed; ++k) order_[k] = k;
   // Deepest first; equal depths keep the scene's order.
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return frame_.poses[a].depth > frame_.poses[b].depth;
-  });
+  std::stable_sort(order_.begin(), order_.end(),
+                   [&](std::size_t a, std::size_t b) { return posed_[a].depth > posed_[b].depth; });
 
-  std::vector<InstancePose> sorted;
-  sorted.reserve(order.size());
-  std::size_t strokes = 0;
-  for (std::size_t k : order) {
-    InstancePose& pose = frame_.poses[k];
-    models_[pending[k].model]->cache.evaluate(pose.coords, scratch_);
-    pose.firstStroke = strokes;
-    pose.strokeCount = scratch_.size();
-    if (frame_.drawing.size() < strokes + scratch_.size()) frame_.drawing.resize(strokes + scratch_.size());
-    placeDrawingInto(scratch_, pose.placement, frame_.drawing, strokes);
-    strokes += scratch_.size();
-    sorted.push_back(std::move(pose));
+  // Strokes kept from earlier frames come back as far as this frame may need them.
+  std::size_t bound = 0;
+  for (std::size_t k = 0; k < posed; ++k) bound += models_[posedModel_[k]]->cache.curveCount();
+  while (frame_.drawing.size() < bound && !spare_.empty()) {
+    frame_.drawing.push_back(std::move(spare_.back()));
+    spare_.pop_back();
   }
-  frame_.poses = std::move(sorted);
+  frame_.poses.resize(posed);
+  std::size_t strokes = 0;
+  for (std::size_t k = 0; k < posed; ++k) {
+    InstancePose& pose = frame_.poses[k];
+    std::swap(pose, posed_[order_[k]]);  // each scene-order pose moves exactly once
+    const InbetweenCache& cache = models_[posedModel_[order_[k]]]->cache;
+    pose.firstStroke = strokes;
+    pose.strokeCount = cache.evaluateInto(pose.coords, drawingTransform(pose.placement), frame_.drawing, strokes);
+    strokes += pose.strokeCount;
+  }
+  for (std::size_t k = strokes; k < frame_.drawing.size(); ++k) spare_.push_back(std::move(frame_.drawing[k]));
   frame_.drawing.resize(strokes);
   return frame_;
 }

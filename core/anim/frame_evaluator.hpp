@@ -1,6 +1,7 @@
 #pragma once
 // Frame evaluation for playback and scrubbing: the per-model in-between caches and the output
-// memory are kept from frame to frame.
+// memory (every stroke and its arrays) are kept from frame to frame; each in-between is written
+// already placed, straight into the output.
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -25,7 +26,10 @@ class FrameEvaluator {
   };
   std::vector<std::unique_ptr<ModelEntry>> models_;
   std::unordered_map<std::string, std::size_t> modelIndex_;
-  std::vector<Stroke> scratch_;  // one instance's in-between before placement
+  // Kept between frames so that a frame allocates nothing once the first has been drawn.
+  std::vector<InstancePose> posed_;   // in scene order, before sorting by depth
+  std::vector<std::size_t> posedModel_, order_;
+  std::vector<Stroke> spare_;         // strokes beyond the last frame's drawing, memory kept
   EvaluatedFrame frame_;
 };
 

@@ -28,25 +28,19 @@ ProjectedPoint project(const CameraView& view, const glm::dvec3& point) {
   return out;
 }
 
-namespace {
-
-// Drawing point q → origin + scale · rotate(roll) · q, as one 2×2 matrix.
-struct PlaceTransform {
-  explicit PlaceTransform(const Placement& p)
-      : origin(p.origin),
-        c(std::cos(glm::radians(p.roll)) * p.scale),
-        s(std::sin(glm::radians(p.roll)) * p.scale),
-        widthScale(float(p.scale)) {}
-  Vec2 operator()(Vec2 q) const { return origin + Vec2{c * q.x - s * q.y, s * q.x + c * q.y}; }
-  Vec2 origin;
-  double c, s;
-  float widthScale;
-};
-
-}  // namespace
+DrawingTransform drawingTransform(const Placement& p) {
+  // Drawing point q -> origin + scale · rotate(roll) · q, as one 2×2 matrix.
+  DrawingTransform t;
+  t.origin = p.origin;
+  t.c = std::cos(glm::radians(p.roll)) * p.scale;
+  t.s = std::sin(glm::radians(p.roll)) * p.scale;
+  t.widthScale = float(p.scale);
+  t.identity = false;
+  return t;
+}
 
 void placeDrawing(std::vector<Stroke>& drawing, const Placement& placement) {
-  const PlaceTransform place(placement);
+  const DrawingTransform place = drawingTransform(placement);
   for (Stroke& stroke : drawing) {
     stroke.samples.clear();
     for (Vec2& q : stroke.path.points) q = place(q);
@@ -56,7 +50,7 @@ void placeDrawing(std::vector<Stroke>& drawing, const Placement& placement) {
 
 void placeDrawingInto(const std::vector<Stroke>& drawing, const Placement& placement,
                       std::vector<Stroke>& out, std::size_t at) {
-  const PlaceTransform place(placement);
+  const DrawingTransform place = drawingTransform(placement);
   for (std::size_t i = 0; i < drawing.size(); ++i) {
     const Stroke& from = drawing[i];
     Stroke& to = out[at + i];

@@ -8,6 +8,7 @@
 
 #include "core/anim/scene.hpp"
 #include "core/geom/vec2.hpp"
+#include "core/model/drawing_transform.hpp"
 #include "core/stroke/stroke.hpp"
 
 namespace ink {
@@ -45,6 +46,9 @@ struct Placement {
   double roll = 0;  // degrees, clockwise on screen
   double depth = 0;
 };
+
+/// The placement as a transform of the drawing (always applied, even when it is the identity).
+DrawingTransform drawingTransform(const Placement& placement);
 
 /// Moves a drawing from model px onto the screen: control points transformed, widths scaled.
 /// Raw samples are dropped: they belong to the extreme the animator drew, not to this frame.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <unordered_map>
 
+#include <glm/gtc/type_ptr.hpp>
+
 #include "core/model/common_segments.hpp"
 
 namespace ink {
@@ -11,16 +13,24 @@ void InbetweenCache::build(const Model& model) {
   surroundings_.build(model);
   smooth_ = model.blend == BlendMode::Smooth;
   curves_.clear();
+  points_.clear();
+  widths_.clear();
+  alphas_.clear();
   order_.assign(model.extremes.size(), {});
   std::size_t extremes = model.extremes.size();
   std::unordered_map<std::string, std::size_t> index;
+  std::vector<std::vector<const StrokePath*>> paths;  // per curve, per extreme
   for (std::size_t e = 0; e < extremes; ++e) {
     for (const Stroke& s : model.extremes[e].curves) {
       auto [it, added] = index.try_emplace(s.id, curves_.size());
-      if (added) curves_.push_back({s.id, std::vector<Version>(extremes)});
+      if (added) {
+        curves_.push_back({s.id, std::vector<Version>(extremes)});
+        paths.emplace_back(extremes, nullptr);
+      }
       Version& v = curves_[it->second].versions[e];
       if (v.present) continue;  // a duplicate id in one extreme: the first counts
-      v = {true, s.visible, s.closed, s.device, s.fit, s.style, s.path};
+      v = {true, s.visible, s.closed, s.device, s.fit, s.style};
+      paths[it->second][e] = &s.path;
       order_[e].push_back(it->second);
     }
   }
@@ -28,98 +38,144 @@ void InbetweenCache::build(const Model& model) {
   for (std::size_t e = 0; e < extremes; ++e)
     for (std::size_t c = 0; c < curves_.size(); ++c)
       if (!curves_[c].versions[e].present) order_[e].push_back(c);
-  for (Curve& curve : curves_) {
-    std::vector<const StrokePath*> paths;
-    for (const Version& v : curve.versions) paths.push_back(v.present ? &v.path : nullptr);
-    std::vector<StrokePath> common = commonSegments(paths);
-    for (std::size_t e = 0; e < extremes; ++e) curve.versions[e].path = std::move(common[e]);
+  // A curve's versions side by side: blending one curve reads one small stretch of memory.
+  for (std::size_t c = 0; c < curves_.size(); ++c) {
+    Curve& curve = curves_[c];
+    std::vector<StrokePath> common = commonSegments(paths[c]);
+    curve.allShaped = true;
+    for (std::size_t e = 0; e < extremes; ++e) {
+      Version& v = curve.versions[e];
+      const StrokePath& p = common[e];
+      v.first = std::uint32_t(points_.size());
+      v.count = v.present ? std::uint32_t(p.points.size()) : 0;
+      if (v.count == 0) {
+        curve.allShaped = false;
+        continue;
+      }
+      points_.insert(points_.end(), p.points.begin(), p.points.end());
+      widths_.insert(widths_.end(), p.widths.begin(), p.widths.end());
+      alphas_.insert(alphas_.end(), p.alphas.begin(), p.alphas.end());
+    }
   }
 }
 
 namespace {
 
-bool hasShape(const auto& v) { return v.present && !v.path.empty(); }
-
-// Weights restricted to the versions that have a shape, renormalised; empty if none.
-template <class Versions>
-std::vector<ExtremeWeight> restricted(const std::vector<ExtremeWeight>& w, const Versions& versions) {
-  std::vector<ExtremeWeight> out;
+// Weights restricted to the versions that have a shape, renormalised; empty if none. Written
+// into `out`, reusing its memory.
+template <class Shaped>
+void restrict(const std::vector<ExtremeWeight>& w, Shaped shaped, std::vector<ExtremeWeight>& out) {
+  out.clear();
   double sum = 0;
   for (const ExtremeWeight& x : w)
-    if (hasShape(versions[x.extreme])) out.push_back(x), sum += x.weight;
-  if (sum <= 0) return {};
+    if (shaped(x.extreme)) out.push_back(x), sum += x.weight;
+  if (sum <= 0) return out.clear();
   for (ExtremeWeight& x : out) x.weight /= sum;
-  return out;
 }
 
-Rgba mix(const std::vector<std::pair<Rgba, double>>& colours) {
+// Shape weights over the versions that have one; if they leave out a version the weights
+// touch (or cancel out), linear weights instead.
+template <class Shaped>
+void restrictShape(const std::vector<ExtremeWeight>& shape, const std::vector<ExtremeWeight>& linear,
+                   Shaped shaped, std::vector<ExtremeWeight>& out) {
+  restrict(shape, shaped, out);
+  if (out.size() != shape.size()) restrict(linear, shaped, out);
+}
+
+// The weighted mean in straight RGBA of the colours `pick` gives (nullptr: none) for the
+// weighted extremes; with no weight at all, the first such colour.
+template <class Pick>
+Rgba mix(const std::vector<ExtremeWeight>& weights, Pick pick) {
   double r = 0, g = 0, b = 0, a = 0, sum = 0;
-  for (auto [c, w] : colours) r += w * c.r, g += w * c.g, b += w * c.b, a += w * c.a, sum += w;
-  if (sum <= 0) return colours.empty() ? Rgba{} : colours.front().first;
+  const Rgba* first = nullptr;
+  for (const ExtremeWeight& x : weights) {
+    const Rgba* c = pick(x.extreme);
+    if (!c) continue;
+    if (!first) first = c;
+    const double w = x.weight;
+    r += w * c->r, g += w * c->g, b += w * c->b, a += w * c->a, sum += w;
+  }
+  if (sum <= 0) return first ? *first : Rgba{};
   auto unit = [&](double v) { return float(std::clamp(v / sum, 0.0, 1.0)); };
   return {unit(r), unit(g), unit(b), unit(a)};
 }
 
 }  // namespace
 
-bool InbetweenCache::fill(const Curve& curve, const std::vector<ExtremeWeight>& linear,
-                          const std::vector<ExtremeWeight>& shape, std::size_t nearest, Stroke& out) const {
+struct InbetweenCache::Weights {
+  const std::vector<ExtremeWeight>& linear;  // the blend (visibility, colours)
+  const std::vector<ExtremeWeight>& shape;   // control points, widths, opacities
+  std::vector<ExtremeWeight> shapeAll, linearAll;  // restricted, for curves shaped everywhere
+  mutable std::vector<ExtremeWeight> shapeSome, linearSome;  // the same for any other curve
+};
+
+bool InbetweenCache::fill(const Curve& curve, const Weights& weights, std::size_t nearest,
+                          const DrawingTransform& place, Stroke& out) const {
   const auto& versions = curve.versions;
   double visibility = 0;
-  for (const ExtremeWeight& w : linear)
+  for (const ExtremeWeight& w : weights.linear)
     if (versions[w.extreme].present && versions[w.extreme].visible) visibility += w.weight;
   visibility = std::min(visibility, 1.0);
   if (visibility <= 0) return false;
 
-  // Shape weights over the versions that have one; if the smooth weights touch a version
-  // without, fall back to linear for this curve.
-  std::vector<ExtremeWeight> w = restricted(shape, versions);
-  if (w.size() != shape.size()) w = restricted(linear, versions);
-  std::vector<ExtremeWeight> lw = restricted(linear, versions);
-  if (w.empty() || lw.empty()) return false;
+  const std::vector<ExtremeWeight>* w = &weights.shapeAll;
+  const std::vector<ExtremeWeight>* lw = &weights.linearAll;
+  if (!curve.allShaped) {
+    auto shaped = [&](std::size_t e) { return versions[e].shaped(); };
+    restrictShape(weights.shape, weights.linear, shaped, weights.shapeSome);
+    restrict(weights.linear, shaped, weights.linearSome);
+    w = &weights.shapeSome, lw = &weights.linearSome;
+  }
+  if (w->empty() || lw->empty()) return false;
 
   // The reference version (drawing style, closed flag): the nearest extreme's, else the
   // heaviest contributing one.
   std::size_t ref = nearest;
-  if (!hasShape(versions[ref])) {
+  if (!versions[ref].shaped()) {
     double top = -1;
-    for (const ExtremeWeight& x : lw)
+    for (const ExtremeWeight& x : *lw)
       if (x.weight > top || (x.weight == top && x.extreme < ref)) top = x.weight, ref = x.extreme;
   }
   const Version& base = versions[ref];
 
-  std::size_t count = base.path.points.size();
+  // Sum of weight × version, in the weights' order, straight into the output's memory.
+  const std::size_t count = base.count;
   StrokePath& path = out.path;
   path.points.assign(count, Vec2{0, 0});
   path.widths.assign(count, 0.0f);
   path.alphas.assign(count, 0.0f);
-  for (const ExtremeWeight& x : w) {
-    const StrokePath& src = versions[x.extreme].path;
-    if (src.points.size() != count) continue;  // cannot happen after commonSegments
+  double* points = glm::value_ptr(path.points[0]);
+  float* widths = path.widths.data();
+  float* alphas = path.alphas.data();
+  for (const ExtremeWeight& x : *w) {
+    const Version& v = versions[x.extreme];
+    if (v.count != count) continue;  // cannot happen after commonSegments
     const double k = x.weight;
     const float kf = float(k);
-    for (std::size_t i = 0; i < count; ++i) path.points[i] += k * src.points[i];
-    for (std::size_t i = 0; i < count; ++i) path.widths[i] += kf * src.widths[i];
-    for (std::size_t i = 0; i < count; ++i) path.alphas[i] += kf * src.alphas[i];
+    const double* sp = glm::value_ptr(points_[v.first]);
+    const float* sw = widths_.data() + v.first;
+    const float* sa = alphas_.data() + v.first;
+    for (std::size_t i = 0; i < 2 * count; ++i) points[i] += k * sp[i];
+    for (std::size_t i = 0; i < count; ++i) widths[i] += kf * sw[i];
+    for (std::size_t i = 0; i < count; ++i) alphas[i] += kf * sa[i];
   }
-  for (float& v : path.widths) v = std::max(v, 0.0f);
-  for (float& v : path.alphas) v = std::clamp(v, 0.0f, 1.0f);
+  for (std::size_t i = 0; i < count; ++i) widths[i] = std::max(widths[i], 0.0f);
+  for (std::size_t i = 0; i < count; ++i) alphas[i] = std::clamp(alphas[i], 0.0f, 1.0f);
+  if (!place.identity) {
+    for (Vec2& q : path.points) q = place(q);
+    for (std::size_t i = 0; i < count; ++i) widths[i] *= place.widthScale;
+  }
 
-  std::vector<std::pair<Rgba, double>> colours, fills;
-  for (const ExtremeWeight& x : lw) {
-    colours.push_back({versions[x.extreme].style.color, x.weight});
-    if (versions[x.extreme].style.fill) fills.push_back({*versions[x.extreme].style.fill, x.weight});
-  }
-  out.id = curve.id;
+  if (out.id != curve.id) out.id = curve.id;
   out.device = base.device;
   out.fit = base.fit;
   out.samples.clear();
   out.style.pressure = base.style.pressure;
-  out.style.color = mix(colours);
+  out.style.color = mix(*lw, [&](std::size_t e) { return &versions[e].style.color; });
   out.style.color.a *= float(visibility);
   out.style.fill.reset();
   if (base.style.fill) {
-    out.style.fill = mix(fills);
+    out.style.fill = mix(*lw, [&](std::size_t e) { return versions[e].style.fill ? &*versions[e].style.fill : nullptr; });
     out.style.fill->a *= float(visibility);
   }
   out.closed = base.closed;
@@ -127,16 +183,28 @@ bool InbetweenCache::fill(const Curve& curve, const std::vector<ExtremeWeight>& 
   return true;
 }
 
-void InbetweenCache::evaluate(const std::vector<double>& coords, std::vector<Stroke>& out) const {
-  Blend blend = surroundings_.linear(coords);
-  if (blend.weights.empty() || order_.empty()) return out.clear();
-  std::vector<ExtremeWeight> shape = smooth_ ? surroundings_.smooth(coords) : blend.weights;
+std::size_t InbetweenCache::evaluateInto(const std::vector<double>& coords, const DrawingTransform& place,
+                                         std::vector<Stroke>& out, std::size_t at) const {
+  const Blend blend = surroundings_.linear(coords);
+  if (blend.weights.empty() || order_.empty()) return 0;
+  std::vector<ExtremeWeight> smooth;
+  if (smooth_) smooth = surroundings_.smooth(coords);
+  Weights weights{blend.weights, smooth_ ? smooth : blend.weights, {}, {}, {}, {}};
+  auto shaped = [](std::size_t) { return true; };
+  restrictShape(weights.shape, weights.linear, shaped, weights.shapeAll);
+  restrict(weights.linear, shaped, weights.linearAll);
+
+  if (out.size() < at) out.resize(at);
   std::size_t n = 0;
   for (std::size_t c : order_[blend.nearest]) {
-    if (n == out.size()) out.emplace_back();
-    if (fill(curves_[c], blend.weights, shape, blend.nearest, out[n])) ++n;
+    if (at + n == out.size()) out.emplace_back();
+    if (fill(curves_[c], weights, blend.nearest, place, out[at + n])) ++n;
   }
-  out.resize(n);
+  return n;
+}
+
+void InbetweenCache::evaluate(const std::vector<double>& coords, std::vector<Stroke>& out) const {
+  out.resize(evaluateInto(coords, DrawingTransform{}, out, 0));
 }
 
 }  // namespace ink

@@ -3,9 +3,15 @@
 // extremes' structure (grid or triangulation) and every curve refined to a common segment
 // structure across the extremes. The caller rebuilds it when the model changes (e.g. on a new
 // document revision); evaluate() then only blends.
+//
+// The refined control points, widths and opacities of every curve in every extreme live in
+// three flat arrays, so a blend is a few multiply-add loops over contiguous memory, written
+// straight into the output strokes (whose memory is reused) with no allocation per curve.
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "core/model/drawing_transform.hpp"
 #include "core/model/surrounding.hpp"
 
 namespace ink {
@@ -16,6 +22,11 @@ class InbetweenCache {
   /// The in-between drawing at `coords` (one value per channel; missing or NaN values are the
   /// channel's default), back to front, written into `out` reusing its memory.
   void evaluate(const std::vector<double>& coords, std::vector<Stroke>& out) const;
+  /// The same drawing moved by `place` as it is written, into out[at ..] (grown as needed,
+  /// never shrunk; the strokes there are overwritten, reusing their memory). Returns how many
+  /// strokes were written.
+  std::size_t evaluateInto(const std::vector<double>& coords, const DrawingTransform& place,
+                           std::vector<Stroke>& out, std::size_t at) const;
   Blend blend(const std::vector<double>& coords) const { return surroundings_.linear(coords); }
   const Surroundings& surroundings() const { return surroundings_; }
   std::size_t curveCount() const { return curves_.size(); }
@@ -28,19 +39,24 @@ class InbetweenCache {
     Device device = Device::Pen;
     FitSettings fit;
     StrokeStyle style;
-    StrokePath path;  // refined to the curve's common structure
+    std::uint32_t first = 0, count = 0;  // its refined control points in points_/widths_/alphas_
+    bool shaped() const { return present && count > 0; }
   };
   struct Curve {
     std::string id;
     std::vector<Version> versions;  // one per extreme
+    bool allShaped = false;         // every version has a shape: the blend's weights apply as they are
   };
-  bool fill(const Curve& curve, const std::vector<ExtremeWeight>& linear,
-            const std::vector<ExtremeWeight>& shape, std::size_t nearest, Stroke& out) const;
+  struct Weights;  // the blend's weights restricted to shaped versions (inbetween_cache.cpp)
+  bool fill(const Curve& curve, const Weights& weights, std::size_t nearest, const DrawingTransform& place,
+            Stroke& out) const;
 
   Surroundings surroundings_;
   bool smooth_ = false;
   std::vector<Curve> curves_;
   std::vector<std::vector<std::size_t>> order_;  // per extreme: curve indices, back to front
+  std::vector<Vec2> points_;                     // every version's refined control points
+  std::vector<float> widths_, alphas_;           // one per control point, as points_
 };
 
 }  // namespace ink
