@@ -39,11 +39,11 @@ test('two extremes drawn with the pen; the slider between them shows the in-betw
   await byTestId('extreme-create').click();
   assert.match(await byTestId('pose-state').textContent(), /editing extreme 2/);
 
-  // Copy and re-edit: select the copied stroke with a tap of the select tool, move it 160 px down.
+  // Copy and re-edit: drag the copied stroke 160 px down with the select tool and the pen.
   await byTestId('tool-select').click();
-  await studio.stroke(line([300, 150], [300, 150], 1), { pointerType: 'mouse' });
-  assert.equal(await studio.call((ib) => ib.selectionCount()), 1);
-  await studio.call((ib) => { ib.transformSelection({ dy: 160 }); ib.clearSelection(); });
+  await studio.stroke(line([200, 150], [200, 310], 40));
+  assert.equal(await studio.call((ib) => ib.selectionCount()), 1, 'the dragged stroke is selected');
+  await studio.call((ib) => ib.clearSelection());
   sideImage = await studio.pixels();
   assert.ok(rows(sideImage, 300, 320) > 500 && rows(sideImage, 140, 160) === 0, 'the side extreme is moved');
   const info = await studio.call((ib) => ib.modelInfo());
@@ -118,6 +118,7 @@ test('the sorting order panel reorders curves by drag and drop, and the picture 
   const order = await studio.call((ib) => ib.sortingOrder().curves.map((c) => c.id));
   assert.equal(order.length, 2);
   const red = byTestId(`sort-curve-${order[0]}`);
+  await byTestId('sorting-section').scrollIntoViewIfNeeded();  // as a hand scrolls the panel to it
   const other = await byTestId(`sort-curve-${order[1]}`).boundingBox();
   const box = await red.boundingBox();
   await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);

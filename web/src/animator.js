@@ -22,6 +22,7 @@ export class Animator {
     const f = Math.min(frameCount - 1, Math.max(0, Math.round(Number(n) || 0)));
     this.core.goToFrame(f);
     this.core.setCameraView(true);
+    this.#explainEmptyScene();
     this.studio.requestFrame();
     return f;
   }
@@ -40,6 +41,7 @@ export class Animator {
     if (this.playing) return;
     this.playback.play(this.frame, this.timeline().frameCount);
     this.core.setCameraView(true);
+    this.#explainEmptyScene();
     this.studio.requestFrame();
   }
 
@@ -62,6 +64,15 @@ export class Animator {
       : this.core.setProperty(object, property, value);
     this.studio.requestFrame();
     return ok;
+  }
+
+  /// The camera shows the scene's instances only: say so when there are none, or the animator
+  /// presses play and sees the sheet go blank.
+  #explainEmptyScene() {
+    if (this.core.sceneInfo().instances.length > 0) return;
+    this.studio.status.info(this.core.models().length > 0
+      ? 'The scene is empty: press “+ Instance” in the timeline to animate the selected model.'
+      : 'Nothing to play yet: make a model (Models → New), then “+ Instance” puts it in the scene.');
   }
 
   #tick() {

@@ -65,7 +65,7 @@ async function start() {
   const saved = await readAutosave().catch(() => null);
   if (saved?.text) {
     const r = core.loadProject(saved.text);
-    if (r.ok) studio.name = saved.name || 'untitled';
+    if (r.ok) { studio.name = saved.name || 'untitled'; studio.showOpened(); }
     else status.error(`The autosaved drawing could not be restored: ${r.error}`);
   }
   studio.autosave.markSaved(core.documentRevision());

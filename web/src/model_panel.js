@@ -104,7 +104,7 @@ export class ModelPanel {
       el('button', { class: 'mini', testid: `channel-remove-${c.id}`, title: 'Remove channel',
         onclick: () => this.#act(() => this.#report(this.core.removeChannel(m.id, c.id))) }, '×'));
     }));
-    if (m && custom.length === 0) $('channel-list').append(el('li', { class: 'empty' }, 'None (yaw and pitch are built in)'));
+    if (m && custom.length === 0) $('channel-list').append(el('li', { class: 'empty' }, 'None yet'));
   }
 
   /// A refusal's reason goes to the status line.

@@ -59,8 +59,16 @@ export class Studio {
     if (!r.ok) return this.#refuse(fileName, r.error);
     this.name = projectName(fileName, this.#nameInFile());
     this.status.info(`Opened ${this.name}`);
+    this.showOpened();
     this.requestFrame();
     return { ok: true };
+  }
+
+  /// After opening: an animation without a sketch (the house, the head) starts on the camera's
+  /// picture at frame 0 instead of on an empty sheet.
+  showOpened() {
+    const hasScene = this.core.sceneInfo().instances.length > 0;
+    if (hasScene && this.getProject().strokes.length === 0) this.core.setCameraView(true);
   }
 
   newProject() {

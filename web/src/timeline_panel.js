@@ -33,7 +33,9 @@ export class TimelinePanel {
       'tl-next-frame': () => this.animator.step(1), 'tl-prev-key': () => this.animator.goToKey(-1),
       'tl-next-key': () => this.animator.goToKey(1),
       'tl-loop': () => this.animator.setLoop(!this.animator.playback.loop),
-      'tl-camera-view': () => { this.core.setCameraView(!this.core.cameraView()); this.studio.requestFrame(); },
+      'tl-camera-view': () => {
+        if (this.core.cameraView()) { this.core.setCameraView(false); this.studio.requestFrame(); } else this.animator.goToFrame(this.animator.frame);
+      },
       'scene-add-instance': () => this.addInstance(), 'key-delete': () => this.#deleteKey() };
     for (const [id, f] of Object.entries(click)) $(id).addEventListener('click', f);
     $('tl-frame').addEventListener('change', (e) => this.animator.goToFrame(+e.target.value));
