@@ -34,6 +34,36 @@ ink_module(edit DEPS ink_doc ink_render)
 add_library(ink_core INTERFACE)
 target_link_libraries(ink_core INTERFACE ink_edit ink_io ink_render ink_doc ink_anim ink_model ink_stroke ink_geom)
 
+# Test suites (native_tests/<module>/ for each core module that has one, plus the shared
+# support/) and benchmark kernels (bench/): compiled by both builds below.
+file(GLOB INK_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/native_tests/support/*.cpp)
+file(GLOB INK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+set(INK_TEST_MODULES)
+file(GLOB ink_test_dirs LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/native_tests/*)
+foreach(dir ${ink_test_dirs})
+  get_filename_component(module ${dir} NAME)
+  if(IS_DIRECTORY ${dir} AND TARGET ink_${module})
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+    if(sources)
+      list(APPEND INK_TEST_MODULES ${module})
+      set(INK_TEST_SOURCES_${module} ${sources} ${INK_SUPPORT_SOURCES})
+    endif()
+  endif()
+endforeach()
+
+# Adds the test executable test_<module> (the caller links GoogleTest and registers it).
+function(ink_add_test_suite module)
+  add_executable(test_${module} ${ARGN} ${INK_TEST_SOURCES_${module}})
+  target_link_libraries(test_${module} PRIVATE ink_core)
+  target_compile_definitions(test_${module} PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endfunction()
+
+function(ink_add_bench)
+  add_executable(ink_bench ${ARGN} ${INK_BENCH_SOURCES} ${INK_SUPPORT_SOURCES})
+  target_link_libraries(ink_bench PRIVATE ink_core)
+  target_compile_definitions(ink_bench PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endfunction()
+
 if(EMSCRIPTEN)
   include(cmake/wasm.cmake)
 else()

@@ -29,14 +29,9 @@ add_custom_command(TARGET inkbetween POST_BUILD
 endif()
 
 # The same benchmark kernels as a node program (scripts/bench compares it with native).
-file(GLOB INK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
-file(GLOB INK_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/native_tests/support/*.cpp)
-add_executable(ink_bench ${INK_BENCH_SOURCES} ${INK_SUPPORT_SOURCES})
-target_link_libraries(ink_bench PRIVATE ink_core)
-target_compile_definitions(ink_bench PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+ink_add_bench(EXCLUDE_FROM_ALL)
 target_link_options(ink_bench PRIVATE -fno-exceptions -sENVIRONMENT=node -sALLOW_MEMORY_GROWTH=1
   -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sSINGLE_FILE=1)
-set_target_properties(ink_bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
 
 # The native GoogleTest suites compiled to wasm and run under node (ctest in build/wasm): the
 # same assertions on 32-bit size_t and the wasm float path. Built by the target wasm_tests.
@@ -48,20 +43,13 @@ add_subdirectory(/usr/src/googletest/googletest ${CMAKE_BINARY_DIR}/googletest E
 target_compile_options(gtest PRIVATE -fno-exceptions)
 target_compile_options(gtest_main PRIVATE -fno-exceptions)
 add_custom_target(wasm_tests)
-file(GLOB INK_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/native_tests/*)
-foreach(dir ${INK_TEST_DIRS})
-  get_filename_component(module ${dir} NAME)
-  if(IS_DIRECTORY ${dir} AND TARGET ink_${module})
-    file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp ${CMAKE_SOURCE_DIR}/native_tests/support/*.cpp)
-    # The schema check uses valijson, which throws; it tests the file format, not the platform.
-    list(FILTER sources EXCLUDE REGEX "schema_test\\.cpp$")
-    add_executable(test_${module} EXCLUDE_FROM_ALL ${sources})
-    target_link_libraries(test_${module} PRIVATE ink_core gtest gtest_main)
-    target_compile_definitions(test_${module} PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-    target_link_options(test_${module} PRIVATE -fno-exceptions -sENVIRONMENT=node
-      -sALLOW_MEMORY_GROWTH=1 -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sTOTAL_STACK=5MB
-      -sSINGLE_FILE=1)
-    add_dependencies(wasm_tests test_${module})
-    add_test(NAME wasm.${module} COMMAND /usr/bin/node ${CMAKE_BINARY_DIR}/test_${module}.js)
-  endif()
+foreach(module ${INK_TEST_MODULES})
+  # The schema check uses valijson, which throws; it tests the file format, not the platform.
+  list(FILTER INK_TEST_SOURCES_${module} EXCLUDE REGEX "schema_test\\.cpp$")
+  ink_add_test_suite(${module} EXCLUDE_FROM_ALL)
+  target_link_libraries(test_${module} PRIVATE gtest gtest_main)
+  target_link_options(test_${module} PRIVATE -fno-exceptions -sENVIRONMENT=node
+    -sALLOW_MEMORY_GROWTH=1 -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sTOTAL_STACK=5MB -sSINGLE_FILE=1)
+  add_dependencies(wasm_tests test_${module})
+  add_test(NAME wasm.${module} COMMAND /usr/bin/node ${CMAKE_BINARY_DIR}/test_${module}.js)
 endforeach()
