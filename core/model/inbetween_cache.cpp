@@ -6,6 +6,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/model/common_segments.hpp"
+#include "core/model/weighted_sum.hpp"
 
 namespace ink {
 
@@ -109,6 +110,64 @@ struct InbetweenCache::Weights {
   mutable std::vector<ExtremeWeight> shapeSome, linearSome;  // the same for any other curve
 };
 
+// Up to kFusedSources contributing versions: one pass per array. Zero weights add nothing
+// (to a sum that is never -0) and are left out. False if there are more sources.
+bool InbetweenCache::blendFused(const std::vector<Version>& versions, const std::vector<ExtremeWeight>& w,
+                                std::size_t count, const DrawingTransform& place, StrokePath& path) const {
+  const Vec2* ps[kFusedSources];
+  const float *ws[kFusedSources], *as[kFusedSources];
+  double k[kFusedSources];
+  float kf[kFusedSources];
+  std::size_t m = 0;
+  for (const ExtremeWeight& x : w) {
+    const Version& v = versions[x.extreme];
+    if (x.weight == 0 || v.count != count) continue;  // counts always agree after commonSegments
+    if (m == kFusedSources) return false;
+    ps[m] = points_.data() + v.first, ws[m] = widths_.data() + v.first, as[m] = alphas_.data() + v.first;
+    k[m] = x.weight, kf[m] = float(x.weight);
+    ++m;
+  }
+  const float scale = place.widthScale;
+  if (place.identity) {
+    weightedSum(path.points.data(), ps, k, m, count, [](Vec2 q) { return q; });
+    weightedSum(path.widths.data(), ws, kf, m, count, [](float v) { return std::max(v, 0.0f); });
+  } else {
+    weightedSum(path.points.data(), ps, k, m, count, [&](Vec2 q) { return place(q); });
+    weightedSum(path.widths.data(), ws, kf, m, count, [=](float v) { return std::max(v, 0.0f) * scale; });
+  }
+  weightedSum(path.alphas.data(), as, kf, m, count, [](float v) { return std::clamp(v, 0.0f, 1.0f); });
+  return true;
+}
+
+// Any number of versions, one weighted array at a time (smooth blends on grids of 2+ axes).
+void InbetweenCache::blendEach(const std::vector<Version>& versions, const std::vector<ExtremeWeight>& w,
+                               std::size_t count, const DrawingTransform& place, StrokePath& path) const {
+  std::fill(path.points.begin(), path.points.end(), Vec2{0, 0});
+  std::fill(path.widths.begin(), path.widths.end(), 0.0f);
+  std::fill(path.alphas.begin(), path.alphas.end(), 0.0f);
+  double* points = glm::value_ptr(path.points[0]);
+  float* widths = path.widths.data();
+  float* alphas = path.alphas.data();
+  for (const ExtremeWeight& x : w) {
+    const Version& v = versions[x.extreme];
+    if (v.count != count) continue;
+    const double k = x.weight;
+    const float kf = float(k);
+    const double* sp = glm::value_ptr(points_[v.first]);
+    const float* sw = widths_.data() + v.first;
+    const float* sa = alphas_.data() + v.first;
+    for (std::size_t i = 0; i < 2 * count; ++i) points[i] += k * sp[i];
+    for (std::size_t i = 0; i < count; ++i) widths[i] += kf * sw[i];
+    for (std::size_t i = 0; i < count; ++i) alphas[i] += kf * sa[i];
+  }
+  for (std::size_t i = 0; i < count; ++i) widths[i] = std::max(widths[i], 0.0f);
+  for (std::size_t i = 0; i < count; ++i) alphas[i] = std::clamp(alphas[i], 0.0f, 1.0f);
+  if (!place.identity) {
+    for (Vec2& q : path.points) q = place(q);
+    for (std::size_t i = 0; i < count; ++i) widths[i] *= place.widthScale;
+  }
+}
+
 bool InbetweenCache::fill(const Curve& curve, const Weights& weights, std::size_t nearest,
                           const DrawingTransform& place, Stroke& out) const {
   const auto& versions = curve.versions;
@@ -141,30 +200,10 @@ bool InbetweenCache::fill(const Curve& curve, const Weights& weights, std::size_
   // Sum of weight × version, in the weights' order, straight into the output's memory.
   const std::size_t count = base.count;
   StrokePath& path = out.path;
-  path.points.assign(count, Vec2{0, 0});
-  path.widths.assign(count, 0.0f);
-  path.alphas.assign(count, 0.0f);
-  double* points = glm::value_ptr(path.points[0]);
-  float* widths = path.widths.data();
-  float* alphas = path.alphas.data();
-  for (const ExtremeWeight& x : *w) {
-    const Version& v = versions[x.extreme];
-    if (v.count != count) continue;  // cannot happen after commonSegments
-    const double k = x.weight;
-    const float kf = float(k);
-    const double* sp = glm::value_ptr(points_[v.first]);
-    const float* sw = widths_.data() + v.first;
-    const float* sa = alphas_.data() + v.first;
-    for (std::size_t i = 0; i < 2 * count; ++i) points[i] += k * sp[i];
-    for (std::size_t i = 0; i < count; ++i) widths[i] += kf * sw[i];
-    for (std::size_t i = 0; i < count; ++i) alphas[i] += kf * sa[i];
-  }
-  for (std::size_t i = 0; i < count; ++i) widths[i] = std::max(widths[i], 0.0f);
-  for (std::size_t i = 0; i < count; ++i) alphas[i] = std::clamp(alphas[i], 0.0f, 1.0f);
-  if (!place.identity) {
-    for (Vec2& q : path.points) q = place(q);
-    for (std::size_t i = 0; i < count; ++i) widths[i] *= place.widthScale;
-  }
+  path.points.resize(count);
+  path.widths.resize(count);
+  path.alphas.resize(count);
+  if (!blendFused(versions, *w, count, place, path)) blendEach(versions, *w, count, place, path);
 
   if (out.id != curve.id) out.id = curve.id;
   out.device = base.device;

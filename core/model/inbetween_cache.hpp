@@ -50,6 +50,10 @@ class InbetweenCache {
   struct Weights;  // the blend's weights restricted to shaped versions (inbetween_cache.cpp)
   bool fill(const Curve& curve, const Weights& weights, std::size_t nearest, const DrawingTransform& place,
             Stroke& out) const;
+  bool blendFused(const std::vector<Version>& versions, const std::vector<ExtremeWeight>& w, std::size_t count,
+                  const DrawingTransform& place, StrokePath& path) const;
+  void blendEach(const std::vector<Version>& versions, const std::vector<ExtremeWeight>& w, std::size_t count,
+                 const DrawingTransform& place, StrokePath& path) const;
 
   Surroundings surroundings_;
   bool smooth_ = false;
