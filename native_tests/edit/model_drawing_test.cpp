@@ -12,9 +12,8 @@ using namespace ink::test;
 namespace {
 
 const Model& model(const Editor& ed) { return ed.document().models.at(0); }
-const Extreme& extreme(const Editor& ed, const std::string& id) {
-  return model(ed).extremes.at(*model(ed).extremeIndex(id));
-}
+const Extreme& extreme(const Model& m, const std::string& id) { return m.extremes.at(*m.extremeIndex(id)); }
+const Extreme& extreme(const Editor& ed, const std::string& id) { return extreme(model(ed), id); }
 const Stroke* curve(const Extreme& e, const std::string& id) {
   for (const Stroke& s : e.curves)
     if (s.id == id) return &s;
@@ -209,6 +208,23 @@ TEST_F(ModelDrawing, hidden_curves_are_not_hit_by_the_pen_oversketch) {
   draw(ed, line({250, 104}, {350, 104}));
   EXPECT_EQ(ed.undoLabel(), "Draw");  // a new curve, not an oversketch of the hidden one
   EXPECT_EQ(*curve(extreme(ed, b), top), [&] { Stroke s = *curve(extreme(ed, a), top); s.visible = false; return s; }());
+}
+
+TEST_F(ModelDrawing, a_pen_drag_of_the_select_tool_moves_a_curve_of_the_target_extreme_only) {
+  const Document start = ed.document();
+  ed.setTool(Tool::Select);
+  drag(ed, {200, 100}, {230, 180}, Device::Pen);  // the top curve, not yet selected
+  ASSERT_EQ(ed.selection(), std::vector<std::string>{top});
+  const Stroke& moved = *curve(extreme(ed, b), top);
+  const Stroke& was = *curve(extreme(start.models.at(0), b), top);
+  ASSERT_EQ(moved.path.points.size(), was.path.points.size());
+  for (std::size_t k = 0; k < moved.path.points.size(); ++k) {
+    EXPECT_NEAR(moved.path.points[k].x, was.path.points[k].x + 30, 1e-6);
+    EXPECT_NEAR(moved.path.points[k].y, was.path.points[k].y + 80, 1e-6);
+  }
+  EXPECT_EQ(*curve(extreme(ed, a), top), *curve(extreme(start.models.at(0), a), top));
+  ASSERT_TRUE(ed.undo());
+  EXPECT_EQ(ed.document(), start);
 }
 
 }  // namespace ink

@@ -185,4 +185,30 @@ TEST_F(Select, colour_fill_and_width_changes_are_undoable) {
   EXPECT_EQ(stroke(0).style.color, (Rgba{1, 0, 0, 1}));
 }
 
+TEST_F(Select, a_pen_drag_on_a_selected_stroke_moves_it_by_the_dragged_distance_and_undo_puts_it_back) {
+  tap(ed, {450, 101}, Device::Pen);
+  ASSERT_EQ(ed.selection().size(), 1u);
+  drag(ed, {420, 100}, {455, 170}, Device::Pen);  // on the stroke, away from the pivot at (450, 100)
+  expectMovedBy(stroke(1), before.strokes[1], [](Vec2 p) { return p + Vec2(35, 70); });
+  EXPECT_EQ(stroke(0), before.strokes[0]);
+  EXPECT_EQ(ed.undoLabel(), "Move");
+  ASSERT_TRUE(ed.undo());
+  EXPECT_EQ(ed.document(), before);
+}
+
+TEST_F(Select, a_pen_drag_on_an_unselected_stroke_selects_it_and_moves_it_even_from_its_centre) {
+  drag(ed, {450, 100}, {410, 130}, Device::Pen);  // the centre: where its pivot will be
+  ASSERT_EQ(ed.selection().size(), 1u);
+  EXPECT_EQ(ed.selection()[0], before.strokes[1].id);
+  expectMovedBy(stroke(1), before.strokes[1], [](Vec2 p) { return p + Vec2(-40, 30); });
+}
+
+TEST_F(Select, once_selected_a_press_on_the_pivot_moves_the_pivot_and_leaves_the_strokes) {
+  // Why a drag from a selected line's midpoint does not move it: the pivot sits there.
+  ed.select({before.strokes[1].id});
+  drag(ed, {450, 100}, {450, 160}, Device::Pen);
+  EXPECT_EQ(ed.document(), before);
+  EXPECT_NEAR(ed.pivot().y, 160.0, 1e-9);
+}
+
 }  // namespace ink
