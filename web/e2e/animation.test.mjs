@@ -26,18 +26,18 @@ test('two extremes drawn with the pen; the slider between them shows the in-betw
   await byTestId('model-new').click();
   modelId = await studio.call((ib) => ib.selectedModel());
   assert.ok(modelId, 'a model is selected');
-  assert.match(await byTestId('pose-state').textContent(), /editing extreme 1/);
+  assert.match(await studio.textMatching('pose-state', /editing extreme 1/), /editing extreme 1/);
   await studio.stroke(line([150, 150], [450, 150], 60, 0.7));
   let img = await studio.pixels();
   assert.ok(rows(img, 140, 160) > 500, 'the front extreme is drawn');
 
   await slide('channel-slider-yaw', 90);
   await studio.settle();
-  assert.match(await byTestId('pose-state').textContent(), /in-between/);
+  assert.match(await studio.textMatching('pose-state', /in-between/), /in-between/);
   await studio.stroke(line([150, 400], [450, 400], 20, 0.7));
   assert.match((await studio.call((ib) => ib.message())).text, /Create extreme here/, 'drawing on an in-between explains why nothing happens');
   await byTestId('extreme-create').click();
-  assert.match(await byTestId('pose-state').textContent(), /editing extreme 2/);
+  assert.match(await studio.textMatching('pose-state', /editing extreme 2/), /editing extreme 2/);
 
   // Copy and re-edit: drag the copied stroke 160 px down with the select tool and the pen.
   await byTestId('tool-select').click();

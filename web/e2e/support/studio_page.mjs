@@ -78,6 +78,19 @@ export class StudioPage {
     await this.settle();
   }
 
+  /// The text of the element with data-testid `testId` once it matches `pattern` (panels refresh
+  /// on the next animation frame, which a loaded machine delays), or its text after `timeoutMs`.
+  async textMatching(testId, pattern, timeoutMs = 5000) {
+    const element = this.page.getByTestId(testId);
+    const deadline = Date.now() + timeoutMs;
+    let text = await element.textContent();
+    while (!pattern.test(text) && Date.now() < deadline) {
+      await this.settle();
+      text = await element.textContent();
+    }
+    return text;
+  }
+
   /// Waits for two animation frames so queued input has been drawn.
   settle() {
     return this.page.evaluate(() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok))));
