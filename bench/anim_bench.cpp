@@ -1,5 +1,6 @@
 // Frame evaluation budget: 100 instances of a 200-curve model (2,000 segments, 8 extremes) in
 // one scene, with a camera move: tracks, view angles, in-betweens and placement per frame.
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -98,6 +99,12 @@ static bench::Register frame("anim", [](std::vector<bench::Figure>& out) {
   out.push_back({"anim.cache_build_200_curves", bench::median(build), "us",
                  "InbetweenCache of a 200-curve, 8-extreme model (common segments; once per model edit; median)"});
 
+  // The first frame allocates every output stroke; later ones reuse them.
+  const double firstStart = bench::nowMicros();
+  ev.evaluate(scene, timeline, 0);
+  out.push_back({"anim.first_frame_100_instances", (bench::nowMicros() - firstStart) / 1000.0, "ms",
+                 "the first frame after setModels (allocates the 20,000 output strokes)"});
+
   int f = 0;
   std::size_t strokes = 0, poses = 0;
   auto runs = bench::timeRuns([&] {
@@ -109,7 +116,12 @@ static bench::Register frame("anim", [](std::vector<bench::Figure>& out) {
                  "100 instances x 200 curves (2,000 segments, 8 extremes), camera move: tracks, angles, "
                  "in-betweens, placement; FrameEvaluator (median over frames; " +
                      std::to_string(poses) + " drawn, " + std::to_string(strokes) + " strokes)"});
-  out.push_back({"anim.frame_100_instances_max", bench::maxOf(runs) / 1000.0, "ms", "slowest frame of the same runs"});
+  std::vector<double> sorted = runs;
+  std::sort(sorted.begin(), sorted.end());
+  out.push_back({"anim.frame_100_instances_p99", sorted[sorted.size() * 99 / 100] / 1000.0, "ms",
+                 "99th percentile of the same frames"});
+  out.push_back({"anim.frame_100_instances_max", bench::maxOf(runs) / 1000.0, "ms",
+                 "slowest frame of the same runs (after the first)"});
 
   // One instance alone, for the per-model budget (<= 0.3 ms natively).
   Scene single;
@@ -121,7 +133,8 @@ static bench::Register frame("anim", [](std::vector<bench::Figure>& out) {
   out.push_back({"anim.frame_1_instance", bench::median(one), "us",
                  "the same model, one instance between extremes (4-corner blend; median)"});
 
-  // The placement share: copying 100 in-betweens onto the screen (points, widths, style).
+  // For comparison: placing 100 finished in-betweens as a separate copy (points, widths, style),
+  // which FrameEvaluator avoids by placing each point as the blend writes it.
   InbetweenCache cache;
   cache.build(models[0]);
   std::vector<Stroke> drawing, placed;
@@ -132,7 +145,7 @@ static bench::Register frame("anim", [](std::vector<bench::Figure>& out) {
       placeDrawingInto(drawing, {{double(i), 0}, 0.9, 3, 1000}, placed, i * drawing.size());
   }, 300, 5);
   out.push_back({"anim.place_100_instances", bench::median(place) / 1000.0, "ms",
-                 "placement alone of 100 in-betweens of 200 curves (median)"});
+                 "placeDrawingInto alone of 100 in-betweens of 200 curves, a separate copy (not in the frame; median)"});
 });
 
 }  // namespace
