@@ -17,6 +17,16 @@ const std::vector<Stroke>& EditContext::drawing() const {
   return d ? *d : doc.strokes;
 }
 
+const std::vector<StrokeExtent>& EditContext::extents() const {
+  return extentCache.of(drawing(), history.revision(), target);
+}
+
+void EditContext::followHistory(std::uint64_t before, const Edit* e, bool reverted) {
+  if (history.revision() == before || !e) return;
+  extentCache.applied(*e, reverted);
+  extentCache.advance(e->target, before, history.revision());
+}
+
 void EditContext::validateTarget() {
   if (!drawingOf(doc, target)) target = {};
 }
@@ -45,7 +55,9 @@ std::vector<std::string> idsBefore(const std::vector<Stroke>& after, const Edit&
 void EditContext::commit(Edit e) {
   e.target = target;
   if (target.isSketch()) {
+    std::uint64_t before = history.revision();
     history.commit(doc, std::move(e));
+    followHistory(before, history.undoEdit(), false);
     return;
   }
   if (e.empty() && e.nextIdBefore == e.nextIdAfter) return;
@@ -68,7 +80,12 @@ void EditContext::record(Edit e) {
     e.modelSteps = reconcile(doc.models, target.modelId, target.extremeId, d, currentPart);
   }
   pieceOf.clear();
+  std::uint64_t before = history.revision();
+  bool sketch = target.isSketch();
   history.record(std::move(e));
+  // Recording changes no stroke of the sketch layer (reconciling an extreme may change the
+  // model's drawings, so those are measured again).
+  if (sketch) extentCache.advance(target, before, history.revision());
 }
 
 std::vector<std::size_t> EditContext::selectedIndices() const {

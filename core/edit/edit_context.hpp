@@ -8,6 +8,7 @@
 
 #include "core/doc/history.hpp"
 #include "core/edit/editor.hpp"
+#include "core/edit/stroke_extents.hpp"
 
 namespace ink {
 
@@ -25,12 +26,20 @@ struct EditContext {
   std::string currentPart;  // part new curves drawn in an extreme join
   /// Pieces cut by the gesture in progress -> the curve they were cut from (for reconciliation).
   std::unordered_map<std::string, std::string> pieceOf;
+  /// Where the target's strokes reach (see stroke_extents.hpp); kept up to date across the
+  /// editor's own edits, undo and redo, and measured again after any other change.
+  mutable StrokeExtents extentCache;
 
   /// CSS px on screen → scene px at the current zoom.
   double cssToScene(double css) const { return css / (view.zoom > 0 ? view.zoom : 1.0); }
   /// The target drawing's curves (hidden ones included).
   std::vector<Stroke>& drawing();
   const std::vector<Stroke>& drawing() const;
+  /// The extents of the target drawing's strokes, index for index.
+  const std::vector<StrokeExtent>& extents() const;
+  /// After a history step taken from revision `before`: `e` is the step's edit (reverted when
+  /// undone), so the extents follow it instead of being measured again.
+  void followHistory(std::uint64_t before, const Edit* e, bool reverted);
   /// Applies a drawing edit made on the target (not yet applied) as one undo step; in an extreme
   /// it is reconciled with the model's other extremes within the same step.
   void commit(Edit e);

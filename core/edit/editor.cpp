@@ -19,6 +19,7 @@ void Editor::replaceDocument(Document doc) {
   s_->cancelGesture();
   s_->ctx.doc = std::move(doc);
   s_->ctx.history.clear();
+  s_->ctx.extentCache.clear();
   s_->ctx.validateTarget();
   s_->ctx.setSelection({});
 }
@@ -95,13 +96,17 @@ void Editor::fitToDrawing() { s_->ctx.view = fittedView(s_->ctx.drawing(), s_->c
 
 bool Editor::undo() {
   s_->cancelGesture();
+  std::uint64_t before = s_->ctx.history.revision();
   bool ok = s_->ctx.history.undo(s_->ctx.doc);
+  if (ok) s_->ctx.followHistory(before, s_->ctx.history.redoEdit(), true);
   if (ok) s_->afterHistoryStep(s_->ctx.history.redoEdit());
   return ok;
 }
 bool Editor::redo() {
   s_->cancelGesture();
+  std::uint64_t before = s_->ctx.history.revision();
   bool ok = s_->ctx.history.redo(s_->ctx.doc);
+  if (ok) s_->ctx.followHistory(before, s_->ctx.history.undoEdit(), false);
   if (ok) s_->afterHistoryStep(s_->ctx.history.undoEdit());
   return ok;
 }

@@ -32,14 +32,19 @@ void EraserTool::sweep(EditContext& ctx, Vec2 from, Vec2 to) {
   bool changed = false;
   Box reach;
   reach.add(from), reach.add(to);
+  reach = reach.grown(radius);
+  std::uint64_t revision = ctx.history.revision();
   std::vector<Stroke>& strokes = ctx.drawing();
-  for (std::size_t i = strokes.size(); i-- > 0;) {
+  const std::vector<StrokeExtent>& extents = ctx.extents();
+  // Top to bottom; a replacement only moves the strokes above i, already passed.
+  for (std::size_t i = std::min(strokes.size(), extents.size()); i-- > 0;) {
+    if (!extents[i].box.intersects(reach)) continue;
     const Stroke& s = strokes[i];
     if (!s.visible) continue;  // hidden curves of an extreme are not erased
-    if (!pathBounds(s.path, true).intersects(reach.grown(radius))) continue;
     if (ctx.eraserMode == EraserMode::WholeStroke) {
       if (!sweepTouches(s.path, from, to, radius)) continue;
       pending_->replace(ctx.doc, i, {});
+      ctx.extentCache.replaced(strokes, i, 0);
       changed = true;
       continue;
     }
@@ -52,10 +57,14 @@ void EraserTool::sweep(EditContext& ctx, Vec2 from, Vec2 to) {
       p.id = ctx.doc.newStrokeId();
       ctx.pieceOf[p.id] = origin;
     }
+    std::size_t count = pieces.size();
     pending_->replace(ctx.doc, i, std::move(pieces));
+    ctx.extentCache.replaced(strokes, i, count);
     changed = true;
   }
-  if (changed) ctx.history.noteChange();
+  if (!changed) return;
+  ctx.history.noteChange();
+  ctx.extentCache.advance(ctx.target, revision, ctx.history.revision());
 }
 
 void EraserTool::up(EditContext& ctx, const PointerEvent& e) {

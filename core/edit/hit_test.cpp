@@ -1,16 +1,18 @@
 #include "core/edit/hit_test.hpp"
 
+#include <algorithm>
+
 #include "core/edit/stroke_geometry.hpp"
 
 namespace ink {
 
-std::optional<std::size_t> strokeAt(const std::vector<Stroke>& strokes, Vec2 q, double slack) {
-  for (std::size_t i = strokes.size(); i-- > 0;) {
+std::optional<std::size_t> strokeAt(const std::vector<Stroke>& strokes,
+                                    const std::vector<StrokeExtent>& extents, Vec2 q, double slack) {
+  for (std::size_t i = std::min(strokes.size(), extents.size()); i-- > 0;) {
+    if (!extents[i].box.grown(slack).contains(q)) continue;
     if (!strokes[i].visible) continue;  // hidden curves of an extreme are not hit
-    const StrokePath& path = strokes[i].path;
-    if (!pathBounds(path, true).grown(slack).contains(q)) continue;
-    PathHit h = nearestOnPath(path, q);
-    if (h.distance <= 0.5 * maxWidth(path) + slack) return i;
+    PathHit h = nearestOnPath(strokes[i].path, q);
+    if (h.distance <= 0.5 * extents[i].maxWidth + slack) return i;
   }
   return std::nullopt;
 }

@@ -4,11 +4,15 @@
 #include <vector>
 
 #include "core/doc/document.hpp"
+#include "core/edit/stroke_extents.hpp"
 
 namespace ink {
 
 /// Index of the topmost stroke whose centre line passes within half its width + `slack` of q.
-std::optional<std::size_t> strokeAt(const std::vector<Stroke>& strokes, Vec2 q, double slack);
+/// `extents` are the strokes' extents, index for index (only strokes whose extent reaches q
+/// are looked at closely).
+std::optional<std::size_t> strokeAt(const std::vector<Stroke>& strokes,
+                                    const std::vector<StrokeExtent>& extents, Vec2 q, double slack);
 
 /// Even-odd point in polygon (the polygon is closed implicitly).
 bool insidePolygon(const std::vector<Vec2>& polygon, Vec2 q);

@@ -144,17 +144,19 @@ std::optional<Oversketch> tryStroke(const Stroke& old, std::size_t index,
 
 }  // namespace
 
-std::optional<Oversketch> findOversketch(const std::vector<Stroke>& strokes, const std::vector<Sample>& drawn,
-                                         double nearScenePx) {
+std::optional<Oversketch> findOversketch(const std::vector<Stroke>& strokes,
+                                         const std::vector<StrokeExtent>& extents,
+                                         const std::vector<Sample>& drawn, double nearScenePx) {
   if (drawn.size() < 2) return std::nullopt;
   double drawnLength = polyLength(drawn);
   if (drawnLength <= 0) return std::nullopt;
   Vec2 first = pos(drawn.front()), last = pos(drawn.back());
-  for (std::size_t i = strokes.size(); i-- > 0;) {
+  for (std::size_t i = std::min(strokes.size(), extents.size()); i-- > 0;) {
+    const StrokeExtent& x = extents[i];
+    Box near = x.box.grown(std::max(nearScenePx, x.maxWidth));
+    if (!near.contains(first) && !near.contains(last)) continue;
     const Stroke& s = strokes[i];
     if (!s.visible || s.samples.size() < 2) continue;
-    Box near = pathBounds(s.path, true).grown(std::max(nearScenePx, maxWidth(s.path)));
-    if (!near.contains(first) && !near.contains(last)) continue;
     if (auto o = tryStroke(s, i, drawn, drawnLength, nearScenePx)) return o;
   }
   return std::nullopt;

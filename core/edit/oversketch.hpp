@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/doc/document.hpp"
+#include "core/edit/stroke_extents.hpp"
 
 namespace ink {
 
@@ -31,8 +32,11 @@ struct Oversketch {
   std::vector<Sample> samples;  // S's new raw samples (scene px, ms from its start)
 };
 
-/// `drawn`: the new stroke's raw samples (scene px); `nearScenePx`: 10 CSS px in scene px.
-std::optional<Oversketch> findOversketch(const std::vector<Stroke>& strokes, const std::vector<Sample>& drawn,
-                                         double nearScenePx);
+/// `drawn`: the new stroke's raw samples (scene px); `nearScenePx`: 10 CSS px in scene px;
+/// `extents`: the strokes' extents, index for index (strokes not reaching the drawn stroke's
+/// ends are passed over without a closer look).
+std::optional<Oversketch> findOversketch(const std::vector<Stroke>& strokes,
+                                         const std::vector<StrokeExtent>& extents,
+                                         const std::vector<Sample>& drawn, double nearScenePx);
 
 }  // namespace ink

@@ -75,6 +75,7 @@ void PenTool::down(EditContext& ctx, const PointerEvent& e) {
   pressure_ = devicePressure(ctx.brush.style.pressure, device_);
   fitter_ = std::make_unique<OnlineFitter>(ctx.brush.fit, pressure_, device_);
   startTime_ = e.timeMs;
+  ctx.extents();  // measured now if stale, so the pen-up frame (oversketch search) stays short
   lastTime_ = 0;
   live_.device = device_;
   live_.style = ctx.brush.style;
@@ -135,7 +136,7 @@ void PenTool::up(EditContext& ctx, const PointerEvent& e) {
   Stroke drawn = finishedStroke(*fitter_, raw_, ctx.brush, device_, close);
   std::vector<Sample> raw = std::move(raw_);
   reset();
-  if (auto o = findOversketch(ctx.drawing(), raw, ctx.cssToScene(kOversketchNearCss))) {
+  if (auto o = findOversketch(ctx.drawing(), ctx.extents(), raw, ctx.cssToScene(kOversketchNearCss))) {
     Stroke corrected = refitted(ctx.drawing()[o->strokeIndex], std::move(o->samples), close);
     ctx.commit(replaceStrokesEdit(ctx.doc, ctx.target, {o->strokeIndex}, {std::move(corrected)}, "Oversketch"));
     return;

@@ -15,7 +15,7 @@ void SelectTool::down(EditContext& ctx, const PointerEvent& e) {
   hit_ = frameAtDown_ ? frameHit(*frameAtDown_, e.scene, k) : FrameHit{};
   if (hit_.part != FramePart::None) return;
   // Pressing on an unselected stroke selects it, ready to be dragged along.
-  if (auto i = strokeAt(ctx.drawing(), e.scene, ctx.cssToScene(kTapSlackCss))) {
+  if (auto i = strokeAt(ctx.drawing(), ctx.extents(), e.scene, ctx.cssToScene(kTapSlackCss))) {
     ctx.setSelection({ctx.drawing()[*i].id});
     frameAtDown_ = selectionFrame(ctx.drawing(), ctx.selectedIndices(), ctx.pivot, k);
     if (frameAtDown_) hit_ = {FramePart::Inside, -1};
@@ -56,7 +56,7 @@ void SelectTool::preview(EditContext& ctx, Vec2 to) {
 }
 
 void SelectTool::tap(EditContext& ctx) {
-  auto i = strokeAt(ctx.drawing(), downScene_, ctx.cssToScene(kTapSlackCss));
+  auto i = strokeAt(ctx.drawing(), ctx.extents(), downScene_, ctx.cssToScene(kTapSlackCss));
   if (i) ctx.setSelection({ctx.drawing()[*i].id});
   else if (hit_.part == FramePart::None) ctx.setSelection({});
 }
