@@ -65,13 +65,33 @@ void frameWhileDrawing(std::vector<bench::Figure>& out) {
     frameEdit.push_back(t1 - t0);
     frameAll.push_back(t2 - t0);
   }
+  // The pen-up frame, timed on the first lift and then again after undoing the stroke and
+  // drawing it once more (untimed), so one slow lift does not make the figure.
   const Sample& last = stroke.back();
-  rec = {double(pointer_record::Up), 1.0, 0.0, last.x + 2500, last.y + 2500, 0.5, 0, 0, last.time + 4};
-  double t0 = bench::nowMicros();
-  ed.pointer(rec.data(), 1);
-  double upEdit = bench::nowMicros() - t0;
-  fb.build(ed.document(), ed.documentRevision(), nullptr, ed.overlay(), ed.view());
-  double up = bench::nowMicros() - t0;
+  std::vector<double> upEdits, ups;
+  for (int trial = 0; trial < 7; ++trial) {
+    if (trial > 0) {
+      ed.undo();
+      fb.build(ed.document(), ed.documentRevision(), nullptr, ed.overlay(), ed.view());
+      for (std::size_t i = 0; i < stroke.size(); i += 4) {
+        rec.clear();
+        for (std::size_t k = i; k < std::min(stroke.size(), i + 4); ++k) {
+          const Sample& s = stroke[k];
+          int phase = k == 0 ? pointer_record::Down : pointer_record::Move;
+          rec.insert(rec.end(), {double(phase), 1.0, 0.0, s.x + 2500, s.y + 2500, s.pressure, 0, 0, s.time});
+        }
+        ed.pointer(rec.data(), rec.size() / pointer_record::kSize);
+      }
+      fb.build(ed.document(), ed.documentRevision(), ed.liveStroke(), ed.overlay(), ed.view());
+    }
+    rec = {double(pointer_record::Up), 1.0, 0.0, last.x + 2500, last.y + 2500, 0.5, 0, 0, last.time + 4};
+    double t0 = bench::nowMicros();
+    ed.pointer(rec.data(), 1);
+    upEdits.push_back(bench::nowMicros() - t0);
+    fb.build(ed.document(), ed.documentRevision(), nullptr, ed.overlay(), ed.view());
+    ups.push_back(bench::nowMicros() - t0);
+  }
+  double upEdit = bench::median(upEdits), up = bench::median(ups);
 
   out.push_back({"editor.frame.mean", bench::mean(frameAll), "us",
                  "4 pen samples in, live stroke refitted, render frame built; 10,000-stroke document"});
@@ -79,8 +99,9 @@ void frameWhileDrawing(std::vector<bench::Figure>& out) {
   out.push_back({"editor.frame.edit_only.mean", bench::mean(frameEdit), "us",
                  "the editor's share: pointer batch + live stroke"});
   out.push_back({"editor.pen_up", up, "us",
-                 "pen-up frame: finish, oversketch search over 10,000 strokes, commit, render"});
-  out.push_back({"editor.pen_up.edit_only", upEdit, "us", "the editor's share of the pen-up frame"});
+                 "pen-up frame: finish, oversketch search over 10,000 strokes, commit, render (median of 7 lifts)"});
+  out.push_back({"editor.pen_up.edit_only", upEdit, "us", "the editor's share of the pen-up frame (median)"});
+  out.push_back({"editor.pen_up.edit_only.max", bench::maxOf(upEdits), "us", "the editor's share, slowest of the 7 lifts"});
 }
 
 bench::Register r("editor", frameWhileDrawing);

@@ -22,6 +22,7 @@ void Editor::replaceDocument(Document doc) {
   s_->ctx.extentCache.clear();
   s_->ctx.validateTarget();
   s_->ctx.setSelection({});
+  s_->ctx.extents();  // measured with the opening, not on the first pen-down frame
 }
 
 std::uint64_t Editor::documentRevision() const { return s_->ctx.history.revision(); }
