@@ -89,21 +89,32 @@ void EditContext::record(Edit e) {
 }
 
 std::vector<std::size_t> EditContext::selectedIndices() const {
+  const std::vector<Stroke>& d = drawing();
+  // The places found last time, if they still hold the selected ids in order (ids are unique
+  // in a drawing, so those are all of them): every overlay and drag frame asks.
+  bool same = selectedAt.size() == selection.size();
+  for (std::size_t k = 0; same && k < selectedAt.size(); ++k)
+    same = selectedAt[k] < d.size() && d[selectedAt[k]].id == selection[k];
+  if (same) return selectedAt;
   std::unordered_set<std::string> ids(selection.begin(), selection.end());
   std::vector<std::size_t> out;
-  const std::vector<Stroke>& d = drawing();
   for (std::size_t i = 0; i < d.size() && out.size() < ids.size(); ++i)
     if (ids.count(d[i].id)) out.push_back(i);
+  selectedAt = out;
   return out;
 }
 
 void EditContext::setSelection(std::vector<std::string> ids) {
   // Keep only visible curves of the target, once each, in drawing order.
+  pivot.reset();
+  if (ids.empty()) {
+    selection.clear();
+    return;
+  }
   std::unordered_set<std::string> wanted(ids.begin(), ids.end());
   selection.clear();
   for (const Stroke& s : drawing())
     if (s.visible && wanted.count(s.id)) selection.push_back(s.id);
-  pivot.reset();
 }
 
 }  // namespace ink

@@ -29,6 +29,8 @@ struct EditContext {
   /// Where the target's strokes reach (see stroke_extents.hpp); kept up to date across the
   /// editor's own edits, undo and redo, and measured again after any other change.
   mutable StrokeExtents extentCache;
+  /// Where the selected strokes were last found (checked against their ids before use).
+  mutable std::vector<std::size_t> selectedAt;
 
   /// CSS px on screen → scene px at the current zoom.
   double cssToScene(double css) const { return css / (view.zoom > 0 ? view.zoom : 1.0); }

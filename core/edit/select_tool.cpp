@@ -66,9 +66,17 @@ void SelectTool::up(EditContext& ctx, const PointerEvent& e) {
   if (mode_ == Mode::Pressing) {
     if (hit_.part != FramePart::Pivot) tap(ctx);
   } else if (mode_ == Mode::Lasso) {
+    // A stroke mostly inside has curve points inside, so its extent meets the lasso's box.
+    Box around;
+    for (Vec2 p : lasso_) around.add(p);
+    const std::vector<Stroke>& strokes = ctx.drawing();
+    const std::vector<StrokeExtent>& extents = ctx.extents();
     std::vector<std::string> ids;
-    for (const Stroke& s : ctx.drawing())
+    for (std::size_t i = 0; i < strokes.size() && i < extents.size(); ++i) {
+      const Stroke& s = strokes[i];
+      if (!extents[i].box.intersects(around)) continue;
       if (s.visible && fractionInside(s.path, lasso_) > kLassoShare) ids.push_back(s.id);
+    }
     ctx.setSelection(std::move(ids));
   } else if (mode_ == Mode::Dragging && pending_ && pending_->changed()) {
     ctx.record(pending_->finish(ctx.doc));
