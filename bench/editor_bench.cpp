@@ -2,6 +2,7 @@
 // samples into the editor, the live stroke refitted, and the render frame built (only the live
 // stroke is re-tessellated). Budget: 1 ms in wasm.
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "bench/harness.hpp"
@@ -104,6 +105,58 @@ void frameWhileDrawing(std::vector<bench::Figure>& out) {
   out.push_back({"editor.pen_up.edit_only.max", bench::maxOf(upEdits), "us", "the editor's share, slowest of the 7 lifts"});
 }
 
+std::vector<double> recordsAt(int phase, Vec2 p, double time) {
+  return {double(phase), 0.0, 0.0, p.x, p.y, 0.5, 0, 0, time};
+}
+
+// The eraser dragged across the sheet, one pointer event per frame, and select-tool taps:
+// their cost per event should follow the strokes near the pointer, not the document's size.
+void hitTests(std::vector<bench::Figure>& out) {
+  Editor ed;
+  ed.replaceDocument(bigDocument());
+  ed.setEraser(EraserMode::Partial, 10);
+  ed.setTool(Tool::Eraser);
+  std::vector<double> moves;
+  std::vector<double> rec = recordsAt(pointer_record::Down, {2500, 2500}, 0);
+  ed.pointer(rec.data(), 1);
+  for (int k = 1; k <= 200; ++k) {
+    rec = recordsAt(pointer_record::Move, {2500 + 3.0 * k, 2500 + 1.0 * k}, 8.0 * k);
+    double t0 = bench::nowMicros();
+    ed.pointer(rec.data(), 1);
+    moves.push_back(bench::nowMicros() - t0);
+  }
+  rec = recordsAt(pointer_record::Up, {3100, 2700}, 1700);
+  ed.pointer(rec.data(), 1);
+  std::size_t afterErase = ed.document().strokes.size();
+
+  ed.setTool(Tool::Select);
+  std::vector<double> taps;
+  for (int k = 0; k < 20; ++k) {
+    Vec2 p{1000.0 + 211.0 * k, 4000.0 - 97.0 * k};
+    double t0 = bench::nowMicros();
+    rec = recordsAt(pointer_record::Down, p, 0);
+    ed.pointer(rec.data(), 1);
+    rec = recordsAt(pointer_record::Up, p, 50);
+    ed.pointer(rec.data(), 1);
+    taps.push_back(bench::nowMicros() - t0);
+  }
+  ed.select({ed.document().strokes[ed.document().strokes.size() / 2].id});
+  std::vector<double> overlays;
+  for (int k = 0; k < 20; ++k) {
+    double t0 = bench::nowMicros();
+    ed.overlay();
+    overlays.push_back(bench::nowMicros() - t0);
+  }
+  out.push_back({"editor.eraser.move.mean", bench::mean(moves), "us",
+                 "partial eraser, one pointer event cutting the strokes it crosses; 10,000-stroke document (" +
+                     std::to_string(afterErase) + " strokes after the sweep)"});
+  out.push_back({"editor.eraser.move.max", bench::maxOf(moves), "us", "worst event of the same sweep"});
+  out.push_back({"editor.tap.median", bench::median(taps), "us", "select-tool tap (down + up) in the same document"});
+  out.push_back({"editor.overlay.selected.median", bench::median(overlays), "us",
+                 "overlay with one stroke selected (selection frame) in the same document"});
+}
+
 bench::Register r("editor", frameWhileDrawing);
+bench::Register rHits("editor.hits", hitTests);
 
 }  // namespace

@@ -33,10 +33,14 @@ bool StrokeExtents::validFor(std::uint64_t revision, const DrawingRef& target) c
 
 void StrokeExtents::replaced(const std::vector<Stroke>& strokes, std::size_t index, std::size_t count) {
   if (revision_ == 0 || index >= extents_.size() || index + count > strokes.size()) return clear();
-  extents_.erase(extents_.begin() + std::ptrdiff_t(index));
-  std::vector<StrokeExtent> pieces;
-  for (std::size_t k = 0; k < count; ++k) pieces.push_back(extentOf(strokes[index + k]));
-  extents_.insert(extents_.begin() + std::ptrdiff_t(index), pieces.begin(), pieces.end());
+  // One shift of the extents above (a big drawing has thousands), not an erase and an insert.
+  auto at = extents_.begin() + std::ptrdiff_t(index);
+  if (count == 0) {
+    extents_.erase(at);
+    return;
+  }
+  if (count > 1) at = extents_.insert(at + 1, count - 1, StrokeExtent{}) - 1;
+  for (std::size_t k = 0; k < count; ++k) at[std::ptrdiff_t(k)] = extentOf(strokes[index + k]);
 }
 
 void StrokeExtents::applied(const Edit& e, bool reverted) {
