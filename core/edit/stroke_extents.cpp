@@ -19,7 +19,7 @@ const std::vector<StrokeExtent>& StrokeExtents::of(const std::vector<Stroke>& st
   if (validFor(revision, target) && drawing_ == &strokes && extents_.size() == strokes.size())
     return extents_;
   extents_.clear();
-  extents_.reserve(strokes.size());
+  extents_.reserve(strokes.size() + strokes.size() / 4 + 16);  // room to follow new strokes
   for (const Stroke& s : strokes) extents_.push_back(extentOf(s));
   revision_ = revision;
   target_ = target;
