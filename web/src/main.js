@@ -1,7 +1,7 @@
 // Starts the studio: loads the core, restores the autosaved project, wires input, panels,
 // files, shortcuts and window.inkbetween.
 import { makeAutomation, completeAutomation } from './automation.js';
-import { readAutosave } from './autosave.js';
+import { readAutosave, readKept, setAsideUnreadable } from './autosave.js';
 import { bindShortcuts, makeCommands } from './commands.js';
 import { loadCoreInBrowser } from './core.js';
 import { Animator } from './animator.js';
@@ -62,12 +62,7 @@ async function start() {
   bindShortcuts(commands, commandForKey);
   files.acceptDrops(document.body, document.body);
 
-  const saved = await readAutosave().catch(() => null);
-  if (saved?.text) {
-    const r = core.loadProject(saved.text);
-    if (r.ok) { studio.name = saved.name || 'untitled'; studio.showOpened(); }
-    else status.error(`The autosaved drawing could not be restored: ${r.error}`);
-  }
+  const restore = await restoreAutosave(core, studio);
   studio.autosave.markSaved(core.documentRevision());
   window.addEventListener('pagehide', () => studio.autosave.flush());
   document.addEventListener('visibilitychange', () => {
@@ -77,7 +72,47 @@ async function start() {
   completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, pose, models, sorting, timeline });
   studio.renderNow();
   document.body.classList.add('ready');
-  status.info(saved?.text ? 'Restored your last drawing.' : shortcutsHelp);
+  if (restore.failed) showUnreadable(status, restore);
+  else status.info(restore.restored ? 'Restored your last drawing.' : shortcutsHelp);
+}
+
+/// Opens the autosaved project. One that cannot be opened is set aside before anything can
+/// autosave over it (or, if that fails, autosave is suspended) and the studio starts empty.
+async function restoreAutosave(core, studio) {
+  const saved = await readAutosave().catch(() => null);
+  if (!saved?.text) return {};
+  const r = core.loadProject(saved.text);
+  if (r.ok) {
+    studio.name = saved.name || 'untitled';
+    studio.showOpened();
+    return { restored: true };
+  }
+  studio.newProject();
+  const keptAt = await setAsideUnreadable(saved).catch((e) => { console.warn('could not set the autosave aside', e); return null; });
+  if (!keptAt) studio.autosave.suspend();
+  return { failed: true, error: r.error, keptAt, saved };
+}
+
+/// The reason in the status line, after a button that downloads the text as it is stored (first,
+/// so a long reason cut off by the line's width cannot hide it).
+function showUnreadable(status, { error, keptAt, saved }) {
+  const kept = keptAt ? 'It is kept unchanged in this browser; this is a new, empty drawing.'
+    : 'Autosave is off for this session so it stays unchanged.';
+  status.error(` The autosaved drawing could not be opened: ${error}. ${kept}`);
+  const button = Object.assign(document.createElement('button'), { type: 'button', textContent: 'Download the unreadable autosave' });
+  button.dataset.testid = 'autosave-download-unreadable';
+  button.addEventListener('click', async (e) => {
+    e.stopPropagation();
+    const record = (keptAt && await readKept(keptAt).catch(() => null)) || saved;
+    const url = URL.createObjectURL(new Blob([record.text], { type: 'application/json' }));
+    const base = (record.name || 'untitled').replace(/[\\/:*?"<>|]/g, '_');
+    const a = Object.assign(document.createElement('a'), { href: url, download: `${base}.unreadable-autosave.json` });
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 10000);
+  });
+  status.el.prepend(button);
 }
 
 start().then(() => started.resolve(window.inkbetween), (e) => {
