@@ -31,6 +31,8 @@ TcbTangents kochanekBartelsTangents(const std::vector<Key>& keys, std::size_t i)
   // so that the speed, in value per frame, is continuous across the key (when c = 0).
   const double nBefore = k.frame - prev.frame, nAfter = next.frame - k.frame;
   const double sum = nBefore + nAfter;
+  // Keys on one frame leave no spacing to rescale by: the unscaled tangents, never NaN.
+  if (!(sum > 0)) return {incoming, outgoing};
   return {incoming * 2 * nBefore / sum, outgoing * 2 * nAfter / sum};
 }
 
