@@ -5,6 +5,8 @@
 // the reader accepts any number inside the range. docs/file-format.md lists them.
 #include <cstdint>
 
+#include "core/model/channel_values.hpp"
+
 namespace ink {
 struct Document;
 }
@@ -26,7 +28,8 @@ inline constexpr Quantity kGamma{0.1, 10, 4};         // pressure curve exponent
 inline constexpr Quantity kTolerance{0.001, 1000, 3}; // scene px
 inline constexpr Quantity kAngle{0, 180, 3};          // degrees
 // Format 2: models, scene and timeline.
-inline constexpr Quantity kChannelValue{-1e6, 1e6, 4};  // channel units (yaw, pitch: degrees)
+// Channel values: the model's own grid (core/model/channel_values.hpp), which edits snap to.
+inline constexpr Quantity kChannelValue{-kChannelLimit, kChannelLimit, kChannelDecimals};
 inline constexpr Quantity kDegrees{-1e6, 1e6, 3};       // instance and camera orientation
 inline constexpr Quantity kZoom{0.01, 100, 4};          // camera screen scale
 inline constexpr Quantity kFrame{-1e6, 1e6, 3};         // key frame number

@@ -6,19 +6,12 @@
 #include <unordered_map>
 
 #include "core/io/project_reader.hpp"
+#include "core/model/channel_names.hpp"
+#include "core/model/channel_values.hpp"
 
 namespace ink::io {
 
 namespace {
-const char* kindName(ChannelKind k) {
-  switch (k) {
-    case ChannelKind::Yaw: return "yaw";
-    case ChannelKind::Pitch: return "pitch";
-    case ChannelKind::Custom: break;
-  }
-  return "custom";
-}
-
 std::string quoted(const std::string& id) { return "\"" + shown(id) + "\""; }
 }  // namespace
 
@@ -45,19 +38,14 @@ bool ProjectReader::checkChannels(const Model& m) {
     if (c.kind != expected) {
       Scope s(*this, "kind");
       return fail(std::string(i < 2 ? "channel " + std::to_string(i) + " must be " : "channels after the first two must be ") +
-                  "\"" + kindName(expected) + "\", got \"" + kindName(c.kind) + "\"");
+                  "\"" + std::string(toName(expected)) + "\", got \"" + std::string(toName(c.kind)) + "\"");
     }
     if (auto [it, fresh] = ids.emplace(c.id, i); !fresh) {
       Scope s(*this, "id");
       return fail("duplicate id " + quoted(c.id) + " (also channels[" + std::to_string(it->second) + "].id)");
     }
-    if (c.kind == ChannelKind::Yaw && (c.min != 0 || c.max != 360))
-      return fail("the yaw channel spans 0..360 (degrees, wrapping), got " + shownNumber(c.min) + ".." + shownNumber(c.max));
-    if (c.kind == ChannelKind::Pitch && (c.min < -90 || c.max > 90))
-      return fail("the pitch channel must lie within -90..90 degrees, got " + shownNumber(c.min) + ".." + shownNumber(c.max));
-    if (gridSteps(c.min, kChannelValue) >= gridSteps(c.max, kChannelValue))
-      return fail("min " + shownNumber(c.min) + " is not below max " + shownNumber(c.max));
-    if (c.defaultValue < c.min || c.defaultValue > c.max) {
+    if (ChannelRangeProblem p = channelRangeProblem(c); p != ChannelRangeProblem::None) {
+      if (p != ChannelRangeProblem::DefaultOutside) return fail(describe(p, c));
       Scope s(*this, "default");
       return failRange(c.defaultValue, c.min, c.max);
     }
@@ -67,10 +55,10 @@ bool ProjectReader::checkChannels(const Model& m) {
 
 bool ProjectReader::checkCoords(const Model& m) {
   Scope list(*this, "extremes");
-  // Grid steps with yaw wrapped (360 is 0), so two extremes the file cannot tell apart clash.
+  // Grid steps with yaw wrapped (360 is 0), so two extremes the file cannot tell apart clash:
+  // the editor's rule (sameChannelCoords), sorted to find clashes without comparing all pairs.
   std::vector<std::pair<std::vector<std::int64_t>, std::size_t>> places;
   places.reserve(m.extremes.size());
-  const std::int64_t turn = gridSteps(360.0, kChannelValue);
   for (std::size_t k = 0; k < m.extremes.size(); ++k) {
     const Extreme& e = m.extremes[k];
     Scope at(*this, k);
@@ -86,8 +74,7 @@ bool ProjectReader::checkCoords(const Model& m) {
         Scope v(*this, c);
         return failRange(e.coords[c], ch.min, ch.max, "channel " + quoted(ch.id));
       }
-      std::int64_t st = gridSteps(e.coords[c], kChannelValue);
-      steps.push_back(ch.periodic() && st == turn ? 0 : st);
+      steps.push_back(coordinateStep(ch, e.coords[c]));
     }
     places.emplace_back(std::move(steps), k);
   }

@@ -5,19 +5,15 @@
 
 namespace ink::io {
 
-bool ProjectReader::readChoice(int& out, std::initializer_list<std::string_view> names) {
+bool ProjectReader::readChoice(int& out, const std::string_view* names, std::size_t count) {
   std::string name;
   if (!expectKind(JsonKind::String, "a string") || !check(in_.readString(&name))) return false;
-  int i = 0;
-  for (std::string_view n : names) {
-    if (name == n) return out = i, true;
-    ++i;
-  }
+  for (std::size_t i = 0; i < count; ++i)
+    if (name == names[i]) return out = int(i), true;
   std::string expected;
-  i = 0;
-  for (std::string_view n : names) {
-    if (i++) expected += i == int(names.size()) ? " or " : ", ";
-    expected += "\"" + std::string(n) + "\"";
+  for (std::size_t i = 0; i < count; ++i) {
+    if (i) expected += i + 1 == count ? " or " : ", ";
+    expected += "\"" + std::string(names[i]) + "\"";
   }
   return fail("expected " + expected + ", got \"" + shown(name) + "\"");
 }
@@ -60,10 +56,8 @@ bool ProjectReader::readModel(Model& m) {
       case 0: return readIdText(m.id);
       case 1: return readText(m.name, kMaxNameBytes);
       case 2: {
-        int blend = 0;
-        if (!readChoice(blend, {"linear", "smooth"})) return false;
-        m.blend = blend == 0 ? BlendMode::Linear : BlendMode::Smooth;
-        return true;
+        static constexpr BlendMode kBlends[] = {BlendMode::Linear, BlendMode::Smooth};
+        return readName(m.blend, kBlends);
       }
       case 3:
         return readList(limits_.maxChannelsPerModel, "channels", "an array of channels", [&](std::size_t) {
@@ -97,10 +91,8 @@ bool ProjectReader::readChannel(Channel& c) {
       case 0: return readIdText(c.id);
       case 1: return readText(c.name, kMaxNameBytes);
       case 2: {
-        int kind = 0;
-        if (!readChoice(kind, {"yaw", "pitch", "custom"})) return false;
-        c.kind = kind == 0 ? ChannelKind::Yaw : kind == 1 ? ChannelKind::Pitch : ChannelKind::Custom;
-        return true;
+        static constexpr ChannelKind kKinds[] = {ChannelKind::Yaw, ChannelKind::Pitch, ChannelKind::Custom};
+        return readName(c.kind, kKinds);
       }
       case 3: return readScalar(c.min, kChannelValue);
       case 4: return readScalar(c.max, kChannelValue);

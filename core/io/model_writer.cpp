@@ -1,10 +1,12 @@
 // Saving format 2's models (one curve per line, as the sketch layer), scene and timeline.
 #include <algorithm>
 
+#include "core/anim/key_names.hpp"
 #include "core/io/file_quantities.hpp"
 #include "core/io/load_limits.hpp"
 #include "core/io/project_writer_parts.hpp"
 #include "core/io/utf8.hpp"
+#include "core/model/channel_names.hpp"
 
 namespace ink::io {
 
@@ -22,23 +24,11 @@ void values(TextOut& out, std::initializer_list<double> vs, Quantity q) {
   out.raw("]");
 }
 
-const char* kindName(ChannelKind k) {
-  switch (k) {
-    case ChannelKind::Yaw: return "\"yaw\"";
-    case ChannelKind::Pitch: return "\"pitch\"";
-    case ChannelKind::Custom: break;
-  }
-  return "\"custom\"";
-}
-
-const char* interpolationName(KeyInterpolation k) {
-  switch (k) {
-    case KeyInterpolation::Hold: return "\"hold\"";
-    case KeyInterpolation::EaseInOut: return "\"ease\"";
-    case KeyInterpolation::KochanekBartels: return "\"tcb\"";
-    case KeyInterpolation::Linear: break;
-  }
-  return "\"linear\"";
+// A name from the shared tables (channel_names.hpp, key_names.hpp), quoted.
+void quotedName(TextOut& out, std::string_view n) {
+  out.raw("\"");
+  out.raw(n);
+  out.raw("\"");
 }
 
 void channel(TextOut& out, const Channel& c) {
@@ -47,7 +37,7 @@ void channel(TextOut& out, const Channel& c) {
   out.raw(",\"name\":");
   name(out, c.name);
   out.raw(",\"kind\":");
-  out.raw(kindName(c.kind));
+  quotedName(out, toName(c.kind));
   out.raw(",\"min\":");
   out.quantity(c.min, kChannelValue);
   out.raw(",\"max\":");
@@ -91,7 +81,8 @@ void model(TextOut& out, const Model& m) {
   out.string(m.id);
   out.raw(",\"name\":");
   name(out, m.name);
-  out.raw(m.blend == BlendMode::Smooth ? ",\"blend\":\"smooth\"" : ",\"blend\":\"linear\"");
+  out.raw(",\"blend\":");
+  quotedName(out, toName(m.blend));
   out.raw(",\n\"channels\":[");
   for (std::size_t i = 0; i < m.channels.size(); ++i) {
     if (i) out.raw(",");
@@ -116,7 +107,7 @@ void key(TextOut& out, const Key& k) {
   out.raw(",\"value\":");
   out.quantity(k.value, kKeyValue);
   out.raw(",\"interpolation\":");
-  out.raw(interpolationName(k.interpolation));
+  quotedName(out, toName(k.interpolation));
   // Zero is the default: written only when set, whatever the interpolation, so nothing is lost.
   const std::pair<const char*, double> tcb[] = {
       {",\"tension\":", k.tension}, {",\"continuity\":", k.continuity}, {",\"bias\":", k.bias}};

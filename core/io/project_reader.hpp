@@ -15,6 +15,8 @@
 #include "core/io/file_quantities.hpp"
 #include "core/io/json_cursor.hpp"
 #include "core/io/load_limits.hpp"
+#include "core/anim/key_names.hpp"
+#include "core/model/channel_names.hpp"
 
 namespace ink::io {
 
@@ -120,7 +122,17 @@ class ProjectReader {
   bool readTimeline(Timeline& out);
   bool readTrack(Track& out);
   bool readKey(Key& out);
-  bool readChoice(int& out, std::initializer_list<std::string_view> names);
+  bool readChoice(int& out, const std::string_view* names, std::size_t count);
+  /// One of `values`, spelled as toName spells it (the names of core/model, core/anim).
+  template <class E, std::size_t N>
+  bool readName(E& out, const E (&values)[N]) {
+    std::string_view names[N];
+    for (std::size_t k = 0; k < N; ++k) names[k] = toName(values[k]);
+    int i = 0;
+    if (!readChoice(i, names, N)) return false;
+    out = values[i];
+    return true;
+  }
   bool readInteger(std::int64_t& out, std::int64_t lo, std::int64_t hi);
   bool checkDocument(const Document& doc);
   bool checkIdsAcrossModels(const Document& doc);

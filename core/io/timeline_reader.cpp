@@ -70,12 +70,9 @@ bool ProjectReader::readKey(Key& out) {
       case 0: return readScalar(out.frame, kFrame);
       case 1: return readScalar(out.value, kKeyValue);
       case 2: {
-        int kind = 0;
-        if (!readChoice(kind, {"hold", "linear", "ease", "tcb"})) return false;
-        constexpr KeyInterpolation kKinds[] = {KeyInterpolation::Hold, KeyInterpolation::Linear,
-                                               KeyInterpolation::EaseInOut, KeyInterpolation::KochanekBartels};
-        out.interpolation = kKinds[kind];
-        return true;
+        static constexpr KeyInterpolation kKinds[] = {KeyInterpolation::Hold, KeyInterpolation::Linear,
+                                                      KeyInterpolation::EaseInOut, KeyInterpolation::KochanekBartels};
+        return readName(out.interpolation, kKinds);
       }
       case 3: return readScalar(out.tension, kTcb);
       case 4: return readScalar(out.continuity, kTcb);

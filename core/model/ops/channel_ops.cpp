@@ -2,18 +2,26 @@
 
 #include <cmath>
 
+#include "core/model/channel_values.hpp"
+
 namespace ink {
 
 OpPlan planAddChannel(const Model& m, std::string id, std::string name, double min, double max,
                       double defaultValue) {
   if (name.empty()) return OpPlan::refuse("a channel needs a name");
-  if (!std::isfinite(min) || !std::isfinite(max) || !(min < max))
-    return OpPlan::refuse("channel range must be finite with min < max");
-  if (!std::isfinite(defaultValue) || defaultValue < min || defaultValue > max)
-    return OpPlan::refuse("channel default must lie in its range");
   if (m.channelIndex(id)) return OpPlan::refuse("channel id already used: " + id);
+  for (double v : {min, max, defaultValue})
+    if (!std::isfinite(v) || std::abs(v) > kChannelLimit)
+      return OpPlan::refuse(describe(ChannelRangeProblem::NotFinite, {}));
+  // Snapped to the file's grid and checked by the reader's rule, so it saves and loads back.
+  Channel ch{id, std::move(name), ChannelKind::Custom, snapChannelValue(min), snapChannelValue(max),
+             snapChannelValue(defaultValue)};
+  if (ChannelRangeProblem p = channelRangeProblem(ch); p != ChannelRangeProblem::None)
+    return OpPlan::refuse(p == ChannelRangeProblem::DefaultOutside ? "channel default " + describe(p, ch)
+                                                                   : "channel " + describe(p, ch));
+  defaultValue = ch.defaultValue;
   ModelHeader before = headerOf(m), after = before;
-  after.channels.push_back({id, std::move(name), ChannelKind::Custom, min, max, defaultValue});
+  after.channels.push_back(std::move(ch));
   std::vector<ModelStep> steps{step::SetHeader{m.id, std::move(before), std::move(after)}};
   for (const Extreme& e : m.extremes) {
     std::vector<double> c = e.coords;

@@ -2,15 +2,15 @@
 
 #include <cmath>
 
+#include "core/model/channel_values.hpp"
+
 namespace ink {
 
 namespace {
-constexpr double kSameCoords = 1e-9;
-
 std::optional<std::size_t> extremeAt(const Model& m, const std::vector<double>& coords,
                                      const std::string& except) {
   for (std::size_t i = 0; i < m.extremes.size(); ++i)
-    if (m.extremes[i].id != except && channelDistance(m, m.extremes[i].coords, coords) < kSameCoords)
+    if (m.extremes[i].id != except && sameChannelCoords(m.channels, m.extremes[i].coords, coords))
       return i;
   return std::nullopt;
 }
@@ -46,12 +46,13 @@ std::string normaliseCoords(const Model& m, std::vector<double>& coords) {
   for (std::size_t c = 0; c < coords.size(); ++c) {
     const Channel& ch = m.channels[c];
     if (!std::isfinite(coords[c])) return "channel " + ch.name + " value is not a number";
+    // On the file's grid, yaw wrapped after snapping (359.99996 is 360, which is 0), so the
+    // coordinates are what a saved file gives back and the reader's rules can be checked here.
     if (ch.periodic()) {
-      coords[c] = std::fmod(coords[c], 360.0);
-      if (coords[c] < 0) coords[c] += 360.0;
-      if (coords[c] >= 360.0) coords[c] = 0;
-    } else if (coords[c] < ch.min || coords[c] > ch.max) {
-      return "channel " + ch.name + " value out of its range";
+      coords[c] = double(coordinateStep(ch, coords[c])) / kChannelGridScale;
+    } else {
+      coords[c] = snapChannelValue(coords[c]);
+      if (coords[c] < ch.min || coords[c] > ch.max) return "channel " + ch.name + " value out of its range";
     }
   }
   return {};
