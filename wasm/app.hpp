@@ -105,6 +105,12 @@ class App {
   const Stroke* shownStroke(int i) const;
   /// The last refusal's message ("" after a success).
   const std::string& lastError() const { return lastError_; }
+  /// A call refused before it reaches the App (an unknown name in a binding): sets
+  /// lastError() to `message` and returns false, as the App's own refusals do.
+  bool refuse(std::string message) {
+    lastError_ = std::move(message);
+    return false;
+  }
 
   // ---- Models (app_model.cpp). Ids are returned on success, "" on refusal. ----
   std::string createModel(const std::string& name, bool fromSelection);

@@ -4,7 +4,11 @@
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
+#include <optional>
 #include <string>
+
+#include "core/anim/key_names.hpp"
+#include "core/model/channel_names.hpp"
 
 #include "wasm/app.hpp"
 
@@ -13,10 +17,19 @@ using namespace ink;
 
 namespace {
 
-Tool toolFromName(const std::string& name) {
+std::optional<Tool> toolFromName(const std::string& name) {
+  if (name == "pen") return Tool::Pen;
   if (name == "eraser") return Tool::Eraser;
   if (name == "select") return Tool::Select;
-  return Tool::Pen;
+  return std::nullopt;
+}
+
+// Unknown names are refusals, as the App's own calls refuse: false and a message.
+bool setTool(App& a, const std::string& name) {
+  std::optional<Tool> t = toolFromName(name);
+  if (!t) return a.refuse("the tool is 'pen', 'eraser' or 'select', not '" + name + "'");
+  a.setTool(*t);
+  return true;
 }
 
 std::string toolName(Tool t) {
@@ -82,32 +95,6 @@ val strings(const std::vector<std::string>& v) {
 val vec3(const glm::dvec3& p) { return doubles({p.x, p.y, p.z}); }
 val angles(const Orientation& o) { return doubles({o.yaw, o.pitch, o.roll}); }
 
-const char* kindName(ChannelKind k) {
-  switch (k) {
-    case ChannelKind::Yaw: return "yaw";
-    case ChannelKind::Pitch: return "pitch";
-    case ChannelKind::Custom: break;
-  }
-  return "custom";
-}
-
-const char* interpolationName(KeyInterpolation i) {
-  switch (i) {
-    case KeyInterpolation::Hold: return "hold";
-    case KeyInterpolation::EaseInOut: return "ease";
-    case KeyInterpolation::KochanekBartels: return "tcb";
-    case KeyInterpolation::Linear: break;
-  }
-  return "linear";
-}
-
-KeyInterpolation interpolationFromName(const std::string& n) {
-  if (n == "hold") return KeyInterpolation::Hold;
-  if (n == "ease") return KeyInterpolation::EaseInOut;
-  if (n == "tcb") return KeyInterpolation::KochanekBartels;
-  return KeyInterpolation::Linear;
-}
-
 val models(const App& a) {
   val list = val::array();
   for (const Model& m : a.document().models) {
@@ -125,13 +112,13 @@ val modelInfo(const App& a, const std::string& id) {
   val o = val::object();
   o.set("id", m->id);
   o.set("name", m->name);
-  o.set("blend", std::string(m->blend == BlendMode::Smooth ? "smooth" : "linear"));
+  o.set("blend", std::string(toName(m->blend)));
   val channels = val::array();
   for (const Channel& c : m->channels) {
     val x = val::object();
     x.set("id", c.id);
     x.set("name", c.name);
-    x.set("kind", std::string(kindName(c.kind)));
+    x.set("kind", std::string(toName(c.kind)));
     x.set("min", c.min);
     x.set("max", c.max);
     x.set("defaultValue", c.defaultValue);
@@ -240,7 +227,7 @@ val timelineInfo(const App& a) {
       val y = val::object();
       y.set("frame", k.frame);
       y.set("value", k.value);
-      y.set("interpolation", std::string(interpolationName(k.interpolation)));
+      y.set("interpolation", std::string(toName(k.interpolation)));
       y.set("tension", k.tension);
       y.set("continuity", k.continuity);
       y.set("bias", k.bias);
@@ -255,9 +242,11 @@ val timelineInfo(const App& a) {
 
 bool setKey(App& a, const std::string& object, const std::string& property, double frame, double value,
             const std::string& interpolation, double tension, double continuity, double bias) {
+  std::optional<KeyInterpolation> kind = keyInterpolationFromName(interpolation);
+  if (!kind) return a.refuse("the interpolation is 'hold', 'linear', 'ease' or 'tcb', not '" + interpolation + "'");
   Key k;
   k.value = value;
-  k.interpolation = interpolationFromName(interpolation);
+  k.interpolation = *kind;
   k.tension = tension;
   k.continuity = continuity;
   k.bias = bias;
@@ -301,7 +290,7 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
       .function("setView", &App::setView)
       .function("getView", &getView)
       .function("fitToDrawing", &App::fitToDrawing)
-      .function("setTool", +[](App& a, std::string n) { a.setTool(toolFromName(n)); })
+      .function("setTool", &setTool)
       .function("getTool", +[](const App& a) { return toolName(a.tool()); })
       .function("setBrushColor", +[](App& a, double r, double g, double b, double al) {
         a.brush().style.color = rgba(r, g, b, al);
