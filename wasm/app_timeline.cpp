@@ -3,32 +3,11 @@
 #include <cmath>
 
 #include "core/anim/onion_skin.hpp"
+#include "core/anim/track_property.hpp"
 #include "wasm/app.hpp"
 
 namespace ink {
 namespace {
-
-bool readInstanceProperty(const Instance& in, const std::string& p, double& v) {
-  if (p == "position.x") v = in.position.x;
-  else if (p == "position.y") v = in.position.y;
-  else if (p == "position.z") v = in.position.z;
-  else if (p == "yaw") v = in.orientation.yaw;
-  else if (p == "pitch") v = in.orientation.pitch;
-  else if (p == "roll") v = in.orientation.roll;
-  else return false;
-  return true;
-}
-
-bool writeTransform(glm::dvec3& pos, Orientation& o, const std::string& p, double v) {
-  if (p == "position.x") pos.x = v;
-  else if (p == "position.y") pos.y = v;
-  else if (p == "position.z") pos.z = v;
-  else if (p == "yaw") o.yaw = v;
-  else if (p == "pitch") o.pitch = v;
-  else if (p == "roll") o.roll = v;
-  else return false;
-  return true;
-}
 
 const Instance* findInstance(const Scene& s, const std::string& id) {
   for (const Instance& i : s.instances) {
@@ -48,57 +27,39 @@ bool App::deleteInstance(const std::string& instanceId) { return done(editor_.re
 
 bool App::setProperty(const std::string& object, const std::string& property, double value) {
   if (!std::isfinite(value)) { lastError_ = "not a number"; return false; }
+  const std::optional<TrackProperty> p = parseTrackProperty(property);
+  if (!p) { lastError_ = "unknown property " + property; return false; }
   const Scene& scene = editor_.document().scene;
   if (object == "camera") {
+    if (p->kind == PropertyKind::Zoom && !(value > 0)) { lastError_ = "zoom must be positive"; return false; }
     Camera c = scene.camera;
-    if (property == "zoom") {
-      if (!(value > 0)) { lastError_ = "zoom must be positive"; return false; }
-      c.zoom = value;
-    } else if (!writeTransform(c.position, c.orientation, property, value)) {
-      lastError_ = "the camera has no property " + property;
-      return false;
-    }
+    if (!writeProperty(c, *p, value)) { lastError_ = "the camera has no property " + property; return false; }
     return done(editor_.setCamera(c));
   }
   const Instance* in = findInstance(scene, object);
   if (!in) { lastError_ = "no instance " + object; return false; }
-  if (property.rfind("channel:", 0) == 0) {
+  if (!instanceHas(*p)) { lastError_ = "an instance has no property " + property; return false; }
+  // A channel value is only ever set through a key; the placement is the instance's own.
+  if (p->kind == PropertyKind::Channel) {
     Key k;
     k.frame = frame_;
     k.value = value;
     return setKey(object, property, frame_, k);
   }
-  glm::dvec3 pos = in->position;
-  Orientation o = in->orientation;
-  if (!writeTransform(pos, o, property, value)) { lastError_ = "an instance has no property " + property; return false; }
-  return done(editor_.placeInstance(object, pos, o));
+  Instance placed = *in;
+  writeProperty(placed, *p, value);
+  return done(editor_.placeInstance(object, placed.position, placed.orientation));
 }
 
 double App::propertyValue(const std::string& object, const std::string& property) const {
   const Document& doc = editor_.document();
   if (const Track* t = doc.timeline.find(TrackTarget{object, property}); t && t->animates()) return t->valueAt(frame_);
-  double v = 0;
-  if (object == "camera") {
-    const Camera& c = doc.scene.camera;
-    if (property == "zoom") return c.zoom;
-    Instance as{};
-    as.position = c.position;
-    as.orientation = c.orientation;
-    return readInstanceProperty(as, property, v) ? v : 0;
-  }
+  const std::optional<TrackProperty> p = parseTrackProperty(property);
+  if (!p) return 0;
+  if (object == "camera") return readProperty(doc.scene.camera, *p).value_or(0);
   const Instance* in = findInstance(doc.scene, object);
   if (!in) return 0;
-  if (readInstanceProperty(*in, property, v)) return v;
-  if (property.rfind("channel:", 0) == 0) {
-    std::string channel = property.substr(8);
-    for (const auto& [id, value] : in->channelValues) {
-      if (id == channel) return value;
-    }
-    if (const Model* m = model(in->modelId)) {
-      if (auto i = m->channelIndex(channel)) return m->channels[*i].defaultValue;
-    }
-  }
-  return 0;
+  return readProperty(*in, *p, model(in->modelId)).value_or(0);
 }
 
 bool App::setKey(const std::string& object, const std::string& property, double frame, Key key) {

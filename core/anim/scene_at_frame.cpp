@@ -8,32 +8,15 @@ namespace ink {
 
 namespace {
 
-// The orientation and position properties shared by instances and the camera.
-bool applyPlacement(glm::dvec3& position, Orientation& o, std::string_view property, double value) {
-  if (property == "position.x") position.x = value;
-  else if (property == "position.y") position.y = value;
-  else if (property == "position.z") position.z = value;
-  else if (property == "yaw") o.yaw = value;
-  else if (property == "pitch") o.pitch = value;
-  else if (property == "roll") o.roll = value;
-  else return false;
-  return true;
-}
-
+// Unknown property names and properties the object lacks leave it unchanged.
 bool applyToInstance(Instance& instance, std::string_view property, double value) {
-  if (applyPlacement(instance.position, instance.orientation, property, value)) return true;
-  const std::string_view prefix = kChannelPropertyPrefix;
-  if (property.substr(0, prefix.size()) != prefix || property.size() == prefix.size()) return false;
-  const std::string_view channel = property.substr(prefix.size());
-  for (auto& [id, v] : instance.channelValues)
-    if (id == channel) return v = value, true;
-  instance.channelValues.emplace_back(std::string(channel), value);
-  return true;
+  auto p = parseTrackProperty(property);
+  return p && writeProperty(instance, *p, value);
 }
 
 bool applyToCamera(Camera& camera, std::string_view property, double value) {
-  if (property == "zoom") return camera.zoom = value, true;
-  return applyPlacement(camera.position, camera.orientation, property, value);
+  auto p = parseTrackProperty(property);
+  return p && writeProperty(camera, *p, value);
 }
 
 }  // namespace

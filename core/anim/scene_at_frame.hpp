@@ -5,13 +5,11 @@
 
 #include "core/anim/scene.hpp"
 #include "core/anim/timeline.hpp"
+#include "core/anim/track_property.hpp"
 #include "core/anim/view_angles.hpp"
 #include "core/model/model.hpp"
 
 namespace ink {
-
-/// Prefix of a track property that animates a custom channel: "channel:<channelId>".
-inline constexpr const char* kChannelPropertyPrefix = "channel:";
 
 /// `scene` with every animating track of `timeline` applied at `frame`. Tracks for unknown
 /// objects or properties are ignored; a "channel:<id>" track sets (or adds) the instance's

@@ -1,0 +1,55 @@
+#pragma once
+// The one grammar of track property names ("position.x", "yaw", "zoom", "channel:<id>", ...):
+// parsing a name, reading and writing the property on an instance or the camera, and listing
+// what can be keyed. Everything that animates, edits or checks a property goes through here.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/anim/scene.hpp"
+#include "core/model/model.hpp"
+
+namespace ink {
+
+/// Prefix of a track property that animates a custom channel: "channel:<channelId>".
+inline constexpr const char* kChannelPropertyPrefix = "channel:";
+
+enum class PropertyKind { PositionX, PositionY, PositionZ, Yaw, Pitch, Roll, Zoom, Channel };
+
+/// A parsed property name; `channel` is the channel id of a Channel property, else empty.
+struct TrackProperty {
+  PropertyKind kind = PropertyKind::PositionX;
+  std::string channel;
+  bool operator==(const TrackProperty&) const = default;
+};
+
+/// The property a name stands for, or nullopt for a name outside the grammar (including
+/// "channel:" with no id).
+std::optional<TrackProperty> parseTrackProperty(std::string_view name);
+/// The name of a property (parseTrackProperty's inverse).
+std::string trackPropertyName(const TrackProperty& property);
+
+/// Zoom belongs to the camera only, channels to instances only; the placement to both.
+bool cameraHas(const TrackProperty& property);
+bool instanceHas(const TrackProperty& property);
+
+/// The camera's value of a property, nullopt if it has none.
+std::optional<double> readProperty(const Camera& camera, const TrackProperty& property);
+/// An instance's value: placement, or its channelValues entry, else (when `model` is given)
+/// that channel's default; nullopt if it has none.
+std::optional<double> readProperty(const Instance& instance, const TrackProperty& property,
+                                   const Model* model = nullptr);
+
+/// Sets the property; false (nothing changed) if the object has no such property. A channel
+/// sets, or adds, the instance's channelValues entry.
+bool writeProperty(Camera& camera, const TrackProperty& property, double value);
+bool writeProperty(Instance& instance, const TrackProperty& property, double value);
+
+/// The names that can be keyed on the camera, in the order the timeline lists them.
+std::vector<std::string> cameraKeyableProperties();
+/// The names that can be keyed on an instance of `model`: the placement, then one per custom
+/// channel (the yaw and pitch channels follow the view, so they are not keyed).
+std::vector<std::string> instanceKeyableProperties(const Model& model);
+
+}  // namespace ink
