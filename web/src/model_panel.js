@@ -118,12 +118,13 @@ export class ModelPanel {
     if (!m) return;
     const name = $('channel-name').value.trim() || `channel ${m.channels.length - 1}`;
     const [min, max, def] = ['channel-min', 'channel-max', 'channel-default'].map((id) => Number($(id).value));
-    if (![min, max, def].every(Number.isFinite) || !(max > min) || def < min || def > max) {
-      this.studio.status.error('A channel needs min < max and a default between them.');
+    if (![min, max, def].every(Number.isFinite)) {
+      this.studio.status.error('A channel needs numbers for min, max and default.');
       return;
     }
+    // The core decides what a valid range is (on the file's grid) and says why it refuses.
     const id = this.core.addChannel(m.id, name, min, max, def);
-    if (!id) this.studio.status.error('The channel could not be added.');
+    if (!id) this.studio.status.error(this.core.lastError() || 'The channel could not be added.');
     $('channel-name').value = '';
     this.#act(() => id);
   }

@@ -10,7 +10,8 @@ double channelDistance(const Model& m, const std::vector<double>& a, const std::
 /// The extreme nearest to `coords`, if the model has any.
 std::optional<std::size_t> nearestExtreme(const Model& m, const std::vector<double>& coords);
 
-/// Checks coords (one per channel, finite, in range) and brings yaw into 0..360; error or "".
+/// Checks coords (one per channel, finite, in range), snaps them to the file's grid
+/// (core/model/channel_values.hpp) and brings yaw into 0..360; error or "".
 std::string normaliseCoords(const Model& m, std::vector<double>& coords);
 
 /// A new extreme `id` at `coords`: a copy of the nearest extreme (same curve ids), or empty if
