@@ -21,6 +21,9 @@ struct Instance {
   Orientation orientation;
   /// Values of the model's custom channels when no track animates them (by channel id).
   std::vector<std::pair<std::string, double>> channelValues;
+  /// Rotations (degrees, about each group's anchor) of the model's group hierarchy when no
+  /// track animates them (by group id).
+  std::vector<std::pair<std::string, double>> groupAngles;
   bool operator==(const Instance&) const = default;
 };
 

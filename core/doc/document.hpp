@@ -8,6 +8,9 @@
 
 #include "core/anim/scene.hpp"
 #include "core/anim/timeline.hpp"
+#include "core/brush/brush_tip.hpp"
+#include "core/deform/deform_settings.hpp"
+#include "core/group/point_group.hpp"
 #include "core/model/model.hpp"
 #include "core/stroke/stroke.hpp"
 
@@ -20,10 +23,14 @@ struct Document {
   std::vector<Model> models;    // level 1: models with their extremes
   Scene scene;                  // instances of models and the camera
   Timeline timeline;            // keys for channels, instances and the camera
+  std::vector<PointGroup> groups;  // named control-point groups of the sketch layer (level 3)
+  DeformSettings deform;           // two-stroke deformation settings
+  std::vector<BrushTip> tips;      // textured brush tips, embedded
   std::uint64_t nextId = 1;     // source of fresh ids: "s<N>" strokes, "m<N>" models, ...
 
   std::string newStrokeId() { return "s" + std::to_string(nextId++); }
-  /// A fresh id with a prefix: 'm' model, 'p' part, 'e' extreme, 'c' channel, 'i' instance.
+  /// A fresh id with a prefix: 'm' model, 'p' part, 'e' extreme, 'c' channel, 'i' instance,
+  /// 'g' group, 't' brush tip.
   std::string newId(char prefix) { return prefix + std::to_string(nextId++); }
   /// Index of the stroke with this id, if any.
   std::optional<std::size_t> indexOf(const std::string& id) const;

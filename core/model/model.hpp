@@ -8,6 +8,7 @@
 #include "core/model/channel.hpp"
 #include "core/model/extreme.hpp"
 #include "core/model/part.hpp"
+#include "core/group/point_group.hpp"
 
 namespace ink {
 
@@ -23,6 +24,8 @@ struct Model {
   std::vector<Part> parts;
   std::vector<Extreme> extremes;
   BlendMode blend = BlendMode::Linear;
+  /// Named control-point groups (and their hierarchy), the same in every extreme.
+  std::vector<PointGroup> groups;
 
   std::optional<std::size_t> channelIndex(const std::string& channelId) const;
   std::optional<std::size_t> extremeIndex(const std::string& extremeId) const;

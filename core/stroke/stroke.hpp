@@ -20,6 +20,10 @@ struct Stroke {
   StrokeStyle style;
   bool closed = false;           // end meets start; only closed strokes are filled
   bool visible = true;           // false: kept (e.g. in an extreme where the part is hidden) but not drawn
+  /// Airbrush paint that flowed while the pen was held still: one entry per extra dab, its
+  /// place along the curve as a fraction of arc length (0..1, ascending). Derived from the
+  /// samples' times when the stroke is drawn, kept so in-betweens and edits carry it.
+  std::vector<float> flow;
   bool operator==(const Stroke&) const = default;
 };
 

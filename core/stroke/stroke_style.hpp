@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <optional>
 
+#include "core/stroke/brush_style.hpp"
+
 namespace ink {
 
 /// Straight (not premultiplied) sRGB colour, 0..1 per channel.
@@ -30,6 +32,7 @@ struct StrokeStyle {
   Rgba color{0.08f, 0.08f, 0.1f, 1.0f};
   std::optional<Rgba> fill;  // only drawn when the stroke is closed
   PressureCurve pressure;
+  BrushStyle brush;  // how the curve is painted (solid line by default)
   bool operator==(const StrokeStyle&) const = default;
 };
 

@@ -4,7 +4,7 @@
 
 namespace ink {
 
-ModelHeader headerOf(const Model& m) { return {m.name, m.channels, m.parts, m.blend}; }
+ModelHeader headerOf(const Model& m) { return {m.name, m.channels, m.parts, m.blend, m.groups}; }
 
 std::optional<std::size_t> modelIndex(const std::vector<Model>& models, const std::string& id) {
   for (std::size_t i = 0; i < models.size(); ++i)
@@ -69,6 +69,7 @@ void setHeader(Model& m, const ModelHeader& h) {
   m.channels = h.channels;
   m.parts = h.parts;
   m.blend = h.blend;
+  m.groups = h.groups;
 }
 
 // `forward` true: apply; false: revert.
@@ -160,6 +161,8 @@ std::size_t strokesBytes(const std::vector<Stroke>& v) {
 std::size_t headerBytes(const ModelHeader& h) {
   std::size_t n = h.name.capacity() + h.channels.capacity() * sizeof(Channel) + h.parts.capacity() * sizeof(Part);
   for (const Part& p : h.parts) n += p.curveIds.capacity() * sizeof(std::string);
+  n += h.groups.capacity() * sizeof(PointGroup);
+  for (const PointGroup& g : h.groups) n += g.spans.capacity() * sizeof(GroupSpan);
   return n;
 }
 

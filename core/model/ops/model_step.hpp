@@ -19,6 +19,7 @@ struct ModelHeader {
   std::vector<Channel> channels;
   std::vector<Part> parts;
   BlendMode blend = BlendMode::Linear;
+  std::vector<PointGroup> groups;
   bool operator==(const ModelHeader&) const = default;
 };
 ModelHeader headerOf(const Model& m);

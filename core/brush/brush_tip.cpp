@@ -1,0 +1,3 @@
+#include "core/brush/brush_tip.hpp"
+// Placeholder: replaced by the owner's implementation.
+namespace ink {}

@@ -1,0 +1,35 @@
+#pragma once
+// A textured brush tip: an RGBA PNG the animator loaded, embedded in the project so a shared
+// file is complete. The PNG bytes are what is saved; the decoded pixels are derived from them.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ink {
+
+/// Limits on a tip (checked before anything is decoded or allocated).
+inline constexpr int kMaxTipSide = 512;                      // px, width and height
+inline constexpr std::size_t kMaxTipFileBytes = 2u << 20;    // 2 MiB of PNG
+inline constexpr std::size_t kMaxTipsPerProject = 64;
+
+struct BrushTip {
+  std::string id;    // "t<N>"
+  std::string name;  // as the animator knows it (the file name, by default)
+  std::string png;   // the PNG file's bytes, verbatim
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;  // decoded: straight RGBA8, rows top to bottom (not saved)
+  bool operator==(const BrushTip& o) const { return id == o.id && name == o.name && png == o.png; }
+};
+
+struct TipResult {
+  bool ok = false;
+  std::string error;  // why the image was refused (not a PNG, too large, corrupt, ...)
+  BrushTip tip;
+};
+
+/// Checks and decodes a PNG into a tip; refused (with a message) unless it is a valid PNG within
+/// the limits above. Every PNG colour type and bit depth is accepted and turned into RGBA8.
+TipResult makeTip(std::string id, std::string name, std::string png);
+
+}  // namespace ink

@@ -1,0 +1,3 @@
+#include "core/brush/dab.hpp"
+// Placeholder: replaced by the owner's implementation.
+namespace ink {}

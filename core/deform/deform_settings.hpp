@@ -1,0 +1,13 @@
+#pragma once
+// Settings of the two-stroke free-form deformation (saved with the project).
+namespace ink {
+
+struct DeformSettings {
+  int cellsX = 8, cellsY = 8;  // cells of the Sederberg-Parry lattice per axis (1..32)
+  int segments = 8;            // N: corresponding pieces of the source and deformation strokes (1..64)
+  bool local = true;           // true: only grid points within `reach` of the source stroke move
+  double reach = 80;           // D, scene px
+  bool operator==(const DeformSettings&) const = default;
+};
+
+}  // namespace ink

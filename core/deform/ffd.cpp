@@ -1,0 +1,3 @@
+#include "core/deform/ffd.hpp"
+// Placeholder: replaced by the owner's implementation.
+namespace ink {}

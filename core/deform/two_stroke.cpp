@@ -1,0 +1,3 @@
+#include "core/deform/two_stroke.hpp"
+// Placeholder: replaced by the owner's implementation.
+namespace ink {}

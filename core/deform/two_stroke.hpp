@@ -1,0 +1,25 @@
+#pragma once
+// Deformation driven by two sketched strokes: a source stroke drawn over the object as it is,
+// and a deformation stroke showing how it should become. Both are cut into N pieces of equal
+// arc length; each piece's move (rotation, uniform scale, translation from source piece to
+// deformation piece) is applied to the lattice points nearest that source piece (within a
+// reach D, or all of them for a global deformation).
+#include <span>
+#include <string>
+
+#include "core/deform/deform_settings.hpp"
+#include "core/deform/ffd.hpp"
+
+namespace ink {
+
+struct GridDeformResult {
+  bool ok = false;
+  std::string error;  // why the strokes were refused (too few points, zero length, ...)
+  FfdGrid grid;       // `rest` with its lattice points moved
+};
+
+/// Moves the lattice points of `rest` as the two polylines (scene px) ask.
+GridDeformResult deformGrid(const FfdGrid& rest, std::span<const Vec2> source,
+                            std::span<const Vec2> deformation, const DeformSettings& settings);
+
+}  // namespace ink

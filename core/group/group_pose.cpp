@@ -1,0 +1,3 @@
+#include "core/group/group_pose.hpp"
+// Placeholder: replaced by the owner's implementation.
+namespace ink {}

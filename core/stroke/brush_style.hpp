@@ -1,0 +1,28 @@
+#pragma once
+// Which brush painted a stroke and how its tip behaves. The stroke stays a fitted curve: the
+// brush only decides how that curve is painted (core/brush turns it into dabs every frame).
+#include <cstdint>
+#include <string>
+
+namespace ink {
+
+enum class BrushKind : int {
+  Solid = 0,  // the variable-width line (tessellated outline, core/render)
+  Paint = 1,  // dabs into a mask blended by max: one stroke never covers more than its opacity
+  Air = 2,    // dabs accumulate (half-float target); paint keeps flowing while the pen rests
+};
+
+/// Diameter and opacity come from the stroke's PressureCurve and colour exactly as for the
+/// solid line (diameter = width(pressure), opacity = colour.a * opacity(pressure)).
+struct BrushStyle {
+  BrushKind kind = BrushKind::Solid;
+  float softness = 0.0f;     // 0: hard round tip, 1: soft to its centre (falloff across the radius)
+  float spacing = 0.25f;     // distance between dabs as a fraction of the local diameter
+  float flowRate = 20.0f;    // airbrush: dabs per second added while the pen is held still
+  float jitter = 0.0f;       // random offset of each dab, as a fraction of its radius
+  std::uint32_t seed = 0;    // per stroke, stable: the same dab always gets the same jitter
+  std::string tipId;         // "" = round tip; else the id of a BrushTip in Document::tips
+  bool operator==(const BrushStyle&) const = default;
+};
+
+}  // namespace ink
