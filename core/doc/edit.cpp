@@ -45,10 +45,16 @@ void applyEdit(Document& doc, const Edit& edit) {
   if (edit.sceneAfter) doc.scene = *edit.sceneAfter;
   if (edit.timelineAfter) doc.timeline = *edit.timelineAfter;
   setProps(doc, edit.propsAfter);
+  if (edit.groupsAfter) doc.groups = *edit.groupsAfter;
+  if (edit.deformAfter) doc.deform = *edit.deformAfter;
+  if (edit.tipsAfter) doc.tips = *edit.tipsAfter;
   doc.nextId = edit.nextIdAfter;
 }
 
 void revertEdit(Document& doc, const Edit& edit) {
+  if (edit.tipsBefore) doc.tips = *edit.tipsBefore;
+  if (edit.deformBefore) doc.deform = *edit.deformBefore;
+  if (edit.groupsBefore) doc.groups = *edit.groupsBefore;
   setProps(doc, edit.propsBefore);
   if (edit.timelineBefore) doc.timeline = *edit.timelineBefore;
   if (edit.sceneBefore) doc.scene = *edit.sceneBefore;
@@ -68,6 +74,12 @@ std::size_t Edit::bytes() const {
   if (sceneBefore) n += 2 * sceneBefore->instances.capacity() * sizeof(Instance);
   if (timelineBefore)
     for (const Track& t : timelineBefore->tracks) n += 2 * (sizeof(Track) + t.keys.capacity() * sizeof(Key));
+  for (const auto* groups : {&groupsBefore, &groupsAfter})
+    if (*groups)
+      for (const PointGroup& g : **groups) n += sizeof(PointGroup) + g.spans.capacity() * sizeof(GroupSpan);
+  for (const auto* tips : {&tipsBefore, &tipsAfter})
+    if (*tips)
+      for (const BrushTip& t : **tips) n += sizeof(BrushTip) + t.png.capacity() + t.rgba.capacity();
   return n;
 }
 

@@ -4,7 +4,7 @@
 // added (with their indices in the new order); then a journal of model steps (structural model
 // changes and the reconciliation of the other extremes, model_step.hpp); optionally the scene
 // and the timeline before and after, and a change of the document's own properties (name,
-// paper). Applying and reverting are exact inverses, so undo gives back the very same document.
+// paper), of the sketch layer's groups, the deformation settings and the brush tips. Applying and reverting are exact inverses, so undo gives back the very same document.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -39,10 +39,15 @@ struct Edit {
   std::vector<ModelStep> modelSteps;   // applied after the drawing change, in order
   std::optional<Scene> sceneBefore, sceneAfter;
   std::optional<Timeline> timelineBefore, timelineAfter;
+  // Level 3 and brushes: the sketch layer's groups, the deformation settings, the brush tips.
+  std::optional<std::vector<PointGroup>> groupsBefore, groupsAfter;
+  std::optional<DeformSettings> deformBefore, deformAfter;
+  std::optional<std::vector<BrushTip>> tipsBefore, tipsAfter;
 
   bool empty() const {
     return removed.empty() && added.empty() && propsBefore == propsAfter && modelSteps.empty() &&
-           sceneBefore == sceneAfter && timelineBefore == timelineAfter;
+           sceneBefore == sceneAfter && timelineBefore == timelineAfter &&
+           groupsBefore == groupsAfter && deformBefore == deformAfter && tipsBefore == tipsAfter;
   }
   /// True when the edit changes the strokes of its target drawing.
   bool drawsOnTarget() const { return !removed.empty() || !added.empty(); }
