@@ -1,3 +1,6 @@
 #include "core/brush/dab.hpp"
-// Placeholder: replaced by the owner's implementation.
-namespace ink {}
+// Placeholder until the brush owner's implementation lands: no dabs.
+namespace ink {
+void appendDabs(const Stroke&, std::vector<Dab>&) {}
+std::vector<float> flowFromSamples(const Stroke&) { return {}; }
+}  // namespace ink

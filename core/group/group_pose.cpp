@@ -1,3 +1,5 @@
 #include "core/group/group_pose.hpp"
-// Placeholder: replaced by the owner's implementation.
-namespace ink {}
+// Placeholder until the owner's implementation lands: the rest pose.
+namespace ink {
+void poseDrawing(std::vector<Stroke>&, const std::vector<PointGroup>&, const GroupAngles&) {}
+}  // namespace ink
