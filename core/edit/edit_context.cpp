@@ -117,4 +117,22 @@ void EditContext::setSelection(std::vector<std::string> ids) {
     if (s.visible && wanted.count(s.id)) selection.push_back(s.id);
 }
 
+const PointPick& EditContext::pick() const {
+  static const PointPick none;
+  if (!(pickTarget == target)) return none;
+  if (pickRevision != history.revision()) {
+    pointPick = validPick(drawing(), std::move(pointPick));
+    pickRevision = history.revision();
+  }
+  return pointPick;
+}
+
+void EditContext::setPick(PointPick p) {
+  pickTarget = target;
+  pointPick = validPick(drawing(), std::move(p));
+  pickRevision = history.revision();
+  pointPivot.reset();
+  restoredGroup.clear();
+}
+
 }  // namespace ink

@@ -8,6 +8,7 @@
 
 #include "core/doc/history.hpp"
 #include "core/edit/editor.hpp"
+#include "core/edit/pick_ops.hpp"
 #include "core/edit/stroke_extents.hpp"
 
 namespace ink {
@@ -32,6 +33,16 @@ struct EditContext {
   /// Where the selected strokes were last found (checked against their ids before use).
   mutable std::vector<std::size_t> selectedAt;
 
+  // Level 3 (Group and Deform tools): the point pick belongs to `pickTarget` and counts only
+  // while that is still the target.
+  mutable PointPick pointPick;
+  mutable std::uint64_t pickRevision = 0;  // history revision pointPick was last checked at
+  DrawingRef pickTarget;
+  std::optional<Vec2> pointPivot;  // explicit (or a restored group's anchor); none: box centre
+  std::string restoredGroup;       // the group restoreGroup picked, while the pick is its
+  PickShape pickShape = PickShape::Lasso;
+  std::string toolMessage;         // why the last Group/Deform action did nothing
+
   /// CSS px on screen → scene px at the current zoom.
   double cssToScene(double css) const { return css / (view.zoom > 0 ? view.zoom : 1.0); }
   /// The target drawing's curves (hidden ones included).
@@ -53,6 +64,11 @@ struct EditContext {
   /// Selection ids that still exist, as indices in the target drawing's order.
   std::vector<std::size_t> selectedIndices() const;
   void setSelection(std::vector<std::string> ids);
+  /// The point pick of the target (empty if it was made on another drawing), its points
+  /// checked against the target's curves (stale ones dropped).
+  const PointPick& pick() const;
+  /// Makes `p` the target's pick; forgets the pivot and any restored group.
+  void setPick(PointPick p);
 };
 
 }  // namespace ink

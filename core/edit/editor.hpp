@@ -11,8 +11,11 @@
 #include "core/anim/key.hpp"
 #include "core/anim/scene.hpp"
 #include "core/anim/track.hpp"
+#include "core/deform/deform_settings.hpp"
 #include "core/doc/document.hpp"
 #include "core/doc/drawing_ref.hpp"
+#include "core/group/point_group.hpp"
+#include "core/group/point_selection.hpp"
 #include "core/model/model.hpp"
 #include "core/render/overlay.hpp"
 #include "core/render/render_data.hpp"
@@ -29,7 +32,11 @@ enum Phase : int { Down = 0, Move = 1, Up = 2, Cancel = 3, Predicted = 4 };
 inline constexpr int kFlagEraserEnd = 1;  // pen used with its eraser end (or eraser button)
 }  // namespace pointer_record
 
-enum class Tool { Pen, Eraser, Select };
+/// Group: lasso or box pick of control points and their transform (level 3); Deform: the
+/// two-stroke free-form deformation of the picked points (or of the whole drawing).
+enum class Tool { Pen, Eraser, Select, Group, Deform };
+/// How a Group-tool drag on empty paper picks points: a free lasso or a box between its ends.
+enum class PickShape { Lasso, Box };
 enum class EraserMode { WholeStroke, Partial };
 
 /// Settings for the next strokes drawn.
@@ -189,6 +196,58 @@ class Editor {
   /// 1 .. 100000 frames.
   EditResult setFrameCount(int frames);
   EditResult setCamera(const Camera& camera);
+
+
+  // ---- Control-point groups and deformation (level 3; work on the target drawing) ----
+  // The point pick: control points picked by the Group tool (lasso or box over every visible
+  // curve of the target) or by restoreGroup. Only picked points move, so a curve crossing the
+  // pick's edge stretches and stays joined. Cleared when the target changes.
+
+  void setPickShape(PickShape shape);
+  PickShape pickShape() const;
+  /// The picked control points of the target drawing (curves in drawing order).
+  const PointPick& pointPick() const;
+  std::size_t pickedPointCount() const;
+  /// Picks exactly `pick` (points that do not exist in the target are dropped); forgets any
+  /// restored group.
+  void setPointPick(PointPick pick);
+  void clearPointPick();
+  /// Moves the picked points (and, after restoreGroup, the points of its descendant groups)
+  /// about the point pivot: scale, rotate (degrees), then translate (scene px). One undo step.
+  EditResult transformPoints(double dx, double dy, double rotateDeg, double scaleX, double scaleY);
+  /// The pivot of the point transform: set explicitly, a restored group's anchor, or the centre
+  /// of the picked points' box.
+  Vec2 pointPivot() const;
+  void setPointPivot(Vec2 scenePoint);
+
+  /// The groups of the target: the sketch layer's (Document::groups) or the target model's
+  /// (Model::groups, the same in every extreme), in creation order.
+  const std::vector<PointGroup>& groups() const;
+  /// Saves the pick as a new group named `name` (anchor: the point pivot). `exclusive`: the
+  /// picked points are taken out of every other group. id = the group's id.
+  EditResult saveGroup(std::string name, bool exclusive);
+  /// Picks the group's points in the target drawing (any extreme of the model); the pivot
+  /// becomes its anchor. Transforms then carry its descendant groups too.
+  EditResult restoreGroup(const std::string& groupId);
+  /// The group restoreGroup last picked, while the pick is still that ("" otherwise).
+  const std::string& restoredGroup() const;
+  EditResult renameGroup(const std::string& groupId, std::string name);
+  /// Deletes the group; its children hang from its parent instead.
+  EditResult deleteGroup(const std::string& groupId);
+  /// Hangs `childId` from `parentId` ("" = make it a root); refused if it would make a cycle.
+  EditResult setGroupParent(const std::string& childId, const std::string& parentId);
+  EditResult setGroupAnchor(const std::string& groupId, Vec2 anchor);
+
+  /// Lattice cells, segments N and reach D of the Deform tool (Document::deform). Undoable;
+  /// values outside the ranges of deform_settings.hpp are refused.
+  const DeformSettings& deformSettings() const;
+  EditResult setDeformSettings(const DeformSettings& settings);
+  /// Deform tool: true once the source stroke is drawn (the next stroke deforms).
+  bool deformSourceReady() const;
+  /// Forgets the source stroke (the next stroke is a new source).
+  void clearDeformSource();
+  /// Why the last Group or Deform action did nothing ("" after one that worked).
+  const std::string& lastToolMessage() const;
 
   /// The stroke being drawn right now (committed segments + open tail + predicted tail), if any.
   const Stroke* liveStroke() const;
