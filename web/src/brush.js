@@ -14,7 +14,16 @@ export const DEFAULT_BRUSH = Object.freeze({
   eraserMode: 'whole',  // 'whole' | 'partial'
   eraserSize: 12,       // CSS px radius
   showStructure: false,
+  // How the stroke is painted (core/stroke/brush_style.hpp); the diameter is the width above.
+  kind: 'solid',        // 'solid' | 'paint' | 'air'
+  opacity: 1,           // the colour's alpha: one paint stroke never covers more than this
+  softness: 0,          // 0 hard round tip .. 1 soft to its centre
+  spacing: 0.25,        // between dabs, as a fraction of the diameter
+  flowRate: 20,         // airbrush: dabs per second while the pen rests
+  jitter: 0,            // random offset of each dab, as a fraction of its radius
 });
+
+export const BRUSH_KINDS = Object.freeze(['solid', 'paint', 'air']);
 
 /// '#rrggbb' -> [r, g, b] in 0..1.
 export function hexToRgb(hex) {
@@ -39,12 +48,18 @@ export function mergeBrush(brush, changes) {
   if (!hexToRgb(b.color)) b.color = brush.color;
   if (!hexToRgb(b.fillColor)) b.fillColor = brush.fillColor;
   if (b.eraserMode !== 'partial') b.eraserMode = 'whole';
+  if (!BRUSH_KINDS.includes(b.kind)) b.kind = BRUSH_KINDS.includes(brush.kind) ? brush.kind : 'solid';
+  b.opacity = num(b.opacity, 0.01, 1, brush.opacity);
+  b.softness = num(b.softness, 0, 1, brush.softness);
+  b.spacing = num(b.spacing, 0.02, 2, brush.spacing);
+  b.flowRate = num(b.flowRate, 0, 200, brush.flowRate);
+  b.jitter = num(b.jitter, 0, 1, brush.jitter);
   for (const k of ['pressure', 'pressureOpacity', 'fillClosed', 'showStructure']) b[k] = Boolean(b[k]);
   return b;
 }
 
 export function applyBrush(core, b) {
-  core.setBrushColor(...hexToRgb(b.color), 1);
+  core.setBrushColor(...hexToRgb(b.color), b.opacity);
   core.setWidthRange(b.minWidth, b.maxWidth);
   core.setPressure(b.pressure, b.gamma);
   core.setPressureOpacity(b.pressureOpacity, b.minOpacity);

@@ -5,6 +5,7 @@ import { readAutosave, readKept, setAsideUnreadable } from './autosave.js';
 import { bindShortcuts, makeCommands } from './commands.js';
 import { loadCoreInBrowser } from './core.js';
 import { Animator } from './animator.js';
+import { BrushPanel } from './brush_panel.js';
 import { attachInput } from './input.js';
 import { ModelPanel } from './model_panel.js';
 import { PosePanel } from './pose_panel.js';
@@ -38,6 +39,9 @@ async function start() {
   files.examples = EXAMPLES;
   const commands = makeCommands(studio, view, files, panels);
   panels.bind(commands, EXAMPLES.map((ex) => ({ title: ex.title, open: () => files.openExample(ex.url) })));
+  const brushPanel = new BrushPanel(studio, panels);
+  brushPanel.bind();
+  studio.onFrame(() => brushPanel.refresh());
   const animator = new Animator(studio);
   const pose = new PosePanel(studio);
   const models = new ModelPanel(studio, () => pose.refresh());
