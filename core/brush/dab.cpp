@@ -1,6 +1,115 @@
 #include "core/brush/dab.hpp"
-// Placeholder until the brush owner's implementation lands: no dabs.
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/brush/dab_hash.hpp"
+#include "core/brush/dab_limits.hpp"
+#include "core/brush/dab_track.hpp"
+
 namespace ink {
-void appendDabs(const Stroke&, std::vector<Dab>&) {}
-std::vector<float> flowFromSamples(const Stroke&) { return {}; }
+
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+
+bool finite(const std::vector<float>& v) {
+  return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); });
+}
+
+// A path appendDabs can trust: consistent sizes, finite values.
+bool wellFormed(const Stroke& stroke) {
+  const StrokePath& p = stroke.path;
+  if (p.points.empty() || (p.points.size() - 1) % 3 != 0) return false;
+  if (p.widths.size() != p.points.size() || p.alphas.size() != p.points.size()) return false;
+  if (!finite(p.widths) || !finite(p.alphas)) return false;
+  if (!std::all_of(p.points.begin(), p.points.end(),
+                   [](Vec2 q) { return std::isfinite(q.x) && std::isfinite(q.y); }))
+    return false;
+  const BrushStyle& b = stroke.style.brush;
+  return std::isfinite(stroke.style.color.a) && std::isfinite(b.spacing) && b.spacing > 0 &&
+         std::isfinite(b.jitter);
+}
+
+// Builds one dab at a place of the path; `index` keys its jitter and angle.
+struct DabMaker {
+  const Stroke& stroke;
+  float alpha;          // colour alpha
+  float jitter;         // fraction of the radius
+  std::uint32_t seed;
+
+  Dab at(Vec2 centre, Vec2 tangent, float width, float pathAlpha, float fade, std::uint32_t index,
+         std::uint32_t stream) const {
+    Dab d;
+    d.radius = std::max(width, 0.0f) * 0.5f;
+    d.opacity = std::clamp(alpha * pathAlpha * fade, 0.0f, 1.0f);
+    d.angle = float(kTwoPi * dab::unit(seed, index, stream + 2));
+    if (jitter > 0) {
+      // A point of the unit disc in the stroke's own frame, so jitter turns with the stroke.
+      double r = std::sqrt(dab::unit(seed, index, stream)), a = kTwoPi * dab::unit(seed, index, stream + 1);
+      double len = glm::length(tangent);
+      Vec2 tx = len > 0 ? tangent / len : Vec2{1, 0}, ny{-tx.y, tx.x};
+      double reach = double(jitter) * d.radius * r;
+      centre += reach * (std::cos(a) * tx + std::sin(a) * ny);
+    }
+    d.x = float(centre.x), d.y = float(centre.y);
+    return d;
+  }
+
+  Dab onPath(dab::Place p, float fade, std::uint32_t index, std::uint32_t stream) const {
+    Cubic c = stroke.path.segment(p.segment);
+    return at(c.at(p.t), jitter > 0 ? c.derivative(p.t) : Vec2{1, 0},
+              stroke.path.widthAt(p.segment, p.t), stroke.path.alphaAt(p.segment, p.t), fade, index,
+              stream);
+  }
+};
+
+constexpr std::uint32_t kAlongStream = 0, kFlowStream = 8;
+
+void appendDot(const Stroke& stroke, const DabMaker& make, std::vector<Dab>& out) {
+  const StrokePath& p = stroke.path;
+  Vec2 q = p.points[0];
+  out.push_back(make.at(q, {1, 0}, p.widths[0], p.alphas[0], 1.0f, 0, kAlongStream));
+  if (stroke.style.brush.kind != BrushKind::Air) return;
+  std::size_t n = std::min(stroke.flow.size(), dab::kMaxFlowDabs);
+  for (std::size_t i = 0; i < n; ++i)
+    out.push_back(make.at(q, {1, 0}, p.widths[0], p.alphas[0], 1.0f, std::uint32_t(i), kFlowStream));
+}
+
+}  // namespace
+
+void appendDabs(const Stroke& stroke, std::vector<Dab>& out) {
+  const BrushKind kind = stroke.style.brush.kind;
+  if (kind != BrushKind::Paint && kind != BrushKind::Air) return;
+  if (!wellFormed(stroke)) return;
+  const BrushStyle& brush = stroke.style.brush;
+  DabMaker make{stroke, stroke.style.color.a, std::max(brush.jitter, 0.0f), brush.seed};
+  if (stroke.path.segmentCount() == 0) return appendDot(stroke, make, out);
+
+  static thread_local dab::Track track;
+  if (!track.build(stroke.path, brush.spacing)) return;
+  // Past the cap the spacing stretches (continuously) so the stroke keeps kMaxDabsAlong dabs.
+  const double total = track.totalU();
+  const double stretch = std::max(1.0, total / double(dab::kMaxDabsAlong));
+  const double last = total / stretch;
+  const auto whole = std::uint32_t(std::floor(last));
+  out.reserve(out.size() + whole + 2);
+  for (std::uint32_t k = 0; k <= whole; ++k)
+    out.push_back(make.onPath(track.atU(k * stretch), 1.0f, k, kAlongStream));
+  // The next dab rides the tip while the stroke grows towards it, fading in: no popping.
+  float fade = float(last - whole);
+  if (fade > 0) out.push_back(make.onPath(track.atU(total), fade, whole + 1, kAlongStream));
+
+  if (kind != BrushKind::Air || stroke.flow.empty()) return;
+  track.rewind();
+  const double length = track.totalS();
+  std::size_t n = std::min(stroke.flow.size(), dab::kMaxFlowDabs);
+  for (std::size_t i = 0; i < n; ++i) {
+    float f = stroke.flow[i];
+    if (!std::isfinite(f)) continue;
+    out.push_back(make.onPath(track.atS(std::clamp(double(f), 0.0, 1.0) * length), 1.0f,
+                              std::uint32_t(i), kFlowStream));
+  }
+}
+
 }  // namespace ink

@@ -1,0 +1,80 @@
+#include "core/brush/dab_track.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ink::dab {
+
+namespace {
+
+// Speed |B'(t)| and diameter at t of one segment, from its control points (power form of B').
+struct SegmentMeasure {
+  Vec2 d0, d1, d2;      // B'(t) = d0 + d1 t + d2 t^2
+  double w[4];
+  double speed(double t) const { return glm::length(d0 + t * (d1 + t * d2)); }
+  double diameter(double t) const {
+    return std::max(bernstein3(w[0], w[1], w[2], w[3], t), kMinSpacingDiameter);
+  }
+};
+
+SegmentMeasure measure(const StrokePath& path, std::size_t i) {
+  const Vec2* p = &path.points[3 * i];
+  SegmentMeasure m;
+  Vec2 a = p[1] - p[0], b = p[2] - p[1], c = p[3] - p[2];
+  m.d0 = 3.0 * a;
+  m.d1 = 6.0 * (b - a);
+  m.d2 = 3.0 * (a - 2.0 * b + c);
+  for (int k = 0; k < 4; ++k) m.w[k] = path.widths[3 * i + k];
+  return m;
+}
+
+}  // namespace
+
+bool Track::build(const StrokePath& path, double spacing) {
+  knots_.clear();
+  cursor_ = 0;
+  const std::size_t n = path.segmentCount();
+  knots_.reserve(n * (kKnotsPerSegment + 1));
+  const double h = 1.0 / kKnotsPerSegment;
+  double u = 0, s = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    SegmentMeasure m = measure(path, i);
+    double v0 = m.speed(0), g0 = v0 / (spacing * m.diameter(0));
+    knots_.push_back({std::uint32_t(i), 0.0, u, s, g0, v0});
+    for (int j = 1; j <= kKnotsPerSegment; ++j) {
+      double t = j * h, tm = t - 0.5 * h;
+      double vm = m.speed(tm), gm = vm / (spacing * m.diameter(tm));
+      double v1 = m.speed(t), g1 = v1 / (spacing * m.diameter(t));
+      // Simpson's rule on each piece: fixed knots keep the totals continuous in the curve.
+      u += h / 6 * (g0 + 4 * gm + g1);
+      s += h / 6 * (v0 + 4 * vm + v1);
+      knots_.push_back({std::uint32_t(i), t, u, s, g1, v1});
+      g0 = g1, v0 = v1;
+    }
+  }
+  return std::isfinite(u) && std::isfinite(s);
+}
+
+Place Track::find(double v, double Knot::*value, double Knot::*slope) {
+  // Last knot at or below v (targets ascend, so resume from the cursor).
+  if (cursor_ >= knots_.size()) cursor_ = 0;
+  if (knots_[cursor_].*value > v) cursor_ = 0;
+  while (cursor_ + 2 < knots_.size() && knots_[cursor_ + 1].*value <= v) ++cursor_;
+  const Knot& a = knots_[cursor_];
+  const Knot& b = knots_[cursor_ + 1];
+  if (a.segment != b.segment) return {b.segment, 0.0};  // a segment's end: the next one's start
+  double dt = b.t - a.t, dv = b.*value - a.*value;
+  if (!(dv > 0)) return {a.segment, a.t};
+  double x = std::clamp((v - a.*value) / dv, 0.0, 1.0);
+  // Slopes of the normalised inverse y(x) (t against value), limited so it stays monotone
+  // (Fritsch-Carlson); a zero speed gives the steepest allowed slope, continuously.
+  auto inverseSlope = [&](double m) { return m * dt * 3 > dv ? dv / (m * dt) : 3.0; };
+  double m0 = inverseSlope(a.*slope), m1 = inverseSlope(b.*slope);
+  double r = m0 * m0 + m1 * m1;
+  if (r > 9) m0 *= 3 / std::sqrt(r), m1 *= 3 / std::sqrt(r);
+  double x2 = x * x, x3 = x2 * x;
+  double y = (x3 - 2 * x2 + x) * m0 + (3 * x2 - 2 * x3) + (x3 - x2) * m1;
+  return {a.segment, a.t + dt * std::clamp(y, 0.0, 1.0)};
+}
+
+}  // namespace ink::dab
