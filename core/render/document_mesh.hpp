@@ -26,6 +26,9 @@ class DocumentMesh {
   /// then set).
   bool update(const Document& doc, const TessellationScale& scale, bool retessellateAll, Mesh& mesh);
   const DocumentRebuild& lastRebuild() const { return stats_; }
+  /// One past the last index of stroke `i`'s render data in the mesh (after the last update):
+  /// where a run of the mesh must stop to draw a brush stroke over stroke i and what precedes it.
+  std::uint32_t indexEndOf(std::size_t i) const { return entries_[i].iFirst + entries_[i].iCount; }
 
  private:
   // Where each stroke's render data sits in the mesh, in drawing order.

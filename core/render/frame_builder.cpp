@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/render/brush_frame.hpp"
+#include "core/render/brush_tips.hpp"
 #include "core/render/document_mesh.hpp"
 #include "core/render/overlay_mesh.hpp"
 #include "core/render/stroke_key.hpp"
@@ -56,6 +58,12 @@ struct FrameBuilder::Cache {
   Overlay overlay;
   double overlayZoom = 0, overlayDpr = 0;
   std::vector<FlatPoint> flat;  // reused between rebuilds
+  BrushFrame brushes;
+  TipImages tipImages;
+  const std::vector<BrushTip>* tips = nullptr;  // null: the built document's
+  std::uint64_t tipsRevision = 0;
+  bool haveTips = false;
+  RenderQuality quality;
 
   void buildLive(const Stroke* live, double scale);
   void buildOverlay(const Overlay& o, const View& v);
@@ -109,25 +117,46 @@ const RenderFrame& FrameBuilder::build(const Document& doc, std::uint64_t docume
   double scale = deviceScale(view);
   bool rezoom = c.tessScale == 0 || scale > c.tessScale * kZoomBucket || scale * kZoomBucket < c.tessScale;
   if (rezoom) c.tessScale = scale;
-  if (rezoom || !c.haveDocument || documentRevision != c.revision) {
+  const bool newDocument = !c.haveDocument || documentRevision != c.revision;
+  if (rezoom || newDocument) {
     c.document.update(doc, TessellationScale{c.tessScale, kFlattenToleranceDevicePx}, rezoom, f.document);
     c.haveDocument = true;
     c.revision = documentRevision;
   }
+  // Tips are compared (id and PNG bytes) only when their owner's revision moved.
+  bool tipsChanged = false;
+  if (!c.haveTips || (!c.tips && newDocument)) {
+    tipsChanged = c.tipImages.update(c.tips ? *c.tips : doc.tips, f.tips);
+    c.haveTips = true;
+  }
+  if (newDocument || tipsChanged) c.brushes.updateDocument(doc, c.tipImages, f);
   c.buildLive(live, scale);
+  c.brushes.updateLive(live, c.tipImages, f);
+  c.brushes.finish(f);
   c.buildOverlay(overlay, view);
+  f.quality = c.quality;
 
-  // One draw call per mesh, whatever the number of strokes: everything is one batch in
-  // drawing order (the document), then the live stroke, then the overlay on top.
-  f.commands.clear();
-  for (auto [id, mesh] : {std::pair{MeshId::Document, &f.document}, std::pair{MeshId::Live, &f.live},
-                          std::pair{MeshId::Overlay, &f.overlay}})
-    if (!mesh->indices.empty()) f.commands.push_back({id, 0, std::uint32_t(mesh->indices.size())});
+  // Solid strokes are one batch in drawing order; each paint or air brush stroke splits the
+  // batch where it lies, so draw calls grow with brush strokes only, never with dabs.
+  c.brushes.writeCommands(c.document, f);
   return f;
 }
 
 const RenderFrame& FrameBuilder::frame() const { return c_->frame; }
 
 const DocumentRebuild& FrameBuilder::lastDocumentRebuild() const { return c_->document.lastRebuild(); }
+
+const DabRebuild& FrameBuilder::lastDabRebuild() const { return c_->brushes.lastRebuild(); }
+
+void FrameBuilder::useTips(const std::vector<BrushTip>* tips, std::uint64_t revision) {
+  if (tips != c_->tips || revision != c_->tipsRevision) c_->haveTips = false;
+  c_->tips = tips;
+  c_->tipsRevision = revision;
+}
+
+void FrameBuilder::setQuality(RenderQuality quality) {
+  quality.maskScale = std::isfinite(quality.maskScale) ? std::clamp(quality.maskScale, 0.25f, 1.0f) : 1.0f;
+  c_->quality = quality;
+}
 
 }  // namespace ink

@@ -3,7 +3,11 @@
 // commands. No GL here: the WebGL2 backend in wasm/ uploads and issues it, and tests compare it
 // with golden files.
 #include <cstdint>
+#include <string>
 #include <vector>
+
+#include "core/brush/dab.hpp"
+#include "core/stroke/brush_style.hpp"
 
 namespace ink {
 
@@ -41,10 +45,52 @@ struct Mesh {
 
 enum class MeshId : std::uint8_t { Document = 0, Live = 1, Overlay = 2 };
 
+/// One step of the frame, in drawing order: a run of a mesh's triangles, or (when `brush` >= 0)
+/// the paint or air brush stroke RenderFrame::brushes[brush], drawn through its offscreen mask
+/// or accumulation target and laid onto the frame before the next step.
 struct DrawCommand {
   MeshId mesh;
   std::uint32_t firstIndex;
   std::uint32_t indexCount;
+  std::int32_t brush = -1;
+  bool isBrush() const { return brush >= 0; }
+};
+
+/// The dab instances of every brush stroke of the frame, one array (document strokes in drawing
+/// order, then the live stroke), with a change counter like Mesh's.
+struct DabBuffer {
+  std::vector<Dab> dabs;
+  std::uint64_t generation = 0;
+  std::size_t dirtyFrom = 0;  // first dab changed since the last upload
+};
+
+/// A paint or air brush stroke: dabs[firstDab, firstDab + dabCount) of RenderFrame::dabs, drawn
+/// as one instanced call into a mask (Paint: max blending) or an accumulation target (Air:
+/// over-blending in half float), then `colour` laid through it.
+struct BrushDraw {
+  BrushKind kind = BrushKind::Paint;
+  std::uint32_t firstDab = 0, dabCount = 0;
+  float colour[3] = {0, 0, 0};  // straight sRGB (the dabs carry the opacity)
+  float softness = 0;           // 0 hard .. 1 soft to the centre (round tip)
+  std::int32_t tip = -1;        // index into RenderFrame::tips, -1 = round tip
+  float boundsLo[2] = {0, 0}, boundsHi[2] = {0, 0};  // scene px, every dab's square inside
+};
+
+/// A textured tip as the GPU samples it: coverage 0..255 per pixel, rows top to bottom
+/// (core/render/brush_tips.hpp says how it is made from the tip's RGBA).
+struct TipImage {
+  std::string id;
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> coverage;
+  std::uint64_t generation = 0;  // bumped when the tip's pixels change: upload again
+};
+
+/// Speed against quality of brush rendering: masks and accumulation targets at a fraction of the
+/// frame's resolution, and whether textured tips are sampled smoothly (mipmapped, linear).
+struct RenderQuality {
+  float maskScale = 1.0f;  // 0.25 .. 1
+  bool smoothTips = true;
+  bool operator==(const RenderQuality&) const = default;
 };
 
 /// View of the scene: screen (CSS px of the canvas) = scene * zoom + pan.
@@ -62,6 +108,10 @@ struct RenderFrame {
   Mesh document;  // committed strokes and fills, in drawing order
   Mesh live;      // the stroke being drawn (re-tessellated every frame)
   Mesh overlay;   // selection, lasso, handles, curve structure
+  DabBuffer dabs;                  // brush strokes' dab instances
+  std::vector<BrushDraw> brushes;  // brush strokes of the frame, referenced by commands
+  std::vector<TipImage> tips;      // textured tips the brushes use
+  RenderQuality quality;
   std::vector<DrawCommand> commands;
 };
 

@@ -53,6 +53,8 @@ std::uint64_t strokeRenderKey(const Stroke& s) {
   h = hashColour(h, s.style.color);
   h = mixKey(h, s.closed ? 1 : 2);
   if (s.style.fill) h = hashColour(mixKey(h, 3), *s.style.fill);
+  // Brush strokes draw no outline; solid strokes keep the keys they always had.
+  if (s.style.brush.kind != BrushKind::Solid) h = mixKey(h, 4 + std::uint64_t(s.style.brush.kind));
   return h;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/render/brush_dabs.hpp"
 #include "core/render/fill_mesh.hpp"
 #include "core/render/ink_colour.hpp"
 
@@ -39,7 +40,8 @@ void appendStroke(const Stroke& s, const std::vector<const Stroke*>& holes, cons
     for (std::size_t k = 0; k < holes.size(); ++k) centreRing(*holes[k], scale.toleranceScene(), rings[k + 1], scratch);
     appendEvenOddFill(rings, packPremultiplied(*s.style.fill), out);
   }
-  appendStrokeOutline(s.path, s.closed, s.style.color, scale, out, scratch);
+  // A paint or air brush stroke's line is its dabs (core/render/brush_dabs.hpp), not an outline.
+  if (!paintsWithDabs(s)) appendStrokeOutline(s.path, s.closed, s.style.color, scale, out, scratch);
 }
 
 }  // namespace ink

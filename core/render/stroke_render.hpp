@@ -21,7 +21,7 @@ bool insideRing(const std::vector<Vec2>& ring, Vec2 p);
 bool liesInside(const Stroke& inner, const std::vector<Vec2>& ring);
 
 /// Appends the fill (when the stroke draws one; `holes` are the closed strokes wholly inside
-/// it) and the outline of `s`.
+/// it) and the outline of `s` (none for a paint or air brush stroke: its dabs draw the line).
 void appendStroke(const Stroke& s, const std::vector<const Stroke*>& holes, const TessellationScale& scale,
                   MeshWriter& out, std::vector<FlatPoint>& scratch);
 

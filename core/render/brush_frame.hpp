@@ -1,0 +1,44 @@
+#pragma once
+// The brush strokes of a frame: their dabs (one DabBuffer), their BrushDraws, and the command
+// list that interleaves them with runs of the document mesh in drawing order, so a paint stroke
+// covers the solid strokes under it and is covered by those drawn after it.
+#include <cstdint>
+#include <vector>
+
+#include "core/doc/document.hpp"
+#include "core/render/brush_dabs.hpp"
+#include "core/render/brush_tips.hpp"
+#include "core/render/document_mesh.hpp"
+#include "core/render/render_data.hpp"
+
+namespace ink {
+
+class BrushFrame {
+ public:
+  /// After the document changed: the dabs of its brush strokes (cached per stroke) and their
+  /// BrushDraws, in drawing order, at the front of f.dabs and f.brushes.
+  void updateDocument(const Document& doc, const TipImages& tips, RenderFrame& f);
+  /// The live stroke's dabs and BrushDraw after the document's (none for null or a solid stroke).
+  void updateLive(const Stroke* live, const TipImages& tips, RenderFrame& f);
+  /// Bumps f.dabs' generation if the updates since the last finish changed any dab.
+  void finish(RenderFrame& f);
+  /// f.commands: runs of the document mesh with its brush strokes between them, then the live
+  /// stroke's mesh and brush, then the overlay. Draw calls: at most 2 per brush stroke plus one
+  /// per mesh run, and the runs are at most the brush strokes + 1 (+ live + overlay).
+  void writeCommands(const DocumentMesh& mesh, RenderFrame& f) const;
+  const DabRebuild& lastRebuild() const { return cache_.lastRebuild(); }
+
+ private:
+  void appendBrush(const Stroke& s, const std::vector<Dab>& dabs, const TipImages& tips, RenderFrame& f) const;
+
+  BrushDabCache cache_;
+  std::vector<std::uint32_t> strokeOf_;  // document stroke index of each document brush stroke
+  std::vector<std::uint64_t> keys_;      // dab key of each document brush stroke
+  std::size_t documentDabs_ = 0, documentBrushes_ = 0;
+  std::uint64_t liveKey_ = 0;
+  bool haveLive_ = false;
+  bool dirty_ = false;
+  std::size_t dirtyFrom_ = 0;
+};
+
+}  // namespace ink
