@@ -1,14 +1,149 @@
 #include "core/group/point_selection.hpp"
-// Placeholder until the owner's implementation lands: nothing is picked.
+// Picking by lasso and box. The lasso is cut into horizontal bands, each listing the edges that
+// cross it, so a point is tested against the few edges of its band instead of the whole
+// outline: a hand-drawn lasso has hundreds of samples, a drawing ~100,000 control points.
+#include <algorithm>
+#include <cmath>
+
 namespace ink {
-PointPick pickInLasso(const std::vector<Stroke>&, std::span<const Vec2>) { return {}; }
-PointPick pickInBox(const std::vector<Stroke>&, Vec2, Vec2) { return {}; }
-std::vector<double> placesAlong(const StrokePath& path) { return std::vector<double>(path.points.size(), 0.0); }
-std::vector<GroupSpan> spansOf(const std::vector<Stroke>&, const PointPick&) { return {}; }
-PointPick pickOf(const std::vector<Stroke>&, const std::vector<GroupSpan>&) { return {}; }
+
+namespace {
+
+// Points on the outline (within this distance, scene px) count as inside.
+constexpr double kOnOutline = 1e-9;
+
+struct Box {
+  Vec2 lo{INFINITY, INFINITY}, hi{-INFINITY, -INFINITY};
+  void grow(Vec2 p) { lo = glm::min(lo, p), hi = glm::max(hi, p); }
+  bool holds(Vec2 p) const { return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y; }
+  bool meets(const Box& o) const { return lo.x <= o.hi.x && o.lo.x <= hi.x && lo.y <= o.hi.y && o.lo.y <= hi.y; }
+};
+
+Box boxOf(const std::vector<Vec2>& points) {
+  Box b;
+  for (Vec2 p : points) b.grow(p);
+  return b;
+}
+
+bool onSegment(Vec2 p, Vec2 a, Vec2 b) {
+  Vec2 ab = b - a, ap = p - a;
+  double len2 = lengthSquared(ab);
+  if (len2 == 0) return lengthSquared(ap) <= kOnOutline * kOnOutline;
+  double t = glm::dot(ap, ab) / len2;
+  if (t < 0 || t > 1) return false;
+  return std::abs(cross(ab, ap)) <= kOnOutline * std::sqrt(len2);
+}
+
+// The lasso's edges sorted into horizontal bands of its box.
+class BandedLasso {
+ public:
+  explicit BandedLasso(std::span<const Vec2> outline) : outline_(outline) {
+    for (Vec2 p : outline) box_.grow(p);
+    const std::size_t n = outline.size();
+    bands_ = std::clamp<std::size_t>(n, 1, 4096);
+    scale_ = double(bands_) / (box_.hi.y - box_.lo.y);
+    firstEdge_.assign(bands_ + 1, 0);
+    // Two passes: count the edges per band, then fill (one flat array, no per-band vectors).
+    for (int pass = 0; pass < 2; ++pass) {
+      std::vector<std::uint32_t> next(firstEdge_.begin(), firstEdge_.end() - 1);
+      for (std::size_t i = 0; i < n; ++i) {
+        auto [b0, b1] = bandsOf(outline[i], outline[(i + 1) % n]);
+        for (std::size_t b = b0; b <= b1; ++b) {
+          if (pass == 0) ++firstEdge_[b + 1];
+          else edges_[next[b]++] = std::uint32_t(i);
+        }
+      }
+      if (pass == 0) {
+        for (std::size_t b = 0; b < bands_; ++b) firstEdge_[b + 1] += firstEdge_[b];
+        edges_.resize(firstEdge_[bands_]);
+      }
+    }
+  }
+
+  const Box& box() const { return box_; }
+
+  // Even-odd rule by crossings of a ray to +x; points on the outline are inside.
+  bool holds(Vec2 p) const {
+    if (!box_.holds(p)) return false;
+    const std::size_t b = bandOf(p.y), n = outline_.size();
+    bool inside = false;
+    for (std::uint32_t k = firstEdge_[b]; k < firstEdge_[b + 1]; ++k) {
+      Vec2 a = outline_[edges_[k]], c = outline_[(edges_[k] + 1) % n];
+      if (onSegment(p, a, c)) return true;
+      if ((a.y > p.y) != (c.y > p.y) && p.x < a.x + (p.y - a.y) * (c.x - a.x) / (c.y - a.y))
+        inside = !inside;
+    }
+    return inside;
+  }
+
+ private:
+  std::size_t bandOf(double y) const {
+    double b = std::floor((y - box_.lo.y) * scale_);
+    return std::size_t(std::clamp(b, 0.0, double(bands_ - 1)));
+  }
+  std::pair<std::size_t, std::size_t> bandsOf(Vec2 a, Vec2 b) const {
+    return {bandOf(std::min(a.y, b.y)), bandOf(std::max(a.y, b.y))};
+  }
+
+  std::span<const Vec2> outline_;
+  Box box_;
+  std::size_t bands_ = 1;
+  double scale_ = 1;
+  std::vector<std::uint32_t> firstEdge_, edges_;
+};
+
+// A lasso encloses nothing when it has under three corners, a coordinate that is not finite,
+// or all corners on one line.
+bool enclosesNothing(std::span<const Vec2> lasso) {
+  if (lasso.size() < 3) return true;
+  Box b;
+  for (Vec2 p : lasso) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return true;
+    b.grow(p);
+  }
+  if (b.hi.x == b.lo.x || b.hi.y == b.lo.y) return true;
+  Vec2 far = lasso[0];
+  for (Vec2 p : lasso)
+    if (lengthSquared(p - lasso[0]) > lengthSquared(far - lasso[0])) far = p;
+  const Vec2 dir = far - lasso[0];
+  const double tolerance = 1e-12 * lengthSquared(dir);
+  for (Vec2 p : lasso)
+    if (std::abs(cross(dir, p - lasso[0])) > tolerance) return false;
+  return true;
+}
+
+template <class Inside>
+PointPick pickWhere(const std::vector<Stroke>& drawing, const Box& region, Inside inside) {
+  PointPick pick;
+  for (const Stroke& s : drawing) {
+    if (!s.visible || s.path.empty() || !region.meets(boxOf(s.path.points))) continue;
+    PickedPoints picked{s.id, {}};
+    for (std::size_t i = 0; i < s.path.points.size(); ++i)
+      if (inside(s.path.points[i])) picked.indices.push_back(std::uint32_t(i));
+    if (!picked.indices.empty()) pick.push_back(std::move(picked));
+  }
+  return pick;
+}
+
+}  // namespace
+
+PointPick pickInLasso(const std::vector<Stroke>& drawing, std::span<const Vec2> lasso) {
+  if (enclosesNothing(lasso)) return {};
+  const BandedLasso banded(lasso);
+  return pickWhere(drawing, banded.box(), [&](Vec2 p) { return banded.holds(p); });
+}
+
+PointPick pickInBox(const std::vector<Stroke>& drawing, Vec2 a, Vec2 b) {
+  if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y)) return {};
+  Box box;
+  box.grow(a), box.grow(b);
+  return pickWhere(drawing, box, [&](Vec2 p) { return box.holds(p); });
+}
+
 std::size_t pointCount(const PointPick& pick) {
   std::size_t n = 0;
   for (const PickedPoints& p : pick) n += p.indices.size();
   return n;
 }
+
 }  // namespace ink

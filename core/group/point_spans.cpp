@@ -1,0 +1,96 @@
+#include "core/group/point_selection.hpp"
+// Picks as places along curves, so a group outlives the points it was drawn with.
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace ink {
+
+namespace {
+
+// A place within this of a span (fraction of arc length) is inside it: room for the rounding
+// of a recomputed place (another platform, a file) and far below any gap between two distinct
+// control points of a drawn curve (a 1 px handle on a 1 km stroke is 3e-7 away).
+constexpr double kPlaceTolerance = 1e-9;
+
+}  // namespace
+
+std::vector<double> placesAlong(const StrokePath& path) {
+  const std::size_t count = path.points.size(), segments = path.segmentCount();
+  std::vector<double> places(count, 0.0);
+  if (segments == 0) return places;
+  // Arc length from the start to each control point: the handles of segment i at its
+  // parameters 1/3 and 2/3.
+  double total = 0;
+  for (std::size_t i = 0; i < segments; ++i) {
+    const Cubic c = path.segment(i);
+    const auto [first, rest] = c.split(1.0 / 3.0);
+    const double toFirst = first.length(), toSecond = toFirst + rest.split(0.5).first.length();
+    places[3 * i + 1] = total + toFirst;
+    places[3 * i + 2] = total + toSecond;
+    total += std::max(c.length(), toSecond);
+    places[3 * i + 3] = total;
+  }
+  for (std::size_t k = 0; k < count; ++k) {
+    // A curve of no length (every point in one spot): places by parameter instead.
+    places[k] = total > 0 && std::isfinite(total) ? places[k] / total : double(k) / double(count - 1);
+    places[k] = std::clamp(places[k], 0.0, 1.0);
+  }
+  return places;
+}
+
+std::vector<GroupSpan> spansOf(const std::vector<Stroke>& drawing, const PointPick& pick) {
+  std::unordered_map<std::string_view, const Stroke*> byId;
+  for (const Stroke& s : drawing) byId.emplace(s.id, &s);
+  std::vector<GroupSpan> spans;
+  for (const PickedPoints& picked : pick) {
+    auto found = byId.find(picked.curveId);
+    if (found == byId.end() || picked.indices.empty()) continue;
+    const std::vector<double> places = placesAlong(found->second->path);
+    std::vector<std::uint32_t> indices = picked.indices;
+    std::sort(indices.begin(), indices.end());
+    indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
+    for (std::size_t k = 0; k < indices.size();) {
+      if (indices[k] >= places.size()) break;  // indices past the curve's end: not its points
+      std::size_t last = k;
+      while (last + 1 < indices.size() && indices[last + 1] == indices[last] + 1 && indices[last + 1] < places.size()) ++last;
+      spans.push_back({picked.curveId, places[indices[k]], places[indices[last]]});
+      k = last + 1;
+    }
+  }
+  return spans;
+}
+
+PointPick pickOf(const std::vector<Stroke>& drawing, const std::vector<GroupSpan>& spans) {
+  PointPick pick;
+  for (const Stroke& s : drawing) {
+    std::vector<const GroupSpan*> mine;
+    for (const GroupSpan& span : spans)
+      if (span.curveId == s.id && std::isfinite(span.from) && std::isfinite(span.to)) mine.push_back(&span);
+    if (mine.empty() || s.path.empty()) continue;
+    const std::vector<double> places = placesAlong(s.path);
+    std::vector<bool> held(places.size(), false);
+    for (const GroupSpan* span : mine) {
+      bool any = false;
+      for (std::size_t i = 0; i < places.size(); ++i)
+        if (places[i] >= span->from - kPlaceTolerance && places[i] <= span->to + kPlaceTolerance)
+          held[i] = any = true;
+      // A re-fitted curve may have no point left inside a narrow span: the nearest point keeps
+      // the curve in the group.
+      if (!any) {
+        const double middle = 0.5 * (span->from + span->to);
+        std::size_t nearest = 0;
+        for (std::size_t i = 1; i < places.size(); ++i)
+          if (std::abs(places[i] - middle) < std::abs(places[nearest] - middle)) nearest = i;
+        held[nearest] = true;
+      }
+    }
+    PickedPoints picked{s.id, {}};
+    for (std::size_t i = 0; i < held.size(); ++i)
+      if (held[i]) picked.indices.push_back(std::uint32_t(i));
+    pick.push_back(std::move(picked));
+  }
+  return pick;
+}
+
+}  // namespace ink
