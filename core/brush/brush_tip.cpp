@@ -1,5 +1,35 @@
 #include "core/brush/brush_tip.hpp"
-// Placeholder until the PNG decoder lands: every tip is refused.
+
+#include <cstdio>
+
+#include "core/brush/png_decode.hpp"
+
 namespace ink {
-TipResult makeTip(std::string, std::string, std::string) { return {false, "brush tips are not supported yet", {}}; }
+
+namespace {
+std::string mib(std::size_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", double(bytes) / double(1u << 20));
+  return text;
+}
+}  // namespace
+
+TipResult makeTip(std::string id, std::string name, std::string png) {
+  TipResult r;
+  // The file limit comes first: nothing of a too-large file is looked at.
+  if (png.size() > kMaxTipFileBytes)
+    r.error = "a brush tip file can be at most " + mib(kMaxTipFileBytes) + " MiB (this one is " + mib(png.size()) + " MiB)";
+  else if (!png.empty() && png.size() < 8 && std::string("\x89PNG\r\n\x1a\n").starts_with(png))
+    r.error = "truncated PNG: it ends inside the signature";
+  if (!r.error.empty()) return r;
+  PngImage image = decodePng(png, std::uint32_t(kMaxTipSide));
+  if (!image.ok) {
+    r.error = std::move(image.error);
+    return r;
+  }
+  r.ok = true;
+  r.tip = {std::move(id), std::move(name), std::move(png), image.width, image.height, std::move(image.rgba)};
+  return r;
+}
+
 }  // namespace ink

@@ -1,0 +1,24 @@
+#include "core/brush/png_decode.hpp"
+
+#include "core/brush/inflate.hpp"
+#include "core/brush/png_chunks.hpp"
+#include "core/brush/png_pixels.hpp"
+
+namespace ink {
+
+PngImage decodePng(const std::string& bytes, std::uint32_t maxSide) {
+  PngPartsResult chunks = readPngChunks(bytes, maxSide);
+  if (!chunks.ok) return {false, std::move(chunks.error), 0, 0, {}};
+  const PngParts& parts = chunks.parts;
+  std::vector<std::uint8_t> data;
+  InflateResult z = inflateZlib(parts.idat.data(), parts.idat.size(), pngDataSize(parts.header), data);
+  if (!z.ok) return {false, "corrupt PNG: " + z.error, 0, 0, {}};
+  PngImage image;
+  if (std::string e = pngPixels(parts, data, image.rgba); !e.empty()) return {false, std::move(e), 0, 0, {}};
+  image.ok = true;
+  image.width = int(parts.header.width);
+  image.height = int(parts.header.height);
+  return image;
+}
+
+}  // namespace ink
