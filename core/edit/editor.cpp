@@ -4,6 +4,7 @@
 
 #include "core/edit/curve_structure.hpp"
 #include "core/edit/editor_state.hpp"
+#include "core/edit/pick_overlay.hpp"
 #include "core/edit/selection_frame.hpp"
 #include "core/edit/stroke_transform.hpp"
 #include "core/edit/view_fit.hpp"
@@ -22,6 +23,8 @@ void Editor::replaceDocument(Document doc) {
   s_->ctx.extentCache.clear();
   s_->ctx.validateTarget();
   s_->ctx.setSelection({});
+  s_->ctx.setPick({});
+  s_->deform.clearSource();
   s_->ctx.extents();  // measured with the opening, not on the first pen-down frame
 }
 
@@ -229,6 +232,8 @@ const Overlay& Editor::overlay() const {
     if (auto f = selectionFrame(c.drawing(), c.selectedIndices(), c.pivot, c.cssToScene(1.0)))
       drawFrame(*f, s.overlay);
   }
+  if (s.tool == Tool::Group || s.tool == Tool::Deform)
+    drawPick(c.drawing(), c.pick(), c.showCurveStructure, s.overlay);
   const ToolState* shown = s.gesture ? s.gesture : &s.toolFor(s.tool);
   shown->drawOverlay(c, s.overlay);
   return s.overlay;

@@ -1,41 +1,204 @@
 // The Editor's level 3 commands: the point pick, its numeric transform, named groups with
-// their hierarchy, and the deformation settings.
+// their hierarchy, and the deformation settings. Group lists are the sketch layer's
+// (Document::groups, an Edit's groups snapshot) or the target model's (Model::groups, a
+// SetHeader step), so every change is one undo step.
 #include <cmath>
 
 #include "core/edit/editor_state.hpp"
+#include "core/edit/group_edits.hpp"
+#include "core/edit/moving_points.hpp"
 
 namespace ink {
 
 namespace {
-EditResult notYet() { return {false, "not available yet", {}}; }
+
+EditResult refused(std::string why) { return {false, std::move(why), {}}; }
+
+/// The plan that replaces the target's group list by `after`.
+EditPlan groupsPlan(const Document& doc, const DrawingRef& target, std::vector<PointGroup> after,
+                    std::string label) {
+  const std::vector<PointGroup>* before = groupsOf(doc, target);
+  if (!before) return EditPlan::refuse("the target has no groups");
+  if (target.isSketch()) {
+    EditPlan p;
+    p.ok = true;
+    p.edit.label = std::move(label);
+    p.edit.nextIdBefore = p.edit.nextIdAfter = doc.nextId;
+    p.edit.groupsBefore = *before;
+    p.edit.groupsAfter = std::move(after);
+    return p;
+  }
+  const Model* m = nullptr;
+  for (const Model& x : doc.models)
+    if (x.id == target.modelId) m = &x;
+  ModelHeader h = headerOf(*m), changed = h;
+  changed.groups = std::move(after);
+  return fromOpPlan(doc, OpPlan::done({step::SetHeader{m->id, std::move(h), std::move(changed)}}), std::move(label));
+}
+
+const char* kNoPick = "nothing is picked: pick control points with the Group tool first";
+
 }  // namespace
 
 void Editor::setPickShape(PickShape shape) { s_->ctx.pickShape = shape; }
 PickShape Editor::pickShape() const { return s_->ctx.pickShape; }
 const PointPick& Editor::pointPick() const { return s_->ctx.pick(); }
 std::size_t Editor::pickedPointCount() const { return pointCount(s_->ctx.pick()); }
-void Editor::setPointPick(PointPick pick) { s_->ctx.setPick(std::move(pick)); }
-void Editor::clearPointPick() { s_->ctx.setPick({}); }
+void Editor::setPointPick(PointPick pick) {
+  s_->cancelGesture();
+  s_->ctx.setPick(std::move(pick));
+}
+void Editor::clearPointPick() { setPointPick({}); }
 
-EditResult Editor::transformPoints(double, double, double, double, double) { return notYet(); }
-Vec2 Editor::pointPivot() const { return s_->ctx.pointPivot.value_or(Vec2(0)); }
+EditResult Editor::transformPoints(double dx, double dy, double rotateDeg, double scaleX, double scaleY) {
+  State& s = *s_;
+  for (double v : {dx, dy, rotateDeg, scaleX, scaleY})
+    if (!std::isfinite(v)) return refused("the transform needs finite numbers");
+  if (scaleX == 0 || scaleY == 0) return refused("a scale of 0 would flatten the points");
+  s.cancelGesture();
+  EditContext& c = s.ctx;
+  if (c.pick().empty()) return refused(kNoPick);
+  Vec2 p = pointPivot();
+  Affine m = Affine::aboutPivot(p, {dx, dy}, rotateDeg, scaleX, scaleY);
+  std::vector<std::size_t> indices;
+  std::vector<Stroke> moved;
+  for (const PickedCurve& pc : capturePick(c.drawing(), movingPick(c))) {
+    indices.push_back(pc.index);
+    moved.push_back(movedPoints(pc, m));
+  }
+  Edit e = replaceStrokesEdit(c.doc, c.target, indices, std::move(moved), "Transform points");
+  if (auto anchors = carriedAnchors(c, m)) {
+    e.groupsBefore = c.doc.groups;
+    e.groupsAfter = std::move(*anchors);
+  }
+  c.commit(std::move(e));
+  c.pointPivot = m(p);
+  return {true, {}, {}};
+}
+
+Vec2 Editor::pointPivot() const {
+  if (auto f = pickFrame(s_->ctx)) return f->pivot;
+  return s_->ctx.pointPivot.value_or(Vec2(0));
+}
 void Editor::setPointPivot(Vec2 p) {
   if (std::isfinite(p.x) && std::isfinite(p.y)) s_->ctx.pointPivot = p;
 }
 
-const std::vector<PointGroup>& Editor::groups() const { return s_->ctx.doc.groups; }
-EditResult Editor::saveGroup(std::string, bool) { return notYet(); }
-EditResult Editor::restoreGroup(const std::string&) { return notYet(); }
-const std::string& Editor::restoredGroup() const { return s_->ctx.restoredGroup; }
-EditResult Editor::renameGroup(const std::string&, std::string) { return notYet(); }
-EditResult Editor::deleteGroup(const std::string&) { return notYet(); }
-EditResult Editor::setGroupParent(const std::string&, const std::string&) { return notYet(); }
-EditResult Editor::setGroupAnchor(const std::string&, Vec2) { return notYet(); }
+const std::vector<PointGroup>& Editor::groups() const {
+  const std::vector<PointGroup>* g = groupsOf(s_->ctx.doc, s_->ctx.target);
+  return g ? *g : s_->ctx.doc.groups;
+}
+
+EditResult Editor::saveGroup(std::string name, bool exclusive) {
+  State& s = *s_;
+  EditContext& c = s.ctx;
+  if (name.empty()) return refused("a group needs a name");
+  if (c.pick().empty()) return refused(kNoPick);
+  PointGroup g;
+  g.id = "g" + std::to_string(c.doc.nextId);
+  g.name = std::move(name);
+  g.spans = spansOf(c.drawing(), c.pick());
+  g.anchor = pointPivot();
+  std::vector<PointGroup> after = groups();
+  if (exclusive) takeOutPoints(after, c.drawing(), c.pick(), g.id);
+  after.push_back(g);
+  EditPlan p = groupsPlan(c.doc, c.target, std::move(after), "Save group");
+  p.edit.nextIdAfter = c.doc.nextId + 1;
+  p.id = g.id;
+  std::optional<Vec2> pivot = c.pointPivot;
+  EditResult r = s.commitPlan(std::move(p));
+  if (r.ok) {
+    c.restoredGroup = r.id;
+    c.pointPivot = pivot;
+  }
+  return r;
+}
+
+EditResult Editor::restoreGroup(const std::string& groupId) {
+  State& s = *s_;
+  const std::vector<PointGroup>& list = groups();
+  auto i = groupIndex(list, groupId);
+  if (!i) return refused("no group " + groupId + " here");
+  PointPick pick = validPick(s.ctx.drawing(), pickOf(s.ctx.drawing(), list[*i].spans));
+  if (pick.empty()) return refused("none of the points of '" + list[*i].name + "' is in this drawing");
+  Vec2 anchor = list[*i].anchor;
+  setPointPick(std::move(pick));
+  s.ctx.restoredGroup = groupId;
+  s.ctx.pointPivot = anchor;
+  s.ctx.toolMessage.clear();
+  return {true, {}, groupId};
+}
+
+const std::string& Editor::restoredGroup() const {
+  static const std::string none;
+  const EditContext& c = s_->ctx;
+  return c.pickTarget == c.target ? c.restoredGroup : none;
+}
+
+EditResult Editor::renameGroup(const std::string& groupId, std::string name) {
+  if (name.empty()) return refused("a group needs a name");
+  std::vector<PointGroup> after = groups();
+  auto i = groupIndex(after, groupId);
+  if (!i) return refused("no group " + groupId + " here");
+  after[*i].name = std::move(name);
+  return s_->commitPlan(groupsPlan(s_->ctx.doc, s_->ctx.target, std::move(after), "Rename group"));
+}
+
+EditResult Editor::deleteGroup(const std::string& groupId) {
+  std::vector<PointGroup> after = groups();
+  if (!groupIndex(after, groupId)) return refused("no group " + groupId + " here");
+  removeGroup(after, groupId);
+  EditResult r = s_->commitPlan(groupsPlan(s_->ctx.doc, s_->ctx.target, std::move(after), "Delete group"));
+  if (r.ok && s_->ctx.restoredGroup == groupId) s_->ctx.restoredGroup.clear();
+  return r;
+}
+
+EditResult Editor::setGroupParent(const std::string& childId, const std::string& parentId) {
+  std::vector<PointGroup> after = groups();
+  auto child = groupIndex(after, childId);
+  if (!child) return refused("no group " + childId + " here");
+  auto parent = groupIndex(after, parentId);
+  if (!parentId.empty() && !parent) return refused("no group " + parentId + " here");
+  if (wouldCycle(after, childId, parentId))
+    return refused("'" + after[*child].name + "' cannot hang from '" + after[*parent].name +
+                   "': that group already hangs from it (a hierarchy has no loops)");
+  if (after[*child].parentId == parentId) return {true, {}, {}};
+  after[*child].parentId = parentId;
+  return s_->commitPlan(groupsPlan(s_->ctx.doc, s_->ctx.target, std::move(after), "Link group"));
+}
+
+EditResult Editor::setGroupAnchor(const std::string& groupId, Vec2 anchor) {
+  if (!std::isfinite(anchor.x) || !std::isfinite(anchor.y)) return refused("the anchor needs finite coordinates");
+  std::vector<PointGroup> after = groups();
+  auto i = groupIndex(after, groupId);
+  if (!i) return refused("no group " + groupId + " here");
+  after[*i].anchor = anchor;
+  EditResult r = s_->commitPlan(groupsPlan(s_->ctx.doc, s_->ctx.target, std::move(after), "Group anchor"));
+  if (r.ok && restoredGroup() == groupId) s_->ctx.pointPivot = anchor;
+  return r;
+}
 
 const DeformSettings& Editor::deformSettings() const { return s_->ctx.doc.deform; }
-EditResult Editor::setDeformSettings(const DeformSettings&) { return notYet(); }
-bool Editor::deformSourceReady() const { return false; }
-void Editor::clearDeformSource() {}
+
+EditResult Editor::setDeformSettings(const DeformSettings& v) {
+  if (v.cellsX < 1 || v.cellsX > 32 || v.cellsY < 1 || v.cellsY > 32)
+    return refused("the lattice has 1 to 32 cells per axis");
+  if (v.segments < 1 || v.segments > 64) return refused("the strokes are cut into 1 to 64 segments");
+  if (!std::isfinite(v.reach) || v.reach <= 0 || v.reach > 1e6)
+    return refused("the reach is a distance above 0 and up to 1,000,000 scene px");
+  const Document& doc = s_->ctx.doc;
+  if (v == doc.deform) return {true, {}, {}};
+  EditPlan p;
+  p.ok = true;
+  p.edit.label = "Deformation settings";
+  p.edit.nextIdBefore = p.edit.nextIdAfter = doc.nextId;
+  p.edit.deformBefore = doc.deform;
+  p.edit.deformAfter = v;
+  return s_->commitPlan(std::move(p));
+}
+
+bool Editor::deformSourceReady() const { return s_->deform.sourceReady(s_->ctx); }
+void Editor::clearDeformSource() { s_->deform.clearSource(); }
 const std::string& Editor::lastToolMessage() const { return s_->ctx.toolMessage; }
 
 }  // namespace ink

@@ -1,10 +1,12 @@
 #pragma once
 // The editor's private state, shared by the files that implement Editor.
 #include "core/doc/edit_plan.hpp"
+#include "core/edit/deform_tool.hpp"
 #include "core/edit/edit_context.hpp"
 #include "core/edit/editor.hpp"
 #include "core/edit/eraser_tool.hpp"
 #include "core/edit/pen_tool.hpp"
+#include "core/edit/point_tool.hpp"
 #include "core/edit/select_tool.hpp"
 
 namespace ink {
@@ -18,6 +20,8 @@ struct Editor::State {
   PenTool pen;
   EraserTool eraser;
   SelectTool select;
+  PointTool group;
+  DeformTool deform;
   ToolState* gesture = nullptr;  // the tool running the current gesture, if any
   mutable Overlay overlay;
 
@@ -25,6 +29,8 @@ struct Editor::State {
     switch (t) {
       case Tool::Eraser: return eraser;
       case Tool::Select: return select;
+      case Tool::Group: return group;
+      case Tool::Deform: return deform;
       default: return pen;
     }
   }

@@ -68,6 +68,17 @@ PointPick pickMinus(const PointPick& a, const PointPick& b) {
   return out;
 }
 
+PointPick wholePick(const std::vector<Stroke>& drawing) {
+  PointPick out;
+  for (const Stroke& s : drawing) {
+    if (!s.visible || s.path.empty()) continue;
+    PickedPoints p{s.id, std::vector<std::uint32_t>(s.path.points.size())};
+    for (std::size_t i = 0; i < p.indices.size(); ++i) p.indices[i] = std::uint32_t(i);
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
 Box pickBox(const std::vector<Stroke>& drawing, const PointPick& pick) {
   Box b;
   if (pick.empty()) return b;

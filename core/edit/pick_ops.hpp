@@ -15,6 +15,8 @@ PointPick validPick(const std::vector<Stroke>& drawing, PointPick pick);
 PointPick pickUnion(const std::vector<Stroke>& drawing, const PointPick& a, const PointPick& b);
 /// The points of `a` that are not in `b`.
 PointPick pickMinus(const PointPick& a, const PointPick& b);
+/// Every control point of the visible curves.
+PointPick wholePick(const std::vector<Stroke>& drawing);
 /// Box of the picked control points (empty when nothing is picked).
 Box pickBox(const std::vector<Stroke>& drawing, const PointPick& pick);
 

@@ -1,0 +1,33 @@
+#pragma once
+// Moving picked control points: the curves they belong to as they were when the move began,
+// the moved curves (only picked points change; the rest of each curve stays exactly where it
+// was, so the part between stretches), and the frame of handles around the picked points.
+#include <optional>
+#include <vector>
+
+#include "core/edit/affine.hpp"
+#include "core/edit/selection_frame.hpp"
+#include "core/group/point_selection.hpp"
+
+namespace ink {
+
+/// One picked curve as the move began: where it sits in the drawing and which points move.
+struct PickedCurve {
+  std::size_t index = 0;
+  Stroke original;
+  std::vector<std::uint32_t> points;
+};
+
+/// The picked curves of `drawing` (the pick checked against it), in drawing order.
+std::vector<PickedCurve> capturePick(const std::vector<Stroke>& drawing, const PointPick& pick);
+/// The curve with its picked points moved by m (their widths scaled by m.widthScale()) and
+/// its raw samples following the curve.
+Stroke movedPoints(const PickedCurve& c, const Affine& m);
+/// The curve with its picked points put at `to` (one per picked point, in order).
+Stroke placedPoints(const PickedCurve& c, const std::vector<Vec2>& to);
+
+/// The handle frame around the picked points' box (scene px): a box thinner than the handles'
+/// reach is widened about its centre so every handle can still be grabbed.
+SelectionFrame pointFrame(const Box& box, std::optional<Vec2> pivot, double cssToScene);
+
+}  // namespace ink
