@@ -25,6 +25,11 @@ void appendDabs(const Stroke& stroke, std::vector<Dab>& out);
 
 /// The `flow` entries of an airbrush stroke from its samples: while the pen stays within a
 /// spacing of where it was, paint flows at style.brush.flowRate dabs per second of held time.
+/// Entries ascend; at most dab::kMaxFlowDabs (dab_limits.hpp). Empty unless an Air stroke.
 std::vector<float> flowFromSamples(const Stroke& stroke);
+/// The same for samples kept apart from the stroke (the pen tool's live stroke), with `style`
+/// holding the pressure curve the path was fitted with.
+std::vector<float> flowFromSamples(const std::vector<Sample>& samples, const StrokePath& path,
+                                   const StrokeStyle& style);
 
 }  // namespace ink

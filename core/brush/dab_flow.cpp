@@ -57,21 +57,25 @@ bool finiteSample(const Sample& s) {
 }  // namespace
 
 std::vector<float> flowFromSamples(const Stroke& stroke) {
+  return flowFromSamples(stroke.samples, stroke.path, stroke.style);
+}
+
+std::vector<float> flowFromSamples(const std::vector<Sample>& samples, const StrokePath& path,
+                                   const StrokeStyle& style) {
   std::vector<float> flow;
-  const BrushStyle& brush = stroke.style.brush;
-  const auto& samples = stroke.samples;
+  const BrushStyle& brush = style.brush;
   if (brush.kind != BrushKind::Air || samples.empty()) return flow;
   if (!(brush.flowRate > 0) || !std::isfinite(brush.flowRate) || !(brush.spacing > 0)) return flow;
   if (!std::all_of(samples.begin(), samples.end(), finiteSample)) return flow;
 
   const double period = 1000.0 / brush.flowRate;  // ms between flow dabs
-  Outline outline(stroke.path);
+  Outline outline(path);
   std::size_t anchor = 0;  // where the pen came to rest
   double held = 0;         // ms held near the anchor not yet turned into dabs
   float place = -1;        // the anchor's fraction along the path, found on its first dab
   for (std::size_t i = 1; i < samples.size() && flow.size() < dab::kMaxFlowDabs; ++i) {
     const Sample& a = samples[anchor];
-    double reach = brush.spacing * stroke.style.pressure.width(a.pressure);
+    double reach = brush.spacing * style.pressure.width(a.pressure);
     if (std::hypot(samples[i].x - a.x, samples[i].y - a.y) > reach) {
       anchor = i, held = 0, place = -1;  // the pen moved on: the curve's own dabs cover it
       continue;

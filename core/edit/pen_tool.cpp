@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/brush/dab.hpp"
+#include "core/brush/dab_hash.hpp"
 #include "core/edit/oversketch.hpp"
 #include "core/stroke/closing.hpp"
 
@@ -43,6 +45,7 @@ Stroke finishedStroke(OnlineFitter& fitter, std::vector<Sample> raw, const Brush
   applyClosing(s, closeDistance);
   if (s.closed && brush.fillClosed && !s.style.fill) s.style.fill = s.style.color;
   if (!brush.fillClosed) s.style.fill.reset();
+  s.flow = flowFromSamples(s);
   return s;
 }
 
@@ -58,6 +61,7 @@ Stroke refitted(const Stroke& s, std::vector<Sample> samples, double closeDistan
   out.samples = std::move(samples);
   makeDotIfEmpty(out.path, out.samples, s.style.pressure);
   applyClosing(out, closeDistance);
+  out.flow = flowFromSamples(out);
   return out;
 }
 
@@ -79,6 +83,9 @@ void PenTool::down(EditContext& ctx, const PointerEvent& e) {
   lastTime_ = 0;
   live_.device = device_;
   live_.style = ctx.brush.style;
+  // The seed a brush stroke gets at pen-up (from its id), so its jitter does not change then.
+  if (live_.style.brush.kind != BrushKind::Solid)
+    live_.style.brush.seed = dab::seedOf("s" + std::to_string(ctx.doc.nextId));
   live_.fit = ctx.brush.fit;
   add(e);
 }
@@ -123,6 +130,11 @@ void PenTool::endBatch(EditContext&) {
     for (int k = 0; k < 4; ++k) w[k] = live_.path.widths.back(), al[k] = live_.path.alphas.back();
     live_.path.append(Cubic{{a, glm::mix(a, b, 1.0 / 3), glm::mix(a, b, 2.0 / 3), b}}, w, al);
   }
+  if (live_.style.brush.kind == BrushKind::Air) {
+    StrokeStyle drawnWith = live_.style;
+    drawnWith.pressure = pressure_;
+    live_.flow = flowFromSamples(raw_, live_.path, drawnWith);
+  }
 }
 
 void PenTool::up(EditContext& ctx, const PointerEvent& e) {
@@ -143,6 +155,7 @@ void PenTool::up(EditContext& ctx, const PointerEvent& e) {
   }
   std::uint64_t before = ctx.doc.nextId;
   drawn.id = ctx.doc.newStrokeId();
+  if (drawn.style.brush.kind != BrushKind::Solid) drawn.style.brush.seed = dab::seedOf(drawn.id);
   Edit edit = addStrokeEdit(ctx.doc, ctx.target, std::move(drawn), "Draw");
   edit.nextIdBefore = before;
   ctx.commit(std::move(edit));
