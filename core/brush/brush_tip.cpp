@@ -10,7 +10,8 @@ namespace {
 std::string mib(std::size_t bytes) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f", double(bytes) / double(1u << 20));
-  return text;
+  std::string s = text;
+  return s.ends_with(".0") ? s.substr(0, s.size() - 2) : s;
 }
 }  // namespace
 

@@ -151,10 +151,13 @@ std::uint32_t adler32(const std::uint8_t* p, std::size_t n) {
   while (n > 0) {
     std::size_t chunk = n < 5552 ? n : 5552;  // the largest run without overflowing 32 bits
     n -= chunk;
-    while (chunk--) {
-      a += *p++;
-      b += a;
+    for (; chunk >= 4; chunk -= 4, p += 4) {
+      a += p[0], b += a;
+      a += p[1], b += a;
+      a += p[2], b += a;
+      a += p[3], b += a;
     }
+    for (; chunk > 0; --chunk) a += *p++, b += a;
     a %= 65521;
     b %= 65521;
   }

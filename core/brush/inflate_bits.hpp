@@ -2,8 +2,10 @@
 // The bit reader of the inflater (RFC 1951 3.1.1: bits are packed from the least significant
 // bit of each byte). Reading past the end yields zero bits but is remembered, so a truncated
 // stream is detected without ever touching memory outside the input.
+#include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 namespace ink::inflate_detail {
 
@@ -11,8 +13,22 @@ class BitReader {
  public:
   BitReader(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
 
-  /// Tops the buffer up to at least 32 bits (zero bits once past the end).
+  /// Tops the buffer up to at least 56 bits (zero bits once past the end).
   void refill() {
+    if (pos_ < size_ && size_ - pos_ >= 8) {
+      // Whole bytes that fit, from one 8-byte read (a plain load on little-endian machines).
+      std::uint64_t word;
+      std::memcpy(&word, data_ + pos_, 8);
+      if constexpr (std::endian::native == std::endian::big) {
+        std::uint64_t le = 0;
+        for (int i = 0; i < 8; ++i, word >>= 8) le = le << 8 | (word & 0xff);
+        word = le;
+      }
+      buf_ |= word << count_;
+      pos_ += (63 - count_) >> 3;
+      count_ |= 56;
+      return;
+    }
     while (count_ <= 56) {
       std::uint64_t byte = pos_ < size_ ? data_[pos_] : 0;
       if (pos_ >= size_) ++padded_;

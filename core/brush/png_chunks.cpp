@@ -8,16 +8,19 @@ namespace {
 
 constexpr std::uint8_t kSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
 
-constexpr std::array<std::uint32_t, 256> crcTable() {
-  std::array<std::uint32_t, 256> t{};
+// CRC tables for slicing by 4 (table k advances a byte k bytes further along): four bytes a step.
+constexpr std::array<std::array<std::uint32_t, 256>, 4> crcTables() {
+  std::array<std::array<std::uint32_t, 256>, 4> t{};
   for (std::uint32_t n = 0; n < 256; ++n) {
     std::uint32_t c = n;
     for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xedb88320u ^ (c >> 1) : c >> 1;
-    t[n] = c;
+    t[0][n] = c;
   }
+  for (std::size_t k = 1; k < 4; ++k)
+    for (std::uint32_t n = 0; n < 256; ++n) t[k][n] = t[0][t[k - 1][n] & 0xff] ^ (t[k - 1][n] >> 8);
   return t;
 }
-constexpr auto kCrcTable = crcTable();
+constexpr auto kCrc = crcTables();
 
 std::uint32_t be32(const std::uint8_t* p) {
   return std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 | std::uint32_t(p[2]) << 8 | p[3];
@@ -97,7 +100,12 @@ int PngHeader::channels() const {
 
 std::uint32_t pngCrc(const std::uint8_t* p, std::size_t n, std::uint32_t crc) {
   crc = ~crc;
-  for (std::size_t i = 0; i < n; ++i) crc = kCrcTable[(crc ^ p[i]) & 0xff] ^ (crc >> 8);
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    crc ^= std::uint32_t(p[i]) | std::uint32_t(p[i + 1]) << 8 | std::uint32_t(p[i + 2]) << 16 | std::uint32_t(p[i + 3]) << 24;
+    crc = kCrc[3][crc & 0xff] ^ kCrc[2][(crc >> 8) & 0xff] ^ kCrc[1][(crc >> 16) & 0xff] ^ kCrc[0][crc >> 24];
+  }
+  for (; i < n; ++i) crc = kCrc[0][(crc ^ p[i]) & 0xff] ^ (crc >> 8);
   return ~crc;
 }
 
