@@ -1,5 +1,7 @@
 #pragma once
 // Settings of the two-stroke free-form deformation (saved with the project).
+#include <string>
+
 namespace ink {
 
 struct DeformSettings {
@@ -9,5 +11,12 @@ struct DeformSettings {
   double reach = 80;           // D, scene px
   bool operator==(const DeformSettings&) const = default;
 };
+
+constexpr int kMaxDeformCells = 32;
+constexpr int kMaxDeformSegments = 64;
+
+/// Why `settings` cannot be used ("" when they can): cells outside 1..32, segments outside
+/// 1..64, a reach that is not a finite number above 0.
+std::string deformSettingsProblem(const DeformSettings& settings);
 
 }  // namespace ink

@@ -6,11 +6,13 @@
 
 #include <glm/common.hpp>
 
+#include "core/deform/deform_settings.hpp"
+
 namespace ink {
 
 namespace {
 
-constexpr int kMaxCells = 32;
+constexpr int kMaxCells = kMaxDeformCells;
 
 bool cellsInRange(int cells) { return cells >= 1 && cells <= kMaxCells; }
 

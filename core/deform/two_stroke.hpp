@@ -18,7 +18,14 @@ struct GridDeformResult {
   FfdGrid grid;       // `rest` with its lattice points moved
 };
 
-/// Moves the lattice points of `rest` as the two polylines (scene px) ask.
+/// A deformation stroke more than this many times longer (or shorter) than the source stroke is
+/// refused: far beyond it the strokes were not meant to correspond (a tap, a slip of the pen).
+constexpr double kMaxStrokeLengthRatio = 10;
+
+/// Moves the lattice points of `rest` as the two polylines (scene px) ask. Refused (ok false,
+/// `error` saying why, `grid` = `rest`) for settings out of range, a malformed or non-finite
+/// grid, a stroke with a non-finite point, fewer than 2 distinct points or no length, and
+/// strokes whose lengths differ by more than kMaxStrokeLengthRatio.
 GridDeformResult deformGrid(const FfdGrid& rest, std::span<const Vec2> source,
                             std::span<const Vec2> deformation, const DeformSettings& settings);
 
