@@ -61,6 +61,8 @@ export function mergeBrush(brush, changes) {
 export function applyBrush(core, b) {
   core.setBrushColor(...hexToRgb(b.color), b.opacity);
   core.setWidthRange(b.minWidth, b.maxWidth);
+  // The tip is the project's (the tip picker chooses it), so it is kept as the core has it.
+  core.setBrushStyle(b.kind, b.softness, b.spacing, b.flowRate, b.jitter, core.getBrushStyle().tipId);
   core.setPressure(b.pressure, b.gamma);
   core.setPressureOpacity(b.pressureOpacity, b.minOpacity);
   core.setStabiliser(b.stabiliser);
