@@ -4,6 +4,7 @@ export const EXAMPLES = [
   { title: 'Bouncing ball (extremes)', url: 'examples/bouncing-ball.inkbetween.json' },
   { title: 'House: four extremes, camera orbit', url: 'examples/house.inkbetween.json' },
   { title: 'Head turning to profile', url: 'examples/head.inkbetween.json' },
+  { title: 'Butterfly: paint and air brushes, wings flapping', url: 'examples/butterfly.inkbetween.json' },
 ];
 
 export function saveFileName(name) { return `${name || 'untitled'}.inkbetween.json`; }
