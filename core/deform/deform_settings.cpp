@@ -6,10 +6,10 @@ namespace ink {
 
 std::string deformSettingsProblem(const DeformSettings& s) {
   auto range = [](int v, int hi) { return v >= 1 && v <= hi; };
-  if (!range(s.cellsX, kMaxDeformCells) || !range(s.cellsY, kMaxDeformCells))
-    return "the deformation grid needs 1 to " + std::to_string(kMaxDeformCells) + " cells per axis";
-  if (!range(s.segments, kMaxDeformSegments))
-    return "the strokes are cut into 1 to " + std::to_string(kMaxDeformSegments) + " pieces";
+  if (!range(s.cellsX, DeformSettings::kMaxCells) || !range(s.cellsY, DeformSettings::kMaxCells))
+    return "the deformation grid needs 1 to " + std::to_string(DeformSettings::kMaxCells) + " cells per axis";
+  if (!range(s.segments, DeformSettings::kMaxSegments))
+    return "the strokes are cut into 1 to " + std::to_string(DeformSettings::kMaxSegments) + " pieces";
   if (!std::isfinite(s.reach) || !(s.reach > 0)) return "the reach of a local deformation must be a distance above 0 px";
   return "";
 }

@@ -5,15 +5,13 @@
 namespace ink {
 
 struct DeformSettings {
+  static constexpr int kMaxCells = 32, kMaxSegments = 64;
   int cellsX = 8, cellsY = 8;  // cells of the Sederberg-Parry lattice per axis (1..32)
   int segments = 8;            // N: corresponding pieces of the source and deformation strokes (1..64)
   bool local = true;           // true: only grid points within `reach` of the source stroke move
   double reach = 80;           // D, scene px
   bool operator==(const DeformSettings&) const = default;
 };
-
-constexpr int kMaxDeformCells = 32;
-constexpr int kMaxDeformSegments = 64;
 
 /// Why `settings` cannot be used ("" when they can): cells outside 1..32, segments outside
 /// 1..64, a reach that is not a finite number above 0.

@@ -12,7 +12,7 @@ namespace ink {
 
 namespace {
 
-constexpr int kMaxCells = kMaxDeformCells;
+constexpr int kMaxCells = DeformSettings::kMaxCells;
 
 bool cellsInRange(int cells) { return cells >= 1 && cells <= kMaxCells; }
 

@@ -17,7 +17,7 @@ namespace {
 GridDeformResult refuse(const FfdGrid& rest, std::string why) { return {false, std::move(why), rest}; }
 
 std::string gridProblem(const FfdGrid& g) {
-  auto cellsOk = [](int c) { return c >= 1 && c <= kMaxDeformCells; };
+  auto cellsOk = [](int c) { return c >= 1 && c <= DeformSettings::kMaxCells; };
   if (!cellsOk(g.cellsX) || !cellsOk(g.cellsY) ||
       g.points.size() != std::size_t(g.cellsX + 1) * std::size_t(g.cellsY + 1))
     return "the deformation grid is malformed (lay it with restGrid)";

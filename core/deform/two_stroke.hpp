@@ -19,8 +19,10 @@ struct GridDeformResult {
 };
 
 /// A deformation stroke more than this many times longer (or shorter) than the source stroke is
-/// refused: far beyond it the strokes were not meant to correspond (a tap, a slip of the pen).
-constexpr double kMaxStrokeLengthRatio = 10;
+/// refused: beyond it the pieces' scales tear the lattice apart rather than bend it, and the
+/// strokes were most likely not meant to correspond (a tap, a slip of the pen). The Deform tool
+/// checks the same ratio (kMaxDeformLengthRatio) before calling.
+constexpr double kMaxStrokeLengthRatio = 4;
 
 /// Moves the lattice points of `rest` as the two polylines (scene px) ask. Refused (ok false,
 /// `error` saying why, `grid` = `rest`) for settings out of range, a malformed or non-finite
