@@ -25,19 +25,32 @@ Box boxOf(const std::vector<Vec2>& points) {
   return b;
 }
 
-bool onSegment(Vec2 p, Vec2 a, Vec2 b) {
-  Vec2 ab = b - a, ap = p - a;
-  double len2 = lengthSquared(ab);
-  if (len2 == 0) return lengthSquared(ap) <= kOnOutline * kOnOutline;
-  double t = glm::dot(ap, ab) / len2;
-  if (t < 0 || t > 1) return false;
-  return std::abs(cross(ab, ap)) <= kOnOutline * std::sqrt(len2);
-}
+// One edge of the lasso, prepared so a point costs no division: x along the edge at height y
+// is x0 + (y - y0) * slope.
+struct Edge {
+  double x0, y0, y1, yLow, yHigh, slope, xLow, xHigh, reach;
+  bool flat;  // horizontal: only the outline test applies
+  Edge(Vec2 a, Vec2 b)
+      : x0(a.x), y0(a.y), y1(b.y), yLow(std::min(a.y, b.y)), yHigh(std::max(a.y, b.y)),
+        slope(a.y == b.y ? 0 : (b.x - a.x) / (b.y - a.y)), xLow(std::min(a.x, b.x)),
+        xHigh(std::max(a.x, b.x)), reach(kOnOutline * std::sqrt(1 + slope * slope)), flat(a.y == b.y) {}
+
+  // Counts a crossing of the ray from p to +x (half-open in y, so a corner counts once) into
+  // `inside`; true when p lies on the edge.
+  bool cross(Vec2 p, bool& inside) const {
+    if (p.y < yLow - kOnOutline || p.y > yHigh + kOnOutline) return false;
+    if (flat) return p.x >= xLow - kOnOutline && p.x <= xHigh + kOnOutline;
+    const double x = x0 + (std::clamp(p.y, yLow, yHigh) - y0) * slope;
+    if (std::abs(p.x - x) <= reach) return true;
+    if ((y0 > p.y) != (y1 > p.y) && p.x < x) inside = !inside;
+    return false;
+  }
+};
 
 // The lasso's edges sorted into horizontal bands of its box.
 class BandedLasso {
  public:
-  explicit BandedLasso(std::span<const Vec2> outline) : outline_(outline) {
+  explicit BandedLasso(std::span<const Vec2> outline) {
     for (Vec2 p : outline) box_.grow(p);
     const std::size_t n = outline.size();
     bands_ = std::clamp<std::size_t>(n, 1, 4096);
@@ -50,12 +63,12 @@ class BandedLasso {
         auto [b0, b1] = bandsOf(outline[i], outline[(i + 1) % n]);
         for (std::size_t b = b0; b <= b1; ++b) {
           if (pass == 0) ++firstEdge_[b + 1];
-          else edges_[next[b]++] = std::uint32_t(i);
+          else edges_[next[b]++] = Edge(outline[i], outline[(i + 1) % n]);
         }
       }
       if (pass == 0) {
         for (std::size_t b = 0; b < bands_; ++b) firstEdge_[b + 1] += firstEdge_[b];
-        edges_.resize(firstEdge_[bands_]);
+        edges_.resize(firstEdge_[bands_], Edge({0, 0}, {0, 0}));
       }
     }
   }
@@ -65,13 +78,10 @@ class BandedLasso {
   // Even-odd rule by crossings of a ray to +x; points on the outline are inside.
   bool holds(Vec2 p) const {
     if (!box_.holds(p)) return false;
-    const std::size_t b = bandOf(p.y), n = outline_.size();
+    const std::size_t band = bandOf(p.y);
     bool inside = false;
-    for (std::uint32_t k = firstEdge_[b]; k < firstEdge_[b + 1]; ++k) {
-      Vec2 a = outline_[edges_[k]], c = outline_[(edges_[k] + 1) % n];
-      if (onSegment(p, a, c)) return true;
-      if ((a.y > p.y) != (c.y > p.y) && p.x < a.x + (p.y - a.y) * (c.x - a.x) / (c.y - a.y))
-        inside = !inside;
+    for (std::uint32_t k = firstEdge_[band]; k < firstEdge_[band + 1]; ++k) {
+      if (edges_[k].cross(p, inside)) return true;
     }
     return inside;
   }
@@ -85,11 +95,11 @@ class BandedLasso {
     return {bandOf(std::min(a.y, b.y)), bandOf(std::max(a.y, b.y))};
   }
 
-  std::span<const Vec2> outline_;
   Box box_;
   std::size_t bands_ = 1;
   double scale_ = 1;
-  std::vector<std::uint32_t> firstEdge_, edges_;
+  std::vector<std::uint32_t> firstEdge_;
+  std::vector<Edge> edges_;
 };
 
 // A lasso encloses nothing when it has under three corners, a coordinate that is not finite,
