@@ -37,18 +37,15 @@ const std::array<double, kMaxCells + 1>& binomials(int n) {
 }
 
 // B_i^n(s) for i = 0..n. Every term is a product of non-negative factors (no cancellation),
-// so the values are accurate to a few ulps for every n <= 32.
+// so the values are accurate to a few ulps for every n <= 32. The powers of s and 1 - s are two
+// independent chains in one loop, and the products after them need no chain at all.
 void bernstein(int n, double s, double* out) {
-  std::array<double, kMaxCells + 1> up{};  // (1 - s)^k
-  double u = 1 - s;
-  up[0] = 1;
-  for (int k = 1; k <= n; ++k) up[std::size_t(k)] = up[std::size_t(k - 1)] * u;
+  std::array<double, kMaxCells + 1> sp, up;  // s^i and (1 - s)^i
+  const double u = 1 - s;
+  sp[0] = up[0] = 1;
+  for (std::size_t k = 1; k <= std::size_t(n); ++k) sp[k] = sp[k - 1] * s, up[k] = up[k - 1] * u;
   const auto& c = binomials(n);
-  double sp = 1;  // s^i
-  for (int i = 0; i <= n; ++i) {
-    out[i] = c[std::size_t(i)] * sp * up[std::size_t(n - i)];
-    sp *= s;
-  }
+  for (std::size_t i = 0; i <= std::size_t(n); ++i) out[i] = c[i] * sp[i] * up[std::size_t(n) - i];
 }
 
 // Evaluates the lattice in displacement form: p + sum B_i(s) B_j(t) (P_ij - R_ij). This equals
@@ -77,7 +74,7 @@ class LatticeEvaluator {
     if (!valid_ || !moved_) return p;
     double s = (p.x - min_.x) / (max_.x - min_.x), t = (p.y - min_.y) / (max_.y - min_.y);
     if (!(s >= 0 && s <= 1 && t >= 0 && t <= 1)) return p;  // outside (or NaN): left alone
-    std::array<double, kMaxCells + 1> bs{}, bt{};
+    std::array<double, kMaxCells + 1> bs, bt;
     bernstein(nx_, s, bs.data());
     bernstein(ny_, t, bt.data());
     // Separable: first blend the rows with B_j(t) into one row, then blend that row with B_i(s).
