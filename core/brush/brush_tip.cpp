@@ -1,5 +1,6 @@
 #include "core/brush/brush_tip.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "core/brush/png_decode.hpp"
@@ -7,11 +8,12 @@
 namespace ink {
 
 namespace {
+/// Bytes as MiB with two decimals, rounded up (so a file just over the limit never reads as it).
 std::string mib(std::size_t bytes) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.1f", double(bytes) / double(1u << 20));
+  std::snprintf(text, sizeof text, "%.2f", std::ceil(double(bytes) * 100.0 / double(1u << 20)) / 100.0);
   std::string s = text;
-  return s.ends_with(".0") ? s.substr(0, s.size() - 2) : s;
+  return s.ends_with(".00") ? s.substr(0, s.size() - 3) : s;
 }
 }  // namespace
 
