@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/deform/ffd.hpp"
+#include "core/deform/two_stroke.hpp"
 #include "core/doc/pending_edit.hpp"
 #include "core/edit/point_transform.hpp"
 #include "core/edit/tool_state.hpp"
@@ -20,9 +21,9 @@ namespace ink {
 
 /// Strokes shorter than this (CSS px) are taps, not source or deformation strokes.
 inline constexpr double kMinDeformStrokeCss = 3.0;
-/// The longer of the two strokes may be at most this many times the shorter one: beyond it
-/// the segments' scales would tear the lattice apart rather than bend it.
-inline constexpr double kMaxDeformLengthRatio = 4.0;
+/// The longer of the two strokes may be at most this many times the shorter one (the rule of
+/// deformGrid, checked first so a preview shows nothing until the stroke is long enough).
+inline constexpr double kMaxDeformLengthRatio = kMaxStrokeLengthRatio;
 
 class DeformTool : public ToolState {
  public:

@@ -118,8 +118,12 @@ void EditContext::setSelection(std::vector<std::string> ids) {
 }
 
 const PointPick& EditContext::pick() const {
-  static const PointPick none;
-  if (!(pickTarget == target)) return none;
+  if (!(pickTarget == target)) {
+    pickTarget = target;
+    pointPick.clear();
+    pointPivot.reset();
+    restoredGroup.clear();
+  }
   if (pickRevision != history.revision()) {
     pointPick = validPick(drawing(), std::move(pointPick));
     pickRevision = history.revision();

@@ -33,13 +33,14 @@ struct EditContext {
   /// Where the selected strokes were last found (checked against their ids before use).
   mutable std::vector<std::size_t> selectedAt;
 
-  // Level 3 (Group and Deform tools): the point pick belongs to `pickTarget` and counts only
-  // while that is still the target.
+  // Level 3 (Group and Deform tools): the point pick belongs to `pickTarget`; the first look
+  // at it after the target changed (setTarget, undo, opening) forgets it, with its pivot and
+  // restored group.
   mutable PointPick pointPick;
   mutable std::uint64_t pickRevision = 0;  // history revision pointPick was last checked at
-  DrawingRef pickTarget;
-  std::optional<Vec2> pointPivot;  // explicit (or a restored group's anchor); none: box centre
-  std::string restoredGroup;       // the group restoreGroup picked, while the pick is its
+  mutable DrawingRef pickTarget;
+  mutable std::optional<Vec2> pointPivot;  // explicit (or a restored group's anchor); none: box centre
+  mutable std::string restoredGroup;       // the group restoreGroup picked, while the pick is its
   PickShape pickShape = PickShape::Lasso;
   std::string toolMessage;         // why the last Group/Deform action did nothing
 

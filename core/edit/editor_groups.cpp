@@ -77,10 +77,12 @@ EditResult Editor::transformPoints(double dx, double dy, double rotateDeg, doubl
 }
 
 Vec2 Editor::pointPivot() const {
+  s_->ctx.pick();
   if (auto f = pickFrame(s_->ctx)) return f->pivot;
   return s_->ctx.pointPivot.value_or(Vec2(0));
 }
 void Editor::setPointPivot(Vec2 p) {
+  s_->ctx.pick();
   if (std::isfinite(p.x) && std::isfinite(p.y)) s_->ctx.pointPivot = p;
 }
 
@@ -130,9 +132,8 @@ EditResult Editor::restoreGroup(const std::string& groupId) {
 }
 
 const std::string& Editor::restoredGroup() const {
-  static const std::string none;
-  const EditContext& c = s_->ctx;
-  return c.pickTarget == c.target ? c.restoredGroup : none;
+  s_->ctx.pick();  // forgets it if the target changed
+  return s_->ctx.restoredGroup;
 }
 
 EditResult Editor::renameGroup(const std::string& groupId, std::string name) {
@@ -181,11 +182,7 @@ EditResult Editor::setGroupAnchor(const std::string& groupId, Vec2 anchor) {
 const DeformSettings& Editor::deformSettings() const { return s_->ctx.doc.deform; }
 
 EditResult Editor::setDeformSettings(const DeformSettings& v) {
-  if (v.cellsX < 1 || v.cellsX > 32 || v.cellsY < 1 || v.cellsY > 32)
-    return refused("the lattice has 1 to 32 cells per axis");
-  if (v.segments < 1 || v.segments > 64) return refused("the strokes are cut into 1 to 64 segments");
-  if (!std::isfinite(v.reach) || v.reach <= 0 || v.reach > 1e6)
-    return refused("the reach is a distance above 0 and up to 1,000,000 scene px");
+  if (std::string why = deformSettingsProblem(v); !why.empty()) return refused(std::move(why));
   const Document& doc = s_->ctx.doc;
   if (v == doc.deform) return {true, {}, {}};
   EditPlan p;
