@@ -1,8 +1,10 @@
 // Rules across the whole document, checked once every field is read (a reference may point
-// forwards in the text): ids unique within their kind, curve ids owned by one drawing, instances
-// naming models, tracks naming the camera or an instance and a property it has.
+// forwards in the text): ids unique within their kind, curve ids owned by one drawing, the sketch
+// layer's groups and tips (group_checks.cpp), instances naming models (and groups of them),
+// tracks naming the camera or an instance and a property it has.
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "core/io/project_reader.hpp"
 
@@ -12,10 +14,19 @@ namespace {
 using Index = std::unordered_map<std::string_view, std::size_t>;
 std::string quoted(const std::string& id) { return "\"" + shown(id) + "\""; }
 std::string at(std::size_t i) { return "[" + std::to_string(i) + "]"; }
+// Per model, the ids of its groups: instances and tracks name them by the thousand.
+using GroupIds = std::vector<std::unordered_set<std::string_view>>;
+GroupIds groupIds(const Document& doc) {
+  GroupIds out(doc.models.size());
+  for (std::size_t m = 0; m < doc.models.size(); ++m)
+    for (const PointGroup& g : doc.models[m].groups) out[m].insert(g.id);
+  return out;
+}
 }  // namespace
 
 bool ProjectReader::checkDocument(const Document& doc) {
-  return checkIdsAcrossModels(doc) && checkInstances(doc) && checkTracks(doc);
+  return checkIdsAcrossModels(doc) && checkGroups(doc.groups, ids_, "in the sketch layer") &&
+         checkTipReferences(doc) && checkInstances(doc) && checkTracks(doc);
 }
 
 bool ProjectReader::checkIdsAcrossModels(const Document& doc) {
@@ -62,6 +73,7 @@ bool ProjectReader::checkIdsAcrossModels(const Document& doc) {
 
 bool ProjectReader::checkInstances(const Document& doc) {
   Index models, instances;
+  const GroupIds groups = groupIds(doc);
   for (std::size_t i = 0; i < doc.models.size(); ++i) models.emplace(doc.models[i].id, i);
   Scope scene(*this, "scene");
   Scope list(*this, "instances");
@@ -78,15 +90,23 @@ bool ProjectReader::checkInstances(const Document& doc) {
       return fail("no model " + quoted(inst.modelId) + " in models");
     }
     const Model& m = doc.models[model->second];
-    Scope field(*this, "channels");
-    for (const auto& [id, v] : inst.channelValues) {
+    {
+      Scope field(*this, "channels");
+      for (const auto& [id, v] : inst.channelValues) {
+        Scope s(*this, id);
+        auto c = m.channelIndex(id);
+        if (!c) return fail("no channel " + quoted(id) + " in model " + quoted(m.id));
+        const Channel& ch = m.channels[*c];
+        if (ch.kind != ChannelKind::Custom)
+          return fail(quoted(id) + " is not a custom channel (yaw and pitch follow from the orientation)");
+        if (v < ch.min || v > ch.max) return failRange(v, ch.min, ch.max);
+      }
+    }
+    Scope field(*this, "groupAngles");
+    for (const auto& [id, v] : inst.groupAngles) {
+      if (groups[model->second].count(id)) continue;
       Scope s(*this, id);
-      auto c = m.channelIndex(id);
-      if (!c) return fail("no channel " + quoted(id) + " in model " + quoted(m.id));
-      const Channel& ch = m.channels[*c];
-      if (ch.kind != ChannelKind::Custom)
-        return fail(quoted(id) + " is not a custom channel (yaw and pitch follow from the orientation)");
-      if (v < ch.min || v > ch.max) return failRange(v, ch.min, ch.max);
+      return fail("no group " + quoted(id) + " in model " + quoted(m.id));
     }
   }
   return true;
@@ -94,6 +114,7 @@ bool ProjectReader::checkInstances(const Document& doc) {
 
 bool ProjectReader::checkTracks(const Document& doc) {
   Index models, instances;
+  const GroupIds groups = groupIds(doc);
   for (std::size_t i = 0; i < doc.models.size(); ++i) models.emplace(doc.models[i].id, i);
   for (std::size_t i = 0; i < doc.scene.instances.size(); ++i) instances.emplace(doc.scene.instances[i].id, i);
   std::unordered_map<std::string, std::size_t> targets;  // "object\nproperty" -> track index
@@ -133,9 +154,16 @@ bool ProjectReader::checkTracks(const Document& doc) {
           return fail("no custom channel " + quoted(id) + " in model " + quoted(model->id) + " of instance " +
                       quoted(target.object));
         lo = model->channels[*c].min, hi = model->channels[*c].max;
+      } else if (p.rfind("group:", 0) == 0 && p.size() > 6) {
+        // By its prefix until core/anim/track_property parses group angles.
+        if (camera) return fail("the camera has no groups");
+        const std::string id = p.substr(6);
+        if (!groups[std::size_t(model - doc.models.data())].count(id))
+          return fail("no group " + quoted(id) + " in model " + quoted(model->id) + " of instance " + quoted(target.object));
+        lo = kDegrees.lo, hi = kDegrees.hi;
       } else {
         return fail("unknown property " + quoted(p) +
-                    " (expected position.x, position.y, position.z, yaw, pitch, roll, zoom or channel:<id>)");
+                    " (expected position.x, position.y, position.z, yaw, pitch, roll, zoom, channel:<id> or group:<id>)");
       }
     }
     if (auto [it, fresh] = targets.emplace(target.object + '\n' + p, t); !fresh)

@@ -18,6 +18,44 @@ float onGrid(float v, Quantity q) {
   return float(gridSteps(double(v), q)) / float(gridScale(q.decimals));
 }
 
+BrushStyle onGrid(const BrushStyle& b) {
+  BrushStyle out = b;
+  out.softness = onGrid(b.softness, kFraction);
+  out.spacing = onGrid(b.spacing, kSpacing);
+  out.flowRate = onGrid(b.flowRate, kFlowRate);
+  out.jitter = onGrid(b.jitter, kFraction);
+  return out;
+}
+
+std::vector<float> flowOnGrid(const std::vector<float>& flow) {
+  std::vector<float> out;
+  out.reserve(flow.size());
+  for (float f : flow) out.push_back(onGrid(f, kArcPlace));  // NaN becomes 0 first, so it sorts
+  if (!std::is_sorted(out.begin(), out.end())) std::sort(out.begin(), out.end());
+  return out;
+}
+
+PointGroup onGrid(const PointGroup& g) {
+  PointGroup out = g;
+  out.name = validUtf8Prefix(g.name, kMaxNameBytes);
+  for (GroupSpan& s : out.spans) {
+    s.from = onGrid(s.from, kArcPlace);
+    s.to = onGrid(s.to, kArcPlace);
+    if (s.from > s.to) std::swap(s.from, s.to);
+  }
+  out.anchor = {onGrid(g.anchor.x, kPosition), onGrid(g.anchor.y, kPosition)};
+  return out;
+}
+
+DeformSettings onGrid(const DeformSettings& d) {
+  DeformSettings out = d;
+  out.cellsX = std::clamp(d.cellsX, 1, kMaxDeformCells);
+  out.cellsY = std::clamp(d.cellsY, 1, kMaxDeformCells);
+  out.segments = std::clamp(d.segments, 1, kMaxDeformSegments);
+  out.reach = onGrid(d.reach, kReach);
+  return out;
+}
+
 namespace {
 Rgba onGrid(Rgba c) {
   return {onGrid(c.r, kFraction), onGrid(c.g, kFraction), onGrid(c.b, kFraction),
@@ -47,6 +85,8 @@ Stroke onGrid(Stroke s) {
   pc.maxWidth = onGrid(pc.maxWidth, kWidth);
   pc.gamma = onGrid(pc.gamma, kGamma);
   pc.minOpacity = onGrid(pc.minOpacity, kFraction);
+  s.style.brush = io::onGrid(s.style.brush);
+  s.flow = flowOnGrid(s.flow);
   return s;
 }
 
@@ -67,6 +107,7 @@ Model onGrid(Model m) {
     c.defaultValue = onGrid(c.defaultValue, kChannelValue);
   }
   for (Part& p : m.parts) p.name = nameOnFile(p.name);
+  for (PointGroup& g : m.groups) g = io::onGrid(g);
   for (Extreme& e : m.extremes) {
     for (double& c : e.coords) c = onGrid(c, kChannelValue);
     for (Stroke& s : e.curves) s = onGrid(std::move(s));
@@ -79,6 +120,7 @@ Scene onGrid(Scene s) {
     i.position = onGrid(i.position, kPosition);
     i.orientation = onGrid(i.orientation);
     for (auto& [id, v] : i.channelValues) v = onGrid(v, kChannelValue);
+    for (auto& [id, v] : i.groupAngles) v = onGrid(v, kDegrees);
   }
   s.camera.position = onGrid(s.camera.position, kPosition);
   s.camera.orientation = onGrid(s.camera.orientation);
@@ -114,6 +156,10 @@ Document onFileGrid(const Document& doc) {
   for (const Model& m : doc.models) out.models.push_back(onGrid(m));
   out.scene = onGrid(doc.scene);
   out.timeline = onGrid(doc.timeline);
+  for (const PointGroup& g : doc.groups) out.groups.push_back(onGrid(g));
+  out.deform = onGrid(doc.deform);
+  out.tips = doc.tips;
+  for (BrushTip& t : out.tips) t.name = nameOnFile(t.name);
   return out;
 }
 

@@ -7,6 +7,12 @@
 
 #include "core/model/channel_values.hpp"
 
+#include <vector>
+
+#include "core/deform/deform_settings.hpp"
+#include "core/group/point_group.hpp"
+#include "core/stroke/brush_style.hpp"
+
 namespace ink {
 struct Document;
 }
@@ -35,6 +41,12 @@ inline constexpr Quantity kZoom{0.01, 100, 4};          // camera screen scale
 inline constexpr Quantity kFrame{-1e6, 1e6, 3};         // key frame number
 inline constexpr Quantity kKeyValue{-1e9, 1e9, 4};      // the animated property's unit
 inline constexpr Quantity kTcb{-1, 1, 4};               // tension, continuity, bias
+// Format 3: brushes, point groups and the deformation settings.
+inline constexpr Quantity kSpacing{0.01, 10, 4};        // dab spacing, fraction of the diameter
+inline constexpr Quantity kFlowRate{0, 1000, 3};        // airbrush dabs per second held still
+// Places along a curve (flow dabs, group spans): six decimals keep 0.01 px on a 10,000 px curve.
+inline constexpr Quantity kArcPlace{0, 1, 6};
+inline constexpr Quantity kReach{0, 1e9, 3};            // deformation reach D, scene px
 
 /// 10^decimals as a double, for decimals 0..8.
 inline double gridScale(int decimals) {
@@ -55,6 +67,13 @@ inline std::int64_t gridSteps(double v, Quantity q) {
 /// computed exactly as the reader converts the written decimal.
 double onGrid(double v, Quantity q);
 float onGrid(float v, Quantity q);
+
+/// Format 3's values as the file holds them: quantities on their grids, flow places in order,
+/// a span's ends in order, the deformation's counts within their ranges.
+BrushStyle onGrid(const BrushStyle& b);
+std::vector<float> flowOnGrid(const std::vector<float>& flow);
+PointGroup onGrid(const PointGroup& g);
+DeformSettings onGrid(const DeformSettings& d);
 
 /// The document as save-then-load returns it: every quantity on its grid and the name made
 /// valid UTF-8 of at most kMaxNameBytes. loadProject(saveProject(d)).document == onFileGrid(d).

@@ -3,12 +3,16 @@
 // Tests pass smaller limits to exercise the checks without building huge files.
 #include <cstddef>
 
+#include "core/brush/brush_tip.hpp"
+
 namespace ink::io {
 
 inline constexpr std::size_t kMaxNameBytes = 4096;  // project, model, part and channel names, UTF-8
 inline constexpr std::size_t kMaxIdBytes = 256;     // every id, UTF-8
 inline constexpr int kMaxFitterVersion = 1'000'000'000;
 inline constexpr int kMaxFrameCount = 100'000;      // timeline length in frames
+inline constexpr int kMaxDeformCells = 32;          // lattice cells per axis
+inline constexpr int kMaxDeformSegments = 64;       // corresponding pieces of the two strokes
 
 struct LoadLimits {
   std::size_t maxTextBytes = std::size_t(128) << 20;  // 128 MiB of JSON text
@@ -24,6 +28,11 @@ struct LoadLimits {
   std::size_t maxInstances = 10'000;
   std::size_t maxTracks = 100'000;
   std::size_t maxKeys = 1'000'000;  // in the whole timeline
+  // Format 3.
+  std::size_t maxFlowPerStroke = 1'000'000;  // airbrush flow dabs
+  std::size_t maxGroups = 10'000;            // per drawing: the sketch layer, or one model
+  std::size_t maxSpansPerGroup = 1'000'000;
+  std::size_t maxTips = kMaxTipsPerProject;  // brush tips (core/brush/brush_tip.hpp)
 };
 
 }  // namespace ink::io

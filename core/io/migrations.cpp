@@ -27,11 +27,55 @@ std::string oneToTwo(json& p) {
   p["timeline"]["tracks"] = json::array();
   return {};
 }
+
+// Format 3 gives these stroke fields a meaning; in format 2 they were unknown and meant nothing.
+void dropBrushFields(json& stroke) {
+  if (!stroke.is_object()) return;
+  stroke.erase("flow");
+  if (auto style = stroke.find("style"); style != stroke.end() && style->is_object()) style->erase("brush");
+}
+
+// 2 -> 3: format 3 adds brushes (per stroke, with airbrush flow), embedded brush tips, point
+// groups (of the sketch layer and of each model, posed per instance) and the deformation
+// settings. A format-2 file has none: the same fields in it are dropped or replaced, never
+// interpreted, and the settings are spelt out here so the step means the same forever.
+std::string twoToThree(json& p) {
+  if (auto strokes = p.find("strokes"); strokes != p.end() && strokes->is_array())
+    for (json& s : *strokes) dropBrushFields(s);
+  if (auto models = p.find("models"); models != p.end() && models->is_array()) {
+    for (json& m : *models) {
+      if (!m.is_object()) continue;
+      m["groups"] = json::array();
+      auto extremes = m.find("extremes");
+      if (extremes == m.end() || !extremes->is_array()) continue;
+      for (json& e : *extremes) {
+        if (!e.is_object()) continue;
+        if (auto curves = e.find("curves"); curves != e.end() && curves->is_array())
+          for (json& c : *curves) dropBrushFields(c);
+      }
+    }
+  }
+  if (auto scene = p.find("scene"); scene != p.end() && scene->is_object())
+    if (auto instances = scene->find("instances"); instances != scene->end() && instances->is_array())
+      for (json& i : *instances)
+        if (i.is_object()) i.erase("groupAngles");
+  p["groups"] = json::array();
+  p["tips"] = json::array();
+  json deform = json::object();
+  deform["cellsX"] = 8;
+  deform["cellsY"] = 8;
+  deform["segments"] = 8;
+  deform["local"] = true;
+  deform["reach"] = 80;
+  p["deform"] = deform;
+  return {};
+}
 }  // namespace
 
 const Migrations& projectMigrations() {
   static const Migrations table{
-      1, {{1, "models, scene and timeline added; strokes may be hidden", oneToTwo}}};
+      1, {{1, "models, scene and timeline added; strokes may be hidden", oneToTwo},
+          {2, "brushes, brush tips, point groups and deformation settings added", twoToThree}}};
   return table;
 }
 

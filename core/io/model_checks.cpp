@@ -22,7 +22,7 @@ bool ProjectReader::failRange(double v, double lo, double hi, const std::string&
 }
 
 bool ProjectReader::checkModel(const Model& m) {
-  return checkChannels(m) && checkCoords(m) && checkCurveCorrespondence(m) && checkParts(m);
+  return checkChannels(m) && checkCoords(m) && checkCurveCorrespondence(m) && checkParts(m) && checkModelGroups(m);
 }
 
 bool ProjectReader::checkChannels(const Model& m) {

@@ -1,5 +1,5 @@
 // Format 2: the models, with their channels, parts and extremes (whose curves are strokes read
-// exactly as the sketch layer's). Each model is checked as a whole once read
+// exactly as the sketch layer's), and from format 3 their point groups. Each model is checked as a whole once read
 // (model_checks.cpp): its fields may come in any order.
 #include "core/io/project_reader.hpp"
 
@@ -48,7 +48,7 @@ bool ProjectReader::readModels(std::vector<Model>& out) {
 }
 
 bool ProjectReader::readModel(Model& m) {
-  static constexpr std::string_view kNames[] = {"id", "name", "blend", "channels", "parts", "extremes"};
+  static constexpr std::string_view kNames[] = {"id", "name", "blend", "channels", "parts", "extremes", "groups"};
   if (!expectKind(JsonKind::Object, "a model object")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
@@ -69,11 +69,12 @@ bool ProjectReader::readModel(Model& m) {
           m.parts.emplace_back();
           return readPart(m.parts.back());
         });
-      default:
+      case 5:
         return readList(limits_.maxExtremesPerModel, "extremes", "an array of extremes", [&](std::size_t) {
           m.extremes.emplace_back();
           return readExtreme(m.extremes.back());
         });
+      default: return readGroups(m.groups);
     }
   };
   if (!readFields(kNames, seen, onField)) return false;

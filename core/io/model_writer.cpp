@@ -1,4 +1,5 @@
-// Saving format 2's models (one curve per line, as the sketch layer), scene and timeline.
+// Saving format 2's models (one curve per line, as the sketch layer; format 3 adds their groups),
+// scene (and format 3's group angles) and timeline.
 #include <algorithm>
 
 #include "core/anim/key_names.hpp"
@@ -93,7 +94,9 @@ void model(TextOut& out, const Model& m) {
     if (i) out.raw(",");
     part(out, m.parts[i]);
   }
-  out.raw("],\n\"extremes\":[");
+  out.raw("],\n\"groups\":");
+  writeGroups(out, m.groups);
+  out.raw(",\n\"extremes\":[");
   for (std::size_t i = 0; i < m.extremes.size(); ++i) {
     out.raw(i ? ",\n" : "\n");
     extreme(out, m.extremes[i]);
@@ -168,7 +171,18 @@ void writeScene(TextOut& out, const Scene& scene) {
       out.raw(":");
       out.quantity(inst.channelValues[c].second, kChannelValue);
     }
-    out.raw("}}");
+    out.raw("}");
+    if (!inst.groupAngles.empty()) {  // only instances of models with groups pose them
+      out.raw(",\"groupAngles\":{");
+      for (std::size_t g = 0; g < inst.groupAngles.size(); ++g) {
+        if (g) out.raw(",");
+        out.string(inst.groupAngles[g].first);
+        out.raw(":");
+        out.quantity(inst.groupAngles[g].second, kDegrees);
+      }
+      out.raw("}");
+    }
+    out.raw("}");
   }
   out.raw(scene.instances.empty() ? "]" : "\n]");
   const Camera& cam = scene.camera;

@@ -16,7 +16,7 @@ struct Migrations;
 }
 
 /// Current version of the file format (docs/file-format.md).
-inline constexpr int kFormatVersion = 2;
+inline constexpr int kFormatVersion = 3;
 
 struct LoadResult {
   bool ok = false;

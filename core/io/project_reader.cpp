@@ -1,5 +1,5 @@
-// The project's top level: header (format, version), name, paper, nextId and the stroke list,
-// plus the path-naming error helpers every part of the reader uses.
+// The project's top level: header (format, version), name, paper, nextId, the stroke list and
+// (format 3) the sketch layer's groups, the deformation settings and the brush tips, plus the path-naming error helpers every part of the reader uses.
 #include "core/io/project_reader.hpp"
 
 #include <cstdio>
@@ -121,11 +121,11 @@ bool ProjectReader::readColor(Rgba& out) {
 namespace {
 enum TopField {
   kFormat, kVersion, kName, kPaper, kNextId, kSampleLayout, kStrokes, kModels, kScene, kTimeline,
-  kTopFields
+  kGroups, kDeform, kTips, kTopFields
 };
 constexpr std::string_view kTopNames[kTopFields] = {"format", "version", "name", "paper", "nextId",
                                                     "sampleLayout", "strokes", "models", "scene",
-                                                    "timeline"};
+                                                    "timeline", "groups", "deform", "tips"};
 
 int topField(const std::string& key) {
   for (int i = 0; i < kTopFields; ++i)
@@ -240,6 +240,9 @@ bool ProjectReader::readTopField(int field, Document& doc) {
     case kModels: return readModels(doc.models);
     case kScene: return readScene(doc.scene);
     case kTimeline: return readTimeline(doc.timeline);
+    case kGroups: return readGroups(doc.groups);
+    case kDeform: return readDeform(doc.deform);
+    case kTips: return readTips(doc.tips);
     default: return check(in_.skipValue());
   }
 }

@@ -117,7 +117,8 @@ class ProjectReader {
   bool readInstance(Instance& out);
   bool readVec3(glm::dvec3& out, Quantity q);
   bool readOrientation(Orientation& out);
-  bool readChannelValues(std::vector<std::pair<std::string, double>>& out);
+  /// An object {id: value} of at most `limit` entries: an instance's channels or group angles.
+  bool readIdValues(std::vector<std::pair<std::string, double>>& out, std::size_t limit, const char* kind, Quantity q);
   bool readCamera(Camera& out);
   bool readTimeline(Timeline& out);
   bool readTrack(Track& out);
@@ -134,6 +135,21 @@ class ProjectReader {
     return true;
   }
   bool readInteger(std::int64_t& out, std::int64_t lo, std::int64_t hi);
+  // Format 3 (brush_reader.cpp, group_reader.cpp, group_checks.cpp).
+  bool readBrush(BrushStyle& out);
+  bool readFlow(std::vector<float>& out);
+  bool readTips(std::vector<BrushTip>& out);
+  bool readTip(BrushTip& out, std::size_t index, IdIndex& ids);
+  bool readGroups(std::vector<PointGroup>& out);
+  bool readGroup(PointGroup& out);
+  bool readSpan(GroupSpan& out);
+  bool readVec2(Vec2& out, Quantity q);
+  bool readDeform(DeformSettings& out);
+  /// Ids unique in the list, spans naming `curves` (missingCurve: "no curve %s in ..."), parents
+  /// naming groups of the same list without loops. Opens the "groups" scope itself.
+  bool checkGroups(const std::vector<PointGroup>& groups, const IdIndex& curves, const char* missingCurve);
+  bool checkModelGroups(const Model& m);
+  bool checkTipReferences(const Document& doc);
   bool checkDocument(const Document& doc);
   bool checkIdsAcrossModels(const Document& doc);
   bool checkInstances(const Document& doc);

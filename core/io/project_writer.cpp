@@ -1,6 +1,7 @@
 // Saving: the Document as compact JSON, one stroke per line. Field order puts format and
 // version first, so readers know what they read before they read it; format 2's models, scene
-// and timeline follow the sketch layer (model_writer.cpp).
+// and timeline follow the sketch layer (model_writer.cpp), then format 3's groups, deformation
+// settings and brush tips (group_writer.cpp, brush_writer.cpp).
 #include <algorithm>
 
 #include "core/io/load_limits.hpp"
@@ -85,8 +86,10 @@ void writeStroke(TextOut& out, const Stroke& s) {
   boolean(out, pc.drivesOpacity);
   out.raw(",\"minOpacity\":");
   out.quantity(pc.minOpacity, kFraction);
+  out.raw("}");
+  writeBrush(out, s.style.brush);
 
-  out.raw("}},\"fit\":{\"tolerance\":");
+  out.raw("},\"fit\":{\"tolerance\":");
   out.quantity(s.fit.tolerance, kTolerance);
   out.raw(",\"cornerAngle\":");
   out.quantity(s.fit.cornerAngle, kAngle);
@@ -112,6 +115,7 @@ void writeStroke(TextOut& out, const Stroke& s) {
       default: return std::pair(p.time, kTime);
     }
   });
+  writeFlow(out, s.flow);
   out.raw("}");
 }
 
@@ -127,6 +131,7 @@ std::size_t expectedBytes(const Document& doc) {
     for (const Extreme& e : m.extremes)
       for (const Stroke& s : e.curves) add(s);
   for (const Track& t : doc.timeline.tracks) bytes += 64 + 48 * t.keys.size();
+  for (const BrushTip& t : doc.tips) bytes += 64 + t.png.size() / 3 * 4;
   return bytes;
 }
 }  // namespace
@@ -154,6 +159,12 @@ std::string saveProject(const Document& doc) {
   io::writeScene(out, doc.scene);
   out.raw(",\n\"timeline\":");
   io::writeTimeline(out, doc.timeline);
+  out.raw(",\n\"groups\":");
+  io::writeGroups(out, doc.groups);
+  out.raw(",\n\"deform\":");
+  io::writeDeform(out, doc.deform);
+  out.raw(",\n\"tips\":");  // last: the largest lines of the file
+  io::writeTips(out, doc.tips);
   out.raw("}\n");
   return out.take();
 }

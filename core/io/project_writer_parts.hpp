@@ -1,6 +1,7 @@
 #pragma once
 // The pieces of the writer (project_writer.cpp: top level and strokes; model_writer.cpp: format
-// 2's models, scene and timeline), each appending compact JSON on the file grids.
+// 2's models, scene and timeline; brush_writer.cpp, group_writer.cpp: format 3's brushes, tips,
+// groups and deformation settings), each appending compact JSON on the file grids.
 #include <vector>
 
 #include "core/doc/document.hpp"
@@ -12,6 +13,13 @@ void writeStroke(TextOut& out, const Stroke& s);
 void writeModels(TextOut& out, const std::vector<Model>& models);
 void writeScene(TextOut& out, const Scene& scene);
 void writeTimeline(TextOut& out, const Timeline& timeline);
+/// `,"brush":{...}` when the brush differs from the solid line's default on the file grid.
+void writeBrush(TextOut& out, const BrushStyle& brush);
+/// `,"flow":[...]` when there is any.
+void writeFlow(TextOut& out, const std::vector<float>& flow);
+void writeTips(TextOut& out, const std::vector<BrushTip>& tips);
+void writeGroups(TextOut& out, const std::vector<PointGroup>& groups);
+void writeDeform(TextOut& out, const DeformSettings& deform);
 
 /// Keys as the file holds them: in frame order on the frame grid, one per frame (of keys that
 /// land on the same frame, the later in the list wins). Also used by onFileGrid.

@@ -1,5 +1,6 @@
-// Format 2: the scene (instances of models placed in 3D) and its camera. References to models
-// are checked once the whole file is read (document_checks.cpp).
+// Format 2: the scene (instances of models placed in 3D) and its camera; format 3 adds each
+// instance's group angles. References to models are checked once the whole file is read
+// (document_checks.cpp).
 #include "core/io/project_reader.hpp"
 
 namespace ink::io {
@@ -19,7 +20,7 @@ bool ProjectReader::readScene(Scene& out) {
 }
 
 bool ProjectReader::readInstance(Instance& out) {
-  static constexpr std::string_view kNames[] = {"id", "model", "position", "orientation", "channels"};
+  static constexpr std::string_view kNames[] = {"id", "model", "position", "orientation", "channels", "groupAngles"};
   if (!expectKind(JsonKind::Object, "an instance object")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
@@ -30,7 +31,8 @@ bool ProjectReader::readInstance(Instance& out) {
       case 1: return readIdText(out.modelId);
       case 2: return readVec3(out.position, kPosition);
       case 3: return readOrientation(out.orientation);
-      default: return readChannelValues(out.channelValues);
+      case 4: return readIdValues(out.channelValues, limits_.maxChannelsPerModel, "channel", kChannelValue);
+      default: return readIdValues(out.groupAngles, limits_.maxGroups, "group", kDegrees);
     }
   };
   if (!readFields(kNames, seen, onField)) return false;
@@ -62,17 +64,18 @@ bool ProjectReader::readOrientation(Orientation& out) {
   return true;
 }
 
-bool ProjectReader::readChannelValues(std::vector<std::pair<std::string, double>>& out) {
-  if (!expectKind(JsonKind::Object, "an object {channelId: value}")) return false;
+bool ProjectReader::readIdValues(std::vector<std::pair<std::string, double>>& out, std::size_t limit,
+                                 const char* kind, Quantity q) {
+  if (!expectKind(JsonKind::Object, (std::string("an object {") + kind + "Id: value}").c_str())) return false;
+  std::unordered_map<std::string, std::size_t> met;  // a hundred groups posed: no quadratic scan
   return check(in_.members([&](const std::string& key) {
     Scope s(*this, key);
-    if (out.size() >= limits_.maxChannelsPerModel)
-      return fail("more than " + std::to_string(limits_.maxChannelsPerModel) + " channels (the limit)");
-    for (const auto& [id, v] : out)
-      if (id == key) return fail("appears twice in the same object");
-    if (key.empty() || key.size() > kMaxIdBytes) return fail("a channel id is 1.." + std::to_string(kMaxIdBytes) + " bytes");
+    if (out.size() >= limit) return fail("more than " + std::to_string(limit) + " " + kind + "s (the limit)");
+    if (!met.emplace(key, out.size()).second) return fail("appears twice in the same object");
+    if (key.empty() || key.size() > kMaxIdBytes)
+      return fail(std::string("a ") + kind + " id is 1.." + std::to_string(kMaxIdBytes) + " bytes");
     double v;
-    if (!readScalar(v, kChannelValue)) return false;
+    if (!readScalar(v, q)) return false;
     out.emplace_back(key, v);
     return true;
   }));

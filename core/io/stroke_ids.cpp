@@ -39,12 +39,15 @@ std::uint64_t safeNextId(const Document& doc, std::uint64_t claimed) {
     ids.past(m.id);
     for (const Channel& c : m.channels) ids.past(c.id);
     for (const Part& p : m.parts) ids.past(p.id);
+    for (const PointGroup& g : m.groups) ids.past(g.id);
     for (const Extreme& e : m.extremes) {
       ids.past(e.id);
       for (const Stroke& s : e.curves) ids.past(s.id);
     }
   }
   for (const Instance& i : doc.scene.instances) ids.past(i.id);
+  for (const PointGroup& g : doc.groups) ids.past(g.id);
+  for (const BrushTip& t : doc.tips) ids.past(t.id);
   return std::min(ids.next, kMaxNextId);
 }
 

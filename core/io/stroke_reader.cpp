@@ -1,11 +1,12 @@
-// One stroke of the file: id, device, raw samples, fit settings, fitted path and style.
+// One stroke of the file: id, device, raw samples, fit settings, fitted path and style (with,
+// from format 3, its brush and airbrush flow: brush_reader.cpp).
 #include "core/io/project_reader.hpp"
 
 namespace ink::io {
 
 bool ProjectReader::readStroke(Stroke& s, std::size_t index, IdIndex& ids, const char* list) {
   static constexpr std::string_view kNames[] = {"id", "device", "closed", "style",
-                                                "fit", "path", "samples", "visible"};
+                                                "fit", "path", "samples", "visible", "flow"};
   if (!expectKind(JsonKind::Object, "a stroke object")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
@@ -17,7 +18,8 @@ bool ProjectReader::readStroke(Stroke& s, std::size_t index, IdIndex& ids, const
       case 4: return readFit(s.fit);
       case 5: return readPath(s.path);
       case 6: return readSamples(s.samples);
-      default: return readBool(s.visible);
+      case 7: return readBool(s.visible);
+      default: return readFlow(s.flow);
     }
   };
   if (!readFields(kNames, seen, onField)) return false;
@@ -180,7 +182,7 @@ bool ProjectReader::checkPathCounts(const StrokePath& p) {
 }
 
 bool ProjectReader::readStyle(StrokeStyle& out) {
-  static constexpr std::string_view kNames[] = {"color", "fill", "pressure"};
+  static constexpr std::string_view kNames[] = {"color", "fill", "pressure", "brush"};
   if (!expectKind(JsonKind::Object, "an object")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
@@ -190,7 +192,8 @@ bool ProjectReader::readStyle(StrokeStyle& out) {
         if (in_.peek() == JsonKind::Null) return out.fill.reset(), check(in_.readNull());
         out.fill.emplace();
         return readColor(*out.fill);
-      default: return readPressure(out.pressure);
+      case 2: return readPressure(out.pressure);
+      default: return readBrush(out.brush);
     }
   };
   return readFields(kNames, seen, onField);

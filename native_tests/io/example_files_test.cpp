@@ -32,24 +32,33 @@ TEST(ExampleFiles, the_example_opens_with_what_it_shows) {
   EXPECT_EQ(d.nextId, 3u);
 }
 
-TEST(ExampleFiles, the_format_2_example_is_what_saving_it_writes) {
+TEST(ExampleFiles, the_format_3_example_is_what_saving_it_writes) {
   // INK_REBASELINE=1 rewrites the file from the fixture (after a deliberate format change).
   if (std::getenv("INK_REBASELINE"))
-    std::ofstream(std::string(INK_SOURCE_DIR) + "/native_tests/io/files/example-v2.inkbetween.json", std::ios::binary)
-        << saveProject(test::modelDocument());
-  std::string text = test::readTestFile("example-v2.inkbetween.json");
+    std::ofstream(std::string(INK_SOURCE_DIR) + "/native_tests/io/files/example-v3.inkbetween.json", std::ios::binary)
+        << saveProject(test::levelThreeDocument());
+  std::string text = test::readTestFile("example-v3.inkbetween.json");
   LoadResult r = loadProject(text);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(saveProject(r.document), text);
+  EXPECT_EQ(r.document, test::levelThreeDocument());
+}
+
+TEST(ExampleFiles, the_format_2_example_loads_as_before) {
+  // Written by format 2's writer and kept as it was: it opens through the 2 -> 3 migration.
+  std::string text = test::readTestFile("example-v2.inkbetween.json");
+  ASSERT_NE(text.find(R"("version":2,)"), std::string::npos);
+  LoadResult r = loadProject(text);
+  ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.document, test::modelDocument());
 }
 
-TEST(ExampleFiles, the_format_1_example_saves_as_format_2_with_the_same_drawing) {
+TEST(ExampleFiles, the_format_1_example_saves_as_format_3_with_the_same_drawing) {
   std::string v1 = test::readTestFile("example.inkbetween.json");
   LoadResult r = loadProject(v1);
   ASSERT_TRUE(r.ok) << r.error;
   std::string v2 = saveProject(r.document);
-  EXPECT_EQ(v2.substr(0, 35), R"({"format":"inkbetween","version":2,)");
+  EXPECT_EQ(v2.substr(0, 35), R"({"format":"inkbetween","version":3,)");
   // The strokes are written exactly as format 1 wrote them.
   auto strokes = [](const std::string& t) { return t.substr(t.find("\"strokes\""), t.find("\n]") - t.find("\"strokes\"")); };
   EXPECT_EQ(strokes(v2), strokes(v1));
@@ -71,7 +80,7 @@ TEST(ExampleFiles, broken_files_are_refused_with_their_reason) {
     const char* error;
   };
   const Case cases[] = {
-      {"newer-version.inkbetween.json", "version: file is from a newer Inkbetween (format 7); this version reads up to 2"},
+      {"newer-version.inkbetween.json", "version: file is from a newer Inkbetween (format 7); this version reads up to 3"},
       {"not-inkbetween.json", "format: missing, so this is not an Inkbetween project (expected \"inkbetween\")"},
       {"duplicate-ids.inkbetween.json", "strokes[1].id: duplicate id \"s1\" (also strokes[0].id) (after migrating from format 1)"},
       {"points-not-3n+1.inkbetween.json", "strokes[1].path.points: expected 3n+1 control points (x, y pairs), got 3 points (after migrating from format 1)"},

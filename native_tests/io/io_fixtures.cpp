@@ -3,7 +3,10 @@
 #include <cmath>
 #include <fstream>
 #include <random>
+#include <tuple>
 #include <sstream>
+
+#include "test_png.hpp"
 
 namespace ink::test {
 
@@ -121,6 +124,38 @@ Document modelDocument() {
   d.timeline.tracks.push_back({{"camera", "position.x"}, {key(10, -50.25, K::Hold)}});
   d.timeline.tracks.push_back({{"i17", "position.y"}, {}});
   d.nextId = 18;
+  return d;
+}
+
+Document levelThreeDocument() {
+  Document d = modelDocument();
+  d.name = "head turn, painted";
+  for (auto [id, name, side] : {std::tuple{"t19", "chalk", 6}, std::tuple{"t20", "spatter \xE2\x80\x94 big", 16}}) {
+    TipResult tip = makeTip(id, name, dotPng(side, side));
+    d.tips.push_back(tip.ok ? tip.tip : BrushTip{id, tip.error, {}, 0, 0, {}});  // a failed tip shows why
+  }
+
+  Stroke paint = curve("s21", 2, 50, 60);
+  paint.style.brush = {BrushKind::Paint, 0.5f, 0.125f, 20, 0.25f, 4'000'000'000u, "t19"};
+  Stroke air = curve("s22", 1, 70, 80);
+  air.style.brush = {BrushKind::Air, 1, 0.5f, 37.5f, 0, 7, ""};
+  air.flow = {0, 0.0625f, 0.0625f, 0.333333f, 1};
+  Stroke soft = curve("s23", 0, 5, 5);
+  soft.style.brush.softness = 0.75f;  // a solid line with one setting changed still writes its brush
+  d.strokes.push_back(paint);
+  d.strokes.push_back(air);
+  d.strokes.push_back(soft);
+  d.models[0].extremes[1].curves[1].style.brush = {BrushKind::Paint, 0, 1.5f, 20, 0, 3, "t20"};
+
+  d.groups.push_back({"g24", "arm", {{"s1", 0, 0.5}, {"s21", 0.25, 1}}, "", {10.5, 20.125}});
+  d.groups.push_back({"g25", "hand", {{"s1", 0.5, 0.75}}, "g24", {30, 13}});
+  d.groups.push_back({"g26", "finger", {{"s1", 0.7, 0.7}}, "g25", {-3.5, 2}});
+  d.models[0].groups.push_back({"g27", "jaw", {{"s10", 0, 1}, {"s11", 0.123456, 0.5}}, "", {12, 10}});
+  d.models[0].groups.push_back({"g28", "chin", {{"s12", 0.25, 0.75}}, "g27", {14, 22}});
+  d.deform = {12, 6, 16, false, 42.5};
+  d.scene.instances[0].groupAngles = {{"g27", 15.5}, {"g28", -30}};
+  d.timeline.tracks.push_back({{"i16", "group:g28"}, {key(0, 0, KeyInterpolation::Linear), key(24, 45, KeyInterpolation::EaseInOut)}});
+  d.nextId = 29;
   return d;
 }
 

@@ -17,6 +17,12 @@ Document everyFieldDocument();
 /// kind. Every number is on the file grid.
 Document modelDocument();
 
+/// Format 3 in full: modelDocument() plus a paint stroke with a textured tip, an airbrush
+/// stroke with flow, a model curve with a brush, two brush tips (real PNGs), a hierarchy of
+/// groups in the sketch layer and in a model, changed deformation settings, an instance's group
+/// angles and a track of one. Every number is on the file grid.
+Document levelThreeDocument();
+
 /// n strokes of `samples` samples each, ~20 segments per stroke, positions and times at full
 /// double precision (not on the file grid).
 Document syntheticDocument(int strokes, int samples, unsigned seed = 7);

@@ -12,17 +12,19 @@ namespace {
 using nlohmann::json;
 
 const io::MigrationStep& oneToTwo() { return io::projectMigrations().steps.at(0); }
+// The real step alone, so what it writes is seen before later steps build on it.
+io::Migrations oneToTwoOnly() { return {1, {oneToTwo()}}; }
 }  // namespace
 
 TEST(Migration1To2, is_the_first_step_of_the_real_table) {
-  ASSERT_EQ(io::projectMigrations().steps.size(), 1u);
+  ASSERT_GE(io::projectMigrations().steps.size(), 1u);
+  EXPECT_EQ(io::projectMigrations().oldest, 1);
   EXPECT_EQ(oneToTwo().from, 1);
-  EXPECT_EQ(kFormatVersion, 2);
 }
 
 TEST(Migration1To2, adds_empty_models_a_default_scene_and_a_24_fps_timeline) {
   json p = json::parse(R"({"format":"inkbetween","version":1,"name":"n","strokes":[]})");
-  ASSERT_TRUE(io::migrate(p, 1, io::projectMigrations()).ok);
+  ASSERT_TRUE(io::migrate(p, 1, oneToTwoOnly()).ok);
   EXPECT_EQ(p["version"], 2);
   EXPECT_EQ(p["models"], json::array());
   EXPECT_EQ(p["scene"]["instances"], json::array());
@@ -39,7 +41,7 @@ TEST(Migration1To2, fields_a_format_1_reader_ignored_keep_meaning_nothing) {
   // in format 1 they were unknown fields, so they must not suddenly hide strokes or add models.
   json p = json::parse(R"({"format":"inkbetween","version":1,"models":[{"id":"m1"}],"timeline":{"fps":7},
     "strokes":[{"id":"s1","visible":false,"path":{"points":[0,0],"widths":[1],"alphas":[1]}}]})");
-  ASSERT_TRUE(io::migrate(p, 1, io::projectMigrations()).ok);
+  ASSERT_TRUE(io::migrate(p, 1, oneToTwoOnly()).ok);
   EXPECT_FALSE(p["strokes"][0].contains("visible"));
   EXPECT_EQ(p["models"], json::array());
   EXPECT_EQ(p["timeline"]["fps"], 24);

@@ -68,6 +68,7 @@ std::string docExample() {
 }  // namespace
 
 TEST_F(ProjectSchema, saved_files_validate) {
+  EXPECT_EQ(problems(saveProject(test::levelThreeDocument())), "");
   EXPECT_EQ(problems(saveProject(test::modelDocument())), "");
   EXPECT_EQ(problems(saveProject(test::everyFieldDocument())), "");
   EXPECT_EQ(problems(saveProject(test::syntheticDocument(5, 200))), "");
@@ -75,12 +76,15 @@ TEST_F(ProjectSchema, saved_files_validate) {
 }
 
 TEST_F(ProjectSchema, the_example_file_and_the_documented_example_validate_and_load) {
-  EXPECT_EQ(problems(test::readTestFile("example-v2.inkbetween.json")), "");
-  // A format-1 file is not a format-2 file: it opens through the migration, not as it stands.
-  EXPECT_NE(problems(test::readTestFile("example.inkbetween.json")), "");
-  LoadResult v1 = loadProject(test::readTestFile("example.inkbetween.json"));
-  ASSERT_TRUE(v1.ok) << v1.error;
-  EXPECT_EQ(problems(saveProject(v1.document)), "");
+  EXPECT_EQ(problems(test::readTestFile("example-v3.inkbetween.json")), "");
+  // Older files are not format-3 files: they open through the migrations, not as they stand.
+  for (const char* old : {"example.inkbetween.json", "example-v2.inkbetween.json"}) {
+    SCOPED_TRACE(old);
+    EXPECT_NE(problems(test::readTestFile(old)), "");
+    LoadResult r = loadProject(test::readTestFile(old));
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_EQ(problems(saveProject(r.document)), "");
+  }
   std::string example = docExample();
   ASSERT_FALSE(example.empty()) << "docs/file-format.md has no ```json example";
   EXPECT_EQ(problems(example), "");
@@ -93,8 +97,8 @@ TEST_F(ProjectSchema, files_the_reader_refuses_for_their_shape_fail_the_schema_t
     SCOPED_TRACE(file);
     EXPECT_NE(problems(test::readTestFile(file)), "");
   }
-  EXPECT_NE(problems(R"({"format":"inkbetween","version":2,"strokes":[{"id":"s1"}]})"), "");
-  EXPECT_NE(problems(R"({"format":"inkbetween","version":2,"strokes":[],"paper":[2,0,0,1]})"), "");
+  EXPECT_NE(problems(R"({"format":"inkbetween","version":3,"strokes":[{"id":"s1"}]})"), "");
+  EXPECT_NE(problems(R"({"format":"inkbetween","version":3,"strokes":[],"paper":[2,0,0,1]})"), "");
   const char* shapes[] = {
       R"("models":[{"id":"m1"}])",                                             // no channels
       R"("models":[{"id":"m1","channels":[],"blend":"cubic"}])",
@@ -104,17 +108,32 @@ TEST_F(ProjectSchema, files_the_reader_refuses_for_their_shape_fail_the_schema_t
       R"("timeline":{"tracks":[{"object":"camera","property":"scale"}]})",
       R"("timeline":{"tracks":[{"object":"camera","property":"zoom","keys":[{"frame":0,"value":1,"tension":2}]}]})",
       R"("timeline":{"tracks":[{"object":"camera","property":"zoom","keys":[{"frame":0,"value":1,"interpolation":"bezier"}]}]})",
+      // format 3
+      R"("groups":[{"id":"g1","spans":[{"curve":"s1","from":0,"to":1.5}]}])",
+      R"("groups":[{"id":"g1","spans":[{"curve":"s1","from":0}]}])",
+      R"("groups":[{"id":"g1","anchor":[0]}])",
+      R"("groups":[{"name":"no id"}])",
+      R"("deform":{"cellsX":0})",
+      R"("deform":{"segments":65})",
+      R"("deform":{"reach":-1})",
+      R"("tips":[{"id":"t1","png":"not base64!"}])",
+      R"("tips":[{"id":"t1"}])",
+      R"("strokes":[{"id":"s1","path":{"points":[0,0],"widths":[1],"alphas":[1]},"style":{"brush":{"kind":"oil"}}}])",
+      R"("strokes":[{"id":"s1","path":{"points":[0,0],"widths":[1],"alphas":[1]},"style":{"brush":{"spacing":0}}}])",
+      R"("strokes":[{"id":"s1","path":{"points":[0,0],"widths":[1],"alphas":[1]},"style":{"brush":{"seed":-1}}}])",
+      R"("strokes":[{"id":"s1","path":{"points":[0,0],"widths":[1],"alphas":[1]},"flow":[0,1.5]}])",
   };
   for (const char* shape : shapes) {
     SCOPED_TRACE(shape);
-    std::string text = std::string(R"({"format":"inkbetween","version":2,"strokes":[],)") + shape + "}";
+    std::string text = std::string(R"({"format":"inkbetween","version":3,)") +
+                       (std::string(shape).rfind("\"strokes\"", 0) == 0 ? "" : R"("strokes":[],)") + shape + "}";
     EXPECT_NE(problems(text), "");
     EXPECT_FALSE(loadProject(text).ok);
   }
 }
 
 TEST_F(ProjectSchema, every_key_the_writer_writes_is_described) {
-  json saved = parsed(saveProject(test::modelDocument()));
+  json saved = parsed(saveProject(test::levelThreeDocument()));
   const json& props = schemaJson_["properties"];
   for (auto& [key, value] : saved.items()) EXPECT_TRUE(props.contains(key)) << key;
   for (const auto& key : schemaJson_["required"]) EXPECT_TRUE(saved.contains(key.get<std::string>())) << key;
@@ -132,7 +151,12 @@ TEST_F(ProjectSchema, every_key_the_writer_writes_is_described) {
       {&model["extremes"][0], "extreme"}, {&model["extremes"][0]["curves"][2], "stroke"},
       {&saved["scene"], "scene"}, {&saved["scene"]["instances"][0], "instance"},
       {&saved["scene"]["camera"], "camera"}, {&saved["timeline"], "timeline"},
-      {&saved["timeline"]["tracks"][0], "track"}, {&saved["timeline"]["tracks"][0]["keys"][3], "key"}};
+      {&saved["timeline"]["tracks"][0], "track"}, {&saved["timeline"]["tracks"][0]["keys"][3], "key"},
+      // Format 3: brushes, tips, groups (sketch layer and model), their spans, the deformation.
+      {&saved["strokes"][2], "stroke"}, {&saved["strokes"][1]["style"], "style"},
+      {&saved["strokes"][1]["style"]["brush"], "brush"}, {&saved["tips"][0], "tip"},
+      {&saved["groups"][1], "group"}, {&saved["groups"][0]["spans"][0], "span"},
+      {&model["groups"][1], "group"}, {&saved["deform"], "deform"}};
   for (auto [object, def] : objects) {
     ASSERT_TRUE(object->is_object()) << def;
     for (auto& [key, value] : object->items())
@@ -140,6 +164,13 @@ TEST_F(ProjectSchema, every_key_the_writer_writes_is_described) {
   }
   EXPECT_TRUE(model["extremes"][0]["curves"][2].contains("visible"));
   EXPECT_TRUE(saved["timeline"]["tracks"][0]["keys"][3].contains("bias"));
+  EXPECT_TRUE(saved["strokes"][1]["style"]["brush"].contains("tip"));
+  EXPECT_TRUE(saved["strokes"][2].contains("flow"));
+  EXPECT_TRUE(saved["groups"][1].contains("parent"));
+  EXPECT_TRUE(defs["stroke"]["properties"].contains("flow"));
+  EXPECT_TRUE(defs["style"]["properties"].contains("brush"));
+  EXPECT_TRUE(defs["instance"]["properties"].contains("groupAngles"));
+  EXPECT_TRUE(saved["scene"]["instances"][0].contains("groupAngles"));
 }
 
 }  // namespace ink

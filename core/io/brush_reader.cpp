@@ -1,0 +1,91 @@
+// Format 3: a stroke's brush and airbrush flow, and the embedded brush tips (base64 PNG, each
+// decoded through makeTip so a tip that would not paint is refused while loading).
+#include "core/io/base64.hpp"
+#include "core/io/brush_names.hpp"
+#include "core/io/project_reader.hpp"
+
+namespace ink::io {
+
+bool ProjectReader::readBrush(BrushStyle& out) {
+  static constexpr std::string_view kNames[] = {"kind", "softness", "spacing", "flowRate", "jitter", "seed", "tip"};
+  if (!expectKind(JsonKind::Object, "a brush object")) return false;
+  std::uint32_t seen = 0;
+  auto onField = [&](int field) {
+    switch (field) {
+      case 0: {
+        static constexpr BrushKind kKinds[] = {BrushKind::Solid, BrushKind::Paint, BrushKind::Air};
+        return readName(out.kind, kKinds);
+      }
+      case 1: return readScalar(out.softness, kFraction);
+      case 2: return readScalar(out.spacing, kSpacing);
+      case 3: return readScalar(out.flowRate, kFlowRate);
+      case 4: return readScalar(out.jitter, kFraction);
+      case 5: {
+        std::int64_t v;
+        if (!readInteger(v, 0, std::int64_t(UINT32_MAX))) return false;
+        out.seed = std::uint32_t(v);
+        return true;
+      }
+      default: return readIdText(out.tipId);  // that a tip has it is checked at the end
+    }
+  };
+  return readFields(kNames, seen, onField);
+}
+
+bool ProjectReader::readFlow(std::vector<float>& out) {
+  if (!expectKind(JsonKind::Array, "an array of places along the curve (0..1, ascending)")) return false;
+  return check(in_.elements([&](std::size_t i) {
+    if (i >= limits_.maxFlowPerStroke)
+      return fail("more than " + std::to_string(limits_.maxFlowPerStroke) + " flow dabs (the limit)");
+    JsonNumber n;
+    float v;
+    if (!expectElementNumber(i) || !check(in_.readNumber(n)) || !value(n, kArcPlace, v, i)) return false;
+    if (!out.empty() && v < out.back())
+      return failAt(i, shown(n.text) + " is before the previous place " + shownNumber(out.back()) +
+                           " (flow places ascend along the curve)");
+    out.push_back(v);
+    return true;
+  }));
+}
+
+bool ProjectReader::readTips(std::vector<BrushTip>& out) {
+  IdIndex ids;
+  return readList(limits_.maxTips, "brush tips", "an array of brush tips", [&](std::size_t i) {
+    out.emplace_back();
+    return readTip(out.back(), i, ids);
+  });
+}
+
+bool ProjectReader::readTip(BrushTip& out, std::size_t index, IdIndex& ids) {
+  static constexpr std::string_view kNames[] = {"id", "name", "png"};
+  if (!expectKind(JsonKind::Object, "a brush tip object {id, name, png}")) return false;
+  std::uint32_t seen = 0;
+  std::string base64;
+  auto onField = [&](int field) {
+    switch (field) {
+      case 0: {
+        if (!readIdText(out.id)) return false;
+        auto [it, fresh] = ids.emplace(out.id, index);
+        return fresh || fail("duplicate tip id \"" + shown(out.id) + "\" (also tips[" + std::to_string(it->second) + "].id)");
+      }
+      case 1: return readText(out.name, kMaxNameBytes);
+      default: return expectKind(JsonKind::String, "a string of base64") && check(in_.readString(&base64));
+    }
+  };
+  if (!readFields(kNames, seen, onField)) return false;
+  if (!(seen & 1u)) return missing("id");
+  if (!(seen & 4u)) return missing("png");
+  Scope s(*this, "png");
+  // The limit before decoding: nothing is allocated for a file that is too large.
+  if (std::size_t bytes = base64DecodedSize(base64); bytes > kMaxTipFileBytes)
+    return fail("the PNG is " + std::to_string(bytes) + " bytes, more than the limit of " +
+                std::to_string(kMaxTipFileBytes) + " (2 MiB)");
+  Base64Result png = fromBase64(base64);
+  if (!png.ok) return fail(png.error);
+  TipResult tip = makeTip(std::move(out.id), std::move(out.name), std::move(png.bytes));
+  if (!tip.ok) return fail("not a usable brush tip: " + tip.error);
+  out = std::move(tip.tip);
+  return true;
+}
+
+}  // namespace ink::io
