@@ -46,6 +46,7 @@ void App::frame() {
   const Stroke* live = canDraw() ? editor_.liveStroke() : nullptr;
   static const Overlay kNoOverlay;
   const Overlay& overlay = canDraw() ? editor_.overlay() : kNoOverlay;
+  frames_.useTips(&editor_.document().tips, editor_.documentRevision());  // also for copied drawings
   const RenderFrame& f = frames_.build(shown, revision, live, overlay, editor_.view());
   last_.coreFrameMs = pendingCoreMs_ + (nowMs() - start);
   last_.evaluateMs = evaluateMs_;
@@ -53,7 +54,10 @@ void App::frame() {
   last_.drawCalls = int(f.commands.size());
   last_.strokes = int(editor_.document().strokes.size());
   last_.shownStrokes = int(shown.strokes.size());
+  last_.dabs = int(f.dabs.dabs.size());
+  last_.brushStrokes = int(f.brushes.size());
   if (gl_) gl_->draw(f);
+  last_.gpuDrawCalls = gl_ ? gl_->lastDrawCalls() : 0;
 }
 
 bool App::canDraw() const {

@@ -36,6 +36,9 @@ struct AppStats {
                            // (not the GL calls)
   double evaluateMs = 0;   // of which: the in-between or animation frame (with onion skins)
   int shownStrokes = 0;    // strokes in the drawing shown
+  int dabs = 0;            // dab instances of the brush strokes drawn
+  int brushStrokes = 0;    // paint and air brush strokes drawn
+  int gpuDrawCalls = 0;    // GL draw calls of the last frame (0 without a canvas)
 };
 
 /// Where the channel sliders of the selected model stand and what that means.
@@ -169,6 +172,24 @@ class App {
   /// Onion skin: `before`/`after` frames tinted at `opacity` (0 frames = off).
   void setOnion(int before, int after, double opacity);
 
+  // ---- Brushes (app_brush.cpp) ----
+  /// How the pen paints its next strokes: kind "solid" | "paint" | "air", softness 0..1,
+  /// spacing 0.002..5 (of the diameter), flowRate 0..1000 dabs/s, jitter 0..1 (of the radius),
+  /// tipId "" (round) or a tip of the project. Refused (false, lastError) with nothing changed
+  /// when a value is out of range or the tip is unknown. Diameter and opacity stay the width
+  /// range and the colour's alpha (setWidthRange, setBrushColor, setBrushOpacity).
+  bool setBrushStyle(const std::string& kind, double softness, double spacing, double flowRate,
+                     double jitter, const std::string& tipId);
+  /// The colour's alpha, 0..1: one paint stroke never covers more than this.
+  bool setBrushOpacity(double opacity);
+  /// "high" (masks at full resolution, smooth tips), "balanced" (masks at half resolution) or
+  /// "fast" (quarter resolution, tips sampled nearest).
+  bool setRenderQuality(const std::string& level);
+  const std::string& renderQuality() const { return quality_; }
+  /// Dabs of stroke i of the drawing shown by the last frame (x, y, radius, opacity, angle per
+  /// dab, scene px), for inspection and tests; empty for a solid stroke.
+  std::vector<float> shownDabs(int i) const;
+
  private:
   /// Keeps the selection, sliders and target consistent after undo/redo or a refusal.
   void sync();
@@ -195,6 +216,7 @@ class App {
   double frame_ = 0;
   int onionBefore_ = 0, onionAfter_ = 0;
   double onionOpacity_ = 0.35;
+  std::string quality_ = "high";
 
   // What the paper shows and the state it was made from.
   struct Shown {

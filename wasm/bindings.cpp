@@ -77,6 +77,9 @@ val stats(const App& a) {
   o.set("coreFrameMs", s.coreFrameMs);
   o.set("evaluateMs", s.evaluateMs);
   o.set("shownStrokes", s.shownStrokes);
+  o.set("dabs", s.dabs);
+  o.set("brushStrokes", s.brushStrokes);
+  o.set("gpuDrawCalls", s.gpuDrawCalls);
   return o;
 }
 
@@ -265,6 +268,26 @@ val pathOf(const Stroke& s) {
   return o;
 }
 
+val getBrushStyle(App& a) {
+  const StrokeStyle& st = a.brush().style;
+  const BrushStyle& b = st.brush;
+  val o = val::object();
+  o.set("kind", std::string(b.kind == BrushKind::Paint ? "paint" : b.kind == BrushKind::Air ? "air" : "solid"));
+  o.set("softness", b.softness);
+  o.set("spacing", b.spacing);
+  o.set("flowRate", b.flowRate);
+  o.set("jitter", b.jitter);
+  o.set("tipId", b.tipId);
+  o.set("opacity", st.color.a);
+  return o;
+}
+
+// Dabs of stroke i of the drawing shown (x, y, radius, opacity, angle per dab) as a Float32Array.
+val shownDabs(const App& a, int i) {
+  std::vector<float> d = a.shownDabs(i);
+  return copyOf(d.data(), d.size(), "Float32Array");
+}
+
 // Control points (x,y pairs), widths and alphas of stroke i in drawing order, or null.
 val strokePath(const App& a, int i) {
   const auto& strokes = a.document().strokes;
@@ -386,5 +409,12 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
       .function("currentFrame", &App::currentFrame)
       .function("setCameraView", &App::setCameraView)
       .function("cameraView", &App::cameraView)
-      .function("setOnion", &App::setOnion);
+      .function("setOnion", &App::setOnion)
+      // Brushes (wasm/app_brush.cpp)
+      .function("setBrushStyle", &App::setBrushStyle)
+      .function("getBrushStyle", &getBrushStyle)
+      .function("setBrushOpacity", &App::setBrushOpacity)
+      .function("setRenderQuality", &App::setRenderQuality)
+      .function("renderQuality", +[](const App& a) { return a.renderQuality(); })
+      .function("shownDabs", &shownDabs);
 }

@@ -84,6 +84,21 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     cameraView: () => core.cameraView(),
     propertyValue: (object, property) => core.propertyValue(object, property),
     setProperty: (object, property, value) => { const ok = animator.setValue(object, property, value); frame(); return ok; },
+    // Brushes: the core's brush style directly (the panel's ranges are narrower), render quality.
+    setBrushStyle: (changes = {}) => {
+      const b = { ...core.getBrushStyle(), ...changes };
+      const ok = core.setBrushStyle(String(b.kind), +b.softness, +b.spacing, +b.flowRate, +b.jitter, String(b.tipId))
+        && core.setBrushOpacity(+b.opacity);
+      return ok ? { ok, brush: core.getBrushStyle() } : { ok, error: core.lastError() };
+    },
+    getBrushStyle: () => core.getBrushStyle(),
+    setRenderQuality: (level) => { const ok = core.setRenderQuality(String(level)); frame(); return ok || core.lastError(); },
+    renderQuality: () => core.renderQuality(),
+    dabs: (i) => {
+      const d = core.shownDabs(i);
+      return Array.from({ length: d.length / 5 }, (_, k) => ({
+        x: d[5 * k], y: d[5 * k + 1], radius: d[5 * k + 2], opacity: d[5 * k + 3], angle: d[5 * k + 4] }));
+    },
   });
   return api;
 }

@@ -22,6 +22,8 @@ export const APP_METHODS = Object.freeze([
   'sceneInfo', 'addInstance', 'deleteInstance', 'setProperty', 'propertyValue',
   'timelineInfo', 'setFps', 'setFrameCount', 'setKey', 'deleteKey', 'moveKey',
   'goToFrame', 'currentFrame', 'setCameraView', 'cameraView', 'setOnion',
+  // Brushes (wasm/app_brush.cpp)
+  'setBrushStyle', 'getBrushStyle', 'setBrushOpacity', 'setRenderQuality', 'renderQuality', 'shownDabs',
 ]);
 
 /// Module-level names the page and the tests rely on (besides the App class).
