@@ -4,7 +4,14 @@
 #include <emscripten/html5.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+
+#include "wasm/gl_brush_pass.hpp"
+#include "wasm/gl_program.hpp"
+#include "wasm/gl_shaders.hpp"
+#include "wasm/gl_targets.hpp"
+#include "wasm/gl_view.hpp"
 
 namespace ink {
 
@@ -12,56 +19,14 @@ namespace {
 
 static_assert(offsetof(InkVertex, side) == offsetof(InkVertex, halfWidth) + sizeof(float), "aEdge reads both");
 
-// Scene px -> clip space: device = (scene * zoom + pan) * dpr, clip = device / size * 2 - 1
-// (y flipped). The extrusion is in device px and scaled into scene px here, so anti-aliasing
-// ramps and overlay widths stay the same on screen at any zoom. Strokes are anti-aliased per
-// fragment (core/render/render_data.hpp, InkVertex): `edge` is the distance in device px from
-// the centre line to the outer end of the one-pixel ramp, `across` where the fragment sits.
-const char* kVertexShader = R"(#version 300 es
-uniform vec4 uSceneToClip;     // xy: scale, zw: offset
-uniform float uDevicePxToScene;
-layout(location = 0) in vec2 aPosition;
-layout(location = 1) in vec2 aExtrude;
-layout(location = 2) in vec2 aEdge;    // x: half-width in scene px (< 0: no edge), y: side -1..1
-layout(location = 3) in vec4 aColour;  // premultiplied
-out vec4 vColour;
-out float vEdge, vAcross;
-void main() {
-  vec2 scene = aPosition + aExtrude * uDevicePxToScene;
-  gl_Position = vec4(scene * uSceneToClip.xy + uSceneToClip.zw, 0.0, 1.0);
-  vColour = aColour;
-  vEdge = aEdge.x < 0.0 ? 1.0 : aEdge.x / uDevicePxToScene + 0.5;
-  vAcross = aEdge.y * vEdge;
-}
-)";
-
-// highp: a wide stroke seen up close has an edge of thousands of device px, and the coverage
-// is a small difference of two such numbers.
-const char* kFragmentShader = R"(#version 300 es
-precision highp float;
-in vec4 vColour;
-in float vEdge, vAcross;
-out vec4 outColour;
-void main() { outColour = vColour * clamp(vEdge - abs(vAcross), 0.0, 1.0); }
-)";
-
-unsigned compile(GLenum type, const char* source, std::string& error) {
-  unsigned shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[1024] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    error = std::string("shader: ") + log;
-    glDeleteShader(shader);
-    return 0;
-  }
-  return shader;
+float srgbToLinear(float c) {
+  c = std::clamp(c, 0.0f, 1.0f);
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
 }
 
 }  // namespace
+
+GlBackend::GlBackend() = default;
 
 GlBackend::~GlBackend() {
   if (!context_) return;
@@ -71,7 +36,11 @@ GlBackend::~GlBackend() {
     glDeleteBuffers(1, &m.vbo);
     glDeleteBuffers(1, &m.ibo);
   }
+  glDeleteVertexArrays(1, &emptyVao_);
   glDeleteProgram(program_);
+  glDeleteProgram(presentProgram_);
+  brushes_.reset();
+  targets_.reset();
   emscripten_webgl_destroy_context(context_);
 }
 
@@ -94,24 +63,20 @@ bool GlBackend::init(const char* canvasSelector) {
     return false;
   }
   emscripten_webgl_make_context_current(context_);
+  // Half-float render targets (and blending into them) for the frame, masks and accumulation.
+  const bool floats = emscripten_webgl_enable_extension(context_, "EXT_color_buffer_float");
+  emscripten_webgl_enable_extension(context_, "EXT_float_blend");
 
-  unsigned vs = compile(GL_VERTEX_SHADER, kVertexShader, error_);
-  unsigned fs = vs ? compile(GL_FRAGMENT_SHADER, kFragmentShader, error_) : 0;
-  if (!vs || !fs) return false;
-  program_ = glCreateProgram();
-  glAttachShader(program_, vs);
-  glAttachShader(program_, fs);
-  glLinkProgram(program_);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint linked = 0;
-  glGetProgramiv(program_, GL_LINK_STATUS, &linked);
-  if (!linked) {
-    error_ = "shader program failed to link";
-    return false;
-  }
+  program_ = makeProgram(glsl::kInkVertex, glsl::kInkFragment, error_);
+  presentProgram_ = program_ ? makeProgram(glsl::kPresentVertex, glsl::kPresentFragment, error_) : 0;
+  if (!presentProgram_) return false;
   uSceneToClip_ = glGetUniformLocation(program_, "uSceneToClip");
   uDevicePxToScene_ = glGetUniformLocation(program_, "uDevicePxToScene");
+  uPresentFrame_ = glGetUniformLocation(presentProgram_, "uFrame");
+  brushes_ = std::make_unique<GlBrushPass>();
+  if (!brushes_->init(error_)) return false;
+  targets_ = std::make_unique<GlTargets>();
+  targets_->init(floats);
 
   for (GpuMesh& m : meshes_) {
     glGenVertexArrays(1, &m.vao);
@@ -131,21 +96,20 @@ bool GlBackend::init(const char* canvasSelector) {
     glEnableVertexAttribArray(3);
     glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(InkVertex), reinterpret_cast<void*>(offsetof(InkVertex, rgba)));
   }
+  glGenVertexArrays(1, &emptyVao_);  // the present pass makes its triangle from gl_VertexID
   glBindVertexArray(0);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);  // strips and fans wind both ways
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied colours
   return true;
 }
+
+bool GlBackend::halfFloatTargets() const { return targets_ && targets_->halfFloat(); }
 
 void GlBackend::resize(int devicePxW, int devicePxH) {
   width_ = std::max(devicePxW, 1);
   height_ = std::max(devicePxH, 1);
   if (!context_) return;
   emscripten_set_canvas_element_size(selector_.c_str(), width_, height_);
-  emscripten_webgl_make_context_current(context_);
-  glViewport(0, 0, width_, height_);
 }
 
 // Mesh::dirty*From say where the mesh changed since its previous generation: when exactly one
@@ -182,6 +146,15 @@ void GlBackend::upload(const Mesh& mesh, GpuMesh& gpu) {
   gpu.uploaded = true;
 }
 
+void GlBackend::useInkProgram(const RenderFrame& frame) {
+  const ClipTransform clip = clipTransform(frame.view, width_, height_);
+  glUseProgram(program_);
+  glUniform4f(uSceneToClip_, clip.scale[0], clip.scale[1], clip.offset[0], clip.offset[1]);
+  glUniform1f(uDevicePxToScene_, float(1.0 / clip.devicePxPerScenePx));
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied colours
+}
+
 void GlBackend::draw(const RenderFrame& frame) {
   drawCalls_ = 0;
   if (!context_) return;
@@ -189,23 +162,29 @@ void GlBackend::draw(const RenderFrame& frame) {
   const View& v = frame.view;
   if (width_ <= 0 || height_ <= 0)
     resize(int(v.widthCss * v.devicePixelRatio + 0.5), int(v.heightCss * v.devicePixelRatio + 0.5));
-
-  // The paper is opaque: clear to it, premultiplied (alpha false on the canvas).
-  glClearColor(frame.paper[0], frame.paper[1], frame.paper[2], 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  targets_->ensure(width_, height_, frame.quality.maskScale);
 
   upload(frame.document, meshes_[std::size_t(MeshId::Document)]);
   upload(frame.live, meshes_[std::size_t(MeshId::Live)]);
   upload(frame.overlay, meshes_[std::size_t(MeshId::Overlay)]);
+  brushes_->upload(frame);
 
-  double dpr = v.devicePixelRatio > 0 ? v.devicePixelRatio : 1.0;
-  double zoom = v.zoom > 0 ? v.zoom : 1.0;
-  double sx = 2.0 * zoom * dpr / width_, sy = -2.0 * zoom * dpr / height_;
-  double ox = 2.0 * v.panX * dpr / width_ - 1.0, oy = 1.0 - 2.0 * v.panY * dpr / height_;
-  glUseProgram(program_);
-  glUniform4f(uSceneToClip_, float(sx), float(sy), float(ox), float(oy));
-  glUniform1f(uDevicePxToScene_, float(1.0 / (zoom * dpr)));
+  // The paper is opaque: the frame starts as it, in linear light.
+  glBindFramebuffer(GL_FRAMEBUFFER, targets_->frame().framebuffer);
+  glViewport(0, 0, width_, height_);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(srgbToLinear(frame.paper[0]), srgbToLinear(frame.paper[1]), srgbToLinear(frame.paper[2]), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_BLEND);
+  useInkProgram(frame);
   for (const DrawCommand& c : frame.commands) {
+    if (c.isBrush()) {
+      if (std::size_t(c.brush) >= frame.brushes.size()) continue;
+      int calls = brushes_->draw(frame, std::size_t(c.brush), *targets_);
+      drawCalls_ += calls;
+      if (calls) useInkProgram(frame);
+      continue;
+    }
     const GpuMesh& m = meshes_[std::size_t(c.mesh)];
     if (std::size_t(c.firstIndex) + c.indexCount > m.indexCount || c.indexCount == 0) continue;
     glBindVertexArray(m.vao);
@@ -213,7 +192,20 @@ void GlBackend::draw(const RenderFrame& frame) {
                    reinterpret_cast<void*>(std::size_t(c.firstIndex) * sizeof(std::uint32_t)));
     ++drawCalls_;
   }
+
+  // Present: the linear frame encoded to sRGB on the canvas.
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, width_, height_);
+  glDisable(GL_BLEND);
+  glUseProgram(presentProgram_);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, targets_->frame().texture);
+  glUniform1i(uPresentFrame_, 0);
+  glBindVertexArray(emptyVao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  ++drawCalls_;
   glBindVertexArray(0);
+  glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 }  // namespace ink

@@ -1,23 +1,29 @@
 #pragma once
-// WebGL2 backend: uploads a RenderFrame's meshes and issues its draw commands. The only file
-// that talks GL; the core hands it plain data (core/render/render_data.hpp).
+// WebGL2 backend: uploads a RenderFrame's meshes and dabs and issues its draw commands. The
+// GL side of the app (with gl_targets, gl_brush_pass, gl_program and gl_shaders); the core
+// hands it plain data (core/render/render_data.hpp).
 //
 // Use from the app: init("#canvas") once; resize(w, h) whenever the canvas's device-pixel size
 // changes (it also sets the canvas's drawing-buffer size); draw(frame) once per animation frame.
 // The context is WebGL2 with antialias off (ink is anti-aliased by the fragment shader), an opaque
-// drawing buffer cleared to the paper colour, premultiplied alpha blending, and
-// preserveDrawingBuffer on so tests can read pixels back after the frame.
+// drawing buffer, and preserveDrawingBuffer on so tests can read pixels back after the frame.
+// The frame is composed offscreen in linear light (premultiplied alpha blending into a
+// half-float target) and encoded to sRGB on the canvas by a final pass (docs/rendering.md).
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "core/render/render_data.hpp"
 
 namespace ink {
 
+class GlBrushPass;
+class GlTargets;
+
 class GlBackend {
  public:
-  GlBackend() = default;
+  GlBackend();
   ~GlBackend();
   GlBackend(const GlBackend&) = delete;
   GlBackend& operator=(const GlBackend&) = delete;
@@ -33,8 +39,11 @@ class GlBackend {
 
   /// Why init() failed, if it did.
   const std::string& lastError() const { return error_; }
-  /// Draw calls issued by the last draw() (for the automation surface's stats()).
+  /// Draw calls issued by the last draw(): one per mesh run, two per brush stroke, one to
+  /// present the frame (for the automation surface's stats()).
   int lastDrawCalls() const { return drawCalls_; }
+  /// Whether the offscreen targets are half float (else the 8-bit fallback).
+  bool halfFloatTargets() const;
 
  private:
   struct GpuMesh {
@@ -45,14 +54,17 @@ class GlBackend {
     bool uploaded = false;
   };
   void upload(const Mesh& mesh, GpuMesh& gpu);
+  void useInkProgram(const RenderFrame& frame);
 
   std::string selector_;
   std::intptr_t context_ = 0;
-  unsigned program_ = 0;
-  int uSceneToClip_ = -1, uDevicePxToScene_ = -1;
+  unsigned program_ = 0, presentProgram_ = 0, emptyVao_ = 0;
+  int uSceneToClip_ = -1, uDevicePxToScene_ = -1, uPresentFrame_ = -1;
   int width_ = 0, height_ = 0;
   int drawCalls_ = 0;
   std::array<GpuMesh, 3> meshes_{};
+  std::unique_ptr<GlTargets> targets_;
+  std::unique_ptr<GlBrushPass> brushes_;
   std::string error_;
 };
 
