@@ -1,11 +1,34 @@
 #include "core/anim/frame_evaluator.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <span>
 
 #include "core/anim/scene_at_frame.hpp"
+#include "core/group/group_pose.hpp"
 #include "core/anim/view_angles.hpp"
 
 namespace ink {
+
+namespace {
+
+// True when the instance turns one of the model's groups at all (a whole turn is no turn).
+bool turnsAGroup(const std::vector<PointGroup>& groups, const GroupAngles& angles) {
+  if (groups.empty()) return false;
+  for (const auto& [id, degrees] : angles)
+    if (std::isfinite(degrees) && std::fmod(degrees, 360.0) != 0) return true;
+  return false;
+}
+
+// Places posed strokes: what evaluateInto does on the way when there is nothing to pose.
+void place(std::span<Stroke> strokes, const DrawingTransform& t) {
+  for (Stroke& s : strokes) {
+    for (Vec2& q : s.path.points) q = t(q);
+    for (float& w : s.path.widths) w *= t.widthScale;
+  }
+}
+
+}  // namespace
 
 void FrameEvaluator::setModels(const std::vector<Model>& models) {
   models_.clear();
@@ -14,6 +37,7 @@ void FrameEvaluator::setModels(const std::vector<Model>& models) {
     if (!modelIndex_.emplace(m.id, models_.size()).second) continue;  // first model with an id wins
     auto entry = std::make_unique<ModelEntry>();
     entry->channels = m.channels;
+    entry->groups = m.groups;
     entry->cache.build(m);
     models_.push_back(std::move(entry));
   }
@@ -26,6 +50,7 @@ const EvaluatedFrame& FrameEvaluator::evaluate(const Scene& scene, const Timelin
   // Poses first (cheap), so the drawing can be built back to front in one pass.
   std::size_t posed = 0;
   posedModel_.clear();
+  posedInstance_.clear();
   for (std::size_t i = 0; i < animated.instances.size(); ++i) {
     const Instance& instance = animated.instances[i];
     auto m = modelIndex_.find(instance.modelId);
@@ -40,6 +65,7 @@ const EvaluatedFrame& FrameEvaluator::evaluate(const Scene& scene, const Timelin
     pose.depth = origin.depth;
     pose.placement = {origin.picture, origin.scale, angles.roll, origin.depth};
     posedModel_.push_back(m->second);
+    posedInstance_.push_back(i);
   }
   order_.resize(posed);
   for (std::size_t k = 0; k < posed; ++k) order_[k] = k;
@@ -59,9 +85,19 @@ const EvaluatedFrame& FrameEvaluator::evaluate(const Scene& scene, const Timelin
   for (std::size_t k = 0; k < posed; ++k) {
     InstancePose& pose = frame_.poses[k];
     std::swap(pose, posed_[order_[k]]);  // each scene-order pose moves exactly once
-    const InbetweenCache& cache = models_[posedModel_[order_[k]]]->cache;
+    const ModelEntry& model = *models_[posedModel_[order_[k]]];
+    const GroupAngles& angles = animated.instances[posedInstance_[order_[k]]].groupAngles;
     pose.firstStroke = strokes;
-    pose.strokeCount = cache.evaluateInto(pose.coords, drawingTransform(pose.placement), frame_.drawing, strokes);
+    if (turnsAGroup(model.groups, angles)) {
+      // The hierarchy is posed on the in-between in the model's own px, before roll and
+      // projection (the anchors are drawn there).
+      pose.strokeCount = model.cache.evaluateInto(pose.coords, DrawingTransform{}, frame_.drawing, strokes);
+      const std::span<Stroke> mine(frame_.drawing.data() + strokes, pose.strokeCount);
+      poseDrawing(mine, model.groups, angles);
+      place(mine, drawingTransform(pose.placement));
+    } else {
+      pose.strokeCount = model.cache.evaluateInto(pose.coords, drawingTransform(pose.placement), frame_.drawing, strokes);
+    }
     strokes += pose.strokeCount;
   }
   for (std::size_t k = strokes; k < frame_.drawing.size(); ++k) spare_.push_back(std::move(frame_.drawing[k]));

@@ -22,13 +22,14 @@ class FrameEvaluator {
  private:
   struct ModelEntry {
     std::vector<Channel> channels;
+    std::vector<PointGroup> groups;  // the hierarchy every instance of the model poses
     InbetweenCache cache;
   };
   std::vector<std::unique_ptr<ModelEntry>> models_;
   std::unordered_map<std::string, std::size_t> modelIndex_;
   // Kept between frames so that a frame allocates nothing once the first has been drawn.
   std::vector<InstancePose> posed_;   // in scene order, before sorting by depth
-  std::vector<std::size_t> posedModel_, order_;
+  std::vector<std::size_t> posedModel_, posedInstance_, order_;
   std::vector<Stroke> spare_;         // strokes beyond the last frame's drawing, memory kept
   EvaluatedFrame frame_;
 };

@@ -19,7 +19,8 @@ constexpr Named kFixed[] = {
     {"zoom", PropertyKind::Zoom},
 };
 
-// The placement field shared by instances and the camera, or null for zoom and channels.
+// The placement field shared by instances and the camera, or null for zoom, channels and
+// group angles.
 template <class Position, class Turn>
 auto* placementField(Position& position, Turn& o, PropertyKind kind) {
   using Field = std::remove_reference_t<decltype((position.x))>;
@@ -32,30 +33,47 @@ auto* placementField(Position& position, Turn& o, PropertyKind kind) {
     case PropertyKind::Pitch: return &o.pitch;
     case PropertyKind::Roll: return &o.roll;
     case PropertyKind::Zoom:
-    case PropertyKind::Channel: return none;
+    case PropertyKind::Channel:
+    case PropertyKind::GroupAngle: return none;
   }
   return none;
+}
+
+// The id after `prefix` in `name`, nullopt without the prefix or without an id.
+std::optional<std::string_view> idAfter(std::string_view name, std::string_view prefix) {
+  if (name.size() > prefix.size() && name.substr(0, prefix.size()) == prefix) return name.substr(prefix.size());
+  return std::nullopt;
+}
+
+// An instance's angle entry for a group, or null.
+template <class Entries>
+auto* angleEntry(Entries& angles, const std::string& group) {
+  for (auto& entry : angles)
+    if (entry.first == group) return &entry.second;
+  return static_cast<decltype(&angles.front().second)>(nullptr);
 }
 
 }  // namespace
 
 std::optional<TrackProperty> parseTrackProperty(std::string_view name) {
   for (const Named& n : kFixed)
-    if (n.name == name) return TrackProperty{n.kind, {}};
-  const std::string_view prefix = kChannelPropertyPrefix;
-  if (name.size() > prefix.size() && name.substr(0, prefix.size()) == prefix)
-    return TrackProperty{PropertyKind::Channel, std::string(name.substr(prefix.size()))};
+    if (n.name == name) return TrackProperty{n.kind, {}, {}};
+  if (auto id = idAfter(name, kChannelPropertyPrefix)) return TrackProperty{PropertyKind::Channel, std::string(*id), {}};
+  if (auto id = idAfter(name, kGroupPropertyPrefix)) return TrackProperty{PropertyKind::GroupAngle, {}, std::string(*id)};
   return std::nullopt;
 }
 
 std::string trackPropertyName(const TrackProperty& property) {
   if (property.kind == PropertyKind::Channel) return kChannelPropertyPrefix + property.channel;
+  if (property.kind == PropertyKind::GroupAngle) return kGroupPropertyPrefix + property.group;
   for (const Named& n : kFixed)
     if (n.kind == property.kind) return std::string(n.name);
   return {};
 }
 
-bool cameraHas(const TrackProperty& property) { return property.kind != PropertyKind::Channel; }
+bool cameraHas(const TrackProperty& property) {
+  return property.kind != PropertyKind::Channel && property.kind != PropertyKind::GroupAngle;
+}
 bool instanceHas(const TrackProperty& property) { return property.kind != PropertyKind::Zoom; }
 
 std::optional<double> readProperty(const Camera& camera, const TrackProperty& property) {
@@ -67,6 +85,13 @@ std::optional<double> readProperty(const Camera& camera, const TrackProperty& pr
 std::optional<double> readProperty(const Instance& instance, const TrackProperty& property,
                                    const Model* model) {
   if (const double* f = placementField(instance.position, instance.orientation, property.kind)) return *f;
+  if (property.kind == PropertyKind::GroupAngle) {
+    if (const double* a = angleEntry(instance.groupAngles, property.group)) return *a;
+    if (model)
+      for (const PointGroup& g : model->groups)
+        if (g.id == property.group) return 0.0;  // a group no one has turned is at rest
+    return std::nullopt;
+  }
   if (property.kind != PropertyKind::Channel) return std::nullopt;
   for (const auto& [id, value] : instance.channelValues)
     if (id == property.channel) return value;
@@ -89,6 +114,11 @@ bool writeProperty(Instance& instance, const TrackProperty& property, double val
     *f = value;
     return true;
   }
+  if (property.kind == PropertyKind::GroupAngle) {
+    if (double* a = angleEntry(instance.groupAngles, property.group)) return *a = value, true;
+    instance.groupAngles.emplace_back(property.group, value);
+    return true;
+  }
   if (property.kind != PropertyKind::Channel) return false;
   for (auto& [id, v] : instance.channelValues)
     if (id == property.channel) return v = value, true;
@@ -108,6 +138,7 @@ std::vector<std::string> instanceKeyableProperties(const Model& model) {
     if (n.kind != PropertyKind::Zoom) names.emplace_back(n.name);
   for (const Channel& ch : model.channels)
     if (ch.kind == ChannelKind::Custom) names.push_back(kChannelPropertyPrefix + ch.id);
+  for (const PointGroup& g : model.groups) names.push_back(kGroupPropertyPrefix + g.id);
   return names;
 }
 

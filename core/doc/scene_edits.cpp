@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
+
+#include "core/anim/track_property.hpp"
 
 namespace ink {
 
@@ -55,6 +58,14 @@ std::string checkTarget(const Document& doc, const TrackTarget& t) {
     auto c = doc.models[*m].channelIndex(ch);
     if (!c || doc.models[*m].channels[*c].kind != ChannelKind::Custom) return "no custom channel " + ch;
     return {};
+  }
+  if (t.property.rfind(kGroupPropertyPrefix, 0) == 0) {
+    const std::string group = t.property.substr(std::string_view(kGroupPropertyPrefix).size());
+    auto m = modelIndex(doc.models, in->modelId);
+    if (!m) return "instance " + t.object + " has no model";
+    for (const PointGroup& g : doc.models[*m].groups)
+      if (g.id == group) return {};
+    return "no group " + group + " in model " + doc.models[*m].id;
   }
   return "unknown property " + t.property;
 }

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "core/group/point_selection.hpp"
+#include "core/group/span_membership.hpp"
 
 namespace ink {
 
@@ -73,6 +74,10 @@ std::vector<Node> hierarchy(const std::vector<PointGroup>& groups) {
 }  // namespace
 
 void poseDrawing(std::vector<Stroke>& drawing, const std::vector<PointGroup>& groups, const GroupAngles& angles) {
+  poseDrawing(std::span<Stroke>(drawing), groups, angles);
+}
+
+void poseDrawing(std::span<Stroke> drawing, const std::vector<PointGroup>& groups, const GroupAngles& angles) {
   if (groups.empty() || angles.empty()) return;
   std::vector<Node> nodes = hierarchy(groups);
   std::vector<bool> done(nodes.size(), false);
@@ -96,21 +101,28 @@ void poseDrawing(std::vector<Stroke>& drawing, const std::vector<PointGroup>& gr
     }
   }
   if (!anyTurn) return;
-  // Each point moves with the deepest group holding it (the first listed among equals), all
-  // measured on the rest drawing.
-  std::unordered_map<std::string_view, std::vector<int>> holder;
-  for (const Stroke& s : drawing) holder.emplace(s.id, std::vector<int>(s.path.points.size(), -1));
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    for (const PickedPoints& picked : pickOf(drawing, groups[g].spans)) {
-      std::vector<int>& h = holder[picked.curveId];
-      for (std::uint32_t i : picked.indices)
-        if (i < h.size() && (h[i] < 0 || nodes[h[i]].depth < nodes[g].depth)) h[i] = int(g);
+  // Each point moves with the deepest group holding it (the first listed among equals),
+  // measured on the drawing as it was before any point moved (holders first, then moves).
+  std::vector<std::vector<int>> holders(drawing.size());
+  std::vector<double> places;
+  std::vector<bool> held;
+  for (std::size_t c = 0; c < drawing.size(); ++c) {
+    const Stroke& curve = drawing[c];
+    bool measured = false;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      if (curve.path.empty() || !namesCurve(curve.id, groups[g].spans)) continue;
+      if (!measured) places = placesAlong(curve.path), measured = true, holders[c].assign(places.size(), -1);
+      markHeld(curve.id, places, groups[g].spans, held);
+      std::vector<int>& h = holders[c];
+      for (std::size_t i = 0; i < h.size(); ++i)
+        if (held[i] && (h[i] < 0 || nodes[h[i]].depth < nodes[g].depth)) h[i] = int(g);
     }
   }
-  for (Stroke& s : drawing) {
-    const std::vector<int>& h = holder[s.id];
-    for (std::size_t i = 0; i < s.path.points.size() && i < h.size(); ++i)
-      if (h[i] >= 0) s.path.points[i] = nodes[h[i]].world.apply(s.path.points[i]);
+  for (std::size_t c = 0; c < drawing.size(); ++c) {
+    const std::vector<int>& h = holders[c];
+    std::vector<Vec2>& points = drawing[c].path.points;
+    for (std::size_t i = 0; i < h.size(); ++i)
+      if (h[i] >= 0) points[i] = nodes[h[i]].world.apply(points[i]);
   }
 }
 

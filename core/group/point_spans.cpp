@@ -4,16 +4,36 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "core/group/span_membership.hpp"
+
 namespace ink {
 
-namespace {
+bool namesCurve(std::string_view curveId, const std::vector<GroupSpan>& spans) {
+  for (const GroupSpan& span : spans)
+    if (span.curveId == curveId) return true;
+  return false;
+}
 
-// A place within this of a span (fraction of arc length) is inside it: room for the rounding
-// of a recomputed place (another platform, a file) and far below any gap between two distinct
-// control points of a drawn curve (a 1 px handle on a 1 km stroke is 3e-7 away).
-constexpr double kPlaceTolerance = 1e-9;
-
-}  // namespace
+bool markHeld(std::string_view curveId, const std::vector<double>& places, const std::vector<GroupSpan>& spans,
+              std::vector<bool>& held) {
+  held.assign(places.size(), false);
+  bool named = false;
+  for (const GroupSpan& span : spans) {
+    if (span.curveId != curveId || !std::isfinite(span.from) || !std::isfinite(span.to)) continue;
+    named = true;
+    bool any = false;
+    for (std::size_t i = 0; i < places.size(); ++i)
+      if (places[i] >= span.from - kPlaceTolerance && places[i] <= span.to + kPlaceTolerance) held[i] = any = true;
+    if (!any && !places.empty()) {
+      const double middle = 0.5 * (span.from + span.to);
+      std::size_t nearest = 0;
+      for (std::size_t i = 1; i < places.size(); ++i)
+        if (std::abs(places[i] - middle) < std::abs(places[nearest] - middle)) nearest = i;
+      held[nearest] = true;
+    }
+  }
+  return named;
+}
 
 std::vector<double> placesAlong(const StrokePath& path) {
   const std::size_t count = path.points.size(), segments = path.segmentCount();
@@ -63,28 +83,10 @@ std::vector<GroupSpan> spansOf(const std::vector<Stroke>& drawing, const PointPi
 
 PointPick pickOf(const std::vector<Stroke>& drawing, const std::vector<GroupSpan>& spans) {
   PointPick pick;
+  std::vector<bool> held;
   for (const Stroke& s : drawing) {
-    std::vector<const GroupSpan*> mine;
-    for (const GroupSpan& span : spans)
-      if (span.curveId == s.id && std::isfinite(span.from) && std::isfinite(span.to)) mine.push_back(&span);
-    if (mine.empty() || s.path.empty()) continue;
-    const std::vector<double> places = placesAlong(s.path);
-    std::vector<bool> held(places.size(), false);
-    for (const GroupSpan* span : mine) {
-      bool any = false;
-      for (std::size_t i = 0; i < places.size(); ++i)
-        if (places[i] >= span->from - kPlaceTolerance && places[i] <= span->to + kPlaceTolerance)
-          held[i] = any = true;
-      // A re-fitted curve may have no point left inside a narrow span: the nearest point keeps
-      // the curve in the group.
-      if (!any) {
-        const double middle = 0.5 * (span->from + span->to);
-        std::size_t nearest = 0;
-        for (std::size_t i = 1; i < places.size(); ++i)
-          if (std::abs(places[i] - middle) < std::abs(places[nearest] - middle)) nearest = i;
-        held[nearest] = true;
-      }
-    }
+    if (s.path.empty() || !namesCurve(s.id, spans)) continue;
+    if (!markHeld(s.id, placesAlong(s.path), spans, held)) continue;
     PickedPoints picked{s.id, {}};
     for (std::size_t i = 0; i < held.size(); ++i)
       if (held[i]) picked.indices.push_back(std::uint32_t(i));
