@@ -9,7 +9,8 @@ namespace ink {
 
 /// What a track animates. `object` is an instance id or "camera"; `property` is one of
 /// "position.x", "position.y", "position.z" (scene px), "yaw", "pitch", "roll" (degrees),
-/// "zoom" (camera only), or "channel:<channelId>" (a custom channel of an instance's model).
+/// "zoom" (camera only), "channel:<channelId>" (a custom channel of an instance's model), or
+/// "group:<groupId>" (degrees: a group of its model's hierarchy turned about its anchor).
 struct TrackTarget {
   std::string object;
   std::string property;
