@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "core/brush/dab_hash.hpp"
 #include "core/brush/dab_limits.hpp"
@@ -38,42 +39,59 @@ struct DabMaker {
   float jitter;         // fraction of the radius
   std::uint32_t seed;
 
-  Dab at(Vec2 centre, Vec2 tangent, float width, float pathAlpha, float fade, std::uint32_t index,
+  Dab at(Vec2 centre, float width, float pathAlpha, float fade, std::uint32_t index,
          std::uint32_t stream) const {
     Dab d;
     d.radius = std::max(width, 0.0f) * 0.5f;
     d.opacity = std::clamp(alpha * pathAlpha * fade, 0.0f, 1.0f);
     d.angle = float(kTwoPi * dab::unit(seed, index, stream + 2));
     if (jitter > 0) {
-      // A point of the unit disc in the stroke's own frame, so jitter turns with the stroke.
+      // A point of the disc of jitter x radius, in scene axes: a frame along the curve would
+      // turn abruptly at a corner and make the dabs there jump.
       double r = std::sqrt(dab::unit(seed, index, stream)), a = kTwoPi * dab::unit(seed, index, stream + 1);
-      double len = glm::length(tangent);
-      Vec2 tx = len > 0 ? tangent / len : Vec2{1, 0}, ny{-tx.y, tx.x};
       double reach = double(jitter) * d.radius * r;
-      centre += reach * (std::cos(a) * tx + std::sin(a) * ny);
+      centre += reach * Vec2{std::cos(a), std::sin(a)};
     }
     d.x = float(centre.x), d.y = float(centre.y);
     return d;
   }
 
   Dab onPath(dab::Place p, float fade, std::uint32_t index, std::uint32_t stream) const {
-    Cubic c = stroke.path.segment(p.segment);
-    return at(c.at(p.t), jitter > 0 ? c.derivative(p.t) : Vec2{1, 0},
-              stroke.path.widthAt(p.segment, p.t), stroke.path.alphaAt(p.segment, p.t), fade, index,
-              stream);
+    const StrokePath& path = stroke.path;
+    return at(path.segment(p.segment).at(p.t), path.widthAt(p.segment, p.t), path.alphaAt(p.segment, p.t),
+              fade, index, stream);
   }
 };
 
 constexpr std::uint32_t kAlongStream = 0, kFlowStream = 8;
 
+// Calls f(i, weight, key) for each usable flow entry: key names the dab for its jitter by its
+// place and its rank among entries at the same place, so it keeps its jitter in in-betweens
+// whatever other extremes' flow is merged around it.
+template <class F>
+void forEachFlowDab(const Stroke& stroke, F f) {
+  const auto& flow = stroke.flow;
+  const bool weighted = stroke.flowWeights.size() == flow.size();
+  std::size_t n = std::min(flow.size(), dab::kMaxFlowDabs);
+  std::uint32_t rank = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    float weight = weighted ? stroke.flowWeights[i] : 1.0f;
+    rank = i > 0 && flow[i] == flow[i - 1] ? rank + 1 : 0;
+    if (!std::isfinite(flow[i]) || !(weight > 0)) continue;
+    std::uint32_t bits;
+    std::memcpy(&bits, &flow[i], sizeof bits);
+    f(i, std::min(weight, 1.0f), dab::hash(bits, rank, 0x5EEDu));
+  }
+}
+
 void appendDot(const Stroke& stroke, const DabMaker& make, std::vector<Dab>& out) {
   const StrokePath& p = stroke.path;
   Vec2 q = p.points[0];
-  out.push_back(make.at(q, {1, 0}, p.widths[0], p.alphas[0], 1.0f, 0, kAlongStream));
+  out.push_back(make.at(q, p.widths[0], p.alphas[0], 1.0f, 0, kAlongStream));
   if (stroke.style.brush.kind != BrushKind::Air) return;
-  std::size_t n = std::min(stroke.flow.size(), dab::kMaxFlowDabs);
-  for (std::size_t i = 0; i < n; ++i)
-    out.push_back(make.at(q, {1, 0}, p.widths[0], p.alphas[0], 1.0f, std::uint32_t(i), kFlowStream));
+  forEachFlowDab(stroke, [&](std::size_t, float weight, std::uint32_t key) {
+    out.push_back(make.at(q, p.widths[0], p.alphas[0], weight, key, kFlowStream));
+  });
 }
 
 }  // namespace
@@ -103,13 +121,10 @@ void appendDabs(const Stroke& stroke, std::vector<Dab>& out) {
   if (kind != BrushKind::Air || stroke.flow.empty()) return;
   track.rewind();
   const double length = track.totalS();
-  std::size_t n = std::min(stroke.flow.size(), dab::kMaxFlowDabs);
-  for (std::size_t i = 0; i < n; ++i) {
-    float f = stroke.flow[i];
-    if (!std::isfinite(f)) continue;
-    out.push_back(make.onPath(track.atS(std::clamp(double(f), 0.0, 1.0) * length), 1.0f,
-                              std::uint32_t(i), kFlowStream));
-  }
+  forEachFlowDab(stroke, [&](std::size_t i, float weight, std::uint32_t key) {
+    double at = std::clamp(double(stroke.flow[i]), 0.0, 1.0) * length;
+    out.push_back(make.onPath(track.atS(at), weight, key, kFlowStream));
+  });
 }
 
 }  // namespace ink

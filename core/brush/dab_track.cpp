@@ -66,14 +66,23 @@ Place Track::find(double v, double Knot::*value, double Knot::*slope) {
   double dt = b.t - a.t, dv = b.*value - a.*value;
   if (!(dv > 0)) return {a.segment, a.t};
   double x = std::clamp((v - a.*value) / dv, 0.0, 1.0);
-  // Slopes of the normalised inverse y(x) (t against value), limited so it stays monotone
-  // (Fritsch-Carlson); a zero speed gives the steepest allowed slope, continuously.
-  auto inverseSlope = [&](double m) { return m * dt * 3 > dv ? dv / (m * dt) : 3.0; };
-  double m0 = inverseSlope(a.*slope), m1 = inverseSlope(b.*slope);
-  double r = m0 * m0 + m1 * m1;
-  if (r > 9) m0 *= 3 / std::sqrt(r), m1 *= 3 / std::sqrt(r);
+  // In normalised units (y = t, x = value, both 0..1 over the piece): the value is the cubic
+  // Hermite X(y) through the knots with their slopes, limited to stay monotone
+  // (Fritsch-Carlson). Start from the inverse Hermite y(x) and refine with Newton steps on X:
+  // the inverse alone is poor where the pen's speed falls to zero (a slope of infinity).
+  double ma = a.*slope * dt / dv, mb = b.*slope * dt / dv;
+  if (double r = ma * ma + mb * mb; r > 9) ma *= 3 / std::sqrt(r), mb *= 3 / std::sqrt(r);
+  auto inverse = [](double m) { return m * 3 > 1 ? 1 / m : 3.0; };
+  double m0 = inverse(ma), m1 = inverse(mb);
+  if (double r = m0 * m0 + m1 * m1; r > 9) m0 *= 3 / std::sqrt(r), m1 *= 3 / std::sqrt(r);
   double x2 = x * x, x3 = x2 * x;
-  double y = (x3 - 2 * x2 + x) * m0 + (3 * x2 - 2 * x3) + (x3 - x2) * m1;
+  double y = std::clamp((x3 - 2 * x2 + x) * m0 + (3 * x2 - 2 * x3) + (x3 - x2) * m1, 0.0, 1.0);
+  for (int i = 0; i < 3; ++i) {
+    double y2 = y * y, y3 = y2 * y;
+    double X = (y3 - 2 * y2 + y) * ma + (3 * y2 - 2 * y3) + (y3 - y2) * mb;
+    double dX = (3 * y2 - 4 * y + 1) * ma + (6 * y - 6 * y2) + (3 * y2 - 2 * y) * mb;
+    y = std::clamp(y - (X - x) / std::max(dX, 1e-6), 0.0, 1.0);
+  }
   return {a.segment, a.t + dt * std::clamp(y, 0.0, 1.0)};
 }
 

@@ -31,6 +31,7 @@ void InbetweenCache::build(const Model& model) {
       Version& v = curves_[it->second].versions[e];
       if (v.present) continue;  // a duplicate id in one extreme: the first counts
       v = {true, s.visible, s.closed, s.device, s.fit, s.style};
+      v.flow = s.flow;
       paths[it->second][e] = &s.path;
       order_[e].push_back(it->second);
     }
@@ -99,6 +100,46 @@ Rgba mix(const std::vector<ExtremeWeight>& weights, Pick pick) {
   if (sum <= 0) return first ? *first : Rgba{};
   auto unit = [&](double v) { return float(std::clamp(v / sum, 0.0, 1.0)); };
   return {unit(r), unit(g), unit(b), unit(a)};
+}
+
+// The brush of the reference version, its numbers (spacing above all: it sets where every dab
+// goes) blended with the linear weights so they change continuously too.
+template <class Pick>
+BrushStyle mixBrush(const BrushStyle& base, const std::vector<ExtremeWeight>& weights, Pick pick) {
+  BrushStyle out = base;
+  double softness = 0, spacing = 0, flowRate = 0, jitter = 0, sum = 0;
+  for (const ExtremeWeight& x : weights) {
+    const BrushStyle& b = *pick(x.extreme);
+    softness += x.weight * b.softness, spacing += x.weight * b.spacing;
+    flowRate += x.weight * b.flowRate, jitter += x.weight * b.jitter, sum += x.weight;
+  }
+  if (!(sum > 0)) return out;
+  out.softness = float(softness / sum), out.spacing = float(spacing / sum);
+  out.flowRate = float(flowRate / sum), out.jitter = float(jitter / sum);
+  return out;
+}
+
+// Airbrush flow of an in-between: every weighted extreme's flow dabs at its places, each at the
+// extreme's weight (Stroke::flowWeights), merged in ascending order. The paint that flowed in
+// each extreme fades with its weight instead of dabs popping when the count differs.
+template <class Pick>
+void mixFlow(const std::vector<ExtremeWeight>& weights, Pick pick, Stroke& out) {
+  out.flow.clear();
+  out.flowWeights.clear();
+  std::size_t sources = 0;
+  for (const ExtremeWeight& x : weights) {
+    const std::vector<float>& flow = *pick(x.extreme);
+    if (x.weight <= 0 || flow.empty()) continue;
+    out.flow.insert(out.flow.end(), flow.begin(), flow.end());
+    out.flowWeights.insert(out.flowWeights.end(), flow.size(), float(x.weight));
+    ++sources;
+  }
+  if (sources < 2) return;
+  static thread_local std::vector<std::pair<float, float>> merged;
+  merged.clear();
+  for (std::size_t i = 0; i < out.flow.size(); ++i) merged.emplace_back(out.flow[i], out.flowWeights[i]);
+  std::stable_sort(merged.begin(), merged.end(), [](auto& a, auto& b) { return a.first < b.first; });
+  for (std::size_t i = 0; i < merged.size(); ++i) out.flow[i] = merged[i].first, out.flowWeights[i] = merged[i].second;
 }
 
 }  // namespace
@@ -210,6 +251,13 @@ bool InbetweenCache::fill(const Curve& curve, const Weights& weights, std::size_
   out.fit = base.fit;
   out.samples.clear();
   out.style.pressure = base.style.pressure;
+  out.style.brush = mixBrush(base.style.brush, *lw, [&](std::size_t e) { return &versions[e].style.brush; });
+  if (base.style.brush.kind == BrushKind::Air) {
+    mixFlow(*lw, [&](std::size_t e) { return &versions[e].flow; }, out);
+  } else {
+    out.flow.clear();
+    out.flowWeights.clear();
+  }
   out.style.color = mix(*lw, [&](std::size_t e) { return &versions[e].style.color; });
   out.style.color.a *= float(visibility);
   out.style.fill.reset();

@@ -40,6 +40,7 @@ class InbetweenCache {
     FitSettings fit;
     StrokeStyle style;
     std::uint32_t first = 0, count = 0;  // its refined control points in points_/widths_/alphas_
+    std::vector<float> flow;             // airbrush flow (arc-length fractions, ascending)
     bool shaped() const { return present && count > 0; }
   };
   struct Curve {

@@ -24,6 +24,10 @@ struct Stroke {
   /// place along the curve as a fraction of arc length (0..1, ascending). Derived from the
   /// samples' times when the stroke is drawn, kept so in-betweens and edits carry it.
   std::vector<float> flow;
+  /// Opacity multiplier of each flow dab, one per `flow` entry; empty means all 1. Only
+  /// in-betweens fill it (each extreme's flow at that extreme's weight, so flow fades
+  /// continuously between extremes); never saved.
+  std::vector<float> flowWeights;
   bool operator==(const Stroke&) const = default;
 };
 
