@@ -100,7 +100,7 @@ void DeformTool::revertPreview(EditContext& ctx) {
   shown_ = rest_;
 }
 
-std::string DeformTool::preview(EditContext& ctx) {
+std::string DeformTool::preview(EditContext& ctx, bool final) {
   if (!rest_ || !pending_) return "nothing to deform: the drawing has no curves";
   std::string problem = strokeProblem(ctx, source_, stroke_);
   if (!problem.empty()) {
@@ -113,17 +113,20 @@ std::string DeformTool::preview(EditContext& ctx) {
     return r.error;
   }
   shown_ = r.grid;
+  // Every moving point through the lattice in one call (the lattice is set up once).
   std::vector<Vec2> points;
-  for (const PickedCurve& c : moving_) {
-    points.clear();
+  for (const PickedCurve& c : moving_)
     for (std::uint32_t i : c.points) points.push_back(c.original.path.points[i]);
-    deformPoints(r.grid, points);
-    for (Vec2 q : points)
-      if (!std::isfinite(q.x) || !std::isfinite(q.y)) {
-        revertPreview(ctx);
-        return "the deformation went out of bounds: draw the strokes again";
-      }
-    pending_->replace(ctx.doc, c.index, {placedPoints(c, points)});
+  deformPoints(r.grid, points);
+  for (Vec2 q : points)
+    if (!std::isfinite(q.x) || !std::isfinite(q.y)) {
+      revertPreview(ctx);
+      return "the deformation went out of bounds: draw the strokes again";
+    }
+  std::span<const Vec2> rest(points);
+  for (const PickedCurve& c : moving_) {
+    showPath(ctx, *pending_, c, placedPath(c, rest.first(c.points.size())), final);
+    rest = rest.subspan(c.points.size());
   }
   ctx.history.noteChange();
   return {};
@@ -145,7 +148,7 @@ void DeformTool::up(EditContext& ctx, const PointerEvent& e) {
     reset();
     return;
   }
-  std::string problem = preview(ctx);
+  std::string problem = preview(ctx, true);
   if (problem.empty() && pending_ && pending_->changed()) {
     ctx.record(pending_->finish(ctx.doc));
     source_.clear();

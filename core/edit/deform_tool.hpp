@@ -41,7 +41,7 @@ class DeformTool : public ToolState {
 
  private:
   /// Shows the deformation the stroke so far makes; the reason it makes none, if it can't.
-  std::string preview(EditContext& ctx);
+  std::string preview(EditContext& ctx, bool final = false);
   void revertPreview(EditContext& ctx);
   void reset();
 

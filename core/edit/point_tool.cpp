@@ -69,7 +69,7 @@ void PointTool::preview(EditContext& ctx, Vec2 to) {
   }
   if (!pending_ || !frameAtDown_) return;
   current_ = dragTransform(*frameAtDown_, hit_, downScene_, to);
-  for (const PickedCurve& c : moving_) pending_->replace(ctx.doc, c.index, {movedPoints(c, current_)});
+  for (const PickedCurve& c : moving_) showPath(ctx, *pending_, c, movedPath(c, current_), false);
   ctx.pointPivot = current_(frameAtDown_->pivot);
   ctx.history.noteChange();
 }
@@ -97,6 +97,7 @@ void PointTool::pick(EditContext& ctx) {
 
 void PointTool::finishDrag(EditContext& ctx) {
   if (!pending_ || !pending_->changed()) return;
+  for (const PickedCurve& c : moving_) showPath(ctx, *pending_, c, movedPath(c, current_), true);
   Edit e = pending_->finish(ctx.doc);
   if (auto anchors = carriedAnchors(ctx, current_)) {
     e.groupsBefore = ctx.doc.groups;

@@ -19,20 +19,35 @@ std::vector<PickedCurve> capturePick(const std::vector<Stroke>& drawing, const P
   return out;
 }
 
-Stroke movedPoints(const PickedCurve& c, const Affine& m) {
+StrokePath movedPath(const PickedCurve& c, const Affine& m) {
   StrokePath path = c.original.path;
   float k = float(m.widthScale());
   for (std::uint32_t i : c.points) {
     path.points[i] = m(path.points[i]);
     if (i < path.widths.size()) path.widths[i] *= k;
   }
-  return withMovedPath(c.original, std::move(path));
+  return path;
 }
 
-Stroke placedPoints(const PickedCurve& c, const std::vector<Vec2>& to) {
+StrokePath placedPath(const PickedCurve& c, std::span<const Vec2> to) {
   StrokePath path = c.original.path;
   for (std::size_t k = 0; k < c.points.size() && k < to.size(); ++k) path.points[c.points[k]] = to[k];
-  return withMovedPath(c.original, std::move(path));
+  return path;
+}
+
+Stroke movedPoints(const PickedCurve& c, const Affine& m) { return withMovedPath(c.original, movedPath(c, m)); }
+
+void showPath(EditContext& ctx, PendingEdit& pending, const PickedCurve& c, StrokePath moved, bool final) {
+  std::vector<Stroke>& d = ctx.drawing();
+  if (c.index >= d.size()) return;
+  if (pending.original(c.original.id) && d[c.index].id == c.original.id) {
+    if (final) d[c.index] = withMovedPath(c.original, std::move(moved));
+    else d[c.index].path = std::move(moved);
+    return;
+  }
+  Stroke s = final ? withMovedPath(c.original, std::move(moved)) : c.original;
+  if (!final) s.path = std::move(moved);
+  pending.replace(ctx.doc, c.index, {std::move(s)});
 }
 
 SelectionFrame pointFrame(const Box& box, std::optional<Vec2> pivot, double cssToScene) {
