@@ -190,6 +190,15 @@ class App {
   /// dab, scene px), for inspection and tests; empty for a solid stroke.
   std::vector<float> shownDabs(int i) const;
 
+  // ---- Brush tips (app_tips.cpp): the Editor checks the PNG and makes the undoable edit ----
+  /// Embeds the PNG `png` (the file's bytes) as a tip named `name`; its id, or "" when refused
+  /// (lastError() says why: not a PNG, too large, corrupt, too many tips).
+  std::string addBrushTip(const std::string& name, const std::string& png);
+  bool renameBrushTip(const std::string& tipId, const std::string& name);
+  /// Removing the tip the brush paints with puts the brush back on the round tip.
+  bool removeBrushTip(const std::string& tipId);
+  const BrushTip* brushTip(const std::string& tipId) const;
+
  private:
   /// Keeps the selection, sliders and target consistent after undo/redo or a refusal.
   void sync();

@@ -301,6 +301,27 @@ val drawingPath(const App& a, int i) {
   return s ? pathOf(*s) : val::null();
 }
 
+// The project's brush tips in order: id, name and size (the PNG bytes through brushTipPng).
+val brushTips(const App& a) {
+  val list = val::array();
+  for (const BrushTip& t : a.document().tips) {
+    val x = val::object();
+    x.set("id", t.id);
+    x.set("name", t.name);
+    x.set("width", t.width);
+    x.set("height", t.height);
+    list.call<void>("push", x);
+  }
+  return list;
+}
+
+// A copy of the tip's PNG file (for the picker's thumbnail), or null.
+val brushTipPng(const App& a, const std::string& id) {
+  const BrushTip* t = a.brushTip(id);
+  if (!t) return val::null();
+  return copyOf(reinterpret_cast<const std::uint8_t*>(t->png.data()), t->png.size(), "Uint8Array");
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(inkbetween) {
@@ -416,5 +437,11 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
       .function("setBrushOpacity", &App::setBrushOpacity)
       .function("setRenderQuality", &App::setRenderQuality)
       .function("renderQuality", +[](const App& a) { return a.renderQuality(); })
-      .function("shownDabs", &shownDabs);
+      .function("shownDabs", &shownDabs)
+      // Brush tips (the PNG arrives as a Uint8Array: embind copies it once into a std::string)
+      .function("addBrushTip", &App::addBrushTip)
+      .function("renameBrushTip", &App::renameBrushTip)
+      .function("removeBrushTip", &App::removeBrushTip)
+      .function("brushTips", &brushTips)
+      .function("brushTipPng", &brushTipPng);
 }

@@ -5,7 +5,7 @@ export function makeAutomation({ ready, canvas }) {
 }
 
 /// Fills in the members once the core is running.
-export function completeAutomation(api, { studio, panels, view, commands, files, animator, pose, models, timeline }) {
+export function completeAutomation(api, { studio, panels, view, commands, files, animator, pose, models, timeline, tips }) {
   const core = studio.core;
   const frame = () => studio.renderNow();
   Object.assign(api, {
@@ -92,6 +92,12 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
       return ok ? { ok, brush: core.getBrushStyle() } : { ok, error: core.lastError() };
     },
     getBrushStyle: () => core.getBrushStyle(),
+    // Brush tips, as the tip picker loads, chooses, renames and removes them.
+    brushTips: () => core.brushTips(),
+    loadBrushTip: (fileName, bytes) => { const id = tips.load(fileName, Uint8Array.from(bytes)); frame(); return id; },
+    chooseBrushTip: (id) => { const ok = tips.choose(id); frame(); return ok; },
+    renameBrushTip: (id, name) => { const ok = tips.rename(id, name); frame(); return ok; },
+    removeBrushTip: (id) => { const ok = tips.remove(id); frame(); return ok; },
     setRenderQuality: (level) => { const ok = core.setRenderQuality(String(level)); frame(); return ok || core.lastError(); },
     renderQuality: () => core.renderQuality(),
     dabs: (i) => {

@@ -1,6 +1,8 @@
 // The tip picker of the Brush section: load a PNG as a brush tip (kept in the project), list the
 // project's tips with a thumbnail, choose one for the next strokes, rename (double-click) or
-// remove one. The core checks every image; a refusal shows its reason and changes nothing.
+// remove one. The core checks every image; a refusal shows its reason and changes nothing. The
+// chosen tip is the core's brush state (setBrushStyle), not a remembered panel setting: tips
+// belong to a project.
 import { $, editInline, el, RenderGate } from './dom.js';
 
 // Files are read at most this far: anything longer is over the core's limit anyway, and the core
@@ -40,19 +42,23 @@ export class TipPicker {
       this.studio.status.error(`“${fileName}” was not loaded as a brush tip: ${this.core.lastError()}. Nothing changed.`);
       return '';
     }
-    this.core.setBrushTip(id);
+    this.#paintWith(id);
     const tip = this.core.brushTips().find((t) => t.id === id);
     this.studio.status.info(`Brush tip “${tip.name}” (${tip.width} × ${tip.height} px) loaded and chosen.`);
     this.#changed();
     return id;
   }
 
+  /// Paints the next strokes with tip `id` ('' = the round tip).
   choose(id) {
-    const ok = this.core.setBrushTip(id);
+    const ok = this.#paintWith(id);
     if (!ok) this.studio.status.error(this.core.lastError());
     this.#changed();
     return ok;
   }
+
+  /// The tip the brush paints with ('' = round).
+  chosen() { return this.core.getBrushStyle().tipId; }
 
   rename(id, name) { return this.#report(this.core.renameBrushTip(id, name)); }
   remove(id) { return this.#report(this.core.removeBrushTip(id)); }
@@ -60,8 +66,8 @@ export class TipPicker {
   refresh() {
     const tips = this.core.brushTips();
     // Undo, New or Open can take away the chosen tip: the brush goes back to the round one.
-    if (this.core.getBrushTip() && !tips.some((t) => t.id === this.core.getBrushTip())) this.core.setBrushTip('');
-    const chosen = this.core.getBrushTip();
+    if (this.chosen() && !tips.some((t) => t.id === this.chosen())) this.#paintWith('');
+    const chosen = this.chosen();
     if (!this.gate.changed('tips', JSON.stringify([tips, chosen]))) return;
     this.#keepThumbnails(tips);
     const round = el('li', {
@@ -100,6 +106,12 @@ export class TipPicker {
     if (!ok) this.studio.status.error(this.core.lastError() || 'Not possible.');
     this.#changed();
     return ok;
+  }
+
+  /// Keeps the brush's other settings; setBrushStyle refuses a tip the project does not have.
+  #paintWith(id) {
+    const b = this.core.getBrushStyle();
+    return this.core.setBrushStyle(b.kind, b.softness, b.spacing, b.flowRate, b.jitter, id);
   }
 
   #changed() { this.studio.requestFrame(); }

@@ -24,6 +24,8 @@ export const APP_METHODS = Object.freeze([
   'goToFrame', 'currentFrame', 'setCameraView', 'cameraView', 'setOnion',
   // Brushes (wasm/app_brush.cpp)
   'setBrushStyle', 'getBrushStyle', 'setBrushOpacity', 'setRenderQuality', 'renderQuality', 'shownDabs',
+  // Brush tips (wasm/app_tips.cpp)
+  'addBrushTip', 'renameBrushTip', 'removeBrushTip', 'brushTips', 'brushTipPng',
 ]);
 
 /// Module-level names the page and the tests rely on (besides the App class).

@@ -6,6 +6,7 @@ import { bindShortcuts, makeCommands } from './commands.js';
 import { loadCoreInBrowser } from './core.js';
 import { Animator } from './animator.js';
 import { BrushPanel } from './brush_panel.js';
+import { TipPicker } from './brush_tips.js';
 import { attachInput } from './input.js';
 import { ModelPanel } from './model_panel.js';
 import { PosePanel } from './pose_panel.js';
@@ -41,7 +42,9 @@ async function start() {
   panels.bind(commands, EXAMPLES.map((ex) => ({ title: ex.title, open: () => files.openExample(ex.url) })));
   const brushPanel = new BrushPanel(studio, panels);
   brushPanel.bind();
-  studio.onFrame(() => brushPanel.refresh());
+  const tips = new TipPicker(studio);
+  tips.bind();
+  studio.onFrame(() => { brushPanel.refresh(); tips.refresh(); });
   const animator = new Animator(studio);
   const pose = new PosePanel(studio);
   const models = new ModelPanel(studio, () => pose.refresh());
@@ -73,7 +76,7 @@ async function start() {
     if (document.visibilityState === 'hidden') studio.autosave.flush();
   });
 
-  completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, pose, models, sorting, timeline });
+  completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, pose, models, sorting, timeline, tips });
   studio.renderNow();
   document.body.classList.add('ready');
   if (restore.failed) showUnreadable(status, restore);

@@ -1,0 +1,129 @@
+// The brush panel's calls through the wasm module: tips are added, refused, renamed, removed and
+// undone as the tip picker does it, and the panel's brush settings reach the strokes drawn next.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+
+import { applyBrush, DEFAULT_BRUSH, mergeBrush } from '../src/brush.js';
+import { Phase, RecordQueue } from '../src/records.js';
+import { loadCore } from './support/load_core.mjs';
+import { encodePng, softDotPng, stripesPng } from './support/png_encode.mjs';
+
+function drawLine(core, x0, y0, x1, y1, n = 30) {
+  const q = new RecordQueue();
+  for (let i = 0; i <= n; i++) {
+    const t = i / n;
+    q.push(i === 0 ? Phase.Down : Phase.Move, 1, 0, x0 + (x1 - x0) * t, y0 + (y1 - y0) * t, 0.3 + 0.5 * t, 0, 0, i * 8);
+  }
+  q.push(Phase.Up, 1, 0, x1, y1, 0.8, 0, 0, n * 8 + 8);
+  const { data, count } = q.take();
+  core.pointer(data, count);
+  core.frame();
+}
+
+const strokes = (core) => JSON.parse(core.saveProject()).strokes;
+/// Chooses the tip as the tip picker does: the brush's other settings stay.
+function paintWith(core, tipId) {
+  const b = core.getBrushStyle();
+  return core.setBrushStyle(b.kind, b.softness, b.spacing, b.flowRate, b.jitter, tipId);
+}
+
+test('a loaded PNG becomes a listed tip with its size, its bytes kept verbatim; undo and redo take it back and again', async () => {
+  const core = await loadCore();
+  const png = softDotPng(32);
+  const id = core.addBrushTip('soft dot', png);
+  assert.match(id, /^t\d+$/);
+  assert.equal(core.lastError(), '');
+  assert.deepEqual(core.brushTips(), [{ id, name: 'soft dot', width: 32, height: 32 }]);
+  assert.deepEqual([...core.brushTipPng(id)], [...png]);
+  assert.ok(core.canUndo());
+  assert.ok(core.undo());
+  assert.deepEqual(core.brushTips(), []);
+  assert.equal(core.brushTipPng(id), null);
+  assert.ok(core.redo());
+  assert.deepEqual(core.brushTips().map((t) => t.id), [id]);
+  core.dispose();
+});
+
+const broken = {
+  'a JPEG': new Uint8Array([0xff, 0xd8, 0xff, 0xe0, 0, 16, 0x4a, 0x46, 0x49, 0x46, 0, 1]),
+  'text': new TextEncoder().encode('not an image at all'),
+  'an empty file': new Uint8Array(0),
+  'a truncated PNG': softDotPng(32).slice(0, 60),
+  'a PNG with a damaged pixel stream': (() => {
+    const p = softDotPng(32);
+    for (let i = 45; i < p.length - 20; i++) p[i] ^= 0x5a;
+    return p;
+  })(),
+  'a PNG wider than 512 px': encodePng(513, 1, () => [0, 0, 0, 255]),
+};
+
+for (const [what, bytes] of Object.entries(broken)) {
+  test(`${what} is refused as a tip with a message, and nothing changes`, async () => {
+    const core = await loadCore();
+    drawLine(core, 10, 10, 200, 80);
+    const before = core.saveProject();
+    const revision = core.documentRevision();
+    assert.equal(core.addBrushTip('bad', bytes), '');
+    assert.ok(core.lastError().length > 10, `a reason is given: "${core.lastError()}"`);
+    assert.equal(core.saveProject(), before);
+    assert.equal(core.documentRevision(), revision);
+    assert.deepEqual(core.brushTips(), []);
+    core.dispose();
+  });
+}
+
+test('the wider-than-512 refusal states the limit', async () => {
+  const core = await loadCore();
+  core.addBrushTip('huge', encodePng(600, 4, () => [0, 0, 0, 255]));
+  assert.match(core.lastError(), /512/);
+  core.dispose();
+});
+
+test('a tip is renamed and removed as undoable edits; removing the chosen tip puts the brush back on the round tip', async () => {
+  const core = await loadCore();
+  const a = core.addBrushTip('dot', softDotPng(16));
+  const b = core.addBrushTip('stripes', stripesPng(24));
+  assert.notEqual(a, b);
+  assert.ok(core.renameBrushTip(b, 'canvas'));
+  assert.deepEqual(core.brushTips().map((t) => t.name), ['dot', 'canvas']);
+  assert.ok(core.undo());
+  assert.deepEqual(core.brushTips().map((t) => t.name), ['dot', 'stripes']);
+
+  assert.ok(paintWith(core, b));
+  assert.equal(core.getBrushStyle().tipId, b);
+  assert.ok(core.removeBrushTip(b));
+  assert.deepEqual(core.brushTips().map((t) => t.id), [a]);
+  assert.equal(core.getBrushStyle().tipId, '', 'the brush is back on the round tip');
+  assert.ok(core.undo());
+  assert.deepEqual(core.brushTips().map((t) => t.id), [a, b]);
+
+  assert.equal(core.removeBrushTip('t999999'), false);
+  assert.ok(core.lastError().length > 0);
+  assert.equal(core.renameBrushTip('t999999', 'x'), false);
+  core.dispose();
+});
+
+test('the panel\'s brush settings reach the next stroke; strokes drawn before keep theirs', async () => {
+  const core = await loadCore();
+  let brush = mergeBrush(DEFAULT_BRUSH, { maxWidth: 20, minWidth: 4 });
+  applyBrush(core, brush);
+  drawLine(core, 20, 20, 300, 40);
+  const tip = core.addBrushTip('dot', softDotPng(32));
+  assert.ok(paintWith(core, tip));
+  brush = mergeBrush(brush, { kind: 'paint', opacity: 0.6, softness: 0.5, spacing: 0.4, jitter: 0.3 });
+  applyBrush(core, brush);
+  drawLine(core, 20, 120, 300, 140);
+  brush = mergeBrush(brush, { kind: 'air', flowRate: 35 });
+  applyBrush(core, brush);
+  drawLine(core, 20, 220, 300, 240);
+
+  const [solid, paint, air] = strokes(core);
+  assert.equal(solid.style.brush, undefined, 'a solid stroke saves no brush settings');
+  assert.equal(paint.style.color[3], 0.6);
+  const { kind, softness, spacing, jitter, tip: paintedWith } = paint.style.brush;
+  assert.deepEqual({ kind, softness, spacing, jitter, tip: paintedWith }, { kind: 'paint', softness: 0.5, spacing: 0.4, jitter: 0.3, tip });
+  assert.equal(air.style.brush.kind, 'air');
+  assert.equal(air.style.brush.flowRate, 35);
+  assert.notEqual(paint.style.brush.seed, air.style.brush.seed, 'each stroke gets its own jitter seed');
+  core.dispose();
+});
