@@ -46,20 +46,27 @@ struct DabMaker {
     d.opacity = std::clamp(alpha * pathAlpha * fade, 0.0f, 1.0f);
     d.angle = float(kTwoPi * dab::unit(seed, index, stream + 2));
     if (jitter > 0) {
-      // A point of the disc of jitter x radius, in scene axes: a frame along the curve would
-      // turn abruptly at a corner and make the dabs there jump.
-      double r = std::sqrt(dab::unit(seed, index, stream)), a = kTwoPi * dab::unit(seed, index, stream + 1);
-      double reach = double(jitter) * d.radius * r;
-      centre += reach * Vec2{std::cos(a), std::sin(a)};
+      // A point of the disc of jitter x radius, in scene axes (a frame along the curve would
+      // turn abruptly at a corner and make the dabs there jump): the square of two hashes
+      // mapped onto the disc (elliptical grid mapping, no trigonometry per dab).
+      double u = 2.0 * dab::unit(seed, index, stream) - 1, v = 2.0 * dab::unit(seed, index, stream + 1) - 1;
+      double reach = double(jitter) * d.radius;
+      centre += reach * Vec2{u * std::sqrt(1 - 0.5 * v * v), v * std::sqrt(1 - 0.5 * u * u)};
     }
     d.x = float(centre.x), d.y = float(centre.y);
     return d;
   }
 
+  // One set of Bernstein weights at the place serves position, width and opacity.
   Dab onPath(dab::Place p, float fade, std::uint32_t index, std::uint32_t stream) const {
-    const StrokePath& path = stroke.path;
-    return at(path.segment(p.segment).at(p.t), path.widthAt(p.segment, p.t), path.alphaAt(p.segment, p.t),
-              fade, index, stream);
+    const std::size_t i = 3 * std::size_t(p.segment);
+    const Vec2* q = &stroke.path.points[i];
+    const float* w = &stroke.path.widths[i];
+    const float* a = &stroke.path.alphas[i];
+    const double t = p.t, r = 1 - t;
+    const double b0 = r * r * r, b1 = 3 * r * r * t, b2 = 3 * r * t * t, b3 = t * t * t;
+    return at(b0 * q[0] + b1 * q[1] + b2 * q[2] + b3 * q[3], float(b0 * w[0] + b1 * w[1] + b2 * w[2] + b3 * w[3]),
+              float(b0 * a[0] + b1 * a[1] + b2 * a[2] + b3 * a[3]), fade, index, stream);
   }
 };
 
@@ -111,7 +118,6 @@ void appendDabs(const Stroke& stroke, std::vector<Dab>& out) {
   const double stretch = std::max(1.0, total / double(dab::kMaxDabsAlong));
   const double last = total / stretch;
   const auto whole = std::uint32_t(std::floor(last));
-  out.reserve(out.size() + whole + 2);
   for (std::uint32_t k = 0; k <= whole; ++k)
     out.push_back(make.onPath(track.atU(k * stretch), 1.0f, k, kAlongStream));
   // The next dab rides the tip while the stroke grows towards it, fading in: no popping.

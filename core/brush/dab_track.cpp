@@ -52,38 +52,54 @@ bool Track::build(const StrokePath& path, double spacing) {
       g0 = g1, v0 = v1;
     }
   }
+  pieces_.resize(knots_.size());
+  for (std::size_t k = 0; k + 1 < knots_.size(); ++k) pieces_[k] = piece(knots_[k], knots_[k + 1], &Knot::u, &Knot::du);
   return std::isfinite(u) && std::isfinite(s);
 }
 
-Place Track::find(double v, double Knot::*value, double Knot::*slope) {
+Track::Piece Track::piece(const Knot& a, const Knot& b, double Knot::*value, double Knot::*slope) {
+  // In normalised units (y = t, x = value, both 0..1 over the piece) the value is the cubic
+  // Hermite X(y) through the knots with their slopes, limited to stay monotone
+  // (Fritsch-Carlson); the start of the search is the inverse Hermite y(x), limited alike.
+  Piece p;
+  double dt = b.t - a.t, dv = b.*value - a.*value;
+  if (!(dv > 0)) return p;
+  p.ma = a.*slope * dt / dv, p.mb = b.*slope * dt / dv;
+  if (double r = p.ma * p.ma + p.mb * p.mb; r > 9) p.ma *= 3 / std::sqrt(r), p.mb *= 3 / std::sqrt(r);
+  auto inverse = [](double m) { return m * 3 > 1 ? 1 / m : 3.0; };
+  p.m0 = inverse(p.ma), p.m1 = inverse(p.mb);
+  if (double r = p.m0 * p.m0 + p.m1 * p.m1; r > 9) p.m0 *= 3 / std::sqrt(r), p.m1 *= 3 / std::sqrt(r);
+  return p;
+}
+
+double Track::solve(const Piece& p, double x) {
+  double x2 = x * x, x3 = x2 * x;
+  double y = std::clamp((x3 - 2 * x2 + x) * p.m0 + (3 * x2 - 2 * x3) + (x3 - x2) * p.m1, 0.0, 1.0);
+  // Newton steps on X(y) = x: the inverse alone is poor where the pen's speed falls to zero
+  // (a slope of infinity there).
+  for (int i = 0; i < 3; ++i) {
+    double y2 = y * y, y3 = y2 * y;
+    double X = (y3 - 2 * y2 + y) * p.ma + (3 * y2 - 2 * y3) + (y3 - y2) * p.mb;
+    if (std::abs(X - x) < 1e-6) break;  // a millionth of the piece (~1e-5 px): converged
+    double dX = (3 * y2 - 4 * y + 1) * p.ma + (6 * y - 6 * y2) + (3 * y2 - 2 * y) * p.mb;
+    y = std::clamp(y - (X - x) / std::max(dX, 1e-6), 0.0, 1.0);
+  }
+  return y;
+}
+
+Place Track::find(double v, bool byU) {
+  double Knot::*value = byU ? &Knot::u : &Knot::s;
   // Last knot at or below v (targets ascend, so resume from the cursor).
-  if (cursor_ >= knots_.size()) cursor_ = 0;
-  if (knots_[cursor_].*value > v) cursor_ = 0;
+  if (cursor_ >= knots_.size() || knots_[cursor_].*value > v) cursor_ = 0;
   while (cursor_ + 2 < knots_.size() && knots_[cursor_ + 1].*value <= v) ++cursor_;
   const Knot& a = knots_[cursor_];
   const Knot& b = knots_[cursor_ + 1];
   if (a.segment != b.segment) return {b.segment, 0.0};  // a segment's end: the next one's start
-  double dt = b.t - a.t, dv = b.*value - a.*value;
+  double dv = b.*value - a.*value;
   if (!(dv > 0)) return {a.segment, a.t};
   double x = std::clamp((v - a.*value) / dv, 0.0, 1.0);
-  // In normalised units (y = t, x = value, both 0..1 over the piece): the value is the cubic
-  // Hermite X(y) through the knots with their slopes, limited to stay monotone
-  // (Fritsch-Carlson). Start from the inverse Hermite y(x) and refine with Newton steps on X:
-  // the inverse alone is poor where the pen's speed falls to zero (a slope of infinity).
-  double ma = a.*slope * dt / dv, mb = b.*slope * dt / dv;
-  if (double r = ma * ma + mb * mb; r > 9) ma *= 3 / std::sqrt(r), mb *= 3 / std::sqrt(r);
-  auto inverse = [](double m) { return m * 3 > 1 ? 1 / m : 3.0; };
-  double m0 = inverse(ma), m1 = inverse(mb);
-  if (double r = m0 * m0 + m1 * m1; r > 9) m0 *= 3 / std::sqrt(r), m1 *= 3 / std::sqrt(r);
-  double x2 = x * x, x3 = x2 * x;
-  double y = std::clamp((x3 - 2 * x2 + x) * m0 + (3 * x2 - 2 * x3) + (x3 - x2) * m1, 0.0, 1.0);
-  for (int i = 0; i < 3; ++i) {
-    double y2 = y * y, y3 = y2 * y;
-    double X = (y3 - 2 * y2 + y) * ma + (3 * y2 - 2 * y3) + (y3 - y2) * mb;
-    double dX = (3 * y2 - 4 * y + 1) * ma + (6 * y - 6 * y2) + (3 * y2 - 2 * y) * mb;
-    y = std::clamp(y - (X - x) / std::max(dX, 1e-6), 0.0, 1.0);
-  }
-  return {a.segment, a.t + dt * std::clamp(y, 0.0, 1.0)};
+  const Piece p = byU ? pieces_[cursor_] : piece(a, b, &Knot::s, &Knot::ds);
+  return {a.segment, a.t + (b.t - a.t) * solve(p, x)};
 }
 
 }  // namespace ink::dab

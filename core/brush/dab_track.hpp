@@ -12,9 +12,9 @@
 
 namespace ink::dab {
 
-/// Tabulated knots per segment (plus one): enough that the Hermite lookup follows a fitted
-/// cubic's speed to well under a percent of a spacing.
-inline constexpr int kKnotsPerSegment = 8;
+/// Tabulated pieces per segment: with Simpson's rule on each and the Hermite lookup refined
+/// by Newton steps, dabs sit within a hundredth of a spacing of exact arc-length steps.
+inline constexpr int kKnotsPerSegment = 4;
 /// Diameters below this (scene px) count as this for spacing: a zero-width point must not
 /// ask for infinitely many dabs.
 inline constexpr double kMinSpacingDiameter = 0.1;
@@ -41,13 +41,19 @@ class Track {
   double totalS() const { return knots_.empty() ? 0 : knots_.back().s; }
 
   /// Lookups for ascending targets: each resumes from the last knot it used.
-  Place atU(double u) { return find(u, &Knot::u, &Knot::du); }
-  Place atS(double s) { return find(s, &Knot::s, &Knot::ds); }
+  Place atU(double u) { return find(u, true); }
+  Place atS(double s) { return find(s, false); }
   void rewind() { cursor_ = 0; }
 
  private:
-  Place find(double v, double Knot::*value, double Knot::*slope);
+  struct Piece {  // the Hermite lookup between two knots (dab_track.cpp)
+    double ma = 0, mb = 0, m0 = 0, m1 = 0;
+  };
+  static Piece piece(const Knot& a, const Knot& b, double Knot::*value, double Knot::*slope);
+  static double solve(const Piece& p, double x);
+  Place find(double v, bool byU);
   std::vector<Knot> knots_;
+  std::vector<Piece> pieces_;  // by dab index u, from each knot to the next
   std::size_t cursor_ = 0;
 };
 
