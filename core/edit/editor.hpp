@@ -249,6 +249,16 @@ class Editor {
   /// Why the last Group or Deform action did nothing ("" after one that worked).
   const std::string& lastToolMessage() const;
 
+  // ---- Brush tips (Document::tips; each call is one undoable edit; refusals change nothing) ----
+  /// Adds a textured tip from a PNG file's bytes, checked and decoded by makeTip (refused with
+  /// its message when not a PNG, corrupt, or past the limits of brush_tip.hpp), or refused when
+  /// the project already holds kMaxTipsPerProject tips. id = the tip's id ("t<N>").
+  EditResult addBrushTip(std::string name, std::string png);
+  EditResult renameBrushTip(const std::string& tipId, std::string name);
+  /// Removes the tip; the strokes painted with it (sketch layer and every extreme) fall back to
+  /// the round tip in the same edit, so undo gives them their texture back.
+  EditResult removeBrushTip(const std::string& tipId);
+
   /// The stroke being drawn right now (committed segments + open tail + predicted tail), if any.
   const Stroke* liveStroke() const;
   void setShowCurveStructure(bool on);
