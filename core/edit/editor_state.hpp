@@ -5,6 +5,7 @@
 #include "core/edit/edit_context.hpp"
 #include "core/edit/editor.hpp"
 #include "core/edit/eraser_tool.hpp"
+#include "core/edit/moving_points.hpp"
 #include "core/edit/pen_tool.hpp"
 #include "core/edit/point_tool.hpp"
 #include "core/edit/select_tool.hpp"
@@ -54,6 +55,17 @@ struct Editor::State {
     if (e && e->drawsOnTarget() && drawingOf(ctx.doc, e->target)) ctx.target = e->target;
     ctx.validateTarget();
     ctx.setSelection(ctx.selection);
+    resetPointPivot();
+  }
+  /// The point pivot back at the restored group's anchor, or the pick's centre (after undo or
+  /// redo of a transform it would sit off the points).
+  void resetPointPivot() {
+    ctx.pick();
+    ctx.pointPivot.reset();
+    const std::vector<PointGroup>* groups = groupsOf(ctx.doc, ctx.target);
+    if (groups && !ctx.restoredGroup.empty())
+      for (const PointGroup& g : *groups)
+        if (g.id == ctx.restoredGroup) ctx.pointPivot = g.anchor;
   }
   /// Commits a planned model/scene/timeline edit; the result says what happened.
   EditResult commitPlan(EditPlan plan) {

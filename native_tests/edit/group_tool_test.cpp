@@ -89,6 +89,7 @@ TEST_F(GroupTool, numeric_transform_moves_only_picked_points_and_keeps_the_rest_
   expectNear(ed.pointPivot(), m(pivot));
   ASSERT_TRUE(ed.undo());
   EXPECT_EQ(ed.document(), before);
+  expectNear(ed.pointPivot(), pivot);  // back at the centre of the points
 }
 
 TEST_F(GroupTool, a_wholly_picked_stroke_moves_with_its_samples_like_a_whole_stroke_move) {
