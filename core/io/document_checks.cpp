@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/anim/track_property.hpp"
 #include "core/io/project_reader.hpp"
 
 namespace ink::io {
@@ -140,30 +141,37 @@ bool ProjectReader::checkTracks(const Document& doc) {
     const std::string& p = target.property;
     {
       Scope s(*this, "property");
-      if (p == "position.x" || p == "position.y" || p == "position.z") {
-      } else if (p == "yaw" || p == "pitch" || p == "roll") {
-        lo = kDegrees.lo, hi = kDegrees.hi;
-      } else if (p == "zoom") {
-        if (!camera) return fail("\"zoom\" is a property of the camera only");
-        lo = kZoom.lo, hi = kZoom.hi;
-      } else if (p.rfind("channel:", 0) == 0) {
-        if (camera) return fail("the camera has no channels");
-        const std::string id = p.substr(8);
-        auto c = model->channelIndex(id);
-        if (!c || model->channels[*c].kind != ChannelKind::Custom)
-          return fail("no custom channel " + quoted(id) + " in model " + quoted(model->id) + " of instance " +
-                      quoted(target.object));
-        lo = model->channels[*c].min, hi = model->channels[*c].max;
-      } else if (p.rfind("group:", 0) == 0 && p.size() > 6) {
-        // By its prefix until core/anim/track_property parses group angles.
-        if (camera) return fail("the camera has no groups");
-        const std::string id = p.substr(6);
-        if (!groups[std::size_t(model - doc.models.data())].count(id))
-          return fail("no group " + quoted(id) + " in model " + quoted(model->id) + " of instance " + quoted(target.object));
-        lo = kDegrees.lo, hi = kDegrees.hi;
-      } else {
+      const std::optional<TrackProperty> parsed = parseTrackProperty(p);  // the one grammar
+      if (!parsed)
         return fail("unknown property " + quoted(p) +
                     " (expected position.x, position.y, position.z, yaw, pitch, roll, zoom, channel:<id> or group:<id>)");
+      switch (parsed->kind) {
+        case PropertyKind::PositionX:
+        case PropertyKind::PositionY:
+        case PropertyKind::PositionZ: break;
+        case PropertyKind::Yaw:
+        case PropertyKind::Pitch:
+        case PropertyKind::Roll: lo = kDegrees.lo, hi = kDegrees.hi; break;
+        case PropertyKind::Zoom:
+          if (!camera) return fail("\"zoom\" is a property of the camera only");
+          lo = kZoom.lo, hi = kZoom.hi;
+          break;
+        case PropertyKind::Channel: {
+          if (camera) return fail("the camera has no channels");
+          auto c = model->channelIndex(parsed->channel);
+          if (!c || model->channels[*c].kind != ChannelKind::Custom)
+            return fail("no custom channel " + quoted(parsed->channel) + " in model " + quoted(model->id) +
+                        " of instance " + quoted(target.object));
+          lo = model->channels[*c].min, hi = model->channels[*c].max;
+          break;
+        }
+        case PropertyKind::GroupAngle:
+          if (camera) return fail("the camera has no groups");
+          if (!groups[std::size_t(model - doc.models.data())].count(parsed->group))
+            return fail("no group " + quoted(parsed->group) + " in model " + quoted(model->id) + " of instance " +
+                        quoted(target.object));
+          lo = kDegrees.lo, hi = kDegrees.hi;
+          break;
       }
     }
     if (auto [it, fresh] = targets.emplace(target.object + '\n' + p, t); !fresh)
