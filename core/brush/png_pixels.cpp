@@ -35,7 +35,7 @@ void forEachPass(const PngHeader& h, F&& f) {
 }
 
 std::uint8_t paeth(int a, int b, int c) {
-  int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+  int pa = std::abs(b - c), pb = std::abs(a - c), pc = std::abs(a + b - 2 * c);  // |p-a|, |p-b|, |p-c|
   return std::uint8_t(pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
 }
 
@@ -47,11 +47,13 @@ bool unfilter(int type, std::uint8_t* row, const std::uint8_t* prior, std::size_
     case 1: for (std::size_t i = bpp; i < n; ++i) row[i] = std::uint8_t(row[i] + row[i - bpp]); return true;
     case 2: for (std::size_t i = 0; i < n; ++i) row[i] = std::uint8_t(row[i] + prior[i]); return true;
     case 3:
-      for (std::size_t i = 0; i < n; ++i) row[i] = std::uint8_t(row[i] + ((i >= bpp ? row[i - bpp] : 0) + prior[i]) / 2);
+      for (std::size_t i = 0; i < n && i < bpp; ++i) row[i] = std::uint8_t(row[i] + prior[i] / 2);
+      for (std::size_t i = bpp; i < n; ++i) row[i] = std::uint8_t(row[i] + (row[i - bpp] + prior[i]) / 2);
       return true;
     case 4:
-      for (std::size_t i = 0; i < n; ++i)
-        row[i] = std::uint8_t(row[i] + (i >= bpp ? paeth(row[i - bpp], prior[i], prior[i - bpp]) : prior[i]));
+      // Left and upper-left are 0 in the first pixel, where Paeth picks the byte above.
+      for (std::size_t i = 0; i < n && i < bpp; ++i) row[i] = std::uint8_t(row[i] + prior[i]);
+      for (std::size_t i = bpp; i < n; ++i) row[i] = std::uint8_t(row[i] + paeth(row[i - bpp], prior[i], prior[i - bpp]));
       return true;
     default: return false;
   }
