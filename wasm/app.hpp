@@ -199,6 +199,38 @@ class App {
   bool removeBrushTip(const std::string& tipId);
   const BrushTip* brushTip(const std::string& tipId) const;
 
+  // ---- Groups and deformation (app_groups.cpp): the Editor makes every edit ----
+  /// How a Group-tool drag on empty paper picks: "lasso" or "box".
+  bool setPickShape(const std::string& shape);
+  std::string pickShape() const;
+  int pickedPointCount() const;
+  const PointPick& pointPick() const;
+  void clearPointPick();
+  /// Moves the picked points (and a restored group's descendants) about the point pivot.
+  bool transformPoints(double dx, double dy, double rotateDeg, double scaleX, double scaleY);
+  Vec2 pointPivot() const;
+  /// Refused when nothing is picked (there is no pivot to move).
+  bool setPointPivot(double x, double y);
+  /// The groups of the drawing edited (the sketch layer's or its model's).
+  const std::vector<PointGroup>& groups() const;
+  /// The groups of model `modelId` ("" = the sketch layer), or null for no such model.
+  const std::vector<PointGroup>* modelGroups(const std::string& modelId) const;
+  /// The group's id, or "" when refused.
+  std::string saveGroup(const std::string& name, bool exclusive);
+  bool restoreGroup(const std::string& groupId);
+  const std::string& restoredGroup() const;
+  bool renameGroup(const std::string& groupId, const std::string& name);
+  bool deleteGroup(const std::string& groupId);
+  bool setGroupParent(const std::string& childId, const std::string& parentId);
+  bool setGroupAnchor(const std::string& groupId, double x, double y);
+  const DeformSettings& deformSettings() const;
+  /// Counts must be whole numbers; ranges are deformSettingsProblem's.
+  bool setDeformSettings(double cellsX, double cellsY, double segments, bool local, double reach);
+  bool deformSourceReady() const;
+  void clearDeformSource();
+  /// Why the last Group or Deform gesture did nothing ("" after one that worked).
+  const std::string& toolMessage() const;
+
  private:
   /// Keeps the selection, sliders and target consistent after undo/redo or a refusal.
   void sync();

@@ -39,8 +39,9 @@ bool App::setProperty(const std::string& object, const std::string& property, do
   const Instance* in = findInstance(scene, object);
   if (!in) { lastError_ = "no instance " + object; return false; }
   if (!instanceHas(*p)) { lastError_ = "an instance has no property " + property; return false; }
-  // A channel value is only ever set through a key; the placement is the instance's own.
-  if (p->kind == PropertyKind::Channel) {
+  // A channel value or group angle is only ever set through a key; the placement is the
+  // instance's own.
+  if (p->kind == PropertyKind::Channel || p->kind == PropertyKind::GroupAngle) {
     Key k;
     k.frame = frame_;
     k.value = value;

@@ -21,13 +21,15 @@ std::optional<Tool> toolFromName(const std::string& name) {
   if (name == "pen") return Tool::Pen;
   if (name == "eraser") return Tool::Eraser;
   if (name == "select") return Tool::Select;
+  if (name == "group") return Tool::Group;
+  if (name == "deform") return Tool::Deform;
   return std::nullopt;
 }
 
 // Unknown names are refusals, as the App's own calls refuse: false and a message.
 bool setTool(App& a, const std::string& name) {
   std::optional<Tool> t = toolFromName(name);
-  if (!t) return a.refuse("the tool is 'pen', 'eraser' or 'select', not '" + name + "'");
+  if (!t) return a.refuse("the tool is 'pen', 'eraser', 'select', 'group' or 'deform', not '" + name + "'");
   a.setTool(*t);
   return true;
 }
@@ -36,6 +38,8 @@ std::string toolName(Tool t) {
   switch (t) {
     case Tool::Eraser: return "eraser";
     case Tool::Select: return "select";
+    case Tool::Group: return "group";
+    case Tool::Deform: return "deform";
     case Tool::Pen: break;
   }
   return "pen";
@@ -322,6 +326,59 @@ val brushTipPng(const App& a, const std::string& id) {
   return copyOf(reinterpret_cast<const std::uint8_t*>(t->png.data()), t->png.size(), "Uint8Array");
 }
 
+// Groups as the groups panel lists them: id, name, parent, anchor [x, y] and the spans held.
+val groupList(const std::vector<PointGroup>& groups) {
+  val list = val::array();
+  for (const PointGroup& g : groups) {
+    val x = val::object();
+    x.set("id", g.id);
+    x.set("name", g.name);
+    x.set("parentId", g.parentId);
+    x.set("anchor", doubles({g.anchor.x, g.anchor.y}));
+    val spans = val::array();
+    for (const GroupSpan& sp : g.spans) {
+      val y = val::object();
+      y.set("curveId", sp.curveId);
+      y.set("from", sp.from);
+      y.set("to", sp.to);
+      spans.call<void>("push", y);
+    }
+    x.set("spans", spans);
+    list.call<void>("push", x);
+  }
+  return list;
+}
+
+val modelGroups(const App& a, const std::string& modelId) {
+  const std::vector<PointGroup>* g = a.modelGroups(modelId);
+  return g ? groupList(*g) : val::null();
+}
+
+// The picked control points per curve: [{curveId, indices}], curves in drawing order.
+val pointPick(const App& a) {
+  val list = val::array();
+  for (const PickedPoints& p : a.pointPick()) {
+    val x = val::object();
+    x.set("curveId", p.curveId);
+    val indices = val::array();
+    for (std::uint32_t i : p.indices) indices.call<void>("push", i);
+    x.set("indices", indices);
+    list.call<void>("push", x);
+  }
+  return list;
+}
+
+val deformSettings(const App& a) {
+  const DeformSettings& d = a.deformSettings();
+  val o = val::object();
+  o.set("cellsX", d.cellsX);
+  o.set("cellsY", d.cellsY);
+  o.set("segments", d.segments);
+  o.set("local", d.local);
+  o.set("reach", d.reach);
+  return o;
+}
+
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(inkbetween) {
@@ -443,5 +500,28 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
       .function("renameBrushTip", &App::renameBrushTip)
       .function("removeBrushTip", &App::removeBrushTip)
       .function("brushTips", &brushTips)
-      .function("brushTipPng", &brushTipPng);
+      .function("brushTipPng", &brushTipPng)
+      // Groups and deformation (wasm/app_groups.cpp)
+      .function("setPickShape", &App::setPickShape)
+      .function("pickShape", &App::pickShape)
+      .function("pickedPointCount", &App::pickedPointCount)
+      .function("pointPick", &pointPick)
+      .function("clearPointPick", &App::clearPointPick)
+      .function("transformPoints", &App::transformPoints)
+      .function("pointPivot", +[](const App& a) { Vec2 p = a.pointPivot(); return doubles({p.x, p.y}); })
+      .function("setPointPivot", &App::setPointPivot)
+      .function("groups", +[](const App& a) { return groupList(a.groups()); })
+      .function("modelGroups", &modelGroups)
+      .function("saveGroup", &App::saveGroup)
+      .function("restoreGroup", &App::restoreGroup)
+      .function("restoredGroup", +[](const App& a) { return a.restoredGroup(); })
+      .function("renameGroup", &App::renameGroup)
+      .function("deleteGroup", &App::deleteGroup)
+      .function("setGroupParent", &App::setGroupParent)
+      .function("setGroupAnchor", &App::setGroupAnchor)
+      .function("deformSettings", &deformSettings)
+      .function("setDeformSettings", &App::setDeformSettings)
+      .function("deformSourceReady", &App::deformSourceReady)
+      .function("clearDeformSource", &App::clearDeformSource)
+      .function("toolMessage", +[](const App& a) { return a.toolMessage(); });
 }

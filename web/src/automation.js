@@ -5,7 +5,7 @@ export function makeAutomation({ ready, canvas }) {
 }
 
 /// Fills in the members once the core is running.
-export function completeAutomation(api, { studio, panels, view, commands, files, animator, pose, models, timeline, tips }) {
+export function completeAutomation(api, { studio, panels, view, commands, files, animator, pose, models, timeline, tips, groups, deform }) {
   const core = studio.core;
   const frame = () => studio.renderNow();
   Object.assign(api, {
@@ -100,6 +100,31 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     removeBrushTip: (id) => { const ok = tips.remove(id); frame(); return ok; },
     setRenderQuality: (level) => { const ok = core.setRenderQuality(String(level)); frame(); return ok || core.lastError(); },
     renderQuality: () => core.renderQuality(),
+    // Groups and deformation, as the Groups and Deform sections and the pose panel do them.
+    setPickShape: (shape) => { const ok = groups.setPickShape(shape); frame(); return ok; },
+    pickShape: () => core.pickShape(),
+    pickedPointCount: () => core.pickedPointCount(),
+    pointPick: () => core.pointPick(),
+    clearPointPick: () => { core.clearPointPick(); frame(); },
+    transformPoints: (t = {}) => { const ok = groups.transform(t); frame(); return ok; },
+    pointPivot: () => core.pointPivot(),
+    setPointPivot: (x, y) => { const ok = groups.setPivot(x, y); frame(); return ok; },
+    groups: () => core.groups(),
+    modelGroups: (id) => core.modelGroups(id ?? core.selectedModel()),
+    saveGroup: (name, { exclusive = false } = {}) => { const id = groups.save(name, exclusive); frame(); return id; },
+    restoreGroup: (id) => { const ok = groups.restore(id); frame(); return ok; },
+    restoredGroup: () => core.restoredGroup(),
+    renameGroup: (id, name) => { const ok = groups.rename(id, name); frame(); return ok; },
+    deleteGroup: (id) => { const ok = groups.remove(id); frame(); return ok; },
+    setGroupParent: (id, parentId) => { const ok = groups.setParent(id, parentId); frame(); return ok; },
+    setGroupAnchor: (id, x, y) => { const ok = groups.setAnchor(id, x, y); frame(); return ok; },
+    deformSettings: () => core.deformSettings(),
+    setDeformSettings: (changes = {}) => { const ok = deform.set(changes); frame(); return ok; },
+    deformSourceReady: () => core.deformSourceReady(),
+    clearDeformSource: () => { deform.clearSource(); frame(); },
+    toolMessage: () => core.toolMessage(),
+    lastError: () => core.lastError(),
+    setGroupAngle: (instanceId, groupId, degrees) => { const ok = pose.setGroupAngle(instanceId, groupId, degrees); frame(); return ok; },
     dabs: (i) => {
       const d = core.shownDabs(i);
       return Array.from({ length: d.length / 5 }, (_, k) => ({

@@ -6,6 +6,8 @@ export function makeCommands(studio, view, files, panels) {
     'tool.pen': () => panels.setTool('pen'),
     'tool.eraser': () => panels.setTool('eraser'),
     'tool.select': () => panels.setTool('select'),
+    'tool.group': () => panels.setTool('group'),
+    'tool.deform': () => panels.setTool('deform'),
     'edit.undo': act(() => core.undo()),
     'edit.redo': act(() => core.redo()),
     'selection.all': act(() => { panels.setTool('select'); core.selectAll(); }),

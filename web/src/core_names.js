@@ -26,6 +26,11 @@ export const APP_METHODS = Object.freeze([
   'setBrushStyle', 'getBrushStyle', 'setBrushOpacity', 'setRenderQuality', 'renderQuality', 'shownDabs',
   // Brush tips (wasm/app_tips.cpp)
   'addBrushTip', 'renameBrushTip', 'removeBrushTip', 'brushTips', 'brushTipPng',
+  // Groups and deformation (wasm/app_groups.cpp)
+  'setPickShape', 'pickShape', 'pickedPointCount', 'pointPick', 'clearPointPick', 'transformPoints',
+  'pointPivot', 'setPointPivot', 'groups', 'modelGroups', 'saveGroup', 'restoreGroup', 'restoredGroup',
+  'renameGroup', 'deleteGroup', 'setGroupParent', 'setGroupAnchor',
+  'deformSettings', 'setDeformSettings', 'deformSourceReady', 'clearDeformSource', 'toolMessage',
 ]);
 
 /// Module-level names the page and the tests rely on (besides the App class).

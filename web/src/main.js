@@ -6,6 +6,8 @@ import { bindShortcuts, makeCommands } from './commands.js';
 import { loadCoreInBrowser } from './core.js';
 import { Animator } from './animator.js';
 import { BrushPanel } from './brush_panel.js';
+import { DeformPanel } from './deform_panel.js';
+import { GroupsPanel } from './groups_panel.js';
 import { TipPicker } from './brush_tips.js';
 import { attachInput } from './input.js';
 import { ModelPanel } from './model_panel.js';
@@ -45,12 +47,18 @@ async function start() {
   const tips = new TipPicker(studio);
   tips.bind();
   studio.onFrame(() => { brushPanel.refresh(); tips.refresh(); });
+  const groups = new GroupsPanel(studio, panels);
+  const deform = new DeformPanel(studio, panels);
+  groups.bind();
+  deform.bind();
+  studio.onFrame(() => { groups.refresh(); deform.refresh(); });
   const animator = new Animator(studio);
   const pose = new PosePanel(studio);
   const models = new ModelPanel(studio, () => pose.refresh());
   const sorting = new SortingPanel(studio);
   const timeline = new TimelinePanel(studio, animator);
   pose.leaveCameraView = () => { animator.pause(); core.setCameraView(false); };
+  pose.animator = animator;
   models.bind();
   pose.bind();
   timeline.bind();
@@ -65,6 +73,8 @@ async function start() {
   Object.assign(commands, {
     'anim.play': () => animator.toggle(), 'anim.prevFrame': () => animator.step(-1),
     'anim.nextFrame': () => animator.step(1),
+    // Escape also lets go of the Group tool's picked points.
+    'selection.clear': () => { core.clearSelection(); core.clearPointPick(); studio.requestFrame(); },
   });
   bindShortcuts(commands, commandForKey);
   files.acceptDrops(document.body, document.body);
@@ -76,7 +86,7 @@ async function start() {
     if (document.visibilityState === 'hidden') studio.autosave.flush();
   });
 
-  completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, pose, models, sorting, timeline, tips });
+  completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, pose, models, sorting, timeline, tips, groups, deform });
   studio.renderNow();
   document.body.classList.add('ready');
   if (restore.failed) showUnreadable(status, restore);

@@ -1,6 +1,7 @@
 // The Pose section: channel sliders of the selected model (Y rotation, X rotation, custom
 // channels) showing the in-between live, the extremes list (click to edit one, create one at
-// the sliders' values, delete) and which extreme is being edited.
+// the sliders' values, delete) and which extreme is being edited. Hierarchy: a slider and a key
+// button per group of the model, turning that group of the timeline's instance at this frame.
 import { $, el, fmt, RenderGate } from './dom.js';
 
 const SNAP = { yaw: 2, pitch: 2 };  // degrees within which a slider snaps onto an extreme
@@ -11,6 +12,7 @@ export class PosePanel {
     this.core = studio.core;
     this.gate = new RenderGate();
     this.leaveCameraView = () => {};
+    this.animator = null;  // set by main.js: group angles are keyed at its frame
   }
 
   bind() {
@@ -40,11 +42,31 @@ export class PosePanel {
     return ok;
   }
 
+  /// The instance whose groups the Hierarchy sliders turn: the timeline's, if it is of model
+  /// `modelId`, else the model's first instance (null when it has none).
+  groupInstance(modelId) {
+    const shown = this.animator?.currentInstance();
+    if (shown && shown.modelId === modelId) return shown;
+    return this.core.sceneInfo().instances.find((i) => i.modelId === modelId) ?? null;
+  }
+
+  /// Turns group `groupId` of instance `instanceId` to `degrees` at the current frame (a key)
+  /// and shows the camera's picture there, where the hierarchy is posed.
+  setGroupAngle(instanceId, groupId, degrees) {
+    const frame = this.animator?.frame ?? this.core.currentFrame();
+    const ok = this.core.setKey(instanceId, `group:${groupId}`, frame, Number(degrees), 'linear', 0, 0, 0);
+    if (!ok) this.studio.status.error(`The group could not be turned: ${this.core.lastError()}`);
+    else if (this.animator) this.animator.goToFrame(frame);
+    this.#changed();
+    return ok;
+  }
+
   refresh() {
     const modelId = this.core.selectedModel();
     const m = modelId ? this.core.modelInfo(modelId) : null;
     const pose = this.core.poseState();
-    const signature = JSON.stringify([m, pose, this.core.cameraView()]);
+    const angles = m ? this.#groupAngles(m.id) : null;
+    const signature = JSON.stringify([m, pose, this.core.cameraView(), angles]);
     if (!this.gate.changed('pose', signature)) return;
     $('pose-section').hidden = !m;
     $('sorting-section').hidden = !m;
@@ -52,6 +74,34 @@ export class PosePanel {
     this.#showState(m, pose);
     this.#showSliders(m, pose);
     this.#showExtremes(m, pose);
+    this.#showGroupAngles(m, angles);
+  }
+
+  /// The model's groups with the instance's angle of each at the current frame.
+  #groupAngles(modelId) {
+    const inst = this.groupInstance(modelId);
+    const groups = this.core.modelGroups(modelId) ?? [];
+    return { instance: inst?.id ?? '', frame: this.core.currentFrame(),
+      groups: groups.map((g) => ({ id: g.id, name: g.name, parentId: g.parentId,
+        value: inst ? this.core.propertyValue(inst.id, `group:${g.id}`) : 0 })) };
+  }
+
+  #showGroupAngles(m, { instance, groups }) {
+    $('group-angles-section').hidden = groups.length === 0;
+    $('group-angles-instance').textContent = instance ? `${instance} · frame ${fmt(this.core.currentFrame(), 0)}` : '';
+    $('group-angles-hint').textContent = instance ? ''
+      : 'Add an instance (+ Instance in the timeline) to pose and key this hierarchy.';
+    const depth = (g) => { let d = 0; for (let p = g; p?.parentId && d < groups.length; d++) p = groups.find((x) => x.id === p.parentId); return d; };
+    $('group-angles').replaceChildren(...groups.map((g) => {
+      const label = el('span', { class: 'value' }, `${fmt(g.value)}°`);
+      const input = el('input', { type: 'range', min: -180, max: 180, step: 1, value: g.value, disabled: !instance,
+        testid: `group-angle-${g.id}`, 'aria-label': `Turn ${g.name}`,
+        oninput: (e) => { label.textContent = `${fmt(+e.target.value)}°`; },
+        onchange: (e) => this.setGroupAngle(instance, g.id, +e.target.value) });
+      const key = el('button', { class: 'mini key-button', testid: `group-key-${g.id}`, disabled: !instance,
+        title: 'Set a key at this frame', onclick: () => this.setGroupAngle(instance, g.id, +input.value) }, '◆');
+      return el('label', { class: 'row group-angle', style: `padding-left:${depth(g) * 10}px` }, g.name, label, input, key);
+    }));
   }
 
   #showState(m, pose) {
