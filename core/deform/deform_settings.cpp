@@ -10,7 +10,8 @@ std::string deformSettingsProblem(const DeformSettings& s) {
     return "the deformation grid needs 1 to " + std::to_string(DeformSettings::kMaxCells) + " cells per axis";
   if (!range(s.segments, DeformSettings::kMaxSegments))
     return "the strokes are cut into 1 to " + std::to_string(DeformSettings::kMaxSegments) + " pieces";
-  if (!std::isfinite(s.reach) || !(s.reach > 0)) return "the reach of a local deformation must be a distance above 0 px";
+  if (!(s.reach >= 0 && s.reach <= DeformSettings::kMaxReach))
+    return "the reach of a local deformation must be a distance of 0 to 10^9 px";
   return "";
 }
 

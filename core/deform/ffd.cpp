@@ -77,10 +77,16 @@ class LatticeEvaluator {
     std::array<double, kMaxCells + 1> bs, bt;
     bernstein(nx_, s, bs.data());
     bernstein(ny_, t, bt.data());
-    // Separable: first blend the rows with B_j(t) into one row, then blend that row with B_i(s).
+    // Separable: blend the rows with B_j(t) into one row (one contiguous, vectorised loop per
+    // row; the first row initialises it), then blend that row with B_i(s).
     const std::size_t rowLength = std::size_t(nx_ + 1) * 2;
-    std::array<double, (kMaxCells + 1) * 2> row{};
-    for (int j = 0; j <= ny_; ++j) {
+    std::array<double, (kMaxCells + 1) * 2> row;
+    {
+      const double w = bt[0];
+      const double* src = offsets_.data();
+      for (std::size_t k = 0; k < rowLength; ++k) row[k] = w * src[k];
+    }
+    for (int j = 1; j <= ny_; ++j) {
       const double w = bt[std::size_t(j)];
       const double* src = offsets_.data() + std::size_t(j) * rowLength;
       for (std::size_t k = 0; k < rowLength; ++k) row[k] += w * src[k];

@@ -182,7 +182,7 @@ TEST(TwoStroke, settings_out_of_range_and_malformed_grids_are_refused) {
   const std::vector<DeformSettings> bad{
       with([](DeformSettings& s) { s.cellsX = 0; }),     with([](DeformSettings& s) { s.cellsY = 33; }),
       with([](DeformSettings& s) { s.segments = 0; }),   with([](DeformSettings& s) { s.segments = 65; }),
-      with([](DeformSettings& s) { s.reach = 0; }),      with([](DeformSettings& s) { s.reach = -5; }),
+      with([](DeformSettings& s) { s.reach = 1.5e9; }),  with([](DeformSettings& s) { s.reach = -5; }),
       with([](DeformSettings& s) { s.reach = std::nan(""); }), with([](DeformSettings& s) { s.reach = INFINITY; })};
   for (const DeformSettings& s : bad) {
     GridDeformResult r = deformGrid(rest, a, b, s);
@@ -191,7 +191,7 @@ TEST(TwoStroke, settings_out_of_range_and_malformed_grids_are_refused) {
     EXPECT_FALSE(r.error.empty());
   }
   EXPECT_EQ(deformSettingsProblem(DeformSettings{}), "");
-  EXPECT_TRUE(deformGrid(rest, a, b, with([](DeformSettings& s) { s.cellsX = 32, s.segments = 64, s.reach = 1e-3; })).ok);
+  EXPECT_TRUE(deformGrid(rest, a, b, with([](DeformSettings& s) { s.cellsX = 32, s.segments = 64, s.reach = 0; })).ok);
 
   FfdGrid broken = rest;
   broken.points.pop_back();
