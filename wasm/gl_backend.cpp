@@ -131,6 +131,8 @@ void GlBackend::upload(const Mesh& mesh, GpuMesh& gpu) {
   if (nv > vFrom)
     glBufferSubData(GL_ARRAY_BUFFER, GLintptr(vFrom * sizeof(InkVertex)), GLsizeiptr((nv - vFrom) * sizeof(InkVertex)),
                     mesh.vertices.data() + vFrom);
+  if (vFrom == 0) gpu.bounds.reset();
+  if (nv > vFrom) gpu.bounds.add(mesh.vertices.data() + vFrom, nv - vFrom);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.ibo);
   if (ni > gpu.indexCapacity) {
     gpu.indexCapacity = std::max<std::size_t>(ni + ni / 2, 4096);
@@ -193,9 +195,22 @@ void GlBackend::draw(const RenderFrame& frame) {
     ++drawCalls_;
   }
 
-  // Present: the linear frame encoded to sRGB on the canvas.
+  present(frame);
+}
+
+// The linear frame encoded to sRGB on the canvas, inside the part that can have changed.
+void GlBackend::present(const RenderFrame& frame) {
+  damage_.begin(frame.view, frame.paper, width_, height_);
+  for (std::size_t k = 0; k < meshes_.size(); ++k)
+    if (meshes_[k].indexCount > 0) damage_.add(meshes_[k].bounds.lo, meshes_[k].bounds.hi, meshes_[k].bounds.extrude);
+  const float coveragePx = 1.5f / std::max(frame.quality.maskScale, 0.25f);
+  for (const BrushDraw& b : frame.brushes) damage_.add(b.boundsLo, b.boundsHi, coveragePx);
+  const DeviceBox box = damage_.finish();
+  if (box.empty()) return;
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, width_, height_);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(box.x0, box.y0, box.x1 - box.x0, box.y1 - box.y0);
   glDisable(GL_BLEND);
   glUseProgram(presentProgram_);
   glActiveTexture(GL_TEXTURE0);
@@ -206,6 +221,7 @@ void GlBackend::draw(const RenderFrame& frame) {
   ++drawCalls_;
   glBindVertexArray(0);
   glBindTexture(GL_TEXTURE_2D, 0);
+  glDisable(GL_SCISSOR_TEST);
 }
 
 }  // namespace ink

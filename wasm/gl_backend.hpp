@@ -15,6 +15,7 @@
 #include <string>
 
 #include "core/render/render_data.hpp"
+#include "wasm/gl_damage.hpp"
 
 namespace ink {
 
@@ -52,9 +53,11 @@ class GlBackend {
     std::size_t vertexCount = 0, indexCount = 0;         // uploaded
     std::uint64_t generation = 0;
     bool uploaded = false;
+    MeshBounds bounds;  // of the uploaded vertices
   };
   void upload(const Mesh& mesh, GpuMesh& gpu);
   void useInkProgram(const RenderFrame& frame);
+  void present(const RenderFrame& frame);
 
   std::string selector_;
   std::intptr_t context_ = 0;
@@ -65,6 +68,7 @@ class GlBackend {
   std::array<GpuMesh, 3> meshes_{};
   std::unique_ptr<GlTargets> targets_;
   std::unique_ptr<GlBrushPass> brushes_;
+  PresentDamage damage_;
   std::string error_;
 };
 
