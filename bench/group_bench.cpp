@@ -1,6 +1,7 @@
 // Level 3 budgets: a lasso over 100,000 control points (<= 5 ms), restoring a group's picks
 // from its spans, and posing a hierarchy on every frame.
 #include <cmath>
+#include <ctime>
 #include <random>
 
 #include "bench/harness.hpp"
@@ -53,6 +54,12 @@ static bench::Register lasso("group", [](std::vector<bench::Figure>& out) {
     out.push_back({"group.lasso_100k_" + std::to_string(corners), bench::median(runs) / 1000.0, "ms",
                    "pickInLasso over 100,000 control points (1,000 curves), a " + std::to_string(corners) +
                        "-sample lasso over most of the page (" + std::to_string(picked) + " picked), median"});
+    // Processor time too: on the shared machine the wall clock is mostly waiting for a core.
+    const std::clock_t start = std::clock();
+    for (int k = 0; k < 20; ++k) picked += pointCount(pickInLasso(drawing, loop));
+    out.push_back({"group.lasso_100k_" + std::to_string(corners) + "_cpu",
+                   1000.0 * double(std::clock() - start) / CLOCKS_PER_SEC / 20, "ms",
+                   "the same, processor time (std::clock), mean of 20"});
   }
   auto box = bench::timeRuns([&] { pickInBox(drawing, {300, 300}, {1700, 1700}); }, 200, 10);
   out.push_back({"group.box_100k", bench::median(box) / 1000.0, "ms", "pickInBox over the same 100,000 points, median"});
