@@ -89,11 +89,12 @@ ink::bench::Register files("io", [](std::vector<ink::bench::Figure>& out) {
                  modelOk ? "the same strokes as 10 extremes x 1,000 curves of one model" : "LOAD FAILED"});
   // The same drawing as a format-1 file opens through the migration (a JSON tree): slower.
   std::string v1 = text.substr(0, text.find("\n],\n\"models\"")) + "\n]}\n";
-  v1.replace(v1.find("\"version\":2"), 11, "\"version\":1");
+  const std::string current = "\"version\":" + std::to_string(kFormatVersion);
+  v1.replace(v1.find(current), current.size(), "\"version\":1");
   bool v1Ok = true;
   auto loadV1 = timeRuns([&] { v1Ok = v1Ok && loadProject(v1).ok; }, 0, 1);
   out.push_back({"io.load.format1_10k_strokes", median(loadV1) / 1000, "ms",
-                 v1Ok ? "the same drawing as a format-1 file, through the 1->2 migration" : "LOAD FAILED"});
+                 v1Ok ? "the same drawing as a format-1 file, through the migrations" : "LOAD FAILED"});
   out.push_back({"io.file_bytes", double(text.size()), "bytes", "whole file"});
   out.push_back({"io.bytes_per_sample", double(text.size()) / samples, "bytes", "whole file / samples (paths and style included)"});
   out.push_back({"io.sample_bytes_per_sample", sampleBytes, "bytes", "the samples array alone"});
