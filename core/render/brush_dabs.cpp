@@ -28,6 +28,8 @@ std::uint64_t brushDabKey(const Stroke& s) {
   for (float v : {p.minWidth, p.maxWidth, p.gamma, p.minOpacity}) h = mixFloat(h, v);
   h = mixKey(h, s.flow.size());
   for (float f : s.flow) h = mixFloat(h, f);
+  h = mixKey(h, s.flowWeights.size());
+  for (float w : s.flowWeights) h = mixFloat(h, w);
   return h;
 }
 

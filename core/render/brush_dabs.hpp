@@ -14,7 +14,7 @@ namespace ink {
 inline bool paintsWithDabs(const Stroke& s) { return s.style.brush.kind != BrushKind::Solid; }
 
 /// 64-bit content key of a brush stroke's dabs: its render key (path, widths, alphas, colour)
-/// plus the brush style, the pressure curve and the airbrush flow.
+/// plus the brush style, the pressure curve and the airbrush flow (with its in-between weights).
 std::uint64_t brushDabKey(const Stroke& s);
 
 /// What the last update did (for tests and benchmarks).

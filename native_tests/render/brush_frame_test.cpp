@@ -146,6 +146,25 @@ TEST(BrushFrame, the_live_brush_stroke_comes_after_the_document_and_leaves_it_al
   EXPECT_EQ(f.dabs.dabs.size(), documentDabs);
 }
 
+TEST(BrushFrame, every_input_of_the_dabs_changes_their_key) {
+  const Stroke base = brushStroke(BrushKind::Air, {0, 0}, {100, 0});
+  std::vector<Stroke> changed(9, base);
+  changed[0].style.brush.kind = BrushKind::Paint;
+  changed[1].style.brush.softness = 0.5f;
+  changed[2].style.brush.spacing = 0.3f;
+  changed[3].style.brush.flowRate = 40;
+  changed[4].style.brush.jitter = 0.2f;
+  changed[5].style.brush.seed = 7;
+  changed[6].style.brush.tipId = "t1";
+  changed[7].flow = {0.5f};
+  changed[8].flowWeights = {0.5f};
+  for (std::size_t k = 0; k < changed.size(); ++k)
+    EXPECT_NE(brushDabKey(changed[k]), brushDabKey(base)) << "change " << k;
+  Stroke renamed = base;
+  renamed.id = "s99";  // the id does not shape the paint
+  EXPECT_EQ(brushDabKey(renamed), brushDabKey(base));
+}
+
 TEST(BrushFrame, quality_is_clamped_and_carried_in_the_frame) {
   FrameBuilder fb;
   fb.setQuality({0.01f, false});
