@@ -1,5 +1,6 @@
 // Free-form deformation budget: 10,000 control points through a 16 x 16 lattice, the work of one
 // preview frame while the deformation stroke is drawn. Runs natively and as wasm under node.
+#include <algorithm>
 #include <random>
 
 #include "bench/harness.hpp"
@@ -26,6 +27,9 @@ static bench::Register deformation("deform", [](std::vector<bench::Figure>& out)
   }, 300, 5);
   out.push_back({"deform.ffd_10k_points_16x16", bench::median(runs) / 1000.0, "ms",
                  "deformPoints of 10,000 points through a 16x16 lattice with every point moved, median"});
+  // The fastest run as well: on a shared machine the median can carry scheduler preemptions.
+  out.push_back({"deform.ffd_10k_points_16x16_best", *std::min_element(runs.begin(), runs.end()) / 1000.0, "ms",
+                 "the same, fastest run"});
 
   // The lattice half of a preview frame: two strokes of 200 samples, N = 8, cut and applied.
   std::vector<Vec2> source, bent;
