@@ -10,10 +10,11 @@
 
 namespace ink {
 
-/// A place within this of a span (fraction of arc length) is inside it: room for the rounding
-/// of a recomputed place (another platform, a file) and far below any gap between two distinct
-/// control points of a drawn curve (a 1 px handle on a 1 km stroke is 3e-7 away).
-inline constexpr double kPlaceTolerance = 1e-9;
+/// A place within this of a span (fraction of arc length) is inside it: room for a saved span
+/// rounded to 6 decimals (the file's precision, up to 5e-7 off) and for rounding of recomputed
+/// places, yet below the gap between two distinct control points of a drawn curve (a handle
+/// 1/3 px from its anchor on a 100,000 px stroke is 3.3e-6 away).
+inline constexpr double kPlaceTolerance = 1e-6;
 
 /// Marks in `held` (one flag per place) the points of curve `curveId` that `spans` hold; a span
 /// holding none of them (a re-fitted curve with no point left inside a narrow span) holds the

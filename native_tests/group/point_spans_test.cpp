@@ -2,6 +2,8 @@
 // curve through re-fitting and into the other extremes of a model.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/group/point_selection.hpp"
 #include "native_tests/group/group_drawing.hpp"
 
@@ -61,6 +63,25 @@ TEST(Spans, restoring_on_the_same_curves_picks_exactly_the_same_points) {
                                  straightCurve("dot", {{7, 7}})};
   PointPick pick = {{"a", {0, 2, 3, 4, 8, 9}}, {"b", {1, 2}}, {"dot", {0}}};
   EXPECT_EQ(pickOf(drawing, spansOf(drawing, pick)), pick);
+}
+
+TEST(Spans, spans_saved_to_six_decimals_still_restore_exactly) {
+  // A 2,000 px curve of 40 px segments: neighbouring places are 1/150 of the length apart, and
+  // rounding moves a span end by up to 5e-7, either way.
+  std::vector<Vec2> anchors;
+  for (int k = 0; k <= 50; ++k) anchors.push_back({40.0 * k, 0.5 * k});
+  std::vector<Stroke> drawing = {straightCurve("long", anchors)};
+  PointPick pick = {{"long", {7, 8, 9, 10, 11, 40, 77}}};
+  const std::vector<GroupSpan> exact = spansOf(drawing, pick);
+  std::vector<GroupSpan> rounded = exact;
+  for (GroupSpan& span : rounded) span.from = std::round(span.from * 1e6) / 1e6, span.to = std::round(span.to * 1e6) / 1e6;
+  EXPECT_EQ(pickOf(drawing, rounded), pick);
+  // The worst a 6-decimal rounding can do: every end moved 5e-7, inwards or outwards.
+  for (double shift : {-5e-7, 5e-7}) {
+    std::vector<GroupSpan> moved = exact;
+    for (GroupSpan& span : moved) span.from += shift, span.to -= shift;
+    EXPECT_EQ(pickOf(drawing, moved), pick) << shift;
+  }
 }
 
 TEST(Spans, curves_missing_from_the_drawing_are_skipped) {
