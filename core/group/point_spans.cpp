@@ -14,6 +14,21 @@ bool namesCurve(std::string_view curveId, const std::vector<GroupSpan>& spans) {
   return false;
 }
 
+namespace {
+
+// How far a place may drift from a span's end and still belong to it: a quarter of the gap to
+// the nearer neighbouring point (so the neighbour just outside the span never joins), at least
+// kPlaceTolerance. Saving rounds positions to the file's grid, which moves places by more than
+// the span ends' own rounding on a long curve; the neighbour gap is what tells them apart.
+double placeSlack(const std::vector<double>& places, std::size_t i) {
+  double gap = 1.0;
+  if (i > 0) gap = std::min(gap, places[i] - places[i - 1]);
+  if (i + 1 < places.size()) gap = std::min(gap, places[i + 1] - places[i]);
+  return std::max(kPlaceTolerance, 0.25 * gap);
+}
+
+}  // namespace
+
 bool markHeld(std::string_view curveId, const std::vector<double>& places, const std::vector<GroupSpan>& spans,
               std::vector<bool>& held) {
   held.assign(places.size(), false);
@@ -22,8 +37,10 @@ bool markHeld(std::string_view curveId, const std::vector<double>& places, const
     if (span.curveId != curveId || !std::isfinite(span.from) || !std::isfinite(span.to)) continue;
     named = true;
     bool any = false;
-    for (std::size_t i = 0; i < places.size(); ++i)
-      if (places[i] >= span.from - kPlaceTolerance && places[i] <= span.to + kPlaceTolerance) held[i] = any = true;
+    for (std::size_t i = 0; i < places.size(); ++i) {
+      const double slack = placeSlack(places, i);
+      if (places[i] >= span.from - slack && places[i] <= span.to + slack) held[i] = any = true;
+    }
     if (!any && !places.empty()) {
       const double middle = 0.5 * (span.from + span.to);
       std::size_t nearest = 0;

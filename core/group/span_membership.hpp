@@ -10,7 +10,8 @@
 
 namespace ink {
 
-/// A place within this of a span (fraction of arc length) is inside it: room for a saved span
+/// The least slack (fraction of arc length) a place gets at a span's end (markHeld allows up to a
+/// quarter of the gap to the neighbouring points): room for a saved span
 /// rounded to 6 decimals (the file's precision, up to 5e-7 off) and for rounding of recomputed
 /// places, yet below the gap between two distinct control points of a drawn curve (a handle
 /// 1/3 px from its anchor on a 100,000 px stroke is 3.3e-6 away).
