@@ -80,7 +80,7 @@ double Track::solve(const Piece& p, double x) {
   for (int i = 0; i < 3; ++i) {
     double y2 = y * y, y3 = y2 * y;
     double X = (y3 - 2 * y2 + y) * p.ma + (3 * y2 - 2 * y3) + (y3 - y2) * p.mb;
-    if (std::abs(X - x) < 1e-6) break;  // a millionth of the piece (~1e-5 px): converged
+    if (std::abs(X - x) < 1e-4) break;  // within 1e-4 of the piece (~1e-3 px at most): converged
     double dX = (3 * y2 - 4 * y + 1) * p.ma + (6 * y - 6 * y2) + (3 * y2 - 2 * y) * p.mb;
     y = std::clamp(y - (X - x) / std::max(dX, 1e-6), 0.0, 1.0);
   }
