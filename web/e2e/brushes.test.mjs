@@ -104,6 +104,40 @@ test('a broken PNG is refused with the core\'s message in the status line, and n
   assert.ok(samePixels(await studio.pixels(), pixels));
 });
 
+test('another project with a tip of the same id, name and size shows its own thumbnail, not the last one\'s', async () => {
+  const ring = encodePng(32, 32, (x, y) => [0, 0, 0, Math.abs(Math.hypot(x + 0.5 - 16, y + 0.5 - 16) - 10) <= 2 ? 255 : 0]);
+  const projectWith = async (png) => {
+    await studio.call((ib) => ib.newProject());
+    await studio.page.getByTestId('tip-file-input').setInputFiles({ name: 'dot.png', mimeType: 'image/png', buffer: Buffer.from(png) });
+    await studio.page.waitForFunction(() => document.querySelector('[data-testid="tip-list"] [data-tip-id]'));
+    return studio.call((ib) => ib.getProject());
+  };
+  const shownThumbnail = () => studio.page.evaluate(async () => {
+    const img = document.querySelector('[data-testid="tip-list"] [data-tip-id] img');
+    return [...new Uint8Array(await (await fetch(img.src)).arrayBuffer())];
+  });
+  const a = await projectWith(smallDot);
+  const b = await projectWith(ring);
+  assert.equal(a.tips[0].id, b.tips[0].id, 'both projects call their tip the same');
+  assert.equal(a.tips[0].name, b.tips[0].name);
+  await studio.call((ib, p) => ib.loadProject(p), a);
+  assert.deepEqual(await shownThumbnail(), [...smallDot]);
+  await studio.call((ib, p) => ib.loadProject(p), b);
+  assert.deepEqual(await shownThumbnail(), [...ring], 'the thumbnail is the opened project\'s ring');
+});
+
+test('a PNG far over the limit is refused with its real size, not the size read so far', async () => {
+  const project = await studio.call((ib) => ib.getProject());
+  const huge = Buffer.alloc(40 << 20);  // playwright hands over at most 50 MB
+  Buffer.from(smallDot).copy(huge);
+  await studio.page.getByTestId('tip-file-input').setInputFiles({ name: 'poster.png', mimeType: 'image/png', buffer: huge });
+  await studio.page.waitForFunction(() => document.querySelector('[data-testid="status"]').dataset.kind === 'error');
+  const shown = await studio.page.getByTestId('status').textContent();
+  assert.match(shown, /poster\.png/);
+  assert.match(shown, /at most 2 MiB \(this one is 40 MiB\)/);
+  assert.deepEqual(await studio.call((ib) => ib.getProject()), project);
+});
+
 test('the painted example plays without popping: successive frames differ by small amounts only', async () => {
   const index = EXAMPLES.findIndex((e) => /butterfly/i.test(e.title));
   assert.ok(index >= 0, 'the butterfly is among the examples');
@@ -124,9 +158,12 @@ test('the painted example plays without popping: successive frames differ by sma
   const steps = frames.slice(1).map((img, i) => differingPixels(frames[i], img, 24));
   const whole = differingPixels(frames[0], frames[12], 24);
   assert.ok(whole > 500, `the wings move between frames 0 and 12 (${whole} px)`);
-  // Every step is a small share of the motion: no frame where paint jumps or flickers.
-  const largest = Math.max(...steps);
-  assert.ok(largest <= whole / 3, `largest step ${largest} px of ${whole} px over 12 frames (steps ${steps})`);
+  // Every step is about as large as a typical one: no frame where paint jumps or flickers.
+  const sorted = [...steps].sort((x, y) => x - y);
+  const median = (sorted[(sorted.length - 1) >> 1] + sorted[sorted.length >> 1]) / 2;
+  const largest = sorted.at(-1);
+  assert.ok(median > 0, `the wings move every frame or so (steps ${steps})`);
+  assert.ok(largest <= 2.5 * median, `largest step ${largest} px, median ${median} px (steps ${steps})`);
   // And the steps change gradually: no step several times its neighbours'.
   for (let i = 1; i + 1 < steps.length; i++) {
     const near = Math.max(steps[i - 1], steps[i + 1], 50);

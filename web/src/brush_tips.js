@@ -5,16 +5,19 @@
 // belong to a project.
 import { $, editInline, el, RenderGate } from './dom.js';
 
-// Files are read at most this far: anything longer is over the core's limit anyway, and the core
-// is the one that says so (with the limit), without a huge copy into wasm memory first.
+// Files are read at most this far: anything longer is over the core's limit anyway. A file over it
+// is refused here with its real size (the core would only see the first READ_CAP bytes).
 const READ_CAP = 8 << 20;
+// The core's limit on a tip file (core/brush/brush_tip.hpp kMaxTipFileBytes), for the message.
+const TIP_FILE_LIMIT = 2 << 20;
 
 export class TipPicker {
   constructor(studio) {
     this.studio = studio;
     this.core = studio.core;
     this.gate = new RenderGate();
-    this.thumbnails = new Map();  // tip id -> object URL of its PNG
+    this.shown = new Map();  // tip id -> its thumbnail's key
+    this.thumbnails = new Map();  // thumbnailKey (tip id and its PNG's content) -> object URL
   }
 
   bind() {
@@ -30,6 +33,11 @@ export class TipPicker {
 
   /// Loads `file` (a File or Blob with a name) as a tip and chooses it; returns its id or ''.
   async loadFile(file) {
+    if (file.size > READ_CAP) {
+      const name = file.name ?? 'tip';
+      this.studio.status.error(`“${name}” was not loaded as a brush tip: a brush tip file can be at most ${mib(TIP_FILE_LIMIT)} MiB (this one is ${mib(file.size)} MiB). Nothing changed.`);
+      return '';
+    }
     const bytes = new Uint8Array(await file.slice(0, READ_CAP).arrayBuffer());
     return this.load(file.name ?? 'tip', bytes);
   }
@@ -68,7 +76,8 @@ export class TipPicker {
     // Undo, New or Open can take away the chosen tip: the brush goes back to the round one.
     if (this.chosen() && !tips.some((t) => t.id === this.chosen())) this.#paintWith('');
     const chosen = this.chosen();
-    if (!this.gate.changed('tips', JSON.stringify([tips, chosen]))) return;
+    // Opening another project can bring a tip of the same id, name and size: look again then.
+    if (!this.gate.changed('tips', JSON.stringify([tips, chosen, this.studio.opened]))) return;
     this.#keepThumbnails(tips);
     const round = el('li', {
       testid: 'tip-round', 'aria-selected': String(chosen === ''), onclick: () => this.choose(''),
@@ -78,27 +87,35 @@ export class TipPicker {
   }
 
   #entry(t, chosen) {
+    const thumb = this.thumbnails.get(this.shown.get(t.id));
     const name = el('span', { class: 'name' }, t.name);
     return el('li', {
       testid: `tip-${t.id}`, 'aria-selected': String(t.id === chosen), 'data-tip-id': t.id,
       title: `${t.width} × ${t.height} px · click: paint with it · double-click: rename`,
       onclick: (e) => { if (e.target.tagName !== 'BUTTON') this.choose(t.id); },
       ondblclick: () => editInline(name, t.name, (v) => this.rename(t.id, v)),
-    }, el('img', { class: 'tip-thumb', src: this.thumbnails.get(t.id), alt: '' }), name,
+    }, el('img', { class: 'tip-thumb', src: thumb, alt: '' }), name,
     el('button', { class: 'mini', testid: `tip-remove-${t.id}`, title: 'Remove the tip from the project',
       onclick: () => this.remove(t.id) }, '×'));
   }
 
-  /// One object URL per tip on the list; those of tips gone are released.
+  /// One object URL per tip on the list, keyed by the tip's id and its PNG's content (another
+  /// project's t1 is another picture); those no longer shown are released.
   #keepThumbnails(tips) {
-    const ids = new Set(tips.map((t) => t.id));
-    for (const [id, url] of this.thumbnails) {
-      if (!ids.has(id)) { URL.revokeObjectURL(url); this.thumbnails.delete(id); }
-    }
+    this.shown = new Map();
+    const pngs = new Map();
     for (const t of tips) {
-      if (this.thumbnails.has(t.id)) continue;
       const png = this.core.brushTipPng(t.id);
-      if (png) this.thumbnails.set(t.id, URL.createObjectURL(new Blob([png], { type: 'image/png' })));
+      if (!png) continue;
+      const key = thumbnailKey(t.id, png);
+      this.shown.set(t.id, key);
+      pngs.set(key, png);
+    }
+    for (const [key, url] of this.thumbnails) {
+      if (!pngs.has(key)) { URL.revokeObjectURL(url); this.thumbnails.delete(key); }
+    }
+    for (const [key, png] of pngs) {
+      if (!this.thumbnails.has(key)) this.thumbnails.set(key, URL.createObjectURL(new Blob([png], { type: 'image/png' })));
     }
   }
 
@@ -115,4 +132,16 @@ export class TipPicker {
   }
 
   #changed() { this.studio.requestFrame(); }
+}
+
+/// A tip's thumbnail key: its id, its PNG's length and an FNV-1a hash of the PNG's bytes.
+export function thumbnailKey(id, png) {
+  let h = 0x811c9dc5;
+  for (let i = 0; i < png.length; i++) h = Math.imul(h ^ png[i], 0x01000193);
+  return `${id}:${png.length}:${(h >>> 0).toString(16)}`;
+}
+
+/// Bytes in MiB as the core writes them (rounded up to two decimals, no trailing ".00").
+export function mib(bytes) {
+  return (Math.ceil(bytes * 100 / (1 << 20)) / 100).toFixed(2).replace(/\.00$/, '');
 }

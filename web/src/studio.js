@@ -8,6 +8,7 @@ export class Studio {
     this.canvas = canvas;
     this.status = status;
     this.name = 'untitled';
+    this.opened = 0;  // counts New and Open: panels caching per project look again when it moves
     this.router = null;  // set by main.js once input is attached
     this.listeners = new Set();
     this.beforeFrame = new Set();  // run before each frame (playback advances the frame here)
@@ -57,6 +58,7 @@ export class Studio {
     }
     const r = this.core.loadProject(text);
     if (!r.ok) return this.#refuse(fileName, r.error);
+    this.opened++;
     this.name = projectName(fileName, this.#nameInFile());
     this.status.info(`Opened ${this.name}`);
     this.showOpened();
@@ -73,6 +75,7 @@ export class Studio {
 
   newProject() {
     this.core.newProject();
+    this.opened++;
     this.name = 'untitled';
     this.requestFrame();
   }
