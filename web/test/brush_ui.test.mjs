@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { applyBrush, DEFAULT_BRUSH, mergeBrush } from '../src/brush.js';
 import { Phase, RecordQueue } from '../src/records.js';
 import { loadCore } from './support/load_core.mjs';
-import { encodePng, softDotPng, stripesPng } from './support/png_encode.mjs';
+import { editImageData, encodePng, softDotPng, stripesPng } from './support/png_encode.mjs';
 
 function drawLine(core, x0, y0, x1, y1, n = 30) {
   const q = new RecordQueue();
@@ -44,40 +44,43 @@ test('a loaded PNG becomes a listed tip with its size, its bytes kept verbatim; 
   core.dispose();
 });
 
+// Each refusal names what is wrong with the file (the core's message, matched here).
 const broken = {
-  'a JPEG': new Uint8Array([0xff, 0xd8, 0xff, 0xe0, 0, 16, 0x4a, 0x46, 0x49, 0x46, 0, 1]),
-  'text': new TextEncoder().encode('not an image at all'),
-  'an empty file': new Uint8Array(0),
-  'a truncated PNG': softDotPng(32).slice(0, 60),
-  'a PNG with a damaged pixel stream': (() => {
+  'a JPEG': [new Uint8Array([0xff, 0xd8, 0xff, 0xe0, 0, 16, 0x4a, 0x46, 0x49, 0x46, 0, 1]), /^not a PNG file$/],
+  'text': [new TextEncoder().encode('not an image at all'), /^not a PNG file$/],
+  'an empty file': [new Uint8Array(0), /^not a PNG file$/],
+  'a PNG cut inside its signature': [softDotPng(32).slice(0, 5), /^truncated PNG: it ends inside the signature$/],
+  'a truncated PNG': [softDotPng(32).slice(0, 60), /^truncated PNG: a chunk runs past the end of the file$/],
+  'a PNG with a damaged chunk (bad CRC)': [(() => {
     const p = softDotPng(32);
-    for (let i = 45; i < p.length - 20; i++) p[i] ^= 0x5a;
+    p[p.length - 20] ^= 0x5a;  // inside IDAT, its CRC left as it was
     return p;
-  })(),
-  'a PNG wider than 512 px': encodePng(513, 1, () => [0, 0, 0, 255]),
+  })(), /^corrupt PNG: bad CRC in chunk IDAT$/],
+  // The chunk's CRC is computed again, so the damage reaches the decompressor.
+  'a PNG with a damaged pixel stream': [editImageData(softDotPng(32), (d) => {
+    for (let i = 2; i < d.length - 4; i++) d[i] ^= 0x5a;  // keep the zlib header and checksum
+  }), /^corrupt PNG: corrupt image data: \S/],
+  'a PNG whose pixel stream fails its checksum': [editImageData(softDotPng(32), (d) => { d[d.length - 1] ^= 1; }),
+    /^corrupt PNG: corrupt image data: checksum mismatch$/],
+  'a PNG wider than 512 px': [encodePng(513, 1, () => [0, 0, 0, 255]),
+    /^a brush tip can be at most 512 x 512 px \(this image is 513 x 1\)$/],
+  'a file over 2 MiB': [new Uint8Array(3 << 20), /^a brush tip file can be at most 2 MiB \(this one is 3 MiB\)$/],
 };
 
-for (const [what, bytes] of Object.entries(broken)) {
-  test(`${what} is refused as a tip with a message, and nothing changes`, async () => {
+for (const [what, [bytes, reason]] of Object.entries(broken)) {
+  test(`${what} is refused as a tip with its reason, and nothing changes`, async () => {
     const core = await loadCore();
     drawLine(core, 10, 10, 200, 80);
     const before = core.saveProject();
     const revision = core.documentRevision();
     assert.equal(core.addBrushTip('bad', bytes), '');
-    assert.ok(core.lastError().length > 10, `a reason is given: "${core.lastError()}"`);
+    assert.match(core.lastError(), reason);
     assert.equal(core.saveProject(), before);
     assert.equal(core.documentRevision(), revision);
     assert.deepEqual(core.brushTips(), []);
     core.dispose();
   });
 }
-
-test('the wider-than-512 refusal states the limit', async () => {
-  const core = await loadCore();
-  core.addBrushTip('huge', encodePng(600, 4, () => [0, 0, 0, 255]));
-  assert.match(core.lastError(), /512/);
-  core.dispose();
-});
 
 test('a tip is renamed and removed as undoable edits; removing the chosen tip puts the brush back on the round tip', async () => {
   const core = await loadCore();
@@ -98,8 +101,9 @@ test('a tip is renamed and removed as undoable edits; removing the chosen tip pu
   assert.deepEqual(core.brushTips().map((t) => t.id), [a, b]);
 
   assert.equal(core.removeBrushTip('t999999'), false);
-  assert.ok(core.lastError().length > 0);
+  assert.equal(core.lastError(), 'no brush tip t999999');
   assert.equal(core.renameBrushTip('t999999', 'x'), false);
+  assert.equal(core.lastError(), 'no brush tip t999999');
   core.dispose();
 });
 

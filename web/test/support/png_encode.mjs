@@ -7,7 +7,7 @@ const CRC_TABLE = Array.from({ length: 256 }, (_, n) => {
   return c >>> 0;
 });
 
-function crc32(bytes) {
+export function crc32(bytes) {
   let c = 0xffffffff;
   for (const b of bytes) c = CRC_TABLE[(c ^ b) & 255] ^ (c >>> 8);
   return (c ^ 0xffffffff) >>> 0;
@@ -50,4 +50,20 @@ export function softDotPng(size = 32) {
 /// A textured tip: a square of stripes (alpha alternating every two columns).
 export function stripesPng(size = 24) {
   return encodePng(size, size, (x) => [0, 0, 0, (x >> 1) % 2 ? 255 : 40]);
+}
+
+/// `png` with its (single) IDAT chunk's data changed by `edit(data)` in place and the chunk's CRC
+/// computed again, so a decoder gets past the chunk checks to the image data itself.
+export function editImageData(png, edit) {
+  const out = Buffer.from(png);
+  for (let pos = 8; pos + 12 <= out.length;) {
+    const length = out.readUInt32BE(pos);
+    if (out.toString('latin1', pos + 4, pos + 8) === 'IDAT') {
+      edit(out.subarray(pos + 8, pos + 8 + length));
+      out.writeUInt32BE(crc32(out.subarray(pos + 4, pos + 8 + length)), pos + 8 + length);
+      return new Uint8Array(out);
+    }
+    pos += 12 + length;
+  }
+  throw new Error('no IDAT chunk');
 }
