@@ -190,4 +190,11 @@ test('a hierarchy turned in the pose panel carries its child, keyed at the frame
   assert.ok(Math.hypot(posed.points[0] - still.points[0], posed.points[1] - still.points[1]) < 1e-6, 'the line\'s start is in no group and stays');
   const moved = Math.hypot(posed.points[n - 2] - still.points[n - 2], posed.points[n - 1] - still.points[n - 1]);
   assert.ok(moved > 20, `the forearm's end turned with the upper arm (${moved.toFixed(1)} px)`);
+  // The timeline lists each group's turn as a track of the instance, by name, with its keys.
+  const row = (g) => studio.page.locator(`[data-testid="tl-rows"] .tl-row[data-object="${inst}"][data-property="group:${g}"]`);
+  assert.equal(await row(upper).locator('.tl-label').textContent(), 'upper arm');
+  assert.equal(await row(fore).locator('.tl-label').textContent(), 'forearm');
+  assert.equal(await row(upper).getByTestId(`key-${inst}-group:${upper}-0`).count(), 1, 'the key is a diamond at frame 0');
+  assert.equal(await row(fore).locator('.key').count(), 0, 'the forearm is not keyed');
+  assert.equal(await row(upper).locator('.tl-value').inputValue(), '45');
 });

@@ -1,6 +1,7 @@
 // The Timeline panel: transport (play/pause, loop, step, previous/next key, frame, length, fps,
 // camera view, onion skin), the scene rows (the shown instance's transform and custom channels,
-// the camera's transform and zoom: value fields with a key button each) with their keys as
+// the hierarchy's groups (turn in degrees, keyed from the pose panel too), the camera's transform
+// and zoom: value fields with a key button each) with their keys as
 // diamonds on a frame ruler (click to choose, drag to retime), scrubbing on the ruler, and the
 // chosen key's interpolation.
 import { $, el, fmt, RenderGate } from './dom.js';
@@ -70,7 +71,7 @@ export class TimelinePanel {
     const scene = this.core.sceneInfo();
     const inst = this.animator.currentInstance();
     const rows = this.#rows(inst);
-    const signature = JSON.stringify([tl, scene, inst?.id, this.selectedKey, $('tl-lanes').clientWidth]);
+    const signature = JSON.stringify([tl, scene, inst?.id, rows, this.selectedKey, $('tl-lanes').clientWidth]);
     if (this.gate.changed('rows', signature)) this.#render(tl, scene, inst, rows);
     this.#showFrame(tl, rows);
   }
@@ -83,6 +84,9 @@ export class TimelinePanel {
       for (const p of INSTANCE_PROPS) rows.push({ object: inst.id, property: p, label: LABELS[p] });
       for (const c of (m?.channels ?? []).filter((x) => x.kind === 'custom')) {
         rows.push({ object: inst.id, property: `channel:${c.id}`, label: c.name });
+      }
+      for (const g of this.core.modelGroups(inst.modelId) ?? []) {
+        rows.push({ object: inst.id, property: `group:${g.id}`, label: g.name });
       }
     }
     rows.push({ header: 'Camera' });
@@ -165,7 +169,9 @@ export class TimelinePanel {
     const key = s && tl.tracks.find((t) => t.object === s.object && t.property === s.property)?.keys.find((k) => k.frame === s.frame);
     $('key-editor').hidden = !key;
     if (!key) { this.selectedKey = null; return; }
-    $('key-title').textContent = `${s.object} ${LABELS[s.property] ?? s.property.replace('channel:', '')} · frame ${key.frame}`;
+    const row = [...$('tl-rows').children].find((r) => r.dataset.object === s.object && r.dataset.property === s.property);
+    const label = row?.querySelector('.tl-label')?.textContent ?? LABELS[s.property] ?? s.property;
+    $('key-title').textContent = `${s.object} ${label} · frame ${key.frame}`;
     $('key-value').value = fmt(key.value, 3);
     $('key-interp').value = key.interpolation;
     $('key-tension').value = key.tension;
