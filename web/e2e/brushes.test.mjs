@@ -138,6 +138,23 @@ test('a PNG far over the limit is refused with its real size, not the size read 
   assert.deepEqual(await studio.call((ib) => ib.getProject()), project);
 });
 
+test('the render quality chosen in the Brush section reaches the core and is remembered after a reload', async () => {
+  const quality = studio.page.getByTestId('render-quality');
+  assert.equal(await quality.inputValue(), 'high');
+  assert.equal(await studio.call((ib) => ib.renderQuality()), 'high');
+  await quality.selectOption('fast');
+  assert.equal(await studio.call((ib) => ib.renderQuality()), 'fast');
+  await studio.reload();
+  assert.equal(await studio.call((ib) => ib.renderQuality()), 'fast', 'remembered by the browser');
+  assert.equal(await studio.page.getByTestId('render-quality').inputValue(), 'fast');
+  // Automation changes it too: the select shows the core's level.
+  assert.equal(await studio.call((ib) => ib.setRenderQuality('balanced')), true);
+  await studio.page.waitForFunction(() => document.querySelector('[data-testid="render-quality"]').value === 'balanced');
+  await studio.page.getByTestId('render-quality').selectOption('high');
+  assert.equal(await studio.call((ib) => ib.renderQuality()), 'high');
+  assert.deepEqual(studio.errors, []);
+});
+
 test('the painted example plays without popping: successive frames differ by small amounts only', async () => {
   const index = EXAMPLES.findIndex((e) => /butterfly/i.test(e.title));
   assert.ok(index >= 0, 'the butterfly is among the examples');

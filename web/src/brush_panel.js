@@ -1,7 +1,12 @@
 // The brush kind (Solid / Paint / Air) and the dab settings of the Brush section: opacity,
 // softness, spacing, flow rate (air) and jitter. Changes go through Panels.setBrush, like the
-// width and pressure controls, so they reach the next strokes and are remembered.
+// width and pressure controls, so they reach the next strokes and are remembered. Also the
+// render quality of painted strokes: a setting of the view (not of a stroke or the project),
+// remembered by the browser on its own key like the onion skin.
 import { $, RenderGate } from './dom.js';
+
+export const RENDER_QUALITIES = Object.freeze(['high', 'balanced', 'fast']);
+const QUALITY_KEY = 'inkbetween.renderQuality';
 
 /// data-testid -> [brush setting, how the value label reads]
 const SLIDERS = {
@@ -26,11 +31,24 @@ export class BrushPanel {
     for (const [id, [key]] of Object.entries(SLIDERS)) {
       $(id).addEventListener('input', (e) => this.panels.setBrush({ [key]: +e.target.value }));
     }
+    $('render-quality').addEventListener('change', (e) => this.setQuality(e.target.value));
+    this.setQuality(readQuality());
     this.refresh();
+  }
+
+  /// Sets how finely painted strokes are rendered ('high', 'balanced', 'fast') and remembers it.
+  setQuality(level) {
+    if (!this.studio.core.setRenderQuality(String(level))) {
+      this.studio.status.error(this.studio.core.lastError());
+      return false;
+    }
+    this.studio.requestFrame();
+    return true;
   }
 
   /// Shows the settings after each frame (whoever changed them: a control, automation, a restore).
   refresh() {
+    this.#showQuality();
     const b = this.panels.brush;
     if (!this.gate.changed('brush', JSON.stringify(b))) return;
     for (const btn of document.querySelectorAll('[data-brush-kind]')) {
@@ -44,4 +62,19 @@ export class BrushPanel {
     // Dab settings mean nothing to the solid line; flow only to the airbrush.
     document.body.dataset.brushKind = b.kind;
   }
+
+  /// The core's level, whoever set it (the select or automation), shown and remembered.
+  #showQuality() {
+    const level = this.studio.core.renderQuality();
+    if (!this.gate.changed('quality', level)) return;
+    $('render-quality').value = level;
+    try { localStorage.setItem(QUALITY_KEY, level); } catch { /* private mode */ }
+  }
+}
+
+function readQuality() {
+  try {
+    const level = localStorage.getItem(QUALITY_KEY);
+    return RENDER_QUALITIES.includes(level) ? level : 'high';
+  } catch { return 'high'; }
 }
