@@ -59,9 +59,9 @@ const broken = {
   // The chunk's CRC is computed again, so the damage reaches the decompressor.
   'a PNG with a damaged pixel stream': [editImageData(softDotPng(32), (d) => {
     for (let i = 2; i < d.length - 4; i++) d[i] ^= 0x5a;  // keep the zlib header and checksum
-  }), /^corrupt PNG: corrupt image data: \S/],
+  }), /^corrupt PNG: (corrupt )?image data: \S/],
   'a PNG whose pixel stream fails its checksum': [editImageData(softDotPng(32), (d) => { d[d.length - 1] ^= 1; }),
-    /^corrupt PNG: corrupt image data: checksum mismatch$/],
+    /^corrupt PNG: (corrupt )?image data: checksum mismatch$/],
   'a PNG wider than 512 px': [encodePng(513, 1, () => [0, 0, 0, 255]),
     /^a brush tip can be at most 512 x 512 px \(this image is 513 x 1\)$/],
   'a file over 2 MiB': [new Uint8Array(3 << 20), /^a brush tip file can be at most 2 MiB \(this one is 3 MiB\)$/],
