@@ -10,6 +10,7 @@ namespace ink {
 namespace {
 
 bool within(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
+bool within(double v, BrushRange r) { return within(v, r.lo, r.hi); }
 
 std::optional<BrushKind> kindFromName(const std::string& name) {
   if (name == "solid") return BrushKind::Solid;
@@ -24,10 +25,11 @@ bool App::setBrushStyle(const std::string& kind, double softness, double spacing
                         const std::string& tipId) {
   std::optional<BrushKind> k = kindFromName(kind);
   if (!k) return refuse("the brush is 'solid', 'paint' or 'air', not '" + kind + "'");
-  if (!within(softness, 0, 1)) return refuse("softness is between 0 and 1");
-  if (!within(spacing, 0.002, 5)) return refuse("spacing is between 0.002 and 5 of the diameter");
-  if (!within(flowRate, 0, 1000)) return refuse("flow rate is between 0 and 1000 dabs per second");
-  if (!within(jitter, 0, 1)) return refuse("jitter is between 0 and 1 of the radius");
+  // The file's ranges (core/stroke/brush_style.hpp): a brush set here saves and loads as set.
+  if (!within(softness, kSoftnessRange)) return refuse("softness is between 0 and 1");
+  if (!within(spacing, kSpacingRange)) return refuse("spacing is between 0.01 and 10 of the diameter");
+  if (!within(flowRate, kFlowRateRange)) return refuse("flow rate is between 0 and 1000 dabs per second");
+  if (!within(jitter, kJitterRange)) return refuse("jitter is between 0 and 1 of the radius");
   if (!tipId.empty()) {
     bool known = false;
     for (const BrushTip& t : editor_.document().tips) known = known || t.id == tipId;

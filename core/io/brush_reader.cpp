@@ -16,10 +16,10 @@ bool ProjectReader::readBrush(BrushStyle& out) {
         static constexpr BrushKind kKinds[] = {BrushKind::Solid, BrushKind::Paint, BrushKind::Air};
         return readName(out.kind, kKinds);
       }
-      case 1: return readScalar(out.softness, kFraction);
+      case 1: return readScalar(out.softness, kSoftness);
       case 2: return readScalar(out.spacing, kSpacing);
       case 3: return readScalar(out.flowRate, kFlowRate);
-      case 4: return readScalar(out.jitter, kFraction);
+      case 4: return readScalar(out.jitter, kJitter);
       case 5: {
         std::int64_t v;
         if (!readInteger(v, 0, std::int64_t(UINT32_MAX))) return false;
@@ -68,12 +68,14 @@ bool ProjectReader::readTip(BrushTip& out, std::size_t index, IdIndex& ids) {
         auto [it, fresh] = ids.emplace(out.id, index);
         return fresh || fail("duplicate tip id \"" + shown(out.id) + "\" (also tips[" + std::to_string(it->second) + "].id)");
       }
-      case 1: return readText(out.name, kMaxNameBytes);
+      case 1:  // required and not empty, as the editor requires of a tip's name
+        return readText(out.name, kMaxNameBytes) && (!out.name.empty() || fail("a brush tip needs a name"));
       default: return expectKind(JsonKind::String, "a string of base64") && check(in_.readString(&base64));
     }
   };
   if (!readFields(kNames, seen, onField)) return false;
   if (!(seen & 1u)) return missing("id");
+  if (!(seen & 2u)) return missing("name");
   if (!(seen & 4u)) return missing("png");
   Scope s(*this, "png");
   // The limit before decoding: nothing is allocated for a file that is too large.

@@ -17,13 +17,13 @@ void writeBrush(TextOut& out, const BrushStyle& brush) {
   out.raw(",\"brush\":{\"kind\":\"");
   out.raw(toName(b.kind));
   out.raw("\",\"softness\":");
-  out.quantity(b.softness, kFraction);
+  out.quantity(b.softness, kSoftness);
   out.raw(",\"spacing\":");
   out.quantity(b.spacing, kSpacing);
   out.raw(",\"flowRate\":");
   out.quantity(b.flowRate, kFlowRate);
   out.raw(",\"jitter\":");
-  out.quantity(b.jitter, kFraction);
+  out.quantity(b.jitter, kJitter);
   out.raw(",\"seed\":");
   out.integer(std::int64_t(b.seed));
   if (!b.tipId.empty()) {

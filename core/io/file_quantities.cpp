@@ -1,6 +1,8 @@
 #include "core/io/file_quantities.hpp"
 
 #include <algorithm>
+#include <string_view>
+#include <unordered_set>
 
 #include "core/doc/document.hpp"
 #include "core/io/load_limits.hpp"
@@ -20,10 +22,22 @@ float onGrid(float v, Quantity q) {
 
 BrushStyle onGrid(const BrushStyle& b) {
   BrushStyle out = b;
-  out.softness = onGrid(b.softness, kFraction);
+  out.softness = onGrid(b.softness, kSoftness);
   out.spacing = onGrid(b.spacing, kSpacing);
   out.flowRate = onGrid(b.flowRate, kFlowRate);
-  out.jitter = onGrid(b.jitter, kFraction);
+  out.jitter = onGrid(b.jitter, kJitter);
+  return out;
+}
+
+std::vector<PointGroup> groupsOnFile(const std::vector<PointGroup>& groups, const std::vector<Stroke>& curves) {
+  std::unordered_set<std::string_view> ids;
+  for (const Stroke& c : curves) ids.insert(c.id);
+  std::vector<PointGroup> out;
+  out.reserve(groups.size());
+  for (const PointGroup& g : groups) {
+    out.push_back(onGrid(g));
+    std::erase_if(out.back().spans, [&](const GroupSpan& s) { return !ids.count(s.curveId); });
+  }
   return out;
 }
 
@@ -107,7 +121,8 @@ Model onGrid(Model m) {
     c.defaultValue = onGrid(c.defaultValue, kChannelValue);
   }
   for (Part& p : m.parts) p.name = nameOnFile(p.name);
-  for (PointGroup& g : m.groups) g = io::onGrid(g);
+  static const std::vector<Stroke> kNoCurves;
+  m.groups = groupsOnFile(m.groups, m.extremes.empty() ? kNoCurves : m.extremes[0].curves);  // every extreme has the same curves
   for (Extreme& e : m.extremes) {
     for (double& c : e.coords) c = onGrid(c, kChannelValue);
     for (Stroke& s : e.curves) s = onGrid(std::move(s));
@@ -156,7 +171,7 @@ Document onFileGrid(const Document& doc) {
   for (const Model& m : doc.models) out.models.push_back(onGrid(m));
   out.scene = onGrid(doc.scene);
   out.timeline = onGrid(doc.timeline);
-  for (const PointGroup& g : doc.groups) out.groups.push_back(onGrid(g));
+  out.groups = groupsOnFile(doc.groups, doc.strokes);
   out.deform = onGrid(doc.deform);
   out.tips = doc.tips;
   for (BrushTip& t : out.tips) t.name = nameOnFile(t.name);

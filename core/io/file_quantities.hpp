@@ -12,6 +12,7 @@
 #include "core/deform/deform_settings.hpp"
 #include "core/group/point_group.hpp"
 #include "core/stroke/brush_style.hpp"
+#include "core/stroke/stroke.hpp"
 
 namespace ink {
 struct Document;
@@ -42,8 +43,11 @@ inline constexpr Quantity kFrame{-1e6, 1e6, 3};         // key frame number
 inline constexpr Quantity kKeyValue{-1e9, 1e9, 4};      // the animated property's unit
 inline constexpr Quantity kTcb{-1, 1, 4};               // tension, continuity, bias
 // Format 3: brushes, point groups and the deformation settings.
-inline constexpr Quantity kSpacing{0.01, 10, 4};        // dab spacing, fraction of the diameter
-inline constexpr Quantity kFlowRate{0, 1000, 3};        // airbrush dabs per second held still
+// The brush ranges are core/stroke/brush_style.hpp's, which the App checks against.
+inline constexpr Quantity kSpacing{kSpacingRange.lo, kSpacingRange.hi, 4};  // fraction of the diameter
+inline constexpr Quantity kFlowRate{kFlowRateRange.lo, kFlowRateRange.hi, 3};  // airbrush dabs/s held still
+inline constexpr Quantity kSoftness{kSoftnessRange.lo, kSoftnessRange.hi, 4};
+inline constexpr Quantity kJitter{kJitterRange.lo, kJitterRange.hi, 4};
 // Places along a curve (flow dabs, group spans): six decimals keep 0.01 px on a 10,000 px curve.
 inline constexpr Quantity kArcPlace{0, 1, 6};
 inline constexpr Quantity kReach{0, 1e9, 3};            // deformation reach D, scene px
@@ -73,6 +77,10 @@ float onGrid(float v, Quantity q);
 BrushStyle onGrid(const BrushStyle& b);
 std::vector<float> flowOnGrid(const std::vector<float>& flow);
 PointGroup onGrid(const PointGroup& g);
+/// A drawing's groups as the file holds them: on the grid, and without the spans on a curve the
+/// drawing no longer has (deleted, erased or moved into a model): the reader refuses those, and
+/// they select nothing, so the group keeps its other spans.
+std::vector<PointGroup> groupsOnFile(const std::vector<PointGroup>& groups, const std::vector<Stroke>& curves);
 DeformSettings onGrid(const DeformSettings& d);
 
 /// The document as save-then-load returns it: every quantity on its grid and the name made

@@ -7,10 +7,12 @@
 
 namespace ink::io {
 
-void writeGroups(TextOut& out, const std::vector<PointGroup>& groups) {
+void writeGroups(TextOut& out, const std::vector<PointGroup>& drawn, const std::vector<Stroke>& curves) {
+  // On the grid (the name made valid, span ends in order), spans on missing curves left out.
+  const std::vector<PointGroup> groups = groupsOnFile(drawn, curves);
   out.raw("[");
   for (std::size_t i = 0; i < groups.size(); ++i) {
-    const PointGroup g = onGrid(groups[i]);  // the name made valid, span ends in order
+    const PointGroup& g = groups[i];
     out.raw(i ? ",\n" : "\n");
     out.raw("{\"id\":");
     out.string(g.id);

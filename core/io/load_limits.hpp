@@ -4,10 +4,11 @@
 #include <cstddef>
 
 #include "core/brush/brush_tip.hpp"
+#include "core/doc/name_limit.hpp"
 
 namespace ink::io {
 
-inline constexpr std::size_t kMaxNameBytes = 4096;  // project, model, part and channel names, UTF-8
+using ink::kMaxNameBytes;  // every name, UTF-8 (core/doc/name_limit.hpp)
 inline constexpr std::size_t kMaxIdBytes = 256;     // every id, UTF-8
 inline constexpr int kMaxFitterVersion = 1'000'000'000;
 inline constexpr int kMaxFrameCount = 100'000;      // timeline length in frames

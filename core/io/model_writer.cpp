@@ -95,7 +95,8 @@ void model(TextOut& out, const Model& m) {
     part(out, m.parts[i]);
   }
   out.raw("],\n\"groups\":");
-  writeGroups(out, m.groups);
+  static const std::vector<Stroke> kNoCurves;
+  writeGroups(out, m.groups, m.extremes.empty() ? kNoCurves : m.extremes[0].curves);  // every extreme has the same curves
   out.raw(",\n\"extremes\":[");
   for (std::size_t i = 0; i < m.extremes.size(); ++i) {
     out.raw(i ? ",\n" : "\n");

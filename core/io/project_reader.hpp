@@ -207,11 +207,15 @@ bool ProjectReader::readFields(const std::string_view (&names)[N], std::uint32_t
 
 template <class T>
 bool ProjectReader::convert(const JsonNumber& n, Quantity q, T& out, bool& finite) {
-  if constexpr (sizeof(T) == sizeof(float))
+  if constexpr (sizeof(T) == sizeof(float)) {
+    // A float field is compared with the float nearest each bound: 0.01 written for a spacing
+    // clamped to kSpacing.lo reads back as 0.01f, which lies below the double 0.01.
     finite = toFloat(n, out);
-  else
+    return finite && out >= float(q.lo) && out <= float(q.hi);
+  } else {
     finite = toDouble(n, out);
-  return finite && double(out) >= q.lo && double(out) <= q.hi;
+    return finite && out >= q.lo && out <= q.hi;
+  }
 }
 
 template <class T>

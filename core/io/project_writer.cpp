@@ -160,7 +160,7 @@ std::string saveProject(const Document& doc) {
   out.raw(",\n\"timeline\":");
   io::writeTimeline(out, doc.timeline);
   out.raw(",\n\"groups\":");
-  io::writeGroups(out, doc.groups);
+  io::writeGroups(out, doc.groups, doc.strokes);
   out.raw(",\n\"deform\":");
   io::writeDeform(out, doc.deform);
   out.raw(",\n\"tips\":");  // last: the largest lines of the file

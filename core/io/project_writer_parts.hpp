@@ -18,7 +18,8 @@ void writeBrush(TextOut& out, const BrushStyle& brush);
 /// `,"flow":[...]` when there is any.
 void writeFlow(TextOut& out, const std::vector<float>& flow);
 void writeTips(TextOut& out, const std::vector<BrushTip>& tips);
-void writeGroups(TextOut& out, const std::vector<PointGroup>& groups);
+/// A drawing's groups, leaving out the spans on curves the drawing no longer has.
+void writeGroups(TextOut& out, const std::vector<PointGroup>& groups, const std::vector<Stroke>& curves);
 void writeDeform(TextOut& out, const DeformSettings& deform);
 
 /// Keys as the file holds them: in frame order on the frame grid, one per frame (of keys that

@@ -12,6 +12,16 @@ enum class BrushKind : int {
   Air = 2,    // dabs accumulate (half-float target); paint keeps flowing while the pen rests
 };
 
+/// The range of each brush setting: what the file holds (core/io/file_quantities.hpp) and what
+/// the App accepts, so a brush the animator can set always saves and loads as set.
+struct BrushRange {
+  double lo, hi;  // inclusive
+};
+inline constexpr BrushRange kSoftnessRange{0, 1};
+inline constexpr BrushRange kSpacingRange{0.01, 10};   // fraction of the diameter
+inline constexpr BrushRange kFlowRateRange{0, 1000};   // dabs per second held still
+inline constexpr BrushRange kJitterRange{0, 1};        // fraction of the radius
+
 /// Diameter and opacity come from the stroke's PressureCurve and colour exactly as for the
 /// solid line (diameter = width(pressure), opacity = colour.a * opacity(pressure)).
 struct BrushStyle {

@@ -179,6 +179,8 @@ std::vector<BadFile> badFiles() {
       {"two tips with one id", [](json& p) { p["tips"][1]["id"] = "t19"; }, R"(tips[1].id: duplicate tip id "t19" (also tips[0].id))"},
       {"a tip without its png", [](json& p) { p["tips"][0].erase("png"); }, "tips[0].png: required field is missing"},
       {"a tip without an id", [](json& p) { p["tips"][1].erase("id"); }, "tips[1].id: required field is missing"},
+      {"a tip without a name", [](json& p) { p["tips"][1].erase("name"); }, "tips[1].name: required field is missing"},
+      {"a tip with an empty name", [](json& p) { p["tips"][0]["name"] = ""; }, "tips[0].name: a brush tip needs a name"},
       {"a tip that is not base64", [=](json& p) { png(p, 0) = "!!!!"; }, R"(tips[0].png: not base64: character 0 is "!")"},
       {"base64 broken in the middle", [=](json& p) { png(p, 1) = png(p, 1).get<std::string>().replace(8, 1, "*"); },
        R"(tips[1].png: not base64: character 8 is "*")"},

@@ -84,6 +84,18 @@ TEST(Level3RoundTrip, values_off_the_grid_or_out_of_order_come_back_as_the_file_
   EXPECT_EQ(d.scene.instances[0].groupAngles[0].second, 10.0);
 }
 
+TEST(Level3RoundTrip, a_spacing_at_or_below_the_lower_bound_saves_and_loads) {
+  // The file holds spacing as a float: 0.01 reads back as 0.01f, just below the double 0.01.
+  for (float spacing : {0.01f, 0.001f, 0.0f}) {
+    Document doc = test::levelThreeDocument();
+    doc.strokes[1].style.brush.spacing = spacing;
+    LoadResult back = loadProject(saveProject(doc));
+    ASSERT_TRUE(back.ok) << spacing << ": " << back.error;
+    EXPECT_EQ(back.document.strokes[1].style.brush.spacing, 0.01f) << spacing;
+    EXPECT_EQ(back.document, io::onFileGrid(doc)) << spacing;
+  }
+}
+
 TEST(Level3RoundTrip, next_id_is_raised_past_group_and_tip_ids) {
   Document doc = test::levelThreeDocument();
   doc.nextId = 1;
