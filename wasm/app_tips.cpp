@@ -15,10 +15,7 @@ bool App::renameBrushTip(const std::string& tipId, const std::string& name) {
 }
 
 bool App::removeBrushTip(const std::string& tipId) {
-  if (!done(editor_.removeBrushTip(tipId))) return false;
-  // New strokes cannot be painted with a tip the project no longer has.
-  if (brush().style.brush.tipId == tipId) brush().style.brush.tipId.clear();
-  return true;
+  return done(editor_.removeBrushTip(tipId));  // the Editor puts the brush back to the round tip
 }
 
 const BrushTip* App::brushTip(const std::string& tipId) const {

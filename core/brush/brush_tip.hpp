@@ -12,6 +12,9 @@ namespace ink {
 inline constexpr int kMaxTipSide = 512;                      // px, width and height
 inline constexpr std::size_t kMaxTipFileBytes = 2u << 20;    // 2 MiB of PNG
 inline constexpr std::size_t kMaxTipsPerProject = 64;
+/// Every tip's PNG together: 32 MiB is about 43 MiB of base64, well inside the file's 128 MiB
+/// read limit with room for the drawing (64 tips of 2 MiB would not be).
+inline constexpr std::size_t kMaxTipBytesPerProject = std::size_t(32) << 20;
 
 struct BrushTip {
   std::string id;    // "t<N>"

@@ -1,10 +1,25 @@
 #include "core/brush/png_decode.hpp"
 
+#include <string_view>
+
 #include "core/brush/inflate.hpp"
 #include "core/brush/png_chunks.hpp"
 #include "core/brush/png_pixels.hpp"
 
 namespace ink {
+
+namespace {
+
+/// Inflate's "truncated image data..." or "corrupt image data: why" in the PNG refusals' words
+/// ("truncated PNG: image data...", "corrupt PNG: image data: why"), saying it once.
+std::string inflateRefusal(const std::string& error) {
+  for (std::string_view kind : {"truncated", "corrupt"})
+    if (error.starts_with(kind) && error.size() > kind.size() && error[kind.size()] == ' ')
+      return std::string(kind) + " PNG: " + error.substr(kind.size() + 1);
+  return "corrupt PNG: " + error;
+}
+
+}  // namespace
 
 PngImage decodePng(const std::string& bytes, std::uint32_t maxSide) {
   PngPartsResult chunks = readPngChunks(bytes, maxSide);
@@ -12,7 +27,7 @@ PngImage decodePng(const std::string& bytes, std::uint32_t maxSide) {
   const PngParts& parts = chunks.parts;
   std::vector<std::uint8_t> data;
   InflateResult z = inflateZlib(parts.idat.data(), parts.idat.size(), pngDataSize(parts.header), data);
-  if (!z.ok) return {false, "corrupt PNG: " + z.error, 0, 0, {}};
+  if (!z.ok) return {false, inflateRefusal(z.error), 0, 0, {}};
   PngImage image;
   if (std::string e = pngPixels(parts, data, image.rgba); !e.empty()) return {false, std::move(e), 0, 0, {}};
   image.ok = true;

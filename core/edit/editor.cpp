@@ -19,6 +19,8 @@ const Document& Editor::document() const { return s_->ctx.doc; }
 void Editor::replaceDocument(Document doc) {
   s_->cancelGesture();
   s_->ctx.doc = std::move(doc);
+  // The brush's tip belonged to the project being closed.
+  s_->ctx.brush.style.brush.tipId.clear();
   s_->ctx.history.clear();
   s_->ctx.extentCache.clear();
   s_->ctx.validateTarget();

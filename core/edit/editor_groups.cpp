@@ -2,15 +2,32 @@
 // their hierarchy, and the deformation settings. Group lists are the sketch layer's
 // (Document::groups, an Edit's groups snapshot) or the target model's (Model::groups, a
 // SetHeader step), so every change is one undo step.
+#include <algorithm>
 #include <cmath>
 
+#include "core/doc/name_limit.hpp"
 #include "core/edit/editor_state.hpp"
 #include "core/edit/group_edits.hpp"
 #include "core/edit/moving_points.hpp"
+#include "core/io/file_quantities.hpp"
 
 namespace ink {
 
 namespace {
+
+/// Inside the file's ranges (finite, positions within kPosition, widths within kWidth), so a
+/// transformed drawing saves as it is shown rather than clamped.
+bool withinFile(Vec2 p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::abs(p.x) <= io::kPosition.hi &&
+         std::abs(p.y) <= io::kPosition.hi;
+}
+bool withinFile(const StrokePath& path) {
+  for (Vec2 p : path.points)
+    if (!withinFile(p)) return false;
+  for (float w : path.widths)
+    if (!(w >= io::kWidth.lo && w <= io::kWidth.hi)) return false;
+  return true;
+}
 
 EditResult refused(std::string why) { return {false, std::move(why), {}}; }
 
@@ -36,6 +53,25 @@ EditPlan groupsPlan(const Document& doc, const DrawingRef& target, std::vector<P
   return fromOpPlan(doc, OpPlan::done({step::SetHeader{m->id, std::move(h), std::move(changed)}}), std::move(label));
 }
 
+/// A model group's pose goes with it, in the same edit: its "group:<id>" tracks and the
+/// instances' angles for it (as a removed channel's). The sketch layer's groups have neither.
+void dropGroupPose(const Document& doc, const std::string& modelId, const std::string& groupId, EditPlan& p) {
+  Scene scene = doc.scene;
+  std::vector<std::string> instances;
+  for (Instance& in : scene.instances) {
+    if (in.modelId != modelId) continue;
+    instances.push_back(in.id);
+    std::erase_if(in.groupAngles, [&](const auto& a) { return a.first == groupId; });
+  }
+  Timeline tl = doc.timeline;
+  std::erase_if(tl.tracks, [&](const Track& t) {
+    return t.target.property == "group:" + groupId &&
+           std::find(instances.begin(), instances.end(), t.target.object) != instances.end();
+  });
+  if (!(scene == doc.scene)) p.edit.sceneBefore = doc.scene, p.edit.sceneAfter = std::move(scene);
+  if (!(tl == doc.timeline)) p.edit.timelineBefore = doc.timeline, p.edit.timelineAfter = std::move(tl);
+}
+
 const char* kNoPick = "nothing is picked: pick control points with the Group tool first";
 
 }  // namespace
@@ -58,16 +94,27 @@ EditResult Editor::transformPoints(double dx, double dy, double rotateDeg, doubl
   s.cancelGesture();
   EditContext& c = s.ctx;
   if (c.pick().empty()) return refused(kNoPick);
+  // The identity moves nothing, and about a pivot it would round points by an ulp: no edit.
+  if (dx == 0 && dy == 0 && rotateDeg == 0 && scaleX == 1 && scaleY == 1) return {true, {}, {}};
   Vec2 p = pointPivot();
   Affine m = Affine::aboutPivot(p, {dx, dy}, rotateDeg, scaleX, scaleY);
   std::vector<std::size_t> indices;
   std::vector<Stroke> moved;
+  bool changed = false;
   for (const PickedCurve& pc : capturePick(c.drawing(), movingPick(c))) {
     indices.push_back(pc.index);
     moved.push_back(movedPoints(pc, m));
+    if (!withinFile(moved.back().path))
+      return refused("the transform would move points beyond 1e9 px or widths beyond 10,000 px");
+    changed = changed || moved.back().path != pc.original.path;
   }
+  std::optional<std::vector<PointGroup>> anchors = carriedAnchors(c, m);
+  if (anchors)
+    for (const PointGroup& g : *anchors)
+      if (!withinFile(g.anchor)) return refused("the transform would move a group's anchor beyond 1e9 px");
+  if (!changed) return {true, {}, {}};  // nothing moved: no empty undo step
   Edit e = replaceStrokesEdit(c.doc, c.target, indices, std::move(moved), "Transform points");
-  if (auto anchors = carriedAnchors(c, m)) {
+  if (anchors) {
     e.groupsBefore = c.doc.groups;
     e.groupsAfter = std::move(*anchors);
   }
@@ -95,6 +142,7 @@ EditResult Editor::saveGroup(std::string name, bool exclusive) {
   State& s = *s_;
   EditContext& c = s.ctx;
   if (name.empty()) return refused("a group needs a name");
+  if (name.size() > kMaxNameBytes) return refused(nameTooLongMessage("a group"));
   if (c.pick().empty()) return refused(kNoPick);
   PointGroup g;
   g.id = "g" + std::to_string(c.doc.nextId);
@@ -138,6 +186,7 @@ const std::string& Editor::restoredGroup() const {
 
 EditResult Editor::renameGroup(const std::string& groupId, std::string name) {
   if (name.empty()) return refused("a group needs a name");
+  if (name.size() > kMaxNameBytes) return refused(nameTooLongMessage("a group"));
   std::vector<PointGroup> after = groups();
   auto i = groupIndex(after, groupId);
   if (!i) return refused("no group " + groupId + " here");
@@ -148,9 +197,13 @@ EditResult Editor::renameGroup(const std::string& groupId, std::string name) {
 EditResult Editor::deleteGroup(const std::string& groupId) {
   std::vector<PointGroup> after = groups();
   if (!groupIndex(after, groupId)) return refused("no group " + groupId + " here");
-  removeGroup(after, groupId);
-  EditResult r = s_->commitPlan(groupsPlan(s_->ctx.doc, s_->ctx.target, std::move(after), "Delete group"));
-  if (r.ok && s_->ctx.restoredGroup == groupId) s_->ctx.restoredGroup.clear();
+  const std::string id = groupId;  // the caller's string may live in the document
+  removeGroup(after, id);
+  const Document& doc = s_->ctx.doc;
+  EditPlan p = groupsPlan(doc, s_->ctx.target, std::move(after), "Delete group");
+  if (p.ok && !s_->ctx.target.isSketch()) dropGroupPose(doc, s_->ctx.target.modelId, id, p);
+  EditResult r = s_->commitPlan(std::move(p));
+  if (r.ok && s_->ctx.restoredGroup == id) s_->ctx.restoredGroup.clear();
   return r;
 }
 
@@ -160,6 +213,7 @@ EditResult Editor::setGroupParent(const std::string& childId, const std::string&
   if (!child) return refused("no group " + childId + " here");
   auto parent = groupIndex(after, parentId);
   if (!parentId.empty() && !parent) return refused("no group " + parentId + " here");
+  if (childId == parentId) return refused("a group cannot hang from itself");
   if (wouldCycle(after, childId, parentId))
     return refused("'" + after[*child].name + "' cannot hang from '" + after[*parent].name +
                    "': that group already hangs from it (a hierarchy has no loops)");

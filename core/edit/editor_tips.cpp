@@ -2,7 +2,10 @@
 // each one undoable edit holding the tip list before and after (Edit::tipsBefore/After).
 // Removing a tip also takes it off the strokes painted with it, in the same edit: a saved
 // project never names a tip it does not hold, and undo gives the strokes their tip back.
+#include <algorithm>
+
 #include "core/brush/brush_tip.hpp"
+#include "core/doc/name_limit.hpp"
 #include "core/edit/editor_state.hpp"
 
 namespace ink {
@@ -63,8 +66,14 @@ void takeTipOffStrokes(const Document& doc, const std::string& tipId, EditPlan& 
 EditResult Editor::addBrushTip(std::string name, std::string png) {
   Document& doc = s_->ctx.doc;
   if (name.empty()) return refused("a brush tip needs a name");
+  if (name.size() > kMaxNameBytes) return refused(nameTooLongMessage("a brush tip"));
   if (doc.tips.size() >= kMaxTipsPerProject)
     return refused("a project can hold at most " + std::to_string(kMaxTipsPerProject) + " brush tips");
+  std::size_t held = 0;
+  for (const BrushTip& t : doc.tips) held += t.png.size();
+  if (png.size() > kMaxTipBytesPerProject - std::min(held, kMaxTipBytesPerProject))
+    return refused("the project's brush tips can hold at most " + std::to_string(kMaxTipBytesPerProject >> 20) +
+                   " MiB of PNG together (" + std::to_string(held >> 10) + " KiB are in use)");
   Document ids;
   ids.nextId = doc.nextId;
   TipResult made = makeTip(ids.newId('t'), std::move(name), std::move(png));
@@ -83,6 +92,7 @@ EditResult Editor::renameBrushTip(const std::string& tipId, std::string name) {
   auto i = tipIndex(doc, tipId);
   if (!i) return refused("no brush tip " + tipId);
   if (name.empty()) return refused("a brush tip needs a name");
+  if (name.size() > kMaxNameBytes) return refused(nameTooLongMessage("a brush tip"));
   std::vector<BrushTip> after = doc.tips;
   after[*i].name = std::move(name);
   return s_->commitPlan(tipsPlan(doc, std::move(after), "Rename brush tip"));
@@ -96,9 +106,11 @@ EditResult Editor::removeBrushTip(const std::string& tipId) {
   after.erase(after.begin() + std::ptrdiff_t(*i));
   EditPlan p = tipsPlan(doc, std::move(after), "Remove brush tip");
   takeTipOffStrokes(doc, tipId, p);
+  const std::string removed = tipId;  // the caller's string may be the brush's own
+  EditResult r = s_->commitPlan(std::move(p));
   // New strokes would name the missing tip too: the brush goes back to the round tip.
-  if (s_->ctx.brush.style.brush.tipId == tipId) s_->ctx.brush.style.brush.tipId.clear();
-  return s_->commitPlan(std::move(p));
+  if (r.ok && s_->ctx.brush.style.brush.tipId == removed) s_->ctx.brush.style.brush.tipId.clear();
+  return r;
 }
 
 }  // namespace ink

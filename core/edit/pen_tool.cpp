@@ -31,6 +31,12 @@ void applyClosing(Stroke& s, double closeDistance) {
 
 }  // namespace
 
+bool hasTip(const Document& doc, const std::string& tipId) {
+  for (const BrushTip& t : doc.tips)
+    if (t.id == tipId) return true;
+  return false;
+}
+
 Stroke finishedStroke(OnlineFitter& fitter, std::vector<Sample> raw, const Brush& brush,
                       Device device, double closeDistance) {
   fitter.finish();
@@ -152,6 +158,12 @@ void PenTool::up(EditContext& ctx, const PointerEvent& e) {
     Stroke corrected = refitted(ctx.drawing()[o->strokeIndex], std::move(o->samples), close);
     ctx.commit(replaceStrokesEdit(ctx.doc, ctx.target, {o->strokeIndex}, {std::move(corrected)}, "Oversketch"));
     return;
+  }
+  // A tip the project no longer has (its "Add brush tip" undone) would make the file refused:
+  // the stroke and the brush go back to the round tip.
+  if (const std::string& tip = drawn.style.brush.tipId; !tip.empty() && !hasTip(ctx.doc, tip)) {
+    drawn.style.brush.tipId.clear();
+    ctx.brush.style.brush.tipId.clear();
   }
   std::uint64_t before = ctx.doc.nextId;
   drawn.id = ctx.doc.newStrokeId();

@@ -127,9 +127,9 @@ TEST(PngRefusal, a_filter_type_past_paeth_is_corrupt) {
 
 TEST(PngRefusal, image_data_of_the_wrong_length_is_refused) {
   EXPECT_EQ(refusal(png(ihdr(2, 1, 8, 6), chunk("IDAT", storedZlib(std::string(8, '\0'))))),
-            "corrupt PNG: truncated image data: it ends before the image does");
+            "truncated PNG: image data: it ends before the image does");
   EXPECT_EQ(refusal(png(ihdr(2, 1, 8, 6), chunk("IDAT", storedZlib(std::string(10, '\0'))))),
-            "corrupt PNG: corrupt image data: more image data than the image holds");
+            "corrupt PNG: image data: more image data than the image holds");
 }
 
 }  // namespace
