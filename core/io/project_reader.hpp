@@ -208,8 +208,8 @@ bool ProjectReader::readFields(const std::string_view (&names)[N], std::uint32_t
 template <class T>
 bool ProjectReader::convert(const JsonNumber& n, Quantity q, T& out, bool& finite) {
   if constexpr (sizeof(T) == sizeof(float)) {
-    // A float field is compared with the float nearest each bound: 0.01 written for a spacing
-    // clamped to kSpacing.lo reads back as 0.01f, which lies below the double 0.01.
+    // A float field is compared with the float nearest each bound: 0.005 written for a spacing
+    // clamped to kSpacing.lo reads back as 0.005f, which is not the double 0.005.
     finite = toFloat(n, out);
     return finite && out >= float(q.lo) && out <= float(q.hi);
   } else {

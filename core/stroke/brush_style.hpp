@@ -18,7 +18,7 @@ struct BrushRange {
   double lo, hi;  // inclusive
 };
 inline constexpr BrushRange kSoftnessRange{0, 1};
-inline constexpr BrushRange kSpacingRange{0.01, 10};   // fraction of the diameter
+inline constexpr BrushRange kSpacingRange{0.005, 10};  // fraction of the diameter (200 dabs a diameter at most)
 inline constexpr BrushRange kFlowRateRange{0, 1000};   // dabs per second held still
 inline constexpr BrushRange kJitterRange{0, 1};        // fraction of the radius
 

@@ -85,13 +85,13 @@ TEST(Level3RoundTrip, values_off_the_grid_or_out_of_order_come_back_as_the_file_
 }
 
 TEST(Level3RoundTrip, a_spacing_at_or_below_the_lower_bound_saves_and_loads) {
-  // The file holds spacing as a float: 0.01 reads back as 0.01f, just below the double 0.01.
-  for (float spacing : {0.01f, 0.001f, 0.0f}) {
+  // The file holds spacing as a float: 0.005 reads back as 0.005f, not exactly the double 0.005.
+  for (float spacing : {0.005f, 0.001f, 0.0f}) {
     Document doc = test::levelThreeDocument();
     doc.strokes[1].style.brush.spacing = spacing;
     LoadResult back = loadProject(saveProject(doc));
     ASSERT_TRUE(back.ok) << spacing << ": " << back.error;
-    EXPECT_EQ(back.document.strokes[1].style.brush.spacing, 0.01f) << spacing;
+    EXPECT_EQ(back.document.strokes[1].style.brush.spacing, 0.005f) << spacing;
     EXPECT_EQ(back.document, io::onFileGrid(doc)) << spacing;
   }
 }
