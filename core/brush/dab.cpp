@@ -48,10 +48,11 @@ struct DabMaker {
     if (jitter > 0) {
       // A point of the disc of jitter x radius, in scene axes (a frame along the curve would
       // turn abruptly at a corner and make the dabs there jump): the square of two hashes
-      // mapped onto the disc (elliptical grid mapping, no trigonometry per dab).
-      double u = 2.0 * dab::unit(seed, index, stream) - 1, v = 2.0 * dab::unit(seed, index, stream + 1) - 1;
-      double reach = double(jitter) * d.radius;
-      centre += reach * Vec2{u * std::sqrt(1 - 0.5 * v * v), v * std::sqrt(1 - 0.5 * u * u)};
+      // mapped onto the disc (elliptical grid mapping, no trigonometry per dab). Single
+      // precision is ample for an offset of a few pixels and halves the square roots' cost.
+      float u = 2.0f * dab::unit(seed, index, stream) - 1, v = 2.0f * dab::unit(seed, index, stream + 1) - 1;
+      float reach = jitter * d.radius;
+      centre += Vec2{reach * u * std::sqrt(1 - 0.5f * v * v), reach * v * std::sqrt(1 - 0.5f * u * u)};
     }
     d.x = float(centre.x), d.y = float(centre.y);
     return d;

@@ -41,17 +41,20 @@ class Track {
   double totalS() const { return knots_.empty() ? 0 : knots_.back().s; }
 
   /// Lookups for ascending targets: each resumes from the last knot it used.
-  Place atU(double u) { return find(u, true); }
-  Place atS(double s) { return find(s, false); }
+  Place atU(double u) { return find<true>(u); }
+  Place atS(double s) { return find<false>(s); }
   void rewind() { cursor_ = 0; }
 
  private:
-  struct Piece {  // the Hermite lookup between two knots (dab_track.cpp)
-    double ma = 0, mb = 0, m0 = 0, m1 = 0;
+  struct Piece {  // the Hermite lookup between two knots, in power form (dab_track.cpp)
+    double x1 = 0, x2 = 3, x3 = -2;  // X(y) = y (x1 + y (x2 + y x3)), the value at y
+    double y1 = 0, y2 = 3, y3 = -2;  // the inverse guess y(x), alike
+    double perValue = 0;  // 1 / the value's rise over the piece: x from a value without a division
   };
   static Piece piece(const Knot& a, const Knot& b, double Knot::*value, double Knot::*slope);
   static double solve(const Piece& p, double x);
-  Place find(double v, bool byU);
+  template <bool byU>
+  Place find(double v);
   std::vector<Knot> knots_;
   std::vector<Piece> pieces_;  // by dab index u, from each knot to the next
   std::size_t cursor_ = 0;
