@@ -7,31 +7,19 @@
 #include "bench/harness.hpp"
 #include "core/brush/dab.hpp"
 #include "core/stroke/online_fitter.hpp"
+#include "native_tests/support/wandering_stroke.hpp"
 
 namespace {
 
 using namespace ink;
 
-// A wandering brush stroke of `segments` G1-joined cubics of 8-30 px, diameters in `widths`.
+// A wandering brush stroke of `segments` cubics of 8-30 px, diameters wMin..wMax.
 Stroke brushStroke(std::mt19937& rng, Vec2 start, int segments, BrushKind kind, double wMin, double wMax) {
-  std::uniform_real_distribution<double> turn(-0.9, 0.9), length(8, 30), width(wMin, wMax);
-  Stroke s;
+  std::uint32_t seed = std::uint32_t(rng());
+  Stroke s = test::wanderingStroke(rng, start, segments, wMin, wMax, 0.9f);
   s.style.brush.kind = kind;
-  s.style.brush.seed = std::uint32_t(rng());
+  s.style.brush.seed = seed;
   s.style.brush.jitter = 0.2f;
-  double heading = std::uniform_real_distribution<double>(0, 6.283)(rng);
-  Vec2 p = start, tangent{std::cos(heading), std::sin(heading)};
-  float w = float(width(rng));
-  for (int k = 0; k < segments; ++k) {
-    double len = length(rng);
-    heading += turn(rng);
-    Vec2 dir{std::cos(heading), std::sin(heading)};
-    Vec2 end = p + dir * len;
-    float wEnd = float(width(rng));
-    float ws[4] = {w, w + (wEnd - w) / 3, w + 2 * (wEnd - w) / 3, wEnd}, as[4] = {1, 0.9f, 0.9f, 1};
-    s.path.append({{p, p + tangent * (len / 3), end - dir * (len / 3), end}}, ws, as);
-    p = end, tangent = dir, w = wEnd;
-  }
   return s;
 }
 

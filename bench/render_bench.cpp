@@ -6,32 +6,14 @@
 
 #include "bench/harness.hpp"
 #include "core/render/frame_builder.hpp"
+#include "native_tests/support/wandering_stroke.hpp"
 
 namespace {
 
 using namespace ink;
 
-// A wandering pen stroke of `segments` G1-joined cubics (as the fitter would make from about
-// 200 samples), widths 2-8 px swelling with a fake pressure.
 Stroke syntheticStroke(std::mt19937& rng, Vec2 start, int segments) {
-  std::uniform_real_distribution<double> turn(-0.9, 0.9), length(8, 30), width(2, 8);
-  Stroke s;
-  double heading = std::uniform_real_distribution<double>(0, 6.283)(rng);
-  Vec2 p = start, tangent{std::cos(heading), std::sin(heading)};
-  float w = float(width(rng));
-  for (int k = 0; k < segments; ++k) {
-    double len = length(rng);
-    heading += turn(rng);
-    Vec2 dir{std::cos(heading), std::sin(heading)};
-    Vec2 end = p + dir * len;
-    float wEnd = float(width(rng));
-    float ws[4] = {w, w + (wEnd - w) / 3, w + 2 * (wEnd - w) / 3, wEnd}, as[4] = {1, 1, 1, 1};
-    s.path.append({{p, p + tangent * (len / 3), end - dir * (len / 3), end}}, ws, as);
-    p = end;
-    tangent = dir;
-    w = wEnd;
-  }
-  return s;
+  return test::wanderingStroke(rng, start, segments, 2, 8);
 }
 
 Document syntheticDocument(int strokes, unsigned seed) {
