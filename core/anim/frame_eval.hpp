@@ -18,6 +18,9 @@ struct InstancePose {
   double depth = 0;            // distance from the camera along its view axis (for ordering instances)
   Placement placement;         // where its drawing went on the screen
   std::size_t firstStroke = 0, strokeCount = 0;  // its strokes in EvaluatedFrame::drawing
+  /// A rigged model's parts as drawn, back to front (part ids; "" = the curves no bone
+  /// carries); empty for a model without a skeleton.
+  std::vector<std::string> partOrder;
 };
 
 struct EvaluatedFrame {

@@ -5,6 +5,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/rig/bone.hpp"
+
 namespace ink {
 
 /// Orientation as yaw (about the vertical Y axis), pitch (about X) and roll (about the view
@@ -24,6 +26,8 @@ struct Instance {
   /// Rotations (degrees, about each group's anchor) of the model's group hierarchy when no
   /// track animates them (by group id).
   std::vector<std::pair<std::string, double>> groupAngles;
+  /// The pose of the model's skeleton when no track animates it (bones not listed: at rest).
+  std::vector<BonePose> bonePoses;
   bool operator==(const Instance&) const = default;
 };
 

@@ -18,8 +18,14 @@ inline constexpr const char* kChannelPropertyPrefix = "channel:";
 /// Prefix of a track property that turns a group of the model's hierarchy about its anchor
 /// (degrees): "group:<groupId>".
 inline constexpr const char* kGroupPropertyPrefix = "group:";
+/// Prefix of a track property that turns a bone of the model's skeleton (level 2), degrees
+/// relative to its rest: "bone:<boneId>.yaw", "bone:<boneId>.pitch", "bone:<boneId>.roll".
+inline constexpr const char* kBonePropertyPrefix = "bone:";
 
-enum class PropertyKind { PositionX, PositionY, PositionZ, Yaw, Pitch, Roll, Zoom, Channel, GroupAngle };
+enum class PropertyKind {
+  PositionX, PositionY, PositionZ, Yaw, Pitch, Roll, Zoom, Channel, GroupAngle,
+  BoneYaw, BonePitch, BoneRoll,
+};
 
 /// A parsed property name; `channel` is the channel id of a Channel property, `group` the
 /// group id of a GroupAngle property, else empty.
@@ -27,6 +33,7 @@ struct TrackProperty {
   PropertyKind kind = PropertyKind::PositionX;
   std::string channel;
   std::string group;
+  std::string bone;  // the bone id of a BoneYaw / BonePitch / BoneRoll property
   bool operator==(const TrackProperty&) const = default;
 };
 
@@ -58,7 +65,9 @@ bool writeProperty(Instance& instance, const TrackProperty& property, double val
 std::vector<std::string> cameraKeyableProperties();
 /// The names that can be keyed on an instance of `model`: the placement, then one per custom
 /// channel (the yaw and pitch channels follow the view, so they are not keyed), then one per
-/// group of the model's hierarchy, in the model's order.
+/// group of the model's hierarchy, in the model's order, then yaw, pitch and roll per bone of
+/// its skeleton, in the skeleton's order. A bone's value is its instance bonePoses entry, else
+/// 0 when the model has that bone.
 std::vector<std::string> instanceKeyableProperties(const Model& model);
 
 }  // namespace ink

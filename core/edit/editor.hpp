@@ -17,6 +17,8 @@
 #include "core/group/point_group.hpp"
 #include "core/group/point_selection.hpp"
 #include "core/model/model.hpp"
+#include "core/rig/bone.hpp"
+#include "core/rig/bone_rotation.hpp"
 #include "core/render/overlay.hpp"
 #include "core/render/render_data.hpp"
 #include "core/stroke/fit_settings.hpp"
@@ -34,7 +36,9 @@ inline constexpr int kFlagEraserEnd = 1;  // pen used with its eraser end (or er
 
 /// Group: lasso or box pick of control points and their transform (level 3); Deform: the
 /// two-stroke free-form deformation of the picked points (or of the whole drawing).
-enum class Tool { Pen, Eraser, Select, Group, Deform };
+/// Bone: build the target model's rest skeleton on the canvas (level 2); Pose: turn the bones
+/// of the posed instance in the camera view (FK by a bone's tail, IK by the chain's end).
+enum class Tool { Pen, Eraser, Select, Group, Deform, Bone, Pose };
 /// How a Group-tool drag on empty paper picks points: a free lasso or a box between its ends.
 enum class PickShape { Lasso, Box };
 enum class EraserMode { WholeStroke, Partial };
@@ -258,6 +262,82 @@ class Editor {
   /// Removes the tip; the strokes painted with it (sketch layer and every extreme) fall back to
   /// the round tip in the same edit, so undo gives them their texture back.
   EditResult removeBrushTip(const std::string& tipId);
+
+  // ---- Skeleton (level 2; each call is one undoable edit; refusals change nothing) ----
+  // The rest skeleton belongs to a model (Model::skeleton, in its header) and is built while
+  // one of the model's extremes is the target. Bone tool on the canvas: a drag from empty
+  // paper adds a root bone (head at the press, tail at the release); a drag starting on a
+  // joint (a bone's head or tail, within 10 CSS px) adds a child bone there; a click on a bone
+  // selects it; a drag of the selected bone's tail turns it in the drawing plane and sets its
+  // length. The skeleton shows in the overlay while the Bone tool is on (selected bone
+  // highlighted; with showWeights, bound control points coloured by their second bone's weight).
+
+  /// The bone the panels and the Bone / Pose tools work on ("" = none); cleared when its model
+  /// loses it.
+  const std::string& selectedBone() const;
+  void selectBone(std::string boneId);
+  /// Adds a bone to `modelId`. parentId "": a root with its head at `head`; else a child whose
+  /// head sits at the parent's tail (`head` ignored). The tail fixes length and direction in
+  /// the drawing plane (model px). Refused for a length under 1 px or a missing parent. id =
+  /// the bone's id; it becomes the selected bone.
+  EditResult addBone(const std::string& modelId, const std::string& parentId, Vec2 head, Vec2 tail,
+                     std::string name);
+  EditResult renameBone(const std::string& modelId, const std::string& boneId, std::string name);
+  /// Deletes the bone: its children hang from its parent keeping their rest place; bindings to
+  /// it and overrides' parts stay but its bindings go; instances' poses and tracks of it go.
+  EditResult deleteBone(const std::string& modelId, const std::string& boneId);
+  /// Re-parents keeping the bone's rest place in the model; parentId "" makes it a root.
+  /// Refused when it would make a cycle.
+  EditResult setBoneParent(const std::string& modelId, const std::string& boneId, const std::string& parentId);
+  /// Length (px) and rest orientation relative to the parent, as yaw / pitch / roll.
+  EditResult setBoneRest(const std::string& modelId, const std::string& boneId, double length, BoneAngles rest);
+  EditResult setBoneLimits(const std::string& modelId, const std::string& boneId, const JointLimits& limits);
+  /// Binds a part, or one curve (exactly one of partId / curveId non-empty), to a bone,
+  /// replacing an earlier binding of it. Rigid: no second bone.
+  EditResult bindToBone(const std::string& modelId, const std::string& partId, const std::string& curveId,
+                        const std::string& boneId);
+  /// Shares a binding's points with `secondBoneId` (the bone's parent or a child) by `weights`
+  /// (checked: >= 0, summing to 1, ascending). secondBoneId "" makes it rigid again.
+  EditResult setBindingWeights(const std::string& modelId, const std::string& partId, const std::string& curveId,
+                               const std::string& secondBoneId, std::vector<WeightKnot> weights);
+  EditResult unbind(const std::string& modelId, const std::string& partId, const std::string& curveId);
+  /// Adds an override of the automatic drawing order (checked like the file's; id = "o<N>").
+  EditResult addOrderOverride(const std::string& modelId, OrderOverride override);
+  EditResult removeOrderOverride(const std::string& modelId, const std::string& overrideId);
+  void setShowWeights(bool on);
+  bool showWeights() const;
+
+  // ---- Posing (level 2): an instance's skeleton at a frame, always written as keys ----
+  // A pose change at a frame sets keys ("bone:<id>.yaw/.pitch/.roll", with `interpolation`)
+  // for the bones it changes, in one undoable edit; untouched bones keep their tracks.
+
+  /// The instance the Pose tool works on, at `frame` (the app's camera view). "" = none.
+  void setPoseContext(std::string instanceId, double frame);
+  /// The bone's pose (relative to its rest) at `frame`: its tracks, else the instance's
+  /// bonePoses, else rest. Nullopt for a missing instance or bone.
+  std::optional<BoneAngles> bonePoseAt(const std::string& instanceId, const std::string& boneId, double frame) const;
+  /// Keys the bone's pose at `frame` (clamped to its joint limits).
+  EditResult poseBone(const std::string& instanceId, const std::string& boneId, BoneAngles pose, double frame,
+                      KeyInterpolation interpolation = KeyInterpolation::Linear);
+  /// Inverse kinematics: the chain of `chainLength` bones ending at `endBoneId` reaches for
+  /// `target` (scene px in the camera view at `frame`; the chain's end keeps its depth): two
+  /// bones analytically (bending as they bend now), longer chains iteratively; keys each bone
+  /// of the chain. ok even when out of reach (the chain points at the target).
+  EditResult reachFor(const std::string& instanceId, const std::string& endBoneId, std::size_t chainLength,
+                      Vec2 target, double frame);
+  /// Pose tool: the chain length a drag of a bone's tail uses: 1 = FK (the bone turns in the
+  /// picture plane about its head), 2 or more = IK of that many bones.
+  void setIkChainLength(std::size_t bones);
+  std::size_t ikChainLength() const;
+  /// Every bone's pose at `frame` (for copy); empty for a missing instance.
+  std::vector<BonePose> poseAt(const std::string& instanceId, double frame) const;
+  /// Keys every bone of `pose` that the instance's skeleton has at `frame` (paste), one edit.
+  EditResult pastePose(const std::string& instanceId, const std::vector<BonePose>& pose, double frame);
+  /// A new extreme drawn for `partId` (a bound part) at the coords its bone gives it in the
+  /// camera view of `instanceId` at `frame`: a copy of the part's nearest extreme (fresh id)
+  /// with partCoords {partId: those coords}. Refused when the part already has an extreme
+  /// there. The target becomes the new extreme (draw the part as the bone now sees it).
+  EditResult createPartExtreme(const std::string& instanceId, const std::string& partId, double frame);
 
   /// The stroke being drawn right now (committed segments + open tail + predicted tail), if any.
   const Stroke* liveStroke() const;

@@ -7,6 +7,14 @@
 
 namespace ink {
 
+/// A bound part's place in channel space in an extreme drawn for it by orienting its bone
+/// (level 2): the coords its bone gave it.
+struct PartCoords {
+  std::string partId;
+  std::vector<double> coords;  // one value per channel, like Extreme::coords
+  bool operator==(const PartCoords&) const = default;
+};
+
 struct Extreme {
   std::string id;
   std::vector<double> coords;  // one value per channel of the model, in the model's channel order
@@ -15,6 +23,10 @@ struct Extreme {
   /// want in this view has visible == false. The curves of a part need not be contiguous, but
   /// the sorting-order tools keep them so.
   std::vector<Stroke> curves;
+  /// Empty: an extreme of the whole model at `coords` (level 1). Else an extreme drawn for the
+  /// listed bound parts only, each at its own coords; its other curves are not used by them,
+  /// and level-1 in-betweening of the whole model leaves the extreme out.
+  std::vector<PartCoords> partCoords;
   bool operator==(const Extreme&) const = default;
 };
 

@@ -9,6 +9,7 @@
 #include "core/model/extreme.hpp"
 #include "core/model/part.hpp"
 #include "core/group/point_group.hpp"
+#include "core/rig/bone.hpp"
 
 namespace ink {
 
@@ -26,6 +27,8 @@ struct Model {
   BlendMode blend = BlendMode::Linear;
   /// Named control-point groups (and their hierarchy), the same in every extreme.
   std::vector<PointGroup> groups;
+  /// Level 2: the 3D skeleton carrying the parts (empty: the model is not rigged).
+  Skeleton skeleton;
 
   std::optional<std::size_t> channelIndex(const std::string& channelId) const;
   std::optional<std::size_t> extremeIndex(const std::string& extremeId) const;

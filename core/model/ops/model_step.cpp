@@ -4,7 +4,7 @@
 
 namespace ink {
 
-ModelHeader headerOf(const Model& m) { return {m.name, m.channels, m.parts, m.blend, m.groups}; }
+ModelHeader headerOf(const Model& m) { return {m.name, m.channels, m.parts, m.blend, m.groups, m.skeleton}; }
 
 std::optional<std::size_t> modelIndex(const std::vector<Model>& models, const std::string& id) {
   for (std::size_t i = 0; i < models.size(); ++i)
@@ -70,6 +70,7 @@ void setHeader(Model& m, const ModelHeader& h) {
   m.parts = h.parts;
   m.blend = h.blend;
   m.groups = h.groups;
+  m.skeleton = h.skeleton;
 }
 
 // `forward` true: apply; false: revert.
@@ -113,6 +114,12 @@ struct Runner {
     Extreme* e = findExtreme(models, s.model, s.extreme);
     if (!e) return false;
     e->coords = forward ? s.after : s.before;
+    return true;
+  }
+  bool operator()(const SetPartCoords& s) const {
+    Extreme* e = findExtreme(models, s.model, s.extreme);
+    if (!e) return false;
+    e->partCoords = forward ? s.after : s.before;
     return true;
   }
   bool operator()(const InsertExtreme& s) const { return extreme(s.model, s.index, s.extreme, forward); }
@@ -163,6 +170,9 @@ std::size_t headerBytes(const ModelHeader& h) {
   for (const Part& p : h.parts) n += p.curveIds.capacity() * sizeof(std::string);
   n += h.groups.capacity() * sizeof(PointGroup);
   for (const PointGroup& g : h.groups) n += g.spans.capacity() * sizeof(GroupSpan);
+  n += h.skeleton.bones.capacity() * sizeof(Bone) + h.skeleton.bindings.capacity() * sizeof(BoneBinding) +
+       h.skeleton.overrides.capacity() * sizeof(OrderOverride);
+  for (const BoneBinding& b : h.skeleton.bindings) n += b.weights.capacity() * sizeof(WeightKnot);
   return n;
 }
 

@@ -20,6 +20,7 @@ struct ModelHeader {
   std::vector<Part> parts;
   BlendMode blend = BlendMode::Linear;
   std::vector<PointGroup> groups;
+  Skeleton skeleton;
   bool operator==(const ModelHeader&) const = default;
 };
 ModelHeader headerOf(const Model& m);
@@ -73,6 +74,11 @@ struct SetCoords {
   std::vector<double> before, after;
   bool operator==(const SetCoords&) const = default;
 };
+struct SetPartCoords {  // the parts an extreme was drawn for, and their coords (level 2)
+  std::string model, extreme;
+  std::vector<PartCoords> before, after;
+  bool operator==(const SetPartCoords&) const = default;
+};
 struct InsertExtreme {
   std::string model;
   std::size_t index = 0;
@@ -99,7 +105,7 @@ struct RemoveModel {
 
 using ModelStep = std::variant<step::InsertCurve, step::RemoveCurve, step::InsertHiddenCopy,
                                step::MoveCurve, step::SetVisible, step::JoinPart, step::LeavePart,
-                               step::SetHeader, step::SetCoords, step::InsertExtreme,
+                               step::SetHeader, step::SetCoords, step::SetPartCoords, step::InsertExtreme,
                                step::RemoveExtreme, step::InsertModel, step::RemoveModel>;
 
 /// Applies one step; false (and nothing changed) if what it names is missing.

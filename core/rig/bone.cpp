@@ -1,0 +1,11 @@
+#include "core/rig/bone.hpp"
+
+namespace ink {
+
+std::size_t Skeleton::boneIndex(const std::string& id) const {
+  for (std::size_t i = 0; i < bones.size(); ++i)
+    if (bones[i].id == id) return i;
+  return kNoBone;
+}
+
+}  // namespace ink

@@ -1,0 +1,68 @@
+#include "core/rig/forward_kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/rig/bone_rotation.hpp"
+
+namespace ink {
+
+namespace {
+
+glm::dquat limited(const Bone& bone, const BonePose& p) {
+  double yaw = p.yaw, pitch = p.pitch, roll = p.roll;
+  if (bone.limits.on) {
+    const JointLimits& l = bone.limits;
+    yaw = std::clamp(yaw, l.minYaw, l.maxYaw);
+    pitch = std::clamp(pitch, l.minPitch, l.maxPitch);
+    roll = std::clamp(roll, l.minRoll, l.maxRoll);
+  }
+  return rotationFromAngles(yaw, pitch, roll);
+}
+
+}  // namespace
+
+std::vector<glm::dquat> poseRotations(const Skeleton& skeleton, const std::vector<BonePose>& pose) {
+  std::vector<glm::dquat> out(skeleton.bones.size(), glm::dquat{1, 0, 0, 0});
+  for (const BonePose& p : pose) {
+    if (!std::isfinite(p.yaw) || !std::isfinite(p.pitch) || !std::isfinite(p.roll)) continue;
+    const std::size_t i = skeleton.boneIndex(p.boneId);
+    if (i == kNoBone) continue;
+    out[i] = limited(skeleton.bones[i], p);
+  }
+  return out;
+}
+
+void boneFrames(const Skeleton& skeleton, const std::vector<glm::dquat>& pose, std::vector<BoneFrame>& out) {
+  const std::size_t n = skeleton.bones.size();
+  out.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Bone& bone = skeleton.bones[i];
+    const glm::dquat local = i < pose.size() ? bone.rest * pose[i] : bone.rest;
+    // Parents come first, so the parent's frame is already done (boneIndex is linear, but
+    // skeletons are tens of bones; the evaluator caches parent indices where it matters).
+    const std::size_t parent = bone.parentId.empty() ? kNoBone : skeleton.boneIndex(bone.parentId);
+    BoneFrame& f = out[i];
+    if (parent == kNoBone || parent >= i) {
+      f.rotation = local;
+      f.head = bone.head;
+    } else {
+      const BoneFrame& p = out[parent];
+      f.rotation = p.rotation * local;
+      f.head = p.head + p.rotation * bone.head;
+    }
+    f.tail = f.head + f.rotation * glm::dvec3{bone.length, 0, 0};
+  }
+}
+
+std::vector<BoneFrame> restFrames(const Skeleton& skeleton) {
+  std::vector<BoneFrame> out;
+  boneFrames(skeleton, {}, out);
+  return out;
+}
+
+glm::dquat poseForWorldRotation(const Bone& bone, const glm::dquat& parentWorld, const glm::dquat& world) {
+  return glm::normalize(glm::inverse(bone.rest) * glm::inverse(parentWorld) * world);
+}
+
+}  // namespace ink

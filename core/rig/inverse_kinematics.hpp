@@ -1,0 +1,40 @@
+#pragma once
+// Inverse kinematics: the pose rotations that bring a chain's end (the last bone's tail) to a
+// target. Two bones analytically, with a pole giving the bend direction; longer chains by
+// cyclic coordinate descent. Both respect the bones' joint limits. Model px.
+#include <cstddef>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+#include "core/rig/bone.hpp"
+
+namespace ink {
+
+struct IkResult {
+  bool reached = false;  // the end is within the tolerance of the target
+  double distance = 0;   // end to target after the solve, px
+  int iterations = 0;    // 1 for the analytic solve
+};
+
+/// A chain: bone indices from its root to its end, each the parent of the next.
+using IkChain = std::vector<std::size_t>;
+
+/// The chain of `count` bones ending at `endBone` (fewer when the hierarchy is shorter).
+IkChain chainEndingAt(const Skeleton& skeleton, std::size_t endBone, std::size_t count);
+
+/// Two-bone limb (chain of exactly 2). Rewrites pose[chain[0]] and pose[chain[1]] so that the
+/// end lies on the target, bending in the plane of (upper head, target, pole): the joint moves
+/// towards `pole` (a point in model px). Out of reach: the limb straightens and points at the
+/// target. Closer than |L1 - L2|: folds as far as it goes. `pose` by bone index, sized to the
+/// bones.
+IkResult solveTwoBone(const Skeleton& skeleton, std::vector<glm::dquat>& pose, const IkChain& chain,
+                      const glm::dvec3& target, const glm::dvec3& pole, double tolerance = 0.01);
+
+/// Any chain: cyclic coordinate descent from the end towards the root, until the end is within
+/// `tolerance` px of the target or `maxIterations` sweeps.
+IkResult solveChain(const Skeleton& skeleton, std::vector<glm::dquat>& pose, const IkChain& chain,
+                    const glm::dvec3& target, int maxIterations = 32, double tolerance = 0.01);
+
+}  // namespace ink
