@@ -54,7 +54,7 @@ export class Panels {
   }
 
   setTool(name) {
-    if (!['pen', 'eraser', 'select', 'group', 'deform'].includes(name)) return false;
+    if (!['pen', 'eraser', 'select', 'group', 'deform', 'bone', 'pose'].includes(name)) return false;
     this.tool = name;
     this.core.setTool(name);
     document.body.dataset.tool = name;

@@ -33,8 +33,10 @@ export class Studio {
     for (const f of this.beforeFrame) f();
     if (this.router) {
       const batch = this.router.take();
-      // Viewing an in-between or the camera's picture: there is no drawing to draw into.
-      if (batch.count > 0 && !this.core.canDraw()) this.onRefusedDrawing();
+      // Viewing an in-between or the camera's picture: there is no drawing to draw into (the
+      // Pose tool poses bones on the camera's picture, though).
+      const posing = this.core.cameraView() && this.core.getTool() === 'pose';
+      if (batch.count > 0 && !this.core.canDraw() && !posing) this.onRefusedDrawing();
       else this.core.pointer(batch.data, batch.count);
     }
     this.core.frame();

@@ -1,0 +1,111 @@
+// The Bone pose section (level 2, camera view with an instance shown): the selected bone's pose
+// yaw / pitch / roll at the current frame (typing keys all three there, ◆ Key too), Copy pose and
+// Paste pose between frames, the IK chain length the Pose tool drags with (1 = FK), and a new
+// extreme of a bound part drawn as its bone sees it now. Refusals show the core's reason.
+import { $, el, fmt, RenderGate } from './dom.js';
+import { capitalise } from './groups_panel.js';
+import { readNumbers } from './skeleton_text.js';
+
+const POSE_FIELDS = { yaw: 'bone-pose-yaw', pitch: 'bone-pose-pitch', roll: 'bone-pose-roll' };
+
+export class BonePosePanel {
+  constructor(studio, animator) {
+    this.studio = studio;
+    this.core = studio.core;
+    this.animator = animator;
+    this.gate = new RenderGate();
+    this.copied = null;  // the pose Copy pose took: [{boneId, yaw, pitch, roll}]
+    this.onExtremeCreated = () => {};  // main.js: leave the camera view to draw it
+  }
+
+  bind() {
+    for (const id of Object.values(POSE_FIELDS)) $(id).addEventListener('change', () => this.applyFields());
+    $('bone-pose-key').addEventListener('click', () => this.applyFields());
+    $('pose-copy').addEventListener('click', () => this.copy());
+    $('pose-paste').addEventListener('click', () => this.paste());
+    $('ik-chain').addEventListener('change', (e) => this.setChainLength(e.target.value));
+    $('part-extreme-create').addEventListener('click', () => this.createPartExtreme($('part-extreme-part').value));
+  }
+
+  instanceId() { return this.animator.currentInstance()?.id ?? ''; }
+
+  /// Keys the bone's yaw, pitch and roll (degrees from rest) at the current frame.
+  pose(boneId, { yaw, pitch, roll }) {
+    return this.#check(this.core.poseBone(this.instanceId(), boneId, yaw, pitch, roll));
+  }
+
+  applyFields() {
+    const bone = this.core.selectedBone();
+    if (!bone) return this.#refuse('Select a bone first (click it in the Skeleton list).');
+    const r = readNumbers(Object.fromEntries(Object.entries(POSE_FIELDS).map(([k, id]) => [k, $(id).value])));
+    if (r.bad) return this.#refuse(`The pose's ${r.bad} must be a number (degrees).`);
+    return this.pose(bone, r.values);
+  }
+
+  copy() {
+    this.copied = this.core.copyPose(this.instanceId());
+    this.studio.status.info(`Copied the pose of ${this.copied.length} bones.`);
+    this.studio.requestFrame();
+    return this.copied;
+  }
+
+  paste(pose = this.copied) {
+    if (!pose) return this.#refuse('Copy a pose first.');
+    return this.#check(this.core.pastePose(this.instanceId(), pose));
+  }
+
+  setChainLength(n) {
+    const v = Number(n);
+    if (!Number.isInteger(v) || v < 1) return this.#refuse('The IK chain is a whole number of bones, 1 or more (1 = FK).');
+    return this.#check(this.core.setIkChainLength(v) !== false);
+  }
+
+  createPartExtreme(partId) {
+    if (!partId) return this.#refuse('Choose a bound part.');
+    const id = this.core.createPartExtreme(this.instanceId(), partId);
+    this.#check(Boolean(id));
+    if (id) {
+      this.onExtremeCreated(id);
+      this.studio.status.info('New extreme of the part as its bone sees it: draw it now.');
+    }
+    return id;
+  }
+
+  refresh() {
+    const inst = this.animator.currentInstance();
+    const sk = inst ? this.core.skeleton(inst.modelId) : null;
+    const bones = sk?.bones ?? [];
+    const shown = this.core.cameraView() && bones.length > 0;
+    // The Pose tool on the canvas poses the instance the timeline shows.
+    if (shown && this.core.poseInstance() !== inst.id) this.core.setPoseInstance(inst.id);
+    const boneId = this.core.selectedBone();
+    const bone = bones.find((b) => b.id === boneId) ?? null;
+    const pose = shown && bone ? this.core.bonePose(inst.id, bone.id) : null;
+    const signature = JSON.stringify([shown, inst?.id, sk, boneId, pose, this.core.currentFrame(), this.core.ikChainLength(), this.copied?.length]);
+    if (!this.gate.changed('bone-pose', signature)) return;
+    $('bone-pose-section').hidden = !shown;
+    if (!shown) return;
+    $('bone-pose-bone').textContent = bone ? `${bone.name} · frame ${fmt(this.core.currentFrame(), 0)}` : 'select a bone';
+    for (const [k, id] of Object.entries(POSE_FIELDS)) {
+      $(id).disabled = !pose;
+      if (document.activeElement !== $(id)) $(id).value = pose ? fmt(pose[k], 2) : '';
+    }
+    $('bone-pose-key').disabled = !pose;
+    $('pose-paste').disabled = !this.copied;
+    if (document.activeElement !== $('ik-chain')) $('ik-chain').value = this.core.ikChainLength();
+    $('ik-chain').max = bones.length;
+    const m = this.core.modelInfo(inst.modelId);
+    const bound = (sk.bindings ?? []).filter((b) => b.partId).map((b) => m?.parts.find((p) => p.id === b.partId)).filter(Boolean);
+    const was = $('part-extreme-part').value;
+    $('part-extreme-part').replaceChildren(...bound.map((p) => el('option', { value: p.id, selected: p.id === was }, p.name)));
+    $('part-extreme-create').disabled = bound.length === 0;
+  }
+
+  #refuse(message) { this.studio.status.error(message); return false; }
+
+  #check(ok) {
+    if (!ok) this.studio.status.error(capitalise(this.core.lastError()) || 'Not possible.');
+    this.studio.requestFrame();
+    return ok;
+  }
+}

@@ -1,0 +1,45 @@
+// window.inkbetween's skeleton and posing members (level 2): each goes through the Skeleton or
+// Bone pose section as its controls do (refusals show in the status line), then draws a frame.
+// Model ids default to the one the Skeleton section shows, instances to the timeline's.
+export function skeletonAutomation(studio, skeleton, bonePose) {
+  const core = studio.core;
+  const frame = () => studio.renderNow();
+  const done = (r) => { frame(); return r; };
+  const model = (id) => id ?? skeleton.modelId();
+  const instance = (id) => id ?? bonePose.instanceId();
+  return {
+    skeleton: (modelId) => core.skeleton(model(modelId)),
+    selectedBone: () => core.selectedBone(),
+    selectBone: (id) => done(skeleton.selectBone(id)),
+    addBone: ({ parentId = '', head = [0, 0], tail, name = '' }, modelId) => {
+      const id = core.addBone(model(modelId), parentId, +head[0], +head[1], +tail[0], +tail[1], String(name));
+      if (!id) studio.status.error(core.lastError());
+      return done(id);
+    },
+    renameBone: (boneId, name) => done(skeleton.rename(boneId, name)),
+    deleteBone: (boneId) => done(skeleton.remove(boneId)),
+    setBoneParent: (boneId, parentId) => done(skeleton.setParent(boneId, parentId)),
+    setBoneRest: (boneId, rest) => done(skeleton.setRest(boneId, rest)),
+    setBoneLimits: (boneId, limits) => done(skeleton.setLimits(boneId, limits)),
+    bindPart: (partId, boneId) => done(skeleton.bindPart(partId, boneId)),
+    bindCurve: (curveId, boneId) => done(skeleton.bindCurve(curveId, boneId)),
+    unbind: ({ partId = '', curveId = '' }) => done(skeleton.unbind(partId, curveId)),
+    setBlend: ({ partId = '', curveId = '', secondBoneId = '', from, to }) => done(skeleton.setBlend(partId, curveId, secondBoneId, from, to)),
+    addOrderOverride: (o) => done(skeleton.addOverride(o)),
+    removeOrderOverride: (id) => done(skeleton.removeOverride(id)),
+    setShowWeights: (on) => done(core.setShowWeights(Boolean(on))),
+    showWeights: () => core.showWeights(),
+    bonePose: (boneId, instanceId) => core.bonePose(instance(instanceId), boneId),
+    poseBone: (boneId, pose, instanceId) => done(core.poseBone(instance(instanceId), boneId, +pose.yaw, +pose.pitch, +pose.roll)
+      || core.lastError()),
+    reachFor: (endBoneId, chainLength, x, y, instanceId) => done(core.reachFor(instance(instanceId), endBoneId, chainLength, x, y)
+      || core.lastError()),
+    setIkChainLength: (n) => done(bonePose.setChainLength(n)),
+    ikChainLength: () => core.ikChainLength(),
+    copyPose: () => bonePose.copy(),
+    pastePose: (pose) => done(bonePose.paste(pose)),
+    createPartExtreme: (partId) => done(bonePose.createPartExtreme(partId)),
+    partOrder: (instanceId) => core.partOrder(instance(instanceId)),
+    screenBones: (instanceId) => core.screenBones(instance(instanceId)),
+  };
+}

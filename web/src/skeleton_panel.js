@@ -1,0 +1,234 @@
+// The Skeleton section (level 2): the bones of the model being edited (or of the timeline's
+// instance) as a tree (click selects, double-click renames, a parent picker re-parents, ×
+// deletes), the selected bone's length, rest yaw / pitch / roll and joint limits, binding parts
+// and curves to it, each binding's second bone and blend zone, Show weights, and the overrides
+// of the automatic drawing order (readable, removable, and an add form). Every change is one
+// core call; a refusal shows the core's reason in the status line and changes nothing.
+import { $, editInline, el, fmt, RenderGate } from './dom.js';
+import { capitalise } from './groups_panel.js';
+import { blendKnots, blendZone, boneDepths, overrideText, readNumbers, secondBoneChoices } from './skeleton_text.js';
+
+const REST_FIELDS = { length: 'bone-length', yaw: 'bone-rest-yaw', pitch: 'bone-rest-pitch', roll: 'bone-rest-roll' };
+const LIMIT_FIELDS = { minYaw: 'bone-limit-min-yaw', maxYaw: 'bone-limit-max-yaw', minPitch: 'bone-limit-min-pitch',
+  maxPitch: 'bone-limit-max-pitch', minRoll: 'bone-limit-min-roll', maxRoll: 'bone-limit-max-roll' };
+const FIELD_NAMES = { length: 'Length', yaw: 'Yaw', pitch: 'Pitch', roll: 'Roll', from: 'From', to: 'To' };
+
+export class SkeletonPanel {
+  constructor(studio, animator) {
+    this.studio = studio;
+    this.core = studio.core;
+    this.animator = animator;
+    this.gate = new RenderGate();
+  }
+
+  bind() {
+    for (const id of Object.values(REST_FIELDS)) $(id).addEventListener('change', () => this.applyRestFields());
+    for (const id of [...Object.values(LIMIT_FIELDS), 'bone-limits-on']) $(id).addEventListener('change', () => this.applyLimitFields());
+    $('bind-part').addEventListener('click', () => this.bindPart($('bind-part-select').value));
+    $('bind-curve').addEventListener('click', () => this.bindCurve($('bind-curve-select').value));
+    $('show-weights').addEventListener('input', (e) => this.#check(this.core.setShowWeights(e.target.checked) !== false));
+    $('override-kind').addEventListener('change', () => this.#showOverrideForm());
+    $('override-add').addEventListener('click', () => this.addOverrideFromForm());
+  }
+
+  /// The model whose skeleton is shown: the one being edited, else the timeline instance's.
+  modelId() {
+    return this.core.selectedModel() || this.animator?.currentInstance()?.modelId || '';
+  }
+
+  selectBone(id) { this.core.selectBone(id); this.studio.requestFrame(); return true; }
+  rename(boneId, name) { return this.#check(this.core.renameBone(this.modelId(), boneId, String(name))); }
+  remove(boneId) { return this.#check(this.core.deleteBone(this.modelId(), boneId)); }
+  setParent(boneId, parentId) { return this.#check(this.core.setBoneParent(this.modelId(), boneId, parentId ?? '')); }
+
+  setRest(boneId, { length, yaw, pitch, roll }) {
+    if (!(length > 0)) return this.#refuse('A bone needs a length above 0 px.');
+    return this.#check(this.core.setBoneRest(this.modelId(), boneId, length, yaw, pitch, roll));
+  }
+
+  setLimits(boneId, l) {
+    return this.#check(this.core.setBoneLimits(this.modelId(), boneId, Boolean(l.on), l.minYaw, l.maxYaw,
+      l.minPitch, l.maxPitch, l.minRoll, l.maxRoll));
+  }
+
+  bindPart(partId, boneId = this.core.selectedBone()) {
+    if (!partId || !boneId) return this.#refuse('Choose a bone (click it) and a part to bind.');
+    return this.#check(this.core.bindPart(this.modelId(), partId, boneId));
+  }
+
+  bindCurve(curveId, boneId = this.core.selectedBone()) {
+    if (!curveId || !boneId) return this.#refuse('Choose a bone (click it) and a curve to bind.');
+    return this.#check(this.core.bindCurve(this.modelId(), curveId, boneId));
+  }
+
+  unbind(partId, curveId) { return this.#check(this.core.unbind(this.modelId(), partId ?? '', curveId ?? '')); }
+
+  /// Shares the binding's points with `secondBoneId` over the blend zone from..to along its
+  /// bone; secondBoneId '' makes it rigid again.
+  setBlend(partId, curveId, secondBoneId, from, to) {
+    let flat = [];
+    if (secondBoneId) {
+      const knots = blendKnots(from, to);
+      if (!knots) return this.#refuse('The blend zone runs from..to along the bone: 0 ≤ from < to ≤ 1.');
+      flat = knots.flat();
+    }
+    return this.#check(this.core.setBindingWeights(this.modelId(), partId ?? '', curveId ?? '', secondBoneId ?? '', flat));
+  }
+
+  /// {kind, extremeId, frontPart, backPart, rangeChannel, from, to} -> the override's id or ''.
+  addOverride(o) {
+    const id = this.core.addOrderOverride(this.modelId(), o.kind, o.extremeId ?? '', o.frontPart ?? '', o.backPart ?? '',
+      o.rangeChannel ?? '', Number(o.from ?? 0), Number(o.to ?? 0));
+    this.#check(Boolean(id));
+    return id;
+  }
+
+  removeOverride(id) { return this.#check(this.core.removeOrderOverride(this.modelId(), id)); }
+
+  applyRestFields() {
+    const bone = this.core.selectedBone();
+    const r = readNumbers(Object.fromEntries(Object.entries(REST_FIELDS).map(([k, id]) => [k, $(id).value])));
+    if (r.bad) return this.#refuse(`${FIELD_NAMES[r.bad]} must be a number.`);
+    return bone ? this.setRest(bone, r.values) : false;
+  }
+
+  applyLimitFields() {
+    const bone = this.core.selectedBone();
+    const r = readNumbers(Object.fromEntries(Object.entries(LIMIT_FIELDS).map(([k, id]) => [k, $(id).value])));
+    if (r.bad) return this.#refuse('Joint limits must be numbers (degrees).');
+    return bone ? this.setLimits(bone, { on: $('bone-limits-on').checked, ...r.values }) : false;
+  }
+
+  addOverrideFromForm() {
+    const kind = $('override-kind').value;
+    if (kind === 'extremeOrder') return this.addOverride({ kind, extremeId: $('override-extreme').value });
+    const r = readNumbers({ from: $('override-from').value, to: $('override-to').value });
+    if (r.bad) return this.#refuse(`${FIELD_NAMES[r.bad]} of the range must be a number.`);
+    return this.addOverride({ kind, frontPart: $('override-front').value, backPart: $('override-back').value,
+      rangeChannel: $('override-channel').value, ...r.values });
+  }
+
+  refresh() {
+    const modelId = this.modelId();
+    const m = modelId ? this.core.modelInfo(modelId) : null;
+    const sk = m ? this.core.skeleton(modelId) : null;
+    const order = m ? this.core.sortingOrder() : null;
+    const signature = JSON.stringify([m, sk, this.core.selectedBone(), this.core.showWeights(), order?.curves?.map((c) => c.id)]);
+    if (!this.gate.changed('skeleton', signature)) return;
+    $('skeleton-section').hidden = !m;
+    if (!m) return;
+    const bones = sk?.bones ?? [];
+    const bone = bones.find((b) => b.id === this.core.selectedBone()) ?? null;
+    $('skeleton-bone').textContent = bone ? bone.name : '';
+    $('show-weights').checked = this.core.showWeights();
+    this.#showBones(bones);
+    this.#showBone(bone);
+    this.#showBindTargets(m, order, bone);
+    this.#showBindings(m, sk, bones);
+    this.#showOverrides(m, sk);
+  }
+
+  #showBones(bones) {
+    const depth = boneDepths(bones);
+    const selected = this.core.selectedBone();
+    const rows = bones.map((b) => {
+      const name = el('span', { class: 'name', title: 'Click to select, double-click to rename' }, b.name);
+      name.addEventListener('dblclick', (e) => { e.stopPropagation(); editInline(name, b.name, (v) => this.rename(b.id, v)); });
+      const parent = el('select', { class: 'parent', testid: `bone-parent-${b.id}`, 'aria-label': `Parent of ${b.name}`,
+        onchange: (e) => this.setParent(b.id, e.target.value) },
+      el('option', { value: '' }, '— root'),
+      ...bones.filter((o) => o.id !== b.id).map((o) => el('option', { value: o.id, selected: o.id === b.parentId }, `↳ ${o.name}`)));
+      return el('li', { testid: `bone-${b.id}`, 'aria-selected': String(b.id === selected),
+        style: `padding-left:${8 + depth.get(b.id) * 12}px`,
+        onclick: (ev) => { if (!['BUTTON', 'SELECT', 'OPTION', 'INPUT'].includes(ev.target.tagName)) this.selectBone(b.id); } },
+      name, el('span', { class: 'count' }, `${fmt(b.length, 0)} px`), parent,
+      el('button', { class: 'mini', testid: `bone-delete-${b.id}`, title: 'Delete bone (its children hang from its parent)',
+        onclick: () => this.remove(b.id) }, '×'));
+    });
+    if (rows.length === 0) rows.push(el('li', { class: 'empty' }, 'No bones: Bone tool (B), drag out a bone'));
+    $('bone-list').replaceChildren(...rows);
+  }
+
+  #showBone(bone) {
+    $('bone-fields').hidden = !bone;
+    if (!bone) return;
+    const rest = { length: bone.length, ...bone.rest };
+    for (const [k, id] of Object.entries(REST_FIELDS)) $(id).value = fmt(rest[k], 2);
+    $('bone-limits-on').checked = bone.limits.on;
+    for (const [k, id] of Object.entries(LIMIT_FIELDS)) {
+      $(id).value = fmt(bone.limits[k], 1);
+      $(id).disabled = !bone.limits.on;
+    }
+  }
+
+  #showBindTargets(m, order, bone) {
+    fillSelect('bind-part-select', m.parts.map((p) => el('option', { value: p.id }, p.name)));
+    const curves = order?.curves ?? [];
+    const partName = (id) => m.parts.find((p) => p.id === id)?.name;
+    fillSelect('bind-curve-select', curves.map((c, i) => el('option', { value: c.id }, `curve ${i + 1}${partName(c.partId) ? ` (${partName(c.partId)})` : ''}`)));
+    $('bind-part').disabled = !bone || m.parts.length === 0;
+    $('bind-curve').disabled = !bone || curves.length === 0;
+  }
+
+  #showBindings(m, sk, bones) {
+    const boneName = (id) => bones.find((b) => b.id === id)?.name ?? id;
+    const partName = (id) => m.parts.find((p) => p.id === id)?.name ?? id;
+    const rows = (sk?.bindings ?? []).map((b) => {
+      const key = b.partId || b.curveId;
+      const zone = blendZone(b.weights);
+      const second = el('select', { testid: `binding-second-${key}`, 'aria-label': 'Share with' },
+        el('option', { value: '' }, 'rigid'),
+        ...secondBoneChoices(bones, b.boneId).map((o) => el('option', { value: o.id, selected: o.id === b.secondBoneId }, o.name)));
+      const from = el('input', { type: 'number', min: 0, max: 1, step: 0.05, value: zone.from, testid: `binding-from-${key}`, 'aria-label': 'Blend from' });
+      const to = el('input', { type: 'number', min: 0, max: 1, step: 0.05, value: zone.to, testid: `binding-to-${key}`, 'aria-label': 'Blend to' });
+      const apply = () => this.setBlend(b.partId, b.curveId, second.value, from.value, to.value);
+      return el('li', { testid: `binding-${key}`, class: 'binding' },
+        el('div', { class: 'binding-head' },
+          el('span', { class: 'name' }, `${b.partId ? partName(b.partId) : `curve ${b.curveId}`} → ${boneName(b.boneId)}`),
+          el('button', { class: 'mini', testid: `binding-unbind-${key}`, title: 'Unbind', onclick: () => this.unbind(b.partId, b.curveId) }, '×')),
+        el('div', { class: 'binding-weights', title: 'Share the points with a neighbouring bone: the bone holds them up to “from” (0 = head, 1 = tail), the second bone from “to”' },
+          second, from, to,
+          el('button', { class: 'mini wide', testid: `binding-weights-${key}`, onclick: apply }, 'Set')));
+    });
+    if (rows.length === 0) rows.push(el('li', { class: 'empty' }, 'Nothing bound yet'));
+    $('binding-list').replaceChildren(...rows);
+  }
+
+  #showOverrides(m, sk) {
+    const names = Object.fromEntries([...m.parts.map((p) => [p.id, p.name]), ...m.channels.map((c) => [c.id, c.name])]);
+    const rows = (sk?.overrides ?? []).map((o) => el('li', { testid: `override-${o.id}` },
+      el('span', { class: 'name' }, overrideText(o, names)),
+      el('button', { class: 'mini', testid: `override-remove-${o.id}`, title: 'Remove override', onclick: () => this.removeOverride(o.id) }, '×')));
+    if (rows.length === 0) rows.push(el('li', { class: 'empty' }, 'Automatic order (no overrides)'));
+    $('override-list').replaceChildren(...rows);
+    for (const id of ['override-front', 'override-back']) fillSelect(id, m.parts.map((p) => el('option', { value: p.id }, p.name)));
+    if (!$('override-back').value || $('override-back').value === $('override-front').value) {
+      $('override-back').value = m.parts.find((p) => p.id !== $('override-front').value)?.id ?? '';
+    }
+    fillSelect('override-channel', [el('option', { value: '' }, 'frames'),
+      ...m.channels.map((c) => el('option', { value: c.id }, c.name))]);
+    fillSelect('override-extreme', m.extremes.map((e, i) => el('option', { value: e.id }, `${i + 1} (${e.id})`)));
+    this.#showOverrideForm();
+  }
+
+  #showOverrideForm() {
+    const extreme = $('override-kind').value === 'extremeOrder';
+    $('override-in-front').hidden = extreme;
+    $('override-extreme-row').hidden = !extreme;
+  }
+
+  #refuse(message) { this.studio.status.error(message); return false; }
+
+  #check(ok) {
+    if (!ok) this.studio.status.error(capitalise(this.core.lastError()) || 'Not possible.');
+    this.studio.requestFrame();
+    return ok;
+  }
+}
+
+/// Replaces a select's options, keeping the choice when it is still offered.
+function fillSelect(id, options) {
+  const was = $(id).value;
+  $(id).replaceChildren(...options);
+  if ([...$(id).options].some((o) => o.value === was)) $(id).value = was;
+}
