@@ -1,0 +1,193 @@
+// Level 2 in the browser, with real pen events through the DevTools protocol and the Skeleton,
+// Bone pose and timeline controls: a torso and a two-segment arm made into a model, the arm's
+// bones dragged out with the Bone tool, its parts bound in the panel; posed out of the drawing
+// plane the arm passes behind the torso (its pixels covered by the torso's fill) or in front,
+// as the depth order says; the Pose tool drags the arm's end by IK; the pose and the pixels come
+// back the same after a save and reload.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+
+import { line, samePixels, startStudio } from './support/studio_page.mjs';
+
+let run, studio;
+before(async () => { run = await startStudio(); studio = run.studio; });
+after(async () => { await run?.close(); });
+
+const TORSO = [400, 180, 540, 460];
+const SHOULDER = [500, 250], ELBOW = [640, 250], HAND = [760, 250];
+// Where the upper arm lies inside the torso once it is turned back over it (and not at rest).
+const OVER_TORSO = [410, 238, 490, 262];
+
+function boxLoop(x0, y0, x1, y1) {
+  const c = [[x0, y0], [x1, y0], [x1, y1], [x0, y1], [x0, y0]];
+  return c.slice(1).flatMap((p, i) => line(c[i], p, 16).slice(i === 0 ? 0 : 1));
+}
+
+/// Pixels of the arm's red in a rectangle of a screenshot.
+function redCount(img, [x0, y0, x1, y1]) {
+  let n = 0;
+  for (let y = y0; y < y1; y++) {
+    for (let x = x0; x < x1; x++) {
+      const o = (y * img.width + x) * 4;
+      if (img.data[o] > 150 && img.data[o + 1] < 90 && img.data[o + 2] < 90) n++;
+    }
+  }
+  return n;
+}
+
+const click = async (testId) => { await studio.page.getByTestId(testId).click(); await studio.settle(); };
+const byId = (list, id) => list.find((x) => x.id === id || x.boneId === id);
+
+/// Canvas CSS px of a scene point under the current view.
+const toCanvas = async ([x, y]) => {
+  const v = await studio.call((ib) => ib.getView());
+  return [x * v.zoom + v.panX, y * v.zoom + v.panY];
+};
+
+async function poseFields(yaw, pitch, roll) {
+  for (const [id, v] of [['bone-pose-yaw', yaw], ['bone-pose-pitch', pitch], ['bone-pose-roll', roll]]) {
+    await studio.page.getByTestId(id).fill(String(v));
+  }
+  await click('bone-pose-key');
+}
+
+let ids;  // {model, upper, fore, b1, b2, instance}
+
+test('a model with parts and a two-bone arm dragged out with the Bone tool, bound in the panel', async () => {
+  await studio.call((ib) => {
+    ib.newProject();
+    ib.setTool('pen');
+    ib.setBrush({ color: '#000000', minWidth: 3, maxWidth: 3, stabiliser: 0, fillClosed: true, fillColor: '#3060ff' });
+  });
+  await studio.stroke(boxLoop(...TORSO));
+  await studio.call((ib) => ib.setBrush({ color: '#d01010', minWidth: 10, maxWidth: 10, fillClosed: false }));
+  await studio.stroke(line(SHOULDER, ELBOW, 30));
+  await studio.stroke(line(ELBOW, HAND, 30));
+  await studio.call((ib) => ib.selectAll());
+  await click('model-new');
+  const model = await studio.call((ib) => ib.selectedModel());
+  assert.ok(model, 'the model is made from the selected strokes');
+
+  // Two parts, each one curve, chosen with the Select tool and assigned in the Models section.
+  const parts = [];
+  for (const at of [[600, 250], [700, 250]]) {
+    await click('part-add');
+    await studio.call((ib) => { ib.setTool('select'); ib.clearSelection(); });
+    await studio.stroke([{ x: at[0], y: at[1] }, { x: at[0], y: at[1] }]);
+    assert.equal(await studio.call((ib) => ib.selectionCount()), 1);
+    await click('part-assign');
+    parts.push((await studio.call((ib) => ib.modelInfo())).parts.at(-1));
+  }
+  assert.deepEqual(parts.map((p) => p.curveIds.length), [1, 1]);
+
+  await studio.page.keyboard.press('b');
+  assert.equal(await studio.call((ib) => ib.getTool()), 'bone');
+  await studio.stroke(line(await toCanvas(SHOULDER), await toCanvas(ELBOW), 24));
+  await studio.stroke(line(await toCanvas(ELBOW), await toCanvas(HAND), 24));
+  const sk = await studio.call((ib) => ib.skeleton());
+  assert.equal(sk.bones.length, 2, 'a root bone and a child dragged out of its tail');
+  const [b1, b2] = sk.bones;
+  assert.equal(b1.parentId, '');
+  assert.equal(b2.parentId, b1.id);
+  assert.ok(Math.abs(b1.head[0] - SHOULDER[0]) < 3 && Math.abs(b1.head[1] - SHOULDER[1]) < 3, `root head ${b1.head}`);
+  assert.ok(Math.abs(b1.length - 140) < 4 && Math.abs(b2.length - 120) < 4, `lengths ${b1.length}, ${b2.length}`);
+  assert.equal(await studio.page.getByTestId('bone-list').locator('li').count(), 2);
+
+  for (const [bone, part] of [[b1, parts[0]], [b2, parts[1]]]) {
+    await studio.page.getByTestId(`bone-${bone.id}`).locator('.name').click();
+    await studio.settle();
+    assert.equal(await studio.call((ib) => ib.selectedBone()), bone.id);
+    await studio.page.getByTestId('bind-part-select').selectOption(part.id);
+    await click('bind-part');
+  }
+  const bindings = (await studio.call((ib) => ib.skeleton())).bindings;
+  assert.deepEqual(bindings.map((b) => [b.partId, b.boneId]), [[parts[0].id, b1.id], [parts[1].id, b2.id]]);
+  assert.equal(await studio.page.getByTestId('binding-list').locator('li.binding').count(), 2);
+
+  // A refusal: the upper arm cannot hang from its own child; the core's reason is shown.
+  const before = await studio.call((ib) => ib.skeleton());
+  await studio.page.getByTestId(`bone-parent-${b1.id}`).selectOption(b2.id);
+  await studio.settle();
+  const message = await studio.call((ib) => ib.message());
+  assert.equal(message.kind, 'error');
+  assert.equal(message.text.toLowerCase(), (await studio.call((ib) => ib.lastError())).toLowerCase());
+  assert.deepEqual(await studio.call((ib) => ib.skeleton()), before, 'nothing changed');
+
+  await click('scene-add-instance');
+  const instance = await studio.call((ib) => ib.scene().instances[0].id);
+  ids = { model, upper: parts[0].id, fore: parts[1].id, b1: b1.id, b2: b2.id, instance };
+});
+
+test('posed out of the drawing plane, the arm passes behind the torso or in front, as the depth order says', async () => {
+  assert.ok(ids, 'the model of the first test');
+  await studio.call((ib) => { ib.setTool('pen'); ib.goToFrame(0); });
+  await studio.page.getByTestId(`bone-${ids.b1}`).locator('.name').click();
+  assert.match(await studio.textMatching('bone-pose-bone', /frame 0/), /frame 0/);
+
+  const shots = {};
+  for (const yaw of [150, -150]) {
+    await poseFields(yaw, 0, 0);
+    const pose = await studio.call((ib, b) => ib.bonePose(b), ids.b1);
+    assert.ok(Math.abs(pose.yaw - yaw) < 1e-6 && pose.pitch === 0 && pose.roll === 0, `pose ${JSON.stringify(pose)}`);
+    const order = await studio.call((ib) => ib.partOrder());
+    const bones = await studio.call((ib) => ib.screenBones());
+    shots[yaw] = { img: await studio.pixels(), order, depth: byId(bones, ids.b1).depth };
+  }
+  const behind = shots[150].order.indexOf(ids.upper) < shots[150].order.indexOf('') ? 150 : -150;
+  const front = -behind;
+  const rank = (s, p) => s.order.indexOf(p);
+  assert.ok(rank(shots[behind], ids.upper) < rank(shots[behind], ''), `behind: ${shots[behind].order}`);
+  assert.ok(rank(shots[front], ids.upper) > rank(shots[front], ''), `in front: ${shots[front].order}`);
+  assert.ok(shots[behind].depth > shots[front].depth, 'the arm behind is the farther one (+z away)');
+
+  const region = await Promise.all([OVER_TORSO.slice(0, 2), OVER_TORSO.slice(2)].map(toCanvas));
+  const box = [...region[0], ...region[1]].map(Math.round);
+  const redFront = redCount(shots[front].img, box), redBehind = redCount(shots[behind].img, box);
+  assert.ok(redFront > 300, `in front, the arm shows over the torso (${redFront} red px)`);
+  assert.ok(redBehind < redFront / 20, `behind, the torso's fill covers it (${redBehind} red px)`);
+  await poseFields(behind, 0, 0);
+  ids.behind = behind;
+
+  // One timeline row per bone; the three tracks keyed together make one diamond.
+  const row = studio.page.locator(`[data-testid="tl-rows"] .tl-row[data-object="${ids.instance}"][data-bone="${ids.b1}"]`);
+  assert.equal(await row.count(), 1);
+  assert.equal(await row.locator('.key').count(), 1);
+  assert.equal(await row.getByTestId(`key-${ids.instance}-bone:${ids.b1}-0`).count(), 1);
+});
+
+test('the Pose tool drags the arm\'s end by IK with a chain of two; the pose and pixels survive a reload', async () => {
+  assert.ok(ids?.behind, 'the pose of the second test');
+  await studio.call((ib) => ib.goToFrame(12));
+  await studio.page.getByTestId(`bone-${ids.b1}`).locator('.name').click();
+  await poseFields(0, 0, 0);
+  await studio.page.getByTestId(`bone-${ids.b2}`).locator('.name').click();
+  await studio.page.getByTestId('ik-chain').fill('2');
+  await studio.page.getByTestId('ik-chain').dispatchEvent('change');
+  await studio.settle();
+  assert.equal(await studio.call((ib) => ib.ikChainLength()), 2);
+
+  await studio.page.keyboard.press('o');
+  assert.equal(await studio.call((ib) => ib.getTool()), 'pose');
+  const start = byId(await studio.call((ib) => ib.screenBones()), ids.b2).tail;
+  const target = [start[0] - 60, start[1] + 70];
+  const path = line(await toCanvas(start), await toCanvas(target), 30);
+  await studio.stroke(path);
+  const reached = byId(await studio.call((ib) => ib.screenBones()), ids.b2).tail;
+  const miss = Math.hypot(reached[0] - target[0], reached[1] - target[1]);
+  assert.ok(miss < 3, `the arm's end follows the target (${miss.toFixed(2)} px off)`);
+  const upper12 = await studio.call((ib, b) => ib.bonePose(b), ids.b1);
+  assert.ok(Math.abs(upper12.roll) + Math.abs(upper12.yaw) + Math.abs(upper12.pitch) > 1, 'the upper arm turned too: a chain of two');
+
+  await studio.call((ib) => { ib.setTool('pen'); ib.goToFrame(12); });
+  const posesAt = (frame) => studio.call((ib, a) => { ib.goToFrame(a.frame); return [ib.bonePose(a.b1), ib.bonePose(a.b2)]; },
+    { frame, b1: ids.b1, b2: ids.b2 });
+  const saved = { 12: await posesAt(12), img12: await studio.pixels(), 0: await posesAt(0), img0: await studio.pixels() };
+
+  await studio.call((ib) => ib.autosaveNow());
+  await studio.reload();
+  assert.deepEqual(await posesAt(0), saved[0], 'same pose at frame 0');
+  assert.ok(samePixels(await studio.pixels(), saved.img0), 'same pixels at frame 0');
+  assert.deepEqual(await posesAt(12), saved[12], 'same pose at frame 12');
+  assert.ok(samePixels(await studio.pixels(), saved.img12), 'same pixels at frame 12');
+  assert.deepEqual(studio.errors, []);
+});
