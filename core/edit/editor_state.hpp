@@ -1,6 +1,7 @@
 #pragma once
 // The editor's private state, shared by the files that implement Editor.
 #include "core/doc/edit_plan.hpp"
+#include "core/edit/bone_tool.hpp"
 #include "core/edit/deform_tool.hpp"
 #include "core/edit/edit_context.hpp"
 #include "core/edit/editor.hpp"
@@ -8,6 +9,7 @@
 #include "core/edit/moving_points.hpp"
 #include "core/edit/pen_tool.hpp"
 #include "core/edit/point_tool.hpp"
+#include "core/edit/pose_tool.hpp"
 #include "core/edit/select_tool.hpp"
 
 namespace ink {
@@ -23,6 +25,9 @@ struct Editor::State {
   SelectTool select;
   PointTool group;
   DeformTool deform;
+  SkeletonState skel;  // level 2: selected bone, weights display, pose context
+  BoneTool bone{skel};
+  PoseTool pose{skel};
   ToolState* gesture = nullptr;  // the tool running the current gesture, if any
   mutable Overlay overlay;
 
@@ -32,6 +37,8 @@ struct Editor::State {
       case Tool::Select: return select;
       case Tool::Group: return group;
       case Tool::Deform: return deform;
+      case Tool::Bone: return bone;
+      case Tool::Pose: return pose;
       default: return pen;
     }
   }

@@ -1,0 +1,85 @@
+#include "core/edit/part_extreme.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "core/edit/pose_view.hpp"
+
+namespace ink {
+
+namespace {
+
+/// The coords `e` holds the part at: its partCoords entry, or (a whole-model extreme) its
+/// own coords; null when the extreme was drawn for other parts only.
+const std::vector<double>* coordsFor(const Extreme& e, const std::string& partId) {
+  if (e.partCoords.empty()) return &e.coords;
+  for (const PartCoords& pc : e.partCoords)
+    if (pc.partId == partId) return &pc.coords;
+  return nullptr;
+}
+
+double gap(const std::vector<Channel>& channels, const std::vector<double>& a, const std::vector<double>& b) {
+  double sum = 0;
+  for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
+    double d = std::abs(a[k] - b[k]);
+    if (k < channels.size() && channels[k].periodic()) d = std::min(d, 360 - std::fmod(d, 360));
+    sum += d * d;
+  }
+  return std::sqrt(sum);
+}
+
+bool samePlace(const std::vector<Channel>& channels, const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    double d = std::abs(a[k] - b[k]);
+    if (k < channels.size() && channels[k].periodic()) d = std::min(d, std::abs(360 - d));
+    if (!(d <= kSameCoords)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+EditPlan planCreatePartExtreme(const Document& doc, const std::string& instanceId, const std::string& partId,
+                               double frame) {
+  auto posed = posedInstanceAt(doc, instanceId, frame);
+  if (!posed) return EditPlan::refuse("no instance " + instanceId + " with a model");
+  const Model& m = *posed->model;
+  bool bound = false;
+  for (const BoneBinding& b : m.skeleton.bindings) bound = bound || b.partId == partId;
+  if (!bound) return EditPlan::refuse("part " + partId + " is not bound to a bone");
+  RiggedModel rig;
+  rig.build(m);
+  std::vector<PartView> views;
+  rig.partViews(posed->instance, posed->camera, views);
+  const PartView* view = nullptr;
+  for (const PartView& v : views)
+    if (v.partId == partId) view = &v;
+  if (!view) return EditPlan::refuse("part " + partId + " is not in view at this frame");
+  // The part's own extremes when it has any, else the whole-model ones it is drawn from.
+  bool ownExtremes = false;
+  for (const Extreme& e : m.extremes)
+    for (const PartCoords& pc : e.partCoords) ownExtremes = ownExtremes || pc.partId == partId;
+  const Extreme* nearest = nullptr;
+  double best = std::numeric_limits<double>::infinity();
+  for (const Extreme& e : m.extremes) {
+    const std::vector<double>* c = coordsFor(e, partId);
+    if (!c || (ownExtremes && e.partCoords.empty())) continue;
+    if (samePlace(m.channels, *c, view->coords)) return EditPlan::refuse("the part already has an extreme there");
+    if (double g = gap(m.channels, *c, view->coords); g < best) best = g, nearest = &e;
+  }
+  if (!nearest) return EditPlan::refuse("the model has no extreme to start the part's drawing from");
+  Document ids;
+  ids.nextId = doc.nextId;
+  Extreme e = *nearest;
+  e.id = ids.newId('e');
+  e.coords = view->coords;
+  e.partCoords = {PartCoords{partId, view->coords}};
+  std::string id = e.id;
+  EditPlan p = fromOpPlan(doc, OpPlan::done({step::InsertExtreme{m.id, m.extremes.size(), std::move(e)}}, id),
+                          "New part extreme");
+  p.edit.nextIdAfter = ids.nextId;
+  return p;
+}
+
+}  // namespace ink

@@ -1,0 +1,37 @@
+#pragma once
+// Poses of an instance's skeleton at a frame: read from its bone tracks ("bone:<id>.yaw",
+// ".pitch", ".roll"), else its bonePoses, else rest; written as keys at the frame, the three
+// tracks of each posed bone in one timeline edit.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/anim/key.hpp"
+#include "core/doc/edit_plan.hpp"
+#include "core/rig/bone.hpp"
+#include "core/rig/bone_rotation.hpp"
+
+namespace ink {
+
+/// "bone:<boneId>.<axis>", axis "yaw", "pitch" or "roll".
+std::string boneTrackProperty(const std::string& boneId, const char* axis);
+
+const Instance* findInstance(const Scene& scene, const std::string& instanceId);
+/// The instance's model, or null (missing instance or model).
+const Model* modelOfInstance(const Document& doc, const std::string& instanceId);
+
+/// Nullopt for a missing instance, model or bone.
+std::optional<BoneAngles> bonePoseAt(const Document& doc, const std::string& instanceId, const std::string& boneId,
+                                     double frame);
+/// Every bone of the instance's skeleton, in skeleton order; empty for a missing instance.
+std::vector<BonePose> poseAt(const Document& doc, const std::string& instanceId, double frame);
+
+/// The pose clamped to the bone's joint limits (unchanged when they are off).
+BoneAngles clampToLimits(const Bone& bone, BoneAngles pose);
+
+/// Keys every entry of `pose` whose bone the skeleton has (others are skipped; none at all is
+/// refused), clamped to the limits, at `frame`, as one edit labelled `label`.
+EditPlan planPoseKeys(const Document& doc, const std::string& instanceId, const std::vector<BonePose>& pose,
+                      double frame, KeyInterpolation interpolation, const char* label);
+
+}  // namespace ink

@@ -1,0 +1,169 @@
+#include "core/edit/pose_view.hpp"
+
+#include <cmath>
+
+#include <glm/trigonometric.hpp>
+
+#include "core/anim/scene_at_frame.hpp"
+#include "core/edit/pose_edits.hpp"
+#include "core/rig/bone_rotation.hpp"
+#include "core/rig/forward_kinematics.hpp"
+#include "core/rig/inverse_kinematics.hpp"
+
+namespace ink {
+
+namespace {
+
+constexpr double kProbeStep = 1.0;   // model px between probe points (the map is smooth at this scale)
+constexpr int kNewtonSteps = 8;
+constexpr double kOnTarget = 1e-6;   // scene px
+
+/// The map model -> screen at a point, to first order: F(point + d) ~ at + (row0.d, row1.d).
+struct LocalMap {
+  Vec2 at{0, 0};
+  glm::dvec3 row0{0}, row1{0};
+};
+
+std::optional<LocalMap> localMap(const PosedInstance& p, const glm::dvec3& point) {
+  const double h = kProbeStep;
+  std::vector<Vec2> s = projectModelPoints(p, {point, point + glm::dvec3{h, 0, 0}, point + glm::dvec3{0, h, 0},
+                                               point + glm::dvec3{0, 0, h}});
+  if (s.size() != 4) return std::nullopt;
+  const Vec2 cx = (s[1] - s[0]) / h, cy = (s[2] - s[0]) / h, cz = (s[3] - s[0]) / h;
+  return LocalMap{s[0], {cx.x, cy.x, cz.x}, {cx.y, cy.y, cz.y}};
+}
+
+std::vector<glm::dquat> rotationsOf(const PosedInstance& p) { return poseRotations(p.model->skeleton, p.pose); }
+
+}  // namespace
+
+std::optional<PosedInstance> posedInstanceAt(const Document& doc, const std::string& instanceId, double frame) {
+  const Model* m = modelOfInstance(doc, instanceId);
+  if (!m || !std::isfinite(frame)) return std::nullopt;
+  Scene scene = sceneAtFrame(doc.scene, doc.timeline, frame);
+  const Instance* in = findInstance(scene, instanceId);
+  if (!in) return std::nullopt;
+  PosedInstance p{m, *in, scene.camera, poseAt(doc, instanceId, frame)};
+  p.instance.bonePoses = p.pose;
+  return p;
+}
+
+PosedInstance withPose(PosedInstance p, std::vector<BonePose> pose) {
+  p.pose = std::move(pose);
+  p.instance.bonePoses = p.pose;
+  return p;
+}
+
+std::vector<ScreenBone> screenBonesOf(const PosedInstance& p) {
+  RiggedModel rig;
+  rig.build(*p.model);
+  return rig.screenBones(p.instance, p.camera);
+}
+
+std::vector<Vec2> projectModelPoints(const PosedInstance& p, const std::vector<glm::dvec3>& points) {
+  // Probe bones: one root per point, at rest, in a model with the same channels.
+  Model probe = makeModel(p.model->id, p.model->name);
+  probe.channels = p.model->channels;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    Bone b;
+    b.id = "b" + std::to_string(k + 1);
+    b.name = b.id;
+    b.head = points[k];
+    b.length = kProbeStep;
+    probe.skeleton.bones.push_back(std::move(b));
+  }
+  Instance in = p.instance;
+  in.bonePoses.clear();
+  RiggedModel rig;
+  rig.build(probe);
+  std::vector<ScreenBone> bones = rig.screenBones(in, p.camera);
+  std::vector<Vec2> out(points.size());
+  std::size_t found = 0;
+  for (const ScreenBone& b : bones) {
+    std::size_t k = probe.skeleton.boneIndex(b.boneId);
+    if (k != kNoBone && b.inFront) out[k] = b.head, ++found;
+  }
+  if (found != points.size()) out.clear();
+  return out;
+}
+
+std::optional<glm::dvec3> sightAxis(const PosedInstance& p, const glm::dvec3& point) {
+  auto m = localMap(p, point);
+  if (!m) return std::nullopt;
+  // J s = 0 for s along row0 x row1; and (by Binet-Cauchy) turning about that s takes screen
+  // images clockwise (+y down), which is the sense of a positive picture-plane angle.
+  const glm::dvec3 s = glm::cross(m->row0, m->row1);
+  const double n = glm::length(s);
+  if (!(n > 1e-12)) return std::nullopt;
+  return s / n;
+}
+
+std::optional<glm::dvec3> modelPointUnder(const PosedInstance& p, const glm::dvec3& start, Vec2 target) {
+  glm::dvec3 at = start;
+  for (int step = 0; step < kNewtonSteps; ++step) {
+    auto m = localMap(p, at);
+    if (!m) return std::nullopt;
+    const Vec2 miss = target - m->at;
+    if (glm::length(miss) < kOnTarget) break;
+    // Least-norm move (perpendicular to the line of sight): d = J^T (J J^T)^-1 miss.
+    const double a = glm::dot(m->row0, m->row0), b = glm::dot(m->row0, m->row1), c = glm::dot(m->row1, m->row1);
+    const double det = a * c - b * b;
+    if (!(std::abs(det) > 1e-18)) return std::nullopt;
+    const double l0 = (c * miss.x - b * miss.y) / det, l1 = (a * miss.y - b * miss.x) / det;
+    at += l0 * m->row0 + l1 * m->row1;
+  }
+  return at;
+}
+
+std::optional<BonePose> turnInPicture(const PosedInstance& p, const std::string& boneId, double degrees) {
+  const Skeleton& sk = p.model->skeleton;
+  const std::size_t i = sk.boneIndex(boneId);
+  if (i == kNoBone || !std::isfinite(degrees)) return std::nullopt;
+  std::vector<BoneFrame> frames;
+  boneFrames(sk, rotationsOf(p), frames);
+  auto axis = sightAxis(p, frames[i].head);
+  if (!axis) return std::nullopt;
+  const std::size_t parent = sk.bones[i].parentId.empty() ? kNoBone : sk.boneIndex(sk.bones[i].parentId);
+  const glm::dquat parentWorld = parent == kNoBone ? glm::dquat{1, 0, 0, 0} : frames[parent].rotation;
+  const glm::dquat world = glm::angleAxis(glm::radians(degrees), *axis) * frames[i].rotation;
+  BoneAngles a = anglesFromRotation(poseForWorldRotation(sk.bones[i], parentWorld, world));
+  return BonePose{boneId, a.yaw, a.pitch, a.roll};
+}
+
+std::optional<std::vector<BonePose>> reachPose(const PosedInstance& p, const std::string& endBoneId,
+                                               std::size_t chainLength, Vec2 target) {
+  const Skeleton& sk = p.model->skeleton;
+  const std::size_t end = sk.boneIndex(endBoneId);
+  if (end == kNoBone || chainLength == 0) return std::nullopt;
+  const IkChain chain = chainEndingAt(sk, end, chainLength);
+  if (chain.empty()) return std::nullopt;
+  std::vector<glm::dquat> rot = rotationsOf(p);
+  std::vector<BoneFrame> frames;
+  boneFrames(sk, rot, frames);
+  auto goal = modelPointUnder(p, frames[end].tail, target);
+  if (!goal) return std::nullopt;
+  if (chain.size() == 2) {
+    // Bend the way the limb bends now: the joint pushed out from the root-target line.
+    const glm::dvec3 root = frames[chain[0]].head, joint = frames[chain[1]].head;
+    glm::dvec3 along = *goal - root;
+    if (glm::length(along) < 1e-9) along = frames[chain[0]].tail - root;
+    along = glm::normalize(along);
+    glm::dvec3 out = joint - (root + along * glm::dot(joint - root, along));
+    if (glm::length(out) < 1e-6) {
+      auto sight = sightAxis(p, joint);
+      out = sight ? glm::cross(*sight, along) : glm::dvec3{0, -1, 0};
+    }
+    const double reach = sk.bones[chain[0]].length + sk.bones[chain[1]].length;
+    solveTwoBone(sk, rot, chain, *goal, joint + glm::normalize(out) * reach);
+  } else {
+    solveChain(sk, rot, chain, *goal);
+  }
+  std::vector<BonePose> out;
+  for (std::size_t i : chain) {
+    BoneAngles a = anglesFromRotation(rot[i]);
+    out.push_back({sk.bones[i].id, a.yaw, a.pitch, a.roll});
+  }
+  return out;
+}
+
+}  // namespace ink

@@ -1,0 +1,54 @@
+#pragma once
+// An instance's skeleton as the camera shows it at one frame, for posing on the canvas: its
+// bones on the screen (RiggedModel::screenBones), and model-space points mapped to the screen
+// and back. The mapping is whatever the frame evaluation does (so a bone is grabbed where it
+// is drawn): model points are projected as probe bones and the map is linearised locally
+// (its null direction is the line of sight in model space).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/mat3x3.hpp>
+
+#include "core/anim/rigged_model.hpp"
+#include "core/doc/document.hpp"
+
+namespace ink {
+
+struct PosedInstance {
+  const Model* model = nullptr;
+  Instance instance;  // animated to the frame, bonePoses = its whole pose there
+  Camera camera;
+  std::vector<BonePose> pose;
+};
+
+/// Nullopt for a missing instance or model.
+std::optional<PosedInstance> posedInstanceAt(const Document& doc, const std::string& instanceId, double frame);
+/// The same instance with another pose.
+PosedInstance withPose(PosedInstance p, std::vector<BonePose> pose);
+
+std::vector<ScreenBone> screenBonesOf(const PosedInstance& p);
+
+/// Screen positions (scene px) of model-space points; empty when the evaluation gives none.
+std::vector<Vec2> projectModelPoints(const PosedInstance& p, const std::vector<glm::dvec3>& points);
+
+/// The model-space point nearest `start` that shows at `target` on the screen, moving across
+/// the line of sight (so it keeps `start`'s depth to first order). Nullopt when the map is
+/// degenerate there.
+std::optional<glm::dvec3> modelPointUnder(const PosedInstance& p, const glm::dvec3& start, Vec2 target);
+
+/// The line of sight at `point` in model space, unit, oriented so that a right-handed turn
+/// about it by a positive angle turns things clockwise on screen. Nullopt when degenerate.
+std::optional<glm::dvec3> sightAxis(const PosedInstance& p, const glm::dvec3& point);
+
+/// FK on the canvas: `boneId` turned about its head in the picture plane by `degrees`
+/// (clockwise on screen); the bone's new pose (limits not applied).
+std::optional<BonePose> turnInPicture(const PosedInstance& p, const std::string& boneId, double degrees);
+
+/// IK: the chain of `chainLength` bones ending at `endBoneId` reaching for `target` (scene px);
+/// the new poses of the chain's bones, root first. Nullopt when there is no chain or the
+/// target cannot be mapped into the model.
+std::optional<std::vector<BonePose>> reachPose(const PosedInstance& p, const std::string& endBoneId,
+                                               std::size_t chainLength, Vec2 target);
+
+}  // namespace ink

@@ -1,0 +1,97 @@
+#include "core/edit/skeleton_overlay.hpp"
+
+#include <algorithm>
+#include <unordered_set>
+
+namespace ink {
+
+namespace {
+
+const Rgba kBoneColor{0.2f, 0.55f, 0.35f, 1.0f};
+const Rgba kSelectedColor{1.0f, 0.55f, 0.0f, 1.0f};
+const Rgba kFirstBone{0.1f, 0.3f, 1.0f, 1.0f};
+const Rgba kSecondBone{0.95f, 0.1f, 0.1f, 1.0f};
+constexpr double kBoneWidthCss = 7.0;  // widest point of the tapered shape
+constexpr double kWidestAt = 0.2;      // of the bone's length from the head
+
+Rgba mixColor(Rgba a, Rgba b, double t) {
+  auto m = [&](float x, float y) { return float(x + (y - x) * t); };
+  return {m(a.r, b.r), m(a.g, b.g), m(a.b, b.b), m(a.a, b.a)};
+}
+
+}  // namespace
+
+void drawBone(Vec2 head, Vec2 tail, bool highlighted, double cssToScene, Overlay& out) {
+  const Rgba color = highlighted ? kSelectedColor : kBoneColor;
+  const Vec2 d = tail - head;
+  const double len = glm::length(d);
+  OverlayLine shape;
+  shape.color = color;
+  shape.widthPx = highlighted ? 2.0f : 1.5f;
+  if (len > 1e-9) {
+    const double half = std::min(kBoneWidthCss * cssToScene, 0.25 * len) / 2;
+    const Vec2 side = Vec2(-d.y, d.x) / len * half, wide = head + d * kWidestAt;
+    shape.points = {head, wide + side, tail, wide - side};
+    shape.closed = true;
+  } else {
+    shape.points = {head, tail};
+  }
+  out.lines.push_back(std::move(shape));
+  out.handles.push_back({head, 8.0f, HandleShape::Circle, color});
+  out.handles.push_back({tail, 6.0f, HandleShape::Circle, color});
+}
+
+void drawSkeleton(const Skeleton& skeleton, const std::vector<BoneFrame>& frames, const std::string& selected,
+                  double cssToScene, Overlay& out) {
+  for (std::size_t i = 0; i < skeleton.bones.size() && i < frames.size(); ++i) {
+    const BoneFrame& f = frames[i];
+    drawBone({f.head.x, f.head.y}, {f.tail.x, f.tail.y}, skeleton.bones[i].id == selected, cssToScene, out);
+  }
+}
+
+double secondWeightAt(const BoneBinding& binding, double at) {
+  const std::vector<WeightKnot>& w = binding.weights;
+  if (binding.secondBoneId.empty() || w.empty()) return 0;
+  if (at <= w.front().at) return w.front().second;
+  if (at >= w.back().at) return w.back().second;
+  for (std::size_t k = 1; k < w.size(); ++k) {
+    if (at > w[k].at) continue;
+    const double span = w[k].at - w[k - 1].at;
+    const double t = span > 0 ? (at - w[k - 1].at) / span : 1;
+    return w[k - 1].second + (w[k].second - w[k - 1].second) * t;
+  }
+  return w.back().second;
+}
+
+void drawWeights(const Model& model, const std::vector<Stroke>& curves, Overlay& out) {
+  const Skeleton& sk = model.skeleton;
+  const std::vector<BoneFrame> frames = restFrames(sk);
+  for (const BoneBinding& b : sk.bindings) {
+    const std::size_t bone = sk.boneIndex(b.boneId);
+    if (bone == kNoBone) continue;
+    std::unordered_set<std::string> held;
+    if (!b.curveId.empty()) held.insert(b.curveId);
+    for (const Part& p : model.parts)
+      if (p.id == b.partId) held.insert(p.curveIds.begin(), p.curveIds.end());
+    // Places along the rest bone, measured in the drawing plane.
+    const Vec2 head{frames[bone].head.x, frames[bone].head.y};
+    const Vec2 along = Vec2{frames[bone].tail.x, frames[bone].tail.y} - head;
+    const double len2 = lengthSquared(along);
+    for (const Stroke& s : curves) {
+      if (!s.visible || !held.count(s.id)) continue;
+      for (const Vec2& p : s.path.points) {
+        const double at = len2 > 0 ? glm::dot(p - head, along) / len2 : 0;
+        const double second = std::clamp(secondWeightAt(b, at), 0.0, 1.0);
+        out.handles.push_back({p, 5.0f, HandleShape::Circle, mixColor(kFirstBone, kSecondBone, second)});
+      }
+    }
+  }
+}
+
+void drawScreenBones(const std::vector<ScreenBone>& bones, const std::string& selected, double cssToScene,
+                     Overlay& out) {
+  for (const ScreenBone& b : bones)
+    if (b.inFront) drawBone(b.head, b.tail, b.boneId == selected, cssToScene, out);
+}
+
+}  // namespace ink
