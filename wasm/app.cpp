@@ -30,8 +30,9 @@ bool App::init(const std::string& canvasSelector) {
 }
 
 void App::pointer(std::uintptr_t records, int count) {
-  if (count <= 0 || !canDraw()) return;
+  if (count <= 0 || !(canDraw() || posing())) return;
   double start = nowMs();
+  syncPoseContext();
   editor_.pointer(reinterpret_cast<const double*>(records), std::size_t(count));
   pendingCoreMs_ += nowMs() - start;
 }
@@ -39,13 +40,15 @@ void App::pointer(std::uintptr_t records, int count) {
 void App::frame() {
   double start = nowMs();
   sync();
+  syncPoseContext();
   std::uint64_t revision = 0;
   evaluateMs_ = 0;
   const Document& shown = shownDocument(revision);
   shownDoc_ = &shown;
   const Stroke* live = canDraw() ? editor_.liveStroke() : nullptr;
   static const Overlay kNoOverlay;
-  const Overlay& overlay = canDraw() ? editor_.overlay() : kNoOverlay;
+  // The Pose tool's bones show over the camera's picture.
+  const Overlay& overlay = canDraw() || posing() ? editor_.overlay() : kNoOverlay;
   frames_.useTips(&editor_.document().tips, editor_.documentRevision());  // also for copied drawings
   const RenderFrame& f = frames_.build(shown, revision, live, overlay, editor_.view());
   last_.coreFrameMs = pendingCoreMs_ + (nowMs() - start);
@@ -59,6 +62,8 @@ void App::frame() {
   if (gl_) gl_->draw(f);
   last_.gpuDrawCalls = gl_ ? gl_->lastDrawCalls() : 0;
 }
+
+bool App::posing() const { return cameraView_ && editor_.tool() == Tool::Pose; }
 
 bool App::canDraw() const {
   if (cameraView_) return false;
@@ -197,6 +202,9 @@ void App::resetView() {
   cachedModel_.clear();
   evaluatorReady_ = false;
   shown_ = Shown{};
+  poseInstance_.clear();
+  poseContext_ = "-";
+  rigModel_.clear();
 }
 std::uint64_t App::documentRevision() const { return editor_.documentRevision(); }
 const Document& App::document() const { return editor_.document(); }

@@ -11,10 +11,12 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/anim/frame_evaluator.hpp"
+#include "core/anim/rigged_model.hpp"
 #include "core/edit/editor.hpp"
 #include "core/model/inbetween_cache.hpp"
 #include "core/render/frame_builder.hpp"
@@ -104,6 +106,8 @@ class App {
   AppStats stats() const;
   /// Whether pen, eraser and select have a drawing to work on (not an in-between or the camera).
   bool canDraw() const;
+  /// The Pose tool in the camera view: the canvas poses the pose instance's bones.
+  bool posing() const;
   /// Path of stroke i of the drawing shown now (after the last frame()), or null.
   const Stroke* shownStroke(int i) const;
   /// The last refusal's message ("" after a success).
@@ -231,6 +235,56 @@ class App {
   /// Why the last Group or Deform gesture did nothing ("" after one that worked).
   const std::string& toolMessage() const;
 
+  // ---- Skeletons and posing (app_skeleton.cpp): the Editor makes every edit ----
+  // Poses are read and keyed at the current frame; scene px are the camera view's.
+  /// The model's skeleton, or null for no such model.
+  const Skeleton* skeleton(const std::string& modelId) const;
+  const std::string& selectedBone() const;
+  void selectBone(const std::string& boneId);
+  /// The bone's id, or "" when refused. A child's head sits at its parent's tail.
+  std::string addBone(const std::string& modelId, const std::string& parentId, double hx, double hy, double tx,
+                      double ty, const std::string& name);
+  bool renameBone(const std::string& modelId, const std::string& boneId, const std::string& name);
+  bool deleteBone(const std::string& modelId, const std::string& boneId);
+  bool setBoneParent(const std::string& modelId, const std::string& boneId, const std::string& parentId);
+  bool setBoneRest(const std::string& modelId, const std::string& boneId, double length, double yaw, double pitch,
+                   double roll);
+  bool setBoneLimits(const std::string& modelId, const std::string& boneId, const JointLimits& limits);
+  bool bindPart(const std::string& modelId, const std::string& partId, const std::string& boneId);
+  bool bindCurve(const std::string& modelId, const std::string& curveId, const std::string& boneId);
+  /// `flat` = at, first, second per knot.
+  bool setBindingWeights(const std::string& modelId, const std::string& partId, const std::string& curveId,
+                         const std::string& secondBoneId, const std::vector<double>& flat);
+  bool unbind(const std::string& modelId, const std::string& partId, const std::string& curveId);
+  /// kind "extremeOrder" | "inFront"; the override's id, or "" when refused.
+  std::string addOrderOverride(const std::string& modelId, const std::string& kind, const std::string& extremeId,
+                               const std::string& frontPart, const std::string& backPart,
+                               const std::string& rangeChannel, double from, double to);
+  bool removeOrderOverride(const std::string& modelId, const std::string& overrideId);
+  void setShowWeights(bool on);
+  bool showWeights() const;
+  /// The instance the Pose tool poses on the canvas in the camera view ("" = the first
+  /// instance of a rigged model). Refused for an instance the scene lacks.
+  bool setPoseInstance(const std::string& instanceId);
+  /// The instance the Pose tool works on now ("" = none).
+  std::string poseInstance() const;
+  std::optional<BoneAngles> bonePose(const std::string& instanceId, const std::string& boneId) const;
+  bool poseBone(const std::string& instanceId, const std::string& boneId, double yaw, double pitch, double roll);
+  bool reachFor(const std::string& instanceId, const std::string& endBoneId, double chainLength, double x,
+                double y);
+  /// Whole numbers from 1 (FK) up.
+  bool setIkChainLength(double bones);
+  int ikChainLength() const;
+  std::vector<BonePose> copyPose(const std::string& instanceId) const;
+  bool pastePose(const std::string& instanceId, const std::vector<BonePose>& pose);
+  /// The extreme's id ("" when refused); it becomes the drawing edited (the camera view ends).
+  std::string createPartExtreme(const std::string& instanceId, const std::string& partId);
+  /// The instance's parts back to front at the current frame ("" = unbound curves), or null
+  /// for an instance the scene lacks (empty when it is not in front of the camera).
+  std::optional<std::vector<std::string>> partOrder(const std::string& instanceId);
+  /// The instance's bones on the screen at the current frame, or null for no such instance.
+  std::optional<std::vector<ScreenBone>> screenBones(const std::string& instanceId);
+
  private:
   /// Keeps the selection, sliders and target consistent after undo/redo or a refusal.
   void sync();
@@ -242,6 +296,10 @@ class App {
   void showInbetween(const Model& m);
   void showAnimation();
   void editExtremeAt(const Model& m);
+  /// The Pose tool's instance and frame handed to the Editor when they change (camera view only).
+  void syncPoseContext();
+  /// The evaluator with the document's current models.
+  FrameEvaluator& animationEvaluator();
 
   Editor editor_;
   FrameBuilder frames_;
@@ -281,6 +339,11 @@ class App {
   FrameEvaluator evaluator_;  // camera view: rebuilt when the document revision changes
   std::uint64_t evaluatorRevision_ = 0;
   bool evaluatorReady_ = false;
+  std::string poseInstance_;      // chosen for the Pose tool ("" = the first rigged instance)
+  std::string poseContext_ = "-";  // what the Editor was last told: instance and frame
+  RiggedModel rig_;               // screenBones: the last model asked about, rebuilt on edits
+  std::string rigModel_;
+  std::uint64_t rigRevision_ = 0;
 };
 
 }  // namespace ink

@@ -11,6 +11,7 @@
 #include "core/model/channel_names.hpp"
 
 #include "wasm/app.hpp"
+#include "wasm/bindings_skeleton.hpp"
 
 using emscripten::val;
 using namespace ink;
@@ -23,13 +24,15 @@ std::optional<Tool> toolFromName(const std::string& name) {
   if (name == "select") return Tool::Select;
   if (name == "group") return Tool::Group;
   if (name == "deform") return Tool::Deform;
+  if (name == "bone") return Tool::Bone;
+  if (name == "pose") return Tool::Pose;
   return std::nullopt;
 }
 
 // Unknown names are refusals, as the App's own calls refuse: false and a message.
 bool setTool(App& a, const std::string& name) {
   std::optional<Tool> t = toolFromName(name);
-  if (!t) return a.refuse("the tool is 'pen', 'eraser', 'select', 'group' or 'deform', not '" + name + "'");
+  if (!t) return a.refuse("the tool is 'pen', 'eraser', 'select', 'group', 'deform', 'bone' or 'pose', not '" + name + "'");
   a.setTool(*t);
   return true;
 }
@@ -40,6 +43,8 @@ std::string toolName(Tool t) {
     case Tool::Select: return "select";
     case Tool::Group: return "group";
     case Tool::Deform: return "deform";
+    case Tool::Bone: return "bone";
+    case Tool::Pose: return "pose";
     case Tool::Pen: break;
   }
   return "pen";
@@ -382,8 +387,8 @@ val deformSettings(const App& a) {
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(inkbetween) {
-  emscripten::class_<App>("App")
-      .constructor<>()
+  emscripten::class_<App> app("App");
+  app.constructor<>()
       .function("init", &App::init)
       .function("pointer", &App::pointer)
       .function("frame", &App::frame)
@@ -524,4 +529,6 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
       .function("deformSourceReady", &App::deformSourceReady)
       .function("clearDeformSource", &App::clearDeformSource)
       .function("toolMessage", +[](const App& a) { return a.toolMessage(); });
+  // Skeletons and posing (wasm/bindings_skeleton.cpp)
+  bindSkeleton(app);
 }

@@ -31,6 +31,12 @@ export const APP_METHODS = Object.freeze([
   'pointPivot', 'setPointPivot', 'groups', 'modelGroups', 'saveGroup', 'restoreGroup', 'restoredGroup',
   'renameGroup', 'deleteGroup', 'setGroupParent', 'setGroupAnchor',
   'deformSettings', 'setDeformSettings', 'deformSourceReady', 'clearDeformSource', 'toolMessage',
+  // Skeletons and posing (wasm/app_skeleton.cpp)
+  'skeleton', 'selectedBone', 'selectBone', 'addBone', 'renameBone', 'deleteBone', 'setBoneParent',
+  'setBoneRest', 'setBoneLimits', 'bindPart', 'bindCurve', 'setBindingWeights', 'unbind',
+  'addOrderOverride', 'removeOrderOverride', 'setShowWeights', 'showWeights',
+  'setPoseInstance', 'poseInstance', 'bonePose', 'poseBone', 'reachFor', 'setIkChainLength', 'ikChainLength',
+  'copyPose', 'pastePose', 'createPartExtreme', 'partOrder', 'screenBones',
 ]);
 
 /// Module-level names the page and the tests rely on (besides the App class).
