@@ -21,17 +21,22 @@ glm::dquat rotationFromAngles(double yaw, double pitch, double roll) {
 glm::dquat rotationFromAngles(const BoneAngles& a) { return rotationFromAngles(a.yaw, a.pitch, a.roll); }
 
 BoneAngles anglesFromRotation(const glm::dquat& q) {
-  // M = Y(a) X(b) Z(c): M[2] (third column) = (sin a cos b, -sin b, cos a cos b),
-  // row 1 = (cos b sin c, cos b cos c, -sin b).
+  // M = Y(a) X(b) Z(c): M[2] (third column) = (sin a cos b, -sin b, cos a cos b).
   const glm::dmat3 m = glm::mat3_cast(glm::normalize(q));
   BoneAngles a;
-  const double sinPitch = std::clamp(-m[2][1], -1.0, 1.0);
-  a.pitch = glm::degrees(std::asin(sinPitch));
-  if (std::abs(sinPitch) < 1 - 1e-12) {
-    a.yaw = glm::degrees(std::atan2(m[2][0], m[2][2]));
-    a.roll = glm::degrees(std::atan2(m[0][1], m[1][1]));
+  const double cosPitch = std::hypot(m[2][0], m[2][2]);
+  if (cosPitch > 1e-12) {
+    const double yaw = std::atan2(m[2][0], m[2][2]);
+    // Near the lock yaw is poorly determined, so pitch and roll are read from N = Y(-yaw) M =
+    // X(b) Z(c), whose entries cos b, sin b, cos c, sin c are well conditioned: whatever yaw
+    // came out, the three together give M back to rounding (asin of -M[2][1] lost digits).
+    const glm::dmat3 n = glm::mat3_cast(glm::angleAxis(-yaw, kY)) * m;
+    a.yaw = glm::degrees(yaw);
+    a.pitch = glm::degrees(std::atan2(-n[2][1], n[2][2]));
+    a.roll = glm::degrees(std::atan2(-n[1][0], n[0][0]));
   } else {
-    // Gimbal lock: yaw and roll turn about the same axis; give it all to yaw.
+    // Gimbal lock: yaw and roll turn about the same axis; give it all to yaw. M[0] = (cos a, 0, -sin a).
+    a.pitch = m[2][1] < 0 ? 90 : -90;
     a.roll = 0;
     a.yaw = glm::degrees(std::atan2(-m[0][2], m[0][0]));
   }
