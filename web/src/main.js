@@ -12,6 +12,9 @@ import { TipPicker } from './brush_tips.js';
 import { attachInput } from './input.js';
 import { ModelPanel } from './model_panel.js';
 import { PosePanel } from './pose_panel.js';
+import { BonePosePanel } from './pose_bones.js';
+import { SkeletonPanel } from './skeleton_panel.js';
+import { skeletonAutomation } from './skeleton_automation.js';
 import { SortingPanel } from './sorting_panel.js';
 import { TimelinePanel } from './timeline_panel.js';
 import { Panels } from './panels.js';
@@ -63,6 +66,12 @@ async function start() {
   pose.bind();
   timeline.bind();
   studio.onFrame(() => { models.refresh(); pose.refresh(); sorting.refresh(); timeline.refresh(); });
+  const skeleton = new SkeletonPanel(studio, animator);
+  const bonePose = new BonePosePanel(studio, animator);
+  bonePose.onExtremeCreated = () => { animator.pause(); core.setCameraView(false); };
+  skeleton.bind();
+  bonePose.bind();
+  studio.onFrame(() => { skeleton.refresh(); bonePose.refresh(); });
   let hinted = 0;
   studio.onRefusedDrawing = () => {
     if (performance.now() - hinted < 3000) return;
@@ -73,6 +82,7 @@ async function start() {
   Object.assign(commands, {
     'anim.play': () => animator.toggle(), 'anim.prevFrame': () => animator.step(-1),
     'anim.nextFrame': () => animator.step(1),
+    'tool.bone': () => panels.setTool('bone'), 'tool.pose': () => panels.setTool('pose'),
     // Escape also lets go of the Group tool's picked points.
     'selection.clear': () => { core.clearSelection(); core.clearPointPick(); studio.requestFrame(); },
   });
@@ -87,6 +97,7 @@ async function start() {
   });
 
   completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, pose, models, sorting, timeline, tips, groups, deform });
+  Object.assign(window.inkbetween, skeletonAutomation(studio, skeleton, bonePose));
   studio.renderNow();
   document.body.classList.add('ready');
   if (restore.failed) showUnreadable(status, restore);

@@ -1,11 +1,13 @@
 // The Timeline panel: transport (play/pause, loop, step, previous/next key, frame, length, fps,
 // camera view, onion skin), the scene rows (the shown instance's transform and custom channels,
-// the hierarchy's groups (turn in degrees, keyed from the pose panel too), the camera's transform
+// the hierarchy's groups (turn in degrees, keyed from the pose panel too), the skeleton's bones
+// (one row per bone: its yaw, pitch and roll tracks' keys together), the camera's transform
 // and zoom: value fields with a key button each) with their keys as
 // diamonds on a frame ruler (click to choose, drag to retime), scrubbing on the ruler, and the
 // chosen key's interpolation.
 import { $, el, fmt, RenderGate } from './dom.js';
 import { FRAME_RATES } from './playback.js';
+import { keysOfChoice, moveKeys, rowKeys, rowProperties } from './timeline_keys.js';
 
 const HEAD_PX = 236;  // width of the row heads (label, value, key button) before the lanes
 const INSTANCE_PROPS = ['position.x', 'position.y', 'position.z', 'yaw', 'pitch', 'roll'];
@@ -13,6 +15,7 @@ const CAMERA_PROPS = [...INSTANCE_PROPS, 'zoom'];
 const LABELS = { 'position.x': 'x', 'position.y': 'y', 'position.z': 'z (depth)', yaw: 'Y rotation',
   pitch: 'X rotation', roll: 'roll', zoom: 'zoom' };
 export const INTERPOLATIONS = Object.freeze(['hold', 'linear', 'ease', 'tcb']);
+
 const ONION_KEY = 'inkbetween.onion';
 
 /// Lane x (px) of frame f, and the frame under lane x, for `count` frames across `width` px.
@@ -88,6 +91,9 @@ export class TimelinePanel {
       for (const g of this.core.modelGroups(inst.modelId) ?? []) {
         rows.push({ object: inst.id, property: `group:${g.id}`, label: g.name });
       }
+      for (const b of this.core.skeleton(inst.modelId)?.bones ?? []) {
+        rows.push({ object: inst.id, property: `bone:${b.id}`, bone: b.id, label: b.name });
+      }
     }
     rows.push({ header: 'Camera' });
     for (const p of CAMERA_PROPS) rows.push({ object: 'camera', property: p, label: LABELS[p] });
@@ -117,6 +123,7 @@ export class TimelinePanel {
   }
 
   #trackRow(r, tl) {
+    if (r.bone) return this.#boneRow(r, tl);
     const track = tl.tracks.find((t) => t.object === r.object && t.property === r.property);
     const id = `${r.object}-${r.property}`;
     const input = el('input', { type: 'number', step: 'any', class: 'tl-value', testid: `prop-${id}`,
@@ -124,7 +131,7 @@ export class TimelinePanel {
     const keyButton = el('button', { class: 'mini key-button', testid: `setkey-${id}`, title: 'Set a key at this frame',
       onclick: () => this.animator.setValue(r.object, r.property, +input.value, { key: true }) }, '◆');
     const lane = el('div', { class: 'tl-lane' },
-      ...(track?.keys ?? []).map((k) => this.#keyDiamond(r, k, tl)));
+      ...(track?.keys ?? []).map((k) => this.#keyDiamond(r, { frame: k.frame, keys: [{ property: r.property, key: k }] }, tl)));
     const row = el('div', { class: 'tl-row', 'data-object': r.object, 'data-property': r.property },
       el('span', { class: 'tl-label' }, r.label), input, keyButton, lane);
     row.valueInput = input;
@@ -132,11 +139,33 @@ export class TimelinePanel {
     return row;
   }
 
+  /// A bone's row: its pose (yaw · pitch · roll at this frame), ◆ keys all three here, and a
+  /// diamond at every frame where any of its three tracks has a key.
+  #boneRow(r, tl) {
+    const keys = rowKeys(tl, r.object, rowProperties(r));
+    const value = el('span', { class: 'tl-value tl-pose', testid: `prop-${r.object}-${r.property}`, title: 'yaw · pitch · roll (degrees from rest)' });
+    const keyButton = el('button', { class: 'mini key-button', testid: `setkey-${r.object}-${r.property}`, title: 'Key the bone\'s pose at this frame',
+      onclick: () => {
+        const p = this.core.bonePose(r.object, r.bone);
+        if (!p || !this.core.poseBone(r.object, r.bone, p.yaw, p.pitch, p.roll)) this.studio.status.error(this.core.lastError());
+        this.studio.requestFrame();
+      } }, '◆');
+    const lane = el('div', { class: 'tl-lane' }, ...keys.map((k) => this.#keyDiamond(r, k, tl)));
+    const row = el('div', { class: 'tl-row', 'data-object': r.object, 'data-property': r.property, 'data-bone': r.bone },
+      el('span', { class: 'tl-label' }, r.label), value, keyButton, lane);
+    row.poseValue = value;
+    row.animated = keys.length > 0;
+    return row;
+  }
+
+  /// `k`: {frame, keys: [{property, key}]}, the keys of the row's tracks at one frame, moved together.
   #keyDiamond(r, k, tl) {
     const selected = this.selectedKey && this.selectedKey.object === r.object &&
       this.selectedKey.property === r.property && this.selectedKey.frame === k.frame;
-    const d = el('div', { class: `key key-${k.interpolation}`, testid: `key-${r.object}-${r.property}-${k.frame}`,
-      'aria-selected': String(Boolean(selected)), title: `frame ${k.frame}: ${fmt(k.value, 2)} (${k.interpolation})`,
+    const first = k.keys[0].key;
+    const values = k.keys.map((x) => (r.bone ? `${x.property.split('.').pop()} ${fmt(x.key.value, 2)}` : fmt(x.key.value, 2))).join(', ');
+    const d = el('div', { class: `key key-${first.interpolation}`, testid: `key-${r.object}-${r.property}-${k.frame}`,
+      'aria-selected': String(Boolean(selected)), title: `frame ${k.frame}: ${values} (${first.interpolation})`,
       style: `left:${frameX(k.frame, tl.frameCount, this.laneWidth)}px` });
     d.addEventListener('pointerdown', (e) => {
       e.stopPropagation();
@@ -150,7 +179,7 @@ export class TimelinePanel {
       const up = () => {
         d.removeEventListener('pointermove', move);
         d.removeEventListener('pointerup', up);
-        if (to !== k.frame && !this.core.moveKey(r.object, r.property, k.frame, to)) {
+        if (to !== k.frame && !moveKeys(this.core, r.object, k, to)) {
           this.studio.status.info(`There is already a key at frame ${to}.`);
           to = k.frame;
         }
@@ -166,13 +195,16 @@ export class TimelinePanel {
 
   #showKeyEditor(tl) {
     const s = this.selectedKey;
-    const key = s && tl.tracks.find((t) => t.object === s.object && t.property === s.property)?.keys.find((k) => k.frame === s.frame);
+    const keys = keysOfChoice(tl, this.selectedKey);
+    const key = keys[0]?.key;
     $('key-editor').hidden = !key;
     if (!key) { this.selectedKey = null; return; }
     const row = [...$('tl-rows').children].find((r) => r.dataset.object === s.object && r.dataset.property === s.property);
     const label = row?.querySelector('.tl-label')?.textContent ?? LABELS[s.property] ?? s.property;
     $('key-title').textContent = `${s.object} ${label} · frame ${key.frame}`;
-    $('key-value').value = fmt(key.value, 3);
+    // A bone's pose key is three values: the Bone pose fields edit them, the editor the timing.
+    $('key-value').disabled = keys.length > 1;
+    $('key-value').value = keys.length > 1 ? '' : fmt(key.value, 3);
     $('key-interp').value = key.interpolation;
     $('key-tension').value = key.tension;
     $('key-continuity').value = key.continuity;
@@ -182,16 +214,21 @@ export class TimelinePanel {
 
   #editKey() {
     const s = this.selectedKey;
-    if (!s) return;
+    const keys = keysOfChoice(this.core.timelineInfo(), this.selectedKey);
+    if (!s || keys.length === 0) return;
     const num = (id, lo, hi) => Math.min(hi, Math.max(lo, Number($(id).value) || 0));
-    this.core.setKey(s.object, s.property, s.frame, Number($('key-value').value), $('key-interp').value,
-      num('key-tension', -1, 1), num('key-continuity', -1, 1), num('key-bias', -1, 1));
+    for (const { property, key } of keys) {
+      const value = keys.length > 1 ? key.value : Number($('key-value').value);
+      this.core.setKey(s.object, property, s.frame, value, $('key-interp').value,
+        num('key-tension', -1, 1), num('key-continuity', -1, 1), num('key-bias', -1, 1));
+    }
     this.studio.requestFrame();
   }
 
   #deleteKey() {
     const s = this.selectedKey;
-    if (s && this.core.deleteKey(s.object, s.property, s.frame)) this.selectedKey = null;
+    const keys = keysOfChoice(this.core.timelineInfo(), this.selectedKey);
+    if (s && keys.every(({ property }) => this.core.deleteKey(s.object, property, s.frame))) this.selectedKey = null;
     this.studio.requestFrame();
   }
 
@@ -205,6 +242,11 @@ export class TimelinePanel {
     $('tl-loop').setAttribute('aria-pressed', String(this.animator.playback.loop));
     $('tl-camera-view').setAttribute('aria-pressed', String(this.core.cameraView()));
     for (const row of $('tl-rows').children) {
+      if (row.poseValue) {
+        const p = this.core.bonePose(row.dataset.object, row.dataset.bone);
+        row.poseValue.textContent = p ? `${fmt(p.yaw)} · ${fmt(p.pitch)} · ${fmt(p.roll)}` : '';
+        row.classList.toggle('animated', row.animated);
+      }
       if (!row.valueInput || document.activeElement === row.valueInput) continue;
       const v = this.core.propertyValue(row.dataset.object, row.dataset.property);
       row.valueInput.value = fmt(v, 2);
