@@ -1,7 +1,7 @@
 // Rules across the whole document, checked once every field is read (a reference may point
 // forwards in the text): ids unique within their kind, curve ids owned by one drawing, the sketch
-// layer's groups and tips (group_checks.cpp), instances naming models (and groups of them),
-// tracks naming the camera or an instance and a property it has.
+// layer's groups and tips (group_checks.cpp), instances naming models (and groups and bones of
+// them), tracks naming the camera or an instance and a property it has.
 #include <string_view>
 #include <unordered_map>
 #include <unordered_set>
@@ -21,6 +21,13 @@ GroupIds groupIds(const Document& doc) {
   GroupIds out(doc.models.size());
   for (std::size_t m = 0; m < doc.models.size(); ++m)
     for (const PointGroup& g : doc.models[m].groups) out[m].insert(g.id);
+  return out;
+}
+// Per model, the ids of its bones: three tracks per bone name them by the thousand too.
+GroupIds boneIds(const Document& doc) {
+  GroupIds out(doc.models.size());
+  for (std::size_t m = 0; m < doc.models.size(); ++m)
+    for (const Bone& b : doc.models[m].skeleton.bones) out[m].insert(b.id);
   return out;
 }
 }  // namespace
@@ -103,19 +110,22 @@ bool ProjectReader::checkInstances(const Document& doc) {
         if (v < ch.min || v > ch.max) return failRange(v, ch.min, ch.max);
       }
     }
-    Scope field(*this, "groupAngles");
-    for (const auto& [id, v] : inst.groupAngles) {
-      if (groups[model->second].count(id)) continue;
-      Scope s(*this, id);
-      return fail("no group " + quoted(id) + " in model " + quoted(m.id));
+    {
+      Scope field(*this, "groupAngles");
+      for (const auto& [id, v] : inst.groupAngles) {
+        if (groups[model->second].count(id)) continue;
+        Scope s(*this, id);
+        return fail("no group " + quoted(id) + " in model " + quoted(m.id));
+      }
     }
+    if (!checkBonePoses(inst, m)) return false;
   }
   return true;
 }
 
 bool ProjectReader::checkTracks(const Document& doc) {
   Index models, instances;
-  const GroupIds groups = groupIds(doc);
+  const GroupIds groups = groupIds(doc), bones = boneIds(doc);
   for (std::size_t i = 0; i < doc.models.size(); ++i) models.emplace(doc.models[i].id, i);
   for (std::size_t i = 0; i < doc.scene.instances.size(); ++i) instances.emplace(doc.scene.instances[i].id, i);
   std::unordered_map<std::string, std::size_t> targets;  // "object\nproperty" -> track index
@@ -144,7 +154,8 @@ bool ProjectReader::checkTracks(const Document& doc) {
       const std::optional<TrackProperty> parsed = parseTrackProperty(p);  // the one grammar
       if (!parsed)
         return fail("unknown property " + quoted(p) +
-                    " (expected position.x, position.y, position.z, yaw, pitch, roll, zoom, channel:<id> or group:<id>)");
+                    " (expected position.x, position.y, position.z, yaw, pitch, roll, zoom, channel:<id>, group:<id> or "
+                    "bone:<id>.yaw|.pitch|.roll)");
       switch (parsed->kind) {
         case PropertyKind::PositionX:
         case PropertyKind::PositionY:
@@ -169,6 +180,15 @@ bool ProjectReader::checkTracks(const Document& doc) {
           if (camera) return fail("the camera has no groups");
           if (!groups[std::size_t(model - doc.models.data())].count(parsed->group))
             return fail("no group " + quoted(parsed->group) + " in model " + quoted(model->id) + " of instance " +
+                        quoted(target.object));
+          lo = kDegrees.lo, hi = kDegrees.hi;
+          break;
+        case PropertyKind::BoneYaw:
+        case PropertyKind::BonePitch:
+        case PropertyKind::BoneRoll:
+          if (camera) return fail("the camera has no bones");
+          if (!bones[std::size_t(model - doc.models.data())].count(parsed->bone))
+            return fail("no bone " + quoted(parsed->bone) + " in model " + quoted(model->id) + " of instance " +
                         quoted(target.object));
           lo = kDegrees.lo, hi = kDegrees.hi;
           break;

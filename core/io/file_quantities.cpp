@@ -123,8 +123,10 @@ Model onGrid(Model m) {
   for (Part& p : m.parts) p.name = nameOnFile(p.name);
   static const std::vector<Stroke> kNoCurves;
   m.groups = groupsOnFile(m.groups, m.extremes.empty() ? kNoCurves : m.extremes[0].curves);  // every extreme has the same curves
+  m.skeleton = io::onGrid(m.skeleton, m.channels);
   for (Extreme& e : m.extremes) {
     for (double& c : e.coords) c = onGrid(c, kChannelValue);
+    e.partCoords = partCoordsOnGrid(e.partCoords);
     for (Stroke& s : e.curves) s = onGrid(std::move(s));
   }
   return m;
@@ -136,6 +138,7 @@ Scene onGrid(Scene s) {
     i.orientation = onGrid(i.orientation);
     for (auto& [id, v] : i.channelValues) v = onGrid(v, kChannelValue);
     for (auto& [id, v] : i.groupAngles) v = onGrid(v, kDegrees);
+    i.bonePoses = bonePosesOnGrid(i.bonePoses);
   }
   s.camera.position = onGrid(s.camera.position, kPosition);
   s.camera.orientation = onGrid(s.camera.orientation);

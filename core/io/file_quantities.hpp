@@ -4,6 +4,8 @@
 // wasm, whose libc++ has no floating-point to_chars) and never writes what the reader refuses;
 // the reader accepts any number inside the range. docs/file-format.md lists them.
 #include <cstdint>
+#include <string>
+#include <utility>
 
 #include "core/model/channel_values.hpp"
 
@@ -11,6 +13,8 @@
 
 #include "core/deform/deform_settings.hpp"
 #include "core/group/point_group.hpp"
+#include "core/model/extreme.hpp"
+#include "core/rig/bone.hpp"
 #include "core/stroke/brush_style.hpp"
 #include "core/stroke/stroke.hpp"
 
@@ -51,6 +55,12 @@ inline constexpr Quantity kJitter{kJitterRange.lo, kJitterRange.hi, 4};
 // Places along a curve (flow dabs, group spans): six decimals keep 0.01 px on a 10,000 px curve.
 inline constexpr Quantity kArcPlace{0, 1, 6};
 inline constexpr Quantity kReach{0, 1e9, 3};            // deformation reach D, scene px
+// Format 4: skeletons. Rest rotations are unit quaternions written at full double precision
+// (skeleton_writer.cpp), not on a grid: composing them must give back exactly what was saved.
+inline constexpr Quantity kBoneLength{1, 1e5, 3};       // scene px
+inline constexpr Quantity kWeight{0, 1, 6};             // a bone's share of a point
+inline constexpr Quantity kBonePlace{0, 1, 6};          // a weight knot along the bone, head 0 .. tail 1
+inline constexpr Quantity kOverrideRange{-1e6, 1e6, 4}; // frames, or a channel's value
 
 /// 10^decimals as a double, for decimals 0..8.
 inline double gridScale(int decimals) {
@@ -82,6 +92,21 @@ PointGroup onGrid(const PointGroup& g);
 /// they select nothing, so the group keeps its other spans.
 std::vector<PointGroup> groupsOnFile(const std::vector<PointGroup>& groups, const std::vector<Stroke>& curves);
 DeformSettings onGrid(const DeformSettings& d);
+/// Format 4's values as the file holds them (skeleton_quantities.cpp): heads, lengths, limits,
+/// weights and ranges on their grids (a knot's second weight is 1 - first on the grid, so the
+/// pair sums to 1 exactly; knots in order; none without a second bone), a rest rotation that is
+/// not a finite unit quaternion normalised (the identity if it cannot be), a range or limit
+/// pair the wrong way round swapped; no skeleton at all without bones. Bones keep their order.
+Skeleton onGrid(const Skeleton& s, const std::vector<Channel>& channels);
+glm::dquat restOnFile(const glm::dquat& q);
+JointLimits limitsOnFile(const JointLimits& l);
+std::vector<WeightKnot> weightsOnFile(const std::vector<WeightKnot>& knots);
+/// An override's [from, to] on the grid, in order unless its channel is the yaw channel.
+std::pair<double, double> rangeOnFile(const OrderOverride& o, const std::vector<Channel>& channels);
+/// True when a range of this channel may wrap through 360 (from > to): the yaw channel.
+bool rangeMayWrap(const std::vector<Channel>& channels, const std::string& channelId);
+std::vector<PartCoords> partCoordsOnGrid(const std::vector<PartCoords>& parts);
+std::vector<BonePose> bonePosesOnGrid(const std::vector<BonePose>& poses);
 
 /// The document as save-then-load returns it: every quantity on its grid and the name made
 /// valid UTF-8 of at most kMaxNameBytes. loadProject(saveProject(d)).document == onFileGrid(d).

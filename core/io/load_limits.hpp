@@ -34,6 +34,11 @@ struct LoadLimits {
   std::size_t maxGroups = 10'000;            // per drawing: the sketch layer, or one model
   std::size_t maxSpansPerGroup = 1'000'000;
   std::size_t maxTips = kMaxTipsPerProject;  // brush tips (core/brush/brush_tip.hpp)
+  // Format 4: skeletons (per model), their pose per instance.
+  std::size_t maxBonesPerModel = 1000;
+  std::size_t maxBindingsPerModel = 1'000'000;  // one per part or curve at most
+  std::size_t maxWeightKnotsPerBinding = 1000;
+  std::size_t maxOverridesPerModel = 10'000;
 };
 
 }  // namespace ink::io

@@ -70,12 +70,34 @@ std::string twoToThree(json& p) {
   p["deform"] = deform;
   return {};
 }
+// 3 -> 4: format 4 adds skeletons (level 2): each model's bones, bindings and order overrides,
+// extremes drawn for bound parts, and each instance's bone pose. A format-3 file has none, and
+// nothing needs adding (no skeleton means an unrigged model); the same fields in it were
+// unknown to its readers and meant nothing, so they are dropped, never interpreted.
+std::string threeToFour(json& p) {
+  if (auto models = p.find("models"); models != p.end() && models->is_array()) {
+    for (json& m : *models) {
+      if (!m.is_object()) continue;
+      m.erase("skeleton");
+      auto extremes = m.find("extremes");
+      if (extremes == m.end() || !extremes->is_array()) continue;
+      for (json& e : *extremes)
+        if (e.is_object()) e.erase("partCoords");
+    }
+  }
+  if (auto scene = p.find("scene"); scene != p.end() && scene->is_object())
+    if (auto instances = scene->find("instances"); instances != scene->end() && instances->is_array())
+      for (json& i : *instances)
+        if (i.is_object()) i.erase("bonePoses");
+  return {};
+}
 }  // namespace
 
 const Migrations& projectMigrations() {
   static const Migrations table{
       1, {{1, "models, scene and timeline added; strokes may be hidden", oneToTwo},
-          {2, "brushes, brush tips, point groups and deformation settings added", twoToThree}}};
+          {2, "brushes, brush tips, point groups and deformation settings added", twoToThree},
+          {3, "skeletons, extremes drawn for bound parts and bone poses added", threeToFour}}};
   return table;
 }
 

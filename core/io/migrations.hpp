@@ -25,7 +25,8 @@ struct Migrations {
 
 /// The format's migration table, from version 1 (the first published format): 1 -> 2 adds
 /// empty models, a default scene and a 24 fps timeline; 2 -> 3 adds no groups, no tips and the
-/// default deformation settings (every stroke keeps the solid line). A format bump adds one step here (with
+/// default deformation settings (every stroke keeps the solid line); 3 -> 4 adds nothing (no
+/// skeletons, no part extremes, no bone poses). A format bump adds one step here (with
 /// its own test) and raises kFormatVersion.
 const Migrations& projectMigrations();
 

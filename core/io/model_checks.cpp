@@ -1,6 +1,7 @@
 // The rules of one model that no single field shows (docs/file-format.md, "Validation"):
 // built-in channels first, valid ranges, one coordinate per channel, no two extremes at the
-// same place, every extreme holding exactly the model's curves, parts naming existing curves.
+// same place, every extreme holding exactly the model's curves, parts naming existing curves;
+// format 4's skeleton and part coords (skeleton_file_checks.cpp, part_coords_checks.cpp).
 #include <algorithm>
 #include <string_view>
 #include <unordered_map>
@@ -22,7 +23,8 @@ bool ProjectReader::failRange(double v, double lo, double hi, const std::string&
 }
 
 bool ProjectReader::checkModel(const Model& m) {
-  return checkChannels(m) && checkCoords(m) && checkCurveCorrespondence(m) && checkParts(m) && checkModelGroups(m);
+  return checkChannels(m) && checkCoords(m) && checkCurveCorrespondence(m) && checkParts(m) && checkModelGroups(m) &&
+         checkModelSkeleton(m) && checkPartCoords(m);
 }
 
 bool ProjectReader::checkChannels(const Model& m) {
@@ -76,7 +78,9 @@ bool ProjectReader::checkCoords(const Model& m) {
       }
       steps.push_back(coordinateStep(ch, e.coords[c]));
     }
-    places.emplace_back(std::move(steps), k);
+    // An extreme drawn for bound parts is not one of the whole model's places: its parts' own
+    // coords are checked for clashes instead (part_coords_checks.cpp).
+    if (e.partCoords.empty()) places.emplace_back(std::move(steps), k);
   }
   std::sort(places.begin(), places.end());
   for (std::size_t i = 1; i < places.size(); ++i) {

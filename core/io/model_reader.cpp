@@ -1,5 +1,5 @@
 // Format 2: the models, with their channels, parts and extremes (whose curves are strokes read
-// exactly as the sketch layer's), and from format 3 their point groups. Each model is checked as a whole once read
+// exactly as the sketch layer's), from format 3 their point groups and from format 4 their skeletons. Each model is checked as a whole once read
 // (model_checks.cpp): its fields may come in any order.
 #include "core/io/project_reader.hpp"
 
@@ -48,7 +48,7 @@ bool ProjectReader::readModels(std::vector<Model>& out) {
 }
 
 bool ProjectReader::readModel(Model& m) {
-  static constexpr std::string_view kNames[] = {"id", "name", "blend", "channels", "parts", "extremes", "groups"};
+  static constexpr std::string_view kNames[] = {"id", "name", "blend", "channels", "parts", "extremes", "groups", "skeleton"};
   if (!expectKind(JsonKind::Object, "a model object")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
@@ -74,13 +74,17 @@ bool ProjectReader::readModel(Model& m) {
           m.extremes.emplace_back();
           return readExtreme(m.extremes.back());
         });
-      default: return readGroups(m.groups);
+      case 6: return readGroups(m.groups);
+      default: return readSkeleton(m.skeleton);
     }
   };
   if (!readFields(kNames, seen, onField)) return false;
   if (!(seen & 1u)) return missing("id");
   if (!(seen & (1u << 3))) return missing("channels");
-  return checkModel(m);
+  if (!checkModel(m)) return false;
+  // A file may list bones in any order; the model keeps parents first (checkModel found no
+  // missing parent and no loop, so the sort cannot fail).
+  return sortBonesParentsFirst(m.skeleton.bones);
 }
 
 bool ProjectReader::readChannel(Channel& c) {
@@ -126,13 +130,14 @@ bool ProjectReader::readPart(Part& p) {
 }
 
 bool ProjectReader::readExtreme(Extreme& e) {
-  static constexpr std::string_view kNames[] = {"id", "coords", "curves"};
+  static constexpr std::string_view kNames[] = {"id", "coords", "curves", "partCoords"};
   if (!expectKind(JsonKind::Object, "an extreme object")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
     switch (field) {
       case 0: return readIdText(e.id);
       case 1: return readNumbers(e.coords, kChannelValue, limits_.maxChannelsPerModel, "coordinates");
+      case 3: return readPartCoords(e.partCoords);
       default: {
         extremeIds_.clear();
         if (!expectKind(JsonKind::Array, "an array of strokes")) return false;

@@ -1,5 +1,6 @@
 // Saving format 2's models (one curve per line, as the sketch layer; format 3 adds their groups),
-// scene (and format 3's group angles) and timeline.
+// scene (and format 3's group angles) and timeline; format 4's skeletons, part coords and bone
+// poses go in where skeleton_writer.cpp says.
 #include <algorithm>
 
 #include "core/anim/key_names.hpp"
@@ -69,7 +70,9 @@ void extreme(TextOut& out, const Extreme& e) {
     if (i) out.raw(",");
     out.quantity(e.coords[i], kChannelValue);
   }
-  out.raw("],\"curves\":[");
+  out.raw("]");
+  writePartCoords(out, e.partCoords);
+  out.raw(",\"curves\":[");
   for (std::size_t i = 0; i < e.curves.size(); ++i) {
     out.raw(i ? ",\n" : "\n");
     writeStroke(out, e.curves[i]);
@@ -97,6 +100,7 @@ void model(TextOut& out, const Model& m) {
   out.raw("],\n\"groups\":");
   static const std::vector<Stroke> kNoCurves;
   writeGroups(out, m.groups, m.extremes.empty() ? kNoCurves : m.extremes[0].curves);  // every extreme has the same curves
+  writeSkeleton(out, m.skeleton, m.channels);
   out.raw(",\n\"extremes\":[");
   for (std::size_t i = 0; i < m.extremes.size(); ++i) {
     out.raw(i ? ",\n" : "\n");
@@ -183,6 +187,7 @@ void writeScene(TextOut& out, const Scene& scene) {
       }
       out.raw("}");
     }
+    writeBonePoses(out, inst.bonePoses);
     out.raw("}");
   }
   out.raw(scene.instances.empty() ? "]" : "\n]");

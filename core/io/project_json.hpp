@@ -16,7 +16,7 @@ struct Migrations;
 }
 
 /// Current version of the file format (docs/file-format.md).
-inline constexpr int kFormatVersion = 3;
+inline constexpr int kFormatVersion = 4;
 
 struct LoadResult {
   bool ok = false;

@@ -150,6 +150,29 @@ class ProjectReader {
   bool checkGroups(const std::vector<PointGroup>& groups, const IdIndex& curves, const char* missingCurve);
   bool checkModelGroups(const Model& m);
   bool checkTipReferences(const Document& doc);
+  // Format 4 (skeleton_reader.cpp, skeleton_file_checks.cpp, part_coords_checks.cpp).
+  bool readSkeleton(Skeleton& out);
+  bool readBone(Bone& out);
+  bool readRest(glm::dquat& out);
+  bool readLimits(JointLimits& out);
+  bool readLimitPair(double& lo, double& hi);
+  bool readBinding(BoneBinding& out);
+  bool readWeightKnot(WeightKnot& out);
+  bool readOverride(OrderOverride& out);
+  bool readOverrideRange(OrderOverride& out);
+  bool readPartCoords(std::vector<PartCoords>& out);
+  bool readBonePoses(std::vector<BonePose>& out);
+  /// The skeleton's rules (the file's own order, so messages name the file's paths), then
+  /// rig's checkSkeleton; opens the "skeleton" scope itself.
+  bool checkModelSkeleton(const Model& m);
+  bool checkBones(const std::vector<Bone>& bones);
+  bool checkBindings(const Model& m);
+  bool checkOverrides(const Model& m);
+  /// Extremes drawn for bound parts: parts bound, one value per channel within range, no part
+  /// with two extremes at the same coords.
+  bool checkPartCoords(const Model& m);
+  /// An instance's pose names bones of its model's skeleton, each once.
+  bool checkBonePoses(const Instance& inst, const Model& m);
   bool checkDocument(const Document& doc);
   bool checkIdsAcrossModels(const Document& doc);
   bool checkInstances(const Document& doc);
@@ -169,6 +192,10 @@ class ProjectReader {
   std::size_t strokesRead_ = 0;  // sketch layer and extremes, against limits_.maxStrokes
   std::size_t keysRead_ = 0;     // every track's keys, against limits_.maxKeys
 };
+
+/// Puts bones in parents-first order, a bone right after its parent is placed (a parents-first
+/// list stays as it is). False, bones untouched, on a missing parent or a loop.
+bool sortBonesParentsFirst(std::vector<Bone>& bones);
 
 /// "0..1", "-1000000000..1000000000": the range of a quantity for messages.
 std::string rangeText(Quantity q);

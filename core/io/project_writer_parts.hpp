@@ -1,7 +1,7 @@
 #pragma once
 // The pieces of the writer (project_writer.cpp: top level and strokes; model_writer.cpp: format
 // 2's models, scene and timeline; brush_writer.cpp, group_writer.cpp: format 3's brushes, tips,
-// groups and deformation settings), each appending compact JSON on the file grids.
+// groups and deformation settings; skeleton_writer.cpp: format 4's skeletons and poses), each appending compact JSON on the file grids.
 #include <vector>
 
 #include "core/doc/document.hpp"
@@ -21,6 +21,11 @@ void writeTips(TextOut& out, const std::vector<BrushTip>& tips);
 /// A drawing's groups, leaving out the spans on curves the drawing no longer has.
 void writeGroups(TextOut& out, const std::vector<PointGroup>& groups, const std::vector<Stroke>& curves);
 void writeDeform(TextOut& out, const DeformSettings& deform);
+/// Format 4 (skeleton_writer.cpp): `,"skeleton":{...}` when it has bones; `,"partCoords":[...]`
+/// and `,"bonePoses":[...]` when there are any.
+void writeSkeleton(TextOut& out, const Skeleton& skeleton, const std::vector<Channel>& channels);
+void writePartCoords(TextOut& out, const std::vector<PartCoords>& parts);
+void writeBonePoses(TextOut& out, const std::vector<BonePose>& poses);
 
 /// Keys as the file holds them: in frame order on the frame grid, one per frame (of keys that
 /// land on the same frame, the later in the list wins). Also used by onFileGrid.

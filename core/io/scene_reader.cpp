@@ -1,5 +1,5 @@
 // Format 2: the scene (instances of models placed in 3D) and its camera; format 3 adds each
-// instance's group angles. References to models are checked once the whole file is read
+// instance's group angles, format 4 its bone poses. References to models are checked once the whole file is read
 // (document_checks.cpp).
 #include "core/io/project_reader.hpp"
 
@@ -20,7 +20,7 @@ bool ProjectReader::readScene(Scene& out) {
 }
 
 bool ProjectReader::readInstance(Instance& out) {
-  static constexpr std::string_view kNames[] = {"id", "model", "position", "orientation", "channels", "groupAngles"};
+  static constexpr std::string_view kNames[] = {"id", "model", "position", "orientation", "channels", "groupAngles", "bonePoses"};
   if (!expectKind(JsonKind::Object, "an instance object")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
@@ -32,7 +32,8 @@ bool ProjectReader::readInstance(Instance& out) {
       case 2: return readVec3(out.position, kPosition);
       case 3: return readOrientation(out.orientation);
       case 4: return readIdValues(out.channelValues, limits_.maxChannelsPerModel, "channel", kChannelValue);
-      default: return readIdValues(out.groupAngles, limits_.maxGroups, "group", kDegrees);
+      case 5: return readIdValues(out.groupAngles, limits_.maxGroups, "group", kDegrees);
+      default: return readBonePoses(out.bonePoses);
     }
   };
   if (!readFields(kNames, seen, onField)) return false;

@@ -40,6 +40,8 @@ std::uint64_t safeNextId(const Document& doc, std::uint64_t claimed) {
     for (const Channel& c : m.channels) ids.past(c.id);
     for (const Part& p : m.parts) ids.past(p.id);
     for (const PointGroup& g : m.groups) ids.past(g.id);
+    for (const Bone& b : m.skeleton.bones) ids.past(b.id);
+    for (const OrderOverride& o : m.skeleton.overrides) ids.past(o.id);
     for (const Extreme& e : m.extremes) {
       ids.past(e.id);
       for (const Stroke& s : e.curves) ids.past(s.id);

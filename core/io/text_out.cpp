@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace ink::io {
@@ -48,6 +50,17 @@ void TextOut::string(std::string_view s) {
 void TextOut::integer(std::int64_t v) {
   char* p = room(kMaxNumberChars);
   advance(std::to_chars(p, p + kMaxNumberChars, v).ptr);
+}
+
+void TextOut::exact(double v) {
+  // snprintf and strtod are correctly rounded in glibc and in musl (wasm), so the text is the
+  // same on both; %g never writes a trailing zero.
+  char buf[32];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  raw(buf);
 }
 
 std::string TextOut::take() {

@@ -25,6 +25,9 @@ class TextOut {
   void raw(std::string_view s);
   void string(std::string_view s);  // as a JSON string, escaped
   void integer(std::int64_t v);
+  /// A finite double at full precision, the shortest of 15..17 significant digits that reads
+  /// back as the same double (for values no decimal grid may round: rest rotations).
+  void exact(double v);
   template <class T>
   void quantity(T v, Quantity q) {
     advance(writeGrid(room(kMaxNumberChars), gridSteps(double(v), q), q.decimals));

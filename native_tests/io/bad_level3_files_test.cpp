@@ -38,7 +38,7 @@ std::string withMarker(const BadFile& c) {
   // its problems named by the field alone.
   p.erase("format");
   p.erase("version");
-  std::string text = R"({"format":"inkbetween","version":3,)" + p.dump().substr(1);
+  std::string text = R"({"format":"inkbetween","version":4,)" + p.dump().substr(1);
   if (c.marker) {
     std::size_t at = text.find(kMarkerText);
     if (at != std::string::npos) text.replace(at, std::string(kMarkerText).size(), c.marker);

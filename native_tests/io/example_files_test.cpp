@@ -8,6 +8,7 @@
 
 #include "core/io/project_json.hpp"
 #include "io_fixtures.hpp"
+#include "skeleton_fixtures.hpp"
 
 namespace ink {
 
@@ -32,15 +33,24 @@ TEST(ExampleFiles, the_example_opens_with_what_it_shows) {
   EXPECT_EQ(d.nextId, 3u);
 }
 
-TEST(ExampleFiles, the_format_3_example_is_what_saving_it_writes) {
+TEST(ExampleFiles, the_format_4_example_is_what_saving_it_writes) {
   // INK_REBASELINE=1 rewrites the file from the fixture (after a deliberate format change).
   if (std::getenv("INK_REBASELINE"))
-    std::ofstream(std::string(INK_SOURCE_DIR) + "/native_tests/io/files/example-v3.inkbetween.json", std::ios::binary)
-        << saveProject(test::levelThreeDocument());
-  std::string text = test::readTestFile("example-v3.inkbetween.json");
+    std::ofstream(std::string(INK_SOURCE_DIR) + "/native_tests/io/files/example-v4.inkbetween.json", std::ios::binary)
+        << saveProject(test::riggedDocument());
+  std::string text = test::readTestFile("example-v4.inkbetween.json");
   LoadResult r = loadProject(text);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(saveProject(r.document), text);
+  EXPECT_EQ(r.document, test::riggedDocument());
+}
+
+TEST(ExampleFiles, the_format_3_example_loads_as_before) {
+  // Written by format 3's writer and kept as it was: it opens through the 3 -> 4 migration.
+  std::string text = test::readTestFile("example-v3.inkbetween.json");
+  ASSERT_NE(text.find(R"("version":3,)"), std::string::npos);
+  LoadResult r = loadProject(text);
+  ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.document, test::levelThreeDocument());
 }
 
@@ -53,12 +63,12 @@ TEST(ExampleFiles, the_format_2_example_loads_as_before) {
   EXPECT_EQ(r.document, test::modelDocument());
 }
 
-TEST(ExampleFiles, the_format_1_example_saves_as_format_3_with_the_same_drawing) {
+TEST(ExampleFiles, the_format_1_example_saves_as_the_current_format_with_the_same_drawing) {
   std::string v1 = test::readTestFile("example.inkbetween.json");
   LoadResult r = loadProject(v1);
   ASSERT_TRUE(r.ok) << r.error;
   std::string v2 = saveProject(r.document);
-  EXPECT_EQ(v2.substr(0, 35), R"({"format":"inkbetween","version":3,)");
+  EXPECT_EQ(v2.substr(0, 35), R"({"format":"inkbetween","version":)" + std::to_string(kFormatVersion) + ",");
   // The strokes are written exactly as format 1 wrote them.
   auto strokes = [](const std::string& t) { return t.substr(t.find("\"strokes\""), t.find("\n]") - t.find("\"strokes\"")); };
   EXPECT_EQ(strokes(v2), strokes(v1));
@@ -80,7 +90,7 @@ TEST(ExampleFiles, broken_files_are_refused_with_their_reason) {
     const char* error;
   };
   const Case cases[] = {
-      {"newer-version.inkbetween.json", "version: file is from a newer Inkbetween (format 7); this version reads up to 3"},
+      {"newer-version.inkbetween.json", "version: file is from a newer Inkbetween (format 7); this version reads up to 4"},
       {"not-inkbetween.json", "format: missing, so this is not an Inkbetween project (expected \"inkbetween\")"},
       {"duplicate-ids.inkbetween.json", "strokes[1].id: duplicate id \"s1\" (also strokes[0].id) (after migrating from format 1)"},
       {"points-not-3n+1.inkbetween.json", "strokes[1].path.points: expected 3n+1 control points (x, y pairs), got 3 points (after migrating from format 1)"},

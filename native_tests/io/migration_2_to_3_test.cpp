@@ -17,9 +17,9 @@ io::Migrations twoToThreeOnly() { return {2, {twoToThree()}}; }
 }  // namespace
 
 TEST(Migration2To3, is_the_second_step_of_the_real_table_and_reaches_format_3) {
-  ASSERT_EQ(io::projectMigrations().steps.size(), 2u);
+  ASSERT_GE(io::projectMigrations().steps.size(), 2u);
   EXPECT_EQ(twoToThree().from, 2);
-  EXPECT_EQ(kFormatVersion, 3);
+  EXPECT_EQ(twoToThreeOnly().current(), 3);
 }
 
 TEST(Migration2To3, adds_no_groups_no_tips_and_the_default_deformation_settings) {
@@ -91,12 +91,12 @@ TEST(Migration2To3, errors_in_a_format_2_file_say_it_was_migrated) {
   EXPECT_EQ(r.error, "timeline.fps: expected 12, 24, 25 or 30 frames per second, got 60 (after migrating from format 2)");
 }
 
-TEST(Migration2To3, saving_a_format_2_file_writes_format_3_with_the_same_strokes) {
+TEST(Migration2To3, saving_a_format_2_file_writes_the_current_format_with_the_same_strokes) {
   std::string v2 = test::readTestFile("example-v2.inkbetween.json");
   LoadResult r = loadProject(v2);
   ASSERT_TRUE(r.ok) << r.error;
   std::string v3 = saveProject(r.document);
-  EXPECT_EQ(v3.substr(0, 35), R"({"format":"inkbetween","version":3,)");
+  EXPECT_EQ(v3.substr(0, 35), R"({"format":"inkbetween","version":)" + std::to_string(kFormatVersion) + ",");
   // Solid-line strokes are written exactly as format 2 wrote them: no brush, no flow.
   auto strokes = [](const std::string& t) { return t.substr(t.find("\"strokes\""), t.find("\n]") - t.find("\"strokes\"")); };
   EXPECT_EQ(strokes(v3), strokes(v2));

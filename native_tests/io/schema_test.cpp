@@ -13,6 +13,7 @@
 
 #include "core/io/project_json.hpp"
 #include "io_fixtures.hpp"
+#include "skeleton_fixtures.hpp"
 
 namespace ink {
 
@@ -68,6 +69,7 @@ std::string docExample() {
 }  // namespace
 
 TEST_F(ProjectSchema, saved_files_validate) {
+  EXPECT_EQ(problems(saveProject(test::riggedDocument())), "");
   EXPECT_EQ(problems(saveProject(test::levelThreeDocument())), "");
   EXPECT_EQ(problems(saveProject(test::modelDocument())), "");
   EXPECT_EQ(problems(saveProject(test::everyFieldDocument())), "");
@@ -76,9 +78,9 @@ TEST_F(ProjectSchema, saved_files_validate) {
 }
 
 TEST_F(ProjectSchema, the_example_file_and_the_documented_example_validate_and_load) {
-  EXPECT_EQ(problems(test::readTestFile("example-v3.inkbetween.json")), "");
-  // Older files are not format-3 files: they open through the migrations, not as they stand.
-  for (const char* old : {"example.inkbetween.json", "example-v2.inkbetween.json"}) {
+  EXPECT_EQ(problems(test::readTestFile("example-v4.inkbetween.json")), "");
+  // Older files are not format-4 files: they open through the migrations, not as they stand.
+  for (const char* old : {"example.inkbetween.json", "example-v2.inkbetween.json", "example-v3.inkbetween.json"}) {
     SCOPED_TRACE(old);
     EXPECT_NE(problems(test::readTestFile(old)), "");
     LoadResult r = loadProject(test::readTestFile(old));
@@ -97,8 +99,8 @@ TEST_F(ProjectSchema, files_the_reader_refuses_for_their_shape_fail_the_schema_t
     SCOPED_TRACE(file);
     EXPECT_NE(problems(test::readTestFile(file)), "");
   }
-  EXPECT_NE(problems(R"({"format":"inkbetween","version":3,"strokes":[{"id":"s1"}]})"), "");
-  EXPECT_NE(problems(R"({"format":"inkbetween","version":3,"strokes":[],"paper":[2,0,0,1]})"), "");
+  EXPECT_NE(problems(R"({"format":"inkbetween","version":4,"strokes":[{"id":"s1"}]})"), "");
+  EXPECT_NE(problems(R"({"format":"inkbetween","version":4,"strokes":[],"paper":[2,0,0,1]})"), "");
   const char* shapes[] = {
       R"("models":[{"id":"m1"}])",                                             // no channels
       R"("models":[{"id":"m1","channels":[],"blend":"cubic"}])",
@@ -122,10 +124,19 @@ TEST_F(ProjectSchema, files_the_reader_refuses_for_their_shape_fail_the_schema_t
       R"("strokes":[{"id":"s1","path":{"points":[0,0],"widths":[1],"alphas":[1]},"style":{"brush":{"spacing":0}}}])",
       R"("strokes":[{"id":"s1","path":{"points":[0,0],"widths":[1],"alphas":[1]},"style":{"brush":{"seed":-1}}}])",
       R"("strokes":[{"id":"s1","path":{"points":[0,0],"widths":[1],"alphas":[1]},"flow":[0,1.5]}])",
+      // format 4
+      R"("models":[{"id":"m1","channels":[],"skeleton":{}}])",
+      R"("models":[{"id":"m1","channels":[],"skeleton":{"bones":[{"id":"b1","head":[0,0,0],"rest":[1,0,0],"length":5}]}}])",
+      R"("models":[{"id":"m1","channels":[],"skeleton":{"bones":[{"id":"b1","head":[0,0,0],"rest":[1,0,0,0],"length":0}]}}])",
+      R"("models":[{"id":"m1","channels":[],"skeleton":{"bones":[],"bindings":[{"part":"p1","curve":"s1","bone":"b1"}]}}])",
+      R"("models":[{"id":"m1","channels":[],"skeleton":{"bones":[],"bindings":[{"part":"p1","bone":"b1","weights":[[0,-1,2]]}]}}])",
+      R"("models":[{"id":"m1","channels":[],"skeleton":{"bones":[],"overrides":[{"id":"o1","kind":"inFront"}]}}])",
+      R"("scene":{"instances":[{"id":"i1","model":"m1","bonePoses":[{"bone":"b1","yaw":0}]}]})",
+      R"("timeline":{"tracks":[{"object":"i1","property":"bone:b1.twist"}]})",
   };
   for (const char* shape : shapes) {
     SCOPED_TRACE(shape);
-    std::string text = std::string(R"({"format":"inkbetween","version":3,)") +
+    std::string text = std::string(R"({"format":"inkbetween","version":4,)") +
                        (std::string(shape).rfind("\"strokes\"", 0) == 0 ? "" : R"("strokes":[],)") + shape + "}";
     EXPECT_NE(problems(text), "");
     EXPECT_FALSE(loadProject(text).ok);
@@ -171,6 +182,30 @@ TEST_F(ProjectSchema, every_key_the_writer_writes_is_described) {
   EXPECT_TRUE(defs["style"]["properties"].contains("brush"));
   EXPECT_TRUE(defs["instance"]["properties"].contains("groupAngles"));
   EXPECT_TRUE(saved["scene"]["instances"][0].contains("groupAngles"));
+}
+
+TEST_F(ProjectSchema, every_key_the_writer_writes_for_a_skeleton_is_described) {
+  json saved = parsed(saveProject(test::riggedDocument()));
+  const json& defs = schemaJson_["$defs"];
+  const json& model = saved["models"][0];
+  const json& skeleton = model["skeleton"];
+  const std::pair<const json*, const char*> objects[] = {
+      {&model, "model"}, {&skeleton, "skeleton"}, {&skeleton["bones"][1], "bone"},
+      {&skeleton["bindings"][1], "binding"}, {&skeleton["bindings"][2], "binding"},
+      {&skeleton["overrides"][0], "override"}, {&skeleton["overrides"][1], "override"},
+      {&model["extremes"][3], "extreme"}, {&saved["scene"]["instances"][0], "instance"}};
+  for (auto [object, def] : objects) {
+    ASSERT_TRUE(object->is_object()) << def;
+    for (auto& [key, value] : object->items()) EXPECT_TRUE(defs[def]["properties"].contains(key)) << def << "." << key;
+  }
+  for (auto& [key, value] : skeleton["overrides"][1]["range"].items())
+    EXPECT_TRUE(defs["override"]["properties"]["range"]["properties"].contains(key)) << "range." << key;
+  for (auto& [key, value] : model["extremes"][3]["partCoords"][0].items())
+    EXPECT_TRUE(defs["extreme"]["properties"]["partCoords"]["items"]["properties"].contains(key)) << "partCoords." << key;
+  for (auto& [key, value] : saved["scene"]["instances"][0]["bonePoses"][0].items())
+    EXPECT_TRUE(defs["instance"]["properties"]["bonePoses"]["items"]["properties"].contains(key)) << "bonePoses." << key;
+  EXPECT_TRUE(skeleton["bones"][1].contains("limits"));
+  EXPECT_TRUE(skeleton["bindings"][1].contains("weights"));
 }
 
 }  // namespace ink

@@ -1,0 +1,16 @@
+#pragma once
+// A rigged document for the format-4 tests: every skeleton field the file holds.
+#include "core/doc/document.hpp"
+
+namespace ink::test {
+
+/// Format 4 in full: levelThreeDocument() with model m2 rigged. Three bones (spine b30 a root
+/// with an out-of-plane rest, neck b31 with limits, jaw b32), listed parents first; a part bound
+/// rigidly (p5 to b31), a part shared by two bones by weights (p6: b31 and its child b32), an
+/// unparted curve s33 bound to b30; an extreme-order and two in-front overrides (one over a
+/// wrapping yaw range, one over frames); an extreme e37 drawn for both bound parts; instance
+/// i16's bone poses and three bone tracks. Rest rotations at full double precision, every other
+/// number on the file grid.
+Document riggedDocument();
+
+}  // namespace ink::test
