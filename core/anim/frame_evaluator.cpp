@@ -4,6 +4,7 @@
 #include <cmath>
 #include <span>
 
+#include "core/anim/rigged_parts.hpp"
 #include "core/anim/scene_at_frame.hpp"
 #include "core/group/group_pose.hpp"
 #include "core/anim/view_angles.hpp"
@@ -12,20 +13,11 @@ namespace ink {
 
 namespace {
 
-// True when the instance turns one of the model's groups at all (a whole turn is no turn).
-bool turnsAGroup(const std::vector<PointGroup>& groups, const GroupAngles& angles) {
-  if (groups.empty()) return false;
-  for (const auto& [id, degrees] : angles)
-    if (std::isfinite(degrees) && std::fmod(degrees, 360.0) != 0) return true;
-  return false;
-}
-
-// Places posed strokes: what evaluateInto does on the way when there is nothing to pose.
-void place(std::span<Stroke> strokes, const DrawingTransform& t) {
-  for (Stroke& s : strokes) {
-    for (Vec2& q : s.path.points) q = t(q);
-    for (float& w : s.path.widths) w *= t.widthScale;
-  }
+// The rigged instance's views as drawn, by id ("" = its unbound curves), into `out`.
+void namesOf(const RiggedModel& rig, std::vector<std::string>& out) {
+  const std::vector<std::size_t>& drawn = rig.drawnOrder();
+  out.resize(drawn.size());
+  for (std::size_t k = 0; k < drawn.size(); ++k) out[k] = rig.viewIds()[drawn[k]];
 }
 
 }  // namespace
@@ -33,12 +25,18 @@ void place(std::span<Stroke> strokes, const DrawingTransform& t) {
 void FrameEvaluator::setModels(const std::vector<Model>& models) {
   models_.clear();
   modelIndex_.clear();
+  viewOrder_.clear();
   for (const Model& m : models) {
     if (!modelIndex_.emplace(m.id, models_.size()).second) continue;  // first model with an id wins
     auto entry = std::make_unique<ModelEntry>();
     entry->channels = m.channels;
     entry->groups = m.groups;
-    entry->cache.build(m);
+    entry->rigged = !m.skeleton.empty();
+    if (entry->rigged) {
+      entry->rig.build(m);
+    } else {
+      entry->cache.build(m);
+    }
     models_.push_back(std::move(entry));
   }
 }
@@ -75,7 +73,10 @@ const EvaluatedFrame& FrameEvaluator::evaluate(const Scene& scene, const Timelin
 
   // Strokes kept from earlier frames come back as far as this frame may need them.
   std::size_t bound = 0;
-  for (std::size_t k = 0; k < posed; ++k) bound += models_[posedModel_[k]]->cache.curveCount();
+  for (std::size_t k = 0; k < posed; ++k) {
+    const ModelEntry& model = *models_[posedModel_[k]];
+    bound += model.rigged ? model.rig.curveCount() : model.cache.curveCount();
+  }
   while (frame_.drawing.size() < bound && !spare_.empty()) {
     frame_.drawing.push_back(std::move(spare_.back()));
     spare_.pop_back();
@@ -85,16 +86,22 @@ const EvaluatedFrame& FrameEvaluator::evaluate(const Scene& scene, const Timelin
   for (std::size_t k = 0; k < posed; ++k) {
     InstancePose& pose = frame_.poses[k];
     std::swap(pose, posed_[order_[k]]);  // each scene-order pose moves exactly once
-    const ModelEntry& model = *models_[posedModel_[order_[k]]];
-    const GroupAngles& angles = animated.instances[posedInstance_[order_[k]]].groupAngles;
+    ModelEntry& model = *models_[posedModel_[order_[k]]];
+    const Instance& instance = animated.instances[posedInstance_[order_[k]]];
+    const GroupAngles& angles = instance.groupAngles;
     pose.firstStroke = strokes;
-    if (turnsAGroup(model.groups, angles)) {
+    pose.partOrder.clear();
+    if (model.rigged) {
+      std::vector<std::size_t>& views = viewOrder_[instance.id];
+      pose.strokeCount = model.rig.evaluateInto(instance, animated.camera, frame, views, frame_.drawing, strokes);
+      namesOf(model.rig, pose.partOrder);
+    } else if (turnsAGroup(model.groups, angles)) {
       // The hierarchy is posed on the in-between in the model's own px, before roll and
       // projection (the anchors are drawn there).
       pose.strokeCount = model.cache.evaluateInto(pose.coords, DrawingTransform{}, frame_.drawing, strokes);
       const std::span<Stroke> mine(frame_.drawing.data() + strokes, pose.strokeCount);
       poseDrawing(mine, model.groups, angles);
-      place(mine, drawingTransform(pose.placement));
+      placeStrokes(mine, drawingTransform(pose.placement));
     } else {
       pose.strokeCount = model.cache.evaluateInto(pose.coords, drawingTransform(pose.placement), frame_.drawing, strokes);
     }

@@ -8,13 +8,15 @@
 #include <vector>
 
 #include "core/anim/frame_eval.hpp"
+#include "core/anim/rigged_model.hpp"
 #include "core/model/inbetween_cache.hpp"
 
 namespace ink {
 
 class FrameEvaluator {
  public:
-  /// Precomputes every model's in-between structure. Call again whenever a model changes.
+  /// Precomputes every model's in-between structure (a rigged model's per part). Call again
+  /// whenever a model changes; it also forgets the rigged instances' drawing orders.
   void setModels(const std::vector<Model>& models);
   /// The frame (see evaluateFrame); valid until the next call.
   const EvaluatedFrame& evaluate(const Scene& scene, const Timeline& timeline, double frame);
@@ -24,12 +26,16 @@ class FrameEvaluator {
     std::vector<Channel> channels;
     std::vector<PointGroup> groups;  // the hierarchy every instance of the model poses
     InbetweenCache cache;
+    RiggedModel rig;  // used when the model has bones
+    bool rigged = false;
   };
   std::vector<std::unique_ptr<ModelEntry>> models_;
   std::unordered_map<std::string, std::size_t> modelIndex_;
   // Kept between frames so that a frame allocates nothing once the first has been drawn.
   std::vector<InstancePose> posed_;   // in scene order, before sorting by depth
   std::vector<std::size_t> posedModel_, posedInstance_, order_;
+  // Per rigged instance id: its views' order at the last frame, for the hysteresis.
+  std::unordered_map<std::string, std::vector<std::size_t>> viewOrder_;
   std::vector<Stroke> spare_;         // strokes beyond the last frame's drawing, memory kept
   EvaluatedFrame frame_;
 };

@@ -1,10 +1,16 @@
 #include "core/anim/rigged_model.hpp"
 
-// Placeholder so everything links; the rigged evaluation is being written.
+#include <cmath>
+#include <numeric>
+#include <span>
+
+#include "core/anim/rigged_parts.hpp"
+#include "core/group/group_pose.hpp"
+
 namespace ink {
 
-struct RiggedModel::State {
-  std::vector<std::string> ids;
+struct RiggedModel::State : RiggedParts {
+  std::vector<std::size_t> previous;
 };
 
 RiggedModel::RiggedModel() : s_(std::make_unique<State>()) {}
@@ -12,15 +18,103 @@ RiggedModel::~RiggedModel() = default;
 RiggedModel::RiggedModel(RiggedModel&&) noexcept = default;
 RiggedModel& RiggedModel::operator=(RiggedModel&&) noexcept = default;
 
-void RiggedModel::build(const Model&) {}
-bool RiggedModel::rigged() const { return false; }
-std::size_t RiggedModel::curveCount() const { return 0; }
+bool turnsAGroup(const std::vector<PointGroup>& groups, const GroupAngles& angles) {
+  if (groups.empty()) return false;
+  for (const auto& [id, degrees] : angles)
+    if (std::isfinite(degrees) && std::fmod(degrees, 360.0) != 0) return true;
+  return false;
+}
+
+void placeStrokes(std::span<Stroke> strokes, const DrawingTransform& t) {
+  for (Stroke& s : strokes) {
+    for (Vec2& q : s.path.points) q = t(q);
+    for (float& w : s.path.widths) w *= t.widthScale;
+  }
+}
+
+void RiggedModel::build(const Model& model) {
+  buildParts(model, *s_);
+  s_->previous.clear();
+}
+
+bool RiggedModel::rigged() const { return !s_->skeleton.empty(); }
+std::size_t RiggedModel::curveCount() const { return s_->curveCount; }
 const std::vector<std::string>& RiggedModel::viewIds() const { return s_->ids; }
-void RiggedModel::partViews(const Instance&, const Camera&, std::vector<PartView>& out) { out.clear(); }
-std::vector<ScreenBone> RiggedModel::screenBones(const Instance&, const Camera&) { return {}; }
-std::size_t RiggedModel::evaluateInto(const Instance&, const Camera&, double, std::vector<std::size_t>&,
-                                      std::vector<Stroke>&, std::size_t) {
-  return 0;
+const std::vector<std::size_t>& RiggedModel::drawnOrder() const { return s_->drawn; }
+
+void RiggedModel::partViews(const Instance& instance, const Camera& camera, std::vector<PartView>& out) {
+  seeFrame(*s_, instance, camera);
+  out.resize(s_->views.size());
+  for (std::size_t v = 0; v < s_->views.size(); ++v) {
+    const RiggedView& view = s_->views[v];
+    out[v].partId = view.id;
+    out[v].boneId = view.bone == kNoBone ? std::string() : s_->skeleton.bones[view.bone].id;
+    out[v].coords = view.coords;
+    out[v].depth = view.depth;
+    out[v].place = view.place;
+  }
+}
+
+std::vector<ScreenBone> RiggedModel::screenBones(const Instance& instance, const Camera& camera) {
+  seeFrame(*s_, instance, camera);
+  std::vector<ScreenBone> out;
+  for (std::size_t i = 0; i < s_->bones.size(); ++i) {
+    const BoneView& b = s_->bones[i];
+    out.push_back({s_->skeleton.bones[i].id, b.head.picture, b.tail.picture, b.depth, b.head.inFront && b.tail.inFront});
+  }
+  return out;
+}
+
+std::size_t RiggedModel::evaluateInto(const Instance& instance, const Camera& camera, double frame,
+                                      std::vector<std::size_t>& order, std::vector<Stroke>& out, std::size_t at) {
+  State& s = *s_;
+  seeFrame(s, instance, camera);
+  const bool grouped = turnsAGroup(s.groups, instance.groupAngles);
+  if (out.size() < at) out.resize(at);
+
+  if (s.skeletonAtRest && !inFrontInRange(s, frame)) {
+    // At rest the model is its level-1 self: the whole drawing, placed as one, in the nearest
+    // extreme's order (which is also the order the hysteresis starts from).
+    const std::size_t nearest = nearestWholeExtreme(s);
+    if (nearest == kNoBone) {
+      order.resize(s.views.size());
+      std::iota(order.begin(), order.end(), std::size_t{0});
+    } else {
+      order = s.extremeOrder[nearest];
+    }
+    s.drawn = order;
+    const DrawingTransform place = drawingTransform(s.placement);
+    if (!grouped) return s.whole.evaluateInto(s.coords, place, out, at);
+    const std::size_t n = s.whole.evaluateInto(s.coords, DrawingTransform{}, out, at);
+    const std::span<Stroke> mine(out.data() + at, n);
+    poseDrawing(mine, s.groups, instance.groupAngles);
+    placeStrokes(mine, place);
+    return n;
+  }
+
+  s.previous = order;
+  orderViews(s, frame, s.previous, order);
+  std::size_t n = 0;
+  for (std::size_t v : s.drawn) {
+    const RiggedView& view = s.views[v];
+    if (!view.visible) continue;
+    const bool weighted = view.second != kNoBone && !(s.bones[view.bone].atRest && s.bones[view.second].atRest);
+    if (!weighted && !grouped) {
+      n += view.cache.evaluateInto(view.coords, view.place, out, at + n);
+      continue;
+    }
+    // The hierarchy poses the part in bind space, before its bones move it.
+    const std::size_t k = view.cache.evaluateInto(view.coords, DrawingTransform{}, out, at + n);
+    const std::span<Stroke> mine(out.data() + at + n, k);
+    if (grouped) poseDrawing(mine, s.groups, instance.groupAngles);
+    if (weighted) {
+      placeWeighted(mine, s, view, boneTransform(s, view.second, s.bones[view.bone].toDrawing));
+    } else {
+      placeStrokes(mine, view.place);
+    }
+    n += k;
+  }
+  return n;
 }
 
 }  // namespace ink

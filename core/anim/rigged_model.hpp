@@ -61,6 +61,10 @@ class RiggedModel {
   /// level-1 drawing of the unbound model placed the same way.
   std::size_t evaluateInto(const Instance& instance, const Camera& camera, double frame,
                            std::vector<std::size_t>& order, std::vector<Stroke>& out, std::size_t at);
+  /// The views as the last evaluateInto drew them, back to front: `order` after the overrides.
+  /// (`order` itself carries the depth order with its hysteresis, so an override's range ends
+  /// where the animator put its end.)
+  const std::vector<std::size_t>& drawnOrder() const;
 
   RiggedModel();
   ~RiggedModel();

@@ -24,5 +24,8 @@ bool applyTrackValue(Scene& scene, const TrackTarget& target, double value);
 /// default, clamped to the channel's range.
 std::vector<double> instanceCoords(const std::vector<Channel>& channels, const Instance& instance,
                                    const ViewAngles& angles);
+/// The same into `coords`, reusing its memory (frame evaluation).
+void instanceCoordsInto(const std::vector<Channel>& channels, const Instance& instance, const ViewAngles& angles,
+                        std::vector<double>& coords);
 
 }  // namespace ink

@@ -34,7 +34,10 @@ auto* placementField(Position& position, Turn& o, PropertyKind kind) {
     case PropertyKind::Roll: return &o.roll;
     case PropertyKind::Zoom:
     case PropertyKind::Channel:
-    case PropertyKind::GroupAngle: return none;
+    case PropertyKind::GroupAngle:
+    case PropertyKind::BoneYaw:
+    case PropertyKind::BonePitch:
+    case PropertyKind::BoneRoll: return none;
   }
   return none;
 }
@@ -53,26 +56,57 @@ auto* angleEntry(Entries& angles, const std::string& group) {
   return static_cast<decltype(&angles.front().second)>(nullptr);
 }
 
+struct BoneAxis {
+  std::string_view suffix;
+  PropertyKind kind;
+};
+constexpr BoneAxis kBoneAxes[] = {
+    {".yaw", PropertyKind::BoneYaw}, {".pitch", PropertyKind::BonePitch}, {".roll", PropertyKind::BoneRoll}};
+
+bool isBone(PropertyKind k) {
+  return k == PropertyKind::BoneYaw || k == PropertyKind::BonePitch || k == PropertyKind::BoneRoll;
+}
+
+// "<boneId>.yaw" and the like: the bone id and the axis, nullopt without either.
+std::optional<TrackProperty> boneProperty(std::string_view rest) {
+  for (const BoneAxis& a : kBoneAxes) {
+    if (rest.size() <= a.suffix.size() || !rest.ends_with(a.suffix)) continue;
+    TrackProperty p{a.kind, {}, {}, {}};
+    p.bone = std::string(rest.substr(0, rest.size() - a.suffix.size()));
+    return p;
+  }
+  return std::nullopt;
+}
+
+// The pose component a bone property stands for.
+template <class Pose>
+auto& boneComponent(Pose& pose, PropertyKind kind) {
+  return kind == PropertyKind::BoneYaw ? pose.yaw : kind == PropertyKind::BonePitch ? pose.pitch : pose.roll;
+}
+
 }  // namespace
 
 std::optional<TrackProperty> parseTrackProperty(std::string_view name) {
   for (const Named& n : kFixed)
-    if (n.name == name) return TrackProperty{n.kind, {}, {}};
-  if (auto id = idAfter(name, kChannelPropertyPrefix)) return TrackProperty{PropertyKind::Channel, std::string(*id), {}};
-  if (auto id = idAfter(name, kGroupPropertyPrefix)) return TrackProperty{PropertyKind::GroupAngle, {}, std::string(*id)};
+    if (n.name == name) return TrackProperty{n.kind, {}, {}, {}};
+  if (auto id = idAfter(name, kChannelPropertyPrefix)) return TrackProperty{PropertyKind::Channel, std::string(*id), {}, {}};
+  if (auto id = idAfter(name, kGroupPropertyPrefix)) return TrackProperty{PropertyKind::GroupAngle, {}, std::string(*id), {}};
+  if (auto rest = idAfter(name, kBonePropertyPrefix)) return boneProperty(*rest);
   return std::nullopt;
 }
 
 std::string trackPropertyName(const TrackProperty& property) {
   if (property.kind == PropertyKind::Channel) return kChannelPropertyPrefix + property.channel;
   if (property.kind == PropertyKind::GroupAngle) return kGroupPropertyPrefix + property.group;
+  for (const BoneAxis& a : kBoneAxes)
+    if (a.kind == property.kind) return kBonePropertyPrefix + property.bone + std::string(a.suffix);
   for (const Named& n : kFixed)
     if (n.kind == property.kind) return std::string(n.name);
   return {};
 }
 
 bool cameraHas(const TrackProperty& property) {
-  return property.kind != PropertyKind::Channel && property.kind != PropertyKind::GroupAngle;
+  return property.kind != PropertyKind::Channel && property.kind != PropertyKind::GroupAngle && !isBone(property.kind);
 }
 bool instanceHas(const TrackProperty& property) { return property.kind != PropertyKind::Zoom; }
 
@@ -90,6 +124,12 @@ std::optional<double> readProperty(const Instance& instance, const TrackProperty
     if (model)
       for (const PointGroup& g : model->groups)
         if (g.id == property.group) return 0.0;  // a group no one has turned is at rest
+    return std::nullopt;
+  }
+  if (isBone(property.kind)) {
+    for (const BonePose& pose : instance.bonePoses)
+      if (pose.boneId == property.bone) return boneComponent(pose, property.kind);
+    if (model && model->skeleton.boneIndex(property.bone) != kNoBone) return 0.0;  // a bone no one has posed is at rest
     return std::nullopt;
   }
   if (property.kind != PropertyKind::Channel) return std::nullopt;
@@ -119,6 +159,14 @@ bool writeProperty(Instance& instance, const TrackProperty& property, double val
     instance.groupAngles.emplace_back(property.group, value);
     return true;
   }
+  if (isBone(property.kind)) {
+    for (BonePose& pose : instance.bonePoses)
+      if (pose.boneId == property.bone) return boneComponent(pose, property.kind) = value, true;
+    BonePose& pose = instance.bonePoses.emplace_back();
+    pose.boneId = property.bone;
+    boneComponent(pose, property.kind) = value;
+    return true;
+  }
   if (property.kind != PropertyKind::Channel) return false;
   for (auto& [id, v] : instance.channelValues)
     if (id == property.channel) return v = value, true;
@@ -139,6 +187,8 @@ std::vector<std::string> instanceKeyableProperties(const Model& model) {
   for (const Channel& ch : model.channels)
     if (ch.kind == ChannelKind::Custom) names.push_back(kChannelPropertyPrefix + ch.id);
   for (const PointGroup& g : model.groups) names.push_back(kGroupPropertyPrefix + g.id);
+  for (const Bone& b : model.skeleton.bones)
+    for (const BoneAxis& a : kBoneAxes) names.push_back(kBonePropertyPrefix + b.id + std::string(a.suffix));
   return names;
 }
 

@@ -17,14 +17,12 @@ double wrapDegrees360(double degrees) {
   return a >= 360 ? 0 : a;
 }
 
-ViewAngles viewAngles(const Instance& instance, const Camera& camera) {
-  // The instance's roll stays in the picture plane, so only yaw and pitch turn it in 3D.
-  const glm::dmat3 toInstance = glm::transpose(
-      rotateY(instance.orientation.yaw) * rotateX(instance.orientation.pitch));
+ViewAngles viewAnglesOf(const glm::dmat3& orientation, const glm::dvec3& position, const Camera& camera) {
+  const glm::dmat3 toInstance = glm::transpose(orientation);
   const glm::dmat3 cameraInInstance = toInstance * rotationOf(camera.orientation);
 
-  // Direction from the instance to the camera, in the instance's frame (at rest: -z).
-  glm::dvec3 toCamera = toInstance * (camera.position - instance.position);
+  // Direction from the object to the camera, in the object's frame (at rest: -z).
+  glm::dvec3 toCamera = toInstance * (camera.position - position);
   const double distance = glm::length(toCamera);
   toCamera = distance > 1e-9 ? toCamera / distance : -cameraInInstance[2];
 
@@ -37,7 +35,15 @@ ViewAngles viewAngles(const Instance& instance, const Camera& camera) {
   // drawing's x axis, seen by the real camera, gives the picture-plane roll.
   const glm::dmat3 upright = rotateY(-a.yaw) * rotateX(-a.pitch);
   const glm::dvec3 drawingX = glm::transpose(cameraInInstance) * upright[0];
-  a.roll = glm::degrees(std::atan2(drawingX.y, drawingX.x)) + instance.orientation.roll;
+  a.roll = glm::degrees(std::atan2(drawingX.y, drawingX.x));
+  return a;
+}
+
+ViewAngles viewAngles(const Instance& instance, const Camera& camera) {
+  // The instance's roll stays in the picture plane, so only yaw and pitch turn it in 3D.
+  ViewAngles a = viewAnglesOf(rotateY(instance.orientation.yaw) * rotateX(instance.orientation.pitch),
+                              instance.position, camera);
+  a.roll += instance.orientation.roll;
   return a;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // Relative angles: how the camera sees an instance, as the yaw and pitch channel values of its
 // model and the roll of its drawing in the picture plane. Conventions in docs/animation.md.
+#include <glm/mat3x3.hpp>
+
 #include "core/anim/scene.hpp"
 
 namespace ink {
@@ -15,6 +17,10 @@ struct ViewAngles {
 /// instance origin) in the instance's frame, roll from the camera's turn about that line and
 /// the instance's own roll (which is always in the picture plane).
 ViewAngles viewAngles(const Instance& instance, const Camera& camera);
+
+/// The same for any object at `position` whose frame the rotation `orientation` maps to scene
+/// axes (a posed bone's rest-relative frame, level 2); the roll is the camera's alone.
+ViewAngles viewAnglesOf(const glm::dmat3& orientation, const glm::dvec3& position, const Camera& camera);
 
 /// `degrees` wrapped to 0 <= a < 360.
 double wrapDegrees360(double degrees);

@@ -10,7 +10,24 @@
 
 namespace ink {
 
+namespace {
+
+// Extremes drawn for bound parts only (level 2) are not drawings of the whole model: whole-model
+// in-betweening leaves them out, unless the model has no other extremes at all.
+bool hasPartExtremesToSkip(const Model& model) {
+  bool part = false, whole = false;
+  for (const Extreme& e : model.extremes) (e.partCoords.empty() ? whole : part) = true;
+  return part && whole;
+}
+
+}  // namespace
+
 void InbetweenCache::build(const Model& model) {
+  if (hasPartExtremesToSkip(model)) {
+    Model whole = model;
+    std::erase_if(whole.extremes, [](const Extreme& e) { return !e.partCoords.empty(); });
+    return build(whole);
+  }
   surroundings_.build(model);
   smooth_ = model.blend == BlendMode::Smooth;
   curves_.clear();
