@@ -33,13 +33,17 @@ IkChain chainEndingAt(const Skeleton& skeleton, std::size_t endBone, std::size_t
 /// Two-bone limb (chain of exactly 2). Rewrites pose[chain[0]] and pose[chain[1]] so that the
 /// end lies on the target, bending in the plane of (upper head, target, pole): the joint moves
 /// towards `pole` (a point in model px). Out of reach: the limb straightens and points at the
-/// target. Closer than |L1 - L2|: folds as far as it goes. `pose` by bone index, sized to the
-/// bones.
+/// target. Closer than |L1 - L2|: folds as far as it goes. A pole on the line to the target
+/// keeps the way the limb bends now; a straight limb then bends up the picture plane (-y).
+/// `pose` by bone index (grown with the rest to the bones' count when shorter).
 IkResult solveTwoBone(const Skeleton& skeleton, std::vector<glm::dquat>& pose, const IkChain& chain,
                       const glm::dvec3& target, const glm::dvec3& pole, double tolerance = 0.01);
 
 /// Any chain: cyclic coordinate descent from the end towards the root, until the end is within
-/// `tolerance` px of the target or `maxIterations` sweeps.
+/// `tolerance` px of the target or `maxIterations` sweeps. A sweep that leaves the end short
+/// ends with a reaching pass (FABRIK, turned into joint rotations), since descent alone crawls
+/// on nearly straight chains (hundreds of sweeps); a two-bone chain bends as a limb (keeping
+/// its bend). Out of reach: straight at the target in one sweep.
 IkResult solveChain(const Skeleton& skeleton, std::vector<glm::dquat>& pose, const IkChain& chain,
                     const glm::dvec3& target, int maxIterations = 32, double tolerance = 0.01);
 
