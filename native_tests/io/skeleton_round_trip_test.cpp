@@ -107,6 +107,28 @@ TEST(SkeletonRoundTrip, bones_listed_children_first_load_parents_first) {
   EXPECT_EQ(order, (std::vector<std::string>{"b40", "b41", "b30", "b31", "b32"}));
 }
 
+TEST(SkeletonRoundTrip, a_chain_of_a_thousand_bones_listed_tip_first_loads_root_first) {
+  Document doc = test::riggedDocument();
+  Skeleton& s = doc.models[0].skeleton;
+  for (int i = 0; i < 997; ++i) {
+    Bone b = s.bones.back();
+    b.parentId = b.id;
+    b.id = "b" + std::to_string(1000 + i);
+    s.bones.push_back(b);
+  }
+  ASSERT_EQ(s.bones.size(), 1000u);  // the limit
+  doc.nextId = 1997;                 // past b1996
+  json p = json::parse(saveProject(doc));
+  json& bones = p["models"][0]["skeleton"]["bones"];
+  bones = json(std::vector<json>(bones.rbegin(), bones.rend()));
+  LoadResult r = loadProject(p.dump());
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.document, doc);
+  bones.push_back(bones[0]);
+  bones.back()["id"] = "b5000";
+  EXPECT_EQ(loadProject(p.dump()).error, "models[0].skeleton.bones: more than 1000 bones (the limit)");
+}
+
 TEST(SkeletonRoundTrip, values_off_the_grid_come_back_as_the_file_holds_them) {
   Document doc = test::riggedDocument();
   Skeleton& s = doc.models[0].skeleton;
