@@ -5,6 +5,8 @@ export const EXAMPLES = [
   { title: 'House: four extremes, camera orbit', url: 'examples/house.inkbetween.json' },
   { title: 'Head turning to profile', url: 'examples/head.inkbetween.json' },
   { title: 'Butterfly: paint and air brushes, wings flapping', url: 'examples/butterfly.inkbetween.json' },
+  { title: 'Hand turning over (skeleton, fingers in front of and behind the palm)', url: 'examples/hand.inkbetween.json' },
+  { title: 'Runner: skeleton, far limbs behind the body', url: 'examples/runner.inkbetween.json' },
 ];
 
 export function saveFileName(name) { return `${name || 'untitled'}.inkbetween.json`; }
