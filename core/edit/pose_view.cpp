@@ -4,6 +4,7 @@
 
 #include <glm/trigonometric.hpp>
 
+#include "core/anim/rotation.hpp"
 #include "core/anim/scene_at_frame.hpp"
 #include "core/edit/pose_edits.hpp"
 #include "core/rig/bone_rotation.hpp"
@@ -87,30 +88,35 @@ std::vector<Vec2> projectModelPoints(const PosedInstance& p, const std::vector<g
   return out;
 }
 
-std::optional<glm::dvec3> sightAxis(const PosedInstance& p, const glm::dvec3& point) {
+std::optional<glm::dvec3> viewAxis(const PosedInstance& p, const glm::dvec3& point) {
   auto m = localMap(p, point);
   if (!m) return std::nullopt;
-  // J s = 0 for s along row0 x row1; and (by Binet-Cauchy) turning about that s takes screen
-  // images clockwise (+y down), which is the sense of a positive picture-plane angle.
-  const glm::dvec3 s = glm::cross(m->row0, m->row1);
-  const double n = glm::length(s);
-  if (!(n > 1e-12)) return std::nullopt;
-  return s / n;
+  const Orientation& o = p.instance.orientation;
+  const glm::dmat3 turn = rotateY(o.yaw) * rotateX(o.pitch);
+  glm::dvec3 axis = glm::normalize(glm::transpose(turn) * rotationOf(p.camera.orientation)[2]);
+  // Turning u about the axis takes it towards axis x u; on screen that is clockwise (+y down)
+  // when (row0 x row1) . axis > 0 (Binet-Cauchy), so flip the axis otherwise.
+  const double sense = glm::dot(glm::cross(m->row0, m->row1), axis);
+  if (!(std::abs(sense) > 1e-12)) return std::nullopt;
+  return sense > 0 ? axis : -axis;
 }
 
 std::optional<glm::dvec3> modelPointUnder(const PosedInstance& p, const glm::dvec3& start, Vec2 target) {
+  auto axis = viewAxis(p, start);
+  if (!axis) return std::nullopt;
+  // Two directions square to the view axis: moving along them keeps the depth.
+  const glm::dvec3 helper = std::abs(axis->x) < 0.9 ? glm::dvec3{1, 0, 0} : glm::dvec3{0, 1, 0};
+  const glm::dvec3 u = glm::normalize(glm::cross(*axis, helper)), v = glm::cross(*axis, u);
   glm::dvec3 at = start;
   for (int step = 0; step < kNewtonSteps; ++step) {
     auto m = localMap(p, at);
     if (!m) return std::nullopt;
     const Vec2 miss = target - m->at;
     if (glm::length(miss) < kOnTarget) break;
-    // Least-norm move (perpendicular to the line of sight): d = J^T (J J^T)^-1 miss.
-    const double a = glm::dot(m->row0, m->row0), b = glm::dot(m->row0, m->row1), c = glm::dot(m->row1, m->row1);
-    const double det = a * c - b * b;
+    const Vec2 ju{glm::dot(m->row0, u), glm::dot(m->row1, u)}, jv{glm::dot(m->row0, v), glm::dot(m->row1, v)};
+    const double det = cross(ju, jv);
     if (!(std::abs(det) > 1e-18)) return std::nullopt;
-    const double l0 = (c * miss.x - b * miss.y) / det, l1 = (a * miss.y - b * miss.x) / det;
-    at += l0 * m->row0 + l1 * m->row1;
+    at += (cross(miss, jv) / det) * u + (cross(ju, miss) / det) * v;
   }
   return at;
 }
@@ -121,11 +127,27 @@ std::optional<BonePose> turnInPicture(const PosedInstance& p, const std::string&
   if (i == kNoBone || !std::isfinite(degrees)) return std::nullopt;
   std::vector<BoneFrame> frames;
   boneFrames(sk, rotationsOf(p), frames);
-  auto axis = sightAxis(p, frames[i].head);
-  if (!axis) return std::nullopt;
+  const BoneFrame& f = frames[i];
+  auto axis = viewAxis(p, f.head);
+  std::vector<Vec2> was = projectModelPoints(p, {f.head, f.tail});
+  if (!axis || was.size() != 2) return std::nullopt;
+  // Perspective bends the turn a little off the screen angle: correct it a few times.
+  const Vec2 from = was[1] - was[0];
+  double turn = degrees;
+  for (int step = 0; step < kNewtonSteps; ++step) {
+    const glm::dvec3 tail = f.head + glm::angleAxis(glm::radians(turn), *axis) * (f.tail - f.head);
+    std::vector<Vec2> now = projectModelPoints(p, {tail});
+    if (now.size() != 1) return std::nullopt;
+    const Vec2 to = now[0] - was[0];
+    const double seen = glm::degrees(std::atan2(cross(from, to), glm::dot(from, to)));
+    double off = degrees - seen;
+    off -= 360 * std::round(off / 360);
+    if (std::abs(off) < 1e-9) break;
+    turn += off;
+  }
   const std::size_t parent = sk.bones[i].parentId.empty() ? kNoBone : sk.boneIndex(sk.bones[i].parentId);
   const glm::dquat parentWorld = parent == kNoBone ? glm::dquat{1, 0, 0, 0} : frames[parent].rotation;
-  const glm::dquat world = glm::angleAxis(glm::radians(degrees), *axis) * frames[i].rotation;
+  const glm::dquat world = glm::angleAxis(glm::radians(turn), *axis) * f.rotation;
   BoneAngles a = anglesFromRotation(poseForWorldRotation(sk.bones[i], parentWorld, world));
   return BonePose{boneId, a.yaw, a.pitch, a.roll};
 }
@@ -150,8 +172,8 @@ std::optional<std::vector<BonePose>> reachPose(const PosedInstance& p, const std
     along = glm::normalize(along);
     glm::dvec3 out = joint - (root + along * glm::dot(joint - root, along));
     if (glm::length(out) < 1e-6) {
-      auto sight = sightAxis(p, joint);
-      out = sight ? glm::cross(*sight, along) : glm::dvec3{0, -1, 0};
+      auto axis = viewAxis(p, joint);
+      out = axis ? glm::cross(*axis, along) : glm::dvec3{0, -1, 0};
     }
     const double reach = sk.bones[chain[0]].length + sk.bones[chain[1]].length;
     solveTwoBone(sk, rot, chain, *goal, joint + glm::normalize(out) * reach);

@@ -32,17 +32,17 @@ std::vector<ScreenBone> screenBonesOf(const PosedInstance& p);
 /// Screen positions (scene px) of model-space points; empty when the evaluation gives none.
 std::vector<Vec2> projectModelPoints(const PosedInstance& p, const std::vector<glm::dvec3>& points);
 
-/// The model-space point nearest `start` that shows at `target` on the screen, moving across
-/// the line of sight (so it keeps `start`'s depth to first order). Nullopt when the map is
-/// degenerate there.
+/// The model-space point at `start`'s depth (in the plane through it square to the camera's
+/// view axis) that shows at `target` on the screen. Nullopt when the map is degenerate there.
 std::optional<glm::dvec3> modelPointUnder(const PosedInstance& p, const glm::dvec3& start, Vec2 target);
 
-/// The line of sight at `point` in model space, unit, oriented so that a right-handed turn
-/// about it by a positive angle turns things clockwise on screen. Nullopt when degenerate.
-std::optional<glm::dvec3> sightAxis(const PosedInstance& p, const glm::dvec3& point);
+/// The camera's view axis in model space (the instance's yaw and pitch turn the model in the
+/// scene), unit, oriented so that a right-handed turn about it by a positive angle turns
+/// things near `point` clockwise on screen. Nullopt when the map is degenerate there.
+std::optional<glm::dvec3> viewAxis(const PosedInstance& p, const glm::dvec3& point);
 
-/// FK on the canvas: `boneId` turned about its head in the picture plane by `degrees`
-/// (clockwise on screen); the bone's new pose (limits not applied).
+/// FK on the canvas: `boneId` turned about its head, about the view axis, so that its tail's
+/// direction on screen turns by `degrees` (clockwise); the bone's new pose (limits not applied).
 std::optional<BonePose> turnInPicture(const PosedInstance& p, const std::string& boneId, double degrees);
 
 /// IK: the chain of `chainLength` bones ending at `endBoneId` reaching for `target` (scene px);
