@@ -91,6 +91,26 @@ TEST(PoseTool, dragging_the_chain_end_in_ik_brings_it_to_the_pointer) {
   EXPECT_EQ(r.ed.document(), before);
 }
 
+TEST(PoseTool, fk_and_ik_follow_the_pointer_for_a_turned_instance_and_a_moved_camera) {
+  Rig r;
+  ASSERT_TRUE(r.ed.placeInstance(r.instance, {40, -30, 200}, {35, -20, 10}).ok);
+  Camera cam;
+  cam.position = {-150, 60, -900};
+  cam.orientation = {8, 5, -4};
+  cam.zoom = 1.4;
+  ASSERT_TRUE(r.ed.setCamera(cam).ok);
+  const ScreenBone upper = r.bone(r.upper, 6);
+  const Vec2 along = upper.tail - upper.head;
+  const double c = std::cos(glm::radians(-25.0)), s = std::sin(glm::radians(-25.0));
+  drag(r.ed, upper.tail, upper.head + Vec2(c * along.x - s * along.y, s * along.x + c * along.y));
+  EXPECT_NEAR(screenAngle(r.bone(r.upper, 6)) - screenAngle(upper), -25, 0.01);
+  r.ed.setIkChainLength(2);
+  const ScreenBone fore = r.bone(r.fore, 6);
+  const Vec2 target = fore.tail + Vec2(-40, 25);
+  drag(r.ed, fore.tail, target);
+  EXPECT_LT(glm::distance(r.bone(r.fore, 6).tail, target), 0.05);
+}
+
 TEST(PoseTool, a_press_away_from_every_tail_poses_nothing) {
   Rig r;
   Document before = r.ed.document();

@@ -1,5 +1,7 @@
 // The Bone tool on the canvas: bones dragged out of empty paper and out of joints, selected by
 // a click, turned by their tail; each one undo step; nothing without a model extreme.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "core/edit/editor.hpp"
@@ -130,6 +132,34 @@ TEST(BoneTool, the_overlay_shows_every_bone_and_its_joints_with_the_selected_one
   for (const OverlayHandle& h : o.handles) joints += h.shape == HandleShape::Circle;
   EXPECT_EQ(joints, 4u);
   EXPECT_FALSE(o.lines[0].color == o.lines[1].color);  // the new (selected) bone stands out
+}
+
+TEST(BoneTool, show_weights_colours_each_bound_control_point_by_its_second_bone) {
+  WithModel ed;
+  ed.setTool(Tool::Pen);
+  draw(ed, line({100, 100}, {300, 100}));
+  const std::string model = ed.target().modelId;
+  const std::string part = ed.addPart(model, "arm").id;
+  ed.selectAll();
+  ASSERT_TRUE(ed.assignSelectionToPart(part).ok);
+  const std::string upper = ed.addBone(model, "", {100, 100}, {200, 100}, "upper").id;
+  const std::string fore = ed.addBone(model, upper, {0, 0}, {300, 100}, "fore").id;
+  ASSERT_TRUE(ed.bindToBone(model, part, "", upper).ok);
+  // All on the upper bone at its head, all on the forearm from its tail on.
+  ASSERT_TRUE(ed.setBindingWeights(model, part, "", fore, {{0, 1, 0}, {1, 0, 1}}).ok);
+  ed.setTool(Tool::Bone);
+  std::size_t bare = ed.overlay().handles.size();
+  ed.setShowWeights(true);
+  ASSERT_TRUE(ed.showWeights());
+  const Overlay& o = ed.overlay();
+  const std::vector<Vec2>& points = ed.targetCurves().at(0).path.points;
+  ASSERT_EQ(o.handles.size(), bare + points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const OverlayHandle& h = o.handles[k];
+    EXPECT_EQ(h.at, points[k]);
+    const double second = std::clamp((points[k].x - 100) / 100, 0.0, 1.0);
+    EXPECT_NEAR(h.color.r - h.color.b, -0.9 + 1.75 * second, 1e-5) << k;  // blue -> red
+  }
 }
 
 }  // namespace ink
