@@ -67,6 +67,15 @@ std::string checkTarget(const Document& doc, const TrackTarget& t) {
       if (g.id == group) return {};
     return "no group " + group + " in model " + doc.models[*m].id;
   }
+  if (t.property.rfind(kBonePropertyPrefix, 0) == 0) {
+    const std::optional<TrackProperty> p = parseTrackProperty(t.property);
+    auto m = modelIndex(doc.models, in->modelId);
+    if (!m) return "instance " + t.object + " has no model";
+    if (!p || p->bone.empty()) return "unknown property " + t.property;
+    if (doc.models[*m].skeleton.boneIndex(p->bone) == kNoBone)
+      return "no bone " + p->bone + " in model " + doc.models[*m].id;
+    return {};
+  }
   return "unknown property " + t.property;
 }
 
