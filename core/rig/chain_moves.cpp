@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 namespace ink {
 
@@ -68,8 +69,9 @@ void bendLimbTowards(ChainPose& frames, std::size_t k, const glm::dvec3& target,
               planeNormal);
 }
 
-void reachPass(ChainPose& frames, const glm::dvec3& target, std::vector<glm::dvec3>& p) {
+void reachPass(ChainPose& frames, const glm::dvec3& target, ChainScratch& scratch) {
   const std::size_t m = frames.size();
+  std::vector<glm::dvec3>& p = scratch.points;
   p.resize(m + 1);
   for (std::size_t k = 0; k < m; ++k) p[k] = frames.head(k);
   p[m] = frames.end();
@@ -87,6 +89,39 @@ void reachPass(ChainPose& frames, const glm::dvec3& target, std::vector<glm::dve
     p[k + 1] = p[k] + length * unitOr(p[k + 1] - p[k], unitOr(segmentOf(frames, k), {1, 0, 0}));
   }
   for (std::size_t k = 0; k < m; ++k) turnSegment(frames, k, segmentOf(frames, k), p[k + 1] - frames.head(k), {0, 0, 1});
+}
+
+void leastSquaresStep(ChainPose& frames, const glm::dvec3& target, ChainScratch& scratch) {
+  const std::size_t m = frames.size();
+  const glm::dvec3 error = target - frames.end();
+  // With every joint free about the three model axes, J J^T = sum over joints of
+  // (|r|^2 I - r r^T), r from the joint's head to the end; joint k turns by r_k x y where
+  // (J J^T + damping I) y = error.
+  glm::dmat3 jjt(0.0);
+  double scale = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    const glm::dvec3 r = frames.end() - frames.head(k);
+    jjt += glm::dmat3(glm::dot(r, r)) - glm::outerProduct(r, r);
+    scale += glm::dot(r, r);
+  }
+  const double damping = 1e-6 * scale + glm::dot(error, error);
+  const glm::dvec3 y = glm::inverse(jjt + glm::dmat3(damping)) * error;
+  std::vector<glm::dvec3>& turns = scratch.points;
+  std::vector<glm::dquat>& before = scratch.rotations;
+  turns.resize(m);
+  before.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    turns[k] = glm::cross(frames.end() - frames.head(k), y);
+    before[k] = frames.world(k);
+  }
+  // The turns are about the axes as they were; each joint's turn rides on its parents'
+  // turns, so its new rotation is (the turns so far, root first) * its old one.
+  glm::dquat carried{1, 0, 0, 0};
+  for (std::size_t k = 0; k < m; ++k) {
+    const double angle = glm::length(turns[k]);
+    if (angle > 0) carried = carried * glm::angleAxis(angle, turns[k] / angle);
+    frames.setPose(k, frames.poseFor(k, carried * before[k]));
+  }
 }
 
 double reachOf(const ChainPose& frames) {

@@ -22,10 +22,20 @@ void turnEndTowards(ChainPose& frames, std::size_t k, const glm::dvec3& target);
 /// close: folded as far as it goes.
 void bendLimbTowards(ChainPose& frames, std::size_t k, const glm::dvec3& target, const glm::dvec3& pole);
 
+/// Buffers the passes below work in: sized on first use, reused after (no allocation per pass).
+struct ChainScratch {
+  std::vector<glm::dvec3> points;
+  std::vector<glm::dquat> rotations;
+};
+
 /// One forward-and-backward reaching pass (FABRIK) over the joint positions, turned into
-/// joint rotations root first (each segment points at its joint's new place). `scratch` holds
-/// the positions (resized to the joints + 1; reuse it between passes).
-void reachPass(ChainPose& frames, const glm::dvec3& target, std::vector<glm::dvec3>& scratch);
+/// joint rotations root first (each segment points at its joint's new place).
+void reachPass(ChainPose& frames, const glm::dvec3& target, ChainScratch& scratch);
+
+/// One damped least-squares step (every joint turns a little about its head at once, the
+/// turns that best move the end onto the target to first order). Converges where descent
+/// and reaching crawl: near full extension. Damped by the error, so far off it steps carefully.
+void leastSquaresStep(ChainPose& frames, const glm::dvec3& target, ChainScratch& scratch);
 
 /// Longest distance the chain's end can get from its root's head: the sum of its segments
 /// (head to next head, the last bone to its tail), which no pose changes.

@@ -75,18 +75,19 @@ IkResult solveChain(const Skeleton& skeleton, std::vector<glm::dquat>& pose, con
     if (!anyLimits(frames)) return finish(frames, pose, 1, target, tolerance);
   }
   int sweeps = 0;
-  std::vector<glm::dvec3> scratch;
-  scratch.reserve(m + 1);
+  ChainScratch scratch;
   while (sweeps < maxIterations && far()) {
     ++sweeps;
     // Descent from the end towards the root (a two-bone chain bends as a limb, keeping the way
-    // it bends: exact in one step). Descent alone crawls when the chain is nearly straight, so
-    // a sweep that leaves the end short ends with a reaching pass, which straightens and bends
-    // the whole chain at once; the two together take a few sweeps where descent took hundreds.
+    // it bends: exact in one step). Descent crawls when the chain is nearly straight, so a
+    // sweep that leaves the end short goes on with a reaching pass, which bends and straightens
+    // the whole chain at once, and a least-squares step, which closes the last gap near full
+    // extension: together a few sweeps where descent alone took hundreds.
     if (m == 2) bendLimbTowards(frames, 0, target, frames.head(0));
     else
       for (std::size_t k = m; k-- > 0 && far();) turnEndTowards(frames, k, target);
     if (far()) reachPass(frames, target, scratch);
+    if (far()) leastSquaresStep(frames, target, scratch);
   }
   return finish(frames, pose, sweeps, target, tolerance);
 }

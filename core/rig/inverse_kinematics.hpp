@@ -40,10 +40,11 @@ IkResult solveTwoBone(const Skeleton& skeleton, std::vector<glm::dquat>& pose, c
                       const glm::dvec3& target, const glm::dvec3& pole, double tolerance = 0.01);
 
 /// Any chain: cyclic coordinate descent from the end towards the root, until the end is within
-/// `tolerance` px of the target or `maxIterations` sweeps. A sweep that leaves the end short
-/// ends with a reaching pass (FABRIK, turned into joint rotations), since descent alone crawls
-/// on nearly straight chains (hundreds of sweeps); a two-bone chain bends as a limb (keeping
-/// its bend). Out of reach: straight at the target in one sweep.
+/// `tolerance` px of the target or `maxIterations` sweeps. Descent alone crawls on nearly
+/// straight chains (hundreds of sweeps), so a sweep that leaves the end short goes on with a
+/// reaching pass (FABRIK, turned into joint rotations) and a damped least-squares step (see
+/// rig/chain_moves.hpp): a few sweeps. A two-bone chain bends as a limb (keeping its bend).
+/// Out of reach: straight at the target in one sweep.
 IkResult solveChain(const Skeleton& skeleton, std::vector<glm::dquat>& pose, const IkChain& chain,
                     const glm::dvec3& target, int maxIterations = 32, double tolerance = 0.01);
 

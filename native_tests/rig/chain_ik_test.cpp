@@ -46,6 +46,22 @@ TEST_P(ChainIk, reaches_random_reachable_targets_within_a_hundredth_of_a_pixel) 
   RecordProperty("mean_sweeps", std::to_string(sweeps / 100.0));
 }
 
+TEST_P(ChainIk, reaches_targets_near_full_extension_from_a_bent_start) {
+  // Targets from poses within 10 degrees of straight: where plain descent takes hundreds of sweeps.
+  const int bones = GetParam();
+  const Skeleton s = test::limb(lengthsOf(bones), {10, 20, 0});
+  const IkChain chain = chainEndingAt(s, std::size_t(bones - 1), std::size_t(bones));
+  std::mt19937 rng(200 + bones);
+  for (int k = 0; k < 100; ++k) {
+    const glm::dvec3 target = tailOf(s, test::randomPose(s.bones.size(), rng, 10), s.bones.size() - 1);
+    std::vector<glm::dquat> pose = test::randomPose(s.bones.size(), rng, 40);
+    const IkResult r = solveChain(s, pose, chain, target);
+    EXPECT_TRUE(r.reached) << bones << " bones, target " << k << ": " << r.distance << " px off";
+    EXPECT_LT(glm::length(tailOf(s, pose, s.bones.size() - 1) - target), 0.01) << "by forward kinematics";
+    EXPECT_LE(r.iterations, 8) << "a few sweeps";
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Bones, ChainIk, ::testing::Values(2, 3, 4, 6));
 
 TEST(ChainIkLimits, out_of_reach_the_chain_points_straight_at_the_target) {
