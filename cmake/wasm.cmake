@@ -23,9 +23,14 @@ target_link_options(inkbetween PRIVATE
 # Reading and writing project files runs once per open or save, not per frame: compiled for
 # size, it keeps the download within its 400 KB budget (docs/performance.md has the figures).
 target_compile_options(ink_io PRIVATE -Os)
-# The editor's commands and tools run once per edit or pointer batch, not per frame (the frame's
-# evaluation and rendering live in model, anim, rig, render and brush, which stay at -O3).
+# So is the editor: its commands run once per edit and its tools once per pointer batch, well
+# within their budgets at -Os (docs/performance.md); the frame's evaluation and rendering (model,
+# anim, rig, render, brush) stay at -O3.
 target_compile_options(ink_edit PRIVATE -Os)
+# The document's edits and undo history (once per edit) and the App's adapters and embind glue
+# (once per call from the page) likewise.
+target_compile_options(ink_doc PRIVATE -Os)
+target_compile_options(inkbetween PRIVATE -Os)
 # The built module goes next to the page so public/ serves it as is (not committed).
 add_custom_command(TARGET inkbetween POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_SOURCE_DIR}/public/build
