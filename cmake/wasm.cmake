@@ -31,6 +31,17 @@ target_compile_options(ink_edit PRIVATE -Os)
 # (once per call from the page) likewise.
 target_compile_options(ink_doc PRIVATE -Os)
 target_compile_options(inkbetween PRIVATE -Os)
+# And the cold files of the otherwise hot modules: the skeleton's checks (once per edit or open),
+# the model's edit steps (once per edit), a brush tip's PNG decoding (once per tip added or
+# opened). Nothing a frame evaluates, renders or paints.
+file(GLOB INK_MODEL_OPS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/model/ops/*.cpp)
+set_source_files_properties(
+  ${CMAKE_SOURCE_DIR}/core/rig/skeleton_checks.cpp ${CMAKE_SOURCE_DIR}/core/rig/binding_checks.cpp
+  ${INK_MODEL_OPS}
+  ${CMAKE_SOURCE_DIR}/core/brush/brush_tip.cpp ${CMAKE_SOURCE_DIR}/core/brush/png_chunks.cpp
+  ${CMAKE_SOURCE_DIR}/core/brush/png_decode.cpp ${CMAKE_SOURCE_DIR}/core/brush/png_pixels.cpp
+  ${CMAKE_SOURCE_DIR}/core/brush/inflate.cpp ${CMAKE_SOURCE_DIR}/core/brush/huffman.cpp
+  PROPERTIES COMPILE_OPTIONS -Os)
 # The built module goes next to the page so public/ serves it as is (not committed).
 add_custom_command(TARGET inkbetween POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_SOURCE_DIR}/public/build
