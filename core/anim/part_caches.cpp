@@ -2,6 +2,7 @@
 // parts, curves bound on their own, the unbound rest), each with an in-between cache of the
 // extremes drawn for it, and the overrides resolved to indices.
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <unordered_map>
 
@@ -42,6 +43,19 @@ Model subModel(const Model& model, const std::vector<std::pair<const Extreme*, c
     sub.extremes.push_back(std::move(x));
   }
   return sub;
+}
+
+// The view an extreme at `coords` is drawn in: its values on the model's yaw and pitch channels
+// (missing or NaN: the channel's default, as the in-between cache reads them).
+glm::dmat3 axesOfExtreme(const std::vector<Channel>& channels, const std::vector<double>& coords) {
+  double yaw = 0, pitch = 0;
+  bool sawYaw = false, sawPitch = false;
+  for (std::size_t k = 0; k < channels.size(); ++k) {
+    const double v = k < coords.size() && !std::isnan(coords[k]) ? coords[k] : channels[k].defaultValue;
+    if (channels[k].kind == ChannelKind::Yaw && !sawYaw) yaw = v, sawYaw = true;
+    if (channels[k].kind == ChannelKind::Pitch && !sawPitch) pitch = v, sawPitch = true;
+  }
+  return drawingAxesAt(yaw, pitch);
 }
 
 ResolvedOverride resolve(const OrderOverride& o, const RiggedParts& parts, const std::vector<const Extreme*>& whole) {
@@ -117,8 +131,24 @@ void buildParts(const Model& model, RiggedParts& parts) {
     for (const Extreme& e : model.extremes)
       for (const PartCoords& pc : e.partCoords)
         if (pc.partId == parts.views[v].id && !pc.partId.empty()) own.emplace_back(&e, &pc.coords);
-    parts.views[v].cache.build(subModel(model, own.empty() ? wholeAt : own, viewOf, v));
-    parts.curveCount += parts.views[v].cache.curveCount();
+    RiggedView& view = parts.views[v];
+    view.own = !own.empty();
+    view.smooth = model.blend == BlendMode::Smooth;
+    view.cache.build(subModel(model, view.own ? own : wholeAt, viewOf, v));
+    parts.curveCount += view.cache.curveCount();
+    if (view.bone == kNoBone) continue;
+    // Where each extreme's drawing has the bones' rest heads: an extreme drawn for the part is
+    // drawn in place (the part turned about its own bone's head, which stays where the front has
+    // it); a whole-model extreme is the front turned about the model's origin by its view.
+    const glm::dvec3 head = parts.rest[view.bone].head;
+    const glm::dvec3 second = view.second == kNoBone ? head : parts.rest[view.second].head;
+    for (const auto& [e, coords] : view.own ? own : wholeAt) {
+      const glm::dmat3 axes = axesOfExtreme(model.channels, *coords);
+      const glm::dvec3 h = view.own ? head : axes * head;
+      const glm::dvec3 h2 = view.own ? head + axes * (second - head) : axes * second;
+      view.heads.push_back({h.x, h.y});
+      view.secondHeads.push_back({h2.x, h2.y});
+    }
   }
 
   // The level-1 drawing of the whole model, and each whole extreme's order of views.

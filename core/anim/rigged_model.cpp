@@ -52,6 +52,8 @@ void RiggedModel::partViews(const Instance& instance, const Camera& camera, std:
     out[v].coords = view.coords;
     out[v].depth = view.depth;
     out[v].place = view.place;
+    out[v].drawnHead = view.drawnHead;
+    view.cache.evaluate(view.coords, out[v].drawing);
   }
 }
 
@@ -108,7 +110,7 @@ std::size_t RiggedModel::evaluateInto(const Instance& instance, const Camera& ca
     const std::span<Stroke> mine(out.data() + at + n, k);
     if (grouped) poseDrawing(mine, s.groups, instance.groupAngles);
     if (weighted) {
-      placeWeighted(mine, s, view, boneTransform(s, view.second, s.bones[view.bone].toDrawing));
+      placeWeighted(mine, s, view, secondTransform(s, view));
     } else {
       placeStrokes(mine, view.place);
     }

@@ -25,6 +25,8 @@ struct PartView {
   std::vector<double> coords;  // the channel coords its drawing is in-betweened at
   double depth = 0;            // camera-space depth of its bone's midpoint (unbound: the instance origin's), px
   DrawingTransform place;      // its bind-space drawing (model px) to the screen (scene px)
+  Vec2 drawnHead{0, 0};        // where that drawing has its bone's rest head (model px)
+  std::vector<Stroke> drawing; // the drawing: its in-between at coords, bind space, unposed by groups
 };
 
 /// A bone of a posed instance on the screen (for the overlay and on-canvas posing).

@@ -26,8 +26,13 @@ struct RiggedView {
   std::size_t second = kNoBone; // the bone sharing its points by `weights`
   std::vector<WeightKnot> weights;
   InbetweenCache cache;
+  bool own = false;             // drawn from extremes of its own (partCoords), in place
+  bool smooth = false;          // the cache blends with the Smooth mode's weights
+  // Per extreme of the cache: where its drawing has the rest head of the bone, of the second bone.
+  std::vector<Vec2> heads, secondHeads;
   // This frame:
   std::vector<double> coords;
+  Vec2 drawnHead{0, 0}, drawnSecondHead{0, 0};  // where the in-between at `coords` has them: blended
   double depth = 0;
   DrawingTransform place;       // by its bone (or the instance's placement when at rest)
   bool visible = true;          // its bone's head is in front of the camera
@@ -104,7 +109,19 @@ void placeWeighted(std::span<Stroke> strokes, const RiggedParts& parts, const Ri
 bool turnsAGroup(const std::vector<PointGroup>& groups, const std::vector<std::pair<std::string, double>>& angles);
 /// Moves placed-later strokes by `t` (what evaluateInto does on the way when nothing poses them).
 void placeStrokes(std::span<Stroke> strokes, const DrawingTransform& t);
-/// A bone's transform of a drawing seen at `toDrawing` (rigged_views.cpp).
-DrawingTransform boneTransform(const RiggedParts& parts, std::size_t bone, const glm::dmat3& toDrawing);
+/// The axes of a drawing at view (yaw, pitch): the front's model axes turned as the camera that
+/// sees the model at those angles upright sees them (the level-1 convention).
+glm::dmat3 drawingAxesAt(double yaw, double pitch);
+/// Sets view.drawnHead and drawnSecondHead: its heads blended at view.coords with the weights its
+/// cache gives the curves there, so placing relative to them is placing each extreme's drawing
+/// relative to its own head.
+void blendHeads(RiggedView& view);
+/// A posed bone's placement of a drawing that has the bone's rest head at `drawnHead`:
+/// q -> its projected head + scale R(roll) (q - drawnHead) (rigged_views.cpp).
+DrawingTransform boneTransform(const RiggedParts& parts, std::size_t bone, Vec2 drawnHead);
+/// How a two-bone view's second bone places the view's drawing: the instance's placement when
+/// that bone is at rest and the view is drawn from whole-model extremes, else boneTransform
+/// relative to where the drawing has that bone's head.
+DrawingTransform secondTransform(const RiggedParts& parts, const RiggedView& view);
 
 }  // namespace ink

@@ -17,13 +17,12 @@ namespace {
 
 bool isIdentity(const glm::dquat& q) { return q.w == 1 && q.x == 0 && q.y == 0 && q.z == 0; }
 
-// The axes a drawing seen from the camera's direction (no parallax) is drawn in: the level-1
-// convention, the model's front drawing turned by (yaw, pitch) about the model's origin.
+// The axes of the drawing a frame is seen in from the camera's direction (no parallax).
 glm::dmat3 drawingAxes(const glm::dmat3& restRelative, const glm::dmat3& camera) {
   const glm::dvec3 forward = glm::transpose(restRelative) * camera[2];
   const double yaw = glm::degrees(std::atan2(-forward.x, forward.z));
   const double pitch = glm::degrees(std::asin(std::clamp(forward.y, -1.0, 1.0)));
-  return glm::transpose(rotateY(-yaw) * rotateX(-pitch));
+  return drawingAxesAt(yaw, pitch);
 }
 
 // A projected scene point, its picture turned by the instance's roll about its origin (the
@@ -37,19 +36,49 @@ ProjectedPoint seen(const CameraView& view, const glm::dvec3& point, const Vec2&
 
 }  // namespace
 
-DrawingTransform boneTransform(const RiggedParts& parts, std::size_t bone, const glm::dmat3& toDrawing) {
+glm::dmat3 drawingAxesAt(double yaw, double pitch) { return glm::transpose(rotateY(-yaw) * rotateX(-pitch)); }
+
+void blendHeads(RiggedView& view) {
+  if (view.heads.size() <= 1) {
+    view.drawnHead = view.heads.empty() ? Vec2{0, 0} : view.heads[0];
+    view.drawnSecondHead = view.secondHeads.empty() ? Vec2{0, 0} : view.secondHeads[0];
+    return;
+  }
+  // The weights the cache blends control points with: the shape weights (Smooth: per axis
+  // splines) normalised, the linear ones if those sum to nothing.
+  const Blend linear = view.cache.blend(view.coords);
+  std::vector<ExtremeWeight> w = view.smooth ? view.cache.surroundings().smooth(view.coords) : linear.weights;
+  double sum = 0;
+  for (const ExtremeWeight& x : w) sum += x.weight;
+  if (!(sum > 0)) {
+    w = linear.weights, sum = 0;
+    for (const ExtremeWeight& x : w) sum += x.weight;
+  }
+  Vec2 h{0, 0}, h2{0, 0};
+  for (const ExtremeWeight& x : w) {
+    if (x.weight == 0 || x.extreme >= view.heads.size()) continue;
+    h += view.heads[x.extreme] * (x.weight / sum);
+    h2 += view.secondHeads[x.extreme] * (x.weight / sum);
+  }
+  view.drawnHead = h, view.drawnSecondHead = h2;
+}
+
+DrawingTransform boneTransform(const RiggedParts& parts, std::size_t bone, Vec2 drawnHead) {
   const BoneView& b = parts.bones[bone];
-  if (b.atRest) return drawingTransform(parts.placement);
-  // q -> head + scale R(roll) (q - the rest head as this drawing shows it).
-  const glm::dvec3 h = toDrawing * parts.rest[bone].head;
   DrawingTransform t;
   const double scale = b.head.scale;
   t.c = std::cos(glm::radians(b.angles.roll)) * scale;
   t.s = std::sin(glm::radians(b.angles.roll)) * scale;
+  const Vec2 h = drawnHead;
   t.origin = b.head.picture - Vec2{t.c * h.x - t.s * h.y, t.s * h.x + t.c * h.y};
   t.widthScale = float(scale);
   t.identity = false;
   return t;
+}
+
+DrawingTransform secondTransform(const RiggedParts& parts, const RiggedView& view) {
+  if (parts.bones[view.second].atRest && !view.own) return drawingTransform(parts.placement);
+  return boneTransform(parts, view.second, view.drawnSecondHead);
 }
 
 void seeFrame(RiggedParts& parts, const Instance& instance, const Camera& camera) {
@@ -89,15 +118,19 @@ void seeFrame(RiggedParts& parts, const Instance& instance, const Camera& camera
 
   for (RiggedView& v : parts.views) {
     v.visible = true;
-    if (v.bone == kNoBone || parts.bones[v.bone].atRest) {
+    // A part drawn from whole-model extremes with its chain at rest is its level-1 self; one
+    // drawn in place is always placed by its bone (its head is only where the front has it).
+    if (v.bone == kNoBone || (parts.bones[v.bone].atRest && !v.own)) {
       v.coords = parts.coords;
+      blendHeads(v);
       v.place = drawingTransform(parts.placement);
       v.depth = v.bone == kNoBone ? parts.origin.depth : parts.bones[v.bone].depth;
       continue;
     }
     const BoneView& b = parts.bones[v.bone];
     instanceCoordsInto(parts.channels, instance, b.angles, v.coords);
-    v.place = boneTransform(parts, v.bone, b.toDrawing);
+    blendHeads(v);
+    v.place = boneTransform(parts, v.bone, v.drawnHead);
     v.depth = b.depth;
     v.visible = b.head.inFront;
   }

@@ -28,12 +28,14 @@ std::pair<double, double> weightsAt(const std::vector<WeightKnot>& knots, double
 void placeWeighted(std::span<Stroke> strokes, const RiggedParts& parts, const RiggedView& view,
                    const DrawingTransform& second) {
   const DrawingTransform& first = view.place;
-  // The rest bone as this drawing shows it; seen end on, as the front drawing shows it.
+  // The rest bone as this drawing shows it (from its head where the drawing has it); seen end
+  // on, as the front drawing shows it.
   const BoneView& b = parts.bones[view.bone];
   const BoneFrame& rest = parts.rest[view.bone];
-  glm::dvec3 h = b.toDrawing * rest.head, t = b.toDrawing * rest.tail;
-  Vec2 head{h.x, h.y}, along = Vec2{t.x, t.y} - head;
-  if (lengthSquared(along) < 1e-12) head = {rest.head.x, rest.head.y}, along = Vec2{rest.tail.x, rest.tail.y} - head;
+  const glm::dvec3 a = b.toDrawing * (rest.tail - rest.head);
+  const Vec2 head = view.drawnHead;
+  Vec2 along{a.x, a.y};
+  if (lengthSquared(along) < 1e-12) along = Vec2{rest.tail.x - rest.head.x, rest.tail.y - rest.head.y};
   const double len2 = lengthSquared(along);
   for (Stroke& s : strokes) {
     std::vector<Vec2>& points = s.path.points;

@@ -1,5 +1,6 @@
 #include "core/edit/part_extreme.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -38,6 +39,31 @@ bool samePlace(const std::vector<Channel>& channels, const std::vector<double>& 
   return true;
 }
 
+void translate(Stroke& s, Vec2 by) {
+  for (Vec2& q : s.path.points) q += by;
+  for (Sample& x : s.samples) x.x += by.x, x.y += by.y;
+}
+
+/// The part's curves of `e` (a copy of its nearest extreme) made into the drawing the part shows
+/// now: its in-between at the new coords, moved from where that in-between has the bone's rest
+/// head to the rest head's (x, y) (an extreme drawn for a part is drawn in place). Pen samples
+/// follow a curve whose shape is the copied one's; an in-between shape drops them. Curves
+/// hidden at those coords keep their copied shape, in place.
+void drawInPlace(Extreme& e, const std::vector<std::string>& curveIds, const PartView& view, Vec2 restHead) {
+  const Vec2 shift = restHead - view.drawnHead;
+  for (Stroke& s : e.curves) {
+    if (std::find(curveIds.begin(), curveIds.end(), s.id) == curveIds.end()) continue;
+    auto shown = std::find_if(view.drawing.begin(), view.drawing.end(), [&](const Stroke& d) { return d.id == s.id; });
+    if (shown != view.drawing.end() && shown->path.points != s.path.points) {
+      s.path = shown->path;
+      s.samples.clear();
+    } else if (shown != view.drawing.end()) {
+      s.path = shown->path;
+    }
+    translate(s, shift);
+  }
+}
+
 }  // namespace
 
 EditPlan planCreatePartExtreme(const Document& doc, const std::string& instanceId, const std::string& partId,
@@ -72,6 +98,12 @@ EditPlan planCreatePartExtreme(const Document& doc, const std::string& instanceI
   Document ids;
   ids.nextId = doc.nextId;
   Extreme e = *nearest;
+  const std::vector<BoneFrame> rest = restFrames(m.skeleton);
+  const std::size_t bone = m.skeleton.boneIndex(view->boneId);
+  if (bone >= rest.size()) return EditPlan::refuse("part " + partId + " is bound to a missing bone");
+  const glm::dvec3 head = rest[bone].head;
+  for (const Part& part : m.parts)
+    if (part.id == partId) drawInPlace(e, part.curveIds, *view, {head.x, head.y});
   e.id = ids.newId('e');
   e.coords = view->coords;
   e.partCoords = {PartCoords{partId, view->coords}};

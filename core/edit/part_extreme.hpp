@@ -1,7 +1,9 @@
 #pragma once
 // A new extreme drawn for one bound part, at the coords its bone gives it in the camera view
 // of an instance at a frame (the animator orients the bone, then draws the part as it now
-// looks): a copy of the part's nearest extreme with partCoords {part: those coords}.
+// looks): a copy of the part's nearest extreme with partCoords {part: those coords}, the part's
+// curves replaced by its in-between there drawn in place (its bone's rest head where the front
+// has it), so the new extreme draws the frame as it was until the animator redraws it.
 #include <string>
 
 #include "core/doc/edit_plan.hpp"
