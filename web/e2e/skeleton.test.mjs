@@ -13,10 +13,13 @@ let run, studio;
 before(async () => { run = await startStudio(); studio = run.studio; });
 after(async () => { await run?.close(); });
 
-const TORSO = [400, 180, 540, 460];
-const SHOULDER = [500, 250], ELBOW = [640, 250], HAND = [760, 250];
-// Where the upper arm lies inside the torso once it is turned back over it (and not at rest).
-const OVER_TORSO = [410, 238, 490, 262];
+// Scene px; the canvas of the 1000 x 920 window is 700 x 630 CSS px at zoom 1, so the hand stays
+// well inside it (a pen leaving the canvas ends its stroke).
+const TORSO = [200, 180, 340, 460];
+const SHOULDER = [300, 250], ELBOW = [440, 250], HAND = [560, 250];
+// Inside the torso's outline: the upper arm hangs from a shoulder in it, so some of the arm's
+// drawing lies over the torso's fill however far the turned drawing reaches.
+const IN_TORSO = [TORSO[0] + 6, TORSO[1] + 6, TORSO[2] - 6, TORSO[3] - 6];
 
 function boxLoop(x0, y0, x1, y1) {
   const c = [[x0, y0], [x1, y0], [x1, y1], [x0, y1], [x0, y0]];
@@ -51,11 +54,23 @@ async function poseFields(yaw, pitch, roll) {
   await click('bone-pose-key');
 }
 
+/// Poses of bones equal within half a step of the file's grid for key values (0.0001 degrees,
+/// docs/file-format.md): an IK pose has more digits than a saved key keeps.
+function assertSamePoses(now, was, what) {
+  assert.equal(now.length, was.length, what);
+  now.forEach((p, k) => {
+    for (const c of ['yaw', 'pitch', 'roll']) {
+      assert.ok(Math.abs(p[c] - was[k][c]) <= 0.00005, `${what}: bone ${k} ${c} ${p[c]}, was ${was[k][c]}`);
+    }
+  });
+}
+
 let ids;  // {model, upper, fore, b1, b2, instance}
 
 test('a model with parts and a two-bone arm dragged out with the Bone tool, bound in the panel', async () => {
   await studio.call((ib) => {
     ib.newProject();
+    ib.setView({ panX: 0, panY: 0, zoom: 1 });  // scene px = canvas px while drawing and tapping
     ib.setTool('pen');
     ib.setBrush({ color: '#000000', minWidth: 3, maxWidth: 3, stabiliser: 0, fillClosed: true, fillColor: '#3060ff' });
   });
@@ -70,7 +85,7 @@ test('a model with parts and a two-bone arm dragged out with the Bone tool, boun
 
   // Two parts, each one curve, chosen with the Select tool and assigned in the Models section.
   const parts = [];
-  for (const at of [[600, 250], [700, 250]]) {
+  for (const at of [[400, 250], [500, 250]]) {
     await click('part-add');
     await studio.call((ib) => { ib.setTool('select'); ib.clearSelection(); });
     await studio.stroke([{ x: at[0], y: at[1] }, { x: at[0], y: at[1] }]);
@@ -140,7 +155,7 @@ test('posed out of the drawing plane, the arm passes behind the torso or in fron
   assert.ok(rank(shots[front], ids.upper) > rank(shots[front], ''), `in front: ${shots[front].order}`);
   assert.ok(shots[behind].depth > shots[front].depth, 'the arm behind is the farther one (+z away)');
 
-  const region = await Promise.all([OVER_TORSO.slice(0, 2), OVER_TORSO.slice(2)].map(toCanvas));
+  const region = await Promise.all([IN_TORSO.slice(0, 2), IN_TORSO.slice(2)].map(toCanvas));
   const box = [...region[0], ...region[1]].map(Math.round);
   const redFront = redCount(shots[front].img, box), redBehind = redCount(shots[behind].img, box);
   assert.ok(redFront > 300, `in front, the arm shows over the torso (${redFront} red px)`);
@@ -166,6 +181,7 @@ test('the Pose tool drags the arm\'s end by IK with a chain of two; the pose and
   await studio.settle();
   assert.equal(await studio.call((ib) => ib.ikChainLength()), 2);
 
+  await studio.page.getByTestId('ik-chain').blur();  // a field with focus takes the key as typing
   await studio.page.keyboard.press('o');
   assert.equal(await studio.call((ib) => ib.getTool()), 'pose');
   const start = byId(await studio.call((ib) => ib.screenBones()), ids.b2).tail;
@@ -185,9 +201,9 @@ test('the Pose tool drags the arm\'s end by IK with a chain of two; the pose and
 
   await studio.call((ib) => ib.autosaveNow());
   await studio.reload();
-  assert.deepEqual(await posesAt(0), saved[0], 'same pose at frame 0');
+  assertSamePoses(await posesAt(0), saved[0], 'same pose at frame 0');
   assert.ok(samePixels(await studio.pixels(), saved.img0), 'same pixels at frame 0');
-  assert.deepEqual(await posesAt(12), saved[12], 'same pose at frame 12');
+  assertSamePoses(await posesAt(12), saved[12], 'same pose at frame 12');
   assert.ok(samePixels(await studio.pixels(), saved.img12), 'same pixels at frame 12');
   assert.deepEqual(studio.errors, []);
 });
