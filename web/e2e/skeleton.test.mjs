@@ -17,8 +17,12 @@ after(async () => { await run?.close(); });
 // well inside it (a pen leaving the canvas ends its stroke).
 const TORSO = [200, 180, 340, 460];
 const SHOULDER = [300, 250], ELBOW = [440, 250], HAND = [560, 250];
-// Inside the torso's outline: the upper arm hangs from a shoulder in it, so some of the arm's
-// drawing lies over the torso's fill however far the turned drawing reaches.
+// The forearm's stroke starts a little past the elbow: a pen stroke starting within 10 px of
+// another's end extends that stroke (oversketch), and the arm would be one curve.
+const FOREARM_START = [456, 250];
+// Inside the torso's outline. The upper arm hangs from a shoulder in it; with only the front
+// drawn, each part keeps its front drawing, placed at its bone's projected head: turned back,
+// the forearm is drawn from the elbow's new place, over the torso too.
 const IN_TORSO = [TORSO[0] + 6, TORSO[1] + 6, TORSO[2] - 6, TORSO[3] - 6];
 
 function boxLoop(x0, y0, x1, y1) {
@@ -77,23 +81,24 @@ test('a model with parts and a two-bone arm dragged out with the Bone tool, boun
   await studio.stroke(boxLoop(...TORSO));
   await studio.call((ib) => ib.setBrush({ color: '#d01010', minWidth: 10, maxWidth: 10, fillClosed: false }));
   await studio.stroke(line(SHOULDER, ELBOW, 30));
-  await studio.stroke(line(ELBOW, HAND, 30));
+  await studio.stroke(line(FOREARM_START, HAND, 30));
   await studio.call((ib) => ib.selectAll());
   await click('model-new');
   const model = await studio.call((ib) => ib.selectedModel());
   assert.ok(model, 'the model is made from the selected strokes');
+  assert.equal((await studio.call((ib) => ib.modelInfo())).extremes[0].curves, 3, 'torso, upper arm, forearm');
 
   // Two parts, each one curve, chosen with the Select tool and assigned in the Models section.
-  const parts = [];
   for (const at of [[400, 250], [500, 250]]) {
     await click('part-add');
     await studio.call((ib) => { ib.setTool('select'); ib.clearSelection(); });
     await studio.stroke([{ x: at[0], y: at[1] }, { x: at[0], y: at[1] }]);
     assert.equal(await studio.call((ib) => ib.selectionCount()), 1);
     await click('part-assign');
-    parts.push((await studio.call((ib) => ib.modelInfo())).parts.at(-1));
   }
+  const parts = (await studio.call((ib) => ib.modelInfo())).parts;
   assert.deepEqual(parts.map((p) => p.curveIds.length), [1, 1]);
+  assert.notEqual(parts[0].curveIds[0], parts[1].curveIds[0], 'the upper arm and the forearm are different curves');
 
   await studio.page.keyboard.press('b');
   assert.equal(await studio.call((ib) => ib.getTool()), 'bone');
