@@ -100,6 +100,9 @@ test('a model with parts and a two-bone arm dragged out with the Bone tool, boun
   assert.deepEqual(parts.map((p) => p.curveIds.length), [1, 1]);
   assert.notEqual(parts[0].curveIds[0], parts[1].curveIds[0], 'the upper arm and the forearm are different curves');
 
+  const shown = (testId) => studio.page.getByTestId(testId).isVisible();
+  assert.equal(await shown('skeleton-rig'), false, 'no bindings to make before there is a bone');
+
   await studio.page.keyboard.press('b');
   assert.equal(await studio.call((ib) => ib.getTool()), 'bone');
   await studio.stroke(line(await toCanvas(SHOULDER), await toCanvas(ELBOW), 24));
@@ -112,6 +115,8 @@ test('a model with parts and a two-bone arm dragged out with the Bone tool, boun
   assert.ok(Math.abs(b1.head[0] - SHOULDER[0]) < 3 && Math.abs(b1.head[1] - SHOULDER[1]) < 3, `root head ${b1.head}`);
   assert.ok(Math.abs(b1.length - 140) < 4 && Math.abs(b2.length - 120) < 4, `lengths ${b1.length}, ${b2.length}`);
   assert.equal(await studio.page.getByTestId('bone-list').locator('li').count(), 2);
+  assert.equal(await shown('skeleton-rig'), true);
+  assert.equal(await shown('skeleton-overrides'), false, 'overrides reorder bound parts: none yet');
 
   for (const [bone, part] of [[b1, parts[0]], [b2, parts[1]]]) {
     await studio.page.getByTestId(`bone-${bone.id}`).locator('.name').click();
@@ -123,6 +128,13 @@ test('a model with parts and a two-bone arm dragged out with the Bone tool, boun
   const bindings = (await studio.call((ib) => ib.skeleton())).bindings;
   assert.deepEqual(bindings.map((b) => [b.partId, b.boneId]), [[parts[0].id, b1.id], [parts[1].id, b2.id]]);
   assert.equal(await studio.page.getByTestId('binding-list').locator('li.binding').count(), 2);
+  assert.equal(await shown('skeleton-overrides'), true);
+  // A blend zone's fields show once the binding shares its points with a second bone.
+  const second = studio.page.getByTestId(`binding-second-${parts[0].id}`);
+  assert.equal(await shown(`binding-from-${parts[0].id}`), false, 'rigid: no zone');
+  await second.selectOption(b2.id);
+  assert.equal(await shown(`binding-from-${parts[0].id}`), true);
+  await second.selectOption('');
 
   // A refusal: the upper arm cannot hang from its own child; the core's reason is shown.
   const before = await studio.call((ib) => ib.skeleton());
@@ -187,8 +199,11 @@ test('the Pose tool drags the arm\'s end by IK with a chain of two; the pose and
   assert.equal(await studio.call((ib) => ib.ikChainLength()), 2);
 
   await studio.page.getByTestId('ik-chain').blur();  // a field with focus takes the key as typing
+  await studio.call((ib) => ib.setCameraView(false));
   await studio.page.keyboard.press('o');
   assert.equal(await studio.call((ib) => ib.getTool()), 'pose');
+  assert.equal(await studio.call((ib) => ib.cameraView()), true, 'the Pose tool poses on the camera\'s picture');
+  assert.equal(await studio.call((ib) => ib.frame()), 12);
   const start = byId(await studio.call((ib) => ib.screenBones()), ids.b2).tail;
   const target = [start[0] - 60, start[1] + 70];
   const path = line(await toCanvas(start), await toCanvas(target), 30);

@@ -76,8 +76,20 @@ async function start() {
   studio.onRefusedDrawing = () => {
     if (performance.now() - hinted < 3000) return;
     hinted = performance.now();
-    status.info(core.cameraView() ? 'This is the camera’s picture: pick an extreme (Pose) to draw.'
+    if (core.cameraView() && panels.tool === 'bone') status.info('Bones belong to the model: leave the camera view (Camera view) to drag them out.');
+    else status.info(core.cameraView() ? 'This is the camera’s picture: pick an extreme (Pose) to draw.'
       : 'Viewing an in-between: Create extreme here to draw at these values.');
+  };
+  // The Pose tool poses the timeline's instance on the camera's picture: choosing it goes there.
+  panels.onToolChosen = (name) => {
+    if (name !== 'pose') return;
+    const inst = animator.currentInstance();
+    if (!(inst && core.skeleton(inst.modelId)?.bones?.length)) {
+      status.info('The Pose tool poses an instance’s bones: give a model bones (Bone tool, B), then add an instance of it (+ Instance).');
+    } else {
+      if (!core.cameraView()) animator.goToFrame(animator.frame);
+      status.info('Pose: drag a bone’s tail; with an IK chain over 1 the chain reaches for the pointer. Each drag keys this frame.');
+    }
   };
   Object.assign(commands, {
     'anim.play': () => animator.toggle(), 'anim.prevFrame': () => animator.step(-1),

@@ -57,6 +57,7 @@ export class Panels {
     if (!['pen', 'eraser', 'select', 'group', 'deform', 'bone', 'pose'].includes(name)) return false;
     this.tool = name;
     this.core.setTool(name);
+    this.onToolChosen?.(name);
     document.body.dataset.tool = name;
     for (const b of document.querySelectorAll('[data-tool]')) {
       b.setAttribute('aria-pressed', String(b.dataset.tool === name));

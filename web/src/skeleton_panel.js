@@ -123,6 +123,9 @@ export class SkeletonPanel {
     $('show-weights').checked = this.core.showWeights();
     this.#showBones(bones);
     this.#showBone(bone);
+    // Binding needs a bone; overrides only reorder bound parts.
+    $('skeleton-rig').hidden = bones.length === 0;
+    $('skeleton-overrides').hidden = (sk?.bindings ?? []).length === 0;
     this.#showBindTargets(m, order, bone);
     this.#showBindings(m, sk, bones);
     this.#showOverrides(m, sk);
@@ -132,7 +135,7 @@ export class SkeletonPanel {
     const depth = boneDepths(bones);
     const selected = this.core.selectedBone();
     const rows = bones.map((b) => {
-      const name = el('span', { class: 'name', title: 'Click to select, double-click to rename' }, b.name);
+      const name = el('span', { class: 'name', title: `${b.name}, ${fmt(b.length, 0)} px: click to select, double-click to rename` }, b.name);
       name.addEventListener('dblclick', (e) => { e.stopPropagation(); editInline(name, b.name, (v) => this.rename(b.id, v)); });
       const parent = el('select', { class: 'parent', testid: `bone-parent-${b.id}`, 'aria-label': `Parent of ${b.name}`,
         onchange: (e) => this.setParent(b.id, e.target.value) },
@@ -141,7 +144,7 @@ export class SkeletonPanel {
       return el('li', { testid: `bone-${b.id}`, 'aria-selected': String(b.id === selected),
         style: `padding-left:${8 + depth.get(b.id) * 12}px`,
         onclick: (ev) => { if (!['BUTTON', 'SELECT', 'OPTION', 'INPUT'].includes(ev.target.tagName)) this.selectBone(b.id); } },
-      name, el('span', { class: 'count' }, `${fmt(b.length, 0)} px`), parent,
+      name, parent,
       el('button', { class: 'mini', testid: `bone-delete-${b.id}`, title: 'Delete bone (its children hang from its parent)',
         onclick: () => this.remove(b.id) }, '×'));
     });
@@ -155,10 +158,8 @@ export class SkeletonPanel {
     const rest = { length: bone.length, ...bone.rest };
     for (const [k, id] of Object.entries(REST_FIELDS)) $(id).value = fmt(rest[k], 2);
     $('bone-limits-on').checked = bone.limits.on;
-    for (const [k, id] of Object.entries(LIMIT_FIELDS)) {
-      $(id).value = fmt(bone.limits[k], 1);
-      $(id).disabled = !bone.limits.on;
-    }
+    $('bone-limits').hidden = !bone.limits.on;
+    for (const [k, id] of Object.entries(LIMIT_FIELDS)) $(id).value = fmt(bone.limits[k], 1);
   }
 
   #showBindTargets(m, order, bone) {
@@ -175,20 +176,25 @@ export class SkeletonPanel {
     const partName = (id) => m.parts.find((p) => p.id === id)?.name ?? id;
     const rows = (sk?.bindings ?? []).map((b) => {
       const key = b.partId || b.curveId;
-      const zone = blendZone(b.weights);
+      const blend = blendZone(b.weights);
+      const choices = secondBoneChoices(bones, b.boneId);
       const second = el('select', { testid: `binding-second-${key}`, 'aria-label': 'Share with' },
         el('option', { value: '' }, 'rigid'),
-        ...secondBoneChoices(bones, b.boneId).map((o) => el('option', { value: o.id, selected: o.id === b.secondBoneId }, o.name)));
-      const from = el('input', { type: 'number', min: 0, max: 1, step: 0.05, value: zone.from, testid: `binding-from-${key}`, 'aria-label': 'Blend from' });
-      const to = el('input', { type: 'number', min: 0, max: 1, step: 0.05, value: zone.to, testid: `binding-to-${key}`, 'aria-label': 'Blend to' });
+        ...choices.map((o) => el('option', { value: o.id, selected: o.id === b.secondBoneId }, `blend with ${o.name}`)));
+      const from = el('input', { type: 'number', min: 0, max: 1, step: 0.05, value: blend.from, testid: `binding-from-${key}`, 'aria-label': 'Blend from' });
+      const to = el('input', { type: 'number', min: 0, max: 1, step: 0.05, value: blend.to, testid: `binding-to-${key}`, 'aria-label': 'Blend to' });
+      // The zone's fields mean something only with a second bone.
+      const zone = el('div', { class: 'binding-zone' }, el('span', {}, 'blend from'), from, el('span', {}, 'to'), to);
+      const showZone = () => { zone.hidden = !second.value; };
+      second.addEventListener('change', showZone);
+      showZone();
       const apply = () => this.setBlend(b.partId, b.curveId, second.value, from.value, to.value);
       return el('li', { testid: `binding-${key}`, class: 'binding' },
         el('div', { class: 'binding-head' },
           el('span', { class: 'name' }, `${b.partId ? partName(b.partId) : `curve ${b.curveId}`} → ${boneName(b.boneId)}`),
           el('button', { class: 'mini', testid: `binding-unbind-${key}`, title: 'Unbind', onclick: () => this.unbind(b.partId, b.curveId) }, '×')),
-        el('div', { class: 'binding-weights', title: 'Share the points with a neighbouring bone: the bone holds them up to “from” (0 = head, 1 = tail), the second bone from “to”' },
-          second, from, to,
-          el('button', { class: 'mini wide', testid: `binding-weights-${key}`, onclick: apply }, 'Set')));
+        choices.length === 0 ? null : el('div', { class: 'binding-weights', title: 'Share the points with a neighbouring bone: the bone holds them up to “from” (0 = head, 1 = tail), the second bone from “to”' },
+          second, el('button', { class: 'mini wide', testid: `binding-weights-${key}`, onclick: apply }, 'Set'), zone));
     });
     if (rows.length === 0) rows.push(el('li', { class: 'empty' }, 'Nothing bound yet'));
     $('binding-list').replaceChildren(...rows);
