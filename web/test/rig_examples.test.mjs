@@ -3,7 +3,8 @@
 // does: they load, play, survive save -> load unchanged, and draw their parts in the order the
 // bones' depths give: the bent fingers in front of the palm, behind it once the hand has turned
 // (flipping where their bones pass the palm's depth, not before); the runner's far limbs behind
-// the body and the near ones in front all cycle, with no order change between frames.
+// the body and the near ones in front all cycle, with no order change between frames. The
+// hand's parts are drawn where their bones are, the back of the hand showing once turned.
 import { before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync, statSync } from 'node:fs';
@@ -99,6 +100,57 @@ test('hand: each finger and the thumb flip behind the palm just after their bone
   }
   // The hand turns its little-finger side away first: the flips are spread over the turn.
   assert.ok(Math.max(...flips) - Math.min(...flips) >= 4, `flips at ${flips}`);
+});
+
+/// The curves the camera shows at frame f: id -> {box: [x0, y0, x1, y1], opacity}.
+function shownCurves(f) {
+  core.setCameraView(true);
+  core.goToFrame(f);
+  core.frame();
+  const out = {};
+  for (let i = 0, p; (p = core.drawingPath(i)); i++) {
+    const xs = p.points.filter((_, k) => k % 2 === 0), ys = p.points.filter((_, k) => k % 2 === 1);
+    out[p.id] = { box: [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)], opacity: p.opacity };
+  }
+  return out;
+}
+
+const shows = (curves, id) => (curves[id]?.opacity ?? 0) > 0.9;
+const hidden = (curves, id) => (curves[id]?.opacity ?? 0) < 0.05;
+const inside = ([x, y], [x0, y0, x1, y1], margin) => x >= x0 - margin && x <= x1 + margin && y >= y0 - margin && y <= y1 + margin;
+
+test('hand: the palm shows first, the back of the hand (knuckles, nails, watch) once turned, each on the palm and forearm', () => {
+  const h = open('hand');
+  const back = ['knuckles', 'watch', ...['index', 'middle', 'ring', 'little'].map((n) => `nail-${n}`)];
+  for (const f of [0, 1, 2]) {
+    const c = shownCurves(f);
+    assert.ok(shows(c, 'palm-crease'), `frame ${f}: the palm's crease shows`);
+    for (const id of back) assert.ok(hidden(c, id), `frame ${f}: ${id} hidden`);
+  }
+  for (const f of [h.frames - 3, h.frames - 2, h.frames - 1]) {
+    const c = shownCurves(f);
+    assert.ok(hidden(c, 'palm-crease'), `frame ${f}: the palm's crease hidden`);
+    for (const id of back) assert.ok(shows(c, id), `frame ${f}: ${id} shows`);
+    // Drawn in place: the back view lies on the palm it belongs to, not off the paper.
+    const [kx0, ky0, kx1, ky1] = c.knuckles.box;
+    assert.ok(inside([kx0, ky0], c.palm.box, 2) && inside([kx1, ky1], c.palm.box, 2), `frame ${f}: knuckles on the palm`);
+    assert.ok(inside(c.watch.box.slice(0, 2), c.forearm.box, 2) && inside(c.watch.box.slice(2), c.forearm.box, 2),
+      `frame ${f}: the watch on the forearm`);
+  }
+});
+
+test('hand: at every frame each part is drawn around its bone head on the screen', () => {
+  const h = open('hand');
+  const outline = { forearm: 'forearm', palm: 'palm', thumb: 'finger-thumb' };
+  for (let f = 0; f < h.frames; f++) {
+    const c = shownCurves(f);
+    const heads = Object.fromEntries(core.screenBones(h.inst).map((b) => [b.boneId, b.head]));
+    for (const [part, bone] of Object.entries(h.boneOf)) {
+      const id = outline[part] ?? `finger-${part}`;
+      assert.ok(c[id], `frame ${f}: ${id} drawn`);
+      assert.ok(inside(heads[bone], c[id].box, 10), `frame ${f}: ${part}'s head ${heads[bone]} within ${c[id].box}`);
+    }
+  }
 });
 
 test('runner: far limbs behind the torso and near ones in front at every frame, one order all cycle', () => {

@@ -17,13 +17,17 @@ import { drawCurve, ellipse3d, faces, hull, rollQuat, stadium, viewAt } from './
 const core = await loadCore();
 core.resize(1000, 700, 1);
 const INK = '#3a2a22', SKIN = '#f4d3b8', SHADE = '#e2b597';
-// A part's drawing at (yaw, pitch) is its front drawing turned about the model's origin, as the
-// rigged evaluation reads it (core/anim/rigged_views.cpp: the bone's rest head turned the same way
-// is what the bone's head is matched to).
-const PIVOT = [0, 0, 0];
-// A long lens (far camera, zoom 20: the z = 0 plane still at scale 1) so that bones away from the
-// optical axis (the paper's top-left corner) are seen nearly head-on, as the extremes are drawn.
+// An extreme drawn for a part is drawn in place, as the animator draws it after "New extreme from
+// bone": the part turned about its own bone's head, which stays where the front drawing has it
+// (docs/skeletons.md, placement). The front, a whole-model extreme, needs no turn.
+// A long lens (far camera, zoom 20: the z = 0 plane still at scale 1) so that every bone is seen
+// nearly head-on, as the extremes are drawn. The runner's looks straight ahead from the paper's
+// corner. The hand's stands 700 px right of it, turned 2 degrees back towards the paper (pictured
+// where it lies, within 0.5 px), so the hand is seen from a hair to its right: parts facing the
+// viewer at yaw +0.7..1, never just below 360, where a blend of the extremes drawn for yaw 0..180
+// only gives the back view.
 const CAMERA = { position: [0, 0, -20000], orientation: [0, 0, 0], zoom: 20 };
+const HAND_CAMERA = { position: [700, 0, -20000], orientation: [-2.005, 0, 0], zoom: 20 };
 const CHANNELS = [
   { id: 'yaw', name: 'Y rotation', kind: 'yaw', min: 0, max: 360, default: 0 },
   { id: 'pitch', name: 'X rotation', kind: 'pitch', min: -90, max: 90, default: 0 },
@@ -95,7 +99,7 @@ function drawExtreme(parts, listed, [yaw, pitch], copyOf) {
       out.push(...copyOf.filter((s) => part.ids.includes(s.id)).map(({ samples, ...rest }) => rest));
       continue;
     }
-    const view = viewAt(yaw, pitch, PIVOT);
+    const view = viewAt(yaw, pitch, part.head);
     for (const c of part.curves(view)) out.push(drawCurve(core, { colour: INK, closed: true, ...c }));
   }
   return out;
@@ -105,7 +109,7 @@ function drawExtreme(parts, listed, [yaw, pitch], copyOf) {
 /// for parts: [{id, coords, parts}].
 function riggedModel(id, parts, partExtremes, skeleton) {
   const front = drawExtreme(parts, Object.keys(parts), [0, 0]);
-  for (const p of Object.values(parts)) p.ids = p.curves(viewAt(0, 0, PIVOT)).map((c) => c.id);
+  for (const p of Object.values(parts)) p.ids = p.curves(viewAt(0, 0, p.head)).map((c) => c.id);
   const extremes = [{ id: 'front', coords: [0, 0], curves: front }];
   for (const e of partExtremes) {
     extremes.push({ id: e.id, coords: e.coords, curves: drawExtreme(parts, e.parts, e.coords, front),
@@ -150,15 +154,15 @@ function handProject() {
     ...FINGERS.map((f, i) => ({ object: 'i1', property: `bone:b${3 + i}.yaw`,
       keys: [[0, 25 + 2 * i, 'ease'], [22 + i, 70, 'hold'], [47, 70]] })),
   ];
-  return project('hand', model, tracks, 48);
+  return project('hand', model, tracks, 48, HAND_CAMERA);
 }
 
-function project(name, model, tracks, frameCount) {
+function project(name, model, tracks, frameCount, camera = CAMERA) {
   return {
     format: 'inkbetween', version: 4, name, paper: [1, 1, 1, 1], nextId: 1000,
     sampleLayout: ['x', 'y', 'pressure', 'tiltX', 'tiltY', 'timeMs'], strokes: [], models: [model],
     scene: { instances: [{ id: 'i1', model: model.id, position: [0, 0, 0], orientation: [0, 0, 0], channels: {} }],
-      camera: CAMERA },
+      camera },
     timeline: { fps: 24, frameCount, tracks: tracks.map((t) => ({ ...t,
       keys: t.keys.map(([frame, value, interpolation = 'linear']) => ({ frame, value, interpolation })) })) },
   };
