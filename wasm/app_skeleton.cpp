@@ -160,8 +160,8 @@ bool App::reachFor(const std::string& instanceId, const std::string& endBoneId, 
 }
 
 bool App::setIkChainLength(double bones) {
-  if (!(bones >= 1 && bones <= 1000 && bones == std::floor(bones)))
-    return refuse("the chain length is a whole number of bones, at least 1");
+  if (!(bones >= 1 && bones <= double(kMaxIkChainLength) && bones == std::floor(bones)))
+    return refuse("the chain length is a whole number of bones, 1 to " + std::to_string(kMaxIkChainLength));
   editor_.setIkChainLength(std::size_t(bones));
   lastError_.clear();
   return true;

@@ -1,6 +1,7 @@
 // Bindings of parts and curves to bones, and the overrides of the automatic drawing order:
 // each a new skeleton for the model, checked by checkSkeleton (skeleton_edits.cpp).
 #include <algorithm>
+#include <cmath>
 
 #include "core/edit/skeleton_edits.hpp"
 
@@ -71,6 +72,24 @@ EditPlan planAddOrderOverride(const Document& doc, const std::string& modelId, O
   if (!m) return EditPlan::refuse("no model " + modelId);
   if (override.kind == OrderOverrideKind::InFront && override.frontPart == override.backPart)
     return EditPlan::refuse("a part cannot be in front of itself");
+  if (override.kind == OrderOverrideKind::InFront) {
+    if (!std::isfinite(override.from) || !std::isfinite(override.to))
+      return EditPlan::refuse("an override's range must be numbers");
+    const Channel* over = nullptr;
+    for (const Channel& c : m->channels)
+      if (c.id == override.rangeChannel) over = &c;
+    if (over && over->kind == ChannelKind::Yaw) {
+      // A yaw range wraps (the rigged order reads from > to as through 360): -30..30 is 330..30.
+      auto wrap = [](double v) {
+        double w = v - 360 * std::floor(v / 360);
+        return w >= 360 ? 0.0 : w;
+      };
+      if (override.to - override.from >= 360) override.from = 0, override.to = 360;  // all the way round
+      else override.from = wrap(override.from), override.to = wrap(override.to);
+    } else if (override.from > override.to) {
+      return EditPlan::refuse("from must not be after to");
+    }
+  }
   Document ids;
   ids.nextId = doc.nextId;
   override.id = ids.newId('o');

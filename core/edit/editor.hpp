@@ -26,6 +26,9 @@
 
 namespace ink {
 
+/// The longest chain the Pose tool solves by IK (bones from the dragged one towards the root).
+inline constexpr std::size_t kMaxIkChainLength = 64;
+
 /// Layout of one pointer record in a batch (doubles): what web/ sends once per animation frame.
 namespace pointer_record {
 inline constexpr std::size_t kSize = 9;
@@ -283,8 +286,10 @@ class Editor {
   EditResult addBone(const std::string& modelId, const std::string& parentId, Vec2 head, Vec2 tail,
                      std::string name);
   EditResult renameBone(const std::string& modelId, const std::string& boneId, std::string name);
-  /// Deletes the bone: its children hang from its parent keeping their rest place; bindings to
-  /// it and overrides' parts stay but its bindings go; instances' poses and tracks of it go.
+  /// Deletes the bone: its children hang from its parent keeping their rest place; the parts
+  /// and curves bound to it are unbound, a binding sharing points with it as its second bone
+  /// becomes rigid on its first, and instances' poses and tracks of it go. Refused while a part
+  /// bound to it has extremes drawn for it (they need the bone: delete them first).
   EditResult deleteBone(const std::string& modelId, const std::string& boneId);
   /// Re-parents keeping the bone's rest place in the model; parentId "" makes it a root.
   /// Refused when it would make a cycle.
@@ -327,6 +332,7 @@ class Editor {
                       Vec2 target, double frame);
   /// Pose tool: the chain length a drag of a bone's tail uses: 1 = FK (the bone turns in the
   /// picture plane about its head), 2 or more = IK of that many bones.
+  /// Clamped to 1..kMaxIkChainLength.
   void setIkChainLength(std::size_t bones);
   std::size_t ikChainLength() const;
   /// Every bone's pose at `frame` (for copy); empty for a missing instance.

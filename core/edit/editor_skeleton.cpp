@@ -103,7 +103,7 @@ EditResult Editor::reachFor(const std::string& instanceId, const std::string& en
   return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, *pose, frame, KeyInterpolation::Linear, "Reach"));
 }
 
-void Editor::setIkChainLength(std::size_t bones) { s_->skel.ikChainLength = std::clamp<std::size_t>(bones, 1, 64); }
+void Editor::setIkChainLength(std::size_t bones) { s_->skel.ikChainLength = std::clamp<std::size_t>(bones, 1, kMaxIkChainLength); }
 std::size_t Editor::ikChainLength() const { return s_->skel.ikChainLength; }
 
 std::vector<BonePose> Editor::poseAt(const std::string& instanceId, double frame) const {

@@ -6,6 +6,7 @@
 #include "core/edit/edit_context.hpp"
 #include "core/edit/editor.hpp"
 #include "core/edit/eraser_tool.hpp"
+#include "core/edit/model_soundness.hpp"
 #include "core/edit/moving_points.hpp"
 #include "core/edit/pen_tool.hpp"
 #include "core/edit/point_tool.hpp"
@@ -78,6 +79,7 @@ struct Editor::State {
   EditResult commitPlan(EditPlan plan) {
     cancelGesture();
     if (!plan.ok) return {false, std::move(plan.error), {}};
+    if (auto why = modelsStaySound(ctx.doc, plan.edit)) return {false, std::move(*why), {}};
     ctx.history.commit(ctx.doc, std::move(plan.edit));
     ctx.validateTarget();
     ctx.setSelection(ctx.selection);

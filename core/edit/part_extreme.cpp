@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "core/edit/pose_view.hpp"
+#include "core/model/channel_values.hpp"
+#include "core/model/ops/extreme_ops.hpp"
 
 namespace ink {
 
@@ -23,20 +25,18 @@ double gap(const std::vector<Channel>& channels, const std::vector<double>& a, c
   double sum = 0;
   for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
     double d = std::abs(a[k] - b[k]);
-    if (k < channels.size() && channels[k].periodic()) d = std::min(d, 360 - std::fmod(d, 360));
+    if (k < channels.size() && channels[k].periodic()) {
+      d = std::fmod(d, 360);  // 370 degrees apart is 10
+      d = std::min(d, 360 - d);
+    }
     sum += d * d;
   }
   return std::sqrt(sum);
 }
 
+/// On the file's grid, as the reader compares part coords (yaw wrapped).
 bool samePlace(const std::vector<Channel>& channels, const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    double d = std::abs(a[k] - b[k]);
-    if (k < channels.size() && channels[k].periodic()) d = std::min(d, std::abs(360 - d));
-    if (!(d <= kSameCoords)) return false;
-  }
-  return true;
+  return a.size() == channels.size() && sameChannelCoords(channels, a, b);
 }
 
 void translate(Stroke& s, Vec2 by) {
@@ -82,6 +82,10 @@ EditPlan planCreatePartExtreme(const Document& doc, const std::string& instanceI
   for (const PartView& v : views)
     if (v.partId == partId) view = &v;
   if (!view) return EditPlan::refuse("part " + partId + " is not in view at this frame");
+  // The coords the saved file will hold, so clashes are found as the reader finds them.
+  std::vector<double> coords = view->coords;
+  if (std::string why = normaliseCoords(m, coords); !why.empty())
+    return EditPlan::refuse("part " + partId + " is seen where its model's channels do not reach: " + why);
   // The part's own extremes when it has any, else the whole-model ones it is drawn from.
   bool ownExtremes = false;
   for (const Extreme& e : m.extremes)
@@ -91,8 +95,8 @@ EditPlan planCreatePartExtreme(const Document& doc, const std::string& instanceI
   for (const Extreme& e : m.extremes) {
     const std::vector<double>* c = coordsFor(e, partId);
     if (!c || (ownExtremes && e.partCoords.empty())) continue;
-    if (samePlace(m.channels, *c, view->coords)) return EditPlan::refuse("the part already has an extreme there");
-    if (double g = gap(m.channels, *c, view->coords); g < best) best = g, nearest = &e;
+    if (samePlace(m.channels, *c, coords)) return EditPlan::refuse("the part already has an extreme there");
+    if (double g = gap(m.channels, *c, coords); g < best) best = g, nearest = &e;
   }
   if (!nearest) return EditPlan::refuse("the model has no extreme to start the part's drawing from");
   Document ids;
@@ -105,8 +109,8 @@ EditPlan planCreatePartExtreme(const Document& doc, const std::string& instanceI
   for (const Part& part : m.parts)
     if (part.id == partId) drawInPlace(e, part.curveIds, *view, {head.x, head.y});
   e.id = ids.newId('e');
-  e.coords = view->coords;
-  e.partCoords = {PartCoords{partId, view->coords}};
+  e.coords = coords;
+  e.partCoords = {PartCoords{partId, coords}};
   std::string id = e.id;
   EditPlan p = fromOpPlan(doc, OpPlan::done({step::InsertExtreme{m.id, m.extremes.size(), std::move(e)}}, id),
                           "New part extreme");

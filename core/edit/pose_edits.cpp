@@ -11,6 +11,7 @@ namespace ink {
 namespace {
 
 constexpr const char* kAxes[] = {"yaw", "pitch", "roll"};
+constexpr double kMaxPoseDegrees = 1e6;  // the file's range for angles (io kDegrees)
 
 double* axisOf(BoneAngles& a, int k) { return k == 0 ? &a.yaw : k == 1 ? &a.pitch : &a.roll; }
 
@@ -78,6 +79,9 @@ EditPlan planPoseKeys(const Document& doc, const std::string& instanceId, const 
     if (i == kNoBone) continue;
     if (!std::isfinite(p.yaw) || !std::isfinite(p.pitch) || !std::isfinite(p.roll))
       return EditPlan::refuse("a pose's angles must be numbers");
+    for (double v : {p.yaw, p.pitch, p.roll})
+      if (std::abs(v) > kMaxPoseDegrees)
+        return EditPlan::refuse("a pose's angles are within +-1000000 degrees (the file's range)");
     BoneAngles a = clampToLimits(m->skeleton.bones[i], {p.yaw, p.pitch, p.roll});
     for (int k = 0; k < 3; ++k) {
       TrackTarget target{instanceId, boneTrackProperty(p.boneId, kAxes[k])};
@@ -85,8 +89,11 @@ EditPlan planPoseKeys(const Document& doc, const std::string& instanceId, const 
       if (t == tl.tracks.end()) t = tl.tracks.insert(tl.tracks.end(), Track{target, {}});
       Key key;
       key.frame = frame;
-      key.value = *axisOf(a, k);
       key.interpolation = interpolation;
+      // Re-posing at a key keeps how that key eases (its interpolation and TCB values).
+      for (const Key& was : t->keys)
+        if (was.frame == frame) key = was;
+      key.value = *axisOf(a, k);
       setKey(*t, key);
     }
     ++posed;

@@ -15,12 +15,17 @@ namespace ink {
 namespace {
 
 constexpr double kMinBoneLength = 1.0;  // px: a shorter drag is a slip, not a bone
+// The file's ranges (io kBoneLength, kPosition): what is refused here never reaches a save.
+constexpr double kMaxBoneLength = 1e5;
+constexpr double kMaxPosition = 1e9;
+constexpr const char* kLengthRange = "a bone is 1 to 100000 px long";
 // A child at its parent's tail is at (length, 0, 0) up to rounding from the rest maths.
 constexpr double kAtTail = 1e-9;
 
 const glm::dvec3 kViewAxis{0, 0, 1};
 
 bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+bool inPositionRange(Vec2 v) { return std::abs(v.x) <= kMaxPosition && std::abs(v.y) <= kMaxPosition; }
 
 /// A rotation about the model's view axis taking +x to the direction of `d` (drawing plane).
 glm::dquat inPlane(Vec2 d) { return glm::angleAxis(std::atan2(d.y, d.x), kViewAxis); }
@@ -104,8 +109,10 @@ EditPlan planAddBone(const Document& doc, const std::string& modelId, const std:
   const std::vector<BoneFrame> frames = restFrames(sk);
   if (parent != kNoBone) head = {frames[parent].tail.x, frames[parent].tail.y};
   if (!finite(head) || !finite(tail)) return EditPlan::refuse("a bone's ends must be numbers");
+  if (!inPositionRange(head) || !inPositionRange(tail))
+    return EditPlan::refuse("a bone's ends are within +-1e9 px (the file's range)");
   const double length = glm::distance(head, tail);
-  if (!(length >= kMinBoneLength)) return EditPlan::refuse("a bone is at least 1 px long");
+  if (!(length >= kMinBoneLength) || length > kMaxBoneLength) return EditPlan::refuse(kLengthRange);
   Document ids;
   ids.nextId = doc.nextId;
   Bone b;
@@ -194,7 +201,8 @@ EditPlan planSetBoneRest(const Document& doc, const std::string& modelId, const 
   Skeleton sk = m->skeleton;
   std::size_t i = sk.boneIndex(boneId);
   if (i == kNoBone) return EditPlan::refuse("no bone " + boneId + " in this model");
-  if (!std::isfinite(length) || length < kMinBoneLength) return EditPlan::refuse("a bone is at least 1 px long");
+  if (!std::isfinite(length) || length < kMinBoneLength || length > kMaxBoneLength)
+    return EditPlan::refuse(kLengthRange);
   if (!std::isfinite(rest.yaw) || !std::isfinite(rest.pitch) || !std::isfinite(rest.roll))
     return EditPlan::refuse("a bone's rest angles must be numbers");
   moveChildrenToTail(sk, boneId, sk.bones[i].length, length);
@@ -218,7 +226,7 @@ EditPlan planTurnBoneTo(const Document& doc, const std::string& modelId, const s
     return EditPlan::refuse("a bone seen end-on cannot be turned in the drawing plane");
   Bone& b = sk.bones[i];
   const double length = b.length * glm::length(to) / seen;
-  if (length < kMinBoneLength) return EditPlan::refuse("a bone is at least 1 px long");
+  if (length < kMinBoneLength || length > kMaxBoneLength) return EditPlan::refuse(kLengthRange);
   const double turn = std::atan2(cross(was, to), glm::dot(was, to));
   const glm::dquat world = glm::normalize(glm::angleAxis(turn, kViewAxis) * f.rotation);
   b.rest = poseForWorldRotation(Bone{}, parentWorld(sk, frames, b.parentId), world);

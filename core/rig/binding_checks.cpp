@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "core/rig/check_wording.hpp"
 
@@ -13,8 +16,27 @@ using wording::bone;
 using wording::bound;
 using wording::number;
 
-bool known(const std::vector<std::string>& ids, const std::string& id) {
-  return !id.empty() && std::find(ids.begin(), ids.end(), id) != ids.end();
+// Knots closer than this along the bone are one place to the file (which keeps 1e-6) only when
+// they coincide; 1e-4 apart survives a write and a read with room to spare.
+constexpr double kMinKnotGap = 1e-4;
+
+using IdSet = std::unordered_set<std::string_view>;
+
+IdSet setOf(const std::vector<std::string>& ids) { return IdSet(ids.begin(), ids.end()); }
+
+bool known(const IdSet& ids, const std::string& id) { return !id.empty() && ids.count(id); }
+
+/// Bone index by id, built once per check (the skeleton's own boneIndex is a linear scan).
+using BoneIndex = std::unordered_map<std::string_view, std::size_t>;
+BoneIndex indexOf(const Skeleton& s) {
+  BoneIndex out;
+  out.reserve(s.bones.size());
+  for (std::size_t i = 0; i < s.bones.size(); ++i) out.emplace(s.bones[i].id, i);
+  return out;
+}
+std::size_t find(const BoneIndex& index, const std::string& id) {
+  auto it = index.find(id);
+  return it == index.end() ? kNoBone : it->second;
 }
 
 std::optional<std::string> checkWeights(const BoneBinding& b) {
@@ -30,34 +52,44 @@ std::optional<std::string> checkWeights(const BoneBinding& b) {
       return of + " are not numbers at knot " + std::to_string(k + 1);
     if (w.first < 0 || w.second < 0)
       return of + " are negative" + at + " (" + number(w.first) + " and " + number(w.second) + ")";
+    if (w.at < 0 || w.at > 1)
+      return of + " have a knot at " + number(w.at) + " along the bone; knots lie from 0 (head) to 1 (tail)";
     if (std::abs(w.first + w.second - 1) > 1e-6)
       return of + " sum to " + number(w.first + w.second) + at + ", not 1";
     if (k > 0 && !(w.at > b.weights[k - 1].at))
       return of + " are not in ascending order along the bone (" + number(w.at) + " comes after " +
              number(b.weights[k - 1].at) + ")";
+    if (k > 0 && w.at - b.weights[k - 1].at < kMinKnotGap * (1 - 1e-9))
+      return of + " have knots at " + number(b.weights[k - 1].at) + " and " + number(w.at) +
+             ", closer than 0.0001 along the bone";
   }
   return std::nullopt;
 }
 
-std::optional<std::string> checkBinding(const Skeleton& s, const SkeletonContext& c, std::size_t k) {
+struct Known {
+  IdSet parts, curves, extremes, channels;
+  BoneIndex bones;
+  IdSet boundParts, boundCurves;
+  std::unordered_set<std::string_view> overrideIds;
+};
+
+std::optional<std::string> checkBinding(const Skeleton& s, Known& c, std::size_t k) {
   const BoneBinding& b = s.bindings[k];
   if (!b.partId.empty() && !b.curveId.empty())
     return "A binding names both part '" + b.partId + "' and curve '" + b.curveId + "'; it must name one";
   if (b.partId.empty() && b.curveId.empty())
     return "A binding to bone '" + b.boneId + "' names neither a part nor a curve";
-  if (!b.partId.empty() && !known(c.partIds, b.partId))
+  if (!b.partId.empty() && !known(c.parts, b.partId))
     return "Part '" + b.partId + "' is bound to a bone but the model has no such part";
-  if (!b.curveId.empty() && !known(c.curveIds, b.curveId))
+  if (!b.curveId.empty() && !known(c.curves, b.curveId))
     return "Curve '" + b.curveId + "' is bound to a bone but the model has no such curve";
-  for (std::size_t j = 0; j < k; ++j) {
-    const BoneBinding& o = s.bindings[j];
-    if ((!b.partId.empty() && o.partId == b.partId) || (!b.curveId.empty() && o.curveId == b.curveId))
-      return "The " + bound(b) + " is bound twice; it can follow one bone";
-  }
-  const std::size_t i = s.boneIndex(b.boneId);
+  if ((!b.partId.empty() && !c.boundParts.insert(b.partId).second) ||
+      (!b.curveId.empty() && !c.boundCurves.insert(b.curveId).second))
+    return "The " + bound(b) + " is bound twice; it can follow one bone";
+  const std::size_t i = find(c.bones, b.boneId);
   if (i == kNoBone) return "The " + bound(b) + " is bound to bone '" + b.boneId + "', which does not exist";
   if (!b.secondBoneId.empty()) {
-    const std::size_t j = s.boneIndex(b.secondBoneId);
+    const std::size_t j = find(c.bones, b.secondBoneId);
     if (j == kNoBone)
       return "The second bone '" + b.secondBoneId + "' of the binding of " + bound(b) + " does not exist";
     const Bone &first = s.bones[i], &second = s.bones[j];
@@ -68,22 +100,21 @@ std::optional<std::string> checkBinding(const Skeleton& s, const SkeletonContext
   return checkWeights(b);
 }
 
-std::optional<std::string> checkOverride(const Skeleton& s, const SkeletonContext& c, std::size_t k) {
+std::optional<std::string> checkOverride(const Skeleton& s, Known& c, std::size_t k) {
   const OrderOverride& o = s.overrides[k];
   if (o.id.empty()) return "Order override number " + std::to_string(k + 1) + " has no id";
-  for (std::size_t j = 0; j < k; ++j)
-    if (s.overrides[j].id == o.id) return "Two order overrides have the id '" + o.id + "'";
+  if (!c.overrideIds.insert(o.id).second) return "Two order overrides have the id '" + o.id + "'";
   const std::string name = "Order override '" + o.id + "'";
   if (o.kind == OrderOverrideKind::ExtremeOrder) {
-    if (!known(c.extremeIds, o.extremeId))
+    if (!known(c.extremes, o.extremeId))
       return name + " keeps the order of extreme '" + o.extremeId + "', which the model does not have";
   } else {
     for (const std::string* part : {&o.frontPart, &o.backPart})
-      if (!known(c.partIds, *part))
+      if (!known(c.parts, *part))
         return name + " puts part '" + o.frontPart + "' in front of part '" + o.backPart + "', but the model has no part '" +
                *part + "'";
   }
-  if (!o.rangeChannel.empty() && !known(c.channelIds, o.rangeChannel))
+  if (!o.rangeChannel.empty() && !known(c.channels, o.rangeChannel))
     return name + " applies over channel '" + o.rangeChannel + "', which the model does not have";
   if (!std::isfinite(o.from) || !std::isfinite(o.to)) return name + " has a range that is not a number";
   return std::nullopt;
@@ -92,14 +123,22 @@ std::optional<std::string> checkOverride(const Skeleton& s, const SkeletonContex
 }  // namespace
 
 std::optional<std::string> checkBindings(const Skeleton& skeleton, const SkeletonContext& context) {
+  Known c;
+  c.parts = setOf(context.partIds);
+  c.curves = setOf(context.curveIds);
+  c.bones = indexOf(skeleton);
   for (std::size_t k = 0; k < skeleton.bindings.size(); ++k)
-    if (auto e = checkBinding(skeleton, context, k)) return e;
+    if (auto e = checkBinding(skeleton, c, k)) return e;
   return std::nullopt;
 }
 
 std::optional<std::string> checkOverrides(const Skeleton& skeleton, const SkeletonContext& context) {
+  Known c;
+  c.parts = setOf(context.partIds);
+  c.extremes = setOf(context.extremeIds);
+  c.channels = setOf(context.channelIds);
   for (std::size_t k = 0; k < skeleton.overrides.size(); ++k)
-    if (auto e = checkOverride(skeleton, context, k)) return e;
+    if (auto e = checkOverride(skeleton, c, k)) return e;
   return std::nullopt;
 }
 

@@ -1,6 +1,9 @@
 #include "core/rig/skeleton_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string_view>
+#include <unordered_map>
 
 #include "core/rig/binding_checks.hpp"
 #include "core/rig/bone_rotation.hpp"
@@ -25,13 +28,14 @@ std::optional<std::string> checkLimit(const Bone& b, const char* what, double lo
 }
 
 // What a bone is on its own: its id, head, length, rest rotation and limits.
-std::optional<std::string> checkBoneValues(const Skeleton& s, std::size_t i) {
+using BoneIndex = std::unordered_map<std::string_view, std::size_t>;
+
+std::optional<std::string> checkBoneValues(const Skeleton& s, std::size_t i, BoneIndex& index) {
   const Bone& b = s.bones[i];
   if (b.id.empty())
     return "Bone number " + std::to_string(i + 1) + (b.name.empty() ? "" : " (" + b.name + ")") + " has no id";
-  for (std::size_t j = 0; j < i; ++j)
-    if (s.bones[j].id == b.id) {
-      const std::string& a = s.bones[j].name;
+  if (auto [it, fresh] = index.emplace(b.id, i); !fresh) {
+      const std::string& a = s.bones[it->second].name;
       return "Two bones have the id '" + b.id + "'" +
              (a.empty() && b.name.empty() ? "" : " (" + (a.empty() ? "unnamed" : a) + " and " + (b.name.empty() ? "unnamed" : b.name) + ")");
     }
@@ -46,22 +50,34 @@ std::optional<std::string> checkBoneValues(const Skeleton& s, std::size_t i) {
 }
 
 // The hierarchy: parents exist, no bone is its own ancestor, parents come first.
-std::optional<std::string> checkHierarchy(const Skeleton& s) {
+std::optional<std::string> checkHierarchy(const Skeleton& s, const BoneIndex& index) {
   const std::size_t n = s.bones.size();
   std::vector<std::size_t> parent(n, kNoBone);
   for (std::size_t i = 0; i < n; ++i) {
     const Bone& b = s.bones[i];
     if (b.parentId.empty()) continue;
-    parent[i] = s.boneIndex(b.parentId);
-    if (parent[i] == kNoBone)
-      return "Bone " + bone(b) + " hangs from bone '" + b.parentId + "', which does not exist";
+    auto it = index.find(b.parentId);
+    if (it == index.end()) return "Bone " + bone(b) + " hangs from bone '" + b.parentId + "', which does not exist";
+    parent[i] = it->second;
   }
+  // Each chain of parents is walked once: a walk stops at a bone known to reach a root, and
+  // coming back to a bone of the walk itself is a loop. The first bone in order on any loop is
+  // reported.
+  enum : char { kUnknown, kWalking, kDone };
+  std::vector<char> state(n, kUnknown);
+  std::vector<std::size_t> walk;
+  std::size_t looped = kNoBone;
   for (std::size_t i = 0; i < n; ++i) {
-    // A chain of more than n parents has gone round a loop; the loop's bones are reported in turn.
-    std::size_t a = parent[i];
-    for (std::size_t steps = 0; a != kNoBone && a != i && steps < n; ++steps) a = parent[a];
-    if (a == i) return "Bone " + bone(s.bones[i]) + " is its own ancestor";
+    walk.clear();
+    std::size_t a = i;
+    while (a != kNoBone && state[a] == kUnknown) state[a] = kWalking, walk.push_back(a), a = parent[a];
+    if (a != kNoBone && state[a] == kWalking) {
+      looped = std::min(looped, a);
+      for (std::size_t b = parent[a]; b != a; b = parent[b]) looped = std::min(looped, b);
+    }
+    for (std::size_t w : walk) state[w] = kDone;
   }
+  if (looped != kNoBone) return "Bone " + bone(s.bones[looped]) + " is its own ancestor";
   for (std::size_t i = 0; i < n; ++i)
     if (parent[i] != kNoBone && parent[i] > i)
       return "Bone " + bone(s.bones[i]) + " comes before its parent " + bone(s.bones[parent[i]]) +
@@ -72,9 +88,11 @@ std::optional<std::string> checkHierarchy(const Skeleton& s) {
 }  // namespace
 
 std::optional<std::string> checkSkeleton(const Skeleton& skeleton, const SkeletonContext& context) {
+  BoneIndex index;
+  index.reserve(skeleton.bones.size());
   for (std::size_t i = 0; i < skeleton.bones.size(); ++i)
-    if (auto e = checkBoneValues(skeleton, i)) return e;
-  if (auto e = checkHierarchy(skeleton)) return e;
+    if (auto e = checkBoneValues(skeleton, i, index)) return e;
+  if (auto e = checkHierarchy(skeleton, index)) return e;
   if (auto e = checkBindings(skeleton, context)) return e;
   return checkOverrides(skeleton, context);
 }

@@ -45,8 +45,9 @@ void expectSameFrame(const std::vector<Stroke>& before, const std::vector<Stroke
     ASSERT_EQ(b.id, a.id) << what;
     ASSERT_EQ(b.path.points.size(), a.path.points.size()) << what << " " << b.id;
     for (std::size_t p = 0; p < b.path.points.size(); ++p) {
-      EXPECT_NEAR(a.path.points[p].x, b.path.points[p].x, 1e-6) << what << " " << b.id << " point " << p;
-      EXPECT_NEAR(a.path.points[p].y, b.path.points[p].y, 1e-6) << what << " " << b.id << " point " << p;
+      // The new extreme sits on the file's 1e-4 channel grid, a hair from the pose it was made at.
+      EXPECT_NEAR(a.path.points[p].x, b.path.points[p].x, 1e-4) << what << " " << b.id << " point " << p;
+      EXPECT_NEAR(a.path.points[p].y, b.path.points[p].y, 1e-4) << what << " " << b.id << " point " << p;
     }
     for (std::size_t p = 0; p < b.path.widths.size(); ++p)
       EXPECT_NEAR(a.path.widths[p], b.path.widths[p], 1e-5) << what << " " << b.id << " width " << p;

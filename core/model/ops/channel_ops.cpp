@@ -27,6 +27,11 @@ OpPlan planAddChannel(const Model& m, std::string id, std::string name, double m
     std::vector<double> c = e.coords;
     c.push_back(defaultValue);
     steps.push_back(step::SetCoords{m.id, e.id, e.coords, std::move(c)});
+    if (e.partCoords.empty()) continue;
+    // An extreme drawn for parts holds each part at one value per channel too.
+    std::vector<PartCoords> parts = e.partCoords;
+    for (PartCoords& pc : parts) pc.coords.push_back(defaultValue);
+    steps.push_back(step::SetPartCoords{m.id, e.id, e.partCoords, std::move(parts)});
   }
   return OpPlan::done(std::move(steps), std::move(id));
 }
@@ -56,6 +61,11 @@ OpPlan planRemoveChannel(const Model& m, const std::string& channelId) {
     std::vector<double> c = e.coords;
     if (*i < c.size()) c.erase(c.begin() + std::ptrdiff_t(*i));
     steps.push_back(step::SetCoords{m.id, e.id, e.coords, std::move(c)});
+    if (e.partCoords.empty()) continue;
+    std::vector<PartCoords> parts = e.partCoords;
+    for (PartCoords& pc : parts)
+      if (*i < pc.coords.size()) pc.coords.erase(pc.coords.begin() + std::ptrdiff_t(*i));
+    steps.push_back(step::SetPartCoords{m.id, e.id, e.partCoords, std::move(parts)});
   }
   return OpPlan::done(std::move(steps));
 }

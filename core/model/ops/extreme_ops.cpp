@@ -66,6 +66,7 @@ OpPlan planCreateExtreme(const Model& m, std::string id, std::vector<double> coo
   if (auto n = nearestExtreme(m, coords)) e = m.extremes[*n];
   e.id = id;
   e.coords = std::move(coords);
+  e.partCoords.clear();  // a new extreme is the whole model's, whatever it was copied from
   return OpPlan::done({step::InsertExtreme{m.id, m.extremes.size(), std::move(e)}}, std::move(id));
 }
 

@@ -48,6 +48,16 @@ void leaveParts(Journal& j, const Model& m, const std::string& curveId) {
       }
 }
 
+/// A curve bound on its own that leaves the model takes its binding with it (a binding to a
+/// curve the model no longer has would make the skeleton unsound).
+void unbindCurve(Journal& j, const Model& m, const std::string& curveId) {
+  auto named = [&](const BoneBinding& b) { return b.partId.empty() && b.curveId == curveId; };
+  if (std::none_of(m.skeleton.bindings.begin(), m.skeleton.bindings.end(), named)) return;
+  ModelHeader before = headerOf(m), after = before;
+  std::erase_if(after.skeleton.bindings, named);
+  j.add(step::SetHeader{m.id, std::move(before), std::move(after)});
+}
+
 /// An erased curve: hidden again in E where it was, or out of the model if hidden everywhere else.
 void settleErased(Journal& j, const std::string& modelId, const std::string& extremeId,
                   const DrawingDelta& d, const Stroke& gone) {
@@ -60,6 +70,7 @@ void settleErased(Journal& j, const std::string& modelId, const std::string& ext
       if (x.id != extremeId)
         if (auto i = curveIndex(x, gone.id)) j.add(step::RemoveCurve{modelId, x.id, *i, x.curves[*i]});
     leaveParts(j, *modelOf(j.models, modelId), gone.id);
+    unbindCurve(j, *modelOf(j.models, modelId), gone.id);
     return;
   }
   // Back after the nearest curve that preceded it and is still in E.
