@@ -1,5 +1,6 @@
 #include "core/anim/rigged_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <span>
@@ -11,6 +12,7 @@ namespace ink {
 
 struct RiggedModel::State : RiggedParts {
   std::vector<std::size_t> previous;
+  bool partExtremes = false;  // some view is drawn from extremes of its own (partCoords)
 };
 
 RiggedModel::RiggedModel() : s_(std::make_unique<State>()) {}
@@ -35,6 +37,7 @@ void placeStrokes(std::span<Stroke> strokes, const DrawingTransform& t) {
 void RiggedModel::build(const Model& model) {
   buildParts(model, *s_);
   s_->previous.clear();
+  s_->partExtremes = std::any_of(s_->views.begin(), s_->views.end(), [](const RiggedView& v) { return v.own; });
 }
 
 bool RiggedModel::rigged() const { return !s_->skeleton.empty(); }
@@ -74,9 +77,11 @@ std::size_t RiggedModel::evaluateInto(const Instance& instance, const Camera& ca
   const bool grouped = turnsAGroup(s.groups, instance.groupAngles);
   if (out.size() < at) out.resize(at);
 
-  if (s.skeletonAtRest && !inFrontInRange(s, frame)) {
+  if (s.skeletonAtRest && !s.partExtremes && !inFrontInRange(s, frame)) {
     // At rest the model is its level-1 self: the whole drawing, placed as one, in the nearest
-    // extreme's order (which is also the order the hysteresis starts from).
+    // extreme's order (which is also the order the hysteresis starts from). Not when a part has
+    // extremes of its own: those are drawn by its bone at rest too, so the rest frame and a
+    // frame posed by a hair show the same extremes.
     const std::size_t nearest = nearestWholeExtreme(s);
     if (nearest == kNoBone) {
       order.resize(s.views.size());

@@ -59,8 +59,10 @@ class RiggedModel {
   /// part back to front; returns how many strokes. `order` holds, on entry, the previous
   /// frame's order of views (indices into viewIds(); empty on the first frame) for the
   /// hysteresis, and on exit this frame's. `frame` is for the overrides' frame ranges. An
-  /// instance with its whole skeleton at rest and no override gives, curve for curve, the
-  /// level-1 drawing of the unbound model placed the same way.
+  /// instance with its whole skeleton at rest, no override in range and no part drawn from
+  /// extremes of its own gives, curve for curve, the level-1 drawing of the unbound model
+  /// placed the same way. Parts with extremes of their own (Extreme::partCoords) are drawn
+  /// from them, placed by their bones, at rest as posed, so a pose a hair off rest never pops.
   std::size_t evaluateInto(const Instance& instance, const Camera& camera, double frame,
                            std::vector<std::size_t>& order, std::vector<Stroke>& out, std::size_t at);
   /// The views as the last evaluateInto drew them, back to front: `order` after the overrides.

@@ -83,8 +83,9 @@ TEST(RiggedPose, a_bone_yawed_90_draws_its_part_from_the_90_degree_extreme_and_b
   }
 }
 
-TEST(RiggedPose, the_part_extremes_stay_out_of_the_whole_model_drawing) {
-  // At rest the model is drawn from its whole-model extremes only, so the arm is as there.
+TEST(RiggedPose, the_part_extremes_stay_out_of_the_whole_model_drawing_and_draw_their_part_also_at_rest) {
+  // At rest the other parts are drawn from the whole-model extremes only, as in level 1; the arm
+  // from its own extremes (at rest as posed, so leaving rest never swaps its drawing).
   FrameEvaluator ev;
   ev.setModels({armWithOwnExtremes()});
   const EvaluatedFrame f = ev.evaluate(onAxis({}), {}, 0);
@@ -92,13 +93,22 @@ TEST(RiggedPose, the_part_extremes_stay_out_of_the_whole_model_drawing) {
   whole.skeleton = {};
   FrameEvaluator level1;
   level1.setModels({whole});
-  EXPECT_EQ(f.drawing, level1.evaluate(onAxis({}), {}, 0).drawing);
-  // Level-1 in-betweening of the same model without bones leaves them out too.
+  const EvaluatedFrame l1 = level1.evaluate(onAxis({}), {}, 0);
+  ASSERT_EQ(f.drawing.size(), l1.drawing.size());
+  for (const char* id : {"t0", "t1", "u0"}) {
+    ASSERT_TRUE(test::strokeOf(f, id) && test::strokeOf(l1, id)) << id;
+    EXPECT_EQ(*test::strokeOf(f, id), *test::strokeOf(l1, id)) << id;
+  }
+  const Stroke straight = test::segment("a0", {0, -5}, {80, -5});  // the arm's own front extreme
+  const Stroke* a0 = test::strokeOf(f, "a0");
+  ASSERT_NE(a0, nullptr);
+  for (std::size_t p = 0; p < 4; ++p) EXPECT_NEAR(glm::distance(a0->path.points[p], straight.path.points[p]), 0, 1e-9) << p;
+  // Level-1 in-betweening of the same model without bones leaves them out.
   Model unrigged = armWithOwnExtremes();
   unrigged.skeleton = {};
   FrameEvaluator plain;
   plain.setModels({unrigged});
-  EXPECT_EQ(plain.evaluate(onAxis({}), {}, 0).drawing, f.drawing);
+  EXPECT_EQ(plain.evaluate(onAxis({}), {}, 0).drawing, l1.drawing);
 }
 
 TEST(RiggedPose, partViews_give_each_part_its_bone_coords_and_depth) {
