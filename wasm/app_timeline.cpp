@@ -113,7 +113,8 @@ void App::showAnimation() {
     if (f > last) continue;
     const bool before = f < frame_;
     const int distance = int(std::lround(std::abs(f - frame_)));
-    std::vector<Stroke> d = evaluator_.evaluate(doc.scene, doc.timeline, f).drawing;
+    // Aside: an onion frame must not become the previous frame of the one on show.
+    std::vector<Stroke> d = evaluator_.evaluateAside(doc.scene, doc.timeline, f).drawing;
     tintDrawing(d, before ? skin.beforeTint : skin.afterTint, skin.tintAmount,
                 onionOpacity(skin, distance, before ? onionBefore_ : onionAfter_));
     const std::string prefix = "onion" + std::to_string(before ? -distance : distance) + ":";

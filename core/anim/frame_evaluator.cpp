@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <span>
 
 #include "core/anim/rigged_parts.hpp"
@@ -25,7 +26,6 @@ void namesOf(const RiggedModel& rig, std::vector<std::string>& out) {
 void FrameEvaluator::setModels(const std::vector<Model>& models) {
   models_.clear();
   modelIndex_.clear();
-  viewOrder_.clear();
   for (const Model& m : models) {
     if (!modelIndex_.emplace(m.id, models_.size()).second) continue;  // first model with an id wins
     auto entry = std::make_unique<ModelEntry>();
@@ -39,9 +39,25 @@ void FrameEvaluator::setModels(const std::vector<Model>& models) {
     }
     models_.push_back(std::move(entry));
   }
+  // An order is kept only while it still indexes its model's views.
+  for (auto it = viewOrder_.begin(); it != viewOrder_.end();) {
+    auto m = modelIndex_.find(it->second.modelId);
+    const bool fits = m != modelIndex_.end() && models_[m->second]->rigged &&
+                      models_[m->second]->rig.viewIds().size() == it->second.views.size();
+    it = fits ? std::next(it) : viewOrder_.erase(it);
+  }
 }
 
 const EvaluatedFrame& FrameEvaluator::evaluate(const Scene& scene, const Timeline& timeline, double frame) {
+  return run(scene, timeline, frame, true);
+}
+
+const EvaluatedFrame& FrameEvaluator::evaluateAside(const Scene& scene, const Timeline& timeline, double frame) {
+  return run(scene, timeline, frame, false);
+}
+
+const EvaluatedFrame& FrameEvaluator::run(const Scene& scene, const Timeline& timeline, double frame,
+                                           bool remember) {
   const Scene animated = sceneAtFrame(scene, timeline, frame);
   const CameraView view = cameraView(animated.camera);
 
@@ -92,8 +108,20 @@ const EvaluatedFrame& FrameEvaluator::evaluate(const Scene& scene, const Timelin
     pose.firstStroke = strokes;
     pose.partOrder.clear();
     if (model.rigged) {
-      std::vector<std::size_t>& views = viewOrder_[instance.id];
+      // The previous order only from a neighbouring frame (or this one again) of the same model.
+      auto last = viewOrder_.find(instance.id);
+      const bool follows = last != viewOrder_.end() && last->second.modelId == instance.modelId &&
+                           std::abs(frame - last->second.frame) <= 1;
+      std::vector<std::size_t>& views = remember ? viewOrder_[instance.id].views : asideOrder_;
+      if (!remember) asideOrder_.clear();
+      if (follows && !remember) asideOrder_ = last->second.views;
+      if (!follows && remember) views.clear();
       pose.strokeCount = model.rig.evaluateInto(instance, animated.camera, frame, views, frame_.drawing, strokes);
+      if (remember) {
+        LastOrder& kept = viewOrder_[instance.id];
+        kept.modelId = instance.modelId;
+        kept.frame = frame;
+      }
       namesOf(model.rig, pose.partOrder);
     } else if (turnsAGroup(model.groups, angles)) {
       // The hierarchy is posed on the in-between in the model's own px, before roll and

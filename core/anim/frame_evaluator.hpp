@@ -16,10 +16,18 @@ namespace ink {
 class FrameEvaluator {
  public:
   /// Precomputes every model's in-between structure (a rigged model's per part). Call again
-  /// whenever a model changes; it also forgets the rigged instances' drawing orders.
+  /// whenever a model changes. The rigged instances' drawing orders are kept (an edit in the
+  /// middle of a drag does not reset the hysteresis), except those whose model no longer has
+  /// as many views.
   void setModels(const std::vector<Model>& models);
-  /// The frame (see evaluateFrame); valid until the next call.
+  /// The frame (see evaluateFrame); valid until the next call. A rigged instance's order starts
+  /// from its order at the last frame evaluated for it when that frame is within one frame of
+  /// this one (playback, the same frame again); after a jump it is a plain depth sort, so a
+  /// frame scrubbed to is drawn as when the project is opened there.
   const EvaluatedFrame& evaluate(const Scene& scene, const Timeline& timeline, double frame);
+  /// The same frame drawn on the side (onion skins): reads the orders as evaluate does but
+  /// leaves them as they were, so the frame on show keeps its hysteresis.
+  const EvaluatedFrame& evaluateAside(const Scene& scene, const Timeline& timeline, double frame);
 
  private:
   struct ModelEntry {
@@ -34,8 +42,15 @@ class FrameEvaluator {
   // Kept between frames so that a frame allocates nothing once the first has been drawn.
   std::vector<InstancePose> posed_;   // in scene order, before sorting by depth
   std::vector<std::size_t> posedModel_, posedInstance_, order_;
-  // Per rigged instance id: its views' order at the last frame, for the hysteresis.
-  std::unordered_map<std::string, std::vector<std::size_t>> viewOrder_;
+  // Per rigged instance id: its views' order at the last frame evaluated for it, for the hysteresis.
+  struct LastOrder {
+    std::string modelId;
+    double frame = 0;
+    std::vector<std::size_t> views;
+  };
+  std::unordered_map<std::string, LastOrder> viewOrder_;
+  std::vector<std::size_t> asideOrder_;
+  const EvaluatedFrame& run(const Scene& scene, const Timeline& timeline, double frame, bool remember);
   std::vector<Stroke> spare_;         // strokes beyond the last frame's drawing, memory kept
   EvaluatedFrame frame_;
 };

@@ -74,7 +74,7 @@ TEST(RiggedOrder, hysteresis_keeps_the_order_under_small_oscillation) {
   EXPECT_TRUE(armInFront(ev, armDeeper(-3)));
 }
 
-TEST(RiggedOrder, each_instance_keeps_its_own_previous_order_and_setModels_forgets_them) {
+TEST(RiggedOrder, each_instance_keeps_its_own_previous_order_and_setModels_keeps_them) {
   FrameEvaluator ev;
   const Model m = character(kArmZ);
   ev.setModels({m});
@@ -84,7 +84,7 @@ TEST(RiggedOrder, each_instance_keeps_its_own_previous_order_and_setModels_forge
   other.instances[0].id = "i2";
   EXPECT_TRUE(armInFront(ev, other)) << "a new instance starts from its depths";
   ev.setModels({m});
-  EXPECT_TRUE(armInFront(ev, armDeeper(-1))) << "after setModels the order starts afresh";
+  EXPECT_FALSE(armInFront(ev, armDeeper(-1))) << "setModels with the same model keeps the order";
 }
 
 }  // namespace
