@@ -7,6 +7,7 @@
 
 #include "core/edit/pose_edits.hpp"
 #include "core/edit/skeleton_overlay.hpp"
+#include "core/edit/stroke_geometry.hpp"
 
 namespace ink {
 
@@ -23,16 +24,32 @@ void PoseTool::down(EditContext& ctx, const PointerEvent& e) {
     return;
   }
   ctx.toolMessage.clear();
+  const std::vector<ScreenBone>* bones = screenBones(ctx);
+  if (!bones) return;
+  auto grab = [&](const ScreenBone& b) { bone_ = b.boneId, head_ = b.head, tail_ = b.tail; };
   double nearest = std::numeric_limits<double>::infinity();
   const double reach = ctx.cssToScene(kJointReachCss);
-  for (const ScreenBone& b : screenBonesOf(*atStart_)) {
+  for (const ScreenBone& b : *bones) {
     const double d = glm::distance(e.scene, b.tail);
-    if (b.inFront && d <= reach && d < nearest) nearest = d, bone_ = b.boneId, head_ = b.head, tail_ = b.tail;
+    if (b.inFront && d <= reach && d < nearest) nearest = d, grab(b);
   }
-  if (nearest > reach) return;
+  body_ = nearest > reach;
+  if (body_) {
+    // Not on a tail: on a bone's body, away from its tail handle?
+    const double near = ctx.cssToScene(kBoneReachCss);
+    for (const ScreenBone& b : *bones) {
+      const double d = distanceToSegment(e.scene, b.head, b.tail);
+      if (b.inFront && d <= near && d < nearest && glm::distance(e.scene, b.tail) > reach) nearest = d, grab(b);
+    }
+    if (nearest > near) return;
+  }
   skel_.selectedBone = bone_;
-  pointer_ = e.scene;
+  pressed_ = pointer_ = e.scene;
   dragging_ = true;
+}
+
+const std::vector<ScreenBone>* PoseTool::screenBones(const EditContext& ctx) const {
+  return bones_.bonesOf(ctx.doc, ctx.history.revision(), skel_.poseInstance, skel_.poseFrame);
 }
 
 void PoseTool::takeBackPreview(EditContext& ctx) {
@@ -45,7 +62,11 @@ void PoseTool::takeBackPreview(EditContext& ctx) {
 void PoseTool::preview(EditContext& ctx, Vec2 pointer) {
   pointer_ = pointer;
   std::optional<std::vector<BonePose>> pose;
-  if (skel_.ikChainLength <= 1) {
+  if (body_) {
+    const Vec2 moved = (pointer - pressed_) / ctx.cssToScene(1.0);  // CSS px
+    if (auto p = turnOutOfPicture(*atStart_, bone_, moved.x * kOutOfPlaneDegreesPerCss, moved.y * kOutOfPlaneDegreesPerCss))
+      pose = std::vector<BonePose>{*p};
+  } else if (skel_.ikChainLength <= 1) {
     const Vec2 was = tail_ - head_, now = pointer - head_;
     if (glm::length(now) < 1e-9 || glm::length(was) < 1e-9) return;
     const double turn = glm::degrees(std::atan2(cross(was, now), glm::dot(was, now)));
@@ -59,7 +80,7 @@ void PoseTool::preview(EditContext& ctx, Vec2 pointer) {
   }
   takeBackPreview(ctx);
   EditPlan plan = planPoseKeys(ctx.doc, skel_.poseInstance, *pose, skel_.poseFrame, KeyInterpolation::Linear,
-                               skel_.ikChainLength <= 1 ? "Turn bone" : "Reach");
+                               body_ ? "Turn bone out of the picture" : skel_.ikChainLength <= 1 ? "Turn bone" : "Reach");
   if (!plan.ok) {
     ctx.toolMessage = plan.error;
     return;
@@ -90,12 +111,12 @@ void PoseTool::cancel(EditContext& ctx) {
 }
 
 void PoseTool::drawOverlay(const EditContext& ctx, Overlay& out) const {
-  auto posed = posedInstanceAt(ctx.doc, skel_.poseInstance, skel_.poseFrame);
-  if (!posed) return;
-  drawScreenBones(screenBonesOf(*posed), skel_.selectedBone, ctx.cssToScene(1.0), out);
+  const std::vector<ScreenBone>* bones = screenBones(ctx);
+  if (!bones) return;
+  drawScreenBones(*bones, skel_.selectedBone, ctx.cssToScene(1.0), out);
   if (!dragging_) return;
   out.handles.push_back({pointer_, 10.0f, HandleShape::Diamond, {1.0f, 0.55f, 0.0f, 1.0f}});
-  if (skel_.ikChainLength > 1) {
+  if (!body_ && skel_.ikChainLength > 1) {
     OverlayHandle target{pointer_, 16.0f, HandleShape::Circle, {0.9f, 0.1f, 0.5f, 1.0f}};
     out.handles.push_back(target);
   }

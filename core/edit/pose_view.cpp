@@ -61,6 +61,23 @@ std::vector<ScreenBone> screenBonesOf(const PosedInstance& p) {
   return rig.screenBones(p.instance, p.camera);
 }
 
+const std::vector<ScreenBone>* ScreenBonesCache::bonesOf(const Document& doc, std::uint64_t revision,
+                                                         const std::string& instanceId, double frame) {
+  if (valid_ && revision == revision_ && instanceId == instance_ && frame == frame_)
+    return bones_ ? &*bones_ : nullptr;
+  valid_ = true, revision_ = revision, instance_ = instanceId, frame_ = frame;
+  bones_.reset();
+  auto p = posedInstanceAt(doc, instanceId, frame);
+  if (!p) return nullptr;
+  if (!built_ || !(*p->model == model_)) {
+    model_ = *p->model;
+    rig_.build(model_);
+    built_ = true;
+  }
+  bones_ = rig_.screenBones(p->instance, p->camera);
+  return &*bones_;
+}
+
 std::vector<Vec2> projectModelPoints(const PosedInstance& p, const std::vector<glm::dvec3>& points) {
   // Probe bones: one root per point, at rest, in a model with the same channels.
   Model probe = makeModel(p.model->id, p.model->name);
@@ -149,6 +166,27 @@ std::optional<BonePose> turnInPicture(const PosedInstance& p, const std::string&
   const glm::dquat parentWorld = parent == kNoBone ? glm::dquat{1, 0, 0, 0} : frames[parent].rotation;
   const glm::dquat world = glm::angleAxis(glm::radians(turn), *axis) * f.rotation;
   BoneAngles a = anglesFromRotation(poseForWorldRotation(sk.bones[i], parentWorld, world));
+  return BonePose{boneId, a.yaw, a.pitch, a.roll};
+}
+
+std::optional<BonePose> turnOutOfPicture(const PosedInstance& p, const std::string& boneId, double rightDegrees,
+                                         double downDegrees) {
+  const Skeleton& sk = p.model->skeleton;
+  const std::size_t i = sk.boneIndex(boneId);
+  if (i == kNoBone || !std::isfinite(rightDegrees) || !std::isfinite(downDegrees)) return std::nullopt;
+  std::vector<BoneFrame> frames;
+  boneFrames(sk, rotationsOf(p), frames);
+  // The screen's axes are the camera's turned by the instance's roll (a turn of its picture).
+  const Orientation& o = p.instance.orientation;
+  const glm::dmat3 toModel = glm::transpose(rotateY(o.yaw) * rotateX(o.pitch)) * rotationOf(p.camera.orientation);
+  const double r = glm::radians(o.roll), c = std::cos(r), s = std::sin(r);
+  const glm::dvec3 right = toModel * glm::dvec3{c, -s, 0}, down = toModel * glm::dvec3{s, c, 0};
+  // A trackball: the bone's near side follows the pointer (+z is away from the viewer).
+  const glm::dquat turn = glm::angleAxis(glm::radians(downDegrees), glm::normalize(right)) *
+                          glm::angleAxis(glm::radians(-rightDegrees), glm::normalize(down));
+  const std::size_t parent = sk.bones[i].parentId.empty() ? kNoBone : sk.boneIndex(sk.bones[i].parentId);
+  const glm::dquat parentWorld = parent == kNoBone ? glm::dquat{1, 0, 0, 0} : frames[parent].rotation;
+  BoneAngles a = anglesFromRotation(poseForWorldRotation(sk.bones[i], parentWorld, turn * frames[i].rotation));
   return BonePose{boneId, a.yaw, a.pitch, a.roll};
 }
 

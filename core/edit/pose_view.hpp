@@ -4,6 +4,7 @@
 // and back. The mapping is whatever the frame evaluation does (so a bone is grabbed where it
 // is drawn): model points are projected as probe bones and the map is linearised locally
 // (its null direction is the line of sight in model space).
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +30,26 @@ PosedInstance withPose(PosedInstance p, std::vector<BonePose> pose);
 
 std::vector<ScreenBone> screenBonesOf(const PosedInstance& p);
 
+/// The pose context's bones on the screen, kept while the document revision, the instance and
+/// the frame stay (the Pose tool draws them on every App frame); the RiggedModel is built again
+/// only when the instance's model changed, not for every pose edit of a drag.
+class ScreenBonesCache {
+ public:
+  /// Null for a missing instance or model.
+  const std::vector<ScreenBone>* bonesOf(const Document& doc, std::uint64_t revision, const std::string& instanceId,
+                                         double frame);
+
+ private:
+  bool valid_ = false;
+  std::uint64_t revision_ = 0;
+  std::string instance_;
+  double frame_ = 0;
+  std::optional<std::vector<ScreenBone>> bones_;
+  bool built_ = false;
+  Model model_;  // what rig_ was built from
+  RiggedModel rig_;
+};
+
 /// Screen positions (scene px) of model-space points; empty when the evaluation gives none.
 std::vector<Vec2> projectModelPoints(const PosedInstance& p, const std::vector<glm::dvec3>& points);
 
@@ -44,6 +65,14 @@ std::optional<glm::dvec3> viewAxis(const PosedInstance& p, const glm::dvec3& poi
 /// FK on the canvas: `boneId` turned about its head, about the view axis, so that its tail's
 /// direction on screen turns by `degrees` (clockwise); the bone's new pose (limits not applied).
 std::optional<BonePose> turnInPicture(const PosedInstance& p, const std::string& boneId, double degrees);
+
+/// Out of the picture plane on the canvas, as a trackball: `boneId` turned about its head by
+/// `rightDegrees` about the screen's vertical axis and `downDegrees` about its horizontal axis
+/// (the camera's axes turned by the instance's roll), its near side going right and down for
+/// positive angles; the turn is composed into its world rotation. The bone's new pose (limits
+/// not applied).
+std::optional<BonePose> turnOutOfPicture(const PosedInstance& p, const std::string& boneId, double rightDegrees,
+                                         double downDegrees);
 
 /// IK: the chain of `chainLength` bones ending at `endBoneId` reaching for `target` (scene px);
 /// the new poses of the chain's bones, root first. Nullopt when there is no chain or the
