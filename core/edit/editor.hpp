@@ -309,6 +309,10 @@ class Editor {
   /// Adds an override of the automatic drawing order (checked like the file's; id = "o<N>").
   EditResult addOrderOverride(const std::string& modelId, OrderOverride override);
   EditResult removeOrderOverride(const std::string& modelId, const std::string& overrideId);
+  /// Binds each curve of `curveIds` to the bone (rigidly, replacing earlier bindings of them)
+  /// in one undoable edit; refused, nothing bound, when the list is empty or any would be.
+  EditResult bindCurvesToBone(const std::string& modelId, const std::vector<std::string>& curveIds,
+                              const std::string& boneId);
   void setShowWeights(bool on);
   bool showWeights() const;
 
@@ -344,6 +348,13 @@ class Editor {
   /// with partCoords {partId: those coords}. Refused when the part already has an extreme
   /// there. The target becomes the new extreme (draw the part as the bone now sees it).
   EditResult createPartExtreme(const std::string& instanceId, const std::string& partId, double frame);
+  /// The timeline's pose key (a bone's diamond: its three tracks' keys at a frame) moved,
+  /// deleted or re-eased as one undoable edit (pose_edits.hpp: planMoveBoneKey and the rest).
+  /// Moving is refused when the bone already has a key at `toFrame` on any of its tracks.
+  EditResult moveBoneKey(const std::string& instanceId, const std::string& boneId, double fromFrame, double toFrame);
+  EditResult deleteBoneKey(const std::string& instanceId, const std::string& boneId, double frame);
+  EditResult setBoneKeyInterpolation(const std::string& instanceId, const std::string& boneId, double frame,
+                                     KeyInterpolation interpolation, double tension, double continuity, double bias);
 
   /// The stroke being drawn right now (committed segments + open tail + predicted tail), if any.
   const Stroke* liveStroke() const;

@@ -1,6 +1,8 @@
 // The Editor's level 2 commands: the rest skeleton, bindings, order overrides and posing.
 // Each is planned by a pure function (skeleton_edits, binding_edits, pose_edits, pose_view,
 // part_extreme) and committed as one undoable edit.
+#include <algorithm>
+
 #include "core/edit/editor_state.hpp"
 #include "core/edit/part_extreme.hpp"
 #include "core/edit/pose_edits.hpp"
@@ -55,6 +57,25 @@ EditResult Editor::bindToBone(const std::string& modelId, const std::string& par
                               const std::string& boneId) {
   return s_->commitPlan(planBindToBone(s_->ctx.doc, modelId, partId, curveId, boneId));
 }
+EditResult Editor::bindCurvesToBone(const std::string& modelId, const std::vector<std::string>& curveIds,
+                                    const std::string& boneId) {
+  if (curveIds.empty()) return {false, "bind which curves? none is selected", {}};
+  const Model* m = findModel(s_->ctx.doc, modelId);
+  if (!m) return {false, "no model " + modelId, {}};
+  if (m->skeleton.boneIndex(boneId) == kNoBone) return {false, "no bone " + boneId + " in this model", {}};
+  // The new skeleton binds them all; planSkeleton checks it (curves of the model) as a whole.
+  Skeleton sk = m->skeleton;
+  for (const std::string& id : curveIds) {
+    if (id.empty()) return {false, "bind which curve? a curve id is empty", {}};
+    BoneBinding b{{}, id, boneId, {}, {}};
+    auto at = std::find_if(sk.bindings.begin(), sk.bindings.end(),
+                           [&](const BoneBinding& x) { return x.partId.empty() && x.curveId == id; });
+    if (at != sk.bindings.end()) *at = std::move(b);
+    else sk.bindings.push_back(std::move(b));
+  }
+  return s_->commitPlan(planSkeleton(s_->ctx.doc, modelId, std::move(sk), "Bind curves to bone"));
+}
+
 EditResult Editor::setBindingWeights(const std::string& modelId, const std::string& partId, const std::string& curveId,
                                      const std::string& secondBoneId, std::vector<WeightKnot> weights) {
   return s_->commitPlan(
@@ -112,6 +133,20 @@ std::vector<BonePose> Editor::poseAt(const std::string& instanceId, double frame
 
 EditResult Editor::pastePose(const std::string& instanceId, const std::vector<BonePose>& pose, double frame) {
   return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, pose, frame, KeyInterpolation::Linear, "Paste pose"));
+}
+
+EditResult Editor::moveBoneKey(const std::string& instanceId, const std::string& boneId, double fromFrame,
+                               double toFrame) {
+  return s_->commitPlan(planMoveBoneKey(s_->ctx.doc, instanceId, boneId, fromFrame, toFrame));
+}
+EditResult Editor::deleteBoneKey(const std::string& instanceId, const std::string& boneId, double frame) {
+  return s_->commitPlan(planDeleteBoneKey(s_->ctx.doc, instanceId, boneId, frame));
+}
+EditResult Editor::setBoneKeyInterpolation(const std::string& instanceId, const std::string& boneId, double frame,
+                                           KeyInterpolation interpolation, double tension, double continuity,
+                                           double bias) {
+  return s_->commitPlan(
+      planSetBoneKeyInterpolation(s_->ctx.doc, instanceId, boneId, frame, interpolation, tension, continuity, bias));
 }
 
 EditResult Editor::createPartExtreme(const std::string& instanceId, const std::string& partId, double frame) {

@@ -13,7 +13,49 @@ namespace {
 constexpr const char* kAxes[] = {"yaw", "pitch", "roll"};
 constexpr double kMaxPoseDegrees = 1e6;  // the file's range for angles (io kDegrees)
 
+constexpr double kSameFrame = 1e-9;  // as the timeline's key edits match frames
+
 double* axisOf(BoneAngles& a, int k) { return k == 0 ? &a.yaw : k == 1 ? &a.pitch : &a.roll; }
+
+/// Why the instance's bone has no pose keys to edit ("" when it may).
+std::string checkBone(const Document& doc, const std::string& instanceId, const std::string& boneId) {
+  if (!findInstance(doc.scene, instanceId)) return "no instance " + instanceId;
+  const Model* m = modelOfInstance(doc, instanceId);
+  if (!m) return "instance " + instanceId + " has no model";
+  if (m->skeleton.boneIndex(boneId) == kNoBone) return "no bone " + boneId + " in this model";
+  return {};
+}
+
+/// The bone's three tracks in `tl` (null where a track is missing), yaw, pitch, roll.
+std::vector<Track*> boneTracks(Timeline& tl, const std::string& instanceId, const std::string& boneId) {
+  std::vector<Track*> out;
+  for (const char* axis : kAxes) {
+    TrackTarget target{instanceId, boneTrackProperty(boneId, axis)};
+    auto t = std::find_if(tl.tracks.begin(), tl.tracks.end(), [&](const Track& tr) { return tr.target == target; });
+    out.push_back(t == tl.tracks.end() ? nullptr : &*t);
+  }
+  return out;
+}
+
+Key* keyNear(Track* t, double frame) {
+  if (!t) return nullptr;
+  for (Key& k : t->keys)
+    if (std::abs(k.frame - frame) < kSameFrame) return &k;
+  return nullptr;
+}
+
+EditPlan timelineEdit(const Document& doc, Timeline after, const char* label) {
+  EditPlan p;
+  p.ok = true;
+  p.edit = modelEdit(doc, {}, label);
+  p.edit.timelineBefore = doc.timeline;
+  p.edit.timelineAfter = std::move(after);
+  return p;
+}
+
+std::string noKeyAt(const std::string& boneId, double frame) {
+  return "bone " + boneId + " has no pose key at frame " + std::to_string(frame);
+}
 
 }  // namespace
 
@@ -99,12 +141,65 @@ EditPlan planPoseKeys(const Document& doc, const std::string& instanceId, const 
     ++posed;
   }
   if (posed == 0) return EditPlan::refuse("the pose names none of this skeleton's bones");
-  EditPlan p;
-  p.ok = true;
-  p.edit = modelEdit(doc, {}, label);
-  p.edit.timelineBefore = doc.timeline;
-  p.edit.timelineAfter = std::move(tl);
-  return p;
+  return timelineEdit(doc, std::move(tl), label);
+}
+
+EditPlan planMoveBoneKey(const Document& doc, const std::string& instanceId, const std::string& boneId, double from,
+                         double to) {
+  if (std::string why = checkBone(doc, instanceId, boneId); !why.empty()) return EditPlan::refuse(why);
+  if (!std::isfinite(to) || to < 0) return EditPlan::refuse("a key needs a frame >= 0");
+  Timeline tl = doc.timeline;
+  std::vector<Track*> tracks = boneTracks(tl, instanceId, boneId);
+  if (std::none_of(tracks.begin(), tracks.end(), [&](Track* t) { return keyNear(t, from); }))
+    return EditPlan::refuse(noKeyAt(boneId, from));
+  if (std::abs(from - to) < kSameFrame) return timelineEdit(doc, std::move(tl), "Move pose key");
+  if (std::any_of(tracks.begin(), tracks.end(), [&](Track* t) { return keyNear(t, to); }))
+    return EditPlan::refuse("bone " + boneId + " already has a pose key at frame " + std::to_string(to));
+  for (Track* t : tracks) {
+    Key* k = keyNear(t, from);
+    if (!k) continue;
+    Key moved = *k;
+    moved.frame = to;
+    removeKey(*t, k->frame);
+    setKey(*t, moved);
+  }
+  return timelineEdit(doc, std::move(tl), "Move pose key");
+}
+
+EditPlan planDeleteBoneKey(const Document& doc, const std::string& instanceId, const std::string& boneId,
+                           double frame) {
+  if (std::string why = checkBone(doc, instanceId, boneId); !why.empty()) return EditPlan::refuse(why);
+  Timeline tl = doc.timeline;
+  std::size_t removed = 0;
+  for (Track* t : boneTracks(tl, instanceId, boneId))
+    if (Key* k = keyNear(t, frame)) removed += removeKey(*t, k->frame);
+  if (removed == 0) return EditPlan::refuse(noKeyAt(boneId, frame));
+  std::erase_if(tl.tracks, [&](const Track& t) {
+    return t.target.object == instanceId && t.keys.empty() &&
+           t.target.property.rfind(boneTrackProperty(boneId, ""), 0) == 0;
+  });
+  return timelineEdit(doc, std::move(tl), "Delete pose key");
+}
+
+EditPlan planSetBoneKeyInterpolation(const Document& doc, const std::string& instanceId, const std::string& boneId,
+                                     double frame, KeyInterpolation interpolation, double tension,
+                                     double continuity, double bias) {
+  if (std::string why = checkBone(doc, instanceId, boneId); !why.empty()) return EditPlan::refuse(why);
+  for (double v : {tension, continuity, bias})
+    if (!std::isfinite(v) || v < -1 || v > 1) return EditPlan::refuse("tension, continuity and bias lie in -1..1");
+  Timeline tl = doc.timeline;
+  std::size_t changed = 0;
+  for (Track* t : boneTracks(tl, instanceId, boneId)) {
+    Key* k = keyNear(t, frame);
+    if (!k) continue;
+    k->interpolation = interpolation;
+    k->tension = tension;
+    k->continuity = continuity;
+    k->bias = bias;
+    ++changed;
+  }
+  if (changed == 0) return EditPlan::refuse(noKeyAt(boneId, frame));
+  return timelineEdit(doc, std::move(tl), "Pose key easing");
 }
 
 }  // namespace ink

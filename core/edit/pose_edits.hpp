@@ -34,4 +34,22 @@ BoneAngles clampToLimits(const Bone& bone, BoneAngles pose);
 EditPlan planPoseKeys(const Document& doc, const std::string& instanceId, const std::vector<BonePose>& pose,
                       double frame, KeyInterpolation interpolation, const char* label);
 
+// A bone's pose key as the timeline shows it: one diamond at a frame where any of its three
+// tracks has a key. Each edit below changes the keys of all three tracks at that frame in one
+// timeline edit (one undo step), or refuses and changes nothing. Frames match within 1e-9.
+
+/// Retimes the pose key at `from` to `to`. Refused when none of the tracks has a key at
+/// `from`, or when any of them has a key at `to` (the row already shows a diamond there: two
+/// pose keys are never merged). from == to changes nothing.
+EditPlan planMoveBoneKey(const Document& doc, const std::string& instanceId, const std::string& boneId, double from,
+                         double to);
+/// Removes the pose key at `frame` (the tracks left without keys go).
+EditPlan planDeleteBoneKey(const Document& doc, const std::string& instanceId, const std::string& boneId,
+                           double frame);
+/// Gives every key of the pose key at `frame` this interpolation and TCB values (each in
+/// -1..1), keeping their values.
+EditPlan planSetBoneKeyInterpolation(const Document& doc, const std::string& instanceId, const std::string& boneId,
+                                     double frame, KeyInterpolation interpolation, double tension,
+                                     double continuity, double bias);
+
 }  // namespace ink

@@ -7,11 +7,15 @@ namespace ink {
 
 namespace {
 
-const Rgba kBoneColor{0.2f, 0.55f, 0.35f, 1.0f};
-const Rgba kSelectedColor{1.0f, 0.55f, 0.0f, 1.0f};
+// A light bone on a dark outline reads over any ink colour and over paper alike.
+const Rgba kBoneColor{0.72f, 0.95f, 0.78f, 1.0f};
+const Rgba kSelectedColor{1.0f, 0.72f, 0.1f, 1.0f};
+const Rgba kOutline{0.08f, 0.1f, 0.12f, 0.9f};
 const Rgba kFirstBone{0.1f, 0.3f, 1.0f, 1.0f};
 const Rgba kSecondBone{0.95f, 0.1f, 0.1f, 1.0f};
-constexpr double kBoneWidthCss = 7.0;  // widest point of the tapered shape
+constexpr float kLineCss = 2.0f, kSelectedLineCss = 3.0f;  // the bone's light line
+constexpr float kOutlineCss = 2.5f;  // dark border added around the light line and joints
+constexpr double kBoneWidthCss = 10.0;  // widest point of the tapered shape
 constexpr double kWidestAt = 0.2;      // of the bone's length from the head
 
 Rgba mixColor(Rgba a, Rgba b, double t) {
@@ -23,22 +27,32 @@ Rgba mixColor(Rgba a, Rgba b, double t) {
 
 void drawBone(Vec2 head, Vec2 tail, bool highlighted, double cssToScene, Overlay& out) {
   const Rgba color = highlighted ? kSelectedColor : kBoneColor;
+  const float width = highlighted ? kSelectedLineCss : kLineCss;
   const Vec2 d = tail - head;
   const double len = glm::length(d);
   OverlayLine shape;
-  shape.color = color;
-  shape.widthPx = highlighted ? 2.0f : 1.5f;
   if (len > 1e-9) {
-    const double half = std::min(kBoneWidthCss * cssToScene, 0.25 * len) / 2;
+    const double half = std::min(kBoneWidthCss * cssToScene, 0.3 * len) / 2;
     const Vec2 side = Vec2(-d.y, d.x) / len * half, wide = head + d * kWidestAt;
     shape.points = {head, wide + side, tail, wide - side};
     shape.closed = true;
   } else {
     shape.points = {head, tail};
   }
+  // The same tapered shape twice: dark and wide under light and narrow.
+  OverlayLine outline = shape;
+  outline.color = kOutline;
+  outline.widthPx = width + 2 * kOutlineCss;
+  shape.color = color;
+  shape.widthPx = width;
+  out.lines.push_back(std::move(outline));
   out.lines.push_back(std::move(shape));
-  out.handles.push_back({head, 8.0f, HandleShape::Circle, color});
-  out.handles.push_back({tail, 6.0f, HandleShape::Circle, color});
+  // Joints: a coloured ring (white middle) on a dark disc; the head larger than the tail.
+  const float headPx = highlighted ? 11.0f : 10.0f, tailPx = highlighted ? 9.0f : 8.0f;
+  out.handles.push_back({head, headPx + 2 * kOutlineCss, HandleShape::Circle, kOutline});
+  out.handles.push_back({head, headPx, HandleShape::Circle, color});
+  out.handles.push_back({tail, tailPx + 2 * kOutlineCss, HandleShape::Circle, kOutline});
+  out.handles.push_back({tail, tailPx, HandleShape::Circle, color});
 }
 
 void drawSkeleton(const Skeleton& skeleton, const std::vector<BoneFrame>& frames, const std::string& selected,

@@ -130,7 +130,7 @@ TEST(PoseTool, without_a_pose_context_it_poses_nothing_and_says_why) {
 TEST(PoseTool, the_overlay_shows_the_posed_bones_on_the_screen) {
   Rig r;
   const Overlay& o = r.ed.overlay();
-  EXPECT_EQ(o.lines.size(), 2u);
+  EXPECT_EQ(o.lines.size(), 4u) << "two bones, each a dark outline under a light shape";
 }
 
 }  // namespace ink

@@ -127,11 +127,28 @@ TEST(BoneTool, the_overlay_shows_every_bone_and_its_joints_with_the_selected_one
   drag(ed, {100, 100}, {200, 100});
   drag(ed, {200, 100}, {200, 200});
   const Overlay& o = ed.overlay();
-  EXPECT_EQ(o.lines.size(), 2u);
-  std::size_t joints = 0;
-  for (const OverlayHandle& h : o.handles) joints += h.shape == HandleShape::Circle;
-  EXPECT_EQ(joints, 4u);
-  EXPECT_FALSE(o.lines[0].color == o.lines[1].color);  // the new (selected) bone stands out
+  // Each bone: a dark, wider outline of its tapered shape under the light shape itself.
+  ASSERT_EQ(o.lines.size(), 4u);
+  auto brightness = [](Rgba c) { return c.r + c.g + c.b; };
+  for (std::size_t b = 0; b < 2; ++b) {
+    const OverlayLine &outline = o.lines[2 * b], &bone = o.lines[2 * b + 1];
+    EXPECT_EQ(outline.points, bone.points);
+    EXPECT_EQ(bone.points.size(), 4u) << "a tapered diamond from head to tail";
+    EXPECT_TRUE(bone.closed);
+    EXPECT_GE(outline.widthPx, bone.widthPx + 4.0f);
+    EXPECT_LT(brightness(outline.color), 0.5f);
+    EXPECT_GT(brightness(bone.color), brightness(outline.color) + 1.2f);
+  }
+  // Joints: a coloured ring on a larger dark disc at each head and tail.
+  std::size_t rings = 0, discs = 0;
+  for (const OverlayHandle& h : o.handles) {
+    if (h.shape != HandleShape::Circle) continue;
+    (brightness(h.color) < 0.5f ? discs : rings) += 1;
+  }
+  EXPECT_EQ(rings, 4u);
+  EXPECT_EQ(discs, 4u);
+  EXPECT_FALSE(o.lines[1].color == o.lines[3].color);  // the new (selected) bone stands out
+  EXPECT_GT(o.lines[3].widthPx, o.lines[1].widthPx);
 }
 
 TEST(BoneTool, show_weights_colours_each_bound_control_point_by_its_second_bone) {
