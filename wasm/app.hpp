@@ -284,6 +284,15 @@ class App {
   std::optional<std::vector<std::string>> partOrder(const std::string& instanceId);
   /// The instance's bones on the screen at the current frame, or null for no such instance.
   std::optional<std::vector<ScreenBone>> screenBones(const std::string& instanceId);
+  /// A bone's pose key on the timeline (its three tracks' keys at a frame), each one undo step.
+  bool moveBoneKey(const std::string& instanceId, const std::string& boneId, double from, double to);
+  bool deleteBoneKey(const std::string& instanceId, const std::string& boneId, double frame);
+  bool setBoneKeyInterpolation(const std::string& instanceId, const std::string& boneId, double frame,
+                               KeyInterpolation interpolation, double tension, double continuity, double bias);
+  /// The ids of the selected curves (the Editor's selection), in selection order.
+  const std::vector<std::string>& selectedIds() const;
+  /// Binds each curve to the bone, one undo step; refused (none bound) if any cannot be.
+  bool bindCurves(const std::string& modelId, const std::vector<std::string>& curveIds, const std::string& boneId);
 
  private:
   /// Keeps the selection, sliders and target consistent after undo/redo or a refusal.

@@ -220,4 +220,24 @@ std::optional<std::vector<ScreenBone>> App::screenBones(const std::string& insta
   return posed ? rig_.screenBones(*posed, animated.camera) : std::vector<ScreenBone>{};
 }
 
+bool App::moveBoneKey(const std::string& instanceId, const std::string& boneId, double from, double to) {
+  if (!finite({from, to})) return refuse("a key's frames need finite numbers");
+  return done(editor_.moveBoneKey(instanceId, boneId, from, to));
+}
+
+bool App::deleteBoneKey(const std::string& instanceId, const std::string& boneId, double frame) {
+  return done(editor_.deleteBoneKey(instanceId, boneId, frame));
+}
+
+bool App::setBoneKeyInterpolation(const std::string& instanceId, const std::string& boneId, double frame,
+                                  KeyInterpolation interpolation, double tension, double continuity, double bias) {
+  return done(editor_.setBoneKeyInterpolation(instanceId, boneId, frame, interpolation, tension, continuity, bias));
+}
+
+const std::vector<std::string>& App::selectedIds() const { return editor_.selection(); }
+
+bool App::bindCurves(const std::string& modelId, const std::vector<std::string>& curveIds, const std::string& boneId) {
+  return done(editor_.bindCurvesToBone(modelId, curveIds, boneId));
+}
+
 }  // namespace ink

@@ -5,6 +5,7 @@
 
 #include <emscripten/val.h>
 
+#include "core/anim/key_names.hpp"
 #include "core/rig/bone_rotation.hpp"
 
 using emscripten::val;
@@ -168,6 +169,30 @@ val screenBones(App& a, const std::string& instanceId) {
   return list;
 }
 
+bool setBoneKeyInterpolation(App& a, const std::string& instanceId, const std::string& boneId, double frame,
+                             const std::string& interpolation, double tension, double continuity, double bias) {
+  std::optional<KeyInterpolation> kind = keyInterpolationFromName(interpolation);
+  if (!kind) return a.refuse("the interpolation is 'hold', 'linear', 'ease' or 'tcb', not '" + interpolation + "'");
+  return a.setBoneKeyInterpolation(instanceId, boneId, frame, *kind, tension, continuity, bias);
+}
+
+val selectedIds(const App& a) {
+  val list = val::array();
+  for (const std::string& id : a.selectedIds()) list.call<void>("push", id);
+  return list;
+}
+
+bool bindCurves(App& a, const std::string& modelId, const val& curveIds, const std::string& boneId) {
+  if (!curveIds.isArray()) return a.refuse("curves to bind are a list of curve ids");
+  std::vector<std::string> ids;
+  const int n = curveIds["length"].as<int>();
+  for (int i = 0; i < n; ++i) {
+    if (!curveIds[i].isString()) return a.refuse("curve ids are strings");
+    ids.push_back(curveIds[i].as<std::string>());
+  }
+  return a.bindCurves(modelId, ids, boneId);
+}
+
 }  // namespace
 
 void bindSkeleton(const emscripten::class_<App>& app) {
@@ -199,7 +224,12 @@ void bindSkeleton(const emscripten::class_<App>& app) {
       .function("pastePose", &pastePose)
       .function("createPartExtreme", &App::createPartExtreme)
       .function("partOrder", &partOrder)
-      .function("screenBones", &screenBones);
+      .function("screenBones", &screenBones)
+      .function("moveBoneKey", &App::moveBoneKey)
+      .function("deleteBoneKey", &App::deleteBoneKey)
+      .function("setBoneKeyInterpolation", &setBoneKeyInterpolation)
+      .function("selectedIds", &selectedIds)
+      .function("bindCurves", &bindCurves);
 }
 
 }  // namespace ink

@@ -37,6 +37,7 @@ export const APP_METHODS = Object.freeze([
   'addOrderOverride', 'removeOrderOverride', 'setShowWeights', 'showWeights',
   'setPoseInstance', 'poseInstance', 'bonePose', 'poseBone', 'reachFor', 'setIkChainLength', 'ikChainLength',
   'copyPose', 'pastePose', 'createPartExtreme', 'partOrder', 'screenBones',
+  'moveBoneKey', 'deleteBoneKey', 'setBoneKeyInterpolation', 'selectedIds', 'bindCurves',
 ]);
 
 /// Module-level names the page and the tests rely on (besides the App class).

@@ -26,6 +26,7 @@ export class SkeletonPanel {
     for (const id of [...Object.values(LIMIT_FIELDS), 'bone-limits-on']) $(id).addEventListener('change', () => this.applyLimitFields());
     $('bind-part').addEventListener('click', () => this.bindPart($('bind-part-select').value));
     $('bind-curve').addEventListener('click', () => this.bindCurve($('bind-curve-select').value));
+    $('bind-selected').addEventListener('click', () => this.bindSelectedCurves());
     $('show-weights').addEventListener('input', (e) => this.#check(this.core.setShowWeights(e.target.checked) !== false));
     $('override-kind').addEventListener('change', () => this.#showOverrideForm());
     $('override-add').addEventListener('click', () => this.addOverrideFromForm());
@@ -59,6 +60,13 @@ export class SkeletonPanel {
   bindCurve(curveId, boneId = this.core.selectedBone()) {
     if (!curveId || !boneId) return this.#refuse('Choose a bone (click it) and a curve to bind.');
     return this.#check(this.core.bindCurve(this.modelId(), curveId, boneId));
+  }
+
+  /// Binds every selected curve of the edited extreme to the bone, one undo step.
+  bindSelectedCurves(boneId = this.core.selectedBone()) {
+    const curves = [...this.core.selectedIds()];
+    if (!boneId || curves.length === 0) return this.#refuse('Select curves (Select tool) and a bone (click it) to bind them.');
+    return this.#check(this.core.bindCurves(this.modelId(), curves, boneId));
   }
 
   unbind(partId, curveId) { return this.#check(this.core.unbind(this.modelId(), partId ?? '', curveId ?? '')); }
@@ -169,6 +177,7 @@ export class SkeletonPanel {
     fillSelect('bind-curve-select', curves.map((c, i) => el('option', { value: c.id }, `curve ${i + 1}${partName(c.partId) ? ` (${partName(c.partId)})` : ''}`)));
     $('bind-part').disabled = !bone || m.parts.length === 0;
     $('bind-curve').disabled = !bone || curves.length === 0;
+    $('bind-selected').disabled = !bone || curves.length === 0;
   }
 
   #showBindings(m, sk, bones) {

@@ -8,6 +8,11 @@ export function rowProperties({ property, bone }) {
   return bone ? BONE_AXES.map((a) => `bone:${bone}.${a}`) : [property];
 }
 
+/// The bone of a bone row's property "bone:<id>", '' for any other row.
+export function boneOfRow(property) {
+  return /^bone:[^.]+$/.test(property) ? property.slice(5) : '';
+}
+
 /// The keys of `object`'s tracks `properties` by frame: [{frame, keys: [{property, key}]}] in
 /// frame order.
 export function rowKeys(tl, object, properties) {
@@ -26,7 +31,7 @@ export function rowKeys(tl, object, properties) {
 /// bone's pose key), [] when nothing is chosen or the keys are gone.
 export function keysOfChoice(tl, choice) {
   if (!choice) return [];
-  const bone = /^bone:[^.]+$/.test(choice.property) ? choice.property.slice(5) : '';
+  const bone = boneOfRow(choice.property);
   return rowKeys(tl, choice.object, rowProperties({ property: choice.property, bone }))
     .find((k) => k.frame === choice.frame)?.keys ?? [];
 }
@@ -42,4 +47,26 @@ export function moveKeys(core, object, { frame, keys }, to) {
   if (moved.length === keys.length) return true;
   for (const property of moved) core.moveKey(object, property, to, frame);
   return false;
+}
+
+// The chosen diamond {object, property, frame} edited as one undoable edit: a bone's pose key
+// through the App's pose-key calls (all three tracks at once), any other row's single key.
+
+/// Moves the diamond to frame `to`; false (nothing changed) when refused.
+export function moveDiamond(core, { object, property, frame }, to) {
+  const bone = boneOfRow(property);
+  return bone ? core.moveBoneKey(object, bone, frame, to) : core.moveKey(object, property, frame, to);
+}
+
+export function deleteDiamond(core, { object, property, frame }) {
+  const bone = boneOfRow(property);
+  return bone ? core.deleteBoneKey(object, bone, frame) : core.deleteKey(object, property, frame);
+}
+
+/// Sets the diamond's easing {interpolation, tension, continuity, bias}; a single key also
+/// takes `value` (a pose key's three values are the Bone pose fields').
+export function easeDiamond(core, { object, property, frame }, { value, interpolation, tension, continuity, bias }) {
+  const bone = boneOfRow(property);
+  if (bone) return core.setBoneKeyInterpolation(object, bone, frame, interpolation, tension, continuity, bias);
+  return core.setKey(object, property, frame, value, interpolation, tension, continuity, bias);
 }

@@ -7,7 +7,7 @@
 // chosen key's interpolation.
 import { $, el, fmt, RenderGate } from './dom.js';
 import { FRAME_RATES } from './playback.js';
-import { keysOfChoice, moveKeys, rowKeys, rowProperties } from './timeline_keys.js';
+import { deleteDiamond, easeDiamond, keysOfChoice, moveDiamond, rowKeys, rowProperties } from './timeline_keys.js';
 
 const HEAD_PX = 236;  // width of the row heads (label, value, key button) before the lanes
 const INSTANCE_PROPS = ['position.x', 'position.y', 'position.z', 'yaw', 'pitch', 'roll'];
@@ -179,7 +179,7 @@ export class TimelinePanel {
       const up = () => {
         d.removeEventListener('pointermove', move);
         d.removeEventListener('pointerup', up);
-        if (to !== k.frame && !moveKeys(this.core, r.object, k, to)) {
+        if (to !== k.frame && !moveDiamond(this.core, { object: r.object, property: r.property, frame: k.frame }, to)) {
           this.studio.status.info(`There is already a key at frame ${to}.`);
           to = k.frame;
         }
@@ -217,18 +217,16 @@ export class TimelinePanel {
     const keys = keysOfChoice(this.core.timelineInfo(), this.selectedKey);
     if (!s || keys.length === 0) return;
     const num = (id, lo, hi) => Math.min(hi, Math.max(lo, Number($(id).value) || 0));
-    for (const { property, key } of keys) {
-      const value = keys.length > 1 ? key.value : Number($('key-value').value);
-      this.core.setKey(s.object, property, s.frame, value, $('key-interp').value,
-        num('key-tension', -1, 1), num('key-continuity', -1, 1), num('key-bias', -1, 1));
-    }
+    if (!easeDiamond(this.core, s, { value: Number($('key-value').value), interpolation: $('key-interp').value,
+      tension: num('key-tension', -1, 1), continuity: num('key-continuity', -1, 1), bias: num('key-bias', -1, 1) }))
+      this.studio.status.error(this.core.lastError());
     this.studio.requestFrame();
   }
 
   #deleteKey() {
     const s = this.selectedKey;
     const keys = keysOfChoice(this.core.timelineInfo(), this.selectedKey);
-    if (s && keys.every(({ property }) => this.core.deleteKey(s.object, property, s.frame))) this.selectedKey = null;
+    if (s && keys.length > 0 && deleteDiamond(this.core, s)) this.selectedKey = null;
     this.studio.requestFrame();
   }
 

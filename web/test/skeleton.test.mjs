@@ -145,3 +145,55 @@ test('a saved project opens with the same skeleton, pose keys and drawing order'
   core.dispose();
   again.dispose();
 });
+
+test('a bone\'s pose key moves, re-eases and goes as one undo step of its three tracks', async () => {
+  const { core, shoulder, inst } = await figure();
+  core.poseBone(inst, shoulder, 10, -20, 30);
+  core.goToFrame(10);
+  core.poseBone(inst, shoulder, 40, 5, -60);
+  const before = boneTracks(core);
+  const frames = () => boneTracks(core).map((t) => [t.property, t.keys.map((k) => k.frame)]);
+  assert.ok(core.moveBoneKey(inst, shoulder, 10, 24), core.lastError());
+  assert.deepEqual(frames().map(([, f]) => f), [[0, 24], [0, 24], [0, 24]]);
+  assert.ok(core.undo());
+  assert.deepEqual(boneTracks(core), before, 'one undo puts all three keys back');
+  core.setKey(inst, `bone:${shoulder}.roll`, 15, 1, 'linear', 0, 0, 0);
+  const withRoll = boneTracks(core);
+  assert.equal(core.moveBoneKey(inst, shoulder, 10, 15), false, 'the roll track has a key at 15');
+  assert.match(core.lastError(), /already has a pose key/);
+  assert.deepEqual(boneTracks(core), withRoll, 'refused: nothing moved');
+  assert.ok(core.setBoneKeyInterpolation(inst, shoulder, 10, 'tcb', 0.5, 0, -0.5), core.lastError());
+  for (const t of boneTracks(core)) {
+    const k = t.keys.find((x) => x.frame === 10);
+    assert.deepEqual([k.interpolation, k.tension, k.bias], ['tcb', 0.5, -0.5], t.property);
+  }
+  assert.equal(core.setBoneKeyInterpolation(inst, shoulder, 10, 'bouncy', 0, 0, 0), false);
+  assert.ok(core.deleteBoneKey(inst, shoulder, 10), core.lastError());
+  assert.ok(boneTracks(core).every((t) => !t.keys.some((k) => k.frame === 10)), 'gone from all three tracks');
+  assert.ok(core.undo());
+  assert.equal(boneTracks(core).filter((t) => t.keys.some((k) => k.frame === 10)).length, 3, 'one undo');
+  core.dispose();
+});
+
+test('selectedIds lists the selected curves; bindCurves binds them all to a bone in one undo step', async () => {
+  const { core, model, shoulder } = await figure();
+  core.setCameraView(false);
+  assert.ok(core.selectModel(model));
+  assert.ok(core.setTool('select'));
+  core.selectAll();
+  const ids = [...core.selectedIds()];
+  assert.equal(ids.length, core.selectionCount());
+  assert.ok(ids.length >= 2, `the torso and the arm's strokes: ${ids}`);
+  const partBindings = core.skeleton(model).bindings.length;
+  assert.ok(core.bindCurves(model, ids.slice(0, 2), shoulder), core.lastError());
+  const curveBindings = core.skeleton(model).bindings.filter((b) => b.curveId);
+  assert.deepEqual(curveBindings.map((b) => [b.curveId, b.boneId]), ids.slice(0, 2).map((id) => [id, shoulder]));
+  assert.ok(core.undo());
+  assert.equal(core.skeleton(model).bindings.length, partBindings, 'both bindings in one undo step');
+  assert.equal(core.bindCurves(model, [ids[0], 'nope'], shoulder), false, 'an unknown curve');
+  assert.equal(core.bindCurves(model, 'c1', shoulder), false, 'not a list');
+  assert.equal(core.skeleton(model).bindings.length, partBindings, 'refused: nothing bound');
+  core.clearSelection();
+  assert.deepEqual([...core.selectedIds()], []);
+  core.dispose();
+});
