@@ -15,7 +15,7 @@ const Rgba kFirstBone{0.1f, 0.3f, 1.0f, 1.0f};
 const Rgba kSecondBone{0.95f, 0.1f, 0.1f, 1.0f};
 constexpr float kLineCss = 2.0f, kSelectedLineCss = 3.0f;  // the bone's light line
 constexpr float kOutlineCss = 2.5f;  // dark border added around the light line and joints
-constexpr double kBoneWidthCss = 10.0;  // widest point of the tapered shape
+constexpr double kBoneWidthCss = 18.0;  // widest point: wider than a thick stroke, so it frames it
 constexpr double kWidestAt = 0.2;      // of the bone's length from the head
 
 Rgba mixColor(Rgba a, Rgba b, double t) {
