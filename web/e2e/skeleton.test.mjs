@@ -227,3 +227,58 @@ test('the Pose tool drags the arm\'s end by IK with a chain of two; the pose and
   assert.ok(samePixels(await studio.pixels(), saved.img12), 'same pixels at frame 12');
   assert.deepEqual(studio.errors, []);
 });
+
+test('a bone\'s diamond dragged along the timeline moves its three keys; one undo puts all three back', async () => {
+  assert.ok(ids?.behind, 'the poses of the earlier tests');
+  const boneTracks = async () => (await studio.call((ib) => ib.timeline())).tracks
+    .filter((t) => t.object === ids.instance && t.property.startsWith(`bone:${ids.b1}.`));
+  const before = await boneTracks();
+  assert.equal(before.length, 3);
+  assert.ok(before.every((t) => t.keys.some((k) => k.frame === 0)), 'keyed together at frame 0');
+  const to = 20;
+  const { frameCount } = await studio.call((ib) => ib.timeline());
+  assert.ok(frameCount > to, `${frameCount} frames`);
+  const diamond = studio.page.getByTestId(`key-${ids.instance}-bone:${ids.b1}-0`);
+  const d = await diamond.boundingBox();
+  const lane = await diamond.locator('..').boundingBox();
+  const x = lane.x + ((to + 0.5) * lane.width) / frameCount, y = d.y + d.height / 2;
+  await studio.page.mouse.move(d.x + d.width / 2, y);
+  await studio.page.mouse.down();
+  for (let i = 1; i <= 8; i++) await studio.page.mouse.move(d.x + d.width / 2 + ((x - d.x - d.width / 2) * i) / 8, y);
+  await studio.page.mouse.up();
+  await studio.settle();
+  const moved = await boneTracks();
+  for (const t of moved) {
+    assert.deepEqual(t.keys.map((k) => k.frame), [12, to].sort((a, b) => a - b), `${t.property} moved with the others`);
+  }
+  assert.equal(await studio.page.getByTestId(`key-${ids.instance}-bone:${ids.b1}-${to}`).count(), 1);
+  await studio.call((ib) => ib.undo());
+  assert.deepEqual(await boneTracks(), before, 'one undo: all three keys back at frame 0');
+});
+
+test('a curve chosen with the Select tool is bound to the selected bone by "Bind selected curves"', async () => {
+  assert.ok(ids, 'the model of the first test');
+  await studio.call((ib, m) => {
+    ib.setCameraView(false);
+    ib.selectModel(m);
+    ib.editExtreme(ib.modelInfo().extremes[0].id);
+    ib.setView({ panX: 0, panY: 0, zoom: 1 });
+    ib.setTool('select');
+    ib.clearSelection();
+  }, ids.model);
+  const torsoCurve = (await studio.call((ib) => ib.sortingOrder())).curves.find((c) => !c.partId)?.id;
+  assert.ok(torsoCurve, 'the torso is a curve in no part');
+  await studio.stroke([{ x: TORSO[0], y: 320 }, { x: TORSO[0], y: 320 }]);
+  assert.equal(await studio.call((ib) => ib.selectionCount()), 1, 'the torso\'s outline is selected');
+  await studio.page.getByTestId(`bone-${ids.b1}`).locator('.name').click();
+  await studio.settle();
+  const bindings = (await studio.call((ib) => ib.skeleton())).bindings.length;
+  await click('bind-selected');
+  const sk = await studio.call((ib) => ib.skeleton());
+  assert.deepEqual(sk.bindings.filter((b) => b.curveId).map((b) => [b.curveId, b.boneId]), [[torsoCurve, ids.b1]]);
+  assert.equal(sk.bindings.length, bindings + 1);
+  assert.equal(await studio.page.getByTestId('binding-list').locator('li.binding').count(), bindings + 1);
+  await studio.call((ib) => ib.undo());
+  assert.equal((await studio.call((ib) => ib.skeleton())).bindings.length, bindings, 'one undo step');
+  assert.deepEqual(studio.errors, []);
+});
