@@ -1,5 +1,5 @@
-// The drawing order of a rigged model's views: by depth with hysteresis, then the animator's
-// overrides in their order (a later one wins over an earlier one).
+// The drawing order of a rigged model's views: by depth with hysteresis (from the previous
+// frame's order, else from the drawn one), then the animator's overrides in their order (a later one wins over an earlier one).
 #include <algorithm>
 
 #include "core/anim/rigged_parts.hpp"
@@ -34,10 +34,18 @@ void orderViews(RiggedParts& parts, double frame, const std::vector<std::size_t>
                 std::vector<std::size_t>& automatic) {
   parts.depths.resize(parts.views.size());
   for (std::size_t v = 0; v < parts.views.size(); ++v) parts.depths[v] = parts.views[v].depth;
-  orderByDepth(parts.depths, previous, kDepthHysteresis, automatic);
-  parts.drawn = automatic;
   std::size_t nearest = kNoBone;
   bool looked = false;
+  // Without a previous order (first frame, after a jump) the hysteresis starts from the order
+  // the animator drew (the nearest whole extreme's), not from the part list: a flat rig keeps
+  // its drawn order, and a frame jumped to looks as it does in playback.
+  const std::vector<std::size_t>* from = &previous;
+  if (previous.size() != parts.views.size()) {
+    nearest = nearestWholeExtreme(parts), looked = true;
+    if (nearest != kNoBone) from = &parts.extremeOrder[nearest];
+  }
+  orderByDepth(parts.depths, *from, kDepthHysteresis, automatic);
+  parts.drawn = automatic;
   for (const ResolvedOverride& o : parts.overrides) {
     if (o.kind == OrderOverrideKind::ExtremeOrder) {
       if (!looked) nearest = nearestWholeExtreme(parts), looked = true;

@@ -1,6 +1,7 @@
 // The drawing order's hysteresis over frames: it carries from a frame to its neighbour (playback,
-// the same frame again after an edit), survives setModels, and starts afresh after a jump, so a
-// frame scrubbed to is drawn as when the project is opened there. Onion frames drawn aside leave
+// the same frame again after an edit), survives setModels, and starts afresh from the drawn order
+// (the nearest extreme's) after a jump, so a frame scrubbed to is drawn as when the project is
+// opened there. Onion frames drawn aside leave
 // it alone. Frame f shows the arm yawed by -f degrees (see rig_order_test.cpp for the geometry).
 #include <gtest/gtest.h>
 
@@ -42,6 +43,13 @@ void play(FrameEvaluator& ev, int last) {
   for (int f = 0; f <= last; ++f) orderAt(ev, f);
 }
 
+// Plays past the flip (the arm goes behind), then steps back frame by frame to `held`: the arm
+// is carried behind there, unlike the drawn order (torso, arm, unbound) that puts it in front.
+void playBackTo(FrameEvaluator& ev, const Crossing& c, int held) {
+  play(ev, c.flip + 2);
+  for (int f = c.flip + 1; f >= held; --f) orderAt(ev, f);
+}
+
 TEST(RiggedOrderFrames, playback_flips_at_the_crossing_plus_the_hysteresis) {
   const Crossing c;
   ASSERT_GT(c.flip, c.crossing + 1) << "the test needs frames held by the hysteresis";
@@ -52,17 +60,20 @@ TEST(RiggedOrderFrames, playback_flips_at_the_crossing_plus_the_hysteresis) {
 }
 
 TEST(RiggedOrderFrames, a_frame_reached_by_a_jump_is_ordered_as_a_fresh_evaluation_there) {
+  // Was: opened there the arm (deeper by less than the hysteresis) went behind, a plain depth
+  // sort. Now a fresh evaluation starts from the drawn order, so within the hysteresis the arm
+  // stays in front; played back to the frame from past the flip it is carried behind instead.
   const Crossing c;
-  const int held = c.flip - 1;  // past the crossing, still held in front by playback
+  const int held = c.flip - 1;  // past the crossing, within the hysteresis
   FrameEvaluator fresh;
   fresh.setModels({test::character(kArmZ)});
   const std::vector<std::string> opened = orderAt(fresh, held);
-  ASSERT_FALSE(armInFront(opened)) << "opened there, the arm is deeper: behind";
+  ASSERT_TRUE(armInFront(opened)) << "opened there, the arm keeps the drawn order: in front";
 
   FrameEvaluator ev;
   ev.setModels({test::character(kArmZ)});
-  play(ev, held);
-  ASSERT_TRUE(armInFront(orderAt(ev, held)));
+  playBackTo(ev, c, held);
+  ASSERT_FALSE(armInFront(orderAt(ev, held))) << "carried behind by the hysteresis";
   orderAt(ev, 0);  // scrub back to the start
   EXPECT_EQ(orderAt(ev, held), opened) << "jumped to, the frame is drawn as when opened there";
 }
@@ -85,10 +96,11 @@ TEST(RiggedOrderFrames, setModels_forgets_an_order_whose_model_lost_a_view) {
   FrameEvaluator ev;
   Model m = test::character(kArmZ);
   ev.setModels({m});
-  play(ev, held);
+  playBackTo(ev, c, held);
+  ASSERT_FALSE(armInFront(orderAt(ev, held)));
   m.extremes[0].curves.pop_back(), m.extremes[1].curves.pop_back();  // no unbound curve: one view fewer
   ev.setModels({m});
-  EXPECT_FALSE(armInFront(orderAt(ev, held))) << "the order starts from the depths";
+  EXPECT_TRUE(armInFront(orderAt(ev, held))) << "the order starts again from the drawn one";
 }
 
 TEST(RiggedOrderFrames, onion_frames_drawn_aside_leave_the_order_of_the_frame_on_show) {

@@ -82,7 +82,7 @@ TEST(RiggedOrder, each_instance_keeps_its_own_previous_order_and_setModels_keeps
   EXPECT_FALSE(armInFront(ev, armDeeper(-1)));  // held behind by the hysteresis
   Scene other = armDeeper(-1);
   other.instances[0].id = "i2";
-  EXPECT_TRUE(armInFront(ev, other)) << "a new instance starts from its depths";
+  EXPECT_TRUE(armInFront(ev, other)) << "a new instance starts from the drawn order and its depths";
   ev.setModels({m});
   EXPECT_FALSE(armInFront(ev, armDeeper(-1))) << "setModels with the same model keeps the order";
 }
