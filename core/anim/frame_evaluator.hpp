@@ -22,8 +22,9 @@ class FrameEvaluator {
   void setModels(const std::vector<Model>& models);
   /// The frame (see evaluateFrame); valid until the next call. A rigged instance's order starts
   /// from its order at the last frame evaluated for it when that frame is within one frame of
-  /// this one (playback, the same frame again); after a jump it is a plain depth sort, so a
-  /// frame scrubbed to is drawn as when the project is opened there.
+  /// this one (playback, the same frame again); after a jump it starts from the drawn order
+  /// (the nearest whole extreme's), so a frame scrubbed to is drawn as when the project is
+  /// opened there.
   const EvaluatedFrame& evaluate(const Scene& scene, const Timeline& timeline, double frame);
   /// The same frame drawn on the side (onion skins): reads the orders as evaluate does but
   /// leaves them as they were, so the frame on show keeps its hysteresis.

@@ -90,7 +90,8 @@ void buildParts(const Model& model, RiggedParts& parts);
 /// each view's coords, placement, depth (rigged_views.cpp).
 void seeFrame(RiggedParts& parts, const Instance& instance, const Camera& camera);
 
-/// The views back to front: by depth with hysteresis from `previous` into `automatic`, then the
+/// The views back to front: by depth with hysteresis from `previous` (empty: from the nearest
+/// whole extreme's order) into `automatic`, then the
 /// overrides applied into parts.drawn (rigged_order.cpp). The hysteresis follows the automatic
 /// order, so an override's range ends where the animator put its end.
 void orderViews(RiggedParts& parts, double frame, const std::vector<std::size_t>& previous,
