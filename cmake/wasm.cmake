@@ -27,6 +27,13 @@ target_compile_options(ink_io PRIVATE -Os)
 # within their budgets at -Os (docs/performance.md); the frame's evaluation and rendering (model,
 # anim, rig, render, brush) stay at -O3.
 target_compile_options(ink_edit PRIVATE -Os)
+# Except three files that corrupt the heap when built at -Os by Emscripten 3.1.6 (the wasm
+# test_edit crashes in the pen's oversketch path and the view fit; native ASan/UBSan runs are
+# clean, so a miscompile or undefined behaviour is still to be found): they stay at -O3.
+set_source_files_properties(
+  ${CMAKE_SOURCE_DIR}/core/edit/oversketch.cpp ${CMAKE_SOURCE_DIR}/core/edit/pen_tool.cpp
+  ${CMAKE_SOURCE_DIR}/core/edit/view_fit.cpp
+  PROPERTIES COMPILE_OPTIONS -O3)
 # The document's edits and undo history (once per edit) and the App's adapters and embind glue
 # (once per call from the page) likewise.
 target_compile_options(ink_doc PRIVATE -Os)
