@@ -23,17 +23,12 @@ target_link_options(inkbetween PRIVATE
 # Reading and writing project files runs once per open or save, not per frame: compiled for
 # size, it keeps the download within its 400 KB budget (docs/performance.md has the figures).
 target_compile_options(ink_io PRIVATE -Os)
-# So is the editor: its commands run once per edit and its tools once per pointer batch, well
-# within their budgets at -Os (docs/performance.md); the frame's evaluation and rendering (model,
-# anim, rig, render, brush) stay at -O3.
-target_compile_options(ink_edit PRIVATE -Os)
-# Except three files that corrupt the heap when built at -Os by Emscripten 3.1.6 (the wasm
-# test_edit crashes in the pen's oversketch path and the view fit; native ASan/UBSan runs are
-# clean, so a miscompile or undefined behaviour is still to be found): they stay at -O3.
-set_source_files_properties(
-  ${CMAKE_SOURCE_DIR}/core/edit/oversketch.cpp ${CMAKE_SOURCE_DIR}/core/edit/pen_tool.cpp
-  ${CMAKE_SOURCE_DIR}/core/edit/view_fit.cpp
-  PROPERTIES COMPILE_OPTIONS -O3)
+# The editor runs once per edit and per pointer batch; it would be compiled for size too, but
+# ink_edit is at -O1, not -Os: built at -Os or -Oz by Emscripten 3.1.6 the wasm test_edit corrupts
+# the heap (crashes in the pen's oversketch path; -O1, -O2 and -O3 are clean, native ASan/UBSan
+# too), a miscompile or undefined behaviour not yet found. Correctness first: this puts the module
+# over its 400 KB budget (about 457 KiB) until the cause is found and -Os can come back.
+target_compile_options(ink_edit PRIVATE -O1)
 # The document's edits and undo history (once per edit) and the App's adapters and embind glue
 # (once per call from the page) likewise.
 target_compile_options(ink_doc PRIVATE -Os)
