@@ -3,7 +3,7 @@
 // name (the picked control points' positions and box).
 #include <vector>
 
-#include "core/edit/box.hpp"
+#include "core/geom/box.hpp"
 #include "core/group/point_selection.hpp"
 
 namespace ink {

@@ -9,7 +9,7 @@
 
 #include "core/doc/document.hpp"
 #include "core/edit/affine.hpp"
-#include "core/edit/box.hpp"
+#include "core/geom/box.hpp"
 #include "core/render/overlay.hpp"
 
 namespace ink {

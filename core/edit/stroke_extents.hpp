@@ -11,7 +11,7 @@
 
 #include "core/doc/drawing_ref.hpp"
 #include "core/doc/edit.hpp"
-#include "core/edit/box.hpp"
+#include "core/geom/box.hpp"
 
 namespace ink {
 

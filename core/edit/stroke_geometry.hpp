@@ -3,7 +3,7 @@
 // hit tests of the select and eraser tools, oversketch and fit-to-drawing.
 #include <vector>
 
-#include "core/edit/box.hpp"
+#include "core/geom/box.hpp"
 #include "core/stroke/stroke.hpp"
 
 namespace ink {

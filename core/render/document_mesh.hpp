@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/doc/document.hpp"
+#include "core/geom/box.hpp"
 #include "core/render/render_data.hpp"
 #include "core/render/stroke_key.hpp"
 #include "core/render/stroke_mesh.hpp"

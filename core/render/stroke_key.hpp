@@ -1,5 +1,5 @@
 #pragma once
-// Content keys and bounds of strokes, for the render cache: two strokes with the same key draw
+// Content keys of strokes, for the render cache: two strokes with the same key draw
 // the same render data.
 #include <cstdint>
 
@@ -17,15 +17,5 @@ inline std::uint64_t mixKey(std::uint64_t h, std::uint64_t value) {
   h *= 0xFF51AFD7ED558CCDull;
   return h ^ (h >> 33);
 }
-
-struct Box {
-  Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
-  void add(Vec2 p) {
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  }
-  bool empty() const { return lo.x > hi.x; }
-  bool contains(const Box& b) const { return !b.empty() && lo.x <= b.lo.x && lo.y <= b.lo.y && b.hi.x <= hi.x && b.hi.y <= hi.y; }
-};
 
 }  // namespace ink

@@ -1,5 +1,7 @@
 #pragma once
-// Axis-aligned boxes in scene px: bounds of strokes and selections, quick rejection.
+// Axis-aligned boxes in scene px: bounds of strokes and selections, quick rejection. One
+// definition for every module: two types named ink::Box would break the one-definition rule
+// (the linker keeps one copy of their inline members; it broke the -Os wasm editor).
 #include <algorithm>
 #include <limits>
 
@@ -18,6 +20,10 @@ struct Box {
   }
   Box grown(double r) const { return empty() ? *this : Box{min - Vec2(r), max + Vec2(r)}; }
   bool contains(Vec2 p) const { return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y; }
+  /// Whether `b` (not empty) lies wholly inside.
+  bool contains(const Box& b) const {
+    return !b.empty() && min.x <= b.min.x && min.y <= b.min.y && b.max.x <= max.x && b.max.y <= max.y;
+  }
   bool intersects(const Box& b) const {
     return !empty() && !b.empty() && min.x <= b.max.x && b.min.x <= max.x && min.y <= b.max.y &&
            b.min.y <= max.y;
