@@ -30,9 +30,10 @@ std::vector<Sample> waveSamples(double x0, double x1, double dy = 0) {
 }
 
 double distanceTo(const Stroke& s, Vec2 q) { return nearestOnPath(s.path, q).distance; }
-}  // namespace
 
-class Oversketch : public ::testing::Test {
+// Not named Oversketch: ink::Oversketch is the editor's result type, and a fixture of that name
+// would share its destructor's symbol (the linker kept the fixture's: a crash in wasm at -Os).
+class Oversketching : public ::testing::Test {
  protected:
   void SetUp() override {
     draw(ed, waveSamples(0, 400));
@@ -59,13 +60,15 @@ class Oversketch : public ::testing::Test {
   Stroke original;
 };
 
-TEST_F(Oversketch, a_stroke_drawn_along_the_middle_replaces_that_part) {
+}  // namespace
+
+TEST_F(Oversketching, a_stroke_drawn_along_the_middle_replaces_that_part) {
   draw(ed, waveSamples(140, 260, 6));
   expectMiddleReplaced();
   EXPECT_EQ(ed.undoLabel(), "Oversketch");
 }
 
-TEST_F(Oversketch, drawing_against_the_strokes_direction_replaces_it_too) {
+TEST_F(Oversketching, drawing_against_the_strokes_direction_replaces_it_too) {
   draw(ed, waveSamples(260, 140, 6));
   expectMiddleReplaced();
   // Samples are in the old stroke's direction throughout.
@@ -76,14 +79,14 @@ TEST_F(Oversketch, drawing_against_the_strokes_direction_replaces_it_too) {
   }
 }
 
-TEST_F(Oversketch, the_splice_blends_without_a_step) {
+TEST_F(Oversketching, the_splice_blends_without_a_step) {
   draw(ed, waveSamples(140, 260, 6));
   const auto& samples = ed.document().strokes[0].samples;
   for (std::size_t i = 1; i < samples.size(); ++i)
     EXPECT_LT(std::abs(samples[i].y - samples[i - 1].y), 2.5) << "at sample " << i;
 }
 
-TEST_F(Oversketch, is_one_undoable_edit) {
+TEST_F(Oversketching, is_one_undoable_edit) {
   Document before = ed.document();
   draw(ed, waveSamples(140, 260, 6));
   ASSERT_TRUE(ed.undo());
@@ -92,7 +95,7 @@ TEST_F(Oversketch, is_one_undoable_edit) {
   EXPECT_EQ(ed.document().strokes.size(), 1u);
 }
 
-TEST_F(Oversketch, starting_at_the_end_and_going_on_extends_the_stroke) {
+TEST_F(Oversketching, starting_at_the_end_and_going_on_extends_the_stroke) {
   std::vector<Sample> more = line({400, wave(400)}, {500, wave(400) + 20});
   draw(ed, more);
   ASSERT_EQ(ed.document().strokes.size(), 1u);
@@ -103,7 +106,7 @@ TEST_F(Oversketch, starting_at_the_end_and_going_on_extends_the_stroke) {
   EXPECT_GT(s.samples.size(), original.samples.size());
 }
 
-TEST_F(Oversketch, extending_backwards_from_the_start_prepends) {
+TEST_F(Oversketching, extending_backwards_from_the_start_prepends) {
   draw(ed, line({-100, 230}, {0, wave(0)}));
   ASSERT_EQ(ed.document().strokes.size(), 1u);
   const Stroke& s = ed.document().strokes[0];
@@ -111,18 +114,18 @@ TEST_F(Oversketch, extending_backwards_from_the_start_prepends) {
   EXPECT_NEAR(s.path.points.back().x, 400.0, 1e-9);
 }
 
-TEST_F(Oversketch, a_stroke_crossing_the_line_is_a_new_stroke) {
+TEST_F(Oversketching, a_stroke_crossing_the_line_is_a_new_stroke) {
   draw(ed, line({200, 100}, {200, 300}));
   EXPECT_EQ(ed.document().strokes.size(), 2u);
   EXPECT_EQ(ed.document().strokes[0], original);
 }
 
-TEST_F(Oversketch, a_parallel_line_far_away_is_a_new_stroke) {
+TEST_F(Oversketching, a_parallel_line_far_away_is_a_new_stroke) {
   draw(ed, waveSamples(140, 260, 40));
   EXPECT_EQ(ed.document().strokes.size(), 2u);
 }
 
-TEST_F(Oversketch, a_small_loop_on_the_line_is_a_new_stroke) {
+TEST_F(Oversketching, a_small_loop_on_the_line_is_a_new_stroke) {
   std::vector<Sample> loop;
   for (int i = 0; i <= 40; ++i) {
     double a = 2 * 3.14159265 * i / 40;
