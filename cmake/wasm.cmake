@@ -20,30 +20,32 @@ target_link_options(inkbetween PRIVATE
   -sEXPORTED_FUNCTIONS=_malloc,_free
   -sEXPORTED_RUNTIME_METHODS=HEAPF64,HEAPU8
   -sFILESYSTEM=0)
-# Reading and writing project files runs once per open or save, not per frame: compiled for
-# size, it keeps the download within its 400 KB budget (docs/performance.md has the figures).
-target_compile_options(ink_io PRIVATE -Os)
-# The editor runs once per edit and per pointer batch; it would be compiled for size too, but
-# ink_edit is at -O1, not -Os: built at -Os or -Oz by Emscripten 3.1.6 the wasm test_edit corrupts
-# the heap (crashes in the pen's oversketch path; -O1, -O2 and -O3 are clean, native ASan/UBSan
-# too), a miscompile or undefined behaviour not yet found. Correctness first: this puts the module
-# over its 400 KB budget (about 457 KiB) until the cause is found and -Os can come back.
-target_compile_options(ink_edit PRIVATE -O1)
-# The document's edits and undo history (once per edit) and the App's adapters and embind glue
-# (once per call from the page) likewise.
-target_compile_options(ink_doc PRIVATE -Os)
-target_compile_options(inkbetween PRIVATE -Os)
+# Cold code (run once per edit, open, save or call from the page, never per frame) is compiled
+# for size, which keeps the download within its 400 KB budget (docs/performance.md has the
+# figures), and without SIMD: LLVM 14 in Emscripten 3.1.6 miscompiles some -Os/-Oz code with
+# -msimd128 (a product of two doubles read the wrong lane: the editor's view fit panned to
+# -202100 px instead of 3750; native_tests/edit/editor_test.cpp catches it in wasm). Set per
+# source file, so these flags come after the -msimd128 every target gets from ink_third_party.
+set(INK_COLD_OPTIONS -Os -mno-simd128)
+function(ink_compile_cold)
+  set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "${INK_COLD_OPTIONS}")
+endfunction()
+# Whole modules: reading and writing project files; the editor (once per edit and per pointer
+# batch); the document's edits and undo history; the App's adapters and embind glue.
+foreach(target ink_io ink_edit ink_doc inkbetween)
+  get_target_property(cold_sources ${target} SOURCES)
+  ink_compile_cold(${cold_sources})
+endforeach()
 # And the cold files of the otherwise hot modules: the skeleton's checks (once per edit or open),
 # the model's edit steps (once per edit), a brush tip's PNG decoding (once per tip added or
 # opened). Nothing a frame evaluates, renders or paints.
 file(GLOB INK_MODEL_OPS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/model/ops/*.cpp)
-set_source_files_properties(
+ink_compile_cold(
   ${CMAKE_SOURCE_DIR}/core/rig/skeleton_checks.cpp ${CMAKE_SOURCE_DIR}/core/rig/binding_checks.cpp
   ${INK_MODEL_OPS}
   ${CMAKE_SOURCE_DIR}/core/brush/brush_tip.cpp ${CMAKE_SOURCE_DIR}/core/brush/png_chunks.cpp
   ${CMAKE_SOURCE_DIR}/core/brush/png_decode.cpp ${CMAKE_SOURCE_DIR}/core/brush/png_pixels.cpp
-  ${CMAKE_SOURCE_DIR}/core/brush/inflate.cpp ${CMAKE_SOURCE_DIR}/core/brush/huffman.cpp
-  PROPERTIES COMPILE_OPTIONS -Os)
+  ${CMAKE_SOURCE_DIR}/core/brush/inflate.cpp ${CMAKE_SOURCE_DIR}/core/brush/huffman.cpp)
 # The built module goes next to the page so public/ serves it as is (not committed).
 add_custom_command(TARGET inkbetween POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_SOURCE_DIR}/public/build
