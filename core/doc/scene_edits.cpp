@@ -34,15 +34,6 @@ EditPlan sceneEdit(const Document& doc, Scene after, const char* label, std::str
   return p;
 }
 
-EditPlan timelineEdit(const Document& doc, Timeline after, const char* label) {
-  EditPlan p;
-  p.ok = true;
-  p.edit = modelEdit(doc, {}, label);
-  p.edit.timelineBefore = doc.timeline;
-  p.edit.timelineAfter = std::move(after);
-  return p;
-}
-
 /// Why `t` can't be animated ("" when it can).
 std::string checkTarget(const Document& doc, const TrackTarget& t) {
   static const char* common[] = {"position.x", "position.y", "position.z", "yaw", "pitch", "roll"};
@@ -155,7 +146,7 @@ EditPlan planSetKey(const Document& doc, const TrackTarget& target, Key key) {
   if (!tr) tl.tracks.push_back({target, {}}), tr = &tl.tracks.back();
   if (auto k = keyAt(*tr, key.frame); k != tr->keys.end()) *k = key;
   else insertSorted(*tr, key);
-  return timelineEdit(doc, std::move(tl), "Key");
+  return planTimeline(doc, std::move(tl), "Key");
 }
 
 EditPlan planDeleteKey(const Document& doc, const TrackTarget& target, double frame) {
@@ -166,7 +157,7 @@ EditPlan planDeleteKey(const Document& doc, const TrackTarget& target, double fr
   if (k == tr->keys.end()) return EditPlan::refuse("no key at frame " + std::to_string(frame));
   tr->keys.erase(k);
   if (tr->keys.empty()) std::erase_if(tl.tracks, [&](const Track& t) { return t.target == target; });
-  return timelineEdit(doc, std::move(tl), "Delete key");
+  return planTimeline(doc, std::move(tl), "Delete key");
 }
 
 EditPlan planMoveKey(const Document& doc, const TrackTarget& target, double from, double to) {
@@ -176,27 +167,36 @@ EditPlan planMoveKey(const Document& doc, const TrackTarget& target, double from
   if (!tr) return EditPlan::refuse("no track " + target.object + " " + target.property);
   auto k = keyAt(*tr, from);
   if (k == tr->keys.end()) return EditPlan::refuse("no key at frame " + std::to_string(from));
-  if (std::abs(from - to) < kSameFrame) return timelineEdit(doc, std::move(tl), "Move key");
+  if (std::abs(from - to) < kSameFrame) return planTimeline(doc, std::move(tl), "Move key");
   if (keyAt(*tr, to) != tr->keys.end()) return EditPlan::refuse("a key already sits at frame " + std::to_string(to));
   Key moved = *k;
   moved.frame = to;
   tr->keys.erase(k);
   insertSorted(*tr, moved);
-  return timelineEdit(doc, std::move(tl), "Move key");
+  return planTimeline(doc, std::move(tl), "Move key");
 }
 
 EditPlan planSetFps(const Document& doc, int fps) {
   if (fps != 12 && fps != 24 && fps != 25 && fps != 30) return EditPlan::refuse("fps must be 12, 24, 25 or 30");
   Timeline tl = doc.timeline;
   tl.fps = fps;
-  return timelineEdit(doc, std::move(tl), "Frame rate");
+  return planTimeline(doc, std::move(tl), "Frame rate");
 }
 
 EditPlan planSetFrameCount(const Document& doc, int frames) {
   if (frames < 1 || frames > kMaxFrames) return EditPlan::refuse("frame count must be 1..100000");
   Timeline tl = doc.timeline;
   tl.frameCount = frames;
-  return timelineEdit(doc, std::move(tl), "Length");
+  return planTimeline(doc, std::move(tl), "Length");
+}
+
+EditPlan planTimeline(const Document& doc, Timeline after, const char* label) {
+  EditPlan p;
+  p.ok = true;
+  p.edit = modelEdit(doc, {}, label);
+  p.edit.timelineBefore = doc.timeline;
+  p.edit.timelineAfter = std::move(after);
+  return p;
 }
 
 }  // namespace ink

@@ -19,5 +19,7 @@ EditPlan planDeleteKey(const Document& doc, const TrackTarget& target, double fr
 EditPlan planMoveKey(const Document& doc, const TrackTarget& target, double from, double to);
 EditPlan planSetFps(const Document& doc, int fps);
 EditPlan planSetFrameCount(const Document& doc, int frames);
+/// Replaces the whole timeline in one undoable edit (the other key edits of the editor build on it).
+EditPlan planTimeline(const Document& doc, Timeline after, const char* label);
 
 }  // namespace ink

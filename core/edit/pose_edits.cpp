@@ -5,6 +5,7 @@
 
 #include "core/anim/track_edit.hpp"
 #include "core/anim/track_property.hpp"
+#include "core/doc/scene_edits.hpp"
 
 namespace ink {
 
@@ -42,15 +43,6 @@ Key* keyNear(Track* t, double frame) {
   for (Key& k : t->keys)
     if (std::abs(k.frame - frame) < kSameFrame) return &k;
   return nullptr;
-}
-
-EditPlan timelineEdit(const Document& doc, Timeline after, const char* label) {
-  EditPlan p;
-  p.ok = true;
-  p.edit = modelEdit(doc, {}, label);
-  p.edit.timelineBefore = doc.timeline;
-  p.edit.timelineAfter = std::move(after);
-  return p;
 }
 
 std::string noKeyAt(const std::string& boneId, double frame) {
@@ -141,7 +133,7 @@ EditPlan planPoseKeys(const Document& doc, const std::string& instanceId, const 
     ++posed;
   }
   if (posed == 0) return EditPlan::refuse("the pose names none of this skeleton's bones");
-  return timelineEdit(doc, std::move(tl), label);
+  return planTimeline(doc, std::move(tl), label);
 }
 
 EditPlan planMoveBoneKey(const Document& doc, const std::string& instanceId, const std::string& boneId, double from,
@@ -152,7 +144,7 @@ EditPlan planMoveBoneKey(const Document& doc, const std::string& instanceId, con
   std::vector<Track*> tracks = boneTracks(tl, instanceId, boneId);
   if (std::none_of(tracks.begin(), tracks.end(), [&](Track* t) { return keyNear(t, from); }))
     return EditPlan::refuse(noKeyAt(boneId, from));
-  if (std::abs(from - to) < kSameFrame) return timelineEdit(doc, std::move(tl), "Move pose key");
+  if (std::abs(from - to) < kSameFrame) return planTimeline(doc, std::move(tl), "Move pose key");
   if (std::any_of(tracks.begin(), tracks.end(), [&](Track* t) { return keyNear(t, to); }))
     return EditPlan::refuse("bone " + boneId + " already has a pose key at frame " + std::to_string(to));
   for (Track* t : tracks) {
@@ -163,7 +155,7 @@ EditPlan planMoveBoneKey(const Document& doc, const std::string& instanceId, con
     removeKey(*t, k->frame);
     setKey(*t, moved);
   }
-  return timelineEdit(doc, std::move(tl), "Move pose key");
+  return planTimeline(doc, std::move(tl), "Move pose key");
 }
 
 EditPlan planDeleteBoneKey(const Document& doc, const std::string& instanceId, const std::string& boneId,
@@ -178,7 +170,7 @@ EditPlan planDeleteBoneKey(const Document& doc, const std::string& instanceId, c
     return t.target.object == instanceId && t.keys.empty() &&
            t.target.property.rfind(boneTrackProperty(boneId, ""), 0) == 0;
   });
-  return timelineEdit(doc, std::move(tl), "Delete pose key");
+  return planTimeline(doc, std::move(tl), "Delete pose key");
 }
 
 EditPlan planSetBoneKeyInterpolation(const Document& doc, const std::string& instanceId, const std::string& boneId,
@@ -199,7 +191,7 @@ EditPlan planSetBoneKeyInterpolation(const Document& doc, const std::string& ins
     ++changed;
   }
   if (changed == 0) return EditPlan::refuse(noKeyAt(boneId, frame));
-  return timelineEdit(doc, std::move(tl), "Pose key easing");
+  return planTimeline(doc, std::move(tl), "Pose key easing");
 }
 
 }  // namespace ink
