@@ -1,13 +1,13 @@
 // Broken format-3 files: each is the valid fixture (io_fixtures levelThreeDocument) with one
 // thing changed, refused with the path of what is wrong and no document handed back. Values
 // JSON cannot hold (NaN, infinity) are written into the text where the change left a marker.
-#include <functional>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "bad_file_cases.hpp"
 #include "core/io/base64.hpp"
 #include "core/io/project_json.hpp"
 #include "io_fixtures.hpp"
@@ -17,34 +17,10 @@ namespace ink {
 
 namespace {
 using nlohmann::json;
+using test::BadFile;
+using test::kMarker;
 
 json valid() { return json::parse(saveProject(test::levelThreeDocument())); }
-
-// A number the fixture never holds: the text replacement turns it into something JSON lacks.
-constexpr double kMarker = 12345.678;
-const char* kMarkerText = "12345.678";
-
-struct BadFile {
-  const char* what;
-  std::function<void(json&)> change;
-  std::string errorStart;
-  const char* marker = nullptr;  // replaces kMarkerText in the text, if set
-};
-
-std::string withMarker(const BadFile& c) {
-  json p = valid();
-  c.change(p);
-  // Format and version first, as the writer puts them: a field before them is only skimmed, and
-  // its problems named by the field alone.
-  p.erase("format");
-  p.erase("version");
-  std::string text = R"({"format":"inkbetween","version":4,)" + p.dump().substr(1);
-  if (c.marker) {
-    std::size_t at = text.find(kMarkerText);
-    if (at != std::string::npos) text.replace(at, std::string(kMarkerText).size(), c.marker);
-  }
-  return text;
-}
 
 std::string base64Png(const std::string& png) { return io::toBase64(png); }
 
@@ -216,15 +192,7 @@ std::vector<BadFile> badFiles() {
 TEST(BadLevel3Files, each_is_refused_with_its_path_and_problem) {
   auto cases = badFiles();
   ASSERT_GE(cases.size(), 60u);
-  for (const BadFile& c : cases) {
-    SCOPED_TRACE(c.what);
-    std::string text = withMarker(c);
-    if (c.marker) ASSERT_NE(text.find(c.marker), std::string::npos) << "the marker was not placed";
-    LoadResult r = loadProject(text);
-    EXPECT_FALSE(r.ok);
-    EXPECT_EQ(r.error.substr(0, c.errorStart.size()), c.errorStart) << "full error: " << r.error;
-    EXPECT_EQ(r.document, Document{}) << "a refused file must not hand back a partial document";
-  }
+  test::expectEachRefused(valid(), cases);
 }
 
 TEST(BadLevel3Files, the_unchanged_fixture_loads_and_so_do_its_limits) {
