@@ -37,12 +37,18 @@ foreach(target ink_io ink_edit ink_doc inkbetween)
   ink_compile_cold(${cold_sources})
 endforeach()
 # And the cold files of the otherwise hot modules: the skeleton's checks (once per edit or open),
-# the model's edit steps (once per edit), a brush tip's PNG decoding (once per tip added or
-# opened). Nothing a frame evaluates, renders or paints.
+# the model's edit steps (once per edit), what building a model's caches runs (once per edit of
+# the models: the per-part caches of a rig, the triangulation of the extremes, the common
+# segments of a curve's versions), key and channel names and key edits, a brush tip's PNG
+# decoding (once per tip added or opened). Nothing a frame evaluates, renders or paints.
 file(GLOB INK_MODEL_OPS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/model/ops/*.cpp)
 ink_compile_cold(
   ${CMAKE_SOURCE_DIR}/core/rig/skeleton_checks.cpp ${CMAKE_SOURCE_DIR}/core/rig/binding_checks.cpp
   ${INK_MODEL_OPS}
+  ${CMAKE_SOURCE_DIR}/core/anim/part_caches.cpp ${CMAKE_SOURCE_DIR}/core/model/delaunay.cpp
+  ${CMAKE_SOURCE_DIR}/core/model/inbetween_cache_build.cpp ${CMAKE_SOURCE_DIR}/core/model/surrounding_build.cpp
+  ${CMAKE_SOURCE_DIR}/core/model/common_segments.cpp ${CMAKE_SOURCE_DIR}/core/model/channel_names.cpp
+  ${CMAKE_SOURCE_DIR}/core/anim/key_names.cpp ${CMAKE_SOURCE_DIR}/core/anim/track_edit.cpp
   ${CMAKE_SOURCE_DIR}/core/brush/brush_tip.cpp ${CMAKE_SOURCE_DIR}/core/brush/png_chunks.cpp
   ${CMAKE_SOURCE_DIR}/core/brush/png_decode.cpp ${CMAKE_SOURCE_DIR}/core/brush/png_pixels.cpp
   ${CMAKE_SOURCE_DIR}/core/brush/inflate.cpp ${CMAKE_SOURCE_DIR}/core/brush/huffman.cpp)
