@@ -35,7 +35,9 @@ void splice(std::vector<T>& v, std::size_t from, std::size_t to, const std::vect
 }  // namespace
 
 // The key of each stroke's render data: its own content, plus (for fills) the closed strokes
-// that lie wholly inside it and cut holes.
+// that lie wholly inside it and cut holes. Only unfilled closed lines cut holes (the inside of an
+// O): a filled shape inside another is a shape of its own, over or under it by the drawing
+// order, so a part behind the body stays hidden and a fading shape does not show the paper.
 void DocumentMesh::computeKeys(const Document& doc, double toleranceScene) {
   const std::size_t n = doc.strokes.size();
   keys_.resize(n);
@@ -71,7 +73,8 @@ void DocumentMesh::computeKeys(const Document& doc, double toleranceScene) {
     if (!drawsFill(outer)) continue;
     bool ringMade = false;
     for (std::size_t d = 0; d < closed_.size(); ++d) {
-      if (d == c || !closedBounds_[c].first.contains(closedBounds_[d].second)) continue;
+      if (d == c || drawsFill(doc.strokes[closed_[d]]) || !closedBounds_[c].first.contains(closedBounds_[d].second))
+        continue;
       if (!ringMade) {
         centreRing(outer, toleranceScene, ring_, flat_);
         ringMade = true;

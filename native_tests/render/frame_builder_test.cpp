@@ -229,6 +229,23 @@ TEST(FrameBuilder, a_filled_stroke_has_holes_where_closed_strokes_lie_inside) {
   d.strokes[1].closed = false;
   fb.build(d, 3, nullptr, Overlay{}, View{});
   EXPECT_NEAR(test::areaOfColour(f.document.vertices, f.document.indices, redPacked), 10000.0, 1e-3);
+  // Nor does a filled shape inside, before or after it in the drawing order (it is a shape of its
+  // own: a part behind the body stays hidden, a fading one shows the fill beneath, not the paper).
+  Rgba faint{0, 0, 1, 0.02f};
+  d.strokes[1].closed = true;
+  d.strokes[1].style.fill = faint;
+  fb.build(d, 4, nullptr, Overlay{}, View{});
+  EXPECT_NEAR(test::areaOfColour(f.document.vertices, f.document.indices, redPacked), 10000.0, 1e-3);
+  EXPECT_NEAR(test::areaOfColour(f.document.vertices, f.document.indices, packPremultiplied(faint)), 1600.0, 1e-3);
+  std::swap(d.strokes[0], d.strokes[1]);
+  fb.build(d, 5, nullptr, Overlay{}, View{});
+  EXPECT_NEAR(test::areaOfColour(f.document.vertices, f.document.indices, redPacked), 10000.0, 1e-3);
+  expectSameAsFreshBuild(f, d);
+  // Its fill taken away, it cuts the hole again (the key of the outer fill follows it).
+  d.strokes[0].style.fill.reset();
+  fb.build(d, 6, nullptr, Overlay{}, View{});
+  EXPECT_NEAR(test::areaOfColour(f.document.vertices, f.document.indices, redPacked), 10000.0 - 1600.0, 1e-3);
+  expectSameAsFreshBuild(f, d);
 }
 
 TEST(FrameBuilder, fills_are_drawn_before_their_outline) {
