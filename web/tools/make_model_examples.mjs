@@ -119,14 +119,18 @@ for (const f of houseFaces) f.normal = outwardNormal(f.pts);
 
 function houseCurves(yaw, pitch) {
   const v = view(yaw, pitch);
-  return houseFaces.map((f) => {
+  const curves = houseFaces.map((f) => {
     const n = v.turn(f.normal);
     const facing = -n[2] / Math.hypot(...n);
     const projected = f.pts.map(v.project);
     const depth = projected.reduce((s, p) => s + p[2], 0) / projected.length;
-    return { id: f.id, part: f.part, points: projected, closed: true, colour: '#2a2522', fill: f.fill,
-      width: f.detail ? 2.5 : 3.5, visible: facing > 0.08, depth: depth - (f.detail ? 1 : 0) };
+    return { id: f.id, part: f.part, detail: f.detail, points: projected, closed: true, colour: '#2a2522', fill: f.fill,
+      width: f.detail ? 2.5 : 3.5, visible: facing > 0.08, depth };
   });
+  // A door or window is drawn just in front of its own wall (filled shapes do not cut holes: one
+  // sorted behind its wall by its own centre's depth would be hidden under it).
+  for (const c of curves) if (c.detail) c.depth = curves.find((w) => w.part === c.part && !w.detail).depth - 1;
+  return curves;
 }
 
 function house() {
