@@ -3,7 +3,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { inkCount, inkHeightAt, line, startStudio } from './support/studio_page.mjs';
+import { inkCount, inkHeightAt, line, rgbAt, startStudio } from './support/studio_page.mjs';
 
 let run, studio;
 before(async () => { run = await startStudio(); studio = run.studio; });
@@ -86,4 +86,30 @@ test('every pen sample reaches the core once, with its pressure and tilt', async
     assert.equal(Math.round(at(i, 'tiltX')), 20);
     assert.equal(Math.round(at(i, 'tiltY')), -10);
   }
+});
+
+test('a translucent fill inside another shows that fill through it, and a shape under it stays hidden', async () => {
+  // Two closed strokes drawn with the pen, filled; the inner one's fill made translucent in the
+  // file (in-betweens fade fills the same way). Filled shapes never cut holes in each other.
+  const ring = (cx, cy, r, n = 48) => Array.from({ length: n + 1 }, (_, i) => {
+    const t = (2 * Math.PI * i) / n;
+    return { x: cx + r * Math.cos(t), y: cy + r * Math.sin(t), pressure: 0.5 };
+  });
+  await studio.call((ib) => { ib.newProject(); ib.setBrush({ minWidth: 3, maxWidth: 3, stabiliser: 0, fillClosed: true, fillColor: '#ff0000' }); });
+  await studio.stroke(ring(300, 300, 150));
+  await studio.call((ib) => ib.setBrush({ fillColor: '#0000ff' }));
+  await studio.stroke(ring(300, 300, 50));
+  const project = await studio.call((ib) => ib.getProject());
+  assert.equal(project.strokes.length, 2);
+  assert.ok(project.strokes.every((s) => s.closed && s.style.fill), 'both strokes closed and filled');
+  const paint = async (strokes) => {
+    assert.equal((await studio.call((ib, t) => ib.loadProject(t), JSON.stringify({ ...project, strokes }))).ok, true);
+    return rgbAt(await studio.pixels(), 300, 300);
+  };
+  const [outer, inner] = project.strokes;
+  const faint = { ...inner, style: { ...inner.style, fill: [0, 0, 1, 0.3] } };
+  const [r, g, b] = await paint([outer, faint]);
+  assert.ok(r > 150 && g < 60 && b > 60, `red under 30% blue, not white paper: ${[r, g, b]}`);
+  const [r2, g2, b2] = await paint([faint, outer]);
+  assert.ok(r2 > 240 && g2 < 20 && b2 < 20, `the inner shape drawn first is under the red one: ${[r2, g2, b2]}`);
 });
