@@ -8,7 +8,14 @@ namespace ink {
 
 namespace {
 constexpr double kBarycentricSlack = 1e-12;
+
+// One weight per extreme: a vertex and its copy one turn on (a wrapping yaw) are one extreme.
+void addWeight(std::vector<ExtremeWeight>& out, std::size_t extreme, double w) {
+  for (ExtremeWeight& x : out)
+    if (x.extreme == extreme) return void(x.weight += w);
+  out.push_back({extreme, w});
 }
+}  // namespace
 
 std::vector<double> Surroundings::sanitised(const std::vector<double>& coords) const {
   std::vector<double> q(defaults_);
@@ -18,8 +25,9 @@ std::vector<double> Surroundings::sanitised(const std::vector<double>& coords) c
 }
 
 Vec2 Surroundings::plane(const Point& q) const {
-  return {axes_[active_[0]].unroll(q[active_[0]]) * planeScale_.x,
-          axes_[active_[1]].unroll(q[active_[1]]) * planeScale_.y};
+  Vec2 u{axes_[active_[0]].unroll(q[active_[0]]), axes_[active_[1]].unroll(q[active_[1]])};
+  if (wrapAxis_ >= 0 && u[wrapAxis_] >= wrapSeam_) u[wrapAxis_] -= 360.0;
+  return u * planeScale_;
 }
 
 std::vector<ExtremeWeight> Surroundings::weights(const Point& q, bool smooth) const {
@@ -71,7 +79,7 @@ std::vector<ExtremeWeight> Surroundings::triangleWeights(const Point& q) const {
     for (double& v : l) v = std::max(v, 0.0), sum += v;
     std::vector<ExtremeWeight> out;
     for (int k = 0; k < 3; ++k)
-      if (l[k] > 0) out.push_back({repExtremes_[t[k]], l[k] / sum});
+      if (l[k] > 0) addWeight(out, repExtremes_[triangleReps_[t[k]]], l[k] / sum);
     return out;
   }
   // Outside: the nearest point of the triangulated region's outline.
@@ -84,8 +92,8 @@ std::vector<ExtremeWeight> Surroundings::triangleWeights(const Point& q) const {
     if (d < best) best = d, bestT = t, edge = e;
   }
   std::vector<ExtremeWeight> out;
-  if (bestT < 1) out.push_back({repExtremes_[edge.first], 1.0 - bestT});
-  if (bestT > 0) out.push_back({repExtremes_[edge.second], bestT});
+  if (bestT < 1) addWeight(out, repExtremes_[triangleReps_[edge.first]], 1.0 - bestT);
+  if (bestT > 0) addWeight(out, repExtremes_[triangleReps_[edge.second]], bestT);
   return out;
 }
 

@@ -48,8 +48,11 @@ class Surroundings {
   std::vector<std::size_t> corners_;
   // Triangles / Line: the reps in the normalised plane of the two active axes.
   Triangulation triangulation_;
+  std::vector<std::size_t> triangleReps_;  // triangulation vertex -> rep (a wrapping yaw adds copies)
   std::vector<std::pair<std::size_t, std::size_t>> boundary_;
   Vec2 planeScale_{1, 1};
+  int wrapAxis_ = -1;     // the plane axis of a yaw that goes round, if any
+  double wrapSeam_ = 0;  // its seam (unrolled degrees): queries at or past it are one turn back
   Vec2 lineOrigin_{0, 0}, lineDirection_{1, 0};
   ChannelAxis line_;
   std::vector<std::size_t> lineNodes_;  // line node -> rep

@@ -65,10 +65,26 @@ void Surroundings::buildFrom(const std::vector<Point>& points, const std::vector
       for (std::size_t n = 1; n < axis.size(); ++n)
         lo = std::min(lo, axis.unrolledValue(n)), hi = std::max(hi, axis.unrolledValue(n));
       planeScale_[a] = hi > lo ? 1.0 / (hi - lo) : 1.0;
+      // A yaw that goes round: queries are placed in the turn that starts in the middle of the
+      // largest gap, so neither side of that seam is at an end of what is triangulated.
+      if (axis.wraps() && wrapAxis_ < 0) wrapAxis_ = a, wrapSeam_ = hi + 0.5 * (lo + 360.0 - hi);
     }
     std::vector<Vec2> plain;
     for (const Point& p : repPoints_) plain.push_back(plane(p));
+    // With a yaw that goes round (no gap over 180 degrees) the extremes are triangulated with a
+    // copy one turn either side, so a query across the seam (359 after 0) blends the extremes on
+    // either side of it as the grid's bracket does, instead of taking the far end's outline.
     triangulation_ = delaunay(plain);
+    triangleReps_.resize(plain.size());
+    for (std::size_t r = 0; r < plain.size(); ++r) triangleReps_[r] = r;
+    if (wrapAxis_ >= 0 && !triangulation_.triangles.empty()) {  // (collinear ones stay a line)
+      std::vector<Vec2> triangulated = plain;
+      Vec2 turn{0, 0};
+      turn[wrapAxis_] = 360.0 * planeScale_[wrapAxis_];
+      for (double k : {-1.0, 1.0})
+        for (std::size_t r = 0; r < plain.size(); ++r) triangulated.push_back(plain[r] + k * turn), triangleReps_.push_back(r);
+      triangulation_ = delaunay(triangulated);
+    }
     if (!triangulation_.triangles.empty()) {
       mode_ = Mode::Triangles;
       boundary_ = triangulation_.boundary();

@@ -78,6 +78,36 @@ TEST(Surrounding, yaw_wraps_when_the_extremes_go_round) {
   EXPECT_DOUBLE_EQ(weight(surroundingExtremes(m, {337.5, 0}), 0), 0.75);
 }
 
+TEST(Surrounding, an_irregular_set_whose_yaw_goes_round_blends_across_the_seam) {
+  // The hand's extremes: front, edge and back at pitch 0, bent fingers at pitch +-70 (yaw gaps
+  // 90, 90 and 180: the yaw goes round, but the set is not a grid, so it is triangulated).
+  Model m = at({{0, 0}, {90, 0}, {180, 0}, {0, 70}, {90, 70}, {90, -70}, {180, -70}});
+  // Just either side of 0/360 the weights are nearly the same (before: 359.5 took the back view
+  // alone, the outline's far end).
+  for (double pitch : {-50.0, 0.0, 26.0, 60.0}) {
+    Blend before = surroundingExtremes(m, {359.5, pitch}), after = surroundingExtremes(m, {0.5, pitch});
+    EXPECT_NEAR(total(before), 1.0, 1e-12);
+    for (std::size_t e = 0; e < m.extremes.size(); ++e)
+      EXPECT_NEAR(weight(before, e), weight(after, e), 0.02) << "pitch " << pitch << " extreme " << e;
+  }
+  // Across the seam's gap the front and back views blend linearly, as on a grid.
+  Blend mid = surroundingExtremes(m, {270, 0});
+  EXPECT_NEAR(weight(mid, 2), 0.5, 1e-9);
+  EXPECT_NEAR(weight(mid, 0), 0.5, 1e-9);
+  EXPECT_NEAR(weight(surroundingExtremes(m, {315, 0}), 0), 0.75, 1e-9);
+  // One weight per extreme even where a triangle joins an extreme and its copy one turn on.
+  for (double yaw = 0; yaw < 360; yaw += 7.5)
+    for (double pitch = -70; pitch <= 70; pitch += 17.5) {
+      Blend b = surroundingExtremes(m, {yaw, pitch});
+      EXPECT_NEAR(total(b), 1.0, 1e-12);
+      for (std::size_t i = 0; i < b.weights.size(); ++i)
+        for (std::size_t j = i + 1; j < b.weights.size(); ++j) EXPECT_NE(b.weights[i].extreme, b.weights[j].extreme);
+    }
+  // Inside the drawn range nothing changes: (45, 35) is the middle of front, edge and bent.
+  Blend inside = surroundingExtremes(m, {45, 35});
+  EXPECT_NEAR(weight(inside, 0) + weight(inside, 1) + weight(inside, 3) + weight(inside, 4), 1.0, 1e-9);
+}
+
 TEST(Surrounding, pitch_clamps_outside_its_extremes) {
   Model m = at({{0, -30}, {0, 30}});
   EXPECT_EQ(weight(surroundingExtremes(m, {0, 80}), 1), 1.0);
