@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string_view>
 
 #include "core/anim/track_property.hpp"
@@ -154,7 +155,7 @@ EditPlan planDeleteKey(const Document& doc, const TrackTarget& target, double fr
   Track* tr = trackOf(tl, target);
   if (!tr) return EditPlan::refuse("no track " + target.object + " " + target.property);
   auto k = keyAt(*tr, frame);
-  if (k == tr->keys.end()) return EditPlan::refuse("no key at frame " + std::to_string(frame));
+  if (k == tr->keys.end()) return EditPlan::refuse("no key at frame " + frameText(frame));
   tr->keys.erase(k);
   if (tr->keys.empty()) std::erase_if(tl.tracks, [&](const Track& t) { return t.target == target; });
   return planTimeline(doc, std::move(tl), "Delete key");
@@ -166,9 +167,9 @@ EditPlan planMoveKey(const Document& doc, const TrackTarget& target, double from
   Track* tr = trackOf(tl, target);
   if (!tr) return EditPlan::refuse("no track " + target.object + " " + target.property);
   auto k = keyAt(*tr, from);
-  if (k == tr->keys.end()) return EditPlan::refuse("no key at frame " + std::to_string(from));
+  if (k == tr->keys.end()) return EditPlan::refuse("no key at frame " + frameText(from));
   if (std::abs(from - to) < kSameFrame) return planTimeline(doc, std::move(tl), "Move key");
-  if (keyAt(*tr, to) != tr->keys.end()) return EditPlan::refuse("a key already sits at frame " + std::to_string(to));
+  if (keyAt(*tr, to) != tr->keys.end()) return EditPlan::refuse("a key already sits at frame " + frameText(to));
   Key moved = *k;
   moved.frame = to;
   tr->keys.erase(k);
@@ -197,6 +198,12 @@ EditPlan planTimeline(const Document& doc, Timeline after, const char* label) {
   p.edit.timelineBefore = doc.timeline;
   p.edit.timelineAfter = std::move(after);
   return p;
+}
+
+std::string frameText(double frame) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", frame);
+  return text;
 }
 
 }  // namespace ink

@@ -21,5 +21,7 @@ EditPlan planSetFps(const Document& doc, int fps);
 EditPlan planSetFrameCount(const Document& doc, int frames);
 /// Replaces the whole timeline in one undoable edit (the other key edits of the editor build on it).
 EditPlan planTimeline(const Document& doc, Timeline after, const char* label);
+/// A frame as refusals name it: "12", "12.5" (not std::to_string's "12.000000").
+std::string frameText(double frame);
 
 }  // namespace ink

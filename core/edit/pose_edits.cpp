@@ -46,7 +46,7 @@ Key* keyNear(Track* t, double frame) {
 }
 
 std::string noKeyAt(const std::string& boneId, double frame) {
-  return "bone " + boneId + " has no pose key at frame " + std::to_string(frame);
+  return "bone " + boneId + " has no pose key at frame " + frameText(frame);
 }
 
 }  // namespace
@@ -146,7 +146,7 @@ EditPlan planMoveBoneKey(const Document& doc, const std::string& instanceId, con
     return EditPlan::refuse(noKeyAt(boneId, from));
   if (std::abs(from - to) < kSameFrame) return planTimeline(doc, std::move(tl), "Move pose key");
   if (std::any_of(tracks.begin(), tracks.end(), [&](Track* t) { return keyNear(t, to); }))
-    return EditPlan::refuse("bone " + boneId + " already has a pose key at frame " + std::to_string(to));
+    return EditPlan::refuse("bone " + boneId + " already has a pose key at frame " + frameText(to));
   for (Track* t : tracks) {
     Key* k = keyNear(t, from);
     if (!k) continue;

@@ -74,8 +74,11 @@ TEST(PoseKeyEdits, moving_onto_a_frame_where_any_track_has_a_key_is_refused_and_
     EditResult r = k.ed.moveBoneKey(k.instance, k.bone, 10, to);
     EXPECT_FALSE(r.ok) << to;
     EXPECT_NE(r.error.find("already has a pose key"), std::string::npos) << r.error;
+    const std::string named = to == 0 ? " at frame 0" : " at frame 15";  // not "15.000000"
+    EXPECT_TRUE(r.error.ends_with(named)) << r.error;
     EXPECT_EQ(k.ed.document(), before);
   }
+  EXPECT_EQ(k.ed.moveBoneKey(k.instance, k.bone, 2.5, 4).error, "bone " + k.bone + " has no pose key at frame 2.5");
   for (EditResult r : {k.ed.moveBoneKey(k.instance, k.bone, 3, 4), k.ed.moveBoneKey(k.instance, k.bone, 10, -1),
                        k.ed.moveBoneKey(k.instance, "b999", 10, 12), k.ed.moveBoneKey("i999", k.bone, 10, 12)}) {
     EXPECT_FALSE(r.ok);

@@ -254,6 +254,18 @@ test('a bone\'s diamond dragged along the timeline moves its three keys; one und
   assert.equal(await studio.page.getByTestId(`key-${ids.instance}-bone:${ids.b1}-${to}`).count(), 1);
   await studio.call((ib) => ib.undo());
   assert.deepEqual(await boneTracks(), before, 'one undo: all three keys back at frame 0');
+  // The same edits through window.inkbetween, as scripts reach them: each one undo step.
+  const b1 = ids.b1;
+  assert.equal(await studio.call((ib, b) => ib.moveBoneKey(b, 0, 12), b1), false, 'onto the key at 12: refused');
+  assert.match((await studio.call((ib) => ib.message())).text, /12/);
+  assert.deepEqual(await boneTracks(), before, 'a refusal changes nothing');
+  assert.equal(await studio.call((ib, b) => ib.moveBoneKey(b, 0, 6), b1), true);
+  assert.equal(await studio.call((ib, b) => ib.setBoneKeyEasing(b, 6, { interpolation: 'hold' }), b1), true);
+  for (const t of await boneTracks()) assert.equal(t.keys.find((k) => k.frame === 6)?.interpolation, 'hold', t.property);
+  assert.equal(await studio.call((ib, b) => ib.deleteBoneKey(b, 6), b1), true);
+  for (const t of await boneTracks()) assert.deepEqual(t.keys.map((k) => k.frame), [12], t.property);
+  await studio.call((ib) => { ib.undo(); ib.undo(); ib.undo(); });
+  assert.deepEqual(await boneTracks(), before, 'three undos: moved, eased and deleted back');
 });
 
 test('a curve chosen with the Select tool is bound to the selected bone by "Bind selected curves"', async () => {

@@ -1,12 +1,20 @@
 // window.inkbetween's skeleton and posing members (level 2): each goes through the Skeleton or
 // Bone pose section as its controls do (refusals show in the status line), then draws a frame.
 // Model ids default to the one the Skeleton section shows, instances to the timeline's.
+import { deleteDiamond, easeDiamond, moveDiamond } from './timeline_keys.js';
+
 export function skeletonAutomation(studio, skeleton, bonePose) {
   const core = studio.core;
   const frame = () => studio.renderNow();
   const done = (r) => { frame(); return r; };
   const model = (id) => id ?? skeleton.modelId();
   const instance = (id) => id ?? bonePose.instanceId();
+  // A bone's pose key as the timeline's diamond on its row: one undoable edit of its three keys.
+  const diamond = (boneId, frame, instanceId) => ({ object: instance(instanceId), property: `bone:${boneId}`, frame });
+  const checked = (ok) => {
+    if (!ok) studio.status.error(core.lastError());
+    return done(Boolean(ok));
+  };
   return {
     skeleton: (modelId) => core.skeleton(model(modelId)),
     selectedBone: () => core.selectedBone(),
@@ -23,6 +31,8 @@ export function skeletonAutomation(studio, skeleton, bonePose) {
     setBoneLimits: (boneId, limits) => done(skeleton.setLimits(boneId, limits)),
     bindPart: (partId, boneId) => done(skeleton.bindPart(partId, boneId)),
     bindCurve: (curveId, boneId) => done(skeleton.bindCurve(curveId, boneId)),
+    bindSelectedCurves: (boneId) => done(skeleton.bindSelectedCurves(boneId)),
+    selectedIds: () => [...core.selectedIds()],
     unbind: ({ partId = '', curveId = '' }) => done(skeleton.unbind(partId, curveId)),
     setBlend: ({ partId = '', curveId = '', secondBoneId = '', from, to }) => done(skeleton.setBlend(partId, curveId, secondBoneId, from, to)),
     addOrderOverride: (o) => done(skeleton.addOverride(o)),
@@ -39,6 +49,10 @@ export function skeletonAutomation(studio, skeleton, bonePose) {
     copyPose: () => bonePose.copy(),
     pastePose: (pose) => done(bonePose.paste(pose)),
     createPartExtreme: (partId) => done(bonePose.createPartExtreme(partId)),
+    moveBoneKey: (boneId, from, to, instanceId) => checked(moveDiamond(core, diamond(boneId, from, instanceId), to)),
+    deleteBoneKey: (boneId, frame, instanceId) => checked(deleteDiamond(core, diamond(boneId, frame, instanceId))),
+    setBoneKeyEasing: (boneId, frame, { interpolation = 'linear', tension = 0, continuity = 0, bias = 0 } = {}, instanceId) =>
+      checked(easeDiamond(core, diamond(boneId, frame, instanceId), { interpolation, tension, continuity, bias })),
     partOrder: (instanceId) => core.partOrder(instance(instanceId)),
     screenBones: (instanceId) => core.screenBones(instance(instanceId)),
   };
