@@ -6,6 +6,7 @@
 #include "core/anim/track_edit.hpp"
 #include "core/anim/track_property.hpp"
 #include "core/doc/scene_edits.hpp"
+#include "core/rig/joint_limits.hpp"
 
 namespace ink {
 
@@ -93,13 +94,6 @@ std::vector<BonePose> poseAt(const Document& doc, const std::string& instanceId,
   return out;
 }
 
-BoneAngles clampToLimits(const Bone& bone, BoneAngles a) {
-  const JointLimits& l = bone.limits;
-  if (!l.on) return a;
-  return {std::clamp(a.yaw, l.minYaw, l.maxYaw), std::clamp(a.pitch, l.minPitch, l.maxPitch),
-          std::clamp(a.roll, l.minRoll, l.maxRoll)};
-}
-
 EditPlan planPoseKeys(const Document& doc, const std::string& instanceId, const std::vector<BonePose>& pose,
                       double frame, KeyInterpolation interpolation, const char* label) {
   if (!findInstance(doc.scene, instanceId)) return EditPlan::refuse("no instance " + instanceId);
@@ -116,7 +110,7 @@ EditPlan planPoseKeys(const Document& doc, const std::string& instanceId, const 
     for (double v : {p.yaw, p.pitch, p.roll})
       if (std::abs(v) > kMaxPoseDegrees)
         return EditPlan::refuse("a pose's angles are within +-1000000 degrees (the file's range)");
-    BoneAngles a = clampToLimits(m->skeleton.bones[i], {p.yaw, p.pitch, p.roll});
+    BoneAngles a = clampToLimits(m->skeleton.bones[i].limits, BoneAngles{p.yaw, p.pitch, p.roll});
     for (int k = 0; k < 3; ++k) {
       TrackTarget target{instanceId, boneTrackProperty(p.boneId, kAxes[k])};
       auto t = std::find_if(tl.tracks.begin(), tl.tracks.end(), [&](const Track& tr) { return tr.target == target; });

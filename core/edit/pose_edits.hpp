@@ -26,9 +26,6 @@ std::optional<BoneAngles> bonePoseAt(const Document& doc, const std::string& ins
 /// Every bone of the instance's skeleton, in skeleton order; empty for a missing instance.
 std::vector<BonePose> poseAt(const Document& doc, const std::string& instanceId, double frame);
 
-/// The pose clamped to the bone's joint limits (unchanged when they are off).
-BoneAngles clampToLimits(const Bone& bone, BoneAngles pose);
-
 /// Keys every entry of `pose` whose bone the skeleton has (others are skipped; none at all is
 /// refused), clamped to the limits, at `frame`, as one edit labelled `label`.
 EditPlan planPoseKeys(const Document& doc, const std::string& instanceId, const std::vector<BonePose>& pose,

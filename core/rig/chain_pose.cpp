@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/rig/bone_rotation.hpp"
+#include "core/rig/joint_limits.hpp"
 
 namespace ink {
 
@@ -41,16 +42,6 @@ glm::dquat swingBetween(const glm::dvec3& from, const glm::dvec3& to, const glm:
   // Half-angle form: (1 + cos, sin * axis) normalised is the turn by the angle between them.
   const glm::dvec3 s = glm::cross(u, v);
   return glm::normalize(glm::dquat{1 + c, s.x, s.y, s.z});
-}
-
-glm::dquat limitedPose(const JointLimits& limits, const glm::dquat& pose) {
-  if (!limits.on) return pose;
-  const BoneAngles a = anglesFromRotation(pose);
-  const BoneAngles c{std::clamp(a.yaw, limits.minYaw, limits.maxYaw),
-                     std::clamp(a.pitch, limits.minPitch, limits.maxPitch),
-                     std::clamp(a.roll, limits.minRoll, limits.maxRoll)};
-  if (c.yaw == a.yaw && c.pitch == a.pitch && c.roll == a.roll) return pose;
-  return rotationFromAngles(c);
 }
 
 bool ChainPose::reset(const Skeleton& skeleton, const std::vector<glm::dquat>& pose,
@@ -90,7 +81,7 @@ glm::dquat ChainPose::poseFor(std::size_t k, const glm::dquat& world) const {
 }
 
 void ChainPose::setPose(std::size_t k, const glm::dquat& pose) {
-  joints_[k].pose = limitedPose(joints_[k].bone->limits, glm::normalize(pose));
+  joints_[k].pose = clampToLimits(joints_[k].bone->limits, glm::normalize(pose));
   update(k);
 }
 

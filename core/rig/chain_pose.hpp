@@ -17,10 +17,6 @@ namespace ink {
 /// it is not usable, about some axis perpendicular to `from`). Identity for a zero vector.
 glm::dquat swingBetween(const glm::dvec3& from, const glm::dvec3& to, const glm::dvec3& fallbackAxis);
 
-/// `pose` clamped to `limits` in its yaw / pitch / roll form; unchanged when they are off or
-/// it lies within them.
-glm::dquat limitedPose(const JointLimits& limits, const glm::dquat& pose);
-
 class ChainPose {
  public:
   /// Takes the chain's pose rotations and the frame it hangs from. False (nothing usable) when

@@ -1,23 +1,16 @@
 #include "core/rig/forward_kinematics.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "core/rig/bone_rotation.hpp"
+#include "core/rig/joint_limits.hpp"
 
 namespace ink {
 
 namespace {
 
 glm::dquat limited(const Bone& bone, const BonePose& p) {
-  double yaw = p.yaw, pitch = p.pitch, roll = p.roll;
-  if (bone.limits.on) {
-    const JointLimits& l = bone.limits;
-    yaw = std::clamp(yaw, l.minYaw, l.maxYaw);
-    pitch = std::clamp(pitch, l.minPitch, l.maxPitch);
-    roll = std::clamp(roll, l.minRoll, l.maxRoll);
-  }
-  return rotationFromAngles(yaw, pitch, roll);
+  return rotationFromAngles(clampToLimits(bone.limits, BoneAngles{p.yaw, p.pitch, p.roll}));
 }
 
 }  // namespace

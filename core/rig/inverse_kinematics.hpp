@@ -21,7 +21,7 @@ struct IkResult {
 /// Both solvers refuse (pose untouched; reached false, iterations 0, distance infinite) a chain
 /// that is empty, names a bone out of range or is not a parent-to-child run of the skeleton
 /// (solveTwoBone: not exactly 2 bones), and a non-finite target or pole. After every joint
-/// turn a bone with limits on is clamped to them (rig/chain_pose.hpp limitedPose), so a
+/// turn a bone with limits on is clamped to them (rig/joint_limits.hpp clampToLimits), so a
 /// target the limits forbid is reported not reached.
 
 /// A chain: bone indices from its root to its end, each the parent of the next.
