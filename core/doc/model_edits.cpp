@@ -67,21 +67,30 @@ EditPlan planRemoveChannelEverywhere(const Document& doc, const std::string& mod
   if (!i) return EditPlan::refuse("no model " + modelId);
   EditPlan p = fromOpPlan(doc, planRemoveChannel(doc.models[*i], channelId), "Remove channel");
   if (!p.ok) return p;
+  dropFromInstances(
+      doc, modelId, p,
+      [&](Instance& in) { std::erase_if(in.channelValues, [&](const auto& v) { return v.first == channelId; }); },
+      [&](const std::string& property) { return property == "channel:" + channelId; });
+  return p;
+}
+
+void dropFromInstances(const Document& doc, const std::string& modelId, EditPlan& p,
+                       const std::function<void(Instance&)>& drop,
+                       const std::function<bool(const std::string& property)>& animates) {
   Scene scene = doc.scene;
   std::vector<std::string> instances;
   for (Instance& in : scene.instances) {
     if (in.modelId != modelId) continue;
     instances.push_back(in.id);
-    std::erase_if(in.channelValues, [&](const auto& v) { return v.first == channelId; });
+    drop(in);
   }
   Timeline tl = doc.timeline;
   std::erase_if(tl.tracks, [&](const Track& t) {
-    return t.target.property == "channel:" + channelId &&
+    return animates(t.target.property) &&
            std::find(instances.begin(), instances.end(), t.target.object) != instances.end();
   });
   if (!(scene == doc.scene)) p.edit.sceneBefore = doc.scene, p.edit.sceneAfter = std::move(scene);
   if (!(tl == doc.timeline)) p.edit.timelineBefore = doc.timeline, p.edit.timelineAfter = std::move(tl);
-  return p;
 }
 
 }  // namespace ink

@@ -1,6 +1,9 @@
 #pragma once
 // Edits of whole models, which reach beyond one model (the sketch layer, the scene, the
 // timeline): create, delete, remove a channel with its instance values and tracks.
+#include <functional>
+#include <string>
+
 #include "core/doc/edit_plan.hpp"
 
 namespace ink {
@@ -14,5 +17,10 @@ EditPlan planDeleteModel(const Document& doc, const std::string& modelId);
 /// Removes a custom channel (see planRemoveChannel), the instances' values of it and the
 /// tracks animating it.
 EditPlan planRemoveChannelEverywhere(const Document& doc, const std::string& modelId, const std::string& channelId);
+/// Adds to `p` what a channel or bone leaving model `modelId` takes with it: `drop` applied to
+/// each of its instances, and the tracks of those instances whose property `animates` names.
+void dropFromInstances(const Document& doc, const std::string& modelId, EditPlan& p,
+                       const std::function<void(Instance&)>& drop,
+                       const std::function<bool(const std::string& property)>& animates);
 
 }  // namespace ink

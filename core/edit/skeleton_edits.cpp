@@ -6,6 +6,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "core/anim/track_property.hpp"
+#include "core/doc/model_edits.hpp"
 #include "core/doc/name_limit.hpp"
 #include "core/rig/forward_kinematics.hpp"
 #include "core/rig/skeleton_checks.hpp"
@@ -158,22 +159,13 @@ EditPlan planDeleteBone(const Document& doc, const std::string& modelId, const s
     if (b.secondBoneId == boneId) b.secondBoneId.clear(), b.weights.clear();
   EditPlan p = planSkeleton(doc, modelId, std::move(sk), "Delete bone");
   if (!p.ok) return p;
-  Scene scene = doc.scene;
-  std::vector<std::string> instances;
-  for (Instance& in : scene.instances) {
-    if (in.modelId != modelId) continue;
-    instances.push_back(in.id);
-    std::erase_if(in.bonePoses, [&](const BonePose& bp) { return bp.boneId == boneId; });
-  }
-  Timeline tl = doc.timeline;
-  std::erase_if(tl.tracks, [&](const Track& t) {
-    auto prop = parseTrackProperty(t.target.property);
-    bool ofBone = prop ? prop->bone == boneId
-                       : t.target.property.rfind(std::string(kBonePropertyPrefix) + boneId + ".", 0) == 0;
-    return ofBone && std::find(instances.begin(), instances.end(), t.target.object) != instances.end();
-  });
-  if (!(scene == doc.scene)) p.edit.sceneBefore = doc.scene, p.edit.sceneAfter = std::move(scene);
-  if (!(tl == doc.timeline)) p.edit.timelineBefore = doc.timeline, p.edit.timelineAfter = std::move(tl);
+  dropFromInstances(
+      doc, modelId, p,
+      [&](Instance& in) { std::erase_if(in.bonePoses, [&](const BonePose& bp) { return bp.boneId == boneId; }); },
+      [&](const std::string& property) {
+        auto prop = parseTrackProperty(property);
+        return prop ? prop->bone == boneId : property.rfind(std::string(kBonePropertyPrefix) + boneId + ".", 0) == 0;
+      });
   return p;
 }
 
