@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "core/edit/commit_plan.hpp"
 #include "core/edit/select_tool.hpp"
 #include "core/edit/skeleton_edits.hpp"
 #include "core/edit/skeleton_overlay.hpp"
@@ -117,10 +118,10 @@ void BoneTool::up(EditContext& ctx, const PointerEvent& e) {
       skel_.tailTurns = !hit_.boneId.empty();
       break;
     case Mode::NewBone:
-      r = commitSkeletonPlan(ctx, planAddBone(ctx.doc, model, parent_, start_, now_, {}));
+      r = commitPlanned(ctx, planAddBone(ctx.doc, model, parent_, start_, now_, {}));
       if (r.ok) skel_.selectedBone = r.id, skel_.tailTurns = false;
       break;
-    case Mode::Turning: r = commitSkeletonPlan(ctx, planTurnBoneTo(ctx.doc, model, hit_.boneId, now_)); break;
+    case Mode::Turning: r = commitPlanned(ctx, planTurnBoneTo(ctx.doc, model, hit_.boneId, now_)); break;
     case Mode::Idle: break;
   }
   if (!r.ok) ctx.toolMessage = r.error;

@@ -2,11 +2,11 @@
 // The editor's private state, shared by the files that implement Editor.
 #include "core/doc/edit_plan.hpp"
 #include "core/edit/bone_tool.hpp"
+#include "core/edit/commit_plan.hpp"
 #include "core/edit/deform_tool.hpp"
 #include "core/edit/edit_context.hpp"
 #include "core/edit/editor.hpp"
 #include "core/edit/eraser_tool.hpp"
-#include "core/edit/model_soundness.hpp"
 #include "core/edit/moving_points.hpp"
 #include "core/edit/pen_tool.hpp"
 #include "core/edit/point_tool.hpp"
@@ -78,12 +78,7 @@ struct Editor::State {
   /// Commits a planned model/scene/timeline edit; the result says what happened.
   EditResult commitPlan(EditPlan plan) {
     cancelGesture();
-    if (!plan.ok) return {false, std::move(plan.error), {}};
-    if (auto why = modelsStaySound(ctx.doc, plan.edit)) return {false, std::move(*why), {}};
-    ctx.history.commit(ctx.doc, std::move(plan.edit));
-    ctx.validateTarget();
-    ctx.setSelection(ctx.selection);
-    return {true, {}, std::move(plan.id)};
+    return commitPlanned(ctx, std::move(plan));
   }
 };
 

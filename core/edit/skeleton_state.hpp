@@ -4,9 +4,7 @@
 #include <cstddef>
 #include <string>
 
-#include "core/doc/edit_plan.hpp"
 #include "core/edit/edit_context.hpp"
-#include "core/edit/model_soundness.hpp"
 
 namespace ink {
 
@@ -25,15 +23,5 @@ struct SkeletonState {
   double poseFrame = 0;
   std::size_t ikChainLength = 1;
 };
-
-/// Commits a planned edit made by a tool or command; ok, or why it was refused.
-inline EditResult commitSkeletonPlan(EditContext& ctx, EditPlan plan) {
-  if (!plan.ok) return {false, std::move(plan.error), {}};
-  if (auto why = modelsStaySound(ctx.doc, plan.edit)) return {false, std::move(*why), {}};
-  ctx.history.commit(ctx.doc, std::move(plan.edit));
-  ctx.validateTarget();
-  ctx.setSelection(ctx.selection);
-  return {true, {}, std::move(plan.id)};
-}
 
 }  // namespace ink
