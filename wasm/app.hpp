@@ -272,6 +272,8 @@ class App {
   bool poseBone(const std::string& instanceId, const std::string& boneId, double yaw, double pitch, double roll);
   bool reachFor(const std::string& instanceId, const std::string& endBoneId, double chainLength, double x,
                 double y);
+  /// The limb ending at the bone bent the other way at the current frame (Editor::flipBend).
+  bool flipBend(const std::string& instanceId, const std::string& endBoneId);
   /// Whole numbers from 1 (FK) up.
   bool setIkChainLength(double bones);
   int ikChainLength() const;

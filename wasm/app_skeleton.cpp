@@ -159,6 +159,10 @@ bool App::reachFor(const std::string& instanceId, const std::string& endBoneId, 
   return done(editor_.reachFor(instanceId, endBoneId, std::size_t(chainLength), {x, y}, frame_));
 }
 
+bool App::flipBend(const std::string& instanceId, const std::string& endBoneId) {
+  return done(editor_.flipBend(instanceId, endBoneId, frame_));
+}
+
 bool App::setIkChainLength(double bones) {
   if (!(bones >= 1 && bones <= double(kMaxIkChainLength) && bones == std::floor(bones)))
     return refuse("the chain length is a whole number of bones, 1 to " + std::to_string(kMaxIkChainLength));

@@ -218,6 +218,7 @@ void bindSkeleton(const emscripten::class_<App>& app) {
       .function("bonePose", &bonePose)
       .function("poseBone", &App::poseBone)
       .function("reachFor", &App::reachFor)
+      .function("flipBend", &App::flipBend)
       .function("setIkChainLength", &App::setIkChainLength)
       .function("ikChainLength", &App::ikChainLength)
       .function("copyPose", &copyPose)

@@ -334,6 +334,9 @@ class Editor {
   /// of the chain. ok even when out of reach (the chain points at the target).
   EditResult reachFor(const std::string& instanceId, const std::string& endBoneId, std::size_t chainLength,
                       Vec2 target, double frame);
+  /// The two-bone limb ending at `endBoneId` (the bone and its parent) bent the other way, its
+  /// end kept where it is (pose_view.hpp flippedBendPose); keyed at `frame`, one undo step.
+  EditResult flipBend(const std::string& instanceId, const std::string& endBoneId, double frame);
   /// Pose tool: the chain length a drag of a bone's tail uses: 1 = FK (the bone turns in the
   /// picture plane about its head), 2 or more = IK of that many bones.
   /// Clamped to 1..kMaxIkChainLength.

@@ -124,6 +124,16 @@ EditResult Editor::reachFor(const std::string& instanceId, const std::string& en
   return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, *pose, frame, KeyInterpolation::Linear, "Reach"));
 }
 
+EditResult Editor::flipBend(const std::string& instanceId, const std::string& endBoneId, double frame) {
+  auto posed = posedInstanceAt(s_->ctx.doc, instanceId, frame);
+  if (!posed) return {false, "no instance " + instanceId + " with a model", {}};
+  if (posed->model->skeleton.boneIndex(endBoneId) == kNoBone)
+    return {false, "no bone " + endBoneId + " in this model", {}};
+  auto pose = flippedBendPose(*posed, endBoneId);
+  if (!pose) return {false, "bone " + endBoneId + " has no parent: a bend needs two bones", {}};
+  return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, *pose, frame, KeyInterpolation::Linear, "Flip bend"));
+}
+
 void Editor::setIkChainLength(std::size_t bones) { s_->skel.ikChainLength = std::clamp<std::size_t>(bones, 1, kMaxIkChainLength); }
 std::size_t Editor::ikChainLength() const { return s_->skel.ikChainLength; }
 

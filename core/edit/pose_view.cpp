@@ -190,6 +190,38 @@ std::optional<BonePose> turnOutOfPicture(const PosedInstance& p, const std::stri
   return BonePose{boneId, a.yaw, a.pitch, a.roll};
 }
 
+namespace {
+
+// Bends a two-bone limb to `goal` towards the side `side` (+1: the side its joint is on now, -1:
+// the other side of the line from its root to the goal).
+void bendLimb(const PosedInstance& p, const IkChain& chain, const std::vector<BoneFrame>& frames,
+              const glm::dvec3& goal, double side, std::vector<glm::dquat>& rot) {
+  const Skeleton& sk = p.model->skeleton;
+  const glm::dvec3 root = frames[chain[0]].head, joint = frames[chain[1]].head;
+  glm::dvec3 along = goal - root;
+  if (glm::length(along) < 1e-9) along = frames[chain[0]].tail - root;
+  along = glm::normalize(along);
+  glm::dvec3 out = joint - (root + along * glm::dot(joint - root, along));
+  if (glm::length(out) < 1e-6) {
+    auto axis = viewAxis(p, joint);
+    out = axis ? glm::cross(*axis, along) : glm::dvec3{0, -1, 0};
+  }
+  const double reach = sk.bones[chain[0]].length + sk.bones[chain[1]].length;
+  const glm::dvec3 mid = root + along * glm::dot(joint - root, along);
+  solveTwoBone(sk, rot, chain, goal, mid + side * glm::normalize(out) * reach);
+}
+
+std::vector<BonePose> posesOf(const Skeleton& sk, const IkChain& chain, const std::vector<glm::dquat>& rot) {
+  std::vector<BonePose> out;
+  for (std::size_t i : chain) {
+    BoneAngles a = anglesFromRotation(rot[i]);
+    out.push_back({sk.bones[i].id, a.yaw, a.pitch, a.roll});
+  }
+  return out;
+}
+
+}  // namespace
+
 std::optional<std::vector<BonePose>> reachPose(const PosedInstance& p, const std::string& endBoneId,
                                                std::size_t chainLength, Vec2 target) {
   const Skeleton& sk = p.model->skeleton;
@@ -202,28 +234,22 @@ std::optional<std::vector<BonePose>> reachPose(const PosedInstance& p, const std
   boneFrames(sk, rot, frames);
   auto goal = modelPointUnder(p, frames[end].tail, target);
   if (!goal) return std::nullopt;
-  if (chain.size() == 2) {
-    // Bend the way the limb bends now: the joint pushed out from the root-target line.
-    const glm::dvec3 root = frames[chain[0]].head, joint = frames[chain[1]].head;
-    glm::dvec3 along = *goal - root;
-    if (glm::length(along) < 1e-9) along = frames[chain[0]].tail - root;
-    along = glm::normalize(along);
-    glm::dvec3 out = joint - (root + along * glm::dot(joint - root, along));
-    if (glm::length(out) < 1e-6) {
-      auto axis = viewAxis(p, joint);
-      out = axis ? glm::cross(*axis, along) : glm::dvec3{0, -1, 0};
-    }
-    const double reach = sk.bones[chain[0]].length + sk.bones[chain[1]].length;
-    solveTwoBone(sk, rot, chain, *goal, joint + glm::normalize(out) * reach);
-  } else {
-    solveChain(sk, rot, chain, *goal);
-  }
-  std::vector<BonePose> out;
-  for (std::size_t i : chain) {
-    BoneAngles a = anglesFromRotation(rot[i]);
-    out.push_back({sk.bones[i].id, a.yaw, a.pitch, a.roll});
-  }
-  return out;
+  if (chain.size() == 2) bendLimb(p, chain, frames, *goal, 1.0, rot);  // the way the limb bends now
+  else solveChain(sk, rot, chain, *goal);
+  return posesOf(sk, chain, rot);
+}
+
+std::optional<std::vector<BonePose>> flippedBendPose(const PosedInstance& p, const std::string& endBoneId) {
+  const Skeleton& sk = p.model->skeleton;
+  const std::size_t end = sk.boneIndex(endBoneId);
+  if (end == kNoBone) return std::nullopt;
+  const IkChain chain = chainEndingAt(sk, end, 2);
+  if (chain.size() != 2) return std::nullopt;
+  std::vector<glm::dquat> rot = rotationsOf(p);
+  std::vector<BoneFrame> frames;
+  boneFrames(sk, rot, frames);
+  bendLimb(p, chain, frames, frames[end].tail, -1.0, rot);
+  return posesOf(sk, chain, rot);
 }
 
 }  // namespace ink

@@ -80,4 +80,10 @@ std::optional<BonePose> turnOutOfPicture(const PosedInstance& p, const std::stri
 std::optional<std::vector<BonePose>> reachPose(const PosedInstance& p, const std::string& endBoneId,
                                                std::size_t chainLength, Vec2 target);
 
+/// The two-bone limb ending at `endBoneId` bent the other way: its end where it is, its joint
+/// mirrored across the line from its root to the end (a knee or elbow turned to bend the other
+/// way; joint limits apply). The new poses of its two bones, root first; nullopt when the bone
+/// has no parent to make a limb with.
+std::optional<std::vector<BonePose>> flippedBendPose(const PosedInstance& p, const std::string& endBoneId);
+
 }  // namespace ink

@@ -138,6 +138,38 @@ TEST(PoseCommands, reach_for_a_point_out_of_reach_points_the_chain_at_it) {
   EXPECT_NEAR(tail.x, 100, 0.05);                                // towards the target
 }
 
+TEST(PoseCommands, flip_bend_turns_the_elbow_round_and_keeps_the_hand_where_it_is) {
+  Posed p;
+  // The elbow at (200, 100) is above the shoulder-hand line, (100,100) to (200,180).
+  auto side = [&](double frame) {  // > 0: the elbow right of the line from shoulder to hand
+    const Vec2 shoulder{100, 100}, elbow = p.tailOf(p.upper, frame), hand = p.tailOf(p.fore, frame);
+    const Vec2 d = hand - shoulder, e = elbow - shoulder;
+    return d.x * e.y - d.y * e.x;
+  };
+  const double before = side(4);
+  const Vec2 hand = p.tailOf(p.fore, 4);
+  Document doc = p.ed.document();
+  EditResult r = p.ed.flipBend(p.instance, p.fore, 4);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_LT(glm::distance(p.tailOf(p.fore, 4), hand), 0.01) << "the hand stays";
+  EXPECT_LT(before * side(4), 0) << "the elbow is on the other side of the line";
+  EXPECT_NEAR(std::abs(side(4)), std::abs(before), 0.05) << "mirrored, as far from the line";
+  EXPECT_EQ(p.ed.undoLabel(), "Flip bend");
+  // Flipped again it bends as it did.
+  ASSERT_TRUE(p.ed.flipBend(p.instance, p.fore, 4).ok);
+  EXPECT_NEAR(side(4), before, 0.05);
+  ASSERT_TRUE(p.ed.undo());
+  ASSERT_TRUE(p.ed.undo());
+  EXPECT_EQ(p.ed.document(), doc);
+  // A root bone has no limb to bend; nothing changes.
+  EditResult root = p.ed.flipBend(p.instance, p.upper, 4);
+  EXPECT_FALSE(root.ok);
+  EXPECT_NE(root.error.find("no parent"), std::string::npos) << root.error;
+  EXPECT_FALSE(p.ed.flipBend(p.instance, "b999", 4).ok);
+  EXPECT_FALSE(p.ed.flipBend("i999", p.fore, 4).ok);
+  EXPECT_EQ(p.ed.document(), doc);
+}
+
 TEST(PoseCommands, a_part_extreme_is_drawn_at_the_coords_its_bone_gives_the_part) {
   Posed p;
   ASSERT_TRUE(p.ed.poseBone(p.instance, p.fore, {40, 0, 0}, 0).ok);

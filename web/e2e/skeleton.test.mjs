@@ -213,6 +213,19 @@ test('the Pose tool drags the arm\'s end by IK with a chain of two; the pose and
   assert.ok(miss < 3, `the arm's end follows the target (${miss.toFixed(2)} px off)`);
   const upper12 = await studio.call((ib, b) => ib.bonePose(b), ids.b1);
   assert.ok(Math.abs(upper12.roll) + Math.abs(upper12.yaw) + Math.abs(upper12.pitch) > 1, 'the upper arm turned too: a chain of two');
+  // Flip bend (the forearm selected): the elbow goes round to the other side, the hand stays.
+  const elbowSide = (bones) => {
+    const u = byId(bones, ids.b1), f = byId(bones, ids.b2);
+    return (f.tail[0] - u.head[0]) * (u.tail[1] - u.head[1]) - (f.tail[1] - u.head[1]) * (u.tail[0] - u.head[0]);
+  };
+  const bent = await studio.call((ib) => ib.screenBones());
+  await click('pose-flip-bend');
+  const flipped = await studio.call((ib) => ib.screenBones());
+  assert.ok(elbowSide(bent) * elbowSide(flipped) < 0, 'the elbow is on the other side of the shoulder-hand line');
+  const hand = byId(flipped, ids.b2).tail;
+  assert.ok(Math.hypot(hand[0] - reached[0], hand[1] - reached[1]) < 0.5, 'the hand stays where it was');
+  await studio.call((ib) => ib.undo());
+  assert.ok(Math.abs(elbowSide(await studio.call((ib) => ib.screenBones())) - elbowSide(bent)) < 1e-6, 'one undo');
 
   await studio.call((ib) => { ib.setTool('pen'); ib.goToFrame(12); });
   const posesAt = (frame) => studio.call((ib, a) => { ib.goToFrame(a.frame); return [ib.bonePose(a.b1), ib.bonePose(a.b2)]; },

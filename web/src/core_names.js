@@ -35,7 +35,7 @@ export const APP_METHODS = Object.freeze([
   'skeleton', 'selectedBone', 'selectBone', 'addBone', 'renameBone', 'deleteBone', 'setBoneParent',
   'setBoneRest', 'setBoneLimits', 'bindPart', 'bindCurve', 'setBindingWeights', 'unbind',
   'addOrderOverride', 'removeOrderOverride', 'setShowWeights', 'showWeights',
-  'setPoseInstance', 'poseInstance', 'bonePose', 'poseBone', 'reachFor', 'setIkChainLength', 'ikChainLength',
+  'setPoseInstance', 'poseInstance', 'bonePose', 'poseBone', 'reachFor', 'flipBend', 'setIkChainLength', 'ikChainLength',
   'copyPose', 'pastePose', 'createPartExtreme', 'partOrder', 'screenBones',
   'moveBoneKey', 'deleteBoneKey', 'setBoneKeyInterpolation', 'selectedIds', 'bindCurves',
 ]);

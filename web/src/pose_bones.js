@@ -1,7 +1,8 @@
 // The Bone pose section (level 2, camera view with an instance shown): the selected bone's pose
 // yaw / pitch / roll at the current frame (typing keys all three there, ◆ Key too), Copy pose and
-// Paste pose between frames, the IK chain length the Pose tool drags with (1 = FK), and a new
-// extreme of a bound part drawn as its bone sees it now. Refusals show the core's reason.
+// Paste pose between frames, Flip bend (a limb's joint turned round), the IK chain length the
+// Pose tool drags with (1 = FK), and a new extreme of a bound part drawn as its bone sees it
+// now. Refusals show the core's reason.
 import { $, el, fmt, RenderGate } from './dom.js';
 import { capitalise } from './groups_panel.js';
 import { readNumbers } from './skeleton_text.js';
@@ -23,6 +24,7 @@ export class BonePosePanel {
     $('bone-pose-key').addEventListener('click', () => this.applyFields());
     $('pose-copy').addEventListener('click', () => this.copy());
     $('pose-paste').addEventListener('click', () => this.paste());
+    $('pose-flip-bend').addEventListener('click', () => this.flipBend());
     $('ik-chain').addEventListener('change', (e) => this.setChainLength(e.target.value));
     $('part-extreme-create').addEventListener('click', () => this.createPartExtreme($('part-extreme-part').value));
   }
@@ -52,6 +54,12 @@ export class BonePosePanel {
   paste(pose = this.copied) {
     if (!pose) return this.#refuse('Copy a pose first.');
     return this.#check(this.core.pastePose(this.instanceId(), pose));
+  }
+
+  /// The limb ending at the bone (it and its parent) bent the other way, keyed at this frame.
+  flipBend(boneId = this.core.selectedBone()) {
+    if (!boneId) return this.#refuse('Select the lower bone of a limb first (click it in the Skeleton list).');
+    return this.#check(this.core.flipBend(this.instanceId(), boneId));
   }
 
   setChainLength(n) {

@@ -44,6 +44,7 @@ export function skeletonAutomation(studio, skeleton, bonePose) {
       || core.lastError()),
     reachFor: (endBoneId, chainLength, x, y, instanceId) => done(core.reachFor(instance(instanceId), endBoneId, chainLength, x, y)
       || core.lastError()),
+    flipBend: (boneId) => done(bonePose.flipBend(boneId)),
     setIkChainLength: (n) => done(bonePose.setChainLength(n)),
     ikChainLength: () => core.ikChainLength(),
     copyPose: () => bonePose.copy(),

@@ -67,6 +67,29 @@ test('reachFor brings the end of the arm within half a pixel of the target and k
   core.dispose();
 });
 
+test('flipBend turns the elbow to the other side of the shoulder-hand line, the hand kept; a root bone is refused', async () => {
+  const { core, shoulder, elbow, inst } = await figure();
+  assert.ok(core.reachFor(inst, elbow, 2, 330, 190), core.lastError());  // a bent arm
+  core.frame();
+  const side = () => {
+    const u = screenBone(core, inst, shoulder), f = screenBone(core, inst, elbow);
+    const d = [f.tail[0] - u.head[0], f.tail[1] - u.head[1]], e = [u.tail[0] - u.head[0], u.tail[1] - u.head[1]];
+    return d[0] * e[1] - d[1] * e[0];
+  };
+  const before = side(), hand = screenBone(core, inst, elbow).tail;
+  assert.ok(Math.abs(before) > 100, `the arm is bent (${before})`);
+  assert.ok(core.flipBend(inst, elbow), core.lastError());
+  core.frame();
+  assert.ok(near(screenBone(core, inst, elbow).tail, hand, 0.05), 'the hand stays');
+  assert.ok(side() * before < 0, `the elbow went to the other side (${before} -> ${side()})`);
+  assert.equal(core.flipBend(inst, shoulder), false);
+  assert.match(core.lastError(), /no parent/);
+  assert.ok(core.undo());
+  core.frame();
+  assert.ok(Math.abs(side() - before) < 1e-6, 'one undo step');
+  core.dispose();
+});
+
 test('the Pose tool on the canvas turns the bone whose tail is dragged (FK, chain length 1)', async () => {
   const { core, elbow, inst } = await figure();
   assert.ok(core.setTool('pose'));
