@@ -10,6 +10,7 @@
 #include "core/rig/bone_rotation.hpp"
 #include "core/rig/forward_kinematics.hpp"
 #include "core/rig/inverse_kinematics.hpp"
+#include "core/rig/joint_limits.hpp"
 
 namespace ink {
 
@@ -165,7 +166,7 @@ std::optional<BonePose> turnInPicture(const PosedInstance& p, const std::string&
   const std::size_t parent = sk.bones[i].parentId.empty() ? kNoBone : sk.boneIndex(sk.bones[i].parentId);
   const glm::dquat parentWorld = parent == kNoBone ? glm::dquat{1, 0, 0, 0} : frames[parent].rotation;
   const glm::dquat world = glm::angleAxis(glm::radians(turn), *axis) * f.rotation;
-  BoneAngles a = anglesFromRotation(poseForWorldRotation(sk.bones[i], parentWorld, world));
+  BoneAngles a = limitedAngles(sk.bones[i].limits, poseForWorldRotation(sk.bones[i], parentWorld, world));
   return BonePose{boneId, a.yaw, a.pitch, a.roll};
 }
 
@@ -186,7 +187,7 @@ std::optional<BonePose> turnOutOfPicture(const PosedInstance& p, const std::stri
                           glm::angleAxis(glm::radians(-rightDegrees), glm::normalize(down));
   const std::size_t parent = sk.bones[i].parentId.empty() ? kNoBone : sk.boneIndex(sk.bones[i].parentId);
   const glm::dquat parentWorld = parent == kNoBone ? glm::dquat{1, 0, 0, 0} : frames[parent].rotation;
-  BoneAngles a = anglesFromRotation(poseForWorldRotation(sk.bones[i], parentWorld, turn * frames[i].rotation));
+  BoneAngles a = limitedAngles(sk.bones[i].limits, poseForWorldRotation(sk.bones[i], parentWorld, turn * frames[i].rotation));
   return BonePose{boneId, a.yaw, a.pitch, a.roll};
 }
 
@@ -214,7 +215,7 @@ void bendLimb(const PosedInstance& p, const IkChain& chain, const std::vector<Bo
 std::vector<BonePose> posesOf(const Skeleton& sk, const IkChain& chain, const std::vector<glm::dquat>& rot) {
   std::vector<BonePose> out;
   for (std::size_t i : chain) {
-    BoneAngles a = anglesFromRotation(rot[i]);
+    BoneAngles a = limitedAngles(sk.bones[i].limits, rot[i]);  // the form the limits allow
     out.push_back({sk.bones[i].id, a.yaw, a.pitch, a.roll});
   }
   return out;

@@ -63,14 +63,15 @@ std::optional<glm::dvec3> modelPointUnder(const PosedInstance& p, const glm::dve
 std::optional<glm::dvec3> viewAxis(const PosedInstance& p, const glm::dvec3& point);
 
 /// FK on the canvas: `boneId` turned about its head, about the view axis, so that its tail's
-/// direction on screen turns by `degrees` (clockwise); the bone's new pose (limits not applied).
+/// direction on screen turns by `degrees` (clockwise); the bone's new pose, in the form its
+/// joint limits allow (rig/joint_limits.hpp limitedAngles).
 std::optional<BonePose> turnInPicture(const PosedInstance& p, const std::string& boneId, double degrees);
 
 /// Out of the picture plane on the canvas, as a trackball: `boneId` turned about its head by
 /// `rightDegrees` about the screen's vertical axis and `downDegrees` about its horizontal axis
 /// (the camera's axes turned by the instance's roll), its near side going right and down for
-/// positive angles; the turn is composed into its world rotation. The bone's new pose (limits
-/// not applied).
+/// positive angles; the turn is composed into its world rotation. The bone's new pose, in the
+/// form its joint limits allow.
 std::optional<BonePose> turnOutOfPicture(const PosedInstance& p, const std::string& boneId, double rightDegrees,
                                          double downDegrees);
 

@@ -109,6 +109,23 @@ TEST(PoseBodyDrag, the_joint_limits_hold) {
   EXPECT_NEAR(pose->yaw, -10, 1e-6);
 }
 
+TEST(PoseBodyDrag, a_turn_past_pitch_90_is_keyed_as_the_limits_allow_it) {
+  // 200 px down turns the torso 100 degrees about the screen's horizontal axis, its own length:
+  // pitch 100, which the limits allow with yaw and roll held near 0. Keyed in the |pitch| <= 90
+  // form (180, 80, 180) the keys' clamp would make it (30, 80, 30) and swing the bone away.
+  Posing p;
+  ASSERT_TRUE(p.ed.setBoneLimits("m", "b1", JointLimits{true, -30, 30, -120, 120, -30, 30}).ok);
+  const ScreenBone was = p.bone("b1");
+  const Vec2 body = (was.head + was.tail) * 0.5;
+  drag(p.ed, body, body + Vec2(0, 200));
+  auto pose = p.ed.bonePoseAt("i1", "b1", 0);
+  ASSERT_TRUE(pose);
+  EXPECT_NEAR(std::abs(pose->pitch), 100, 0.01);
+  EXPECT_NEAR(pose->yaw, 0, 1e-6);
+  EXPECT_NEAR(pose->roll, 0, 1e-6);
+  EXPECT_NEAR(glm::distance(p.bone("b1").tail, was.tail), 0, 1e-6);
+}
+
 TEST(PoseBodyDrag, a_press_near_the_tail_still_turns_the_bone_in_the_picture_plane) {
   Posing p;
   const ScreenBone was = p.bone("b1");

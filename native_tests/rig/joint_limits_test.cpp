@@ -64,5 +64,31 @@ TEST(JointLimits, the_clamped_rotation_is_always_within_the_limits_in_one_form) 
       }
 }
 
+TEST(JointLimits, ranges_beyond_half_a_turn_hold_angles_a_whole_turn_away) {
+  const JointLimits l{true, 90, 270, -90, 90, -180, 180};  // yaw: the back half
+  EXPECT_EQ(clampToLimits(l, BoneAngles{-160, 0, 0}).yaw, 200);  // the same turn, inside
+  EXPECT_EQ(clampToLimits(l, BoneAngles{300, 0, 0}).yaw, 270);   // nearer 270 than 90 + 360
+  EXPECT_EQ(clampToLimits(l, BoneAngles{0, 0, 0}).yaw, 90);      // 90 away from either end: the lower
+  const glm::dquat q = rotationFromAngles(200, 10, 0);  // read back as yaw -160
+  EXPECT_LT(degreesApart(clampToLimits(l, q), q), 1e-9);
+  EXPECT_NEAR(limitedAngles(l, q).yaw, 200, 1e-9);
+}
+
+TEST(JointLimits, a_turn_is_keyed_in_the_form_the_limits_allow) {
+  // IK or a drag finds pitch 100 under yaw and roll limited to +-30: keyed as (0, 100, 0), the
+  // keys' own clamp (FK, pose edits) then leaves it as it is.
+  for (const BoneAngles a : {BoneAngles{0, 100, 0}, BoneAngles{20, 110, -15}}) {
+    const BoneAngles k = limitedAngles(kWideBend, rotationFromAngles(a));
+    EXPECT_NEAR(k.yaw, a.yaw, 1e-9);
+    EXPECT_NEAR(k.pitch, a.pitch, 1e-9);
+    EXPECT_NEAR(k.roll, a.roll, 1e-9);
+    const BoneAngles keyed = clampToLimits(kWideBend, k);
+    EXPECT_LT(degreesApart(rotationFromAngles(keyed), rotationFromAngles(a)), 1e-9);
+  }
+  // Off: the |pitch| <= 90 form.
+  const BoneAngles off = limitedAngles(JointLimits{}, rotationFromAngles(0, 100, 0));
+  EXPECT_NEAR(off.pitch, 80, 1e-9);
+}
+
 }  // namespace
 }  // namespace ink
