@@ -202,7 +202,7 @@ EditPlan planTimeline(const Document& doc, Timeline after, const char* label) {
 
 std::string frameText(double frame) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.6g", frame);
+  std::snprintf(text, sizeof text, "%.10g", frame);
   return text;
 }
 

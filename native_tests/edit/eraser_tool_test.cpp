@@ -14,7 +14,6 @@ double totalLength(const Document& d) {
   for (const Stroke& s : d.strokes) len += pathLength(s.path);
   return len;
 }
-}  // namespace
 
 class Eraser : public ::testing::Test {
  protected:
@@ -28,6 +27,8 @@ class Eraser : public ::testing::Test {
   Editor ed;
   Document before;
 };
+
+}  // namespace
 
 TEST_F(Eraser, whole_stroke_mode_deletes_every_stroke_the_eraser_touches) {
   ed.setEraser(EraserMode::WholeStroke, 5);

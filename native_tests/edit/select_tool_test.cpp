@@ -9,6 +9,8 @@ namespace ink {
 
 using namespace ink::test;
 
+namespace {
+
 class Select : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -34,6 +36,8 @@ class Select : public ::testing::Test {
   Editor ed;
   Document before;
 };
+
+}  // namespace
 
 TEST_F(Select, a_tap_selects_the_stroke_under_the_pointer_and_empty_paper_clears) {
   tap(ed, {150, 152});

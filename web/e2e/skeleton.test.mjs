@@ -270,7 +270,7 @@ test('a bone\'s diamond dragged along the timeline moves its three keys; one und
   // The same edits through window.inkbetween, as scripts reach them: each one undo step.
   const b1 = ids.b1;
   assert.equal(await studio.call((ib, b) => ib.moveBoneKey(b, 0, 12), b1), false, 'onto the key at 12: refused');
-  assert.match((await studio.call((ib) => ib.message())).text, /12/);
+  assert.match((await studio.call((ib) => ib.message())).text, /at frame 12$/);
   assert.deepEqual(await boneTracks(), before, 'a refusal changes nothing');
   assert.equal(await studio.call((ib, b) => ib.moveBoneKey(b, 0, 6), b1), true);
   assert.equal(await studio.call((ib, b) => ib.setBoneKeyEasing(b, 6, { interpolation: 'hold' }), b1), true);
