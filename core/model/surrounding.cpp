@@ -8,6 +8,7 @@ namespace ink {
 
 namespace {
 constexpr double kBarycentricSlack = 1e-12;
+constexpr double kWrapShear = 1e-3;  // plane units of yaw per plane unit of the other axis
 
 // One weight per extreme: a vertex and its copy one turn on (a wrapping yaw) are one extreme.
 void addWeight(std::vector<ExtremeWeight>& out, std::size_t extreme, double w) {
@@ -26,8 +27,15 @@ std::vector<double> Surroundings::sanitised(const std::vector<double>& coords) c
 
 Vec2 Surroundings::plane(const Point& q) const {
   Vec2 u{axes_[active_[0]].unroll(q[active_[0]]), axes_[active_[1]].unroll(q[active_[1]])};
-  if (wrapAxis_ >= 0 && u[wrapAxis_] >= wrapSeam_) u[wrapAxis_] -= 360.0;
-  return u * planeScale_;
+  if (wrapAxis_ < 0) return u * planeScale_;
+  if (u[wrapAxis_] >= wrapSeam_) u[wrapAxis_] -= 360.0;
+  Vec2 p = u * planeScale_;
+  // A slight shear along the yaw axis: four extremes on one circle (a rectangle of them) would
+  // leave the Delaunay diagonal to insertion order, which can differ between the turn below the
+  // seam and the copy above it; sheared, every turn takes the same one. Barycentric weights do
+  // not change under an affine map, so only that choice does.
+  p[wrapAxis_] += kWrapShear * p[1 - wrapAxis_];
+  return p;
 }
 
 std::vector<ExtremeWeight> Surroundings::weights(const Point& q, bool smooth) const {

@@ -108,6 +108,20 @@ TEST(Surrounding, an_irregular_set_whose_yaw_goes_round_blends_across_the_seam) 
   EXPECT_NEAR(weight(inside, 0) + weight(inside, 1) + weight(inside, 3) + weight(inside, 4), 1.0, 1e-9);
 }
 
+TEST(Surrounding, a_wrapping_set_with_four_extremes_on_one_circle_blends_the_same_either_side_of_its_seam) {
+  // Yaw 0, 100, 200 (gaps 100, 100, 160: it goes round), a rectangle of four extremes: which
+  // diagonal the triangulation takes must not differ between the turn below the seam (at 280,
+  // the middle of the largest gap) and the copy above it.
+  Model m = at({{0, 0}, {0, 30}, {200, 0}, {200, 30}, {100, 0}});
+  for (double yaw : {280.0, 0.0, 359.0})
+    for (double pitch = 0; pitch <= 30; pitch += 2.5) {
+      Blend a = surroundingExtremes(m, {yaw - 1e-7, pitch}), b = surroundingExtremes(m, {yaw + 1e-7, pitch});
+      for (std::size_t e = 0; e < m.extremes.size(); ++e)
+        EXPECT_NEAR(weight(a, e), weight(b, e), 1e-5) << "yaw " << yaw << " pitch " << pitch << " extreme " << e;
+      for (const ExtremeWeight& w : b.weights) EXPECT_GE(w.weight, 0.0);
+    }
+}
+
 TEST(Surrounding, pitch_clamps_outside_its_extremes) {
   Model m = at({{0, -30}, {0, 30}});
   EXPECT_EQ(weight(surroundingExtremes(m, {0, 80}), 1), 1.0);
