@@ -19,6 +19,7 @@
 #include "core/anim/rigged_model.hpp"
 #include "core/edit/editor.hpp"
 #include "core/model/inbetween_cache.hpp"
+#include "core/model/surrounding.hpp"
 #include "core/render/frame_builder.hpp"
 
 namespace ink {
@@ -346,6 +347,11 @@ class App {
   InbetweenCache inbetweens_;
   std::string cachedModel_;
   std::uint64_t cachedRevision_ = 0;
+  // The selected model's surroundings for poseState's nearest extreme (asked by the panels
+  // every frame): built again only when the model or the document changes.
+  mutable Surroundings nearestOf_;
+  mutable std::string nearestModel_;
+  mutable std::uint64_t nearestRevision_ = 0;
   const Document* shownDoc_ = nullptr;
   FrameEvaluator evaluator_;  // camera view: rebuilt when the document revision changes
   std::uint64_t evaluatorRevision_ = 0;

@@ -151,7 +151,15 @@ PoseState App::poseState() const {
   p.coords = c != coords_.end() && c->second.size() == m->channels.size() ? c->second : m->defaultCoords();
   const DrawingRef& t = editor_.target();
   if (t.modelId == m->id) p.editing = t.extremeId;
-  if (!m->extremes.empty()) p.nearest = m->extremes[surroundingExtremes(*m, p.coords).nearest].id;
+  if (!m->extremes.empty()) {
+    if (nearestModel_ != m->id || nearestRevision_ != editor_.documentRevision()) {
+      nearestOf_.build(*m);
+      nearestModel_ = m->id;
+      nearestRevision_ = editor_.documentRevision();
+    }
+    const std::size_t nearest = nearestOf_.linear(p.coords).nearest;
+    if (nearest < m->extremes.size()) p.nearest = m->extremes[nearest].id;
+  }
   return p;
 }
 
