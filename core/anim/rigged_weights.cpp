@@ -6,25 +6,6 @@
 
 namespace ink {
 
-namespace {
-
-// The weights at place t: linear between knots, as at the nearest knot beyond the ends.
-std::pair<double, double> weightsAt(const std::vector<WeightKnot>& knots, double t) {
-  if (knots.empty()) return {1, 0};
-  if (t <= knots.front().at) return {knots.front().first, knots.front().second};
-  for (std::size_t k = 1; k < knots.size(); ++k) {
-    const WeightKnot& a = knots[k - 1];
-    const WeightKnot& b = knots[k];
-    if (t > b.at) continue;
-    const double span = b.at - a.at;
-    const double u = span > 0 ? (t - a.at) / span : 1;
-    return {a.first + u * (b.first - a.first), a.second + u * (b.second - a.second)};
-  }
-  return {knots.back().first, knots.back().second};
-}
-
-}  // namespace
-
 void placeWeighted(std::span<Stroke> strokes, const RiggedParts& parts, const RiggedView& view,
                    const DrawingTransform& second) {
   const DrawingTransform& first = view.place;

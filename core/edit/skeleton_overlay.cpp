@@ -64,17 +64,8 @@ void drawSkeleton(const Skeleton& skeleton, const std::vector<BoneFrame>& frames
 }
 
 double secondWeightAt(const BoneBinding& binding, double at) {
-  const std::vector<WeightKnot>& w = binding.weights;
-  if (binding.secondBoneId.empty() || w.empty()) return 0;
-  if (at <= w.front().at) return w.front().second;
-  if (at >= w.back().at) return w.back().second;
-  for (std::size_t k = 1; k < w.size(); ++k) {
-    if (at > w[k].at) continue;
-    const double span = w[k].at - w[k - 1].at;
-    const double t = span > 0 ? (at - w[k - 1].at) / span : 1;
-    return w[k - 1].second + (w[k].second - w[k - 1].second) * t;
-  }
-  return w.back().second;
+  if (binding.secondBoneId.empty()) return 0;
+  return weightsAt(binding.weights, at).second;
 }
 
 void drawWeights(const Model& model, const std::vector<Stroke>& curves, Overlay& out) {

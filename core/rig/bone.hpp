@@ -7,6 +7,7 @@
 // convention). A bone's own frame has its origin at the bone's head and the bone along +x.
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
@@ -52,6 +53,9 @@ struct WeightKnot {
   double first = 1, second = 0;
   bool operator==(const WeightKnot&) const = default;
 };
+
+/// The (first, second) weights at place `at` along the bone by those rules; (1, 0) without knots.
+std::pair<double, double> weightsAt(const std::vector<WeightKnot>& knots, double at);
 
 /// A part (or one curve) carried by a bone. The curves stay stored in every extreme as drawn
 /// with the skeleton at rest, which is the same as storing them in the bone's local frame:
