@@ -14,6 +14,7 @@
 #include "core/edit/pose_tool.hpp"
 #include "native_tests/anim/rig_fixtures.hpp"
 #include "native_tests/edit/pointer_script.hpp"
+#include "native_tests/edit/screen_bones.hpp"
 
 namespace ink {
 
@@ -45,16 +46,7 @@ struct Posing {
     ADD_FAILURE() << "no torso view";
     return {};
   }
-  ScreenBone bone(const std::string& id) const {
-    const Document& d = ed.document();
-    Scene s = sceneAtFrame(d.scene, d.timeline, 0);
-    RiggedModel rig;
-    rig.build(d.models.at(0));
-    for (const ScreenBone& b : rig.screenBones(s.instances.at(0), s.camera))
-      if (b.boneId == id) return b;
-    ADD_FAILURE() << "no screen bone " << id;
-    return {};
-  }
+  ScreenBone bone(const std::string& id) const { return screenBoneAt(ed.document(), id, 0); }
 };
 
 TEST(PoseBodyDrag, sixty_css_px_across_turns_the_bone_thirty_degrees_about_the_cameras_vertical_axis_about_its_head) {

@@ -3,10 +3,9 @@
 // undo step back to the exact document.
 #include <gtest/gtest.h>
 
-#include "core/anim/rigged_model.hpp"
-#include "core/anim/scene_at_frame.hpp"
 #include "core/edit/editor.hpp"
 #include "native_tests/edit/pointer_script.hpp"
+#include "native_tests/edit/screen_bones.hpp"
 
 namespace ink {
 
@@ -31,20 +30,8 @@ struct Posed {
     EXPECT_TRUE(ed.bindToBone(model, part, "", fore).ok);
     instance = ed.addInstance(model, {0, 0, 0}, {}).id;
   }
-  /// The bones as the frame evaluation puts them on the screen at `frame`.
-  std::vector<ScreenBone> screenBones(double frame) const {
-    const Document& d = ed.document();
-    Scene s = sceneAtFrame(d.scene, d.timeline, frame);
-    RiggedModel rig;
-    rig.build(d.models.at(0));
-    return rig.screenBones(s.instances.at(0), s.camera);
-  }
-  Vec2 tailOf(const std::string& bone, double frame) const {
-    for (const ScreenBone& b : screenBones(frame))
-      if (b.boneId == bone) return b.tail;
-    ADD_FAILURE() << "no screen bone " << bone;
-    return {};
-  }
+  /// Where the frame evaluation puts the bone's tail on the screen at `frame`.
+  Vec2 tailOf(const std::string& bone, double frame) const { return screenBoneAt(ed.document(), bone, frame).tail; }
 };
 
 }  // namespace

@@ -5,10 +5,9 @@
 #include <gtest/gtest.h>
 #include <glm/trigonometric.hpp>
 
-#include "core/anim/rigged_model.hpp"
-#include "core/anim/scene_at_frame.hpp"
 #include "core/edit/editor.hpp"
 #include "native_tests/edit/pointer_script.hpp"
+#include "native_tests/edit/screen_bones.hpp"
 
 namespace ink {
 
@@ -29,16 +28,7 @@ struct Rig {
     ed.setPoseContext(instance, 6);
     ed.setTool(Tool::Pose);
   }
-  ScreenBone bone(const std::string& id, double frame) const {
-    const Document& d = ed.document();
-    Scene s = sceneAtFrame(d.scene, d.timeline, frame);
-    RiggedModel rig;
-    rig.build(d.models.at(0));
-    for (const ScreenBone& b : rig.screenBones(s.instances.at(0), s.camera))
-      if (b.boneId == id) return b;
-    ADD_FAILURE() << "no screen bone " << id;
-    return {};
-  }
+  ScreenBone bone(const std::string& id, double frame) const { return screenBoneAt(ed.document(), id, frame); }
 };
 
 double screenAngle(const ScreenBone& b) { return glm::degrees(std::atan2(b.tail.y - b.head.y, b.tail.x - b.head.x)); }
