@@ -220,6 +220,7 @@ test('the Pose tool drags the arm\'s end by IK with a chain of two; the pose and
   };
   const bent = await studio.call((ib) => ib.screenBones());
   await click('pose-flip-bend');
+  assert.match((await studio.call((ib) => ib.message())).text, /bend the other way \(keyed at frame 12\)/);
   const flipped = await studio.call((ib) => ib.screenBones());
   assert.ok(elbowSide(bent) * elbowSide(flipped) < 0, 'the elbow is on the other side of the shoulder-hand line');
   const hand = byId(flipped, ids.b2).tail;

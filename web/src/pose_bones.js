@@ -59,7 +59,12 @@ export class BonePosePanel {
   /// The limb ending at the bone (it and its parent) bent the other way, keyed at this frame.
   flipBend(boneId = this.core.selectedBone()) {
     if (!boneId) return this.#refuse('Select the lower bone of a limb first (click it in the Skeleton list).');
-    return this.#check(this.core.flipBend(this.instanceId(), boneId));
+    if (!this.#check(this.core.flipBend(this.instanceId(), boneId))) return false;
+    const inst = this.animator.currentInstance();
+    const bones = (inst && this.core.skeleton(inst.modelId)?.bones) ?? [];
+    const bone = bones.find((b) => b.id === boneId), parent = bones.find((b) => b.id === bone?.parentId);
+    this.studio.status.info(`${parent?.name ?? 'The limb'} and ${bone?.name ?? boneId} bend the other way (keyed at frame ${fmt(this.core.currentFrame(), 0)}).`);
+    return true;
   }
 
   setChainLength(n) {
