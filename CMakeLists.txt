@@ -12,6 +12,10 @@ endif()
 
 include(cmake/dependencies.cmake)
 
+# Level-neutral vocabulary every module may use (results as values).
+add_library(ink_base INTERFACE)
+target_include_directories(ink_base INTERFACE ${CMAKE_SOURCE_DIR})
+
 # Each folder of core/ is one module library; a module links only the modules below it.
 function(ink_module name)
   cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
@@ -19,7 +23,7 @@ function(ink_module name)
   add_library(ink_${name} STATIC ${sources})
   target_include_directories(ink_${name} PUBLIC ${CMAKE_SOURCE_DIR})
   target_compile_options(ink_${name} PRIVATE -Wall -Wextra -Wpedantic)
-  target_link_libraries(ink_${name} PUBLIC ink_third_party ${M_DEPS})
+  target_link_libraries(ink_${name} PUBLIC ink_base ink_third_party ${M_DEPS})
 endfunction()
 
 ink_module(geom)
