@@ -35,12 +35,13 @@ ink_module(rig DEPS ink_geom)
 ink_module(model DEPS ink_stroke ink_group ink_rig)
 ink_module(anim DEPS ink_model)
 ink_module(doc DEPS ink_anim ink_model ink_stroke ink_brush ink_deform ink_group)
-ink_module(render DEPS ink_doc)
+ink_module(render DEPS ink_brush ink_stroke ink_geom)
 ink_module(io DEPS ink_doc)
 ink_module(edit DEPS ink_doc ink_render)
+ink_module(studio DEPS ink_edit ink_io ink_render ink_doc ink_anim ink_model)
 
 add_library(ink_core INTERFACE)
-target_link_libraries(ink_core INTERFACE ink_edit ink_io ink_render ink_doc ink_anim ink_model ink_rig ink_brush ink_deform ink_group ink_stroke ink_geom)
+target_link_libraries(ink_core INTERFACE ink_studio ink_edit ink_io ink_render ink_doc ink_anim ink_model ink_rig ink_brush ink_deform ink_group ink_stroke ink_geom)
 
 # Test suites (native_tests/<module>/ for each core module that has one, plus the shared
 # support/) and benchmark kernels (bench/): compiled by both builds below.

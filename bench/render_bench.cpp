@@ -6,6 +6,7 @@
 
 #include "bench/harness.hpp"
 #include "core/render/frame_builder.hpp"
+#include "native_tests/support/drawing_of.hpp"
 #include "native_tests/support/wandering_stroke.hpp"
 
 namespace {
@@ -34,7 +35,7 @@ static bench::Register retessellate("render", [](std::vector<bench::Figure>& out
   std::size_t vertices = 0, indices = 0;
   auto runs = bench::timeRuns([&] {
     FrameBuilder fb;
-    const RenderFrame& f = fb.build(doc, 1, nullptr, Overlay{}, view);
+    const RenderFrame& f = fb.build(drawingOf(doc, 1), nullptr, Overlay{}, view);
     vertices = f.document.vertices.size();
     indices = f.document.indices.size();
   }, 500, 3);
@@ -46,9 +47,9 @@ static bench::Register retessellate("render", [](std::vector<bench::Figure>& out
   away.zoom = 0.6;
   std::vector<double> warmRuns;
   for (int k = 0; k < 5; ++k) {
-    warm.build(doc, 1, nullptr, Overlay{}, away);
+    warm.build(drawingOf(doc, 1), nullptr, Overlay{}, away);
     double t0 = bench::nowMicros();
-    warm.build(doc, 1, nullptr, Overlay{}, view);
+    warm.build(drawingOf(doc, 1), nullptr, Overlay{}, view);
     warmRuns.push_back(bench::nowMicros() - t0);
   }
   out.push_back({"render.retessellate_10k", bench::median(warmRuns) / 1000.0, "ms", "the same, every stroke re-tessellated by a FrameBuilder in use (zoom bucket change; median)"});
@@ -57,7 +58,7 @@ static bench::Register retessellate("render", [](std::vector<bench::Figure>& out
 
   // Drawing: the live stroke grows by one segment a frame while the document stays as it is.
   FrameBuilder fb;
-  fb.build(doc, 1, nullptr, Overlay{}, view);
+  fb.build(drawingOf(doc, 1), nullptr, Overlay{}, view);
   std::mt19937 rng(7);
   Stroke full = syntheticStroke(rng, {500, 500}, 60);
   Stroke live;
@@ -69,7 +70,7 @@ static bench::Register retessellate("render", [](std::vector<bench::Figure>& out
     live.path.points.assign(full.path.points.begin(), full.path.points.begin() + std::ptrdiff_t(n));
     live.path.widths.assign(full.path.widths.begin(), full.path.widths.begin() + std::ptrdiff_t(n));
     live.path.alphas.assign(full.path.alphas.begin(), full.path.alphas.begin() + std::ptrdiff_t(n));
-    drawCalls = fb.build(doc, 1, &live, overlay, view).commands.size();
+    drawCalls = fb.build(drawingOf(doc, 1), &live, overlay, view).commands.size();
   }, 300, 200);
   out.push_back({"render.live_frame_10k", bench::mean(frames), "us", "frame build while drawing (live stroke of 1-60 cubics) in a 10,000-stroke document, mean"});
   out.push_back({"render.live_frame_10k_max", bench::maxOf(frames), "us", "worst frame of the same"});
@@ -84,7 +85,7 @@ static bench::Register retessellate("render", [](std::vector<bench::Figure>& out
   grown.strokes.push_back(full);
   auto timeBuild = [&](const Document& d) {
     double t0 = bench::nowMicros();
-    fb.build(d, revision++, nullptr, overlay, view);
+    fb.build(drawingOf(d, revision++), nullptr, overlay, view);
     return bench::nowMicros() - t0;
   };
   std::vector<double> rekey, append, remove, change, erase;
@@ -113,9 +114,9 @@ static bench::Register retessellate("render", [](std::vector<bench::Figure>& out
   View zoomed = view;
   zoomed.zoom = 4;
   FrameBuilder zb;
-  zb.build(doc, 1, nullptr, overlay, view);
+  zb.build(drawingOf(doc, 1), nullptr, overlay, view);
   double t0 = bench::nowMicros();
-  const RenderFrame& z = zb.build(doc, 1, nullptr, overlay, zoomed);
+  const RenderFrame& z = zb.build(drawingOf(doc, 1), nullptr, overlay, zoomed);
   out.push_back({"render.rezoom_10k", (bench::nowMicros() - t0) / 1000.0, "ms", "re-tessellation of 10,000 strokes after zooming in 4x"});
   out.push_back({"render.document_vertices_zoom4", double(z.document.vertices.size()), "count", "vertices of the document at zoom 4"});
 });

@@ -15,7 +15,7 @@
 #include <string>
 
 #include "core/render/render_data.hpp"
-#include "wasm/gl_damage.hpp"
+#include "core/render/present_damage.hpp"
 
 namespace ink {
 

@@ -39,16 +39,16 @@ void BrushFrame::appendBrush(const Stroke& s, const std::vector<Dab>& dabs, cons
   f.brushes.push_back(b);
 }
 
-void BrushFrame::updateDocument(const Document& doc, const TipImages& tips, RenderFrame& f) {
+void BrushFrame::updateDocument(std::span<const Stroke* const> strokes, const TipImages& tips, RenderFrame& f) {
   cache_.begin();
   const std::size_t oldDabs = f.dabs.dabs.size();
   f.dabs.dabs.resize(0);
   f.brushes.clear();
   std::size_t firstChange = std::size_t(-1);
   std::size_t k = 0;
-  for (std::size_t i = 0; i < doc.strokes.size(); ++i) {
-    const Stroke& s = doc.strokes[i];
-    if (!paintsWithDabs(s)) continue;
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    if (!strokes[i] || !paintsWithDabs(*strokes[i])) continue;
+    const Stroke& s = *strokes[i];
     const std::uint64_t key = brushDabKey(s);
     const std::vector<Dab>& dabs = cache_.dabsOf(s, key);
     if (dabs.empty()) continue;

@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/doc/document.hpp"
+#include <span>
+
+#include "core/stroke/stroke.hpp"
 #include "core/render/brush_dabs.hpp"
 #include "core/render/brush_tips.hpp"
 #include "core/render/document_mesh.hpp"
@@ -15,9 +17,9 @@ namespace ink {
 
 class BrushFrame {
  public:
-  /// After the document changed: the dabs of its brush strokes (cached per stroke) and their
-  /// BrushDraws, in drawing order, at the front of f.dabs and f.brushes.
-  void updateDocument(const Document& doc, const TipImages& tips, RenderFrame& f);
+  /// After the drawing changed: the dabs of its brush strokes (cached per stroke; null entries
+  /// draw nothing) and their BrushDraws, in drawing order, at the front of f.dabs and f.brushes.
+  void updateDocument(std::span<const Stroke* const> strokes, const TipImages& tips, RenderFrame& f);
   /// The live stroke's dabs and BrushDraw after the document's (none for null or a solid stroke).
   void updateLive(const Stroke* live, const TipImages& tips, RenderFrame& f);
   /// Bumps f.dabs' generation if the updates since the last finish changed any dab.

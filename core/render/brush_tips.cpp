@@ -25,7 +25,7 @@ std::vector<std::uint8_t> tipCoverage(const BrushTip& tip) {
   return out;
 }
 
-bool TipImages::update(const std::vector<BrushTip>& tips, std::vector<TipImage>& out) {
+bool TipImages::update(std::span<const BrushTip> tips, std::vector<TipImage>& out) {
   bool changed = tips.size() != out.size();
   out.resize(tips.size());
   ids_.resize(tips.size());

@@ -14,6 +14,9 @@ namespace {
 // Measured on pen strokes (bench/render_bench.cpp) at the default tolerance, with headroom.
 constexpr std::size_t kVerticesPerSegmentEstimate = 20, kIndicesPerSegmentEstimate = 90;
 
+// The key of a stroke the view does not draw (a hidden curve): no render data.
+constexpr std::uint64_t kNothingDrawn = 0x6E6F7468696E6721ull;
+
 template <class T>
 void makeRoom(std::vector<T>& v, std::size_t extra) {
   MeshWriter::grow(v, extra);
@@ -38,14 +41,15 @@ void splice(std::vector<T>& v, std::size_t from, std::size_t to, const std::vect
 // that lie wholly inside it and cut holes. Only unfilled closed lines cut holes (the inside of an
 // O): a filled shape inside another is a shape of its own, over or under it by the drawing
 // order, so a part behind the body stays hidden and a fading shape does not show the paper.
-void DocumentMesh::computeKeys(const Document& doc, double toleranceScene) {
-  const std::size_t n = doc.strokes.size();
+void DocumentMesh::computeKeys(std::span<const Stroke* const> strokes, double toleranceScene) {
+  const std::size_t n = strokes.size();
   keys_.resize(n);
   // Each stroke's path arrays lie apart in memory (between its samples): ask for the ones a few
   // strokes ahead while hashing this one, so the cache misses overlap instead of queueing.
   constexpr std::size_t kAhead = 6;
   auto prefetch = [&](std::size_t i) {
-    const StrokePath& p = doc.strokes[i].path;
+    if (!strokes[i]) return;
+    const StrokePath& p = strokes[i]->path;
     for (const void* a : {static_cast<const void*>(p.points.data()), static_cast<const void*>(p.widths.data()),
                           static_cast<const void*>(p.alphas.data())})
       if (a) __builtin_prefetch(a);
@@ -53,33 +57,33 @@ void DocumentMesh::computeKeys(const Document& doc, double toleranceScene) {
   for (std::size_t i = 0; i < std::min(n, kAhead); ++i) prefetch(i);
   for (std::size_t i = 0; i < n; ++i) {
     if (i + kAhead < n) prefetch(i + kAhead);
-    keys_[i] = strokeRenderKey(doc.strokes[i]);
+    keys_[i] = strokes[i] ? strokeRenderKey(*strokes[i]) : kNothingDrawn;
   }
   holes_.clear();
   closed_.clear();
   for (std::size_t i = 0; i < n; ++i)
-    if (doc.strokes[i].closed && doc.strokes[i].path.segmentCount() > 0) closed_.push_back(std::uint32_t(i));
+    if (strokes[i] && strokes[i]->closed && strokes[i]->path.segmentCount() > 0) closed_.push_back(std::uint32_t(i));
   if (closed_.size() < 2) return;
   closedBounds_.assign(closed_.size(), {});
   for (std::size_t c = 0; c < closed_.size(); ++c) {
-    const auto& pts = doc.strokes[closed_[c]].path.points;
+    const auto& pts = strokes[closed_[c]]->path.points;
     for (std::size_t k = 0; k < pts.size(); ++k) {
       closedBounds_[c].first.add(pts[k]);
       if (k % 3 == 0) closedBounds_[c].second.add(pts[k]);
     }
   }
   for (std::size_t c = 0; c < closed_.size(); ++c) {
-    const Stroke& outer = doc.strokes[closed_[c]];
+    const Stroke& outer = *strokes[closed_[c]];
     if (!drawsFill(outer)) continue;
     bool ringMade = false;
     for (std::size_t d = 0; d < closed_.size(); ++d) {
-      if (d == c || drawsFill(doc.strokes[closed_[d]]) || !closedBounds_[c].first.contains(closedBounds_[d].second))
+      if (d == c || drawsFill(*strokes[closed_[d]]) || !closedBounds_[c].first.contains(closedBounds_[d].second))
         continue;
       if (!ringMade) {
         centreRing(outer, toleranceScene, ring_, flat_);
         ringMade = true;
       }
-      const Stroke& inner = doc.strokes[closed_[d]];
+      const Stroke& inner = *strokes[closed_[d]];
       if (liesInside(inner, ring_)) {
         holes_.push_back({closed_[c], &inner});
         keys_[closed_[c]] = mixKey(keys_[closed_[c]], strokeRenderKey(inner));
@@ -95,10 +99,11 @@ void DocumentMesh::holesOf(std::size_t stroke, std::vector<const Stroke*>& out) 
   for (; it != holes_.end() && it->first == stroke; ++it) out.push_back(it->second);
 }
 
-bool DocumentMesh::update(const Document& doc, const TessellationScale& scale, bool retessellateAll, Mesh& mesh) {
-  computeKeys(doc, scale.toleranceScene());
+bool DocumentMesh::update(std::span<const Stroke* const> strokes, const TessellationScale& scale,
+                          bool retessellateAll, Mesh& mesh) {
+  computeKeys(strokes, scale.toleranceScene());
   stats_ = {};
-  const std::size_t n = doc.strokes.size(), old = retessellateAll ? 0 : entries_.size();
+  const std::size_t n = strokes.size(), old = retessellateAll ? 0 : entries_.size();
   if (retessellateAll) {
     entries_.clear();
     mesh.clear();
@@ -128,7 +133,8 @@ bool DocumentMesh::update(const Document& doc, const TessellationScale& scale, b
   const std::uint32_t base = direct ? 0 : std::uint32_t(vFrom), indexBase = direct ? 0 : std::uint32_t(iFrom);
   if (retessellateAll) {
     std::size_t segments = 0;
-    for (const Stroke& s : doc.strokes) segments += s.path.segmentCount() + 1;
+    for (const Stroke* s : strokes)
+      if (s) segments += s->path.segmentCount() + 1;
     // Flattening steps grow with the square root of the scale (Wang's formula).
     double perSegment = std::max(1.0, std::sqrt(scale.devicePxPerScenePx));
     makeRoom(outV, std::size_t(double(segments * kVerticesPerSegmentEstimate) * perSegment));
@@ -145,10 +151,10 @@ bool DocumentMesh::update(const Document& doc, const TessellationScale& scale, b
       makeRoom(outI, was.iCount);
       for (std::uint32_t k = 0; k < was.iCount; ++k) outI.push_back(mesh.indices[was.iFirst + k] - was.vFirst + e.vFirst);
       ++stats_.copied;
-    } else {
+    } else if (strokes[i]) {
       holesOf(i, strokeHoles_);
       MeshWriter w{outV, outI, base};
-      appendStroke(doc.strokes[i], strokeHoles_, scale, w, flat_);
+      appendStroke(*strokes[i], strokeHoles_, scale, w, flat_);
       ++stats_.tessellated;
     }
     e.vCount = base + std::uint32_t(outV.size()) - e.vFirst;

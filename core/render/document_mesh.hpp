@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/doc/document.hpp"
+#include <span>
+
+#include "core/stroke/stroke.hpp"
 #include "core/geom/box.hpp"
 #include "core/render/render_data.hpp"
 #include "core/render/stroke_key.hpp"
@@ -22,10 +24,11 @@ struct DocumentRebuild {
 
 class DocumentMesh {
  public:
-  /// Brings `mesh` up to date with `doc` tessellated at `scale`; `retessellateAll` after a
-  /// change of scale. Returns whether the mesh changed (its generation and dirty offsets are
-  /// then set).
-  bool update(const Document& doc, const TessellationScale& scale, bool retessellateAll, Mesh& mesh);
+  /// Brings `mesh` up to date with `strokes` (drawing order; a null entry draws nothing)
+  /// tessellated at `scale`; `retessellateAll` after a change of scale. Returns whether the mesh
+  /// changed (its generation and dirty offsets are then set).
+  bool update(std::span<const Stroke* const> strokes, const TessellationScale& scale, bool retessellateAll,
+              Mesh& mesh);
   const DocumentRebuild& lastRebuild() const { return stats_; }
   /// One past the last index of stroke `i`'s render data in the mesh (after the last update):
   /// where a run of the mesh must stop to draw a brush stroke over stroke i and what precedes it.
@@ -37,7 +40,7 @@ class DocumentMesh {
     std::uint64_t key;
     std::uint32_t vFirst, vCount, iFirst, iCount;
   };
-  void computeKeys(const Document& doc, double toleranceScene);
+  void computeKeys(std::span<const Stroke* const> strokes, double toleranceScene);
   void holesOf(std::size_t stroke, std::vector<const Stroke*>& out) const;
 
   std::vector<Entry> entries_;

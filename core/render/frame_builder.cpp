@@ -38,6 +38,17 @@ double deviceScale(const View& v) {
   return std::isfinite(s) && s > 0 ? s : 1.0;
 }
 
+/// `s` as the view draws it: itself, faded (a hidden curve shown to be found), or not at all.
+const Stroke* shownAs(const Stroke& s, float hiddenOpacity, std::vector<Stroke>& faded) {
+  if (s.visible) return &s;
+  if (!(hiddenOpacity > 0)) return nullptr;
+  Stroke& f = faded.emplace_back(s);
+  f.visible = true;
+  f.style.color.a *= hiddenOpacity;
+  if (f.style.fill) f.style.fill->a *= hiddenOpacity;
+  return &f;
+}
+
 void markAllDirty(Mesh& m) {
   ++m.generation;
   m.dirtyVertexFrom = 0;
@@ -51,6 +62,8 @@ struct FrameBuilder::Cache {
   DocumentMesh document;
   bool haveDocument = false;
   std::uint64_t revision = 0;
+  std::vector<const Stroke*> shown;  // the view's strokes as drawn (null: not drawn)
+  std::vector<Stroke> faded;         // faded copies of its hidden curves
   double tessScale = 0;  // device px per scene px the document was tessellated at
   std::uint64_t liveKey = 0;
   double liveScale = 0;
@@ -60,14 +73,21 @@ struct FrameBuilder::Cache {
   std::vector<FlatPoint> flat;  // reused between rebuilds
   BrushFrame brushes;
   TipImages tipImages;
-  const std::vector<BrushTip>* tips = nullptr;  // null: the built document's
-  std::uint64_t tipsRevision = 0;
-  bool haveTips = false;
   RenderQuality quality;
 
+  void resolve(const DrawingView& d);
   void buildLive(const Stroke* live, double scale);
   void buildOverlay(const Overlay& o, const View& v);
 };
+
+void FrameBuilder::Cache::resolve(const DrawingView& d) {
+  std::size_t hidden = 0;
+  for (std::size_t i = 0; i < d.strokes.size(); ++i) hidden += d.strokes[i].visible ? 0 : 1;
+  faded.clear();
+  faded.reserve(hidden);  // the pointers below must not move
+  shown.resize(d.strokes.size());
+  for (std::size_t i = 0; i < d.strokes.size(); ++i) shown[i] = shownAs(d.strokes[i], d.hiddenOpacity, faded);
+}
 
 void FrameBuilder::Cache::buildLive(const Stroke* live, double scale) {
   Mesh& mesh = frame.live;
@@ -104,32 +124,32 @@ void FrameBuilder::Cache::buildOverlay(const Overlay& o, const View& v) {
 FrameBuilder::FrameBuilder() : c_(std::make_unique<Cache>()) {}
 FrameBuilder::~FrameBuilder() = default;
 
-const RenderFrame& FrameBuilder::build(const Document& doc, std::uint64_t documentRevision, const Stroke* live,
-                                       const Overlay& overlay, const View& view) {
+const RenderFrame& FrameBuilder::build(const DrawingView& drawing, const Stroke* live, const Overlay& overlay,
+                                       const View& view) {
   Cache& c = *c_;
   RenderFrame& f = c.frame;
   f.view = view;
-  f.paper[0] = doc.paper.r;
-  f.paper[1] = doc.paper.g;
-  f.paper[2] = doc.paper.b;
-  f.paper[3] = doc.paper.a;
+  f.paper[0] = drawing.paper.r;
+  f.paper[1] = drawing.paper.g;
+  f.paper[2] = drawing.paper.b;
+  f.paper[3] = drawing.paper.a;
 
   double scale = deviceScale(view);
   bool rezoom = c.tessScale == 0 || scale > c.tessScale * kZoomBucket || scale * kZoomBucket < c.tessScale;
   if (rezoom) c.tessScale = scale;
-  const bool newDocument = !c.haveDocument || documentRevision != c.revision;
-  if (rezoom || newDocument) {
-    c.document.update(doc, TessellationScale{c.tessScale, kFlattenToleranceDevicePx}, rezoom, f.document);
+  const bool newDrawing = !c.haveDocument || drawing.revision != c.revision;
+  if (rezoom || newDrawing) {
+    // The view's strokes are looked at only now: between builds they may move.
+    c.resolve(drawing);
+    c.document.update(c.shown, TessellationScale{c.tessScale, kFlattenToleranceDevicePx}, rezoom, f.document);
     c.haveDocument = true;
-    c.revision = documentRevision;
+    c.revision = drawing.revision;
   }
-  // Tips are compared (id and PNG bytes) only when their owner's revision moved.
-  bool tipsChanged = false;
-  if (!c.haveTips || (!c.tips && newDocument)) {
-    tipsChanged = c.tipImages.update(c.tips ? *c.tips : doc.tips, f.tips);
-    c.haveTips = true;
+  if (newDrawing) {
+    // Tips are compared (id and PNG bytes) only when the drawing's revision moved.
+    c.tipImages.update(drawing.tips, f.tips);
+    c.brushes.updateDocument(c.shown, c.tipImages, f);
   }
-  if (newDocument || tipsChanged) c.brushes.updateDocument(doc, c.tipImages, f);
   c.buildLive(live, scale);
   c.brushes.updateLive(live, c.tipImages, f);
   c.brushes.finish(f);
@@ -147,12 +167,6 @@ const RenderFrame& FrameBuilder::frame() const { return c_->frame; }
 const DocumentRebuild& FrameBuilder::lastDocumentRebuild() const { return c_->document.lastRebuild(); }
 
 const DabRebuild& FrameBuilder::lastDabRebuild() const { return c_->brushes.lastRebuild(); }
-
-void FrameBuilder::useTips(const std::vector<BrushTip>* tips, std::uint64_t revision) {
-  if (tips != c_->tips || revision != c_->tipsRevision) c_->haveTips = false;
-  c_->tips = tips;
-  c_->tipsRevision = revision;
-}
 
 void FrameBuilder::setQuality(RenderQuality quality) {
   quality.maskScale = std::isfinite(quality.maskScale) ? std::clamp(quality.maskScale, 0.25f, 1.0f) : 1.0f;

@@ -2,6 +2,8 @@
 // per-stroke dab cache.
 #include <gtest/gtest.h>
 
+#include "native_tests/support/drawing_of.hpp"
+
 #include "core/render/brush_dabs.hpp"
 #include "core/render/frame_builder.hpp"
 #include "native_tests/render/render_fixtures.hpp"
@@ -38,7 +40,7 @@ TEST(BrushFrame, brush_strokes_split_the_document_batch_in_drawing_order) {
   Document d = documentOf({solidStroke({0, 0}, {100, 0}), brushStroke(BrushKind::Paint, {0, 10}, {100, 10}),
                            solidStroke({0, 20}, {100, 20}), brushStroke(BrushKind::Air, {0, 30}, {100, 30})});
   FrameBuilder fb;
-  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  const RenderFrame& f = fb.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   ASSERT_EQ(f.commands.size(), 4u);
   ASSERT_EQ(f.brushes.size(), 2u);
   EXPECT_FALSE(f.commands[0].isBrush());
@@ -55,13 +57,13 @@ TEST(BrushFrame, brush_strokes_split_the_document_batch_in_drawing_order) {
 TEST(BrushFrame, a_paint_stroke_draws_no_outline_only_its_dabs) {
   Document d = documentOf({brushStroke(BrushKind::Paint, {0, 0}, {100, 0})});
   FrameBuilder fb;
-  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  const RenderFrame& f = fb.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   EXPECT_TRUE(f.document.indices.empty());
   ASSERT_EQ(f.commands.size(), 1u);
   EXPECT_TRUE(f.commands[0].isBrush());
 
   d.strokes[0].style.brush.kind = BrushKind::Solid;  // the same curve as a solid line is an outline
-  const RenderFrame& g = fb.build(d, 2, nullptr, Overlay{}, View{});
+  const RenderFrame& g = fb.build(drawingOf(d, 2), nullptr, Overlay{}, View{});
   EXPECT_FALSE(g.document.indices.empty());
   EXPECT_TRUE(g.brushes.empty());
 }
@@ -71,7 +73,7 @@ TEST(BrushFrame, dab_instances_are_the_dabs_of_each_stroke_with_its_colour_and_b
                            brushStroke(BrushKind::Air, {0, 40}, {50, 60}, 6, {0, 1, 1, 0.05f})});
   d.strokes[1].style.brush.softness = 0.7f;
   FrameBuilder fb;
-  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  const RenderFrame& f = fb.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   ASSERT_EQ(f.brushes.size(), 2u);
   std::size_t next = 0;
   for (std::size_t k = 0; k < 2; ++k) {
@@ -98,28 +100,28 @@ TEST(BrushFrame, an_edit_generates_only_the_changed_strokes_dabs) {
                            brushStroke(BrushKind::Paint, {0, 20}, {100, 20}),
                            brushStroke(BrushKind::Air, {0, 40}, {100, 40})});
   FrameBuilder fb;
-  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  const RenderFrame& f = fb.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   EXPECT_EQ(fb.lastDabRebuild().generated, 3u);
   const std::uint64_t generation = f.dabs.generation;
   const std::uint32_t secondFirst = f.brushes[1].firstDab;
 
   d.strokes[1].path = test::linePath({0, 25}, {140, 25}, 12, 12);  // only the middle stroke moves
-  fb.build(d, 2, nullptr, Overlay{}, View{});
+  fb.build(drawingOf(d, 2), nullptr, Overlay{}, View{});
   EXPECT_EQ(fb.lastDabRebuild().generated, 1u);
   EXPECT_EQ(fb.lastDabRebuild().reused, 2u);
   EXPECT_EQ(f.dabs.generation, generation + 1);
   EXPECT_EQ(f.dabs.dirtyFrom, secondFirst);  // the first stroke's dabs need no upload
 
-  fb.build(d, 3, nullptr, Overlay{}, View{});  // a new revision with the same content
+  fb.build(drawingOf(d, 3), nullptr, Overlay{}, View{});  // a new revision with the same content
   EXPECT_EQ(fb.lastDabRebuild().generated, 0u);
   EXPECT_EQ(f.dabs.generation, generation + 1);
 }
 
 TEST(BrushFrame, draw_commands_do_not_grow_with_the_number_of_dabs) {
   FrameBuilder shortOne, longOne;
-  const RenderFrame& a = shortOne.build(documentOf({brushStroke(BrushKind::Air, {0, 0}, {20, 0})}), 1, nullptr,
+  const RenderFrame& a = shortOne.build(drawingOf(documentOf({brushStroke(BrushKind::Air, {0, 0}, {20, 0})}), 1), nullptr,
                                         Overlay{}, View{});
-  const RenderFrame& b = longOne.build(documentOf({brushStroke(BrushKind::Air, {0, 0}, {2000, 0})}), 1, nullptr,
+  const RenderFrame& b = longOne.build(drawingOf(documentOf({brushStroke(BrushKind::Air, {0, 0}, {2000, 0})}), 1), nullptr,
                                        Overlay{}, View{});
   EXPECT_GT(b.dabs.dabs.size(), 50 * a.dabs.dabs.size());
   EXPECT_EQ(a.commands.size(), b.commands.size());
@@ -129,7 +131,7 @@ TEST(BrushFrame, the_live_brush_stroke_comes_after_the_document_and_leaves_it_al
   Document d = documentOf({brushStroke(BrushKind::Paint, {0, 0}, {100, 0})});
   FrameBuilder fb;
   Stroke live = brushStroke(BrushKind::Air, {0, 50}, {30, 50});
-  const RenderFrame& f = fb.build(d, 1, &live, Overlay{}, View{});
+  const RenderFrame& f = fb.build(drawingOf(d, 1), &live, Overlay{}, View{});
   ASSERT_EQ(f.brushes.size(), 2u);
   const std::uint32_t documentDabs = f.brushes[0].dabCount;
   EXPECT_EQ(f.brushes[1].firstDab, documentDabs);
@@ -137,11 +139,11 @@ TEST(BrushFrame, the_live_brush_stroke_comes_after_the_document_and_leaves_it_al
   EXPECT_EQ(f.commands.back().mesh, MeshId::Live);
 
   live.path = test::linePath({0, 50}, {60, 50}, 12, 12);
-  fb.build(d, 1, &live, Overlay{}, View{});
+  fb.build(drawingOf(d, 1), &live, Overlay{}, View{});
   EXPECT_EQ(f.dabs.dirtyFrom, documentDabs);  // the document's dabs need no upload
   EXPECT_EQ(f.brushes[1].dabCount, dabsOf(live).size());
 
-  fb.build(d, 1, nullptr, Overlay{}, View{});  // pen up without a commit: the live paint goes
+  fb.build(drawingOf(d, 1), nullptr, Overlay{}, View{});  // pen up without a commit: the live paint goes
   EXPECT_EQ(f.brushes.size(), 1u);
   EXPECT_EQ(f.dabs.dabs.size(), documentDabs);
 }
@@ -168,7 +170,7 @@ TEST(BrushFrame, every_input_of_the_dabs_changes_their_key) {
 TEST(BrushFrame, quality_is_clamped_and_carried_in_the_frame) {
   FrameBuilder fb;
   fb.setQuality({0.01f, false});
-  const RenderFrame& f = fb.build(Document{}, 1, nullptr, Overlay{}, View{});
+  const RenderFrame& f = fb.build(drawingOf(Document{}, 1), nullptr, Overlay{}, View{});
   EXPECT_FLOAT_EQ(f.quality.maskScale, 0.25f);
   EXPECT_FALSE(f.quality.smoothTips);
 }

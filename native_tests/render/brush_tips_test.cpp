@@ -4,6 +4,7 @@
 #include "core/render/brush_tips.hpp"
 #include "core/render/frame_builder.hpp"
 #include "native_tests/render/render_fixtures.hpp"
+#include "native_tests/support/drawing_of.hpp"
 
 namespace ink {
 namespace {
@@ -60,7 +61,7 @@ TEST(BrushTips, a_brush_stroke_refers_to_its_tip_in_the_frame) {
   s.style.brush.tipId = "";
   d.strokes.push_back(s);
   FrameBuilder fb;
-  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  const RenderFrame& f = fb.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   ASSERT_EQ(f.tips.size(), 1u);
   EXPECT_EQ(f.tips[0].width, 4);
   ASSERT_EQ(f.brushes.size(), 2u);

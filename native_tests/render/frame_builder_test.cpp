@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "native_tests/support/drawing_of.hpp"
+
 #include <cstring>
 
 #include "core/render/ink_colour.hpp"
@@ -25,8 +27,8 @@ TEST(FrameBuilder, draw_calls_do_not_grow_with_the_number_of_strokes) {
   overlay.handles.push_back({{5, 5}});
   Stroke live = test::strokeOf(test::linePath({0, 0}, {50, 50}, 3, 3));
   FrameBuilder one, many;
-  const RenderFrame& a = one.build(documentOf(1), 1, &live, overlay, View{});
-  const RenderFrame& b = many.build(documentOf(1000), 1, &live, overlay, View{});
+  const RenderFrame& a = one.build(drawingOf(documentOf(1), 1), &live, overlay, View{});
+  const RenderFrame& b = many.build(drawingOf(documentOf(1000), 1), &live, overlay, View{});
   EXPECT_EQ(a.commands.size(), 3u);
   EXPECT_EQ(b.commands.size(), a.commands.size());
   EXPECT_GT(b.document.indices.size(), 500 * a.document.indices.size());
@@ -37,7 +39,7 @@ TEST(FrameBuilder, an_empty_frame_draws_nothing_on_paper) {
   FrameBuilder fb;
   Document d;
   d.paper = {1, 0.9f, 0.8f, 1};
-  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  const RenderFrame& f = fb.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   EXPECT_TRUE(f.commands.empty());
   EXPECT_FLOAT_EQ(f.paper[1], 0.9f);
 }
@@ -45,12 +47,12 @@ TEST(FrameBuilder, an_empty_frame_draws_nothing_on_paper) {
 TEST(FrameBuilder, appending_a_stroke_dirties_only_the_tail) {
   Document d = documentOf(10);
   FrameBuilder fb;
-  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  const RenderFrame& f = fb.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   std::vector<InkVertex> before = f.document.vertices;
   std::size_t indicesBefore = f.document.indices.size();
   std::uint64_t generation = f.document.generation;
   d.strokes.push_back(test::strokeOf(test::curvePath({500, 500}, 6)));
-  fb.build(d, 2, nullptr, Overlay{}, View{});
+  fb.build(drawingOf(d, 2), nullptr, Overlay{}, View{});
   EXPECT_EQ(f.document.generation, generation + 1);
   EXPECT_EQ(f.document.dirtyVertexFrom, before.size());
   EXPECT_EQ(f.document.dirtyIndexFrom, indicesBefore);
@@ -62,26 +64,26 @@ TEST(FrameBuilder, an_unchanged_document_keeps_its_generation) {
   Document d = documentOf(20);
   FrameBuilder fb;
   View v;
-  std::uint64_t g = fb.build(d, 1, nullptr, Overlay{}, v).document.generation;
-  EXPECT_EQ(fb.build(d, 1, nullptr, Overlay{}, v).document.generation, g);
-  EXPECT_EQ(fb.build(d, 2, nullptr, Overlay{}, v).document.generation, g);  // new revision, same content
+  std::uint64_t g = fb.build(drawingOf(d, 1), nullptr, Overlay{}, v).document.generation;
+  EXPECT_EQ(fb.build(drawingOf(d, 1), nullptr, Overlay{}, v).document.generation, g);
+  EXPECT_EQ(fb.build(drawingOf(d, 2), nullptr, Overlay{}, v).document.generation, g);  // new revision, same content
   v.panX = 300;
   v.panY = -40;
-  EXPECT_EQ(fb.build(d, 2, nullptr, Overlay{}, v).document.generation, g);  // panning never re-tessellates
+  EXPECT_EQ(fb.build(drawingOf(d, 2), nullptr, Overlay{}, v).document.generation, g);  // panning never re-tessellates
 }
 
 TEST(FrameBuilder, drawing_a_live_stroke_leaves_the_document_alone) {
   Document d = documentOf(50);
   FrameBuilder fb;
   Stroke live = test::strokeOf(test::linePath({0, 0}, {10, 0}, 3, 3));
-  const RenderFrame& f = fb.build(d, 1, &live, Overlay{}, View{});
+  const RenderFrame& f = fb.build(drawingOf(d, 1), &live, Overlay{}, View{});
   std::uint64_t docGen = f.document.generation, liveGen = f.live.generation;
   live.path = test::linePath({0, 0}, {40, 0}, 3, 3);
-  fb.build(d, 1, &live, Overlay{}, View{});
+  fb.build(drawingOf(d, 1), &live, Overlay{}, View{});
   EXPECT_EQ(f.document.generation, docGen);
   EXPECT_EQ(f.live.generation, liveGen + 1);
   EXPECT_FALSE(f.live.vertices.empty());
-  fb.build(d, 1, nullptr, Overlay{}, View{});
+  fb.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   EXPECT_TRUE(f.live.vertices.empty());
 }
 
@@ -89,38 +91,38 @@ TEST(FrameBuilder, zoom_beyond_the_bucket_retessellates) {
   Document d = documentOf(5);
   FrameBuilder fb;
   View v;
-  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, v);
+  const RenderFrame& f = fb.build(drawingOf(d, 1), nullptr, Overlay{}, v);
   std::uint64_t g = f.document.generation;
   std::size_t coarse = f.document.vertices.size();
   v.zoom = 1.3;  // within the bucket
-  fb.build(d, 1, nullptr, Overlay{}, v);
+  fb.build(drawingOf(d, 1), nullptr, Overlay{}, v);
   EXPECT_EQ(f.document.generation, g);
   v.zoom = 4;
-  fb.build(d, 1, nullptr, Overlay{}, v);
+  fb.build(drawingOf(d, 1), nullptr, Overlay{}, v);
   EXPECT_EQ(f.document.generation, g + 1);
   EXPECT_EQ(f.document.dirtyVertexFrom, 0u);
   EXPECT_GT(f.document.vertices.size(), coarse);  // finer flattening up close
   v.zoom = 1;
-  fb.build(d, 1, nullptr, Overlay{}, v);
+  fb.build(drawingOf(d, 1), nullptr, Overlay{}, v);
   EXPECT_EQ(f.document.vertices.size(), coarse);
 }
 
 TEST(FrameBuilder, deleting_a_stroke_matches_a_fresh_build) {
   Document d = documentOf(30);
   FrameBuilder incremental;
-  const RenderFrame& f = incremental.build(d, 1, nullptr, Overlay{}, View{});
+  const RenderFrame& f = incremental.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   std::size_t firstChanged = 0;
   {
     FrameBuilder prefix;
     Document head = d;
     head.strokes.resize(12);
-    firstChanged = prefix.build(head, 1, nullptr, Overlay{}, View{}).document.vertices.size();
+    firstChanged = prefix.build(drawingOf(head, 1), nullptr, Overlay{}, View{}).document.vertices.size();
   }
   d.strokes.erase(d.strokes.begin() + 12);
   std::swap(d.strokes[20], d.strokes[25]);
-  incremental.build(d, 2, nullptr, Overlay{}, View{});
+  incremental.build(drawingOf(d, 2), nullptr, Overlay{}, View{});
   FrameBuilder fresh;
-  const RenderFrame& g = fresh.build(d, 1, nullptr, Overlay{}, View{});
+  const RenderFrame& g = fresh.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   EXPECT_EQ(f.document.dirtyVertexFrom, firstChanged);
   ASSERT_EQ(f.document.vertices.size(), g.document.vertices.size());
   EXPECT_EQ(0, std::memcmp(f.document.vertices.data(), g.document.vertices.data(), g.document.vertices.size() * sizeof(InkVertex)));
@@ -130,7 +132,7 @@ TEST(FrameBuilder, deleting_a_stroke_matches_a_fresh_build) {
 // The render data of `f`'s document equals a fresh build of `d`, byte for byte.
 void expectSameAsFreshBuild(const RenderFrame& f, const Document& d) {
   FrameBuilder fresh;
-  const RenderFrame& g = fresh.build(d, 1, nullptr, Overlay{}, f.view);
+  const RenderFrame& g = fresh.build(drawingOf(d, 1), nullptr, Overlay{}, f.view);
   ASSERT_EQ(f.document.vertices.size(), g.document.vertices.size());
   EXPECT_EQ(0, std::memcmp(f.document.vertices.data(), g.document.vertices.data(), g.document.vertices.size() * sizeof(InkVertex)));
   EXPECT_EQ(f.document.indices, g.document.indices);
@@ -139,10 +141,10 @@ void expectSameAsFreshBuild(const RenderFrame& f, const Document& d) {
 TEST(FrameBuilder, pen_up_tessellates_only_the_new_stroke) {
   Document d = documentOf(200);
   FrameBuilder fb;
-  fb.build(d, 1, nullptr, Overlay{}, View{});
+  fb.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 200u);
   d.strokes.push_back(test::strokeOf(test::curvePath({300, 300}, 5)));
-  const RenderFrame& f = fb.build(d, 2, nullptr, Overlay{}, View{});
+  const RenderFrame& f = fb.build(drawingOf(d, 2), nullptr, Overlay{}, View{});
   EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 1u);
   EXPECT_EQ(fb.lastDocumentRebuild().copied, 0u);
   EXPECT_EQ(fb.lastDocumentRebuild().kept, 200u);
@@ -152,29 +154,29 @@ TEST(FrameBuilder, pen_up_tessellates_only_the_new_stroke) {
 TEST(FrameBuilder, changing_a_stroke_in_the_middle_tessellates_only_that_stroke) {
   Document d = documentOf(100);
   FrameBuilder fb;
-  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  const RenderFrame& f = fb.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   std::size_t firstChanged = 0;
   {
     FrameBuilder prefix;
     Document head = d;
     head.strokes.resize(40);
-    firstChanged = prefix.build(head, 1, nullptr, Overlay{}, View{}).document.vertices.size();
+    firstChanged = prefix.build(drawingOf(head, 1), nullptr, Overlay{}, View{}).document.vertices.size();
   }
   // Wider: more vertices, so everything after it moves.
   d.strokes[40].path = test::curvePath({0, 0}, 30);
-  fb.build(d, 2, nullptr, Overlay{}, View{});
+  fb.build(drawingOf(d, 2), nullptr, Overlay{}, View{});
   EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 1u);
   EXPECT_EQ(fb.lastDocumentRebuild().kept, 99u);
   EXPECT_EQ(f.document.dirtyVertexFrom, firstChanged);
   expectSameAsFreshBuild(f, d);
   // Recoloured in place: same sizes, nothing moves.
   d.strokes[70].style.color = {0.2f, 0.6f, 0.1f, 0.5f};
-  fb.build(d, 3, nullptr, Overlay{}, View{});
+  fb.build(drawingOf(d, 3), nullptr, Overlay{}, View{});
   EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 1u);
   expectSameAsFreshBuild(f, d);
   // Deleted: nothing is tessellated.
   d.strokes.erase(d.strokes.begin() + 10);
-  fb.build(d, 4, nullptr, Overlay{}, View{});
+  fb.build(drawingOf(d, 4), nullptr, Overlay{}, View{});
   EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 0u);
   EXPECT_EQ(fb.lastDocumentRebuild().kept, 99u);
   expectSameAsFreshBuild(f, d);
@@ -183,14 +185,14 @@ TEST(FrameBuilder, changing_a_stroke_in_the_middle_tessellates_only_that_stroke)
 TEST(FrameBuilder, a_stroke_changed_in_place_never_renders_stale) {
   Document d = documentOf(30);
   FrameBuilder fb;
-  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  const RenderFrame& f = fb.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   // One control point nudged in place (same vector, same size), then one width.
   d.strokes[12].path.points[4].y += 0.25;
-  fb.build(d, 2, nullptr, Overlay{}, View{});
+  fb.build(drawingOf(d, 2), nullptr, Overlay{}, View{});
   EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 1u);
   expectSameAsFreshBuild(f, d);
   d.strokes[29].path.widths[6] += 0.5f;
-  fb.build(d, 3, nullptr, Overlay{}, View{});
+  fb.build(drawingOf(d, 3), nullptr, Overlay{}, View{});
   EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 1u);
   expectSameAsFreshBuild(f, d);
 }
@@ -198,12 +200,12 @@ TEST(FrameBuilder, a_stroke_changed_in_place_never_renders_stale) {
 TEST(FrameBuilder, undoing_a_pen_up_removes_only_the_tail) {
   Document d = documentOf(50);
   FrameBuilder fb;
-  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  const RenderFrame& f = fb.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   std::size_t vertices = f.document.vertices.size(), indices = f.document.indices.size();
   Document grown = d;
   grown.strokes.push_back(test::strokeOf(test::curvePath({300, 300}, 5)));
-  fb.build(grown, 2, nullptr, Overlay{}, View{});
-  fb.build(d, 3, nullptr, Overlay{}, View{});
+  fb.build(drawingOf(grown, 2), nullptr, Overlay{}, View{});
+  fb.build(drawingOf(d, 3), nullptr, Overlay{}, View{});
   EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 0u);
   EXPECT_EQ(f.document.vertices.size(), vertices);
   EXPECT_EQ(f.document.indices.size(), indices);
@@ -217,33 +219,33 @@ TEST(FrameBuilder, a_filled_stroke_has_holes_where_closed_strokes_lie_inside) {
   Document d;
   d.strokes.push_back(test::filledSquare({0, 0}, 100, red));
   FrameBuilder fb;
-  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  const RenderFrame& f = fb.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   EXPECT_NEAR(test::areaOfColour(f.document.vertices, f.document.indices, redPacked), 10000.0, 1e-3);
   Stroke inner = test::strokeOf(test::polygonPath({{30, 30}, {70, 30}, {70, 70}, {30, 70}}, 2));
   inner.closed = true;  // closed but unfilled: it still cuts the hole
   d.strokes.push_back(inner);
-  fb.build(d, 2, nullptr, Overlay{}, View{});
+  fb.build(drawingOf(d, 2), nullptr, Overlay{}, View{});
   EXPECT_EQ(f.document.dirtyVertexFrom, 0u);  // the outer fill changed too
   EXPECT_NEAR(test::areaOfColour(f.document.vertices, f.document.indices, redPacked), 10000.0 - 1600.0, 1e-3);
   // An open stroke inside cuts nothing.
   d.strokes[1].closed = false;
-  fb.build(d, 3, nullptr, Overlay{}, View{});
+  fb.build(drawingOf(d, 3), nullptr, Overlay{}, View{});
   EXPECT_NEAR(test::areaOfColour(f.document.vertices, f.document.indices, redPacked), 10000.0, 1e-3);
   // Nor does a filled shape inside, before or after it in the drawing order (it is a shape of its
   // own: a part behind the body stays hidden, a fading one shows the fill beneath, not the paper).
   Rgba faint{0, 0, 1, 0.02f};
   d.strokes[1].closed = true;
   d.strokes[1].style.fill = faint;
-  fb.build(d, 4, nullptr, Overlay{}, View{});
+  fb.build(drawingOf(d, 4), nullptr, Overlay{}, View{});
   EXPECT_NEAR(test::areaOfColour(f.document.vertices, f.document.indices, redPacked), 10000.0, 1e-3);
   EXPECT_NEAR(test::areaOfColour(f.document.vertices, f.document.indices, packPremultiplied(faint)), 1600.0, 1e-3);
   std::swap(d.strokes[0], d.strokes[1]);
-  fb.build(d, 5, nullptr, Overlay{}, View{});
+  fb.build(drawingOf(d, 5), nullptr, Overlay{}, View{});
   EXPECT_NEAR(test::areaOfColour(f.document.vertices, f.document.indices, redPacked), 10000.0, 1e-3);
   expectSameAsFreshBuild(f, d);
   // Its fill taken away, it cuts the hole again (the key of the outer fill follows it).
   d.strokes[0].style.fill.reset();
-  fb.build(d, 6, nullptr, Overlay{}, View{});
+  fb.build(drawingOf(d, 6), nullptr, Overlay{}, View{});
   EXPECT_NEAR(test::areaOfColour(f.document.vertices, f.document.indices, redPacked), 10000.0 - 1600.0, 1e-3);
   expectSameAsFreshBuild(f, d);
 }
@@ -252,7 +254,7 @@ TEST(FrameBuilder, fills_are_drawn_before_their_outline) {
   Document d;
   d.strokes.push_back(test::filledSquare({0, 0}, 50, {0, 0, 1, 1}));
   FrameBuilder fb;
-  const RenderFrame& f = fb.build(d, 1, nullptr, Overlay{}, View{});
+  const RenderFrame& f = fb.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   std::uint32_t fill = packPremultiplied({0, 0, 1, 1});
   std::size_t lastFill = 0, firstInk = f.document.indices.size();
   for (std::size_t k = 0; k < f.document.indices.size(); k += 3) {
@@ -273,7 +275,7 @@ TEST(FrameBuilder, overlay_sizes_are_constant_on_screen) {
   FrameBuilder fb;
   View v;
   v.devicePixelRatio = 2;
-  const RenderFrame& f = fb.build(Document{}, 1, nullptr, o, v);
+  const RenderFrame& f = fb.build(drawingOf(Document{}, 1), nullptr, o, v);
   ASSERT_FALSE(f.overlay.vertices.empty());
   float maxExtrude = 0;
   for (const InkVertex& x : f.overlay.vertices)
@@ -281,11 +283,11 @@ TEST(FrameBuilder, overlay_sizes_are_constant_on_screen) {
   EXPECT_NEAR(maxExtrude, 10.0f + 0.5f, 1e-4f);  // half of 10 CSS px at 2 device px per CSS px, plus feather
   std::uint64_t g = f.overlay.generation;
   v.panX = 20;
-  fb.build(Document{}, 1, nullptr, o, v);
+  fb.build(drawingOf(Document{}, 1), nullptr, o, v);
   EXPECT_EQ(f.overlay.generation, g);
   std::size_t solid = f.overlay.vertices.size();
   o.lines[0].dashed = true;
-  fb.build(Document{}, 1, nullptr, o, v);
+  fb.build(drawingOf(Document{}, 1), nullptr, o, v);
   EXPECT_EQ(f.overlay.generation, g + 1);
   EXPECT_GT(f.overlay.vertices.size(), solid + 4 * 8);  // ten dashes of 6 CSS px, each its own piece
 }

@@ -3,6 +3,8 @@
 // diff of native_tests/render/golden/*.json like any other change.
 #include <gtest/gtest.h>
 
+#include "native_tests/support/drawing_of.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -57,7 +59,7 @@ RenderFrame scriptedScene() {
   v.devicePixelRatio = 2;
   v.panX = 15;
   FrameBuilder fb;
-  return fb.build(d, 1, &live, o, v);
+  return fb.build(drawingOf(d, 1), &live, o, v);
 }
 
 TEST(RenderGolden, scripted_scene_matches_the_checked_in_render_data) {

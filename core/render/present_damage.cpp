@@ -1,4 +1,4 @@
-#include "wasm/gl_damage.hpp"
+#include "core/render/present_damage.hpp"
 
 #include <algorithm>
 #include <cmath>
