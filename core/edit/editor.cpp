@@ -81,6 +81,7 @@ void Editor::setTool(Tool tool) {
 }
 Tool Editor::tool() const { return s_->tool; }
 Brush& Editor::brush() { return s_->ctx.brush; }
+const Brush& Editor::brush() const { return s_->ctx.brush; }
 
 void Editor::setEraser(EraserMode mode, double radiusCssPx) {
   s_->ctx.eraserMode = mode;

@@ -80,6 +80,7 @@ class Editor {
   void setTool(Tool tool);
   Tool tool() const;
   Brush& brush();
+  const Brush& brush() const;
   void setEraser(EraserMode mode, double radiusCssPx);
 
   void setView(const View& view);

@@ -1,0 +1,29 @@
+#include "core/studio/model_info.hpp"
+
+#include "core/model/channel_names.hpp"
+
+namespace ink {
+
+std::vector<ModelSummary> modelList(const Document& doc) {
+  std::vector<ModelSummary> out;
+  out.reserve(doc.models.size());
+  for (const Model& m : doc.models) out.push_back({m.id, m.name});
+  return out;
+}
+
+ModelInfo infoOf(const Model& m) {
+  ModelInfo info{m.id, m.name, std::string(toName(m.blend)), {}, {}, {}, m.groups, infoOf(m.skeleton)};
+  for (const Channel& c : m.channels)
+    info.channels.push_back({c.id, c.name, std::string(toName(c.kind)), c.min, c.max, c.defaultValue});
+  for (const Part& p : m.parts) info.parts.push_back({p.id, p.name, p.curveIds});
+  for (const Extreme& e : m.extremes) info.extremes.push_back({e.id, e.coords, int(e.curves.size())});
+  return info;
+}
+
+const Model* modelOfExtreme(const Document& doc, const std::string& extremeId) {
+  for (const Model& m : doc.models)
+    if (m.extremeIndex(extremeId)) return &m;
+  return nullptr;
+}
+
+}  // namespace ink

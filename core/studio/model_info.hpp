@@ -1,0 +1,107 @@
+#pragma once
+// The 2.5D models as the Models, Pose and Sorting order panels show them: plain values built
+// from the document (the page never holds core objects).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/base/fields.hpp"
+#include "core/doc/document.hpp"
+#include "core/edit/skeleton_edits.hpp"  // findModel
+#include "core/studio/core_fields.hpp"
+#include "core/studio/skeleton_info.hpp"
+
+namespace ink {
+
+struct ModelSummary {
+  std::string id, name;
+  static constexpr auto fields() { return std::tuple{field("id", &ModelSummary::id), field("name", &ModelSummary::name)}; }
+};
+
+struct ChannelInfo {
+  std::string id, name, kind;  // kind: "yaw", "pitch" or "custom"
+  double min = 0, max = 0, defaultValue = 0;
+  static constexpr auto fields() {
+    return std::tuple{field("id", &ChannelInfo::id),   field("name", &ChannelInfo::name),
+                      field("kind", &ChannelInfo::kind), field("min", &ChannelInfo::min),
+                      field("max", &ChannelInfo::max), field("defaultValue", &ChannelInfo::defaultValue)};
+  }
+};
+
+struct PartInfo {
+  std::string id, name;
+  std::vector<std::string> curveIds;
+  static constexpr auto fields() {
+    return std::tuple{field("id", &PartInfo::id), field("name", &PartInfo::name), field("curveIds", &PartInfo::curveIds)};
+  }
+};
+
+struct ExtremeInfo {
+  std::string id;
+  std::vector<double> coords;  // one per channel
+  int curves = 0;
+  static constexpr auto fields() {
+    return std::tuple{field("id", &ExtremeInfo::id), field("coords", &ExtremeInfo::coords),
+                      field("curves", &ExtremeInfo::curves)};
+  }
+};
+
+struct ModelInfo {
+  std::string id, name, blend;  // blend: "linear" or "smooth"
+  std::vector<ChannelInfo> channels;
+  std::vector<PartInfo> parts;
+  std::vector<ExtremeInfo> extremes;
+  std::vector<PointGroup> groups;  // its hierarchy of control-point groups
+  SkeletonInfo skeleton;           // its bones (none: not rigged)
+  static constexpr auto fields() {
+    return std::tuple{field("id", &ModelInfo::id),         field("name", &ModelInfo::name),
+                      field("blend", &ModelInfo::blend),   field("channels", &ModelInfo::channels),
+                      field("parts", &ModelInfo::parts),   field("extremes", &ModelInfo::extremes),
+                      field("groups", &ModelInfo::groups), field("skeleton", &ModelInfo::skeleton)};
+  }
+};
+
+/// Where the selected model's channel sliders stand and what that shows.
+struct SliderState {
+  std::string model;            // "" = no model selected
+  std::vector<double> coords;   // one per channel
+  std::string editing;          // the extreme edited ("" = viewing an in-between)
+  std::string nearest;          // the extreme whose drawing order the in-between uses
+  static constexpr auto fields() {
+    return std::tuple{field("model", &SliderState::model), field("coords", &SliderState::coords),
+                      field("editing", &SliderState::editing), field("nearest", &SliderState::nearest)};
+  }
+  bool operator==(const SliderState&) const = default;
+};
+
+struct OrderedCurve {
+  std::string id, partId;
+  bool visible = true;
+  static constexpr auto fields() {
+    return std::tuple{field("id", &OrderedCurve::id), field("partId", &OrderedCurve::partId),
+                      field("visible", &OrderedCurve::visible)};
+  }
+};
+
+struct PartName {
+  std::string id, name;
+  static constexpr auto fields() { return std::tuple{field("id", &PartName::id), field("name", &PartName::name)}; }
+};
+
+/// The drawing order of the extreme being edited, back to front.
+struct SortingOrder {
+  std::string extreme;
+  std::vector<PartName> parts;
+  std::vector<OrderedCurve> curves;
+  static constexpr auto fields() {
+    return std::tuple{field("extreme", &SortingOrder::extreme), field("parts", &SortingOrder::parts),
+                      field("curves", &SortingOrder::curves)};
+  }
+};
+
+std::vector<ModelSummary> modelList(const Document& doc);
+ModelInfo infoOf(const Model& m);
+/// The extreme of `extremeId` and its model, if any model has it.
+const Model* modelOfExtreme(const Document& doc, const std::string& extremeId);
+
+}  // namespace ink

@@ -1,0 +1,72 @@
+#pragma once
+// The scene and the timeline as the Timeline panel shows them: plain values built from the
+// document. Positions in scene px as [x, y, z]; orientations in degrees as [yaw, pitch, roll].
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/base/fields.hpp"
+#include "core/doc/document.hpp"
+#include "core/edit/pose_edits.hpp"  // findInstance
+
+namespace ink {
+
+struct InstanceInfo {
+  std::string id, modelId;
+  std::array<double, 3> position{}, orientation{};
+  static constexpr auto fields() {
+    return std::tuple{field("id", &InstanceInfo::id), field("modelId", &InstanceInfo::modelId),
+                      field("position", &InstanceInfo::position), field("orientation", &InstanceInfo::orientation)};
+  }
+};
+
+struct CameraInfo {
+  std::array<double, 3> position{}, orientation{};
+  double zoom = 1;
+  static constexpr auto fields() {
+    return std::tuple{field("position", &CameraInfo::position), field("orientation", &CameraInfo::orientation),
+                      field("zoom", &CameraInfo::zoom)};
+  }
+};
+
+struct SceneInfo {
+  std::vector<InstanceInfo> instances;
+  CameraInfo camera;
+  static constexpr auto fields() {
+    return std::tuple{field("instances", &SceneInfo::instances), field("camera", &SceneInfo::camera)};
+  }
+};
+
+struct KeyInfo {
+  double frame = 0, value = 0;
+  std::string interpolation;  // "hold", "linear", "ease" or "tcb"
+  double tension = 0, continuity = 0, bias = 0;
+  static constexpr auto fields() {
+    return std::tuple{field("frame", &KeyInfo::frame),           field("value", &KeyInfo::value),
+                      field("interpolation", &KeyInfo::interpolation), field("tension", &KeyInfo::tension),
+                      field("continuity", &KeyInfo::continuity), field("bias", &KeyInfo::bias)};
+  }
+};
+
+struct TrackInfo {
+  std::string object, property;
+  std::vector<KeyInfo> keys;
+  static constexpr auto fields() {
+    return std::tuple{field("object", &TrackInfo::object), field("property", &TrackInfo::property),
+                      field("keys", &TrackInfo::keys)};
+  }
+};
+
+struct TimelineInfo {
+  int fps = 24, frameCount = 48;
+  std::vector<TrackInfo> tracks;
+  static constexpr auto fields() {
+    return std::tuple{field("fps", &TimelineInfo::fps), field("frameCount", &TimelineInfo::frameCount),
+                      field("tracks", &TimelineInfo::tracks)};
+  }
+};
+
+SceneInfo infoOf(const Scene& scene);
+TimelineInfo infoOf(const Timeline& timeline);
+
+}  // namespace ink

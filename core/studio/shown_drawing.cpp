@@ -1,0 +1,114 @@
+#include "core/studio/shown_drawing.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <iterator>
+
+#include "core/anim/onion_skin.hpp"
+
+namespace ink {
+namespace {
+
+double nowMs() {
+  using namespace std::chrono;
+  return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+const DrawingView& ShownDrawing::update(const Document& doc, const ShownState& state) {
+  Key key;
+  key.shown = state.shown;
+  key.documentRevision = state.documentRevision;
+  if (state.model) key.modelId = state.model->id;
+  if (state.shown == Shown::Extreme) {
+    key.extremeCurves = state.extremeCurves.data();
+    key.extremeCount = state.extremeCurves.size();
+  }
+  if (state.shown == Shown::Inbetween) key.sliders = state.sliders;
+  if (state.shown == Shown::Camera) {
+    key.frame = state.frame;
+    key.onion = state.onion;
+  }
+  evaluateMs_ = 0;
+  // The paper colour and the tips are part of the document: its revision covers them.
+  if (haveKey_ && key == key_) return view_;
+  const double start = nowMs();
+  key_ = std::move(key);
+  haveKey_ = true;
+  view_ = DrawingView{};
+  view_.paper = doc.paper;
+  view_.tips = doc.tips;
+  view_.revision = ++revision_;
+  switch (state.shown) {
+    case Shown::Sketch:
+      view_.strokes = StrokeRuns(doc.strokes);
+      break;
+    case Shown::Extreme:
+      view_.strokes = StrokeRuns(state.extremeCurves);
+      view_.hiddenOpacity = kHiddenCurveOpacity;
+      break;
+    case Shown::Inbetween:
+      if (state.model) showInbetween(*state.model, state.sliders, state.documentRevision);
+      break;
+    case Shown::Camera:
+      showCameraFrame(doc, state.documentRevision, state.frame, state.onion);
+      break;
+  }
+  evaluateMs_ = nowMs() - start;
+  return view_;
+}
+
+void ShownDrawing::showInbetween(const Model& m, const std::vector<double>& sliders, std::uint64_t documentRevision) {
+  if (!haveInbetweens_ || inbetweenModel_ != m.id || inbetweenRevision_ != documentRevision) {
+    inbetweens_.build(m);
+    inbetweenModel_ = m.id;
+    inbetweenRevision_ = documentRevision;
+    haveInbetweens_ = true;
+  }
+  inbetweens_.evaluate(sliders, inbetween_);
+  view_.strokes = StrokeRuns(inbetween_);
+}
+
+FrameEvaluator& ShownDrawing::animation(const Document& doc, std::uint64_t documentRevision) {
+  // One cache build per edit, not one per frame or onion frame.
+  if (!evaluatorReady_ || evaluatorRevision_ != documentRevision) {
+    evaluator_.setModels(doc.models);
+    evaluatorRevision_ = documentRevision;
+    evaluatorReady_ = true;
+  }
+  return evaluator_;
+}
+
+void ShownDrawing::showCameraFrame(const Document& doc, std::uint64_t documentRevision, double frame,
+                                   const OnionSettings& onion) {
+  FrameEvaluator& evaluator = animation(doc, documentRevision);
+  onionSkins_.clear();
+  const double last = std::max(0, doc.timeline.frameCount - 1);
+  OnionSkin skin;
+  skin.opacity = float(onion.opacity);
+  for (double f : onionFrames(frame, onion.before, onion.after)) {
+    if (f > last) continue;
+    const bool before = f < frame;
+    const int distance = int(std::lround(std::abs(f - frame)));
+    // Aside: an onion frame must not become the previous frame of the one on show.
+    std::vector<Stroke> d = evaluator.evaluateAside(doc.scene, doc.timeline, f).drawing;
+    tintDrawing(d, before ? skin.beforeTint : skin.afterTint, skin.tintAmount,
+                onionOpacity(skin, distance, before ? onion.before : onion.after));
+    onionSkins_.insert(onionSkins_.end(), std::make_move_iterator(d.begin()), std::make_move_iterator(d.end()));
+  }
+  const EvaluatedFrame& now = evaluator.evaluate(doc.scene, doc.timeline, frame);
+  view_.strokes.add(onionSkins_);
+  view_.strokes.add(now.drawing);
+}
+
+void ShownDrawing::reset() {
+  haveKey_ = false;
+  haveInbetweens_ = false;
+  evaluatorReady_ = false;
+  inbetween_.clear();
+  onionSkins_.clear();
+  view_ = DrawingView{};
+}
+
+}  // namespace ink

@@ -1,0 +1,85 @@
+#pragma once
+// The drawing on the paper, as a view for rendering (core/render/drawing_view.hpp), made only
+// when what is shown changed: the sketch layer and the extreme being edited are shown where they
+// are in the document (no copy); an in-between is evaluated from the selected model's
+// in-between cache; the camera's picture is the animation frame (frame evaluator) over its onion
+// skins (neighbouring frames, tinted).
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/anim/frame_evaluator.hpp"
+#include "core/doc/document.hpp"
+#include "core/model/inbetween_cache.hpp"
+#include "core/render/drawing_view.hpp"
+#include "core/studio/playhead.hpp"
+#include "core/studio/shown.hpp"
+
+namespace ink {
+
+/// Curves hidden in the extreme being edited are drawn this faint, so they can be found.
+inline constexpr float kHiddenCurveOpacity = 0.15f;
+
+/// Everything the drawing on the paper depends on.
+struct ShownState {
+  Shown shown = Shown::Sketch;
+  std::uint64_t documentRevision = 0;
+  const Model* model = nullptr;             // Extreme, Inbetween: the selected model
+  std::span<const Stroke> extremeCurves;    // Extreme: the extreme's curves, hidden ones too
+  std::vector<double> sliders;              // Inbetween: the model's slider values
+  double frame = 0;                         // Camera
+  OnionSettings onion;                      // Camera
+};
+
+class ShownDrawing {
+ public:
+  /// The view of what `state` shows, evaluated again only when it changed.
+  const DrawingView& update(const Document& doc, const ShownState& state);
+  /// The view of the last update.
+  const DrawingView& view() const { return view_; }
+  /// Time spent evaluating in the last update (ms; 0 when nothing changed).
+  double lastEvaluateMs() const { return evaluateMs_; }
+
+  /// The camera's frame evaluator with the document's models (built again after an edit).
+  FrameEvaluator& animation(const Document& doc, std::uint64_t documentRevision);
+  /// Forgets everything (New, Open); also makes the next update evaluate again.
+  void reset();
+  /// The next update evaluates again even if nothing it depends on changed (after the frame
+  /// evaluator was used for something else).
+  void invalidate() { haveKey_ = false; }
+
+ private:
+  struct Key {
+    Shown shown = Shown::Sketch;
+    std::uint64_t documentRevision = 0;
+    std::string modelId;
+    const Stroke* extremeCurves = nullptr;
+    std::size_t extremeCount = 0;
+    std::vector<double> sliders;
+    double frame = 0;
+    OnionSettings onion;
+    bool operator==(const Key&) const = default;
+  };
+  void showInbetween(const Model& m, const std::vector<double>& sliders, std::uint64_t documentRevision);
+  void showCameraFrame(const Document& doc, std::uint64_t documentRevision, double frame, const OnionSettings& onion);
+
+  DrawingView view_;
+  Key key_;
+  bool haveKey_ = false;
+  std::uint64_t revision_ = 0;
+  double evaluateMs_ = 0;
+
+  InbetweenCache inbetweens_;
+  std::string inbetweenModel_;
+  std::uint64_t inbetweenRevision_ = 0;
+  bool haveInbetweens_ = false;
+  std::vector<Stroke> inbetween_;
+
+  FrameEvaluator evaluator_;
+  std::uint64_t evaluatorRevision_ = 0;
+  bool evaluatorReady_ = false;
+  std::vector<Stroke> onionSkins_;  // the onion frames, tinted, back to front
+};
+
+}  // namespace ink

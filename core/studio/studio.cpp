@@ -1,0 +1,268 @@
+// The studio's input, frames, tools, selection, history and files.
+#include "core/studio/studio.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/io/project_json.hpp"
+#include "core/studio/studio_names.hpp"
+
+namespace ink {
+namespace {
+
+double nowMs() {
+  using namespace std::chrono;
+  return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+
+const char* kNoDrawingHere = "there is no drawing to edit here: pick an extreme (Pose) or leave the camera view";
+
+}  // namespace
+
+Studio::Studio() = default;
+Studio::~Studio() = default;
+
+Shown Studio::shown() const {
+  if (playhead_.cameraView()) return Shown::Camera;
+  if (!model(selected_)) return Shown::Sketch;
+  return editor_.target().modelId == selected_ ? Shown::Extreme : Shown::Inbetween;
+}
+
+bool Studio::posing() const { return playhead_.cameraView() && editor_.tool() == Tool::Pose; }
+
+std::string Studio::cannotDrawHere() const {
+  if (playhead_.cameraView() && editor_.tool() == Tool::Bone)
+    return "Bones belong to the model: leave the camera view (Camera view) to drag them out.";
+  if (playhead_.cameraView()) return "This is the camera’s picture: pick an extreme (Pose) to draw.";
+  return "Viewing an in-between: Create extreme here to draw at these values.";
+}
+
+Result<> Studio::pointer(const double* records, std::size_t count) {
+  if (count == 0) return {};
+  if (!(canDraw() || posing())) return refuse(cannotDrawHere());
+  const double start = nowMs();
+  syncPoseContext();
+  editor_.pointer(records, count);
+  pendingCoreMs_ += nowMs() - start;
+  touch();
+  return {};
+}
+
+const RenderFrame& Studio::frame() {
+  const double start = nowMs();
+  sync();
+  syncPoseContext();
+  ShownState state;
+  state.shown = shown();
+  state.documentRevision = documentRevision();
+  const Model* m = model(selected_);
+  state.model = m;
+  if (state.shown == Shown::Extreme) state.extremeCurves = editor_.targetCurves();
+  if (state.shown == Shown::Inbetween && m) state.sliders = sliders_.valuesOf(*m);
+  if (state.shown == Shown::Camera) {
+    state.frame = playhead_.frame();
+    state.onion = playhead_.onion();
+  }
+  const DrawingView& drawing = paper_.update(document(), state);
+  const Stroke* live = canDraw() ? editor_.liveStroke() : nullptr;
+  static const Overlay kNoOverlay;
+  // The Pose tool's bones show over the camera's picture.
+  const Overlay& overlay = canDraw() || posing() ? editor_.overlay() : kNoOverlay;
+  const RenderFrame& f = frames_.build(drawing, live, overlay, editor_.view());
+  stats_.coreFrameMs = pendingCoreMs_ + (nowMs() - start);
+  stats_.evaluateMs = paper_.lastEvaluateMs();
+  pendingCoreMs_ = 0;
+  stats_.drawCalls = int(f.commands.size());
+  stats_.strokes = int(document().strokes.size());
+  stats_.shownStrokes = int(drawing.strokes.size());
+  stats_.dabs = int(f.dabs.dabs.size());
+  stats_.brushStrokes = int(f.brushes.size());
+  return f;
+}
+
+const Stroke* Studio::shownStroke(std::size_t i) const {
+  const StrokeRuns& s = paper_.view().strokes;
+  return i < s.size() ? &s[i] : nullptr;
+}
+
+std::size_t Studio::shownStrokeCount() const { return paper_.view().strokes.size(); }
+
+void Studio::resize(double cssWidth, double cssHeight, double devicePixelRatio) {
+  if (!(std::isfinite(cssWidth) && std::isfinite(cssHeight) && std::isfinite(devicePixelRatio))) return;
+  if (!(cssWidth > 0 && cssHeight > 0 && devicePixelRatio > 0)) return;
+  View v = editor_.view();
+  v.widthCss = cssWidth;
+  v.heightCss = cssHeight;
+  v.devicePixelRatio = devicePixelRatio;
+  editor_.setView(v);
+  touch();
+}
+
+Result<> Studio::setView(double panX, double panY, double zoom) {
+  if (!std::isfinite(panX) || !std::isfinite(panY)) return refuse("the pan needs finite numbers");
+  if (!(std::isfinite(zoom) && zoom > 0)) return refuse("the zoom is a number above 0");
+  View v = editor_.view();
+  v.panX = panX;
+  v.panY = panY;
+  v.zoom = zoom;
+  editor_.setView(v);
+  touch();
+  return {};
+}
+
+void Studio::fitToDrawing() {
+  editor_.fitToDrawing();
+  touch();
+}
+
+Result<> Studio::setTool(std::string_view name) {
+  Result<Tool> t = kToolNames.parse(name);
+  if (!t) return t.refusal();
+  editor_.setTool(t.value());
+  touch();
+  return {};
+}
+
+Result<> Studio::setEraser(std::string_view mode, double radiusCssPx) {
+  Result<EraserMode> m = kEraserModeNames.parse(mode);
+  if (!m) return m.refusal();
+  if (auto r = checkRange(radiusCssPx, 0.5, 500, "the eraser's radius", " px"); !r) return r;
+  editor_.setEraser(m.value(), radiusCssPx);
+  touch();
+  return {};
+}
+
+Result<> Studio::undo() {
+  if (!editor_.undo()) return refuse("there is nothing to undo");
+  sync();
+  touch();
+  return {};
+}
+
+Result<> Studio::redo() {
+  if (!editor_.redo()) return refuse("there is nothing to redo");
+  sync();
+  touch();
+  return {};
+}
+
+Result<> Studio::selectAll() {
+  if (!canDraw()) return refuse(kNoDrawingHere);
+  editor_.selectAll();
+  touch();
+  return {};
+}
+
+void Studio::clearSelection() {
+  editor_.select({});
+  touch();
+}
+
+Result<> Studio::deleteSelection() {
+  if (!canDraw()) return refuse(kNoDrawingHere);
+  editor_.deleteSelection();
+  touch();
+  return {};
+}
+
+Result<> Studio::duplicateSelection() {
+  if (!canDraw()) return refuse(kNoDrawingHere);
+  editor_.duplicateSelection();
+  touch();
+  return {};
+}
+
+Result<> Studio::setSelectionColour(double r, double g, double b, double a) {
+  if (!canDraw()) return refuse(kNoDrawingHere);
+  Brush probe;
+  if (auto ok = ink::setBrushColour(probe, Rgba{float(r), float(g), float(b), float(a)}); !ok) return ok;
+  editor_.setSelectionColor(probe.style.color);
+  touch();
+  return {};
+}
+
+Result<> Studio::scaleSelectionWidth(double factor) {
+  if (!canDraw()) return refuse(kNoDrawingHere);
+  if (!(std::isfinite(factor) && factor > 0)) return refuse("the width's factor is a number above 0");
+  editor_.scaleSelectionWidth(factor);
+  touch();
+  return {};
+}
+
+Result<> Studio::transformSelection(double dx, double dy, double rotateDeg, double scaleX, double scaleY) {
+  if (!canDraw()) return refuse(kNoDrawingHere);
+  for (double v : {dx, dy, rotateDeg, scaleX, scaleY})
+    if (!std::isfinite(v)) return refuse("a transform needs finite numbers");
+  editor_.transformSelection(dx, dy, rotateDeg, scaleX, scaleY);
+  touch();
+  return {};
+}
+
+std::optional<StrokePathInfo> Studio::strokePath(std::size_t i) const {
+  const std::vector<Stroke>& strokes = document().strokes;
+  if (i >= strokes.size()) return std::nullopt;
+  return pathInfoOf(strokes[i]);
+}
+
+std::string Studio::saveProject() const { return ink::saveProject(document()); }
+
+Result<> Studio::openProject(std::string_view text) {
+  LoadResult r = ink::loadProject(text);
+  if (!r.ok) return refuse(r.error.empty() ? "the file could not be read" : r.error);
+  editor_.replaceDocument(std::move(r.document));
+  resetView();
+  // An animation without a sketch (the house, the head) opens on the camera's picture at frame
+  // 0 instead of on an empty sheet.
+  const Document& doc = document();
+  if (!doc.scene.instances.empty() && doc.strokes.empty()) playhead_.setCameraView(true);
+  return {};
+}
+
+void Studio::newProject() {
+  editor_.replaceDocument(Document{});
+  resetView();
+}
+
+void Studio::resetView() {
+  selected_.clear();
+  sliders_.clear();
+  playhead_.reset();
+  paper_.reset();
+  timelineInstance_.clear();
+  poseInstance_.clear();
+  poseContext_ = "-";
+  rigModel_.clear();
+  nearestModel_.clear();
+  touch();
+}
+
+Result<> Studio::done(const EditResult& r) {
+  sync();
+  touch();
+  if (!r.ok) return refuse(r.error);
+  return {};
+}
+
+Result<std::string> Studio::doneWithId(const EditResult& r) {
+  sync();
+  touch();
+  if (!r.ok) return refuse(r.error);
+  return r.id;
+}
+
+void Studio::sync() {
+  const DrawingRef& t = editor_.target();
+  // Undo/redo of a drawing edit re-targets its drawing: follow it.
+  if (!t.isSketch() && t.modelId != selected_) selected_ = t.modelId;
+  const Model* m = model(selected_);
+  if (!m) {
+    selected_.clear();
+    return;
+  }
+  sliders_.valuesOf(*m);
+  if (!t.isSketch()) {
+    if (auto e = m->extremeIndex(t.extremeId)) sliders_.moveTo(*m, m->extremes[*e].coords);
+  }
+}
+
+}  // namespace ink

@@ -1,0 +1,354 @@
+#pragma once
+// The studio: what the page talks to, and all it talks to. It owns the document (through the
+// editor and its undo history), decides what the paper shows, keeps the channel sliders, the
+// playhead, playback and onion skins, the posing state and the pen's settings, builds each
+// frame's render data, and sums the state the panels show up in a revision-stamped snapshot.
+// Headless: the same calls drive it from the page (wasm/ binds them), from GoogleTest and from
+// command-line tools. Every call that can be refused returns a Result and changes nothing when
+// refused. Ids are the document's ("m3", "e5", "i2", ...); angles in degrees; frames as numbers
+// (0 = first); scene px unless a name says otherwise.
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/anim/rigged_model.hpp"
+#include "core/base/result.hpp"
+#include "core/edit/editor.hpp"
+#include "core/model/surrounding.hpp"
+#include "core/render/frame_builder.hpp"
+#include "core/studio/brush_settings.hpp"
+#include "core/studio/channel_sliders.hpp"
+#include "core/studio/model_info.hpp"
+#include "core/studio/playhead.hpp"
+#include "core/studio/scene_info.hpp"
+#include "core/studio/shown_drawing.hpp"
+#include "core/studio/skeleton_info.hpp"
+#include "core/studio/snapshot.hpp"
+#include "core/studio/studio_info.hpp"
+
+namespace ink {
+
+class Studio {
+ public:
+  Studio();
+  ~Studio();
+  Studio(const Studio&) = delete;
+  Studio& operator=(const Studio&) = delete;
+
+  // ---- Input and frames (studio.cpp) ----
+  /// `count` pointer records of pointer_record::kSize doubles (canvas CSS px). Refused, with
+  /// what the animator should do instead, when the paper shows no drawing the tool can work on
+  /// (an in-between, or the camera's picture outside the Pose tool).
+  Result<> pointer(const double* records, std::size_t count);
+  /// Builds the render data of what the paper shows now (the GL backend draws it).
+  const RenderFrame& frame();
+  /// What the last frame() cost and drew.
+  const FrameStats& stats() const { return stats_; }
+  void resize(double cssWidth, double cssHeight, double devicePixelRatio);
+  Result<> setView(double panX, double panY, double zoom);
+  const View& view() const { return editor_.view(); }
+  void fitToDrawing();
+
+  Shown shown() const;
+  /// Whether pen, eraser and select have a drawing to work on (the sketch layer or an extreme).
+  bool canDraw() const { return drawable(shown()); }
+  /// The Pose tool in the camera view: the canvas poses the pose instance's bones.
+  bool posing() const;
+  /// The drawing of the last frame(): stroke i of it (onion skins first in the camera view).
+  const Stroke* shownStroke(std::size_t i) const;
+  std::size_t shownStrokeCount() const;
+
+  // ---- Tools, pen and history (studio.cpp, studio_brushes.cpp) ----
+  Result<> setTool(std::string_view name);
+  Tool tool() const { return editor_.tool(); }
+  Result<> setBrushColour(double r, double g, double b, double a);
+  Result<> setWidthRange(double minWidth, double maxWidth);
+  Result<> setPressure(bool enabled, double gamma);
+  Result<> setPressureOpacity(bool on, double minOpacity);
+  Result<> setStabiliser(double amount);
+  Result<> setTolerance(double scenePx);
+  Result<> setFill(bool fillClosed, double r, double g, double b, double a);
+  /// mode "whole" or "partial"; radius in CSS px, 0.5 .. 500.
+  Result<> setEraser(std::string_view mode, double radiusCssPx);
+  void setShowCurveStructure(bool on) { editor_.setShowCurveStructure(on); touch(); }
+  Result<> undo();
+  Result<> redo();
+  bool canUndo() const { return editor_.canUndo(); }
+  bool canRedo() const { return editor_.canRedo(); }
+  /// What undo / redo would take back or do again ("Draw", "Erase", ...; "" when nothing).
+  std::string undoLabel() const { return editor_.undoLabel(); }
+  std::string redoLabel() const { return editor_.redoLabel(); }
+
+  // ---- Selection of strokes (studio.cpp) ----
+  std::size_t selectionCount() const { return editor_.selection().size(); }
+  const std::vector<std::string>& selectedIds() const { return editor_.selection(); }
+  Result<> selectAll();
+  void clearSelection();
+  Result<> deleteSelection();
+  Result<> duplicateSelection();
+  Result<> setSelectionColour(double r, double g, double b, double a);
+  Result<> scaleSelectionWidth(double factor);
+  /// Moves (scene px), rotates (degrees) and scales the selection about the pivot, one edit.
+  Result<> transformSelection(double dx, double dy, double rotateDeg, double scaleX, double scaleY);
+  /// Stroke i of the sketch layer, in drawing order.
+  std::optional<StrokePathInfo> strokePath(std::size_t i) const;
+
+  // ---- Files (studio.cpp) ----
+  std::string saveProject() const;
+  /// Opens a project; on failure the open project stays exactly as it was. An animation
+  /// without a sketch (instances but no loose strokes) opens on the camera's picture.
+  Result<> openProject(std::string_view text);
+  void newProject();
+  std::uint64_t documentRevision() const { return editor_.documentRevision(); }
+  const Document& document() const { return editor_.document(); }
+
+  // ---- Models, parts, channels, extremes, drawing order (studio_models.cpp) ----
+  std::vector<ModelSummary> models() const { return modelList(document()); }
+  std::optional<ModelInfo> modelInfo(const std::string& modelId) const;
+  /// A new model from the selected sketch strokes (they become its first extreme), or empty;
+  /// it is selected and its first extreme edited. The new model's id.
+  Result<std::string> createModel(const std::string& name, bool fromSelection);
+  Result<> renameModel(const std::string& modelId, const std::string& name);
+  Result<> deleteModel(const std::string& modelId);
+  Result<std::string> addPart(const std::string& modelId, const std::string& name);
+  Result<> renamePart(const std::string& modelId, const std::string& partId, const std::string& name);
+  Result<> deletePart(const std::string& modelId, const std::string& partId);
+  Result<> assignSelectionToPart(const std::string& partId);
+  /// The part new curves join ("" = none).
+  void setCurrentPart(const std::string& partId);
+  const std::string& currentPart() const { return editor_.currentPart(); }
+  Result<std::string> addChannel(const std::string& modelId, const std::string& name, double min, double max,
+                                 double defaultValue);
+  Result<> removeChannel(const std::string& modelId, const std::string& channelId);
+  Result<> renameChannel(const std::string& modelId, const std::string& channelId, const std::string& name);
+  /// "linear", or "smooth" (Catmull-Rom through the neighbouring extremes); one undoable edit.
+  Result<> setModelBlend(const std::string& modelId, std::string_view blend);
+
+  /// "" selects none (the sketch layer is edited). Else the model's extreme at its sliders'
+  /// values is edited, or its in-between shown. Leaves the camera view.
+  Result<> selectModel(const std::string& modelId);
+  const std::string& selectedModel() const { return selected_; }
+  /// Moves a slider of the selected model (clamped, yaw wrapped): onto an extreme's values that
+  /// extreme is edited, elsewhere the in-between is shown. Leaves the camera view.
+  Result<> setChannel(const std::string& channelId, double value);
+  SliderState sliders() const;
+  /// At the sliders' values: a copy of the nearest extreme, which becomes the one edited.
+  Result<std::string> createExtreme();
+  /// Edits that extreme (selecting its model, the sliders moving onto it).
+  Result<> editExtreme(const std::string& extremeId);
+  Result<> deleteExtreme(const std::string& extremeId);
+  /// The drawing order of the extreme being edited (none when no extreme is edited).
+  std::optional<SortingOrder> sortingOrder() const;
+  Result<> moveCurve(const std::string& curveId, double position);
+  Result<> movePart(const std::string& partId, double position);
+  Result<> setCurveVisible(const std::string& curveId, bool visible);
+
+  // ---- Scene, timeline and playback (studio_timeline.cpp) ----
+  SceneInfo scene() const { return infoOf(document().scene); }
+  TimelineInfo timeline() const { return infoOf(document().timeline); }
+  /// An instance of `modelId` ("" = the selected model, else the first) at the scene origin;
+  /// it becomes the timeline's instance.
+  Result<std::string> addInstance(const std::string& modelId);
+  Result<> deleteInstance(const std::string& instanceId);
+  /// The instance the timeline shows ("" = the first).
+  Result<> setTimelineInstance(const std::string& instanceId);
+  /// The chosen instance if it still exists, else the first ("" = none).
+  std::string timelineInstance() const;
+  /// The value in the scene (not animated); a custom channel or group angle always gets a key
+  /// at the current frame.
+  Result<> setProperty(const std::string& object, const std::string& property, double value);
+  /// As typing in the timeline's value field: a key at the current frame when the property is
+  /// animated (or `key`), else its value in the scene.
+  Result<> setValue(const std::string& object, const std::string& property, double value, bool key);
+  /// At the current frame: the track's value if it has keys, else the scene's.
+  Result<double> propertyValue(const std::string& object, const std::string& property) const;
+  /// interpolation "hold", "linear", "ease" or "tcb".
+  Result<> setKey(const std::string& object, const std::string& property, double frame, double value,
+                  std::string_view interpolation, double tension, double continuity, double bias);
+  Result<> deleteKey(const std::string& object, const std::string& property, double frame);
+  Result<> moveKey(const std::string& object, const std::string& property, double from, double to);
+  Result<> setFps(double fps);
+  Result<> setFrameCount(double frames);
+  /// Shows frame `frame` (rounded, clamped to the timeline) through the camera.
+  double goToFrame(double frame);
+  double currentFrame() const { return playhead_.frame(); }
+  /// The previous (-1) or next (+1) key of any track; stays put if none. Shows the camera view.
+  double goToKey(int direction);
+  void setCameraView(bool on);
+  bool cameraView() const { return playhead_.cameraView(); }
+  /// before/after frames (0..10; 0 = off) at `opacity` for the nearest.
+  void setOnion(double before, double after, double opacity);
+  const OnionSettings& onion() const { return playhead_.onion(); }
+  /// Real-time playback at the project fps, in the camera view; `nowMs` is the page's clock.
+  void play(double nowMs);
+  void pause();
+  void setLoop(bool on);
+  bool playing() const { return playhead_.playing(); }
+  bool looping() const { return playhead_.looping(); }
+  /// Advances playback to `nowMs` (once per animation frame); whether it is still playing.
+  bool tick(double nowMs);
+
+  // ---- Brushes and brush tips (studio_brushes.cpp) ----
+  Result<> setBrushStyle(const BrushStyleSetting& style);
+  Result<> setBrushOpacity(double opacity);
+  BrushStyleInfo brushStyle() const;
+  /// "high", "balanced" or "fast" (docs/rendering.md).
+  Result<> setRenderQuality(std::string_view level);
+  const std::string& renderQuality() const { return quality_; }
+  /// Dabs of stroke i of the drawing shown: x, y, radius, opacity, angle per dab (scene px);
+  /// empty for a solid stroke.
+  std::vector<float> shownDabs(std::size_t i) const;
+  /// Embeds a PNG file's bytes as a tip; the tip's id.
+  Result<std::string> addBrushTip(const std::string& name, std::string png);
+  Result<> renameBrushTip(const std::string& tipId, const std::string& name);
+  /// The brush goes back to the round tip if it painted with this one.
+  Result<> removeBrushTip(const std::string& tipId);
+  std::vector<TipInfo> brushTips() const;
+  /// The tip's PNG file (for the picker's thumbnail).
+  Result<std::span<const std::uint8_t>> brushTipPng(const std::string& tipId) const;
+
+  // ---- Control-point groups and deformation (studio_groups.cpp) ----
+  Result<> setPickShape(std::string_view shape);
+  PickShape pickShape() const { return editor_.pickShape(); }
+  std::size_t pickedPointCount() const { return editor_.pickedPointCount(); }
+  const PointPick& pointPick() const { return editor_.pointPick(); }
+  void clearPointPick();
+  Result<> transformPoints(double dx, double dy, double rotateDeg, double scaleX, double scaleY);
+  Vec2 pointPivot() const { return editor_.pointPivot(); }
+  Result<> setPointPivot(double x, double y);
+  /// The groups of the drawing edited (the sketch layer's or its model's).
+  const std::vector<PointGroup>& groups() const { return editor_.groups(); }
+  /// Of model `modelId` ("" = the sketch layer).
+  Result<std::vector<PointGroup>> modelGroups(const std::string& modelId) const;
+  Result<std::string> saveGroup(const std::string& name, bool exclusive);
+  Result<> restoreGroup(const std::string& groupId);
+  const std::string& restoredGroup() const { return editor_.restoredGroup(); }
+  Result<> renameGroup(const std::string& groupId, const std::string& name);
+  Result<> deleteGroup(const std::string& groupId);
+  Result<> setGroupParent(const std::string& childId, const std::string& parentId);
+  Result<> setGroupAnchor(const std::string& groupId, double x, double y);
+  /// Turns a group of an instance's hierarchy at the current frame (a key on group:<id>) and
+  /// shows the camera's picture there.
+  Result<> setGroupAngle(const std::string& instanceId, const std::string& groupId, double degrees);
+  /// The instance whose hierarchy the Pose panel turns for `modelId`: the timeline's if it is
+  /// of that model, else the model's first ("" = none).
+  std::string hierarchyInstance(const std::string& modelId) const;
+  const DeformSettings& deformSettings() const { return editor_.deformSettings(); }
+  /// Counts are whole numbers; ranges are deform_settings.hpp's.
+  Result<> setDeformSettings(double cellsX, double cellsY, double segments, bool local, double reach);
+  bool deformSourceReady() const { return editor_.deformSourceReady(); }
+  void clearDeformSource();
+  /// Why the last Group or Deform gesture did nothing ("" after one that worked).
+  const std::string& toolMessage() const { return editor_.lastToolMessage(); }
+
+  // ---- Skeletons and posing (studio_skeleton.cpp); poses are read and keyed at the current frame ----
+  Result<SkeletonInfo> skeleton(const std::string& modelId) const;
+  const std::string& selectedBone() const { return editor_.selectedBone(); }
+  void selectBone(const std::string& boneId);
+  /// A child's head sits at its parent's tail (head ignored); the bone's id.
+  Result<std::string> addBone(const std::string& modelId, const std::string& parentId, double hx, double hy,
+                              double tx, double ty, const std::string& name);
+  Result<> renameBone(const std::string& modelId, const std::string& boneId, const std::string& name);
+  Result<> deleteBone(const std::string& modelId, const std::string& boneId);
+  Result<> setBoneParent(const std::string& modelId, const std::string& boneId, const std::string& parentId);
+  Result<> setBoneRest(const std::string& modelId, const std::string& boneId, double length, double yaw,
+                       double pitch, double roll);
+  Result<> setBoneLimits(const std::string& modelId, const std::string& boneId, const JointLimits& limits);
+  Result<> bindPart(const std::string& modelId, const std::string& partId, const std::string& boneId);
+  Result<> bindCurve(const std::string& modelId, const std::string& curveId, const std::string& boneId);
+  /// Binds each curve to the bone, one undo step; refused (none bound) if any cannot be.
+  Result<> bindCurves(const std::string& modelId, const std::vector<std::string>& curveIds, const std::string& boneId);
+  /// `flat` = at, first, second per knot; secondBoneId "" makes the binding rigid.
+  Result<> setBindingWeights(const std::string& modelId, const std::string& partId, const std::string& curveId,
+                             const std::string& secondBoneId, const std::vector<double>& flat);
+  Result<> unbind(const std::string& modelId, const std::string& partId, const std::string& curveId);
+  /// kind "extremeOrder" or "inFront"; the override's id.
+  Result<std::string> addOrderOverride(const std::string& modelId, std::string_view kind, const std::string& extremeId,
+                                       const std::string& frontPart, const std::string& backPart,
+                                       const std::string& rangeChannel, double from, double to);
+  Result<> removeOrderOverride(const std::string& modelId, const std::string& overrideId);
+  void setShowWeights(bool on);
+  bool showWeights() const { return editor_.showWeights(); }
+  /// The instance the Pose tool poses ("" = the timeline's, if rigged, else the first rigged one).
+  Result<> setPoseInstance(const std::string& instanceId);
+  std::string poseInstance() const;
+  Result<BoneAngles> bonePose(const std::string& instanceId, const std::string& boneId) const;
+  Result<> poseBone(const std::string& instanceId, const std::string& boneId, double yaw, double pitch, double roll);
+  /// IK: the chain ending at `endBoneId` reaches for (x, y) in the camera view, keyed.
+  Result<> reachFor(const std::string& instanceId, const std::string& endBoneId, double chainLength, double x,
+                    double y);
+  /// The limb ending at the bone bent the other way at the current frame, its end kept.
+  Result<> flipBend(const std::string& instanceId, const std::string& endBoneId);
+  /// The Pose tool's chain: whole numbers 1 (FK) .. kMaxIkChainLength.
+  Result<> setIkChainLength(double bones);
+  std::size_t ikChainLength() const { return editor_.ikChainLength(); }
+  std::vector<BonePose> copyPose(const std::string& instanceId) const;
+  Result<> pastePose(const std::string& instanceId, const std::vector<BonePose>& pose);
+  /// A new extreme of a bound part as its bone sees it now; it becomes the drawing edited.
+  Result<std::string> createPartExtreme(const std::string& instanceId, const std::string& partId);
+  /// The instance's parts back to front at the current frame ("" = unbound curves; empty when
+  /// it is not in front of the camera).
+  Result<std::vector<std::string>> partOrder(const std::string& instanceId);
+  /// The instance's bones on the screen at the current frame.
+  Result<std::vector<ScreenBone>> screenBones(const std::string& instanceId);
+  Result<> moveBoneKey(const std::string& instanceId, const std::string& boneId, double from, double to);
+  Result<> deleteBoneKey(const std::string& instanceId, const std::string& boneId, double frame);
+  Result<> setBoneKeyInterpolation(const std::string& instanceId, const std::string& boneId, double frame,
+                                   std::string_view interpolation, double tension, double continuity, double bias);
+
+  // ---- What the panels show (snapshot.cpp) ----
+  /// Bumped by every change the panels could show (document, selection, tool, sliders,
+  /// playhead, settings).
+  std::uint64_t revision();
+  /// The panels' state, its parts rebuilt only when what they show changed.
+  const StudioSnapshot& snapshot();
+
+ private:
+  friend class SnapshotBuilder;
+  /// Marks the panels' state as changed.
+  void touch() { ++touched_; }
+  /// Keeps the selected model, its sliders and the target consistent after undo, redo or a
+  /// refusal (the editor may re-target a drawing).
+  void sync();
+  /// After New / Open: no model selected, frame 0, not in camera view.
+  void resetView();
+  /// An edit's outcome: the selection and sliders follow it.
+  Result<> done(const EditResult& r);
+  Result<std::string> doneWithId(const EditResult& r);
+  const Model* model(const std::string& modelId) const { return findModel(document(), modelId); }
+  /// Edits the extreme at the sliders' values, if one sits there; else nothing is edited.
+  void editExtremeAt(const Model& m);
+  /// The Pose tool's instance and frame handed to the editor when they change.
+  void syncPoseContext();
+  /// Why the pen cannot draw on what the paper shows now.
+  std::string cannotDrawHere() const;
+
+  Editor editor_;
+  FrameBuilder frames_;
+  ShownDrawing paper_;
+  ChannelSliders sliders_;
+  Playhead playhead_;
+  FrameStats stats_;
+  double pendingCoreMs_ = 0;
+  std::string selected_;       // the selected model ("" = none)
+  std::string quality_ = "high";
+  std::string timelineInstance_;   // chosen in the timeline ("" = the first)
+  std::string poseInstance_;       // chosen for the Pose tool ("" = see poseInstance())
+  std::string poseContext_ = "-";  // what the editor was last told: instance and frame
+  // The selected model's surroundings for the sliders' nearest extreme (asked for every
+  // snapshot): built again only when the model or the document changes.
+  mutable Surroundings nearestOf_;
+  mutable std::string nearestModel_;
+  mutable std::uint64_t nearestRevision_ = 0;
+  RiggedModel rig_;  // screenBones: the last model asked about, rebuilt on edits
+  std::string rigModel_;
+  std::uint64_t rigRevision_ = 0;
+  std::uint64_t touched_ = 1;
+  SnapshotCache snapshot_;
+};
+
+}  // namespace ink

@@ -1,0 +1,105 @@
+// The studio's pen and brush calls: the pen's settings (checked by brush_settings), the render
+// quality of brush strokes, the dabs of a stroke shown, and the project's brush tips.
+#include "core/brush/dab.hpp"
+#include "core/studio/studio.hpp"
+
+namespace ink {
+
+Result<> Studio::setBrushColour(double r, double g, double b, double a) {
+  touch();
+  return ink::setBrushColour(editor_.brush(), Rgba{float(r), float(g), float(b), float(a)});
+}
+
+Result<> Studio::setWidthRange(double minWidth, double maxWidth) {
+  touch();
+  return ink::setWidthRange(editor_.brush(), minWidth, maxWidth);
+}
+
+Result<> Studio::setPressure(bool enabled, double gamma) {
+  touch();
+  return ink::setPressure(editor_.brush(), enabled, gamma);
+}
+
+Result<> Studio::setPressureOpacity(bool on, double minOpacity) {
+  touch();
+  return ink::setPressureOpacity(editor_.brush(), on, minOpacity);
+}
+
+Result<> Studio::setStabiliser(double amount) {
+  touch();
+  return ink::setStabiliser(editor_.brush(), amount);
+}
+
+Result<> Studio::setTolerance(double scenePx) {
+  touch();
+  return ink::setTolerance(editor_.brush(), scenePx);
+}
+
+Result<> Studio::setFill(bool fillClosed, double r, double g, double b, double a) {
+  touch();
+  return ink::setFill(editor_.brush(), fillClosed, Rgba{float(r), float(g), float(b), float(a)});
+}
+
+Result<> Studio::setBrushStyle(const BrushStyleSetting& style) {
+  touch();
+  return ink::setBrushStyle(editor_.brush(), style, document().tips);
+}
+
+Result<> Studio::setBrushOpacity(double opacity) {
+  touch();
+  return ink::setBrushOpacity(editor_.brush(), opacity);
+}
+
+BrushStyleInfo Studio::brushStyle() const {
+  const Brush& b = editor_.brush();
+  const BrushStyleSetting s = brushStyleOf(b);
+  return {s.kind, s.softness, s.spacing, s.flowRate, s.jitter, s.tipId, b.style.color.a};
+}
+
+Result<> Studio::setRenderQuality(std::string_view level) {
+  Result<RenderQuality> q = renderQualityNamed(level);
+  if (!q) return q.refusal();
+  frames_.setQuality(q.value());
+  quality_ = std::string(level);
+  touch();
+  return {};
+}
+
+std::vector<float> Studio::shownDabs(std::size_t i) const {
+  std::vector<float> out;
+  const Stroke* s = shownStroke(i);
+  if (!s || s->style.brush.kind == BrushKind::Solid) return out;
+  std::vector<Dab> dabs;
+  appendDabs(*s, dabs);
+  out.reserve(dabs.size() * 5);
+  for (const Dab& d : dabs) out.insert(out.end(), {d.x, d.y, d.radius, d.opacity, d.angle});
+  return out;
+}
+
+Result<std::string> Studio::addBrushTip(const std::string& name, std::string png) {
+  return doneWithId(editor_.addBrushTip(name, std::move(png)));
+}
+
+Result<> Studio::renameBrushTip(const std::string& tipId, const std::string& name) {
+  return done(editor_.renameBrushTip(tipId, name));
+}
+
+Result<> Studio::removeBrushTip(const std::string& tipId) {
+  return done(editor_.removeBrushTip(tipId));  // the editor puts the brush back on the round tip
+}
+
+std::vector<TipInfo> Studio::brushTips() const {
+  std::vector<TipInfo> out;
+  for (const BrushTip& t : document().tips) out.push_back({t.id, t.name, t.width, t.height});
+  return out;
+}
+
+Result<std::span<const std::uint8_t>> Studio::brushTipPng(const std::string& tipId) const {
+  for (const BrushTip& t : document().tips) {
+    if (t.id == tipId)
+      return std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(t.png.data()), t.png.size());
+  }
+  return refuse("no brush tip " + tipId);
+}
+
+}  // namespace ink

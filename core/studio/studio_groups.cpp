@@ -1,0 +1,113 @@
+// The studio's level 3 calls: the Group tool's point pick and its numeric transform, named
+// groups and their hierarchy (turned per instance on the timeline), the Deform tool's settings.
+// The editor checks and makes every edit; the studio refuses what the paper cannot mean (an
+// in-between or the camera's picture has no points to pick).
+#include <cmath>
+
+#include "core/anim/track_property.hpp"
+#include "core/studio/studio.hpp"
+#include "core/studio/studio_names.hpp"
+
+namespace ink {
+namespace {
+
+const char* kNotEditable = "there is no drawing to edit here: pick an extreme (Pose) or leave the camera view";
+
+/// A whole number within int range, as the deformation's counts must be.
+bool wholeNumber(double v) { return std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e6; }
+
+}  // namespace
+
+Result<> Studio::setPickShape(std::string_view shape) {
+  Result<PickShape> s = kPickShapeNames.parse(shape);
+  if (!s) return s.refusal();
+  editor_.setPickShape(s.value());
+  touch();
+  return {};
+}
+
+void Studio::clearPointPick() {
+  editor_.clearPointPick();
+  touch();
+}
+
+Result<> Studio::transformPoints(double dx, double dy, double rotateDeg, double scaleX, double scaleY) {
+  if (!canDraw()) return refuse(kNotEditable);
+  return done(editor_.transformPoints(dx, dy, rotateDeg, scaleX, scaleY));
+}
+
+Result<> Studio::setPointPivot(double x, double y) {
+  if (!std::isfinite(x) || !std::isfinite(y)) return refuse("the pivot needs finite numbers");
+  if (editor_.pointPick().empty()) return refuse("nothing is picked: pick control points with the Group tool first");
+  editor_.setPointPivot({x, y});
+  touch();
+  return {};
+}
+
+Result<std::vector<PointGroup>> Studio::modelGroups(const std::string& modelId) const {
+  if (modelId.empty()) return document().groups;
+  const Model* m = model(modelId);
+  if (!m) return refuse("no model " + modelId);
+  return m->groups;
+}
+
+Result<std::string> Studio::saveGroup(const std::string& name, bool exclusive) {
+  if (!canDraw()) return refuse(kNotEditable);
+  return doneWithId(editor_.saveGroup(name, exclusive));
+}
+
+Result<> Studio::restoreGroup(const std::string& groupId) {
+  if (!canDraw()) return refuse(kNotEditable);
+  return done(editor_.restoreGroup(groupId));
+}
+
+Result<> Studio::renameGroup(const std::string& groupId, const std::string& name) {
+  return done(editor_.renameGroup(groupId, name));
+}
+
+Result<> Studio::deleteGroup(const std::string& groupId) { return done(editor_.deleteGroup(groupId)); }
+
+Result<> Studio::setGroupParent(const std::string& childId, const std::string& parentId) {
+  return done(editor_.setGroupParent(childId, parentId));
+}
+
+Result<> Studio::setGroupAnchor(const std::string& groupId, double x, double y) {
+  if (!std::isfinite(x) || !std::isfinite(y)) return refuse("the anchor needs finite numbers");
+  return done(editor_.setGroupAnchor(groupId, {x, y}));
+}
+
+Result<> Studio::setGroupAngle(const std::string& instanceId, const std::string& groupId, double degrees) {
+  if (!std::isfinite(degrees)) return refuse("a group's turn needs a number of degrees");
+  Result<> r = setKey(instanceId, kGroupPropertyPrefix + groupId, currentFrame(), degrees, "linear", 0, 0, 0);
+  // The hierarchy is posed in the camera's picture: show it there.
+  if (r) setCameraView(true);
+  return r;
+}
+
+std::string Studio::hierarchyInstance(const std::string& modelId) const {
+  const Scene& scene = document().scene;
+  if (const Instance* shown = findInstance(scene, timelineInstance()); shown && shown->modelId == modelId)
+    return shown->id;
+  for (const Instance& i : scene.instances)
+    if (i.modelId == modelId) return i.id;
+  return {};
+}
+
+Result<> Studio::setDeformSettings(double cellsX, double cellsY, double segments, bool local, double reach) {
+  if (!wholeNumber(cellsX) || !wholeNumber(cellsY) || !wholeNumber(segments))
+    return refuse("the cells and segments are whole numbers");
+  DeformSettings s;
+  s.cellsX = int(cellsX);
+  s.cellsY = int(cellsY);
+  s.segments = int(segments);
+  s.local = local;
+  s.reach = reach;
+  return done(editor_.setDeformSettings(s));
+}
+
+void Studio::clearDeformSource() {
+  editor_.clearDeformSource();
+  touch();
+}
+
+}  // namespace ink

@@ -1,0 +1,209 @@
+// The studio's 2.5D model calls: models, parts, channels, the channel sliders, extremes and the
+// drawing order of the extreme edited. Each edit is one Editor edit; the studio keeps which
+// model is selected and where its sliders stand.
+#include <cmath>
+
+#include "core/studio/studio.hpp"
+#include "core/studio/studio_names.hpp"
+
+namespace ink {
+namespace {
+
+bool sameCoords(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::abs(a[i] - b[i]) > 1e-9) return false;
+  return true;
+}
+
+/// A position in a drawing order: a whole number from 0.
+Result<std::size_t> orderPosition(double position) {
+  if (!(std::isfinite(position) && position >= 0 && position == std::floor(position) && position < 1e9))
+    return refuse("a position in the drawing order is a whole number from 0");
+  return std::size_t(position);
+}
+
+}  // namespace
+
+std::optional<ModelInfo> Studio::modelInfo(const std::string& modelId) const {
+  const Model* m = model(modelId);
+  if (!m) return std::nullopt;
+  return infoOf(*m);
+}
+
+Result<std::string> Studio::createModel(const std::string& name, bool fromSelection) {
+  EditResult r = editor_.createModel(name, fromSelection);
+  if (r.ok) {
+    selected_ = r.id;
+    playhead_.setCameraView(false);
+    sliders_.forget(r.id);
+  }
+  return doneWithId(r);
+}
+
+Result<> Studio::renameModel(const std::string& modelId, const std::string& name) {
+  return done(editor_.renameModel(modelId, name));
+}
+
+Result<> Studio::deleteModel(const std::string& modelId) {
+  if (modelId == selected_ && !editor_.target().isSketch()) editor_.setTarget(DrawingRef{});
+  return done(editor_.deleteModel(modelId));
+}
+
+Result<std::string> Studio::addPart(const std::string& modelId, const std::string& name) {
+  return doneWithId(editor_.addPart(modelId, name));
+}
+
+Result<> Studio::renamePart(const std::string& modelId, const std::string& partId, const std::string& name) {
+  return done(editor_.renamePart(modelId, partId, name));
+}
+
+Result<> Studio::deletePart(const std::string& modelId, const std::string& partId) {
+  if (editor_.currentPart() == partId) editor_.setCurrentPart({});
+  return done(editor_.deletePart(modelId, partId));
+}
+
+Result<> Studio::assignSelectionToPart(const std::string& partId) {
+  return done(editor_.assignSelectionToPart(partId));
+}
+
+void Studio::setCurrentPart(const std::string& partId) {
+  editor_.setCurrentPart(partId);
+  touch();
+}
+
+Result<std::string> Studio::addChannel(const std::string& modelId, const std::string& name, double min, double max,
+                                       double defaultValue) {
+  return doneWithId(editor_.addChannel(modelId, name, min, max, defaultValue));
+}
+
+Result<> Studio::removeChannel(const std::string& modelId, const std::string& channelId) {
+  return done(editor_.removeChannel(modelId, channelId));
+}
+
+Result<> Studio::renameChannel(const std::string& modelId, const std::string& channelId, const std::string& name) {
+  return done(editor_.renameChannel(modelId, channelId, name));
+}
+
+Result<> Studio::setModelBlend(const std::string& modelId, std::string_view blend) {
+  Result<BlendMode> b = blendModeNamed(blend);
+  if (!b) return b.refusal();
+  return done(editor_.setModelBlend(modelId, b.value()));
+}
+
+Result<> Studio::selectModel(const std::string& modelId) {
+  touch();
+  if (modelId.empty()) {
+    selected_.clear();
+    editor_.setTarget(DrawingRef{});
+    return {};
+  }
+  const Model* m = model(modelId);
+  if (!m) return refuse("no model " + modelId);
+  selected_ = modelId;
+  playhead_.setCameraView(false);
+  sync();
+  editExtremeAt(*m);
+  return {};
+}
+
+void Studio::editExtremeAt(const Model& m) {
+  const std::vector<double>& c = sliders_.valuesOf(m);
+  for (const Extreme& e : m.extremes) {
+    if (sameCoords(e.coords, c)) {
+      editor_.setTarget(DrawingRef{m.id, e.id});
+      return;
+    }
+  }
+  editor_.setTarget(DrawingRef{});
+}
+
+Result<> Studio::setChannel(const std::string& channelId, double value) {
+  const Model* m = model(selected_);
+  if (!m) return refuse("no model selected");
+  Result<double> set = sliders_.set(*m, channelId, value);
+  if (!set) return set.refusal();
+  playhead_.setCameraView(false);
+  editExtremeAt(*m);
+  touch();
+  return {};
+}
+
+SliderState Studio::sliders() const {
+  SliderState p;
+  const Model* m = model(selected_);
+  if (!m) return p;
+  p.model = m->id;
+  p.coords = sliders_.peek(*m);
+  const DrawingRef& t = editor_.target();
+  if (t.modelId == m->id) p.editing = t.extremeId;
+  if (!m->extremes.empty()) {
+    if (nearestModel_ != m->id || nearestRevision_ != documentRevision()) {
+      nearestOf_.build(*m);
+      nearestModel_ = m->id;
+      nearestRevision_ = documentRevision();
+    }
+    const std::size_t nearest = nearestOf_.linear(p.coords).nearest;
+    if (nearest < m->extremes.size()) p.nearest = m->extremes[nearest].id;
+  }
+  return p;
+}
+
+Result<std::string> Studio::createExtreme() {
+  const Model* m = model(selected_);
+  if (!m) return refuse("no model selected");
+  EditResult r = editor_.createExtreme(m->id, sliders_.valuesOf(*m));
+  playhead_.setCameraView(false);
+  return doneWithId(r);
+}
+
+Result<> Studio::editExtreme(const std::string& extremeId) {
+  const Model* m = model(selected_);
+  // An extreme of another model selects that model.
+  if (!m || !m->extremeIndex(extremeId)) m = modelOfExtreme(document(), extremeId);
+  if (!m || !editor_.setTarget(DrawingRef{m->id, extremeId})) return refuse("no extreme " + extremeId);
+  selected_ = m->id;
+  playhead_.setCameraView(false);
+  sync();
+  touch();
+  return {};
+}
+
+Result<> Studio::deleteExtreme(const std::string& extremeId) {
+  if (!model(selected_)) return refuse("no model selected");
+  Result<> r = done(editor_.deleteExtreme(selected_, extremeId));
+  if (const Model* m = model(selected_); r && m) editExtremeAt(*m);
+  return r;
+}
+
+std::optional<SortingOrder> Studio::sortingOrder() const {
+  const DrawingRef& t = editor_.target();
+  const Model* m = model(t.modelId);
+  if (!m || editor_.targetCurves().empty()) return std::nullopt;
+  SortingOrder order;
+  order.extreme = t.extremeId;
+  for (const Part& p : m->parts) order.parts.push_back({p.id, p.name});
+  for (const Stroke& c : editor_.targetCurves()) {
+    const Part* p = m->partOf(c.id);
+    order.curves.push_back({c.id, p ? p->id : std::string(), c.visible});
+  }
+  return order;
+}
+
+Result<> Studio::moveCurve(const std::string& curveId, double position) {
+  Result<std::size_t> at = orderPosition(position);
+  if (!at) return at.refusal();
+  return done(editor_.moveCurveInOrder(editor_.target(), curveId, at.value()));
+}
+
+Result<> Studio::movePart(const std::string& partId, double position) {
+  Result<std::size_t> at = orderPosition(position);
+  if (!at) return at.refusal();
+  return done(editor_.movePartInOrder(editor_.target(), partId, at.value()));
+}
+
+Result<> Studio::setCurveVisible(const std::string& curveId, bool visible) {
+  return done(editor_.setCurveVisible(editor_.target(), curveId, visible));
+}
+
+}  // namespace ink

@@ -1,0 +1,65 @@
+// Opening, saving and starting projects through the studio.
+#include <gtest/gtest.h>
+
+#include "native_tests/studio/studio_script.hpp"
+
+namespace ink {
+
+TEST(StudioFiles, a_saved_project_opens_as_it_was_saved) {
+  Studio a;
+  test::makeTwoExtremes(a);
+  const std::string text = a.saveProject();
+  Studio b;
+  ASSERT_TRUE(b.openProject(text).ok());
+  EXPECT_EQ(b.saveProject(), text);
+  EXPECT_EQ(b.shown(), Shown::Sketch) << "opened with no model selected";
+  EXPECT_EQ(b.selectedModel(), "");
+}
+
+TEST(StudioFiles, a_broken_file_is_refused_with_its_reason_and_the_open_project_stays) {
+  Studio s;
+  test::makeTwoExtremes(s);
+  ASSERT_TRUE(s.setChannel("yaw", 30).ok());
+  const std::string before = s.saveProject();
+  const std::uint64_t revision = s.documentRevision();
+  for (const char* text : {"", "{", "[1,2]", R"({"format":"svg","version":1})",
+                           R"({"format":"inkbetween","version":999999,"strokes":[]})",
+                           R"({"format":"inkbetween","version":4,"strokes":"many"})"}) {
+    Result<> r = s.openProject(text);
+    EXPECT_FALSE(r.ok()) << text;
+    EXPECT_FALSE(r.error().empty()) << text;
+  }
+  EXPECT_EQ(s.saveProject(), before);
+  EXPECT_EQ(s.documentRevision(), revision);
+  EXPECT_EQ(s.shown(), Shown::Inbetween) << "what was shown stays";
+  EXPECT_EQ(s.sliders().coords.at(0), 30);
+}
+
+TEST(StudioFiles, an_animation_without_a_sketch_opens_on_the_cameras_picture) {
+  Studio s;
+  ASSERT_TRUE(s.openProject(test::exampleText("house")).ok());
+  EXPECT_EQ(s.shown(), Shown::Camera);
+  EXPECT_EQ(s.currentFrame(), 0);
+  s.frame();
+  EXPECT_GT(s.shownStrokeCount(), 0u);
+  Studio sketch;
+  ASSERT_TRUE(sketch.openProject(test::exampleText("bouncing-ball")).ok());
+  EXPECT_EQ(sketch.shown(), Shown::Sketch);
+}
+
+TEST(StudioFiles, new_and_open_forget_the_view_state_of_the_project_before) {
+  Studio s;
+  test::makeTwoExtremes(s);
+  ASSERT_TRUE(s.addInstance("").ok());
+  s.goToFrame(12);
+  s.setCameraView(true);
+  s.newProject();
+  EXPECT_EQ(s.selectedModel(), "");
+  EXPECT_EQ(s.currentFrame(), 0);
+  EXPECT_FALSE(s.cameraView());
+  EXPECT_EQ(s.timelineInstance(), "");
+  EXPECT_TRUE(s.document().models.empty());
+  EXPECT_FALSE(s.canUndo());
+}
+
+}  // namespace ink
