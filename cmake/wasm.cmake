@@ -20,35 +20,40 @@ target_link_options(inkbetween PRIVATE
   -sEXPORTED_FUNCTIONS=_malloc,_free
   -sEXPORTED_RUNTIME_METHODS=HEAPF64,HEAPU8
   -sFILESYSTEM=0)
-# Cold code (run once per edit, open, save or call from the page, never per frame) is compiled
-# for size, which keeps the download within its 400 KB budget (docs/performance.md has the
-# figures), and without SIMD: LLVM 14 in Emscripten 3.1.6 miscompiles some -Os/-Oz code with
+# Cold code (run once per call from the page, per open or save, never per frame, pointer batch
+# or pen-up) is compiled for size; everything a frame, a pointer batch or a pen-up runs is
+# compiled for speed (docs/performance.md has the figures and the size per module). Cold code is
+# also compiled without SIMD: LLVM 14 in Emscripten 3.1.6 miscompiles some -Os/-Oz code with
 # -msimd128 (a product of two doubles read the wrong lane: the editor's view fit panned to
-# -202100 px instead of 3750; native_tests/edit/editor_test.cpp catches it in wasm). Set per
-# source file, so these flags come after the -msimd128 every target gets from ink_third_party.
+# -202100 px instead of 3750). Set per source file, so these flags come after the -msimd128
+# every target gets from ink_third_party.
 set(INK_COLD_OPTIONS -Os -mno-simd128)
 function(ink_compile_cold)
   set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "${INK_COLD_OPTIONS}")
 endfunction()
-# Whole modules: reading and writing project files; the editor (once per edit and per pointer
-# batch); the document's edits and undo history; the App's adapters and embind glue.
-foreach(target ink_io ink_edit ink_doc inkbetween)
-  get_target_property(cold_sources ${target} SOURCES)
-  ink_compile_cold(${cold_sources})
+# Reading and writing project files.
+get_target_property(INK_IO_SOURCES ink_io SOURCES)
+ink_compile_cold(${INK_IO_SOURCES})
+# The bindings (one call each from the page), not the GL backend and the page's frame.
+file(GLOB INK_BIND_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/wasm/bind_*.cpp)
+ink_compile_cold(${INK_BIND_SOURCES})
+# The studio's calls from the panels and their snapshot; its frame and input (studio.cpp), what
+# the paper shows (shown_drawing.cpp) and the playhead stay fast.
+foreach(f snapshot model_info scene_info skeleton_info studio_info brush_settings channel_sliders
+        studio_models studio_timeline studio_brushes studio_groups studio_skeleton)
+  ink_compile_cold(${CMAKE_SOURCE_DIR}/core/studio/${f}.cpp)
 endforeach()
-# And the cold files of the otherwise hot modules: the skeleton's checks (once per edit or open),
-# the model's edit steps (once per edit), what building a model's caches runs (once per edit of
-# the models: the per-part caches of a rig, the triangulation of the extremes, the common
-# segments of a curve's versions), key and channel names and key edits, a brush tip's PNG
-# decoding (once per tip added or opened). Nothing a frame evaluates, renders or paints.
-file(GLOB INK_MODEL_OPS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/model/ops/*.cpp)
+# The cold files of the other modules: the skeleton's checks (once per edit or open), building a
+# model's caches (once per edit of the models, before the next in-between or camera frame: the
+# per-part caches of a rig, the triangulation of the extremes, the common segments of a curve's
+# versions), key and channel names and key edits, a brush tip's PNG decoding (once per tip added
+# or opened).
 ink_compile_cold(
   ${CMAKE_SOURCE_DIR}/core/rig/skeleton_checks.cpp ${CMAKE_SOURCE_DIR}/core/rig/binding_checks.cpp
-  ${INK_MODEL_OPS}
   ${CMAKE_SOURCE_DIR}/core/anim/part_caches.cpp ${CMAKE_SOURCE_DIR}/core/model/delaunay.cpp
   ${CMAKE_SOURCE_DIR}/core/model/inbetween_cache_build.cpp ${CMAKE_SOURCE_DIR}/core/model/surrounding_build.cpp
-  ${CMAKE_SOURCE_DIR}/core/model/common_segments.cpp ${CMAKE_SOURCE_DIR}/core/model/channel_names.cpp
-  ${CMAKE_SOURCE_DIR}/core/anim/key_names.cpp ${CMAKE_SOURCE_DIR}/core/anim/track_edit.cpp
+  ${CMAKE_SOURCE_DIR}/core/model/common_segments.cpp ${CMAKE_SOURCE_DIR}/core/anim/track_edit.cpp
+  ${CMAKE_SOURCE_DIR}/core/model/channel_names.cpp ${CMAKE_SOURCE_DIR}/core/anim/key_names.cpp
   ${CMAKE_SOURCE_DIR}/core/brush/brush_tip.cpp ${CMAKE_SOURCE_DIR}/core/brush/png_chunks.cpp
   ${CMAKE_SOURCE_DIR}/core/brush/png_decode.cpp ${CMAKE_SOURCE_DIR}/core/brush/png_pixels.cpp
   ${CMAKE_SOURCE_DIR}/core/brush/inflate.cpp ${CMAKE_SOURCE_DIR}/core/brush/huffman.cpp)

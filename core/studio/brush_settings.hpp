@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/base/fields.hpp"
 #include "core/base/name_table.hpp"
 #include "core/base/result.hpp"
 #include "core/brush/brush_tip.hpp"
@@ -27,6 +28,11 @@ struct BrushStyleSetting {
   std::string kind = "solid";
   double softness = 0, spacing = 0.25, flowRate = 20, jitter = 0;
   std::string tipId;
+  static constexpr auto fields() {
+    using B = BrushStyleSetting;
+    return std::tuple{field("kind", &B::kind),         field("softness", &B::softness), field("spacing", &B::spacing),
+                      field("flowRate", &B::flowRate), field("jitter", &B::jitter),     field("tipId", &B::tipId)};
+  }
 };
 
 /// Refused unless `v` is a number in lo..hi; the message reads "`what` is between lo and hi`unit`".

@@ -211,6 +211,7 @@ Result<> Studio::openProject(std::string_view text) {
   if (!r.ok) return refuse(r.error.empty() ? "the file could not be read" : r.error);
   editor_.replaceDocument(std::move(r.document));
   resetView();
+  sync();
   // An animation without a sketch (the house, the head) opens on the camera's picture at frame
   // 0 instead of on an empty sheet.
   const Document& doc = document();
@@ -221,6 +222,7 @@ Result<> Studio::openProject(std::string_view text) {
 void Studio::newProject() {
   editor_.replaceDocument(Document{});
   resetView();
+  sync();
 }
 
 void Studio::resetView() {
@@ -251,6 +253,13 @@ Result<std::string> Studio::doneWithId(const EditResult& r) {
 }
 
 void Studio::sync() {
+  // Undo, New or Open can take away the tip the brush paints with: back to the round tip.
+  std::string& tip = editor_.brush().style.brush.tipId;
+  if (!tip.empty()) {
+    bool known = false;
+    for (const BrushTip& t : document().tips) known = known || t.id == tip;
+    if (!known) tip.clear();
+  }
   const DrawingRef& t = editor_.target();
   // Undo/redo of a drawing edit re-targets its drawing: follow it.
   if (!t.isSketch() && t.modelId != selected_) selected_ = t.modelId;

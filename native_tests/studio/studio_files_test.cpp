@@ -1,6 +1,9 @@
 // Opening, saving and starting projects through the studio.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "native_tests/studio/studio_script.hpp"
 
 namespace ink {
@@ -60,6 +63,27 @@ TEST(StudioFiles, new_and_open_forget_the_view_state_of_the_project_before) {
   EXPECT_EQ(s.timelineInstance(), "");
   EXPECT_TRUE(s.document().models.empty());
   EXPECT_FALSE(s.canUndo());
+}
+
+}  // namespace ink
+
+namespace ink {
+
+TEST(StudioFiles, a_brush_tip_taken_away_by_undo_or_a_new_project_leaves_the_brush_on_the_round_tip) {
+  std::ifstream in(std::string(INK_SOURCE_DIR) + "/native_tests/data/tips/grey1.png", std::ios::binary);
+  const std::string png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(png.empty());
+  Studio s;
+  Result<std::string> tip = s.addBrushTip("grain", png);
+  ASSERT_TRUE(tip.ok()) << tip.error();
+  ASSERT_TRUE(s.setBrushStyle({"paint", 0.5, 0.25, 20, 0, tip.value()}).ok());
+  EXPECT_EQ(s.brushStyle().tipId, tip.value());
+  ASSERT_TRUE(s.undo().ok());  // the tip is gone from the project
+  EXPECT_EQ(s.brushStyle().tipId, "");
+  ASSERT_TRUE(s.redo().ok());
+  ASSERT_TRUE(s.setBrushStyle({"paint", 0.5, 0.25, 20, 0, tip.value()}).ok());
+  s.newProject();
+  EXPECT_EQ(s.brushStyle().tipId, "");
 }
 
 }  // namespace ink

@@ -126,11 +126,11 @@ test('a named group survives save and reload and restores in another extreme of 
   await studio.reload();
   await studio.call((ib) => { ib.selectModel(ib.models()[0].id); ib.setTool('group'); });
   assert.deepEqual((await studio.call((ib) => ib.modelGroups())).map((g) => g.name), ['hand']);
-  const first = await studio.call((ib) => ib.poseState().editing);
+  const first = await studio.call((ib) => ib.sliders().editing);
   await studio.call((ib) => ib.setChannel('yaw', 90));
   await studio.page.getByTestId('extreme-create').click();
   await studio.settle();
-  const second = await studio.call((ib) => ib.poseState().editing);
+  const second = await studio.call((ib) => ib.sliders().editing);
   assert.notEqual(second, first);
   await studio.page.getByTestId(`group-${group.id}`).locator('.name').click();
   await studio.settle();

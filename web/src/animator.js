@@ -1,69 +1,62 @@
-// The animator's state around the core's timeline: the current frame, playback in real time,
-// the instance whose tracks the timeline shows, and going to frames and keys. The timeline
-// panel and window.inkbetween act through it.
-import { neighbourKey, Playback } from './playback.js';
-
+// The transport the timeline panel and window.inkbetween use: going to frames and keys and
+// playback, all the core's (its playhead plays on the page's clock). Showing a frame shows the
+// camera's picture; an empty scene says why the picture is empty.
 export class Animator {
   constructor(studio) {
     this.studio = studio;
     this.core = studio.core;
-    this.playback = new Playback();
-    this.instance = '';  // id of the instance the timeline shows ('' = the first one)
-    studio.beforeFrame.add(() => this.#tick());
   }
 
   get frame() { return this.core.currentFrame(); }
-  get playing() { return this.playback.playing; }
-  timeline() { return this.core.timelineInfo(); }
+  get playing() { return this.core.playing(); }
+  get loop() { return this.studio.state.session?.loop ?? true; }
 
-  /// Shows frame `n` (clamped to the timeline) through the camera.
+  /// Shows frame `n` (rounded, clamped to the timeline) through the camera.
   goToFrame(n) {
-    const { frameCount } = this.timeline();
-    const f = Math.min(frameCount - 1, Math.max(0, Math.round(Number(n) || 0)));
-    this.core.goToFrame(f);
-    this.core.setCameraView(true);
-    this.#explainEmptyScene();
-    this.studio.requestFrame();
+    const f = this.core.goToFrame(Math.round(Number(n) || 0));
+    this.#showCamera();
     return f;
   }
 
   step(delta) { this.pause(); return this.goToFrame(this.frame + delta); }
 
-  /// Goes to the previous (-1) or next (+1) key of any track shown; stays put if none.
+  /// Goes to the previous (-1) or next (+1) key of any track; stays put if none.
   goToKey(direction) {
-    this.pause();
-    const frames = this.timeline().tracks.flatMap((t) => t.keys.map((k) => k.frame));
-    const f = neighbourKey(frames, this.frame, direction);
-    return f === null ? this.frame : this.goToFrame(f);
+    const f = this.core.goToKey(direction);
+    this.#showCamera();
+    return f;
   }
 
   play() {
     if (this.playing) return;
-    this.playback.play(this.frame, this.timeline().frameCount);
-    this.core.setCameraView(true);
+    this.core.play(performance.now());
     this.#explainEmptyScene();
     this.studio.requestFrame();
   }
 
-  pause() { this.playback.pause(); this.studio.requestFrame(); }
+  pause() { this.core.pause(); this.studio.requestFrame(); }
   toggle() { if (this.playing) this.pause(); else this.play(); }
-  setLoop(on) { this.playback.loop = Boolean(on); this.studio.requestFrame(); }
+  setLoop(on) { this.core.setLoop(Boolean(on)); this.studio.requestFrame(); }
 
-  /// The instance the timeline shows: the chosen one if it still exists, else the first.
+  /// The instance the timeline shows (the chosen one if it still exists, else the first).
   currentInstance() {
-    const { instances } = this.core.sceneInfo();
-    return instances.find((i) => i.id === this.instance) ?? instances[0] ?? null;
+    const id = this.core.timelineInstance();
+    return this.core.sceneInfo().instances.find((i) => i.id === id) ?? null;
   }
 
-  /// Sets a property's value at the current frame: a key if the property is animated (or
-  /// `key` is asked for), else its value in the scene.
+  /// Sets a property's value at the current frame: a key if the property is animated (or `key`
+  /// is asked for), else its value in the scene.
   setValue(object, property, value, { key = false } = {}) {
-    const animated = this.timeline().tracks.some((t) => t.object === object && t.property === property && t.keys.length);
-    const ok = key || animated
-      ? this.core.setKey(object, property, this.frame, value, 'linear', 0, 0, 0)
-      : this.core.setProperty(object, property, value);
+    const r = this.core.setValue(object, property, Number(value), key);
+    this.studio.report(r);
     this.studio.requestFrame();
-    return ok;
+    return r.ok;
+  }
+
+  #showCamera() {
+    this.core.setCameraView(true);
+    this.#explainEmptyScene();
+    this.studio.requestFrame();
   }
 
   /// The camera shows the scene's instances only: say so when there are none, or the animator
@@ -73,13 +66,5 @@ export class Animator {
     this.studio.status.info(this.core.models().length > 0
       ? 'The scene is empty: press “+ Instance” in the timeline to animate the selected model.'
       : 'Nothing to play yet: make a model (Models → New), then “+ Instance” puts it in the scene.');
-  }
-
-  #tick() {
-    const { fps, frameCount } = this.timeline();
-    const f = this.playback.tick(fps, frameCount);
-    if (f === null) return;
-    if (f !== this.frame) this.core.goToFrame(f);
-    if (this.playback.playing) this.studio.requestFrame();
   }
 }

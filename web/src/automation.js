@@ -1,23 +1,31 @@
 // window.inkbetween: the surface tests and scripts drive the studio through (docs/automation.md).
+// Members go through the panels as their controls do; a refused call returns false, '' or null
+// as documented and its reason shows in the status line (message()).
 export function makeAutomation({ ready, canvas }) {
   const api = { ready, canvas };
   return api;
 }
 
+const copyPath = (p) => p && { id: p.id, points: [...p.points], widths: [...p.widths], alphas: [...p.alphas], opacity: p.opacity };
+
 /// Fills in the members once the core is running.
-export function completeAutomation(api, { studio, panels, view, commands, files, animator, pose, models, timeline, tips, groups, deform }) {
+export function completeAutomation(api, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform }) {
   const core = studio.core;
   const frame = () => studio.renderNow();
+  // A call's result as the documented boolean, its refusal in the status line; a frame after it.
+  const done = (r) => { const ok = studio.report(r); frame(); return ok; };
+  const selected = (id) => id ?? core.selectedModel();
   Object.assign(api, {
     getProject: () => studio.getProject(),
     loadProject: (objectOrText) => { const r = studio.open(objectOrText); frame(); return r; },
     newProject: () => { studio.newProject(); frame(); },
     stats: () => core.stats(),
     renderNow: frame,
+    snapshot: () => { frame(); const s = studio.state; return { revision: s.revision, session: s.session, document: s.document, atFrame: s.atFrame }; },
     setTool: (name) => panels.setTool(name),
     getTool: () => panels.tool,
-    undo: () => { const r = core.undo(); frame(); return r; },
-    redo: () => { const r = core.redo(); frame(); return r; },
+    undo: () => done(core.undo()),
+    redo: () => done(core.redo()),
     canUndo: () => core.canUndo(),
     canRedo: () => core.canRedo(),
     setBrush: (changes = {}) => panels.setBrush(changes),
@@ -28,16 +36,12 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     selectAll: () => { commands['selection.all'](); frame(); return core.selectionCount(); },
     clearSelection: () => { core.clearSelection(); frame(); },
     selectionCount: () => core.selectionCount(),
-    deleteSelection: () => { core.deleteSelection(); frame(); },
-    duplicateSelection: () => { core.duplicateSelection(); frame(); },
+    deleteSelection: () => { done(core.deleteSelection()); },
+    duplicateSelection: () => { done(core.duplicateSelection()); },
     transformSelection: ({ dx = 0, dy = 0, rotate = 0, scaleX = 1, scaleY = 1 } = {}) => {
-      core.transformSelection(dx, dy, rotate, scaleX, scaleY);
-      frame();
+      done(core.transformSelection(+dx, +dy, +rotate, +scaleX, +scaleY));
     },
-    strokePath: (i) => {
-      const p = core.strokePath(i);
-      return p && { id: p.id, points: [...p.points], widths: [...p.widths], alphas: [...p.alphas] };
-    },
+    strokePath: (i) => { const p = copyPath(core.strokePath(i)); delete p?.opacity; return p; },
     revision: () => core.documentRevision(),
     autosaveNow: () => studio.autosave.flush(),
     autosavePending: () => studio.autosave.pending,
@@ -46,22 +50,23 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     projectName: () => studio.name,
     // 2.5D models and animation
     models: () => core.models(),
-    modelInfo: (id) => core.modelInfo(id ?? core.selectedModel()),
+    modelInfo: (id) => core.modelInfo(selected(id)),
     createModel: (name) => { const id = models.newModel(name); frame(); return id; },
-    setModelBlend: (blend, id) => { const ok = core.setModelBlend(id ?? core.selectedModel(), blend); frame(); return ok; },
-    renameChannel: (channelId, name, id) => { const ok = core.renameChannel(id ?? core.selectedModel(), channelId, name); frame(); return ok; },
-    selectModel: (id) => { const ok = core.selectModel(id ?? ''); frame(); return ok; },
+    setModelBlend: (blend, id) => done(core.setModelBlend(selected(id), String(blend))),
+    renameChannel: (channelId, name, id) => done(core.renameChannel(selected(id), channelId, String(name))),
+    selectModel: (id) => done(core.selectModel(id ?? '')),
     selectedModel: () => core.selectedModel(),
-    setChannel: (id, value) => { const ok = pose.setChannel(id, value); frame(); return ok; },
-    getChannels: () => core.getChannels(),
-    poseState: () => core.poseState(),
-    createExtreme: () => { const id = pose.createExtreme(); frame(); return id; },
-    editExtreme: (id) => { const ok = pose.editExtreme(id); frame(); return ok; },
-    sortingOrder: () => core.sortingOrder(),
-    drawingPath: (i) => {
-      const p = core.drawingPath(i);
-      return p && { id: p.id, points: [...p.points], widths: [...p.widths], alphas: [...p.alphas] };
+    setChannel: (id, value) => { const ok = sliders.setChannel(id, value); frame(); return ok; },
+    getChannels: () => {
+      const s = core.sliders();
+      const m = core.modelInfo(s.model);
+      return Object.fromEntries((m?.channels ?? []).map((c, i) => [c.id, s.coords[i]]));
     },
+    sliders: () => core.sliders(),
+    createExtreme: () => { const id = sliders.createExtreme(); frame(); return id; },
+    editExtreme: (id) => { const ok = sliders.editExtreme(id); frame(); return ok; },
+    sortingOrder: () => core.sortingOrder(),
+    drawingPath: (i) => copyPath(core.drawingPath(i)),
     addInstance: () => { const id = timeline.addInstance(); frame(); return id; },
     scene: () => core.sceneInfo(),
     timeline: () => core.timelineInfo(),
@@ -71,25 +76,24 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     pause: () => { animator.pause(); frame(); return animator.frame; },
     playing: () => animator.playing,
     setLoop: (on) => animator.setLoop(on),
-    setKey: ({ object, property, frame: f, value, interpolation = 'linear', tension = 0, continuity = 0, bias = 0 }) => {
-      const ok = core.setKey(object, property, f ?? animator.frame, value, interpolation, tension, continuity, bias);
-      frame();
-      return ok;
-    },
-    deleteKey: (object, property, f) => { const ok = core.deleteKey(object, property, f); frame(); return ok; },
-    moveKey: (object, property, from, to) => { const ok = core.moveKey(object, property, from, to); frame(); return ok; },
-    setFps: (fps) => { const ok = core.setFps(fps); frame(); return ok; },
-    setFrameCount: (n) => { const ok = core.setFrameCount(n); frame(); return ok; },
+    setKey: ({ object, property, frame: f, value, interpolation = 'linear', tension = 0, continuity = 0, bias = 0 }) =>
+      done(core.setKey(object, property, f ?? animator.frame, +value, String(interpolation), +tension, +continuity, +bias)),
+    deleteKey: (object, property, f) => done(core.deleteKey(object, property, +f)),
+    moveKey: (object, property, from, to) => done(core.moveKey(object, property, +from, +to)),
+    setFps: (fps) => done(core.setFps(+fps)),
+    setFrameCount: (n) => done(core.setFrameCount(+n)),
     setCameraView: (on) => { core.setCameraView(Boolean(on)); frame(); },
     cameraView: () => core.cameraView(),
-    propertyValue: (object, property) => core.propertyValue(object, property),
+    propertyValue: (object, property) => { const r = core.propertyValue(object, property); return r.ok ? r.value : null; },
     setProperty: (object, property, value) => { const ok = animator.setValue(object, property, value); frame(); return ok; },
     // Brushes: the core's brush style directly (the panel's ranges are narrower), render quality.
     setBrushStyle: (changes = {}) => {
       const b = { ...core.getBrushStyle(), ...changes };
-      const ok = core.setBrushStyle(String(b.kind), +b.softness, +b.spacing, +b.flowRate, +b.jitter, String(b.tipId))
-        && core.setBrushOpacity(+b.opacity);
-      return ok ? { ok, brush: core.getBrushStyle() } : { ok, error: core.lastError() };
+      const style = { kind: String(b.kind), softness: +b.softness, spacing: +b.spacing, flowRate: +b.flowRate,
+        jitter: +b.jitter, tipId: String(b.tipId) };
+      let r = core.setBrushStyle(style);
+      if (r.ok) r = core.setBrushOpacity(+b.opacity);
+      return r.ok ? { ok: true, brush: core.getBrushStyle() } : { ok: false, error: r.error };
     },
     getBrushStyle: () => core.getBrushStyle(),
     // Brush tips, as the tip picker loads, chooses, renames and removes them.
@@ -98,7 +102,7 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     chooseBrushTip: (id) => { const ok = tips.choose(id); frame(); return ok; },
     renameBrushTip: (id, name) => { const ok = tips.rename(id, name); frame(); return ok; },
     removeBrushTip: (id) => { const ok = tips.remove(id); frame(); return ok; },
-    setRenderQuality: (level) => { const ok = core.setRenderQuality(String(level)); frame(); return ok || core.lastError(); },
+    setRenderQuality: (level) => { const r = core.setRenderQuality(String(level)); frame(); return r.ok || r.error; },
     renderQuality: () => core.renderQuality(),
     // Groups and deformation, as the Groups and Deform sections and the pose panel do them.
     setPickShape: (shape) => { const ok = groups.setPickShape(shape); frame(); return ok; },
@@ -110,7 +114,7 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     pointPivot: () => core.pointPivot(),
     setPointPivot: (x, y) => { const ok = groups.setPivot(x, y); frame(); return ok; },
     groups: () => core.groups(),
-    modelGroups: (id) => core.modelGroups(id ?? core.selectedModel()),
+    modelGroups: (id) => { const r = core.modelGroups(selected(id)); return r.ok ? r.value : null; },
     saveGroup: (name, { exclusive = false } = {}) => { const id = groups.save(name, exclusive); frame(); return id; },
     restoreGroup: (id) => { const ok = groups.restore(id); frame(); return ok; },
     restoredGroup: () => core.restoredGroup(),
@@ -123,8 +127,7 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     deformSourceReady: () => core.deformSourceReady(),
     clearDeformSource: () => { deform.clearSource(); frame(); },
     toolMessage: () => core.toolMessage(),
-    lastError: () => core.lastError(),
-    setGroupAngle: (instanceId, groupId, degrees) => { const ok = pose.setGroupAngle(instanceId, groupId, degrees); frame(); return ok; },
+    setGroupAngle: (instanceId, groupId, degrees) => { const ok = sliders.setGroupAngle(instanceId, groupId, degrees); frame(); return ok; },
     dabs: (i) => {
       const d = core.shownDabs(i);
       return Array.from({ length: d.length / 5 }, (_, k) => ({

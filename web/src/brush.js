@@ -58,16 +58,23 @@ export function mergeBrush(brush, changes) {
   return b;
 }
 
+/// Hands the panel's settings to the core; the first refusal's reason, if any ("" when all were
+/// taken). The panel's ranges lie inside the core's, so a refusal means a value the panel
+/// should never have held.
 export function applyBrush(core, b) {
-  core.setBrushColor(...hexToRgb(b.color), b.opacity);
-  core.setWidthRange(b.minWidth, b.maxWidth);
   // The tip is the project's (the tip picker chooses it), so it is kept as the core has it.
-  core.setBrushStyle(b.kind, b.softness, b.spacing, b.flowRate, b.jitter, core.getBrushStyle().tipId);
-  core.setPressure(b.pressure, b.gamma);
-  core.setPressureOpacity(b.pressureOpacity, b.minOpacity);
-  core.setStabiliser(b.stabiliser);
-  core.setTolerance(b.tolerance);
-  core.setFill(b.fillClosed, ...hexToRgb(b.fillColor), 1);
-  core.setEraser(b.eraserMode, b.eraserSize);
+  const results = [
+    core.setBrushColor(...hexToRgb(b.color), b.opacity),
+    core.setWidthRange(b.minWidth, b.maxWidth),
+    core.setBrushStyle({ kind: b.kind, softness: b.softness, spacing: b.spacing, flowRate: b.flowRate,
+      jitter: b.jitter, tipId: core.getBrushStyle().tipId }),
+    core.setPressure(b.pressure, b.gamma),
+    core.setPressureOpacity(b.pressureOpacity, b.minOpacity),
+    core.setStabiliser(b.stabiliser),
+    core.setTolerance(b.tolerance),
+    core.setFill(b.fillClosed, ...hexToRgb(b.fillColor), 1),
+    core.setEraser(b.eraserMode, b.eraserSize),
+  ];
   core.setShowCurveStructure(b.showStructure);
+  return results.find((r) => !r.ok)?.error ?? '';
 }

@@ -3,7 +3,7 @@
 // width and pressure controls, so they reach the next strokes and are remembered. Also the
 // render quality of painted strokes: a setting of the view (not of a stroke or the project),
 // remembered by the browser on its own key like the onion skin.
-import { $, RenderGate } from './dom.js';
+import { $ } from './dom.js';
 
 export const RENDER_QUALITIES = Object.freeze(['high', 'balanced', 'fast']);
 const QUALITY_KEY = 'inkbetween.renderQuality';
@@ -21,7 +21,7 @@ export class BrushPanel {
   constructor(studio, panels) {
     this.studio = studio;
     this.panels = panels;
-    this.gate = new RenderGate();
+    this.shownBrush = null;
   }
 
   bind() {
@@ -33,40 +33,36 @@ export class BrushPanel {
     }
     $('render-quality').addEventListener('change', (e) => this.setQuality(e.target.value));
     this.setQuality(readQuality());
-    this.refresh();
   }
 
   /// Sets how finely painted strokes are rendered ('high', 'balanced', 'fast') and remembers it.
   setQuality(level) {
-    if (!this.studio.core.setRenderQuality(String(level))) {
-      this.studio.status.error(this.studio.core.lastError());
-      return false;
-    }
+    const r = this.studio.core.setRenderQuality(String(level));
+    this.studio.report(r);
     this.studio.requestFrame();
-    return true;
+    return r.ok;
   }
 
-  /// Shows the settings after each frame (whoever changed them: a control, automation, a restore).
-  refresh() {
-    this.#showQuality();
+  /// The panel's brush, whoever changed it (a control, automation, a restore), and the core's
+  /// render quality when the session moved.
+  refresh(state, changed) {
     const b = this.panels.brush;
-    if (!this.gate.changed('brush', JSON.stringify(b))) return;
-    for (const btn of document.querySelectorAll('[data-brush-kind]')) {
-      btn.setAttribute('aria-checked', String(btn.dataset.brushKind === b.kind));
+    if (this.shownBrush !== b) {
+      this.shownBrush = b;
+      for (const btn of document.querySelectorAll('[data-brush-kind]')) {
+        btn.setAttribute('aria-checked', String(btn.dataset.brushKind === b.kind));
+      }
+      for (const [id, [key, label]] of Object.entries(SLIDERS)) {
+        $(id).value = b[key];
+        const shown = document.querySelector(`[data-for="${id}"]`);
+        if (shown) shown.textContent = label(b[key]);
+      }
+      // Dab settings mean nothing to the solid line; flow only to the airbrush.
+      document.body.dataset.brushKind = b.kind;
     }
-    for (const [id, [key, label]] of Object.entries(SLIDERS)) {
-      $(id).value = b[key];
-      const shown = document.querySelector(`[data-for="${id}"]`);
-      if (shown) shown.textContent = label(b[key]);
-    }
-    // Dab settings mean nothing to the solid line; flow only to the airbrush.
-    document.body.dataset.brushKind = b.kind;
-  }
-
-  /// The core's level, whoever set it (the select or automation), shown and remembered.
-  #showQuality() {
-    const level = this.studio.core.renderQuality();
-    if (!this.gate.changed('quality', level)) return;
+    if (!changed.has('session')) return;
+    const level = state.session.renderQuality;
+    if ($('render-quality').value === level) return;
     $('render-quality').value = level;
     try { localStorage.setItem(QUALITY_KEY, level); } catch { /* private mode */ }
   }

@@ -3,7 +3,7 @@
 // remove one. The core checks every image; a refusal shows its reason and changes nothing. The
 // chosen tip is the core's brush state (setBrushStyle), not a remembered panel setting: tips
 // belong to a project.
-import { $, editInline, el, RenderGate } from './dom.js';
+import { $, editInline, el } from './dom.js';
 
 // Files are read at most this far: anything longer is over the core's limit anyway. A file over it
 // is refused here with its real size (the core would only see the first READ_CAP bytes).
@@ -15,7 +15,7 @@ export class TipPicker {
   constructor(studio) {
     this.studio = studio;
     this.core = studio.core;
-    this.gate = new RenderGate();
+    this.shownFor = null;  // the tips and choice the list shows
     this.shown = new Map();  // tip id -> its thumbnail's key
     this.thumbnails = new Map();  // thumbnailKey (tip id and its PNG's content) -> object URL
   }
@@ -28,7 +28,6 @@ export class TipPicker {
       input.value = '';
       if (file) await this.loadFile(file);
     });
-    this.refresh();
   }
 
   /// Loads `file` (a File or Blob with a name) as a tip and chooses it; returns its id or ''.
@@ -45,11 +44,12 @@ export class TipPicker {
   /// Adds the PNG `bytes` as a tip named after `fileName` and chooses it; returns its id or ''.
   load(fileName, bytes) {
     const name = String(fileName).replace(/\.png$/i, '') || 'tip';
-    const id = this.core.addBrushTip(name, bytes);
-    if (!id) {
-      this.studio.status.error(`“${fileName}” was not loaded as a brush tip: ${this.core.lastError()}. Nothing changed.`);
+    const added = this.core.addBrushTip(name, bytes);
+    if (!added.ok) {
+      this.studio.status.error(`“${fileName}” was not loaded as a brush tip: ${added.error}. Nothing changed.`);
       return '';
     }
+    const id = added.value;
     this.#paintWith(id);
     const tip = this.core.brushTips().find((t) => t.id === id);
     this.studio.status.info(`Brush tip “${tip.name}” (${tip.width} × ${tip.height} px) loaded and chosen.`);
@@ -59,8 +59,7 @@ export class TipPicker {
 
   /// Paints the next strokes with tip `id` ('' = the round tip).
   choose(id) {
-    const ok = this.#paintWith(id);
-    if (!ok) this.studio.status.error(this.core.lastError());
+    const ok = this.studio.report(this.#paintWith(id));
     this.#changed();
     return ok;
   }
@@ -71,13 +70,17 @@ export class TipPicker {
   rename(id, name) { return this.#report(this.core.renameBrushTip(id, name)); }
   remove(id) { return this.#report(this.core.removeBrushTip(id)); }
 
-  refresh() {
-    const tips = this.core.brushTips();
-    // Undo, New or Open can take away the chosen tip: the brush goes back to the round one.
-    if (this.chosen() && !tips.some((t) => t.id === this.chosen())) this.#paintWith('');
-    const chosen = this.chosen();
+  /// The project's tips and the one chosen, when the document or the session moved. (Undo, New or
+  /// Open can take away the chosen tip: the core puts the brush back on the round one.)
+  refresh(state, changed) {
+    if (!changed.has('document') && !changed.has('session')) return;
+    const tips = state.document.tips;
+    const chosen = state.session.brush.tipId;
     // Opening another project can bring a tip of the same id, name and size: look again then.
-    if (!this.gate.changed('tips', JSON.stringify([tips, chosen, this.studio.opened]))) return;
+    const opened = this.studio.opened;
+    const was = this.shownFor;
+    if (was && was.chosen === chosen && was.opened === opened && sameTips(was.tips, tips)) return;
+    this.shownFor = { tips, chosen, opened };
     this.#keepThumbnails(tips);
     const round = el('li', {
       testid: 'tip-round', 'aria-selected': String(chosen === ''), onclick: () => this.choose(''),
@@ -105,8 +108,9 @@ export class TipPicker {
     this.shown = new Map();
     const pngs = new Map();
     for (const t of tips) {
-      const png = this.core.brushTipPng(t.id);
-      if (!png) continue;
+      const r = this.core.brushTipPng(t.id);
+      if (!r.ok) continue;
+      const png = r.value;
       const key = thumbnailKey(t.id, png);
       this.shown.set(t.id, key);
       pngs.set(key, png);
@@ -119,19 +123,25 @@ export class TipPicker {
     }
   }
 
-  #report(ok) {
-    if (!ok) this.studio.status.error(this.core.lastError() || 'Not possible.');
+  #report(result) {
+    const ok = this.studio.report(result);
     this.#changed();
     return ok;
   }
 
   /// Keeps the brush's other settings; setBrushStyle refuses a tip the project does not have.
   #paintWith(id) {
-    const b = this.core.getBrushStyle();
-    return this.core.setBrushStyle(b.kind, b.softness, b.spacing, b.flowRate, b.jitter, id);
+    const { kind, softness, spacing, flowRate, jitter } = this.core.getBrushStyle();
+    return this.core.setBrushStyle({ kind, softness, spacing, flowRate, jitter, tipId: String(id) });
   }
 
   #changed() { this.studio.requestFrame(); }
+}
+
+/// Whether two lists of tips show the same (ids, names and sizes, in order).
+function sameTips(a, b) {
+  return a.length === b.length && a.every((t, i) => t.id === b[i].id && t.name === b[i].name &&
+    t.width === b[i].width && t.height === b[i].height);
 }
 
 /// A tip's thumbnail key: its id, its PNG's length and an FNV-1a hash of the PNG's bytes.

@@ -1,24 +1,26 @@
 // The wasm core behind a small JS wrapper: loads the module (browser or node), owns the one
-// App instance and the wasm buffer pointer batches are copied into (malloc'ed once, grown when
-// needed). Everything else is a direct call of the App method of the same name.
-import { APP_METHODS } from './core_names.js';
+// Studio instance and the wasm buffer pointer batches are copied into (malloc'ed once, grown when
+// needed). Everything else is a direct call of the Studio method of the same name; a call that
+// can be refused returns {ok: true, value?} or {ok: false, error}.
+import { STUDIO_METHODS } from './core_names.js';
 import { RECORD_SIZE } from './records.js';
 
 export class Core {
   constructor(module) {
     this.module = module;
-    this.app = new module.App();
+    this.studio = new module.Studio();
     this.bufferPtr = 0;
     this.bufferRecords = 0;
-    for (const name of APP_METHODS) {
+    for (const name of STUDIO_METHODS) {
       if (name === 'pointer') continue;
-      this[name] = (...args) => this.app[name](...args);
+      this[name] = (...args) => this.studio[name](...args);
     }
   }
 
-  /// Hands `count` records (a Float64Array of count * RECORD_SIZE) to the core in one call.
+  /// Hands `count` records (a Float64Array of count * RECORD_SIZE) to the core in one call;
+  /// its result says why the paper cannot take them, if it cannot.
   pointer(records, count) {
-    if (count <= 0) return;
+    if (count <= 0) return { ok: true };
     if (count > this.bufferRecords) {
       if (this.bufferPtr) this.module._free(this.bufferPtr);
       this.bufferRecords = Math.max(count, 2 * this.bufferRecords, 64);
@@ -26,13 +28,13 @@ export class Core {
     }
     // Read HEAPF64 after malloc: growing the heap replaces the view.
     this.module.HEAPF64.set(records.subarray(0, count * RECORD_SIZE), this.bufferPtr / 8);
-    this.app.pointer(this.bufferPtr, count);
+    return this.studio.pointer(this.bufferPtr, count);
   }
 
   dispose() {
     if (this.bufferPtr) this.module._free(this.bufferPtr);
     this.bufferPtr = 0;
-    this.app.delete();
+    this.studio.delete();
   }
 }
 

@@ -1,44 +1,45 @@
-// Every method the wasm module's App class exports (wasm/bindings.cpp). A node test checks the
-// built module exports exactly these; docs/automation.md describes them.
-export const APP_METHODS = Object.freeze([
-  'init', 'pointer', 'frame', 'resize',
-  'setView', 'getView', 'fitToDrawing',
-  'setTool', 'getTool',
-  'setBrushColor', 'setWidthRange', 'setPressure', 'setPressureOpacity', 'setStabiliser',
-  'setTolerance', 'setFill', 'setEraser', 'setShowCurveStructure',
+// Every method the wasm module's Studio class exports (wasm/bind_*.cpp, one file per area). A
+// node test checks the built module exports exactly these; docs/automation.md describes the
+// page's surface built on them. Calls that can be refused return {ok, value?, error?}.
+export const STUDIO_METHODS = Object.freeze([
+  // Input, frames, view, tools, pen, history, selection, files (wasm/bind_frames.cpp)
+  'init', 'pointer', 'frame', 'stats', 'resize', 'setView', 'getView', 'fitToDrawing',
+  'shown', 'canDraw', 'posing', 'setTool', 'getTool',
+  'setBrushColor', 'setWidthRange', 'setPressure', 'setPressureOpacity', 'setStabiliser', 'setTolerance',
+  'setFill', 'setEraser', 'setShowCurveStructure',
   'undo', 'redo', 'canUndo', 'canRedo',
-  'selectionCount', 'selectAll', 'clearSelection', 'deleteSelection', 'duplicateSelection',
-  'setSelectionColor', 'scaleSelectionWidth', 'transformSelection',
+  'selectionCount', 'selectedIds', 'selectAll', 'clearSelection', 'deleteSelection', 'duplicateSelection',
+  'setSelectionColor', 'scaleSelectionWidth', 'transformSelection', 'strokePath', 'drawingPath',
   'saveProject', 'loadProject', 'newProject', 'documentRevision',
-  'stats', 'strokePath', 'lastError',
-  // 2.5D models (wasm/app_model.cpp)
+  // The panels' snapshot (wasm/bind_snapshot.cpp)
+  'revision', 'snapshotSince',
+  // 2.5D models (wasm/bind_models.cpp)
   'models', 'modelInfo', 'createModel', 'renameModel', 'deleteModel',
   'addPart', 'renamePart', 'deletePart', 'assignSelectionToPart', 'setCurrentPart', 'currentPart',
   'addChannel', 'removeChannel', 'renameChannel', 'setModelBlend',
-  'selectModel', 'selectedModel', 'setChannel', 'getChannels', 'poseState', 'canDraw',
-  'createExtreme', 'editExtreme', 'deleteExtreme',
-  'sortingOrder', 'moveCurve', 'movePart', 'setCurveVisible', 'drawingPath',
-  // Scene and timeline (wasm/app_timeline.cpp)
-  'sceneInfo', 'addInstance', 'deleteInstance', 'setProperty', 'propertyValue',
-  'timelineInfo', 'setFps', 'setFrameCount', 'setKey', 'deleteKey', 'moveKey',
-  'goToFrame', 'currentFrame', 'setCameraView', 'cameraView', 'setOnion',
-  // Brushes (wasm/app_brush.cpp)
+  'selectModel', 'selectedModel', 'setChannel', 'sliders', 'createExtreme', 'editExtreme', 'deleteExtreme',
+  'sortingOrder', 'moveCurve', 'movePart', 'setCurveVisible',
+  // Scene, timeline, playhead (wasm/bind_timeline.cpp)
+  'sceneInfo', 'timelineInfo', 'addInstance', 'deleteInstance', 'setTimelineInstance', 'timelineInstance',
+  'setProperty', 'setValue', 'propertyValue', 'setKey', 'deleteKey', 'moveKey', 'setFps', 'setFrameCount',
+  'goToFrame', 'currentFrame', 'goToKey', 'setCameraView', 'cameraView', 'setOnion',
+  'play', 'pause', 'setLoop', 'playing', 'tick',
+  // Brushes and tips (wasm/bind_brushes.cpp)
   'setBrushStyle', 'getBrushStyle', 'setBrushOpacity', 'setRenderQuality', 'renderQuality', 'shownDabs',
-  // Brush tips (wasm/app_tips.cpp)
   'addBrushTip', 'renameBrushTip', 'removeBrushTip', 'brushTips', 'brushTipPng',
-  // Groups and deformation (wasm/app_groups.cpp)
+  // Groups and deformation (wasm/bind_groups.cpp)
   'setPickShape', 'pickShape', 'pickedPointCount', 'pointPick', 'clearPointPick', 'transformPoints',
   'pointPivot', 'setPointPivot', 'groups', 'modelGroups', 'saveGroup', 'restoreGroup', 'restoredGroup',
-  'renameGroup', 'deleteGroup', 'setGroupParent', 'setGroupAnchor',
+  'renameGroup', 'deleteGroup', 'setGroupParent', 'setGroupAnchor', 'setGroupAngle', 'hierarchyInstance',
   'deformSettings', 'setDeformSettings', 'deformSourceReady', 'clearDeformSource', 'toolMessage',
-  // Skeletons and posing (wasm/app_skeleton.cpp)
+  // Skeletons and posing (wasm/bind_skeleton.cpp)
   'skeleton', 'selectedBone', 'selectBone', 'addBone', 'renameBone', 'deleteBone', 'setBoneParent',
-  'setBoneRest', 'setBoneLimits', 'bindPart', 'bindCurve', 'setBindingWeights', 'unbind',
+  'setBoneRest', 'setBoneLimits', 'bindPart', 'bindCurve', 'bindCurves', 'setBindingWeights', 'unbind',
   'addOrderOverride', 'removeOrderOverride', 'setShowWeights', 'showWeights',
-  'setPoseInstance', 'poseInstance', 'bonePose', 'poseBone', 'reachFor', 'flipBend', 'setIkChainLength', 'ikChainLength',
-  'copyPose', 'pastePose', 'createPartExtreme', 'partOrder', 'screenBones',
-  'moveBoneKey', 'deleteBoneKey', 'setBoneKeyInterpolation', 'selectedIds', 'bindCurves',
+  'setPoseInstance', 'poseInstance', 'bonePose', 'poseBone', 'reachFor', 'flipBend', 'setIkChainLength',
+  'ikChainLength', 'copyPose', 'pastePose', 'createPartExtreme', 'partOrder', 'screenBones',
+  'moveBoneKey', 'deleteBoneKey', 'setBoneKeyInterpolation',
 ]);
 
-/// Module-level names the page and the tests rely on (besides the App class).
-export const MODULE_NAMES = Object.freeze(['App', '_malloc', '_free', 'HEAPF64', 'HEAPU8']);
+/// Module-level names the page and the tests rely on (besides the Studio class).
+export const MODULE_NAMES = Object.freeze(['Studio', '_malloc', '_free', 'HEAPF64', 'HEAPU8']);

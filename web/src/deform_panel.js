@@ -2,8 +2,7 @@
 // pieces N, reach D, local or global), which stroke the Deform tool expects next, and
 // forgetting the source stroke. Settings are the core's (undoable, saved with the project); a
 // refused value shows the core's message and the fields go back to the settings in force.
-import { $, RenderGate } from './dom.js';
-import { capitalise } from './groups_panel.js';
+import { $ } from './dom.js';
 
 const FIELDS = { cellsX: 'deform-cells-x', cellsY: 'deform-cells-y', segments: 'deform-segments', reach: 'deform-reach' };
 
@@ -12,7 +11,7 @@ export class DeformPanel {
     this.studio = studio;
     this.core = studio.core;
     this.panels = panels;
-    this.gate = new RenderGate();
+    this.shownTool = null;
   }
 
   bind() {
@@ -23,14 +22,12 @@ export class DeformPanel {
       b.addEventListener('click', () => this.set({ local: b.dataset.deformLocal === 'true' }));
     }
     $('deform-clear').addEventListener('click', () => this.clearSource());
-    this.refresh();
   }
 
   /// Changes some settings, keeping the others: {cellsX, cellsY, segments, local, reach}.
   set(changes = {}) {
     const d = { ...this.core.deformSettings(), ...changes };
-    const ok = this.core.setDeformSettings(+d.cellsX, +d.cellsY, +d.segments, Boolean(d.local), +d.reach);
-    if (!ok) this.studio.status.error(capitalise(this.core.lastError()));
+    const ok = this.studio.report(this.core.setDeformSettings(+d.cellsX, +d.cellsY, +d.segments, Boolean(d.local), +d.reach));
     this.#showFields(this.core.deformSettings());  // the settings in force, also after a refusal
     this.studio.requestFrame();
     return ok;
@@ -38,10 +35,12 @@ export class DeformPanel {
 
   clearSource() { this.core.clearDeformSource(); this.studio.requestFrame(); }
 
-  refresh() {
-    const d = this.core.deformSettings();
-    const ready = this.core.deformSourceReady();
-    if (!this.gate.changed('deform', JSON.stringify([d, ready, this.panels.tool]))) return;
+  /// The settings in force and which stroke the tool expects, when they moved.
+  refresh(state, changed) {
+    if (!changed.has('session') && !changed.has('document') && this.shownTool === this.panels.tool) return;
+    this.shownTool = this.panels.tool;
+    const d = state.document.deform;
+    const ready = state.session.deformSourceReady;
     for (const [key, id] of Object.entries(FIELDS)) {
       if (document.activeElement !== $(id)) $(id).value = d[key];
     }

@@ -3,7 +3,7 @@
 // the groups of the drawing edited: click restores, double-click renames, a parent picker links
 // the hierarchy, ⚓ puts the anchor at the pivot, × deletes. Every call is the core's; a refusal
 // shows the core's message in the status line and changes nothing.
-import { $, editInline, el, fmt, RenderGate } from './dom.js';
+import { $, editInline, el, fmt } from './dom.js';
 
 const TRANSFORM_FIELDS = { dx: 'point-dx', dy: 'point-dy', rotate: 'point-rotate', scaleX: 'point-sx', scaleY: 'point-sy' };
 const IDENTITY = { dx: 0, dy: 0, rotate: 0, scaleX: 1, scaleY: 1 };
@@ -13,7 +13,7 @@ export class GroupsPanel {
     this.studio = studio;
     this.core = studio.core;
     this.panels = panels;
-    this.gate = new RenderGate();
+    this.shownShowStructure = null;
     this.shownToolMessage = '';
   }
 
@@ -28,7 +28,6 @@ export class GroupsPanel {
     });
     $('group-name').addEventListener('keydown', (e) => { if (e.key === 'Enter') $('group-save').click(); });
     $('group-show-structure').addEventListener('input', (e) => this.panels.setBrush({ showStructure: e.target.checked }));
-    this.refresh();
   }
 
   setPickShape(shape) { return this.#check(this.core.setPickShape(String(shape))); }
@@ -50,10 +49,10 @@ export class GroupsPanel {
   setPivot(x, y) { return this.#check(this.core.setPointPivot(+x, +y)); }
 
   save(name, exclusive = false) {
-    const id = this.core.saveGroup(String(name), Boolean(exclusive));
-    this.#check(Boolean(id));
-    if (id) this.studio.status.info(`Saved group “${name}”.`);
-    return id;
+    const r = this.core.saveGroup(String(name), Boolean(exclusive));
+    if (!this.#check(r)) return '';
+    this.studio.status.info(`Saved group “${name}”.`);
+    return r.value;
   }
 
   /// Picks the group's points in the drawing edited, with its anchor as the pivot.
@@ -73,24 +72,26 @@ export class GroupsPanel {
     return this.#check(this.core.setGroupAnchor(id, +px, +py));
   }
 
-  refresh() {
-    this.#showToolMessage();
-    const groups = this.core.groups();
-    const picked = this.core.pickedPointCount();
-    const restored = this.core.restoredGroup();
-    const pivot = picked ? this.core.pointPivot() : null;
-    const signature = JSON.stringify([groups, picked, restored, pivot, this.core.pickShape(), this.panels.brush.showStructure]);
-    if (!this.gate.changed('groups', signature)) return;
+  /// The pick, the pivot and the groups of the drawing edited, when they moved.
+  refresh(state, changed) {
+    const session = state.session;
+    if (changed.has('session')) this.#showToolMessage(session.toolMessage);
+    const showStructure = Boolean(this.panels.brush.showStructure);
+    if (!changed.has('session') && !changed.has('document') && showStructure === this.shownShowStructure) return;
+    this.shownShowStructure = showStructure;
+    const groups = state.document.groups;
+    const picked = session.pickedPointCount;
+    const pivot = picked ? session.pointPivot : null;
     $('group-pick-count').textContent = picked ? `${picked} points picked` : '';
     for (const b of document.querySelectorAll('[data-pick-shape]')) {
-      b.setAttribute('aria-checked', String(b.dataset.pickShape === this.core.pickShape()));
+      b.setAttribute('aria-checked', String(b.dataset.pickShape === session.pickShape));
     }
     for (const id of ['point-apply', 'point-pivot-set', 'group-save']) $(id).disabled = picked === 0;
     for (const [axis, id] of [[0, 'point-pivot-x'], [1, 'point-pivot-y']]) {
       if (document.activeElement !== $(id)) $(id).value = pivot ? fmt(pivot[axis], 2) : '';
     }
-    $('group-show-structure').checked = Boolean(this.panels.brush.showStructure);
-    this.#showList(groups, restored, picked);
+    $('group-show-structure').checked = showStructure;
+    this.#showList(groups, session.restoredGroup, picked);
   }
 
   #showList(groups, restored, picked) {
@@ -115,14 +116,13 @@ export class GroupsPanel {
   }
 
   /// Why the last Group or Deform gesture did nothing, once per new message.
-  #showToolMessage() {
-    const m = this.core.toolMessage();
+  #showToolMessage(m) {
     if (m && m !== this.shownToolMessage) this.studio.status.error(capitalise(m));
     this.shownToolMessage = m;
   }
 
-  #check(ok) {
-    if (!ok) this.studio.status.error(capitalise(this.core.lastError()));
+  #check(result) {
+    const ok = this.studio.report(result);
     this.studio.requestFrame();
     return ok;
   }

@@ -11,13 +11,13 @@ import { GroupsPanel } from './groups_panel.js';
 import { TipPicker } from './brush_tips.js';
 import { attachInput } from './input.js';
 import { ModelPanel } from './model_panel.js';
-import { PosePanel } from './pose_panel.js';
-import { BonePosePanel } from './pose_bones.js';
+import { BonePosePanel } from './bone_pose_panel.js';
 import { SkeletonPanel } from './skeleton_panel.js';
 import { skeletonAutomation } from './skeleton_automation.js';
 import { SortingPanel } from './sorting_panel.js';
 import { TimelinePanel } from './timeline_panel.js';
 import { Panels } from './panels.js';
+import { SlidersPanel } from './sliders_panel.js';
 import { EXAMPLES, ProjectFiles } from './project_files.js';
 import { shortcutsHelp } from './shortcuts_help.js';
 import { commandForKey } from './shortcuts.js';
@@ -49,42 +49,40 @@ async function start() {
   brushPanel.bind();
   const tips = new TipPicker(studio);
   tips.bind();
-  studio.onFrame(() => { brushPanel.refresh(); tips.refresh(); });
   const groups = new GroupsPanel(studio, panels);
   const deform = new DeformPanel(studio, panels);
   groups.bind();
   deform.bind();
-  studio.onFrame(() => { groups.refresh(); deform.refresh(); });
   const animator = new Animator(studio);
-  const pose = new PosePanel(studio);
-  const models = new ModelPanel(studio, () => pose.refresh());
+  const sliders = new SlidersPanel(studio);
+  const models = new ModelPanel(studio, () => studio.requestFrame());
   const sorting = new SortingPanel(studio);
   const timeline = new TimelinePanel(studio, animator);
-  pose.leaveCameraView = () => { animator.pause(); core.setCameraView(false); };
-  pose.animator = animator;
+  sliders.leaveCameraView = () => animator.pause();  // the core leaves the camera view itself
   models.bind();
-  pose.bind();
+  sliders.bind();
   timeline.bind();
-  studio.onFrame(() => { models.refresh(); pose.refresh(); sorting.refresh(); timeline.refresh(); });
   const skeleton = new SkeletonPanel(studio, animator);
   const bonePose = new BonePosePanel(studio, animator);
-  bonePose.onExtremeCreated = () => { animator.pause(); core.setCameraView(false); };
+  bonePose.onExtremeCreated = () => animator.pause();
   skeleton.bind();
   bonePose.bind();
-  studio.onFrame(() => { skeleton.refresh(); bonePose.refresh(); });
+  // Every panel refreshes from the state's parts that changed (studio_state.js).
+  for (const panel of [brushPanel, tips, groups, deform, models, sliders, sorting, timeline, skeleton, bonePose]) {
+    studio.onFrame((state, changed) => panel.refresh(state, changed));
+  }
   let hinted = 0;
-  studio.onRefusedDrawing = () => {
+  // The core says why the pen can do nothing here; once every few seconds is enough.
+  studio.onRefusedDrawing = (why) => {
     if (performance.now() - hinted < 3000) return;
     hinted = performance.now();
-    if (core.cameraView() && panels.tool === 'bone') status.info('Bones belong to the model: leave the camera view (Camera view) to drag them out.');
-    else status.info(core.cameraView() ? 'This is the camera’s picture: pick an extreme (Pose) to draw.'
-      : 'Viewing an in-between: Create extreme here to draw at these values.');
+    status.info(why);
   };
   // The Pose tool poses the timeline's instance on the camera's picture: choosing it goes there.
   panels.onToolChosen = (name) => {
     if (name !== 'pose') return;
     const inst = animator.currentInstance();
-    if (!(inst && core.skeleton(inst.modelId)?.bones?.length)) {
+    if (!(inst && core.modelInfo(inst.modelId)?.skeleton.bones.length)) {
       status.info('The Pose tool poses an instance’s bones: give a model bones (Bone tool, B), then add an instance of it (+ Instance).');
     } else {
       if (!core.cameraView()) animator.goToFrame(animator.frame);
@@ -108,7 +106,7 @@ async function start() {
     if (document.visibilityState === 'hidden') studio.autosave.flush();
   });
 
-  completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, pose, models, sorting, timeline, tips, groups, deform });
+  completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform });
   Object.assign(window.inkbetween, skeletonAutomation(studio, skeleton, bonePose));
   studio.renderNow();
   document.body.classList.add('ready');
@@ -124,7 +122,6 @@ async function restoreAutosave(core, studio) {
   const r = core.loadProject(saved.text);
   if (r.ok) {
     studio.name = saved.name || 'untitled';
-    studio.showOpened();
     return { restored: true };
   }
   studio.newProject();

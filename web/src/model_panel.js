@@ -1,14 +1,13 @@
 // The Models section: the project's 2.5D models (new from the selection or empty, rename,
 // delete), the parts of the selected model (add, rename, delete, assign the selection, the
 // current part for new curves) and its custom channels (add with name, range, default; remove).
-import { $, editInline, el, fmt, RenderGate } from './dom.js';
+import { $, editInline, el, fmt } from './dom.js';
 
 export class ModelPanel {
   constructor(studio, onChange) {
     this.studio = studio;
     this.core = studio.core;
-    this.onChange = onChange;  // the pose panel refreshes when the model changes
-    this.gate = new RenderGate();
+    this.onChange = onChange;  // after each change the panel makes
   }
 
   bind() {
@@ -16,26 +15,26 @@ export class ModelPanel {
     $('model-rename').addEventListener('click', () => {
       const li = document.querySelector('[data-testid="model-list"] [aria-selected="true"] .name');
       const m = this.#model();
-      if (li && m) editInline(li, m.name, (name) => this.#act(() => this.core.renameModel(m.id, name)));
+      if (li && m) editInline(li, m.name, (name) => this.#act(() => this.#report(this.core.renameModel(m.id, name))));
     });
     $('model-delete').addEventListener('click', () => {
       const m = this.#model();
       if (m && window.confirm(`Delete the model “${m.name}” with its ${m.extremes.length} extremes?`)) {
-        this.#act(() => this.core.deleteModel(m.id));
+        this.#act(() => this.#report(this.core.deleteModel(m.id)));
       }
     });
     $('part-add').addEventListener('click', () => {
       const m = this.#model();
       if (!m) return;
-      const id = this.core.addPart(m.id, `part ${m.parts.length + 1}`);
-      if (id) this.core.setCurrentPart(id);
-      this.#act(() => id);
+      const r = this.core.addPart(m.id, `part ${m.parts.length + 1}`);
+      if (this.#report(r)) this.core.setCurrentPart(r.value);
+      this.#act(() => r.ok);
     });
     $('part-assign').addEventListener('click', () => {
       const m = this.#model();
       const part = this.core.currentPart();
       if (!m || !part) { this.studio.status.info('Choose a part first (click its name).'); return; }
-      if (!this.core.assignSelectionToPart(m.id, part)) this.studio.status.info('Select curves of the extreme being edited first.');
+      if (!this.core.assignSelectionToPart(part).ok) this.studio.status.info('Select curves of the extreme being edited first.');
       this.#act(() => true);
     });
     $('channel-add').addEventListener('click', () => this.#addChannel());
@@ -49,9 +48,9 @@ export class ModelPanel {
   newModel(name) {
     const fromSelection = this.core.selectionCount() > 0;
     const n = this.core.models().length + 1;
-    const id = this.core.createModel(name ?? `model ${n}`, fromSelection);
-    if (!id) { this.studio.status.error('The model could not be created.'); return ''; }
-    this.core.selectModel(id);
+    const r = this.core.createModel(name ?? `model ${n}`, fromSelection);
+    if (!this.#report(r, 'The model could not be created: ')) return '';
+    const id = r.value;
     this.studio.status.info(fromSelection
       ? 'New model: the selected strokes are its first extreme.'
       : 'New model: draw its first extreme (Create extreme here, then draw).');
@@ -59,36 +58,35 @@ export class ModelPanel {
     return id;
   }
 
-  refresh() {
-    const models = this.core.models();
-    const selected = this.core.selectedModel();
-    const m = selected ? this.core.modelInfo(selected) : null;
-    const signature = JSON.stringify([models, selected, m, this.core.currentPart()]);
-    if (!this.gate.changed('models', signature)) return;
+  /// The models, and the selected one's parts and channels, when the document or the session moved.
+  refresh(state, changed) {
+    if (!changed.has('document') && !changed.has('session')) return;
+    const models = state.document.models;
+    const selected = state.session.selectedModel;
+    const m = state.selectedModel();
     $('model-list').replaceChildren(...models.map((x) => el('li', {
       testid: `model-${x.id}`, 'aria-selected': String(x.id === selected), 'data-model-id': x.id,
-      onclick: () => { if (x.id !== selected) this.#act(() => this.core.selectModel(x.id)); },
+      onclick: () => { if (x.id !== selected) this.#act(() => this.#report(this.core.selectModel(x.id))); },
     }, el('span', { class: 'name' }, x.name))));
     if (models.length === 0) $('model-list').append(el('li', { class: 'empty' }, 'No models yet'));
     for (const id of ['model-rename', 'model-delete', 'model-blend', 'part-add', 'part-assign', 'channel-add']) $(id).disabled = !m;
     $('model-blend').value = m?.blend ?? 'linear';
-    this.#showParts(m);
+    this.#showParts(m, state.session.currentPart);
     this.#showChannels(m);
   }
 
-  #showParts(m) {
-    const current = this.core.currentPart();
+  #showParts(m, current) {
     const parts = m?.parts ?? [];
     $('part-list').replaceChildren(...parts.map((p) => {
       const name = el('span', { class: 'name' }, p.name);
       return el('li', {
         testid: `part-${p.id}`, 'aria-selected': String(p.id === current),
         onclick: (e) => { if (e.target.tagName !== 'BUTTON') this.#act(() => this.core.setCurrentPart(p.id === current ? '' : p.id)); },
-        ondblclick: () => editInline(name, p.name, (v) => this.#act(() => this.core.renamePart(m.id, p.id, v))),
+        ondblclick: () => editInline(name, p.name, (v) => this.#act(() => this.#report(this.core.renamePart(m.id, p.id, v)))),
         title: 'Click: new curves go into this part · double-click: rename',
       }, name, el('span', { class: 'count' }, `${p.curveIds.length}`),
       el('button', { class: 'mini', testid: `part-delete-${p.id}`, title: 'Delete part (its curves stay in the model)',
-        onclick: () => this.#act(() => this.core.deletePart(m.id, p.id)) }, '×'));
+        onclick: () => this.#act(() => this.#report(this.core.deletePart(m.id, p.id))) }, '×'));
     }));
   }
 
@@ -108,10 +106,7 @@ export class ModelPanel {
   }
 
   /// A refusal's reason goes to the status line.
-  #report(ok) {
-    if (!ok) this.studio.status.error(this.core.lastError() || 'Not possible.');
-    return ok;
-  }
+  #report(result, prefix = '') { return this.studio.report(result, prefix); }
 
   #addChannel() {
     const m = this.#model();
@@ -123,16 +118,13 @@ export class ModelPanel {
       return;
     }
     // The core decides what a valid range is (on the file's grid) and says why it refuses.
-    const id = this.core.addChannel(m.id, name, min, max, def);
-    if (!id) this.studio.status.error(this.core.lastError() || 'The channel could not be added.');
+    const r = this.core.addChannel(m.id, name, min, max, def);
+    this.#report(r);
     $('channel-name').value = '';
-    this.#act(() => id);
+    this.#act(() => r.ok);
   }
 
-  #model() {
-    const id = this.core.selectedModel();
-    return id ? this.core.modelInfo(id) : null;
-  }
+  #model() { return this.core.modelInfo(this.core.selectedModel()); }
 
   #act(f) {
     const r = f();

@@ -25,7 +25,7 @@ export class Panels {
     $('selection-thinner').addEventListener('click', () => this.#scaleSelection(0.8));
     $('selection-thicker').addEventListener('click', () => this.#scaleSelection(1.25));
     $('selection-color').addEventListener('input', (e) => {
-      this.core.setSelectionColor(...hexToRgb(e.target.value), 1);
+      this.studio.report(this.core.setSelectionColor(...hexToRgb(e.target.value), 1));
       this.studio.requestFrame();
     });
 
@@ -50,13 +50,13 @@ export class Panels {
     this.#bindFileMenu(commands, examples);
     this.setBrush({});
     this.setTool(this.tool);
-    this.studio.onFrame(() => this.refresh());
+    this.studio.onFrame((state, changed) => this.refresh(state, changed));
   }
 
+  /// The core decides which names are tools; a refusal changes nothing.
   setTool(name) {
-    if (!['pen', 'eraser', 'select', 'group', 'deform', 'bone', 'pose'].includes(name)) return false;
+    if (!this.core.setTool(String(name)).ok) return false;
     this.tool = name;
-    this.core.setTool(name);
     this.onToolChosen?.(name);
     document.body.dataset.tool = name;
     for (const b of document.querySelectorAll('[data-tool]')) {
@@ -68,30 +68,35 @@ export class Panels {
 
   setBrush(changes) {
     this.brush = mergeBrush(this.brush, changes);
-    applyBrush(this.core, this.brush);
+    const refused = applyBrush(this.core, this.brush);
+    if (refused) this.studio.report({ ok: false, error: refused });
     try { localStorage.setItem(SETTINGS_KEY, JSON.stringify(this.brush)); } catch { /* private mode */ }
     this.#showBrush();
     this.studio.requestFrame();
     return { ...this.brush };
   }
 
-  /// Undo/redo availability, selection, zoom and stats after each frame.
-  refresh() {
-    $('undo').disabled = !this.core.canUndo();
-    $('redo').disabled = !this.core.canRedo();
-    const n = this.core.selectionCount();
+  /// Undo/redo availability, selection and zoom when the session changed; stats every frame.
+  refresh(state, changed) {
+    const s = this.core.stats();
+    $('stats').textContent = `${s.strokes} strokes · ${s.drawCalls} draw calls · core ${s.coreFrameMs.toFixed(2)} ms`;
+    $('project-name').textContent = this.studio.name;
+    if (!changed.has('session')) return;
+    const session = state.session;
+    $('undo').disabled = !session.canUndo;
+    $('undo').title = session.undoLabel ? `Undo ${session.undoLabel}` : 'Undo';
+    $('redo').disabled = !session.canRedo;
+    $('redo').title = session.redoLabel ? `Redo ${session.redoLabel}` : 'Redo';
+    const n = session.selectionCount;
     $('selection-count').textContent = n ? `${n} selected` : '';
     for (const id of ['selection-delete', 'selection-duplicate', 'selection-thinner', 'selection-thicker']) {
       $(id).disabled = n === 0;
     }
     $('selection-color').disabled = n === 0;
-    $('zoom-level').textContent = `${Math.round(this.core.getView().zoom * 100)}%`;
-    const s = this.core.stats();
-    $('stats').textContent = `${s.strokes} strokes · ${s.drawCalls} draw calls · core ${s.coreFrameMs.toFixed(2)} ms`;
-    $('project-name').textContent = this.studio.name;
+    $('zoom-level').textContent = `${Math.round(session.view.zoom * 100)}%`;
   }
 
-  #scaleSelection(f) { this.core.scaleSelectionWidth(f); this.studio.requestFrame(); }
+  #scaleSelection(f) { this.studio.report(this.core.scaleSelectionWidth(f)); this.studio.requestFrame(); }
 
   #showBrush() {
     const b = this.brush;

@@ -11,18 +11,18 @@ export function skeletonAutomation(studio, skeleton, bonePose) {
   const instance = (id) => id ?? bonePose.instanceId();
   // A bone's pose key as the timeline's diamond on its row: one undoable edit of its three keys.
   const diamond = (boneId, frame, instanceId) => ({ object: instance(instanceId), property: `bone:${boneId}`, frame });
-  const checked = (ok) => {
-    if (!ok) studio.status.error(core.lastError());
-    return done(Boolean(ok));
-  };
+  // A refusal's reason goes to the status line; members return true or false as documented.
+  const checked = (r) => done(studio.report(r));
+  // Members documented as "true or the refusal" return the refusal's text.
+  const trueOrWhy = (r) => done(studio.report(r) || r.error);
+  const valueOr = (r, fallback) => (r.ok ? r.value : fallback);
   return {
-    skeleton: (modelId) => core.skeleton(model(modelId)),
+    skeleton: (modelId) => valueOr(core.skeleton(model(modelId)), null),
     selectedBone: () => core.selectedBone(),
     selectBone: (id) => done(skeleton.selectBone(id)),
     addBone: ({ parentId = '', head = [0, 0], tail, name = '' }, modelId) => {
-      const id = core.addBone(model(modelId), parentId, +head[0], +head[1], +tail[0], +tail[1], String(name));
-      if (!id) studio.status.error(core.lastError());
-      return done(id);
+      const r = core.addBone(model(modelId), parentId, +head[0], +head[1], +tail[0], +tail[1], String(name));
+      return done(studio.report(r) ? r.value : '');
     },
     renameBone: (boneId, name) => done(skeleton.rename(boneId, name)),
     deleteBone: (boneId) => done(skeleton.remove(boneId)),
@@ -37,13 +37,11 @@ export function skeletonAutomation(studio, skeleton, bonePose) {
     setBlend: ({ partId = '', curveId = '', secondBoneId = '', from, to }) => done(skeleton.setBlend(partId, curveId, secondBoneId, from, to)),
     addOrderOverride: (o) => done(skeleton.addOverride(o)),
     removeOrderOverride: (id) => done(skeleton.removeOverride(id)),
-    setShowWeights: (on) => done(core.setShowWeights(Boolean(on))),
+    setShowWeights: (on) => { core.setShowWeights(Boolean(on)); return done(true); },
     showWeights: () => core.showWeights(),
-    bonePose: (boneId, instanceId) => core.bonePose(instance(instanceId), boneId),
-    poseBone: (boneId, pose, instanceId) => done(core.poseBone(instance(instanceId), boneId, +pose.yaw, +pose.pitch, +pose.roll)
-      || core.lastError()),
-    reachFor: (endBoneId, chainLength, x, y, instanceId) => done(core.reachFor(instance(instanceId), endBoneId, chainLength, x, y)
-      || core.lastError()),
+    bonePose: (boneId, instanceId) => valueOr(core.bonePose(instance(instanceId), boneId), null),
+    poseBone: (boneId, pose, instanceId) => trueOrWhy(core.poseBone(instance(instanceId), boneId, +pose.yaw, +pose.pitch, +pose.roll)),
+    reachFor: (endBoneId, chainLength, x, y, instanceId) => trueOrWhy(core.reachFor(instance(instanceId), endBoneId, +chainLength, +x, +y)),
     flipBend: (boneId) => done(bonePose.flipBend(boneId)),
     setIkChainLength: (n) => done(bonePose.setChainLength(n)),
     ikChainLength: () => core.ikChainLength(),
@@ -54,7 +52,7 @@ export function skeletonAutomation(studio, skeleton, bonePose) {
     deleteBoneKey: (boneId, frame, instanceId) => checked(deleteDiamond(core, diamond(boneId, frame, instanceId))),
     setBoneKeyEasing: (boneId, frame, { interpolation = 'linear', tension = 0, continuity = 0, bias = 0 } = {}, instanceId) =>
       checked(easeDiamond(core, diamond(boneId, frame, instanceId), { interpolation, tension, continuity, bias })),
-    partOrder: (instanceId) => core.partOrder(instance(instanceId)),
-    screenBones: (instanceId) => core.screenBones(instance(instanceId)),
+    partOrder: (instanceId) => valueOr(core.partOrder(instance(instanceId)), null),
+    screenBones: (instanceId) => valueOr(core.screenBones(instance(instanceId)), null),
   };
 }

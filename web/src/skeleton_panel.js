@@ -4,8 +4,7 @@
 // and curves to it, each binding's second bone and blend zone, Show weights, and the overrides
 // of the automatic drawing order (readable, removable, and an add form). Every change is one
 // core call; a refusal shows the core's reason in the status line and changes nothing.
-import { $, editInline, el, fmt, RenderGate } from './dom.js';
-import { capitalise } from './groups_panel.js';
+import { $, editInline, el, fmt } from './dom.js';
 import { blendKnots, blendZone, boneDepths, overrideText, readNumbers, secondBoneChoices } from './skeleton_text.js';
 
 const REST_FIELDS = { length: 'bone-length', yaw: 'bone-rest-yaw', pitch: 'bone-rest-pitch', roll: 'bone-rest-roll' };
@@ -18,7 +17,6 @@ export class SkeletonPanel {
     this.studio = studio;
     this.core = studio.core;
     this.animator = animator;
-    this.gate = new RenderGate();
   }
 
   bind() {
@@ -27,14 +25,14 @@ export class SkeletonPanel {
     $('bind-part').addEventListener('click', () => this.bindPart($('bind-part-select').value));
     $('bind-curve').addEventListener('click', () => this.bindCurve($('bind-curve-select').value));
     $('bind-selected').addEventListener('click', () => this.bindSelectedCurves());
-    $('show-weights').addEventListener('input', (e) => this.#check(this.core.setShowWeights(e.target.checked) !== false));
+    $('show-weights').addEventListener('input', (e) => { this.core.setShowWeights(e.target.checked); this.studio.requestFrame(); });
     $('override-kind').addEventListener('change', () => this.#showOverrideForm());
     $('override-add').addEventListener('click', () => this.addOverrideFromForm());
   }
 
   /// The model whose skeleton is shown: the one being edited, else the timeline instance's.
   modelId() {
-    return this.core.selectedModel() || this.animator?.currentInstance()?.modelId || '';
+    return this.core.selectedModel() || this.animator.currentInstance()?.modelId || '';
   }
 
   selectBone(id) { this.core.selectBone(id); this.studio.requestFrame(); return true; }
@@ -48,8 +46,9 @@ export class SkeletonPanel {
   }
 
   setLimits(boneId, l) {
-    return this.#check(this.core.setBoneLimits(this.modelId(), boneId, Boolean(l.on), l.minYaw, l.maxYaw,
-      l.minPitch, l.maxPitch, l.minRoll, l.maxRoll));
+    const limits = { on: Boolean(l.on), minYaw: +l.minYaw, maxYaw: +l.maxYaw, minPitch: +l.minPitch,
+      maxPitch: +l.maxPitch, minRoll: +l.minRoll, maxRoll: +l.maxRoll };
+    return this.#check(this.core.setBoneLimits(this.modelId(), boneId, limits));
   }
 
   bindPart(partId, boneId = this.core.selectedBone()) {
@@ -85,10 +84,9 @@ export class SkeletonPanel {
 
   /// {kind, extremeId, frontPart, backPart, rangeChannel, from, to} -> the override's id or ''.
   addOverride(o) {
-    const id = this.core.addOrderOverride(this.modelId(), o.kind, o.extremeId ?? '', o.frontPart ?? '', o.backPart ?? '',
+    const r = this.core.addOrderOverride(this.modelId(), String(o.kind), o.extremeId ?? '', o.frontPart ?? '', o.backPart ?? '',
       o.rangeChannel ?? '', Number(o.from ?? 0), Number(o.to ?? 0));
-    this.#check(Boolean(id));
-    return id;
+    return this.#check(r) ? r.value : '';
   }
 
   removeOverride(id) { return this.#check(this.core.removeOrderOverride(this.modelId(), id)); }
@@ -116,32 +114,32 @@ export class SkeletonPanel {
       rangeChannel: $('override-channel').value, ...r.values });
   }
 
-  refresh() {
-    const modelId = this.modelId();
-    const m = modelId ? this.core.modelInfo(modelId) : null;
-    const sk = m ? this.core.skeleton(modelId) : null;
-    const order = m ? this.core.sortingOrder() : null;
-    const signature = JSON.stringify([m, sk, this.core.selectedBone(), this.core.showWeights(), order?.curves?.map((c) => c.id)]);
-    if (!this.gate.changed('skeleton', signature)) return;
+  /// The skeleton of the model shown, when the document or the session moved.
+  refresh(state, changed) {
+    if (!changed.has('document') && !changed.has('session')) return;
+    const session = state.session;
+    const m = state.model(session.selectedModel || state.timelineInstance()?.modelId || '');
     $('skeleton-section').hidden = !m;
     if (!m) return;
-    const bones = sk?.bones ?? [];
-    const bone = bones.find((b) => b.id === this.core.selectedBone()) ?? null;
+    const sk = m.skeleton;
+    // The curves to bind are those of the extreme edited (of this model).
+    const order = state.document.sortingOrder && session.selectedModel === m.id ? state.document.sortingOrder : null;
+    const bones = sk.bones;
+    const bone = bones.find((b) => b.id === session.selectedBone) ?? null;
     $('skeleton-bone').textContent = bone ? bone.name : '';
-    $('show-weights').checked = this.core.showWeights();
-    this.#showBones(bones);
+    $('show-weights').checked = session.showWeights;
+    this.#showBones(bones, session.selectedBone);
     this.#showBone(bone);
     // Binding needs a bone; overrides only reorder bound parts.
     $('skeleton-rig').hidden = bones.length === 0;
-    $('skeleton-overrides').hidden = (sk?.bindings ?? []).length === 0;
+    $('skeleton-overrides').hidden = sk.bindings.length === 0;
     this.#showBindTargets(m, order, bone);
     this.#showBindings(m, sk, bones);
     this.#showOverrides(m, sk);
   }
 
-  #showBones(bones) {
+  #showBones(bones, selected) {
     const depth = boneDepths(bones);
-    const selected = this.core.selectedBone();
     const rows = bones.map((b) => {
       const name = el('span', { class: 'name', title: `${b.name}, ${fmt(b.length, 0)} px: click to select, double-click to rename` }, b.name);
       name.addEventListener('dblclick', (e) => { e.stopPropagation(); editInline(name, b.name, (v) => this.rename(b.id, v)); });
@@ -234,8 +232,8 @@ export class SkeletonPanel {
 
   #refuse(message) { this.studio.status.error(message); return false; }
 
-  #check(ok) {
-    if (!ok) this.studio.status.error(capitalise(this.core.lastError()) || 'Not possible.');
+  #check(result) {
+    const ok = this.studio.report(result);
     this.studio.requestFrame();
     return ok;
   }

@@ -2,7 +2,7 @@
 // front (bottom). Parts are blocks of curves; drag a block's title to move the part, drag a
 // curve to move it within its part (curves without a part move among the blocks). The eye
 // hides a curve in this extreme.
-import { $, el, RenderGate } from './dom.js';
+import { $, el } from './dom.js';
 
 /// Drawing order as blocks: runs of curves of one part; a curve in no part is a block alone.
 export function blocksOf(order) {
@@ -36,13 +36,13 @@ export class SortingPanel {
   constructor(studio) {
     this.studio = studio;
     this.core = studio.core;
-    this.gate = new RenderGate();
     this.drag = null;
   }
 
-  refresh() {
-    const order = this.core.sortingOrder();
-    if (!this.gate.changed('order', JSON.stringify(order))) return;
+  /// The drawing order of the extreme edited, when the document part (which holds it) moved.
+  refresh(state, changed) {
+    if (!changed.has('document')) return;
+    const order = state.document.sortingOrder;
     this.order = order;
     const box = $('sorting-order');
     if (!order) {
@@ -64,7 +64,7 @@ export class SortingPanel {
     const eye = el('button', {
       class: 'eye', testid: `eye-${c.id}`, 'aria-pressed': String(c.visible),
       title: c.visible ? 'Hide in this extreme' : 'Show in this extreme',
-      onclick: () => { this.core.setCurveVisible(c.id, !c.visible); this.studio.requestFrame(); },
+      onclick: () => { this.studio.report(this.core.setCurveVisible(c.id, !c.visible)); this.studio.requestFrame(); },
     }, c.visible ? '◉' : '○');
     const row = el('div', { class: 'sort-curve', testid: `sort-curve-${c.id}`, 'data-curve': c.id },
       eye, el('span', { class: 'name' }, c.id));
@@ -97,7 +97,7 @@ export class SortingPanel {
       if (!commit || !d.moved) return;
       const slot = this.#slotAt(d.item, e.clientY);
       const action = dropAction(this.order, what, slot);
-      if (action && this.core[action[0]](action[1], action[2])) this.studio.requestFrame();
+      if (action && this.studio.report(this.core[action[0]](action[1], action[2]))) this.studio.requestFrame();
     };
     handle.addEventListener('pointerup', (e) => end(e, true));
     handle.addEventListener('pointercancel', (e) => end(e, false));

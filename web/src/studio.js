@@ -1,17 +1,18 @@
-// The running studio: the core, the frame loop, the open project's name, autosave and the
-// status line. Panels, shortcuts and window.inkbetween all act through it.
+// The running studio: the core, the frame loop, the panels' state, the open project's name,
+// autosave and the status line. Panels, shortcuts and window.inkbetween all act through it.
 import { Autosave } from './autosave.js';
+import { StudioState } from './studio_state.js';
 
 export class Studio {
   constructor(core, canvas, status) {
     this.core = core;
     this.canvas = canvas;
     this.status = status;
+    this.state = new StudioState();
     this.name = 'untitled';
     this.opened = 0;  // counts New and Open: panels caching per project look again when it moves
     this.router = null;  // set by main.js once input is attached
     this.listeners = new Set();
-    this.beforeFrame = new Set();  // run before each frame (playback advances the frame here)
     this.onRefusedDrawing = () => {};
     this.framePending = false;
     this.autosave = new Autosave(() => ({
@@ -27,26 +28,34 @@ export class Studio {
     requestAnimationFrame(() => this.renderNow());
   }
 
-  /// Hands the queued pointer records to the core (one call) and draws a frame.
+  /// Advances playback, hands the queued pointer records to the core (one call), draws a frame
+  /// and refreshes the panels whose part of the state changed.
   renderNow() {
     this.framePending = false;
-    for (const f of this.beforeFrame) f();
+    if (this.core.tick(performance.now())) this.requestFrame();
     if (this.router) {
       const batch = this.router.take();
-      // Viewing an in-between or the camera's picture: there is no drawing to draw into (the
-      // Pose tool poses bones on the camera's picture, though).
-      const posing = this.core.cameraView() && this.core.getTool() === 'pose';
-      if (batch.count > 0 && !this.core.canDraw() && !posing) this.onRefusedDrawing();
-      else this.core.pointer(batch.data, batch.count);
+      // The core refuses input where the paper shows no drawing, and says why.
+      const r = this.core.pointer(batch.data, batch.count);
+      if (!r.ok) this.onRefusedDrawing(r.error);
     }
     this.core.frame();
     this.autosave.changed(this.core.documentRevision());
-    for (const f of this.listeners) f();
+    const changed = this.state.update(this.core);
+    for (const f of this.listeners) f(this.state, changed);
     return this.core.stats();
   }
 
-  /// `f` runs after every frame (panels refresh undo state, stats...).
+  /// `f(state, changedParts)` runs after every frame.
   onFrame(f) { this.listeners.add(f); }
+
+  /// A refusal's reason in the status line (capitalised); whether the call was done.
+  report(result, prefix = '') {
+    if (result.ok) return true;
+    const text = `${prefix}${result.error}`;
+    this.status.error(text.charAt(0).toUpperCase() + text.slice(1));
+    return false;
+  }
 
   getProject() { return JSON.parse(this.core.saveProject()); }
 
@@ -63,16 +72,8 @@ export class Studio {
     this.opened++;
     this.name = projectName(fileName, this.#nameInFile());
     this.status.info(`Opened ${this.name}`);
-    this.showOpened();
     this.requestFrame();
     return { ok: true };
-  }
-
-  /// After opening: an animation without a sketch (the house, the head) starts on the camera's
-  /// picture at frame 0 instead of on an empty sheet.
-  showOpened() {
-    const hasScene = this.core.sceneInfo().instances.length > 0;
-    if (hasScene && this.getProject().strokes.length === 0) this.core.setCameraView(true);
   }
 
   newProject() {

@@ -36,23 +36,11 @@ export function keysOfChoice(tl, choice) {
     .find((k) => k.frame === choice.frame)?.keys ?? [];
 }
 
-/// Moves the keys of one diamond {frame, keys} to frame `to`, all or none (refused when one of
-/// the tracks has a key there already).
-export function moveKeys(core, object, { frame, keys }, to) {
-  const moved = [];
-  for (const { property } of keys) {
-    if (!core.moveKey(object, property, frame, to)) break;
-    moved.push(property);
-  }
-  if (moved.length === keys.length) return true;
-  for (const property of moved) core.moveKey(object, property, to, frame);
-  return false;
-}
-
 // The chosen diamond {object, property, frame} edited as one undoable edit: a bone's pose key
-// through the App's pose-key calls (all three tracks at once), any other row's single key.
+// through the studio's pose-key calls (all three tracks at once), any other row's single key.
+// Each returns the core's result: {ok} or {ok: false, error}, nothing changed.
 
-/// Moves the diamond to frame `to`; false (nothing changed) when refused.
+/// Moves the diamond to frame `to`.
 export function moveDiamond(core, { object, property, frame }, to) {
   const bone = boneOfRow(property);
   return bone ? core.moveBoneKey(object, bone, frame, to) : core.moveKey(object, property, frame, to);

@@ -5,7 +5,7 @@
 // and zoom: value fields with a key button each) with their keys as
 // diamonds on a frame ruler (click to choose, drag to retime), scrubbing on the ruler, and the
 // chosen key's interpolation.
-import { $, el, fmt, RenderGate } from './dom.js';
+import { $, el, fmt } from './dom.js';
 import { FRAME_RATES } from './playback.js';
 import { deleteDiamond, easeDiamond, keysOfChoice, moveDiamond, rowKeys, rowProperties } from './timeline_keys.js';
 
@@ -27,7 +27,7 @@ export class TimelinePanel {
     this.studio = studio;
     this.core = studio.core;
     this.animator = animator;
-    this.gate = new RenderGate();
+    this.rendered = null;  // what the rows were last drawn from
     this.selectedKey = null;  // {object, property, frame}
     this.onion = readOnion();
   }
@@ -36,7 +36,7 @@ export class TimelinePanel {
     const click = { 'tl-play': () => this.animator.toggle(), 'tl-prev-frame': () => this.animator.step(-1),
       'tl-next-frame': () => this.animator.step(1), 'tl-prev-key': () => this.animator.goToKey(-1),
       'tl-next-key': () => this.animator.goToKey(1),
-      'tl-loop': () => this.animator.setLoop(!this.animator.playback.loop),
+      'tl-loop': () => this.animator.setLoop(!this.animator.loop),
       'tl-camera-view': () => {
         if (this.core.cameraView()) { this.core.setCameraView(false); this.studio.requestFrame(); } else this.animator.goToFrame(this.animator.frame);
       },
@@ -44,12 +44,15 @@ export class TimelinePanel {
     for (const [id, f] of Object.entries(click)) $(id).addEventListener('click', f);
     $('tl-frame').addEventListener('change', (e) => this.animator.goToFrame(+e.target.value));
     $('tl-frame-count').addEventListener('change', (e) => {
-      if (!this.core.setFrameCount(Math.round(+e.target.value))) this.studio.status.error('Frame count: 1 to 100000.');
+      this.studio.report(this.core.setFrameCount(Math.round(+e.target.value)));
       this.studio.requestFrame();
     });
     $('tl-fps').replaceChildren(...FRAME_RATES.map((f) => el('option', { value: f }, `${f} fps`)));
-    $('tl-fps').addEventListener('change', (e) => { this.core.setFps(+e.target.value); this.studio.requestFrame(); });
-    $('scene-instance').addEventListener('change', (e) => { this.animator.instance = e.target.value; this.studio.requestFrame(); });
+    $('tl-fps').addEventListener('change', (e) => { this.studio.report(this.core.setFps(+e.target.value)); this.studio.requestFrame(); });
+    $('scene-instance').addEventListener('change', (e) => {
+      this.studio.report(this.core.setTimelineInstance(e.target.value));
+      this.studio.requestFrame();
+    });
     for (const id of ['onion-toggle', 'onion-before', 'onion-after', 'onion-opacity']) {
       $(id).addEventListener('input', () => this.#readOnionControls());
     }
@@ -60,38 +63,44 @@ export class TimelinePanel {
     this.#showOnion();
   }
 
+  /// An instance of the selected model (else the first) at the scene origin: the timeline's now.
   addInstance() {
-    const model = this.core.selectedModel() || this.core.models()[0]?.id;
-    if (!model) { this.studio.status.info('Make a model first (Models → New).'); return ''; }
-    const id = this.core.addInstance(model);
-    if (id) this.animator.instance = id;
+    const r = this.core.addInstance('');
+    if (!r.ok) { this.studio.status.info(`${r.error.charAt(0).toUpperCase()}${r.error.slice(1)}.`); return ''; }
     this.studio.requestFrame();
-    return id;
+    return r.value;
   }
 
-  refresh() {
-    const tl = this.animator.timeline();
-    const scene = this.core.sceneInfo();
-    const inst = this.animator.currentInstance();
-    const rows = this.#rows(inst);
-    const signature = JSON.stringify([tl, scene, inst?.id, rows, this.selectedKey, $('tl-lanes').clientWidth]);
-    if (this.gate.changed('rows', signature)) this.#render(tl, scene, inst, rows);
-    this.#showFrame(tl, rows);
+  /// The rows when the document, the timeline's instance, the chosen key or the lanes' width
+  /// changed; the values at the frame when the frame part or the session moved.
+  refresh(state, changed) {
+    const session = state.session;
+    const inst = state.timelineInstance();
+    const width = $('tl-lanes').clientWidth;
+    const was = this.rendered;
+    if (changed.has('document') || !was || was.instance !== inst?.id || was.key !== this.selectedKey || was.width !== width) {
+      this.rows = this.#rows(state, inst);
+      this.#render(state.document.timeline, state.document.scene, inst, this.rows, state);
+      this.rendered = { instance: inst?.id, key: this.selectedKey, width };
+    } else if (!changed.has('atFrame') && !changed.has('session')) {
+      return;
+    }
+    this.#showFrame(state, session);
   }
 
-  #rows(inst) {
+  #rows(state, inst) {
     const rows = [];
     if (inst) {
-      const m = this.core.modelInfo(inst.modelId);
+      const m = state.model(inst.modelId);
       rows.push({ header: `${m?.name ?? inst.modelId} (${inst.id})` });
       for (const p of INSTANCE_PROPS) rows.push({ object: inst.id, property: p, label: LABELS[p] });
       for (const c of (m?.channels ?? []).filter((x) => x.kind === 'custom')) {
         rows.push({ object: inst.id, property: `channel:${c.id}`, label: c.name });
       }
-      for (const g of this.core.modelGroups(inst.modelId) ?? []) {
+      for (const g of m?.groups ?? []) {
         rows.push({ object: inst.id, property: `group:${g.id}`, label: g.name });
       }
-      for (const b of this.core.skeleton(inst.modelId)?.bones ?? []) {
+      for (const b of m?.skeleton.bones ?? []) {
         rows.push({ object: inst.id, property: `bone:${b.id}`, bone: b.id, label: b.name });
       }
     }
@@ -100,11 +109,11 @@ export class TimelinePanel {
     return rows;
   }
 
-  #render(tl, scene, inst, rows) {
+  #render(tl, scene, inst, rows, state) {
     $('tl-fps').value = String(tl.fps);
     if (document.activeElement !== $('tl-frame-count')) $('tl-frame-count').value = tl.frameCount;
     $('scene-instance').replaceChildren(...scene.instances.map((i) =>
-      el('option', { value: i.id, selected: i.id === inst?.id }, `${i.id} · ${this.core.modelInfo(i.modelId)?.name ?? i.modelId}`)));
+      el('option', { value: i.id, selected: i.id === inst?.id }, `${i.id} · ${state.model(i.modelId)?.name ?? i.modelId}`)));
     $('scene-instance').disabled = scene.instances.length === 0;
     const width = $('tl-lanes').clientWidth - HEAD_PX;
     this.laneWidth = Math.max(50, width);
@@ -147,7 +156,7 @@ export class TimelinePanel {
     const keyButton = el('button', { class: 'mini key-button', testid: `setkey-${r.object}-${r.property}`, title: 'Key the bone\'s pose at this frame',
       onclick: () => {
         const p = this.core.bonePose(r.object, r.bone);
-        if (!p || !this.core.poseBone(r.object, r.bone, p.yaw, p.pitch, p.roll)) this.studio.status.error(this.core.lastError());
+        this.studio.report(p.ok ? this.core.poseBone(r.object, r.bone, p.value.yaw, p.value.pitch, p.value.roll) : p);
         this.studio.requestFrame();
       } }, '◆');
     const lane = el('div', { class: 'tl-lane' }, ...keys.map((k) => this.#keyDiamond(r, k, tl)));
@@ -179,12 +188,11 @@ export class TimelinePanel {
       const up = () => {
         d.removeEventListener('pointermove', move);
         d.removeEventListener('pointerup', up);
-        if (to !== k.frame && !moveDiamond(this.core, { object: r.object, property: r.property, frame: k.frame }, to)) {
+        if (to !== k.frame && !moveDiamond(this.core, { object: r.object, property: r.property, frame: k.frame }, to).ok) {
           this.studio.status.info(`There is already a key at frame ${to}.`);
           to = k.frame;
         }
         this.selectedKey = { object: r.object, property: r.property, frame: to };
-        this.gate.last.clear();
         this.studio.requestFrame();
       };
       d.addEventListener('pointermove', move);
@@ -217,44 +225,44 @@ export class TimelinePanel {
     const keys = keysOfChoice(this.core.timelineInfo(), this.selectedKey);
     if (!s || keys.length === 0) return;
     const num = (id, lo, hi) => Math.min(hi, Math.max(lo, Number($(id).value) || 0));
-    if (!easeDiamond(this.core, s, { value: Number($('key-value').value), interpolation: $('key-interp').value,
-      tension: num('key-tension', -1, 1), continuity: num('key-continuity', -1, 1), bias: num('key-bias', -1, 1) }))
-      this.studio.status.error(this.core.lastError());
+    this.studio.report(easeDiamond(this.core, s, { value: Number($('key-value').value), interpolation: $('key-interp').value,
+      tension: num('key-tension', -1, 1), continuity: num('key-continuity', -1, 1), bias: num('key-bias', -1, 1) }));
     this.studio.requestFrame();
   }
 
   #deleteKey() {
     const s = this.selectedKey;
     const keys = keysOfChoice(this.core.timelineInfo(), this.selectedKey);
-    if (s && keys.length > 0 && deleteDiamond(this.core, s)) this.selectedKey = null;
+    if (s && keys.length > 0 && this.studio.report(deleteDiamond(this.core, s))) this.selectedKey = null;
     this.studio.requestFrame();
   }
 
-  /// Per frame: the frame number, the playhead, play state and the values at this frame.
-  #showFrame(tl, rows) {
-    const f = this.animator.frame;
+  /// The frame number, the playhead, play state and the values at this frame.
+  #showFrame(state, session) {
+    const f = session.frame;
+    const tl = state.document.timeline;
     if (document.activeElement !== $('tl-frame')) $('tl-frame').value = f;
     $('tl-playhead').style.left = `${HEAD_PX + frameX(f, tl.frameCount, this.laneWidth ?? 50)}px`;
-    $('tl-play').textContent = this.animator.playing ? '❚❚' : '▶';
-    $('tl-play').setAttribute('aria-pressed', String(this.animator.playing));
-    $('tl-loop').setAttribute('aria-pressed', String(this.animator.playback.loop));
-    $('tl-camera-view').setAttribute('aria-pressed', String(this.core.cameraView()));
+    $('tl-play').textContent = session.playing ? '❚❚' : '▶';
+    $('tl-play').setAttribute('aria-pressed', String(session.playing));
+    $('tl-loop').setAttribute('aria-pressed', String(session.loop));
+    $('tl-camera-view').setAttribute('aria-pressed', String(session.cameraView));
     for (const row of $('tl-rows').children) {
       if (row.poseValue) {
-        const p = this.core.bonePose(row.dataset.object, row.dataset.bone);
+        const p = state.atFrame.bonePoses.find((b) => b.boneId === row.dataset.bone);
         row.poseValue.textContent = p ? `${fmt(p.yaw)} · ${fmt(p.pitch)} · ${fmt(p.roll)}` : '';
         row.classList.toggle('animated', row.animated);
       }
       if (!row.valueInput || document.activeElement === row.valueInput) continue;
-      const v = this.core.propertyValue(row.dataset.object, row.dataset.property);
-      row.valueInput.value = fmt(v, 2);
+      const v = state.valueAt(row.dataset.object, row.dataset.property);
+      row.valueInput.value = v === undefined ? '' : fmt(v, 2);
       row.classList.toggle('animated', row.animated);
     }
   }
 
   #bindScrub() {
     const ruler = $('tl-ruler');
-    const at = (e) => xFrame(e.clientX - ruler.getBoundingClientRect().left, this.animator.timeline().frameCount, this.laneWidth ?? 50);
+    const at = (e) => xFrame(e.clientX - ruler.getBoundingClientRect().left, this.core.timelineInfo().frameCount, this.laneWidth ?? 50);
     ruler.addEventListener('pointerdown', (e) => {
       ruler.setPointerCapture?.(e.pointerId);
       this.animator.pause();
@@ -270,7 +278,6 @@ export class TimelinePanel {
       const row = d.closest('.tl-row');
       const frame = Number(d.dataset.testid.split('-').at(-1));
       this.selectedKey = { object: row.dataset.object, property: row.dataset.property, frame };
-      this.gate.last.clear();
       this.studio.requestFrame();
     });
   }

@@ -3,8 +3,7 @@
 // Paste pose between frames, Flip bend (a limb's joint turned round), the IK chain length the
 // Pose tool drags with (1 = FK), and a new extreme of a bound part drawn as its bone sees it
 // now. Refusals show the core's reason.
-import { $, el, fmt, RenderGate } from './dom.js';
-import { capitalise } from './groups_panel.js';
+import { $, el, fmt } from './dom.js';
 import { readNumbers } from './skeleton_text.js';
 
 const POSE_FIELDS = { yaw: 'bone-pose-yaw', pitch: 'bone-pose-pitch', roll: 'bone-pose-roll' };
@@ -14,7 +13,6 @@ export class BonePosePanel {
     this.studio = studio;
     this.core = studio.core;
     this.animator = animator;
-    this.gate = new RenderGate();
     this.copied = null;  // the pose Copy pose took: [{boneId, yaw, pitch, roll}]
     this.onExtremeCreated = () => {};  // main.js: leave the camera view to draw it
   }
@@ -29,7 +27,8 @@ export class BonePosePanel {
     $('part-extreme-create').addEventListener('click', () => this.createPartExtreme($('part-extreme-part').value));
   }
 
-  instanceId() { return this.animator.currentInstance()?.id ?? ''; }
+  /// The timeline's instance, which the Pose tool poses too.
+  instanceId() { return this.core.timelineInstance(); }
 
   /// Keys the bone's yaw, pitch and roll (degrees from rest) at the current frame.
   pose(boneId, { yaw, pitch, roll }) {
@@ -46,6 +45,7 @@ export class BonePosePanel {
 
   copy() {
     this.copied = this.core.copyPose(this.instanceId());
+    this.copiedFor = null;  // the panel shows the paste button again
     this.studio.status.info(`Copied the pose of ${this.copied.length} bones.`);
     this.studio.requestFrame();
     return this.copied;
@@ -61,7 +61,7 @@ export class BonePosePanel {
     if (!boneId) return this.#refuse('Select the lower bone of a limb first (click it in the Skeleton list).');
     if (!this.#check(this.core.flipBend(this.instanceId(), boneId))) return false;
     const inst = this.animator.currentInstance();
-    const bones = (inst && this.core.skeleton(inst.modelId)?.bones) ?? [];
+    const bones = (inst && this.core.modelInfo(inst.modelId)?.skeleton.bones) ?? [];
     const bone = bones.find((b) => b.id === boneId), parent = bones.find((b) => b.id === bone?.parentId);
     this.studio.status.info(`${parent?.name ?? 'The limb'} and ${bone?.name ?? boneId} bend the other way (keyed at frame ${fmt(this.core.currentFrame(), 0)}).`);
     return true;
@@ -70,45 +70,44 @@ export class BonePosePanel {
   setChainLength(n) {
     const v = Number(n);
     if (!Number.isInteger(v) || v < 1) return this.#refuse('The IK chain is a whole number of bones, 1 or more (1 = FK).');
-    return this.#check(this.core.setIkChainLength(v) !== false);
+    return this.#check(this.core.setIkChainLength(v));
   }
 
   createPartExtreme(partId) {
     if (!partId) return this.#refuse('Choose a bound part.');
-    const id = this.core.createPartExtreme(this.instanceId(), partId);
-    this.#check(Boolean(id));
-    if (id) {
-      this.onExtremeCreated(id);
-      this.studio.status.info('New extreme of the part as its bone sees it: draw it now.');
-    }
-    return id;
+    const r = this.core.createPartExtreme(this.instanceId(), partId);
+    if (!this.#check(r)) return '';
+    this.onExtremeCreated(r.value);
+    this.studio.status.info('New extreme of the part as its bone sees it: draw it now.');
+    return r.value;
   }
 
-  refresh() {
-    const inst = this.animator.currentInstance();
-    const sk = inst ? this.core.skeleton(inst.modelId) : null;
+  /// The selected bone's pose at the frame, the chain length and the parts to draw, when the
+  /// session, the document or the frame moved.
+  refresh(state, changed) {
+    const copied = this.copied?.length ?? 0;
+    if (!changed.has('session') && !changed.has('document') && !changed.has('atFrame') && copied === this.copiedFor) return;
+    this.copiedFor = copied;
+    const session = state.session;
+    const inst = state.timelineInstance();
+    const m = inst ? state.model(inst.modelId) : null;
+    const sk = m?.skeleton;
     const bones = sk?.bones ?? [];
-    const shown = this.core.cameraView() && bones.length > 0;
-    // The Pose tool on the canvas poses the instance the timeline shows.
-    if (shown && this.core.poseInstance() !== inst.id) this.core.setPoseInstance(inst.id);
-    const boneId = this.core.selectedBone();
-    const bone = bones.find((b) => b.id === boneId) ?? null;
-    const pose = shown && bone ? this.core.bonePose(inst.id, bone.id) : null;
-    const signature = JSON.stringify([shown, inst?.id, sk, boneId, pose, this.core.currentFrame(), this.core.ikChainLength(), this.copied?.length]);
-    if (!this.gate.changed('bone-pose', signature)) return;
+    const shown = session.cameraView && bones.length > 0;
     $('bone-pose-section').hidden = !shown;
     if (!shown) return;
-    $('bone-pose-bone').textContent = bone ? `${bone.name} · frame ${fmt(this.core.currentFrame(), 0)}` : 'select a bone';
+    const bone = bones.find((b) => b.id === session.selectedBone) ?? null;
+    const pose = bone ? state.atFrame.bonePoses.find((p) => p.boneId === bone.id) ?? null : null;
+    $('bone-pose-bone').textContent = bone ? `${bone.name} · frame ${fmt(state.atFrame.frame, 0)}` : 'select a bone';
     for (const [k, id] of Object.entries(POSE_FIELDS)) {
       $(id).disabled = !pose;
       if (document.activeElement !== $(id)) $(id).value = pose ? fmt(pose[k], 2) : '';
     }
     $('bone-pose-key').disabled = !pose;
     $('pose-paste').disabled = !this.copied;
-    if (document.activeElement !== $('ik-chain')) $('ik-chain').value = this.core.ikChainLength();
+    if (document.activeElement !== $('ik-chain')) $('ik-chain').value = session.ikChainLength;
     $('ik-chain').max = bones.length;
-    const m = this.core.modelInfo(inst.modelId);
-    const bound = (sk.bindings ?? []).filter((b) => b.partId).map((b) => m?.parts.find((p) => p.id === b.partId)).filter(Boolean);
+    const bound = sk.bindings.filter((b) => b.partId).map((b) => m.parts.find((p) => p.id === b.partId)).filter(Boolean);
     const was = $('part-extreme-part').value;
     $('part-extreme-part').replaceChildren(...bound.map((p) => el('option', { value: p.id, selected: p.id === was }, p.name)));
     $('part-extreme-create').disabled = bound.length === 0;
@@ -116,8 +115,8 @@ export class BonePosePanel {
 
   #refuse(message) { this.studio.status.error(message); return false; }
 
-  #check(ok) {
-    if (!ok) this.studio.status.error(capitalise(this.core.lastError()) || 'Not possible.');
+  #check(result) {
+    const ok = this.studio.report(result);
     this.studio.requestFrame();
     return ok;
   }

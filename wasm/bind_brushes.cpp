@@ -1,0 +1,36 @@
+// Brushes, render quality and the project's brush tips (a PNG arrives as a Uint8Array: embind
+// copies it once into a std::string).
+#include "wasm/bind.hpp"
+
+namespace ink {
+
+using emscripten::val;
+using js::toJs;
+
+void bindBrushes(StudioClass& c) {
+  // {kind, softness, spacing, flowRate, jitter, tipId}
+  c.function("setBrushStyle", +[](Page& p, val style) {
+     Result<BrushStyleSetting> s = js::fromJs<BrushStyleSetting>(style, "the brush style");
+     return toJs(s ? p.studio.setBrushStyle(s.value()) : Result<>(s.refusal()));
+   })
+      .function("getBrushStyle", +[](const Page& p) { return toJs(p.studio.brushStyle()); })
+      .function("setBrushOpacity", +[](Page& p, double o) { return toJs(p.studio.setBrushOpacity(o)); })
+      .function("setRenderQuality", +[](Page& p, std::string level) { return toJs(p.studio.setRenderQuality(level)); })
+      .function("renderQuality", +[](const Page& p) { return p.studio.renderQuality(); })
+      // x, y, radius, opacity, angle per dab of stroke i of the drawing shown, as a Float32Array.
+      .function("shownDabs", +[](const Page& p, int i) {
+        std::vector<float> d = i < 0 ? std::vector<float>() : p.studio.shownDabs(std::size_t(i));
+        return toJs(std::span<const float>(d));
+      })
+      .function("addBrushTip", +[](Page& p, std::string name, std::string png) {
+        return toJs(p.studio.addBrushTip(name, std::move(png)));
+      })
+      .function("renameBrushTip", +[](Page& p, std::string id, std::string name) {
+        return toJs(p.studio.renameBrushTip(id, name));
+      })
+      .function("removeBrushTip", +[](Page& p, std::string id) { return toJs(p.studio.removeBrushTip(id)); })
+      .function("brushTips", +[](const Page& p) { return toJs(p.studio.brushTips()); })
+      .function("brushTipPng", +[](const Page& p, std::string id) { return toJs(p.studio.brushTipPng(id)); });
+}
+
+}  // namespace ink

@@ -1,0 +1,156 @@
+#pragma once
+// The one converter between core values and JavaScript values, generic over the types: numbers,
+// text, enums (by their toName), points, optionals, lists, typed arrays (copied once), any type
+// whose fields are listed (core/base/fields.hpp), and Results ({ok: true, value} or {ok: false,
+// error}). Bindings never build a JS object by hand.
+#include <emscripten/val.h>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/base/fields.hpp"
+#include "core/base/result.hpp"
+#include "core/geom/vec2.hpp"
+
+namespace ink::js {
+
+using emscripten::val;
+
+template <class T>
+val toJs(const T& v);
+
+namespace detail {
+
+template <class T>
+struct IsVector : std::false_type {};
+template <class T, class A>
+struct IsVector<std::vector<T, A>> : std::true_type {};
+template <class T>
+struct IsArray : std::false_type {};
+template <class T, std::size_t N>
+struct IsArray<std::array<T, N>> : std::true_type {};
+template <class T>
+struct IsOptional : std::false_type {};
+template <class T>
+struct IsOptional<std::optional<T>> : std::true_type {};
+template <class T>
+struct IsResult : std::false_type {};
+template <class T>
+struct IsResult<Result<T>> : std::true_type {};
+template <class T>
+struct IsSpan : std::false_type {};
+template <class T, std::size_t N>
+struct IsSpan<std::span<T, N>> : std::true_type {};
+
+template <class T>
+const char* typedArrayOf() {
+  if constexpr (std::is_same_v<T, double>) return "Float64Array";
+  else if constexpr (std::is_same_v<T, float>) return "Float32Array";
+  else if constexpr (std::is_same_v<T, std::uint8_t>) return "Uint8Array";
+  else static_assert(sizeof(T) == 0, "no typed array for this element type");
+}
+
+template <class List>
+val listOf(const List& items) {
+  val a = val::array();
+  int i = 0;
+  for (const auto& x : items) a.set(i++, toJs(x));
+  return a;
+}
+
+}  // namespace detail
+
+template <class T>
+val toJs(const T& v) {
+  using namespace detail;
+  if constexpr (std::is_same_v<T, bool>) {
+    return val(v);
+  } else if constexpr (std::is_enum_v<T>) {
+    return val(std::string(toName(v)));
+  } else if constexpr (std::is_arithmetic_v<T>) {
+    return val(double(v));
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    return val(v);
+  } else if constexpr (std::is_same_v<T, std::string_view>) {
+    return val(std::string(v));
+  } else if constexpr (std::is_same_v<T, Done>) {
+    return val::undefined();
+  } else if constexpr (std::is_same_v<T, Vec2>) {
+    return listOf(std::array<double, 2>{v.x, v.y});
+  } else if constexpr (std::is_same_v<T, glm::dvec3>) {
+    return listOf(std::array<double, 3>{v.x, v.y, v.z});
+  } else if constexpr (IsSpan<T>::value) {
+    // A fresh typed array holding a copy (a view into wasm memory detaches when it grows).
+    using E = std::remove_const_t<typename T::element_type>;
+    return val::global(typedArrayOf<E>()).new_(emscripten::typed_memory_view(v.size(), v.data()));
+  } else if constexpr (IsVector<T>::value || IsArray<T>::value) {
+    return listOf(v);
+  } else if constexpr (IsOptional<T>::value) {
+    return v ? toJs(*v) : val::null();
+  } else if constexpr (IsResult<T>::value) {
+    val o = val::object();
+    o.set("ok", v.ok());
+    if (!v.ok()) o.set("error", v.error());
+    else if constexpr (!std::is_same_v<std::decay_t<decltype(v.value())>, Done>) o.set("value", toJs(v.value()));
+    return o;
+  } else if constexpr (Described<T>) {
+    val o = val::object();
+    forEachField(v, [&](std::string_view name, const auto& x) { o.set(std::string(name), toJs(x)); });
+    return o;
+  } else {
+    static_assert(sizeof(T) == 0, "toJs: no conversion for this type");
+  }
+}
+
+/// `v` read as T, or why it is not one (`what` names it in the message: "pose entry 2").
+template <class T>
+Result<T> fromJs(const val& v, const std::string& what);
+
+template <class T>
+Result<T> fromJs(const val& v, const std::string& what) {
+  using namespace detail;
+  if constexpr (std::is_same_v<T, bool>) {
+    if (v.typeOf().as<std::string>() != "boolean") return refuse(what + " is true or false");
+    return v.as<bool>();
+  } else if constexpr (std::is_arithmetic_v<T>) {
+    if (!v.isNumber()) return refuse(what + " is a number");
+    return T(v.as<double>());
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    if (!v.isString()) return refuse(what + " is text");
+    return v.as<std::string>();
+  } else if constexpr (IsVector<T>::value) {
+    if (!v.isArray()) return refuse(what + " is a list");
+    T out;
+    const int n = v["length"].as<int>();
+    for (int i = 0; i < n; ++i) {
+      auto item = fromJs<typename T::value_type>(v[i], what + " " + std::to_string(i));
+      if (!item) return item.refusal();
+      out.push_back(std::move(item).value());
+    }
+    return out;
+  } else if constexpr (Described<T>) {
+    if (v.isNull() || v.isUndefined() || v.typeOf().as<std::string>() != "object") return refuse(what + " is an object");
+    T out{};
+    std::string problem;
+    forEachField(out, [&](std::string_view name, auto& x) {
+      if (!problem.empty()) return;
+      auto r = fromJs<std::decay_t<decltype(x)>>(v[std::string(name)], what + "." + std::string(name));
+      if (r) x = std::move(r).value();
+      else problem = r.error();
+    });
+    if (!problem.empty()) return refuse(problem);
+    return out;
+  } else {
+    static_assert(sizeof(T) == 0, "fromJs: no conversion for this type");
+  }
+}
+
+}  // namespace ink::js

@@ -1,0 +1,177 @@
+// The Pose section: the channel sliders of the selected model (Y rotation, X rotation, custom
+// channels) showing the in-between live, the extremes list (click to edit one, create one at
+// the sliders' values, delete) and which extreme is being edited. Hierarchy: a slider and a key
+// button per group of the model, turning that group of the timeline's instance at this frame.
+import { $, el, fmt } from './dom.js';
+
+const SNAP = { yaw: 2, pitch: 2 };  // degrees within which a slider snaps onto an extreme
+
+export class SlidersPanel {
+  constructor(studio) {
+    this.studio = studio;
+    this.core = studio.core;
+    this.leaveCameraView = () => {};  // main.js: playback stops when a slider moves
+  }
+
+  bind() {
+    $('extreme-create').addEventListener('click', () => this.createExtreme());
+  }
+
+  createExtreme() {
+    const r = this.core.createExtreme();
+    if (!r.ok) this.studio.status.error(`An extreme could not be created here: ${r.error}.`);
+    else this.studio.status.info('New extreme: a copy of the nearest one. Redraw, oversketch or move its curves.');
+    this.#changed();
+    return r.ok ? r.value : '';
+  }
+
+  /// Moves channel `id` of the selected model; the in-between is drawn at the next frame.
+  setChannel(id, value) {
+    this.leaveCameraView();
+    const r = this.core.setChannel(id, Number(value));
+    this.studio.report(r);
+    this.#changed();
+    return r.ok;
+  }
+
+  editExtreme(id) {
+    this.leaveCameraView();
+    const r = this.core.editExtreme(id);
+    this.studio.report(r);
+    this.#changed();
+    return r.ok;
+  }
+
+  /// Turns group `groupId` of instance `instanceId` to `degrees` at the current frame (a key)
+  /// and shows the camera's picture there, where the hierarchy is posed.
+  setGroupAngle(instanceId, groupId, degrees) {
+    const r = this.core.setGroupAngle(instanceId, groupId, Number(degrees));
+    this.studio.report(r, 'The group could not be turned: ');
+    this.#changed();
+    return r.ok;
+  }
+
+  /// The selected model's sliders, extremes and hierarchy, when the session, the document or
+  /// the frame moved.
+  refresh(state, changed) {
+    if (!changed.has('session') && !changed.has('document') && !changed.has('atFrame')) return;
+    const m = state.selectedModel();
+    const session = state.session;
+    $('pose-section').hidden = !m;
+    $('sorting-section').hidden = !m;
+    if (!m) return;
+    this.#showState(m, session);
+    this.#showSliders(m, session.sliders);
+    this.#showExtremes(m, session);
+    this.#showGroupAngles(m, state);
+  }
+
+  /// The model's groups with the hierarchy instance's angle of each at the current frame.
+  #showGroupAngles(m, state) {
+    const instance = state.atFrame.hierarchyInstance;
+    const angle = (g) => state.atFrame.hierarchy.find((v) => v.property === `group:${g.id}`)?.value ?? 0;
+    const groups = m.groups.map((g) => ({ id: g.id, name: g.name, parentId: g.parentId, value: instance ? angle(g) : 0 }));
+    $('group-angles-section').hidden = groups.length === 0;
+    $('group-angles-instance').textContent = instance ? `${instance} · frame ${fmt(state.atFrame.frame, 0)}` : '';
+    $('group-angles-hint').textContent = instance ? ''
+      : 'Add an instance (+ Instance in the timeline) to pose and key this hierarchy.';
+    const depth = (g) => { let d = 0; for (let p = g; p?.parentId && d < groups.length; d++) p = groups.find((x) => x.id === p.parentId); return d; };
+    $('group-angles').replaceChildren(...groups.map((g) => {
+      const label = el('span', { class: 'value' }, `${fmt(g.value)}°`);
+      const input = el('input', { type: 'range', min: -180, max: 180, step: 1, value: g.value, disabled: !instance,
+        testid: `group-angle-${g.id}`, 'aria-label': `Turn ${g.name}`,
+        oninput: (e) => { label.textContent = `${fmt(+e.target.value)}°`; },
+        onchange: (e) => this.setGroupAngle(instance, g.id, +e.target.value) });
+      const key = el('button', { class: 'mini key-button', testid: `group-key-${g.id}`, disabled: !instance,
+        title: 'Set a key at this frame', onclick: () => this.setGroupAngle(instance, g.id, +input.value) }, '◆');
+      return el('label', { class: 'row group-angle', style: `padding-left:${depth(g) * 10}px` }, g.name, label, input, key);
+    }));
+  }
+
+  #showState(m, session) {
+    const editing = m.extremes.findIndex((e) => e.id === session.sliders.editing);
+    const state = session.cameraView ? 'camera view (timeline)'
+      : editing >= 0 ? `editing extreme ${editing + 1}`
+        : m.extremes.length ? 'in-between (view only)' : 'no extremes yet';
+    $('pose-state').textContent = state;
+    $('pose-state').dataset.state = session.cameraView ? 'camera' : editing >= 0 ? 'editing' : 'inbetween';
+    $('pose-hint').hidden = editing >= 0 || session.cameraView;
+    $('pose-hint').textContent = m.extremes.length
+      ? 'Viewing an in-between: Create extreme here to draw at these values.'
+      : 'Create extreme here to start drawing this model.';
+  }
+
+  /// Rebuilt only when the model's channels or extremes change; otherwise the values move in
+  /// place, so a slider being dragged keeps its drag.
+  #showSliders(m, pose) {
+    if (!sameSliders(this.sliderModel, m)) {
+      this.sliderModel = m;
+      this.coords = pose.coords;
+      const rows = m.channels.map((c, i) => {
+        const step = c.kind === 'custom' ? (c.max - c.min) / 100 : 1;
+        const label = el('span', { class: 'value' });
+        const marks = el('datalist', { id: `marks-${c.id}` },
+          ...m.extremes.map((e) => el('option', { value: e.coords[i] })));
+        const input = el('input', {
+          type: 'range', min: c.min, max: c.max, step, testid: `channel-slider-${c.id}`,
+          list: `marks-${c.id}`,
+          oninput: (e) => {
+            const v = snapToExtreme(+e.target.value, i, m, this.coords, SNAP[c.id] ?? step);
+            label.textContent = sliderText(c, v);
+            this.setChannel(c.id, v);
+          },
+        });
+        const row = el('label', { class: 'row' }, c.name, label, input, marks);
+        row.show = (value) => {
+          label.textContent = sliderText(c, value);
+          if (+input.value !== value) input.value = value;
+        };
+        return row;
+      });
+      $('channel-sliders').replaceChildren(...rows);
+    }
+    this.coords = pose.coords;
+    [...$('channel-sliders').children].forEach((row, i) => row.show(pose.coords[i] ?? m.channels[i].defaultValue));
+  }
+
+  #showExtremes(m, session) {
+    const pose = session.sliders;
+    const names = m.channels.map((c) => c.name);
+    $('extreme-list').replaceChildren(...m.extremes.map((e, i) => el('li', {
+      testid: `extreme-${e.id}`, 'aria-selected': String(e.id === pose.editing && !session.cameraView),
+      title: e.coords.map((v, k) => `${names[k]} ${fmt(v)}`).join(', '),
+      onclick: (ev) => { if (ev.target.tagName !== 'BUTTON') this.editExtreme(e.id); },
+    }, el('span', { class: 'marker' }, e.id === pose.editing ? '✎' : e.id === pose.nearest ? '·' : ''),
+    el('span', { class: 'name' }, `${i + 1}`),
+    el('span', { class: 'coords' }, e.coords.map((v, k) => `${fmt(v)}${k < 2 ? '°' : ''}`).join(' · ')),
+    el('button', { class: 'mini', testid: `extreme-delete-${e.id}`, title: 'Delete extreme',
+      onclick: () => {
+        if (window.confirm('Delete this extreme?')) { this.studio.report(this.core.deleteExtreme(e.id)); this.#changed(); }
+      } }, '×'))));
+    if (m.extremes.length === 0) $('extreme-list').append(el('li', { class: 'empty' }, 'No extremes yet'));
+  }
+
+  #changed() { this.studio.requestFrame(); }
+}
+
+/// Whether two models' sliders look alike: the same channels and extremes' places.
+function sameSliders(a, b) {
+  if (!a || a.id !== b.id || a.channels.length !== b.channels.length || a.extremes.length !== b.extremes.length) return false;
+  const sameChannel = (c, i) => ['id', 'name', 'kind', 'min', 'max'].every((k) => c[k] === b.channels[i][k]);
+  const samePlace = (e, i) => e.coords.every((v, k) => v === b.extremes[i].coords[k]);
+  return a.channels.every(sameChannel) && a.extremes.every(samePlace);
+}
+
+const sliderText = (c, v) => `${fmt(v)}${c.kind === 'custom' ? '' : '°'}`;
+
+/// A slider value on axis `axis` moved onto the nearest extreme's coordinate when it is within
+/// `tolerance` and the extreme sits at the other channels' current values.
+export function snapToExtreme(value, axis, model, coords, tolerance) {
+  let best = value, bestDist = tolerance;
+  for (const e of model.extremes) {
+    const others = e.coords.every((v, k) => k === axis || Math.abs(v - (coords[k] ?? v)) < 1e-6);
+    const d = Math.abs(e.coords[axis] - value);
+    if (others && d <= bestDist) { best = e.coords[axis]; bestDist = d; }
+  }
+  return best;
+}
