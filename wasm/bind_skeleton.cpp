@@ -79,7 +79,7 @@ void bindSkeleton(StudioClass& c) {
       .function("copyPose", +[](const Page& p, std::string instance) { return toJs(p.studio.copyPose(instance)); })
       // [{boneId, yaw, pitch, roll}]
       .function("pastePose", +[](Page& p, std::string instance, val pose) {
-        Result<std::vector<BonePose>> bones = fromJs<std::vector<BonePose>>(pose, "pose entry");
+        Result<std::vector<BonePose>> bones = fromJs<std::vector<BonePose>>(pose, "the pose");
         return toJs(bones ? p.studio.pastePose(instance, bones.value()) : Result<>(bones.refusal()));
       })
       .function("createPartExtreme", +[](Page& p, std::string instance, std::string part) {

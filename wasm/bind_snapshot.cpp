@@ -8,14 +8,20 @@ using js::toJs;
 
 void bindSnapshot(StudioClass& c) {
   c.function("revision", +[](Page& p) { return double(p.studio.revision()); })
-      // {revision, session?, document?, atFrame?}: only the parts stamped after `since`.
+      // {revision, tools?, selection?, playhead?, document?, atFrame?}: only the parts stamped
+      // after `since`.
       .function("snapshotSince", +[](Page& p, double since) {
         const StudioSnapshot& s = p.studio.snapshot();
         val o = val::object();
         o.set("revision", double(s.revision));
-        if (double(s.sessionStamp) > since) o.set("session", toJs(s.session));
-        if (double(s.documentStamp) > since) o.set("document", toJs(s.document));
-        if (double(s.frameStamp) > since) o.set("atFrame", toJs(s.atFrame));
+        auto part = [&](const char* name, const auto& stamped) {
+          if (double(stamped.stamp) > since) o.set(name, toJs(stamped.value));
+        };
+        part("tools", s.tools);
+        part("selection", s.selection);
+        part("playhead", s.playhead);
+        part("document", s.document);
+        part("atFrame", s.atFrame);
         return o;
       });
 }

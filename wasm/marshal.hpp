@@ -110,39 +110,54 @@ val toJs(const T& v) {
   }
 }
 
-/// `v` read as T, or why it is not one (`what` names it in the message: "pose entry 2").
+/// What a JS value is, for refusals: "a number", "text", "a list", "nothing", ...
+inline std::string kindOf(const val& v) {
+  if (v.isUndefined()) return "missing";
+  if (v.isNull()) return "null";
+  if (v.isArray()) return "a list";
+  const std::string t = v.typeOf().as<std::string>();
+  if (t == "number") return "a number";
+  if (t == "string") return "text";
+  if (t == "boolean") return "true or false";
+  return "an " + t;
+}
+
+/// `v` read as T, or why it is not one, naming where in the value: "pose[0].yaw must be a
+/// number, not text".
 template <class T>
-Result<T> fromJs(const val& v, const std::string& what);
+Result<T> fromJs(const val& v, const std::string& path);
 
 template <class T>
-Result<T> fromJs(const val& v, const std::string& what) {
+Result<T> fromJs(const val& v, const std::string& path) {
   using namespace detail;
+  auto wrong = [&](const char* want) { return refuse(path + " must be " + want + ", not " + kindOf(v)); };
   if constexpr (std::is_same_v<T, bool>) {
-    if (v.typeOf().as<std::string>() != "boolean") return refuse(what + " is true or false");
+    if (v.typeOf().as<std::string>() != "boolean") return wrong("true or false");
     return v.as<bool>();
   } else if constexpr (std::is_arithmetic_v<T>) {
-    if (!v.isNumber()) return refuse(what + " is a number");
+    if (!v.isNumber()) return wrong("a number");
     return T(v.as<double>());
   } else if constexpr (std::is_same_v<T, std::string>) {
-    if (!v.isString()) return refuse(what + " is text");
+    if (!v.isString()) return wrong("text");
     return v.as<std::string>();
   } else if constexpr (IsVector<T>::value) {
-    if (!v.isArray()) return refuse(what + " is a list");
+    if (!v.isArray()) return wrong("a list");
     T out;
     const int n = v["length"].as<int>();
     for (int i = 0; i < n; ++i) {
-      auto item = fromJs<typename T::value_type>(v[i], what + " " + std::to_string(i));
+      auto item = fromJs<typename T::value_type>(v[i], path + "[" + std::to_string(i) + "]");
       if (!item) return item.refusal();
       out.push_back(std::move(item).value());
     }
     return out;
   } else if constexpr (Described<T>) {
-    if (v.isNull() || v.isUndefined() || v.typeOf().as<std::string>() != "object") return refuse(what + " is an object");
+    if (v.isNull() || v.isUndefined() || v.isArray() || v.typeOf().as<std::string>() != "object")
+      return wrong("an object");
     T out{};
     std::string problem;
     forEachField(out, [&](std::string_view name, auto& x) {
       if (!problem.empty()) return;
-      auto r = fromJs<std::decay_t<decltype(x)>>(v[std::string(name)], what + "." + std::string(name));
+      auto r = fromJs<std::decay_t<decltype(x)>>(v[std::string(name)], path + "." + std::string(name));
       if (r) x = std::move(r).value();
       else problem = r.error();
     });

@@ -7,26 +7,18 @@
 namespace ink {
 namespace {
 
-SessionState sessionOf(const Studio& s) {
-  SessionState x;
+ToolsState toolsOf(const Studio& s) {
+  ToolsState x;
   x.tool = std::string(toName(s.tool()));
   x.shown = std::string(toName(s.shown()));
   x.canDraw = s.canDraw();
   x.posing = s.posing();
-  x.cameraView = s.cameraView();
-  x.playing = s.playing();
-  x.loop = s.looping();
-  x.frame = s.currentFrame();
-  x.onion = s.onion();
   x.canUndo = s.canUndo();
   x.canRedo = s.canRedo();
   x.undoLabel = s.undoLabel();
   x.redoLabel = s.redoLabel();
   x.selectionCount = int(s.selectionCount());
   x.view = s.view();
-  x.selectedModel = s.selectedModel();
-  x.currentPart = s.currentPart();
-  x.sliders = s.sliders();
   x.pickShape = std::string(toName(s.pickShape()));
   x.pickedPointCount = int(s.pickedPointCount());
   x.pointPivot = {s.pointPivot().x, s.pointPivot().y};
@@ -36,11 +28,17 @@ SessionState sessionOf(const Studio& s) {
   x.selectedBone = s.selectedBone();
   x.showWeights = s.showWeights();
   x.ikChainLength = int(s.ikChainLength());
-  x.poseInstance = s.poseInstance();
-  x.timelineInstance = s.timelineInstance();
   x.brush = s.brushStyle();
   x.renderQuality = s.renderQuality();
   return x;
+}
+
+SelectionState selectionOf(const Studio& s) {
+  return {s.selectedModel(), s.currentPart(), s.sliders(), s.timelineInstance(), s.poseInstance()};
+}
+
+PlayheadState playheadOf(const Studio& s) {
+  return {s.currentFrame(), s.playing(), s.looping(), s.cameraView(), s.onion()};
 }
 
 DocumentState documentOf(const Studio& s) {
@@ -92,6 +90,19 @@ FrameState frameOf(const Studio& s) {
 
 }  // namespace
 
+namespace {
+
+/// Replaces the part by `now` if it differs; whether it did.
+template <class T>
+bool keep(Stamped<T>& part, T now, bool built, std::uint64_t next) {
+  if (built && now == part.value) return false;
+  part.value = std::move(now);
+  part.stamp = next;
+  return true;
+}
+
+}  // namespace
+
 void SnapshotBuilder::update(Studio& s, SnapshotCache& c) {
   StudioSnapshot& snap = c.snapshot;
   const std::uint64_t documentRevision = s.documentRevision();
@@ -99,28 +110,19 @@ void SnapshotBuilder::update(Studio& s, SnapshotCache& c) {
   bool changed = false;
   const bool documentMoved = !c.built || c.documentRevision != documentRevision;
   if (documentMoved || c.touched != s.touched_) {
-    SessionState now = sessionOf(s);
-    if (!c.built || !(now == snap.session)) {
-      snap.session = std::move(now);
-      snap.sessionStamp = next;
-      changed = true;
-    }
+    changed |= keep(snap.tools, toolsOf(s), c.built, next);
+    changed |= keep(snap.selection, selectionOf(s), c.built, next);
+    changed |= keep(snap.playhead, playheadOf(s), c.built, next);
   }
   if (documentMoved || !(c.target == s.editor_.target())) {
-    snap.document = documentOf(s);
-    snap.documentStamp = next;
+    snap.document.value = documentOf(s);
+    snap.document.stamp = next;
     changed = true;
   }
   const std::string timelineInstance = s.timelineInstance();
   if (documentMoved || c.frame != s.currentFrame() || c.timelineInstance != timelineInstance ||
-      c.selectedModel != s.selectedModel()) {
-    FrameState now = frameOf(s);
-    if (!c.built || !(now == snap.atFrame)) {
-      snap.atFrame = std::move(now);
-      snap.frameStamp = next;
-      changed = true;
-    }
-  }
+      c.selectedModel != s.selectedModel())
+    changed |= keep(snap.atFrame, frameOf(s), c.built, next);
   c.built = true;
   c.touched = s.touched_;
   c.documentRevision = documentRevision;

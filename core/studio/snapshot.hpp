@@ -1,9 +1,11 @@
 #pragma once
-// What the panels show, as one revision-stamped value in three parts, each stamped with the
-// revision at which it last changed, so the page redraws a panel only when its part moved
-// (never by polling getters and comparing their text):
-// - session: the tools, what the paper shows, the selection and picks, the sliders, the
-//   playhead, the pen's settings (small; looked at after every call and pointer batch);
+// What the panels show, as one revision-stamped value in five parts, each stamped with the
+// revision at which it last changed, so the page redraws a panel only when a part it shows
+// moved (never by polling getters and comparing their text):
+// - tools: the tool, what the paper shows, undo, the selection and picks, the pen's settings;
+// - selection: the model selected, its sliders, the timeline's and the Pose tool's instances;
+// - playhead: the frame, playback and onion skins (moves every frame while playing);
+//   (these three are small; looked at after every call and pointer batch, kept when equal)
 // - document: the models, the scene and timeline, the tips, the groups and the drawing order
 //   of the extreme edited (looked at when the document or the drawing edited changes);
 // - atFrame: the values the timeline and the pose panels show at the current frame.
@@ -25,18 +27,15 @@ namespace ink {
 
 class Studio;
 
-struct SessionState {
+/// The tools and what they work on: changes with tools, pen settings, picks and selections.
+struct ToolsState {
   std::string tool;   // "pen", "eraser", "select", "group", "deform", "bone" or "pose"
   std::string shown;  // "sketch", "extreme", "inbetween" or "camera"
-  bool canDraw = true, posing = false, cameraView = false, playing = false, loop = true;
-  double frame = 0;
-  OnionSettings onion;
+  bool canDraw = true, posing = false;
   bool canUndo = false, canRedo = false;
   std::string undoLabel, redoLabel;
   int selectionCount = 0;
   View view;
-  std::string selectedModel, currentPart;
-  SliderState sliders;
   std::string pickShape;
   int pickedPointCount = 0;
   std::array<double, 2> pointPivot{};
@@ -45,44 +44,60 @@ struct SessionState {
   std::string selectedBone;
   bool showWeights = false;
   int ikChainLength = 1;
-  std::string poseInstance, timelineInstance;
   BrushStyleInfo brush;
   std::string renderQuality;
   static constexpr auto fields() {
-    using S = SessionState;
-    return std::tuple{field("tool", &S::tool),
-                      field("shown", &S::shown),
-                      field("canDraw", &S::canDraw),
-                      field("posing", &S::posing),
-                      field("cameraView", &S::cameraView),
-                      field("playing", &S::playing),
-                      field("loop", &S::loop),
-                      field("frame", &S::frame),
-                      field("onion", &S::onion),
-                      field("canUndo", &S::canUndo),
-                      field("canRedo", &S::canRedo),
-                      field("undoLabel", &S::undoLabel),
-                      field("redoLabel", &S::redoLabel),
-                      field("selectionCount", &S::selectionCount),
-                      field("view", &S::view),
-                      field("selectedModel", &S::selectedModel),
-                      field("currentPart", &S::currentPart),
-                      field("sliders", &S::sliders),
-                      field("pickShape", &S::pickShape),
-                      field("pickedPointCount", &S::pickedPointCount),
-                      field("pointPivot", &S::pointPivot),
-                      field("restoredGroup", &S::restoredGroup),
-                      field("toolMessage", &S::toolMessage),
-                      field("deformSourceReady", &S::deformSourceReady),
-                      field("selectedBone", &S::selectedBone),
-                      field("showWeights", &S::showWeights),
-                      field("ikChainLength", &S::ikChainLength),
-                      field("poseInstance", &S::poseInstance),
-                      field("timelineInstance", &S::timelineInstance),
-                      field("brush", &S::brush),
-                      field("renderQuality", &S::renderQuality)};
+    using T = ToolsState;
+    return std::tuple{field("tool", &T::tool),
+                      field("shown", &T::shown),
+                      field("canDraw", &T::canDraw),
+                      field("posing", &T::posing),
+                      field("canUndo", &T::canUndo),
+                      field("canRedo", &T::canRedo),
+                      field("undoLabel", &T::undoLabel),
+                      field("redoLabel", &T::redoLabel),
+                      field("selectionCount", &T::selectionCount),
+                      field("view", &T::view),
+                      field("pickShape", &T::pickShape),
+                      field("pickedPointCount", &T::pickedPointCount),
+                      field("pointPivot", &T::pointPivot),
+                      field("restoredGroup", &T::restoredGroup),
+                      field("toolMessage", &T::toolMessage),
+                      field("deformSourceReady", &T::deformSourceReady),
+                      field("selectedBone", &T::selectedBone),
+                      field("showWeights", &T::showWeights),
+                      field("ikChainLength", &T::ikChainLength),
+                      field("brush", &T::brush),
+                      field("renderQuality", &T::renderQuality)};
   }
-  bool operator==(const SessionState&) const = default;
+  bool operator==(const ToolsState&) const = default;
+};
+
+/// Which model, part and instances the panels are about, and where the sliders stand.
+struct SelectionState {
+  std::string selectedModel, currentPart;
+  SliderState sliders;
+  std::string timelineInstance, poseInstance;
+  static constexpr auto fields() {
+    using S = SelectionState;
+    return std::tuple{field("selectedModel", &S::selectedModel), field("currentPart", &S::currentPart),
+                      field("sliders", &S::sliders), field("timelineInstance", &S::timelineInstance),
+                      field("poseInstance", &S::poseInstance)};
+  }
+  bool operator==(const SelectionState&) const = default;
+};
+
+/// The playhead: changes every frame while playing.
+struct PlayheadState {
+  double frame = 0;
+  bool playing = false, loop = true, cameraView = false;
+  OnionSettings onion;
+  static constexpr auto fields() {
+    using P = PlayheadState;
+    return std::tuple{field("frame", &P::frame), field("playing", &P::playing), field("loop", &P::loop),
+                      field("cameraView", &P::cameraView), field("onion", &P::onion)};
+  }
+  bool operator==(const PlayheadState&) const = default;
 };
 
 struct DocumentState {
@@ -129,12 +144,20 @@ struct FrameState {
   bool operator==(const FrameState&) const = default;
 };
 
+/// A part of the snapshot and the revision at which it last changed.
+template <class T>
+struct Stamped {
+  T value;
+  std::uint64_t stamp = 0;
+};
+
 struct StudioSnapshot {
   std::uint64_t revision = 0;
-  std::uint64_t sessionStamp = 0, documentStamp = 0, frameStamp = 0;
-  SessionState session;
-  DocumentState document;
-  FrameState atFrame;
+  Stamped<ToolsState> tools;
+  Stamped<SelectionState> selection;
+  Stamped<PlayheadState> playhead;
+  Stamped<DocumentState> document;
+  Stamped<FrameState> atFrame;
 };
 
 /// What each part was built from, so a part is built again only when that moved.

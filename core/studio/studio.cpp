@@ -32,9 +32,9 @@ bool Studio::posing() const { return playhead_.cameraView() && editor_.tool() ==
 
 std::string Studio::cannotDrawHere() const {
   if (playhead_.cameraView() && editor_.tool() == Tool::Bone)
-    return "Bones belong to the model: leave the camera view (Camera view) to drag them out.";
-  if (playhead_.cameraView()) return "This is the camera’s picture: pick an extreme (Pose) to draw.";
-  return "Viewing an in-between: Create extreme here to draw at these values.";
+    return "bones belong to the model: leave the camera view (Camera view) to drag them out";
+  if (playhead_.cameraView()) return "this is the camera's picture: pick an extreme (Pose) to draw";
+  return "viewing an in-between: Create extreme here to draw at these values";
 }
 
 Result<> Studio::pointer(const double* records, std::size_t count) {
@@ -210,6 +210,8 @@ Result<> Studio::openProject(std::string_view text) {
   LoadResult r = ink::loadProject(text);
   if (!r.ok) return refuse(r.error.empty() ? "the file could not be read" : r.error);
   editor_.replaceDocument(std::move(r.document));
+  // The opened file may hold the ids of the drawing edited before: start on its sketch layer.
+  editor_.setTarget(DrawingRef{});
   resetView();
   sync();
   // An animation without a sketch (the house, the head) opens on the camera's picture at frame
@@ -221,6 +223,7 @@ Result<> Studio::openProject(std::string_view text) {
 
 void Studio::newProject() {
   editor_.replaceDocument(Document{});
+  editor_.setTarget(DrawingRef{});
   resetView();
   sync();
 }

@@ -173,10 +173,11 @@ class Studio {
   Result<> moveKey(const std::string& object, const std::string& property, double from, double to);
   Result<> setFps(double fps);
   Result<> setFrameCount(double frames);
-  /// Shows frame `frame` (rounded, clamped to the timeline) through the camera.
+  /// Moves the playhead to `frame` (clamped to the timeline; fractional frames are kept); the
+  /// page shows the camera view itself when its transport moves.
   double goToFrame(double frame);
   double currentFrame() const { return playhead_.frame(); }
-  /// The previous (-1) or next (+1) key of any track; stays put if none. Shows the camera view.
+  /// Pauses and moves to the previous (-1) or next (+1) key of any track; stays put if none.
   double goToKey(int direction);
   void setCameraView(bool on);
   bool cameraView() const { return playhead_.cameraView(); }

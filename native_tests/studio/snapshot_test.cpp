@@ -1,4 +1,4 @@
-// The panels' snapshot: one revision, three parts, each stamped when what it shows moves.
+// The panels' snapshot: one revision, five parts, each stamped when what it shows moves.
 #include <gtest/gtest.h>
 
 #include "native_tests/studio/studio_script.hpp"
@@ -16,32 +16,61 @@ TEST(StudioSnapshot, nothing_changed_nothing_moves) {
   EXPECT_EQ(s.revision(), r);
 }
 
-TEST(StudioSnapshot, a_stroke_moves_the_document_and_the_session_but_not_the_frame) {
+TEST(StudioSnapshot, a_stroke_moves_the_document_and_the_tools_but_not_the_playhead_or_the_frame) {
   Studio s;
   s.resize(800, 600, 1);
   const StudioSnapshot before = s.snapshot();
   EXPECT_TRUE(test::drawLine(s, {10, 10}, {200, 50}).ok());
   const StudioSnapshot& after = s.snapshot();
   EXPECT_GT(after.revision, before.revision);
-  EXPECT_GT(after.documentStamp, before.documentStamp);
-  EXPECT_GT(after.sessionStamp, before.sessionStamp) << "undo became possible";
-  EXPECT_TRUE(after.session.canUndo);
-  EXPECT_EQ(after.session.undoLabel, "Draw");
-  EXPECT_EQ(after.frameStamp, before.frameStamp);
+  EXPECT_GT(after.document.stamp, before.document.stamp);
+  EXPECT_GT(after.tools.stamp, before.tools.stamp) << "undo became possible";
+  EXPECT_TRUE(after.tools.value.canUndo);
+  EXPECT_EQ(after.tools.value.undoLabel, "Draw");
+  EXPECT_EQ(after.playhead.stamp, before.playhead.stamp);
+  EXPECT_EQ(after.selection.stamp, before.selection.stamp);
+  EXPECT_EQ(after.atFrame.stamp, before.atFrame.stamp);
 }
 
-TEST(StudioSnapshot, a_slider_moves_the_session_only) {
+TEST(StudioSnapshot, a_pen_moving_without_a_change_to_show_moves_nothing) {
+  Studio s;
+  s.resize(800, 600, 1);
+  const std::uint64_t before = s.revision();
+  const double down[] = {0, 1, 0, 10, 10, 0.5, 0, 0, 0};
+  ASSERT_TRUE(s.pointer(down, 1).ok());
+  s.frame();
+  EXPECT_EQ(s.revision(), before) << "a stroke begun changes no panel";
+}
+
+TEST(StudioSnapshot, a_slider_moves_the_selection_and_the_tools_not_the_playhead) {
   Studio s;
   test::makeTwoExtremes(s);
   const StudioSnapshot before = s.snapshot();
   ASSERT_TRUE(s.setChannel("yaw", 45).ok());
   const StudioSnapshot& after = s.snapshot();
-  EXPECT_GT(after.sessionStamp, before.sessionStamp);
-  EXPECT_EQ(after.session.shown, "inbetween");
-  EXPECT_EQ(after.session.sliders.coords.at(0), 45);
-  EXPECT_FALSE(after.session.canDraw);
+  EXPECT_GT(after.selection.stamp, before.selection.stamp);
+  EXPECT_EQ(after.selection.value.sliders.coords.at(0), 45);
+  EXPECT_EQ(after.tools.value.shown, "inbetween");
+  EXPECT_FALSE(after.tools.value.canDraw);
+  EXPECT_EQ(after.playhead.stamp, before.playhead.stamp);
   // The drawing edited went from the extreme to none: the drawing order part moves with it.
-  EXPECT_FALSE(after.document.sortingOrder.has_value());
+  EXPECT_FALSE(after.document.value.sortingOrder.has_value());
+}
+
+TEST(StudioSnapshot, playback_moves_the_playhead_and_the_frame_only) {
+  Studio s;
+  test::makeTwoExtremes(s);
+  ASSERT_TRUE(s.addInstance("").ok());
+  s.play(0);
+  const StudioSnapshot before = s.snapshot();
+  s.tick(500);
+  const StudioSnapshot& after = s.snapshot();
+  EXPECT_GT(after.playhead.stamp, before.playhead.stamp);
+  EXPECT_EQ(after.playhead.value.frame, 12);
+  EXPECT_GT(after.atFrame.stamp, before.atFrame.stamp);
+  EXPECT_EQ(after.tools.stamp, before.tools.stamp);
+  EXPECT_EQ(after.selection.stamp, before.selection.stamp);
+  EXPECT_EQ(after.document.stamp, before.document.stamp);
 }
 
 TEST(StudioSnapshot, the_frame_part_moves_with_the_playhead_and_holds_the_values_there) {
@@ -53,11 +82,11 @@ TEST(StudioSnapshot, the_frame_part_moves_with_the_playhead_and_holds_the_values
   const StudioSnapshot before = s.snapshot();
   s.goToFrame(5);
   const StudioSnapshot& after = s.snapshot();
-  EXPECT_GT(after.frameStamp, before.frameStamp);
-  EXPECT_EQ(after.documentStamp, before.documentStamp);
-  EXPECT_EQ(after.atFrame.instance, inst);
+  EXPECT_GT(after.atFrame.stamp, before.atFrame.stamp);
+  EXPECT_EQ(after.document.stamp, before.document.stamp);
+  EXPECT_EQ(after.atFrame.value.instance, inst);
   bool found = false;
-  for (const PropertyValue& v : after.atFrame.values) {
+  for (const PropertyValue& v : after.atFrame.value.values) {
     if (v.object == inst && v.property == "position.x") {
       EXPECT_NEAR(v.value, 50, 1e-9);
       found = true;
@@ -69,7 +98,7 @@ TEST(StudioSnapshot, the_frame_part_moves_with_the_playhead_and_holds_the_values
 TEST(StudioSnapshot, the_document_part_lists_models_with_their_details) {
   Studio s;
   test::TwoExtremes t = test::makeTwoExtremes(s);
-  const DocumentState& d = s.snapshot().document;
+  const DocumentState& d = s.snapshot().document.value;
   ASSERT_EQ(d.models.size(), 1u);
   EXPECT_EQ(d.models[0].id, t.model);
   EXPECT_EQ(d.models[0].extremes.size(), 2u);

@@ -33,7 +33,7 @@ TEST(StudioDrawing, the_pen_is_refused_on_an_inbetween_and_says_what_to_do) {
   const std::string before = s.saveProject();
   Result<> r = test::drawLine(s, {10, 400}, {200, 400});
   EXPECT_FALSE(r.ok());
-  EXPECT_EQ(r.error(), "Viewing an in-between: Create extreme here to draw at these values.");
+  EXPECT_EQ(r.error(), "viewing an in-between: Create extreme here to draw at these values");
   EXPECT_EQ(s.saveProject(), before);
 }
 
@@ -44,10 +44,10 @@ TEST(StudioDrawing, the_camera_picture_refuses_the_pen_and_says_why_for_the_bone
   s.setCameraView(true);
   EXPECT_EQ(s.shown(), Shown::Camera);
   EXPECT_EQ(test::drawLine(s, {10, 400}, {200, 400}).error(),
-            "This is the camera’s picture: pick an extreme (Pose) to draw.");
+            "this is the camera's picture: pick an extreme (Pose) to draw");
   ASSERT_TRUE(s.setTool("bone").ok());
   EXPECT_EQ(test::drawLine(s, {10, 400}, {200, 400}).error(),
-            "Bones belong to the model: leave the camera view (Camera view) to drag them out.");
+            "bones belong to the model: leave the camera view (Camera view) to drag them out");
   ASSERT_TRUE(s.setTool("pose").ok());
   EXPECT_TRUE(s.posing());
   EXPECT_TRUE(test::drawLine(s, {10, 400}, {200, 400}).ok()) << "the Pose tool works on the camera's picture";

@@ -19,6 +19,17 @@ TEST(StudioFiles, a_saved_project_opens_as_it_was_saved) {
   EXPECT_EQ(b.selectedModel(), "");
 }
 
+TEST(StudioFiles, opening_a_project_over_the_same_ids_selects_no_model_and_edits_the_sketch) {
+  Studio s;
+  test::makeTwoExtremes(s);
+  ASSERT_EQ(s.shown(), Shown::Extreme);
+  const std::string text = s.saveProject();
+  ASSERT_TRUE(s.openProject(text).ok());
+  EXPECT_EQ(s.selectedModel(), "");
+  EXPECT_EQ(s.shown(), Shown::Sketch);
+  EXPECT_EQ(s.sliders().editing, "");
+}
+
 TEST(StudioFiles, a_broken_file_is_refused_with_its_reason_and_the_open_project_stays) {
   Studio s;
   test::makeTwoExtremes(s);

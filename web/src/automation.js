@@ -21,7 +21,11 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     newProject: () => { studio.newProject(); frame(); },
     stats: () => core.stats(),
     renderNow: frame,
-    snapshot: () => { frame(); const s = studio.state; return { revision: s.revision, session: s.session, document: s.document, atFrame: s.atFrame }; },
+    snapshot: () => {
+      frame();
+      const { revision, tools, selection, playhead, document, atFrame } = studio.state;
+      return { revision, tools, selection, playhead, document, atFrame };
+    },
     setTool: (name) => panels.setTool(name),
     getTool: () => panels.tool,
     undo: () => done(core.undo()),

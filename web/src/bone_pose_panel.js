@@ -83,20 +83,20 @@ export class BonePosePanel {
   }
 
   /// The selected bone's pose at the frame, the chain length and the parts to draw, when the
-  /// session, the document or the frame moved.
+  /// tools, the selection, the playhead, the document or the frame moved.
   refresh(state, changed) {
     const copied = this.copied?.length ?? 0;
-    if (!changed.has('session') && !changed.has('document') && !changed.has('atFrame') && copied === this.copiedFor) return;
+    if (changed.size === 0 && copied === this.copiedFor) return;
     this.copiedFor = copied;
-    const session = state.session;
+    const tools = state.tools;
     const inst = state.timelineInstance();
     const m = inst ? state.model(inst.modelId) : null;
     const sk = m?.skeleton;
     const bones = sk?.bones ?? [];
-    const shown = session.cameraView && bones.length > 0;
+    const shown = state.playhead.cameraView && bones.length > 0;
     $('bone-pose-section').hidden = !shown;
     if (!shown) return;
-    const bone = bones.find((b) => b.id === session.selectedBone) ?? null;
+    const bone = bones.find((b) => b.id === tools.selectedBone) ?? null;
     const pose = bone ? state.atFrame.bonePoses.find((p) => p.boneId === bone.id) ?? null : null;
     $('bone-pose-bone').textContent = bone ? `${bone.name} · frame ${fmt(state.atFrame.frame, 0)}` : 'select a bone';
     for (const [k, id] of Object.entries(POSE_FIELDS)) {
@@ -105,7 +105,7 @@ export class BonePosePanel {
     }
     $('bone-pose-key').disabled = !pose;
     $('pose-paste').disabled = !this.copied;
-    if (document.activeElement !== $('ik-chain')) $('ik-chain').value = session.ikChainLength;
+    if (document.activeElement !== $('ik-chain')) $('ik-chain').value = tools.ikChainLength;
     $('ik-chain').max = bones.length;
     const bound = sk.bindings.filter((b) => b.partId).map((b) => m.parts.find((p) => p.id === b.partId)).filter(Boolean);
     const was = $('part-extreme-part').value;

@@ -22,6 +22,7 @@ export class BrushPanel {
     this.studio = studio;
     this.panels = panels;
     this.shownBrush = null;
+    this.shownQuality = null;
   }
 
   bind() {
@@ -44,7 +45,7 @@ export class BrushPanel {
   }
 
   /// The panel's brush, whoever changed it (a control, automation, a restore), and the core's
-  /// render quality when the session moved.
+  /// render quality when the tools' part moved.
   refresh(state, changed) {
     const b = this.panels.brush;
     if (this.shownBrush !== b) {
@@ -60,9 +61,10 @@ export class BrushPanel {
       // Dab settings mean nothing to the solid line; flow only to the airbrush.
       document.body.dataset.brushKind = b.kind;
     }
-    if (!changed.has('session')) return;
-    const level = state.session.renderQuality;
-    if ($('render-quality').value === level) return;
+    if (!changed.has('tools')) return;
+    const level = state.tools.renderQuality;
+    if (level === this.shownQuality) return;
+    this.shownQuality = level;
     $('render-quality').value = level;
     try { localStorage.setItem(QUALITY_KEY, level); } catch { /* private mode */ }
   }

@@ -70,12 +70,12 @@ export class TipPicker {
   rename(id, name) { return this.#report(this.core.renameBrushTip(id, name)); }
   remove(id) { return this.#report(this.core.removeBrushTip(id)); }
 
-  /// The project's tips and the one chosen, when the document or the session moved. (Undo, New or
+  /// The project's tips and the one chosen, when the document or the tools moved. (Undo, New or
   /// Open can take away the chosen tip: the core puts the brush back on the round one.)
   refresh(state, changed) {
-    if (!changed.has('document') && !changed.has('session')) return;
+    if (!changed.has('document') && !changed.has('tools')) return;
     const tips = state.document.tips;
-    const chosen = state.session.brush.tipId;
+    const chosen = state.tools.brush.tipId;
     // Opening another project can bring a tip of the same id, name and size: look again then.
     const opened = this.studio.opened;
     const was = this.shownFor;

@@ -37,10 +37,10 @@ export class DeformPanel {
 
   /// The settings in force and which stroke the tool expects, when they moved.
   refresh(state, changed) {
-    if (!changed.has('session') && !changed.has('document') && this.shownTool === this.panels.tool) return;
+    if (!changed.has('tools') && !changed.has('document') && this.shownTool === this.panels.tool) return;
     this.shownTool = this.panels.tool;
     const d = state.document.deform;
-    const ready = state.session.deformSourceReady;
+    const ready = state.tools.deformSourceReady;
     for (const [key, id] of Object.entries(FIELDS)) {
       if (document.activeElement !== $(id)) $(id).value = d[key];
     }

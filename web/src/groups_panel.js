@@ -74,24 +74,24 @@ export class GroupsPanel {
 
   /// The pick, the pivot and the groups of the drawing edited, when they moved.
   refresh(state, changed) {
-    const session = state.session;
-    if (changed.has('session')) this.#showToolMessage(session.toolMessage);
+    const tools = state.tools;
+    if (changed.has('tools')) this.#showToolMessage(tools.toolMessage);
     const showStructure = Boolean(this.panels.brush.showStructure);
-    if (!changed.has('session') && !changed.has('document') && showStructure === this.shownShowStructure) return;
+    if (!changed.has('tools') && !changed.has('document') && showStructure === this.shownShowStructure) return;
     this.shownShowStructure = showStructure;
     const groups = state.document.groups;
-    const picked = session.pickedPointCount;
-    const pivot = picked ? session.pointPivot : null;
+    const picked = tools.pickedPointCount;
+    const pivot = picked ? tools.pointPivot : null;
     $('group-pick-count').textContent = picked ? `${picked} points picked` : '';
     for (const b of document.querySelectorAll('[data-pick-shape]')) {
-      b.setAttribute('aria-checked', String(b.dataset.pickShape === session.pickShape));
+      b.setAttribute('aria-checked', String(b.dataset.pickShape === tools.pickShape));
     }
     for (const id of ['point-apply', 'point-pivot-set', 'group-save']) $(id).disabled = picked === 0;
     for (const [axis, id] of [[0, 'point-pivot-x'], [1, 'point-pivot-y']]) {
       if (document.activeElement !== $(id)) $(id).value = pivot ? fmt(pivot[axis], 2) : '';
     }
     $('group-show-structure').checked = showStructure;
-    this.#showList(groups, session.restoredGroup, picked);
+    this.#showList(groups, tools.restoredGroup, picked);
   }
 
   #showList(groups, restored, picked) {

@@ -76,7 +76,7 @@ async function start() {
   studio.onRefusedDrawing = (why) => {
     if (performance.now() - hinted < 3000) return;
     hinted = performance.now();
-    status.info(why);
+    status.info(`${why.charAt(0).toUpperCase()}${why.slice(1)}.`);
   };
   // The Pose tool poses the timeline's instance on the camera's picture: choosing it goes there.
   panels.onToolChosen = (name) => {

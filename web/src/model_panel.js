@@ -58,11 +58,11 @@ export class ModelPanel {
     return id;
   }
 
-  /// The models, and the selected one's parts and channels, when the document or the session moved.
+  /// The models, and the selected one's parts and channels, when the document or the selection moved.
   refresh(state, changed) {
-    if (!changed.has('document') && !changed.has('session')) return;
+    if (!changed.has('document') && !changed.has('selection')) return;
     const models = state.document.models;
-    const selected = state.session.selectedModel;
+    const selected = state.selection.selectedModel;
     const m = state.selectedModel();
     $('model-list').replaceChildren(...models.map((x) => el('li', {
       testid: `model-${x.id}`, 'aria-selected': String(x.id === selected), 'data-model-id': x.id,
@@ -71,7 +71,7 @@ export class ModelPanel {
     if (models.length === 0) $('model-list').append(el('li', { class: 'empty' }, 'No models yet'));
     for (const id of ['model-rename', 'model-delete', 'model-blend', 'part-add', 'part-assign', 'channel-add']) $(id).disabled = !m;
     $('model-blend').value = m?.blend ?? 'linear';
-    this.#showParts(m, state.session.currentPart);
+    this.#showParts(m, state.selection.currentPart);
     this.#showChannels(m);
   }
 

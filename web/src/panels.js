@@ -76,24 +76,24 @@ export class Panels {
     return { ...this.brush };
   }
 
-  /// Undo/redo availability, selection and zoom when the session changed; stats every frame.
+  /// Undo/redo availability, selection and zoom when the tools' part changed; stats every frame.
   refresh(state, changed) {
     const s = this.core.stats();
     $('stats').textContent = `${s.strokes} strokes · ${s.drawCalls} draw calls · core ${s.coreFrameMs.toFixed(2)} ms`;
     $('project-name').textContent = this.studio.name;
-    if (!changed.has('session')) return;
-    const session = state.session;
-    $('undo').disabled = !session.canUndo;
-    $('undo').title = session.undoLabel ? `Undo ${session.undoLabel}` : 'Undo';
-    $('redo').disabled = !session.canRedo;
-    $('redo').title = session.redoLabel ? `Redo ${session.redoLabel}` : 'Redo';
-    const n = session.selectionCount;
+    if (!changed.has('tools')) return;
+    const tools = state.tools;
+    $('undo').disabled = !tools.canUndo;
+    $('undo').title = tools.undoLabel ? `Undo ${tools.undoLabel}` : 'Undo';
+    $('redo').disabled = !tools.canRedo;
+    $('redo').title = tools.redoLabel ? `Redo ${tools.redoLabel}` : 'Redo';
+    const n = tools.selectionCount;
     $('selection-count').textContent = n ? `${n} selected` : '';
     for (const id of ['selection-delete', 'selection-duplicate', 'selection-thinner', 'selection-thicker']) {
       $(id).disabled = n === 0;
     }
     $('selection-color').disabled = n === 0;
-    $('zoom-level').textContent = `${Math.round(session.view.zoom * 100)}%`;
+    $('zoom-level').textContent = `${Math.round(tools.view.zoom * 100)}%`;
   }
 
   #scaleSelection(f) { this.studio.report(this.core.scaleSelectionWidth(f)); this.studio.requestFrame(); }

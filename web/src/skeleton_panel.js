@@ -114,21 +114,21 @@ export class SkeletonPanel {
       rangeChannel: $('override-channel').value, ...r.values });
   }
 
-  /// The skeleton of the model shown, when the document or the session moved.
+  /// The skeleton of the model shown, when the document, the selection or the tools moved.
   refresh(state, changed) {
-    if (!changed.has('document') && !changed.has('session')) return;
-    const session = state.session;
-    const m = state.model(session.selectedModel || state.timelineInstance()?.modelId || '');
+    if (!changed.has('document') && !changed.has('selection') && !changed.has('tools')) return;
+    const { tools, selection } = state;
+    const m = state.model(selection.selectedModel || state.timelineInstance()?.modelId || '');
     $('skeleton-section').hidden = !m;
     if (!m) return;
     const sk = m.skeleton;
     // The curves to bind are those of the extreme edited (of this model).
-    const order = state.document.sortingOrder && session.selectedModel === m.id ? state.document.sortingOrder : null;
+    const order = state.document.sortingOrder && selection.selectedModel === m.id ? state.document.sortingOrder : null;
     const bones = sk.bones;
-    const bone = bones.find((b) => b.id === session.selectedBone) ?? null;
+    const bone = bones.find((b) => b.id === tools.selectedBone) ?? null;
     $('skeleton-bone').textContent = bone ? bone.name : '';
-    $('show-weights').checked = session.showWeights;
-    this.#showBones(bones, session.selectedBone);
+    $('show-weights').checked = tools.showWeights;
+    this.#showBones(bones, tools.selectedBone);
     this.#showBone(bone);
     // Binding needs a bone; overrides only reorder bound parts.
     $('skeleton-rig').hidden = bones.length === 0;

@@ -51,18 +51,23 @@ export class SlidersPanel {
     return r.ok;
   }
 
-  /// The selected model's sliders, extremes and hierarchy, when the session, the document or
-  /// the frame moved.
+  /// The selected model's sliders and extremes when the document, the selection or the camera
+  /// view moved; its hierarchy's angles when the frame part moved too.
   refresh(state, changed) {
-    if (!changed.has('session') && !changed.has('document') && !changed.has('atFrame')) return;
+    const cameraView = state.playhead.cameraView;
+    const whole = changed.has('document') || changed.has('selection') || cameraView !== this.shownCameraView;
+    if (!whole && !changed.has('atFrame')) return;
     const m = state.selectedModel();
-    const session = state.session;
     $('pose-section').hidden = !m;
     $('sorting-section').hidden = !m;
     if (!m) return;
-    this.#showState(m, session);
-    this.#showSliders(m, session.sliders);
-    this.#showExtremes(m, session);
+    if (whole) {
+      this.shownCameraView = cameraView;
+      const shown = { sliders: state.selection.sliders, cameraView };
+      this.#showState(m, shown);
+      this.#showSliders(m, shown.sliders);
+      this.#showExtremes(m, shown);
+    }
     this.#showGroupAngles(m, state);
   }
 
@@ -88,14 +93,14 @@ export class SlidersPanel {
     }));
   }
 
-  #showState(m, session) {
-    const editing = m.extremes.findIndex((e) => e.id === session.sliders.editing);
-    const state = session.cameraView ? 'camera view (timeline)'
+  #showState(m, shown) {
+    const editing = m.extremes.findIndex((e) => e.id === shown.sliders.editing);
+    const state = shown.cameraView ? 'camera view (timeline)'
       : editing >= 0 ? `editing extreme ${editing + 1}`
         : m.extremes.length ? 'in-between (view only)' : 'no extremes yet';
     $('pose-state').textContent = state;
-    $('pose-state').dataset.state = session.cameraView ? 'camera' : editing >= 0 ? 'editing' : 'inbetween';
-    $('pose-hint').hidden = editing >= 0 || session.cameraView;
+    $('pose-state').dataset.state = shown.cameraView ? 'camera' : editing >= 0 ? 'editing' : 'inbetween';
+    $('pose-hint').hidden = editing >= 0 || shown.cameraView;
     $('pose-hint').textContent = m.extremes.length
       ? 'Viewing an in-between: Create extreme here to draw at these values.'
       : 'Create extreme here to start drawing this model.';
@@ -134,11 +139,11 @@ export class SlidersPanel {
     [...$('channel-sliders').children].forEach((row, i) => row.show(pose.coords[i] ?? m.channels[i].defaultValue));
   }
 
-  #showExtremes(m, session) {
-    const pose = session.sliders;
+  #showExtremes(m, shown) {
+    const pose = shown.sliders;
     const names = m.channels.map((c) => c.name);
     $('extreme-list').replaceChildren(...m.extremes.map((e, i) => el('li', {
-      testid: `extreme-${e.id}`, 'aria-selected': String(e.id === pose.editing && !session.cameraView),
+      testid: `extreme-${e.id}`, 'aria-selected': String(e.id === pose.editing && !shown.cameraView),
       title: e.coords.map((v, k) => `${names[k]} ${fmt(v)}`).join(', '),
       onclick: (ev) => { if (ev.target.tagName !== 'BUTTON') this.editExtreme(e.id); },
     }, el('span', { class: 'marker' }, e.id === pose.editing ? '✎' : e.id === pose.nearest ? '·' : ''),

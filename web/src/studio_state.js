@@ -1,14 +1,16 @@
 // The panels' state: the core's revision-stamped snapshot (core/studio/snapshot.hpp) kept here
 // part by part. After each frame the page asks for the parts changed since the revision it has;
 // panels redraw when a part they show is among them, never by polling getters.
-export const PARTS = Object.freeze(['session', 'document', 'atFrame']);
+export const PARTS = Object.freeze(['tools', 'selection', 'playhead', 'document', 'atFrame']);
 
 export class StudioState {
   constructor() {
     this.revision = -1;
-    this.session = null;
-    this.document = null;
-    this.atFrame = null;
+    this.tools = null;      // the tool, what the paper shows, undo, picks, the pen's settings
+    this.selection = null;  // the model selected, its sliders, the timeline's and Pose tool's instances
+    this.playhead = null;   // the frame, playback, onion skins
+    this.document = null;   // models, scene, timeline, tips, groups, drawing order of the extreme edited
+    this.atFrame = null;    // values at the current frame
   }
 
   /// Brings the state up to date; the names of the parts that changed (empty when none did).
@@ -28,10 +30,10 @@ export class StudioState {
   /// The model with this id in the document part, or null.
   model(id) { return this.document?.models.find((m) => m.id === id) ?? null; }
   /// The selected model, or null.
-  selectedModel() { return this.model(this.session?.selectedModel); }
+  selectedModel() { return this.model(this.selection?.selectedModel); }
   /// The instance the timeline shows, or null.
   timelineInstance() {
-    return this.document?.scene.instances.find((i) => i.id === this.session?.timelineInstance) ?? null;
+    return this.document?.scene.instances.find((i) => i.id === this.selection?.timelineInstance) ?? null;
   }
   /// A property's value at the current frame, from the frame part (undefined when not there).
   valueAt(object, property) {

@@ -61,6 +61,12 @@ export class TimelinePanel {
     }
     this.#bindScrub();
     this.#showOnion();
+    // The lanes' width, watched rather than read each frame (a read after DOM changes forces a layout).
+    this.lanesWidth = $('tl-lanes').clientWidth;
+    new ResizeObserver(() => {
+      this.lanesWidth = $('tl-lanes').clientWidth;
+      this.studio.requestFrame();
+    }).observe($('tl-lanes'));
   }
 
   /// An instance of the selected model (else the first) at the scene origin: the timeline's now.
@@ -72,20 +78,20 @@ export class TimelinePanel {
   }
 
   /// The rows when the document, the timeline's instance, the chosen key or the lanes' width
-  /// changed; the values at the frame when the frame part or the session moved.
+  /// changed; the values at the frame when the frame part or the playhead moved.
   refresh(state, changed) {
-    const session = state.session;
+    const playhead = state.playhead;
     const inst = state.timelineInstance();
-    const width = $('tl-lanes').clientWidth;
+    const width = this.lanesWidth;
     const was = this.rendered;
     if (changed.has('document') || !was || was.instance !== inst?.id || was.key !== this.selectedKey || was.width !== width) {
       this.rows = this.#rows(state, inst);
       this.#render(state.document.timeline, state.document.scene, inst, this.rows, state);
       this.rendered = { instance: inst?.id, key: this.selectedKey, width };
-    } else if (!changed.has('atFrame') && !changed.has('session')) {
+    } else if (!changed.has('atFrame') && !changed.has('playhead')) {
       return;
     }
-    this.#showFrame(state, session);
+    this.#showFrame(state, playhead);
   }
 
   #rows(state, inst) {
@@ -115,7 +121,7 @@ export class TimelinePanel {
     $('scene-instance').replaceChildren(...scene.instances.map((i) =>
       el('option', { value: i.id, selected: i.id === inst?.id }, `${i.id} · ${state.model(i.modelId)?.name ?? i.modelId}`)));
     $('scene-instance').disabled = scene.instances.length === 0;
-    const width = $('tl-lanes').clientWidth - HEAD_PX;
+    const width = this.lanesWidth - HEAD_PX;
     this.laneWidth = Math.max(50, width);
     this.#renderRuler(tl);
     const body = rows.map((r) => (r.header ? el('div', { class: 'tl-row tl-header' }, r.header) : this.#trackRow(r, tl)));
@@ -238,15 +244,15 @@ export class TimelinePanel {
   }
 
   /// The frame number, the playhead, play state and the values at this frame.
-  #showFrame(state, session) {
-    const f = session.frame;
+  #showFrame(state, playhead) {
+    const f = playhead.frame;
     const tl = state.document.timeline;
     if (document.activeElement !== $('tl-frame')) $('tl-frame').value = f;
     $('tl-playhead').style.left = `${HEAD_PX + frameX(f, tl.frameCount, this.laneWidth ?? 50)}px`;
-    $('tl-play').textContent = session.playing ? '❚❚' : '▶';
-    $('tl-play').setAttribute('aria-pressed', String(session.playing));
-    $('tl-loop').setAttribute('aria-pressed', String(session.loop));
-    $('tl-camera-view').setAttribute('aria-pressed', String(session.cameraView));
+    $('tl-play').textContent = playhead.playing ? '❚❚' : '▶';
+    $('tl-play').setAttribute('aria-pressed', String(playhead.playing));
+    $('tl-loop').setAttribute('aria-pressed', String(playhead.loop));
+    $('tl-camera-view').setAttribute('aria-pressed', String(playhead.cameraView));
     for (const row of $('tl-rows').children) {
       if (row.poseValue) {
         const p = state.atFrame.bonePoses.find((b) => b.boneId === row.dataset.bone);

@@ -1,51 +1,12 @@
-// The pure parts of the animation UI: real-time playback arithmetic, going to keys, frame
-// ruler mapping, slider snapping onto extremes, and what a drop in the sorting order means.
+// The pure parts of the animation UI: frame ruler mapping, slider snapping onto extremes, and
+// what a drop in the sorting order means. (Playback arithmetic and going to keys are the core's
+// now: native_tests/studio/playhead_test.cpp, studio_timeline_test.cpp and playhead.test.mjs.)
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { frameAt, neighbourKey, Playback } from '../src/playback.js';
-import { snapToExtreme } from '../src/pose_panel.js';
+import { snapToExtreme } from '../src/sliders_panel.js';
 import { blocksOf, dropAction } from '../src/sorting_panel.js';
 import { frameX, xFrame } from '../src/timeline_panel.js';
-
-test('playback advances one frame per 1/fps seconds from where it started', () => {
-  assert.equal(frameAt(0, { startFrame: 3, fps: 24, frameCount: 48 }).frame, 3);
-  assert.equal(frameAt(1000 / 24 - 0.5, { startFrame: 3, fps: 24, frameCount: 48 }).frame, 3);
-  assert.equal(frameAt(1000 / 24, { startFrame: 3, fps: 24, frameCount: 48 }).frame, 4);
-  assert.equal(frameAt(1000, { fps: 12, frameCount: 48 }).frame, 12);
-  assert.equal(frameAt(1000, { fps: 30, frameCount: 48 }).frame, 30);
-});
-
-test('without loop playback stops on the last frame; with loop it wraps to frame 0', () => {
-  assert.deepEqual(frameAt(5000, { fps: 24, frameCount: 24, loop: false }), { frame: 23, ended: true });
-  assert.deepEqual(frameAt(1000, { fps: 24, frameCount: 24, loop: true }), { frame: 0, ended: false });
-  assert.deepEqual(frameAt(1250, { fps: 24, frameCount: 24, loop: true }), { frame: 6, ended: false });
-});
-
-test('a Playback clock stops itself at the end and restarts from 0 when played again', () => {
-  let now = 0;
-  const p = new Playback(() => now);
-  p.loop = false;
-  p.play(20, 24);
-  now = 1000 / 24 * 2;
-  assert.equal(p.tick(24, 24), 22);
-  now = 10000;
-  assert.equal(p.tick(24, 24), 23);
-  assert.equal(p.playing, false);
-  assert.equal(p.tick(24, 24), null);
-  p.play(23, 24);
-  now += 1;
-  assert.equal(p.tick(24, 24), 0);
-});
-
-test('previous and next key skip the current frame and stay put at the ends', () => {
-  const frames = [23, 0, 12, 12];
-  assert.equal(neighbourKey(frames, 12, 1), 23);
-  assert.equal(neighbourKey(frames, 12, -1), 0);
-  assert.equal(neighbourKey(frames, 5, 1), 12);
-  assert.equal(neighbourKey(frames, 23, 1), null);
-  assert.equal(neighbourKey(frames, 0, -1), null);
-});
 
 test('the ruler maps frames to lane pixels and back', () => {
   for (const [count, width] of [[24, 480], [48, 700], [7, 333]]) {

@@ -6,6 +6,7 @@ import assert from 'node:assert/strict';
 import { applyBrush, DEFAULT_BRUSH, mergeBrush } from '../src/brush.js';
 import { Phase, RecordQueue } from '../src/records.js';
 import { loadCore } from './support/load_core.mjs';
+import { ok, refused } from './support/results.mjs';
 import { editImageData, encodePng, softDotPng, stripesPng } from './support/png_encode.mjs';
 
 function drawLine(core, x0, y0, x1, y1, n = 30) {
@@ -16,30 +17,29 @@ function drawLine(core, x0, y0, x1, y1, n = 30) {
   }
   q.push(Phase.Up, 1, 0, x1, y1, 0.8, 0, 0, n * 8 + 8);
   const { data, count } = q.take();
-  core.pointer(data, count);
+  ok(core.pointer(data, count), 'the line');
   core.frame();
 }
 
 const strokes = (core) => JSON.parse(core.saveProject()).strokes;
 /// Chooses the tip as the tip picker does: the brush's other settings stay.
 function paintWith(core, tipId) {
-  const b = core.getBrushStyle();
-  return core.setBrushStyle(b.kind, b.softness, b.spacing, b.flowRate, b.jitter, tipId);
+  const { kind, softness, spacing, flowRate, jitter } = core.getBrushStyle();
+  return core.setBrushStyle({ kind, softness, spacing, flowRate, jitter, tipId });
 }
 
 test('a loaded PNG becomes a listed tip with its size, its bytes kept verbatim; undo and redo take it back and again', async () => {
   const core = await loadCore();
   const png = softDotPng(32);
-  const id = core.addBrushTip('soft dot', png);
+  const id = ok(core.addBrushTip('soft dot', png));
   assert.match(id, /^t\d+$/);
-  assert.equal(core.lastError(), '');
   assert.deepEqual(core.brushTips(), [{ id, name: 'soft dot', width: 32, height: 32 }]);
-  assert.deepEqual([...core.brushTipPng(id)], [...png]);
+  assert.deepEqual([...ok(core.brushTipPng(id))], [...png]);
   assert.ok(core.canUndo());
-  assert.ok(core.undo());
+  ok(core.undo());
   assert.deepEqual(core.brushTips(), []);
-  assert.equal(core.brushTipPng(id), null);
-  assert.ok(core.redo());
+  refused(core.brushTipPng(id), new RegExp(`^no brush tip ${id}$`));
+  ok(core.redo());
   assert.deepEqual(core.brushTips().map((t) => t.id), [id]);
   core.dispose();
 });
@@ -73,8 +73,7 @@ for (const [what, [bytes, reason]] of Object.entries(broken)) {
     drawLine(core, 10, 10, 200, 80);
     const before = core.saveProject();
     const revision = core.documentRevision();
-    assert.equal(core.addBrushTip('bad', bytes), '');
-    assert.match(core.lastError(), reason);
+    refused(core.addBrushTip('bad', bytes), reason);
     assert.equal(core.saveProject(), before);
     assert.equal(core.documentRevision(), revision);
     assert.deepEqual(core.brushTips(), []);
@@ -84,41 +83,39 @@ for (const [what, [bytes, reason]] of Object.entries(broken)) {
 
 test('a tip is renamed and removed as undoable edits; removing the chosen tip puts the brush back on the round tip', async () => {
   const core = await loadCore();
-  const a = core.addBrushTip('dot', softDotPng(16));
-  const b = core.addBrushTip('stripes', stripesPng(24));
+  const a = ok(core.addBrushTip('dot', softDotPng(16)));
+  const b = ok(core.addBrushTip('stripes', stripesPng(24)));
   assert.notEqual(a, b);
-  assert.ok(core.renameBrushTip(b, 'canvas'));
+  ok(core.renameBrushTip(b, 'canvas'));
   assert.deepEqual(core.brushTips().map((t) => t.name), ['dot', 'canvas']);
-  assert.ok(core.undo());
+  ok(core.undo());
   assert.deepEqual(core.brushTips().map((t) => t.name), ['dot', 'stripes']);
 
-  assert.ok(paintWith(core, b));
+  ok(paintWith(core, b));
   assert.equal(core.getBrushStyle().tipId, b);
-  assert.ok(core.removeBrushTip(b));
+  ok(core.removeBrushTip(b));
   assert.deepEqual(core.brushTips().map((t) => t.id), [a]);
   assert.equal(core.getBrushStyle().tipId, '', 'the brush is back on the round tip');
-  assert.ok(core.undo());
+  ok(core.undo());
   assert.deepEqual(core.brushTips().map((t) => t.id), [a, b]);
 
-  assert.equal(core.removeBrushTip('t999999'), false);
-  assert.equal(core.lastError(), 'no brush tip t999999');
-  assert.equal(core.renameBrushTip('t999999', 'x'), false);
-  assert.equal(core.lastError(), 'no brush tip t999999');
+  assert.equal(refused(core.removeBrushTip('t999999')), 'no brush tip t999999');
+  assert.equal(refused(core.renameBrushTip('t999999', 'x')), 'no brush tip t999999');
   core.dispose();
 });
 
 test('the panel\'s brush settings reach the next stroke; strokes drawn before keep theirs', async () => {
   const core = await loadCore();
   let brush = mergeBrush(DEFAULT_BRUSH, { maxWidth: 20, minWidth: 4 });
-  applyBrush(core, brush);
+  assert.equal(applyBrush(core, brush), '', 'the core takes the panel\'s settings');
   drawLine(core, 20, 20, 300, 40);
-  const tip = core.addBrushTip('dot', softDotPng(32));
-  assert.ok(paintWith(core, tip));
+  const tip = ok(core.addBrushTip('dot', softDotPng(32)));
+  ok(paintWith(core, tip));
   brush = mergeBrush(brush, { kind: 'paint', opacity: 0.6, softness: 0.5, spacing: 0.4, jitter: 0.3 });
-  applyBrush(core, brush);
+  assert.equal(applyBrush(core, brush), '', 'the core takes the panel\'s settings');
   drawLine(core, 20, 120, 300, 140);
   brush = mergeBrush(brush, { kind: 'air', flowRate: 35 });
-  applyBrush(core, brush);
+  assert.equal(applyBrush(core, brush), '', 'the core takes the panel\'s settings');
   drawLine(core, 20, 220, 300, 240);
 
   const [solid, paint, air] = strokes(core);

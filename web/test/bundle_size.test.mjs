@@ -1,4 +1,5 @@
-// Budget: the app's .wasm + .js together stay within 400 KB gzip-compressed (issue 2).
+// Budget: the app's .wasm + .js together stay within 640 KB gzip-compressed (issue 11; was 400 KB
+// under issue 2).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
@@ -6,11 +7,12 @@ import { gzipSync } from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 
 const build = fileURLToPath(new URL('../../public/build/', import.meta.url));
+const BUDGET_KB = 640;
 
-test('wasm + js of the app are at most 400 KB gzipped', () => {
+test(`wasm + js of the app are at most ${BUDGET_KB} KB gzipped`, () => {
   const bytes = ['inkbetween.wasm', 'inkbetween.js']
     .map((name) => gzipSync(readFileSync(build + name), { level: 9 }).length)
     .reduce((a, b) => a + b, 0);
   console.log(`app module: ${(bytes / 1024).toFixed(1)} KB gzipped`);
-  assert.ok(bytes <= 400 * 1024, `${bytes} bytes gzipped`);
+  assert.ok(bytes <= BUDGET_KB * 1024, `${bytes} bytes gzipped`);
 });

@@ -3,6 +3,7 @@ import assert from 'node:assert/strict';
 
 import { Phase, RECORD_SIZE, RecordQueue } from '../src/records.js';
 import { loadCore } from './support/load_core.mjs';
+import { ok, refused } from './support/results.mjs';
 
 function drawLine(core, x0, y0, x1, y1, n = 30) {
   const q = new RecordQueue();
@@ -12,7 +13,7 @@ function drawLine(core, x0, y0, x1, y1, n = 30) {
   }
   q.push(Phase.Up, 1, 0, x1, y1, 0.8, 0, 0, n * 4 + 4);
   const { data, count } = q.take();
-  core.pointer(data, count);
+  ok(core.pointer(data, count), 'the line');
   core.frame();
 }
 
@@ -32,10 +33,7 @@ for (const [what, text] of Object.entries(badFiles)) {
     drawLine(core, 10, 10, 200, 120);
     const before = core.saveProject();
     const revision = core.documentRevision();
-    const r = core.loadProject(text);
-    assert.equal(r.ok, false);
-    assert.equal(typeof r.error, 'string');
-    assert.ok(r.error.length > 0);
+    refused(core.loadProject(text));
     assert.equal(core.saveProject(), before);
     assert.equal(core.documentRevision(), revision);
     assert.equal(core.stats().strokes, 1);
@@ -60,10 +58,10 @@ test('undo and redo of a stroke go through the bindings', async () => {
   const core = await loadCore();
   drawLine(core, 0, 0, 100, 100);
   assert.equal(core.canUndo(), true);
-  assert.equal(core.undo(), true);
+  assert.deepEqual(core.undo(), { ok: true });
   core.frame();
   assert.equal(core.stats().strokes, 0);
-  assert.equal(core.redo(), true);
+  assert.deepEqual(core.redo(), { ok: true });
   core.frame();
   assert.equal(core.stats().strokes, 1);
   core.dispose();

@@ -7,16 +7,19 @@ import assert from 'node:assert/strict';
 
 import { Phase, RecordQueue } from '../src/records.js';
 import { loadCore } from './support/load_core.mjs';
+import { ok, refused } from './support/results.mjs';
 
-/// A mouse gesture through `points` ([x, y] CSS px = scene px at the default view).
+/// A mouse gesture through `points` ([x, y] CSS px = scene px at the default view); the core's
+/// result for the records.
 function gesture(core, points) {
   const q = new RecordQueue();
   points.forEach(([x, y], i) => q.push(i === 0 ? Phase.Down : Phase.Move, 0, 0, x, y, 0.5, 0, 0, i * 8));
   const [x, y] = points[points.length - 1];
   q.push(Phase.Up, 0, 0, x, y, 0.5, 0, 0, points.length * 8);
   const { data, count } = q.take();
-  core.pointer(data, count);
+  const r = core.pointer(data, count);
   core.frame();
+  return r;
 }
 
 const along = (x0, y0, x1, y1, n = 40) =>
@@ -27,9 +30,9 @@ const box = (x0, y0, x1, y1) => loop([[x0, y0], [x1, y0], [x1, y1], [x0, y1]]);
 
 /// Three wavy horizontal lines at y = 100, 200, 300 from x = 40 to 460 (many control points).
 function drawLines(core) {
-  core.setTool('pen');
+  ok(core.setTool('pen'));
   for (const y of [100, 200, 300]) {
-    gesture(core, Array.from({ length: 85 }, (_, i) => [40 + i * 5, y + 12 * Math.sin(i / 6)]));
+    ok(gesture(core, Array.from({ length: 85 }, (_, i) => [40 + i * 5, y + 12 * Math.sin(i / 6)])), `the line at y ${y}`);
   }
 }
 
@@ -46,7 +49,7 @@ async function studioWithLines() {
 
 test('a lasso with the Group tool picks exactly the control points inside it, across strokes', async () => {
   const core = await studioWithLines();
-  assert.ok(core.setTool('group'));
+  ok(core.setTool('group'));
   assert.equal(core.getTool(), 'group');
   const area = [200, 60, 300, 240];
   gesture(core, box(...area));
@@ -62,11 +65,10 @@ test('a lasso with the Group tool picks exactly the control points inside it, ac
 
 test('the box pick shape picks between the drag ends; an unknown shape is refused', async () => {
   const core = await studioWithLines();
-  core.setTool('group');
-  assert.equal(core.setPickShape('circle'), false);
-  assert.match(core.lastError(), /lasso.*box/);
+  ok(core.setTool('group'));
+  refused(core.setPickShape('circle'), /lasso.*box/);
   assert.equal(core.pickShape(), 'lasso');
-  assert.ok(core.setPickShape('box'));
+  ok(core.setPickShape('box'));
   gesture(core, along(100, 250, 160, 350, 10));
   assert.deepEqual(core.pointPick().map((p) => p.curveId), [core.strokePath(2).id]);
   const picked = new Set(core.pointPick()[0].indices);
@@ -81,7 +83,7 @@ test('the numeric transform moves only the picked points, about the pivot, in on
   const before = [0, 1, 2].map((i) => pairs(points(core, i)));
   const picked = core.pointPick().map((p) => new Set(p.indices));
   const [px, py] = core.pointPivot();
-  assert.ok(core.transformPoints(0, 0, 90, 1, 1), core.lastError());
+  ok(core.transformPoints(0, 0, 90, 1, 1));
   for (let i = 0; i < 3; i++) {
     pairs(points(core, i)).forEach(([x, y], k) => {
       const [x0, y0] = before[i][k];
@@ -92,7 +94,7 @@ test('the numeric transform moves only the picked points, about the pivot, in on
       }
     });
   }
-  assert.ok(core.undo());
+  ok(core.undo());
   assert.deepEqual([0, 1, 2].map((i) => pairs(points(core, i))), before);
   core.dispose();
 });
@@ -102,55 +104,55 @@ test('a saved group restores the same points with its anchor as the pivot, also 
   core.setTool('group');
   gesture(core, box(200, 60, 300, 240));
   const pick = core.pointPick();
-  assert.ok(core.setPointPivot(250, 150));
-  const id = core.saveGroup('middle', false);
+  ok(core.setPointPivot(250, 150));
+  const id = ok(core.saveGroup('middle', false));
   assert.match(id, /^g\d+$/);
   assert.deepEqual(core.groups().map((g) => [g.id, g.name, g.parentId, g.anchor]), [[id, 'middle', '', [250, 150]]]);
   assert.equal(core.restoredGroup(), id);
   core.clearPointPick();
   assert.equal(core.pickedPointCount(), 0);
-  assert.ok(core.restoreGroup(id));
+  ok(core.restoreGroup(id));
   assert.deepEqual(core.pointPick(), pick);
   assert.deepEqual(core.pointPivot(), [250, 150]);
-  assert.ok(core.renameGroup(id, 'waist'));
+  ok(core.renameGroup(id, 'waist'));
   assert.equal(core.groups()[0].name, 'waist');
-  assert.ok(core.undo());
+  ok(core.undo());
   assert.equal(core.groups()[0].name, 'middle');
-  assert.ok(core.deleteGroup(id));
+  ok(core.deleteGroup(id));
   assert.deepEqual(core.groups(), []);
-  assert.ok(core.undo());
+  ok(core.undo());
   assert.equal(core.groups().length, 1);
   // Saved with the project and read back.
   const text = core.saveProject();
   core.newProject();
   assert.deepEqual(core.groups(), []);
-  assert.ok(core.loadProject(text).ok);
+  ok(core.loadProject(text));
   assert.deepEqual(core.groups().map((g) => g.name), ['middle']);
   core.dispose();
 });
 
 test('a model group restores in another extreme of the model; moving it there leaves the first extreme as it was', async () => {
   const core = await studioWithLines();
-  core.setTool('select');
-  core.selectAll();
-  const model = core.createModel('lines', true);
-  core.setTool('group');
-  gesture(core, box(200, 60, 300, 240));
+  ok(core.setTool('select'));
+  ok(core.selectAll());
+  const model = ok(core.createModel('lines', true));
+  ok(core.setTool('group'));
+  ok(gesture(core, box(200, 60, 300, 240)));
   const pick = core.pointPick();
-  const id = core.saveGroup('middle', false);
-  assert.deepEqual(core.modelGroups(model).map((g) => g.id), [id]);
-  const first = core.poseState().editing;
-  assert.ok(core.setChannel('yaw', 90));
-  assert.ok(core.createExtreme());
-  const second = core.poseState().editing;
+  const id = ok(core.saveGroup('middle', false));
+  assert.deepEqual(ok(core.modelGroups(model)).map((g) => g.id), [id]);
+  const first = core.sliders().editing;
+  ok(core.setChannel('yaw', 90));
+  ok(core.createExtreme());
+  const second = core.sliders().editing;
   assert.notEqual(second, first);
   assert.equal(core.pickedPointCount(), 0, 'a new target forgets the pick');
-  assert.ok(core.restoreGroup(id), core.lastError());
+  ok(core.restoreGroup(id));
   assert.deepEqual(core.pointPick(), pick, 'the copy has the same curves at the same places');
-  assert.ok(core.transformPoints(30, 0, 0, 1, 1));
+  ok(core.transformPoints(30, 0, 0, 1, 1));
   core.frame();
   const moved = [0, 1].map((i) => pairs([...core.drawingPath(i).points]));
-  assert.ok(core.editExtreme(first));
+  ok(core.editExtreme(first));
   core.frame();
   const original = [0, 1].map((i) => pairs([...core.drawingPath(i).points]));
   for (let i = 0; i < 2; i++) {
@@ -165,21 +167,20 @@ test('a model group restores in another extreme of the model; moving it there le
 
 test('a parent group carries its child; a link that would loop is refused with nothing changed', async () => {
   const core = await studioWithLines();
-  core.setTool('group');
+  ok(core.setTool('group'));
   gesture(core, box(300, 60, 470, 240));
-  const upper = core.saveGroup('upper arm', true);
+  const upper = ok(core.saveGroup('upper arm', true));
   gesture(core, box(400, 60, 470, 240));
-  const fore = core.saveGroup('forearm', true);
-  assert.ok(core.setGroupParent(fore, upper));
+  const fore = ok(core.saveGroup('forearm', true));
+  ok(core.setGroupParent(fore, upper));
   assert.equal(core.groups().find((g) => g.id === fore).parentId, upper);
   const before = core.saveProject();
-  assert.equal(core.setGroupParent(upper, fore), false);
-  assert.match(core.lastError(), /loop|cycle/i);
+  refused(core.setGroupParent(upper, fore), /loop|cycle/i);
   assert.equal(core.saveProject(), before);
   const tips = [0, 1].map((i) => pairs(points(core, i)).at(-1));  // the line ends sit in the forearm
   const starts = [0, 1].map((i) => pairs(points(core, i))[0]);
-  assert.ok(core.restoreGroup(upper));
-  assert.ok(core.transformPoints(0, 0, -30, 1, 1));
+  ok(core.restoreGroup(upper));
+  ok(core.transformPoints(0, 0, -30, 1, 1));
   [0, 1].forEach((i) => assert.notDeepEqual(pairs(points(core, i)).at(-1), tips[i], `curve ${i}'s end turned with its parent`));
   [0, 1].forEach((i) => assert.deepEqual(pairs(points(core, i))[0], starts[i], 'the line starts are in no group and stay'));
   core.dispose();
@@ -188,16 +189,16 @@ test('a parent group carries its child; a link that would loop is refused with n
 test('two strokes with the Deform tool bend only the picked part, one undo step; settings are the core\'s', async () => {
   const core = await studioWithLines();
   assert.deepEqual(core.deformSettings(), { cellsX: 8, cellsY: 8, segments: 8, local: true, reach: 80 });
-  assert.ok(core.setDeformSettings(6, 4, 10, false, 80));
+  ok(core.setDeformSettings(6, 4, 10, false, 80));
   assert.deepEqual(core.deformSettings(), { cellsX: 6, cellsY: 4, segments: 10, local: false, reach: 80 });
-  core.setTool('group');
-  gesture(core, box(200, 60, 300, 240));
+  ok(core.setTool('group'));
+  ok(gesture(core, box(200, 60, 300, 240)));
   const picked = core.pointPick().map((p) => new Set(p.indices));
   const before = [0, 1, 2].map((i) => pairs(points(core, i)));
-  assert.ok(core.setTool('deform'));
-  gesture(core, along(200, 150, 300, 150));
+  ok(core.setTool('deform'));
+  ok(gesture(core, along(200, 150, 300, 150)));
   assert.ok(core.deformSourceReady());
-  gesture(core, along(200, 150, 300, 150).map(([x, y]) => [x, y - 40 * Math.sin(((x - 200) / 100) * Math.PI)]));
+  ok(gesture(core, along(200, 150, 300, 150).map(([x, y]) => [x, y - 40 * Math.sin(((x - 200) / 100) * Math.PI)])));
   assert.equal(core.toolMessage(), '');
   assert.equal(core.deformSourceReady(), false, 'the next stroke is a new source');
   let changed = 0;
@@ -209,9 +210,9 @@ test('two strokes with the Deform tool bend only the picked part, one undo step;
   }
   const total = picked.reduce((n, set) => n + set.size, 0);
   assert.ok(total > 0 && changed >= total / 2, `the picked points moved (${changed} of ${total})`);
-  assert.ok(core.undo());
+  ok(core.undo());
   assert.deepEqual([0, 1, 2].map((i) => pairs(points(core, i))), before);
-  assert.ok(core.undo(), 'the settings change is its own step');
+  ok(core.undo(), 'the settings change is its own step');
   assert.equal(core.deformSettings().cellsX, 8);
   core.dispose();
 });
@@ -220,23 +221,24 @@ test('refusals are values with a message, and the drawing, groups and history st
   const core = await studioWithLines();
   const unchanged = (what, call) => {
     const text = core.saveProject(), revision = core.documentRevision(), undo = core.canUndo();
-    assert.equal(call(), what === 'id' ? '' : false, what);
-    assert.ok(core.lastError().length > 5, `a reason: "${core.lastError()}"`);
+    const error = refused(call(), undefined, what);
+    assert.ok(error.length > 5, `${what}: a reason: "${error}"`);
     assert.equal(core.saveProject(), text);
     assert.equal(core.documentRevision(), revision);
     assert.equal(core.canUndo(), undo);
+    return error;
   };
   unchanged('tool', () => core.setTool('lasso'));
-  unchanged('transform with nothing picked', () => core.transformPoints(10, 0, 0, 1, 1));
-  assert.match(core.lastError(), /nothing is picked/);
-  unchanged('id', () => core.saveGroup('nothing', false));
+  assert.match(unchanged('transform with nothing picked', () => core.transformPoints(10, 0, 0, 1, 1)), /nothing is picked/);
+  unchanged('save a group with nothing picked', () => core.saveGroup('nothing', false));
   unchanged('pivot with nothing picked', () => core.setPointPivot(1, 2));
   unchanged('restore an unknown group', () => core.restoreGroup('g999'));
-  core.setTool('group');
-  gesture(core, box(200, 60, 300, 240));
+  ok(core.setTool('group'));
+  ok(gesture(core, box(200, 60, 300, 240)));
+  assert.ok(core.pickedPointCount() > 0, 'points are picked for the refusals below');
   unchanged('scale 0', () => core.transformPoints(0, 0, 0, 0, 1));
   unchanged('not a number', () => core.transformPoints(NaN, 0, 0, 1, 1));
-  unchanged('id', () => core.saveGroup('', false));
+  unchanged('save a group without a name', () => core.saveGroup('', false));
   unchanged('pivot not a number', () => core.setPointPivot(Infinity, 0));
   unchanged('cells 0', () => core.setDeformSettings(0, 8, 8, true, 80));
   unchanged('cells 2.5', () => core.setDeformSettings(2.5, 8, 8, true, 80));
@@ -248,11 +250,11 @@ test('refusals are values with a message, and the drawing, groups and history st
 
 test('a lasso with no area picks nothing and says why; a source drawn over nothing is refused by the Deform tool', async () => {
   const core = await loadCore();
-  core.setTool('group');
+  ok(core.setTool('group'));
   gesture(core, along(10, 10, 200, 10));
   assert.equal(core.pickedPointCount(), 0);
   assert.ok(core.toolMessage().length > 5, `a message: "${core.toolMessage()}"`);
-  core.setTool('deform');
+  ok(core.setTool('deform'));
   const text = core.saveProject();
   gesture(core, along(10, 50, 200, 50));
   gesture(core, along(10, 50, 200, 80));
@@ -263,49 +265,48 @@ test('a lasso with no area picks nothing and says why; a source drawn over nothi
 
 test('an in-between shows no points to edit: the level 3 edits are refused there', async () => {
   const core = await studioWithLines();
-  core.setTool('select');
-  core.selectAll();
-  core.createModel('lines', true);
-  core.setTool('group');
-  gesture(core, box(200, 60, 300, 240));
-  const id = core.saveGroup('middle', false);
-  assert.ok(core.setChannel('yaw', 45));
+  ok(core.setTool('select'));
+  ok(core.selectAll());
+  ok(core.createModel('lines', true));
+  ok(core.setTool('group'));
+  ok(gesture(core, box(200, 60, 300, 240)));
+  const id = ok(core.saveGroup('middle', false));
+  ok(core.setChannel('yaw', 45));
   assert.equal(core.canDraw(), false);
   const text = core.saveProject();
-  assert.equal(core.restoreGroup(id), false);
-  assert.match(core.lastError(), /extreme/);
-  assert.equal(core.transformPoints(5, 0, 0, 1, 1), false);
+  refused(core.restoreGroup(id), /extreme/);
+  refused(core.transformPoints(5, 0, 0, 1, 1));
   assert.equal(core.saveProject(), text);
   core.dispose();
 });
 
 test('a group of a model is turned per instance by a key on group:<id>, and the pose carries its child', async () => {
   const core = await studioWithLines();
-  core.setTool('select');
-  core.selectAll();
-  const model = core.createModel('arm', true);
-  core.setTool('group');
-  gesture(core, box(300, 60, 470, 240));
-  const upper = core.saveGroup('upper arm', true);
-  gesture(core, box(400, 60, 470, 240));
-  const fore = core.saveGroup('forearm', true);
-  assert.ok(core.setGroupParent(fore, upper));
-  const inst = core.addInstance(model);
+  ok(core.setTool('select'));
+  ok(core.selectAll());
+  const model = ok(core.createModel('arm', true));
+  ok(core.setTool('group'));
+  ok(gesture(core, box(300, 60, 470, 240)));
+  const upper = ok(core.saveGroup('upper arm', true));
+  ok(gesture(core, box(400, 60, 470, 240)));
+  const fore = ok(core.saveGroup('forearm', true));
+  ok(core.setGroupParent(fore, upper));
+  const inst = ok(core.addInstance(model));
   core.setCameraView(true);
   core.goToFrame(0);
   core.frame();
   const still = [0, 1].map((i) => pairs([...core.drawingPath(i).points]));
   // The pose panel's slider: a value set on a group angle becomes a key at this frame.
-  assert.ok(core.setProperty(inst, `group:${upper}`, 40), core.lastError());
+  ok(core.setProperty(inst, `group:${upper}`, 40));
   const track = core.timelineInfo().tracks.find((t) => t.property === `group:${upper}`);
   assert.deepEqual(track.keys.map((k) => [k.frame, k.value]), [[0, 40]]);
-  assert.equal(core.propertyValue(inst, `group:${upper}`), 40);
+  assert.equal(ok(core.propertyValue(inst, `group:${upper}`)), 40);
   core.frame();
   const posed = [0, 1].map((i) => pairs([...core.drawingPath(i).points]));
   for (let i = 0; i < 2; i++) {
     assert.ok(near(posed[i][0], still[i][0]), 'points outside the hierarchy stay');
     assert.notDeepEqual(posed[i].at(-1), still[i].at(-1), 'the forearm (child) end moved with the upper arm');
   }
-  assert.equal(core.setKey(inst, 'group:g999', 0, 10, 'linear', 0, 0, 0), false, 'a group the model lacks is refused');
+  refused(core.setKey(inst, 'group:g999', 0, 10, 'linear', 0, 0, 0), undefined, 'a group the model lacks is refused');
   core.dispose();
 });

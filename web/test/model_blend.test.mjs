@@ -1,5 +1,5 @@
 // In-betweening through the wasm module, driven as the page drives it: a model made with the
-// App's calls, a stroke drawn with pointer records, a second extreme made by "copy and
+// Studio's calls, a stroke drawn with pointer records, a second extreme made by "copy and
 // re-edit" (the copy moved with the select tool's numeric transform). On an extreme the drawing shown is that
 // extreme exactly; midway the control points and widths are the averages; the animation
 // through the camera at rest ends on its last key's extreme. Refusals are values.
@@ -8,6 +8,7 @@ import assert from 'node:assert/strict';
 
 import { Phase, RecordQueue } from '../src/records.js';
 import { loadCore } from './support/load_core.mjs';
+import { ok, refused } from './support/results.mjs';
 
 let core;
 before(async () => { core = await loadCore(); core.resize(800, 600, 1); });
@@ -18,7 +19,7 @@ function gesture(points, device = 1) {
   const [x, y, p = 0.6] = points.at(-1);
   q.push(Phase.Up, device, 0, x, y, p, 0, 0, points.length * 4);
   const { data, count } = q.take();
-  core.pointer(data, count);
+  ok(core.pointer(data, count), 'the gesture');
   core.frame();
 }
 
@@ -46,10 +47,10 @@ let modelId, front, side, frontPaths, sidePaths;
 
 test('a model drawn in two extremes: front at yaw 0, the copy moved down at yaw 90', () => {
   core.newProject();
-  modelId = core.createModel('wave', false);
-  assert.ok(modelId, core.lastError());
+  modelId = ok(core.createModel('wave', false));
+  assert.ok(modelId);
   assert.equal(core.selectedModel(), modelId);
-  front = core.poseState().editing;
+  front = core.sliders().editing;
   assert.ok(front, 'the first extreme is edited');
   assert.equal(core.canDraw(), true);
   core.setTool('pen');
@@ -57,17 +58,17 @@ test('a model drawn in two extremes: front at yaw 0, the copy moved down at yaw 
   frontPaths = shown();
   assert.equal(frontPaths.length, 1);
 
-  assert.equal(core.setChannel('yaw', 90), true);
+  ok(core.setChannel('yaw', 90));
   core.frame();
-  assert.equal(core.poseState().editing, '', 'off the extreme: viewing an in-between');
+  assert.equal(core.sliders().editing, '', 'off the extreme: viewing an in-between');
   assert.equal(core.canDraw(), false);
-  side = core.createExtreme();
-  assert.ok(side, core.lastError());
-  assert.equal(core.poseState().editing, side);
-  core.setTool('select');
-  core.selectAll();
+  side = ok(core.createExtreme());
+  assert.ok(side);
+  assert.equal(core.sliders().editing, side);
+  ok(core.setTool('select'));
+  ok(core.selectAll());
   assert.equal(core.selectionCount(), 1);
-  core.transformSelection(0, 100, 0, 1, 1);
+  ok(core.transformSelection(0, 100, 0, 1, 1));
   core.frame();
   sidePaths = shown();
   assert.equal(sidePaths[0].id, frontPaths[0].id, 'the same curve, matched by id');
@@ -76,34 +77,34 @@ test('a model drawn in two extremes: front at yaw 0, the copy moved down at yaw 
 });
 
 test('on each extreme the in-between is that extreme exactly', () => {
-  core.setChannel('yaw', 1);  // leave the extreme, then come back onto it from the in-between side
-  core.setChannel('yaw', 0);
+  ok(core.setChannel('yaw', 1));  // leave the extreme, then come back onto it from the in-between side
+  ok(core.setChannel('yaw', 0));
   core.frame();
   assertClose(shown()[0].points, frontPaths[0].points, 1e-9, 'front');
-  core.setChannel('yaw', 90);
+  ok(core.setChannel('yaw', 90));
   core.frame();
   assertClose(shown()[0].points, sidePaths[0].points, 1e-9, 'side');
 });
 
 test('midway between the two extremes control points and widths are the averages', () => {
-  core.setChannel('yaw', 45);
+  ok(core.setChannel('yaw', 45));
   core.frame();
   const mid = shown();
   assert.equal(mid.length, 1);
   const avg = (a, b) => a.map((v, i) => (v + b[i]) / 2);
   assertClose(mid[0].points, avg(frontPaths[0].points, sidePaths[0].points), 1e-4, 'points');
   assertClose(mid[0].widths, avg(frontPaths[0].widths, sidePaths[0].widths), 1e-4, 'widths');
-  core.setChannel('yaw', 22.5);
+  ok(core.setChannel('yaw', 22.5));
   core.frame();
   const quarter = shown()[0].points;
   assert.ok(Math.abs(quarter[1] - (frontPaths[0].points[1] + 25)) < 1e-4, 'a quarter of the way: 25 px down');
 });
 
 test('keys on the instance yaw animate between the extremes through the camera at rest', () => {
-  const inst = core.addInstance(modelId);
-  assert.ok(inst, core.lastError());
-  assert.equal(core.setKey(inst, 'yaw', 0, 0, 'linear', 0, 0, 0), true);
-  assert.equal(core.setKey(inst, 'yaw', 23, 90, 'linear', 0, 0, 0), true);
+  const inst = ok(core.addInstance(modelId));
+  assert.ok(inst);
+  ok(core.setKey(inst, 'yaw', 0, 0, 'linear', 0, 0, 0));
+  ok(core.setKey(inst, 'yaw', 23, 90, 'linear', 0, 0, 0));
   assert.deepEqual(core.timelineInfo().tracks.find((t) => t.object === inst).keys.map((k) => [k.frame, k.value]),
     [[0, 0], [23, 90]]);
   core.setCameraView(true);
@@ -114,7 +115,7 @@ test('keys on the instance yaw animate between the extremes through the camera a
   core.goToFrame(23);
   core.frame();
   assertClose(shown()[0].points, sidePaths[0].points, 1e-6, 'frame 23 (the last key)');
-  assert.equal(core.propertyValue(inst, 'yaw'), 90);
+  assert.equal(ok(core.propertyValue(inst, 'yaw')), 90);
   core.goToFrame(11.5);
   core.frame();
   assert.ok(Math.abs(shown()[0].points[1] - (frontPaths[0].points[1] + 50)) < 1e-3, 'midway in time, midway in shape');
@@ -122,7 +123,7 @@ test('keys on the instance yaw animate between the extremes through the camera a
   core.setCameraView(false);
 });
 
-test('refused calls return false or "" with a reason and change nothing', () => {
+test('refused calls return a refusal with a reason and change nothing', () => {
   const revision = core.documentRevision();
   const project = core.saveProject();
   const refusals = [
@@ -136,13 +137,9 @@ test('refused calls return false or "" with a reason and change nothing', () => 
     () => core.setProperty('camera', 'zoom', -1),
     () => core.setProperty('nobody', 'yaw', 10),
     () => core.addInstance('no-such-model'),
-    () => { core.setChannel('yaw', 90); return core.createExtreme(); },  // one sits there already
+    () => { ok(core.setChannel('yaw', 90)); return core.createExtreme(); },  // one sits there already
   ];
-  for (const [i, f] of refusals.entries()) {
-    const r = f();
-    assert.ok(r === false || r === '', `refusal ${i} returned ${JSON.stringify(r)}`);
-    assert.ok(core.lastError().length > 0, `refusal ${i} says why`);
-  }
+  for (const [i, f] of refusals.entries()) refused(f(), undefined, `refusal ${i}`);
   assert.equal(core.documentRevision(), revision);
   assert.equal(core.saveProject(), project);
 });
@@ -153,7 +150,7 @@ test('the project saves the model, scene and keys and loads back to the same ani
   core.goToFrame(7);
   core.frame();
   const before7 = shown();
-  assert.equal(core.loadProject(text).ok, true);
+  ok(core.loadProject(text));
   assert.equal(core.selectedModel(), '', 'opening a project selects no model');
   core.setCameraView(true);
   core.goToFrame(7);
@@ -169,7 +166,7 @@ test('the shipped 2.5D examples open, and their keyed frames show their extremes
   const { root } = await import('./support/load_core.mjs');
   const cases = { house: [[0, [0, 0]], [18, [30, 0]], [36, [30, 45]], [54, [0, 45]]], head: [[0, [0, 0]], [20, [45, 0]], [32, [90, 0]]] };
   for (const [name, checks] of Object.entries(cases)) {
-    assert.equal(core.loadProject(readFileSync(`${root}public/examples/${name}.inkbetween.json`, 'utf8')).ok, true, name);
+    ok(core.loadProject(readFileSync(`${root}public/examples/${name}.inkbetween.json`, 'utf8')), name);
     const m = core.modelInfo(core.models()[0].id);
     assert.deepEqual(m.extremes.map((e) => e.coords), checks.map(([, c]) => c).sort((a, b) => a[0] - b[0] || a[1] - b[1])
       .filter((c, i, all) => name !== 'house' || all.findIndex((d) => d[0] === c[0] && d[1] === c[1]) === i));
@@ -179,7 +176,7 @@ test('the shipped 2.5D examples open, and their keyed frames show their extremes
       core.frame();
       const picture = shown();
       const extreme = m.extremes.find((e) => e.coords[0] === coords[0] && e.coords[1] === coords[1]);
-      assert.ok(core.editExtreme(extreme.id));
+      ok(core.editExtreme(extreme.id));
       core.frame();
       // The extreme as edited also shows its hidden curves, faintly: compare the visible ones.
       const visible = shown().filter((p) => picture.some((q) => q.id === p.id));

@@ -8,6 +8,7 @@ import assert from 'node:assert/strict';
 
 import { Phase, RecordQueue } from '../src/records.js';
 import { loadCore } from './support/load_core.mjs';
+import { ok, refused } from './support/results.mjs';
 
 let core, modelId;
 before(async () => { core = await loadCore(); core.resize(800, 600, 1); });
@@ -17,13 +18,13 @@ function draw(points) {
   points.forEach(([x, y], i) => q.push(i === 0 ? Phase.Down : Phase.Move, 1, 0, x, y, 0.6, 0, 0, i * 4));
   q.push(Phase.Up, 1, 0, ...points.at(-1), 0.6, 0, 0, points.length * 4);
   const { data, count } = q.take();
-  core.pointer(data, count);
+  ok(core.pointer(data, count), 'the line');
   core.frame();
 }
 
 /// Mean y of the control points of the drawing shown at yaw `yaw`.
 function meanYAt(yaw) {
-  core.setChannel('yaw', yaw);
+  ok(core.setChannel('yaw', yaw), `yaw ${yaw}`);
   core.frame();
   const p = core.drawingPath(0);
   assert.ok(p, `a drawing at yaw ${yaw}`);
@@ -33,17 +34,17 @@ function meanYAt(yaw) {
 }
 
 function copyAndMove(yaw, dy) {
-  assert.equal(core.setChannel('yaw', yaw), true);
-  assert.ok(core.createExtreme(), core.lastError());
-  core.selectAll();
-  core.transformSelection(0, dy, 0, 1, 1);
+  ok(core.setChannel('yaw', yaw));
+  assert.ok(ok(core.createExtreme()));
+  ok(core.selectAll());
+  ok(core.transformSelection(0, dy, 0, 1, 1));
   core.clearSelection();
 }
 
 test('three extremes on the yaw axis: linear in-betweens mix the two neighbours', () => {
   core.newProject();
-  modelId = core.createModel('swing', false);
-  assert.ok(modelId, core.lastError());
+  modelId = ok(core.createModel('swing', false));
+  assert.ok(modelId);
   core.setTool('pen');
   draw(Array.from({ length: 31 }, (_, i) => [100 + i * 10, 200]));
   copyAndMove(45, 100);
@@ -56,7 +57,7 @@ test('three extremes on the yaw axis: linear in-betweens mix the two neighbours'
 
 test('smooth blending changes the in-between and keeps the extremes exact', () => {
   const revision = core.documentRevision();
-  assert.equal(core.setModelBlend(modelId, 'smooth'), true, core.lastError());
+  ok(core.setModelBlend(modelId, 'smooth'));
   assert.ok(core.documentRevision() > revision, 'an edit of the document');
   assert.equal(core.modelInfo(modelId).blend, 'smooth');
   const swing = meanYAt(67.5);
@@ -66,34 +67,31 @@ test('smooth blending changes the in-between and keeps the extremes exact', () =
 });
 
 test('the blend mode undoes, redoes, is refused for unknown names, and is saved', () => {
-  assert.equal(core.undo(), true);
+  ok(core.undo());
   assert.equal(core.modelInfo(modelId).blend, 'linear');
   assert.ok(Math.abs(meanYAt(67.5) - 300) < 1e-6);
-  assert.equal(core.redo(), true);
+  ok(core.redo());
   assert.equal(core.modelInfo(modelId).blend, 'smooth');
   const swing = meanYAt(67.5);
 
   const text = core.saveProject();
-  assert.equal(core.setModelBlend(modelId, 'cubic'), false);
-  assert.match(core.lastError(), /linear|smooth/);
-  assert.equal(core.setModelBlend('no-such-model', 'linear'), false);
-  assert.ok(core.lastError().length > 0);
+  refused(core.setModelBlend(modelId, 'cubic'), /linear|smooth/);
+  refused(core.setModelBlend('no-such-model', 'linear'));
   assert.equal(core.saveProject(), text, 'refusals change nothing');
 
   assert.equal(JSON.parse(text).models[0].blend, 'smooth');
-  assert.equal(core.loadProject(text).ok, true);
+  ok(core.loadProject(text));
   assert.equal(core.modelInfo(modelId).blend, 'smooth');
-  assert.equal(core.selectModel(modelId), true);
+  ok(core.selectModel(modelId));
   assert.ok(Math.abs(meanYAt(67.5) - swing) < 1e-3, 'the same in-between after loading');
 });
 
 test('a custom channel can be renamed, undoably', () => {
-  const ch = core.addChannel(modelId, 'smile', 0, 100, 0);
-  assert.ok(ch, core.lastError());
-  assert.equal(core.renameChannel(modelId, ch, 'grin'), true, core.lastError());
+  const ch = ok(core.addChannel(modelId, 'smile', 0, 100, 0));
+  assert.ok(ch);
+  ok(core.renameChannel(modelId, ch, 'grin'));
   assert.equal(core.modelInfo(modelId).channels.find((c) => c.id === ch).name, 'grin');
-  assert.equal(core.undo(), true);
+  ok(core.undo());
   assert.equal(core.modelInfo(modelId).channels.find((c) => c.id === ch).name, 'smile');
-  assert.equal(core.renameChannel(modelId, 'no-such-channel', 'x'), false);
-  assert.ok(core.lastError().length > 0);
+  refused(core.renameChannel(modelId, 'no-such-channel', 'x'));
 });

@@ -1,6 +1,6 @@
 // The wasm build fits the recorded corpus exactly as the native build does: ink_fit_dump
 // (native_tests/parity/fit_dump.cpp) prints the pointer records it fed an Editor and the paths
-// that came out; the same records go through the wasm App here.
+// that came out; the same records go through the wasm Studio here.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -9,6 +9,7 @@ import { resolve } from 'node:path';
 
 import { RECORD_SIZE } from '../src/records.js';
 import { loadCore, root } from './support/load_core.mjs';
+import { ok } from './support/results.mjs';
 
 const nativeBuild = resolve(root, process.env.INK_NATIVE_BUILD ?? 'build/native');
 const dumpTool = resolve(nativeBuild, 'ink_fit_dump');
@@ -34,7 +35,7 @@ test('wasm fits of the recorded strokes match the native fits', async () => {
     const count = records.length / RECORD_SIZE;
     for (let i = 0; i < count; i += g.recordsPerFrame) {
       const n = Math.min(g.recordsPerFrame, count - i);
-      core.pointer(records.subarray(i * RECORD_SIZE), n);
+      ok(core.pointer(records.subarray(i * RECORD_SIZE), n), `${g.name}: records ${i}..${i + n}`);
       core.frame();
     }
     assert.equal(core.stats().strokes, g.strokes, `${g.name}: stroke count`);

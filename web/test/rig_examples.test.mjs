@@ -11,6 +11,7 @@ import { readFileSync, statSync } from 'node:fs';
 
 import { EXAMPLES } from '../src/project_files.js';
 import { loadCore, root } from './support/load_core.mjs';
+import { ok } from './support/results.mjs';
 
 let core;
 before(async () => { core = await loadCore(); core.resize(1000, 700, 1); });
@@ -19,11 +20,10 @@ const path = (name) => `${root}public/examples/${name}.inkbetween.json`;
 
 /// Opens an example as the File menu does; returns its instance, frame count and part -> bone.
 function open(name) {
-  const r = core.loadProject(readFileSync(path(name), 'utf8'));
-  assert.ok(r.ok, r.error);
+  ok(core.loadProject(readFileSync(path(name), 'utf8')), name);
   const { instances } = core.sceneInfo();
-  const sk = core.skeleton(instances[0].modelId);
-  assert.ok(sk, `${name} has a skeleton`);
+  const sk = ok(core.skeleton(instances[0].modelId), `${name} has a skeleton`);
+  assert.ok(sk.bones.length > 0, `${name} has bones`);
   const boneOf = Object.fromEntries(sk.bindings.map((b) => [b.partId, b.boneId]));
   return { inst: instances[0].id, frames: core.timelineInfo().frameCount, boneOf, sk };
 }
@@ -34,8 +34,8 @@ function play({ inst, frames }) {
   for (let f = 0; f < frames; f++) {
     core.goToFrame(f);
     core.frame();
-    const depth = Object.fromEntries(core.screenBones(inst).map((b) => [b.boneId, b.depth]));
-    out.push({ order: core.partOrder(inst), depth });
+    const depth = Object.fromEntries(ok(core.screenBones(inst)).map((b) => [b.boneId, b.depth]));
+    out.push({ order: ok(core.partOrder(inst)), depth });
   }
   return out;
 }
@@ -59,10 +59,10 @@ for (const name of ['hand', 'runner']) {
     assert.ok(EXAMPLES.some((e) => e.url === `examples/${name}.inkbetween.json`));
     assert.ok(statSync(path(name)).size < 200_000, 'under 200 KB');
     const text = readFileSync(path(name), 'utf8');
-    assert.ok(core.loadProject(text).ok);
+    ok(core.loadProject(text));
     const saved = core.saveProject();
     assert.deepEqual(JSON.parse(saved), JSON.parse(text));
-    assert.ok(core.loadProject(saved).ok);
+    ok(core.loadProject(saved));
     assert.equal(core.saveProject(), saved);
   });
 }
@@ -144,7 +144,7 @@ test('hand: at every frame each part is drawn around its bone head on the screen
   const outline = { forearm: 'forearm', palm: 'palm', thumb: 'finger-thumb' };
   for (let f = 0; f < h.frames; f++) {
     const c = shownCurves(f);
-    const heads = Object.fromEntries(core.screenBones(h.inst).map((b) => [b.boneId, b.head]));
+    const heads = Object.fromEntries(ok(core.screenBones(h.inst)).map((b) => [b.boneId, b.head]));
     for (const [part, bone] of Object.entries(h.boneOf)) {
       const id = outline[part] ?? `finger-${part}`;
       assert.ok(c[id], `frame ${f}: ${id} drawn`);
@@ -171,7 +171,7 @@ test('runner: the limbs really swing (the stride moves the near foot by tens of 
   const foot = (f) => {
     core.goToFrame(f);
     core.frame();
-    return core.screenBones(r.inst).find((b) => b.boneId === r.boneOf['near-shin']).tail;
+    return ok(core.screenBones(r.inst)).find((b) => b.boneId === r.boneOf['near-shin']).tail;
   };
   const xs = [0, 4, 8, 12].map((f) => foot(f)[0]);
   assert.ok(Math.max(...xs) - Math.min(...xs) > 40, `near foot x over the stride: ${xs}`);

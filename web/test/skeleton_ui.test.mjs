@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 
 import { commandForKey } from '../src/shortcuts.js';
 import { blendKnots, blendZone, boneDepths, overrideText, readNumbers, secondBoneChoices } from '../src/skeleton_text.js';
-import { keysOfChoice, moveKeys, rowKeys, rowProperties } from '../src/timeline_keys.js';
+import { deleteDiamond, easeDiamond, keysOfChoice, moveDiamond, rowKeys, rowProperties } from '../src/timeline_keys.js';
 
 const bones = [
   { id: 'b1', name: 'torso', parentId: '' },
@@ -69,19 +69,27 @@ test('a bone\'s row has one diamond per frame where any of its three tracks is k
   assert.deepEqual(keysOfChoice(tl, { object: 'i1', property: 'bone:b2', frame: 3 }), []);
 });
 
-test('a bone\'s diamond moves its keys together, or none of them', () => {
-  const keysAt = new Map([['yaw', new Set([0, 12])], ['pitch', new Set([0, 5])]]);
-  const core = { moveKey: (object, property, from, to) => {
-    const s = keysAt.get(property);
-    if (s.has(to) || !s.has(from)) return false;
-    s.delete(from); s.add(to);
-    return true;
-  } };
-  const diamond = { frame: 0, keys: [{ property: 'yaw' }, { property: 'pitch' }] };
-  assert.equal(moveKeys(core, 'i1', diamond, 5), false, 'pitch has a key at 5');
-  assert.deepEqual([...keysAt.get('yaw')].sort((a, b) => a - b), [0, 12], 'yaw went back');
-  assert.equal(moveKeys(core, 'i1', diamond, 3), true);
-  assert.deepEqual([[...keysAt.get('yaw')].sort((a, b) => a - b), [...keysAt.get('pitch')].sort((a, b) => a - b)], [[3, 12], [3, 5]]);
+// That the three keys move together or not at all is the core's (moveBoneKey is one edit,
+// native_tests/edit/pose_key_edits_test.cpp); the timeline's part is to ask for it in one call.
+test('a bone\'s diamond is moved, deleted and re-eased by one pose-key call; another row\'s by its key\'s', () => {
+  const calls = [];
+  const answer = { ok: false, error: 'the core\'s reason' };
+  const core = Object.fromEntries(['moveKey', 'moveBoneKey', 'deleteKey', 'deleteBoneKey', 'setKey', 'setBoneKeyInterpolation']
+    .map((name) => [name, (...args) => { calls.push([name, ...args]); return answer; }]));
+  const bone = { object: 'i1', property: 'bone:b2', frame: 0 };
+  const yaw = { object: 'i1', property: 'yaw', frame: 4 };
+  const ease = { value: 90, interpolation: 'tcb', tension: 0.5, continuity: 0, bias: -0.5 };
+  assert.equal(moveDiamond(core, bone, 5), answer, 'the core\'s result is handed back');
+  assert.equal(moveDiamond(core, yaw, 6), answer);
+  assert.equal(deleteDiamond(core, bone), answer);
+  assert.equal(deleteDiamond(core, yaw), answer);
+  assert.equal(easeDiamond(core, bone, ease), answer);
+  assert.equal(easeDiamond(core, yaw, ease), answer);
+  assert.deepEqual(calls, [
+    ['moveBoneKey', 'i1', 'b2', 0, 5], ['moveKey', 'i1', 'yaw', 4, 6],
+    ['deleteBoneKey', 'i1', 'b2', 0], ['deleteKey', 'i1', 'yaw', 4],
+    ['setBoneKeyInterpolation', 'i1', 'b2', 0, 'tcb', 0.5, 0, -0.5], ['setKey', 'i1', 'yaw', 4, 90, 'tcb', 0.5, 0, -0.5],
+  ]);
 });
 
 test('B is the Bone tool, O the Pose tool (P stays the pen)', () => {

@@ -1,19 +1,22 @@
-// A small rigged figure built through the App as the studio builds one: a model with a torso
+// A small rigged figure built through the Studio as the page builds one: a model with a torso
 // (a vertical stroke, no bone) and a two-bone arm (upper arm and forearm strokes, each its own
 // part bound to its bone), one instance at the scene's origin, the camera view on at frame 0.
 // At rest the camera shows model px as scene px (instance at z = 0, camera at z = -1000).
 import { Phase, RecordQueue } from '../../src/records.js';
 import { loadCore } from './load_core.mjs';
+import { ok } from './results.mjs';
 
-/// A mouse gesture through `points` ([x, y] CSS px = scene px at the default view).
+/// A mouse gesture through `points` ([x, y] CSS px = scene px at the default view); the core's
+/// result for the records (refused where the paper has no drawing the tool can work on).
 export function gesture(core, points) {
   const q = new RecordQueue();
   points.forEach(([x, y], i) => q.push(i === 0 ? Phase.Down : Phase.Move, 0, 0, x, y, 0.5, 0, 0, i * 8));
   const [x, y] = points[points.length - 1];
   q.push(Phase.Up, 0, 0, x, y, 0.5, 0, 0, points.length * 8);
   const { data, count } = q.take();
-  core.pointer(data, count);
+  const r = core.pointer(data, count);
   core.frame();
+  return r;
 }
 
 export const along = (x0, y0, x1, y1, n = 30) =>
@@ -25,21 +28,22 @@ export const HAND = [400, 120];
 
 export async function figure() {
   const core = await loadCore();
-  const model = core.createModel('figure', false);
-  const torso = core.addPart(model, 'torso');
-  const upper = core.addPart(model, 'upper arm');
-  const fore = core.addPart(model, 'forearm');
-  core.setTool('pen');
+  const model = ok(core.createModel('figure', false), 'createModel');
+  const torso = ok(core.addPart(model, 'torso'), 'addPart torso');
+  const upper = ok(core.addPart(model, 'upper arm'), 'addPart upper arm');
+  const fore = ok(core.addPart(model, 'forearm'), 'addPart forearm');
+  ok(core.setTool('pen'), 'setTool pen');
   core.setCurrentPart(torso);
-  gesture(core, along(200, 100, 200, 300));
+  ok(gesture(core, along(200, 100, 200, 300)), 'the torso stroke');
   core.setCurrentPart(upper);
-  gesture(core, along(205, 120, 295, 120));
+  ok(gesture(core, along(205, 120, 295, 120)), 'the upper arm stroke');
   core.setCurrentPart(fore);
-  gesture(core, along(305, 120, 395, 120));
-  const shoulder = core.addBone(model, '', ...SHOULDER, ...ELBOW, 'shoulder');
-  const elbow = core.addBone(model, shoulder, 0, 0, ...HAND, 'elbow');
+  ok(gesture(core, along(305, 120, 395, 120)), 'the forearm stroke');
+  const shoulder = ok(core.addBone(model, '', ...SHOULDER, ...ELBOW, 'shoulder'), 'addBone shoulder');
+  const elbow = ok(core.addBone(model, shoulder, 0, 0, ...HAND, 'elbow'), 'addBone elbow');
+  // The binding results, as the core returned them (a test checks both were accepted).
   const bound = [core.bindPart(model, upper, shoulder), core.bindPart(model, fore, elbow)];
-  const inst = core.addInstance(model);
+  const inst = ok(core.addInstance(model), 'addInstance');
   core.setCameraView(true);
   core.goToFrame(0);
   core.frame();
@@ -47,5 +51,5 @@ export async function figure() {
 }
 
 /// The bone's entry of screenBones.
-export const screenBone = (core, inst, boneId) => core.screenBones(inst).find((b) => b.boneId === boneId);
+export const screenBone = (core, inst, boneId) => ok(core.screenBones(inst), 'screenBones').find((b) => b.boneId === boneId);
 export const distance = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1]);
