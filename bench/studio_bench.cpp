@@ -1,0 +1,174 @@
+// The studio as the page drives it, in a 10,000-stroke document: a frame while drawing on the
+// sketch layer (pointer batch, frame built, the panels' revision asked), the pen-up frame, and
+// the panels' snapshot with a model selected (issue 11: snapshot and panel refresh < 0.2 ms per
+// frame in wasm; the page's side is measured in the browser). Compare with editor.* (the same
+// work without the studio).
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "bench/harness.hpp"
+#include "core/io/project_json.hpp"
+#include "core/model/model.hpp"
+#include "core/stroke/online_fitter.hpp"
+#include "core/studio/studio.hpp"
+#include "native_tests/support/corpus.hpp"
+
+namespace {
+
+using namespace ink;
+
+// 10,000 strokes of 200 samples each on the sketch layer (a few fitted shapes copied across a
+// large sheet), and a model of 200 curves in 4 extremes.
+std::string bigProject() {
+  std::vector<Stroke> shapes;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    std::vector<Sample> raw = test::longStroke(200, seed);
+    OnlineFitter f(FitSettings{}, PressureCurve{}, Device::Pen);
+    for (const Sample& s : raw) f.add(s);
+    f.finish();
+    Stroke s;
+    s.samples = raw;
+    s.path = f.committed();
+    shapes.push_back(std::move(s));
+  }
+  Document doc;
+  for (int i = 0; i < 10000; ++i) {
+    Stroke s = shapes[i % shapes.size()];
+    Vec2 off{double(i % 100) * 60.0, double(i / 100) * 60.0};
+    for (Vec2& p : s.path.points) p += off;
+    for (Sample& x : s.samples) x.x += off.x, x.y += off.y;
+    s.id = doc.newStrokeId();
+    doc.strokes.push_back(std::move(s));
+  }
+  Model m = makeModel(doc.newId('m'), "figure");
+  std::vector<Stroke> curves;
+  for (int i = 0; i < 200; ++i) {
+    Stroke c = shapes[i % shapes.size()];
+    for (Vec2& p : c.path.points) p += Vec2{double(i % 20) * 30.0, double(i / 20) * 30.0};
+    c.id = doc.newStrokeId();
+    curves.push_back(std::move(c));
+  }
+  for (int k = 0; k < 4; ++k) {
+    Extreme e;
+    e.id = doc.newId('e');
+    e.coords = {90.0 * k, 0.0};
+    e.curves = curves;
+    for (Stroke& c : e.curves)
+      for (Vec2& p : c.path.points) p.x += 10.0 * k;
+    m.extremes.push_back(std::move(e));
+  }
+  doc.models.push_back(std::move(m));
+  return saveProject(doc);
+}
+
+std::vector<double> penRecords(const std::vector<Sample>& stroke, std::size_t from, std::size_t n, Vec2 at) {
+  std::vector<double> rec;
+  for (std::size_t k = from; k < std::min(stroke.size(), from + n); ++k) {
+    const Sample& s = stroke[k];
+    const int phase = k == 0 ? pointer_record::Down : pointer_record::Move;
+    rec.insert(rec.end(), {double(phase), 1.0, 0.0, s.x + at.x, s.y + at.y, s.pressure, 0, 0, s.time});
+  }
+  return rec;
+}
+
+/// One page frame: the pointer batch, the frame's render data, the panels' revision.
+void pageFrame(Studio& s, const std::vector<double>& rec) {
+  if (!rec.empty()) (void)s.pointer(rec.data(), rec.size() / pointer_record::kSize);
+  s.frame();
+  s.revision();
+}
+
+void studioDrawing(std::vector<bench::Figure>& out) {
+  Studio s;
+  s.resize(1600, 1000, 1);
+  if (!s.openProject(bigProject()).ok()) return;
+  s.frame();
+  const std::vector<Sample> stroke = test::longStroke(2000, 11);
+  std::vector<double> frames, pointers, builds;
+  for (std::size_t i = 0; i < stroke.size(); i += 4) {
+    const std::vector<double> rec = penRecords(stroke, i, 4, {300, 300});
+    const double t0 = bench::nowMicros();
+    (void)s.pointer(rec.data(), rec.size() / pointer_record::kSize);
+    const double t1 = bench::nowMicros();
+    s.frame();
+    const double t2 = bench::nowMicros();
+    s.revision();
+    frames.push_back(bench::nowMicros() - t0);
+    pointers.push_back(t1 - t0);
+    builds.push_back(t2 - t1);
+  }
+  out.push_back({"studio.frame.pointer", bench::mean(pointers), "us", "of which the pointer batch"});
+  out.push_back({"studio.frame.build", bench::mean(builds), "us", "of which the frame"});
+  const Sample& last = stroke.back();
+  std::vector<double> ups;
+  for (int trial = 0; trial < 7; ++trial) {
+    if (trial > 0) {
+      (void)s.undo();
+      pageFrame(s, {});
+      for (std::size_t i = 0; i < stroke.size(); i += 4) pageFrame(s, penRecords(stroke, i, 4, {300, 300}));
+    }
+    const std::vector<double> rec = {double(pointer_record::Up), 1.0, 0.0, last.x + 300, last.y + 300, 0.5, 0, 0,
+                                     last.time + 4};
+    const double t0 = bench::nowMicros();
+    pageFrame(s, rec);
+    ups.push_back(bench::nowMicros() - t0);
+  }
+  out.push_back({"studio.frame.mean", bench::mean(frames), "us",
+                 "page frame while drawing: 4 pen samples, frame built, panels' revision; 10,000-stroke sketch"});
+  out.push_back({"studio.frame.max", bench::maxOf(frames), "us", "worst frame of the same stroke"});
+  out.push_back({"studio.pen_up", bench::median(ups), "us",
+                 "pen-up page frame: commit, render, the panels' snapshot brought up to date (median of 7)"});
+}
+
+void studioSnapshot(std::vector<bench::Figure>& out) {
+  Studio s;
+  s.resize(1600, 1000, 1);
+  if (!s.openProject(bigProject()).ok()) return;
+  if (!s.selectModel(s.document().models.at(0).id).ok()) return;
+  s.frame();
+  s.snapshot();
+  // Nothing changed since the last frame: the page asks for the revision only.
+  std::vector<double> idle = bench::timeRuns([&] { s.revision(); }, 100, 1000);
+  // Drawing in the extreme edited: every pointer batch touches the tools' part.
+  const std::vector<Sample> stroke = test::longStroke(400, 5);
+  std::vector<double> drawing;
+  for (std::size_t i = 0; i + 4 < stroke.size(); i += 4) {
+    const std::vector<double> rec = penRecords(stroke, i, 4, {200, 200});
+    (void)s.pointer(rec.data(), rec.size() / pointer_record::kSize);
+    s.frame();
+    const double t0 = bench::nowMicros();
+    s.snapshot();
+    drawing.push_back(bench::nowMicros() - t0);
+  }
+  // A slider moved: the selection and tools parts change, the document's does not.
+  std::vector<double> slider;
+  for (int k = 1; k <= 50; ++k) {
+    (void)s.setChannel("yaw", 1.0 * k);
+    s.frame();
+    const double t0 = bench::nowMicros();
+    s.snapshot();
+    slider.push_back(bench::nowMicros() - t0);
+  }
+  // An edit: the document part is built again (models with their extremes, scene, timeline).
+  std::vector<double> edits;
+  for (int k = 0; k < 20; ++k) {
+    (void)s.setKey("camera", "zoom", k, 1.0 + 0.01 * k, "linear", 0, 0, 0);
+    const double t0 = bench::nowMicros();
+    s.snapshot();
+    edits.push_back(bench::nowMicros() - t0);
+  }
+  out.push_back({"studio.snapshot.idle", bench::median(idle), "us",
+                 "the panels' revision when nothing changed; model of 200 curves selected, 10,000-stroke sketch"});
+  out.push_back({"studio.snapshot.drawing", bench::median(drawing), "us",
+                 "the snapshot after a pointer batch drawing in the extreme (tools part rebuilt, equal: kept)"});
+  out.push_back({"studio.snapshot.slider", bench::median(slider), "us",
+                 "the snapshot after a slider move (selection and tools parts)"});
+  out.push_back({"studio.snapshot.edit", bench::median(edits), "us",
+                 "the snapshot after an edit (the document part built again: 1 model, 4 extremes, 200 curves)"});
+}
+
+bench::Register r("studio", studioDrawing);
+bench::Register rSnapshot("studio.snapshot", studioSnapshot);
+
+}  // namespace
