@@ -3,9 +3,15 @@
 // text, enums (by their toName), points, optionals, lists, typed arrays (copied once), any type
 // whose fields are listed (core/base/fields.hpp), and Results ({ok: true, value} or {ok: false,
 // error}). Bindings never build a JS object by hand.
+//
+// A value without typed arrays crosses as JSON text parsed once on the JS side: a JS object
+// built field by field through embind costs about 3 us a field in Emscripten 3.1.6 (the
+// snapshot's document part of a 200-curve model took 4 ms), the text and one JSON.parse a
+// fraction of that. Values holding typed arrays (paths, dabs, PNG bytes) are built as objects.
 #include <emscripten/val.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -19,6 +25,7 @@
 #include "core/base/fields.hpp"
 #include "core/base/result.hpp"
 #include "core/geom/vec2.hpp"
+#include "core/io/text_out.hpp"
 
 namespace ink::js {
 
@@ -58,6 +65,87 @@ const char* typedArrayOf() {
   else static_assert(sizeof(T) == 0, "no typed array for this element type");
 }
 
+/// Whether a value of T holds a typed array somewhere (a span), so it cannot cross as JSON.
+template <class T>
+constexpr bool holdsSpan();
+
+template <class T>
+constexpr bool holdsSpan() {
+  if constexpr (IsSpan<T>::value) return true;
+  else if constexpr (IsVector<T>::value || IsOptional<T>::value) return holdsSpan<typename T::value_type>();
+  else if constexpr (IsArray<T>::value) return holdsSpan<typename T::value_type>();
+  else if constexpr (IsResult<T>::value) return holdsSpan<std::remove_cvref_t<decltype(std::declval<T>().value())>>();
+  else if constexpr (Described<T> && !std::is_enum_v<T>) {
+    bool any = false;
+    std::apply([&](const auto&... fs) {
+      ((any = any || holdsSpan<std::remove_cvref_t<decltype(std::declval<const T&>().*(fs.member))>>()), ...);
+    }, fieldsOfType<T>());
+    return any;
+  } else return false;
+}
+
+/// `v` as JSON text: numbers exact (NaN and infinities, which JSON lacks, as null).
+template <class T>
+void writeJson(io::TextOut& out, const T& v) {
+  if constexpr (std::is_same_v<T, bool>) {
+    out.raw(v ? "true" : "false");
+  } else if constexpr (std::is_enum_v<T>) {
+    out.string(toName(v));
+  } else if constexpr (std::is_integral_v<T>) {
+    out.integer(std::int64_t(v));
+  } else if constexpr (std::is_floating_point_v<T>) {
+    const double d = double(v);
+    if (!std::isfinite(d)) out.raw("null");
+    else if (d == std::floor(d) && std::fabs(d) < 9007199254740992.0) out.integer(std::int64_t(d));
+    else out.exact(d);
+  } else if constexpr (std::is_same_v<T, std::string> || std::is_same_v<T, std::string_view>) {
+    out.string(v);
+  } else if constexpr (std::is_same_v<T, Done>) {
+    out.raw("null");
+  } else if constexpr (std::is_same_v<T, Vec2>) {
+    writeJson(out, std::array<double, 2>{v.x, v.y});
+  } else if constexpr (std::is_same_v<T, glm::dvec3>) {
+    writeJson(out, std::array<double, 3>{v.x, v.y, v.z});
+  } else if constexpr (IsVector<T>::value || IsArray<T>::value) {
+    out.raw("[");
+    bool first = true;
+    for (const auto& x : v) {
+      if (!first) out.raw(",");
+      first = false;
+      writeJson(out, x);
+    }
+    out.raw("]");
+  } else if constexpr (IsOptional<T>::value) {
+    if (v) writeJson(out, *v);
+    else out.raw("null");
+  } else if constexpr (IsResult<T>::value) {
+    if (!v.ok()) {
+      out.raw("{\"ok\":false,\"error\":");
+      out.string(v.error());
+      out.raw("}");
+    } else if constexpr (std::is_same_v<std::decay_t<decltype(v.value())>, Done>) {
+      out.raw("{\"ok\":true}");
+    } else {
+      out.raw("{\"ok\":true,\"value\":");
+      writeJson(out, v.value());
+      out.raw("}");
+    }
+  } else if constexpr (Described<T>) {
+    out.raw("{");
+    bool first = true;
+    forEachField(v, [&](std::string_view name, const auto& x) {
+      if (!first) out.raw(",");
+      first = false;
+      out.string(name);
+      out.raw(":");
+      writeJson(out, x);
+    });
+    out.raw("}");
+  } else {
+    static_assert(sizeof(T) == 0, "writeJson: no conversion for this type");
+  }
+}
+
 template <class List>
 val listOf(const List& items) {
   val a = val::array();
@@ -71,7 +159,13 @@ val listOf(const List& items) {
 template <class T>
 val toJs(const T& v) {
   using namespace detail;
-  if constexpr (std::is_same_v<T, bool>) {
+  if constexpr ((Described<T> || IsVector<T>::value || IsArray<T>::value || IsOptional<T>::value ||
+                 IsResult<T>::value) && !holdsSpan<T>()) {
+    io::TextOut out;
+    writeJson(out, v);
+    static const val json = val::global("JSON");
+    return json.call<val>("parse", out.take());
+  } else if constexpr (std::is_same_v<T, bool>) {
     return val(v);
   } else if constexpr (std::is_enum_v<T>) {
     return val(std::string(toName(v)));

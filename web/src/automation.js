@@ -19,7 +19,7 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     getProject: () => studio.getProject(),
     loadProject: (objectOrText) => { const r = studio.open(objectOrText); frame(); return r; },
     newProject: () => { studio.newProject(); frame(); },
-    stats: () => core.stats(),
+    stats: () => studio.stats(),
     renderNow: frame,
     snapshot: () => {
       frame();

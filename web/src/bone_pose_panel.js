@@ -3,7 +3,7 @@
 // Paste pose between frames, Flip bend (a limb's joint turned round), the IK chain length the
 // Pose tool drags with (1 = FK), and a new extreme of a bound part drawn as its bone sees it
 // now. Refusals show the core's reason.
-import { $, el, fmt } from './dom.js';
+import { $, el, fmt, Watch } from './dom.js';
 import { readNumbers } from './skeleton_text.js';
 
 const POSE_FIELDS = { yaw: 'bone-pose-yaw', pitch: 'bone-pose-pitch', roll: 'bone-pose-roll' };
@@ -13,6 +13,7 @@ export class BonePosePanel {
     this.studio = studio;
     this.core = studio.core;
     this.animator = animator;
+    this.watch = new Watch();
     this.copied = null;  // the pose Copy pose took: [{boneId, yaw, pitch, roll}]
     this.onExtremeCreated = () => {};  // main.js: leave the camera view to draw it
   }
@@ -45,7 +46,6 @@ export class BonePosePanel {
 
   copy() {
     this.copied = this.core.copyPose(this.instanceId());
-    this.copiedFor = null;  // the panel shows the paste button again
     this.studio.status.info(`Copied the pose of ${this.copied.length} bones.`);
     this.studio.requestFrame();
     return this.copied;
@@ -85,12 +85,11 @@ export class BonePosePanel {
   /// The selected bone's pose at the frame, the chain length and the parts to draw, when the
   /// tools, the selection, the playhead, the document or the frame moved.
   refresh(state, changed) {
-    const copied = this.copied?.length ?? 0;
-    if (changed.size === 0 && copied === this.copiedFor) return;
-    this.copiedFor = copied;
     const tools = state.tools;
     const inst = state.timelineInstance();
     const m = inst ? state.model(inst.modelId) : null;
+    if (!this.watch.changed([state.document, inst, state.playhead.cameraView, tools.selectedBone, tools.ikChainLength,
+      state.atFrame, this.copied])) return;
     const sk = m?.skeleton;
     const bones = sk?.bones ?? [];
     const shown = state.playhead.cameraView && bones.length > 0;

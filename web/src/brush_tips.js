@@ -73,7 +73,6 @@ export class TipPicker {
   /// The project's tips and the one chosen, when the document or the tools moved. (Undo, New or
   /// Open can take away the chosen tip: the core puts the brush back on the round one.)
   refresh(state, changed) {
-    if (!changed.has('document') && !changed.has('tools')) return;
     const tips = state.document.tips;
     const chosen = state.tools.brush.tipId;
     // Opening another project can bring a tip of the same id, name and size: look again then.

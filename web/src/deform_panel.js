@@ -2,7 +2,7 @@
 // pieces N, reach D, local or global), which stroke the Deform tool expects next, and
 // forgetting the source stroke. Settings are the core's (undoable, saved with the project); a
 // refused value shows the core's message and the fields go back to the settings in force.
-import { $ } from './dom.js';
+import { $, Watch } from './dom.js';
 
 const FIELDS = { cellsX: 'deform-cells-x', cellsY: 'deform-cells-y', segments: 'deform-segments', reach: 'deform-reach' };
 
@@ -11,7 +11,7 @@ export class DeformPanel {
     this.studio = studio;
     this.core = studio.core;
     this.panels = panels;
-    this.shownTool = null;
+    this.watch = new Watch();
   }
 
   bind() {
@@ -37,10 +37,9 @@ export class DeformPanel {
 
   /// The settings in force and which stroke the tool expects, when they moved.
   refresh(state, changed) {
-    if (!changed.has('tools') && !changed.has('document') && this.shownTool === this.panels.tool) return;
-    this.shownTool = this.panels.tool;
     const d = state.document.deform;
     const ready = state.tools.deformSourceReady;
+    if (!this.watch.changed([d, ready, this.panels.tool])) return;
     for (const [key, id] of Object.entries(FIELDS)) {
       if (document.activeElement !== $(id)) $(id).value = d[key];
     }

@@ -38,14 +38,24 @@ export function editInline(label, value, commit) {
   input.select();
 }
 
-/// Re-renders only when `signature` changed since the last call for this key.
-export class RenderGate {
-  constructor() { this.last = new Map(); }
-  changed(key, signature) {
-    if (this.last.get(key) === signature) return false;
-    this.last.set(key, signature);
-    return true;
+/// What a panel drew from, to redraw only when it moves: `changed(values)` compares each value
+/// with the last call's (===, or element by element for an array: a slider's coords), and
+/// remembers them. Parts of the state are new objects only when they changed, so a part itself
+/// is a value here.
+export class Watch {
+  constructor() { this.last = null; }
+  changed(values) {
+    const same = this.last && this.last.length === values.length && values.every((v, i) => sameValue(v, this.last[i]));
+    this.last = values;
+    return !same;
   }
+  /// The next changed() is true whatever the values.
+  reset() { this.last = null; }
+}
+
+function sameValue(a, b) {
+  if (a === b) return true;
+  return Array.isArray(a) && Array.isArray(b) && a.length === b.length && a.every((x, i) => x === b[i]);
 }
 
 export const fmt = (v, digits = 1) => String(+Number(v).toFixed(digits));

@@ -3,7 +3,7 @@
 // the groups of the drawing edited: click restores, double-click renames, a parent picker links
 // the hierarchy, ⚓ puts the anchor at the pivot, × deletes. Every call is the core's; a refusal
 // shows the core's message in the status line and changes nothing.
-import { $, editInline, el, fmt } from './dom.js';
+import { $, editInline, el, fmt, Watch } from './dom.js';
 
 const TRANSFORM_FIELDS = { dx: 'point-dx', dy: 'point-dy', rotate: 'point-rotate', scaleX: 'point-sx', scaleY: 'point-sy' };
 const IDENTITY = { dx: 0, dy: 0, rotate: 0, scaleX: 1, scaleY: 1 };
@@ -13,7 +13,7 @@ export class GroupsPanel {
     this.studio = studio;
     this.core = studio.core;
     this.panels = panels;
-    this.shownShowStructure = null;
+    this.watch = new Watch();
     this.shownToolMessage = '';
   }
 
@@ -75,10 +75,10 @@ export class GroupsPanel {
   /// The pick, the pivot and the groups of the drawing edited, when they moved.
   refresh(state, changed) {
     const tools = state.tools;
-    if (changed.has('tools')) this.#showToolMessage(tools.toolMessage);
+    this.#showToolMessage(tools.toolMessage);
     const showStructure = Boolean(this.panels.brush.showStructure);
-    if (!changed.has('tools') && !changed.has('document') && showStructure === this.shownShowStructure) return;
-    this.shownShowStructure = showStructure;
+    if (!this.watch.changed([state.document.groups, tools.pickedPointCount, tools.pointPivot, tools.pickShape,
+      tools.restoredGroup, showStructure])) return;
     const groups = state.document.groups;
     const picked = tools.pickedPointCount;
     const pivot = picked ? tools.pointPivot : null;

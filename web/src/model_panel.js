@@ -1,13 +1,14 @@
 // The Models section: the project's 2.5D models (new from the selection or empty, rename,
 // delete), the parts of the selected model (add, rename, delete, assign the selection, the
 // current part for new curves) and its custom channels (add with name, range, default; remove).
-import { $, editInline, el, fmt } from './dom.js';
+import { $, editInline, el, fmt, Watch } from './dom.js';
 
 export class ModelPanel {
   constructor(studio, onChange) {
     this.studio = studio;
     this.core = studio.core;
     this.onChange = onChange;  // after each change the panel makes
+    this.watch = new Watch();
   }
 
   bind() {
@@ -60,9 +61,9 @@ export class ModelPanel {
 
   /// The models, and the selected one's parts and channels, when the document or the selection moved.
   refresh(state, changed) {
-    if (!changed.has('document') && !changed.has('selection')) return;
     const models = state.document.models;
     const selected = state.selection.selectedModel;
+    if (!this.watch.changed([models, selected, state.selection.currentPart])) return;
     const m = state.selectedModel();
     $('model-list').replaceChildren(...models.map((x) => el('li', {
       testid: `model-${x.id}`, 'aria-selected': String(x.id === selected), 'data-model-id': x.id,

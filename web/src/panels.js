@@ -1,5 +1,6 @@
 // The toolbar, tool rail and properties panel: each control shows a setting and changes it.
 import { applyBrush, DEFAULT_BRUSH, hexToRgb, mergeBrush } from './brush.js';
+import { Watch } from './dom.js';
 
 const SETTINGS_KEY = 'inkbetween.brush';
 const $ = (id) => document.querySelector(`[data-testid="${id}"]`);
@@ -10,6 +11,7 @@ export class Panels {
     this.core = studio.core;
     this.brush = mergeBrush(DEFAULT_BRUSH, readSaved());
     this.tool = 'pen';
+    this.watch = new Watch();
   }
 
   bind(commands, examples) {
@@ -78,11 +80,17 @@ export class Panels {
 
   /// Undo/redo availability, selection and zoom when the tools' part changed; stats every frame.
   refresh(state, changed) {
-    const s = this.core.stats();
-    $('stats').textContent = `${s.strokes} strokes · ${s.drawCalls} draw calls · core ${s.coreFrameMs.toFixed(2)} ms`;
-    $('project-name').textContent = this.studio.name;
-    if (!changed.has('tools')) return;
+    // The figures of a frame, written a few times a second: a text written every frame costs
+    // the page more than the rest of an idle frame.
+    const now = performance.now();
+    if (!(now - this.statsShownAt < 250)) {
+      this.statsShownAt = now;
+      const s = this.core.stats();
+      setText($('stats'), `${s.strokes} strokes · ${s.drawCalls} draw calls · core ${s.coreFrameMs.toFixed(2)} ms`);
+      setText($('project-name'), this.studio.name);
+    }
     const tools = state.tools;
+    if (!this.watch.changed([tools.canUndo, tools.canRedo, tools.undoLabel, tools.redoLabel, tools.selectionCount, tools.view.zoom])) return;
     $('undo').disabled = !tools.canUndo;
     $('undo').title = tools.undoLabel ? `Undo ${tools.undoLabel}` : 'Undo';
     $('redo').disabled = !tools.canRedo;
@@ -133,6 +141,8 @@ export class Panels {
     });
   }
 }
+
+function setText(el, text) { if (el.textContent !== text) el.textContent = text; }
 
 function formatValue(id, v) {
   if (id === 'stabiliser') return v === 0 ? 'off' : `${Math.round(v * 100)}%`;

@@ -4,7 +4,7 @@
 // and curves to it, each binding's second bone and blend zone, Show weights, and the overrides
 // of the automatic drawing order (readable, removable, and an add form). Every change is one
 // core call; a refusal shows the core's reason in the status line and changes nothing.
-import { $, editInline, el, fmt } from './dom.js';
+import { $, editInline, el, fmt, Watch } from './dom.js';
 import { blendKnots, blendZone, boneDepths, overrideText, readNumbers, secondBoneChoices } from './skeleton_text.js';
 
 const REST_FIELDS = { length: 'bone-length', yaw: 'bone-rest-yaw', pitch: 'bone-rest-pitch', roll: 'bone-rest-roll' };
@@ -17,6 +17,7 @@ export class SkeletonPanel {
     this.studio = studio;
     this.core = studio.core;
     this.animator = animator;
+    this.watch = new Watch();
   }
 
   bind() {
@@ -116,9 +117,9 @@ export class SkeletonPanel {
 
   /// The skeleton of the model shown, when the document, the selection or the tools moved.
   refresh(state, changed) {
-    if (!changed.has('document') && !changed.has('selection') && !changed.has('tools')) return;
     const { tools, selection } = state;
     const m = state.model(selection.selectedModel || state.timelineInstance()?.modelId || '');
+    if (!this.watch.changed([state.document, m, selection.selectedModel, tools.selectedBone, tools.showWeights])) return;
     $('skeleton-section').hidden = !m;
     if (!m) return;
     const sk = m.skeleton;

@@ -2,7 +2,7 @@
 // channels) showing the in-between live, the extremes list (click to edit one, create one at
 // the sliders' values, delete) and which extreme is being edited. Hierarchy: a slider and a key
 // button per group of the model, turning that group of the timeline's instance at this frame.
-import { $, el, fmt } from './dom.js';
+import { $, el, fmt, Watch } from './dom.js';
 
 const SNAP = { yaw: 2, pitch: 2 };  // degrees within which a slider snaps onto an extreme
 
@@ -11,6 +11,9 @@ export class SlidersPanel {
     this.studio = studio;
     this.core = studio.core;
     this.leaveCameraView = () => {};  // main.js: playback stops when a slider moves
+    this.watch = new Watch();
+    this.valuesWatch = new Watch();
+    this.anglesWatch = new Watch();
   }
 
   bind() {
@@ -55,20 +58,24 @@ export class SlidersPanel {
   /// view moved; its hierarchy's angles when the frame part moved too.
   refresh(state, changed) {
     const cameraView = state.playhead.cameraView;
-    const whole = changed.has('document') || changed.has('selection') || cameraView !== this.shownCameraView;
-    if (!whole && !changed.has('atFrame')) return;
+    const { sliders } = state.selection;
     const m = state.selectedModel();
+    // Which extreme is edited (the list, the state line), where the sliders stand, and the
+    // hierarchy's angles at the frame move separately: a slider dragged moves only its values.
+    const extremes = this.watch.changed([m, cameraView, sliders.editing, sliders.nearest]);
+    const values = this.valuesWatch.changed([m, sliders.coords]);
+    const angles = this.anglesWatch.changed([m, state.atFrame.hierarchyInstance, state.atFrame.hierarchy.map((v) => v.value)]);
+    if (!extremes && !values && !angles) return;
     $('pose-section').hidden = !m;
     $('sorting-section').hidden = !m;
     if (!m) return;
-    if (whole) {
-      this.shownCameraView = cameraView;
-      const shown = { sliders: state.selection.sliders, cameraView };
+    const shown = { sliders, cameraView };
+    if (extremes) {
       this.#showState(m, shown);
-      this.#showSliders(m, shown.sliders);
       this.#showExtremes(m, shown);
     }
-    this.#showGroupAngles(m, state);
+    if (values) this.#showSliders(m, sliders);
+    if (angles) this.#showGroupAngles(m, state);
   }
 
   /// The model's groups with the hierarchy instance's angle of each at the current frame.

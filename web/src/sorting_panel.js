@@ -2,7 +2,7 @@
 // front (bottom). Parts are blocks of curves; drag a block's title to move the part, drag a
 // curve to move it within its part (curves without a part move among the blocks). The eye
 // hides a curve in this extreme.
-import { $, el } from './dom.js';
+import { $, el, Watch } from './dom.js';
 
 /// Drawing order as blocks: runs of curves of one part; a curve in no part is a block alone.
 export function blocksOf(order) {
@@ -37,12 +37,13 @@ export class SortingPanel {
     this.studio = studio;
     this.core = studio.core;
     this.drag = null;
+    this.watch = new Watch();
   }
 
   /// The drawing order of the extreme edited, when the document part (which holds it) moved.
   refresh(state, changed) {
-    if (!changed.has('document')) return;
     const order = state.document.sortingOrder;
+    if (!this.watch.changed([order])) return;
     this.order = order;
     const box = $('sorting-order');
     if (!order) {

@@ -41,10 +41,16 @@ export class Studio {
     }
     this.core.frame();
     this.autosave.changed(this.core.documentRevision());
+    const t0 = performance.now();
     const changed = this.state.update(this.core);
     for (const f of this.listeners) f(this.state, changed);
-    return this.core.stats();
+    this.panelsMs = performance.now() - t0;
+    return this.stats();
   }
+
+  /// The core's figures of the last frame, and the page's time bringing its panels up to date
+  /// (the snapshot's changed parts to JS, each panel's refresh), ms.
+  stats() { return { ...this.core.stats(), panelsMs: this.panelsMs ?? 0 }; }
 
   /// `f(state, changedParts)` runs after every frame.
   onFrame(f) { this.listeners.add(f); }

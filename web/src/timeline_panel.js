@@ -5,7 +5,7 @@
 // and zoom: value fields with a key button each) with their keys as
 // diamonds on a frame ruler (click to choose, drag to retime), scrubbing on the ruler, and the
 // chosen key's interpolation.
-import { $, el, fmt } from './dom.js';
+import { $, el, fmt, Watch } from './dom.js';
 import { FRAME_RATES } from './playback.js';
 import { deleteDiamond, easeDiamond, keysOfChoice, moveDiamond, rowKeys, rowProperties } from './timeline_keys.js';
 
@@ -27,7 +27,8 @@ export class TimelinePanel {
     this.studio = studio;
     this.core = studio.core;
     this.animator = animator;
-    this.rendered = null;  // what the rows were last drawn from
+    this.rows = new Watch();  // what the rows were drawn from
+    this.values = new Watch();  // what the values at the frame were shown from
     this.selectedKey = null;  // {object, property, frame}
     this.onion = readOnion();
   }
@@ -82,15 +83,13 @@ export class TimelinePanel {
   refresh(state, changed) {
     const playhead = state.playhead;
     const inst = state.timelineInstance();
-    const width = this.lanesWidth;
-    const was = this.rendered;
-    if (changed.has('document') || !was || was.instance !== inst?.id || was.key !== this.selectedKey || was.width !== width) {
-      this.rows = this.#rows(state, inst);
-      this.#render(state.document.timeline, state.document.scene, inst, this.rows, state);
-      this.rendered = { instance: inst?.id, key: this.selectedKey, width };
-    } else if (!changed.has('atFrame') && !changed.has('playhead')) {
-      return;
+    const rowsMoved = this.rows.changed([state.document, inst?.id, this.selectedKey, this.lanesWidth]);
+    if (rowsMoved) {
+      this.#render(state.document.timeline, state.document.scene, inst, this.#rows(state, inst), state);
+      this.rows.changed([state.document, inst?.id, this.selectedKey, this.lanesWidth]);  // the key editor may drop the key
     }
+    if (!rowsMoved && !this.values.changed([state.atFrame, playhead])) return;
+    if (rowsMoved) this.values.changed([state.atFrame, playhead]);
     this.#showFrame(state, playhead);
   }
 
