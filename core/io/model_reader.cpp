@@ -78,7 +78,8 @@ bool ProjectReader::readModel(Model& m) {
       default: return readSkeleton(m.skeleton);
     }
   };
-  if (!readFields(kNames, seen, onField)) return false;
+  if (!readFields(kNames, seen, onField, unknownBit(FormatField::ModelGroups, 6) | unknownBit(FormatField::ModelSkeleton, 7)))
+    return false;
   if (!(seen & 1u)) return missing("id");
   if (!(seen & (1u << 3))) return missing("channels");
   if (!checkModel(m)) return false;
@@ -150,7 +151,7 @@ bool ProjectReader::readExtreme(Extreme& e) {
       }
     }
   };
-  if (!readFields(kNames, seen, onField)) return false;
+  if (!readFields(kNames, seen, onField, unknownBit(FormatField::ExtremePartCoords, 3))) return false;
   if (!(seen & 1u)) return missing("id");
   if (!(seen & 2u)) return missing("coords");
   return true;

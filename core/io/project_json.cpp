@@ -1,33 +1,15 @@
-// Loading: size check, then the streaming reader; files of an older version go through the
-// migration table (as a JSON tree) and are then read like current ones.
+// Loading: size check, then the streaming reader, for a file of any version it reads; a file of
+// an older version then runs the migration steps from its version on (core/io/migrations.hpp).
 #include "core/io/project_json.hpp"
 
 #include "core/io/migrations.hpp"
-#include "core/io/old_file_check.hpp"
 #include "core/io/project_reader.hpp"
+#include "core/io/stroke_ids.hpp"
 
 namespace ink {
 
 namespace {
 LoadResult refused(std::string error) { return {false, std::move(error), {}}; }
-
-LoadResult loadMigrated(std::string_view text, int fromVersion, const LoadOptions& options,
-                        const io::Migrations& table) {
-  // The reader stopped at the header: check the whole text (syntax, nesting depth, numbers,
-  // repeated fields) before nlohmann builds a tree of it.
-  std::string problem = io::checkOldFileText(text, options.limits.maxDepth);
-  if (!problem.empty()) return refused(problem);
-  nlohmann::json tree = nlohmann::json::parse(text, nullptr, false);
-  if (tree.is_discarded()) return refused("top level: malformed JSON");
-  io::MigrationResult m = io::migrate(tree, fromVersion, table);
-  if (!m.ok) return refused("version: cannot open format " + std::to_string(fromVersion) + ": " + m.error);
-  std::string current = tree.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  io::ProjectReader reader(current, options.limits, kFormatVersion, kFormatVersion);
-  Document doc;
-  if (reader.read(doc) != io::ProjectReader::Outcome::Read)
-    return refused(reader.error() + " (after migrating from format " + std::to_string(fromVersion) + ")");
-  return {true, {}, std::move(doc)};
-}
 }  // namespace
 
 LoadResult loadProject(std::string_view text) { return loadProject(text, LoadOptions{}); }
@@ -41,15 +23,19 @@ LoadResult loadProject(std::string_view text, const LoadOptions& options) {
   if (table.current() != kFormatVersion)
     return refused("internal: the migration table ends at format " + std::to_string(table.current()) +
                    ", the reader reads " + std::to_string(kFormatVersion));
-  io::ProjectReader reader(text, options.limits, table.oldest, kFormatVersion);
-  Document doc;
-  switch (reader.read(doc)) {
-    case io::ProjectReader::Outcome::Read: return {true, {}, std::move(doc)};
-    case io::ProjectReader::Outcome::NeedsMigration:
-      return loadMigrated(text, reader.fileVersion(), options, table);
-    case io::ProjectReader::Outcome::Refused: break;
+  io::ProjectReader reader(text, options.limits, table);
+  Result<Document> read = reader.read();
+  const int version = reader.fileVersion();
+  const bool old = version >= 0 && version < kFormatVersion;
+  // The paths are those of the file as it stands; its version says what they meant there.
+  if (!read) return refused(read.error() + (old ? " (a format-" + std::to_string(version) + " file)" : ""));
+  Document doc = std::move(read).value();
+  if (old) {
+    if (Result<> m = io::migrate(doc, version, table); !m)
+      return refused("version: cannot open format " + std::to_string(version) + ": " + m.error());
+    doc.nextId = io::safeNextId(doc, doc.nextId);  // in case a step added ids
   }
-  return refused(reader.error());
+  return {true, {}, std::move(doc)};
 }
 
 }  // namespace ink

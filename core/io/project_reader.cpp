@@ -1,5 +1,7 @@
 // The project's top level: header (format, version), name, paper, nextId, the stroke list and
-// (format 3) the sketch layer's groups, the deformation settings and the brush tips, plus the path-naming error helpers every part of the reader uses.
+// (format 3) the sketch layer's groups, the deformation settings and the brush tips, plus the
+// path-naming error helpers every part of the reader uses. The header decides which fields the
+// file's version knows.
 #include "core/io/project_reader.hpp"
 
 #include <cstdio>
@@ -25,10 +27,8 @@ std::string shownNumber(double v) {
   return buf;
 }
 
-ProjectReader::ProjectReader(std::string_view text, const LoadLimits& limits, int oldestVersion,
-                             int currentVersion)
-    : in_(text, limits.maxDepth), limits_(limits), oldestVersion_(oldestVersion),
-      currentVersion_(currentVersion) {}
+ProjectReader::ProjectReader(std::string_view text, const LoadLimits& limits, const Migrations& table)
+    : in_(text, limits.maxDepth), limits_(limits), table_(table) {}
 
 std::string ProjectReader::pathText() const {
   if (path_.empty()) return "top level";
@@ -132,6 +132,19 @@ int topField(const std::string& key) {
     if (key == kTopNames[i]) return i;
   return -1;
 }
+
+// The top-level fields a format version after the first added.
+bool addedLater(int field, FieldSet unknown) {
+  switch (field) {
+    case kModels: return unknown.has(FormatField::Models);
+    case kScene: return unknown.has(FormatField::Scene);
+    case kTimeline: return unknown.has(FormatField::Timeline);
+    case kGroups: return unknown.has(FormatField::Groups);
+    case kDeform: return unknown.has(FormatField::Deform);
+    case kTips: return unknown.has(FormatField::Tips);
+    default: return false;
+  }
+}
 }  // namespace
 
 struct ProjectReader::Header {
@@ -160,37 +173,40 @@ bool ProjectReader::checkHeader(const Header& h) {
   if (!toInteger(h.version, v) && !hugeInteger)
     return fail("expected an integer format version, got " + shown(h.version.text));
   if (hugeInteger && !toInteger(h.version, v)) v = INT64_MAX;
-  if (v > currentVersion_)
+  if (v > table_.current())
     return fail("file is from a newer Inkbetween (format " + shown(h.version.text) +
-                "); this version reads up to " + std::to_string(currentVersion_));
-  if (v < oldestVersion_)
+                "); this version reads up to " + std::to_string(table_.current()));
+  if (v < table_.oldest)
     return fail("format " + std::to_string(v) + " is older than any this Inkbetween reads (oldest " +
-                std::to_string(oldestVersion_) + ")");
-  if (v < currentVersion_) {
-    fileVersion_ = int(v);
-    needsMigration_ = true;
-    return false;
-  }
+                std::to_string(table_.oldest) + ")");
   fileVersion_ = int(v);
+  unknown_ = table_.unknownIn(fileVersion_);
   return true;
 }
 
-ProjectReader::Outcome ProjectReader::read(Document& out) {
-  auto refused = [&] { return needsMigration_ ? Outcome::NeedsMigration : Outcome::Refused; };
+Result<Document> ProjectReader::read() {
+  auto refused = [&]() -> Result<Document> {
+    return ink::refuse(error_.empty() ? "top level: the file could not be read" : error_);
+  };
   JsonKind root = in_.peek();
-  if (root == JsonKind::End) return fail("the file is empty"), Outcome::Refused;
-  if (!expectKind(JsonKind::Object, "an object (an Inkbetween project)")) return Outcome::Refused;
+  if (root == JsonKind::End) return fail("the file is empty"), refused();
+  if (!expectKind(JsonKind::Object, "an object (an Inkbetween project)")) return refused();
 
   Document doc;
   Header header;
   bool headerChecked = false;
   std::uint32_t seen = 0;
+  // A field the file's version knows, met for the first time.
+  auto take = [&](int field) {
+    if (seen & (1u << field)) return duplicate(std::string(kTopNames[field]));
+    seen |= 1u << field;
+    return true;
+  };
   std::vector<std::pair<int, std::size_t>> deferred;  // fields met before the header: offsets
   bool ok = in_.members([&](const std::string& key) {
     int field = topField(key);
     if (field < 0) return skipUnknown(key);
-    if (seen & (1u << field)) return duplicate(key);
-    seen |= 1u << field;
+    if ((field == kFormat || field == kVersion) && !take(field)) return false;
     if (field == kFormat) {
       header.formatKind = in_.peek();
       return header.formatKind == JsonKind::String ? check(in_.readString(&header.format))
@@ -206,27 +222,30 @@ ProjectReader::Outcome ProjectReader::read(Document& out) {
       if (!checkHeader(header)) return false;
       headerChecked = true;
     }
-    if (headerChecked) return readTopField(field, doc);
+    if (headerChecked) {
+      if (addedLater(field, unknown_)) return skipUnknown(key);
+      return take(field) && readTopField(field, doc);
+    }
     deferred.emplace_back(field, in_.offset());
     return skipUnknown(key);
   });
   if (!check(ok)) return refused();
   if (!in_.atEnd()) {
     fail("malformed JSON at byte " + std::to_string(in_.offset()) + ": text after the project object");
-    return Outcome::Refused;
+    return refused();
   }
   if (!headerChecked && !checkHeader(header)) return refused();
   for (auto [field, offset] : deferred) {
+    if (addedLater(field, unknown_)) continue;
     in_.seek(offset);
-    if (!readTopField(field, doc)) return Outcome::Refused;
+    if (!take(field) || !readTopField(field, doc)) return refused();
   }
-  if (!(seen & (1u << kStrokes))) return missing("strokes"), Outcome::Refused;
+  if (!(seen & (1u << kStrokes))) return missing("strokes"), refused();
   // References may point forwards in the text (an instance before its model), so they are
   // checked once everything is read.
-  if (!checkDocument(doc)) return Outcome::Refused;
+  if (!checkDocument(doc)) return refused();
   doc.nextId = safeNextId(doc, doc.nextId);
-  out = std::move(doc);
-  return Outcome::Read;
+  return doc;
 }
 
 bool ProjectReader::readTopField(int field, Document& doc) {

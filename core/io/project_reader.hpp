@@ -2,8 +2,10 @@
 // Reads project text of the current format version straight into a fresh Document, checking
 // every value as it goes (docs/file-format.md). The first problem stops reading and is reported
 // as "<path in the file>: <what is wrong>", e.g. "strokes[3].path.points: expected 3n+1 control
-// points (x, y pairs), got 8 points". Older versions are recognised and handed back for
-// migration; the caller only ever sees a complete Document or an error.
+// points (x, y pairs), got 8 points". A file of an older version is read by the same code: the
+// fields its version did not know (core/io/format_fields.hpp) are skipped like any unknown
+// field, and the caller runs the migration steps on the document. The caller only ever sees a
+// complete Document or an error.
 #include <cstddef>
 #include <initializer_list>
 #include <string>
@@ -11,10 +13,12 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/base/result.hpp"
 #include "core/doc/document.hpp"
 #include "core/io/file_quantities.hpp"
 #include "core/io/json_cursor.hpp"
 #include "core/io/load_limits.hpp"
+#include "core/io/migrations.hpp"
 #include "core/anim/key_names.hpp"
 #include "core/model/channel_names.hpp"
 
@@ -22,14 +26,14 @@ namespace ink::io {
 
 class ProjectReader {
  public:
-  /// Files from oldestVersion up to currentVersion are accepted; only currentVersion is read.
-  ProjectReader(std::string_view text, const LoadLimits& limits, int oldestVersion,
-                int currentVersion);
+  /// Files from table.oldest up to table.current() are read; those of an older version
+  /// without the fields that table's later steps added.
+  ProjectReader(std::string_view text, const LoadLimits& limits, const Migrations& table);
 
-  enum class Outcome { Read, NeedsMigration, Refused };
-  Outcome read(Document& out);
-  const std::string& error() const { return error_; }  // when Refused
-  int fileVersion() const { return fileVersion_; }     // when NeedsMigration
+  /// The document as the file holds it (of the file's version), or the first problem found.
+  Result<Document> read();
+  /// The file's version once its header was accepted, else -1.
+  int fileVersion() const { return fileVersion_; }
 
  private:
   struct Step {
@@ -65,7 +69,9 @@ class ProjectReader {
   bool missing(const char* key);
 
   template <std::size_t N, class F>
-  bool readFields(const std::string_view (&names)[N], std::uint32_t& seen, F&& onField);
+  bool readFields(const std::string_view (&names)[N], std::uint32_t& seen, F&& onField, std::uint32_t unknown = 0);
+  /// For readFields' `unknown`: the bit of field `index` when the file's version does not know it.
+  std::uint32_t unknownBit(FormatField f, int index) const { return unknown_.has(f) ? 1u << index : 0; }
   template <class T>
   static bool convert(const JsonNumber& n, Quantity q, T& out, bool& finite);
   bool refuse(const JsonNumber& n, Quantity q, bool finite, std::size_t index, const std::string& what);
@@ -182,9 +188,9 @@ class ProjectReader {
 
   JsonCursor in_;
   LoadLimits limits_;
-  int oldestVersion_, currentVersion_;
-  int fileVersion_ = 0;
-  bool needsMigration_ = false;
+  const Migrations& table_;
+  int fileVersion_ = -1;
+  FieldSet unknown_;  // fields the file's version does not know
   std::vector<Step> path_;
   std::string error_;
   IdIndex ids_;            // sketch-layer stroke id -> index in "strokes"
@@ -217,14 +223,16 @@ bool ProjectReader::readList(std::size_t limit, const char* what, const char* ex
 }
 
 /// Reads an object whose fields are `names`: onField(field) reads one, with the path naming
-/// it. Unknown fields are skipped, a repeated one is refused, `seen` gets a bit per field met.
+/// it. Unknown fields (and those of `names` whose bit is set in `unknown`: the file's version did
+/// not know them) are skipped, a repeated one is refused, `seen` gets a bit per field met.
 template <std::size_t N, class F>
-bool ProjectReader::readFields(const std::string_view (&names)[N], std::uint32_t& seen, F&& onField) {
+bool ProjectReader::readFields(const std::string_view (&names)[N], std::uint32_t& seen, F&& onField,
+                               std::uint32_t unknown) {
   static_assert(N <= 32);
   return check(in_.members([&](const std::string& key) {
     std::size_t field = 0;
     while (field < N && key != names[field]) ++field;
-    if (field == N) return skipUnknown(key);
+    if (field == N || (unknown & (1u << field))) return skipUnknown(key);
     if (seen & (1u << field)) return duplicate(key);
     seen |= 1u << field;
     Scope s(*this, names[field]);

@@ -36,7 +36,9 @@ bool ProjectReader::readInstance(Instance& out) {
       default: return readBonePoses(out.bonePoses);
     }
   };
-  if (!readFields(kNames, seen, onField)) return false;
+  const std::uint32_t unknown =
+      unknownBit(FormatField::InstanceGroupAngles, 5) | unknownBit(FormatField::InstanceBonePoses, 6);
+  if (!readFields(kNames, seen, onField, unknown)) return false;
   if (!(seen & 1u)) return missing("id");
   if (!(seen & 2u)) return missing("model");
   return true;

@@ -22,7 +22,8 @@ bool ProjectReader::readStroke(Stroke& s, std::size_t index, IdIndex& ids, const
       default: return readFlow(s.flow);
     }
   };
-  if (!readFields(kNames, seen, onField)) return false;
+  if (!readFields(kNames, seen, onField, unknownBit(FormatField::StrokeVisible, 7) | unknownBit(FormatField::StrokeFlow, 8)))
+    return false;
   if (!(seen & 1u)) return missing("id");
   if (!(seen & (1u << 5))) return missing("path");
   return true;
@@ -196,7 +197,7 @@ bool ProjectReader::readStyle(StrokeStyle& out) {
       default: return readBrush(out.brush);
     }
   };
-  return readFields(kNames, seen, onField);
+  return readFields(kNames, seen, onField, unknownBit(FormatField::StyleBrush, 3));
 }
 
 bool ProjectReader::readPressure(PressureCurve& out) {

@@ -62,7 +62,7 @@ std::vector<BadFile> badFiles() {
       {"stroke not an object", project("7"), "strokes[0]: expected a stroke object, got a number"},
       {"missing id", project(R"({)" + kPath + "}"), "strokes[0].id: required field is missing"},
       {"empty id", project(R"({"id":"",)" + kPath + "}"), "strokes[0].id: a stroke id must not be empty"},
-      {"a format-1 file's errors say it was migrated", R"({"format":"inkbetween","version":1,"strokes":[{"id":"s1"}]})", "strokes[0].path: required field is missing (after migrating from format 1)"},
+      {"a format-1 file's errors name its version", R"({"format":"inkbetween","version":1,"strokes":[{"id":"s1"}]})", "strokes[0].path: required field is missing (a format-1 file)"},
       {"a format-1 file's text errors name their path", R"({"format":"inkbetween","version":1,"strokes":[{"id":"s1","path":{"points":[0,1e999]}}]})", "strokes[0].path.points[1]: 1e999 is not a finite number"},
       {"a format-1 file's repeated field", R"({"format":"inkbetween","version":1,"strokes":[{"id":"s1","id":"s2"}]})", "strokes[0].id: appears twice in the same object"},
       {"duplicate id", project(stroke() + "," + stroke()), R"(strokes[1].id: duplicate id "s1" (also strokes[0].id))"},

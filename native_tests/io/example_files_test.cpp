@@ -92,10 +92,10 @@ TEST(ExampleFiles, broken_files_are_refused_with_their_reason) {
   const Case cases[] = {
       {"newer-version.inkbetween.json", "version: file is from a newer Inkbetween (format 7); this version reads up to 4"},
       {"not-inkbetween.json", "format: missing, so this is not an Inkbetween project (expected \"inkbetween\")"},
-      {"duplicate-ids.inkbetween.json", "strokes[1].id: duplicate id \"s1\" (also strokes[0].id) (after migrating from format 1)"},
-      {"points-not-3n+1.inkbetween.json", "strokes[1].path.points: expected 3n+1 control points (x, y pairs), got 3 points (after migrating from format 1)"},
-      {"infinite-fill.inkbetween.json", "strokes[1].style.fill[2]: 1e999 is not a finite number"},
-      {"truncated.inkbetween.json", "strokes[1].style: malformed JSON at byte 700: unterminated string"},
+      {"duplicate-ids.inkbetween.json", "strokes[1].id: duplicate id \"s1\" (also strokes[0].id) (a format-1 file)"},
+      {"points-not-3n+1.inkbetween.json", "strokes[1].path.points: expected 3n+1 control points (x, y pairs), got 3 points (a format-1 file)"},
+      {"infinite-fill.inkbetween.json", "strokes[1].style.fill[2]: 1e999 is not a finite number (a format-1 file)"},
+      {"truncated.inkbetween.json", "strokes[1].style: malformed JSON at byte 700: unterminated string (a format-1 file)"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.file);

@@ -1,53 +1,69 @@
-// The step from format 1 (a sketch layer only) to format 2 (models, scene, timeline), on the
-// JSON tree and through loadProject with the checked-in format-1 files.
+// The step from format 1 (a sketch layer only) to format 2 (models, scene, timeline), alone
+// (throughStep) and through loadProject with the checked-in format-1 files.
 #include <gtest/gtest.h>
 
 #include "core/io/migrations.hpp"
 #include "core/io/project_json.hpp"
 #include "io_fixtures.hpp"
+#include "migration_cases.hpp"
 
 namespace ink {
 
 namespace {
-using nlohmann::json;
+// A format-1 file written by some other tool may carry names that format 2 gives a meaning;
+// in format 1 they were unknown fields, so they must not suddenly hide strokes or add models.
+const char* kWithLaterNames = R"({"format":"inkbetween","version":1,"name":"n",
+  "models":[{"id":"m1"}],"scene":{"camera":{"zoom":"far"}},"timeline":{"fps":7},"models":7,
+  "strokes":[{"id":"s1","visible":false,"visible":3,"path":{"points":[0,0],"widths":[1],"alphas":[1]}}]})";
 
-const io::MigrationStep& oneToTwo() { return io::projectMigrations().steps.at(0); }
-// The real step alone, so what it writes is seen before later steps build on it.
-io::Migrations oneToTwoOnly() { return {1, {oneToTwo()}}; }
+void expectTheStepsValues(const Document& d) {
+  EXPECT_TRUE(d.models.empty());
+  EXPECT_TRUE(d.scene.instances.empty());
+  EXPECT_EQ(d.scene.camera.position, glm::dvec3(0, 0, -1000));
+  EXPECT_EQ(d.scene.camera.orientation, (Orientation{0, 0, 0}));
+  EXPECT_EQ(d.scene.camera.zoom, 1.0);
+  EXPECT_EQ(d.timeline.fps, 24);
+  EXPECT_EQ(d.timeline.frameCount, 48);
+  EXPECT_TRUE(d.timeline.tracks.empty());
+}
+
+const bool registered = test::registerMigrationCase({1, kWithLaterNames, [](const Document& d) {
+                                                       expectTheStepsValues(d);
+                                                       ASSERT_EQ(d.strokes.size(), 1u);
+                                                       EXPECT_TRUE(d.strokes[0].visible);
+                                                       EXPECT_EQ(d.name, "n");
+                                                     }});
 }  // namespace
 
 TEST(Migration1To2, is_the_first_step_of_the_real_table) {
   ASSERT_GE(io::projectMigrations().steps.size(), 1u);
   EXPECT_EQ(io::projectMigrations().oldest, 1);
-  EXPECT_EQ(oneToTwo().from, 1);
+  EXPECT_EQ(io::projectMigrations().steps[0].from, 1);
+  EXPECT_TRUE(registered);
 }
 
 TEST(Migration1To2, adds_empty_models_a_default_scene_and_a_24_fps_timeline) {
-  json p = json::parse(R"({"format":"inkbetween","version":1,"name":"n","strokes":[]})");
-  ASSERT_TRUE(io::migrate(p, 1, oneToTwoOnly()).ok);
-  EXPECT_EQ(p["version"], 2);
-  EXPECT_EQ(p["models"], json::array());
-  EXPECT_EQ(p["scene"]["instances"], json::array());
-  EXPECT_EQ(p["scene"]["camera"]["position"], json({0, 0, -1000}));
-  EXPECT_EQ(p["scene"]["camera"]["zoom"], 1);
-  EXPECT_EQ(p["timeline"]["fps"], 24);
-  EXPECT_EQ(p["timeline"]["frameCount"], 48);
-  EXPECT_EQ(p["timeline"]["tracks"], json::array());
-  EXPECT_EQ(p["name"], "n");
+  // The values are spelt out in the step: a document whose own values differ gets them.
+  Document d;
+  d.scene.camera.zoom = 3;
+  d.timeline.fps = 30;
+  d.models.push_back(makeModel("m1", "x"));
+  ASSERT_TRUE(io::projectMigrations().steps[0].fill(d).ok());
+  expectTheStepsValues(d);
 }
 
 TEST(Migration1To2, fields_a_format_1_reader_ignored_keep_meaning_nothing) {
-  // A format-1 file written by some other tool may carry names that format 2 gives a meaning;
-  // in format 1 they were unknown fields, so they must not suddenly hide strokes or add models.
-  json p = json::parse(R"({"format":"inkbetween","version":1,"models":[{"id":"m1"}],"timeline":{"fps":7},
-    "strokes":[{"id":"s1","visible":false,"path":{"points":[0,0],"widths":[1],"alphas":[1]}}]})");
-  ASSERT_TRUE(io::migrate(p, 1, oneToTwoOnly()).ok);
-  EXPECT_FALSE(p["strokes"][0].contains("visible"));
-  EXPECT_EQ(p["models"], json::array());
-  EXPECT_EQ(p["timeline"]["fps"], 24);
-  LoadResult r = loadProject(p.dump());
+  Result<Document> alone = test::throughStep(1, kWithLaterNames);
+  ASSERT_TRUE(alone.ok()) << alone.error();
+  LoadResult r = loadProject(kWithLaterNames);
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_TRUE(r.document.strokes[0].visible);
+  EXPECT_TRUE(r.document.models.empty());
+  EXPECT_EQ(r.document.timeline.fps, 24);
+  // Marked format 2, the same text is read for what those names mean there.
+  std::string v2 = kWithLaterNames;
+  v2.replace(v2.find("\"version\":1"), 11, "\"version\":2");
+  EXPECT_FALSE(loadProject(v2).ok);
 }
 
 TEST(Migration1To2, the_format_1_example_loads_with_its_strokes_and_the_defaults) {

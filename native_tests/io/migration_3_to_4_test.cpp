@@ -1,53 +1,54 @@
 // The step from format 3 (brushes, tips, point groups, deformation settings) to format 4
-// (skeletons, extremes drawn for bound parts, bone poses), on the JSON tree and through
+// (skeletons, extremes drawn for bound parts, bone poses), alone (throughStep) and through
 // loadProject with the checked-in format-3 example.
 #include <gtest/gtest.h>
 
 #include "core/io/migrations.hpp"
 #include "core/io/project_json.hpp"
 #include "io_fixtures.hpp"
+#include "migration_cases.hpp"
 
 namespace ink {
 
 namespace {
-using nlohmann::json;
+// In format 3 these names were unknown fields: opened as format 4 they must not rig a model,
+// turn an extreme into one drawn for parts or pose an instance.
+const char* kWithLaterNames = R"({"format":"inkbetween","version":3,"strokes":[],
+  "models":[{"id":"m2","skeleton":{"bones":[{"id":"b1","parent":"b1"}]},
+    "channels":[{"id":"yaw","kind":"yaw","min":0,"max":360,"default":0},{"id":"pitch","kind":"pitch","min":-90,"max":90,"default":0}],
+    "extremes":[{"id":"e4","coords":[0,0],"partCoords":[{"part":"p9"}],"curves":[]}]}],
+  "scene":{"instances":[{"id":"i6","model":"m2","bonePoses":[{"bone":"b7","yaw":"no"}]}]}})";
 
-const io::MigrationStep& threeToFour() { return io::projectMigrations().steps.at(2); }
-io::Migrations threeToFourOnly() { return {3, {threeToFour()}}; }
+void expectUnrigged(const Document& d) {
+  ASSERT_EQ(d.models.size(), 1u);
+  EXPECT_TRUE(d.models[0].skeleton.empty());
+  EXPECT_TRUE(d.models[0].extremes[0].partCoords.empty());
+  EXPECT_TRUE(d.scene.instances[0].bonePoses.empty());
+}
+
+const bool registered = test::registerMigrationCase({3, kWithLaterNames, expectUnrigged});
 }  // namespace
 
 TEST(Migration3To4, is_the_third_step_of_the_real_table_and_reaches_format_4) {
   ASSERT_EQ(io::projectMigrations().steps.size(), 3u);
-  EXPECT_EQ(threeToFour().from, 3);
+  EXPECT_EQ(io::projectMigrations().steps[2].from, 3);
   EXPECT_EQ(kFormatVersion, 4);
+  EXPECT_TRUE(registered);
 }
 
 TEST(Migration3To4, adds_nothing_so_models_stay_unrigged) {
-  json p = json::parse(R"({"format":"inkbetween","version":3,"strokes":[],"models":[{"id":"m1","channels":[]}]})");
-  json before = p;
-  ASSERT_TRUE(io::migrate(p, 3, threeToFourOnly()).ok);
-  EXPECT_EQ(p["version"], 4);
-  p["version"] = 3;
-  EXPECT_EQ(p, before);
+  Document d = test::levelThreeDocument();
+  ASSERT_TRUE(io::projectMigrations().steps[2].fill(d).ok());
+  EXPECT_EQ(d, test::levelThreeDocument());
 }
 
 TEST(Migration3To4, fields_a_format_3_reader_ignored_keep_meaning_nothing) {
-  // In format 3 these names were unknown fields: opened as format 4 they must not rig a model,
-  // turn an extreme into one drawn for parts or pose an instance.
-  json p = json::parse(R"({"format":"inkbetween","version":3,"strokes":[],
-    "models":[{"id":"m2","skeleton":{"bones":[{"id":"b1","parent":"b1"}]},
-      "channels":[{"id":"yaw","kind":"yaw","min":0,"max":360,"default":0},{"id":"pitch","kind":"pitch","min":-90,"max":90,"default":0}],
-      "extremes":[{"id":"e4","coords":[0,0],"partCoords":[{"part":"p9"}],"curves":[]}]}],
-    "scene":{"instances":[{"id":"i6","model":"m2","bonePoses":[{"bone":"b7","yaw":"no"}]}]}})");
-  ASSERT_TRUE(io::migrate(p, 3, threeToFourOnly()).ok);
-  EXPECT_FALSE(p["models"][0].contains("skeleton"));
-  EXPECT_FALSE(p["models"][0]["extremes"][0].contains("partCoords"));
-  EXPECT_FALSE(p["scene"]["instances"][0].contains("bonePoses"));
-  LoadResult r = loadProject(p.dump());
+  LoadResult r = loadProject(kWithLaterNames);
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_TRUE(r.document.models[0].skeleton.empty());
-  EXPECT_TRUE(r.document.models[0].extremes[0].partCoords.empty());
-  EXPECT_TRUE(r.document.scene.instances[0].bonePoses.empty());
+  expectUnrigged(r.document);
+  std::string v4 = kWithLaterNames;
+  v4.replace(v4.find("\"version\":3"), 11, "\"version\":4");
+  EXPECT_FALSE(loadProject(v4).ok);
 }
 
 TEST(Migration3To4, the_format_3_example_loads_to_the_document_it_was_written_from) {
@@ -69,12 +70,12 @@ TEST(Migration3To4, a_format_3_file_reads_as_the_same_text_marked_format_4) {
   EXPECT_EQ(saveProject(a.document), v4);
 }
 
-TEST(Migration3To4, errors_in_a_format_3_file_say_it_was_migrated) {
+TEST(Migration3To4, errors_in_a_format_3_file_name_its_version) {
   std::string v3 = test::readTestFile("example-v3.inkbetween.json");
   v3.replace(v3.find("\"fps\":25"), 8, "\"fps\":60");
   LoadResult r = loadProject(v3);
   EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.error, "timeline.fps: expected 12, 24, 25 or 30 frames per second, got 60 (after migrating from format 3)");
+  EXPECT_EQ(r.error, "timeline.fps: expected 12, 24, 25 or 30 frames per second, got 60 (a format-3 file)");
 }
 
 }  // namespace ink
