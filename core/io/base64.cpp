@@ -55,39 +55,32 @@ std::size_t base64DecodedSize(std::string_view text) {
   return text.size() / 4 * 3 - (text.size() % 4 == 0 ? padding(text) : 0);
 }
 
-Base64Result fromBase64(std::string_view text) {
-  Base64Result r;
-  if (text.size() % 4 != 0) {
-    r.error = "not base64: " + std::to_string(text.size()) + " characters is not a multiple of 4";
-    return r;
-  }
+Result<std::string> fromBase64(std::string_view text) {
+  if (text.size() % 4 != 0)
+    return refuse("not base64: " + std::to_string(text.size()) + " characters is not a multiple of 4");
   const std::size_t pad = padding(text), body = text.size() - pad;
-  r.bytes.reserve(base64DecodedSize(text));
+  std::string bytes;
+  bytes.reserve(base64DecodedSize(text));
   std::uint32_t v = 0;
   for (std::size_t i = 0; i < body; ++i) {
     int s = sextet(text[i]);
-    if (s < 0) {
-      r.error = "not base64: character " + std::to_string(i) + " is " + shownChar(text[i]);
-      r.bytes.clear();
-      return r;
-    }
+    if (s < 0) return refuse("not base64: character " + std::to_string(i) + " is " + shownChar(text[i]));
     v = v << 6 | std::uint32_t(s);
     if (i % 4 == 3) {
-      r.bytes += char(v >> 16);
-      r.bytes += char(v >> 8);
-      r.bytes += char(v);
+      bytes += char(v >> 16);
+      bytes += char(v >> 8);
+      bytes += char(v);
       v = 0;
     }
   }
   // One or two padding characters: the last group carries 2 or 1 bytes.
   if (pad == 1) {
-    r.bytes += char(v >> 10);
-    r.bytes += char(v >> 2);
+    bytes += char(v >> 10);
+    bytes += char(v >> 2);
   } else if (pad == 2) {
-    r.bytes += char(v >> 4);
+    bytes += char(v >> 4);
   }
-  r.ok = true;
-  return r;
+  return bytes;
 }
 
 }  // namespace ink::io

@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/base/result.hpp"
+
 namespace ink::io {
 
 std::string toBase64(std::string_view bytes);
@@ -13,13 +15,9 @@ std::string toBase64(std::string_view bytes);
 /// limit can be checked before anything is allocated.
 std::size_t base64DecodedSize(std::string_view text);
 
-struct Base64Result {
-  bool ok = false;
-  std::string bytes;
-  std::string error;  // "character 12 is \"!\", not base64", ...
-};
+/// The bytes, or why the text is not base64 ("not base64: character 12 is \"!\"", ...).
 /// Strict: the length is a multiple of 4, only the alphabet, '=' only as the last one or two
 /// characters. No whitespace (the writer never breaks lines).
-Base64Result fromBase64(std::string_view text);
+Result<std::string> fromBase64(std::string_view text);
 
 }  // namespace ink::io

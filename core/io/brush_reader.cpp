@@ -82,9 +82,9 @@ bool ProjectReader::readTip(BrushTip& out, std::size_t index, IdIndex& ids) {
   if (std::size_t bytes = base64DecodedSize(base64); bytes > kMaxTipFileBytes)
     return fail("the PNG is " + std::to_string(bytes) + " bytes, more than the limit of " +
                 std::to_string(kMaxTipFileBytes) + " (2 MiB)");
-  Base64Result png = fromBase64(base64);
-  if (!png.ok) return fail(png.error);
-  TipResult tip = makeTip(std::move(out.id), std::move(out.name), std::move(png.bytes));
+  Result<std::string> png = fromBase64(base64);
+  if (!png) return fail(png.error());
+  TipResult tip = makeTip(std::move(out.id), std::move(out.name), std::move(png).value());
   if (!tip.ok) return fail("not a usable brush tip: " + tip.error);
   out = std::move(tip.tip);
   return true;

@@ -13,9 +13,9 @@ TEST(Base64, encodes_the_rfc_4648_test_vectors) {
   for (auto [plain, coded] : vectors) {
     SCOPED_TRACE(plain);
     EXPECT_EQ(io::toBase64(plain), coded);
-    io::Base64Result back = io::fromBase64(coded);
-    ASSERT_TRUE(back.ok) << back.error;
-    EXPECT_EQ(back.bytes, plain);
+    Result<std::string> back = io::fromBase64(coded);
+    ASSERT_TRUE(back.ok()) << back.error();
+    EXPECT_EQ(back.value(), plain);
     EXPECT_EQ(io::base64DecodedSize(coded), std::string(plain).size());
   }
 }
@@ -25,9 +25,9 @@ TEST(Base64, every_byte_value_at_every_length_comes_back) {
   for (int i = 0; i < 256; ++i) bytes += char(i);
   for (std::size_t n = 0; n <= bytes.size(); n += 1 + n / 8) {
     std::string part = bytes.substr(bytes.size() - n);  // ends in 0xff: high bits matter
-    io::Base64Result back = io::fromBase64(io::toBase64(part));
-    ASSERT_TRUE(back.ok) << n;
-    EXPECT_EQ(back.bytes, part) << n;
+    Result<std::string> back = io::fromBase64(io::toBase64(part));
+    ASSERT_TRUE(back.ok()) << n;
+    EXPECT_EQ(back.value(), part) << n;
   }
 }
 
@@ -43,10 +43,9 @@ TEST(Base64, texts_outside_the_alphabet_or_its_padding_are_refused_with_where) {
   };
   for (auto [text, error] : bad) {
     SCOPED_TRACE(text);
-    io::Base64Result r = io::fromBase64(text);
-    EXPECT_FALSE(r.ok);
-    EXPECT_EQ(r.error, error);
-    EXPECT_TRUE(r.bytes.empty());
+    Result<std::string> r = io::fromBase64(text);
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.error(), error);
   }
 }
 
