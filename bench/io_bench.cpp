@@ -67,7 +67,7 @@ ink::bench::Register files("io", [](std::vector<ink::bench::Figure>& out) {
   std::string text;
   auto save = timeRuns([&] { text = saveProject(doc); }, 500, 3);
   bool ok = true;
-  auto load = timeRuns([&] { ok = ok && loadProject(text).ok; }, 500, 3);
+  auto load = timeRuns([&] { ok = ok && loadProject(text).ok(); }, 500, 3);
   const double samples = double(kStrokes) * kSamples;
   const double sampleBytes = [&] {
     // Bytes of the "samples" arrays alone, measured from a one-stroke file with and without them.
@@ -84,7 +84,7 @@ ink::bench::Register files("io", [](std::vector<ink::bench::Figure>& out) {
   std::string modelText;
   auto saveModel = timeRuns([&] { modelText = saveProject(model); }, 500, 3);
   bool modelOk = true;
-  auto loadModel = timeRuns([&] { modelOk = modelOk && loadProject(modelText).ok; }, 500, 3);
+  auto loadModel = timeRuns([&] { modelOk = modelOk && loadProject(modelText).ok(); }, 500, 3);
   out.push_back({"io.save_load.model_10k_curves", (median(saveModel) + median(loadModel)) / 1000, "ms",
                  modelOk ? "the same strokes as 10 extremes x 1,000 curves of one model" : "LOAD FAILED"});
   // The same drawing as a format-1 file opens through the migration (a JSON tree): slower.
@@ -92,7 +92,7 @@ ink::bench::Register files("io", [](std::vector<ink::bench::Figure>& out) {
   const std::string current = "\"version\":" + std::to_string(kFormatVersion);
   v1.replace(v1.find(current), current.size(), "\"version\":1");
   bool v1Ok = true;
-  auto loadV1 = timeRuns([&] { v1Ok = v1Ok && loadProject(v1).ok; }, 0, 1);
+  auto loadV1 = timeRuns([&] { v1Ok = v1Ok && loadProject(v1).ok(); }, 0, 1);
   out.push_back({"io.load.format1_10k_strokes", median(loadV1) / 1000, "ms",
                  v1Ok ? "the same drawing as a format-1 file, through the migrations" : "LOAD FAILED"});
   out.push_back({"io.file_bytes", double(text.size()), "bytes", "whole file"});

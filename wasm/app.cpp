@@ -183,8 +183,8 @@ std::string App::saveProject() const { return ink::saveProject(editor_.document(
 
 AppLoadResult App::loadProject(const std::string& text) {
   LoadResult r = ink::loadProject(text);
-  if (!r.ok) return {false, r.error.empty() ? "the file could not be read" : r.error};
-  editor_.replaceDocument(std::move(r.document));
+  if (!r) return {false, r.error().empty() ? "the file could not be read" : r.error()};
+  editor_.replaceDocument(std::move(r).value());
   resetView();
   return {true, {}};
 }

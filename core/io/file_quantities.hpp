@@ -109,7 +109,7 @@ std::vector<PartCoords> partCoordsOnGrid(const std::vector<PartCoords>& parts);
 std::vector<BonePose> bonePosesOnGrid(const std::vector<BonePose>& poses);
 
 /// The document as save-then-load returns it: every quantity on its grid and the name made
-/// valid UTF-8 of at most kMaxNameBytes. loadProject(saveProject(d)).document == onFileGrid(d).
+/// valid UTF-8 of at most kMaxNameBytes. loadProject(saveProject(d)).value() == onFileGrid(d).
 Document onFileGrid(const Document& doc);
 
 }  // namespace ink::io

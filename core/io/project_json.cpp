@@ -8,34 +8,30 @@
 
 namespace ink {
 
-namespace {
-LoadResult refused(std::string error) { return {false, std::move(error), {}}; }
-}  // namespace
-
 LoadResult loadProject(std::string_view text) { return loadProject(text, LoadOptions{}); }
 
 LoadResult loadProject(std::string_view text, const LoadOptions& options) {
   // Before anything else, and without touching the text: a huge file costs nothing to refuse.
   if (text.size() > options.limits.maxTextBytes)
-    return refused("top level: the text is " + std::to_string(text.size()) + " bytes, more than the limit of " +
+    return refuse("top level: the text is " + std::to_string(text.size()) + " bytes, more than the limit of " +
                    std::to_string(options.limits.maxTextBytes));
   const io::Migrations& table = options.migrations ? *options.migrations : io::projectMigrations();
   if (table.current() != kFormatVersion)
-    return refused("internal: the migration table ends at format " + std::to_string(table.current()) +
+    return refuse("internal: the migration table ends at format " + std::to_string(table.current()) +
                    ", the reader reads " + std::to_string(kFormatVersion));
   io::ProjectReader reader(text, options.limits, table);
   Result<Document> read = reader.read();
   const int version = reader.fileVersion();
   const bool old = version >= 0 && version < kFormatVersion;
   // The paths are those of the file as it stands; its version says what they meant there.
-  if (!read) return refused(read.error() + (old ? " (a format-" + std::to_string(version) + " file)" : ""));
+  if (!read) return refuse(read.error() + (old ? " (a format-" + std::to_string(version) + " file)" : ""));
   Document doc = std::move(read).value();
   if (old) {
     if (Result<> m = io::migrate(doc, version, table); !m)
-      return refused("version: cannot open format " + std::to_string(version) + ": " + m.error());
+      return refuse("version: cannot open format " + std::to_string(version) + ": " + m.error());
     doc.nextId = io::safeNextId(doc, doc.nextId);  // in case a step added ids
   }
-  return {true, {}, std::move(doc)};
+  return doc;
 }
 
 }  // namespace ink

@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/base/result.hpp"
 #include "core/doc/document.hpp"
 #include "core/io/load_limits.hpp"
 
@@ -18,11 +19,9 @@ struct Migrations;
 /// Current version of the file format (docs/file-format.md).
 inline constexpr int kFormatVersion = 4;
 
-struct LoadResult {
-  bool ok = false;
-  std::string error;  // e.g. "strokes[3].path.points: expected 3n+1 control points ..."
-  Document document;  // valid only when ok
-};
+/// The document, or the first problem found, e.g. "strokes[3].path.points: expected 3n+1
+/// control points (x, y pairs), got 8 points".
+using LoadResult = Result<Document>;
 
 struct LoadOptions {
   io::LoadLimits limits;
@@ -30,7 +29,7 @@ struct LoadOptions {
 };
 
 /// Compact JSON; numbers on the grids of core/io/file_quantities.hpp, so
-/// loadProject(saveProject(d)).document == io::onFileGrid(d).
+/// loadProject(saveProject(d)).value() == io::onFileGrid(d).
 std::string saveProject(const Document& doc);
 LoadResult loadProject(std::string_view text);
 LoadResult loadProject(std::string_view text, const LoadOptions& options);

@@ -44,7 +44,7 @@ TEST_F(PickedLine, a_transform_beyond_the_files_ranges_is_refused_and_changes_no
   EXPECT_FALSE(ed.transformPoints(6e8, 0, 0, 1, 1).ok);
   EXPECT_EQ(ed.document(), once);
   LoadResult back = loadProject(saveProject(ed.document()));
-  ASSERT_TRUE(back.ok) << back.error;
+  ASSERT_TRUE(back.ok()) << back.error();
 }
 
 TEST_F(PickedLine, a_transform_that_moves_nothing_records_no_undo_step) {
@@ -104,7 +104,7 @@ TEST(ModelGroupPose, deleting_a_model_group_removes_its_tracks_and_angles_in_one
   for (const Track& t : d.timeline.tracks) EXPECT_NE(t.target.property, "group:" + upper.id);
   EXPECT_EQ(d.scene.instances[0].groupAngles, (std::vector<std::pair<std::string, double>>{{other.id, 5}}));
   LoadResult back = loadProject(saveProject(d));
-  ASSERT_TRUE(back.ok) << back.error;
+  ASSERT_TRUE(back.ok()) << back.error();
   ASSERT_TRUE(ed.undo());
   EXPECT_EQ(ed.document(), posed);
 }

@@ -31,8 +31,8 @@ class GroupedPair : public ::testing::Test {
   /// Saves and opens the project: it must open, with the group holding only spans on `kept`.
   void expectReopensKeeping(const std::vector<PointGroup>& (*groupsOf)(const Document&), const std::string& kept) {
     LoadResult back = loadProject(saveProject(ed.document()));
-    ASSERT_TRUE(back.ok) << back.error;
-    const std::vector<PointGroup>& groups = groupsOf(back.document);
+    ASSERT_TRUE(back.ok()) << back.error();
+    const std::vector<PointGroup>& groups = groupsOf(back.value());
     ASSERT_EQ(groups.size(), 1u);
     EXPECT_EQ(groups[0].name, "both");
     ASSERT_EQ(groups[0].spans.size(), 1u);
@@ -96,9 +96,9 @@ TEST_F(GroupedPair, undo_brings_the_curve_back_into_the_group) {
   ed.deleteSelection();
   ed.undo();
   LoadResult back = loadProject(saveProject(ed.document()));
-  ASSERT_TRUE(back.ok) << back.error;
-  ASSERT_EQ(back.document.groups.size(), 1u);
-  EXPECT_EQ(back.document.groups[0].spans.size(), 2u);
+  ASSERT_TRUE(back.ok()) << back.error();
+  ASSERT_EQ(back.value().groups.size(), 1u);
+  EXPECT_EQ(back.value().groups[0].spans.size(), 2u);
 }
 
 }  // namespace ink

@@ -1,5 +1,5 @@
 // Whatever the editor accepts into a model, the file keeps: documents built only through
-// Editor operations load back (loadProject(saveProject(d)).ok), near the file's decimal grid
+// Editor operations load back (loadProject(saveProject(d)).ok()), near the file's decimal grid
 // included, and the operations refuse, as values, what the reader would refuse.
 #include <gtest/gtest.h>
 
@@ -21,15 +21,15 @@ std::string modelWithALine(Editor& ed) {
 
 void expectLoadsBack(const Editor& ed) {
   LoadResult back = loadProject(saveProject(ed.document()));
-  ASSERT_TRUE(back.ok) << back.error;
+  ASSERT_TRUE(back.ok()) << back.error();
   // Edits put channel values on the grid already: the file gives back exactly these.
   const auto& models = ed.document().models;
-  ASSERT_EQ(back.document.models.size(), models.size());
+  ASSERT_EQ(back.value().models.size(), models.size());
   for (std::size_t i = 0; i < models.size(); ++i) {
-    EXPECT_EQ(back.document.models[i].channels, models[i].channels);
-    ASSERT_EQ(back.document.models[i].extremes.size(), models[i].extremes.size());
+    EXPECT_EQ(back.value().models[i].channels, models[i].channels);
+    ASSERT_EQ(back.value().models[i].extremes.size(), models[i].extremes.size());
     for (std::size_t k = 0; k < models[i].extremes.size(); ++k)
-      EXPECT_EQ(back.document.models[i].extremes[k].coords, models[i].extremes[k].coords);
+      EXPECT_EQ(back.value().models[i].extremes[k].coords, models[i].extremes[k].coords);
   }
 }
 }  // namespace

@@ -44,7 +44,7 @@ TEST(SkeletonRanges, poses_and_bones_outside_the_files_ranges_are_refused) {
   EXPECT_TRUE(ed.poseBone("i1", "b2", {9e5, 0, 0}, 0).ok);
   EXPECT_TRUE(ed.setBoneRest("m", "b2", 9e4, {0, 0, 0}).ok);
   LoadResult back = loadProject(saveProject(ed.document()));
-  EXPECT_TRUE(back.ok) << back.error;
+  EXPECT_TRUE(back.ok()) << back.error();
 }
 
 TEST(SkeletonRanges, a_frame_range_that_ends_before_it_starts_is_refused) {
@@ -79,7 +79,7 @@ TEST(SkeletonRanges, a_part_extreme_sits_on_the_file_grid_and_clashes_there) {
   EditResult again = ed.createPartExtreme("i1", "arm", 0);
   EXPECT_FALSE(again.ok) << "a millionth of a degree away is the same place in the file";
   LoadResult back = loadProject(saveProject(ed.document()));
-  EXPECT_TRUE(back.ok) << back.error;
+  EXPECT_TRUE(back.ok()) << back.error();
 }
 
 TEST(SkeletonRanges, re_posing_at_a_key_keeps_its_easing) {

@@ -30,7 +30,7 @@ struct Rigged {
   const Model& model() const { return ed.document().models.at(0); }
   void expectLoads() const {
     LoadResult back = loadProject(saveProject(ed.document()));
-    EXPECT_TRUE(back.ok) << back.error;
+    EXPECT_TRUE(back.ok()) << back.error();
   }
   void expectRefused(EditResult r, const std::string& says) {
     EXPECT_FALSE(r.ok);

@@ -29,8 +29,8 @@ void paintWith(Editor& ed, const std::string& tipId, double y) {
 
 void expectSavesAndOpens(const Editor& ed) {
   LoadResult back = loadProject(saveProject(ed.document()));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document.strokes.size(), ed.document().strokes.size());
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value().strokes.size(), ed.document().strokes.size());
 }
 
 }  // namespace
@@ -96,8 +96,8 @@ TEST(TipBrushState, the_tips_pngs_together_stay_within_the_budget) {
   // A small tip still fits in what is left.
   EXPECT_TRUE(ed.addBrushTip("small", tinyPng(4)).ok);
   LoadResult back = loadProject(saveProject(ed.document()));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document.tips.size(), added + 1);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value().tips.size(), added + 1);
 }
 
 TEST(TipBrushState, a_name_longer_than_the_file_holds_is_refused) {
@@ -112,8 +112,8 @@ TEST(TipBrushState, a_name_longer_than_the_file_holds_is_refused) {
   EXPECT_EQ(ed.renameBrushTip(r.id, tooLong).error, "a brush tip name is at most 4096 bytes");
   EXPECT_EQ(ed.document().tips[0].name, longest);
   LoadResult back = loadProject(saveProject(ed.document()));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document.tips[0].name, longest);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value().tips[0].name, longest);
 }
 
 }  // namespace ink

@@ -32,9 +32,9 @@ TEST(GroupFile, a_saved_group_restores_the_same_points_after_reopening) {
     g.spans = spansOf(doc.strokes, pick);
     doc.groups = {g};
     LoadResult back = loadProject(saveProject(doc));
-    ASSERT_TRUE(back.ok) << back.error;
-    ASSERT_EQ(back.document.groups.size(), 1u);
-    EXPECT_EQ(pickOf(back.document.strokes, back.document.groups[0].spans), pick) << "first point " << first;
+    ASSERT_TRUE(back.ok()) << back.error();
+    ASSERT_EQ(back.value().groups.size(), 1u);
+    EXPECT_EQ(pickOf(back.value().strokes, back.value().groups[0].spans), pick) << "first point " << first;
   }
 }
 

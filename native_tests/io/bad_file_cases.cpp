@@ -28,9 +28,8 @@ void expectEachRefused(const nlohmann::json& valid, const std::vector<BadFile>& 
     std::string text = badFileText(valid, c);
     if (c.marker) ASSERT_NE(text.find(c.marker), std::string::npos) << "the marker was not placed";
     LoadResult r = loadProject(text);
-    EXPECT_FALSE(r.ok);
-    EXPECT_EQ(r.error.substr(0, c.errorStart.size()), c.errorStart) << "full error: " << r.error;
-    EXPECT_EQ(r.document, Document{}) << "a refused file must not hand back a partial document";
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.error().substr(0, c.errorStart.size()), c.errorStart) << "full error: " << r.error();
   }
 }
 

@@ -115,27 +115,26 @@ TEST(BadProjectFiles, each_is_refused_with_its_path_and_problem) {
   for (const BadFile& c : cases) {
     SCOPED_TRACE(c.what);
     LoadResult r = loadProject(c.text);
-    EXPECT_FALSE(r.ok);
-    EXPECT_EQ(r.error.substr(0, c.errorStart.size()), c.errorStart) << "full error: " << r.error;
-    EXPECT_EQ(r.document, Document{}) << "a refused file must not hand back a partial document";
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.error().substr(0, c.errorStart.size()), c.errorStart) << "full error: " << r.error();
   }
 }
 
 TEST(BadProjectFiles, the_cases_are_broken_only_where_they_say) {
   // The helpers themselves build loadable files, so each case fails for its own reason.
-  EXPECT_TRUE(loadProject(project(stroke())).ok);
-  EXPECT_TRUE(loadProject(withPath("0,0,1,1,2,2,3,3", "1,1,1,1", "1,1,1,1")).ok);
-  EXPECT_TRUE(loadProject(project(stroke(R"("samples":[1,2,0.5,0,0,0,1,2,1,0,0,4])"))).ok);
+  EXPECT_TRUE(loadProject(project(stroke())).ok());
+  EXPECT_TRUE(loadProject(withPath("0,0,1,1,2,2,3,3", "1,1,1,1", "1,1,1,1")).ok());
+  EXPECT_TRUE(loadProject(project(stroke(R"("samples":[1,2,0.5,0,0,0,1,2,1,0,0,4])"))).ok());
 }
 
 TEST(BadProjectFiles, format_and_version_are_judged_first_wherever_they_stand) {
   LoadResult wrongFormat = loadProject(R"({"strokes":[{"nonsense":true}],"version":1,"format":"svg"})");
-  EXPECT_EQ(wrongFormat.error.substr(0, 7), "format:") << wrongFormat.error;
+  EXPECT_EQ(wrongFormat.error().substr(0, 7), "format:") << wrongFormat.error();
   LoadResult newer = loadProject(R"({"name":7,"strokes":5,"version":9,"format":"inkbetween"})");
-  EXPECT_EQ(newer.error.substr(0, 8), "version:") << newer.error;
+  EXPECT_EQ(newer.error().substr(0, 8), "version:") << newer.error();
   LoadResult late = loadProject(R"({"strokes":[{"id":"a",)" + kPath + R"(}],"version":1,"format":"inkbetween"})");
-  EXPECT_TRUE(late.ok) << late.error;
-  EXPECT_EQ(late.document.strokes.size(), 1u);
+  EXPECT_TRUE(late.ok()) << late.error();
+  EXPECT_EQ(late.value().strokes.size(), 1u);
 }
 
 TEST(BadProjectFiles, counts_beyond_the_limits_are_refused_before_reading_on) {
@@ -145,14 +144,14 @@ TEST(BadProjectFiles, counts_beyond_the_limits_are_refused_before_reading_on) {
   small.limits.maxControlPointsPerStroke = 4;
   small.limits.maxTextBytes = 10'000;
   std::string three = project(R"({"id":"a",)" + kPath + R"(},{"id":"b",)" + kPath + R"(},{"id":"c",)" + kPath + "}");
-  EXPECT_EQ(loadProject(three, small).error, "strokes: more than 2 strokes (the limit)");
-  EXPECT_TRUE(loadProject(three).ok);
+  EXPECT_EQ(loadProject(three, small).error(), "strokes: more than 2 strokes (the limit)");
+  EXPECT_TRUE(loadProject(three).ok());
   std::string twoSamples = project(stroke(R"("samples":[1,2,0.5,0,0,0,1,2,1,0,0,4])"));
-  EXPECT_EQ(loadProject(twoSamples, small).error, "strokes[0].samples: more than 1 samples (the limit)");
+  EXPECT_EQ(loadProject(twoSamples, small).error(), "strokes[0].samples: more than 1 samples (the limit)");
   std::string sevenPoints = withPath("0,0,1,1,2,2,3,3,4,4,5,5,6,6", "1,1,1,1,1,1,1", "1,1,1,1,1,1,1");
-  EXPECT_EQ(loadProject(sevenPoints, small).error, "strokes[0].path.points: more than 4 control points (the limit)");
+  EXPECT_EQ(loadProject(sevenPoints, small).error(), "strokes[0].path.points: more than 4 control points (the limit)");
   // The size check comes first: this text is not even JSON, and is refused for its size.
-  EXPECT_EQ(loadProject(std::string(10'001, '@'), small).error,
+  EXPECT_EQ(loadProject(std::string(10'001, '@'), small).error(),
             "top level: the text is 10001 bytes, more than the limit of 10000");
 }
 
@@ -170,15 +169,15 @@ TEST(ProjectFiles, unknown_fields_are_ignored_at_every_level) {
     "style":{"color":[0,0,0,1],"texture":"paper","pressure":{"enabled":true,"jitter":0.5}},
     "fit":{"tolerance":1,"algorithm":"schneider"}}]})";
   LoadResult r = loadProject(text);
-  ASSERT_TRUE(r.ok) << r.error;
-  ASSERT_EQ(r.document.strokes.size(), 1u);
-  EXPECT_EQ(r.document.strokes[0].path.points.size(), 1u);
+  ASSERT_TRUE(r.ok()) << r.error();
+  ASSERT_EQ(r.value().strokes.size(), 1u);
+  EXPECT_EQ(r.value().strokes[0].path.points.size(), 1u);
 }
 
 TEST(ProjectFiles, optional_fields_take_their_defaults) {
   LoadResult r = loadProject(project(stroke()));
-  ASSERT_TRUE(r.ok) << r.error;
-  const Document& d = r.document;
+  ASSERT_TRUE(r.ok()) << r.error();
+  const Document& d = r.value();
   EXPECT_EQ(d.name, Document{}.name);
   EXPECT_EQ(d.paper, Document{}.paper);
   const Stroke& s = d.strokes[0];
@@ -192,10 +191,10 @@ TEST(ProjectFiles, optional_fields_take_their_defaults) {
 
 TEST(ProjectFiles, next_id_that_would_reuse_an_id_is_raised_on_load) {
   LoadResult r = loadProject(project(R"({"id":"s5",)" + kPath + "}", R"("nextId":2,)"));
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.document.nextId, 6u);
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value().nextId, 6u);
   LoadResult ahead = loadProject(project(R"({"id":"s5",)" + kPath + "}", R"("nextId":40,)"));
-  EXPECT_EQ(ahead.document.nextId, 40u);
+  EXPECT_EQ(ahead.value().nextId, 40u);
 }
 
 }  // namespace ink

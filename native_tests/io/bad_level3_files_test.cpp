@@ -197,8 +197,8 @@ TEST(BadLevel3Files, each_is_refused_with_its_path_and_problem) {
 
 TEST(BadLevel3Files, the_unchanged_fixture_loads_and_so_do_its_limits) {
   LoadResult r = loadProject(valid().dump());
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.document, test::levelThreeDocument());
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value(), test::levelThreeDocument());
   // 64 tips are allowed; a span of one place (from == to) and equal flow places too.
   json p = valid();
   json tip = p["tips"][0];
@@ -209,8 +209,8 @@ TEST(BadLevel3Files, the_unchanged_fixture_loads_and_so_do_its_limits) {
   p["groups"][0]["spans"][0] = {{"curve", "s1"}, {"from", 0.5}, {"to", 0.5}};
   p["strokes"][2]["flow"] = {0.25, 0.25, 0.25};
   LoadResult many = loadProject(p.dump());
-  ASSERT_TRUE(many.ok) << many.error;
-  EXPECT_EQ(many.document.tips.size(), 64u);
+  ASSERT_TRUE(many.ok()) << many.error();
+  EXPECT_EQ(many.value().tips.size(), 64u);
 }
 
 TEST(BadLevel3Files, a_file_at_exactly_2_MiB_of_png_is_judged_by_its_pixels_not_its_size) {
@@ -219,7 +219,7 @@ TEST(BadLevel3Files, a_file_at_exactly_2_MiB_of_png_is_judged_by_its_pixels_not_
   bytes.resize(2u << 20, '\0');  // padding after IEND: within the limit, so the decoder decides
   p["tips"][0]["png"] = base64Png(bytes);
   LoadResult r = loadProject(p.dump());
-  EXPECT_EQ(r.error.find("more than the limit"), std::string::npos) << r.error;
+  EXPECT_EQ(r.error().find("more than the limit"), std::string::npos) << r.error();
 }
 
 TEST(BadLevel3Files, group_and_tip_counts_beyond_the_limits_are_refused) {
@@ -227,7 +227,7 @@ TEST(BadLevel3Files, group_and_tip_counts_beyond_the_limits_are_refused) {
   auto limited = [&](auto set) {
     LoadOptions o;
     set(o.limits);
-    return loadProject(text, o).error;
+    return loadProject(text, o).error();
   };
   EXPECT_EQ(limited([](io::LoadLimits& l) { l.maxGroups = 2; }), "groups: more than 2 groups (the limit)");
   EXPECT_EQ(limited([](io::LoadLimits& l) { l.maxSpansPerGroup = 1; }), "models[0].groups[0].spans: more than 1 spans (the limit)");
@@ -244,8 +244,8 @@ TEST(BadLevel3Files, unknown_fields_in_brushes_groups_tips_and_deform_are_ignore
   p["deform"]["falloff"] = "smooth";
   p["tips"][0]["thumbnail"] = "";
   LoadResult r = loadProject(p.dump());
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.document, test::levelThreeDocument());
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value(), test::levelThreeDocument());
 }
 
 }  // namespace ink

@@ -187,23 +187,22 @@ TEST(BadModelFiles, each_is_refused_with_its_path_and_problem) {
     json p = valid();
     c.change(p);
     LoadResult r = loadProject(p.dump());
-    EXPECT_FALSE(r.ok);
-    EXPECT_EQ(r.error.substr(0, c.errorStart.size()), c.errorStart) << "full error: " << r.error;
-    EXPECT_EQ(r.document, Document{}) << "a refused file must not hand back a partial document";
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.error().substr(0, c.errorStart.size()), c.errorStart) << "full error: " << r.error();
   }
 }
 
 TEST(BadModelFiles, the_unchanged_fixture_loads) {
   LoadResult r = loadProject(valid().dump());
-  EXPECT_TRUE(r.ok) << r.error;
+  EXPECT_TRUE(r.ok()) << r.error();
 }
 
 TEST(BadModelFiles, infinities_are_refused_where_they_stand) {
   std::string text = saveProject(test::modelDocument());
   LoadResult zoom = loadProject(withInfinity(text, "\"zoom\":1.5", "\"zoom\":1e999"));
-  EXPECT_EQ(zoom.error, "scene.camera.zoom: 1e999 is not a finite number");
+  EXPECT_EQ(zoom.error(), "scene.camera.zoom: 1e999 is not a finite number");
   LoadResult coord = loadProject(withInfinity(text, "\"coords\":[90,", "\"coords\":[-1e999,"));
-  EXPECT_EQ(coord.error, "models[0].extremes[1].coords[0]: -1e999 is not a finite number");
+  EXPECT_EQ(coord.error(), "models[0].extremes[1].coords[0]: -1e999 is not a finite number");
 }
 
 TEST(BadModelFiles, counts_beyond_the_limits_are_refused) {
@@ -211,7 +210,7 @@ TEST(BadModelFiles, counts_beyond_the_limits_are_refused) {
   auto limited = [&](auto set) {
     LoadOptions o;
     set(o.limits);
-    return loadProject(text, o).error;
+    return loadProject(text, o).error();
   };
   EXPECT_EQ(limited([](io::LoadLimits& l) { l.maxModels = 1; }), "models: more than 1 models (the limit)");
   EXPECT_EQ(limited([](io::LoadLimits& l) { l.maxExtremesPerModel = 2; }),
@@ -237,8 +236,8 @@ TEST(BadModelFiles, unknown_fields_in_models_scene_and_timeline_are_ignored) {
   p["scene"]["instances"][0]["scale"] = 2;
   p["timeline"]["tracks"][0]["keys"][0]["easeIn"] = 0.3;
   LoadResult r = loadProject(p.dump());
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.document, test::modelDocument());
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value(), test::modelDocument());
 }
 
 }  // namespace ink

@@ -169,15 +169,15 @@ TEST(BadSkeletonFiles, each_is_refused_with_its_path_and_problem) {
 
 TEST(BadSkeletonFiles, the_unchanged_fixture_loads_and_so_do_its_edges) {
   LoadResult r = loadProject(valid().dump());
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.document, test::riggedDocument());
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value(), test::riggedDocument());
   // A rest off unit by less than 1e-6 is kept as written; weights summing to 1 within 1e-6 too.
   json p = valid();
   p["models"][0]["skeleton"]["bones"][2]["rest"] = {1.0000009, 0, 0, 0};
   p["models"][0]["skeleton"]["bindings"][1]["weights"][1] = {0.5, 0.7500004, 0.25};
   LoadResult edge = loadProject(p.dump());
-  ASSERT_TRUE(edge.ok) << edge.error;
-  EXPECT_EQ(edge.document.models[0].skeleton.bones[2].rest.w, 1.0000009);
+  ASSERT_TRUE(edge.ok()) << edge.error();
+  EXPECT_EQ(edge.value().models[0].skeleton.bones[2].rest.w, 1.0000009);
 }
 
 TEST(BadSkeletonFiles, unknown_fields_in_skeletons_and_poses_are_ignored) {
@@ -188,8 +188,8 @@ TEST(BadSkeletonFiles, unknown_fields_in_skeletons_and_poses_are_ignored) {
   p["models"][0]["skeleton"]["overrides"][1]["note"] = "hand over face";
   p["scene"]["instances"][0]["bonePoses"][0]["ik"] = true;
   LoadResult r = loadProject(p.dump());
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.document, test::riggedDocument());
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value(), test::riggedDocument());
 }
 
 TEST(BadSkeletonFiles, counts_beyond_the_limits_are_refused) {
@@ -197,7 +197,7 @@ TEST(BadSkeletonFiles, counts_beyond_the_limits_are_refused) {
   auto limited = [&](auto set) {
     LoadOptions o;
     set(o.limits);
-    return loadProject(text, o).error;
+    return loadProject(text, o).error();
   };
   EXPECT_EQ(limited([](io::LoadLimits& l) { l.maxBonesPerModel = 2; }), "models[0].skeleton.bones: more than 2 bones (the limit)");
   EXPECT_EQ(limited([](io::LoadLimits& l) { l.maxBindingsPerModel = 2; }), "models[0].skeleton.bindings: more than 2 bindings (the limit)");

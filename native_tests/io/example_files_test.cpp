@@ -14,8 +14,8 @@ namespace ink {
 
 TEST(ExampleFiles, the_example_opens_with_what_it_shows) {
   LoadResult r = loadProject(test::readTestFile("example.inkbetween.json"));
-  ASSERT_TRUE(r.ok) << r.error;
-  const Document& d = r.document;
+  ASSERT_TRUE(r.ok()) << r.error();
+  const Document& d = r.value();
   EXPECT_EQ(d.name, "ball bounce, key 1");
   ASSERT_EQ(d.strokes.size(), 2u);
   const Stroke& pen = d.strokes[0];
@@ -40,9 +40,9 @@ TEST(ExampleFiles, the_format_4_example_is_what_saving_it_writes) {
         << saveProject(test::riggedDocument());
   std::string text = test::readTestFile("example-v4.inkbetween.json");
   LoadResult r = loadProject(text);
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(saveProject(r.document), text);
-  EXPECT_EQ(r.document, test::riggedDocument());
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(saveProject(r.value()), text);
+  EXPECT_EQ(r.value(), test::riggedDocument());
 }
 
 TEST(ExampleFiles, the_format_3_example_loads_as_before) {
@@ -50,8 +50,8 @@ TEST(ExampleFiles, the_format_3_example_loads_as_before) {
   std::string text = test::readTestFile("example-v3.inkbetween.json");
   ASSERT_NE(text.find(R"("version":3,)"), std::string::npos);
   LoadResult r = loadProject(text);
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.document, test::levelThreeDocument());
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value(), test::levelThreeDocument());
 }
 
 TEST(ExampleFiles, the_format_2_example_loads_as_before) {
@@ -59,29 +59,29 @@ TEST(ExampleFiles, the_format_2_example_loads_as_before) {
   std::string text = test::readTestFile("example-v2.inkbetween.json");
   ASSERT_NE(text.find(R"("version":2,)"), std::string::npos);
   LoadResult r = loadProject(text);
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.document, test::modelDocument());
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value(), test::modelDocument());
 }
 
 TEST(ExampleFiles, the_format_1_example_saves_as_the_current_format_with_the_same_drawing) {
   std::string v1 = test::readTestFile("example.inkbetween.json");
   LoadResult r = loadProject(v1);
-  ASSERT_TRUE(r.ok) << r.error;
-  std::string v2 = saveProject(r.document);
+  ASSERT_TRUE(r.ok()) << r.error();
+  std::string v2 = saveProject(r.value());
   EXPECT_EQ(v2.substr(0, 35), R"({"format":"inkbetween","version":)" + std::to_string(kFormatVersion) + ",");
   // The strokes are written exactly as format 1 wrote them.
   auto strokes = [](const std::string& t) { return t.substr(t.find("\"strokes\""), t.find("\n]") - t.find("\"strokes\"")); };
   EXPECT_EQ(strokes(v2), strokes(v1));
   LoadResult again = loadProject(v2);
-  ASSERT_TRUE(again.ok) << again.error;
-  EXPECT_EQ(again.document, r.document);
+  ASSERT_TRUE(again.ok()) << again.error();
+  EXPECT_EQ(again.value(), r.value());
 }
 
 TEST(ExampleFiles, a_file_from_a_later_version_with_unknown_fields_opens) {
   LoadResult r = loadProject(test::readTestFile("unknown-fields.inkbetween.json"));
-  ASSERT_TRUE(r.ok) << r.error;
-  ASSERT_EQ(r.document.strokes.size(), 1u);
-  EXPECT_EQ(r.document.strokes[0].path.widths[1], 2.0f);
+  ASSERT_TRUE(r.ok()) << r.error();
+  ASSERT_EQ(r.value().strokes.size(), 1u);
+  EXPECT_EQ(r.value().strokes[0].path.widths[1], 2.0f);
 }
 
 TEST(ExampleFiles, broken_files_are_refused_with_their_reason) {
@@ -102,8 +102,8 @@ TEST(ExampleFiles, broken_files_are_refused_with_their_reason) {
     std::string text = test::readTestFile(c.file);
     ASSERT_FALSE(text.empty());
     LoadResult r = loadProject(text);
-    EXPECT_FALSE(r.ok);
-    EXPECT_EQ(r.error, c.error);
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.error(), c.error);
   }
 }
 
@@ -114,8 +114,8 @@ TEST(HugeFiles, a_200_MB_text_is_refused_by_its_size_without_a_byte_being_read) 
   ASSERT_NE(pages, MAP_FAILED);
   LoadResult r = loadProject(std::string_view(static_cast<const char*>(pages), size));
   munmap(pages, size);
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.error, "top level: the text is 209715200 bytes, more than the limit of 134217728");
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), "top level: the text is 209715200 bytes, more than the limit of 134217728");
 }
 
 }  // namespace ink

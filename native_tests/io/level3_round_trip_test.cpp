@@ -12,8 +12,8 @@ namespace ink {
 TEST(Level3RoundTrip, a_document_with_every_format_3_field_comes_back_equal) {
   Document doc = test::levelThreeDocument();
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document, doc);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value(), doc);
 }
 
 TEST(Level3RoundTrip, the_fixture_really_holds_what_format_3_adds) {
@@ -38,8 +38,8 @@ TEST(Level3RoundTrip, the_fixture_really_holds_what_format_3_adds) {
 TEST(Level3RoundTrip, loaded_tips_are_decoded_and_keep_their_png_bytes) {
   Document doc = test::levelThreeDocument();
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  const BrushTip& big = back.document.tips[1];
+  ASSERT_TRUE(back.ok()) << back.error();
+  const BrushTip& big = back.value().tips[1];
   EXPECT_EQ(big.png, test::dotPng(16, 16));
   EXPECT_EQ(big.width, 16);
   EXPECT_EQ(big.height, 16);
@@ -58,8 +58,8 @@ TEST(Level3RoundTrip, solid_line_strokes_write_no_brush_and_no_flow) {
   std::string tiny = saveProject(doc);
   EXPECT_EQ(tiny, text);
   LoadResult back = loadProject(tiny);
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document.strokes[0].style.brush, BrushStyle{});
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value().strokes[0].style.brush, BrushStyle{});
 }
 
 TEST(Level3RoundTrip, values_off_the_grid_or_out_of_order_come_back_as_the_file_holds_them) {
@@ -72,9 +72,9 @@ TEST(Level3RoundTrip, values_off_the_grid_or_out_of_order_come_back_as_the_file_
   doc.deform = {40, 0, 100, true, -3};
   doc.scene.instances[0].groupAngles[0].second = 10.0004;
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document, io::onFileGrid(doc));
-  const Document& d = back.document;
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value(), io::onFileGrid(doc));
+  const Document& d = back.value();
   EXPECT_EQ(d.strokes[1].style.brush.softness, 0.1235f);
   EXPECT_EQ(d.strokes[1].style.brush.spacing, 10.0f);
   EXPECT_EQ(d.strokes[2].flow, (std::vector<float>{0.25f, 0.5f, 0.75f}));
@@ -90,9 +90,9 @@ TEST(Level3RoundTrip, a_spacing_at_or_below_the_lower_bound_saves_and_loads) {
     Document doc = test::levelThreeDocument();
     doc.strokes[1].style.brush.spacing = spacing;
     LoadResult back = loadProject(saveProject(doc));
-    ASSERT_TRUE(back.ok) << spacing << ": " << back.error;
-    EXPECT_EQ(back.document.strokes[1].style.brush.spacing, 0.005f) << spacing;
-    EXPECT_EQ(back.document, io::onFileGrid(doc)) << spacing;
+    ASSERT_TRUE(back.ok()) << spacing << ": " << back.error();
+    EXPECT_EQ(back.value().strokes[1].style.brush.spacing, 0.005f) << spacing;
+    EXPECT_EQ(back.value(), io::onFileGrid(doc)) << spacing;
   }
 }
 
@@ -102,21 +102,21 @@ TEST(Level3RoundTrip, next_id_is_raised_past_group_and_tip_ids) {
   doc.groups[2].id = "g500";
   doc.groups[2].parentId = "g25";
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document.nextId, 501u);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value().nextId, 501u);
   doc.tips[0].id = "t900";
   for (Stroke& s : doc.strokes)
     if (s.style.brush.tipId == "t19") s.style.brush.tipId = "t900";
   LoadResult tips = loadProject(saveProject(doc));
-  ASSERT_TRUE(tips.ok) << tips.error;
-  EXPECT_EQ(tips.document.nextId, 901u);
+  ASSERT_TRUE(tips.ok()) << tips.error();
+  EXPECT_EQ(tips.value().nextId, 901u);
 }
 
 TEST(Level3RoundTrip, saving_a_loaded_format_3_file_gives_the_same_text) {
   std::string text = saveProject(test::levelThreeDocument());
   LoadResult back = loadProject(text);
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(saveProject(back.document), text);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(saveProject(back.value()), text);
 }
 
 }  // namespace ink

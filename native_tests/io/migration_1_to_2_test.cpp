@@ -56,20 +56,20 @@ TEST(Migration1To2, fields_a_format_1_reader_ignored_keep_meaning_nothing) {
   Result<Document> alone = test::throughStep(1, kWithLaterNames);
   ASSERT_TRUE(alone.ok()) << alone.error();
   LoadResult r = loadProject(kWithLaterNames);
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_TRUE(r.document.strokes[0].visible);
-  EXPECT_TRUE(r.document.models.empty());
-  EXPECT_EQ(r.document.timeline.fps, 24);
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_TRUE(r.value().strokes[0].visible);
+  EXPECT_TRUE(r.value().models.empty());
+  EXPECT_EQ(r.value().timeline.fps, 24);
   // Marked format 2, the same text is read for what those names mean there.
   std::string v2 = kWithLaterNames;
   v2.replace(v2.find("\"version\":1"), 11, "\"version\":2");
-  EXPECT_FALSE(loadProject(v2).ok);
+  EXPECT_FALSE(loadProject(v2).ok());
 }
 
 TEST(Migration1To2, the_format_1_example_loads_with_its_strokes_and_the_defaults) {
   LoadResult r = loadProject(test::readTestFile("example.inkbetween.json"));
-  ASSERT_TRUE(r.ok) << r.error;
-  const Document& d = r.document;
+  ASSERT_TRUE(r.ok()) << r.error();
+  const Document& d = r.value();
   ASSERT_EQ(d.strokes.size(), 2u);
   EXPECT_TRUE(d.models.empty());
   EXPECT_EQ(d.scene, Scene{});
@@ -83,16 +83,16 @@ TEST(Migration1To2, a_format_1_file_reads_the_same_strokes_as_the_same_text_mark
   std::string v2 = v1;
   v2.replace(v2.find("\"version\":1"), 11, "\"version\":2");
   LoadResult a = loadProject(v1), b = loadProject(v2);
-  ASSERT_TRUE(a.ok && b.ok) << a.error << b.error;
-  EXPECT_EQ(a.document, b.document);
+  ASSERT_TRUE(a.ok() && b.ok()) << a.error() << b.error();
+  EXPECT_EQ(a.value(), b.value());
 }
 
 TEST(Migration1To2, the_public_example_opens) {
   std::string text = test::readTestFile("../../../public/examples/bouncing-ball.inkbetween.json");
   ASSERT_FALSE(text.empty());
   LoadResult r = loadProject(text);
-  EXPECT_TRUE(r.ok) << r.error;
-  EXPECT_FALSE(r.document.strokes.empty());
+  EXPECT_TRUE(r.ok()) << r.error();
+  EXPECT_FALSE(r.value().strokes.empty());
 }
 
 }  // namespace ink

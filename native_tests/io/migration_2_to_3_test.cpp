@@ -65,17 +65,17 @@ TEST(Migration2To3, adds_no_groups_no_tips_and_the_default_deformation_settings)
 
 TEST(Migration2To3, fields_a_format_2_reader_ignored_keep_meaning_nothing) {
   LoadResult r = loadProject(kWithLaterNames);
-  ASSERT_TRUE(r.ok) << r.error;
-  expectNothingOfFormat3(r.document);
+  ASSERT_TRUE(r.ok()) << r.error();
+  expectNothingOfFormat3(r.value());
   std::string v3 = kWithLaterNames;
   v3.replace(v3.find("\"version\":2"), 11, "\"version\":3");
-  EXPECT_FALSE(loadProject(v3).ok);
+  EXPECT_FALSE(loadProject(v3).ok());
 }
 
 TEST(Migration2To3, the_format_2_example_loads_to_the_document_it_was_written_from) {
   LoadResult r = loadProject(test::readTestFile("example-v2.inkbetween.json"));
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.document, test::modelDocument());
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value(), test::modelDocument());
 }
 
 TEST(Migration2To3, a_format_2_file_reads_as_the_same_text_marked_format_3) {
@@ -83,16 +83,16 @@ TEST(Migration2To3, a_format_2_file_reads_as_the_same_text_marked_format_3) {
   std::string v3 = v2;
   v3.replace(v3.find("\"version\":2"), 11, "\"version\":3");
   LoadResult a = loadProject(v2), b = loadProject(v3);
-  ASSERT_TRUE(a.ok && b.ok) << a.error << b.error;
-  EXPECT_EQ(a.document, b.document);
+  ASSERT_TRUE(a.ok() && b.ok()) << a.error() << b.error();
+  EXPECT_EQ(a.value(), b.value());
 }
 
 TEST(Migration2To3, errors_in_a_format_2_file_name_its_version) {
   std::string v2 = test::readTestFile("example-v2.inkbetween.json");
   v2.replace(v2.find("\"fps\":25"), 8, "\"fps\":60");
   LoadResult r = loadProject(v2);
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.error, "timeline.fps: expected 12, 24, 25 or 30 frames per second, got 60 (a format-2 file)");
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), "timeline.fps: expected 12, 24, 25 or 30 frames per second, got 60 (a format-2 file)");
 }
 
 TEST(Migration2To3, a_group_track_in_a_format_2_file_is_refused_as_format_2_refused_it) {
@@ -104,15 +104,15 @@ TEST(Migration2To3, a_group_track_in_a_format_2_file_is_refused_as_format_2_refu
     "scene":{"instances":[{"id":"i6","model":"m2"}]},
     "timeline":{"tracks":[{"object":"i6","property":"group:g3","keys":[]}]}})";
   LoadResult r = loadProject(v2);
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.error, "timeline.tracks[0].property: no group \"g3\" in model \"m2\" of instance \"i6\" (a format-2 file)");
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), "timeline.tracks[0].property: no group \"g3\" in model \"m2\" of instance \"i6\" (a format-2 file)");
 }
 
 TEST(Migration2To3, saving_a_format_2_file_writes_the_current_format_with_the_same_strokes) {
   std::string v2 = test::readTestFile("example-v2.inkbetween.json");
   LoadResult r = loadProject(v2);
-  ASSERT_TRUE(r.ok) << r.error;
-  std::string v3 = saveProject(r.document);
+  ASSERT_TRUE(r.ok()) << r.error();
+  std::string v3 = saveProject(r.value());
   EXPECT_EQ(v3.substr(0, 35), R"({"format":"inkbetween","version":)" + std::to_string(kFormatVersion) + ",");
   // Solid-line strokes are written exactly as format 2 wrote them: no brush, no flow.
   auto strokes = [](const std::string& t) { return t.substr(t.find("\"strokes\""), t.find("\n]") - t.find("\"strokes\"")); };

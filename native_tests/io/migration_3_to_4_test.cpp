@@ -44,19 +44,19 @@ TEST(Migration3To4, adds_nothing_so_models_stay_unrigged) {
 
 TEST(Migration3To4, fields_a_format_3_reader_ignored_keep_meaning_nothing) {
   LoadResult r = loadProject(kWithLaterNames);
-  ASSERT_TRUE(r.ok) << r.error;
-  expectUnrigged(r.document);
+  ASSERT_TRUE(r.ok()) << r.error();
+  expectUnrigged(r.value());
   std::string v4 = kWithLaterNames;
   v4.replace(v4.find("\"version\":3"), 11, "\"version\":4");
-  EXPECT_FALSE(loadProject(v4).ok);
+  EXPECT_FALSE(loadProject(v4).ok());
 }
 
 TEST(Migration3To4, the_format_3_example_loads_to_the_document_it_was_written_from) {
   std::string v3 = test::readTestFile("example-v3.inkbetween.json");
   ASSERT_NE(v3.find(R"("version":3,)"), std::string::npos);
   LoadResult r = loadProject(v3);
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.document, test::levelThreeDocument());
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value(), test::levelThreeDocument());
 }
 
 TEST(Migration3To4, a_format_3_file_reads_as_the_same_text_marked_format_4) {
@@ -64,18 +64,18 @@ TEST(Migration3To4, a_format_3_file_reads_as_the_same_text_marked_format_4) {
   std::string v4 = v3;
   v4.replace(v4.find("\"version\":3"), 11, "\"version\":4");
   LoadResult a = loadProject(v3), b = loadProject(v4);
-  ASSERT_TRUE(a.ok && b.ok) << a.error << b.error;
-  EXPECT_EQ(a.document, b.document);
+  ASSERT_TRUE(a.ok() && b.ok()) << a.error() << b.error();
+  EXPECT_EQ(a.value(), b.value());
   // Saving writes format 4, and an unrigged document is the same text but for the version.
-  EXPECT_EQ(saveProject(a.document), v4);
+  EXPECT_EQ(saveProject(a.value()), v4);
 }
 
 TEST(Migration3To4, errors_in_a_format_3_file_name_its_version) {
   std::string v3 = test::readTestFile("example-v3.inkbetween.json");
   v3.replace(v3.find("\"fps\":25"), 8, "\"fps\":60");
   LoadResult r = loadProject(v3);
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.error, "timeline.fps: expected 12, 24, 25 or 30 frames per second, got 60 (a format-3 file)");
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), "timeline.fps: expected 12, 24, 25 or 30 frames per second, got 60 (a format-3 file)");
 }
 
 }  // namespace ink

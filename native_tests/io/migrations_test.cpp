@@ -106,17 +106,17 @@ TEST(Migrations, the_real_table_reaches_the_current_version) {
 TEST(Migrations, an_old_file_loads_through_its_steps) {
   io::Migrations table = draftTable();
   LoadResult r = loadProject(kDraft, with(table));
-  ASSERT_TRUE(r.ok) << r.error;
-  ASSERT_EQ(r.document.strokes.size(), 1u);
-  EXPECT_EQ(r.document.name, "draft");
-  EXPECT_EQ(r.document.strokes[0].path.widths[3], 8.0f);
-  EXPECT_EQ(r.document.timeline.fps, 24);  // and through the real steps after it
+  ASSERT_TRUE(r.ok()) << r.error();
+  ASSERT_EQ(r.value().strokes.size(), 1u);
+  EXPECT_EQ(r.value().name, "draft");
+  EXPECT_EQ(r.value().strokes[0].path.widths[3], 8.0f);
+  EXPECT_EQ(r.value().timeline.fps, 24);  // and through the real steps after it
 }
 
 TEST(Migrations, an_old_file_is_refused_without_a_step_for_it) {
   LoadResult r = loadProject(kDraft);
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.error, "version: format 0 is older than any this Inkbetween reads (oldest 1)");
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), "version: format 0 is older than any this Inkbetween reads (oldest 1)");
 }
 
 TEST(Migrations, a_refusing_step_refuses_the_file_and_hands_back_nothing) {
@@ -126,17 +126,16 @@ TEST(Migrations, a_refusing_step_refuses_the_file_and_hands_back_nothing) {
     return refuse("widths cannot be doubled");
   };
   LoadResult r = loadProject(kDraft, with(table));
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.error, "version: cannot open format 0: migrating format 0 to 1 (widths are full widths): widths cannot be doubled");
-  EXPECT_EQ(r.document, Document{});
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), "version: cannot open format 0: migrating format 0 to 1 (widths are full widths): widths cannot be doubled");
 }
 
 TEST(Migrations, errors_in_an_old_file_name_its_path_and_its_version) {
   io::Migrations table = draftTable();
   std::string bad = R"({"format":"inkbetween","version":0,"strokes":[{"id":"s1","path":{"points":[0,0,1,1],"widths":[1,1],"alphas":[1,1]}}]})";
   LoadResult r = loadProject(bad, with(table));
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.error, "strokes[0].path.points: expected 3n+1 control points (x, y pairs), got 2 points (a format-0 file)");
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), "strokes[0].path.points: expected 3n+1 control points (x, y pairs), got 2 points (a format-0 file)");
 }
 
 TEST(Migrations, an_old_file_is_read_with_the_same_bounds) {
@@ -144,15 +143,15 @@ TEST(Migrations, an_old_file_is_read_with_the_same_bounds) {
   std::string deep = R"({"format":"inkbetween","version":0,"strokes":[],"x":)" +
                      std::string(100'000, '[') + std::string(100'000, ']') + "}";
   LoadResult r = loadProject(deep, with(table));
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.error.find("nesting deeper than 64 levels"), std::string::npos) << r.error;
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error().find("nesting deeper than 64 levels"), std::string::npos) << r.error();
   std::string truncated = std::string(kDraft).substr(0, 80);
   LoadResult cut = loadProject(truncated, with(table));
-  EXPECT_FALSE(cut.ok);
-  EXPECT_NE(cut.error.find("malformed JSON at byte"), std::string::npos) << cut.error;
+  EXPECT_FALSE(cut.ok());
+  EXPECT_NE(cut.error().find("malformed JSON at byte"), std::string::npos) << cut.error();
   LoadOptions few = with(table);
   few.limits.maxStrokes = 0;
-  EXPECT_EQ(loadProject(kDraft, few).error, "strokes: more than 0 strokes (the limit) (a format-0 file)");
+  EXPECT_EQ(loadProject(kDraft, few).error(), "strokes: more than 0 strokes (the limit) (a format-0 file)");
 }
 
 namespace {

@@ -15,9 +15,9 @@ TEST(ModelRoundTrip, models_scene_and_timeline_come_back_exactly) {
   Document doc = test::modelDocument();
   std::string text = saveProject(doc);
   LoadResult back = loadProject(text);
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document, doc);
-  EXPECT_EQ(saveProject(back.document), text);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value(), doc);
+  EXPECT_EQ(saveProject(back.value()), text);
 }
 
 TEST(ModelRoundTrip, the_fixture_covers_what_it_claims) {
@@ -68,10 +68,10 @@ TEST(ModelRoundTrip, full_precision_values_come_back_on_the_file_grid) {
   Document expected = io::onFileGrid(doc);
   ASSERT_NE(expected, doc);
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document, expected);
-  EXPECT_EQ(back.document.models[0].channels[2].defaultValue, 0.1235);
-  EXPECT_EQ(back.document.timeline.tracks[0].keys[1].value, 3.1416);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value(), expected);
+  EXPECT_EQ(back.value().models[0].channels[2].defaultValue, 0.1235);
+  EXPECT_EQ(back.value().timeline.tracks[0].keys[1].value, 3.1416);
 }
 
 TEST(ModelRoundTrip, keys_out_of_order_are_saved_in_frame_order_one_per_frame) {
@@ -80,12 +80,12 @@ TEST(ModelRoundTrip, keys_out_of_order_are_saved_in_frame_order_one_per_frame) {
   keys.push_back({50, 2, KeyInterpolation::Linear});
   keys.push_back({50.0001, 3, KeyInterpolation::Hold});  // the same frame on the file's grid
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  const auto& saved = back.document.timeline.tracks[2].keys;
+  ASSERT_TRUE(back.ok()) << back.error();
+  const auto& saved = back.value().timeline.tracks[2].keys;
   ASSERT_EQ(saved.size(), 3u);
   EXPECT_EQ(saved[1].frame, 50.0);
   EXPECT_EQ(saved[1].value, 3.0) << "of keys landing on one frame, the later one wins";
-  EXPECT_EQ(back.document, io::onFileGrid(doc));
+  EXPECT_EQ(back.value(), io::onFileGrid(doc));
 }
 
 TEST(ModelRoundTrip, out_of_range_values_are_clamped_on_save_so_the_file_still_opens) {
@@ -96,13 +96,13 @@ TEST(ModelRoundTrip, out_of_range_values_are_clamped_on_save_so_the_file_still_o
   doc.timeline.frameCount = 0;
   doc.timeline.tracks[0].keys[3].bias = 4;
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document.scene.camera.zoom, 0.01);
-  EXPECT_EQ(back.document.scene.instances[0].orientation.yaw, 0.0);
-  EXPECT_EQ(back.document.timeline.fps, 24);
-  EXPECT_EQ(back.document.timeline.frameCount, 1);
-  EXPECT_EQ(back.document.timeline.tracks[0].keys[3].bias, 1.0);
-  EXPECT_EQ(back.document, io::onFileGrid(doc));
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value().scene.camera.zoom, 0.01);
+  EXPECT_EQ(back.value().scene.instances[0].orientation.yaw, 0.0);
+  EXPECT_EQ(back.value().timeline.fps, 24);
+  EXPECT_EQ(back.value().timeline.frameCount, 1);
+  EXPECT_EQ(back.value().timeline.tracks[0].keys[3].bias, 1.0);
+  EXPECT_EQ(back.value(), io::onFileGrid(doc));
 }
 
 TEST(ModelRoundTrip, next_id_is_raised_past_every_kind_of_id) {
@@ -110,16 +110,16 @@ TEST(ModelRoundTrip, next_id_is_raised_past_every_kind_of_id) {
   doc.nextId = 1;
   doc.models[1].extremes[0].id = "e40";
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document.nextId, 41u);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value().nextId, 41u);
 }
 
 TEST(ModelRoundTrip, a_model_without_extremes_round_trips) {
   Document doc;
   doc.models.push_back(makeModel("m1", "empty"));
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document.models, doc.models);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value().models, doc.models);
 }
 
 }  // namespace ink

@@ -13,8 +13,8 @@ namespace ink {
 TEST(ProjectRoundTrip, every_field_comes_back_exactly) {
   Document doc = test::everyFieldDocument();
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document, doc);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value(), doc);
 }
 
 TEST(ProjectRoundTrip, the_fixture_really_covers_dots_fills_devices_and_styles) {
@@ -37,18 +37,18 @@ TEST(ProjectRoundTrip, full_precision_drawing_comes_back_on_the_file_grid) {
   Document expected = io::onFileGrid(doc);
   ASSERT_NE(expected, doc) << "synthetic positions should not already be on the grid";
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document, expected);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value(), expected);
 }
 
 TEST(ProjectRoundTrip, the_grid_moves_positions_and_times_by_at_most_half_a_step) {
   Document doc = test::syntheticDocument(10, 200);
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
+  ASSERT_TRUE(back.ok()) << back.error();
   double worstPosition = 0, worstTime = 0, worstPressure = 0;
   for (std::size_t k = 0; k < doc.strokes.size(); ++k) {
     const auto& a = doc.strokes[k].samples;
-    const auto& b = back.document.strokes[k].samples;
+    const auto& b = back.value().strokes[k].samples;
     ASSERT_EQ(a.size(), b.size());
     for (std::size_t i = 0; i < a.size(); ++i) {
       worstPosition = std::max({worstPosition, std::abs(a[i].x - b[i].x), std::abs(a[i].y - b[i].y)});
@@ -65,8 +65,8 @@ TEST(ProjectRoundTrip, the_grid_moves_positions_and_times_by_at_most_half_a_step
 TEST(ProjectRoundTrip, saving_a_loaded_file_gives_the_same_text) {
   std::string first = saveProject(test::syntheticDocument(20, 50));
   LoadResult back = loadProject(first);
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(saveProject(back.document), first);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(saveProject(back.value()), first);
 }
 
 TEST(ProjectRoundTrip, out_of_range_values_are_clamped_on_save_so_the_file_still_opens) {
@@ -79,39 +79,39 @@ TEST(ProjectRoundTrip, out_of_range_values_are_clamped_on_save_so_the_file_still
   s.style.color.r = 2;
   s.style.pressure.gamma = 0;
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  const Stroke& b = back.document.strokes[0];
+  ASSERT_TRUE(back.ok()) << back.error();
+  const Stroke& b = back.value().strokes[0];
   EXPECT_EQ(b.path.points[0], Vec2(1e9, 0));
   EXPECT_EQ(b.path.widths[1], 0.0f);
   EXPECT_EQ(b.samples[0].pressure, 1.0f);
   EXPECT_EQ(b.samples[1].time, 1e9);
   EXPECT_EQ(b.style.color.r, 1.0f);
   EXPECT_EQ(b.style.pressure.gamma, 0.1f);
-  EXPECT_EQ(back.document, io::onFileGrid(doc));
+  EXPECT_EQ(back.value(), io::onFileGrid(doc));
 }
 
 TEST(ProjectRoundTrip, malformed_utf8_in_the_name_is_replaced_not_written) {
   Document doc;
   doc.name = std::string("bad \xC3( name \xFF");
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document.name, "bad \xEF\xBF\xBD( name \xEF\xBF\xBD");
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value().name, "bad \xEF\xBF\xBD( name \xEF\xBF\xBD");
 }
 
 TEST(ProjectRoundTrip, next_id_that_would_reuse_an_id_is_raised_past_it) {
   Document doc = test::everyFieldDocument();
   doc.nextId = 2;  // "s7" exists
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document.nextId, 8u);
-  EXPECT_FALSE(back.document.indexOf(back.document.newStrokeId()).has_value());
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value().nextId, 8u);
+  EXPECT_FALSE(back.value().indexOf(back.value().newStrokeId()).has_value());
 }
 
 TEST(ProjectRoundTrip, an_empty_document_round_trips) {
   Document doc;
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document, doc);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value(), doc);
 }
 
 }  // namespace ink

@@ -84,14 +84,14 @@ TEST_F(ProjectSchema, the_example_file_and_the_documented_example_validate_and_l
     SCOPED_TRACE(old);
     EXPECT_NE(problems(test::readTestFile(old)), "");
     LoadResult r = loadProject(test::readTestFile(old));
-    ASSERT_TRUE(r.ok) << r.error;
-    EXPECT_EQ(problems(saveProject(r.document)), "");
+    ASSERT_TRUE(r.ok()) << r.error();
+    EXPECT_EQ(problems(saveProject(r.value())), "");
   }
   std::string example = docExample();
   ASSERT_FALSE(example.empty()) << "docs/file-format.md has no ```json example";
   EXPECT_EQ(problems(example), "");
   LoadResult r = loadProject(example);
-  EXPECT_TRUE(r.ok) << r.error;
+  EXPECT_TRUE(r.ok()) << r.error();
 }
 
 TEST_F(ProjectSchema, files_the_reader_refuses_for_their_shape_fail_the_schema_too) {
@@ -139,7 +139,7 @@ TEST_F(ProjectSchema, files_the_reader_refuses_for_their_shape_fail_the_schema_t
     std::string text = std::string(R"({"format":"inkbetween","version":4,)") +
                        (std::string(shape).rfind("\"strokes\"", 0) == 0 ? "" : R"("strokes":[],)") + shape + "}";
     EXPECT_NE(problems(text), "");
-    EXPECT_FALSE(loadProject(text).ok);
+    EXPECT_FALSE(loadProject(text).ok());
   }
 }
 

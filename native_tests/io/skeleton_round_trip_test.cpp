@@ -22,8 +22,8 @@ bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 TEST(SkeletonRoundTrip, a_rigged_document_comes_back_equal) {
   Document doc = test::riggedDocument();
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document, doc);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value(), doc);
 }
 
 TEST(SkeletonRoundTrip, the_fixture_really_holds_what_format_4_adds) {
@@ -89,8 +89,8 @@ TEST(SkeletonRoundTrip, bones_listed_children_first_load_parents_first) {
   json& bones = p["models"][0]["skeleton"]["bones"];
   bones = json::array({bones[2], bones[1], bones[0]});  // jaw, neck, spine
   LoadResult r = loadProject(p.dump());
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.document, test::riggedDocument());
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value(), test::riggedDocument());
   // Two roots, each with a child listed before it: each child right after its parent.
   json q = json::parse(saveProject(test::riggedDocument()));
   json& b = q["models"][0]["skeleton"]["bones"];
@@ -101,9 +101,9 @@ TEST(SkeletonRoundTrip, bones_listed_children_first_load_parents_first) {
   child2["parent"] = "b40";
   b = json::array({child2, b[2], root2, b[1], b[0]});
   LoadResult two = loadProject(q.dump());
-  ASSERT_TRUE(two.ok) << two.error;
+  ASSERT_TRUE(two.ok()) << two.error();
   std::vector<std::string> order;
-  for (const Bone& bone : two.document.models[0].skeleton.bones) order.push_back(bone.id);
+  for (const Bone& bone : two.value().models[0].skeleton.bones) order.push_back(bone.id);
   EXPECT_EQ(order, (std::vector<std::string>{"b40", "b41", "b30", "b31", "b32"}));
 }
 
@@ -122,11 +122,11 @@ TEST(SkeletonRoundTrip, a_chain_of_a_thousand_bones_listed_tip_first_loads_root_
   json& bones = p["models"][0]["skeleton"]["bones"];
   bones = json(std::vector<json>(bones.rbegin(), bones.rend()));
   LoadResult r = loadProject(p.dump());
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.document, doc);
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value(), doc);
   bones.push_back(bones[0]);
   bones.back()["id"] = "b5000";
-  EXPECT_EQ(loadProject(p.dump()).error, "models[0].skeleton.bones: more than 1000 bones (the limit)");
+  EXPECT_EQ(loadProject(p.dump()).error(), "models[0].skeleton.bones: more than 1000 bones (the limit)");
 }
 
 TEST(SkeletonRoundTrip, values_off_the_grid_come_back_as_the_file_holds_them) {
@@ -141,9 +141,9 @@ TEST(SkeletonRoundTrip, values_off_the_grid_come_back_as_the_file_holds_them) {
   doc.scene.instances[0].bonePoses[0].yaw = 12.50049;
   doc.models[0].extremes.back().partCoords[0].coords[2] = 0.123456;
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document, io::onFileGrid(doc));
-  const Skeleton& b = back.document.models[0].skeleton;
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value(), io::onFileGrid(doc));
+  const Skeleton& b = back.value().models[0].skeleton;
   EXPECT_EQ(b.bones[0].head.x, 100.0);
   EXPECT_EQ(b.bones[0].length, 1.0);
   EXPECT_EQ(b.bones[1].limits.minYaw, 60.0);
@@ -153,15 +153,15 @@ TEST(SkeletonRoundTrip, values_off_the_grid_come_back_as_the_file_holds_them) {
   EXPECT_EQ(b.bindings[1].weights[1].second, 0.666667);  // 1 - first on the grid, not its own rounding
   EXPECT_EQ(b.overrides[2].from, 20.5);
   EXPECT_EQ(b.overrides[1].from, 300.0);  // a yaw range keeps wrapping
-  EXPECT_EQ(back.document.scene.instances[0].bonePoses[0].yaw, 12.5);
+  EXPECT_EQ(back.value().scene.instances[0].bonePoses[0].yaw, 12.5);
 }
 
 TEST(SkeletonRoundTrip, saving_a_loaded_format_4_file_gives_the_same_text) {
   std::string text = saveProject(test::riggedDocument());
   EXPECT_EQ(text.substr(0, 35), R"({"format":"inkbetween","version":4,)");
   LoadResult back = loadProject(text);
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(saveProject(back.document), text);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(saveProject(back.value()), text);
 }
 
 TEST(SkeletonRoundTrip, next_id_is_raised_past_bone_and_override_ids) {
@@ -169,8 +169,8 @@ TEST(SkeletonRoundTrip, next_id_is_raised_past_bone_and_override_ids) {
   doc.nextId = 1;
   doc.models[0].skeleton.overrides[0].id = "o700";
   LoadResult back = loadProject(saveProject(doc));
-  ASSERT_TRUE(back.ok) << back.error;
-  EXPECT_EQ(back.document.nextId, 701u);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value().nextId, 701u);
 }
 
 }  // namespace ink
