@@ -62,13 +62,13 @@ endforeach()
 # Adds the test executable test_<module> (the caller links GoogleTest and registers it).
 function(ink_add_test_suite module)
   add_executable(test_${module} ${ARGN} ${INK_TEST_SOURCES_${module}})
-  target_link_libraries(test_${module} PRIVATE ink_core)
+  target_link_libraries(test_${module} PRIVATE ink_core ink_json_tools)
   target_compile_definitions(test_${module} PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endfunction()
 
 function(ink_add_bench)
   add_executable(ink_bench ${ARGN} ${INK_BENCH_SOURCES} ${INK_SUPPORT_SOURCES})
-  target_link_libraries(ink_bench PRIVATE ink_core)
+  target_link_libraries(ink_bench PRIVATE ink_core ink_json_tools)  # the shared test support reads corpora
   target_compile_definitions(ink_bench PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endfunction()
 

@@ -85,3 +85,13 @@ foreach(module ${INK_TEST_MODULES})
   add_dependencies(wasm_tests test_${module})
   add_test(NAME wasm.${module} COMMAND /usr/bin/node ${CMAKE_BINARY_DIR}/test_${module}.js)
 endforeach()
+
+# The app does not carry nlohmann (core/io reads project files with its own streaming reader):
+# a core source that includes it fails to build here. This compiles a probe that includes it,
+# with what every core module sees, and passes only if the header is not found.
+add_library(ink_probe_core_json OBJECT EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/cmake/probes/core_includes_nlohmann.cpp)
+target_link_libraries(ink_probe_core_json PRIVATE ink_base ink_third_party)
+add_test(NAME wasm.core_cannot_include_nlohmann
+  COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ink_probe_core_json)
+set_tests_properties(wasm.core_cannot_include_nlohmann PROPERTIES
+  PASS_REGULAR_EXPRESSION "'nlohmann/json.hpp' file not found")
