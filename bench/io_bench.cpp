@@ -1,9 +1,11 @@
 // Project files: save and load of 10,000 strokes x 200 samples (~20 segments each), the
 // budget of issue 2 (save + load <= 1 s natively), and the file's bytes per sample; the same
-// volume as one model's extremes (format 2: correspondence and id checks included).
+// volume as one model's extremes (format 2: correspondence and id checks included); the same
+// drawing as a format-1 file (issue 11: opened in <= 1.5 s in wasm).
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "bench/harness.hpp"
 #include "core/io/project_json.hpp"
@@ -87,14 +89,24 @@ ink::bench::Register files("io", [](std::vector<ink::bench::Figure>& out) {
   auto loadModel = timeRuns([&] { modelOk = modelOk && loadProject(modelText).ok(); }, 500, 3);
   out.push_back({"io.save_load.model_10k_curves", (median(saveModel) + median(loadModel)) / 1000, "ms",
                  modelOk ? "the same strokes as 10 extremes x 1,000 curves of one model" : "LOAD FAILED"});
-  // The same drawing as a format-1 file opens through the migration (a JSON tree): slower.
+  // The same drawing as a format-1 file: read by the same streaming reader (the fields format 1
+  // did not know are skipped), then the 1 -> 2 -> 3 -> 4 steps.
   std::string v1 = text.substr(0, text.find("\n],\n\"models\"")) + "\n]}\n";
   const std::string current = "\"version\":" + std::to_string(kFormatVersion);
   v1.replace(v1.find(current), current.size(), "\"version\":1");
   bool v1Ok = true;
-  auto loadV1 = timeRuns([&] { v1Ok = v1Ok && loadProject(v1).ok(); }, 0, 1);
+  // Alternating the two loads, so a change in the machine's speed (it is shared) falls on both.
+  std::vector<double> loadV1, loadCurrent;
+  for (int i = 0; i < 5; ++i) {
+    loadCurrent.push_back(timeRuns([&] { ok = ok && loadProject(text).ok(); }, 0, 1)[0]);
+    loadV1.push_back(timeRuns([&] { v1Ok = v1Ok && loadProject(v1).ok(); }, 0, 1)[0]);
+  }
   out.push_back({"io.load.format1_10k_strokes", median(loadV1) / 1000, "ms",
-                 v1Ok ? "the same drawing as a format-1 file, through the migrations" : "LOAD FAILED"});
+                 v1Ok ? "the same drawing as a format-1 file, through the migrations (budget 1500 ms in wasm)"
+                      : "LOAD FAILED"});
+  out.push_back({"io.load.format1_over_current", median(loadV1) / median(loadCurrent), "ratio",
+                 "format-1 load / current-format load of the same drawing, alternated (a later issue: <= 1.2)"});
+  out.push_back({"io.format1_file_bytes", double(v1.size()), "bytes", "the format-1 file"});
   out.push_back({"io.file_bytes", double(text.size()), "bytes", "whole file"});
   out.push_back({"io.bytes_per_sample", double(text.size()) / samples, "bytes", "whole file / samples (paths and style included)"});
   out.push_back({"io.sample_bytes_per_sample", sampleBytes, "bytes", "the samples array alone"});
