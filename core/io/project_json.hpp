@@ -19,8 +19,7 @@ struct Migrations;
 /// Current version of the file format (docs/file-format.md).
 inline constexpr int kFormatVersion = 4;
 
-/// The document, or the first problem found, e.g. "strokes[3].path.points: expected 3n+1
-/// control points (x, y pairs), got 8 points".
+/// The document, or why the file was refused (the message starts with the path in the file).
 using LoadResult = Result<Document>;
 
 struct LoadOptions {
