@@ -207,9 +207,9 @@ std::optional<StrokePathInfo> Studio::strokePath(std::size_t i) const {
 std::string Studio::saveProject() const { return ink::saveProject(document()); }
 
 Result<> Studio::openProject(std::string_view text) {
-  LoadResult r = ink::loadProject(text);
-  if (!r.ok) return refuse(r.error.empty() ? "the file could not be read" : r.error);
-  editor_.replaceDocument(std::move(r.document));
+  Result<Document> r = ink::loadProject(text);
+  if (!r) return refuse(r.error().empty() ? "the file could not be read" : r.error());
+  editor_.replaceDocument(std::move(r).value());
   // The opened file may hold the ids of the drawing edited before: start on its sketch layer.
   editor_.setTarget(DrawingRef{});
   resetView();
