@@ -12,16 +12,34 @@ endif()
 
 include(cmake/dependencies.cmake)
 
+# Each module sees only its own headers and those of the modules it links, so an include of a
+# module it does not depend on fails to build (native_tests/levels checks it). The spelling stays
+# "core/<module>/file.hpp": every module gets a tree in the build dir holding one symbolic link,
+# core/<module> -> its source folder, as its PUBLIC include dir; dependents see exactly the trees
+# of what they link, transitively.
+set(INK_INCLUDE_TREES ${CMAKE_BINARY_DIR}/include_trees)
+function(ink_include_tree tree)  # ARGN: folders of the source tree, linked into the tree
+  foreach(folder ${ARGN})
+    get_filename_component(parent ${INK_INCLUDE_TREES}/${tree}/${folder} DIRECTORY)
+    file(MAKE_DIRECTORY ${parent})
+    if(NOT EXISTS ${INK_INCLUDE_TREES}/${tree}/${folder})
+      file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${folder} ${INK_INCLUDE_TREES}/${tree}/${folder} SYMBOLIC)
+    endif()
+  endforeach()
+endfunction()
+
 # Level-neutral vocabulary every module may use (results as values).
 add_library(ink_base INTERFACE)
-target_include_directories(ink_base INTERFACE ${CMAKE_SOURCE_DIR})
+ink_include_tree(base core/base)
+target_include_directories(ink_base INTERFACE ${INK_INCLUDE_TREES}/base)
 
 # Each folder of core/ is one module library; a module links only the modules below it.
 function(ink_module name)
   cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/${name}/*.cpp)
   add_library(ink_${name} STATIC ${sources})
-  target_include_directories(ink_${name} PUBLIC ${CMAKE_SOURCE_DIR})
+  ink_include_tree(${name} core/${name})
+  target_include_directories(ink_${name} PUBLIC ${INK_INCLUDE_TREES}/${name})
   target_compile_options(ink_${name} PRIVATE -Wall -Wextra -Wpedantic)
   target_link_libraries(ink_${name} PUBLIC ink_base ink_third_party ${M_DEPS})
 endfunction()
@@ -59,16 +77,23 @@ foreach(dir ${ink_test_dirs})
   endif()
 endforeach()
 
+# Test suites, benchmarks and tools see the modules they link (all of them, through ink_core)
+# and their own shared files: native_tests/, bench/ and wasm/ by the same "folder/file.hpp".
+ink_include_tree(harness native_tests bench wasm)
+set(INK_HARNESS_INCLUDE ${INK_INCLUDE_TREES}/harness)
+
 # Adds the test executable test_<module> (the caller links GoogleTest and registers it).
 function(ink_add_test_suite module)
   add_executable(test_${module} ${ARGN} ${INK_TEST_SOURCES_${module}})
   target_link_libraries(test_${module} PRIVATE ink_core)
+  target_include_directories(test_${module} PRIVATE ${INK_HARNESS_INCLUDE})
   target_compile_definitions(test_${module} PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endfunction()
 
 function(ink_add_bench)
   add_executable(ink_bench ${ARGN} ${INK_BENCH_SOURCES} ${INK_SUPPORT_SOURCES})
   target_link_libraries(ink_bench PRIVATE ink_core)
+  target_include_directories(ink_bench PRIVATE ${INK_HARNESS_INCLUDE})
   target_compile_definitions(ink_bench PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endfunction()
 

@@ -8,6 +8,7 @@ file(GLOB INK_WASM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/wasm/*.cpp)
 if(INK_WASM_SOURCES)
 add_executable(inkbetween ${INK_WASM_SOURCES})
 target_link_libraries(inkbetween PRIVATE ink_core)
+target_include_directories(inkbetween PRIVATE ${INK_HARNESS_INCLUDE})
 target_link_options(inkbetween PRIVATE
   -fno-exceptions
   --bind

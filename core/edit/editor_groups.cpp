@@ -9,23 +9,22 @@
 #include "core/edit/editor_state.hpp"
 #include "core/edit/group_edits.hpp"
 #include "core/edit/moving_points.hpp"
-#include "core/io/file_quantities.hpp"
+#include "core/stroke/stroke_limits.hpp"
 
 namespace ink {
 
 namespace {
 
-/// Inside the file's ranges (finite, positions within kPosition, widths within kWidth), so a
-/// transformed drawing saves as it is shown rather than clamped.
+/// Inside the ranges of a drawing (core/stroke/stroke_limits.hpp), so a transformed drawing
+/// saves as it is shown rather than clamped.
 bool withinFile(Vec2 p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::abs(p.x) <= io::kPosition.hi &&
-         std::abs(p.y) <= io::kPosition.hi;
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::abs(p.x) <= kPositionLimit && std::abs(p.y) <= kPositionLimit;
 }
 bool withinFile(const StrokePath& path) {
   for (Vec2 p : path.points)
     if (!withinFile(p)) return false;
   for (float w : path.widths)
-    if (!(w >= io::kWidth.lo && w <= io::kWidth.hi)) return false;
+    if (!(w >= 0 && w <= kMaxStrokeWidth)) return false;
   return true;
 }
 

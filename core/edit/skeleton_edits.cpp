@@ -10,6 +10,7 @@
 #include "core/doc/name_limit.hpp"
 #include "core/rig/forward_kinematics.hpp"
 #include "core/rig/skeleton_checks.hpp"
+#include "core/stroke/stroke_limits.hpp"
 
 namespace ink {
 
@@ -18,7 +19,7 @@ namespace {
 constexpr double kMinBoneLength = 1.0;  // px: a shorter drag is a slip, not a bone
 // The file's ranges (io kBoneLength, kPosition): what is refused here never reaches a save.
 constexpr double kMaxBoneLength = 1e5;
-constexpr double kMaxPosition = 1e9;
+constexpr double kMaxPosition = kPositionLimit;
 constexpr const char* kLengthRange = "a bone is 1 to 100000 px long";
 // A child at its parent's tail is at (length, 0, 0) up to rounding from the rest maths.
 constexpr double kAtTail = 1e-9;

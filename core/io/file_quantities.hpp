@@ -17,6 +17,7 @@
 #include "core/rig/bone.hpp"
 #include "core/stroke/brush_style.hpp"
 #include "core/stroke/stroke.hpp"
+#include "core/stroke/stroke_limits.hpp"
 
 namespace ink {
 struct Document;
@@ -30,9 +31,9 @@ struct Quantity {
 };
 
 // Measured in scene px, ms or degrees: three decimals. Unitless fractions: four decimals.
-inline constexpr Quantity kPosition{-1e9, 1e9, 3};    // scene px
+inline constexpr Quantity kPosition{-kPositionLimit, kPositionLimit, 3};  // scene px
 inline constexpr Quantity kTime{-1e9, 1e9, 3};        // ms since the stroke began
-inline constexpr Quantity kWidth{0, 1e4, 3};          // scene px, full width
+inline constexpr Quantity kWidth{0, kMaxStrokeWidth, 3};  // scene px, full width
 inline constexpr Quantity kTilt{-90, 90, 3};          // degrees
 inline constexpr Quantity kFraction{0, 1, 4};         // colour channels, opacity, pressure
 inline constexpr Quantity kGamma{0.1, 10, 4};         // pressure curve exponent

@@ -1,0 +1,23 @@
+# Levels only depend downwards, and the build checks it: each probe is one generated source
+# compiled as a file of a module (with that module's include dirs) that includes one header.
+# ctest builds it; a probe across levels must fail on exactly that header being missing, and a
+# control probe (a header of a module below) must build. Native build only.
+function(ink_level_probe name module header expect)
+  set(source ${CMAKE_BINARY_DIR}/level_probes/${name}.cpp)
+  file(CONFIGURE OUTPUT ${source} CONTENT "// A file of core/${module} including ${header}: ${expect}.\n#include \"${header}\"\n")
+  add_library(probe_${name} OBJECT EXCLUDE_FROM_ALL ${source})
+  target_link_libraries(probe_${name} PRIVATE ink_${module})
+  add_test(NAME levels.${name}
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DTARGET=probe_${name} -DHEADER=${header}
+                   -DEXPECT=${expect} -P ${CMAKE_SOURCE_DIR}/cmake/level_probe_check.cmake)
+  # One build of the probes at a time in the shared build dir.
+  set_tests_properties(levels.${name} PROPERTIES RESOURCE_LOCK ink_level_probes)
+endfunction()
+
+# The include of the issue (the editor reading the file format's ranges), and one per level.
+ink_level_probe(edit_cannot_include_io edit core/io/file_quantities.hpp fails)
+ink_level_probe(model_cannot_include_doc model core/doc/document.hpp fails)
+ink_level_probe(stroke_cannot_include_model stroke core/model/model.hpp fails)
+# Controls: the same mechanism builds a legal include, so the failures above are the levels'.
+ink_level_probe(render_may_include_doc render core/doc/document.hpp builds)
+ink_level_probe(edit_may_include_base edit core/base/result.hpp builds)
