@@ -46,19 +46,28 @@ endfunction()
 
 ink_module(geom)
 ink_module(stroke DEPS ink_geom)
+# Level 1: 2.5D models, and their animation (keys, tracks, scene, camera, projection).
+ink_module(model DEPS ink_stroke)
+ink_module(anim DEPS ink_model)
+# Level 2: skeletons, kinematics, drawing order by depth, and the rigged model's evaluation.
+ink_module(rig DEPS ink_anim ink_model)
+# Level 3: point groups and their hierarchy, free-form deformation, brushes.
 ink_module(group DEPS ink_stroke)
 ink_module(deform DEPS ink_geom)
 ink_module(brush DEPS ink_stroke)
-ink_module(rig DEPS ink_geom)
-ink_module(model DEPS ink_stroke ink_group ink_rig)
-ink_module(anim DEPS ink_model)
-ink_module(doc DEPS ink_anim ink_model ink_stroke ink_brush ink_deform ink_group)
+# Across the levels: the document (models with what levels 2 and 3 attach to them), one frame
+# evaluated across levels 1-3, the planning of undoable commands, render data, the file format,
+# the editor.
+ink_module(doc DEPS ink_anim ink_model ink_rig ink_group ink_deform ink_brush ink_stroke)
+ink_module(frame DEPS ink_doc ink_rig ink_group ink_anim)
+ink_module(commands DEPS ink_doc ink_rig ink_group ink_anim)
 ink_module(render DEPS ink_doc)
 ink_module(io DEPS ink_doc)
-ink_module(edit DEPS ink_doc ink_render)
+ink_module(editor DEPS ink_commands ink_render)
 
 add_library(ink_core INTERFACE)
-target_link_libraries(ink_core INTERFACE ink_edit ink_io ink_render ink_doc ink_anim ink_model ink_rig ink_brush ink_deform ink_group ink_stroke ink_geom)
+target_link_libraries(ink_core INTERFACE ink_editor ink_commands ink_io ink_render ink_frame ink_doc ink_brush ink_deform
+  ink_group ink_rig ink_anim ink_model ink_stroke ink_geom)
 
 # Test suites (native_tests/<module>/ for each core module that has one, plus the shared
 # support/) and benchmark kernels (bench/): compiled by both builds below.

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "bench/harness.hpp"
-#include "core/anim/frame_evaluator.hpp"
+#include "core/frame/frame_evaluator.hpp"
 #include "core/anim/rotation.hpp"
 
 namespace {
@@ -32,10 +32,10 @@ StrokePath wanderingPath(std::mt19937& rng, Vec2 start, int segments) {
 
 // 200 curves of 10 segments; 8 extremes on a grid yaw {0, 90, 180, 270} × pitch {0, 45}, each
 // extreme the same curves displaced and with a few hidden.
-Model syntheticModel() {
+DocumentModel syntheticModel() {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> where(-150, 150), shift(-20, 20);
-  Model m = makeModel("m", "crowd member");
+  DocumentModel m = makeDocumentModel("m", "crowd member");
   std::vector<StrokePath> base;
   for (int c = 0; c < 200; ++c) base.push_back(wanderingPath(rng, {where(rng), where(rng)}, 10));
   int e = 0;
@@ -89,7 +89,7 @@ void syntheticScene(Scene& scene, Timeline& timeline) {
 }
 
 static bench::Register frame("anim", [](std::vector<bench::Figure>& out) {
-  const std::vector<Model> models = {syntheticModel()};
+  const std::vector<DocumentModel> models = {syntheticModel()};
   Scene scene;
   Timeline timeline;
   syntheticScene(scene, timeline);
@@ -110,7 +110,7 @@ static bench::Register frame("anim", [](std::vector<bench::Figure>& out) {
   auto runs = bench::timeRuns([&] {
     const EvaluatedFrame& e = ev.evaluate(scene, timeline, f++ % 96);
     strokes = e.drawing.size();
-    poses = e.poses.size();
+    poses = e.instances.size();
   }, 1000, 10);
   out.push_back({"anim.frame_100_instances", bench::median(runs) / 1000.0, "ms",
                  "100 instances x 200 curves (2,000 segments, 8 extremes), camera move: tracks, angles, "

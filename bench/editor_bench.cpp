@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "bench/harness.hpp"
-#include "core/edit/editor.hpp"
+#include "core/editor/editor.hpp"
 #include "core/render/frame_builder.hpp"
 #include "core/stroke/online_fitter.hpp"
 #include "native_tests/support/corpus.hpp"

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "bench/harness.hpp"
-#include "core/group/group_pose.hpp"
+#include "core/group/group_turns.hpp"
 #include "core/group/point_selection.hpp"
 
 namespace {
@@ -83,7 +83,7 @@ static bench::Register lasso("group", [](std::vector<bench::Figure>& out) {
   auto pose = bench::timeRuns([&] {
     std::vector<Stroke> posed = figure;
     angle += 1.3;
-    poseDrawing(posed, groups, {{"g1", angle}, {"g2", -angle}, {"g3", 2 * angle}});
+    turnGroups(posed, groups, {{"g1", angle}, {"g2", -angle}, {"g3", 2 * angle}});
   }, 300, 10);
   out.push_back({"group.pose_20k", bench::median(pose) / 1000.0, "ms", "copy and poseDrawing of 200 curves (20,000 points), 3 nested groups of 200 spans, median"});
 });

@@ -44,7 +44,7 @@ Document drawing(int strokes, int samples) {
 // The same strokes as 10 extremes of one model, 1,000 corresponding curves each.
 Document asModel(const Document& sketch) {
   Document d;
-  Model m = makeModel("m1", "crowd");
+  DocumentModel m = makeDocumentModel("m1", "crowd");
   const std::size_t perExtreme = sketch.strokes.size() / 10;
   for (std::size_t k = 0; k < 10; ++k) {
     Extreme e{"e" + std::to_string(k + 2), {36.0 * double(k), 0}, {}};

@@ -8,7 +8,8 @@
 #include <random>
 
 #include "bench/harness.hpp"
-#include "core/anim/frame_evaluator.hpp"
+#include "core/rig/bone_property.hpp"
+#include "core/frame/frame_evaluator.hpp"
 #include "core/rig/bone_rotation.hpp"
 #include "native_tests/support/wandering_stroke.hpp"
 
@@ -42,9 +43,9 @@ Skeleton character() {
   return sk;
 }
 
-Model riggedCharacter() {
+DocumentModel riggedCharacter() {
   std::mt19937 rng(11);
-  Model m = makeModel("m", "character");
+  DocumentModel m = makeDocumentModel("m", "character");
   m.skeleton = character();
   const std::vector<BoneFrame> rest = restFrames(m.skeleton);
   std::vector<Stroke> base;
@@ -102,14 +103,14 @@ Track swing(std::string property, double v0, double v1) {
 }
 
 static bench::Register frame("rig", [](std::vector<bench::Figure>& out) {
-  const std::vector<Model> models = {riggedCharacter()};
+  const std::vector<DocumentModel> models = {riggedCharacter()};
   Scene scene;
   Instance inst;
   inst.id = "i0";
   inst.modelId = "m";
   inst.orientation = {25, 5, 0};
   for (int b = 1; b < kBones; ++b)
-    inst.bonePoses.push_back({"b" + std::to_string(b), 0, 10.0 + b % 7 * 5, b % 5 * 6.0 - 12});
+    setBonePose(inst, {"b" + std::to_string(b), 0, 10.0 + b % 7 * 5, b % 5 * 6.0 - 12});
   scene.instances = {inst};
   Timeline timeline;
   for (int b = 1; b < kBones; ++b) timeline.tracks.push_back(swing("bone:b" + std::to_string(b) + ".yaw", -40 + b, 50 - b));

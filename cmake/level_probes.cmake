@@ -15,9 +15,18 @@ function(ink_level_probe name module header expect)
 endfunction()
 
 # The include of the issue (the editor reading the file format's ranges), and one per level.
-ink_level_probe(edit_cannot_include_io edit core/io/file_quantities.hpp fails)
+ink_level_probe(editor_cannot_include_io editor core/io/file_quantities.hpp fails)
 ink_level_probe(model_cannot_include_doc model core/doc/document.hpp fails)
 ink_level_probe(stroke_cannot_include_model stroke core/model/model.hpp fails)
+# Level 1 knows nothing of bones (level 2) or groups (level 3).
+ink_level_probe(model_cannot_include_rig model core/rig/bone.hpp fails)
+ink_level_probe(model_cannot_include_group model core/group/point_group.hpp fails)
+ink_level_probe(anim_cannot_include_rig anim core/rig/bone.hpp fails)
+ink_level_probe(anim_cannot_include_group anim core/group/point_group.hpp fails)
+# Level 2 reaches level 3 only through anim's DrawingReshape.
+ink_level_probe(rig_cannot_include_group rig core/group/group_turns.hpp fails)
 # Controls: the same mechanism builds a legal include, so the failures above are the levels'.
 ink_level_probe(render_may_include_doc render core/doc/document.hpp builds)
-ink_level_probe(edit_may_include_base edit core/base/result.hpp builds)
+ink_level_probe(rig_may_include_anim rig core/anim/scene.hpp builds)
+ink_level_probe(frame_may_include_group frame core/group/group_turns.hpp builds)
+ink_level_probe(editor_may_include_base editor core/base/result.hpp builds)

@@ -25,28 +25,27 @@ target_link_options(inkbetween PRIVATE
 # for size, which keeps the download within its 400 KB budget (docs/performance.md has the
 # figures), and without SIMD: LLVM 14 in Emscripten 3.1.6 miscompiles some -Os/-Oz code with
 # -msimd128 (a product of two doubles read the wrong lane: the editor's view fit panned to
-# -202100 px instead of 3750; native_tests/edit/editor_test.cpp catches it in wasm). Set per
+# -202100 px instead of 3750; native_tests/editor/editor_test.cpp catches it in wasm). Set per
 # source file, so these flags come after the -msimd128 every target gets from ink_third_party.
 set(INK_COLD_OPTIONS -Os -mno-simd128)
 function(ink_compile_cold)
   set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "${INK_COLD_OPTIONS}")
 endfunction()
 # Whole modules: reading and writing project files; the editor (once per edit and per pointer
-# batch); the document's edits and undo history; the App's adapters and embind glue.
-foreach(target ink_io ink_edit ink_doc inkbetween)
+# batch); the document's edits and undo history; the planning of commands; the App's adapters and
+# embind glue.
+foreach(target ink_io ink_editor ink_commands ink_doc inkbetween)
   get_target_property(cold_sources ${target} SOURCES)
   ink_compile_cold(${cold_sources})
 endforeach()
 # And the cold files of the otherwise hot modules: the skeleton's checks (once per edit or open),
-# the model's edit steps (once per edit), what building a model's caches runs (once per edit of
+# what building a model's caches runs (once per edit of
 # the models: the per-part caches of a rig, the triangulation of the extremes, the common
 # segments of a curve's versions), key and channel names and key edits, a brush tip's PNG
 # decoding (once per tip added or opened). Nothing a frame evaluates, renders or paints.
-file(GLOB INK_MODEL_OPS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/model/ops/*.cpp)
 ink_compile_cold(
   ${CMAKE_SOURCE_DIR}/core/rig/skeleton_checks.cpp ${CMAKE_SOURCE_DIR}/core/rig/binding_checks.cpp
-  ${INK_MODEL_OPS}
-  ${CMAKE_SOURCE_DIR}/core/anim/part_caches.cpp ${CMAKE_SOURCE_DIR}/core/model/delaunay.cpp
+  ${CMAKE_SOURCE_DIR}/core/rig/part_caches.cpp ${CMAKE_SOURCE_DIR}/core/model/delaunay.cpp
   ${CMAKE_SOURCE_DIR}/core/model/inbetween_cache_build.cpp ${CMAKE_SOURCE_DIR}/core/model/surrounding_build.cpp
   ${CMAKE_SOURCE_DIR}/core/model/common_segments.cpp ${CMAKE_SOURCE_DIR}/core/model/channel_names.cpp
   ${CMAKE_SOURCE_DIR}/core/anim/key_names.cpp ${CMAKE_SOURCE_DIR}/core/anim/track_edit.cpp

@@ -81,7 +81,7 @@ const Document& App::shownDocument(std::uint64_t& revision) {
   Shown now;
   now.revision = editor_.documentRevision();
   now.target = editor_.target();
-  const Model* m = model(selected_);
+  const DocumentModel* m = model(selected_);
   if (cameraView_) {
     now.mode = 3;
     now.frame = frame_;

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "core/anim/frame_evaluator.hpp"
-#include "core/anim/rigged_model.hpp"
-#include "core/edit/editor.hpp"
+#include "core/frame/frame_evaluator.hpp"
+#include "core/rig/rigged_model.hpp"
+#include "core/editor/editor.hpp"
 #include "core/model/inbetween_cache.hpp"
 #include "core/model/surrounding.hpp"
 #include "core/render/frame_builder.hpp"
@@ -142,7 +142,7 @@ class App {
   /// first) becomes the drawing edited.
   bool selectModel(const std::string& modelId);
   const std::string& selectedModel() const { return selected_; }
-  const Model* model(const std::string& modelId) const;
+  const DocumentModel* model(const std::string& modelId) const;
   /// Moves one slider of the selected model (clamped to the channel's range, yaw wrapped):
   /// onto an extreme's values that extreme is edited, elsewhere the in-between is shown.
   bool setChannel(const std::string& channelId, double value);

@@ -48,7 +48,7 @@ const std::vector<PointGroup>& App::groups() const { return editor_.groups(); }
 
 const std::vector<PointGroup>* App::modelGroups(const std::string& modelId) const {
   if (modelId.empty()) return &editor_.document().groups;
-  const Model* m = model(modelId);
+  const DocumentModel* m = model(modelId);
   return m ? &m->groups : nullptr;
 }
 

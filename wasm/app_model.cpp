@@ -25,9 +25,9 @@ bool App::done(const EditResult& r) {
   return r.ok;
 }
 
-const Model* App::model(const std::string& modelId) const {
+const DocumentModel* App::model(const std::string& modelId) const {
   if (modelId.empty()) return nullptr;
-  for (const Model& m : editor_.document().models) {
+  for (const DocumentModel& m : editor_.document().models) {
     if (m.id == modelId) return &m;
   }
   return nullptr;
@@ -37,7 +37,7 @@ void App::sync() {
   const DrawingRef& t = editor_.target();
   // Undo/redo of a drawing edit re-targets its drawing: follow it.
   if (!t.isSketch() && t.modelId != selected_) selected_ = t.modelId;
-  const Model* m = model(selected_);
+  const DocumentModel* m = model(selected_);
   if (!m) {
     selected_.clear();
     return;
@@ -106,7 +106,7 @@ bool App::selectModel(const std::string& modelId) {
     editor_.setTarget(DrawingRef{});
     return true;
   }
-  const Model* m = model(modelId);
+  const DocumentModel* m = model(modelId);
   if (!m) { lastError_ = "no model " + modelId; return false; }
   selected_ = modelId;
   cameraView_ = false;
@@ -128,7 +128,7 @@ void App::editExtremeAt(const Model& m) {
 }
 
 bool App::setChannel(const std::string& channelId, double value) {
-  const Model* m = model(selected_);
+  const DocumentModel* m = model(selected_);
   if (!m || !std::isfinite(value)) { lastError_ = m ? "not a number" : "no model selected"; return false; }
   auto i = m->channelIndex(channelId);
   if (!i) { lastError_ = "no channel " + channelId; return false; }
@@ -144,7 +144,7 @@ bool App::setChannel(const std::string& channelId, double value) {
 
 PoseState App::poseState() const {
   PoseState p;
-  const Model* m = model(selected_);
+  const DocumentModel* m = model(selected_);
   if (!m) return p;
   p.modelId = m->id;
   auto c = coords_.find(m->id);
@@ -164,7 +164,7 @@ PoseState App::poseState() const {
 }
 
 std::string App::createExtreme() {
-  const Model* m = model(selected_);
+  const DocumentModel* m = model(selected_);
   if (!m) { lastError_ = "no model selected"; return {}; }
   EditResult r = editor_.createExtreme(m->id, coords_[m->id]);
   cameraView_ = false;
@@ -172,10 +172,10 @@ std::string App::createExtreme() {
 }
 
 bool App::editExtreme(const std::string& extremeId) {
-  const Model* m = model(selected_);
+  const DocumentModel* m = model(selected_);
   // An extreme of another model selects that model.
   if (!m || !m->extremeIndex(extremeId)) {
-    for (const Model& other : editor_.document().models) {
+    for (const DocumentModel& other : editor_.document().models) {
       if (other.extremeIndex(extremeId)) m = &other;
     }
   }
@@ -191,7 +191,7 @@ bool App::editExtreme(const std::string& extremeId) {
 }
 
 bool App::deleteExtreme(const std::string& extremeId) {
-  const Model* m = model(selected_);
+  const DocumentModel* m = model(selected_);
   if (!m) { lastError_ = "no model selected"; return false; }
   bool ok = done(editor_.deleteExtreme(m->id, extremeId));
   if (ok && (m = model(selected_))) editExtremeAt(*m);
@@ -200,7 +200,7 @@ bool App::deleteExtreme(const std::string& extremeId) {
 
 std::vector<OrderEntry> App::sortingOrder() const {
   std::vector<OrderEntry> out;
-  const Model* m = model(editor_.target().modelId);
+  const DocumentModel* m = model(editor_.target().modelId);
   if (!m) return out;
   for (const Stroke& c : editor_.targetCurves()) {
     const Part* p = m->partOf(c.id);

@@ -29,7 +29,7 @@ const char* kNotNumbers = "the angles and lengths need finite numbers";
 }  // namespace
 
 const Skeleton* App::skeleton(const std::string& modelId) const {
-  const Model* m = model(modelId);
+  const DocumentModel* m = model(modelId);
   return m ? &m->skeleton : nullptr;
 }
 
@@ -128,7 +128,7 @@ std::string App::poseInstance() const {
   const Scene& scene = editor_.document().scene;
   if (!poseInstance_.empty() && findInstance(scene, poseInstance_)) return poseInstance_;
   for (const Instance& i : scene.instances) {
-    const Model* m = model(i.modelId);
+    const DocumentModel* m = model(i.modelId);
     if (m && !m->skeleton.empty()) return i.id;
   }
   return {};
@@ -201,7 +201,7 @@ std::optional<std::vector<std::string>> App::partOrder(const std::string& instan
   const Document& doc = editor_.document();
   if (!findInstance(doc.scene, instanceId)) { refuse("no instance " + instanceId); return std::nullopt; }
   lastError_.clear();
-  for (const InstancePose& p : animationEvaluator().evaluate(doc.scene, doc.timeline, frame_).poses) {
+  for (const EvaluatedInstance& p : animationEvaluator().evaluate(doc.scene, doc.timeline, frame_).instances) {
     if (p.instanceId == instanceId) return p.partOrder;
   }
   return std::vector<std::string>{};
@@ -212,10 +212,10 @@ std::optional<std::vector<ScreenBone>> App::screenBones(const std::string& insta
   const Instance* in = findInstance(doc.scene, instanceId);
   if (!in) { refuse("no instance " + instanceId); return std::nullopt; }
   lastError_.clear();
-  const Model* m = model(in->modelId);
+  const DocumentModel* m = model(in->modelId);
   if (!m || m->skeleton.empty()) return std::vector<ScreenBone>{};
   if (rigModel_ != m->id || rigRevision_ != editor_.documentRevision()) {
-    rig_.build(*m);
+    rig_.build(*m, m->skeleton);
     rigModel_ = m->id;
     rigRevision_ = editor_.documentRevision();
   }

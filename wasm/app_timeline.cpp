@@ -4,6 +4,7 @@
 
 #include "core/anim/onion_skin.hpp"
 #include "core/anim/track_property.hpp"
+#include "core/doc/keyable.hpp"
 #include "wasm/app.hpp"
 
 namespace ink {
@@ -27,40 +28,50 @@ bool App::deleteInstance(const std::string& instanceId) { return done(editor_.re
 
 bool App::setProperty(const std::string& object, const std::string& property, double value) {
   if (!std::isfinite(value)) { lastError_ = "not a number"; return false; }
-  const std::optional<TrackProperty> p = parseTrackProperty(property);
-  if (!p) { lastError_ = "unknown property " + property; return false; }
+  const std::optional<Keyable> k = parseKeyable(property);
+  if (!k) { lastError_ = "unknown property " + property; return false; }
   const Scene& scene = editor_.document().scene;
   if (object == "camera") {
-    if (p->kind == PropertyKind::Zoom && !(value > 0)) { lastError_ = "zoom must be positive"; return false; }
+    if (k->level == Keyable::Level::Scene && k->scene.kind == PropertyKind::Zoom && !(value > 0)) {
+      lastError_ = "zoom must be positive";
+      return false;
+    }
     Camera c = scene.camera;
-    if (!writeProperty(c, *p, value)) { lastError_ = "the camera has no property " + property; return false; }
+    if (k->level != Keyable::Level::Scene || !writeProperty(c, k->scene, value)) {
+      lastError_ = "the camera has no property " + property;
+      return false;
+    }
     return done(editor_.setCamera(c));
   }
   const Instance* in = findInstance(scene, object);
   if (!in) { lastError_ = "no instance " + object; return false; }
-  if (!instanceHas(*p)) { lastError_ = "an instance has no property " + property; return false; }
+  if (k->level == Keyable::Level::Scene && !instanceHas(k->scene)) {
+    lastError_ = "an instance has no property " + property;
+    return false;
+  }
   // A channel value or group angle is only ever set through a key; the placement is the
   // instance's own.
-  if (p->kind == PropertyKind::Channel || p->kind == PropertyKind::GroupAngle) {
-    Key k;
-    k.frame = frame_;
-    k.value = value;
-    return setKey(object, property, frame_, k);
+  if (k->level == Keyable::Level::Group || (k->level == Keyable::Level::Scene && k->scene.kind == PropertyKind::Channel)) {
+    Key key;
+    key.frame = frame_;
+    key.value = value;
+    return setKey(object, property, frame_, key);
   }
   Instance placed = *in;
-  writeProperty(placed, *p, value);
+  if (k->level == Keyable::Level::Scene) writeProperty(placed, k->scene, value);  // a bone's turn is keyed by posing
   return done(editor_.placeInstance(object, placed.position, placed.orientation));
 }
 
 double App::propertyValue(const std::string& object, const std::string& property) const {
   const Document& doc = editor_.document();
   if (const Track* t = doc.timeline.find(TrackTarget{object, property}); t && t->animates()) return t->valueAt(frame_);
-  const std::optional<TrackProperty> p = parseTrackProperty(property);
-  if (!p) return 0;
-  if (object == "camera") return readProperty(doc.scene.camera, *p).value_or(0);
+  if (object == "camera") {
+    const std::optional<TrackProperty> p = parseTrackProperty(property);
+    return p ? readProperty(doc.scene.camera, *p).value_or(0) : 0;
+  }
   const Instance* in = findInstance(doc.scene, object);
   if (!in) return 0;
-  return readProperty(*in, *p, model(in->modelId)).value_or(0);
+  return readInstanceProperty(*in, property, model(in->modelId)).value_or(0);
 }
 
 bool App::setKey(const std::string& object, const std::string& property, double frame, Key key) {

@@ -109,7 +109,7 @@ val angles(const Orientation& o) { return doubles({o.yaw, o.pitch, o.roll}); }
 
 val models(const App& a) {
   val list = val::array();
-  for (const Model& m : a.document().models) {
+  for (const DocumentModel& m : a.document().models) {
     val o = val::object();
     o.set("id", m.id);
     o.set("name", m.name);
@@ -119,7 +119,7 @@ val models(const App& a) {
 }
 
 val modelInfo(const App& a, const std::string& id) {
-  const Model* m = a.model(id);
+  const DocumentModel* m = a.model(id);
   if (!m) return val::null();
   val o = val::object();
   o.set("id", m->id);
@@ -170,7 +170,7 @@ val poseState(const App& a) {
 
 val getChannels(const App& a) {
   PoseState p = a.poseState();
-  const Model* m = a.model(p.modelId);
+  const DocumentModel* m = a.model(p.modelId);
   val o = val::object();
   if (!m) return o;
   for (std::size_t i = 0; i < m->channels.size() && i < p.coords.size(); ++i) o.set(m->channels[i].id, p.coords[i]);
@@ -179,7 +179,7 @@ val getChannels(const App& a) {
 
 val sortingOrder(const App& a) {
   std::vector<OrderEntry> order = a.sortingOrder();
-  const Model* m = a.model(a.poseState().modelId);
+  const DocumentModel* m = a.model(a.poseState().modelId);
   if (order.empty() || !m) return val::null();
   val o = val::object();
   o.set("extreme", a.poseState().editing);

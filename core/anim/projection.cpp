@@ -39,6 +39,13 @@ DrawingTransform drawingTransform(const Placement& p) {
   return t;
 }
 
+void placeStrokes(std::span<Stroke> strokes, const DrawingTransform& t) {
+  for (Stroke& s : strokes) {
+    for (Vec2& q : s.path.points) q = t(q);
+    for (float& w : s.path.widths) w *= t.widthScale;
+  }
+}
+
 void placeDrawing(std::vector<Stroke>& drawing, const Placement& placement) {
   const DrawingTransform place = drawingTransform(placement);
   for (Stroke& stroke : drawing) {

@@ -1,6 +1,7 @@
 #pragma once
 // The camera's perspective: scene points to the picture, and an instance's drawing placed on
 // the screen-aligned plane through its origin.
+#include <span>
 #include <vector>
 
 #include <glm/mat3x3.hpp>
@@ -49,6 +50,10 @@ struct Placement {
 
 /// The placement as a transform of the drawing (always applied, even when it is the identity).
 DrawingTransform drawingTransform(const Placement& placement);
+
+/// Moves strokes by `t`, control points and widths, in place (a drawing written unplaced, then
+/// reshaped, is placed so).
+void placeStrokes(std::span<Stroke> strokes, const DrawingTransform& t);
 
 /// Moves a drawing from model px onto the screen: control points transformed, widths scaled.
 /// Raw samples are dropped: they belong to the extreme the animator drew, not to this frame.

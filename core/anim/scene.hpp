@@ -1,13 +1,15 @@
 #pragma once
 // The stage: instances of models placed in 3D and the virtual camera looking at them.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
-#include "core/rig/bone.hpp"
-
 namespace ink {
+
+/// Values by track property name (core/anim/track_property.hpp).
+using PropertyValues = std::vector<std::pair<std::string, double>>;
 
 /// Orientation as yaw (about the vertical Y axis), pitch (about X) and roll (about the view
 /// axis), degrees, applied in that order.
@@ -21,13 +23,11 @@ struct Instance {
   std::string modelId;
   glm::dvec3 position{0, 0, 0};  // scene px; +x right, +y down (as on paper), +z away from the camera at rest
   Orientation orientation;
-  /// Values of the model's custom channels when no track animates them (by channel id).
-  std::vector<std::pair<std::string, double>> channelValues;
-  /// Rotations (degrees, about each group's anchor) of the model's group hierarchy when no
-  /// track animates them (by group id).
-  std::vector<std::pair<std::string, double>> groupAngles;
-  /// The pose of the model's skeleton when no track animates it (bones not listed: at rest).
-  std::vector<BonePose> bonePoses;
+  /// The values of its other keyable properties when no track animates them, by track
+  /// property name, as the timeline names them: "channel:<id>" for a custom channel of its
+  /// model, and what higher levels key on an instance ("bone:<id>.yaw", "group:<id>"), held
+  /// here without being read (core/rig/bone_property.hpp, core/group/group_property.hpp).
+  PropertyValues values;
   bool operator==(const Instance&) const = default;
 };
 

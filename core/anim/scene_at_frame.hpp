@@ -12,16 +12,17 @@
 namespace ink {
 
 /// `scene` with every animating track of `timeline` applied at `frame`. Tracks for unknown
-/// objects or properties are ignored; a "channel:<id>" track sets (or adds) the instance's
-/// channelValues entry; untracked properties keep the scene's values.
+/// objects, and camera tracks of properties the camera lacks, are ignored; an instance track of
+/// a property outside the placement ("channel:<id>", or a higher level's) sets (or adds) the
+/// instance's value of it; untracked properties keep the scene's values.
 Scene sceneAtFrame(const Scene& scene, const Timeline& timeline, double frame);
 
 /// Applies one value to a target of the scene; false if the target does not exist there.
 bool applyTrackValue(Scene& scene, const TrackTarget& target, double value);
 
 /// A model's channel coordinates (one per entry of `channels`) for an instance seen at
-/// `angles`: yaw and pitch channels from the view, custom channels from the instance's channelValues, else the channel's
-/// default, clamped to the channel's range.
+/// `angles`: yaw and pitch channels from the view, custom channels from the instance's values
+/// ("channel:<id>"), else the channel's default, clamped to the channel's range.
 std::vector<double> instanceCoords(const std::vector<Channel>& channels, const Instance& instance,
                                    const ViewAngles& angles);
 /// The same into `coords`, reusing its memory (frame evaluation).

@@ -19,8 +19,7 @@ constexpr Named kFixed[] = {
     {"zoom", PropertyKind::Zoom},
 };
 
-// The placement field shared by instances and the camera, or null for zoom, channels and
-// group angles.
+// The placement field shared by instances and the camera, or null for zoom and channels.
 template <class Position, class Turn>
 auto* placementField(Position& position, Turn& o, PropertyKind kind) {
   using Field = std::remove_reference_t<decltype((position.x))>;
@@ -33,11 +32,7 @@ auto* placementField(Position& position, Turn& o, PropertyKind kind) {
     case PropertyKind::Pitch: return &o.pitch;
     case PropertyKind::Roll: return &o.roll;
     case PropertyKind::Zoom:
-    case PropertyKind::Channel:
-    case PropertyKind::GroupAngle:
-    case PropertyKind::BoneYaw:
-    case PropertyKind::BonePitch:
-    case PropertyKind::BoneRoll: return none;
+    case PropertyKind::Channel: return none;
   }
   return none;
 }
@@ -48,66 +43,25 @@ std::optional<std::string_view> idAfter(std::string_view name, std::string_view 
   return std::nullopt;
 }
 
-// An instance's angle entry for a group, or null.
-template <class Entries>
-auto* angleEntry(Entries& angles, const std::string& group) {
-  for (auto& entry : angles)
-    if (entry.first == group) return &entry.second;
-  return static_cast<decltype(&angles.front().second)>(nullptr);
-}
-
-struct BoneAxis {
-  std::string_view suffix;
-  PropertyKind kind;
-};
-constexpr BoneAxis kBoneAxes[] = {
-    {".yaw", PropertyKind::BoneYaw}, {".pitch", PropertyKind::BonePitch}, {".roll", PropertyKind::BoneRoll}};
-
-bool isBone(PropertyKind k) {
-  return k == PropertyKind::BoneYaw || k == PropertyKind::BonePitch || k == PropertyKind::BoneRoll;
-}
-
-// "<boneId>.yaw" and the like: the bone id and the axis, nullopt without either.
-std::optional<TrackProperty> boneProperty(std::string_view rest) {
-  for (const BoneAxis& a : kBoneAxes) {
-    if (rest.size() <= a.suffix.size() || !rest.ends_with(a.suffix)) continue;
-    TrackProperty p{a.kind, {}, {}, {}};
-    p.bone = std::string(rest.substr(0, rest.size() - a.suffix.size()));
-    return p;
-  }
-  return std::nullopt;
-}
-
-// The pose component a bone property stands for.
-template <class Pose>
-auto& boneComponent(Pose& pose, PropertyKind kind) {
-  return kind == PropertyKind::BoneYaw ? pose.yaw : kind == PropertyKind::BonePitch ? pose.pitch : pose.roll;
-}
-
 }  // namespace
 
 std::optional<TrackProperty> parseTrackProperty(std::string_view name) {
   for (const Named& n : kFixed)
-    if (n.name == name) return TrackProperty{n.kind, {}, {}, {}};
-  if (auto id = idAfter(name, kChannelPropertyPrefix)) return TrackProperty{PropertyKind::Channel, std::string(*id), {}, {}};
-  if (auto id = idAfter(name, kGroupPropertyPrefix)) return TrackProperty{PropertyKind::GroupAngle, {}, std::string(*id), {}};
-  if (auto rest = idAfter(name, kBonePropertyPrefix)) return boneProperty(*rest);
+    if (n.name == name) return TrackProperty{n.kind, {}};
+  if (auto id = idAfter(name, kChannelPropertyPrefix)) return TrackProperty{PropertyKind::Channel, std::string(*id)};
   return std::nullopt;
 }
 
 std::string trackPropertyName(const TrackProperty& property) {
-  if (property.kind == PropertyKind::Channel) return kChannelPropertyPrefix + property.channel;
-  if (property.kind == PropertyKind::GroupAngle) return kGroupPropertyPrefix + property.group;
-  for (const BoneAxis& a : kBoneAxes)
-    if (a.kind == property.kind) return kBonePropertyPrefix + property.bone + std::string(a.suffix);
+  if (property.kind == PropertyKind::Channel) return channelProperty(property.channel);
   for (const Named& n : kFixed)
     if (n.kind == property.kind) return std::string(n.name);
   return {};
 }
 
-bool cameraHas(const TrackProperty& property) {
-  return property.kind != PropertyKind::Channel && property.kind != PropertyKind::GroupAngle && !isBone(property.kind);
-}
+std::string channelProperty(std::string_view channelId) { return kChannelPropertyPrefix + std::string(channelId); }
+
+bool cameraHas(const TrackProperty& property) { return property.kind != PropertyKind::Channel; }
 bool instanceHas(const TrackProperty& property) { return property.kind != PropertyKind::Zoom; }
 
 std::optional<double> readProperty(const Camera& camera, const TrackProperty& property) {
@@ -119,22 +73,8 @@ std::optional<double> readProperty(const Camera& camera, const TrackProperty& pr
 std::optional<double> readProperty(const Instance& instance, const TrackProperty& property,
                                    const Model* model) {
   if (const double* f = placementField(instance.position, instance.orientation, property.kind)) return *f;
-  if (property.kind == PropertyKind::GroupAngle) {
-    if (const double* a = angleEntry(instance.groupAngles, property.group)) return *a;
-    if (model)
-      for (const PointGroup& g : model->groups)
-        if (g.id == property.group) return 0.0;  // a group no one has turned is at rest
-    return std::nullopt;
-  }
-  if (isBone(property.kind)) {
-    for (const BonePose& pose : instance.bonePoses)
-      if (pose.boneId == property.bone) return boneComponent(pose, property.kind);
-    if (model && model->skeleton.boneIndex(property.bone) != kNoBone) return 0.0;  // a bone no one has posed is at rest
-    return std::nullopt;
-  }
   if (property.kind != PropertyKind::Channel) return std::nullopt;
-  for (const auto& [id, value] : instance.channelValues)
-    if (id == property.channel) return value;
+  if (const double* v = instanceValue(instance, channelProperty(property.channel))) return *v;
   if (model) {
     if (auto i = model->channelIndex(property.channel)) return model->channels[*i].defaultValue;
   }
@@ -154,24 +94,35 @@ bool writeProperty(Instance& instance, const TrackProperty& property, double val
     *f = value;
     return true;
   }
-  if (property.kind == PropertyKind::GroupAngle) {
-    if (double* a = angleEntry(instance.groupAngles, property.group)) return *a = value, true;
-    instance.groupAngles.emplace_back(property.group, value);
-    return true;
-  }
-  if (isBone(property.kind)) {
-    for (BonePose& pose : instance.bonePoses)
-      if (pose.boneId == property.bone) return boneComponent(pose, property.kind) = value, true;
-    BonePose& pose = instance.bonePoses.emplace_back();
-    pose.boneId = property.bone;
-    boneComponent(pose, property.kind) = value;
-    return true;
-  }
   if (property.kind != PropertyKind::Channel) return false;
-  for (auto& [id, v] : instance.channelValues)
-    if (id == property.channel) return v = value, true;
-  instance.channelValues.emplace_back(property.channel, value);
+  setInstanceValue(instance, channelProperty(property.channel), value);
   return true;
+}
+
+bool namesHigherLevel(std::string_view name) {
+  const std::size_t colon = name.find(':');
+  if (colon == std::string_view::npos || colon == 0 || colon + 1 == name.size()) return false;
+  return name.substr(0, colon + 1) != kChannelPropertyPrefix;
+}
+
+const double* instanceValue(const Instance& instance, std::string_view property) {
+  for (const auto& [name, value] : instance.values)
+    if (name == property) return &value;
+  return nullptr;
+}
+
+void setInstanceValue(Instance& instance, std::string_view property, double value) {
+  for (auto& [name, v] : instance.values)
+    if (name == property) return void(v = value);
+  instance.values.emplace_back(std::string(property), value);
+}
+
+void eraseInstanceValue(Instance& instance, std::string_view property) {
+  std::erase_if(instance.values, [&](const auto& v) { return v.first == property; });
+}
+
+void eraseInstanceValues(Instance& instance, std::string_view prefix) {
+  std::erase_if(instance.values, [&](const auto& v) { return std::string_view(v.first).starts_with(prefix); });
 }
 
 std::vector<std::string> cameraKeyableProperties() {
@@ -185,10 +136,7 @@ std::vector<std::string> instanceKeyableProperties(const Model& model) {
   for (const Named& n : kFixed)
     if (n.kind != PropertyKind::Zoom) names.emplace_back(n.name);
   for (const Channel& ch : model.channels)
-    if (ch.kind == ChannelKind::Custom) names.push_back(kChannelPropertyPrefix + ch.id);
-  for (const PointGroup& g : model.groups) names.push_back(kGroupPropertyPrefix + g.id);
-  for (const Bone& b : model.skeleton.bones)
-    for (const BoneAxis& a : kBoneAxes) names.push_back(kBonePropertyPrefix + b.id + std::string(a.suffix));
+    if (ch.kind == ChannelKind::Custom) names.push_back(channelProperty(ch.id));
   return names;
 }
 

@@ -6,7 +6,7 @@
 
 #include "core/brush/dab_hash.hpp"
 #include "core/brush/dab_limits.hpp"
-#include "core/brush/dab_track.hpp"
+#include "core/brush/path_measure.hpp"
 
 namespace ink {
 
@@ -112,25 +112,25 @@ void appendDabs(const Stroke& stroke, std::vector<Dab>& out) {
   DabMaker make{stroke, stroke.style.color.a, std::max(brush.jitter, 0.0f), brush.seed};
   if (stroke.path.segmentCount() == 0) return appendDot(stroke, make, out);
 
-  static thread_local dab::Track track;
-  if (!track.build(stroke.path, brush.spacing)) return;
+  static thread_local dab::PathMeasure measure;
+  if (!measure.build(stroke.path, brush.spacing)) return;
   // Past the cap the spacing stretches (continuously) so the stroke keeps kMaxDabsAlong dabs.
-  const double total = track.totalU();
+  const double total = measure.totalU();
   const double stretch = std::max(1.0, total / double(dab::kMaxDabsAlong));
   const double last = total / stretch;
   const auto whole = std::uint32_t(std::floor(last));
   for (std::uint32_t k = 0; k <= whole; ++k)
-    out.push_back(make.onPath(track.atU(k * stretch), 1.0f, k, kAlongStream));
+    out.push_back(make.onPath(measure.atU(k * stretch), 1.0f, k, kAlongStream));
   // The next dab rides the tip while the stroke grows towards it, fading in: no popping.
   float fade = float(last - whole);
-  if (fade > 0) out.push_back(make.onPath(track.atU(total), fade, whole + 1, kAlongStream));
+  if (fade > 0) out.push_back(make.onPath(measure.atU(total), fade, whole + 1, kAlongStream));
 
   if (kind != BrushKind::Air || stroke.flow.empty()) return;
-  track.rewind();
-  const double length = track.totalS();
+  measure.rewind();
+  const double length = measure.totalS();
   forEachFlowDab(stroke, [&](std::size_t i, float weight, std::uint32_t key) {
     double at = std::clamp(double(stroke.flow[i]), 0.0, 1.0) * length;
-    out.push_back(make.onPath(track.atS(at), weight, key, kFlowStream));
+    out.push_back(make.onPath(measure.atS(at), weight, key, kFlowStream));
   });
 }
 

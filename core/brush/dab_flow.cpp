@@ -4,7 +4,7 @@
 
 #include "core/brush/dab.hpp"
 #include "core/brush/dab_limits.hpp"
-#include "core/brush/dab_track.hpp"
+#include "core/brush/path_measure.hpp"
 
 namespace ink {
 
@@ -18,9 +18,9 @@ struct Outline {
   double length = 0;
 
   Outline(const StrokePath& path) {
-    dab::Track track;
-    if (path.segmentCount() == 0 || !track.build(path, 1.0)) return;
-    length = track.totalS();
+    dab::PathMeasure measure;
+    if (path.segmentCount() == 0 || !measure.build(path, 1.0)) return;
+    length = measure.totalS();
     const double h = 1.0 / dab::kKnotsPerSegment;
     double run = 0;
     for (std::size_t i = 0; i < path.segmentCount(); ++i) {

@@ -10,8 +10,8 @@
 #include "core/anim/timeline.hpp"
 #include "core/brush/brush_tip.hpp"
 #include "core/deform/deform_settings.hpp"
+#include "core/doc/document_model.hpp"
 #include "core/group/point_group.hpp"
-#include "core/model/model.hpp"
 #include "core/stroke/stroke.hpp"
 
 namespace ink {
@@ -20,7 +20,7 @@ struct Document {
   std::string name = "untitled";
   Rgba paper{1, 1, 1, 1};
   std::vector<Stroke> strokes;  // drawing order: later strokes cover earlier ones
-  std::vector<Model> models;    // level 1: models with their extremes
+  std::vector<DocumentModel> models;  // models with their extremes, skeletons and groups
   Scene scene;                  // instances of models and the camera
   Timeline timeline;            // keys for channels, instances and the camera
   std::vector<PointGroup> groups;  // named control-point groups of the sketch layer (level 3)

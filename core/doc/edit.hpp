@@ -12,7 +12,7 @@
 
 #include "core/doc/document.hpp"
 #include "core/doc/drawing_ref.hpp"
-#include "core/model/ops/model_step.hpp"
+#include "core/doc/model_step.hpp"
 
 namespace ink {
 

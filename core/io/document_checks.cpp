@@ -6,7 +6,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "core/anim/track_property.hpp"
+#include "core/doc/keyable.hpp"
 #include "core/io/project_reader.hpp"
 
 namespace ink::io {
@@ -43,7 +43,7 @@ bool ProjectReader::checkIdsAcrossModels(const Document& doc) {
   std::vector<std::string> partPlace, extremePlace;               // for "also ..." messages
   Scope list(*this, "models");
   for (std::size_t mi = 0; mi < doc.models.size(); ++mi) {
-    const Model& m = doc.models[mi];
+    const DocumentModel& m = doc.models[mi];
     Scope model(*this, mi);
     if (auto [it, fresh] = models.emplace(m.id, mi); !fresh) {
       Scope s(*this, "id");
@@ -87,6 +87,7 @@ bool ProjectReader::checkInstances(const Document& doc) {
   Scope list(*this, "instances");
   for (std::size_t i = 0; i < doc.scene.instances.size(); ++i) {
     const Instance& inst = doc.scene.instances[i];
+    const InstanceFields& fields = instanceFields_[i];
     Scope here(*this, i);
     if (auto [it, fresh] = instances.emplace(inst.id, i); !fresh) {
       Scope s(*this, "id");
@@ -97,10 +98,10 @@ bool ProjectReader::checkInstances(const Document& doc) {
       Scope s(*this, "model");
       return fail("no model " + quoted(inst.modelId) + " in models");
     }
-    const Model& m = doc.models[model->second];
+    const DocumentModel& m = doc.models[model->second];
     {
       Scope field(*this, "channels");
-      for (const auto& [id, v] : inst.channelValues) {
+      for (const auto& [id, v] : fields.channels) {
         Scope s(*this, id);
         auto c = m.channelIndex(id);
         if (!c) return fail("no channel " + quoted(id) + " in model " + quoted(m.id));
@@ -112,13 +113,13 @@ bool ProjectReader::checkInstances(const Document& doc) {
     }
     {
       Scope field(*this, "groupAngles");
-      for (const auto& [id, v] : inst.groupAngles) {
+      for (const auto& [id, v] : fields.groupAngles) {
         if (groups[model->second].count(id)) continue;
         Scope s(*this, id);
         return fail("no group " + quoted(id) + " in model " + quoted(m.id));
       }
     }
-    if (!checkBonePoses(inst, m)) return false;
+    if (!checkBonePoses(fields.bonePoses, m)) return false;
   }
   return true;
 }
@@ -136,7 +137,7 @@ bool ProjectReader::checkTracks(const Document& doc) {
     const TrackTarget& target = track.target;
     Scope here(*this, t);
     const bool camera = target.object == "camera";
-    const Model* model = nullptr;
+    const DocumentModel* model = nullptr;
     if (!camera) {
       auto it = instances.find(target.object);
       if (it == instances.end()) {
@@ -151,44 +152,48 @@ bool ProjectReader::checkTracks(const Document& doc) {
     const std::string& p = target.property;
     {
       Scope s(*this, "property");
-      const std::optional<TrackProperty> parsed = parseTrackProperty(p);  // the one grammar
+      const std::optional<Keyable> parsed = parseKeyable(p);  // every level's grammar
       if (!parsed)
         return fail("unknown property " + quoted(p) +
                     " (expected position.x, position.y, position.z, yaw, pitch, roll, zoom, channel:<id>, group:<id> or "
                     "bone:<id>.yaw|.pitch|.roll)");
-      switch (parsed->kind) {
-        case PropertyKind::PositionX:
-        case PropertyKind::PositionY:
-        case PropertyKind::PositionZ: break;
-        case PropertyKind::Yaw:
-        case PropertyKind::Pitch:
-        case PropertyKind::Roll: lo = kDegrees.lo, hi = kDegrees.hi; break;
-        case PropertyKind::Zoom:
-          if (!camera) return fail("\"zoom\" is a property of the camera only");
-          lo = kZoom.lo, hi = kZoom.hi;
+      const std::size_t mi = camera ? 0 : std::size_t(model - doc.models.data());
+      switch (parsed->level) {
+        case Keyable::Level::Scene:
+          switch (parsed->scene.kind) {
+            case PropertyKind::PositionX:
+            case PropertyKind::PositionY:
+            case PropertyKind::PositionZ: break;
+            case PropertyKind::Yaw:
+            case PropertyKind::Pitch:
+            case PropertyKind::Roll: lo = kDegrees.lo, hi = kDegrees.hi; break;
+            case PropertyKind::Zoom:
+              if (!camera) return fail("\"zoom\" is a property of the camera only");
+              lo = kZoom.lo, hi = kZoom.hi;
+              break;
+            case PropertyKind::Channel: {
+              if (camera) return fail("the camera has no channels");
+              const std::string& channel = parsed->scene.channel;
+              auto c = model->channelIndex(channel);
+              if (!c || model->channels[*c].kind != ChannelKind::Custom)
+                return fail("no custom channel " + quoted(channel) + " in model " + quoted(model->id) +
+                            " of instance " + quoted(target.object));
+              lo = model->channels[*c].min, hi = model->channels[*c].max;
+              break;
+            }
+          }
           break;
-        case PropertyKind::Channel: {
-          if (camera) return fail("the camera has no channels");
-          auto c = model->channelIndex(parsed->channel);
-          if (!c || model->channels[*c].kind != ChannelKind::Custom)
-            return fail("no custom channel " + quoted(parsed->channel) + " in model " + quoted(model->id) +
-                        " of instance " + quoted(target.object));
-          lo = model->channels[*c].min, hi = model->channels[*c].max;
-          break;
-        }
-        case PropertyKind::GroupAngle:
+        case Keyable::Level::Group:
           if (camera) return fail("the camera has no groups");
-          if (!groups[std::size_t(model - doc.models.data())].count(parsed->group))
-            return fail("no group " + quoted(parsed->group) + " in model " + quoted(model->id) + " of instance " +
+          if (!groups[mi].count(parsed->id))
+            return fail("no group " + quoted(parsed->id) + " in model " + quoted(model->id) + " of instance " +
                         quoted(target.object));
           lo = kDegrees.lo, hi = kDegrees.hi;
           break;
-        case PropertyKind::BoneYaw:
-        case PropertyKind::BonePitch:
-        case PropertyKind::BoneRoll:
+        case Keyable::Level::Bone:
           if (camera) return fail("the camera has no bones");
-          if (!bones[std::size_t(model - doc.models.data())].count(parsed->bone))
-            return fail("no bone " + quoted(parsed->bone) + " in model " + quoted(model->id) + " of instance " +
+          if (!bones[mi].count(parsed->id))
+            return fail("no bone " + quoted(parsed->id) + " in model " + quoted(model->id) + " of instance " +
                         quoted(target.object));
           lo = kDegrees.lo, hi = kDegrees.hi;
           break;

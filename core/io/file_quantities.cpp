@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "core/doc/document.hpp"
+#include "core/io/instance_fields.hpp"
 #include "core/io/load_limits.hpp"
 #include "core/io/project_writer_parts.hpp"
 #include "core/io/stroke_ids.hpp"
@@ -112,7 +113,7 @@ Orientation onGrid(Orientation o) {
   return {onGrid(o.yaw, kDegrees), onGrid(o.pitch, kDegrees), onGrid(o.roll, kDegrees)};
 }
 
-Model onGrid(Model m) {
+DocumentModel onGrid(DocumentModel m) {
   m.name = nameOnFile(m.name);
   for (Channel& c : m.channels) {
     c.name = nameOnFile(c.name);
@@ -136,9 +137,11 @@ Scene onGrid(Scene s) {
   for (Instance& i : s.instances) {
     i.position = onGrid(i.position, kPosition);
     i.orientation = onGrid(i.orientation);
-    for (auto& [id, v] : i.channelValues) v = onGrid(v, kChannelValue);
-    for (auto& [id, v] : i.groupAngles) v = onGrid(v, kDegrees);
-    i.bonePoses = bonePosesOnGrid(i.bonePoses);
+    InstanceFields f = fieldsOf(i);
+    for (auto& [id, v] : f.channels) v = onGrid(v, kChannelValue);
+    for (auto& [id, v] : f.groupAngles) v = onGrid(v, kDegrees);
+    f.bonePoses = bonePosesOnGrid(f.bonePoses);
+    setFields(i, f);
   }
   s.camera.position = onGrid(s.camera.position, kPosition);
   s.camera.orientation = onGrid(s.camera.orientation);
@@ -171,7 +174,7 @@ Document onFileGrid(const Document& doc) {
   out.strokes.reserve(doc.strokes.size());
   for (const Stroke& s : doc.strokes) out.strokes.push_back(onGrid(s));
   out.models.reserve(doc.models.size());
-  for (const Model& m : doc.models) out.models.push_back(onGrid(m));
+  for (const DocumentModel& m : doc.models) out.models.push_back(onGrid(m));
   out.scene = onGrid(doc.scene);
   out.timeline = onGrid(doc.timeline);
   out.groups = groupsOnFile(doc.groups, doc.strokes);

@@ -71,7 +71,7 @@ bool ProjectReader::checkGroups(const std::vector<PointGroup>& groups, const IdI
   return true;
 }
 
-bool ProjectReader::checkModelGroups(const Model& m) {
+bool ProjectReader::checkModelGroups(const DocumentModel& m) {
   IdIndex curves;
   if (!m.extremes.empty())
     for (std::size_t c = 0; c < m.extremes[0].curves.size(); ++c) curves.emplace(m.extremes[0].curves[c].id, c);
@@ -96,7 +96,7 @@ bool ProjectReader::checkTipReferences(const Document& doc) {
   }
   Scope list(*this, "models");
   for (std::size_t mi = 0; mi < doc.models.size(); ++mi) {
-    const Model& m = doc.models[mi];
+    const DocumentModel& m = doc.models[mi];
     for (std::size_t e = 0; e < m.extremes.size(); ++e) {
       const auto& curves = m.extremes[e].curves;
       for (std::size_t c = 0; c < curves.size(); ++c) {

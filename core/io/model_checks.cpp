@@ -22,12 +22,12 @@ bool ProjectReader::failRange(double v, double lo, double hi, const std::string&
   return fail(message);
 }
 
-bool ProjectReader::checkModel(const Model& m) {
+bool ProjectReader::checkModel(const DocumentModel& m) {
   return checkChannels(m) && checkCoords(m) && checkCurveCorrespondence(m) && checkParts(m) && checkModelGroups(m) &&
          checkModelSkeleton(m) && checkPartCoords(m);
 }
 
-bool ProjectReader::checkChannels(const Model& m) {
+bool ProjectReader::checkChannels(const DocumentModel& m) {
   Scope list(*this, "channels");
   if (m.channels.size() < 2)
     return fail("expected the yaw and pitch channels first, got " + std::to_string(m.channels.size()) +
@@ -55,7 +55,7 @@ bool ProjectReader::checkChannels(const Model& m) {
   return true;
 }
 
-bool ProjectReader::checkCoords(const Model& m) {
+bool ProjectReader::checkCoords(const DocumentModel& m) {
   Scope list(*this, "extremes");
   // Grid steps with yaw wrapped (360 is 0), so two extremes the file cannot tell apart clash:
   // the editor's rule (sameChannelCoords), sorted to find clashes without comparing all pairs.
@@ -93,7 +93,7 @@ bool ProjectReader::checkCoords(const Model& m) {
   return true;
 }
 
-bool ProjectReader::checkCurveCorrespondence(const Model& m) {
+bool ProjectReader::checkCurveCorrespondence(const DocumentModel& m) {
   if (m.extremes.size() < 2) return true;
   Scope list(*this, "extremes");
   const Extreme& reference = m.extremes[0];
@@ -130,7 +130,7 @@ bool ProjectReader::checkCurveCorrespondence(const Model& m) {
   return true;
 }
 
-bool ProjectReader::checkParts(const Model& m) {
+bool ProjectReader::checkParts(const DocumentModel& m) {
   std::unordered_map<std::string_view, std::size_t> curves;  // curve id -> part index, or npos
   if (!m.extremes.empty())
     for (const Stroke& s : m.extremes[0].curves) curves.emplace(s.id, std::size_t(-1));

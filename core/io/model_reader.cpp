@@ -40,14 +40,14 @@ bool ProjectReader::readNumbers(std::vector<double>& out, Quantity q, std::size_
   }));
 }
 
-bool ProjectReader::readModels(std::vector<Model>& out) {
+bool ProjectReader::readModels(std::vector<DocumentModel>& out) {
   return readList(limits_.maxModels, "models", "an array of models", [&](std::size_t) {
     out.emplace_back();
     return readModel(out.back());
   });
 }
 
-bool ProjectReader::readModel(Model& m) {
+bool ProjectReader::readModel(DocumentModel& m) {
   static constexpr std::string_view kNames[] = {"id", "name", "blend", "channels", "parts", "extremes", "groups", "skeleton"};
   if (!expectKind(JsonKind::Object, "a model object")) return false;
   std::uint32_t seen = 0;

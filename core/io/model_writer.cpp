@@ -5,6 +5,7 @@
 
 #include "core/anim/key_names.hpp"
 #include "core/io/file_quantities.hpp"
+#include "core/io/instance_fields.hpp"
 #include "core/io/load_limits.hpp"
 #include "core/io/project_writer_parts.hpp"
 #include "core/io/utf8.hpp"
@@ -80,7 +81,7 @@ void extreme(TextOut& out, const Extreme& e) {
   out.raw(e.curves.empty() ? "]}" : "\n]}");
 }
 
-void model(TextOut& out, const Model& m) {
+void model(TextOut& out, const DocumentModel& m) {
   out.raw("{\"id\":");
   out.string(m.id);
   out.raw(",\"name\":");
@@ -147,7 +148,7 @@ std::vector<Key> keysInFileOrder(const std::vector<Key>& keys) {
   return out;
 }
 
-void writeModels(TextOut& out, const std::vector<Model>& models) {
+void writeModels(TextOut& out, const std::vector<DocumentModel>& models) {
   out.raw("[");
   for (std::size_t i = 0; i < models.size(); ++i) {
     out.raw(i ? ",\n" : "\n");
@@ -169,25 +170,26 @@ void writeScene(TextOut& out, const Scene& scene) {
     values(out, {inst.position.x, inst.position.y, inst.position.z}, kPosition);
     out.raw(",\"orientation\":");
     values(out, {inst.orientation.yaw, inst.orientation.pitch, inst.orientation.roll}, kDegrees);
+    const InstanceFields fields = fieldsOf(inst);
     out.raw(",\"channels\":{");
-    for (std::size_t c = 0; c < inst.channelValues.size(); ++c) {
+    for (std::size_t c = 0; c < fields.channels.size(); ++c) {
       if (c) out.raw(",");
-      out.string(inst.channelValues[c].first);
+      out.string(fields.channels[c].first);
       out.raw(":");
-      out.quantity(inst.channelValues[c].second, kChannelValue);
+      out.quantity(fields.channels[c].second, kChannelValue);
     }
     out.raw("}");
-    if (!inst.groupAngles.empty()) {  // only instances of models with groups pose them
+    if (!fields.groupAngles.empty()) {  // only instances of models with groups turn them
       out.raw(",\"groupAngles\":{");
-      for (std::size_t g = 0; g < inst.groupAngles.size(); ++g) {
+      for (std::size_t g = 0; g < fields.groupAngles.size(); ++g) {
         if (g) out.raw(",");
-        out.string(inst.groupAngles[g].first);
+        out.string(fields.groupAngles[g].first);
         out.raw(":");
-        out.quantity(inst.groupAngles[g].second, kDegrees);
+        out.quantity(fields.groupAngles[g].second, kDegrees);
       }
       out.raw("}");
     }
-    writeBonePoses(out, inst.bonePoses);
+    writeBonePoses(out, fields.bonePoses);
     out.raw("}");
   }
   out.raw(scene.instances.empty() ? "]" : "\n]");

@@ -18,7 +18,7 @@ std::string quoted(const std::string& id) { return "\"" + shown(id) + "\""; }
 std::string at(std::size_t i) { return "[" + std::to_string(i) + "]"; }
 }  // namespace
 
-bool ProjectReader::checkPartCoords(const Model& m) {
+bool ProjectReader::checkPartCoords(const DocumentModel& m) {
   std::unordered_set<std::string_view> parts, bound;
   for (const Part& p : m.parts) parts.insert(p.id);
   for (const BoneBinding& b : m.skeleton.bindings)
@@ -65,14 +65,14 @@ bool ProjectReader::checkPartCoords(const Model& m) {
   return true;
 }
 
-bool ProjectReader::checkBonePoses(const Instance& inst, const Model& m) {
-  if (inst.bonePoses.empty()) return true;
+bool ProjectReader::checkBonePoses(const std::vector<BonePose>& poses, const DocumentModel& m) {
+  if (poses.empty()) return true;
   std::unordered_set<std::string_view> bones;
   for (const Bone& b : m.skeleton.bones) bones.insert(b.id);
   std::unordered_map<std::string_view, std::size_t> posed;
   Scope field(*this, "bonePoses");
-  for (std::size_t i = 0; i < inst.bonePoses.size(); ++i) {
-    const std::string& id = inst.bonePoses[i].boneId;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const std::string& id = poses[i].boneId;
     Scope a(*this, i), b(*this, "bone");
     if (!bones.count(id)) return fail("no bone " + quoted(id) + " in model " + quoted(m.id));
     if (auto [it, fresh] = posed.emplace(id, i); !fresh)

@@ -13,6 +13,7 @@
 
 #include "core/doc/document.hpp"
 #include "core/io/file_quantities.hpp"
+#include "core/io/instance_fields.hpp"
 #include "core/io/json_cursor.hpp"
 #include "core/io/load_limits.hpp"
 #include "core/anim/key_names.hpp"
@@ -102,19 +103,19 @@ class ProjectReader {
   bool readPressure(PressureCurve& out);
 
   // Format 2 (model_reader.cpp, scene_reader.cpp, timeline_reader.cpp, document_checks.cpp).
-  bool readModels(std::vector<Model>& out);
-  bool readModel(Model& m);
+  bool readModels(std::vector<DocumentModel>& out);
+  bool readModel(DocumentModel& m);
   bool readChannel(Channel& c);
   bool readPart(Part& p);
   bool readExtreme(Extreme& e);
   bool readNumbers(std::vector<double>& out, Quantity q, std::size_t limit, const char* what);
-  bool checkModel(const Model& m);
-  bool checkChannels(const Model& m);
-  bool checkCurveCorrespondence(const Model& m);
-  bool checkParts(const Model& m);
-  bool checkCoords(const Model& m);
+  bool checkModel(const DocumentModel& m);
+  bool checkChannels(const DocumentModel& m);
+  bool checkCurveCorrespondence(const DocumentModel& m);
+  bool checkParts(const DocumentModel& m);
+  bool checkCoords(const DocumentModel& m);
   bool readScene(Scene& out);
-  bool readInstance(Instance& out);
+  bool readInstance(Instance& out, InstanceFields& fields);
   bool readVec3(glm::dvec3& out, Quantity q);
   bool readOrientation(Orientation& out);
   /// An object {id: value} of at most `limit` entries: an instance's channels or group angles.
@@ -148,7 +149,7 @@ class ProjectReader {
   /// Ids unique in the list, spans naming `curves` (missingCurve: "no curve %s in ..."), parents
   /// naming groups of the same list without loops. Opens the "groups" scope itself.
   bool checkGroups(const std::vector<PointGroup>& groups, const IdIndex& curves, const char* missingCurve);
-  bool checkModelGroups(const Model& m);
+  bool checkModelGroups(const DocumentModel& m);
   bool checkTipReferences(const Document& doc);
   // Format 4 (skeleton_reader.cpp, skeleton_file_checks.cpp, part_coords_checks.cpp).
   bool readSkeleton(Skeleton& out);
@@ -164,15 +165,15 @@ class ProjectReader {
   bool readBonePoses(std::vector<BonePose>& out);
   /// The skeleton's rules (the file's own order, so messages name the file's paths), then
   /// rig's checkSkeleton; opens the "skeleton" scope itself.
-  bool checkModelSkeleton(const Model& m);
+  bool checkModelSkeleton(const DocumentModel& m);
   bool checkBones(const std::vector<Bone>& bones);
-  bool checkBindings(const Model& m);
-  bool checkOverrides(const Model& m);
+  bool checkBindings(const DocumentModel& m);
+  bool checkOverrides(const DocumentModel& m);
   /// Extremes drawn for bound parts: parts bound, one value per channel within range, no part
   /// with two extremes at the same coords.
-  bool checkPartCoords(const Model& m);
+  bool checkPartCoords(const DocumentModel& m);
   /// An instance's pose names bones of its model's skeleton, each once.
-  bool checkBonePoses(const Instance& inst, const Model& m);
+  bool checkBonePoses(const std::vector<BonePose>& poses, const DocumentModel& m);
   bool checkDocument(const Document& doc);
   bool checkIdsAcrossModels(const Document& doc);
   bool checkInstances(const Document& doc);
@@ -191,6 +192,7 @@ class ProjectReader {
   IdIndex extremeIds_;     // curve id -> index in the extreme being read
   std::size_t strokesRead_ = 0;  // sketch layer and extremes, against limits_.maxStrokes
   std::size_t keysRead_ = 0;     // every track's keys, against limits_.maxKeys
+  std::vector<InstanceFields> instanceFields_;  // per instance as read, for the checks
 };
 
 /// Puts bones in parents-first order, a bone right after its parent is placed (a parents-first

@@ -127,7 +127,7 @@ std::size_t expectedBytes(const Document& doc) {
     bytes += 600 + s.id.size() + 7 * (6 * s.samples.size() + 4 * s.path.points.size());
   };
   for (const Stroke& s : doc.strokes) add(s);
-  for (const Model& m : doc.models)
+  for (const DocumentModel& m : doc.models)
     for (const Extreme& e : m.extremes)
       for (const Stroke& s : e.curves) add(s);
   for (const Track& t : doc.timeline.tracks) bytes += 64 + 48 * t.keys.size();

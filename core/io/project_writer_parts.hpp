@@ -10,7 +10,7 @@
 namespace ink::io {
 
 void writeStroke(TextOut& out, const Stroke& s);
-void writeModels(TextOut& out, const std::vector<Model>& models);
+void writeModels(TextOut& out, const std::vector<DocumentModel>& models);
 void writeScene(TextOut& out, const Scene& scene);
 void writeTimeline(TextOut& out, const Timeline& timeline);
 /// `,"brush":{...}` when the brush differs from the solid line's default on the file grid.

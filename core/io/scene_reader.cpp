@@ -1,6 +1,7 @@
 // Format 2: the scene (instances of models placed in 3D) and its camera; format 3 adds each
 // instance's group angles, format 4 its bone poses. References to models are checked once the whole file is read
 // (document_checks.cpp).
+#include "core/io/instance_fields.hpp"
 #include "core/io/project_reader.hpp"
 
 namespace ink::io {
@@ -13,13 +14,14 @@ bool ProjectReader::readScene(Scene& out) {
     if (field == 1) return readCamera(out.camera);
     return readList(limits_.maxInstances, "instances", "an array of instances", [&](std::size_t) {
       out.instances.emplace_back();
-      return readInstance(out.instances.back());
+      instanceFields_.emplace_back();
+      return readInstance(out.instances.back(), instanceFields_.back());
     });
   };
   return readFields(kNames, seen, onField);
 }
 
-bool ProjectReader::readInstance(Instance& out) {
+bool ProjectReader::readInstance(Instance& out, InstanceFields& fields) {
   static constexpr std::string_view kNames[] = {"id", "model", "position", "orientation", "channels", "groupAngles", "bonePoses"};
   if (!expectKind(JsonKind::Object, "an instance object")) return false;
   std::uint32_t seen = 0;
@@ -31,12 +33,13 @@ bool ProjectReader::readInstance(Instance& out) {
       case 1: return readIdText(out.modelId);
       case 2: return readVec3(out.position, kPosition);
       case 3: return readOrientation(out.orientation);
-      case 4: return readIdValues(out.channelValues, limits_.maxChannelsPerModel, "channel", kChannelValue);
-      case 5: return readIdValues(out.groupAngles, limits_.maxGroups, "group", kDegrees);
-      default: return readBonePoses(out.bonePoses);
+      case 4: return readIdValues(fields.channels, limits_.maxChannelsPerModel, "channel", kChannelValue);
+      case 5: return readIdValues(fields.groupAngles, limits_.maxGroups, "group", kDegrees);
+      default: return readBonePoses(fields.bonePoses);
     }
   };
   if (!readFields(kNames, seen, onField)) return false;
+  setFields(out, fields);
   if (!(seen & 1u)) return missing("id");
   if (!(seen & 2u)) return missing("model");
   return true;

@@ -54,7 +54,7 @@ bool sortBonesParentsFirst(std::vector<Bone>& bones) {
   return true;
 }
 
-bool ProjectReader::checkModelSkeleton(const Model& m) {
+bool ProjectReader::checkModelSkeleton(const DocumentModel& m) {
   const Skeleton& s = m.skeleton;
   if (s.bones.empty() && s.bindings.empty() && s.overrides.empty()) return true;
   Scope field(*this, "skeleton");
@@ -116,7 +116,7 @@ bool ProjectReader::checkBones(const std::vector<Bone>& bones) {
   return true;
 }
 
-bool ProjectReader::checkBindings(const Model& m) {
+bool ProjectReader::checkBindings(const DocumentModel& m) {
   const Skeleton& s = m.skeleton;
   const Index bones = boneIndex(s.bones);
   std::unordered_set<std::string_view> parts, curves;
@@ -162,7 +162,7 @@ bool ProjectReader::checkBindings(const Model& m) {
   return true;
 }
 
-bool ProjectReader::checkOverrides(const Model& m) {
+bool ProjectReader::checkOverrides(const DocumentModel& m) {
   std::unordered_set<std::string_view> parts, extremes;
   for (const Part& p : m.parts) parts.insert(p.id);
   for (const Extreme& e : m.extremes) extremes.insert(e.id);

@@ -35,7 +35,7 @@ std::uint64_t safeNextId(const std::vector<Stroke>& strokes, std::uint64_t claim
 
 std::uint64_t safeNextId(const Document& doc, std::uint64_t claimed) {
   NextId ids{safeNextId(doc.strokes, claimed)};
-  for (const Model& m : doc.models) {
+  for (const DocumentModel& m : doc.models) {
     ids.past(m.id);
     for (const Channel& c : m.channels) ids.past(c.id);
     for (const Part& p : m.parts) ids.past(p.id);

@@ -7,8 +7,8 @@
 
 namespace ink {
 
-/// A bound part's place in channel space in an extreme drawn for it by orienting its bone
-/// (level 2): the coords its bone gave it.
+/// A part's own place in channel space in an extreme drawn for that part alone (level 2 draws
+/// one when the animator orients the part's bone): the coords the part is seen at there.
 struct PartCoords {
   std::string partId;
   std::vector<double> coords;  // one value per channel, like Extreme::coords

@@ -1,6 +1,7 @@
 #pragma once
 // A 2.5D model (level 1): an object drawn as a few extreme frames placed on channels, from
-// which every in-between is computed.
+// which every in-between is computed. What higher levels attach to a model (a skeleton, point
+// groups) lives with them and beside it in the document (core/doc/document_model.hpp).
 #include <optional>
 #include <string>
 #include <vector>
@@ -8,8 +9,6 @@
 #include "core/model/channel.hpp"
 #include "core/model/extreme.hpp"
 #include "core/model/part.hpp"
-#include "core/group/point_group.hpp"
-#include "core/rig/bone.hpp"
 
 namespace ink {
 
@@ -25,10 +24,6 @@ struct Model {
   std::vector<Part> parts;
   std::vector<Extreme> extremes;
   BlendMode blend = BlendMode::Linear;
-  /// Named control-point groups (and their hierarchy), the same in every extreme.
-  std::vector<PointGroup> groups;
-  /// Level 2: the 3D skeleton carrying the parts (empty: the model is not rigged).
-  Skeleton skeleton;
 
   std::optional<std::size_t> channelIndex(const std::string& channelId) const;
   std::optional<std::size_t> extremeIndex(const std::string& extremeId) const;

@@ -7,6 +7,7 @@
 // convention). A bone's own frame has its origin at the bone's head and the bone along +x.
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -99,7 +100,7 @@ struct Skeleton {
   std::vector<OrderOverride> overrides;
   bool empty() const { return bones.empty(); }
   /// Index of the bone with this id, or kNoBone.
-  std::size_t boneIndex(const std::string& id) const;
+  std::size_t boneIndex(std::string_view id) const;
   bool operator==(const Skeleton&) const = default;
 };
 

@@ -23,7 +23,7 @@ Scene twoInstances() {
   a.modelId = "m";
   a.position = {1, 2, 3};
   a.orientation = {10, 20, 30};
-  a.channelValues = {{"smile", 0.25}};
+  a.values = {{"channel:smile", 0.25}};
   Instance b = a;
   b.id = "b";
   s.instances = {a, b};
@@ -71,11 +71,11 @@ TEST(SceneAtFrame, a_channel_track_replaces_or_adds_the_instance_value) {
   Timeline tl;
   tl.tracks = {linearTrack("a", "channel:smile", 0, 1), linearTrack("b", "channel:blink", 1, 0)};
   Scene s = sceneAtFrame(twoInstances(), tl, 2.5);
-  ASSERT_EQ(s.instances[0].channelValues.size(), 1u);
-  EXPECT_DOUBLE_EQ(s.instances[0].channelValues[0].second, 0.25);
-  ASSERT_EQ(s.instances[1].channelValues.size(), 2u);
-  EXPECT_EQ(s.instances[1].channelValues[1].first, "blink");
-  EXPECT_DOUBLE_EQ(s.instances[1].channelValues[1].second, 0.75);
+  ASSERT_EQ(s.instances[0].values.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.instances[0].values[0].second, 0.25);
+  ASSERT_EQ(s.instances[1].values.size(), 2u);
+  EXPECT_EQ(s.instances[1].values[1].first, "channel:blink");
+  EXPECT_DOUBLE_EQ(s.instances[1].values[1].second, 0.75);
 }
 
 TEST(SceneAtFrame, apply_track_value_reports_missing_targets) {
@@ -95,7 +95,7 @@ TEST(InstanceCoords, view_angles_then_instance_values_then_channel_defaults) {
 
 TEST(InstanceCoords, custom_values_are_clamped_to_the_channel_range) {
   Instance i = twoInstances().instances[0];
-  i.channelValues = {{"smile", 7}, {"blink", -3}};
+  i.values = {{"channel:smile", 7}, {"channel:blink", -3}};
   std::vector<double> c = instanceCoords(smiley().channels, i, ViewAngles{});
   EXPECT_EQ(c[2], 1);
   EXPECT_EQ(c[3], 0);

@@ -21,7 +21,7 @@ Instance placed() {
   in.modelId = "m";
   in.position = {1, 2, 3};
   in.orientation = {10, 20, 30};
-  in.channelValues = {{"smile", 0.25}};
+  in.values = {{"channel:smile", 0.25}};
   return in;
 }
 
@@ -41,7 +41,7 @@ TEST(TrackProperty, every_keyable_name_parses_and_prints_back_the_same) {
 
 TEST(TrackProperty, names_outside_the_grammar_are_refused) {
   for (const char* bad : {"", "scale", "position", "position.w", "Yaw", " yaw", "yaw ", "channel:",
-                          "channel", "channels:smile", "zoom.x"})
+                          "channel", "channels:smile", "zoom.x", "group:g1", "bone:b1.yaw"})
     EXPECT_FALSE(parseTrackProperty(bad).has_value()) << '"' << bad << '"';
 }
 
@@ -104,7 +104,7 @@ TEST(TrackProperty, an_unset_channel_reads_as_the_models_default_and_writing_add
   EXPECT_FALSE(readProperty(in, parsed("channel:blink")).has_value()) << "no model, no default";
   EXPECT_FALSE(readProperty(in, parsed("channel:frown"), &m).has_value());
   ASSERT_TRUE(writeProperty(in, parsed("channel:blink"), 0.9));
-  EXPECT_EQ(in.channelValues.size(), 2u);
+  EXPECT_EQ(in.values.size(), 2u);
   EXPECT_EQ(readProperty(in, parsed("channel:blink")), 0.9);
 }
 

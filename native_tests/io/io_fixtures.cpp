@@ -97,7 +97,7 @@ Document modelDocument() {
   d.name = "head turn";
   d.strokes = {penStroke()};
 
-  Model head = makeModel("m2", "head");
+  DocumentModel head = makeDocumentModel("m2", "head");
   head.blend = BlendMode::Smooth;
   head.channels.push_back({"c3", "smile", ChannelKind::Custom, 0, 1, 0.25});
   head.channels.push_back({"c4", "jaw", ChannelKind::Custom, -1, 1, 0});
@@ -106,11 +106,11 @@ Document modelDocument() {
   head.extremes.push_back({"e8", {90, 0, 0.5, 0}, {curve("s12", 1, 35, 30), curve("s10", 3, 12, 10), curve("s11", 0, 22, 20, false)}});
   head.extremes.push_back({"e9", {0, 30, 1, -0.5}, {curve("s11", 1, 21, 24), curve("s12", 2, 30, 33), curve("s10", 2, 10, 14)}});
 
-  Model ball = makeModel("m13", "ball");
+  DocumentModel ball = makeDocumentModel("m13", "ball");
   ball.extremes.push_back({"e14", {0, 0}, {curve("s15", 4, 100, 100)}});
   d.models = {head, ball};
 
-  d.scene.instances.push_back({"i16", "m2", {100, 200.5, 50}, {30, -10, 5.25}, {{"c3", 0.75}, {"c4", -0.125}}});
+  d.scene.instances.push_back({"i16", "m2", {100, 200.5, 50}, {30, -10, 5.25}, {{"channel:c3", 0.75}, {"channel:c4", -0.125}}});
   d.scene.instances.push_back({"i17", "m13", {-40, 0, 400}, {}, {}});
   d.scene.camera = {{0, 0, -1200}, {5, 0, 0}, 1.5};
 
@@ -153,7 +153,7 @@ Document levelThreeDocument() {
   d.models[0].groups.push_back({"g27", "jaw", {{"s10", 0, 1}, {"s11", 0.123456, 0.5}}, "", {12, 10}});
   d.models[0].groups.push_back({"g28", "chin", {{"s12", 0.25, 0.75}}, "g27", {14, 22}});
   d.deform = {12, 6, 16, false, 42.5};
-  d.scene.instances[0].groupAngles = {{"g27", 15.5}, {"g28", -30}};
+  d.scene.instances[0].values.insert(d.scene.instances[0].values.end(), {{"group:g27", 15.5}, {"group:g28", -30}});
   d.timeline.tracks.push_back({{"i16", "group:g28"}, {key(0, 0, KeyInterpolation::Linear), key(24, 45, KeyInterpolation::EaseInOut)}});
   d.nextId = 29;
   return d;

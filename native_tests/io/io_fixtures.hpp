@@ -3,7 +3,10 @@
 // the file's grids (so a round trip must give it back exactly), and synthetic drawings.
 #include <string>
 
+#include "core/anim/track_property.hpp"
 #include "core/doc/document.hpp"
+#include "core/io/instance_fields.hpp"
+#include "core/rig/bone_property.hpp"
 
 namespace ink::test {
 

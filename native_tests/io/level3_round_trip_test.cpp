@@ -32,7 +32,7 @@ TEST(Level3RoundTrip, the_fixture_really_holds_what_format_3_adds) {
   EXPECT_FALSE(doc.groups[1].parentId.empty());
   EXPECT_FALSE(doc.models[0].groups.empty());
   EXPECT_NE(doc.deform, DeformSettings{});
-  EXPECT_FALSE(doc.scene.instances[0].groupAngles.empty());
+  EXPECT_FALSE(io::fieldsOf(doc.scene.instances[0]).groupAngles.empty());
 }
 
 TEST(Level3RoundTrip, loaded_tips_are_decoded_and_keep_their_png_bytes) {
@@ -70,7 +70,7 @@ TEST(Level3RoundTrip, values_off_the_grid_or_out_of_order_come_back_as_the_file_
   doc.groups[0].spans[0] = {"s1", 0.9, 0.1};
   doc.groups[0].anchor = {1.00004, -2.0000001};
   doc.deform = {40, 0, 100, true, -3};
-  doc.scene.instances[0].groupAngles[0].second = 10.0004;
+  setInstanceValue(doc.scene.instances[0], "group:g27", 10.0004);
   LoadResult back = loadProject(saveProject(doc));
   ASSERT_TRUE(back.ok) << back.error;
   EXPECT_EQ(back.document, io::onFileGrid(doc));
@@ -81,7 +81,7 @@ TEST(Level3RoundTrip, values_off_the_grid_or_out_of_order_come_back_as_the_file_
   EXPECT_EQ(d.groups[0].spans[0].from, 0.1);
   EXPECT_EQ(d.groups[0].spans[0].to, 0.9);
   EXPECT_EQ(d.deform, (DeformSettings{32, 1, 64, true, 0}));
-  EXPECT_EQ(d.scene.instances[0].groupAngles[0].second, 10.0);
+  EXPECT_EQ(*instanceValue(d.scene.instances[0], "group:g27"), 10.0);
 }
 
 TEST(Level3RoundTrip, a_spacing_at_or_below_the_lower_bound_saves_and_loads) {

@@ -65,7 +65,7 @@ TEST(Migration2To3, fields_a_format_2_reader_ignored_keep_meaning_nothing) {
   EXPECT_EQ(d.deform, DeformSettings{});
   EXPECT_TRUE(d.models[0].groups.empty());
   EXPECT_EQ(d.models[0].extremes[0].curves[0].style.brush, BrushStyle{});
-  EXPECT_TRUE(d.scene.instances[0].groupAngles.empty());
+  EXPECT_TRUE(io::fieldsOf(d.scene.instances[0]).groupAngles.empty());
 }
 
 TEST(Migration2To3, the_format_2_example_loads_to_the_document_it_was_written_from) {

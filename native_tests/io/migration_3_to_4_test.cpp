@@ -47,7 +47,7 @@ TEST(Migration3To4, fields_a_format_3_reader_ignored_keep_meaning_nothing) {
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_TRUE(r.document.models[0].skeleton.empty());
   EXPECT_TRUE(r.document.models[0].extremes[0].partCoords.empty());
-  EXPECT_TRUE(r.document.scene.instances[0].bonePoses.empty());
+  EXPECT_TRUE(bonePosesOf(r.document.scene.instances[0]).empty());
 }
 
 TEST(Migration3To4, the_format_3_example_loads_to_the_document_it_was_written_from) {

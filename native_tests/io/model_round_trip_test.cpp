@@ -22,7 +22,7 @@ TEST(ModelRoundTrip, models_scene_and_timeline_come_back_exactly) {
 
 TEST(ModelRoundTrip, the_fixture_covers_what_it_claims) {
   Document d = test::modelDocument();
-  const Model& head = d.models[0];
+  const DocumentModel& head = d.models[0];
   ASSERT_EQ(head.extremes.size(), 3u);
   // The same curve has different segment counts in different extremes, and the orders differ.
   EXPECT_NE(head.extremes[0].curves[0].path.segmentCount(), head.extremes[1].curves[1].path.segmentCount());
@@ -57,7 +57,7 @@ TEST(ModelRoundTrip, hidden_is_written_only_for_hidden_strokes) {
 
 TEST(ModelRoundTrip, full_precision_values_come_back_on_the_file_grid) {
   Document doc = test::modelDocument();
-  Model& head = doc.models[0];
+  DocumentModel& head = doc.models[0];
   head.channels[2].defaultValue = 0.123456789;
   head.extremes[1].coords[0] = 90.000049;
   head.extremes[1].curves[0].path.points[1].x = 1.0 / 3.0;
@@ -116,7 +116,7 @@ TEST(ModelRoundTrip, next_id_is_raised_past_every_kind_of_id) {
 
 TEST(ModelRoundTrip, a_model_without_extremes_round_trips) {
   Document doc;
-  doc.models.push_back(makeModel("m1", "empty"));
+  doc.models.push_back(makeDocumentModel("m1", "empty"));
   LoadResult back = loadProject(saveProject(doc));
   ASSERT_TRUE(back.ok) << back.error;
   EXPECT_EQ(back.document.models, doc.models);

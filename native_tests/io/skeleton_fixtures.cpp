@@ -25,7 +25,7 @@ glm::dquat tilted(double radians, glm::dvec3 axis) { return glm::angleAxis(radia
 Document riggedDocument() {
   Document d = levelThreeDocument();
   d.name = "head turn, rigged";
-  Model& m = d.models[0];
+  DocumentModel& m = d.models[0];
   for (std::size_t e = 0; e < m.extremes.size(); ++e) m.extremes[e].curves.push_back(looseCurve(60 + double(e)));
   Extreme forParts = m.extremes[0];
   forParts.id = "e37";
@@ -48,7 +48,7 @@ Document riggedDocument() {
   OrderOverride overFrames{"o36", OrderOverrideKind::InFront, "", "p5", "p6", "", 10, 20.5};
   s.overrides = {byExtreme, overYaw, overFrames};
 
-  d.scene.instances[0].bonePoses = {{"b31", 12.5, -7.25, 3}, {"b32", 0, 20, 0}};
+  setBonePoses(d.scene.instances[0], {{"b31", 12.5, -7.25, 3}, {"b32", 0, 20, 0}});
   using K = KeyInterpolation;
   d.timeline.tracks.push_back({{"i16", "bone:b31.yaw"}, {Key{0, 0, K::Linear, 0, 0, 0}, Key{12, 35.5, K::EaseInOut, 0, 0, 0}}});
   d.timeline.tracks.push_back({{"i16", "bone:b32.pitch"}, {Key{6, -15, K::Hold, 0, 0, 0}}});

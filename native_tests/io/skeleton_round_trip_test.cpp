@@ -44,7 +44,7 @@ TEST(SkeletonRoundTrip, the_fixture_really_holds_what_format_4_adds) {
   for (const OrderOverride& o : s.overrides) (o.kind == OrderOverrideKind::ExtremeOrder ? extremeOrder : inFront) = true;
   EXPECT_TRUE(extremeOrder && inFront);
   EXPECT_FALSE(doc.models[0].extremes.back().partCoords.empty());
-  EXPECT_FALSE(doc.scene.instances[0].bonePoses.empty());
+  EXPECT_FALSE(bonePosesOf(doc.scene.instances[0]).empty());
   int boneTracks = 0;
   for (const Track& t : doc.timeline.tracks) boneTracks += t.target.property.rfind("bone:", 0) == 0;
   EXPECT_EQ(boneTracks, 3);
@@ -138,7 +138,7 @@ TEST(SkeletonRoundTrip, values_off_the_grid_come_back_as_the_file_holds_them) {
   s.bones[2].rest = glm::dquat(2, 0, 0, 0);       // not unit: normalised on save
   s.bindings[1].weights[1] = {0.5, 0.3333333, 0.6666667};
   s.overrides[2].from = 30;                       // frames the wrong way round: swapped
-  doc.scene.instances[0].bonePoses[0].yaw = 12.50049;
+  setInstanceValue(doc.scene.instances[0], boneTrackProperty(bonePosesOf(doc.scene.instances[0])[0].boneId, BoneAxis::Yaw), 12.50049);
   doc.models[0].extremes.back().partCoords[0].coords[2] = 0.123456;
   LoadResult back = loadProject(saveProject(doc));
   ASSERT_TRUE(back.ok) << back.error;
@@ -153,7 +153,7 @@ TEST(SkeletonRoundTrip, values_off_the_grid_come_back_as_the_file_holds_them) {
   EXPECT_EQ(b.bindings[1].weights[1].second, 0.666667);  // 1 - first on the grid, not its own rounding
   EXPECT_EQ(b.overrides[2].from, 20.5);
   EXPECT_EQ(b.overrides[1].from, 300.0);  // a yaw range keeps wrapping
-  EXPECT_EQ(back.document.scene.instances[0].bonePoses[0].yaw, 12.5);
+  EXPECT_EQ(bonePosesOf(back.document.scene.instances[0])[0].yaw, 12.5);
 }
 
 TEST(SkeletonRoundTrip, saving_a_loaded_format_4_file_gives_the_same_text) {

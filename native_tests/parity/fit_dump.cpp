@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/edit/editor.hpp"
+#include "core/editor/editor.hpp"
 #include "native_tests/support/corpus.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-// Layout of one pointer record, mirroring pointer_record in core/edit/editor.hpp: the page
+// Layout of one pointer record, mirroring pointer_record in core/editor/editor.hpp: the page
 // sends the core one Float64Array of these per animation frame.
 export const RECORD_SIZE = 9;
 export const Field = Object.freeze({

@@ -1,0 +1,89 @@
+#include "core/commands/extreme_ops.hpp"
+
+#include <cmath>
+
+#include "core/model/channel_values.hpp"
+
+namespace ink {
+
+namespace {
+std::optional<std::size_t> extremeAt(const Model& m, const std::vector<double>& coords,
+                                     const std::string& except) {
+  for (std::size_t i = 0; i < m.extremes.size(); ++i)
+    if (m.extremes[i].id != except && sameChannelCoords(m.channels, m.extremes[i].coords, coords))
+      return i;
+  return std::nullopt;
+}
+}  // namespace
+
+double channelDistance(const Model& m, const std::vector<double>& a, const std::vector<double>& b) {
+  double sum = 0;
+  for (std::size_t c = 0; c < m.channels.size() && c < a.size() && c < b.size(); ++c) {
+    const Channel& ch = m.channels[c];
+    double d = std::abs(a[c] - b[c]);
+    if (ch.periodic()) d = std::min(std::fmod(d, 360.0), 360.0 - std::fmod(d, 360.0));
+    double range = ch.max - ch.min;
+    d /= range > 0 ? range : 1.0;
+    sum += d * d;
+  }
+  return std::sqrt(sum);
+}
+
+std::optional<std::size_t> nearestExtreme(const Model& m, const std::vector<double>& coords) {
+  std::optional<std::size_t> best;
+  double bestD = 0;
+  for (std::size_t i = 0; i < m.extremes.size(); ++i) {
+    double d = channelDistance(m, m.extremes[i].coords, coords);
+    if (!best || d < bestD) best = i, bestD = d;
+  }
+  return best;
+}
+
+std::string normaliseCoords(const Model& m, std::vector<double>& coords) {
+  if (coords.size() != m.channels.size())
+    return "expected " + std::to_string(m.channels.size()) + " channel values, got " +
+           std::to_string(coords.size());
+  for (std::size_t c = 0; c < coords.size(); ++c) {
+    const Channel& ch = m.channels[c];
+    if (!std::isfinite(coords[c])) return "channel " + ch.name + " value is not a number";
+    // On the file's grid, yaw wrapped after snapping (359.99996 is 360, which is 0), so the
+    // coordinates are what a saved file gives back and the reader's rules can be checked here.
+    if (ch.periodic()) {
+      coords[c] = double(coordinateStep(ch, coords[c])) / kChannelGridScale;
+    } else {
+      coords[c] = snapChannelValue(coords[c]);
+      if (coords[c] < ch.min || coords[c] > ch.max) return "channel " + ch.name + " value out of its range";
+    }
+  }
+  return {};
+}
+
+OpPlan planCreateExtreme(const Model& m, std::string id, std::vector<double> coords) {
+  if (std::string err = normaliseCoords(m, coords); !err.empty()) return OpPlan::refuse(err);
+  if (extremeAt(m, coords, {})) return OpPlan::refuse("an extreme already sits at these coordinates");
+  if (m.extremeIndex(id)) return OpPlan::refuse("extreme id already used: " + id);
+  Extreme e;
+  if (auto n = nearestExtreme(m, coords)) e = m.extremes[*n];
+  e.id = id;
+  e.coords = std::move(coords);
+  e.partCoords.clear();  // a new extreme is the whole model's, whatever it was copied from
+  return OpPlan::done({step::InsertExtreme{m.id, m.extremes.size(), std::move(e)}}, std::move(id));
+}
+
+OpPlan planMoveExtreme(const Model& m, const std::string& extremeId, std::vector<double> coords) {
+  auto i = m.extremeIndex(extremeId);
+  if (!i) return OpPlan::refuse("no extreme " + extremeId);
+  if (std::string err = normaliseCoords(m, coords); !err.empty()) return OpPlan::refuse(err);
+  if (extremeAt(m, coords, extremeId)) return OpPlan::refuse("an extreme already sits at these coordinates");
+  if (m.extremes[*i].coords == coords) return OpPlan::done({});
+  return OpPlan::done({step::SetCoords{m.id, extremeId, m.extremes[*i].coords, std::move(coords)}});
+}
+
+OpPlan planDeleteExtreme(const Model& m, const std::string& extremeId) {
+  auto i = m.extremeIndex(extremeId);
+  if (!i) return OpPlan::refuse("no extreme " + extremeId);
+  if (m.extremes.size() == 1) return OpPlan::refuse("a model keeps at least one extreme");
+  return OpPlan::done({step::RemoveExtreme{m.id, *i, m.extremes[*i]}});
+}
+
+}  // namespace ink

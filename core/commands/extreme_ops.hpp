@@ -1,0 +1,25 @@
+#pragma once
+// Extremes of a model: create (copy of the nearest), move, delete.
+#include "core/commands/op_plan.hpp"
+
+namespace ink {
+
+/// Distance in channel space: each channel's difference as a share of its range (yaw taking the
+/// short way round), combined Euclidean.
+double channelDistance(const Model& m, const std::vector<double>& a, const std::vector<double>& b);
+/// The extreme nearest to `coords`, if the model has any.
+std::optional<std::size_t> nearestExtreme(const Model& m, const std::vector<double>& coords);
+
+/// Checks coords (one per channel, finite, in range), snaps them to the file's grid
+/// (core/model/channel_values.hpp) and brings yaw into 0..360; error or "".
+std::string normaliseCoords(const Model& m, std::vector<double>& coords);
+
+/// A new extreme `id` at `coords`: a copy of the nearest extreme (same curve ids), or empty if
+/// the model has none. Refused when an extreme already sits at `coords`.
+OpPlan planCreateExtreme(const Model& m, std::string id, std::vector<double> coords);
+/// Refused when another extreme sits at `coords`.
+OpPlan planMoveExtreme(const Model& m, const std::string& extremeId, std::vector<double> coords);
+/// Refused for the last extreme.
+OpPlan planDeleteExtreme(const Model& m, const std::string& extremeId);
+
+}  // namespace ink

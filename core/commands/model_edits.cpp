@@ -1,0 +1,97 @@
+#include "core/commands/model_edits.hpp"
+
+#include <algorithm>
+
+#include "core/anim/track_property.hpp"
+#include "core/commands/channel_ops.hpp"
+
+namespace ink {
+
+EditPlan fromOpPlan(const Document& doc, OpPlan plan, std::string label) {
+  if (!plan.ok) return EditPlan::refuse(std::move(plan.error));
+  EditPlan p;
+  p.ok = true;
+  p.id = std::move(plan.id);
+  p.edit = modelEdit(doc, std::move(plan.steps), std::move(label));
+  return p;
+}
+
+EditPlan planCreateModel(const Document& doc, std::string name, const std::vector<std::size_t>& fromSketch) {
+  if (name.empty()) return EditPlan::refuse("a model needs a name");
+  Document ids = doc;  // only nextId is used; ids are minted in order: model, then extreme
+  ids.strokes.clear(), ids.models.clear();
+  std::string modelId = ids.newId('m');
+  DocumentModel m = makeDocumentModel(modelId, std::move(name));
+  Extreme first;
+  first.id = ids.newId('e');
+  first.coords = m.defaultCoords();
+  EditPlan p;
+  p.ok = true;
+  p.id = modelId;
+  p.edit.label = "New model";
+  p.edit.nextIdBefore = doc.nextId;
+  p.edit.nextIdAfter = ids.nextId;
+  for (std::size_t i : fromSketch) {
+    if (i >= doc.strokes.size()) return EditPlan::refuse("no stroke at index " + std::to_string(i));
+    first.curves.push_back(doc.strokes[i]);
+    p.edit.removed.push_back({i, doc.strokes[i]});
+  }
+  m.extremes.push_back(std::move(first));
+  p.edit.modelSteps.push_back(step::InsertModel{doc.models.size(), std::move(m)});
+  return p;
+}
+
+EditPlan planDeleteModel(const Document& doc, const std::string& modelId) {
+  auto i = modelIndex(doc.models, modelId);
+  if (!i) return EditPlan::refuse("no model " + modelId);
+  EditPlan p;
+  p.ok = true;
+  p.edit = modelEdit(doc, {step::RemoveModel{*i, doc.models[*i]}}, "Delete model");
+  Scene scene = doc.scene;
+  std::vector<std::string> gone;
+  for (const Instance& in : scene.instances)
+    if (in.modelId == modelId) gone.push_back(in.id);
+  if (!gone.empty()) {
+    std::erase_if(scene.instances, [&](const Instance& in) { return in.modelId == modelId; });
+    Timeline tl = doc.timeline;
+    std::erase_if(tl.tracks, [&](const Track& t) {
+      return std::find(gone.begin(), gone.end(), t.target.object) != gone.end();
+    });
+    p.edit.sceneBefore = doc.scene, p.edit.sceneAfter = std::move(scene);
+    if (!(tl == doc.timeline)) p.edit.timelineBefore = doc.timeline, p.edit.timelineAfter = std::move(tl);
+  }
+  return p;
+}
+
+EditPlan planRemoveChannelEverywhere(const Document& doc, const std::string& modelId, const std::string& channelId) {
+  auto i = modelIndex(doc.models, modelId);
+  if (!i) return EditPlan::refuse("no model " + modelId);
+  EditPlan p = fromOpPlan(doc, planRemoveChannel(doc.models[*i], channelId), "Remove channel");
+  if (!p.ok) return p;
+  dropFromInstances(
+      doc, modelId, p,
+      [&](Instance& in) { eraseInstanceValue(in, channelProperty(channelId)); },
+      [&](const std::string& property) { return property == channelProperty(channelId); });
+  return p;
+}
+
+void dropFromInstances(const Document& doc, const std::string& modelId, EditPlan& p,
+                       const std::function<void(Instance&)>& drop,
+                       const std::function<bool(const std::string& property)>& animates) {
+  Scene scene = doc.scene;
+  std::vector<std::string> instances;
+  for (Instance& in : scene.instances) {
+    if (in.modelId != modelId) continue;
+    instances.push_back(in.id);
+    drop(in);
+  }
+  Timeline tl = doc.timeline;
+  std::erase_if(tl.tracks, [&](const Track& t) {
+    return animates(t.target.property) &&
+           std::find(instances.begin(), instances.end(), t.target.object) != instances.end();
+  });
+  if (!(scene == doc.scene)) p.edit.sceneBefore = doc.scene, p.edit.sceneAfter = std::move(scene);
+  if (!(tl == doc.timeline)) p.edit.timelineBefore = doc.timeline, p.edit.timelineAfter = std::move(tl);
+}
+
+}  // namespace ink

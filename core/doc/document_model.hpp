@@ -1,0 +1,34 @@
+#pragma once
+// A model as the document holds it: the level-1 model (channels, parts, extremes, blend), and
+// beside it what the higher levels attach to it: level 2's skeleton and level 3's point groups.
+// Each level's code takes only its own part (a Model, a Skeleton, the groups); the document,
+// its edits, the file format and frame evaluation see them together.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/group/point_group.hpp"
+#include "core/model/model.hpp"
+#include "core/rig/bone.hpp"
+
+namespace ink {
+
+struct DocumentModel : Model {
+  DocumentModel() = default;
+  /// A level-1 model is a document model with nothing attached (hence not explicit).
+  DocumentModel(Model model, Skeleton skeleton = {}, std::vector<PointGroup> groups = {})
+      : Model(std::move(model)), skeleton(std::move(skeleton)), groups(std::move(groups)) {}
+
+  /// Level 2: the 3D skeleton carrying the parts (empty: the model is not rigged).
+  Skeleton skeleton;
+  /// Level 3: named control-point groups (and their hierarchy), the same in every extreme.
+  std::vector<PointGroup> groups;
+  bool operator==(const DocumentModel&) const = default;
+};
+
+/// A new model with the two built-in channels and no extremes, nothing attached.
+inline DocumentModel makeDocumentModel(std::string id, std::string name) {
+  return DocumentModel(makeModel(std::move(id), std::move(name)));
+}
+
+}  // namespace ink

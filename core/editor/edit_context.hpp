@@ -1,0 +1,75 @@
+#pragma once
+// What the tools share: the document and its history, the view, the brush and eraser
+// settings, and the selection. Owned by the Editor; tools get it by reference.
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/doc/history.hpp"
+#include "core/editor/editor.hpp"
+#include "core/group/pick_ops.hpp"
+#include "core/editor/stroke_extents.hpp"
+
+namespace ink {
+
+struct EditContext {
+  Document doc;
+  History history;
+  View view;
+  Brush brush;
+  EraserMode eraserMode = EraserMode::WholeStroke;
+  double eraserRadiusCss = 10;
+  std::vector<std::string> selection;
+  std::optional<Vec2> pivot;  // explicit pivot; none: the selection box centre
+  bool showCurveStructure = false;
+  DrawingRef target;        // the drawing the tools edit (kept valid: falls back to the sketch layer)
+  std::string currentPart;  // part new curves drawn in an extreme join
+  /// Pieces cut by the gesture in progress -> the curve they were cut from (for reconciliation).
+  std::unordered_map<std::string, std::string> pieceOf;
+  /// Where the target's strokes reach (see stroke_extents.hpp); kept up to date across the
+  /// editor's own edits, undo and redo, and measured again after any other change.
+  mutable StrokeExtents extentCache;
+  /// Where the selected strokes were last found (checked against their ids before use).
+  mutable std::vector<std::size_t> selectedAt;
+
+  // Level 3 (Group and Deform tools): the point pick belongs to `pickTarget`; the first look
+  // at it after the target changed (setTarget, undo, opening) forgets it, with its pivot and
+  // restored group.
+  mutable PointPick pointPick;
+  mutable std::uint64_t pickRevision = 0;  // history revision pointPick was last checked at
+  mutable DrawingRef pickTarget;
+  mutable std::optional<Vec2> pointPivot;  // explicit (or a restored group's anchor); none: box centre
+  mutable std::string restoredGroup;       // the group restoreGroup picked, while the pick is its
+  PickShape pickShape = PickShape::Lasso;
+  std::string toolMessage;         // why the last Group/Deform action did nothing
+
+  /// CSS px on screen → scene px at the current zoom.
+  double cssToScene(double css) const { return css / (view.zoom > 0 ? view.zoom : 1.0); }
+  /// The target drawing's curves (hidden ones included).
+  std::vector<Stroke>& drawing();
+  const std::vector<Stroke>& drawing() const;
+  /// The extents of the target drawing's strokes, index for index.
+  const std::vector<StrokeExtent>& extents() const;
+  /// After a history step taken from revision `before`: `e` is the step's edit (reverted when
+  /// undone), so the extents follow it instead of being measured again.
+  void followHistory(std::uint64_t before, const Edit* e, bool reverted);
+  /// Applies a drawing edit made on the target (not yet applied) as one undo step; in an extreme
+  /// it is reconciled with the model's other extremes within the same step.
+  void commit(Edit e);
+  /// Records a drawing edit on the target that the gesture has already applied (reconciled
+  /// likewise).
+  void record(Edit e);
+  /// Falls back to the sketch layer if the target drawing no longer exists.
+  void validateTarget();
+  /// Selection ids that still exist, as indices in the target drawing's order.
+  std::vector<std::size_t> selectedIndices() const;
+  void setSelection(std::vector<std::string> ids);
+  /// The point pick of the target (empty if it was made on another drawing), its points
+  /// checked against the target's curves (stale ones dropped).
+  const PointPick& pick() const;
+  /// Makes `p` the target's pick; forgets the pivot and any restored group.
+  void setPick(PointPick p);
+};
+
+}  // namespace ink

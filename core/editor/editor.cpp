@@ -1,0 +1,244 @@
+#include "core/editor/editor.hpp"
+
+#include <cmath>
+
+#include "core/editor/curve_structure.hpp"
+#include "core/editor/editor_state.hpp"
+#include "core/editor/pick_overlay.hpp"
+#include "core/editor/selection_frame.hpp"
+#include "core/editor/stroke_transform.hpp"
+#include "core/editor/view_fit.hpp"
+
+namespace ink {
+
+Editor::Editor() : s_(std::make_unique<State>()) {}
+Editor::~Editor() = default;
+
+const Document& Editor::document() const { return s_->ctx.doc; }
+
+void Editor::replaceDocument(Document doc) {
+  s_->cancelGesture();
+  s_->ctx.doc = std::move(doc);
+  // The brush's tip belonged to the project being closed.
+  s_->ctx.brush.style.brush.tipId.clear();
+  s_->ctx.history.clear();
+  s_->ctx.extentCache.clear();
+  s_->ctx.validateTarget();
+  s_->ctx.setSelection({});
+  s_->ctx.setPick({});
+  s_->deform.clearSource();
+  s_->ctx.extents();  // measured with the opening, not on the first pen-down frame
+}
+
+std::uint64_t Editor::documentRevision() const { return s_->ctx.history.revision(); }
+
+void Editor::pointer(const double* records, std::size_t count) {
+  using namespace pointer_record;
+  State& s = *s_;
+  if (s.gesture) s.gesture->beginBatch(s.ctx);
+  for (std::size_t k = 0; k < count; ++k) {
+    PointerEvent e = decodePointer(records + k * kSize, s.ctx.view);
+    switch (e.phase) {
+      case Down: {
+        if (s.gesture) {  // a second down ends the first gesture where it was
+          PointerEvent end = e;
+          end.positionOk = end.absurd = false;
+          s.gesture->up(s.ctx, end);
+        }
+        s.gesture = nullptr;
+        if (!e.positionOk) break;
+        ToolState& t = e.eraserEnd ? s.eraser : s.toolFor(s.tool);
+        t.beginBatch(s.ctx);
+        t.down(s.ctx, e);
+        s.gesture = &t;
+        break;
+      }
+      case Move:
+        if (s.gesture) s.gesture->move(s.ctx, e);
+        else s.toolFor(s.tool).hover(s.ctx, e);
+        break;
+      case Up:
+        if (s.gesture) s.gesture->up(s.ctx, e);  // an up without a down is ignored
+        s.gesture = nullptr;
+        break;
+      case Cancel:
+        s.cancelGesture();
+        break;
+      case Predicted:
+        if (s.gesture) s.gesture->predicted(s.ctx, e);
+        break;
+      default:
+        break;
+    }
+  }
+  if (s.gesture) s.gesture->endBatch(s.ctx);
+}
+
+void Editor::setTool(Tool tool) {
+  if (tool == s_->tool) return;
+  s_->cancelGesture();
+  s_->tool = tool;
+}
+Tool Editor::tool() const { return s_->tool; }
+Brush& Editor::brush() { return s_->ctx.brush; }
+
+void Editor::setEraser(EraserMode mode, double radiusCssPx) {
+  s_->ctx.eraserMode = mode;
+  if (std::isfinite(radiusCssPx) && radiusCssPx > 0) s_->ctx.eraserRadiusCss = std::min(radiusCssPx, 500.0);
+}
+EraserMode Editor::eraserMode() const { return s_->ctx.eraserMode; }
+double Editor::eraserRadius() const { return s_->ctx.eraserRadiusCss; }
+
+void Editor::setView(const View& view) {
+  View v = view;
+  if (!std::isfinite(v.zoom) || v.zoom <= 0) v.zoom = 1;
+  v.zoom = std::clamp(v.zoom, kMinZoom, kMaxZoom);
+  if (!std::isfinite(v.panX)) v.panX = 0;
+  if (!std::isfinite(v.panY)) v.panY = 0;
+  s_->ctx.view = v;
+}
+const View& Editor::view() const { return s_->ctx.view; }
+void Editor::fitToDrawing() { s_->ctx.view = fittedView(s_->ctx.drawing(), s_->ctx.view); }
+
+bool Editor::undo() {
+  s_->cancelGesture();
+  std::uint64_t before = s_->ctx.history.revision();
+  bool ok = s_->ctx.history.undo(s_->ctx.doc);
+  if (ok) s_->ctx.followHistory(before, s_->ctx.history.redoEdit(), true);
+  if (ok) s_->afterHistoryStep(s_->ctx.history.redoEdit());
+  return ok;
+}
+bool Editor::redo() {
+  s_->cancelGesture();
+  std::uint64_t before = s_->ctx.history.revision();
+  bool ok = s_->ctx.history.redo(s_->ctx.doc);
+  if (ok) s_->ctx.followHistory(before, s_->ctx.history.undoEdit(), false);
+  if (ok) s_->afterHistoryStep(s_->ctx.history.undoEdit());
+  return ok;
+}
+std::size_t Editor::undoMemoryBytes() const { return s_->ctx.history.bytes(); }
+bool Editor::canUndo() const { return s_->ctx.history.canUndo(); }
+bool Editor::canRedo() const { return s_->ctx.history.canRedo(); }
+std::string Editor::undoLabel() const { return s_->ctx.history.undoLabel(); }
+std::string Editor::redoLabel() const { return s_->ctx.history.redoLabel(); }
+bool Editor::gestureActive() const { return s_->gesture != nullptr; }
+
+namespace {
+Edit propsEdit(const Document& doc, DocumentProps after, const char* label) {
+  Edit e;
+  e.label = label;
+  e.nextIdBefore = e.nextIdAfter = doc.nextId;
+  e.propsBefore = DocumentProps{doc.name, doc.paper};
+  e.propsAfter = std::move(after);
+  return e;
+}
+}  // namespace
+
+void Editor::setPaper(Rgba paper) {
+  s_->ctx.commit(propsEdit(s_->ctx.doc, {s_->ctx.doc.name, paper}, "Paper colour"));
+}
+void Editor::rename(std::string name) {
+  s_->ctx.commit(propsEdit(s_->ctx.doc, {std::move(name), s_->ctx.doc.paper}, "Rename"));
+}
+
+const std::vector<std::string>& Editor::selection() const { return s_->ctx.selection; }
+void Editor::select(std::vector<std::string> ids) { s_->ctx.setSelection(std::move(ids)); }
+
+void Editor::selectAll() {
+  std::vector<std::string> ids;
+  for (const Stroke& s : s_->ctx.drawing()) ids.push_back(s.id);
+  s_->ctx.setSelection(std::move(ids));
+}
+
+void Editor::deleteSelection() {
+  State& s = *s_;
+  s.cancelGesture();
+  Edit e;
+  e.label = "Delete";
+  e.target = s.ctx.target;
+  e.nextIdBefore = e.nextIdAfter = s.ctx.doc.nextId;
+  for (std::size_t i : s.ctx.selectedIndices()) e.removed.push_back({i, s.ctx.drawing()[i]});
+  s.ctx.commit(std::move(e));
+  s.ctx.setSelection({});
+}
+
+void Editor::duplicateSelection() {
+  State& s = *s_;
+  s.cancelGesture();
+  Edit e;
+  e.label = "Duplicate";
+  e.nextIdBefore = s.ctx.doc.nextId;
+  double off = s.ctx.cssToScene(kDuplicateOffsetCss);
+  Affine shift = Affine::translation({off, off});
+  std::vector<std::string> ids;
+  e.target = s.ctx.target;
+  std::size_t at = s.ctx.drawing().size();
+  for (std::size_t i : s.ctx.selectedIndices()) {
+    Stroke copy = transformed(s.ctx.drawing()[i], shift);
+    copy.id = s.ctx.doc.newStrokeId();
+    ids.push_back(copy.id);
+    e.added.push_back({at++, std::move(copy)});
+  }
+  e.nextIdAfter = s.ctx.doc.nextId;
+  s.ctx.commit(std::move(e));
+  s.ctx.setSelection(std::move(ids));
+}
+
+void Editor::setSelectionColor(Rgba color) {
+  s_->editSelection("Colour", [&](Stroke st) { st.style.color = color; return st; });
+}
+
+void Editor::setSelectionFill(std::optional<Rgba> fill) {
+  s_->editSelection("Fill", [&](Stroke st) { st.style.fill = fill; return st; });
+}
+
+void Editor::scaleSelectionWidth(double factor) {
+  if (!std::isfinite(factor) || factor <= 0) return;
+  s_->editSelection("Width", [&](Stroke st) {
+    for (float& w : st.path.widths) w = float(w * factor);
+    return st;
+  });
+}
+
+void Editor::transformSelection(double dx, double dy, double rotateDeg, double scaleX, double scaleY) {
+  for (double v : {dx, dy, rotateDeg, scaleX, scaleY})
+    if (!std::isfinite(v)) return;
+  if (scaleX == 0 || scaleY == 0) return;
+  Vec2 p = pivot();
+  Affine m = Affine::aboutPivot(p, {dx, dy}, rotateDeg, scaleX, scaleY);
+  s_->editSelection("Transform", [&](const Stroke& st) { return transformed(st, m); });
+  if (!s_->ctx.selection.empty()) s_->ctx.pivot = m(p);
+}
+
+Vec2 Editor::pivot() const {
+  const EditContext& c = s_->ctx;
+  if (c.pivot) return *c.pivot;
+  auto f = selectionFrame(c.drawing(), c.selectedIndices(), std::nullopt, c.cssToScene(1.0));
+  return f ? f->pivot : Vec2(0);
+}
+
+void Editor::setPivot(Vec2 scenePoint) {
+  if (std::isfinite(scenePoint.x) && std::isfinite(scenePoint.y)) s_->ctx.pivot = scenePoint;
+}
+
+const Stroke* Editor::liveStroke() const { return s_->gesture ? s_->gesture->liveStroke() : nullptr; }
+void Editor::setShowCurveStructure(bool on) { s_->ctx.showCurveStructure = on; }
+bool Editor::showCurveStructure() const { return s_->ctx.showCurveStructure; }
+
+const Overlay& Editor::overlay() const {
+  const State& s = *s_;
+  const EditContext& c = s.ctx;
+  s.overlay.clear();
+  if (c.showCurveStructure) drawCurveStructure(c.drawing(), liveStroke(), s.overlay);
+  if (s.tool == Tool::Select) {
+    if (auto f = selectionFrame(c.drawing(), c.selectedIndices(), c.pivot, c.cssToScene(1.0)))
+      drawFrame(*f, s.overlay);
+  }
+  if (s.tool == Tool::Group || s.tool == Tool::Deform)
+    drawPick(c.drawing(), c.pick(), c.showCurveStructure, s.overlay);
+  const ToolState* shown = s.gesture ? s.gesture : &s.toolFor(s.tool);
+  shown->drawOverlay(c, s.overlay);
+  return s.overlay;
+}
+
+}  // namespace ink

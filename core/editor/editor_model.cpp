@@ -1,0 +1,195 @@
+// The Editor's drawing target and its model, scene and timeline operations: each is planned
+// (core/model/ops, core/doc/*_edits) and committed as one undoable edit.
+#include "core/commands/model_edits.hpp"
+#include "core/commands/scene_edits.hpp"
+#include "core/editor/editor_state.hpp"
+#include "core/commands/channel_ops.hpp"
+#include "core/commands/extreme_ops.hpp"
+#include "core/commands/part_ops.hpp"
+#include "core/commands/sorting_order.hpp"
+
+namespace ink {
+
+namespace {
+const DocumentModel* modelById(const Document& doc, const std::string& id) {
+  auto i = modelIndex(doc.models, id);
+  return i ? &doc.models[*i] : nullptr;
+}
+EditResult noModel(const std::string& id) { return {false, "no model " + id, {}}; }
+}  // namespace
+
+bool Editor::setTarget(const DrawingRef& ref) {
+  if (!drawingOf(s_->ctx.doc, ref)) return false;
+  s_->cancelGesture();
+  s_->ctx.target = ref;
+  s_->ctx.setSelection({});
+  return true;
+}
+
+const DrawingRef& Editor::target() const { return s_->ctx.target; }
+const std::vector<Stroke>& Editor::targetCurves() const { return s_->ctx.drawing(); }
+
+std::vector<std::string> Editor::hiddenCurves() const {
+  std::vector<std::string> ids;
+  for (const Stroke& s : s_->ctx.drawing())
+    if (!s.visible) ids.push_back(s.id);
+  return ids;
+}
+
+void Editor::setCurrentPart(std::string partId) { s_->ctx.currentPart = std::move(partId); }
+const std::string& Editor::currentPart() const { return s_->ctx.currentPart; }
+
+EditResult Editor::createModel(std::string name, bool fromSelection) {
+  State& s = *s_;
+  s.cancelGesture();
+  std::vector<std::size_t> picked;
+  if (fromSelection && s.ctx.target.isSketch()) picked = s.ctx.selectedIndices();
+  EditResult r = s.commitPlan(planCreateModel(s.ctx.doc, std::move(name), picked));
+  if (r.ok) setTarget({r.id, modelById(s.ctx.doc, r.id)->extremes.front().id});
+  return r;
+}
+
+EditResult Editor::renameModel(const std::string& modelId, std::string name) {
+  const DocumentModel* m = modelById(s_->ctx.doc, modelId);
+  if (!m) return noModel(modelId);
+  if (name.empty()) return {false, "a model needs a name", {}};
+  ModelHeader before = headerOf(*m), after = before;
+  after.name = std::move(name);
+  return s_->commitPlan(fromOpPlan(s_->ctx.doc, OpPlan::done({step::SetHeader{modelId, before, after}}), "Rename model"));
+}
+
+EditResult Editor::deleteModel(const std::string& modelId) {
+  return s_->commitPlan(planDeleteModel(s_->ctx.doc, modelId));
+}
+
+EditResult Editor::setModelBlend(const std::string& modelId, BlendMode blend) {
+  const DocumentModel* m = modelById(s_->ctx.doc, modelId);
+  if (!m) return noModel(modelId);
+  ModelHeader before = headerOf(*m), after = before;
+  after.blend = blend;
+  return s_->commitPlan(fromOpPlan(s_->ctx.doc, OpPlan::done({step::SetHeader{modelId, before, after}}), "Blend"));
+}
+
+EditResult Editor::addChannel(const std::string& modelId, std::string name, double min, double max,
+                              double defaultValue) {
+  Document& doc = s_->ctx.doc;
+  const DocumentModel* m = modelById(doc, modelId);
+  if (!m) return noModel(modelId);
+  std::uint64_t before = doc.nextId;
+  Document ids;
+  ids.nextId = before;
+  EditPlan p = fromOpPlan(doc, planAddChannel(*m, ids.newId('c'), std::move(name), min, max, defaultValue), "Add channel");
+  p.edit.nextIdAfter = ids.nextId;
+  return s_->commitPlan(std::move(p));
+}
+
+EditResult Editor::renameChannel(const std::string& modelId, const std::string& channelId, std::string name) {
+  const DocumentModel* m = modelById(s_->ctx.doc, modelId);
+  if (!m) return noModel(modelId);
+  return s_->commitPlan(fromOpPlan(s_->ctx.doc, planRenameChannel(*m, channelId, std::move(name)), "Rename channel"));
+}
+
+EditResult Editor::removeChannel(const std::string& modelId, const std::string& channelId) {
+  return s_->commitPlan(planRemoveChannelEverywhere(s_->ctx.doc, modelId, channelId));
+}
+
+EditResult Editor::addPart(const std::string& modelId, std::string name) {
+  Document& doc = s_->ctx.doc;
+  const DocumentModel* m = modelById(doc, modelId);
+  if (!m) return noModel(modelId);
+  Document ids;
+  ids.nextId = doc.nextId;
+  EditPlan p = fromOpPlan(doc, planAddPart(*m, ids.newId('p'), std::move(name)), "Add part");
+  p.edit.nextIdAfter = ids.nextId;
+  return s_->commitPlan(std::move(p));
+}
+
+EditResult Editor::renamePart(const std::string& modelId, const std::string& partId, std::string name) {
+  const DocumentModel* m = modelById(s_->ctx.doc, modelId);
+  if (!m) return noModel(modelId);
+  return s_->commitPlan(fromOpPlan(s_->ctx.doc, planRenamePart(*m, partId, std::move(name)), "Rename part"));
+}
+
+EditResult Editor::deletePart(const std::string& modelId, const std::string& partId) {
+  const DocumentModel* m = modelById(s_->ctx.doc, modelId);
+  if (!m) return noModel(modelId);
+  EditResult r = s_->commitPlan(fromOpPlan(s_->ctx.doc, planDeletePart(*m, partId), "Delete part"));
+  if (r.ok && s_->ctx.currentPart == partId) s_->ctx.currentPart.clear();
+  return r;
+}
+
+EditResult Editor::assignSelectionToPart(const std::string& partId) {
+  const DrawingRef& t = s_->ctx.target;
+  if (t.isSketch()) return {false, "the sketch layer has no parts", {}};
+  const DocumentModel* m = modelById(s_->ctx.doc, t.modelId);
+  if (!m) return noModel(t.modelId);
+  return s_->commitPlan(fromOpPlan(s_->ctx.doc, planAssignToPart(*m, s_->ctx.selection, partId), "Assign to part"));
+}
+
+EditResult Editor::createExtreme(const std::string& modelId, std::vector<double> coords) {
+  Document& doc = s_->ctx.doc;
+  const DocumentModel* m = modelById(doc, modelId);
+  if (!m) return noModel(modelId);
+  Document ids;
+  ids.nextId = doc.nextId;
+  EditPlan p = fromOpPlan(doc, planCreateExtreme(*m, ids.newId('e'), std::move(coords)), "New extreme");
+  p.edit.nextIdAfter = ids.nextId;
+  EditResult r = s_->commitPlan(std::move(p));
+  if (r.ok) setTarget({modelId, r.id});
+  return r;
+}
+
+EditResult Editor::moveExtreme(const std::string& modelId, const std::string& extremeId, std::vector<double> coords) {
+  const DocumentModel* m = modelById(s_->ctx.doc, modelId);
+  if (!m) return noModel(modelId);
+  return s_->commitPlan(fromOpPlan(s_->ctx.doc, planMoveExtreme(*m, extremeId, std::move(coords)), "Move extreme"));
+}
+
+EditResult Editor::deleteExtreme(const std::string& modelId, const std::string& extremeId) {
+  const DocumentModel* m = modelById(s_->ctx.doc, modelId);
+  if (!m) return noModel(modelId);
+  return s_->commitPlan(fromOpPlan(s_->ctx.doc, planDeleteExtreme(*m, extremeId), "Delete extreme"));
+}
+
+EditResult Editor::movePartInOrder(const DrawingRef& extreme, const std::string& partId, std::size_t position) {
+  const DocumentModel* m = modelById(s_->ctx.doc, extreme.modelId);
+  if (!m) return noModel(extreme.modelId);
+  return s_->commitPlan(fromOpPlan(s_->ctx.doc, planMovePart(*m, extreme.extremeId, partId, position), "Sorting order"));
+}
+
+EditResult Editor::moveCurveInOrder(const DrawingRef& extreme, const std::string& curveId, std::size_t position) {
+  const DocumentModel* m = modelById(s_->ctx.doc, extreme.modelId);
+  if (!m) return noModel(extreme.modelId);
+  return s_->commitPlan(fromOpPlan(s_->ctx.doc, planMoveCurve(*m, extreme.extremeId, curveId, position), "Sorting order"));
+}
+
+EditResult Editor::setCurveVisible(const DrawingRef& extreme, const std::string& curveId, bool visible) {
+  const DocumentModel* m = modelById(s_->ctx.doc, extreme.modelId);
+  if (!m) return noModel(extreme.modelId);
+  return s_->commitPlan(fromOpPlan(s_->ctx.doc, planSetVisible(*m, extreme.extremeId, curveId, visible),
+                                   visible ? "Show curve" : "Hide curve"));
+}
+
+EditResult Editor::addInstance(const std::string& modelId, glm::dvec3 position, Orientation orientation) {
+  return s_->commitPlan(planAddInstance(s_->ctx.doc, modelId, position, orientation));
+}
+EditResult Editor::placeInstance(const std::string& instanceId, glm::dvec3 position, Orientation orientation) {
+  return s_->commitPlan(planPlaceInstance(s_->ctx.doc, instanceId, position, orientation));
+}
+EditResult Editor::removeInstance(const std::string& instanceId) {
+  return s_->commitPlan(planRemoveInstance(s_->ctx.doc, instanceId));
+}
+EditResult Editor::setKey(const TrackTarget& target, Key key) {
+  return s_->commitPlan(planSetKey(s_->ctx.doc, target, key));
+}
+EditResult Editor::deleteKey(const TrackTarget& target, double frame) {
+  return s_->commitPlan(planDeleteKey(s_->ctx.doc, target, frame));
+}
+EditResult Editor::moveKey(const TrackTarget& target, double fromFrame, double toFrame) {
+  return s_->commitPlan(planMoveKey(s_->ctx.doc, target, fromFrame, toFrame));
+}
+EditResult Editor::setFps(int fps) { return s_->commitPlan(planSetFps(s_->ctx.doc, fps)); }
+EditResult Editor::setFrameCount(int frames) { return s_->commitPlan(planSetFrameCount(s_->ctx.doc, frames)); }
+EditResult Editor::setCamera(const Camera& camera) { return s_->commitPlan(planSetCamera(s_->ctx.doc, camera)); }
+
+}  // namespace ink

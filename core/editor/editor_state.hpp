@@ -1,0 +1,85 @@
+#pragma once
+// The editor's private state, shared by the files that implement Editor.
+#include "core/commands/edit_plan.hpp"
+#include "core/editor/bone_tool.hpp"
+#include "core/editor/commit_plan.hpp"
+#include "core/editor/deform_tool.hpp"
+#include "core/editor/edit_context.hpp"
+#include "core/editor/editor.hpp"
+#include "core/editor/eraser_tool.hpp"
+#include "core/editor/moving_points.hpp"
+#include "core/editor/pen_tool.hpp"
+#include "core/editor/group_tool.hpp"
+#include "core/editor/pose_tool.hpp"
+#include "core/editor/select_tool.hpp"
+
+namespace ink {
+
+/// Offset of a duplicate from its original, CSS px.
+inline constexpr double kDuplicateOffsetCss = 12.0;
+
+struct Editor::State {
+  EditContext ctx;
+  Tool tool = Tool::Pen;
+  PenTool pen;
+  EraserTool eraser;
+  SelectTool select;
+  GroupTool group;
+  DeformTool deform;
+  SkeletonState skel;  // level 2: selected bone, weights display, pose context
+  BoneTool bone{skel};
+  PoseTool pose{skel};
+  ToolState* gesture = nullptr;  // the tool running the current gesture, if any
+  mutable Overlay overlay;
+
+  ToolState& toolFor(Tool t) {
+    switch (t) {
+      case Tool::Eraser: return eraser;
+      case Tool::Select: return select;
+      case Tool::Group: return group;
+      case Tool::Deform: return deform;
+      case Tool::Bone: return bone;
+      case Tool::Pose: return pose;
+      default: return pen;
+    }
+  }
+  const ToolState& toolFor(Tool t) const { return const_cast<State*>(this)->toolFor(t); }
+  void cancelGesture() {
+    if (gesture) gesture->cancel(ctx);
+    gesture = nullptr;
+  }
+  /// Replaces each selected stroke by f(stroke), as one undoable edit.
+  template <class F>
+  void editSelection(const char* label, F f) {
+    cancelGesture();
+    std::vector<std::size_t> idx = ctx.selectedIndices();
+    if (idx.empty()) return;
+    std::vector<Stroke> changed;
+    for (std::size_t i : idx) changed.push_back(f(ctx.drawing()[i]));
+    ctx.commit(replaceStrokesEdit(ctx.doc, ctx.target, idx, std::move(changed), label));
+  }
+  /// After undo/redo of `e`: a drawing edit brings its drawing back as the target.
+  void afterHistoryStep(const Edit* e) {
+    if (e && e->drawsOnTarget() && drawingOf(ctx.doc, e->target)) ctx.target = e->target;
+    ctx.validateTarget();
+    ctx.setSelection(ctx.selection);
+    resetPointPivot();
+  }
+  /// The point pivot back at the restored group's anchor, or the pick's centre (after undo or
+  /// redo of a transform it would sit off the points).
+  void resetPointPivot() {
+    ctx.pick();
+    ctx.pointPivot.reset();
+    const std::vector<PointGroup>* groups = groupsOf(ctx.doc, ctx.target);
+    if (groups && !ctx.restoredGroup.empty())
+      for (const PointGroup& g : *groups)
+        if (g.id == ctx.restoredGroup) ctx.pointPivot = g.anchor;
+  }
+  /// Commits a planned model/scene/timeline edit; the result says what happened.
+  EditResult commitPlan(EditPlan plan) {
+    cancelGesture();
+    return commitPlanned(ctx, std::move(plan));
+  }
+};
+
+}  // namespace ink

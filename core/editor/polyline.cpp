@@ -1,0 +1,41 @@
+#include "core/editor/polyline.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ink {
+
+Polyline::Polyline(const std::vector<Sample>& samples) : samples_(samples) {
+  arc_.reserve(samples.size());
+  double acc = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (i > 0)
+      acc += glm::distance(Vec2{samples[i].x, samples[i].y}, Vec2{samples[i - 1].x, samples[i - 1].y});
+    arc_.push_back(acc);
+  }
+}
+
+Polyline::Projection Polyline::project(Vec2 q) const {
+  Projection best;
+  best.distance = INFINITY;
+  if (samples_.empty()) return best;
+  if (samples_.size() == 1) {
+    Vec2 p{samples_[0].x, samples_[0].y};
+    return {0, glm::distance(p, q), p, samples_[0].pressure};
+  }
+  for (std::size_t i = 0; i + 1 < samples_.size(); ++i) {
+    Vec2 a{samples_[i].x, samples_[i].y}, b{samples_[i + 1].x, samples_[i + 1].y};
+    Vec2 ab = b - a;
+    double l2 = lengthSquared(ab);
+    double t = l2 > 0 ? std::clamp(glm::dot(q - a, ab) / l2, 0.0, 1.0) : 0.0;
+    Vec2 p = a + t * ab;
+    double d = glm::distance(p, q);
+    if (d < best.distance) {
+      float pr = float((1 - t) * samples_[i].pressure + t * samples_[i + 1].pressure);
+      best = {arc_[i] + t * (arc_[i + 1] - arc_[i]), d, p, pr};
+    }
+  }
+  return best;
+}
+
+}  // namespace ink

@@ -1,0 +1,11 @@
+#pragma once
+// Moving a whole stroke through an affine map.
+#include "core/editor/affine.hpp"
+#include "core/stroke/stroke.hpp"
+
+namespace ink {
+
+/// The stroke moved by m: path points and raw samples alike; widths scale by m.widthScale().
+Stroke transformed(const Stroke& s, const Affine& m);
+
+}  // namespace ink

@@ -1,0 +1,164 @@
+#include "core/frame/frame_evaluator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <span>
+
+#include "core/anim/drawing_reshape.hpp"
+#include "core/anim/scene_at_frame.hpp"
+#include "core/anim/view_angles.hpp"
+#include "core/group/group_property.hpp"
+
+namespace ink {
+
+namespace {
+
+// The rigged instance's views as drawn, by id ("" = its unbound curves), into `out`.
+void namesOf(const RiggedModel& rig, std::vector<std::string>& out) {
+  const std::vector<std::size_t>& drawn = rig.drawnOrder();
+  out.resize(drawn.size());
+  for (std::size_t k = 0; k < drawn.size(); ++k) out[k] = rig.viewIds()[drawn[k]];
+}
+
+// Level 3 as the levels below see it: the model's hierarchy turned by the instance's angles,
+// in the model's own px (the anchors are drawn there), before placing.
+class GroupTurns final : public DrawingReshape {
+ public:
+  GroupTurns(const std::vector<PointGroup>& groups, const GroupAngles& angles) : groups_(groups), angles_(angles) {}
+  void apply(std::span<Stroke> drawing) const override { turnGroups(drawing, groups_, angles_); }
+
+ private:
+  const std::vector<PointGroup>& groups_;
+  const GroupAngles& angles_;
+};
+
+}  // namespace
+
+void FrameEvaluator::setModels(const std::vector<DocumentModel>& models) {
+  models_.clear();
+  modelIndex_.clear();
+  for (const DocumentModel& m : models) {
+    if (!modelIndex_.emplace(m.id, models_.size()).second) continue;  // first model with an id wins
+    auto entry = std::make_unique<ModelEntry>();
+    entry->channels = m.channels;
+    entry->groups = m.groups;
+    entry->rigged = !m.skeleton.empty();
+    if (entry->rigged) {
+      entry->rig.build(m, m.skeleton);
+    } else {
+      entry->cache.build(m);
+    }
+    models_.push_back(std::move(entry));
+  }
+  // An order is kept only while it still indexes its model's views.
+  for (auto it = viewOrder_.begin(); it != viewOrder_.end();) {
+    auto m = modelIndex_.find(it->second.modelId);
+    const bool fits = m != modelIndex_.end() && models_[m->second]->rigged &&
+                      models_[m->second]->rig.viewIds().size() == it->second.views.size();
+    it = fits ? std::next(it) : viewOrder_.erase(it);
+  }
+}
+
+const EvaluatedFrame& FrameEvaluator::evaluate(const Scene& scene, const Timeline& timeline, double frame) {
+  return run(scene, timeline, frame, true);
+}
+
+const EvaluatedFrame& FrameEvaluator::evaluateAside(const Scene& scene, const Timeline& timeline, double frame) {
+  return run(scene, timeline, frame, false);
+}
+
+const EvaluatedFrame& FrameEvaluator::run(const Scene& scene, const Timeline& timeline, double frame,
+                                           bool remember) {
+  const Scene animated = sceneAtFrame(scene, timeline, frame);
+  const CameraView view = cameraView(animated.camera);
+
+  // What each instance looks like first (cheap), so the drawing can be built back to front in
+  // one pass.
+  std::size_t seen = 0;
+  seenModel_.clear();
+  seenInstance_.clear();
+  for (std::size_t i = 0; i < animated.instances.size(); ++i) {
+    const Instance& instance = animated.instances[i];
+    auto m = modelIndex_.find(instance.modelId);
+    if (m == modelIndex_.end()) continue;
+    const ProjectedPoint origin = project(view, instance.position);
+    if (!origin.inFront) continue;
+    const ViewAngles angles = viewAngles(instance, animated.camera);
+    if (seen == seen_.size()) seen_.emplace_back();
+    EvaluatedInstance& one = seen_[seen++];
+    one.instanceId = instance.id;
+    instanceCoordsInto(models_[m->second]->channels, instance, angles, one.coords);
+    one.depth = origin.depth;
+    one.placement = {origin.picture, origin.scale, angles.roll, origin.depth};
+    seenModel_.push_back(m->second);
+    seenInstance_.push_back(i);
+  }
+  order_.resize(seen);
+  for (std::size_t k = 0; k < seen; ++k) order_[k] = k;
+  // Deepest first; equal depths keep the scene's order.
+  std::stable_sort(order_.begin(), order_.end(),
+                   [&](std::size_t a, std::size_t b) { return seen_[a].depth > seen_[b].depth; });
+
+  // Strokes kept from earlier frames come back as far as this frame may need them.
+  std::size_t bound = 0;
+  for (std::size_t k = 0; k < seen; ++k) {
+    const ModelEntry& model = *models_[seenModel_[k]];
+    bound += model.rigged ? model.rig.curveCount() : model.cache.curveCount();
+  }
+  while (frame_.drawing.size() < bound && !spare_.empty()) {
+    frame_.drawing.push_back(std::move(spare_.back()));
+    spare_.pop_back();
+  }
+  frame_.instances.resize(seen);
+  std::size_t strokes = 0;
+  for (std::size_t k = 0; k < seen; ++k) {
+    EvaluatedInstance& one = frame_.instances[k];
+    std::swap(one, seen_[order_[k]]);  // each scene-order entry moves exactly once
+    ModelEntry& model = *models_[seenModel_[order_[k]]];
+    const Instance& instance = animated.instances[seenInstance_[order_[k]]];
+    groupAnglesOf(instance.values, angles_);
+    const GroupTurns turns(model.groups, angles_);
+    const DrawingReshape* reshape = turnsAGroup(model.groups, angles_) ? &turns : nullptr;
+    one.firstStroke = strokes;
+    one.partOrder.clear();
+    if (model.rigged) {
+      // The previous order only from a neighbouring frame (or this one again) of the same model.
+      auto last = viewOrder_.find(instance.id);
+      const bool follows = last != viewOrder_.end() && last->second.modelId == instance.modelId &&
+                           std::abs(frame - last->second.frame) <= 1;
+      std::vector<std::size_t>& views = remember ? viewOrder_[instance.id].views : asideOrder_;
+      if (!remember) asideOrder_.clear();
+      if (follows && !remember) asideOrder_ = last->second.views;
+      if (!follows && remember) views.clear();
+      one.strokeCount =
+          model.rig.evaluateInto(instance, animated.camera, frame, views, frame_.drawing, strokes, reshape);
+      if (remember) {
+        LastOrder& kept = viewOrder_[instance.id];
+        kept.modelId = instance.modelId;
+        kept.frame = frame;
+      }
+      namesOf(model.rig, one.partOrder);
+    } else if (reshape) {
+      one.strokeCount = model.cache.evaluateInto(one.coords, DrawingTransform{}, frame_.drawing, strokes);
+      const std::span<Stroke> mine(frame_.drawing.data() + strokes, one.strokeCount);
+      reshape->apply(mine);
+      placeStrokes(mine, drawingTransform(one.placement));
+    } else {
+      one.strokeCount = model.cache.evaluateInto(one.coords, drawingTransform(one.placement), frame_.drawing, strokes);
+    }
+    strokes += one.strokeCount;
+  }
+  for (std::size_t k = strokes; k < frame_.drawing.size(); ++k) spare_.push_back(std::move(frame_.drawing[k]));
+  frame_.drawing.resize(strokes);
+  return frame_;
+}
+
+EvaluatedFrame evaluateFrame(const std::vector<DocumentModel>& models, const Scene& scene, const Timeline& timeline,
+                             double frame) {
+  FrameEvaluator evaluator;
+  evaluator.setModels(models);
+  return evaluator.evaluate(scene, timeline, frame);
+}
+
+}  // namespace ink

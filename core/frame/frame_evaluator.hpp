@@ -1,0 +1,75 @@
+#pragma once
+// One frame of the animation across the levels: time → the tracks applied to the scene →
+// per instance its in-between (level 1), or its rigged parts posed and ordered by depth (level
+// 2), its group hierarchy turned (level 3) → placed on the screen, instances back to front.
+// For playback and scrubbing the per-model caches and the output memory (every stroke and its
+// arrays) are kept from frame to frame; each in-between is written already placed, straight
+// into the output.
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/anim/scene.hpp"
+#include "core/anim/timeline.hpp"
+#include "core/doc/document_model.hpp"
+#include "core/frame/evaluated_frame.hpp"
+#include "core/group/group_turns.hpp"
+#include "core/model/inbetween_cache.hpp"
+#include "core/rig/rigged_model.hpp"
+
+namespace ink {
+
+class FrameEvaluator {
+ public:
+  /// Precomputes every model's in-between structure (a rigged model's per part). Call again
+  /// whenever a model changes. The rigged instances' drawing orders are kept (an edit in the
+  /// middle of a drag does not reset the hysteresis), except those whose model no longer has
+  /// as many views.
+  void setModels(const std::vector<DocumentModel>& models);
+  /// Evaluates `frame` of the scene: all tracks at that frame applied to the instances and the
+  /// camera, each instance's channel coordinates from its orientation relative to the camera,
+  /// its drawing evaluated, projected and placed. Instances whose model is missing, or whose
+  /// origin is behind the camera, are left out. Valid until the next call. A rigged instance's
+  /// order starts from its order at the last frame evaluated for it when that frame is within
+  /// one frame of this one (playback, the same frame again); after a jump it starts from the
+  /// drawn order (the nearest whole extreme's), so a frame scrubbed to is drawn as when the
+  /// project is opened there.
+  const EvaluatedFrame& evaluate(const Scene& scene, const Timeline& timeline, double frame);
+  /// The same frame drawn on the side (onion skins): reads the orders as evaluate does but
+  /// leaves them as they were, so the frame on show keeps its hysteresis.
+  const EvaluatedFrame& evaluateAside(const Scene& scene, const Timeline& timeline, double frame);
+
+ private:
+  struct ModelEntry {
+    std::vector<Channel> channels;
+    std::vector<PointGroup> groups;  // the hierarchy every instance of the model turns
+    InbetweenCache cache;
+    RiggedModel rig;  // used when the model has bones
+    bool rigged = false;
+  };
+  std::vector<std::unique_ptr<ModelEntry>> models_;
+  std::unordered_map<std::string, std::size_t> modelIndex_;
+  // Kept between frames so that a frame allocates nothing once the first has been drawn.
+  std::vector<EvaluatedInstance> seen_;  // in scene order, before sorting by depth
+  std::vector<std::size_t> seenModel_, seenInstance_, order_;
+  GroupAngles angles_;  // the instance's group angles, from its values
+  // Per rigged instance id: its views' order at the last frame evaluated for it, for the hysteresis.
+  struct LastOrder {
+    std::string modelId;
+    double frame = 0;
+    std::vector<std::size_t> views;
+  };
+  std::unordered_map<std::string, LastOrder> viewOrder_;
+  std::vector<std::size_t> asideOrder_;
+  const EvaluatedFrame& run(const Scene& scene, const Timeline& timeline, double frame, bool remember);
+  std::vector<Stroke> spare_;  // strokes beyond the last frame's drawing, memory kept
+  EvaluatedFrame frame_;
+};
+
+/// One frame on its own (see FrameEvaluator::evaluate), building every cache for it: keep a
+/// FrameEvaluator when evaluating many frames.
+EvaluatedFrame evaluateFrame(const std::vector<DocumentModel>& models, const Scene& scene, const Timeline& timeline,
+                             double frame);
+
+}  // namespace ink

@@ -1,0 +1,102 @@
+#include "core/rig/bone_property.hpp"
+
+#include <cmath>
+
+#include "core/anim/track_property.hpp"
+#include "core/rig/forward_kinematics.hpp"
+
+namespace ink {
+
+namespace {
+
+struct AxisName {
+  std::string_view suffix;
+  BoneAxis axis;
+};
+constexpr AxisName kAxes[] = {{".yaw", BoneAxis::Yaw}, {".pitch", BoneAxis::Pitch}, {".roll", BoneAxis::Roll}};
+
+std::string_view suffixOf(BoneAxis axis) {
+  for (const AxisName& a : kAxes)
+    if (a.axis == axis) return a.suffix;
+  return {};
+}
+
+}  // namespace
+
+std::string boneTrackProperty(std::string_view boneId, BoneAxis axis) {
+  return kBonePropertyPrefix + std::string(boneId) + std::string(suffixOf(axis));
+}
+
+std::string bonePropertyPrefix(std::string_view boneId) { return kBonePropertyPrefix + std::string(boneId) + "."; }
+
+std::optional<BoneProperty> parseBoneProperty(std::string_view name) {
+  const std::string_view prefix = kBonePropertyPrefix;
+  if (!name.starts_with(prefix)) return std::nullopt;
+  const std::string_view rest = name.substr(prefix.size());
+  for (const AxisName& a : kAxes)
+    if (rest.size() > a.suffix.size() && rest.ends_with(a.suffix))
+      return BoneProperty{rest.substr(0, rest.size() - a.suffix.size()), a.axis};
+  return std::nullopt;
+}
+
+double& angleOf(BonePose& pose, BoneAxis axis) {
+  return axis == BoneAxis::Yaw ? pose.yaw : axis == BoneAxis::Pitch ? pose.pitch : pose.roll;
+}
+
+std::vector<BonePose> bonePosesOf(const Instance& instance) {
+  std::vector<BonePose> out;
+  for (const auto& [name, value] : instance.values) {
+    auto p = parseBoneProperty(name);
+    if (!p) continue;
+    BonePose* pose = nullptr;
+    for (BonePose& q : out)
+      if (q.boneId == p->boneId) pose = &q;
+    if (!pose) pose = &out.emplace_back(), pose->boneId = std::string(p->boneId);
+    angleOf(*pose, p->axis) = value;
+  }
+  return out;
+}
+
+BonePose bonePoseOf(const Instance& instance, const std::string& boneId) {
+  BonePose pose;
+  pose.boneId = boneId;
+  for (const auto& [name, value] : instance.values)
+    if (auto p = parseBoneProperty(name); p && p->boneId == boneId) angleOf(pose, p->axis) = value;
+  return pose;
+}
+
+void setBonePose(Instance& instance, const BonePose& pose) {
+  BonePose copy = pose;
+  for (const AxisName& a : kAxes) setInstanceValue(instance, boneTrackProperty(pose.boneId, a.axis), angleOf(copy, a.axis));
+}
+
+void setBonePoses(Instance& instance, const std::vector<BonePose>& poses) {
+  eraseInstanceValues(instance, kBonePropertyPrefix);
+  for (const BonePose& p : poses) setBonePose(instance, p);
+}
+
+std::vector<glm::dquat> poseRotations(const Skeleton& skeleton, const Instance& instance) {
+  std::vector<BonePose> pose(skeleton.bones.size());
+  bool any = false;
+  for (const auto& [name, value] : instance.values) {
+    auto p = parseBoneProperty(name);
+    if (!p) continue;
+    const std::size_t i = skeleton.boneIndex(p->boneId);
+    if (i == kNoBone) continue;
+    pose[i].boneId = skeleton.bones[i].id;
+    angleOf(pose[i], p->axis) = value;
+    any = true;
+  }
+  if (!any) return std::vector<glm::dquat>(skeleton.bones.size(), glm::dquat{1, 0, 0, 0});
+  std::erase_if(pose, [](const BonePose& p) { return p.boneId.empty(); });
+  return poseRotations(skeleton, pose);
+}
+
+std::vector<std::string> boneKeyableProperties(const Skeleton& skeleton) {
+  std::vector<std::string> names;
+  for (const Bone& b : skeleton.bones)
+    for (const AxisName& a : kAxes) names.push_back(boneTrackProperty(b.id, a.axis));
+  return names;
+}
+
+}  // namespace ink
