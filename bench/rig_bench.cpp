@@ -61,10 +61,10 @@ static bench::Register chain("rig/ik_4_bone_chain", [](std::vector<bench::Figure
   const glm::dvec3 target = reachable(s, start, armPose);
   const IkChain arm = chainEndingAt(s, 5, 4);
   std::vector<glm::dquat> pose = start;
-  IkResult r;
+  IkReach r;
   measure(out, "rig.ik_4_bone_chain", "solveChain of a 4-bone arm on a posed body, fixed start pose to a reachable target", [&] {
     pose.assign(start.begin(), start.end());
-    r = solveChain(s, pose, arm, target);
+    r = solveChain(s, pose, arm, target).valueOr(IkReach{});
   });
   out.push_back({"rig.ik_4_bone_chain_sweeps", double(r.iterations), "count",
                  std::string("sweeps of that solve (") + (r.reached ? "reached" : "NOT reached") + ")"});
@@ -83,7 +83,7 @@ static bench::Register chain("rig/ik_4_bone_chain", [](std::vector<bench::Figure
   const double t0 = bench::nowMicros();
   for (const glm::dvec3& t : targets) {
     pose.assign(start.begin(), start.end());
-    r = solveChain(s, pose, arm, t);
+    r = solveChain(s, pose, arm, t).valueOr(IkReach{});
     missed += r.reached ? 0 : 1;
     if (r.iterations > maxSweeps) maxSweeps = r.iterations, hardest = t;
   }
@@ -92,7 +92,7 @@ static bench::Register chain("rig/ik_4_bone_chain", [](std::vector<bench::Figure
                      " not reached in 32 sweeps)"});
   measure(out, "rig.ik_4_bone_chain_hardest", "the one of those targets taking most sweeps (" + std::to_string(maxSweeps) + ")", [&] {
     pose.assign(start.begin(), start.end());
-    r = solveChain(s, pose, arm, hardest);
+    r = solveChain(s, pose, arm, hardest).valueOr(IkReach{});
   });
 });
 

@@ -302,7 +302,9 @@ class App {
   void sync();
   /// After New / Open: no model selected, frame 0, not in camera view.
   void resetView();
-  bool done(const EditResult& r);
+  bool done(const Result<>& r);
+  /// The same for a command that created something (its id is the value).
+  bool done(const Result<std::string>& r) { return done(r.withoutValue()); }
   /// Brings the scratch drawing up to date; returns the document to render and its revision.
   const Document& shownDocument(std::uint64_t& revision);
   void showInbetween(const Model& m);

@@ -54,8 +54,8 @@ const std::vector<PointGroup>* App::modelGroups(const std::string& modelId) cons
 
 std::string App::saveGroup(const std::string& name, bool exclusive) {
   if (!canDraw()) { refuse(kNotEditable); return {}; }
-  EditResult r = editor_.saveGroup(name, exclusive);
-  return done(r) ? r.id : std::string();
+  auto r = editor_.saveGroup(name, exclusive);
+  return done(r) ? r.value() : std::string();
 }
 
 bool App::restoreGroup(const std::string& groupId) {

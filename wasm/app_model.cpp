@@ -19,10 +19,10 @@ bool sameCoords(const std::vector<double>& a, const std::vector<double>& b) {
 
 }  // namespace
 
-bool App::done(const EditResult& r) {
-  lastError_ = r.ok ? std::string() : r.error;
+bool App::done(const Result<>& r) {
+  lastError_ = r.ok() ? std::string() : r.error();
   sync();
-  return r.ok;
+  return r.ok();
 }
 
 const DocumentModel* App::model(const std::string& modelId) const {
@@ -50,13 +50,13 @@ void App::sync() {
 }
 
 std::string App::createModel(const std::string& name, bool fromSelection) {
-  EditResult r = editor_.createModel(name, fromSelection);
-  if (!r.ok) { done(r); return {}; }
-  selected_ = r.id;
+  auto r = editor_.createModel(name, fromSelection);
+  if (!r) { done(r); return {}; }
+  selected_ = r.value();
   cameraView_ = false;
-  coords_.erase(r.id);
+  coords_.erase(r.value());
   done(r);
-  return r.id;
+  return r.value();
 }
 
 bool App::renameModel(const std::string& id, const std::string& name) { return done(editor_.renameModel(id, name)); }
@@ -66,8 +66,8 @@ bool App::deleteModel(const std::string& id) {
 }
 
 std::string App::addPart(const std::string& modelId, const std::string& name) {
-  EditResult r = editor_.addPart(modelId, name);
-  return done(r) ? r.id : std::string();
+  auto r = editor_.addPart(modelId, name);
+  return done(r) ? r.value() : std::string();
 }
 bool App::renamePart(const std::string& modelId, const std::string& partId, const std::string& name) {
   return done(editor_.renamePart(modelId, partId, name));
@@ -82,8 +82,8 @@ const std::string& App::currentPart() const { return editor_.currentPart(); }
 
 std::string App::addChannel(const std::string& modelId, const std::string& name, double min, double max,
                             double defaultValue) {
-  EditResult r = editor_.addChannel(modelId, name, min, max, defaultValue);
-  return done(r) ? r.id : std::string();
+  auto r = editor_.addChannel(modelId, name, min, max, defaultValue);
+  return done(r) ? r.value() : std::string();
 }
 bool App::removeChannel(const std::string& modelId, const std::string& channelId) {
   return done(editor_.removeChannel(modelId, channelId));
@@ -166,9 +166,9 @@ PoseState App::poseState() const {
 std::string App::createExtreme() {
   const DocumentModel* m = model(selected_);
   if (!m) { lastError_ = "no model selected"; return {}; }
-  EditResult r = editor_.createExtreme(m->id, coords_[m->id]);
+  auto r = editor_.createExtreme(m->id, coords_[m->id]);
   cameraView_ = false;
-  return done(r) ? r.id : std::string();
+  return done(r) ? r.value() : std::string();
 }
 
 bool App::editExtreme(const std::string& extremeId) {

@@ -39,8 +39,8 @@ void App::selectBone(const std::string& boneId) { editor_.selectBone(boneId); }
 std::string App::addBone(const std::string& modelId, const std::string& parentId, double hx, double hy, double tx,
                          double ty, const std::string& name) {
   if (!finite({hx, hy, tx, ty})) { refuse("a bone's head and tail need finite numbers"); return {}; }
-  EditResult r = editor_.addBone(modelId, parentId, {hx, hy}, {tx, ty}, name);
-  return done(r) ? r.id : std::string();
+  auto r = editor_.addBone(modelId, parentId, {hx, hy}, {tx, ty}, name);
+  return done(r) ? r.value() : std::string();
 }
 
 bool App::renameBone(const std::string& modelId, const std::string& boneId, const std::string& name) {
@@ -104,8 +104,8 @@ std::string App::addOrderOverride(const std::string& modelId, const std::string&
   o.rangeChannel = rangeChannel;
   o.from = from;
   o.to = to;
-  EditResult r = editor_.addOrderOverride(modelId, std::move(o));
-  return done(r) ? r.id : std::string();
+  auto r = editor_.addOrderOverride(modelId, std::move(o));
+  return done(r) ? r.value() : std::string();
 }
 
 bool App::removeOrderOverride(const std::string& modelId, const std::string& overrideId) {
@@ -183,9 +183,9 @@ bool App::pastePose(const std::string& instanceId, const std::vector<BonePose>& 
 }
 
 std::string App::createPartExtreme(const std::string& instanceId, const std::string& partId) {
-  EditResult r = editor_.createPartExtreme(instanceId, partId, frame_);
-  if (r.ok) cameraView_ = false;  // the new extreme is the drawing edited; sync selects its model
-  return done(r) ? r.id : std::string();
+  auto r = editor_.createPartExtreme(instanceId, partId, frame_);
+  if (r) cameraView_ = false;  // the new extreme is the drawing edited; sync selects its model
+  return done(r) ? r.value() : std::string();
 }
 
 FrameEvaluator& App::animationEvaluator() {

@@ -20,8 +20,8 @@ const Instance* findInstance(const Scene& s, const std::string& id) {
 }  // namespace
 
 std::string App::addInstance(const std::string& modelId) {
-  EditResult r = editor_.addInstance(modelId, glm::dvec3(0, 0, 0), Orientation{});
-  return done(r) ? r.id : std::string();
+  auto r = editor_.addInstance(modelId, glm::dvec3(0, 0, 0), Orientation{});
+  return done(r) ? r.value() : std::string();
 }
 
 bool App::deleteInstance(const std::string& instanceId) { return done(editor_.removeInstance(instanceId)); }

@@ -6,8 +6,8 @@
 namespace ink {
 
 std::string App::addBrushTip(const std::string& name, const std::string& png) {
-  EditResult r = editor_.addBrushTip(name, png);
-  return done(r) ? r.id : std::string();
+  auto r = editor_.addBrushTip(name, png);
+  return done(r) ? r.value() : std::string();
 }
 
 bool App::renameBrushTip(const std::string& tipId, const std::string& name) {

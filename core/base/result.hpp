@@ -53,6 +53,12 @@ class [[nodiscard]] Result {
 
   /// The same refusal for a call of another value type.
   Refusal refusal() const { return Refusal{error_}; }
+  /// Done or refused as this one, without the value (a command that made something, for a
+  /// caller that only says whether it was done).
+  Result<Done> withoutValue() const {
+    if (!ok_) return refusal();
+    return {};
+  }
 
  private:
   T value_{};

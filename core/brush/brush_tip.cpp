@@ -17,22 +17,17 @@ std::string mib(std::size_t bytes) {
 }
 }  // namespace
 
-TipResult makeTip(std::string id, std::string name, std::string png) {
-  TipResult r;
+Result<BrushTip> makeTip(std::string id, std::string name, std::string png) {
   // The file limit comes first: nothing of a too-large file is looked at.
   if (png.size() > kMaxTipFileBytes)
-    r.error = "a brush tip file can be at most " + mib(kMaxTipFileBytes) + " MiB (this one is " + mib(png.size()) + " MiB)";
-  else if (!png.empty() && png.size() < 8 && std::string("\x89PNG\r\n\x1a\n").starts_with(png))
-    r.error = "truncated PNG: it ends inside the signature";
-  if (!r.error.empty()) return r;
-  PngImage image = decodePng(png, std::uint32_t(kMaxTipSide));
-  if (!image.ok) {
-    r.error = std::move(image.error);
-    return r;
-  }
-  r.ok = true;
-  r.tip = {std::move(id), std::move(name), std::move(png), image.width, image.height, std::move(image.rgba)};
-  return r;
+    return refuse("a brush tip file can be at most " + mib(kMaxTipFileBytes) + " MiB (this one is " + mib(png.size()) +
+                  " MiB)");
+  if (!png.empty() && png.size() < 8 && std::string("\x89PNG\r\n\x1a\n").starts_with(png))
+    return refuse("truncated PNG: it ends inside the signature");
+  Result<PngImage> decoded = decodePng(png, std::uint32_t(kMaxTipSide));
+  if (!decoded) return decoded.refusal();
+  PngImage& image = decoded.value();
+  return BrushTip{std::move(id), std::move(name), std::move(png), image.width, image.height, std::move(image.rgba)};
 }
 
 }  // namespace ink

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/base/result.hpp"
+
 namespace ink {
 
 /// Limits on a tip (checked before anything is decoded or allocated).
@@ -25,14 +27,9 @@ struct BrushTip {
   bool operator==(const BrushTip& o) const { return id == o.id && name == o.name && png == o.png; }
 };
 
-struct TipResult {
-  bool ok = false;
-  std::string error;  // why the image was refused (not a PNG, too large, corrupt, ...)
-  BrushTip tip;
-};
-
-/// Checks and decodes a PNG into a tip; refused (with a message) unless it is a valid PNG within
-/// the limits above. Every PNG colour type and bit depth is accepted and turned into RGBA8.
-TipResult makeTip(std::string id, std::string name, std::string png);
+/// Checks and decodes a PNG into a tip; refused (saying why: not a PNG, too large, corrupt, ...)
+/// unless it is a valid PNG within the limits above. Every PNG colour type and bit depth is
+/// accepted and turned into RGBA8.
+Result<BrushTip> makeTip(std::string id, std::string name, std::string png);
 
 }  // namespace ink

@@ -166,23 +166,23 @@ std::uint32_t adler32(const std::uint8_t* p, std::size_t n) {
 
 }  // namespace
 
-InflateResult inflateZlib(const std::uint8_t* data, std::size_t size, std::size_t expectedSize,
+Result<> inflateZlib(const std::uint8_t* data, std::size_t size, std::size_t expectedSize,
                           std::vector<std::uint8_t>& out) {
-  if (size < 2) return {false, "truncated image data"};
+  if (size < 2) return refuse("truncated image data");
   unsigned cmf = data[0], flg = data[1];
   if ((cmf & 15) != 8 || (cmf >> 4) > 7 || (cmf << 8 | flg) % 31 != 0)
-    return {false, "corrupt image data: not a zlib stream"};
-  if (flg & 0x20) return {false, "unsupported image data: preset dictionary"};
+    return refuse("corrupt image data: not a zlib stream");
+  if (flg & 0x20) return refuse("unsupported image data: preset dictionary");
   out.assign(expectedSize, 0);
   Inflater z{BitReader(data + 2, size - 2), out.data(), expectedSize, 0, {}};
-  if (!z.blocks()) return {false, z.error};
-  if (z.pos < expectedSize) return {false, "truncated image data: it ends before the image does"};
+  if (!z.blocks()) return refuse(z.error);
+  if (z.pos < expectedSize) return refuse("truncated image data: it ends before the image does");
   z.in.alignToByte();
-  if (z.in.overrun() || z.in.bytesLeft() < 4) return {false, "truncated image data"};
+  if (z.in.overrun() || z.in.bytesLeft() < 4) return refuse("truncated image data");
   const std::uint8_t* t = z.in.bytePtr();
   std::uint32_t stored = std::uint32_t(t[0]) << 24 | t[1] << 16 | t[2] << 8 | t[3];
-  if (stored != adler32(out.data(), out.size())) return {false, "corrupt image data: checksum mismatch"};
-  return {true, {}};
+  if (stored != adler32(out.data(), out.size())) return refuse("corrupt image data: checksum mismatch");
+  return {};
 }
 
 }  // namespace ink

@@ -7,17 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "core/base/result.hpp"
+
 namespace ink {
 
-struct InflateResult {
-  bool ok = false;
-  std::string error;  // "truncated" or "corrupt" and what was wrong
-};
-
 /// Decompresses the zlib stream `data` into `out` (resized to `expectedSize`), checking the
-/// header and the Adler-32 of the output. Refused when the stream is truncated, corrupt, uses a
-/// preset dictionary, or produces more or fewer than `expectedSize` bytes.
-InflateResult inflateZlib(const std::uint8_t* data, std::size_t size, std::size_t expectedSize,
+/// header and the Adler-32 of the output. Refused ("truncated" or "corrupt" and what was wrong)
+/// when the stream is truncated, corrupt, uses a preset dictionary, or produces more or fewer
+/// than `expectedSize` bytes.
+Result<> inflateZlib(const std::uint8_t* data, std::size_t size, std::size_t expectedSize,
                           std::vector<std::uint8_t>& out);
 
 }  // namespace ink

@@ -28,7 +28,6 @@ std::uint32_t be32(const std::uint8_t* p) {
 
 bool isLetter(std::uint8_t c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
 
-PngPartsResult refuse(std::string why) { return {false, std::move(why), {}}; }
 
 /// Checks IHDR's 13 bytes: sizes (against `maxSide` first), depth and colour type, methods.
 std::string readHeader(const std::uint8_t* d, std::uint32_t maxSide, PngHeader& h) {
@@ -113,7 +112,7 @@ bool hasPngSignature(const std::string& bytes) {
   return bytes.size() >= 8 && std::memcmp(bytes.data(), kSignature, 8) == 0;
 }
 
-PngPartsResult readPngChunks(const std::string& bytes, std::uint32_t maxSide) {
+Result<PngParts> readPngChunks(const std::string& bytes, std::uint32_t maxSide) {
   if (!hasPngSignature(bytes)) return refuse("not a PNG file");
   const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.data());
   const std::size_t size = bytes.size();
@@ -157,7 +156,7 @@ PngPartsResult readPngChunks(const std::string& bytes, std::uint32_t maxSide) {
   if (!seenData) return refuse("corrupt PNG: no image data (IDAT)");
   if (parts.header.colour == PngColour::Palette && parts.palette.empty())
     return refuse("corrupt PNG: a palette image without PLTE");
-  return {true, {}, std::move(parts)};
+  return parts;
 }
 
 }  // namespace ink

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/base/result.hpp"
+
 namespace ink {
 
 enum class PngColour : std::uint8_t { Grey = 0, Rgb = 2, Palette = 3, GreyAlpha = 4, Rgba = 6 };
@@ -28,12 +30,6 @@ struct PngParts {
   std::vector<std::uint8_t> idat;      // the zlib stream, all IDAT chunks joined
 };
 
-struct PngPartsResult {
-  bool ok = false;
-  std::string error;
-  PngParts parts;
-};
-
 /// True when `bytes` starts with the PNG signature.
 bool hasPngSignature(const std::string& bytes);
 
@@ -41,7 +37,7 @@ bool hasPngSignature(const std::string& bytes);
 /// else is read. Refused for a missing signature, a truncated file, a chunk whose CRC does not
 /// match, a bad or unsupported IHDR, a missing or bad PLTE, a malformed tRNS, an unknown
 /// critical chunk, or no image data. Ancillary chunks other than tRNS are skipped.
-PngPartsResult readPngChunks(const std::string& bytes, std::uint32_t maxSide);
+Result<PngParts> readPngChunks(const std::string& bytes, std::uint32_t maxSide);
 
 /// CRC-32 of PNG (ISO 3309 / ITU-T V.42), continuing from `crc` (0 to start).
 std::uint32_t pngCrc(const std::uint8_t* p, std::size_t n, std::uint32_t crc = 0);

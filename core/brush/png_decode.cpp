@@ -21,16 +21,15 @@ std::string inflateRefusal(const std::string& error) {
 
 }  // namespace
 
-PngImage decodePng(const std::string& bytes, std::uint32_t maxSide) {
-  PngPartsResult chunks = readPngChunks(bytes, maxSide);
-  if (!chunks.ok) return {false, std::move(chunks.error), 0, 0, {}};
-  const PngParts& parts = chunks.parts;
+Result<PngImage> decodePng(const std::string& bytes, std::uint32_t maxSide) {
+  Result<PngParts> chunks = readPngChunks(bytes, maxSide);
+  if (!chunks) return chunks.refusal();
+  const PngParts& parts = chunks.value();
   std::vector<std::uint8_t> data;
-  InflateResult z = inflateZlib(parts.idat.data(), parts.idat.size(), pngDataSize(parts.header), data);
-  if (!z.ok) return {false, inflateRefusal(z.error), 0, 0, {}};
+  Result<> z = inflateZlib(parts.idat.data(), parts.idat.size(), pngDataSize(parts.header), data);
+  if (!z) return refuse(inflateRefusal(z.error()));
   PngImage image;
-  if (std::string e = pngPixels(parts, data, image.rgba); !e.empty()) return {false, std::move(e), 0, 0, {}};
-  image.ok = true;
+  if (std::string e = pngPixels(parts, data, image.rgba); !e.empty()) return refuse(std::move(e));
   image.width = int(parts.header.width);
   image.height = int(parts.header.height);
   return image;

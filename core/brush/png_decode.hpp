@@ -6,17 +6,17 @@
 #include <string>
 #include <vector>
 
+#include "core/base/result.hpp"
+
 namespace ink {
 
 struct PngImage {
-  bool ok = false;
-  std::string error;
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba;  // straight RGBA8, rows top to bottom
 };
 
 /// Decodes `bytes`; images wider or taller than `maxSide` px are refused before any pixel
 /// memory is allocated. Ancillary chunks (gamma, colour profiles, text) are ignored.
-PngImage decodePng(const std::string& bytes, std::uint32_t maxSide);
+Result<PngImage> decodePng(const std::string& bytes, std::uint32_t maxSide);
 
 }  // namespace ink

@@ -29,10 +29,10 @@ std::string what(const std::string& partId, const std::string& curveId) {
 EditPlan planBindToBone(const Document& doc, const std::string& modelId, const std::string& partId,
                         const std::string& curveId, const std::string& boneId) {
   const DocumentModel* m = findModel(doc, modelId);
-  if (!m) return EditPlan::refuse("no model " + modelId);
-  if (std::string why = exactlyOne(partId, curveId); !why.empty()) return EditPlan::refuse(why);
+  if (!m) return refuse("no model " + modelId);
+  if (std::string why = exactlyOne(partId, curveId); !why.empty()) return refuse(why);
   Skeleton sk = m->skeleton;
-  if (sk.boneIndex(boneId) == kNoBone) return EditPlan::refuse("no bone " + boneId + " in this model");
+  if (sk.boneIndex(boneId) == kNoBone) return refuse("no bone " + boneId + " in this model");
   BoneBinding b{partId, curveId, boneId, {}, {}};
   if (auto at = bindingOf(sk, partId, curveId); at != sk.bindings.end()) *at = std::move(b);
   else sk.bindings.push_back(std::move(b));
@@ -43,13 +43,13 @@ EditPlan planSetBindingWeights(const Document& doc, const std::string& modelId, 
                                const std::string& curveId, const std::string& secondBoneId,
                                std::vector<WeightKnot> weights) {
   const DocumentModel* m = findModel(doc, modelId);
-  if (!m) return EditPlan::refuse("no model " + modelId);
-  if (std::string why = exactlyOne(partId, curveId); !why.empty()) return EditPlan::refuse(why);
+  if (!m) return refuse("no model " + modelId);
+  if (std::string why = exactlyOne(partId, curveId); !why.empty()) return refuse(why);
   Skeleton sk = m->skeleton;
   auto at = bindingOf(sk, partId, curveId);
-  if (at == sk.bindings.end()) return EditPlan::refuse(what(partId, curveId) + " is not bound to a bone");
+  if (at == sk.bindings.end()) return refuse(what(partId, curveId) + " is not bound to a bone");
   if (secondBoneId.empty()) weights.clear();
-  else if (weights.empty()) return EditPlan::refuse("weights shared with a second bone need at least one knot");
+  else if (weights.empty()) return refuse("weights shared with a second bone need at least one knot");
   at->secondBoneId = secondBoneId;
   at->weights = std::move(weights);
   return planSkeleton(doc, modelId, std::move(sk), "Bone weights");
@@ -58,23 +58,23 @@ EditPlan planSetBindingWeights(const Document& doc, const std::string& modelId, 
 EditPlan planUnbind(const Document& doc, const std::string& modelId, const std::string& partId,
                     const std::string& curveId) {
   const DocumentModel* m = findModel(doc, modelId);
-  if (!m) return EditPlan::refuse("no model " + modelId);
-  if (std::string why = exactlyOne(partId, curveId); !why.empty()) return EditPlan::refuse(why);
+  if (!m) return refuse("no model " + modelId);
+  if (std::string why = exactlyOne(partId, curveId); !why.empty()) return refuse(why);
   Skeleton sk = m->skeleton;
   auto at = bindingOf(sk, partId, curveId);
-  if (at == sk.bindings.end()) return EditPlan::refuse(what(partId, curveId) + " is not bound to a bone");
+  if (at == sk.bindings.end()) return refuse(what(partId, curveId) + " is not bound to a bone");
   sk.bindings.erase(at);
   return planSkeleton(doc, modelId, std::move(sk), "Unbind");
 }
 
 EditPlan planAddOrderOverride(const Document& doc, const std::string& modelId, OrderOverride override) {
   const DocumentModel* m = findModel(doc, modelId);
-  if (!m) return EditPlan::refuse("no model " + modelId);
+  if (!m) return refuse("no model " + modelId);
   if (override.kind == OrderOverrideKind::InFront && override.frontPart == override.backPart)
-    return EditPlan::refuse("a part cannot be in front of itself");
+    return refuse("a part cannot be in front of itself");
   if (override.kind == OrderOverrideKind::InFront) {
     if (!std::isfinite(override.from) || !std::isfinite(override.to))
-      return EditPlan::refuse("an override's range must be numbers");
+      return refuse("an override's range must be numbers");
     const Channel* over = nullptr;
     for (const Channel& c : m->channels)
       if (c.id == override.rangeChannel) over = &c;
@@ -87,7 +87,7 @@ EditPlan planAddOrderOverride(const Document& doc, const std::string& modelId, O
       if (override.to - override.from >= 360) override.from = 0, override.to = 360;  // all the way round
       else override.from = wrap(override.from), override.to = wrap(override.to);
     } else if (override.from > override.to) {
-      return EditPlan::refuse("from must not be after to");
+      return refuse("from must not be after to");
     }
   }
   Document ids;
@@ -97,17 +97,18 @@ EditPlan planAddOrderOverride(const Document& doc, const std::string& modelId, O
   std::string id = override.id;
   sk.overrides.push_back(std::move(override));
   EditPlan p = planSkeleton(doc, modelId, std::move(sk), "Order override");
-  p.id = id;
-  p.edit.nextIdAfter = ids.nextId;
+  if (!p) return p;
+  p.value().id = id;
+  p.value().edit.nextIdAfter = ids.nextId;
   return p;
 }
 
 EditPlan planRemoveOrderOverride(const Document& doc, const std::string& modelId, const std::string& overrideId) {
   const DocumentModel* m = findModel(doc, modelId);
-  if (!m) return EditPlan::refuse("no model " + modelId);
+  if (!m) return refuse("no model " + modelId);
   Skeleton sk = m->skeleton;
   auto n = std::erase_if(sk.overrides, [&](const OrderOverride& o) { return o.id == overrideId; });
-  if (n == 0) return EditPlan::refuse("no order override " + overrideId + " in this model");
+  if (n == 0) return refuse("no order override " + overrideId + " in this model");
   return planSkeleton(doc, modelId, std::move(sk), "Remove order override");
 }
 

@@ -6,18 +6,18 @@
 
 namespace ink {
 
-OpPlan planAddChannel(const DocumentModel& m, std::string id, std::string name, double min, double max,
+StepsPlan planAddChannel(const DocumentModel& m, std::string id, std::string name, double min, double max,
                       double defaultValue) {
-  if (name.empty()) return OpPlan::refuse("a channel needs a name");
-  if (m.channelIndex(id)) return OpPlan::refuse("channel id already used: " + id);
+  if (name.empty()) return refuse("a channel needs a name");
+  if (m.channelIndex(id)) return refuse("channel id already used: " + id);
   for (double v : {min, max, defaultValue})
     if (!std::isfinite(v) || std::abs(v) > kChannelLimit)
-      return OpPlan::refuse(describe(ChannelRangeProblem::NotFinite, {}));
+      return refuse(describe(ChannelRangeProblem::NotFinite, {}));
   // Snapped to the file's grid and checked by the reader's rule, so it saves and loads back.
   Channel ch{id, std::move(name), ChannelKind::Custom, snapChannelValue(min), snapChannelValue(max),
              snapChannelValue(defaultValue)};
   if (ChannelRangeProblem p = channelRangeProblem(ch); p != ChannelRangeProblem::None)
-    return OpPlan::refuse(p == ChannelRangeProblem::DefaultOutside ? "channel default " + describe(p, ch)
+    return refuse(p == ChannelRangeProblem::DefaultOutside ? "channel default " + describe(p, ch)
                                                                    : "channel " + describe(p, ch));
   defaultValue = ch.defaultValue;
   ModelHeader before = headerOf(m), after = before;
@@ -33,26 +33,26 @@ OpPlan planAddChannel(const DocumentModel& m, std::string id, std::string name, 
     for (PartCoords& pc : parts) pc.coords.push_back(defaultValue);
     steps.push_back(step::SetPartCoords{m.id, e.id, e.partCoords, std::move(parts)});
   }
-  return OpPlan::done(std::move(steps), std::move(id));
+  return std::move(steps);
 }
 
-OpPlan planRenameChannel(const DocumentModel& m, const std::string& channelId, std::string name) {
+StepsPlan planRenameChannel(const DocumentModel& m, const std::string& channelId, std::string name) {
   auto i = m.channelIndex(channelId);
-  if (!i) return OpPlan::refuse("no channel " + channelId);
-  if (name.empty()) return OpPlan::refuse("a channel needs a name");
+  if (!i) return refuse("no channel " + channelId);
+  if (name.empty()) return refuse("a channel needs a name");
   ModelHeader before = headerOf(m), after = before;
   after.channels[*i].name = std::move(name);
-  return OpPlan::done({step::SetHeader{m.id, std::move(before), std::move(after)}});
+  return ModelSteps{step::SetHeader{m.id, std::move(before), std::move(after)}};
 }
 
-OpPlan planRemoveChannel(const DocumentModel& m, const std::string& channelId) {
+StepsPlan planRemoveChannel(const DocumentModel& m, const std::string& channelId) {
   auto i = m.channelIndex(channelId);
-  if (!i) return OpPlan::refuse("no channel " + channelId);
+  if (!i) return refuse("no channel " + channelId);
   if (m.channels[*i].kind != ChannelKind::Custom)
-    return OpPlan::refuse("the " + m.channels[*i].name + " channel is built in and can't be removed");
+    return refuse("the " + m.channels[*i].name + " channel is built in and can't be removed");
   for (const Extreme& e : m.extremes)
     if (*i < e.coords.size() && e.coords[*i] != m.extremes.front().coords[*i])
-      return OpPlan::refuse("extremes differ along " + m.channels[*i].name +
+      return refuse("extremes differ along " + m.channels[*i].name +
                             ": move them to one value before removing the channel");
   ModelHeader before = headerOf(m), after = before;
   after.channels.erase(after.channels.begin() + std::ptrdiff_t(*i));
@@ -67,7 +67,7 @@ OpPlan planRemoveChannel(const DocumentModel& m, const std::string& channelId) {
       if (*i < pc.coords.size()) pc.coords.erase(pc.coords.begin() + std::ptrdiff_t(*i));
     steps.push_back(step::SetPartCoords{m.id, e.id, e.partCoords, std::move(parts)});
   }
-  return OpPlan::done(std::move(steps));
+  return std::move(steps);
 }
 
 }  // namespace ink

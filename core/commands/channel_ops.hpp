@@ -1,15 +1,15 @@
 #pragma once
 // Channels of a model: add, rename, remove (planned as steps on a model that stays unchanged).
-#include "core/commands/op_plan.hpp"
+#include "core/commands/edit_plan.hpp"
 
 namespace ink {
 
 /// A custom channel `id` with a range and default; every extreme gets the default on it.
-OpPlan planAddChannel(const DocumentModel& m, std::string id, std::string name, double min, double max,
+StepsPlan planAddChannel(const DocumentModel& m, std::string id, std::string name, double min, double max,
                       double defaultValue);
-OpPlan planRenameChannel(const DocumentModel& m, const std::string& channelId, std::string name);
+StepsPlan planRenameChannel(const DocumentModel& m, const std::string& channelId, std::string name);
 /// Refused for yaw and pitch, and while extremes differ along the channel (they would collapse
 /// onto each other): move them to one value first.
-OpPlan planRemoveChannel(const DocumentModel& m, const std::string& channelId);
+StepsPlan planRemoveChannel(const DocumentModel& m, const std::string& channelId);
 
 }  // namespace ink

@@ -1,23 +1,23 @@
 #pragma once
-// A planned document edit: the Edit to commit, or why it was refused.
+// A planned command: the Edit to commit and the id of what it creates, or why it was refused
+// (nothing changes then). Model operations plan their model steps alone (StepsPlan), which
+// fromSteps makes an edit of the document.
+#include <string>
+
+#include "core/base/result.hpp"
 #include "core/doc/edit.hpp"
-#include "core/commands/op_plan.hpp"
 
 namespace ink {
 
-struct EditPlan {
-  bool ok = false;
-  std::string error;
+struct PlannedEdit {
   Edit edit;
   std::string id;  // what it created, if anything
-  static EditPlan refuse(std::string why) {
-    EditPlan p;
-    p.error = std::move(why);
-    return p;
-  }
 };
 
-/// An OpPlan (model steps) as an edit of `doc`.
-EditPlan fromOpPlan(const Document& doc, OpPlan plan, std::string label);
+using EditPlan = Result<PlannedEdit>;
+using StepsPlan = Result<ModelSteps>;
+
+/// Planned model steps as an edit of `doc` labelled `label`; a refusal as it was.
+EditPlan fromSteps(const Document& doc, StepsPlan steps, std::string label);
 
 }  // namespace ink

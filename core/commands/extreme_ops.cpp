@@ -58,32 +58,32 @@ std::string normaliseCoords(const Model& m, std::vector<double>& coords) {
   return {};
 }
 
-OpPlan planCreateExtreme(const Model& m, std::string id, std::vector<double> coords) {
-  if (std::string err = normaliseCoords(m, coords); !err.empty()) return OpPlan::refuse(err);
-  if (extremeAt(m, coords, {})) return OpPlan::refuse("an extreme already sits at these coordinates");
-  if (m.extremeIndex(id)) return OpPlan::refuse("extreme id already used: " + id);
+StepsPlan planCreateExtreme(const Model& m, std::string id, std::vector<double> coords) {
+  if (std::string err = normaliseCoords(m, coords); !err.empty()) return refuse(err);
+  if (extremeAt(m, coords, {})) return refuse("an extreme already sits at these coordinates");
+  if (m.extremeIndex(id)) return refuse("extreme id already used: " + id);
   Extreme e;
   if (auto n = nearestExtreme(m, coords)) e = m.extremes[*n];
   e.id = id;
   e.coords = std::move(coords);
   e.partCoords.clear();  // a new extreme is the whole model's, whatever it was copied from
-  return OpPlan::done({step::InsertExtreme{m.id, m.extremes.size(), std::move(e)}}, std::move(id));
+  return ModelSteps{step::InsertExtreme{m.id, m.extremes.size(), std::move(e)}};
 }
 
-OpPlan planMoveExtreme(const Model& m, const std::string& extremeId, std::vector<double> coords) {
+StepsPlan planMoveExtreme(const Model& m, const std::string& extremeId, std::vector<double> coords) {
   auto i = m.extremeIndex(extremeId);
-  if (!i) return OpPlan::refuse("no extreme " + extremeId);
-  if (std::string err = normaliseCoords(m, coords); !err.empty()) return OpPlan::refuse(err);
-  if (extremeAt(m, coords, extremeId)) return OpPlan::refuse("an extreme already sits at these coordinates");
-  if (m.extremes[*i].coords == coords) return OpPlan::done({});
-  return OpPlan::done({step::SetCoords{m.id, extremeId, m.extremes[*i].coords, std::move(coords)}});
+  if (!i) return refuse("no extreme " + extremeId);
+  if (std::string err = normaliseCoords(m, coords); !err.empty()) return refuse(err);
+  if (extremeAt(m, coords, extremeId)) return refuse("an extreme already sits at these coordinates");
+  if (m.extremes[*i].coords == coords) return ModelSteps{};
+  return ModelSteps{step::SetCoords{m.id, extremeId, m.extremes[*i].coords, std::move(coords)}};
 }
 
-OpPlan planDeleteExtreme(const Model& m, const std::string& extremeId) {
+StepsPlan planDeleteExtreme(const Model& m, const std::string& extremeId) {
   auto i = m.extremeIndex(extremeId);
-  if (!i) return OpPlan::refuse("no extreme " + extremeId);
-  if (m.extremes.size() == 1) return OpPlan::refuse("a model keeps at least one extreme");
-  return OpPlan::done({step::RemoveExtreme{m.id, *i, m.extremes[*i]}});
+  if (!i) return refuse("no extreme " + extremeId);
+  if (m.extremes.size() == 1) return refuse("a model keeps at least one extreme");
+  return ModelSteps{step::RemoveExtreme{m.id, *i, m.extremes[*i]}};
 }
 
 }  // namespace ink

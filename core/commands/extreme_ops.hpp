@@ -1,6 +1,6 @@
 #pragma once
 // Extremes of a model: create (copy of the nearest), move, delete.
-#include "core/commands/op_plan.hpp"
+#include "core/commands/edit_plan.hpp"
 
 namespace ink {
 
@@ -16,10 +16,10 @@ std::string normaliseCoords(const Model& m, std::vector<double>& coords);
 
 /// A new extreme `id` at `coords`: a copy of the nearest extreme (same curve ids), or empty if
 /// the model has none. Refused when an extreme already sits at `coords`.
-OpPlan planCreateExtreme(const Model& m, std::string id, std::vector<double> coords);
+StepsPlan planCreateExtreme(const Model& m, std::string id, std::vector<double> coords);
 /// Refused when another extreme sits at `coords`.
-OpPlan planMoveExtreme(const Model& m, const std::string& extremeId, std::vector<double> coords);
+StepsPlan planMoveExtreme(const Model& m, const std::string& extremeId, std::vector<double> coords);
 /// Refused for the last extreme.
-OpPlan planDeleteExtreme(const Model& m, const std::string& extremeId);
+StepsPlan planDeleteExtreme(const Model& m, const std::string& extremeId);
 
 }  // namespace ink

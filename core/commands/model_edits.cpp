@@ -7,17 +7,13 @@
 
 namespace ink {
 
-EditPlan fromOpPlan(const Document& doc, OpPlan plan, std::string label) {
-  if (!plan.ok) return EditPlan::refuse(std::move(plan.error));
-  EditPlan p;
-  p.ok = true;
-  p.id = std::move(plan.id);
-  p.edit = modelEdit(doc, std::move(plan.steps), std::move(label));
-  return p;
+EditPlan fromSteps(const Document& doc, StepsPlan steps, std::string label) {
+  if (!steps) return steps.refusal();
+  return PlannedEdit{modelEdit(doc, std::move(steps).value(), std::move(label)), {}};
 }
 
 EditPlan planCreateModel(const Document& doc, std::string name, const std::vector<std::size_t>& fromSketch) {
-  if (name.empty()) return EditPlan::refuse("a model needs a name");
+  if (name.empty()) return refuse("a model needs a name");
   Document ids = doc;  // only nextId is used; ids are minted in order: model, then extreme
   ids.strokes.clear(), ids.models.clear();
   std::string modelId = ids.newId('m');
@@ -25,14 +21,13 @@ EditPlan planCreateModel(const Document& doc, std::string name, const std::vecto
   Extreme first;
   first.id = ids.newId('e');
   first.coords = m.defaultCoords();
-  EditPlan p;
-  p.ok = true;
+  PlannedEdit p;
   p.id = modelId;
   p.edit.label = "New model";
   p.edit.nextIdBefore = doc.nextId;
   p.edit.nextIdAfter = ids.nextId;
   for (std::size_t i : fromSketch) {
-    if (i >= doc.strokes.size()) return EditPlan::refuse("no stroke at index " + std::to_string(i));
+    if (i >= doc.strokes.size()) return refuse("no stroke at index " + std::to_string(i));
     first.curves.push_back(doc.strokes[i]);
     p.edit.removed.push_back({i, doc.strokes[i]});
   }
@@ -43,9 +38,8 @@ EditPlan planCreateModel(const Document& doc, std::string name, const std::vecto
 
 EditPlan planDeleteModel(const Document& doc, const std::string& modelId) {
   auto i = modelIndex(doc.models, modelId);
-  if (!i) return EditPlan::refuse("no model " + modelId);
-  EditPlan p;
-  p.ok = true;
+  if (!i) return refuse("no model " + modelId);
+  PlannedEdit p;
   p.edit = modelEdit(doc, {step::RemoveModel{*i, doc.models[*i]}}, "Delete model");
   Scene scene = doc.scene;
   std::vector<std::string> gone;
@@ -65,17 +59,17 @@ EditPlan planDeleteModel(const Document& doc, const std::string& modelId) {
 
 EditPlan planRemoveChannelEverywhere(const Document& doc, const std::string& modelId, const std::string& channelId) {
   auto i = modelIndex(doc.models, modelId);
-  if (!i) return EditPlan::refuse("no model " + modelId);
-  EditPlan p = fromOpPlan(doc, planRemoveChannel(doc.models[*i], channelId), "Remove channel");
-  if (!p.ok) return p;
+  if (!i) return refuse("no model " + modelId);
+  EditPlan p = fromSteps(doc, planRemoveChannel(doc.models[*i], channelId), "Remove channel");
+  if (!p) return p;
   dropFromInstances(
-      doc, modelId, p,
+      doc, modelId, p.value(),
       [&](Instance& in) { eraseInstanceValue(in, channelProperty(channelId)); },
       [&](const std::string& property) { return property == channelProperty(channelId); });
   return p;
 }
 
-void dropFromInstances(const Document& doc, const std::string& modelId, EditPlan& p,
+void dropFromInstances(const Document& doc, const std::string& modelId, PlannedEdit& p,
                        const std::function<void(Instance&)>& drop,
                        const std::function<bool(const std::string& property)>& animates) {
   Scene scene = doc.scene;

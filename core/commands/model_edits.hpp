@@ -19,7 +19,7 @@ EditPlan planDeleteModel(const Document& doc, const std::string& modelId);
 EditPlan planRemoveChannelEverywhere(const Document& doc, const std::string& modelId, const std::string& channelId);
 /// Adds to `p` what a channel or bone leaving model `modelId` takes with it: `drop` applied to
 /// each of its instances, and the tracks of those instances whose property `animates` names.
-void dropFromInstances(const Document& doc, const std::string& modelId, EditPlan& p,
+void dropFromInstances(const Document& doc, const std::string& modelId, PlannedEdit& p,
                        const std::function<void(Instance&)>& drop,
                        const std::function<bool(const std::string& property)>& animates);
 

@@ -69,11 +69,11 @@ void drawInPlace(Extreme& e, const std::vector<std::string>& curveIds, const Par
 EditPlan planCreatePartExtreme(const Document& doc, const std::string& instanceId, const std::string& partId,
                                double frame) {
   auto posed = posedInstanceAt(doc, instanceId, frame);
-  if (!posed) return EditPlan::refuse("no instance " + instanceId + " with a model");
+  if (!posed) return refuse("no instance " + instanceId + " with a model");
   const DocumentModel& m = *posed->model;
   bool bound = false;
   for (const BoneBinding& b : m.skeleton.bindings) bound = bound || b.partId == partId;
-  if (!bound) return EditPlan::refuse("part " + partId + " is not bound to a bone");
+  if (!bound) return refuse("part " + partId + " is not bound to a bone");
   RiggedModel rig;
   rig.build(m, m.skeleton);
   std::vector<PartView> views;
@@ -81,11 +81,11 @@ EditPlan planCreatePartExtreme(const Document& doc, const std::string& instanceI
   const PartView* view = nullptr;
   for (const PartView& v : views)
     if (v.partId == partId) view = &v;
-  if (!view) return EditPlan::refuse("part " + partId + " is not in view at this frame");
+  if (!view) return refuse("part " + partId + " is not in view at this frame");
   // The coords the saved file will hold, so clashes are found as the reader finds them.
   std::vector<double> coords = view->coords;
   if (std::string why = normaliseCoords(m, coords); !why.empty())
-    return EditPlan::refuse("part " + partId + " is seen where its model's channels do not reach: " + why);
+    return refuse("part " + partId + " is seen where its model's channels do not reach: " + why);
   // The part's own extremes when it has any, else the whole-model ones it is drawn from.
   bool ownExtremes = false;
   for (const Extreme& e : m.extremes)
@@ -95,16 +95,16 @@ EditPlan planCreatePartExtreme(const Document& doc, const std::string& instanceI
   for (const Extreme& e : m.extremes) {
     const std::vector<double>* c = coordsFor(e, partId);
     if (!c || (ownExtremes && e.partCoords.empty())) continue;
-    if (samePlace(m.channels, *c, coords)) return EditPlan::refuse("the part already has an extreme there");
+    if (samePlace(m.channels, *c, coords)) return refuse("the part already has an extreme there");
     if (double g = gap(m.channels, *c, coords); g < best) best = g, nearest = &e;
   }
-  if (!nearest) return EditPlan::refuse("the model has no extreme to start the part's drawing from");
+  if (!nearest) return refuse("the model has no extreme to start the part's drawing from");
   Document ids;
   ids.nextId = doc.nextId;
   Extreme e = *nearest;
   const std::vector<BoneFrame> rest = restFrames(m.skeleton);
   const std::size_t bone = m.skeleton.boneIndex(view->boneId);
-  if (bone >= rest.size()) return EditPlan::refuse("part " + partId + " is bound to a missing bone");
+  if (bone >= rest.size()) return refuse("part " + partId + " is bound to a missing bone");
   const glm::dvec3 head = rest[bone].head;
   for (const Part& part : m.parts)
     if (part.id == partId) drawInPlace(e, part.curveIds, *view, {head.x, head.y});
@@ -112,8 +112,7 @@ EditPlan planCreatePartExtreme(const Document& doc, const std::string& instanceI
   e.coords = coords;
   e.partCoords = {PartCoords{partId, coords}};
   std::string id = e.id;
-  EditPlan p = fromOpPlan(doc, OpPlan::done({step::InsertExtreme{m.id, m.extremes.size(), std::move(e)}}, id),
-                          "New part extreme");
+  PlannedEdit p{modelEdit(doc, {step::InsertExtreme{m.id, m.extremes.size(), std::move(e)}}, "New part extreme"), id};
   p.edit.nextIdAfter = ids.nextId;
   return p;
 }

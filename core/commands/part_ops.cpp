@@ -13,39 +13,39 @@ std::optional<std::size_t> partIndex(const DocumentModel& m, const std::string& 
 }
 }  // namespace
 
-OpPlan planAddPart(const DocumentModel& m, std::string id, std::string name) {
-  if (name.empty()) return OpPlan::refuse("a part needs a name");
-  if (partIndex(m, id)) return OpPlan::refuse("part id already used: " + id);
+StepsPlan planAddPart(const DocumentModel& m, std::string id, std::string name) {
+  if (name.empty()) return refuse("a part needs a name");
+  if (partIndex(m, id)) return refuse("part id already used: " + id);
   ModelHeader before = headerOf(m), after = before;
   after.parts.push_back({id, std::move(name), {}});
-  return OpPlan::done({step::SetHeader{m.id, std::move(before), std::move(after)}}, std::move(id));
+  return ModelSteps{step::SetHeader{m.id, std::move(before), std::move(after)}};
 }
 
-OpPlan planRenamePart(const DocumentModel& m, const std::string& partId, std::string name) {
+StepsPlan planRenamePart(const DocumentModel& m, const std::string& partId, std::string name) {
   auto i = partIndex(m, partId);
-  if (!i) return OpPlan::refuse("no part " + partId);
-  if (name.empty()) return OpPlan::refuse("a part needs a name");
+  if (!i) return refuse("no part " + partId);
+  if (name.empty()) return refuse("a part needs a name");
   ModelHeader before = headerOf(m), after = before;
   after.parts[*i].name = std::move(name);
-  return OpPlan::done({step::SetHeader{m.id, std::move(before), std::move(after)}});
+  return ModelSteps{step::SetHeader{m.id, std::move(before), std::move(after)}};
 }
 
-OpPlan planDeletePart(const DocumentModel& m, const std::string& partId) {
+StepsPlan planDeletePart(const DocumentModel& m, const std::string& partId) {
   auto i = partIndex(m, partId);
-  if (!i) return OpPlan::refuse("no part " + partId);
+  if (!i) return refuse("no part " + partId);
   ModelHeader before = headerOf(m), after = before;
   after.parts.erase(after.parts.begin() + std::ptrdiff_t(*i));
-  return OpPlan::done({step::SetHeader{m.id, std::move(before), std::move(after)}});
+  return ModelSteps{step::SetHeader{m.id, std::move(before), std::move(after)}};
 }
 
-OpPlan planAssignToPart(const DocumentModel& m, const std::vector<std::string>& curveIds, const std::string& partId) {
+StepsPlan planAssignToPart(const DocumentModel& m, const std::vector<std::string>& curveIds, const std::string& partId) {
   std::optional<std::size_t> target;
-  if (!partId.empty() && !(target = partIndex(m, partId))) return OpPlan::refuse("no part " + partId);
-  if (curveIds.empty()) return OpPlan::refuse("no curves to assign");
+  if (!partId.empty() && !(target = partIndex(m, partId))) return refuse("no part " + partId);
+  if (curveIds.empty()) return refuse("no curves to assign");
   std::unordered_set<std::string> ids(curveIds.begin(), curveIds.end());
   if (!m.extremes.empty())
     for (const std::string& id : ids)
-      if (!curveIndex(m.extremes.front(), id)) return OpPlan::refuse("no curve " + id + " in the model");
+      if (!curveIndex(m.extremes.front(), id)) return refuse("no curve " + id + " in the model");
   ModelHeader before = headerOf(m), after = before;
   for (Part& p : after.parts)
     std::erase_if(p.curveIds, [&](const std::string& c) { return ids.count(c) > 0; });
@@ -54,8 +54,8 @@ OpPlan planAssignToPart(const DocumentModel& m, const std::vector<std::string>& 
       if (std::find(after.parts[*target].curveIds.begin(), after.parts[*target].curveIds.end(), id) ==
           after.parts[*target].curveIds.end())
         after.parts[*target].curveIds.push_back(id);
-  if (before == after) return OpPlan::done({});
-  return OpPlan::done({step::SetHeader{m.id, std::move(before), std::move(after)}});
+  if (before == after) return ModelSteps{};
+  return ModelSteps{step::SetHeader{m.id, std::move(before), std::move(after)}};
 }
 
 }  // namespace ink

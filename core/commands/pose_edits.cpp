@@ -92,20 +92,20 @@ std::vector<BonePose> poseAt(const Document& doc, const std::string& instanceId,
 
 EditPlan planPoseKeys(const Document& doc, const std::string& instanceId, const std::vector<BonePose>& pose,
                       double frame, KeyInterpolation interpolation, const char* label) {
-  if (!findInstance(doc.scene, instanceId)) return EditPlan::refuse("no instance " + instanceId);
+  if (!findInstance(doc.scene, instanceId)) return refuse("no instance " + instanceId);
   const DocumentModel* m = modelOfInstance(doc, instanceId);
-  if (!m) return EditPlan::refuse("instance " + instanceId + " has no model");
-  if (!std::isfinite(frame) || frame < 0) return EditPlan::refuse("a key needs a frame >= 0");
+  if (!m) return refuse("instance " + instanceId + " has no model");
+  if (!std::isfinite(frame) || frame < 0) return refuse("a key needs a frame >= 0");
   Timeline tl = doc.timeline;
   std::size_t posed = 0;
   for (const BonePose& p : pose) {
     std::size_t i = m->skeleton.boneIndex(p.boneId);
     if (i == kNoBone) continue;
     if (!std::isfinite(p.yaw) || !std::isfinite(p.pitch) || !std::isfinite(p.roll))
-      return EditPlan::refuse("a pose's angles must be numbers");
+      return refuse("a pose's angles must be numbers");
     for (double v : {p.yaw, p.pitch, p.roll})
       if (std::abs(v) > kMaxPoseDegrees)
-        return EditPlan::refuse("a pose's angles are within +-1000000 degrees (the file's range)");
+        return refuse("a pose's angles are within +-1000000 degrees (the file's range)");
     BoneAngles a = clampToLimits(m->skeleton.bones[i].limits, BoneAngles{p.yaw, p.pitch, p.roll});
     for (int k = 0; k < 3; ++k) {
       TrackTarget target{instanceId, boneTrackProperty(p.boneId, kAxes[k])};
@@ -122,21 +122,21 @@ EditPlan planPoseKeys(const Document& doc, const std::string& instanceId, const 
     }
     ++posed;
   }
-  if (posed == 0) return EditPlan::refuse("the pose names none of this skeleton's bones");
+  if (posed == 0) return refuse("the pose names none of this skeleton's bones");
   return planTimeline(doc, std::move(tl), label);
 }
 
 EditPlan planMoveBoneKey(const Document& doc, const std::string& instanceId, const std::string& boneId, double from,
                          double to) {
-  if (std::string why = checkBone(doc, instanceId, boneId); !why.empty()) return EditPlan::refuse(why);
-  if (!std::isfinite(to) || to < 0) return EditPlan::refuse("a key needs a frame >= 0");
+  if (std::string why = checkBone(doc, instanceId, boneId); !why.empty()) return refuse(why);
+  if (!std::isfinite(to) || to < 0) return refuse("a key needs a frame >= 0");
   Timeline tl = doc.timeline;
   std::vector<Track*> tracks = boneTracks(tl, instanceId, boneId);
   if (std::none_of(tracks.begin(), tracks.end(), [&](Track* t) { return keyNear(t, from); }))
-    return EditPlan::refuse(noKeyAt(boneId, from));
+    return refuse(noKeyAt(boneId, from));
   if (std::abs(from - to) < kSameFrame) return planTimeline(doc, std::move(tl), "Move pose key");
   if (std::any_of(tracks.begin(), tracks.end(), [&](Track* t) { return keyNear(t, to); }))
-    return EditPlan::refuse("bone " + boneId + " already has a pose key at frame " + frameText(to));
+    return refuse("bone " + boneId + " already has a pose key at frame " + frameText(to));
   for (Track* t : tracks) {
     Key* k = keyNear(t, from);
     if (!k) continue;
@@ -150,12 +150,12 @@ EditPlan planMoveBoneKey(const Document& doc, const std::string& instanceId, con
 
 EditPlan planDeleteBoneKey(const Document& doc, const std::string& instanceId, const std::string& boneId,
                            double frame) {
-  if (std::string why = checkBone(doc, instanceId, boneId); !why.empty()) return EditPlan::refuse(why);
+  if (std::string why = checkBone(doc, instanceId, boneId); !why.empty()) return refuse(why);
   Timeline tl = doc.timeline;
   std::size_t removed = 0;
   for (Track* t : boneTracks(tl, instanceId, boneId))
     if (Key* k = keyNear(t, frame)) removed += removeKey(*t, k->frame);
-  if (removed == 0) return EditPlan::refuse(noKeyAt(boneId, frame));
+  if (removed == 0) return refuse(noKeyAt(boneId, frame));
   std::erase_if(tl.tracks, [&](const Track& t) {
     return t.target.object == instanceId && t.keys.empty() &&
            t.target.property.rfind(bonePropertyPrefix(boneId), 0) == 0;
@@ -166,9 +166,9 @@ EditPlan planDeleteBoneKey(const Document& doc, const std::string& instanceId, c
 EditPlan planSetBoneKeyInterpolation(const Document& doc, const std::string& instanceId, const std::string& boneId,
                                      double frame, KeyInterpolation interpolation, double tension,
                                      double continuity, double bias) {
-  if (std::string why = checkBone(doc, instanceId, boneId); !why.empty()) return EditPlan::refuse(why);
+  if (std::string why = checkBone(doc, instanceId, boneId); !why.empty()) return refuse(why);
   for (double v : {tension, continuity, bias})
-    if (!std::isfinite(v) || v < -1 || v > 1) return EditPlan::refuse("tension, continuity and bias lie in -1..1");
+    if (!std::isfinite(v) || v < -1 || v > 1) return refuse("tension, continuity and bias lie in -1..1");
   Timeline tl = doc.timeline;
   std::size_t changed = 0;
   for (Track* t : boneTracks(tl, instanceId, boneId)) {
@@ -180,7 +180,7 @@ EditPlan planSetBoneKeyInterpolation(const Document& doc, const std::string& ins
     k->bias = bias;
     ++changed;
   }
-  if (changed == 0) return EditPlan::refuse(noKeyAt(boneId, frame));
+  if (changed == 0) return refuse(noKeyAt(boneId, frame));
   return planTimeline(doc, std::move(tl), "Pose key easing");
 }
 

@@ -25,9 +25,8 @@ const Instance* instanceOf(const Scene& s, const std::string& id) {
   return nullptr;
 }
 
-EditPlan sceneEdit(const Document& doc, Scene after, const char* label, std::string id = {}) {
-  EditPlan p;
-  p.ok = true;
+PlannedEdit sceneEdit(const Document& doc, Scene after, const char* label, std::string id = {}) {
+  PlannedEdit p;
   p.id = std::move(id);
   p.edit = modelEdit(doc, {}, label);
   p.edit.sceneBefore = doc.scene;
@@ -86,8 +85,8 @@ void insertSorted(Track& tr, Key k) {
 }  // namespace
 
 EditPlan planAddInstance(const Document& doc, const std::string& modelId, glm::dvec3 position, Orientation o) {
-  if (!modelIndex(doc.models, modelId)) return EditPlan::refuse("no model " + modelId);
-  if (!finite3(position) || !finiteO(o)) return EditPlan::refuse("position and orientation must be numbers");
+  if (!modelIndex(doc.models, modelId)) return refuse("no model " + modelId);
+  if (!finite3(position) || !finiteO(o)) return refuse("position and orientation must be numbers");
   Document ids;
   ids.nextId = doc.nextId;
   Scene after = doc.scene;
@@ -98,14 +97,14 @@ EditPlan planAddInstance(const Document& doc, const std::string& modelId, glm::d
   in.orientation = o;
   std::string id = in.id;
   after.instances.push_back(std::move(in));
-  EditPlan p = sceneEdit(doc, std::move(after), "Add instance", id);
+  PlannedEdit p = sceneEdit(doc, std::move(after), "Add instance", id);
   p.edit.nextIdAfter = ids.nextId;
   return p;
 }
 
 EditPlan planPlaceInstance(const Document& doc, const std::string& instanceId, glm::dvec3 position, Orientation o) {
-  if (!instanceOf(doc.scene, instanceId)) return EditPlan::refuse("no instance " + instanceId);
-  if (!finite3(position) || !finiteO(o)) return EditPlan::refuse("position and orientation must be numbers");
+  if (!instanceOf(doc.scene, instanceId)) return refuse("no instance " + instanceId);
+  if (!finite3(position) || !finiteO(o)) return refuse("position and orientation must be numbers");
   Scene after = doc.scene;
   for (Instance& in : after.instances)
     if (in.id == instanceId) in.position = position, in.orientation = o;
@@ -113,10 +112,10 @@ EditPlan planPlaceInstance(const Document& doc, const std::string& instanceId, g
 }
 
 EditPlan planRemoveInstance(const Document& doc, const std::string& instanceId) {
-  if (!instanceOf(doc.scene, instanceId)) return EditPlan::refuse("no instance " + instanceId);
+  if (!instanceOf(doc.scene, instanceId)) return refuse("no instance " + instanceId);
   Scene after = doc.scene;
   std::erase_if(after.instances, [&](const Instance& in) { return in.id == instanceId; });
-  EditPlan p = sceneEdit(doc, std::move(after), "Remove instance");
+  PlannedEdit p = sceneEdit(doc, std::move(after), "Remove instance");
   Timeline tl = doc.timeline;
   std::erase_if(tl.tracks, [&](const Track& t) { return t.target.object == instanceId; });
   if (!(tl == doc.timeline)) p.edit.timelineBefore = doc.timeline, p.edit.timelineAfter = std::move(tl);
@@ -125,18 +124,18 @@ EditPlan planRemoveInstance(const Document& doc, const std::string& instanceId) 
 
 EditPlan planSetCamera(const Document& doc, const Camera& camera) {
   if (!finite3(camera.position) || !finiteO(camera.orientation) || !std::isfinite(camera.zoom) || camera.zoom <= 0)
-    return EditPlan::refuse("camera needs finite numbers and a positive zoom");
+    return refuse("camera needs finite numbers and a positive zoom");
   Scene after = doc.scene;
   after.camera = camera;
   return sceneEdit(doc, std::move(after), "Camera");
 }
 
 EditPlan planSetKey(const Document& doc, const TrackTarget& target, Key key) {
-  if (std::string err = checkTarget(doc, target); !err.empty()) return EditPlan::refuse(err);
+  if (std::string err = checkTarget(doc, target); !err.empty()) return refuse(err);
   if (!std::isfinite(key.frame) || key.frame < 0 || !std::isfinite(key.value))
-    return EditPlan::refuse("a key needs a frame >= 0 and a value");
+    return refuse("a key needs a frame >= 0 and a value");
   for (double v : {key.tension, key.continuity, key.bias})
-    if (!std::isfinite(v) || v < -1 || v > 1) return EditPlan::refuse("tension, continuity and bias lie in -1..1");
+    if (!std::isfinite(v) || v < -1 || v > 1) return refuse("tension, continuity and bias lie in -1..1");
   Timeline tl = doc.timeline;
   Track* tr = trackOf(tl, target);
   if (!tr) tl.tracks.push_back({target, {}}), tr = &tl.tracks.back();
@@ -148,23 +147,23 @@ EditPlan planSetKey(const Document& doc, const TrackTarget& target, Key key) {
 EditPlan planDeleteKey(const Document& doc, const TrackTarget& target, double frame) {
   Timeline tl = doc.timeline;
   Track* tr = trackOf(tl, target);
-  if (!tr) return EditPlan::refuse("no track " + target.object + " " + target.property);
+  if (!tr) return refuse("no track " + target.object + " " + target.property);
   auto k = keyAt(*tr, frame);
-  if (k == tr->keys.end()) return EditPlan::refuse("no key at frame " + frameText(frame));
+  if (k == tr->keys.end()) return refuse("no key at frame " + frameText(frame));
   tr->keys.erase(k);
   if (tr->keys.empty()) std::erase_if(tl.tracks, [&](const Track& t) { return t.target == target; });
   return planTimeline(doc, std::move(tl), "Delete key");
 }
 
 EditPlan planMoveKey(const Document& doc, const TrackTarget& target, double from, double to) {
-  if (!std::isfinite(to) || to < 0) return EditPlan::refuse("a key needs a frame >= 0");
+  if (!std::isfinite(to) || to < 0) return refuse("a key needs a frame >= 0");
   Timeline tl = doc.timeline;
   Track* tr = trackOf(tl, target);
-  if (!tr) return EditPlan::refuse("no track " + target.object + " " + target.property);
+  if (!tr) return refuse("no track " + target.object + " " + target.property);
   auto k = keyAt(*tr, from);
-  if (k == tr->keys.end()) return EditPlan::refuse("no key at frame " + frameText(from));
+  if (k == tr->keys.end()) return refuse("no key at frame " + frameText(from));
   if (std::abs(from - to) < kSameFrame) return planTimeline(doc, std::move(tl), "Move key");
-  if (keyAt(*tr, to) != tr->keys.end()) return EditPlan::refuse("a key already sits at frame " + frameText(to));
+  if (keyAt(*tr, to) != tr->keys.end()) return refuse("a key already sits at frame " + frameText(to));
   Key moved = *k;
   moved.frame = to;
   tr->keys.erase(k);
@@ -173,22 +172,21 @@ EditPlan planMoveKey(const Document& doc, const TrackTarget& target, double from
 }
 
 EditPlan planSetFps(const Document& doc, int fps) {
-  if (fps != 12 && fps != 24 && fps != 25 && fps != 30) return EditPlan::refuse("fps must be 12, 24, 25 or 30");
+  if (fps != 12 && fps != 24 && fps != 25 && fps != 30) return refuse("fps must be 12, 24, 25 or 30");
   Timeline tl = doc.timeline;
   tl.fps = fps;
   return planTimeline(doc, std::move(tl), "Frame rate");
 }
 
 EditPlan planSetFrameCount(const Document& doc, int frames) {
-  if (frames < 1 || frames > kMaxFrames) return EditPlan::refuse("frame count must be 1..100000");
+  if (frames < 1 || frames > kMaxFrames) return refuse("frame count must be 1..100000");
   Timeline tl = doc.timeline;
   tl.frameCount = frames;
   return planTimeline(doc, std::move(tl), "Length");
 }
 
 EditPlan planTimeline(const Document& doc, Timeline after, const char* label) {
-  EditPlan p;
-  p.ok = true;
+  PlannedEdit p;
   p.edit = modelEdit(doc, {}, label);
   p.edit.timelineBefore = doc.timeline;
   p.edit.timelineAfter = std::move(after);

@@ -87,35 +87,35 @@ const DocumentModel* findModel(const Document& doc, const std::string& modelId) 
 
 EditPlan planSkeleton(const Document& doc, const std::string& modelId, Skeleton after, const char* label) {
   const DocumentModel* m = findModel(doc, modelId);
-  if (!m) return EditPlan::refuse("no model " + modelId);
+  if (!m) return refuse("no model " + modelId);
   SkeletonContext ctx;
   for (const Part& p : m->parts) ctx.partIds.push_back(p.id);
   if (!m->extremes.empty())
     for (const Stroke& s : m->extremes.front().curves) ctx.curveIds.push_back(s.id);
   for (const Extreme& e : m->extremes) ctx.extremeIds.push_back(e.id);
   for (const Channel& c : m->channels) ctx.channelIds.push_back(c.id);
-  if (auto why = checkSkeleton(after, ctx)) return EditPlan::refuse(*why);
+  if (auto why = checkSkeleton(after, ctx)) return refuse(*why);
   ModelHeader before = headerOf(*m), changed = before;
   changed.skeleton = std::move(after);
-  return fromOpPlan(doc, OpPlan::done({step::SetHeader{modelId, std::move(before), std::move(changed)}}), label);
+  return fromSteps(doc, ModelSteps{step::SetHeader{modelId, std::move(before), std::move(changed)}}, label);
 }
 
 EditPlan planAddBone(const Document& doc, const std::string& modelId, const std::string& parentId, Vec2 head,
                      Vec2 tail, std::string name) {
   const DocumentModel* m = findModel(doc, modelId);
-  if (!m) return EditPlan::refuse("no model " + modelId);
+  if (!m) return refuse("no model " + modelId);
   Skeleton sk = m->skeleton;
   if (name.empty()) name = "bone " + std::to_string(sk.bones.size() + 1);
-  if (std::string why = checkName(name); !why.empty()) return EditPlan::refuse(why);
+  if (std::string why = checkName(name); !why.empty()) return refuse(why);
   std::size_t parent = parentId.empty() ? kNoBone : sk.boneIndex(parentId);
-  if (!parentId.empty() && parent == kNoBone) return EditPlan::refuse("no bone " + parentId + " in this model");
+  if (!parentId.empty() && parent == kNoBone) return refuse("no bone " + parentId + " in this model");
   const std::vector<BoneFrame> frames = restFrames(sk);
   if (parent != kNoBone) head = {frames[parent].tail.x, frames[parent].tail.y};
-  if (!finite(head) || !finite(tail)) return EditPlan::refuse("a bone's ends must be numbers");
+  if (!finite(head) || !finite(tail)) return refuse("a bone's ends must be numbers");
   if (!inPositionRange(head) || !inPositionRange(tail))
-    return EditPlan::refuse("a bone's ends are within +-1e9 px (the file's range)");
+    return refuse("a bone's ends are within +-1e9 px (the file's range)");
   const double length = glm::distance(head, tail);
-  if (!(length >= kMinBoneLength) || length > kMaxBoneLength) return EditPlan::refuse(kLengthRange);
+  if (!(length >= kMinBoneLength) || length > kMaxBoneLength) return refuse(kLengthRange);
   Document ids;
   ids.nextId = doc.nextId;
   Bone b;
@@ -129,28 +129,29 @@ EditPlan planAddBone(const Document& doc, const std::string& modelId, const std:
   std::string id = b.id;
   sk.bones.push_back(std::move(b));
   EditPlan p = planSkeleton(doc, modelId, std::move(sk), "Add bone");
-  p.id = id;
-  p.edit.nextIdAfter = ids.nextId;
+  if (!p) return p;
+  p.value().id = id;
+  p.value().edit.nextIdAfter = ids.nextId;
   return p;
 }
 
 EditPlan planRenameBone(const Document& doc, const std::string& modelId, const std::string& boneId, std::string name) {
   const DocumentModel* m = findModel(doc, modelId);
-  if (!m) return EditPlan::refuse("no model " + modelId);
-  if (std::string why = checkName(name); !why.empty()) return EditPlan::refuse(why);
+  if (!m) return refuse("no model " + modelId);
+  if (std::string why = checkName(name); !why.empty()) return refuse(why);
   Skeleton sk = m->skeleton;
   std::size_t i = sk.boneIndex(boneId);
-  if (i == kNoBone) return EditPlan::refuse("no bone " + boneId + " in this model");
+  if (i == kNoBone) return refuse("no bone " + boneId + " in this model");
   sk.bones[i].name = std::move(name);
   return planSkeleton(doc, modelId, std::move(sk), "Rename bone");
 }
 
 EditPlan planDeleteBone(const Document& doc, const std::string& modelId, const std::string& boneId) {
   const DocumentModel* m = findModel(doc, modelId);
-  if (!m) return EditPlan::refuse("no model " + modelId);
+  if (!m) return refuse("no model " + modelId);
   Skeleton sk = m->skeleton;
   std::size_t i = sk.boneIndex(boneId);
-  if (i == kNoBone) return EditPlan::refuse("no bone " + boneId + " in this model");
+  if (i == kNoBone) return refuse("no bone " + boneId + " in this model");
   const std::vector<BoneFrame> frames = restFrames(sk);
   const std::string grandparent = sk.bones[i].parentId;
   for (std::size_t c = 0; c < sk.bones.size(); ++c)
@@ -160,9 +161,9 @@ EditPlan planDeleteBone(const Document& doc, const std::string& modelId, const s
   for (BoneBinding& b : sk.bindings)
     if (b.secondBoneId == boneId) b.secondBoneId.clear(), b.weights.clear();
   EditPlan p = planSkeleton(doc, modelId, std::move(sk), "Delete bone");
-  if (!p.ok) return p;
+  if (!p) return p;
   dropFromInstances(
-      doc, modelId, p,
+      doc, modelId, p.value(),
       [&](Instance& in) { eraseInstanceValues(in, bonePropertyPrefix(boneId)); },
       [&](const std::string& property) {
         auto prop = parseBoneProperty(property);
@@ -174,31 +175,31 @@ EditPlan planDeleteBone(const Document& doc, const std::string& modelId, const s
 EditPlan planSetBoneParent(const Document& doc, const std::string& modelId, const std::string& boneId,
                            const std::string& parentId) {
   const DocumentModel* m = findModel(doc, modelId);
-  if (!m) return EditPlan::refuse("no model " + modelId);
+  if (!m) return refuse("no model " + modelId);
   Skeleton sk = m->skeleton;
   std::size_t i = sk.boneIndex(boneId);
-  if (i == kNoBone) return EditPlan::refuse("no bone " + boneId + " in this model");
+  if (i == kNoBone) return refuse("no bone " + boneId + " in this model");
   if (!parentId.empty() && sk.boneIndex(parentId) == kNoBone)
-    return EditPlan::refuse("no bone " + parentId + " in this model");
+    return refuse("no bone " + parentId + " in this model");
   if (!parentId.empty() && isDescendant(sk, parentId, boneId))
-    return EditPlan::refuse("'" + sk.bones[i].name + "' cannot hang from itself or from a bone it carries");
+    return refuse("'" + sk.bones[i].name + "' cannot hang from itself or from a bone it carries");
   const std::vector<BoneFrame> frames = restFrames(sk);
   hangKeepingWorld(sk.bones[i], frames[i], parentId, sk, frames);
-  if (!sortParentsFirst(sk.bones)) return EditPlan::refuse("the bones would not form a hierarchy");
+  if (!sortParentsFirst(sk.bones)) return refuse("the bones would not form a hierarchy");
   return planSkeleton(doc, modelId, std::move(sk), "Bone parent");
 }
 
 EditPlan planSetBoneRest(const Document& doc, const std::string& modelId, const std::string& boneId, double length,
                          BoneAngles rest) {
   const DocumentModel* m = findModel(doc, modelId);
-  if (!m) return EditPlan::refuse("no model " + modelId);
+  if (!m) return refuse("no model " + modelId);
   Skeleton sk = m->skeleton;
   std::size_t i = sk.boneIndex(boneId);
-  if (i == kNoBone) return EditPlan::refuse("no bone " + boneId + " in this model");
+  if (i == kNoBone) return refuse("no bone " + boneId + " in this model");
   if (!std::isfinite(length) || length < kMinBoneLength || length > kMaxBoneLength)
-    return EditPlan::refuse(kLengthRange);
+    return refuse(kLengthRange);
   if (!std::isfinite(rest.yaw) || !std::isfinite(rest.pitch) || !std::isfinite(rest.roll))
-    return EditPlan::refuse("a bone's rest angles must be numbers");
+    return refuse("a bone's rest angles must be numbers");
   moveChildrenToTail(sk, boneId, sk.bones[i].length, length);
   sk.bones[i].length = length;
   sk.bones[i].rest = rotationFromAngles(rest);
@@ -207,20 +208,20 @@ EditPlan planSetBoneRest(const Document& doc, const std::string& modelId, const 
 
 EditPlan planTurnBoneTo(const Document& doc, const std::string& modelId, const std::string& boneId, Vec2 tail) {
   const DocumentModel* m = findModel(doc, modelId);
-  if (!m) return EditPlan::refuse("no model " + modelId);
+  if (!m) return refuse("no model " + modelId);
   Skeleton sk = m->skeleton;
   std::size_t i = sk.boneIndex(boneId);
-  if (i == kNoBone) return EditPlan::refuse("no bone " + boneId + " in this model");
-  if (!finite(tail)) return EditPlan::refuse("a bone's ends must be numbers");
+  if (i == kNoBone) return refuse("no bone " + boneId + " in this model");
+  if (!finite(tail)) return refuse("a bone's ends must be numbers");
   const std::vector<BoneFrame> frames = restFrames(sk);
   const BoneFrame& f = frames[i];
   const Vec2 head{f.head.x, f.head.y}, was = Vec2{f.tail.x, f.tail.y} - head, to = tail - head;
   const double seen = glm::length(was);  // the bone's length as the drawing plane shows it
   if (seen < 1e-9 || glm::length(to) < kMinBoneLength)
-    return EditPlan::refuse("a bone seen end-on cannot be turned in the drawing plane");
+    return refuse("a bone seen end-on cannot be turned in the drawing plane");
   Bone& b = sk.bones[i];
   const double length = b.length * glm::length(to) / seen;
-  if (length < kMinBoneLength || length > kMaxBoneLength) return EditPlan::refuse(kLengthRange);
+  if (length < kMinBoneLength || length > kMaxBoneLength) return refuse(kLengthRange);
   const double turn = std::atan2(cross(was, to), glm::dot(was, to));
   const glm::dquat world = glm::normalize(glm::angleAxis(turn, kViewAxis) * f.rotation);
   b.rest = poseForWorldRotation(Bone{}, parentWorld(sk, frames, b.parentId), world);
@@ -232,15 +233,15 @@ EditPlan planTurnBoneTo(const Document& doc, const std::string& modelId, const s
 EditPlan planSetBoneLimits(const Document& doc, const std::string& modelId, const std::string& boneId,
                            const JointLimits& limits) {
   const DocumentModel* m = findModel(doc, modelId);
-  if (!m) return EditPlan::refuse("no model " + modelId);
+  if (!m) return refuse("no model " + modelId);
   Skeleton sk = m->skeleton;
   std::size_t i = sk.boneIndex(boneId);
-  if (i == kNoBone) return EditPlan::refuse("no bone " + boneId + " in this model");
+  if (i == kNoBone) return refuse("no bone " + boneId + " in this model");
   const JointLimits& l = limits;
   for (double v : {l.minYaw, l.maxYaw, l.minPitch, l.maxPitch, l.minRoll, l.maxRoll})
-    if (!std::isfinite(v)) return EditPlan::refuse("joint limits must be numbers");
+    if (!std::isfinite(v)) return refuse("joint limits must be numbers");
   if (l.minYaw > l.maxYaw || l.minPitch > l.maxPitch || l.minRoll > l.maxRoll)
-    return EditPlan::refuse("a joint limit's minimum is above its maximum");
+    return refuse("a joint limit's minimum is above its maximum");
   sk.bones[i].limits = limits;
   return planSkeleton(doc, modelId, std::move(sk), "Joint limits");
 }

@@ -40,31 +40,31 @@ std::vector<std::string> withBlockAt(const Extreme& e, const std::unordered_set<
 }
 }  // namespace
 
-OpPlan planMovePart(const DocumentModel& m, const std::string& extremeId, const std::string& partId, std::size_t position) {
+StepsPlan planMovePart(const DocumentModel& m, const std::string& extremeId, const std::string& partId, std::size_t position) {
   const Extreme* e = extremeOf(m, extremeId);
-  if (!e) return OpPlan::refuse("no extreme " + extremeId);
+  if (!e) return refuse("no extreme " + extremeId);
   const Part* part = nullptr;
   for (const Part& p : m.parts)
     if (p.id == partId) part = &p;
-  if (!part) return OpPlan::refuse("no part " + partId);
+  if (!part) return refuse("no part " + partId);
   std::unordered_set<std::string> block(part->curveIds.begin(), part->curveIds.end());
-  return OpPlan::done(reorderSteps(m, *e, withBlockAt(*e, block, position)));
+  return reorderSteps(m, *e, withBlockAt(*e, block, position));
 }
 
-OpPlan planMoveCurve(const DocumentModel& m, const std::string& extremeId, const std::string& curveId, std::size_t position) {
+StepsPlan planMoveCurve(const DocumentModel& m, const std::string& extremeId, const std::string& curveId, std::size_t position) {
   const Extreme* e = extremeOf(m, extremeId);
-  if (!e) return OpPlan::refuse("no extreme " + extremeId);
-  if (!curveIndex(*e, curveId)) return OpPlan::refuse("no curve " + curveId);
-  return OpPlan::done(reorderSteps(m, *e, withBlockAt(*e, {curveId}, position)));
+  if (!e) return refuse("no extreme " + extremeId);
+  if (!curveIndex(*e, curveId)) return refuse("no curve " + curveId);
+  return reorderSteps(m, *e, withBlockAt(*e, {curveId}, position));
 }
 
-OpPlan planSetVisible(const DocumentModel& m, const std::string& extremeId, const std::string& curveId, bool visible) {
+StepsPlan planSetVisible(const DocumentModel& m, const std::string& extremeId, const std::string& curveId, bool visible) {
   const Extreme* e = extremeOf(m, extremeId);
-  if (!e) return OpPlan::refuse("no extreme " + extremeId);
+  if (!e) return refuse("no extreme " + extremeId);
   auto i = curveIndex(*e, curveId);
-  if (!i) return OpPlan::refuse("no curve " + curveId);
-  if (e->curves[*i].visible == visible) return OpPlan::done({});
-  return OpPlan::done({step::SetVisible{m.id, extremeId, *i, e->curves[*i].visible, visible}});
+  if (!i) return refuse("no curve " + curveId);
+  if (e->curves[*i].visible == visible) return ModelSteps{};
+  return ModelSteps{step::SetVisible{m.id, extremeId, *i, e->curves[*i].visible, visible}};
 }
 
 }  // namespace ink

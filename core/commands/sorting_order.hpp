@@ -1,7 +1,7 @@
 #pragma once
 // The sorting order of one extreme: moving parts (as blocks) and curves in its drawing order,
 // and showing or hiding a curve there. Moves are recorded as MoveCurve steps (no stroke copies).
-#include "core/commands/op_plan.hpp"
+#include "core/commands/edit_plan.hpp"
 
 namespace ink {
 
@@ -9,9 +9,9 @@ namespace ink {
 std::vector<ModelStep> reorderSteps(const DocumentModel& m, const Extreme& e, const std::vector<std::string>& order);
 
 /// The part's curves, as one block in their present order, so its first lands at `position`.
-OpPlan planMovePart(const DocumentModel& m, const std::string& extremeId, const std::string& partId, std::size_t position);
+StepsPlan planMovePart(const DocumentModel& m, const std::string& extremeId, const std::string& partId, std::size_t position);
 /// One curve to `position` (clamped to the order).
-OpPlan planMoveCurve(const DocumentModel& m, const std::string& extremeId, const std::string& curveId, std::size_t position);
-OpPlan planSetVisible(const DocumentModel& m, const std::string& extremeId, const std::string& curveId, bool visible);
+StepsPlan planMoveCurve(const DocumentModel& m, const std::string& extremeId, const std::string& curveId, std::size_t position);
+StepsPlan planSetVisible(const DocumentModel& m, const std::string& extremeId, const std::string& curveId, bool visible);
 
 }  // namespace ink

@@ -14,8 +14,6 @@ namespace ink {
 
 namespace {
 
-GridDeformResult refuse(const FfdGrid& rest, std::string why) { return {false, std::move(why), rest}; }
-
 std::string gridProblem(const FfdGrid& g) {
   auto cellsOk = [](int c) { return c >= 1 && c <= DeformSettings::kMaxCells; };
   if (!cellsOk(g.cellsX) || !cellsOk(g.cellsY) ||
@@ -43,13 +41,13 @@ double distanceToBox(Vec2 p, Vec2 lo, Vec2 hi) { return glm::length(glm::max(glm
 
 }  // namespace
 
-GridDeformResult deformGrid(const FfdGrid& rest, std::span<const Vec2> source, std::span<const Vec2> deformation,
+Result<FfdGrid> deformGrid(const FfdGrid& rest, std::span<const Vec2> source, std::span<const Vec2> deformation,
                             const DeformSettings& settings) {
   for (const std::string& why : {deformSettingsProblem(settings), gridProblem(rest), strokeProblem(source, "source stroke"),
                                  strokeProblem(deformation, "deformation stroke")})
-    if (!why.empty()) return refuse(rest, why);
+    if (!why.empty()) return refuse(why);
   if (std::string why = lengthRatioProblem(polylineLength(source), polylineLength(deformation)); !why.empty())
-    return refuse(rest, why);
+    return refuse(why);
 
   std::vector<ArcPiece> from = cutIntoPieces(source, settings.segments);
   std::vector<ArcPiece> to = cutIntoPieces(deformation, settings.segments);
@@ -63,8 +61,8 @@ GridDeformResult deformGrid(const FfdGrid& rest, std::span<const Vec2> source, s
     boxHi.push_back(hi);
   }
 
-  GridDeformResult result{true, "", rest};
-  for (Vec2& point : result.grid.points) {
+  FfdGrid result = rest;
+  for (Vec2& point : result.points) {
     // The nearest source piece (the first of equally near ones).
     double best = std::numeric_limits<double>::infinity();
     std::size_t nearest = 0;
@@ -76,9 +74,9 @@ GridDeformResult deformGrid(const FfdGrid& rest, std::span<const Vec2> source, s
     if (settings.local && best > settings.reach) continue;
     point = moves[nearest].apply(point);
   }
-  for (Vec2 p : result.grid.points)
+  for (Vec2 p : result.points)
     if (!std::isfinite(p.x) || !std::isfinite(p.y))
-      return refuse(rest, "the deformation would throw the grid out of range: draw the strokes closer in size");
+      return refuse("the deformation would throw the grid out of range: draw the strokes closer in size");
   return result;
 }
 

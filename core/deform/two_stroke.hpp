@@ -10,13 +10,9 @@
 #include "core/deform/deform_settings.hpp"
 #include "core/deform/ffd.hpp"
 
-namespace ink {
+#include "core/base/result.hpp"
 
-struct GridDeformResult {
-  bool ok = false;
-  std::string error;  // why the strokes were refused (too few points, zero length, ...)
-  FfdGrid grid;       // `rest` with its lattice points moved
-};
+namespace ink {
 
 /// A deformation stroke more than this many times longer (or shorter) than the source stroke is
 /// refused: beyond it the pieces' scales tear the lattice apart rather than bend it, and the
@@ -24,11 +20,11 @@ struct GridDeformResult {
 /// checks the same ratio (kMaxDeformLengthRatio) before calling.
 constexpr double kMaxStrokeLengthRatio = 4;
 
-/// Moves the lattice points of `rest` as the two polylines (scene px) ask. Refused (ok false,
-/// `error` saying why, `grid` = `rest`) for settings out of range, a malformed or non-finite
+/// `rest` with its lattice points moved as the two polylines (scene px) ask. Refused (saying
+/// why) for settings out of range, a malformed or non-finite
 /// grid, a stroke with a non-finite point, fewer than 2 distinct points or no length, and
 /// strokes whose lengths differ by more than kMaxStrokeLengthRatio.
-GridDeformResult deformGrid(const FfdGrid& rest, std::span<const Vec2> source,
+Result<FfdGrid> deformGrid(const FfdGrid& rest, std::span<const Vec2> source,
                             std::span<const Vec2> deformation, const DeformSettings& settings);
 
 }  // namespace ink

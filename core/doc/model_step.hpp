@@ -108,6 +108,8 @@ using ModelStep = std::variant<step::InsertCurve, step::RemoveCurve, step::Inser
                                step::MoveCurve, step::SetVisible, step::JoinPart, step::LeavePart,
                                step::SetHeader, step::SetCoords, step::SetPartCoords, step::InsertExtreme,
                                step::RemoveExtreme, step::InsertModel, step::RemoveModel>;
+/// A journal of steps, applied in order.
+using ModelSteps = std::vector<ModelStep>;
 
 /// Applies one step; false (and nothing changed) if what it names is missing.
 bool applyStep(std::vector<DocumentModel>& models, const ModelStep& s);

@@ -31,8 +31,8 @@ double distanceToSegment(Vec2 p, Vec2 a, Vec2 b) {
 
 /// The skeleton a planned edit would give the model (its SetHeader step's after).
 std::optional<Skeleton> plannedSkeleton(const EditPlan& p) {
-  if (!p.ok) return std::nullopt;
-  for (const ModelStep& s : p.edit.modelSteps)
+  if (!p) return std::nullopt;
+  for (const ModelStep& s : p.value().edit.modelSteps)
     if (auto* h = std::get_if<step::SetHeader>(&s)) return h->after.skeleton;
   return std::nullopt;
 }
@@ -111,7 +111,7 @@ void BoneTool::move(EditContext& ctx, const PointerEvent& e) {
 void BoneTool::up(EditContext& ctx, const PointerEvent& e) {
   if (e.positionOk) move(ctx, e);
   const std::string model = ctx.target.modelId;
-  EditResult r{true, {}, {}};
+  Result<std::string> r{std::string()};
   switch (mode_) {
     case Mode::Pressing:
       skel_.selectedBone = hit_.boneId;
@@ -119,12 +119,12 @@ void BoneTool::up(EditContext& ctx, const PointerEvent& e) {
       break;
     case Mode::NewBone:
       r = commitPlanned(ctx, planAddBone(ctx.doc, model, parent_, start_, now_, {}));
-      if (r.ok) skel_.selectedBone = r.id, skel_.tailTurns = false;
+      if (r) skel_.selectedBone = r.value(), skel_.tailTurns = false;
       break;
     case Mode::Turning: r = commitPlanned(ctx, planTurnBoneTo(ctx.doc, model, hit_.boneId, now_)); break;
     case Mode::Idle: break;
   }
-  if (!r.ok) ctx.toolMessage = r.error;
+  if (!r) ctx.toolMessage = r.error();
   cancel(ctx);
 }
 

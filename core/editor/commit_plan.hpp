@@ -8,13 +8,15 @@
 
 namespace ink {
 
-inline EditResult commitPlanned(EditContext& ctx, EditPlan plan) {
-  if (!plan.ok) return {false, std::move(plan.error), {}};
-  if (auto why = modelsStaySound(ctx.doc, plan.edit)) return {false, std::move(*why), {}};
-  ctx.history.commit(ctx.doc, std::move(plan.edit));
+/// The id of what the plan created ("" when it created nothing), or why not.
+inline Result<std::string> commitPlanned(EditContext& ctx, EditPlan plan) {
+  if (!plan) return plan.refusal();
+  PlannedEdit& p = plan.value();
+  if (auto why = modelsStaySound(ctx.doc, p.edit)) return refuse(std::move(*why));
+  ctx.history.commit(ctx.doc, std::move(p.edit));
   ctx.validateTarget();
   ctx.setSelection(ctx.selection);
-  return {true, {}, std::move(plan.id)};
+  return std::move(p.id);
 }
 
 }  // namespace ink

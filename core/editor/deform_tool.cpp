@@ -107,17 +107,17 @@ std::string DeformTool::preview(EditContext& ctx, bool final) {
     revertPreview(ctx);
     return problem;
   }
-  GridDeformResult r = deformGrid(*rest_, source_, stroke_, ctx.doc.deform);
-  if (!r.ok) {
+  Result<FfdGrid> r = deformGrid(*rest_, source_, stroke_, ctx.doc.deform);
+  if (!r) {
     revertPreview(ctx);
-    return r.error;
+    return r.error();
   }
-  shown_ = r.grid;
+  shown_ = r.value();
   // Every moving point through the lattice in one call (the lattice is set up once).
   std::vector<Vec2> points;
   for (const PickedCurve& c : moving_)
     for (std::uint32_t i : c.points) points.push_back(c.original.path.points[i]);
-  deformPoints(r.grid, points);
+  deformPoints(r.value(), points);
   for (Vec2 q : points)
     if (!std::isfinite(q.x) || !std::isfinite(q.y)) {
       revertPreview(ctx);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/anim/key.hpp"
+#include "core/base/result.hpp"
 #include "core/anim/scene.hpp"
 #include "core/anim/track.hpp"
 #include "core/deform/deform_settings.hpp"
@@ -47,20 +48,15 @@ enum class PickShape { Lasso, Box };
 enum class EraserMode { WholeStroke, Partial };
 
 /// Settings for the next strokes drawn.
-/// What a model, scene or timeline operation did: ok, or why it was refused (nothing changed);
-/// `id` names what it created (model, channel, part, extreme, instance) when it created one.
-struct EditResult {
-  bool ok = false;
-  std::string error;
-  std::string id;
-};
-
 struct Brush {
   StrokeStyle style;
   FitSettings fit;
   bool fillClosed = false;  // closed strokes get style.fill (or the colour) when true
 };
 
+/// Every command returns a Result (core/base/result.hpp): done, or why it was refused (then
+/// nothing changed). A command that creates something (a model, channel, part, extreme,
+/// instance, group, brush tip, bone, order override) holds the new id as its value.
 class Editor {
  public:
   Editor();
@@ -147,62 +143,62 @@ class Editor {
   /// holding the selected sketch-layer strokes (moved out of the sketch layer) when
   /// `fromSelection` and the target is the sketch layer, else empty. The target becomes that
   /// extreme. id = the model's id.
-  EditResult createModel(std::string name, bool fromSelection);
-  EditResult renameModel(const std::string& modelId, std::string name);
+  Result<std::string> createModel(std::string name, bool fromSelection);
+  Result<> renameModel(const std::string& modelId, std::string name);
   /// Removes the model, its instances and their tracks.
-  EditResult deleteModel(const std::string& modelId);
-  EditResult setModelBlend(const std::string& modelId, BlendMode blend);
+  Result<> deleteModel(const std::string& modelId);
+  Result<> setModelBlend(const std::string& modelId, BlendMode blend);
 
   // Channels. Yaw and pitch are built in and can't be removed. A custom channel can be removed
   // only while every extreme has the same value on it (else refused with a message: the
   // extremes would collapse onto each other); instance values and tracks of it go with it.
-  EditResult addChannel(const std::string& modelId, std::string name, double min, double max,
+  Result<std::string> addChannel(const std::string& modelId, std::string name, double min, double max,
                         double defaultValue);
-  EditResult renameChannel(const std::string& modelId, const std::string& channelId, std::string name);
-  EditResult removeChannel(const std::string& modelId, const std::string& channelId);
+  Result<> renameChannel(const std::string& modelId, const std::string& channelId, std::string name);
+  Result<> removeChannel(const std::string& modelId, const std::string& channelId);
 
   // Parts. Deleting a part leaves its curves part-less.
-  EditResult addPart(const std::string& modelId, std::string name);
-  EditResult renamePart(const std::string& modelId, const std::string& partId, std::string name);
-  EditResult deletePart(const std::string& modelId, const std::string& partId);
+  Result<std::string> addPart(const std::string& modelId, std::string name);
+  Result<> renamePart(const std::string& modelId, const std::string& partId, std::string name);
+  Result<> deletePart(const std::string& modelId, const std::string& partId);
   /// Puts the selected curves of the target extreme into `partId` ("" = out of any part).
-  EditResult assignSelectionToPart(const std::string& partId);
+  Result<> assignSelectionToPart(const std::string& partId);
 
   // Extremes.
   /// A new extreme at `coords` (one per channel): a copy of the nearest existing extreme
   /// (fresh extreme id, same curve ids). Refused when an extreme already sits there. The target
   /// becomes the new extreme. id = the extreme's id.
-  EditResult createExtreme(const std::string& modelId, std::vector<double> coords);
+  Result<std::string> createExtreme(const std::string& modelId, std::vector<double> coords);
   /// Refused when another extreme sits at `coords`.
-  EditResult moveExtreme(const std::string& modelId, const std::string& extremeId,
+  Result<> moveExtreme(const std::string& modelId, const std::string& extremeId,
                          std::vector<double> coords);
   /// Refused for the model's last extreme.
-  EditResult deleteExtreme(const std::string& modelId, const std::string& extremeId);
+  Result<> deleteExtreme(const std::string& modelId, const std::string& extremeId);
 
   // Sorting order of one extreme (indices into its drawing order, back to front).
   /// Moves the part's curves as one block so its first curve lands at `position` (clamped).
-  EditResult movePartInOrder(const DrawingRef& extreme, const std::string& partId, std::size_t position);
+  Result<> movePartInOrder(const DrawingRef& extreme, const std::string& partId, std::size_t position);
   /// Moves one curve to `position` (clamped).
-  EditResult moveCurveInOrder(const DrawingRef& extreme, const std::string& curveId, std::size_t position);
+  Result<> moveCurveInOrder(const DrawingRef& extreme, const std::string& curveId, std::size_t position);
   /// Shows or hides a curve in one extreme (the curve stays in the model either way).
-  EditResult setCurveVisible(const DrawingRef& extreme, const std::string& curveId, bool visible);
+  Result<> setCurveVisible(const DrawingRef& extreme, const std::string& curveId, bool visible);
 
   // ---- Scene and timeline ----
   /// id = the instance's id.
-  EditResult addInstance(const std::string& modelId, glm::dvec3 position, Orientation orientation);
-  EditResult placeInstance(const std::string& instanceId, glm::dvec3 position, Orientation orientation);
+  Result<std::string> addInstance(const std::string& modelId, glm::dvec3 position, Orientation orientation);
+  Result<> placeInstance(const std::string& instanceId, glm::dvec3 position, Orientation orientation);
   /// Removes the instance and its tracks.
-  EditResult removeInstance(const std::string& instanceId);
+  Result<> removeInstance(const std::string& instanceId);
   /// Inserts `key` in the target's track (creating the track), or replaces the key at key.frame.
-  EditResult setKey(const TrackTarget& target, Key key);
-  EditResult deleteKey(const TrackTarget& target, double frame);
+  Result<> setKey(const TrackTarget& target, Key key);
+  Result<> deleteKey(const TrackTarget& target, double frame);
   /// Retimes a key; refused if another key sits at `toFrame`.
-  EditResult moveKey(const TrackTarget& target, double fromFrame, double toFrame);
+  Result<> moveKey(const TrackTarget& target, double fromFrame, double toFrame);
   /// 12, 24, 25 or 30.
-  EditResult setFps(int fps);
+  Result<> setFps(int fps);
   /// 1 .. 100000 frames.
-  EditResult setFrameCount(int frames);
-  EditResult setCamera(const Camera& camera);
+  Result<> setFrameCount(int frames);
+  Result<> setCamera(const Camera& camera);
 
 
   // ---- Control-point groups and deformation (level 3; work on the target drawing) ----
@@ -221,7 +217,7 @@ class Editor {
   void clearPointPick();
   /// Moves the picked points (and, after restoreGroup, the points of its descendant groups)
   /// about the point pivot: scale, rotate (degrees), then translate (scene px). One undo step.
-  EditResult transformPoints(double dx, double dy, double rotateDeg, double scaleX, double scaleY);
+  Result<> transformPoints(double dx, double dy, double rotateDeg, double scaleX, double scaleY);
   /// The pivot of the point transform: set explicitly, a restored group's anchor, or the centre
   /// of the picked points' box.
   Vec2 pointPivot() const;
@@ -232,23 +228,23 @@ class Editor {
   const std::vector<PointGroup>& groups() const;
   /// Saves the pick as a new group named `name` (anchor: the point pivot). `exclusive`: the
   /// picked points are taken out of every other group. id = the group's id.
-  EditResult saveGroup(std::string name, bool exclusive);
+  Result<std::string> saveGroup(std::string name, bool exclusive);
   /// Picks the group's points in the target drawing (any extreme of the model); the pivot
   /// becomes its anchor. Transforms then carry its descendant groups too.
-  EditResult restoreGroup(const std::string& groupId);
+  Result<std::string> restoreGroup(const std::string& groupId);
   /// The group restoreGroup last picked, while the pick is still that ("" otherwise).
   const std::string& restoredGroup() const;
-  EditResult renameGroup(const std::string& groupId, std::string name);
+  Result<> renameGroup(const std::string& groupId, std::string name);
   /// Deletes the group; its children hang from its parent instead.
-  EditResult deleteGroup(const std::string& groupId);
+  Result<> deleteGroup(const std::string& groupId);
   /// Hangs `childId` from `parentId` ("" = make it a root); refused if it would make a cycle.
-  EditResult setGroupParent(const std::string& childId, const std::string& parentId);
-  EditResult setGroupAnchor(const std::string& groupId, Vec2 anchor);
+  Result<> setGroupParent(const std::string& childId, const std::string& parentId);
+  Result<> setGroupAnchor(const std::string& groupId, Vec2 anchor);
 
   /// Lattice cells, segments N and reach D of the Deform tool (Document::deform). Undoable;
   /// values outside the ranges of deform_settings.hpp are refused.
   const DeformSettings& deformSettings() const;
-  EditResult setDeformSettings(const DeformSettings& settings);
+  Result<> setDeformSettings(const DeformSettings& settings);
   /// Deform tool: true once the source stroke is drawn (the next stroke deforms).
   bool deformSourceReady() const;
   /// Forgets the source stroke (the next stroke is a new source).
@@ -260,11 +256,11 @@ class Editor {
   /// Adds a textured tip from a PNG file's bytes, checked and decoded by makeTip (refused with
   /// its message when not a PNG, corrupt, or past the limits of brush_tip.hpp), or refused when
   /// the project already holds kMaxTipsPerProject tips. id = the tip's id ("t<N>").
-  EditResult addBrushTip(std::string name, std::string png);
-  EditResult renameBrushTip(const std::string& tipId, std::string name);
+  Result<std::string> addBrushTip(std::string name, std::string png);
+  Result<> renameBrushTip(const std::string& tipId, std::string name);
   /// Removes the tip; the strokes painted with it (sketch layer and every extreme) fall back to
   /// the round tip in the same edit, so undo gives them their texture back.
-  EditResult removeBrushTip(const std::string& tipId);
+  Result<> removeBrushTip(const std::string& tipId);
 
   // ---- Skeleton (level 2; each call is one undoable edit; refusals change nothing) ----
   // The rest skeleton belongs to a model (DocumentModel::skeleton, in its header) and is built while
@@ -283,35 +279,35 @@ class Editor {
   /// head sits at the parent's tail (`head` ignored). The tail fixes length and direction in
   /// the drawing plane (model px). Refused for a length under 1 px or a missing parent. id =
   /// the bone's id; it becomes the selected bone.
-  EditResult addBone(const std::string& modelId, const std::string& parentId, Vec2 head, Vec2 tail,
+  Result<std::string> addBone(const std::string& modelId, const std::string& parentId, Vec2 head, Vec2 tail,
                      std::string name);
-  EditResult renameBone(const std::string& modelId, const std::string& boneId, std::string name);
+  Result<> renameBone(const std::string& modelId, const std::string& boneId, std::string name);
   /// Deletes the bone: its children hang from its parent keeping their rest place; the parts
   /// and curves bound to it are unbound, a binding sharing points with it as its second bone
   /// becomes rigid on its first, and instances' poses and tracks of it go. Refused while a part
   /// bound to it has extremes drawn for it (they need the bone: delete them first).
-  EditResult deleteBone(const std::string& modelId, const std::string& boneId);
+  Result<> deleteBone(const std::string& modelId, const std::string& boneId);
   /// Re-parents keeping the bone's rest place in the model; parentId "" makes it a root.
   /// Refused when it would make a cycle.
-  EditResult setBoneParent(const std::string& modelId, const std::string& boneId, const std::string& parentId);
+  Result<> setBoneParent(const std::string& modelId, const std::string& boneId, const std::string& parentId);
   /// Length (px) and rest orientation relative to the parent, as yaw / pitch / roll.
-  EditResult setBoneRest(const std::string& modelId, const std::string& boneId, double length, BoneAngles rest);
-  EditResult setBoneLimits(const std::string& modelId, const std::string& boneId, const JointLimits& limits);
+  Result<> setBoneRest(const std::string& modelId, const std::string& boneId, double length, BoneAngles rest);
+  Result<> setBoneLimits(const std::string& modelId, const std::string& boneId, const JointLimits& limits);
   /// Binds a part, or one curve (exactly one of partId / curveId non-empty), to a bone,
   /// replacing an earlier binding of it. Rigid: no second bone.
-  EditResult bindToBone(const std::string& modelId, const std::string& partId, const std::string& curveId,
+  Result<> bindToBone(const std::string& modelId, const std::string& partId, const std::string& curveId,
                         const std::string& boneId);
   /// Shares a binding's points with `secondBoneId` (the bone's parent or a child) by `weights`
   /// (checked: >= 0, summing to 1, ascending). secondBoneId "" makes it rigid again.
-  EditResult setBindingWeights(const std::string& modelId, const std::string& partId, const std::string& curveId,
+  Result<> setBindingWeights(const std::string& modelId, const std::string& partId, const std::string& curveId,
                                const std::string& secondBoneId, std::vector<WeightKnot> weights);
-  EditResult unbind(const std::string& modelId, const std::string& partId, const std::string& curveId);
+  Result<> unbind(const std::string& modelId, const std::string& partId, const std::string& curveId);
   /// Adds an override of the automatic drawing order (checked like the file's; id = "o<N>").
-  EditResult addOrderOverride(const std::string& modelId, OrderOverride override);
-  EditResult removeOrderOverride(const std::string& modelId, const std::string& overrideId);
+  Result<std::string> addOrderOverride(const std::string& modelId, OrderOverride override);
+  Result<> removeOrderOverride(const std::string& modelId, const std::string& overrideId);
   /// Binds each curve of `curveIds` to the bone (rigidly, replacing earlier bindings of them)
   /// in one undoable edit; refused, nothing bound, when the list is empty or any would be.
-  EditResult bindCurvesToBone(const std::string& modelId, const std::vector<std::string>& curveIds,
+  Result<> bindCurvesToBone(const std::string& modelId, const std::vector<std::string>& curveIds,
                               const std::string& boneId);
   void setShowWeights(bool on);
   bool showWeights() const;
@@ -326,17 +322,17 @@ class Editor {
   /// bonePoses, else rest. Nullopt for a missing instance or bone.
   std::optional<BoneAngles> bonePoseAt(const std::string& instanceId, const std::string& boneId, double frame) const;
   /// Keys the bone's pose at `frame` (clamped to its joint limits).
-  EditResult poseBone(const std::string& instanceId, const std::string& boneId, BoneAngles pose, double frame,
+  Result<> poseBone(const std::string& instanceId, const std::string& boneId, BoneAngles pose, double frame,
                       KeyInterpolation interpolation = KeyInterpolation::Linear);
   /// Inverse kinematics: the chain of `chainLength` bones ending at `endBoneId` reaches for
   /// `target` (scene px in the camera view at `frame`; the chain's end keeps its depth): two
   /// bones analytically (bending as they bend now), longer chains iteratively; keys each bone
   /// of the chain. ok even when out of reach (the chain points at the target).
-  EditResult reachFor(const std::string& instanceId, const std::string& endBoneId, std::size_t chainLength,
+  Result<> reachFor(const std::string& instanceId, const std::string& endBoneId, std::size_t chainLength,
                       Vec2 target, double frame);
   /// The two-bone limb ending at `endBoneId` (the bone and its parent) bent the other way, its
   /// end kept where it is (pose_view.hpp flippedBendPose); keyed at `frame`, one undo step.
-  EditResult flipBend(const std::string& instanceId, const std::string& endBoneId, double frame);
+  Result<> flipBend(const std::string& instanceId, const std::string& endBoneId, double frame);
   /// Pose tool: the chain length a drag of a bone's tail uses: 1 = FK (the bone turns in the
   /// picture plane about its head), 2 or more = IK of that many bones.
   /// Clamped to 1..kMaxIkChainLength.
@@ -345,18 +341,18 @@ class Editor {
   /// Every bone's pose at `frame` (for copy); empty for a missing instance.
   std::vector<BonePose> poseAt(const std::string& instanceId, double frame) const;
   /// Keys every bone of `pose` that the instance's skeleton has at `frame` (paste), one edit.
-  EditResult pastePose(const std::string& instanceId, const std::vector<BonePose>& pose, double frame);
+  Result<> pastePose(const std::string& instanceId, const std::vector<BonePose>& pose, double frame);
   /// A new extreme drawn for `partId` (a bound part) at the coords its bone gives it in the
   /// camera view of `instanceId` at `frame`: a copy of the part's nearest extreme (fresh id)
   /// with partCoords {partId: those coords}. Refused when the part already has an extreme
   /// there. The target becomes the new extreme (draw the part as the bone now sees it).
-  EditResult createPartExtreme(const std::string& instanceId, const std::string& partId, double frame);
+  Result<std::string> createPartExtreme(const std::string& instanceId, const std::string& partId, double frame);
   /// The timeline's pose key (a bone's diamond: its three tracks' keys at a frame) moved,
   /// deleted or re-eased as one undoable edit (pose_edits.hpp: planMoveBoneKey and the rest).
   /// Moving is refused when the bone already has a key at `toFrame` on any of its tracks.
-  EditResult moveBoneKey(const std::string& instanceId, const std::string& boneId, double fromFrame, double toFrame);
-  EditResult deleteBoneKey(const std::string& instanceId, const std::string& boneId, double frame);
-  EditResult setBoneKeyInterpolation(const std::string& instanceId, const std::string& boneId, double frame,
+  Result<> moveBoneKey(const std::string& instanceId, const std::string& boneId, double fromFrame, double toFrame);
+  Result<> deleteBoneKey(const std::string& instanceId, const std::string& boneId, double frame);
+  Result<> setBoneKeyInterpolation(const std::string& instanceId, const std::string& boneId, double frame,
                                      KeyInterpolation interpolation, double tension, double continuity, double bias);
 
   /// The stroke being drawn right now (committed segments + open tail + predicted tail), if any.

@@ -12,7 +12,7 @@ namespace ink {
 
 namespace {
 
-EditResult refused(std::string why) { return {false, std::move(why), {}}; }
+Refusal refused(std::string why) { return refuse(std::move(why)); }
 
 std::optional<std::size_t> tipIndex(const Document& doc, const std::string& id) {
   for (std::size_t i = 0; i < doc.tips.size(); ++i)
@@ -21,9 +21,8 @@ std::optional<std::size_t> tipIndex(const Document& doc, const std::string& id) 
 }
 
 /// A plan replacing the tip list by `after`.
-EditPlan tipsPlan(const Document& doc, std::vector<BrushTip> after, std::string label) {
-  EditPlan p;
-  p.ok = true;
+PlannedEdit tipsPlan(const Document& doc, std::vector<BrushTip> after, std::string label) {
+  PlannedEdit p;
   p.edit.label = std::move(label);
   p.edit.nextIdBefore = p.edit.nextIdAfter = doc.nextId;
   p.edit.tipsBefore = doc.tips;
@@ -39,7 +38,7 @@ Stroke roundTipped(Stroke s) {
 /// Adds to `p` the change of every stroke painted with `tipId` to the round tip: the sketch
 /// layer's in place (the edit's drawing change), each extreme's curve as a remove and insert
 /// at the same place (model steps).
-void takeTipOffStrokes(const Document& doc, const std::string& tipId, EditPlan& p) {
+void takeTipOffStrokes(const Document& doc, const std::string& tipId, PlannedEdit& p) {
   std::vector<std::size_t> indices;
   std::vector<Stroke> changed;
   for (std::size_t i = 0; i < doc.strokes.size(); ++i)
@@ -63,7 +62,7 @@ void takeTipOffStrokes(const Document& doc, const std::string& tipId, EditPlan& 
 
 }  // namespace
 
-EditResult Editor::addBrushTip(std::string name, std::string png) {
+Result<std::string> Editor::addBrushTip(std::string name, std::string png) {
   Document& doc = s_->ctx.doc;
   if (name.empty()) return refused("a brush tip needs a name");
   if (name.size() > kMaxNameBytes) return refused(nameTooLongMessage("a brush tip"));
@@ -76,18 +75,18 @@ EditResult Editor::addBrushTip(std::string name, std::string png) {
                    " MiB of PNG together (" + std::to_string(held >> 10) + " KiB are in use)");
   Document ids;
   ids.nextId = doc.nextId;
-  TipResult made = makeTip(ids.newId('t'), std::move(name), std::move(png));
-  if (!made.ok) return refused(std::move(made.error));
+  Result<BrushTip> made = makeTip(ids.newId('t'), std::move(name), std::move(png));
+  if (!made) return made.refusal();
   std::vector<BrushTip> after = doc.tips;
-  std::string id = made.tip.id;
-  after.push_back(std::move(made.tip));
-  EditPlan p = tipsPlan(doc, std::move(after), "Add brush tip");
+  std::string id = made.value().id;
+  after.push_back(std::move(made.value()));
+  PlannedEdit p = tipsPlan(doc, std::move(after), "Add brush tip");
   p.edit.nextIdAfter = ids.nextId;
   p.id = std::move(id);
   return s_->commitPlan(std::move(p));
 }
 
-EditResult Editor::renameBrushTip(const std::string& tipId, std::string name) {
+Result<> Editor::renameBrushTip(const std::string& tipId, std::string name) {
   const Document& doc = s_->ctx.doc;
   auto i = tipIndex(doc, tipId);
   if (!i) return refused("no brush tip " + tipId);
@@ -95,22 +94,22 @@ EditResult Editor::renameBrushTip(const std::string& tipId, std::string name) {
   if (name.size() > kMaxNameBytes) return refused(nameTooLongMessage("a brush tip"));
   std::vector<BrushTip> after = doc.tips;
   after[*i].name = std::move(name);
-  return s_->commitPlan(tipsPlan(doc, std::move(after), "Rename brush tip"));
+  return s_->commitPlan(tipsPlan(doc, std::move(after), "Rename brush tip")).withoutValue();
 }
 
-EditResult Editor::removeBrushTip(const std::string& tipId) {
+Result<> Editor::removeBrushTip(const std::string& tipId) {
   const Document& doc = s_->ctx.doc;
   auto i = tipIndex(doc, tipId);
   if (!i) return refused("no brush tip " + tipId);
   std::vector<BrushTip> after = doc.tips;
   after.erase(after.begin() + std::ptrdiff_t(*i));
-  EditPlan p = tipsPlan(doc, std::move(after), "Remove brush tip");
+  PlannedEdit p = tipsPlan(doc, std::move(after), "Remove brush tip");
   takeTipOffStrokes(doc, tipId, p);
   const std::string removed = tipId;  // the caller's string may be the brush's own
-  EditResult r = s_->commitPlan(std::move(p));
+  Result<std::string> r = s_->commitPlan(std::move(p));
   // New strokes would name the missing tip too: the brush goes back to the round tip.
-  if (r.ok && s_->ctx.brush.style.brush.tipId == removed) s_->ctx.brush.style.brush.tipId.clear();
-  return r;
+  if (r.ok() && s_->ctx.brush.style.brush.tipId == removed) s_->ctx.brush.style.brush.tipId.clear();
+  return r.withoutValue();
 }
 
 }  // namespace ink

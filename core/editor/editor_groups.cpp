@@ -30,16 +30,15 @@ bool withinFile(const StrokePath& path) {
   return true;
 }
 
-EditResult refused(std::string why) { return {false, std::move(why), {}}; }
+Refusal refused(std::string why) { return refuse(std::move(why)); }
 
 /// The plan that replaces the target's group list by `after`.
 EditPlan groupsPlan(const Document& doc, const DrawingRef& target, std::vector<PointGroup> after,
                     std::string label) {
   const std::vector<PointGroup>* before = groupsOf(doc, target);
-  if (!before) return EditPlan::refuse("the target has no groups");
+  if (!before) return refuse("the target has no groups");
   if (target.isSketch()) {
-    EditPlan p;
-    p.ok = true;
+    PlannedEdit p;
     p.edit.label = std::move(label);
     p.edit.nextIdBefore = p.edit.nextIdAfter = doc.nextId;
     p.edit.groupsBefore = *before;
@@ -51,12 +50,12 @@ EditPlan groupsPlan(const Document& doc, const DrawingRef& target, std::vector<P
     if (x.id == target.modelId) m = &x;
   ModelHeader h = headerOf(*m), changed = h;
   changed.groups = std::move(after);
-  return fromOpPlan(doc, OpPlan::done({step::SetHeader{m->id, std::move(h), std::move(changed)}}), std::move(label));
+  return fromSteps(doc, ModelSteps{step::SetHeader{m->id, std::move(h), std::move(changed)}}, std::move(label));
 }
 
 /// A model group's angles go with it, in the same edit: its "group:<id>" tracks and the
 /// instances' values of it (as a removed channel's). The sketch layer's groups have neither.
-void dropGroupAngles(const Document& doc, const std::string& modelId, const std::string& groupId, EditPlan& p) {
+void dropGroupAngles(const Document& doc, const std::string& modelId, const std::string& groupId, PlannedEdit& p) {
   Scene scene = doc.scene;
   std::vector<std::string> instances;
   for (Instance& in : scene.instances) {
@@ -87,7 +86,7 @@ void Editor::setPointPick(PointPick pick) {
 }
 void Editor::clearPointPick() { setPointPick({}); }
 
-EditResult Editor::transformPoints(double dx, double dy, double rotateDeg, double scaleX, double scaleY) {
+Result<> Editor::transformPoints(double dx, double dy, double rotateDeg, double scaleX, double scaleY) {
   State& s = *s_;
   for (double v : {dx, dy, rotateDeg, scaleX, scaleY})
     if (!std::isfinite(v)) return refused("the transform needs finite numbers");
@@ -96,7 +95,7 @@ EditResult Editor::transformPoints(double dx, double dy, double rotateDeg, doubl
   EditContext& c = s.ctx;
   if (c.pick().empty()) return refused(kNoPick);
   // The identity moves nothing, and about a pivot it would round points by an ulp: no edit.
-  if (dx == 0 && dy == 0 && rotateDeg == 0 && scaleX == 1 && scaleY == 1) return {true, {}, {}};
+  if (dx == 0 && dy == 0 && rotateDeg == 0 && scaleX == 1 && scaleY == 1) return {};
   Vec2 p = pointPivot();
   Affine m = Affine::aboutPivot(p, {dx, dy}, rotateDeg, scaleX, scaleY);
   std::vector<std::size_t> indices;
@@ -113,7 +112,7 @@ EditResult Editor::transformPoints(double dx, double dy, double rotateDeg, doubl
   if (anchors)
     for (const PointGroup& g : *anchors)
       if (!withinFile(g.anchor)) return refused("the transform would move a group's anchor beyond 1e9 px");
-  if (!changed) return {true, {}, {}};  // nothing moved: no empty undo step
+  if (!changed) return {};  // nothing moved: no empty undo step
   Edit e = replaceStrokesEdit(c.doc, c.target, indices, std::move(moved), "Transform points");
   if (anchors) {
     e.groupsBefore = c.doc.groups;
@@ -121,7 +120,7 @@ EditResult Editor::transformPoints(double dx, double dy, double rotateDeg, doubl
   }
   c.commit(std::move(e));
   c.pointPivot = m(p);
-  return {true, {}, {}};
+  return {};
 }
 
 Vec2 Editor::pointPivot() const {
@@ -139,7 +138,7 @@ const std::vector<PointGroup>& Editor::groups() const {
   return g ? *g : s_->ctx.doc.groups;
 }
 
-EditResult Editor::saveGroup(std::string name, bool exclusive) {
+Result<std::string> Editor::saveGroup(std::string name, bool exclusive) {
   State& s = *s_;
   EditContext& c = s.ctx;
   if (name.empty()) return refused("a group needs a name");
@@ -154,18 +153,19 @@ EditResult Editor::saveGroup(std::string name, bool exclusive) {
   if (exclusive) takeOutPoints(after, c.drawing(), c.pick(), g.id);
   after.push_back(g);
   EditPlan p = groupsPlan(c.doc, c.target, std::move(after), "Save group");
-  p.edit.nextIdAfter = c.doc.nextId + 1;
-  p.id = g.id;
+  if (!p) return p.refusal();
+  p.value().edit.nextIdAfter = c.doc.nextId + 1;
+  p.value().id = g.id;
   std::optional<Vec2> pivot = c.pointPivot;
-  EditResult r = s.commitPlan(std::move(p));
-  if (r.ok) {
-    c.restoredGroup = r.id;
+  Result<std::string> r = s.commitPlan(std::move(p));
+  if (r.ok()) {
+    c.restoredGroup = r.value();
     c.pointPivot = pivot;
   }
   return r;
 }
 
-EditResult Editor::restoreGroup(const std::string& groupId) {
+Result<std::string> Editor::restoreGroup(const std::string& groupId) {
   State& s = *s_;
   const std::vector<PointGroup>& list = groups();
   auto i = groupIndex(list, groupId);
@@ -177,7 +177,7 @@ EditResult Editor::restoreGroup(const std::string& groupId) {
   s.ctx.restoredGroup = groupId;
   s.ctx.pointPivot = anchor;
   s.ctx.toolMessage.clear();
-  return {true, {}, groupId};
+  return groupId;
 }
 
 const std::string& Editor::restoredGroup() const {
@@ -185,30 +185,30 @@ const std::string& Editor::restoredGroup() const {
   return s_->ctx.restoredGroup;
 }
 
-EditResult Editor::renameGroup(const std::string& groupId, std::string name) {
+Result<> Editor::renameGroup(const std::string& groupId, std::string name) {
   if (name.empty()) return refused("a group needs a name");
   if (name.size() > kMaxNameBytes) return refused(nameTooLongMessage("a group"));
   std::vector<PointGroup> after = groups();
   auto i = groupIndex(after, groupId);
   if (!i) return refused("no group " + groupId + " here");
   after[*i].name = std::move(name);
-  return s_->commitPlan(groupsPlan(s_->ctx.doc, s_->ctx.target, std::move(after), "Rename group"));
+  return s_->commitPlan(groupsPlan(s_->ctx.doc, s_->ctx.target, std::move(after), "Rename group")).withoutValue();
 }
 
-EditResult Editor::deleteGroup(const std::string& groupId) {
+Result<> Editor::deleteGroup(const std::string& groupId) {
   std::vector<PointGroup> after = groups();
   if (!groupIndex(after, groupId)) return refused("no group " + groupId + " here");
   const std::string id = groupId;  // the caller's string may live in the document
   removeGroup(after, id);
   const Document& doc = s_->ctx.doc;
   EditPlan p = groupsPlan(doc, s_->ctx.target, std::move(after), "Delete group");
-  if (p.ok && !s_->ctx.target.isSketch()) dropGroupAngles(doc, s_->ctx.target.modelId, id, p);
-  EditResult r = s_->commitPlan(std::move(p));
-  if (r.ok && s_->ctx.restoredGroup == id) s_->ctx.restoredGroup.clear();
-  return r;
+  if (p && !s_->ctx.target.isSketch()) dropGroupAngles(doc, s_->ctx.target.modelId, id, p.value());
+  Result<std::string> r = s_->commitPlan(std::move(p));
+  if (r.ok() && s_->ctx.restoredGroup == id) s_->ctx.restoredGroup.clear();
+  return r.withoutValue();
 }
 
-EditResult Editor::setGroupParent(const std::string& childId, const std::string& parentId) {
+Result<> Editor::setGroupParent(const std::string& childId, const std::string& parentId) {
   std::vector<PointGroup> after = groups();
   auto child = groupIndex(after, childId);
   if (!child) return refused("no group " + childId + " here");
@@ -218,35 +218,34 @@ EditResult Editor::setGroupParent(const std::string& childId, const std::string&
   if (wouldCycle(after, childId, parentId))
     return refused("'" + after[*child].name + "' cannot hang from '" + after[*parent].name +
                    "': that group already hangs from it (a hierarchy has no loops)");
-  if (after[*child].parentId == parentId) return {true, {}, {}};
+  if (after[*child].parentId == parentId) return {};
   after[*child].parentId = parentId;
-  return s_->commitPlan(groupsPlan(s_->ctx.doc, s_->ctx.target, std::move(after), "Link group"));
+  return s_->commitPlan(groupsPlan(s_->ctx.doc, s_->ctx.target, std::move(after), "Link group")).withoutValue();
 }
 
-EditResult Editor::setGroupAnchor(const std::string& groupId, Vec2 anchor) {
+Result<> Editor::setGroupAnchor(const std::string& groupId, Vec2 anchor) {
   if (!std::isfinite(anchor.x) || !std::isfinite(anchor.y)) return refused("the anchor needs finite coordinates");
   std::vector<PointGroup> after = groups();
   auto i = groupIndex(after, groupId);
   if (!i) return refused("no group " + groupId + " here");
   after[*i].anchor = anchor;
-  EditResult r = s_->commitPlan(groupsPlan(s_->ctx.doc, s_->ctx.target, std::move(after), "Group anchor"));
-  if (r.ok && restoredGroup() == groupId) s_->ctx.pointPivot = anchor;
-  return r;
+  Result<std::string> r = s_->commitPlan(groupsPlan(s_->ctx.doc, s_->ctx.target, std::move(after), "Group anchor"));
+  if (r.ok() && restoredGroup() == groupId) s_->ctx.pointPivot = anchor;
+  return r.withoutValue();
 }
 
 const DeformSettings& Editor::deformSettings() const { return s_->ctx.doc.deform; }
 
-EditResult Editor::setDeformSettings(const DeformSettings& v) {
+Result<> Editor::setDeformSettings(const DeformSettings& v) {
   if (std::string why = deformSettingsProblem(v); !why.empty()) return refused(std::move(why));
   const Document& doc = s_->ctx.doc;
-  if (v == doc.deform) return {true, {}, {}};
-  EditPlan p;
-  p.ok = true;
+  if (v == doc.deform) return {};
+  PlannedEdit p;
   p.edit.label = "Deformation settings";
   p.edit.nextIdBefore = p.edit.nextIdAfter = doc.nextId;
   p.edit.deformBefore = doc.deform;
   p.edit.deformAfter = v;
-  return s_->commitPlan(std::move(p));
+  return s_->commitPlan(std::move(p)).withoutValue();
 }
 
 bool Editor::deformSourceReady() const { return s_->deform.sourceReady(s_->ctx); }

@@ -15,7 +15,7 @@ const DocumentModel* modelById(const Document& doc, const std::string& id) {
   auto i = modelIndex(doc.models, id);
   return i ? &doc.models[*i] : nullptr;
 }
-EditResult noModel(const std::string& id) { return {false, "no model " + id, {}}; }
+Refusal noModel(const std::string& id) { return refuse("no model " + id); }
 }  // namespace
 
 bool Editor::setTarget(const DrawingRef& ref) {
@@ -39,157 +39,165 @@ std::vector<std::string> Editor::hiddenCurves() const {
 void Editor::setCurrentPart(std::string partId) { s_->ctx.currentPart = std::move(partId); }
 const std::string& Editor::currentPart() const { return s_->ctx.currentPart; }
 
-EditResult Editor::createModel(std::string name, bool fromSelection) {
+Result<std::string> Editor::createModel(std::string name, bool fromSelection) {
   State& s = *s_;
   s.cancelGesture();
   std::vector<std::size_t> picked;
   if (fromSelection && s.ctx.target.isSketch()) picked = s.ctx.selectedIndices();
-  EditResult r = s.commitPlan(planCreateModel(s.ctx.doc, std::move(name), picked));
-  if (r.ok) setTarget({r.id, modelById(s.ctx.doc, r.id)->extremes.front().id});
+  Result<std::string> r = s.commitPlan(planCreateModel(s.ctx.doc, std::move(name), picked));
+  if (r.ok()) setTarget({r.value(), modelById(s.ctx.doc, r.value())->extremes.front().id});
   return r;
 }
 
-EditResult Editor::renameModel(const std::string& modelId, std::string name) {
+Result<> Editor::renameModel(const std::string& modelId, std::string name) {
   const DocumentModel* m = modelById(s_->ctx.doc, modelId);
   if (!m) return noModel(modelId);
-  if (name.empty()) return {false, "a model needs a name", {}};
+  if (name.empty()) return refuse("a model needs a name");
   ModelHeader before = headerOf(*m), after = before;
   after.name = std::move(name);
-  return s_->commitPlan(fromOpPlan(s_->ctx.doc, OpPlan::done({step::SetHeader{modelId, before, after}}), "Rename model"));
+  return s_->commitPlan(fromSteps(s_->ctx.doc, ModelSteps{step::SetHeader{modelId, before, after}}, "Rename model")).withoutValue();
 }
 
-EditResult Editor::deleteModel(const std::string& modelId) {
-  return s_->commitPlan(planDeleteModel(s_->ctx.doc, modelId));
+Result<> Editor::deleteModel(const std::string& modelId) {
+  return s_->commitPlan(planDeleteModel(s_->ctx.doc, modelId)).withoutValue();
 }
 
-EditResult Editor::setModelBlend(const std::string& modelId, BlendMode blend) {
+Result<> Editor::setModelBlend(const std::string& modelId, BlendMode blend) {
   const DocumentModel* m = modelById(s_->ctx.doc, modelId);
   if (!m) return noModel(modelId);
   ModelHeader before = headerOf(*m), after = before;
   after.blend = blend;
-  return s_->commitPlan(fromOpPlan(s_->ctx.doc, OpPlan::done({step::SetHeader{modelId, before, after}}), "Blend"));
+  return s_->commitPlan(fromSteps(s_->ctx.doc, ModelSteps{step::SetHeader{modelId, before, after}}, "Blend")).withoutValue();
 }
 
-EditResult Editor::addChannel(const std::string& modelId, std::string name, double min, double max,
+Result<std::string> Editor::addChannel(const std::string& modelId, std::string name, double min, double max,
                               double defaultValue) {
   Document& doc = s_->ctx.doc;
   const DocumentModel* m = modelById(doc, modelId);
   if (!m) return noModel(modelId);
-  std::uint64_t before = doc.nextId;
   Document ids;
-  ids.nextId = before;
-  EditPlan p = fromOpPlan(doc, planAddChannel(*m, ids.newId('c'), std::move(name), min, max, defaultValue), "Add channel");
-  p.edit.nextIdAfter = ids.nextId;
+  ids.nextId = doc.nextId;
+  const std::string id = ids.newId('c');
+  EditPlan p = fromSteps(doc, planAddChannel(*m, id, std::move(name), min, max, defaultValue), "Add channel");
+  if (!p) return p.refusal();
+  p.value().edit.nextIdAfter = ids.nextId;
+  p.value().id = id;
   return s_->commitPlan(std::move(p));
 }
 
-EditResult Editor::renameChannel(const std::string& modelId, const std::string& channelId, std::string name) {
+Result<> Editor::renameChannel(const std::string& modelId, const std::string& channelId, std::string name) {
   const DocumentModel* m = modelById(s_->ctx.doc, modelId);
   if (!m) return noModel(modelId);
-  return s_->commitPlan(fromOpPlan(s_->ctx.doc, planRenameChannel(*m, channelId, std::move(name)), "Rename channel"));
+  return s_->commitPlan(fromSteps(s_->ctx.doc, planRenameChannel(*m, channelId, std::move(name)), "Rename channel")).withoutValue();
 }
 
-EditResult Editor::removeChannel(const std::string& modelId, const std::string& channelId) {
-  return s_->commitPlan(planRemoveChannelEverywhere(s_->ctx.doc, modelId, channelId));
+Result<> Editor::removeChannel(const std::string& modelId, const std::string& channelId) {
+  return s_->commitPlan(planRemoveChannelEverywhere(s_->ctx.doc, modelId, channelId)).withoutValue();
 }
 
-EditResult Editor::addPart(const std::string& modelId, std::string name) {
+Result<std::string> Editor::addPart(const std::string& modelId, std::string name) {
   Document& doc = s_->ctx.doc;
   const DocumentModel* m = modelById(doc, modelId);
   if (!m) return noModel(modelId);
   Document ids;
   ids.nextId = doc.nextId;
-  EditPlan p = fromOpPlan(doc, planAddPart(*m, ids.newId('p'), std::move(name)), "Add part");
-  p.edit.nextIdAfter = ids.nextId;
+  const std::string id = ids.newId('p');
+  EditPlan p = fromSteps(doc, planAddPart(*m, id, std::move(name)), "Add part");
+  if (!p) return p.refusal();
+  p.value().edit.nextIdAfter = ids.nextId;
+  p.value().id = id;
   return s_->commitPlan(std::move(p));
 }
 
-EditResult Editor::renamePart(const std::string& modelId, const std::string& partId, std::string name) {
+Result<> Editor::renamePart(const std::string& modelId, const std::string& partId, std::string name) {
   const DocumentModel* m = modelById(s_->ctx.doc, modelId);
   if (!m) return noModel(modelId);
-  return s_->commitPlan(fromOpPlan(s_->ctx.doc, planRenamePart(*m, partId, std::move(name)), "Rename part"));
+  return s_->commitPlan(fromSteps(s_->ctx.doc, planRenamePart(*m, partId, std::move(name)), "Rename part")).withoutValue();
 }
 
-EditResult Editor::deletePart(const std::string& modelId, const std::string& partId) {
+Result<> Editor::deletePart(const std::string& modelId, const std::string& partId) {
   const DocumentModel* m = modelById(s_->ctx.doc, modelId);
   if (!m) return noModel(modelId);
-  EditResult r = s_->commitPlan(fromOpPlan(s_->ctx.doc, planDeletePart(*m, partId), "Delete part"));
-  if (r.ok && s_->ctx.currentPart == partId) s_->ctx.currentPart.clear();
-  return r;
+  Result<std::string> r = s_->commitPlan(fromSteps(s_->ctx.doc, planDeletePart(*m, partId), "Delete part"));
+  if (r.ok() && s_->ctx.currentPart == partId) s_->ctx.currentPart.clear();
+  return r.withoutValue();
 }
 
-EditResult Editor::assignSelectionToPart(const std::string& partId) {
+Result<> Editor::assignSelectionToPart(const std::string& partId) {
   const DrawingRef& t = s_->ctx.target;
-  if (t.isSketch()) return {false, "the sketch layer has no parts", {}};
+  if (t.isSketch()) return refuse("the sketch layer has no parts");
   const DocumentModel* m = modelById(s_->ctx.doc, t.modelId);
   if (!m) return noModel(t.modelId);
-  return s_->commitPlan(fromOpPlan(s_->ctx.doc, planAssignToPart(*m, s_->ctx.selection, partId), "Assign to part"));
+  return s_->commitPlan(fromSteps(s_->ctx.doc, planAssignToPart(*m, s_->ctx.selection, partId), "Assign to part")).withoutValue();
 }
 
-EditResult Editor::createExtreme(const std::string& modelId, std::vector<double> coords) {
+Result<std::string> Editor::createExtreme(const std::string& modelId, std::vector<double> coords) {
   Document& doc = s_->ctx.doc;
   const DocumentModel* m = modelById(doc, modelId);
   if (!m) return noModel(modelId);
   Document ids;
   ids.nextId = doc.nextId;
-  EditPlan p = fromOpPlan(doc, planCreateExtreme(*m, ids.newId('e'), std::move(coords)), "New extreme");
-  p.edit.nextIdAfter = ids.nextId;
-  EditResult r = s_->commitPlan(std::move(p));
-  if (r.ok) setTarget({modelId, r.id});
+  const std::string id = ids.newId('e');
+  EditPlan p = fromSteps(doc, planCreateExtreme(*m, id, std::move(coords)), "New extreme");
+  if (!p) return p.refusal();
+  p.value().edit.nextIdAfter = ids.nextId;
+  p.value().id = id;
+  Result<std::string> r = s_->commitPlan(std::move(p));
+  if (r.ok()) setTarget({modelId, r.value()});
   return r;
 }
 
-EditResult Editor::moveExtreme(const std::string& modelId, const std::string& extremeId, std::vector<double> coords) {
+Result<> Editor::moveExtreme(const std::string& modelId, const std::string& extremeId, std::vector<double> coords) {
   const DocumentModel* m = modelById(s_->ctx.doc, modelId);
   if (!m) return noModel(modelId);
-  return s_->commitPlan(fromOpPlan(s_->ctx.doc, planMoveExtreme(*m, extremeId, std::move(coords)), "Move extreme"));
+  return s_->commitPlan(fromSteps(s_->ctx.doc, planMoveExtreme(*m, extremeId, std::move(coords)), "Move extreme")).withoutValue();
 }
 
-EditResult Editor::deleteExtreme(const std::string& modelId, const std::string& extremeId) {
+Result<> Editor::deleteExtreme(const std::string& modelId, const std::string& extremeId) {
   const DocumentModel* m = modelById(s_->ctx.doc, modelId);
   if (!m) return noModel(modelId);
-  return s_->commitPlan(fromOpPlan(s_->ctx.doc, planDeleteExtreme(*m, extremeId), "Delete extreme"));
+  return s_->commitPlan(fromSteps(s_->ctx.doc, planDeleteExtreme(*m, extremeId), "Delete extreme")).withoutValue();
 }
 
-EditResult Editor::movePartInOrder(const DrawingRef& extreme, const std::string& partId, std::size_t position) {
+Result<> Editor::movePartInOrder(const DrawingRef& extreme, const std::string& partId, std::size_t position) {
   const DocumentModel* m = modelById(s_->ctx.doc, extreme.modelId);
   if (!m) return noModel(extreme.modelId);
-  return s_->commitPlan(fromOpPlan(s_->ctx.doc, planMovePart(*m, extreme.extremeId, partId, position), "Sorting order"));
+  return s_->commitPlan(fromSteps(s_->ctx.doc, planMovePart(*m, extreme.extremeId, partId, position), "Sorting order")).withoutValue();
 }
 
-EditResult Editor::moveCurveInOrder(const DrawingRef& extreme, const std::string& curveId, std::size_t position) {
+Result<> Editor::moveCurveInOrder(const DrawingRef& extreme, const std::string& curveId, std::size_t position) {
   const DocumentModel* m = modelById(s_->ctx.doc, extreme.modelId);
   if (!m) return noModel(extreme.modelId);
-  return s_->commitPlan(fromOpPlan(s_->ctx.doc, planMoveCurve(*m, extreme.extremeId, curveId, position), "Sorting order"));
+  return s_->commitPlan(fromSteps(s_->ctx.doc, planMoveCurve(*m, extreme.extremeId, curveId, position), "Sorting order")).withoutValue();
 }
 
-EditResult Editor::setCurveVisible(const DrawingRef& extreme, const std::string& curveId, bool visible) {
+Result<> Editor::setCurveVisible(const DrawingRef& extreme, const std::string& curveId, bool visible) {
   const DocumentModel* m = modelById(s_->ctx.doc, extreme.modelId);
   if (!m) return noModel(extreme.modelId);
-  return s_->commitPlan(fromOpPlan(s_->ctx.doc, planSetVisible(*m, extreme.extremeId, curveId, visible),
-                                   visible ? "Show curve" : "Hide curve"));
+  return s_->commitPlan(fromSteps(s_->ctx.doc, planSetVisible(*m, extreme.extremeId, curveId, visible),
+                                   visible ? "Show curve" : "Hide curve")).withoutValue();
 }
 
-EditResult Editor::addInstance(const std::string& modelId, glm::dvec3 position, Orientation orientation) {
+Result<std::string> Editor::addInstance(const std::string& modelId, glm::dvec3 position, Orientation orientation) {
   return s_->commitPlan(planAddInstance(s_->ctx.doc, modelId, position, orientation));
 }
-EditResult Editor::placeInstance(const std::string& instanceId, glm::dvec3 position, Orientation orientation) {
-  return s_->commitPlan(planPlaceInstance(s_->ctx.doc, instanceId, position, orientation));
+Result<> Editor::placeInstance(const std::string& instanceId, glm::dvec3 position, Orientation orientation) {
+  return s_->commitPlan(planPlaceInstance(s_->ctx.doc, instanceId, position, orientation)).withoutValue();
 }
-EditResult Editor::removeInstance(const std::string& instanceId) {
-  return s_->commitPlan(planRemoveInstance(s_->ctx.doc, instanceId));
+Result<> Editor::removeInstance(const std::string& instanceId) {
+  return s_->commitPlan(planRemoveInstance(s_->ctx.doc, instanceId)).withoutValue();
 }
-EditResult Editor::setKey(const TrackTarget& target, Key key) {
-  return s_->commitPlan(planSetKey(s_->ctx.doc, target, key));
+Result<> Editor::setKey(const TrackTarget& target, Key key) {
+  return s_->commitPlan(planSetKey(s_->ctx.doc, target, key)).withoutValue();
 }
-EditResult Editor::deleteKey(const TrackTarget& target, double frame) {
-  return s_->commitPlan(planDeleteKey(s_->ctx.doc, target, frame));
+Result<> Editor::deleteKey(const TrackTarget& target, double frame) {
+  return s_->commitPlan(planDeleteKey(s_->ctx.doc, target, frame)).withoutValue();
 }
-EditResult Editor::moveKey(const TrackTarget& target, double fromFrame, double toFrame) {
-  return s_->commitPlan(planMoveKey(s_->ctx.doc, target, fromFrame, toFrame));
+Result<> Editor::moveKey(const TrackTarget& target, double fromFrame, double toFrame) {
+  return s_->commitPlan(planMoveKey(s_->ctx.doc, target, fromFrame, toFrame)).withoutValue();
 }
-EditResult Editor::setFps(int fps) { return s_->commitPlan(planSetFps(s_->ctx.doc, fps)); }
-EditResult Editor::setFrameCount(int frames) { return s_->commitPlan(planSetFrameCount(s_->ctx.doc, frames)); }
-EditResult Editor::setCamera(const Camera& camera) { return s_->commitPlan(planSetCamera(s_->ctx.doc, camera)); }
+Result<> Editor::setFps(int fps) { return s_->commitPlan(planSetFps(s_->ctx.doc, fps)).withoutValue(); }
+Result<> Editor::setFrameCount(int frames) { return s_->commitPlan(planSetFrameCount(s_->ctx.doc, frames)).withoutValue(); }
+Result<> Editor::setCamera(const Camera& camera) { return s_->commitPlan(planSetCamera(s_->ctx.doc, camera)).withoutValue(); }
 
 }  // namespace ink

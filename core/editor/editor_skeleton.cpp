@@ -32,63 +32,63 @@ void Editor::selectBone(std::string boneId) {
   s_->skel.tailTurns = !s_->skel.selectedBone.empty();
 }
 
-EditResult Editor::addBone(const std::string& modelId, const std::string& parentId, Vec2 head, Vec2 tail,
+Result<std::string> Editor::addBone(const std::string& modelId, const std::string& parentId, Vec2 head, Vec2 tail,
                            std::string name) {
-  EditResult r = s_->commitPlan(planAddBone(s_->ctx.doc, modelId, parentId, head, tail, std::move(name)));
-  if (r.ok) s_->skel.selectedBone = r.id, s_->skel.tailTurns = false;
+  Result<std::string> r = s_->commitPlan(planAddBone(s_->ctx.doc, modelId, parentId, head, tail, std::move(name)));
+  if (r.ok()) s_->skel.selectedBone = r.value(), s_->skel.tailTurns = false;
   return r;
 }
-EditResult Editor::renameBone(const std::string& modelId, const std::string& boneId, std::string name) {
-  return s_->commitPlan(planRenameBone(s_->ctx.doc, modelId, boneId, std::move(name)));
+Result<> Editor::renameBone(const std::string& modelId, const std::string& boneId, std::string name) {
+  return s_->commitPlan(planRenameBone(s_->ctx.doc, modelId, boneId, std::move(name))).withoutValue();
 }
-EditResult Editor::deleteBone(const std::string& modelId, const std::string& boneId) {
-  return s_->commitPlan(planDeleteBone(s_->ctx.doc, modelId, boneId));
+Result<> Editor::deleteBone(const std::string& modelId, const std::string& boneId) {
+  return s_->commitPlan(planDeleteBone(s_->ctx.doc, modelId, boneId)).withoutValue();
 }
-EditResult Editor::setBoneParent(const std::string& modelId, const std::string& boneId, const std::string& parentId) {
-  return s_->commitPlan(planSetBoneParent(s_->ctx.doc, modelId, boneId, parentId));
+Result<> Editor::setBoneParent(const std::string& modelId, const std::string& boneId, const std::string& parentId) {
+  return s_->commitPlan(planSetBoneParent(s_->ctx.doc, modelId, boneId, parentId)).withoutValue();
 }
-EditResult Editor::setBoneRest(const std::string& modelId, const std::string& boneId, double length, BoneAngles rest) {
-  return s_->commitPlan(planSetBoneRest(s_->ctx.doc, modelId, boneId, length, rest));
+Result<> Editor::setBoneRest(const std::string& modelId, const std::string& boneId, double length, BoneAngles rest) {
+  return s_->commitPlan(planSetBoneRest(s_->ctx.doc, modelId, boneId, length, rest)).withoutValue();
 }
-EditResult Editor::setBoneLimits(const std::string& modelId, const std::string& boneId, const JointLimits& limits) {
-  return s_->commitPlan(planSetBoneLimits(s_->ctx.doc, modelId, boneId, limits));
+Result<> Editor::setBoneLimits(const std::string& modelId, const std::string& boneId, const JointLimits& limits) {
+  return s_->commitPlan(planSetBoneLimits(s_->ctx.doc, modelId, boneId, limits)).withoutValue();
 }
-EditResult Editor::bindToBone(const std::string& modelId, const std::string& partId, const std::string& curveId,
+Result<> Editor::bindToBone(const std::string& modelId, const std::string& partId, const std::string& curveId,
                               const std::string& boneId) {
-  return s_->commitPlan(planBindToBone(s_->ctx.doc, modelId, partId, curveId, boneId));
+  return s_->commitPlan(planBindToBone(s_->ctx.doc, modelId, partId, curveId, boneId)).withoutValue();
 }
-EditResult Editor::bindCurvesToBone(const std::string& modelId, const std::vector<std::string>& curveIds,
+Result<> Editor::bindCurvesToBone(const std::string& modelId, const std::vector<std::string>& curveIds,
                                     const std::string& boneId) {
-  if (curveIds.empty()) return {false, "bind which curves? none is selected", {}};
+  if (curveIds.empty()) return refuse("bind which curves? none is selected");
   const DocumentModel* m = findModel(s_->ctx.doc, modelId);
-  if (!m) return {false, "no model " + modelId, {}};
-  if (m->skeleton.boneIndex(boneId) == kNoBone) return {false, "no bone " + boneId + " in this model", {}};
+  if (!m) return refuse("no model " + modelId);
+  if (m->skeleton.boneIndex(boneId) == kNoBone) return refuse("no bone " + boneId + " in this model");
   // The new skeleton binds them all; planSkeleton checks it (curves of the model) as a whole.
   Skeleton sk = m->skeleton;
   for (const std::string& id : curveIds) {
-    if (id.empty()) return {false, "bind which curve? a curve id is empty", {}};
+    if (id.empty()) return refuse("bind which curve? a curve id is empty");
     BoneBinding b{{}, id, boneId, {}, {}};
     auto at = std::find_if(sk.bindings.begin(), sk.bindings.end(),
                            [&](const BoneBinding& x) { return x.partId.empty() && x.curveId == id; });
     if (at != sk.bindings.end()) *at = std::move(b);
     else sk.bindings.push_back(std::move(b));
   }
-  return s_->commitPlan(planSkeleton(s_->ctx.doc, modelId, std::move(sk), "Bind curves to bone"));
+  return s_->commitPlan(planSkeleton(s_->ctx.doc, modelId, std::move(sk), "Bind curves to bone")).withoutValue();
 }
 
-EditResult Editor::setBindingWeights(const std::string& modelId, const std::string& partId, const std::string& curveId,
+Result<> Editor::setBindingWeights(const std::string& modelId, const std::string& partId, const std::string& curveId,
                                      const std::string& secondBoneId, std::vector<WeightKnot> weights) {
   return s_->commitPlan(
-      planSetBindingWeights(s_->ctx.doc, modelId, partId, curveId, secondBoneId, std::move(weights)));
+      planSetBindingWeights(s_->ctx.doc, modelId, partId, curveId, secondBoneId, std::move(weights))).withoutValue();
 }
-EditResult Editor::unbind(const std::string& modelId, const std::string& partId, const std::string& curveId) {
-  return s_->commitPlan(planUnbind(s_->ctx.doc, modelId, partId, curveId));
+Result<> Editor::unbind(const std::string& modelId, const std::string& partId, const std::string& curveId) {
+  return s_->commitPlan(planUnbind(s_->ctx.doc, modelId, partId, curveId)).withoutValue();
 }
-EditResult Editor::addOrderOverride(const std::string& modelId, OrderOverride override) {
+Result<std::string> Editor::addOrderOverride(const std::string& modelId, OrderOverride override) {
   return s_->commitPlan(planAddOrderOverride(s_->ctx.doc, modelId, std::move(override)));
 }
-EditResult Editor::removeOrderOverride(const std::string& modelId, const std::string& overrideId) {
-  return s_->commitPlan(planRemoveOrderOverride(s_->ctx.doc, modelId, overrideId));
+Result<> Editor::removeOrderOverride(const std::string& modelId, const std::string& overrideId) {
+  return s_->commitPlan(planRemoveOrderOverride(s_->ctx.doc, modelId, overrideId)).withoutValue();
 }
 void Editor::setShowWeights(bool on) { s_->skel.showWeights = on; }
 bool Editor::showWeights() const { return s_->skel.showWeights; }
@@ -104,34 +104,34 @@ std::optional<BoneAngles> Editor::bonePoseAt(const std::string& instanceId, cons
   return ink::bonePoseAt(s_->ctx.doc, instanceId, boneId, frame);
 }
 
-EditResult Editor::poseBone(const std::string& instanceId, const std::string& boneId, BoneAngles pose, double frame,
+Result<> Editor::poseBone(const std::string& instanceId, const std::string& boneId, BoneAngles pose, double frame,
                             KeyInterpolation interpolation) {
   const DocumentModel* m = modelOfInstance(s_->ctx.doc, instanceId);
-  if (m && m->skeleton.boneIndex(boneId) == kNoBone) return {false, "no bone " + boneId + " in this model", {}};
+  if (m && m->skeleton.boneIndex(boneId) == kNoBone) return refuse("no bone " + boneId + " in this model");
   return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, {{boneId, pose.yaw, pose.pitch, pose.roll}}, frame,
-                                     interpolation, "Pose bone"));
+                                     interpolation, "Pose bone")).withoutValue();
 }
 
-EditResult Editor::reachFor(const std::string& instanceId, const std::string& endBoneId, std::size_t chainLength,
+Result<> Editor::reachFor(const std::string& instanceId, const std::string& endBoneId, std::size_t chainLength,
                             Vec2 target, double frame) {
   auto posed = posedInstanceAt(s_->ctx.doc, instanceId, frame);
-  if (!posed) return {false, "no instance " + instanceId + " with a model", {}};
+  if (!posed) return refuse("no instance " + instanceId + " with a model");
   if (posed->model->skeleton.boneIndex(endBoneId) == kNoBone)
-    return {false, "no bone " + endBoneId + " in this model", {}};
-  if (!std::isfinite(target.x) || !std::isfinite(target.y)) return {false, "the target must be a point", {}};
+    return refuse("no bone " + endBoneId + " in this model");
+  if (!std::isfinite(target.x) || !std::isfinite(target.y)) return refuse("the target must be a point");
   auto pose = reachPose(*posed, endBoneId, chainLength, target);
-  if (!pose) return {false, "the chain cannot reach for a point there from this view", {}};
-  return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, *pose, frame, KeyInterpolation::Linear, "Reach"));
+  if (!pose) return refuse("the chain cannot reach for a point there from this view");
+  return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, *pose, frame, KeyInterpolation::Linear, "Reach")).withoutValue();
 }
 
-EditResult Editor::flipBend(const std::string& instanceId, const std::string& endBoneId, double frame) {
+Result<> Editor::flipBend(const std::string& instanceId, const std::string& endBoneId, double frame) {
   auto posed = posedInstanceAt(s_->ctx.doc, instanceId, frame);
-  if (!posed) return {false, "no instance " + instanceId + " with a model", {}};
+  if (!posed) return refuse("no instance " + instanceId + " with a model");
   if (posed->model->skeleton.boneIndex(endBoneId) == kNoBone)
-    return {false, "no bone " + endBoneId + " in this model", {}};
+    return refuse("no bone " + endBoneId + " in this model");
   auto pose = flippedBendPose(*posed, endBoneId);
-  if (!pose) return {false, "bone " + endBoneId + " has no parent: a bend needs two bones", {}};
-  return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, *pose, frame, KeyInterpolation::Linear, "Flip bend"));
+  if (!pose) return refuse("bone " + endBoneId + " has no parent: a bend needs two bones");
+  return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, *pose, frame, KeyInterpolation::Linear, "Flip bend")).withoutValue();
 }
 
 void Editor::setIkChainLength(std::size_t bones) { s_->skel.ikChainLength = std::clamp<std::size_t>(bones, 1, kMaxIkChainLength); }
@@ -141,27 +141,27 @@ std::vector<BonePose> Editor::poseAt(const std::string& instanceId, double frame
   return ink::poseAt(s_->ctx.doc, instanceId, frame);
 }
 
-EditResult Editor::pastePose(const std::string& instanceId, const std::vector<BonePose>& pose, double frame) {
-  return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, pose, frame, KeyInterpolation::Linear, "Paste pose"));
+Result<> Editor::pastePose(const std::string& instanceId, const std::vector<BonePose>& pose, double frame) {
+  return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, pose, frame, KeyInterpolation::Linear, "Paste pose")).withoutValue();
 }
 
-EditResult Editor::moveBoneKey(const std::string& instanceId, const std::string& boneId, double fromFrame,
+Result<> Editor::moveBoneKey(const std::string& instanceId, const std::string& boneId, double fromFrame,
                                double toFrame) {
-  return s_->commitPlan(planMoveBoneKey(s_->ctx.doc, instanceId, boneId, fromFrame, toFrame));
+  return s_->commitPlan(planMoveBoneKey(s_->ctx.doc, instanceId, boneId, fromFrame, toFrame)).withoutValue();
 }
-EditResult Editor::deleteBoneKey(const std::string& instanceId, const std::string& boneId, double frame) {
-  return s_->commitPlan(planDeleteBoneKey(s_->ctx.doc, instanceId, boneId, frame));
+Result<> Editor::deleteBoneKey(const std::string& instanceId, const std::string& boneId, double frame) {
+  return s_->commitPlan(planDeleteBoneKey(s_->ctx.doc, instanceId, boneId, frame)).withoutValue();
 }
-EditResult Editor::setBoneKeyInterpolation(const std::string& instanceId, const std::string& boneId, double frame,
+Result<> Editor::setBoneKeyInterpolation(const std::string& instanceId, const std::string& boneId, double frame,
                                            KeyInterpolation interpolation, double tension, double continuity,
                                            double bias) {
   return s_->commitPlan(
-      planSetBoneKeyInterpolation(s_->ctx.doc, instanceId, boneId, frame, interpolation, tension, continuity, bias));
+      planSetBoneKeyInterpolation(s_->ctx.doc, instanceId, boneId, frame, interpolation, tension, continuity, bias)).withoutValue();
 }
 
-EditResult Editor::createPartExtreme(const std::string& instanceId, const std::string& partId, double frame) {
-  EditResult r = s_->commitPlan(planCreatePartExtreme(s_->ctx.doc, instanceId, partId, frame));
-  if (r.ok) setTarget({modelOfInstance(s_->ctx.doc, instanceId)->id, r.id});
+Result<std::string> Editor::createPartExtreme(const std::string& instanceId, const std::string& partId, double frame) {
+  Result<std::string> r = s_->commitPlan(planCreatePartExtreme(s_->ctx.doc, instanceId, partId, frame));
+  if (r.ok()) setTarget({modelOfInstance(s_->ctx.doc, instanceId)->id, r.value()});
   return r;
 }
 

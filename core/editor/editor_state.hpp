@@ -76,7 +76,7 @@ struct Editor::State {
         if (g.id == ctx.restoredGroup) ctx.pointPivot = g.anchor;
   }
   /// Commits a planned model/scene/timeline edit; the result says what happened.
-  EditResult commitPlan(EditPlan plan) {
+  Result<std::string> commitPlan(EditPlan plan) {
     cancelGesture();
     return commitPlanned(ctx, std::move(plan));
   }

@@ -81,12 +81,12 @@ void PoseTool::preview(EditContext& ctx, Vec2 pointer) {
   takeBackPreview(ctx);
   EditPlan plan = planPoseKeys(ctx.doc, skel_.poseInstance, *pose, skel_.poseFrame, KeyInterpolation::Linear,
                                body_ ? "Turn bone out of the picture" : skel_.ikChainLength <= 1 ? "Turn bone" : "Reach");
-  if (!plan.ok) {
-    ctx.toolMessage = plan.error;
+  if (!plan) {
+    ctx.toolMessage = plan.error();
     return;
   }
-  applyEdit(ctx.doc, plan.edit);
-  shown_ = std::move(plan.edit);
+  applyEdit(ctx.doc, plan.value().edit);
+  shown_ = std::move(plan.value().edit);
   ctx.history.noteChange();
 }
 

@@ -84,9 +84,9 @@ bool ProjectReader::readTip(BrushTip& out, std::size_t index, IdIndex& ids) {
                 std::to_string(kMaxTipFileBytes) + " (2 MiB)");
   Base64Result png = fromBase64(base64);
   if (!png.ok) return fail(png.error);
-  TipResult tip = makeTip(std::move(out.id), std::move(out.name), std::move(png.bytes));
-  if (!tip.ok) return fail("not a usable brush tip: " + tip.error);
-  out = std::move(tip.tip);
+  Result<BrushTip> tip = makeTip(std::move(out.id), std::move(out.name), std::move(png.bytes));
+  if (!tip) return fail("not a usable brush tip: " + tip.error());
+  out = std::move(tip).value();
   return true;
 }
 

@@ -15,7 +15,7 @@ namespace {
 
 bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-IkResult refused() { return {false, std::numeric_limits<double>::infinity(), 0}; }
+Refusal refused() { return refuse("the chain is not a run of bones from parent to child, or the target is not a point"); }
 
 // Solvers see the pose sized to the bones (missing entries are the rest).
 bool prepare(const Skeleton& skeleton, std::vector<glm::dquat>& pose, const IkChain& chain, const glm::dvec3& target,
@@ -31,7 +31,7 @@ bool anyLimits(const ChainPose& frames) {
   return false;
 }
 
-IkResult finish(const ChainPose& frames, std::vector<glm::dquat>& pose, int iterations, const glm::dvec3& target,
+IkReach finish(const ChainPose& frames, std::vector<glm::dquat>& pose, int iterations, const glm::dvec3& target,
                 double tolerance) {
   frames.writeTo(pose);
   const double distance = glm::length(target - frames.end());
@@ -54,7 +54,7 @@ IkChain chainEndingAt(const Skeleton& skeleton, std::size_t endBone, std::size_t
   return chain;
 }
 
-IkResult solveTwoBone(const Skeleton& skeleton, std::vector<glm::dquat>& pose, const IkChain& chain,
+Result<IkReach> solveTwoBone(const Skeleton& skeleton, std::vector<glm::dquat>& pose, const IkChain& chain,
                       const glm::dvec3& target, const glm::dvec3& pole, double tolerance) {
   ChainPose frames;
   if (chain.size() != 2 || !finite(pole) || !prepare(skeleton, pose, chain, target, frames)) return refused();
@@ -62,7 +62,7 @@ IkResult solveTwoBone(const Skeleton& skeleton, std::vector<glm::dquat>& pose, c
   return finish(frames, pose, 1, target, tolerance);
 }
 
-IkResult solveChain(const Skeleton& skeleton, std::vector<glm::dquat>& pose, const IkChain& chain,
+Result<IkReach> solveChain(const Skeleton& skeleton, std::vector<glm::dquat>& pose, const IkChain& chain,
                     const glm::dvec3& target, int maxIterations, double tolerance) {
   ChainPose frames;
   if (!prepare(skeleton, pose, chain, target, frames)) return refused();

@@ -8,19 +8,21 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include "core/base/result.hpp"
 #include "core/rig/bone.hpp"
 
 namespace ink {
 
-struct IkResult {
+/// How a solve ended.
+struct IkReach {
   bool reached = false;  // the end is within the tolerance of the target
   double distance = 0;   // end to target after the solve, px
   int iterations = 0;    // 1 for the analytic solve
 };
 
-/// Both solvers refuse (pose untouched; reached false, iterations 0, distance infinite) a chain
-/// that is empty, names a bone out of range or is not a parent-to-child run of the skeleton
-/// (solveTwoBone: not exactly 2 bones), and a non-finite target or pole. After every joint
+/// Both solvers refuse (pose untouched) a chain that is empty, names a bone out of range or is
+/// not a parent-to-child run of the skeleton (solveTwoBone: not exactly 2 bones), and a
+/// non-finite target or pole. After every joint
 /// turn a bone with limits on is clamped to them (rig/joint_limits.hpp clampToLimits), so a
 /// target the limits forbid is reported not reached.
 
@@ -36,7 +38,7 @@ IkChain chainEndingAt(const Skeleton& skeleton, std::size_t endBone, std::size_t
 /// target. Closer than |L1 - L2|: folds as far as it goes. A pole on the line to the target
 /// keeps the way the limb bends now; a straight limb then bends up the picture plane (-y).
 /// `pose` by bone index (grown with the rest to the bones' count when shorter).
-IkResult solveTwoBone(const Skeleton& skeleton, std::vector<glm::dquat>& pose, const IkChain& chain,
+Result<IkReach> solveTwoBone(const Skeleton& skeleton, std::vector<glm::dquat>& pose, const IkChain& chain,
                       const glm::dvec3& target, const glm::dvec3& pole, double tolerance = 0.01);
 
 /// Any chain: cyclic coordinate descent from the end towards the root, until the end is within
@@ -45,7 +47,7 @@ IkResult solveTwoBone(const Skeleton& skeleton, std::vector<glm::dquat>& pose, c
 /// reaching pass (FABRIK, turned into joint rotations) and a damped least-squares step (see
 /// rig/chain_moves.hpp): a few sweeps. A two-bone chain bends as a limb (keeping its bend).
 /// Out of reach: straight at the target in one sweep.
-IkResult solveChain(const Skeleton& skeleton, std::vector<glm::dquat>& pose, const IkChain& chain,
+Result<IkReach> solveChain(const Skeleton& skeleton, std::vector<glm::dquat>& pose, const IkChain& chain,
                     const glm::dvec3& target, int maxIterations = 32, double tolerance = 0.01);
 
 }  // namespace ink

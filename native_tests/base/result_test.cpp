@@ -41,6 +41,13 @@ TEST(Result, a_refusal_passes_on_to_a_call_of_another_type) {
   EXPECT_EQ(outer.error(), inner.error());
 }
 
+TEST(Result, without_its_value_a_result_is_only_done_or_refused) {
+  const Result<int> done = doubled(2), refused = doubled(-2);
+  EXPECT_TRUE(done.withoutValue().ok());
+  EXPECT_FALSE(refused.withoutValue().ok());
+  EXPECT_EQ(refused.withoutValue().error(), refused.error());
+}
+
 TEST(Result, a_call_without_a_value_is_done_or_refused) {
   EXPECT_TRUE(only(true).ok());
   EXPECT_EQ(only(false).error(), "not allowed");

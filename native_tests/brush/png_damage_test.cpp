@@ -34,13 +34,13 @@ void fixCrcs(std::string& png) {
 
 /// Decodes and checks the result is either a sound image or a refusal with a reason.
 ::testing::AssertionResult decodesSoundly(const std::string& png, bool* decoded = nullptr) {
-  PngImage image = decodePng(png, 512);
-  if (decoded) *decoded = image.ok;
-  bool sound = image.ok ? image.width >= 1 && image.width <= 512 && image.height >= 1 && image.height <= 512 &&
-                              image.rgba.size() == std::size_t(image.width) * std::size_t(image.height) * 4
-                        : !image.error.empty() && image.rgba.empty();
+  Result<PngImage> image = decodePng(png, 512);
+  if (decoded) *decoded = image.ok();
+  bool sound = image.ok() ? image.value().width >= 1 && image.value().width <= 512 && image.value().height >= 1 && image.value().height <= 512 &&
+                              image.value().rgba.size() == std::size_t(image.value().width) * std::size_t(image.value().height) * 4
+                        : !image.error().empty();
   if (sound) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << (image.ok ? "an image of the wrong size" : "a refusal without a reason");
+  return ::testing::AssertionFailure() << (image.ok() ? "an image of the wrong size" : "a refusal without a reason");
 }
 
 std::vector<std::string> smallFixtures() {
@@ -54,9 +54,9 @@ TEST(PngDamage, every_cut_of_every_fixture_is_refused) {
   for (const std::string& name : smallFixtures()) {
     const std::string png = file(name);
     for (std::size_t n = 0; n < png.size(); ++n) {
-      PngImage image = decodePng(png.substr(0, n), 512);
-      ASSERT_FALSE(image.ok) << name << " cut at " << n;
-      ASSERT_FALSE(image.error.empty()) << name << " cut at " << n;
+      Result<PngImage> image = decodePng(png.substr(0, n), 512);
+      ASSERT_FALSE(image.ok()) << name << " cut at " << n;
+      ASSERT_FALSE(image.error().empty()) << name << " cut at " << n;
     }
   }
 }
@@ -68,9 +68,9 @@ TEST(PngDamage, every_flipped_byte_is_caught_by_a_check) {
     for (std::size_t i = 0; i < png.size(); ++i) {
       std::string bad = png;
       bad[i] = char(bad[i] ^ 0x10);
-      PngImage image = decodePng(bad, 512);
-      ASSERT_FALSE(image.ok) << name << " byte " << i;
-      ASSERT_FALSE(image.error.empty()) << name << " byte " << i;
+      Result<PngImage> image = decodePng(bad, 512);
+      ASSERT_FALSE(image.ok()) << name << " byte " << i;
+      ASSERT_FALSE(image.error().empty()) << name << " byte " << i;
     }
   }
 }

@@ -16,19 +16,19 @@ TEST(PngDecode, every_fixture_decodes_to_the_pixels_its_script_wrote) {
   ASSERT_GE(list.size(), 20u);
   for (const auto& f : list) {
     SCOPED_TRACE(f.name);
-    PngImage image = decodePng(file(f.name + ".png"), 512);
-    ASSERT_TRUE(image.ok) << image.error;
-    EXPECT_EQ(image.width, f.width);
-    EXPECT_EQ(image.height, f.height);
-    ASSERT_EQ(image.rgba.size(), std::size_t(f.width) * f.height * 4);
+    Result<PngImage> image = decodePng(file(f.name + ".png"), 512);
+    ASSERT_TRUE(image.ok()) << image.error();
+    EXPECT_EQ(image.value().width, f.width);
+    EXPECT_EQ(image.value().height, f.height);
+    ASSERT_EQ(image.value().rgba.size(), std::size_t(f.width) * f.height * 4);
     std::string expected = file(f.name + ".rgba");
     if (!expected.empty()) {
-      ASSERT_EQ(expected.size(), image.rgba.size());
+      ASSERT_EQ(expected.size(), image.value().rgba.size());
       for (std::size_t i = 0; i < expected.size(); ++i)
-        ASSERT_EQ(int(image.rgba[i]), int(std::uint8_t(expected[i])))
+        ASSERT_EQ(int(image.value().rgba[i]), int(std::uint8_t(expected[i])))
             << "pixel (" << i / 4 % f.width << ", " << i / 4 / f.width << ") channel " << i % 4;
     }
-    EXPECT_EQ(png_test::fnv1a64(image.rgba), f.hash);
+    EXPECT_EQ(png_test::fnv1a64(image.value().rgba), f.hash);
   }
 }
 
@@ -36,9 +36,9 @@ TEST(PngDecode, pixels_built_in_the_test_come_back_exactly) {
   const int w = 7, h = 5;
   std::vector<std::uint8_t> rgba;
   for (int i = 0; i < w * h * 4; ++i) rgba.push_back(std::uint8_t(i * 37 + 11));
-  PngImage image = decodePng(png_test::rgbaPng(w, h, rgba), 512);
-  ASSERT_TRUE(image.ok) << image.error;
-  EXPECT_EQ(image.rgba, rgba);
+  Result<PngImage> image = decodePng(png_test::rgbaPng(w, h, rgba), 512);
+  ASSERT_TRUE(image.ok()) << image.error();
+  EXPECT_EQ(image.value().rgba, rgba);
 }
 
 TEST(PngDecode, image_data_in_many_small_stored_blocks_joins_up) {
@@ -52,9 +52,9 @@ TEST(PngDecode, image_data_in_many_small_stored_blocks_joins_up) {
   }
   std::string png = png_test::kSignature + png_test::chunk("IHDR", png_test::ihdr(w, h, 8, 6)) +
                     png_test::chunk("IDAT", png_test::storedZlib(raw, 5)) + png_test::chunk("IEND", "");
-  PngImage image = decodePng(png, 512);
-  ASSERT_TRUE(image.ok) << image.error;
-  EXPECT_EQ(image.rgba, rgba);
+  Result<PngImage> image = decodePng(png, 512);
+  ASSERT_TRUE(image.ok()) << image.error();
+  EXPECT_EQ(image.value().rgba, rgba);
 }
 
 TEST(PngDecode, an_empty_stored_block_is_allowed_between_others) {
@@ -67,9 +67,9 @@ TEST(PngDecode, an_empty_stored_block_is_allowed_between_others) {
   z += png_test::be32(b << 16 | a);
   std::string png = png_test::kSignature + png_test::chunk("IHDR", png_test::ihdr(1, 1, 8, 6)) +
                     png_test::chunk("IDAT", z) + png_test::chunk("IEND", "");
-  PngImage image = decodePng(png, 512);
-  ASSERT_TRUE(image.ok) << image.error;
-  EXPECT_EQ(image.rgba, (std::vector<std::uint8_t>{0x10, 0x20, 0x30, 0x40}));
+  Result<PngImage> image = decodePng(png, 512);
+  ASSERT_TRUE(image.ok()) << image.error();
+  EXPECT_EQ(image.value().rgba, (std::vector<std::uint8_t>{0x10, 0x20, 0x30, 0x40}));
 }
 
 }  // namespace

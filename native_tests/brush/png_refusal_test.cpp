@@ -11,10 +11,9 @@ namespace {
 using namespace png_test;
 
 std::string refusal(const std::string& png) {
-  PngImage image = decodePng(png, 512);
-  EXPECT_FALSE(image.ok);
-  EXPECT_TRUE(image.rgba.empty());
-  return image.error;
+  Result<PngImage> image = decodePng(png, 512);
+  EXPECT_FALSE(image.ok());
+  return image.error();
 }
 
 /// A PNG of `header` (IHDR bytes) with these chunks between IHDR and IEND.
@@ -29,7 +28,7 @@ TEST(PngRefusal, a_file_without_the_signature_is_not_a_png) {
   EXPECT_EQ(refusal(""), "not a PNG file");
   EXPECT_EQ(refusal("GIF89a\x01\x00\x01\x00"), "not a PNG file");
   std::string good = png(ihdr(2, 1, 8, 6), rgbaRow());
-  ASSERT_TRUE(decodePng(good, 512).ok);
+  ASSERT_TRUE(decodePng(good, 512).ok());
   good[1] = 'Q';
   EXPECT_EQ(refusal(good), "not a PNG file");
 }
@@ -79,9 +78,9 @@ TEST(PngRefusal, methods_other_than_the_standard_ones_are_unsupported) {
 }
 
 TEST(PngRefusal, an_unknown_ancillary_chunk_is_skipped) {
-  PngImage image = decodePng(png(ihdr(2, 1, 8, 6), chunk("zzZz", "anything") + rgbaRow()), 512);
-  ASSERT_TRUE(image.ok) << image.error;
-  EXPECT_EQ(image.rgba, std::vector<std::uint8_t>(8, 0x7f));
+  Result<PngImage> image = decodePng(png(ihdr(2, 1, 8, 6), chunk("zzZz", "anything") + rgbaRow()), 512);
+  ASSERT_TRUE(image.ok()) << image.error();
+  EXPECT_EQ(image.value().rgba, std::vector<std::uint8_t>(8, 0x7f));
 }
 
 TEST(PngRefusal, too_large_is_refused_from_ihdr_before_any_pixel_memory) {
@@ -101,9 +100,9 @@ TEST(PngRefusal, palette_images_need_a_plte_that_fits_their_depth) {
   EXPECT_EQ(refusal(png(ihdr(2, 1, 4, 3), pixels + chunk("PLTE", std::string(6, 'a')))), "corrupt PNG: PLTE after the image data");
   EXPECT_EQ(refusal(png(ihdr(2, 1, 4, 3), chunk("PLTE", std::string(3, 'a')) + pixels)),
             "corrupt PNG: a pixel's palette index is past the end of PLTE");
-  PngImage two = decodePng(png(ihdr(2, 1, 4, 3), chunk("PLTE", "\x01\x02\x03\x04\x05\x06") + pixels), 512);
-  ASSERT_TRUE(two.ok) << two.error;
-  EXPECT_EQ(two.rgba, (std::vector<std::uint8_t>{4, 5, 6, 255, 1, 2, 3, 255}));
+  Result<PngImage> two = decodePng(png(ihdr(2, 1, 4, 3), chunk("PLTE", "\x01\x02\x03\x04\x05\x06") + pixels), 512);
+  ASSERT_TRUE(two.ok()) << two.error();
+  EXPECT_EQ(two.value().rgba, (std::vector<std::uint8_t>{4, 5, 6, 255, 1, 2, 3, 255}));
 }
 
 TEST(PngRefusal, a_malformed_trns_is_corrupt) {

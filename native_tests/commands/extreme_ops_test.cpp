@@ -27,10 +27,10 @@ TEST(ExtremeOps, the_nearest_extreme_wraps_yaw_round_360) {
 
 TEST(ExtremeOps, a_new_extreme_is_a_copy_of_the_nearest_with_a_fresh_id) {
   DocumentModel m = twoExtremes();
-  OpPlan p = planCreateExtreme(m, "e9", {80, 20});
-  ASSERT_TRUE(p.ok) << p.error;
+  StepsPlan p = planCreateExtreme(m, "e9", {80, 20});
+  ASSERT_TRUE(p.ok()) << p.error();
   std::vector<DocumentModel> models{m};
-  ASSERT_TRUE(applySteps(models, p.steps));
+  ASSERT_TRUE(applySteps(models, p.value()));
   const Extreme& e = models[0].extremes.back();
   EXPECT_EQ(e.id, "e9");
   EXPECT_EQ(e.curves, m.extremes[1].curves);
@@ -39,27 +39,27 @@ TEST(ExtremeOps, a_new_extreme_is_a_copy_of_the_nearest_with_a_fresh_id) {
 
 TEST(ExtremeOps, duplicate_coords_and_the_last_extreme_are_refused) {
   DocumentModel m = twoExtremes();
-  EXPECT_FALSE(planCreateExtreme(m, "x", {-270, 0}).ok);  // = yaw 90
-  EXPECT_FALSE(planMoveExtreme(m, "front", {90, 0}).ok);
-  EXPECT_TRUE(planMoveExtreme(m, "front", {0, 0}).ok);  // onto itself: fine, nothing to do
-  EXPECT_TRUE(planDeleteExtreme(m, "side").ok);
+  EXPECT_FALSE(planCreateExtreme(m, "x", {-270, 0}).ok());  // = yaw 90
+  EXPECT_FALSE(planMoveExtreme(m, "front", {90, 0}).ok());
+  EXPECT_TRUE(planMoveExtreme(m, "front", {0, 0}).ok());  // onto itself: fine, nothing to do
+  EXPECT_TRUE(planDeleteExtreme(m, "side").ok());
   m.extremes.pop_back();
-  OpPlan last = planDeleteExtreme(m, "front");
-  EXPECT_FALSE(last.ok);
-  EXPECT_FALSE(last.error.empty());
+  StepsPlan last = planDeleteExtreme(m, "front");
+  EXPECT_FALSE(last.ok());
+  EXPECT_FALSE(last.error().empty());
 }
 
 TEST(ChannelOps, adding_a_channel_gives_every_extreme_its_default_and_reverts) {
   DocumentModel m = twoExtremes();
-  OpPlan p = planAddChannel(m, "c1", "smile", -1, 1, 0.25);
-  ASSERT_TRUE(p.ok);
+  StepsPlan p = planAddChannel(m, "c1", "smile", -1, 1, 0.25);
+  ASSERT_TRUE(p.ok());
   std::vector<DocumentModel> models{m};
-  ASSERT_TRUE(applySteps(models, p.steps));
+  ASSERT_TRUE(applySteps(models, p.value()));
   for (const Extreme& e : models[0].extremes) EXPECT_EQ(e.coords.back(), 0.25);
   EXPECT_EQ(models[0].channels.back().id, "c1");
-  EXPECT_FALSE(planRemoveChannel(models[0], "yaw").ok);
-  EXPECT_TRUE(planRemoveChannel(models[0], "c1").ok);
-  revertSteps(models, p.steps);
+  EXPECT_FALSE(planRemoveChannel(models[0], "yaw").ok());
+  EXPECT_TRUE(planRemoveChannel(models[0], "c1").ok());
+  revertSteps(models, p.value());
   EXPECT_EQ(models[0], m);
 }
 

@@ -59,12 +59,12 @@ TEST(ModelEdit, scene_and_timeline_snapshots_and_model_steps_revert_in_one_undo)
   Document before = doc;
   History h;
   EditPlan add = planAddInstance(doc, "m1", {1, 2, 3}, {10, 0, 0});
-  ASSERT_TRUE(add.ok);
-  h.commit(doc, add.edit);
-  EditPlan key = planSetKey(doc, {add.id, "position.x"}, {4, 100});
-  ASSERT_TRUE(key.ok) << key.error;
-  key.edit.modelSteps.push_back(step::SetVisible{"m1", "e2", 1, true, false});
-  h.commit(doc, key.edit);
+  ASSERT_TRUE(add.ok());
+  h.commit(doc, add.value().edit);
+  EditPlan key = planSetKey(doc, {add.value().id, "position.x"}, {4, 100});
+  ASSERT_TRUE(key.ok()) << key.error();
+  key.value().edit.modelSteps.push_back(step::SetVisible{"m1", "e2", 1, true, false});
+  h.commit(doc, key.value().edit);
   EXPECT_FALSE(doc.models[0].extremes[1].curves[1].visible);
   EXPECT_EQ(doc.timeline.tracks.at(0).keys.at(0).value, 100);
   Document after = doc;

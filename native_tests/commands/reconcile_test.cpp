@@ -116,9 +116,9 @@ TEST(SortingOrder, reorder_steps_reach_any_permutation_and_revert) {
 TEST(SortingOrder, hiding_a_hidden_curve_is_no_change) {
   auto models = threeCurves();
   models[0].extremes[0].curves[2].visible = false;
-  OpPlan p = planSetVisible(models[0], "A", "c", false);
-  EXPECT_TRUE(p.ok);
-  EXPECT_TRUE(p.steps.empty());
+  StepsPlan p = planSetVisible(models[0], "A", "c", false);
+  EXPECT_TRUE(p.ok());
+  EXPECT_TRUE(p.value().empty());
 }
 
 TEST(ModelSteps, a_step_naming_something_missing_is_refused_and_a_failing_journal_rolls_back) {

@@ -49,9 +49,9 @@ TEST(TwoStroke, identical_source_and_deformation_strokes_change_nothing) {
     for (bool local : {true, false}) {
       DeformSettings s = globalSettings(13);
       s.local = local;
-      GridDeformResult r = deformGrid(rest, stroke, stroke, s);
-      ASSERT_TRUE(r.ok) << r.error;
-      EXPECT_EQ(r.grid.points, rest.points);  // exactly: every piece's move is the identity
+      Result<FfdGrid> r = deformGrid(rest, stroke, stroke, s);
+      ASSERT_TRUE(r.ok()) << r.error();
+      EXPECT_EQ(r.value().points, rest.points);  // exactly: every piece's move is the identity
     }
   }
 }
@@ -60,10 +60,10 @@ TEST(TwoStroke, a_turned_and_scaled_copy_of_the_source_turns_and_scales_the_whol
   FfdGrid rest = restGrid({0, 0}, {300, 200}, 8, 8);
   std::vector<Vec2> source = line({50, 100}, {250, 120}, 30), deformation;
   for (Vec2 p : source) deformation.push_back(turned(p, {150, 100}, 35, 1.5));
-  GridDeformResult r = deformGrid(rest, source, deformation, globalSettings(5));
-  ASSERT_TRUE(r.ok) << r.error;
+  Result<FfdGrid> r = deformGrid(rest, source, deformation, globalSettings(5));
+  ASSERT_TRUE(r.ok()) << r.error();
   for (std::size_t k = 0; k < rest.points.size(); ++k)
-    EXPECT_NEAR(glm::distance(r.grid.points[k], turned(rest.points[k], {150, 100}, 35, 1.5)), 0.0, 1e-9);
+    EXPECT_NEAR(glm::distance(r.value().points[k], turned(rest.points[k], {150, 100}, 35, 1.5)), 0.0, 1e-9);
 }
 
 TEST(TwoStroke, local_deformation_leaves_grid_points_farther_than_the_reach_untouched) {
@@ -71,17 +71,17 @@ TEST(TwoStroke, local_deformation_leaves_grid_points_farther_than_the_reach_unto
   std::vector<Vec2> source = line({60, 50}, {140, 50}, 9), deformation = line({60, 80}, {140, 80}, 17);
   DeformSettings s;
   s.reach = 30;
-  GridDeformResult r = deformGrid(rest, source, deformation, s);
-  ASSERT_TRUE(r.ok) << r.error;
+  Result<FfdGrid> r = deformGrid(rest, source, deformation, s);
+  ASSERT_TRUE(r.ok()) << r.error();
   ArcPiece whole{source, polylineLength(source)};
   int moved = 0, kept = 0;
   for (std::size_t k = 0; k < rest.points.size(); ++k) {
     if (distanceToPiece(whole, rest.points[k]) > s.reach) {
-      EXPECT_EQ(r.grid.points[k], rest.points[k]);
+      EXPECT_EQ(r.value().points[k], rest.points[k]);
       ++kept;
     } else {
       // Source and deformation are parallel and equally long: every piece moves 30 px up.
-      EXPECT_NEAR(glm::distance(r.grid.points[k], rest.points[k] + Vec2{0, 30}), 0.0, 1e-12);
+      EXPECT_NEAR(glm::distance(r.value().points[k], rest.points[k] + Vec2{0, 30}), 0.0, 1e-12);
       ++moved;
     }
   }
@@ -89,9 +89,9 @@ TEST(TwoStroke, local_deformation_leaves_grid_points_farther_than_the_reach_unto
   EXPECT_GT(kept, 200);
 
   s.local = false;  // a global deformation moves them all
-  GridDeformResult all = deformGrid(rest, source, deformation, s);
+  Result<FfdGrid> all = deformGrid(rest, source, deformation, s);
   for (std::size_t k = 0; k < rest.points.size(); ++k)
-    EXPECT_NEAR(glm::distance(all.grid.points[k], rest.points[k] + Vec2{0, 30}), 0.0, 1e-12);
+    EXPECT_NEAR(glm::distance(all.value().points[k], rest.points[k] + Vec2{0, 30}), 0.0, 1e-12);
 }
 
 TEST(TwoStroke, each_grid_point_follows_its_nearest_source_piece) {
@@ -100,13 +100,13 @@ TEST(TwoStroke, each_grid_point_follows_its_nearest_source_piece) {
   FfdGrid rest = restGrid({0, -50}, {200, 50}, 4, 2);
   std::vector<Vec2> source{{0, 0}, {100, 0}, {200, 0}};
   std::vector<Vec2> deformation{{0, 0}, {100, 0}, turned({200, 0}, {100, 0}, 30, 1)};
-  GridDeformResult r = deformGrid(rest, source, deformation, globalSettings(2));
-  ASSERT_TRUE(r.ok) << r.error;
+  Result<FfdGrid> r = deformGrid(rest, source, deformation, globalSettings(2));
+  ASSERT_TRUE(r.ok()) << r.error();
   for (int j = 0; j <= 2; ++j) {
     for (int i : {0, 1})  // x = 0 and 50: nearest the left piece, which stays
-      EXPECT_NEAR(glm::distance(r.grid.at(i, j), rest.at(i, j)), 0.0, 1e-9);
+      EXPECT_NEAR(glm::distance(r.value().at(i, j), rest.at(i, j)), 0.0, 1e-9);
     for (int i : {3, 4})  // x = 150 and 200: nearest the right piece, turned with it
-      EXPECT_NEAR(glm::distance(r.grid.at(i, j), turned(rest.at(i, j), {100, 0}, 30, 1)), 0.0, 1e-9);
+      EXPECT_NEAR(glm::distance(r.value().at(i, j), turned(rest.at(i, j), {100, 0}, 30, 1)), 0.0, 1e-9);
   }
 }
 
@@ -123,11 +123,11 @@ TEST(TwoStroke, a_straight_source_and_an_arc_bend_a_lamppost_into_that_arc) {
   DeformSettings s;
   s.cellsX = 2, s.cellsY = 16, s.segments = 16;
   FfdGrid rest = restGrid({0, 0}, {0, height}, s.cellsX, s.cellsY);  // widened to 1 px
-  GridDeformResult r = deformGrid(rest, lamppost, arc, s);
-  ASSERT_TRUE(r.ok) << r.error;
+  Result<FfdGrid> r = deformGrid(rest, lamppost, arc, s);
+  ASSERT_TRUE(r.ok()) << r.error();
 
   std::vector<Vec2> bent = lamppost;
-  deformPoints(r.grid, bent);
+  deformPoints(r.value(), bent);
   EXPECT_NEAR(glm::distance(bent.front(), arc.front()), 0.0, 1e-9);  // the base stays put
   EXPECT_NEAR(glm::distance(bent.back(), arc.back()), 0.0, 1e-9);    // the top lands on the arc's end
   // The Bernstein blend of the lattice rows pulls the curve inside its control points by at most
@@ -144,17 +144,16 @@ TEST(TwoStroke, a_straight_source_and_an_arc_bend_a_lamppost_into_that_arc) {
   EXPECT_GT(bent[20].x, 20);  // really bent: the middle left the vertical by the arc's sagitta
 }
 
-TEST(TwoStroke, degenerate_strokes_are_refused_and_the_grid_returned_unchanged) {
+TEST(TwoStroke, degenerate_strokes_are_refused_saying_which) {
   FfdGrid rest = restGrid({0, 0}, {100, 100}, 4, 4);
   std::vector<Vec2> good = line({10, 10}, {90, 90}, 5);
   const double nan = std::nan("");
   const std::vector<std::vector<Vec2>> bad{{}, {{5, 5}}, {{5, 5}, {5, 5}}, {{0, 0}, {nan, 3}}, {{0, 0}, {INFINITY, 0}}};
   for (const auto& stroke : bad) {
     for (bool asSource : {true, false}) {
-      GridDeformResult r = asSource ? deformGrid(rest, stroke, good, {}) : deformGrid(rest, good, stroke, {});
-      EXPECT_FALSE(r.ok);
-      EXPECT_NE(r.error.find(asSource ? "source stroke" : "deformation stroke"), std::string::npos) << r.error;
-      EXPECT_EQ(r.grid.points, rest.points);
+      Result<FfdGrid> r = asSource ? deformGrid(rest, stroke, good, {}) : deformGrid(rest, good, stroke, {});
+      EXPECT_FALSE(r.ok());
+      EXPECT_NE(r.error().find(asSource ? "source stroke" : "deformation stroke"), std::string::npos) << r.error();
     }
   }
 }
@@ -162,13 +161,13 @@ TEST(TwoStroke, degenerate_strokes_are_refused_and_the_grid_returned_unchanged) 
 TEST(TwoStroke, strokes_of_very_different_lengths_are_refused_beyond_the_ratio) {
   FfdGrid rest = restGrid({0, 0}, {100, 100}, 4, 4);
   std::vector<Vec2> source = line({10, 50}, {20, 50}, 3);  // 10 px
-  EXPECT_TRUE(deformGrid(rest, source, line({10, 50}, {10 + 10 * kMaxStrokeLengthRatio, 50}, 3), {}).ok);
-  GridDeformResult longer = deformGrid(rest, source, line({10, 50}, {10 + 11 * kMaxStrokeLengthRatio, 50}, 3), {});
-  EXPECT_FALSE(longer.ok);
-  EXPECT_NE(longer.error.find("longer"), std::string::npos) << longer.error;
-  GridDeformResult shorter = deformGrid(rest, source, line({10, 50}, {10.5, 50}, 3), {});
-  EXPECT_FALSE(shorter.ok);
-  EXPECT_NE(shorter.error.find("shorter"), std::string::npos) << shorter.error;
+  EXPECT_TRUE(deformGrid(rest, source, line({10, 50}, {10 + 10 * kMaxStrokeLengthRatio, 50}, 3), {}).ok());
+  Result<FfdGrid> longer = deformGrid(rest, source, line({10, 50}, {10 + 11 * kMaxStrokeLengthRatio, 50}, 3), {});
+  EXPECT_FALSE(longer.ok());
+  EXPECT_NE(longer.error().find("longer"), std::string::npos) << longer.error();
+  Result<FfdGrid> shorter = deformGrid(rest, source, line({10, 50}, {10.5, 50}, 3), {});
+  EXPECT_FALSE(shorter.ok());
+  EXPECT_NE(shorter.error().find("shorter"), std::string::npos) << shorter.error();
 }
 
 TEST(TwoStroke, settings_out_of_range_and_malformed_grids_are_refused) {
@@ -185,22 +184,22 @@ TEST(TwoStroke, settings_out_of_range_and_malformed_grids_are_refused) {
       with([](DeformSettings& s) { s.reach = 1.5e9; }),  with([](DeformSettings& s) { s.reach = -5; }),
       with([](DeformSettings& s) { s.reach = std::nan(""); }), with([](DeformSettings& s) { s.reach = INFINITY; })};
   for (const DeformSettings& s : bad) {
-    GridDeformResult r = deformGrid(rest, a, b, s);
-    EXPECT_FALSE(r.ok);
-    EXPECT_EQ(r.error, deformSettingsProblem(s));
-    EXPECT_FALSE(r.error.empty());
+    Result<FfdGrid> r = deformGrid(rest, a, b, s);
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.error(), deformSettingsProblem(s));
+    EXPECT_FALSE(r.error().empty());
   }
   EXPECT_EQ(deformSettingsProblem(DeformSettings{}), "");
-  EXPECT_TRUE(deformGrid(rest, a, b, with([](DeformSettings& s) { s.cellsX = 32, s.segments = 64, s.reach = 0; })).ok);
+  EXPECT_TRUE(deformGrid(rest, a, b, with([](DeformSettings& s) { s.cellsX = 32, s.segments = 64, s.reach = 0; })).ok());
 
   FfdGrid broken = rest;
   broken.points.pop_back();
-  EXPECT_FALSE(deformGrid(broken, a, b, {}).ok);
+  EXPECT_FALSE(deformGrid(broken, a, b, {}).ok());
   broken = rest;
   broken.points[3].x = std::nan("");
-  GridDeformResult r = deformGrid(broken, a, b, {});
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.error.find("finite"), std::string::npos) << r.error;
+  Result<FfdGrid> r = deformGrid(broken, a, b, {});
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error().find("finite"), std::string::npos) << r.error();
 }
 
 }  // namespace ink

@@ -19,7 +19,7 @@ class Deform : public ::testing::Test {
     draw(ed, line({100, 400}, {200, 400}));  // s2: further down
     DeformSettings global = ed.deformSettings();
     global.local = false;
-    ASSERT_TRUE(ed.setDeformSettings(global).ok);
+    ASSERT_TRUE(ed.setDeformSettings(global).ok());
     before = ed.document();
     ed.setTool(Tool::Deform);
   }
@@ -86,7 +86,7 @@ TEST_F(Deform, a_local_deformation_leaves_a_far_stroke_where_it_is) {
   DeformSettings local = ed.deformSettings();
   local.local = true;
   local.reach = 30;
-  ASSERT_TRUE(ed.setDeformSettings(local).ok);
+  ASSERT_TRUE(ed.setDeformSettings(local).ok());
   drawSource();
   send(ed, strokeRecords(line({100, 230}, {500, 230}, 4.0), Device::Mouse));
   ASSERT_TRUE(ed.lastToolMessage().empty()) << ed.lastToolMessage();
@@ -130,13 +130,13 @@ TEST(DeformEmpty, an_empty_drawing_has_nothing_to_deform) {
 TEST_F(Deform, settings_are_validated_and_undoable) {
   DeformSettings s = ed.deformSettings();
   s.cellsX = 0;
-  EXPECT_FALSE(ed.setDeformSettings(s).ok);
+  EXPECT_FALSE(ed.setDeformSettings(s).ok());
   s.cellsX = 3;
   s.reach = -1;
-  EXPECT_FALSE(ed.setDeformSettings(s).ok);
+  EXPECT_FALSE(ed.setDeformSettings(s).ok());
   s.reach = 50;
   s.cellsY = 5;
-  ASSERT_TRUE(ed.setDeformSettings(s).ok);
+  ASSERT_TRUE(ed.setDeformSettings(s).ok());
   EXPECT_EQ(ed.deformSettings(), s);
   ASSERT_TRUE(ed.undo());
   EXPECT_EQ(ed.deformSettings(), before.deform);
@@ -145,7 +145,7 @@ TEST_F(Deform, settings_are_validated_and_undoable) {
 TEST_F(Deform, the_inspection_view_shows_the_lattice_and_the_source_is_dashed) {
   DeformSettings s = ed.deformSettings();
   s.cellsX = 3, s.cellsY = 5;
-  ASSERT_TRUE(ed.setDeformSettings(s).ok);
+  ASSERT_TRUE(ed.setDeformSettings(s).ok());
   ed.setShowCurveStructure(true);
   ed.setTool(Tool::Pen);
   std::size_t withoutLattice = ed.overlay().lines.size();

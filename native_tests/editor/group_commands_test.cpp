@@ -29,9 +29,9 @@ class Arm : public ::testing::Test {
   std::string saved(const char* name, Vec2 a, Vec2 b, Vec2 anchor) {
     lassoBox(ed, a, b);
     ed.setPointPivot(anchor);
-    EditResult r = ed.saveGroup(name, false);
-    EXPECT_TRUE(r.ok) << r.error;
-    return r.id;
+    auto r = ed.saveGroup(name, false);
+    EXPECT_TRUE(r.ok()) << r.error();
+    return r.value();
   }
   const Stroke& stroke(std::size_t i) const { return ed.document().strokes.at(i); }
   Editor ed;
@@ -55,56 +55,56 @@ TEST_F(Arm, saved_groups_are_listed_and_restore_their_points_with_the_anchor_as_
   EXPECT_EQ(ed.groups()[1].name, "forearm");
   EXPECT_EQ(ed.groups()[1].anchor, Vec2(200, 100));
   ed.clearPointPick();
-  ASSERT_TRUE(ed.restoreGroup(fore).ok);
+  ASSERT_TRUE(ed.restoreGroup(fore).ok());
   EXPECT_EQ(ed.restoredGroup(), fore);
   EXPECT_EQ(pickedOf(ed, stroke(1).id).size(), stroke(1).path.points.size());
   EXPECT_TRUE(pickedOf(ed, stroke(0).id).empty());
   EXPECT_EQ(ed.pointPivot(), Vec2(200, 100));
-  EXPECT_FALSE(ed.restoreGroup("g999").ok);
+  EXPECT_FALSE(ed.restoreGroup("g999").ok());
 }
 
 TEST_F(Arm, turning_the_upper_arm_carries_the_forearm_and_the_hand) {
-  ASSERT_TRUE(ed.setGroupParent(fore, upper).ok);
-  ASSERT_TRUE(ed.setGroupParent(hand, fore).ok);
-  ASSERT_TRUE(ed.restoreGroup(upper).ok);
-  ASSERT_TRUE(ed.transformPoints(0, 0, 90, 1, 1).ok);
+  ASSERT_TRUE(ed.setGroupParent(fore, upper).ok());
+  ASSERT_TRUE(ed.setGroupParent(hand, fore).ok());
+  ASSERT_TRUE(ed.restoreGroup(upper).ok());
+  ASSERT_TRUE(ed.transformPoints(0, 0, 90, 1, 1).ok());
   Affine m = Affine::aboutPivot({100, 100}, {0, 0}, 90, 1, 1);
   for (std::size_t k = 0; k < 3; ++k) expectAllMoved(stroke(k), before.strokes[k], m);
   // The joints' anchors went with them, so the forearm now turns about the moved elbow.
-  ASSERT_TRUE(ed.restoreGroup(fore).ok);
+  ASSERT_TRUE(ed.restoreGroup(fore).ok());
   EXPECT_NEAR(ed.pointPivot().x, m({200, 100}).x, 1e-9);
   EXPECT_NEAR(ed.pointPivot().y, m({200, 100}).y, 1e-9);
   Document turned = ed.document();
-  ASSERT_TRUE(ed.transformPoints(0, 0, -90, 1, 1).ok);
+  ASSERT_TRUE(ed.transformPoints(0, 0, -90, 1, 1).ok());
   Affine back = Affine::aboutPivot(m({200, 100}), {0, 0}, -90, 1, 1);
   expectAllMoved(stroke(0), turned.strokes[0], Affine{});
   for (std::size_t k = 1; k < 3; ++k) expectAllMoved(stroke(k), turned.strokes[k], back);
 }
 
 TEST_F(Arm, a_transform_without_the_hierarchy_moves_only_the_group) {
-  ASSERT_TRUE(ed.restoreGroup(upper).ok);
-  ASSERT_TRUE(ed.transformPoints(0, 0, 90, 1, 1).ok);
+  ASSERT_TRUE(ed.restoreGroup(upper).ok());
+  ASSERT_TRUE(ed.transformPoints(0, 0, 90, 1, 1).ok());
   EXPECT_EQ(stroke(1), before.strokes[1]);
   EXPECT_EQ(stroke(2), before.strokes[2]);
 }
 
 TEST_F(Arm, a_hierarchy_refuses_loops_and_changes_nothing) {
-  ASSERT_TRUE(ed.setGroupParent(fore, upper).ok);
-  ASSERT_TRUE(ed.setGroupParent(hand, fore).ok);
+  ASSERT_TRUE(ed.setGroupParent(fore, upper).ok());
+  ASSERT_TRUE(ed.setGroupParent(hand, fore).ok());
   Document linked = ed.document();
-  EditResult r = ed.setGroupParent(upper, hand);
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.error.find("loop"), std::string::npos) << r.error;
-  EXPECT_FALSE(ed.setGroupParent(upper, upper).ok);
-  EXPECT_FALSE(ed.setGroupParent(upper, "g999").ok);
+  auto r = ed.setGroupParent(upper, hand);
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error().find("loop"), std::string::npos) << r.error();
+  EXPECT_FALSE(ed.setGroupParent(upper, upper).ok());
+  EXPECT_FALSE(ed.setGroupParent(upper, "g999").ok());
   EXPECT_EQ(ed.document(), linked);
 }
 
 TEST_F(Arm, deleting_a_group_hangs_its_children_from_its_parent_and_undo_brings_it_back) {
-  ASSERT_TRUE(ed.setGroupParent(fore, upper).ok);
-  ASSERT_TRUE(ed.setGroupParent(hand, fore).ok);
+  ASSERT_TRUE(ed.setGroupParent(fore, upper).ok());
+  ASSERT_TRUE(ed.setGroupParent(hand, fore).ok());
   Document linked = ed.document();
-  ASSERT_TRUE(ed.deleteGroup(fore).ok);
+  ASSERT_TRUE(ed.deleteGroup(fore).ok());
   ASSERT_EQ(ed.groups().size(), 2u);
   EXPECT_EQ(ed.groups()[1].id, hand);
   EXPECT_EQ(ed.groups()[1].parentId, upper);
@@ -113,13 +113,13 @@ TEST_F(Arm, deleting_a_group_hangs_its_children_from_its_parent_and_undo_brings_
 }
 
 TEST_F(Arm, rename_and_anchor_are_undoable_and_refuse_bad_values) {
-  ASSERT_TRUE(ed.renameGroup(hand, "fist").ok);
+  ASSERT_TRUE(ed.renameGroup(hand, "fist").ok());
   EXPECT_EQ(ed.groups()[2].name, "fist");
   EXPECT_EQ(ed.undoLabel(), "Rename group");
-  EXPECT_FALSE(ed.renameGroup(hand, "").ok);
-  ASSERT_TRUE(ed.setGroupAnchor(hand, {320, 90}).ok);
+  EXPECT_FALSE(ed.renameGroup(hand, "").ok());
+  ASSERT_TRUE(ed.setGroupAnchor(hand, {320, 90}).ok());
   EXPECT_EQ(ed.groups()[2].anchor, Vec2(320, 90));
-  EXPECT_FALSE(ed.setGroupAnchor(hand, {NAN, 0}).ok);
+  EXPECT_FALSE(ed.setGroupAnchor(hand, {NAN, 0}).ok());
   ASSERT_TRUE(ed.undo());
   ASSERT_TRUE(ed.undo());
   EXPECT_EQ(ed.document(), before);
@@ -131,50 +131,50 @@ TEST_F(Arm, an_exclusive_group_takes_its_points_out_of_the_others) {
   // The forearm and the hand picked again together, exclusively: the old groups lose them.
   lassoBox(ed, {205, 80}, {360, 120});
   std::size_t picked = ed.pickedPointCount();
-  EditResult r = ed.saveGroup("lower arm", true);
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_FALSE(ed.restoreGroup(fore).ok) << "the forearm has no point left";
-  EXPECT_TRUE(ed.restoreGroup(upper).ok);
-  ASSERT_TRUE(ed.restoreGroup(r.id).ok);
+  auto r = ed.saveGroup("lower arm", true);
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_FALSE(ed.restoreGroup(fore).ok()) << "the forearm has no point left";
+  EXPECT_TRUE(ed.restoreGroup(upper).ok());
+  ASSERT_TRUE(ed.restoreGroup(r.value()).ok());
   EXPECT_EQ(ed.pickedPointCount(), picked);
 }
 
 TEST_F(Arm, saving_needs_a_pick_and_a_name) {
   ed.clearPointPick();
-  EXPECT_FALSE(ed.saveGroup("empty", false).ok);
+  EXPECT_FALSE(ed.saveGroup("empty", false).ok());
   lassoBox(ed, {90, 80}, {195, 120});
-  EXPECT_FALSE(ed.saveGroup("", false).ok);
+  EXPECT_FALSE(ed.saveGroup("", false).ok());
   EXPECT_EQ(ed.document(), before);
 }
 
 TEST(GroupsInModels, a_group_saved_in_one_extreme_restores_in_another_and_edits_only_that_one) {
   Editor ed;
-  EditResult m = ed.createModel("arm", false);
-  ASSERT_TRUE(m.ok) << m.error;
+  auto m = ed.createModel("arm", false);
+  ASSERT_TRUE(m.ok()) << m.error();
   std::string first = ed.target().extremeId;
   draw(ed, line({100, 100}, {190, 100}));
   draw(ed, line({210, 100}, {290, 100}));
   ed.setTool(Tool::Group);
   lassoBox(ed, {205, 80}, {295, 120});
   PointPick pick = ed.pointPick();
-  EditResult g = ed.saveGroup("forearm", false);
-  ASSERT_TRUE(g.ok) << g.error;
+  auto g = ed.saveGroup("forearm", false);
+  ASSERT_TRUE(g.ok()) << g.error();
   EXPECT_TRUE(ed.document().groups.empty()) << "model groups live in the model";
   ASSERT_EQ(ed.document().models[0].groups.size(), 1u);
   EXPECT_EQ(ed.undoLabel(), "Save group");
 
-  EditResult e = ed.createExtreme(m.id, {90, 0});
-  ASSERT_TRUE(e.ok) << e.error;
+  auto e = ed.createExtreme(m.value(), {90, 0});
+  ASSERT_TRUE(e.ok()) << e.error();
   EXPECT_EQ(ed.pickedPointCount(), 0u) << "a new target starts with no pick";
   ASSERT_EQ(ed.groups().size(), 1u);
-  ASSERT_TRUE(ed.restoreGroup(g.id).ok);
+  ASSERT_TRUE(ed.restoreGroup(g.value()).ok());
   EXPECT_EQ(ed.pointPick(), pick);
   const DocumentModel& model = ed.document().models[0];
   std::vector<Stroke> firstBefore = model.extremes[*model.extremeIndex(first)].curves;
-  ASSERT_TRUE(ed.transformPoints(0, 40, 0, 1, 1).ok);
+  ASSERT_TRUE(ed.transformPoints(0, 40, 0, 1, 1).ok());
   const DocumentModel& after = ed.document().models[0];
   EXPECT_EQ(after.extremes[*after.extremeIndex(first)].curves, firstBefore);
-  const std::vector<Stroke>& second = after.extremes[*after.extremeIndex(e.id)].curves;
+  const std::vector<Stroke>& second = after.extremes[*after.extremeIndex(e.value())].curves;
   EXPECT_NEAR(second[1].path.points.front().y, 140, 1e-9);
   EXPECT_EQ(second[0].path.points, firstBefore[0].path.points);
 }

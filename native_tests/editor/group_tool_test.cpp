@@ -80,8 +80,8 @@ TEST_F(GroupTool, numeric_transform_moves_only_picked_points_and_keeps_the_rest_
   lassoBox(ed, {50, 50}, {300, 350});
   PointPick pick = ed.pointPick();
   Vec2 pivot = ed.pointPivot();
-  EditResult r = ed.transformPoints(15, -20, 30, 1.5, 0.5);
-  ASSERT_TRUE(r.ok) << r.error;
+  auto r = ed.transformPoints(15, -20, 30, 1.5, 0.5);
+  ASSERT_TRUE(r.ok()) << r.error();
   Affine m = Affine::aboutPivot(pivot, {15, -20}, 30, 1.5, 0.5);
   for (std::size_t k = 0; k < 2; ++k)
     expectOnlyPickedMoved(stroke(k), before.strokes[k], pickedOf(ed, before.strokes[k].id), m);
@@ -94,7 +94,7 @@ TEST_F(GroupTool, numeric_transform_moves_only_picked_points_and_keeps_the_rest_
 
 TEST_F(GroupTool, a_wholly_picked_stroke_moves_with_its_samples_like_a_whole_stroke_move) {
   lassoBox(ed, {50, 250}, {260, 350});
-  ASSERT_TRUE(ed.transformPoints(40, 25, 0, 1, 1).ok);
+  ASSERT_TRUE(ed.transformPoints(40, 25, 0, 1, 1).ok());
   const Stroke& now = stroke(1);
   const Stroke& was = before.strokes[1];
   for (std::size_t k = 0; k < now.samples.size(); ++k)
@@ -103,10 +103,10 @@ TEST_F(GroupTool, a_wholly_picked_stroke_moves_with_its_samples_like_a_whole_str
 }
 
 TEST_F(GroupTool, numeric_transform_refuses_nonsense_and_an_empty_pick) {
-  EXPECT_FALSE(ed.transformPoints(10, 0, 0, 1, 1).ok);
+  EXPECT_FALSE(ed.transformPoints(10, 0, 0, 1, 1).ok());
   lassoBox(ed, {50, 250}, {260, 350});
-  EXPECT_FALSE(ed.transformPoints(NAN, 0, 0, 1, 1).ok);
-  EXPECT_FALSE(ed.transformPoints(0, 0, 0, 0, 1).ok);
+  EXPECT_FALSE(ed.transformPoints(NAN, 0, 0, 1, 1).ok());
+  EXPECT_FALSE(ed.transformPoints(0, 0, 0, 0, 1).ok());
   EXPECT_EQ(ed.document(), before);
   EXPECT_FALSE(ed.canUndo() && ed.undoLabel() == "Transform points");
 }
@@ -186,7 +186,7 @@ TEST_F(GroupTool, palm_tree_leaves_turn_and_the_trunk_stretches_to_stay_joined) 
   ASSERT_LT(trunkPicked.size(), trunk.path.points.size());
   Vec2 pivot{300, 400};
   tree.setPointPivot(pivot);
-  ASSERT_TRUE(tree.transformPoints(0, 0, 25, 1, 1).ok);
+  ASSERT_TRUE(tree.transformPoints(0, 0, 25, 1, 1).ok());
   Affine m = Affine::aboutPivot(pivot, {0, 0}, 25, 1, 1);
   const std::vector<Stroke>& now = tree.document().strokes;
   for (std::size_t k = 1; k < 4; ++k) expectOnlyPickedMoved(now[k], was.strokes[k], pickedOf(tree, was.strokes[k].id), m);
@@ -201,7 +201,7 @@ TEST_F(GroupTool, palm_tree_leaves_turn_and_the_trunk_stretches_to_stay_joined) 
 TEST_F(GroupTool, the_pick_belongs_to_its_drawing) {
   lassoBox(ed, {50, 250}, {260, 350});
   ASSERT_GT(ed.pickedPointCount(), 0u);
-  ASSERT_TRUE(ed.createModel("m", false).ok);  // the target becomes the model's extreme
+  ASSERT_TRUE(ed.createModel("m", false).ok());  // the target becomes the model's extreme
   EXPECT_EQ(ed.pickedPointCount(), 0u);
   ASSERT_TRUE(ed.setTarget({}));
   EXPECT_EQ(ed.pickedPointCount(), 0u);

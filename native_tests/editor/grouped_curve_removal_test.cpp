@@ -23,8 +23,8 @@ class GroupedPair : public ::testing::Test {
     bottom = ed.targetCurves()[1].id;
     ed.setTool(Tool::Group);
     lassoBox(ed, {80, 80}, {420, 320});
-    EditResult r = ed.saveGroup("both", false);
-    ASSERT_TRUE(r.ok) << r.error;
+    auto r = ed.saveGroup("both", false);
+    ASSERT_TRUE(r.ok()) << r.error();
     ASSERT_EQ(ed.groups().size(), 1u);
     ASSERT_EQ(ed.groups()[0].spans.size(), 2u);
   }
@@ -71,15 +71,15 @@ TEST_F(GroupedPair, moving_grouped_strokes_into_a_model_leaves_a_project_that_op
   drawAndGroup();
   ed.setTool(Tool::Select);
   ed.select({bottom});
-  EditResult m = ed.createModel("ball", true);
-  ASSERT_TRUE(m.ok) << m.error;
+  auto m = ed.createModel("ball", true);
+  ASSERT_TRUE(m.ok()) << m.error();
   ASSERT_EQ(ed.document().strokes.size(), 1u);
   expectReopensKeeping(sketchGroups, top);
 }
 
 TEST_F(GroupedPair, erasing_a_grouped_curve_from_every_extreme_leaves_a_project_that_opens) {
-  EditResult m = ed.createModel("ball", false);
-  ASSERT_TRUE(m.ok) << m.error;
+  auto m = ed.createModel("ball", false);
+  ASSERT_TRUE(m.ok()) << m.error();
   drawAndGroup();
   ASSERT_EQ(ed.document().models[0].groups.size(), 1u);
   ed.setTool(Tool::Eraser);

@@ -29,9 +29,9 @@ std::vector<std::string> ids(const Extreme& e) {
 class ModelDrawing : public ::testing::Test {
  protected:
   void SetUp() override {
-    EditResult m = ed.createModel("ball", false);
-    ASSERT_TRUE(m.ok) << m.error;
-    modelId = m.id;
+    auto m = ed.createModel("ball", false);
+    ASSERT_TRUE(m.ok()) << m.error();
+    modelId = m.value();
     a = ed.target().extremeId;
     ASSERT_EQ(ed.target().modelId, modelId);
     draw(ed, line({100, 100}, {500, 100}));
@@ -39,9 +39,9 @@ class ModelDrawing : public ::testing::Test {
     ASSERT_EQ(extreme(ed, a).curves.size(), 2u);
     top = extreme(ed, a).curves[0].id;
     bottom = extreme(ed, a).curves[1].id;
-    EditResult e = ed.createExtreme(modelId, {90, 0});
-    ASSERT_TRUE(e.ok) << e.error;
-    b = e.id;
+    auto e = ed.createExtreme(modelId, {90, 0});
+    ASSERT_TRUE(e.ok()) << e.error();
+    b = e.value();
   }
   Editor ed;
   std::string modelId, a, b, top, bottom;
@@ -127,15 +127,15 @@ TEST_F(ModelDrawing, a_partial_erase_hides_the_original_and_adds_its_pieces_hidd
 }
 
 TEST_F(ModelDrawing, new_curves_join_the_current_part_at_its_end_in_every_extreme) {
-  EditResult p = ed.addPart(modelId, "head");
-  ASSERT_TRUE(p.ok) << p.error;
+  auto p = ed.addPart(modelId, "head");
+  ASSERT_TRUE(p.ok()) << p.error();
   ed.select({top});
-  ASSERT_TRUE(ed.assignSelectionToPart(p.id).ok);
-  ed.setCurrentPart(p.id);
+  ASSERT_TRUE(ed.assignSelectionToPart(p.value()).ok());
+  ed.setCurrentPart(p.value());
   draw(ed, line({100, 700}, {500, 700}));
   std::string drawn = extreme(ed, b).curves[1].id;
   EXPECT_NE(drawn, bottom);
-  EXPECT_EQ(model(ed).partOf(drawn)->id, p.id);
+  EXPECT_EQ(model(ed).partOf(drawn)->id, p.value());
   EXPECT_EQ(ids(extreme(ed, a)), (std::vector<std::string>{top, drawn, bottom}));
   EXPECT_FALSE(extreme(ed, a).curves[1].visible);
 }
@@ -204,7 +204,7 @@ TEST_F(ModelDrawing, undo_brings_back_the_drawing_where_the_edit_was_made_as_the
 }
 
 TEST_F(ModelDrawing, hidden_curves_are_not_hit_by_the_pen_oversketch) {
-  ASSERT_TRUE(ed.setCurveVisible({modelId, b}, top, false).ok);
+  ASSERT_TRUE(ed.setCurveVisible({modelId, b}, top, false).ok());
   draw(ed, line({250, 104}, {350, 104}));
   EXPECT_EQ(ed.undoLabel(), "Draw");  // a new curve, not an oversketch of the hidden one
   EXPECT_EQ(*curve(extreme(ed, b), top), [&] { Stroke s = *curve(extreme(ed, a), top); s.visible = false; return s; }());

@@ -24,13 +24,13 @@ TEST(ModelOperations, a_model_made_from_the_selected_sketch_strokes_takes_them_o
   draw(ed, line({100, 500}, {500, 500}));
   Document before = ed.document();
   ed.select({before.strokes[0].id, before.strokes[2].id});
-  EditResult r = ed.createModel("walker", true);
-  ASSERT_TRUE(r.ok) << r.error;
+  auto r = ed.createModel("walker", true);
+  ASSERT_TRUE(r.ok()) << r.error();
   const Document& doc = ed.document();
   ASSERT_EQ(doc.strokes.size(), 1u);
   EXPECT_EQ(doc.strokes[0], before.strokes[1]);
   const DocumentModel& m = doc.models.at(0);
-  EXPECT_EQ(m.id, r.id);
+  EXPECT_EQ(m.id, r.value());
   ASSERT_EQ(m.extremes.size(), 1u);
   EXPECT_EQ(m.extremes[0].coords, m.defaultCoords());
   EXPECT_EQ(m.extremes[0].curves, (std::vector<Stroke>{before.strokes[0], before.strokes[2]}));
@@ -43,10 +43,10 @@ TEST(ModelOperations, every_operation_undoes_to_the_exact_document_and_redoes_ag
   Editor ed;
   std::vector<Document> states{ed.document()};
   std::string model, extremeB, channel, part, instance;
-  auto ok = [&](EditResult r) {
-    EXPECT_TRUE(r.ok) << r.error;
+  auto ok = [&](const auto& r) {
+    EXPECT_TRUE(r.ok()) << r.error();
     states.push_back(ed.document());
-    return r.id;
+    return r.value();
   };
   auto drawn = [&](auto f) { f(); states.push_back(ed.document()); };
   model = ok(ed.createModel("ball", false));
@@ -102,11 +102,11 @@ TEST(ModelOperations, the_revision_moves_on_every_model_scene_and_timeline_edit)
   Editor ed;
   auto r = ed.documentRevision();
   auto moved = [&] { auto now = ed.documentRevision(); bool m = now > r; r = now; return m; };
-  std::string m = ed.createModel("ball", false).id;
+  std::string m = ed.createModel("ball", false).value();
   EXPECT_TRUE(moved());
   ed.addChannel(m, "smile", -1, 1, 0);
   EXPECT_TRUE(moved());
-  std::string i = ed.addInstance(m, {}, {}).id;
+  std::string i = ed.addInstance(m, {}, {}).value();
   EXPECT_TRUE(moved());
   ed.setKey({i, "yaw"}, {});
   EXPECT_TRUE(moved());
@@ -118,17 +118,17 @@ TEST(ModelOperations, the_revision_moves_on_every_model_scene_and_timeline_edit)
 
 TEST(ModelOperations, refusals_are_values_and_change_nothing) {
   Editor ed;
-  std::string m = ed.createModel("ball", false).id;
+  std::string m = ed.createModel("ball", false).value();
   std::string first = ed.target().extremeId;
-  std::string c = ed.addChannel(m, "smile", 0, 1, 0).id;
-  ASSERT_TRUE(ed.createExtreme(m, {0, 0, 1}).ok);
-  std::string i = ed.addInstance(m, {}, {}).id;
-  ASSERT_TRUE(ed.setKey({i, "yaw"}, {10, 5}).ok);
+  std::string c = ed.addChannel(m, "smile", 0, 1, 0).value();
+  ASSERT_TRUE(ed.createExtreme(m, {0, 0, 1}).ok());
+  std::string i = ed.addInstance(m, {}, {}).value();
+  ASSERT_TRUE(ed.setKey({i, "yaw"}, {10, 5}).ok());
   Document before = ed.document();
-  auto refused = [&](EditResult r) {
-    EXPECT_FALSE(r.ok);
-    EXPECT_FALSE(r.error.empty());
-    EXPECT_EQ(ed.document(), before) << r.error;
+  auto refused = [&](const auto& r) {
+    EXPECT_FALSE(r.ok());
+    EXPECT_FALSE(r.error().empty());
+    EXPECT_EQ(ed.document(), before) << r.error();
   };
   refused(ed.createExtreme(m, {360, 0, 0}));  // yaw 360 is yaw 0: the first extreme's place
   refused(ed.createExtreme(m, {0, 0}));      // one value short
@@ -156,21 +156,21 @@ TEST(ModelOperations, refusals_are_values_and_change_nothing) {
   refused(ed.deleteKey({i, "yaw"}, 3));
   refused(ed.setFps(0));
   refused(ed.setFrameCount(0));
-  ASSERT_TRUE(ed.deleteExtreme(m, first).ok);
+  ASSERT_TRUE(ed.deleteExtreme(m, first).ok());
   before = ed.document();
   refused(ed.deleteExtreme(m, ed.document().models[0].extremes[0].id));  // the last one
 }
 
 TEST(ModelOperations, a_channel_all_extremes_agree_on_goes_with_its_instance_values_and_tracks) {
   Editor ed;
-  std::string m = ed.createModel("face", false).id;
-  std::string c = ed.addChannel(m, "smile", 0, 1, 0.5).id;
-  ASSERT_TRUE(ed.createExtreme(m, {90, 0, 0.5}).ok);
-  std::string i = ed.addInstance(m, {}, {}).id;
-  ASSERT_TRUE(ed.setKey({i, "channel:" + c}, {0, 1}).ok);
-  ASSERT_TRUE(ed.setKey({i, "yaw"}, {0, 1}).ok);
-  EditResult r = ed.removeChannel(m, c);
-  ASSERT_TRUE(r.ok) << r.error;
+  std::string m = ed.createModel("face", false).value();
+  std::string c = ed.addChannel(m, "smile", 0, 1, 0.5).value();
+  ASSERT_TRUE(ed.createExtreme(m, {90, 0, 0.5}).ok());
+  std::string i = ed.addInstance(m, {}, {}).value();
+  ASSERT_TRUE(ed.setKey({i, "channel:" + c}, {0, 1}).ok());
+  ASSERT_TRUE(ed.setKey({i, "yaw"}, {0, 1}).ok());
+  auto r = ed.removeChannel(m, c);
+  ASSERT_TRUE(r.ok()) << r.error();
   const Document& doc = ed.document();
   EXPECT_EQ(doc.models[0].channels.size(), 2u);
   for (const Extreme& e : doc.models[0].extremes) EXPECT_EQ(e.coords.size(), 2u);
@@ -180,22 +180,22 @@ TEST(ModelOperations, a_channel_all_extremes_agree_on_goes_with_its_instance_val
 
 TEST(ModelOperations, moving_a_part_moves_its_curves_as_a_block) {
   Editor ed;
-  std::string m = ed.createModel("ball", false).id;
+  std::string m = ed.createModel("ball", false).value();
   for (int k = 0; k < 5; ++k) draw(ed, line({100, 100.0 + 60 * k}, {500, 100.0 + 60 * k}));
   std::vector<std::string> o = order(ed);
-  std::string p = ed.addPart(m, "eyes").id;
+  std::string p = ed.addPart(m, "eyes").value();
   ed.select({o[0], o[1]});
-  ASSERT_TRUE(ed.assignSelectionToPart(p).ok);
+  ASSERT_TRUE(ed.assignSelectionToPart(p).ok());
   DrawingRef e = ed.target();
-  ASSERT_TRUE(ed.movePartInOrder(e, p, 2).ok);
+  ASSERT_TRUE(ed.movePartInOrder(e, p, 2).ok());
   EXPECT_EQ(order(ed), (std::vector<std::string>{o[2], o[3], o[0], o[1], o[4]}));
-  ASSERT_TRUE(ed.movePartInOrder(e, p, 99).ok);  // clamped: to the top
+  ASSERT_TRUE(ed.movePartInOrder(e, p, 99).ok());  // clamped: to the top
   EXPECT_EQ(order(ed), (std::vector<std::string>{o[2], o[3], o[4], o[0], o[1]}));
-  ASSERT_TRUE(ed.moveCurveInOrder(e, o[4], 0).ok);
+  ASSERT_TRUE(ed.moveCurveInOrder(e, o[4], 0).ok());
   EXPECT_EQ(order(ed), (std::vector<std::string>{o[4], o[2], o[3], o[0], o[1]}));
-  ASSERT_TRUE(ed.setCurveVisible(e, o[3], false).ok);
+  ASSERT_TRUE(ed.setCurveVisible(e, o[3], false).ok());
   EXPECT_EQ(ed.hiddenCurves(), std::vector<std::string>{o[3]});
-  ASSERT_TRUE(ed.setCurveVisible(e, o[3], true).ok);
+  ASSERT_TRUE(ed.setCurveVisible(e, o[3], true).ok());
   EXPECT_TRUE(ed.hiddenCurves().empty());
 }
 

@@ -59,14 +59,14 @@ TEST(PartExtreme, made_between_two_whole_model_extremes_it_draws_the_frame_it_wa
   Editor ed;
   ed.replaceDocument(posedCharacter({"b2", 40, 10, 20}));
   const std::vector<Stroke> before = frameOf(ed.document());
-  const EditResult r = ed.createPartExtreme("i1", "arm", 0);
-  ASSERT_TRUE(r.ok) << r.error;
+  const auto r = ed.createPartExtreme("i1", "arm", 0);
+  ASSERT_TRUE(r.ok()) << r.error();
   expectSameFrame(before, frameOf(ed.document()), "after");
 
   // The new extreme holds the arm in place: its curves start where the front has them
   // (x = 60, at the bone's head), turned and foreshortened by the view between 0 and 90.
   const Extreme& made = ed.document().models[0].extremes.back();
-  ASSERT_EQ(made.id, r.id);
+  ASSERT_EQ(made.id, r.value());
   const Extreme& front = ed.document().models[0].extremes[0];
   for (const Stroke& s : made.curves) {
     if (s.id != "a0" && s.id != "a1") continue;
@@ -79,11 +79,11 @@ TEST(PartExtreme, made_between_two_whole_model_extremes_it_draws_the_frame_it_wa
 TEST(PartExtreme, made_between_extremes_of_the_part_it_draws_the_frame_it_was_made_at) {
   Editor ed;
   ed.replaceDocument(posedCharacter({"b2", 10, 0, 0}));
-  ASSERT_TRUE(ed.createPartExtreme("i1", "arm", 0).ok);
+  ASSERT_TRUE(ed.createPartExtreme("i1", "arm", 0).ok());
   Document d = ed.document();
   setBonePoses(d.scene.instances[0], {{"b2", 100, -20, 30}});
   ed.replaceDocument(d);
-  ASSERT_TRUE(ed.createPartExtreme("i1", "arm", 0).ok);
+  ASSERT_TRUE(ed.createPartExtreme("i1", "arm", 0).ok());
   // Redraw the second one (the arm bent at its end), then make a third between them.
   d = ed.document();
   for (Stroke& s : d.models[0].extremes.back().curves)
@@ -91,7 +91,7 @@ TEST(PartExtreme, made_between_extremes_of_the_part_it_draws_the_frame_it_was_ma
   setBonePoses(d.scene.instances[0], {{"b2", 55, -10, 15}});
   ed.replaceDocument(d);
   const std::vector<Stroke> before = frameOf(ed.document());
-  ASSERT_TRUE(ed.createPartExtreme("i1", "arm", 0).ok);
+  ASSERT_TRUE(ed.createPartExtreme("i1", "arm", 0).ok());
   EXPECT_EQ(ed.document().models[0].extremes.size(), 5u);
   expectSameFrame(before, frameOf(ed.document()), "after the third");
 }

@@ -92,7 +92,7 @@ TEST(PoseBodyDrag, the_joint_limits_hold) {
   JointLimits limits;
   limits.on = true;
   limits.minYaw = -10, limits.maxYaw = 10;
-  ASSERT_TRUE(p.ed.setBoneLimits("m", "b1", limits).ok);
+  ASSERT_TRUE(p.ed.setBoneLimits("m", "b1", limits).ok());
   const ScreenBone was = p.bone("b1");
   const Vec2 body = (was.head + was.tail) * 0.5;
   drag(p.ed, body, body + Vec2(60, 0));
@@ -106,7 +106,7 @@ TEST(PoseBodyDrag, a_turn_past_pitch_90_is_keyed_as_the_limits_allow_it) {
   // pitch 100, which the limits allow with yaw and roll held near 0. Keyed in the |pitch| <= 90
   // form (180, 80, 180) the keys' clamp would make it (30, 80, 30) and swing the bone away.
   Posing p;
-  ASSERT_TRUE(p.ed.setBoneLimits("m", "b1", JointLimits{true, -30, 30, -120, 120, -30, 30}).ok);
+  ASSERT_TRUE(p.ed.setBoneLimits("m", "b1", JointLimits{true, -30, 30, -120, 120, -30, 30}).ok());
   const ScreenBone was = p.bone("b1");
   const Vec2 body = (was.head + was.tail) * 0.5;
   drag(p.ed, body, body + Vec2(0, 200));
@@ -181,7 +181,7 @@ TEST(PoseOverlay, the_bones_shown_follow_each_pose_edit_and_undo_and_are_kept_be
   RecordProperty("pose_overlay_cold_us", std::to_string(cold));
   RecordProperty("pose_overlay_warm_us", std::to_string(warm));
 
-  ASSERT_TRUE(ed.poseBone("i1", "b1", {0, 0, 90}, 0).ok);
+  ASSERT_TRUE(ed.poseBone("i1", "b1", {0, 0, 90}, 0).ok());
   EXPECT_NE(linesOf(ed.overlay()), rest) << "a pose edit shows at once";
   ASSERT_TRUE(ed.undo());
   EXPECT_EQ(linesOf(ed.overlay()), rest) << "and so does its undo";

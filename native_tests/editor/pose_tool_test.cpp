@@ -21,10 +21,10 @@ struct Rig {
   Editor ed;
   std::string model, upper, fore, instance;
   Rig() {
-    model = ed.createModel("arm", false).id;
-    upper = ed.addBone(model, "", {100, 100}, {200, 100}, "upper").id;
-    fore = ed.addBone(model, upper, {0, 0}, {200, 180}, "fore").id;
-    instance = ed.addInstance(model, {0, 0, 0}, {}).id;
+    model = ed.createModel("arm", false).value();
+    upper = ed.addBone(model, "", {100, 100}, {200, 100}, "upper").value();
+    fore = ed.addBone(model, upper, {0, 0}, {200, 180}, "fore").value();
+    instance = ed.addInstance(model, {0, 0, 0}, {}).value();
     ed.setPoseContext(instance, 6);
     ed.setTool(Tool::Pose);
   }
@@ -83,12 +83,12 @@ TEST(PoseTool, dragging_the_chain_end_in_ik_brings_it_to_the_pointer) {
 
 TEST(PoseTool, fk_and_ik_follow_the_pointer_for_a_turned_instance_and_a_moved_camera) {
   Rig r;
-  ASSERT_TRUE(r.ed.placeInstance(r.instance, {40, -30, 200}, {35, -20, 10}).ok);
+  ASSERT_TRUE(r.ed.placeInstance(r.instance, {40, -30, 200}, {35, -20, 10}).ok());
   Camera cam;
   cam.position = {-150, 60, -900};
   cam.orientation = {8, 5, -4};
   cam.zoom = 1.4;
-  ASSERT_TRUE(r.ed.setCamera(cam).ok);
+  ASSERT_TRUE(r.ed.setCamera(cam).ok());
   const ScreenBone upper = r.bone(r.upper, 6);
   const Vec2 along = upper.tail - upper.head;
   const double c = std::cos(glm::radians(-25.0)), s = std::sin(glm::radians(-25.0));

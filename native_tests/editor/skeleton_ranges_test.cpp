@@ -36,13 +36,13 @@ TEST(SkeletonRanges, poses_and_bones_outside_the_files_ranges_are_refused) {
   Editor ed;
   rig(ed);
   Document before = ed.document();
-  EXPECT_FALSE(ed.poseBone("i1", "b2", {2e6, 0, 0}, 0).ok);
-  EXPECT_FALSE(ed.setBoneRest("m", "b2", 2e5, {0, 0, 0}).ok);
-  EXPECT_FALSE(ed.addBone("m", "", {2e9, 0}, {2e9 + 10, 0}, "far").ok);
-  EXPECT_FALSE(ed.addBone("m", "", {0, 0}, {2e5, 0}, "long").ok);
+  EXPECT_FALSE(ed.poseBone("i1", "b2", {2e6, 0, 0}, 0).ok());
+  EXPECT_FALSE(ed.setBoneRest("m", "b2", 2e5, {0, 0, 0}).ok());
+  EXPECT_FALSE(ed.addBone("m", "", {2e9, 0}, {2e9 + 10, 0}, "far").ok());
+  EXPECT_FALSE(ed.addBone("m", "", {0, 0}, {2e5, 0}, "long").ok());
   EXPECT_EQ(ed.document(), before);
-  EXPECT_TRUE(ed.poseBone("i1", "b2", {9e5, 0, 0}, 0).ok);
-  EXPECT_TRUE(ed.setBoneRest("m", "b2", 9e4, {0, 0, 0}).ok);
+  EXPECT_TRUE(ed.poseBone("i1", "b2", {9e5, 0, 0}, 0).ok());
+  EXPECT_TRUE(ed.setBoneRest("m", "b2", 9e4, {0, 0, 0}).ok());
   LoadResult back = loadProject(saveProject(ed.document()));
   EXPECT_TRUE(back.ok) << back.error;
 }
@@ -50,34 +50,34 @@ TEST(SkeletonRanges, poses_and_bones_outside_the_files_ranges_are_refused) {
 TEST(SkeletonRanges, a_frame_range_that_ends_before_it_starts_is_refused) {
   Editor ed;
   rig(ed);
-  EditResult r = ed.addOrderOverride("m", inFront("", 20, 10));
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.error, "from must not be after to");
-  EXPECT_TRUE(ed.addOrderOverride("m", inFront("", 10, 20)).ok);
+  auto r = ed.addOrderOverride("m", inFront("", 20, 10));
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), "from must not be after to");
+  EXPECT_TRUE(ed.addOrderOverride("m", inFront("", 10, 20)).ok());
 }
 
 TEST(SkeletonRanges, a_yaw_range_is_brought_round_into_0_to_360) {
   Editor ed;
   rig(ed);
-  ASSERT_TRUE(ed.addOrderOverride("m", inFront("yaw", -30, 30)).ok);
+  ASSERT_TRUE(ed.addOrderOverride("m", inFront("yaw", -30, 30)).ok());
   const OrderOverride& o = ed.document().models[0].skeleton.overrides.back();
   EXPECT_EQ(o.from, 330);
   EXPECT_EQ(o.to, 30);
-  ASSERT_TRUE(ed.addOrderOverride("m", inFront("yaw", 0, 360)).ok);
+  ASSERT_TRUE(ed.addOrderOverride("m", inFront("yaw", 0, 360)).ok());
   EXPECT_EQ(ed.document().models[0].skeleton.overrides.back().to, 360) << "all the way round stays so";
 }
 
 TEST(SkeletonRanges, a_part_extreme_sits_on_the_file_grid_and_clashes_there) {
   Editor ed;
   rig(ed);
-  ASSERT_TRUE(ed.poseBone("i1", "b2", {30, 10, 0}, 0).ok);
-  EditResult made = ed.createPartExtreme("i1", "arm", 0);
-  ASSERT_TRUE(made.ok) << made.error;
+  ASSERT_TRUE(ed.poseBone("i1", "b2", {30, 10, 0}, 0).ok());
+  auto made = ed.createPartExtreme("i1", "arm", 0);
+  ASSERT_TRUE(made.ok()) << made.error();
   const DocumentModel& m = ed.document().models[0];
   for (double c : m.extremes.back().partCoords.at(0).coords) EXPECT_EQ(c, snapChannelValue(c));
-  ASSERT_TRUE(ed.poseBone("i1", "b2", {30.000001, 10, 0}, 0).ok);
-  EditResult again = ed.createPartExtreme("i1", "arm", 0);
-  EXPECT_FALSE(again.ok) << "a millionth of a degree away is the same place in the file";
+  ASSERT_TRUE(ed.poseBone("i1", "b2", {30.000001, 10, 0}, 0).ok());
+  auto again = ed.createPartExtreme("i1", "arm", 0);
+  EXPECT_FALSE(again.ok()) << "a millionth of a degree away is the same place in the file";
   LoadResult back = loadProject(saveProject(ed.document()));
   EXPECT_TRUE(back.ok) << back.error;
 }
@@ -85,7 +85,7 @@ TEST(SkeletonRanges, a_part_extreme_sits_on_the_file_grid_and_clashes_there) {
 TEST(SkeletonRanges, re_posing_at_a_key_keeps_its_easing) {
   Editor ed;
   rig(ed);
-  ASSERT_TRUE(ed.poseBone("i1", "b2", {10, 0, 0}, 5).ok);
+  ASSERT_TRUE(ed.poseBone("i1", "b2", {10, 0, 0}, 5).ok());
   const TrackTarget yaw{"i1", "bone:b2.yaw"};
   Key eased;
   eased.frame = 5;
@@ -93,8 +93,8 @@ TEST(SkeletonRanges, re_posing_at_a_key_keeps_its_easing) {
   eased.interpolation = KeyInterpolation::KochanekBartels;
   eased.tension = 0.5;
   eased.bias = -0.25;
-  ASSERT_TRUE(ed.setKey(yaw, eased).ok);
-  ASSERT_TRUE(ed.poseBone("i1", "b2", {25, 0, 0}, 5).ok);
+  ASSERT_TRUE(ed.setKey(yaw, eased).ok());
+  ASSERT_TRUE(ed.poseBone("i1", "b2", {25, 0, 0}, 5).ok());
   const Track* t = ed.document().timeline.find(yaw);
   ASSERT_TRUE(t);
   ASSERT_EQ(t->keys.size(), 1u);

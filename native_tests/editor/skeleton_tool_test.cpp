@@ -23,7 +23,7 @@ Vec2 xy(const glm::dvec3& v) { return {v.x, v.y}; }
 /// An editor with an empty model whose first extreme is the target, and the Bone tool on.
 struct WithModel : Editor {
   WithModel() {
-    EXPECT_TRUE(createModel("arm", false).ok);
+    EXPECT_TRUE(createModel("arm", false).ok());
     setTool(Tool::Bone);
   }
 };
@@ -156,14 +156,14 @@ TEST(BoneTool, show_weights_colours_each_bound_control_point_by_its_second_bone)
   ed.setTool(Tool::Pen);
   draw(ed, line({100, 100}, {300, 100}));
   const std::string model = ed.target().modelId;
-  const std::string part = ed.addPart(model, "arm").id;
+  const std::string part = ed.addPart(model, "arm").value();
   ed.selectAll();
-  ASSERT_TRUE(ed.assignSelectionToPart(part).ok);
-  const std::string upper = ed.addBone(model, "", {100, 100}, {200, 100}, "upper").id;
-  const std::string fore = ed.addBone(model, upper, {0, 0}, {300, 100}, "fore").id;
-  ASSERT_TRUE(ed.bindToBone(model, part, "", upper).ok);
+  ASSERT_TRUE(ed.assignSelectionToPart(part).ok());
+  const std::string upper = ed.addBone(model, "", {100, 100}, {200, 100}, "upper").value();
+  const std::string fore = ed.addBone(model, upper, {0, 0}, {300, 100}, "fore").value();
+  ASSERT_TRUE(ed.bindToBone(model, part, "", upper).ok());
   // All on the upper bone at its head, all on the forearm from its tail on.
-  ASSERT_TRUE(ed.setBindingWeights(model, part, "", fore, {{0, 1, 0}, {1, 0, 1}}).ok);
+  ASSERT_TRUE(ed.setBindingWeights(model, part, "", fore, {{0, 1, 0}, {1, 0, 1}}).ok());
   ed.setTool(Tool::Bone);
   std::size_t bare = ed.overlay().handles.size();
   ed.setShowWeights(true);

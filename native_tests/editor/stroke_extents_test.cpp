@@ -136,8 +136,8 @@ TEST_F(Extents, one_eraser_gesture_cuts_the_pieces_it_has_just_made) {
 }
 
 TEST_F(Extents, switching_the_target_drawing_hits_that_drawings_curves_only) {
-  EditResult m = ed.createModel("ball", false);
-  ASSERT_TRUE(m.ok) << m.error;
+  auto m = ed.createModel("ball", false);
+  ASSERT_TRUE(m.ok()) << m.error();
   EXPECT_EQ(tapped(ed, {300, 100}), "");  // the new extreme is empty
   ed.setTool(Tool::Pen);
   draw(ed, line({100, 200}, {500, 200}));

@@ -16,9 +16,9 @@ using namespace ink::test;
 namespace {
 
 std::string addedTip(Editor& ed, std::uint8_t shade) {
-  EditResult r = ed.addBrushTip("grain", tinyPng(shade));
-  EXPECT_TRUE(r.ok) << r.error;
-  return r.id;
+  auto r = ed.addBrushTip("grain", tinyPng(shade));
+  EXPECT_TRUE(r.ok()) << r.error();
+  return r.value();
 }
 
 void paintWith(Editor& ed, const std::string& tipId, double y) {
@@ -74,11 +74,11 @@ TEST(TipBrushState, removing_a_tip_clears_the_brush_only_when_it_is_the_brushs_a
   Editor ed;
   std::string a = addedTip(ed, 1), b = addedTip(ed, 2);
   ed.brush().style.brush.tipId = a;
-  EXPECT_FALSE(ed.removeBrushTip("t999").ok);
+  EXPECT_FALSE(ed.removeBrushTip("t999").ok());
   EXPECT_EQ(ed.brush().style.brush.tipId, a);
-  ASSERT_TRUE(ed.removeBrushTip(b).ok);
+  ASSERT_TRUE(ed.removeBrushTip(b).ok());
   EXPECT_EQ(ed.brush().style.brush.tipId, a);
-  ASSERT_TRUE(ed.removeBrushTip(a).ok);
+  ASSERT_TRUE(ed.removeBrushTip(a).ok());
   EXPECT_EQ(ed.brush().style.brush.tipId, "");
 }
 
@@ -87,14 +87,14 @@ TEST(TipBrushState, the_tips_pngs_together_stay_within_the_budget) {
   const std::string big = tinyPng(3, kMaxTipFileBytes - 200);  // just under a tip's own limit
   ASSERT_LE(big.size(), kMaxTipFileBytes);
   std::size_t added = 0;
-  EditResult r;
-  while ((r = ed.addBrushTip("big", big)).ok) ++added;
+  Result<std::string> r = std::string();
+  while ((r = ed.addBrushTip("big", big)).ok()) ++added;
   EXPECT_EQ(added, kMaxTipBytesPerProject / big.size());
   EXPECT_LT(added, kMaxTipsPerProject);
-  EXPECT_EQ(r.error, "the project's brush tips can hold at most 32 MiB of PNG together (" +
+  EXPECT_EQ(r.error(), "the project's brush tips can hold at most 32 MiB of PNG together (" +
                          std::to_string(added * big.size() >> 10) + " KiB are in use)");
   // A small tip still fits in what is left.
-  EXPECT_TRUE(ed.addBrushTip("small", tinyPng(4)).ok);
+  EXPECT_TRUE(ed.addBrushTip("small", tinyPng(4)).ok());
   LoadResult back = loadProject(saveProject(ed.document()));
   ASSERT_TRUE(back.ok) << back.error;
   EXPECT_EQ(back.document.tips.size(), added + 1);
@@ -103,13 +103,13 @@ TEST(TipBrushState, the_tips_pngs_together_stay_within_the_budget) {
 TEST(TipBrushState, a_name_longer_than_the_file_holds_is_refused) {
   Editor ed;
   const std::string longest(kMaxNameBytes, 'a'), tooLong(kMaxNameBytes + 1, 'a');
-  EditResult r = ed.addBrushTip(tooLong, tinyPng(1));
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.error, "a brush tip name is at most 4096 bytes");
+  auto r = ed.addBrushTip(tooLong, tinyPng(1));
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), "a brush tip name is at most 4096 bytes");
   EXPECT_TRUE(ed.document().tips.empty());
   r = ed.addBrushTip(longest, tinyPng(1));
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(ed.renameBrushTip(r.id, tooLong).error, "a brush tip name is at most 4096 bytes");
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(ed.renameBrushTip(r.value(), tooLong).error(), "a brush tip name is at most 4096 bytes");
   EXPECT_EQ(ed.document().tips[0].name, longest);
   LoadResult back = loadProject(saveProject(ed.document()));
   ASSERT_TRUE(back.ok) << back.error;

@@ -32,12 +32,12 @@ TEST(TipEditor, an_added_tip_is_decoded_named_and_undone_exactly) {
   Editor ed;
   const Document before = ed.document();
   const std::string png = tinyPng(200);
-  EditResult r = ed.addBrushTip("grain.png", png);
-  ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.id, "t" + std::to_string(before.nextId));
+  auto r = ed.addBrushTip("grain.png", png);
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value(), "t" + std::to_string(before.nextId));
   ASSERT_EQ(ed.document().tips.size(), 1u);
   const BrushTip& tip = ed.document().tips[0];
-  EXPECT_EQ(tip.id, r.id);
+  EXPECT_EQ(tip.id, r.value());
   EXPECT_EQ(tip.name, "grain.png");
   EXPECT_EQ(tip.png, png);
   EXPECT_EQ(tip.width, 2);
@@ -57,16 +57,16 @@ TEST(TipEditor, an_added_tip_is_decoded_named_and_undone_exactly) {
 
 TEST(TipEditor, each_tip_gets_its_own_id) {
   Editor ed;
-  EditResult a = ed.addBrushTip("a", tinyPng(1)), b = ed.addBrushTip("b", tinyPng(2));
-  ASSERT_TRUE(a.ok && b.ok);
-  EXPECT_NE(a.id, b.id);
-  EXPECT_EQ(b.id[0], 't');
-  EXPECT_EQ(ed.document().tips.back().id, b.id);
+  auto a = ed.addBrushTip("a", tinyPng(1)), b = ed.addBrushTip("b", tinyPng(2));
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_NE(a.value(), b.value());
+  EXPECT_EQ(b.value()[0], 't');
+  EXPECT_EQ(ed.document().tips.back().id, b.value());
 }
 
 TEST(TipEditor, a_refused_tip_changes_nothing_and_says_why) {
   Editor ed;
-  ASSERT_TRUE(ed.addBrushTip("kept", tinyPng(9)).ok);
+  ASSERT_TRUE(ed.addBrushTip("kept", tinyPng(9)).ok());
   const Document before = ed.document();
   std::string corrupt = tinyPng(9);
   corrupt[45] ^= 0x55;  // inside IDAT's data: its CRC no longer matches
@@ -77,9 +77,9 @@ TEST(TipEditor, a_refused_tip_changes_nothing_and_says_why) {
       {"a brush tip needs a name", ""},
   };
   for (const auto& [message, png] : cases) {
-    EditResult r = ed.addBrushTip(png.empty() ? "" : "bad.png", png.empty() ? tinyPng(1) : png);
-    EXPECT_FALSE(r.ok);
-    EXPECT_EQ(r.error, message);
+    auto r = ed.addBrushTip(png.empty() ? "" : "bad.png", png.empty() ? tinyPng(1) : png);
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.error(), message);
     EXPECT_EQ(ed.document(), before);
     EXPECT_EQ(ed.undoLabel(), "Add brush tip");  // no step of its own
   }
@@ -87,21 +87,21 @@ TEST(TipEditor, a_refused_tip_changes_nothing_and_says_why) {
 
 TEST(TipEditor, a_project_holds_at_most_64_tips) {
   Editor ed;
-  for (std::size_t i = 0; i < kMaxTipsPerProject; ++i) ASSERT_TRUE(ed.addBrushTip("tip", tinyPng(std::uint8_t(i))).ok);
+  for (std::size_t i = 0; i < kMaxTipsPerProject; ++i) ASSERT_TRUE(ed.addBrushTip("tip", tinyPng(std::uint8_t(i))).ok());
   const Document full = ed.document();
-  EditResult r = ed.addBrushTip("one more", tinyPng(7));
-  EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.error, "a project can hold at most 64 brush tips");
+  auto r = ed.addBrushTip("one more", tinyPng(7));
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error(), "a project can hold at most 64 brush tips");
   EXPECT_EQ(ed.document(), full);
   EXPECT_EQ(ed.document().nextId, full.nextId);
 }
 
 TEST(TipEditor, renaming_changes_only_the_name_and_undoes) {
   Editor ed;
-  std::string id = ed.addBrushTip("grain.png", tinyPng(5)).id;
+  std::string id = ed.addBrushTip("grain.png", tinyPng(5)).value();
   const Document before = ed.document();
-  EditResult r = ed.renameBrushTip(id, "chalk");
-  ASSERT_TRUE(r.ok) << r.error;
+  auto r = ed.renameBrushTip(id, "chalk");
+  ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(ed.document().tips[0].name, "chalk");
   EXPECT_EQ(ed.document().tips[0].png, before.tips[0].png);
   EXPECT_EQ(ed.document().tips[0].rgba, before.tips[0].rgba);
@@ -112,28 +112,28 @@ TEST(TipEditor, renaming_changes_only_the_name_and_undoes) {
   ASSERT_TRUE(ed.redo());
   EXPECT_EQ(ed.document(), renamed);
 
-  EXPECT_EQ(ed.renameBrushTip("t999", "x").error, "no brush tip t999");
-  EXPECT_EQ(ed.renameBrushTip(id, "").error, "a brush tip needs a name");
+  EXPECT_EQ(ed.renameBrushTip("t999", "x").error(), "no brush tip t999");
+  EXPECT_EQ(ed.renameBrushTip(id, "").error(), "a brush tip needs a name");
   EXPECT_EQ(ed.document(), renamed);
 }
 
 TEST(TipEditor, removing_a_tip_puts_its_strokes_on_the_round_tip_everywhere_and_undo_restores_them) {
   Editor ed;
-  std::string grain = ed.addBrushTip("grain", tinyPng(5)).id, chalk = ed.addBrushTip("chalk", tinyPng(6)).id;
+  std::string grain = ed.addBrushTip("grain", tinyPng(5)).value(), chalk = ed.addBrushTip("chalk", tinyPng(6)).value();
   paintWith(ed, grain, 100);
   paintWith(ed, chalk, 200);
   paintWith(ed, grain, 300);
   // One grain stroke goes into a model; another is drawn in its extreme.
   ed.select({ed.document().strokes[2].id});
-  ASSERT_TRUE(ed.createModel("leaf", true).ok);
+  ASSERT_TRUE(ed.createModel("leaf", true).ok());
   paintWith(ed, grain, 400);
   ASSERT_TRUE(ed.setTarget({}));
   const Document before = ed.document();
   const auto beforePixels = pixelsOf(ed);
   ASSERT_EQ(before.models.at(0).extremes.at(0).curves.size(), 2u);
 
-  EditResult r = ed.removeBrushTip(grain);
-  ASSERT_TRUE(r.ok) << r.error;
+  auto r = ed.removeBrushTip(grain);
+  ASSERT_TRUE(r.ok()) << r.error();
   const Document& doc = ed.document();
   ASSERT_EQ(doc.tips.size(), 1u);
   EXPECT_EQ(doc.tips[0].id, chalk);
@@ -163,9 +163,9 @@ TEST(TipEditor, removing_a_tip_puts_its_strokes_on_the_round_tip_everywhere_and_
 
 TEST(TipEditor, removing_a_tip_that_is_not_there_is_refused) {
   Editor ed;
-  ASSERT_TRUE(ed.addBrushTip("grain", tinyPng(5)).ok);
+  ASSERT_TRUE(ed.addBrushTip("grain", tinyPng(5)).ok());
   const Document before = ed.document();
-  EXPECT_EQ(ed.removeBrushTip("t42").error, "no brush tip t42");
+  EXPECT_EQ(ed.removeBrushTip("t42").error(), "no brush tip t42");
   EXPECT_EQ(ed.document(), before);
   EXPECT_EQ(ed.undoLabel(), "Add brush tip");
 }

@@ -149,12 +149,12 @@ TEST(GroupKeys, a_key_may_only_name_a_group_of_the_instance_model) {
   in.id = "i1", in.modelId = "m";
   doc.scene.instances = {in};
   EditPlan ok = planSetKey(doc, {"i1", "group:g2"}, key(4, 25, KeyInterpolation::Linear));
-  EXPECT_TRUE(ok.ok) << ok.error;
+  EXPECT_TRUE(ok.ok()) << ok.error();
   EditPlan missing = planSetKey(doc, {"i1", "group:g7"}, key(4, 25, KeyInterpolation::Linear));
-  EXPECT_FALSE(missing.ok);
-  EXPECT_NE(missing.error.find("g7"), std::string::npos) << missing.error;
-  EXPECT_FALSE(planSetKey(doc, {"camera", "group:g2"}, key(4, 25, KeyInterpolation::Linear)).ok);
-  EXPECT_FALSE(planSetKey(doc, {"i1", "group:"}, key(4, 25, KeyInterpolation::Linear)).ok);
+  EXPECT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().find("g7"), std::string::npos) << missing.error();
+  EXPECT_FALSE(planSetKey(doc, {"camera", "group:g2"}, key(4, 25, KeyInterpolation::Linear)).ok());
+  EXPECT_FALSE(planSetKey(doc, {"i1", "group:"}, key(4, 25, KeyInterpolation::Linear)).ok());
 }
 
 }  // namespace

@@ -131,8 +131,8 @@ Document levelThreeDocument() {
   Document d = modelDocument();
   d.name = "head turn, painted";
   for (auto [id, name, side] : {std::tuple{"t19", "chalk", 6}, std::tuple{"t20", "spatter \xE2\x80\x94 big", 16}}) {
-    TipResult tip = makeTip(id, name, dotPng(side, side));
-    d.tips.push_back(tip.ok ? tip.tip : BrushTip{id, tip.error, {}, 0, 0, {}});  // a failed tip shows why
+    Result<BrushTip> tip = makeTip(id, name, dotPng(side, side));
+    d.tips.push_back(tip.ok() ? tip.value() : BrushTip{id, tip.error(), {}, 0, 0, {}});  // a failed tip shows why
   }
 
   Stroke paint = curve("s21", 2, 50, 60);

@@ -38,10 +38,10 @@ TEST_P(ChainIk, reaches_random_reachable_targets_within_a_hundredth_of_a_pixel) 
   for (int k = 0; k < 100; ++k) {
     const glm::dvec3 target = tailOf(s, test::randomPose(s.bones.size(), rng), s.bones.size() - 1);
     std::vector<glm::dquat> pose = test::restPose(s);
-    const IkResult r = solveChain(s, pose, chain, target);
-    EXPECT_TRUE(r.reached) << bones << " bones, target " << k << ": " << r.distance << " px off";
+    const Result<IkReach> r = solveChain(s, pose, chain, target);
+    EXPECT_TRUE(r.value().reached) << bones << " bones, target " << k << ": " << r.value().distance << " px off";
     EXPECT_LT(glm::length(tailOf(s, pose, s.bones.size() - 1) - target), 0.01) << "by forward kinematics";
-    sweeps += r.iterations;
+    sweeps += r.value().iterations;
   }
   RecordProperty("mean_sweeps", std::to_string(sweeps / 100.0));
 }
@@ -55,10 +55,10 @@ TEST_P(ChainIk, reaches_targets_near_full_extension_from_a_bent_start) {
   for (int k = 0; k < 100; ++k) {
     const glm::dvec3 target = tailOf(s, test::randomPose(s.bones.size(), rng, 10), s.bones.size() - 1);
     std::vector<glm::dquat> pose = test::randomPose(s.bones.size(), rng, 40);
-    const IkResult r = solveChain(s, pose, chain, target);
-    EXPECT_TRUE(r.reached) << bones << " bones, target " << k << ": " << r.distance << " px off";
+    const Result<IkReach> r = solveChain(s, pose, chain, target);
+    EXPECT_TRUE(r.value().reached) << bones << " bones, target " << k << ": " << r.value().distance << " px off";
     EXPECT_LT(glm::length(tailOf(s, pose, s.bones.size() - 1) - target), 0.01) << "by forward kinematics";
-    EXPECT_LE(r.iterations, 8) << "a few sweeps";
+    EXPECT_LE(r.value().iterations, 8) << "a few sweeps";
   }
 }
 
@@ -70,9 +70,9 @@ TEST(ChainIkLimits, out_of_reach_the_chain_points_straight_at_the_target) {
   std::mt19937 rng(9);
   std::vector<glm::dquat> pose = test::randomPose(4, rng);
   const glm::dvec3 root{10, 20, 0}, target = root + glm::dvec3{-100, 150, 60};
-  const IkResult r = solveChain(s, pose, chainEndingAt(s, 3, 4), target);
-  EXPECT_FALSE(r.reached);
-  EXPECT_NEAR(r.distance, glm::length(target - root) - reachOf(lengths), 1e-9) << "|target| - reach";
+  const Result<IkReach> r = solveChain(s, pose, chainEndingAt(s, 3, 4), target);
+  EXPECT_FALSE(r.value().reached);
+  EXPECT_NEAR(r.value().distance, glm::length(target - root) - reachOf(lengths), 1e-9) << "|target| - reach";
   const glm::dvec3 towards = glm::normalize(target - root);
   double along = 0;
   for (std::size_t i = 0; i < 4; ++i) {
@@ -108,13 +108,13 @@ TEST(ChainIkLimits, reaches_targets_within_the_limits_and_reports_those_beyond_t
   // Where a pose inside the limits puts the end is reachable...
   std::vector<glm::dquat> pose = test::restPose(s);
   const glm::dvec3 near = tailOf(s, {rotationFromAngles(5, -4, 8), rotationFromAngles(-6, 3, 7), rotationFromAngles(2, 8, -9)}, 2);
-  EXPECT_TRUE(solveChain(s, pose, chain, near, 200).reached);
+  EXPECT_TRUE(solveChain(s, pose, chain, near, 200).value().reached);
   // ...behind the root is not, however long it tries.
   pose = test::restPose(s);
-  const IkResult r = solveChain(s, pose, chain, {-40, 10, 0}, 200);
-  EXPECT_FALSE(r.reached);
-  EXPECT_GT(r.distance, 40);
-  EXPECT_NEAR(r.distance, glm::length(tailOf(s, pose, 2) - glm::dvec3{-40, 10, 0}), 1e-9);
+  const Result<IkReach> r = solveChain(s, pose, chain, {-40, 10, 0}, 200);
+  EXPECT_FALSE(r.value().reached);
+  EXPECT_GT(r.value().distance, 40);
+  EXPECT_NEAR(r.value().distance, glm::length(tailOf(s, pose, 2) - glm::dvec3{-40, 10, 0}), 1e-9);
 }
 
 TEST(ChainIkLimits, a_chain_hanging_from_a_posed_parent_solves_in_model_space) {
@@ -124,7 +124,7 @@ TEST(ChainIkLimits, a_chain_hanging_from_a_posed_parent_solves_in_model_space) {
   const IkChain chain = chainEndingAt(s, 3, 3);
   ASSERT_EQ(chain, (IkChain{1, 2, 3}));
   const glm::dvec3 target = headOf(s, pose, 1) + glm::dvec3{25, -30, 20};
-  EXPECT_TRUE(solveChain(s, pose, chain, target).reached);
+  EXPECT_TRUE(solveChain(s, pose, chain, target).value().reached);
   EXPECT_LT(glm::length(tailOf(s, pose, 3) - target), 0.01);
   EXPECT_EQ(pose[0], rotationFromAngles(-30, 15, 60));
 }
@@ -132,9 +132,9 @@ TEST(ChainIkLimits, a_chain_hanging_from_a_posed_parent_solves_in_model_space) {
 TEST(ChainIkLimits, a_target_already_reached_takes_no_sweep) {
   const Skeleton s = test::limb(lengthsOf(3));
   std::vector<glm::dquat> pose = test::restPose(s);
-  const IkResult r = solveChain(s, pose, chainEndingAt(s, 2, 3), tailOf(s, pose, 2));
-  EXPECT_TRUE(r.reached);
-  EXPECT_EQ(r.iterations, 0);
+  const Result<IkReach> r = solveChain(s, pose, chainEndingAt(s, 2, 3), tailOf(s, pose, 2));
+  EXPECT_TRUE(r.value().reached);
+  EXPECT_EQ(r.value().iterations, 0);
   EXPECT_EQ(pose, test::restPose(s));
 }
 
@@ -150,9 +150,9 @@ TEST(ChainIkLimits, refuses_a_chain_that_is_not_parent_to_child) {
   const Skeleton s = test::limb(lengthsOf(3));
   std::vector<glm::dquat> pose = test::restPose(s);
   for (const IkChain& chain : {IkChain{}, IkChain{0, 2}, IkChain{2, 1}, IkChain{0, 1, 5}}) {
-    const IkResult r = solveChain(s, pose, chain, {10, 10, 0});
-    EXPECT_FALSE(r.reached);
-    EXPECT_EQ(r.iterations, 0);
+    const Result<IkReach> r = solveChain(s, pose, chain, {10, 10, 0});
+    EXPECT_FALSE(r.ok());
+    EXPECT_FALSE(r.error().empty());
   }
   EXPECT_EQ(pose, test::restPose(s));
 }
