@@ -4,6 +4,7 @@
 
 #include "core/anim/track_property.hpp"
 #include "core/rig/forward_kinematics.hpp"
+#include "core/rig/joint_limits.hpp"
 
 namespace ink {
 
@@ -75,21 +76,33 @@ void setBonePoses(Instance& instance, const std::vector<BonePose>& poses) {
   for (const BonePose& p : poses) setBonePose(instance, p);
 }
 
-std::vector<glm::dquat> poseRotations(const Skeleton& skeleton, const Instance& instance) {
-  std::vector<BonePose> pose(skeleton.bones.size());
-  bool any = false;
+void poseRotationsInto(const Skeleton& skeleton, const Instance& instance, PoseScratch& scratch,
+                       std::vector<glm::dquat>& out) {
+  const std::size_t n = skeleton.bones.size();
+  out.assign(n, glm::dquat{1, 0, 0, 0});
+  scratch.angles.assign(n, BoneAngles{});
+  scratch.named.assign(n, 0);
   for (const auto& [name, value] : instance.values) {
     auto p = parseBoneProperty(name);
     if (!p) continue;
     const std::size_t i = skeleton.boneIndex(p->boneId);
     if (i == kNoBone) continue;
-    pose[i].boneId = skeleton.bones[i].id;
-    angleOf(pose[i], p->axis) = value;
-    any = true;
+    BoneAngles& a = scratch.angles[i];
+    (p->axis == BoneAxis::Yaw ? a.yaw : p->axis == BoneAxis::Pitch ? a.pitch : a.roll) = value;
+    scratch.named[i] = 1;
   }
-  if (!any) return std::vector<glm::dquat>(skeleton.bones.size(), glm::dquat{1, 0, 0, 0});
-  std::erase_if(pose, [](const BonePose& p) { return p.boneId.empty(); });
-  return poseRotations(skeleton, pose);
+  for (std::size_t i = 0; i < n; ++i) {
+    const BoneAngles& a = scratch.angles[i];
+    if (!scratch.named[i] || !std::isfinite(a.yaw) || !std::isfinite(a.pitch) || !std::isfinite(a.roll)) continue;
+    out[i] = rotationFromAngles(clampToLimits(skeleton.bones[i].limits, a));
+  }
+}
+
+std::vector<glm::dquat> poseRotations(const Skeleton& skeleton, const Instance& instance) {
+  PoseScratch scratch;
+  std::vector<glm::dquat> out;
+  poseRotationsInto(skeleton, instance, scratch, out);
+  return out;
 }
 
 std::vector<std::string> boneKeyableProperties(const Skeleton& skeleton) {

@@ -11,6 +11,7 @@
 
 #include "core/anim/scene.hpp"
 #include "core/rig/bone.hpp"
+#include "core/rig/bone_rotation.hpp"
 
 namespace ink {
 
@@ -44,8 +45,17 @@ void setBonePose(Instance& instance, const BonePose& pose);
 /// Makes `poses` the whole pose the instance holds (every other bone's values taken out).
 void setBonePoses(Instance& instance, const std::vector<BonePose>& poses);
 
+/// Memory poseRotationsInto reuses from frame to frame.
+struct PoseScratch {
+  std::vector<BoneAngles> angles;    // by bone
+  std::vector<unsigned char> named;  // by bone: the instance names it
+};
+
 /// Pose rotations by bone index from an instance's values (identity for bones it does not
-/// name; unknown bone ids and bones with a non-finite angle ignored), limits applied.
+/// name; unknown bone ids and bones with a non-finite angle ignored), limits applied, into
+/// `out`: no copy of the pose is made, and a warm frame allocates nothing.
+void poseRotationsInto(const Skeleton& skeleton, const Instance& instance, PoseScratch& scratch,
+                       std::vector<glm::dquat>& out);
 std::vector<glm::dquat> poseRotations(const Skeleton& skeleton, const Instance& instance);
 
 /// The skeleton's keyable names: yaw, pitch and roll per bone, in the skeleton's order.

@@ -14,6 +14,7 @@
 #include "core/anim/view_angles.hpp"
 #include "core/model/inbetween_cache.hpp"
 #include "core/model/model.hpp"
+#include "core/rig/bone_property.hpp"
 #include "core/rig/forward_kinematics.hpp"
 
 namespace ink {
@@ -71,6 +72,7 @@ struct RiggedParts {
 
   // One frame's memory, kept so a warm frame allocates little.
   std::vector<glm::dquat> pose;
+  PoseScratch poseScratch;
   std::vector<BoneFrame> frames;
   std::vector<BoneView> bones;
   std::vector<double> depths;
