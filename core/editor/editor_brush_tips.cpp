@@ -12,8 +12,6 @@ namespace ink {
 
 namespace {
 
-Refusal refused(std::string why) { return refuse(std::move(why)); }
-
 std::optional<std::size_t> tipIndex(const Document& doc, const std::string& id) {
   for (std::size_t i = 0; i < doc.tips.size(); ++i)
     if (doc.tips[i].id == id) return i;
@@ -64,14 +62,14 @@ void takeTipOffStrokes(const Document& doc, const std::string& tipId, PlannedEdi
 
 Result<std::string> Editor::addBrushTip(std::string name, std::string png) {
   Document& doc = s_->ctx.doc;
-  if (name.empty()) return refused("a brush tip needs a name");
-  if (name.size() > kMaxNameBytes) return refused(nameTooLongMessage("a brush tip"));
+  if (name.empty()) return refuse("a brush tip needs a name");
+  if (name.size() > kMaxNameBytes) return refuse(nameTooLongMessage("a brush tip"));
   if (doc.tips.size() >= kMaxTipsPerProject)
-    return refused("a project can hold at most " + std::to_string(kMaxTipsPerProject) + " brush tips");
+    return refuse("a project can hold at most " + std::to_string(kMaxTipsPerProject) + " brush tips");
   std::size_t held = 0;
   for (const BrushTip& t : doc.tips) held += t.png.size();
   if (png.size() > kMaxTipBytesPerProject - std::min(held, kMaxTipBytesPerProject))
-    return refused("the project's brush tips can hold at most " + std::to_string(kMaxTipBytesPerProject >> 20) +
+    return refuse("the project's brush tips can hold at most " + std::to_string(kMaxTipBytesPerProject >> 20) +
                    " MiB of PNG together (" + std::to_string(held >> 10) + " KiB are in use)");
   Document ids;
   ids.nextId = doc.nextId;
@@ -89,9 +87,9 @@ Result<std::string> Editor::addBrushTip(std::string name, std::string png) {
 Result<> Editor::renameBrushTip(const std::string& tipId, std::string name) {
   const Document& doc = s_->ctx.doc;
   auto i = tipIndex(doc, tipId);
-  if (!i) return refused("no brush tip " + tipId);
-  if (name.empty()) return refused("a brush tip needs a name");
-  if (name.size() > kMaxNameBytes) return refused(nameTooLongMessage("a brush tip"));
+  if (!i) return refuse("no brush tip " + tipId);
+  if (name.empty()) return refuse("a brush tip needs a name");
+  if (name.size() > kMaxNameBytes) return refuse(nameTooLongMessage("a brush tip"));
   std::vector<BrushTip> after = doc.tips;
   after[*i].name = std::move(name);
   return s_->commitPlan(tipsPlan(doc, std::move(after), "Rename brush tip")).withoutValue();
@@ -100,7 +98,7 @@ Result<> Editor::renameBrushTip(const std::string& tipId, std::string name) {
 Result<> Editor::removeBrushTip(const std::string& tipId) {
   const Document& doc = s_->ctx.doc;
   auto i = tipIndex(doc, tipId);
-  if (!i) return refused("no brush tip " + tipId);
+  if (!i) return refuse("no brush tip " + tipId);
   std::vector<BrushTip> after = doc.tips;
   after.erase(after.begin() + std::ptrdiff_t(*i));
   PlannedEdit p = tipsPlan(doc, std::move(after), "Remove brush tip");

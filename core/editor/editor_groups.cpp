@@ -30,8 +30,6 @@ bool withinFile(const StrokePath& path) {
   return true;
 }
 
-Refusal refused(std::string why) { return refuse(std::move(why)); }
-
 /// The plan that replaces the target's group list by `after`.
 EditPlan groupsPlan(const Document& doc, const DrawingRef& target, std::vector<PointGroup> after,
                     std::string label) {
@@ -89,11 +87,11 @@ void Editor::clearPointPick() { setPointPick({}); }
 Result<> Editor::transformPoints(double dx, double dy, double rotateDeg, double scaleX, double scaleY) {
   State& s = *s_;
   for (double v : {dx, dy, rotateDeg, scaleX, scaleY})
-    if (!std::isfinite(v)) return refused("the transform needs finite numbers");
-  if (scaleX == 0 || scaleY == 0) return refused("a scale of 0 would flatten the points");
+    if (!std::isfinite(v)) return refuse("the transform needs finite numbers");
+  if (scaleX == 0 || scaleY == 0) return refuse("a scale of 0 would flatten the points");
   s.cancelGesture();
   EditContext& c = s.ctx;
-  if (c.pick().empty()) return refused(kNoPick);
+  if (c.pick().empty()) return refuse(kNoPick);
   // The identity moves nothing, and about a pivot it would round points by an ulp: no edit.
   if (dx == 0 && dy == 0 && rotateDeg == 0 && scaleX == 1 && scaleY == 1) return {};
   Vec2 p = pointPivot();
@@ -105,13 +103,13 @@ Result<> Editor::transformPoints(double dx, double dy, double rotateDeg, double 
     indices.push_back(pc.index);
     moved.push_back(movedPoints(pc, m));
     if (!withinFile(moved.back().path))
-      return refused("the transform would move points beyond 1e9 px or widths beyond 10,000 px");
+      return refuse("the transform would move points beyond 1e9 px or widths beyond 10,000 px");
     changed = changed || moved.back().path != pc.original.path;
   }
   std::optional<std::vector<PointGroup>> anchors = carriedAnchors(c, m);
   if (anchors)
     for (const PointGroup& g : *anchors)
-      if (!withinFile(g.anchor)) return refused("the transform would move a group's anchor beyond 1e9 px");
+      if (!withinFile(g.anchor)) return refuse("the transform would move a group's anchor beyond 1e9 px");
   if (!changed) return {};  // nothing moved: no empty undo step
   Edit e = replaceStrokesEdit(c.doc, c.target, indices, std::move(moved), "Transform points");
   if (anchors) {
@@ -141,9 +139,9 @@ const std::vector<PointGroup>& Editor::groups() const {
 Result<std::string> Editor::saveGroup(std::string name, bool exclusive) {
   State& s = *s_;
   EditContext& c = s.ctx;
-  if (name.empty()) return refused("a group needs a name");
-  if (name.size() > kMaxNameBytes) return refused(nameTooLongMessage("a group"));
-  if (c.pick().empty()) return refused(kNoPick);
+  if (name.empty()) return refuse("a group needs a name");
+  if (name.size() > kMaxNameBytes) return refuse(nameTooLongMessage("a group"));
+  if (c.pick().empty()) return refuse(kNoPick);
   PointGroup g;
   g.id = "g" + std::to_string(c.doc.nextId);
   g.name = std::move(name);
@@ -169,9 +167,9 @@ Result<std::string> Editor::restoreGroup(const std::string& groupId) {
   State& s = *s_;
   const std::vector<PointGroup>& list = groups();
   auto i = groupIndex(list, groupId);
-  if (!i) return refused("no group " + groupId + " here");
+  if (!i) return refuse("no group " + groupId + " here");
   PointPick pick = validPick(s.ctx.drawing(), pickOf(s.ctx.drawing(), list[*i].spans));
-  if (pick.empty()) return refused("none of the points of '" + list[*i].name + "' is in this drawing");
+  if (pick.empty()) return refuse("none of the points of '" + list[*i].name + "' is in this drawing");
   Vec2 anchor = list[*i].anchor;
   setPointPick(std::move(pick));
   s.ctx.restoredGroup = groupId;
@@ -186,18 +184,18 @@ const std::string& Editor::restoredGroup() const {
 }
 
 Result<> Editor::renameGroup(const std::string& groupId, std::string name) {
-  if (name.empty()) return refused("a group needs a name");
-  if (name.size() > kMaxNameBytes) return refused(nameTooLongMessage("a group"));
+  if (name.empty()) return refuse("a group needs a name");
+  if (name.size() > kMaxNameBytes) return refuse(nameTooLongMessage("a group"));
   std::vector<PointGroup> after = groups();
   auto i = groupIndex(after, groupId);
-  if (!i) return refused("no group " + groupId + " here");
+  if (!i) return refuse("no group " + groupId + " here");
   after[*i].name = std::move(name);
   return s_->commitPlan(groupsPlan(s_->ctx.doc, s_->ctx.target, std::move(after), "Rename group")).withoutValue();
 }
 
 Result<> Editor::deleteGroup(const std::string& groupId) {
   std::vector<PointGroup> after = groups();
-  if (!groupIndex(after, groupId)) return refused("no group " + groupId + " here");
+  if (!groupIndex(after, groupId)) return refuse("no group " + groupId + " here");
   const std::string id = groupId;  // the caller's string may live in the document
   removeGroup(after, id);
   const Document& doc = s_->ctx.doc;
@@ -211,12 +209,12 @@ Result<> Editor::deleteGroup(const std::string& groupId) {
 Result<> Editor::setGroupParent(const std::string& childId, const std::string& parentId) {
   std::vector<PointGroup> after = groups();
   auto child = groupIndex(after, childId);
-  if (!child) return refused("no group " + childId + " here");
+  if (!child) return refuse("no group " + childId + " here");
   auto parent = groupIndex(after, parentId);
-  if (!parentId.empty() && !parent) return refused("no group " + parentId + " here");
-  if (childId == parentId) return refused("a group cannot hang from itself");
+  if (!parentId.empty() && !parent) return refuse("no group " + parentId + " here");
+  if (childId == parentId) return refuse("a group cannot hang from itself");
   if (wouldCycle(after, childId, parentId))
-    return refused("'" + after[*child].name + "' cannot hang from '" + after[*parent].name +
+    return refuse("'" + after[*child].name + "' cannot hang from '" + after[*parent].name +
                    "': that group already hangs from it (a hierarchy has no loops)");
   if (after[*child].parentId == parentId) return {};
   after[*child].parentId = parentId;
@@ -224,10 +222,10 @@ Result<> Editor::setGroupParent(const std::string& childId, const std::string& p
 }
 
 Result<> Editor::setGroupAnchor(const std::string& groupId, Vec2 anchor) {
-  if (!std::isfinite(anchor.x) || !std::isfinite(anchor.y)) return refused("the anchor needs finite coordinates");
+  if (!std::isfinite(anchor.x) || !std::isfinite(anchor.y)) return refuse("the anchor needs finite coordinates");
   std::vector<PointGroup> after = groups();
   auto i = groupIndex(after, groupId);
-  if (!i) return refused("no group " + groupId + " here");
+  if (!i) return refuse("no group " + groupId + " here");
   after[*i].anchor = anchor;
   Result<std::string> r = s_->commitPlan(groupsPlan(s_->ctx.doc, s_->ctx.target, std::move(after), "Group anchor"));
   if (r.ok() && restoredGroup() == groupId) s_->ctx.pointPivot = anchor;
@@ -237,7 +235,7 @@ Result<> Editor::setGroupAnchor(const std::string& groupId, Vec2 anchor) {
 const DeformSettings& Editor::deformSettings() const { return s_->ctx.doc.deform; }
 
 Result<> Editor::setDeformSettings(const DeformSettings& v) {
-  if (std::string why = deformSettingsProblem(v); !why.empty()) return refused(std::move(why));
+  if (std::string why = deformSettingsProblem(v); !why.empty()) return refuse(std::move(why));
   const Document& doc = s_->ctx.doc;
   if (v == doc.deform) return {};
   PlannedEdit p;

@@ -55,7 +55,8 @@ Result<> Editor::renameModel(const std::string& modelId, std::string name) {
   if (name.empty()) return refuse("a model needs a name");
   ModelHeader before = headerOf(*m), after = before;
   after.name = std::move(name);
-  return s_->commitPlan(fromSteps(s_->ctx.doc, ModelSteps{step::SetHeader{modelId, before, after}}, "Rename model")).withoutValue();
+  return s_->commitPlan(fromSteps(s_->ctx.doc, ModelSteps{step::SetHeader{modelId, before, after}}, "Rename model"))
+      .withoutValue();
 }
 
 Result<> Editor::deleteModel(const std::string& modelId) {
@@ -67,7 +68,8 @@ Result<> Editor::setModelBlend(const std::string& modelId, BlendMode blend) {
   if (!m) return noModel(modelId);
   ModelHeader before = headerOf(*m), after = before;
   after.blend = blend;
-  return s_->commitPlan(fromSteps(s_->ctx.doc, ModelSteps{step::SetHeader{modelId, before, after}}, "Blend")).withoutValue();
+  return s_->commitPlan(fromSteps(s_->ctx.doc, ModelSteps{step::SetHeader{modelId, before, after}}, "Blend"))
+      .withoutValue();
 }
 
 Result<std::string> Editor::addChannel(const std::string& modelId, std::string name, double min, double max,
@@ -88,7 +90,8 @@ Result<std::string> Editor::addChannel(const std::string& modelId, std::string n
 Result<> Editor::renameChannel(const std::string& modelId, const std::string& channelId, std::string name) {
   const DocumentModel* m = modelById(s_->ctx.doc, modelId);
   if (!m) return noModel(modelId);
-  return s_->commitPlan(fromSteps(s_->ctx.doc, planRenameChannel(*m, channelId, std::move(name)), "Rename channel")).withoutValue();
+  return s_->commitPlan(fromSteps(s_->ctx.doc, planRenameChannel(*m, channelId, std::move(name)), "Rename channel"))
+      .withoutValue();
 }
 
 Result<> Editor::removeChannel(const std::string& modelId, const std::string& channelId) {
@@ -112,7 +115,8 @@ Result<std::string> Editor::addPart(const std::string& modelId, std::string name
 Result<> Editor::renamePart(const std::string& modelId, const std::string& partId, std::string name) {
   const DocumentModel* m = modelById(s_->ctx.doc, modelId);
   if (!m) return noModel(modelId);
-  return s_->commitPlan(fromSteps(s_->ctx.doc, planRenamePart(*m, partId, std::move(name)), "Rename part")).withoutValue();
+  return s_->commitPlan(fromSteps(s_->ctx.doc, planRenamePart(*m, partId, std::move(name)), "Rename part"))
+      .withoutValue();
 }
 
 Result<> Editor::deletePart(const std::string& modelId, const std::string& partId) {
@@ -128,7 +132,8 @@ Result<> Editor::assignSelectionToPart(const std::string& partId) {
   if (t.isSketch()) return refuse("the sketch layer has no parts");
   const DocumentModel* m = modelById(s_->ctx.doc, t.modelId);
   if (!m) return noModel(t.modelId);
-  return s_->commitPlan(fromSteps(s_->ctx.doc, planAssignToPart(*m, s_->ctx.selection, partId), "Assign to part")).withoutValue();
+  return s_->commitPlan(fromSteps(s_->ctx.doc, planAssignToPart(*m, s_->ctx.selection, partId), "Assign to part"))
+      .withoutValue();
 }
 
 Result<std::string> Editor::createExtreme(const std::string& modelId, std::vector<double> coords) {
@@ -150,7 +155,8 @@ Result<std::string> Editor::createExtreme(const std::string& modelId, std::vecto
 Result<> Editor::moveExtreme(const std::string& modelId, const std::string& extremeId, std::vector<double> coords) {
   const DocumentModel* m = modelById(s_->ctx.doc, modelId);
   if (!m) return noModel(modelId);
-  return s_->commitPlan(fromSteps(s_->ctx.doc, planMoveExtreme(*m, extremeId, std::move(coords)), "Move extreme")).withoutValue();
+  return s_->commitPlan(fromSteps(s_->ctx.doc, planMoveExtreme(*m, extremeId, std::move(coords)), "Move extreme"))
+      .withoutValue();
 }
 
 Result<> Editor::deleteExtreme(const std::string& modelId, const std::string& extremeId) {
@@ -162,13 +168,15 @@ Result<> Editor::deleteExtreme(const std::string& modelId, const std::string& ex
 Result<> Editor::movePartInOrder(const DrawingRef& extreme, const std::string& partId, std::size_t position) {
   const DocumentModel* m = modelById(s_->ctx.doc, extreme.modelId);
   if (!m) return noModel(extreme.modelId);
-  return s_->commitPlan(fromSteps(s_->ctx.doc, planMovePart(*m, extreme.extremeId, partId, position), "Sorting order")).withoutValue();
+  return s_->commitPlan(fromSteps(s_->ctx.doc, planMovePart(*m, extreme.extremeId, partId, position), "Sorting order"))
+      .withoutValue();
 }
 
 Result<> Editor::moveCurveInOrder(const DrawingRef& extreme, const std::string& curveId, std::size_t position) {
   const DocumentModel* m = modelById(s_->ctx.doc, extreme.modelId);
   if (!m) return noModel(extreme.modelId);
-  return s_->commitPlan(fromSteps(s_->ctx.doc, planMoveCurve(*m, extreme.extremeId, curveId, position), "Sorting order")).withoutValue();
+  return s_->commitPlan(fromSteps(s_->ctx.doc, planMoveCurve(*m, extreme.extremeId, curveId, position), "Sorting order"))
+      .withoutValue();
 }
 
 Result<> Editor::setCurveVisible(const DrawingRef& extreme, const std::string& curveId, bool visible) {
@@ -197,7 +205,11 @@ Result<> Editor::moveKey(const TrackTarget& target, double fromFrame, double toF
   return s_->commitPlan(planMoveKey(s_->ctx.doc, target, fromFrame, toFrame)).withoutValue();
 }
 Result<> Editor::setFps(int fps) { return s_->commitPlan(planSetFps(s_->ctx.doc, fps)).withoutValue(); }
-Result<> Editor::setFrameCount(int frames) { return s_->commitPlan(planSetFrameCount(s_->ctx.doc, frames)).withoutValue(); }
-Result<> Editor::setCamera(const Camera& camera) { return s_->commitPlan(planSetCamera(s_->ctx.doc, camera)).withoutValue(); }
+Result<> Editor::setFrameCount(int frames) {
+  return s_->commitPlan(planSetFrameCount(s_->ctx.doc, frames)).withoutValue();
+}
+Result<> Editor::setCamera(const Camera& camera) {
+  return s_->commitPlan(planSetCamera(s_->ctx.doc, camera)).withoutValue();
+}
 
 }  // namespace ink

@@ -121,7 +121,8 @@ Result<> Editor::reachFor(const std::string& instanceId, const std::string& endB
   if (!std::isfinite(target.x) || !std::isfinite(target.y)) return refuse("the target must be a point");
   auto pose = reachPose(*posed, endBoneId, chainLength, target);
   if (!pose) return refuse("the chain cannot reach for a point there from this view");
-  return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, *pose, frame, KeyInterpolation::Linear, "Reach")).withoutValue();
+  return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, *pose, frame, KeyInterpolation::Linear, "Reach"))
+      .withoutValue();
 }
 
 Result<> Editor::flipBend(const std::string& instanceId, const std::string& endBoneId, double frame) {
@@ -131,7 +132,8 @@ Result<> Editor::flipBend(const std::string& instanceId, const std::string& endB
     return refuse("no bone " + endBoneId + " in this model");
   auto pose = flippedBendPose(*posed, endBoneId);
   if (!pose) return refuse("bone " + endBoneId + " has no parent: a bend needs two bones");
-  return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, *pose, frame, KeyInterpolation::Linear, "Flip bend")).withoutValue();
+  return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, *pose, frame, KeyInterpolation::Linear, "Flip bend"))
+      .withoutValue();
 }
 
 void Editor::setIkChainLength(std::size_t bones) { s_->skel.ikChainLength = std::clamp<std::size_t>(bones, 1, kMaxIkChainLength); }
@@ -142,7 +144,8 @@ std::vector<BonePose> Editor::poseAt(const std::string& instanceId, double frame
 }
 
 Result<> Editor::pastePose(const std::string& instanceId, const std::vector<BonePose>& pose, double frame) {
-  return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, pose, frame, KeyInterpolation::Linear, "Paste pose")).withoutValue();
+  return s_->commitPlan(planPoseKeys(s_->ctx.doc, instanceId, pose, frame, KeyInterpolation::Linear, "Paste pose"))
+      .withoutValue();
 }
 
 Result<> Editor::moveBoneKey(const std::string& instanceId, const std::string& boneId, double fromFrame,
@@ -156,7 +159,8 @@ Result<> Editor::setBoneKeyInterpolation(const std::string& instanceId, const st
                                            KeyInterpolation interpolation, double tension, double continuity,
                                            double bias) {
   return s_->commitPlan(
-      planSetBoneKeyInterpolation(s_->ctx.doc, instanceId, boneId, frame, interpolation, tension, continuity, bias)).withoutValue();
+             planSetBoneKeyInterpolation(s_->ctx.doc, instanceId, boneId, frame, interpolation, tension, continuity, bias))
+      .withoutValue();
 }
 
 Result<std::string> Editor::createPartExtreme(const std::string& instanceId, const std::string& partId, double frame) {

@@ -36,9 +36,12 @@ void fixCrcs(std::string& png) {
 ::testing::AssertionResult decodesSoundly(const std::string& png, bool* decoded = nullptr) {
   Result<PngImage> image = decodePng(png, 512);
   if (decoded) *decoded = image.ok();
-  bool sound = image.ok() ? image.value().width >= 1 && image.value().width <= 512 && image.value().height >= 1 && image.value().height <= 512 &&
-                              image.value().rgba.size() == std::size_t(image.value().width) * std::size_t(image.value().height) * 4
-                        : !image.error().empty();
+  bool sound = !image.error().empty();
+  if (image) {
+    const PngImage& i = image.value();
+    sound = i.width >= 1 && i.width <= 512 && i.height >= 1 && i.height <= 512 &&
+            i.rgba.size() == std::size_t(i.width) * std::size_t(i.height) * 4;
+  }
   if (sound) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << (image.ok() ? "an image of the wrong size" : "a refusal without a reason");
 }
