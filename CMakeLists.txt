@@ -12,36 +12,64 @@ endif()
 
 include(cmake/dependencies.cmake)
 
+# Each module sees only its own headers and those of the modules it links, so an include of a
+# module it does not depend on fails to build (native_tests/levels checks it). The spelling stays
+# "core/<module>/file.hpp": every module gets a tree in the build dir holding one symbolic link,
+# core/<module> -> its source folder, as its PUBLIC include dir; dependents see exactly the trees
+# of what they link, transitively.
+set(INK_INCLUDE_TREES ${CMAKE_BINARY_DIR}/include_trees)
+function(ink_include_tree tree)  # ARGN: folders of the source tree, linked into the tree
+  foreach(folder ${ARGN})
+    get_filename_component(parent ${INK_INCLUDE_TREES}/${tree}/${folder} DIRECTORY)
+    file(MAKE_DIRECTORY ${parent})
+    if(NOT EXISTS ${INK_INCLUDE_TREES}/${tree}/${folder})
+      file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${folder} ${INK_INCLUDE_TREES}/${tree}/${folder} SYMBOLIC)
+    endif()
+  endforeach()
+endfunction()
+
 # Level-neutral vocabulary every module may use (results as values).
 add_library(ink_base INTERFACE)
-target_include_directories(ink_base INTERFACE ${CMAKE_SOURCE_DIR})
+ink_include_tree(base core/base)
+target_include_directories(ink_base INTERFACE ${INK_INCLUDE_TREES}/base)
 
 # Each folder of core/ is one module library; a module links only the modules below it.
 function(ink_module name)
   cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/${name}/*.cpp)
   add_library(ink_${name} STATIC ${sources})
-  target_include_directories(ink_${name} PUBLIC ${CMAKE_SOURCE_DIR})
+  ink_include_tree(${name} core/${name})
+  target_include_directories(ink_${name} PUBLIC ${INK_INCLUDE_TREES}/${name})
   target_compile_options(ink_${name} PRIVATE -Wall -Wextra -Wpedantic)
   target_link_libraries(ink_${name} PUBLIC ink_base ink_third_party ${M_DEPS})
 endfunction()
 
 ink_module(geom)
 ink_module(stroke DEPS ink_geom)
+# Level 1: 2.5D models, and their animation (keys, tracks, scene, camera, projection).
+ink_module(model DEPS ink_stroke)
+ink_module(anim DEPS ink_model)
+# Level 2: skeletons, kinematics, drawing order by depth, and the rigged model's evaluation.
+ink_module(rig DEPS ink_anim ink_model)
+# Level 3: point groups and their hierarchy, free-form deformation, brushes.
 ink_module(group DEPS ink_stroke)
 ink_module(deform DEPS ink_geom)
 ink_module(brush DEPS ink_stroke)
-ink_module(rig DEPS ink_geom)
-ink_module(model DEPS ink_stroke ink_group ink_rig)
-ink_module(anim DEPS ink_model)
-ink_module(doc DEPS ink_anim ink_model ink_stroke ink_brush ink_deform ink_group)
+# Render data reads a drawing view of strokes, paper and tips: no document.
 ink_module(render DEPS ink_brush ink_stroke ink_geom)
+# Across the levels: the document (models with what levels 2 and 3 attach to them), one frame
+# evaluated across levels 1-3, the planning of undoable commands, the file format, the editor,
+# and the studio the page talks to.
+ink_module(doc DEPS ink_anim ink_model ink_rig ink_group ink_deform ink_brush ink_stroke)
+ink_module(frame DEPS ink_doc ink_rig ink_group ink_anim)
+ink_module(commands DEPS ink_doc ink_rig ink_group ink_anim)
 ink_module(io DEPS ink_doc)
-ink_module(edit DEPS ink_doc ink_render)
-ink_module(studio DEPS ink_edit ink_io ink_render ink_doc ink_anim ink_model)
+ink_module(editor DEPS ink_commands ink_render)
+ink_module(studio DEPS ink_editor ink_io ink_frame ink_commands ink_render ink_doc)
 
 add_library(ink_core INTERFACE)
-target_link_libraries(ink_core INTERFACE ink_studio ink_edit ink_io ink_render ink_doc ink_anim ink_model ink_rig ink_brush ink_deform ink_group ink_stroke ink_geom)
+target_link_libraries(ink_core INTERFACE ink_studio ink_editor ink_commands ink_io ink_render ink_frame ink_doc ink_brush
+  ink_deform ink_group ink_rig ink_anim ink_model ink_stroke ink_geom)
 
 # Test suites (native_tests/<module>/ for each core module that has one, plus the shared
 # support/) and benchmark kernels (bench/): compiled by both builds below.
@@ -60,16 +88,23 @@ foreach(dir ${ink_test_dirs})
   endif()
 endforeach()
 
+# Test suites, benchmarks and tools see the modules they link (all of them, through ink_core)
+# and their own shared files: native_tests/, bench/ and wasm/ by the same "folder/file.hpp".
+ink_include_tree(harness native_tests bench wasm)
+set(INK_HARNESS_INCLUDE ${INK_INCLUDE_TREES}/harness)
+
 # Adds the test executable test_<module> (the caller links GoogleTest and registers it).
 function(ink_add_test_suite module)
   add_executable(test_${module} ${ARGN} ${INK_TEST_SOURCES_${module}})
   target_link_libraries(test_${module} PRIVATE ink_core ink_json_tools)
+  target_include_directories(test_${module} PRIVATE ${INK_HARNESS_INCLUDE})
   target_compile_definitions(test_${module} PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endfunction()
 
 function(ink_add_bench)
   add_executable(ink_bench ${ARGN} ${INK_BENCH_SOURCES} ${INK_SUPPORT_SOURCES})
   target_link_libraries(ink_bench PRIVATE ink_core ink_json_tools)  # the shared test support reads corpora
+  target_include_directories(ink_bench PRIVATE ${INK_HARNESS_INCLUDE})
   target_compile_definitions(ink_bench PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endfunction()
 

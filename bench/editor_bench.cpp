@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "bench/harness.hpp"
-#include "core/edit/editor.hpp"
+#include "core/editor/editor.hpp"
 #include "core/render/frame_builder.hpp"
 #include "native_tests/support/drawing_of.hpp"
 #include "core/stroke/online_fitter.hpp"

@@ -8,6 +8,7 @@ file(GLOB INK_WASM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/wasm/*.cpp)
 if(INK_WASM_SOURCES)
 add_executable(inkbetween ${INK_WASM_SOURCES})
 target_link_libraries(inkbetween PRIVATE ink_core)
+target_include_directories(inkbetween PRIVATE ${INK_HARNESS_INCLUDE})
 target_link_options(inkbetween PRIVATE
   -fno-exceptions
   --bind
@@ -25,8 +26,8 @@ target_link_options(inkbetween PRIVATE
 # compiled for speed (docs/performance.md has the figures and the size per module). Cold code is
 # also compiled without SIMD: LLVM 14 in Emscripten 3.1.6 miscompiles some -Os/-Oz code with
 # -msimd128 (a product of two doubles read the wrong lane: the editor's view fit panned to
-# -202100 px instead of 3750). Set per source file, so these flags come after the -msimd128
-# every target gets from ink_third_party.
+# -202100 px instead of 3750; native_tests/editor/editor_test.cpp catches it in wasm). Set per
+# source file, so these flags come after the -msimd128 every target gets from ink_third_party.
 set(INK_COLD_OPTIONS -Os -mno-simd128)
 function(ink_compile_cold)
   set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "${INK_COLD_OPTIONS}")
@@ -50,7 +51,7 @@ endforeach()
 # or opened).
 ink_compile_cold(
   ${CMAKE_SOURCE_DIR}/core/rig/skeleton_checks.cpp ${CMAKE_SOURCE_DIR}/core/rig/binding_checks.cpp
-  ${CMAKE_SOURCE_DIR}/core/anim/part_caches.cpp ${CMAKE_SOURCE_DIR}/core/model/delaunay.cpp
+  ${CMAKE_SOURCE_DIR}/core/rig/part_caches.cpp ${CMAKE_SOURCE_DIR}/core/model/delaunay.cpp
   ${CMAKE_SOURCE_DIR}/core/model/inbetween_cache_build.cpp ${CMAKE_SOURCE_DIR}/core/model/surrounding_build.cpp
   ${CMAKE_SOURCE_DIR}/core/model/common_segments.cpp ${CMAKE_SOURCE_DIR}/core/anim/track_edit.cpp
   ${CMAKE_SOURCE_DIR}/core/model/channel_names.cpp ${CMAKE_SOURCE_DIR}/core/anim/key_names.cpp

@@ -84,9 +84,9 @@ bool ProjectReader::readTip(BrushTip& out, std::size_t index, IdIndex& ids) {
                 std::to_string(kMaxTipFileBytes) + " (2 MiB)");
   Result<std::string> png = fromBase64(base64);
   if (!png) return fail(png.error());
-  TipResult tip = makeTip(std::move(out.id), std::move(out.name), std::move(png).value());
-  if (!tip.ok) return fail("not a usable brush tip: " + tip.error);
-  out = std::move(tip.tip);
+  Result<BrushTip> tip = makeTip(std::move(out.id), std::move(out.name), std::move(png).value());
+  if (!tip) return fail("not a usable brush tip: " + tip.error());
+  out = std::move(tip).value();
   return true;
 }
 

@@ -1,5 +1,8 @@
 #include "core/io/migrations.hpp"
 
+#include "core/anim/track_property.hpp"
+#include "core/group/group_property.hpp"
+
 namespace ink::io {
 
 namespace {
@@ -31,12 +34,12 @@ void solidLine(Stroke& s) {
 
 Result<> twoToThree(Document& d) {
   for (Stroke& s : d.strokes) solidLine(s);
-  for (Model& m : d.models) {
+  for (DocumentModel& m : d.models) {
     m.groups.clear();
     for (Extreme& e : m.extremes)
       for (Stroke& c : e.curves) solidLine(c);
   }
-  for (Instance& i : d.scene.instances) i.groupAngles.clear();
+  for (Instance& i : d.scene.instances) eraseInstanceValues(i, kGroupPropertyPrefix);
   d.groups.clear();
   d.tips.clear();
   d.deform.cellsX = 8;

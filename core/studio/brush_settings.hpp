@@ -10,7 +10,7 @@
 #include "core/base/name_table.hpp"
 #include "core/base/result.hpp"
 #include "core/brush/brush_tip.hpp"
-#include "core/edit/editor.hpp"
+#include "core/editor/editor.hpp"
 #include "core/render/render_data.hpp"
 
 #include <span>

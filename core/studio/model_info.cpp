@@ -11,7 +11,7 @@ std::vector<ModelSummary> modelList(const Document& doc) {
   return out;
 }
 
-ModelInfo infoOf(const Model& m) {
+ModelInfo infoOf(const DocumentModel& m) {
   ModelInfo info{m.id, m.name, std::string(toName(m.blend)), {}, {}, {}, m.groups, infoOf(m.skeleton)};
   for (const Channel& c : m.channels)
     info.channels.push_back({c.id, c.name, std::string(toName(c.kind)), c.min, c.max, c.defaultValue});
@@ -20,8 +20,8 @@ ModelInfo infoOf(const Model& m) {
   return info;
 }
 
-const Model* modelOfExtreme(const Document& doc, const std::string& extremeId) {
-  for (const Model& m : doc.models)
+const DocumentModel* modelOfExtreme(const Document& doc, const std::string& extremeId) {
+  for (const DocumentModel& m : doc.models)
     if (m.extremeIndex(extremeId)) return &m;
   return nullptr;
 }

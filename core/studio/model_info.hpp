@@ -7,7 +7,7 @@
 
 #include "core/base/fields.hpp"
 #include "core/doc/document.hpp"
-#include "core/edit/skeleton_edits.hpp"  // findModel
+#include "core/commands/skeleton_edits.hpp"  // findModel
 #include "core/studio/core_fields.hpp"
 #include "core/studio/skeleton_info.hpp"
 
@@ -100,8 +100,8 @@ struct SortingOrder {
 };
 
 std::vector<ModelSummary> modelList(const Document& doc);
-ModelInfo infoOf(const Model& m);
+ModelInfo infoOf(const DocumentModel& m);
 /// The extreme of `extremeId` and its model, if any model has it.
-const Model* modelOfExtreme(const Document& doc, const std::string& extremeId);
+const DocumentModel* modelOfExtreme(const Document& doc, const std::string& extremeId);
 
 }  // namespace ink

@@ -7,7 +7,7 @@
 
 #include "core/base/fields.hpp"
 #include "core/doc/document.hpp"
-#include "core/edit/pose_edits.hpp"  // findInstance
+#include "core/commands/pose_edits.hpp"  // findInstance
 
 namespace ink {
 

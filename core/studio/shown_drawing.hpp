@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/anim/frame_evaluator.hpp"
+#include "core/frame/frame_evaluator.hpp"
 #include "core/doc/document.hpp"
 #include "core/model/inbetween_cache.hpp"
 #include "core/render/drawing_view.hpp"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/anim/rigged_model.hpp"
+#include "core/rig/rigged_model.hpp"
 #include "core/studio/core_fields.hpp"
 
 namespace ink {

@@ -1,6 +1,9 @@
 #include "core/studio/snapshot.hpp"
 
 #include "core/anim/track_property.hpp"
+#include "core/doc/keyable.hpp"
+#include "core/group/group_property.hpp"
+#include "core/rig/bone_property.hpp"
 #include "core/studio/studio.hpp"
 #include "core/studio/studio_names.hpp"
 
@@ -45,7 +48,7 @@ DocumentState documentOf(const Studio& s) {
   const Document& doc = s.document();
   DocumentState x;
   x.name = doc.name;
-  for (const Model& m : doc.models) x.models.push_back(infoOf(m));
+  for (const DocumentModel& m : doc.models) x.models.push_back(infoOf(m));
   x.sortingOrder = s.sortingOrder();
   x.scene = infoOf(doc.scene);
   x.timeline = infoOf(doc.timeline);
@@ -69,7 +72,7 @@ FrameState frameOf(const Studio& s) {
   x.frame = s.currentFrame();
   x.instance = s.timelineInstance();
   if (const Instance* in = findInstance(doc.scene, x.instance)) {
-    if (const Model* m = findModel(doc, in->modelId)) {
+    if (const DocumentModel* m = findModel(doc, in->modelId)) {
       std::vector<std::string> properties;
       // Bone angles come whole, as poses: the timeline shows one row per bone.
       for (std::string& p : instanceKeyableProperties(*m))
@@ -80,7 +83,7 @@ FrameState frameOf(const Studio& s) {
   }
   addValues(s, "camera", cameraKeyableProperties(), x.values);
   x.hierarchyInstance = s.hierarchyInstance(s.selectedModel());
-  if (const Model* m = findModel(doc, s.selectedModel()); m && !x.hierarchyInstance.empty()) {
+  if (const DocumentModel* m = findModel(doc, s.selectedModel()); m && !x.hierarchyInstance.empty()) {
     std::vector<std::string> angles;
     for (const PointGroup& g : m->groups) angles.push_back(kGroupPropertyPrefix + g.id);
     addValues(s, x.hierarchyInstance, angles, x.hierarchy);

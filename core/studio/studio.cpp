@@ -55,7 +55,7 @@ const RenderFrame& Studio::frame() {
   ShownState state;
   state.shown = shown();
   state.documentRevision = documentRevision();
-  const Model* m = model(selected_);
+  const DocumentModel* m = model(selected_);
   state.model = m;
   if (state.shown == Shown::Extreme) state.extremeCurves = editor_.targetCurves();
   if (state.shown == Shown::Inbetween && m) state.sliders = sliders_.valuesOf(*m);
@@ -241,20 +241,6 @@ void Studio::resetView() {
   touch();
 }
 
-Result<> Studio::done(const EditResult& r) {
-  sync();
-  touch();
-  if (!r.ok) return refuse(r.error);
-  return {};
-}
-
-Result<std::string> Studio::doneWithId(const EditResult& r) {
-  sync();
-  touch();
-  if (!r.ok) return refuse(r.error);
-  return r.id;
-}
-
 void Studio::sync() {
   // Undo, New or Open can take away the tip the brush paints with: back to the round tip.
   std::string& tip = editor_.brush().style.brush.tipId;
@@ -266,7 +252,7 @@ void Studio::sync() {
   const DrawingRef& t = editor_.target();
   // Undo/redo of a drawing edit re-targets its drawing: follow it.
   if (!t.isSketch() && t.modelId != selected_) selected_ = t.modelId;
-  const Model* m = model(selected_);
+  const DocumentModel* m = model(selected_);
   if (!m) {
     selected_.clear();
     return;

@@ -15,9 +15,9 @@
 #include <string_view>
 #include <vector>
 
-#include "core/anim/rigged_model.hpp"
+#include "core/rig/rigged_model.hpp"
 #include "core/base/result.hpp"
-#include "core/edit/editor.hpp"
+#include "core/editor/editor.hpp"
 #include "core/model/surrounding.hpp"
 #include "core/render/frame_builder.hpp"
 #include "core/studio/brush_settings.hpp"
@@ -317,12 +317,16 @@ class Studio {
   void sync();
   /// After New / Open: no model selected, frame 0, not in camera view.
   void resetView();
-  /// An edit's outcome: the selection and sliders follow it.
-  Result<> done(const EditResult& r);
-  Result<std::string> doneWithId(const EditResult& r);
-  const Model* model(const std::string& modelId) const { return findModel(document(), modelId); }
+  /// An edit's outcome, passed on: the selection and sliders follow it.
+  template <class T>
+  Result<T> done(Result<T> r) {
+    sync();
+    touch();
+    return r;
+  }
+  const DocumentModel* model(const std::string& modelId) const { return findModel(document(), modelId); }
   /// Edits the extreme at the sliders' values, if one sits there; else nothing is edited.
-  void editExtremeAt(const Model& m);
+  void editExtremeAt(const DocumentModel& m);
   /// The Pose tool's instance and frame handed to the editor when they change.
   void syncPoseContext();
   /// Why the pen cannot draw on what the paper shows now.

@@ -77,7 +77,7 @@ std::vector<float> Studio::shownDabs(std::size_t i) const {
 }
 
 Result<std::string> Studio::addBrushTip(const std::string& name, std::string png) {
-  return doneWithId(editor_.addBrushTip(name, std::move(png)));
+  return done(editor_.addBrushTip(name, std::move(png)));
 }
 
 Result<> Studio::renameBrushTip(const std::string& tipId, const std::string& name) {

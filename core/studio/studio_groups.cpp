@@ -4,7 +4,7 @@
 // in-between or the camera's picture has no points to pick).
 #include <cmath>
 
-#include "core/anim/track_property.hpp"
+#include "core/group/group_property.hpp"
 #include "core/studio/studio.hpp"
 #include "core/studio/studio_names.hpp"
 
@@ -46,19 +46,19 @@ Result<> Studio::setPointPivot(double x, double y) {
 
 Result<std::vector<PointGroup>> Studio::modelGroups(const std::string& modelId) const {
   if (modelId.empty()) return document().groups;
-  const Model* m = model(modelId);
+  const DocumentModel* m = model(modelId);
   if (!m) return refuse("no model " + modelId);
   return m->groups;
 }
 
 Result<std::string> Studio::saveGroup(const std::string& name, bool exclusive) {
   if (!canDraw()) return refuse(kNotEditable);
-  return doneWithId(editor_.saveGroup(name, exclusive));
+  return done(editor_.saveGroup(name, exclusive));
 }
 
 Result<> Studio::restoreGroup(const std::string& groupId) {
   if (!canDraw()) return refuse(kNotEditable);
-  return done(editor_.restoreGroup(groupId));
+  return done(editor_.restoreGroup(groupId).withoutValue());
 }
 
 Result<> Studio::renameGroup(const std::string& groupId, const std::string& name) {

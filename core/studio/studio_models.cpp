@@ -26,19 +26,19 @@ Result<std::size_t> orderPosition(double position) {
 }  // namespace
 
 std::optional<ModelInfo> Studio::modelInfo(const std::string& modelId) const {
-  const Model* m = model(modelId);
+  const DocumentModel* m = model(modelId);
   if (!m) return std::nullopt;
   return infoOf(*m);
 }
 
 Result<std::string> Studio::createModel(const std::string& name, bool fromSelection) {
-  EditResult r = editor_.createModel(name, fromSelection);
-  if (r.ok) {
-    selected_ = r.id;
+  Result<std::string> r = editor_.createModel(name, fromSelection);
+  if (r) {
+    selected_ = r.value();
     playhead_.setCameraView(false);
-    sliders_.forget(r.id);
+    sliders_.forget(r.value());
   }
-  return doneWithId(r);
+  return done(r);
 }
 
 Result<> Studio::renameModel(const std::string& modelId, const std::string& name) {
@@ -51,7 +51,7 @@ Result<> Studio::deleteModel(const std::string& modelId) {
 }
 
 Result<std::string> Studio::addPart(const std::string& modelId, const std::string& name) {
-  return doneWithId(editor_.addPart(modelId, name));
+  return done(editor_.addPart(modelId, name));
 }
 
 Result<> Studio::renamePart(const std::string& modelId, const std::string& partId, const std::string& name) {
@@ -74,7 +74,7 @@ void Studio::setCurrentPart(const std::string& partId) {
 
 Result<std::string> Studio::addChannel(const std::string& modelId, const std::string& name, double min, double max,
                                        double defaultValue) {
-  return doneWithId(editor_.addChannel(modelId, name, min, max, defaultValue));
+  return done(editor_.addChannel(modelId, name, min, max, defaultValue));
 }
 
 Result<> Studio::removeChannel(const std::string& modelId, const std::string& channelId) {
@@ -98,7 +98,7 @@ Result<> Studio::selectModel(const std::string& modelId) {
     editor_.setTarget(DrawingRef{});
     return {};
   }
-  const Model* m = model(modelId);
+  const DocumentModel* m = model(modelId);
   if (!m) return refuse("no model " + modelId);
   selected_ = modelId;
   playhead_.setCameraView(false);
@@ -107,7 +107,7 @@ Result<> Studio::selectModel(const std::string& modelId) {
   return {};
 }
 
-void Studio::editExtremeAt(const Model& m) {
+void Studio::editExtremeAt(const DocumentModel& m) {
   const std::vector<double>& c = sliders_.valuesOf(m);
   for (const Extreme& e : m.extremes) {
     if (sameCoords(e.coords, c)) {
@@ -119,7 +119,7 @@ void Studio::editExtremeAt(const Model& m) {
 }
 
 Result<> Studio::setChannel(const std::string& channelId, double value) {
-  const Model* m = model(selected_);
+  const DocumentModel* m = model(selected_);
   if (!m) return refuse("no model selected");
   Result<double> set = sliders_.set(*m, channelId, value);
   if (!set) return set.refusal();
@@ -131,7 +131,7 @@ Result<> Studio::setChannel(const std::string& channelId, double value) {
 
 SliderState Studio::sliders() const {
   SliderState p;
-  const Model* m = model(selected_);
+  const DocumentModel* m = model(selected_);
   if (!m) return p;
   p.model = m->id;
   p.coords = sliders_.peek(*m);
@@ -150,15 +150,15 @@ SliderState Studio::sliders() const {
 }
 
 Result<std::string> Studio::createExtreme() {
-  const Model* m = model(selected_);
+  const DocumentModel* m = model(selected_);
   if (!m) return refuse("no model selected");
-  EditResult r = editor_.createExtreme(m->id, sliders_.valuesOf(*m));
+  Result<std::string> r = editor_.createExtreme(m->id, sliders_.valuesOf(*m));
   playhead_.setCameraView(false);
-  return doneWithId(r);
+  return done(r);
 }
 
 Result<> Studio::editExtreme(const std::string& extremeId) {
-  const Model* m = model(selected_);
+  const DocumentModel* m = model(selected_);
   // An extreme of another model selects that model.
   if (!m || !m->extremeIndex(extremeId)) m = modelOfExtreme(document(), extremeId);
   if (!m || !editor_.setTarget(DrawingRef{m->id, extremeId})) return refuse("no extreme " + extremeId);
@@ -172,13 +172,13 @@ Result<> Studio::editExtreme(const std::string& extremeId) {
 Result<> Studio::deleteExtreme(const std::string& extremeId) {
   if (!model(selected_)) return refuse("no model selected");
   Result<> r = done(editor_.deleteExtreme(selected_, extremeId));
-  if (const Model* m = model(selected_); r && m) editExtremeAt(*m);
+  if (const DocumentModel* m = model(selected_); r && m) editExtremeAt(*m);
   return r;
 }
 
 std::optional<SortingOrder> Studio::sortingOrder() const {
   const DrawingRef& t = editor_.target();
-  const Model* m = model(t.modelId);
+  const DocumentModel* m = model(t.modelId);
   if (!m || editor_.targetCurves().empty()) return std::nullopt;
   SortingOrder order;
   order.extreme = t.extremeId;

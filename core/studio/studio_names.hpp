@@ -9,7 +9,7 @@
 #include "core/anim/key.hpp"
 #include "core/anim/key_names.hpp"
 #include "core/base/name_table.hpp"
-#include "core/edit/editor.hpp"
+#include "core/editor/editor.hpp"
 #include "core/model/channel_names.hpp"
 #include "core/rig/bone.hpp"
 

@@ -23,7 +23,7 @@ const char* kNotNumbers = "the angles and lengths need finite numbers";
 }  // namespace
 
 Result<SkeletonInfo> Studio::skeleton(const std::string& modelId) const {
-  const Model* m = model(modelId);
+  const DocumentModel* m = model(modelId);
   if (!m) return refuse("no model " + modelId);
   return infoOf(m->skeleton);
 }
@@ -36,7 +36,7 @@ void Studio::selectBone(const std::string& boneId) {
 Result<std::string> Studio::addBone(const std::string& modelId, const std::string& parentId, double hx, double hy,
                                     double tx, double ty, const std::string& name) {
   if (!finite({hx, hy, tx, ty})) return refuse("a bone's head and tail need finite numbers");
-  return doneWithId(editor_.addBone(modelId, parentId, {hx, hy}, {tx, ty}, name));
+  return done(editor_.addBone(modelId, parentId, {hx, hy}, {tx, ty}, name));
 }
 
 Result<> Studio::renameBone(const std::string& modelId, const std::string& boneId, const std::string& name) {
@@ -108,7 +108,7 @@ Result<std::string> Studio::addOrderOverride(const std::string& modelId, std::st
   o.rangeChannel = rangeChannel;
   o.from = from;
   o.to = to;
-  return doneWithId(editor_.addOrderOverride(modelId, std::move(o)));
+  return done(editor_.addOrderOverride(modelId, std::move(o)));
 }
 
 Result<> Studio::removeOrderOverride(const std::string& modelId, const std::string& overrideId) {
@@ -132,7 +132,7 @@ std::string Studio::poseInstance() const {
   const Scene& scene = document().scene;
   if (!poseInstance_.empty() && findInstance(scene, poseInstance_)) return poseInstance_;
   auto rigged = [&](const Instance* i) {
-    const Model* m = i ? model(i->modelId) : nullptr;
+    const DocumentModel* m = i ? model(i->modelId) : nullptr;
     return m && !m->skeleton.empty();
   };
   // The Pose tool poses the instance the timeline shows, else the first one with bones.
@@ -193,9 +193,9 @@ Result<> Studio::pastePose(const std::string& instanceId, const std::vector<Bone
 }
 
 Result<std::string> Studio::createPartExtreme(const std::string& instanceId, const std::string& partId) {
-  EditResult r = editor_.createPartExtreme(instanceId, partId, currentFrame());
-  if (r.ok) playhead_.setCameraView(false);  // the new extreme is the drawing edited; sync selects its model
-  return doneWithId(r);
+  Result<std::string> r = editor_.createPartExtreme(instanceId, partId, currentFrame());
+  if (r) playhead_.setCameraView(false);  // the new extreme is the drawing edited; sync selects its model
+  return done(r);
 }
 
 Result<std::vector<std::string>> Studio::partOrder(const std::string& instanceId) {
@@ -203,7 +203,7 @@ Result<std::vector<std::string>> Studio::partOrder(const std::string& instanceId
   if (!findInstance(doc.scene, instanceId)) return refuse("no instance " + instanceId);
   FrameEvaluator& evaluator = paper_.animation(doc, documentRevision());
   std::vector<std::string> order;
-  for (const InstancePose& p : evaluator.evaluate(doc.scene, doc.timeline, currentFrame()).poses)
+  for (const EvaluatedInstance& p : evaluator.evaluate(doc.scene, doc.timeline, currentFrame()).instances)
     if (p.instanceId == instanceId) order = p.partOrder;
   // The evaluator's frame is what the camera view shows: draw it again from there.
   paper_.invalidate();
@@ -214,10 +214,10 @@ Result<std::vector<ScreenBone>> Studio::screenBones(const std::string& instanceI
   const Document& doc = document();
   const Instance* in = findInstance(doc.scene, instanceId);
   if (!in) return refuse("no instance " + instanceId);
-  const Model* m = model(in->modelId);
+  const DocumentModel* m = model(in->modelId);
   if (!m || m->skeleton.empty()) return std::vector<ScreenBone>{};
   if (rigModel_ != m->id || rigRevision_ != documentRevision()) {
-    rig_.build(*m);
+    rig_.build(*m, m->skeleton);
     rigModel_ = m->id;
     rigRevision_ = documentRevision();
   }

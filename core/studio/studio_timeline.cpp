@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "core/anim/track_property.hpp"
+#include "core/doc/keyable.hpp"
 #include "core/studio/studio.hpp"
 #include "core/studio/studio_names.hpp"
 
@@ -30,7 +31,7 @@ Result<std::string> Studio::addInstance(const std::string& modelId) {
   std::string id = modelId;
   if (id.empty()) id = !selected_.empty() ? selected_ : document().models.empty() ? "" : document().models[0].id;
   if (id.empty()) return refuse("make a model first (Models → New)");
-  Result<std::string> r = doneWithId(editor_.addInstance(id, glm::dvec3(0, 0, 0), Orientation{}));
+  Result<std::string> r = done(editor_.addInstance(id, glm::dvec3(0, 0, 0), Orientation{}));
   if (r) setTimelineInstance(r.value());
   return r;
 }
@@ -54,24 +55,24 @@ std::string Studio::timelineInstance() const {
 
 Result<> Studio::setProperty(const std::string& object, const std::string& property, double value) {
   if (!std::isfinite(value)) return refuse("a property's value must be a number");
-  const std::optional<TrackProperty> p = parseTrackProperty(property);
-  if (!p) return refuse("unknown property " + property);
-  const Scene& scene = document().scene;
+  const std::optional<Keyable> k = parseKeyable(property);
+  if (!k) return refuse("unknown property " + property);
+  const bool scene = k->level == Keyable::Level::Scene;
   if (object == "camera") {
-    if (p->kind == PropertyKind::Zoom && !(value > 0)) return refuse("zoom must be positive");
-    Camera c = scene.camera;
-    if (!writeProperty(c, *p, value)) return refuse("the camera has no property " + property);
+    if (scene && k->scene.kind == PropertyKind::Zoom && !(value > 0)) return refuse("zoom must be positive");
+    Camera c = document().scene.camera;
+    if (!scene || !writeProperty(c, k->scene, value)) return refuse("the camera has no property " + property);
     return done(editor_.setCamera(c));
   }
-  const Instance* in = findInstance(scene, object);
+  const Instance* in = findInstance(document().scene, object);
   if (!in) return refuse("no instance " + object);
-  if (!instanceHas(*p)) return refuse("an instance has no property " + property);
-  // A channel value or group angle is only ever set through a key; the placement is the
-  // instance's own.
-  if (p->kind == PropertyKind::Channel || p->kind == PropertyKind::GroupAngle)
+  if (scene && !instanceHas(k->scene)) return refuse("an instance has no property " + property);
+  // A channel value, a group angle or a bone's turn is only ever set through a key; the
+  // placement is the instance's own.
+  if (!scene || k->scene.kind == PropertyKind::Channel)
     return setKey(object, property, currentFrame(), value, "linear", 0, 0, 0);
   Instance placed = *in;
-  writeProperty(placed, *p, value);
+  writeProperty(placed, k->scene, value);
   return done(editor_.placeInstance(object, placed.position, placed.orientation));
 }
 
@@ -83,18 +84,18 @@ Result<> Studio::setValue(const std::string& object, const std::string& property
 
 Result<double> Studio::propertyValue(const std::string& object, const std::string& property) const {
   const Document& doc = document();
-  const std::optional<TrackProperty> p = parseTrackProperty(property);
-  if (!p) return refuse("unknown property " + property);
+  const std::optional<Keyable> k = parseKeyable(property);
+  if (!k) return refuse("unknown property " + property);
   if (const Track* t = doc.timeline.find(TrackTarget{object, property}); t && t->animates())
     return t->valueAt(currentFrame());
   if (object == "camera") {
-    std::optional<double> v = readProperty(doc.scene.camera, *p);
+    std::optional<double> v = k->level == Keyable::Level::Scene ? readProperty(doc.scene.camera, k->scene) : std::nullopt;
     if (!v) return refuse("the camera has no property " + property);
     return *v;
   }
   const Instance* in = findInstance(doc.scene, object);
   if (!in) return refuse("no instance " + object);
-  std::optional<double> v = readProperty(*in, *p, model(in->modelId));
+  std::optional<double> v = readInstanceProperty(*in, property, model(in->modelId));
   if (!v) return refuse("an instance has no property " + property);
   return *v;
 }

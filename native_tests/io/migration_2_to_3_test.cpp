@@ -33,7 +33,7 @@ void expectNothingOfFormat3(const Document& d) {
   EXPECT_TRUE(d.models[0].groups.empty());
   EXPECT_EQ(d.models[0].extremes[0].curves[0].style.brush, BrushStyle{});
   EXPECT_TRUE(d.models[0].extremes[0].curves[0].flow.empty());
-  EXPECT_TRUE(d.scene.instances[0].groupAngles.empty());
+  EXPECT_TRUE(io::fieldsOf(d.scene.instances[0]).groupAngles.empty());
 }
 
 const bool registered = test::registerMigrationCase({2, kWithLaterNames, expectNothingOfFormat3});

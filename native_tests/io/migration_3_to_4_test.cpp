@@ -23,7 +23,7 @@ void expectUnrigged(const Document& d) {
   ASSERT_EQ(d.models.size(), 1u);
   EXPECT_TRUE(d.models[0].skeleton.empty());
   EXPECT_TRUE(d.models[0].extremes[0].partCoords.empty());
-  EXPECT_TRUE(d.scene.instances[0].bonePoses.empty());
+  EXPECT_TRUE(bonePosesOf(d.scene.instances[0]).empty());
 }
 
 const bool registered = test::registerMigrationCase({3, kWithLaterNames, expectUnrigged});
