@@ -23,7 +23,6 @@ install_packages() {
     "libglm-dev:/usr/include/glm/glm.hpp"
     "nlohmann-json3-dev:/usr/include/nlohmann/json.hpp"
     "libgtest-dev:/usr/include/gtest/gtest.h"
-    "libgmock-dev:/usr/include/gmock/gmock.h"
     "libvalijson-dev:/usr/include/valijson/validator.hpp"
     "nodejs:/usr/bin/node"
     "npm:/usr/bin/npm"
@@ -42,7 +41,20 @@ install_packages() {
   if [ ${#list[@]} -gt 0 ]; then
     log "installing Debian packages: ${list[*]}"
     as_root apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -qq "${list[@]}"
+    # Without recommends: with them this list pulls in close to 900 packages on a fresh Debian 12.
+    DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -qq --no-install-recommends "${list[@]}"
+  fi
+  check_node
+}
+
+# The node layers and playwright-core 1.61 need node 18 or newer. Debian 12's nodejs is 18.20;
+# a newer node already on the PATH is used as it is.
+check_node() {
+  local major
+  major="$(node -p 'process.versions.node.split(".")[0]')"
+  if [ "$major" -lt 18 ]; then
+    echo "node $(node --version) at $(command -v node) is too old: the tests need node 18 or newer" >&2
+    return 1
   fi
 }
 
