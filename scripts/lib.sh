@@ -41,7 +41,8 @@ install_packages() {
   if [ ${#list[@]} -gt 0 ]; then
     log "installing Debian packages: ${list[*]}"
     as_root apt-get update -qq
-    # Without recommends: with them this list pulls in close to 900 packages on a fresh Debian 12.
+    # Without recommends: on a fresh Debian 12 this list pulls in about 940 packages with them,
+    # about 700 without (Debian's npm alone brings some 350, valijson some 100).
     DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -qq --no-install-recommends "${list[@]}"
   fi
   check_node
