@@ -76,14 +76,15 @@ std::vector<double> penRecords(const std::vector<Sample>& stroke, std::size_t fr
 void pageFrame(Studio& s, const std::vector<double>& rec) {
   if (!rec.empty()) (void)s.pointer(rec.data(), rec.size() / pointer_record::kSize);
   s.frame();
-  s.revision();
+  s.snapshotRevision();
 }
 
 void studioDrawing(std::vector<bench::Figure>& out) {
   Studio s;
-  s.resize(1600, 1000, 1);
+  (void)s.resize(1600, 1000, 1);
   if (!s.openProject(bigProject()).ok()) return;
-  s.frame();
+  // Warm: the first frame and snapshot (in wasm the heap grows once here, copying it all).
+  pageFrame(s, {});
   const std::vector<Sample> stroke = test::longStroke(2000, 11);
   std::vector<double> frames, pointers, builds;
   for (std::size_t i = 0; i < stroke.size(); i += 4) {
@@ -93,7 +94,7 @@ void studioDrawing(std::vector<bench::Figure>& out) {
     const double t1 = bench::nowMicros();
     s.frame();
     const double t2 = bench::nowMicros();
-    s.revision();
+    s.snapshotRevision();
     frames.push_back(bench::nowMicros() - t0);
     pointers.push_back(t1 - t0);
     builds.push_back(t2 - t1);
@@ -116,6 +117,7 @@ void studioDrawing(std::vector<bench::Figure>& out) {
   }
   out.push_back({"studio.frame.mean", bench::mean(frames), "us",
                  "page frame while drawing: 4 pen samples, frame built, panels' revision; 10,000-stroke sketch"});
+  out.push_back({"studio.frame.median", bench::median(frames), "us", "median frame of the same stroke"});
   out.push_back({"studio.frame.max", bench::maxOf(frames), "us", "worst frame of the same stroke"});
   out.push_back({"studio.pen_up", bench::median(ups), "us",
                  "pen-up page frame: commit, render, the panels' snapshot brought up to date (median of 7)"});
@@ -123,13 +125,13 @@ void studioDrawing(std::vector<bench::Figure>& out) {
 
 void studioSnapshot(std::vector<bench::Figure>& out) {
   Studio s;
-  s.resize(1600, 1000, 1);
+  (void)s.resize(1600, 1000, 1);
   if (!s.openProject(bigProject()).ok()) return;
   if (!s.selectModel(s.document().models.at(0).id).ok()) return;
   s.frame();
   s.snapshot();
   // Nothing changed since the last frame: the page asks for the revision only.
-  std::vector<double> idle = bench::timeRuns([&] { s.revision(); }, 100, 1000);
+  std::vector<double> idle = bench::timeRuns([&] { s.snapshotRevision(); }, 100, 1000);
   // Drawing in the extreme edited: every pointer batch touches the tools' part.
   const std::vector<Sample> stroke = test::longStroke(400, 5);
   std::vector<double> drawing;

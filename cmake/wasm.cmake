@@ -35,15 +35,13 @@ endfunction()
 # Reading and writing project files.
 get_target_property(INK_IO_SOURCES ink_io SOURCES)
 ink_compile_cold(${INK_IO_SOURCES})
-# The bindings (one call each from the page), not the GL backend and the page's frame.
+# The bindings called once per user action; not those of every frame (pointer batches, the frame,
+# the stats, the snapshot), nor the GL backend and the page. The studio is compiled for speed
+# whole: a pointer batch touches its snapshot, whose parts read every area (a drag previewed on
+# the document builds the document part each frame).
 file(GLOB INK_BIND_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/wasm/bind_*.cpp)
+list(FILTER INK_BIND_SOURCES EXCLUDE REGEX "bind_(frames|snapshot)\\.cpp$")
 ink_compile_cold(${INK_BIND_SOURCES})
-# The studio's calls from the panels and their snapshot; its frame and input (studio.cpp), what
-# the paper shows (shown_drawing.cpp) and the playhead stay fast.
-foreach(f snapshot model_info scene_info skeleton_info studio_info brush_settings channel_sliders
-        studio_models studio_timeline studio_brushes studio_groups studio_skeleton)
-  ink_compile_cold(${CMAKE_SOURCE_DIR}/core/studio/${f}.cpp)
-endforeach()
 # The cold files of the other modules: the skeleton's checks (once per edit or open), building a
 # model's caches (once per edit of the models, before the next in-between or camera frame: the
 # per-part caches of a rig, the triangulation of the extremes, the common segments of a curve's

@@ -18,7 +18,7 @@ void bindBrushes(StudioClass& c) {
       .function("setRenderQuality", +[](Page& p, std::string level) { return toJs(p.studio.setRenderQuality(level)); })
       .function("renderQuality", +[](const Page& p) { return p.studio.renderQuality(); })
       // x, y, radius, opacity, angle per dab of stroke i of the drawing shown, as a Float32Array.
-      .function("shownDabs", +[](const Page& p, int i) {
+      .function("shownDabs", +[](Page& p, int i) {
         std::vector<float> d = i < 0 ? std::vector<float>() : p.studio.shownDabs(std::size_t(i));
         return toJs(std::span<const float>(d));
       })

@@ -20,7 +20,7 @@ void bindFrames(StudioClass& c) {
         s.set("gpuDrawCalls", p.gl ? p.gl->lastDrawCalls() : 0);
         return s;
       })
-      .function("resize", +[](Page& p, double w, double h, double dpr) { p.resize(w, h, dpr); })
+      .function("resize", +[](Page& p, double w, double h, double dpr) { return toJs(p.resize(w, h, dpr)); })
       .function("setView", +[](Page& p, double x, double y, double zoom) { return toJs(p.studio.setView(x, y, zoom)); })
       .function("getView", +[](const Page& p) { return toJs(p.studio.view()); })
       .function("fitToDrawing", +[](Page& p) { p.studio.fitToDrawing(); })
@@ -67,7 +67,7 @@ void bindFrames(StudioClass& c) {
         return i < 0 ? val::null() : toJs(p.studio.strokePath(std::size_t(i)));
       })
       // Stroke i of the drawing shown by the last frame (extreme, in-between, camera with onion skins first).
-      .function("drawingPath", +[](const Page& p, int i) {
+      .function("drawingPath", +[](Page& p, int i) {
         const Stroke* s = i < 0 ? nullptr : p.studio.shownStroke(std::size_t(i));
         return s ? toJs(pathInfoOf(*s)) : val::null();
       })

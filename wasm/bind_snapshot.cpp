@@ -7,7 +7,7 @@ using emscripten::val;
 using js::toJs;
 
 void bindSnapshot(StudioClass& c) {
-  c.function("revision", +[](Page& p) { return double(p.studio.revision()); })
+  c.function("snapshotRevision", +[](Page& p) { return double(p.studio.snapshotRevision()); })
       // {revision, tools?, selection?, playhead?, document?, atFrame?}: only the parts stamped
       // after `since`.
       .function("snapshotSince", +[](Page& p, double since) {

@@ -46,6 +46,7 @@ void bindTimeline(StudioClass& c) {
       .function("pause", +[](Page& p) { p.studio.pause(); })
       .function("setLoop", +[](Page& p, bool on) { p.studio.setLoop(on); })
       .function("playing", +[](const Page& p) { return p.studio.playing(); })
+      .function("looping", +[](const Page& p) { return p.studio.looping(); })
       .function("tick", +[](Page& p, double nowMs) { return p.studio.tick(nowMs); });
 }
 

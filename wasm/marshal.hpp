@@ -11,7 +11,10 @@
 #include <emscripten/val.h>
 
 #include <array>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -92,7 +95,9 @@ void writeJson(io::TextOut& out, const T& v) {
   } else if constexpr (std::is_enum_v<T>) {
     out.string(toName(v));
   } else if constexpr (std::is_integral_v<T>) {
-    out.integer(std::int64_t(v));
+    // Integers beyond 2^53 are not exact in JS; no count here comes near.
+    if constexpr (std::is_unsigned_v<T> && sizeof(T) >= sizeof(std::int64_t)) out.integer(std::int64_t(std::min<T>(v, T(INT64_MAX))));
+    else out.integer(std::int64_t(v));
   } else if constexpr (std::is_floating_point_v<T>) {
     const double d = double(v);
     if (!std::isfinite(d)) out.raw("null");
@@ -170,7 +175,8 @@ val toJs(const T& v) {
   } else if constexpr (std::is_enum_v<T>) {
     return val(std::string(toName(v)));
   } else if constexpr (std::is_arithmetic_v<T>) {
-    return val(double(v));
+    // As in JSON values: what is not a number is null.
+    return std::isfinite(double(v)) ? val(double(v)) : val::null();
   } else if constexpr (std::is_same_v<T, std::string>) {
     return val(v);
   } else if constexpr (std::is_same_v<T, std::string_view>) {
@@ -213,7 +219,7 @@ inline std::string kindOf(const val& v) {
   if (t == "number") return "a number";
   if (t == "string") return "text";
   if (t == "boolean") return "true or false";
-  return "an " + t;
+  return t == "object" ? "an object" : "a " + t;
 }
 
 /// `v` read as T, or why it is not one, naming where in the value: "pose[0].yaw must be a
@@ -228,9 +234,15 @@ Result<T> fromJs(const val& v, const std::string& path) {
   if constexpr (std::is_same_v<T, bool>) {
     if (v.typeOf().as<std::string>() != "boolean") return wrong("true or false");
     return v.as<bool>();
-  } else if constexpr (std::is_arithmetic_v<T>) {
+  } else if constexpr (std::is_floating_point_v<T>) {
     if (!v.isNumber()) return wrong("a number");
     return T(v.as<double>());
+  } else if constexpr (std::is_integral_v<T>) {
+    const double d = v.isNumber() ? v.as<double>() : NAN;
+    if (!(std::isfinite(d) && d == std::floor(d) && d >= double(std::numeric_limits<T>::min()) &&
+          d <= double(std::numeric_limits<T>::max())))
+      return wrong("a whole number");
+    return T(d);
   } else if constexpr (std::is_same_v<T, std::string>) {
     if (!v.isString()) return wrong("text");
     return v.as<std::string>();

@@ -23,11 +23,10 @@ void Page::frame() {
   if (gl) gl->draw(f);
 }
 
-void Page::resize(double cssWidth, double cssHeight, double devicePixelRatio) {
-  studio.resize(cssWidth, cssHeight, devicePixelRatio);
-  const View& v = studio.view();
-  if (gl && v.widthCss == cssWidth && v.heightCss == cssHeight)
-    gl->resize(devicePx(cssWidth, devicePixelRatio), devicePx(cssHeight, devicePixelRatio));
+Result<> Page::resize(double cssWidth, double cssHeight, double devicePixelRatio) {
+  Result<> r = studio.resize(cssWidth, cssHeight, devicePixelRatio);
+  if (r && gl) gl->resize(devicePx(cssWidth, devicePixelRatio), devicePx(cssHeight, devicePixelRatio));
+  return r;
 }
 
 }  // namespace ink

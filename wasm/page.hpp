@@ -17,7 +17,7 @@ struct Page {
   bool init(const std::string& canvasSelector);
   /// Builds this frame's render data and draws it.
   void frame();
-  void resize(double cssWidth, double cssHeight, double devicePixelRatio);
+  Result<> resize(double cssWidth, double cssHeight, double devicePixelRatio);
 };
 
 }  // namespace ink

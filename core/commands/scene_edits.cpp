@@ -12,7 +12,6 @@ namespace ink {
 namespace {
 
 constexpr double kSameFrame = 1e-9;
-constexpr int kMaxFrames = 100000;
 
 bool finite3(glm::dvec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 bool finiteO(const Orientation& o) {
@@ -172,14 +171,15 @@ EditPlan planMoveKey(const Document& doc, const TrackTarget& target, double from
 }
 
 EditPlan planSetFps(const Document& doc, int fps) {
-  if (fps != 12 && fps != 24 && fps != 25 && fps != 30) return refuse("fps must be 12, 24, 25 or 30");
+  if (!isFrameRate(fps)) return refuse("the frame rate is " + frameRateChoices() + " frames per second");
   Timeline tl = doc.timeline;
   tl.fps = fps;
   return planTimeline(doc, std::move(tl), "Frame rate");
 }
 
 EditPlan planSetFrameCount(const Document& doc, int frames) {
-  if (frames < 1 || frames > kMaxFrames) return refuse("frame count must be 1..100000");
+  if (frames < 1 || frames > kMaxFrameCount)
+    return refuse("the length is a whole number of frames, 1 to " + std::to_string(kMaxFrameCount));
   Timeline tl = doc.timeline;
   tl.frameCount = frames;
   return planTimeline(doc, std::move(tl), "Length");

@@ -3,6 +3,7 @@
 // Tests pass smaller limits to exercise the checks without building huge files.
 #include <cstddef>
 
+#include "core/anim/timeline.hpp"
 #include "core/brush/brush_tip.hpp"
 #include "core/doc/name_limit.hpp"
 
@@ -11,7 +12,7 @@ namespace ink::io {
 using ink::kMaxNameBytes;  // every name, UTF-8 (core/doc/name_limit.hpp)
 inline constexpr std::size_t kMaxIdBytes = 256;     // every id, UTF-8
 inline constexpr int kMaxFitterVersion = 1'000'000'000;
-inline constexpr int kMaxFrameCount = 100'000;      // timeline length in frames
+using ink::kMaxFrameCount;  // timeline length in frames (core/anim/timeline.hpp)
 inline constexpr int kMaxDeformCells = 32;          // lattice cells per axis
 inline constexpr int kMaxDeformSegments = 64;       // corresponding pieces of the two strokes
 

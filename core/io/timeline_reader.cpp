@@ -13,8 +13,8 @@ bool ProjectReader::readTimeline(Timeline& out) {
     switch (field) {
       case 0:
         if (!readInteger(v, 1, 1000)) return false;
-        if (v != 12 && v != 24 && v != 25 && v != 30)
-          return fail("expected 12, 24, 25 or 30 frames per second, got " + std::to_string(v));
+        if (!isFrameRate(int(v)))
+          return fail("expected " + frameRateChoices() + " frames per second, got " + std::to_string(v));
         out.fps = int(v);
         return true;
       case 1:

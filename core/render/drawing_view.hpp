@@ -43,6 +43,9 @@ struct DrawingView {
   /// Changes whenever anything above changes (the strokes, their content, the tips); render
   /// caches look at the view again only then.
   std::uint64_t revision = 0;
+  /// Changes whenever the tips may have (the document's revision, say): the tips are compared
+  /// (ids and PNG bytes) only then, not on every new view of the same project.
+  std::uint64_t tipsRevision = 0;
 };
 
 }  // namespace ink

@@ -73,6 +73,8 @@ struct FrameBuilder::Cache {
   std::vector<FlatPoint> flat;  // reused between rebuilds
   BrushFrame brushes;
   TipImages tipImages;
+  std::uint64_t tipsRevision = 0;
+  bool haveTips = false;
   RenderQuality quality;
 
   void resolve(const DrawingView& d);
@@ -146,8 +148,12 @@ const RenderFrame& FrameBuilder::build(const DrawingView& drawing, const Stroke*
     c.revision = drawing.revision;
   }
   if (newDrawing) {
-    // Tips are compared (id and PNG bytes) only when the drawing's revision moved.
-    c.tipImages.update(drawing.tips, f.tips);
+    // Tips are compared (id and PNG bytes) only when their revision moved.
+    if (!c.haveTips || drawing.tipsRevision != c.tipsRevision) {
+      c.tipImages.update(drawing.tips, f.tips);
+      c.tipsRevision = drawing.tipsRevision;
+      c.haveTips = true;
+    }
     c.brushes.updateDocument(c.shown, c.tipImages, f);
   }
   c.buildLive(live, scale);

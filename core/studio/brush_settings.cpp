@@ -19,14 +19,14 @@ Result<> checkQuantity(double v, io::Quantity q, std::string_view what, std::str
   return checkRange(v, q.lo, q.hi, what, unit);
 }
 
+}  // namespace
+
 Result<> checkColour(Rgba c, std::string_view what) {
   for (float v : {c.r, c.g, c.b, c.a}) {
     if (!(std::isfinite(v) && v >= 0 && v <= 1)) return refuse(std::string(what) + "'s channels are between 0 and 1");
   }
   return {};
 }
-
-}  // namespace
 
 Result<> checkRange(double v, double lo, double hi, std::string_view what, std::string_view unit) {
   if (std::isfinite(v) && v >= lo && v <= hi) return {};

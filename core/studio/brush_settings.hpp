@@ -37,6 +37,8 @@ struct BrushStyleSetting {
 
 /// Refused unless `v` is a number in lo..hi; the message reads "`what` is between lo and hi`unit`".
 Result<> checkRange(double v, double lo, double hi, std::string_view what, std::string_view unit = "");
+/// Refused unless every channel is a number in 0..1.
+Result<> checkColour(Rgba c, std::string_view what);
 
 Result<> setBrushColour(Brush& b, Rgba colour);
 /// The pressure curve's widths (scene px, full width): 0 <= min <= max, max > 0.

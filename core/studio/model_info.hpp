@@ -16,6 +16,7 @@ namespace ink {
 struct ModelSummary {
   std::string id, name;
   static constexpr auto fields() { return std::tuple{field("id", &ModelSummary::id), field("name", &ModelSummary::name)}; }
+  bool operator==(const ModelSummary&) const = default;
 };
 
 struct ChannelInfo {
@@ -26,6 +27,7 @@ struct ChannelInfo {
                       field("kind", &ChannelInfo::kind), field("min", &ChannelInfo::min),
                       field("max", &ChannelInfo::max), field("defaultValue", &ChannelInfo::defaultValue)};
   }
+  bool operator==(const ChannelInfo&) const = default;
 };
 
 struct PartInfo {
@@ -34,6 +36,7 @@ struct PartInfo {
   static constexpr auto fields() {
     return std::tuple{field("id", &PartInfo::id), field("name", &PartInfo::name), field("curveIds", &PartInfo::curveIds)};
   }
+  bool operator==(const PartInfo&) const = default;
 };
 
 struct ExtremeInfo {
@@ -44,6 +47,7 @@ struct ExtremeInfo {
     return std::tuple{field("id", &ExtremeInfo::id), field("coords", &ExtremeInfo::coords),
                       field("curves", &ExtremeInfo::curves)};
   }
+  bool operator==(const ExtremeInfo&) const = default;
 };
 
 struct ModelInfo {
@@ -59,6 +63,7 @@ struct ModelInfo {
                       field("parts", &ModelInfo::parts),   field("extremes", &ModelInfo::extremes),
                       field("groups", &ModelInfo::groups), field("skeleton", &ModelInfo::skeleton)};
   }
+  bool operator==(const ModelInfo&) const = default;
 };
 
 /// Where the selected model's channel sliders stand and what that shows.
@@ -81,11 +86,13 @@ struct OrderedCurve {
     return std::tuple{field("id", &OrderedCurve::id), field("partId", &OrderedCurve::partId),
                       field("visible", &OrderedCurve::visible)};
   }
+  bool operator==(const OrderedCurve&) const = default;
 };
 
 struct PartName {
   std::string id, name;
   static constexpr auto fields() { return std::tuple{field("id", &PartName::id), field("name", &PartName::name)}; }
+  bool operator==(const PartName&) const = default;
 };
 
 /// The drawing order of the extreme being edited, back to front.
@@ -97,6 +104,7 @@ struct SortingOrder {
     return std::tuple{field("extreme", &SortingOrder::extreme), field("parts", &SortingOrder::parts),
                       field("curves", &SortingOrder::curves)};
   }
+  bool operator==(const SortingOrder&) const = default;
 };
 
 std::vector<ModelSummary> modelList(const Document& doc);

@@ -18,6 +18,7 @@ struct InstanceInfo {
     return std::tuple{field("id", &InstanceInfo::id), field("modelId", &InstanceInfo::modelId),
                       field("position", &InstanceInfo::position), field("orientation", &InstanceInfo::orientation)};
   }
+  bool operator==(const InstanceInfo&) const = default;
 };
 
 struct CameraInfo {
@@ -27,6 +28,7 @@ struct CameraInfo {
     return std::tuple{field("position", &CameraInfo::position), field("orientation", &CameraInfo::orientation),
                       field("zoom", &CameraInfo::zoom)};
   }
+  bool operator==(const CameraInfo&) const = default;
 };
 
 struct SceneInfo {
@@ -35,6 +37,7 @@ struct SceneInfo {
   static constexpr auto fields() {
     return std::tuple{field("instances", &SceneInfo::instances), field("camera", &SceneInfo::camera)};
   }
+  bool operator==(const SceneInfo&) const = default;
 };
 
 struct KeyInfo {
@@ -46,6 +49,7 @@ struct KeyInfo {
                       field("interpolation", &KeyInfo::interpolation), field("tension", &KeyInfo::tension),
                       field("continuity", &KeyInfo::continuity), field("bias", &KeyInfo::bias)};
   }
+  bool operator==(const KeyInfo&) const = default;
 };
 
 struct TrackInfo {
@@ -55,6 +59,7 @@ struct TrackInfo {
     return std::tuple{field("object", &TrackInfo::object), field("property", &TrackInfo::property),
                       field("keys", &TrackInfo::keys)};
   }
+  bool operator==(const TrackInfo&) const = default;
 };
 
 struct TimelineInfo {
@@ -64,6 +69,7 @@ struct TimelineInfo {
     return std::tuple{field("fps", &TimelineInfo::fps), field("frameCount", &TimelineInfo::frameCount),
                       field("tracks", &TimelineInfo::tracks)};
   }
+  bool operator==(const TimelineInfo&) const = default;
 };
 
 SceneInfo infoOf(const Scene& scene);

@@ -1,21 +1,12 @@
 #include "core/studio/shown_drawing.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <iterator>
 
 #include "core/anim/onion_skin.hpp"
+#include "core/studio/stopwatch.hpp"
 
 namespace ink {
-namespace {
-
-double nowMs() {
-  using namespace std::chrono;
-  return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
-
 const DrawingView& ShownDrawing::update(const Document& doc, const ShownState& state) {
   Key key;
   key.shown = state.shown;
@@ -30,7 +21,6 @@ const DrawingView& ShownDrawing::update(const Document& doc, const ShownState& s
     key.frame = state.frame;
     key.onion = state.onion;
   }
-  evaluateMs_ = 0;
   // The paper colour and the tips are part of the document: its revision covers them.
   if (haveKey_ && key == key_) return view_;
   const double start = nowMs();
@@ -40,6 +30,7 @@ const DrawingView& ShownDrawing::update(const Document& doc, const ShownState& s
   view_.paper = doc.paper;
   view_.tips = doc.tips;
   view_.revision = ++revision_;
+  view_.tipsRevision = state.documentRevision;
   switch (state.shown) {
     case Shown::Sketch:
       view_.strokes = StrokeRuns(doc.strokes);
@@ -55,7 +46,7 @@ const DrawingView& ShownDrawing::update(const Document& doc, const ShownState& s
       showCameraFrame(doc, state.documentRevision, state.frame, state.onion);
       break;
   }
-  evaluateMs_ = nowMs() - start;
+  evaluateMs_ += nowMs() - start;
   return view_;
 }
 
@@ -70,19 +61,15 @@ void ShownDrawing::showInbetween(const Model& m, const std::vector<double>& slid
   view_.strokes = StrokeRuns(inbetween_);
 }
 
-FrameEvaluator& ShownDrawing::animation(const Document& doc, std::uint64_t documentRevision) {
+void ShownDrawing::showCameraFrame(const Document& doc, std::uint64_t documentRevision, double frame,
+                                   const OnionSettings& onion) {
   // One cache build per edit, not one per frame or onion frame.
   if (!evaluatorReady_ || evaluatorRevision_ != documentRevision) {
     evaluator_.setModels(doc.models);
     evaluatorRevision_ = documentRevision;
     evaluatorReady_ = true;
   }
-  return evaluator_;
-}
-
-void ShownDrawing::showCameraFrame(const Document& doc, std::uint64_t documentRevision, double frame,
-                                   const OnionSettings& onion) {
-  FrameEvaluator& evaluator = animation(doc, documentRevision);
+  FrameEvaluator& evaluator = evaluator_;
   onionSkins_.clear();
   const double last = std::max(0, doc.timeline.frameCount - 1);
   OnionSkin skin;
@@ -98,6 +85,7 @@ void ShownDrawing::showCameraFrame(const Document& doc, std::uint64_t documentRe
     onionSkins_.insert(onionSkins_.end(), std::make_move_iterator(d.begin()), std::make_move_iterator(d.end()));
   }
   const EvaluatedFrame& now = evaluator.evaluate(doc.scene, doc.timeline, frame);
+  camera_ = &now;
   view_.strokes.add(onionSkins_);
   view_.strokes.add(now.drawing);
 }
@@ -105,7 +93,10 @@ void ShownDrawing::showCameraFrame(const Document& doc, std::uint64_t documentRe
 void ShownDrawing::reset() {
   haveKey_ = false;
   haveInbetweens_ = false;
+  // A fresh evaluator: another project's instance i1 must not inherit this one's drawing order.
+  evaluator_ = FrameEvaluator{};
   evaluatorReady_ = false;
+  camera_ = nullptr;
   inbetween_.clear();
   onionSkins_.clear();
   view_ = DrawingView{};

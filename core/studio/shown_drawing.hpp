@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/frame/frame_evaluator.hpp"
@@ -38,16 +39,13 @@ class ShownDrawing {
   const DrawingView& update(const Document& doc, const ShownState& state);
   /// The view of the last update.
   const DrawingView& view() const { return view_; }
-  /// Time spent evaluating in the last update (ms; 0 when nothing changed).
-  double lastEvaluateMs() const { return evaluateMs_; }
+  /// Time spent evaluating since the last call (ms; 0 when nothing changed).
+  double takeEvaluateMs() { return std::exchange(evaluateMs_, 0.0); }
 
-  /// The camera's frame evaluator with the document's models (built again after an edit).
-  FrameEvaluator& animation(const Document& doc, std::uint64_t documentRevision);
-  /// Forgets everything (New, Open); also makes the next update evaluate again.
+  /// The animation frame the view shows (camera view), or null when it shows something else.
+  const EvaluatedFrame* cameraFrame() const { return key_.shown == Shown::Camera && haveKey_ ? camera_ : nullptr; }
+  /// Forgets everything (New, Open): caches, drawing orders kept for the hysteresis, the view.
   void reset();
-  /// The next update evaluates again even if nothing it depends on changed (after the frame
-  /// evaluator was used for something else).
-  void invalidate() { haveKey_ = false; }
 
  private:
   struct Key {
@@ -79,6 +77,7 @@ class ShownDrawing {
   FrameEvaluator evaluator_;
   std::uint64_t evaluatorRevision_ = 0;
   bool evaluatorReady_ = false;
+  const EvaluatedFrame* camera_ = nullptr;  // the evaluator's frame on show
   std::vector<Stroke> onionSkins_;  // the onion frames, tinted, back to front
 };
 

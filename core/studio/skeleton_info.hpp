@@ -22,6 +22,10 @@ struct BoneInfo {
                       field("head", &BoneInfo::head),     field("rest", &BoneInfo::rest),
                       field("limits", &BoneInfo::limits)};
   }
+  bool operator==(const BoneInfo& o) const {
+    return id == o.id && name == o.name && parentId == o.parentId && length == o.length && head == o.head &&
+           rest.yaw == o.rest.yaw && rest.pitch == o.rest.pitch && rest.roll == o.rest.roll && limits == o.limits;
+  }
 };
 
 struct BindingInfo {
@@ -32,6 +36,7 @@ struct BindingInfo {
                       field("boneId", &BindingInfo::boneId), field("secondBoneId", &BindingInfo::secondBoneId),
                       field("weights", &BindingInfo::weights)};
   }
+  bool operator==(const BindingInfo&) const = default;
 };
 
 struct SkeletonInfo {
@@ -42,6 +47,7 @@ struct SkeletonInfo {
     return std::tuple{field("bones", &SkeletonInfo::bones), field("bindings", &SkeletonInfo::bindings),
                       field("overrides", &SkeletonInfo::overrides)};
   }
+  bool operator==(const SkeletonInfo&) const = default;
 };
 
 constexpr auto fieldsOf(const ScreenBone*) {

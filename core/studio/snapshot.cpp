@@ -117,11 +117,10 @@ void SnapshotBuilder::update(Studio& s, SnapshotCache& c) {
     changed |= keep(snap.selection, selectionOf(s), c.built, next);
     changed |= keep(snap.playhead, playheadOf(s), c.built, next);
   }
-  if (documentMoved || !(c.target == s.editor_.target())) {
-    snap.document.value = documentOf(s);
-    snap.document.stamp = next;
-    changed = true;
-  }
+  // A drag previews on the document, moving its revision every frame: the part is kept when
+  // what it shows is the same.
+  if (documentMoved || !(c.target == s.editor_.target()))
+    changed |= keep(snap.document, documentOf(s), c.built, next);
   const std::string timelineInstance = s.timelineInstance();
   if (documentMoved || c.frame != s.currentFrame() || c.timelineInstance != timelineInstance ||
       c.selectedModel != s.selectedModel())
@@ -136,7 +135,7 @@ void SnapshotBuilder::update(Studio& s, SnapshotCache& c) {
   if (changed) snap.revision = next;
 }
 
-std::uint64_t Studio::revision() {
+std::uint64_t Studio::snapshotRevision() {
   SnapshotBuilder::update(*this, snapshot_);
   return snapshot_.snapshot.revision;
 }

@@ -21,7 +21,9 @@
 #include "core/studio/model_info.hpp"
 #include "core/studio/playhead.hpp"
 #include "core/studio/scene_info.hpp"
-#include "core/studio/studio_info.hpp"
+#include "core/studio/brush_info.hpp"
+#include "core/studio/frame_stats.hpp"
+#include "core/studio/stroke_path_info.hpp"
 
 namespace ink {
 
@@ -116,6 +118,7 @@ struct DocumentState {
                       field("timeline", &D::timeline), field("tips", &D::tips),
                       field("groups", &D::groups),     field("deform", &D::deform)};
   }
+  bool operator==(const DocumentState&) const = default;
 };
 
 struct PropertyValue {

@@ -1,24 +1,14 @@
 // The studio's input, frames, tools, selection, history and files.
 #include "core/studio/studio.hpp"
 
-#include <chrono>
 #include <cmath>
 
 #include "core/io/project_json.hpp"
+#include "core/studio/stopwatch.hpp"
+#include "core/studio/studio_checks.hpp"
 #include "core/studio/studio_names.hpp"
 
 namespace ink {
-namespace {
-
-double nowMs() {
-  using namespace std::chrono;
-  return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
-}
-
-const char* kNoDrawingHere = "there is no drawing to edit here: pick an extreme (Pose) or leave the camera view";
-
-}  // namespace
-
 Studio::Studio() = default;
 Studio::~Studio() = default;
 
@@ -48,10 +38,8 @@ Result<> Studio::pointer(const double* records, std::size_t count) {
   return {};
 }
 
-const RenderFrame& Studio::frame() {
-  const double start = nowMs();
+const DrawingView& Studio::drawingShown() {
   sync();
-  syncPoseContext();
   ShownState state;
   state.shown = shown();
   state.documentRevision = documentRevision();
@@ -63,14 +51,20 @@ const RenderFrame& Studio::frame() {
     state.frame = playhead_.frame();
     state.onion = playhead_.onion();
   }
-  const DrawingView& drawing = paper_.update(document(), state);
+  return paper_.update(document(), state);
+}
+
+const RenderFrame& Studio::frame() {
+  const double start = nowMs();
+  const DrawingView& drawing = drawingShown();
+  syncPoseContext();
   const Stroke* live = canDraw() ? editor_.liveStroke() : nullptr;
   static const Overlay kNoOverlay;
   // The Pose tool's bones show over the camera's picture.
   const Overlay& overlay = canDraw() || posing() ? editor_.overlay() : kNoOverlay;
   const RenderFrame& f = frames_.build(drawing, live, overlay, editor_.view());
   stats_.coreFrameMs = pendingCoreMs_ + (nowMs() - start);
-  stats_.evaluateMs = paper_.lastEvaluateMs();
+  stats_.evaluateMs = paper_.takeEvaluateMs();
   pendingCoreMs_ = 0;
   stats_.drawCalls = int(f.commands.size());
   stats_.strokes = int(document().strokes.size());
@@ -80,22 +74,23 @@ const RenderFrame& Studio::frame() {
   return f;
 }
 
-const Stroke* Studio::shownStroke(std::size_t i) const {
-  const StrokeRuns& s = paper_.view().strokes;
+const Stroke* Studio::shownStroke(std::size_t i) {
+  const StrokeRuns& s = drawingShown().strokes;
   return i < s.size() ? &s[i] : nullptr;
 }
 
-std::size_t Studio::shownStrokeCount() const { return paper_.view().strokes.size(); }
+std::size_t Studio::shownStrokeCount() { return drawingShown().strokes.size(); }
 
-void Studio::resize(double cssWidth, double cssHeight, double devicePixelRatio) {
-  if (!(std::isfinite(cssWidth) && std::isfinite(cssHeight) && std::isfinite(devicePixelRatio))) return;
-  if (!(cssWidth > 0 && cssHeight > 0 && devicePixelRatio > 0)) return;
+Result<> Studio::resize(double cssWidth, double cssHeight, double devicePixelRatio) {
+  for (double v : {cssWidth, cssHeight, devicePixelRatio})
+    if (!(std::isfinite(v) && v > 0)) return refuse("a canvas size and pixel ratio are numbers above 0");
   View v = editor_.view();
   v.widthCss = cssWidth;
   v.heightCss = cssHeight;
   v.devicePixelRatio = devicePixelRatio;
   editor_.setView(v);
   touch();
+  return {};
 }
 
 Result<> Studio::setView(double panX, double panY, double zoom) {
@@ -174,9 +169,9 @@ Result<> Studio::duplicateSelection() {
 
 Result<> Studio::setSelectionColour(double r, double g, double b, double a) {
   if (!canDraw()) return refuse(kNoDrawingHere);
-  Brush probe;
-  if (auto ok = ink::setBrushColour(probe, Rgba{float(r), float(g), float(b), float(a)}); !ok) return ok;
-  editor_.setSelectionColor(probe.style.color);
+  const Rgba colour{float(r), float(g), float(b), float(a)};
+  if (auto ok = checkColour(colour, "the colour"); !ok) return ok;
+  editor_.setSelectionColor(colour);
   touch();
   return {};
 }
@@ -233,6 +228,8 @@ void Studio::resetView() {
   sliders_.clear();
   playhead_.reset();
   paper_.reset();
+  orders_ = FrameEvaluator{};
+  ordersReady_ = false;
   timelineInstance_.clear();
   poseInstance_.clear();
   poseContext_ = "-";

@@ -28,7 +28,9 @@
 #include "core/studio/shown_drawing.hpp"
 #include "core/studio/skeleton_info.hpp"
 #include "core/studio/snapshot.hpp"
-#include "core/studio/studio_info.hpp"
+#include "core/studio/brush_info.hpp"
+#include "core/studio/frame_stats.hpp"
+#include "core/studio/stroke_path_info.hpp"
 
 namespace ink {
 
@@ -48,7 +50,8 @@ class Studio {
   const RenderFrame& frame();
   /// What the last frame() cost and drew.
   const FrameStats& stats() const { return stats_; }
-  void resize(double cssWidth, double cssHeight, double devicePixelRatio);
+  /// The canvas's size in CSS px and its device pixel ratio; refused unless all are numbers above 0.
+  Result<> resize(double cssWidth, double cssHeight, double devicePixelRatio);
   Result<> setView(double panX, double panY, double zoom);
   const View& view() const { return editor_.view(); }
   void fitToDrawing();
@@ -58,9 +61,10 @@ class Studio {
   bool canDraw() const { return drawable(shown()); }
   /// The Pose tool in the camera view: the canvas poses the pose instance's bones.
   bool posing() const;
-  /// The drawing of the last frame(): stroke i of it (onion skins first in the camera view).
-  const Stroke* shownStroke(std::size_t i) const;
-  std::size_t shownStrokeCount() const;
+  /// What the paper shows now, brought up to date (frame() draws it): stroke i of it (onion
+  /// skins first in the camera view). Valid until the next call that changes the studio.
+  const Stroke* shownStroke(std::size_t i);
+  std::size_t shownStrokeCount();
 
   // ---- Tools, pen and history (studio.cpp, studio_brushes.cpp) ----
   Result<> setTool(std::string_view name);
@@ -202,7 +206,7 @@ class Studio {
   const std::string& renderQuality() const { return quality_; }
   /// Dabs of stroke i of the drawing shown: x, y, radius, opacity, angle per dab (scene px);
   /// empty for a solid stroke.
-  std::vector<float> shownDabs(std::size_t i) const;
+  std::vector<float> shownDabs(std::size_t i);
   /// Embeds a PNG file's bytes as a tip; the tip's id.
   Result<std::string> addBrushTip(const std::string& name, std::string png);
   Result<> renameBrushTip(const std::string& tipId, const std::string& name);
@@ -302,9 +306,9 @@ class Studio {
                                    std::string_view interpolation, double tension, double continuity, double bias);
 
   // ---- What the panels show (snapshot.cpp) ----
-  /// Bumped by every change the panels could show (document, selection, tool, sliders,
-  /// playhead, settings).
-  std::uint64_t revision();
+  /// The snapshot's revision: moves with every change a panel shows (document, selection, tool,
+  /// sliders, playhead, settings); brings the snapshot up to date to know.
+  std::uint64_t snapshotRevision();
   /// The panels' state, its parts rebuilt only when what they show changed.
   const StudioSnapshot& snapshot();
 
@@ -331,6 +335,8 @@ class Studio {
   void syncPoseContext();
   /// Why the pen cannot draw on what the paper shows now.
   std::string cannotDrawHere() const;
+  /// The drawing on the paper as the studio stands now (evaluated again only when it changed).
+  const DrawingView& drawingShown();
 
   Editor editor_;
   FrameBuilder frames_;
@@ -349,6 +355,11 @@ class Studio {
   mutable Surroundings nearestOf_;
   mutable std::string nearestModel_;
   mutable std::uint64_t nearestRevision_ = 0;
+  // partOrder outside the camera view: an evaluator of its own, so asking never moves the
+  // drawing orders the paper's frames carry.
+  FrameEvaluator orders_;
+  std::uint64_t ordersRevision_ = 0;
+  bool ordersReady_ = false;
   RiggedModel rig_;  // screenBones: the last model asked about, rebuilt on edits
   std::string rigModel_;
   std::uint64_t rigRevision_ = 0;

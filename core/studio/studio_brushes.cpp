@@ -65,7 +65,7 @@ Result<> Studio::setRenderQuality(std::string_view level) {
   return {};
 }
 
-std::vector<float> Studio::shownDabs(std::size_t i) const {
+std::vector<float> Studio::shownDabs(std::size_t i) {
   std::vector<float> out;
   const Stroke* s = shownStroke(i);
   if (!s || s->style.brush.kind == BrushKind::Solid) return out;

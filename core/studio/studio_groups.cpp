@@ -6,17 +6,10 @@
 
 #include "core/group/group_property.hpp"
 #include "core/studio/studio.hpp"
+#include "core/studio/studio_checks.hpp"
 #include "core/studio/studio_names.hpp"
 
 namespace ink {
-namespace {
-
-const char* kNotEditable = "there is no drawing to edit here: pick an extreme (Pose) or leave the camera view";
-
-/// A whole number within int range, as the deformation's counts must be.
-bool wholeNumber(double v) { return std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e6; }
-
-}  // namespace
 
 Result<> Studio::setPickShape(std::string_view shape) {
   Result<PickShape> s = kPickShapeNames.parse(shape);
@@ -32,7 +25,7 @@ void Studio::clearPointPick() {
 }
 
 Result<> Studio::transformPoints(double dx, double dy, double rotateDeg, double scaleX, double scaleY) {
-  if (!canDraw()) return refuse(kNotEditable);
+  if (!canDraw()) return refuse(kNoDrawingHere);
   return done(editor_.transformPoints(dx, dy, rotateDeg, scaleX, scaleY));
 }
 
@@ -52,12 +45,12 @@ Result<std::vector<PointGroup>> Studio::modelGroups(const std::string& modelId) 
 }
 
 Result<std::string> Studio::saveGroup(const std::string& name, bool exclusive) {
-  if (!canDraw()) return refuse(kNotEditable);
+  if (!canDraw()) return refuse(kNoDrawingHere);
   return done(editor_.saveGroup(name, exclusive));
 }
 
 Result<> Studio::restoreGroup(const std::string& groupId) {
-  if (!canDraw()) return refuse(kNotEditable);
+  if (!canDraw()) return refuse(kNoDrawingHere);
   return done(editor_.restoreGroup(groupId).withoutValue());
 }
 
@@ -94,7 +87,7 @@ std::string Studio::hierarchyInstance(const std::string& modelId) const {
 }
 
 Result<> Studio::setDeformSettings(double cellsX, double cellsY, double segments, bool local, double reach) {
-  if (!wholeNumber(cellsX) || !wholeNumber(cellsY) || !wholeNumber(segments))
+  if (!wholeNumber(cellsX, 1e6) || !wholeNumber(cellsY, 1e6) || !wholeNumber(segments, 1e6))
     return refuse("the cells and segments are whole numbers");
   DeformSettings s;
   s.cellsX = int(cellsX);

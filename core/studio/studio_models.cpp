@@ -59,8 +59,7 @@ Result<> Studio::renamePart(const std::string& modelId, const std::string& partI
 }
 
 Result<> Studio::deletePart(const std::string& modelId, const std::string& partId) {
-  if (editor_.currentPart() == partId) editor_.setCurrentPart({});
-  return done(editor_.deletePart(modelId, partId));
+  return done(editor_.deletePart(modelId, partId));  // the editor lets go of it as the current part
 }
 
 Result<> Studio::assignSelectionToPart(const std::string& partId) {
@@ -153,7 +152,7 @@ Result<std::string> Studio::createExtreme() {
   const DocumentModel* m = model(selected_);
   if (!m) return refuse("no model selected");
   Result<std::string> r = editor_.createExtreme(m->id, sliders_.valuesOf(*m));
-  playhead_.setCameraView(false);
+  if (r) playhead_.setCameraView(false);
   return done(r);
 }
 

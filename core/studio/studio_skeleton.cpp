@@ -201,13 +201,19 @@ Result<std::string> Studio::createPartExtreme(const std::string& instanceId, con
 Result<std::vector<std::string>> Studio::partOrder(const std::string& instanceId) {
   const Document& doc = document();
   if (!findInstance(doc.scene, instanceId)) return refuse("no instance " + instanceId);
-  FrameEvaluator& evaluator = paper_.animation(doc, documentRevision());
-  std::vector<std::string> order;
-  for (const EvaluatedInstance& p : evaluator.evaluate(doc.scene, doc.timeline, currentFrame()).instances)
-    if (p.instanceId == instanceId) order = p.partOrder;
-  // The evaluator's frame is what the camera view shows: draw it again from there.
-  paper_.invalidate();
-  return order;
+  // In the camera view, the order the paper shows (with its hysteresis); else this frame's own.
+  const EvaluatedFrame* f = playhead_.cameraView() ? (drawingShown(), paper_.cameraFrame()) : nullptr;
+  if (!f) {
+    if (!ordersReady_ || ordersRevision_ != documentRevision()) {
+      orders_.setModels(doc.models);
+      ordersRevision_ = documentRevision();
+      ordersReady_ = true;
+    }
+    f = &orders_.evaluate(doc.scene, doc.timeline, currentFrame());
+  }
+  for (const EvaluatedInstance& p : f->instances)
+    if (p.instanceId == instanceId) return p.partOrder;
+  return std::vector<std::string>{};
 }
 
 Result<std::vector<ScreenBone>> Studio::screenBones(const std::string& instanceId) {

@@ -6,12 +6,11 @@
 #include "core/anim/track_property.hpp"
 #include "core/doc/keyable.hpp"
 #include "core/studio/studio.hpp"
+#include "core/studio/studio_checks.hpp"
 #include "core/studio/studio_names.hpp"
 
 namespace ink {
 namespace {
-
-bool wholeNumber(double v) { return std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e9; }
 
 /// The key frame before (direction < 0) or after `frame` on any track, if any.
 std::optional<double> neighbourKey(const Timeline& timeline, double frame, int direction) {
@@ -123,12 +122,13 @@ Result<> Studio::moveKey(const std::string& object, const std::string& property,
 }
 
 Result<> Studio::setFps(double fps) {
-  if (!wholeNumber(fps)) return refuse("the frame rate is 12, 24, 25 or 30 frames per second");
+  if (!wholeNumber(fps)) return refuse("the frame rate is " + frameRateChoices() + " frames per second");
   return done(editor_.setFps(int(fps)));
 }
 
 Result<> Studio::setFrameCount(double frames) {
-  if (!wholeNumber(frames)) return refuse("the length is a whole number of frames, 1 to 100000");
+  if (!wholeNumber(frames))
+    return refuse("the length is a whole number of frames, 1 to " + std::to_string(kMaxFrameCount));
   Result<> r = done(editor_.setFrameCount(int(frames)));
   if (r) playhead_.fit(document().timeline);
   return r;

@@ -7,23 +7,23 @@ namespace ink {
 
 TEST(StudioSnapshot, nothing_changed_nothing_moves) {
   Studio s;
-  const std::uint64_t r = s.revision();
+  const std::uint64_t r = s.snapshotRevision();
   const StudioSnapshot& a = s.snapshot();
   EXPECT_EQ(a.revision, r);
   s.frame();
-  EXPECT_EQ(s.revision(), r) << "a frame with nothing new changes nothing the panels show";
+  EXPECT_EQ(s.snapshotRevision(), r) << "a frame with nothing new changes nothing the panels show";
   s.setShowCurveStructure(true);  // touches the studio, but no part shows it
-  EXPECT_EQ(s.revision(), r);
+  EXPECT_EQ(s.snapshotRevision(), r);
 }
 
-TEST(StudioSnapshot, a_stroke_moves_the_document_and_the_tools_but_not_the_playhead_or_the_frame) {
+TEST(StudioSnapshot, a_sketch_stroke_moves_the_tools_only_the_document_part_shows_no_sketch) {
   Studio s;
-  s.resize(800, 600, 1);
+  (void)s.resize(800, 600, 1);
   const StudioSnapshot before = s.snapshot();
   EXPECT_TRUE(test::drawLine(s, {10, 10}, {200, 50}).ok());
   const StudioSnapshot& after = s.snapshot();
   EXPECT_GT(after.revision, before.revision);
-  EXPECT_GT(after.document.stamp, before.document.stamp);
+  EXPECT_EQ(after.document.stamp, before.document.stamp) << "models, scene, timeline as they were: kept";
   EXPECT_GT(after.tools.stamp, before.tools.stamp) << "undo became possible";
   EXPECT_TRUE(after.tools.value.canUndo);
   EXPECT_EQ(after.tools.value.undoLabel, "Draw");
@@ -34,12 +34,12 @@ TEST(StudioSnapshot, a_stroke_moves_the_document_and_the_tools_but_not_the_playh
 
 TEST(StudioSnapshot, a_pen_moving_without_a_change_to_show_moves_nothing) {
   Studio s;
-  s.resize(800, 600, 1);
-  const std::uint64_t before = s.revision();
+  (void)s.resize(800, 600, 1);
+  const std::uint64_t before = s.snapshotRevision();
   const double down[] = {0, 1, 0, 10, 10, 0.5, 0, 0, 0};
   ASSERT_TRUE(s.pointer(down, 1).ok());
   s.frame();
-  EXPECT_EQ(s.revision(), before) << "a stroke begun changes no panel";
+  EXPECT_EQ(s.snapshotRevision(), before) << "a stroke begun changes no panel";
 }
 
 TEST(StudioSnapshot, a_slider_moves_the_selection_and_the_tools_not_the_playhead) {
@@ -93,6 +93,21 @@ TEST(StudioSnapshot, the_frame_part_moves_with_the_playhead_and_holds_the_values
     }
   }
   EXPECT_TRUE(found);
+}
+
+TEST(StudioSnapshot, a_drag_previewed_on_the_document_keeps_its_part_until_what_it_shows_changes) {
+  Studio s;
+  test::TwoExtremes t = test::makeTwoExtremes(s);
+  ASSERT_TRUE(s.selectAll().ok());
+  const StudioSnapshot before = s.snapshot();
+  // A select-tool drag moves the curves every frame (the document's revision moves with it).
+  const std::uint64_t revision = s.documentRevision();
+  ASSERT_TRUE(test::drag(s, {200, 100}, {260, 140}).ok());
+  EXPECT_GT(s.documentRevision(), revision);
+  EXPECT_EQ(s.snapshot().document.stamp, before.document.stamp) << "the same models, order and scene";
+  ASSERT_TRUE(s.setKey("camera", "zoom", 2, 1.5, "linear", 0, 0, 0).ok());
+  EXPECT_GT(s.snapshot().document.stamp, before.document.stamp) << "a key is shown: the part moves";
+  (void)t;
 }
 
 TEST(StudioSnapshot, the_document_part_lists_models_with_their_details) {

@@ -7,7 +7,7 @@ namespace ink {
 
 TEST(StudioDrawing, a_pen_stroke_on_the_sketch_layer_is_shown_and_undone) {
   Studio s;
-  s.resize(800, 600, 1);
+  (void)s.resize(800, 600, 1);
   ASSERT_TRUE(test::drawLine(s, {50, 50}, {250, 120}).ok());
   s.frame();
   EXPECT_EQ(s.shown(), Shown::Sketch);
@@ -66,7 +66,7 @@ TEST(StudioDrawing, selection_commands_refuse_where_there_is_no_drawing) {
 
 TEST(StudioDrawing, selection_works_on_the_drawing_shown) {
   Studio s;
-  s.resize(800, 600, 1);
+  (void)s.resize(800, 600, 1);
   EXPECT_TRUE(test::drawLine(s, {50, 50}, {250, 50}).ok());
   EXPECT_TRUE(test::drawLine(s, {50, 150}, {250, 150}).ok());
   ASSERT_TRUE(s.selectAll().ok());
@@ -89,7 +89,8 @@ TEST(StudioDrawing, the_view_refuses_what_is_not_a_view) {
   EXPECT_FALSE(s.setView(0, INFINITY, 1).ok());
   ASSERT_TRUE(s.setView(10, 20, 2).ok());
   EXPECT_EQ(s.view().zoom, 2);
-  s.resize(-5, 100, 1);  // ignored
+  EXPECT_FALSE(s.resize(-5, 100, 1).ok());
+  EXPECT_FALSE(s.resize(100, 100, NAN).ok());
   EXPECT_GT(s.view().widthCss, 0);
 }
 

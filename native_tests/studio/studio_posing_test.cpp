@@ -7,7 +7,7 @@ namespace ink {
 namespace {
 
 Studio& handStudio(Studio& s) {
-  s.resize(800, 600, 1);
+  (void)s.resize(800, 600, 1);
   EXPECT_TRUE(s.openProject(test::exampleText("hand")).ok());
   return s;
 }
@@ -18,9 +18,13 @@ TEST(StudioPosing, the_pose_tool_poses_the_timelines_instance_when_it_has_bones)
   Studio s;
   handStudio(s);
   EXPECT_EQ(s.poseInstance(), "i1");
-  EXPECT_EQ(s.timelineInstance(), "i1");
-  ASSERT_TRUE(s.setPoseInstance("").ok());
-  EXPECT_EQ(s.poseInstance(), "i1");
+  const std::string second = s.addInstance(s.document().models.at(0).id).value();
+  EXPECT_EQ(s.timelineInstance(), second);
+  EXPECT_EQ(s.poseInstance(), second) << "the timeline's instance, not the first rigged one";
+  ASSERT_TRUE(s.setPoseInstance("i1").ok());
+  EXPECT_EQ(s.poseInstance(), "i1") << "chosen for the Pose tool";
+  ASSERT_TRUE(s.setTimelineInstance(second).ok());
+  EXPECT_EQ(s.poseInstance(), second) << "choosing the timeline's instance again follows it";
   EXPECT_FALSE(s.setPoseInstance("i9").ok());
 }
 
@@ -63,10 +67,30 @@ TEST(StudioPosing, the_camera_view_gives_the_parts_order_and_the_bones_on_screen
   EXPECT_EQ(bones.value().size(), 7u);
   EXPECT_FALSE(s.partOrder("i9").ok());
   EXPECT_FALSE(s.screenBones("i9").ok());
-  // After asking for the order, the picture is drawn again as it was.
-  const std::size_t shown = s.shownStrokeCount();
+}
+
+TEST(StudioPosing, the_drawing_shown_is_that_of_the_current_frame_even_before_the_next_frame_is_drawn) {
+  Studio s;
+  handStudio(s);
   s.frame();
-  EXPECT_EQ(s.shownStrokeCount(), shown);
+  s.goToFrame(30);
+  ASSERT_TRUE(s.partOrder("i1").ok());  // evaluates frame 30, with no frame() yet
+  Studio fresh;
+  handStudio(fresh);
+  fresh.goToFrame(30);
+  fresh.frame();
+  ASSERT_EQ(s.shownStrokeCount(), fresh.shownStrokeCount());
+  for (std::size_t i = 0; i < fresh.shownStrokeCount(); ++i)
+    EXPECT_EQ(s.shownStroke(i)->path.points, fresh.shownStroke(i)->path.points) << "stroke " << i;
+  // An edit changes the document the sketch-layer view points into: the view follows at once.
+  Studio sketch;
+  (void)sketch.resize(800, 600, 1);
+  ASSERT_TRUE(test::drawLine(sketch, {10, 10}, {200, 10}).ok());
+  sketch.frame();
+  ASSERT_TRUE(test::drawLine(sketch, {10, 50}, {200, 50}).ok());  // the strokes' vector may move
+  ASSERT_TRUE(sketch.undo().ok());
+  ASSERT_EQ(sketch.shownStrokeCount(), 1u);
+  EXPECT_EQ(sketch.shownStroke(0), &sketch.document().strokes[0]);
 }
 
 TEST(StudioPosing, ik_reaches_and_the_chain_length_is_a_whole_number_of_bones) {

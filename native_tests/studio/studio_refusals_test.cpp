@@ -47,7 +47,8 @@ const std::vector<RefusalCase>& refusals() {
       {"an unknown model", [](Studio& s, auto&, auto&) { return s.selectModel("m999"); }, "no model m999"},
       {"an unknown channel", [](Studio& s, auto&, auto&) { return s.setChannel("smile", 3); }, "no channel smile"},
       {"a NaN slider", [](Studio& s, auto&, auto&) { return s.setChannel("yaw", NAN); }, "number"},
-      {"an extreme where one is", [](Studio& s, auto&, auto&) { return plain(s.createExtreme()); }, ""},
+      {"an extreme where one is", [](Studio& s, auto&, auto&) { return plain(s.createExtreme()); },
+       "an extreme already sits at these coordinates"},
       {"an unknown extreme", [](Studio& s, auto&, auto&) { return s.editExtreme("e999"); }, "no extreme e999"},
       {"an unknown blend", [](Studio& s, auto& t, auto&) { return s.setModelBlend(t.model, "cubic"); },
        "'linear' or 'smooth', not 'cubic'"},
@@ -95,17 +96,30 @@ TEST(StudioRefusals, every_refusal_says_why_and_changes_nothing) {
     s.frame();
     const std::string before = s.saveProject();
     const std::uint64_t revision = s.documentRevision();
-    const BrushStyleInfo brush = s.brushStyle();
-    const Shown shown = s.shown();
+    const StudioSnapshot before_ = s.snapshot();
     Result<> got = r.call(s, t, instance);
     EXPECT_FALSE(got.ok()) << r.what;
     EXPECT_FALSE(got.error().empty()) << r.what;
     EXPECT_NE(got.error().find(r.says), std::string::npos) << r.what << ": " << got.error();
     EXPECT_EQ(s.saveProject(), before) << r.what;
     EXPECT_EQ(s.documentRevision(), revision) << r.what;
-    EXPECT_EQ(s.brushStyle(), brush) << r.what;
-    EXPECT_EQ(s.shown(), shown) << r.what;
+    // Nothing a panel shows moved: the tools, the selection, the playhead.
+    const StudioSnapshot& after = s.snapshot();
+    EXPECT_EQ(after.tools.value, before_.tools.value) << r.what;
+    EXPECT_EQ(after.selection.value, before_.selection.value) << r.what;
+    EXPECT_EQ(after.playhead.value, before_.playhead.value) << r.what;
   }
+}
+
+TEST(StudioRefusals, a_refused_extreme_in_the_camera_view_stays_in_the_camera_view) {
+  Studio s;
+  test::makeTwoExtremes(s);
+  ASSERT_TRUE(s.addInstance("").ok());
+  s.setCameraView(true);
+  Result<std::string> r = s.createExtreme();  // the sliders stand on the side extreme
+  EXPECT_EQ(r.error(), "an extreme already sits at these coordinates");
+  EXPECT_TRUE(s.cameraView());
+  EXPECT_EQ(s.shown(), Shown::Camera);
 }
 
 }  // namespace ink

@@ -49,7 +49,7 @@ Result<> tap(Studio& s, Vec2 p) { return drawThrough(s, {p, p}, Device::Mouse); 
 Result<> drag(Studio& s, Vec2 a, Vec2 b) { return drawThrough(s, steps(a, b, 4.0), Device::Mouse); }
 
 TwoExtremes makeTwoExtremes(Studio& s) {
-  s.resize(800, 600, 1);
+  (void)s.resize(800, 600, 1);
   (void)drawLine(s, {100, 100}, {300, 100});
   (void)drawLine(s, {100, 200}, {300, 260});
   (void)s.selectAll();

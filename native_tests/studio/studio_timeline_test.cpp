@@ -86,10 +86,23 @@ TEST(StudioTimeline, playback_follows_the_clock_at_the_project_rate) {
 TEST(StudioTimeline, a_group_angle_is_keyed_and_shown_in_the_camera_view) {
   Studio s;
   test::makeTwoExtremes(s);
+  // A group of the model: every point of the extreme edited, boxed with the Group tool.
+  ASSERT_TRUE(s.setTool("group").ok());
+  ASSERT_TRUE(s.setPickShape("box").ok());
+  ASSERT_TRUE(test::drag(s, {20, 20}, {500, 400}).ok());
+  ASSERT_GT(s.pickedPointCount(), 0u);
+  const std::string group = s.saveGroup("all", false).value();
   const std::string inst = s.addInstance("").value();
   EXPECT_FALSE(s.setGroupAngle(inst, "g99", 30).ok()) << "the model has no such group";
+  EXPECT_FALSE(s.setGroupAngle(inst, group, NAN).ok());
   EXPECT_FALSE(s.cameraView());
-  EXPECT_FALSE(s.setGroupAngle(inst, "g1", NAN).ok());
+  s.goToFrame(6);
+  ASSERT_TRUE(s.setGroupAngle(inst, group, 30).ok());
+  EXPECT_TRUE(s.cameraView()) << "the hierarchy is posed in the camera's picture";
+  EXPECT_EQ(s.propertyValue(inst, "group:" + group).value(), 30);
+  const TimelineInfo t = s.timeline();
+  ASSERT_EQ(t.tracks.size(), 1u);
+  EXPECT_EQ(t.tracks[0].keys.at(0).frame, 6);
   EXPECT_EQ(s.hierarchyInstance(s.selectedModel()), inst);
   EXPECT_EQ(s.hierarchyInstance("m999"), "");
 }

@@ -14,6 +14,7 @@ inline DrawingView drawingOf(const Document& d, std::uint64_t revision) {
   v.paper = d.paper;
   v.tips = d.tips;
   v.revision = revision;
+  v.tipsRevision = revision;
   return v;
 }
 

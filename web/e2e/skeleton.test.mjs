@@ -142,7 +142,7 @@ test('a model with parts and a two-bone arm dragged out with the Bone tool, boun
   await studio.settle();
   const message = await studio.call((ib) => ib.message());
   assert.equal(message.kind, 'error');
-  // The core's reason, as the core words it (core/edit/skeleton_edits.cpp), capitalised.
+  // The core's reason, as the core words it (core/commands/skeleton_edits.cpp), capitalised.
   assert.match(message.text, /^'.+' cannot hang from itself or from a bone it carries$/);
   assert.deepEqual(await studio.call((ib) => ib.skeleton()), before, 'nothing changed');
 

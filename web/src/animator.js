@@ -9,7 +9,7 @@ export class Animator {
 
   get frame() { return this.core.currentFrame(); }
   get playing() { return this.core.playing(); }
-  get loop() { return this.studio.state.playhead?.loop ?? true; }
+  get loop() { return this.core.looping(); }
 
   /// Shows frame `n` (rounded, clamped to the timeline) through the camera.
   goToFrame(n) {

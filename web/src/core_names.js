@@ -12,7 +12,7 @@ export const STUDIO_METHODS = Object.freeze([
   'setSelectionColor', 'scaleSelectionWidth', 'transformSelection', 'strokePath', 'drawingPath',
   'saveProject', 'loadProject', 'newProject', 'documentRevision',
   // The panels' snapshot (wasm/bind_snapshot.cpp)
-  'revision', 'snapshotSince',
+  'snapshotRevision', 'snapshotSince',
   // 2.5D models (wasm/bind_models.cpp)
   'models', 'modelInfo', 'createModel', 'renameModel', 'deleteModel',
   'addPart', 'renamePart', 'deletePart', 'assignSelectionToPart', 'setCurrentPart', 'currentPart',
@@ -23,7 +23,7 @@ export const STUDIO_METHODS = Object.freeze([
   'sceneInfo', 'timelineInfo', 'addInstance', 'deleteInstance', 'setTimelineInstance', 'timelineInstance',
   'setProperty', 'setValue', 'propertyValue', 'setKey', 'deleteKey', 'moveKey', 'setFps', 'setFrameCount',
   'goToFrame', 'currentFrame', 'goToKey', 'setCameraView', 'cameraView', 'setOnion',
-  'play', 'pause', 'setLoop', 'playing', 'tick',
+  'play', 'pause', 'setLoop', 'playing', 'looping', 'tick',
   // Brushes and tips (wasm/bind_brushes.cpp)
   'setBrushStyle', 'getBrushStyle', 'setBrushOpacity', 'setRenderQuality', 'renderQuality', 'shownDabs',
   'addBrushTip', 'renameBrushTip', 'removeBrushTip', 'brushTips', 'brushTipPng',

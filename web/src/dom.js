@@ -49,8 +49,6 @@ export class Watch {
     this.last = values;
     return !same;
   }
-  /// The next changed() is true whatever the values.
-  reset() { this.last = null; }
 }
 
 function sameValue(a, b) {

@@ -16,7 +16,7 @@ export class StudioState {
   /// Brings the state up to date; the names of the parts that changed (empty when none did).
   update(core) {
     const changed = new Set();
-    if (this.revision >= 0 && core.revision() === this.revision) return changed;
+    if (this.revision >= 0 && core.snapshotRevision() === this.revision) return changed;
     const s = core.snapshotSince(this.revision);
     for (const part of PARTS) {
       if (s[part] === undefined) continue;

@@ -6,7 +6,6 @@
 // diamonds on a frame ruler (click to choose, drag to retime), scrubbing on the ruler, and the
 // chosen key's interpolation.
 import { $, el, fmt, Watch } from './dom.js';
-import { FRAME_RATES } from './playback.js';
 import { deleteDiamond, easeDiamond, keysOfChoice, moveDiamond, rowKeys, rowProperties } from './timeline_keys.js';
 
 const HEAD_PX = 236;  // width of the row heads (label, value, key button) before the lanes
@@ -15,6 +14,8 @@ const CAMERA_PROPS = [...INSTANCE_PROPS, 'zoom'];
 const LABELS = { 'position.x': 'x', 'position.y': 'y', 'position.z': 'z (depth)', yaw: 'Y rotation',
   pitch: 'X rotation', roll: 'roll', zoom: 'zoom' };
 export const INTERPOLATIONS = Object.freeze(['hold', 'linear', 'ease', 'tcb']);
+/// The frame rates a project can have (core/anim/timeline.hpp kFrameRates).
+export const FRAME_RATES = Object.freeze([12, 24, 25, 30]);
 
 const ONION_KEY = 'inkbetween.onion';
 

@@ -1,5 +1,5 @@
 // The playhead through the wasm module: the cases of the page's old playback and go-to-key
-// arithmetic (web/src/playback.js before the core took it over) that the native tests
+// arithmetic (web/src/playback.js's before the core took it over) that the native tests
 // (native_tests/studio/playhead_test.cpp, studio_timeline_test.cpp) do not check: another frame
 // rate, a loop wrapping exactly onto frame 0, a tick after playback stopped by itself, keys on
 // several tracks and the first key's "previous" staying put.
@@ -45,10 +45,10 @@ test('without loop playback stops on the last frame; ticks after that change not
   assert.equal(core.tick(10000), false, 'stopped by itself');
   assert.equal(core.currentFrame(), 23);
   assert.equal(core.playing(), false);
-  const revision = core.revision();
+  const revision = core.snapshotRevision();
   assert.equal(core.tick(20000), false);
   assert.equal(core.currentFrame(), 23, 'a tick after the end moves nothing');
-  assert.equal(core.revision(), revision, 'and changes nothing the panels show');
+  assert.equal(core.snapshotRevision(), revision, 'and changes nothing the panels show');
   core.play(30000);
   assert.equal(core.playing(), true);
   core.tick(30001);

@@ -1,4 +1,4 @@
-#include "core/studio/studio_info.hpp"
+#include "core/studio/stroke_path_info.hpp"
 
 namespace ink {
 
