@@ -2,7 +2,9 @@
 // 10,000-stroke document with a model of 200 curves selected: what a frame spends outside the
 // core (the snapshot's changed parts crossing to JS, the panels redrawing from them) while
 // nothing changes, while the pen draws in the extreme, and while the animation plays. Budget
-// (issue 11): snapshot and panel refresh < 0.2 ms per frame. Run by `scripts/bench browser`;
+// (issue 11): snapshot and panel refresh < 0.2 ms per frame. Scenarios: nothing changed, a
+// slider dragged, an edit every frame that changes nothing a panel shows (a drag's preview),
+// playback. Run by `scripts/bench browser`;
 // figures as JSON lines like the other kernels (no native counterpart).
 import { Phase, RecordQueue } from '../web/src/records.js';
 import { loadCore } from '../web/test/support/load_core.mjs';
@@ -73,6 +75,8 @@ const report = (name, f, note) => {
 report('browser.idle', await frames('(ib) => ib.renderNow()'), 'frames with nothing changed, model selected');
 report('browser.slider', await frames('(ib, i) => ib.setChannel(\'yaw\', i % 90)'),
   'a channel slider moved every frame (selection part: the Pose panel moves its slider in place)');
+report('browser.edit', await frames('(ib, i) => { if (i === 0) ib.selectAll(); ib.transformSelection({ dx: 1 }); }'),
+  'the extreme\'s 200 curves moved every frame, an undoable edit each (the document part built and kept: equal)');
 report('browser.playback', await frames('(ib, i) => { ib.setCameraView(true); ib.goToFrame(i % 48); }'),
   'a frame stepped every frame in the camera view (playhead and frame parts: the timeline panel)');
 await run.close();

@@ -8,8 +8,8 @@ using js::toJs;
 
 void bindSnapshot(StudioClass& c) {
   c.function("snapshotRevision", +[](Page& p) { return double(p.studio.snapshotRevision()); })
-      // {revision, tools?, selection?, playhead?, document?, atFrame?}: only the parts stamped
-      // after `since`.
+      // {revision, tools?, selection?, playhead?, models?, sortingOrder?, scene?, tips?, groups?,
+      // atFrame?}: only the parts stamped after `since`.
       .function("snapshotSince", +[](Page& p, double since) {
         const StudioSnapshot& s = p.studio.snapshot();
         val o = val::object();
@@ -20,7 +20,11 @@ void bindSnapshot(StudioClass& c) {
         part("tools", s.tools);
         part("selection", s.selection);
         part("playhead", s.playhead);
-        part("document", s.document);
+        part("models", s.document.models);
+        part("sortingOrder", s.document.sortingOrder);
+        part("scene", s.document.scene);
+        part("tips", s.document.tips);
+        part("groups", s.document.groups);
         part("atFrame", s.atFrame);
         return o;
       });

@@ -44,18 +44,11 @@ PlayheadState playheadOf(const Studio& s) {
   return {s.currentFrame(), s.playing(), s.looping(), s.cameraView(), s.onion()};
 }
 
-DocumentState documentOf(const Studio& s) {
-  const Document& doc = s.document();
-  DocumentState x;
-  x.name = doc.name;
-  for (const DocumentModel& m : doc.models) x.models.push_back(infoOf(m));
-  x.sortingOrder = s.sortingOrder();
-  x.scene = infoOf(doc.scene);
-  x.timeline = infoOf(doc.timeline);
-  x.tips = s.brushTips();
-  x.groups = s.groups();
-  x.deform = s.deformSettings();
-  return x;
+std::vector<ModelInfo> modelsOf(const Document& doc) {
+  std::vector<ModelInfo> out;
+  out.reserve(doc.models.size());
+  for (const DocumentModel& m : doc.models) out.push_back(infoOf(m));
+  return out;
 }
 
 void addValues(const Studio& s, const std::string& object, const std::vector<std::string>& properties,
@@ -119,8 +112,15 @@ void SnapshotBuilder::update(Studio& s, SnapshotCache& c) {
   }
   // A drag previews on the document, moving its revision every frame: the part is kept when
   // what it shows is the same.
-  if (documentMoved || !(c.target == s.editor_.target()))
-    changed |= keep(snap.document, documentOf(s), c.built, next);
+  if (documentMoved || !(c.target == s.editor_.target())) {
+    const Document& doc = s.document();
+    DocumentParts& d = snap.document;
+    changed |= keep(d.models, modelsOf(doc), c.built, next);
+    changed |= keep(d.sortingOrder, s.sortingOrder(), c.built, next);
+    changed |= keep(d.scene, SceneState{doc.name, infoOf(doc.scene), infoOf(doc.timeline)}, c.built, next);
+    changed |= keep(d.tips, s.brushTips(), c.built, next);
+    changed |= keep(d.groups, GroupsState{s.groups(), s.deformSettings()}, c.built, next);
+  }
   const std::string timelineInstance = s.timelineInstance();
   if (documentMoved || c.frame != s.currentFrame() || c.timelineInstance != timelineInstance ||
       c.selectedModel != s.selectedModel())

@@ -1,14 +1,16 @@
 #pragma once
-// What the panels show, as one revision-stamped value in five parts, each stamped with the
+// What the panels show, as one revision-stamped value in parts, each stamped with the
 // revision at which it last changed, so the page redraws a panel only when a part it shows
 // moved (never by polling getters and comparing their text):
 // - tools: the tool, what the paper shows, undo, the selection and picks, the pen's settings;
 // - selection: the model selected, its sliders, the timeline's and the Pose tool's instances;
 // - playhead: the frame, playback and onion skins (moves every frame while playing);
 //   (these three are small; looked at after every call and pointer batch, kept when equal)
-// - document: the models, the scene and timeline, the tips, the groups and the drawing order
-//   of the extreme edited (looked at when the document or the drawing edited changes);
+// - document: the models, the drawing order of the extreme edited, the scene and timeline,
+//   the tips, the groups, each piece stamped on its own (looked at when the document or the
+//   drawing edited changes);
 // - atFrame: the values the timeline and the pose panels show at the current frame.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -102,23 +104,26 @@ struct PlayheadState {
   bool operator==(const PlayheadState&) const = default;
 };
 
-struct DocumentState {
+/// The project's name, its scene and its timeline.
+struct SceneState {
   std::string name;
-  std::vector<ModelInfo> models;
-  std::optional<SortingOrder> sortingOrder;  // of the extreme edited
   SceneInfo scene;
   TimelineInfo timeline;
-  std::vector<TipInfo> tips;
-  std::vector<PointGroup> groups;  // of the drawing edited
+  static constexpr auto fields() {
+    return std::tuple{field("name", &SceneState::name), field("scene", &SceneState::scene),
+                      field("timeline", &SceneState::timeline)};
+  }
+  bool operator==(const SceneState&) const = default;
+};
+
+/// The groups of the drawing edited and the deformation settings.
+struct GroupsState {
+  std::vector<PointGroup> groups;
   DeformSettings deform;
   static constexpr auto fields() {
-    using D = DocumentState;
-    return std::tuple{field("name", &D::name),         field("models", &D::models),
-                      field("sortingOrder", &D::sortingOrder), field("scene", &D::scene),
-                      field("timeline", &D::timeline), field("tips", &D::tips),
-                      field("groups", &D::groups),     field("deform", &D::deform)};
+    return std::tuple{field("groups", &GroupsState::groups), field("deform", &GroupsState::deform)};
   }
-  bool operator==(const DocumentState&) const = default;
+  bool operator==(const GroupsState&) const = default;
 };
 
 struct PropertyValue {
@@ -154,12 +159,27 @@ struct Stamped {
   std::uint64_t stamp = 0;
 };
 
+/// What the document holds for the panels, each piece stamped on its own, so the panels of an
+/// unchanged piece keep it as it was (the drawing order coming and going as the sliders cross
+/// an extreme redraws the Sorting order panel alone).
+struct DocumentParts {
+  Stamped<std::vector<ModelInfo>> models;
+  Stamped<std::optional<SortingOrder>> sortingOrder;  // of the extreme edited
+  Stamped<SceneState> scene;
+  Stamped<std::vector<TipInfo>> tips;
+  Stamped<GroupsState> groups;
+  /// The latest stamp of its pieces.
+  std::uint64_t stamp() const {
+    return std::max({models.stamp, sortingOrder.stamp, scene.stamp, tips.stamp, groups.stamp});
+  }
+};
+
 struct StudioSnapshot {
   std::uint64_t revision = 0;
   Stamped<ToolsState> tools;
   Stamped<SelectionState> selection;
   Stamped<PlayheadState> playhead;
-  Stamped<DocumentState> document;
+  DocumentParts document;
   Stamped<FrameState> atFrame;
 };
 

@@ -23,7 +23,7 @@ TEST(StudioSnapshot, a_sketch_stroke_moves_the_tools_only_the_document_part_show
   EXPECT_TRUE(test::drawLine(s, {10, 10}, {200, 50}).ok());
   const StudioSnapshot& after = s.snapshot();
   EXPECT_GT(after.revision, before.revision);
-  EXPECT_EQ(after.document.stamp, before.document.stamp) << "models, scene, timeline as they were: kept";
+  EXPECT_EQ(after.document.stamp(), before.document.stamp()) << "models, scene, timeline as they were: kept";
   EXPECT_GT(after.tools.stamp, before.tools.stamp) << "undo became possible";
   EXPECT_TRUE(after.tools.value.canUndo);
   EXPECT_EQ(after.tools.value.undoLabel, "Draw");
@@ -54,7 +54,7 @@ TEST(StudioSnapshot, a_slider_moves_the_selection_and_the_tools_not_the_playhead
   EXPECT_FALSE(after.tools.value.canDraw);
   EXPECT_EQ(after.playhead.stamp, before.playhead.stamp);
   // The drawing edited went from the extreme to none: the drawing order part moves with it.
-  EXPECT_FALSE(after.document.value.sortingOrder.has_value());
+  EXPECT_FALSE(after.document.sortingOrder.value.has_value());
 }
 
 TEST(StudioSnapshot, playback_moves_the_playhead_and_the_frame_only) {
@@ -70,7 +70,7 @@ TEST(StudioSnapshot, playback_moves_the_playhead_and_the_frame_only) {
   EXPECT_GT(after.atFrame.stamp, before.atFrame.stamp);
   EXPECT_EQ(after.tools.stamp, before.tools.stamp);
   EXPECT_EQ(after.selection.stamp, before.selection.stamp);
-  EXPECT_EQ(after.document.stamp, before.document.stamp);
+  EXPECT_EQ(after.document.stamp(), before.document.stamp());
 }
 
 TEST(StudioSnapshot, the_frame_part_moves_with_the_playhead_and_holds_the_values_there) {
@@ -83,7 +83,7 @@ TEST(StudioSnapshot, the_frame_part_moves_with_the_playhead_and_holds_the_values
   s.goToFrame(5);
   const StudioSnapshot& after = s.snapshot();
   EXPECT_GT(after.atFrame.stamp, before.atFrame.stamp);
-  EXPECT_EQ(after.document.stamp, before.document.stamp);
+  EXPECT_EQ(after.document.stamp(), before.document.stamp());
   EXPECT_EQ(after.atFrame.value.instance, inst);
   bool found = false;
   for (const PropertyValue& v : after.atFrame.value.values) {
@@ -104,22 +104,36 @@ TEST(StudioSnapshot, a_drag_previewed_on_the_document_keeps_its_part_until_what_
   const std::uint64_t revision = s.documentRevision();
   ASSERT_TRUE(test::drag(s, {200, 100}, {260, 140}).ok());
   EXPECT_GT(s.documentRevision(), revision);
-  EXPECT_EQ(s.snapshot().document.stamp, before.document.stamp) << "the same models, order and scene";
+  EXPECT_EQ(s.snapshot().document.stamp(), before.document.stamp()) << "the same models, order and scene";
   ASSERT_TRUE(s.setKey("camera", "zoom", 2, 1.5, "linear", 0, 0, 0).ok());
-  EXPECT_GT(s.snapshot().document.stamp, before.document.stamp) << "a key is shown: the part moves";
+  const StudioSnapshot& after = s.snapshot();
+  EXPECT_GT(after.document.scene.stamp, before.document.scene.stamp) << "a key is shown: the scene part moves";
+  EXPECT_EQ(after.document.models.stamp, before.document.models.stamp) << "the models' part stays";
   (void)t;
+}
+
+TEST(StudioSnapshot, a_slider_crossing_an_extreme_moves_the_drawing_order_alone) {
+  Studio s;
+  test::makeTwoExtremes(s);  // the side extreme edited
+  const StudioSnapshot before = s.snapshot();
+  ASSERT_TRUE(s.setChannel("yaw", 45).ok());  // no extreme edited: no drawing order
+  const StudioSnapshot& after = s.snapshot();
+  EXPECT_GT(after.document.sortingOrder.stamp, before.document.sortingOrder.stamp);
+  EXPECT_EQ(after.document.models.stamp, before.document.models.stamp);
+  EXPECT_EQ(after.document.scene.stamp, before.document.scene.stamp);
+  EXPECT_EQ(after.document.groups.stamp, before.document.groups.stamp);
 }
 
 TEST(StudioSnapshot, the_document_part_lists_models_with_their_details) {
   Studio s;
   test::TwoExtremes t = test::makeTwoExtremes(s);
-  const DocumentState& d = s.snapshot().document.value;
-  ASSERT_EQ(d.models.size(), 1u);
-  EXPECT_EQ(d.models[0].id, t.model);
-  EXPECT_EQ(d.models[0].extremes.size(), 2u);
-  ASSERT_TRUE(d.sortingOrder.has_value());
-  EXPECT_EQ(d.sortingOrder->extreme, t.side);
-  EXPECT_EQ(d.sortingOrder->curves.size(), 2u);
+  const DocumentParts& d = s.snapshot().document;
+  ASSERT_EQ(d.models.value.size(), 1u);
+  EXPECT_EQ(d.models.value[0].id, t.model);
+  EXPECT_EQ(d.models.value[0].extremes.size(), 2u);
+  ASSERT_TRUE(d.sortingOrder.value.has_value());
+  EXPECT_EQ(d.sortingOrder.value->extreme, t.side);
+  EXPECT_EQ(d.sortingOrder.value->curves.size(), 2u);
 }
 
 }  // namespace ink

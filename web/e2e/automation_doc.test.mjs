@@ -70,10 +70,11 @@ function parseShape(text) {
       if (text[i] === '}') { i++; return { keys }; }
       const key = /^\w+/.exec(text.slice(i))[0];
       i += key.length;
-      if (text[i] === '?') i++;
+      const optional = text[i] === '?';
+      if (optional) i++;
       space();
-      keys[key] = null;
-      if (text[i] === ':') { i++; keys[key] = value(); }
+      keys[key] = { shape: null, optional };
+      if (text[i] === ':') { i++; keys[key].shape = value(); }
       space();
       if (text[i] === ',') i++;
     }
@@ -90,14 +91,23 @@ function shapesIn(cell) {
 function mismatch(value, shape, path) {
   if (shape.of) {
     if (!Array.isArray(value) || value.length === 0) return `${path}: expected a non-empty list to check, got ${JSON.stringify(value)}`;
-    return mismatch(value[0], shape.of, `${path}[0]`);
+    for (let i = 0; i < value.length; i++) {
+      const m = mismatch(value[i], shape.of, `${path}[${i}]`);
+      if (m) return m;
+    }
+    return '';
   }
   if (value === null || typeof value !== 'object' || Array.isArray(value)) return `${path}: expected an object, got ${JSON.stringify(value)}`;
-  const want = Object.keys(shape.keys).sort(), got = Object.keys(value).sort();
-  if (JSON.stringify(want) !== JSON.stringify(got)) return `${path}: documented {${want}} but the page returns {${got}}`;
-  for (const [k, inner] of Object.entries(shape.keys)) {
-    if (!inner) continue;
-    const m = mismatch(value[k], inner, `${path}.${k}`);
+  const got = Object.keys(value);
+  const undocumented = got.filter((k) => !(k in shape.keys));
+  const absent = Object.entries(shape.keys).filter(([k, d]) => !d.optional && !got.includes(k)).map(([k]) => k);
+  if (undocumented.length || absent.length) {
+    return `${path}: documented {${Object.keys(shape.keys)}} but the page returns {${got}}` +
+      (undocumented.length ? `; not documented: ${undocumented}` : '') + (absent.length ? `; missing: ${absent}` : '');
+  }
+  for (const [k, d] of Object.entries(shape.keys)) {
+    if (!d.shape || !(k in value)) continue;
+    const m = mismatch(value[k], d.shape, `${path}.${k}`);
     if (m) return m;
   }
   return '';
@@ -106,13 +116,13 @@ function mismatch(value, shape, path) {
 // For each documented shape: the member it is of, and a call that returns a value of it.
 // `shape` picks the row's shape when the returns cell has several.
 const PROBES = {
-  loadProject: { call: (ib) => ib.loadProject(ib.getProject()) },
+  loadProject: { call: (ib) => ib.loadProject(ib.getProject()), refused: (ib) => ib.loadProject('{') },
   stats: { call: (ib) => ib.stats() },
   snapshot: { call: (ib) => ib.snapshot() },
   getView: { call: (ib) => ib.getView() },
   strokePath: { call: (ib) => ib.strokePath(0) },
   message: { call: (ib) => ib.message() },
-  setBrushStyle: { call: (ib) => ib.setBrushStyle({}) },
+  setBrushStyle: { call: (ib) => ib.setBrushStyle({}), refused: (ib) => ib.setBrushStyle({ kind: 'crayon' }) },
   getBrushStyle: { call: (ib) => ib.getBrushStyle() },
   dabs: { call: (ib) => ib.dabs(0) },
   models: { call: (ib) => ib.models() },
@@ -144,7 +154,13 @@ function documentedShapes() {
     // among those that have a probe.
     const probed = members.filter((m) => PROBES[m]);
     if (probed.length === 0) { out.push({ member: members.join(', '), shape: shapes[0], probe: null }); continue; }
-    if (members.length === 1) { out.push({ member: members[0], shape: shapes[0], probe: PROBES[members[0]] }); continue; }
+    if (members.length === 1) {
+      const probe = PROBES[members[0]];
+      out.push({ member: members[0], shape: shapes[0], probe });
+      // A second shape of one member is its refusal ({ok: false, error}): checked when probed.
+      if (shapes[1]) out.push({ member: members[0], shape: shapes[1], probe: probe.refused ? { call: probe.refused } : null });
+      continue;
+    }
     probed.forEach((m, k) => out.push({ member: m, shape: shapes[Math.min(k, shapes.length - 1)], probe: PROBES[m] }));
   }
   return out;

@@ -88,7 +88,7 @@ export class BonePosePanel {
     const tools = state.tools;
     const inst = state.timelineInstance();
     const m = inst ? state.model(inst.modelId) : null;
-    if (!this.watch.changed([state.document, inst, state.playhead.cameraView, tools.selectedBone, tools.ikChainLength,
+    if (!this.watch.changed([m, inst, state.playhead.cameraView, tools.selectedBone, tools.ikChainLength,
       state.atFrame, this.copied])) return;
     const sk = m?.skeleton;
     const bones = sk?.bones ?? [];

@@ -119,7 +119,7 @@ export class SkeletonPanel {
   refresh(state, changed) {
     const { tools, selection } = state;
     const m = state.model(selection.selectedModel || state.timelineInstance()?.modelId || '');
-    if (!this.watch.changed([state.document, m, selection.selectedModel, tools.selectedBone, tools.showWeights])) return;
+    if (!this.watch.changed([m, state.document.sortingOrder, selection.selectedModel, tools.selectedBone, tools.showWeights])) return;
     $('skeleton-section').hidden = !m;
     if (!m) return;
     const sk = m.skeleton;

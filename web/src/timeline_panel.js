@@ -84,10 +84,11 @@ export class TimelinePanel {
   refresh(state, changed) {
     const playhead = state.playhead;
     const inst = state.timelineInstance();
-    const rowsMoved = this.rows.changed([state.document, inst?.id, this.selectedKey, this.lanesWidth]);
+    const { models, scene, timeline } = state.document;
+    const rowsMoved = this.rows.changed([models, scene, timeline, inst?.id, this.selectedKey, this.lanesWidth]);
     if (rowsMoved) {
       this.#render(state.document.timeline, state.document.scene, inst, this.#rows(state, inst), state);
-      this.rows.changed([state.document, inst?.id, this.selectedKey, this.lanesWidth]);  // the key editor may drop the key
+      this.rows.changed([models, scene, timeline, inst?.id, this.selectedKey, this.lanesWidth]);  // the key editor may drop the key
     }
     if (!rowsMoved && !this.values.changed([state.atFrame, playhead])) return;
     if (rowsMoved) this.values.changed([state.atFrame, playhead]);
