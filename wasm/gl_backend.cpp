@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "core/render/buffer_capacity.hpp"
 #include "wasm/gl_brush_pass.hpp"
 #include "wasm/gl_program.hpp"
 #include "wasm/gl_shaders.hpp"
@@ -122,9 +123,9 @@ void GlBackend::upload(const Mesh& mesh, GpuMesh& gpu) {
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
   const std::size_t nv = mesh.vertices.size(), ni = mesh.indices.size();
-  if (nv > gpu.vertexCapacity) {
-    // Grow by half again, then send everything: reallocation loses the old contents.
-    gpu.vertexCapacity = std::max<std::size_t>(nv + nv / 2, 1024);
+  // A buffer allocated anew is sent whole: reallocation loses the old contents.
+  if (const BufferCapacity c = bufferCapacityFor(nv, gpu.vertexCapacity, 1024); c.reallocate) {
+    gpu.vertexCapacity = c.capacity;
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(gpu.vertexCapacity * sizeof(InkVertex)), nullptr, GL_DYNAMIC_DRAW);
     vFrom = 0;
   }
@@ -134,8 +135,8 @@ void GlBackend::upload(const Mesh& mesh, GpuMesh& gpu) {
   if (vFrom == 0) gpu.bounds.reset();
   if (nv > vFrom) gpu.bounds.add(mesh.vertices.data() + vFrom, nv - vFrom);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.ibo);
-  if (ni > gpu.indexCapacity) {
-    gpu.indexCapacity = std::max<std::size_t>(ni + ni / 2, 4096);
+  if (const BufferCapacity c = bufferCapacityFor(ni, gpu.indexCapacity, 4096); c.reallocate) {
+    gpu.indexCapacity = c.capacity;
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(gpu.indexCapacity * sizeof(std::uint32_t)), nullptr, GL_DYNAMIC_DRAW);
     iFrom = 0;
   }

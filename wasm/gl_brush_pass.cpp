@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/render/buffer_capacity.hpp"
 #include "wasm/gl_program.hpp"
 #include "wasm/gl_shaders.hpp"
 #include "wasm/gl_view.hpp"
@@ -55,8 +56,8 @@ void GlBrushPass::upload(const RenderFrame& frame) {
   const std::size_t n = d.dabs.size();
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, instances_);
-  if (n > capacity_) {
-    capacity_ = std::max<std::size_t>(n + n / 2, 1024);
+  if (const BufferCapacity c = bufferCapacityFor(n, capacity_, 1024); c.reallocate) {
+    capacity_ = c.capacity;
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(capacity_ * sizeof(Dab)), nullptr, GL_DYNAMIC_DRAW);
     from = 0;
   }
