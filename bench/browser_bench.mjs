@@ -38,7 +38,7 @@ async function bigProject() {
 }
 
 const { text, model } = await bigProject();
-const run = await startStudio({ width: 1400, height: 900 });
+const run = await startStudio({ width: +(process.env.W ?? 1400), height: +(process.env.H ?? 900) });
 const { studio } = run;
 const figures = [];
 const figure = (name, value, note) => {
@@ -49,34 +49,62 @@ const figure = (name, value, note) => {
 await studio.call((ib, t) => ib.loadProject(t), text);
 await studio.call((ib, m) => ib.selectModel(m), model);
 
-/// 240 frames rendered in the page by `step` (a window.inkbetween call, which draws its frame):
-/// the mean of the panels' refresh (stats().panelsMs: the snapshot's changed parts to JS and
-/// each panel redrawing from them), of the core's work (coreFrameMs) and of the whole call
-/// (also the GL calls). The page's clock is coarse (0.1 ms steps): means over many frames.
+/// 240 frames rendered in the page by `step` (a window.inkbetween call, which draws its frame),
+/// one per animation frame as the page draws them for an animator, so that the software GL of
+/// the previous frame is not still competing for the 2 cores (steps run back to back piled up
+/// GL work and tripled the figures): the mean of the panels' refresh (stats().panelsMs: the
+/// snapshot's changed parts to JS and each panel redrawing from them), of the core's work
+/// (coreFrameMs) and of the step (also the GL calls): means over 240 frames, the median of three
+/// runs. The page is cross-origin isolated (scripts/serve.mjs), so its clock steps in 5 us; without
+/// that it steps in 0.1 ms, and a step timed just after an animation frame read one tick high.
 async function frames(step) {
-  return studio.call(`async (ib) => {
-    let panels = 0, core = 0;
-    const n = 240, t0 = performance.now();
-    for (let i = 0; i < n; i++) {
-      (${step})(ib, i);
-      const s = ib.stats();
-      panels += s.panelsMs;
-      core += s.coreFrameMs;
-    }
-    return { panels: panels / n, core: core / n, all: (performance.now() - t0) / n };
-  }`);
+  const runs = [];
+  for (let r = 0; r < 3; r++) {
+    runs.push(await studio.call(`async (ib) => {
+      let panels = 0, core = 0, all = 0;
+      const n = 240;
+      for (let i = 0; i < n; i++) {
+        await new Promise(requestAnimationFrame);
+        const t0 = performance.now();
+        (${step})(ib, i);
+        all += performance.now() - t0;
+        const s = ib.stats();
+        panels += s.panelsMs;
+        core += s.coreFrameMs;
+      }
+      return { panels: panels / n, core: core / n, all: all / n };
+    }`));
+  }
+  const median = (k) => runs.map((f) => f[k]).sort((a, b) => a - b)[1];
+  return { panels: median('panels'), core: median('core'), all: median('all') };
 }
 const report = (name, f, note) => {
-  figure(`${name}.panels`, f.panels, `${note}: snapshot parts to JS and panel refresh, mean of 240 frames`);
+  figure(`${name}.panels`, f.panels, `${note}: snapshot parts to JS and panel refresh, mean of 240 frames (median of 3 runs)`);
   figure(`${name}.core`, f.core, `${note}: the core's work, mean`);
-  figure(`${name}.all`, f.all, `${note}: the whole frame (with GL), mean`);
+  figure(`${name}.all`, f.all, `${note}: the whole step (with GL calls), mean`);
 };
 
 report('browser.idle', await frames('(ib) => ib.renderNow()'), 'frames with nothing changed, model selected');
-report('browser.slider', await frames('(ib, i) => ib.setChannel(\'yaw\', i % 90)'),
-  'a channel slider moved every frame (selection part: the Pose panel moves its slider in place)');
-report('browser.edit', await frames('(ib, i) => { if (i === 0) ib.selectAll(); ib.transformSelection({ dx: 1 }); }'),
-  'the extreme\'s 200 curves moved every frame, an undoable edit each (the document part built and kept: equal)');
+report('browser.slider', await frames(`(ib, i) => {
+  const slider = document.querySelector('[data-testid="channel-slider-yaw"]');
+  slider.value = i % 90;
+  slider.dispatchEvent(new Event('input'));
+  ib.renderNow();
+}`), 'the Pose panel\'s yaw slider dragged, a step every frame (selection part: the panel writes only the value that moved)');
+report('browser.slider_script', await frames('(ib, i) => ib.setChannel(\'yaw\', i % 90)'),
+  'a channel set from a script every frame (window.inkbetween.setChannel: the panel moves the slider too)');
+// The edit moves the curves of an extreme: the in-between the slider left on the paper has none.
+const editable = await studio.call((ib) => {
+  if (!ib.editExtreme(ib.modelInfo().extremes[0].id)) throw new Error('no extreme to edit');
+  const n = ib.selectAll();
+  if (!(n > 0)) throw new Error('nothing selected to edit');
+  const before = ib.revision();
+  ib.transformSelection({ dx: 1 });
+  if (ib.revision() === before) throw new Error('the edit was refused');
+  return n;
+});
+report('browser.edit', await frames('(ib) => ib.transformSelection({ dx: 1 })'),
+  `the first extreme's ${editable} curves moved every frame, an undoable edit each (the document's pieces built and kept: equal)`);
 report('browser.playback', await frames('(ib, i) => { ib.setCameraView(true); ib.goToFrame(i % 48); }'),
   'a frame stepped every frame in the camera view (playhead and frame parts: the timeline panel)');
 await run.close();

@@ -26,8 +26,12 @@ export function startServer(port = 8080, host = '127.0.0.1') {
     try {
       if (!file || !(await stat(file)).isFile()) throw new Error('not found');
       const body = await readFile(file);
+      // Cross-origin isolated (everything is served from here): the page's clock then steps in
+      // microseconds, not 0.1 ms, so its per-frame figures (stats(), scripts/bench browser) mean
+      // something.
       res.writeHead(200, { 'Content-Type': types[extname(file)] ?? 'application/octet-stream',
-        'Cache-Control': 'no-cache' });
+        'Cache-Control': 'no-cache', 'Cross-Origin-Opener-Policy': 'same-origin',
+        'Cross-Origin-Embedder-Policy': 'require-corp' });
       res.end(body);
     } catch {
       res.writeHead(404, { 'Content-Type': 'text/plain' });

@@ -4,7 +4,6 @@
 namespace ink {
 
 using emscripten::val;
-using js::toJs;
 
 void bindSnapshot(StudioClass& c) {
   c.function("snapshotRevision", +[](Page& p) { return double(p.studio.snapshotRevision()); })
@@ -12,10 +11,18 @@ void bindSnapshot(StudioClass& c) {
       // atFrame?}: only the parts stamped after `since`.
       .function("snapshotSince", +[](Page& p, double since) {
         const StudioSnapshot& s = p.studio.snapshot();
-        val o = val::object();
-        o.set("revision", double(s.revision));
+        // One JSON text and one JSON.parse for every part sent: a part set on a JS object by
+        // itself cost a text, a parse and a property call each (about 0.1 ms a frame in playback).
+        io::TextOut out;
+        out.raw("{\"revision\":");
+        out.integer(std::int64_t(s.revision));
         auto part = [&](const char* name, const auto& stamped) {
-          if (double(stamped.stamp) > since) o.set(name, toJs(stamped.value));
+          static_assert(!js::detail::holdsSpan<std::decay_t<decltype(stamped.value)>>(), "a part crosses as JSON");
+          if (double(stamped.stamp) <= since) return;
+          out.raw(",\"");
+          out.raw(name);
+          out.raw("\":");
+          js::detail::writeJson(out, stamped.value);
         };
         part("tools", s.tools);
         part("selection", s.selection);
@@ -26,7 +33,9 @@ void bindSnapshot(StudioClass& c) {
         part("tips", s.document.tips);
         part("groups", s.document.groups);
         part("atFrame", s.atFrame);
-        return o;
+        out.raw("}");
+        static const val json = val::global("JSON");
+        return json.call<val>("parse", out.take());
       });
 }
 

@@ -56,4 +56,10 @@ function sameValue(a, b) {
   return Array.isArray(a) && Array.isArray(b) && a.length === b.length && a.every((x, i) => x === b[i]);
 }
 
+/// Writes that skip a value already shown: panels refreshed every frame of playback or of a
+/// slider drag write mostly what is there already, and each write costs DOM work.
+export function setText(e, text) { if (e.textContent !== text) e.textContent = text; }
+export function setValue(input, value) { if (input.value !== value) input.value = value; }
+export function setAttr(e, name, value) { if (e.getAttribute(name) !== value) e.setAttribute(name, value); }
+
 export const fmt = (v, digits = 1) => String(+Number(v).toFixed(digits));

@@ -18,6 +18,7 @@ export class SkeletonPanel {
     this.core = studio.core;
     this.animator = animator;
     this.watch = new Watch();
+    this.targetsWatch = new Watch();  // the curves to bind follow the sorting order, which a slider moves
   }
 
   bind() {
@@ -119,14 +120,17 @@ export class SkeletonPanel {
   refresh(state, changed) {
     const { tools, selection } = state;
     const m = state.model(selection.selectedModel || state.timelineInstance()?.modelId || '');
-    if (!this.watch.changed([m, state.document.sortingOrder, selection.selectedModel, tools.selectedBone, tools.showWeights])) return;
+    // The curves to bind are those of the extreme edited (of this model).
+    const order = m && state.document.sortingOrder && selection.selectedModel === m.id ? state.document.sortingOrder : null;
+    const bone = m?.skeleton.bones.find((b) => b.id === tools.selectedBone) ?? null;
+    if (!this.watch.changed([m, selection.selectedModel, tools.selectedBone, tools.showWeights])) {
+      if (m && this.targetsWatch.changed([m, order, bone])) this.#showBindTargets(m, order, bone);
+      return;
+    }
     $('skeleton-section').hidden = !m;
     if (!m) return;
     const sk = m.skeleton;
-    // The curves to bind are those of the extreme edited (of this model).
-    const order = state.document.sortingOrder && selection.selectedModel === m.id ? state.document.sortingOrder : null;
     const bones = sk.bones;
-    const bone = bones.find((b) => b.id === tools.selectedBone) ?? null;
     $('skeleton-bone').textContent = bone ? bone.name : '';
     $('show-weights').checked = tools.showWeights;
     this.#showBones(bones, tools.selectedBone);
@@ -134,6 +138,7 @@ export class SkeletonPanel {
     // Binding needs a bone; overrides only reorder bound parts.
     $('skeleton-rig').hidden = bones.length === 0;
     $('skeleton-overrides').hidden = sk.bindings.length === 0;
+    this.targetsWatch.changed([m, order, bone]);
     this.#showBindTargets(m, order, bone);
     this.#showBindings(m, sk, bones);
     this.#showOverrides(m, sk);

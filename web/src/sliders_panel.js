@@ -134,7 +134,12 @@ export class SlidersPanel {
           },
         });
         const row = el('label', { class: 'row' }, c.name, label, input, marks);
+        // Only a value that moved is written: a slider dragged moves one row of several, and
+        // writing a range input's value costs more than the rest of the refresh.
+        let shownValue;
         row.show = (value) => {
+          if (value === shownValue) return;
+          shownValue = value;
           label.textContent = sliderText(c, value);
           if (+input.value !== value) input.value = value;
         };

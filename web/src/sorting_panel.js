@@ -38,6 +38,10 @@ export class SortingPanel {
     this.core = studio.core;
     this.drag = null;
     this.watch = new Watch();
+    // Rows kept between refreshes, by what they show: a slider crossing the middle between two
+    // extremes changes the order shown, and 200 rows moved cost far less than 200 made.
+    this.rows = new Map();
+    this.titles = new Map();
   }
 
   /// The drawing order of the extreme edited, when the document part (which holds it) moved.
@@ -51,14 +55,28 @@ export class SortingPanel {
       return;
     }
     const names = new Map(order.parts.map((p) => [p.id, p.name]));
+    const rows = new Map(), titles = new Map();
+    const kept = (made, keep, key, make) => {
+      const e = made.get(key) ?? make();
+      keep.set(key, e);
+      return e;
+    };
     const blocks = blocksOf(order).map((b) => {
-      const curves = b.curves.map((c) => this.#curveRow(c));
+      const curves = b.curves.map((c) => kept(this.rows, rows, `${c.id}\n${c.visible}`, () => this.#curveRow(c)));
       if (!b.partId) return curves[0];
-      const title = el('div', { class: 'sort-title', testid: `sort-part-${b.partId}` }, names.get(b.partId) ?? b.partId);
-      this.#draggable(title, { kind: 'part', id: b.partId });
+      const name = names.get(b.partId) ?? b.partId;
+      const title = kept(this.titles, titles, `${b.partId}\n${name}`, () => this.#partTitle(b.partId, name));
       return el('div', { class: 'sort-block', 'data-part': b.partId }, title, ...curves);
     });
+    this.rows = rows;
+    this.titles = titles;
     box.replaceChildren(el('div', { class: 'sort-end' }, 'back'), ...blocks, el('div', { class: 'sort-end' }, 'front'));
+  }
+
+  #partTitle(partId, name) {
+    const title = el('div', { class: 'sort-title', testid: `sort-part-${partId}` }, name);
+    this.#draggable(title, { kind: 'part', id: partId });
+    return title;
   }
 
   #curveRow(c) {

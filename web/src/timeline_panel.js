@@ -5,7 +5,7 @@
 // and zoom: value fields with a key button each) with their keys as
 // diamonds on a frame ruler (click to choose, drag to retime), scrubbing on the ruler, and the
 // chosen key's interpolation.
-import { $, el, fmt, Watch } from './dom.js';
+import { $, el, fmt, setAttr, setText, setValue, Watch } from './dom.js';
 import { deleteDiamond, easeDiamond, keysOfChoice, moveDiamond, rowKeys, rowProperties } from './timeline_keys.js';
 
 const HEAD_PX = 236;  // width of the row heads (label, value, key button) before the lanes
@@ -151,7 +151,7 @@ export class TimelinePanel {
     const row = el('div', { class: 'tl-row', 'data-object': r.object, 'data-property': r.property },
       el('span', { class: 'tl-label' }, r.label), input, keyButton, lane);
     row.valueInput = input;
-    row.animated = Boolean(track?.keys.length);
+    row.classList.toggle('animated', Boolean(track?.keys.length));
     return row;
   }
 
@@ -170,7 +170,7 @@ export class TimelinePanel {
     const row = el('div', { class: 'tl-row', 'data-object': r.object, 'data-property': r.property, 'data-bone': r.bone },
       el('span', { class: 'tl-label' }, r.label), value, keyButton, lane);
     row.poseValue = value;
-    row.animated = keys.length > 0;
+    row.classList.toggle('animated', keys.length > 0);
     return row;
   }
 
@@ -244,26 +244,28 @@ export class TimelinePanel {
     this.studio.requestFrame();
   }
 
-  /// The frame number, the playhead, play state and the values at this frame.
+  /// The frame number, the playhead, play state and the values at this frame. It runs every
+  /// frame of playback: only what moved is written (a write costs even when it changes nothing).
   #showFrame(state, playhead) {
     const f = playhead.frame;
     const tl = state.document.timeline;
-    if (document.activeElement !== $('tl-frame')) $('tl-frame').value = f;
-    $('tl-playhead').style.left = `${HEAD_PX + frameX(f, tl.frameCount, this.laneWidth ?? 50)}px`;
-    $('tl-play').textContent = playhead.playing ? '❚❚' : '▶';
-    $('tl-play').setAttribute('aria-pressed', String(playhead.playing));
-    $('tl-loop').setAttribute('aria-pressed', String(playhead.loop));
-    $('tl-camera-view').setAttribute('aria-pressed', String(playhead.cameraView));
-    for (const row of $('tl-rows').children) {
+    // The page's own elements, looked up once (a lookup searches the whole page).
+    const e = (this.frameElements ??= Object.fromEntries(['tl-frame', 'tl-playhead', 'tl-play', 'tl-loop',
+      'tl-camera-view', 'tl-rows'].map((id) => [id, $(id)])));
+    if (document.activeElement !== e['tl-frame']) setValue(e['tl-frame'], String(f));
+    e['tl-playhead'].style.left = `${HEAD_PX + frameX(f, tl.frameCount, this.laneWidth ?? 50)}px`;
+    setText(e['tl-play'], playhead.playing ? '❚❚' : '▶');
+    setAttr(e['tl-play'], 'aria-pressed', String(playhead.playing));
+    setAttr(e['tl-loop'], 'aria-pressed', String(playhead.loop));
+    setAttr(e['tl-camera-view'], 'aria-pressed', String(playhead.cameraView));
+    for (const row of e['tl-rows'].children) {
       if (row.poseValue) {
         const p = state.atFrame.bonePoses.find((b) => b.boneId === row.dataset.bone);
-        row.poseValue.textContent = p ? `${fmt(p.yaw)} · ${fmt(p.pitch)} · ${fmt(p.roll)}` : '';
-        row.classList.toggle('animated', row.animated);
+        setText(row.poseValue, p ? `${fmt(p.yaw)} · ${fmt(p.pitch)} · ${fmt(p.roll)}` : '');
       }
       if (!row.valueInput || document.activeElement === row.valueInput) continue;
       const v = state.valueAt(row.dataset.object, row.dataset.property);
-      row.valueInput.value = v === undefined ? '' : fmt(v, 2);
-      row.classList.toggle('animated', row.animated);
+      setValue(row.valueInput, v === undefined ? '' : fmt(v, 2));
     }
   }
 
