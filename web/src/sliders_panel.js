@@ -2,7 +2,7 @@
 // channels) showing the in-between live, the extremes list (click to edit one, create one at
 // the sliders' values, delete) and which extreme is being edited. Hierarchy: a slider and a key
 // button per group of the model, turning that group of the timeline's instance at this frame.
-import { $, el, fmt, Watch } from './dom.js';
+import { $, el, fmt, setText, Watch } from './dom.js';
 
 const SNAP = { yaw: 2, pitch: 2 };  // degrees within which a slider snaps onto an extreme
 
@@ -140,7 +140,7 @@ export class SlidersPanel {
         row.show = (value) => {
           if (value === shownValue) return;
           shownValue = value;
-          label.textContent = sliderText(c, value);
+          setText(label, sliderText(c, value));  // a drag's input handler wrote it already
           if (+input.value !== value) input.value = value;
         };
         return row;
