@@ -5,45 +5,21 @@
 #include <string>
 #include <vector>
 
+#include "bench/big_sketch.hpp"
 #include "bench/harness.hpp"
 #include "core/editor/editor.hpp"
 #include "core/render/frame_builder.hpp"
 #include "native_tests/support/drawing_of.hpp"
-#include "core/stroke/online_fitter.hpp"
 #include "native_tests/support/corpus.hpp"
 
 namespace {
 
 using namespace ink;
 
-// 10,000 strokes of 200 samples each: a few fitted shapes, copied across a large sheet.
-Document bigDocument() {
-  std::vector<Stroke> shapes;
-  for (unsigned seed = 1; seed <= 8; ++seed) {
-    std::vector<Sample> raw = test::longStroke(200, seed);
-    OnlineFitter f(FitSettings{}, PressureCurve{}, Device::Pen);
-    for (const Sample& s : raw) f.add(s);
-    f.finish();
-    Stroke s;
-    s.samples = raw;
-    s.path = f.committed();
-    shapes.push_back(std::move(s));
-  }
-  Document doc;
-  for (int i = 0; i < 10000; ++i) {
-    Stroke s = shapes[i % shapes.size()];
-    Vec2 off{double(i % 100) * 60.0, double(i / 100) * 60.0};
-    for (Vec2& p : s.path.points) p += off;
-    for (Sample& x : s.samples) x.x += off.x, x.y += off.y;
-    s.id = doc.newStrokeId();
-    doc.strokes.push_back(std::move(s));
-  }
-  return doc;
-}
 
 void frameWhileDrawing(std::vector<bench::Figure>& out) {
   Editor ed;
-  ed.replaceDocument(bigDocument());
+  ed.replaceDocument(bench::bigSketch(bench::fittedShapes()));
   FrameBuilder fb;
   fb.build(drawingOf(ed.document(), ed.documentRevision()), nullptr, ed.overlay(), ed.view());
 
@@ -114,7 +90,7 @@ std::vector<double> recordsAt(int phase, Vec2 p, double time) {
 // their cost per event should follow the strokes near the pointer, not the document's size.
 void hitTests(std::vector<bench::Figure>& out) {
   Editor ed;
-  ed.replaceDocument(bigDocument());
+  ed.replaceDocument(bench::bigSketch(bench::fittedShapes()));
   ed.setEraser(EraserMode::Partial, 10);
   ed.setTool(Tool::Eraser);
   std::vector<double> moves;

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "bench/big_sketch.hpp"
 #include "bench/harness.hpp"
 #include "core/io/project_json.hpp"
 #include "core/model/model.hpp"
-#include "core/stroke/online_fitter.hpp"
 #include "core/studio/studio.hpp"
 #include "native_tests/support/corpus.hpp"
 
@@ -21,26 +21,8 @@ using namespace ink;
 // 10,000 strokes of 200 samples each on the sketch layer (a few fitted shapes copied across a
 // large sheet), and a model of 200 curves in 4 extremes.
 std::string bigProject() {
-  std::vector<Stroke> shapes;
-  for (unsigned seed = 1; seed <= 8; ++seed) {
-    std::vector<Sample> raw = test::longStroke(200, seed);
-    OnlineFitter f(FitSettings{}, PressureCurve{}, Device::Pen);
-    for (const Sample& s : raw) f.add(s);
-    f.finish();
-    Stroke s;
-    s.samples = raw;
-    s.path = f.committed();
-    shapes.push_back(std::move(s));
-  }
-  Document doc;
-  for (int i = 0; i < 10000; ++i) {
-    Stroke s = shapes[i % shapes.size()];
-    Vec2 off{double(i % 100) * 60.0, double(i / 100) * 60.0};
-    for (Vec2& p : s.path.points) p += off;
-    for (Sample& x : s.samples) x.x += off.x, x.y += off.y;
-    s.id = doc.newStrokeId();
-    doc.strokes.push_back(std::move(s));
-  }
+  const std::vector<Stroke> shapes = bench::fittedShapes();
+  Document doc = bench::bigSketch(shapes);
   Model m = makeModel(doc.newId('m'), "figure");
   std::vector<Stroke> curves;
   for (int i = 0; i < 200; ++i) {
