@@ -142,6 +142,21 @@ void studioSnapshot(std::vector<bench::Figure>& out) {
     s.snapshot();
     edits.push_back(bench::nowMicros() - t0);
   }
+  // Playback: an instance of the model turning, a frame stepped in the camera view each time
+  // (the playhead and frame parts change: the frame part reads every property at the frame).
+  std::vector<double> playback;
+  if (Result<std::string> inst = s.addInstance(s.document().models.at(0).id)) {
+    (void)s.setKey(inst.value(), "yaw", 0, 0, "linear", 0, 0, 0);
+    (void)s.setKey(inst.value(), "yaw", 47, 90, "linear", 0, 0, 0);
+    s.setCameraView(true);
+    for (int k = 0; k < 96; ++k) {
+      s.goToFrame(k % 48);
+      s.frame();
+      const double t0 = bench::nowMicros();
+      s.snapshot();
+      playback.push_back(bench::nowMicros() - t0);
+    }
+  }
   out.push_back({"studio.snapshot.idle", bench::median(idle), "us",
                  "the panels' revision when nothing changed; model of 200 curves selected, 10,000-stroke sketch"});
   out.push_back({"studio.snapshot.drawing", bench::median(drawing), "us",
@@ -150,6 +165,9 @@ void studioSnapshot(std::vector<bench::Figure>& out) {
                  "the snapshot after a slider move (selection and tools parts)"});
   out.push_back({"studio.snapshot.edit", bench::median(edits), "us",
                  "the snapshot after an edit (the document part built again: 1 model, 4 extremes, 200 curves)"});
+  if (!playback.empty())
+    out.push_back({"studio.snapshot.playback", bench::median(playback), "us",
+                   "the snapshot after a frame stepped in the camera view (playhead and frame parts)"});
 }
 
 bench::Register r("studio", studioDrawing);
