@@ -74,6 +74,8 @@ void bindFrames(StudioClass& c) {
       .function("saveProject", +[](const Page& p) { return p.studio.saveProject(); })
       .function("loadProject", +[](Page& p, std::string text) { return toJs(p.studio.openProject(text)); })
       .function("newProject", +[](Page& p) { p.studio.newProject(); })
+      .function("projectIsBlank", +[](const Page& p) { return p.studio.projectIsBlank(); })
+      .function("projectName", +[](const Page& p) { return p.studio.document().name; })
       .function("documentRevision", +[](const Page& p) { return double(p.studio.documentRevision()); });
 }
 

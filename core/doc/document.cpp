@@ -8,4 +8,10 @@ std::optional<std::size_t> Document::indexOf(const std::string& id) const {
   return std::nullopt;
 }
 
+bool isBlank(const Document& d) {
+  Document fresh;
+  fresh.nextId = d.nextId;
+  return d == fresh;
+}
+
 }  // namespace ink

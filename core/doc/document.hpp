@@ -37,4 +37,8 @@ struct Document {
   bool operator==(const Document&) const = default;
 };
 
+/// Whether `d` holds nothing a new document lacks, its id counter aside: replacing it (New,
+/// Open, an example) loses no work, so the studio need not ask first.
+bool isBlank(const Document& d);
+
 }  // namespace ink

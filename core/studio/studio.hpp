@@ -17,6 +17,7 @@
 
 #include "core/rig/rigged_model.hpp"
 #include "core/base/result.hpp"
+#include "core/doc/document.hpp"
 #include "core/editor/editor.hpp"
 #include "core/model/surrounding.hpp"
 #include "core/render/frame_builder.hpp"
@@ -107,6 +108,8 @@ class Studio {
   /// without a sketch (instances but no loose strokes) opens on the camera's picture.
   Result<> openProject(std::string_view text);
   void newProject();
+  /// Whether the project holds nothing a new one lacks: New or Open over it loses no work.
+  bool projectIsBlank() const { return isBlank(document()); }
   std::uint64_t documentRevision() const { return editor_.documentRevision(); }
   const Document& document() const { return editor_.document(); }
 

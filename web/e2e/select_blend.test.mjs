@@ -47,6 +47,7 @@ test('pen drags with the select tool move strokes by the dragged distance; undo 
 });
 
 test('In-betweens: Smooth changes the head turning between its extremes, is saved and undoes', async () => {
+  page.once('dialog', (d) => d.accept());  // the earlier tests' drawing is replaced: the studio asks
   await byTestId('file-menu-button').click();
   await byTestId('file-example-2').click();
   await studio.settle();

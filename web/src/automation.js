@@ -17,6 +17,7 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
   const selected = (id) => id ?? core.selectedModel();
   Object.assign(api, {
     getProject: () => studio.getProject(),
+    projectText: () => studio.projectText(),
     loadProject: (objectOrText) => { const r = studio.open(objectOrText); frame(); return r; },
     newProject: () => { studio.newProject(); frame(); },
     stats: () => studio.stats(),
@@ -50,7 +51,7 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     autosaveNow: () => studio.autosave.flush(),
     autosavePending: () => studio.autosave.pending,
     message: () => ({ text: studio.status.text, kind: studio.status.kind }),
-    openExample: (i = 0) => files.openExample(files.examples[i].url),
+    openExample: (i = 0) => files.openExample(files.examples[i].url, { ask: false }),
     projectName: () => studio.name,
     // 2.5D models and animation
     models: () => core.models(),

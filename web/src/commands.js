@@ -17,12 +17,7 @@ export function makeCommands(studio, view, files, panels) {
     'view.fit': () => view.fitToDrawing(),
     'view.zoomIn': () => view.zoomBy(1.25),
     'view.zoomOut': () => view.zoomBy(1 / 1.25),
-    'file.new': () => {
-      const strokes = core.stats().strokes;
-      if (strokes === 0 || window.confirm(`Start a new project? The ${strokes} strokes here cannot be undone after this.`)) {
-        studio.newProject();
-      }
-    },
+    'file.new': () => { if (studio.mayReplace('Start a new project')) studio.newProject(); },
     'file.open': () => files.chooseFile(),
     'file.save': () => files.save(),
   };

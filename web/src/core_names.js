@@ -10,7 +10,7 @@ export const STUDIO_METHODS = Object.freeze([
   'undo', 'redo', 'canUndo', 'canRedo',
   'selectionCount', 'selectedIds', 'selectAll', 'clearSelection', 'deleteSelection', 'duplicateSelection',
   'setSelectionColor', 'scaleSelectionWidth', 'transformSelection', 'strokePath', 'drawingPath',
-  'saveProject', 'loadProject', 'newProject', 'documentRevision',
+  'saveProject', 'loadProject', 'newProject', 'projectIsBlank', 'projectName', 'documentRevision',
   // The panels' snapshot (wasm/bind_snapshot.cpp)
   'snapshotRevision', 'snapshotSince',
   // 2.5D models (wasm/bind_models.cpp)

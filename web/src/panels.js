@@ -1,6 +1,6 @@
 // The toolbar, tool rail and properties panel: each control shows a setting and changes it.
 import { applyBrush, DEFAULT_BRUSH, hexToRgb, mergeBrush } from './brush.js';
-import { Watch } from './dom.js';
+import { setText, Watch } from './dom.js';
 
 const SETTINGS_KEY = 'inkbetween.brush';
 const $ = (id) => document.querySelector(`[data-testid="${id}"]`);
@@ -141,8 +141,6 @@ export class Panels {
     });
   }
 }
-
-function setText(el, text) { if (el.textContent !== text) el.textContent = text; }
 
 function formatValue(id, v) {
   if (id === 'stabiliser') return v === 0 ? 'off' : `${Math.round(v * 100)}%`;

@@ -9,6 +9,8 @@ export const EXAMPLES = [
   { title: 'Runner: skeleton, far limbs behind the body', url: 'examples/runner.inkbetween.json' },
 ];
 
+const kept = () => ({ ok: false, error: 'the open project was kept' });
+
 export function saveFileName(name) { return `${name || 'untitled'}.inkbetween.json`; }
 
 export class ProjectFiles {
@@ -24,12 +26,17 @@ export class ProjectFiles {
 
   chooseFile() { this.fileInput.click(); }
 
+  /// Opens a file the animator chose or dropped, asking first when the open project holds work.
   async openFile(file) {
+    if (!this.studio.mayReplace(`Open “${file.name}”`)) return kept();
     const text = await file.text();
     return this.studio.open(text, file.name);
   }
 
-  async openExample(url) {
+  /// Opens an example; `ask` false for scripts (window.inkbetween), which answer no dialogs.
+  async openExample(url, { ask = true } = {}) {
+    const title = EXAMPLES.find((e) => e.url === url)?.title ?? url;
+    if (ask && !this.studio.mayReplace(`Open the example “${title}”`)) return kept();
     const res = await fetch(url);
     if (!res.ok) {
       this.studio.status.error(`The example ${url} could not be fetched (${res.status}).`);
@@ -39,7 +46,7 @@ export class ProjectFiles {
   }
 
   async save() {
-    const text = JSON.stringify(this.studio.getProject());
+    const text = this.studio.projectText();
     const name = saveFileName(this.studio.name);
     if (typeof window.showSaveFilePicker === 'function') {
       try {

@@ -63,7 +63,17 @@ export class Studio {
     return false;
   }
 
-  getProject() { return JSON.parse(this.core.saveProject()); }
+  /// The project as the core writes it (one stroke per line): what Save writes, as it is.
+  projectText() { return this.core.saveProject(); }
+  getProject() { return JSON.parse(this.projectText()); }
+
+  /// Whether the open project may be replaced by `what` ("Open “shot.json”"): yes when it holds
+  /// no work (judged by the whole project: strokes, models, scene, keys, groups, tips, paper), else
+  /// the animator is asked, since New and Open cannot be undone.
+  mayReplace(what) {
+    return this.core.projectIsBlank() ||
+      window.confirm(`${what}? Everything in the open project (its drawing, models and animation) will be replaced, and this cannot be undone. Save it first if you want to keep it.`);
+  }
 
   /// Opens a project from text or an object; on failure the open project is untouched and the
   /// reason is shown. Returns {ok:true} or {ok:false, error}.
@@ -89,9 +99,7 @@ export class Studio {
     this.requestFrame();
   }
 
-  #nameInFile() {
-    try { return this.getProject().name; } catch { return undefined; }
-  }
+  #nameInFile() { return this.core.projectName() || undefined; }
 
   #refuse(fileName, error) {
     const what = fileName ? `“${fileName}”` : 'The file';
