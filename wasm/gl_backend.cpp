@@ -8,11 +8,11 @@
 #include <cstddef>
 
 #include "core/render/buffer_capacity.hpp"
+#include "core/render/device_transform.hpp"
 #include "wasm/gl_brush_pass.hpp"
 #include "wasm/gl_program.hpp"
 #include "wasm/gl_shaders.hpp"
 #include "wasm/gl_targets.hpp"
-#include "wasm/gl_view.hpp"
 
 namespace ink {
 

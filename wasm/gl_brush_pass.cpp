@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "core/render/buffer_capacity.hpp"
+#include "core/render/device_transform.hpp"
 #include "wasm/gl_program.hpp"
 #include "wasm/gl_shaders.hpp"
-#include "wasm/gl_view.hpp"
 
 namespace ink {
 
@@ -97,28 +97,6 @@ void GlBrushPass::uploadTips(const RenderFrame& frame) {
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 
-namespace {
-
-// The stroke's bounds (scene px) as a scissor box in a target of w x h px showing the frame at
-// `scale` of its size; false when it misses the target.
-bool scissorOf(const BrushDraw& b, const View& v, int w, int h, double scale, int box[4]) {
-  const double k = v.zoom * v.devicePixelRatio * scale, dx = v.panX * v.devicePixelRatio * scale,
-               dy = v.panY * v.devicePixelRatio * scale;
-  const double x0 = std::floor(b.boundsLo[0] * k + dx) - 1, x1 = std::ceil(b.boundsHi[0] * k + dx) + 1;
-  const double y0 = std::floor(b.boundsLo[1] * k + dy) - 1, y1 = std::ceil(b.boundsHi[1] * k + dy) + 1;
-  const double cx0 = std::max(0.0, x0), cx1 = std::min(double(w), x1);
-  const double cy0 = std::max(0.0, y0), cy1 = std::min(double(h), y1);
-  if (!(cx1 > cx0 && cy1 > cy0)) return false;
-  // GL's rows count from the bottom.
-  box[0] = int(cx0);
-  box[1] = int(double(h) - cy1);
-  box[2] = int(cx1 - cx0);
-  box[3] = int(cy1 - cy0);
-  return true;
-}
-
-}  // namespace
-
 int GlBrushPass::draw(const RenderFrame& frame, std::size_t index, const GlTargets& targets) {
   const GlTarget &cover = targets.coverage(), &out = targets.frame();
   const ClipTransform clip = clipTransform(frame.view, out.width, out.height);
@@ -132,14 +110,16 @@ int GlBrushPass::draw(const RenderFrame& frame, std::size_t index, const GlTarge
     b.boundsLo[k] -= grow;
     b.boundsHi[k] += grow;
   }
-  int box[4];
-  if (!scissorOf(b, frame.view, cover.width, cover.height, scale, box)) return 0;
+  const std::optional<ScissorBox> box = scissorOf(b.boundsLo, b.boundsHi, frame.view, cover.width, cover.height, scale);
+  // Inside the coverage target's box and the frame's: a stroke off either draws nothing.
+  const std::optional<ScissorBox> frameBox = scissorOf(b.boundsLo, b.boundsHi, frame.view, out.width, out.height, 1.0);
+  if (!box || !frameBox) return 0;
 
   // 1. The coverage target, cleared only inside the stroke's box, then every dab at once.
   glBindFramebuffer(GL_FRAMEBUFFER, cover.framebuffer);
   glViewport(0, 0, cover.width, cover.height);
   glEnable(GL_SCISSOR_TEST);
-  glScissor(box[0], box[1], box[2], box[3]);
+  glScissor(box->x, box->y, box->width, box->height);
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT);
   if (b.kind == BrushKind::Paint) {
@@ -177,9 +157,7 @@ int GlBrushPass::draw(const RenderFrame& frame, std::size_t index, const GlTarge
   // 2. The colour through the coverage, over the frame.
   glBindFramebuffer(GL_FRAMEBUFFER, out.framebuffer);
   glViewport(0, 0, out.width, out.height);
-  int frameBox[4];
-  scissorOf(b, frame.view, out.width, out.height, 1.0, frameBox);
-  glScissor(frameBox[0], frameBox[1], frameBox[2], frameBox[3]);
+  glScissor(frameBox->x, frameBox->y, frameBox->width, frameBox->height);
   glBlendEquation(GL_FUNC_ADD);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glUseProgram(compositeProgram_);
