@@ -102,10 +102,15 @@ test('New, Open and the examples ask before replacing work, judged by the whole 
 
 test('Save writes the core\'s text as it is (its layout kept), and it opens again as the same project', async () => {
   const page = studio.page;
-  await studio.call((ib) => ib.newProject());
+  await studio.call((ib) => { ib.newProject(); ib.setTool('pen'); });
   await studio.stroke(line([100, 100], [400, 140], 30, 0.7));
   await studio.stroke(line([100, 200], [400, 240], 30, 0.7));
+  // The figures line is written a few times a second and catches up after the last frame,
+  // with no frame drawn to push it.
+  await page.waitForFunction(() => /^2 strokes/.test(document.querySelector('[data-testid="stats"]').textContent),
+    null, { timeout: 2000 });
   const text = await studio.call((ib) => ib.projectText());
+  assert.equal(JSON.parse(text).strokes.length, 2);
   assert.ok(text.split('\n').length > 2, 'the core writes strokes on lines of their own');
   // The download path (the File System Access picker cannot be answered in a headless test).
   await page.evaluate(() => { window.showSaveFilePicker = undefined; });

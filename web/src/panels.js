@@ -78,17 +78,25 @@ export class Panels {
     return { ...this.brush };
   }
 
+  /// The figures of the last frame, written a few times a second (a text written every frame
+  /// costs the page more than the rest of an idle frame), and once more after the last frame of
+  /// a burst, so the line never stays on a frame that is gone (a stroke drawn, a file opened).
+  #showStatsSoon() {
+    const wait = 250 - (performance.now() - (this.statsShownAt ?? -Infinity));
+    if (wait <= 0) return this.#showStats();
+    this.statsTimer ||= setTimeout(() => { this.statsTimer = 0; this.#showStats(); }, wait);
+  }
+
+  #showStats() {
+    this.statsShownAt = performance.now();
+    const s = this.core.stats();
+    setText($('stats'), `${s.strokes} strokes · ${s.drawCalls} draw calls · core ${s.coreFrameMs.toFixed(2)} ms`);
+    setText($('project-name'), this.studio.name);
+  }
+
   /// Undo/redo availability, selection and zoom when the tools' part changed; stats every frame.
   refresh(state, changed) {
-    // The figures of a frame, written a few times a second: a text written every frame costs
-    // the page more than the rest of an idle frame.
-    const now = performance.now();
-    if (!(now - this.statsShownAt < 250)) {
-      this.statsShownAt = now;
-      const s = this.core.stats();
-      setText($('stats'), `${s.strokes} strokes · ${s.drawCalls} draw calls · core ${s.coreFrameMs.toFixed(2)} ms`);
-      setText($('project-name'), this.studio.name);
-    }
+    this.#showStatsSoon();
     const tools = state.tools;
     if (!this.watch.changed([tools.canUndo, tools.canRedo, tools.undoLabel, tools.redoLabel, tools.selectionCount, tools.view.zoom])) return;
     $('undo').disabled = !tools.canUndo;
