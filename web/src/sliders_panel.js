@@ -134,13 +134,11 @@ export class SlidersPanel {
           },
         });
         const row = el('label', { class: 'row' }, c.name, label, input, marks);
-        // Only a value that moved is written: a slider dragged moves one row of several, and
-        // writing a range input's value costs more than the rest of the refresh.
-        let shownValue;
+        // Only what differs from the core's value is written (a slider dragged moves one row of
+        // several, and its input handler wrote the label already); a value the core did not take
+        // is put back.
         row.show = (value) => {
-          if (value === shownValue) return;
-          shownValue = value;
-          setText(label, sliderText(c, value));  // a drag's input handler wrote it already
+          setText(label, sliderText(c, value));
           if (+input.value !== value) input.value = value;
         };
         return row;
