@@ -6,6 +6,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/anim/camera_output.hpp"
+
 namespace ink {
 
 /// Values by track property name (core/anim/track_property.hpp).
@@ -35,6 +37,7 @@ struct Camera {
   glm::dvec3 position{0, 0, -1000};  // scene px
   Orientation orientation;           // at rest it looks along +z
   double zoom = 1;                   // screen scale at the instances' depth of rest
+  CameraOutput output;               // not keyable: one picture size per project
   bool operator==(const Camera&) const = default;
 };
 
