@@ -2,6 +2,8 @@
 
 namespace ink {
 
+std::string_view toName(OutputBackground b) { return b == OutputBackground::Paper ? "paper" : "transparent"; }
+
 double outputScale(const CameraOutput& output) { return double(output.height) / kFieldHeight; }
 
 PictureRect outputField(const CameraOutput& output) {

@@ -49,6 +49,9 @@ struct PictureRect {
   bool operator==(const PictureRect&) const = default;
 };
 
+/// "paper" or "transparent", as the file spells it.
+std::string_view toName(OutputBackground b);
+
 /// The part of the picture the output shows.
 PictureRect outputField(const CameraOutput& output);
 /// `field` shrunk about its centre to `fraction` of its sides (the safe areas).

@@ -124,6 +124,8 @@ EditPlan planRemoveInstance(const Document& doc, const std::string& instanceId) 
 EditPlan planSetCamera(const Document& doc, const Camera& camera) {
   if (!finite3(camera.position) || !finiteO(camera.orientation) || !std::isfinite(camera.zoom) || camera.zoom <= 0)
     return refuse("camera needs finite numbers and a positive zoom");
+  for (int side : {camera.output.width, camera.output.height})
+    if (side < kMinOutputSide || side > kMaxOutputSide) return refuse("the output's sides are 16 to 8192 px");
   Scene after = doc.scene;
   after.camera = camera;
   return sceneEdit(doc, std::move(after), "Camera");

@@ -39,6 +39,9 @@ class FrameEvaluator {
   /// The same frame drawn on the side (onion skins): reads the orders as evaluate does but
   /// leaves them as they were, so the frame on show keeps its hysteresis.
   const EvaluatedFrame& evaluateAside(const Scene& scene, const Timeline& timeline, double frame);
+  /// Forgets the drawing orders kept for the hysteresis: the next frame is drawn as when the
+  /// project is opened there, whatever was evaluated before (rendering a frame range).
+  void forgetOrders() { viewOrder_.clear(); }
 
  private:
   struct ModelEntry {

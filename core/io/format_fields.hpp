@@ -14,6 +14,8 @@ enum class FormatField : std::uint8_t {
   Groups, Deform, Tips, StrokeFlow, StyleBrush, ModelGroups, InstanceGroupAngles,
   // Format 4.
   ModelSkeleton, ExtremePartCoords, InstanceBonePoses,
+  // Format 5.
+  CameraOutput,
 };
 
 class FieldSet {

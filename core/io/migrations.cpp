@@ -54,6 +54,17 @@ Result<> twoToThree(Document& d) {
 // extremes drawn for bound parts, and each instance's bone pose. A format-3 file has none, and
 // none is what a document without them holds (a model without a skeleton is not rigged).
 Result<> threeToFour(Document&) { return {}; }
+
+// 4 -> 5: format 5 gives the camera an output. A format-4 file was seen on a canvas of whatever
+// size the window had, from the paper's top-left: a 1280x720 picture on the paper colour is what
+// it showed on such a canvas, framed from the same corner.
+Result<> fourToFive(Document& d) {
+  d.scene.camera.output.width = 1280;
+  d.scene.camera.output.height = 720;
+  d.scene.camera.output.background = OutputBackground::Paper;
+  d.scene.camera.output.safeArea = true;
+  return {};
+}
 }  // namespace
 
 FieldSet Migrations::unknownIn(int version) const {
@@ -72,7 +83,8 @@ const Migrations& projectMigrations() {
         {F::Groups, F::Deform, F::Tips, F::StrokeFlow, F::StyleBrush, F::ModelGroups, F::InstanceGroupAngles},
         twoToThree},
        {3, "skeletons, extremes drawn for bound parts and bone poses added",
-        {F::ModelSkeleton, F::ExtremePartCoords, F::InstanceBonePoses}, threeToFour}}};
+        {F::ModelSkeleton, F::ExtremePartCoords, F::InstanceBonePoses}, threeToFour},
+       {4, "the camera's output (size, background, safe area) added", {F::CameraOutput}, fourToFive}}};
   return table;
 }
 

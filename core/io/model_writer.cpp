@@ -200,7 +200,14 @@ void writeScene(TextOut& out, const Scene& scene) {
   values(out, {cam.orientation.yaw, cam.orientation.pitch, cam.orientation.roll}, kDegrees);
   out.raw(",\"zoom\":");
   out.quantity(cam.zoom, kZoom);
-  out.raw("}}");
+  const CameraOutput& o = cam.output;
+  out.raw(",\"output\":{\"width\":");
+  out.integer(std::clamp(o.width, kMinOutputSide, kMaxOutputSide));
+  out.raw(",\"height\":");
+  out.integer(std::clamp(o.height, kMinOutputSide, kMaxOutputSide));
+  out.raw(",\"background\":");
+  out.string(toName(o.background));
+  out.raw(o.safeArea ? ",\"safeArea\":true}}}" : ",\"safeArea\":false}}}");
 }
 
 void writeTimeline(TextOut& out, const Timeline& timeline) {

@@ -127,6 +127,7 @@ class ProjectReader {
   /// An object {id: value} of at most `limit` entries: an instance's channels or group angles.
   bool readIdValues(std::vector<std::pair<std::string, double>>& out, std::size_t limit, const char* kind, Quantity q);
   bool readCamera(Camera& out);
+  bool readOutput(CameraOutput& out);
   bool readTimeline(Timeline& out);
   bool readTrack(Track& out);
   bool readKey(Key& out);

@@ -1,6 +1,6 @@
 // Format 2: the scene (instances of models placed in 3D) and its camera; format 3 adds each
 // instance's group angles, format 4 its bone poses. References to models are checked once the whole file is read
-// (document_checks.cpp).
+// (document_checks.cpp). Format 5 adds the camera's output.
 #include "core/io/instance_fields.hpp"
 #include "core/io/project_reader.hpp"
 
@@ -88,17 +88,39 @@ bool ProjectReader::readIdValues(std::vector<std::pair<std::string, double>>& ou
 }
 
 bool ProjectReader::readCamera(Camera& out) {
-  static constexpr std::string_view kNames[] = {"position", "orientation", "zoom"};
-  if (!expectKind(JsonKind::Object, "an object {position, orientation, zoom}")) return false;
+  static constexpr std::string_view kNames[] = {"position", "orientation", "zoom", "output"};
+  if (!expectKind(JsonKind::Object, "an object {position, orientation, zoom, output}")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
     switch (field) {
       case 0: return readVec3(out.position, kPosition);
       case 1: return readOrientation(out.orientation);
-      default: return readScalar(out.zoom, kZoom);
+      case 2: return readScalar(out.zoom, kZoom);
+      default: return readOutput(out.output);
     }
   };
-  return readFields(kNames, seen, onField);
+  return readFields(kNames, seen, onField, unknownBit(FormatField::CameraOutput, 3));
+}
+
+// Format 5: the picture the camera hands in.
+bool ProjectReader::readOutput(CameraOutput& out) {
+  static constexpr std::string_view kNames[] = {"width", "height", "background", "safeArea"};
+  static constexpr OutputBackground kBackgrounds[] = {OutputBackground::Paper, OutputBackground::Transparent};
+  if (!expectKind(JsonKind::Object, "an object {width, height, background, safeArea}")) return false;
+  std::uint32_t seen = 0;
+  auto onField = [&](int field) {
+    std::int64_t v;
+    switch (field) {
+      case 0: return readInteger(v, kMinOutputSide, kMaxOutputSide) && (out.width = int(v), true);
+      case 1: return readInteger(v, kMinOutputSide, kMaxOutputSide) && (out.height = int(v), true);
+      case 2: return readName(out.background, kBackgrounds);
+      default: return readBool(out.safeArea);
+    }
+  };
+  if (!readFields(kNames, seen, onField)) return false;
+  if (!(seen & 1u)) return missing("width");
+  if (!(seen & 2u)) return missing("height");
+  return true;
 }
 
 }  // namespace ink::io

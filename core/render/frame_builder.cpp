@@ -19,7 +19,10 @@ namespace {
 constexpr double kZoomBucket = 1.5;
 
 bool sameOverlay(const Overlay& a, const Overlay& b) {
-  if (a.lines.size() != b.lines.size() || a.handles.size() != b.handles.size()) return false;
+  if (a.lines.size() != b.lines.size() || a.handles.size() != b.handles.size() || a.shades.size() != b.shades.size())
+    return false;
+  for (std::size_t i = 0; i < a.shades.size(); ++i)
+    if (a.shades[i].rings != b.shades[i].rings || !(a.shades[i].color == b.shades[i].color)) return false;
   for (std::size_t i = 0; i < a.lines.size(); ++i) {
     const OverlayLine &x = a.lines[i], &y = b.lines[i];
     if (x.points != y.points || x.closed != y.closed || x.widthPx != y.widthPx || !(x.color == y.color) ||

@@ -26,10 +26,21 @@ struct OverlayHandle {
   Rgba color{0.1f, 0.45f, 0.95f, 1.0f};
 };
 
+/// A flat tint over the even-odd region of its rings (the paper outside camera view's field).
+struct OverlayShade {
+  std::vector<std::vector<Vec2>> rings;  // scene px
+  Rgba color{0.5f, 0.5f, 0.5f, 0.5f};
+};
+
 struct Overlay {
+  std::vector<OverlayShade> shades;  // under the lines and handles
   std::vector<OverlayLine> lines;
   std::vector<OverlayHandle> handles;
-  void clear() { lines.clear(); handles.clear(); }
+  void clear() {
+    shades.clear();
+    lines.clear();
+    handles.clear();
+  }
 };
 
 }  // namespace ink

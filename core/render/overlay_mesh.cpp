@@ -1,5 +1,7 @@
 #include "core/render/overlay_mesh.hpp"
 
+#include "core/render/fill_mesh.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -101,6 +103,7 @@ std::vector<Vec2> directions(HandleShape s) {
 void appendOverlay(const Overlay& overlay, const View& view, MeshWriter& out) {
   double dpr = view.devicePixelRatio > 0 && std::isfinite(view.devicePixelRatio) ? view.devicePixelRatio : 1.0;
   double zoom = view.zoom > 0 && std::isfinite(view.zoom) ? view.zoom : 1.0;
+  for (const OverlayShade& s : overlay.shades) appendEvenOddFill(s.rings, packPremultiplied(s.color), out);
   std::vector<Vec2> pts;
   for (const OverlayLine& line : overlay.lines) {
     pts.clear();

@@ -37,6 +37,12 @@ class ShownDrawing {
  public:
   /// The view of what `state` shows, evaluated again only when it changed.
   const DrawingView& update(const Document& doc, const ShownState& state);
+  /// The next update evaluates its camera frame afresh, without the drawing orders of earlier
+  /// frames (an output frame is a function of the project and the frame number alone).
+  void forgetOrders() {
+    evaluator_.forgetOrders();
+    haveKey_ = false;
+  }
   /// The view of the last update.
   const DrawingView& view() const { return view_; }
   /// Time spent evaluating since the last call (ms; 0 when nothing changed).

@@ -56,13 +56,11 @@ const DrawingView& Studio::drawingShown() {
 
 const RenderFrame& Studio::frame() {
   const double start = nowMs();
+  followCameraView();
   const DrawingView& drawing = drawingShown();
   syncPoseContext();
   const Stroke* live = canDraw() ? editor_.liveStroke() : nullptr;
-  static const Overlay kNoOverlay;
-  // The Pose tool's bones show over the camera's picture.
-  const Overlay& overlay = canDraw() || posing() ? editor_.overlay() : kNoOverlay;
-  const RenderFrame& f = frames_.build(drawing, live, overlay, editor_.view());
+  const RenderFrame& f = frames_.build(drawing, live, overlayShown(), editor_.view());
   stats_.coreFrameMs = pendingCoreMs_ + (nowMs() - start);
   stats_.evaluateMs = paper_.takeEvaluateMs();
   pendingCoreMs_ = 0;
@@ -84,11 +82,14 @@ std::size_t Studio::shownStrokeCount() { return drawingShown().strokes.size(); }
 Result<> Studio::resize(double cssWidth, double cssHeight, double devicePixelRatio) {
   for (double v : {cssWidth, cssHeight, devicePixelRatio})
     if (!(std::isfinite(v) && v > 0)) return refuse("a canvas size and pixel ratio are numbers above 0");
+  followCameraView();
   View v = editor_.view();
   v.widthCss = cssWidth;
   v.heightCss = cssHeight;
   v.devicePixelRatio = devicePixelRatio;
   editor_.setView(v);
+  // The field stays framed the same way at any window size.
+  if (framedCamera_ && cameraFitted_) applyCameraFit();
   touch();
   return {};
 }
@@ -96,16 +97,20 @@ Result<> Studio::resize(double cssWidth, double cssHeight, double devicePixelRat
 Result<> Studio::setView(double panX, double panY, double zoom) {
   if (!std::isfinite(panX) || !std::isfinite(panY)) return refuse("the pan needs finite numbers");
   if (!(std::isfinite(zoom) && zoom > 0)) return refuse("the zoom is a number above 0");
+  followCameraView();
   View v = editor_.view();
   v.panX = panX;
   v.panY = panY;
   v.zoom = zoom;
   editor_.setView(v);
+  cameraFitted_ = false;  // panned or zoomed by hand: a resize no longer refits
   touch();
   return {};
 }
 
 void Studio::fitToDrawing() {
+  followCameraView();
+  if (cameraView()) return fitCameraFrame();  // in camera view, F frames the output
   editor_.fitToDrawing();
   touch();
 }
@@ -213,6 +218,7 @@ Result<> Studio::openProject(std::string_view text) {
   // 0 instead of on an empty sheet.
   const Document& doc = document();
   if (!doc.scene.instances.empty() && doc.strokes.empty()) playhead_.setCameraView(true);
+  touch();
   return {};
 }
 

@@ -188,6 +188,21 @@ class Studio {
   double goToKey(int direction);
   void setCameraView(bool on);
   bool cameraView() const { return playhead_.cameraView(); }
+
+  // ---- The camera's output (studio_output.cpp) ----
+  /// Sets the output, one undo step: width and height whole px 16..8192, background "paper"
+  /// or "transparent", whether camera view shows the safe areas.
+  Result<> setOutput(double width, double height, std::string_view background, bool safeArea);
+  const CameraOutput& output() const { return document().scene.camera.output; }
+  /// Fits the output's field to the canvas in camera view (F there); it stays fitted as the
+  /// canvas resizes until the view is panned or zoomed. Outside camera view, nothing.
+  void fitCameraFrame();
+  /// Frame `frame` as the output shows it: width x height px with the field filling them, over
+  /// the paper or transparent, without onion skins or guides, evaluated afresh (no drawing
+  /// orders carried from other frames), so any frame range renders the same pictures. Refused
+  /// when there is nothing to render (no instance in the scene) or the frame is not on the
+  /// timeline. The frame is valid until the next call.
+  Result<const RenderFrame*> outputFrame(double frame);
   /// before/after frames (0..10; 0 = off) at `opacity` for the nearest.
   void setOnion(double before, double after, double opacity);
   const OnionSettings& onion() const { return playhead_.onion(); }
@@ -318,7 +333,17 @@ class Studio {
  private:
   friend class SnapshotBuilder;
   /// Marks the panels' state as changed.
-  void touch() { ++touched_; }
+  void touch() {
+    ++touched_;
+    followCameraView();
+  }
+  /// Entering camera view keeps the paper's view and fits the field; leaving it puts the
+  /// paper's view back (the canvas's size as it is now).
+  void followCameraView();
+  void applyCameraFit();
+  /// What is drawn over the drawing: the editor's overlay where the pen can draw; in camera
+  /// view the field's guides, with the Pose tool's bones over them.
+  const Overlay& overlayShown();
   /// Keeps the selected model, its sliders and the target consistent after undo, redo or a
   /// refusal (the editor may re-target a drawing).
   void sync();
@@ -367,6 +392,12 @@ class Studio {
   std::string rigModel_;
   std::uint64_t rigRevision_ = 0;
   std::uint64_t touched_ = 1;
+  View paperView_;             // the paper's view while camera view shows the field
+  bool framedCamera_ = false;  // camera view was shown at the last followCameraView
+  bool cameraFitted_ = false;  // the field is fitted: keep it so as the canvas resizes
+  Overlay guides_;             // camera view's overlay: field guides (and the Pose tool's bones)
+  ShownDrawing outputPaper_;   // the output's frames, evaluated apart from the paper's
+  FrameBuilder outputFrames_;
   SnapshotCache snapshot_;
 };
 

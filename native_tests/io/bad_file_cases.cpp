@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/io/project_json.hpp"
+#include "io_fixtures.hpp"
 
 namespace ink::test {
 
@@ -14,7 +15,7 @@ std::string badFileText(nlohmann::json valid, const BadFile& c) {
   c.change(valid);
   valid.erase("format");
   valid.erase("version");
-  std::string text = R"({"format":"inkbetween","version":4,)" + valid.dump().substr(1);
+  std::string text = test::currentHeader() + valid.dump().substr(1);
   if (c.marker) {
     std::size_t at = text.find(kMarkerText);
     if (at != std::string::npos) text.replace(at, std::string(kMarkerText).size(), c.marker);

@@ -6,6 +6,7 @@
 #include <tuple>
 #include <sstream>
 
+#include "core/io/project_json.hpp"
 #include "test_png.hpp"
 
 namespace ink::test {
@@ -187,6 +188,10 @@ Document syntheticDocument(int strokes, int samples, unsigned seed) {
     d.strokes.push_back(std::move(s));
   }
   return d;
+}
+
+std::string currentHeader() {
+  return R"({"format":"inkbetween","version":)" + std::to_string(kFormatVersion) + ",";
 }
 
 std::string readTestFile(const std::string& name) {

@@ -26,6 +26,9 @@ Document modelDocument();
 /// angles and a track of one. Every number is on the file grid.
 Document levelThreeDocument();
 
+/// `{"format":"inkbetween","version":<current>,`: the start of a file of the current format.
+std::string currentHeader();
+
 /// n strokes of `samples` samples each, ~20 segments per stroke, positions and times at full
 /// double precision (not on the file grid).
 Document syntheticDocument(int strokes, int samples, unsigned seed = 7);

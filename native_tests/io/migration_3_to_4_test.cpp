@@ -30,9 +30,9 @@ const bool registered = test::registerMigrationCase({3, kWithLaterNames, expectU
 }  // namespace
 
 TEST(Migration3To4, is_the_third_step_of_the_real_table_and_reaches_format_4) {
-  ASSERT_EQ(io::projectMigrations().steps.size(), 3u);
+  ASSERT_GE(io::projectMigrations().steps.size(), 3u);
   EXPECT_EQ(io::projectMigrations().steps[2].from, 3);
-  EXPECT_EQ(kFormatVersion, 4);
+  EXPECT_GE(kFormatVersion, 4);
   EXPECT_TRUE(registered);
 }
 
@@ -66,8 +66,10 @@ TEST(Migration3To4, a_format_3_file_reads_as_the_same_text_marked_format_4) {
   LoadResult a = loadProject(v3), b = loadProject(v4);
   ASSERT_TRUE(a.ok() && b.ok()) << a.error() << b.error();
   EXPECT_EQ(a.value(), b.value());
-  // Saving writes format 4, and an unrigged document is the same text but for the version.
-  EXPECT_EQ(saveProject(a.value()), v4);
+  // Saving writes the current format: the version-4 text opens to the same document again.
+  LoadResult again = loadProject(saveProject(a.value()));
+  ASSERT_TRUE(again.ok()) << again.error();
+  EXPECT_EQ(again.value(), b.value());
 }
 
 TEST(Migration3To4, errors_in_a_format_3_file_name_its_version) {

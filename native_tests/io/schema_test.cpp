@@ -78,9 +78,10 @@ TEST_F(ProjectSchema, saved_files_validate) {
 }
 
 TEST_F(ProjectSchema, the_example_file_and_the_documented_example_validate_and_load) {
-  EXPECT_EQ(problems(test::readTestFile("example-v4.inkbetween.json")), "");
-  // Older files are not format-4 files: they open through the migrations, not as they stand.
-  for (const char* old : {"example.inkbetween.json", "example-v2.inkbetween.json", "example-v3.inkbetween.json"}) {
+  EXPECT_EQ(problems(test::readTestFile("example-v5.inkbetween.json")), "");
+  // Older files are not format-5 files: they open through the migrations, not as they stand.
+  for (const char* old : {"example.inkbetween.json", "example-v2.inkbetween.json", "example-v3.inkbetween.json",
+                          "example-v4.inkbetween.json"}) {
     SCOPED_TRACE(old);
     EXPECT_NE(problems(test::readTestFile(old)), "");
     LoadResult r = loadProject(test::readTestFile(old));
@@ -99,8 +100,8 @@ TEST_F(ProjectSchema, files_the_reader_refuses_for_their_shape_fail_the_schema_t
     SCOPED_TRACE(file);
     EXPECT_NE(problems(test::readTestFile(file)), "");
   }
-  EXPECT_NE(problems(R"({"format":"inkbetween","version":4,"strokes":[{"id":"s1"}]})"), "");
-  EXPECT_NE(problems(R"({"format":"inkbetween","version":4,"strokes":[],"paper":[2,0,0,1]})"), "");
+  EXPECT_NE(problems(test::currentHeader() + R"("strokes":[{"id":"s1"}]})"), "");
+  EXPECT_NE(problems(test::currentHeader() + R"("strokes":[],"paper":[2,0,0,1]})"), "");
   const char* shapes[] = {
       R"("models":[{"id":"m1"}])",                                             // no channels
       R"("models":[{"id":"m1","channels":[],"blend":"cubic"}])",
@@ -136,7 +137,7 @@ TEST_F(ProjectSchema, files_the_reader_refuses_for_their_shape_fail_the_schema_t
   };
   for (const char* shape : shapes) {
     SCOPED_TRACE(shape);
-    std::string text = std::string(R"({"format":"inkbetween","version":4,)") +
+    std::string text = test::currentHeader() +
                        (std::string(shape).rfind("\"strokes\"", 0) == 0 ? "" : R"("strokes":[],)") + shape + "}";
     EXPECT_NE(problems(text), "");
     EXPECT_FALSE(loadProject(text).ok());

@@ -57,4 +57,11 @@ Document riggedDocument() {
   return d;
 }
 
+Document outputDocument() {
+  Document d = riggedDocument();
+  d.name = "head turn, square and transparent";
+  d.scene.camera.output = {1080, 1080, OutputBackground::Transparent, false};
+  return d;
+}
+
 }  // namespace ink::test

@@ -13,4 +13,8 @@ namespace ink::test {
 /// number on the file grid.
 Document riggedDocument();
 
+/// Format 5 in full: riggedDocument() with a camera output that differs from the 4 -> 5 fill
+/// in every field (1080x1080, transparent, safe areas hidden).
+Document outputDocument();
+
 }  // namespace ink::test

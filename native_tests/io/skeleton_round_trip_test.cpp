@@ -156,9 +156,9 @@ TEST(SkeletonRoundTrip, values_off_the_grid_come_back_as_the_file_holds_them) {
   EXPECT_EQ(bonePosesOf(back.value().scene.instances[0])[0].yaw, 12.5);
 }
 
-TEST(SkeletonRoundTrip, saving_a_loaded_format_4_file_gives_the_same_text) {
+TEST(SkeletonRoundTrip, saving_a_loaded_rigged_file_gives_the_same_text) {
   std::string text = saveProject(test::riggedDocument());
-  EXPECT_EQ(text.substr(0, 35), R"({"format":"inkbetween","version":4,)");
+  EXPECT_EQ(text.substr(0, 35), test::currentHeader());
   LoadResult back = loadProject(text);
   ASSERT_TRUE(back.ok()) << back.error();
   EXPECT_EQ(saveProject(back.value()), text);
