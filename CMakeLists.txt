@@ -57,6 +57,9 @@ ink_module(deform DEPS ink_geom)
 ink_module(brush DEPS ink_stroke)
 # Render data reads a drawing view of strokes, paper and tips: no document.
 ink_module(render DEPS ink_brush ink_stroke ink_geom)
+# Vector export (SVG of a frame, Lottie of the animation) reads a drawing view as rendering does,
+# framed by the camera's output: no document, no evaluation.
+ink_module(export DEPS ink_render ink_anim)
 # Across the levels: the document (models with what levels 2 and 3 attach to them), one frame
 # evaluated across levels 1-3, the planning of undoable commands, the file format, the editor,
 # and the studio the page talks to.
@@ -65,10 +68,10 @@ ink_module(frame DEPS ink_doc ink_rig ink_group ink_anim)
 ink_module(commands DEPS ink_doc ink_rig ink_group ink_anim)
 ink_module(io DEPS ink_doc)
 ink_module(editor DEPS ink_commands ink_render)
-ink_module(studio DEPS ink_editor ink_io ink_frame ink_commands ink_render ink_doc)
+ink_module(studio DEPS ink_editor ink_io ink_frame ink_commands ink_export ink_render ink_doc)
 
 add_library(ink_core INTERFACE)
-target_link_libraries(ink_core INTERFACE ink_studio ink_editor ink_commands ink_io ink_render ink_frame ink_doc ink_brush
+target_link_libraries(ink_core INTERFACE ink_studio ink_editor ink_commands ink_io ink_export ink_render ink_frame ink_doc ink_brush
   ink_deform ink_group ink_rig ink_anim ink_model ink_stroke ink_geom)
 
 # Test suites (native_tests/<module>/ for each core module that has one, plus the shared

@@ -28,9 +28,14 @@ ink_level_probe(rig_cannot_include_group rig core/group/group_turns.hpp fails)
 # Rendering reads a drawing view, never the document; the studio sits above everything.
 ink_level_probe(render_cannot_include_doc render core/doc/document.hpp fails)
 ink_level_probe(editor_cannot_include_studio editor core/studio/studio.hpp fails)
+# Export reads a drawing view and the camera's output, as rendering does: never the document.
+ink_level_probe(export_cannot_include_doc export core/doc/document.hpp fails)
+ink_level_probe(export_cannot_include_frame export core/frame/frame_evaluator.hpp fails)
 # Controls: the same mechanism builds a legal include, so the failures above are the levels'.
 ink_level_probe(render_may_include_brush render core/brush/brush_tip.hpp builds)
 ink_level_probe(studio_may_include_frame studio core/frame/frame_evaluator.hpp builds)
+ink_level_probe(export_may_include_camera_output export core/anim/camera_output.hpp builds)
+ink_level_probe(studio_may_include_export studio core/export/svg_writer.hpp builds)
 ink_level_probe(rig_may_include_anim rig core/anim/scene.hpp builds)
 ink_level_probe(frame_may_include_group frame core/group/group_turns.hpp builds)
 ink_level_probe(editor_may_include_base editor core/base/result.hpp builds)
