@@ -19,6 +19,8 @@
 #include "core/base/result.hpp"
 #include "core/doc/document.hpp"
 #include "core/editor/editor.hpp"
+#include "core/export/lottie_writer.hpp"
+#include "core/frame/frame_evaluator.hpp"
 #include "core/model/surrounding.hpp"
 #include "core/render/frame_builder.hpp"
 #include "core/studio/brush_settings.hpp"
@@ -308,6 +310,20 @@ class Studio {
   Result<> setBoneKeyInterpolation(const std::string& instanceId, const std::string& boneId, double frame,
                                    std::string_view interpolation, double tension, double continuity, double bias);
 
+  // ---- Vector export of the camera's frames (studio_export_vector.cpp, docs/export.md) ----
+  // The camera's picture at the output size, as the player shows it but without onion skins or
+  // overlays, from evaluators of the export's own (the paper's caches and drawing orders are
+  // left alone). Refused when the scene has no instances or a frame is outside the timeline.
+  /// SVG of frame `frame` (0 .. frame count - 1; fractional frames are in-betweened).
+  Result<std::string> svgOfFrame(double frame);
+  /// Lottie in slices: beginLottie(), addLottieFrames(n) until every frame of the timeline is
+  /// in (each call returns how many are), then finishLottie(). Refused mid-way if the project
+  /// changed since beginLottie() (the file would mix two versions); begin again then.
+  Result<> beginLottie();
+  Result<int> addLottieFrames(int count);
+  Result<std::string> finishLottie();
+  void cancelLottie();
+
   // ---- What the panels show (snapshot.cpp) ----
   /// The snapshot's revision: moves with every change a panel shows (document, selection, tool,
   /// sliders, playhead, settings); brings the snapshot up to date to know.
@@ -368,6 +384,12 @@ class Studio {
   std::uint64_t rigRevision_ = 0;
   std::uint64_t touched_ = 1;
   SnapshotCache snapshot_;
+  // Vector export: one evaluator for single frames, one walking the Lottie's frames in order
+  // (so a rigged model's drawing order has the hysteresis of playback there).
+  FrameEvaluator svgFrames_, lottieFrames_;
+  std::uint64_t svgRevision_ = 0, lottieRevision_ = 0;
+  bool svgReady_ = false;
+  LottieWriter lottie_;
 };
 
 }  // namespace ink
