@@ -74,30 +74,71 @@ void circle(std::string& out, const Dab& d) {
   out += "}},";
 }
 
-// Paint covers at most its opacity where dabs overlap: their circles in one group under one
-// fill at the strongest dab's opacity (a union, exact when all dabs are equal). Air
-// accumulates: one group a dab, each with its own opacity.
+// A group's transform with its opacity (0..1).
+void groupTransform(std::string& out, double opacity) {
+  out += "{\"ty\":\"tr\",\"p\":{\"a\":0,\"k\":[0,0]},\"a\":{\"a\":0,\"k\":[0,0]},\"s\":{\"a\":0,\"k\":[100,100]},"
+         "\"r\":{\"a\":0,\"k\":0},\"o\":{\"a\":0,\"k\":";
+  appendNumber(out, std::clamp(opacity, 0.0, 1.0) * 100.0);
+  out += "},\"sk\":{\"a\":0,\"k\":0},\"sa\":{\"a\":0,\"k\":0}}";
+}
+
+// A soft round tip: a radial gradient from the dab's centre to its rim, fully covered to
+// (1 - softness) of the radius, then the dab shader's smoothstep in five stops.
+void softFill(std::string& out, const Dab& d, const Rgba& c, float softness, double opacity) {
+  out += "{\"ty\":\"gf\",\"t\":2,\"r\":1,\"o\":{\"a\":0,\"k\":";
+  appendNumber(out, std::clamp(opacity, 0.0, 1.0) * 100.0);
+  out += "},\"s\":{\"a\":0,\"k\":";
+  point(out, d.x, d.y);
+  out += "},\"e\":{\"a\":0,\"k\":";
+  point(out, d.x + d.radius, d.y);
+  out += "},\"h\":{\"a\":0,\"k\":0},\"a\":{\"a\":0,\"k\":0},\"g\":{\"p\":5,\"k\":{\"a\":0,\"k\":[";
+  std::string colours, alphas;
+  for (int k = 0; k <= 4; ++k) {
+    const double at = 1.0 - softness + softness * k / 4.0, cover = 1.0 - k / 4.0;
+    for (std::string* list : {&colours, &alphas}) {
+      if (!list->empty()) *list += ',';
+      appendNumber(*list, at, kFactorDecimals);
+    }
+    for (float v : {c.r, c.g, c.b}) {
+      colours += ',';
+      appendNumber(colours, clamp01(v), kFactorDecimals);
+    }
+    alphas += ',';
+    appendNumber(alphas, cover * cover * (3.0 - 2.0 * cover), kFactorDecimals);
+  }
+  out += colours + ',' + alphas + "]}}},";
+}
+
+// Paint covers at most its opacity where dabs overlap (a mask blended by max): hard round
+// dabs are one union of circles under one fill at the strongest dab's opacity (exact when
+// the dabs are equal); soft ones a group at that opacity, each dab its share of it. Air
+// accumulates: one group a dab, each with its own opacity. Textured tips are drawn round.
 void dabGroups(std::string& out, const VectorDabs& d) {
+  float strongest = 0;
+  for (const Dab& dab : d.dabs) strongest = std::max(strongest, clamp01(dab.opacity));
+  const bool paint = d.kind == BrushKind::Paint, soft = d.softness > 0 && !d.tip;
   out += "{\"ty\":\"gr\",\"nm\":\"dabs\",\"it\":[";
-  if (d.kind == BrushKind::Paint) {
-    float strongest = 0;
+  if (paint && !soft) {
     for (const Dab& dab : d.dabs)
-      if (dab.radius > 0) {
-        strongest = std::max(strongest, clamp01(dab.opacity));
-        circle(out, dab);
-      }
+      if (dab.radius > 0) circle(out, dab);
     fill(out, d.colour, strongest, false);
+    out += kGroupTransform;
   } else {
+    const double group = paint ? strongest : 1.0;
     for (const Dab& dab : d.dabs) {
-      if (!(dab.radius > 0) || !(dab.opacity > 0)) continue;
+      if (!(dab.radius > 0) || !(dab.opacity > 0) || !(group > 0)) continue;
+      const double opacity = clamp01(dab.opacity) / group;
       out += "{\"ty\":\"gr\",\"it\":[";
       circle(out, dab);
-      fill(out, d.colour, clamp01(dab.opacity), false);
+      if (soft)
+        softFill(out, dab, d.colour, clamp01(d.softness), opacity);
+      else
+        fill(out, d.colour, opacity, false);
       out += kGroupTransform;
       out += "]},";
     }
+    groupTransform(out, group);
   }
-  out += kGroupTransform;
   out += "]},";
 }
 

@@ -21,7 +21,9 @@ namespace ink {
 /// visible stroke (top-most first, as Lottie lists shapes): its line over its fill, each an
 /// "sh" path per ring (polygons: zero tangents) and an "fl" fill (colour 0..1, opacity
 /// 0..100, rule 1 nonzero for outlines, 2 even-odd for fills with holes); brush dabs as "el"
-/// circles. The paper is a solid layer under them, unless the background is transparent.
+/// circles, a soft tip's with a radial gradient fill ("gf"), a textured tip's round (Lottie
+/// has no image in a shape layer). The paper is a solid layer under them, unless the
+/// background is transparent.
 class LottieWriter {
  public:
   /// Starts a file; refused unless 1 <= fps <= 1000 and 1 <= frameCount <= kMaxFrameCount.

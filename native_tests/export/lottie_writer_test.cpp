@@ -118,6 +118,35 @@ TEST(LottieWriter, brush_dabs_are_circles) {
   EXPECT_EQ(first[1]["o"]["k"], 50);
 }
 
+TEST(LottieWriter, hard_paint_dabs_are_one_union_and_soft_dabs_radial_gradients) {
+  Stroke s = test::strokeOf(test::linePath({400, 300}, {700, 300}, 12, 12), {0, 0, 1, 0.5f});
+  s.style.brush.kind = BrushKind::Paint;
+  std::vector<Stroke> strokes{s};
+  auto dabsOf = [&] {
+    LottieWriter w;
+    EXPECT_TRUE(w.begin({1280, 720}, {1, 1, 1, 1}, 12, 1).ok());
+    EXPECT_TRUE(w.addFrame(test::viewOf(strokes)).ok());
+    return json::parse(w.finish().value())["layers"][0]["shapes"][0]["it"][0]["it"];
+  };
+  const json hard = dabsOf();
+  EXPECT_EQ(hard[0]["ty"], "el");
+  const json& union_ = hard[hard.size() - 2];
+  EXPECT_EQ(union_["ty"], "fl") << "every circle under one fill: overlaps cover once";
+  EXPECT_EQ(union_["o"]["k"], 50);
+  strokes[0].style.brush.softness = 0.5f;
+  const json soft = dabsOf();
+  EXPECT_EQ(soft.back()["o"]["k"], 50) << "the group at the paint's opacity";
+  const json& gradient = soft[0]["it"][1];
+  ASSERT_EQ(gradient["ty"], "gf");
+  EXPECT_EQ(gradient["t"], 2) << "radial";
+  EXPECT_EQ(gradient["g"]["p"], 5);
+  const json& stops = gradient["g"]["k"]["k"];
+  ASSERT_EQ(stops.size(), 5u * 4 + 5u * 2) << "five colour stops, then five opacity stops";
+  EXPECT_EQ(stops[0], 0.5) << "covered to half the radius";
+  EXPECT_EQ(stops[21], 1);
+  EXPECT_EQ(stops[29], 0);
+}
+
 TEST(LottieWriter, is_fed_in_order_and_refuses_what_does_not_fit) {
   LottieWriter w;
   EXPECT_EQ(w.addFrame(test::viewOf({})).error(), "no Lottie export under way");
