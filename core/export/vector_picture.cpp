@@ -1,5 +1,7 @@
 #include "core/export/vector_picture.hpp"
 
+#include <cmath>
+
 #include "core/geom/box.hpp"
 #include "core/render/brush_dabs.hpp"
 #include "core/render/stroke_render.hpp"
@@ -8,10 +10,18 @@ namespace ink {
 
 namespace {
 
+// Points closer than the files' hundredth of a px to the one before are written once: they
+// would print the same (flattening keeps points that differ by less, e.g. at a pause).
 Ring toOutput(const Ring& picture, const OutputFraming& framing) {
+  constexpr double kSame = 0.005;
   Ring out;
   out.reserve(picture.size());
-  for (Vec2 p : picture) out.push_back(framing.toOutput(p));
+  for (Vec2 p : picture) {
+    const Vec2 q = framing.toOutput(p);
+    if (out.empty() || std::abs(q.x - out.back().x) >= kSame || std::abs(q.y - out.back().y) >= kSame) out.push_back(q);
+  }
+  if (out.size() > 1 && std::abs(out.back().x - out[0].x) < kSame && std::abs(out.back().y - out[0].y) < kSame)
+    out.pop_back();
   return out;
 }
 
