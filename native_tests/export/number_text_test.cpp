@@ -26,6 +26,11 @@ TEST(NumberText, fixed_decimals_without_trailing_zeros_or_negative_zero) {
   EXPECT_EQ(text(1280), "1280");
   EXPECT_EQ(text(NAN), "0");
   EXPECT_EQ(text(INFINITY), "0");
+  EXPECT_EQ(text(123456.789), "123456.79");
+  EXPECT_EQ(text(-1.5), "-1.5");
+  EXPECT_EQ(text(0.05), "0.05") << "leading zeros of the fraction kept";
+  EXPECT_EQ(text(7.0001, kFactorDecimals), "7.0001");
+  EXPECT_EQ(text(1e300), "1000000000000") << "bounded";
 }
 
 TEST(Base64Text, encodes_rfc_4648_vectors) {
