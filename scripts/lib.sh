@@ -65,6 +65,16 @@ install_npm() {
     log "installing npm packages"
     npm ci --no-audit --no-fund --loglevel=error
   fi
+  vendor_libraries
+}
+
+# The export encoders, served from public/vendor/ (not committed) so the app needs no network:
+# each package's own browser build, copied as it is (docs/dependencies.md says why each).
+vendor_libraries() {
+  mkdir -p "$ROOT/public/vendor"
+  cp "$ROOT/node_modules/fflate/esm/browser.js" "$ROOT/public/vendor/fflate.js"
+  cp "$ROOT/node_modules/gifenc/dist/gifenc.esm.js" "$ROOT/public/vendor/gifenc.js"
+  cp "$ROOT/node_modules/mediabunny/dist/bundles/mediabunny.min.mjs" "$ROOT/public/vendor/mediabunny.js"
 }
 
 build_native() {

@@ -45,13 +45,14 @@ GlBackend::~GlBackend() {
   emscripten_webgl_destroy_context(context_);
 }
 
-bool GlBackend::init(const char* canvasSelector) {
+bool GlBackend::init(const char* canvasSelector, bool transparent) {
   selector_ = canvasSelector ? canvasSelector : "";
+  transparent_ = transparent;
   EmscriptenWebGLContextAttributes attrs;
   emscripten_webgl_init_context_attributes(&attrs);
   attrs.majorVersion = 2;
   attrs.minorVersion = 0;
-  attrs.alpha = false;
+  attrs.alpha = transparent;
   attrs.antialias = false;  // the fragment shader anti-aliases ink; MSAA would only cost
   attrs.depth = false;
   attrs.stencil = false;
@@ -172,11 +173,13 @@ void GlBackend::draw(const RenderFrame& frame) {
   upload(frame.overlay, meshes_[std::size_t(MeshId::Overlay)]);
   brushes_->upload(frame);
 
-  // The paper is opaque: the frame starts as it, in linear light.
+  // The frame starts as the paper, in linear light, premultiplied: opaque in the studio, clear
+  // (alpha 0) for an output frame on a transparent background.
   glBindFramebuffer(GL_FRAMEBUFFER, targets_->frame().framebuffer);
   glViewport(0, 0, width_, height_);
   glDisable(GL_SCISSOR_TEST);
-  glClearColor(srgbToLinear(frame.paper[0]), srgbToLinear(frame.paper[1]), srgbToLinear(frame.paper[2]), 1.0f);
+  const float a = transparent_ ? std::clamp(frame.paper[3], 0.0f, 1.0f) : 1.0f;
+  glClearColor(srgbToLinear(frame.paper[0]) * a, srgbToLinear(frame.paper[1]) * a, srgbToLinear(frame.paper[2]) * a, a);
   glClear(GL_COLOR_BUFFER_BIT);
   glEnable(GL_BLEND);
   useInkProgram(frame);

@@ -32,7 +32,9 @@ class GlBackend {
   /// Creates the context on the canvas matching `canvasSelector` (a CSS selector, e.g.
   /// "#ink-canvas"), compiles the shaders and makes the buffers. False if WebGL2 is unavailable
   /// or a shader fails (see lastError()).
-  bool init(const char* canvasSelector);
+  /// `transparent`: a canvas with alpha (premultiplied), for output frames whose background is
+  /// transparent; the studio's canvas is opaque.
+  bool init(const char* canvasSelector, bool transparent = false);
   /// Sets the drawing-buffer size in device px (CSS size * devicePixelRatio).
   void resize(int devicePxW, int devicePxH);
   /// Uploads what changed since the last draw and draws the frame's commands in order.
@@ -60,6 +62,7 @@ class GlBackend {
   void present(const RenderFrame& frame);
 
   std::string selector_;
+  bool transparent_ = false;
   std::intptr_t context_ = 0;
   unsigned program_ = 0, presentProgram_ = 0, emptyVao_ = 0;
   int uSceneToClip_ = -1, uDevicePxToScene_ = -1, uPresentFrame_ = -1;

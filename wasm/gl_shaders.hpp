@@ -147,7 +147,11 @@ uniform sampler2D uFrame;  // an SRGB8_ALPHA8 fallback target decodes to linear 
 out vec4 outColour;
 void main() {
   vec4 c = texelFetch(uFrame, ivec2(gl_FragCoord.xy), 0);
-  outColour = vec4(linearToSrgb(clamp(c.rgb, 0.0, 1.0)), 1.0);
+  // Premultiplied linear -> premultiplied sRGB (the canvas composites premultiplied); on the
+  // opaque paper a is 1 and this is the plain encoding.
+  float a = clamp(c.a, 0.0, 1.0);
+  vec3 straight = a > 0.0 ? clamp(c.rgb / a, 0.0, 1.0) : vec3(0.0);
+  outColour = vec4(linearToSrgb(straight) * a, a);
 }
 )";
 

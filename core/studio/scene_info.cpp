@@ -14,7 +14,9 @@ SceneInfo infoOf(const Scene& scene) {
   SceneInfo info;
   for (const Instance& i : scene.instances)
     info.instances.push_back({i.id, i.modelId, xyz(i.position), angles(i.orientation)});
-  info.camera = {xyz(scene.camera.position), angles(scene.camera.orientation), scene.camera.zoom};
+  const CameraOutput& o = scene.camera.output;
+  info.camera = {xyz(scene.camera.position), angles(scene.camera.orientation), scene.camera.zoom,
+                 {o.width, o.height, std::string(toName(o.background)), o.safeArea}};
   return info;
 }
 

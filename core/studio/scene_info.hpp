@@ -21,12 +21,24 @@ struct InstanceInfo {
   bool operator==(const InstanceInfo&) const = default;
 };
 
+struct OutputInfo {
+  int width = 1280, height = 720;
+  std::string background = "paper";  // or "transparent"
+  bool safeArea = true;
+  static constexpr auto fields() {
+    return std::tuple{field("width", &OutputInfo::width), field("height", &OutputInfo::height),
+                      field("background", &OutputInfo::background), field("safeArea", &OutputInfo::safeArea)};
+  }
+  bool operator==(const OutputInfo&) const = default;
+};
+
 struct CameraInfo {
   std::array<double, 3> position{}, orientation{};
   double zoom = 1;
+  OutputInfo output;
   static constexpr auto fields() {
     return std::tuple{field("position", &CameraInfo::position), field("orientation", &CameraInfo::orientation),
-                      field("zoom", &CameraInfo::zoom)};
+                      field("zoom", &CameraInfo::zoom), field("output", &CameraInfo::output)};
   }
   bool operator==(const CameraInfo&) const = default;
 };

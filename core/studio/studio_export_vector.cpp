@@ -41,6 +41,8 @@ Result<std::string> Studio::svgOfFrame(double frame) {
     svgRevision_ = documentRevision();
     svgReady_ = true;
   }
+  // Each frame afresh, as Studio::outputFrame draws it: a sequence matches the PNGs of it.
+  svgFrames_.forgetOrders();
   const EvaluatedFrame& f = svgFrames_.evaluate(doc.scene, doc.timeline, frame);
   return frameSvg(exportedView(doc, f), doc.scene.camera.output);
 }
@@ -66,6 +68,7 @@ Result<int> Studio::addLottieFrames(int count) {
   if (count < 1) return refuse("add at least one frame");
   const Document& doc = document();
   for (int n = 0; n < count && lottie_.framesAdded() < lottie_.frameCount(); ++n) {
+    lottieFrames_.forgetOrders();
     const EvaluatedFrame& f = lottieFrames_.evaluate(doc.scene, doc.timeline, lottie_.framesAdded());
     if (Result<> r = lottie_.addFrame(exportedView(doc, f)); !r) return r.refusal();
   }

@@ -9,7 +9,7 @@ export function makeAutomation({ ready, canvas }) {
 const copyPath = (p) => p && { id: p.id, points: [...p.points], widths: [...p.widths], alphas: [...p.alphas], opacity: p.opacity };
 
 /// Fills in the members once the core is running.
-export function completeAutomation(api, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform }) {
+export function completeAutomation(api, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform, exporter }) {
   const core = studio.core;
   const frame = () => studio.renderNow();
   // A call's result as the documented boolean, its refusal in the status line; a frame after it.
@@ -27,6 +27,24 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
       const { revision, tools, selection, playhead, document, atFrame } = studio.state;
       return { revision, tools, selection, playhead, document, atFrame };
     },
+    output: () => core.sceneInfo().camera.output,
+    setOutput: (changes = {}) => {
+      const o = { ...core.sceneInfo().camera.output, ...changes };
+      const r = core.setOutput(o.width, o.height, o.background, o.safeArea);
+      studio.report(r);
+      frame();
+      return r.ok ? { ok: true, output: core.sceneInfo().camera.output } : r;
+    },
+    openExport: () => { exporter.open(); return true; },
+    exportFile: async (options = {}) => {
+      const r = await exporter.start({ ...options, download: false });
+      if (!r.ok) return r;
+      const bytes = new Uint8Array(await r.blob.arrayBuffer());
+      let binary = '';
+      for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+      return { ok: true, name: r.name, type: r.blob.type, size: bytes.length, frames: r.frames, base64: btoa(binary) };
+    },
+    cancelExport: () => { exporter.job && (exporter.job.cancel = true); return exporter.running; },
     setTool: (name) => panels.setTool(name),
     getTool: () => panels.tool,
     undo: () => done(core.undo()),

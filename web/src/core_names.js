@@ -39,6 +39,9 @@ export const STUDIO_METHODS = Object.freeze([
   'setPoseInstance', 'poseInstance', 'bonePose', 'poseBone', 'reachFor', 'flipBend', 'setIkChainLength',
   'ikChainLength', 'copyPose', 'pastePose', 'createPartExtreme', 'partOrder', 'screenBones',
   'moveBoneKey', 'deleteBoneKey', 'setBoneKeyInterpolation',
+  // The camera's output and exports (wasm/bind_export.cpp)
+  'setOutput', 'fitCameraFrame', 'renderOutput', 'svgOfFrame', 'beginLottie', 'addLottieFrames', 'finishLottie',
+  'cancelLottie',
 ]);
 
 /// Module-level names the page and the tests rely on (besides the Studio class).

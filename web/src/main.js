@@ -19,6 +19,7 @@ import { TimelinePanel } from './timeline_panel.js';
 import { Panels } from './panels.js';
 import { SlidersPanel } from './sliders_panel.js';
 import { EXAMPLES, ProjectFiles } from './project_files.js';
+import { ExportDialog } from './export/export_dialog.js';
 import { shortcutsHelp } from './shortcuts_help.js';
 import { commandForKey } from './shortcuts.js';
 import { StatusLine } from './status.js';
@@ -89,7 +90,10 @@ async function start() {
       status.info('Pose: drag a bone’s tail; with an IK chain over 1 the chain reaches for the pointer. Each drag keys this frame.');
     }
   };
+  const exporter = new ExportDialog(studio, byId('export-dialog'));
+  exporter.bind();
   Object.assign(commands, {
+    'file.export': () => exporter.open(),
     'anim.play': () => animator.toggle(), 'anim.prevFrame': () => animator.step(-1),
     'anim.nextFrame': () => animator.step(1),
     'tool.bone': () => panels.setTool('bone'), 'tool.pose': () => panels.setTool('pose'),
@@ -106,7 +110,7 @@ async function start() {
     if (document.visibilityState === 'hidden') studio.autosave.flush();
   });
 
-  completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform });
+  completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform, exporter });
   Object.assign(window.inkbetween, skeletonAutomation(studio, skeleton, bonePose));
   studio.renderNow();
   document.body.classList.add('ready');

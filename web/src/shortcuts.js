@@ -7,7 +7,7 @@ const plain = {
   escape: 'selection.clear', k: 'anim.play', ',': 'anim.prevFrame', '.': 'anim.nextFrame',
 };
 const withCommand = {
-  z: 'edit.undo', y: 'edit.redo', d: 'selection.duplicate', s: 'file.save', o: 'file.open',
+  z: 'edit.undo', y: 'edit.redo', d: 'selection.duplicate', s: 'file.save', o: 'file.open', e: 'file.export',
   a: 'selection.all',
 };
 
