@@ -35,6 +35,9 @@ endfunction()
 # Reading and writing project files.
 get_target_property(INK_IO_SOURCES ink_io SOURCES)
 ink_compile_cold(${INK_IO_SOURCES})
+# Vector export (SVG, Lottie): once per exported frame, never per animation frame of the studio.
+get_target_property(INK_EXPORT_SOURCES ink_export SOURCES)
+ink_compile_cold(${INK_EXPORT_SOURCES})
 # The bindings called once per user action; not those of every frame (pointer batches, the frame,
 # the stats, the snapshot), nor the GL backend and the page. The studio is compiled for speed
 # whole: a pointer batch touches its snapshot, whose parts read every area (a drag previewed on
