@@ -18,6 +18,14 @@ const slide = (id, value) => byTestId(id).evaluate((el, v) => {
 }, value);
 const typeValue = async (id, value) => { await byTestId(id).fill(String(value)); await byTestId(id).press('Enter'); };
 const rows = (img, y0, y1) => inkCount(img, 140, y0, 460, y1);
+// Camera view frames the camera's output on the canvas; these tests compare its picture with the
+// extremes as drawn, so they show it unscaled from the canvas's corner, as the paper was.
+const inner = (img, m = 4) => {
+  const w = img.width - 2 * m, h = img.height - 2 * m, data = new Uint8Array(w * h * 4);
+  for (let y = 0; y < h; ++y) data.set(img.data.subarray(4 * ((y + m) * img.width + m), 4 * ((y + m) * img.width + m + w)), 4 * y * w);
+  return { width: w, height: h, data };
+};
+const unscaled = () => studio.call((ib) => ib.setView({ panX: 0, panY: 0, zoom: 1 }));
 
 let modelId, sideImage;
 
@@ -73,7 +81,9 @@ test('keys on the yaw at frames 0 and 23 play from the front to the side extreme
 
   await typeValue('tl-frame', 0);
   if ((await byTestId('tl-loop').getAttribute('aria-pressed')) === 'true') await byTestId('tl-loop').click();
+  await studio.call((ib) => ib.setOutput({ safeArea: false }));
   await byTestId('tl-play').click();
+  await unscaled();
   const shots = [];
   for (let i = 0; i < 3; i++) {
     await page.waitForTimeout(250);
@@ -86,19 +96,22 @@ test('keys on the yaw at frames 0 and 23 play from the front to the side extreme
   await page.waitForFunction(() => !window.inkbetween.playing(), null, { timeout: 5000 });
   assert.equal(await studio.call((ib) => ib.frame()), 23, 'stops on the last frame');
   const end = await studio.pixels();
-  const diff = differingPixels(end, sideImage);
+  // The field's 1.5 px frame runs along the canvas's top and left edges: compare inside them.
+  const diff = differingPixels(inner(end), inner(sideImage));
   assert.ok(diff < 40, `the last frame is the side extreme (${diff} pixels differ)`);
   assert.ok(rows(end, 300, 320) > 500);
 });
 
 test('after a reload from the autosave the animation is the same', async () => {
   await studio.call((ib) => ib.goToFrame(12));
+  await unscaled();
   const before = await studio.pixels();
   assert.ok(rows(before, 140, 330) > 500, 'frame 12 shows the drawing');
   await studio.call((ib) => ib.autosaveNow());
   await studio.reload();
   assert.equal(await studio.call((ib) => ib.models().length), 1);
   await typeValue('tl-frame', 12);
+  await unscaled();
   const after = await studio.pixels();
   assert.ok(samePixels(before, after), `frame 12 after reload (${differingPixels(before, after)} pixels differ)`);
 });

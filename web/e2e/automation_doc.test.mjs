@@ -120,6 +120,9 @@ const PROBES = {
   stats: { call: (ib) => ib.stats() },
   snapshot: { call: (ib) => ib.snapshot() },
   getView: { call: (ib) => ib.getView() },
+  output: { call: (ib) => ib.output() },
+  setOutput: { call: (ib) => ib.setOutput({}), refused: (ib) => ib.setOutput({ width: 3 }) },
+  exportFile: { call: (ib) => ib.exportFile({ format: 'svg', frames: '0' }), refused: (ib) => ib.exportFile({ format: 'svg', frames: '0-99999' }) },
   strokePath: { call: (ib) => ib.strokePath(0) },
   message: { call: (ib) => ib.message() },
   setBrushStyle: { call: (ib) => ib.setBrushStyle({}), refused: (ib) => ib.setBrushStyle({ kind: 'crayon' }) },
@@ -207,7 +210,7 @@ test('every documented shape is what the page returns, field for field', async (
   await studio.call((ib) => ib.saveGroup('all'));
   for (const member of ['pointPick', 'groups', 'modelInfo', 'deformSettings']) await check(member);
   await studio.call((ib) => { ib.addInstance(); ib.setKey({ object: ib.scene().instances[0].id, property: 'yaw', frame: 3, value: 20 }); });
-  for (const member of ['scene', 'timeline', 'snapshot', 'loadProject']) await check(member);
+  for (const member of ['scene', 'timeline', 'snapshot', 'loadProject', 'output', 'setOutput', 'exportFile']) await check(member);
   const hand = readFileSync(new URL('../../public/examples/hand.inkbetween.json', import.meta.url), 'utf8');
   assert.deepEqual(await studio.call((ib, text) => ib.loadProject(text), hand), { ok: true });
   const parts = await studio.call((ib) => ib.modelInfo(ib.models()[0].id).parts.map((p) => p.id));
@@ -216,7 +219,7 @@ test('every documented shape is what the page returns, field for field', async (
   for (const member of ['skeleton', 'bonePose', 'copyPose', 'screenBones']) await check(member);
   const checked = new Set(['stats', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'models',
     'modelInfo', 'sliders', 'sortingOrder', 'drawingPath', 'pointPick', 'groups', 'deformSettings', 'scene', 'timeline',
-    'snapshot', 'loadProject', 'skeleton', 'bonePose', 'copyPose', 'screenBones']);
+    'snapshot', 'loadProject', 'output', 'setOutput', 'exportFile', 'skeleton', 'bonePose', 'copyPose', 'screenBones']);
   assert.deepEqual(shapes.map((s) => s.member).filter((m) => !checked.has(m)), [], 'every shape was checked');
   assert.deepEqual(results, []);
   assert.deepEqual(studio.errors, []);

@@ -45,6 +45,9 @@ export async function figure() {
   const bound = [core.bindPart(model, upper, shoulder), core.bindPart(model, fore, elbow)];
   const inst = ok(core.addInstance(model), 'addInstance');
   core.setCameraView(true);
+  // Camera view frames the output's field on the canvas; the gestures below are written in
+  // picture px, so the canvas shows the picture unscaled from its corner.
+  ok(core.setView(0, 0, 1), 'setView');
   core.goToFrame(0);
   core.frame();
   return { core, model, torso, upper, fore, shoulder, elbow, inst, bound };
