@@ -18,8 +18,8 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
   Object.assign(api, {
     getProject: () => studio.getProject(),
     projectText: () => studio.projectText(),
-    loadProject: (objectOrText) => { const r = studio.open(objectOrText); frame(); return r; },
-    newProject: () => { studio.newProject(); frame(); },
+    loadProject: (objectOrText) => { const r = studio.open(objectOrText); if (r.ok) files.forgetFile(); frame(); return r; },
+    newProject: () => { studio.newProject(); files.forgetFile(); frame(); },
     stats: () => studio.stats(),
     renderNow: frame,
     snapshot: () => {

@@ -17,9 +17,10 @@ export function makeCommands(studio, view, files, panels) {
     'view.fit': () => view.fitToDrawing(),
     'view.zoomIn': () => view.zoomBy(1.25),
     'view.zoomOut': () => view.zoomBy(1 / 1.25),
-    'file.new': () => { if (studio.mayReplace('Start a new project')) studio.newProject(); },
+    'file.new': () => { if (studio.mayReplace('Start a new project')) { studio.newProject(); files.forgetFile(); } },
     'file.open': () => files.chooseFile(),
     'file.save': () => files.save(),
+    'file.saveAs': () => files.saveAs(),
   };
 }
 

@@ -136,7 +136,7 @@ export class Panels {
     button.addEventListener('click', (e) => { e.stopPropagation(); show(items.hidden); });
     document.addEventListener('pointerdown', (e) => { if (!items.contains(e.target) && e.target !== button) show(false); });
     document.addEventListener('keydown', (e) => { if (e.key === 'Escape') show(false); });
-    const entries = { 'file-new': 'file.new', 'file-open': 'file.open', 'file-save': 'file.save', 'file-export': 'file.export' };
+    const entries = { 'file-new': 'file.new', 'file-open': 'file.open', 'file-save': 'file.save', 'file-save-as': 'file.saveAs', 'file-export': 'file.export' };
     for (const [id, name] of Object.entries(entries)) {
       $(id).addEventListener('click', () => { show(false); commands[name](); });
     }

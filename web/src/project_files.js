@@ -1,5 +1,8 @@
-// File menu: New, Open (picker and drag-and-drop), Save (File System Access API where there
-// is one, else a download), and the examples shipped in public/examples/.
+// File menu: New, Open (picker and drag-and-drop), Save (in place once the file has a handle,
+// through the File System Access API where there is one, else a download), Save As, and the
+// examples shipped in public/examples/. Files may be gzip-compressed (.inkbetween.json.gz).
+import { projectBytesFor, projectTextOf } from './project_bytes.js';
+
 export const EXAMPLES = [
   { title: 'Bouncing ball (extremes)', url: 'examples/bouncing-ball.inkbetween.json' },
   { title: 'House: four extremes, camera orbit', url: 'examples/house.inkbetween.json' },
@@ -10,6 +13,8 @@ export const EXAMPLES = [
 ];
 
 const kept = () => ({ ok: false, error: 'the open project was kept' });
+const FILE_TYPES = [{ description: 'Inkbetween project', accept: { 'application/json': ['.json'], 'application/gzip': ['.gz'] } }];
+const hasPicker = () => typeof window.showSaveFilePicker === 'function';
 
 export function saveFileName(name) { return `${name || 'untitled'}.inkbetween.json`; }
 
@@ -17,6 +22,9 @@ export class ProjectFiles {
   constructor(studio, fileInput) {
     this.studio = studio;
     this.fileInput = fileInput;
+    // The file Save writes to in place: set by Save As (or the first Save) and by Open through
+    // the picker; forgotten by New, the examples and opens without a handle (input, drop).
+    this.handle = null;
     fileInput.addEventListener('change', async () => {
       const file = fileInput.files?.[0];
       fileInput.value = '';
@@ -24,14 +32,36 @@ export class ProjectFiles {
     });
   }
 
-  chooseFile() { this.fileInput.click(); }
+  async chooseFile() {
+    if (typeof window.showOpenFilePicker !== 'function') return this.fileInput.click();
+    let handle;
+    try {
+      [handle] = await window.showOpenFilePicker({ types: FILE_TYPES });
+    } catch (e) {
+      if (e?.name === 'AbortError') return kept();
+      return this.fileInput.click();
+    }
+    return this.openFile(await handle.getFile(), handle);
+  }
 
   /// Opens a file the animator chose or dropped, asking first when the open project holds work.
-  async openFile(file) {
+  /// `handle`: where Save writes it back, when the browser gave one.
+  async openFile(file, handle = null) {
     if (!this.studio.mayReplace(`Open “${file.name}”`)) return kept();
-    const text = await file.text();
-    return this.studio.open(text, file.name);
+    let text;
+    try {
+      text = await projectTextOf(new Uint8Array(await file.arrayBuffer()));
+    } catch (e) {
+      this.studio.status.error(`“${file.name}” could not be opened: ${e.message}. Your drawing is unchanged.`);
+      return { ok: false, error: e.message };
+    }
+    const r = this.studio.open(text, file.name);
+    if (r.ok) this.handle = handle;
+    return r;
   }
+
+  /// New and the examples have no file of their own: the next Save asks where.
+  forgetFile() { this.handle = null; }
 
   /// Opens an example; `ask` false for scripts (window.inkbetween), which answer no dialogs.
   async openExample(url, { ask = true } = {}) {
@@ -42,35 +72,60 @@ export class ProjectFiles {
       this.studio.status.error(`The example ${url} could not be fetched (${res.status}).`);
       return { ok: false, error: `HTTP ${res.status}` };
     }
-    return this.studio.open(await res.text(), url.split('/').pop());
+    const r = this.studio.open(await res.text(), url.split('/').pop());
+    if (r.ok) this.forgetFile();
+    return r;
   }
 
+  /// Save (Ctrl+S): in place once the project has a file handle, else as Save As does.
   async save() {
-    const text = this.studio.projectText();
+    if (this.handle) return this.#write(this.handle);
+    return this.saveAs();
+  }
+
+  /// Save As (Ctrl+Shift+S): asks where (File System Access), or downloads. A name ending in
+  /// .gz is written gzip-compressed.
+  async saveAs() {
     const name = saveFileName(this.studio.name);
-    if (typeof window.showSaveFilePicker === 'function') {
+    if (hasPicker()) {
+      let handle;
       try {
-        const handle = await window.showSaveFilePicker({
-          suggestedName: name,
-          types: [{ description: 'Inkbetween project', accept: { 'application/json': ['.json'] } }],
-        });
-        const out = await handle.createWritable();
-        await out.write(text);
-        await out.close();
-        this.studio.status.info(`Saved ${handle.name}`);
-        return;
+        handle = await window.showSaveFilePicker({ suggestedName: name, types: FILE_TYPES });
       } catch (e) {
-        if (e?.name === 'AbortError') return;
+        if (e?.name === 'AbortError') return { ok: false, error: 'not saved' };
         console.warn('showSaveFilePicker failed, downloading instead', e);
       }
+      if (handle) {
+        const r = await this.#write(handle);
+        if (r.ok) this.handle = handle;
+        return r;
+      }
     }
-    const url = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
+    const bytes = await projectBytesFor(this.studio.projectText(), name);
+    const url = URL.createObjectURL(new Blob([bytes], { type: 'application/json' }));
     const a = Object.assign(document.createElement('a'), { href: url, download: name });
     document.body.append(a);
     a.click();
     a.remove();
     setTimeout(() => URL.revokeObjectURL(url), 1000);
     this.studio.status.info(`Saved ${name}`);
+    return { ok: true, name };
+  }
+
+  async #write(handle) {
+    try {
+      const bytes = await projectBytesFor(this.studio.projectText(), handle.name);
+      const out = await handle.createWritable();
+      await out.write(bytes);
+      await out.close();
+      this.studio.status.info(`Saved ${handle.name}`);
+      return { ok: true, name: handle.name };
+    } catch (e) {
+      // A full disk or a revoked permission: say so; the project stays open and unchanged.
+      const why = e?.name === 'QuotaExceededError' ? 'the disk is full' : (e?.message || String(e));
+      this.studio.status.error(`Could not save ${handle.name}: ${why}. Your drawing is still open; try Save As.`);
+      return { ok: false, error: why };
+    }
   }
 
   /// Dropping a file anywhere on the page opens it.

@@ -18,6 +18,7 @@ export function commandForKey(e) {
   if (e.altKey) return null;
   if (command) {
     if (key === 'z' && e.shiftKey) return 'edit.redo';
+    if (key === 's' && e.shiftKey) return 'file.saveAs';
     if (key === '=' || key === '+' || key === '-' || key === '0') return null;  // browser zoom
     return withCommand[key] ?? null;
   }

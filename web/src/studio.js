@@ -111,7 +111,7 @@ export class Studio {
 /// The project's name from its file name ("walk.inkbetween.json" -> "walk"), else from the file.
 export function projectName(fileName, nameInFile) {
   if (fileName) {
-    const base = String(fileName).split(/[\\/]/).pop().replace(/(\.inkbetween)?\.json$/i, '');
+    const base = String(fileName).split(/[\\/]/).pop().replace(/(\.inkbetween)?\.json(\.gz)?$/i, '');
     if (base) return base;
   }
   return typeof nameInFile === 'string' && nameInFile ? nameInFile : 'untitled';

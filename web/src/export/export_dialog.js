@@ -48,7 +48,10 @@ export class ExportDialog {
   open() {
     this.#showOutput();
     if (!this.root.open) this.root.showModal();
-    if (!this.job) this.#say('');
+    if (!this.job) {
+      this.#say('');
+      this.el.progress.hidden = true;
+    }
   }
 
   close() {
@@ -79,7 +82,9 @@ export class ExportDialog {
 
   #formatChanged() {
     const f = this.el.format.value;
-    this.el.frames.disabled = !FORMATS[f].range && f === 'lottie';
+    // One-frame formats take one frame (the current one unless typed); Lottie is the timeline.
+    this.el.frames.disabled = f === 'lottie';
+    this.el.frames.placeholder = f === 'lottie' ? 'whole timeline' : FORMATS[f].range ? 'all' : 'current';
     this.el.paletteLabel.hidden = f !== 'gif';
   }
 
