@@ -20,6 +20,7 @@ import { Panels } from './panels.js';
 import { SlidersPanel } from './sliders_panel.js';
 import { EXAMPLES, ProjectFiles } from './project_files.js';
 import { ExportDialog } from './export/export_dialog.js';
+import { goOffline } from './offline.js';
 import { shortcutsHelp } from './shortcuts_help.js';
 import { commandForKey } from './shortcuts.js';
 import { StatusLine } from './status.js';
@@ -112,6 +113,9 @@ async function start() {
 
   completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform, exporter });
   Object.assign(window.inkbetween, skeletonAutomation(studio, skeleton, bonePose));
+  // After the first frame, not before it: caching for offline use never delays start-up.
+  const offline = new Promise((resolve) => setTimeout(() => goOffline(EXAMPLES.map((e) => e.url)).then(resolve), 0));
+  window.inkbetween.offlineReady = () => offline;
   studio.renderNow();
   document.body.classList.add('ready');
   if (restore.failed) showUnreadable(status, restore);
