@@ -235,6 +235,10 @@ test('a transparent background exports with alpha; the output survives save and 
   let opaque = 0;
   for (let i = 3; i < img.data.length; i += 4) if (img.data[i] === 255) ++opaque;
   assert.ok(opaque > 5000, `the house is opaque (${opaque} px)`);
+  const gif = await exportFile({ format: 'gif', frames: '0-1' });
+  assert.ok(gif.ok, gif.error);
+  assert.ok(gifInfo(bytesOf(gif)).frames.every((f) => f.transparent), 'the GIF has a transparent colour');
+  for (const f of gifInfo(bytesOf(await exportFile({ format: 'gif', frames: '0-1' }))).frames) assert.equal(f.width, 640);
   assert.match(await studio.call((ib) => ib.projectText()), /"output":\{"width":640,"height":640,"background":"transparent","safeArea":true\}/);
   await studio.call((ib) => ib.autosaveNow());
   await studio.reload();

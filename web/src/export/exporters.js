@@ -116,7 +116,9 @@ async function video(job) {
   const target = new mb.BufferTarget();
   const output = new mb.Output({ format: kind.format(mb), target });
   const canvas = renderOutputFrame(job.core, job.from);
-  const source = new mb.CanvasSource(canvas, { codec: kind.codec, bitrate: mb.QUALITY_HIGH });
+  // A transparent background stays transparent in WebM (VP9 keeps alpha); MP4 (H.264) has none.
+  const alpha = job.output.background === 'transparent' && job.format === 'webm' ? 'keep' : 'discard';
+  const source = new mb.CanvasSource(canvas, { codec: kind.codec, quality: mb.QUALITY_HIGH, alpha });
   output.addVideoTrack(source, { frameRate: job.fps });
   await output.start();
   try {
