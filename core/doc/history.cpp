@@ -14,6 +14,7 @@ void History::commit(Document& doc, Edit edit) {
 
 void History::record(Edit edit) {
   ++revision_;
+  if (observer_) observer_(edit);
   redo_.clear();
   undo_.push_back(std::move(edit));
   while (undo_.size() > depth_) undo_.pop_front();
@@ -22,6 +23,7 @@ void History::record(Edit edit) {
 bool History::undo(Document& doc) {
   if (undo_.empty()) return false;
   revertEdit(doc, undo_.back());
+  if (observer_) observer_(undo_.back());
   redo_.push_back(std::move(undo_.back()));
   undo_.pop_back();
   ++revision_;
@@ -31,6 +33,7 @@ bool History::undo(Document& doc) {
 bool History::redo(Document& doc) {
   if (redo_.empty()) return false;
   applyEdit(doc, redo_.back());
+  if (observer_) observer_(redo_.back());
   undo_.push_back(std::move(redo_.back()));
   redo_.pop_back();
   ++revision_;

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -45,12 +46,17 @@ class History {
   /// For changes made outside commit/undo/redo (live previews while dragging, replacing the
   /// document), so caches still see them.
   void noteChange() { ++revision_; }
+  /// Called with every edit the document takes through the history (commit, record, undo,
+  /// redo; undo and redo pass the step taken back or done again), after it is applied: lets
+  /// the autosave know which records changed without comparing the document.
+  void observeSteps(std::function<void(const Edit&)> observer) { observer_ = std::move(observer); }
 
  private:
   std::size_t depth_;
   std::deque<Edit> undo_;
   std::vector<Edit> redo_;
   std::uint64_t revision_ = 1;
+  std::function<void(const Edit&)> observer_;
 };
 
 }  // namespace ink

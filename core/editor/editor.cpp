@@ -32,6 +32,8 @@ void Editor::replaceDocument(Document doc) {
 
 std::uint64_t Editor::documentRevision() const { return s_->ctx.history.revision(); }
 
+void Editor::observeSteps(std::function<void(const Edit&)> observer) { s_->ctx.history.observeSteps(std::move(observer)); }
+
 void Editor::pointer(const double* records, std::size_t count) {
   using namespace pointer_record;
   State& s = *s_;

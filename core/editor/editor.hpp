@@ -3,6 +3,7 @@
 // document. Knows nothing of the DOM, GL or Emscripten; the wasm app and the tests drive it the
 // same way, with recorded input.
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@
 #include "core/deform/deform_settings.hpp"
 #include "core/doc/document.hpp"
 #include "core/doc/drawing_ref.hpp"
+#include "core/doc/edit.hpp"
 #include "core/group/point_group.hpp"
 #include "core/group/point_selection.hpp"
 #include "core/model/model.hpp"
@@ -68,6 +70,8 @@ class Editor {
   /// Bumped on every change to the document: strokes of any drawing, models, extremes,
   /// channels, parts, sorting order, scene and timeline (for render caches and autosave).
   std::uint64_t documentRevision() const;
+  /// `observer(edit)` after every edit the document takes through the undo history (History::observeSteps).
+  void observeSteps(std::function<void(const Edit&)> observer);
 
   /// Feeds `count` records of pointer_record::kSize doubles; positions are canvas CSS px and
   /// are mapped into the scene through the current view.

@@ -148,6 +148,8 @@ std::vector<Key> keysInFileOrder(const std::vector<Key>& keys) {
   return out;
 }
 
+void writeModel(TextOut& out, const DocumentModel& m) { model(out, m); }
+
 void writeModels(TextOut& out, const std::vector<DocumentModel>& models) {
   out.raw("[");
   for (std::size_t i = 0; i < models.size(); ++i) {

@@ -1,11 +1,13 @@
-// Saving: the Document as compact JSON, one stroke per line. Field order puts format and
-// version first, so readers know what they read before they read it; format 2's models, scene
-// and timeline follow the sketch layer (model_writer.cpp), then format 3's groups, deformation
-// settings and brush tips (group_writer.cpp, brush_writer.cpp).
+// Saving: the Document as compact JSON, one stroke per line, in the layout of
+// project_layout.hpp. Field order puts format and version first, so readers know what they read
+// before they read it; format 2's models, scene and timeline follow the sketch layer
+// (model_writer.cpp), then format 3's groups, deformation settings and brush tips
+// (group_writer.cpp, brush_writer.cpp).
 #include <algorithm>
 
 #include "core/io/load_limits.hpp"
 #include "core/io/project_json.hpp"
+#include "core/io/project_layout.hpp"
 #include "core/io/project_writer_parts.hpp"
 #include "core/io/stroke_ids.hpp"
 #include "core/io/text_out.hpp"
@@ -137,9 +139,7 @@ std::size_t expectedBytes(const Document& doc) {
 }  // namespace
 }  // namespace io
 
-std::string saveProject(const Document& doc) {
-  io::TextOut out;
-  out.reserve(io::expectedBytes(doc));
+void io::writeHead(TextOut& out, const Document& doc) {
   out.raw("{\"format\":\"inkbetween\",\"version\":");
   out.integer(kFormatVersion);
   out.raw(",\"name\":");
@@ -148,24 +148,30 @@ std::string saveProject(const Document& doc) {
   io::color(out, doc.paper);
   out.raw(",\"nextId\":");
   out.integer(std::int64_t(io::safeNextId(doc, doc.nextId)));
-  out.raw(",\n\"sampleLayout\":[\"x\",\"y\",\"pressure\",\"tiltX\",\"tiltY\",\"timeMs\"],\n\"strokes\":[");
-  for (std::size_t i = 0; i < doc.strokes.size(); ++i) {
-    out.raw(i ? ",\n" : "\n");
-    io::writeStroke(out, doc.strokes[i]);
-  }
-  out.raw("\n],\n\"models\":");
-  io::writeModels(out, doc.models);
-  out.raw(",\n\"scene\":");
-  io::writeScene(out, doc.scene);
-  out.raw(",\n\"timeline\":");
-  io::writeTimeline(out, doc.timeline);
-  out.raw(",\n\"groups\":");
-  io::writeGroups(out, doc.groups, doc.strokes);
-  out.raw(",\n\"deform\":");
-  io::writeDeform(out, doc.deform);
-  out.raw(",\n\"tips\":");  // last: the largest lines of the file
-  io::writeTips(out, doc.tips);
-  out.raw("}\n");
+  out.raw(",\n\"sampleLayout\":[\"x\",\"y\",\"pressure\",\"tiltX\",\"tiltY\",\"timeMs\"]");
+}
+
+namespace {
+// Every piece of the file straight from the document.
+struct DocumentPieces {
+  const Document& doc;
+  void head(io::TextOut& out) const { io::writeHead(out, doc); }
+  std::size_t strokeCount() const { return doc.strokes.size(); }
+  void stroke(io::TextOut& out, std::size_t i) const { io::writeStroke(out, doc.strokes[i]); }
+  std::size_t modelCount() const { return doc.models.size(); }
+  void model(io::TextOut& out, std::size_t i) const { io::writeModel(out, doc.models[i]); }
+  void scene(io::TextOut& out) const { io::writeScene(out, doc.scene); }
+  void timeline(io::TextOut& out) const { io::writeTimeline(out, doc.timeline); }
+  void groups(io::TextOut& out) const { io::writeGroups(out, doc.groups, doc.strokes); }
+  void deform(io::TextOut& out) const { io::writeDeform(out, doc.deform); }
+  void tips(io::TextOut& out) const { io::writeTips(out, doc.tips); }
+};
+}  // namespace
+
+std::string saveProject(const Document& doc) {
+  io::TextOut out;
+  out.reserve(io::expectedBytes(doc));
+  io::writeProjectLayout(out, DocumentPieces{doc});
   return out.take();
 }
 

@@ -9,7 +9,10 @@
 
 namespace ink::io {
 
+/// The top-level fields before the strokes: format, version, name, paper, nextId, sampleLayout.
+void writeHead(TextOut& out, const Document& doc);
 void writeStroke(TextOut& out, const Stroke& s);
+void writeModel(TextOut& out, const DocumentModel& m);
 void writeModels(TextOut& out, const std::vector<DocumentModel>& models);
 void writeScene(TextOut& out, const Scene& scene);
 void writeTimeline(TextOut& out, const Timeline& timeline);
