@@ -9,7 +9,7 @@
 #include "core/studio/studio_names.hpp"
 
 namespace ink {
-Studio::Studio() = default;
+Studio::Studio() { journalEdits(); }
 Studio::~Studio() = default;
 
 Shown Studio::shown() const {
@@ -205,6 +205,7 @@ Result<> Studio::openProject(std::string_view text) {
   Result<Document> r = ink::loadProject(text);
   if (!r) return refuse(r.error().empty() ? "the file could not be read" : r.error());
   editor_.replaceDocument(std::move(r).value());
+  journal_.replaceAll();
   // The opened file may hold the ids of the drawing edited before: start on its sketch layer.
   editor_.setTarget(DrawingRef{});
   resetView();
@@ -218,6 +219,7 @@ Result<> Studio::openProject(std::string_view text) {
 
 void Studio::newProject() {
   editor_.replaceDocument(Document{});
+  journal_.replaceAll();
   editor_.setTarget(DrawingRef{});
   resetView();
   sync();

@@ -21,10 +21,12 @@
 #include "core/editor/editor.hpp"
 #include "core/model/surrounding.hpp"
 #include "core/render/frame_builder.hpp"
+#include "core/studio/autosave_changes.hpp"
 #include "core/studio/brush_settings.hpp"
 #include "core/studio/channel_sliders.hpp"
 #include "core/studio/model_info.hpp"
 #include "core/studio/playhead.hpp"
+#include "core/studio/record_journal.hpp"
 #include "core/studio/scene_info.hpp"
 #include "core/studio/shown_drawing.hpp"
 #include "core/studio/skeleton_info.hpp"
@@ -308,6 +310,18 @@ class Studio {
   Result<> setBoneKeyInterpolation(const std::string& instanceId, const std::string& boneId, double frame,
                                    std::string_view interpolation, double tension, double continuity, double bias);
 
+  // ---- Autosave: the project in records, written as they change (studio_autosave.cpp) ----
+  /// The records changed after stamp `since` (what a previous call returned, once stored; 0 when
+  /// nothing is stored): every edit through the undo history (commit, undo, redo) marks the
+  /// records it changes, New and Open mark all. A live preview (a drag not yet let go) marks
+  /// nothing until it is committed.
+  AutosaveChanges autosaveChanges(std::uint64_t since) const;
+  /// The stamp of the latest change of a record.
+  std::uint64_t autosaveStamp() const { return journal_.stamp(); }
+  /// The project text of a stored record set (exactly saveProject's of the document it came
+  /// from), to open with openProject; refused when a record it needs is missing.
+  static Result<std::string> assembleAutosave(const std::vector<io::ProjectRecord>& records);
+
   // ---- What the panels show (snapshot.cpp) ----
   /// The snapshot's revision: moves with every change a panel shows (document, selection, tool,
   /// sliders, playhead, settings); brings the snapshot up to date to know.
@@ -317,6 +331,8 @@ class Studio {
 
  private:
   friend class SnapshotBuilder;
+  /// Has the history tell the journal which records each edit changes (studio_autosave.cpp).
+  void journalEdits();
   /// Marks the panels' state as changed.
   void touch() { ++touched_; }
   /// Keeps the selected model, its sliders and the target consistent after undo, redo or a
@@ -368,6 +384,8 @@ class Studio {
   std::uint64_t rigRevision_ = 0;
   std::uint64_t touched_ = 1;
   SnapshotCache snapshot_;
+  RecordJournal journal_;                 // when each record last changed, for the autosave
+  std::vector<std::string> touchedKeys_;  // scratch of journalEdits
 };
 
 }  // namespace ink
