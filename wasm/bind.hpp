@@ -20,5 +20,6 @@ void bindTimeline(StudioClass& c);  // bind_timeline.cpp
 void bindBrushes(StudioClass& c);   // bind_brushes.cpp
 void bindGroups(StudioClass& c);    // bind_groups.cpp
 void bindSkeleton(StudioClass& c);  // bind_skeleton.cpp
+void bindAutosave(StudioClass& c);  // bind_autosave.cpp
 
 }  // namespace ink

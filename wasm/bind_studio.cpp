@@ -13,4 +13,5 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
   bindBrushes(c);
   bindGroups(c);
   bindSkeleton(c);
+  bindAutosave(c);
 }

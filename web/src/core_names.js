@@ -39,6 +39,8 @@ export const STUDIO_METHODS = Object.freeze([
   'setPoseInstance', 'poseInstance', 'bonePose', 'poseBone', 'reachFor', 'flipBend', 'setIkChainLength',
   'ikChainLength', 'copyPose', 'pastePose', 'createPartExtreme', 'partOrder', 'screenBones',
   'moveBoneKey', 'deleteBoneKey', 'setBoneKeyInterpolation',
+  // The autosave's records (wasm/bind_autosave.cpp)
+  'autosaveChanges', 'autosaveStamp', 'assembleAutosave',
 ]);
 
 /// Module-level names the page and the tests rely on (besides the Studio class).
