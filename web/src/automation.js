@@ -1,6 +1,8 @@
 // window.inkbetween: the surface tests and scripts drive the studio through (docs/automation.md).
 // Members go through the panels as their controls do; a refused call returns false, '' or null
 // as documented and its reason shows in the status line (message()).
+import { readAutosave } from './autosave.js';
+
 export function makeAutomation({ ready, canvas }) {
   const api = { ready, canvas };
   return api;
@@ -50,6 +52,9 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     revision: () => core.documentRevision(),
     autosaveNow: () => studio.autosave.flush(),
     autosavePending: () => studio.autosave.pending,
+    autosaveState: () => ({ owner: studio.autosave.owner.state, writes: studio.autosave.writes, ...studio.autosave.figures }),
+    autosavedText: async () => (await readAutosave(core))?.text ?? null,
+    autosaveTakeOver: () => studio.autosave.takeOver(),
     message: () => ({ text: studio.status.text, kind: studio.status.kind }),
     openExample: (i = 0) => files.openExample(files.examples[i].url, { ask: false }),
     projectName: () => studio.name,

@@ -1,97 +1,170 @@
-// Autosave of the open project to IndexedDB (localStorage is too small for big drawings):
-// written a moment after the last change, read back when the page opens.
-const DB = 'inkbetween';
-const STORE = 'autosave';
-const KEY = 'current';
-/// Where an autosave that could not be opened is kept (never written by autosave itself).
-export const UNREADABLE_KEY = 'autosave-unreadable';
+// Autosave of the open project to IndexedDB, durable at each committed edit: in the frame an
+// edit is committed (pen-up, undo, any command), the core says which of the project's records
+// changed (Studio::autosaveChanges) and they go out in one transaction; a write still under way
+// gathers the next edits into the one after it. Read back when the page opens, the records are
+// assembled by the core into a project text opened as any file is. Only the tab holding the
+// autosave writes (autosave_owner.js).
+import { PendingChanges } from './autosave_batch.js';
+import { pageOwner } from './autosave_owner.js';
+import { AutosaveStore, newEpoch, UNREADABLE_KEY } from './autosave_store.js';
 
-function openDb() {
-  return new Promise((resolve, reject) => {
-    const req = indexedDB.open(DB, 1);
-    req.onupgradeneeded = () => req.result.createObjectStore(STORE);
-    req.onsuccess = () => resolve(req.result);
-    req.onerror = () => reject(req.error);
-  });
+export { UNREADABLE_KEY };
+const store = new AutosaveStore();
+const owner = typeof window === 'undefined' ? null : pageOwner();
+
+/// The last autosave as {text, name, savedAt, epoch?}: the project text the stored records
+/// assemble into, or an earlier page's whole text; when the records cannot be assembled, text
+/// holds them as one JSON object ({key: text}) and `error` says why. Null when none.
+export async function readAutosave(core) {
+  const stored = await store.read();
+  if (!stored) return null;
+  if (stored.legacy) return stored.legacy;
+  const { epoch, name, savedAt, records } = stored;
+  const r = core.assembleAutosave(records);
+  if (r.ok) return { text: r.value, name, savedAt, epoch };
+  const text = JSON.stringify(Object.fromEntries(records.map(({ key, text: t }) => [key, t])));
+  return { text, name, savedAt, error: `its records do not make a project (${r.error})` };
 }
 
-function run(mode, action) {
-  return openDb().then((db) => new Promise((resolve, reject) => {
-    const tx = db.transaction(STORE, mode);
-    const req = action(tx.objectStore(STORE));
-    tx.oncomplete = () => { db.close(); resolve(req.result); };
-    tx.onerror = () => { db.close(); reject(tx.error); };
-  }));
-}
-
-/// The last autosaved {text, name, savedAt}, or null.
-export function readAutosave() {
-  return run('readonly', (s) => s.get(KEY)).then((v) => v ?? null);
-}
-
-/// Moves the autosave that could not be opened out of autosave's way, in one transaction, so
-/// the next edit cannot overwrite it: to UNREADABLE_KEY, or, when that already holds another
-/// unreadable text, to a key of its own. Resolves to the key it is kept under.
+/// Moves the autosave that could not be opened out of autosave's way (autosave_store.js).
 export function setAsideUnreadable(record) {
-  let keptAt = UNREADABLE_KEY;
-  return run('readwrite', (s) => {
-    const req = s.get(UNREADABLE_KEY);
-    req.onsuccess = () => {
-      const earlier = req.result;
-      if (earlier && earlier.text !== record.text) keptAt = `${UNREADABLE_KEY}-${record.savedAt ?? Date.now()}`;
-      if (!earlier || keptAt !== UNREADABLE_KEY) s.put(record, keptAt);
-      s.delete(KEY);
-    };
-    return req;
-  }).then(() => keptAt);
+  const { text, name, savedAt } = record;
+  return store.setAsideUnreadable({ text, name, savedAt });
 }
 
 /// The record kept under `key` ({text, name, savedAt}), or null.
-export function readKept(key) {
-  return run('readonly', (s) => s.get(key)).then((v) => v ?? null);
-}
+export function readKept(key) { return store.readKept(key); }
 
 export class Autosave {
-  /// `snapshot()` returns {revision, text, name}; `delayMs` after the last change it is stored.
-  constructor(snapshot, delayMs = 600) {
-    this.snapshot = snapshot;
-    this.delayMs = delayMs;
-    this.savedRevision = -1;
-    this.timer = 0;
-    this.writing = Promise.resolve();
+  /// `name()` is the project's name on the page; `report(state, error?)` tells the animator:
+  /// 'failed' (a write failed), 'working' (a write succeeded after a failure), 'elsewhere',
+  /// 'taken' or 'owner' (who writes the autosave).
+  constructor(core, name, report = () => {}) {
+    this.core = core;
+    this.name = name;
+    this.report = report;
+    this.owner = owner;
+    this.pendingChanges = new PendingChanges();
+    this.revision = -1;
+    this.asked = 0;      // the core's stamp changes have been taken up to (pending or written)
+    this.saved = 0;      // the stamp the store holds (0: nothing of this page's; next write replaces all)
+    this.epoch = null;
+    this.savedName = undefined;
+    this.writing = null;
+    this.failing = false;
     this.suspended = false;
+    this.started = false;  // nothing is taken before the stored project is restored
+    this.waiters = [];
+    this.figures = { commits: 0, transactions: 0, failures: 0, lastCommitMs: 0, maxCommitMs: 0 };
+  }
+
+  /// After the autosave was opened: what is stored is this project (`restore.epoch` from a
+  /// restored record set; none after an earlier page's text or nothing: the first write then
+  /// writes every record). Then asks for the autosave lock and writes when the page is left.
+  start(restore = {}) {
+    this.started = true;
+    this.revision = this.core.documentRevision();
+    if (restore.epoch) {
+      this.asked = this.saved = this.core.autosaveStamp();
+      this.epoch = restore.epoch;
+      this.savedName = this.name();
+    }
+    window.addEventListener('pagehide', () => this.flush());
+    document.addEventListener('visibilitychange', () => {
+      if (document.visibilityState === 'hidden') this.flush();
+    });
+    // The lock was asked for when the page's modules loaded; from here on its changes count.
+    this.owner.onChange = (state) => this.#ownerChanged(state);
+    if (this.owner.state !== 'waiting') this.#ownerChanged(this.owner.state);
   }
 
   /// Stops all writes (when an unreadable autosave could not be set aside, it must not be
   /// overwritten).
-  suspend() {
-    this.suspended = true;
-    clearTimeout(this.timer);
-    this.timer = 0;
-  }
+  suspend() { this.suspended = true; }
 
-  /// Called after every frame: schedules a write when the document changed.
+  /// Whether this tab writes the autosave.
+  get writes() { return !this.suspended && this.owner.state === 'owner'; }
+
+  /// Called after every frame: when the document changed, the records that changed go out now.
   changed(revision) {
-    if (this.suspended || revision === this.savedRevision || this.timer) return;
-    this.timer = setTimeout(() => { this.timer = 0; this.flush(); }, this.delayMs);
+    if (revision === this.revision) return;
+    this.revision = revision;
+    this.#take();
   }
 
-  /// Marks the current state as stored (after restoring it).
-  markSaved(revision) { this.savedRevision = revision; }
-
-  /// Writes now if anything changed; resolves when stored.
+  /// Takes anything not yet taken and resolves when everything taken is stored (or failed).
   flush() {
-    clearTimeout(this.timer);
-    this.timer = 0;
-    this.writing = this.writing.then(() => {
-      if (this.suspended) return;
-      const { revision, text, name } = this.snapshot();
-      if (revision === this.savedRevision) return;
-      return run('readwrite', (s) => s.put({ text, name, savedAt: Date.now() }, KEY))
-        .then(() => { this.savedRevision = revision; });
-    }).catch((e) => console.warn('autosave failed', e));
-    return this.writing;
+    this.revision = this.core.documentRevision();
+    this.#take();
+    if (!this.pending) return Promise.resolve();
+    return new Promise((resolve) => this.waiters.push(resolve));
   }
 
-  get pending() { return this.timer !== 0; }
+  /// Whether changes wait for, or are in, a write.
+  get pending() { return this.writing !== null || (this.writes && !this.pendingChanges.empty); }
+
+  #take() {
+    if (!this.started || (!this.writes && this.owner.state !== 'waiting')) return;
+    const t0 = performance.now();
+    const changes = this.core.autosaveChanges(this.asked);
+    if (!changes.replaceAll && !changes.records.length && !changes.removed.length) return;
+    this.asked = changes.stamp;
+    this.pendingChanges.add(changes);
+    if (this.writes && !this.writing) this.#write();
+    const ms = performance.now() - t0;
+    this.figures.commits++;
+    this.figures.lastCommitMs = ms;
+    this.figures.maxCommitMs = Math.max(this.figures.maxCommitMs, ms);
+  }
+
+  #write() {
+    const batch = this.pendingChanges.take();
+    const epoch = batch.replaceAll ? newEpoch() : this.epoch;
+    const name = this.name();
+    const newName = batch.replaceAll || name !== this.savedName ? name : undefined;
+    this.figures.transactions++;
+    this.writing = store.write(batch, epoch, newName).then(() => {
+      this.saved = batch.stamp;
+      this.epoch = epoch;
+      if (newName !== undefined) this.savedName = newName;
+      if (this.failing) { this.failing = false; this.report('working'); }
+    }, (e) => {
+      // Nothing of the batch is stored: the next edit asks again from what is.
+      console.warn('autosave failed', e);
+      this.figures.failures++;
+      this.asked = this.saved;
+      this.pendingChanges.clear();
+      if (!this.failing) { this.failing = true; this.report('failed', e); }
+    }).then(() => {
+      this.writing = null;
+      if (this.writes && !this.pendingChanges.empty) this.#write();
+      else this.#wake();
+    });
+  }
+
+  #wake() {
+    const waiters = this.waiters;
+    this.waiters = [];
+    for (const resolve of waiters) resolve();
+  }
+
+  #ownerChanged(state) {
+    if (state === 'owner') {
+      // Held from the start (a reload) the records stored are this tab's; else they are another's.
+      if (this.tookOver) { this.asked = this.saved = 0; this.pendingChanges.clear(); }
+      this.revision = -1;
+      this.changed(this.core.documentRevision());
+    } else {
+      this.pendingChanges.clear();
+      this.#wake();
+    }
+    this.report(state);
+  }
+
+  /// Makes this tab the one that writes the autosave: every record of its project replaces what
+  /// the other tab stored, and the other tab stops writing.
+  takeOver() {
+    this.tookOver = true;
+    return this.owner.takeOver();
+  }
 }

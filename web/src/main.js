@@ -100,11 +100,7 @@ async function start() {
   files.acceptDrops(document.body, document.body);
 
   const restore = await restoreAutosave(core, studio);
-  studio.autosave.markSaved(core.documentRevision());
-  window.addEventListener('pagehide', () => studio.autosave.flush());
-  document.addEventListener('visibilitychange', () => {
-    if (document.visibilityState === 'hidden') studio.autosave.flush();
-  });
+  studio.autosave.start(restore);
 
   completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform });
   Object.assign(window.inkbetween, skeletonAutomation(studio, skeleton, bonePose));
@@ -117,12 +113,12 @@ async function start() {
 /// Opens the autosaved project. One that cannot be opened is set aside before anything can
 /// autosave over it (or, if that fails, autosave is suspended) and the studio starts empty.
 async function restoreAutosave(core, studio) {
-  const saved = await readAutosave().catch(() => null);
+  const saved = await readAutosave(core).catch(() => null);
   if (!saved?.text) return {};
-  const r = core.loadProject(saved.text);
+  const r = saved.error ? { ok: false, error: saved.error } : core.loadProject(saved.text);
   if (r.ok) {
     studio.name = saved.name || 'untitled';
-    return { restored: true };
+    return { restored: true, epoch: saved.epoch };
   }
   studio.newProject();
   const keptAt = await setAsideUnreadable(saved).catch((e) => { console.warn('could not set the autosave aside', e); return null; });

@@ -1,6 +1,7 @@
 // The running studio: the core, the frame loop, the panels' state, the open project's name,
 // autosave and the status line. Panels, shortcuts and window.inkbetween all act through it.
 import { Autosave } from './autosave.js';
+import { AutosaveNotice } from './autosave_notice.js';
 import { StudioState } from './studio_state.js';
 
 export class Studio {
@@ -15,9 +16,12 @@ export class Studio {
     this.listeners = new Set();
     this.onRefusedDrawing = () => {};
     this.framePending = false;
-    this.autosave = new Autosave(() => ({
-      revision: this.core.documentRevision(), text: this.core.saveProject(), name: this.name,
-    }));
+    const notice = new AutosaveNotice(document.querySelector('[data-testid="autosave-state"]'), status);
+    this.autosave = new Autosave(core, () => this.name, (state, e) => notice.show(state, e));
+    notice.bind(this.autosave);
+    // Input the page has not handed over yet (a pen-up just before the page is left) is
+    // committed first, so the autosave's own pagehide write holds it.
+    window.addEventListener('pagehide', () => this.#takeInput());
     this.requestFrame = this.requestFrame.bind(this);
   }
 
@@ -33,12 +37,7 @@ export class Studio {
   renderNow() {
     this.framePending = false;
     if (this.core.tick(performance.now())) this.requestFrame();
-    if (this.router) {
-      const batch = this.router.take();
-      // The core refuses input where the paper shows no drawing, and says why.
-      const r = this.core.pointer(batch.data, batch.count);
-      if (!r.ok) this.onRefusedDrawing(r.error);
-    }
+    this.#takeInput();
     this.core.frame();
     this.autosave.changed(this.core.documentRevision());
     const t0 = performance.now();
@@ -46,6 +45,15 @@ export class Studio {
     for (const f of this.listeners) f(this.state, changed);
     this.panelsMs = performance.now() - t0;
     return this.stats();
+  }
+
+  /// Hands the queued pointer records to the core (one call).
+  #takeInput() {
+    if (!this.router) return;
+    const batch = this.router.take();
+    // The core refuses input where the paper shows no drawing, and says why.
+    const r = this.core.pointer(batch.data, batch.count);
+    if (!r.ok) this.onRefusedDrawing(r.error);
   }
 
   /// The core's figures of the last frame, and the page's time bringing its panels up to date
