@@ -140,6 +140,7 @@ const PROBES = {
   bonePose: { call: (ib) => ib.bonePose(ib.skeleton().bones[0].id), rigged: true },
   copyPose: { call: (ib) => ib.copyPose(), rigged: true },
   screenBones: { call: (ib) => ib.screenBones(), rigged: true },
+  autosaveState: { call: (ib) => ib.autosaveState() },
 };
 
 /// The documented shapes and the member each belongs to.
@@ -198,7 +199,7 @@ test('every documented shape is what the page returns, field for field', async (
   };
   const png = [...readFileSync(new URL('../../native_tests/data/tips/grey1.png', import.meta.url))];
   assert.ok(await studio.call((ib, bytes) => ib.loadBrushTip('grain.png', bytes), png));
-  for (const member of ['stats', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips']) await check(member);
+  for (const member of ['stats', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'autosaveState']) await check(member);
   await studio.call((ib) => { ib.selectAll(); ib.createModel('box'); });
   await studio.page.getByTestId('part-add').click();
   for (const member of ['models', 'sliders', 'sortingOrder', 'drawingPath']) await check(member);
@@ -216,7 +217,7 @@ test('every documented shape is what the page returns, field for field', async (
   for (const member of ['skeleton', 'bonePose', 'copyPose', 'screenBones']) await check(member);
   const checked = new Set(['stats', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'models',
     'modelInfo', 'sliders', 'sortingOrder', 'drawingPath', 'pointPick', 'groups', 'deformSettings', 'scene', 'timeline',
-    'snapshot', 'loadProject', 'skeleton', 'bonePose', 'copyPose', 'screenBones']);
+    'snapshot', 'loadProject', 'skeleton', 'bonePose', 'copyPose', 'screenBones', 'autosaveState']);
   assert.deepEqual(shapes.map((s) => s.member).filter((m) => !checked.has(m)), [], 'every shape was checked');
   assert.deepEqual(results, []);
   assert.deepEqual(studio.errors, []);

@@ -28,6 +28,13 @@ export async function startStudio({ width = 1000, height = 920, deviceScaleFacto
   await studio.open();
   return {
     studio,
+    context,
+    /// Another tab of the studio in the same browser profile.
+    async openTab() {
+      const tab = new StudioPage(await context.newPage(), base, errors);
+      await tab.open();
+      return tab;
+    },
     async close() {
       await context.close();
       await new Promise((ok) => server.close(ok));
