@@ -1,6 +1,9 @@
 #include "core/io/project_records.hpp"
 
+#include <algorithm>
+
 #include "core/io/json_cursor.hpp"
+#include "core/io/load_limits.hpp"
 #include "core/io/project_layout.hpp"
 #include "core/io/project_writer_parts.hpp"
 #include "core/io/text_out.hpp"
@@ -11,16 +14,28 @@ namespace {
 // Lookups by scanning before an index of every stroke id pays for itself.
 constexpr std::size_t kScansBeforeIndex = 4;
 
-std::string idList(const auto& items) {
+// Ids of items [from, to) as a JSON list.
+std::string idList(const auto& items, std::size_t from, std::size_t to) {
   TextOut out;
-  out.reserve(items.size() * 10 + 2);
+  out.reserve((to - from) * 10 + 2);
   out.raw("[");
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    if (i) out.raw(",");
+  for (std::size_t i = from; i < to; ++i) {
+    if (i > from) out.raw(",");
     out.string(items[i].id);
   }
   out.raw("]");
   return out.take();
+}
+
+// The chunk number of a "strokes:<k>" key, if it is one.
+std::optional<std::size_t> chunkNumber(std::string_view digits) {
+  if (digits.empty() || digits.size() > 9) return std::nullopt;
+  std::size_t k = 0;
+  for (char c : digits) {
+    if (c < '0' || c > '9') return std::nullopt;
+    k = k * 10 + std::size_t(c - '0');
+  }
+  return k;
 }
 
 template <class Write>
@@ -65,9 +80,15 @@ std::optional<std::string> RecordWriter::text(std::string_view key) {
     if (!m) return std::nullopt;
     return piece([&](TextOut& out) { writeModel(out, *m); });
   }
+  if (key.starts_with(k::kStrokeOrderChunk)) {
+    std::optional<std::size_t> chunk = chunkNumber(key.substr(k::kStrokeOrderChunk.size()));
+    if (!chunk || *chunk >= orderChunks(d.strokes.size())) return std::nullopt;
+    const std::size_t from = *chunk * kOrderChunk;
+    return idList(d.strokes, from, std::min(d.strokes.size(), from + kOrderChunk));
+  }
   if (key == k::kHead) return piece([&](TextOut& out) { writeHead(out, d); });
-  if (key == k::kStrokeOrder) return idList(d.strokes);
-  if (key == k::kModelOrder) return idList(d.models);
+  if (key == k::kStrokeOrder) return std::to_string(orderChunks(d.strokes.size()));
+  if (key == k::kModelOrder) return idList(d.models, 0, d.models.size());
   if (key == k::kScene) return piece([&](TextOut& out) { writeScene(out, d.scene); });
   if (key == k::kTimeline) return piece([&](TextOut& out) { writeTimeline(out, d.timeline); });
   if (key == k::kGroups) return piece([&](TextOut& out) { writeGroups(out, d.groups, d.strokes); });
@@ -83,6 +104,7 @@ std::vector<std::string> recordKeys(const Document& doc) {
   for (std::string_view fixed : {k::kHead, k::kStrokeOrder, k::kModelOrder, k::kScene, k::kTimeline, k::kGroups,
                                  k::kDeform, k::kTips})
     keys.emplace_back(fixed);
+  for (std::size_t c = 0; c < orderChunks(doc.strokes.size()); ++c) keys.push_back(k::orderChunk(c));
   for (const Stroke& s : doc.strokes) keys.push_back(k::stroke(s.id));
   for (const DocumentModel& m : doc.models) keys.push_back(k::model(m.id));
   return keys;
@@ -117,11 +139,12 @@ struct RecordPieces {
   void tips(TextOut& out) const { out.raw(at(record_key::kTips)); }
 };
 
-// The texts of the records an order names (`prefix` + id), or why not.
-Result<std::vector<std::string_view>> inOrder(const RecordPieces& p, std::string_view orderKey,
-                                              std::string_view prefix) {
-  JsonCursor cursor(p.at(orderKey), 2);
-  std::vector<std::string_view> texts;
+// Appends the texts of the records a list of ids in `listKey`'s record names (`prefix` + id), or why not.
+Result<> appendNamed(const RecordPieces& p, std::string_view listKey, std::string_view prefix,
+                     std::vector<std::string_view>& texts) {
+  auto list = p.byKey.find(listKey);
+  if (list == p.byKey.end()) return refuse("the record \"" + std::string(listKey) + "\" is missing");
+  JsonCursor cursor(list->second, 2);
   std::string id, missing;
   const bool listed = cursor.elements([&](std::size_t) {
     if (!cursor.readString(&id)) return false;
@@ -133,8 +156,20 @@ Result<std::vector<std::string_view>> inOrder(const RecordPieces& p, std::string
     texts.push_back(it->second);
     return true;
   });
-  if (!missing.empty()) return refuse("the record \"" + std::string(orderKey) + "\" names " + missing + ", which has no record");
-  if (!listed || !cursor.atEnd()) return refuse("the record \"" + std::string(orderKey) + "\" is not a list of ids");
+  if (!missing.empty()) return refuse("the record \"" + std::string(listKey) + "\" names " + missing + ", which has no record");
+  if (!listed || !cursor.atEnd()) return refuse("the record \"" + std::string(listKey) + "\" is not a list of ids");
+  return {};
+}
+
+// The strokes' texts in drawing order: the chunks the order record counts, each a list of ids.
+Result<std::vector<std::string_view>> strokesInOrder(const RecordPieces& p) {
+  const std::string_view count = p.at(record_key::kStrokeOrder);
+  std::optional<std::size_t> chunks = chunkNumber(count);
+  if (!chunks || *chunks > orderChunks(LoadLimits{}.maxStrokes))
+    return refuse("the record \"strokes\" is not a number of chunks");
+  std::vector<std::string_view> texts;
+  for (std::size_t c = 0; c < *chunks; ++c)
+    if (Result<> r = appendNamed(p, record_key::orderChunk(c), record_key::kStroke, texts); !r) return r.refusal();
   return texts;
 }
 }  // namespace
@@ -150,12 +185,10 @@ Result<std::string> assembleProject(const std::vector<ProjectRecord>& records) {
   for (std::string_view key : {k::kHead, k::kStrokeOrder, k::kModelOrder, k::kScene, k::kTimeline, k::kGroups,
                                k::kDeform, k::kTips})
     if (!p.byKey.contains(key)) return refuse("the record \"" + std::string(key) + "\" is missing");
-  auto strokes = inOrder(p, k::kStrokeOrder, k::kStroke);
+  auto strokes = strokesInOrder(p);
   if (!strokes) return strokes.refusal();
-  auto models = inOrder(p, k::kModelOrder, k::kModel);
-  if (!models) return models.refusal();
   p.strokes = std::move(strokes).value();
-  p.models = std::move(models).value();
+  if (Result<> models = appendNamed(p, k::kModelOrder, k::kModel, p.models); !models) return models.refusal();
   TextOut out;
   out.reserve(bytes);
   writeProjectLayout(out, p);

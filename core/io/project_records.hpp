@@ -3,8 +3,10 @@
 // head (format, name, paper, nextId), the sketch layer's drawing order and one record per
 // stroke, the models' order and one record per model, then the scene, the timeline, the
 // sketch layer's groups, the deformation settings and the brush tips. Each record's text is the
-// file's own piece (project_writer_parts.hpp); the strokes' and models' orders are JSON lists of
-// ids. Assembling a whole record set gives exactly saveProject's text of the document it was
+// file's own piece (project_writer_parts.hpp); the models' order is a JSON list of ids, and the
+// sketch layer's is cut into chunks of kOrderChunk ids (a JSON list each) with the number of
+// chunks in its own record, so a pen-up on a 10,000-stroke sheet rewrites the last chunk, not
+// every id. Assembling a whole record set gives exactly saveProject's text of the document it was
 // taken from (both follow project_layout.hpp), which then opens through the ordinary loader.
 #include <cstddef>
 #include <optional>
@@ -26,7 +28,8 @@ struct ProjectRecord {
 /// Record keys: stable, never reused for a new meaning (an older page's records must read the same).
 namespace record_key {
 inline constexpr std::string_view kHead = "head";
-inline constexpr std::string_view kStrokeOrder = "strokes";
+inline constexpr std::string_view kStrokeOrder = "strokes";         // how many chunks the order has
+inline constexpr std::string_view kStrokeOrderChunk = "strokes:";  // + the chunk's number from 0
 inline constexpr std::string_view kModelOrder = "models";
 inline constexpr std::string_view kScene = "scene";
 inline constexpr std::string_view kTimeline = "timeline";
@@ -37,7 +40,13 @@ inline constexpr std::string_view kStroke = "stroke:";  // + the stroke's id
 inline constexpr std::string_view kModel = "model:";    // + the model's id
 inline std::string stroke(std::string_view id) { return std::string(kStroke) + std::string(id); }
 inline std::string model(std::string_view id) { return std::string(kModel) + std::string(id); }
+inline std::string orderChunk(std::size_t k) { return std::string(kStrokeOrderChunk) + std::to_string(k); }
 }  // namespace record_key
+
+/// Ids of the sketch layer's drawing order per chunk record: 1,000 ids are about 9 KB.
+inline constexpr std::size_t kOrderChunk = 1000;
+/// Chunks of an order of n ids.
+inline constexpr std::size_t orderChunks(std::size_t n) { return (n + kOrderChunk - 1) / kOrderChunk; }
 
 /// Writes the records of one document, finding strokes and models by id (an index is built
 /// once more than a few are asked for: a 10,000-stroke sheet is not searched per key).

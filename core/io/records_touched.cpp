@@ -18,6 +18,23 @@ bool sameOrder(const std::vector<IndexedStroke>& removed, const std::vector<Inde
   });
 }
 
+// The chunks of the drawing order from the first place the edit touched on (every later place may
+// hold another id now), up to the longer of the order before and after; the count of chunks when
+// the edit may have moved it.
+void touchOrder(const Edit& edit, std::size_t now, std::vector<std::string>& keys) {
+  std::size_t first = now;
+  for (const IndexedStroke& s : edit.removed) first = std::min(first, s.index);
+  for (const IndexedStroke& s : edit.added) first = std::min(first, s.index);
+  const std::size_t out = edit.removed.size(), in = edit.added.size();
+  const std::size_t longest = now + out + in;
+  for (std::size_t c = first / kOrderChunk; c < orderChunks(longest); ++c) keys.push_back(record_key::orderChunk(c));
+  // Applied, the order went from now - in + out to now; reverted, from now + in - out.
+  const std::size_t applied = now + out >= in ? now + out - in : 0;
+  const std::size_t reverted = now + in >= out ? now + in - out : 0;
+  if (orderChunks(applied) != orderChunks(now) || orderChunks(reverted) != orderChunks(now))
+    keys.emplace_back(record_key::kStrokeOrder);
+}
+
 void touchModelSteps(const std::vector<ModelStep>& steps, std::vector<std::string>& keys) {
   for (const ModelStep& s : steps) {
     std::visit([&](const auto& st) {
@@ -33,15 +50,15 @@ void touchModelSteps(const std::vector<ModelStep>& steps, std::vector<std::strin
 }
 }  // namespace
 
-void recordsTouchedBy(const Edit& edit, std::vector<std::string>& keys) {
+void recordsTouchedBy(const Edit& edit, SketchNow sketch, std::vector<std::string>& keys) {
   namespace k = record_key;
   keys.emplace_back(k::kHead);
   if (edit.drawsOnTarget()) {
     if (edit.target.isSketch()) {
       for (const IndexedStroke& s : edit.removed) keys.push_back(k::stroke(s.stroke.id));
       for (const IndexedStroke& s : edit.added) keys.push_back(k::stroke(s.stroke.id));
-      if (!sameOrder(edit.removed, edit.added)) keys.emplace_back(k::kStrokeOrder);
-      keys.emplace_back(k::kGroups);  // written leaving out spans on curves the layer lacks
+      if (!sameOrder(edit.removed, edit.added)) touchOrder(edit, sketch.strokes, keys);
+      if (sketch.hasGroups) keys.emplace_back(k::kGroups);
     } else {
       keys.push_back(k::model(edit.target.modelId));
     }

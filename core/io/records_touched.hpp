@@ -4,6 +4,7 @@
 // something joined, left or moved, and the scene, timeline, groups, deformation settings or
 // tips when it holds them. The head (name, paper, nextId) is counted as changed by every edit:
 // it is a line of text. The same keys whether the edit is applied or reverted.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,15 @@
 
 namespace ink::io {
 
-/// Appends the keys of the records `edit` may change (some twice).
-void recordsTouchedBy(const Edit& edit, std::vector<std::string>& keys);
+/// The sketch layer as it is now (the edit applied or reverted), as far as records depend on it.
+struct SketchNow {
+  std::size_t strokes = 0;  // for the chunks of its drawing order
+  bool hasGroups = false;   // its groups' text leaves out spans on curves it lacks
+};
+
+/// Appends the keys of the records `edit` may change (some twice): of the sketch layer's drawing
+/// order, the chunks from the first place the edit touched to the end (a key past the end is a
+/// chunk gone), and the count of chunks when it may have moved.
+void recordsTouchedBy(const Edit& edit, SketchNow sketch, std::vector<std::string>& keys);
 
 }  // namespace ink::io

@@ -9,7 +9,7 @@ namespace ink {
 void Studio::journalEdits() {
   editor_.observeSteps([this](const Edit& edit) {
     touchedKeys_.clear();
-    io::recordsTouchedBy(edit, touchedKeys_);
+    io::recordsTouchedBy(edit, {document().strokes.size(), !document().groups.empty()}, touchedKeys_);
     for (std::string& key : touchedKeys_) journal_.touch(std::move(key));
   });
 }

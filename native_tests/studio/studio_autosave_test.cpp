@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 
+#include "core/io/project_json.hpp"
 #include "native_tests/studio/studio_script.hpp"
 
 namespace ink {
@@ -57,7 +58,7 @@ TEST(StudioAutosave, nothing_stored_yet_asks_for_every_record_to_replace_the_sto
   drawRows(s, 3);
   const AutosaveChanges c = s.autosaveChanges(0);
   EXPECT_TRUE(c.replaceAll);
-  EXPECT_EQ(c.records.size(), 8u + 3u);
+  EXPECT_EQ(c.records.size(), 8u + 1u + 3u) << "the fixed records, one chunk of the order, the strokes";
   EXPECT_EQ(c.stamp, s.autosaveStamp());
   EXPECT_TRUE(s.autosaveChanges(c.stamp).empty()) << "asked again from what is stored: nothing";
 }
@@ -70,7 +71,8 @@ TEST(StudioAutosave, a_pen_stroke_changes_its_own_record_the_order_and_the_head_
   ASSERT_TRUE(test::drawLine(s, {400, 100}, {600, 140}).ok());
   const AutosaveChanges c = store.write(s);
   EXPECT_FALSE(c.replaceAll);
-  EXPECT_EQ(keysOf(c), (std::vector<std::string>{"groups", "head", "stroke:" + s.document().strokes.back().id, "strokes"}));
+  EXPECT_EQ(keysOf(c), (std::vector<std::string>{"head", "stroke:" + s.document().strokes.back().id, "strokes:0"}))
+      << "the sketch has no groups, and the order still has one chunk";
   EXPECT_TRUE(c.removed.empty());
   EXPECT_EQ(store.project(), s.saveProject());
 }
@@ -85,7 +87,7 @@ TEST(StudioAutosave, a_recolour_rewrites_the_stroke_but_not_the_drawing_order) {
   ASSERT_EQ(s.selectionCount(), 1u);
   const std::string id = s.selectedIds()[0];
   ASSERT_TRUE(s.setSelectionColour(1, 0, 0, 1).ok());
-  EXPECT_EQ(keysOf(store.write(s)), (std::vector<std::string>{"groups", "head", "stroke:" + id}));
+  EXPECT_EQ(keysOf(store.write(s)), (std::vector<std::string>{"head", "stroke:" + id}));
   EXPECT_EQ(store.project(), s.saveProject());
 }
 
@@ -126,7 +128,7 @@ TEST(StudioAutosave, a_drag_marks_nothing_until_it_is_let_go) {
   EXPECT_TRUE(store.write(s).empty()) << "a preview is not a committed edit";
   EXPECT_EQ(store.project(), before);
   send(s, pointer_record::Up, {250, 40}, 60);
-  EXPECT_EQ(store.write(s).records.size(), 2u + 3u) << "head, groups and the three strokes moved";
+  EXPECT_EQ(store.write(s).records.size(), 1u + 3u) << "the head and the three strokes moved";
   EXPECT_EQ(store.project(), s.saveProject());
 }
 
@@ -141,6 +143,54 @@ TEST(StudioAutosave, new_and_open_replace_every_record) {
   EXPECT_EQ(store.project(), s.saveProject());
   s.newProject();
   EXPECT_TRUE(store.write(s).replaceAll);
+  EXPECT_EQ(store.project(), s.saveProject());
+}
+
+// A sheet of 2,500 strokes: its drawing order in three chunks of 1,000 ids.
+TEST(StudioAutosave, the_drawing_order_is_rewritten_from_the_chunk_an_edit_touched_on) {
+  Studio s;
+  drawRows(s, 1);
+  Document doc = s.document();
+  const Stroke shape = doc.strokes[0];
+  for (int i = 1; i < 2500; ++i) {
+    Stroke c = shape;
+    c.id = doc.newStrokeId();
+    for (Vec2& p : c.path.points) p.y += 300;  // away from the first, which a tap picks alone
+    doc.strokes.push_back(std::move(c));
+  }
+  ASSERT_TRUE(s.openProject(saveProject(doc)).ok());
+  Store store;
+  EXPECT_EQ(store.write(s).records.size(), 8u + 3u + 2500u);
+  EXPECT_EQ(store.records.at("strokes"), "3");
+
+  ASSERT_TRUE(test::drawLine(s, {400, 300}, {600, 340}).ok());
+  AutosaveChanges c = store.write(s);
+  EXPECT_EQ(keysOf(c), (std::vector<std::string>{"head", "stroke:" + s.document().strokes.back().id, "strokes:2"}))
+      << "a pen-up rewrites the last chunk only";
+  EXPECT_EQ(store.project(), s.saveProject());
+
+  // Deleting the first stroke moves every later id one place down: every chunk is rewritten.
+  ASSERT_TRUE(s.setTool("select").ok());
+  ASSERT_TRUE(test::tap(s, {200, 40}).ok());
+  ASSERT_EQ(s.selectedIds(), std::vector<std::string>{shape.id});
+  ASSERT_TRUE(s.deleteSelection().ok());
+  c = store.write(s);
+  const std::vector<std::string> keys = keysOf(c);
+  for (const char* chunk : {"strokes:0", "strokes:1", "strokes:2"})
+    EXPECT_EQ(std::count(keys.begin(), keys.end(), chunk), 1) << chunk;
+  EXPECT_EQ(store.project(), s.saveProject());
+
+  // Deleting them all: the chunks past the end go.
+  ASSERT_TRUE(s.selectAll().ok());
+  ASSERT_TRUE(s.deleteSelection().ok());
+  store.write(s);
+  EXPECT_EQ(store.records.at("strokes"), "0");
+  EXPECT_FALSE(store.records.contains("strokes:0"));
+  EXPECT_EQ(store.project(), s.saveProject());
+  ASSERT_TRUE(s.undo().ok());
+  ASSERT_TRUE(s.undo().ok());
+  store.write(s);
+  EXPECT_EQ(store.records.at("strokes"), "3");
   EXPECT_EQ(store.project(), s.saveProject());
 }
 

@@ -110,24 +110,24 @@ test('a record set that does not make a project is set aside as its records, and
   await studio.stroke(line([100, 100], [400, 140], 40, 0.7));
   await autosaved();
   const { epoch } = await stored('records-owner');
-  await store(`record:${epoch}:strokes`, '["s1", "s404"]');
+  await store(`record:${epoch}:strokes:0`, '["s1", "s404"]');
   const before = new Set(await keys());
   await studio.reload();
 
   const status = studio.page.getByTestId('status');
   assert.equal(await status.getAttribute('data-kind'), 'error');
-  assert.match(await status.textContent(), /could not be opened: its records do not make a project \(the record "strokes" names s404, which has no record\)/);
+  assert.match(await status.textContent(), /could not be opened: its records do not make a project \(the record "strokes:0" names s404, which has no record\)/);
   const keptAt = (await keys()).find((k) => String(k).startsWith('autosave-unreadable') && !before.has(k));
   assert.ok(keptAt, 'kept under a key of its own');
   const kept = JSON.parse((await stored(keptAt)).text);
-  assert.equal(kept.strokes, '["s1", "s404"]', 'the records as they were stored');
+  assert.equal(kept['strokes:0'], '["s1", "s404"]', 'the records as they were stored');
   assert.ok(kept.head && kept['stroke:s1'], 'every record is kept');
   assert.equal((await studio.call((ib) => ib.getProject())).strokes.length, 0, 'the studio starts empty');
 
   await studio.stroke(line([100, 300], [400, 340], 40, 0.7));
   await autosaved();
   assert.equal(await studio.call((ib) => ib.autosavedText()), await studio.call((ib) => ib.projectText()));
-  assert.equal(JSON.parse((await stored(keptAt)).text).strokes, '["s1", "s404"]', 'still kept');
+  assert.equal(JSON.parse((await stored(keptAt)).text)['strokes:0'], '["s1", "s404"]', 'still kept');
 });
 
 test('a write the browser refuses is reported, and the next that works says so and stores everything', async () => {
