@@ -55,7 +55,7 @@ export class Autosave {
     this.suspended = false;
     this.started = false;  // nothing is taken before the stored project is restored
     this.waiters = [];
-    this.figures = { commits: 0, transactions: 0, failures: 0, lastCommitMs: 0, maxCommitMs: 0 };
+    this.figures = { commits: 0, transactions: 0, failures: 0, lastCommitMs: 0, lastChangesMs: 0, lastIssueMs: 0, maxCommitMs: 0 };
   }
 
   /// After the autosave was opened: what is stored is this project (`restore.epoch` from a
@@ -108,13 +108,13 @@ export class Autosave {
     const t0 = performance.now();
     const changes = this.core.autosaveChanges(this.asked);
     if (!changes.replaceAll && !changes.records.length && !changes.removed.length) return;
+    const t1 = performance.now();
     this.asked = changes.stamp;
     this.pendingChanges.add(changes);
     if (this.writes && !this.writing) this.#write();
     const ms = performance.now() - t0;
-    this.figures.commits++;
-    this.figures.lastCommitMs = ms;
-    this.figures.maxCommitMs = Math.max(this.figures.maxCommitMs, ms);
+    Object.assign(this.figures, { commits: this.figures.commits + 1, lastCommitMs: ms, lastChangesMs: t1 - t0,
+      maxCommitMs: Math.max(this.figures.maxCommitMs, ms) });
   }
 
   #write() {
@@ -123,7 +123,10 @@ export class Autosave {
     const name = this.name();
     const newName = batch.replaceAll || name !== this.savedName ? name : undefined;
     this.figures.transactions++;
-    this.writing = store.write(batch, epoch, newName).then(() => {
+    const t0 = performance.now();
+    const stored = store.write(batch, epoch, newName);
+    this.figures.lastIssueMs = performance.now() - t0;
+    this.writing = stored.then(() => {
       this.saved = batch.stamp;
       this.epoch = epoch;
       if (newName !== undefined) this.savedName = newName;
