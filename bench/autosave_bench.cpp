@@ -56,11 +56,11 @@ void autosavePerCommit(std::vector<bench::Figure>& out) {
     changes(recolours);
   }
   out.push_back({"autosave.changes.pen_up", bench::median(ups), "us",
-                 "records a pen-up changed and their texts (the stroke, the drawing order of 10,000 ids, head, groups); median of 20"});
+                 "records a pen-up changed and their texts (the stroke, the last chunk of the drawing order, the head); median of 20"});
   out.push_back({"autosave.changes.undo", bench::median(undos), "us", "after an undo of a pen stroke; median of 10"});
   if (s.selectionCount() == 1)
     out.push_back({"autosave.changes.recolour", bench::median(recolours), "us",
-                   "after one stroke recoloured: its record, head and groups; median of 10"});
+                   "after one stroke recoloured: its record and the head; median of 10"});
   out.push_back({"autosave.changes.all", bench::median(all), "us", "every record of the 10,000-stroke sheet (after New or Open)"});
 }
 

@@ -3,7 +3,7 @@
 // transaction issued (autosaveState().lastCommitMs, measured in the page around
 // Autosave's taking of a change), for pen strokes drawn with real pen events, undo, recolour and
 // delete. Budget (issue 12): under 2 ms per commit. Also the one-off cost of writing every record
-// after an Open. Run by `scripts/bench autosave`; figures as JSON lines like the other kernels.
+// after an Open. Run by `scripts/bench browser-autosave`; figures as JSON lines like the other kernels.
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 
 import { Phase, RecordQueue } from '../web/src/records.js';
