@@ -60,7 +60,8 @@ export class Autosave {
 
   /// After the autosave was opened: what is stored is this project (`restore.epoch` from a
   /// restored record set; none after an earlier page's text or nothing: the first write then
-  /// writes every record). Then asks for the autosave lock and writes when the page is left.
+  /// writes every record). From then on it follows the autosave lock (asked for when the page's
+  /// modules loaded) and writes when the page is hidden or left.
   start(restore = {}) {
     this.started = true;
     this.revision = this.core.documentRevision();
@@ -104,7 +105,8 @@ export class Autosave {
   get pending() { return this.writing !== null || (this.writes && !this.pendingChanges.empty); }
 
   #take() {
-    if (!this.started || (!this.writes && this.owner.state !== 'waiting')) return;
+    // While the lock is on its way, changes wait for it; without it (or suspended) none are taken.
+    if (!this.started || this.suspended || (!this.writes && this.owner.state !== 'waiting')) return;
     const t0 = performance.now();
     const changes = this.core.autosaveChanges(this.asked);
     if (!changes.replaceAll && !changes.records.length && !changes.removed.length) return;
