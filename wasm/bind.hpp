@@ -21,5 +21,6 @@ void bindBrushes(StudioClass& c);   // bind_brushes.cpp
 void bindGroups(StudioClass& c);    // bind_groups.cpp
 void bindSkeleton(StudioClass& c);  // bind_skeleton.cpp
 void bindExport(StudioClass& c);    // bind_export.cpp
+void bindAutosave(StudioClass& c);  // bind_autosave.cpp
 
 }  // namespace ink

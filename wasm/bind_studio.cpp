@@ -14,4 +14,5 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
   bindGroups(c);
   bindSkeleton(c);
   bindExport(c);
+  bindAutosave(c);
 }

@@ -23,10 +23,12 @@
 #include "core/frame/frame_evaluator.hpp"
 #include "core/model/surrounding.hpp"
 #include "core/render/frame_builder.hpp"
+#include "core/studio/autosave_changes.hpp"
 #include "core/studio/brush_settings.hpp"
 #include "core/studio/channel_sliders.hpp"
 #include "core/studio/model_info.hpp"
 #include "core/studio/playhead.hpp"
+#include "core/studio/record_journal.hpp"
 #include "core/studio/scene_info.hpp"
 #include "core/studio/shown_drawing.hpp"
 #include "core/studio/skeleton_info.hpp"
@@ -338,6 +340,17 @@ class Studio {
   Result<int> addLottieFrames(int count);
   Result<std::string> finishLottie();
   void cancelLottie();
+  // ---- Autosave: the project in records, written as they change (studio_autosave.cpp) ----
+  /// The records changed after stamp `since` (what a previous call returned, once stored; 0 when
+  /// nothing is stored): every edit through the undo history (commit, undo, redo) marks the
+  /// records it changes, New and Open mark all. A live preview (a drag not yet let go) marks
+  /// nothing until it is committed.
+  AutosaveChanges autosaveChanges(std::uint64_t since) const;
+  /// The stamp of the latest change of a record.
+  std::uint64_t autosaveStamp() const { return journal_.stamp(); }
+  /// The project text of a stored record set (exactly saveProject's of the document it came
+  /// from), to open with openProject; refused when a record it needs is missing.
+  static Result<std::string> assembleAutosave(const std::vector<io::ProjectRecord>& records);
 
   // ---- What the panels show (snapshot.cpp) ----
   /// The snapshot's revision: moves with every change a panel shows (document, selection, tool,
@@ -348,6 +361,8 @@ class Studio {
 
  private:
   friend class SnapshotBuilder;
+  /// Has the history tell the journal which records each edit changes (studio_autosave.cpp).
+  void journalEdits();
   /// Marks the panels' state as changed.
   void touch() {
     ++touched_;
@@ -421,6 +436,8 @@ class Studio {
   std::uint64_t svgRevision_ = 0, lottieRevision_ = 0;
   bool svgReady_ = false;
   LottieWriter lottie_;
+  RecordJournal journal_;                 // when each record last changed, for the autosave
+  std::vector<std::string> touchedKeys_;  // scratch of journalEdits
 };
 
 }  // namespace ink

@@ -42,6 +42,8 @@ export const STUDIO_METHODS = Object.freeze([
   // The camera's output and exports (wasm/bind_export.cpp)
   'setOutput', 'fitCameraFrame', 'renderOutput', 'svgOfFrame', 'beginLottie', 'addLottieFrames', 'finishLottie',
   'cancelLottie',
+  // The autosave's records (wasm/bind_autosave.cpp)
+  'autosaveChanges', 'autosaveStamp', 'assembleAutosave',
 ]);
 
 /// Module-level names the page and the tests rely on (besides the Studio class).
