@@ -204,8 +204,9 @@ class Studio {
   /// Frame `frame` as the output shows it: width x height px with the field filling them, over
   /// the paper or transparent, without onion skins or guides, evaluated afresh (no drawing
   /// orders carried from other frames), so any frame range renders the same pictures. Refused
-  /// when there is nothing to render (no instance in the scene) or the frame is not on the
-  /// timeline. The frame is valid until the next call.
+  /// when there is nothing to render (no scene and no sketch) or the frame is not on the
+  /// timeline. A project without a scene hands in its sketch layer as a still
+  /// (core/studio/output_subject.hpp). The frame is valid until the next call.
   Result<const RenderFrame*> outputFrame(double frame);
   /// before/after frames (0..10; 0 = off) at `opacity` for the nearest.
   void setOnion(double before, double after, double opacity);
@@ -429,6 +430,7 @@ class Studio {
   Overlay guides_;             // camera view's overlay: field guides (and the Pose tool's bones)
   ShownDrawing outputPaper_;   // the output's frames, evaluated apart from the paper's
   FrameBuilder outputFrames_;
+  std::uint64_t outputSketchViews_ = std::uint64_t(1) << 62;  // revisions apart from the paper's
   SnapshotCache snapshot_;
   // Vector export: one evaluator for single frames, one walking the Lottie's frames in order
   // (so a rigged model's drawing order has the hysteresis of playback there).

@@ -5,20 +5,22 @@
 
 #include "core/export/number_text.hpp"
 #include "core/export/svg_writer.hpp"
+#include "core/studio/output_subject.hpp"
 #include "core/studio/studio.hpp"
 
 namespace ink {
 namespace {
 
-// What the export can show: the camera looks at the scene's instances, nothing else.
+// What the export can show: the camera's picture of the scene, or the sketch as a still when
+// there is no scene (core/studio/output_subject.hpp).
 Result<> exportable(const Document& doc) {
-  if (doc.scene.instances.empty()) return refuse("nothing to export: the scene has no instances (Timeline → Add instance)");
+  if (std::string_view why = nothingToOutput(doc); !why.empty()) return refuse(std::string(why));
   return {};
 }
 
-DrawingView exportedView(const Document& doc, const EvaluatedFrame& frame) {
+DrawingView exportedView(const Document& doc, const EvaluatedFrame* frame) {
   DrawingView v;
-  v.strokes = StrokeRuns(frame.drawing);
+  v.strokes = frame ? StrokeRuns(frame->drawing) : StrokeRuns(doc.strokes);
   v.paper = doc.paper;
   v.tips = doc.tips;
   return v;
@@ -41,10 +43,11 @@ Result<std::string> Studio::svgOfFrame(double frame) {
     svgRevision_ = documentRevision();
     svgReady_ = true;
   }
+  if (outputShowsSketch(doc)) return frameSvg(exportedView(doc, nullptr), doc.scene.camera.output);
   // Each frame afresh, as Studio::outputFrame draws it: a sequence matches the PNGs of it.
   svgFrames_.forgetOrders();
   const EvaluatedFrame& f = svgFrames_.evaluate(doc.scene, doc.timeline, frame);
-  return frameSvg(exportedView(doc, f), doc.scene.camera.output);
+  return frameSvg(exportedView(doc, &f), doc.scene.camera.output);
 }
 
 Result<> Studio::beginLottie() {
@@ -68,9 +71,13 @@ Result<int> Studio::addLottieFrames(int count) {
   if (count < 1) return refuse("add at least one frame");
   const Document& doc = document();
   for (int n = 0; n < count && lottie_.framesAdded() < lottie_.frameCount(); ++n) {
+    if (outputShowsSketch(doc)) {
+      if (Result<> r = lottie_.addFrame(exportedView(doc, nullptr)); !r) return r.refusal();
+      continue;
+    }
     lottieFrames_.forgetOrders();
     const EvaluatedFrame& f = lottieFrames_.evaluate(doc.scene, doc.timeline, lottie_.framesAdded());
-    if (Result<> r = lottie_.addFrame(exportedView(doc, f)); !r) return r.refusal();
+    if (Result<> r = lottie_.addFrame(exportedView(doc, &f)); !r) return r.refusal();
   }
   return lottie_.framesAdded();
 }

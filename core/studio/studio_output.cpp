@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/studio/output_framing.hpp"
+#include "core/studio/output_subject.hpp"
 #include "core/studio/studio.hpp"
 
 namespace ink {
@@ -71,8 +72,7 @@ const Overlay& Studio::overlayShown() {
 
 Result<const RenderFrame*> Studio::outputFrame(double frame) {
   const Document& doc = document();
-  if (doc.scene.instances.empty())
-    return refuse("there is nothing for the camera to render: place a model in the scene first");
+  if (std::string_view why = nothingToOutput(doc); !why.empty()) return refuse(std::string(why));
   if (!std::isfinite(frame) || frame < 0 || frame > std::max(0, doc.timeline.frameCount - 1))
     return refuse("frame " + (std::isfinite(frame) ? std::to_string(int(std::floor(frame))) : std::string("?")) +
                   " is not on the timeline (0 to " + std::to_string(std::max(0, doc.timeline.frameCount - 1)) + ")");
@@ -82,8 +82,18 @@ Result<const RenderFrame*> Studio::outputFrame(double frame) {
   state.frame = frame;
   state.onion = OnionSettings{};
   state.onion.before = state.onion.after = 0;
-  outputPaper_.forgetOrders();
-  DrawingView drawing = outputPaper_.update(doc, state);
+  DrawingView drawing;
+  if (outputShowsSketch(doc)) {
+    // The sketch as a still: a new view each call (the builder looks again only then).
+    drawing.strokes = StrokeRuns(doc.strokes);
+    drawing.paper = doc.paper;
+    drawing.tips = doc.tips;
+    drawing.revision = ++outputSketchViews_;
+    drawing.tipsRevision = documentRevision();
+  } else {
+    outputPaper_.forgetOrders();
+    drawing = outputPaper_.update(doc, state);
+  }
   if (output().background == OutputBackground::Transparent) drawing.paper.a = 0;
   static const Overlay kNoGuides;
   return &outputFrames_.build(drawing, nullptr, kNoGuides, outputView(output()));

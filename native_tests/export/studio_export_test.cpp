@@ -58,7 +58,7 @@ std::size_t visibleStrokes(const EvaluatedFrame& f) {
 
 TEST(StudioExport, refuses_without_instances_and_outside_the_timeline) {
   Studio s;
-  EXPECT_EQ(s.svgOfFrame(0).error(), "nothing to export: the scene has no instances (Timeline → Add instance)");
+  EXPECT_EQ(s.svgOfFrame(0).error(), "there is nothing to export: draw something, or place a model in the scene (+ Instance)");
   EXPECT_EQ(s.beginLottie().error(), s.svgOfFrame(0).error());
   EXPECT_EQ(s.addLottieFrames(1).error(), "no Lottie export under way (begin one first)");
   EXPECT_FALSE(s.finishLottie().ok());

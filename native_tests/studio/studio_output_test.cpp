@@ -137,7 +137,24 @@ TEST_F(House, an_output_frame_off_the_timeline_or_of_an_empty_scene_is_refused_w
   EXPECT_EQ(s.outputFrame(-1).error(), "frame -1 is not on the timeline (0 to 71)");
   EXPECT_FALSE(s.outputFrame(std::nan("")).ok());
   s.newProject();
-  EXPECT_EQ(s.outputFrame(0).error(), "there is nothing for the camera to render: place a model in the scene first");
+  EXPECT_EQ(s.outputFrame(0).error(), "there is nothing to export: draw something, or place a model in the scene (+ Instance)");
+}
+
+// A sheet of key poses drawn on the sketch layer, no scene: every frame hands in the sketch.
+TEST(SketchOutput, a_project_without_a_scene_hands_in_its_sketch_as_a_still) {
+  Studio s;
+  ASSERT_TRUE(s.resize(800, 600, 1).ok());
+  ASSERT_TRUE(s.openProject(test::exampleText("bouncing-ball")).ok());
+  ASSERT_TRUE(s.document().scene.instances.empty());
+  ASSERT_FALSE(s.document().strokes.empty());
+  Result<const RenderFrame*> f = s.outputFrame(0);
+  ASSERT_TRUE(f.ok()) << f.error();
+  const std::size_t inked = f.value()->document.indices.size();
+  EXPECT_GT(inked, 0u);
+  EXPECT_EQ(s.outputFrame(s.document().timeline.frameCount - 1).value()->document.indices.size(), inked);
+  Result<std::string> svg = s.svgOfFrame(3);
+  ASSERT_TRUE(svg.ok()) << svg.error();
+  EXPECT_NE(svg.value().find("<path"), std::string::npos);
 }
 
 }  // namespace

@@ -162,18 +162,15 @@ test('every format from every shipped example decodes again to the player\'s fra
   await page.addScriptTag({ path: 'node_modules/lottie-web/build/player/lottie.min.js' });
   for (const [i, stem] of EXAMPLES.entries()) {
     await open(i);
-    if (stem === 'bouncing-ball') {
-      // Extremes drawn on the sketch layer, no scene: nothing for the camera, said so.
-      const r = await exportFile({ format: 'png-zip', frames: '0-3' });
-      assert.equal(r.ok, false);
-      assert.match(r.error, /nothing for the camera to render/);
-      continue;
-    }
     const pngs = [];
     for (let f = 0; f <= 3; ++f) pngs.push(await exportFile({ format: 'png', frames: String(f) }));
     for (const p of pngs) assert.ok(p.ok, `${stem}: ${p.error}`);
     const frame0 = decodePng(Buffer.from(pngs[0].base64, 'base64'));
     assert.deepEqual([frame0.width, frame0.height], [1280, 720], `${stem}: PNG at the output size`);
+    // The bouncing ball's key poses are drawn on the sketch layer, with no scene: it is handed in
+    // as a still, the same picture every frame.
+    const still = stem === 'bouncing-ball';
+    if (still) assert.ok(Buffer.from(bytesOf(pngs[0])).equals(Buffer.from(bytesOf(pngs[3]))), `${stem}: a still`);
 
     const zip = await exportFile({ format: 'png-zip', frames: '0-3' });
     assert.ok(zip.ok, zip.error);
@@ -243,6 +240,13 @@ test('a transparent background exports with alpha; the output survives save and 
   await studio.call((ib) => ib.autosaveNow());
   await studio.reload();
   assert.deepEqual(await studio.call((ib) => ib.output()), { width: 640, height: 640, background: 'transparent', safeArea: true });
+});
+
+test('a project with neither a drawing nor a scene has nothing to export, and says so', async () => {
+  await studio.call((ib) => ib.newProject());
+  const r = await exportFile({ format: 'png', frames: '0' });
+  assert.equal(r.ok, false);
+  assert.match(r.error, /nothing to export: draw something, or place a model in the scene/);
 });
 
 test('the dialog sets the output and exports; Cancel stops an export and changes nothing', async () => {
