@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/render/outline_walk.hpp"
+
 namespace ink {
 
 namespace {
@@ -48,26 +50,11 @@ std::vector<Ring> strokeOutline(const StrokePath& path, bool closed, const Tesse
     return {dot};
   }
   // From here on the same walk as appendStrokeOutline, collecting each rim instead of quads.
-  const bool loop = closed && pts.size() >= 4 && glm::length(pts.front().at - pts.back().at) <= 2.0 * tol;
-  if (loop) pts.pop_back();
-  const std::size_t m = pts.size();
-  auto dir = [&](std::size_t i) {
-    Vec2 d = pts[(i + 1) % m].at - pts[i].at;
-    double len = glm::length(d);
-    return len > 0 ? d / len : Vec2{1, 0};
-  };
+  const OutlineWalk walk = planOutlineWalk(pts, closed, tol);
+  const bool loop = walk.loop, loopCorner = walk.loopCorner;
+  const std::size_t m = walk.m, start = walk.start, count = walk.count;
+  auto dir = [&](std::size_t i) { return chordDirection(pts, m, i); };
   const double cosCorner = std::cos(kCornerTurnDeg * std::numbers::pi / 180.0);
-  std::size_t start = 0, count = loop ? m + 1 : m;
-  bool loopCorner = false;
-  if (loop) {
-    for (std::size_t i = 0; i < m; ++i)
-      if (glm::dot(dir((i + m - 1) % m), dir(i)) < cosCorner) {
-        start = i;
-        loopCorner = true;
-        break;
-      }
-    if (!loopCorner) count = m;
-  }
   Ring left, right, startCap, endCap;  // rims in walking order; both caps from the left rim round to the right
   auto rims = [&](const FlatPoint& p, Vec2 n, double miter) {
     left.push_back(p.at + n * (miter * p.halfWidth));

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/render/ink_colour.hpp"
+#include "core/render/outline_walk.hpp"
 
 namespace ink {
 
@@ -122,33 +123,13 @@ void appendStrokeOutline(const StrokePath& path, bool closed, const Rgba& colour
     w.dot(pts[0]);
     return;
   }
-  bool loop = closed && pts.size() >= 4 && glm::length(pts.front().at - pts.back().at) <= 2.0 * scale.toleranceScene();
-  if (loop) pts.pop_back();
-  const std::size_t m = pts.size();
-  // Chord directions; chord i goes from point i to i+1 (wrapping for a loop).
-  // (flattening merged coincident points, so chords have a length.)
-  auto dir = [&](std::size_t i) {
-    Vec2 d = pts[(i + 1) % m].at - pts[i].at;
-    double len = glm::length(d);
-    return len > 0 ? d / len : Vec2{1, 0};
-  };
+  const OutlineWalk walk = planOutlineWalk(pts, closed, scale.toleranceScene());
+  const bool loop = walk.loop, loopCorner = walk.loopCorner;
+  const std::size_t m = walk.m, start = walk.start, count = walk.count;
+  auto dir = [&](std::size_t i) { return chordDirection(pts, m, i); };
   const double cosCorner = std::cos(kCornerTurnDeg * std::numbers::pi / 180.0);
   auto dirIn = [&](std::size_t i) { return dir((i + m - 1) % m); };
   auto isCorner = [&](std::size_t i) { return glm::dot(dirIn(i), dir(i)) < cosCorner; };
-
-  // Visiting order: open strokes run end to end; loops start at a corner (so every run
-  // begins and ends at one) or, with none, wrap around onto their first section.
-  std::size_t start = 0, count = loop ? m + 1 : m;
-  bool loopCorner = false;
-  if (loop) {
-    for (std::size_t i = 0; i < m; ++i)
-      if (isCorner(i)) {
-        start = i;
-        loopCorner = true;
-        break;
-      }
-    if (!loopCorner) count = m;
-  }
   // Two rim vertices and one quad per point, plus caps and joins: room for all of it at once.
   out.makeRoom(2 * m + 64, 6 * m + 192);
   OutlineWriter::Section prev{}, first{};
