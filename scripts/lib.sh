@@ -5,7 +5,8 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export NODE_PATH=/usr/share/nodejs  # Emscripten's JS optimiser needs Debian's acorn
 JOBS="${JOBS:-2}"
 
-log() { printf '\033[1m==> %s\033[0m\n' "$*"; }
+# Each step says how long the script has run, so a slow phase shows in CI's output.
+log() { printf '\033[1m==> [%dm%02ds] %s\033[0m\n' $((SECONDS / 60)) $((SECONDS % 60)) "$*"; }
 
 as_root() {
   if [ "$(id -u)" = 0 ]; then "$@"; elif command -v sudo >/dev/null; then sudo "$@"; else
