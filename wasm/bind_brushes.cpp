@@ -22,6 +22,8 @@ void bindBrushes(StudioClass& c) {
         std::vector<float> d = i < 0 ? std::vector<float>() : p.studio.shownDabs(std::size_t(i));
         return toJs(std::span<const float>(d));
       })
+      // The eyedropper: {ok, value: {r, g, b, a, fill, strokeId} or null} at a canvas point (CSS px).
+      .function("strokeColourAt", +[](Page& p, double x, double y) { return toJs(p.studio.strokeColourAt(x, y)); })
       .function("addBrushTip", +[](Page& p, std::string name, std::string png) {
         return toJs(p.studio.addBrushTip(name, std::move(png)));
       })

@@ -6,14 +6,16 @@
 
 namespace ink {
 
+bool lineTouches(const Stroke& s, const StrokeExtent& extent, Vec2 q, double slack) {
+  if (!extent.box.grown(slack).contains(q)) return false;
+  if (!s.visible) return false;  // hidden curves of an extreme are not hit
+  return nearestOnPath(s.path, q).distance <= 0.5 * extent.maxWidth + slack;
+}
+
 std::optional<std::size_t> strokeAt(const std::vector<Stroke>& strokes,
                                     const std::vector<StrokeExtent>& extents, Vec2 q, double slack) {
-  for (std::size_t i = std::min(strokes.size(), extents.size()); i-- > 0;) {
-    if (!extents[i].box.grown(slack).contains(q)) continue;
-    if (!strokes[i].visible) continue;  // hidden curves of an extreme are not hit
-    PathHit h = nearestOnPath(strokes[i].path, q);
-    if (h.distance <= 0.5 * extents[i].maxWidth + slack) return i;
-  }
+  for (std::size_t i = std::min(strokes.size(), extents.size()); i-- > 0;)
+    if (lineTouches(strokes[i], extents[i], q, slack)) return i;
   return std::nullopt;
 }
 

@@ -8,7 +8,11 @@
 
 namespace ink {
 
-/// Index of the topmost stroke whose centre line passes within half its width + `slack` of q.
+/// Whether stroke `s` is visible and its centre line passes within half its widest width
+/// (`extent.maxWidth`) + `slack` of q.
+bool lineTouches(const Stroke& s, const StrokeExtent& extent, Vec2 q, double slack);
+
+/// Index of the topmost stroke whose line touches q (lineTouches).
 /// `extents` are the strokes' extents, index for index (only strokes whose extent reaches q
 /// are looked at closely).
 std::optional<std::size_t> strokeAt(const std::vector<Stroke>& strokes,

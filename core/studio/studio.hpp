@@ -26,6 +26,7 @@
 #include "core/studio/autosave_changes.hpp"
 #include "core/studio/brush_settings.hpp"
 #include "core/studio/channel_sliders.hpp"
+#include "core/studio/colour_pick.hpp"
 #include "core/studio/model_info.hpp"
 #include "core/studio/playhead.hpp"
 #include "core/studio/record_journal.hpp"
@@ -230,6 +231,11 @@ class Studio {
   /// Dabs of stroke i of the drawing shown: x, y, radius, opacity, angle per dab (scene px);
   /// empty for a solid stroke.
   std::vector<float> shownDabs(std::size_t i);
+  /// The eyedropper: the colour of the topmost visible stroke at the canvas point (CSS px) in the
+  /// drawing shown (the sketch layer, the extreme edited, the in-between, or the camera's frame
+  /// without its onion skins): its line, or its fill inside a filled closed stroke
+  /// (core/studio/colour_pick.hpp). None on empty paper; refused for a point that is no number.
+  Result<std::optional<PickedColour>> strokeColourAt(double cssX, double cssY);
   /// Embeds a PNG file's bytes as a tip; the tip's id.
   Result<std::string> addBrushTip(const std::string& name, std::string png);
   Result<> renameBrushTip(const std::string& tipId, const std::string& name);

@@ -1,6 +1,12 @@
 // The studio's pen and brush calls: the pen's settings (checked by brush_settings), the render
-// quality of brush strokes, the dabs of a stroke shown, and the project's brush tips.
+// quality of brush strokes, the dabs of a stroke shown, the eyedropper's colour of a stroke
+// shown, and the project's brush tips.
+#include <algorithm>
+#include <cmath>
+
 #include "core/brush/dab.hpp"
+#include "core/editor/pointer_event.hpp"
+#include "core/editor/select_tool.hpp"
 #include "core/studio/studio.hpp"
 
 namespace ink {
@@ -100,6 +106,23 @@ Result<std::span<const std::uint8_t>> Studio::brushTipPng(const std::string& tip
       return std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(t.png.data()), t.png.size());
   }
   return refuse("no brush tip " + tipId);
+}
+
+Result<std::optional<PickedColour>> Studio::strokeColourAt(double cssX, double cssY) {
+  if (!std::isfinite(cssX) || !std::isfinite(cssY)) return refuse("a point on the canvas needs finite numbers");
+  // Through the pen's own mapping from the canvas to the scene, so a pick lands where a tap would.
+  double record[pointer_record::kSize] = {};
+  record[pointer_record::X] = cssX;
+  record[pointer_record::Y] = cssY;
+  const PointerEvent at = decodePointer(record, editor_.view());
+  if (!at.positionOk) return refuse("that point is too far from the drawing");
+  const DrawingView& drawing = drawingShown();
+  // In the camera view the onion skins lie under the frame, tinted: only the frame's own colours are taken.
+  const EvaluatedFrame* camera = paper_.cameraFrame();
+  const std::size_t first = camera ? drawing.strokes.size() - std::min(drawing.strokes.size(), camera->drawing.size()) : 0;
+  const double cssToScene = 1.0 / (editor_.view().zoom > 0 ? editor_.view().zoom : 1.0);
+  return std::optional<PickedColour>(
+      colourAt(drawing.strokes, first, at.scene, kTapSlackCss * cssToScene, 0.25 * cssToScene));
 }
 
 }  // namespace ink

@@ -26,7 +26,7 @@ export const STUDIO_METHODS = Object.freeze([
   'play', 'pause', 'setLoop', 'playing', 'looping', 'tick',
   // Brushes and tips (wasm/bind_brushes.cpp)
   'setBrushStyle', 'getBrushStyle', 'setBrushOpacity', 'setRenderQuality', 'renderQuality', 'shownDabs',
-  'addBrushTip', 'renameBrushTip', 'removeBrushTip', 'brushTips', 'brushTipPng',
+  'strokeColourAt', 'addBrushTip', 'renameBrushTip', 'removeBrushTip', 'brushTips', 'brushTipPng',
   // Groups and deformation (wasm/bind_groups.cpp)
   'setPickShape', 'pickShape', 'pickedPointCount', 'pointPick', 'clearPointPick', 'transformPoints',
   'pointPivot', 'setPointPivot', 'groups', 'modelGroups', 'saveGroup', 'restoreGroup', 'restoredGroup',
