@@ -127,6 +127,7 @@ const PROBES = {
   message: { call: (ib) => ib.message() },
   setBrushStyle: { call: (ib) => ib.setBrushStyle({}), refused: (ib) => ib.setBrushStyle({ kind: 'crayon' }) },
   getBrushStyle: { call: (ib) => ib.getBrushStyle() },
+  strokeColourAt: { call: (ib) => ib.strokeColourAt(250, 140) },  // on the probes' stroke
   dabs: { call: (ib) => ib.dabs(0) },
   models: { call: (ib) => ib.models() },
   modelInfo: { call: (ib) => ib.modelInfo() },
@@ -202,7 +203,7 @@ test('every documented shape is what the page returns, field for field', async (
   };
   const png = [...readFileSync(new URL('../../native_tests/data/tips/grey1.png', import.meta.url))];
   assert.ok(await studio.call((ib, bytes) => ib.loadBrushTip('grain.png', bytes), png));
-  for (const member of ['stats', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'autosaveState']) await check(member);
+  for (const member of ['stats', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'autosaveState', 'strokeColourAt']) await check(member);
   await studio.call((ib) => { ib.selectAll(); ib.createModel('box'); });
   await studio.page.getByTestId('part-add').click();
   for (const member of ['models', 'sliders', 'sortingOrder', 'drawingPath']) await check(member);
@@ -218,7 +219,7 @@ test('every documented shape is what the page returns, field for field', async (
   assert.ok(await studio.call((ib, p) => ib.addOrderOverride({ kind: 'inFront', frontPart: p[2], backPart: p[1],
     rangeChannel: '', from: 0, to: 10 }), parts));
   for (const member of ['skeleton', 'bonePose', 'copyPose', 'screenBones']) await check(member);
-  const checked = new Set(['stats', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'models',
+  const checked = new Set(['stats', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'strokeColourAt', 'models',
     'modelInfo', 'sliders', 'sortingOrder', 'drawingPath', 'pointPick', 'groups', 'deformSettings', 'scene', 'timeline',
     'snapshot', 'loadProject', 'output', 'setOutput', 'exportFile', 'skeleton', 'bonePose', 'copyPose', 'screenBones', 'autosaveState']);
   assert.deepEqual(shapes.map((s) => s.member).filter((m) => !checked.has(m)), [], 'every shape was checked');

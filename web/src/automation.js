@@ -2,6 +2,7 @@
 // Members go through the panels as their controls do; a refused call returns false, '' or null
 // as documented and its reason shows in the status line (message()).
 import { readAutosave } from './autosave.js';
+import { rgbToHex } from './brush.js';
 
 export function makeAutomation({ ready, canvas }) {
   const api = { ready, canvas };
@@ -11,7 +12,8 @@ export function makeAutomation({ ready, canvas }) {
 const copyPath = (p) => p && { id: p.id, points: [...p.points], widths: [...p.widths], alphas: [...p.alphas], opacity: p.opacity };
 
 /// Fills in the members once the core is running.
-export function completeAutomation(api, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform, exporter }) {
+export function completeAutomation(api, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform, exporter,
+  penMode, eyedropper, recents }) {
   const core = studio.core;
   const frame = () => studio.renderNow();
   // A call's result as the documented boolean, its refusal in the status line; a frame after it.
@@ -55,6 +57,16 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     canRedo: () => core.canRedo(),
     setBrush: (changes = {}) => panels.setBrush(changes),
     getBrush: () => ({ ...panels.brush }),
+    // Pen mode, the eyedropper and the recent colours, as their controls and keys do them.
+    penMode: () => studio.router.penMode,
+    setPenMode: (on) => penMode.set(Boolean(on)),
+    strokeColourAt: (x, y) => {
+      const r = core.strokeColourAt(+x, +y);
+      return r.ok && r.value ? { hex: rgbToHex(r.value.r, r.value.g, r.value.b), ...r.value } : null;
+    },
+    armEyedropper: () => eyedropper.arm(),
+    eyedropperArmed: () => eyedropper.armed,
+    recentColours: () => [...recents.colours],
     setView: (v) => { view.set({ ...view.get(), ...v }); frame(); return view.get(); },
     getView: () => view.get(),
     fitToDrawing: () => { view.fitToDrawing(); frame(); return view.get(); },

@@ -78,3 +78,42 @@ export function applyBrush(core, b) {
   core.setShowCurveStructure(b.showStructure);
   return results.find((r) => !r.ok)?.error ?? '';
 }
+
+/// The Brush section's ranges that the size and opacity keys stay within (index.html's sliders).
+export const BRUSH_KEY_BOUNDS = Object.freeze({ maxWidth: [0.5, 80, 0.5], minWidth: [0.1, 40] });
+const SIZE_STEP = 1.25;
+
+const onStep = (v, step) => Math.round(v / step) * step;
+
+/// `[` / `]`: the brush's Max width a step of 1.25x smaller (-1) or larger (+1), on the slider's
+/// half-pixel steps (always at least one of them), and Min width in proportion; the changes to
+/// merge, or null when the size is at its bound already.
+export function stepBrushSize(brush, direction) {
+  const [lo, hi, step] = BRUSH_KEY_BOUNDS.maxWidth;
+  const from = brush.maxWidth;
+  let to = onStep(direction > 0 ? from * SIZE_STEP : from / SIZE_STEP, step);
+  if (direction > 0 && to <= from) to = onStep(from, step) + step;
+  if (direction < 0 && to >= from) to = onStep(from, step) - step;
+  to = Math.min(hi, Math.max(lo, +to.toFixed(2)));
+  if (to === from || (direction > 0 ? to < from : to > from)) return null;
+  // Kept to hundredths, not the slider's tenths, so the proportion survives going down and up.
+  const [minLo, minHi] = BRUSH_KEY_BOUNDS.minWidth;
+  const minWidth = Math.min(to, minHi, Math.max(minLo, +(brush.minWidth * (to / from)).toFixed(2)));
+  return { maxWidth: to, minWidth };
+}
+
+/// `{` / `}`: opacity 10% lower (-1) or higher (+1), onto the tens (25% goes to 20% or 30%),
+/// never below 10% by key (the slider goes lower); null when already at the bound.
+export function stepBrushOpacity(brush, direction) {
+  const tens = brush.opacity * 10;
+  const to = direction > 0 ? Math.min(10, Math.floor(tens + 1e-6) + 1) : Math.max(1, Math.ceil(tens - 1e-6) - 1);
+  const opacity = to / 10;
+  if (direction > 0 ? opacity <= brush.opacity + 1e-9 : opacity >= brush.opacity - 1e-9) return null;
+  return { opacity };
+}
+
+/// r, g, b in 0..1 -> '#rrggbb'.
+export function rgbToHex(r, g, b) {
+  const byte = (v) => Math.round(Math.min(1, Math.max(0, Number.isFinite(v) ? v : 0)) * 255).toString(16).padStart(2, '0');
+  return `#${byte(r)}${byte(g)}${byte(b)}`;
+}

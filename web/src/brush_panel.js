@@ -2,7 +2,9 @@
 // softness, spacing, flow rate (air) and jitter. Changes go through Panels.setBrush, like the
 // width and pressure controls, so they reach the next strokes and are remembered. Also the
 // render quality of painted strokes: a setting of the view (not of a stroke or the project),
-// remembered by the browser on its own key like the onion skin.
+// remembered by the browser on its own key like the onion skin. The size and opacity keys
+// (`[` `]`, `{` `}`) step the brush here and say where it stands in the status line.
+import { stepBrushOpacity, stepBrushSize } from './brush.js';
 import { $ } from './dom.js';
 
 export const RENDER_QUALITIES = Object.freeze(['high', 'balanced', 'fast']);
@@ -34,6 +36,24 @@ export class BrushPanel {
     }
     $('render-quality').addEventListener('change', (e) => this.setQuality(e.target.value));
     this.setQuality(readQuality());
+  }
+
+  /// `[` (-1) / `]` (+1): Max width a step smaller or larger, Min width in proportion.
+  stepSize(direction) {
+    const changes = stepBrushSize(this.panels.brush, direction);
+    const b = changes ? this.panels.setBrush(changes) : this.panels.brush;
+    const bound = changes ? '' : direction > 0 ? ' (the largest)' : ' (the smallest)';
+    this.studio.status.info(`Brush size ${+b.maxWidth.toFixed(2)} px${bound}`);
+    return b.maxWidth;
+  }
+
+  /// `{` (-1) / `}` (+1): opacity 10% lower or higher.
+  stepOpacity(direction) {
+    const changes = stepBrushOpacity(this.panels.brush, direction);
+    const b = changes ? this.panels.setBrush(changes) : this.panels.brush;
+    const bound = changes ? '' : direction > 0 ? ' (opaque)' : ' (the lowest by key; the slider goes lower)';
+    this.studio.status.info(`Brush opacity ${Math.round(b.opacity * 100)}%${bound}`);
+    return b.opacity;
   }
 
   /// Sets how finely painted strokes are rendered ('high', 'balanced', 'fast') and remembers it.

@@ -3,9 +3,10 @@
 import { PointerRouter } from './pointer_router.js';
 import { wheelZoomFactor } from './view.js';
 
-export function attachInput(canvas, view, requestFrame) {
+/// `penMode` = {penMode, penSeen} as remembered (pen_mode.js).
+export function attachInput(canvas, view, requestFrame, penMode) {
   canvas.style.touchAction = 'none';
-  const router = new PointerRouter(view);
+  const router = new PointerRouter(view, penMode);
   let rect = canvas.getBoundingClientRect();
   const at = (e) => ({ x: e.clientX - rect.left, y: e.clientY - rect.top });
 

@@ -7,6 +7,7 @@ import { loadCoreInBrowser } from './core.js';
 import { Animator } from './animator.js';
 import { BrushPanel } from './brush_panel.js';
 import { DeformPanel } from './deform_panel.js';
+import { Eyedropper } from './eyedropper.js';
 import { GroupsPanel } from './groups_panel.js';
 import { TipPicker } from './brush_tips.js';
 import { attachInput } from './input.js';
@@ -14,6 +15,8 @@ import { ModelPanel } from './model_panel.js';
 import { BonePosePanel } from './bone_pose_panel.js';
 import { SkeletonPanel } from './skeleton_panel.js';
 import { skeletonAutomation } from './skeleton_automation.js';
+import { PenModeSwitch, readPenMode } from './pen_mode.js';
+import { RecentColours } from './recent_colours.js';
 import { SortingPanel } from './sorting_panel.js';
 import { TimelinePanel } from './timeline_panel.js';
 import { Panels } from './panels.js';
@@ -41,7 +44,9 @@ async function start() {
   if (!core.init('#paper')) throw new Error('WebGL2 is not available in this browser');
 
   const view = new ViewController(core, studio.requestFrame);
-  studio.router = attachInput(canvas, view, studio.requestFrame);
+  studio.router = attachInput(canvas, view, studio.requestFrame, readPenMode());
+  const penMode = new PenModeSwitch(studio.router, byId('pen-mode'), status);
+  penMode.bind();
   const panels = new Panels(studio);
   const files = new ProjectFiles(studio, byId('file-input'));
   files.examples = EXAMPLES;
@@ -49,6 +54,10 @@ async function start() {
   panels.bind(commands, EXAMPLES.map((ex) => ({ title: ex.title, open: () => files.openExample(ex.url) })));
   const brushPanel = new BrushPanel(studio, panels);
   brushPanel.bind();
+  const recents = new RecentColours(byId('recent-colours'), panels);
+  recents.bind(studio.router, core);
+  const eyedropper = new Eyedropper(studio, canvas, panels, recents, byId('eyedropper'));
+  eyedropper.bind();
   const tips = new TipPicker(studio);
   tips.bind();
   const groups = new GroupsPanel(studio, panels);
@@ -70,7 +79,7 @@ async function start() {
   skeleton.bind();
   bonePose.bind();
   // Every panel refreshes from the state's parts that changed (studio_state.js).
-  for (const panel of [brushPanel, tips, groups, deform, models, sliders, sorting, timeline, skeleton, bonePose]) {
+  for (const panel of [brushPanel, recents, tips, groups, deform, models, sliders, sorting, timeline, skeleton, bonePose]) {
     studio.onFrame((state, changed) => panel.refresh(state, changed));
   }
   let hinted = 0;
@@ -82,6 +91,7 @@ async function start() {
   };
   // The Pose tool poses the timeline's instance on the camera's picture: choosing it goes there.
   panels.onToolChosen = (name) => {
+    eyedropper.cancel({ quiet: true });
     if (name !== 'pose') return;
     const inst = animator.currentInstance();
     if (!(inst && core.modelInfo(inst.modelId)?.skeleton.bones.length)) {
@@ -98,8 +108,11 @@ async function start() {
     'anim.play': () => animator.toggle(), 'anim.prevFrame': () => animator.step(-1),
     'anim.nextFrame': () => animator.step(1),
     'tool.bone': () => panels.setTool('bone'), 'tool.pose': () => panels.setTool('pose'),
-    // Escape also lets go of the Group tool's picked points.
-    'selection.clear': () => { core.clearSelection(); core.clearPointPick(); studio.requestFrame(); },
+    // Escape also lets go of the Group tool's picked points; first it puts an armed eyedropper down.
+    'selection.clear': () => { if (eyedropper.cancel()) return; core.clearSelection(); core.clearPointPick(); studio.requestFrame(); },
+    'brush.smaller': () => brushPanel.stepSize(-1), 'brush.larger': () => brushPanel.stepSize(1),
+    'brush.fainter': () => brushPanel.stepOpacity(-1), 'brush.stronger': () => brushPanel.stepOpacity(1),
+    'brush.eyedropper': () => (eyedropper.armed ? eyedropper.cancel() : eyedropper.arm()),
   });
   bindShortcuts(commands, commandForKey);
   files.acceptDrops(document.body, document.body);
@@ -107,7 +120,8 @@ async function start() {
   const restore = await restoreAutosave(core, studio);
   studio.autosave.start(restore);
 
-  completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform, exporter });
+  completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform, exporter,
+    penMode, eyedropper, recents });
   Object.assign(window.inkbetween, skeletonAutomation(studio, skeleton, bonePose));
   // After the first frame, not before it: caching for offline use never delays start-up.
   const offline = new Promise((resolve) => setTimeout(() => goOffline(EXAMPLES.map((e) => e.url)).then(resolve), 0));

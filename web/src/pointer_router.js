@@ -4,7 +4,9 @@
 // Rules: one drawing pointer at a time; a pen cancels a touch stroke and, while it is down,
 // every touch is ignored (palm rejection); one finger draws, a second finger cancels that
 // stroke and turns both into a pan/pinch gesture; the middle mouse button, or any button with
-// the space bar held, pans.
+// the space bar held, pans. Pen mode (tldraw, Excalidraw): touch never draws, one finger pans;
+// it switches on by itself the first time a pen is seen (any pen event, hovering too), which
+// cancels a touch stroke in progress, so a palm that landed before the pen leaves nothing.
 import { Device, deviceOf, FLAG_ERASER_END, Phase, RecordQueue } from './records.js';
 import { TwoFingerGesture } from './gesture.js';
 
@@ -12,8 +14,10 @@ const ERASER_BUTTONS = 32;  // Pointer Events: the pen's eraser end or barrel er
 const MIDDLE_BUTTONS = 4;
 
 export class PointerRouter {
-  /// `view` receives pan(dxCss, dyCss) and zoomAbout(xCss, yCss, factor).
-  constructor(view) {
+  /// `view` receives pan(dxCss, dyCss) and zoomAbout(xCss, yCss, factor). `penMode` and
+  /// `penSeen` as the browser remembers them: once a pen was seen, pen mode is the animator's to
+  /// switch and never switches on by itself again.
+  constructor(view, { penMode = false, penSeen = false } = {}) {
     this.view = view;
     this.queue = new RecordQueue();
     this.stroke = null;     // { id, device, flags } of the pointer drawing now
@@ -23,14 +27,29 @@ export class PointerRouter {
     this.touchLocked = false;  // after a gesture, fingers do nothing until all are lifted
     this.pan = null;        // { id, x, y } for middle-button / space drags
     this.spaceHeld = false;
+    this.penMode = Boolean(penMode);
+    this.penSeen = Boolean(penSeen);
+    this.onPenModeChanged = () => {};  // (on) when the first pen seen switches pen mode on
+    this.onStrokeEnd = () => {};       // ({device, flags}) when a stroke ends with its pointer lifted
+  }
+
+  /// Switches pen mode; switching it on cancels a touch stroke in progress (its finger does
+  /// nothing more until lifted).
+  setPenMode(on) {
+    this.penMode = Boolean(on);
+    if (!this.penMode || this.stroke?.device !== Device.Touch) return;
+    this.#cancelStroke({});
+    this.touchLocked = true;
   }
 
   /// `at(e)` maps an event to canvas CSS px {x, y}.
   down(e, at) {
     const p = at(e);
+    this.#notice(e);
     if (e.pointerType === 'pen') {
       this.penDown.add(e.pointerId);
       if (this.stroke && this.stroke.device === Device.Touch) this.#cancelStroke(e);
+      if (this.pan && this.touches.has(this.pan.id)) this.pan = null;  // a palm panning stops
       this.touches.clear();
       this.gesture = null;
     }
@@ -43,8 +62,10 @@ export class PointerRouter {
   }
 
   move(e, at) {
+    this.#notice(e);
     if (this.pan && this.pan.id === e.pointerId) {
       const p = at(e);
+      if (this.touches.has(e.pointerId)) this.touches.set(e.pointerId, p);
       this.view.pan(p.x - this.pan.x, p.y - this.pan.y);
       this.pan.x = p.x; this.pan.y = p.y;
       return 'pan';
@@ -77,7 +98,12 @@ export class PointerRouter {
     if (this.penDown.size > 0) return 'ignored';  // palm rejection
     this.touches.set(e.pointerId, p);
     if (this.touchLocked) return 'ignored';
+    if (this.touches.size === 1 && this.penMode) {
+      this.pan = { id: e.pointerId, x: p.x, y: p.y };  // pen mode: one finger pans
+      return 'pan';
+    }
     if (this.touches.size === 1) return this.#startStroke(e, p);
+    if (this.pan && this.touches.has(this.pan.id)) this.pan = null;  // two fingers: the gesture takes over
     if (this.touches.size === 2 && !this.gesture) {
       if (this.stroke && this.stroke.device === Device.Touch) this.#cancelStroke(e);
       this.gesture = new TwoFingerGesture(this.touches);
@@ -97,18 +123,34 @@ export class PointerRouter {
   }
 
   #end(e, at, phase) {
+    this.#notice(e);
     if (e.pointerType === 'pen') this.penDown.delete(e.pointerId);
-    if (this.pan && this.pan.id === e.pointerId) { this.pan = null; return 'pan'; }
     if (e.pointerType === 'touch') {
       this.touches.delete(e.pointerId);
       if (this.gesture) this.gesture = this.touches.size >= 2 ? new TwoFingerGesture(this.touches) : null;
       if (this.touches.size === 0) this.touchLocked = false;
     }
+    if (this.pan && this.pan.id === e.pointerId) { this.pan = null; return 'pan'; }
     if (!this.stroke || this.stroke.id !== e.pointerId) return 'ignored';
     this.queue.dropTrailingPredictions();
     this.#record(phase, e, at(e));
+    const ended = this.stroke;
     this.stroke = null;
+    if (phase === Phase.Up) this.onStrokeEnd({ device: ended.device, flags: ended.flags });
     return 'draw';
+  }
+
+  /// The first pen ever seen switches pen mode on; a finger drawing then is cancelled and does
+  /// nothing more until lifted.
+  #notice(e) {
+    if (e.pointerType !== 'pen' || this.penSeen) return;
+    this.penSeen = true;
+    if (this.stroke?.device === Device.Touch) {
+      this.#cancelStroke(e);
+      this.touchLocked = true;
+    }
+    this.penMode = true;
+    this.onPenModeChanged(true);
   }
 
   #cancelStroke(e) {

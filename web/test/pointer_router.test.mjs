@@ -134,3 +134,83 @@ test('a second pointer never interleaves with the stroke being drawn', () => {
   assert.equal(r.move(pointer('mouse', { id: 2, x: 3 }), at), 'ignored');
   assert.equal(records(r).length, 1);
 });
+
+test('pen mode: the first pen seen switches it on, and a palm that lands before the pen then draws nothing', () => {
+  const view = recordingView();
+  const r = new PointerRouter(view);
+  const switched = [];
+  r.onPenModeChanged = (on) => switched.push(on);
+  r.move(pointer('pen', { id: 1, x: 5, y: 5, buttons: 0 }), at);  // hovering
+  assert.equal(r.penMode, true);
+  assert.deepEqual(switched, [true]);
+  assert.equal(r.down(pointer('touch', { id: 7, x: 50, y: 50 }), at), 'pan', 'the palm lands first');
+  r.move(pointer('touch', { id: 7, x: 52, y: 51 }), at);
+  assert.equal(r.down(pointer('pen', { id: 1, x: 10, y: 10, pressure: 0.4 }), at), 'draw');
+  assert.equal(r.move(pointer('touch', { id: 7, x: 60, y: 60 }), at), 'ignored', 'the palm stops panning under the pen');
+  r.move(pointer('pen', { id: 1, x: 20, y: 10, pressure: 0.4 }), at);
+  r.up(pointer('pen', { id: 1, x: 20, y: 10, buttons: 0 }), at);
+  r.up(pointer('touch', { id: 7, buttons: 0 }), at);
+  assert.ok(records(r).every((g) => g.device === Device.Pen), 'no touch record at all');
+  assert.deepEqual(view.pans, [[2, 1]]);
+});
+
+test('pen mode: the first pen seen cancels a touch stroke in progress, and that finger does nothing more', () => {
+  const r = new PointerRouter(recordingView());
+  assert.equal(r.down(pointer('touch', { id: 7, x: 0, y: 0 }), at), 'draw');
+  r.move(pointer('touch', { id: 7, x: 30, y: 0 }), at);
+  r.move(pointer('pen', { id: 1, x: 200, y: 200, buttons: 0 }), at);  // the pen comes near: hover
+  assert.equal(r.penMode, true);
+  assert.deepEqual(records(r).map((g) => [g.phase, g.device]),
+    [[Phase.Down, Device.Touch], [Phase.Move, Device.Touch], [Phase.Cancel, Device.Touch]]);
+  assert.equal(r.move(pointer('touch', { id: 7, x: 40, y: 0 }), at), 'ignored');
+  assert.equal(r.down(pointer('touch', { id: 8, x: 40, y: 0 }), at), 'ignored', 'until every finger lifts');
+  r.up(pointer('touch', { id: 7, buttons: 0 }), at);
+  r.up(pointer('touch', { id: 8, buttons: 0 }), at);
+  assert.equal(records(r).length, 0);
+});
+
+test('pen mode: one finger pans, two fingers still pan and zoom, and no finger ever draws', () => {
+  const view = recordingView();
+  const r = new PointerRouter(view, { penMode: true, penSeen: true });
+  assert.equal(r.down(pointer('touch', { id: 1, x: 0, y: 0 }), at), 'pan');
+  assert.equal(r.move(pointer('touch', { id: 1, x: 10, y: 4 }), at), 'pan');
+  assert.equal(r.move(pointer('touch', { id: 1, x: 25, y: 4 }), at), 'pan');
+  assert.deepEqual(view.pans, [[10, 4], [15, 0]]);
+  assert.equal(r.down(pointer('touch', { id: 2, x: 125, y: 4 }), at), 'gesture');
+  assert.equal(r.move(pointer('touch', { id: 2, x: 225, y: 4 }), at), 'gesture');
+  assert.equal(view.zooms.length, 1);
+  assert.equal(view.zooms[0][2], 2, 'the pinch measures from where the first finger is now');
+  r.up(pointer('touch', { id: 2, buttons: 0 }), at);
+  assert.equal(r.move(pointer('touch', { id: 1, x: 40, y: 4 }), at), 'ignored', 'no pan until all fingers lift');
+  r.up(pointer('touch', { id: 1, buttons: 0 }), at);
+  assert.equal(records(r).length, 0);
+  assert.equal(r.down(pointer('mouse', { id: 9, x: 0, y: 0 }), at), 'draw', 'the mouse still draws');
+});
+
+test('pen mode switched off: a finger draws again, and pens seen later leave it off', () => {
+  const r = new PointerRouter(recordingView(), { penMode: true, penSeen: true });
+  const switched = [];
+  r.onPenModeChanged = (on) => switched.push(on);
+  r.setPenMode(false);
+  r.move(pointer('pen', { id: 1, x: 5, y: 5, buttons: 0 }), at);
+  assert.equal(r.penMode, false, 'the animator switched it off: a pen does not switch it on again');
+  assert.deepEqual(switched, []);
+  assert.equal(r.down(pointer('touch', { id: 7, x: 0, y: 0 }), at), 'draw');
+  r.up(pointer('touch', { id: 7, x: 0, y: 0, buttons: 0 }), at);
+  assert.deepEqual(records(r).map((g) => [g.phase, g.device]), [[Phase.Down, Device.Touch], [Phase.Up, Device.Touch]]);
+  r.down(pointer('touch', { id: 8, x: 0, y: 0 }), at);
+  r.setPenMode(true);
+  assert.deepEqual(records(r).map((g) => g.phase), [Phase.Down, Phase.Cancel], 'switching it on cancels a finger drawing');
+  assert.equal(r.down(pointer('touch', { id: 9, x: 0, y: 0 }), at), 'ignored', 'finger 8 is still down: no new pan');
+});
+
+test('a stroke lifted is reported with its device and flags; a cancelled one is not', () => {
+  const r = new PointerRouter(recordingView());
+  const ended = [];
+  r.onStrokeEnd = (s) => ended.push(s);
+  r.down(pointer('pen', { id: 1, buttons: 32, pressure: 0.4 }), at);
+  r.up(pointer('pen', { id: 1, buttons: 0 }), at);
+  r.down(pointer('mouse', { id: 2 }), at);
+  r.cancel(pointer('mouse', { id: 2, buttons: 0 }), at);
+  assert.deepEqual(ended, [{ device: Device.Pen, flags: FLAG_ERASER_END }]);
+});

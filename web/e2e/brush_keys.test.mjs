@@ -1,0 +1,118 @@
+// The brush from the keyboard and the colour tools, with real keys, pen and mouse input: [ ]
+// change the next stroke's width, { } its opacity, the eyedropper takes a stroke's colour (line
+// or fill) for the next stroke, and the recent colours follow and survive a reload.
+// E2E_SHOTS=dir keeps the screenshots looked at.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+
+import { inkHeightAt, line, rgbAt, startStudio } from './support/studio_page.mjs';
+
+let run, studio;
+before(async () => { run = await startStudio({ width: 1100, height: 800 }); studio = run.studio; });
+after(async () => { await run?.close(); });
+
+const shot = async (name) => {
+  if (process.env.E2E_SHOTS) writeFileSync(join(process.env.E2E_SHOTS, name), await studio.page.screenshot());
+};
+const mouseLine = (a, b) => studio.stroke(line(a, b, 30), { pointerType: 'mouse' });
+const click = (x, y) => studio.stroke([{ x, y }, { x, y }], { pointerType: 'mouse' });
+const brush = () => studio.call((ib) => ib.getBrush());
+const message = () => studio.call((ib) => ib.message().text);
+const lastPath = () => studio.call((ib) => ib.drawingPath(ib.getProject().strokes.length - 1));
+
+test('[ and ] change the next stroke\'s width, { and } its opacity; the status line and sliders say so', async () => {
+  await studio.call((ib) => { ib.newProject(); ib.setTool('pen'); ib.setBrush({ color: '#000000', minWidth: 1, maxWidth: 6, opacity: 1 }); });
+  await mouseLine([100, 100], [400, 100]);  // a mouse draws at Max width
+  for (let i = 0; i < 3; i++) await studio.page.keyboard.press(']');
+  assert.equal(await message(), 'Brush size 12 px');
+  assert.deepEqual([(await brush()).maxWidth, (await brush()).minWidth], [12, 2]);
+  assert.equal(await studio.page.getByTestId('width-max').inputValue(), '12');
+  assert.equal(await studio.page.locator('[data-for="width-max"]').textContent(), '12 px');
+  await mouseLine([100, 200], [400, 200]);
+  const img = await studio.pixels();
+  const thin = inkHeightAt(img, 250, 80, 120), thick = inkHeightAt(img, 250, 180, 220);
+  assert.ok(Math.abs(thin - 6) <= 1.5 && Math.abs(thick - 12) <= 1.5, `widths ${thin} and ${thick} px`);
+  assert.equal(Math.max(...(await lastPath()).widths), 12);
+  await studio.page.keyboard.press('[');
+  assert.equal(await message(), 'Brush size 9.5 px');
+  // Opacity: Shift+[ twice, with the keys' codes as a keyboard sends them.
+  await studio.page.keyboard.press('Shift+BracketLeft');
+  await studio.page.keyboard.press('Shift+BracketLeft');
+  assert.equal(await message(), 'Brush opacity 80%');
+  assert.equal((await brush()).opacity, 0.8);
+  assert.equal(await studio.page.getByTestId('brush-opacity').inputValue(), '0.8');
+  await mouseLine([100, 300], [400, 300]);
+  assert.ok(Math.abs((await lastPath()).opacity - 0.8) < 1e-6);
+  // Blended in linear light: 20% of white's light, shown in sRGB.
+  const grey = rgbAt(await studio.pixels(), 250, 300)[0];
+  const expected = 255 * (1.055 * 0.2 ** (1 / 2.4) - 0.055);
+  assert.ok(Math.abs(grey - expected) < 8, `80% black over white reads ${grey}, not ${expected.toFixed(0)}`);
+  await studio.page.keyboard.press('Shift+BracketRight');
+  assert.equal(await message(), 'Brush opacity 90%');
+  await shot('brush_keys_widths.png');
+});
+
+test('the eyedropper takes a stroke\'s line or fill colour for the next stroke; empty paper changes nothing', async () => {
+  await studio.call((ib) => { ib.newProject(); ib.setBrush({ color: '#d02030', maxWidth: 8, opacity: 1, fillClosed: false }); });
+  await studio.stroke(line([100, 150], [500, 150], 40, 0.8));
+  // A closed shape filled green with a dark line.
+  await studio.call((ib) => ib.setBrush({ color: '#202020', fillClosed: true, fillColor: '#30a050' }));
+  const ring = Array.from({ length: 49 }, (_, i) => ({ x: 600 + 80 * Math.cos(i * Math.PI / 24), y: 300 + 80 * Math.sin(i * Math.PI / 24), pressure: 0.6 }));
+  await studio.stroke(ring);
+  await studio.call((ib) => ib.setBrush({ color: '#1040e0', fillClosed: false }));
+  assert.equal(await studio.call((ib) => ib.getProject().strokes.length), 2);
+
+  await studio.page.keyboard.press('i');
+  assert.equal(await studio.call((ib) => ib.eyedropperArmed()), true);
+  assert.match(await studio.page.locator('#paper').getAttribute('class'), /eyedropper/);
+  assert.equal(await studio.page.getByTestId('eyedropper').getAttribute('aria-pressed'), 'true');
+  await click(300, 400);  // empty paper
+  assert.match(await message(), /No stroke there/);
+  assert.equal((await brush()).color, '#1040e0');
+  assert.equal(await studio.call((ib) => ib.eyedropperArmed()), true, 'still armed after a miss');
+  await click(300, 151);  // on the red line
+  assert.equal((await brush()).color, '#d02030');
+  assert.match(await message(), /Took the line colour #d02030/);
+  assert.equal(await studio.call((ib) => ib.eyedropperArmed()), false);
+  assert.equal(await studio.call((ib) => ib.getTool()), 'pen', 'the tool in hand is back');
+  assert.equal(await studio.call((ib) => ib.getProject().strokes.length), 2, 'the pick drew nothing');
+  await studio.stroke(line([100, 450], [500, 450], 40, 0.8));
+  assert.deepEqual(rgbAt(await studio.pixels(), 300, 450).map((v) => Math.round(v / 8)), [0xd0, 0x20, 0x30].map((v) => Math.round(v / 8)));
+
+  // The button arms it too; inside the filled shape it takes the fill.
+  await studio.page.getByTestId('eyedropper').click();
+  await click(610, 290);
+  assert.equal((await brush()).color, '#30a050');
+  assert.match(await message(), /fill colour/);
+  // Escape puts it down without taking anything.
+  await studio.page.keyboard.press('I');
+  await studio.page.keyboard.press('Escape');
+  assert.equal(await studio.call((ib) => ib.eyedropperArmed()), false);
+  await click(250, 470);
+  assert.equal(await studio.call((ib) => ib.getProject().strokes.length), 4, 'after Escape a click draws again');
+  assert.equal((await brush()).color, '#30a050');
+  const reading = await studio.call((ib) => ib.strokeColourAt(610, 290));
+  const ringId = await studio.call((ib) => ib.getProject().strokes[1].id);
+  assert.deepEqual({ ...reading, r: 0, g: 0, b: 0 }, { hex: '#30a050', r: 0, g: 0, b: 0, a: 1, fill: true, strokeId: ringId });
+  assert.ok([reading.r, reading.g, reading.b].every((v, i) => Math.abs(v - [0x30, 0xa0, 0x50][i] / 255) < 1e-6));
+  assert.equal(await studio.call((ib) => ib.strokeColourAt(300, 480)), null, 'empty paper');
+  await shot('eyedropper.png');
+});
+
+test('recent colours: the colours drawn with and picked, newest first; a click uses one; they survive a reload', async () => {
+  const row = async () => studio.page.locator('[data-testid="recent-colours"] [data-colour]').evaluateAll((bs) => bs.map((b) => b.dataset.colour));
+  const recent = await studio.call((ib) => ib.recentColours());
+  assert.deepEqual(recent.slice(0, 4), ['#30a050', '#d02030', '#202020', '#000000']);
+  assert.deepEqual(await row(), recent);
+  assert.ok(!recent.includes('#1040e0'), 'a colour set but never drawn with is not recent');
+  await studio.page.getByTestId('recent-colour-1').click();
+  assert.equal((await brush()).color, '#d02030');
+  assert.equal(await studio.page.getByTestId('recent-colour-1').getAttribute('aria-pressed'), 'true');
+  await studio.reload();
+  assert.deepEqual(await studio.call((ib) => ib.recentColours()), recent);
+  assert.deepEqual(await row(), recent);
+  await shot('recent_colours_after_reload.png');
+  assert.deepEqual(studio.errors, []);
+});
