@@ -67,6 +67,7 @@ test('the eyedropper takes a stroke\'s line or fill colour for the next stroke; 
   await studio.page.keyboard.press('i');
   assert.equal(await studio.call((ib) => ib.eyedropperArmed()), true);
   assert.match(await studio.page.locator('#paper').getAttribute('class'), /eyedropper/);
+  assert.match(await studio.page.evaluate(() => getComputedStyle(window.inkbetween.canvas).cursor), /^url\(/, 'the pipette cursor');
   assert.equal(await studio.page.getByTestId('eyedropper').getAttribute('aria-pressed'), 'true');
   await click(300, 400);  // empty paper
   assert.match(await message(), /No stroke there/);
