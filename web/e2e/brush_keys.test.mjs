@@ -99,6 +99,8 @@ test('the eyedropper takes a stroke\'s line or fill colour for the next stroke; 
   assert.deepEqual({ ...reading, r: 0, g: 0, b: 0 }, { hex: '#30a050', r: 0, g: 0, b: 0, a: 1, fill: true, strokeId: ringId });
   assert.ok([reading.r, reading.g, reading.b].every((v, i) => Math.abs(v - [0x30, 0xa0, 0x50][i] / 255) < 1e-6));
   assert.equal(await studio.call((ib) => ib.strokeColourAt(300, 480)), null, 'empty paper');
+  assert.equal(await studio.call((ib) => ib.strokeColourAt(NaN, 10)), null);
+  assert.deepEqual(await studio.call((ib) => ib.message()), { text: 'A point on the canvas needs finite numbers', kind: 'error' });
   await shot('eyedropper.png');
 });
 

@@ -62,7 +62,8 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     setPenMode: (on) => penMode.set(Boolean(on)),
     strokeColourAt: (x, y) => {
       const r = core.strokeColourAt(+x, +y);
-      return r.ok && r.value ? { hex: rgbToHex(r.value.r, r.value.g, r.value.b), ...r.value } : null;
+      if (!studio.report(r) || !r.value) return null;
+      return { hex: rgbToHex(r.value.r, r.value.g, r.value.b), ...r.value };
     },
     armEyedropper: () => eyedropper.arm(),
     eyedropperArmed: () => eyedropper.armed,
