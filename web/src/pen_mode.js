@@ -27,6 +27,7 @@ export class PenModeSwitch {
     this.button.addEventListener('click', () => this.set(!this.router.penMode));
     this.router.onPenModeChanged = () => {
       this.#show();
+      if (this.status.kind === 'error') return;  // an error waiting to be read stays
       this.status.info('Pen detected: pen mode is on, so only the pen draws and a finger pans (Pen mode in the top bar switches it off).');
     };
     this.#show();
