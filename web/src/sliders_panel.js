@@ -2,7 +2,8 @@
 // channels) showing the in-between live, the extremes list (click to edit one, create one at
 // the sliders' values, delete) and which extreme is being edited. Hierarchy: a slider and a key
 // button per group of the model, turning that group of the timeline's instance at this frame.
-import { $, el, fmt, setText, Watch } from './dom.js';
+import { $, el, fmt, Watch } from './dom.js';
+import { attachSliderDrag, FINE } from './slider_drag.js';
 
 const SNAP = { yaw: 2, pitch: 2 };  // degrees within which a slider snaps onto an extreme
 
@@ -68,7 +69,11 @@ export class SlidersPanel {
     if (!extremes && !values && !angles) return;
     $('pose-section').hidden = !m;
     $('sorting-section').hidden = !m;
-    if (!m) return;
+    if (!m) {
+      $('paper').classList.remove('inbetween');
+      $('inbetween-badge').hidden = true;
+      return;
+    }
     const shown = { sliders, cameraView };
     if (extremes) {
       this.#showState(m, shown);
@@ -108,6 +113,9 @@ export class SlidersPanel {
     $('pose-state').textContent = state;
     $('pose-state').dataset.state = shown.cameraView ? 'camera' : editing >= 0 ? 'editing' : 'inbetween';
     $('pose-hint').hidden = editing >= 0 || shown.cameraView;
+    const inbetween = !shown.cameraView && editing < 0 && m.extremes.length > 0;
+    $('paper').classList.toggle('inbetween', inbetween);
+    $('inbetween-badge').hidden = !inbetween;
     $('pose-hint').textContent = m.extremes.length
       ? 'Viewing an in-between: Create extreme here to draw at these values.'
       : 'Create extreme here to start drawing this model.';
@@ -121,24 +129,37 @@ export class SlidersPanel {
       this.coords = pose.coords;
       const rows = m.channels.map((c, i) => {
         const step = c.kind === 'custom' ? (c.max - c.min) / 100 : 1;
-        const label = el('span', { class: 'value' });
+        const unit = c.kind === 'custom' ? '' : '°';
+        // The value as a number to type (Enter or leaving it sets the channel).
+        const number = el('input', {
+          type: 'number', min: c.min, max: c.max, step: 'any', class: 'value', testid: `channel-value-${c.id}`,
+          'aria-label': `${c.name} value`,
+          onchange: (e) => this.#typed(c, e.target),
+          onkeydown: (e) => { if (e.key === 'Enter') e.target.blur(); },
+        });
         const marks = el('datalist', { id: `marks-${c.id}` },
           ...m.extremes.map((e) => el('option', { value: e.coords[i] })));
+        // step 'any': a value set by a fine drag shows where it is; keys step as below.
         const input = el('input', {
-          type: 'range', min: c.min, max: c.max, step, testid: `channel-slider-${c.id}`,
-          list: `marks-${c.id}`,
-          oninput: (e) => {
-            const v = snapToExtreme(+e.target.value, i, m, this.coords, SNAP[c.id] ?? step);
-            label.textContent = sliderText(c, v);
-            this.setChannel(c.id, v);
+          type: 'range', min: c.min, max: c.max, step: 'any', testid: `channel-slider-${c.id}`,
+          list: `marks-${c.id}`, 'aria-label': c.name,
+          // The browser's own changes (Home, End, Page keys, assistive tools).
+          oninput: (e) => this.#slide(c, i, m, +e.target.value),
+          onkeydown: (e) => {
+            const dir = { ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1 }[e.key];
+            if (!dir) return;
+            e.preventDefault();
+            const v = Math.min(c.max, Math.max(c.min, +input.value + dir * (e.shiftKey ? step / FINE : step)));
+            this.#slide(c, i, m, v, { fine: true });
           },
         });
-        const row = el('label', { class: 'row' }, c.name, label, input, marks);
+        attachSliderDrag(input, (v, how) => this.#slide(c, i, m, v, how));
+        const row = el('label', { class: 'row channel' }, c.name, number, el('span', { class: 'unit' }, unit), input, marks);
+        row.channelId = c.id;
         // Only what differs from the core's value is written (a slider dragged moves one row of
-        // several, and its input handler wrote the label already); a value the core did not take
-        // is put back.
+        // several); a value the core did not take is put back. A number being typed is left.
         row.show = (value) => {
-          setText(label, sliderText(c, value));
+          if (document.activeElement !== number && number.value !== fmt(value)) number.value = fmt(value);
           if (+input.value !== value) input.value = value;
         };
         return row;
@@ -147,6 +168,25 @@ export class SlidersPanel {
     }
     this.coords = pose.coords;
     [...$('channel-sliders').children].forEach((row, i) => row.show(pose.coords[i] ?? m.channels[i].defaultValue));
+  }
+
+  /// A slider moved to `v` (a drag or a key): snapped onto an extreme within a few degrees
+  /// unless the move is a fine one (Shift), which goes exactly where the animator puts it.
+  #slide(c, axis, m, v, { fine } = {}) {
+    const value = fine ? v : snapToExtreme(v, axis, m, this.coords, SNAP[c.id] ?? 0);
+    this.setChannel(c.id, value);
+  }
+
+  /// A value typed into a channel's box: a number within the channel's range sets it; anything
+  /// else is refused with a message and the box shows the channel's value again.
+  #typed(c, box) {
+    const v = Number(box.value);
+    if (box.value.trim() === '' || !Number.isFinite(v)) {
+      this.studio.status.error(`${c.name}: type a number from ${fmt(c.min)} to ${fmt(c.max)}.`);
+      box.value = fmt(this.coords?.[this.sliderModel.channels.indexOf(c)] ?? c.defaultValue);
+      return;
+    }
+    this.setChannel(c.id, Math.min(c.max, Math.max(c.min, v)));
   }
 
   #showExtremes(m, shown) {
@@ -176,8 +216,6 @@ function sameSliders(a, b) {
   const samePlace = (e, i) => e.coords.every((v, k) => v === b.extremes[i].coords[k]);
   return a.channels.every(sameChannel) && a.extremes.every(samePlace);
 }
-
-const sliderText = (c, v) => `${fmt(v)}${c.kind === 'custom' ? '' : '°'}`;
 
 /// A slider value on axis `axis` moved onto the nearest extreme's coordinate when it is within
 /// `tolerance` and the extreme sits at the other channels' current values.

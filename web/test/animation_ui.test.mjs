@@ -50,3 +50,17 @@ test('dropping a curve of a part moves it within its part; a loose curve moves a
   assert.deepEqual(dropAction(order, { kind: 'curve', id: 'loose' }, 2), ['moveCurve', 'loose', 5]);
   assert.equal(dropAction(order, { kind: 'curve', id: 'nope' }, 0), null);
 });
+
+test('a slider dragged follows the pointer over its travel, ten times finer from where Shift went down', async () => {
+  const { dragValue, toStep, FINE } = await import('../src/slider_drag.js');
+  const g = { left: 100, width: 200, min: 0, max: 360 };
+  assert.equal(dragValue(g, 100, null), 0);
+  assert.equal(dragValue(g, 200, null), 180);
+  assert.equal(dragValue(g, 50, null), 0, 'clamped before the start');
+  assert.equal(dragValue(g, 900, null), 360, 'clamped past the end');
+  assert.equal(dragValue(g, 220, { x: 200, value: 180 }), 180 + 20 * 1.8 / FINE);
+  assert.equal(toStep(45.26, 0, 0.1), 45.3);
+  assert.equal(toStep(45.26, 0, 1), 45);
+  assert.equal(toStep(45.26, 0, NaN), 45.26, 'no step leaves the value');
+  assert.equal(toStep(-0.26, -1, 0.5), -0.5, 'steps count from the minimum');
+});
