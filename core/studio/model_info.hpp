@@ -79,12 +79,17 @@ struct SliderState {
   bool operator==(const SliderState&) const = default;
 };
 
+/// A curve in the sorting order. `name` is what the animator reads: its part's name and its
+/// place among the part's curves ("eyes 2"), or "curve n" for one in no part (n counting such
+/// curves by when they were drawn); `color` its line colour as #rrggbb, for a swatch.
 struct OrderedCurve {
   std::string id, partId;
   bool visible = true;
+  std::string name, color;
   static constexpr auto fields() {
     return std::tuple{field("id", &OrderedCurve::id), field("partId", &OrderedCurve::partId),
-                      field("visible", &OrderedCurve::visible)};
+                      field("visible", &OrderedCurve::visible), field("name", &OrderedCurve::name),
+                      field("color", &OrderedCurve::color)};
   }
   bool operator==(const OrderedCurve&) const = default;
 };

@@ -1,7 +1,9 @@
 // The studio's 2.5D model calls: models, parts, channels, the channel sliders, extremes and the
 // drawing order of the extreme edited. Each edit is one Editor edit; the studio keeps which
 // model is selected and where its sliders stand.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/studio/studio.hpp"
 #include "core/studio/studio_names.hpp"
@@ -21,6 +23,19 @@ Result<std::size_t> orderPosition(double position) {
   if (!(std::isfinite(position) && position >= 0 && position == std::floor(position) && position < 1e9))
     return refuse("a position in the drawing order is a whole number from 0");
   return std::size_t(position);
+}
+
+/// Stroke ids are a letter and a counter ("s9", "s10"): a shorter one was drawn earlier.
+bool drawnEarlier(const std::string& a, const std::string& b) {
+  return a.size() != b.size() ? a.size() < b.size() : a < b;
+}
+
+/// #rrggbb of a straight sRGB colour (its alpha left out: a swatch shows the hue).
+std::string hexColour(const Rgba& c) {
+  auto byte = [](float v) { return std::isfinite(v) ? int(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)) : 0; };
+  char text[8];
+  std::snprintf(text, sizeof text, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+  return text;
 }
 
 }  // namespace
@@ -182,9 +197,21 @@ std::optional<SortingOrder> Studio::sortingOrder() const {
   SortingOrder order;
   order.extreme = t.extremeId;
   for (const Part& p : m->parts) order.parts.push_back({p.id, p.name});
-  for (const Stroke& c : editor_.targetCurves()) {
+  const std::vector<Stroke>& curves = editor_.targetCurves();
+  std::vector<std::string> loose;  // curves in no part, by when they were drawn
+  for (const Stroke& c : curves)
+    if (!m->partOf(c.id)) loose.push_back(c.id);
+  std::sort(loose.begin(), loose.end(), drawnEarlier);
+  for (const Stroke& c : curves) {
     const Part* p = m->partOf(c.id);
-    order.curves.push_back({c.id, p ? p->id : std::string(), c.visible});
+    std::string name;
+    if (p) {
+      auto at = std::find(p->curveIds.begin(), p->curveIds.end(), c.id) - p->curveIds.begin();
+      name = p->name + " " + std::to_string(at + 1);
+    } else {
+      name = "curve " + std::to_string(std::find(loose.begin(), loose.end(), c.id) - loose.begin() + 1);
+    }
+    order.curves.push_back({c.id, p ? p->id : std::string(), c.visible, std::move(name), hexColour(c.style.color)});
   }
   return order;
 }

@@ -71,3 +71,17 @@ test('a typed value sets the channel; an empty box is refused and shows the valu
   assert.equal(await box.inputValue(), '33.5');
   assert.deepEqual(studio.errors, []);
 });
+
+test('the sorting order names each curve by its part and place, with its colour', async () => {
+  await studio.call((ib) => ib.editExtreme(ib.modelInfo().extremes[0].id));
+  await studio.settle();
+  const rows = studio.page.locator('[data-testid="sorting-order"] .sort-curve');
+  const names = await rows.locator('.name').allTextContents();
+  assert.ok(names.length >= 5, `${names.length} curves listed`);
+  const parts = (await studio.call((ib) => ib.modelInfo().parts)).map((p) => p.name);
+  for (const n of names) assert.match(n, new RegExp(`^(${parts.join('|')}|curve) \\d+$`), n);
+  assert.equal(new Set(names).size, names.length, 'no two curves share a name');
+  const swatch = await rows.first().locator('.swatch').evaluate((e) => getComputedStyle(e).backgroundColor);
+  assert.match(swatch, /^rgb\(/);
+  await studio.page.getByTestId('sorting-section').screenshot({ path: `${process.env.SHOTS ?? '/tmp'}/sorting-names.png` });
+});

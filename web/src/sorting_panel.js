@@ -62,7 +62,7 @@ export class SortingPanel {
       return e;
     };
     const blocks = blocksOf(order).map((b) => {
-      const curves = b.curves.map((c) => kept(this.rows, rows, `${c.id}\n${c.visible}`, () => this.#curveRow(c)));
+      const curves = b.curves.map((c) => kept(this.rows, rows, `${c.id}\n${c.visible}\n${c.name}\n${c.color}`, () => this.#curveRow(c)));
       if (!b.partId) return curves[0];
       const name = names.get(b.partId) ?? b.partId;
       const title = kept(this.titles, titles, `${b.partId}\n${name}`, () => this.#partTitle(b.partId, name));
@@ -85,8 +85,8 @@ export class SortingPanel {
       title: c.visible ? 'Hide in this extreme' : 'Show in this extreme',
       onclick: () => { this.studio.report(this.core.setCurveVisible(c.id, !c.visible)); this.studio.requestFrame(); },
     }, c.visible ? '◉' : '○');
-    const row = el('div', { class: 'sort-curve', testid: `sort-curve-${c.id}`, 'data-curve': c.id },
-      eye, el('span', { class: 'name' }, c.id));
+    const row = el('div', { class: 'sort-curve', testid: `sort-curve-${c.id}`, 'data-curve': c.id, title: c.id },
+      eye, el('span', { class: 'swatch', style: `background:${c.color}` }), el('span', { class: 'name' }, c.name || c.id));
     this.#draggable(row, { kind: 'curve', id: c.id });
     return row;
   }
