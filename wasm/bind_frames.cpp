@@ -56,8 +56,11 @@ void bindFrames(StudioClass& c) {
       .function("clearSelection", +[](Page& p) { p.studio.clearSelection(); })
       .function("deleteSelection", +[](Page& p) { return toJs(p.studio.deleteSelection()); })
       .function("duplicateSelection", +[](Page& p) { return toJs(p.studio.duplicateSelection()); })
-      .function("setSelectionColor", +[](Page& p, double r, double g, double b, double a) {
-        return toJs(p.studio.setSelectionColour(r, g, b, a));
+      .function("setSelectionColor", +[](Page& p, double r, double g, double b, double a, bool everyExtreme) {
+        return toJs(p.studio.setSelectionColour(r, g, b, a, everyExtreme));
+      })
+      .function("setSelectionFill", +[](Page& p, bool filled, double r, double g, double b, double a, bool everyExtreme) {
+        return toJs(p.studio.setSelectionFill(filled, r, g, b, a, everyExtreme));
       })
       .function("scaleSelectionWidth", +[](Page& p, double f) { return toJs(p.studio.scaleSelectionWidth(f)); })
       .function("transformSelection", +[](Page& p, double dx, double dy, double rotate, double sx, double sy) {

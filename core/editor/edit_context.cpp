@@ -67,7 +67,11 @@ void EditContext::commit(Edit e) {
   pieceOf.clear();
   for (const auto& r : e.removed) d.removed.push_back(&r.stroke);
   for (const auto& a : e.added) d.added.push_back(a.stroke.id);
-  e.modelSteps = reconcile(doc.models, target.modelId, target.extremeId, d, currentPart);
+  // The edit's own steps (applied with it, e.g. a recolour of the other extremes) come first,
+  // then the reconciliation's (applied as it plans): undo reverts them in the reverse order.
+  ModelSteps reconciled = reconcile(doc.models, target.modelId, target.extremeId, d, currentPart);
+  e.modelSteps.insert(e.modelSteps.end(), std::make_move_iterator(reconciled.begin()),
+                      std::make_move_iterator(reconciled.end()));
   history.record(std::move(e));
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/commands/restyle_across.hpp"
 #include "core/editor/curve_structure.hpp"
 #include "core/editor/editor_state.hpp"
 #include "core/editor/pick_overlay.hpp"
@@ -187,12 +188,47 @@ void Editor::duplicateSelection() {
   s.ctx.setSelection(std::move(ids));
 }
 
-void Editor::setSelectionColor(Rgba color) {
-  s_->editSelection("Colour", [&](Stroke st) { st.style.color = color; return st; });
+namespace {
+
+const DocumentModel* editedModel(const EditContext& ctx) {
+  if (ctx.target.isSketch()) return nullptr;
+  for (const DocumentModel& m : ctx.doc.models)
+    if (m.id == ctx.target.modelId) return &m;
+  return nullptr;
 }
 
-void Editor::setSelectionFill(std::optional<Rgba> fill) {
-  s_->editSelection("Fill", [&](Stroke st) { st.style.fill = fill; return st; });
+// The selection restyled in the drawing edited and, with `everyExtreme` in an extreme, the same
+// curves of the model's other extremes: one edit, one undo step.
+void restyleSelection(EditContext& ctx, const char* label, const Restyle& restyle, bool everyExtreme) {
+  std::vector<std::size_t> idx = ctx.selectedIndices();
+  if (idx.empty()) return;
+  std::vector<Stroke> changed;
+  for (std::size_t i : idx) {
+    Stroke st = ctx.drawing()[i];
+    st.style = restyle(st.style);
+    changed.push_back(std::move(st));
+  }
+  Edit edit = replaceStrokesEdit(ctx.doc, ctx.target, idx, std::move(changed), label);
+  if (const DocumentModel* m = editedModel(ctx); m && everyExtreme)
+    edit.modelSteps = restyleInOtherExtremes(*m, ctx.target.extremeId, ctx.selection, restyle);
+  ctx.commit(std::move(edit));
+}
+
+}  // namespace
+
+void Editor::setSelectionColor(Rgba color, bool everyExtreme) {
+  s_->cancelGesture();
+  restyleSelection(s_->ctx, "Colour", [&](StrokeStyle st) { st.color = color; return st; }, everyExtreme);
+}
+
+void Editor::setSelectionFill(std::optional<Rgba> fill, bool everyExtreme) {
+  s_->cancelGesture();
+  restyleSelection(s_->ctx, "Fill", [&](StrokeStyle st) { st.fill = fill; return st; }, everyExtreme);
+}
+
+bool Editor::selectionOneColourEverywhere() const {
+  const DocumentModel* m = editedModel(s_->ctx);
+  return m && oneColourEverywhere(*m, s_->ctx.selection);
 }
 
 void Editor::scaleSelectionWidth(double factor) {

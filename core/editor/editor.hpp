@@ -113,8 +113,13 @@ class Editor {
   void selectAll();
   void deleteSelection();
   void duplicateSelection();
-  void setSelectionColor(Rgba color);
-  void setSelectionFill(std::optional<Rgba> fill);
+  /// Recolours (or fills, or unfills) the selected strokes; in an extreme with `everyExtreme`,
+  /// the same curves of the model's other extremes too, in the same undo step.
+  void setSelectionColor(Rgba color, bool everyExtreme = false);
+  void setSelectionFill(std::optional<Rgba> fill, bool everyExtreme = false);
+  /// True when an extreme is edited and each selected curve has one colour and fill in every
+  /// extreme of its model: a recolour is then meant for all of them by default.
+  bool selectionOneColourEverywhere() const;
   void scaleSelectionWidth(double factor);
   /// Numeric transform of the selection about the pivot (scene px, degrees).
   void transformSelection(double dx, double dy, double rotateDeg, double scaleX, double scaleY);

@@ -21,6 +21,7 @@ ToolsState toolsOf(const Studio& s) {
   x.undoLabel = s.undoLabel();
   x.redoLabel = s.redoLabel();
   x.selectionCount = int(s.selectionCount());
+  x.colourEverywhere = s.selectionOneColourEverywhere();
   x.view = s.view();
   x.pickShape = std::string(toName(s.pickShape()));
   x.pickedPointCount = int(s.pickedPointCount());

@@ -39,6 +39,7 @@ struct ToolsState {
   bool canUndo = false, canRedo = false;
   std::string undoLabel, redoLabel;
   int selectionCount = 0;
+  bool colourEverywhere = false;  // Studio::selectionOneColourEverywhere()
   View view;
   std::string pickShape;
   int pickedPointCount = 0;
@@ -61,6 +62,7 @@ struct ToolsState {
                       field("undoLabel", &T::undoLabel),
                       field("redoLabel", &T::redoLabel),
                       field("selectionCount", &T::selectionCount),
+                      field("colourEverywhere", &T::colourEverywhere),
                       field("view", &T::view),
                       field("pickShape", &T::pickShape),
                       field("pickedPointCount", &T::pickedPointCount),

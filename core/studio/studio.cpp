@@ -172,11 +172,21 @@ Result<> Studio::duplicateSelection() {
   return {};
 }
 
-Result<> Studio::setSelectionColour(double r, double g, double b, double a) {
+Result<> Studio::setSelectionColour(double r, double g, double b, double a, bool everyExtreme) {
   if (!canDraw()) return refuse(kNoDrawingHere);
   const Rgba colour{float(r), float(g), float(b), float(a)};
   if (auto ok = checkColour(colour, "the colour"); !ok) return ok;
-  editor_.setSelectionColor(colour);
+  editor_.setSelectionColor(colour, everyExtreme);
+  touch();
+  return {};
+}
+
+Result<> Studio::setSelectionFill(bool filled, double r, double g, double b, double a, bool everyExtreme) {
+  if (!canDraw()) return refuse(kNoDrawingHere);
+  const Rgba colour{float(r), float(g), float(b), float(a)};
+  if (filled)
+    if (auto ok = checkColour(colour, "the fill colour"); !ok) return ok;
+  editor_.setSelectionFill(filled ? std::optional<Rgba>(colour) : std::nullopt, everyExtreme);
   touch();
   return {};
 }

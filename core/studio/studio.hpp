@@ -99,7 +99,13 @@ class Studio {
   void clearSelection();
   Result<> deleteSelection();
   Result<> duplicateSelection();
-  Result<> setSelectionColour(double r, double g, double b, double a);
+  /// Recolours the selection; in an extreme with `everyExtreme`, the same curves in every extreme
+  /// of the model too (one undo step). The page's default for `everyExtreme` is
+  /// selectionOneColourEverywhere().
+  Result<> setSelectionColour(double r, double g, double b, double a, bool everyExtreme = false);
+  /// Fills the selection with the colour (`filled` false: takes the fill away), likewise.
+  Result<> setSelectionFill(bool filled, double r, double g, double b, double a, bool everyExtreme = false);
+  bool selectionOneColourEverywhere() const { return editor_.selectionOneColourEverywhere(); }
   Result<> scaleSelectionWidth(double factor);
   /// Moves (scene px), rotates (degrees) and scales the selection about the pivot, one edit.
   Result<> transformSelection(double dx, double dy, double rotateDeg, double scaleX, double scaleY);

@@ -9,7 +9,7 @@ export const STUDIO_METHODS = Object.freeze([
   'setFill', 'setEraser', 'setShowCurveStructure',
   'undo', 'redo', 'canUndo', 'canRedo',
   'selectionCount', 'selectedIds', 'selectAll', 'clearSelection', 'deleteSelection', 'duplicateSelection',
-  'setSelectionColor', 'scaleSelectionWidth', 'transformSelection', 'strokePath', 'drawingPath',
+  'setSelectionColor', 'setSelectionFill', 'scaleSelectionWidth', 'transformSelection', 'strokePath', 'drawingPath',
   'saveProject', 'loadProject', 'newProject', 'projectIsBlank', 'projectName', 'documentRevision',
   // The panels' snapshot (wasm/bind_snapshot.cpp)
   'snapshotRevision', 'snapshotSince',

@@ -12,6 +12,7 @@ export class Panels {
     this.brush = mergeBrush(DEFAULT_BRUSH, readSaved());
     this.tool = 'pen';
     this.watch = new Watch();
+    this.everyWatch = new Watch();
   }
 
   bind(commands, examples) {
@@ -26,8 +27,17 @@ export class Panels {
     for (const [id, name] of Object.entries(clickable)) $(id).addEventListener('click', commands[name]);
     $('selection-thinner').addEventListener('click', () => this.#scaleSelection(0.8));
     $('selection-thicker').addEventListener('click', () => this.#scaleSelection(1.25));
+    const everyExtreme = () => !$('selection-every-extreme-row').hidden && $('selection-every-extreme').checked;
     $('selection-color').addEventListener('input', (e) => {
-      this.studio.report(this.core.setSelectionColor(...hexToRgb(e.target.value), 1));
+      this.studio.report(this.core.setSelectionColor(...hexToRgb(e.target.value), 1, everyExtreme()));
+      this.studio.requestFrame();
+    });
+    $('selection-fill').addEventListener('input', (e) => {
+      this.studio.report(this.core.setSelectionFill(true, ...hexToRgb(e.target.value), 1, everyExtreme()));
+      this.studio.requestFrame();
+    });
+    $('selection-unfill').addEventListener('click', () => {
+      this.studio.report(this.core.setSelectionFill(false, 0, 0, 0, 1, everyExtreme()));
       this.studio.requestFrame();
     });
 
@@ -98,6 +108,12 @@ export class Panels {
   refresh(state, changed) {
     this.#showStatsSoon();
     const tools = state.tools;
+    // "In every extreme" takes its default from the selection whenever the selection changes
+    // (checked where each curve had one colour everywhere); the animator may untick it then.
+    if (this.everyWatch.changed([tools.shown, tools.selectionCount, tools.colourEverywhere])) {
+      $('selection-every-extreme-row').hidden = tools.shown !== 'extreme' || tools.selectionCount === 0;
+      $('selection-every-extreme').checked = tools.colourEverywhere;
+    }
     if (!this.watch.changed([tools.canUndo, tools.canRedo, tools.undoLabel, tools.redoLabel, tools.selectionCount, tools.view.zoom])) return;
     $('undo').disabled = !tools.canUndo;
     $('undo').title = tools.undoLabel ? `Undo ${tools.undoLabel}` : 'Undo';
@@ -108,7 +124,7 @@ export class Panels {
     for (const id of ['selection-delete', 'selection-duplicate', 'selection-thinner', 'selection-thicker']) {
       $(id).disabled = n === 0;
     }
-    $('selection-color').disabled = n === 0;
+    for (const id of ['selection-color', 'selection-fill', 'selection-unfill']) $(id).disabled = n === 0;
     $('zoom-level').textContent = `${Math.round(tools.view.zoom * 100)}%`;
   }
 
