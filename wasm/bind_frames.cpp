@@ -46,6 +46,8 @@ void bindFrames(StudioClass& c) {
         return toJs(p.studio.setEraser(mode, radius));
       })
       .function("setShowCurveStructure", +[](Page& p, bool on) { p.studio.setShowCurveStructure(on); })
+      .function("setOversketch", +[](Page& p, bool on) { p.studio.setOversketch(on); })
+      .function("oversketchPreview", +[](const Page& p) { return toJs(p.studio.oversketchPreview()); })
       .function("undo", +[](Page& p) { return toJs(p.studio.undo()); })
       .function("redo", +[](Page& p) { return toJs(p.studio.redo()); })
       .function("canUndo", +[](const Page& p) { return p.studio.canUndo(); })
@@ -60,6 +62,7 @@ void bindFrames(StudioClass& c) {
         return toJs(p.studio.setSelectionColour(r, g, b, a));
       })
       .function("scaleSelectionWidth", +[](Page& p, double f) { return toJs(p.studio.scaleSelectionWidth(f)); })
+      .function("toggleClosed", +[](Page& p) { return toJs(p.studio.toggleClosed()); })
       .function("transformSelection", +[](Page& p, double dx, double dy, double rotate, double sx, double sy) {
         return toJs(p.studio.transformSelection(dx, dy, rotate, sx, sy));
       })

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/editor/close_toggle.hpp"
 #include "core/editor/curve_structure.hpp"
 #include "core/editor/editor_state.hpp"
 #include "core/editor/pick_overlay.hpp"
@@ -203,6 +204,27 @@ void Editor::scaleSelectionWidth(double factor) {
   });
 }
 
+bool Editor::toggleSelectionClosed() {
+  State& s = *s_;
+  s.cancelGesture();
+  std::vector<std::size_t> idx = s.ctx.selectedIndices();
+  bool anyOpen = false;
+  for (std::size_t i : idx) anyOpen |= !s.ctx.drawing()[i].closed && s.ctx.drawing()[i].path.segmentCount() > 0;
+  std::vector<std::size_t> at;
+  std::vector<Stroke> changed;
+  double snap = s.ctx.cssToScene(kCloseDistanceCss);
+  for (std::size_t i : idx) {
+    const Stroke& st = s.ctx.drawing()[i];
+    std::optional<Stroke> c = anyOpen ? closedStroke(st, s.ctx.brush, snap) : openedStroke(st);
+    if (!c) continue;
+    at.push_back(i);
+    changed.push_back(std::move(*c));
+  }
+  if (at.empty()) return false;
+  s.ctx.commit(replaceStrokesEdit(s.ctx.doc, s.ctx.target, at, std::move(changed), anyOpen ? "Close" : "Open"));
+  return true;
+}
+
 void Editor::transformSelection(double dx, double dy, double rotateDeg, double scaleX, double scaleY) {
   for (double v : {dx, dy, rotateDeg, scaleX, scaleY})
     if (!std::isfinite(v)) return;
@@ -225,6 +247,13 @@ void Editor::setPivot(Vec2 scenePoint) {
 }
 
 const Stroke* Editor::liveStroke() const { return s_->gesture ? s_->gesture->liveStroke() : nullptr; }
+
+OversketchPreview Editor::oversketchPreview() const {
+  const State& s = *s_;
+  if (s.gesture != &s.pen || !s.pen.preview()) return {};
+  const OversketchMatch& m = *s.pen.preview();
+  return {m.strokeId, m.kind == OversketchKind::Replace ? "replace" : "extend"};
+}
 void Editor::setShowCurveStructure(bool on) { s_->ctx.showCurveStructure = on; }
 bool Editor::showCurveStructure() const { return s_->ctx.showCurveStructure; }
 

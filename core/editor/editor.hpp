@@ -38,6 +38,7 @@ inline constexpr std::size_t kSize = 9;
 enum Field : std::size_t { Phase = 0, DeviceKind, Flags, X, Y, Pressure, TiltX, TiltY, TimeMs };
 enum Phase : int { Down = 0, Move = 1, Up = 2, Cancel = 3, Predicted = 4 };
 inline constexpr int kFlagEraserEnd = 1;  // pen used with its eraser end (or eraser button)
+inline constexpr int kFlagPlainStroke = 2;  // Alt held at pen-down: a new stroke, no oversketch
 }  // namespace pointer_record
 
 /// Group: lasso or box pick of control points and their transform (level 3); Deform: the
@@ -54,6 +55,13 @@ struct Brush {
   StrokeStyle style;
   FitSettings fit;
   bool fillClosed = false;  // closed strokes get style.fill (or the colour) when true
+  bool oversketch = true;   // off: every stroke is a new one (core/editor/oversketch.hpp)
+};
+
+/// What the stroke being drawn would do to another at pen-up (the highlighted one).
+struct OversketchPreview {
+  std::string strokeId;  // "" while nothing would be oversketched
+  std::string kind;      // "replace", "extend" or "" (none)
 };
 
 /// Every command returns a Result (core/base/result.hpp): done, or why it was refused (then
@@ -116,6 +124,11 @@ class Editor {
   void setSelectionColor(Rgba color);
   void setSelectionFill(std::optional<Rgba> fill);
   void scaleSelectionWidth(double factor);
+  /// Closes the selected open strokes (a gap left is bridged by a straight piece), or opens
+  /// them all when every one is closed; one undoable edit ("Close" / "Open"). A closed stroke
+  /// gets the brush's fill when the brush fills closed strokes; opening removes the fill.
+  /// False (nothing changed) when no selected stroke can change (nothing selected, dots).
+  bool toggleSelectionClosed();
   /// Numeric transform of the selection about the pivot (scene px, degrees).
   void transformSelection(double dx, double dy, double rotateDeg, double scaleX, double scaleY);
   Vec2 pivot() const;
@@ -362,6 +375,8 @@ class Editor {
 
   /// The stroke being drawn right now (committed segments + open tail + predicted tail), if any.
   const Stroke* liveStroke() const;
+  /// What pen-up would do to another stroke now (the highlight's stroke), while drawing.
+  OversketchPreview oversketchPreview() const;
   void setShowCurveStructure(bool on);
   bool showCurveStructure() const;
   /// Lasso, selection box and handles, eraser cursor, curve structure (scene px).

@@ -4,160 +4,160 @@
 #include <cmath>
 
 #include "core/editor/polyline.hpp"
-#include "core/editor/stroke_geometry.hpp"
 
 namespace ink {
 
 namespace {
 
-constexpr double kAlongFraction = 0.8;
+constexpr int kProbes = 64;
+constexpr double kAlongShare = 0.9;              // of the probes within reach
+constexpr double kAgreeShare = 0.8;              // of the probes agreeing in direction
+constexpr double kAgreeCos = 0.86602540378;      // 30 degrees
+constexpr double kLeaveCos = 0.5;                // 60 degrees
+constexpr double kReachCss = 3, kMinReachCss = 4;
+constexpr double kMinOverlapCss = 16;
+constexpr double kMinExtensionCss = 6, kEndStretchCss = 8;
+constexpr double kSmallClosedCss = 150;
 
-Vec2 pos(const Sample& s) { return {s.x, s.y}; }
-
-double polyLength(const std::vector<Sample>& v) {
-  double len = 0;
-  for (std::size_t i = 1; i < v.size(); ++i) len += glm::distance(pos(v[i]), pos(v[i - 1]));
-  return len;
+Vec2 unit(Vec2 d) {
+  double l = glm::length(d);
+  return l > 0 ? d / l : Vec2(0);
 }
 
-std::vector<Sample> reversed(std::vector<Sample> v) {
-  std::reverse(v.begin(), v.end());
-  double end = v.empty() ? 0 : v.front().time;
-  for (Sample& s : v) s.time = end - s.time;  // times increase again
-  return v;
+// Direction of the polyline about `arc`, over a window of +-w.
+Vec2 tangentAt(const Polyline& p, double arc, double w) {
+  return unit(p.pointAt(arc + w) - p.pointAt(arc - w));
 }
 
-// Pulls the drawn samples near a joined end onto S, so the splice meets S without a step.
-void blendEnds(std::vector<Sample>& drawn, const Polyline& s, double ramp, bool atStart, bool atEnd) {
-  if (drawn.size() < 2 || ramp <= 0) return;
-  auto pull = [&](Sample& x, double u) {
-    if (u >= ramp) return false;
-    double k = 1.0 - u / ramp, w = k * k * (3.0 - 2.0 * k);
-    Polyline::Projection p = s.project(pos(x));
-    x.x += w * (p.point.x - x.x);
-    x.y += w * (p.point.y - x.y);
-    x.pressure = float(x.pressure + w * (p.pressure - x.pressure));
-    return true;
-  };
-  std::vector<Sample> original = drawn;
-  if (atStart) {
-    double u = 0;
-    for (std::size_t i = 0; i < drawn.size(); ++i) {
-      if (i > 0) u += glm::distance(pos(original[i]), pos(original[i - 1]));
-      if (!pull(drawn[i], u)) break;
-    }
+struct Probe {
+  Vec2 at;
+  double arc;  // along N
+};
+
+std::vector<Probe> probesAlong(const Polyline& n) {
+  std::vector<Probe> out;
+  out.reserve(kProbes + 1);
+  for (int i = 0; i <= kProbes; ++i) {
+    double arc = n.length() * i / kProbes;
+    out.push_back({n.pointAt(arc), arc});
   }
-  if (atEnd) {
-    double u = 0;
-    for (std::size_t i = drawn.size(); i-- > 0;) {
-      if (i + 1 < drawn.size()) u += glm::distance(pos(original[i]), pos(original[i + 1]));
-      if (!pull(drawn[i], u)) break;
-    }
-  }
-}
-
-// Appends `part` after `out`, keeping times increasing.
-void appendTimed(std::vector<Sample>& out, const std::vector<Sample>& part) {
-  if (part.empty()) return;
-  double shift = out.empty() ? -part.front().time : out.back().time + 4.0 - part.front().time;
-  for (Sample s : part) {
-    s.time += shift;
-    out.push_back(s);
-  }
-}
-
-std::vector<Sample> before(const std::vector<Sample>& s, const Polyline& line, double arc) {
-  std::vector<Sample> out;
-  for (std::size_t i = 0; i < s.size() && line.arcAt(i) < arc; ++i) out.push_back(s[i]);
   return out;
 }
 
-std::vector<Sample> after(const std::vector<Sample>& s, const Polyline& line, double arc) {
-  std::vector<Sample> out;
-  for (std::size_t i = 0; i < s.size(); ++i)
-    if (line.arcAt(i) > arc) out.push_back(s[i]);
-  return out;
+// A pupil in an eye: S closed and small on screen, N inside it and off its ink.
+bool liesInside(const Stroke& s, const Polyline& line, const StrokeExtent& x,
+                const std::vector<Probe>& probes, double k) {
+  if (!s.closed || glm::length(x.box.size()) > kSmallClosedCss * k) return false;
+  double sum = 0;
+  for (const Probe& p : probes) {
+    if (!line.encloses(p.at)) return false;
+    sum += line.project(p.at).distance;
+  }
+  return sum / double(probes.size()) > 0.5 * x.maxWidth;
 }
 
-// Whether at least kAlongFraction of the drawn samples lie within `reach` of S (stops as soon
-// as too many are off it: most candidates fail fast).
-bool runsAlong(const Polyline& s, const std::vector<Sample>& drawn, double reach) {
-  std::size_t allowedOff = std::size_t((1.0 - kAlongFraction) * double(drawn.size())), off = 0;
-  for (const Sample& x : drawn)
-    if (s.project(pos(x)).distance > reach && ++off > allowedOff) return false;
-  return true;
+std::optional<OversketchMatch> replaceMatch(const Stroke& s, const Polyline& line,
+                                            const Polyline& n, const std::vector<Probe>& probes,
+                                            double reach, double k) {
+  const double L = line.length(), lenN = n.length();
+  const double minOverlap = std::max(kMinOverlapCss * k, 2.0 * reach);
+  if (lenN < minOverlap || L <= 0) return std::nullopt;
+  std::vector<Polyline::Projection> proj;
+  proj.reserve(probes.size());
+  std::size_t within = 0;
+  for (const Probe& p : probes) {
+    proj.push_back(line.project(p.at));
+    if (proj.back().distance <= reach) ++within;
+  }
+  const double count = double(probes.size());
+  if (proj.front().distance > reach || proj.back().distance > reach) return std::nullopt;
+  if (double(within) < kAlongShare * count) return std::nullopt;
+  // Directions agree up to one sign for the whole stroke.
+  const double w = std::max(reach, 2.0 * k);
+  std::size_t forward = 0, backward = 0;
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    if (proj[i].distance > reach) continue;
+    double c = glm::dot(tangentAt(n, probes[i].arc, w), tangentAt(line, proj[i].arc, w));
+    if (c >= kAgreeCos) ++forward;
+    if (c <= -kAgreeCos) ++backward;
+  }
+  bool reversed = backward > forward;
+  if (double(std::max(forward, backward)) < kAgreeShare * count) return std::nullopt;
+  double from = (reversed ? proj.back() : proj.front()).arc;
+  double to = (reversed ? proj.front() : proj.back()).arc;
+  double span = to >= from ? to - from : s.closed ? L - from + to : -1.0;
+  if (span < minOverlap || span < 0.5 * lenN || span > 2.0 * lenN) return std::nullopt;
+  if (L - span < std::max(4.0 * reach, 0.15 * L)) return std::nullopt;  // hatching, not a redraw
+  OversketchMatch m;
+  m.kind = OversketchKind::Replace;
+  m.reversed = reversed;
+  m.fromArc = from, m.toArc = to;
+  return m;
 }
 
-std::optional<Oversketch> tryStroke(const Stroke& old, std::size_t index,
-                                    const std::vector<Sample>& drawn, double drawnLength,
-                                    double nearScenePx) {
-  const double D = std::max(nearScenePx, maxWidth(old.path));
-  const Polyline line(old.samples);
-  Vec2 first = pos(drawn.front()), last = pos(drawn.back());
-  Polyline::Projection pa = line.project(first), pb = line.project(last);
-  bool nearA = pa.distance <= D, nearB = pb.distance <= D;
-  double ramp = std::min(3.0 * D, drawnLength / 3.0);
-
-  double span = std::abs(pb.arc - pa.arc);
-  if (nearA && nearB && span >= 0.5 * drawnLength && span > D && runsAlong(line, drawn, 3.0 * D)) {
-    bool forward = pa.arc <= pb.arc;
-    std::vector<Sample> middle = forward ? drawn : reversed(drawn);
-    double s0 = std::min(pa.arc, pb.arc), s1 = std::max(pa.arc, pb.arc);
-    blendEnds(middle, line, ramp, true, true);
-    Oversketch o{index, OversketchKind::Replace, {}};
-    appendTimed(o.samples, before(old.samples, line, s0));
-    appendTimed(o.samples, middle);
-    appendTimed(o.samples, after(old.samples, line, s1));
-    return o;
+std::optional<OversketchMatch> extendMatch(const Stroke& s, const Polyline& line, const Polyline& n,
+                                           double reach, double k) {
+  const double L = line.length(), lenN = n.length();
+  if (s.closed || lenN < kMinExtensionCss * k) return std::nullopt;
+  const double stretch = std::max(kEndStretchCss * k, 3.0 * reach);
+  Vec2 first = n.pointAt(0);
+  Vec2 leave = unit(n.pointAt(std::min(stretch, lenN)) - first);
+  Vec2 end = line.pointAt(L), start = line.pointAt(0);
+  Vec2 outOfEnd = unit(end - line.pointAt(L - stretch));
+  Vec2 outOfStart = unit(start - line.pointAt(stretch));
+  double toEnd = glm::distance(first, end), toStart = glm::distance(first, start);
+  bool atEnd = toEnd <= reach && glm::dot(leave, outOfEnd) >= kLeaveCos;
+  bool atStart = toStart <= reach && glm::dot(leave, outOfStart) >= kLeaveCos;
+  OversketchMatch m;
+  if (atEnd && (!atStart || toEnd <= toStart)) {
+    m.kind = OversketchKind::ExtendEnd;
+    m.fromArc = m.toArc = L;
+    return m;
   }
-
-  Vec2 startS = pos(old.samples.front()), endS = pos(old.samples.back());
-  auto near = [&](Vec2 a, Vec2 b) { return glm::distance(a, b) <= D; };
-  // Which end of the drawn stroke joins which end of S, with the other end free (or closing).
-  std::vector<Sample> extension;
-  OversketchKind kind{};
-  if (near(first, endS) && (!nearB || near(last, startS))) {
-    extension = drawn, kind = OversketchKind::ExtendEnd;
-  } else if (near(last, endS) && (!nearA || near(first, startS))) {
-    extension = reversed(drawn), kind = OversketchKind::ExtendEnd;
-  } else if (near(last, startS) && !nearA) {
-    extension = drawn, kind = OversketchKind::ExtendStart;
-  } else if (near(first, startS) && !nearB) {
-    extension = reversed(drawn), kind = OversketchKind::ExtendStart;
-  } else {
-    return std::nullopt;
-  }
-  Oversketch o{index, kind, {}};
-  if (kind == OversketchKind::ExtendEnd) {
-    double s0 = line.project(pos(extension.front())).arc;
-    blendEnds(extension, line, ramp, true, false);
-    appendTimed(o.samples, before(old.samples, line, s0));
-    appendTimed(o.samples, extension);
-  } else {
-    double s1 = line.project(pos(extension.back())).arc;
-    blendEnds(extension, line, ramp, false, true);
-    appendTimed(o.samples, extension);
-    appendTimed(o.samples, after(old.samples, line, s1));
-  }
-  return o;
+  if (!atStart) return std::nullopt;
+  m.kind = OversketchKind::ExtendStart;
+  m.reversed = true;
+  return m;
 }
 
 }  // namespace
 
-std::optional<Oversketch> findOversketch(const std::vector<Stroke>& strokes,
-                                         const std::vector<StrokeExtent>& extents,
-                                         const std::vector<Sample>& drawn, double nearScenePx) {
-  if (drawn.size() < 2) return std::nullopt;
-  double drawnLength = polyLength(drawn);
-  if (drawnLength <= 0) return std::nullopt;
-  Vec2 first = pos(drawn.front()), last = pos(drawn.back());
+double oversketchReach(double maxWidth, double scenePerCss) {
+  double w = std::isfinite(maxWidth) && maxWidth > 0 ? maxWidth : 0.0;
+  return std::max(0.5 * w + kReachCss * scenePerCss, kMinReachCss * scenePerCss);
+}
+
+bool sameInk(const StrokeStyle& a, const StrokeStyle& b) {
+  auto near = [](float x, float y) { return std::abs(x - y) <= 1.0f / 255.0f; };
+  return near(a.color.r, b.color.r) && near(a.color.g, b.color.g) && near(a.color.b, b.color.b) &&
+         near(a.color.a, b.color.a) && a.brush.kind == b.brush.kind && a.brush.tipId == b.brush.tipId;
+}
+
+std::optional<OversketchMatch> findOversketch(const std::vector<Stroke>& strokes,
+                                              const std::vector<StrokeExtent>& extents,
+                                              const DrawnStroke& drawn) {
+  if (drawn.samples.size() < 2) return std::nullopt;
+  const double k = std::isfinite(drawn.scenePerCss) && drawn.scenePerCss > 0 ? drawn.scenePerCss : 1.0;
+  const Polyline n(drawn.samples);
+  if (!(n.length() > 0) || !std::isfinite(n.length())) return std::nullopt;
+  const std::vector<Probe> probes = probesAlong(n);
+  const Vec2 first = probes.front().at;
   for (std::size_t i = std::min(strokes.size(), extents.size()); i-- > 0;) {
     const StrokeExtent& x = extents[i];
-    Box near = x.box.grown(std::max(nearScenePx, x.maxWidth));
-    if (!near.contains(first) && !near.contains(last)) continue;
+    const double reach = oversketchReach(x.maxWidth, k);
+    // Both kinds need N's first sample within reach of S.
+    if (!x.box.grown(reach).contains(first)) continue;
     const Stroke& s = strokes[i];
-    if (!s.visible || s.samples.size() < 2) continue;
-    if (auto o = tryStroke(s, i, drawn, drawnLength, nearScenePx)) return o;
+    if (!s.visible || s.samples.size() < 2 || !sameInk(s.style, drawn.style)) continue;
+    const Polyline line(s.samples);
+    if (liesInside(s, line, x, probes, k)) continue;
+    std::optional<OversketchMatch> m = replaceMatch(s, line, n, probes, reach, k);
+    if (!m) m = extendMatch(s, line, n, reach, k);
+    if (!m) continue;
+    m->strokeIndex = i;
+    m->strokeId = s.id;
+    m->reach = reach;
+    return m;
   }
   return std::nullopt;
 }

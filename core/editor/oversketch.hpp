@@ -1,22 +1,43 @@
 #pragma once
-// Oversketch: correcting a line by drawing over it, as on paper.
+// Oversketch: correcting a line by drawing over it, as on paper, by rules an animator can
+// predict (and sees before pen-up: the pen tool highlights the stroke a match names).
 //
-// Rules (D = the "near" distance: max(10 CSS px in scene px, the old stroke's widest width)):
-// - Replace: the new stroke starts and ends within D of the same existing stroke S, at least
-//   80% of its samples lie within 3D of S, and the stretch of S between its two ends is at least
-//   half the new stroke's length and longer than D (so a small loop or scribble on a line stays a
-//   stroke of its own). The ends map to arc-length positions s0, s1 on S's raw samples; a stroke
-//   drawn against S's direction is reversed first. S's samples before s0, the new samples, and
-//   S's samples after s1 are spliced.
-// - Extend: the new stroke starts within D of S's last sample (or ends within D of its first
-//   one, or either of those reversed) and its other end is not near S (unless it is near S's
-//   other end: that closes the shape). S's samples up to where the new stroke meets it are
-//   followed by the new samples.
-// - Blend: over a ramp of min(3D, a third of the new stroke) at each joined end, the new samples
-//   are pulled toward S (smoothstep weight, 1 at the join), so the splice has no step.
-// - The topmost qualifying stroke wins; strokes without raw samples are never oversketched.
-// The caller refits the spliced samples with S's fit settings and keeps S's id and style.
+// Distances are on screen, so the same hand movement means the same thing at every zoom. For
+// an old stroke S, reach = max(half S's widest width on screen + 3 CSS px, 4 CSS px): a pen
+// this close to S's centre line is on S's ink or touching it.
+// A new stroke N is matched only against strokes S with the same colour (alpha included, to
+// 1/255), brush kind and tip, that are visible and keep raw samples. Strokes are tried from the
+// top of the drawing order down; the first that matches wins; none: N is a stroke of its own.
+//
+// Replace (N corrects a part of S):
+// - N runs along S: N is probed at 64 points evenly spaced along it; both ends and at least
+//   90% of the probes lie within reach of S, and at 80% of the probes N's direction agrees
+//   with S's nearby direction within 30 degrees, all in the same sense (N may be drawn either
+//   way along S, but consistently);
+// - the part of S between where N's ends meet it is at least 16 CSS px long (and the reach
+//   twice), and between half and twice N's length;
+// - S goes on beyond that part by at least max(4 * reach, 15% of S's length) in all: a line
+//   drawn along (nearly) the whole of another is a new line beside it (hatching), not a redraw;
+// - a closed S is corrected along any part, also across its seam; it stays closed.
+// S's samples before that part, N's samples (in S's direction), and S's samples after it are
+// spliced; over a ramp of min(3 * reach, a third of N) at each joined end N is pulled onto S
+// (smoothstep weight), so the splice has no step.
+//
+// Extend (N goes on from an end of S):
+// - S is open, N is at least 6 CSS px long and starts (pen-down) within reach of S's last
+//   sample (appended) or first sample (prepended, N reversed);
+// - N leaves in the end's direction: N's first stretch and S's last stretch at that end (each
+//   max(8 CSS px, 3 * reach) long) differ by at most 60 degrees. Going back along S is not an
+//   extension.
+// The extended stroke closes if its ends then meet (closing.hpp).
+//
+// Never: across a different colour, brush kind or tip; into a small closed stroke N lies inside
+// (S closed and at most 150 CSS px across on screen, every probe of N inside S's outline, and N
+// on average off S's ink, i.e. farther than half S's width from its centre line): a pupil
+// drawn in an eye is always its own stroke; a correction of the eye's outline crosses or
+// follows its line. Alt at pen-down or the Oversketch toggle off draws a plain stroke.
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/doc/document.hpp"
@@ -26,17 +47,40 @@ namespace ink {
 
 enum class OversketchKind { Replace, ExtendEnd, ExtendStart };
 
-struct Oversketch {
-  std::size_t strokeIndex = 0;  // the stroke S that is corrected
+/// What a new stroke would do to an old one: the decision alone, cheap enough for every batch.
+struct OversketchMatch {
+  std::size_t strokeIndex = 0;  // S, in the drawing's order
+  std::string strokeId;
   OversketchKind kind = OversketchKind::Replace;
-  std::vector<Sample> samples;  // S's new raw samples (scene px, ms from its start)
+  bool reversed = false;      // N runs against S's direction (Replace) or is prepended
+  double fromArc = 0, toArc = 0;  // the part of S replaced, arc length along its raw samples
+                                  // (fromArc > toArc: across a closed S's seam); for an
+                                  // extension both sit at the end extended
+  double reach = 0;           // scene px
 };
 
-/// `drawn`: the new stroke's raw samples (scene px); `nearScenePx`: 10 CSS px in scene px;
-/// `extents`: the strokes' extents, index for index (strokes not reaching the drawn stroke's
-/// ends are passed over without a closer look).
-std::optional<Oversketch> findOversketch(const std::vector<Stroke>& strokes,
-                                         const std::vector<StrokeExtent>& extents,
-                                         const std::vector<Sample>& drawn, double nearScenePx);
+/// The new stroke being drawn: its raw samples (scene px), its style, and how many scene px one
+/// CSS px is at the current zoom.
+struct DrawnStroke {
+  const std::vector<Sample>& samples;
+  const StrokeStyle& style;
+  double scenePerCss = 1;
+};
+
+/// The match of the rules above, or none. `extents`: the strokes' extents, index for index
+/// (strokes whose box grown by their reach does not hold N's first sample are passed over).
+std::optional<OversketchMatch> findOversketch(const std::vector<Stroke>& strokes,
+                                              const std::vector<StrokeExtent>& extents,
+                                              const DrawnStroke& drawn);
+
+/// S's new raw samples (scene px, ms increasing) for a match found for these samples.
+std::vector<Sample> oversketchSamples(const Stroke& s, const OversketchMatch& m,
+                                      const std::vector<Sample>& drawn);
+
+/// Whether a and b paint alike for oversketch: colour (to 1/255), brush kind and tip.
+bool sameInk(const StrokeStyle& a, const StrokeStyle& b);
+
+/// How close a pen must be to a stroke of widest width `maxWidth` (scene px) to be on it.
+double oversketchReach(double maxWidth, double scenePerCss);
 
 }  // namespace ink

@@ -4,7 +4,7 @@
 
 #include "core/brush/dab.hpp"
 #include "core/brush/dab_hash.hpp"
-#include "core/editor/oversketch.hpp"
+#include "core/editor/oversketch_highlight.hpp"
 #include "core/stroke/closing.hpp"
 
 namespace ink {
@@ -25,7 +25,12 @@ void makeDotIfEmpty(StrokePath& path, const std::vector<Sample>& raw, const Pres
 }
 
 void applyClosing(Stroke& s, double closeDistance) {
-  s.closed = s.path.segmentCount() > 0 && endsMeet(s.samples, closeDistance);
+  if (s.path.segmentCount() == 0) {
+    s.closed = false;
+    return;
+  }
+  double ends = std::max(s.path.widths.front(), s.path.widths.back());
+  s.closed = endsMeet(s.samples, std::max(closeDistance, ends));
   if (s.closed) closePath(s.path);
 }
 
@@ -49,13 +54,17 @@ Stroke finishedStroke(OnlineFitter& fitter, std::vector<Sample> raw, const Brush
   s.samples = std::move(raw);
   makeDotIfEmpty(s.path, s.samples, s.style.pressure);
   applyClosing(s, closeDistance);
-  if (s.closed && brush.fillClosed && !s.style.fill) s.style.fill = s.style.color;
   if (!brush.fillClosed) s.style.fill.reset();
+  fillIfBrushFills(s, brush);
   s.flow = flowFromSamples(s);
   return s;
 }
 
-Stroke refitted(const Stroke& s, std::vector<Sample> samples, double closeDistance) {
+void fillIfBrushFills(Stroke& s, const Brush& brush) {
+  if (s.closed && brush.fillClosed && !s.style.fill) s.style.fill = brush.style.fill.value_or(s.style.color);
+}
+
+Stroke refitted(const Stroke& s, std::vector<Sample> samples, double closeDistance, bool keepClosed) {
   FitSettings fit = s.fit;
   fit.fitterVersion = kFitterVersion;
   OnlineFitter fitter(fit, s.style.pressure, s.device);
@@ -66,7 +75,12 @@ Stroke refitted(const Stroke& s, std::vector<Sample> samples, double closeDistan
   out.path = fitter.committed();
   out.samples = std::move(samples);
   makeDotIfEmpty(out.path, out.samples, s.style.pressure);
-  applyClosing(out, closeDistance);
+  if (keepClosed) {
+    out.closed = s.closed && out.path.segmentCount() > 0;
+    if (out.closed) closePath(out.path);
+  } else {
+    applyClosing(out, closeDistance);
+  }
   out.flow = flowFromSamples(out);
   return out;
 }
@@ -77,6 +91,14 @@ void PenTool::reset() {
   predicted_.clear();
   live_ = Stroke{};
   refused_ = false;
+  plain_ = false;
+  previewedAt_ = 0;
+  preview_.reset();
+}
+
+std::optional<OversketchMatch> PenTool::match(const EditContext& ctx) const {
+  if (plain_ || refused_ || raw_.size() < 2) return std::nullopt;
+  return findOversketch(ctx.drawing(), ctx.extents(), {raw_, live_.style, ctx.cssToScene(1.0)});
 }
 
 void PenTool::down(EditContext& ctx, const PointerEvent& e) {
@@ -93,6 +115,7 @@ void PenTool::down(EditContext& ctx, const PointerEvent& e) {
   if (live_.style.brush.kind != BrushKind::Solid)
     live_.style.brush.seed = dab::seedOf("s" + std::to_string(ctx.doc.nextId));
   live_.fit = ctx.brush.fit;
+  plain_ = e.plainStroke || !ctx.brush.oversketch;
   add(e);
 }
 
@@ -123,8 +146,12 @@ void PenTool::predicted(EditContext&, const PointerEvent& e) {
 
 void PenTool::beginBatch(EditContext&) { predicted_.clear(); }
 
-void PenTool::endBatch(EditContext&) {
+void PenTool::endBatch(EditContext& ctx) {
   if (!fitter_) return;
+  if (raw_.size() != previewedAt_) {
+    previewedAt_ = raw_.size();
+    preview_ = match(ctx);
+  }
   live_.path = fitter_->current();
   live_.samples.clear();  // the live stroke is for drawing; raw samples stay in the tool
   makeDotIfEmpty(live_.path, raw_, pressure_);
@@ -151,11 +178,22 @@ void PenTool::up(EditContext& ctx, const PointerEvent& e) {
     return;
   }
   double close = ctx.cssToScene(kCloseDistanceCss);
+  // What the last frame highlighted is what happens; its place along S is taken again from
+  // the final samples when they still name that stroke and kind. A stroke that never saw the
+  // end of a batch with two samples in it (all of it in one or two) was never shown: the rules
+  // decide.
+  std::optional<OversketchMatch> o = previewedAt_ >= 2 ? preview_ : match(ctx);
+  if (o && raw_.size() != previewedAt_)
+    if (std::optional<OversketchMatch> now = match(ctx); now && now->strokeIndex == o->strokeIndex && now->kind == o->kind)
+      o = now;
   Stroke drawn = finishedStroke(*fitter_, raw_, ctx.brush, device_, close);
   std::vector<Sample> raw = std::move(raw_);
   reset();
-  if (auto o = findOversketch(ctx.drawing(), ctx.extents(), raw, ctx.cssToScene(kOversketchNearCss))) {
-    Stroke corrected = refitted(ctx.drawing()[o->strokeIndex], std::move(o->samples), close);
+  if (o) {
+    const Stroke& old = ctx.drawing()[o->strokeIndex];
+    bool correction = o->kind == OversketchKind::Replace;
+    Stroke corrected = refitted(old, oversketchSamples(old, *o, raw), close, correction);
+    if (!old.closed) fillIfBrushFills(corrected, ctx.brush);
     ctx.commit(replaceStrokesEdit(ctx.doc, ctx.target, {o->strokeIndex}, {std::move(corrected)}, "Oversketch"));
     return;
   }
@@ -174,5 +212,10 @@ void PenTool::up(EditContext& ctx, const PointerEvent& e) {
 }
 
 void PenTool::cancel(EditContext&) { reset(); }
+
+void PenTool::drawOverlay(const EditContext& ctx, Overlay& out) const {
+  if (!fitter_ || !preview_ || preview_->strokeIndex >= ctx.drawing().size()) return;
+  drawOversketchHighlight(ctx.drawing()[preview_->strokeIndex], *preview_, ctx.cssToScene(1.0), out);
+}
 
 }  // namespace ink

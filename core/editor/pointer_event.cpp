@@ -19,7 +19,9 @@ PointerEvent decodePointer(const double* r, const View& view) {
   e.phase = std::isfinite(r[Phase]) ? int(r[Phase]) : -1;
   int device = std::isfinite(r[DeviceKind]) ? int(r[DeviceKind]) : 0;
   e.device = device == 1 ? Device::Pen : device == 2 ? Device::Touch : Device::Mouse;
-  e.eraserEnd = std::isfinite(r[Flags]) && (int(r[Flags]) & kFlagEraserEnd) != 0;
+  int flags = std::isfinite(r[Flags]) && std::abs(r[Flags]) < 1e6 ? int(r[Flags]) : 0;
+  e.eraserEnd = (flags & kFlagEraserEnd) != 0;
+  e.plainStroke = (flags & kFlagPlainStroke) != 0;
   e.css = {r[X], r[Y]};
   double zoom = std::isfinite(view.zoom) && view.zoom > 0 ? view.zoom : 1.0;
   e.scene = (e.css - Vec2(view.panX, view.panY)) / zoom;

@@ -15,6 +15,7 @@ struct PointerEvent {
   int phase = 0;  // pointer_record::Phase
   Device device = Device::Mouse;
   bool eraserEnd = false;
+  bool plainStroke = false;  // Alt at pen-down: draw without oversketch
   bool positionOk = false;  // finite and within kMaxSceneCoordinate
   bool absurd = false;      // finite but beyond kMaxSceneCoordinate
   Vec2 css{0, 0};           // canvas CSS px

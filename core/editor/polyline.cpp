@@ -38,4 +38,25 @@ Polyline::Projection Polyline::project(Vec2 q) const {
   return best;
 }
 
+Vec2 Polyline::pointAt(double arc) const {
+  if (samples_.empty()) return Vec2(0);
+  auto pos = [&](std::size_t i) { return Vec2{samples_[i].x, samples_[i].y}; };
+  if (arc <= 0 || samples_.size() == 1) return pos(0);
+  if (arc >= arc_.back()) return pos(samples_.size() - 1);
+  std::size_t i = std::size_t(std::upper_bound(arc_.begin(), arc_.end(), arc) - arc_.begin());
+  double span = arc_[i] - arc_[i - 1];
+  return glm::mix(pos(i - 1), pos(i), span > 0 ? (arc - arc_[i - 1]) / span : 0.0);
+}
+
+bool Polyline::encloses(Vec2 q) const {
+  bool inside = false;
+  for (std::size_t i = 0, j = samples_.size() - 1; i < samples_.size(); j = i++) {
+    const Sample& a = samples_[i];
+    const Sample& b = samples_[j];
+    if ((a.y > q.y) != (b.y > q.y) && q.x < (b.x - a.x) * (q.y - a.y) / (b.y - a.y) + a.x)
+      inside = !inside;
+  }
+  return inside;
+}
+
 }  // namespace ink

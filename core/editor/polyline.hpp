@@ -21,6 +21,10 @@ class Polyline {
   /// Nearest point of the polyline to q.
   Projection project(Vec2 q) const;
   double length() const { return arc_.empty() ? 0.0 : arc_.back(); }
+  /// The point at arc length `arc` (clamped to the polyline).
+  Vec2 pointAt(double arc) const;
+  /// Whether q lies inside the polygon the samples outline (even-odd; closing edge implied).
+  bool encloses(Vec2 q) const;
   /// Arc length at sample i.
   double arcAt(std::size_t i) const { return arc_[i]; }
   std::size_t size() const { return arc_.size(); }

@@ -4,6 +4,7 @@
 // docs/automation.md.
 #include "core/base/fields.hpp"
 #include "core/deform/deform_settings.hpp"
+#include "core/editor/editor.hpp"
 #include "core/group/point_group.hpp"
 #include "core/group/point_selection.hpp"
 #include "core/render/render_data.hpp"
@@ -16,6 +17,10 @@ constexpr auto fieldsOf(const View*) {
   return std::tuple{field("panX", &View::panX), field("panY", &View::panY), field("zoom", &View::zoom),
                     field("widthCss", &View::widthCss), field("heightCss", &View::heightCss),
                     field("devicePixelRatio", &View::devicePixelRatio)};
+}
+
+constexpr auto fieldsOf(const OversketchPreview*) {
+  return std::tuple{field("strokeId", &OversketchPreview::strokeId), field("kind", &OversketchPreview::kind)};
 }
 
 constexpr auto fieldsOf(const DeformSettings*) {

@@ -189,6 +189,14 @@ Result<> Studio::scaleSelectionWidth(double factor) {
   return {};
 }
 
+Result<> Studio::toggleClosed() {
+  if (!canDraw()) return refuse(kNoDrawingHere);
+  if (editor_.selection().empty()) return refuse("select the strokes to close or open first (V, then tap or lasso)");
+  if (!editor_.toggleSelectionClosed()) return refuse("a dot cannot be closed: select a line");
+  touch();
+  return {};
+}
+
 Result<> Studio::transformSelection(double dx, double dy, double rotateDeg, double scaleX, double scaleY) {
   if (!canDraw()) return refuse(kNoDrawingHere);
   for (double v : {dx, dy, rotateDeg, scaleX, scaleY})

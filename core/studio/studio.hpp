@@ -84,6 +84,10 @@ class Studio {
   /// mode "whole" or "partial"; radius in CSS px, 0.5 .. 500.
   Result<> setEraser(std::string_view mode, double radiusCssPx);
   void setShowCurveStructure(bool on) { editor_.setShowCurveStructure(on); touch(); }
+  /// Off: every stroke drawn is a new one (no replacing, no extending; core/editor/oversketch.hpp).
+  void setOversketch(bool on) { editor_.brush().oversketch = on; touch(); }
+  /// While a stroke is drawn: the stroke pen-up would replace part of or extend (highlighted).
+  OversketchPreview oversketchPreview() const { return editor_.oversketchPreview(); }
   Result<> undo();
   Result<> redo();
   bool canUndo() const { return editor_.canUndo(); }
@@ -101,6 +105,9 @@ class Studio {
   Result<> duplicateSelection();
   Result<> setSelectionColour(double r, double g, double b, double a);
   Result<> scaleSelectionWidth(double factor);
+  /// Closes the selected open strokes, or opens them when all are closed (Editor::
+  /// toggleSelectionClosed); one undoable edit. Refused when nothing selected can change.
+  Result<> toggleClosed();
   /// Moves (scene px), rotates (degrees) and scales the selection about the pivot, one edit.
   Result<> transformSelection(double dx, double dy, double rotateDeg, double scaleX, double scaleY);
   /// Stroke i of the sketch layer, in drawing order.

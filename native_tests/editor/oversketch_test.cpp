@@ -45,10 +45,10 @@ class Oversketching : public ::testing::Test {
     const Stroke& s = ed.document().strokes[0];
     EXPECT_EQ(s.id, original.id);
     EXPECT_EQ(s.style, original.style);
-    // The replaced middle follows the new line (6 px below the old one)...
+    // The replaced middle follows the new line (3 px below the old one, on its ink)...
     for (double x : {170.0, 200.0, 230.0}) {
-      EXPECT_LT(distanceTo(s, {x, wave(x) + 6}), 1.5) << "x = " << x;
-      EXPECT_GT(distanceTo(s, {x, wave(x)}), 4.0) << "x = " << x;
+      EXPECT_LT(distanceTo(s, {x, wave(x) + 3}), 1.2) << "x = " << x;
+      EXPECT_GT(distanceTo(s, {x, wave(x)}), 1.8) << "x = " << x;
     }
     // ...and the untouched ends are where they were, within the fitting tolerance.
     for (double x : {10.0, 60.0, 100.0, 300.0, 340.0, 390.0})
@@ -63,13 +63,13 @@ class Oversketching : public ::testing::Test {
 }  // namespace
 
 TEST_F(Oversketching, a_stroke_drawn_along_the_middle_replaces_that_part) {
-  draw(ed, waveSamples(140, 260, 6));
+  draw(ed, waveSamples(140, 260, 3));
   expectMiddleReplaced();
   EXPECT_EQ(ed.undoLabel(), "Oversketch");
 }
 
 TEST_F(Oversketching, drawing_against_the_strokes_direction_replaces_it_too) {
-  draw(ed, waveSamples(260, 140, 6));
+  draw(ed, waveSamples(260, 140, 3));
   expectMiddleReplaced();
   // Samples are in the old stroke's direction throughout.
   const auto& samples = ed.document().strokes[0].samples;
@@ -80,7 +80,7 @@ TEST_F(Oversketching, drawing_against_the_strokes_direction_replaces_it_too) {
 }
 
 TEST_F(Oversketching, the_splice_blends_without_a_step) {
-  draw(ed, waveSamples(140, 260, 6));
+  draw(ed, waveSamples(140, 260, 3));
   const auto& samples = ed.document().strokes[0].samples;
   for (std::size_t i = 1; i < samples.size(); ++i)
     EXPECT_LT(std::abs(samples[i].y - samples[i - 1].y), 2.5) << "at sample " << i;
@@ -88,7 +88,7 @@ TEST_F(Oversketching, the_splice_blends_without_a_step) {
 
 TEST_F(Oversketching, is_one_undoable_edit) {
   Document before = ed.document();
-  draw(ed, waveSamples(140, 260, 6));
+  draw(ed, waveSamples(140, 260, 3));
   ASSERT_TRUE(ed.undo());
   EXPECT_EQ(ed.document(), before);
   ASSERT_TRUE(ed.redo());
@@ -106,8 +106,8 @@ TEST_F(Oversketching, starting_at_the_end_and_going_on_extends_the_stroke) {
   EXPECT_GT(s.samples.size(), original.samples.size());
 }
 
-TEST_F(Oversketching, extending_backwards_from_the_start_prepends) {
-  draw(ed, line({-100, 230}, {0, wave(0)}));
+TEST_F(Oversketching, starting_at_the_start_and_going_outwards_prepends) {
+  draw(ed, line({0, wave(0)}, {-100, 230}));
   ASSERT_EQ(ed.document().strokes.size(), 1u);
   const Stroke& s = ed.document().strokes[0];
   EXPECT_NEAR(glm::distance(s.path.points.front(), Vec2(-100, 230)), 0.0, 1.0);

@@ -84,7 +84,7 @@ TEST(PenTool, a_tap_is_a_dot) {
 TEST(PenTool, a_stroke_whose_end_meets_its_start_closes_and_is_filled_when_asked) {
   Editor ed;
   ed.brush().fillClosed = true;
-  draw(ed, circle({300, 300}, 80, 120, 0, 355));  // ends ~7 px from its start
+  draw(ed, circle({300, 300}, 80, 120, 0, 358));  // ends ~3 px from its start
   ASSERT_EQ(ed.document().strokes.size(), 1u);
   const Stroke& closed = ed.document().strokes[0];
   EXPECT_TRUE(closed.closed);

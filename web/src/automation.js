@@ -63,6 +63,8 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     selectionCount: () => core.selectionCount(),
     deleteSelection: () => { done(core.deleteSelection()); },
     duplicateSelection: () => { done(core.duplicateSelection()); },
+    toggleClosed: () => done(core.toggleClosed()),
+    oversketchPreview: () => core.oversketchPreview(),
     transformSelection: ({ dx = 0, dy = 0, rotate = 0, scaleX = 1, scaleY = 1 } = {}) => {
       done(core.transformSelection(+dx, +dy, +rotate, +scaleX, +scaleY));
     },

@@ -14,6 +14,7 @@ export const DEFAULT_BRUSH = Object.freeze({
   eraserMode: 'whole',  // 'whole' | 'partial'
   eraserSize: 12,       // CSS px radius
   showStructure: false,
+  oversketch: true,     // drawing along a stroke corrects it (core/editor/oversketch.hpp)
   // How the stroke is painted (core/stroke/brush_style.hpp); the diameter is the width above.
   kind: 'solid',        // 'solid' | 'paint' | 'air'
   opacity: 1,           // the colour's alpha: one paint stroke never covers more than this
@@ -54,7 +55,7 @@ export function mergeBrush(brush, changes) {
   b.spacing = num(b.spacing, 0.02, 2, brush.spacing);
   b.flowRate = num(b.flowRate, 0, 200, brush.flowRate);
   b.jitter = num(b.jitter, 0, 1, brush.jitter);
-  for (const k of ['pressure', 'pressureOpacity', 'fillClosed', 'showStructure']) b[k] = Boolean(b[k]);
+  for (const k of ['pressure', 'pressureOpacity', 'fillClosed', 'showStructure', 'oversketch']) b[k] = Boolean(b[k]);
   return b;
 }
 
@@ -76,5 +77,6 @@ export function applyBrush(core, b) {
     core.setEraser(b.eraserMode, b.eraserSize),
   ];
   core.setShowCurveStructure(b.showStructure);
+  core.setOversketch(b.oversketch);
   return results.find((r) => !r.ok)?.error ?? '';
 }

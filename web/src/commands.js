@@ -14,6 +14,7 @@ export function makeCommands(studio, view, files, panels) {
     'selection.clear': act(() => core.clearSelection()),
     'selection.delete': act(() => studio.report(core.deleteSelection())),
     'selection.duplicate': act(() => studio.report(core.duplicateSelection())),
+    'selection.toggleClosed': act(() => studio.report(core.toggleClosed())),
     'view.fit': () => view.fitToDrawing(),
     'view.zoomIn': () => view.zoomBy(1.25),
     'view.zoomOut': () => view.zoomBy(1 / 1.25),

@@ -6,10 +6,10 @@ export const STUDIO_METHODS = Object.freeze([
   'init', 'pointer', 'frame', 'stats', 'resize', 'setView', 'getView', 'fitToDrawing',
   'shown', 'canDraw', 'posing', 'setTool', 'getTool',
   'setBrushColor', 'setWidthRange', 'setPressure', 'setPressureOpacity', 'setStabiliser', 'setTolerance',
-  'setFill', 'setEraser', 'setShowCurveStructure',
+  'setFill', 'setEraser', 'setShowCurveStructure', 'setOversketch', 'oversketchPreview',
   'undo', 'redo', 'canUndo', 'canRedo',
   'selectionCount', 'selectedIds', 'selectAll', 'clearSelection', 'deleteSelection', 'duplicateSelection',
-  'setSelectionColor', 'scaleSelectionWidth', 'transformSelection', 'strokePath', 'drawingPath',
+  'setSelectionColor', 'scaleSelectionWidth', 'toggleClosed', 'transformSelection', 'strokePath', 'drawingPath',
   'saveProject', 'loadProject', 'newProject', 'projectIsBlank', 'projectName', 'documentRevision',
   // The panels' snapshot (wasm/bind_snapshot.cpp)
   'snapshotRevision', 'snapshotSince',

@@ -21,7 +21,7 @@ export class Panels {
     const clickable = {
       undo: 'edit.undo', redo: 'edit.redo', 'zoom-in': 'view.zoomIn', 'zoom-out': 'view.zoomOut',
       fit: 'view.fit', 'selection-all': 'selection.all', 'selection-delete': 'selection.delete',
-      'selection-duplicate': 'selection.duplicate',
+      'selection-duplicate': 'selection.duplicate', 'selection-close': 'selection.toggleClosed',
     };
     for (const [id, name] of Object.entries(clickable)) $(id).addEventListener('click', commands[name]);
     $('selection-thinner').addEventListener('click', () => this.#scaleSelection(0.8));
@@ -38,6 +38,7 @@ export class Panels {
       stabiliser: ['stabiliser', 'number'], tolerance: ['tolerance', 'number'],
       'fill-closed': ['fillClosed', 'checked'], 'fill-color': ['fillColor', 'value'],
       'eraser-size': ['eraserSize', 'number'], 'show-structure': ['showStructure', 'checked'],
+      'oversketch-enabled': ['oversketch', 'checked'],
     };
     this.inputs = inputs;
     for (const [id, [key, kind]] of Object.entries(inputs)) {
@@ -105,7 +106,7 @@ export class Panels {
     $('redo').title = tools.redoLabel ? `Redo ${tools.redoLabel}` : 'Redo';
     const n = tools.selectionCount;
     $('selection-count').textContent = n ? `${n} selected` : '';
-    for (const id of ['selection-delete', 'selection-duplicate', 'selection-thinner', 'selection-thicker']) {
+    for (const id of ['selection-delete', 'selection-duplicate', 'selection-close', 'selection-thinner', 'selection-thicker']) {
       $(id).disabled = n === 0;
     }
     $('selection-color').disabled = n === 0;

@@ -5,7 +5,7 @@
 // every touch is ignored (palm rejection); one finger draws, a second finger cancels that
 // stroke and turns both into a pan/pinch gesture; the middle mouse button, or any button with
 // the space bar held, pans.
-import { Device, deviceOf, FLAG_ERASER_END, Phase, RecordQueue } from './records.js';
+import { Device, deviceOf, FLAG_ERASER_END, FLAG_PLAIN_STROKE, Phase, RecordQueue } from './records.js';
 import { TwoFingerGesture } from './gesture.js';
 
 const ERASER_BUTTONS = 32;  // Pointer Events: the pen's eraser end or barrel eraser button
@@ -89,8 +89,8 @@ export class PointerRouter {
 
   #startStroke(e, p) {
     if (this.stroke) return 'ignored';
-    const flags = e.pointerType === 'pen' && ((e.buttons & ERASER_BUTTONS) || e.button === 5)
-      ? FLAG_ERASER_END : 0;
+    const flags = (e.pointerType === 'pen' && ((e.buttons & ERASER_BUTTONS) || e.button === 5)
+      ? FLAG_ERASER_END : 0) | (e.altKey ? FLAG_PLAIN_STROKE : 0);
     this.stroke = { id: e.pointerId, device: deviceOf(e.pointerType), flags };
     this.#record(Phase.Down, e, p);
     return 'draw';

@@ -7,6 +7,7 @@ export const Field = Object.freeze({
 export const Phase = Object.freeze({ Down: 0, Move: 1, Up: 2, Cancel: 3, Predicted: 4 });
 export const Device = Object.freeze({ Mouse: 0, Pen: 1, Touch: 2 });
 export const FLAG_ERASER_END = 1;
+export const FLAG_PLAIN_STROKE = 2;  // Alt held at pen-down: a new stroke, no oversketch
 
 /// Device code for a Pointer Events pointerType. Never guessed from the pressure value.
 export function deviceOf(pointerType) {

@@ -1,7 +1,7 @@
 // Keyboard shortcuts as data: which command a key press means. Bound in main.js.
 const plain = {
   p: 'tool.pen', e: 'tool.eraser', v: 'tool.select', g: 'tool.group', d: 'tool.deform',
-  b: 'tool.bone', o: 'tool.pose',
+  b: 'tool.bone', o: 'tool.pose', l: 'selection.toggleClosed',
   delete: 'selection.delete', backspace: 'selection.delete',
   0: 'view.fit', f: 'view.fit', '+': 'view.zoomIn', '=': 'view.zoomIn', '-': 'view.zoomOut',
   escape: 'selection.clear', k: 'anim.play', ',': 'anim.prevFrame', '.': 'anim.nextFrame',
