@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/editor/polyline.hpp"
+#include "core/editor/segment_grid.hpp"
 
 namespace ink {
 
@@ -56,7 +57,7 @@ bool liesInside(const Stroke& s, const Polyline& line, const StrokeExtent& x,
   return sum / double(probes.size()) > 0.5 * x.maxWidth;
 }
 
-std::optional<OversketchMatch> replaceMatch(const Stroke& s, const Polyline& line,
+std::optional<OversketchMatch> replaceMatch(const Stroke& s, const Polyline& line, const SegmentGrid& grid,
                                             const Polyline& n, const std::vector<Probe>& probes,
                                             double reach, double k) {
   const double L = line.length(), lenN = n.length();
@@ -66,7 +67,7 @@ std::optional<OversketchMatch> replaceMatch(const Stroke& s, const Polyline& lin
   proj.reserve(probes.size());
   std::size_t within = 0;
   for (const Probe& p : probes) {
-    proj.push_back(line.project(p.at));
+    proj.push_back(grid.nearestWithin(line, p.at, reach));
     if (proj.back().distance <= reach) ++within;
   }
   const double count = double(probes.size());
@@ -133,33 +134,58 @@ bool sameInk(const StrokeStyle& a, const StrokeStyle& b) {
          near(a.color.a, b.color.a) && a.brush.kind == b.brush.kind && a.brush.tipId == b.brush.tipId;
 }
 
-std::optional<OversketchMatch> findOversketch(const std::vector<Stroke>& strokes,
-                                              const std::vector<StrokeExtent>& extents,
-                                              const DrawnStroke& drawn) {
-  if (drawn.samples.size() < 2) return std::nullopt;
-  const double k = std::isfinite(drawn.scenePerCss) && drawn.scenePerCss > 0 ? drawn.scenePerCss : 1.0;
-  const Polyline n(drawn.samples);
-  if (!(n.length() > 0) || !std::isfinite(n.length())) return std::nullopt;
-  const std::vector<Probe> probes = probesAlong(n);
-  const Vec2 first = probes.front().at;
+struct OversketchSearch::Candidate {
+  const Stroke* stroke;
+  std::size_t index;
+  StrokeExtent extent;
+  double reach;
+  Polyline line;
+  SegmentGrid grid;
+};
+
+OversketchSearch::OversketchSearch(const std::vector<Stroke>& strokes, const std::vector<StrokeExtent>& extents,
+                                   Vec2 penDown, const StrokeStyle& style, double scenePerCss)
+    : scenePerCss_(std::isfinite(scenePerCss) && scenePerCss > 0 ? scenePerCss : 1.0) {
   for (std::size_t i = std::min(strokes.size(), extents.size()); i-- > 0;) {
     const StrokeExtent& x = extents[i];
-    const double reach = oversketchReach(x.maxWidth, k);
-    // Both kinds need N's first sample within reach of S.
-    if (!x.box.grown(reach).contains(first)) continue;
+    const double reach = oversketchReach(x.maxWidth, scenePerCss_);
+    if (!x.box.grown(reach).contains(penDown)) continue;
     const Stroke& s = strokes[i];
-    if (!s.visible || s.samples.size() < 2 || !sameInk(s.style, drawn.style)) continue;
-    const Polyline line(s.samples);
-    if (liesInside(s, line, x, probes, k)) continue;
-    std::optional<OversketchMatch> m = replaceMatch(s, line, n, probes, reach, k);
-    if (!m) m = extendMatch(s, line, n, reach, k);
+    if (!s.visible || s.samples.size() < 2 || !sameInk(s.style, style)) continue;
+    candidates_.push_back({&s, i, x, reach, Polyline(s.samples), SegmentGrid(s.samples, 2.0 * reach)});
+  }
+}
+
+OversketchSearch::~OversketchSearch() = default;
+OversketchSearch::OversketchSearch(OversketchSearch&&) noexcept = default;
+OversketchSearch& OversketchSearch::operator=(OversketchSearch&&) noexcept = default;
+
+std::optional<OversketchMatch> OversketchSearch::match(const std::vector<Sample>& drawn) const {
+  if (drawn.size() < 2 || candidates_.empty()) return std::nullopt;
+  const double k = scenePerCss_;
+  const Polyline n(drawn);
+  if (!(n.length() > 0) || !std::isfinite(n.length())) return std::nullopt;
+  const std::vector<Probe> probes = probesAlong(n);
+  for (const Candidate& c : candidates_) {
+    const Stroke& s = *c.stroke;
+    if (liesInside(s, c.line, c.extent, probes, k)) continue;
+    std::optional<OversketchMatch> m = replaceMatch(s, c.line, c.grid, n, probes, c.reach, k);
+    if (!m) m = extendMatch(s, c.line, n, c.reach, k);
     if (!m) continue;
-    m->strokeIndex = i;
+    m->strokeIndex = c.index;
     m->strokeId = s.id;
-    m->reach = reach;
+    m->reach = c.reach;
     return m;
   }
   return std::nullopt;
+}
+
+std::optional<OversketchMatch> findOversketch(const std::vector<Stroke>& strokes,
+                                              const std::vector<StrokeExtent>& extents,
+                                              const DrawnStroke& drawn) {
+  if (drawn.samples.empty()) return std::nullopt;
+  Vec2 first{drawn.samples.front().x, drawn.samples.front().y};
+  return OversketchSearch(strokes, extents, first, drawn.style, drawn.scenePerCss).match(drawn.samples);
 }
 
 }  // namespace ink

@@ -42,6 +42,7 @@
 
 #include "core/doc/document.hpp"
 #include "core/editor/stroke_extents.hpp"
+#include "core/geom/vec2.hpp"
 
 namespace ink {
 
@@ -67,8 +68,28 @@ struct DrawnStroke {
   double scenePerCss = 1;
 };
 
-/// The match of the rules above, or none. `extents`: the strokes' extents, index for index
-/// (strokes whose box grown by their reach does not hold N's first sample are passed over).
+/// The strokes a new stroke begun at `penDown` could oversketch (same ink, visible, raw samples,
+/// `penDown` within their extent grown by their reach: both kinds need N's first sample within
+/// reach of S), measured once for the stroke, with their segments binned (segment_grid.hpp);
+/// match() then decides for the samples drawn so far in a few cells per probe. Valid while the
+/// strokes are unchanged (the pen tool builds it again when the document's revision moves).
+class OversketchSearch {
+ public:
+  OversketchSearch(const std::vector<Stroke>& strokes, const std::vector<StrokeExtent>& extents,
+                   Vec2 penDown, const StrokeStyle& style, double scenePerCss);
+  ~OversketchSearch();
+  OversketchSearch(OversketchSearch&&) noexcept;
+  OversketchSearch& operator=(OversketchSearch&&) noexcept;
+  /// The match of the rules above for N = `drawn` (whose first sample is `penDown`), or none.
+  std::optional<OversketchMatch> match(const std::vector<Sample>& drawn) const;
+
+ private:
+  struct Candidate;
+  std::vector<Candidate> candidates_;  // topmost first
+  double scenePerCss_ = 1;
+};
+
+/// One search for one stroke: OversketchSearch from its first sample, then match.
 std::optional<OversketchMatch> findOversketch(const std::vector<Stroke>& strokes,
                                               const std::vector<StrokeExtent>& extents,
                                               const DrawnStroke& drawn);

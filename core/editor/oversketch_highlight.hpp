@@ -8,7 +8,7 @@
 namespace ink {
 
 /// The band's colour (orange, translucent: the old line shows through it).
-inline constexpr Rgba kOversketchHighlight{1.0f, 0.5f, 0.05f, 0.5f};
+inline constexpr Rgba kOversketchHighlight{1.0f, 0.5f, 0.05f, 0.6f};
 
 /// Adds the band for match `m` on stroke `s` (scene px; `scenePerCss` at the current zoom).
 void drawOversketchHighlight(const Stroke& s, const OversketchMatch& m, double scenePerCss, Overlay& out);

@@ -94,11 +94,17 @@ void PenTool::reset() {
   plain_ = false;
   previewedAt_ = 0;
   preview_.reset();
+  search_.reset();
 }
 
-std::optional<OversketchMatch> PenTool::match(const EditContext& ctx) const {
+std::optional<OversketchMatch> PenTool::match(const EditContext& ctx) {
   if (plain_ || refused_ || raw_.size() < 2) return std::nullopt;
-  return findOversketch(ctx.drawing(), ctx.extents(), {raw_, live_.style, ctx.cssToScene(1.0)});
+  if (!search_ || searchRevision_ != ctx.history.revision() || searchZoom_ != ctx.view.zoom) {
+    search_.emplace(ctx.drawing(), ctx.extents(), Vec2{raw_[0].x, raw_[0].y}, live_.style, ctx.cssToScene(1.0));
+    searchRevision_ = ctx.history.revision();
+    searchZoom_ = ctx.view.zoom;
+  }
+  return search_->match(raw_);
 }
 
 void PenTool::down(EditContext& ctx, const PointerEvent& e) {

@@ -9,6 +9,7 @@
 // not change that decision); a stroke whose batches ended with fewer than two samples drawn
 // (sent whole in one or two batches) was never shown and is decided by the rules at pen-up.
 // Alt at pen-down (kFlagPlainStroke) or Brush::oversketch off: a plain new stroke.
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -41,7 +42,7 @@ class PenTool : public ToolState {
  private:
   void add(const PointerEvent& e);
   void reset();
-  std::optional<OversketchMatch> match(const EditContext& ctx) const;
+  std::optional<OversketchMatch> match(const EditContext& ctx);
 
   std::unique_ptr<OnlineFitter> fitter_;
   Device device_ = Device::Pen;
@@ -54,6 +55,9 @@ class PenTool : public ToolState {
   bool plain_ = false;              // no oversketch for this stroke
   std::size_t previewedAt_ = 0;     // raw_.size() when preview_ was last decided
   std::optional<OversketchMatch> preview_;
+  std::optional<OversketchSearch> search_;  // the strokes this one could oversketch
+  std::uint64_t searchRevision_ = 0;        // the document's revision and zoom search_ was made at
+  double searchZoom_ = 0;
 };
 
 /// The stroke a finished fitter makes: raw samples and settings kept, closing detected (ends

@@ -24,18 +24,20 @@ Polyline::Projection Polyline::project(Vec2 q) const {
     return {0, glm::distance(p, q), p, samples_[0].pressure};
   }
   for (std::size_t i = 0; i + 1 < samples_.size(); ++i) {
-    Vec2 a{samples_[i].x, samples_[i].y}, b{samples_[i + 1].x, samples_[i + 1].y};
-    Vec2 ab = b - a;
-    double l2 = lengthSquared(ab);
-    double t = l2 > 0 ? std::clamp(glm::dot(q - a, ab) / l2, 0.0, 1.0) : 0.0;
-    Vec2 p = a + t * ab;
-    double d = glm::distance(p, q);
-    if (d < best.distance) {
-      float pr = float((1 - t) * samples_[i].pressure + t * samples_[i + 1].pressure);
-      best = {arc_[i] + t * (arc_[i + 1] - arc_[i]), d, p, pr};
-    }
+    Projection p = projectOnto(q, i);
+    if (p.distance < best.distance) best = p;
   }
   return best;
+}
+
+Polyline::Projection Polyline::projectOnto(Vec2 q, std::size_t i) const {
+  Vec2 a{samples_[i].x, samples_[i].y}, b{samples_[i + 1].x, samples_[i + 1].y};
+  Vec2 ab = b - a;
+  double l2 = lengthSquared(ab);
+  double t = l2 > 0 ? std::clamp(glm::dot(q - a, ab) / l2, 0.0, 1.0) : 0.0;
+  Vec2 p = a + t * ab;
+  float pr = float((1 - t) * samples_[i].pressure + t * samples_[i + 1].pressure);
+  return {arc_[i] + t * (arc_[i + 1] - arc_[i]), glm::distance(p, q), p, pr};
 }
 
 Vec2 Polyline::pointAt(double arc) const {

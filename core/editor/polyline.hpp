@@ -3,6 +3,7 @@
 // a new stroke onto an old one, and splices samples.
 #include <vector>
 
+#include "core/geom/box.hpp"
 #include "core/geom/vec2.hpp"
 #include "core/stroke/sample.hpp"
 
@@ -20,6 +21,8 @@ class Polyline {
   };
   /// Nearest point of the polyline to q.
   Projection project(Vec2 q) const;
+  /// Nearest point to q of segment i (samples i and i + 1).
+  Projection projectOnto(Vec2 q, std::size_t i) const;
   double length() const { return arc_.empty() ? 0.0 : arc_.back(); }
   /// The point at arc length `arc` (clamped to the polyline).
   Vec2 pointAt(double arc) const;

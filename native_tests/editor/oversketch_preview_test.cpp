@@ -1,11 +1,14 @@
 // The highlight while drawing (oversketch_highlight.hpp) and pen-up doing what it said.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
 #include <string>
 
 #include "core/editor/editor.hpp"
 #include "core/editor/oversketch_highlight.hpp"
 #include "native_tests/editor/oversketch_script.hpp"
+#include "native_tests/editor/pointer_script.hpp"
 
 namespace ink {
 
@@ -89,6 +92,51 @@ TEST(OversketchPreview, pen_up_does_what_the_highlight_said_for_many_strokes) {
   EXPECT_GT(replaced, 0);
   EXPECT_GT(extended, 0);
   EXPECT_GT(drawn, 0);
+}
+
+TEST(OversketchPreview, deciding_at_every_batch_costs_a_bounded_time_on_a_full_page) {
+  // 400 strokes over the page and one long line of 2,000 samples; a 1,200-sample correction
+  // drawn along that line, 4 samples a batch as a 240 Hz pen at 60 frames a second sends them.
+  Editor ed;
+  for (int i = 0; i < 400; ++i) {
+    double x = 40.0 * (i % 20), y = 40.0 * (i / 20);
+    drawScene(ed, handLine({x, y}, {x + 30, y + 25}, 2));
+  }
+  std::vector<Sample> longLine;
+  for (int i = 0; i <= 2000; ++i) {
+    Sample s;
+    s.x = 10 + 0.4 * i, s.y = 300 + 20 * std::sin(i / 150.0), s.pressure = 0.5f, s.time = 4.0 * i;
+    longLine.push_back(s);
+  }
+  drawScene(ed, longLine);
+  std::vector<Sample> fix(longLine.begin() + 400, longLine.end() - 400);
+  for (Sample& s : fix) s.y += 2;
+  std::vector<Record> r = strokeRecords(fix);
+  for (Record& x : r) x.phase = x.phase == pointer_record::Up ? pointer_record::Move : x.phase;
+  // The time of a batch with the decision, less the same batch drawn plain (the fitter's part).
+  auto timed = [&](bool oversketch) {
+    ed.brush().oversketch = oversketch;
+    double total = 0;
+    int batches = 0;
+    for (std::size_t i = 0; i < r.size(); i += 4) {
+      std::vector<Record> batch(r.begin() + i, r.begin() + std::min(r.size(), i + 4));
+      auto t0 = std::chrono::steady_clock::now();
+      send(ed, batch, 4);
+      total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      ++batches;
+    }
+    return total / batches;
+  };
+  double plain = timed(false);
+  liftScene(ed, fix.back());
+  ASSERT_TRUE(ed.undo());
+  double deciding = timed(true);
+  EXPECT_EQ(ed.oversketchPreview().kind, "replace");
+  liftScene(ed, fix.back());
+  EXPECT_EQ(ed.undoLabel(), "Oversketch");
+  std::printf("[ figures ] oversketch decision while drawing 1,200 samples along a 2,000-sample line among 401 strokes: "
+              "%.3f ms a batch of 4 samples (%.3f ms of it the fitter's)\n", deciding, plain);
+  EXPECT_LT(deciding - plain, 0.5);
 }
 
 }  // namespace ink

@@ -2,7 +2,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 
 import { PointerRouter } from '../src/pointer_router.js';
-import { Device, FLAG_ERASER_END, Field, Phase, RECORD_SIZE } from '../src/records.js';
+import { Device, FLAG_ERASER_END, FLAG_PLAIN_STROKE, Field, Phase, RECORD_SIZE } from '../src/records.js';
 import { at, pointer, recordingView } from './support/fake_events.mjs';
 
 function records(router) {
@@ -78,6 +78,19 @@ test('the eraser button (buttons & 32) marks the stroke as erasing', () => {
   const plain = new PointerRouter(recordingView());
   plain.down(pointer('pen', { buttons: 1, pressure: 0.4 }), at);
   assert.equal(records(plain)[0].flags, 0);
+});
+
+test('Alt held at pen-down marks the whole stroke as plain (no oversketch)', () => {
+  const r = new PointerRouter(recordingView());
+  r.down(pointer('pen', { buttons: 1, pressure: 0.4, altKey: true }), at);
+  r.move(pointer('pen', { buttons: 1, x: 2, pressure: 0.4 }), at);  // Alt let go mid-stroke
+  r.up(pointer('pen', { buttons: 0, x: 3, pressure: 0 }), at);
+  const got = records(r);
+  assert.equal(got.length, 3);
+  assert.ok(got.every((g) => g.flags === FLAG_PLAIN_STROKE));
+  const eraser = new PointerRouter(recordingView());
+  eraser.down(pointer('pen', { buttons: 33, pressure: 0.4, altKey: true }), at);
+  assert.equal(records(eraser)[0].flags, FLAG_ERASER_END | FLAG_PLAIN_STROKE);
 });
 
 test('palm rejection: touches are ignored while a pen is down', () => {

@@ -42,6 +42,9 @@ test('shortcuts map keys to commands', () => {
   assert.equal(k('s', { ctrlKey: true }), 'file.save');
   assert.equal(k('o', { ctrlKey: true }), 'file.open');
   assert.equal(k('a', { ctrlKey: true }), 'selection.all');
+  assert.equal(k('l'), 'selection.toggleClosed');
+  assert.equal(k('L'), 'selection.toggleClosed');
+  assert.equal(k('l', { ctrlKey: true }), null);
   assert.equal(k('z'), null);
   assert.equal(k('p', { altKey: true }), null);
 });
@@ -54,6 +57,9 @@ test('brush settings stay in range and widths stay ordered', () => {
   assert.equal(b.gamma, DEFAULT_BRUSH.gamma);
   assert.equal(DEFAULT_BRUSH.stabiliser, 0, 'the stabiliser is off by default');
   assert.deepEqual(hexToRgb('#ff8000'), [1, 128 / 255, 0]);
+  assert.equal(DEFAULT_BRUSH.oversketch, true, 'oversketch is on by default');
+  assert.equal(mergeBrush(DEFAULT_BRUSH, { oversketch: 0 }).oversketch, false);
+  assert.equal(mergeBrush(DEFAULT_BRUSH, {}).oversketch, true);
 });
 
 test('the record queue grows and hands over each record once', () => {

@@ -3,10 +3,10 @@ let nextTime = 0;
 
 /// A pointer event; `coalesced` and `predicted` are lists of {x, y, pressure, ...} samples.
 export function pointer(type, { id = 1, x = 0, y = 0, pressure, buttons = 1, button = 0,
-  tiltX = 0, tiltY = 0, coalesced, predicted, time } = {}) {
+  tiltX = 0, tiltY = 0, coalesced, predicted, time, altKey = false } = {}) {
   const timeStamp = time ?? (nextTime += 4);
   const e = { pointerType: type, pointerId: id, clientX: x, clientY: y, buttons, button,
-    pressure: pressure ?? (buttons ? 0.5 : 0), tiltX, tiltY, timeStamp };
+    pressure: pressure ?? (buttons ? 0.5 : 0), tiltX, tiltY, timeStamp, altKey };
   if (coalesced) e.getCoalescedEvents = () => coalesced.map((s) => pointer(type, { id, buttons, ...s }));
   if (predicted) e.getPredictedEvents = () => predicted.map((s) => pointer(type, { id, buttons, ...s }));
   return e;
