@@ -124,6 +124,7 @@ const PROBES = {
   setOutput: { call: (ib) => ib.setOutput({}), refused: (ib) => ib.setOutput({ width: 3 }) },
   exportFile: { call: (ib) => ib.exportFile({ format: 'svg', frames: '0' }), refused: (ib) => ib.exportFile({ format: 'svg', frames: '0-99999' }) },
   strokePath: { call: (ib) => ib.strokePath(0) },
+  oversketchPreview: { call: (ib) => ib.oversketchPreview() },
   message: { call: (ib) => ib.message() },
   setBrushStyle: { call: (ib) => ib.setBrushStyle({}), refused: (ib) => ib.setBrushStyle({ kind: 'crayon' }) },
   getBrushStyle: { call: (ib) => ib.getBrushStyle() },
@@ -202,7 +203,7 @@ test('every documented shape is what the page returns, field for field', async (
   };
   const png = [...readFileSync(new URL('../../native_tests/data/tips/grey1.png', import.meta.url))];
   assert.ok(await studio.call((ib, bytes) => ib.loadBrushTip('grain.png', bytes), png));
-  for (const member of ['stats', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'autosaveState']) await check(member);
+  for (const member of ['stats', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'autosaveState', 'oversketchPreview']) await check(member);
   await studio.call((ib) => { ib.selectAll(); ib.createModel('box'); });
   await studio.page.getByTestId('part-add').click();
   for (const member of ['models', 'sliders', 'sortingOrder', 'drawingPath']) await check(member);
@@ -220,7 +221,8 @@ test('every documented shape is what the page returns, field for field', async (
   for (const member of ['skeleton', 'bonePose', 'copyPose', 'screenBones']) await check(member);
   const checked = new Set(['stats', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'models',
     'modelInfo', 'sliders', 'sortingOrder', 'drawingPath', 'pointPick', 'groups', 'deformSettings', 'scene', 'timeline',
-    'snapshot', 'loadProject', 'output', 'setOutput', 'exportFile', 'skeleton', 'bonePose', 'copyPose', 'screenBones', 'autosaveState']);
+    'snapshot', 'loadProject', 'output', 'setOutput', 'exportFile', 'skeleton', 'bonePose', 'copyPose', 'screenBones', 'autosaveState',
+    'oversketchPreview']);
   assert.deepEqual(shapes.map((s) => s.member).filter((m) => !checked.has(m)), [], 'every shape was checked');
   assert.deepEqual(results, []);
   assert.deepEqual(studio.errors, []);
