@@ -47,7 +47,8 @@ Polyline::Projection SegmentGrid::nearestWithin(const Polyline& line, Vec2 q, do
       std::size_t c = std::size_t(y * cols_ + x);
       for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
         Polyline::Projection p = line.projectOnto(q, items_[k]);
-        if (p.distance < best.distance) best = p;
+        // Ties go to the earliest point along the line, as a search of every segment finds it.
+        if (p.distance < best.distance || (p.distance == best.distance && p.arc < best.arc)) best = p;
       }
     }
   if (best.distance > r) best.distance = INFINITY;
