@@ -7,7 +7,7 @@
 // the space bar held, pans. Pen mode (tldraw, Excalidraw): touch never draws, one finger pans;
 // it switches on by itself the first time a pen is seen (any pen event, hovering too), which
 // cancels a touch stroke in progress, so a palm that landed before the pen leaves nothing.
-import { Device, deviceOf, FLAG_ERASER_END, Phase, RecordQueue } from './records.js';
+import { Device, deviceOf, FLAG_ERASER_END, FLAG_PLAIN_STROKE, Phase, RecordQueue } from './records.js';
 import { TwoFingerGesture } from './gesture.js';
 
 const ERASER_BUTTONS = 32;  // Pointer Events: the pen's eraser end or barrel eraser button
@@ -115,8 +115,8 @@ export class PointerRouter {
 
   #startStroke(e, p) {
     if (this.stroke) return 'ignored';
-    const flags = e.pointerType === 'pen' && ((e.buttons & ERASER_BUTTONS) || e.button === 5)
-      ? FLAG_ERASER_END : 0;
+    const flags = (e.pointerType === 'pen' && ((e.buttons & ERASER_BUTTONS) || e.button === 5)
+      ? FLAG_ERASER_END : 0) | (e.altKey ? FLAG_PLAIN_STROKE : 0);
     this.stroke = { id: e.pointerId, device: deviceOf(e.pointerType), flags };
     this.#record(Phase.Down, e, p);
     return 'draw';
