@@ -8,7 +8,7 @@ using emscripten::val;
 using js::toJs;
 
 void bindBrushes(StudioClass& c) {
-  // {kind, softness, spacing, flowRate, jitter, tipId}
+  // {kind, softness, spacing, flowRate, jitter, tipId, tiltTurns, tiltStretch}
   c.function("setBrushStyle", +[](Page& p, val style) {
      Result<BrushStyleSetting> s = js::fromJs<BrushStyleSetting>(style, "the brush style");
      return toJs(s ? p.studio.setBrushStyle(s.value()) : Result<>(s.refusal()));
@@ -17,7 +17,7 @@ void bindBrushes(StudioClass& c) {
       .function("setBrushOpacity", +[](Page& p, double o) { return toJs(p.studio.setBrushOpacity(o)); })
       .function("setRenderQuality", +[](Page& p, std::string level) { return toJs(p.studio.setRenderQuality(level)); })
       .function("renderQuality", +[](const Page& p) { return p.studio.renderQuality(); })
-      // x, y, radius, opacity, angle per dab of stroke i of the drawing shown, as a Float32Array.
+      // x, y, radius, opacity, angle, stretch per dab of stroke i of the drawing shown, as a Float32Array.
       .function("shownDabs", +[](Page& p, int i) {
         std::vector<float> d = i < 0 ? std::vector<float>() : p.studio.shownDabs(std::size_t(i));
         return toJs(std::span<const float>(d));

@@ -12,11 +12,13 @@
 
 namespace ink {
 
-static_assert(sizeof(Dab) == 5 * sizeof(float), "dab instances are five floats");
+static_assert(sizeof(Dab) == 6 * sizeof(float), "dab instances are six floats");
 
 GlBrushPass::~GlBrushPass() {
   for (Tip& t : tips_) glDeleteTextures(1, &t.texture);
   if (vao_) glDeleteVertexArrays(1, &vao_);
+  if (sweepVao_) glDeleteVertexArrays(1, &sweepVao_);
+  if (sweepProgram_) glDeleteProgram(sweepProgram_);
   if (instances_) glDeleteBuffers(1, &instances_);
   if (dabProgram_) glDeleteProgram(dabProgram_);
   if (compositeProgram_) glDeleteProgram(compositeProgram_);
@@ -24,8 +26,11 @@ GlBrushPass::~GlBrushPass() {
 
 bool GlBrushPass::init(std::string& error) {
   dabProgram_ = makeProgram(glsl::kDabVertex, glsl::kDabFragment, error);
-  compositeProgram_ = dabProgram_ ? makeProgram(glsl::kCompositeVertex, glsl::kCompositeFragment, error) : 0;
+  sweepProgram_ = dabProgram_ ? makeProgram(glsl::kSweepVertex, glsl::kSweepFragment, error) : 0;
+  compositeProgram_ = sweepProgram_ ? makeProgram(glsl::kCompositeVertex, glsl::kCompositeFragment, error) : 0;
   if (!compositeProgram_) return false;
+  sweep_ = {glGetUniformLocation(sweepProgram_, "uSceneToClip"), glGetUniformLocation(sweepProgram_, "uScenePxToTarget"),
+            glGetUniformLocation(sweepProgram_, "uSoftness")};
   dab_ = {glGetUniformLocation(dabProgram_, "uSceneToClip"), glGetUniformLocation(dabProgram_, "uScenePxToTarget"),
           glGetUniformLocation(dabProgram_, "uTargetSize"),  glGetUniformLocation(dabProgram_, "uTipExtent"),
           glGetUniformLocation(dabProgram_, "uSoftness"),    glGetUniformLocation(dabProgram_, "uTextured"),
@@ -43,6 +48,12 @@ bool GlBrushPass::init(std::string& error) {
   glVertexAttribDivisor(0, 1);
   glEnableVertexAttribArray(1);
   glVertexAttribDivisor(1, 1);
+  glGenVertexArrays(1, &sweepVao_);
+  glBindVertexArray(sweepVao_);
+  for (GLuint a = 0; a < 4; ++a) {
+    glEnableVertexAttribArray(a);
+    glVertexAttribDivisor(a, 1);
+  }
   glBindVertexArray(0);
   return true;
 }
@@ -97,6 +108,57 @@ void GlBrushPass::uploadTips(const RenderFrame& frame) {
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 
+namespace {
+
+// Points attributes `at` (x, y, radius, opacity) and `at + 1` (angle, stretch) at the dabs from
+// byte `offset` of the instance buffer.
+void pointAtDabs(GLuint at, std::size_t offset) {
+  glVertexAttribPointer(at, 4, GL_FLOAT, GL_FALSE, sizeof(Dab), reinterpret_cast<void*>(offset + offsetof(Dab, x)));
+  glVertexAttribPointer(at + 1, 2, GL_FLOAT, GL_FALSE, sizeof(Dab), reinterpret_cast<void*>(offset + offsetof(Dab, angle)));
+}
+
+}  // namespace
+
+// A paint stroke's round tip: each instance joins a dab to the next (a lone dab to itself).
+void GlBrushPass::drawSwept(const BrushDraw& b, const ClipTransform& clip, float targetPerScenePx) {
+  glUseProgram(sweepProgram_);
+  glUniform4f(sweep_.sceneToClip, clip.scale[0], clip.scale[1], clip.offset[0], clip.offset[1]);
+  glUniform1f(sweep_.scenePxToTarget, targetPerScenePx);
+  glUniform1f(sweep_.softness, b.softness);
+  glBindVertexArray(sweepVao_);
+  glBindBuffer(GL_ARRAY_BUFFER, instances_);
+  const std::size_t base = std::size_t(b.firstDab) * sizeof(Dab);
+  pointAtDabs(0, base);
+  pointAtDabs(2, b.dabCount > 1 ? base + sizeof(Dab) : base);
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(std::max<std::uint32_t>(b.dabCount - 1, 1)));
+}
+
+// Air strokes and textured tips: one stamp per dab.
+void GlBrushPass::drawStamped(const RenderFrame& frame, const BrushDraw& b, const ClipTransform& clip,
+                              float targetPerScenePx, const GlTarget& cover, bool textured) {
+  glUseProgram(dabProgram_);
+  glUniform4f(dab_.sceneToClip, clip.scale[0], clip.scale[1], clip.offset[0], clip.offset[1]);
+  glUniform1f(dab_.scenePxToTarget, targetPerScenePx);
+  glUniform2f(dab_.targetSize, float(cover.width), float(cover.height));
+  glUniform1f(dab_.softness, b.softness);
+  glUniform1i(dab_.textured, textured ? 1 : 0);
+  float extent[2] = {1, 1};
+  if (textured) {
+    const TipImage& image = frame.tips[std::size_t(b.tip)];
+    const float longer = float(std::max(image.width, image.height));
+    extent[0] = float(image.width) / longer;
+    extent[1] = float(image.height) / longer;
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, tips_[std::size_t(b.tip)].texture);
+    glUniform1i(dab_.tip, 0);
+  }
+  glUniform2f(dab_.tipExtent, extent[0], extent[1]);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, instances_);
+  pointAtDabs(0, std::size_t(b.firstDab) * sizeof(Dab));
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(b.dabCount));
+}
+
 int GlBrushPass::draw(const RenderFrame& frame, std::size_t index, const GlTargets& targets) {
   const GlTarget &cover = targets.coverage(), &out = targets.frame();
   const ClipTransform clip = clipTransform(frame.view, out.width, out.height);
@@ -128,30 +190,10 @@ int GlBrushPass::draw(const RenderFrame& frame, std::size_t index, const GlTarge
     glBlendEquation(GL_FUNC_ADD);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   }
-  glUseProgram(dabProgram_);
-  glUniform4f(dab_.sceneToClip, clip.scale[0], clip.scale[1], clip.offset[0], clip.offset[1]);
-  glUniform1f(dab_.scenePxToTarget, float(clip.devicePxPerScenePx * scale));
-  glUniform2f(dab_.targetSize, float(cover.width), float(cover.height));
-  glUniform1f(dab_.softness, b.softness);
   const bool textured = b.tip >= 0 && std::size_t(b.tip) < tips_.size() && frame.tips[std::size_t(b.tip)].width > 0;
-  glUniform1i(dab_.textured, textured ? 1 : 0);
-  float extent[2] = {1, 1};
-  if (textured) {
-    const TipImage& image = frame.tips[std::size_t(b.tip)];
-    const float longer = float(std::max(image.width, image.height));
-    extent[0] = float(image.width) / longer;
-    extent[1] = float(image.height) / longer;
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, tips_[std::size_t(b.tip)].texture);
-    glUniform1i(dab_.tip, 0);
-  }
-  glUniform2f(dab_.tipExtent, extent[0], extent[1]);
-  glBindVertexArray(vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, instances_);
-  const std::size_t base = std::size_t(b.firstDab) * sizeof(Dab);
-  glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(Dab), reinterpret_cast<void*>(base + offsetof(Dab, x)));
-  glVertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, sizeof(Dab), reinterpret_cast<void*>(base + offsetof(Dab, angle)));
-  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(b.dabCount));
+  const float targetPerScenePx = float(clip.devicePxPerScenePx * scale);
+  if (b.kind == BrushKind::Paint && !textured) drawSwept(b, clip, targetPerScenePx);
+  else drawStamped(frame, b, clip, targetPerScenePx, cover, textured);
   glBindVertexArray(0);
 
   // 2. The colour through the coverage, over the frame.

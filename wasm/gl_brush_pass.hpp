@@ -1,13 +1,15 @@
 #pragma once
 // Draws paint and air brush strokes (core/render/render_data.hpp BrushDraw): for each stroke,
 // clear the coverage target inside the stroke's bounds, draw all its dabs in one instanced
-// call (Paint: MAX blending, so a stroke never covers more than its opacity; Air: dabs build
-// up by over-blending in half float), then lay the colour through the coverage onto the frame.
+// call (Paint: MAX blending, so a stroke never covers more than its opacity, a round tip swept
+// from dab to dab; Air: dabs build up by over-blending in half float), then lay the colour
+// through the coverage onto the frame.
 // Two draw calls per stroke, whatever its number of dabs.
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "core/render/device_transform.hpp"
 #include "core/render/render_data.hpp"
 #include "wasm/gl_targets.hpp"
 
@@ -29,9 +31,12 @@ class GlBrushPass {
     bool smooth = true;
   };
   void uploadTips(const RenderFrame& frame);
+  void drawSwept(const BrushDraw& b, const ClipTransform& clip, float targetPerScenePx);
+  void drawStamped(const RenderFrame& frame, const BrushDraw& b, const ClipTransform& clip, float targetPerScenePx,
+                   const GlTarget& cover, bool textured);
 
-  unsigned dabProgram_ = 0, compositeProgram_ = 0;
-  unsigned vao_ = 0, instances_ = 0;
+  unsigned dabProgram_ = 0, sweepProgram_ = 0, compositeProgram_ = 0;
+  unsigned vao_ = 0, sweepVao_ = 0, instances_ = 0;
   std::size_t capacity_ = 0, uploaded_ = 0;  // dabs
   std::uint64_t generation_ = 0;
   bool haveDabs_ = false;
@@ -40,6 +45,9 @@ class GlBrushPass {
     int sceneToClip = -1, scenePxToTarget = -1, targetSize = -1, tipExtent = -1, softness = -1, textured = -1,
         tip = -1;
   } dab_;
+  struct {
+    int sceneToClip = -1, scenePxToTarget = -1, softness = -1;
+  } sweep_;
   struct {
     int sceneToClip = -1, bounds = -1, coverage = -1, frameSize = -1, colour = -1;
   } composite_;

@@ -63,15 +63,15 @@ uniform float uScenePxToTarget;  // target px per scene px
 uniform vec2 uTargetSize;        // px
 uniform vec2 uTipExtent;         // half extents of a textured tip (longer side 1); round: (1, 1)
 layout(location = 0) in vec4 aDab;    // x, y (scene px), radius (scene px), opacity
-layout(location = 1) in float aAngle; // radians (textured tips turn)
-out vec2 vLocal;       // -1..1 across the dab's square
+layout(location = 1) in vec2 aTurn;   // angle (radians), stretch along it (the pen's tilt)
+out vec2 vLocal;       // -1..1 across the dab's square, in the tip's own (unstretched) frame
 out float vRadiusPx, vOpacity;
 void main() {
   vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1)) * 2.0 - 1.0;
   float radiusPx = aDab.z * uScenePxToTarget;
   float drawn = max(radiusPx, 1.0);
-  vec2 local = corner * uTipExtent;
-  float c = cos(aAngle), s = sin(aAngle);
+  vec2 local = corner * uTipExtent * vec2(max(aTurn.y, 1.0), 1.0);
+  float c = cos(aTurn.x), s = sin(aTurn.x);
   vec2 turned = vec2(c * local.x - s * local.y, s * local.x + c * local.y);
   // Grown by one target px so the anti-aliased rim is inside the quad.
   vec2 scene = aDab.xy + turned * (drawn + 1.0) / uScenePxToTarget;
@@ -108,6 +108,79 @@ void main() {
   }
   float a = cover * vOpacity;
   outCoverage = vec4(a);
+}
+)";
+
+// A paint stroke's round dabs swept: one instance per pair of consecutive dabs, covering what
+// the tip covers as it slides from one to the next (radius, opacity, angle and stretch
+// interpolated). Max-blended, this is the limit of stamping ever closer dabs: the profile
+// across the stroke is the dab's own at every place along it, so a soft stroke has no bands
+// and a hard one no scalloped edge, at any spacing or zoom. Sizes are in target px.
+inline constexpr const char* kSweepVertex = R"(#version 300 es
+uniform vec4 uSceneToClip;
+uniform float uScenePxToTarget;
+layout(location = 0) in vec4 aFrom;      // x, y, radius (scene px), opacity
+layout(location = 1) in vec2 aFromTurn;  // angle, stretch
+layout(location = 2) in vec4 aTo;        // the next dab
+layout(location = 3) in vec2 aToTurn;
+out vec2 vAt;                 // the fragment, target px from the first dab's centre
+flat out vec2 vTo;            // the second dab's centre, alike
+flat out vec2 vRadius, vOpacity, vAxis;  // per end; vAxis: cos, sin of the tip's angle
+flat out float vStretch;
+const float PI = 3.14159265;
+void main() {
+  vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));
+  float k = uScenePxToTarget;
+  vec2 r = vec2(aFrom.z, aTo.z) * k;
+  vec2 drawn = max(r, vec2(1.0));
+  vRadius = drawn;
+  vOpacity = vec2(aFrom.w, aTo.w) * min(vec2(1.0), (r * r) / (drawn * drawn));
+  // A tip is the same turned by half a turn: the mean angle of the shorter way round.
+  float turn = aToTurn.x - aFromTurn.x;
+  turn -= PI * floor(turn / PI + 0.5);
+  float angle = aFromTurn.x + 0.5 * turn;
+  vAxis = vec2(cos(angle), sin(angle));
+  vStretch = max(0.5 * (aFromTurn.y + aToTurn.y), 1.0);
+  vec2 from = aFrom.xy * k, to = aTo.xy * k;
+  vec2 along = to - from;
+  float span = length(along);
+  vec2 dir = span > 1e-4 ? along / span : vec2(1.0, 0.0);
+  vec2 side = vec2(-dir.y, dir.x);
+  float reach = max(drawn.x, drawn.y) * max(max(aFromTurn.y, aToTurn.y), 1.0) + 1.0;
+  vec2 at = dir * mix(-reach, span + reach, corner.x) + side * mix(-reach, reach, corner.y);
+  vAt = at;
+  vTo = along;
+  vec2 scene = (from + at) / k;
+  gl_Position = vec4(scene * uSceneToClip.xy + uSceneToClip.zw, 0.0, 1.0);
+}
+)";
+
+inline constexpr const char* kSweepFragment = R"(#version 300 es
+precision highp float;
+uniform float uSoftness;
+in vec2 vAt;
+flat in vec2 vTo;
+flat in vec2 vRadius, vOpacity, vAxis;
+flat in float vStretch;
+out vec4 outCoverage;
+void main() {
+  // Into the tip's own frame (turned back, the stretch undone): there it is round, and the
+  // nearest place of the slide is a projection onto the segment.
+  vec2 p = vec2(dot(vAt, vAxis), dot(vAt, vec2(-vAxis.y, vAxis.x)));
+  vec2 b = vec2(dot(vTo, vAxis), dot(vTo, vec2(-vAxis.y, vAxis.x)));
+  p.x /= vStretch;
+  b.x /= vStretch;
+  float bb = dot(b, b);
+  float t = bb > 1e-8 ? clamp(dot(p, b) / bb, 0.0, 1.0) : 0.0;
+  float d = length(p - t * b);
+  float radius = mix(vRadius.x, vRadius.y, t);
+  // d's change per target px: 1 for a round tip, down to 1 / stretch along a stretched one, so
+  // the anti-aliased rim stays one target px wide.
+  float g = clamp(length(vec2(dFdx(d), dFdy(d))), 1.0 / vStretch, 1.0);
+  float ramp = max(radius * uSoftness, g);
+  float cover = clamp((radius + 0.5 * g - d) / ramp, 0.0, 1.0);
+  if (uSoftness > 0.0) cover = cover * cover * (3.0 - 2.0 * cover);
+  outCoverage = vec4(cover * mix(vOpacity.x, vOpacity.y, t));
 }
 )";
 

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 #include "core/brush/dab_hash.hpp"
 #include "core/brush/dab_limits.hpp"
 #include "core/brush/path_measure.hpp"
+#include "core/stroke/pen_lean.hpp"
 
 namespace ink {
 
@@ -23,13 +23,13 @@ bool wellFormed(const Stroke& stroke) {
   const StrokePath& p = stroke.path;
   if (p.points.empty() || (p.points.size() - 1) % 3 != 0) return false;
   if (p.widths.size() != p.points.size() || p.alphas.size() != p.points.size()) return false;
-  if (!finite(p.widths) || !finite(p.alphas)) return false;
+  if (!finite(p.widths) || !finite(p.alphas) || !finite(stroke.lean)) return false;
   if (!std::all_of(p.points.begin(), p.points.end(),
                    [](Vec2 q) { return std::isfinite(q.x) && std::isfinite(q.y); }))
     return false;
   const BrushStyle& b = stroke.style.brush;
   return std::isfinite(stroke.style.color.a) && std::isfinite(b.spacing) && b.spacing > 0 &&
-         std::isfinite(b.jitter);
+         std::isfinite(b.jitter) && std::isfinite(b.tiltStretch);
 }
 
 // Builds one dab at a place of the path; `index` keys its jitter and angle.
@@ -39,18 +39,17 @@ struct DabMaker {
   float jitter;         // fraction of the radius
   std::uint32_t seed;
 
-  Dab at(Vec2 centre, float width, float pathAlpha, float fade, std::uint32_t index,
-         std::uint32_t stream) const {
+  Dab at(Vec2 centre, float width, float pathAlpha, float fade, std::uint32_t index) const {
     Dab d;
     d.radius = std::max(width, 0.0f) * 0.5f;
     d.opacity = std::clamp(alpha * pathAlpha * fade, 0.0f, 1.0f);
-    d.angle = float(kTwoPi * dab::unit(seed, index, stream + 2));
+    d.angle = float(kTwoPi * dab::unit(seed, index, 2));
     if (jitter > 0) {
       // A point of the disc of jitter x radius, in scene axes (a frame along the curve would
       // turn abruptly at a corner and make the dabs there jump): the square of two hashes
       // mapped onto the disc (elliptical grid mapping, no trigonometry per dab). Single
       // precision is ample for an offset of a few pixels and halves the square roots' cost.
-      float u = 2.0f * dab::unit(seed, index, stream) - 1, v = 2.0f * dab::unit(seed, index, stream + 1) - 1;
+      float u = 2.0f * dab::unit(seed, index, 0) - 1, v = 2.0f * dab::unit(seed, index, 1) - 1;
       float reach = jitter * d.radius;
       centre += Vec2{reach * u * std::sqrt(1 - 0.5f * v * v), reach * v * std::sqrt(1 - 0.5f * u * u)};
     }
@@ -59,7 +58,7 @@ struct DabMaker {
   }
 
   // One set of Bernstein weights at the place serves position, width and opacity.
-  Dab onPath(dab::Place p, float fade, std::uint32_t index, std::uint32_t stream) const {
+  Dab onPath(dab::Place p, float fade, std::uint32_t index) const {
     const std::size_t i = 3 * std::size_t(p.segment);
     const Vec2* q = &stroke.path.points[i];
     const float* w = &stroke.path.widths[i];
@@ -67,39 +66,89 @@ struct DabMaker {
     const double t = p.t, r = 1 - t;
     const double b0 = r * r * r, b1 = 3 * r * r * t, b2 = 3 * r * t * t, b3 = t * t * t;
     return at(b0 * q[0] + b1 * q[1] + b2 * q[2] + b3 * q[3], float(b0 * w[0] + b1 * w[1] + b2 * w[2] + b3 * w[3]),
-              float(b0 * a[0] + b1 * a[1] + b2 * a[2] + b3 * a[3]), fade, index, stream);
+              float(b0 * a[0] + b1 * a[1] + b2 * a[2] + b3 * a[3]), fade, index);
   }
 };
 
-constexpr std::uint32_t kAlongStream = 0, kFlowStream = 8;
+// The pen's lean at a fraction of the arc turns and stretches the dab's tip.
+void leanTip(Dab& d, const Stroke& stroke, double fraction) {
+  const TipPose pose = tipPose(leanAt(stroke.lean, fraction), stroke.style.brush);
+  d.angle = pose.angle;
+  d.stretch = pose.stretch;
+}
 
-// Calls f(i, weight, key) for each usable flow entry: key names the dab for its jitter by its
-// place and its rank among entries at the same place, so it keeps its jitter in in-betweens
-// whatever other extremes' flow is merged around it.
-template <class F>
-void forEachFlowDab(const Stroke& stroke, F f) {
-  const auto& flow = stroke.flow;
-  const bool weighted = stroke.flowWeights.size() == flow.size();
-  std::size_t n = std::min(flow.size(), dab::kMaxFlowDabs);
-  std::uint32_t rank = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    float weight = weighted ? stroke.flowWeights[i] : 1.0f;
-    rank = i > 0 && flow[i] == flow[i - 1] ? rank + 1 : 0;
-    if (!std::isfinite(flow[i]) || !(weight > 0)) continue;
-    std::uint32_t bits;
-    std::memcpy(&bits, &flow[i], sizeof bits);
-    f(i, std::min(weight, 1.0f), dab::hash(bits, rank, 0x5EEDu));
+// Integral of the hat function max(0, 1 - |x|) from -infinity to x.
+double hatBelow(double x) {
+  if (x <= -1) return 0;
+  if (x <= 0) return 0.5 * (x + 1) * (x + 1);
+  if (x < 1) return 1 - 0.5 * (1 - x) * (1 - x);
+  return 1;
+}
+
+// The airbrush's flow, as extra dabs' worth of paint on each dab of the lattice 0..extra.size()-1
+// (lattice positions x = u / stretch, the last slot possibly the riding tip). Each interval
+// between consecutive ticks of a run spreads `weight` dabs evenly over [xa, xb], shared
+// between lattice dabs by hat weights, so the paint moves continuously with the ticks and the
+// lattice and sums to the number of intervals.
+class FlowLattice {
+ public:
+  FlowLattice(std::vector<float>& extra, double end) : extra_(extra), end_(end) {}
+  void spread(double xa, double xb, double weight) {
+    xa = std::clamp(xa, 0.0, end_), xb = std::clamp(xb, 0.0, end_);
+    if (xb < xa) std::swap(xa, xb);
+    const double span = xb - xa;
+    const long last = long(extra_.size()) - 1;
+    if (span < 1e-6) {
+      const double mid = 0.5 * (xa + xb);
+      const long k = std::min(long(mid), last);
+      const double f = mid - double(k);
+      extra_[std::size_t(k)] += float(weight * (1 - f));
+      if (f > 0 && k < last) extra_[std::size_t(k + 1)] += float(weight * f);
+      return;
+    }
+    for (long k = long(xa); k <= std::min(long(xb) + 1, last); ++k)
+      extra_[std::size_t(k)] += float(weight * (hatBelow(xb - double(k)) - hatBelow(xa - double(k))) / span);
   }
+
+ private:
+  std::vector<float>& extra_;
+  double end_;
+};
+
+// Calls f(a, b, weight) for each interval of flow paint: consecutive ticks of one run.
+template <class F>
+void forEachFlowInterval(const Stroke& stroke, F f) {
+  const auto& flow = stroke.flow;
+  const std::size_t n = std::min(flow.size(), dab::kMaxFlowDabs + 1);
+  const bool weighted = stroke.flowWeights.size() == flow.size();
+  std::size_t run = 0;  // index into flowRuns of the next run start
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    while (run < stroke.flowRuns.size() && stroke.flowRuns[run] <= i) ++run;
+    if (run < stroke.flowRuns.size() && stroke.flowRuns[run] == i + 1) continue;  // i ends its run
+    const float weight = weighted ? stroke.flowWeights[i] : 1.0f;
+    if (!std::isfinite(flow[i]) || !std::isfinite(flow[i + 1]) || !(weight > 0)) continue;
+    f(std::clamp(double(flow[i]), 0.0, 1.0), std::clamp(double(flow[i + 1]), 0.0, 1.0), std::min(weight, 1.0f));
+  }
+}
+
+// Lays `extra` dabs' worth of paint onto dabs whose own paint is `base` (unfaded opacity): n
+// dabs of opacity a over one another cover 1 - (1 - a)^n.
+void layFlow(Dab& d, float base, float extra) {
+  if (!(extra > 0)) return;
+  const float rest = std::pow(1.0f - std::clamp(base, 0.0f, 1.0f), extra);
+  d.opacity = std::clamp(1.0f - (1.0f - d.opacity) * rest, 0.0f, 1.0f);
 }
 
 void appendDot(const Stroke& stroke, const DabMaker& make, std::vector<Dab>& out) {
   const StrokePath& p = stroke.path;
-  Vec2 q = p.points[0];
-  out.push_back(make.at(q, p.widths[0], p.alphas[0], 1.0f, 0, kAlongStream));
-  if (stroke.style.brush.kind != BrushKind::Air) return;
-  forEachFlowDab(stroke, [&](std::size_t, float weight, std::uint32_t key) {
-    out.push_back(make.at(q, p.widths[0], p.alphas[0], weight, key, kFlowStream));
-  });
+  Dab d = make.at(p.points[0], p.widths[0], p.alphas[0], 1.0f, 0);
+  if (usesTilt(stroke.style.brush) && !stroke.lean.empty()) leanTip(d, stroke, 0);
+  if (stroke.style.brush.kind == BrushKind::Air) {
+    double extra = 0;
+    forEachFlowInterval(stroke, [&](double, double, float weight) { extra += weight; });
+    layFlow(d, d.opacity, float(extra));
+  }
+  out.push_back(d);
 }
 
 }  // namespace
@@ -119,19 +168,39 @@ void appendDabs(const Stroke& stroke, std::vector<Dab>& out) {
   const double stretch = std::max(1.0, total / double(dab::kMaxDabsAlong));
   const double last = total / stretch;
   const auto whole = std::uint32_t(std::floor(last));
-  for (std::uint32_t k = 0; k <= whole; ++k)
-    out.push_back(make.onPath(measure.atU(k * stretch), 1.0f, k, kAlongStream));
-  // The next dab rides the tip while the stroke grows towards it, fading in: no popping.
-  float fade = float(last - whole);
-  if (fade > 0) out.push_back(make.onPath(measure.atU(total), fade, whole + 1, kAlongStream));
+  const std::size_t first = out.size();
+  for (std::uint32_t k = 0; k <= whole; ++k) out.push_back(make.onPath(measure.atU(k * stretch), 1.0f, k));
+  // The next dab rides the tip while the stroke grows towards it, fading in: no popping. A
+  // swept stroke already reaches the tip, so its riding dab is whole.
+  const float fade = float(last - whole);
+  float tipBase = 0;
+  if (fade > 0) {
+    out.push_back(make.onPath(measure.atU(total), 1.0f, whole + 1));
+    tipBase = out.back().opacity;
+    if (!sweptDabs(brush)) out.back().opacity *= fade;
+  }
+  const std::size_t count = out.size() - first;
 
-  if (kind != BrushKind::Air || stroke.flow.empty()) return;
-  measure.rewind();
+  if (usesTilt(brush) && !stroke.lean.empty() && measure.totalS() > 0) {
+    const double length = measure.totalS();
+    for (std::size_t k = 0; k < count; ++k) {
+      const double u = k <= whole ? double(k) * stretch : total;
+      leanTip(out[first + k], stroke, measure.sAtU(u) / length);
+    }
+  }
+
+  if (kind != BrushKind::Air || stroke.flow.size() < 2) return;
+  static thread_local std::vector<float> extra;
+  extra.assign(count, 0.0f);
+  FlowLattice lattice(extra, last);
   const double length = measure.totalS();
-  forEachFlowDab(stroke, [&](std::size_t i, float weight, std::uint32_t key) {
-    double at = std::clamp(double(stroke.flow[i]), 0.0, 1.0) * length;
-    out.push_back(make.onPath(measure.atS(at), weight, key, kFlowStream));
+  forEachFlowInterval(stroke, [&](double a, double b, float weight) {
+    lattice.spread(measure.uAtS(a * length) / stretch, measure.uAtS(b * length) / stretch, weight);
   });
+  for (std::size_t k = 0; k < count; ++k) {
+    Dab& d = out[first + k];
+    layFlow(d, k <= whole ? d.opacity : tipBase, extra[k]);
+  }
 }
 
 }  // namespace ink

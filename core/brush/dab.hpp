@@ -12,20 +12,30 @@ namespace ink {
 struct Dab {
   float x = 0, y = 0;    // centre, scene px (not rounded)
   float radius = 0;      // scene px
-  float opacity = 0;     // 0..1: colour alpha x pressure opacity x fade-in of a newly appearing dab
-  float angle = 0;       // radians: rotation of a textured tip (jitter)
+  float opacity = 0;     // 0..1: colour alpha x pressure opacity x fade-in of a newly appearing dab,
+                         // with an airbrush's flow laid on (1 - (1 - opacity) (1 - a)^flow)
+  float angle = 0;       // radians: rotation of the tip (random per dab, or the pen's azimuth)
+  float stretch = 1;     // the tip's length along `angle` over its width (the pen's altitude)
   bool operator==(const Dab&) const = default;
 };
 
+/// Whether the stroke's dabs are drawn swept (each joined to the next, the continuous limit
+/// of stamping: no banding, no scalloped edges): a paint brush with the round tip.
+inline bool sweptDabs(const BrushStyle& b) { return b.kind == BrushKind::Paint && b.tipId.empty(); }
+
 /// Appends the dabs of `stroke` (a Paint or Air brush stroke; nothing for Solid) to `out`:
-/// dabs along the curve every `spacing` x local diameter of arc length, then the airbrush's
-/// `flow` dabs. The dab set changes continuously with the curve: a dab that appears as the
-/// curve lengthens fades in, jitter comes from (seed, dab index), never from positions.
+/// dabs along the curve every `spacing` x local diameter of arc length. An airbrush's `flow`
+/// is laid onto those dabs as extra paint (each tick interval's dab spread over the dabs it
+/// spans). The dab set changes continuously with the curve: a dab that appears as the curve
+/// lengthens fades in (swept dabs need not: the sweep reaches it already), jitter comes from
+/// (seed, dab index), never from positions; with tilt on, each dab's tip takes the pen's lean
+/// at its place (Stroke::lean).
 void appendDabs(const Stroke& stroke, std::vector<Dab>& out);
 
-/// The `flow` entries of an airbrush stroke from its samples: while the pen stays within a
-/// spacing of where it was, paint flows at style.brush.flowRate dabs per second of held time.
-/// Entries ascend; at most dab::kMaxFlowDabs (dab_limits.hpp). Empty unless an Air stroke.
+/// The `flow` ticks of an airbrush stroke from its samples (Stroke::flow): where the pen was
+/// along the way it travelled, every 1 / flowRate s from the stroke's start, moving or not.
+/// Ascending; at most dab::kMaxFlowDabs + 1 (dab_limits.hpp). Empty unless an Air stroke
+/// that lasted at least one tick.
 std::vector<float> flowFromSamples(const Stroke& stroke);
 /// The same for samples kept apart from the stroke (the pen tool's live stroke), with `style`
 /// holding the pressure curve the path was fitted with.

@@ -120,6 +120,16 @@ Place PathMeasure::find(double v) {
   return {a.segment, a.t + (b.t - a.t) * solve(p, x)};
 }
 
+double PathMeasure::across(double v, double Knot::*from, double Knot::*to) const {
+  if (knots_.empty()) return 0;
+  auto it = std::upper_bound(knots_.begin(), knots_.end(), v, [&](double x, const Knot& k) { return x < k.*from; });
+  if (it == knots_.begin()) return knots_.front().*to;
+  if (it == knots_.end()) return knots_.back().*to;
+  const Knot &a = *(it - 1), &b = *it;
+  const double rise = b.*from - a.*from;
+  return rise > 0 ? a.*to + (b.*to - a.*to) * (v - a.*from) / rise : a.*to;
+}
+
 template Place PathMeasure::find<true>(double);
 template Place PathMeasure::find<false>(double);
 

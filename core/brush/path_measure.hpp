@@ -44,6 +44,10 @@ class PathMeasure {
   Place atU(double u) { return find<true>(u); }
   Place atS(double s) { return find<false>(s); }
   void rewind() { cursor_ = 0; }
+  /// Arc length at dab index u and dab index at arc length s, linear between the knots (u and s
+  /// rise together smoothly between knots): for placing the lean and the airbrush's flow.
+  double sAtU(double u) const { return across(u, &Knot::u, &Knot::s); }
+  double uAtS(double s) const { return across(s, &Knot::s, &Knot::u); }
 
  private:
   struct Piece {  // the Hermite lookup between two knots, in power form (path_measure.cpp)
@@ -55,6 +59,7 @@ class PathMeasure {
   static double solve(const Piece& p, double x);
   template <bool byU>
   Place find(double v);
+  double across(double v, double Knot::*from, double Knot::*to) const;
   std::vector<Knot> knots_;
   std::vector<Piece> pieces_;  // by dab index u, from each knot to the next
   std::size_t cursor_ = 0;

@@ -4,6 +4,7 @@
 
 #include "core/brush/dab.hpp"
 #include "core/brush/dab_hash.hpp"
+#include "core/stroke/pen_lean.hpp"
 #include "core/editor/oversketch.hpp"
 #include "core/stroke/closing.hpp"
 
@@ -22,6 +23,12 @@ void makeDotIfEmpty(StrokePath& path, const std::vector<Sample>& raw, const Pres
   path.points = {Vec2{raw[0].x, raw[0].y}};
   path.widths = {p.width(raw[0].pressure)};
   path.alphas = {p.opacity(raw[0].pressure)};
+}
+
+// The pen's lean, kept only for a brush that turns or stretches its tip with it.
+std::vector<float> leanOf(const Stroke& s) {
+  if (s.style.brush.kind == BrushKind::Solid || !usesTilt(s.style.brush)) return {};
+  return leanFromSamples(s.samples);
 }
 
 void applyClosing(Stroke& s, double closeDistance) {
@@ -52,6 +59,7 @@ Stroke finishedStroke(OnlineFitter& fitter, std::vector<Sample> raw, const Brush
   if (s.closed && brush.fillClosed && !s.style.fill) s.style.fill = s.style.color;
   if (!brush.fillClosed) s.style.fill.reset();
   s.flow = flowFromSamples(s);
+  s.lean = leanOf(s);
   return s;
 }
 
@@ -68,6 +76,7 @@ Stroke refitted(const Stroke& s, std::vector<Sample> samples, double closeDistan
   makeDotIfEmpty(out.path, out.samples, s.style.pressure);
   applyClosing(out, closeDistance);
   out.flow = flowFromSamples(out);
+  out.lean = leanOf(out);
   return out;
 }
 
@@ -141,6 +150,7 @@ void PenTool::endBatch(EditContext&) {
     drawnWith.pressure = pressure_;
     live_.flow = flowFromSamples(raw_, live_.path, drawnWith);
   }
+  if (live_.style.brush.kind != BrushKind::Solid && usesTilt(live_.style.brush)) live_.lean = leanFromSamples(raw_);
 }
 
 void PenTool::up(EditContext& ctx, const PointerEvent& e) {

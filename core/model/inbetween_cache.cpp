@@ -4,6 +4,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "core/stroke/pen_lean.hpp"
 #include "core/model/weighted_sum.hpp"
 
 // The per-frame blending; building the cache is in inbetween_cache_build.cpp.
@@ -55,39 +56,53 @@ Rgba mix(const std::vector<ExtremeWeight>& weights, Pick pick) {
 template <class Pick>
 BrushStyle mixBrush(const BrushStyle& base, const std::vector<ExtremeWeight>& weights, Pick pick) {
   BrushStyle out = base;
-  double softness = 0, spacing = 0, flowRate = 0, jitter = 0, sum = 0;
+  double softness = 0, spacing = 0, flowRate = 0, jitter = 0, tiltStretch = 0, sum = 0;
   for (const ExtremeWeight& x : weights) {
     const BrushStyle& b = *pick(x.extreme);
     softness += x.weight * b.softness, spacing += x.weight * b.spacing;
     flowRate += x.weight * b.flowRate, jitter += x.weight * b.jitter, sum += x.weight;
+    tiltStretch += x.weight * b.tiltStretch;
   }
   if (!(sum > 0)) return out;
   out.softness = float(softness / sum), out.spacing = float(spacing / sum);
   out.flowRate = float(flowRate / sum), out.jitter = float(jitter / sum);
+  out.tiltStretch = float(tiltStretch / sum);
   return out;
 }
 
-// Airbrush flow of an in-between: every weighted extreme's flow dabs at its places, each at the
-// extreme's weight (Stroke::flowWeights), merged in ascending order. The paint that flowed in
-// each extreme fades with its weight instead of dabs popping when the count differs.
+// Airbrush flow of an in-between: every weighted extreme's flow ticks, one run each
+// (Stroke::flowRuns), at the extreme's weight (Stroke::flowWeights). The paint that flowed in
+// each extreme fades with its weight instead of dabs popping when the counts differ.
 template <class Pick>
 void mixFlow(const std::vector<ExtremeWeight>& weights, Pick pick, Stroke& out) {
   out.flow.clear();
   out.flowWeights.clear();
-  std::size_t sources = 0;
+  out.flowRuns.clear();
   for (const ExtremeWeight& x : weights) {
     const std::vector<float>& flow = *pick(x.extreme);
-    if (x.weight <= 0 || flow.empty()) continue;
+    if (x.weight <= 0 || flow.size() < 2) continue;
+    out.flowRuns.push_back(std::uint32_t(out.flow.size()));
     out.flow.insert(out.flow.end(), flow.begin(), flow.end());
     out.flowWeights.insert(out.flowWeights.end(), flow.size(), float(x.weight));
-    ++sources;
   }
-  if (sources < 2) return;
-  static thread_local std::vector<std::pair<float, float>> merged;
-  merged.clear();
-  for (std::size_t i = 0; i < out.flow.size(); ++i) merged.emplace_back(out.flow[i], out.flowWeights[i]);
-  std::stable_sort(merged.begin(), merged.end(), [](auto& a, auto& b) { return a.first < b.first; });
-  for (std::size_t i = 0; i < merged.size(); ++i) out.flow[i] = merged[i].first, out.flowWeights[i] = merged[i].second;
+  if (out.flowRuns.size() < 2) out.flowRuns.clear();
+}
+
+// The pen's lean of an in-between: the weighted sum of the extremes' tracks, resampled to the
+// finest of them (an extreme without one leans upright), so the tip turns continuously.
+template <class Pick>
+void mixLean(const std::vector<ExtremeWeight>& weights, Pick pick, std::vector<float>& out) {
+  std::size_t knots = 0;
+  for (const ExtremeWeight& x : weights)
+    if (x.weight > 0) knots = std::max(knots, pick(x.extreme)->size() / 2);
+  out.assign(2 * knots, 0.0f);
+  if (knots == 0) return;
+  for (const ExtremeWeight& x : weights) {
+    const std::vector<float>& lean = *pick(x.extreme);
+    if (x.weight <= 0 || lean.empty()) continue;
+    const std::vector<float> same = lean.size() == out.size() ? lean : resampledLean(lean, knots);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] += float(x.weight) * same[i];
+  }
 }
 
 }  // namespace
@@ -205,7 +220,12 @@ bool InbetweenCache::fill(const Curve& curve, const Weights& weights, std::size_
   } else {
     out.flow.clear();
     out.flowWeights.clear();
+    out.flowRuns.clear();
   }
+  if (base.style.brush.kind != BrushKind::Solid && usesTilt(out.style.brush))
+    mixLean(*lw, [&](std::size_t e) { return &versions[e].lean; }, out.lean);
+  else
+    out.lean.clear();
   out.style.color = mix(*lw, [&](std::size_t e) { return &versions[e].style.color; });
   out.style.color.a *= float(visibility);
   out.style.fill.reset();

@@ -40,7 +40,8 @@ class InbetweenCache {
     FitSettings fit;
     StrokeStyle style;
     std::uint32_t first = 0, count = 0;  // its refined control points in points_/widths_/alphas_
-    std::vector<float> flow;             // airbrush flow (arc-length fractions, ascending)
+    std::vector<float> flow;             // airbrush flow ticks (arc-length fractions, ascending)
+    std::vector<float> lean;             // the pen's lean along the curve (Stroke::lean)
     bool shaped() const { return present && count > 0; }
   };
   struct Curve {

@@ -45,7 +45,7 @@ void InbetweenCache::build(const Model& model) {
       }
       Version& v = curves_[it->second].versions[e];
       if (v.present) continue;  // a duplicate id in one extreme: the first counts
-      v = {true, s.visible, s.closed, s.device, s.fit, s.style, 0, 0, s.flow};
+      v = {true, s.visible, s.closed, s.device, s.fit, s.style, 0, 0, s.flow, s.lean};
       paths[it->second][e] = &s.path;
       order_[e].push_back(it->second);
     }

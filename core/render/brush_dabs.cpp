@@ -20,7 +20,8 @@ std::uint64_t brushDabKey(const Stroke& s) {
   std::uint64_t h = mixKey(strokeRenderKey(s), 0xB2054ull);
   const BrushStyle& b = s.style.brush;
   h = mixKey(h, std::uint64_t(b.kind));
-  for (float v : {b.softness, b.spacing, b.flowRate, b.jitter}) h = mixFloat(h, v);
+  for (float v : {b.softness, b.spacing, b.flowRate, b.jitter, b.tiltStretch}) h = mixFloat(h, v);
+  h = mixKey(h, b.tiltTurns ? 1u : 0u);
   h = mixKey(h, b.seed);
   for (char c : b.tipId) h = mixKey(h, std::uint8_t(c));
   const PressureCurve& p = s.style.pressure;
@@ -30,6 +31,10 @@ std::uint64_t brushDabKey(const Stroke& s) {
   for (float f : s.flow) h = mixFloat(h, f);
   h = mixKey(h, s.flowWeights.size());
   for (float w : s.flowWeights) h = mixFloat(h, w);
+  h = mixKey(h, s.flowRuns.size());
+  for (std::uint32_t r : s.flowRuns) h = mixKey(h, r);
+  h = mixKey(h, s.lean.size());
+  for (float v : s.lean) h = mixFloat(h, v);
   return h;
 }
 

@@ -24,14 +24,16 @@ void BrushFrame::appendBrush(const Stroke& s, const std::vector<Dab>& dabs, cons
   b.colour[2] = s.style.color.b;
   b.softness = std::clamp(s.style.brush.softness, 0.0f, 1.0f);
   b.tip = tips.indexOf(s.style.brush.tipId);
-  // A textured tip turns with the dab: its square's corners reach radius * sqrt(2).
-  const float reach = b.tip >= 0 ? 1.41422f : 1.0f;
+  // A textured tip turns with the dab: its square's corners reach radius * sqrt(2); a tip
+  // stretched by the pen's tilt reaches `stretch` times as far along its angle.
+  const float square = b.tip >= 0 ? 1.41422f : 1.0f;
   float lo[2] = {1e30f, 1e30f}, hi[2] = {-1e30f, -1e30f};
   for (const Dab& d : dabs) {
-    lo[0] = std::min(lo[0], d.x - d.radius * reach);
-    lo[1] = std::min(lo[1], d.y - d.radius * reach);
-    hi[0] = std::max(hi[0], d.x + d.radius * reach);
-    hi[1] = std::max(hi[1], d.y + d.radius * reach);
+    const float reach = d.radius * square * std::max(d.stretch, 1.0f);
+    lo[0] = std::min(lo[0], d.x - reach);
+    lo[1] = std::min(lo[1], d.y - reach);
+    hi[0] = std::max(hi[0], d.x + reach);
+    hi[1] = std::max(hi[1], d.y + reach);
   }
   std::copy(lo, lo + 2, b.boundsLo);
   std::copy(hi, hi + 2, b.boundsHi);

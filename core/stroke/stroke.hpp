@@ -20,14 +20,25 @@ struct Stroke {
   StrokeStyle style;
   bool closed = false;           // end meets start; only closed strokes are filled
   bool visible = true;           // false: kept (e.g. in an extreme where the part is hidden) but not drawn
-  /// Airbrush paint that flowed while the pen was held still: one entry per extra dab, its
-  /// place along the curve as a fraction of arc length (0..1, ascending). Derived from the
-  /// samples' times when the stroke is drawn, kept so in-betweens and edits carry it.
+  /// Airbrush paint released with time (format 6): where the pen was along the curve at every
+  /// tick of the flow rate (1 / flowRate s apart), as fractions of arc length (0..1,
+  /// ascending). Each pair of consecutive ticks holds one dab's paint, spread evenly between
+  /// them: a slow stroke has close ticks (dense paint), a resting pen equal ones (paint piles
+  /// up). Derived from the samples' times when the stroke is drawn (core/brush/dab_flow.cpp),
+  /// kept so in-betweens and edits carry it.
   std::vector<float> flow;
-  /// Opacity multiplier of each flow dab, one per `flow` entry; empty means all 1. Only
-  /// in-betweens fill it (each extreme's flow at that extreme's weight, so flow fades
-  /// continuously between extremes); never saved.
+  /// Opacity multiplier of the flow between each tick and the next, one per `flow` entry;
+  /// empty means all 1. Only in-betweens fill it (each extreme's flow at that extreme's
+  /// weight, so flow fades continuously between extremes); never saved.
   std::vector<float> flowWeights;
+  /// In-betweens: where each extreme's run of ticks starts in `flow` (paint lies only between
+  /// ticks of one run); empty: one run. Never saved.
+  std::vector<std::uint32_t> flowRuns;
+  /// The pen's lean along the curve (format 6): x, y pairs at evenly spaced arc fractions
+  /// (first at 0, last at 1), the part of the pen's unit direction that lies in the paper
+  /// (length cos(altitude), pointing along the azimuth), scene axes. Empty: an upright pen.
+  /// Made from the samples' tilt (core/stroke/pen_lean.hpp); blended in in-betweens.
+  std::vector<float> lean;
   bool operator==(const Stroke&) const = default;
 };
 

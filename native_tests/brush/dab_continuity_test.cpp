@@ -143,14 +143,48 @@ TEST(DabContinuity, airbrush_flow_of_each_extreme_fades_with_its_weight) {
   std::vector<Stroke> drawing;
   cache.evaluate({0, 0}, drawing);
   EXPECT_EQ(drawing[0].flow, (std::vector<float>{0.5f, 0.5f, 0.5f}));
+  EXPECT_TRUE(drawing[0].flowRuns.empty());
   cache.evaluate({10, 0}, drawing);  // weights 2/3 and 1/3
-  EXPECT_EQ(drawing[0].flow, (std::vector<float>{0.25f, 0.5f, 0.5f, 0.5f, 1.0f}));
+  // Each extreme's ticks as a run of their own: paint lies only between ticks of one run.
+  EXPECT_EQ(drawing[0].flow, (std::vector<float>{0.5f, 0.5f, 0.5f, 0.25f, 1.0f}));
+  EXPECT_EQ(drawing[0].flowRuns, (std::vector<std::uint32_t>{0, 3}));
   ASSERT_EQ(drawing[0].flowWeights.size(), 5u);
-  double flowed = 0;
-  for (float w : drawing[0].flowWeights) flowed += w;
-  EXPECT_NEAR(flowed, 3 * 2.0 / 3 + 2 * 1.0 / 3, 1e-5);  // 3 dabs fading out, 2 fading in
-  EXPECT_NEAR(drawing[0].flowWeights[0], 1.0 / 3, 1e-6);
-  EXPECT_TRUE(std::is_sorted(drawing[0].flow.begin(), drawing[0].flow.end()));
+  EXPECT_NEAR(drawing[0].flowWeights[0], 2.0 / 3, 1e-6);
+  EXPECT_NEAR(drawing[0].flowWeights[3], 1.0 / 3, 1e-6);
+}
+
+// The same airbrush path drawn slowly in one extreme and fast in the other: across the
+// in-betweens the paint goes from the slow one's to the fast one's a little each frame.
+TEST(DabContinuity, an_in_between_of_a_slow_and_a_fast_airbrush_stroke_changes_its_paint_smoothly) {
+  Model m = makeModel("flower", "Flower");
+  Stroke slow = brushCurve({{0, 0}, {60, -20}, {120, 0}}, 6, 6, BrushKind::Air);
+  slow.style.color.a = 0.1f;
+  slow.style.brush.jitter = 0;
+  Stroke fast = brushCurve({{0, 10}, {80, -45}, {170, 20}, {200, 60}}, 6, 8, BrushKind::Air);
+  fast.style = slow.style;
+  // Ticks 1/20 s apart: the slow pen took 3 s (60 ticks), the fast one 0.4 s (8 ticks).
+  for (int k = 0; k <= 60; ++k) slow.flow.push_back(float(k) / 60);
+  for (int k = 0; k <= 8; ++k) fast.flow.push_back(float(k) / 8);
+  m.extremes.push_back({"e0", {0, 0}, {slow}});
+  m.extremes.push_back({"e1", {30, 0}, {fast}});
+  InbetweenCache cache;
+  cache.build(m);
+  auto paint = [&](double yaw) {
+    double n = 0;
+    for (const Dab& d : dabsAt(cache, yaw)) n += std::log(1 - double(d.opacity)) / std::log(0.9);
+    return n;
+  };
+  const double first = paint(0), last = paint(30);
+  EXPECT_GT(first - last, 30.0);  // the slow extreme holds 52 dabs more flow (and a shorter path)
+  double before = first, largest = 0;
+  for (double yaw = 0.05; yaw <= 30 + 1e-9; yaw += 0.05) {
+    const double now = paint(yaw);
+    largest = std::max(largest, std::abs(now - before));
+    before = now;
+  }
+  // 600 frames over a change of about 50 dabs: no frame jumps by more than a small part of one.
+  EXPECT_LT(largest, 0.6);
+  EXPECT_GT(largest, 0.0);
 }
 
 TEST(DabContinuity, deforming_a_stroke_slowly_moves_its_dabs_slowly) {
