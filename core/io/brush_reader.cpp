@@ -1,5 +1,6 @@
 // Format 3: a stroke's brush and airbrush flow, and the embedded brush tips (base64 PNG, each
 // decoded through makeTip so a tip that would not paint is refused while loading).
+#include "core/stroke/pen_lean.hpp"
 #include "core/io/base64.hpp"
 #include "core/io/brush_names.hpp"
 #include "core/io/project_reader.hpp"
@@ -7,7 +8,8 @@
 namespace ink::io {
 
 bool ProjectReader::readBrush(BrushStyle& out) {
-  static constexpr std::string_view kNames[] = {"kind", "softness", "spacing", "flowRate", "jitter", "seed", "tip"};
+  static constexpr std::string_view kNames[] = {"kind",   "softness", "spacing",   "flowRate", "jitter",
+                                                "seed",   "tip",      "tiltTurns", "tiltStretch"};
   if (!expectKind(JsonKind::Object, "a brush object")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
@@ -26,10 +28,30 @@ bool ProjectReader::readBrush(BrushStyle& out) {
         out.seed = std::uint32_t(v);
         return true;
       }
-      default: return readIdText(out.tipId);  // that a tip has it is checked at the end
+      case 6: return readIdText(out.tipId);  // that a tip has it is checked at the end
+      case 7: return readBool(out.tiltTurns);
+      default: return readScalar(out.tiltStretch, kTiltStretch);
     }
   };
-  return readFields(kNames, seen, onField);
+  return readFields(kNames, seen, onField,
+                    unknownBit(FormatField::BrushTilt, 7) | unknownBit(FormatField::BrushTilt, 8));
+}
+
+bool ProjectReader::readLean(std::vector<float>& out) {
+  if (!expectKind(JsonKind::Array, "an array of lean components [x, y, ...] (each -1..1)")) return false;
+  const bool ok = check(in_.elements([&](std::size_t i) {
+    if (i >= 2 * kMaxLeanKnots)
+      return fail("more than " + std::to_string(kMaxLeanKnots) + " lean knots (the limit)");
+    JsonNumber n;
+    float v;
+    if (!expectElementNumber(i) || !check(in_.readNumber(n)) || !value(n, kLean, v, i)) return false;
+    out.push_back(v);
+    return true;
+  }));
+  if (!ok) return false;
+  if (out.size() % 2) return fail("an odd number of lean components (x, y pairs)");
+  if (out.size() == 2) return fail("a lean track needs at least two knots (one at each end)");
+  return true;
 }
 
 bool ProjectReader::readFlow(std::vector<float>& out) {

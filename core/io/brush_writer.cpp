@@ -30,7 +30,24 @@ void writeBrush(TextOut& out, const BrushStyle& brush) {
     out.raw(",\"tip\":");
     out.string(b.tipId);
   }
+  if (b.tiltTurns) out.raw(",\"tiltTurns\":true");
+  if (b.tiltStretch > 0) {
+    out.raw(",\"tiltStretch\":");
+    out.quantity(b.tiltStretch, kTiltStretch);
+  }
   out.raw("}");
+}
+
+void writeLean(TextOut& out, const std::vector<float>& lean) {
+  if (lean.size() < 4) return;
+  out.raw(",\"lean\":[");
+  for (std::size_t i = 0; i + 1 < lean.size(); i += 2) {
+    if (i) out.raw(",");
+    out.quantity(lean[i], kLean);
+    out.raw(",");
+    out.quantity(lean[i + 1], kLean);
+  }
+  out.raw("]");
 }
 
 void writeFlow(TextOut& out, const std::vector<float>& flow) {

@@ -27,6 +27,7 @@ BrushStyle onGrid(const BrushStyle& b) {
   out.spacing = onGrid(b.spacing, kSpacing);
   out.flowRate = onGrid(b.flowRate, kFlowRate);
   out.jitter = onGrid(b.jitter, kJitter);
+  out.tiltStretch = onGrid(b.tiltStretch, kTiltStretch);
   return out;
 }
 
@@ -39,6 +40,14 @@ std::vector<PointGroup> groupsOnFile(const std::vector<PointGroup>& groups, cons
     out.push_back(onGrid(g));
     std::erase_if(out.back().spans, [&](const GroupSpan& s) { return !ids.count(s.curveId); });
   }
+  return out;
+}
+
+std::vector<float> leanOnGrid(const std::vector<float>& lean) {
+  std::vector<float> out;
+  out.reserve(lean.size());
+  for (std::size_t i = 0; i + 1 < lean.size(); i += 2)
+    out.push_back(onGrid(lean[i], kLean)), out.push_back(onGrid(lean[i + 1], kLean));
   return out;
 }
 
@@ -102,6 +111,7 @@ Stroke onGrid(Stroke s) {
   pc.minOpacity = onGrid(pc.minOpacity, kFraction);
   s.style.brush = io::onGrid(s.style.brush);
   s.flow = flowOnGrid(s.flow);
+  s.lean = leanOnGrid(s.lean);
   return s;
 }
 

@@ -62,6 +62,9 @@ inline constexpr Quantity kBoneLength{1, 1e5, 3};       // scene px
 inline constexpr Quantity kWeight{0, 1, 6};             // a bone's share of a point
 inline constexpr Quantity kBonePlace{0, 1, 6};          // a weight knot along the bone, head 0 .. tail 1
 inline constexpr Quantity kOverrideRange{-1e6, 1e6, 4}; // frames, or a channel's value
+// Format 6: the pen's tilt on brush tips.
+inline constexpr Quantity kTiltStretch{kTiltStretchRange.lo, kTiltStretchRange.hi, 4};
+inline constexpr Quantity kLean{-1, 1, 4};              // a lean component (unit vector's part in the paper)
 
 /// 10^decimals as a double, for decimals 0..8.
 inline double gridScale(int decimals) {
@@ -87,6 +90,8 @@ float onGrid(float v, Quantity q);
 /// a span's ends in order, the deformation's counts within their ranges.
 BrushStyle onGrid(const BrushStyle& b);
 std::vector<float> flowOnGrid(const std::vector<float>& flow);
+/// Format 6's lean track as the file holds it (components on their grid; an odd count loses its last).
+std::vector<float> leanOnGrid(const std::vector<float>& lean);
 PointGroup onGrid(const PointGroup& g);
 /// A drawing's groups as the file holds them: on the grid, and without the spans on a curve the
 /// drawing no longer has (deleted, erased or moved into a model): the reader refuses those, and

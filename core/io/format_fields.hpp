@@ -16,6 +16,8 @@ enum class FormatField : std::uint8_t {
   ModelSkeleton, ExtremePartCoords, InstanceBonePoses,
   // Format 5.
   CameraOutput,
+  // Format 6.
+  BrushTilt, StrokeLean,
 };
 
 class FieldSet {

@@ -65,6 +65,36 @@ Result<> fourToFive(Document& d) {
   d.scene.camera.output.safeArea = true;
   return {};
 }
+
+// 5 -> 6: format 6 lets brush tips turn and stretch with the pen's tilt (off in a format-5
+// file: no tilt settings, no lean tracks), and the airbrush's flow becomes ticks of time, one
+// dab's paint between each tick and the next (Stroke::flow). A format-5 flow was n dabs at each
+// place where the pen rested: the first place becomes n + 1 equal ticks and every later one n,
+// so the total paint stays exactly the same and all but one dab per later place stays where it
+// was (that one is spread over the way from the previous place).
+std::vector<float> ticksOfRestingFlow(const std::vector<float>& dabs) {
+  std::vector<float> ticks;
+  if (dabs.empty()) return ticks;
+  ticks.reserve(dabs.size() + 1);
+  ticks.push_back(dabs.front());
+  ticks.insert(ticks.end(), dabs.begin(), dabs.end());
+  return ticks;
+}
+
+void untilted(Stroke& s) {
+  s.style.brush.tiltTurns = false;
+  s.style.brush.tiltStretch = 0;
+  s.lean.clear();
+  s.flow = ticksOfRestingFlow(s.flow);
+}
+
+Result<> fiveToSix(Document& d) {
+  for (Stroke& s : d.strokes) untilted(s);
+  for (DocumentModel& m : d.models)
+    for (Extreme& e : m.extremes)
+      for (Stroke& c : e.curves) untilted(c);
+  return {};
+}
 }  // namespace
 
 FieldSet Migrations::unknownIn(int version) const {
@@ -84,7 +114,9 @@ const Migrations& projectMigrations() {
         twoToThree},
        {3, "skeletons, extremes drawn for bound parts and bone poses added",
         {F::ModelSkeleton, F::ExtremePartCoords, F::InstanceBonePoses}, threeToFour},
-       {4, "the camera's output (size, background, safe area) added", {F::CameraOutput}, fourToFive}}};
+       {4, "the camera's output (size, background, safe area) added", {F::CameraOutput}, fourToFive},
+       {5, "brush tips turn and stretch with the pen's tilt; airbrush flow in ticks of time",
+        {F::BrushTilt, F::StrokeLean}, fiveToSix}}};
   return table;
 }
 

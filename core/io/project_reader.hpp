@@ -146,6 +146,7 @@ class ProjectReader {
   // Format 3 (brush_reader.cpp, group_reader.cpp, group_checks.cpp).
   bool readBrush(BrushStyle& out);
   bool readFlow(std::vector<float>& out);
+  bool readLean(std::vector<float>& out);
   bool readTips(std::vector<BrushTip>& out);
   bool readTip(BrushTip& out, std::size_t index, IdIndex& ids);
   bool readGroups(std::vector<PointGroup>& out);

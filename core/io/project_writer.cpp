@@ -118,6 +118,7 @@ void writeStroke(TextOut& out, const Stroke& s) {
     }
   });
   writeFlow(out, s.flow);
+  writeLean(out, s.lean);
   out.raw("}");
 }
 

@@ -20,6 +20,8 @@ void writeTimeline(TextOut& out, const Timeline& timeline);
 void writeBrush(TextOut& out, const BrushStyle& brush);
 /// `,"flow":[...]` when there is any.
 void writeFlow(TextOut& out, const std::vector<float>& flow);
+/// Format 6: a stroke's lean track (nothing when it has none).
+void writeLean(TextOut& out, const std::vector<float>& lean);
 void writeTips(TextOut& out, const std::vector<BrushTip>& tips);
 /// A drawing's groups, leaving out the spans on curves the drawing no longer has.
 void writeGroups(TextOut& out, const std::vector<PointGroup>& groups, const std::vector<Stroke>& curves);

@@ -6,7 +6,7 @@ namespace ink::io {
 
 bool ProjectReader::readStroke(Stroke& s, std::size_t index, IdIndex& ids, const char* list) {
   static constexpr std::string_view kNames[] = {"id", "device", "closed", "style",
-                                                "fit", "path", "samples", "visible", "flow"};
+                                                "fit", "path", "samples", "visible", "flow", "lean"};
   if (!expectKind(JsonKind::Object, "a stroke object")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
@@ -19,10 +19,13 @@ bool ProjectReader::readStroke(Stroke& s, std::size_t index, IdIndex& ids, const
       case 5: return readPath(s.path);
       case 6: return readSamples(s.samples);
       case 7: return readBool(s.visible);
-      default: return readFlow(s.flow);
+      case 8: return readFlow(s.flow);
+      default: return readLean(s.lean);
     }
   };
-  if (!readFields(kNames, seen, onField, unknownBit(FormatField::StrokeVisible, 7) | unknownBit(FormatField::StrokeFlow, 8)))
+  if (!readFields(kNames, seen, onField,
+                  unknownBit(FormatField::StrokeVisible, 7) | unknownBit(FormatField::StrokeFlow, 8) |
+                      unknownBit(FormatField::StrokeLean, 9)))
     return false;
   if (!(seen & 1u)) return missing("id");
   if (!(seen & (1u << 5))) return missing("path");

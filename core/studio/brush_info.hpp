@@ -11,11 +11,14 @@ struct BrushStyleInfo {
   double softness = 0, spacing = 0, flowRate = 0, jitter = 0;
   std::string tipId;
   double opacity = 1;  // the colour's alpha
+  bool tiltTurns = false;
+  double tiltStretch = 0;
   static constexpr auto fields() {
     return std::tuple{field("kind", &BrushStyleInfo::kind),         field("softness", &BrushStyleInfo::softness),
                       field("spacing", &BrushStyleInfo::spacing),   field("flowRate", &BrushStyleInfo::flowRate),
                       field("jitter", &BrushStyleInfo::jitter),     field("tipId", &BrushStyleInfo::tipId),
-                      field("opacity", &BrushStyleInfo::opacity)};
+                      field("opacity", &BrushStyleInfo::opacity),   field("tiltTurns", &BrushStyleInfo::tiltTurns),
+                      field("tiltStretch", &BrushStyleInfo::tiltStretch)};
   }
   bool operator==(const BrushStyleInfo&) const = default;
 };

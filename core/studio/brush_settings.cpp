@@ -90,6 +90,7 @@ Result<> setBrushStyle(Brush& b, const BrushStyleSetting& s, std::span<const Bru
   if (auto r = checkRange(s.flowRate, kFlowRateRange.lo, kFlowRateRange.hi, "flow rate", " dabs per second"); !r)
     return r;
   if (auto r = checkRange(s.jitter, kJitterRange.lo, kJitterRange.hi, "jitter", " of the radius"); !r) return r;
+  if (auto r = checkRange(s.tiltStretch, kTiltStretchRange.lo, kTiltStretchRange.hi, "tilt stretch"); !r) return r;
   if (!s.tipId.empty()) {
     bool known = false;
     for (const BrushTip& t : tips) known = known || t.id == s.tipId;
@@ -102,6 +103,8 @@ Result<> setBrushStyle(Brush& b, const BrushStyleSetting& s, std::span<const Bru
   style.flowRate = float(s.flowRate);
   style.jitter = float(s.jitter);
   style.tipId = s.tipId;
+  style.tiltTurns = s.tiltTurns;
+  style.tiltStretch = float(s.tiltStretch);
   return {};
 }
 
@@ -113,7 +116,8 @@ Result<> setBrushOpacity(Brush& b, double opacity) {
 
 BrushStyleSetting brushStyleOf(const Brush& b) {
   const BrushStyle& s = b.style.brush;
-  return {std::string(kBrushKindNames.name(s.kind)), s.softness, s.spacing, s.flowRate, s.jitter, s.tipId};
+  return {std::string(kBrushKindNames.name(s.kind)), s.softness, s.spacing, s.flowRate, s.jitter, s.tipId,
+          s.tiltTurns, s.tiltStretch};
 }
 
 Result<RenderQuality> renderQualityNamed(std::string_view level) {

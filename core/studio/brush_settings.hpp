@@ -28,10 +28,14 @@ struct BrushStyleSetting {
   std::string kind = "solid";
   double softness = 0, spacing = 0.25, flowRate = 20, jitter = 0;
   std::string tipId;
+  bool tiltTurns = false;   // the tip turns with the pen's azimuth
+  double tiltStretch = 0;   // 0..1: the tip stretches as the pen lies down
   static constexpr auto fields() {
     using B = BrushStyleSetting;
-    return std::tuple{field("kind", &B::kind),         field("softness", &B::softness), field("spacing", &B::spacing),
-                      field("flowRate", &B::flowRate), field("jitter", &B::jitter),     field("tipId", &B::tipId)};
+    return std::tuple{field("kind", &B::kind),           field("softness", &B::softness),
+                      field("spacing", &B::spacing),     field("flowRate", &B::flowRate),
+                      field("jitter", &B::jitter),       field("tipId", &B::tipId),
+                      field("tiltTurns", &B::tiltTurns), field("tiltStretch", &B::tiltStretch)};
   }
 };
 

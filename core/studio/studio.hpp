@@ -227,7 +227,7 @@ class Studio {
   /// "high", "balanced" or "fast" (docs/rendering.md).
   Result<> setRenderQuality(std::string_view level);
   const std::string& renderQuality() const { return quality_; }
-  /// Dabs of stroke i of the drawing shown: x, y, radius, opacity, angle per dab (scene px);
+  /// Dabs of stroke i of the drawing shown: x, y, radius, opacity, angle, stretch per dab (scene px);
   /// empty for a solid stroke.
   std::vector<float> shownDabs(std::size_t i);
   /// Embeds a PNG file's bytes as a tip; the tip's id.

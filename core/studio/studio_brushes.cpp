@@ -53,7 +53,7 @@ Result<> Studio::setBrushOpacity(double opacity) {
 BrushStyleInfo Studio::brushStyle() const {
   const Brush& b = editor_.brush();
   const BrushStyleSetting s = brushStyleOf(b);
-  return {s.kind, s.softness, s.spacing, s.flowRate, s.jitter, s.tipId, b.style.color.a};
+  return {s.kind, s.softness, s.spacing, s.flowRate, s.jitter, s.tipId, b.style.color.a, s.tiltTurns, s.tiltStretch};
 }
 
 Result<> Studio::setRenderQuality(std::string_view level) {
@@ -71,8 +71,8 @@ std::vector<float> Studio::shownDabs(std::size_t i) {
   if (!s || s->style.brush.kind == BrushKind::Solid) return out;
   std::vector<Dab> dabs;
   appendDabs(*s, dabs);
-  out.reserve(dabs.size() * 5);
-  for (const Dab& d : dabs) out.insert(out.end(), {d.x, d.y, d.radius, d.opacity, d.angle});
+  out.reserve(dabs.size() * 6);
+  for (const Dab& d : dabs) out.insert(out.end(), {d.x, d.y, d.radius, d.opacity, d.angle, d.stretch});
   return out;
 }
 

@@ -33,25 +33,38 @@ TEST(ExampleFiles, the_example_opens_with_what_it_shows) {
   EXPECT_EQ(d.nextId, 3u);
 }
 
-TEST(ExampleFiles, the_format_5_example_is_what_saving_it_writes) {
+TEST(ExampleFiles, the_format_6_example_is_what_saving_it_writes) {
   // INK_REBASELINE=1 rewrites the file from the fixture (after a deliberate format change).
   if (std::getenv("INK_REBASELINE"))
-    std::ofstream(std::string(INK_SOURCE_DIR) + "/native_tests/io/files/example-v5.inkbetween.json", std::ios::binary)
-        << saveProject(test::outputDocument());
-  std::string text = test::readTestFile("example-v5.inkbetween.json");
+    std::ofstream(std::string(INK_SOURCE_DIR) + "/native_tests/io/files/example-v6.inkbetween.json", std::ios::binary)
+        << saveProject(test::tiltDocument());
+  std::string text = test::readTestFile("example-v6.inkbetween.json");
   LoadResult r = loadProject(text);
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(saveProject(r.value()), text);
-  EXPECT_EQ(r.value(), test::outputDocument());
+  EXPECT_EQ(r.value(), test::tiltDocument());
+}
+
+TEST(ExampleFiles, the_format_5_example_loads_through_the_5_to_6_step) {
+  // Written by format 5's writer and kept as it was (migration_5_to_6_test.cpp checks its content).
+  std::string text = test::readTestFile("example-v5.inkbetween.json");
+  ASSERT_NE(text.find(R"("version":5,)"), std::string::npos);
+  LoadResult r = loadProject(text);
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value().scene.camera.output, test::outputDocument().scene.camera.output);
 }
 
 TEST(ExampleFiles, the_format_4_example_loads_as_before) {
-  // Written by format 4's writer and kept as it was: it opens through the 4 -> 5 migration.
+  // Written by format 4's writer and kept as it was: it opens through the 4 -> 5 and 5 -> 6
+  // migrations (the latter reads the air stroke's resting flow as ticks).
   std::string text = test::readTestFile("example-v4.inkbetween.json");
   ASSERT_NE(text.find(R"("version":4,)"), std::string::npos);
   LoadResult r = loadProject(text);
   ASSERT_TRUE(r.ok()) << r.error();
-  EXPECT_EQ(r.value(), test::riggedDocument());
+  Document expected = test::riggedDocument();
+  for (Stroke& s : expected.strokes)
+    if (!s.flow.empty()) s.flow.insert(s.flow.begin(), s.flow.front());
+  EXPECT_EQ(r.value(), expected);
 }
 
 TEST(ExampleFiles, the_format_3_example_loads_as_before) {
@@ -60,7 +73,10 @@ TEST(ExampleFiles, the_format_3_example_loads_as_before) {
   ASSERT_NE(text.find(R"("version":3,)"), std::string::npos);
   LoadResult r = loadProject(text);
   ASSERT_TRUE(r.ok()) << r.error();
-  EXPECT_EQ(r.value(), test::levelThreeDocument());
+  Document expected = test::levelThreeDocument();
+  for (Stroke& s : expected.strokes)
+    if (!s.flow.empty()) s.flow.insert(s.flow.begin(), s.flow.front());  // read as ticks (5 -> 6)
+  EXPECT_EQ(r.value(), expected);
 }
 
 TEST(ExampleFiles, the_format_2_example_loads_as_before) {
@@ -99,7 +115,7 @@ TEST(ExampleFiles, broken_files_are_refused_with_their_reason) {
     const char* error;
   };
   const Case cases[] = {
-      {"newer-version.inkbetween.json", "version: file is from a newer Inkbetween (format 7); this version reads up to 5"},
+      {"newer-version.inkbetween.json", "version: file is from a newer Inkbetween (format 7); this version reads up to 6"},
       {"not-inkbetween.json", "format: missing, so this is not an Inkbetween project (expected \"inkbetween\")"},
       {"duplicate-ids.inkbetween.json", "strokes[1].id: duplicate id \"s1\" (also strokes[0].id) (a format-1 file)"},
       {"points-not-3n+1.inkbetween.json", "strokes[1].path.points: expected 3n+1 control points (x, y pairs), got 3 points (a format-1 file)"},

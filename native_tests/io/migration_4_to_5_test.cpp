@@ -28,10 +28,10 @@ void expectDefaultOutput(const Document& d) {
 const bool registered = test::registerMigrationCase({4, kWithLaterNames, expectDefaultOutput});
 }  // namespace
 
-TEST(Migration4To5, is_the_fourth_step_of_the_real_table_and_reaches_format_5) {
-  ASSERT_EQ(io::projectMigrations().steps.size(), 4u);
+TEST(Migration4To5, is_the_fourth_step_of_the_real_table) {
+  ASSERT_GE(io::projectMigrations().steps.size(), 4u);
   EXPECT_EQ(io::projectMigrations().steps[3].from, 4);
-  EXPECT_EQ(kFormatVersion, 5);
+  EXPECT_GE(kFormatVersion, 5);
   EXPECT_TRUE(registered);
 }
 

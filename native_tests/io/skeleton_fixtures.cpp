@@ -64,4 +64,17 @@ Document outputDocument() {
   return d;
 }
 
+Document tiltDocument() {
+  Document d = outputDocument();
+  d.name = "head turn, painted leaning";
+  for (Stroke& s : d.strokes) {
+    if (s.id != "s21") continue;
+    s.style.brush.tiltTurns = true;
+    s.style.brush.tiltStretch = 0.625f;
+    s.lean = {0.5f, 0, 0.25f, -0.5f, 0, 0.875f};
+  }
+  d.models[0].extremes[1].curves[1].style.brush.tiltTurns = true;
+  return d;
+}
+
 }  // namespace ink::test

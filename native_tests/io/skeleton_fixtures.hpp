@@ -17,4 +17,9 @@ Document riggedDocument();
 /// in every field (1080x1080, transparent, safe areas hidden).
 Document outputDocument();
 
+/// Format 6 in full: outputDocument() with the paint stroke s21's tip turning and stretching
+/// with the pen's tilt (a lean track of three knots) and a model curve's air brush turning only
+/// (no lean: drawn upright). The air stroke s22's flow is read as ticks of time.
+Document tiltDocument();
+
 }  // namespace ink::test
