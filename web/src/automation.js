@@ -118,7 +118,7 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     setBrushStyle: (changes = {}) => {
       const b = { ...core.getBrushStyle(), ...changes };
       const style = { kind: String(b.kind), softness: +b.softness, spacing: +b.spacing, flowRate: +b.flowRate,
-        jitter: +b.jitter, tipId: String(b.tipId) };
+        jitter: +b.jitter, tipId: String(b.tipId), tiltTurns: Boolean(b.tiltTurns), tiltStretch: +b.tiltStretch };
       let r = core.setBrushStyle(style);
       if (r.ok) r = core.setBrushOpacity(+b.opacity);
       return r.ok ? { ok: true, brush: core.getBrushStyle() } : { ok: false, error: r.error };
@@ -158,8 +158,9 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     setGroupAngle: (instanceId, groupId, degrees) => { const ok = sliders.setGroupAngle(instanceId, groupId, degrees); frame(); return ok; },
     dabs: (i) => {
       const d = core.shownDabs(i);
-      return Array.from({ length: d.length / 5 }, (_, k) => ({
-        x: d[5 * k], y: d[5 * k + 1], radius: d[5 * k + 2], opacity: d[5 * k + 3], angle: d[5 * k + 4] }));
+      return Array.from({ length: d.length / 6 }, (_, k) => ({
+        x: d[6 * k], y: d[6 * k + 1], radius: d[6 * k + 2], opacity: d[6 * k + 3], angle: d[6 * k + 4],
+        stretch: d[6 * k + 5] }));
     },
   });
   return api;

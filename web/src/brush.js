@@ -19,8 +19,10 @@ export const DEFAULT_BRUSH = Object.freeze({
   opacity: 1,           // the colour's alpha: one paint stroke never covers more than this
   softness: 0,          // 0 hard round tip .. 1 soft to its centre
   spacing: 0.25,        // between dabs, as a fraction of the diameter
-  flowRate: 20,         // airbrush: dabs per second while the pen rests
+  flowRate: 20,         // airbrush: dabs per second of drawing, moving or resting
   jitter: 0,            // random offset of each dab, as a fraction of its radius
+  tiltTurns: false,     // the tip turns with the pen's azimuth (paint and air)
+  tiltStretch: 0,       // 0..1: the tip stretches as the pen lies down
 });
 
 export const BRUSH_KINDS = Object.freeze(['solid', 'paint', 'air']);
@@ -54,7 +56,8 @@ export function mergeBrush(brush, changes) {
   b.spacing = num(b.spacing, 0.02, 2, brush.spacing);
   b.flowRate = num(b.flowRate, 0, 200, brush.flowRate);
   b.jitter = num(b.jitter, 0, 1, brush.jitter);
-  for (const k of ['pressure', 'pressureOpacity', 'fillClosed', 'showStructure']) b[k] = Boolean(b[k]);
+  b.tiltStretch = num(b.tiltStretch, 0, 1, brush.tiltStretch ?? 0);
+  for (const k of ['pressure', 'pressureOpacity', 'fillClosed', 'showStructure', 'tiltTurns']) b[k] = Boolean(b[k]);
   return b;
 }
 
@@ -67,7 +70,7 @@ export function applyBrush(core, b) {
     core.setBrushColor(...hexToRgb(b.color), b.opacity),
     core.setWidthRange(b.minWidth, b.maxWidth),
     core.setBrushStyle({ kind: b.kind, softness: b.softness, spacing: b.spacing, flowRate: b.flowRate,
-      jitter: b.jitter, tipId: core.getBrushStyle().tipId }),
+      jitter: b.jitter, tipId: core.getBrushStyle().tipId, tiltTurns: b.tiltTurns, tiltStretch: b.tiltStretch }),
     core.setPressure(b.pressure, b.gamma),
     core.setPressureOpacity(b.pressureOpacity, b.minOpacity),
     core.setStabiliser(b.stabiliser),

@@ -1,8 +1,8 @@
 // The brush kind (Solid / Paint / Air) and the dab settings of the Brush section: opacity,
-// softness, spacing, flow rate (air) and jitter. Changes go through Panels.setBrush, like the
-// width and pressure controls, so they reach the next strokes and are remembered. Also the
-// render quality of painted strokes: a setting of the view (not of a stroke or the project),
-// remembered by the browser on its own key like the onion skin.
+// softness, spacing, flow rate (air), jitter and the pen's tilt on the tip. Changes go through
+// Panels.setBrush, like the width and pressure controls, so they reach the next strokes and are
+// remembered. Also the render quality of painted strokes: a setting of the view (not of a stroke
+// or the project), remembered by the browser on its own key like the onion skin.
 import { $ } from './dom.js';
 
 export const RENDER_QUALITIES = Object.freeze(['high', 'balanced', 'fast']);
@@ -15,6 +15,7 @@ const SLIDERS = {
   'brush-spacing': ['spacing', (v) => `${Math.round(v * 100)}% of width`],
   'brush-flow': ['flowRate', (v) => `${Math.round(v)} dabs/s`],
   'brush-jitter': ['jitter', (v) => (v === 0 ? 'off' : `${Math.round(v * 100)}%`)],
+  'brush-tilt-stretch': ['tiltStretch', (v) => (v === 0 ? 'off' : `${Math.round(v * 100)}%`)],
 };
 
 export class BrushPanel {
@@ -32,6 +33,7 @@ export class BrushPanel {
     for (const [id, [key]] of Object.entries(SLIDERS)) {
       $(id).addEventListener('input', (e) => this.panels.setBrush({ [key]: +e.target.value }));
     }
+    $('brush-tilt-turns').addEventListener('change', (e) => this.panels.setBrush({ tiltTurns: e.target.checked }));
     $('render-quality').addEventListener('change', (e) => this.setQuality(e.target.value));
     this.setQuality(readQuality());
   }
@@ -58,6 +60,7 @@ export class BrushPanel {
         const shown = document.querySelector(`[data-for="${id}"]`);
         if (shown) shown.textContent = label(b[key]);
       }
+      $('brush-tilt-turns').checked = Boolean(b.tiltTurns);
       // Dab settings mean nothing to the solid line; flow only to the airbrush.
       document.body.dataset.brushKind = b.kind;
     }

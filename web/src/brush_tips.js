@@ -130,8 +130,8 @@ export class TipPicker {
 
   /// Keeps the brush's other settings; setBrushStyle refuses a tip the project does not have.
   #paintWith(id) {
-    const { kind, softness, spacing, flowRate, jitter } = this.core.getBrushStyle();
-    return this.core.setBrushStyle({ kind, softness, spacing, flowRate, jitter, tipId: String(id) });
+    const { kind, softness, spacing, flowRate, jitter, tiltTurns, tiltStretch } = this.core.getBrushStyle();
+    return this.core.setBrushStyle({ kind, softness, spacing, flowRate, jitter, tipId: String(id), tiltTurns, tiltStretch });
   }
 
   #changed() { this.studio.requestFrame(); }

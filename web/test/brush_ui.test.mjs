@@ -24,8 +24,8 @@ function drawLine(core, x0, y0, x1, y1, n = 30) {
 const strokes = (core) => JSON.parse(core.saveProject()).strokes;
 /// Chooses the tip as the tip picker does: the brush's other settings stay.
 function paintWith(core, tipId) {
-  const { kind, softness, spacing, flowRate, jitter } = core.getBrushStyle();
-  return core.setBrushStyle({ kind, softness, spacing, flowRate, jitter, tipId });
+  const { kind, softness, spacing, flowRate, jitter, tiltTurns, tiltStretch } = core.getBrushStyle();
+  return core.setBrushStyle({ kind, softness, spacing, flowRate, jitter, tipId, tiltTurns, tiltStretch });
 }
 
 test('a loaded PNG becomes a listed tip with its size, its bytes kept verbatim; undo and redo take it back and again', async () => {
