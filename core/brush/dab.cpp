@@ -39,26 +39,33 @@ struct DabMaker {
   float jitter;         // fraction of the radius
   std::uint32_t seed;
 
-  Dab at(Vec2 centre, float width, float pathAlpha, float fade, std::uint32_t index) const {
+  // A point of the disc of jitter x radius, in scene axes (a frame along the curve would turn
+  // abruptly at a corner and make the dabs there jump): the square of two hashes mapped onto
+  // the disc (elliptical grid mapping, no trigonometry per dab). Single precision is ample for
+  // an offset of a few pixels and halves the square roots' cost.
+  Vec2 offset(float radius, std::uint32_t index) const {
+    float u = 2.0f * dab::unit(seed, index, 0) - 1, v = 2.0f * dab::unit(seed, index, 1) - 1;
+    float reach = jitter * radius;
+    return Vec2{reach * u * std::sqrt(1 - 0.5f * v * v), reach * v * std::sqrt(1 - 0.5f * u * u)};
+  }
+
+  // `fromPrevious` > 0: the jitter offset is mixed from the previous dab's by that much (a swept
+  // stroke's riding dab, which must start where the previous dab is).
+  Dab at(Vec2 centre, float width, float pathAlpha, float fade, std::uint32_t index, float fromPrevious = 0) const {
     Dab d;
     d.radius = std::max(width, 0.0f) * 0.5f;
     d.opacity = std::clamp(alpha * pathAlpha * fade, 0.0f, 1.0f);
     d.angle = float(kTwoPi * dab::unit(seed, index, 2));
     if (jitter > 0) {
-      // A point of the disc of jitter x radius, in scene axes (a frame along the curve would
-      // turn abruptly at a corner and make the dabs there jump): the square of two hashes
-      // mapped onto the disc (elliptical grid mapping, no trigonometry per dab). Single
-      // precision is ample for an offset of a few pixels and halves the square roots' cost.
-      float u = 2.0f * dab::unit(seed, index, 0) - 1, v = 2.0f * dab::unit(seed, index, 1) - 1;
-      float reach = jitter * d.radius;
-      centre += Vec2{reach * u * std::sqrt(1 - 0.5f * v * v), reach * v * std::sqrt(1 - 0.5f * u * u)};
+      Vec2 own = offset(d.radius, index);
+      centre += fromPrevious > 0 && index > 0 ? glm::mix(own, offset(d.radius, index - 1), double(fromPrevious)) : own;
     }
     d.x = float(centre.x), d.y = float(centre.y);
     return d;
   }
 
   // One set of Bernstein weights at the place serves position, width and opacity.
-  Dab onPath(dab::Place p, float fade, std::uint32_t index) const {
+  Dab onPath(dab::Place p, float fade, std::uint32_t index, float fromPrevious = 0) const {
     const std::size_t i = 3 * std::size_t(p.segment);
     const Vec2* q = &stroke.path.points[i];
     const float* w = &stroke.path.widths[i];
@@ -66,7 +73,7 @@ struct DabMaker {
     const double t = p.t, r = 1 - t;
     const double b0 = r * r * r, b1 = 3 * r * r * t, b2 = 3 * r * t * t, b3 = t * t * t;
     return at(b0 * q[0] + b1 * q[1] + b2 * q[2] + b3 * q[3], float(b0 * w[0] + b1 * w[1] + b2 * w[2] + b3 * w[3]),
-              float(b0 * a[0] + b1 * a[1] + b2 * a[2] + b3 * a[3]), fade, index);
+              float(b0 * a[0] + b1 * a[1] + b2 * a[2] + b3 * a[3]), fade, index, fromPrevious);
   }
 };
 
@@ -171,13 +178,15 @@ void appendDabs(const Stroke& stroke, std::vector<Dab>& out) {
   const std::size_t first = out.size();
   for (std::uint32_t k = 0; k <= whole; ++k) out.push_back(make.onPath(measure.atU(k * stretch), 1.0f, k));
   // The next dab rides the tip while the stroke grows towards it, fading in: no popping. A
-  // swept stroke already reaches the tip, so its riding dab is whole.
+  // swept stroke already reaches the tip, so its riding dab is whole; its jitter grows from
+  // the previous dab's to its own, so it starts exactly on the previous dab.
   const float fade = float(last - whole);
+  const bool swept = sweptDabs(brush);
   float tipBase = 0;
   if (fade > 0) {
-    out.push_back(make.onPath(measure.atU(total), 1.0f, whole + 1));
+    out.push_back(make.onPath(measure.atU(total), 1.0f, whole + 1, swept ? 1.0f - fade : 0.0f));
     tipBase = out.back().opacity;
-    if (!sweptDabs(brush)) out.back().opacity *= fade;
+    if (!swept) out.back().opacity *= fade;
   }
   const std::size_t count = out.size() - first;
 
@@ -197,9 +206,14 @@ void appendDabs(const Stroke& stroke, std::vector<Dab>& out) {
   forEachFlowInterval(stroke, [&](double a, double b, float weight) {
     lattice.spread(measure.uAtS(a * length) / stretch, measure.uAtS(b * length) / stretch, weight);
   });
-  for (std::size_t k = 0; k < count; ++k) {
-    Dab& d = out[first + k];
-    layFlow(d, k <= whole ? d.opacity : tipBase, extra[k]);
+  for (std::size_t k = 0; k <= whole; ++k) layFlow(out[first + k], out[first + k].opacity, extra[k]);
+  // The riding dab is a fraction `fade` of a dab, its flow too: with an opaque brush any flow
+  // at all would make it whole at once.
+  if (count > whole + 1) {
+    Dab& d = out[first + whole + 1];
+    d.opacity = tipBase;
+    layFlow(d, tipBase, extra[whole + 1]);
+    d.opacity *= fade;
   }
 }
 

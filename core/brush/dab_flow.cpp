@@ -29,8 +29,9 @@ std::vector<float> flowFromSamples(const std::vector<Sample>& samples, const Str
   if (!std::all_of(samples.begin(), samples.end(), finiteSample)) return flow;
 
   // The pen's way along the stroke, a hand's tremor while it rests left out: moves count once
-  // the pen is a quarter of a spacing from where it last moved from (at the narrowest width).
-  const double still = 0.25 * brush.spacing * std::max(0.1f, style.pressure.width(0.0f));
+  // the pen is a spacing (at half pressure's width, half a pixel at least) from where it last
+  // moved from, and then count whole, so a slow stroke loses no way, it only lags by that much.
+  const double still = std::max(0.5, double(brush.spacing) * style.pressure.width(0.5f));
   const std::vector<double> at = travelledFractions(samples, still);
   const double period = 1000.0 / brush.flowRate;  // ms between ticks
   const double start = samples.front().time, end = samples.back().time;

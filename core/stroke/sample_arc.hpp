@@ -8,8 +8,9 @@
 namespace ink {
 
 /// Per sample, the distance the pen had travelled (scene px) when it reported it, counting a
-/// move only once the pen is more than `still` px from where it last moved from: a resting
-/// hand's tremor adds no way. Non-decreasing; starts at 0. Positions must be finite.
+/// move only once the pen is more than `still` px from where it last moved from (the move then
+/// shared out by time over the samples since): a resting hand's tremor adds no way.
+/// Non-decreasing; starts at 0. Positions and times must be finite.
 std::vector<double> travelled(const std::vector<Sample>& samples, double still);
 
 /// The same as fractions of the whole way (0..1); all 0 when the pen never moved.

@@ -48,7 +48,7 @@ TEST(DabFlow, a_held_pen_keeps_flowing_at_the_flow_rate_where_it_rests) {
     // Intervals that lie at the resting place (the tremor moves the pen no way along).
     int resting = 0;
     for (std::size_t i = 0; i + 1 < flow.size(); ++i)
-      resting += std::abs(flow[i] - 0.4f) < 0.01f && std::abs(flow[i + 1] - 0.4f) < 0.01f;
+      resting += std::abs(flow[i + 1] - flow[i]) < 0.002f && std::abs(flow[i] - 0.4f) < 0.02f;
     EXPECT_NEAR(double(resting), hold / 1000.0 * s.style.brush.flowRate, 1.5) << hold;
   }
 }
@@ -62,7 +62,7 @@ TEST(DabFlow, paint_flows_with_time_while_the_pen_moves_too) {
   EXPECT_FLOAT_EQ(flow.front(), 0.0f);
   // A steady pen: the ticks are evenly spread along the stroke.
   for (std::size_t i = 0; i < flow.size(); ++i)
-    EXPECT_NEAR(flow[i], double(i) / (seconds * s.style.brush.flowRate), 0.01) << i;
+    EXPECT_NEAR(flow[i], double(i) / (seconds * s.style.brush.flowRate), 0.015) << i;  // lags by a spacing at most
   Stroke faster = airStroke(0.1);
   faster.style.brush.flowRate = 50;
   EXPECT_NEAR(double(flowFromSamples(faster).size() - 1), seconds * 50, 1.0);

@@ -102,11 +102,11 @@ TEST(DabPlacement, a_solid_line_has_no_dabs_and_dabs_are_appended) {
   EXPECT_EQ(out[3], dabsOf(s)[0]);
 }
 
-TEST(DabPlacement, a_growing_stroke_fades_its_newest_dab_in_instead_of_popping) {
+TEST(DabPlacement, a_growing_stamped_stroke_fades_its_newest_dab_in_instead_of_popping) {
   double lastTotal = -1;
   std::size_t lastCount = 11;  // at length 10: dabs at 0, 1, ... 10
   for (double length = 10; length < 20; length += 0.01) {
-    std::vector<Dab> dabs = dabsOf(straightBrushStroke({0, 0}, {length, 0}, 4.0f));
+    std::vector<Dab> dabs = dabsOf(straightBrushStroke({0, 0}, {length, 0}, 4.0f, BrushKind::Air));
     double total = 0;
     for (const Dab& d : dabs) total += d.opacity;
     // Total paint is 1 + length / spacing: it grows smoothly, never by a whole dab.
@@ -115,6 +115,23 @@ TEST(DabPlacement, a_growing_stroke_fades_its_newest_dab_in_instead_of_popping) 
     EXPECT_LE(dabs.size(), lastCount + 1);
     EXPECT_EQ(dabs.back().x, float(length));  // the newest dab rides the tip
     lastTotal = total, lastCount = dabs.size();
+  }
+}
+
+// A swept paint stroke reaches its tip already: the riding dab is whole, and a new dab appears
+// exactly where the riding one was, so the sweep never changes by more than the growth.
+TEST(DabPlacement, a_growing_swept_stroke_keeps_its_riding_dab_whole_and_adds_dabs_where_it_was) {
+  std::vector<Dab> last = dabsOf(straightBrushStroke({0, 0}, {10, 0}, 4.0f));
+  ASSERT_TRUE(sweptDabs(straightBrushStroke({0, 0}, {10, 0}, 4.0f).style.brush));
+  for (double length = 10.01; length < 20; length += 0.01) {
+    std::vector<Dab> dabs = dabsOf(straightBrushStroke({0, 0}, {length, 0}, 4.0f));
+    EXPECT_EQ(dabs.back().x, float(length));
+    for (const Dab& d : dabs) EXPECT_FLOAT_EQ(d.opacity, 1.0f) << length;
+    ASSERT_LE(dabs.size(), last.size() + 1);
+    // Every dab but the riding one stays put; a dab that appears lies on the last one's place.
+    for (std::size_t k = 0; k + 1 < last.size(); ++k) EXPECT_EQ(dabs[k].x, last[k].x) << length;
+    if (dabs.size() > last.size()) EXPECT_NEAR(dabs[dabs.size() - 2].x, last.back().x, 0.011) << length;
+    last = std::move(dabs);
   }
 }
 

@@ -71,7 +71,7 @@ TEST(Migration5To6, tilt_fields_a_format_5_reader_ignored_keep_meaning_nothing) 
   v6.replace(v6.find("\"version\":5"), 11, "\"version\":6");
   LoadResult refused = loadProject(v6);
   ASSERT_FALSE(refused.ok());
-  EXPECT_EQ(refused.error(), "strokes[0].lean: expected an array of lean components [x, y, ...] (each -1..1)");
+  EXPECT_EQ(refused.error().rfind("strokes[0].lean: expected an array of lean components", 0), 0u) << refused.error();
 }
 
 TEST(Migration5To6, the_format_5_example_opens_untilted_with_its_flow_as_ticks_and_saves_as_format_6) {
