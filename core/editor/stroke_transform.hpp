@@ -5,7 +5,8 @@
 
 namespace ink {
 
-/// The stroke moved by m: path points and raw samples alike; widths scale by m.widthScale().
+/// The stroke moved by m: path points and raw samples alike; widths scale by m.widthScale();
+/// the pen's tilt (samples and lean track) turns with the linear part, keeping its altitude.
 Stroke transformed(const Stroke& s, const Affine& m);
 
 }  // namespace ink

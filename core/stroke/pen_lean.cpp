@@ -21,6 +21,20 @@ Vec2 leanOfTilt(double tiltX, double tiltY) {
   return Vec2{x, y} / length;
 }
 
+void tiltOfLean(Vec2 lean, float& tiltX, float& tiltY) {
+  const double length = std::min(glm::length(lean), 1.0);
+  const double up = std::sqrt(std::max(0.0, 1 - length * length));  // sin(altitude)
+  tiltX = float(std::atan2(lean.x, up) / kDegrees);
+  tiltY = float(std::atan2(lean.y, up) / kDegrees);
+}
+
+Vec2 turnedLean(Vec2 lean, double a, double b, double c, double d) {
+  const double length = glm::length(lean);
+  const Vec2 mapped{a * lean.x + b * lean.y, c * lean.x + d * lean.y};
+  const double m = glm::length(mapped);
+  return m > 0 && std::isfinite(m) ? mapped * (length / m) : lean;
+}
+
 std::vector<float> leanFromSamples(const std::vector<Sample>& samples) {
   std::vector<float> out;
   bool leans = false;

@@ -28,6 +28,13 @@ Vec2 leanOfTilt(double tiltXDegrees, double tiltYDegrees);
 /// sample leans (a mouse, an upright pen) or a value is not finite.
 std::vector<float> leanFromSamples(const std::vector<Sample>& samples);
 
+/// The pen's tilt as Pointer Events report it (degrees) for a lean: the inverse of leanOfTilt.
+void tiltOfLean(Vec2 lean, float& tiltX, float& tiltY);
+
+/// A lean turned with the drawing by the linear map [a b; c d] (a rotated or mirrored
+/// selection): its direction mapped, its length (the altitude) kept.
+Vec2 turnedLean(Vec2 lean, double a, double b, double c, double d);
+
 /// The lean at `fraction` (0..1) of the arc: linear between knots; (0, 0) for an empty or
 /// malformed track.
 Vec2 leanAt(const std::vector<float>& track, double fraction);

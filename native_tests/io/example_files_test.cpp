@@ -61,10 +61,7 @@ TEST(ExampleFiles, the_format_4_example_loads_as_before) {
   ASSERT_NE(text.find(R"("version":4,)"), std::string::npos);
   LoadResult r = loadProject(text);
   ASSERT_TRUE(r.ok()) << r.error();
-  Document expected = test::riggedDocument();
-  for (Stroke& s : expected.strokes)
-    if (!s.flow.empty()) s.flow.insert(s.flow.begin(), s.flow.front());
-  EXPECT_EQ(r.value(), expected);
+  EXPECT_EQ(r.value(), test::withFlowAsTicks(test::riggedDocument()));
 }
 
 TEST(ExampleFiles, the_format_3_example_loads_as_before) {
@@ -73,10 +70,7 @@ TEST(ExampleFiles, the_format_3_example_loads_as_before) {
   ASSERT_NE(text.find(R"("version":3,)"), std::string::npos);
   LoadResult r = loadProject(text);
   ASSERT_TRUE(r.ok()) << r.error();
-  Document expected = test::levelThreeDocument();
-  for (Stroke& s : expected.strokes)
-    if (!s.flow.empty()) s.flow.insert(s.flow.begin(), s.flow.front());  // read as ticks (5 -> 6)
-  EXPECT_EQ(r.value(), expected);
+  EXPECT_EQ(r.value(), test::withFlowAsTicks(test::levelThreeDocument()));
 }
 
 TEST(ExampleFiles, the_format_2_example_loads_as_before) {

@@ -190,6 +190,17 @@ Document syntheticDocument(int strokes, int samples, unsigned seed) {
   return d;
 }
 
+Document withFlowAsTicks(Document doc) {
+  auto ticks = [](Stroke& s) {
+    if (!s.flow.empty()) s.flow.insert(s.flow.begin(), s.flow.front());
+  };
+  for (Stroke& s : doc.strokes) ticks(s);
+  for (DocumentModel& m : doc.models)
+    for (Extreme& e : m.extremes)
+      for (Stroke& c : e.curves) ticks(c);
+  return doc;
+}
+
 std::string currentHeader() {
   return R"({"format":"inkbetween","version":)" + std::to_string(kFormatVersion) + ",";
 }

@@ -26,6 +26,10 @@ Document modelDocument();
 /// angles and a track of one. Every number is on the file grid.
 Document levelThreeDocument();
 
+/// `doc` as a file from before format 6 opens: every airbrush's resting flow dabs made ticks
+/// by the 5 -> 6 step (the first place's n dabs n + 1 ticks, every later place's n).
+Document withFlowAsTicks(Document doc);
+
 /// `{"format":"inkbetween","version":<current>,`: the start of a file of the current format.
 std::string currentHeader();
 

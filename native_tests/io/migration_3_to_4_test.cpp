@@ -56,7 +56,7 @@ TEST(Migration3To4, the_format_3_example_loads_to_the_document_it_was_written_fr
   ASSERT_NE(v3.find(R"("version":3,)"), std::string::npos);
   LoadResult r = loadProject(v3);
   ASSERT_TRUE(r.ok()) << r.error();
-  EXPECT_EQ(r.value(), test::levelThreeDocument());
+  EXPECT_EQ(r.value(), test::withFlowAsTicks(test::levelThreeDocument()));  // and 5 -> 6 ran
 }
 
 TEST(Migration3To4, a_format_3_file_reads_as_the_same_text_marked_format_4) {

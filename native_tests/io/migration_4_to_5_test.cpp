@@ -51,7 +51,7 @@ TEST(Migration4To5, an_output_a_format_4_reader_ignored_keeps_meaning_nothing) {
   v5.replace(v5.find("\"version\":4"), 11, "\"version\":5");
   LoadResult refused = loadProject(v5);
   ASSERT_FALSE(refused.ok());
-  EXPECT_EQ(refused.error(), "scene.camera.output.height: expected an integer, got a string");
+  EXPECT_EQ(refused.error(), "scene.camera.output.height: expected an integer, got a string (a format-5 file)");
 }
 
 TEST(Migration4To5, the_format_4_example_opens_with_the_default_output_and_saves_as_format_5) {

@@ -27,17 +27,6 @@ void expectUntilted(const Document& d) {
 
 const bool registered = test::registerMigrationCase({5, kWithLaterNames, expectUntilted});
 
-// What format 6 holds for a format-5 flow: the first resting place's n dabs as n + 1 ticks,
-// every later place's as n ticks (the same number of tick intervals: the same paint).
-void asTicks(Stroke& s) {
-  if (!s.flow.empty()) s.flow.insert(s.flow.begin(), s.flow.front());
-}
-void asTicks(Document& d) {
-  for (Stroke& s : d.strokes) asTicks(s);
-  for (DocumentModel& m : d.models)
-    for (Extreme& e : m.extremes)
-      for (Stroke& c : e.curves) asTicks(c);
-}
 }  // namespace
 
 TEST(Migration5To6, is_the_fifth_step_of_the_real_table_and_reaches_format_6) {
@@ -50,9 +39,8 @@ TEST(Migration5To6, is_the_fifth_step_of_the_real_table_and_reaches_format_6) {
 TEST(Migration5To6, turns_tilt_off_and_keeps_every_resting_flow_dab_as_a_tick_interval) {
   Document d = test::tiltDocument();
   ASSERT_TRUE(io::projectMigrations().steps[4].fill(d).ok());
-  Document expected = test::outputDocument();
+  Document expected = test::withFlowAsTicks(test::outputDocument());
   expected.name = d.name;
-  asTicks(expected);
   EXPECT_EQ(d, expected);
   // Resting flow 0.5, 0.5 (two dabs at the middle) then 0.75 (one): three intervals, two of
   // them at the middle and one spread from there to 0.75.
@@ -77,9 +65,7 @@ TEST(Migration5To6, tilt_fields_a_format_5_reader_ignored_keep_meaning_nothing) 
 TEST(Migration5To6, the_format_5_example_opens_untilted_with_its_flow_as_ticks_and_saves_as_format_6) {
   LoadResult r = loadProject(test::readTestFile("example-v5.inkbetween.json"));
   ASSERT_TRUE(r.ok()) << r.error();
-  Document expected = test::outputDocument();
-  asTicks(expected);
-  EXPECT_EQ(r.value(), expected);
+  EXPECT_EQ(r.value(), test::withFlowAsTicks(test::outputDocument()));
   const std::string saved = saveProject(r.value());
   EXPECT_EQ(saved.substr(0, 35), test::currentHeader());
   EXPECT_EQ(saved.find("tiltTurns"), std::string::npos);

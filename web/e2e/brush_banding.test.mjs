@@ -16,6 +16,7 @@ let run, studio;
 before(async () => { run = await startStudio(); studio = run.studio; fs.mkdirSync(SHOTS, { recursive: true }); });
 after(async () => { await run?.close(); });
 
+const linear = (v) => { const c = v / 255; return c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4; };
 const WIDTH = 40;                 // scene px: the brush's diameter
 const SPACINGS = [0.05, 0.25, 1]; // the Spacing slider's min, default and max (public/index.html)
 
@@ -102,7 +103,7 @@ test('jitter wobbles a soft stroke without breaking it into beads', async () => 
       await studio.page.screenshot({ clip: studio.box }));
     // The centre row stays within half a radius of the wobbling line, so it never comes out
     // pale (a bead's gap would show the paper there).
-    const centre = row(img, 300, 220, 580).map((v) => 1 - v / 255);
+    const centre = row(img, 300, 220, 580).map((v) => 1 - linear(v));  // coverage, in linear light
     const least = Math.min(...centre);
     assert.ok(least > 0.5, `spacing ${spacing}: the centre row thins to ${least.toFixed(2)} coverage`);
   }

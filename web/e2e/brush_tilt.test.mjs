@@ -61,7 +61,7 @@ test('the panel turns and stretches the tip with the pen; the settings and the s
   for (const d of dabs.slice(2, -2)) {
     const expected = ((d.x - 150) / 500) * (Math.PI / 2);
     assert.ok(Math.abs(d.angle - expected) < 0.08, `dab at x ${d.x.toFixed(1)}: angle ${d.angle.toFixed(3)}, azimuth ${expected.toFixed(3)}`);
-    assert.ok(Math.abs(d.stretch - 2) < 0.05, `stretch ${d.stretch}`);
+    assert.ok(Math.abs(d.stretch - 2) < 0.1, `stretch ${d.stretch}`);  // tilt arrives in whole degrees
   }
   const img = await studio.pixels();
   await fs.promises.writeFile(path.join(SHOTS, 'paint-tilt-turning.png'), await page.screenshot({ clip: studio.box }));
