@@ -174,9 +174,9 @@ void main() {
   float t = bb > 1e-8 ? clamp(dot(p, b) / bb, 0.0, 1.0) : 0.0;
   float d = length(p - t * b);
   float radius = mix(vRadius.x, vRadius.y, t);
-  // d's change per target px: 1 for a round tip, down to 1 / stretch along a stretched one, so
-  // the anti-aliased rim stays one target px wide.
-  float g = clamp(length(vec2(dFdx(d), dFdy(d))), 1.0 / vStretch, 1.0);
+  // d's change per target px: 1 for a round tip (exactly: a derivative's noise would show on a
+  // hard rim), down to 1 / stretch along a stretched one, so the rim stays one target px wide.
+  float g = vStretch > 1.0001 ? clamp(length(vec2(dFdx(d), dFdy(d))), 1.0 / vStretch, 1.0) : 1.0;
   float ramp = max(radius * uSoftness, g);
   float cover = clamp((radius + 0.5 * g - d) / ramp, 0.0, 1.0);
   if (uSoftness > 0.0) cover = cover * cover * (3.0 - 2.0 * cover);

@@ -76,7 +76,7 @@ for (const softness of [0, 0.5, 0.8, 1]) {
         await fs.promises.writeFile(path.join(SHOTS, `paint-soft${softness}-spacing${spacing}-4x.png`),
           await studio.page.screenshot({ clip: studio.box }));
       }
-      const four = banding(at4, { cx0: 100, cx1: 700, cy: 300, radiusPx: 2 * WIDTH });
+      const four = banding(at4, { cx0: 100, cx1: at4.width - 10, cy: 300, radiusPx: 2 * WIDTH });
       assert.ok(four.spread <= 3, `zoom 4, spacing ${spacing}: ${four.spread} levels along the stroke at ${four.at} of the radius`);
       assert.equal(profileIsMonotone(at4, 400, 300, 2 * WIDTH), '', `zoom 4, spacing ${spacing}`);
     }
