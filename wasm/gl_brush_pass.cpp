@@ -30,7 +30,7 @@ bool GlBrushPass::init(std::string& error) {
   compositeProgram_ = sweepProgram_ ? makeProgram(glsl::kCompositeVertex, glsl::kCompositeFragment, error) : 0;
   if (!compositeProgram_) return false;
   sweep_ = {glGetUniformLocation(sweepProgram_, "uSceneToClip"), glGetUniformLocation(sweepProgram_, "uScenePxToTarget"),
-            glGetUniformLocation(sweepProgram_, "uSoftness")};
+            glGetUniformLocation(sweepProgram_, "uSoftness"), glGetUniformLocation(sweepProgram_, "uTargetSize")};
   dab_ = {glGetUniformLocation(dabProgram_, "uSceneToClip"), glGetUniformLocation(dabProgram_, "uScenePxToTarget"),
           glGetUniformLocation(dabProgram_, "uTargetSize"),  glGetUniformLocation(dabProgram_, "uTipExtent"),
           glGetUniformLocation(dabProgram_, "uSoftness"),    glGetUniformLocation(dabProgram_, "uTextured"),
@@ -39,7 +39,8 @@ bool GlBrushPass::init(std::string& error) {
                 glGetUniformLocation(compositeProgram_, "uBounds"),
                 glGetUniformLocation(compositeProgram_, "uCoverage"),
                 glGetUniformLocation(compositeProgram_, "uFrameSize"),
-                glGetUniformLocation(compositeProgram_, "uColour")};
+                glGetUniformLocation(compositeProgram_, "uColour"),
+                glGetUniformLocation(compositeProgram_, "uSameSize")};
   glGenVertexArrays(1, &vao_);
   glGenBuffers(1, &instances_);
   glBindVertexArray(vao_);
@@ -120,11 +121,13 @@ void pointAtDabs(GLuint at, std::size_t offset) {
 }  // namespace
 
 // A paint stroke's round tip: each instance joins a dab to the next (a lone dab to itself).
-void GlBrushPass::drawSwept(const BrushDraw& b, const ClipTransform& clip, float targetPerScenePx) {
+void GlBrushPass::drawSwept(const BrushDraw& b, const ClipTransform& clip, float targetPerScenePx,
+                            const GlTarget& cover) {
   glUseProgram(sweepProgram_);
   glUniform4f(sweep_.sceneToClip, clip.scale[0], clip.scale[1], clip.offset[0], clip.offset[1]);
   glUniform1f(sweep_.scenePxToTarget, targetPerScenePx);
   glUniform1f(sweep_.softness, b.softness);
+  glUniform2f(sweep_.targetSize, float(cover.width), float(cover.height));
   glBindVertexArray(sweepVao_);
   glBindBuffer(GL_ARRAY_BUFFER, instances_);
   const std::size_t base = std::size_t(b.firstDab) * sizeof(Dab);
@@ -192,7 +195,7 @@ int GlBrushPass::draw(const RenderFrame& frame, std::size_t index, const GlTarge
   }
   const bool textured = b.tip >= 0 && std::size_t(b.tip) < tips_.size() && frame.tips[std::size_t(b.tip)].width > 0;
   const float targetPerScenePx = float(clip.devicePxPerScenePx * scale);
-  if (b.kind == BrushKind::Paint && !textured) drawSwept(b, clip, targetPerScenePx);
+  if (b.kind == BrushKind::Paint && !textured) drawSwept(b, clip, targetPerScenePx, cover);
   else drawStamped(frame, b, clip, targetPerScenePx, cover, textured);
   glBindVertexArray(0);
 
@@ -207,6 +210,7 @@ int GlBrushPass::draw(const RenderFrame& frame, std::size_t index, const GlTarge
   glUniform4f(composite_.bounds, b.boundsLo[0], b.boundsLo[1], b.boundsHi[0], b.boundsHi[1]);
   glUniform2f(composite_.frameSize, float(out.width), float(out.height));
   glUniform3f(composite_.colour, b.colour[0], b.colour[1], b.colour[2]);
+  glUniform1i(composite_.sameSize, cover.width == out.width && cover.height == out.height ? 1 : 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, cover.texture);
   glUniform1i(composite_.coverage, 0);

@@ -31,7 +31,7 @@ class GlBrushPass {
     bool smooth = true;
   };
   void uploadTips(const RenderFrame& frame);
-  void drawSwept(const BrushDraw& b, const ClipTransform& clip, float targetPerScenePx);
+  void drawSwept(const BrushDraw& b, const ClipTransform& clip, float targetPerScenePx, const GlTarget& cover);
   void drawStamped(const RenderFrame& frame, const BrushDraw& b, const ClipTransform& clip, float targetPerScenePx,
                    const GlTarget& cover, bool textured);
 
@@ -46,10 +46,10 @@ class GlBrushPass {
         tip = -1;
   } dab_;
   struct {
-    int sceneToClip = -1, scenePxToTarget = -1, softness = -1;
+    int sceneToClip = -1, scenePxToTarget = -1, softness = -1, targetSize = -1;
   } sweep_;
   struct {
-    int sceneToClip = -1, bounds = -1, coverage = -1, frameSize = -1, colour = -1;
+    int sceneToClip = -1, bounds = -1, coverage = -1, frameSize = -1, colour = -1, sameSize = -1;
   } composite_;
 };
 

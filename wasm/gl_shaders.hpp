@@ -115,19 +115,26 @@ void main() {
 // the tip covers as it slides from one to the next (radius, opacity, angle and stretch
 // interpolated). Max-blended, this is the limit of stamping ever closer dabs: the profile
 // across the stroke is the dab's own at every place along it, so a soft stroke has no bands
-// and a hard one no scalloped edge, at any spacing or zoom. Sizes are in target px.
+// and a hard one no scalloped edge, at any spacing or zoom. Sizes are in target px. The
+// fragment measures from gl_FragCoord, not from an interpolated position: the rasteriser snaps
+// each quad's corners to its subpixel grid (1/256 px), which moved the rim of every sweep
+// differently by a few thousandths of a pixel, visible as 2-3 levels on a hard edge.
 inline constexpr const char* kSweepVertex = R"(#version 300 es
 uniform vec4 uSceneToClip;
 uniform float uScenePxToTarget;
+uniform vec2 uTargetSize;
 layout(location = 0) in vec4 aFrom;      // x, y, radius (scene px), opacity
 layout(location = 1) in vec2 aFromTurn;  // angle, stretch
 layout(location = 2) in vec4 aTo;        // the next dab
 layout(location = 3) in vec2 aToTurn;
-out vec2 vAt;                 // the fragment, target px from the first dab's centre
-flat out vec2 vTo;            // the second dab's centre, alike
+flat out vec2 vFrom;          // the first dab's centre, window px of the target
+flat out vec2 vTo;            // the second dab's centre, from the first
 flat out vec2 vRadius, vOpacity, vAxis;  // per end; vAxis: cos, sin of the tip's angle
 flat out float vStretch;
 const float PI = 3.14159265;
+vec2 toWindow(vec2 scene) {
+  return ((scene * uSceneToClip.xy + uSceneToClip.zw) * 0.5 + 0.5) * uTargetSize;
+}
 void main() {
   vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));
   float k = uScenePxToTarget;
@@ -139,7 +146,7 @@ void main() {
   float turn = aToTurn.x - aFromTurn.x;
   turn -= PI * floor(turn / PI + 0.5);
   float angle = aFromTurn.x + 0.5 * turn;
-  vAxis = vec2(cos(angle), sin(angle));
+  vAxis = vec2(cos(angle), sin(angle)) * sign(uSceneToClip.xy);  // window y runs up
   vStretch = max(0.5 * (aFromTurn.y + aToTurn.y), 1.0);
   vec2 from = aFrom.xy * k, to = aTo.xy * k;
   vec2 along = to - from;
@@ -148,8 +155,8 @@ void main() {
   vec2 side = vec2(-dir.y, dir.x);
   float reach = max(drawn.x, drawn.y) * max(max(aFromTurn.y, aToTurn.y), 1.0) + 1.0;
   vec2 at = dir * mix(-reach, span + reach, corner.x) + side * mix(-reach, reach, corner.y);
-  vAt = at;
-  vTo = along;
+  vFrom = toWindow(aFrom.xy);
+  vTo = toWindow(aTo.xy) - vFrom;
   vec2 scene = (from + at) / k;
   gl_Position = vec4(scene * uSceneToClip.xy + uSceneToClip.zw, 0.0, 1.0);
 }
@@ -158,7 +165,7 @@ void main() {
 inline constexpr const char* kSweepFragment = R"(#version 300 es
 precision highp float;
 uniform float uSoftness;
-in vec2 vAt;
+flat in vec2 vFrom;
 flat in vec2 vTo;
 flat in vec2 vRadius, vOpacity, vAxis;
 flat in float vStretch;
@@ -166,7 +173,8 @@ out vec4 outCoverage;
 void main() {
   // Into the tip's own frame (turned back, the stretch undone): there it is round, and the
   // nearest place of the slide is a projection onto the segment.
-  vec2 p = vec2(dot(vAt, vAxis), dot(vAt, vec2(-vAxis.y, vAxis.x)));
+  vec2 at = gl_FragCoord.xy - vFrom;
+  vec2 p = vec2(dot(at, vAxis), dot(at, vec2(-vAxis.y, vAxis.x)));
   vec2 b = vec2(dot(vTo, vAxis), dot(vTo, vec2(-vAxis.y, vAxis.x)));
   p.x /= vStretch;
   b.x /= vStretch;
@@ -196,13 +204,19 @@ void main() {
 }
 )";
 
+// A coverage target of the frame's size is read texel for texel: filtered sampling quantises
+// the coordinate (per 2x2 pixels on a software rasteriser) and mixed a little of the next row
+// in, a few levels of 255 along a hard rim.
 inline constexpr const char* kCompositeFragment = R"(
 uniform sampler2D uCoverage;
 uniform vec2 uFrameSize;  // device px
 uniform vec3 uColour;     // straight sRGB
+uniform int uSameSize;    // 1: the coverage target is the frame's size
 out vec4 outColour;
 void main() {
-  float a = clamp(texture(uCoverage, gl_FragCoord.xy / uFrameSize).r, 0.0, 1.0);
+  float c = uSameSize == 1 ? texelFetch(uCoverage, ivec2(gl_FragCoord.xy), 0).r
+                           : texture(uCoverage, gl_FragCoord.xy / uFrameSize).r;
+  float a = clamp(c, 0.0, 1.0);
   outColour = vec4(srgbToLinear(uColour) * a, a);
 }
 )";

@@ -2,7 +2,10 @@
 // length at several offsets across it must not vary (dab banding, scalloped edges), for every
 // softness the animator is likely to pick and the Spacing slider's minimum, default and
 // maximum, at zoom 1 and 4; its profile across falls monotonely from the centre to the edge;
-// jitter wobbles the line without breaking it into beads. Screenshots go to
+// jitter wobbles the line without breaking it into beads. Variation is counted in levels (of
+// 255) of coverage in linear light, what the frame blends in: at most 1, which is under 1 level
+// of the sRGB pixel wherever the stroke is lighter than dark grey (near black sRGB is steep:
+// the rim of a hard black stroke varies by up to 5 sRGB levels, 0.2% of coverage). Screenshots go to
 // $INK_SHOTS (default /tmp/inkbetween-shots) to be looked at.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -40,13 +43,15 @@ function row(img, y, x0, x1) {
   return out;
 }
 
-/// The largest along-stroke variation over rows at fractions of the radius across it.
+/// The largest along-stroke variation, in levels of linear coverage, over rows at fractions of
+/// the radius across it (and the sRGB levels of that row, for the message).
 function banding(img, { cx0, cx1, cy, radiusPx }) {
-  let worst = { spread: 0, at: 0 };
+  let worst = { spread: 0, at: 0, srgb: 0 };
   for (const f of [0, 0.25, 0.5, 0.7, 0.85, 0.95]) {
     const values = row(img, cy + f * radiusPx, cx0, cx1);
-    const spread = Math.max(...values) - Math.min(...values);
-    if (spread > worst.spread) worst = { spread, at: f };
+    const cover = values.map((v) => 255 * (1 - linear(v)));
+    const spread = Math.max(...cover) - Math.min(...cover);
+    if (spread > worst.spread) worst = { spread, at: f, srgb: Math.max(...values) - Math.min(...values) };
   }
   return worst;
 }
@@ -67,7 +72,7 @@ for (const softness of [0, 0.5, 0.8, 1]) {
       await paintStroke({ softness, spacing });
       const at1 = await studio.pixels();
       const one = banding(at1, { cx0: 250, cx1: 550, cy: 300, radiusPx: WIDTH / 2 });
-      assert.ok(one.spread <= 3, `zoom 1, spacing ${spacing}: ${one.spread} levels along the stroke at ${one.at} of the radius`);
+      assert.ok(one.spread <= 1, `zoom 1, spacing ${spacing}: ${one.spread.toFixed(2)} levels of coverage (${one.srgb} of sRGB) along the stroke at ${one.at} of the radius`);
       assert.equal(profileIsMonotone(at1, 400, 300, WIDTH / 2), '', `zoom 1, spacing ${spacing}`);
       // Zoom 4 about scene (400, 300) at the canvas's (400, 300): device = scene * 4 - 1200, - 900.
       await studio.call((ib) => ib.setView({ panX: -1200, panY: -900, zoom: 4 }));
@@ -77,7 +82,7 @@ for (const softness of [0, 0.5, 0.8, 1]) {
           await studio.page.screenshot({ clip: studio.box }));
       }
       const four = banding(at4, { cx0: 100, cx1: at4.width - 10, cy: 300, radiusPx: 2 * WIDTH });
-      assert.ok(four.spread <= 3, `zoom 4, spacing ${spacing}: ${four.spread} levels along the stroke at ${four.at} of the radius`);
+      assert.ok(four.spread <= 1, `zoom 4, spacing ${spacing}: ${four.spread.toFixed(2)} levels of coverage (${four.srgb} of sRGB) along the stroke at ${four.at} of the radius`);
       assert.equal(profileIsMonotone(at4, 400, 300, 2 * WIDTH), '', `zoom 4, spacing ${spacing}`);
     }
     assert.deepEqual(studio.errors, []);
