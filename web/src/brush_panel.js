@@ -1,9 +1,9 @@
 // The brush kind (Solid / Paint / Air) and the dab settings of the Brush section: opacity,
-// softness, spacing, flow rate (air) and jitter. Changes go through Panels.setBrush, like the
-// width and pressure controls, so they reach the next strokes and are remembered. Also the
-// render quality of painted strokes: a setting of the view (not of a stroke or the project),
-// remembered by the browser on its own key like the onion skin. The size and opacity keys
-// (`[` `]`, `{` `}`) step the brush here and say where it stands in the status line.
+// softness, spacing, flow rate (air), jitter and the pen's tilt on the tip. Changes go through
+// Panels.setBrush, like the width and pressure controls, so they reach the next strokes and are
+// remembered. Also the render quality of painted strokes: a setting of the view (not of a stroke
+// or the project), remembered by the browser on its own key like the onion skin. The size and
+// opacity keys (`[` `]`, `{` `}`) step the brush here and say where it stands in the status line.
 import { stepBrushOpacity, stepBrushSize } from './brush.js';
 import { $ } from './dom.js';
 
@@ -17,6 +17,7 @@ const SLIDERS = {
   'brush-spacing': ['spacing', (v) => `${Math.round(v * 100)}% of width`],
   'brush-flow': ['flowRate', (v) => `${Math.round(v)} dabs/s`],
   'brush-jitter': ['jitter', (v) => (v === 0 ? 'off' : `${Math.round(v * 100)}%`)],
+  'brush-tilt-stretch': ['tiltStretch', (v) => (v === 0 ? 'off' : `${Math.round(v * 100)}%`)],
 };
 
 export class BrushPanel {
@@ -34,6 +35,7 @@ export class BrushPanel {
     for (const [id, [key]] of Object.entries(SLIDERS)) {
       $(id).addEventListener('input', (e) => this.panels.setBrush({ [key]: +e.target.value }));
     }
+    $('brush-tilt-turns').addEventListener('change', (e) => this.panels.setBrush({ tiltTurns: e.target.checked }));
     $('render-quality').addEventListener('change', (e) => this.setQuality(e.target.value));
     this.setQuality(readQuality());
   }
@@ -78,6 +80,7 @@ export class BrushPanel {
         const shown = document.querySelector(`[data-for="${id}"]`);
         if (shown) shown.textContent = label(b[key]);
       }
+      $('brush-tilt-turns').checked = Boolean(b.tiltTurns);
       // Dab settings mean nothing to the solid line; flow only to the airbrush.
       document.body.dataset.brushKind = b.kind;
     }
