@@ -21,7 +21,9 @@ void bindFrames(StudioClass& c) {
         return s;
       })
       .function("resize", +[](Page& p, double w, double h, double dpr) { return toJs(p.resize(w, h, dpr)); })
-      .function("setView", +[](Page& p, double x, double y, double zoom) { return toJs(p.studio.setView(x, y, zoom)); })
+      .function("setView", +[](Page& p, double x, double y, double zoom, double rotation) {
+        return toJs(p.studio.setView(x, y, zoom, rotation));
+      })
       .function("getView", +[](const Page& p) { return toJs(p.studio.view()); })
       .function("fitToDrawing", +[](Page& p) { p.studio.fitToDrawing(); })
       .function("shown", +[](const Page& p) { return toJs(p.studio.shown()); })

@@ -153,7 +153,7 @@ void GlBackend::upload(const Mesh& mesh, GpuMesh& gpu) {
 void GlBackend::useInkProgram(const RenderFrame& frame) {
   const ClipTransform clip = clipTransform(frame.view, width_, height_);
   glUseProgram(program_);
-  glUniform4f(uSceneToClip_, clip.scale[0], clip.scale[1], clip.offset[0], clip.offset[1]);
+  setSceneToClip(uSceneToClip_, clip);
   glUniform1f(uDevicePxToScene_, float(1.0 / clip.devicePxPerScenePx));
   glBlendEquation(GL_FUNC_ADD);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied colours

@@ -129,7 +129,7 @@ int GlBrushPass::draw(const RenderFrame& frame, std::size_t index, const GlTarge
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   }
   glUseProgram(dabProgram_);
-  glUniform4f(dab_.sceneToClip, clip.scale[0], clip.scale[1], clip.offset[0], clip.offset[1]);
+  setSceneToClip(dab_.sceneToClip, clip);
   glUniform1f(dab_.scenePxToTarget, float(clip.devicePxPerScenePx * scale));
   glUniform2f(dab_.targetSize, float(cover.width), float(cover.height));
   glUniform1f(dab_.softness, b.softness);
@@ -161,7 +161,7 @@ int GlBrushPass::draw(const RenderFrame& frame, std::size_t index, const GlTarge
   glBlendEquation(GL_FUNC_ADD);
   glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glUseProgram(compositeProgram_);
-  glUniform4f(composite_.sceneToClip, clip.scale[0], clip.scale[1], clip.offset[0], clip.offset[1]);
+  setSceneToClip(composite_.sceneToClip, clip);
   glUniform4f(composite_.bounds, b.boundsLo[0], b.boundsLo[1], b.boundsHi[0], b.boundsHi[1]);
   glUniform2f(composite_.frameSize, float(out.width), float(out.height));
   glUniform3f(composite_.colour, b.colour[0], b.colour[1], b.colour[2]);

@@ -59,4 +59,9 @@ unsigned makeProgram(const char* vertex, const char* fragment, std::string& erro
   return program;
 }
 
+void setSceneToClip(int location, const ClipTransform& clip) {
+  const float m[6] = {clip.matrix[0], clip.matrix[1], clip.matrix[2], clip.matrix[3], clip.offset[0], clip.offset[1]};
+  glUniformMatrix3x2fv(location, 1, GL_FALSE, m);
+}
+
 }  // namespace ink

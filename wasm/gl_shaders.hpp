@@ -17,13 +17,14 @@ vec3 linearToSrgb(vec3 c) {
 }
 )";
 
-// Scene px -> clip space: device = (scene * zoom + pan) * dpr, clip = device / size * 2 - 1
-// (y flipped). The extrusion is in device px and scaled into scene px here, so anti-aliasing
+// Scene px -> clip space: device = (R(rotation) * scene * zoom + pan) * dpr, clip = device /
+// size * 2 - 1 (y flipped), as one affine uniform: clip = uSceneToClip * vec3(scene, 1)
+// (core/render/device_transform.hpp). The extrusion is in device px and scaled into scene px here, so anti-aliasing
 // ramps and overlay widths stay the same on screen at any zoom. Strokes are anti-aliased per
 // fragment (core/render/render_data.hpp, InkVertex): `edge` is the distance in device px from
 // the centre line to the outer end of the one-pixel ramp, `across` where the fragment sits.
 inline constexpr const char* kInkVertex = R"(#version 300 es
-uniform vec4 uSceneToClip;     // xy: scale, zw: offset
+uniform mat3x2 uSceneToClip;
 uniform float uDevicePxToScene;
 layout(location = 0) in vec2 aPosition;
 layout(location = 1) in vec2 aExtrude;
@@ -33,7 +34,7 @@ out vec4 vColour;
 out float vEdge, vAcross;
 void main() {
   vec2 scene = aPosition + aExtrude * uDevicePxToScene;
-  gl_Position = vec4(scene * uSceneToClip.xy + uSceneToClip.zw, 0.0, 1.0);
+  gl_Position = vec4(uSceneToClip * vec3(scene, 1.0), 0.0, 1.0);
   vColour = aColour;
   vEdge = aEdge.x < 0.0 ? 1.0 : aEdge.x / uDevicePxToScene + 0.5;
   vAcross = aEdge.y * vEdge;
@@ -58,7 +59,7 @@ void main() {
 // mask may be smaller than the frame): a dab smaller than a pixel is drawn one pixel wide with
 // its opacity scaled by the area it really has, so thin brushes fade instead of flickering.
 inline constexpr const char* kDabVertex = R"(#version 300 es
-uniform vec4 uSceneToClip;
+uniform mat3x2 uSceneToClip;
 uniform float uScenePxToTarget;  // target px per scene px
 uniform vec2 uTargetSize;        // px
 uniform vec2 uTipExtent;         // half extents of a textured tip (longer side 1); round: (1, 1)
@@ -75,7 +76,7 @@ void main() {
   vec2 turned = vec2(c * local.x - s * local.y, s * local.x + c * local.y);
   // Grown by one target px so the anti-aliased rim is inside the quad.
   vec2 scene = aDab.xy + turned * (drawn + 1.0) / uScenePxToTarget;
-  gl_Position = vec4(scene * uSceneToClip.xy + uSceneToClip.zw, 0.0, 1.0);
+  gl_Position = vec4(uSceneToClip * vec3(scene, 1.0), 0.0, 1.0);
   vLocal = corner * (drawn + 1.0) / drawn;
   vRadiusPx = drawn;
   vOpacity = aDab.w * min(1.0, (radiusPx * radiusPx) / (drawn * drawn));
@@ -114,12 +115,12 @@ void main() {
 // The stroke's colour through its mask or accumulated coverage, over the frame: a quad over
 // the stroke's bounds, the coverage read at the same place of the (maybe smaller) target.
 inline constexpr const char* kCompositeVertex = R"(#version 300 es
-uniform vec4 uSceneToClip;
+uniform mat3x2 uSceneToClip;
 uniform vec4 uBounds;  // scene px: lo.xy, hi.xy
 void main() {
   vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));
   vec2 scene = mix(uBounds.xy, uBounds.zw, corner);
-  gl_Position = vec4(scene * uSceneToClip.xy + uSceneToClip.zw, 0.0, 1.0);
+  gl_Position = vec4(uSceneToClip * vec3(scene, 1.0), 0.0, 1.0);
 }
 )";
 

@@ -8,6 +8,7 @@
 #include "core/editor/selection_frame.hpp"
 #include "core/editor/stroke_transform.hpp"
 #include "core/editor/view_fit.hpp"
+#include "core/render/view_transform.hpp"
 
 namespace ink {
 
@@ -98,6 +99,7 @@ void Editor::setView(const View& view) {
   v.zoom = std::clamp(v.zoom, kMinZoom, kMaxZoom);
   if (!std::isfinite(v.panX)) v.panX = 0;
   if (!std::isfinite(v.panY)) v.panY = 0;
+  v.rotation = normalisedDegrees(v.rotation);
   s_->ctx.view = v;
 }
 const View& Editor::view() const { return s_->ctx.view; }

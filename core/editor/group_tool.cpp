@@ -5,10 +5,17 @@
 #include "core/editor/moving_points.hpp"
 #include "core/group/pick_ops.hpp"
 #include "core/editor/select_tool.hpp"
+#include "core/render/view_transform.hpp"
 
 namespace ink {
 
 namespace {
+
+// The box is dragged on screen: on a turned view its corners in the scene are a turned box.
+std::vector<Vec2> screenBoxCorners(Vec2 aCss, Vec2 bCss, const View& v) {
+  return {screenToScene(aCss, v), screenToScene({bCss.x, aCss.y}, v), screenToScene(bCss, v),
+          screenToScene({aCss.x, bCss.y}, v)};
+}
 
 double polygonArea(const std::vector<Vec2>& p) {
   double a = 0;
@@ -56,7 +63,7 @@ void GroupTool::move(EditContext& ctx, const PointerEvent& e) {
     }
   }
   if (mode_ == Mode::Picking) {
-    if (ctx.pickShape == PickShape::Box) lasso_ = {downScene_, e.scene};
+    if (ctx.pickShape == PickShape::Box) lasso_ = screenBoxCorners(downCss_, e.css, ctx.view);
     else lasso_.push_back(e.scene);
   }
   if (mode_ == Mode::Dragging) preview(ctx, e.scene);
@@ -77,13 +84,13 @@ void GroupTool::preview(EditContext& ctx, Vec2 to) {
 void GroupTool::pick(EditContext& ctx) {
   ctx.toolMessage.clear();
   if (ctx.pickShape == PickShape::Box) {
-    Vec2 size = glm::abs(lasso_.back() - lasso_.front());
-    if (lasso_.size() < 2 || size.x <= 0 || size.y <= 0) {
+    if (lasso_.size() != 4 || !(std::abs(polygonArea(lasso_)) > 0)) {
       ctx.toolMessage = "the box has no area: nothing was picked";
       ctx.setPick({});
       return;
     }
-    ctx.setPick(pickInBox(ctx.drawing(), lasso_.front(), lasso_.back()));
+    if (ctx.view.rotation == 0) ctx.setPick(pickInBox(ctx.drawing(), lasso_[0], lasso_[2]));
+    else ctx.setPick(pickInLasso(ctx.drawing(), lasso_));
   } else {
     if (lasso_.size() < 3 || std::abs(polygonArea(lasso_)) <= 1e-9) {
       ctx.toolMessage = "the lasso has no area: draw round the points to pick";
@@ -135,12 +142,7 @@ void GroupTool::drawOverlay(const EditContext& ctx, Overlay& out) const {
     OverlayLine line;
     line.closed = true;
     line.dashed = true;
-    if (ctx.pickShape == PickShape::Box) {
-      Vec2 a = lasso_.front(), b = lasso_.back();
-      line.points = {a, {b.x, a.y}, b, {a.x, b.y}};
-    } else {
-      line.points = lasso_;
-    }
+    line.points = lasso_;
     out.lines.push_back(std::move(line));
     return;
   }

@@ -33,7 +33,7 @@ class GroupTool : public ToolState {
   FrameHit hit_;
   std::optional<SelectionFrame> frameAtDown_;
   std::optional<Vec2> pivotAtDown_;
-  std::vector<Vec2> lasso_;  // the lasso, or the box's two corners
+  std::vector<Vec2> lasso_;  // the lasso, or the screen box's four corners in the scene
   std::vector<PickedCurve> moving_;
   std::optional<PendingEdit> pending_;
   Affine current_;

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "core/editor/editor.hpp"
+#include "core/editor/pen_tilt.hpp"
+#include "core/render/view_transform.hpp"
 
 namespace ink {
 
@@ -21,15 +23,16 @@ PointerEvent decodePointer(const double* r, const View& view) {
   e.device = device == 1 ? Device::Pen : device == 2 ? Device::Touch : Device::Mouse;
   e.eraserEnd = std::isfinite(r[Flags]) && (int(r[Flags]) & kFlagEraserEnd) != 0;
   e.css = {r[X], r[Y]};
-  double zoom = std::isfinite(view.zoom) && view.zoom > 0 ? view.zoom : 1.0;
-  e.scene = (e.css - Vec2(view.panX, view.panY)) / zoom;
+  e.scene = screenToScene(e.css, view);
   bool finite = std::isfinite(e.scene.x) && std::isfinite(e.scene.y);
   e.absurd = finite && (std::abs(e.scene.x) > kMaxSceneCoordinate ||
                         std::abs(e.scene.y) > kMaxSceneCoordinate);
   e.positionOk = finite && !e.absurd;
   e.pressure = clampedOr(r[Pressure], 0.0, 1.0, 0.5);
-  e.tiltX = clampedOr(r[TiltX], -90.0, 90.0, 0.0);
-  e.tiltY = clampedOr(r[TiltY], -90.0, 90.0, 0.0);
+  const Tilt tilt = tiltInScene({clampedOr(r[TiltX], -90.0, 90.0, 0.0), clampedOr(r[TiltY], -90.0, 90.0, 0.0)},
+                                 turnOf(view));
+  e.tiltX = tilt.x;
+  e.tiltY = tilt.y;
   e.timeOk = std::isfinite(r[TimeMs]);
   e.timeMs = e.timeOk ? r[TimeMs] : 0.0;
   return e;

@@ -4,6 +4,7 @@
 
 #include "core/geom/vec2.hpp"
 #include "core/render/render_data.hpp"
+#include "core/render/view_transform.hpp"
 #include "core/stroke/sample.hpp"
 
 namespace ink {
@@ -18,9 +19,9 @@ struct PointerEvent {
   bool positionOk = false;  // finite and within kMaxSceneCoordinate
   bool absurd = false;      // finite but beyond kMaxSceneCoordinate
   Vec2 css{0, 0};           // canvas CSS px
-  Vec2 scene{0, 0};         // scene px = (css - pan) / zoom
+  Vec2 scene{0, 0};         // scene px = R(-rotation) * (css - pan) / zoom
   float pressure = 0.5f;    // clamped to 0..1; non-finite becomes 0.5
-  float tiltX = 0, tiltY = 0;
+  float tiltX = 0, tiltY = 0;  // degrees in the scene's frame (turned back by the view's rotation)
   double timeMs = 0;        // 0 when not finite (timeOk false); tools keep time monotonic
   bool timeOk = false;
 };
@@ -28,8 +29,6 @@ struct PointerEvent {
 /// Decodes record `r` (pointer_record::kSize doubles) through the view.
 PointerEvent decodePointer(const double* r, const View& view);
 
-inline Vec2 sceneToCss(Vec2 scene, const View& view) {
-  return scene * view.zoom + Vec2(view.panX, view.panY);
-}
+inline Vec2 sceneToCss(Vec2 scene, const View& view) { return sceneToScreen(scene, view); }
 
 }  // namespace ink

@@ -3,13 +3,21 @@
 #include <algorithm>
 
 #include "core/editor/stroke_geometry.hpp"
+#include "core/render/view_transform.hpp"
 
 namespace ink {
 
 View fittedView(const std::vector<Stroke>& strokes, View view) {
+  // Bounds in the turned frame (screen axes at zoom 1): a turned view fits what it shows. A
+  // curve lies inside its control points' hull, so their bound holds it.
+  const ViewTurn turn = turnOf(view);
   Box all;
-  for (const Stroke& s : strokes)
-    if (s.visible) all.add(pathBounds(s.path, true));
+  for (const Stroke& s : strokes) {
+    if (!s.visible || s.path.points.empty()) continue;
+    Box b;
+    for (Vec2 p : s.path.points) b.add(turn.apply(p));
+    all.add(b.grown(0.5 * maxWidth(s.path)));
+  }
   view.panX = view.panY = 0;
   view.zoom = 1;
   if (all.empty()) return view;

@@ -9,10 +9,11 @@
 
 namespace ink {
 
-/// Scene px -> clip space: device = (scene * zoom + pan) * dpr, clip = device / size * 2 - 1,
-/// y flipped.
+/// Scene px -> clip space: device = (R(rotation) * scene * zoom + pan) * dpr,
+/// clip = device / size * 2 - 1, y flipped; as clip = matrix * scene + offset, the 2x2 matrix
+/// column-major as GL's mat2 takes it (matrix[0], matrix[1] the first column).
 struct ClipTransform {
-  float scale[2], offset[2];
+  float matrix[4], offset[2];
   double devicePxPerScenePx;
 };
 ClipTransform clipTransform(const View& v, int w, int h);
@@ -23,7 +24,8 @@ struct ScissorBox {
 };
 
 /// The box of `lo`..`hi` (scene px) on a target of w x h px that shows the view at `scale` of
-/// the frame's size, one px of margin each side and clamped to the target; none when it misses.
+/// the frame's size: the axis-aligned bound of the turned box, one px of margin each side and
+/// clamped to the target; none when it misses.
 std::optional<ScissorBox> scissorOf(const float lo[2], const float hi[2], const View& v, int w, int h, double scale);
 
 }  // namespace ink

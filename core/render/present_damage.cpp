@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/render/view_transform.hpp"
+
 namespace ink {
 
 void MeshBounds::add(const InkVertex* v, std::size_t n) {
@@ -36,11 +38,14 @@ void PresentDamage::begin(const View& view, const float paper[4], int w, int h) 
 
 void PresentDamage::add(const float lo[2], const float hi[2], float marginDevicePx) {
   if (!(lo[0] <= hi[0] && lo[1] <= hi[1])) return;
-  const double k = view_.zoom * view_.devicePixelRatio, dpr = view_.devicePixelRatio;
-  // One more device px for anti-aliasing ramps beyond the bounds.
-  const double m = double(marginDevicePx) + 2.0;
-  const double x0 = lo[0] * k + view_.panX * dpr - m, x1 = hi[0] * k + view_.panX * dpr + m;
-  const double y0 = lo[1] * k + view_.panY * dpr - m, y1 = hi[1] * k + view_.panY * dpr + m;
+  const double dpr = view_.devicePixelRatio > 0 ? view_.devicePixelRatio : 1.0;
+  // A turned view: the bound of the turned box. The margin is a square of extrusions turned
+  // with the scene, so it reaches (|cos| + |sin|) as far along the screen's axes; one more
+  // device px for anti-aliasing ramps.
+  const ScreenBox s = screenBoundsOf(lo, hi, view_, dpr);
+  const ViewTurn t = turnOf(view_);
+  const double m = double(marginDevicePx) * (std::abs(t.c) + std::abs(t.s)) + 2.0;
+  const double x0 = s.x0 - m, x1 = s.x1 + m, y0 = s.y0 - m, y1 = s.y1 + m;
   auto clampTo = [](double v, int n) { return int(std::clamp(v, 0.0, double(n))); };
   DeviceBox b{clampTo(std::floor(x0), w_), clampTo(std::floor(double(h_) - y1), h_), clampTo(std::ceil(x1), w_),
               clampTo(std::ceil(double(h_) - y0), h_)};

@@ -93,10 +93,13 @@ struct RenderQuality {
   bool operator==(const RenderQuality&) const = default;
 };
 
-/// View of the scene: screen (CSS px of the canvas) = scene * zoom + pan.
+/// View of the scene: screen (CSS px of the canvas) = R(rotation) * scene * zoom + pan
+/// (core/render/view_transform.hpp). The rotation turns the paper clockwise on screen, in
+/// degrees within [-180, 180); it is the animator's view only, never part of the picture.
 struct View {
   double panX = 0, panY = 0;
   double zoom = 1;
+  double rotation = 0;
   double devicePixelRatio = 1;
   double widthCss = 800, heightCss = 600;  // canvas size in CSS px
   bool operator==(const View&) const = default;

@@ -14,6 +14,7 @@ namespace ink {
 
 constexpr auto fieldsOf(const View*) {
   return std::tuple{field("panX", &View::panX), field("panY", &View::panY), field("zoom", &View::zoom),
+                    field("rotation", &View::rotation),
                     field("widthCss", &View::widthCss), field("heightCss", &View::heightCss),
                     field("devicePixelRatio", &View::devicePixelRatio)};
 }

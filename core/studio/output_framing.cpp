@@ -1,6 +1,9 @@
 #include "core/studio/output_framing.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include "core/render/view_transform.hpp"
 
 namespace ink {
 namespace {
@@ -16,6 +19,7 @@ View outputView(const CameraOutput& output) {
   v.panX = -field.lo.x * v.zoom;
   v.panY = -field.lo.y * v.zoom;
   v.devicePixelRatio = 1;
+  v.rotation = 0;  // the picture is never turned: the animator's view rotation is not in it
   v.widthCss = output.width;
   v.heightCss = output.height;
   return v;
@@ -24,8 +28,12 @@ View outputView(const CameraOutput& output) {
 View fieldFittedView(const CameraOutput& output, const View& canvas) {
   const PictureRect field = outputField(output);
   View v = canvas;
-  v.zoom = kFieldFitFill * std::min(canvas.widthCss / field.width(), canvas.heightCss / field.height());
-  const Vec2 centre = (field.lo + field.hi) * 0.5;
+  // A turned view fits the field's turned bound.
+  const ViewTurn turn = turnOf(canvas);
+  const double w = std::abs(turn.c) * field.width() + std::abs(turn.s) * field.height();
+  const double h = std::abs(turn.s) * field.width() + std::abs(turn.c) * field.height();
+  v.zoom = kFieldFitFill * std::min(canvas.widthCss / w, canvas.heightCss / h);
+  const Vec2 centre = turn.apply((field.lo + field.hi) * 0.5);
   v.panX = canvas.widthCss / 2 - centre.x * v.zoom;
   v.panY = canvas.heightCss / 2 - centre.y * v.zoom;
   return v;

@@ -13,8 +13,8 @@ inline constexpr double kFieldFitFill = 0.92;
 /// The view of a rendered frame: the field fills width x height output px, pixel ratio 1.
 View outputView(const CameraOutput& output);
 
-/// `canvas` (its size and pixel ratio kept) panned and zoomed so the field sits centred and
-/// whole on it.
+/// `canvas` (its size, pixel ratio and rotation kept) panned and zoomed so the field sits
+/// centred and whole on it.
 View fieldFittedView(const CameraOutput& output, const View& canvas);
 
 /// Camera view's guides, in picture px, added to `overlay`: the paper outside the field dimmed,

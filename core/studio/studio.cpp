@@ -94,14 +94,16 @@ Result<> Studio::resize(double cssWidth, double cssHeight, double devicePixelRat
   return {};
 }
 
-Result<> Studio::setView(double panX, double panY, double zoom) {
+Result<> Studio::setView(double panX, double panY, double zoom, double rotationDegrees) {
   if (!std::isfinite(panX) || !std::isfinite(panY)) return refuse("the pan needs finite numbers");
   if (!(std::isfinite(zoom) && zoom > 0)) return refuse("the zoom is a number above 0");
+  if (!std::isfinite(rotationDegrees)) return refuse("the rotation is a finite number of degrees");
   followCameraView();
   View v = editor_.view();
   v.panX = panX;
   v.panY = panY;
   v.zoom = zoom;
+  v.rotation = rotationDegrees;
   editor_.setView(v);
   cameraFitted_ = false;  // panned or zoomed by hand: a resize no longer refits
   touch();

@@ -57,7 +57,8 @@ class Studio {
   const FrameStats& stats() const { return stats_; }
   /// The canvas's size in CSS px and its device pixel ratio; refused unless all are numbers above 0.
   Result<> resize(double cssWidth, double cssHeight, double devicePixelRatio);
-  Result<> setView(double panX, double panY, double zoom);
+  /// The paper's pan (CSS px), zoom and rotation (degrees, clockwise on screen).
+  Result<> setView(double panX, double panY, double zoom, double rotationDegrees);
   const View& view() const { return editor_.view(); }
   void fitToDrawing();
 

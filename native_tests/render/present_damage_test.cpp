@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "core/render/view_transform.hpp"
+
 namespace ink {
 namespace {
 
@@ -97,6 +101,46 @@ TEST(PresentDamage, ink_off_the_canvas_is_clamped_and_empty_bounds_add_nothing) 
   const float lo[2] = {10, 10}, hi[2] = {5, 5};  // empty: lo > hi
   d.add(lo, hi, 0);
   EXPECT_TRUE(d.finish().empty());
+}
+
+}  // namespace ink
+
+namespace ink {
+
+TEST(PresentDamage, a_turned_view_presents_the_bound_of_the_turned_ink_and_its_margin) {
+  for (double degrees : {30.0, 45.0, 90.0, -135.0}) {
+    PresentDamage d;
+    View v = viewOf(1.5, 200, 150, 1);
+    v.rotation = degrees;
+    frameWith(d, v, 0, 0, 1, 1);  // the first frame presents everything
+    const float margin = 4;
+    const DeviceBox b = frameWith(d, v, -20, -10, 30, 40, margin);
+    // Every corner of the ink, pushed out by an extrusion of `margin` device px in any scene
+    // direction, lies inside the box (rows from the bottom).
+    for (Vec2 corner : {Vec2{-20, -10}, Vec2{30, -10}, Vec2{30, 40}, Vec2{-20, 40}}) {
+      for (int k = 0; k < 8; ++k) {
+        const Vec2 extrude = Vec2{std::cos(k * 0.785398), std::sin(k * 0.785398)} * double(margin) * std::sqrt(2.0);
+        const Vec2 px = sceneToScreen(corner + extrude / 1.5, v);
+        EXPECT_GE(px.x, b.x0) << degrees;
+        EXPECT_LE(px.x, b.x1) << degrees;
+        EXPECT_GE(300 - px.y, b.y0) << degrees;
+        EXPECT_LE(300 - px.y, b.y1) << degrees;
+      }
+    }
+    // Not the whole canvas: only around the ink.
+    EXPECT_LT((b.x1 - b.x0) * (b.y1 - b.y0), 400 * 300 / 4) << degrees;
+  }
+}
+
+TEST(PresentDamage, turning_the_view_presents_everything) {
+  PresentDamage d;
+  View v = viewOf(1, 0, 0);
+  frameWith(d, v, 10, 10, 20, 20);
+  frameWith(d, v, 10, 10, 20, 20);
+  v.rotation = 15;
+  const DeviceBox b = frameWith(d, v, 10, 10, 20, 20);
+  EXPECT_EQ(b.x1 - b.x0, 400);
+  EXPECT_EQ(b.y1 - b.y0, 300);
 }
 
 }  // namespace ink

@@ -84,10 +84,10 @@ TEST(StudioDrawing, selection_works_on_the_drawing_shown) {
 
 TEST(StudioDrawing, the_view_refuses_what_is_not_a_view) {
   Studio s;
-  EXPECT_FALSE(s.setView(0, 0, 0).ok());
-  EXPECT_FALSE(s.setView(NAN, 0, 1).ok());
-  EXPECT_FALSE(s.setView(0, INFINITY, 1).ok());
-  ASSERT_TRUE(s.setView(10, 20, 2).ok());
+  EXPECT_FALSE(s.setView(0, 0, 0, 0).ok());
+  EXPECT_FALSE(s.setView(NAN, 0, 1, 0).ok());
+  EXPECT_FALSE(s.setView(0, INFINITY, 1, 0).ok());
+  ASSERT_TRUE(s.setView(10, 20, 2, 0).ok());
   EXPECT_EQ(s.view().zoom, 2);
   EXPECT_FALSE(s.resize(-5, 100, 1).ok());
   EXPECT_FALSE(s.resize(100, 100, NAN).ok());

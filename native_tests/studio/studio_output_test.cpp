@@ -3,6 +3,7 @@
 // function of the project and the frame number alone.
 #include <gtest/gtest.h>
 
+#include "core/render/view_transform.hpp"
 #include "core/studio/output_framing.hpp"
 #include "core/studio/studio.hpp"
 #include "studio_script.hpp"
@@ -38,7 +39,7 @@ TEST_F(House, camera_view_frames_the_field_whole_and_centred_at_any_canvas_size)
 }
 
 TEST_F(House, a_hand_pan_keeps_its_view_through_resizes_until_F_fits_the_field_again) {
-  ASSERT_TRUE(s.setView(10, 20, 2).ok());
+  ASSERT_TRUE(s.setView(10, 20, 2, 0).ok());
   ASSERT_TRUE(s.resize(500, 500, 1).ok());
   EXPECT_EQ(s.view().zoom, 2);
   EXPECT_EQ(s.view().panX, 10);
@@ -50,12 +51,33 @@ TEST_F(House, a_hand_pan_keeps_its_view_through_resizes_until_F_fits_the_field_a
 
 TEST_F(House, leaving_camera_view_puts_the_papers_view_back) {
   s.setCameraView(false);
-  ASSERT_TRUE(s.setView(-30, 45, 1.5).ok());
+  ASSERT_TRUE(s.setView(-30, 45, 1.5, 0).ok());
   s.setCameraView(true);
   EXPECT_NE(s.view().zoom, 1.5);
   s.setCameraView(false);
   EXPECT_EQ(s.view().panX, -30);
   EXPECT_EQ(s.view().panY, 45);
+  EXPECT_EQ(s.view().zoom, 1.5);
+}
+
+TEST_F(House, a_turned_view_stays_turned_in_camera_view_and_frames_the_turned_field_but_the_output_never_turns) {
+  s.setCameraView(false);
+  ASSERT_TRUE(s.setView(-30, 45, 1.5, 90).ok());
+  s.setCameraView(true);
+  // The rotated view is just a view: camera view keeps it, and fits the field as turned (on its
+  // side, 720 px wide and 1280 tall on screen).
+  const View& v = s.view();
+  EXPECT_EQ(v.rotation, 90);
+  EXPECT_NEAR(std::max(720 * v.zoom / 800, 1280 * v.zoom / 600), kFieldFitFill, 1e-9);
+  const Vec2 c = sceneToScreen(kFieldCentre, v);
+  EXPECT_NEAR(c.x, 400, 1e-9);
+  EXPECT_NEAR(c.y, 300, 1e-9);
+  // The output's frames are upright whatever the animator's view.
+  Result<const RenderFrame*> turned = s.outputFrame(10);
+  ASSERT_TRUE(turned.ok());
+  EXPECT_EQ(turned.value()->view.rotation, 0);
+  s.setCameraView(false);
+  EXPECT_EQ(s.view().rotation, 90);  // the paper's own view back, turned as it was
   EXPECT_EQ(s.view().zoom, 1.5);
 }
 

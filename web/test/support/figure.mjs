@@ -47,7 +47,7 @@ export async function figure() {
   core.setCameraView(true);
   // Camera view frames the output's field on the canvas; the gestures below are written in
   // picture px, so the canvas shows the picture unscaled from its corner.
-  ok(core.setView(0, 0, 1), 'setView');
+  ok(core.setView(0, 0, 1, 0), 'setView');
   core.goToFrame(0);
   core.frame();
   return { core, model, torso, upper, fore, shoulder, elbow, inst, bound };
