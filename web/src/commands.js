@@ -1,4 +1,6 @@
 // Named commands shared by the toolbar, the File menu, keyboard shortcuts and automation.
+import { ROTATION_STEP } from './view.js';
+
 export function makeCommands(studio, view, files, panels) {
   const core = studio.core;
   const act = (f) => () => { f(); studio.requestFrame(); };
@@ -17,6 +19,9 @@ export function makeCommands(studio, view, files, panels) {
     'view.fit': () => view.fitToDrawing(),
     'view.zoomIn': () => view.zoomBy(1.25),
     'view.zoomOut': () => view.zoomBy(1 / 1.25),
+    'view.rotateLeft': () => view.rotateBy(-ROTATION_STEP),
+    'view.rotateRight': () => view.rotateBy(ROTATION_STEP),
+    'view.resetRotation': () => view.resetRotation(),
     'file.new': () => { if (studio.mayReplace('Start a new project')) { studio.newProject(); files.forgetFile(); } },
     'file.open': () => files.chooseFile(),
     'file.save': () => files.save(),

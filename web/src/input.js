@@ -39,16 +39,26 @@ export function attachInput(canvas, view, requestFrame) {
   }, { passive: false });
 
   const editable = (t) => t && (t.isContentEditable || /^(INPUT|TEXTAREA|SELECT)$/.test(t.tagName));
+  // Held keys: Space pans, R (or Shift+Space) turns the paper while a pointer drags.
+  const showHeld = () => {
+    canvas.classList.toggle('panning', router.spaceHeld && !router.rotateHeld);
+    canvas.classList.toggle('rotating', router.rotateHeld);
+  };
   window.addEventListener('keydown', (e) => {
-    if (e.code === 'Space' && !editable(e.target)) {
+    if (editable(e.target)) return;
+    if (e.code === 'Space') {
       router.spaceHeld = true;
-      canvas.classList.add('panning');
       e.preventDefault();
+    } else if (e.code === 'KeyR' && !(e.ctrlKey || e.metaKey || e.altKey)) {
+      router.rotateHeld = true;
     }
+    showHeld();
   });
   window.addEventListener('keyup', (e) => {
-    if (e.code === 'Space') { router.spaceHeld = false; canvas.classList.remove('panning'); }
+    if (e.code === 'Space') router.spaceHeld = false;
+    if (e.code === 'KeyR') router.rotateHeld = false;
+    showHeld();
   });
-  window.addEventListener('blur', () => { router.spaceHeld = false; canvas.classList.remove('panning'); });
+  window.addEventListener('blur', () => { router.spaceHeld = false; router.rotateHeld = false; showHeld(); });
   return router;
 }

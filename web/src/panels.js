@@ -20,6 +20,7 @@ export class Panels {
     }
     const clickable = {
       undo: 'edit.undo', redo: 'edit.redo', 'zoom-in': 'view.zoomIn', 'zoom-out': 'view.zoomOut',
+      'rotation-reset': 'view.resetRotation',
       fit: 'view.fit', 'selection-all': 'selection.all', 'selection-delete': 'selection.delete',
       'selection-duplicate': 'selection.duplicate',
     };
@@ -98,7 +99,7 @@ export class Panels {
   refresh(state, changed) {
     this.#showStatsSoon();
     const tools = state.tools;
-    if (!this.watch.changed([tools.canUndo, tools.canRedo, tools.undoLabel, tools.redoLabel, tools.selectionCount, tools.view.zoom])) return;
+    if (!this.watch.changed([tools.canUndo, tools.canRedo, tools.undoLabel, tools.redoLabel, tools.selectionCount, tools.view.zoom, tools.view.rotation])) return;
     $('undo').disabled = !tools.canUndo;
     $('undo').title = tools.undoLabel ? `Undo ${tools.undoLabel}` : 'Undo';
     $('redo').disabled = !tools.canRedo;
@@ -110,6 +111,9 @@ export class Panels {
     }
     $('selection-color').disabled = n === 0;
     $('zoom-level').textContent = `${Math.round(tools.view.zoom * 100)}%`;
+    const turn = Math.round(tools.view.rotation ?? 0);
+    $('rotation-reset').textContent = `${turn === -180 ? 180 : turn}°`;
+    $('rotation-reset').dataset.turned = String((tools.view.rotation ?? 0) !== 0);
   }
 
   #scaleSelection(f) { this.studio.report(this.core.scaleSelectionWidth(f)); this.studio.requestFrame(); }

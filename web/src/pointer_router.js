@@ -4,7 +4,7 @@
 // Rules: one drawing pointer at a time; a pen cancels a touch stroke and, while it is down,
 // every touch is ignored (palm rejection); one finger draws, a second finger cancels that
 // stroke and turns both into a pan/pinch gesture; the middle mouse button, or any button with
-// the space bar held, pans.
+// the space bar held, pans; a pen or mouse drag with R held (or Shift+Space) turns the paper.
 import { Device, deviceOf, FLAG_ERASER_END, Phase, RecordQueue } from './records.js';
 import { TwoFingerGesture } from './gesture.js';
 
@@ -12,7 +12,8 @@ const ERASER_BUTTONS = 32;  // Pointer Events: the pen's eraser end or barrel er
 const MIDDLE_BUTTONS = 4;
 
 export class PointerRouter {
-  /// `view` receives pan(dxCss, dyCss) and zoomAbout(xCss, yCss, factor).
+  /// `view` receives pan(dxCss, dyCss), zoomAbout(xCss, yCss, factor), rotateAbout(xCss, yCss,
+  /// degrees) and turnDrag(from, to).
   constructor(view) {
     this.view = view;
     this.queue = new RecordQueue();
@@ -23,6 +24,7 @@ export class PointerRouter {
     this.touchLocked = false;  // after a gesture, fingers do nothing until all are lifted
     this.pan = null;        // { id, x, y } for middle-button / space drags
     this.spaceHeld = false;
+    this.rotateHeld = false;  // the R key
   }
 
   /// `at(e)` maps an event to canvas CSS px {x, y}.
@@ -33,6 +35,10 @@ export class PointerRouter {
       if (this.stroke && this.stroke.device === Device.Touch) this.#cancelStroke(e);
       this.touches.clear();
       this.gesture = null;
+    }
+    if (e.pointerType !== 'touch' && (this.rotateHeld || (this.spaceHeld && e.shiftKey))) {
+      this.pan = { id: e.pointerId, x: p.x, y: p.y, rotate: true };
+      return 'rotate';
     }
     if (e.pointerType === 'touch') return this.#touchDown(e, p);
     if (e.pointerType === 'mouse' && ((e.buttons & MIDDLE_BUTTONS) || this.spaceHeld)) {
@@ -45,9 +51,10 @@ export class PointerRouter {
   move(e, at) {
     if (this.pan && this.pan.id === e.pointerId) {
       const p = at(e);
-      this.view.pan(p.x - this.pan.x, p.y - this.pan.y);
+      if (this.pan.rotate) this.view.turnDrag(this.pan, p);
+      else this.view.pan(p.x - this.pan.x, p.y - this.pan.y);
       this.pan.x = p.x; this.pan.y = p.y;
-      return 'pan';
+      return this.pan.rotate ? 'rotate' : 'pan';
     }
     if (e.pointerType === 'touch' && this.touches.has(e.pointerId)) {
       this.touches.set(e.pointerId, at(e));

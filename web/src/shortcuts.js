@@ -4,6 +4,7 @@ const plain = {
   b: 'tool.bone', o: 'tool.pose',
   delete: 'selection.delete', backspace: 'selection.delete',
   0: 'view.fit', f: 'view.fit', '+': 'view.zoomIn', '=': 'view.zoomIn', '-': 'view.zoomOut',
+  4: 'view.rotateLeft', 6: 'view.rotateRight', 5: 'view.resetRotation',
   escape: 'selection.clear', k: 'anim.play', ',': 'anim.prevFrame', '.': 'anim.nextFrame',
 };
 const withCommand = {
