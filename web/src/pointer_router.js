@@ -4,7 +4,8 @@
 // Rules: one drawing pointer at a time; a pen cancels a touch stroke and, while it is down,
 // every touch is ignored (palm rejection); one finger draws, a second finger cancels that
 // stroke and turns both into a pan/pinch gesture; the middle mouse button, or any button with
-// the space bar held, pans. Pen mode (tldraw, Excalidraw): touch never draws, one finger pans;
+// the space bar held, pans; a pen or mouse drag with R held (or Shift+Space) turns the paper.
+// Pen mode (tldraw, Excalidraw): touch never draws, one finger pans;
 // it switches on by itself the first time a pen is seen (any pen event, hovering too), which
 // cancels a touch stroke in progress, so a palm that landed before the pen leaves nothing.
 import { Device, deviceOf, FLAG_ERASER_END, FLAG_PLAIN_STROKE, Phase, RecordQueue } from './records.js';
@@ -14,9 +15,9 @@ const ERASER_BUTTONS = 32;  // Pointer Events: the pen's eraser end or barrel er
 const MIDDLE_BUTTONS = 4;
 
 export class PointerRouter {
-  /// `view` receives pan(dxCss, dyCss) and zoomAbout(xCss, yCss, factor). `penMode` and
-  /// `penSeen` as the browser remembers them: once a pen was seen, pen mode is the animator's to
-  /// switch and never switches on by itself again.
+  /// `view` receives pan(dxCss, dyCss), zoomAbout(xCss, yCss, factor), rotateAbout(xCss, yCss,
+  /// degrees) and turnDrag(from, to). `penMode` and `penSeen` as the browser remembers them:
+  /// once a pen was seen, pen mode is the animator's to switch and never switches on by itself again.
   constructor(view, { penMode = false, penSeen = false } = {}) {
     this.view = view;
     this.queue = new RecordQueue();
@@ -27,6 +28,7 @@ export class PointerRouter {
     this.touchLocked = false;  // after a gesture, fingers do nothing until all are lifted
     this.pan = null;        // { id, x, y } for middle-button / space drags
     this.spaceHeld = false;
+    this.rotateHeld = false;  // the R key
     this.penMode = Boolean(penMode);
     this.penSeen = Boolean(penSeen);
     this.onPenModeChanged = () => {};  // (on) when the first pen seen switches pen mode on
@@ -53,6 +55,10 @@ export class PointerRouter {
       this.touches.clear();
       this.gesture = null;
     }
+    if (e.pointerType !== 'touch' && (this.rotateHeld || (this.spaceHeld && e.shiftKey))) {
+      this.pan = { id: e.pointerId, x: p.x, y: p.y, rotate: true };
+      return 'rotate';
+    }
     if (e.pointerType === 'touch') return this.#touchDown(e, p);
     if (e.pointerType === 'mouse' && ((e.buttons & MIDDLE_BUTTONS) || this.spaceHeld)) {
       this.pan = { id: e.pointerId, x: p.x, y: p.y };
@@ -66,9 +72,10 @@ export class PointerRouter {
     if (this.pan && this.pan.id === e.pointerId) {
       const p = at(e);
       if (this.touches.has(e.pointerId)) this.touches.set(e.pointerId, p);
-      this.view.pan(p.x - this.pan.x, p.y - this.pan.y);
+      if (this.pan.rotate) this.view.turnDrag(this.pan, p);
+      else this.view.pan(p.x - this.pan.x, p.y - this.pan.y);
       this.pan.x = p.x; this.pan.y = p.y;
-      return 'pan';
+      return this.pan.rotate ? 'rotate' : 'pan';
     }
     if (e.pointerType === 'touch' && this.touches.has(e.pointerId)) {
       this.touches.set(e.pointerId, at(e));

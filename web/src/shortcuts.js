@@ -4,6 +4,7 @@ const plain = {
   b: 'tool.bone', o: 'tool.pose', l: 'selection.toggleClosed',
   delete: 'selection.delete', backspace: 'selection.delete',
   0: 'view.fit', f: 'view.fit', '+': 'view.zoomIn', '=': 'view.zoomIn', '-': 'view.zoomOut',
+  4: 'view.rotateLeft', 6: 'view.rotateRight', 5: 'view.resetRotation',
   escape: 'selection.clear', k: 'anim.play', ',': 'anim.prevFrame', '.': 'anim.nextFrame',
   '[': 'brush.smaller', ']': 'brush.larger', '{': 'brush.fainter', '}': 'brush.stronger', i: 'brush.eyedropper',
 };
