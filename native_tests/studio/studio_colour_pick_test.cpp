@@ -69,7 +69,7 @@ TEST(StudioColourPick, where_strokes_cross_the_topmost_gives_its_colour_at_any_z
   expectColour(pick(s, {200, 200}), 0, 0, 1, false);
   expectColour(pick(s, {130, 200}), 1, 0, 0, false);
   // Zoomed in 4x about the origin: the crossing is at (800, 800) CSS px.
-  ASSERT_TRUE(s.setView(0, 0, 4).ok());
+  ASSERT_TRUE(s.setView(0, 0, 4, 0).ok());
   expectColour(pick(s, {800, 800}), 0, 0, 1, false);
   expectColour(pick(s, {520, 800}), 1, 0, 0, false);
   EXPECT_EQ(pick(s, {760, 760}), std::nullopt) << "10 scene px off both lines is 40 CSS px at 4x";
