@@ -7,18 +7,24 @@ namespace ink::fit {
 
 Cubic fitWithTangents(const Vec2* p, const double* u, std::size_t n, Vec2 t0, Vec2 t1) {
   Vec2 a = p[0], d = p[n - 1];
-  double c00 = 0, c01 = 0, c11 = 0, x0 = 0, x1 = 0;
+  // The normal equations of the two tangent lengths, gathered as sums over the samples of the
+  // Bernstein weights and the residual vectors; the tangents enter once, at the end.
+  double s11 = 0, s12 = 0, s22 = 0;
+  Vec2 r1{0, 0}, r2{0, 0};
   for (std::size_t i = 1; i + 1 < n; ++i) {
     double t = u[i], s = 1.0 - t;
-    double b0 = s * s * s, b1 = 3 * s * s * t, b2 = 3 * s * t * t, b3 = t * t * t;
-    Vec2 a1 = t0 * b1, a2 = t1 * (-b2);  // p2 = d - alpha2 * t1
-    c00 += glm::dot(a1, a1);
-    c01 += glm::dot(a1, a2);
-    c11 += glm::dot(a2, a2);
-    Vec2 rest = p[i] - (a * (b0 + b1) + d * (b2 + b3));
-    x0 += glm::dot(a1, rest);
-    x1 += glm::dot(a2, rest);
+    double b1 = 3 * s * s * t, b2 = 3 * s * t * t;
+    Vec2 rest = p[i] - (a * (s * s * (1.0 + 2.0 * t)) + d * (t * t * (3.0 - 2.0 * t)));
+    s11 += b1 * b1;
+    s12 += b1 * b2;
+    s22 += b2 * b2;
+    r1 += b1 * rest;
+    r2 += b2 * rest;
   }
+  // p1 = a + alpha0 t0, p2 = d - alpha1 t1.
+  double c00 = s11 * glm::dot(t0, t0), c11 = s22 * glm::dot(t1, t1);
+  double c01 = -s12 * glm::dot(t0, t1);
+  double x0 = glm::dot(t0, r1), x1 = -glm::dot(t1, r2);
   double chord = glm::distance(a, d);
   double det = c00 * c11 - c01 * c01;
   double alpha0 = 0, alpha1 = 0;
