@@ -5,7 +5,7 @@
 namespace ink {
 
 /// Version of the fitting algorithm in core/stroke/; bump it when its output changes.
-inline constexpr int kFitterVersion = 1;
+inline constexpr int kFitterVersion = 2;
 
 struct FitSettings {
   double tolerance = 1.0;       // scene px: every sample lies within this of the curve

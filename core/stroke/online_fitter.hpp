@@ -65,12 +65,16 @@ class OnlineFitter {
  private:
   void accept(const Sample& s);
   void advance();
-  void extendTo(std::size_t e);
+  std::size_t extendTo(std::size_t e);
   bool fitTail(std::size_t e, Vec2 startTangent, Vec2 endTangent);
+  bool fitTailTo(std::size_t e);
+  bool oneSidedAt(std::size_t e) const;
+  bool splitBefore(std::size_t e);
   void commitGood(bool cornerAtEnd);
   Vec2 tailStartTangent() const;
-  Vec2 endTangentAt(std::size_t e) const;
   void appendFit(StrokePath& path, const fit::SegmentFit& f) const;
+  void appendProvisional(StrokePath& path, std::size_t first, std::size_t last, Vec2 t0,
+                         Vec2 t1) const;
 
   FitSettings settings_;
   PressureCurve pressure_;  // as the device has it (constant width without a pen)
@@ -85,6 +89,7 @@ class OnlineFitter {
   fit::CornerDetector corners_;
   std::size_t tailStart_ = 0;   // point index where the open tail starts
   std::size_t advanced_ = 0;    // settled points the greedy commit has passed over
+  std::size_t lastTried_ = 0;   // last point the tail was fitted to
   bool tailFree_ = true;        // tail start tangent free (stroke start or corner)
   Vec2 tailTangent_{1, 0};      // fixed start tangent otherwise (end tangent of the last commit)
   fit::SegmentFit good_;        // last fit of the tail within tolerance, ending at good_.last

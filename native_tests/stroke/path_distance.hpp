@@ -9,6 +9,26 @@
 
 namespace ink::test {
 
+// Nearest point on one segment by a scan and golden-section refinement: the check on
+// Cubic::nearestT, whose Newton search can settle in a far local minimum on a tiny or folded
+// segment and so report a sample further from the curve than it is.
+inline double scannedDistance(const Cubic& c, Vec2 q) {
+  constexpr int kScan = 64;
+  int best = 0;
+  double bestD = std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= kScan; ++k) {
+    double d = glm::distance(c.at(double(k) / kScan), q);
+    if (d < bestD) bestD = d, best = k;
+  }
+  double lo = double(std::max(0, best - 1)) / kScan, hi = double(std::min(kScan, best + 1)) / kScan;
+  const double g = 0.6180339887498949;
+  for (int it = 0; it < 60; ++it) {
+    double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+    if (glm::distance(c.at(a), q) < glm::distance(c.at(b), q)) hi = b; else lo = a;
+  }
+  return std::min(bestD, glm::distance(c.at(0.5 * (lo + hi)), q));
+}
+
 inline double distanceToPath(const StrokePath& path, Vec2 q) {
   if (path.segmentCount() == 0)
     return path.points.empty() ? std::numeric_limits<double>::infinity()
@@ -17,6 +37,13 @@ inline double distanceToPath(const StrokePath& path, Vec2 q) {
   for (std::size_t i = 0; i < path.segmentCount(); ++i) {
     Cubic c = path.segment(i);
     best = std::min(best, glm::distance(c.at(c.nearestT(q)), q));
+  }
+  // Only segments whose control points' box comes closer than that can hold a nearer point.
+  for (std::size_t i = 0; i < path.segmentCount(); ++i) {
+    Cubic c = path.segment(i);
+    Vec2 lo = c.p[0], hi = c.p[0];
+    for (const Vec2& p : c.p) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    if (glm::distance(glm::clamp(q, lo, hi), q) < best) best = std::min(best, scannedDistance(c, q));
   }
   return best;
 }

@@ -19,6 +19,9 @@ inline double tangentScale(double tolerance) { return std::max(2.0, 1.5 * tolera
 inline constexpr std::size_t kWindowPoints = 16;
 /// At most this many samples make one segment, which bounds the cost of refitting the tail.
 inline constexpr std::size_t kMaxSegmentPoints = 512;
+/// A growing tail is tried at about this many points along its length (every sample while it
+/// is shorter than twice this), which bounds the refits per sample.
+inline constexpr std::size_t kTriesPerTail = 16;
 /// Newton reparameterisation passes per segment fit (Schneider uses 4).
 inline constexpr int kReparameterisations = 4;
 
