@@ -12,6 +12,7 @@ namespace ink::io {
 using ink::kMaxNameBytes;  // every name, UTF-8 (core/doc/name_limit.hpp)
 inline constexpr std::size_t kMaxIdBytes = 256;     // every id, UTF-8
 inline constexpr int kMaxFitterVersion = 1'000'000'000;
+inline constexpr int kFirstFitterVersion = 1;  // what made a stroke saved without a version
 using ink::kMaxFrameCount;  // timeline length in frames (core/anim/timeline.hpp)
 inline constexpr int kMaxDeformCells = 32;          // lattice cells per axis
 inline constexpr int kMaxDeformSegments = 64;       // corresponding pieces of the two strokes

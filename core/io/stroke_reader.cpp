@@ -8,6 +8,9 @@ bool ProjectReader::readStroke(Stroke& s, std::size_t index, IdIndex& ids, const
   static constexpr std::string_view kNames[] = {"id", "device", "closed", "style",
                                                 "fit", "path", "samples", "visible", "flow"};
   if (!expectKind(JsonKind::Object, "a stroke object")) return false;
+  // A stroke that does not say which fitter made its curve was made by the first one, not by
+  // whatever fitter reads the file today.
+  s.fit.fitterVersion = kFirstFitterVersion;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
     switch (field) {

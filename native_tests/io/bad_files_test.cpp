@@ -185,9 +185,32 @@ TEST(ProjectFiles, optional_fields_take_their_defaults) {
   EXPECT_EQ(s.device, Device::Pen);
   EXPECT_FALSE(s.closed);
   EXPECT_EQ(s.style, StrokeStyle{});
-  EXPECT_EQ(s.fit, FitSettings{});
+  FitSettings firstFitter;
+  firstFitter.fitterVersion = io::kFirstFitterVersion;  // the format's default, not today's fitter
+  EXPECT_EQ(s.fit, firstFitter);
   EXPECT_TRUE(s.samples.empty());
   EXPECT_EQ(d.nextId, 2u) << "nextId defaults past the ids in use";
+}
+
+TEST(ProjectFiles, a_stroke_of_an_older_fitter_keeps_its_version_and_its_curve) {
+  // Samples on a straight line under a curve no fitter would make of them: what is drawn is the
+  // stored curve, never a silent refit by today's fitter.
+  std::string fields = R"("path":{"points":[0,0,5,-4,-2,7,3,3],"widths":[1,1,1,1],"alphas":[1,1,1,1]},)"
+                       R"("samples":[0,0,0.5,0,0,0,1,1,0.5,0,0,4,2,2,0.5,0,0,8,3,3,0.5,0,0,12])";
+  for (std::string fit : {R"(,"fit":{"tolerance":1,"fitterVersion":1})", ""}) {
+    LoadResult r = loadProject(project(stroke(fields + fit, false)));
+    ASSERT_TRUE(r.ok()) << r.error();
+    const Stroke& s = r.value().strokes[0];
+    EXPECT_EQ(s.fit.fitterVersion, 1);
+    EXPECT_NE(s.fit.fitterVersion, kFitterVersion);
+    ASSERT_EQ(s.path.points.size(), 4u);
+    EXPECT_EQ(s.path.points[1], (Vec2{5, -4})) << "the stored curve, not a refit";
+    EXPECT_EQ(s.path.points[2], (Vec2{-2, 7}));
+    Document back = r.value();
+    LoadResult again = loadProject(saveProject(back));
+    ASSERT_TRUE(again.ok()) << again.error();
+    EXPECT_EQ(again.value().strokes[0].fit.fitterVersion, 1) << "saving does not restamp it";
+  }
 }
 
 TEST(ProjectFiles, next_id_that_would_reuse_an_id_is_raised_on_load) {

@@ -12,8 +12,13 @@
 namespace ink::test {
 
 namespace {
+// The example files under native_tests/data were written when the fitter was version 1, and a
+// stroke keeps the version that made its curve.
+constexpr int kExampleFitter = 1;
+
 Stroke penStroke() {
   Stroke s;
+  s.fit.fitterVersion = kExampleFitter;
   s.id = "s1";
   s.device = Device::Pen;
   for (int i = 0; i < 10; ++i)
@@ -31,6 +36,7 @@ Stroke penStroke() {
 
 Stroke dot() {
   Stroke s;
+  s.fit.fitterVersion = kExampleFitter;
   s.id = "s2";
   s.samples = {{100, 200, 0.5f, 0, 0, 0}};
   s.path.points = {{100, 200}};
@@ -41,6 +47,7 @@ Stroke dot() {
 
 Stroke closedFilledMouseStroke() {
   Stroke s;
+  s.fit.fitterVersion = kExampleFitter;
   s.id = "outline-of-the-head";
   s.device = Device::Mouse;
   s.closed = true;
@@ -55,6 +62,7 @@ Stroke closedFilledMouseStroke() {
 
 Stroke touchStrokeWithoutSamples() {
   Stroke s;
+  s.fit.fitterVersion = kExampleFitter;
   s.id = "s7";
   s.device = Device::Touch;
   s.path.points = {{-1e9, 1e9}, {-5.5, 3}, {7, 8}, {1e9, -1e9}};
@@ -77,6 +85,7 @@ namespace {
 // A curve of `segments` cubic segments (0: a dot) with binary-fraction coordinates.
 Stroke curve(const std::string& id, int segments, double x, double y, bool visible = true) {
   Stroke s;
+  s.fit.fitterVersion = kExampleFitter;
   s.id = id;
   s.visible = visible;
   for (int i = 0; i <= 3 * segments; ++i) {

@@ -9,6 +9,7 @@ namespace ink::test {
 namespace {
 Stroke looseCurve(double x) {
   Stroke s;
+  s.fit.fitterVersion = 1;  // written into the example files by fitter 1, as the other strokes
   s.id = "s33";
   for (int i = 0; i <= 3; ++i) {
     s.path.points.push_back({x + 2.5 * i, 40 - 0.5 * i});
