@@ -1,6 +1,7 @@
 // Online fitting budgets: mean and worst time per sample on 2,000-sample strokes (one add() per
 // sample, current() once per 4 samples as an animation frame would), and the economy of the
-// online fit against the whole-stroke batch fit on the recorded corpus.
+// online fit against the whole-stroke batch fit on the recorded corpus and on corner-heavy and
+// noisy strokes (lettering, zig-zags, stars, hatching), at the brush panel's tolerances.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "bench/harness.hpp"
 #include "core/stroke/online_fitter.hpp"
+#include "native_tests/support/corner_strokes.hpp"
 #include "native_tests/support/corpus.hpp"
 
 namespace ink::bench {
@@ -68,6 +70,13 @@ std::vector<Sample> repeatedTo(const std::vector<Sample>& stroke, std::size_t n)
   return out;
 }
 
+const std::vector<Sample>& cornerStroke(const std::string& name) {
+  for (const auto& stroke : test::cornerStrokes())
+    if (stroke.name == name) return stroke.samples;
+  static const std::vector<Sample> none;
+  return none;
+}
+
 Register online("fit.online", [](std::vector<Figure>& out) {
   Timing t = timeOnline(test::longStroke(2000));
   out.push_back({"fit.online.long2000.mean_per_sample", t.meanPerSample, "us",
@@ -83,18 +92,48 @@ Register online("fit.online", [](std::vector<Figure>& out) {
     out.push_back({"fit.online." + name + ".worst_sample", c.worstSample, "us",
                    "slowest single add() (+ frame current(), or finish())"});
   }
+  for (const char* name : {"zigzagNoisy", "W", "starNoisy", "hatchingNoisy"}) {
+    Timing c = timeOnline(repeatedTo(cornerStroke(name), 2000));
+    out.push_back({std::string("fit.online.") + name + ".mean_per_sample", c.meanPerSample, "us",
+                   "corner stroke (test::cornerStrokes) repeated to 2000 samples"});
+    out.push_back({std::string("fit.online.") + name + ".worst_sample", c.worstSample, "us",
+                   "slowest single add() (+ frame current(), or finish())"});
+  }
 });
 
 Register economy("fit.economy", [](std::vector<Figure>& out) {
-  for (const auto& name : test::drawnStrokeNames()) {
-    const auto& samples = test::corpus().at(name);
-    OnlineFitter fitter(FitSettings{}, PressureCurve{}, Device::Pen);
+  auto ratio = [](const std::vector<Sample>& samples, double tolerance) {
+    FitSettings settings;
+    settings.tolerance = tolerance;
+    OnlineFitter fitter(settings, PressureCurve{}, Device::Pen);
     for (const Sample& s : samples) fitter.add(s);
     fitter.finish();
-    std::size_t batch =
-        fitBatch(samples, FitSettings{}, PressureCurve{}, Device::Pen).segmentCount();
-    out.push_back({"fit.economy." + name, double(fitter.committedSegments()) / double(batch),
-                   "ratio", "online/batch segment count at tolerance 1 (budget <= 1.25)"});
+    std::size_t batch = fitBatch(samples, settings, PressureCurve{}, Device::Pen).segmentCount();
+    return double(fitter.committedSegments()) / double(batch);
+  };
+  for (const auto& name : test::drawnStrokeNames())
+    out.push_back({"fit.economy." + name, ratio(test::corpus().at(name), 1.0), "ratio",
+                   "online/batch segment count at tolerance 1 (budget <= 1.25)"});
+  for (const auto& stroke : test::cornerStrokes())
+    out.push_back({"fit.economy.sharp." + stroke.name, ratio(stroke.samples, 1.0), "ratio",
+                   "the same, corner stroke (test::cornerStrokes) at tolerance 1"});
+  // Over the brush panel's slider, 0.1 (min) .. 5 (max) px: the worst and the mean ratio of the
+  // corner strokes.
+  for (double tolerance : {0.1, 0.25, 0.5, 1.0, 2.0, 3.5, 5.0}) {
+    double worst = 0, sum = 0;
+    for (const auto& stroke : test::cornerStrokes()) {
+      double r = ratio(stroke.samples, tolerance);
+      worst = std::max(worst, r);
+      sum += r;
+    }
+    char tol[16];
+    std::snprintf(tol, sizeof tol, "%g", tolerance);
+    std::string at = std::string("at tolerance ") + tol + " (budget <= 1.25)";
+    out.push_back({std::string("fit.economy.sharp.worst.tol") + tol, worst, "ratio",
+                   "worst online/batch ratio of the corner strokes " + at});
+    out.push_back({std::string("fit.economy.sharp.mean.tol") + tol,
+                   sum / double(test::cornerStrokes().size()), "ratio",
+                   "mean online/batch ratio of the corner strokes " + at});
   }
 });
 
