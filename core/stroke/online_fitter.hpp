@@ -5,19 +5,24 @@
 // Greedy and incremental, in the manner of Schneider's least-squares fit with Newton
 // reparameterisation. The open tail segment runs from the end of the committed curve to the
 // newest sample. Each sample whose corner status is settled (the line has gone a few px past
-// it, see fit/corners.hpp) extends the tail by one: the tail is refitted with its start tangent
-// fixed and its end tangent estimated at that sample, and it keeps growing as long as every
-// sample of it stays within tolerance. When it cannot, the last good fit is committed and a new
-// tail starts at its end with exactly that end tangent (G1). A settled corner ends a segment,
-// and the next starts with a free tangent; so does a join where even a tail of three samples
-// or a few px cannot follow the G1 tangent (the turn was sharper than the corner scale shows).
-// Committed segments never change, so what the animator sees only changes at the tip of the
-// line.
+// it, see fit/corners.hpp) may extend the tail: the tail is refitted with its start tangent
+// fixed and its end tangent estimated at that sample (central; one-sided where the central one
+// fails, as it does just before a corner, and at a corner), and it keeps growing as long as
+// every sample of it stays within tolerance. A long tail is tried only every 1/16 of its length.
+// A failure is not final: the tail is given up only when it has failed for three corner scales
+// past its last good fit; that fit is committed and a new tail starts at its end with exactly
+// that end tangent (G1). A settled corner ends a segment, and the next starts with a free
+// tangent; a corner the tail cannot reach splits it at its worst sample rather than leave a stub
+// before the corner; a join where even a tail of three samples or a few px cannot follow the G1
+// tangent becomes a corner too (the turn was sharper than the corner scale shows). Committed
+// segments never change, so what the animator sees only changes at the tip of the line.
 //
 // Why it is stable: a commit depends only on settled samples, and a settled sample's corner
-// status, tangent and the samples around it never change as more samples arrive. Everything is
-// computed relative to the first sample, so enormous coordinates keep their precision. A tail
-// holds at most fit::kMaxSegmentPoints samples, so one sample costs O(that) at worst.
+// status, tangent and the samples around it never change as more samples arrive; which samples
+// are tried, how far past a failure the tail looks and where it splits follow from those and the
+// tail's own length. Everything is computed relative to the first sample, so enormous coordinates
+// keep their precision. A tail holds at most fit::kMaxSegmentPoints samples, and giving one up
+// replays at most the few dozen samples it looked ahead, so one sample costs O(that) at worst.
 //
 // Widths and opacities come from pressure through the pressure curve (a mouse or touch stroke
 // has constant width) and are fitted per segment as 1D cubics over the same parameters.
