@@ -26,6 +26,7 @@ import { ExportDialog } from './export/export_dialog.js';
 import { goOffline } from './offline.js';
 import { shortcutsHelp } from './shortcuts_help.js';
 import { commandForKey } from './shortcuts.js';
+import { ShortcutsSheet } from './shortcuts_sheet.js';
 import { StatusLine } from './status.js';
 import { Studio } from './studio.js';
 import { trackCanvasSize, ViewController } from './view.js';
@@ -114,6 +115,9 @@ async function start() {
     'brush.fainter': () => brushPanel.stepOpacity(-1), 'brush.stronger': () => brushPanel.stepOpacity(1),
     'brush.eyedropper': () => (eyedropper.armed ? eyedropper.cancel() : eyedropper.arm()),
   });
+  const sheet = new ShortcutsSheet(byId('shortcuts-sheet'));
+  sheet.bind(byId('shortcuts-button'));
+  commands['help.shortcuts'] = () => sheet.toggle();
   bindShortcuts(commands, commandForKey);
   files.acceptDrops(document.body, document.body);
 

@@ -87,3 +87,25 @@ test('colours in 0..1 become #rrggbb, out of range clamped', () => {
   assert.equal(rgbToHex(1, 0.5, 0), '#ff8000');
   assert.equal(rgbToHex(-1, 2, NaN), '#00ff00');
 });
+
+test('every shortcut in the one table does what the ? sheet says, and no key means two things', async () => {
+  const { SHORTCUTS, commandForKey, shortcutSections } = await import('../src/shortcuts.js');
+  const seen = new Map();
+  for (const s of SHORTCUTS.filter((x) => x.key)) {
+    const ctrl = (s.mod ?? '').includes('ctrl'), shift = (s.mod ?? '').includes('shift') || s.shift === true;
+    assert.equal(commandForKey({ key: s.key, code: '', ctrlKey: ctrl, metaKey: false, shiftKey: shift, altKey: false }), s.command, `${s.mod ?? ''} ${s.key}`);
+    const combo = `${s.mod ?? ''} ${s.key}`;
+    assert.ok(!seen.has(combo) || seen.get(combo) === s.command, `${combo} means ${seen.get(combo)} and ${s.command}`);
+    seen.set(combo, s.command);
+  }
+  const listed = shortcutSections().flatMap((sec) => sec.rows);
+  assert.equal(listed.length, SHORTCUTS.filter((s) => s.keys).length, 'the sheet lists every row of the table');
+  for (const r of listed) assert.ok(r.what.length > 0, `${r.keys} says what it does`);
+  // Each command of the table is listed on a row (its own or the row above it).
+  let lastListed = null;
+  for (const s of SHORTCUTS) { if (s.keys) lastListed = s; else if (s.key) assert.equal(s.section, lastListed.section, `${s.key} sits under a listed row`); }
+  assert.equal(commandForKey({ key: 'p', altKey: true }), null, 'Alt is the oversketch modifier');
+  assert.equal(commandForKey({ key: '=', ctrlKey: true }), null, 'Ctrl+= stays the browser zoom');
+  assert.equal(commandForKey({ key: 'ü', code: 'BracketLeft' }), 'brush.smaller', 'the bracket key on another layout');
+  assert.equal(commandForKey({ key: 'Ü', code: 'BracketLeft', shiftKey: true }), 'brush.fainter');
+});
