@@ -82,6 +82,9 @@ test('keys on the yaw at frames 0 and 23 play from the front to the side extreme
   await typeValue('tl-frame', 0);
   if ((await byTestId('tl-loop').getAttribute('aria-pressed')) === 'true') await byTestId('tl-loop').click();
   await studio.call((ib) => ib.setOutput({ safeArea: false }));
+  // At 12 fps the 24 frames take 2 s, so shots a screenshot's time apart (slow on a loaded
+  // machine) still land on different frames.
+  await byTestId('tl-fps').selectOption('12');
   await byTestId('tl-play').click();
   await unscaled();
   const shots = [];

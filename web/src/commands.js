@@ -38,6 +38,8 @@ export function bindShortcuts(commands, commandForKey) {
       (t.tagName === 'INPUT' && !/^(range|checkbox|color|button)$/.test(t.type)));
     const name = commandForKey(e);
     if (!name || (typing && !(e.ctrlKey || e.metaKey))) return;
+    // A dialog open (the ? sheet, Export) has the keys: Escape closes it, the rest wait for it.
+    if (document.querySelector('dialog[open]') && name !== 'help.shortcuts') return;
     e.preventDefault();
     commands[name]?.();
   });

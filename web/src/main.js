@@ -83,7 +83,7 @@ async function start() {
   for (const panel of [brushPanel, recents, tips, groups, deform, models, sliders, sorting, timeline, skeleton, bonePose]) {
     studio.onFrame((state, changed) => panel.refresh(state, changed));
   }
-  let hinted = 0;
+  let hinted = -Infinity;  // the first refusal always says why, however soon after the page opened
   // The core says why the pen can do nothing here; once every few seconds is enough.
   studio.onRefusedDrawing = (why) => {
     if (performance.now() - hinted < 3000) return;

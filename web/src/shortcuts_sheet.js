@@ -26,7 +26,7 @@ export class ShortcutsSheet {
     const sections = shortcutSections().map((s) => el('section', { class: 'sheet-section' },
       el('h3', {}, s.name),
       el('table', {}, el('tbody', {}, ...s.rows.map((r) => el('tr', {},
-        el('th', { scope: 'row' }, ...r.keys.split(/(\s*(?:,|\/|or)\s+)/).map((part, i) => (i % 2 ? part : el('kbd', {}, part)))),
+        el('th', { scope: 'row' }, ...r.keys.split(/(?<=\S)(\s\/\s|,\s|\sor\s)(?=\S)/).map((part, i) => (i % 2 ? part : el('kbd', {}, part)))),
         el('td', {}, r.what)))))));
     const close = el('button', { testid: 'shortcuts-close', onclick: () => this.dialog.close() }, 'Close');
     this.dialog.replaceChildren(el('h2', {}, 'Shortcuts'), el('div', { class: 'sheet-grid' }, ...sections),
