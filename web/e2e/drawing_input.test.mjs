@@ -202,3 +202,25 @@ test('recent colours: the colours drawn with and picked, newest first; a click u
   await shot('recent_colours_after_reload.png');
   assert.deepEqual(studio.errors, []);
 });
+
+test('? opens the sheet of every shortcut, keys wait while it is open, Escape puts it away', async () => {
+  const sheet = studio.page.getByTestId('shortcuts-sheet');
+  await studio.page.locator('body').click({ position: { x: 5, y: 790 } });  // focus off any button
+  await studio.page.keyboard.press('?');
+  assert.equal(await sheet.evaluate((d) => d.open), true);
+  const rows = await sheet.locator('tr').count();
+  const listed = await studio.page.evaluate(async () => (await import('/web/src/shortcuts.js')).SHORTCUTS.filter((s) => s.keys).length);
+  assert.equal(rows, listed, 'one row per entry of the table');
+  assert.match(await sheet.textContent(), /eyedropper.*close the selected strokes/s);
+  const tool = await studio.call((ib) => ib.getTool());
+  await studio.page.keyboard.press('e');
+  assert.equal(await studio.call((ib) => ib.getTool()), tool, 'a tool key waits while the sheet is open');
+  await shot('shortcuts_sheet.png');
+  await studio.page.keyboard.press('Escape');
+  assert.equal(await sheet.evaluate((d) => d.open), false);
+  await studio.page.getByTestId('shortcuts-button').click();
+  assert.equal(await sheet.evaluate((d) => d.open), true, 'the top bar button opens it too');
+  await studio.page.getByTestId('shortcuts-close').click();
+  assert.equal(await sheet.evaluate((d) => d.open), false);
+  assert.deepEqual(studio.errors, []);
+});

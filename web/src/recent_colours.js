@@ -36,7 +36,9 @@ export class RecentColours {
     };
     this.row.addEventListener('click', (e) => {
       const hex = e.target.closest('[data-colour]')?.dataset.colour;
-      if (hex) this.panels.setBrush({ color: hex });
+      if (!hex) return;
+      this.panels.setBrush({ color: hex });
+      this.#mark();  // at once: the animator sees which swatch is the brush's before the next frame
     });
     this.#render();
   }
