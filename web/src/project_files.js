@@ -4,12 +4,13 @@
 import { projectBytesFor, projectTextOf } from './project_bytes.js';
 
 export const EXAMPLES = [
-  { title: 'Bouncing ball (extremes)', url: 'examples/bouncing-ball.inkbetween.json' },
+  { title: 'Bouncing ball: squash and stretch, five bounces', url: 'examples/bouncing-ball.inkbetween.json' },
   { title: 'House: four extremes, camera orbit', url: 'examples/house.inkbetween.json' },
-  { title: 'Head turning to profile', url: 'examples/head.inkbetween.json' },
+  { title: 'Head turning to profile, both ways', url: 'examples/head.inkbetween.json' },
   { title: 'Butterfly: paint and air brushes, wings flapping', url: 'examples/butterfly.inkbetween.json' },
   { title: 'Hand turning over (skeleton, fingers in front of and behind the palm)', url: 'examples/hand.inkbetween.json' },
   { title: 'Runner: skeleton, far limbs behind the body', url: 'examples/runner.inkbetween.json' },
+  { title: 'Airplane: eight views round, flying a circuit (dissertation figs. 3.10-3.11)', url: 'examples/airplane.inkbetween.json' },
 ];
 
 const kept = () => ({ ok: false, error: 'the open project was kept' });

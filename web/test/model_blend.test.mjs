@@ -164,7 +164,9 @@ test('the project saves the model, scene and keys and loads back to the same ani
 test('the shipped 2.5D examples open, and their keyed frames show their extremes', async () => {
   const { readFileSync } = await import('node:fs');
   const { root } = await import('./support/load_core.mjs');
-  const cases = { house: [[0, [0, 0]], [18, [30, 0]], [36, [30, 45]], [54, [0, 45]]], head: [[0, [0, 0]], [20, [45, 0]], [32, [90, 0]]] };
+  const cases = { house: [[0, [0, 0]], [18, [30, 0]], [36, [30, 45]], [54, [0, 45]]], // The head turns both ways now (front, three-quarter and profile on either side): 45 and 315
+    // are halfway through its eased turns.
+    head: [[0, [0, 0]], [12, [45, 0]], [18, [90, 0]], [50, [315, 0]], [56, [270, 0]]] };
   for (const [name, checks] of Object.entries(cases)) {
     ok(core.loadProject(readFileSync(`${root}public/examples/${name}.inkbetween.json`, 'utf8')), name);
     const m = core.modelInfo(core.models()[0].id);

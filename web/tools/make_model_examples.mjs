@@ -1,9 +1,9 @@
 // Regenerates the 2.5D examples in public/examples/ through the wasm core (after building the
 // app module): `node web/tools/make_model_examples.mjs`.
 // - house: a gabled house with four extremes at (Y, X) = (0, 0), (0, 45), (30, 0), (30, 45)
-//   and a camera orbiting from one corner of that grid to the next;
-// - head: a head turning from the front to profile through extremes at Y = 0, 45 and 90, the
-//   far eye and ear hidden when they pass behind the head, the near ear coming in front of it.
+//   and a camera orbiting from one corner of that grid to the next.
+// (The head, the ball and the airplane have generators of their own: make_head_example.mjs,
+// make_ball_example.mjs, make_airplane_example.mjs.)
 // Each extreme is drawn with synthetic pen strokes (so its curves are fitted by the core, as a
 // hand-drawn one would be) along the outlines of a simple 3D shape seen from that angle; the
 // curves get the same ids in every extreme, visibility and drawing order from the 3D facing
@@ -140,64 +140,6 @@ function house() {
   return modelProject('house', { id: 'house', name: 'house', blend: 'linear', channels: CHANNELS, parts, extremes });
 }
 
-// ---- The head ----
-function ellipse3d(c, ax, ay, n = 40) {
-  return Array.from({ length: n }, (_, i) => {
-    const a = (2 * Math.PI * i) / n;
-    return c.map((v, k) => v + ax[k] * Math.cos(a) + ay[k] * Math.sin(a));
-  });
-}
-
-function headCurves(yaw) {
-  const v = view(yaw, 0);
-  const rx = 105 + 12 * Math.sin(rad(yaw));
-  const outline = Array.from({ length: 48 }, (_, i) => {
-    const a = (2 * Math.PI * i) / 48;
-    return [CENTRE[0] + rx * Math.cos(a), CENTRE[1] + 140 * Math.sin(a) + (Math.sin(a) > 0 ? 12 * Math.sin(a) ** 4 : 0)];
-  });
-  const part = (id, pts3, extra) => {
-    const projected = pts3.map(v.project);
-    const depth = projected.reduce((s, p) => s + p[2], 0) / projected.length;
-    return { id, points: projected, depth, ...extra };
-  };
-  const ear = (side) => ellipse3d([side * 104, 5, 8], [side * 14, 0, 0], [0, 30, 0], 32)
-    .map(([x, y, z], i, all) => [x, y, z + 16 * Math.sin((2 * Math.PI * i) / all.length)]);
-  const eye = (side) => ellipse3d([side * 40, -18, -92], [13, 0, -side * 4], [0, 8, 0], 28);
-  const curves = [
-    { id: 'head', points: outline, depth: 0, closed: true, colour: '#3a2a22', fill: '#f6d7bd', width: 4 },
-    part('ear-right', ear(-1), { closed: true, colour: '#3a2a22', fill: '#efc6a6', width: 3 }),
-    part('ear-left', ear(1), { closed: true, colour: '#3a2a22', fill: '#efc6a6', width: 3 }),
-    part('eye-right', eye(-1), { closed: true, colour: '#1c1c22', fill: '#3b2f2a', width: 2.5 }),
-    part('eye-left', eye(1), { closed: true, colour: '#1c1c22', fill: '#3b2f2a', width: 2.5 }),
-    part('nose', [[0, -12, -104], [0, 18, -116], [0, 34, -124], [-10, 40, -110]], { closed: false, colour: '#3a2a22', width: 3 }),
-    part('mouth', Array.from({ length: 13 }, (_, i) => { const t = i / 12 - 0.5; return [t * 64, 72 + 10 * (1 - 4 * t * t), -88 + 30 * t * t]; }),
-      { closed: false, colour: '#8d3b34', width: 3 }),
-  ];
-  for (const c of curves) {
-    if (c.id.startsWith('ear')) {
-      c.visible = c.depth < 40;
-      c.depth = c.depth < -30 ? -200 : 200;  // a near ear covers the head, a side or far one is behind it
-    } else if (c.id.startsWith('eye')) {
-      c.visible = c.depth < 20;
-      c.depth = -100;
-    } else if (c.id !== 'head') {
-      c.visible = true;
-      c.depth = -150;
-    } else c.visible = true;
-  }
-  return curves;
-}
-
-function head() {
-  const extremes = [0, 45, 90].map((yaw, i) => extreme(`e${i + 1}`, [yaw, 0], headCurves(yaw), (x) => x.depth));
-  const parts = [
-    { id: 'face', name: 'face', curves: ['head', 'nose', 'mouth'] },
-    { id: 'eyes', name: 'eyes', curves: ['eye-right', 'eye-left'] },
-    { id: 'ears', name: 'ears', curves: ['ear-right', 'ear-left'] },
-  ];
-  return modelProject('head', { id: 'head', name: 'head', blend: 'linear', channels: CHANNELS, parts, extremes });
-}
-
 function keys(object, property, frames) {
   for (const [frame, value, interpolation = 'ease'] of frames) {
     if (!core.setKey(object, property, frame, value, interpolation, 0, 0, 0)) throw new Error(core.lastError());
@@ -243,11 +185,4 @@ function write(name, extra) {
   }
   for (const [property, list] of Object.entries(track)) keys('camera', property, [...list, [71, list[0][1], 'linear']]);
   write('house', '(camera orbit)');
-}
-
-// The head: the instance turns from the front (Y 0) to profile (Y 90) and back.
-{
-  const inst = open(head());
-  keys(inst, 'yaw', [[0, 0, 'hold'], [8, 0, 'ease'], [32, 90, 'hold'], [44, 90, 'ease'], [68, 0]]);
-  write('head', '(turn)');
 }
