@@ -8,7 +8,7 @@
 // continuity -1: a corner with twice the chord's speed, which makes each arc a parabola, as
 // gravity does); the squash channel stretches it through each fall, squashes it on the frame of
 // contact and stretches it again as it leaves. A shadow (a model whose "height" channel shrinks
-// and fades it) follows it on the floor. The camera at rest frames the floor and every bounce.
+// and fades it) follows it on the floor. The camera at rest frames the floor (to the frame's edges) and every bounce.
 import { loadCore } from '../test/support/load_core.mjs';
 import { CHANNELS, extreme, keys, modelProject, open, write } from './model_drawing.mjs';
 
@@ -53,8 +53,8 @@ const floor = {
   id: 'floor', name: 'floor', blend: 'linear', channels: CHANNELS,
   parts: [{ id: 'floor-part', name: 'floor', curves: ['floor', 'floor-line'] }],
   extremes: [extreme(core, 'floor-extreme', [0, 0], [
-    { id: 'floor', points: [[-20, 0], [1300, 0], [1300, 130], [-20, 130]], closed: true, colour: '#e9e4dc', fill: '#efebe4', width: 1, depth: 1 },
-    { id: 'floor-line', points: Array.from({ length: 45 }, (_, i) => [-20 + 30 * i, 1.5 * Math.sin(i * 0.9)]), closed: false, colour: '#6b6f78', width: 3, depth: 0 },
+    { id: 'floor', points: [[0, 0], [1280, 0], [1280, 720 - FLOOR], [0, 720 - FLOOR]], closed: true, colour: '#e9e4dc', fill: '#efebe4', width: 1, depth: 1 },
+    { id: 'floor-line', points: Array.from({ length: 65 }, (_, i) => [20 * i, 1.5 * Math.sin(i * 0.9)]), closed: false, colour: '#6b6f78', width: 3, depth: 0 },
   ])],
 };
 
