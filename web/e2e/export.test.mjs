@@ -14,7 +14,7 @@ let run, studio, page;
 before(async () => { run = await startStudio({ width: 1100, height: 900 }); studio = run.studio; page = studio.page; });
 after(async () => { await run?.close(); });
 
-const EXAMPLES = ['bouncing-ball', 'house', 'head', 'butterfly', 'hand', 'runner'];
+const EXAMPLES = ['bouncing-ball', 'house', 'head', 'butterfly', 'hand', 'runner', 'airplane'];
 const bytesOf = (r) => new Uint8Array(Buffer.from(r.base64, 'base64'));
 const exportFile = (options) => studio.call((ib, o) => ib.exportFile(o), options);
 const open = async (i) => {
@@ -167,10 +167,9 @@ test('every format from every shipped example decodes again to the player\'s fra
     for (const p of pngs) assert.ok(p.ok, `${stem}: ${p.error}`);
     const frame0 = decodePng(Buffer.from(pngs[0].base64, 'base64'));
     assert.deepEqual([frame0.width, frame0.height], [1280, 720], `${stem}: PNG at the output size`);
-    // The bouncing ball's key poses are drawn on the sketch layer, with no scene: it is handed in
-    // as a still, the same picture every frame.
-    const still = stem === 'bouncing-ball';
-    if (still) assert.ok(Buffer.from(bytesOf(pngs[0])).equals(Buffer.from(bytesOf(pngs[3]))), `${stem}: a still`);
+    // The bouncing ball was a still of its key poses on the sketch layer; it is a scene now whose
+    // ball falls from its first frame: frames 0 and 3 differ.
+    if (stem === 'bouncing-ball') assert.ok(!Buffer.from(bytesOf(pngs[0])).equals(Buffer.from(bytesOf(pngs[3]))), `${stem}: it plays`);
 
     const zip = await exportFile({ format: 'png-zip', frames: '0-3' });
     assert.ok(zip.ok, zip.error);

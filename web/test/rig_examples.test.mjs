@@ -57,7 +57,9 @@ function assertNoFlicker(frames, boneOf, name) {
 for (const name of ['hand', 'runner']) {
   test(`${name}: listed in the File menu, small, and unchanged by save -> load`, () => {
     assert.ok(EXAMPLES.some((e) => e.url === `examples/${name}.inkbetween.json`));
-    assert.ok(statSync(path(name)).size < 200_000, 'under 200 KB');
+    // The hand's fingers are jointed now (three phalanges, creases at each joint on the palm
+    // side, wrinkles on the back): about twice the curves of its first drawing, 154 KB then.
+    assert.ok(statSync(path(name)).size < 300_000, 'under 300 KB');
     const text = readFileSync(path(name), 'utf8');
     ok(core.loadProject(text));
     const saved = core.saveProject();

@@ -12,7 +12,8 @@
 import { writeFileSync } from 'node:fs';
 
 import { loadCore, root } from '../test/support/load_core.mjs';
-import { drawCurve, ellipse3d, faces, hull, rollQuat, stadium, viewAt } from './rig_drawing.mjs';
+import { drawCurve, ellipse3d, faces, rollQuat, stadium, viewAt } from './rig_drawing.mjs';
+import { ellipsoid, hull, outline, startAt, unionField } from './silhouette.mjs';
 
 const core = await loadCore();
 core.resize(1000, 700, 1);
@@ -22,70 +23,115 @@ const INK = '#3a2a22', SKIN = '#f4d3b8', SHADE = '#e2b597';
 // (docs/skeletons.md, placement). The front, a whole-model extreme, needs no turn.
 // A long lens (far camera, zoom 20: the z = 0 plane still at scale 1) so that every bone is seen
 // nearly head-on, as the extremes are drawn. The runner's looks straight ahead from the paper's
-// corner. The hand's stands 700 px right of it, turned 2 degrees back towards the paper (pictured
-// where it lies, within 0.5 px), so the hand is seen from a hair to its right: parts facing the
+// corner. The hand's stands 990 px right of it, turned 2.8 degrees back towards the paper (pictured
+// where it lies, within 0.5 px), and the hand is placed 290 px right (and 100 up) in the middle
+// of the shot, so it is seen from a hair to its right: parts facing the
 // viewer at yaw +0.7..1, never just below 360, where a blend of the extremes drawn for yaw 0..180
 // only gives the back view.
 const CAMERA = { position: [0, 0, -20000], orientation: [0, 0, 0], zoom: 20 };
-const HAND_CAMERA = { position: [700, 0, -20000], orientation: [-2.005, 0, 0], zoom: 20 };
+const HAND_CAMERA = { position: [990, 0, -20000], orientation: [-2.834, 0, 0], zoom: 20 };
+const HAND_PLACE = [290, -100, 0];  // the instance, so that the hand stands in the middle of the shot
 const CHANNELS = [
   { id: 'yaw', name: 'Y rotation', kind: 'yaw', min: 0, max: 360, default: 0 },
   { id: 'pitch', name: 'X rotation', kind: 'pitch', min: -90, max: 90, default: 0 },
 ];
 
 // ---- The hand (model px; the palm faces the viewer, fingers up, thumb on the viewer's right) ----
-const ELBOW = [350, 610, 0], WRIST = [350, 440, 0], KNUCKLE_Y = 350;
-const FINGERS = [  // x offset of the knuckle from the hand's axis, length
-  { name: 'index', dx: 28, length: 68 }, { name: 'middle', dx: 9, length: 76 },
-  { name: 'ring', dx: -10, length: 70 }, { name: 'little', dx: -28, length: 54 },
+const ELBOW = [350, 640, 0], WRIST = [350, 448, 0], KNUCKLE_Y = 352;
+const FINGERS = [  // x offset of the knuckle from the hand's axis, length, radius at the knuckle
+  { name: 'index', dx: 29, length: 74, radius: 10.5 }, { name: 'middle', dx: 9, length: 82, radius: 11 },
+  { name: 'ring', dx: -11, length: 76, radius: 10.5 }, { name: 'little', dx: -29, length: 60, radius: 9 },
 ];
-const THUMB = { head: [383, 418, -6], angle: -45, length: 50 };  // angle: world roll of the bone
+const THUMB = { head: [386, 424, -8], angle: -42, length: 58 };  // angle: world roll of the bone
+
+/// The outline of a chain of tapered phalanges seen in view `v`: each phalanx is the solid
+/// between two balls (joint to joint), their union traced with the joints' bumps, starting at
+/// the far end's tip.
+function digitOutline(v, joints, radii) {
+  const pieces = [];
+  for (let k = 0; k + 1 < joints.length; k++) {
+    pieces.push(hull([...ellipsoid(joints[k], [radii[k], radii[k], radii[k]], 16), ...ellipsoid(joints[k + 1], [radii[k + 1], radii[k + 1], radii[k + 1]], 16)]
+      .map((p) => v.project(p).slice(0, 2))));
+  }
+  const all = pieces.flat();
+  const box = [Math.min(...all.map((p) => p[0])), Math.min(...all.map((p) => p[1])), Math.max(...all.map((p) => p[0])), Math.max(...all.map((p) => p[1]))];
+  const tip = joints.at(-1), before = joints.at(-2);
+  const beyond = tip.map((t, i) => t + (t - before[i]) * 2);
+  return startAt(outline(unionField(pieces, 3), box, 1), v.project(beyond), { spacing: 2 });
+}
+
+/// A line across a digit at `at` (world), on the side of normal `n`, `r` to either side.
+const across = (at, dir, n, r) => {
+  const side = [dir[1] * n[2] - dir[2] * n[1], dir[2] * n[0] - dir[0] * n[2], dir[0] * n[1] - dir[1] * n[0]];
+  return Array.from({ length: 7 }, (_, i) => {
+    const t = (i / 6 - 0.5) * 1.5;
+    return at.map((a, k) => a + side[k] * r * t + n[k] * r * Math.sqrt(Math.max(0, 1 - t * t * 0.8)));
+  });
+};
 
 /// Part -> { head (world, rest), curves(view) -> [{id, points, closed, colour, fill, width, visible}] }.
 function handParts() {
+  const palmPlate = () => {
+    const plate = [];
+    for (const z of [-13, 13]) for (let i = 0; i < 28; i++) {
+      const t = (2 * Math.PI * i) / 28, [cx, cy] = [Math.cos(t), Math.sin(t)];
+      // Wider at the knuckles than at the wrist; the ball of the thumb swells its lower right.
+      const half = 40 - 7 * Math.max(0, cy) + (cx > 0 && cy > 0 ? 9 * Math.sin(Math.PI * cy) : 0);
+      plate.push([350 + half * Math.sign(cx) * Math.abs(cx) ** 0.45, 398 + 50 * Math.sign(cy) * Math.abs(cy) ** 0.45, z * (1 - 0.35 * cy * cy)]);
+    }
+    return plate;
+  };
   const parts = {
     forearm: {
       head: ELBOW,
       curves: (v) => [
-        { id: 'forearm', points: stadium(v.project(ELBOW), v.project(WRIST), 27), fill: SHADE, width: 3.5 },
-        { id: 'watch', points: ellipse3d([350, 492, 27], [13, 0, 0], [0, 10, 0]).map(v.project), fill: '#8fb3d9', width: 2.5,
+        { id: 'forearm', points: startAt(hull([...ellipsoid(ELBOW, [31, 31, 26], 20), ...ellipsoid(WRIST, [25, 25, 18], 20)]
+          .map((p) => v.project(p).slice(0, 2))), v.project([350, 700, 0])), fill: SHADE, width: 3.5 },
+        { id: 'watch', points: ellipse3d([350, 480, 20], [14, 0, 0], [0, 10, 0]).map(v.project), fill: '#8fb3d9', width: 2.5,
           visible: faces(v, [0, 0, 1]) },
       ],
     },
     palm: {
       head: WRIST,
-      curves: (v) => {
-        const plate = [];
-        for (const z of [-8, 8]) for (let i = 0; i < 24; i++) {
-          const t = (2 * Math.PI * i) / 24, [cx, cy] = [Math.cos(t), Math.sin(t)];
-          plate.push([350 + 37 * Math.sign(cx) * Math.abs(cx) ** 0.4, 395 + 46 * Math.sign(cy) * Math.abs(cy) ** 0.4, z]);
-        }
-        return [
-          { id: 'palm', points: hull(plate.map(v.project)), fill: SKIN, width: 3.5 },
-          { id: 'palm-crease', points: [[372, 372, -8], [352, 392, -8], [338, 418, -8], [336, 432, -8]].map(v.project), closed: false,
-            width: 2, visible: faces(v, [0, 0, -1]) },
-          { id: 'knuckles', points: [[320, 362, 8], [330, 356, 8], [340, 362, 8], [350, 356, 8], [360, 362, 8], [370, 356, 8], [380, 362, 8]]
-            .map(v.project), closed: false, width: 2, visible: faces(v, [0, 0, 1]) },
-        ];
-      },
+      curves: (v) => [
+        { id: 'palm', points: startAt(hull(palmPlate().map((p) => v.project(p).slice(0, 2))), v.project([350, 470, 0])), fill: SKIN, width: 3.5 },
+        { id: 'palm-crease', points: [[378, 374, -13], [358, 392, -13], [344, 416, -12], [342, 434, -10]].map(v.project), closed: false,
+          width: 2, visible: faces(v, [0, 0, -1]) },
+        { id: 'heart-line', points: [[314, 372, -13], [334, 378, -13], [356, 376, -13], [374, 366, -13]].map(v.project), closed: false,
+          width: 1.8, visible: faces(v, [0, 0, -1]) },
+        { id: 'knuckles', points: [[318, 360, 12], [328, 354, 13], [338, 360, 13], [348, 353, 13], [358, 360, 13], [368, 354, 13], [380, 361, 12]]
+          .map(v.project), closed: false, width: 2, visible: faces(v, [0, 0, 1]) },
+      ],
     },
   };
-  const digit = (name, head, dir, length, radius) => ({
+  // A digit: three phalanges (two for the thumb) tapering to the tip, creases across the palm
+  // side at each joint, a knuckle wrinkle on the back, the nail on the last phalanx.
+  const digit = (name, head, dir, length, radius, split) => ({
     head,
     curves: (v) => {
-      const tip = head.map((h, i) => h + dir[i] * length);
-      const nailAt = head.map((h, i) => h + dir[i] * (length - radius) + (i === 2 ? radius * 0.8 : 0));
-      const across = [-dir[1], dir[0], 0];
-      return [
-        { id: `finger-${name}`, points: stadium(v.project(head), v.project(tip), radius), fill: SKIN, width: 3 },
-        { id: `nail-${name}`, points: ellipse3d(nailAt, across.map((c) => c * radius * 0.55), dir.map((c) => c * radius * 0.7), 14).map(v.project),
+      let at = 0;
+      const joints = [head, ...split.map((f) => { at += f * length; return head.map((h, i) => h + dir[i] * at); })];
+      const radii = joints.map((_, k) => radius * (1 - 0.28 * (k / (joints.length - 1))));
+      const tip = joints.at(-1), rTip = radii.at(-1);
+      const nailAt = tip.map((h, i) => h - dir[i] * (rTip * 1.3) + (i === 2 ? rTip * 0.9 : 0));
+      const side = [-dir[1], dir[0], 0];
+      const out = [
+        { id: `finger-${name}`, points: digitOutline(v, joints, radii), fill: SKIN, width: 3 },
+        { id: `nail-${name}`, points: ellipse3d(nailAt, side.map((c) => c * rTip * 0.62), dir.map((c) => c * rTip * 0.95), 14).map(v.project),
           fill: '#fbe7da', width: 2, visible: faces(v, [0, 0, 1]) },
       ];
+      joints.slice(1, -1).forEach((j, k) => {
+        out.push({ id: `crease-${name}-${k + 1}`, points: across(j, dir, [0, 0, -1], radii[k + 1]).map(v.project), closed: false, width: 1.6,
+          visible: faces(v, [0, 0, -1]) });
+        out.push({ id: `wrinkle-${name}-${k + 1}`, points: across(j, dir, [0, 0, 1], radii[k + 1] * 0.7).map(v.project), closed: false, width: 1.4,
+          visible: faces(v, [0, 0, 1]) });
+      });
+      return out;
     },
   });
-  for (const f of FINGERS) parts[f.name] = digit(f.name, [350 + f.dx, KNUCKLE_Y, 0], [0, -1, 0], f.length, 9);
+  for (const f of FINGERS) parts[f.name] = digit(f.name, [350 + f.dx, KNUCKLE_Y, 0], [0, -1, 0], f.length, f.radius, [0.46, 0.3, 0.24]);
   const a = (THUMB.angle * Math.PI) / 180;
-  parts.thumb = digit('thumb', THUMB.head, [Math.cos(a), Math.sin(a), 0], THUMB.length, 10);
+  parts.thumb = digit('thumb', THUMB.head, [Math.cos(a), Math.sin(a), 0], THUMB.length, 11.5, [0.55, 0.45]);
   return parts;
 }
 
@@ -152,16 +198,18 @@ function handProject() {
   const tracks = [
     { object: 'i1', property: 'bone:b1.pitch', keys: [[0, 0, 'hold'], [6, 0, 'ease'], [40, -180, 'hold'], [47, -180]] },
     ...FINGERS.map((f, i) => ({ object: 'i1', property: `bone:b${3 + i}.yaw`,
-      keys: [[0, 25 + 2 * i, 'ease'], [22 + i, 70, 'hold'], [47, 70]] })),
+      // Nearly straight until the turn is under way, then each finger curls further than the
+      // one before it (a fan, not one slab, when the hand is edge-on).
+      keys: [[0, 12 + 2 * i, 'ease'], [12, 18 + 3 * i, 'ease'], [34 + 2 * i, 58 + 9 * i, 'hold'], [47, 58 + 9 * i]] })),
   ];
-  return project('hand', model, tracks, 48, HAND_CAMERA);
+  return project('hand', model, tracks, 48, HAND_CAMERA, HAND_PLACE);
 }
 
-function project(name, model, tracks, frameCount, camera = CAMERA) {
+function project(name, model, tracks, frameCount, camera = CAMERA, position = [0, 0, 0]) {
   return {
     format: 'inkbetween', version: 4, name, paper: [1, 1, 1, 1], nextId: 1000,
     sampleLayout: ['x', 'y', 'pressure', 'tiltX', 'tiltY', 'timeMs'], strokes: [], models: [model],
-    scene: { instances: [{ id: 'i1', model: model.id, position: [0, 0, 0], orientation: [0, 0, 0], channels: {} }],
+    scene: { instances: [{ id: 'i1', model: model.id, position, orientation: [0, 0, 0], channels: {} }],
       camera },
     timeline: { fps: 24, frameCount, tracks: tracks.map((t) => ({ ...t,
       keys: t.keys.map(([frame, value, interpolation = 'linear']) => ({ frame, value, interpolation })) })) },

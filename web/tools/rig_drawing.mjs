@@ -88,7 +88,7 @@ export function drawCurve(core, c) {
   core.setFill(Boolean(c.fill), ...(c.fill ? rgb(c.fill) : [1, 1, 1]), 1);
   core.setStabiliser(0);
   const q = new RecordQueue();
-  const samples = resample(c.points.map((p) => [p[0], p[1]]), c.closed, 5);
+  const samples = resample(c.points.map((p) => [p[0], p[1]]), c.closed, 6);
   samples.forEach(([x, y, p], i) => q.push(i ? Phase.Move : Phase.Down, 1, 0, x, y, p, 0, 0, i * 6));
   const [x, y, p] = samples.at(-1);
   q.push(Phase.Up, 1, 0, x, y, p, 0, 0, samples.length * 6);
