@@ -53,7 +53,8 @@ test('In-betweens: Smooth changes the head turning between its extremes, is save
   await studio.settle();
   const modelId = await studio.call((ib) => ib.models()[0].id);
   await byTestId(`model-${modelId}`).click();
-  assert.deepEqual(await studio.call((ib) => ib.modelInfo().extremes.map((e) => e.coords[0])), [0, 45, 90]);
+  // The head turns both ways: front, three-quarter and profile on either side.
+  assert.deepEqual(await studio.call((ib) => ib.modelInfo().extremes.map((e) => e.coords[0])), [0, 45, 90, 270, 315]);
   assert.equal(await byTestId('model-blend').inputValue(), 'linear');
   const shownAt = (yaw) => studio.call((ib, y) => {
     ib.setChannel('yaw', y);

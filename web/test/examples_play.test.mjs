@@ -178,3 +178,24 @@ test('airplane: eight views round; over the circuit it is seen from both sides, 
   const noseAt0 = shownAt(0).spinner.box[0], tailAt0 = shownAt(0).fin.box[2];
   assert.ok(noseAt0 > tailAt0, 'flies nose first, to the right');
 });
+
+test('hand: fingers taper to the tip and are jointed (creases on the palm side, wrinkles and nails on the back once turned)', () => {
+  ok(core.loadProject(text('hand')));
+  const front = shownAt(0);
+  for (const name of ['index', 'middle', 'ring', 'little']) {
+    const p = front[`finger-${name}`].points;
+    const xs = p.filter((_, k) => k % 2 === 0), ys = p.filter((_, k) => k % 2 === 1);
+    const [top, bottom] = [Math.min(...ys), Math.max(...ys)];
+    const widthAt = (y) => { const near = xs.filter((_, i) => Math.abs(ys[i] - y) < 4); return Math.max(...near) - Math.min(...near); };
+    const tip = widthAt(top + 0.15 * (bottom - top)), base = widthAt(top + 0.85 * (bottom - top));
+    assert.ok(tip < 0.85 * base, `front: ${name} tapers (${tip.toFixed(1)} px near the tip, ${base.toFixed(1)} at the knuckle)`);
+    assert.ok(bottom - top > 2.5 * base, `front: ${name} is long and thin, not a capsule (${(bottom - top).toFixed(0)} x ${base.toFixed(0)})`);
+    for (const k of [1, 2]) assert.ok(shows(front, `crease-${name}-${k}`), `front: ${name}'s crease ${k} shows`);
+    assert.ok(gone(front, `nail-${name}`), `front: ${name}'s nail is on the back`);
+  }
+  const back = shownAt(47);
+  for (const name of ['index', 'middle', 'ring', 'little']) {
+    assert.ok(shows(back, `nail-${name}`) && shows(back, `wrinkle-${name}-1`), `back: ${name}'s nail and wrinkle show`);
+    assert.ok(gone(back, `crease-${name}-1`), `back: ${name}'s crease is on the palm side`);
+  }
+});
