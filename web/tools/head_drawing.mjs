@@ -117,7 +117,7 @@ export function headCurves(yaw) {
   const flat = (pts) => pts.map((p) => v.project(p).slice(0, 2));
   const at = (pts) => pts.map(([x, y]) => [SCALE * x + CENTRE[0], SCALE * y + CENTRE[1]]);
   const skinHulls = [...SKIN_MASSES.map((m) => hull(flat(ellipsoid(m.c, m.r, 32)))), hull(flat(NOSE))];
-  const field = unionField(skinHulls, 10);
+  const field = unionField(skinHulls, 18);
   const head = startAt(outline(field, [-160, -180, 160, 160], 1.5), flat([[0, 142, -60]])[0], { spacing: 2.5 });
   const curves = [];
   const add = (id, points, style) => curves.push({ id, points: at(points), ...style });
@@ -160,13 +160,13 @@ export function headCurves(yaw) {
     add(`ear-${side(s)}-inner`, flat(inner), { closed: false, colour: INK, width: 2, visible: front, depth: front ? 95 : 300 });
 
     // Eyes: lids on the eyeball from the inner corner to the outer one, the iris inside them.
-    const e = [s * 38, -10, -80], r = 28;
-    const upper = Array.from({ length: 12 }, (_, i) => { const u = i / 11; return onEye(e, r, s, -0.5 + 1.25 * u, 0.36 * Math.sin(Math.PI * u ** 0.9)); });
-    const lower = Array.from({ length: 12 }, (_, i) => { const u = 1 - i / 11; return onEye(e, r, s, -0.5 + 1.25 * u, -0.24 * Math.sin(Math.PI * u)); });
+    const e = [s * 34, -10, -80], r = 28;
+    const upper = Array.from({ length: 12 }, (_, i) => { const u = i / 11; return onEye(e, r, s, -0.45 + 1.55 * u, 0.36 * Math.sin(Math.PI * u ** 0.9)); });
+    const lower = Array.from({ length: 12 }, (_, i) => { const u = 1 - i / 11; return onEye(e, r, s, -0.45 + 1.55 * u, -0.24 * Math.sin(Math.PI * u)); });
     const lids = flat([...upper, ...lower.slice(1, -1)]);
     const seen = facing(v, [s * 0.45, 0, -1], 0.12);
     add(`eye-${side(s)}`, keepInside(lids, field), { closed: true, colour: INK, fill: '#ffffff', width: 2.5, visible: seen, depth: 80 });
-    const iris = flat(Array.from({ length: 20 }, (_, i) => { const t = (2 * Math.PI * i) / 20; return onEye(e, r, s, 0.3 * Math.cos(t), 0.3 * Math.sin(t)); }));
+    const iris = flat(Array.from({ length: 20 }, (_, i) => { const t = (2 * Math.PI * i) / 20; return onEye(e, r, s, 0.25 + 0.3 * Math.cos(t), 0.3 * Math.sin(t)); }));
     const inLids = clipConvex(hull(iris), hull(keepInside(lids, field)));
     add(`iris-${side(s)}`, inLids.length >= 3 ? inLids : hull(iris), { closed: true, colour: '#1c1c22', fill: '#3d2b22', width: 1.5, visible: seen, depth: 79 });
     const brow = flat(Array.from({ length: 10 }, (_, i) => {
