@@ -15,11 +15,17 @@ for (const name of ['bouncing-ball', 'head', 'hand', 'airplane']) {
   test(`${name}: File → Examples, then Play: the paper shows it moving`, async () => {
     const index = EXAMPLES.findIndex((e) => e.url.endsWith(`/${name}.inkbetween.json`));
     assert.ok(index >= 0, `${name} is in the File menu`);
-    page.once('dialog', (d) => d.accept());  // a previous example is replaced: the studio may ask
+    // A previous example is replaced: the studio asks (the first time it has nothing to ask).
+    const accept = (d) => d.accept().catch(() => {});
+    page.on('dialog', accept);
     await page.getByTestId('file-menu-button').click();
     await page.getByTestId(`file-example-${index}`).click();
+    // The example is fetched, then opened: in camera view, at frame 0.
+    await page.waitForFunction((n) => window.inkbetween.projectName() === n, name, { timeout: 15_000 });
+    page.off('dialog', accept);
     await studio.settle();
     assert.ok(await studio.call((ib) => ib.cameraView()), 'opens in camera view');
+    assert.equal(await studio.call((ib) => ib.frame()), 0);
     await page.getByTestId('tl-fps').selectOption('12');  // shots a screenshot's time apart land on different frames
     await page.getByTestId('tl-play').click();
     const shots = [];
