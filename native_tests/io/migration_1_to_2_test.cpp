@@ -87,8 +87,10 @@ TEST(Migration1To2, a_format_1_file_reads_the_same_strokes_as_the_same_text_mark
   EXPECT_EQ(a.value(), b.value());
 }
 
-TEST(Migration1To2, the_public_example_opens) {
-  std::string text = test::readTestFile("../../../public/examples/bouncing-ball.inkbetween.json");
+// The bouncing ball as it shipped in format 1 (its key poses on the sketch layer), kept here now
+// that the example is a scene in the current format.
+TEST(Migration1To2, the_first_public_example_opens) {
+  std::string text = test::readTestFile("bouncing-ball-v1.inkbetween.json");
   ASSERT_FALSE(text.empty());
   LoadResult r = loadProject(text);
   EXPECT_TRUE(r.ok()) << r.error();

@@ -57,7 +57,7 @@ TEST(StudioFiles, an_animation_without_a_sketch_opens_on_the_cameras_picture) {
   s.frame();
   EXPECT_GT(s.shownStrokeCount(), 0u);
   Studio sketch;
-  ASSERT_TRUE(sketch.openProject(test::exampleText("bouncing-ball")).ok());
+  ASSERT_TRUE(sketch.openProject(test::sketchOnlyText()).ok());
   EXPECT_EQ(sketch.shown(), Shown::Sketch);
 }
 

@@ -166,7 +166,7 @@ TEST_F(House, an_output_frame_off_the_timeline_or_of_an_empty_scene_is_refused_w
 TEST(SketchOutput, a_project_without_a_scene_hands_in_its_sketch_as_a_still) {
   Studio s;
   ASSERT_TRUE(s.resize(800, 600, 1).ok());
-  ASSERT_TRUE(s.openProject(test::exampleText("bouncing-ball")).ok());
+  ASSERT_TRUE(s.openProject(test::sketchOnlyText()).ok());
   ASSERT_TRUE(s.document().scene.instances.empty());
   ASSERT_FALSE(s.document().strokes.empty());
   Result<const RenderFrame*> f = s.outputFrame(0);

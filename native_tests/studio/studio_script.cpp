@@ -72,4 +72,11 @@ std::string exampleText(const std::string& name) {
   return text.str();
 }
 
+std::string sketchOnlyText() {
+  std::ifstream in(std::string(INK_SOURCE_DIR) + "/native_tests/io/files/bouncing-ball-v1.inkbetween.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 }  // namespace ink::test

@@ -29,5 +29,7 @@ TwoExtremes makeTwoExtremes(Studio& s);
 
 /// The project file of an example in public/examples ("hand", "house", ...).
 std::string exampleText(const std::string& name);
+/// The bouncing ball as it first shipped: key poses drawn on the sketch layer, no scene.
+std::string sketchOnlyText();
 
 }  // namespace ink::test

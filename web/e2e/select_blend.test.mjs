@@ -50,6 +50,8 @@ test('In-betweens: Smooth changes the head turning between its extremes, is save
   page.once('dialog', (d) => d.accept());  // the earlier tests' drawing is replaced: the studio asks
   await byTestId('file-menu-button').click();
   await byTestId('file-example-2').click();
+  // The example is fetched before it opens: wait for it rather than for a frame or two.
+  await page.waitForFunction(() => window.inkbetween.projectName() === 'head', null, { timeout: 15_000 });
   await studio.settle();
   const modelId = await studio.call((ib) => ib.models()[0].id);
   await byTestId(`model-${modelId}`).click();
