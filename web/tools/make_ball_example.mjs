@@ -26,7 +26,7 @@ const ellipse = (cx, cy, rx, ry, n = 48) => Array.from({ length: n }, (_, i) => 
 /// The ball at `squash` (-1 stretched, 0 round, +1 squashed), its area kept: standing on (0, 0).
 function ballCurves(squash) {
   const k = squash < 0 ? 1 + 0.42 * -squash : 1 / (1 + 0.75 * squash);  // height / diameter
-  const ry = RADIUS * k, rx = RADIUS / Math.sqrt(k) * (squash > 0 ? 1.0 : 1);
+  const ry = RADIUS * k, rx = RADIUS / Math.sqrt(k);
   return [
     { id: 'ball', points: ellipse(0, -ry, rx, ry), closed: true, colour: INK, fill: '#d9483b', width: 4, depth: 10 },
     { id: 'highlight', points: ellipse(-0.38 * rx, -ry - 0.42 * ry, 0.26 * rx, 0.17 * ry, 24), closed: true, colour: '#f7c7bd',
@@ -41,7 +41,7 @@ const heightChannel = { id: 'height', name: 'height', kind: 'custom', min: 0, ma
 const ball = {
   id: 'ball', name: 'ball', blend: 'linear', channels: [...CHANNELS, squashChannel],
   parts: [{ id: 'ball-part', name: 'ball', curves: ['ball', 'highlight', 'band'] }],
-  extremes: [[-1, 'stretched'], [0, 'round'], [1, 'squashed']].map(([s, name]) => ({ ...extreme(core, name, [0, 0, s], ballCurves(s)) })),
+  extremes: [[-1, 'stretched'], [0, 'round'], [1, 'squashed']].map(([s, name]) => extreme(core, name, [0, 0, s], ballCurves(s))),
 };
 const shadowAt = (h) => [{ id: 'shadow', points: ellipse(0, 0, 58 - 30 * h, 9 - 4 * h), closed: true, colour: '#b9b2a8', fill: '#cfc8bd', width: 1, depth: 0 }];
 const shadow = {
@@ -67,12 +67,12 @@ core.setProperty(shadowInst, 'position.y', FLOOR);
 const HEIGHTS = [400, 250, 150, 80, 36, 12], G = 5.6, SPEED = 8.4, X0 = 150;
 const y = [], squash = [], height = [], x = [];
 let f = 0;
-const tcbTop = 'tcb', corner = [-1, -1, 0];
+const top = [0, 0, 0], corner = [-1, -1, 0];  // TCB at the tops and at the contacts
 HEIGHTS.forEach((h, i) => {
   const fall = Math.max(2, Math.round(Math.sqrt((2 * h) / G)));
   const amount = Math.min(1, Math.sqrt(h / HEIGHTS[0]) * 1.1);
-  y.push([f, FLOOR - h, tcbTop, 0, 0, 0]);
-  height.push([f, h / HEIGHTS[0], tcbTop, 0, 0, 0]);
+  y.push([f, FLOOR - h, 'tcb', ...top]);
+  height.push([f, h / HEIGHTS[0], 'tcb', ...top]);
   squash.push([f, 0, 'linear']);
   const contact = f + fall;
   y.push([contact, FLOOR, 'tcb', ...corner]);
