@@ -5,23 +5,29 @@
 import { $, el, Watch } from './dom.js';
 
 /// Drawing order as blocks: runs of curves of one part; a curve in no part is a block alone.
+/// A part whose curves are not contiguous (another part's curve lies between) has several
+/// runs: `run` counts them (0 for the first), so each block gets a title of its own.
 export function blocksOf(order) {
   const blocks = [];
+  const runs = new Map();
   for (const c of order.curves) {
     const last = blocks.at(-1);
-    if (c.partId && last && last.partId === c.partId) last.curves.push(c);
-    else blocks.push({ partId: c.partId, curves: [c] });
+    if (c.partId && last && last.partId === c.partId) { last.curves.push(c); continue; }
+    const run = c.partId ? runs.get(c.partId) ?? 0 : 0;
+    if (c.partId) runs.set(c.partId, run + 1);
+    blocks.push({ partId: c.partId, run, curves: [c] });
   }
   return blocks;
 }
 
-/// What dropping `dragged` ({kind: 'part'|'curve', id}) at slot `slot` (0 = before the first
+/// What dropping `dragged` ({kind: 'part'|'curve', id}, a part's `run` for one of its later
+/// blocks) at slot `slot` (0 = before the first
 /// sibling, among the siblings without the dragged one) means: a core call as [name, id,
 /// position], position = where the moved curve (a part's first curve) lands in the order.
 export function dropAction(order, dragged, slot) {
   const blocks = blocksOf(order);
   const block = dragged.kind === 'part'
-    ? blocks.find((b) => b.partId === dragged.id)
+    ? blocks.find((b) => b.partId === dragged.id && b.run === (dragged.run ?? 0))
     : blocks.find((b) => b.curves.some((c) => c.id === dragged.id));
   if (!block) return null;
   if (dragged.kind === 'curve' && block.partId) {
@@ -65,7 +71,9 @@ export class SortingPanel {
       const curves = b.curves.map((c) => kept(this.rows, rows, `${c.id}\n${c.visible}\n${c.name}\n${c.color}`, () => this.#curveRow(c)));
       if (!b.partId) return curves[0];
       const name = names.get(b.partId) ?? b.partId;
-      const title = kept(this.titles, titles, `${b.partId}\n${name}`, () => this.#partTitle(b.partId, name));
+      // One title element per run: keyed by the part alone, a later run would take the first
+      // run's title away and leave that block without one.
+      const title = kept(this.titles, titles, `${b.partId}\n${name}\n${b.run}`, () => this.#partTitle(b.partId, name, b.run));
       return el('div', { class: 'sort-block', 'data-part': b.partId }, title, ...curves);
     });
     this.rows = rows;
@@ -73,9 +81,12 @@ export class SortingPanel {
     box.replaceChildren(el('div', { class: 'sort-end' }, 'back'), ...blocks, el('div', { class: 'sort-end' }, 'front'));
   }
 
-  #partTitle(partId, name) {
-    const title = el('div', { class: 'sort-title', testid: `sort-part-${partId}` }, name);
-    this.#draggable(title, { kind: 'part', id: partId });
+  #partTitle(partId, name, run) {
+    const title = run === 0
+      ? el('div', { class: 'sort-title', testid: `sort-part-${partId}` }, name)
+      : el('div', { class: 'sort-title', testid: `sort-part-${partId}-${run + 1}`,
+        title: `More of ${name}: curves of another part lie between` }, name);
+    this.#draggable(title, { kind: 'part', id: partId, run });
     return title;
   }
 

@@ -43,6 +43,17 @@ test('dropping a part moves its block; its first curve lands after the blocks ab
   assert.deepEqual(dropAction(order, { kind: 'part', id: 'head' }, 1), ['movePart', 'head', 1]);
 });
 
+test('a part split by another part\'s curve is two blocks, each titled: runs 0 and 1', () => {
+  const split = { parts: [{ id: 'head' }, { id: 'eye' }], curves: [
+    { id: 'a', partId: 'head' }, { id: 'c', partId: 'eye' }, { id: 'b', partId: 'head' }, { id: 'd', partId: 'head' }] };
+  assert.deepEqual(blocksOf(split).map((b) => [b.partId, b.run, b.curves.map((c) => c.id).join('')]),
+    [['head', 0, 'a'], ['eye', 0, 'c'], ['head', 1, 'bd']]);
+  // Dragging the stray run's title moves from that run, not from the part's first block.
+  assert.deepEqual(dropAction(split, { kind: 'part', id: 'head', run: 1 }, 0), ['movePart', 'head', 0]);
+  assert.deepEqual(dropAction(split, { kind: 'part', id: 'head', run: 0 }, 2), ['movePart', 'head', 3]);
+  assert.equal(dropAction(split, { kind: 'part', id: 'head', run: 2 }, 0), null);
+});
+
 test('dropping a curve of a part moves it within its part; a loose curve moves among blocks', () => {
   assert.deepEqual(dropAction(order, { kind: 'curve', id: 'e' }, 0), ['moveCurve', 'e', 3]);
   assert.deepEqual(dropAction(order, { kind: 'curve', id: 'c' }, 2), ['moveCurve', 'c', 5]);
