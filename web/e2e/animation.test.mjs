@@ -31,6 +31,7 @@ let modelId, sideImage;
 
 test('two extremes drawn with the pen; the slider between them shows the in-between', async () => {
   await studio.call((ib) => { ib.newProject(); ib.setTool('pen'); ib.setBrush({ minWidth: 5, maxWidth: 5, color: '#1c1c22' }); });
+  await studio.openSection('models');  // the pen's panel opens the brush; Models is a heading
   await byTestId('model-new').click();
   modelId = await studio.call((ib) => ib.selectedModel());
   assert.ok(modelId, 'a model is selected');
@@ -121,6 +122,7 @@ test('after a reload from the autosave the animation is the same', async () => {
 
 test('the sorting order panel reorders curves by drag and drop, and the picture follows', async () => {
   await studio.call((ib) => { ib.newProject(); ib.setTool('pen'); });
+  await studio.openSection('models');
   await byTestId('model-new').click();
   await studio.call((ib) => ib.setBrush({ minWidth: 16, maxWidth: 16, color: '#d02020' }));
   await studio.stroke(line([150, 250], [450, 250], 40, 0.7));
@@ -134,6 +136,7 @@ test('the sorting order panel reorders curves by drag and drop, and the picture 
   const order = await studio.call((ib) => ib.sortingOrder().curves.map((c) => c.id));
   assert.equal(order.length, 2);
   const red = byTestId(`sort-curve-${order[0]}`);
+  await studio.openSection('sorting');
   await byTestId('sorting-section').scrollIntoViewIfNeeded();  // as a hand scrolls the panel to it
   const other = await byTestId(`sort-curve-${order[1]}`).boundingBox();
   const box = await red.boundingBox();

@@ -52,6 +52,7 @@ test('In-betweens: Smooth changes the head turning between its extremes, is save
   await byTestId('file-example-2').click();
   await studio.settle();
   const modelId = await studio.call((ib) => ib.models()[0].id);
+  await studio.openSection('models');
   await byTestId(`model-${modelId}`).click();
   assert.deepEqual(await studio.call((ib) => ib.modelInfo().extremes.map((e) => e.coords[0])), [0, 45, 90]);
   assert.equal(await byTestId('model-blend').inputValue(), 'linear');
@@ -74,6 +75,7 @@ test('In-betweens: Smooth changes the head turning between its extremes, is save
 
   await studio.call((ib) => ib.autosaveNow());
   await studio.reload();
+  await studio.openSection('models');
   await byTestId(`model-${modelId}`).click();
   await studio.settle();
   assert.equal(await byTestId('model-blend').inputValue(), 'smooth', 'after a reload');

@@ -52,6 +52,7 @@ const toCanvas = async ([x, y]) => {
 };
 
 async function poseFields(yaw, pitch, roll) {
+  await studio.openSection('bone-pose');
   for (const [id, v] of [['bone-pose-yaw', yaw], ['bone-pose-pitch', pitch], ['bone-pose-roll', roll]]) {
     await studio.page.getByTestId(id).fill(String(v));
   }
@@ -83,6 +84,7 @@ test('a model with parts and a two-bone arm dragged out with the Bone tool, boun
   await studio.stroke(line(SHOULDER, ELBOW, 30));
   await studio.stroke(line(FOREARM_START, HAND, 30));
   await studio.call((ib) => ib.selectAll());
+  await studio.openSection('models');
   await click('model-new');
   const model = await studio.call((ib) => ib.selectedModel());
   assert.ok(model, 'the model is made from the selected strokes');
@@ -90,10 +92,12 @@ test('a model with parts and a two-bone arm dragged out with the Bone tool, boun
 
   // Two parts, each one curve, chosen with the Select tool and assigned in the Models section.
   for (const at of [[400, 250], [500, 250]]) {
+    await studio.openSection('models');
     await click('part-add');
     await studio.call((ib) => { ib.setTool('select'); ib.clearSelection(); });
     await studio.stroke([{ x: at[0], y: at[1] }, { x: at[0], y: at[1] }]);
     assert.equal(await studio.call((ib) => ib.selectionCount()), 1);
+    await studio.openSection('models');
     await click('part-assign');
   }
   const parts = (await studio.call((ib) => ib.modelInfo())).parts;
@@ -119,6 +123,7 @@ test('a model with parts and a two-bone arm dragged out with the Bone tool, boun
   assert.equal(await shown('skeleton-overrides'), false, 'overrides reorder bound parts: none yet');
 
   for (const [bone, part] of [[b1, parts[0]], [b2, parts[1]]]) {
+    await studio.openSection('skeleton');  // a bone is chosen in the Skeleton section's list
     await studio.page.getByTestId(`bone-${bone.id}`).locator('.name').click();
     await studio.settle();
     assert.equal(await studio.call((ib) => ib.selectedBone()), bone.id);
@@ -154,6 +159,7 @@ test('a model with parts and a two-bone arm dragged out with the Bone tool, boun
 test('posed out of the drawing plane, the arm passes behind the torso or in front, as the depth order says', async () => {
   assert.ok(ids, 'the model of the first test');
   await studio.call((ib) => { ib.setTool('pen'); ib.goToFrame(0); });
+  await studio.openSection('skeleton');  // a bone is chosen in the Skeleton section's list
   await studio.page.getByTestId(`bone-${ids.b1}`).locator('.name').click();
   assert.match(await studio.textMatching('bone-pose-bone', /frame 0/), /frame 0/);
 
@@ -191,8 +197,10 @@ test('posed out of the drawing plane, the arm passes behind the torso or in fron
 test('the Pose tool drags the arm\'s end by IK with a chain of two; the pose and pixels survive a reload', async () => {
   assert.ok(ids?.behind, 'the pose of the second test');
   await studio.call((ib) => ib.goToFrame(12));
+  await studio.openSection('skeleton');  // a bone is chosen in the Skeleton section's list
   await studio.page.getByTestId(`bone-${ids.b1}`).locator('.name').click();
   await poseFields(0, 0, 0);
+  await studio.openSection('skeleton');  // a bone is chosen in the Skeleton section's list
   await studio.page.getByTestId(`bone-${ids.b2}`).locator('.name').click();
   await studio.page.getByTestId('ik-chain').fill('2');
   await studio.page.getByTestId('ik-chain').dispatchEvent('change');
@@ -297,6 +305,7 @@ test('a curve chosen with the Select tool is bound to the selected bone by "Bind
   assert.ok(torsoCurve, 'the torso is a curve in no part');
   await studio.stroke([{ x: TORSO[0], y: 320 }, { x: TORSO[0], y: 320 }]);
   assert.equal(await studio.call((ib) => ib.selectionCount()), 1, 'the torso\'s outline is selected');
+  await studio.openSection('skeleton');  // a bone is chosen in the Skeleton section's list
   await studio.page.getByTestId(`bone-${ids.b1}`).locator('.name').click();
   await studio.settle();
   const bindings = (await studio.call((ib) => ib.skeleton())).bindings.length;

@@ -13,7 +13,7 @@ const copyPath = (p) => p && { id: p.id, points: [...p.points], widths: [...p.wi
 
 /// Fills in the members once the core is running.
 export function completeAutomation(api, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform, exporter,
-  penMode, eyedropper, recents }) {
+  penMode, eyedropper, recents, layout, sections, theme }) {
   const core = studio.core;
   const frame = () => studio.renderNow();
   // A call's result as the documented boolean, its refusal in the status line; a frame after it.
@@ -60,6 +60,7 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     // Pen mode, the eyedropper and the recent colours, as their controls and keys do them.
     penMode: () => studio.router.penMode,
     setPenMode: (on) => penMode.set(Boolean(on)),
+    layoutState: () => ({ ...layout.state(), theme: theme.theme, drawerOpen: layout.drawerOpen, sections: sections.state() }),
     strokeColourAt: (x, y) => {
       const r = core.strokeColourAt(+x, +y);
       if (!studio.report(r) || !r.value) return null;

@@ -28,6 +28,7 @@ import { shortcutsHelp } from './shortcuts_help.js';
 import { commandForKey } from './shortcuts.js';
 import { ShortcutsSheet } from './shortcuts_sheet.js';
 import { StatusLine } from './status.js';
+import { bindLayout } from './studio_layout.js';
 import { Studio } from './studio.js';
 import { trackCanvasSize, ViewController } from './view.js';
 
@@ -49,6 +50,7 @@ async function start() {
   const penMode = new PenModeSwitch(studio.router, byId('pen-mode'), status);
   penMode.bind();
   const panels = new Panels(studio);
+  const { layout, sections, theme } = bindLayout(studio, panels);
   const files = new ProjectFiles(studio, byId('file-input'));
   files.examples = EXAMPLES;
   const commands = makeCommands(studio, view, files, panels);
@@ -109,11 +111,13 @@ async function start() {
     'anim.play': () => animator.toggle(), 'anim.prevFrame': () => animator.step(-1),
     'anim.nextFrame': () => animator.step(1),
     'tool.bone': () => panels.setTool('bone'), 'tool.pose': () => panels.setTool('pose'),
-    // Escape also lets go of the Group tool's picked points; first it puts an armed eyedropper down.
-    'selection.clear': () => { if (eyedropper.cancel()) return; core.clearSelection(); core.clearPointPick(); studio.requestFrame(); },
+    // Escape also lets go of the Group tool's picked points; first it closes an open panel
+    // drawer, then puts an armed eyedropper down.
+    'selection.clear': () => { if (layout.closeDrawer() || eyedropper.cancel()) return; core.clearSelection(); core.clearPointPick(); studio.requestFrame(); },
     'brush.smaller': () => brushPanel.stepSize(-1), 'brush.larger': () => brushPanel.stepSize(1),
     'brush.fainter': () => brushPanel.stepOpacity(-1), 'brush.stronger': () => brushPanel.stepOpacity(1),
     'brush.eyedropper': () => (eyedropper.armed ? eyedropper.cancel() : eyedropper.arm()),
+    'view.timeline': () => layout.toggleTimeline(),
   });
   const sheet = new ShortcutsSheet(byId('shortcuts-sheet'));
   sheet.bind(byId('shortcuts-button'));
@@ -125,7 +129,7 @@ async function start() {
   studio.autosave.start(restore);
 
   completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform, exporter,
-    penMode, eyedropper, recents });
+    penMode, eyedropper, recents, layout, sections, theme });
   Object.assign(window.inkbetween, skeletonAutomation(studio, skeleton, bonePose));
   // After the first frame, not before it: caching for offline use never delays start-up.
   const offline = new Promise((resolve) => setTimeout(() => goOffline(EXAMPLES.map((e) => e.url)).then(resolve), 0));

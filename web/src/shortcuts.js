@@ -24,7 +24,7 @@ export const SHORTCUTS = Object.freeze([
   { section: 'Selection', keys: '', key: 'backspace', command: 'selection.delete', what: '' },
   { section: 'Selection', keys: 'Ctrl+D', key: 'd', mod: 'ctrl', command: 'selection.duplicate', what: 'duplicate' },
   { section: 'Selection', keys: 'Ctrl+A', key: 'a', mod: 'ctrl', command: 'selection.all', what: 'select all' },
-  { section: 'Selection', keys: 'Escape', key: 'escape', command: 'selection.clear', what: 'put the eyedropper down, else clear the selection and picked points' },
+  { section: 'Selection', keys: 'Escape', key: 'escape', command: 'selection.clear', what: 'close the panel drawer, else put the eyedropper down, else clear the selection and picked points' },
 
   { section: 'View', keys: '0 or F', key: '0', command: 'view.fit', what: 'fit to drawing (in camera view: the output frame)' },
   { section: 'View', keys: '', key: 'f', command: 'view.fit', what: '' },
@@ -37,6 +37,7 @@ export const SHORTCUTS = Object.freeze([
   { section: 'View', keys: '', key: '6', command: 'view.rotateRight', what: '' },
   { section: 'View', keys: '5', key: '5', command: 'view.resetRotation', what: 'straighten the paper' },
   { section: 'View', keys: 'R+drag, Shift+Space+drag, two-finger turn', what: 'turn the paper' },
+  { section: 'View', keys: 'T', key: 't', command: 'view.timeline', what: 'show or hide the timeline’s rows (play and scrub stay)' },
 
   { section: 'Animation', keys: 'K', key: 'k', command: 'anim.play', what: 'play / pause' },
   { section: 'Animation', keys: ', / .', key: ',', command: 'anim.prevFrame', what: 'previous / next frame' },

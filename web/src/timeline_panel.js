@@ -45,6 +45,8 @@ export class TimelinePanel {
       'scene-add-instance': () => this.addInstance(), 'key-delete': () => this.#deleteKey() };
     for (const [id, f] of Object.entries(click)) $(id).addEventListener('click', f);
     $('tl-frame').addEventListener('change', (e) => this.animator.goToFrame(+e.target.value));
+    // The scrub bar: the ruler's job when the rows are folded away, and on a phone.
+    $('tl-scrub').addEventListener('input', (e) => { this.animator.pause(); this.animator.goToFrame(+e.target.value); });
     $('tl-frame-count').addEventListener('change', (e) => {
       this.studio.report(this.core.setFrameCount(Math.round(+e.target.value)));
       this.studio.requestFrame();
@@ -119,6 +121,7 @@ export class TimelinePanel {
   #render(tl, scene, inst, rows, state) {
     $('tl-fps').value = String(tl.fps);
     if (document.activeElement !== $('tl-frame-count')) $('tl-frame-count').value = tl.frameCount;
+    $('tl-scrub').max = String(Math.max(0, tl.frameCount - 1));
     $('scene-instance').replaceChildren(...scene.instances.map((i) =>
       el('option', { value: i.id, selected: i.id === inst?.id }, `${i.id} · ${state.model(i.modelId)?.name ?? i.modelId}`)));
     $('scene-instance').disabled = scene.instances.length === 0;
@@ -251,8 +254,9 @@ export class TimelinePanel {
     const tl = state.document.timeline;
     // The page's own elements, looked up once (a lookup searches the whole page).
     const e = (this.frameElements ??= Object.fromEntries(['tl-frame', 'tl-playhead', 'tl-play', 'tl-loop',
-      'tl-camera-view', 'tl-rows'].map((id) => [id, $(id)])));
+      'tl-camera-view', 'tl-rows', 'tl-scrub'].map((id) => [id, $(id)])));
     if (document.activeElement !== e['tl-frame']) setValue(e['tl-frame'], String(f));
+    setValue(e['tl-scrub'], String(f));
     e['tl-playhead'].style.left = `${HEAD_PX + frameX(f, tl.frameCount, this.laneWidth ?? 50)}px`;
     setText(e['tl-play'], playhead.playing ? '❚❚' : '▶');
     setAttr(e['tl-play'], 'aria-pressed', String(playhead.playing));

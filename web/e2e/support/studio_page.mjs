@@ -12,14 +12,15 @@ import { decodePng } from '../../test/support/png.mjs';
 const FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 
-/// Starts server + browser; `close()` stops both.
-export async function startStudio({ width = 1000, height = 920, deviceScaleFactor = 1 } = {}) {
+/// Starts server + browser; `close()` stops both. `hasTouch`: a touch screen (its main pointer
+/// is coarse, as on a tablet or phone held in the hand).
+export async function startStudio({ width = 1000, height = 920, deviceScaleFactor = 1, hasTouch = false } = {}) {
   const server = await startServer(0);
   const base = `http://127.0.0.1:${server.address().port}/`;
   const profile = mkdtempSync(join(tmpdir(), 'inkbetween-e2e-'));
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: FLAGS, headless: true,
-    viewport: { width, height }, deviceScaleFactor,
+    viewport: { width, height }, deviceScaleFactor, hasTouch,
   });
   const page = context.pages()[0] ?? await context.newPage();
   const errors = [];
@@ -64,6 +65,14 @@ export class StudioPage {
     await this.page.reload();
     await this.page.evaluate(() => window.inkbetween.ready);
     this.cdp = await this.page.context().newCDPSession(this.page);
+  }
+
+  /// Opens a section of the properties panel by clicking its heading, as a person would, when it
+  /// is closed for the tool in hand (the panel opens the tool's own sections: docs/ui.md, "Layout").
+  async openSection(name) {
+    const closed = await this.page.evaluate((n) => document.querySelector(`.panel section[data-section="${n}"]`)
+      ?.classList.contains('collapsed'), name);
+    if (closed) await this.page.getByTestId(`section-${name}`).click();
   }
 
   /// Runs `fn` in the page with window.inkbetween as its argument.
