@@ -262,6 +262,7 @@ test('a bone\'s diamond dragged along the timeline moves its three keys; one und
   const { frameCount } = await studio.call((ib) => ib.timeline());
   assert.ok(frameCount > to, `${frameCount} frames`);
   const diamond = studio.page.getByTestId(`key-${ids.instance}-bone:${ids.b1}-0`);
+  await diamond.scrollIntoViewIfNeeded();  // the timeline's rows scroll, as a hand scrolls to the bone's
   const d = await diamond.boundingBox();
   const lane = await diamond.locator('..').boundingBox();
   const x = lane.x + ((to + 0.5) * lane.width) / frameCount, y = d.y + d.height / 2;
