@@ -146,6 +146,7 @@ const PROBES = {
   copyPose: { call: (ib) => ib.copyPose(), rigged: true },
   screenBones: { call: (ib) => ib.screenBones(), rigged: true },
   autosaveState: { call: (ib) => ib.autosaveState() },
+  layoutState: { call: (ib) => ib.layoutState() },
 };
 
 /// The documented shapes and the member each belongs to.
@@ -204,8 +205,9 @@ test('every documented shape is what the page returns, field for field', async (
   };
   const png = [...readFileSync(new URL('../../native_tests/data/tips/grey1.png', import.meta.url))];
   assert.ok(await studio.call((ib, bytes) => ib.loadBrushTip('grain.png', bytes), png));
-  for (const member of ['stats', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'autosaveState', 'strokeColourAt', 'oversketchPreview']) await check(member);
+  for (const member of ['stats', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'autosaveState', 'strokeColourAt', 'oversketchPreview', 'layoutState']) await check(member);
   await studio.call((ib) => { ib.selectAll(); ib.createModel('box'); });
+  await studio.openSection('models');
   await studio.page.getByTestId('part-add').click();
   for (const member of ['models', 'sliders', 'sortingOrder', 'drawingPath']) await check(member);
   await studio.call((ib) => ib.setTool('group'));
@@ -223,7 +225,7 @@ test('every documented shape is what the page returns, field for field', async (
   const checked = new Set(['stats', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'strokeColourAt', 'models',
     'modelInfo', 'sliders', 'sortingOrder', 'drawingPath', 'pointPick', 'groups', 'deformSettings', 'scene', 'timeline',
     'snapshot', 'loadProject', 'output', 'setOutput', 'exportFile', 'skeleton', 'bonePose', 'copyPose', 'screenBones', 'autosaveState',
-    'oversketchPreview']);
+    'oversketchPreview', 'layoutState']);
   assert.deepEqual(shapes.map((s) => s.member).filter((m) => !checked.has(m)), [], 'every shape was checked');
   assert.deepEqual(results, []);
   assert.deepEqual(studio.errors, []);

@@ -4,7 +4,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { startStudio, differingPixels } from './support/studio_page.mjs';
-import { cutOff, lowContrast, openExample, paperShare, remeasure, shot, smallTargets } from './support/layout_checks.mjs';
+import { cutOff, drawerOpened, lowContrast, openExample, paperShare, remeasure, shot, smallTargets } from './support/layout_checks.mjs';
 
 const SIZES = [[390, 844], [844, 390]];
 const runs = new Map();
@@ -54,7 +54,7 @@ for (const [w, h] of SIZES) {
     const { studio } = runs.get(size);
     const page = studio.page;
     await page.getByTestId('panel-toggle').tap();
-    await page.waitForFunction(() => window.inkbetween.layoutState().drawerOpen);
+    await drawerOpened(page);
     const drawer = await page.getByTestId('panel').boundingBox();
     assert.ok(drawer.x >= 0 && drawer.x + drawer.width <= w + 0.5, `the drawer ${drawer.x}+${drawer.width} is inside the window`);
     await shot(studio, `layout-phone-${size}-drawer-light`);

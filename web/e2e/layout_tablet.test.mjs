@@ -5,7 +5,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { startStudio } from './support/studio_page.mjs';
-import { cutOff, lowContrast, paperShare, remeasure, shot, smallTargets } from './support/layout_checks.mjs';
+import { cutOff, drawerOpened, lowContrast, paperShare, remeasure, shot, smallTargets } from './support/layout_checks.mjs';
 
 const SIZES = [[1024, 768], [1366, 1024], [768, 1024]];
 const runs = new Map();
@@ -45,7 +45,7 @@ for (const [w, h] of SIZES) {
     const { studio } = runs.get(size);
     const page = studio.page;
     await page.getByTestId('panel-toggle').tap();
-    await page.waitForFunction(() => window.inkbetween.layoutState().drawerOpen);
+    await drawerOpened(page);
     const drawer = await page.getByTestId('panel').boundingBox();
     assert.ok(Math.abs(drawer.x + drawer.width - w) < 1, 'the drawer lies along the right edge');
     assert.ok(drawer.width <= 340 && drawer.width >= 300, `drawer width ${drawer.width}`);
@@ -66,7 +66,13 @@ for (const [w, h] of SIZES) {
     await page.getByTestId('panel').waitFor({ state: 'hidden', timeout: 2000 });  // slid away
 
     await page.getByTestId('panel-toggle').tap();
-    await page.waitForFunction(() => window.inkbetween.layoutState().drawerOpen);
+    await drawerOpened(page);
+    await page.keyboard.press('Escape');
+    await page.waitForFunction(() => !window.inkbetween.layoutState().drawerOpen);
+    // Escape while typing in one of the drawer's fields closes it too.
+    await page.getByTestId('panel-toggle').tap();
+    await drawerOpened(page);
+    await page.getByTestId('render-quality').focus();
     await page.keyboard.press('Escape');
     await page.waitForFunction(() => !window.inkbetween.layoutState().drawerOpen);
   });
@@ -84,7 +90,7 @@ for (const [w, h] of SIZES) {
     assert.deepEqual(await lowContrast(studio), [], 'dark chrome contrast');
     await shot(studio, `layout-tablet-${size}-dark`);
     await page.getByTestId('panel-toggle').tap();
-    await page.waitForFunction(() => window.inkbetween.layoutState().drawerOpen);
+    await drawerOpened(page);
     assert.deepEqual(await lowContrast(studio), [], 'dark drawer contrast');
     await shot(studio, `layout-tablet-${size}-drawer-dark`);
     await page.keyboard.press('Escape');

@@ -6,6 +6,8 @@
 // The timeline's rows fold away (button or T); both choices are remembered per kind of layout.
 
 const PANEL_KEY = 'inkbetween.panel';
+/// Fields whose keys the shortcut table leaves alone (commands.js): Escape there is the drawer's.
+const TYPING = 'input:not([type="range"]):not([type="checkbox"]):not([type="color"]):not([type="button"]), select, textarea';
 const TIMELINE_KEY = 'inkbetween.timeline';
 
 /// 'desk', 'tablet' or 'phone' for a viewport of `width` × `height` CSS px; `coarse`: the main
@@ -21,8 +23,9 @@ export function layoutFor({ width, height, coarse }) {
 export function timelineOpenByDefault(layout) { return layout === 'desk'; }
 
 export class Layout {
-  constructor(body, { panelButton, timelineButton, scrim, storage = globalThis.localStorage }) {
+  constructor(body, { panel, panelButton, timelineButton, scrim, storage = globalThis.localStorage }) {
     this.body = body;
+    this.panel = panel;
     this.panelButton = panelButton;
     this.timelineButton = timelineButton;
     this.scrim = scrim;
@@ -40,6 +43,10 @@ export class Layout {
     this.timelineButton.addEventListener('click', () => this.toggleTimeline());
     // A tap outside the drawer (on the scrim over the paper) closes it and draws nothing.
     this.scrim.addEventListener('pointerdown', (e) => { e.preventDefault(); this.closeDrawer(); });
+    // Escape in a field of the drawer closes it too (the shortcut table leaves typing alone).
+    this.panel.addEventListener('keydown', (e) => {
+      if (e.key === 'Escape' && e.target.matches(TYPING) && this.closeDrawer()) e.target.blur();
+    });
     this.apply();
   }
 
@@ -49,6 +56,7 @@ export class Layout {
     const kind = layoutFor({ width: innerWidth, height: innerHeight, coarse: this.coarse.matches });
     if (kind !== this.body.dataset.layout) {
       this.body.dataset.layout = kind;
+      this.body.toggleAttribute('data-drawer', kind !== 'desk');  // the styles' switch (layout.css)
       this.drawerOpen = false;
     }
     this.#show();

@@ -28,7 +28,7 @@ import { shortcutsHelp } from './shortcuts_help.js';
 import { commandForKey } from './shortcuts.js';
 import { ShortcutsSheet } from './shortcuts_sheet.js';
 import { StatusLine } from './status.js';
-import { bindLayout } from './studio_layout.js';
+import { bindChrome, bindLayout } from './studio_layout.js';
 import { Studio } from './studio.js';
 import { trackCanvasSize, ViewController } from './view.js';
 
@@ -37,6 +37,7 @@ const byId = (id) => document.querySelector(`[data-testid="${id}"]`);
 let started;
 const ready = new Promise((resolve, reject) => { started = { resolve, reject }; });
 window.inkbetween = makeAutomation({ ready, canvas });
+const { layout, theme } = bindChrome();
 
 async function start() {
   const status = new StatusLine(byId('status'));
@@ -50,7 +51,7 @@ async function start() {
   const penMode = new PenModeSwitch(studio.router, byId('pen-mode'), status);
   penMode.bind();
   const panels = new Panels(studio);
-  const { layout, sections, theme } = bindLayout(studio, panels);
+  const sections = bindLayout(studio, panels, { layout });
   const files = new ProjectFiles(studio, byId('file-input'));
   files.examples = EXAMPLES;
   const commands = makeCommands(studio, view, files, panels);

@@ -6,14 +6,21 @@ import { Theme } from './theme.js';
 
 const $ = (id) => document.querySelector(`[data-testid="${id}"]`);
 
-export function bindLayout(studio, panels) {
+/// The theme and the layout, before the core loads, so the page never starts in the wrong ones.
+export function bindChrome() {
   const theme = new Theme(document.documentElement, $('theme-toggle'));
   theme.bind();
-  const layout = new Layout(document.body, { panelButton: $('panel-toggle'), timelineButton: $('tl-toggle'), scrim: $('drawer-scrim') });
-  layout.onChange = () => studio.requestFrame();
+  const layout = new Layout(document.body, { panel: $('panel'), panelButton: $('panel-toggle'), timelineButton: $('tl-toggle'), scrim: $('drawer-scrim') });
   layout.bind();
+  return { theme, layout };
+}
+
+/// The panel's sections follow the tool in hand and what the paper shows; the paper is redrawn
+/// when the layout gives it more or less room.
+export function bindLayout(studio, panels, { layout }) {
+  layout.onChange = () => studio.requestFrame();
   const sections = new PanelSections($('panel'));
   sections.bind();
   studio.onFrame((state) => sections.show(panels.tool, { model: Boolean(state.selectedModel()), camera: state.playhead.cameraView }));
-  return { theme, layout, sections };
+  return sections;
 }

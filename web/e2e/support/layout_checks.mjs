@@ -95,6 +95,12 @@ export function lowContrast(studio) {
   });
 }
 
+/// Waits for the drawer to be open and done sliding in (its transition over).
+export async function drawerOpened(page) {
+  await page.waitForFunction(() => window.inkbetween.layoutState().drawerOpen &&
+    document.querySelector('.panel').getAnimations().length === 0);
+}
+
 export async function shot(studio, name) {
   fs.mkdirSync(SHOTS, { recursive: true });
   await studio.page.waitForTimeout(250);  // the drawer's slide is over
