@@ -54,6 +54,7 @@ test('In-betweens: Smooth changes the head turning between its extremes, is save
   await page.waitForFunction(() => window.inkbetween.projectName() === 'head', null, { timeout: 15_000 });
   await studio.settle();
   const modelId = await studio.call((ib) => ib.models()[0].id);
+  await studio.openSection('models');
   await byTestId(`model-${modelId}`).click();
   // The head turns both ways: front, three-quarter and profile on either side.
   assert.deepEqual(await studio.call((ib) => ib.modelInfo().extremes.map((e) => e.coords[0])), [0, 45, 90, 270, 315]);
@@ -77,6 +78,7 @@ test('In-betweens: Smooth changes the head turning between its extremes, is save
 
   await studio.call((ib) => ib.autosaveNow());
   await studio.reload();
+  await studio.openSection('models');
   await byTestId(`model-${modelId}`).click();
   await studio.settle();
   assert.equal(await byTestId('model-blend').inputValue(), 'smooth', 'after a reload');
