@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/model/channel_values.hpp"
+#include "core/stroke/samples_along.hpp"
 
 namespace ink {
 
@@ -67,6 +68,31 @@ StepsPlan planCreateExtreme(const Model& m, std::string id, std::vector<double> 
   e.id = id;
   e.coords = std::move(coords);
   e.partCoords.clear();  // a new extreme is the whole model's, whatever it was copied from
+  return ModelSteps{step::InsertExtreme{m.id, m.extremes.size(), std::move(e)}};
+}
+
+StepsPlan planInbetweenExtreme(const Model& m, std::string id, std::vector<double> coords, const InbetweenCache& cache) {
+  if (m.extremes.empty()) return refuse("the model has no extremes to in-between: create one first");
+  if (std::string err = normaliseCoords(m, coords); !err.empty()) return refuse(err);
+  if (extremeAt(m, coords, {})) return refuse("an extreme already sits at these coordinates");
+  if (m.extremeIndex(id)) return refuse("extreme id already used: " + id);
+  Extreme e;
+  e.id = std::move(id);
+  cache.evaluateExtreme(coords, e.curves);
+  // The pen's samples of the nearest whole-model extreme, carried onto each blended curve, so
+  // the new extreme's curves can be oversketched and erased in part as drawn ones are.
+  const Extreme* nearest = nullptr;
+  double best = 0;
+  for (const Extreme& x : m.extremes) {
+    if (!x.partCoords.empty()) continue;
+    const double d = channelDistance(m, x.coords, coords);
+    if (!nearest || d < best) nearest = &x, best = d;
+  }
+  if (nearest)
+    for (Stroke& c : e.curves)
+      for (const Stroke& from : nearest->curves)
+        if (from.id == c.id) c.samples = from.path == c.path ? from.samples : samplesAlong(from.samples, c.path);
+  e.coords = std::move(coords);
   return ModelSteps{step::InsertExtreme{m.id, m.extremes.size(), std::move(e)}};
 }
 

@@ -35,6 +35,9 @@ std::size_t strokeBytes(const Stroke& s) {
 }  // namespace
 
 void applyEdit(Document& doc, const Edit& edit) {
+  bool madeOk = applySteps(doc.models, edit.stepsBefore);
+  assert(madeOk);
+  (void)madeOk;
   if (std::vector<Stroke>* d = drawingOf(doc, edit.target)) {
     removeAt(*d, edit.removed);
     insertAt(*d, edit.added);
@@ -63,6 +66,7 @@ void revertEdit(Document& doc, const Edit& edit) {
     removeAt(*d, edit.added);
     insertAt(*d, edit.removed);
   }
+  revertSteps(doc.models, edit.stepsBefore);
   doc.nextId = edit.nextIdBefore;
 }
 
@@ -71,6 +75,7 @@ std::size_t Edit::bytes() const {
   for (const auto& r : removed) n += strokeBytes(r.stroke);
   for (const auto& a : added) n += strokeBytes(a.stroke);
   for (const auto& s : modelSteps) n += stepBytes(s);
+  for (const auto& s : stepsBefore) n += stepBytes(s);
   if (sceneBefore) n += 2 * sceneBefore->instances.capacity() * sizeof(Instance);
   if (timelineBefore)
     for (const Track& t : timelineBefore->tracks) n += 2 * (sizeof(Track) + t.keys.capacity() * sizeof(Key));

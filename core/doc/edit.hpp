@@ -36,6 +36,9 @@ struct Edit {
   std::vector<IndexedStroke> added;    // indices in the order after the edit, ascending
   std::uint64_t nextIdBefore = 0, nextIdAfter = 0;  // restored so ids replay identically
   std::optional<DocumentProps> propsBefore, propsAfter;
+  /// Applied before the drawing change: the extreme an edit of an in-between makes first
+  /// (dissertation 3.4), so making it and the edit are one undo step.
+  std::vector<ModelStep> stepsBefore;
   std::vector<ModelStep> modelSteps;   // applied after the drawing change, in order
   std::optional<Scene> sceneBefore, sceneAfter;
   std::optional<Timeline> timelineBefore, timelineAfter;
@@ -45,7 +48,7 @@ struct Edit {
   std::optional<std::vector<BrushTip>> tipsBefore, tipsAfter;
 
   bool empty() const {
-    return removed.empty() && added.empty() && propsBefore == propsAfter && modelSteps.empty() &&
+    return removed.empty() && added.empty() && propsBefore == propsAfter && modelSteps.empty() && stepsBefore.empty() &&
            sceneBefore == sceneAfter && timelineBefore == timelineAfter &&
            groupsBefore == groupsAfter && deformBefore == deformAfter && tipsBefore == tipsAfter;
   }
@@ -55,8 +58,8 @@ struct Edit {
   std::size_t bytes() const;
 };
 
-/// Removes `removed` from the target drawing (back to front), inserts `added` (front to back),
-/// then applies the model steps, the scene, timeline and properties.
+/// Applies the steps before, removes `removed` from the target drawing (back to front), inserts
+/// `added` (front to back), then applies the model steps, the scene, timeline and properties.
 void applyEdit(Document& doc, const Edit& edit);
 /// The exact inverse of applyEdit.
 void revertEdit(Document& doc, const Edit& edit);

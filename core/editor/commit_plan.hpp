@@ -13,7 +13,7 @@ inline Result<std::string> commitPlanned(EditContext& ctx, EditPlan plan) {
   if (!plan) return plan.refusal();
   PlannedEdit& p = plan.value();
   if (auto why = modelsStaySound(ctx.doc, p.edit)) return refuse(std::move(*why));
-  ctx.history.commit(ctx.doc, std::move(p.edit));
+  ctx.commitPlain(std::move(p.edit));
   ctx.validateTarget();
   ctx.setSelection(ctx.selection);
   return std::move(p.id);

@@ -8,13 +8,52 @@
 namespace ink {
 
 std::vector<Stroke>& EditContext::drawing() {
+  if (onDraft() && !draft->inDocument) return draft->insert.extreme.curves;
   std::vector<Stroke>* d = drawingOf(doc, target);
   return d ? *d : doc.strokes;
 }
 
 const std::vector<Stroke>& EditContext::drawing() const {
+  if (onDraft() && !draft->inDocument) return draft->insert.extreme.curves;
   const std::vector<Stroke>* d = drawingOf(doc, target);
   return d ? *d : doc.strokes;
+}
+
+void EditContext::realiseDraft() {
+  if (!onDraft() || draft->inDocument) return;
+  draft->nextIdBefore = doc.nextId;
+  // The id was taken from the counter when the in-between was evaluated; take the counter on.
+  doc.nextId = std::max(doc.nextId, draft->idCounter + 1);
+  auto m = modelIndex(doc.models, draft->modelId);
+  draft->insert.index = m ? doc.models[*m].extremes.size() : 0;
+  applyStep(doc.models, draft->insert);
+  draft->inDocument = true;
+  history.noteChange();
+}
+
+void EditContext::settleDraft() {
+  if (!draft || !draft->inDocument) return;
+  revertStep(doc.models, draft->insert);
+  doc.nextId = draft->nextIdBefore;
+  draft->inDocument = false;
+  history.noteChange();
+  draft->revision = history.revision();  // the document is as it was evaluated from
+}
+
+void EditContext::adoptDraft(Edit& e) {
+  if (!draft || !draft->inDocument) return;
+  e.stepsBefore.insert(e.stepsBefore.begin(), draft->insert);
+  e.nextIdBefore = draft->nextIdBefore;
+  madeExtreme = draft->insert.extreme.id;
+  draft.reset();
+}
+
+void EditContext::commitPlain(Edit e) {
+  if (!draft || !draft->inDocument) return history.commit(doc, std::move(e));
+  if (e.empty() && e.nextIdBefore == e.nextIdAfter) return;
+  applyEdit(doc, e);
+  adoptDraft(e);
+  history.record(std::move(e));
 }
 
 const std::vector<StrokeExtent>& EditContext::extents() const {
@@ -28,6 +67,8 @@ void EditContext::followHistory(std::uint64_t before, const Edit* e, bool revert
 }
 
 void EditContext::validateTarget() {
+  if (onDraft() && modelIndex(doc.models, draft->modelId)) return;
+  if (onDraft()) draft.reset();
   if (!drawingOf(doc, target)) target = {};
 }
 
@@ -72,6 +113,7 @@ void EditContext::commit(Edit e) {
   ModelSteps reconciled = reconcile(doc.models, target.modelId, target.extremeId, d, currentPart);
   e.modelSteps.insert(e.modelSteps.end(), std::make_move_iterator(reconciled.begin()),
                       std::make_move_iterator(reconciled.end()));
+  adoptDraft(e);
   history.record(std::move(e));
 }
 
@@ -82,6 +124,7 @@ void EditContext::record(Edit e) {
     for (const auto& r : e.removed) d.removed.push_back(&r.stroke);
     for (const auto& a : e.added) d.added.push_back(a.stroke.id);
     e.modelSteps = reconcile(doc.models, target.modelId, target.extremeId, d, currentPart);
+    adoptDraft(e);
   }
   pieceOf.clear();
   std::uint64_t before = history.revision();

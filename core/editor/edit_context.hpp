@@ -10,8 +10,24 @@
 #include "core/editor/editor.hpp"
 #include "core/group/pick_ops.hpp"
 #include "core/editor/stroke_extents.hpp"
+#include "core/model/inbetween_cache.hpp"
 
 namespace ink {
+
+/// The in-between the tools work on as on an extreme (dissertation 3.4: changing its curves
+/// "will implicitly generate a new extreme frame"). Until an edit its drawing lives here, not
+/// in the document; the first change puts the extreme in (realiseDraft), and the edit that
+/// follows takes it as its steps before (adoptDraft): one undo step makes and edits it.
+struct InbetweenDraft {
+  std::string modelId;
+  std::vector<double> coords;   // on the file's grid
+  std::uint64_t revision = 0;   // the history revision it was evaluated at
+  std::uint64_t idCounter = 0;  // the id counter its extreme's id was taken from
+  step::InsertExtreme insert;   // the extreme it becomes (at the end of the model's extremes)
+  std::uint64_t nextIdBefore = 0;
+  bool inDocument = false;
+  DrawingRef ref() const { return {modelId, insert.extreme.id}; }
+};
 
 struct EditContext {
   Document doc;
@@ -43,6 +59,25 @@ struct EditContext {
   mutable std::string restoredGroup;       // the group restoreGroup picked, while the pick is its
   PickShape pickShape = PickShape::Lasso;
   std::string toolMessage;         // why the last Group/Deform action did nothing
+
+  // The in-between drawn on (see InbetweenDraft); the target is its ref while it is drawn on.
+  std::optional<InbetweenDraft> draft;
+  InbetweenCache draftCache;  // of draftCacheModel at draftCacheRevision
+  std::string draftCacheModel;
+  std::uint64_t draftCacheRevision = 0;
+  std::string madeExtreme;    // the extreme the last edit made of an in-between, until taken
+  /// Whether the target is the in-between drawn on.
+  bool onDraft() const { return draft && target == draft->ref(); }
+  /// The drawing is about to change: the in-between drawn on goes into the document as its
+  /// extreme (not yet an undo step). Nothing when the target is not an in-between.
+  void realiseDraft();
+  /// An in-between put in by realiseDraft that no edit took is taken out again: the document is
+  /// exactly as before.
+  void settleDraft();
+  /// `e` (not yet recorded) makes the realised in-between's extreme first: its steps before.
+  void adoptDraft(Edit& e);
+  /// Commits a planned edit as it is (no reconciliation), taking the realised in-between along.
+  void commitPlain(Edit e);
 
   /// CSS px on screen → scene px at the current zoom.
   double cssToScene(double css) const { return css / (view.zoom > 0 ? view.zoom : 1.0); }

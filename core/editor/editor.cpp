@@ -49,10 +49,14 @@ void Editor::pointer(const double* records, std::size_t count) {
           PointerEvent end = e;
           end.positionOk = end.absurd = false;
           s.gesture->up(s.ctx, end);
+          s.ctx.settleDraft();
         }
         s.gesture = nullptr;
         if (!e.positionOk) break;
         ToolState& t = e.eraserEnd ? s.eraser : s.toolFor(s.tool);
+        // Tools that change the drawing live need the in-between drawn on in the document from
+        // the start; the pen puts it in only at pen-up, when it has a stroke (a tap is nothing).
+        if (&t != &s.pen && &t != &s.bone && &t != &s.pose) s.ctx.realiseDraft();
         t.beginBatch(s.ctx);
         t.down(s.ctx, e);
         s.gesture = &t;
@@ -65,6 +69,7 @@ void Editor::pointer(const double* records, std::size_t count) {
       case Up:
         if (s.gesture) s.gesture->up(s.ctx, e);  // an up without a down is ignored
         s.gesture = nullptr;
+        s.ctx.settleDraft();
         break;
       case Cancel:
         s.cancelGesture();
@@ -159,19 +164,23 @@ void Editor::selectAll() {
 
 void Editor::deleteSelection() {
   State& s = *s_;
-  s.cancelGesture();
-  Edit e;
-  e.label = "Delete";
-  e.target = s.ctx.target;
-  e.nextIdBefore = e.nextIdAfter = s.ctx.doc.nextId;
-  for (std::size_t i : s.ctx.selectedIndices()) e.removed.push_back({i, s.ctx.drawing()[i]});
-  s.ctx.commit(std::move(e));
+  s.onDrawing([&] {
+    Edit e;
+    e.label = "Delete";
+    e.target = s.ctx.target;
+    e.nextIdBefore = e.nextIdAfter = s.ctx.doc.nextId;
+    for (std::size_t i : s.ctx.selectedIndices()) e.removed.push_back({i, s.ctx.drawing()[i]});
+    s.ctx.commit(std::move(e));
+  });
   s.ctx.setSelection({});
 }
 
 void Editor::duplicateSelection() {
+  s_->onDrawing([&] { duplicateSelected(); });
+}
+
+void Editor::duplicateSelected() {
   State& s = *s_;
-  s.cancelGesture();
   Edit e;
   e.label = "Duplicate";
   e.nextIdBefore = s.ctx.doc.nextId;
@@ -220,13 +229,15 @@ void restyleSelection(EditContext& ctx, const char* label, const Restyle& restyl
 }  // namespace
 
 void Editor::setSelectionColor(Rgba color, bool everyExtreme) {
-  s_->cancelGesture();
-  restyleSelection(s_->ctx, "Colour", [&](StrokeStyle st) { st.color = color; return st; }, everyExtreme);
+  s_->onDrawing([&] {
+    restyleSelection(s_->ctx, "Colour", [&](StrokeStyle st) { st.color = color; return st; }, everyExtreme);
+  });
 }
 
 void Editor::setSelectionFill(std::optional<Rgba> fill, bool everyExtreme) {
-  s_->cancelGesture();
-  restyleSelection(s_->ctx, "Fill", [&](StrokeStyle st) { st.fill = fill; return st; }, everyExtreme);
+  s_->onDrawing([&] {
+    restyleSelection(s_->ctx, "Fill", [&](StrokeStyle st) { st.fill = fill; return st; }, everyExtreme);
+  });
 }
 
 bool Editor::selectionOneColourEverywhere() const {
@@ -243,8 +254,11 @@ void Editor::scaleSelectionWidth(double factor) {
 }
 
 bool Editor::toggleSelectionClosed() {
+  return s_->onDrawing([&] { return toggleSelected(); });
+}
+
+bool Editor::toggleSelected() {
   State& s = *s_;
-  s.cancelGesture();
   std::vector<std::size_t> idx = s.ctx.selectedIndices();
   bool anyOpen = false;
   for (std::size_t i : idx) anyOpen |= !s.ctx.drawing()[i].closed && s.ctx.drawing()[i].path.segmentCount() > 0;

@@ -152,6 +152,20 @@ class Editor {
   /// Makes `ref` the drawing the tools edit; refused (false, target unchanged) if it does not
   /// exist. Ends any gesture and clears the selection.
   bool setTarget(const DrawingRef& ref);
+  /// The tools work on the in-between of `modelId` at `coords` (one value per channel) as on an
+  /// extreme (dissertation 3.4): the first edit of it, by any tool or selection command, makes
+  /// the extreme there from the in-between's curves (planInbetweenExtreme) in the same undo step
+  /// as the edit; a gesture or command that changes nothing makes none. The target is then
+  /// {modelId, the id that extreme will have}. Where an extreme sits already, that extreme
+  /// becomes the target. Refused (the target falls back to the sketch layer) for a model
+  /// without extremes or coords it cannot take. Called again with the same values, nothing.
+  Result<> targetInbetween(const std::string& modelId, std::vector<double> coords);
+  /// Whether the target is an in-between not made an extreme yet.
+  bool onInbetween() const;
+  /// The extreme the last edit made of an in-between ("" when none), forgotten once taken.
+  std::string takeMadeExtreme();
+  /// Moves whenever the in-between drawn on is evaluated again (its curves changed).
+  std::uint64_t inbetweenStamp() const;
   const DrawingRef& target() const;
   /// Every curve of the target drawing, back to front, hidden ones included.
   const std::vector<Stroke>& targetCurves() const;
@@ -389,6 +403,11 @@ class Editor {
 
  private:
   struct State;
+  void duplicateSelected();
+  bool toggleSelected();
+  /// Commits plan(model of `extreme`); on the in-between drawn on, making its extreme first.
+  template <class Plan>
+  Result<> onTargetOrExtreme(const DrawingRef& extreme, Plan plan);
   std::unique_ptr<State> s_;
 };
 

@@ -89,36 +89,37 @@ Result<> Editor::transformPoints(double dx, double dy, double rotateDeg, double 
   for (double v : {dx, dy, rotateDeg, scaleX, scaleY})
     if (!std::isfinite(v)) return refuse("the transform needs finite numbers");
   if (scaleX == 0 || scaleY == 0) return refuse("a scale of 0 would flatten the points");
-  s.cancelGesture();
-  EditContext& c = s.ctx;
-  if (c.pick().empty()) return refuse(kNoPick);
-  // The identity moves nothing, and about a pivot it would round points by an ulp: no edit.
-  if (dx == 0 && dy == 0 && rotateDeg == 0 && scaleX == 1 && scaleY == 1) return {};
-  Vec2 p = pointPivot();
-  Affine m = Affine::aboutPivot(p, {dx, dy}, rotateDeg, scaleX, scaleY);
-  std::vector<std::size_t> indices;
-  std::vector<Stroke> moved;
-  bool changed = false;
-  for (const PickedCurve& pc : capturePick(c.drawing(), movingPick(c))) {
-    indices.push_back(pc.index);
-    moved.push_back(movedPoints(pc, m));
-    if (!withinFile(moved.back().path))
-      return refuse("the transform would move points beyond 1e9 px or widths beyond 10,000 px");
-    changed = changed || moved.back().path != pc.original.path;
-  }
-  std::optional<std::vector<PointGroup>> anchors = carriedAnchors(c, m);
-  if (anchors)
-    for (const PointGroup& g : *anchors)
-      if (!withinFile(g.anchor)) return refuse("the transform would move a group's anchor beyond 1e9 px");
-  if (!changed) return {};  // nothing moved: no empty undo step
-  Edit e = replaceStrokesEdit(c.doc, c.target, indices, std::move(moved), "Transform points");
-  if (anchors) {
-    e.groupsBefore = c.doc.groups;
-    e.groupsAfter = std::move(*anchors);
-  }
-  c.commit(std::move(e));
-  c.pointPivot = m(p);
-  return {};
+  return s.onDrawing([&]() -> Result<> {
+    EditContext& c = s.ctx;
+    if (c.pick().empty()) return refuse(kNoPick);
+    // The identity moves nothing, and about a pivot it would round points by an ulp: no edit.
+    if (dx == 0 && dy == 0 && rotateDeg == 0 && scaleX == 1 && scaleY == 1) return {};
+    Vec2 p = pointPivot();
+    Affine m = Affine::aboutPivot(p, {dx, dy}, rotateDeg, scaleX, scaleY);
+    std::vector<std::size_t> indices;
+    std::vector<Stroke> moved;
+    bool changed = false;
+    for (const PickedCurve& pc : capturePick(c.drawing(), movingPick(c))) {
+      indices.push_back(pc.index);
+      moved.push_back(movedPoints(pc, m));
+      if (!withinFile(moved.back().path))
+        return refuse("the transform would move points beyond 1e9 px or widths beyond 10,000 px");
+      changed = changed || moved.back().path != pc.original.path;
+    }
+    std::optional<std::vector<PointGroup>> anchors = carriedAnchors(c, m);
+    if (anchors)
+      for (const PointGroup& g : *anchors)
+        if (!withinFile(g.anchor)) return refuse("the transform would move a group's anchor beyond 1e9 px");
+    if (!changed) return {};  // nothing moved: no empty undo step
+    Edit e = replaceStrokesEdit(c.doc, c.target, indices, std::move(moved), "Transform points");
+    if (anchors) {
+      e.groupsBefore = c.doc.groups;
+      e.groupsAfter = std::move(*anchors);
+    }
+    c.commit(std::move(e));
+    c.pointPivot = m(p);
+    return {};
+  });
 }
 
 Vec2 Editor::pointPivot() const {

@@ -7,6 +7,9 @@
 #include "core/commands/extreme_ops.hpp"
 #include "core/commands/part_ops.hpp"
 #include "core/commands/sorting_order.hpp"
+#include "core/model/channel_values.hpp"
+
+#include <utility>
 
 namespace ink {
 
@@ -21,10 +24,66 @@ Refusal noModel(const std::string& id) { return refuse("no model " + id); }
 bool Editor::setTarget(const DrawingRef& ref) {
   if (!drawingOf(s_->ctx.doc, ref)) return false;
   s_->cancelGesture();
+  s_->ctx.draft.reset();
   s_->ctx.target = ref;
   s_->ctx.setSelection({});
   return true;
 }
+
+namespace {
+/// The model's in-between cache as the document is now (built again after any change).
+const InbetweenCache& draftCache(EditContext& ctx, const DocumentModel& m) {
+  if (ctx.draftCacheModel != m.id || ctx.draftCacheRevision != ctx.history.revision()) {
+    ctx.draftCache.build(m);
+    ctx.draftCacheModel = m.id;
+    ctx.draftCacheRevision = ctx.history.revision();
+  }
+  return ctx.draftCache;
+}
+}  // namespace
+
+Result<> Editor::targetInbetween(const std::string& modelId, std::vector<double> coords) {
+  State& s = *s_;
+  EditContext& ctx = s.ctx;
+  if (ctx.draft && ctx.draft->inDocument) return {};  // a gesture is making it its extreme
+  const DocumentModel* m = modelById(ctx.doc, modelId);
+  if (!m) return noModel(modelId);
+  if (std::string why = normaliseCoords(*m, coords); !why.empty()) return refuse(why);
+  for (const Extreme& e : m->extremes)
+    if (sameChannelCoords(m->channels, e.coords, coords)) {
+      if (!(ctx.target == DrawingRef{modelId, e.id})) setTarget({modelId, e.id});
+      return {};
+    }
+  if (ctx.onDraft() && ctx.draft->modelId == modelId && ctx.draft->coords == coords &&
+      ctx.draft->revision == ctx.history.revision())
+    return {};
+  const std::uint64_t counter = ctx.doc.nextId;
+  StepsPlan plan = planInbetweenExtreme(*m, "e" + std::to_string(counter), coords, draftCache(ctx, *m));
+  if (!plan) {
+    setTarget({});
+    return plan.refusal();
+  }
+  InbetweenDraft d;
+  d.modelId = modelId;
+  d.coords = std::move(coords);
+  d.revision = ctx.history.revision();
+  d.idCounter = counter;
+  d.insert = std::get<step::InsertExtreme>(std::move(plan.value().front()));
+  const bool same = ctx.target == d.ref();
+  if (!same) s.cancelGesture();
+  ctx.draft = std::move(d);
+  ctx.target = ctx.draft->ref();
+  ctx.extentCache.clear();  // the same target with other curves
+  ++s.inbetweenStamp;
+  // The same curves at another place: what was selected or picked on it stays so.
+  ctx.setSelection(same ? ctx.selection : std::vector<std::string>{});
+  return {};
+}
+
+bool Editor::onInbetween() const { return s_->ctx.onDraft() && !s_->ctx.draft->inDocument; }
+std::uint64_t Editor::inbetweenStamp() const { return s_->inbetweenStamp; }
+
+std::string Editor::takeMadeExtreme() { return std::exchange(s_->ctx.madeExtreme, std::string()); }
 
 const DrawingRef& Editor::target() const { return s_->ctx.target; }
 const std::vector<Stroke>& Editor::targetCurves() const { return s_->ctx.drawing(); }
@@ -130,10 +189,12 @@ Result<> Editor::deletePart(const std::string& modelId, const std::string& partI
 Result<> Editor::assignSelectionToPart(const std::string& partId) {
   const DrawingRef& t = s_->ctx.target;
   if (t.isSketch()) return refuse("the sketch layer has no parts");
-  const DocumentModel* m = modelById(s_->ctx.doc, t.modelId);
-  if (!m) return noModel(t.modelId);
-  return s_->commitPlan(fromSteps(s_->ctx.doc, planAssignToPart(*m, s_->ctx.selection, partId), "Assign to part"))
-      .withoutValue();
+  return s_->onDrawing([&]() -> Result<> {
+    const DocumentModel* m = modelById(s_->ctx.doc, t.modelId);
+    if (!m) return noModel(t.modelId);
+    return s_->commitPlan(fromSteps(s_->ctx.doc, planAssignToPart(*m, s_->ctx.selection, partId), "Assign to part"))
+        .withoutValue();
+  });
 }
 
 Result<std::string> Editor::createExtreme(const std::string& modelId, std::vector<double> coords) {
@@ -143,7 +204,10 @@ Result<std::string> Editor::createExtreme(const std::string& modelId, std::vecto
   Document ids;
   ids.nextId = doc.nextId;
   const std::string id = ids.newId('e');
-  EditPlan p = fromSteps(doc, planCreateExtreme(*m, id, std::move(coords)), "New extreme");
+  // The in-between there as it is drawn (a model without extremes starts with an empty one).
+  EditPlan p = fromSteps(doc, m->extremes.empty() ? planCreateExtreme(*m, id, std::move(coords))
+                                                  : planInbetweenExtreme(*m, id, std::move(coords), draftCache(s_->ctx, *m)),
+                         "New extreme");
   if (!p) return p.refusal();
   p.value().edit.nextIdAfter = ids.nextId;
   p.value().id = id;
@@ -165,26 +229,36 @@ Result<> Editor::deleteExtreme(const std::string& modelId, const std::string& ex
   return s_->commitPlan(fromSteps(s_->ctx.doc, planDeleteExtreme(*m, extremeId), "Delete extreme")).withoutValue();
 }
 
+template <class Plan>
+Result<> Editor::onTargetOrExtreme(const DrawingRef& extreme, Plan plan) {
+  // The in-between drawn on goes in as its extreme first when the change is to it.
+  auto commit = [&]() -> Result<> {
+    const DocumentModel* m = modelById(s_->ctx.doc, extreme.modelId);
+    if (!m) return noModel(extreme.modelId);
+    return s_->commitPlan(plan(*m)).withoutValue();
+  };
+  if (s_->ctx.onDraft() && extreme == s_->ctx.target) return s_->onDrawing(commit);
+  return commit();
+}
+
 Result<> Editor::movePartInOrder(const DrawingRef& extreme, const std::string& partId, std::size_t position) {
-  const DocumentModel* m = modelById(s_->ctx.doc, extreme.modelId);
-  if (!m) return noModel(extreme.modelId);
-  return s_->commitPlan(fromSteps(s_->ctx.doc, planMovePart(*m, extreme.extremeId, partId, position), "Sorting order"))
-      .withoutValue();
+  return onTargetOrExtreme(extreme, [&](const DocumentModel& m) {
+    return fromSteps(s_->ctx.doc, planMovePart(m, extreme.extremeId, partId, position), "Sorting order");
+  });
 }
 
 Result<> Editor::moveCurveInOrder(const DrawingRef& extreme, const std::string& curveId, std::size_t position) {
-  const DocumentModel* m = modelById(s_->ctx.doc, extreme.modelId);
-  if (!m) return noModel(extreme.modelId);
-  return s_->commitPlan(fromSteps(s_->ctx.doc, planMoveCurve(*m, extreme.extremeId, curveId, position), "Sorting order"))
-      .withoutValue();
+  return onTargetOrExtreme(extreme, [&](const DocumentModel& m) {
+    return fromSteps(s_->ctx.doc, planMoveCurve(m, extreme.extremeId, curveId, position), "Sorting order");
+  });
 }
 
 Result<> Editor::setCurveVisible(const DrawingRef& extreme, const std::string& curveId, bool visible) {
-  const DocumentModel* m = modelById(s_->ctx.doc, extreme.modelId);
-  if (!m) return noModel(extreme.modelId);
-  return s_->commitPlan(fromSteps(s_->ctx.doc, planSetVisible(*m, extreme.extremeId, curveId, visible),
-                                   visible ? "Show curve" : "Hide curve")).withoutValue();
+  return onTargetOrExtreme(extreme, [&](const DocumentModel& m) {
+    return fromSteps(s_->ctx.doc, planSetVisible(m, extreme.extremeId, curveId, visible), visible ? "Show curve" : "Hide curve");
+  });
 }
+
 
 Result<std::string> Editor::addInstance(const std::string& modelId, glm::dvec3 position, Orientation orientation) {
   return s_->commitPlan(planAddInstance(s_->ctx.doc, modelId, position, orientation));

@@ -30,6 +30,7 @@ struct Editor::State {
   BoneTool bone{skel};
   PoseTool pose{skel};
   ToolState* gesture = nullptr;  // the tool running the current gesture, if any
+  std::uint64_t inbetweenStamp = 0;  // Editor::inbetweenStamp
   mutable Overlay overlay;
 
   ToolState& toolFor(Tool t) {
@@ -44,22 +45,40 @@ struct Editor::State {
     }
   }
   const ToolState& toolFor(Tool t) const { return const_cast<State*>(this)->toolFor(t); }
+  /// Ends the gesture; an in-between it put in as an extreme without editing it goes again.
   void cancelGesture() {
-    if (gesture) gesture->cancel(ctx);
+    if (!gesture) return;
+    gesture->cancel(ctx);
     gesture = nullptr;
+    ctx.settleDraft();
+  }
+  /// Runs a command that edits the target drawing: an in-between drawn on is put in as its
+  /// extreme first (the command's edit takes it along, one undo step), and taken out again when
+  /// the command changed nothing.
+  template <class F>
+  auto onDrawing(F f) {
+    cancelGesture();
+    ctx.realiseDraft();
+    struct Settle {
+      EditContext& c;
+      ~Settle() { c.settleDraft(); }
+    } settle{ctx};
+    return f();
   }
   /// Replaces each selected stroke by f(stroke), as one undoable edit.
   template <class F>
   void editSelection(const char* label, F f) {
-    cancelGesture();
-    std::vector<std::size_t> idx = ctx.selectedIndices();
-    if (idx.empty()) return;
-    std::vector<Stroke> changed;
-    for (std::size_t i : idx) changed.push_back(f(ctx.drawing()[i]));
-    ctx.commit(replaceStrokesEdit(ctx.doc, ctx.target, idx, std::move(changed), label));
+    onDrawing([&] {
+      std::vector<std::size_t> idx = ctx.selectedIndices();
+      if (idx.empty()) return;
+      std::vector<Stroke> changed;
+      for (std::size_t i : idx) changed.push_back(f(ctx.drawing()[i]));
+      ctx.commit(replaceStrokesEdit(ctx.doc, ctx.target, idx, std::move(changed), label));
+    });
   }
   /// After undo/redo of `e`: a drawing edit brings its drawing back as the target.
   void afterHistoryStep(const Edit* e) {
+    ctx.draft.reset();  // the studio evaluates the in-between again if it is still shown
     if (e && e->drawsOnTarget() && drawingOf(ctx.doc, e->target)) ctx.target = e->target;
     ctx.validateTarget();
     ctx.setSelection(ctx.selection);

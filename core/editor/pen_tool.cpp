@@ -205,6 +205,7 @@ void PenTool::up(EditContext& ctx, const PointerEvent& e) {
   Stroke drawn = finishedStroke(*fitter_, raw_, ctx.brush, device_, close);
   std::vector<Sample> raw = std::move(raw_);
   reset();
+  ctx.realiseDraft();  // a stroke on an in-between makes its extreme first (same undo step)
   if (o) {
     const Stroke& old = ctx.drawing()[o->strokeIndex];
     bool correction = o->kind == OversketchKind::Replace;

@@ -45,7 +45,8 @@ void StrokeExtents::replaced(const std::vector<Stroke>& strokes, std::size_t ind
 
 void StrokeExtents::applied(const Edit& e, bool reverted) {
   if (revision_ == 0) return;
-  if (!(e.target == target_) || !(target_.isSketch() || e.modelSteps.empty())) return clear();
+  if (!(e.target == target_) || !(target_.isSketch() || (e.modelSteps.empty() && e.stepsBefore.empty())))
+    return clear();
   const auto& out = reverted ? e.added : e.removed;
   const auto& in = reverted ? e.removed : e.added;
   // The same steps, in the same order, as applyEdit / revertEdit take on the strokes.

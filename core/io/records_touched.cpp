@@ -63,6 +63,7 @@ void recordsTouchedBy(const Edit& edit, SketchNow sketch, std::vector<std::strin
       keys.push_back(k::model(edit.target.modelId));
     }
   }
+  touchModelSteps(edit.stepsBefore, keys);
   touchModelSteps(edit.modelSteps, keys);
   if (edit.sceneBefore || edit.sceneAfter) keys.emplace_back(k::kScene);
   if (edit.timelineBefore || edit.timelineAfter) keys.emplace_back(k::kTimeline);

@@ -173,13 +173,13 @@ void InbetweenCache::blendEach(const std::vector<Version>& versions, const std::
 }
 
 bool InbetweenCache::fill(const Curve& curve, const Weights& weights, std::size_t nearest,
-                          const DrawingTransform& place, Stroke& out) const {
+                          const DrawingTransform& place, Stroke& out, bool asExtreme) const {
   const auto& versions = curve.versions;
   double visibility = 0;
   for (const ExtremeWeight& w : weights.linear)
     if (versions[w.extreme].present && versions[w.extreme].visible) visibility += w.weight;
   visibility = std::min(visibility, 1.0);
-  if (visibility <= 0) return false;
+  if (visibility <= 0 && !asExtreme) return false;
 
   const std::vector<ExtremeWeight>* w = &weights.shapeAll;
   const std::vector<ExtremeWeight>* lw = &weights.linearAll;
@@ -189,7 +189,20 @@ bool InbetweenCache::fill(const Curve& curve, const Weights& weights, std::size_
     restrict(weights.linear, shaped, weights.linearSome);
     w = &weights.shapeSome, lw = &weights.linearSome;
   }
-  if (w->empty() || lw->empty()) return false;
+  if (w->empty() || lw->empty()) {
+    if (!asExtreme) return false;
+    // No contributing shape: the curve stays as the nearest extreme (or its first version) has it.
+    std::size_t ref = versions[nearest].present ? nearest : 0;
+    while (ref < versions.size() && !versions[ref].present) ++ref;
+    if (ref == versions.size()) return false;
+    const Version& v = versions[ref];
+    out = Stroke{};
+    out.id = curve.id;
+    out.device = v.device, out.fit = v.fit, out.style = v.style, out.closed = v.closed;
+    out.flow = v.flow, out.lean = v.lean;
+    out.visible = visibility >= 0.5;
+    return true;
+  }
 
   // The reference version (drawing style, closed flag): the nearest extreme's, else the
   // heaviest contributing one.
@@ -226,15 +239,22 @@ bool InbetweenCache::fill(const Curve& curve, const Weights& weights, std::size_
     mixLean(*lw, [&](std::size_t e) { return &versions[e].lean; }, out.lean);
   else
     out.lean.clear();
+  // An extreme holds one run of flow ticks: its reference version's.
+  if (asExtreme && base.style.brush.kind == BrushKind::Air) {
+    out.flow = base.flow;
+    out.flowWeights.clear();
+    out.flowRuns.clear();
+  }
+  const float fade = asExtreme ? 1.0f : float(visibility);
   out.style.color = mix(*lw, [&](std::size_t e) { return &versions[e].style.color; });
-  out.style.color.a *= float(visibility);
+  out.style.color.a *= fade;
   out.style.fill.reset();
   if (base.style.fill) {
     out.style.fill = mix(*lw, [&](std::size_t e) { return versions[e].style.fill ? &*versions[e].style.fill : nullptr; });
-    out.style.fill->a *= float(visibility);
+    out.style.fill->a *= fade;
   }
   out.closed = base.closed;
-  out.visible = true;
+  out.visible = asExtreme ? visibility >= 0.5 : true;
   return true;
 }
 
@@ -256,6 +276,22 @@ std::size_t InbetweenCache::evaluateInto(const std::vector<double>& coords, cons
     if (fill(curves_[c], weights, blend.nearest, place, out[at + n])) ++n;
   }
   return n;
+}
+
+void InbetweenCache::evaluateExtreme(const std::vector<double>& coords, std::vector<Stroke>& out) const {
+  out.clear();
+  const Blend blend = surroundings_.linear(coords);
+  if (blend.weights.empty() || order_.empty()) return;
+  std::vector<ExtremeWeight> smooth;
+  if (smooth_) smooth = surroundings_.smooth(coords);
+  Weights weights{blend.weights, smooth_ ? smooth : blend.weights, {}, {}, {}, {}};
+  auto shaped = [](std::size_t) { return true; };
+  restrictShape(weights.shape, weights.linear, shaped, weights.shapeAll);
+  restrict(weights.linear, shaped, weights.linearAll);
+  for (std::size_t c : order_[blend.nearest]) {
+    out.emplace_back();
+    if (!fill(curves_[c], weights, blend.nearest, DrawingTransform{}, out.back(), true)) out.pop_back();
+  }
 }
 
 void InbetweenCache::evaluate(const std::vector<double>& coords, std::vector<Stroke>& out) const {

@@ -27,6 +27,13 @@ class InbetweenCache {
   /// strokes were written.
   std::size_t evaluateInto(const std::vector<double>& coords, const DrawingTransform& place,
                            std::vector<Stroke>& out, std::size_t at) const;
+  /// The drawing at `coords` as an extreme there holds it (docs/inbetweening.md, "An
+  /// in-between made an extreme"): every curve of the model once, in the in-between's drawing
+  /// order, shaped and coloured as evaluate() blends it but not faded, visible where the
+  /// in-between shows it at least half (its visibility >= 0.5), hidden otherwise; the airbrush
+  /// flow of its reference version. A curve no contributing extreme gives a shape keeps the
+  /// reference version's style with an empty path.
+  void evaluateExtreme(const std::vector<double>& coords, std::vector<Stroke>& out) const;
   Blend blend(const std::vector<double>& coords) const { return surroundings_.linear(coords); }
   const Surroundings& surroundings() const { return surroundings_; }
   std::size_t curveCount() const { return curves_.size(); }
@@ -50,8 +57,9 @@ class InbetweenCache {
     bool allShaped = false;         // every version has a shape: the blend's weights apply as they are
   };
   struct Weights;  // the blend's weights restricted to shaped versions (inbetween_cache.cpp)
+  /// `asExtreme`: evaluateExtreme's rules (nothing left out, visibility a flag, no fading).
   bool fill(const Curve& curve, const Weights& weights, std::size_t nearest, const DrawingTransform& place,
-            Stroke& out) const;
+            Stroke& out, bool asExtreme = false) const;
   bool blendFused(const std::vector<Version>& versions, const std::vector<ExtremeWeight>& w, std::size_t count,
                   const DrawingTransform& place, StrokePath& path) const;
   void blendEach(const std::vector<Version>& versions, const std::vector<ExtremeWeight>& w, std::size_t count,

@@ -28,6 +28,8 @@ ToolsState toolsOf(const Studio& s) {
   x.pointPivot = {s.pointPivot().x, s.pointPivot().y};
   x.restoredGroup = s.restoredGroup();
   x.toolMessage = s.toolMessage();
+  x.note = s.note();
+  x.noteCount = s.noteCount();
   x.deformSourceReady = s.deformSourceReady();
   x.selectedBone = s.selectedBone();
   x.showWeights = s.showWeights();
@@ -113,7 +115,7 @@ void SnapshotBuilder::update(Studio& s, SnapshotCache& c) {
   }
   // A drag previews on the document, moving its revision every frame: the part is kept when
   // what it shows is the same.
-  if (documentMoved || !(c.target == s.editor_.target())) {
+  if (documentMoved || !(c.target == s.editor_.target()) || c.inbetweenStamp != s.editor_.inbetweenStamp()) {
     const Document& doc = s.document();
     DocumentParts& d = snap.document;
     changed |= keep(d.models, modelsOf(doc), c.built, next);
@@ -130,6 +132,7 @@ void SnapshotBuilder::update(Studio& s, SnapshotCache& c) {
   c.touched = s.touched_;
   c.documentRevision = documentRevision;
   c.target = s.editor_.target();
+  c.inbetweenStamp = s.editor_.inbetweenStamp();
   c.frame = s.currentFrame();
   c.timelineInstance = timelineInstance;
   c.selectedModel = s.selectedModel();

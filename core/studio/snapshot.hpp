@@ -45,6 +45,8 @@ struct ToolsState {
   int pickedPointCount = 0;
   std::array<double, 2> pointPivot{};
   std::string restoredGroup, toolMessage;
+  std::string note;   // Studio::note(): "New extreme 3 at Y 30°, X 0°"
+  int noteCount = 0;
   bool deformSourceReady = false;
   std::string selectedBone;
   bool showWeights = false;
@@ -69,6 +71,8 @@ struct ToolsState {
                       field("pointPivot", &T::pointPivot),
                       field("restoredGroup", &T::restoredGroup),
                       field("toolMessage", &T::toolMessage),
+                      field("note", &T::note),
+                      field("noteCount", &T::noteCount),
                       field("deformSourceReady", &T::deformSourceReady),
                       field("selectedBone", &T::selectedBone),
                       field("showWeights", &T::showWeights),
@@ -191,6 +195,7 @@ struct SnapshotCache {
   bool built = false;
   std::uint64_t touched = 0, documentRevision = 0;
   DrawingRef target;
+  std::uint64_t inbetweenStamp = 0;  // Editor::inbetweenStamp: the in-between drawn on moved
   std::string selectedModel;
   double frame = -1;
   std::string timelineInstance;

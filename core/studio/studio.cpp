@@ -2,6 +2,7 @@
 #include "core/studio/studio.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/io/project_json.hpp"
 #include "core/studio/stopwatch.hpp"
@@ -15,6 +16,7 @@ Studio::~Studio() = default;
 Shown Studio::shown() const {
   if (playhead_.cameraView()) return Shown::Camera;
   if (!model(selected_)) return Shown::Sketch;
+  if (editor_.onInbetween()) return Shown::Inbetween;
   return editor_.target().modelId == selected_ ? Shown::Extreme : Shown::Inbetween;
 }
 
@@ -23,8 +25,9 @@ bool Studio::posing() const { return playhead_.cameraView() && editor_.tool() ==
 std::string Studio::cannotDrawHere() const {
   if (playhead_.cameraView() && editor_.tool() == Tool::Bone)
     return "bones belong to the model: leave the camera view (Camera view) to drag them out";
-  if (playhead_.cameraView()) return "this is the camera's picture: pick an extreme (Pose) to draw";
-  return "viewing an in-between: Create extreme here to draw at these values";
+  if (playhead_.cameraView())
+    return "the camera's picture is view only: leave the camera view (or pick an extreme) to draw";
+  return "this model has no extremes yet: Create extreme here to start drawing it";
 }
 
 Result<> Studio::pointer(const double* records, std::size_t count) {
@@ -286,6 +289,27 @@ void Studio::sync() {
   if (!t.isSketch()) {
     if (auto e = m->extremeIndex(t.extremeId)) sliders_.moveTo(*m, m->extremes[*e].coords);
   }
+  // The in-between shown is the one the tools draw on (evaluated again when the model changed).
+  if (!playhead_.cameraView() && (t.isSketch() || editor_.onInbetween())) editExtremeAt(*m);
+}
+
+void Studio::noteMadeExtreme() {
+  const std::string id = editor_.takeMadeExtreme();
+  const DocumentModel* m = modelOfExtreme(document(), id);
+  if (!m) return;
+  const Extreme& e = m->extremes[*m->extremeIndex(id)];
+  std::string at;
+  for (std::size_t c = 0; c < m->channels.size() && c < e.coords.size(); ++c) {
+    const Channel& ch = m->channels[c];
+    const std::string name = ch.kind == ChannelKind::Yaw ? "Y" : ch.kind == ChannelKind::Pitch ? "X" : ch.name;
+    char value[32];
+    std::snprintf(value, sizeof value, "%g", e.coords[c]);
+    at += (c ? ", " : "") + name + " " + value + (ch.kind == ChannelKind::Custom ? "" : "°");
+  }
+  note_ = "New extreme " + std::to_string(*m->extremeIndex(id) + 1) + " at " + at;
+  ++noteCount_;
+  selected_ = m->id;
+  sync();
 }
 
 }  // namespace ink

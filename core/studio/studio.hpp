@@ -64,8 +64,17 @@ class Studio {
   void fitToDrawing();
 
   Shown shown() const;
-  /// Whether pen, eraser and select have a drawing to work on (the sketch layer or an extreme).
-  bool canDraw() const { return drawable(shown()); }
+  /// Whether the tools have a drawing to work on: the sketch layer, an extreme, or the in-between
+  /// at the sliders, which the first edit makes an extreme there (one undo step with the edit;
+  /// dissertation 3.4). Not the camera's picture, nor an in-between of a model without extremes.
+  bool canDraw() const {
+    const Shown s = shown();
+    return drawable(s) && (s != Shown::Inbetween || editor_.onInbetween());
+  }
+  /// What the paper last said about an edit ("New extreme 3 at Y 30°, X 0°" when one made an
+  /// extreme of the in-between), and how many such notes there were (the page shows a new one).
+  const std::string& note() const { return note_; }
+  int noteCount() const { return noteCount_; }
   /// The Pose tool in the camera view: the canvas poses the pose instance's bones.
   bool posing() const;
   /// What the paper shows now, brought up to date (frame() draws it): stroke i of it (onion
@@ -387,8 +396,12 @@ class Studio {
   /// Marks the panels' state as changed.
   void touch() {
     ++touched_;
+    noteMadeExtreme();
     followCameraView();
   }
+  /// After an edit that made an extreme of the in-between: the note says where, and the
+  /// paper shows that extreme (the sliders on it).
+  void noteMadeExtreme();
   /// Entering camera view keeps the paper's view and fits the field; leaving it puts the
   /// paper's view back (the canvas's size as it is now).
   void followCameraView();
@@ -444,6 +457,8 @@ class Studio {
   std::string rigModel_;
   std::uint64_t rigRevision_ = 0;
   std::uint64_t touched_ = 1;
+  std::string note_;
+  int noteCount_ = 0;
   View paperView_;             // the paper's view while camera view shows the field
   bool framedCamera_ = false;  // camera view was shown at the last followCameraView
   bool cameraFitted_ = false;  // the field is fitted: keep it so as the canvas resizes

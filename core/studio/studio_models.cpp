@@ -125,11 +125,12 @@ void Studio::editExtremeAt(const DocumentModel& m) {
   const std::vector<double>& c = sliders_.valuesOf(m);
   for (const Extreme& e : m.extremes) {
     if (sameCoords(e.coords, c)) {
-      editor_.setTarget(DrawingRef{m.id, e.id});
+      if (!(editor_.target() == DrawingRef{m.id, e.id})) editor_.setTarget(DrawingRef{m.id, e.id});
       return;
     }
   }
-  editor_.setTarget(DrawingRef{});
+  // Between extremes the tools draw on the in-between (the first edit makes it an extreme).
+  if (!editor_.targetInbetween(m.id, c) && !editor_.target().isSketch()) editor_.setTarget(DrawingRef{});
 }
 
 Result<> Studio::setChannel(const std::string& channelId, double value) {
@@ -150,7 +151,7 @@ SliderState Studio::sliders() const {
   p.model = m->id;
   p.coords = sliders_.peek(*m);
   const DrawingRef& t = editor_.target();
-  if (t.modelId == m->id) p.editing = t.extremeId;
+  if (t.modelId == m->id && !editor_.onInbetween()) p.editing = t.extremeId;
   if (!m->extremes.empty()) {
     if (nearestModel_ != m->id || nearestRevision_ != documentRevision()) {
       nearestOf_.build(*m);

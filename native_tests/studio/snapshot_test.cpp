@@ -51,10 +51,13 @@ TEST(StudioSnapshot, a_slider_moves_the_selection_and_the_tools_not_the_playhead
   EXPECT_GT(after.selection.stamp, before.selection.stamp);
   EXPECT_EQ(after.selection.value.sliders.coords.at(0), 45);
   EXPECT_EQ(after.tools.value.shown, "inbetween");
-  EXPECT_FALSE(after.tools.value.canDraw);
+  EXPECT_TRUE(after.tools.value.canDraw) << "drawing on it makes an extreme there";
   EXPECT_EQ(after.playhead.stamp, before.playhead.stamp);
-  // The drawing edited went from the extreme to none: the drawing order part moves with it.
-  EXPECT_FALSE(after.document.sortingOrder.value.has_value());
+  // The drawing order part shows the in-between's, as the sliders move.
+  ASSERT_TRUE(after.document.sortingOrder.value.has_value());
+  const std::uint64_t orderStamp = after.document.sortingOrder.stamp;
+  ASSERT_TRUE(s.setChannel("yaw", 0).ok());
+  EXPECT_GT(s.snapshot().document.sortingOrder.stamp, orderStamp) << "the extreme's order now";
 }
 
 TEST(StudioSnapshot, playback_moves_the_playhead_and_the_frame_only) {

@@ -24,19 +24,6 @@ TEST(StudioDrawing, a_pen_stroke_on_the_sketch_layer_is_shown_and_undone) {
   EXPECT_TRUE(s.redo().ok());
 }
 
-TEST(StudioDrawing, the_pen_is_refused_on_an_inbetween_and_says_what_to_do) {
-  Studio s;
-  test::makeTwoExtremes(s);
-  ASSERT_TRUE(s.setChannel("yaw", 45).ok());
-  EXPECT_EQ(s.shown(), Shown::Inbetween);
-  EXPECT_FALSE(s.canDraw());
-  const std::string before = s.saveProject();
-  Result<> r = test::drawLine(s, {10, 400}, {200, 400});
-  EXPECT_FALSE(r.ok());
-  EXPECT_EQ(r.error(), "viewing an in-between: Create extreme here to draw at these values");
-  EXPECT_EQ(s.saveProject(), before);
-}
-
 TEST(StudioDrawing, the_camera_picture_refuses_the_pen_and_says_why_for_the_bone_tool_too) {
   Studio s;
   test::makeTwoExtremes(s);
@@ -44,7 +31,7 @@ TEST(StudioDrawing, the_camera_picture_refuses_the_pen_and_says_why_for_the_bone
   s.setCameraView(true);
   EXPECT_EQ(s.shown(), Shown::Camera);
   EXPECT_EQ(test::drawLine(s, {10, 400}, {200, 400}).error(),
-            "this is the camera's picture: pick an extreme (Pose) to draw");
+            "the camera's picture is view only: leave the camera view (or pick an extreme) to draw");
   ASSERT_TRUE(s.setTool("bone").ok());
   EXPECT_EQ(test::drawLine(s, {10, 400}, {200, 400}).error(),
             "bones belong to the model: leave the camera view (Camera view) to drag them out");
@@ -57,6 +44,8 @@ TEST(StudioDrawing, selection_commands_refuse_where_there_is_no_drawing) {
   Studio s;
   test::makeTwoExtremes(s);
   ASSERT_TRUE(s.setChannel("yaw", 30).ok());
+  ASSERT_TRUE(s.addInstance("").ok());
+  s.setCameraView(true);  // an in-between is drawn on (native_tests/studio/studio_inbetween_edit_test.cpp)
   for (Result<> r : {s.selectAll(), s.deleteSelection(), s.duplicateSelection(), s.scaleSelectionWidth(2),
                      s.setSelectionColour(1, 0, 0, 1), s.transformSelection(5, 0, 0, 1, 1)}) {
     EXPECT_FALSE(r.ok());

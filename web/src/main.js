@@ -15,6 +15,7 @@ import { ModelPanel } from './model_panel.js';
 import { BonePosePanel } from './bone_pose_panel.js';
 import { SkeletonPanel } from './skeleton_panel.js';
 import { skeletonAutomation } from './skeleton_automation.js';
+import { PaperNote } from './paper_note.js';
 import { PenModeSwitch, readPenMode } from './pen_mode.js';
 import { RecentColours } from './recent_colours.js';
 import { SortingPanel } from './sorting_panel.js';
@@ -80,7 +81,8 @@ async function start() {
   skeleton.bind();
   bonePose.bind();
   // Every panel refreshes from the state's parts that changed (studio_state.js).
-  for (const panel of [brushPanel, recents, tips, groups, deform, models, sliders, sorting, timeline, skeleton, bonePose]) {
+  const paperNote = new PaperNote(status);
+  for (const panel of [brushPanel, recents, tips, groups, deform, models, sliders, sorting, timeline, skeleton, bonePose, paperNote]) {
     studio.onFrame((state, changed) => panel.refresh(state, changed));
   }
   let hinted = -Infinity;  // the first refusal always says why, however soon after the page opened

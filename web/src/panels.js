@@ -113,7 +113,7 @@ export class Panels {
     // "In every extreme" takes its default from the selection whenever the selection changes
     // (checked where each curve had one colour everywhere); the animator may untick it then.
     if (this.everyWatch.changed([tools.shown, tools.selectionCount, tools.colourEverywhere])) {
-      $('selection-every-extreme-row').hidden = tools.shown !== 'extreme' || tools.selectionCount === 0;
+      $('selection-every-extreme-row').hidden = !['extreme', 'inbetween'].includes(tools.shown) || tools.selectionCount === 0;
       $('selection-every-extreme').checked = tools.colourEverywhere;
     }
     if (!this.watch.changed([tools.canUndo, tools.canRedo, tools.undoLabel, tools.redoLabel, tools.selectionCount, tools.view.zoom, tools.view.rotation])) return;

@@ -24,7 +24,7 @@ export class SlidersPanel {
   createExtreme() {
     const r = this.core.createExtreme();
     if (!r.ok) this.studio.status.error(`An extreme could not be created here: ${r.error}.`);
-    else this.studio.status.info('New extreme: a copy of the nearest one. Redraw, oversketch or move its curves.');
+    else this.studio.status.info('New extreme: the in-between here, drawn as an extreme. Redraw, oversketch or move its curves.');
     this.#changed();
     return r.ok ? r.value : '';
   }
@@ -109,7 +109,7 @@ export class SlidersPanel {
     const editing = m.extremes.findIndex((e) => e.id === shown.sliders.editing);
     const state = shown.cameraView ? 'camera view (timeline)'
       : editing >= 0 ? `editing extreme ${editing + 1}`
-        : m.extremes.length ? 'in-between (view only)' : 'no extremes yet';
+        : m.extremes.length ? 'in-between (an edit makes an extreme)' : 'no extremes yet';
     $('pose-state').textContent = state;
     $('pose-state').dataset.state = shown.cameraView ? 'camera' : editing >= 0 ? 'editing' : 'inbetween';
     $('pose-hint').hidden = editing >= 0 || shown.cameraView;
@@ -117,7 +117,7 @@ export class SlidersPanel {
     $('paper').classList.toggle('inbetween', inbetween);
     $('inbetween-badge').hidden = !inbetween;
     $('pose-hint').textContent = m.extremes.length
-      ? 'Viewing an in-between: Create extreme here to draw at these values.'
+      ? 'Viewing an in-between: draw on it (or Create extreme here) to make an extreme at these values.'
       : 'Create extreme here to start drawing this model.';
   }
 
