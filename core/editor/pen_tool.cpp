@@ -127,8 +127,10 @@ void PenTool::down(EditContext& ctx, const PointerEvent& e) {
   live_.device = device_;
   live_.style = ctx.brush.style;
   // The seed a brush stroke gets at pen-up (from its id), so its jitter does not change then.
+  // On an in-between the extreme it makes at pen-up takes the next id first.
   if (live_.style.brush.kind != BrushKind::Solid)
-    live_.style.brush.seed = dab::seedOf("s" + std::to_string(ctx.doc.nextId));
+    live_.style.brush.seed =
+        dab::seedOf("s" + std::to_string(ctx.doc.nextId + (ctx.onDraft() && !ctx.draft->inDocument ? 1 : 0)));
   live_.fit = ctx.brush.fit;
   plain_ = e.plainStroke || !ctx.brush.oversketch;
   add(e);

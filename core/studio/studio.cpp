@@ -139,6 +139,7 @@ Result<> Studio::setEraser(std::string_view mode, double radiusCssPx) {
 
 Result<> Studio::undo() {
   if (!editor_.undo()) return refuse("there is nothing to undo");
+  note_.clear();  // what it said may be undone
   sync();
   touch();
   return {};
@@ -146,6 +147,7 @@ Result<> Studio::undo() {
 
 Result<> Studio::redo() {
   if (!editor_.redo()) return refuse("there is nothing to redo");
+  note_.clear();
   sync();
   touch();
   return {};

@@ -72,7 +72,8 @@ class Studio {
     return drawable(s) && (s != Shown::Inbetween || editor_.onInbetween());
   }
   /// What the paper last said about an edit ("New extreme 3 at Y 30°, X 0°" when one made an
-  /// extreme of the in-between), and how many such notes there were (the page shows a new one).
+  /// extreme of the in-between; "" again after undo or redo), and how many such notes there
+  /// were (the page shows a new one).
   const std::string& note() const { return note_; }
   int noteCount() const { return noteCount_; }
   /// The Pose tool in the camera view: the canvas poses the pose instance's bones.

@@ -81,6 +81,7 @@ TEST(EditInbetween, a_pen_stroke_makes_the_extreme_there_from_the_inbetween_and_
   // The other extremes know the new curve (hidden there), so the model stays in-betweenable.
   for (const Extreme& other : boxModel(a.s).extremes) EXPECT_EQ(other.curves.size(), 3u);
   a.undoIsOneStep();
+  EXPECT_EQ(a.s.note(), "") << "undo takes the note back with the extreme";
 }
 
 TEST(EditInbetween, in_betweening_goes_on_through_the_new_extreme) {

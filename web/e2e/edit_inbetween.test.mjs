@@ -18,7 +18,7 @@ before(async () => {
 });
 after(() => close());
 
-const extremes = () => studio.call((ib) => ib.modelInfo().extremes.map((e) => ({ id: e.id, coords: e.coords })));
+const extremes = () => studio.call((ib) => ib.modelInfo(ib.models()[0].id).extremes.map((e) => ({ id: e.id, coords: e.coords })));
 const shot = async (name) => {
   if (!SHOTS) return;
   mkdirSync(SHOTS, { recursive: true });
@@ -50,7 +50,7 @@ test('a pen stroke on an in-between makes one extreme there, says so, and draws 
   assert.equal(was.length, 3);
   const curves = (await studio.call((ib) => ib.sortingOrder())).curves.length;
 
-  await studio.stroke(line([120, 380], [320, 420], 40));
+  await studio.stroke(line([40, 60], [220, 90], 40));  // on empty paper: a new curve
   const now = await extremes();
   assert.equal(now.length, 4, 'one extreme more');
   const made = now[3];
@@ -70,6 +70,7 @@ test('a pen stroke on an in-between makes one extreme there, says so, and draws 
   assert.equal((await extremes()).length, 3);
   assert.equal(await studio.call((ib) => ib.projectText()), before);
   assert.equal(await studio.page.getByTestId('inbetween-badge').isVisible(), true, 'the in-between again');
+  assert.equal(await studio.page.getByTestId('paper-note').isVisible(), false, 'the note is taken back too');
   await shot('3-undone');
   await studio.page.keyboard.press('Control+Shift+z');
   await studio.settle();
@@ -96,6 +97,6 @@ test('a select tap on an in-between makes no extreme; the camera view refuses th
   await studio.call((ib) => { ib.setTool('pen'); ib.addInstance(); ib.setCameraView(true); });
   await studio.settle();
   await studio.stroke(line([120, 380], [320, 420], 20));
-  assert.equal(await studio.call((ib) => ib.modelInfo().extremes.length), 4);
+  assert.equal((await extremes()).length, 4);
   assert.match((await studio.call((ib) => ib.message())).text, /view only/);
 });

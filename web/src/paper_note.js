@@ -15,11 +15,12 @@ export class PaperNote {
 
   refresh(state) {
     const { note, noteCount } = state.tools;
-    if (!this.watch.changed([noteCount])) return;
+    if (!this.watch.changed([noteCount, note])) return;
     const fresh = this.count !== null && noteCount > this.count;
     this.count = noteCount;
-    if (!fresh || !note) return;
     const box = $('paper-note');
+    if (!note) box.hidden = true;  // undone: what it said no longer holds
+    if (!fresh || !note) return;
     box.textContent = `${note}.`;
     box.hidden = false;
     clearTimeout(this.timer);
