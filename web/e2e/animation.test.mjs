@@ -42,8 +42,13 @@ test('two extremes drawn with the pen; the slider between them shows the in-betw
   await slide('channel-slider-yaw', 90);
   await studio.settle();
   assert.match(await studio.textMatching('pose-state', /in-between/), /in-between/);
+  // Drawing on the in-between makes an extreme there (one undo takes both back) ...
   await studio.stroke(line([150, 400], [450, 400], 20, 0.7));
-  assert.match((await studio.call((ib) => ib.message())).text, /Create extreme here/, 'drawing on an in-between explains why nothing happens');
+  assert.match(await studio.textMatching('pose-state', /editing extreme 2/), /editing extreme 2/);
+  assert.match(await studio.textMatching('paper-note', /New extreme/), /New extreme 2 at Y 90°, X 0°/);
+  await studio.call((ib) => ib.undo());
+  assert.match(await studio.textMatching('pose-state', /in-between/), /in-between/);
+  // ... as Create extreme here does without an edit.
   await byTestId('extreme-create').click();
   assert.match(await studio.textMatching('pose-state', /editing extreme 2/), /editing extreme 2/);
 

@@ -263,20 +263,23 @@ test('a lasso with no area picks nothing and says why; a source drawn over nothi
   core.dispose();
 });
 
-test('an in-between shows no points to edit: the level 3 edits are refused there', async () => {
+test('on an in-between a group is picked as shown, and moving its points makes the extreme there', async () => {
   const core = await studioWithLines();
   ok(core.setTool('select'));
   ok(core.selectAll());
-  ok(core.createModel('lines', true));
+  const model = ok(core.createModel('lines', true));
   ok(core.setTool('group'));
   ok(gesture(core, box(200, 60, 300, 240)));
   const id = ok(core.saveGroup('middle', false));
   ok(core.setChannel('yaw', 45));
-  assert.equal(core.canDraw(), false);
+  assert.equal(core.canDraw(), true);
   const text = core.saveProject();
-  refused(core.restoreGroup(id), /extreme/);
-  refused(core.transformPoints(5, 0, 0, 1, 1));
-  assert.equal(core.saveProject(), text);
+  ok(core.restoreGroup(id));
+  assert.equal(core.saveProject(), text, 'picking is no edit');
+  ok(core.transformPoints(5, 0, 0, 1, 1));
+  assert.deepEqual(core.modelInfo(model).extremes.map((e) => e.coords), [[0, 0], [45, 0]]);
+  ok(core.undo());
+  assert.equal(core.saveProject(), text, 'one undo takes the move and the extreme back');
   core.dispose();
 });
 

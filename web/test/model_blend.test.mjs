@@ -61,7 +61,7 @@ test('a model drawn in two extremes: front at yaw 0, the copy moved down at yaw 
   ok(core.setChannel('yaw', 90));
   core.frame();
   assert.equal(core.sliders().editing, '', 'off the extreme: viewing an in-between');
-  assert.equal(core.canDraw(), false);
+  assert.equal(core.canDraw(), true, 'an edit there would make an extreme');
   side = ok(core.createExtreme());
   assert.ok(side);
   assert.equal(core.sliders().editing, side);
