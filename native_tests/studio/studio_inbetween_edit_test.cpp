@@ -278,4 +278,39 @@ TEST(EditInbetween, the_autosave_writes_the_model_with_its_new_extreme) {
   EXPECT_TRUE(model);
 }
 
+TEST(EditInbetween, a_two_stroke_deformation_makes_the_extreme_on_its_second_stroke) {
+  AtInbetween a;
+  ASSERT_TRUE(a.s.setTool("deform").ok());
+  ASSERT_TRUE(test::drawLine(a.s, {130, 100}, {310, 100}).ok());  // along the top line: the source
+  EXPECT_TRUE(a.s.deformSourceReady());
+  EXPECT_EQ(a.s.saveProject(), a.before) << "the source stroke is no edit";
+  ASSERT_TRUE(test::drawThrough(a.s, {{130, 100}, {175, 115}, {220, 130}, {265, 115}, {310, 100}}).ok());
+  EXPECT_EQ(a.s.toolMessage(), "");
+  const Extreme& e = a.made();
+  EXPECT_NE(e.curves[0].path, a.inbetween[0].path) << "bent";
+  EXPECT_EQ(a.s.undoLabel(), "Deform");
+  a.undoIsOneStep();
+}
+
+TEST(EditInbetween, on_a_rigged_example_the_inbetween_at_the_sliders_is_drawn_on_too) {
+  Studio s;
+  (void)s.resize(800, 600, 1);
+  ASSERT_TRUE(s.openProject(test::exampleText("hand")).ok());
+  ASSERT_TRUE(s.selectModel(s.document().models.at(0).id).ok());
+  ASSERT_TRUE(s.setChannel("yaw", 33).ok());
+  ASSERT_EQ(s.shown(), Shown::Inbetween);
+  ASSERT_TRUE(s.setTool("pen").ok());
+  const std::size_t extremes = s.document().models.at(0).extremes.size();
+  const std::string before = s.saveProject();
+  ASSERT_TRUE(test::drawLine(s, {20, 20}, {120, 40}).ok());
+  const Model& m = s.document().models.at(0);
+  ASSERT_EQ(m.extremes.size(), extremes + 1);
+  EXPECT_TRUE(m.extremes.back().partCoords.empty()) << "an extreme of the whole model";
+  EXPECT_EQ(m.extremes.back().curves.size(), m.extremes.front().curves.size());
+  Studio b;
+  ASSERT_TRUE(b.openProject(s.saveProject()).ok()) << "the file with the new extreme is sound";
+  ASSERT_TRUE(s.undo().ok());
+  EXPECT_EQ(s.saveProject(), before);
+}
+
 }  // namespace ink
