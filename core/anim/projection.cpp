@@ -28,6 +28,18 @@ ProjectedPoint project(const CameraView& view, const glm::dvec3& point) {
   return out;
 }
 
+std::optional<Vec2> pictureToPlane(const CameraView& view, Vec2 picture, double depthZ) {
+  // The line of sight through the picture point, in the camera's frame: (x, y, f); back in the
+  // scene's by the inverse (transposed) rotation.
+  const glm::dvec3 dir = glm::transpose(view.sceneToCamera) * glm::dvec3(picture.x, picture.y, view.focalLength);
+  if (std::abs(dir.z) < 1e-12) return std::nullopt;
+  const double t = (depthZ - view.position.z) / dir.z;
+  if (!(t > 0) || !std::isfinite(t)) return std::nullopt;
+  const glm::dvec3 at = view.position + dir * t;
+  if (project(view, at).depth < kNearDepth) return std::nullopt;
+  return Vec2{at.x, at.y};
+}
+
 DrawingTransform drawingTransform(const Placement& p) {
   // Drawing point q -> origin + scale · rotate(roll) · q, as one 2×2 matrix.
   DrawingTransform t;

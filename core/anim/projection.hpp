@@ -1,6 +1,7 @@
 #pragma once
 // The camera's perspective: scene points to the picture, and an instance's drawing placed on
 // the screen-aligned plane through its origin.
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -38,6 +39,10 @@ struct ProjectedPoint {
   bool inFront = false;  // depth >= kNearDepth; otherwise picture and scale are meaningless
 };
 ProjectedPoint project(const CameraView& view, const glm::dvec3& point);
+/// The scene point (x, y) on the plane z = `depthZ` that the camera sees at picture position
+/// `picture`: the inverse of project() for that plane. Nullopt where the line of sight misses the
+/// plane in front of the camera (looking along it, or away from it).
+std::optional<Vec2> pictureToPlane(const CameraView& view, Vec2 picture, double depthZ);
 
 /// Where and how an instance's drawing goes on the screen: drawing point q (model px, relative
 /// to the model's origin) lands at origin + scale · rotate(roll) · q.

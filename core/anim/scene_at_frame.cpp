@@ -46,7 +46,24 @@ Scene sceneAtFrame(const Scene& scene, const Timeline& timeline, double frame) {
       applyToInstance(*it->second, track.target.property, value);
     }
   }
+  for (const MotionPath& path : timeline.motionPaths) {
+    auto it = byId.find(path.instance);
+    if (it == byId.end() || !motionCurveProblem(path.curve).empty()) continue;
+    const Instance* rest = &scene.instances[std::size_t(it->second - out.instances.data())];
+    const ArcLength arc(path.curve);
+    const std::vector<PathPlace> places = pathPlacesOf(arc, timeline, path, {rest->position.x, rest->position.y});
+    if (auto at = positionOnPath(arc, places, frame)) {
+      it->second->position.x = at->x;
+      it->second->position.y = at->y;
+    }
+  }
   return out;
+}
+
+std::vector<PathPlace> pathPlacesOf(const ArcLength& arc, const Timeline& timeline, const MotionPath& path, Vec2 rest) {
+  const Track* x = timeline.find({path.instance, "position.x"});
+  const Track* y = timeline.find({path.instance, "position.y"});
+  return pathPlaces(arc, x, y, rest);
 }
 
 std::vector<double> instanceCoords(const std::vector<Channel>& channels, const Instance& instance,

@@ -15,7 +15,13 @@ namespace ink {
 /// objects, and camera tracks of properties the camera lacks, are ignored; an instance track of
 /// a property outside the placement ("channel:<id>", or a higher level's) sets (or adds) the
 /// instance's value of it; untracked properties keep the scene's values.
+/// An instance with a motion path travels along it between its position keys
+/// (core/anim/motion_path.hpp): its position.x and .y come from the path.
 Scene sceneAtFrame(const Scene& scene, const Timeline& timeline, double frame);
+
+/// The places of `path`'s instance's position keys on it (motion_path.hpp pathPlaces), with
+/// `rest` the instance's position in the scene (untracked).
+std::vector<PathPlace> pathPlacesOf(const ArcLength& arc, const Timeline& timeline, const MotionPath& path, Vec2 rest);
 
 /// Applies one value to a target of the scene; false if the target does not exist there.
 bool applyTrackValue(Scene& scene, const TrackTarget& target, double value);

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/anim/motion_path.hpp"
 #include "core/anim/track.hpp"
 
 namespace ink {
@@ -33,6 +34,8 @@ struct Timeline {
   int fps = 24;          // one of kFrameRates
   int frameCount = 48;   // frames 0 .. frameCount-1, 1 .. kMaxFrameCount
   std::vector<Track> tracks;
+  /// Drawn arcs of motion, at most one per instance (format 7; core/anim/motion_path.hpp).
+  std::vector<MotionPath> motionPaths;
   const Track* find(const TrackTarget& target) const;
   bool operator==(const Timeline&) const = default;
 };

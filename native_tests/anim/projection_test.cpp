@@ -84,3 +84,25 @@ TEST(Projection, roll_rotates_the_drawing_clockwise_on_screen) {
 }
 
 }  // namespace ink
+
+namespace ink {
+
+TEST(Projection, a_picture_point_goes_back_onto_the_plane_it_was_seen_on) {
+  Camera cam;
+  cam.position = {120, -40, -800};
+  cam.orientation = {-20, 10, 5};
+  cam.zoom = 1.5;
+  const CameraView v = cameraView(cam);
+  for (glm::dvec3 p : {glm::dvec3{0, 0, 0}, glm::dvec3{250, -90, 0}, glm::dvec3{-40, 60, 300}}) {
+    const ProjectedPoint q = project(v, p);
+    ASSERT_TRUE(q.inFront);
+    const std::optional<Vec2> back = pictureToPlane(v, q.picture, p.z);
+    ASSERT_TRUE(back.has_value());
+    EXPECT_NEAR(back->x, p.x, 1e-6);
+    EXPECT_NEAR(back->y, p.y, 1e-6);
+  }
+  // A plane behind the camera is not seen through the picture.
+  EXPECT_FALSE(pictureToPlane(cameraView(Camera{}), {0, 0}, -2000).has_value());
+}
+
+}  // namespace ink
