@@ -34,7 +34,8 @@ GroupIds boneIds(const Document& doc) {
 
 bool ProjectReader::checkDocument(const Document& doc) {
   return checkIdsAcrossModels(doc) && checkGroups(doc.groups, ids_, "in the sketch layer") &&
-         checkTipReferences(doc) && checkInstances(doc) && checkTracks(doc);
+         checkTipReferences(doc) && checkInstances(doc) && checkTracks(doc) &&
+         checkMotionPaths(doc);
 }
 
 bool ProjectReader::checkIdsAcrossModels(const Document& doc) {

@@ -172,6 +172,9 @@ Timeline onGrid(Timeline t) {
       k.bias = onGrid(k.bias, kTcb);
     }
   }
+  for (MotionPath& m : t.motionPaths)
+    for (std::vector<Vec2>* points : {&m.drawn, &m.curve})
+      for (Vec2& p : *points) p = {onGrid(p.x, kPosition), onGrid(p.y, kPosition)};
   return t;
 }
 }  // namespace

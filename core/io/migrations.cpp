@@ -1,4 +1,5 @@
 #include "core/io/migrations.hpp"
+#include "core/io/migration_motion_paths.hpp"
 
 #include "core/anim/track_property.hpp"
 #include "core/group/group_property.hpp"
@@ -116,7 +117,8 @@ const Migrations& projectMigrations() {
         {F::ModelSkeleton, F::ExtremePartCoords, F::InstanceBonePoses}, threeToFour},
        {4, "the camera's output (size, background, safe area) added", {F::CameraOutput}, fourToFive},
        {5, "brush tips turn and stretch with the pen's tilt; airbrush flow in ticks of time",
-        {F::BrushTilt, F::StrokeLean}, fiveToSix}}};
+        {F::BrushTilt, F::StrokeLean}, fiveToSix},
+       {6, "drawn arcs of motion added", motionPathFields(), sixToSevenMotionPaths}}};
   return table;
 }
 

@@ -237,7 +237,9 @@ void writeTimeline(TextOut& out, const Timeline& timeline) {
     else write(keysInFileOrder(t.keys));
     out.raw("]}");
   }
-  out.raw(timeline.tracks.empty() ? "]}" : "\n]}");
+  out.raw(timeline.tracks.empty() ? "]" : "\n]");
+  if (!timeline.motionPaths.empty()) writeMotionPaths(out, timeline.motionPaths);
+  out.raw("}");
 }
 
 }  // namespace ink::io

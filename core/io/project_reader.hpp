@@ -131,6 +131,7 @@ class ProjectReader {
   bool readTimeline(Timeline& out);
   bool readTrack(Track& out);
   bool readKey(Key& out);
+  bool readMotionPath(MotionPath& out);  // motion_path_io.cpp
   bool readChoice(int& out, const std::string_view* names, std::size_t count);
   /// One of `values`, spelled as toName spells it (the names of core/model, core/anim).
   template <class E, std::size_t N>
@@ -186,6 +187,7 @@ class ProjectReader {
   bool checkIdsAcrossModels(const Document& doc);
   bool checkInstances(const Document& doc);
   bool checkTracks(const Document& doc);
+  bool checkMotionPaths(const Document& doc);  // motion_path_io.cpp
   /// "<value> is outside lo..hi" for a value already read (the text is gone).
   bool failRange(double v, double lo, double hi, const std::string& what = {});
 

@@ -16,6 +16,8 @@ void writeModel(TextOut& out, const DocumentModel& m);
 void writeModels(TextOut& out, const std::vector<DocumentModel>& models);
 void writeScene(TextOut& out, const Scene& scene);
 void writeTimeline(TextOut& out, const Timeline& timeline);
+/// `,"motionPaths":[...]` (format 7; motion_path_io.cpp).
+void writeMotionPaths(TextOut& out, const std::vector<MotionPath>& paths);
 /// `,"brush":{...}` when the brush differs from the solid line's default on the file grid.
 void writeBrush(TextOut& out, const BrushStyle& brush);
 /// `,"flow":[...]` when there is any.

@@ -5,7 +5,7 @@
 namespace ink::io {
 
 bool ProjectReader::readTimeline(Timeline& out) {
-  static constexpr std::string_view kNames[] = {"fps", "frameCount", "tracks"};
+  static constexpr std::string_view kNames[] = {"fps", "frameCount", "tracks", "motionPaths"};
   if (!expectKind(JsonKind::Object, "an object {fps, frameCount, tracks}")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
@@ -21,14 +21,19 @@ bool ProjectReader::readTimeline(Timeline& out) {
         if (!readInteger(v, 1, kMaxFrameCount)) return false;
         out.frameCount = int(v);
         return true;
-      default:
+      case 2:
         return readList(limits_.maxTracks, "tracks", "an array of tracks", [&](std::size_t) {
           out.tracks.emplace_back();
           return readTrack(out.tracks.back());
         });
+      default:  // format 7
+        return readList(limits_.maxTracks, "motionPaths", "an array of motion paths", [&](std::size_t) {
+          out.motionPaths.emplace_back();
+          return readMotionPath(out.motionPaths.back());
+        });
     }
   };
-  return readFields(kNames, seen, onField);
+  return readFields(kNames, seen, onField, unknownBit(FormatField::MotionPaths, 3));
 }
 
 bool ProjectReader::readTrack(Track& out) {

@@ -30,9 +30,9 @@ const bool registered = test::registerMigrationCase({5, kWithLaterNames, expectU
 }  // namespace
 
 TEST(Migration5To6, is_the_fifth_step_of_the_real_table_and_reaches_format_6) {
-  ASSERT_EQ(io::projectMigrations().steps.size(), 5u);
+  ASSERT_GE(io::projectMigrations().steps.size(), 5u);
   EXPECT_EQ(io::projectMigrations().steps[4].from, 5);
-  EXPECT_EQ(kFormatVersion, 6);
+  EXPECT_GE(kFormatVersion, 6);
   EXPECT_TRUE(registered);
 }
 
@@ -62,7 +62,7 @@ TEST(Migration5To6, tilt_fields_a_format_5_reader_ignored_keep_meaning_nothing) 
   EXPECT_EQ(refused.error().rfind("strokes[0].lean: expected an array of lean components", 0), 0u) << refused.error();
 }
 
-TEST(Migration5To6, the_format_5_example_opens_untilted_with_its_flow_as_ticks_and_saves_as_format_6) {
+TEST(Migration5To6, the_format_5_example_opens_untilted_with_its_flow_as_ticks_and_saves_as_the_current_format) {
   LoadResult r = loadProject(test::readTestFile("example-v5.inkbetween.json"));
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(r.value(), test::withFlowAsTicks(test::outputDocument()));

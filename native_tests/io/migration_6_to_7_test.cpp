@@ -1,0 +1,119 @@
+// The step from format 6 to format 7 (drawn arcs of motion on the timeline), alone and through
+// loadProject with the checked-in format-6 example; format 7's paths saved, reloaded and refused
+// when they make no path.
+#include <gtest/gtest.h>
+
+#include "core/io/migrations.hpp"
+#include "core/io/project_json.hpp"
+#include "io_fixtures.hpp"
+#include "migration_cases.hpp"
+#include "motion_path_fixtures.hpp"
+#include "skeleton_fixtures.hpp"
+
+namespace ink {
+
+namespace {
+// In format 6 "motionPaths" was an unknown field of the timeline: opened as format 6 it moves
+// nothing, whatever it holds. The format-6 fixture as format 6 wrote it, with the field added.
+std::string withLaterNames() {
+  std::string text = saveProject(test::tiltDocument());
+  text.replace(text.find("\"version\":"), 11, "\"version\":6");
+  text.insert(text.find("\"timeline\":{") + 12, "\"motionPaths\":\"a bee line\",");
+  return text;
+}
+
+void expectNoPaths(const Document& d) {
+  EXPECT_TRUE(d.timeline.motionPaths.empty());
+  EXPECT_EQ(d.scene.instances, test::tiltDocument().scene.instances);
+}
+
+const bool registered = test::registerMigrationCase({6, withLaterNames(), expectNoPaths});
+
+std::string v7(std::string text) {
+  text.replace(text.find("\"version\":6"), 11, "\"version\":7");
+  return text;
+}
+
+}  // namespace
+
+TEST(Migration6To7, is_the_sixth_step_of_the_real_table_and_reaches_format_7) {
+  ASSERT_GE(io::projectMigrations().steps.size(), 6u);
+  EXPECT_EQ(io::projectMigrations().steps[5].from, 6);
+  EXPECT_EQ(kFormatVersion, 7);
+  EXPECT_TRUE(registered);
+}
+
+TEST(Migration6To7, the_fill_leaves_no_path_and_changes_nothing_else) {
+  Document d = test::tiltDocument();
+  d.timeline.motionPaths.push_back({"i1", {}, {{0, 0}, {1, 0}, {2, 0}, {3, 0}}});
+  ASSERT_TRUE(io::projectMigrations().steps[5].fill(d).ok());
+  EXPECT_EQ(d, test::tiltDocument());
+}
+
+TEST(Migration6To7, a_motion_paths_field_a_format_6_reader_ignored_keeps_meaning_nothing) {
+  LoadResult r = loadProject(withLaterNames());
+  ASSERT_TRUE(r.ok()) << r.error();
+  expectNoPaths(r.value());
+  LoadResult refused = loadProject(v7(withLaterNames()));
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().rfind("timeline.motionPaths: expected an array of motion paths", 0), 0u) << refused.error();
+}
+
+TEST(Migration6To7, the_format_6_example_opens_without_paths_and_saves_as_format_7) {
+  LoadResult r = loadProject(test::readTestFile("example-v6.inkbetween.json"));
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value(), test::tiltDocument());
+  const std::string saved = saveProject(r.value());
+  EXPECT_EQ(saved.substr(0, 35), test::currentHeader());
+  EXPECT_EQ(saved.find("motionPaths"), std::string::npos);
+}
+
+TEST(Migration6To7, a_path_survives_save_and_reload) {
+  const Document d = test::motionPathDocument();
+  const std::string text = saveProject(d);
+  EXPECT_NE(text.find("\"motionPaths\":["), std::string::npos);
+  LoadResult r = loadProject(text);
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value().timeline.motionPaths, d.timeline.motionPaths);
+  EXPECT_EQ(saveProject(r.value()), text);
+}
+
+TEST(Migration6To7, paths_that_make_no_path_are_refused_with_their_place) {
+  // The format-7 fixture's paths replaced by each case (its first instance is "i16").
+  const std::string good = saveProject(test::motionPathDocument());
+  const std::size_t at = good.find("\"motionPaths\":");
+  const std::size_t end = good.find("\n]", at) + 2;
+  ASSERT_EQ(test::motionPathDocument().scene.instances.at(0).id, "i16");
+  struct Case {
+    const char* paths;
+    const char* error;
+  };
+  const Case cases[] = {
+      {R"([{"instance":"i16","curve":[5,5]}])", "timeline.motionPaths[0].curve: a path is at least one curve segment"},
+      {R"([{"instance":"i16","curve":[5,5,5,5,5,5,5,5]}])", "timeline.motionPaths[0].curve: a path needs more than one place"},
+      {R"([{"instance":"i16","curve":[0,0,1,0,2,0]}])", "timeline.motionPaths[0].curve: a path is at least one curve segment"},
+      {R"([{"instance":"i16","curve":[0,0,1,0,2,0,3e7,0]}])", "timeline.motionPaths[0].curve: a path's points are finite"},
+      {R"([{"instance":"i16","curve":[0,0,1,0,2,0,3,0,4]}])", "timeline.motionPaths[0].curve: expected x, y pairs"},
+      {R"([{"curve":[0,0,1,0,2,0,3,0]}])", "timeline.motionPaths[0].instance: required field is missing"},
+      {R"([{"instance":"i16"}])", "timeline.motionPaths[0].curve: required field is missing"},
+      {R"([{"instance":"i9","curve":[0,0,1,0,2,0,3,0]}])", "timeline.motionPaths[0].instance: no instance \"i9\""},
+      {R"([{"instance":"i16","curve":[0,0,1,0,2,0,3,0]},{"instance":"i16","curve":[0,0,1,0,2,0,3,0]}])",
+       "timeline.motionPaths[1].instance: instance \"i16\" has another path"},
+      {R"([{"instance":"i16","drawn":[0,"x"],"curve":[0,0,1,0,2,0,3,0]}])", "timeline.motionPaths[0].drawn"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.paths);
+    std::string text = good;
+    text.replace(at, end - at, std::string("\"motionPaths\":") + c.paths);
+    LoadResult r = loadProject(text);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().rfind(c.error, 0), 0u) << r.error();
+  }
+  std::string one = good;
+  one.replace(at, end - at, R"("motionPaths":[{"instance":"i16","curve":[0,0,1,0,2,0,3,0]}])");
+  LoadResult r = loadProject(one);
+  ASSERT_TRUE(r.ok()) << r.error();
+  EXPECT_EQ(r.value().timeline.motionPaths.size(), 1u);
+}
+
+}  // namespace ink

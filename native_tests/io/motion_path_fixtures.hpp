@@ -1,0 +1,10 @@
+#pragma once
+// A document with a drawn arc of motion (format 7): the format-6 fixture with a path on its
+// first instance, keyed at two frames.
+#include "core/doc/document.hpp"
+
+namespace ink::test {
+
+Document motionPathDocument();
+
+}  // namespace ink::test
