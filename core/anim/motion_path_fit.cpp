@@ -29,8 +29,8 @@ Result<std::vector<Vec2>> fitMotionCurve(const std::vector<Vec2>& drawn, double 
   }
   fitter.finish();
   std::vector<Vec2> curve = fitter.committed().points;
-  if (std::string why = motionCurveProblem(curve); !why.empty())
-    return refuse(drawn.size() < 2 ? "a path is a line: draw it, not a dot" : why);
+  if (curve.size() < 4) return refuse("a path is a line: draw it, not a dot");
+  if (std::string why = motionCurveProblem(curve); !why.empty()) return refuse(why);
   return curve;
 }
 

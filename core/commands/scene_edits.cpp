@@ -117,6 +117,7 @@ EditPlan planRemoveInstance(const Document& doc, const std::string& instanceId) 
   PlannedEdit p = sceneEdit(doc, std::move(after), "Remove instance");
   Timeline tl = doc.timeline;
   std::erase_if(tl.tracks, [&](const Track& t) { return t.target.object == instanceId; });
+  std::erase_if(tl.motionPaths, [&](const MotionPath& m) { return m.instance == instanceId; });
   if (!(tl == doc.timeline)) p.edit.timelineBefore = doc.timeline, p.edit.timelineAfter = std::move(tl);
   return p;
 }

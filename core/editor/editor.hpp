@@ -45,7 +45,8 @@ inline constexpr int kFlagPlainStroke = 2;  // Alt held at pen-down: a new strok
 /// two-stroke free-form deformation of the picked points (or of the whole drawing).
 /// Bone: build the target model's rest skeleton on the canvas (level 2); Pose: turn the bones
 /// of the posed instance in the camera view (FK by a bone's tail, IK by the chain's end).
-enum class Tool { Pen, Eraser, Select, Group, Deform, Bone, Pose };
+/// Path: draw an instance's arc of motion in the camera view (motion_path_tool.hpp).
+enum class Tool { Pen, Eraser, Select, Group, Deform, Bone, Pose, Path };
 /// How a Group-tool drag on empty paper picks points: a free lasso or a box between its ends.
 enum class PickShape { Lasso, Box };
 enum class EraserMode { WholeStroke, Partial };
@@ -341,6 +342,10 @@ class Editor {
 
   /// The instance the Pose tool works on, at `frame` (the app's camera view). "" = none.
   void setPoseContext(std::string instanceId, double frame);
+  /// The instance the Path tool draws the arc of motion of, at `frame` (the camera view).
+  void setPathContext(std::string instanceId, double frame);
+  /// Takes the instance's drawn path away, one undoable edit (motion_path_edits.hpp).
+  Result<> removeMotionPath(const std::string& instanceId);
   /// The bone's pose (relative to its rest) at `frame`: its tracks, else the instance's
   /// bonePoses, else rest. Nullopt for a missing instance or bone.
   std::optional<BoneAngles> bonePoseAt(const std::string& instanceId, const std::string& boneId, double frame) const;

@@ -5,6 +5,7 @@
 
 #include "core/editor/editor_state.hpp"
 #include "core/commands/part_extreme.hpp"
+#include "core/commands/motion_path_edits.hpp"
 #include "core/commands/pose_edits.hpp"
 #include "core/commands/pose_view.hpp"
 #include "core/commands/skeleton_edits.hpp"
@@ -97,6 +98,19 @@ void Editor::setPoseContext(std::string instanceId, double frame) {
   if (instanceId != s_->skel.poseInstance || frame != s_->skel.poseFrame) s_->cancelGesture();
   s_->skel.poseInstance = std::move(instanceId);
   s_->skel.poseFrame = std::isfinite(frame) && frame >= 0 ? frame : 0;
+}
+
+void Editor::setPathContext(std::string instanceId, double frame) {
+  PathContext& c = s_->pathContext;
+  if (instanceId != c.instance || frame != c.frame) {
+    if (s_->gesture == &s_->path) s_->cancelGesture();
+  }
+  c.instance = std::move(instanceId);
+  c.frame = std::isfinite(frame) && frame >= 0 ? frame : 0;
+}
+
+Result<> Editor::removeMotionPath(const std::string& instanceId) {
+  return s_->commitPlan(planRemoveMotionPath(s_->ctx.doc, instanceId)).withoutValue();
 }
 
 std::optional<BoneAngles> Editor::bonePoseAt(const std::string& instanceId, const std::string& boneId,

@@ -8,6 +8,7 @@
 #include "core/editor/editor.hpp"
 #include "core/editor/eraser_tool.hpp"
 #include "core/editor/moving_points.hpp"
+#include "core/editor/motion_path_tool.hpp"
 #include "core/editor/pen_tool.hpp"
 #include "core/editor/group_tool.hpp"
 #include "core/editor/pose_tool.hpp"
@@ -29,6 +30,8 @@ struct Editor::State {
   SkeletonState skel;  // level 2: selected bone, weights display, pose context
   BoneTool bone{skel};
   PoseTool pose{skel};
+  PathContext pathContext;  // level 1: the instance whose arc of motion the Path tool draws
+  MotionPathTool path{pathContext};
   ToolState* gesture = nullptr;  // the tool running the current gesture, if any
   mutable Overlay overlay;
 
@@ -40,6 +43,7 @@ struct Editor::State {
       case Tool::Deform: return deform;
       case Tool::Bone: return bone;
       case Tool::Pose: return pose;
+      case Tool::Path: return path;
       default: return pen;
     }
   }

@@ -21,7 +21,8 @@ SceneInfo infoOf(const Scene& scene) {
 }
 
 TimelineInfo infoOf(const Timeline& timeline) {
-  TimelineInfo info{timeline.fps, timeline.frameCount, {}};
+  TimelineInfo info{timeline.fps, timeline.frameCount, {}, {}};
+  for (const MotionPath& m : timeline.motionPaths) info.motionPaths.push_back(m.instance);
   for (const Track& t : timeline.tracks) {
     TrackInfo& track = info.tracks.emplace_back(TrackInfo{t.target.object, t.target.property, {}});
     for (const Key& k : t.keys)

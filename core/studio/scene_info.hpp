@@ -77,9 +77,10 @@ struct TrackInfo {
 struct TimelineInfo {
   int fps = 24, frameCount = 48;
   std::vector<TrackInfo> tracks;
+  std::vector<std::string> motionPaths;  // the instances that have a drawn arc of motion
   static constexpr auto fields() {
     return std::tuple{field("fps", &TimelineInfo::fps), field("frameCount", &TimelineInfo::frameCount),
-                      field("tracks", &TimelineInfo::tracks)};
+                      field("tracks", &TimelineInfo::tracks), field("motionPaths", &TimelineInfo::motionPaths)};
   }
   bool operator==(const TimelineInfo&) const = default;
 };

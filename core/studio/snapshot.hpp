@@ -33,7 +33,7 @@ class Studio;
 
 /// The tools and what they work on: changes with tools, pen settings, picks and selections.
 struct ToolsState {
-  std::string tool;   // "pen", "eraser", "select", "group", "deform", "bone" or "pose"
+  std::string tool;   // "pen", "eraser", "select", "group", "deform", "bone", "pose" or "path"
   std::string shown;  // "sketch", "extreme", "inbetween" or "camera"
   bool canDraw = true, posing = false;
   bool canUndo = false, canRedo = false;

@@ -19,8 +19,11 @@ Shown Studio::shown() const {
 }
 
 bool Studio::posing() const { return playhead_.cameraView() && editor_.tool() == Tool::Pose; }
+bool Studio::drawingPath() const { return playhead_.cameraView() && editor_.tool() == Tool::Path; }
 
 std::string Studio::cannotDrawHere() const {
+  if (editor_.tool() == Tool::Path && !playhead_.cameraView())
+    return "an arc of motion is drawn in the camera view: turn on Camera view (or press Path in the timeline)";
   if (playhead_.cameraView() && editor_.tool() == Tool::Bone)
     return "bones belong to the model: leave the camera view (Camera view) to drag them out";
   if (playhead_.cameraView()) return "this is the camera's picture: pick an extreme (Pose) to draw";
@@ -29,7 +32,8 @@ std::string Studio::cannotDrawHere() const {
 
 Result<> Studio::pointer(const double* records, std::size_t count) {
   if (count == 0) return {};
-  if (!(canDraw() || posing())) return refuse(cannotDrawHere());
+  if (!(canDraw() || posing() || drawingPath()) || (editor_.tool() == Tool::Path && !drawingPath()))
+    return refuse(cannotDrawHere());
   const double start = nowMs();
   syncPoseContext();
   editor_.pointer(records, count);

@@ -68,6 +68,8 @@ class Studio {
   bool canDraw() const { return drawable(shown()); }
   /// The Pose tool in the camera view: the canvas poses the pose instance's bones.
   bool posing() const;
+  /// The Path tool in the camera view: the pen draws the timeline instance's arc of motion.
+  bool drawingPath() const;
   /// What the paper shows now, brought up to date (frame() draws it): stroke i of it (onion
   /// skins first in the camera view). Valid until the next call that changes the studio.
   const Stroke* shownStroke(std::size_t i);
@@ -207,6 +209,12 @@ class Studio {
   double goToKey(int direction);
   void setCameraView(bool on);
   bool cameraView() const { return playhead_.cameraView(); }
+  /// Takes the instance's drawn arc of motion away (one undo step); its keys stay.
+  Result<> removeMotionPath(const std::string& instanceId);
+  /// Whether the instance has a drawn arc of motion.
+  bool hasMotionPath(const std::string& instanceId) const;
+  /// Scene x, y of the instance at `frame` (what the camera view shows there), or why not.
+  Result<Vec2> instancePositionAt(const std::string& instanceId, double frame) const;
 
   // ---- The camera's output (studio_output.cpp) ----
   /// Sets the output, one undo step: width and height whole px 16..8192, background "paper"
@@ -413,6 +421,8 @@ class Studio {
   void editExtremeAt(const DocumentModel& m);
   /// The Pose tool's instance and frame handed to the editor when they change.
   void syncPoseContext();
+  /// The camera view's arcs of motion, as spacing charts (studio_motion_paths.cpp).
+  void addMotionCharts(Overlay& out) const;
   /// Why the pen cannot draw on what the paper shows now.
   std::string cannotDrawHere() const;
   /// The drawing on the paper as the studio stands now (evaluated again only when it changed).

@@ -15,10 +15,10 @@
 
 namespace ink {
 
-inline constexpr NameTable<Tool, 7> kToolNames{
+inline constexpr NameTable<Tool, 8> kToolNames{
     "the tool",
     {{{Tool::Pen, "pen"}, {Tool::Eraser, "eraser"}, {Tool::Select, "select"}, {Tool::Group, "group"},
-      {Tool::Deform, "deform"}, {Tool::Bone, "bone"}, {Tool::Pose, "pose"}}}};
+      {Tool::Deform, "deform"}, {Tool::Bone, "bone"}, {Tool::Pose, "pose"}, {Tool::Path, "path"}}}};
 inline constexpr NameTable<PickShape, 2> kPickShapeNames{
     "the pick shape", {{{PickShape::Lasso, "lasso"}, {PickShape::Box, "box"}}}};
 inline constexpr NameTable<OrderOverrideKind, 2> kOrderOverrideNames{

@@ -61,7 +61,8 @@ const Overlay& Studio::overlayShown() {
   if (!cameraView()) return kNoOverlay;
   guides_.clear();
   addFieldGuides(output(), editor_.view(), guides_);
-  if (posing()) {
+  addMotionCharts(guides_);
+  if (posing() || drawingPath()) {
     const Overlay& bones = editor_.overlay();
     guides_.shades.insert(guides_.shades.end(), bones.shades.begin(), bones.shades.end());
     guides_.lines.insert(guides_.lines.end(), bones.lines.begin(), bones.lines.end());

@@ -144,10 +144,12 @@ std::string Studio::poseInstance() const {
 
 void Studio::syncPoseContext() {
   const std::string instance = playhead_.cameraView() ? poseInstance() : std::string();
-  std::string now = instance + '@' + std::to_string(playhead_.frame());
+  const std::string pathInstance = playhead_.cameraView() ? timelineInstance() : std::string();
+  std::string now = instance + '|' + pathInstance + '@' + std::to_string(playhead_.frame());
   if (now == poseContext_) return;
   poseContext_ = std::move(now);
   editor_.setPoseContext(instance, playhead_.frame());
+  editor_.setPathContext(pathInstance, playhead_.frame());
 }
 
 Result<BoneAngles> Studio::bonePose(const std::string& instanceId, const std::string& boneId) const {
