@@ -47,7 +47,14 @@ void bindTimeline(StudioClass& c) {
       .function("setLoop", +[](Page& p, bool on) { p.studio.setLoop(on); })
       .function("playing", +[](const Page& p) { return p.studio.playing(); })
       .function("looping", +[](const Page& p) { return p.studio.looping(); })
-      .function("tick", +[](Page& p, double nowMs) { return p.studio.tick(nowMs); });
+      .function("tick", +[](Page& p, double nowMs) { return p.studio.tick(nowMs); })
+      .function("removeMotionPath", +[](Page& p, std::string id) { return toJs(p.studio.removeMotionPath(id)); })
+      .function("hasMotionPath", +[](const Page& p, std::string id) { return p.studio.hasMotionPath(id); })
+      .function("instancePositionAt", +[](const Page& p, std::string id, double frame) {
+        Result<Vec2> at = p.studio.instancePositionAt(id, frame);
+        return at ? toJs(Result<std::vector<double>>(std::vector<double>{at.value().x, at.value().y}))
+                  : toJs(Result<std::vector<double>>(at.refusal()));
+      });
 }
 
 }  // namespace ink

@@ -127,6 +127,8 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     setFrameCount: (n) => done(core.setFrameCount(+n)),
     setCameraView: (on) => { core.setCameraView(Boolean(on)); frame(); },
     cameraView: () => core.cameraView(),
+    removeMotionPath: (id) => done(core.removeMotionPath(id ?? animator.currentInstance()?.id ?? '')),
+    instancePositionAt: (id, f) => { const r = core.instancePositionAt(String(id), +f); return r.ok ? r.value : null; },
     propertyValue: (object, property) => { const r = core.propertyValue(object, property); return r.ok ? r.value : null; },
     setProperty: (object, property, value) => { const ok = animator.setValue(object, property, value); frame(); return ok; },
     // Brushes: the core's brush style directly (the panel's ranges are narrower), render quality.

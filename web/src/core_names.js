@@ -23,7 +23,7 @@ export const STUDIO_METHODS = Object.freeze([
   'sceneInfo', 'timelineInfo', 'addInstance', 'deleteInstance', 'setTimelineInstance', 'timelineInstance',
   'setProperty', 'setValue', 'propertyValue', 'setKey', 'deleteKey', 'moveKey', 'setFps', 'setFrameCount',
   'goToFrame', 'currentFrame', 'goToKey', 'setCameraView', 'cameraView', 'setOnion',
-  'play', 'pause', 'setLoop', 'playing', 'looping', 'tick',
+  'play', 'pause', 'setLoop', 'playing', 'looping', 'tick', 'removeMotionPath', 'hasMotionPath', 'instancePositionAt',
   // Brushes and tips (wasm/bind_brushes.cpp)
   'setBrushStyle', 'getBrushStyle', 'setBrushOpacity', 'setRenderQuality', 'renderQuality', 'shownDabs',
   'strokeColourAt', 'addBrushTip', 'renameBrushTip', 'removeBrushTip', 'brushTips', 'brushTipPng',

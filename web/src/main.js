@@ -19,6 +19,7 @@ import { PenModeSwitch, readPenMode } from './pen_mode.js';
 import { RecentColours } from './recent_colours.js';
 import { SortingPanel } from './sorting_panel.js';
 import { TimelinePanel } from './timeline_panel.js';
+import { MotionPathButtons } from './motion_path_buttons.js';
 import { Panels } from './panels.js';
 import { SlidersPanel } from './sliders_panel.js';
 import { EXAMPLES, ProjectFiles } from './project_files.js';
@@ -74,6 +75,8 @@ async function start() {
   models.bind();
   sliders.bind();
   timeline.bind();
+  const motionPaths = new MotionPathButtons(studio, animator);
+  motionPaths.bind();
   const skeleton = new SkeletonPanel(studio, animator);
   const bonePose = new BonePosePanel(studio, animator);
   bonePose.onExtremeCreated = () => animator.pause();
@@ -93,6 +96,7 @@ async function start() {
   // The Pose tool poses the timeline's instance on the camera's picture: choosing it goes there.
   panels.onToolChosen = (name) => {
     eyedropper.cancel({ quiet: true });
+    if (name === 'path') motionPaths.chosen();
     if (name !== 'pose') return;
     const inst = animator.currentInstance();
     if (!(inst && core.modelInfo(inst.modelId)?.skeleton.bones.length)) {
