@@ -8,7 +8,8 @@
 
 namespace ink {
 
-MotionChart motionChart(const Scene& scene, const Timeline& timeline, const MotionPath& path, double frame) {
+MotionChart motionChart(const Scene& scene, const Timeline& timeline, const MotionPath& path, double frame,
+                        Vec2 anchor) {
   MotionChart chart;
   chart.instance = path.instance;
   const Instance* rest = nullptr;
@@ -21,7 +22,7 @@ MotionChart motionChart(const Scene& scene, const Timeline& timeline, const Moti
     if (i.id == path.instance) z = i.position.z;
   const CameraView view = cameraView(now.camera);
   auto seen = [&](Vec2 p, Vec2& out) {
-    const ProjectedPoint q = project(view, {p.x, p.y, z});
+    const ProjectedPoint q = project(view, {p.x + anchor.x, p.y + anchor.y, z});
     if (q.inFront) out = q.picture;
     return q.inFront;
   };

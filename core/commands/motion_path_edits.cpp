@@ -1,6 +1,9 @@
 #include "core/commands/motion_path_edits.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include <glm/common.hpp>
 
 #include "core/anim/motion_path_fit.hpp"
 #include "core/anim/track_edit.hpp"
@@ -43,6 +46,21 @@ void keyAlongPath(Timeline& tl, const std::string& instance, const std::vector<V
 }
 
 }  // namespace
+
+Vec2 pathAnchor(const Document& doc, const std::string& instance) {
+  const Instance* in = nullptr;
+  for (const Instance& i : doc.scene.instances)
+    if (i.id == instance) in = &i;
+  if (!in) return {0, 0};
+  for (const DocumentModel& m : doc.models) {
+    if (m.id != in->modelId || m.extremes.empty()) continue;
+    Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+    for (const Stroke& c : m.extremes.front().curves)
+      for (Vec2 p : c.path.points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    if (lo.x <= hi.x && std::isfinite(lo.x + hi.x + lo.y + hi.y)) return (lo + hi) * 0.5;
+  }
+  return {0, 0};
+}
 
 EditPlan planSetMotionPath(const Document& doc, const std::string& instance, std::vector<Vec2> drawn,
                            double tolerance, const char* label) {

@@ -15,6 +15,10 @@ namespace ink {
 /// missing instance, or points that make no path (motion_path_fit.hpp).
 EditPlan planSetMotionPath(const Document& doc, const std::string& instance, std::vector<Vec2> drawn,
                            double tolerance, const char* label);
+/// The point of the instance's drawing whose travel a path shows (model px from its origin): the
+/// centre of its model's first extreme. The path is kept as the instance origin's travel; the
+/// pen and the camera view's chart are this far from it, so the line is where the drawing is.
+Vec2 pathAnchor(const Document& doc, const std::string& instance);
 /// Takes the instance's path away (its keys stay, and play in straight lines again).
 EditPlan planRemoveMotionPath(const Document& doc, const std::string& instance);
 

@@ -90,10 +90,12 @@ void MotionPathTool::commit(EditContext& ctx) {
     return;
   }
   // Picture points onto the plane of the instance's depth, as the camera sees it at this frame.
+  // The pen follows the drawing's anchor; the path kept is the origin's travel.
+  const Vec2 anchor = pathAnchor(ctx.doc, path_.instance);
   std::vector<Vec2> drawn;
   drawn.reserve(picture_.size());
   for (Vec2 p : picture_)
-    if (auto at = pictureToPlane(view, p, inst->position.z)) drawn.push_back(*at);
+    if (auto at = pictureToPlane(view, p, inst->position.z)) drawn.push_back(*at - anchor);
   if (drawn.size() < 2) {
     ctx.toolMessage = "a path is a line: draw it, not a dot";
     return;

@@ -2,6 +2,7 @@
 // spacing charts (core/anim/motion_chart.hpp) over the picture.
 #include "core/anim/motion_chart.hpp"
 #include "core/anim/scene_at_frame.hpp"
+#include "core/commands/motion_path_edits.hpp"
 #include "core/studio/studio.hpp"
 
 namespace ink {
@@ -35,7 +36,8 @@ void Studio::addMotionCharts(Overlay& out) const {
   const Document& doc = document();
   const double tick = editor_.view().zoom > 0 ? kTickCss / editor_.view().zoom : kTickCss;
   for (const MotionPath& path : doc.timeline.motionPaths) {
-    const MotionChart chart = motionChart(doc.scene, doc.timeline, path, playhead_.frame());
+    const MotionChart chart =
+        motionChart(doc.scene, doc.timeline, path, playhead_.frame(), pathAnchor(doc, path.instance));
     if (chart.line.empty()) continue;
     out.lines.push_back({chart.line, false, 1.25f, kPathInk, false});
     for (const MotionChart::Tick& k : chart.keys)

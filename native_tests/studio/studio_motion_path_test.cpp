@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/anim/motion_path.hpp"
+#include "core/commands/motion_path_edits.hpp"
 #include "core/render/view_transform.hpp"
 #include "native_tests/studio/studio_script.hpp"
 
@@ -54,8 +55,12 @@ TEST(StudioMotionPath, a_path_drawn_in_camera_view_is_the_instances_and_it_trave
   ASSERT_TRUE(s.hasMotionPath("i1000"));
   EXPECT_EQ(s.undoLabel(), "Draw path");
   const MotionPath& p = pathOf(s);
-  // The camera at rest sees the z = 0 plane as drawn: the path's ends are where the pen was.
-  const Vec2 start = screenToScene(archCss().front(), s.view()), end = screenToScene(archCss().back(), s.view());
+  // The camera at rest sees the z = 0 plane as drawn: the path's ends are where the pen was,
+  // less the drawing's anchor (the path is its origin's travel; the pen drew the house's).
+  const Vec2 anchor = pathAnchor(s.document(), "i1000");
+  EXPECT_GT(glm::length(anchor), 10) << "the house is drawn away from its origin";
+  const Vec2 start = screenToScene(archCss().front(), s.view()) - anchor;
+  const Vec2 end = screenToScene(archCss().back(), s.view()) - anchor;
   EXPECT_LT(glm::distance(p.curve.front(), start), 0.5);
   EXPECT_LT(glm::distance(p.curve.back(), end), 0.5);
   // Without position keys it was keyed at the path's ends on the first and last frame.
@@ -103,7 +108,7 @@ TEST(StudioMotionPath, drawing_along_part_of_the_path_corrects_that_part_in_one_
   const MotionPath& fixed = pathOf(s);
   EXPECT_NE(fixed.curve, first.curve);
   // The corrected part moved up by about 2 px; the far end stayed.
-  const Vec2 mid = screenToScene(archCss(2.0)[10], s.view());
+  const Vec2 mid = screenToScene(archCss(2.0)[10], s.view()) - pathAnchor(s.document(), "i1000");
   EXPECT_LT(offPath(fixed, mid), 0.6);
   EXPECT_GT(offPath(first, mid), 1.4);
   EXPECT_LT(glm::distance(fixed.curve.back(), first.curve.back()), 0.5);
