@@ -14,12 +14,12 @@ after(async () => { await run?.close(); });
 const byTestId = (id) => page.locator(`[data-testid="${id}"]`);
 const shot = (name) => (process.env.INK_SHOTS ? page.screenshot({ path: `${process.env.INK_SHOTS}/${name}.png` }) : null);
 
-/// An arch on the canvas (CSS px): from the left over the top to the right, `lift` px higher.
-function arch(box, lift = 0, n = 70) {
-  const cx = box.width / 2, cy = box.height / 2 + 120, r = Math.min(260, box.width / 3);
+/// An arch on the canvas (CSS px): from the left over the top to the right, `inset` px inside it.
+function arch(box, inset = 0, n = 70) {
+  const cx = box.width / 2, cy = box.height / 2 + 120, r = Math.min(260, box.width / 3) - inset;
   return Array.from({ length: n + 1 }, (_, k) => {
     const a = Math.PI * (1 - k / n);
-    return { x: cx + r * Math.cos(a), y: cy - r * Math.sin(a) - lift, pressure: 0.6 };
+    return { x: cx + r * Math.cos(a), y: cy - r * Math.sin(a), pressure: 0.6 };
   });
 }
 
@@ -100,15 +100,15 @@ test('a stroke along part of the path corrects that part, one undo step', async 
   await studio.call((ib) => ib.goToFrame(0));
   await studio.settle();
   const view = await studio.call((ib) => ib.getView());
-  const part = arch(studio.box, 3).slice(0, 25);
+  const part = arch(studio.box, 3).slice(0, 25);  // 3 px inside, along the first third
   await studio.stroke(part);
   const fixedLine = toScene(view, part);
   const tl = await studio.call((ib) => ib.timeline());
   assert.deepEqual(tl.motionPaths, ['i1000'], 'still one path');
-  // Early frames run along the corrected part, 3 px higher; the late ones keep the old path.
+  // Early frames run along the corrected part, 3 px inside; the late ones keep the old path.
   const early = await studio.call((ib) => ib.instancePositionAt('i1000', 6));
   assert.ok(offLine(fixedLine, early) < 1.5, `frame 6 is on the correction (${offLine(fixedLine, early).toFixed(2)} px)`);
-  assert.ok(offLine(drawn, early) > 1.5, 'and no longer on the first stroke');
+  assert.ok(offLine(drawn, early) > 1.5, `and no longer on the first stroke (${offLine(drawn, early).toFixed(2)} px from it)`);
   const late = await studio.call((ib, f) => ib.instancePositionAt('i1000', f), frames - 4);
   assert.ok(offLine(drawn, late) < 1.5, 'the rest of the path stayed');
   await studio.call((ib) => ib.goToFrame(6));
