@@ -22,8 +22,10 @@ MotionChart motionChart(const Scene& scene, const Timeline& timeline, const Moti
     if (i.id == path.instance) z = i.position.z;
   const CameraView view = cameraView(now.camera);
   auto seen = [&](Vec2 p, Vec2& out) {
-    const ProjectedPoint q = project(view, {p.x + anchor.x, p.y + anchor.y, z});
-    if (q.inFront) out = q.picture;
+    // The drawing is placed on the screen-aligned plane through its origin: its anchor lands
+    // scale x anchor from the origin's picture (roll aside).
+    const ProjectedPoint q = project(view, {p.x, p.y, z});
+    if (q.inFront) out = q.picture + anchor * q.scale;
     return q.inFront;
   };
   const ArcLength arc(path.curve);

@@ -95,7 +95,7 @@ void MotionPathTool::commit(EditContext& ctx) {
   std::vector<Vec2> drawn;
   drawn.reserve(picture_.size());
   for (Vec2 p : picture_)
-    if (auto at = pictureToPlane(view, p, inst->position.z)) drawn.push_back(*at - anchor);
+    if (auto at = pictureToPlane(view, p - anchor * origin.scale, inst->position.z)) drawn.push_back(*at);
   if (drawn.size() < 2) {
     ctx.toolMessage = "a path is a line: draw it, not a dot";
     return;
