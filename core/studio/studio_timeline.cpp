@@ -85,6 +85,10 @@ Result<double> Studio::propertyValue(const std::string& object, const std::strin
   const Document& doc = document();
   const std::optional<Keyable> k = parseKeyable(property);
   if (!k) return refuse("unknown property " + property);
+  // On a drawn path the position is the path's (the keys land on it): what the paper shows.
+  if ((property == "position.x" || property == "position.y") && hasMotionPath(object))
+    if (Result<Vec2> at = instancePositionAt(object, currentFrame()))
+      return property == "position.x" ? at.value().x : at.value().y;
   if (const Track* t = doc.timeline.find(TrackTarget{object, property}); t && t->animates())
     return t->valueAt(currentFrame());
   if (object == "camera") {

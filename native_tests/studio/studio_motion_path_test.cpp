@@ -78,8 +78,10 @@ TEST(StudioMotionPath, a_path_drawn_in_camera_view_is_the_instances_and_it_trave
     EXPECT_GE(along, before - 1e-9);
     before = along;
   }
-  // The top of the arch at the middle frame, not the chord's middle.
+  // The top of the arch at the middle frame, not the chord's middle; the timeline's rows say so.
   EXPECT_LT(s.instancePositionAt("i1000", last / 2.0).value().y, start.y - 150);
+  s.goToFrame(30);
+  EXPECT_DOUBLE_EQ(s.propertyValue("i1000", "position.y").value(), s.instancePositionAt("i1000", 30).value().y);
 }
 
 TEST(StudioMotionPath, ease_keys_keep_their_spacing_along_the_drawn_path) {
