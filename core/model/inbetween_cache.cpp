@@ -5,6 +5,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/stroke/pen_lean.hpp"
+#include "core/model/inbetween_order.hpp"
 #include "core/model/weighted_sum.hpp"
 
 // The per-frame blending; building the cache is in inbetween_cache_build.cpp.
@@ -249,9 +250,14 @@ std::size_t InbetweenCache::evaluateInto(const std::vector<double>& coords, cons
   restrictShape(weights.shape, weights.linear, shaped, weights.shapeAll);
   restrict(weights.linear, shaped, weights.linearAll);
 
+  std::vector<std::size_t> order;
+  inbetweenOrder(
+      order_, [&](std::size_t c, std::size_t e) { return curves_[c].versions[e].present && curves_[c].versions[e].visible; },
+      blend.weights, blend.nearest, order);
+
   if (out.size() < at) out.resize(at);
   std::size_t n = 0;
-  for (std::size_t c : order_[blend.nearest]) {
+  for (std::size_t c : order) {
     if (at + n == out.size()) out.emplace_back();
     if (fill(curves_[c], weights, blend.nearest, place, out[at + n])) ++n;
   }
