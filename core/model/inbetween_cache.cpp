@@ -251,9 +251,11 @@ std::size_t InbetweenCache::evaluateInto(const std::vector<double>& coords, cons
   restrict(weights.linear, shaped, weights.linearAll);
 
   std::vector<std::size_t> order;
-  inbetweenOrder(
-      order_, [&](std::size_t c, std::size_t e) { return curves_[c].versions[e].present && curves_[c].versions[e].visible; },
-      blend.weights, blend.nearest, order);
+  const OrderFacts facts{
+      order_, place_,
+      [&](std::size_t c, std::size_t e) { return curves_[c].versions[e].present && curves_[c].versions[e].visible; },
+      [&](std::size_t a, std::size_t b, std::size_t e) { return overlap(a, b, e); }};
+  inbetweenOrder(facts, blend.weights, blend.nearest, order);
 
   if (out.size() < at) out.resize(at);
   std::size_t n = 0;

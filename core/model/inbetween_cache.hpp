@@ -54,6 +54,7 @@ class InbetweenCache {
             Stroke& out) const;
   bool blendFused(const std::vector<Version>& versions, const std::vector<ExtremeWeight>& w, std::size_t count,
                   const DrawingTransform& place, StrokePath& path) const;
+  void buildOrderFacts(const std::vector<std::vector<const StrokePath*>>& paths);
   void blendEach(const std::vector<Version>& versions, const std::vector<ExtremeWeight>& w, std::size_t count,
                  const DrawingTransform& place, StrokePath& path) const;
 
@@ -61,6 +62,14 @@ class InbetweenCache {
   bool smooth_ = false;
   std::vector<Curve> curves_;
   std::vector<std::vector<std::size_t>> order_;  // per extreme: curve indices, back to front
+  std::vector<std::vector<std::uint32_t>> place_;  // per extreme, per curve: its index in order_
+  // Curves hidden in some extreme (the only ones whose order can differ from the nearest's) get
+  // a row: hiddenRow_[curve], or kNoRow. overlaps_[extreme][row * curves + other]: both visible
+  // there and lying over each other (curve_overlap.hpp).
+  static constexpr std::uint32_t kNoRow = UINT32_MAX;
+  std::vector<std::uint32_t> hiddenRow_;
+  std::vector<std::vector<char>> overlaps_;
+  bool overlap(std::size_t a, std::size_t b, std::size_t extreme) const;
   std::vector<Vec2> points_;                     // every version's refined control points
   std::vector<float> widths_, alphas_;           // one per control point, as points_
 };

@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "core/model/common_segments.hpp"
+#include "core/model/curve_overlap.hpp"
 
 namespace ink {
 
@@ -73,6 +74,48 @@ void InbetweenCache::build(const Model& model) {
       alphas_.insert(alphas_.end(), p.alphas.begin(), p.alphas.end());
     }
   }
+  buildOrderFacts(paths);
+}
+
+// Where each curve is in each extreme's order, and which pairs overlap where both are seen
+// (for curves hidden somewhere: the in-between's order of the others is the nearest's).
+void InbetweenCache::buildOrderFacts(const std::vector<std::vector<const StrokePath*>>& paths) {
+  const std::size_t n = curves_.size(), extremes = order_.size();
+  place_.assign(extremes, std::vector<std::uint32_t>(n, 0));
+  for (std::size_t e = 0; e < extremes; ++e)
+    for (std::size_t i = 0; i < order_[e].size(); ++i) place_[e][order_[e][i]] = std::uint32_t(i);
+  hiddenRow_.assign(n, kNoRow);
+  std::uint32_t rows = 0;
+  for (std::size_t c = 0; c < n; ++c)
+    for (const Version& v : curves_[c].versions)
+      if (!(v.present && v.visible)) {
+        hiddenRow_[c] = rows++;
+        break;
+      }
+  overlaps_.assign(extremes, {});
+  if (rows == 0) return;
+  for (std::size_t e = 0; e < extremes; ++e) {
+    std::vector<CurveOutline> outlines(n);
+    auto shown = [&](std::size_t c) { return curves_[c].versions[e].present && curves_[c].versions[e].visible && paths[c][e]; };
+    for (std::size_t c = 0; c < n; ++c) {
+      const Version& v = curves_[c].versions[e];
+      if (shown(c)) outlines[c] = curveOutline(*paths[c][e], v.closed && v.style.fill.has_value());
+    }
+    std::vector<char>& bits = overlaps_[e];
+    bits.assign(std::size_t(rows) * n, 0);
+    for (std::size_t a = 0; a < n; ++a) {
+      if (hiddenRow_[a] == kNoRow || !shown(a)) continue;
+      for (std::size_t b = 0; b < n; ++b)
+        if (b != a && shown(b) && curvesOverlap(outlines[a], outlines[b])) bits[std::size_t(hiddenRow_[a]) * n + b] = 1;
+    }
+  }
+}
+
+bool InbetweenCache::overlap(std::size_t a, std::size_t b, std::size_t extreme) const {
+  const std::size_t n = curves_.size();
+  if (hiddenRow_[a] != kNoRow) return overlaps_[extreme][std::size_t(hiddenRow_[a]) * n + b] != 0;
+  if (hiddenRow_[b] != kNoRow) return overlaps_[extreme][std::size_t(hiddenRow_[b]) * n + a] != 0;
+  return false;
 }
 
 }  // namespace ink

@@ -1,10 +1,12 @@
 #pragma once
-// The drawing order of an in-between: the nearest extreme's, except that a curve hidden in a
-// contributing extreme goes behind what covers it there (every curve visible in that extreme and
-// in front of it in that extreme's order). So a face turning away disappears behind the faces in
+// The drawing order of an in-between. The nearest extreme's, except for curves hidden in some
+// contributing extreme: where a curve is hidden, its place in that extreme's order says where it
+// has gone (behind the curves drawn after it there: they cover it; or in front, fading over
+// them, if the animator left it there). So a face turning away disappears behind the faces in
 // front of it, fading only where nothing covers it, instead of fading over them.
 // Rules: docs/inbetweening.md, "Drawing order".
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -12,17 +14,29 @@
 
 namespace ink {
 
-/// `orders`: per extreme, every curve index once, back to front. `visible(curve, extreme)`: the
-/// curve is drawn in that extreme. `weights`: the contributing extremes (linear weights);
-/// `nearest`: the extreme whose order is kept where nothing is hidden. Writes the in-between's
-/// order, back to front, into `out` (reusing its memory).
+/// What the extremes say about the order of their curves.
+struct OrderFacts {
+  const std::vector<std::vector<std::size_t>>& orders;  // per extreme: every curve index once, back to front
+  const std::vector<std::vector<std::uint32_t>>& place;  // per extreme, per curve: its index in orders
+  std::function<bool(std::size_t curve, std::size_t extreme)> visible;
+  /// Both curves visible in the extreme and lying over each other there (curve_overlap.hpp).
+  std::function<bool(std::size_t a, std::size_t b, std::size_t extreme)> overlap;
+};
+
+/// Writes the in-between's order, back to front, into `out` (reusing its memory). `weights`:
+/// the contributing extremes (linear weights); `nearest`: the extreme whose order is kept
+/// where nothing is hidden.
 ///
-/// Constraints from heavier extremes are taken first; one that would contradict those already
-/// taken (a curve behind another that must be behind it) is dropped, so the order always exists.
-/// Among what the constraints leave free, the nearest extreme's order is kept: a curve that must
-/// go back moves just behind the last curve it must be behind, and the others keep their places.
-void inbetweenOrder(const std::vector<std::vector<std::size_t>>& orders,
-                    const std::function<bool(std::size_t curve, std::size_t extreme)>& visible,
-                    const std::vector<ExtremeWeight>& weights, std::size_t nearest, std::vector<std::size_t>& out);
+/// For each pair of curves of which one is hidden in some contributing extreme: if in some
+/// contributing extreme one of them is hidden and the other, seen there, is drawn after it (it
+/// covers it there), the hidden one goes behind it, however light that extreme's weight. Else
+/// the extremes where their order means something vote with their weights: one where exactly
+/// one of the two is visible (a hidden curve left in front fades in front), and one where both
+/// are visible and overlap (faces only meeting along an edge give no vote). Constraints are
+/// taken strongest first; one contradicting those taken is dropped, so an order always exists.
+/// Among what the constraints leave free the nearest extreme's order is kept: a curve that
+/// must go back moves just behind the last curve it must be behind.
+void inbetweenOrder(const OrderFacts& facts, const std::vector<ExtremeWeight>& weights, std::size_t nearest,
+                    std::vector<std::size_t>& out);
 
 }  // namespace ink

@@ -86,7 +86,7 @@ TEST(InbetweenOcclusion, holds_with_three_surrounding_extremes) {
   // gone under the roof); it goes behind the roof wherever that extreme contributes.
   Model m = makeModel("m", "M");
   m.extremes.push_back(test::extremeAt("a", {0, 0}, {face("roof", 0, 0), face("side", 40, 0, 20)}));
-  m.extremes.push_back(test::extremeAt("b", {60, 0}, {face("roof", 0, 0), face("side", 30, 0, 20)}));
+  m.extremes.push_back(test::extremeAt("b", {60, 0}, {face("roof", 0, 0), face("side", 40, 0, 12)}));
   m.extremes.push_back(test::extremeAt("c", {0, 45}, {hidden(face("side", 5, 5, 20)), face("roof", 0, 0)}));
   InbetweenCache cache;
   cache.build(m);
@@ -101,11 +101,12 @@ TEST(InbetweenOcclusion, holds_with_three_surrounding_extremes) {
 }
 
 TEST(InbetweenOcclusion, holds_with_four_surrounding_extremes_linear_and_smooth) {
-  // A 2 x 2 grid; the side is hidden only at (30, 45), behind the front there. At a point where
-  // that corner weighs least and the nearest draws the side in front, it is behind the front.
+  // A 2 x 2 grid; the side is hidden only at (30, 45), behind the front there; elsewhere it is
+  // seen beside the front, narrowing as it turns. At a point where that corner weighs least and
+  // the nearest draws the side in front, it is behind the front.
   Model m = makeModel("m", "M");
   auto at = [&](std::string id, double yaw, double pitch, bool hide) {
-    Stroke side = face("side", 40 - yaw, pitch / 3, 20);
+    Stroke side = hide ? face("side", 10, 15, 20) : face("side", 40, pitch / 3, 20 - yaw / 3);
     std::vector<Stroke> curves = hide ? std::vector<Stroke>{hidden(side), face("front", 0, 0)}
                                       : std::vector<Stroke>{face("front", 0, 0), side};
     m.extremes.push_back(test::extremeAt(std::move(id), {yaw, pitch}, curves));
@@ -125,6 +126,27 @@ TEST(InbetweenOcclusion, holds_with_four_surrounding_extremes_linear_and_smooth)
     cache.evaluate({10, 0}, d);  // along the bottom edge e4 has no weight
     EXPECT_EQ(order(d), "front,side");
   }
+}
+
+TEST(InbetweenOcclusion, hidden_under_a_face_beats_being_drawn_over_it_elsewhere) {
+  // At yaw 0 the roof overhangs the wall (drawn over it, overlapping); at yaw 90 the roof is
+  // hidden behind the wall. Wherever yaw 90 counts the roof is behind the wall: the wall never
+  // shows through a fading roof (the price: at yaw 0+ the overhang is cut at once).
+  Model m = makeModel("m", "M");
+  m.extremes.push_back(test::extremeAt("a", {0, 0}, {face("wall", 0, 20), face("roof", -5, 0, 50)}));
+  m.extremes.push_back(test::extremeAt("b", {90, 0}, {hidden(face("roof", 0, 20, 10)), face("wall", 0, 20)}));
+  EXPECT_EQ(order(inbetween(m, {0, 0})), "wall,roof");
+  for (double yaw : {1.0, 44.0, 46.0, 89.0}) EXPECT_EQ(order(inbetween(m, {yaw, 0})), "roof,wall") << yaw;
+}
+
+TEST(InbetweenOcclusion, a_curve_left_in_front_where_hidden_and_drawn_behind_where_seen_goes_by_the_weights) {
+  // A badge on the sleeve: sorted behind the sleeve where both are seen and overlapping (yaw 0),
+  // hidden but left in front at yaw 90. Nothing hides it under the sleeve, so the weights decide.
+  Model m = makeModel("m", "M");
+  m.extremes.push_back(test::extremeAt("a", {0, 0}, {face("badge", 10, 10, 10), face("sleeve", 0, 0)}));
+  m.extremes.push_back(test::extremeAt("b", {90, 0}, {face("sleeve", 0, 0), hidden(face("badge", 10, 10, 10))}));
+  EXPECT_EQ(order(inbetween(m, {30, 0})), "badge,sleeve");
+  EXPECT_EQ(order(inbetween(m, {60, 0})), "sleeve,badge");
 }
 
 TEST(InbetweenOcclusion, contradicting_extremes_the_heavier_one_decides_and_nothing_is_lost) {
