@@ -5,6 +5,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "core/group/group_limits.hpp"
 #include "core/group/point_selection.hpp"
 #include "core/group/span_membership.hpp"
 
@@ -12,97 +13,79 @@ namespace ink {
 
 namespace {
 
-// A rigid motion x -> m x + t; `identity` is kept exact so an unturned group moves nothing
-// (turning by 0 through sin/cos would still round the points).
-struct Motion {
-  double c = 1, s = 0;
-  Vec2 t{0, 0};
-  bool identity = true;
-  Vec2 apply(Vec2 p) const { return identity ? p : Vec2{c * p.x - s * p.y, s * p.x + c * p.y} + t; }
-};
-
-Motion turnAbout(double degrees, Vec2 anchor) {
-  Motion m;
-  if (!std::isfinite(degrees) || std::fmod(degrees, 360.0) == 0) return m;
-  const double r = degrees * (M_PI / 180.0);
-  m.c = std::cos(r), m.s = std::sin(r), m.identity = false;
-  m.t = anchor - Vec2{m.c * anchor.x - m.s * anchor.y, m.s * anchor.x + m.c * anchor.y};
-  return m;
+// The angle each group turns by at `angles`, by index, within its limits.
+std::vector<double> anglesByIndex(const std::vector<PointGroup>& groups, const GroupAngles& angles) {
+  std::unordered_map<std::string_view, double> angleOf;
+  for (const auto& [id, degrees] : angles) angleOf.emplace(id, degrees);
+  std::vector<double> out(groups.size(), 0.0);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    auto a = angleOf.find(groups[g].id);
+    out[g] = limitedAngle(groups[g].limits, a == angleOf.end() ? 0.0 : a->second);
+  }
+  return out;
 }
 
-// a after b: x -> a(b(x)).
-Motion compose(const Motion& a, const Motion& b) {
-  if (a.identity) return b;
-  if (b.identity) return a;
-  Motion m;
-  m.identity = false;
-  m.c = a.c * b.c - a.s * b.s;
-  m.s = a.s * b.c + a.c * b.s;
-  m.t = a.apply(b.t);
-  return m;
+bool anyLimitTurns(const std::vector<PointGroup>& groups) {
+  for (const PointGroup& g : groups)
+    if (g.limits.on && !turnAbout(limitedAngle(g.limits, 0), g.anchor).identity) return true;
+  return false;
 }
 
-struct Node {
-  int parent = -1;  // -1: a root (no parent, a missing one, or on a cycle)
-  int depth = 0;
-  Motion world;
-};
+std::vector<int> depths(const std::vector<int>& parents) {
+  std::vector<int> depth(parents.size(), -1);
+  for (std::size_t g = 0; g < parents.size(); ++g) {
+    int d = 0;
+    for (int k = parents[g]; k >= 0; k = parents[k]) ++d;  // parents has no cycles
+    depth[g] = d;
+  }
+  return depth;
+}
 
-// Parents by index, roots where the parent is missing or the chain comes back on itself.
-std::vector<Node> hierarchy(const std::vector<PointGroup>& groups) {
+}  // namespace
+
+std::vector<int> groupParents(const std::vector<PointGroup>& groups) {
   std::unordered_map<std::string_view, int> index;
   for (std::size_t i = 0; i < groups.size(); ++i) index.emplace(groups[i].id, int(i));
   const int n = int(groups.size());
-  std::vector<Node> nodes(groups.size());
+  std::vector<int> parent(groups.size(), -1);
   for (int i = 0; i < n; ++i) {
     auto p = groups[i].parentId.empty() ? index.end() : index.find(groups[i].parentId);
-    nodes[i].parent = p == index.end() ? -1 : p->second;
+    parent[i] = p == index.end() ? -1 : p->second;
   }
   // A group on a cycle reaches itself within n steps up; it becomes a root, which breaks the
   // cycle for everything hanging below it.
   std::vector<bool> onCycle(groups.size(), false);
   for (int i = 0; i < n; ++i) {
-    int up = nodes[i].parent;
-    for (int steps = 0; up >= 0 && up != i && steps < n; ++steps) up = nodes[up].parent;
+    int up = parent[i];
+    for (int steps = 0; up >= 0 && up != i && steps < n; ++steps) up = parent[up];
     onCycle[i] = up == i;
   }
   for (int i = 0; i < n; ++i)
-    if (onCycle[i]) nodes[i].parent = -1;
-  return nodes;
+    if (onCycle[i]) parent[i] = -1;
+  return parent;
 }
 
-}  // namespace
-
-void turnGroups(std::vector<Stroke>& drawing, const std::vector<PointGroup>& groups, const GroupAngles& angles) {
-  turnGroups(std::span<Stroke>(drawing), groups, angles);
-}
-
-void turnGroups(std::span<Stroke> drawing, const std::vector<PointGroup>& groups, const GroupAngles& angles) {
-  if (groups.empty() || angles.empty()) return;
-  std::vector<Node> nodes = hierarchy(groups);
-  std::vector<bool> done(nodes.size(), false);
-  std::unordered_map<std::string_view, double> angleOf;
-  for (const auto& [id, degrees] : angles) angleOf.emplace(id, degrees);
-  bool anyTurn = false;
-  // World motions root first: climb to the first finished ancestor, then come back down.
+std::vector<GroupMotion> groupMotions(const std::vector<PointGroup>& groups, const GroupAngles& angles) {
+  const std::vector<int> parent = groupParents(groups);
+  const std::vector<double> angle = anglesByIndex(groups, angles);
+  std::vector<GroupMotion> world(groups.size());
+  std::vector<bool> done(groups.size(), false);
+  // Root first: climb to the first finished ancestor, then come back down.
   std::vector<int> chain;
-  for (std::size_t g = 0; g < nodes.size(); ++g) {
+  for (std::size_t g = 0; g < groups.size(); ++g) {
     chain.clear();
-    for (int k = int(g); k >= 0 && !done[k]; k = nodes[k].parent) chain.push_back(k);
+    for (int k = int(g); k >= 0 && !done[k]; k = parent[k]) chain.push_back(k);
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-      Node& node = nodes[*it];
-      const Node* parent = node.parent >= 0 ? &nodes[node.parent] : nullptr;
-      auto a = angleOf.find(groups[*it].id);
-      const Motion own = turnAbout(a == angleOf.end() ? 0.0 : a->second, groups[*it].anchor);
-      node.world = parent ? compose(parent->world, own) : own;
-      node.depth = parent ? parent->depth + 1 : 0;
-      anyTurn = anyTurn || !node.world.identity;
+      const GroupMotion own = turnAbout(angle[*it], groups[*it].anchor);
+      world[*it] = parent[*it] >= 0 ? compose(world[parent[*it]], own) : own;
       done[*it] = true;
     }
   }
-  if (!anyTurn) return;
-  // Each point moves with the deepest group holding it (the first listed among equals),
-  // measured on the drawing as it was before any point moved (holders first, then moves).
+  return world;
+}
+
+std::vector<std::vector<int>> pointHolders(std::span<const Stroke> drawing, const std::vector<PointGroup>& groups) {
+  const std::vector<int> depth = depths(groupParents(groups));
   std::vector<std::vector<int>> holders(drawing.size());
   std::vector<double> places;
   std::vector<bool> held;
@@ -115,21 +98,39 @@ void turnGroups(std::span<Stroke> drawing, const std::vector<PointGroup>& groups
       markHeld(curve.id, places, groups[g].spans, held);
       std::vector<int>& h = holders[c];
       for (std::size_t i = 0; i < h.size(); ++i)
-        if (held[i] && (h[i] < 0 || nodes[h[i]].depth < nodes[g].depth)) h[i] = int(g);
+        if (held[i] && (h[i] < 0 || depth[h[i]] < depth[g])) h[i] = int(g);
     }
   }
+  return holders;
+}
+
+void turnGroups(std::vector<Stroke>& drawing, const std::vector<PointGroup>& groups, const GroupAngles& angles) {
+  turnGroups(std::span<Stroke>(drawing), groups, angles);
+}
+
+void turnGroups(std::span<Stroke> drawing, const std::vector<PointGroup>& groups, const GroupAngles& angles) {
+  if (!turnsAGroup(groups, angles)) return;
+  const std::vector<GroupMotion> world = groupMotions(groups, angles);
+  // Holders are measured on the drawing as it was before any point moved.
+  const std::vector<std::vector<int>> holders = pointHolders(drawing, groups);
   for (std::size_t c = 0; c < drawing.size(); ++c) {
     const std::vector<int>& h = holders[c];
     std::vector<Vec2>& points = drawing[c].path.points;
     for (std::size_t i = 0; i < h.size(); ++i)
-      if (h[i] >= 0) points[i] = nodes[h[i]].world.apply(points[i]);
+      if (h[i] >= 0) points[i] = world[h[i]].apply(points[i]);
   }
 }
 
 bool turnsAGroup(const std::vector<PointGroup>& groups, const GroupAngles& angles) {
   if (groups.empty()) return false;
-  for (const auto& [id, degrees] : angles)
-    if (std::isfinite(degrees) && std::fmod(degrees, 360.0) != 0) return true;
+  if (anyLimitTurns(groups)) return true;
+  std::unordered_map<std::string_view, const PointGroup*> byId;
+  for (const PointGroup& g : groups) byId.emplace(g.id, &g);
+  for (const auto& [id, degrees] : angles) {
+    auto g = byId.find(id);
+    const double a = g == byId.end() ? degrees : limitedAngle(g->second->limits, degrees);
+    if (std::isfinite(a) && std::fmod(a, 360.0) != 0) return true;
+  }
   return false;
 }
 

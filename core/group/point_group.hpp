@@ -18,6 +18,18 @@ struct GroupSpan {
   bool operator==(const GroupSpan&) const = default;
 };
 
+/// How far a group may turn relative to its parent, degrees (its own angle: the parent's turn
+/// is already carried). Off: any angle. On: min <= max, both within +-kMaxGroupLimitDegrees.
+struct GroupLimits {
+  bool on = false;
+  double min = -180, max = 180;
+  bool operator==(const GroupLimits&) const = default;
+};
+
+/// The widest joint limit a group may have, degrees either way (beyond a turn either side a
+/// range means nothing more; the file refuses wider).
+inline constexpr double kMaxGroupLimitDegrees = 360;
+
 struct PointGroup {
   std::string id;     // "g<N>"
   std::string name;
@@ -27,6 +39,8 @@ struct PointGroup {
   /// The pivot: a child rotates about it, and it is attached to the parent (it moves with the
   /// parent's transform). Drawing coordinates, scene px.
   Vec2 anchor{0, 0};
+  /// Joint limits, applied when the hierarchy is turned (keys, sliders, inverse kinematics).
+  GroupLimits limits;
   bool operator==(const PointGroup&) const = default;
 };
 
