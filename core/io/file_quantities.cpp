@@ -68,6 +68,9 @@ PointGroup onGrid(const PointGroup& g) {
     if (s.from > s.to) std::swap(s.from, s.to);
   }
   out.anchor = {onGrid(g.anchor.x, kPosition), onGrid(g.anchor.y, kPosition)};
+  out.limits.min = onGrid(g.limits.min, kGroupLimit);
+  out.limits.max = onGrid(g.limits.max, kGroupLimit);
+  if (out.limits.min > out.limits.max) std::swap(out.limits.min, out.limits.max);
   return out;
 }
 

@@ -65,6 +65,8 @@ inline constexpr Quantity kOverrideRange{-1e6, 1e6, 4}; // frames, or a channel'
 // Format 6: the pen's tilt on brush tips.
 inline constexpr Quantity kTiltStretch{kTiltStretchRange.lo, kTiltStretchRange.hi, 4};
 inline constexpr Quantity kLean{-1, 1, 4};              // a lean component (unit vector's part in the paper)
+// Format 7: joint limits of point groups, degrees relative to the parent (kMaxGroupLimitDegrees).
+inline constexpr Quantity kGroupLimit{-kMaxGroupLimitDegrees, kMaxGroupLimitDegrees, 3};
 
 /// 10^decimals as a double, for decimals 0..8.
 inline double gridScale(int decimals) {

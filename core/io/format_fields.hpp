@@ -18,6 +18,8 @@ enum class FormatField : std::uint8_t {
   CameraOutput,
   // Format 6.
   BrushTilt, StrokeLean,
+  // Format 7.
+  GroupLimits,
 };
 
 class FieldSet {

@@ -13,7 +13,7 @@ bool ProjectReader::readGroups(std::vector<PointGroup>& out) {
 }
 
 bool ProjectReader::readGroup(PointGroup& out) {
-  static constexpr std::string_view kNames[] = {"id", "name", "spans", "parent", "anchor"};
+  static constexpr std::string_view kNames[] = {"id", "name", "spans", "parent", "anchor", "limits"};
   if (!expectKind(JsonKind::Object, "a group object")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
@@ -26,10 +26,11 @@ bool ProjectReader::readGroup(PointGroup& out) {
           return readSpan(out.spans.back());
         });
       case 3: return readIdText(out.parentId);
-      default: return readVec2(out.anchor, kPosition);
+      case 4: return readVec2(out.anchor, kPosition);
+      default: return readGroupLimits(out.limits);
     }
   };
-  if (!readFields(kNames, seen, onField)) return false;
+  if (!readFields(kNames, seen, onField, unknownBit(FormatField::GroupLimits, 5))) return false;
   return (seen & 1u) || missing("id");
 }
 

@@ -38,7 +38,9 @@ void writeGroups(TextOut& out, const std::vector<PointGroup>& drawn, const std::
     out.quantity(g.anchor.x, kPosition);
     out.raw(",");
     out.quantity(g.anchor.y, kPosition);
-    out.raw("]}");
+    out.raw("]");
+    if (!(g.limits == GroupLimits{})) writeGroupLimits(out, g.limits);  // format 7
+    out.raw("}");
   }
   out.raw(groups.empty() ? "]" : "\n]");
 }

@@ -2,6 +2,7 @@
 
 #include "core/anim/track_property.hpp"
 #include "core/group/group_property.hpp"
+#include "core/io/migration_6_to_7.hpp"
 
 namespace ink::io {
 
@@ -116,7 +117,8 @@ const Migrations& projectMigrations() {
         {F::ModelSkeleton, F::ExtremePartCoords, F::InstanceBonePoses}, threeToFour},
        {4, "the camera's output (size, background, safe area) added", {F::CameraOutput}, fourToFive},
        {5, "brush tips turn and stretch with the pen's tilt; airbrush flow in ticks of time",
-        {F::BrushTilt, F::StrokeLean}, fiveToSix}}};
+        {F::BrushTilt, F::StrokeLean}, fiveToSix},
+       {6, "point groups get joint limits", {F::GroupLimits}, sixToSevenGroupLimits}}};
   return table;
 }
 

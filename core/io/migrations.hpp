@@ -36,7 +36,8 @@ struct Migrations {
 /// default deformation settings (every stroke keeps the solid line); 3 -> 4 adds nothing (no
 /// skeletons, no part extremes, no bone poses); 4 -> 5 gives the camera a 1280x720 output on
 /// the paper colour, safe areas shown; 5 -> 6 turns tilt off on every brush and turns the
-/// airbrush's resting flow dabs into flow ticks (the same paint). A format bump adds one step here (with its own
+/// airbrush's resting flow dabs into flow ticks (the same paint); 6 -> 7 gives every point group
+/// free joint limits (off). A format bump adds one step here (with its own
 /// test, migration_<k>_to_<k+1>_test.cpp) and raises kFormatVersion.
 const Migrations& projectMigrations();
 

@@ -151,6 +151,7 @@ class ProjectReader {
   bool readTip(BrushTip& out, std::size_t index, IdIndex& ids);
   bool readGroups(std::vector<PointGroup>& out);
   bool readGroup(PointGroup& out);
+  bool readGroupLimits(GroupLimits& out);  // format 7: group_limits_io.cpp
   bool readSpan(GroupSpan& out);
   bool readVec2(Vec2& out, Quantity q);
   bool readDeform(DeformSettings& out);

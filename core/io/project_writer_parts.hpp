@@ -25,6 +25,8 @@ void writeLean(TextOut& out, const std::vector<float>& lean);
 void writeTips(TextOut& out, const std::vector<BrushTip>& tips);
 /// A drawing's groups, leaving out the spans on curves the drawing no longer has.
 void writeGroups(TextOut& out, const std::vector<PointGroup>& groups, const std::vector<Stroke>& curves);
+/// Format 7: `,"limits":{...}` of one group (group_limits_io.cpp).
+void writeGroupLimits(TextOut& out, const GroupLimits& limits);
 void writeDeform(TextOut& out, const DeformSettings& deform);
 /// Format 4 (skeleton_writer.cpp): `,"skeleton":{...}` when it has bones; `,"partCoords":[...]`
 /// and `,"bonePoses":[...]` when there are any.

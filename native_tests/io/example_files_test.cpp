@@ -33,15 +33,24 @@ TEST(ExampleFiles, the_example_opens_with_what_it_shows) {
   EXPECT_EQ(d.nextId, 3u);
 }
 
-TEST(ExampleFiles, the_format_6_example_is_what_saving_it_writes) {
+TEST(ExampleFiles, the_format_7_example_is_what_saving_it_writes) {
   // INK_REBASELINE=1 rewrites the file from the fixture (after a deliberate format change).
   if (std::getenv("INK_REBASELINE"))
-    std::ofstream(std::string(INK_SOURCE_DIR) + "/native_tests/io/files/example-v6.inkbetween.json", std::ios::binary)
-        << saveProject(test::tiltDocument());
-  std::string text = test::readTestFile("example-v6.inkbetween.json");
+    std::ofstream(std::string(INK_SOURCE_DIR) + "/native_tests/io/files/example-v7.inkbetween.json", std::ios::binary)
+        << saveProject(test::groupLimitsDocument());
+  std::string text = test::readTestFile("example-v7.inkbetween.json");
   LoadResult r = loadProject(text);
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(saveProject(r.value()), text);
+  EXPECT_EQ(r.value(), test::groupLimitsDocument());
+}
+
+TEST(ExampleFiles, the_format_6_example_loads_through_the_6_to_7_step) {
+  // Written by format 6's writer and kept as it was: no group has limits.
+  std::string text = test::readTestFile("example-v6.inkbetween.json");
+  ASSERT_NE(text.find(R"("version":6,)"), std::string::npos);
+  LoadResult r = loadProject(text);
+  ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(r.value(), test::tiltDocument());
 }
 
@@ -109,7 +118,7 @@ TEST(ExampleFiles, broken_files_are_refused_with_their_reason) {
     const char* error;
   };
   const Case cases[] = {
-      {"newer-version.inkbetween.json", "version: file is from a newer Inkbetween (format 7); this version reads up to 6"},
+      {"newer-version.inkbetween.json", "version: file is from a newer Inkbetween (format 8); this version reads up to 7"},
       {"not-inkbetween.json", "format: missing, so this is not an Inkbetween project (expected \"inkbetween\")"},
       {"duplicate-ids.inkbetween.json", "strokes[1].id: duplicate id \"s1\" (also strokes[0].id) (a format-1 file)"},
       {"points-not-3n+1.inkbetween.json", "strokes[1].path.points: expected 3n+1 control points (x, y pairs), got 3 points (a format-1 file)"},

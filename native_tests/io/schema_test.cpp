@@ -74,15 +74,16 @@ TEST_F(ProjectSchema, saved_files_validate) {
   EXPECT_EQ(problems(saveProject(test::modelDocument())), "");
   EXPECT_EQ(problems(saveProject(test::everyFieldDocument())), "");
   EXPECT_EQ(problems(saveProject(test::tiltDocument())), "");
+  EXPECT_EQ(problems(saveProject(test::groupLimitsDocument())), "");
   EXPECT_EQ(problems(saveProject(test::syntheticDocument(5, 200))), "");
   EXPECT_EQ(problems(saveProject(Document{})), "");
 }
 
 TEST_F(ProjectSchema, the_example_file_and_the_documented_example_validate_and_load) {
-  EXPECT_EQ(problems(test::readTestFile("example-v6.inkbetween.json")), "");
-  // Older files are not format-6 files: they open through the migrations, not as they stand.
+  EXPECT_EQ(problems(test::readTestFile("example-v7.inkbetween.json")), "");
+  // Older files are not format-7 files: they open through the migrations, not as they stand.
   for (const char* old : {"example.inkbetween.json", "example-v2.inkbetween.json", "example-v3.inkbetween.json",
-                          "example-v4.inkbetween.json", "example-v5.inkbetween.json"}) {
+                          "example-v4.inkbetween.json", "example-v5.inkbetween.json", "example-v6.inkbetween.json"}) {
     SCOPED_TRACE(old);
     EXPECT_NE(problems(test::readTestFile(old)), "");
     LoadResult r = loadProject(test::readTestFile(old));

@@ -78,4 +78,14 @@ Document tiltDocument() {
   return d;
 }
 
+Document groupLimitsDocument() {
+  Document d = tiltDocument();
+  d.name = "head turn, jaw limited";
+  for (PointGroup& g : d.models[0].groups)
+    if (g.id == "g27") g.limits = {true, -10.5, 35};
+  for (PointGroup& g : d.groups)
+    if (g.id == "g25") g.limits = {false, -90, 120.125};
+  return d;
+}
+
 }  // namespace ink::test

@@ -21,5 +21,8 @@ Document outputDocument();
 /// with the pen's tilt (a lean track of three knots) and a model curve's air brush turning only
 /// (no lean: drawn upright). The air stroke s22's flow is read as ticks of time.
 Document tiltDocument();
+/// Format 7 in full: tiltDocument() with joint limits on the model's group g27 (on) and the
+/// sketch layer's g25 (off, with a range kept).
+Document groupLimitsDocument();
 
 }  // namespace ink::test
