@@ -33,6 +33,14 @@ void bindGroups(StudioClass& c) {
       .function("setGroupAnchor", +[](Page& p, std::string id, double x, double y) {
         return toJs(p.studio.setGroupAnchor(id, x, y));
       })
+      .function("setGroupLimits", +[](Page& p, std::string id, bool on, double lo, double hi) {
+        return toJs(p.studio.setGroupLimits(id, on, lo, hi));
+      })
+      .function("reachWithGroups", +[](Page& p, std::string instance, double fx, double fy, double tx, double ty) {
+        return toJs(p.studio.reachWithGroups(instance, fx, fy, tx, ty));
+      })
+      .function("setGroupChainLength", +[](Page& p, double n) { return toJs(p.studio.setGroupChainLength(n)); })
+      .function("groupChainLength", +[](const Page& p) { return int(p.studio.groupChainLength()); })
       .function("setGroupAngle", +[](Page& p, std::string instance, std::string group, double degrees) {
         return toJs(p.studio.setGroupAngle(instance, group, degrees));
       })

@@ -17,6 +17,7 @@
 #include "core/doc/document.hpp"
 #include "core/doc/drawing_ref.hpp"
 #include "core/doc/edit.hpp"
+#include "core/group/group_turns.hpp"
 #include "core/group/point_group.hpp"
 #include "core/group/point_selection.hpp"
 #include "core/model/model.hpp"
@@ -263,6 +264,20 @@ class Editor {
   /// Hangs `childId` from `parentId` ("" = make it a root); refused if it would make a cycle.
   Result<> setGroupParent(const std::string& childId, const std::string& parentId);
   Result<> setGroupAnchor(const std::string& groupId, Vec2 anchor);
+  /// The group's joint limits (group_limits.hpp groupLimitsProblem refuses bad ones), one undo step.
+  Result<> setGroupLimits(const std::string& groupId, const GroupLimits& limits);
+  /// Keys the instance's groups at `frame`, each within its limits, one undo step
+  /// (group_pose.hpp planGroupKeys).
+  Result<> keyGroupAngles(const std::string& instanceId, const GroupAngles& angles, double frame);
+  /// Inverse kinematics on the canvas, as a Pose-tool drag does it in one step: the control
+  /// point of the instance's hierarchy drawn nearest `from` (scene px, within 12 CSS px at the
+  /// current zoom) reaches for `to` with its chain of `chainLength` groups (0: to the root);
+  /// keyed at `frame`, one undo step. ok even when out of reach (as near as the limits allow).
+  Result<> reachWithGroups(const std::string& instanceId, Vec2 from, Vec2 to, std::size_t chainLength, double frame);
+  /// Pose tool: how many groups a drag on a group's point turns (0: up to the root, 1: the
+  /// group alone); clamped to 0..kMaxIkChainLength.
+  void setGroupChainLength(std::size_t groups);
+  std::size_t groupChainLength() const;
 
   /// Lattice cells, segments N and reach D of the Deform tool (Document::deform). Undoable;
   /// values outside the ranges of deform_settings.hpp are refused.

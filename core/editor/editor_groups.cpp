@@ -10,6 +10,7 @@
 #include "core/editor/editor_state.hpp"
 #include "core/commands/group_edits.hpp"
 #include "core/editor/moving_points.hpp"
+#include "core/group/group_limits.hpp"
 #include "core/group/group_property.hpp"
 #include "core/stroke/stroke_limits.hpp"
 
@@ -230,6 +231,16 @@ Result<> Editor::setGroupAnchor(const std::string& groupId, Vec2 anchor) {
   Result<std::string> r = s_->commitPlan(groupsPlan(s_->ctx.doc, s_->ctx.target, std::move(after), "Group anchor"));
   if (r.ok() && restoredGroup() == groupId) s_->ctx.pointPivot = anchor;
   return r.withoutValue();
+}
+
+Result<> Editor::setGroupLimits(const std::string& groupId, const GroupLimits& limits) {
+  if (std::string why = groupLimitsProblem(limits); !why.empty()) return refuse(std::move(why));
+  std::vector<PointGroup> after = groups();
+  auto i = groupIndex(after, groupId);
+  if (!i) return refuse("no group " + groupId + " here");
+  if (after[*i].limits == limits) return {};
+  after[*i].limits = limits;
+  return s_->commitPlan(groupsPlan(s_->ctx.doc, s_->ctx.target, std::move(after), "Joint limits")).withoutValue();
 }
 
 const DeformSettings& Editor::deformSettings() const { return s_->ctx.doc.deform; }

@@ -26,6 +26,10 @@ void PoseTool::down(EditContext& ctx, const PointerEvent& e) {
   ctx.toolMessage.clear();
   const std::vector<ScreenBone>* bones = screenBones(ctx);
   if (!bones) return;
+  if (bones->empty()) {
+    groups_.down(ctx, skel_, e.scene);
+    return;
+  }
   auto grab = [&](const ScreenBone& b) { bone_ = b.boneId, head_ = b.head, tail_ = b.tail; };
   double nearest = std::numeric_limits<double>::infinity();
   const double reach = ctx.cssToScene(kJointReachCss);
@@ -41,7 +45,10 @@ void PoseTool::down(EditContext& ctx, const PointerEvent& e) {
       const double d = distanceToSegment(e.scene, b.head, b.tail);
       if (b.inFront && d <= near && d < nearest && glm::distance(e.scene, b.tail) > reach) nearest = d, grab(b);
     }
-    if (nearest > near) return;
+    if (nearest > near) {
+      groups_.down(ctx, skel_, e.scene);  // not on a bone: perhaps on a group's point
+      return;
+    }
   }
   skel_.selectedBone = bone_;
   pressed_ = pointer_ = e.scene;
@@ -91,10 +98,12 @@ void PoseTool::preview(EditContext& ctx, Vec2 pointer) {
 }
 
 void PoseTool::move(EditContext& ctx, const PointerEvent& e) {
+  if (groups_.active() && e.positionOk) groups_.move(ctx, skel_, e.scene);
   if (dragging_ && e.positionOk) preview(ctx, e.scene);
 }
 
 void PoseTool::up(EditContext& ctx, const PointerEvent& e) {
+  groups_.up(ctx, skel_, e.scene, e.positionOk);
   if (!dragging_) return;
   if (e.positionOk && glm::distance(e.scene, pointer_) > 0) preview(ctx, e.scene);
   // The keys are already in the document: one undo step for the whole drag.
@@ -105,12 +114,14 @@ void PoseTool::up(EditContext& ctx, const PointerEvent& e) {
 }
 
 void PoseTool::cancel(EditContext& ctx) {
+  groups_.cancel(ctx);
   takeBackPreview(ctx);
   dragging_ = false;
   atStart_.reset();
 }
 
 void PoseTool::drawOverlay(const EditContext& ctx, Overlay& out) const {
+  groups_.drawOverlay(ctx, skel_, out);
   const std::vector<ScreenBone>* bones = screenBones(ctx);
   if (!bones) return;
   drawScreenBones(*bones, skel_.selectedBone, ctx.cssToScene(1.0), out);

@@ -5,11 +5,14 @@
 // ending at that bone reaches for the pointer. A press on a bone's body (near its segment, away
 // from its tail) turns it out of the picture plane instead, as a trackball: horizontal motion
 // about the screen's vertical axis, vertical about its horizontal one, kOutOfPlaneDegreesPerCss.
-// The keys are shown live and committed as one undo step on release.
+// The keys are shown live and committed as one undo step on release. A press on no bone, on a
+// drawn point of the instance's group hierarchy (a model without bones), drags that chain of
+// groups instead (group_pose_drag.hpp).
 #include <optional>
 #include <string>
 
 #include "core/commands/pose_view.hpp"
+#include "core/editor/group_pose_drag.hpp"
 #include "core/editor/skeleton_state.hpp"
 #include "core/editor/tool_state.hpp"
 
@@ -25,7 +28,7 @@ class PoseTool : public ToolState {
   void move(EditContext& ctx, const PointerEvent& e) override;
   void up(EditContext& ctx, const PointerEvent& e) override;
   void cancel(EditContext& ctx) override;
-  bool active() const override { return dragging_; }
+  bool active() const override { return dragging_ || groups_.active(); }
   void drawOverlay(const EditContext& ctx, Overlay& out) const override;
 
  private:
@@ -42,6 +45,7 @@ class PoseTool : public ToolState {
   Vec2 head_{0, 0}, tail_{0, 0}, pressed_{0, 0}, pointer_{0, 0};  // scene px at the press, and now
   std::optional<Edit> shown_;                     // the keys applied live
   mutable ScreenBonesCache bones_;
+  GroupPoseDrag groups_;
 };
 
 }  // namespace ink

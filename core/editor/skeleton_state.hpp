@@ -22,6 +22,9 @@ struct SkeletonState {
   std::string poseInstance;  // "" = no pose context
   double poseFrame = 0;
   std::size_t ikChainLength = 1;
+  /// How many groups a Pose-tool drag on a group's point turns: 0 the group and every ancestor
+  /// up to the root, 1 the group alone (about its anchor), more a chain of that many.
+  std::size_t groupChainLength = 0;
 };
 
 }  // namespace ink

@@ -34,10 +34,14 @@ constexpr auto fieldsOf(const GroupSpan*) {
   return std::tuple{field("curveId", &GroupSpan::curveId), field("from", &GroupSpan::from), field("to", &GroupSpan::to)};
 }
 
+constexpr auto fieldsOf(const GroupLimits*) {
+  return std::tuple{field("on", &GroupLimits::on), field("min", &GroupLimits::min), field("max", &GroupLimits::max)};
+}
+
 constexpr auto fieldsOf(const PointGroup*) {
   return std::tuple{field("id", &PointGroup::id), field("name", &PointGroup::name),
                     field("parentId", &PointGroup::parentId), field("anchor", &PointGroup::anchor),
-                    field("spans", &PointGroup::spans)};
+                    field("spans", &PointGroup::spans), field("limits", &PointGroup::limits)};
 }
 
 constexpr auto fieldsOf(const PickedPoints*) {

@@ -32,6 +32,7 @@ ToolsState toolsOf(const Studio& s) {
   x.selectedBone = s.selectedBone();
   x.showWeights = s.showWeights();
   x.ikChainLength = int(s.ikChainLength());
+  x.groupChainLength = int(s.groupChainLength());
   x.brush = s.brushStyle();
   x.renderQuality = s.renderQuality();
   return x;

@@ -49,6 +49,7 @@ struct ToolsState {
   std::string selectedBone;
   bool showWeights = false;
   int ikChainLength = 1;
+  int groupChainLength = 0;
   BrushStyleInfo brush;
   std::string renderQuality;
   static constexpr auto fields() {
@@ -73,6 +74,7 @@ struct ToolsState {
                       field("selectedBone", &T::selectedBone),
                       field("showWeights", &T::showWeights),
                       field("ikChainLength", &T::ikChainLength),
+                      field("groupChainLength", &T::groupChainLength),
                       field("brush", &T::brush),
                       field("renderQuality", &T::renderQuality)};
   }

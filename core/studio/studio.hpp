@@ -279,8 +279,19 @@ class Studio {
   Result<> deleteGroup(const std::string& groupId);
   Result<> setGroupParent(const std::string& childId, const std::string& parentId);
   Result<> setGroupAnchor(const std::string& groupId, double x, double y);
-  /// Turns a group of an instance's hierarchy at the current frame (a key on group:<id>) and
-  /// shows the camera's picture there.
+  /// The group's joint limits: off, or on with min <= max degrees relative to its parent, each
+  /// within +-360. One undo step.
+  Result<> setGroupLimits(const std::string& groupId, bool on, double minDegrees, double maxDegrees);
+  /// Inverse kinematics on the canvas, as a Pose-tool drag ends: the group point drawn nearest
+  /// (fromX, fromY) (scene px, the camera view at the current frame) reaches for (toX, toY) with
+  /// the chain length chosen (groupChainLength); keyed at the current frame, one undo step.
+  Result<> reachWithGroups(const std::string& instanceId, double fromX, double fromY, double toX, double toY);
+  /// How many groups a Pose-tool drag on a group's point turns: 0 = up to the root, 1 = the
+  /// group alone, up to kMaxIkChainLength.
+  Result<> setGroupChainLength(double groups);
+  std::size_t groupChainLength() const { return editor_.groupChainLength(); }
+  /// Turns a group of an instance's hierarchy at the current frame (a key on group:<id>, within
+  /// its joint limits) and shows the camera's picture there.
   Result<> setGroupAngle(const std::string& instanceId, const std::string& groupId, double degrees);
   /// The instance whose hierarchy the Pose panel turns for `modelId`: the timeline's if it is
   /// of that model, else the model's first ("" = none).

@@ -69,9 +69,29 @@ Result<> Studio::setGroupAnchor(const std::string& groupId, double x, double y) 
   return done(editor_.setGroupAnchor(groupId, {x, y}));
 }
 
+Result<> Studio::setGroupLimits(const std::string& groupId, bool on, double minDegrees, double maxDegrees) {
+  return done(editor_.setGroupLimits(groupId, GroupLimits{on, minDegrees, maxDegrees}));
+}
+
+Result<> Studio::reachWithGroups(const std::string& instanceId, double fromX, double fromY, double toX, double toY) {
+  if (!std::isfinite(fromX) || !std::isfinite(fromY) || !std::isfinite(toX) || !std::isfinite(toY))
+    return refuse("reaching needs two points of finite numbers");
+  Result<> r = done(editor_.reachWithGroups(instanceId, {fromX, fromY}, {toX, toY}, editor_.groupChainLength(), currentFrame()));
+  if (r) setCameraView(true);
+  return r;
+}
+
+Result<> Studio::setGroupChainLength(double groups) {
+  if (!(groups >= 0 && groups <= double(kMaxIkChainLength) && groups == std::floor(groups)))
+    return refuse("the chain length is a whole number of groups, 0 (up to the root) to " + std::to_string(kMaxIkChainLength));
+  editor_.setGroupChainLength(std::size_t(groups));
+  touch();
+  return {};
+}
+
 Result<> Studio::setGroupAngle(const std::string& instanceId, const std::string& groupId, double degrees) {
   if (!std::isfinite(degrees)) return refuse("a group's turn needs a number of degrees");
-  Result<> r = setKey(instanceId, kGroupPropertyPrefix + groupId, currentFrame(), degrees, "linear", 0, 0, 0);
+  Result<> r = done(editor_.keyGroupAngles(instanceId, GroupAngles{{groupId, degrees}}, currentFrame()));
   // The hierarchy is posed in the camera's picture: show it there.
   if (r) setCameraView(true);
   return r;

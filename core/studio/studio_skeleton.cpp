@@ -133,9 +133,10 @@ std::string Studio::poseInstance() const {
   if (!poseInstance_.empty() && findInstance(scene, poseInstance_)) return poseInstance_;
   auto rigged = [&](const Instance* i) {
     const DocumentModel* m = i ? model(i->modelId) : nullptr;
-    return m && !m->skeleton.empty();
+    return m && (!m->skeleton.empty() || !m->groups.empty());
   };
-  // The Pose tool poses the instance the timeline shows, else the first one with bones.
+  // The Pose tool poses the instance the timeline shows, else the first one with bones or
+  // groups to turn.
   if (const Instance* shown = findInstance(scene, timelineInstance()); rigged(shown)) return shown->id;
   for (const Instance& i : scene.instances)
     if (rigged(&i)) return i.id;

@@ -30,7 +30,7 @@ export const STUDIO_METHODS = Object.freeze([
   // Groups and deformation (wasm/bind_groups.cpp)
   'setPickShape', 'pickShape', 'pickedPointCount', 'pointPick', 'clearPointPick', 'transformPoints',
   'pointPivot', 'setPointPivot', 'groups', 'modelGroups', 'saveGroup', 'restoreGroup', 'restoredGroup',
-  'renameGroup', 'deleteGroup', 'setGroupParent', 'setGroupAnchor', 'setGroupAngle', 'hierarchyInstance',
+  'renameGroup', 'deleteGroup', 'setGroupParent', 'setGroupAnchor', 'setGroupLimits', 'reachWithGroups', 'setGroupChainLength', 'groupChainLength', 'setGroupAngle', 'hierarchyInstance',
   'deformSettings', 'setDeformSettings', 'deformSourceReady', 'clearDeformSource', 'toolMessage',
   // Skeletons and posing (wasm/bind_skeleton.cpp)
   'skeleton', 'selectedBone', 'selectBone', 'addBone', 'renameBone', 'deleteBone', 'setBoneParent',
