@@ -171,6 +171,9 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     clearDeformSource: () => { deform.clearSource(); frame(); },
     toolMessage: () => core.toolMessage(),
     setGroupAngle: (instanceId, groupId, degrees) => { const ok = sliders.setGroupAngle(instanceId, groupId, degrees); frame(); return ok; },
+    setGroupLimits: (id, { on, min, max } = {}) => { const ok = groups.setLimits(id, on, min, max); frame(); return ok; },
+    setGroupChainLength: (n) => { const ok = sliders.setGroupChainLength(n); frame(); return ok; },
+    groupChainLength: () => core.groupChainLength(),
     dabs: (i) => {
       const d = core.shownDabs(i);
       return Array.from({ length: d.length / 6 }, (_, k) => ({

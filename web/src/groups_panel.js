@@ -1,8 +1,9 @@
 // The Groups section: lasso or box picking for the Group tool, the numeric transform of the
 // picked points about the pivot, saving the pick as a named group ("only in this group"), and
 // the groups of the drawing edited: click restores, double-click renames, a parent picker links
-// the hierarchy, ⚓ puts the anchor at the pivot, × deletes. Every call is the core's; a refusal
-// shows the core's message in the status line and changes nothing.
+// the hierarchy, ⚓ puts the anchor at the pivot, ∠ opens the group's joint limits (on/off, min and
+// max degrees relative to its parent), × deletes. Every call is the core's; a refusal shows the
+// core's message in the status line and changes nothing.
 import { $, editInline, el, fmt, Watch } from './dom.js';
 
 const TRANSFORM_FIELDS = { dx: 'point-dx', dy: 'point-dy', rotate: 'point-rotate', scaleX: 'point-sx', scaleY: 'point-sy' };
@@ -15,6 +16,7 @@ export class GroupsPanel {
     this.panels = panels;
     this.watch = new Watch();
     this.shownToolMessage = '';
+    this.limitsGroup = '';  // the group whose joint limits the form shows ("" = none)
   }
 
   bind() {
@@ -28,6 +30,31 @@ export class GroupsPanel {
     });
     $('group-name').addEventListener('keydown', (e) => { if (e.key === 'Enter') $('group-save').click(); });
     $('group-show-structure').addEventListener('input', (e) => this.panels.setBrush({ showStructure: e.target.checked }));
+    $('group-limits-set').addEventListener('click', () => this.applyLimitFields());
+    $('group-limits-on').addEventListener('change', () => this.applyLimitFields());
+    for (const id of ['group-limit-min', 'group-limit-max']) {
+      $(id).addEventListener('keydown', (e) => { if (e.key === 'Enter') this.applyLimitFields(); });
+    }
+  }
+
+  /// Shows the joint limits form for group `id` ("" hides it).
+  showLimits(id) {
+    this.limitsGroup = String(id ?? '');
+    this.watch.last = null;  // the rows show which group's limits are open
+    this.studio.requestFrame();
+  }
+
+  /// The group's joint limits: on or off, least and greatest angle (degrees from its parent).
+  setLimits(id, on, min, max) { return this.#check(this.core.setGroupLimits(String(id), Boolean(on), +min, +max)); }
+
+  /// The form's limits; empty fields are not numbers and are refused before the core is asked.
+  applyLimitFields() {
+    const min = $('group-limit-min').value.trim(), max = $('group-limit-max').value.trim();
+    if (min === '' || max === '' || !Number.isFinite(+min) || !Number.isFinite(+max)) {
+      this.studio.status.error('Joint limits need a number of degrees for min and max.');
+      return false;
+    }
+    return this.setLimits(this.limitsGroup, $('group-limits-on').checked, +min, +max);
   }
 
   setPickShape(shape) { return this.#check(this.core.setPickShape(String(shape))); }
@@ -91,7 +118,22 @@ export class GroupsPanel {
       if (document.activeElement !== $(id)) $(id).value = pivot ? fmt(pivot[axis], 2) : '';
     }
     $('group-show-structure').checked = showStructure;
+    if (tools.restoredGroup && tools.restoredGroup !== this.lastRestored) this.limitsGroup = tools.restoredGroup;
+    this.lastRestored = tools.restoredGroup;
     this.#showList(groups, tools.restoredGroup, picked);
+    this.#showLimits(groups);
+  }
+
+  #showLimits(groups) {
+    const g = groups.find((x) => x.id === this.limitsGroup);
+    $('group-limits').hidden = !g;
+    if (!g) return;
+    $('group-limits-name').textContent = g.name;
+    $('group-limits-on').checked = g.limits.on;
+    for (const [id, v] of [['group-limit-min', g.limits.min], ['group-limit-max', g.limits.max]]) {
+      if (document.activeElement !== $(id)) $(id).value = fmt(v, 3);
+      $(id).disabled = !g.limits.on;
+    }
   }
 
   #showList(groups, restored, picked) {
@@ -106,6 +148,9 @@ export class GroupsPanel {
         title: `anchor ${fmt(g.anchor[0])}, ${fmt(g.anchor[1])}`,
         onclick: (ev) => { if (!['BUTTON', 'SELECT', 'OPTION', 'INPUT'].includes(ev.target.tagName)) this.restore(g.id); } },
       name, parent,
+      el('button', { class: 'mini', testid: `group-limits-${g.id}`, 'aria-pressed': String(g.id === this.limitsGroup),
+        title: g.limits.on ? `Joint limits ${fmt(g.limits.min)}° to ${fmt(g.limits.max)}°` : 'Joint limits (off)',
+        onclick: () => this.showLimits(g.id === this.limitsGroup ? '' : g.id) }, g.limits.on ? '∠•' : '∠'),
       el('button', { class: 'mini', testid: `group-anchor-${g.id}`, title: 'Put the anchor (what children hang from) at the pivot',
         disabled: picked === 0, onclick: () => this.setAnchor(g.id) }, '⚓'),
       el('button', { class: 'mini', testid: `group-delete-${g.id}`, title: 'Delete group (its children hang from its parent)',

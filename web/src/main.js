@@ -95,11 +95,14 @@ async function start() {
     eyedropper.cancel({ quiet: true });
     if (name !== 'pose') return;
     const inst = animator.currentInstance();
-    if (!(inst && core.modelInfo(inst.modelId)?.skeleton.bones.length)) {
-      status.info('The Pose tool poses an instance’s bones: give a model bones (Bone tool, B), then add an instance of it (+ Instance).');
+    const info = inst && core.modelInfo(inst.modelId);
+    if (!(info?.skeleton.bones.length || info?.groups.length)) {
+      status.info('The Pose tool poses an instance’s bones or groups: give a model bones (Bone tool, B) or groups (Group tool, G), then add an instance of it (+ Instance).');
     } else {
       if (!core.cameraView()) animator.goToFrame(animator.frame);
-      status.info('Pose: drag a bone’s tail; with an IK chain over 1 the chain reaches for the pointer. Each drag keys this frame.');
+      status.info(info.skeleton.bones.length
+        ? 'Pose: drag a bone’s tail; with an IK chain over 1 the chain reaches for the pointer. Each drag keys this frame.'
+        : 'Pose: drag a point of a group; its chain (IK chain in Hierarchy) follows the pen within its joint limits. Each drag keys this frame.');
     }
   };
   const exporter = new ExportDialog(studio, byId('export-dialog'));

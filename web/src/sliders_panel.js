@@ -1,7 +1,9 @@
 // The Pose section: the channel sliders of the selected model (Y rotation, X rotation, custom
 // channels) showing the in-between live, the extremes list (click to edit one, create one at
 // the sliders' values, delete) and which extreme is being edited. Hierarchy: a slider and a key
-// button per group of the model, turning that group of the timeline's instance at this frame.
+// button per group of the model, turning that group of the timeline's instance at this frame
+// (the slider spans the group's joint limits when they are on), and the IK chain a Pose-tool
+// drag on a group's point turns.
 import { $, el, fmt, Watch } from './dom.js';
 import { attachSliderDrag, FINE } from './slider_drag.js';
 
@@ -19,6 +21,16 @@ export class SlidersPanel {
 
   bind() {
     $('extreme-create').addEventListener('click', () => this.createExtreme());
+    $('group-chain').addEventListener('change', (e) => this.setGroupChainLength(e.target.value));
+  }
+
+  /// How many groups a Pose-tool drag on a group's point turns (0: up to the root).
+  setGroupChainLength(n) {
+    const v = String(n).trim() === '' ? NaN : Number(n);
+    const r = this.core.setGroupChainLength(v);
+    this.studio.report(r, 'The IK chain stays as it was: ');
+    this.#changed();
+    return r.ok;
   }
 
   createExtreme() {
@@ -66,6 +78,7 @@ export class SlidersPanel {
     const extremes = this.watch.changed([m, cameraView, sliders.editing, sliders.nearest]);
     const values = this.valuesWatch.changed([m, sliders.coords]);
     const angles = this.anglesWatch.changed([m, state.atFrame.hierarchyInstance, state.atFrame.hierarchy.map((v) => v.value)]);
+    if (document.activeElement !== $('group-chain')) $('group-chain').value = state.tools.groupChainLength;
     if (!extremes && !values && !angles) return;
     $('pose-section').hidden = !m;
     $('sorting-section').hidden = !m;
@@ -87,7 +100,8 @@ export class SlidersPanel {
   #showGroupAngles(m, state) {
     const instance = state.atFrame.hierarchyInstance;
     const angle = (g) => state.atFrame.hierarchy.find((v) => v.property === `group:${g.id}`)?.value ?? 0;
-    const groups = m.groups.map((g) => ({ id: g.id, name: g.name, parentId: g.parentId, value: instance ? angle(g) : 0 }));
+    const groups = m.groups.map((g) => ({ id: g.id, name: g.name, parentId: g.parentId, limits: g.limits,
+      value: instance ? angle(g) : 0 }));
     $('group-angles-section').hidden = groups.length === 0;
     $('group-angles-instance').textContent = instance ? `${instance} · frame ${fmt(state.atFrame.frame, 0)}` : '';
     $('group-angles-hint').textContent = instance ? ''
@@ -95,8 +109,9 @@ export class SlidersPanel {
     const depth = (g) => { let d = 0; for (let p = g; p?.parentId && d < groups.length; d++) p = groups.find((x) => x.id === p.parentId); return d; };
     $('group-angles').replaceChildren(...groups.map((g) => {
       const label = el('span', { class: 'value' }, `${fmt(g.value)}°`);
-      const input = el('input', { type: 'range', min: -180, max: 180, step: 1, value: g.value, disabled: !instance,
-        testid: `group-angle-${g.id}`, 'aria-label': `Turn ${g.name}`,
+      const [lo, hi] = g.limits?.on ? [g.limits.min, g.limits.max] : [-180, 180];
+      const input = el('input', { type: 'range', min: lo, max: hi, step: 1, value: g.value, disabled: !instance,
+        testid: `group-angle-${g.id}`, 'aria-label': `Turn ${g.name}`, title: g.limits?.on ? `Joint limits ${fmt(lo)}° to ${fmt(hi)}°` : '',
         oninput: (e) => { label.textContent = `${fmt(+e.target.value)}°`; },
         onchange: (e) => this.setGroupAngle(instance, g.id, +e.target.value) });
       const key = el('button', { class: 'mini key-button', testid: `group-key-${g.id}`, disabled: !instance,
