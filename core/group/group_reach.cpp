@@ -69,19 +69,20 @@ void aim(Chain& c, std::size_t k, Vec2 target) {
   c.turn(k, degreesBetween(lever, want));
 }
 
-// Two joints as a limb: the bend at the second joint that puts the end at the target's
-// distance from the first (law of cosines, on the side it bends to now), then the first aims.
-void bend(Chain& c, Vec2 target) {
-  const Vec2 root = c.pivot(0), joint = c.pivot(1), end = c.end();
+// Joints k and k + 1 as a limb, the joints after them held as they are: the bend at joint k + 1
+// that puts the end at the target's distance from joint k (law of cosines, on `side`), then
+// joint k aims.
+void bend(Chain& c, std::size_t k, Vec2 target, double side) {
+  const Vec2 root = c.pivot(k), joint = c.pivot(k + 1), end = c.end();
   const double upper = glm::length(joint - root), lower = glm::length(end - joint);
-  if (upper < kTiny || lower < kTiny) return aim(c, 0, target);
+  if (upper < kTiny || lower < kTiny) return aim(c, k, target);
   const double reach = std::clamp(glm::length(target - root), std::abs(upper - lower), upper + lower);
   // The angle between the upper segment's direction and the lower one's, now and wanted.
   const double now = degreesBetween(joint - root, end - joint);
-  double cosBend = (reach * reach - upper * upper - lower * lower) / (2 * upper * lower);
+  const double cosBend = (reach * reach - upper * upper - lower * lower) / (2 * upper * lower);
   const double wanted = std::acos(std::clamp(cosBend, -1.0, 1.0)) * (180.0 / M_PI);
-  c.turn(1, (now < 0 ? -wanted : wanted) - now);
-  aim(c, 0, target);
+  c.turn(k + 1, side * wanted - now);
+  aim(c, k, target);
 }
 
 }  // namespace
@@ -108,10 +109,23 @@ Result<GroupReach> reachWithGroups(const std::vector<PointGroup>& groups, GroupA
   }
   Chain c(groups, angles, chain, point);
   const auto miss = [&] { return glm::length(target - c.end()); };
+  // Each sweep bends the last two as a limb (exact once the target is within their reach, where
+  // descent alone crawls: a nearly straight chain), then descends from the end to the root.
+  // Each joint bends to the side it bends to now (a straight one: clockwise), kept for the whole
+  // solve: a nearly straight limb flipping sides between sweeps would not settle.
+  const std::size_t m = c.size();
+  std::vector<double> side(m, 1.0);
+  for (std::size_t k = 1; k < m; ++k) {
+    const Vec2 next = k + 1 < m ? c.pivot(k + 1) : c.end();
+    if (degreesBetween(c.pivot(k) - c.pivot(k - 1), next - c.pivot(k)) < 0) side[k] = -1.0;
+  }
   int sweeps = 0;
-  if (c.size() == 2 && miss() > tolerance) bend(c, target), ++sweeps;
-  for (; sweeps < maxSweeps && miss() > tolerance; ++sweeps)
+  for (; sweeps < maxSweeps && miss() > tolerance; ++sweeps) {
+    // Each pair from the end towards the root bends as a limb (the root pair, with the rest of
+    // the chain as its second segment, is exact wherever that reaches), then descent.
+    for (std::size_t k = m - 1; k-- > 0 && miss() > tolerance;) bend(c, k, target, side[k + 1]);
     for (std::size_t k = c.size(); k-- > 0 && miss() > tolerance;) aim(c, k, target);
+  }
   c.writeTo(angles);
   const double distance = miss();
   return GroupReach{distance <= tolerance, distance, sweeps};

@@ -25,9 +25,10 @@ std::vector<std::size_t> groupChainEndingAt(const std::vector<PointGroup>& group
 /// Turns the chain's groups so that `point` (in the rest drawing, carried by the chain's end
 /// group) reaches `target` (where the point is drawn once turned): `angles` (by group id) is
 /// updated for the chain's groups, every other angle is left as it is (the groups above the
-/// chain carry it where they turn it now). Two groups bend analytically (keeping the side they
-/// bend to now), then cyclic coordinate descent from the end towards the root until the point
-/// is within `tolerance` px or `maxSweeps` passes; the limits are applied after every turn, so
+/// chain carry it where they turn it now). Each pass bends each pair of groups analytically as a
+/// limb, from the end towards the root, the groups after the pair held as they are (keeping
+/// the side each bends to now), then descends cyclically from the end towards the root,
+/// until the point is within `tolerance` px or `maxSweeps` passes; the limits are applied after every turn, so
 /// a target they forbid is reached as near as they allow. Out of reach the chain points at the
 /// target. A point on the anchor of every group of the chain cannot be moved: nothing turns.
 /// Refused (angles untouched) for an empty chain, one naming a group out of range or not a

@@ -66,7 +66,8 @@ TEST(GroupReach, a_chain_of_three_reaches_a_target_near_full_extension) {
   const Vec2 target{10, 88};  // 88.6 px from the shoulder: reach 90
   Result<GroupReach> r = reachWithGroups(groups, angles, groupChainEndingAt(groups, 2, 0), {90, 0}, target);
   ASSERT_TRUE(r.ok());
-  EXPECT_TRUE(r.value().reached) << r.value().distance;
+  EXPECT_TRUE(r.value().reached) << r.value().distance << " after " << r.value().sweeps << " sweeps: "
+                                 << angleOf(angles, "g1") << " " << angleOf(angles, "g2") << " " << angleOf(angles, "g3");
   EXPECT_NEAR(glm::distance(carried(groups, angles, 2, {90, 0}), target), 0, 0.01);
 }
 

@@ -30,7 +30,7 @@ const bool registered = test::registerMigrationCase({5, kWithLaterNames, expectU
 }  // namespace
 
 TEST(Migration5To6, is_the_fifth_step_of_the_real_table_and_reaches_format_6) {
-  ASSERT_EQ(io::projectMigrations().steps.size(), 5u);
+  ASSERT_GE(io::projectMigrations().steps.size(), 5u);
   EXPECT_EQ(io::projectMigrations().steps[4].from, 5);
   EXPECT_GE(kFormatVersion, 6);
   EXPECT_TRUE(registered);

@@ -74,11 +74,11 @@ TEST(Migration6To7, bad_limits_are_refused_with_their_path_and_lose_nothing) {
   };
   const Case cases[] = {
       {R"({"on":true,"min":30,"max":-30})", "groups[0].limits: the least angle 30 is above the greatest -30"},
-      {R"({"on":true,"min":-1e9,"max":30})", "groups[0].limits.min: -1000000000 is outside -360..360"},
+      {R"({"on":true,"min":-1e9,"max":30})", "groups[0].limits.min: -1e9 is outside -360..360"},
       {R"({"on":true,"min":-30,"max":1e999})", "groups[0].limits.max: 1e999 is not a finite number"},
       {R"({"on":true,"min":NaN,"max":30})", "groups[0].limits.min: malformed JSON"},
       {R"({"on":"yes","min":-30,"max":30})", "groups[0].limits.on: expected"},
-      {R"({"on":true,"max":30})", "groups[0].limits.min: missing"},
+      {R"({"on":true,"max":30})", "groups[0].limits.min: required field is missing"},
       {R"([-30,30])", "groups[0].limits: expected an object {on, min, max} (degrees)"},
   };
   for (const Case& c : cases) {

@@ -14,9 +14,10 @@ namespace {
 // segments; the upper arm holds all of it, the forearm its second half, hung from the upper arm
 // at the elbow. One instance, seen straight on by the camera.
 const char* kArm = R"({"format":"inkbetween","version":7,"strokes":[],
- "models":[{"id":"m1","name":"arm","channels":[{"id":"yaw","name":"Y rotation","kind":"yaw","min":0,"max":360,"default":0}],
-  "extremes":[{"id":"e2","coords":[0],"curves":[{"id":"s3","path":{
-   "points":[0,0,33.333,0,66.667,0,100,0,133.333,0,166.667,0,200,0],"widths":[4,4,4],"alphas":[1,1,1]}}]}],
+ "models":[{"id":"m1","name":"arm","channels":[{"id":"yaw","name":"Y rotation","kind":"yaw","min":0,"max":360,"default":0},
+   {"id":"pitch","name":"X rotation","kind":"pitch","min":-90,"max":90,"default":0}],
+  "extremes":[{"id":"e2","coords":[0,0],"curves":[{"id":"s3","path":{
+   "points":[0,0,33.333,0,66.667,0,100,0,133.333,0,166.667,0,200,0],"widths":[4,4,4,4,4,4,4],"alphas":[1,1,1,1,1,1,1]}}]}],
   "groups":[{"id":"g4","name":"upper arm","spans":[{"curve":"s3","from":0,"to":1}],"anchor":[0,0]},
             {"id":"g5","name":"forearm","spans":[{"curve":"s3","from":0.5,"to":1}],"parent":"g4","anchor":[100,0]}]}],
  "scene":{"instances":[{"id":"i6","model":"m1","position":[300,300,0],"orientation":[0,0,0]}],
@@ -38,7 +39,8 @@ Vec2 elbowShown(const Studio& s, double frame) {
 struct ArmStudio : ::testing::Test {
   Studio s;
   void SetUp() override {
-    ASSERT_TRUE(s.openProject(kArm).ok());
+    Result<> opened = s.openProject(kArm);
+    ASSERT_TRUE(opened.ok()) << opened.error();
     ASSERT_TRUE(s.resize(800, 600, 1).ok());
     s.goToFrame(10);
     toCamera();

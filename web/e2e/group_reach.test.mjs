@@ -18,9 +18,10 @@ const ARM = {
   format: 'inkbetween', version: 7, name: 'arm', strokes: [],
   models: [{
     id: 'm1', name: 'arm',
-    channels: [{ id: 'yaw', name: 'Y rotation', kind: 'yaw', min: 0, max: 360, default: 0 }],
-    extremes: [{ id: 'e2', coords: [0], curves: [{ id: 's3', style: { color: [0.1, 0.1, 0.15, 1] },
-      path: { points: [0, 0, 50, 0, 100, 0, 150, 0, 200, 0, 250, 0, 300, 0], widths: [14, 14, 14], alphas: [1, 1, 1] } }] }],
+    channels: [{ id: 'yaw', name: 'Y rotation', kind: 'yaw', min: 0, max: 360, default: 0 },
+      { id: 'pitch', name: 'X rotation', kind: 'pitch', min: -90, max: 90, default: 0 }],
+    extremes: [{ id: 'e2', coords: [0, 0], curves: [{ id: 's3', style: { color: [0.1, 0.1, 0.15, 1] },
+      path: { points: [0, 0, 50, 0, 100, 0, 150, 0, 200, 0, 250, 0, 300, 0], widths: [14, 14, 14, 14, 14, 14, 14], alphas: [1, 1, 1, 1, 1, 1, 1] } }] }],
     groups: [
       { id: 'g4', name: 'upper arm', spans: [{ curve: 's3', from: 0, to: 1 }], anchor: [0, 0] },
       { id: 'g5', name: 'forearm', spans: [{ curve: 's3', from: 0.5, to: 1 }], parent: 'g4', anchor: [150, 0] },
