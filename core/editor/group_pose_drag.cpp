@@ -56,10 +56,11 @@ void GroupPoseDrag::move(EditContext& ctx, const SkeletonState& skel, Vec2 scene
   shown_ = std::move(plan.value().edit);
   ctx.history.noteChange();
   // The next move starts from here, so the chain follows the pen without jumping.
-  for (const auto& [id, degrees] : angles.value()) {
-    auto a = std::find_if(view_->angles.begin(), view_->angles.end(), [&](const auto& e) { return e.first == id; });
-    if (a == view_->angles.end()) view_->angles.emplace_back(id, degrees);
-    else a->second = degrees;
+  for (const auto& turned : angles.value()) {
+    auto a = std::find_if(view_->angles.begin(), view_->angles.end(),
+                          [&](const auto& e) { return e.first == turned.first; });
+    if (a == view_->angles.end()) view_->angles.push_back(turned);
+    else a->second = turned.second;
   }
 }
 
