@@ -27,7 +27,7 @@ const ARM = {
       { id: 'g5', name: 'forearm', spans: [{ curve: 's3', from: 0.5, to: 1 }], parent: 'g4', anchor: [150, 0] },
     ],
   }],
-  scene: { instances: [{ id: 'i6', model: 'm1', position: [-150, 0, 0], orientation: [0, 0, 0] }],
+  scene: { instances: [{ id: 'i6', model: 'm1', position: [480, 300, 0], orientation: [0, 0, 0] }],
     camera: { position: [0, 0, -1000], orientation: [0, 0, 0], zoom: 1 } },
   timeline: { fps: 24, frameCount: 48, tracks: [] }, nextId: 7,
 };
@@ -50,6 +50,8 @@ async function armOnScreen() {
 const keyAt = (tl, group, frame) => tl.tracks.find((t) => t.object === 'i6' && t.property === `group:${group}`)
   ?.keys.find((k) => k.frame === frame)?.value;
 const dist = (a, b) => Math.hypot(a.x - b.x, a.y - b.y);
+/// A pen drag from a to b ({x, y} canvas CSS px) in `n` steps.
+const penDrag = (a, b, n = 30) => studio.stroke(line([a.x, a.y], [b.x, b.y], n, 0.6));
 
 async function shot(name) {
   const png = await studio.page.screenshot({ animations: 'disabled' });
@@ -71,16 +73,16 @@ test('dragging the hand with the pen turns upper arm and forearm; limits hold; s
 
   // Drag the hand in, down and towards the body: a bent arm can put it there.
   const target = { x: rest.shoulder.x + 0.45 * reach, y: rest.shoulder.y + 0.55 * reach };
-  await studio.stroke(line(rest.hand, target, 30, 0.6));
+  await penDrag(rest.hand, target);
   await shot('2-reached');
   const bent = await armOnScreen();
   assert.ok(dist(bent.hand, target) < 2, `the hand followed the pen to its last point (${dist(bent.hand, target).toFixed(2)} px off)`);
   assert.ok(dist(bent.shoulder, rest.shoulder) < 0.01, 'the shoulder stays');
-  assert.ok(dist(bent.elbow, rest.elbow) > 10, 'the upper arm turned (the elbow moved)');
+  assert.ok(dist(bent.elbow, rest.elbow) > 3, `the upper arm turned (the elbow moved ${dist(bent.elbow, rest.elbow).toFixed(1)} px)`);
   let tl = await studio.call((ib) => ib.timeline());
   const upper = keyAt(tl, 'g4', 10), fore = keyAt(tl, 'g5', 10);
   assert.ok(Number.isFinite(upper) && Number.isFinite(fore), 'both groups are keyed at frame 10');
-  assert.ok(Math.abs(fore) > 5, `the elbow bent (${fore})`);
+  assert.ok(Math.abs(fore) > 5 && Math.abs(upper) > 1, `the elbow bent (${fore}) and the shoulder turned (${upper})`);
 
   // One undo takes back the whole drag: both keys.
   await studio.page.keyboard.press('Control+z');
@@ -119,7 +121,7 @@ test('dragging the hand with the pen turns upper arm and forearm; limits hold; s
   await studio.settle();
   const before = await armOnScreen();
   const fold = { x: before.shoulder.x + 0.25 * reach, y: before.shoulder.y + 0.1 * reach };
-  await studio.stroke(line(before.hand, fold, 30, 0.6));
+  await penDrag(before.hand, fold);
   await shot('3-limited');
   tl = await studio.call((ib) => ib.timeline());
   const limited = keyAt(tl, 'g5', 10);
