@@ -115,6 +115,7 @@ test('dragging the hand with the pen turns upper arm and forearm; limits hold; s
   assert.match((await studio.call((ib) => ib.message())).text, /least angle 40 is above the greatest 25/);
   limits = (await studio.call((ib) => ib.modelGroups('m1'))).find((g) => g.id === 'g5').limits;
   assert.deepEqual(limits, { on: true, min: -25, max: 25 });
+  assert.equal(await studio.page.getByTestId('group-limit-min').inputValue(), '-25', 'the field shows the limit kept');
 
   // Back to the camera's picture; folding the hand onto the shoulder would need about 150 degrees.
   await studio.page.keyboard.press('o');

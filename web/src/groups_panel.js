@@ -54,7 +54,9 @@ export class GroupsPanel {
       this.studio.status.error('Joint limits need a number of degrees for min and max.');
       return false;
     }
-    return this.setLimits(this.limitsGroup, $('group-limits-on').checked, +min, +max);
+    const ok = this.setLimits(this.limitsGroup, $('group-limits-on').checked, +min, +max);
+    if (!ok) this.#showLimits(this.core.groups());  // refused: the fields show the limits kept
+    return ok;
   }
 
   setPickShape(shape) { return this.#check(this.core.setPickShape(String(shape))); }
