@@ -19,7 +19,7 @@ enum class FormatField : std::uint8_t {
   // Format 6.
   BrushTilt, StrokeLean,
   // Format 7.
-  MotionPaths,
+  MotionPaths, GroupLimits,
 };
 
 class FieldSet {

@@ -1,8 +1,8 @@
 #include "core/io/migrations.hpp"
-#include "core/io/migration_motion_paths.hpp"
 
 #include "core/anim/track_property.hpp"
 #include "core/group/group_property.hpp"
+#include "core/io/migration_6_to_7.hpp"
 
 namespace ink::io {
 
@@ -118,7 +118,8 @@ const Migrations& projectMigrations() {
        {4, "the camera's output (size, background, safe area) added", {F::CameraOutput}, fourToFive},
        {5, "brush tips turn and stretch with the pen's tilt; airbrush flow in ticks of time",
         {F::BrushTilt, F::StrokeLean}, fiveToSix},
-       {6, "drawn arcs of motion added", motionPathFields(), sixToSevenMotionPaths}}};
+       {6, "point groups get joint limits; drawn arcs of motion added",
+        {F::GroupLimits, F::MotionPaths}, sixToSeven}}};
   return table;
 }
 

@@ -38,16 +38,16 @@ TEST(ExampleFiles, the_format_7_example_is_what_saving_it_writes) {
   // INK_REBASELINE=1 rewrites the file from the fixture (after a deliberate format change).
   if (std::getenv("INK_REBASELINE"))
     std::ofstream(std::string(INK_SOURCE_DIR) + "/native_tests/io/files/example-v7.inkbetween.json", std::ios::binary)
-        << saveProject(test::motionPathDocument());
+        << saveProject(test::formatSevenDocument());
   std::string text = test::readTestFile("example-v7.inkbetween.json");
   LoadResult r = loadProject(text);
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(saveProject(r.value()), text);
-  EXPECT_EQ(r.value(), test::motionPathDocument());
+  EXPECT_EQ(r.value(), test::formatSevenDocument());
 }
 
 TEST(ExampleFiles, the_format_6_example_loads_through_the_6_to_7_step) {
-  // Written by format 6's writer and kept as it was (migration_6_to_7_test.cpp checks its content).
+  // Written by format 6's writer and kept as it was (migration_6_to_7_test.cpp checks its content: no paths, no group limits).
   std::string text = test::readTestFile("example-v6.inkbetween.json");
   ASSERT_NE(text.find(R"("version":6,)"), std::string::npos);
   LoadResult r = loadProject(text);

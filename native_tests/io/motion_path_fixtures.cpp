@@ -4,8 +4,9 @@
 
 namespace ink::test {
 
-Document motionPathDocument() {
-  Document d = tiltDocument();
+namespace {
+
+void addMotionPath(Document& d) {
   const std::string id = d.scene.instances.at(0).id;
   for (const char* p : {"position.x", "position.y"}) {
     Track t{{id, p}, {}};
@@ -21,6 +22,19 @@ Document motionPathDocument() {
   path.drawn = {{0, 0}, {40, -60.5}, {100, -100}, {160, -60.25}, {200, 0}};
   path.curve = {{0, 0}, {0, -55.228}, {44.772, -100}, {100, -100}, {155.228, -100}, {200, -55.228}, {200, 0}};
   d.timeline.motionPaths.push_back(path);
+}
+
+}  // namespace
+
+Document motionPathDocument() {
+  Document d = tiltDocument();
+  addMotionPath(d);
+  return d;
+}
+
+Document formatSevenDocument() {
+  Document d = groupLimitsDocument();
+  addMotionPath(d);
   return d;
 }
 

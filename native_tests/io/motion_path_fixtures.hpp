@@ -6,5 +6,7 @@
 namespace ink::test {
 
 Document motionPathDocument();
+/// Everything format 7 added: groups with joint limits and a drawn path (the v7 example).
+Document formatSevenDocument();
 
 }  // namespace ink::test

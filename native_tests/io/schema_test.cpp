@@ -14,7 +14,6 @@
 #include "core/io/project_json.hpp"
 #include "io_fixtures.hpp"
 #include "motion_path_fixtures.hpp"
-#include "motion_path_fixtures.hpp"
 #include "skeleton_fixtures.hpp"
 
 namespace ink {
@@ -77,6 +76,8 @@ TEST_F(ProjectSchema, saved_files_validate) {
   EXPECT_EQ(problems(saveProject(test::everyFieldDocument())), "");
   EXPECT_EQ(problems(saveProject(test::tiltDocument())), "");
   EXPECT_EQ(problems(saveProject(test::motionPathDocument())), "");
+  EXPECT_EQ(problems(saveProject(test::groupLimitsDocument())), "");
+  EXPECT_EQ(problems(saveProject(test::formatSevenDocument())), "");
   EXPECT_EQ(problems(saveProject(test::syntheticDocument(5, 200))), "");
   EXPECT_EQ(problems(saveProject(Document{})), "");
 }
