@@ -8,10 +8,9 @@
 // hand-drawn one would be) along the outlines of a simple 3D shape seen from that angle; the
 // curves get the same ids in every extreme, visibility and drawing order from the 3D facing
 // and depth. Scene and keys are set through the App's calls.
-import { writeFileSync } from 'node:fs';
-
 import { Phase, RecordQueue } from '../src/records.js';
-import { loadCore, root } from '../test/support/load_core.mjs';
+import { loadCore } from '../test/support/load_core.mjs';
+import { write } from './model_drawing.mjs';
 
 const core = await loadCore();
 core.resize(1000, 700, 1);
@@ -70,9 +69,31 @@ function drawStrokes(curves) {
   return strokes;
 }
 
+/// The path of a face as a polygon: one straight cubic per edge, starting at its first corner.
+/// The fitter rounds a corner it turns by less than its corner angle (the wall meeting the roof's
+/// slope) into a segment of its own, and a face parked edge-on collapses into an out-and-back
+/// line; the in-between matches curves of different segment counts by position along them, so
+/// a corner of one extreme met a point along an edge of another (bevelled corners, the roof's
+/// ridge opening). So every face keeps the same corners, in the same order, in every extreme (a
+/// parked face's corners are its projected quad collapsed: some of its edges have no length);
+/// widths follow the pen's pressure swell along the control points, the same in every extreme.
+function polygonPath(stroke, points) {
+  const n = points.length, out = [], widths = [];
+  const { minWidth, maxWidth } = stroke.style.pressure;
+  for (let k = 0; k <= n; k++) {
+    const [a, b] = [points[k % n], points[(k + 1) % n]];
+    out.push(a[0], a[1]);
+    if (k < n) for (const t of [1 / 3, 2 / 3]) out.push(a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t);
+  }
+  const count = out.length / 2;
+  for (let i = 0; i < count; i++) widths.push(minWidth + (maxWidth - minWidth) * (0.55 + 0.3 * Math.sin((Math.PI * i) / (count - 1))));
+  const round = (v) => Math.round(v * 1000) / 1000;
+  return { points: out.map(round), widths: widths.map(round), alphas: widths.map(() => 1) };
+}
+
 /// One extreme: every curve drawn as seen at `coords`, ordered back to front by `order`.
 function extreme(id, coords, curves, sortKey) {
-  const strokes = drawStrokes(curves);
+  const strokes = drawStrokes(curves).map((s, i) => ({ ...s, closed: true, path: polygonPath(s, curves[i].points) }));
   const entries = curves.map((c, i) => ({ c, s: { ...strokes[i], id: c.id, ...(c.visible ? {} : { visible: false }) } }));
   entries.sort((a, b) => sortKey(b.c) - sortKey(a.c));
   return { id, coords, curves: entries.map((e) => e.s) };
@@ -153,15 +174,6 @@ function open(project) {
   return core.addInstance(project.models[0].id);
 }
 
-function write(name, extra) {
-  const project = JSON.parse(core.saveProject());
-  project.name = name;
-  const out = `${root}public/examples/${name}.inkbetween.json`;
-  writeFileSync(out, `${JSON.stringify(project)}\n`);
-  const check = core.loadProject(JSON.stringify(project));
-  console.log(`wrote ${out}: ${project.models[0].extremes.length} extremes, loads back: ${check.ok} ${extra}`);
-}
-
 // The house: the camera orbits its centre through the four corners of the extremes' grid.
 // Camera yaw and pitch are the opposite of the views' angles (turning the camera one way shows
 // the house turned the other); the camera position keeps it 1000 px from the house, looking at it.
@@ -184,5 +196,5 @@ function write(name, extra) {
     }
   }
   for (const [property, list] of Object.entries(track)) keys('camera', property, [...list, [71, list[0][1], 'linear']]);
-  write('house', '(camera orbit)');
+  write(core, 'house', '(camera orbit)');
 }
