@@ -47,10 +47,8 @@ for (const name of NAMES) {
     const file = text(name);
     ok(core.loadProject(file), name);
     const saved = core.saveProject();
-    if (name !== 'house') {  // the house is kept as it was made (format 4); it opens through the migrations
-      assert.equal(JSON.parse(file).version, current, `${name} is in format ${current}`);
-      assert.deepEqual(JSON.parse(saved), JSON.parse(file));
-    }
+    assert.equal(JSON.parse(file).version, current, `${name} is in format ${current}`);
+    assert.deepEqual(JSON.parse(saved), JSON.parse(file));
     ok(core.loadProject(saved));
     assert.equal(core.saveProject(), saved);
   });
