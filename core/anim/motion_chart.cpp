@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/anim/anchor_placement.hpp"
 #include "core/anim/projection.hpp"
 #include "core/anim/scene_at_frame.hpp"
 
@@ -17,16 +18,17 @@ MotionChart motionChart(const Scene& scene, const Timeline& timeline, const Moti
     if (i.id == path.instance) rest = &i;
   if (!rest || !motionCurveProblem(path.curve).empty()) return chart;
   const Scene now = sceneAtFrame(scene, timeline, frame);
-  double z = rest->position.z;
+  Instance placed = *rest;
   for (const Instance& i : now.instances)
-    if (i.id == path.instance) z = i.position.z;
+    if (i.id == path.instance) placed = i;
   const CameraView view = cameraView(now.camera);
   auto seen = [&](Vec2 p, Vec2& out) {
-    // The drawing is placed on the screen-aligned plane through its origin: its anchor lands
-    // scale x anchor from the origin's picture (roll aside).
-    const ProjectedPoint q = project(view, {p.x, p.y, z});
-    if (q.inFront) out = q.picture + anchor * q.scale;
-    return q.inFront;
+    // The anchor as the drawing would be placed with its origin at p, at this frame's depth:
+    // scaled and turned on screen (the roll of an orbiting camera) like the picture shown.
+    placed.position.x = p.x, placed.position.y = p.y;
+    const std::optional<Vec2> q = placedAnchor(view, now.camera, placed, anchor);
+    if (q) out = *q;
+    return q.has_value();
   };
   const ArcLength arc(path.curve);
   // The line: points about every 2 scene px along the path (at most 4,000).

@@ -24,9 +24,9 @@ struct MotionChart {
   int currentFrame = -1;    // index into `frames` of the frame shown, or -1 outside the keys
 };
 
-/// The chart of `path` seen at `frame`, every point `anchor` (model px, drawn at the scale of
-/// the path's point, as the drawing is placed) from the path: the point of the drawing whose
-/// travel it shows; empty (no line) when the path's curve is unusable,
+/// The chart of `path` seen at `frame`, of the drawing's point `anchor` (model px) placed with
+/// the origin on the path, scaled and turned as the drawing is (core/anim/anchor_placement.hpp):
+/// the point of the picture whose travel it shows; empty (no line) when the path's curve is unusable,
 /// its instance is missing, or the path lies behind the camera.
 MotionChart motionChart(const Scene& scene, const Timeline& timeline, const MotionPath& path, double frame,
                         Vec2 anchor = {0, 0});

@@ -1,5 +1,6 @@
 #include "core/editor/motion_path_tool.hpp"
 
+#include "core/anim/anchor_placement.hpp"
 #include "core/anim/projection.hpp"
 #include "core/anim/scene_at_frame.hpp"
 #include "core/commands/motion_path_edits.hpp"
@@ -95,7 +96,7 @@ void MotionPathTool::commit(EditContext& ctx) {
   std::vector<Vec2> drawn;
   drawn.reserve(picture_.size());
   for (Vec2 p : picture_)
-    if (auto at = pictureToPlane(view, p - anchor * origin.scale, inst->position.z)) drawn.push_back(*at);
+    if (auto at = originForAnchor(view, now.camera, *inst, anchor, p)) drawn.push_back(*at);
   if (drawn.size() < 2) {
     ctx.toolMessage = "a path is a line: draw it, not a dot";
     return;

@@ -119,6 +119,44 @@ test('a stroke along part of the path corrects that part, one undo step', async 
   assert.ok(await studio.call((ib) => ib.redo()));
 });
 
+/// The orange dot of the frame shown, as the centre of its pixels (canvas CSS px), and the box of
+/// the drawing the camera shows (the house, turned by the orbiting camera), CSS px.
+async function shownDotAndHouse() {
+  const img = await studio.pixels();
+  const css = studio.box.width / img.width;
+  let n = 0, sx = 0, sy = 0;
+  for (let y = 0; y < img.height; y++) {
+    for (let x = 0; x < img.width; x++) {
+      const o = (y * img.width + x) * 4, [r, g, b] = [img.data[o], img.data[o + 1], img.data[o + 2]];
+      if (r > 225 && g > 110 && g < 175 && b < 70) n++, sx += x, sy += y;
+    }
+  }
+  const v = await studio.call((ib) => ib.getView());
+  const count = (await studio.stats()).shownStrokes;
+  const lo = [Infinity, Infinity], hi = [-Infinity, -Infinity];
+  for (let i = 0; i < count; i++) {
+    const s = await studio.call((ib, i) => ib.drawingPath(i), i);
+    for (let k = 0; k + 1 < (s?.points.length ?? 0); k += 2) {
+      const x = v.panX + s.points[k] * v.zoom, y = v.panY + s.points[k + 1] * v.zoom;
+      lo[0] = Math.min(lo[0], x), lo[1] = Math.min(lo[1], y), hi[0] = Math.max(hi[0], x), hi[1] = Math.max(hi[1], y);
+    }
+  }
+  return { pixels: n, dot: [sx / n * css, sy / n * css], lo, hi };
+}
+
+test('where the orbiting camera turns the house (frame 50), the dot of the frame shown sits on it', async () => {
+  await studio.call((ib) => ib.goToFrame(50));
+  await studio.settle();
+  const { pixels, dot, lo, hi } = await shownDotAndHouse();
+  await shot('motion-path-frame50');
+  assert.ok(pixels > 10, `the orange dot is drawn (${pixels} px)`);
+  const middle = [(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2], size = Math.hypot(hi[0] - lo[0], hi[1] - lo[1]);
+  const off = Math.hypot(dot[0] - middle[0], dot[1] - middle[1]);
+  assert.ok(dot[0] > lo[0] && dot[0] < hi[0] && dot[1] > lo[1] && dot[1] < hi[1],
+    `the dot ${dot.map(Math.round)} lies inside the house ${lo.map(Math.round)}..${hi.map(Math.round)}`);
+  assert.ok(off < size / 4, `and near its middle (${off.toFixed(1)} px off, the house ${size.toFixed(0)} px across)`);
+});
+
 test('save and reload keep the path', async () => {
   const before6 = await studio.call((ib) => ib.instancePositionAt('i1000', 6));
   const text = await studio.call((ib) => ib.projectText());

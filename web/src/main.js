@@ -118,6 +118,7 @@ async function start() {
     'anim.play': () => animator.toggle(), 'anim.prevFrame': () => animator.step(-1),
     'anim.nextFrame': () => animator.step(1),
     'tool.bone': () => panels.setTool('bone'), 'tool.pose': () => panels.setTool('pose'),
+    'tool.path': () => panels.setTool('path'),
     // Escape also lets go of the Group tool's picked points; first it closes an open panel
     // drawer, then puts an armed eyedropper down.
     'selection.clear': () => { if (layout.closeDrawer() || eyedropper.cancel()) return; core.clearSelection(); core.clearPointPick(); studio.requestFrame(); },

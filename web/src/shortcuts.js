@@ -11,6 +11,7 @@ export const SHORTCUTS = Object.freeze([
   { section: 'Tools', keys: 'D', key: 'd', command: 'tool.deform', what: 'deform with two strokes' },
   { section: 'Tools', keys: 'B', key: 'b', command: 'tool.bone', what: 'bone' },
   { section: 'Tools', keys: 'O', key: 'o', command: 'tool.pose', what: 'pose' },
+  { section: 'Tools', keys: 'A', key: 'a', command: 'tool.path', what: 'path: draw an instance’s arc of motion' },
 
   { section: 'Drawing', keys: '[ / ]', key: '[', code: 'BracketLeft', command: 'brush.smaller', what: 'brush size smaller / larger' },
   { section: 'Drawing', keys: '', key: ']', code: 'BracketRight', command: 'brush.larger', what: '' },
