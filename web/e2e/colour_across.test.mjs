@@ -20,6 +20,7 @@ test('recolouring a curve in one extreme recolours it in every extreme, and undo
     ib.setCameraView(false);
     ib.selectModel(m);
     ib.editExtreme(ib.modelInfo().extremes[1].id);
+    ib.fitToDrawing();  // the head is drawn where the camera frames it, not at the paper's corner
     return { model: m, curve: ib.sortingOrder().curves.filter((c) => c.visible).at(-1).id };
   });
   assert.ok(model && curve);

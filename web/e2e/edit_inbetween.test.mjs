@@ -7,12 +7,14 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 
 import { line, startStudio } from './support/studio_page.mjs';
 
+let shipped;  // the example's own extremes (the head has one at Y 0 and at 45, and more)
+
 const SHOTS = process.env.E2E_SHOTS;  // a folder to keep the screenshots in, if set
 
 let studio, close;
 before(async () => {
   ({ studio, close } = await startStudio());
-  await studio.call((ib) => ib.openExample(2));  // the head: extremes at Y 0, 45 and 90
+  await studio.call((ib) => ib.openExample(2));  // the head: extremes at Y 0, 45, 90, 270 and 315
   await studio.call((ib) => { ib.setCameraView(false); ib.selectModel(ib.models()[0].id); ib.setTool('pen'); });
   await studio.settle();
 });
@@ -47,18 +49,19 @@ test('a pen stroke on an in-between makes one extreme there, says so, and draws 
   await shot('1-inbetween');
   const before = await studio.call((ib) => ib.projectText());
   const was = await extremes();
-  assert.equal(was.length, 3);
+  shipped = was.length;
+  assert.ok(shipped >= 2);
   const curves = (await studio.call((ib) => ib.sortingOrder())).curves.length;
 
   await studio.stroke(line([40, 60], [220, 90], 40));  // on empty paper: a new curve
   const now = await extremes();
-  assert.equal(now.length, 4, 'one extreme more');
-  const made = now[3];
+  assert.equal(now.length, shipped + 1, 'one extreme more');
+  const made = now[shipped];
   assert.ok(Math.abs(made.coords[0] - yaw) < 1e-3, `at the slider's value (${made.coords[0]} vs ${yaw})`);
   assert.equal(made.coords[1], 0);
-  assert.match(await studio.textMatching('paper-note', /New extreme/), /^New extreme 4 at Y [\d.]+°, X 0°\.$/);
+  assert.match(await studio.textMatching('paper-note', /New extreme/), new RegExp(`^New extreme ${shipped + 1} at Y [\\d.]+°, X 0°\\.$`));
   assert.equal(await studio.page.getByTestId('paper-note').isVisible(), true);
-  assert.match(await studio.textMatching('pose-state', /editing/), /editing extreme 4/);
+  assert.match(await studio.textMatching('pose-state', /editing/), new RegExp(`editing extreme ${shipped + 1}`));
   assert.equal(await studio.page.getByTestId('inbetween-badge').isVisible(), false, 'the paper shows the extreme');
   assert.equal((await studio.call((ib) => ib.sortingOrder())).curves.length, curves + 1, 'the stroke is in it');
   assert.equal(await studio.call((ib) => ib.snapshot().tools.undoLabel), 'Draw');
@@ -67,24 +70,24 @@ test('a pen stroke on an in-between makes one extreme there, says so, and draws 
   // One undo: the stroke and the extreme go, the project is exactly as it was.
   await studio.page.keyboard.press('Control+z');
   await studio.settle();
-  assert.equal((await extremes()).length, 3);
+  assert.equal((await extremes()).length, shipped);
   assert.equal(await studio.call((ib) => ib.projectText()), before);
   assert.equal(await studio.page.getByTestId('inbetween-badge').isVisible(), true, 'the in-between again');
   assert.equal(await studio.page.getByTestId('paper-note').isVisible(), false, 'the note is taken back too');
   await shot('3-undone');
   await studio.page.keyboard.press('Control+Shift+z');
   await studio.settle();
-  assert.equal((await extremes()).length, 4);
+  assert.equal((await extremes()).length, shipped + 1);
   assert.deepEqual(studio.errors, []);
 });
 
 test('the new extreme is saved and comes back with the page', async () => {
   const text = await studio.call((ib) => ib.projectText());
-  assert.equal(JSON.parse(text).models[0].extremes.length, 4);
+  assert.equal(JSON.parse(text).models[0].extremes.length, shipped + 1);
   await studio.call((ib) => ib.autosaveNow());
   await studio.reload();
   assert.equal(await studio.call((ib) => ib.projectText()), text);
-  assert.equal((await extremes()).length, 4);
+  assert.equal((await extremes()).length, shipped + 1);
 });
 
 test('a select tap on an in-between makes no extreme; the camera view refuses the pen and says it is view only', async () => {
@@ -97,6 +100,6 @@ test('a select tap on an in-between makes no extreme; the camera view refuses th
   await studio.call((ib) => { ib.setTool('pen'); ib.addInstance(); ib.setCameraView(true); });
   await studio.settle();
   await studio.stroke(line([120, 380], [320, 420], 20));
-  assert.equal((await extremes()).length, 4);
+  assert.equal((await extremes()).length, shipped + 1);
   assert.match((await studio.call((ib) => ib.message())).text, /view only/);
 });
