@@ -94,9 +94,12 @@ test('dragging the hand with the pen turns upper arm and forearm; limits hold; s
 
   // Joint limits from the Groups section, where the model's groups are edited (its extreme):
   // the forearm bends at most 25 degrees either way.
+  await studio.openSection('models');  // headings the Pose tool's panel keeps closed
   await studio.page.getByTestId('model-m1').click();
+  await studio.openSection('pose');
   await studio.page.getByTestId('extreme-e2').click();
   await studio.settle();
+  await studio.openSection('groups');
   await studio.page.getByTestId('group-limits-g5').click();
   await studio.settle();
   assert.equal(await studio.page.getByTestId('group-limits-name').textContent(), 'forearm');
