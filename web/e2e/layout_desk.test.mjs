@@ -31,16 +31,16 @@ test('each tool opens its own sections first: pen the brush, select the selectio
   assert.deepEqual(order(s.sections), ['brush', 'drawing', 'fill']);
   assert.equal(Object.keys(s.sections)[0], 'brush');
   assert.equal(await page.getByTestId('model-new').isVisible(), false, 'Models is a closed heading for the pen');
-  await page.keyboard.press('v');
+  await page.keyboard.press('v'); await studio.settle();
   s = await layout();
   assert.deepEqual(order(s.sections), ['selection', 'models', 'sorting']);
   assert.equal(await page.getByTestId('model-new').isVisible(), true);
-  await page.keyboard.press('o');
+  await page.keyboard.press('o'); await studio.settle();
   s = await layout();
   assert.deepEqual(Object.keys(s.sections).slice(0, 2), ['bone-pose', 'pose']);
-  await page.keyboard.press('e');
+  await page.keyboard.press('e'); await studio.settle();
   assert.deepEqual(order((await layout()).sections), ['eraser']);
-  await page.keyboard.press('p');
+  await page.keyboard.press('p'); await studio.settle();
 });
 
 test('with a model on the paper the Pose section comes first, then the pen\'s', async () => {
@@ -56,12 +56,12 @@ test('a heading click opens or closes its section for that tool only; the timeli
   assert.equal(await page.getByTestId('model-new').isVisible(), true);
   await page.getByTestId('section-brush').click();
   assert.equal(await page.getByTestId('brush-opacity').isVisible(), false);
-  await page.keyboard.press('v');
+  await page.keyboard.press('v'); await studio.settle();
   assert.equal((await layout()).sections.brush, false, 'select does not open the brush');
   assert.equal((await layout()).sections.models, true);
   await page.getByTestId('section-models').click();
   assert.equal((await layout()).sections.models, false, 'closed for select');
-  await page.keyboard.press('p');
+  await page.keyboard.press('p'); await studio.settle();
   assert.equal((await layout()).sections.models, true, 'still open for the pen');
 
   const before = (await paperShare(studio)).height;
@@ -86,9 +86,9 @@ test('a heading click opens or closes its section for that tool only; the timeli
   assert.deepEqual([s.theme, s.timeline, s.panel], ['dark', 'closed', 'open']);
   assert.equal(s.sections.models, true);
   assert.equal(s.sections.brush, false);
-  await page.keyboard.press('v');
+  await page.keyboard.press('v'); await studio.settle();
   assert.equal((await layout()).sections.models, false);
-  await page.keyboard.press('p');
+  await page.keyboard.press('p'); await studio.settle();
   assert.deepEqual(await lowContrast(studio), [], 'dark chrome contrast');
   await shot(studio, 'layout-desk-1366x768-dark-folded');
   await page.keyboard.press('t');
@@ -115,7 +115,7 @@ test('the sorting order titles each block of a part whose curves another part\'s
   assert.ok(split.ok, split.error);
   const ids = { parts: [{ id: 'front', name: 'front' }] };
   const first = [null, 'front'];
-  await page.keyboard.press('v');
+  await page.keyboard.press('v'); await studio.settle();
   await studio.settle();
   const titles = await page.evaluate(() => [...document.querySelectorAll('[data-testid="sorting-order"] .sort-block')]
     .map((b) => b.querySelector(':scope > .sort-title')?.textContent ?? null));
@@ -124,5 +124,5 @@ test('the sorting order titles each block of a part whose curves another part\'s
   const name = ids.parts.find((p) => p.id === first[1]).name;
   assert.equal(titles.filter((t) => t === name).length, 2, `${name} titles both of its blocks`);
   await page.getByTestId('sorting-order').screenshot({ path: `${process.env.INK_SHOTS ?? '/tmp/inkbetween-shots'}/layout-sorting-split.png` });
-  await page.keyboard.press('p');
+  await page.keyboard.press('p'); await studio.settle();
 });
