@@ -86,7 +86,7 @@ foreach(dir ${ink_test_dirs})
     file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp)
     if(sources)
       list(APPEND INK_TEST_MODULES ${module})
-      set(INK_TEST_SOURCES_${module} ${sources} ${INK_SUPPORT_SOURCES})
+      set(INK_TEST_SOURCES_${module} ${sources})
     endif()
   endif()
 endforeach()
@@ -96,17 +96,26 @@ endforeach()
 ink_include_tree(harness native_tests bench wasm)
 set(INK_HARNESS_INCLUDE ${INK_INCLUDE_TREES}/harness)
 
-# Adds the test executable test_<module> (the caller links GoogleTest and registers it).
+# The shared test support (corpora, corner strokes), compiled once for every suite and the
+# benchmarks rather than once per executable.
+add_library(ink_test_support STATIC EXCLUDE_FROM_ALL ${INK_SUPPORT_SOURCES})
+target_link_libraries(ink_test_support PUBLIC ink_core ink_json_tools)  # it reads corpora as JSON
+target_include_directories(ink_test_support PUBLIC ${INK_HARNESS_INCLUDE})
+target_compile_definitions(ink_test_support PUBLIC INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Adds the test executable test_<module> (the caller links GoogleTest and registers it). Its
+# files are compiled a few to one translation unit (a unity build): each test file parses
+# GoogleTest and the core's headers, which cost more than the tests' own code, and the test
+# layers' build time is most of the suite's time on CI's 2 cores.
 function(ink_add_test_suite module)
   add_executable(test_${module} ${ARGN} ${INK_TEST_SOURCES_${module}})
-  target_link_libraries(test_${module} PRIVATE ink_core ink_json_tools)
-  target_include_directories(test_${module} PRIVATE ${INK_HARNESS_INCLUDE})
-  target_compile_definitions(test_${module} PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(test_${module} PRIVATE ink_test_support)
+  set_target_properties(test_${module} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 endfunction()
 
 function(ink_add_bench)
-  add_executable(ink_bench ${ARGN} ${INK_BENCH_SOURCES} ${INK_SUPPORT_SOURCES})
-  target_link_libraries(ink_bench PRIVATE ink_core ink_json_tools)  # the shared test support reads corpora
+  add_executable(ink_bench ${ARGN} ${INK_BENCH_SOURCES})
+  target_link_libraries(ink_bench PRIVATE ink_test_support)
   target_include_directories(ink_bench PRIVATE ${INK_HARNESS_INCLUDE})
   target_compile_definitions(ink_bench PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endfunction()

@@ -15,10 +15,8 @@ endforeach()
 ink_add_bench()
 
 # Corpus fits through the Editor as JSON, for the wasm parity test (web/test/parity.test.mjs).
-add_executable(ink_fit_dump ${CMAKE_SOURCE_DIR}/native_tests/parity/fit_dump.cpp ${INK_SUPPORT_SOURCES})
-target_link_libraries(ink_fit_dump PRIVATE ink_core ink_json_tools)
-target_include_directories(ink_fit_dump PRIVATE ${INK_HARNESS_INCLUDE})
-target_compile_definitions(ink_fit_dump PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_executable(ink_fit_dump ${CMAKE_SOURCE_DIR}/native_tests/parity/fit_dump.cpp)
+target_link_libraries(ink_fit_dump PRIVATE ink_test_support)
 
 # A wrong include across levels fails to build: probes run by ctest.
 include(${CMAKE_SOURCE_DIR}/cmake/level_probes.cmake)

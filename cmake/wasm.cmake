@@ -74,10 +74,8 @@ target_link_options(ink_bench PRIVATE -fno-exceptions -sENVIRONMENT=node -sALLOW
 
 # The fitting and outline kernels as a node module, timed beside the JavaScript peers in one
 # process by bench/peers_bench.mjs (scripts/bench peers).
-add_executable(ink_peer_kernels EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/bench/peers/kernels.cpp ${INK_SUPPORT_SOURCES})
-target_link_libraries(ink_peer_kernels PRIVATE ink_core ink_json_tools)
-target_include_directories(ink_peer_kernels PRIVATE ${INK_HARNESS_INCLUDE})
-target_compile_definitions(ink_peer_kernels PRIVATE INK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_executable(ink_peer_kernels EXCLUDE_FROM_ALL ${CMAKE_SOURCE_DIR}/bench/peers/kernels.cpp)
+target_link_libraries(ink_peer_kernels PRIVATE ink_test_support)
 target_link_options(ink_peer_kernels PRIVATE -fno-exceptions --bind -sMODULARIZE=1
   -sEXPORT_NAME=createPeerKernels -sENVIRONMENT=node -sALLOW_MEMORY_GROWTH=1 -sNODERAWFS=1
   -sSINGLE_FILE=1)

@@ -8,7 +8,7 @@ namespace ink {
 
 namespace {
 
-Model smiley() {
+Model trackedSmiley() {
   Model m = makeModel("m", "face");
   m.channels.push_back({"smile", "smile", ChannelKind::Custom, 0, 1, 0.5});
   m.channels.push_back({"blink", "blink", ChannelKind::Custom, 0, 1, 0.1});
@@ -35,7 +35,7 @@ TrackProperty parsed(const std::string& name) {
 
 TEST(TrackProperty, every_keyable_name_parses_and_prints_back_the_same) {
   std::vector<std::string> names = cameraKeyableProperties();
-  for (const std::string& n : instanceKeyableProperties(smiley())) names.push_back(n);
+  for (const std::string& n : instanceKeyableProperties(trackedSmiley())) names.push_back(n);
   for (const std::string& n : names) EXPECT_EQ(trackPropertyName(parsed(n)), n);
 }
 
@@ -52,7 +52,7 @@ TEST(TrackProperty, a_channel_name_carries_its_id) {
 }
 
 TEST(TrackProperty, every_instance_property_reads_back_what_was_written_and_nothing_else_changes) {
-  const Model m = smiley();
+  const Model m = trackedSmiley();
   double value = 100;
   for (const std::string& name : instanceKeyableProperties(m)) {
     const TrackProperty p = parsed(name);
@@ -98,7 +98,7 @@ TEST(TrackProperty, the_camera_has_no_channels_and_an_instance_no_zoom) {
 }
 
 TEST(TrackProperty, an_unset_channel_reads_as_the_models_default_and_writing_adds_it) {
-  const Model m = smiley();
+  const Model m = trackedSmiley();
   Instance in = placed();
   EXPECT_EQ(readProperty(in, parsed("channel:blink"), &m), 0.1);
   EXPECT_FALSE(readProperty(in, parsed("channel:blink")).has_value()) << "no model, no default";
@@ -109,7 +109,7 @@ TEST(TrackProperty, an_unset_channel_reads_as_the_models_default_and_writing_add
 }
 
 TEST(TrackProperty, an_instance_keys_its_placement_and_custom_channels_but_not_the_view_channels) {
-  const std::vector<std::string> names = instanceKeyableProperties(smiley());
+  const std::vector<std::string> names = instanceKeyableProperties(trackedSmiley());
   const std::set<std::string> set(names.begin(), names.end());
   EXPECT_EQ(set.size(), names.size()) << "no name twice";
   EXPECT_TRUE(set.count("channel:smile") && set.count("channel:blink") && set.count("position.z"));

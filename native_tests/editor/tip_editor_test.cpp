@@ -20,7 +20,7 @@ std::vector<std::vector<std::uint8_t>> pixelsOf(const Editor& ed) {
   return out;
 }
 
-void paintWith(Editor& ed, const std::string& tipId, double y) {
+void paintWithTip(Editor& ed, const std::string& tipId, double y) {
   ed.brush().style.brush.kind = BrushKind::Paint;
   ed.brush().style.brush.tipId = tipId;
   draw(ed, line({100, y}, {400, y}));
@@ -120,13 +120,13 @@ TEST(TipEditor, renaming_changes_only_the_name_and_undoes) {
 TEST(TipEditor, removing_a_tip_puts_its_strokes_on_the_round_tip_everywhere_and_undo_restores_them) {
   Editor ed;
   std::string grain = ed.addBrushTip("grain", tinyPng(5)).value(), chalk = ed.addBrushTip("chalk", tinyPng(6)).value();
-  paintWith(ed, grain, 100);
-  paintWith(ed, chalk, 200);
-  paintWith(ed, grain, 300);
+  paintWithTip(ed, grain, 100);
+  paintWithTip(ed, chalk, 200);
+  paintWithTip(ed, grain, 300);
   // One grain stroke goes into a model; another is drawn in its extreme.
   ed.select({ed.document().strokes[2].id});
   ASSERT_TRUE(ed.createModel("leaf", true).ok());
-  paintWith(ed, grain, 400);
+  paintWithTip(ed, grain, 400);
   ASSERT_TRUE(ed.setTarget({}));
   const Document before = ed.document();
   const auto beforePixels = pixelsOf(ed);

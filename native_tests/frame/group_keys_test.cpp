@@ -44,11 +44,11 @@ Key key(double frame, double value, KeyInterpolation how) {
 }
 
 // One instance at the scene's origin, rolled 90 degrees, in front of the resting camera.
-struct Shot {
+struct GroupShot {
   std::vector<DocumentModel> models = {armModel()};
   Scene scene;
   Timeline timeline;
-  explicit Shot(KeyInterpolation how) {
+  explicit GroupShot(KeyInterpolation how) {
     Instance in;
     in.id = "i1", in.modelId = "m";
     in.orientation.roll = 90;
@@ -72,7 +72,7 @@ void expectSameDrawing(const std::vector<Stroke>& a, const std::vector<Stroke>& 
 
 TEST(GroupKeys, a_frame_between_two_keys_is_posed_at_the_interpolated_angles) {
   for (KeyInterpolation how : {KeyInterpolation::Linear, KeyInterpolation::EaseInOut}) {
-    Shot shot(how);
+    GroupShot shot(how);
     const double frame = 3;
     const EvaluatedFrame f = evaluateFrame(shot.models, shot.scene, shot.timeline, frame);
     ASSERT_EQ(f.instances.size(), 1u);
@@ -88,7 +88,7 @@ TEST(GroupKeys, a_frame_between_two_keys_is_posed_at_the_interpolated_angles) {
 }
 
 TEST(GroupKeys, the_arm_is_posed_in_model_px_then_rolled_with_the_instance) {
-  Shot shot(KeyInterpolation::Linear);
+  GroupShot shot(KeyInterpolation::Linear);
   const EvaluatedFrame f = evaluateFrame(shot.models, shot.scene, shot.timeline, 5);  // g1 30, g2 -20
   ASSERT_EQ(f.instances.size(), 1u);
   const Placement& p = f.instances[0].placement;
@@ -112,7 +112,7 @@ TEST(GroupKeys, the_arm_is_posed_in_model_px_then_rolled_with_the_instance) {
 }
 
 TEST(GroupKeys, the_evaluator_kept_between_frames_gives_the_one_shot_frames) {
-  Shot shot(KeyInterpolation::EaseInOut);
+  GroupShot shot(KeyInterpolation::EaseInOut);
   FrameEvaluator evaluator;
   evaluator.setModels(shot.models);
   for (double frame : {0.0, 7.0, 2.5, 10.0, 4.0}) {
@@ -123,10 +123,10 @@ TEST(GroupKeys, the_evaluator_kept_between_frames_gives_the_one_shot_frames) {
 }
 
 TEST(GroupKeys, unturned_groups_leave_the_frame_bit_identical) {
-  Shot shot(KeyInterpolation::Linear);
+  GroupShot shot(KeyInterpolation::Linear);
   for (Track& t : shot.timeline.tracks)
     for (Key& k : t.keys) k.value = 0;
-  Shot plain(KeyInterpolation::Linear);
+  GroupShot plain(KeyInterpolation::Linear);
   plain.models[0].groups.clear();
   plain.timeline.tracks.clear();
   EXPECT_EQ(evaluateFrame(shot.models, shot.scene, shot.timeline, 4).drawing,
@@ -134,10 +134,10 @@ TEST(GroupKeys, unturned_groups_leave_the_frame_bit_identical) {
 }
 
 TEST(GroupKeys, an_instance_angle_without_keys_poses_every_frame) {
-  Shot shot(KeyInterpolation::Linear);
+  GroupShot shot(KeyInterpolation::Linear);
   shot.timeline.tracks.clear();
   shot.scene.instances[0].values = {{"group:g1", 30}, {"group:g2", -20}};
-  Shot keyed(KeyInterpolation::Linear);
+  GroupShot keyed(KeyInterpolation::Linear);
   expectSameDrawing(evaluateFrame(shot.models, shot.scene, shot.timeline, 8).drawing,
                     evaluateFrame(keyed.models, keyed.scene, keyed.timeline, 5).drawing);
 }

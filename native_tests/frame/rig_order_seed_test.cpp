@@ -25,7 +25,7 @@ DocumentModel flatCharacter() {
 }
 
 // Frame f: the arm rolled by f degrees, the torso by 5 (in the picture plane: depths unchanged).
-Scene atFrame(int f) {
+Scene seedSceneAt(int f) {
   Scene s;
   Instance inst = test::instanceOf("m");
   setBonePoses(inst, {{"b2", 0, 0, double(f)}, {"b1", 0, 0, 5}});
@@ -33,26 +33,26 @@ Scene atFrame(int f) {
   return s;
 }
 
-std::vector<std::string> orderAt(FrameEvaluator& ev, int f) { return ev.evaluate(atFrame(f), {}, f).instances.at(0).partOrder; }
+std::vector<std::string> seedOrderAt(FrameEvaluator& ev, int f) { return ev.evaluate(seedSceneAt(f), {}, f).instances.at(0).partOrder; }
 
 const std::vector<std::string> kDrawn = {"", "arm", "torso"};
 
 TEST(RiggedOrderSeed, a_flat_rig_is_drawn_in_the_extremes_order_on_a_fresh_evaluation) {
   FrameEvaluator ev;
   ev.setModels({flatCharacter()});
-  EXPECT_EQ(orderAt(ev, 12), kDrawn);
+  EXPECT_EQ(seedOrderAt(ev, 12), kDrawn);
 }
 
 TEST(RiggedOrderSeed, a_flat_rig_looks_the_same_after_a_jump_as_in_playback) {
   FrameEvaluator played;
   played.setModels({flatCharacter()});
-  for (int f = 0; f < 12; ++f) EXPECT_EQ(orderAt(played, f), kDrawn) << "frame " << f;
-  const std::vector<std::string> inPlayback = orderAt(played, 12);
+  for (int f = 0; f < 12; ++f) EXPECT_EQ(seedOrderAt(played, f), kDrawn) << "frame " << f;
+  const std::vector<std::string> inPlayback = seedOrderAt(played, 12);
 
   FrameEvaluator jumped;
   jumped.setModels({flatCharacter()});
-  orderAt(jumped, 0);
-  EXPECT_EQ(orderAt(jumped, 12), inPlayback);
+  seedOrderAt(jumped, 0);
+  EXPECT_EQ(seedOrderAt(jumped, 12), inPlayback);
   EXPECT_EQ(inPlayback, kDrawn);
 }
 
@@ -60,7 +60,7 @@ TEST(RiggedOrderSeed, a_flat_rig_looks_the_same_after_a_jump_as_in_playback) {
 bool armInFrontFresh(double armZ) {
   FrameEvaluator ev;
   ev.setModels({character(armZ)});
-  return drawnInFront(orderAt(ev, 3), "arm", "torso");
+  return drawnInFront(seedOrderAt(ev, 3), "arm", "torso");
 }
 
 TEST(RiggedOrderSeed, an_arm_clearly_deeper_goes_behind_on_a_fresh_evaluation) {

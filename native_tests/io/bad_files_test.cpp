@@ -28,13 +28,13 @@ std::string withPath(const std::string& points, const std::string& widths, const
                  R"(],"alphas":[)" + alphas + "]}}");
 }
 
-struct BadFile {
+struct BrokenText {
   const char* what;
   std::string text;
   std::string errorStart;  // the message must begin with this: path and what is wrong
 };
 
-std::vector<BadFile> badFiles() {
+std::vector<BrokenText> brokenTexts() {
   const std::string deepArrays = std::string(100'000, '[') + std::string(100'000, ']');
   std::string deepObjects;
   for (int i = 0; i < 100'000; ++i) deepObjects += R"({"a":)";
@@ -111,9 +111,9 @@ std::vector<BadFile> badFiles() {
 }  // namespace
 
 TEST(BadProjectFiles, each_is_refused_with_its_path_and_problem) {
-  auto cases = badFiles();
+  auto cases = brokenTexts();
   ASSERT_GE(cases.size(), 25u);
-  for (const BadFile& c : cases) {
+  for (const BrokenText& c : cases) {
     SCOPED_TRACE(c.what);
     LoadResult r = loadProject(c.text);
     EXPECT_FALSE(r.ok());

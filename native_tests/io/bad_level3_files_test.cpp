@@ -20,11 +20,11 @@ using nlohmann::json;
 using test::BadFile;
 using test::kMarker;
 
-json valid() { return json::parse(saveProject(test::levelThreeDocument())); }
+json validLevelThreeFile() { return json::parse(saveProject(test::levelThreeDocument())); }
 
 std::string base64Png(const std::string& png) { return io::toBase64(png); }
 
-std::vector<BadFile> badFiles() {
+std::vector<BadFile> levelThreeBadFiles() {
   auto group = [](json& p, int i) -> json& { return p["groups"][i]; };
   auto modelGroup = [](json& p, int i) -> json& { return p["models"][0]["groups"][i]; };
   auto span = [=](json& p, int g, int s) -> json& { return group(p, g)["spans"][s]; };
@@ -190,17 +190,17 @@ std::vector<BadFile> badFiles() {
 }  // namespace
 
 TEST(BadLevel3Files, each_is_refused_with_its_path_and_problem) {
-  auto cases = badFiles();
+  auto cases = levelThreeBadFiles();
   ASSERT_GE(cases.size(), 60u);
-  test::expectEachRefused(valid(), cases);
+  test::expectEachRefused(validLevelThreeFile(), cases);
 }
 
 TEST(BadLevel3Files, the_unchanged_fixture_loads_and_so_do_its_limits) {
-  LoadResult r = loadProject(valid().dump());
+  LoadResult r = loadProject(validLevelThreeFile().dump());
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(r.value(), test::levelThreeDocument());
   // 64 tips are allowed; a span of one place (from == to) and equal flow places too.
-  json p = valid();
+  json p = validLevelThreeFile();
   json tip = p["tips"][0];
   for (int i = 0; i < 62; ++i) {
     tip["id"] = "t" + std::to_string(1000 + i);
@@ -214,7 +214,7 @@ TEST(BadLevel3Files, the_unchanged_fixture_loads_and_so_do_its_limits) {
 }
 
 TEST(BadLevel3Files, a_file_at_exactly_2_MiB_of_png_is_judged_by_its_pixels_not_its_size) {
-  json p = valid();
+  json p = validLevelThreeFile();
   std::string bytes = test::dotPng(4, 4);
   bytes.resize(2u << 20, '\0');  // padding after IEND: within the limit, so the decoder decides
   p["tips"][0]["png"] = base64Png(bytes);
@@ -237,7 +237,7 @@ TEST(BadLevel3Files, group_and_tip_counts_beyond_the_limits_are_refused) {
 }
 
 TEST(BadLevel3Files, unknown_fields_in_brushes_groups_tips_and_deform_are_ignored) {
-  json p = valid();
+  json p = validLevelThreeFile();
   p["strokes"][1]["style"]["brush"]["grain"] = 0.3;
   p["groups"][0]["colour"] = "red";
   p["groups"][0]["spans"][0]["weight"] = 1;

@@ -15,7 +15,7 @@ namespace ink {
 namespace {
 using nlohmann::json;
 
-json valid() { return json::parse(saveProject(test::modelDocument())); }
+json validModelFile() { return json::parse(saveProject(test::modelDocument())); }
 
 struct BadModelFile {
   const char* what;
@@ -184,7 +184,7 @@ TEST(BadModelFiles, each_is_refused_with_its_path_and_problem) {
   ASSERT_GE(cases.size(), 40u);
   for (const BadModelFile& c : cases) {
     SCOPED_TRACE(c.what);
-    json p = valid();
+    json p = validModelFile();
     c.change(p);
     LoadResult r = loadProject(p.dump());
     EXPECT_FALSE(r.ok());
@@ -193,7 +193,7 @@ TEST(BadModelFiles, each_is_refused_with_its_path_and_problem) {
 }
 
 TEST(BadModelFiles, the_unchanged_fixture_loads) {
-  LoadResult r = loadProject(valid().dump());
+  LoadResult r = loadProject(validModelFile().dump());
   EXPECT_TRUE(r.ok()) << r.error();
 }
 
@@ -228,7 +228,7 @@ TEST(BadModelFiles, counts_beyond_the_limits_are_refused) {
 }
 
 TEST(BadModelFiles, unknown_fields_in_models_scene_and_timeline_are_ignored) {
-  json p = valid();
+  json p = validModelFile();
   p["models"][0]["rig"] = {{"bones", json::array()}};
   p["models"][0]["channels"][2]["curve"] = "smoothstep";
   p["models"][0]["extremes"][0]["thumbnail"] = "data:";

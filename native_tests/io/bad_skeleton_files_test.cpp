@@ -18,9 +18,9 @@ using nlohmann::json;
 using test::BadFile;
 using test::kMarker;
 
-json valid() { return json::parse(saveProject(test::riggedDocument())); }
+json validRiggedFile() { return json::parse(saveProject(test::riggedDocument())); }
 
-std::vector<BadFile> badFiles() {
+std::vector<BadFile> skeletonBadFiles() {
   auto skeleton = [](json& p) -> json& { return p["models"][0]["skeleton"]; };
   auto bone = [=](json& p, int b) -> json& { return skeleton(p)["bones"][b]; };
   auto binding = [=](json& p, int b) -> json& { return skeleton(p)["bindings"][b]; };
@@ -163,16 +163,16 @@ std::vector<BadFile> badFiles() {
 }  // namespace
 
 TEST(BadSkeletonFiles, each_is_refused_with_its_path_and_problem) {
-  auto cases = badFiles();
-  test::expectEachRefused(valid(), cases);
+  auto cases = skeletonBadFiles();
+  test::expectEachRefused(validRiggedFile(), cases);
 }
 
 TEST(BadSkeletonFiles, the_unchanged_fixture_loads_and_so_do_its_edges) {
-  LoadResult r = loadProject(valid().dump());
+  LoadResult r = loadProject(validRiggedFile().dump());
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(r.value(), test::riggedDocument());
   // A rest off unit by less than 1e-6 is kept as written; weights summing to 1 within 1e-6 too.
-  json p = valid();
+  json p = validRiggedFile();
   p["models"][0]["skeleton"]["bones"][2]["rest"] = {1.0000009, 0, 0, 0};
   p["models"][0]["skeleton"]["bindings"][1]["weights"][1] = {0.5, 0.7500004, 0.25};
   LoadResult edge = loadProject(p.dump());
@@ -181,7 +181,7 @@ TEST(BadSkeletonFiles, the_unchanged_fixture_loads_and_so_do_its_edges) {
 }
 
 TEST(BadSkeletonFiles, unknown_fields_in_skeletons_and_poses_are_ignored) {
-  json p = valid();
+  json p = validRiggedFile();
   p["models"][0]["skeleton"]["ikChains"] = json::array();
   p["models"][0]["skeleton"]["bones"][0]["colour"] = "red";
   p["models"][0]["skeleton"]["bindings"][0]["falloff"] = 2;

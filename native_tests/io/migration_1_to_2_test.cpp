@@ -12,7 +12,7 @@ namespace ink {
 namespace {
 // A format-1 file written by some other tool may carry names that format 2 gives a meaning;
 // in format 1 they were unknown fields, so they must not suddenly hide strokes or add models.
-const char* kWithLaterNames = R"({"format":"inkbetween","version":1,"name":"n",
+const char* kFormat1WithLaterNames = R"({"format":"inkbetween","version":1,"name":"n",
   "models":[{"id":"m1"}],"scene":{"camera":{"zoom":"far"}},"timeline":{"fps":7},"models":7,
   "strokes":[{"id":"s1","visible":false,"visible":3,"path":{"points":[0,0],"widths":[1],"alphas":[1]}}]})";
 
@@ -27,7 +27,7 @@ void expectTheStepsValues(const Document& d) {
   EXPECT_TRUE(d.timeline.tracks.empty());
 }
 
-const bool registered = test::registerMigrationCase({1, kWithLaterNames, [](const Document& d) {
+const bool registeredFormat1 = test::registerMigrationCase({1, kFormat1WithLaterNames, [](const Document& d) {
                                                        expectTheStepsValues(d);
                                                        ASSERT_EQ(d.strokes.size(), 1u);
                                                        EXPECT_TRUE(d.strokes[0].visible);
@@ -39,7 +39,7 @@ TEST(Migration1To2, is_the_first_step_of_the_real_table) {
   ASSERT_GE(io::projectMigrations().steps.size(), 1u);
   EXPECT_EQ(io::projectMigrations().oldest, 1);
   EXPECT_EQ(io::projectMigrations().steps[0].from, 1);
-  EXPECT_TRUE(registered);
+  EXPECT_TRUE(registeredFormat1);
 }
 
 TEST(Migration1To2, adds_empty_models_a_default_scene_and_a_24_fps_timeline) {
@@ -53,15 +53,15 @@ TEST(Migration1To2, adds_empty_models_a_default_scene_and_a_24_fps_timeline) {
 }
 
 TEST(Migration1To2, fields_a_format_1_reader_ignored_keep_meaning_nothing) {
-  Result<Document> alone = test::throughStep(1, kWithLaterNames);
+  Result<Document> alone = test::throughStep(1, kFormat1WithLaterNames);
   ASSERT_TRUE(alone.ok()) << alone.error();
-  LoadResult r = loadProject(kWithLaterNames);
+  LoadResult r = loadProject(kFormat1WithLaterNames);
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_TRUE(r.value().strokes[0].visible);
   EXPECT_TRUE(r.value().models.empty());
   EXPECT_EQ(r.value().timeline.fps, 24);
   // Marked format 2, the same text is read for what those names mean there.
-  std::string v2 = kWithLaterNames;
+  std::string v2 = kFormat1WithLaterNames;
   v2.replace(v2.find("\"version\":1"), 11, "\"version\":2");
   EXPECT_FALSE(loadProject(v2).ok());
 }

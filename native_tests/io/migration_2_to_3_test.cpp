@@ -13,7 +13,7 @@ namespace ink {
 namespace {
 // In format 2 these names were unknown fields: they must not turn a drawing into paint, pose
 // groups or add tips when the file is opened as format 3.
-const char* kWithLaterNames = R"({"format":"inkbetween","version":2,
+const char* kFormat2WithLaterNames = R"({"format":"inkbetween","version":2,
   "strokes":[{"id":"s1","flow":[0.5],"style":{"brush":{"kind":"air"}},"path":{"points":[0,0],"widths":[1],"alphas":[1]}}],
   "groups":[{"id":"g1","spans":[{"curve":"s1","from":0,"to":1}]}],
   "tips":[{"id":"t1","png":"!!"}],
@@ -36,13 +36,13 @@ void expectNothingOfFormat3(const Document& d) {
   EXPECT_TRUE(io::fieldsOf(d.scene.instances[0]).groupAngles.empty());
 }
 
-const bool registered = test::registerMigrationCase({2, kWithLaterNames, expectNothingOfFormat3});
+const bool registeredFormat2 = test::registerMigrationCase({2, kFormat2WithLaterNames, expectNothingOfFormat3});
 }  // namespace
 
 TEST(Migration2To3, is_the_second_step_of_the_real_table_and_reaches_format_3) {
   ASSERT_GE(io::projectMigrations().steps.size(), 2u);
   EXPECT_EQ(io::projectMigrations().steps[1].from, 2);
-  EXPECT_TRUE(registered);
+  EXPECT_TRUE(registeredFormat2);
 }
 
 TEST(Migration2To3, adds_no_groups_no_tips_and_the_default_deformation_settings) {
@@ -64,10 +64,10 @@ TEST(Migration2To3, adds_no_groups_no_tips_and_the_default_deformation_settings)
 }
 
 TEST(Migration2To3, fields_a_format_2_reader_ignored_keep_meaning_nothing) {
-  LoadResult r = loadProject(kWithLaterNames);
+  LoadResult r = loadProject(kFormat2WithLaterNames);
   ASSERT_TRUE(r.ok()) << r.error();
   expectNothingOfFormat3(r.value());
-  std::string v3 = kWithLaterNames;
+  std::string v3 = kFormat2WithLaterNames;
   v3.replace(v3.find("\"version\":2"), 11, "\"version\":3");
   EXPECT_FALSE(loadProject(v3).ok());
 }

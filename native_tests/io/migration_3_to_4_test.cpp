@@ -13,7 +13,7 @@ namespace ink {
 namespace {
 // In format 3 these names were unknown fields: opened as format 4 they must not rig a model,
 // turn an extreme into one drawn for parts or pose an instance.
-const char* kWithLaterNames = R"({"format":"inkbetween","version":3,"strokes":[],
+const char* kFormat3WithLaterNames = R"({"format":"inkbetween","version":3,"strokes":[],
   "models":[{"id":"m2","skeleton":{"bones":[{"id":"b1","parent":"b1"}]},
     "channels":[{"id":"yaw","kind":"yaw","min":0,"max":360,"default":0},{"id":"pitch","kind":"pitch","min":-90,"max":90,"default":0}],
     "extremes":[{"id":"e4","coords":[0,0],"partCoords":[{"part":"p9"}],"curves":[]}]}],
@@ -26,14 +26,14 @@ void expectUnrigged(const Document& d) {
   EXPECT_TRUE(bonePosesOf(d.scene.instances[0]).empty());
 }
 
-const bool registered = test::registerMigrationCase({3, kWithLaterNames, expectUnrigged});
+const bool registeredFormat3 = test::registerMigrationCase({3, kFormat3WithLaterNames, expectUnrigged});
 }  // namespace
 
 TEST(Migration3To4, is_the_third_step_of_the_real_table_and_reaches_format_4) {
   ASSERT_GE(io::projectMigrations().steps.size(), 3u);
   EXPECT_EQ(io::projectMigrations().steps[2].from, 3);
   EXPECT_GE(kFormatVersion, 4);
-  EXPECT_TRUE(registered);
+  EXPECT_TRUE(registeredFormat3);
 }
 
 TEST(Migration3To4, adds_nothing_so_models_stay_unrigged) {
@@ -43,10 +43,10 @@ TEST(Migration3To4, adds_nothing_so_models_stay_unrigged) {
 }
 
 TEST(Migration3To4, fields_a_format_3_reader_ignored_keep_meaning_nothing) {
-  LoadResult r = loadProject(kWithLaterNames);
+  LoadResult r = loadProject(kFormat3WithLaterNames);
   ASSERT_TRUE(r.ok()) << r.error();
   expectUnrigged(r.value());
-  std::string v4 = kWithLaterNames;
+  std::string v4 = kFormat3WithLaterNames;
   v4.replace(v4.find("\"version\":3"), 11, "\"version\":4");
   EXPECT_FALSE(loadProject(v4).ok());
 }

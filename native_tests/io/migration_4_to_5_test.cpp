@@ -13,7 +13,7 @@ namespace ink {
 namespace {
 // In format 4 "output" was an unknown field of the camera: opened as format 4 it must not size
 // the picture; the step gives every format-4 file the same 1280x720 picture on the paper.
-const char* kWithLaterNames = R"({"format":"inkbetween","version":4,"strokes":[],
+const char* kFormat4WithLaterNames = R"({"format":"inkbetween","version":4,"strokes":[],
   "scene":{"instances":[],"camera":{"position":[0,0,-1000],"orientation":[0,0,0],"zoom":1,
     "output":{"width":333,"height":"tall","background":"mauve"}}}})";
 
@@ -25,14 +25,14 @@ void expectDefaultOutput(const Document& d) {
   EXPECT_TRUE(o.safeArea);
 }
 
-const bool registered = test::registerMigrationCase({4, kWithLaterNames, expectDefaultOutput});
+const bool registeredFormat4 = test::registerMigrationCase({4, kFormat4WithLaterNames, expectDefaultOutput});
 }  // namespace
 
 TEST(Migration4To5, is_the_fourth_step_of_the_real_table) {
   ASSERT_GE(io::projectMigrations().steps.size(), 4u);
   EXPECT_EQ(io::projectMigrations().steps[3].from, 4);
   EXPECT_GE(kFormatVersion, 5);
-  EXPECT_TRUE(registered);
+  EXPECT_TRUE(registeredFormat4);
 }
 
 TEST(Migration4To5, gives_any_output_the_1280x720_picture_on_the_paper) {
@@ -44,10 +44,10 @@ TEST(Migration4To5, gives_any_output_the_1280x720_picture_on_the_paper) {
 }
 
 TEST(Migration4To5, an_output_a_format_4_reader_ignored_keeps_meaning_nothing) {
-  LoadResult r = loadProject(kWithLaterNames);
+  LoadResult r = loadProject(kFormat4WithLaterNames);
   ASSERT_TRUE(r.ok()) << r.error();
   expectDefaultOutput(r.value());
-  std::string v5 = kWithLaterNames;
+  std::string v5 = kFormat4WithLaterNames;
   v5.replace(v5.find("\"version\":4"), 11, "\"version\":5");
   LoadResult refused = loadProject(v5);
   ASSERT_FALSE(refused.ok());

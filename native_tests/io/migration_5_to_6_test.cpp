@@ -14,7 +14,7 @@ namespace ink {
 namespace {
 // In format 5 "tiltTurns", "tiltStretch" and "lean" were unknown fields: opened as format 5
 // they must not turn or stretch anything, whatever they hold.
-const char* kWithLaterNames = R"({"format":"inkbetween","version":5,"strokes":[{"id":"s1","path":{
+const char* kFormat5WithLaterNames = R"({"format":"inkbetween","version":5,"strokes":[{"id":"s1","path":{
   "points":[0,0,10,0,20,0,30,0],"widths":[4,4,4,4],"alphas":[1,1,1,1]},"lean":"sideways",
   "style":{"brush":{"kind":"paint","tiltTurns":"yes","tiltStretch":7}}}]})";
 
@@ -25,7 +25,7 @@ void expectUntilted(const Document& d) {
   EXPECT_TRUE(d.strokes[0].lean.empty());
 }
 
-const bool registered = test::registerMigrationCase({5, kWithLaterNames, expectUntilted});
+const bool registeredFormat5 = test::registerMigrationCase({5, kFormat5WithLaterNames, expectUntilted});
 
 }  // namespace
 
@@ -33,7 +33,7 @@ TEST(Migration5To6, is_the_fifth_step_of_the_real_table_and_reaches_format_6) {
   ASSERT_GE(io::projectMigrations().steps.size(), 5u);
   EXPECT_EQ(io::projectMigrations().steps[4].from, 5);
   EXPECT_GE(kFormatVersion, 6);
-  EXPECT_TRUE(registered);
+  EXPECT_TRUE(registeredFormat5);
 }
 
 TEST(Migration5To6, turns_tilt_off_and_keeps_every_resting_flow_dab_as_a_tick_interval) {
@@ -52,10 +52,10 @@ TEST(Migration5To6, turns_tilt_off_and_keeps_every_resting_flow_dab_as_a_tick_in
 }
 
 TEST(Migration5To6, tilt_fields_a_format_5_reader_ignored_keep_meaning_nothing) {
-  LoadResult r = loadProject(kWithLaterNames);
+  LoadResult r = loadProject(kFormat5WithLaterNames);
   ASSERT_TRUE(r.ok()) << r.error();
   expectUntilted(r.value());
-  std::string v6 = kWithLaterNames;
+  std::string v6 = kFormat5WithLaterNames;
   v6.replace(v6.find("\"version\":5"), 11, "\"version\":6");
   LoadResult refused = loadProject(v6);
   ASSERT_FALSE(refused.ok());

@@ -17,7 +17,7 @@ namespace {
 // In format 6 "motionPaths" was an unknown field of the timeline and "limits" one of a group:
 // opened as format 6 they move and limit nothing, whatever they hold (here even a range the
 // wrong way round). The format-6 fixture as format 6 wrote it, with the fields added.
-std::string withLaterNames() {
+std::string format6WithLaterNames() {
   std::string text = saveProject(test::tiltDocument());
   text.replace(text.find("\"version\":"), 11, "\"version\":6");
   text.insert(text.find("\"timeline\":{") + 12, "\"motionPaths\":\"a bee line\",");
@@ -36,7 +36,7 @@ void expectNothingAdded(const Document& d) {
   for (const PointGroup& g : d.groups) EXPECT_FALSE(g.limits.on);
 }
 
-const bool registered = test::registerMigrationCase({6, withLaterNames(), expectNothingAdded});
+const bool registeredFormat6 = test::registerMigrationCase({6, format6WithLaterNames(), expectNothingAdded});
 
 // A small format-6 file whose group carries later limits, for the group part alone.
 const char* kGroupWithLaterLimits = R"({"format":"inkbetween","version":6,"strokes":[{"id":"s1","path":{
@@ -55,7 +55,7 @@ TEST(Migration6To7, is_the_sixth_step_of_the_real_table_and_reaches_format_7) {
   ASSERT_GE(io::projectMigrations().steps.size(), 6u);
   EXPECT_EQ(io::projectMigrations().steps[5].from, 6);
   EXPECT_EQ(kFormatVersion, 7);
-  EXPECT_TRUE(registered);
+  EXPECT_TRUE(registeredFormat6);
 }
 
 TEST(Migration6To7, frees_every_group_of_the_sketch_layer_and_of_every_model) {
@@ -86,10 +86,10 @@ TEST(Migration6To7, the_fill_leaves_no_path_and_changes_nothing_else) {
 }
 
 TEST(Migration6To7, a_motion_paths_field_a_format_6_reader_ignored_keeps_meaning_nothing) {
-  LoadResult r = loadProject(withLaterNames());
+  LoadResult r = loadProject(format6WithLaterNames());
   ASSERT_TRUE(r.ok()) << r.error();
   expectNoPaths(r.value());
-  LoadResult refused = loadProject(v7(withLaterNames()));
+  LoadResult refused = loadProject(v7(format6WithLaterNames()));
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.error().rfind("timeline.motionPaths: expected an array of motion paths", 0), 0u) << refused.error();
 }

@@ -10,7 +10,7 @@
 namespace ink {
 namespace {
 
-void expectNear(glm::dvec3 a, glm::dvec3 b, const char* what) {
+void expectNearPoint(glm::dvec3 a, glm::dvec3 b, const char* what) {
   EXPECT_NEAR(a.x, b.x, 1e-9) << what;
   EXPECT_NEAR(a.y, b.y, 1e-9) << what;
   EXPECT_NEAR(a.z, b.z, 1e-9) << what;
@@ -27,11 +27,11 @@ Skeleton restingArm() {
 TEST(ForwardKinematics, rest_frames_follow_the_rest_rotations) {
   const std::vector<BoneFrame> f = restFrames(restingArm());
   // Upper tail = (10, 20, 0) + 40 (cos 30, sin 30, 0) = (10 + 34.641, 20 + 20, 0).
-  expectNear(f[0].head, {10, 20, 0}, "shoulder");
-  expectNear(f[0].tail, {10 + 40 * std::sqrt(3.0) / 2, 40, 0}, "elbow");
+  expectNearPoint(f[0].head, {10, 20, 0}, "shoulder");
+  expectNearPoint(f[0].tail, {10 + 40 * std::sqrt(3.0) / 2, 40, 0}, "elbow");
   // The forearm inherits the roll: elbow + 30 (cos 30, sin 30, 0) = (10 + 60.622, 40 + 15, 0).
-  expectNear(f[1].head, f[0].tail, "the forearm hangs from the elbow");
-  expectNear(f[1].tail, {10 + 70 * std::sqrt(3.0) / 2, 55, 0}, "wrist");
+  expectNearPoint(f[1].head, f[0].tail, "the forearm hangs from the elbow");
+  expectNearPoint(f[1].tail, {10 + 70 * std::sqrt(3.0) / 2, 55, 0}, "wrist");
 }
 
 TEST(ForwardKinematics, a_yawed_forearm_points_towards_the_viewer) {
@@ -40,9 +40,9 @@ TEST(ForwardKinematics, a_yawed_forearm_points_towards_the_viewer) {
   boneFrames(s, {glm::dquat{1, 0, 0, 0}, rotationFromAngles(90, 0, 0)}, f);
   // Yaw 90 takes +z to +x, so the forearm's +x goes to -z (towards the viewer); the upper arm's
   // roll about z leaves -z alone: wrist = elbow + 30 (0, 0, -1) = (44.641, 40, -30).
-  expectNear(f[1].head, {10 + 40 * std::sqrt(3.0) / 2, 40, 0}, "elbow");
-  expectNear(f[1].tail, {10 + 40 * std::sqrt(3.0) / 2, 40, -30}, "wrist");
-  expectNear(f[1].rotation * glm::dvec3{0, 1, 0}, {-0.5, std::sqrt(3.0) / 2, 0}, "the forearm's y keeps the roll");
+  expectNearPoint(f[1].head, {10 + 40 * std::sqrt(3.0) / 2, 40, 0}, "elbow");
+  expectNearPoint(f[1].tail, {10 + 40 * std::sqrt(3.0) / 2, 40, -30}, "wrist");
+  expectNearPoint(f[1].rotation * glm::dvec3{0, 1, 0}, {-0.5, std::sqrt(3.0) / 2, 0}, "the forearm's y keeps the roll");
 }
 
 TEST(ForwardKinematics, a_pose_turns_the_bone_after_its_rest_and_carries_its_children) {
@@ -51,8 +51,8 @@ TEST(ForwardKinematics, a_pose_turns_the_bone_after_its_rest_and_carries_its_chi
   // Upper arm posed roll 60 on top of rest 30: straight down, elbow = (10, 20 + 40, 0); the
   // forearm yawed 90 towards the viewer: wrist = (10, 60, -30).
   boneFrames(s, {rotationFromAngles(0, 0, 60), rotationFromAngles(90, 0, 0)}, f);
-  expectNear(f[0].tail, {10, 60, 0}, "elbow");
-  expectNear(f[1].tail, {10, 60, -30}, "wrist");
+  expectNearPoint(f[0].tail, {10, 60, 0}, "elbow");
+  expectNearPoint(f[1].tail, {10, 60, -30}, "wrist");
 }
 
 TEST(ForwardKinematics, a_head_off_the_parents_tail_moves_with_the_parent) {
@@ -62,8 +62,8 @@ TEST(ForwardKinematics, a_head_off_the_parents_tail_moves_with_the_parent) {
   // Parent rolled 90 (pointing down): its +x is (0,1,0), its +y is (-1,0,0); the child's head
   // at 20 (0,1,0) + 10 (-1,0,0) = (-10, 20, 0), its tail 30 px further down.
   boneFrames(s, {rotationFromAngles(0, 0, 90)}, f);
-  expectNear(f[1].head, {-10, 20, 0}, "head");
-  expectNear(f[1].tail, {-10, 50, 0}, "tail");
+  expectNearPoint(f[1].head, {-10, 20, 0}, "head");
+  expectNearPoint(f[1].tail, {-10, 50, 0}, "tail");
 }
 
 TEST(ForwardKinematics, pose_rotations_clamp_to_limits_and_skip_unknown_bones) {

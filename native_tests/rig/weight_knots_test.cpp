@@ -3,6 +3,7 @@
 // number of bones and bindings.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "core/rig/skeleton_checks.hpp"
@@ -42,7 +43,9 @@ TEST(WeightKnots, are_at_least_a_ten_thousandth_of_the_bone_apart) {
   EXPECT_NE(problem({{0.5, 1, 0}, {0.50000001, 0, 1}}).find("closer than 0.0001"), std::string::npos);
 }
 
-TEST(SkeletonCheckCost, twenty_thousand_bindings_check_in_well_under_the_pairwise_time) {
+// The check's cost grows about linearly with the bindings (pairwise it took 687 ms for 20,000):
+// timed as a ratio of two sizes, best of three each, so a loaded machine slows both alike.
+double bestCheckMs(int bindings) {
   Skeleton s;
   SkeletonContext ctx;
   for (int i = 0; i < 2000; ++i) {
@@ -53,17 +56,27 @@ TEST(SkeletonCheckCost, twenty_thousand_bindings_check_in_well_under_the_pairwis
     b.length = 10;
     s.bones.push_back(b);
   }
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < bindings; ++i) {
     ctx.partIds.push_back("p" + std::to_string(i));
     s.bindings.push_back({ctx.partIds.back(), "", "b" + std::to_string(i % 2000), "", {}});
   }
-  auto t0 = std::chrono::steady_clock::now();
-  EXPECT_EQ(checkSkeleton(s, ctx), std::nullopt);
-  double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("checkSkeleton, 2000 bones and 20000 bindings: %.1f ms\n", ms);
-  EXPECT_LT(ms, 100) << "pairwise checks took 687 ms";
+  double best = 1e9;
+  for (int run = 0; run < 3; ++run) {
+    auto t0 = std::chrono::steady_clock::now();
+    EXPECT_EQ(checkSkeleton(s, ctx), std::nullopt);
+    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
   s.bindings.push_back(s.bindings.front());
   EXPECT_NE(checkSkeleton(s, ctx).value_or("").find("is bound twice"), std::string::npos);
+  return best;
+}
+
+TEST(SkeletonCheckCost, grows_about_linearly_with_the_bindings_not_pairwise) {
+  double small = bestCheckMs(1000), large = bestCheckMs(32000);
+  std::printf("checkSkeleton, 2000 bones: 1000 bindings %.2f ms, 32000 bindings %.2f ms\n", small, large);
+  // 32x the bindings: pairwise would cost about 1000x, linear 32x; the large case's maps miss
+  // the caches of a loaded machine (ratios of 3-4x linear seen), hence the wide margin.
+  EXPECT_LT(large / small, 400) << small << " ms, then " << large << " ms";
 }
 
 }  // namespace ink
