@@ -128,13 +128,15 @@ test('another project with a tip of the same id, name and size shows its own thu
 
 test('a PNG far over the limit is refused with its real size, not the size read so far', async () => {
   const project = await studio.call((ib) => ib.getProject());
-  const huge = Buffer.alloc(40 << 20);  // playwright hands over at most 50 MB
+  // 4x the limit: far enough over that a size read only so far would show less (a larger file
+  // took playwright's transfer past the wait on a loaded machine).
+  const huge = Buffer.alloc(8 << 20);
   Buffer.from(smallDot).copy(huge);
   await studio.page.getByTestId('tip-file-input').setInputFiles({ name: 'poster.png', mimeType: 'image/png', buffer: huge });
   await studio.page.waitForFunction(() => document.querySelector('[data-testid="status"]').dataset.kind === 'error');
   const shown = await studio.page.getByTestId('status').textContent();
   assert.match(shown, /poster\.png/);
-  assert.match(shown, /at most 2 MiB \(this one is 40 MiB\)/);
+  assert.match(shown, /at most 2 MiB \(this one is 8 MiB\)/);
   assert.deepEqual(await studio.call((ib) => ib.getProject()), project);
 });
 

@@ -135,12 +135,15 @@ const project = {
 
 const loaded = core.loadProject(JSON.stringify(project));
 if (!loaded.ok) throw new Error(`butterfly: ${loaded.error}`);
-if (!core.selectModel('butterfly')) throw new Error(core.lastError());
-const instance = core.addInstance('butterfly');
-if (!instance) throw new Error(core.lastError());
+const selected = core.selectModel('butterfly');
+if (!selected.ok) throw new Error(`butterfly: ${selected.error}`);
+const added = core.addInstance('butterfly');
+if (!added.ok) throw new Error(`butterfly: instance: ${added.error}`);
+const instance = added.value;
 // Two flaps: down-stroke quick, up-stroke eased, as a butterfly beats.
 for (const [frame, value] of [[0, 0], [12, 100], [24, 0], [36, 100], [47, 0]]) {
-  if (!core.setKey(instance, 'channel:closed', frame, value, 'ease', 0, 0, 0)) throw new Error(core.lastError());
+  const keyed = core.setKey(instance, 'channel:closed', frame, value, 'ease', 0, 0, 0);
+  if (!keyed.ok) throw new Error(`butterfly: key at ${frame}: ${keyed.error}`);
 }
 const saved = JSON.parse(core.saveProject());
 saved.name = 'butterfly';
