@@ -26,6 +26,20 @@ test('the desk layout: the panel docked, the timeline a short strip under the pa
   await shot(studio, 'layout-desk-1366x768-light');
 });
 
+test('a 1000 px desk window still shows the whole transport line and top bar, nothing scrolling', async () => {
+  await page.setViewportSize({ width: 1000, height: 768 });
+  try {
+    await studio.settle();
+    assert.equal((await layout()).layout, 'desk');
+    assert.deepEqual(await cutOff(studio), []);
+    // The onion skin's boxes keep their names for a screen reader and a tooltip.
+    assert.equal(await page.getByTestId('onion-before').getAttribute('aria-label'), 'Onion frames before');
+  } finally {
+    await page.setViewportSize({ width: 1366, height: 768 });
+    await studio.settle();
+  }
+});
+
 test('each tool opens its own sections first: pen the brush, select the selection and models, pose the pose sections', async () => {
   let s = await layout();
   assert.deepEqual(order(s.sections), ['brush', 'drawing', 'fill']);
