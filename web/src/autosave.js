@@ -12,11 +12,16 @@ export { UNREADABLE_KEY };
 const store = new AutosaveStore();
 const owner = typeof window === 'undefined' ? null : pageOwner();
 
+/// Starts reading what is stored in IndexedDB, which needs no core: the page starts it as it
+/// opens (start_early.js) and hands the promise to readAutosave once the core is there.
+export function readStoredAutosave() { return store.read(); }
+
 /// The last autosave as {text, name, savedAt, epoch?}: the project text the stored records
 /// assemble into, or an earlier page's whole text; when the records cannot be assembled, text
 /// holds them as one JSON object ({key: text}) and `error` says why. Null when none.
-export async function readAutosave(core) {
-  const stored = await store.read();
+/// `reading`: a read of the store already under way (readStoredAutosave), else one is made.
+export async function readAutosave(core, reading = store.read()) {
+  const stored = await reading;
   if (!stored) return null;
   if (stored.legacy) return stored.legacy;
   const { epoch, name, savedAt, records } = stored;

@@ -38,10 +38,34 @@ export class Core {
   }
 }
 
+/// The core's code (a WebAssembly.Module) fetched and compiled as it streams in, or taken from
+/// `compiling` (the same, started earlier). A server that does not send application/wasm gets it
+/// compiled from the whole file instead.
+export async function compileCore(url, compiling = WebAssembly.compileStreaming(fetch(url, { credentials: 'same-origin' }))) {
+  try {
+    return await compiling;
+  } catch (e) {
+    if (!(e instanceof TypeError)) throw e;  // a wrong MIME type or a failed fetch; bad bytes stay bad
+    const response = await fetch(url, { credentials: 'same-origin' });
+    if (!response.ok) throw new Error(`${url} could not be loaded (${response.status} ${response.statusText})`);
+    return WebAssembly.compile(await response.arrayBuffer());
+  }
+}
+
 /// In the browser: the page loads build/inkbetween.js with a <script>, defining createInkbetween.
-export async function loadCoreInBrowser(moduleUrlBase = 'build/') {
+/// `compiled` is the core's code being compiled since the page opened (start_early.js); the
+/// module is instantiated from it instead of fetching the file again.
+export async function loadCoreInBrowser(moduleUrlBase = 'build/', compiled = compileCore(`${moduleUrlBase}inkbetween.wasm`)) {
   const factory = globalThis.createInkbetween;
   if (typeof factory !== 'function') throw new Error('build/inkbetween.js did not load');
-  const module = await factory({ locateFile: (f) => moduleUrlBase + f });
+  let failed;
+  const failure = new Promise((_, reject) => { failed = reject; });
+  // Emscripten's hook: it waits for receive(instance) and returns no exports of its own.
+  const instantiateWasm = (imports, receive) => {
+    Promise.resolve(compiled).then((code) => WebAssembly.instantiate(code, imports).then((instance) => receive(instance, code)))
+      .catch((e) => failed(new Error(`the core could not be loaded: ${e?.message ?? e}`)));
+    return {};
+  };
+  const module = await Promise.race([factory({ locateFile: (f) => moduleUrlBase + f, instantiateWasm }), failure]);
   return new Core(module);
 }

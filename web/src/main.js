@@ -29,6 +29,8 @@ import { goOffline } from './offline.js';
 import { shortcutsHelp } from './shortcuts_help.js';
 import { commandForKey } from './shortcuts.js';
 import { ShortcutsSheet } from './shortcuts_sheet.js';
+import { early } from './start_early.js';
+import { markStartup, measureReady } from './startup_marks.js';
 import { StatusLine } from './status.js';
 import { bindChrome, bindLayout } from './studio_layout.js';
 import { Studio } from './studio.js';
@@ -42,11 +44,19 @@ window.inkbetween = makeAutomation({ ready, canvas });
 const { layout, theme } = bindChrome();
 
 async function start() {
+  markStartup('modules');
   const status = new StatusLine(byId('status'));
-  const core = await loadCoreInBrowser('build/');
+  const core = await loadCoreInBrowser('build/', early.compiled);
+  markStartup('core');
+  // The autosave is read (since the page opened) before the paper gets its GL context: from
+  // then to the first frame nothing waits, so the browser never shows the empty canvas first
+  // (with software GL that commit alone took 0.1-0.3 s).
+  const saved = await readAutosave(core, early.autosave).catch(() => null);
+  markStartup('autosave-read');
   const studio = new Studio(core, canvas, status);
   trackCanvasSize(canvas, core, studio.requestFrame);
   if (!core.init('#paper')) throw new Error('WebGL2 is not available in this browser');
+  markStartup('gl');
 
   const view = new ViewController(core, studio.requestFrame);
   studio.router = attachInput(canvas, view, studio.requestFrame, readPenMode());
@@ -136,8 +146,10 @@ async function start() {
   bindShortcuts(commands, commandForKey);
   files.acceptDrops(document.body, document.body);
 
-  const restore = await restoreAutosave(core, studio);
+  markStartup('panels');
+  const restore = await restoreAutosave(saved, core, studio);
   studio.autosave.start(restore);
+  markStartup('autosave');
 
   completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform, exporter,
     penMode, eyedropper, recents, layout, sections, theme });
@@ -146,15 +158,16 @@ async function start() {
   const offline = new Promise((resolve) => setTimeout(() => goOffline(EXAMPLES.map((e) => e.url)).then(resolve), 0));
   window.inkbetween.offlineReady = () => offline;
   studio.renderNow();
+  markStartup('first-frame');
   document.body.classList.add('ready');
   if (restore.failed) showUnreadable(status, restore);
   else status.info(restore.restored ? 'Restored your last drawing.' : shortcutsHelp);
 }
 
-/// Opens the autosaved project. One that cannot be opened is set aside before anything can
-/// autosave over it (or, if that fails, autosave is suspended) and the studio starts empty.
-async function restoreAutosave(core, studio) {
-  const saved = await readAutosave(core).catch(() => null);
+/// Opens the autosaved project (`saved`, as readAutosave read it). One that cannot be opened is
+/// set aside before anything can autosave over it (or, if that fails, autosave is suspended) and
+/// the studio starts empty. Waits for nothing unless it has to set one aside.
+async function restoreAutosave(saved, core, studio) {
   if (!saved?.text) return {};
   const r = saved.error ? { ok: false, error: saved.error } : core.loadProject(saved.text);
   if (r.ok) {
@@ -189,7 +202,7 @@ function showUnreadable(status, { error, keptAt, saved }) {
   status.el.prepend(button);
 }
 
-start().then(() => started.resolve(window.inkbetween), (e) => {
+start().then(() => { measureReady(); started.resolve(window.inkbetween); }, (e) => {
   console.error(e);
   const status = byId('status');
   status.textContent = `Inkbetween could not start: ${e.message}`;

@@ -15,7 +15,9 @@ export class Studio {
     this.router = null;  // set by main.js once input is attached
     this.listeners = new Set();
     this.onRefusedDrawing = () => {};
-    this.framePending = false;
+    // Held until the page draws its first frame itself (main.js, once the autosave is
+    // restored): a frame asked for before then would draw the empty paper first.
+    this.framePending = true;
     const notice = new AutosaveNotice(document.querySelector('[data-testid="autosave-state"]'), status);
     this.autosave = new Autosave(core, () => this.name, (state, e) => notice.show(state, e));
     notice.bind(this.autosave);
