@@ -4,39 +4,10 @@
 // Autosave's taking of a change), for pen strokes drawn with real pen events, undo, recolour and
 // delete. Budget (issue 12): under 2 ms per commit. Also the one-off cost of writing every record
 // after an Open. Run by `scripts/bench browser-autosave`; figures as JSON lines like the other kernels.
-import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-
-import { Phase, RecordQueue } from '../web/src/records.js';
-import { loadCore, root } from '../web/test/support/load_core.mjs';
+import { bigSheetText } from './big_sheet.mjs';
 import { line, startStudio } from '../web/e2e/support/studio_page.mjs';
 
-/// 10,000 pen strokes of 200 samples each on the sketch layer (bench/big_sketch.hpp's size),
-/// drawn through the wasm module in node.
-async function bigSketch() {
-  const core = await loadCore();
-  core.resize(1600, 1000, 1);
-  for (let i = 0; i < 10000; i++) {
-    const x = (i % 100) * 16, y = Math.floor(i / 100) * 10;
-    const q = new RecordQueue();
-    for (let k = 0; k < 200; k++) {
-      q.push(k === 0 ? Phase.Down : Phase.Move, 1, 0, x + 0.06 * k, y + 3 * Math.sin(k / 12), 0.3 + 0.4 * Math.sin(k / 30) ** 2, 0, 0, 4 * k);
-    }
-    q.push(Phase.Up, 1, 0, x + 12, y, 0.5, 0, 0, 800);
-    const { data, count } = q.take();
-    core.pointer(data, count);
-  }
-  const text = core.saveProject();
-  core.dispose();
-  return text;
-}
-
-// Drawing it takes minutes: kept in build/bench for the next run.
-const cached = `${root}build/bench/autosave_10k.inkbetween.json`;
-if (!existsSync(cached)) {
-  mkdirSync(`${root}build/bench`, { recursive: true });
-  writeFileSync(cached, await bigSketch());
-}
-const text = readFileSync(cached, 'utf8');
+const text = await bigSheetText();
 const run = await startStudio({ width: 1400, height: 900 });
 const { studio } = run;
 const figure = (name, value, unit, note) => console.log(JSON.stringify({ kernel: 'browser', name, value: +value.toFixed(4), unit, note }));

@@ -118,6 +118,7 @@ function mismatch(value, shape, path) {
 const PROBES = {
   loadProject: { call: (ib) => ib.loadProject(ib.getProject()), refused: (ib) => ib.loadProject('{') },
   stats: { call: (ib) => ib.stats() },
+  inkLatency: { call: (ib) => ib.inkLatency() },
   snapshot: { call: (ib) => ib.snapshot() },
   getView: { call: (ib) => ib.getView() },
   output: { call: (ib) => ib.output() },
@@ -205,7 +206,7 @@ test('every documented shape is what the page returns, field for field', async (
   };
   const png = [...readFileSync(new URL('../../native_tests/data/tips/grey1.png', import.meta.url))];
   assert.ok(await studio.call((ib, bytes) => ib.loadBrushTip('grain.png', bytes), png));
-  for (const member of ['stats', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'autosaveState', 'strokeColourAt', 'oversketchPreview', 'layoutState']) await check(member);
+  for (const member of ['stats', 'inkLatency', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'autosaveState', 'strokeColourAt', 'oversketchPreview', 'layoutState']) await check(member);
   await studio.call((ib) => { ib.selectAll(); ib.createModel('box'); });
   await studio.openSection('models');
   await studio.page.getByTestId('part-add').click();
@@ -222,7 +223,7 @@ test('every documented shape is what the page returns, field for field', async (
   assert.ok(await studio.call((ib, p) => ib.addOrderOverride({ kind: 'inFront', frontPart: p[2], backPart: p[1],
     rangeChannel: '', from: 0, to: 10 }), parts));
   for (const member of ['skeleton', 'bonePose', 'copyPose', 'screenBones']) await check(member);
-  const checked = new Set(['stats', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'strokeColourAt', 'models',
+  const checked = new Set(['stats', 'inkLatency', 'getView', 'strokePath', 'message', 'setBrushStyle', 'getBrushStyle', 'dabs', 'brushTips', 'strokeColourAt', 'models',
     'modelInfo', 'sliders', 'sortingOrder', 'drawingPath', 'pointPick', 'groups', 'deformSettings', 'scene', 'timeline',
     'snapshot', 'loadProject', 'output', 'setOutput', 'exportFile', 'skeleton', 'bonePose', 'copyPose', 'screenBones', 'autosaveState',
     'oversketchPreview', 'layoutState']);

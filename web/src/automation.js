@@ -25,6 +25,7 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     loadProject: (objectOrText) => { const r = studio.open(objectOrText); if (r.ok) files.forgetFile(); frame(); return r; },
     newProject: () => { studio.newProject(); files.forgetFile(); frame(); },
     stats: () => studio.stats(),
+    inkLatency: ({ clear = false } = {}) => { const f = studio.inkLatency.figures(); if (clear) studio.inkLatency.clear(); return f; },
     renderNow: frame,
     snapshot: () => {
       frame();

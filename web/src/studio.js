@@ -2,6 +2,7 @@
 // autosave and the status line. Panels, shortcuts and window.inkbetween all act through it.
 import { Autosave } from './autosave.js';
 import { AutosaveNotice } from './autosave_notice.js';
+import { InkLatency } from './ink_latency.js';
 import { StudioState } from './studio_state.js';
 
 export class Studio {
@@ -15,6 +16,7 @@ export class Studio {
     this.router = null;  // set by main.js once input is attached
     this.listeners = new Set();
     this.onRefusedDrawing = () => {};
+    this.inkLatency = new InkLatency();
     // Held until the page draws its first frame itself (main.js, once the autosave is
     // restored): a frame asked for before then would draw the empty paper first.
     this.framePending = true;
@@ -37,25 +39,29 @@ export class Studio {
   /// Advances playback, hands the queued pointer records to the core (one call), draws a frame
   /// and refreshes the panels whose part of the state changed.
   renderNow() {
+    const startedAt = performance.now();
     this.framePending = false;
-    if (this.core.tick(performance.now())) this.requestFrame();
-    this.#takeInput();
+    if (this.core.tick(startedAt)) this.requestFrame();
+    const batch = this.#takeInput();
+    if (batch) this.inkLatency.taken(batch, startedAt);
     this.core.frame();
     this.autosave.changed(this.core.documentRevision());
     const t0 = performance.now();
     const changed = this.state.update(this.core);
     for (const f of this.listeners) f(this.state, changed);
     this.panelsMs = performance.now() - t0;
+    this.inkLatency.drawn(performance.now());
     return this.stats();
   }
 
-  /// Hands the queued pointer records to the core (one call).
+  /// Hands the queued pointer records to the core (one call); the batch handed over.
   #takeInput() {
-    if (!this.router) return;
+    if (!this.router) return null;
     const batch = this.router.take();
     // The core refuses input where the paper shows no drawing, and says why.
     const r = this.core.pointer(batch.data, batch.count);
     if (!r.ok) this.onRefusedDrawing(r.error);
+    return batch;
   }
 
   /// The core's figures of the last frame, and the page's time bringing its panels up to date
