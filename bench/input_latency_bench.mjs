@@ -34,6 +34,17 @@ async function displayFrame() {
   });
 }
 
+/// The software GL's own pace: intervals between animation frames while the page redraws the
+/// unchanged paper in each (no input, so no core work to speak of).
+async function redrawPace() {
+  return page.evaluate(async () => {
+    const times = [];
+    for (let i = 0; i < 31; i++) times.push(await new Promise((ok) => requestAnimationFrame((t) => { window.inkbetween.renderNow(); ok(t); })));
+    const d = times.slice(1).map((t, i) => t - times[i]).sort((a, b) => a - b);
+    return { median: d[d.length >> 1], p95: d[Math.floor(0.95 * d.length)] };
+  });
+}
+
 /// One pen stroke of STROKE_MS at RATE_HZ across the canvas, a wave with pressure and tilt
 /// changing along it; moves are not awaited (a digitiser does not wait for the page).
 async function penStroke(k) {
@@ -75,7 +86,8 @@ async function draw(label) {
   figure(`${label}: sample to frame shown, p50`, f.shown.p50, 'ms', ms(f.shown));
   figure(`${label}: newest sample of each frame to shown, p99`, f.newest.p99, 'ms', `the pointer event as dispatched (its coalesced samples came before it): ${ms(f.newest)}`);
   figure(`${label}: wait for the frame, p99`, f.wait.p99, 'ms', `from the sample to the start of the page's frame that takes it: ${ms(f.wait)}`);
-  figure(`${label}: page's work per frame, p99`, f.work.p99, 'ms', `ours: pointer batch, core frame, GL calls issued, panels: ${ms(f.work)}`);
+  figure(`${label}: page's work per frame, p99`, f.work.p99, 'ms', `pointer batch, core frame, GL calls issued, panels: ${ms(f.work)}`);
+  figure(`${label}: core and panels per frame, p99`, f.computing.p99, 'ms', `ours alone (stats().coreFrameMs + panelsMs; the rest of the page's work is issuing GL calls): ${ms(f.computing)}`);
   figure(`${label}: browser's rendering update after the frame, p99`, f.present.p99, 'ms', `paint and commit of the frame (software GL): ${ms(f.present)}`);
   return f;
 }
@@ -83,6 +95,8 @@ async function draw(label) {
 try {
   const idle = await displayFrame();
   figure('display frame (headless, idle)', idle.median, 'ms', `median interval between animation frames, p95 ${idle.p95.toFixed(1)} ms (${(1000 / idle.median).toFixed(1)} Hz)`);
+  const emptyPace = await redrawPace();
+  figure('empty paper redrawn every frame, no input', emptyPace.median, 'ms', `median interval between animation frames while each redraws the paper, p95 ${emptyPace.p95.toFixed(1)} ms`);
   await draw('empty paper');
   await studio.call((ib) => ib.newProject());
   const opened = await studio.call((ib, t) => ib.loadProject(t), text);
@@ -92,6 +106,8 @@ try {
   if (strokes !== 10000) throw new Error(`the sheet has ${strokes} strokes`);
   const loaded = await displayFrame();
   figure('display frame (headless, 10,000 strokes shown, idle)', loaded.median, 'ms', `median interval between animation frames, p95 ${loaded.p95.toFixed(1)} ms`);
+  const pace = await redrawPace();
+  figure('10,000-stroke sheet redrawn every frame, no input', pace.median, 'ms', `median interval between animation frames while each redraws the unchanged sheet (the software GL's pace), p95 ${pace.p95.toFixed(1)} ms`);
   await draw('10,000-stroke sheet');
   const errors = studio.errors;
   if (errors.length) throw new Error(`page errors: ${errors.join('; ')}`);

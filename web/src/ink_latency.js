@@ -1,13 +1,15 @@
 // How long the pen's samples wait for their ink. For every drawing sample a frame takes (its time
 // as the browser stamped the pointer event), the frame's start (when the page began it), the
 // frame drawn (the page's work done: the core's pointer batch and frame, the GL calls, the
-// panels) and the frame shown (a task queued at the end of the frame runs once the browser's
-// rendering update has committed it: an upper bound). Kept for the last `capacity` samples;
-// window.inkbetween.inkLatency() reads the figures (docs/automation.md).
+// panels), of that work the page's own computing (the core's, measured in C++, and the panels':
+// the rest is issuing GL calls, which waits when the GPU process is behind) and the frame shown
+// (a task queued at the end of the frame runs once the browser's rendering update has committed
+// it: an upper bound). Kept for the last `capacity` samples; window.inkbetween.inkLatency()
+// reads the figures (docs/automation.md).
 import { Field, Phase, RECORD_SIZE } from './records.js';
 
-const COLUMNS = 5;  // sample time, frame started, frame drawn, frame shown, frame number
-const [SAMPLE, STARTED, DRAWN, SHOWN, FRAME] = [0, 1, 2, 3, 4];
+const COLUMNS = 6;  // sample time, frame started, frame drawn, frame shown, frame number, computing
+const [SAMPLE, STARTED, DRAWN, SHOWN, FRAME, COMPUTING] = [0, 1, 2, 3, 4, 5];
 
 export class InkLatency {
   constructor(capacity = 20000, later = (f) => setTimeout(f, 0)) {
@@ -37,14 +39,15 @@ export class InkLatency {
     this.open = this.recorded > from ? { from, to: this.recorded } : null;
   }
 
-  /// The frame that took the last batch is drawn (now, `drawnAt`); it is shown once the browser
-  /// has run its rendering update.
-  drawn(drawnAt) {
+  /// The frame that took the last batch is drawn (now, `drawnAt`), `computingMs` of it the core's
+  /// and the panels' own work; it is shown once the browser has run its rendering update.
+  drawn(drawnAt, computingMs = NaN) {
     const open = this.open;
     this.open = null;
     if (!open) return;
     this.frames++;
     this.#fill(open, DRAWN, drawnAt);
+    this.#fill(open, COMPUTING, computingMs);
     this.later(() => this.#fill(open, SHOWN, performance.now()));
   }
 
@@ -55,10 +58,11 @@ export class InkLatency {
   /// `newest` the same for the newest sample of each frame (the pointer event the browser
   /// dispatched, whose coalesced samples came before it), `wait` from each sample to its frame's
   /// start (the wait for the display's next frame), `work` per frame from its start to drawn
-  /// (the page's work), `present` per frame from drawn to shown (the browser's rendering update).
+  /// (the page's work), `computing` per frame the core's and the panels' part of it, `present`
+  /// per frame from drawn to shown (the browser's rendering update).
   figures() {
     const n = Math.min(this.recorded, this.capacity);
-    const shown = [], wait = [], work = [], present = [], newest = [];
+    const shown = [], wait = [], work = [], computing = [], present = [], newest = [];
     let frame = -1;
     for (let k = this.recorded - n; k < this.recorded; k++) {
       const o = (k % this.capacity) * COLUMNS;
@@ -69,6 +73,7 @@ export class InkLatency {
       if (r[o + FRAME] !== frame) {
         frame = r[o + FRAME];
         work.push(r[o + DRAWN] - r[o + STARTED]);
+        if (!Number.isNaN(r[o + COMPUTING])) computing.push(r[o + COMPUTING]);
         present.push(r[o + SHOWN] - r[o + DRAWN]);
         newest.push(r[o + SHOWN] - r[o + SAMPLE]);
       } else {
@@ -76,7 +81,7 @@ export class InkLatency {
       }
     }
     return { samples: shown.length, frames: work.length, shown: spread(shown), newest: spread(newest),
-      wait: spread(wait), work: spread(work), present: spread(present) };
+      wait: spread(wait), work: spread(work), computing: spread(computing), present: spread(present) };
   }
 
   #fill({ from, to }, column, t) {

@@ -50,8 +50,9 @@ export class Studio {
     const changed = this.state.update(this.core);
     for (const f of this.listeners) f(this.state, changed);
     this.panelsMs = performance.now() - t0;
-    this.inkLatency.drawn(performance.now());
-    return this.stats();
+    const stats = this.stats();
+    this.inkLatency.drawn(performance.now(), stats.coreFrameMs + stats.panelsMs);
+    return stats;
   }
 
   /// Hands the queued pointer records to the core (one call); the batch handed over.

@@ -26,7 +26,7 @@ test('each sample counts from its own time to its frame started, drawn and shown
   t.mock.method(performance, 'now', () => now);
   // One frame started at 20 ms takes samples of 4, 8 and 12 ms, is drawn at 22 and shown at 30.
   latency.taken(batch([[Phase.Down, 4], [Phase.Move, 8], [Phase.Move, 12]]), 20);
-  latency.drawn(22);
+  latency.drawn(22, 1.5);
   now = 30;
   showAll();
   const f = latency.figures();
@@ -36,6 +36,7 @@ test('each sample counts from its own time to its frame started, drawn and shown
   assert.equal(f.newest.max, 18, 'the newest sample (12 ms) waited 18 ms');
   assert.deepEqual(f.wait, { p50: 12, p95: 16, p99: 16, max: 16 });
   assert.deepEqual(f.work, { p50: 2, p95: 2, p99: 2, max: 2 });
+  assert.deepEqual(f.computing, { p50: 1.5, p95: 1.5, p99: 1.5, max: 1.5 }, 'the core\'s and the panels\' part');
   assert.deepEqual(f.present, { p50: 8, p95: 8, p99: 8, max: 8 });
 });
 
@@ -48,7 +49,7 @@ test('predictions and cancels are not ink; a frame without samples records nothi
   latency.drawn(21);
   showAll();
   assert.deepEqual(latency.figures(), { samples: 0, frames: 0, shown: spread([]), newest: spread([]),
-    wait: spread([]), work: spread([]), present: spread([]) });
+    wait: spread([]), work: spread([]), computing: spread([]), present: spread([]) });
   latency.taken(batch([[Phase.Move, 30], [Phase.Predicted, 31], [Phase.Up, 32]]), 40);
   latency.drawn(41);
   showAll();
