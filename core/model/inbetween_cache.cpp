@@ -5,7 +5,6 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/stroke/pen_lean.hpp"
-#include "core/model/inbetween_order.hpp"
 #include "core/model/weighted_sum.hpp"
 
 // The per-frame blending; building the cache is in inbetween_cache_build.cpp.
@@ -271,11 +270,7 @@ std::size_t InbetweenCache::evaluateInto(const std::vector<double>& coords, cons
   restrict(weights.linear, shaped, weights.linearAll);
 
   std::vector<std::size_t> order;
-  const OrderFacts facts{
-      order_, place_,
-      [&](std::size_t c, std::size_t e) { return curves_[c].versions[e].present && curves_[c].versions[e].visible; },
-      [&](std::size_t a, std::size_t b, std::size_t e) { return overlap(a, b, e); }};
-  inbetweenOrder(facts, blend.weights, blend.nearest, order);
+  orders_.order(OrderFacts{order_, place_, seen_, hiddenRow_, overlaps_}, blend.weights, blend.nearest, order);
 
   if (out.size() < at) out.resize(at);
   std::size_t n = 0;

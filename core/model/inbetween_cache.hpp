@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/model/drawing_transform.hpp"
+#include "core/model/inbetween_order_memo.hpp"
 #include "core/model/surrounding.hpp"
 
 namespace ink {
@@ -72,12 +73,13 @@ class InbetweenCache {
   std::vector<std::vector<std::size_t>> order_;  // per extreme: curve indices, back to front
   std::vector<std::vector<std::uint32_t>> place_;  // per extreme, per curve: its index in order_
   // Curves hidden in some extreme (the only ones whose order can differ from the nearest's) get
-  // a row: hiddenRow_[curve], or kNoRow. overlaps_[extreme][row * curves + other]: both visible
-  // there and lying over each other (curve_overlap.hpp).
-  static constexpr std::uint32_t kNoRow = UINT32_MAX;
+  // a row: hiddenRow_[curve], or kNoOverlapRow. overlaps_[extreme][row * curves + other]: both
+  // visible there and lying over each other (curve_overlap.hpp). seen_[extreme][curve]: present
+  // and visible there.
   std::vector<std::uint32_t> hiddenRow_;
   std::vector<std::vector<char>> overlaps_;
-  bool overlap(std::size_t a, std::size_t b, std::size_t extreme) const;
+  std::vector<std::vector<char>> seen_;
+  mutable InbetweenOrderMemo orders_;  // the orders found, per key (cleared by build)
   std::vector<Vec2> points_;                     // every version's refined control points
   std::vector<float> widths_, alphas_;           // one per control point, as points_
 };

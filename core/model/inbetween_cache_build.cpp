@@ -84,7 +84,11 @@ void InbetweenCache::buildOrderFacts(const std::vector<std::vector<const StrokeP
   place_.assign(extremes, std::vector<std::uint32_t>(n, 0));
   for (std::size_t e = 0; e < extremes; ++e)
     for (std::size_t i = 0; i < order_[e].size(); ++i) place_[e][order_[e][i]] = std::uint32_t(i);
-  hiddenRow_.assign(n, kNoRow);
+  orders_.clear();
+  seen_.assign(extremes, std::vector<char>(n, 0));
+  for (std::size_t e = 0; e < extremes; ++e)
+    for (std::size_t c = 0; c < n; ++c) seen_[e][c] = curves_[c].versions[e].present && curves_[c].versions[e].visible;
+  hiddenRow_.assign(n, kNoOverlapRow);
   std::uint32_t rows = 0;
   for (std::size_t c = 0; c < n; ++c)
     for (const Version& v : curves_[c].versions)
@@ -104,18 +108,11 @@ void InbetweenCache::buildOrderFacts(const std::vector<std::vector<const StrokeP
     std::vector<char>& bits = overlaps_[e];
     bits.assign(std::size_t(rows) * n, 0);
     for (std::size_t a = 0; a < n; ++a) {
-      if (hiddenRow_[a] == kNoRow || !shown(a)) continue;
+      if (hiddenRow_[a] == kNoOverlapRow || !shown(a)) continue;
       for (std::size_t b = 0; b < n; ++b)
         if (b != a && shown(b) && curvesOverlap(outlines[a], outlines[b])) bits[std::size_t(hiddenRow_[a]) * n + b] = 1;
     }
   }
-}
-
-bool InbetweenCache::overlap(std::size_t a, std::size_t b, std::size_t extreme) const {
-  const std::size_t n = curves_.size();
-  if (hiddenRow_[a] != kNoRow) return overlaps_[extreme][std::size_t(hiddenRow_[a]) * n + b] != 0;
-  if (hiddenRow_[b] != kNoRow) return overlaps_[extreme][std::size_t(hiddenRow_[b]) * n + a] != 0;
-  return false;
 }
 
 }  // namespace ink

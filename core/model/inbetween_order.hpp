@@ -6,22 +6,11 @@
 // front of it, fading only where nothing covers it, instead of fading over them.
 // Rules: docs/inbetweening.md, "Drawing order".
 #include <cstddef>
-#include <cstdint>
-#include <functional>
 #include <vector>
 
-#include "core/model/inbetween.hpp"
+#include "core/model/order_votes.hpp"
 
 namespace ink {
-
-/// What the extremes say about the order of their curves.
-struct OrderFacts {
-  const std::vector<std::vector<std::size_t>>& orders;  // per extreme: every curve index once, back to front
-  const std::vector<std::vector<std::uint32_t>>& place;  // per extreme, per curve: its index in orders
-  std::function<bool(std::size_t curve, std::size_t extreme)> visible;
-  /// Both curves visible in the extreme and lying over each other there (curve_overlap.hpp).
-  std::function<bool(std::size_t a, std::size_t b, std::size_t extreme)> overlap;
-};
 
 /// Writes the in-between's order, back to front, into `out` (reusing its memory). `weights`:
 /// the contributing extremes (linear weights); `nearest`: the extreme whose order is kept
@@ -36,7 +25,12 @@ struct OrderFacts {
 /// taken strongest first; one contradicting those taken is dropped, so an order always exists.
 /// Among what the constraints leave free the nearest extreme's order is kept: a curve that
 /// must go back moves just behind the last curve it must be behind.
-void inbetweenOrder(const OrderFacts& facts, const std::vector<ExtremeWeight>& weights, std::size_t nearest,
+///
+/// Returns false if a constraint was dropped. Where none is, the order follows from which way
+/// each constraint points alone, not from their strengths (InbetweenOrderMemo relies on it).
+/// Every call compares each fading curve with every curve: the cache keeps the orders it
+/// found in an InbetweenOrderMemo instead of calling this each frame.
+bool inbetweenOrder(const OrderFacts& facts, const std::vector<ExtremeWeight>& weights, std::size_t nearest,
                     std::vector<std::size_t>& out);
 
 }  // namespace ink
