@@ -131,15 +131,9 @@ bool InbetweenCache::blendFused(const std::vector<Version>& versions, const std:
     k[m] = x.weight, kf[m] = float(x.weight);
     ++m;
   }
-  const float scale = place.widthScale;
-  if (place.identity) {
-    weightedSum(path.points.data(), ps, k, m, count, [](Vec2 q) { return q; });
-    weightedSum(path.widths.data(), ws, kf, m, count, [](float v) { return std::max(v, 0.0f); });
-  } else {
-    weightedSum(path.points.data(), ps, k, m, count, [&](Vec2 q) { return place(q); });
-    weightedSum(path.widths.data(), ws, kf, m, count, [=](float v) { return std::max(v, 0.0f) * scale; });
-  }
-  weightedSum(path.alphas.data(), as, kf, m, count, [](float v) { return std::clamp(v, 0.0f, 1.0f); });
+  placedPoints(path.points.data(), ps, k, m, count, place);
+  blendWidths(path.widths.data(), ws, kf, m, count, place);
+  blendOpacities(path.alphas.data(), as, kf, m, count);
   return true;
 }
 
