@@ -106,6 +106,7 @@ const EvaluatedFrame& FrameEvaluator::run(const Scene& scene, const Timeline& ti
     const ModelEntry& model = *models_[seenModel_[k]];
     bound += model.rigged ? model.rig.curveCount() : model.cache.curveCount();
   }
+  frame_.drawing.reserve(bound);  // growing it moves every stroke: once, not as strokes come back
   while (frame_.drawing.size() < bound && !spare_.empty()) {
     frame_.drawing.push_back(std::move(spare_.back()));
     spare_.pop_back();
