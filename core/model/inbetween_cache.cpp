@@ -5,7 +5,6 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/stroke/pen_lean.hpp"
-#include "core/model/inbetween_order.hpp"
 #include "core/model/weighted_sum.hpp"
 
 // The per-frame blending; building the cache is in inbetween_cache_build.cpp.
@@ -132,15 +131,9 @@ bool InbetweenCache::blendFused(const std::vector<Version>& versions, const std:
     k[m] = x.weight, kf[m] = float(x.weight);
     ++m;
   }
-  const float scale = place.widthScale;
-  if (place.identity) {
-    weightedSum(path.points.data(), ps, k, m, count, [](Vec2 q) { return q; });
-    weightedSum(path.widths.data(), ws, kf, m, count, [](float v) { return std::max(v, 0.0f); });
-  } else {
-    weightedSum(path.points.data(), ps, k, m, count, [&](Vec2 q) { return place(q); });
-    weightedSum(path.widths.data(), ws, kf, m, count, [=](float v) { return std::max(v, 0.0f) * scale; });
-  }
-  weightedSum(path.alphas.data(), as, kf, m, count, [](float v) { return std::clamp(v, 0.0f, 1.0f); });
+  placedPoints(path.points.data(), ps, k, m, count, place);
+  blendWidths(path.widths.data(), ws, kf, m, count, place);
+  blendOpacities(path.alphas.data(), as, kf, m, count);
   return true;
 }
 
@@ -271,11 +264,7 @@ std::size_t InbetweenCache::evaluateInto(const std::vector<double>& coords, cons
   restrict(weights.linear, shaped, weights.linearAll);
 
   std::vector<std::size_t> order;
-  const OrderFacts facts{
-      order_, place_,
-      [&](std::size_t c, std::size_t e) { return curves_[c].versions[e].present && curves_[c].versions[e].visible; },
-      [&](std::size_t a, std::size_t b, std::size_t e) { return overlap(a, b, e); }};
-  inbetweenOrder(facts, blend.weights, blend.nearest, order);
+  orders_.order(OrderFacts{order_, place_, seen_, hiddenRow_, overlaps_}, blend.weights, blend.nearest, order);
 
   if (out.size() < at) out.resize(at);
   std::size_t n = 0;
