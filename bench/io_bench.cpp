@@ -1,7 +1,8 @@
 // Project files: save and load of 10,000 strokes x 200 samples (~20 segments each), the
 // budget of issue 2 (save + load <= 1 s natively), and the file's bytes per sample; the same
 // volume as one model's extremes (format 2: correspondence and id checks included); the same
-// drawing as a format-1 file (issue 11: opened in <= 1.5 s in wasm).
+// drawing as a file of every older format (issue 11: format 1 opened in <= 1.5 s in wasm; issue
+// 19: every older format within 1.2x of the current one, save + load <= 0.5 s in wasm).
 #include <cmath>
 #include <random>
 #include <string>
@@ -62,14 +63,32 @@ Document asModel(const Document& sketch) {
   return d;
 }
 
+// The same drawing as a file of an older format: the version it says, without the fields later
+// formats added (the strokes of this drawing use none of format 3's or 6's brush fields).
+std::string asFormat(std::string text, int version) {
+  const std::string current = "\"version\":" + std::to_string(kFormatVersion);
+  text.replace(text.find(current), current.size(), "\"version\":" + std::to_string(version));
+  if (version == 1) return text.substr(0, text.find("\n],\n\"models\"")) + "\n]}\n";
+  if (version <= 4) {  // the camera's output came with format 5
+    const std::size_t output = text.find(",\"output\":{");
+    text.erase(output, text.find('}', output) + 1 - output);
+  }
+  if (version == 2) text = text.substr(0, text.find(",\n\"groups\":")) + "}\n";  // groups, deform, tips: format 3
+  return text;
+}
+
 ink::bench::Register files("io", [](std::vector<ink::bench::Figure>& out) {
   using namespace ink::bench;
   const int kStrokes = 10'000, kSamples = 200;
   Document doc = drawing(kStrokes, kSamples);
   std::string text;
-  auto save = timeRuns([&] { text = saveProject(doc); }, 500, 3);
+  // The first save grows the heap for its text; the median of five is the save of a session
+  // that has saved or opened before (the memory then reused). On this machine fresh memory costs
+  // about 20 us a page (docs/performance.md, "Files in wasm").
+  auto first = timeRuns([&] { text = saveProject(doc); }, 0, 1);
+  auto save = timeRuns([&] { text = saveProject(doc); }, 500, 5);
   bool ok = true;
-  auto load = timeRuns([&] { ok = ok && loadProject(text).ok(); }, 500, 3);
+  auto load = timeRuns([&] { ok = ok && loadProject(text).ok(); }, 500, 5);
   const double samples = double(kStrokes) * kSamples;
   const double sampleBytes = [&] {
     // Bytes of the "samples" arrays alone, measured from a one-stroke file with and without them.
@@ -79,9 +98,10 @@ ink::bench::Register files("io", [](std::vector<ink::bench::Figure>& out) {
     one.strokes[0].samples.clear();
     return double(with - saveProject(one).size()) / kSamples;
   }();
-  out.push_back({"io.save.10k_strokes", median(save) / 1000, "ms", "10,000 strokes x 200 samples, 61 control points each"});
-  out.push_back({"io.load.10k_strokes", median(load) / 1000, "ms", ok ? "same document, fully validated" : "LOAD FAILED"});
-  out.push_back({"io.save_load.10k_strokes", (median(save) + median(load)) / 1000, "ms", "budget 1000 ms natively"});
+  out.push_back({"io.save.10k_strokes", median(save) / 1000, "ms", "10,000 strokes x 200 samples, 61 control points each (median of 5)"});
+  out.push_back({"io.save.10k_strokes.first", first[0] / 1000, "ms", "the process's first save of it (fresh memory for the text)"});
+  out.push_back({"io.load.10k_strokes", median(load) / 1000, "ms", ok ? "same document, fully validated (median of 5)" : "LOAD FAILED"});
+  out.push_back({"io.save_load.10k_strokes", (median(save) + median(load)) / 1000, "ms", "budget 1000 ms natively, 500 ms in wasm (19)"});
   Document model = asModel(doc);
   std::string modelText;
   auto saveModel = timeRuns([&] { modelText = saveProject(model); }, 500, 3);
@@ -89,24 +109,31 @@ ink::bench::Register files("io", [](std::vector<ink::bench::Figure>& out) {
   auto loadModel = timeRuns([&] { modelOk = modelOk && loadProject(modelText).ok(); }, 500, 3);
   out.push_back({"io.save_load.model_10k_curves", (median(saveModel) + median(loadModel)) / 1000, "ms",
                  modelOk ? "the same strokes as 10 extremes x 1,000 curves of one model" : "LOAD FAILED"});
-  // The same drawing as a format-1 file: read by the same streaming reader (the fields format 1
-  // did not know are skipped), then the 1 -> 2 -> 3 -> 4 steps.
-  std::string v1 = text.substr(0, text.find("\n],\n\"models\"")) + "\n]}\n";
-  const std::string current = "\"version\":" + std::to_string(kFormatVersion);
-  v1.replace(v1.find(current), current.size(), "\"version\":1");
-  bool v1Ok = true;
-  // Alternating the two loads, so a change in the machine's speed (it is shared) falls on both.
-  std::vector<double> loadV1, loadCurrent;
-  for (int i = 0; i < 5; ++i) {
-    loadCurrent.push_back(timeRuns([&] { ok = ok && loadProject(text).ok(); }, 0, 1)[0]);
-    loadV1.push_back(timeRuns([&] { v1Ok = v1Ok && loadProject(v1).ok(); }, 0, 1)[0]);
+  modelText.clear();
+  // The same drawing as a file of each older format: read by the same streaming reader (the
+  // fields the format did not know are skipped), then the migration steps from it on.
+  // Alternating with the current format's load, so a change in the machine's speed (it is
+  // shared) falls on both.
+  for (int version = 1; version < kFormatVersion; ++version) {
+    const std::string old = asFormat(text, version);
+    bool oldOk = true;
+    std::vector<double> loadOld, loadCurrent;
+    for (int i = 0; i < (version == 1 ? 5 : 3); ++i) {
+      loadCurrent.push_back(timeRuns([&] { ok = ok && loadProject(text).ok(); }, 0, 1)[0]);
+      loadOld.push_back(timeRuns([&] {
+        LoadResult r = loadProject(old);
+        oldOk = oldOk && r.ok() && r.value().strokes.size() == doc.strokes.size();
+      }, 0, 1)[0]);
+    }
+    const std::string v = "format" + std::to_string(version);
+    out.push_back({"io.load." + v + "_10k_strokes", median(loadOld) / 1000, "ms",
+                   oldOk ? "the same drawing as a format-" + std::to_string(version) + " file, through the migrations" +
+                               (version == 1 ? " (budget 1500 ms in wasm)" : "")
+                         : "LOAD FAILED"});
+    out.push_back({"io.load." + v + "_over_current", median(loadOld) / median(loadCurrent), "ratio",
+                   "format-" + std::to_string(version) + " load / current-format load of the same drawing, alternated (budget <= 1.2, 19)"});
+    if (version == 1) out.push_back({"io.format1_file_bytes", double(old.size()), "bytes", "the format-1 file"});
   }
-  out.push_back({"io.load.format1_10k_strokes", median(loadV1) / 1000, "ms",
-                 v1Ok ? "the same drawing as a format-1 file, through the migrations (budget 1500 ms in wasm)"
-                      : "LOAD FAILED"});
-  out.push_back({"io.load.format1_over_current", median(loadV1) / median(loadCurrent), "ratio",
-                 "format-1 load / current-format load of the same drawing, alternated (a later issue: <= 1.2)"});
-  out.push_back({"io.format1_file_bytes", double(v1.size()), "bytes", "the format-1 file"});
   out.push_back({"io.file_bytes", double(text.size()), "bytes", "whole file"});
   out.push_back({"io.bytes_per_sample", double(text.size()) / samples, "bytes", "whole file / samples (paths and style included)"});
   out.push_back({"io.sample_bytes_per_sample", sampleBytes, "bytes", "the samples array alone"});

@@ -32,8 +32,11 @@ set(INK_COLD_OPTIONS -Os -mno-simd128)
 function(ink_compile_cold)
   set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "${INK_COLD_OPTIONS}")
 endfunction()
-# Reading and writing project files.
+# Reading and writing project files, but for the loops that run per number: the JSON cursor's
+# number arrays, a stroke's arrays read and the stroke written, the text buffer (issue 19: a
+# 10,000-stroke file is 14 million numbers; at -Os these loops ran 2.5x native).
 get_target_property(INK_IO_SOURCES ink_io SOURCES)
+list(FILTER INK_IO_SOURCES EXCLUDE REGEX "core/io/(json_cursor|stroke_arrays|stroke_writer|text_out)\\.cpp$")
 ink_compile_cold(${INK_IO_SOURCES})
 # Vector export (SVG, Lottie): once per exported frame, never per animation frame of the studio.
 get_target_property(INK_EXPORT_SOURCES ink_export SOURCES)

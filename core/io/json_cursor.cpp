@@ -48,6 +48,35 @@ bool toInteger(const JsonNumber& n, std::int64_t& out) {
   return true;
 }
 
+bool JsonCursor::numberArray(std::vector<JsonNumber>& out, std::size_t limit) {
+  out.clear();
+  const std::size_t start = pos_;
+  if (peek() != JsonKind::Array || depth_ >= maxDepth_) return seek(start), false;
+  const char* const begin = text_.data();
+  const char* const end = begin + text_.size();
+  const char* p = begin + pos_ + 1;
+  auto space = [&] {
+    while (p < end && (*p == ' ' || *p == '\n' || *p == '\r' || *p == '\t')) ++p;
+  };
+  space();
+  if (p < end && *p == ']') return pos_ = std::size_t(p + 1 - begin), true;
+  for (;;) {
+    if (out.size() == limit) break;
+    space();
+    if (scanNumber(p, end, out.emplace_back())) break;
+    space();
+    if (p >= end) break;
+    if (*p == ',') {
+      ++p;
+      continue;
+    }
+    if (*p == ']') return pos_ = std::size_t(p + 1 - begin), true;
+    break;
+  }
+  out.clear();
+  return seek(start), false;
+}
+
 bool JsonCursor::malformed(const char* what) {
   if (textError_.empty())
     textError_ = "malformed JSON at byte " + std::to_string(pos_) + ": " + what;

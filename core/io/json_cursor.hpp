@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace ink::io {
 
@@ -52,6 +53,11 @@ class JsonCursor {
   bool readBoolean(bool& out);
   bool readNull();
   bool skipValue();
+  /// The fast path for an array of numbers, the bulk of a drawing (json_cursor.cpp): reads
+  /// `[n, n, ...]` whole into `out` when it is well formed, every element a number, at most
+  /// `limit` of them, within the nesting limit. Otherwise false, with the cursor where it was and
+  /// no error recorded: the caller then reads the array the careful way, which says what is wrong.
+  bool numberArray(std::vector<JsonNumber>& out, std::size_t limit);
 
   /// Reads an object, calling onMember(const std::string& key) with the cursor at each value;
   /// the callback must consume the value and return false to stop.
@@ -74,6 +80,8 @@ class JsonCursor {
     return true;
   }
   bool readEscape(std::string* out);
+  // Scans one number at p (moved past it); the problem, or nullptr when it is well formed.
+  [[gnu::always_inline]] static inline const char* scanNumber(const char*& p, const char* end, JsonNumber& out);
   bool readLiteral(std::string_view word);
 
   std::string_view text_;
@@ -127,30 +135,25 @@ inline JsonKind JsonCursor::peek() {
   }
 }
 
-inline bool JsonCursor::readNumber(JsonNumber& out) {
-  peek();
-  const char* const begin = text_.data();
-  const char* const end = begin + text_.size();
-  const char* p = begin + pos_;
+inline const char* JsonCursor::scanNumber(const char*& p, const char* end, JsonNumber& out) {
   const char* const start = p;
   auto digit = [&] { return p < end && unsigned(*p - '0') < 10; };
-  auto stop = [&](const char* what) { pos_ = std::size_t(p - begin); return malformed(what); };
   std::uint64_t digits = 0;
   int count = 0, fraction = 0;
   out.negative = p < end && *p == '-';
   if (out.negative) ++p;
   if (p < end && *p == '0') {
     ++p;
-    if (digit()) return stop("leading zero in a number");
+    if (digit()) return "leading zero in a number";
   } else if (digit()) {
     do digits = digits * 10 + unsigned(*p++ - '0'), ++count;
     while (digit());
   } else {
-    return stop("expected a digit");
+    return "expected a digit";
   }
   if (p < end && *p == '.') {
     ++p;
-    if (!digit()) return stop("expected a digit after '.'");
+    if (!digit()) return "expected a digit after '.'";
     do digits = digits * 10 + unsigned(*p++ - '0'), ++count, ++fraction;
     while (digit());
   }
@@ -158,7 +161,7 @@ inline bool JsonCursor::readNumber(JsonNumber& out) {
   if (exponent) {
     ++p;
     if (p < end && (*p == '+' || *p == '-')) ++p;
-    if (!digit()) return stop("expected a digit in the exponent");
+    if (!digit()) return "expected a digit in the exponent";
     while (digit()) ++p;
   }
   out.text = std::string_view(start, std::size_t(p - start));
@@ -166,8 +169,15 @@ inline bool JsonCursor::readNumber(JsonNumber& out) {
   out.fractionDigits = fraction;
   out.integer = fraction == 0 && !exponent;
   out.plain = !exponent && count <= 19;  // 19 digits always fit 64 bits
-  pos_ = std::size_t(p - begin);
-  return true;
+  return nullptr;
+}
+
+inline bool JsonCursor::readNumber(JsonNumber& out) {
+  peek();
+  const char* p = text_.data() + pos_;
+  const char* problem = scanNumber(p, text_.data() + text_.size(), out);
+  pos_ = std::size_t(p - text_.data());
+  return problem ? malformed(problem) : true;
 }
 
 template <class F>

@@ -38,13 +38,13 @@ class ProjectReader {
 
  private:
   struct Step {
-    std::string key;  // empty for an array index
+    std::string_view key;  // empty for an array index
     std::size_t index;
   };
-  // Names the part of the file being read, for as long as it is in scope.
+  // Names the part of the file being read, for as long as it is in scope (the key must live as long).
   class Scope {
    public:
-    Scope(ProjectReader& r, std::string_view key) : r_(r) { r.path_.push_back({std::string(key), 0}); }
+    Scope(ProjectReader& r, std::string_view key) : r_(r) { r.path_.push_back({key, 0}); }
     Scope(ProjectReader& r, std::size_t index) : r_(r) { r.path_.push_back({{}, index}); }
     ~Scope() { r_.path_.pop_back(); }
     Scope(const Scope&) = delete;
@@ -99,11 +99,17 @@ class ProjectReader {
   bool readStrokeId(std::string& out, std::size_t index, IdIndex& ids, const char* list);
   bool countStroke();
   bool readDevice(Device& out);
+  // The arrays of a stroke, read whole by JsonCursor::numberArray (stroke_arrays.cpp); an
+  // array that path cannot take, or a value out of range, is read again carefully, which
+  // refuses it with the reason (stroke_reader.cpp).
   bool readSamples(std::vector<Sample>& out);
-  bool readFit(FitSettings& out);
-  bool readPath(StrokePath& out);
   bool readPoints(std::vector<Vec2>& out);
   bool readPerPoint(std::vector<float>& out, Quantity q);
+  bool readSamplesCarefully(std::vector<Sample>& out);
+  bool readPointsCarefully(std::vector<Vec2>& out);
+  bool readPerPointCarefully(std::vector<float>& out, Quantity q);
+  bool readFit(FitSettings& out);
+  bool readPath(StrokePath& out);
   bool checkPathCounts(const StrokePath& p);
   bool readStyle(StrokeStyle& out);
   bool readPressure(PressureCurve& out);
@@ -204,6 +210,7 @@ class ProjectReader {
   std::size_t strokesRead_ = 0;  // sketch layer and extremes, against limits_.maxStrokes
   std::size_t keysRead_ = 0;     // every track's keys, against limits_.maxKeys
   std::vector<InstanceFields> instanceFields_;  // per instance as read, for the checks
+  std::vector<JsonNumber> numbers_;  // the array being read (its capacity kept from array to array)
 };
 
 /// Puts bones in parents-first order, a bone right after its parent is placed (a parents-first

@@ -11,7 +11,9 @@ namespace ink::io {
 
 /// The top-level fields before the strokes: format, version, name, paper, nextId, sampleLayout.
 void writeHead(TextOut& out, const Document& doc);
-void writeStroke(TextOut& out, const Stroke& s);
+void writeStroke(TextOut& out, const Stroke& s);  // stroke_writer.cpp
+/// `[r,g,b,a]` on the fraction grid.
+void writeColor(TextOut& out, const Rgba& c);
 void writeModel(TextOut& out, const DocumentModel& m);
 void writeModels(TextOut& out, const std::vector<DocumentModel>& models);
 void writeScene(TextOut& out, const Scene& scene);

@@ -55,7 +55,7 @@ bool ProjectReader::readDevice(Device& out) {
   return true;
 }
 
-bool ProjectReader::readSamples(std::vector<Sample>& out) {
+bool ProjectReader::readSamplesCarefully(std::vector<Sample>& out) {
   static constexpr const char* kWhat[] = {"x", "y", "pressure", "tiltX", "tiltY", "timeMs"};
   if (!expectKind(JsonKind::Array, "an array of numbers [x, y, pressure, tiltX, tiltY, timeMs, ...]"))
     return false;
@@ -131,7 +131,7 @@ bool ProjectReader::readPath(StrokePath& out) {
   return checkPathCounts(out);
 }
 
-bool ProjectReader::readPoints(std::vector<Vec2>& out) {
+bool ProjectReader::readPointsCarefully(std::vector<Vec2>& out) {
   if (!expectKind(JsonKind::Array, "an array of numbers [x0, y0, x1, y1, ...]")) return false;
   const std::size_t maxNumbers = limits_.maxControlPointsPerStroke * 2;
   std::size_t count = 0;
@@ -154,7 +154,7 @@ bool ProjectReader::readPoints(std::vector<Vec2>& out) {
   return true;
 }
 
-bool ProjectReader::readPerPoint(std::vector<float>& out, Quantity q) {
+bool ProjectReader::readPerPointCarefully(std::vector<float>& out, Quantity q) {
   if (!expectKind(JsonKind::Array, "an array of numbers")) return false;
   bool ok = in_.elements([&](std::size_t i) {
     if (i >= limits_.maxControlPointsPerStroke)

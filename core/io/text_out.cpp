@@ -4,23 +4,18 @@
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 
 namespace ink::io {
 
-void TextOut::reserve(std::size_t n) {
-  if (n > buf_.size()) buf_.resize(n);
-}
-
-char* TextOut::room(std::size_t n) {
-  if (len_ + n > buf_.size()) buf_.resize(std::max(buf_.size() + buf_.size() / 2, len_ + n));
-  return buf_.data() + len_;
-}
-
-void TextOut::raw(std::string_view s) {
-  char* p = room(s.size());
-  std::memcpy(p, s.data(), s.size());
-  advance(p + s.size());
+void TextOut::makeRoom(std::size_t n) {
+  // 64 KB: a 200-sample stroke's samples at most, well inside the cache.
+  constexpr std::size_t kScratch = 64 * 1024;
+  if (used_) text_.append(scratch_.get(), used_);
+  used_ = 0;
+  if (n > capacity_) {
+    capacity_ = std::max(n, kScratch);
+    scratch_.reset(new char[capacity_]);  // not zeroed: only written bytes are appended
+  }
 }
 
 void TextOut::string(std::string_view s) {
@@ -64,9 +59,9 @@ void TextOut::exact(double v) {
 }
 
 std::string TextOut::take() {
-  buf_.resize(len_);
-  len_ = 0;
-  return std::move(buf_);
+  if (used_) text_.append(scratch_.get(), used_);
+  used_ = 0;
+  return std::move(text_);
 }
 
 char* TextOut::writeFixedSlow(char* p, std::int64_t steps, int decimals) {
@@ -75,9 +70,13 @@ char* TextOut::writeFixedSlow(char* p, std::int64_t steps, int decimals) {
     *p++ = '-';
     a = ~a + 1;
   }
+  return writeFixedWide(p, a, decimals);
+}
+
+char* TextOut::writeFixedWide(char* p, std::uint64_t magnitude, int decimals) {
   std::uint64_t scale = 1;
   for (int i = 0; i < decimals; ++i) scale *= 10;
-  std::uint64_t whole = a / scale, fraction = a % scale;
+  std::uint64_t whole = magnitude / scale, fraction = magnitude % scale;
   p = std::to_chars(p, p + 20, whole).ptr;
   if (fraction == 0) return p;
   *p++ = '.';
