@@ -55,6 +55,8 @@ ink_module(rig DEPS ink_anim ink_model)
 ink_module(group DEPS ink_stroke)
 ink_module(deform DEPS ink_geom)
 ink_module(brush DEPS ink_stroke)
+# Level 2 for plants (dissertation 8.3.1): L-systems and the 3D turtle grow a tree's skeleton.
+ink_module(tree DEPS ink_anim ink_model)
 # Render data reads a drawing view of strokes, paper and tips: no document.
 ink_module(render DEPS ink_brush ink_stroke ink_geom)
 # Vector export (SVG of a frame, Lottie of the animation) reads a drawing view as rendering does,
@@ -72,7 +74,7 @@ ink_module(studio DEPS ink_editor ink_io ink_frame ink_commands ink_export ink_r
 
 add_library(ink_core INTERFACE)
 target_link_libraries(ink_core INTERFACE ink_studio ink_editor ink_commands ink_io ink_export ink_render ink_frame ink_doc ink_brush
-  ink_deform ink_group ink_rig ink_anim ink_model ink_stroke ink_geom)
+  ink_deform ink_group ink_tree ink_rig ink_anim ink_model ink_stroke ink_geom)
 
 # Test suites (native_tests/<module>/ for each core module that has one, plus the shared
 # support/) and benchmark kernels (bench/): compiled by both builds below.

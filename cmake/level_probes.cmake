@@ -31,6 +31,11 @@ ink_level_probe(editor_cannot_include_studio editor core/studio/studio.hpp fails
 # Export reads a drawing view and the camera's output, as rendering does: never the document.
 ink_level_probe(export_cannot_include_doc export core/doc/document.hpp fails)
 ink_level_probe(export_cannot_include_frame export core/frame/frame_evaluator.hpp fails)
+# Trees (level 2 for plants) sit on levels 1 and below, and nothing below them knows of them.
+ink_level_probe(tree_cannot_include_doc tree core/doc/document.hpp fails)
+ink_level_probe(tree_cannot_include_rig tree core/rig/bone.hpp fails)
+ink_level_probe(model_cannot_include_tree model core/tree/lsystem.hpp fails)
+ink_level_probe(anim_cannot_include_tree anim core/tree/branch.hpp fails)
 # Controls: the same mechanism builds a legal include, so the failures above are the levels'.
 ink_level_probe(render_may_include_brush render core/brush/brush_tip.hpp builds)
 ink_level_probe(studio_may_include_frame studio core/frame/frame_evaluator.hpp builds)
@@ -39,3 +44,4 @@ ink_level_probe(studio_may_include_export studio core/export/svg_writer.hpp buil
 ink_level_probe(rig_may_include_anim rig core/anim/scene.hpp builds)
 ink_level_probe(frame_may_include_group frame core/group/group_turns.hpp builds)
 ink_level_probe(editor_may_include_base editor core/base/result.hpp builds)
+ink_level_probe(tree_may_include_anim tree core/anim/projection.hpp builds)
