@@ -51,12 +51,13 @@ ink_module(model DEPS ink_stroke)
 ink_module(anim DEPS ink_model)
 # Level 2: skeletons, kinematics, drawing order by depth, and the rigged model's evaluation.
 ink_module(rig DEPS ink_anim ink_model)
+# Level 2 for plants (dissertation 8): L-systems and the 3D turtle grow a tree's skeleton; its
+# branches seen by the camera and ordered by depth as level 2 orders bones.
+ink_module(tree DEPS ink_rig ink_anim ink_model)
 # Level 3: point groups and their hierarchy, free-form deformation, brushes.
 ink_module(group DEPS ink_stroke)
 ink_module(deform DEPS ink_geom)
 ink_module(brush DEPS ink_stroke)
-# Level 2 for plants (dissertation 8.3.1): L-systems and the 3D turtle grow a tree's skeleton.
-ink_module(tree DEPS ink_anim ink_model)
 # Render data reads a drawing view of strokes, paper and tips: no document.
 ink_module(render DEPS ink_brush ink_stroke ink_geom)
 # Vector export (SVG of a frame, Lottie of the animation) reads a drawing view as rendering does,

@@ -31,9 +31,9 @@ ink_level_probe(editor_cannot_include_studio editor core/studio/studio.hpp fails
 # Export reads a drawing view and the camera's output, as rendering does: never the document.
 ink_level_probe(export_cannot_include_doc export core/doc/document.hpp fails)
 ink_level_probe(export_cannot_include_frame export core/frame/frame_evaluator.hpp fails)
-# Trees (level 2 for plants) sit on levels 1 and below, and nothing below them knows of them.
+# Trees (level 2 for plants) sit on levels 2 and below, and nothing below them knows of them.
 ink_level_probe(tree_cannot_include_doc tree core/doc/document.hpp fails)
-ink_level_probe(tree_cannot_include_rig tree core/rig/bone.hpp fails)
+ink_level_probe(tree_cannot_include_frame tree core/frame/frame_evaluator.hpp fails)
 ink_level_probe(model_cannot_include_tree model core/tree/lsystem.hpp fails)
 ink_level_probe(anim_cannot_include_tree anim core/tree/branch.hpp fails)
 # Controls: the same mechanism builds a legal include, so the failures above are the levels'.
@@ -45,3 +45,4 @@ ink_level_probe(rig_may_include_anim rig core/anim/scene.hpp builds)
 ink_level_probe(frame_may_include_group frame core/group/group_turns.hpp builds)
 ink_level_probe(editor_may_include_base editor core/base/result.hpp builds)
 ink_level_probe(tree_may_include_anim tree core/anim/projection.hpp builds)
+ink_level_probe(tree_may_include_rig tree core/rig/depth_order.hpp builds)

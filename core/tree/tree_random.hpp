@@ -29,4 +29,11 @@ class TreeRandom {
   std::uint64_t state_;
 };
 
+/// A generator for item `index` of a seeded set (a branch of a tree): its numbers depend only on
+/// the seed and the index, not on how many items come before it.
+inline TreeRandom randomAt(std::uint64_t seed, std::uint64_t index) {
+  TreeRandom mix(seed ^ (index * 0xD1B54A32D192ED03ull));
+  return TreeRandom(mix.next());
+}
+
 }  // namespace ink

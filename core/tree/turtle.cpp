@@ -66,6 +66,9 @@ Result<TreeSkeleton> interpret(const ModuleString& s, const TurtleDefaults& d, c
   if (!std::isfinite(d.step) || !std::isfinite(d.angle) || !std::isfinite(d.width) || !std::isfinite(d.taper))
     return refuse("the turtle's step, angle, width and taper must be finite numbers");
   TreeSkeleton tree;
+  std::size_t segments = 0;  // one pass to count the Fs: the branches are allocated once
+  for (const Module& m : s.modules) segments += m.symbol == 'F';
+  tree.branches.reserve(segments);
   std::vector<State> stack;
   State st;
   st.pose.frame = turtleStartFrame();

@@ -1,0 +1,41 @@
+#include "core/tree/branch_placement.hpp"
+
+#include <cmath>
+
+namespace ink {
+
+namespace {
+// Rotation by the angle taking (0, -1) to the unit direction (dx, dy), about `pivot`, then `to`.
+Affine2 turnOnto(double dx, double dy, Vec2 pivot, Vec2 to, double heightScale) {
+  // Columns: where the drawing's x and y axes go. -y goes to (dx, dy), so +y to (-dx, -dy), and
+  // +x (right of upright) to (-dy, dx), keeping the turn a rotation.
+  Affine2 m;
+  m.a = -dy;
+  m.b = dx;
+  m.c = -dx * heightScale;
+  m.d = -dy * heightScale;
+  m.t = {to.x - (m.a * pivot.x + m.c * pivot.y), to.y - (m.b * pivot.x + m.d * pivot.y)};
+  return m;
+}
+}  // namespace
+
+Affine2 alignBranch(Vec2 lowerMid, Vec2 upperMid) {
+  const double dx = upperMid.x - lowerMid.x, dy = upperMid.y - lowerMid.y;
+  const double n = std::hypot(dx, dy);
+  if (!(n > 0) || !std::isfinite(n)) return Affine2{};
+  // The inverse of turning (0, -1) onto the drawn direction: a rotation's inverse is its transpose.
+  const Affine2 r = turnOnto(dx / n, dy / n, {0, 0}, {0, 0}, 1);
+  Affine2 inv{r.a, r.c, r.b, r.d, {0, 0}};
+  inv.t = {lowerMid.x - (inv.a * lowerMid.x + inv.c * lowerMid.y), lowerMid.y - (inv.b * lowerMid.x + inv.d * lowerMid.y)};
+  return inv;
+}
+
+Affine2 placeAlignedBranch(Vec2 lowerMid, double height, Vec2 base, Vec2 tip) {
+  const double dx = tip.x - base.x, dy = tip.y - base.y;
+  const double length = std::hypot(dx, dy);
+  if (!(height > 0) || !std::isfinite(length) || !std::isfinite(height)) return turnOnto(0, -1, lowerMid, base, 0);
+  if (!(length > 0)) return turnOnto(0, -1, lowerMid, base, 0);
+  return turnOnto(dx / length, dy / length, lowerMid, base, length / height);
+}
+
+}  // namespace ink
