@@ -13,6 +13,7 @@
 
 #include "core/anim/rotation.hpp"
 #include "core/tree/branch_placement.hpp"
+#include "core/tree/branch_sides.hpp"
 #include "core/tree/grow.hpp"
 #include "core/tree/lsystem_reader.hpp"
 #include "core/tree/tree_assignment.hpp"
@@ -220,6 +221,93 @@ TEST(BranchPlacement, the_aligned_branch_spans_the_projected_base_to_tip_keeping
   const Affine2 flat = placeAlignedBranch(lowerMid, 50, {5, 5}, {5, 5});
   EXPECT_NEAR(flat({0, -50}).y, 5, 1e-12);
   EXPECT_NEAR(flat({4, 0}).x, 9, 1e-12);
+}
+
+}  // namespace
+}  // namespace ink
+
+namespace ink {
+namespace {
+
+double distance(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+// An aligned branch 100 px tall about x = 0, its sides a little wavy (control polygons).
+BranchSides wavySides() {
+  BranchSides s;
+  s.left = {{-9, 0}, {-11, -30}, {-6, -70}, {-7, -100}};
+  s.right = {{8, 0}, {10, -40}, {5, -60}, {6, -100}};
+  return s;
+}
+
+TEST(BranchSides, widths_by_age_turn_each_side_rigidly_to_the_foot_and_top_widths) {
+  BranchSides s = wavySides();
+  const BranchSides before = s;
+  setWidths(s, 0, 12, 6);  // w_l = 12 at the foot, w_(l-1) = 6 at the top
+  EXPECT_NEAR(s.lowerRight().x - s.lowerLeft().x, 12, 1e-9);
+  EXPECT_NEAR(s.upperRight().x - s.upperLeft().x, 6, 1e-9);
+  EXPECT_NEAR(s.lowerLeft().x, -6, 1e-9) << "about the midline";
+  EXPECT_LT(s.upperLeft().y, s.lowerLeft().y) << "still upright";
+  // Only turned and moved: every distance within a side is kept (the animator's shape).
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t j = i + 1; j < 4; ++j) {
+      EXPECT_NEAR(distance(s.left[i], s.left[j]), distance(before.left[i], before.left[j]), 1e-9);
+      EXPECT_NEAR(distance(s.right[i], s.right[j]), distance(before.right[i], before.right[j]), 1e-9);
+    }
+  // Younger branches are narrower: the same drawing at three ages.
+  double previousFoot = 1e9;
+  for (int age : {3, 2, 1}) {
+    BranchSides a = wavySides();
+    setWidths(a, 0, 2.0 * age + 2, 2.0 * age);
+    const double foot = a.lowerRight().x - a.lowerLeft().x;
+    EXPECT_LT(foot, previousFoot);
+    previousFoot = foot;
+  }
+}
+
+TEST(BranchSides, a_side_too_short_to_lean_that_far_leans_as_far_as_it_can) {
+  BranchSides s;
+  s.left = {{-1, 0}, {-1, -2}};
+  s.right = {{1, 0}, {1, -2}};
+  setWidths(s, 0, 40, 0);  // each top would come in by 20 px over a chord of 2
+  EXPECT_NEAR(s.upperLeft().x - s.lowerLeft().x, 2, 1e-9);
+  EXPECT_TRUE(std::isfinite(s.upperLeft().y));
+  BranchSides empty;
+  setWidths(empty, 0, 4, 2);  // nothing to do, nothing broken
+  EXPECT_TRUE(empty.left.empty());
+}
+
+TEST(BranchSides, one_child_joins_its_feet_to_the_parents_top) {
+  BranchSides parent = wavySides(), child = wavySides();
+  for (Vec2& p : child.left) p = {p.x + 3, p.y - 104};
+  for (Vec2& p : child.right) p = {p.x + 3, p.y - 104};
+  const Vec2 handleBefore = child.left[1], footBefore = child.left[0];
+  std::vector<BranchSides*> children = {&child};
+  connectToParent(parent, children);
+  EXPECT_EQ(child.lowerLeft().x, parent.upperLeft().x);
+  EXPECT_EQ(child.lowerLeft().y, parent.upperLeft().y);
+  EXPECT_EQ(child.lowerRight().x, parent.upperRight().x);
+  EXPECT_EQ(child.lowerRight().y, parent.upperRight().y);
+  EXPECT_NEAR(child.left[1].x - child.left[0].x, handleBefore.x - footBefore.x, 1e-12) << "the handle came along";
+  EXPECT_EQ(child.upperLeft().y, -204) << "the rest of the child stays";
+}
+
+TEST(BranchSides, of_several_children_the_outermost_on_screen_join_the_parents_outer_points) {
+  BranchSides parent = wavySides();
+  BranchSides a = wavySides(), b = wavySides(), c = wavySides();
+  const auto shift = [](BranchSides& s, double dx) {
+    for (Vec2& p : s.left) p = {p.x + dx, p.y - 100};
+    for (Vec2& p : s.right) p = {p.x + dx, p.y - 100};
+  };
+  shift(a, 20);   // right
+  shift(b, -25);  // left
+  shift(c, 0);    // middle
+  const BranchSides middleBefore = c;
+  std::vector<BranchSides*> children = {&a, &b, &c};
+  connectToParent(parent, children);
+  EXPECT_EQ(b.lowerLeft().x, parent.upperLeft().x) << "the leftmost child's lower-left";
+  EXPECT_EQ(a.lowerRight().x, parent.upperRight().x) << "the rightmost child's lower-right";
+  EXPECT_NE(b.lowerRight().x, parent.upperRight().x);
+  EXPECT_EQ(c, middleBefore) << "a child between them is left alone";
 }
 
 }  // namespace
