@@ -5,6 +5,9 @@
 #include "core/tree/derivation.hpp"
 #include "core/tree/lsystem_reader.hpp"
 #include "core/tree/tree_presets.hpp"
+#include "core/anim/rotation.hpp"
+#include "core/tree/grow.hpp"
+#include "core/tree/tree_draw_order.hpp"
 #include "core/tree/turtle.hpp"
 
 namespace {
@@ -40,6 +43,29 @@ static bench::Register grow("tree/derive_interpret", [](std::vector<bench::Figur
                  "the same per 100,000 modules (budget 20 ms native)"});
   out.push_back({"tree.derive", bench::median(derived) / 1000, "ms", "derive alone, median"});
   out.push_back({"tree.interpret", bench::median(interpreted) / 1000, "ms", "interpret alone (the turtle), median"});
+});
+
+// Per frame of a camera orbit, the parts of drawing a tree built so far: every branch seen by
+// the camera (projection, view angles) and the back-to-front order with hysteresis. The oak one
+// step deeper: 2,047 branches (the frame budget speaks of 2,000).
+static bench::Register frame("tree/frame_view_order", [](std::vector<bench::Figure>& out) {
+  DeriveOptions options;
+  options.depth = 11;
+  const TreeSkeleton tree = growSkeleton(treePreset("oak")->rules, options).value();
+  std::vector<BranchInView> seen;
+  std::vector<std::size_t> previous, order;
+  int degree = 0;
+  const auto runs = afterOneRun([&] {
+    Camera c;
+    c.orientation.yaw = degree++ % 360;
+    c.position = glm::dvec3(0, -250, 0) - 1500.0 * rotationOf(c.orientation)[2];
+    seeBranches(tree, {}, c, seen);
+    orderBranches(seen, previous, 2.0, order);
+    std::swap(previous, order);
+  }, 300, 50);
+  out.push_back({"tree.frame_view_order", bench::median(runs), "us",
+                 "seeing and ordering the " + std::to_string(tree.branches.size()) +
+                     " branches of the oak at depth 11, a frame of a 1-degree orbit, median"});
 });
 
 static bench::Register read("tree/read_rules", [](std::vector<bench::Figure>& out) {

@@ -38,4 +38,15 @@ Affine2 placeAlignedBranch(Vec2 lowerMid, double height, Vec2 base, Vec2 tip) {
   return turnOnto(dx / length, dy / length, lowerMid, base, length / height);
 }
 
+Affine2 placeFoliage(Vec2 lowerMid, double height, Vec2 base, Vec2 tip) {
+  Affine2 m = placeAlignedBranch(lowerMid, height, base, tip);
+  const double length = std::hypot(tip.x - base.x, tip.y - base.y);
+  const double s = height > 0 && std::isfinite(length) && std::isfinite(height) ? length / height : 0;
+  // The width scales as the height does: the horizontal column times s.
+  m.a *= s;
+  m.b *= s;
+  m.t = {base.x - (m.a * lowerMid.x + m.c * lowerMid.y), base.y - (m.b * lowerMid.x + m.d * lowerMid.y)};
+  return m;
+}
+
 }  // namespace ink

@@ -24,4 +24,9 @@ Affine2 alignBranch(Vec2 lowerMid, Vec2 upperMid);
 /// drawing's height to nothing, upright.
 Affine2 placeAlignedBranch(Vec2 lowerMid, double height, Vec2 base, Vec2 tip);
 
+/// DrawFoliage's step (dissertation 8.4.3, Listing 8.3): the foliage element's in-between scaled
+/// whole (its proportions kept) so its height is the branch's projected length, turned to the
+/// projected direction and placed with `lowerMid` on the projected base.
+Affine2 placeFoliage(Vec2 lowerMid, double height, Vec2 base, Vec2 tip);
+
 }  // namespace ink

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geom/cubic.hpp"
+
 namespace ink {
 
 namespace {
@@ -34,7 +36,62 @@ void moveFoot(std::vector<Vec2>& side, Vec2 to) {
   if (side.size() > 1) side[1] = {side[1].x + d.x, side[1].y + d.y};
 }
 
+// The parameter nearest `from` in [lo, hi] where the cubic's y is `y` (the cubic extended
+// past [0, 1] as the same polynomial); `from` itself when it never gets there.
+double tAtHeight(const Cubic& c, double y, double from, double lo, double hi) {
+  constexpr int kSteps = 64;
+  const auto f = [&](double t) { return c.at(t).y - y; };
+  double best = from, bestGap = 1e300;
+  const double step = (hi - lo) / kSteps;
+  for (int k = 0; k < kSteps; ++k) {
+    double a = lo + k * step, b = a + step;
+    double fa = f(a), fb = f(b);
+    if (fa == 0) b = a, fb = 0;
+    if ((fa > 0) == (fb > 0) && fb != 0) continue;
+    for (int i = 0; i < 60 && b - a > 1e-14; ++i) {  // bisection: robust where the curve turns
+      const double m = 0.5 * (a + b);
+      if ((f(m) > 0) == (fa > 0)) a = m, fa = f(m);
+      else b = m;
+    }
+    const double t = 0.5 * (a + b);
+    if (std::abs(t - from) < bestGap) best = t, bestGap = std::abs(t - from);
+  }
+  return best;
+}
+
+bool wholeCubics(const std::vector<Vec2>& side) { return side.size() >= 4 && (side.size() - 1) % 3 == 0; }
+
+Cubic segment(const std::vector<Vec2>& side, std::size_t first) {
+  return Cubic{{side[first], side[first + 1], side[first + 2], side[first + 3]}};
+}
+
+void put(std::vector<Vec2>& side, std::size_t first, const Cubic& c) {
+  for (int k = 0; k < 4; ++k) side[first + std::size_t(k)] = c.p[std::size_t(k)];
+}
+
+void slideFoot(std::vector<Vec2>& side, double y) {
+  const Cubic c = segment(side, 0);
+  put(side, 0, c.split(tAtHeight(c, y, 0, -1, 1)).second);
+}
+
+void slideTop(std::vector<Vec2>& side, double y) {
+  const std::size_t last = side.size() - 4;
+  const Cubic c = segment(side, last);
+  put(side, last, c.split(tAtHeight(c, y, 1, 0, 2)).first);
+}
+
 }  // namespace
+
+void flattenEnds(BranchSides& sides) {
+  if (!wholeCubics(sides.left) || !wholeCubics(sides.right)) return;
+  const double foot = 0.5 * (sides.lowerLeft().y + sides.lowerRight().y);
+  const double top = 0.5 * (sides.upperLeft().y + sides.upperRight().y);
+  if (!std::isfinite(foot) || !std::isfinite(top)) return;
+  slideFoot(sides.left, foot);
+  slideFoot(sides.right, foot);
+  slideTop(sides.left, top);
+  slideTop(sides.right, top);
+}
 
 void setWidths(BranchSides& sides, double midX, double lowerWidth, double upperWidth) {
   const double narrowing = 0.5 * (lowerWidth - upperWidth);  // how far each top comes in

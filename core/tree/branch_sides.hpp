@@ -17,6 +17,12 @@ struct BranchSides {
   bool operator==(const BranchSides&) const = default;
 };
 
+/// Flattens the foot and the top (after alignment): each side's end point slides along its own
+/// curve (its first or last cubic, extended past its end where the point must move outwards)
+/// to the height of the two ends' mean, so the foot and the top are level. Sides that are not
+/// whole cubic polygons (3k + 1 points, k >= 1) are left alone.
+void flattenEnds(BranchSides& sides);
+
 /// Widths by age on an aligned branch (its midline vertical at x = midX): each side curve is
 /// turned about Z and moved sideways, its shape kept, so the foot is `lowerWidth` wide and the
 /// top `upperWidth` (D_x of the lower and of the upper points). A side too short to lean that
