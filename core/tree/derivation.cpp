@@ -124,7 +124,8 @@ Result<ModuleString> derive(const LSystem& system, const DeriveOptions& options)
   if (!open) return open.refusal();
   const int depth = options.depth.value_or(system.depth);
   if (depth < 0 || depth > 100) return refuse("the depth is a whole number from 0 to 100");
-  if (options.moduleLimit == 0) return refuse("the module limit is at least 1");
+  if (options.moduleLimit == 0 || options.moduleLimit > kModuleLimitCeiling)
+    return refuse("the module limit is from 1 to " + withThousands(kModuleLimitCeiling));
   Deriver d(system, std::move(open).value(), options.seed);
   ModuleString current, next;
   d.write(system.axiom, current);

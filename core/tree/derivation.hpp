@@ -17,6 +17,8 @@ namespace ink {
 
 /// Default module limit: ten times the largest tree the studio draws at its frame budget.
 inline constexpr std::size_t kDefaultModuleLimit = 250'000;
+/// The highest limit a caller may ask for (about 100 MB of string).
+inline constexpr std::size_t kModuleLimitCeiling = 5'000'000;
 
 struct OpenValueSetting {
   std::string name;

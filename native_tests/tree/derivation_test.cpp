@@ -186,6 +186,14 @@ TEST(Derivation, a_string_past_the_module_limit_stops_with_a_message) {
   EXPECT_NE(derived("axiom: A\nA -> AA\n", o).find("step 4 of 4"), std::string::npos);
 }
 
+TEST(Derivation, an_absurd_module_limit_is_refused) {
+  DeriveOptions o;
+  o.moduleLimit = std::size_t(-1);
+  EXPECT_EQ(derived("axiom: A\n", o), "refused: the module limit is from 1 to 5,000,000");
+  o.moduleLimit = 0;
+  EXPECT_EQ(derived("axiom: A\n", o), "refused: the module limit is from 1 to 5,000,000");
+}
+
 TEST(Derivation, a_depth_out_of_range_is_refused) {
   DeriveOptions o;
   o.depth = 101;

@@ -134,7 +134,7 @@ TEST(TreeDrawOrder, in_a_camera_orbit_nothing_jumps_and_the_order_changes_only_w
   std::vector<std::size_t> previous, order;
   seeBranches(t, {}, orbit(0), before);
   orderBranches(before, {}, 2.0, previous);
-  std::vector<double> steps(t.branches.size() * 360, 0.0);
+  std::vector<double> steps(t.branches.size() * 360, 0.0), baseSteps(t.branches.size() * 360, 0.0);
   int swapsSeen = 0;
   for (int degree = 1; degree <= 360; ++degree) {
     seeBranches(t, {}, orbit(degree), now);
@@ -142,6 +142,8 @@ TEST(TreeDrawOrder, in_a_camera_orbit_nothing_jumps_and_the_order_changes_only_w
     for (std::size_t i = 0; i < now.size(); ++i) {
       const double step = std::hypot(now[i].tip.x - before[i].tip.x, now[i].tip.y - before[i].tip.y);
       steps[i * 360 + std::size_t(degree - 1)] = step;
+      baseSteps[i * 360 + std::size_t(degree - 1)] =
+          std::hypot(now[i].base.x - before[i].base.x, now[i].base.y - before[i].base.y);
     }
     // Any pair whose order flipped since last frame really crossed: the one now in front is
     // nearer than the one now behind.
@@ -158,13 +160,14 @@ TEST(TreeDrawOrder, in_a_camera_orbit_nothing_jumps_and_the_order_changes_only_w
     previous = order;
   }
   EXPECT_GT(swapsSeen, 0) << "an orbit does reorder branches";
-  // No popping: no tip steps more than 3x its own mean step over the orbit.
-  for (std::size_t i = 0; i < t.branches.size(); ++i) {
-    const double* s = &steps[i * 360];
-    const double mean = std::accumulate(s, s + 360, 0.0) / 360;
-    const double worst = *std::max_element(s, s + 360);
-    ASSERT_LE(worst, 3 * mean + 1e-9) << "branch " << i;
-  }
+  // No popping: no endpoint steps more than 3x its own mean step over the orbit.
+  for (const std::vector<double>* ends : {&steps, &baseSteps})
+    for (std::size_t i = 0; i < t.branches.size(); ++i) {
+      const double* s = &(*ends)[i * 360];
+      const double mean = std::accumulate(s, s + 360, 0.0) / 360;
+      const double worst = *std::max_element(s, s + 360);
+      ASSERT_LE(worst, 3 * mean + 1e-9) << "branch " << i << (ends == &steps ? " tip" : " base");
+    }
 }
 
 TEST(TreeDrawOrder, small_wobbles_around_equal_depths_never_flip_the_order) {
