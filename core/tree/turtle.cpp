@@ -5,7 +5,6 @@
 #include <string>
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 
 namespace ink {
 
@@ -20,9 +19,36 @@ struct State {
   bool startsAxis = false;  // a "[" since then: the next F starts a lateral axis
 };
 
+// Cosine and sine of the last few angles turned by: a tree turns by the same handful of
+// angles (its branching and divergence angles) tens of thousands of times.
+class TurnCache {
+ public:
+  void of(double degrees, double& c, double& s) {
+    for (int k = 0; k < kSize; ++k)
+      if (degrees_[k] == degrees) {
+        c = c_[k];
+        s = s_[k];
+        return;
+      }
+    c = std::cos(degrees * kRadian);
+    s = std::sin(degrees * kRadian);
+    degrees_[next_] = degrees;
+    c_[next_] = c;
+    s_[next_] = s;
+    next_ = (next_ + 1) % kSize;
+  }
+
+ private:
+  static constexpr int kSize = 8;
+  double degrees_[kSize] = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};  // NaN equals nothing
+  double c_[kSize] = {}, s_[kSize] = {};
+  int next_ = 0;
+};
+
 // Rotation of the frame about one of its own axes (0 H, 1 L, 2 U), right-handed, degrees.
-void turn(glm::dmat3& frame, int axis, double degrees) {
-  const double c = std::cos(degrees * kRadian), s = std::sin(degrees * kRadian);
+void turn(glm::dmat3& frame, int axis, double degrees, TurnCache& cache) {
+  double c, s;
+  cache.of(degrees, c, s);
   const int a = (axis + 1) % 3, b = (axis + 2) % 3;  // axis x takes a towards b
   const glm::dvec3 va = frame[a], vb = frame[b];
   frame[a] = c * va + s * vb;
@@ -41,8 +67,13 @@ void bend(glm::dmat3& frame, const Tropism& t) {
   const glm::dvec3 axis = glm::cross(frame[0], glm::dvec3(t.direction[0], t.direction[1], t.direction[2]));
   const double sine = glm::length(axis);
   if (sine < 1e-12) return;
-  const glm::dmat3 r(glm::rotate(glm::dmat4(1.0), t.strength * sine, axis / sine));
-  frame = r * frame;
+  // Rodrigues' rotation of each axis about k by the bending angle.
+  const glm::dvec3 k = axis / sine;
+  const double angle = t.strength * sine, c = std::cos(angle), s = std::sin(angle);
+  for (int i = 0; i < 3; ++i) {
+    const glm::dvec3 v = frame[i];
+    frame[i] = v * c + glm::cross(k, v) * s + k * (glm::dot(k, v) * (1 - c));
+  }
 }
 
 void level(glm::dmat3& frame) {
@@ -71,6 +102,7 @@ Result<TreeSkeleton> interpret(const ModuleString& s, const TurtleDefaults& d, c
   tree.branches.reserve(segments);
   std::vector<State> stack;
   State st;
+  TurnCache turns;
   st.pose.frame = turtleStartFrame();
   st.pose.width = d.width;
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -118,10 +150,10 @@ Result<TreeSkeleton> interpret(const ModuleString& s, const TurtleDefaults& d, c
         if (!std::isfinite(a)) return badValue(i, s, "its angle");
         const int axis = (sym == '+' || sym == '-') ? 2 : (sym == '&' || sym == '^') ? 1 : 0;
         const bool positive = sym == '+' || sym == '&' || sym == '\\';
-        turn(st.pose.frame, axis, positive ? a : -a);
+        turn(st.pose.frame, axis, positive ? a : -a, turns);
         break;
       }
-      case '|': turn(st.pose.frame, 2, 180); break;
+      case '|': turn(st.pose.frame, 2, 180, turns); break;
       case '$': level(st.pose.frame); break;
       case '!': {
         const double w = p.empty() ? st.pose.width * d.taper : p[0];
