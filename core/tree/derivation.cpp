@@ -42,7 +42,9 @@ struct Deriver {
 
   bool applies(const Rule& r, const ModuleString& in, std::size_t i) {
     if (!matcher.bind(r, in, i, ignored)) return false;
-    return !r.condition || evaluate(*r.condition, inputs()) != 0;  // NaN compares unequal: true
+    if (!r.condition) return true;
+    const double v = evaluate(*r.condition, inputs());
+    return v != 0 && v == v;  // not a number is false, as a failed comparison is
   }
 
   // The rule that rewrites module i (its parameters bound in the matcher), or -1.

@@ -204,6 +204,8 @@ TEST(Derivation, a_depth_out_of_range_is_refused) {
 
 TEST(Derivation, not_a_number_in_a_condition_or_probability_never_breaks_the_choice) {
   EXPECT_EQ(derived("axiom: A(0)\nA(x) : 0 / x > 1 -> B\nA(x) -> C\n"), "C");
+  EXPECT_EQ(derived("axiom: A(0)\nA(x) : 0 / x -> B\nA(x) -> C\n"), "C") << "a condition that is NaN is false";
+  EXPECT_EQ(derived("axiom: A(0)\nA(x) : 1 / x -> B\nA(x) -> C\n"), "B") << "infinity is not 0: true";
   EXPECT_EQ(derived("axiom: A(0)\nA(x) -> B : 0 / x\nA(x) -> C : 1\n"), "C");
 }
 
