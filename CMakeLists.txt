@@ -51,6 +51,9 @@ ink_module(model DEPS ink_stroke)
 ink_module(anim DEPS ink_model)
 # Level 2: skeletons, kinematics, drawing order by depth, and the rigged model's evaluation.
 ink_module(rig DEPS ink_anim ink_model)
+# Level 2 for plants (dissertation 8): L-systems and the 3D turtle grow a tree's skeleton; its
+# branches seen by the camera and ordered by depth as level 2 orders bones.
+ink_module(tree DEPS ink_rig ink_anim ink_model)
 # Level 3: point groups and their hierarchy, free-form deformation, brushes.
 ink_module(group DEPS ink_stroke)
 ink_module(deform DEPS ink_geom)
@@ -72,7 +75,7 @@ ink_module(studio DEPS ink_editor ink_io ink_frame ink_commands ink_export ink_r
 
 add_library(ink_core INTERFACE)
 target_link_libraries(ink_core INTERFACE ink_studio ink_editor ink_commands ink_io ink_export ink_render ink_frame ink_doc ink_brush
-  ink_deform ink_group ink_rig ink_anim ink_model ink_stroke ink_geom)
+  ink_deform ink_group ink_tree ink_rig ink_anim ink_model ink_stroke ink_geom)
 
 # Test suites (native_tests/<module>/ for each core module that has one, plus the shared
 # support/) and benchmark kernels (bench/): compiled by both builds below.

@@ -1,0 +1,113 @@
+#include "core/tree/branch_sides.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/geom/cubic.hpp"
+
+namespace ink {
+
+namespace {
+
+// Turns and moves a side rigidly so its first point lands at x = footX (keeping its y) and its
+// last point lies `lean` to the right of its first (negative: to the left), above it.
+void lean(std::vector<Vec2>& side, double footX, double lean) {
+  if (side.size() < 2) return;
+  const Vec2 foot = side.front();
+  const double vx = side.back().x - foot.x, vy = side.back().y - foot.y;
+  const double chord = std::hypot(vx, vy);
+  if (!(chord > 0) || !std::isfinite(chord)) return;
+  const double want = std::clamp(lean / chord, -1.0, 1.0);
+  // The chord's new angle: x component `want`, pointing up the screen (y < 0).
+  const double target = -std::acos(want);
+  const double turn = target - std::atan2(vy, vx);
+  const double c = std::cos(turn), s = std::sin(turn);
+  for (Vec2& p : side) {
+    const double x = p.x - foot.x, y = p.y - foot.y;
+    p = {footX + c * x - s * y, foot.y + s * x + c * y};
+  }
+}
+
+// Moves point 0 of a side to `to`, its handle (point 1) by the same offset.
+void moveFoot(std::vector<Vec2>& side, Vec2 to) {
+  if (side.empty()) return;
+  const Vec2 d{to.x - side[0].x, to.y - side[0].y};
+  side[0] = to;
+  if (side.size() > 1) side[1] = {side[1].x + d.x, side[1].y + d.y};
+}
+
+// The parameter nearest `from` in [lo, hi] where the cubic's y is `y` (the cubic extended
+// past [0, 1] as the same polynomial); `from` itself when it never gets there.
+double tAtHeight(const Cubic& c, double y, double from, double lo, double hi) {
+  constexpr int kSteps = 64;
+  const auto f = [&](double t) { return c.at(t).y - y; };
+  double best = from, bestGap = 1e300;
+  const double step = (hi - lo) / kSteps;
+  for (int k = 0; k < kSteps; ++k) {
+    double a = lo + k * step, b = a + step;
+    double fa = f(a), fb = f(b);
+    if (fa == 0) b = a, fb = 0;
+    if ((fa > 0) == (fb > 0) && fb != 0) continue;
+    for (int i = 0; i < 60 && b - a > 1e-14; ++i) {  // bisection: robust where the curve turns
+      const double m = 0.5 * (a + b);
+      if ((f(m) > 0) == (fa > 0)) a = m, fa = f(m);
+      else b = m;
+    }
+    const double t = 0.5 * (a + b);
+    if (std::abs(t - from) < bestGap) best = t, bestGap = std::abs(t - from);
+  }
+  return best;
+}
+
+bool wholeCubics(const std::vector<Vec2>& side) { return side.size() >= 4 && (side.size() - 1) % 3 == 0; }
+
+Cubic segment(const std::vector<Vec2>& side, std::size_t first) {
+  return Cubic{{side[first], side[first + 1], side[first + 2], side[first + 3]}};
+}
+
+void put(std::vector<Vec2>& side, std::size_t first, const Cubic& c) {
+  for (int k = 0; k < 4; ++k) side[first + std::size_t(k)] = c.p[std::size_t(k)];
+}
+
+void slideFoot(std::vector<Vec2>& side, double y) {
+  const Cubic c = segment(side, 0);
+  put(side, 0, c.split(tAtHeight(c, y, 0, -1, 1)).second);
+}
+
+void slideTop(std::vector<Vec2>& side, double y) {
+  const std::size_t last = side.size() - 4;
+  const Cubic c = segment(side, last);
+  put(side, last, c.split(tAtHeight(c, y, 1, 0, 2)).first);
+}
+
+}  // namespace
+
+void flattenEnds(BranchSides& sides) {
+  if (!wholeCubics(sides.left) || !wholeCubics(sides.right)) return;
+  const double foot = 0.5 * (sides.lowerLeft().y + sides.lowerRight().y);
+  const double top = 0.5 * (sides.upperLeft().y + sides.upperRight().y);
+  if (!std::isfinite(foot) || !std::isfinite(top)) return;
+  slideFoot(sides.left, foot);
+  slideFoot(sides.right, foot);
+  slideTop(sides.left, top);
+  slideTop(sides.right, top);
+}
+
+void setWidths(BranchSides& sides, double midX, double lowerWidth, double upperWidth) {
+  const double narrowing = 0.5 * (lowerWidth - upperWidth);  // how far each top comes in
+  lean(sides.left, midX - 0.5 * lowerWidth, narrowing);
+  lean(sides.right, midX + 0.5 * lowerWidth, -narrowing);
+}
+
+void connectToParent(const BranchSides& parent, std::vector<BranchSides*>& children) {
+  std::erase(children, nullptr);
+  std::erase_if(children, [](const BranchSides* c) { return c->left.empty() || c->right.empty(); });
+  if (children.empty() || parent.left.empty() || parent.right.empty()) return;
+  const auto footMid = [](const BranchSides* c) { return 0.5 * (c->lowerLeft().x + c->lowerRight().x); };
+  const auto [leftmost, rightmost] = std::minmax_element(
+      children.begin(), children.end(), [&](const BranchSides* a, const BranchSides* b) { return footMid(a) < footMid(b); });
+  moveFoot((*leftmost)->left, parent.upperLeft());
+  moveFoot((*rightmost)->right, parent.upperRight());
+}
+
+}  // namespace ink
