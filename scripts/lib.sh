@@ -90,6 +90,10 @@ build_wasm() {
     # emcmake's default emulator passes a flag node 20 rejects: name node itself.
     emcmake cmake -S "$ROOT" -B "$ROOT/build/wasm" -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_CROSSCOMPILING_EMULATOR=/usr/bin/node >/dev/null
+  else
+    # Configured again each time, as natively: a new native_tests/<module> folder is found by a
+    # glob that only configuring reads (the cache keeps Emscripten's toolchain).
+    cmake -S "$ROOT" -B "$ROOT/build/wasm" >/dev/null
   fi
   cmake --build "$ROOT/build/wasm" -j"$JOBS" "$@"
 }
