@@ -98,16 +98,21 @@ static bench::Register retessellate("render", [](std::vector<bench::Figure>& out
   out.push_back({"render.commit_stroke_10k", bench::median(append) / 1000.0, "ms", "document rebuild after appending one stroke to 10,000 (pen-up; median)"});
   out.push_back({"render.remove_last_10k", bench::median(remove) / 1000.0, "ms", "document rebuild after removing the last stroke (undo of a pen-up; median)"});
   // An edit in the middle of the drawing order: one stroke recoloured, or deleted.
-  Document recoloured = doc, erased = doc;
+  Document recoloured = doc, erased = doc, moved = doc;
   recoloured.strokes[5000].style.color = {0.8f, 0.1f, 0.1f, 1};
   erased.strokes.erase(erased.strokes.begin() + 5000);
+  for (Vec2& p : moved.strokes[5000].path.points) p += Vec2{3, 2};
+  std::vector<double> move;
   for (int k = 0; k < 10; ++k) {
     change.push_back(timeBuild(recoloured));
     timeBuild(doc);
     erase.push_back(timeBuild(erased));
     timeBuild(doc);
+    move.push_back(timeBuild(moved));
+    timeBuild(doc);
   }
   out.push_back({"render.change_middle_10k", bench::median(change) / 1000.0, "ms", "document rebuild after recolouring stroke 5,000 of 10,000 (median)"});
+  out.push_back({"render.move_middle_10k", bench::median(move) / 1000.0, "ms", "document rebuild after moving stroke 5,000 of 10,000 by (3, 2) px (median)"});
   out.push_back({"render.delete_middle_10k", bench::median(erase) / 1000.0, "ms", "document rebuild after deleting stroke 5,000 of 10,000 (median)"});
 
   // Zooming in past the bucket re-tessellates everything once.

@@ -4,6 +4,7 @@
 // frame in wasm; the page's side is measured in the browser). Compare with editor.* (the same
 // work without the studio).
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -170,7 +171,66 @@ void studioSnapshot(std::vector<bench::Figure>& out) {
                    "the snapshot after a frame stepped in the camera view (playhead and frame parts)"});
 }
 
+// One stroke in the middle of the 10,000-stroke sketch edited as the animator does it: tapped
+// with the select tool, then deleted (and the delete undone), recoloured, moved by the numeric
+// transform, or dragged. Each figure is the studio's whole work for it: the command (or pointer
+// batch), the frame's render data and the panels' revision (issue 19: <= 1 ms in wasm).
+void studioEdits(std::vector<bench::Figure>& out) {
+  Studio s;
+  (void)s.resize(1600, 1000, 1);
+  if (!s.openProject(bigProject()).ok()) return;
+  (void)s.setView(0, 0, 1, 0);
+  (void)s.setTool("select");
+  pageFrame(s, {});
+  // The middle stroke's first point, where the view shows it (zoom 1, no pan: CSS px = scene px).
+  const Vec2 at = s.document().strokes[5000].path.points.front();
+  auto tapAt = [&](Vec2 p) {
+    pageFrame(s, {double(pointer_record::Down), 0, 0, p.x, p.y, 0.5, 0, 0, 0});
+    pageFrame(s, {double(pointer_record::Up), 0, 0, p.x, p.y, 0.5, 0, 0, 40});
+  };
+  tapAt(at);
+  if (s.selectionCount() != 1) return;
+  const std::string id = s.selectedIds().front();
+  const std::size_t index = s.document().indexOf(id).value_or(0);
+  auto timed = [&](const std::function<void()>& edit) {
+    const double t0 = bench::nowMicros();
+    edit();
+    s.frame();
+    s.snapshotRevision();
+    return bench::nowMicros() - t0;
+  };
+  std::vector<double> deletes, undoes, recolours, moves;
+  for (int k = 0; k < 15; ++k) {
+    deletes.push_back(timed([&] { (void)s.deleteSelection(); }));
+    undoes.push_back(timed([&] { (void)s.undo(); }));
+    tapAt(at);
+    recolours.push_back(timed([&] { (void)s.setSelectionColour(0.1 * (k % 9), 0.2, 0.6, 1); }));
+    moves.push_back(timed([&] { (void)s.transformSelection(k % 2 ? -3 : 3, 2, 0, 1, 1); }));
+  }
+  // A drag of the selected stroke: one pointer event per frame, then the pen-up recording it.
+  std::vector<double> drags, drops;
+  Vec2 p = s.document().strokes[*s.document().indexOf(id)].path.points.front();
+  for (int trial = 0; trial < 5; ++trial) {
+    pageFrame(s, {double(pointer_record::Down), 0, 0, p.x, p.y, 0.5, 0, 0, 0});
+    for (int k = 1; k <= 30; ++k) {
+      const std::vector<double> rec = {double(pointer_record::Move), 0, 0, p.x + k, p.y + 0.5 * k, 0.5, 0, 0, 8.0 * k};
+      drags.push_back(timed([&] { (void)s.pointer(rec.data(), 1); }));
+    }
+    p += Vec2{30, 15};
+    const std::vector<double> up = {double(pointer_record::Up), 0, 0, p.x, p.y, 0.5, 0, 0, 250};
+    drops.push_back(timed([&] { (void)s.pointer(up.data(), 1); }));
+  }
+  const std::string where = " (stroke " + std::to_string(index) + " of 10,000; command, frame, panels' revision; median)";
+  out.push_back({"studio.edit.delete", bench::median(deletes), "us", "delete the selected stroke" + where});
+  out.push_back({"studio.edit.undo_delete", bench::median(undoes), "us", "undo of that delete" + where});
+  out.push_back({"studio.edit.recolour", bench::median(recolours), "us", "recolour the selected stroke" + where});
+  out.push_back({"studio.edit.move", bench::median(moves), "us", "move it by the numeric transform" + where});
+  out.push_back({"studio.edit.drag_frame", bench::median(drags), "us", "a frame of dragging it with the select tool" + where});
+  out.push_back({"studio.edit.drag_up", bench::median(drops), "us", "the pen-up ending that drag (recorded as one edit)" + where});
+}
+
 bench::Register r("studio", studioDrawing);
+bench::Register rEdits("studio.edits", studioEdits);
 bench::Register rSnapshot("studio.snapshot", studioSnapshot);
 
 }  // namespace
