@@ -20,6 +20,22 @@ void insertAt(std::vector<Stroke>& strokes, const std::vector<IndexedStroke>& li
   }
 }
 
+// Takes `out` out and puts `in` in, as removeAt then insertAt would; strokes replaced at their own
+// places (a recolour, a move) are assigned there, without shifting the strokes above them.
+void exchange(std::vector<Stroke>& strokes, const std::vector<IndexedStroke>& out, const std::vector<IndexedStroke>& in) {
+  bool inPlace = out.size() == in.size();
+  for (std::size_t k = 0; inPlace && k < out.size(); ++k) inPlace = out[k].index == in[k].index && out[k].index < strokes.size();
+  if (!inPlace) {
+    removeAt(strokes, out);
+    insertAt(strokes, in);
+    return;
+  }
+  for (std::size_t k = 0; k < in.size(); ++k) {
+    assert(strokes[in[k].index].id == out[k].stroke.id);
+    strokes[in[k].index] = in[k].stroke;
+  }
+}
+
 void setProps(Document& doc, const std::optional<DocumentProps>& props) {
   if (!props) return;
   doc.name = props->name;
@@ -38,10 +54,7 @@ void applyEdit(Document& doc, const Edit& edit) {
   bool madeOk = applySteps(doc.models, edit.stepsBefore);
   assert(madeOk);
   (void)madeOk;
-  if (std::vector<Stroke>* d = drawingOf(doc, edit.target)) {
-    removeAt(*d, edit.removed);
-    insertAt(*d, edit.added);
-  }
+  if (std::vector<Stroke>* d = drawingOf(doc, edit.target)) exchange(*d, edit.removed, edit.added);
   bool stepsOk = applySteps(doc.models, edit.modelSteps);
   assert(stepsOk);
   (void)stepsOk;
@@ -62,10 +75,7 @@ void revertEdit(Document& doc, const Edit& edit) {
   if (edit.timelineBefore) doc.timeline = *edit.timelineBefore;
   if (edit.sceneBefore) doc.scene = *edit.sceneBefore;
   revertSteps(doc.models, edit.modelSteps);
-  if (std::vector<Stroke>* d = drawingOf(doc, edit.target)) {
-    removeAt(*d, edit.added);
-    insertAt(*d, edit.removed);
-  }
+  if (std::vector<Stroke>* d = drawingOf(doc, edit.target)) exchange(*d, edit.added, edit.removed);
   revertSteps(doc.models, edit.stepsBefore);
   doc.nextId = edit.nextIdBefore;
 }

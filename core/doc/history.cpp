@@ -9,11 +9,20 @@ History::History(std::size_t depth) : depth_(std::max<std::size_t>(depth, 1)) {}
 void History::commit(Document& doc, Edit edit) {
   if (edit.empty() && edit.nextIdBefore == edit.nextIdAfter) return;
   applyEdit(doc, edit);
-  record(std::move(edit));
+  recordApplied(std::move(edit));
 }
 
 void History::record(Edit edit) {
-  ++revision_;
+  journal_.recorded(++revision_, edit);
+  push(std::move(edit));
+}
+
+void History::recordApplied(Edit edit) {
+  journal_.edit(++revision_, edit, false);
+  push(std::move(edit));
+}
+
+void History::push(Edit edit) {
   if (observer_) observer_(edit);
   redo_.clear();
   undo_.push_back(std::move(edit));
@@ -26,7 +35,7 @@ bool History::undo(Document& doc) {
   if (observer_) observer_(undo_.back());
   redo_.push_back(std::move(undo_.back()));
   undo_.pop_back();
-  ++revision_;
+  journal_.edit(++revision_, redo_.back(), true);
   return true;
 }
 
@@ -36,7 +45,7 @@ bool History::redo(Document& doc) {
   if (observer_) observer_(redo_.back());
   undo_.push_back(std::move(redo_.back()));
   redo_.pop_back();
-  ++revision_;
+  journal_.edit(++revision_, undo_.back(), false);
   return true;
 }
 
@@ -53,7 +62,7 @@ std::size_t History::bytes() const {
 void History::clear() {
   undo_.clear();
   redo_.clear();
-  ++revision_;
+  journal_.unknown(++revision_);
 }
 
 }  // namespace ink

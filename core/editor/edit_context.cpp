@@ -53,7 +53,7 @@ void EditContext::commitPlain(Edit e) {
   if (e.empty() && e.nextIdBefore == e.nextIdAfter) return;
   applyEdit(doc, e);
   adoptDraft(e);
-  history.record(std::move(e));
+  history.recordApplied(std::move(e));
 }
 
 const std::vector<StrokeExtent>& EditContext::extents() const {
@@ -114,7 +114,7 @@ void EditContext::commit(Edit e) {
   e.modelSteps.insert(e.modelSteps.end(), std::make_move_iterator(reconciled.begin()),
                       std::make_move_iterator(reconciled.end()));
   adoptDraft(e);
-  history.record(std::move(e));
+  history.recordApplied(std::move(e));
 }
 
 void EditContext::record(Edit e) {

@@ -34,6 +34,7 @@ void Editor::replaceDocument(Document doc) {
 }
 
 std::uint64_t Editor::documentRevision() const { return s_->ctx.history.revision(); }
+const History& Editor::history() const { return s_->ctx.history; }
 
 void Editor::observeSteps(std::function<void(const Edit&)> observer) { s_->ctx.history.observeSteps(std::move(observer)); }
 

@@ -30,6 +30,8 @@
 
 namespace ink {
 
+class History;
+
 /// The longest chain the Pose tool solves by IK (bones from the dragged one towards the root).
 inline constexpr std::size_t kMaxIkChainLength = 64;
 
@@ -80,6 +82,8 @@ class Editor {
   /// Bumped on every change to the document: strokes of any drawing, models, extremes,
   /// channels, parts, sorting order, scene and timeline (for render caches and autosave).
   std::uint64_t documentRevision() const;
+  /// The undo history, with its journal of what each revision did to the drawings' strokes.
+  const History& history() const;
   /// `observer(edit)` after every edit the document takes through the undo history (History::observeSteps).
   void observeSteps(std::function<void(const Edit&)> observer);
 

@@ -63,7 +63,7 @@ void EraserTool::sweep(EditContext& ctx, Vec2 from, Vec2 to) {
     changed = true;
   }
   if (!changed) return;
-  ctx.history.noteChange();
+  ctx.history.noteChange(pending_->target(), pending_->takeSteps());
   ctx.extentCache.advance(ctx.target, revision, ctx.history.revision());
 }
 

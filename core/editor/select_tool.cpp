@@ -46,13 +46,17 @@ void SelectTool::preview(EditContext& ctx, Vec2 to) {
   }
   if (!pending_ || !frameAtDown_) return;
   current_ = dragTransform(*frameAtDown_, hit_, downScene_, to);
+  const std::uint64_t revision = ctx.history.revision();
   for (std::size_t i : ctx.selectedIndices()) {
     const Stroke* original = pending_->original(ctx.drawing()[i].id);
     Stroke moved = transformed(original ? *original : ctx.drawing()[i], current_);
     pending_->replace(ctx.doc, i, {std::move(moved)});
+    ctx.extentCache.replaced(ctx.drawing(), i, 1);
   }
   ctx.pivot = current_(frameAtDown_->pivot);
-  ctx.history.noteChange();
+  // Said stroke by stroke, so the render data and the extents follow only the moved strokes.
+  ctx.history.noteChange(pending_->target(), pending_->takeSteps());
+  ctx.extentCache.advance(ctx.target, revision, ctx.history.revision());
 }
 
 void SelectTool::tap(EditContext& ctx) {
