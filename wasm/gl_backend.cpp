@@ -114,36 +114,51 @@ void GlBackend::resize(int devicePxW, int devicePxH) {
   emscripten_set_canvas_element_size(selector_.c_str(), width_, height_);
 }
 
-// Mesh::dirty*From say where the mesh changed since its previous generation: when exactly one
-// generation passed and the buffer is big enough, only the tail from there is sent.
+// Mesh::dirtyVertices / dirtyIndices say where the mesh changed since its previous generation:
+// when exactly one generation passed and the buffers are big enough, only those ranges are sent
+// (one stroke's data after an edit of one stroke), else everything.
 void GlBackend::upload(const Mesh& mesh, GpuMesh& gpu) {
   if (gpu.uploaded && gpu.generation == mesh.generation) return;
-  bool partial = gpu.uploaded && mesh.generation == gpu.generation + 1;
-  std::size_t vFrom = partial ? std::min(mesh.dirtyVertexFrom, gpu.vertexCount) : 0;
-  std::size_t iFrom = partial ? std::min(mesh.dirtyIndexFrom, gpu.indexCount) : 0;
+  const bool partial = gpu.uploaded && mesh.generation == gpu.generation + 1;
+  const std::size_t nv = mesh.vertices.size(), ni = mesh.indices.size();
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
-  const std::size_t nv = mesh.vertices.size(), ni = mesh.indices.size();
+  bool whole = !partial;
   // A buffer allocated anew is sent whole: reallocation loses the old contents.
   if (const BufferCapacity c = bufferCapacityFor(nv, gpu.vertexCapacity, 1024); c.reallocate) {
     gpu.vertexCapacity = c.capacity;
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(gpu.vertexCapacity * sizeof(InkVertex)), nullptr, GL_DYNAMIC_DRAW);
-    vFrom = 0;
+    whole = true;
   }
-  if (nv > vFrom)
-    glBufferSubData(GL_ARRAY_BUFFER, GLintptr(vFrom * sizeof(InkVertex)), GLsizeiptr((nv - vFrom) * sizeof(InkVertex)),
-                    mesh.vertices.data() + vFrom);
-  if (vFrom == 0) gpu.bounds.reset();
-  if (nv > vFrom) gpu.bounds.add(mesh.vertices.data() + vFrom, nv - vFrom);
+  auto sendVertices = [&](std::size_t first, std::size_t count) {
+    count = first < nv ? std::min(count, nv - first) : 0;
+    if (!count) return;
+    glBufferSubData(GL_ARRAY_BUFFER, GLintptr(first * sizeof(InkVertex)), GLsizeiptr(count * sizeof(InkVertex)),
+                    mesh.vertices.data() + first);
+    gpu.bounds.add(mesh.vertices.data() + first, count);
+  };
+  if (whole) {
+    gpu.bounds.reset();
+    sendVertices(0, nv);
+  } else {
+    for (const MeshRange& r : mesh.dirtyVertices) sendVertices(r.first, r.count);
+  }
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.ibo);
+  whole = !partial;
   if (const BufferCapacity c = bufferCapacityFor(ni, gpu.indexCapacity, 4096); c.reallocate) {
     gpu.indexCapacity = c.capacity;
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(gpu.indexCapacity * sizeof(std::uint32_t)), nullptr, GL_DYNAMIC_DRAW);
-    iFrom = 0;
+    whole = true;
   }
-  if (ni > iFrom)
-    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, GLintptr(iFrom * sizeof(std::uint32_t)),
-                    GLsizeiptr((ni - iFrom) * sizeof(std::uint32_t)), mesh.indices.data() + iFrom);
+  auto sendIndices = [&](std::size_t first, std::size_t count) {
+    count = first < ni ? std::min(count, ni - first) : 0;
+    if (!count) return;
+    glBufferSubData(GL_ELEMENT_ARRAY_BUFFER, GLintptr(first * sizeof(std::uint32_t)),
+                    GLsizeiptr(count * sizeof(std::uint32_t)), mesh.indices.data() + first);
+  };
+  if (whole) sendIndices(0, ni);
+  else
+    for (const MeshRange& r : mesh.dirtyIndices) sendIndices(r.first, r.count);
   gpu.vertexCount = nv;
   gpu.indexCount = ni;
   gpu.generation = mesh.generation;

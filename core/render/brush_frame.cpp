@@ -107,19 +107,16 @@ void BrushFrame::finish(RenderFrame& f) {
   dirty_ = false;
 }
 
-void BrushFrame::writeCommands(const DocumentMesh& mesh, RenderFrame& f) const {
+void BrushFrame::writeCommands(const DocumentMesh& mesh, std::size_t strokeCount, RenderFrame& f) const {
   f.commands.clear();
-  std::uint32_t runFrom = 0;
-  auto run = [&](std::uint32_t to) {
-    if (to > runFrom) f.commands.push_back({MeshId::Document, runFrom, to - runFrom});
-    runFrom = std::max(runFrom, to);
-  };
+  std::size_t runFrom = 0;
   for (std::size_t k = 0; k < documentBrushes_; ++k) {
     // The brush stroke's own fill (if closed and filled) is in its mesh run, under its paint.
-    run(mesh.indexEndOf(strokeOf_[k]));
+    mesh.appendRuns(runFrom, strokeOf_[k] + 1, f.commands);
+    runFrom = strokeOf_[k] + 1;
     f.commands.push_back({MeshId::Document, 0, 0, std::int32_t(k)});
   }
-  run(std::uint32_t(f.document.indices.size()));
+  mesh.appendRuns(runFrom, strokeCount, f.commands);
   if (!f.live.indices.empty()) f.commands.push_back({MeshId::Live, 0, std::uint32_t(f.live.indices.size())});
   if (f.brushes.size() > documentBrushes_)
     f.commands.push_back({MeshId::Live, 0, 0, std::int32_t(documentBrushes_)});

@@ -24,10 +24,11 @@ class BrushFrame {
   void updateLive(const Stroke* live, const TipImages& tips, RenderFrame& f);
   /// Bumps f.dabs' generation if the updates since the last finish changed any dab.
   void finish(RenderFrame& f);
-  /// f.commands: runs of the document mesh with its brush strokes between them, then the live
-  /// stroke's mesh and brush, then the overlay. Draw calls: at most 2 per brush stroke plus one
-  /// per mesh run, and the runs are at most the brush strokes + 1 (+ live + overlay).
-  void writeCommands(const DocumentMesh& mesh, RenderFrame& f) const;
+  /// f.commands: runs of the document mesh (of its `strokeCount` strokes) with its brush strokes
+  /// between them, then the live stroke's mesh and brush, then the overlay. Draw calls: at most 2
+  /// per brush stroke plus one per mesh run, and the runs are at most the brush strokes + the
+  /// mesh's own runs (+ live + overlay).
+  void writeCommands(const DocumentMesh& mesh, std::size_t strokeCount, RenderFrame& f) const;
   const DabRebuild& lastRebuild() const { return cache_.lastRebuild(); }
 
  private:

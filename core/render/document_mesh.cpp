@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <unordered_map>
 
+#include "core/render/mesh_writer.hpp"
+#include "core/render/stroke_key.hpp"
 #include "core/render/stroke_render.hpp"
 
 namespace ink {
@@ -14,173 +14,244 @@ namespace {
 // Measured on pen strokes (bench/render_bench.cpp) at the default tolerance, with headroom.
 constexpr std::size_t kVerticesPerSegmentEstimate = 20, kIndicesPerSegmentEstimate = 90;
 
-// The key of a stroke the view does not draw (a hidden curve): no render data.
-constexpr std::uint64_t kNothingDrawn = 0x6E6F7468696E6721ull;
-
-template <class T>
-void makeRoom(std::vector<T>& v, std::size_t extra) {
-  MeshWriter::grow(v, extra);
+// The places in `pending` (ascending) after the places [from, to) were taken out.
+void takeOut(std::vector<std::uint32_t>& pending, std::uint32_t from, std::uint32_t to) {
+  auto a = std::lower_bound(pending.begin(), pending.end(), from);
+  auto b = std::lower_bound(a, pending.end(), to);
+  for (auto k = b; k != pending.end(); ++k) *k -= to - from;
+  pending.erase(a, b);
 }
 
-// Replaces v[from, to) by `with`, moving the tail once.
-template <class T>
-void splice(std::vector<T>& v, std::size_t from, std::size_t to, const std::vector<T>& with) {
-  const std::size_t tail = v.size() - to, oldSize = v.size();
-  if (with.size() > to - from) {
-    makeRoom(v, with.size() - (to - from));
-    v.resize(oldSize + with.size() - (to - from));
-  }
-  if (tail) std::memmove(v.data() + from + with.size(), v.data() + to, tail * sizeof(T));
-  if (!with.empty()) std::memcpy(v.data() + from, with.data(), with.size() * sizeof(T));
-  v.resize(from + with.size() + tail);
+// The places in `pending` after `count` were put in at `at`, which are pending too.
+void putIn(std::vector<std::uint32_t>& pending, std::uint32_t at, std::uint32_t count) {
+  auto a = std::lower_bound(pending.begin(), pending.end(), at);
+  for (auto k = a; k != pending.end(); ++k) *k += count;
+  std::vector<std::uint32_t> in(count);
+  for (std::uint32_t k = 0; k < count; ++k) in[k] = at + k;
+  pending.insert(a, in.begin(), in.end());
 }
 
 }  // namespace
 
-// The key of each stroke's render data: its own content, plus (for fills) the closed strokes
-// that lie wholly inside it and cut holes. Only unfilled closed lines cut holes (the inside of an
-// O): a filled shape inside another is a shape of its own, over or under it by the drawing
-// order, so a part behind the body stays hidden and a fading shape does not show the paper.
-void DocumentMesh::computeKeys(std::span<const Stroke* const> strokes, double toleranceScene) {
-  const std::size_t n = strokes.size();
-  keys_.resize(n);
-  // Each stroke's path arrays lie apart in memory (between its samples): ask for the ones a few
-  // strokes ahead while hashing this one, so the cache misses overlap instead of queueing.
-  constexpr std::size_t kAhead = 6;
-  auto prefetch = [&](std::size_t i) {
-    if (!strokes[i]) return;
-    const StrokePath& p = strokes[i]->path;
-    for (const void* a : {static_cast<const void*>(p.points.data()), static_cast<const void*>(p.widths.data()),
-                          static_cast<const void*>(p.alphas.data())})
-      if (a) __builtin_prefetch(a);
-  };
-  for (std::size_t i = 0; i < std::min(n, kAhead); ++i) prefetch(i);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i + kAhead < n) prefetch(i + kAhead);
-    keys_[i] = strokes[i] ? strokeRenderKey(*strokes[i]) : kNothingDrawn;
-  }
-  holes_.clear();
-  closed_.clear();
-  for (std::size_t i = 0; i < n; ++i)
-    if (strokes[i] && strokes[i]->closed && strokes[i]->path.segmentCount() > 0) closed_.push_back(std::uint32_t(i));
-  if (closed_.size() < 2) return;
-  closedBounds_.assign(closed_.size(), {});
-  for (std::size_t c = 0; c < closed_.size(); ++c) {
-    const auto& pts = strokes[closed_[c]]->path.points;
-    for (std::size_t k = 0; k < pts.size(); ++k) {
-      closedBounds_[c].first.add(pts[k]);
-      if (k % 3 == 0) closedBounds_[c].second.add(pts[k]);
+void DocumentMesh::rebuild(std::span<const Stroke* const> strokes, const TessellationScale& scale, Mesh& mesh) {
+  keys_.compute(strokes, scale.toleranceScene());
+  stats_.keyed = strokes.size();
+  layout_.clear(mesh);
+  std::size_t segments = 0;
+  for (const Stroke* s : strokes)
+    if (s) segments += s->path.segmentCount() + 1;
+  // Flattening steps grow with the square root of the scale (Wang's formula).
+  const double perSegment = std::max(1.0, std::sqrt(scale.devicePxPerScenePx));
+  MeshWriter::grow(mesh.vertices, std::size_t(double(segments * kVerticesPerSegmentEstimate) * perSegment));
+  MeshWriter::grow(mesh.indices, std::size_t(double(segments * kIndicesPerSegmentEstimate) * perSegment));
+  // Straight into the mesh, one stroke after the other: no room, one run.
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    const std::size_t verticesBefore = mesh.vertices.size(), indicesBefore = mesh.indices.size();
+    const Stroke* s = strokes[i];
+    if (s) {
+      keys_.holesOf(i, holes_);
+      MeshWriter w{mesh.vertices, mesh.indices};
+      appendStroke(*s, holes_, scale, w, flat_);
+      ++stats_.tessellated;
     }
+    layout_.appendWritten(keys_.keys()[i], s && takesPartInFills(*s), verticesBefore, indicesBefore, mesh);
   }
-  for (std::size_t c = 0; c < closed_.size(); ++c) {
-    const Stroke& outer = *strokes[closed_[c]];
-    if (!drawsFill(outer)) continue;
-    bool ringMade = false;
-    for (std::size_t d = 0; d < closed_.size(); ++d) {
-      if (d == c || drawsFill(*strokes[closed_[d]]) || !closedBounds_[c].first.contains(closedBounds_[d].second))
-        continue;
-      if (!ringMade) {
-        centreRing(outer, toleranceScene, ring_, flat_);
-        ringMade = true;
-      }
-      const Stroke& inner = *strokes[closed_[d]];
-      if (liesInside(inner, ring_)) {
-        holes_.push_back({closed_[c], &inner});
-        keys_[closed_[c]] = mixKey(keys_[closed_[c]], strokeRenderKey(inner));
-      }
-    }
+  layout_.finish(mesh);
+}
+
+void DocumentMesh::setAside(std::vector<MeshSlot> slots) {
+  for (const MeshSlot& s : slots) {
+    if (!s.placed) continue;
+    poolByKey_.emplace(s.key, pool_.size());
+    pool_.push_back(s);
   }
 }
 
-void DocumentMesh::holesOf(std::size_t stroke, std::vector<const Stroke*>& out) const {
-  out.clear();
-  auto it = std::lower_bound(holes_.begin(), holes_.end(), std::uint32_t(stroke),
-                             [](const auto& h, std::uint32_t s) { return h.first < s; });
-  for (; it != holes_.end() && it->first == stroke; ++it) out.push_back(it->second);
+// The steps applied to the slots: taken out ones set aside, put in ones unplaced and pending.
+bool DocumentMesh::follow(std::span<const DrawingStep> steps, std::size_t strokeCount, Mesh& mesh) {
+  for (const DrawingStep& step : steps) {
+    const auto& out = step.removed;
+    for (std::size_t k = out.size(); k > 0;) {
+      // Back to front, a stretch of consecutive places at a time.
+      const std::size_t last = --k;
+      while (k > 0 && out[k - 1] + 1 == out[k]) --k;
+      if (k > 0 && out[k - 1] >= out[k]) return false;
+      const std::uint32_t from = out[k], to = out[last] + 1;
+      if (to > layout_.size()) return false;
+      setAside(layout_.take(from, to, poolIndices_, mesh));
+      takeOut(pending_, from, to);
+    }
+    const auto& in = step.added;
+    for (std::size_t k = 0; k < in.size();) {
+      const std::size_t first = k++;
+      while (k < in.size() && in[k - 1] + 1 == in[k]) ++k;
+      if (k < in.size() && in[k - 1] >= in[k]) return false;
+      const std::uint32_t at = in[first], count = std::uint32_t(k - first);
+      if (at > layout_.size()) return false;
+      layout_.insertUnplaced(at, count);
+      putIn(pending_, at, count);
+    }
+  }
+  return layout_.size() == strokeCount;
+}
+
+// Everything laid out anew, one stroke after the other, each stroke's data copied from its
+// slot when its key was there already (a frame of an animation, where most curves changed: as
+// fast as one pass can be, and no room left loose).
+void DocumentMesh::relayout(std::span<const Stroke* const> strokes, const TessellationScale& scale, Mesh& mesh) {
+  std::vector<MeshSlot> oldSlots;
+  oldSlots.reserve(layout_.size());
+  for (std::size_t i = 0; i < layout_.size(); ++i) oldSlots.push_back(layout_[i]);
+  std::unordered_map<std::uint64_t, std::size_t> byKey;
+  byKey.reserve(oldSlots.size());
+  for (std::size_t i = 0; i < oldSlots.size(); ++i)
+    if (oldSlots[i].placed) byKey.emplace(oldSlots[i].key, i);
+  std::vector<InkVertex> oldVertices;
+  std::vector<std::uint32_t> oldIndices;
+  oldVertices.swap(mesh.vertices);
+  oldIndices.swap(mesh.indices);
+  layout_.clear(mesh);
+  MeshWriter::grow(mesh.vertices, oldVertices.size());
+  MeshWriter::grow(mesh.indices, oldIndices.size());
+  const std::span<const std::uint64_t> keys = keys_.keys();
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    const std::size_t verticesBefore = mesh.vertices.size(), indicesBefore = mesh.indices.size();
+    const Stroke* s = strokes[i];
+    if (auto it = byKey.find(keys[i]); it != byKey.end()) {
+      const MeshSlot& was = oldSlots[it->second];
+      mesh.vertices.insert(mesh.vertices.end(), oldVertices.begin() + was.vFirst,
+                           oldVertices.begin() + was.vFirst + was.vCount);
+      const std::uint32_t shift = std::uint32_t(verticesBefore) - was.vFirst;
+      for (std::uint32_t k = 0; k < was.iCount; ++k) mesh.indices.push_back(oldIndices[was.iFirst + k] + shift);
+      ++(i < oldSlots.size() && oldSlots[i].key == keys[i] ? stats_.kept : stats_.copied);
+    } else if (s) {
+      keys_.holesOf(i, holes_);
+      MeshWriter w{mesh.vertices, mesh.indices};
+      appendStroke(*s, holes_, scale, w, flat_);
+      ++stats_.tessellated;
+    }
+    layout_.appendWritten(keys[i], s && takesPartInFills(*s), verticesBefore, indicesBefore, mesh);
+  }
+  layout_.finish(mesh);
+}
+
+// Every stroke keyed; the slots whose key differs are set aside and their strokes pending.
+// Returns false when so much changed that everything was laid out anew instead.
+bool DocumentMesh::realign(std::span<const Stroke* const> strokes, const TessellationScale& scale, Mesh& mesh) {
+  keys_.compute(strokes, scale.toleranceScene());
+  stats_.keyed = strokes.size();
+  const std::span<const std::uint64_t> keys = keys_.keys();
+  pending_.clear();
+  const std::size_t n = strokes.size(), old = layout_.size();
+  auto same = [&](std::size_t slot, std::size_t stroke) {
+    return layout_[slot].placed && layout_[slot].key == keys[stroke];
+  };
+  // Past this many strokes to place, one pass laying everything out costs less.
+  const std::size_t most = std::max<std::size_t>(64, n / 4);
+  if (old == n) {
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i < n && changed <= most; ++i) changed += !same(i, i);
+    if (changed > most) {
+      relayout(strokes, scale, mesh);
+      return false;
+    }
+    // Changed in place (a recolour, a move): each changed stretch alone.
+    for (std::size_t i = 0; i < n;) {
+      if (same(i, i)) {
+        ++i;
+        continue;
+      }
+      std::size_t j = i;
+      while (j < n && !same(j, j)) ++j;
+      setAside(layout_.unplace(i, j, poolIndices_, mesh));
+      for (std::size_t k = i; k < j; ++k) pending_.push_back(std::uint32_t(k));
+      i = j;
+    }
+    return true;
+  }
+  // Strokes taken out or put in: what lies between the unchanged head and tail is looked at.
+  std::size_t head = 0, tail = 0;
+  while (head < n && head < old && same(head, head)) ++head;
+  while (tail < n - head && tail < old - head && same(old - 1 - tail, n - 1 - tail)) ++tail;
+  if (n - tail - head > most) {
+    relayout(strokes, scale, mesh);
+    return false;
+  }
+  setAside(layout_.take(head, old - tail, poolIndices_, mesh));
+  layout_.insertUnplaced(head, n - tail - head);
+  for (std::size_t k = head; k < n - tail; ++k) pending_.push_back(std::uint32_t(k));
+  return true;
+}
+
+void DocumentMesh::placePending(std::span<const Stroke* const> strokes, const TessellationScale& scale, bool keyed,
+                                Mesh& mesh) {
+  poolUsed_.assign(pool_.size(), false);
+  for (std::size_t k = 0; k < pending_.size(); ++k) {
+    const std::size_t at = pending_[k];
+    const std::uint64_t key = keyed ? keys_.keys()[at] : pendingKeys_[k];
+    // A stroke only moved in drawing order (or not changed after all) keeps its vertices.
+    if (auto it = poolByKey_.find(key); it != poolByKey_.end()) {
+      const MeshSlot& was = pool_[it->second];
+      poolUsed_[it->second] = true;
+      poolByKey_.erase(it);
+      layout_.placeOn(at, was, std::span<const std::uint32_t>(poolIndices_).subspan(was.iFirst, was.iCount), mesh);
+      ++stats_.copied;
+      continue;
+    }
+    const Stroke* s = strokes[at];
+    vertices_.clear();
+    indices_.clear();
+    if (s) {
+      // Holes are known after keying everything; a stroke keyed alone takes part in no fill.
+      if (keyed) keys_.holesOf(at, holes_);
+      else holes_.clear();
+      MeshWriter w{vertices_, indices_};
+      appendStroke(*s, holes_, scale, w, flat_);
+      ++stats_.tessellated;
+    }
+    layout_.place(at, key, s && takesPartInFills(*s), vertices_, indices_, mesh);
+  }
+  for (std::size_t k = 0; k < pool_.size(); ++k)
+    if (!poolUsed_[k]) layout_.releaseVertices(pool_[k]);
 }
 
 bool DocumentMesh::update(std::span<const Stroke* const> strokes, const TessellationScale& scale,
-                          bool retessellateAll, Mesh& mesh) {
-  computeKeys(strokes, scale.toleranceScene());
+                          bool retessellateAll, std::optional<std::span<const DrawingStep>> steps, Mesh& mesh) {
   stats_ = {};
-  const std::size_t n = strokes.size(), old = retessellateAll ? 0 : entries_.size();
-  if (retessellateAll) {
-    entries_.clear();
-    mesh.clear();
+  pending_.clear();
+  pool_.clear();
+  poolIndices_.clear();
+  poolByKey_.clear();
+  if (retessellateAll || layout_.size() == 0) {
+    if (!retessellateAll && strokes.empty()) return false;
+    rebuild(strokes, scale, mesh);
+    return true;
   }
-  // Unchanged head and tail of the drawing order; only what lies between is looked at.
-  std::size_t head = 0, tail = 0;
-  while (head < n && head < old && entries_[head].key == keys_[head]) ++head;
-  while (tail < n - head && tail < old - head && entries_[old - 1 - tail].key == keys_[n - 1 - tail]) ++tail;
-  if (!retessellateAll && head == n && old == n) return false;
-
-  const std::size_t vFrom = head < old ? entries_[head].vFirst : mesh.vertices.size();
-  const std::size_t iFrom = head < old ? entries_[head].iFirst : mesh.indices.size();
-  const std::size_t vTo = tail ? entries_[old - tail].vFirst : mesh.vertices.size();
-  const std::size_t iTo = tail ? entries_[old - tail].iFirst : mesh.indices.size();
-  // Strokes of the old middle that reappear (moved in drawing order) are copied, not
-  // re-tessellated.
-  std::unordered_map<std::uint64_t, std::size_t> reusable;
-  for (std::size_t k = head; k < old - tail; ++k) reusable.emplace(entries_[k].key, k);
-  // Appending (pen-up), or tessellating everything, writes straight into the mesh.
-  const bool direct = vFrom == vTo && iFrom == iTo && tail == 0;
-  std::vector<InkVertex>& outV = direct ? mesh.vertices : midVertices_;
-  std::vector<std::uint32_t>& outI = direct ? mesh.indices : midIndices_;
-  if (!direct) {
-    outV.clear();
-    outI.clear();
-  }
-  const std::uint32_t base = direct ? 0 : std::uint32_t(vFrom), indexBase = direct ? 0 : std::uint32_t(iFrom);
-  if (retessellateAll) {
-    std::size_t segments = 0;
-    for (const Stroke* s : strokes)
-      if (s) segments += s->path.segmentCount() + 1;
-    // Flattening steps grow with the square root of the scale (Wang's formula).
-    double perSegment = std::max(1.0, std::sqrt(scale.devicePxPerScenePx));
-    makeRoom(outV, std::size_t(double(segments * kVerticesPerSegmentEstimate) * perSegment));
-    makeRoom(outI, std::size_t(double(segments * kIndicesPerSegmentEstimate) * perSegment));
-  }
-  std::vector<Entry> middle;
-  middle.reserve(n - tail - head);
-  for (std::size_t i = head; i < n - tail; ++i) {
-    Entry e{keys_[i], base + std::uint32_t(outV.size()), 0, indexBase + std::uint32_t(outI.size()), 0};
-    auto found = reusable.find(keys_[i]);
-    if (found != reusable.end()) {
-      const Entry& was = entries_[found->second];
-      outV.insert(outV.end(), mesh.vertices.begin() + was.vFirst, mesh.vertices.begin() + was.vFirst + was.vCount);
-      makeRoom(outI, was.iCount);
-      for (std::uint32_t k = 0; k < was.iCount; ++k) outI.push_back(mesh.indices[was.iFirst + k] - was.vFirst + e.vFirst);
-      ++stats_.copied;
-    } else if (strokes[i]) {
-      holesOf(i, strokeHoles_);
-      MeshWriter w{outV, outI, base};
-      appendStroke(*strokes[i], strokeHoles_, scale, w, flat_);
-      ++stats_.tessellated;
+  bool keyed = true;
+  if (steps && follow(*steps, strokes.size(), mesh)) {
+    // Only the strokes put in are keyed, unless one of them, or one taken out, takes part in
+    // fills: a fill's key holds its holes', so then everything is keyed again.
+    keyed = false;
+    bool fills = false;
+    for (const MeshSlot& s : pool_) fills = fills || s.closed;
+    pendingKeys_.resize(pending_.size());
+    for (std::size_t k = 0; k < pending_.size(); ++k) {
+      const Stroke* s = strokes[pending_[k]];
+      pendingKeys_[k] = s ? strokeRenderKey(*s) : kNothingDrawn;
+      fills = fills || (s && takesPartInFills(*s));
     }
-    e.vCount = base + std::uint32_t(outV.size()) - e.vFirst;
-    e.iCount = indexBase + std::uint32_t(outI.size()) - e.iFirst;
-    middle.push_back(e);
-  }
-  stats_.kept = head + tail;
-
-  if (!direct) {
-    // The tail's vertices move by the change in the middle's size; its indices follow them.
-    const std::uint32_t vShift = std::uint32_t(vFrom + outV.size() - vTo);
-    const std::uint32_t iShift = std::uint32_t(iFrom + outI.size() - iTo);
-    splice(mesh.vertices, vFrom, vTo, outV);
-    splice(mesh.indices, iFrom, iTo, outI);
-    if (vShift != 0)
-      for (std::size_t k = iFrom + outI.size(); k < mesh.indices.size(); ++k) mesh.indices[k] += vShift;
-    for (std::size_t k = old - tail; k < old; ++k) {
-      entries_[k].vFirst += vShift;
-      entries_[k].iFirst += iShift;
+    stats_.keyed = pending_.size();
+    if (fills) {
+      if (!realign(strokes, scale, mesh)) return true;
+      keyed = true;
     }
+  } else if (!realign(strokes, scale, mesh)) {
+    return true;
   }
-  entries_.erase(entries_.begin() + std::ptrdiff_t(head), entries_.begin() + std::ptrdiff_t(old - tail));
-  entries_.insert(entries_.begin() + std::ptrdiff_t(head), middle.begin(), middle.end());
-  ++mesh.generation;
-  mesh.dirtyVertexFrom = vFrom;
-  mesh.dirtyIndexFrom = iFrom;
+  if (pending_.empty() && pool_.empty()) return false;
+  placePending(strokes, scale, keyed, mesh);
+  layout_.finish(mesh);
+  stats_.kept = strokes.size() - pending_.size();
   return true;
 }
 

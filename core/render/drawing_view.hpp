@@ -9,6 +9,7 @@
 #include <span>
 
 #include "core/brush/brush_tip.hpp"
+#include "core/render/drawing_changes.hpp"
 #include "core/stroke/stroke.hpp"
 
 namespace ink {
@@ -46,6 +47,9 @@ struct DrawingView {
   /// Changes whenever the tips may have (the document's revision, say): the tips are compared
   /// (ids and PNG bytes) only then, not on every new view of the same project.
   std::uint64_t tipsRevision = 0;
+  /// How `strokes` came from those of earlier views (of this revision's maker), if it says:
+  /// render caches then look only at the strokes that changed. Null: anything may have.
+  const DrawingChanges* changes = nullptr;
 };
 
 }  // namespace ink

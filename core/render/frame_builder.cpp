@@ -52,12 +52,6 @@ const Stroke* shownAs(const Stroke& s, float hiddenOpacity, std::vector<Stroke>&
   return &f;
 }
 
-void markAllDirty(Mesh& m) {
-  ++m.generation;
-  m.dirtyVertexFrom = 0;
-  m.dirtyIndexFrom = 0;
-}
-
 }  // namespace
 
 struct FrameBuilder::Cache {
@@ -100,7 +94,7 @@ void FrameBuilder::Cache::buildLive(const Stroke* live, double scale) {
     if (mesh.vertices.empty() && mesh.indices.empty() && liveKey == 0) return;
     mesh.clear();
     liveKey = 0;
-    markAllDirty(mesh);
+    mesh.markAllDirty();
     return;
   }
   std::uint64_t key = mixKey(strokeRenderKey(*live), 1);
@@ -110,7 +104,7 @@ void FrameBuilder::Cache::buildLive(const Stroke* live, double scale) {
   mesh.clear();
   MeshWriter w{mesh.vertices, mesh.indices};
   appendStroke(*live, {}, TessellationScale{scale, kFlattenToleranceDevicePx}, w, flat);
-  markAllDirty(mesh);
+  mesh.markAllDirty();
 }
 
 void FrameBuilder::Cache::buildOverlay(const Overlay& o, const View& v) {
@@ -123,7 +117,7 @@ void FrameBuilder::Cache::buildOverlay(const Overlay& o, const View& v) {
   mesh.clear();
   MeshWriter w{mesh.vertices, mesh.indices};
   appendOverlay(o, v, w);
-  markAllDirty(mesh);
+  mesh.markAllDirty();
 }
 
 FrameBuilder::FrameBuilder() : c_(std::make_unique<Cache>()) {}
@@ -144,9 +138,12 @@ const RenderFrame& FrameBuilder::build(const DrawingView& drawing, const Stroke*
   if (rezoom) c.tessScale = scale;
   const bool newDrawing = !c.haveDocument || drawing.revision != c.revision;
   if (rezoom || newDrawing) {
-    // The view's strokes are looked at only now: between builds they may move.
+    // The view's strokes are looked at only now: between builds they may move. The view may say
+    // how they came from those of the last build, if it was of the same maker's views.
+    std::optional<std::span<const DrawingStep>> steps;
+    if (c.haveDocument && drawing.changes) steps = drawing.changes->since(c.revision);
     c.resolve(drawing);
-    c.document.update(c.shown, TessellationScale{c.tessScale, kFlattenToleranceDevicePx}, rezoom, f.document);
+    c.document.update(c.shown, TessellationScale{c.tessScale, kFlattenToleranceDevicePx}, rezoom, steps, f.document);
     c.haveDocument = true;
     c.revision = drawing.revision;
   }
@@ -167,7 +164,7 @@ const RenderFrame& FrameBuilder::build(const DrawingView& drawing, const Stroke*
 
   // Solid strokes are one batch in drawing order; each paint or air brush stroke splits the
   // batch where it lies, so draw calls grow with brush strokes only, never with dabs.
-  c.brushes.writeCommands(c.document, f);
+  c.brushes.writeCommands(c.document, c.shown.size(), f);
   return f;
 }
 

@@ -33,14 +33,33 @@ struct InkVertex {
 static_assert(sizeof(InkVertex) == 28);
 inline constexpr float kNoEdge = -1.0f;
 
+/// A run of elements of a mesh's vertex or index array: [first, first + count).
+struct MeshRange {
+  std::size_t first = 0, count = 0;
+  std::size_t end() const { return first + count; }
+  bool operator==(const MeshRange&) const = default;
+};
+
 /// A growable mesh with a change counter, so the backend re-uploads only what changed.
+///
+/// Not every index need draw: the document mesh keeps room after each stroke's triangles for it
+/// to change into, filled with degenerate triangles (all three indices 0, which cover nothing),
+/// and vertices no index refers to (core/render/mesh_layout.hpp).
 struct Mesh {
   std::vector<InkVertex> vertices;
   std::vector<std::uint32_t> indices;  // triangles
   std::uint64_t generation = 0;        // bumped on every change
-  std::size_t dirtyVertexFrom = 0;     // first vertex / index changed since the last upload
-  std::size_t dirtyIndexFrom = 0;
+  /// Where the arrays differ from the previous generation (ascending, apart): a backend holding
+  /// that generation sends only these. Elements past the previous generation's sizes that no
+  /// range covers are referred to by no index.
+  std::vector<MeshRange> dirtyVertices, dirtyIndices;
   void clear() { vertices.clear(); indices.clear(); }
+  /// A new generation that differs everywhere.
+  void markAllDirty() {
+    ++generation;
+    dirtyVertices.assign(1, {0, vertices.size()});
+    dirtyIndices.assign(1, {0, indices.size()});
+  }
 };
 
 enum class MeshId : std::uint8_t { Document = 0, Live = 1, Overlay = 2 };

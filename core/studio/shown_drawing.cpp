@@ -16,6 +16,8 @@ const DrawingView& ShownDrawing::update(const Document& doc, const ShownState& s
     key.extremeCurves = state.extremeCurves.data();
     key.extremeCount = state.extremeCurves.size();
   }
+  const bool inDocument = state.shown == Shown::Sketch || state.shown == Shown::Extreme;
+  if (inDocument) key.drawing = state.drawing;
   if (state.shown == Shown::Inbetween) key.sliders = state.sliders;
   if (state.shown == Shown::Camera) {
     key.frame = state.frame;
@@ -24,6 +26,11 @@ const DrawingView& ShownDrawing::update(const Document& doc, const ShownState& s
   // The paper colour and the tips are part of the document: its revision covers them.
   if (haveKey_ && key == key_) return view_;
   const double start = nowMs();
+  // The same drawing of the document, some revisions on: the history may say how its strokes
+  // changed, so the render caches follow those strokes alone.
+  std::optional<std::vector<DrawingStep>> steps;
+  if (haveKey_ && inDocument && state.history && key_.shown == key.shown && key_.drawing == key.drawing)
+    steps = state.history->drawingSteps(key.drawing, key_.documentRevision, key.documentRevision);
   key_ = std::move(key);
   haveKey_ = true;
   view_ = DrawingView{};
@@ -31,6 +38,9 @@ const DrawingView& ShownDrawing::update(const Document& doc, const ShownState& s
   view_.tips = doc.tips;
   view_.revision = ++revision_;
   view_.tipsRevision = state.documentRevision;
+  if (steps) changes_.add(view_.revision, *steps);
+  else changes_.reset(view_.revision);
+  view_.changes = &changes_;
   switch (state.shown) {
     case Shown::Sketch:
       view_.strokes = StrokeRuns(doc.strokes);

@@ -12,6 +12,7 @@
 
 #include "core/frame/frame_evaluator.hpp"
 #include "core/doc/document.hpp"
+#include "core/doc/history.hpp"
 #include "core/model/inbetween_cache.hpp"
 #include "core/render/drawing_view.hpp"
 #include "core/studio/playhead.hpp"
@@ -28,6 +29,8 @@ struct ShownState {
   std::uint64_t documentRevision = 0;
   const Model* model = nullptr;             // Extreme, Inbetween: the selected model
   std::span<const Stroke> extremeCurves;    // Extreme: the extreme's curves, hidden ones too
+  DrawingRef drawing;                       // Sketch, Extreme: the drawing shown
+  const History* history = nullptr;         // says how that drawing changed between revisions
   std::vector<double> sliders;              // Inbetween: the model's slider values
   double frame = 0;                         // Camera
   OnionSettings onion;                      // Camera
@@ -58,6 +61,7 @@ class ShownDrawing {
     Shown shown = Shown::Sketch;
     std::uint64_t documentRevision = 0;
     std::string modelId;
+    DrawingRef drawing;
     const Stroke* extremeCurves = nullptr;
     std::size_t extremeCount = 0;
     std::vector<double> sliders;
@@ -69,6 +73,7 @@ class ShownDrawing {
   void showCameraFrame(const Document& doc, std::uint64_t documentRevision, double frame, const OnionSettings& onion);
 
   DrawingView view_;
+  DrawingChanges changes_;  // how the sketch layer or the extreme shown came from its earlier views
   Key key_;
   bool haveKey_ = false;
   std::uint64_t revision_ = 0;

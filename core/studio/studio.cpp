@@ -53,6 +53,8 @@ const DrawingView& Studio::drawingShown() {
   const DocumentModel* m = model(selected_);
   state.model = m;
   if (state.shown == Shown::Extreme) state.extremeCurves = editor_.targetCurves();
+  if (state.shown == Shown::Extreme) state.drawing = editor_.target();
+  state.history = &editor_.history();
   if (state.shown == Shown::Inbetween && m) state.sliders = sliders_.valuesOf(*m);
   if (state.shown == Shown::Camera) {
     state.frame = playhead_.frame();

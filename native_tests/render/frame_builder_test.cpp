@@ -22,6 +22,26 @@ Document documentOf(int strokes) {
   return d;
 }
 
+std::size_t countOf(const std::vector<MeshRange>& ranges) {
+  std::size_t n = 0;
+  for (const MeshRange& r : ranges) n += r.count;
+  return n;
+}
+
+bool allFrom(const std::vector<MeshRange>& ranges, std::size_t first) {
+  for (const MeshRange& r : ranges)
+    if (r.first < first) return false;
+  return true;
+}
+
+// Vertices of `s` drawn on its own.
+std::size_t verticesOfAlone(const Stroke& s) {
+  Document one;
+  one.strokes.push_back(s);
+  FrameBuilder alone;
+  return alone.build(drawingOf(one, 1), nullptr, Overlay{}, View{}).document.vertices.size();
+}
+
 TEST(FrameBuilder, draw_calls_do_not_grow_with_the_number_of_strokes) {
   Overlay overlay;
   overlay.handles.push_back({{5, 5}});
@@ -54,8 +74,9 @@ TEST(FrameBuilder, appending_a_stroke_dirties_only_the_tail) {
   d.strokes.push_back(test::strokeOf(test::curvePath({500, 500}, 6)));
   fb.build(drawingOf(d, 2), nullptr, Overlay{}, View{});
   EXPECT_EQ(f.document.generation, generation + 1);
-  EXPECT_EQ(f.document.dirtyVertexFrom, before.size());
-  EXPECT_EQ(f.document.dirtyIndexFrom, indicesBefore);
+  EXPECT_TRUE(allFrom(f.document.dirtyVertices, before.size()));
+  EXPECT_TRUE(allFrom(f.document.dirtyIndices, indicesBefore));
+  EXPECT_EQ(countOf(f.document.dirtyVertices), verticesOfAlone(d.strokes.back()));
   ASSERT_GT(f.document.vertices.size(), before.size());
   EXPECT_EQ(0, std::memcmp(before.data(), f.document.vertices.data(), before.size() * sizeof(InkVertex)));
 }
@@ -100,11 +121,22 @@ TEST(FrameBuilder, zoom_beyond_the_bucket_retessellates) {
   v.zoom = 4;
   fb.build(drawingOf(d, 1), nullptr, Overlay{}, v);
   EXPECT_EQ(f.document.generation, g + 1);
-  EXPECT_EQ(f.document.dirtyVertexFrom, 0u);
+  EXPECT_EQ(f.document.dirtyVertices, (std::vector<MeshRange>{{0, f.document.vertices.size()}}));
   EXPECT_GT(f.document.vertices.size(), coarse);  // finer flattening up close
   v.zoom = 1;
   fb.build(drawingOf(d, 1), nullptr, Overlay{}, v);
   EXPECT_EQ(f.document.vertices.size(), coarse);
+}
+
+// `f`'s document draws exactly what a fresh build of `d` draws: the same triangles, vertex for
+// vertex, in the same order (wherever they lie in the arrays).
+void expectSameAsFreshBuild(const RenderFrame& f, const Document& d) {
+  FrameBuilder fresh;
+  const RenderFrame& g = fresh.build(drawingOf(d, 1), nullptr, Overlay{}, f.view);
+  const std::vector<InkVertex> drawn = test::drawnTriangles(f, MeshId::Document);
+  const std::vector<InkVertex> expected = test::drawnTriangles(g, MeshId::Document);
+  ASSERT_EQ(drawn.size(), expected.size());
+  EXPECT_EQ(0, std::memcmp(drawn.data(), expected.data(), drawn.size() * sizeof(InkVertex)));
 }
 
 TEST(FrameBuilder, deleting_a_stroke_matches_a_fresh_build) {
@@ -116,26 +148,16 @@ TEST(FrameBuilder, deleting_a_stroke_matches_a_fresh_build) {
     FrameBuilder prefix;
     Document head = d;
     head.strokes.resize(12);
-    firstChanged = prefix.build(drawingOf(head, 1), nullptr, Overlay{}, View{}).document.vertices.size();
+    firstChanged = prefix.build(drawingOf(head, 1), nullptr, Overlay{}, View{}).document.indices.size();
   }
   d.strokes.erase(d.strokes.begin() + 12);
   std::swap(d.strokes[20], d.strokes[25]);
   incremental.build(drawingOf(d, 2), nullptr, Overlay{}, View{});
-  FrameBuilder fresh;
-  const RenderFrame& g = fresh.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
-  EXPECT_EQ(f.document.dirtyVertexFrom, firstChanged);
-  ASSERT_EQ(f.document.vertices.size(), g.document.vertices.size());
-  EXPECT_EQ(0, std::memcmp(f.document.vertices.data(), g.document.vertices.data(), g.document.vertices.size() * sizeof(InkVertex)));
-  EXPECT_EQ(f.document.indices, g.document.indices);
-}
-
-// The render data of `f`'s document equals a fresh build of `d`, byte for byte.
-void expectSameAsFreshBuild(const RenderFrame& f, const Document& d) {
-  FrameBuilder fresh;
-  const RenderFrame& g = fresh.build(drawingOf(d, 1), nullptr, Overlay{}, f.view);
-  ASSERT_EQ(f.document.vertices.size(), g.document.vertices.size());
-  EXPECT_EQ(0, std::memcmp(f.document.vertices.data(), g.document.vertices.data(), g.document.vertices.size() * sizeof(InkVertex)));
-  EXPECT_EQ(f.document.indices, g.document.indices);
+  // Nothing tessellated, no vertex moved: the strokes after the deleted one keep their data.
+  EXPECT_EQ(incremental.lastDocumentRebuild().tessellated, 0u);
+  EXPECT_TRUE(f.document.dirtyVertices.empty());
+  EXPECT_TRUE(allFrom(f.document.dirtyIndices, firstChanged));
+  expectSameAsFreshBuild(f, d);
 }
 
 TEST(FrameBuilder, pen_up_tessellates_only_the_new_stroke) {
@@ -162,12 +184,14 @@ TEST(FrameBuilder, changing_a_stroke_in_the_middle_tessellates_only_that_stroke)
     head.strokes.resize(40);
     firstChanged = prefix.build(drawingOf(head, 1), nullptr, Overlay{}, View{}).document.vertices.size();
   }
-  // Wider: more vertices, so everything after it moves.
+  // Wider: more vertices and triangles, yet nothing else moves: only its own data is written.
   d.strokes[40].path = test::curvePath({0, 0}, 30);
   fb.build(drawingOf(d, 2), nullptr, Overlay{}, View{});
   EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 1u);
   EXPECT_EQ(fb.lastDocumentRebuild().kept, 99u);
-  EXPECT_EQ(f.document.dirtyVertexFrom, firstChanged);
+  EXPECT_EQ(countOf(f.document.dirtyVertices), verticesOfAlone(d.strokes[40]));
+  EXPECT_LT(countOf(f.document.dirtyIndices), f.document.indices.size() / 10);
+  EXPECT_TRUE(allFrom(f.document.dirtyVertices, firstChanged));
   expectSameAsFreshBuild(f, d);
   // Recoloured in place: same sizes, nothing moves.
   d.strokes[70].style.color = {0.2f, 0.6f, 0.1f, 0.5f};
@@ -209,7 +233,7 @@ TEST(FrameBuilder, undoing_a_pen_up_removes_only_the_tail) {
   EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 0u);
   EXPECT_EQ(f.document.vertices.size(), vertices);
   EXPECT_EQ(f.document.indices.size(), indices);
-  EXPECT_EQ(f.document.dirtyVertexFrom, vertices);
+  EXPECT_TRUE(allFrom(f.document.dirtyIndices, indices));
   expectSameAsFreshBuild(f, d);
 }
 
@@ -225,7 +249,7 @@ TEST(FrameBuilder, a_filled_stroke_has_holes_where_closed_strokes_lie_inside) {
   inner.closed = true;  // closed but unfilled: it still cuts the hole
   d.strokes.push_back(inner);
   fb.build(drawingOf(d, 2), nullptr, Overlay{}, View{});
-  EXPECT_EQ(f.document.dirtyVertexFrom, 0u);  // the outer fill changed too
+  EXPECT_EQ(fb.lastDocumentRebuild().tessellated, 2u);  // the outer fill changed too
   EXPECT_NEAR(test::areaOfColour(f.document.vertices, f.document.indices, redPacked), 10000.0 - 1600.0, 1e-3);
   // An open stroke inside cuts nothing.
   d.strokes[1].closed = false;

@@ -45,6 +45,23 @@ inline StrokePath dotPath(Vec2 at, float width) {
   return p;
 }
 
+/// The triangles the frame's commands draw from `mesh`, in drawing order, three vertices each
+/// (degenerate ones, all three indices alike, left out): what the GPU draws, however the
+/// mesh's arrays are laid out.
+inline std::vector<InkVertex> drawnTriangles(const RenderFrame& f, MeshId mesh) {
+  const Mesh& m = mesh == MeshId::Document ? f.document : mesh == MeshId::Live ? f.live : f.overlay;
+  std::vector<InkVertex> out;
+  for (const DrawCommand& c : f.commands) {
+    if (c.isBrush() || c.mesh != mesh) continue;
+    for (std::size_t k = c.firstIndex; k + 2 < std::size_t(c.firstIndex) + c.indexCount; k += 3) {
+      const std::uint32_t a = m.indices[k], b = m.indices[k + 1], d = m.indices[k + 2];
+      if (a == b && b == d) continue;
+      out.insert(out.end(), {m.vertices[a], m.vertices[b], m.vertices[d]});
+    }
+  }
+  return out;
+}
+
 inline Stroke strokeOf(StrokePath path, Rgba colour = {0, 0, 0, 1}) {
   Stroke s;
   s.path = std::move(path);

@@ -6,6 +6,7 @@
 #include "core/render/view_transform.hpp"
 #include "core/studio/output_framing.hpp"
 #include "core/studio/studio.hpp"
+#include "native_tests/render/render_fixtures.hpp"
 #include "studio_script.hpp"
 
 namespace ink {
@@ -13,6 +14,11 @@ namespace {
 
 // The field's centre on the canvas, CSS px.
 Vec2 fieldCentreOnCanvas(const View& v) { return kFieldCentre * v.zoom + Vec2{v.panX, v.panY}; }
+
+std::vector<unsigned char> bytesOf(const std::vector<InkVertex>& v) {
+  return std::vector<unsigned char>(reinterpret_cast<const unsigned char*>(v.data()),
+                                    reinterpret_cast<const unsigned char*>(v.data() + v.size()));
+}
 
 struct House : ::testing::Test {
   Studio s;
@@ -124,14 +130,14 @@ TEST_F(House, an_output_frame_is_the_output_size_with_the_field_filling_it) {
 TEST_F(House, output_frames_depend_on_the_frame_number_alone_and_leave_the_paper_as_it_was) {
   s.goToFrame(7);
   const std::uint64_t revision = s.documentRevision();
-  auto indicesAt = [&](double frame) {
+  auto drawnAt = [&](double frame) {
     Result<const RenderFrame*> f = s.outputFrame(frame);
     EXPECT_TRUE(f.ok());
-    return f.value()->document.vertices.size();
+    return bytesOf(test::drawnTriangles(*f.value(), MeshId::Document));
   };
-  const std::size_t at30 = indicesAt(30);
-  for (double frame : {0.0, 29.0, 31.0, 71.0}) indicesAt(frame);
-  EXPECT_EQ(indicesAt(30), at30);
+  const std::vector<unsigned char> at30 = drawnAt(30);
+  for (double frame : {0.0, 29.0, 31.0, 71.0}) drawnAt(frame);
+  EXPECT_EQ(drawnAt(30), at30);
   EXPECT_EQ(s.currentFrame(), 7);
   EXPECT_EQ(s.documentRevision(), revision);
 }
@@ -139,12 +145,11 @@ TEST_F(House, output_frames_depend_on_the_frame_number_alone_and_leave_the_paper
 // A rigged model keeps its parts' drawing order from frame to frame while playing; an output
 // frame is drawn as when the project is opened at it, whatever was rendered before.
 TEST(RiggedOutput, a_frame_rendered_after_its_predecessors_is_the_frame_rendered_alone) {
+  // What the frame draws (wherever its render data lies in the arrays).
   auto vertices = [](Studio& s, double frame) {
     Result<const RenderFrame*> f = s.outputFrame(frame);
     EXPECT_TRUE(f.ok()) << f.error();
-    const std::vector<InkVertex>& v = f.value()->document.vertices;
-    return std::vector<unsigned char>(reinterpret_cast<const unsigned char*>(v.data()),
-                                      reinterpret_cast<const unsigned char*>(v.data() + v.size()));
+    return bytesOf(test::drawnTriangles(*f.value(), MeshId::Document));
   };
   Studio walked, alone;
   ASSERT_TRUE(walked.openProject(test::exampleText("hand")).ok());
