@@ -164,6 +164,16 @@ void EditContext::setSelection(std::vector<std::string> ids) {
     if (s.visible && wanted.count(s.id)) selection.push_back(s.id);
 }
 
+void EditContext::selectOne(std::size_t index) {
+  pivot.reset();
+  selection.clear();
+  selectedAt.clear();
+  const std::vector<Stroke>& d = drawing();
+  if (index >= d.size() || !d[index].visible) return;
+  selection.push_back(d[index].id);
+  selectedAt.push_back(index);
+}
+
 const PointPick& EditContext::pick() const {
   if (!(pickTarget == target)) {
     pickTarget = target;

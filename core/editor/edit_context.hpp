@@ -100,6 +100,9 @@ struct EditContext {
   /// Selection ids that still exist, as indices in the target drawing's order.
   std::vector<std::size_t> selectedIndices() const;
   void setSelection(std::vector<std::string> ids);
+  /// Selects the stroke at `index` of the target alone (a tap found it there), if visible:
+  /// nothing in the drawing is searched.
+  void selectOne(std::size_t index);
   /// The point pick of the target (empty if it was made on another drawing), its points
   /// checked against the target's curves (stale ones dropped).
   const PointPick& pick() const;

@@ -16,7 +16,7 @@ void SelectTool::down(EditContext& ctx, const PointerEvent& e) {
   if (hit_.part != FramePart::None) return;
   // Pressing on an unselected stroke selects it, ready to be dragged along.
   if (auto i = strokeAt(ctx.drawing(), ctx.extents(), e.scene, ctx.cssToScene(kTapSlackCss))) {
-    ctx.setSelection({ctx.drawing()[*i].id});
+    ctx.selectOne(*i);
     frameAtDown_ = selectionFrame(ctx.drawing(), ctx.selectedIndices(), ctx.pivot, k);
     if (frameAtDown_) hit_ = {FramePart::Inside, -1};
   }
@@ -61,7 +61,7 @@ void SelectTool::preview(EditContext& ctx, Vec2 to) {
 
 void SelectTool::tap(EditContext& ctx) {
   auto i = strokeAt(ctx.drawing(), ctx.extents(), downScene_, ctx.cssToScene(kTapSlackCss));
-  if (i) ctx.setSelection({ctx.drawing()[*i].id});
+  if (i) ctx.selectOne(*i);
   else if (hit_.part == FramePart::None) ctx.setSelection({});
 }
 
