@@ -152,7 +152,12 @@ OversketchSearch::OversketchSearch(const std::vector<Stroke>& strokes, const std
     if (!x.box.grown(reach).contains(penDown)) continue;
     const Stroke& s = strokes[i];
     if (!s.visible || s.samples.size() < 2 || !sameInk(s.style, style)) continue;
-    candidates_.push_back({&s, i, x, reach, Polyline(s.samples), SegmentGrid(s.samples, 2.0 * reach)});
+    Candidate c{&s, i, x, reach, Polyline(s.samples), SegmentGrid(s.samples, 2.0 * reach)};
+    // Both kinds need N's first sample, the pen-down, within reach of S (an extension within
+    // reach of an end, which is on S): a stroke farther off never matches this stroke, so it is
+    // not looked at again while it is drawn.
+    if (c.grid.nearestWithin(c.line, penDown, reach).distance > reach) continue;
+    candidates_.push_back(std::move(c));
   }
 }
 
