@@ -7,9 +7,9 @@
 
 #include "bench/big_sketch.hpp"
 #include "bench/harness.hpp"
+#include "bench/told_view.hpp"
 #include "core/editor/editor.hpp"
 #include "core/render/frame_builder.hpp"
-#include "native_tests/support/drawing_of.hpp"
 #include "native_tests/support/corpus.hpp"
 
 namespace {
@@ -21,7 +21,9 @@ void frameWhileDrawing(std::vector<bench::Figure>& out) {
   Editor ed;
   ed.replaceDocument(bench::bigSketch(bench::fittedShapes()));
   FrameBuilder fb;
-  fb.build(drawingOf(ed.document(), ed.documentRevision()), nullptr, ed.overlay(), ed.view());
+  // Views as the studio makes them: they say which strokes an edit changed.
+  bench::ToldView told;
+  fb.build(told.of(ed), nullptr, ed.overlay(), ed.view());
 
   // A 2,000-sample stroke drawn over the middle of the sheet, 4 samples per frame.
   std::vector<Sample> stroke = test::longStroke(2000, 11);
@@ -38,7 +40,7 @@ void frameWhileDrawing(std::vector<bench::Figure>& out) {
     ed.pointer(rec.data(), rec.size() / pointer_record::kSize);
     const Stroke* live = ed.liveStroke();
     double t1 = bench::nowMicros();
-    fb.build(drawingOf(ed.document(), ed.documentRevision()), live, ed.overlay(), ed.view());
+    fb.build(told.of(ed), live, ed.overlay(), ed.view());
     double t2 = bench::nowMicros();
     frameEdit.push_back(t1 - t0);
     frameAll.push_back(t2 - t0);
@@ -50,7 +52,7 @@ void frameWhileDrawing(std::vector<bench::Figure>& out) {
   for (int trial = 0; trial < 7; ++trial) {
     if (trial > 0) {
       ed.undo();
-      fb.build(drawingOf(ed.document(), ed.documentRevision()), nullptr, ed.overlay(), ed.view());
+      fb.build(told.of(ed), nullptr, ed.overlay(), ed.view());
       for (std::size_t i = 0; i < stroke.size(); i += 4) {
         rec.clear();
         for (std::size_t k = i; k < std::min(stroke.size(), i + 4); ++k) {
@@ -60,13 +62,13 @@ void frameWhileDrawing(std::vector<bench::Figure>& out) {
         }
         ed.pointer(rec.data(), rec.size() / pointer_record::kSize);
       }
-      fb.build(drawingOf(ed.document(), ed.documentRevision()), ed.liveStroke(), ed.overlay(), ed.view());
+      fb.build(told.of(ed), ed.liveStroke(), ed.overlay(), ed.view());
     }
     rec = {double(pointer_record::Up), 1.0, 0.0, last.x + 2500, last.y + 2500, 0.5, 0, 0, last.time + 4};
     double t0 = bench::nowMicros();
     ed.pointer(rec.data(), 1);
     upEdits.push_back(bench::nowMicros() - t0);
-    fb.build(drawingOf(ed.document(), ed.documentRevision()), nullptr, ed.overlay(), ed.view());
+    fb.build(told.of(ed), nullptr, ed.overlay(), ed.view());
     ups.push_back(bench::nowMicros() - t0);
   }
   double upEdit = bench::median(upEdits), up = bench::median(ups);

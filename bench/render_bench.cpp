@@ -115,6 +115,44 @@ static bench::Register retessellate("render", [](std::vector<bench::Figure>& out
   out.push_back({"render.move_middle_10k", bench::median(move) / 1000.0, "ms", "document rebuild after moving stroke 5,000 of 10,000 by (3, 2) px (median)"});
   out.push_back({"render.delete_middle_10k", bench::median(erase) / 1000.0, "ms", "document rebuild after deleting stroke 5,000 of 10,000 (median)"});
 
+  // The same edits told how the strokes changed, as the studio's views tell it (DrawingChanges
+  // from the history's journal): only the strokes named are read.
+  DrawingChanges changes;
+  std::uint64_t told = 1;
+  changes.reset(told);
+  FrameBuilder tb;
+  auto toldView = [&](const Document& d) {
+    DrawingView v = drawingOf(d, told);
+    v.changes = &changes;
+    return v;
+  };
+  tb.build(toldView(doc), nullptr, overlay, view);
+  auto timeTold = [&](const Document& d, DrawingStep step) {
+    changes.add(++told, std::span<const DrawingStep>(&step, 1));
+    double t0 = bench::nowMicros();
+    tb.build(toldView(d), nullptr, overlay, view);
+    return bench::nowMicros() - t0;
+  };
+  std::vector<double> tAppend, tRemove, tChange, tErase, tUndoErase, tMove;
+  for (int k = 0; k < 15; ++k) {
+    tAppend.push_back(timeTold(grown, {{}, {10000}}));
+    tRemove.push_back(timeTold(doc, {{10000}, {}}));
+    tChange.push_back(timeTold(recoloured, replacedAt(5000, 1)));
+    timeTold(doc, replacedAt(5000, 1));
+    tErase.push_back(timeTold(erased, {{5000}, {}}));
+    tUndoErase.push_back(timeTold(doc, {{}, {5000}}));
+    tMove.push_back(timeTold(moved, replacedAt(5000, 1)));
+    timeTold(doc, replacedAt(5000, 1));
+  }
+  const std::size_t toldCalls = tb.frame().commands.size();
+  out.push_back({"render.told.commit_stroke_10k", bench::median(tAppend) / 1000.0, "ms", "document rebuild after appending one stroke to 10,000, told so (median)"});
+  out.push_back({"render.told.remove_last_10k", bench::median(tRemove) / 1000.0, "ms", "removing the last stroke (undo of a pen-up), told so (median)"});
+  out.push_back({"render.told.change_middle_10k", bench::median(tChange) / 1000.0, "ms", "recolouring stroke 5,000 of 10,000, told so (median)"});
+  out.push_back({"render.told.move_middle_10k", bench::median(tMove) / 1000.0, "ms", "moving stroke 5,000 of 10,000 by (3, 2) px, told so (median)"});
+  out.push_back({"render.told.delete_middle_10k", bench::median(tErase) / 1000.0, "ms", "deleting stroke 5,000 of 10,000, told so (median)"});
+  out.push_back({"render.told.undo_delete_middle_10k", bench::median(tUndoErase) / 1000.0, "ms", "putting it back (undo of the delete), told so (median)"});
+  out.push_back({"render.told.draw_calls", double(toldCalls), "count", "draw calls of the document after those 120 edits"});
+
   // Zooming in past the bucket re-tessellates everything once.
   View zoomed = view;
   zoomed.zoom = 4;
