@@ -168,13 +168,30 @@ OversketchSearch& OversketchSearch::operator=(OversketchSearch&&) noexcept = def
 std::optional<OversketchMatch> OversketchSearch::match(const std::vector<Sample>& drawn) const {
   if (drawn.size() < 2 || candidates_.empty()) return std::nullopt;
   const double k = scenePerCss_;
-  const Polyline n(drawn);
+  // The stroke being drawn grows by a few samples a batch: its polyline is measured on from
+  // where the last batch left it, when it is the same stroke (same vector, same samples so far).
+  const bool grown = drawn_ && &drawn_->samples() == &drawn && drawn_->size() <= drawn.size() && drawn_->size() > 0 &&
+                     drawn[drawn_->size() - 1].x == drawnLast_.x && drawn[drawn_->size() - 1].y == drawnLast_.y;
+  if (grown) drawn_->extend();
+  else drawn_ = std::make_unique<Polyline>(drawn);
+  drawnLast_ = Vec2{drawn.back().x, drawn.back().y};
+  const Polyline& n = *drawn_;
   if (!(n.length() > 0) || !std::isfinite(n.length())) return std::nullopt;
-  const std::vector<Probe> probes = probesAlong(n);
+  // Probed only when a rule needs them: replacing needs N's last sample within reach too (the
+  // last probe), so most strokes near the pen-down are passed over on that alone.
+  std::vector<Probe> probes;
+  auto probed = [&]() -> const std::vector<Probe>& {
+    if (probes.empty()) probes = probesAlong(n);
+    return probes;
+  };
+  const Vec2 last{drawn.back().x, drawn.back().y};
   for (const Candidate& c : candidates_) {
     const Stroke& s = *c.stroke;
-    if (liesInside(s, c.line, c.extent, probes, k)) continue;
-    std::optional<OversketchMatch> m = replaceMatch(s, c.line, c.grid, n, probes, c.reach, k);
+    if (s.closed && glm::length(c.extent.box.size()) <= kSmallClosedCss * k && liesInside(s, c.line, c.extent, probed(), k))
+      continue;
+    std::optional<OversketchMatch> m;
+    if (c.grid.nearestWithin(c.line, last, c.reach).distance <= c.reach)
+      m = replaceMatch(s, c.line, c.grid, n, probed(), c.reach, k);
     if (!m) m = extendMatch(s, c.line, n, c.reach, k);
     if (!m) continue;
     m->strokeIndex = c.index;

@@ -36,6 +36,7 @@
 // on average off S's ink, i.e. farther than half S's width from its centre line): a pupil
 // drawn in an eye is always its own stroke; a correction of the eye's outline crosses or
 // follows its line. Alt at pen-down or the Oversketch toggle off draws a plain stroke.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +46,8 @@
 #include "core/geom/vec2.hpp"
 
 namespace ink {
+
+class Polyline;
 
 enum class OversketchKind { Replace, ExtendEnd, ExtendStart };
 
@@ -87,6 +90,8 @@ class OversketchSearch {
   struct Candidate;
   std::vector<Candidate> candidates_;  // topmost first
   double scenePerCss_ = 1;
+  mutable std::unique_ptr<Polyline> drawn_;  // the stroke being drawn, measured so far
+  mutable Vec2 drawnLast_{0, 0};             // its last sample when last measured
 };
 
 /// One search for one stroke: OversketchSearch from its first sample, then match.

@@ -5,12 +5,14 @@
 
 namespace ink {
 
-Polyline::Polyline(const std::vector<Sample>& samples) : samples_(samples) {
-  arc_.reserve(samples.size());
-  double acc = 0;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
+Polyline::Polyline(const std::vector<Sample>& samples) : samples_(samples) { extend(); }
+
+void Polyline::extend() {
+  arc_.reserve(samples_.size());
+  double acc = arc_.empty() ? 0.0 : arc_.back();
+  for (std::size_t i = arc_.size(); i < samples_.size(); ++i) {
     if (i > 0)
-      acc += glm::distance(Vec2{samples[i].x, samples[i].y}, Vec2{samples[i - 1].x, samples[i - 1].y});
+      acc += glm::distance(Vec2{samples_[i].x, samples_[i].y}, Vec2{samples_[i - 1].x, samples_[i - 1].y});
     arc_.push_back(acc);
   }
 }

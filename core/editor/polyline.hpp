@@ -12,6 +12,10 @@ namespace ink {
 class Polyline {
  public:
   explicit Polyline(const std::vector<Sample>& samples);
+  /// Measures the samples appended to the vector since (it is only ever appended to, as a
+  /// stroke being drawn): the same arcs as measuring it whole, for the new samples' cost.
+  void extend();
+  const std::vector<Sample>& samples() const { return samples_; }
 
   struct Projection {
     double arc = 0;       // arc length from the first sample to the nearest point
