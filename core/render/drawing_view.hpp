@@ -47,8 +47,9 @@ struct DrawingView {
   /// Changes whenever the tips may have (the document's revision, say): the tips are compared
   /// (ids and PNG bytes) only then, not on every new view of the same project.
   std::uint64_t tipsRevision = 0;
-  /// How `strokes` came from those of earlier views (of this revision's maker), if it says:
-  /// render caches then look only at the strokes that changed. Null: anything may have.
+  /// How `strokes` came from those of the earlier views of the same maker (whose revisions these
+  /// are), if it says: a render cache that built the maker's last views then looks only at the
+  /// strokes that changed. Null: anything may have.
   const DrawingChanges* changes = nullptr;
 };
 

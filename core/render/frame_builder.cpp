@@ -59,6 +59,7 @@ struct FrameBuilder::Cache {
   DocumentMesh document;
   bool haveDocument = false;
   std::uint64_t revision = 0;
+  const DrawingChanges* changes = nullptr;  // the maker of the last view built (revisions are its own)
   std::vector<const Stroke*> shown;  // the view's strokes as drawn (null: not drawn)
   std::vector<Stroke> faded;         // faded copies of its hidden curves
   double tessScale = 0;  // device px per scene px the document was tessellated at
@@ -141,7 +142,8 @@ const RenderFrame& FrameBuilder::build(const DrawingView& drawing, const Stroke*
     // The view's strokes are looked at only now: between builds they may move. The view may say
     // how they came from those of the last build, if it was of the same maker's views.
     std::optional<std::span<const DrawingStep>> steps;
-    if (c.haveDocument && drawing.changes) steps = drawing.changes->since(c.revision);
+    if (c.haveDocument && drawing.changes && drawing.changes == c.changes) steps = drawing.changes->since(c.revision);
+    c.changes = drawing.changes;
     c.resolve(drawing);
     c.document.update(c.shown, TessellationScale{c.tessScale, kFlattenToleranceDevicePx}, rezoom, steps, f.document);
     c.haveDocument = true;

@@ -277,6 +277,24 @@ TEST(DocumentMesh, growing_strokes_in_the_middle_never_take_more_than_the_bounde
   }
 }
 
+TEST(DocumentMesh, the_changes_of_another_makers_views_are_not_followed) {
+  // Two makers of views, each counting its own revisions: the second's "since revision 1" is not
+  // about the first's revision 1.
+  Sketch a, b;
+  b.rng.seed(99);
+  for (int k = 0; k < 30; ++k) a.doc.strokes.push_back(curveAt(a.rng));
+  for (int k = 0; k < 30; ++k) b.doc.strokes.push_back(curveAt(b.rng));
+  b.doc.strokes[3].style.color = {1, 0, 0, 1};
+  b.said(replacedAt(3, 1));
+  FrameBuilder fb;
+  fb.build(a.view(true), nullptr, Overlay{}, View{});
+  const RenderFrame& f = fb.build(b.view(true), nullptr, Overlay{}, View{});
+  EXPECT_EQ(fb.lastDocumentRebuild().keyed, 30u);
+  GpuCopy gpu;
+  gpu.upload(f.document);
+  expectDrawsAsFresh(f, gpu, b.doc, "other maker", 0);
+}
+
 TEST(DocumentMesh, an_empty_drawing_and_back) {
   Sketch sketch;
   for (int k = 0; k < 5; ++k) sketch.doc.strokes.push_back(curveAt(sketch.rng));
