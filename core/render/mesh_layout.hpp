@@ -31,8 +31,9 @@ struct MeshSlot {
 
 class MeshLayout {
  public:
-  /// Runs of the index array (draw calls) allowed before it is laid out afresh.
-  static constexpr std::size_t kMaxRuns = 8;
+  /// Runs of the index array (draw calls) allowed before it is laid out afresh: with the live
+  /// stroke and the overlay a frame of solid strokes stays within 8 draw calls.
+  static constexpr std::size_t kMaxRuns = 6;
 
   std::size_t size() const { return slots_.size(); }
   const MeshSlot& operator[](std::size_t i) const { return slots_[i]; }
