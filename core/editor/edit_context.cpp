@@ -53,7 +53,7 @@ void EditContext::commitPlain(Edit e) {
   if (e.empty() && e.nextIdBefore == e.nextIdAfter) return;
   applyEdit(doc, e);
   adoptDraft(e);
-  history.record(std::move(e));
+  history.recordApplied(std::move(e));
 }
 
 const std::vector<StrokeExtent>& EditContext::extents() const {
@@ -114,7 +114,7 @@ void EditContext::commit(Edit e) {
   e.modelSteps.insert(e.modelSteps.end(), std::make_move_iterator(reconciled.begin()),
                       std::make_move_iterator(reconciled.end()));
   adoptDraft(e);
-  history.record(std::move(e));
+  history.recordApplied(std::move(e));
 }
 
 void EditContext::record(Edit e) {
@@ -162,6 +162,16 @@ void EditContext::setSelection(std::vector<std::string> ids) {
   selection.clear();
   for (const Stroke& s : drawing())
     if (s.visible && wanted.count(s.id)) selection.push_back(s.id);
+}
+
+void EditContext::selectOne(std::size_t index) {
+  pivot.reset();
+  selection.clear();
+  selectedAt.clear();
+  const std::vector<Stroke>& d = drawing();
+  if (index >= d.size() || !d[index].visible) return;
+  selection.push_back(d[index].id);
+  selectedAt.push_back(index);
 }
 
 const PointPick& EditContext::pick() const {

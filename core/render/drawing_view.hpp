@@ -9,6 +9,7 @@
 #include <span>
 
 #include "core/brush/brush_tip.hpp"
+#include "core/render/drawing_changes.hpp"
 #include "core/stroke/stroke.hpp"
 
 namespace ink {
@@ -46,6 +47,10 @@ struct DrawingView {
   /// Changes whenever the tips may have (the document's revision, say): the tips are compared
   /// (ids and PNG bytes) only then, not on every new view of the same project.
   std::uint64_t tipsRevision = 0;
+  /// How `strokes` came from those of the earlier views of the same maker (whose revisions these
+  /// are), if it says: a render cache that built the maker's last views then looks only at the
+  /// strokes that changed. Null: anything may have.
+  const DrawingChanges* changes = nullptr;
 };
 
 }  // namespace ink
