@@ -111,7 +111,7 @@ test('[ and ] change the next stroke\'s width, { and } its opacity; the status l
   for (let i = 0; i < 3; i++) await studio.page.keyboard.press(']');
   assert.equal(await message(), 'Brush size 12 px');
   assert.deepEqual([(await brush()).maxWidth, (await brush()).minWidth], [12, 2]);
-  assert.equal(await studio.page.getByTestId('width-max').inputValue(), '12');
+  await studio.page.waitForFunction(() => document.querySelector('[data-testid="width-max"]').value === '12', null, { timeout: 5000 });
   assert.equal(await studio.page.locator('[data-for="width-max"]').textContent(), '12 px');
   await mouseLine([100, 200], [400, 200]);
   const img = await studio.pixels();
@@ -125,7 +125,8 @@ test('[ and ] change the next stroke\'s width, { and } its opacity; the status l
   await studio.page.keyboard.press('Shift+BracketLeft');
   assert.equal(await message(), 'Brush opacity 80%');
   assert.equal((await brush()).opacity, 0.8);
-  assert.equal(await studio.page.getByTestId('brush-opacity').inputValue(), '0.8');
+  // The panel shows it on its next refresh (an animation frame, late on a loaded machine).
+  await studio.page.waitForFunction(() => document.querySelector('[data-testid="brush-opacity"]').value === '0.8', null, { timeout: 5000 });
   await mouseLine([100, 300], [400, 300]);
   assert.ok(Math.abs((await lastPath()).opacity - 0.8) < 1e-6);
   // Blended in linear light: 20% of white's light, shown in sRGB.
