@@ -38,6 +38,12 @@ endfunction()
 get_target_property(INK_IO_SOURCES ink_io SOURCES)
 list(FILTER INK_IO_SOURCES EXCLUDE REGEX "core/io/(json_cursor|stroke_arrays|stroke_writer|text_out)\\.cpp$")
 ink_compile_cold(${INK_IO_SOURCES})
+# The document's edits and the commands that plan them: once per user action (a pen-up, a key,
+# a button), never per frame or pointer batch; one edit of a 10,000-stroke document stays far
+# under its 1 ms budget at -Os (issue 19).
+get_target_property(INK_DOC_SOURCES ink_doc SOURCES)
+get_target_property(INK_COMMANDS_SOURCES ink_commands SOURCES)
+ink_compile_cold(${INK_DOC_SOURCES} ${INK_COMMANDS_SOURCES})
 # Vector export (SVG, Lottie): once per exported frame, never per animation frame of the studio.
 get_target_property(INK_EXPORT_SOURCES ink_export SOURCES)
 ink_compile_cold(${INK_EXPORT_SOURCES})
