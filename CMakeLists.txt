@@ -66,7 +66,7 @@ ink_module(export DEPS ink_render ink_anim)
 # Across the levels: the document (models with what levels 2 and 3 attach to them), one frame
 # evaluated across levels 1-3, the planning of undoable commands, the file format, the editor,
 # and the studio the page talks to.
-ink_module(doc DEPS ink_anim ink_model ink_rig ink_group ink_deform ink_brush ink_stroke)
+ink_module(doc DEPS ink_anim ink_model ink_rig ink_tree ink_group ink_deform ink_brush ink_stroke)
 ink_module(frame DEPS ink_doc ink_rig ink_group ink_anim)
 ink_module(commands DEPS ink_doc ink_rig ink_group ink_anim)
 ink_module(io DEPS ink_doc)

@@ -1,6 +1,7 @@
 #pragma once
 // A model as the document holds it: the level-1 model (channels, parts, extremes, blend), and
-// beside it what the higher levels attach to it: level 2's skeleton and level 3's point groups.
+// beside it what the higher levels attach to it: level 2's skeleton, level 3's point groups
+// and trees.
 // Each level's code takes only its own part (a Model, a Skeleton, the groups); the document,
 // its edits, the file format and frame evaluation see them together.
 #include <string>
@@ -10,6 +11,7 @@
 #include "core/group/point_group.hpp"
 #include "core/model/model.hpp"
 #include "core/rig/bone.hpp"
+#include "core/tree/tree_spec.hpp"
 
 namespace ink {
 
@@ -23,6 +25,10 @@ struct DocumentModel : Model {
   Skeleton skeleton;
   /// Level 3: named control-point groups (and their hierarchy), the same in every extreme.
   std::vector<PointGroup> groups;
+  /// Level 3's trees (chapter 8): a tree model holds its rules and look here; an ordinary model
+  /// may be an element of the project's tree repository (a branch or a piece of foliage).
+  TreeSpec tree;
+  TreeRole treeRole = TreeRole::None;
   bool operator==(const DocumentModel&) const = default;
 };
 
