@@ -18,6 +18,7 @@ void bindFrames(StudioClass& c) {
       .function("stats", +[](const Page& p) {
         val s = toJs(p.studio.stats());
         s.set("gpuDrawCalls", p.gl ? p.gl->lastDrawCalls() : 0);
+        s.set("layer", std::string(p.gl ? p.gl->lastLayer() : "drawn"));
         return s;
       })
       .function("resize", +[](Page& p, double w, double h, double dpr) { return toJs(p.resize(w, h, dpr)); })

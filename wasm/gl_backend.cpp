@@ -137,6 +137,9 @@ void GlBackend::upload(const Mesh& mesh, GpuMesh& gpu) {
                     mesh.vertices.data() + first);
     gpu.bounds.add(mesh.vertices.data() + first, count);
   };
+  // A generation that differs everywhere (the live stroke's, every frame) is measured afresh.
+  if (mesh.dirtyVertices.size() == 1 && mesh.dirtyVertices[0].first == 0 && mesh.dirtyVertices[0].count >= nv)
+    whole = true;
   if (whole) {
     gpu.bounds.reset();
     sendVertices(0, nv);
@@ -176,6 +179,7 @@ void GlBackend::useInkProgram(const RenderFrame& frame) {
 
 void GlBackend::draw(const RenderFrame& frame) {
   drawCalls_ = 0;
+  lastLayer_ = "drawn";
   if (!context_) return;
   emscripten_webgl_make_context_current(context_);
   const View& v = frame.view;
@@ -188,17 +192,61 @@ void GlBackend::draw(const RenderFrame& frame) {
   upload(frame.overlay, meshes_[std::size_t(MeshId::Overlay)]);
   brushes_->upload(frame);
 
-  // The frame starts as the paper, in linear light, premultiplied: opaque in the studio, clear
-  // (alpha 0) for an output frame on a transparent background.
+  // The commands up to the first of the live stroke or the overlay draw the document layer.
+  std::size_t layerEnd = 0;
+  while (layerEnd < frame.commands.size() && frame.commands[layerEnd].mesh == MeshId::Document) ++layerEnd;
+  const LayerKey key{frame.documentLayer, frame.view, {frame.paper[0], frame.paper[1], frame.paper[2], frame.paper[3]},
+                     width_, height_, frame.quality.maskScale};
+  const DeviceBox liveBox = liveDamage(frame, layerEnd);
+  // The frame target still holds the last frame: this layer and the last live ink, which lies
+  // inside liveBox. So only liveBox is put back from the kept layer and drawn again.
+  const bool reuse = layer_.kept && layer_.key == key;
+  LayerKey base = key;
+  base.layer = frame.layerBase;
+  // Strokes laid on top of the kept layer (a pen-up): drawn over it, the rest kept.
+  const bool onTop = !reuse && layer_.kept && frame.layerBase != 0 && layer_.key == base;
+  lastLayer_ = reuse ? "kept" : onTop ? "laid-on-top" : "drawn";
   glBindFramebuffer(GL_FRAMEBUFFER, targets_->frame().framebuffer);
   glViewport(0, 0, width_, height_);
   glDisable(GL_SCISSOR_TEST);
-  const float a = transparent_ ? std::clamp(frame.paper[3], 0.0f, 1.0f) : 1.0f;
-  glClearColor(srgbToLinear(frame.paper[0]) * a, srgbToLinear(frame.paper[1]) * a, srgbToLinear(frame.paper[2]) * a, a);
-  glClear(GL_COLOR_BUFFER_BIT);
   glEnable(GL_BLEND);
   useInkProgram(frame);
-  for (const DrawCommand& c : frame.commands) {
+  if (reuse) {
+    if (!liveBox.empty()) copyLayer(targets_->document(), targets_->frame(), liveBox);
+  } else if (onTop) {
+    if (!liveBox.empty()) copyLayer(targets_->document(), targets_->frame(), liveBox);
+    drawList(frame, frame.layerAppend);
+    copyLayer(targets_->frame(), targets_->document(), DeviceBox{0, 0, width_, height_});
+    layer_.key = key;
+  } else {
+    // The frame starts as the paper, in linear light, premultiplied: opaque in the studio,
+    // clear (alpha 0) for an output frame on a transparent background.
+    const float a = transparent_ ? std::clamp(frame.paper[3], 0.0f, 1.0f) : 1.0f;
+    glClearColor(srgbToLinear(frame.paper[0]) * a, srgbToLinear(frame.paper[1]) * a, srgbToLinear(frame.paper[2]) * a, a);
+    glClear(GL_COLOR_BUFFER_BIT);
+    drawCommands(frame, 0, layerEnd);
+    // Kept at once: waiting for a second frame with this layer would draw the whole document
+    // twice after each pen-up (a second of software GL each in a 10,000-stroke sheet), while a
+    // copy costs a small part of one drawing of it.
+    copyLayer(targets_->frame(), targets_->document(), DeviceBox{0, 0, width_, height_});
+    layer_.kept = true;
+    layer_.key = key;
+  }
+  drawCommands(frame, layerEnd, frame.commands.size());
+  // After strokes laid on top the whole frame is presented: a pen-up frame, once.
+  present(frame, reuse ? &liveBox : nullptr);
+}
+
+void GlBackend::drawCommands(const RenderFrame& frame, std::size_t from, std::size_t to) {
+  drawList(frame, std::span<const DrawCommand>(frame.commands).subspan(from, to - from));
+}
+
+void GlBackend::drawList(const RenderFrame& frame, std::span<const DrawCommand> commands) {
+  glBindFramebuffer(GL_FRAMEBUFFER, targets_->frame().framebuffer);
+  glViewport(0, 0, width_, height_);
+  glEnable(GL_BLEND);
+  useInkProgram(frame);
+  for (const DrawCommand& c : commands) {
     if (c.isBrush()) {
       if (std::size_t(c.brush) >= frame.brushes.size()) continue;
       int calls = brushes_->draw(frame, std::size_t(c.brush), *targets_);
@@ -213,18 +261,44 @@ void GlBackend::draw(const RenderFrame& frame) {
                    reinterpret_cast<void*>(std::size_t(c.firstIndex) * sizeof(std::uint32_t)));
     ++drawCalls_;
   }
+}
 
-  present(frame);
+// What the live stroke and the overlay inked in the last frame and in this one.
+DeviceBox GlBackend::liveDamage(const RenderFrame& frame, std::size_t layerEnd) {
+  liveDamage_.begin(frame.view, frame.paper, width_, height_);
+  for (MeshId id : {MeshId::Live, MeshId::Overlay}) {
+    const GpuMesh& m = meshes_[std::size_t(id)];
+    if (m.indexCount > 0) liveDamage_.add(m.bounds.lo, m.bounds.hi, m.bounds.extrude);
+  }
+  const float coveragePx = 1.5f / std::max(frame.quality.maskScale, 0.25f);
+  for (std::size_t k = layerEnd; k < frame.commands.size(); ++k) {
+    const DrawCommand& c = frame.commands[k];
+    if (c.isBrush() && std::size_t(c.brush) < frame.brushes.size())
+      liveDamage_.add(frame.brushes[std::size_t(c.brush)].boundsLo, frame.brushes[std::size_t(c.brush)].boundsHi,
+                      coveragePx);
+  }
+  return liveDamage_.finish();
+}
+
+void GlBackend::copyLayer(const GlTarget& from, const GlTarget& to, const DeviceBox& box) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, from.framebuffer);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to.framebuffer);
+  glDisable(GL_SCISSOR_TEST);
+  glBlitFramebuffer(box.x0, box.y0, box.x1, box.y1, box.x0, box.y0, box.x1, box.y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
 }
 
 // The linear frame encoded to sRGB on the canvas, inside the part that can have changed.
-void GlBackend::present(const RenderFrame& frame) {
+// `only`: the frame differs from the last one only there (the document layer was kept).
+void GlBackend::present(const RenderFrame& frame, const DeviceBox* only) {
   damage_.begin(frame.view, frame.paper, width_, height_);
   for (std::size_t k = 0; k < meshes_.size(); ++k)
     if (meshes_[k].indexCount > 0) damage_.add(meshes_[k].bounds.lo, meshes_[k].bounds.hi, meshes_[k].bounds.extrude);
   const float coveragePx = 1.5f / std::max(frame.quality.maskScale, 0.25f);
   for (const BrushDraw& b : frame.brushes) damage_.add(b.boundsLo, b.boundsHi, coveragePx);
-  const DeviceBox box = damage_.finish();
+  const DeviceBox all = damage_.finish();  // always measured: the next frame's damage starts from it
+  const DeviceBox box = only ? *only : all;
   if (box.empty()) return;
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, width_, height_);

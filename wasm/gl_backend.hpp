@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 
 #include "core/render/render_data.hpp"
@@ -21,6 +22,7 @@ namespace ink {
 
 class GlBrushPass;
 class GlTargets;
+struct GlTarget;
 
 class GlBackend {
  public:
@@ -45,6 +47,10 @@ class GlBackend {
   /// Draw calls issued by the last draw(): one per mesh run, two per brush stroke, one to
   /// present the frame (for the automation surface's stats()).
   int lastDrawCalls() const { return drawCalls_; }
+  /// How the last draw() came by the document layer: "kept" (as it was: only the live stroke
+  /// and the overlay drawn over it), "laid-on-top" (the kept one with new strokes drawn over
+  /// it) or "drawn" (whole).
+  const char* lastLayer() const { return lastLayer_; }
   /// Whether the offscreen targets are half float (else the 8-bit fallback).
   bool halfFloatTargets() const;
 
@@ -57,9 +63,27 @@ class GlBackend {
     bool uploaded = false;
     MeshBounds bounds;  // of the uploaded vertices
   };
+  /// What the document layer's pixels depend on besides the commands drawing it.
+  struct LayerKey {
+    std::uint64_t layer = 0;
+    View view;
+    std::array<float, 4> paper{};
+    int width = 0, height = 0;
+    float maskScale = 0;
+    bool operator==(const LayerKey&) const = default;
+  };
+  /// The document layer's pixels, kept (in GlTargets::document) while its key holds.
+  struct KeptLayer {
+    bool kept = false;
+    LayerKey key;
+  };
   void upload(const Mesh& mesh, GpuMesh& gpu);
   void useInkProgram(const RenderFrame& frame);
-  void present(const RenderFrame& frame);
+  void drawCommands(const RenderFrame& frame, std::size_t from, std::size_t to);
+  void drawList(const RenderFrame& frame, std::span<const DrawCommand> commands);
+  DeviceBox liveDamage(const RenderFrame& frame, std::size_t layerEnd);
+  void copyLayer(const GlTarget& from, const GlTarget& to, const DeviceBox& box);
+  void present(const RenderFrame& frame, const DeviceBox* only);
 
   std::string selector_;
   bool transparent_ = false;
@@ -68,10 +92,12 @@ class GlBackend {
   int uSceneToClip_ = -1, uDevicePxToScene_ = -1, uPresentFrame_ = -1;
   int width_ = 0, height_ = 0;
   int drawCalls_ = 0;
+  const char* lastLayer_ = "drawn";
   std::array<GpuMesh, 3> meshes_{};
   std::unique_ptr<GlTargets> targets_;
   std::unique_ptr<GlBrushPass> brushes_;
-  PresentDamage damage_;
+  PresentDamage damage_, liveDamage_;
+  KeptLayer layer_;
   std::string error_;
 };
 

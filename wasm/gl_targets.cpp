@@ -9,6 +9,7 @@ namespace ink {
 
 GlTargets::~GlTargets() {
   release(frame_);
+  release(document_);
   release(coverage_);
 }
 
@@ -61,7 +62,9 @@ void GlTargets::ensure(int frameWidth, int frameHeight, float coverageScale) {
   frameHeight = std::max(frameHeight, 1);
   if (frame_.width != frameWidth || frame_.height != frameHeight) {
     release(frame_);
+    release(document_);
     make(frame_, frameWidth, frameHeight, false);
+    make(document_, frameWidth, frameHeight, false);
     scale_ = 0;  // the coverage follows the frame
   }
   if (scale_ != coverageScale) {

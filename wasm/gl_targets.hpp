@@ -1,5 +1,6 @@
 #pragma once
-// The offscreen targets of a frame: the frame itself (premultiplied linear colour) and one
+// The offscreen targets of a frame: the frame itself (premultiplied linear colour), a copy of
+// its document layer kept while only the live stroke and the overlay change, and one
 // coverage target for brush strokes (a paint stroke's mask, an airbrush's accumulation), at a
 // fraction of the frame's size set by the render quality.
 //
@@ -22,6 +23,8 @@ class GlTargets {
   /// (Re)makes the targets when the frame size or the coverage scale changed.
   void ensure(int frameWidth, int frameHeight, float coverageScale);
   const GlTarget& frame() const { return frame_; }
+  /// The document layer kept between frames (GlBackend's layer cache), the frame's size and format.
+  const GlTarget& document() const { return document_; }
   const GlTarget& coverage() const { return coverage_; }
   bool halfFloat() const { return halfFloat_; }
 
@@ -29,7 +32,7 @@ class GlTargets {
   void make(GlTarget& t, int w, int h, bool coverage);
   void release(GlTarget& t);
 
-  GlTarget frame_, coverage_;
+  GlTarget frame_, document_, coverage_;
   bool halfFloat_ = false;
   float scale_ = 0;
 };

@@ -36,6 +36,17 @@ bool sameOverlay(const Overlay& a, const Overlay& b) {
   return true;
 }
 
+/// Whether `steps` only laid strokes on top of a drawing of `before` strokes, giving `after`.
+bool laidOnTop(std::span<const DrawingStep> steps, std::size_t before, std::size_t after) {
+  std::size_t next = before;
+  for (const DrawingStep& s : steps) {
+    if (!s.removed.empty()) return false;
+    for (std::uint32_t i : s.added)
+      if (i != next++) return false;
+  }
+  return next == after && after > before;
+}
+
 double deviceScale(const View& v) {
   double s = v.zoom * v.devicePixelRatio;
   return std::isfinite(s) && s > 0 ? s : 1.0;
@@ -74,6 +85,7 @@ struct FrameBuilder::Cache {
   std::uint64_t tipsRevision = 0;
   bool haveTips = false;
   RenderQuality quality;
+  Rgba paper{-1, -1, -1, -1};  // of the last build, for RenderFrame::documentLayer
 
   void resolve(const DrawingView& d);
   void buildLive(const Stroke* live, double scale);
@@ -138,6 +150,13 @@ const RenderFrame& FrameBuilder::build(const DrawingView& drawing, const Stroke*
   bool rezoom = c.tessScale == 0 || scale > c.tessScale * kZoomBucket || scale * kZoomBucket < c.tessScale;
   if (rezoom) c.tessScale = scale;
   const bool newDrawing = !c.haveDocument || drawing.revision != c.revision;
+  const bool newPaper = !(drawing.paper == c.paper) || !(c.quality == f.quality);
+  f.layerBase = 0;
+  f.layerAppend.clear();
+  const std::size_t strokesBefore = c.shown.size();
+  bool onTop = false;  // the drawing changed only by strokes laid on top of it
+  if (rezoom || newDrawing || newPaper) ++f.documentLayer;
+  c.paper = drawing.paper;
   if (rezoom || newDrawing) {
     // The view's strokes are looked at only now: between builds they may move. The view may say
     // how they came from those of the last build, if it was of the same maker's views.
@@ -145,6 +164,7 @@ const RenderFrame& FrameBuilder::build(const DrawingView& drawing, const Stroke*
     if (c.haveDocument && drawing.changes && drawing.changes == c.changes) steps = drawing.changes->since(c.revision);
     c.changes = drawing.changes;
     c.resolve(drawing);
+    onTop = !rezoom && !newPaper && c.haveDocument && steps && laidOnTop(*steps, strokesBefore, drawing.strokes.size());
     c.document.update(c.shown, TessellationScale{c.tessScale, kFlattenToleranceDevicePx}, rezoom, steps, f.document);
     c.haveDocument = true;
     c.revision = drawing.revision;
@@ -152,7 +172,7 @@ const RenderFrame& FrameBuilder::build(const DrawingView& drawing, const Stroke*
   if (newDrawing) {
     // Tips are compared (id and PNG bytes) only when their revision moved.
     if (!c.haveTips || drawing.tipsRevision != c.tipsRevision) {
-      c.tipImages.update(drawing.tips, f.tips);
+      if (c.tipImages.update(drawing.tips, f.tips)) onTop = false;
       c.tipsRevision = drawing.tipsRevision;
       c.haveTips = true;
     }
@@ -167,6 +187,16 @@ const RenderFrame& FrameBuilder::build(const DrawingView& drawing, const Stroke*
   // Solid strokes are one batch in drawing order; each paint or air brush stroke splits the
   // batch where it lies, so draw calls grow with brush strokes only, never with dabs.
   c.brushes.writeCommands(c.document, c.shown.size(), f);
+  if (onTop) {
+    // Brush strokes are drawn through their own targets, in commands of their own: a layer
+    // gaining one is drawn again whole.
+    for (std::size_t i = strokesBefore; i < c.shown.size() && onTop; ++i)
+      onTop = !c.shown[i] || !paintsWithDabs(*c.shown[i]);
+    if (onTop) {
+      f.layerBase = f.documentLayer - 1;
+      c.document.appendRuns(strokesBefore, c.shown.size(), f.layerAppend);
+    }
+  }
   return f;
 }
 

@@ -135,6 +135,16 @@ struct RenderFrame {
   std::vector<TipImage> tips;      // textured tips the brushes use
   RenderQuality quality;
   std::vector<DrawCommand> commands;
+  /// Counts changes of what the leading Document commands draw (the document mesh, its brush
+  /// strokes, the tips, the paper, the quality), not of the view: while it holds, a backend may
+  /// keep that layer's pixels for an unchanged view and draw only the live stroke and overlay
+  /// over them (a pen frame in a big drawing then costs what the pen touched).
+  std::uint64_t documentLayer = 0;
+  /// When this frame's layer is layer `layerBase` with strokes laid on top of it and nothing
+  /// else changed (a pen-up, a paste): the commands drawing just those strokes, so a backend that
+  /// kept layer `layerBase` draws only them over it. Empty (and `layerBase` 0) otherwise.
+  std::uint64_t layerBase = 0;
+  std::vector<DrawCommand> layerAppend;
 };
 
 }  // namespace ink

@@ -6,6 +6,7 @@
 
 #include <cstring>
 
+#include "core/render/drawing_changes.hpp"
 #include "core/render/ink_colour.hpp"
 #include "native_tests/render/render_fixtures.hpp"
 
@@ -106,6 +107,112 @@ TEST(FrameBuilder, drawing_a_live_stroke_leaves_the_document_alone) {
   EXPECT_FALSE(f.live.vertices.empty());
   fb.build(drawingOf(d, 1), nullptr, Overlay{}, View{});
   EXPECT_TRUE(f.live.vertices.empty());
+}
+
+// A backend keeps the document layer's pixels while documentLayer holds: it must move with
+// every change of what that layer draws and with nothing else.
+TEST(FrameBuilder, the_document_layer_changes_only_with_what_it_draws) {
+  Document d = documentOf(30);
+  FrameBuilder fb;
+  View v;
+  Stroke live = test::strokeOf(test::linePath({0, 0}, {10, 0}, 3, 3));
+  Overlay overlay;
+  const RenderFrame& f = fb.build(drawingOf(d, 1), nullptr, overlay, v);
+  const std::uint64_t layer = f.documentLayer;
+  fb.build(drawingOf(d, 1), &live, overlay, v);
+  live.path = test::linePath({0, 0}, {60, 20}, 3, 3);
+  overlay.handles.push_back({{5, 5}});
+  fb.build(drawingOf(d, 1), &live, overlay, v);
+  v.panX = 120;  // the view is the backend's to compare
+  fb.build(drawingOf(d, 1), &live, overlay, v);
+  EXPECT_EQ(f.documentLayer, layer) << "the live stroke, the overlay and panning leave the layer alone";
+
+  fb.build(drawingOf(d, 2), &live, overlay, v);
+  EXPECT_EQ(f.documentLayer, layer + 1) << "a new revision of the drawing";
+  d.paper = Rgba{0.9f, 0.9f, 0.8f, 1};
+  fb.build(drawingOf(d, 2), &live, overlay, v);
+  EXPECT_EQ(f.documentLayer, layer + 2) << "another paper";
+  fb.setQuality(RenderQuality{0.5f, true});
+  fb.build(drawingOf(d, 2), &live, overlay, v);
+  EXPECT_EQ(f.documentLayer, layer + 3) << "another brush quality";
+  v.zoom = 4;
+  fb.build(drawingOf(d, 2), &live, overlay, v);
+  EXPECT_EQ(f.documentLayer, layer + 4) << "re-tessellated for a zoom";
+  fb.build(drawingOf(d, 2), nullptr, Overlay{}, v);
+  EXPECT_EQ(f.documentLayer, layer + 4);
+}
+
+// A pen-up lays one stroke on top: the frame says which layer it grew from and the commands of
+// just that stroke, so a backend keeping that layer draws only them. Anything else: nothing.
+TEST(FrameBuilder, strokes_laid_on_top_are_drawn_over_the_layer_they_grew_from) {
+  Document d = documentOf(30);
+  DrawingChanges changes;
+  std::uint64_t revision = 1;
+  changes.reset(revision);
+  auto viewOf = [&] {
+    DrawingView v = drawingOf(d, revision);
+    v.changes = &changes;
+    return v;
+  };
+  auto said = [&](DrawingStep step) { changes.add(++revision, std::span<const DrawingStep>(&step, 1)); };
+  FrameBuilder fb;
+  const RenderFrame& f = fb.build(viewOf(), nullptr, Overlay{}, View{});
+  EXPECT_EQ(f.layerBase, 0u) << "the first frame grew from nothing";
+  const std::uint64_t first = f.documentLayer;
+  const std::size_t before = f.document.indices.size();
+
+  Stroke s = test::strokeOf(test::curvePath({300, 200}, 4));
+  s.id = d.newStrokeId();
+  d.strokes.push_back(s);
+  said({{}, {30}});
+  fb.build(viewOf(), nullptr, Overlay{}, View{});
+  EXPECT_EQ(f.documentLayer, first + 1);
+  EXPECT_EQ(f.layerBase, first);
+  ASSERT_FALSE(f.layerAppend.empty());
+  std::size_t drawn = 0;
+  for (const DrawCommand& c : f.layerAppend) {
+    EXPECT_EQ(c.mesh, MeshId::Document);
+    EXPECT_FALSE(c.isBrush());
+    drawn += c.indexCount;
+  }
+  EXPECT_EQ(drawn, f.document.indices.size() - before) << "the new stroke's triangles, and only they";
+
+  fb.build(viewOf(), nullptr, Overlay{}, View{});
+  EXPECT_EQ(f.layerBase, 0u) << "an unchanged frame has nothing laid on top";
+  EXPECT_TRUE(f.layerAppend.empty());
+
+  d.strokes.erase(d.strokes.begin() + 4);
+  said({{4}, {}});
+  fb.build(viewOf(), nullptr, Overlay{}, View{});
+  EXPECT_EQ(f.layerBase, 0u) << "a stroke taken out changes what lies under the others";
+  EXPECT_TRUE(f.layerAppend.empty());
+
+  Stroke under = test::strokeOf(test::curvePath({100, 100}, 4));
+  under.id = d.newStrokeId();
+  d.strokes.insert(d.strokes.begin(), under);
+  said({{}, {0}});
+  fb.build(viewOf(), nullptr, Overlay{}, View{});
+  EXPECT_EQ(f.layerBase, 0u) << "a stroke put under the others is not on top";
+
+  Stroke paint = test::strokeOf(test::curvePath({200, 300}, 6));
+  paint.style.brush.kind = BrushKind::Paint;
+  paint.id = d.newStrokeId();
+  d.strokes.push_back(paint);
+  said({{}, {std::uint32_t(d.strokes.size() - 1)}});
+  fb.build(viewOf(), nullptr, Overlay{}, View{});
+  EXPECT_EQ(f.layerBase, 0u) << "a brush stroke on top is drawn through its own targets: the layer is drawn again";
+
+  d.strokes.push_back(s);
+  d.strokes.back().id = d.newStrokeId();
+  said({{}, {std::uint32_t(d.strokes.size() - 1)}});
+  d.paper = Rgba{0.95f, 0.9f, 0.8f, 1};
+  fb.build(viewOf(), nullptr, Overlay{}, View{});
+  EXPECT_EQ(f.layerBase, 0u) << "another paper under the new stroke";
+
+  d.strokes.push_back(s);
+  d.strokes.back().id = d.newStrokeId();
+  fb.build(drawingOf(d, ++revision), nullptr, Overlay{}, View{});
+  EXPECT_EQ(f.layerBase, 0u) << "a drawing that does not say how it changed";
 }
 
 TEST(FrameBuilder, zoom_beyond_the_bucket_retessellates) {
