@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "native_tests/support/dot_stroke.hpp"
+
 #include "core/doc/history.hpp"
 #include "core/doc/pending_edit.hpp"
 
@@ -11,18 +13,9 @@ namespace ink {
 
 namespace {
 
-Stroke dot(Document& doc, double x) {
-  Stroke s;
-  s.id = doc.newStrokeId();
-  s.path.points = {{x, 0}};
-  s.path.widths = {2};
-  s.path.alphas = {1};
-  return s;
-}
-
 Document dots(int n) {
   Document doc;
-  for (int i = 0; i < n; ++i) doc.strokes.push_back(dot(doc, i));
+  for (int i = 0; i < n; ++i) doc.strokes.push_back(test::dotStroke(doc, i));
   return doc;
 }
 
@@ -49,7 +42,7 @@ TEST(DrawingJournal, commits_undo_and_redo_say_which_places_of_the_sketch_change
   History h;
   const std::uint64_t start = h.revision();
   const std::vector<std::string> before = idsOf(doc);
-  h.commit(doc, addStrokeEdit(doc, dot(doc, 9), "Draw"));
+  h.commit(doc, addStrokeEdit(doc, test::dotStroke(doc, 9), "Draw"));
   Stroke recoloured = doc.strokes[2];
   recoloured.style.color = {1, 0, 0, 1};
   h.commit(doc, replaceStrokesEdit(doc, {2}, {recoloured}, "Colour"));
@@ -71,9 +64,9 @@ TEST(DrawingJournal, a_change_that_does_not_say_what_it_did_is_not_known) {
   Document doc = dots(4);
   History h;
   const std::uint64_t start = h.revision();
-  h.commit(doc, addStrokeEdit(doc, dot(doc, 9), "Draw"));
+  h.commit(doc, addStrokeEdit(doc, test::dotStroke(doc, 9), "Draw"));
   h.noteChange();
-  h.commit(doc, addStrokeEdit(doc, dot(doc, 10), "Draw"));
+  h.commit(doc, addStrokeEdit(doc, test::dotStroke(doc, 10), "Draw"));
   EXPECT_FALSE(h.drawingSteps(DrawingRef{}, start, h.revision()));
   EXPECT_TRUE(h.drawingSteps(DrawingRef{}, h.revision() - 1, h.revision()));
   // New, Open: nothing is known across them.
@@ -86,7 +79,7 @@ TEST(DrawingJournal, only_so_far_back) {
   Document doc = dots(2);
   History h;
   const std::uint64_t start = h.revision();
-  for (std::size_t k = 0; k <= DrawingJournal::kDepth; ++k) h.commit(doc, addStrokeEdit(doc, dot(doc, 3), "Draw"));
+  for (std::size_t k = 0; k <= DrawingJournal::kDepth; ++k) h.commit(doc, addStrokeEdit(doc, test::dotStroke(doc, 3), "Draw"));
   EXPECT_FALSE(h.drawingSteps(DrawingRef{}, start, h.revision()));
   EXPECT_TRUE(h.drawingSteps(DrawingRef{}, h.revision() - 10, h.revision()));
   // A revision ahead of the journal is not known either.
@@ -102,7 +95,7 @@ TEST(DrawingJournal, an_edit_of_another_drawing_leaves_the_sketch_alone_but_mode
   EXPECT_EQ(j.between(DrawingRef{}, 1, 2), std::vector<DrawingStep>{});
   EXPECT_FALSE(j.between(DrawingRef{"m1", "e1"}, 1, 2));
   // An edit in one extreme without model steps: that extreme follows it, the others are untouched.
-  Edit inExtreme = addStrokeEdit(doc, DrawingRef{"m1", "e1"}, dot(doc, 5), "Draw");
+  Edit inExtreme = addStrokeEdit(doc, DrawingRef{"m1", "e1"}, test::dotStroke(doc, 5), "Draw");
   j.edit(3, inExtreme, false);
   EXPECT_EQ(j.between(DrawingRef{"m1", "e1"}, 2, 3), (std::vector<DrawingStep>{{{}, {0}}}));
   EXPECT_EQ(j.between(DrawingRef{"m1", "e2"}, 2, 3), std::vector<DrawingStep>{});
@@ -115,7 +108,7 @@ TEST(DrawingJournal, a_gesture_says_each_replacement_and_its_record_changes_noth
   const std::uint64_t start = h.revision();
   const std::vector<std::string> before = idsOf(doc);
   PendingEdit pending(doc, "Erase");
-  Stroke a = dot(doc, 3.2), b = dot(doc, 3.8);
+  Stroke a = test::dotStroke(doc, 3.2), b = test::dotStroke(doc, 3.8);
   pending.replace(doc, 3, {a, b});
   h.noteChange(pending.target(), pending.takeSteps());
   pending.replace(doc, 6, {});  // the stroke first at 5

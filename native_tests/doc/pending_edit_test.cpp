@@ -2,30 +2,19 @@
 
 #include <gtest/gtest.h>
 
+#include "native_tests/support/dot_stroke.hpp"
+
 #include "core/doc/history.hpp"
 
 namespace ink {
 
-namespace {
-
-Stroke dotAt(Document& doc, double x) {
-  Stroke s;
-  s.id = doc.newStrokeId();
-  s.path.points = {{x, 0}};
-  s.path.widths = {2};
-  s.path.alphas = {1};
-  return s;
-}
-
-}  // namespace
-
 TEST(PendingEdit, a_whole_gesture_becomes_one_edit_that_undo_takes_back) {
   Document doc;
-  for (int i = 0; i < 5; ++i) doc.strokes.push_back(dotAt(doc, i));
+  for (int i = 0; i < 5; ++i) doc.strokes.push_back(test::dotStroke(doc, i));
   const Document before = doc;
   PendingEdit pending(doc, "Erase");
   // Split stroke 1 into two pieces, then delete one of those pieces and stroke 3.
-  Stroke a = dotAt(doc, 1.2), b = dotAt(doc, 1.8);
+  Stroke a = test::dotStroke(doc, 1.2), b = test::dotStroke(doc, 1.8);
   pending.replace(doc, 1, {a, b});
   pending.replace(doc, 1, {});  // piece a
   pending.replace(doc, 3, {});  // original stroke 3 (now at index 3 after the split)
@@ -44,7 +33,7 @@ TEST(PendingEdit, a_whole_gesture_becomes_one_edit_that_undo_takes_back) {
 
 TEST(PendingEdit, replacing_a_stroke_by_itself_changed_keeps_its_original) {
   Document doc;
-  for (int i = 0; i < 3; ++i) doc.strokes.push_back(dotAt(doc, i));
+  for (int i = 0; i < 3; ++i) doc.strokes.push_back(test::dotStroke(doc, i));
   const Document before = doc;
   PendingEdit pending(doc, "Move");
   for (int step = 1; step <= 3; ++step) {
