@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "core/doc/keyable.hpp"
+#include "core/doc/tree_keyable.hpp"
 
 namespace ink {
 
@@ -59,6 +60,9 @@ std::string checkTarget(const Document& doc, const TrackTarget& t) {
       return "no group " + k->id + " in model " + model.id;
     case Keyable::Level::Bone:
       if (model.skeleton.boneIndex(k->id) == kNoBone) return "no bone " + k->id + " in model " + model.id;
+      return {};
+    case Keyable::Level::Tree:
+      if (!model.tree.isTree) return "model " + model.id + " is not a tree (" + t.property + " keys a tree's look)";
       return {};
   }
   return "unknown property " + t.property;
@@ -138,6 +142,9 @@ EditPlan planSetKey(const Document& doc, const TrackTarget& target, Key key) {
     return refuse("a key needs a frame >= 0 and a value");
   for (double v : {key.tension, key.continuity, key.bias})
     if (!std::isfinite(v) || v < -1 || v > 1) return refuse("tension, continuity and bias lie in -1..1");
+  if (const TreeProperty* p = treeProperty(target.property); p && (key.value < p->lo || key.value > p->hi))
+    return refuse(target.property + " is " + frameText(p->lo) + " to " + frameText(p->hi) + ", not " +
+                  frameText(key.value));
   Timeline tl = doc.timeline;
   Track* tr = trackOf(tl, target);
   if (!tr) tl.tracks.push_back({target, {}}), tr = &tl.tracks.back();

@@ -1,5 +1,6 @@
 #include "core/doc/keyable.hpp"
 
+#include "core/doc/tree_keyable.hpp"
 #include "core/group/group_property.hpp"
 
 namespace ink {
@@ -15,6 +16,11 @@ std::optional<Keyable> parseKeyable(std::string_view name) {
     k.id = std::string(group);
     return k;
   }
+  if (treeProperty(name)) {
+    k.level = Keyable::Level::Tree;
+    k.id = std::string(name);
+    return k;
+  }
   if (auto bone = parseBoneProperty(name)) {
     k.level = Keyable::Level::Bone;
     k.id = std::string(bone->boneId);
@@ -28,6 +34,8 @@ std::vector<std::string> instanceKeyableProperties(const DocumentModel& model) {
   std::vector<std::string> names = instanceKeyableProperties(static_cast<const Model&>(model));
   for (std::string& n : groupKeyableProperties(model.groups)) names.push_back(std::move(n));
   for (std::string& n : boneKeyableProperties(model.skeleton)) names.push_back(std::move(n));
+  if (model.tree.isTree)
+    for (const TreeProperty& p : treeProperties()) names.emplace_back(p.name);
   return names;
 }
 
@@ -38,6 +46,8 @@ std::optional<double> readInstanceProperty(const Instance& instance, std::string
   if (k->level == Keyable::Level::Scene) return readProperty(instance, k->scene, model);
   if (const double* v = instanceValue(instance, name)) return *v;
   if (!model) return std::nullopt;
+  if (k->level == Keyable::Level::Tree)
+    return model->tree.isTree ? treeRestValue(model->tree, name) : std::nullopt;
   // A group or bone no one has turned is at rest.
   if (k->level == Keyable::Level::Group) {
     for (const PointGroup& g : model->groups)

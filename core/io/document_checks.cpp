@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "core/doc/keyable.hpp"
+#include "core/doc/tree_keyable.hpp"
 #include "core/io/project_reader.hpp"
 
 namespace ink::io {
@@ -156,8 +157,8 @@ bool ProjectReader::checkTracks(const Document& doc) {
       const std::optional<Keyable> parsed = parseKeyable(p);  // every level's grammar
       if (!parsed)
         return fail("unknown property " + quoted(p) +
-                    " (expected position.x, position.y, position.z, yaw, pitch, roll, zoom, channel:<id>, group:<id> or "
-                    "bone:<id>.yaw|.pitch|.roll)");
+                    " (expected position.x, position.y, position.z, yaw, pitch, roll, zoom, channel:<id>, group:<id>, "
+                    "bone:<id>.yaw|.pitch|.roll, tree:detail or tree:wind.strength|.direction|.gusts)");
       const std::size_t mi = camera ? 0 : std::size_t(model - doc.models.data());
       switch (parsed->level) {
         case Keyable::Level::Scene:
@@ -190,6 +191,13 @@ bool ProjectReader::checkTracks(const Document& doc) {
             return fail("no group " + quoted(parsed->id) + " in model " + quoted(model->id) + " of instance " +
                         quoted(target.object));
           lo = kDegrees.lo, hi = kDegrees.hi;
+          break;
+        case Keyable::Level::Tree:
+          if (camera || !model->tree.isTree)
+            return fail(quoted(p) + " keys a tree's look, and " +
+                        (camera ? std::string("the camera") : "model " + quoted(model->id) + " of instance " + quoted(target.object)) +
+                        " is not a tree");
+          lo = treeProperty(p)->lo, hi = treeProperty(p)->hi;
           break;
         case Keyable::Level::Bone:
           if (camera) return fail("the camera has no bones");
