@@ -110,6 +110,13 @@ struct Runner {
     setHeader(*m, forward ? s.after : s.before);
     return true;
   }
+  bool operator()(const SetTree& s) const {
+    DocumentModel* m = findModel(models, s.model);
+    if (!m) return false;
+    m->tree = forward ? s.after : s.before;
+    m->treeRole = forward ? s.roleAfter : s.roleBefore;
+    return true;
+  }
   bool operator()(const SetCoords& s) const {
     Extreme* e = findExtreme(models, s.model, s.extreme);
     if (!e) return false;
@@ -176,6 +183,12 @@ std::size_t headerBytes(const ModelHeader& h) {
   return n;
 }
 
+std::size_t treeBytes(const TreeSpec& t) {
+  return t.rules.capacity() + t.preset.capacity() + t.open.capacity() * sizeof(t.open[0]) +
+         t.assignment.branchElement.capacity() * sizeof(std::uint32_t) +
+         t.assignment.foliageElement.capacity() * sizeof(std::int32_t);
+}
+
 }  // namespace
 
 bool applyStep(std::vector<DocumentModel>& models, const ModelStep& s) {
@@ -205,6 +218,7 @@ std::size_t stepBytes(const ModelStep& s) {
   if (auto* c = std::get_if<RemoveCurve>(&s)) n += strokeBytes(c->curve);
   if (auto* h = std::get_if<SetHeader>(&s)) n += headerBytes(h->before) + headerBytes(h->after);
   if (auto* c = std::get_if<SetCoords>(&s)) n += (c->before.capacity() + c->after.capacity()) * sizeof(double);
+  if (auto* t = std::get_if<SetTree>(&s)) n += treeBytes(t->before) + treeBytes(t->after);
   if (auto* x = std::get_if<InsertExtreme>(&s)) n += strokesBytes(x->extreme.curves);
   if (auto* x = std::get_if<RemoveExtreme>(&s)) n += strokesBytes(x->extreme.curves);
   if (auto* m = std::get_if<InsertModel>(&s))

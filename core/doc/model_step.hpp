@@ -92,6 +92,13 @@ struct RemoveExtreme {
   Extreme extreme;
   bool operator==(const RemoveExtreme&) const = default;
 };
+/// A tree model's rules and look, or a model's part in the tree repository (chapter 8).
+struct SetTree {
+  std::string model;
+  TreeSpec before, after;
+  TreeRole roleBefore = TreeRole::None, roleAfter = TreeRole::None;
+  bool operator==(const SetTree&) const = default;
+};
 struct InsertModel {
   std::size_t index = 0;
   DocumentModel model;
@@ -107,7 +114,7 @@ struct RemoveModel {
 using ModelStep = std::variant<step::InsertCurve, step::RemoveCurve, step::InsertHiddenCopy,
                                step::MoveCurve, step::SetVisible, step::JoinPart, step::LeavePart,
                                step::SetHeader, step::SetCoords, step::SetPartCoords, step::InsertExtreme,
-                               step::RemoveExtreme, step::InsertModel, step::RemoveModel>;
+                               step::RemoveExtreme, step::InsertModel, step::RemoveModel, step::SetTree>;
 /// A journal of steps, applied in order.
 using ModelSteps = std::vector<ModelStep>;
 
