@@ -4,6 +4,7 @@
 
 #include "core/anim/track_property.hpp"
 #include "core/commands/channel_ops.hpp"
+#include "core/commands/tree_edits.hpp"
 
 namespace ink {
 
@@ -41,6 +42,7 @@ EditPlan planDeleteModel(const Document& doc, const std::string& modelId) {
   if (!i) return refuse("no model " + modelId);
   PlannedEdit p;
   p.edit = modelEdit(doc, {step::RemoveModel{*i, doc.models[*i]}}, "Delete model");
+  keepTreeAssignments(doc, p);  // a repository element gone: the trees draw with the others
   Scene scene = doc.scene;
   std::vector<std::string> gone;
   for (const Instance& in : scene.instances)

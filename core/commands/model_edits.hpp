@@ -12,7 +12,8 @@ namespace ink {
 /// `fromSketch` (moved out of the sketch layer, in their drawing order) or empty. `doc` is a
 /// copy the caller may mint ids from: the plan takes ids from doc.nextId on.
 EditPlan planCreateModel(const Document& doc, std::string name, const std::vector<std::size_t>& fromSketch);
-/// Removes the model, its instances and their tracks.
+/// Removes the model, its instances and their tracks; the trees' assignments follow when it was
+/// an element of the tree repository.
 EditPlan planDeleteModel(const Document& doc, const std::string& modelId);
 /// Removes a custom channel (see planRemoveChannel), the instances' values of it and the
 /// tracks animating it.

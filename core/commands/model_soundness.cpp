@@ -83,6 +83,8 @@ std::optional<std::string> partCoordsProblem(const DocumentModel& m, const Names
 }  // namespace
 
 std::optional<std::string> modelProblem(const DocumentModel* before, const DocumentModel& m) {
+  if (m.tree.isTree && m.treeRole != TreeRole::None)
+    return "a tree cannot be an element of the tree repository: draw a branch or foliage as a model of its own";
   Names n;
   n.add(m);
   if (before) n.add(*before);

@@ -13,6 +13,7 @@
 #include "core/base/result.hpp"
 #include "core/anim/scene.hpp"
 #include "core/anim/track.hpp"
+#include "core/commands/edit_plan.hpp"
 #include "core/deform/deform_settings.hpp"
 #include "core/doc/document.hpp"
 #include "core/doc/drawing_ref.hpp"
@@ -190,6 +191,9 @@ class Editor {
   Result<> renameModel(const std::string& modelId, std::string name);
   /// Removes the model, its instances and their tracks.
   Result<> deleteModel(const std::string& modelId);
+  /// Commits an edit planned outside the editor's own commands (the trees' edits,
+  /// core/commands/tree_edits.hpp) as they are: one undo step; the id of what it created.
+  Result<std::string> commitEdit(EditPlan plan);
   Result<> setModelBlend(const std::string& modelId, BlendMode blend);
 
   // Channels. Yaw and pitch are built in and can't be removed. A custom channel can be removed

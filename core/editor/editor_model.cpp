@@ -122,6 +122,8 @@ Result<> Editor::deleteModel(const std::string& modelId) {
   return s_->commitPlan(planDeleteModel(s_->ctx.doc, modelId)).withoutValue();
 }
 
+Result<std::string> Editor::commitEdit(EditPlan plan) { return s_->commitPlan(std::move(plan)); }
+
 Result<> Editor::setModelBlend(const std::string& modelId, BlendMode blend) {
   const DocumentModel* m = modelById(s_->ctx.doc, modelId);
   if (!m) return noModel(modelId);
