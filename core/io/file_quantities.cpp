@@ -138,6 +138,8 @@ DocumentModel onGrid(DocumentModel m) {
   static const std::vector<Stroke> kNoCurves;
   m.groups = groupsOnFile(m.groups, m.extremes.empty() ? kNoCurves : m.extremes[0].curves);  // every extreme has the same curves
   m.skeleton = io::onGrid(m.skeleton, m.channels);
+  m.tree = treeOnFile(m.tree);
+  if (m.tree.isTree) m.treeRole = TreeRole::None;  // not written: a tree is no repository element
   for (Extreme& e : m.extremes) {
     for (double& c : e.coords) c = onGrid(c, kChannelValue);
     e.partCoords = partCoordsOnGrid(e.partCoords);

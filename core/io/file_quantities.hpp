@@ -16,6 +16,7 @@
 #include "core/model/extreme.hpp"
 #include "core/rig/bone.hpp"
 #include "core/stroke/brush_style.hpp"
+#include "core/tree/tree_spec.hpp"
 #include "core/stroke/stroke.hpp"
 #include "core/stroke/stroke_limits.hpp"
 
@@ -67,6 +68,13 @@ inline constexpr Quantity kTiltStretch{kTiltStretchRange.lo, kTiltStretchRange.h
 inline constexpr Quantity kLean{-1, 1, 4};              // a lean component (unit vector's part in the paper)
 // Format 7: joint limits of point groups, degrees relative to the parent (kMaxGroupLimitDegrees).
 inline constexpr Quantity kGroupLimit{-kMaxGroupLimitDegrees, kMaxGroupLimitDegrees, 3};
+// Format 8: trees (core/doc/tree_in_project.hpp's ranges; wind as its keys, tree_keyable.hpp).
+inline constexpr Quantity kTreeWidth{0, 10'000, 3};       // tree px
+inline constexpr Quantity kWidthExponent{0.1, 10, 4};
+inline constexpr Quantity kFoliageScale{0.01, 100, 4};    // branch lengths
+inline constexpr Quantity kOpenValue{-1e9, 1e9, 4};       // the rules' unit (a length, an angle)
+inline constexpr Quantity kWindStrength{0, 90, 3};        // degrees
+inline constexpr Quantity kWindGusts{0, 10, 4};           // per second
 
 /// 10^decimals as a double, for decimals 0..8.
 inline double gridScale(int decimals) {
@@ -115,6 +123,9 @@ std::pair<double, double> rangeOnFile(const OrderOverride& o, const std::vector<
 bool rangeMayWrap(const std::vector<Channel>& channels, const std::string& channelId);
 std::vector<PartCoords> partCoordsOnGrid(const std::vector<PartCoords>& parts);
 std::vector<BonePose> bonePosesOnGrid(const std::vector<BonePose>& poses);
+/// Format 8's tree as the file holds it (tree_writer.cpp): numbers on their grids, depth and
+/// foliage level clamped to their ranges; a model that is no tree holds the default spec.
+TreeSpec treeOnFile(const TreeSpec& tree);
 
 /// The document as save-then-load returns it: every quantity on its grid and the name made
 /// valid UTF-8 of at most kMaxNameBytes. loadProject(saveProject(d)).value() == onFileGrid(d).

@@ -20,6 +20,8 @@ enum class FormatField : std::uint8_t {
   BrushTilt, StrokeLean,
   // Format 7.
   MotionPaths, GroupLimits,
+  // Format 8.
+  ModelTree, ModelTreeRole,
 };
 
 class FieldSet {

@@ -96,6 +96,10 @@ Result<> fiveToSix(Document& d) {
       for (Stroke& c : e.curves) untilted(c);
   return {};
 }
+// 7 -> 8: format 8 adds trees (chapter 8): a model may be a tree (its rules and look) or an
+// element of the tree repository. A format-7 file has neither, and a model that is no tree and
+// has no role is what a document without them holds: nothing to convert.
+Result<> sevenToEight(Document&) { return {}; }
 }  // namespace
 
 FieldSet Migrations::unknownIn(int version) const {
@@ -119,7 +123,8 @@ const Migrations& projectMigrations() {
        {5, "brush tips turn and stretch with the pen's tilt; airbrush flow in ticks of time",
         {F::BrushTilt, F::StrokeLean}, fiveToSix},
        {6, "point groups get joint limits; drawn arcs of motion added",
-        {F::GroupLimits, F::MotionPaths}, sixToSeven}}};
+        {F::GroupLimits, F::MotionPaths}, sixToSeven},
+       {7, "trees added: tree models and the tree repository", {F::ModelTree, F::ModelTreeRole}, sevenToEight}}};
   return table;
 }
 

@@ -1,5 +1,6 @@
 // Format 2: the models, with their channels, parts and extremes (whose curves are strokes read
-// exactly as the sketch layer's), from format 3 their point groups and from format 4 their skeletons. Each model is checked as a whole once read
+// exactly as the sketch layer's), from format 3 their point groups, from format 4 their skeletons
+// and from format 8 their trees (tree_reader.cpp). Each model is checked as a whole once read
 // (model_checks.cpp): its fields may come in any order.
 #include "core/io/project_reader.hpp"
 
@@ -48,7 +49,8 @@ bool ProjectReader::readModels(std::vector<DocumentModel>& out) {
 }
 
 bool ProjectReader::readModel(DocumentModel& m) {
-  static constexpr std::string_view kNames[] = {"id", "name", "blend", "channels", "parts", "extremes", "groups", "skeleton"};
+  static constexpr std::string_view kNames[] = {"id",     "name",     "blend",    "channels", "parts",
+                                                "extremes", "groups", "skeleton", "tree",     "treeRole"};
   if (!expectKind(JsonKind::Object, "a model object")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
@@ -75,13 +77,20 @@ bool ProjectReader::readModel(DocumentModel& m) {
           return readExtreme(m.extremes.back());
         });
       case 6: return readGroups(m.groups);
-      default: return readSkeleton(m.skeleton);
+      case 7: return readSkeleton(m.skeleton);
+      case 8: return readTree(m.tree);
+      default: return readTreeRole(m.treeRole);
     }
   };
-  if (!readFields(kNames, seen, onField, unknownBit(FormatField::ModelGroups, 6) | unknownBit(FormatField::ModelSkeleton, 7)))
-    return false;
+  const std::uint32_t unknown = unknownBit(FormatField::ModelGroups, 6) | unknownBit(FormatField::ModelSkeleton, 7) |
+                                unknownBit(FormatField::ModelTree, 8) | unknownBit(FormatField::ModelTreeRole, 9);
+  if (!readFields(kNames, seen, onField, unknown)) return false;
   if (!(seen & 1u)) return missing("id");
   if (!(seen & (1u << 3))) return missing("channels");
+  if (m.tree.isTree && m.treeRole != TreeRole::None) {
+    Scope s(*this, "treeRole");
+    return fail("a tree cannot be an element of the tree repository (it is grown from its rules, not drawn)");
+  }
   if (!checkModel(m)) return false;
   // A file may list bones in any order; the model keeps parents first (checkModel found no
   // missing parent and no loop, so the sort cannot fail).

@@ -102,6 +102,7 @@ void model(TextOut& out, const DocumentModel& m) {
   static const std::vector<Stroke> kNoCurves;
   writeGroups(out, m.groups, m.extremes.empty() ? kNoCurves : m.extremes[0].curves);  // every extreme has the same curves
   writeSkeleton(out, m.skeleton, m.channels);
+  writeTree(out, m);
   out.raw(",\n\"extremes\":[");
   for (std::size_t i = 0; i < m.extremes.size(); ++i) {
     out.raw(i ? ",\n" : "\n");

@@ -190,6 +190,14 @@ class ProjectReader {
   bool checkPartCoords(const DocumentModel& m);
   /// An instance's pose names bones of its model's skeleton, each once.
   bool checkBonePoses(const std::vector<BonePose>& poses, const DocumentModel& m);
+  // Format 8 (tree_reader.cpp).
+  bool readTree(TreeSpec& out);
+  bool readTreeRole(TreeRole& out);
+  bool readTreeWidths(AgeWidths& out);
+  bool readTreeWind(TreeWind& out);
+  bool readAssignment(TreeSpec& out);
+  /// The rules read, the open values are theirs (the scopes opened as the tree's fields).
+  bool checkTree(const TreeSpec& tree);
   bool checkDocument(const Document& doc);
   bool checkIdsAcrossModels(const Document& doc);
   bool checkInstances(const Document& doc);

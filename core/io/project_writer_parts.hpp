@@ -37,6 +37,9 @@ void writeDeform(TextOut& out, const DeformSettings& deform);
 void writeSkeleton(TextOut& out, const Skeleton& skeleton, const std::vector<Channel>& channels);
 void writePartCoords(TextOut& out, const std::vector<PartCoords>& parts);
 void writeBonePoses(TextOut& out, const std::vector<BonePose>& poses);
+/// Format 8 (tree_writer.cpp): `,"tree":{...}` of a tree model, `,"treeRole":"..."` of a
+/// repository element; nothing for any other model.
+void writeTree(TextOut& out, const DocumentModel& m);
 
 /// Keys as the file holds them: in frame order on the frame grid, one per frame (of keys that
 /// land on the same frame, the later in the list wins). Also used by onFileGrid.

@@ -52,7 +52,7 @@ std::vector<BrokenText> brokenTexts() {
       {"wrong format", R"({"format":"svg","version":1,"strokes":[]})", R"(format: not an Inkbetween project (expected "inkbetween", got "svg"))"},
       {"format missing", R"({"version":1,"strokes":[]})", "format: missing, so this is not an Inkbetween project"},
       {"format not a string", R"({"format":1,"version":1,"strokes":[]})", "format: not an Inkbetween project (expected \"inkbetween\", got a number)"},
-      {"newer version", R"({"format":"inkbetween","version":9,"strokes":[]})", "version: file is from a newer Inkbetween (format 9); this version reads up to 7"},
+      {"newer version", R"({"format":"inkbetween","version":9,"strokes":[]})", "version: file is from a newer Inkbetween (format 9); this version reads up to 8"},
       {"version far in the future", R"({"format":"inkbetween","version":123456789012345678901234,"strokes":[]})", "version: file is from a newer Inkbetween (format 123456789012345678901234)"},
       {"version not an integer", R"({"format":"inkbetween","version":1.5,"strokes":[]})", "version: expected an integer format version, got 1.5"},
       {"version as a string", R"({"format":"inkbetween","version":"1","strokes":[]})", "version: expected an integer format version, got a string"},

@@ -10,6 +10,7 @@
 #include "io_fixtures.hpp"
 #include "motion_path_fixtures.hpp"
 #include "skeleton_fixtures.hpp"
+#include "tree_fixtures.hpp"
 
 namespace ink {
 
@@ -34,15 +35,24 @@ TEST(ExampleFiles, the_example_opens_with_what_it_shows) {
   EXPECT_EQ(d.nextId, 3u);
 }
 
-TEST(ExampleFiles, the_format_7_example_is_what_saving_it_writes) {
+TEST(ExampleFiles, the_format_8_example_is_what_saving_it_writes) {
   // INK_REBASELINE=1 rewrites the file from the fixture (after a deliberate format change).
   if (std::getenv("INK_REBASELINE"))
-    std::ofstream(std::string(INK_SOURCE_DIR) + "/native_tests/io/files/example-v7.inkbetween.json", std::ios::binary)
-        << saveProject(test::formatSevenDocument());
-  std::string text = test::readTestFile("example-v7.inkbetween.json");
+    std::ofstream(std::string(INK_SOURCE_DIR) + "/native_tests/io/files/example-v8.inkbetween.json", std::ios::binary)
+        << saveProject(test::formatEightDocument());
+  std::string text = test::readTestFile("example-v8.inkbetween.json");
   LoadResult r = loadProject(text);
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(saveProject(r.value()), text);
+  EXPECT_EQ(r.value(), test::formatEightDocument());
+}
+
+TEST(ExampleFiles, the_format_7_example_loads_through_the_7_to_8_step) {
+  // Written by format 7's writer and kept as it was (migration_7_to_8_test.cpp checks its content: no trees).
+  std::string text = test::readTestFile("example-v7.inkbetween.json");
+  ASSERT_NE(text.find(R"("version":7,)"), std::string::npos);
+  LoadResult r = loadProject(text);
+  ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(r.value(), test::formatSevenDocument());
 }
 
@@ -119,7 +129,7 @@ TEST(ExampleFiles, broken_files_are_refused_with_their_reason) {
     const char* error;
   };
   const Case cases[] = {
-      {"newer-version.inkbetween.json", "version: file is from a newer Inkbetween (format 8); this version reads up to 7"},
+      {"newer-version.inkbetween.json", "version: file is from a newer Inkbetween (format 9); this version reads up to 8"},
       {"not-inkbetween.json", "format: missing, so this is not an Inkbetween project (expected \"inkbetween\")"},
       {"duplicate-ids.inkbetween.json", "strokes[1].id: duplicate id \"s1\" (also strokes[0].id) (a format-1 file)"},
       {"points-not-3n+1.inkbetween.json", "strokes[1].path.points: expected 3n+1 control points (x, y pairs), got 3 points (a format-1 file)"},

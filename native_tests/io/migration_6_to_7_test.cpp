@@ -54,7 +54,7 @@ std::string v7(std::string text) {
 TEST(Migration6To7, is_the_sixth_step_of_the_real_table_and_reaches_format_7) {
   ASSERT_GE(io::projectMigrations().steps.size(), 6u);
   EXPECT_EQ(io::projectMigrations().steps[5].from, 6);
-  EXPECT_EQ(kFormatVersion, 7);
+  EXPECT_GE(kFormatVersion, 7);
   EXPECT_TRUE(registeredFormat6);
 }
 
@@ -75,7 +75,7 @@ TEST(Migration6To7, limits_a_format_6_reader_ignored_keep_meaning_nothing) {
   seven.replace(seven.find("\"version\":6"), 11, "\"version\":7");
   LoadResult refused = loadProject(seven);
   ASSERT_FALSE(refused.ok());
-  EXPECT_EQ(refused.error(), "groups[0].limits: the least angle 90 is above the greatest -90") << refused.error();
+  EXPECT_EQ(refused.error(), "groups[0].limits: the least angle 90 is above the greatest -90 (a format-7 file)") << refused.error();
 }
 
 TEST(Migration6To7, the_fill_leaves_no_path_and_changes_nothing_else) {
