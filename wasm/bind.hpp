@@ -22,5 +22,6 @@ void bindGroups(StudioClass& c);    // bind_groups.cpp
 void bindSkeleton(StudioClass& c);  // bind_skeleton.cpp
 void bindExport(StudioClass& c);    // bind_export.cpp
 void bindAutosave(StudioClass& c);  // bind_autosave.cpp
+void bindTrees(StudioClass& c);     // bind_trees.cpp
 
 }  // namespace ink

@@ -15,4 +15,5 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
   bindSkeleton(c);
   bindExport(c);
   bindAutosave(c);
+  bindTrees(c);
 }

@@ -1,5 +1,6 @@
 #include "core/studio/model_info.hpp"
 
+#include "core/doc/tree_in_project.hpp"
 #include "core/model/channel_names.hpp"
 
 namespace ink {
@@ -7,12 +8,13 @@ namespace ink {
 std::vector<ModelSummary> modelList(const Document& doc) {
   std::vector<ModelSummary> out;
   out.reserve(doc.models.size());
-  for (const Model& m : doc.models) out.push_back({m.id, m.name});
+  for (const DocumentModel& m : doc.models) out.push_back({m.id, m.name, m.tree.isTree, std::string(toName(m.treeRole))});
   return out;
 }
 
 ModelInfo infoOf(const DocumentModel& m) {
-  ModelInfo info{m.id, m.name, std::string(toName(m.blend)), {}, {}, {}, m.groups, infoOf(m.skeleton)};
+  ModelInfo info{m.id,     m.name,   std::string(toName(m.blend)), {}, {}, {}, m.groups, infoOf(m.skeleton),
+                 m.tree.isTree, std::string(toName(m.treeRole))};
   for (const Channel& c : m.channels)
     info.channels.push_back({c.id, c.name, std::string(toName(c.kind)), c.min, c.max, c.defaultValue});
   for (const Part& p : m.parts) info.parts.push_back({p.id, p.name, p.curveIds});

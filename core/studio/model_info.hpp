@@ -15,7 +15,12 @@ namespace ink {
 
 struct ModelSummary {
   std::string id, name;
-  static constexpr auto fields() { return std::tuple{field("id", &ModelSummary::id), field("name", &ModelSummary::name)}; }
+  bool tree = false;              // a tree model (grown from rules, docs/trees.md)
+  std::string treeRole = "none";  // "none", or "branch" / "foliage": an element of the tree repository
+  static constexpr auto fields() {
+    return std::tuple{field("id", &ModelSummary::id), field("name", &ModelSummary::name),
+                      field("tree", &ModelSummary::tree), field("treeRole", &ModelSummary::treeRole)};
+  }
   bool operator==(const ModelSummary&) const = default;
 };
 
@@ -57,11 +62,14 @@ struct ModelInfo {
   std::vector<ExtremeInfo> extremes;
   std::vector<PointGroup> groups;  // its hierarchy of control-point groups
   SkeletonInfo skeleton;           // its bones (none: not rigged)
+  bool tree = false;               // a tree model: its look is treeInfo's (core/studio/tree_info.hpp)
+  std::string treeRole = "none";   // "none", "branch" or "foliage" (the tree repository)
   static constexpr auto fields() {
     return std::tuple{field("id", &ModelInfo::id),         field("name", &ModelInfo::name),
                       field("blend", &ModelInfo::blend),   field("channels", &ModelInfo::channels),
                       field("parts", &ModelInfo::parts),   field("extremes", &ModelInfo::extremes),
-                      field("groups", &ModelInfo::groups), field("skeleton", &ModelInfo::skeleton)};
+                      field("groups", &ModelInfo::groups), field("skeleton", &ModelInfo::skeleton),
+                      field("tree", &ModelInfo::tree),     field("treeRole", &ModelInfo::treeRole)};
   }
   bool operator==(const ModelInfo&) const = default;
 };

@@ -37,6 +37,8 @@
 #include "core/studio/brush_info.hpp"
 #include "core/studio/frame_stats.hpp"
 #include "core/studio/stroke_path_info.hpp"
+#include "core/studio/tree_info.hpp"
+#include "core/commands/tree_edits.hpp"
 
 namespace ink {
 
@@ -376,6 +378,27 @@ class Studio {
   Result<> deleteBoneKey(const std::string& instanceId, const std::string& boneId, double frame);
   Result<> setBoneKeyInterpolation(const std::string& instanceId, const std::string& boneId, double frame,
                                    std::string_view interpolation, double tension, double continuity, double bias);
+
+  // ---- Trees (studio_trees.cpp, docs/trees.md "In the project") ----
+  // A tree is a model grown from rules (no extremes), placed by ordinary instances; the tree
+  // repository is every model with a tree role, shared by all trees. Each edit is one undo step
+  // and keeps every tree's saved assignment of the repository's drawings current.
+  std::vector<TreePresetInfo> treePresets() const;
+  /// A tree model "Tree N" from the preset and an instance standing in the camera's field (its
+  /// foot a third up from the bottom, the whole tree inside); the model's id.
+  Result<std::string> addTree(const std::string& presetId);
+  Result<TreeInfo> treeInfo(const std::string& modelId) const;
+  /// Refused, the tree keeping its last good rules, when the text does not read (with its line
+  /// and column) or does not grow within the module limit.
+  TreeRulesOutcome setTreeRules(const std::string& modelId, const std::string& text);
+  /// Any subset of the settings, each checked; refused whole with the first problem.
+  Result<> setTreeSettings(const std::string& modelId, const TreeSettingsChange& change);
+  /// A new seed (1 .. 999,999, drawn from the old one), as decimal text.
+  Result<std::string> newTreeSeed(const std::string& modelId);
+  /// "none", "branch" or "foliage"; refused on a tree model.
+  Result<> setTreeRole(const std::string& modelId, std::string_view role);
+  /// The model's role ("none" for a model that has none, or no such model).
+  std::string treeRole(const std::string& modelId) const;
 
   // ---- Vector export of the camera's frames (studio_export_vector.cpp, docs/export.md) ----
   // The camera's picture at the output size, as the player shows it but without onion skins or

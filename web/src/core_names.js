@@ -44,6 +44,8 @@ export const STUDIO_METHODS = Object.freeze([
   'cancelLottie',
   // The autosave's records (wasm/bind_autosave.cpp)
   'autosaveChanges', 'autosaveStamp', 'assembleAutosave',
+  // Trees (wasm/bind_trees.cpp)
+  'treePresets', 'addTree', 'treeInfo', 'setTreeRules', 'setTreeSettings', 'newTreeSeed', 'setTreeRole', 'treeRole',
 ]);
 
 /// Module-level names the page and the tests rely on (besides the Studio class).
