@@ -151,7 +151,8 @@ EditPlan planSetTreeSettings(const Document& doc, const std::string& modelId, co
   }
   if (c.depth && int(*c.depth) != after.depth) after.depth = int(*c.depth), grows = true;
   for (const auto& [name, value] : c.open) {
-    auto at = std::find_if(after.open.begin(), after.open.end(), [&](const auto& v) { return v.first == name; });
+    const std::string& n = name;  // a structured binding cannot be captured (C++20 as clang 14 reads it)
+    auto at = std::find_if(after.open.begin(), after.open.end(), [&](const auto& v) { return v.first == n; });
     if (at == after.open.end()) after.open.emplace_back(name, value), grows = true;
     else if (at->second != value) at->second = value, grows = true;
   }

@@ -133,7 +133,8 @@ bool ProjectReader::checkTree(const TreeSpec& t) {
     return fail("the rules do not read: " + read.system.error());
   }
   const std::vector<OpenValue>& open = read.system.value().open;
-  for (const auto& [name, v] : t.open) {
+  for (const auto& value : t.open) {
+    const std::string& name = value.first;
     if (std::any_of(open.begin(), open.end(), [&](const OpenValue& o) { return o.name == name; })) continue;
     Scope s(*this, "open"), at(*this, name);
     std::string names;
