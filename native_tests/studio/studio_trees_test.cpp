@@ -3,6 +3,9 @@
 // roles, keys of its look, undo of each, and all of it surviving save and open.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+
 #include "core/io/file_quantities.hpp"
 #include "core/tree/tree_presets.hpp"
 #include "native_tests/studio/studio_script.hpp"
@@ -122,6 +125,36 @@ TEST(StudioTrees, settings_seeds_and_roles_are_one_step_each_and_survive_save_an
   for (int i = 0; i < 4; ++i) ASSERT_TRUE(s.undo().ok()) << i;  // key, role, seed, settings
   EXPECT_EQ(s.treeInfo(id).value().depth, -1);
   EXPECT_TRUE(s.treeInfo(id).value().sticks);
+}
+
+TEST(StudioTrees, each_tree_edit_autosaves_the_records_it_changed_and_they_assemble_into_the_project) {
+  Studio s;
+  test::TwoExtremes branch = test::makeTwoExtremes(s);
+  std::map<std::string, std::string> stored;
+  std::uint64_t stamp = 0;
+  auto write = [&] {
+    AutosaveChanges c = s.autosaveChanges(stamp);
+    if (c.replaceAll) stored.clear();
+    std::vector<std::string> keys;
+    for (const io::ProjectRecord& r : c.records) stored[r.key] = r.text, keys.push_back(r.key);
+    for (const std::string& k : c.removed) stored.erase(k);
+    stamp = c.stamp;
+    return keys;
+  };
+  write();
+  const std::string id = s.addTree("oak").value();
+  std::vector<std::string> keys = write();
+  EXPECT_NE(std::find(keys.begin(), keys.end(), "model:" + id), keys.end());
+  EXPECT_NE(std::find(keys.begin(), keys.end(), "scene"), keys.end());
+  ASSERT_TRUE(s.setTreeRole(branch.model, "branch").ok());
+  keys = write();
+  EXPECT_NE(std::find(keys.begin(), keys.end(), "model:" + branch.model), keys.end());
+  EXPECT_NE(std::find(keys.begin(), keys.end(), "model:" + id), keys.end()) << "its assignment was made again";
+  std::vector<io::ProjectRecord> list;
+  for (const auto& [key, text] : stored) list.push_back({key, text});
+  Result<std::string> assembled = Studio::assembleAutosave(list);
+  ASSERT_TRUE(assembled.ok()) << assembled.error();
+  EXPECT_EQ(assembled.value(), s.saveProject());
 }
 
 TEST(StudioTrees, a_tree_instance_moves_as_any_instance) {
