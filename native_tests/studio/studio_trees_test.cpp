@@ -157,12 +157,16 @@ TEST(StudioTrees, each_tree_edit_autosaves_the_records_it_changed_and_they_assem
   EXPECT_EQ(assembled.value(), s.saveProject());
 }
 
-TEST(StudioTrees, a_tree_instance_moves_as_any_instance) {
+TEST(StudioTrees, a_tree_instance_moves_and_a_tree_renames_as_any_instance_and_model) {
   Studio s;
   const std::string id = s.addTree("spruce").value();
   const std::string instance = s.document().scene.instances.at(0).id;
   ASSERT_TRUE(s.setProperty(instance, "position.x", 120).ok());
   EXPECT_EQ(s.document().scene.instances.at(0).position.x, 120);
+  const TreeInfo before = s.treeInfo(id).value();
+  ASSERT_TRUE(s.renameModel(id, "Spruce by the pond").ok());
+  EXPECT_EQ(s.models().at(0).name, "Spruce by the pond");
+  EXPECT_EQ(s.treeInfo(id).value(), before) << "renaming leaves the tree as it was";
   ASSERT_TRUE(s.deleteModel(id).ok());
   EXPECT_TRUE(s.document().scene.instances.empty());
 }
