@@ -28,11 +28,12 @@ void lean(std::vector<Vec2>& side, double footX, double lean) {
   }
 }
 
-// Moves point 0 of a side to `to`, its handle (point 1) by the same offset.
-void moveFoot(std::vector<Vec2>& side, Vec2 to) {
-  if (side.empty()) return;
-  const Vec2 d{to.x - side[0].x, to.y - side[0].y};
-  side[0] = to;
+// Moves point 0 of a side the fraction `w` of the way to `to` (all of it: exactly there), its
+// handle (point 1) by the same offset.
+void moveFoot(std::vector<Vec2>& side, Vec2 to, double w) {
+  if (side.empty() || !(w > 0)) return;
+  const Vec2 d = w >= 1 ? to - side[0] : w * (to - side[0]);
+  side[0] = w >= 1 ? to : side[0] + d;
   if (side.size() > 1) side[1] = {side[1].x + d.x, side[1].y + d.y};
 }
 
@@ -103,11 +104,32 @@ void connectToParent(const BranchSides& parent, std::vector<BranchSides*>& child
   std::erase(children, nullptr);
   std::erase_if(children, [](const BranchSides* c) { return c->left.empty() || c->right.empty(); });
   if (children.empty() || parent.left.empty() || parent.right.empty()) return;
-  const auto footMid = [](const BranchSides* c) { return 0.5 * (c->lowerLeft().x + c->lowerRight().x); };
-  const auto [leftmost, rightmost] = std::minmax_element(
-      children.begin(), children.end(), [&](const BranchSides* a, const BranchSides* b) { return footMid(a) < footMid(b); });
-  moveFoot((*leftmost)->left, parent.upperLeft());
-  moveFoot((*rightmost)->right, parent.upperRight());
+  // Children grow from the parent's tip, so their feet share one place: which is outermost is
+  // read from where each one goes, its top's midpoint across the parent's top (its right).
+  const Vec2 across = parent.upperRight() - parent.upperLeft();
+  const double topWidth = std::hypot(across.x, across.y);
+  const Vec2 right = topWidth > 0 && std::isfinite(topWidth) ? across / topWidth : Vec2{1, 0};
+  const Vec2 parentTop = 0.5 * (parent.upperLeft() + parent.upperRight());
+  const auto key = [&](const BranchSides* c) {
+    const Vec2 top = 0.5 * (c->upperLeft() + c->upperRight());
+    return glm::dot(top - parentTop, right);
+  };
+  double leftmost = 1e300, rightmost = -1e300;
+  for (const BranchSides* c : children) leftmost = std::min(leftmost, key(c)), rightmost = std::max(rightmost, key(c));
+  // Children nearly as far out share the joint, so the joint passes from one to the other
+  // smoothly as they cross (a camera orbiting the tree), instead of jumping.
+  const double margin = 0.5 * topWidth;
+  const auto weight = [&](double gap) {
+    if (!(gap > 0)) return 1.0;
+    if (!(margin > 0) || gap >= margin) return 0.0;
+    const double t = 1 - gap / margin;
+    return t * t * (3 - 2 * t);
+  };
+  for (BranchSides* c : children) {
+    const double k = key(c);
+    moveFoot(c->left, parent.upperLeft(), weight(k - leftmost));
+    moveFoot(c->right, parent.upperRight(), weight(rightmost - k));
+  }
 }
 
 }  // namespace ink

@@ -32,9 +32,12 @@ void setWidths(BranchSides& sides, double midX, double lowerWidth, double upperW
 
 /// Joins children to their parent (the last step of DrawBranch): one child's lower-left and
 /// lower-right points move onto the parent's upper-left and upper-right; of several, the
-/// leftmost child's lower-left (the child whose foot's midpoint is leftmost on the screen)
-/// joins the parent's upper-left and the rightmost's lower-right its upper-right. A moved point
-/// takes its tangent handle along, so the side curve keeps its shape at the joint.
+/// leftmost child's lower-left joins the parent's upper-left and the rightmost's lower-right its
+/// upper-right. Children grow from the parent's tip, so "leftmost" is read from where each
+/// goes: its top's midpoint across the parent's top. Children within half the parent's top
+/// width of the outermost share the joint, each moving part of the way (smoothly by how near
+/// it is), so the joint never jumps from one child to another. A moved point takes its tangent
+/// handle along, so the side curve keeps its shape at the joint.
 void connectToParent(const BranchSides& parent, std::vector<BranchSides*>& children);
 
 }  // namespace ink

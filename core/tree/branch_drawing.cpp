@@ -1,0 +1,227 @@
+#include "core/tree/branch_drawing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+#include <glm/trigonometric.hpp>
+
+#include "core/tree/branch_placement.hpp"
+
+namespace ink {
+
+namespace {
+
+// m after n.
+Affine2 compose(const Affine2& m, const Affine2& n) {
+  Affine2 r;
+  r.a = m.a * n.a + m.c * n.b;
+  r.b = m.b * n.a + m.d * n.b;
+  r.c = m.a * n.c + m.c * n.d;
+  r.d = m.b * n.c + m.d * n.d;
+  r.t = m(n.t);
+  return r;
+}
+
+// Scale by k about `pivot`.
+Affine2 scaleAbout(Vec2 pivot, double k) { return Affine2{k, 0, 0, k, {pivot.x * (1 - k), pivot.y * (1 - k)}}; }
+
+void transform(Stroke& s, const Affine2& m, double widthScale) {
+  for (Vec2& p : s.path.points) p = m(p);
+  const float w = float(widthScale);
+  for (float& x : s.path.widths) x *= w;
+}
+
+// A side's control points, foot first.
+void sidePoints(const Stroke& s, bool fromTop, std::vector<Vec2>& out) {
+  out.assign(s.path.points.begin(), s.path.points.end());
+  if (fromTop) std::reverse(out.begin(), out.end());
+}
+
+struct Box {
+  Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+  void add(Vec2 p) { lo = glm::min(lo, p), hi = glm::max(hi, p); }
+  bool valid() const { return hi.x >= lo.x && hi.y >= lo.y && std::isfinite(hi.x - lo.x) && std::isfinite(hi.y - lo.y); }
+};
+
+Box boxOf(std::span<const Stroke> strokes) {
+  Box b;
+  for (const Stroke& s : strokes)
+    for (const Vec2& p : s.path.points) b.add(p);
+  return b;
+}
+
+bool finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+// The picture scale and length of a branch seen; false when it cannot be drawn.
+bool drawable(const BranchInView& v) {
+  return v.inFront && v.scale > 0 && std::isfinite(v.scale) && finite(v.base) && finite(v.tip);
+}
+
+// The placement of an aligned drawing, its lower midpoint `lower` and `height` tall, on the branch.
+Affine2 placeOn(const BranchInView& view, Vec2 lower, double height) {
+  const Vec2 along = view.tip - view.base;
+  const double length = std::hypot(along.x, along.y);
+  // Seen end-on: no length, but the drawing still turns with the view.
+  const Vec2 tip = length > 1e-9 ? view.tip : view.base + 1e-9 * branchDirection(view);
+  return placeAlignedBranch(lower, height, view.base, tip);
+}
+
+void straightSegment(std::vector<Vec2>& points, Vec2 to) {
+  const Vec2 from = points.back();
+  points.push_back(from + (to - from) / 3.0);
+  points.push_back(from + (to - from) * (2.0 / 3.0));
+  points.push_back(to);
+}
+
+}  // namespace
+
+double lineScale(double scale, double pictureScale) {
+  if (!(pictureScale > 0) || !std::isfinite(pictureScale)) return 0;
+  if (!std::isfinite(scale)) return pictureScale;
+  return std::clamp(scale, pictureScale / 3, pictureScale);
+}
+
+Vec2 branchDirection(const BranchInView& view) {
+  const Vec2 along = view.tip - view.base;
+  const double length = std::hypot(along.x, along.y);
+  if (length > 1e-9 && std::isfinite(length)) return along / length;
+  const double r = glm::radians(view.angles.roll);
+  return {std::sin(r), -std::cos(r)};
+}
+
+void drawBranch(const TreeElement& element, const BranchInView& view, BranchWidths widths, DrawnBranch& out,
+                std::vector<double>& coords) {
+  out.drawn = false;
+  out.strokeCount = 0;
+  out.anatomy = {};
+  if (!element.cache || !drawable(view)) return;
+  element.coordsAt(view.angles, coords);
+  out.strokeCount = element.cache->evaluateInto(coords, DrawingTransform{}, out.strokes, 0);
+  const std::span<Stroke> drawing(out.strokes.data(), out.strokeCount);
+  if (drawing.empty()) return;
+  const double targetMean = 0.5 * (widths.lower + widths.upper);
+  out.anatomy = findAnatomy(element.anatomy, drawing);
+
+  if (!out.anatomy.hasSides()) {
+    // Placed as a whole: its box's bottom centre on the base, top centre on the tip.
+    const Box b = boxOf(drawing);
+    if (!b.valid()) return;
+    const Vec2 lower{0.5 * (b.lo.x + b.hi.x), b.hi.y};
+    const double drawnWidth = b.hi.x - b.lo.x, drawnHeight = b.hi.y - b.lo.y;
+    const double k = drawnWidth > 0 && targetMean > 0 ? targetMean / drawnWidth : view.scale;
+    const Affine2 m = compose(placeOn(view, lower, k * drawnHeight), scaleAbout(lower, k));
+    const double lines = lineScale(k, view.scale);
+    for (Stroke& s : drawing) transform(s, m, lines);
+    out.drawn = true;
+    return;
+  }
+
+  BranchSides& sides = out.sides;
+  const Stroke& leftStroke = drawing[std::size_t(out.anatomy.left)];
+  const Stroke& rightStroke = drawing[std::size_t(out.anatomy.right)];
+  sidePoints(leftStroke, out.anatomy.leftFromTop, sides.left);
+  sidePoints(rightStroke, out.anatomy.rightFromTop, sides.right);
+  const Vec2 lowerMid = 0.5 * (sides.lowerLeft() + sides.lowerRight());
+  const Vec2 upperMid = 0.5 * (sides.upperLeft() + sides.upperRight());
+  const double drawnMean = 0.5 * (glm::length(sides.lowerRight() - sides.lowerLeft()) +
+                                  glm::length(sides.upperRight() - sides.upperLeft()));
+  const double k = drawnMean > 0 && std::isfinite(drawnMean) && targetMean > 0 ? targetMean / drawnMean : view.scale;
+  // Alignment (a rotation about the lower midpoint) and the drawing scaled to the branch's width.
+  const Affine2 align = compose(scaleAbout(lowerMid, k), alignBranch(lowerMid, upperMid));
+  for (Vec2& p : sides.left) p = align(p);
+  for (Vec2& p : sides.right) p = align(p);
+  flattenEnds(sides);
+  setWidths(sides, align(lowerMid).x, widths.lower, widths.upper);
+  const Vec2 foot = 0.5 * (sides.lowerLeft() + sides.lowerRight());
+  const Vec2 top = 0.5 * (sides.upperLeft() + sides.upperRight());
+  const Affine2 place = placeOn(view, foot, foot.y - top.y);
+  for (Vec2& p : sides.left) p = place(p);
+  for (Vec2& p : sides.right) p = place(p);
+  const Affine2 whole = compose(place, align);
+  const double lines = lineScale(k, view.scale);
+  for (std::size_t i = 0; i < drawing.size(); ++i) {
+    if (int(i) == out.anatomy.left || int(i) == out.anatomy.right) {
+      transform(drawing[i], Affine2{}, lines);  // their points come from the sides (finishBranch)
+    } else {
+      transform(drawing[i], whole, lines);
+    }
+  }
+  out.drawn = true;
+}
+
+void finishBranch(DrawnBranch& b) {
+  if (!b.drawn || !b.anatomy.hasSides()) return;
+  const auto put = [](const std::vector<Vec2>& side, bool fromTop, Stroke& s) {
+    if (s.path.points.size() != side.size()) return;  // flattening keeps the count: never
+    if (fromTop) std::reverse_copy(side.begin(), side.end(), s.path.points.begin());
+    else std::copy(side.begin(), side.end(), s.path.points.begin());
+  };
+  put(b.sides.left, b.anatomy.leftFromTop, b.strokes[std::size_t(b.anatomy.left)]);
+  put(b.sides.right, b.anatomy.rightFromTop, b.strokes[std::size_t(b.anatomy.right)]);
+  if (b.anatomy.body < 0) return;
+  Stroke& body = b.strokes[std::size_t(b.anatomy.body)];
+  double width = 0, alpha = 0;
+  for (float w : body.path.widths) width += w;
+  for (float a : body.path.alphas) alpha += a;
+  const std::size_t n = std::max<std::size_t>(body.path.widths.size(), 1);
+  width /= double(n), alpha = body.path.alphas.empty() ? 1 : alpha / double(body.path.alphas.size());
+  std::vector<Vec2>& p = body.path.points;
+  p.assign(b.sides.left.begin(), b.sides.left.end());
+  straightSegment(p, b.sides.upperRight());
+  for (std::size_t k = b.sides.right.size() - 1; k-- > 0;) p.push_back(b.sides.right[k]);
+  straightSegment(p, b.sides.lowerLeft());
+  body.path.widths.assign(p.size(), float(width));
+  body.path.alphas.assign(p.size(), float(alpha));
+  body.closed = true;
+}
+
+void drawFoliage(const TreeElement& element, const BranchInView& view, double branchLength, double foliageScale,
+                 DrawnBranch& out, std::vector<double>& coords) {
+  out.foliageCount = 0;
+  if (!element.cache || !drawable(view) || !(foliageScale > 0) || !std::isfinite(foliageScale)) return;
+  element.coordsAt(view.angles, coords);
+  out.foliageCount = element.cache->evaluateInto(coords, DrawingTransform{}, out.foliage, 0);
+  const std::span<Stroke> drawing(out.foliage.data(), out.foliageCount);
+  const Box b = boxOf(drawing);
+  const double height = b.hi.y - b.lo.y;
+  if (!b.valid() || !(height > 0)) {
+    out.foliageCount = 0;
+    return;
+  }
+  const Vec2 along = view.tip - view.base;
+  const double unforeshortened = branchLength * view.scale;
+  const double length = foliageScale * std::max(std::hypot(along.x, along.y), 0.5 * unforeshortened);
+  // The direction from the projection, leaning on the view's roll as the branch turns end-on.
+  const double r = glm::radians(view.angles.roll);
+  Vec2 dir = along + 0.25 * unforeshortened * Vec2{std::sin(r), -std::cos(r)};
+  const double dirLength = std::hypot(dir.x, dir.y);
+  dir = dirLength > 0 && std::isfinite(dirLength) ? dir / dirLength : Vec2{0, -1};
+  const Vec2 middle = 0.5 * (view.base + view.tip);
+  const Vec2 lower{0.5 * (b.lo.x + b.hi.x), b.hi.y};
+  const Affine2 m = placeFoliage(lower, height, middle - 0.5 * length * dir, middle + 0.5 * length * dir);
+  const double lines = lineScale(length / height, view.scale);
+  for (Stroke& s : drawing) transform(s, m, lines);
+}
+
+void drawStick(const BranchInView& view, BranchWidths widths, Stroke& out) {
+  out.id.clear();
+  out.samples.clear();
+  out.flow.clear();
+  out.flowWeights.clear();
+  out.flowRuns.clear();
+  out.lean.clear();
+  out.closed = false;
+  out.visible = true;
+  out.style = StrokeStyle{};
+  out.style.color = Rgba{0.29f, 0.18f, 0.09f, 1};  // dark brown
+  out.device = Device::Pen;
+  std::vector<Vec2>& p = out.path.points;
+  p.assign(1, view.base);
+  straightSegment(p, view.tip);
+  const float l = float(widths.lower), u = float(widths.upper);
+  out.path.widths.assign({l, l + (u - l) / 3, l + 2 * (u - l) / 3, u});
+  out.path.alphas.assign(4, 1.0f);
+}
+
+}  // namespace ink
