@@ -58,13 +58,15 @@ bool drawable(const BranchInView& v) {
   return v.inFront && v.scale > 0 && std::isfinite(v.scale) && finite(v.base) && finite(v.tip);
 }
 
-// The placement of an aligned drawing, its lower midpoint `lower` and `height` tall, on the branch.
-Affine2 placeOn(const BranchInView& view, Vec2 lower, double height) {
+// The placement of an aligned drawing, its lower midpoint `lower` and `height` tall, on the
+// branch: the midline onto base to tip exactly, the widths across `across` (its unit direction).
+Affine2 placeOn(const BranchInView& view, Vec2 lower, double height, Vec2 across) {
   const Vec2 along = view.tip - view.base;
-  const double length = std::hypot(along.x, along.y);
-  // Seen end-on: no length, but the drawing still turns with the view.
-  const Vec2 tip = length > 1e-9 ? view.tip : view.base + 1e-9 * branchDirection(view);
-  return placeAlignedBranch(lower, height, view.base, tip);
+  const Vec2 right{-across.y, across.x};
+  const double k = height > 0 && std::isfinite(height) ? 1 / height : 0;
+  Affine2 m{right.x, right.y, -along.x * k, -along.y * k, {0, 0}};
+  m.t = view.base - Vec2{m.a * lower.x + m.c * lower.y, m.b * lower.x + m.d * lower.y};
+  return m;
 }
 
 void straightSegment(std::vector<Vec2>& points, Vec2 to) {
@@ -90,6 +92,14 @@ Vec2 branchDirection(const BranchInView& view) {
   return {std::sin(r), -std::cos(r)};
 }
 
+double jointFirmness(const BranchInView& view, double length) {
+  const double full = 0.35 * length * view.scale;
+  const double seen = std::hypot(view.tip.x - view.base.x, view.tip.y - view.base.y);
+  if (!(full > 0) || !std::isfinite(full) || !std::isfinite(seen)) return 0;
+  const double t = std::min(seen / full, 1.0);
+  return t * t * (3 - 2 * t);
+}
+
 void drawBranch(const TreeElement& element, const BranchInView& view, BranchWidths widths, DrawnBranch& out,
                 std::vector<double>& coords) {
   out.drawn = false;
@@ -101,6 +111,7 @@ void drawBranch(const TreeElement& element, const BranchInView& view, BranchWidt
   const std::span<Stroke> drawing(out.strokes.data(), out.strokeCount);
   if (drawing.empty()) return;
   const double targetMean = 0.5 * (widths.lower + widths.upper);
+  const Vec2 across = branchDirection(view);
   out.anatomy = findAnatomy(element.anatomy, drawing);
 
   if (!out.anatomy.hasSides()) {
@@ -110,7 +121,7 @@ void drawBranch(const TreeElement& element, const BranchInView& view, BranchWidt
     const Vec2 lower{0.5 * (b.lo.x + b.hi.x), b.hi.y};
     const double drawnWidth = b.hi.x - b.lo.x, drawnHeight = b.hi.y - b.lo.y;
     const double k = drawnWidth > 0 && targetMean > 0 ? targetMean / drawnWidth : view.scale;
-    const Affine2 m = compose(placeOn(view, lower, k * drawnHeight), scaleAbout(lower, k));
+    const Affine2 m = compose(placeOn(view, lower, k * drawnHeight, across), scaleAbout(lower, k));
     const double lines = lineScale(k, view.scale);
     for (Stroke& s : drawing) transform(s, m, lines);
     out.drawn = true;
@@ -135,7 +146,7 @@ void drawBranch(const TreeElement& element, const BranchInView& view, BranchWidt
   setWidths(sides, align(lowerMid).x, widths.lower, widths.upper);
   const Vec2 foot = 0.5 * (sides.lowerLeft() + sides.lowerRight());
   const Vec2 top = 0.5 * (sides.upperLeft() + sides.upperRight());
-  const Affine2 place = placeOn(view, foot, foot.y - top.y);
+  const Affine2 place = placeOn(view, foot, foot.y - top.y, across);
   for (Vec2& p : sides.left) p = place(p);
   for (Vec2& p : sides.right) p = place(p);
   const Affine2 whole = compose(place, align);

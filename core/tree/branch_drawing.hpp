@@ -44,11 +44,17 @@ double lineScale(double scale, double pictureScale);
 Vec2 branchDirection(const BranchInView& view);
 
 /// DrawBranch up to the connection: `element`'s in-between at the branch's view angles into
-/// out.strokes (memory reused), aligned, scaled, flattened, widths set, placed. A drawing without
-/// two side curves is placed as a whole (its control points' box: the bottom centre on the
-/// base, the top centre on the tip). `coords` is scratch.
+/// out.strokes (memory reused), aligned, scaled, flattened, widths set, placed: the midline
+/// exactly on the projected base to tip, the widths across it. A drawing without two side
+/// curves is placed as a whole (its control points' box: the bottom centre on the base, the top
+/// centre on the tip). `coords` is scratch.
 void drawBranch(const TreeElement& element, const BranchInView& view, BranchWidths widths, DrawnBranch& out,
                 std::vector<double>& coords);
+
+/// How firmly a branch holds its children's feet at its top: 1, falling smoothly to 0 as it
+/// turns end-on (its projected length below 0.35 of its unforeshortened picture length), where
+/// its top's corners spin about its tip as the camera moves.
+double jointFirmness(const BranchInView& view, double length);
 
 /// The last steps once the sides are connected: the side curves take the sides' points and
 /// the body is redrawn from them (left foot to top, across, right top to foot, closed).

@@ -100,7 +100,7 @@ void setWidths(BranchSides& sides, double midX, double lowerWidth, double upperW
   lean(sides.right, midX + 0.5 * lowerWidth, -narrowing);
 }
 
-void connectToParent(const BranchSides& parent, std::vector<BranchSides*>& children) {
+void connectToParent(const BranchSides& parent, std::vector<BranchSides*>& children, double firmness) {
   std::erase(children, nullptr);
   std::erase_if(children, [](const BranchSides* c) { return c->left.empty() || c->right.empty(); });
   if (children.empty() || parent.left.empty() || parent.right.empty()) return;
@@ -110,15 +110,28 @@ void connectToParent(const BranchSides& parent, std::vector<BranchSides*>& child
   const double topWidth = std::hypot(across.x, across.y);
   const Vec2 right = topWidth > 0 && std::isfinite(topWidth) ? across / topWidth : Vec2{1, 0};
   const Vec2 parentTop = 0.5 * (parent.upperLeft() + parent.upperRight());
+  // A child seen end-on has its top on its foot and spins about it; its foot line does not
+  // (core/tree/branch_drawing.hpp): its top is taken that far up along the foot line's normal.
   const auto key = [&](const BranchSides* c) {
+    const Vec2 foot = 0.5 * (c->lowerLeft() + c->lowerRight());
     const Vec2 top = 0.5 * (c->upperLeft() + c->upperRight());
-    return glm::dot(top - parentTop, right);
+    const Vec2 line = c->lowerRight() - c->lowerLeft();
+    const double width = std::hypot(line.x, line.y);
+    const Vec2 up = width > 0 && std::isfinite(width) ? Vec2{line.y, -line.x} / width : Vec2{0, 0};
+    const Vec2 along = width > 0 ? foot + std::hypot(top.x - foot.x, top.y - foot.y) * up : top;
+    return glm::dot(along - parentTop, right);
   };
   double leftmost = 1e300, rightmost = -1e300;
   for (const BranchSides* c : children) leftmost = std::min(leftmost, key(c)), rightmost = std::max(rightmost, key(c));
   // Children nearly as far out share the joint, so the joint passes from one to the other
-  // smoothly as they cross (a camera orbiting the tree), instead of jumping.
-  const double margin = 0.5 * topWidth;
+  // smoothly as they cross (a camera orbiting the tree), instead of jumping: within half the
+  // parent's top width and an eighth of the children's mean height.
+  double height = 0;
+  for (const BranchSides* c : children) {
+    const Vec2 d = 0.5 * (c->upperLeft() + c->upperRight() - c->lowerLeft() - c->lowerRight());
+    height += std::hypot(d.x, d.y) / double(children.size());
+  }
+  const double margin = 0.5 * topWidth + height / 8;
   const auto weight = [&](double gap) {
     if (!(gap > 0)) return 1.0;
     if (!(margin > 0) || gap >= margin) return 0.0;
@@ -127,8 +140,8 @@ void connectToParent(const BranchSides& parent, std::vector<BranchSides*>& child
   };
   for (BranchSides* c : children) {
     const double k = key(c);
-    moveFoot(c->left, parent.upperLeft(), weight(k - leftmost));
-    moveFoot(c->right, parent.upperRight(), weight(rightmost - k));
+    moveFoot(c->left, parent.upperLeft(), firmness * weight(k - leftmost));
+    moveFoot(c->right, parent.upperRight(), firmness * weight(rightmost - k));
   }
 }
 

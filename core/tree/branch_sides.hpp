@@ -34,10 +34,14 @@ void setWidths(BranchSides& sides, double midX, double lowerWidth, double upperW
 /// lower-right points move onto the parent's upper-left and upper-right; of several, the
 /// leftmost child's lower-left joins the parent's upper-left and the rightmost's lower-right its
 /// upper-right. Children grow from the parent's tip, so "leftmost" is read from where each
-/// goes: its top's midpoint across the parent's top. Children within half the parent's top
-/// width of the outermost share the joint, each moving part of the way (smoothly by how near
-/// it is), so the joint never jumps from one child to another. A moved point takes its tangent
-/// handle along, so the side curve keeps its shape at the joint.
-void connectToParent(const BranchSides& parent, std::vector<BranchSides*>& children);
+/// goes: its top's midpoint across the parent's top (its top taken as far up the normal of its
+/// foot line, which stays put where a child seen end-on spins about its foot). Children within
+/// half the parent's top width plus an eighth of the children's mean height of the outermost
+/// share the joint, each moving part of the way (smoothly by how near it is), so the joint
+/// never jumps from one child to another as they cross. A moved point takes its tangent handle
+/// along, so the side curve keeps its shape at the joint. `firmness` (0..1) scales every move:
+/// how firmly the parent holds the joint (a parent seen end-on lets go,
+/// core/tree/branch_drawing.hpp jointFirmness).
+void connectToParent(const BranchSides& parent, std::vector<BranchSides*>& children, double firmness = 1);
 
 }  // namespace ink

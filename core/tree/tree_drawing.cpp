@@ -38,7 +38,7 @@ void TreeDrawing::connect(const TreeSkeleton& tree) {
     if (childStart_[p] == childStart_[p + 1]) continue;
     joined_.clear();
     for (std::uint32_t k = childStart_[p]; k < childStart_[p + 1]; ++k) joined_.push_back(&branches_[children_[k]].sides);
-    connectToParent(branches_[p].sides, joined_);
+    connectToParent(branches_[p].sides, joined_, jointFirmness(seen_[p], tree.branches[p].length));
   }
 }
 
