@@ -43,12 +43,11 @@ void FrameEvaluator::setModels(const std::vector<DocumentModel>& models) {
     auto entry = std::make_unique<ModelEntry>();
     entry->channels = m.channels;
     entry->groups = m.groups;
-    entry->rigged = !m.skeleton.empty();
-    if (entry->rigged) {
-      entry->rig.build(m, m.skeleton);
-    } else {
-      entry->cache.build(m);
-    }
+    entry->rigged = !m.skeleton.empty() && !m.tree.isTree;
+    entry->tree = m.tree.isTree;
+    if (entry->rigged) entry->rig.build(m, m.skeleton);
+    // A repository element is drawn whole by the trees, rigged or not.
+    if (!entry->tree && (!entry->rigged || m.treeRole != TreeRole::None)) entry->cache.build(m);
     models_.push_back(std::move(entry));
   }
   // An order is kept only while it still indexes its model's views.
@@ -58,6 +57,7 @@ void FrameEvaluator::setModels(const std::vector<DocumentModel>& models) {
                       models_[m->second]->rig.viewIds().size() == it->second.views.size();
     it = fits ? std::next(it) : viewOrder_.erase(it);
   }
+  setTrees(models);
 }
 
 const EvaluatedFrame& FrameEvaluator::evaluate(const Scene& scene, const Timeline& timeline, double frame) {
@@ -88,7 +88,11 @@ const EvaluatedFrame& FrameEvaluator::run(const Scene& scene, const Timeline& ti
     if (seen == seen_.size()) seen_.emplace_back();
     EvaluatedInstance& one = seen_[seen++];
     one.instanceId = instance.id;
-    instanceCoordsInto(models_[m->second]->channels, instance, angles, one.coords);
+    if (models_[m->second]->tree) {
+      one.coords.clear();  // a tree's branches have view angles of their own
+    } else {
+      instanceCoordsInto(models_[m->second]->channels, instance, angles, one.coords);
+    }
     one.depth = origin.depth;
     one.placement = {origin.picture, origin.scale, angles.roll, origin.depth};
     seenModel_.push_back(m->second);
@@ -104,7 +108,11 @@ const EvaluatedFrame& FrameEvaluator::run(const Scene& scene, const Timeline& ti
   std::size_t bound = 0;
   for (std::size_t k = 0; k < seen; ++k) {
     const ModelEntry& model = *models_[seenModel_[k]];
-    bound += model.rigged ? model.rig.curveCount() : model.cache.curveCount();
+    if (model.tree) {
+      bound += trees_.at(animated.instances[seenInstance_[k]].modelId)->lastStrokes;
+    } else {
+      bound += model.rigged ? model.rig.curveCount() : model.cache.curveCount();
+    }
   }
   frame_.drawing.reserve(bound);  // growing it moves every stroke: once, not as strokes come back
   while (frame_.drawing.size() < bound && !spare_.empty()) {
@@ -123,7 +131,9 @@ const EvaluatedFrame& FrameEvaluator::run(const Scene& scene, const Timeline& ti
     const DrawingReshape* reshape = turnsAGroup(model.groups, angles_) ? &turns : nullptr;
     one.firstStroke = strokes;
     one.partOrder.clear();
-    if (model.rigged) {
+    if (model.tree) {
+      one.strokeCount = drawTree(instance, animated.camera, timeline, frame, remember, strokes);
+    } else if (model.rigged) {
       // The previous order only from a neighbouring frame (or this one again) of the same model.
       auto last = viewOrder_.find(instance.id);
       const bool follows = last != viewOrder_.end() && last->second.modelId == instance.modelId &&

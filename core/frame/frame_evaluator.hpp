@@ -1,7 +1,8 @@
 #pragma once
 // One frame of the animation across the levels: time → the tracks applied to the scene →
 // per instance its in-between (level 1), or its rigged parts posed and ordered by depth (level
-// 2), its group hierarchy turned (level 3) → placed on the screen, instances back to front.
+// 2), or its tree drawn from the repository's branches and foliage (chapter 8), its group
+// hierarchy turned (level 3) → placed on the screen, instances back to front.
 // For playback and scrubbing the per-model caches and the output memory (every stroke and its
 // arrays) are kept from frame to frame; each in-between is written already placed, straight
 // into the output.
@@ -17,6 +18,8 @@
 #include "core/group/group_turns.hpp"
 #include "core/model/inbetween_cache.hpp"
 #include "core/rig/rigged_model.hpp"
+#include "core/tree/tree_drawing.hpp"
+#include "core/tree/tree_repository.hpp"
 
 namespace ink {
 
@@ -25,7 +28,9 @@ class FrameEvaluator {
   /// Precomputes every model's in-between structure (a rigged model's per part). Call again
   /// whenever a model changes. The rigged instances' drawing orders are kept (an edit in the
   /// middle of a drag does not reset the hysteresis), except those whose model no longer has
-  /// as many views.
+  /// as many views. A tree model's skeleton is grown here, again only when its rules, seed,
+  /// depth or open values changed; its repository is every model with a tree role, in this
+  /// order, drawn from their in-between caches.
   void setModels(const std::vector<DocumentModel>& models);
   /// Evaluates `frame` of the scene: all tracks at that frame applied to the instances and the
   /// camera, each instance's channel coordinates from its orientation relative to the camera,
@@ -41,7 +46,12 @@ class FrameEvaluator {
   const EvaluatedFrame& evaluateAside(const Scene& scene, const Timeline& timeline, double frame);
   /// Forgets the drawing orders kept for the hysteresis: the next frame is drawn as when the
   /// project is opened there, whatever was evaluated before (rendering a frame range).
-  void forgetOrders() { viewOrder_.clear(); }
+  void forgetOrders() {
+    viewOrder_.clear();
+    treeOrder_.clear();
+  }
+  /// How many times a tree's skeleton has been grown (each setModels that changed its growth).
+  std::size_t treesGrown() const { return treesGrown_; }
 
  private:
   struct ModelEntry {
@@ -50,7 +60,21 @@ class FrameEvaluator {
     InbetweenCache cache;
     RiggedModel rig;  // used when the model has bones
     bool rigged = false;
+    bool tree = false;  // a tree model: drawn by its TreeEntry
   };
+  // A tree model's skeleton, kept across setModels while its growth is the same.
+  struct TreeEntry {
+    TreeSpec spec;
+    bool tried = false;  // grown from `spec` at least once
+    bool grown = false;  // the rules grew a skeleton (else nothing is drawn)
+    TreeSkeleton skeleton;
+    TreeAssignment assignment;
+    std::size_t lastStrokes = 0;  // the most strokes an instance of it drew, for the frame's reserve
+  };
+  std::unordered_map<std::string, std::unique_ptr<TreeEntry>> trees_;
+  TreeRepository repository_;
+  TreeDrawing treeDrawing_;  // scratch shared by the trees drawn in a frame
+  std::size_t treesGrown_ = 0;
   std::vector<std::unique_ptr<ModelEntry>> models_;
   std::unordered_map<std::string, std::size_t> modelIndex_;
   // Kept between frames so that a frame allocates nothing once the first has been drawn.
@@ -64,6 +88,12 @@ class FrameEvaluator {
     std::vector<std::size_t> views;
   };
   std::unordered_map<std::string, LastOrder> viewOrder_;
+  // Per tree instance id: its branches' order at the last frame evaluated for it (the same rules).
+  std::unordered_map<std::string, LastOrder> treeOrder_;
+  std::vector<std::size_t> asideTreeOrder_;
+  void setTrees(const std::vector<DocumentModel>& models);  // frame_trees.cpp
+  std::size_t drawTree(const Instance& instance, const Camera& camera, const Timeline& timeline, double frame,
+                       bool remember, std::size_t at);
   std::vector<std::size_t> asideOrder_;
   const EvaluatedFrame& run(const Scene& scene, const Timeline& timeline, double frame, bool remember);
   std::vector<Stroke> spare_;  // strokes beyond the last frame's drawing, memory kept
