@@ -38,10 +38,27 @@ void moveFoot(std::vector<Vec2>& side, Vec2 to, double w) {
 }
 
 // The parameter nearest `from` in [lo, hi] where the cubic's y is `y` (the cubic extended
-// past [0, 1] as the same polynomial); `from` itself when it never gets there.
+// past [0, 1] as the same polynomial); `from` itself when it never gets there. Newton's method
+// from `from` first (a side is steep near its ends: a few steps), a scan of the interval
+// where that does not settle inside it.
 double tAtHeight(const Cubic& c, double y, double from, double lo, double hi) {
+  // y(t) - y as a polynomial: ((k3 t + k2) t + k1) t + k0.
+  const double p0 = c.p[0].y, p1 = c.p[1].y, p2 = c.p[2].y, p3 = c.p[3].y;
+  const double k3 = -p0 + 3 * p1 - 3 * p2 + p3, k2 = 3 * p0 - 6 * p1 + 3 * p2, k1 = 3 * (p1 - p0), k0 = p0 - y;
+  const auto f = [&](double t) { return ((k3 * t + k2) * t + k1) * t + k0; };
+  const auto df = [&](double t) { return (3 * k3 * t + 2 * k2) * t + k1; };
+  const double scale = std::abs(k3) + std::abs(k2) + std::abs(k1) + std::abs(k0) + 1e-300;
+  double t = from;
+  for (int i = 0; i < 12; ++i) {
+    const double d = df(t);
+    if (!(std::abs(d) > 1e-12 * scale)) break;
+    const double next = t - f(t) / d;
+    if (!(next >= lo && next <= hi)) break;
+    if (std::abs(next - t) < 1e-13) return next;
+    t = next;
+  }
+  if (std::abs(f(t)) <= 1e-12 * scale && t >= lo && t <= hi) return t;
   constexpr int kSteps = 64;
-  const auto f = [&](double t) { return c.at(t).y - y; };
   double best = from, bestGap = 1e300;
   const double step = (hi - lo) / kSteps;
   for (int k = 0; k < kSteps; ++k) {
@@ -54,8 +71,8 @@ double tAtHeight(const Cubic& c, double y, double from, double lo, double hi) {
       if ((f(m) > 0) == (fa > 0)) a = m, fa = f(m);
       else b = m;
     }
-    const double t = 0.5 * (a + b);
-    if (std::abs(t - from) < bestGap) best = t, bestGap = std::abs(t - from);
+    const double r = 0.5 * (a + b);
+    if (std::abs(r - from) < bestGap) best = r, bestGap = std::abs(r - from);
   }
   return best;
 }

@@ -8,6 +8,24 @@ namespace {
 
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
+// Member by member: a third of std::swap's moves through a temporary (10,000 strokes a frame).
+void swapStrokes(Stroke& a, Stroke& b) {
+  a.id.swap(b.id);
+  std::swap(a.device, b.device);
+  a.samples.swap(b.samples);
+  std::swap(a.fit, b.fit);
+  a.path.points.swap(b.path.points);
+  a.path.widths.swap(b.path.widths);
+  a.path.alphas.swap(b.path.alphas);
+  std::swap(a.style, b.style);
+  std::swap(a.closed, b.closed);
+  std::swap(a.visible, b.visible);
+  a.flow.swap(b.flow);
+  a.flowWeights.swap(b.flowWeights);
+  a.flowRuns.swap(b.flowRuns);
+  a.lean.swap(b.lean);
+}
+
 class Writer {
  public:
   Writer(std::vector<Stroke>& out, std::size_t at) : out_(out), at_(at) {
@@ -17,7 +35,7 @@ class Writer {
     if (at_ + n_ == out_.size()) out_.emplace_back();
     return out_[at_ + n_++];
   }
-  void take(Stroke& s) { std::swap(next(), s); }
+  void take(Stroke& s) { swapStrokes(next(), s); }
   std::size_t count() const { return n_; }
 
  private:
