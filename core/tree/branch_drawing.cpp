@@ -86,7 +86,7 @@ double lineScale(double scale, double pictureScale) {
 
 Vec2 branchDirection(const BranchInView& view) {
   const Vec2 along = view.tip - view.base;
-  const double length = std::hypot(along.x, along.y);
+  const double length = glm::length(along);
   if (length > 1e-9 && std::isfinite(length)) return along / length;
   const double r = glm::radians(view.angles.roll);
   return {std::sin(r), -std::cos(r)};
@@ -94,7 +94,7 @@ Vec2 branchDirection(const BranchInView& view) {
 
 double jointFirmness(const BranchInView& view, double length) {
   const double full = 0.35 * length * view.scale;
-  const double seen = std::hypot(view.tip.x - view.base.x, view.tip.y - view.base.y);
+  const double seen = glm::length(view.tip - view.base);
   if (!(full > 0) || !std::isfinite(full) || !std::isfinite(seen)) return 0;
   const double t = std::min(seen / full, 1.0);
   return t * t * (3 - 2 * t);
@@ -202,11 +202,11 @@ void drawFoliage(const TreeElement& element, const BranchInView& view, double br
   }
   const Vec2 along = view.tip - view.base;
   const double unforeshortened = branchLength * view.scale;
-  const double length = foliageScale * std::max(std::hypot(along.x, along.y), 0.5 * unforeshortened);
+  const double length = foliageScale * std::max(glm::length(along), 0.5 * unforeshortened);
   // The direction from the projection, leaning on the view's roll as the branch turns end-on.
   const double r = glm::radians(view.angles.roll);
   Vec2 dir = along + 0.25 * unforeshortened * Vec2{std::sin(r), -std::cos(r)};
-  const double dirLength = std::hypot(dir.x, dir.y);
+  const double dirLength = glm::length(dir);
   dir = dirLength > 0 && std::isfinite(dirLength) ? dir / dirLength : Vec2{0, -1};
   const Vec2 middle = 0.5 * (view.base + view.tip);
   const Vec2 lower{0.5 * (b.lo.x + b.hi.x), b.hi.y};

@@ -15,13 +15,14 @@ void lean(std::vector<Vec2>& side, double footX, double lean) {
   if (side.size() < 2) return;
   const Vec2 foot = side.front();
   const double vx = side.back().x - foot.x, vy = side.back().y - foot.y;
-  const double chord = std::hypot(vx, vy);
+  const double chord = std::sqrt(vx * vx + vy * vy);
   if (!(chord > 0) || !std::isfinite(chord)) return;
   const double want = std::clamp(lean / chord, -1.0, 1.0);
-  // The chord's new angle: x component `want`, pointing up the screen (y < 0).
-  const double target = -std::acos(want);
-  const double turn = target - std::atan2(vy, vx);
-  const double c = std::cos(turn), s = std::sin(turn);
+  // The chord's new direction: x component `want`, pointing up the screen (y < 0); the turn
+  // from the chord's direction to it, as its cosine and sine.
+  const double ux = want, uy = -std::sqrt(1 - want * want);
+  const double dx = vx / chord, dy = vy / chord;
+  const double c = dx * ux + dy * uy, s = dx * uy - dy * ux;
   for (Vec2& p : side) {
     const double x = p.x - foot.x, y = p.y - foot.y;
     p = {footX + c * x - s * y, foot.y + s * x + c * y};
@@ -124,7 +125,7 @@ void connectToParent(const BranchSides& parent, std::vector<BranchSides*>& child
   // Children grow from the parent's tip, so their feet share one place: which is outermost is
   // read from where each one goes, its top's midpoint across the parent's top (its right).
   const Vec2 across = parent.upperRight() - parent.upperLeft();
-  const double topWidth = std::hypot(across.x, across.y);
+  const double topWidth = glm::length(across);
   const Vec2 right = topWidth > 0 && std::isfinite(topWidth) ? across / topWidth : Vec2{1, 0};
   const Vec2 parentTop = 0.5 * (parent.upperLeft() + parent.upperRight());
   // A child seen end-on has its top on its foot and spins about it; its foot line does not
@@ -133,9 +134,9 @@ void connectToParent(const BranchSides& parent, std::vector<BranchSides*>& child
     const Vec2 foot = 0.5 * (c->lowerLeft() + c->lowerRight());
     const Vec2 top = 0.5 * (c->upperLeft() + c->upperRight());
     const Vec2 line = c->lowerRight() - c->lowerLeft();
-    const double width = std::hypot(line.x, line.y);
+    const double width = glm::length(line);
     const Vec2 up = width > 0 && std::isfinite(width) ? Vec2{line.y, -line.x} / width : Vec2{0, 0};
-    const Vec2 along = width > 0 ? foot + std::hypot(top.x - foot.x, top.y - foot.y) * up : top;
+    const Vec2 along = width > 0 ? foot + glm::length(top - foot) * up : top;
     return glm::dot(along - parentTop, right);
   };
   double leftmost = 1e300, rightmost = -1e300;
@@ -146,7 +147,7 @@ void connectToParent(const BranchSides& parent, std::vector<BranchSides*>& child
   double height = 0;
   for (const BranchSides* c : children) {
     const Vec2 d = 0.5 * (c->upperLeft() + c->upperRight() - c->lowerLeft() - c->lowerRight());
-    height += std::hypot(d.x, d.y) / double(children.size());
+    height += glm::length(d) / double(children.size());
   }
   const double margin = 0.5 * topWidth + height / 8;
   const auto weight = [&](double gap) {
