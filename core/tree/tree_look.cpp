@@ -6,26 +6,41 @@
 
 namespace ink {
 
+namespace {
+constexpr TreeProperty kTreeProperties[] = {
+    {kTreeDetailProperty, 0, 2},
+    {kTreeWindStrengthProperty, 0, 90},
+    {kTreeWindDirectionProperty, -1e6, 1e6},
+    {kTreeWindGustsProperty, 0, 10},
+};
+
+double clampTo(const TreeProperty& p, double v) { return std::clamp(v, p.lo, p.hi); }
+}  // namespace
+
+std::span<const TreeProperty> treeProperties() { return kTreeProperties; }
+
+const TreeProperty* treeProperty(std::string_view name) {
+  for (const TreeProperty& p : kTreeProperties)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
 TreeLook treeLookOf(const TreeSpec& spec, const std::vector<std::pair<std::string, double>>& values) {
-  TreeLook look{spec.detail, spec.wind};
+  double detail = double(int(spec.detail)), strength = spec.wind.strength, direction = spec.wind.direction,
+         gusts = spec.wind.gusts;
   for (const auto& [name, value] : values) {
     if (!std::isfinite(value)) continue;
     const std::string_view n = name;
-    if (n == kTreeDetailProperty) {
-      look.detail = FoliageDetail(int(std::clamp(std::round(value), 0.0, 2.0)));
-    } else if (n == kTreeWindStrengthProperty) {
-      look.wind.strength = value;
-    } else if (n == kTreeWindDirectionProperty) {
-      look.wind.direction = value;
-    } else if (n == kTreeWindGustsProperty) {
-      look.wind.gusts = value;
-    }
+    if (n == kTreeDetailProperty) detail = value;
+    else if (n == kTreeWindStrengthProperty) strength = value;
+    else if (n == kTreeWindDirectionProperty) direction = value;
+    else if (n == kTreeWindGustsProperty) gusts = value;
   }
-  if (!std::isfinite(look.wind.strength) || look.wind.strength < 0) look.wind.strength = 0;
-  if (!std::isfinite(look.wind.gusts) || look.wind.gusts < 0) look.wind.gusts = 0;
-  if (!std::isfinite(look.wind.direction)) look.wind.direction = 0;
-  const int d = int(look.detail);
-  if (d < 0 || d > 2) look.detail = FoliageDetail::EveryElement;
+  TreeLook look;
+  look.detail = FoliageDetail(int(std::lround(std::isfinite(detail) ? clampTo(kTreeProperties[0], detail) : 2)));
+  look.wind.strength = std::isfinite(strength) ? clampTo(kTreeProperties[1], strength) : 0;
+  look.wind.direction = std::isfinite(direction) ? clampTo(kTreeProperties[2], direction) : 0;
+  look.wind.gusts = std::isfinite(gusts) ? clampTo(kTreeProperties[3], gusts) : 0;
   return look;
 }
 

@@ -57,16 +57,16 @@ TEST(TreeKeyable, unkeyed_values_are_the_tree_models_own) {
 TEST(TreeKeyable, the_look_at_a_frame_rounds_the_detail_and_clamps_what_is_out_of_range) {
   const DocumentModel tree = windyTree();
   Instance in;
-  EXPECT_EQ(treeLookOf(in, tree.tree), (TreeLook{FoliageDetail::BranchOutlines, {12.5, 90, 1.5}}));
+  EXPECT_EQ(treeLookOf(tree.tree, in.values), (TreeLook{FoliageDetail::BranchOutlines, {12.5, 90, 1.5}}));
   in.values = {{"tree:detail", 0.4}, {"tree:wind.strength", 500}, {"tree:wind.gusts", std::nan("")}};
-  const TreeLook look = treeLookOf(in, tree.tree);
+  const TreeLook look = treeLookOf(tree.tree, in.values);
   EXPECT_EQ(look.detail, FoliageDetail::GlobalOutline);
   EXPECT_EQ(look.wind.strength, 90);
   EXPECT_EQ(look.wind.gusts, 1.5) << "NaN keeps the rest value";
   in.values = {{"tree:detail", 1.6}};
-  EXPECT_EQ(treeLookOf(in, tree.tree).detail, FoliageDetail::EveryElement);
+  EXPECT_EQ(treeLookOf(tree.tree, in.values).detail, FoliageDetail::EveryElement);
   in.values = {{"tree:detail", -7}};
-  EXPECT_EQ(treeLookOf(in, tree.tree).detail, FoliageDetail::GlobalOutline);
+  EXPECT_EQ(treeLookOf(tree.tree, in.values).detail, FoliageDetail::GlobalOutline);
 }
 
 }  // namespace ink
