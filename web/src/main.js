@@ -20,6 +20,8 @@ import { PenModeSwitch, readPenMode } from './pen_mode.js';
 import { RecentColours } from './recent_colours.js';
 import { SortingPanel } from './sorting_panel.js';
 import { TimelinePanel } from './timeline_panel.js';
+import { TreePanel } from './tree_panel.js';
+import { treeAutomation } from './tree_automation.js';
 import { MotionPathButtons } from './motion_path_buttons.js';
 import { Panels } from './panels.js';
 import { SlidersPanel } from './sliders_panel.js';
@@ -96,9 +98,11 @@ async function start() {
   bonePose.onExtremeCreated = () => animator.pause();
   skeleton.bind();
   bonePose.bind();
+  const trees = new TreePanel(studio, animator);
+  trees.bind();
   // Every panel refreshes from the state's parts that changed (studio_state.js).
   const paperNote = new PaperNote(status);
-  for (const panel of [brushPanel, recents, tips, groups, deform, models, sliders, sorting, timeline, skeleton, bonePose, paperNote]) {
+  for (const panel of [brushPanel, recents, tips, groups, deform, models, sliders, sorting, timeline, skeleton, bonePose, trees, paperNote]) {
     studio.onFrame((state, changed) => panel.refresh(state, changed));
   }
   let hinted = -Infinity;  // the first refusal always says why, however soon after the page opened
@@ -154,6 +158,7 @@ async function start() {
   completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform, exporter,
     penMode, eyedropper, recents, layout, sections, theme });
   Object.assign(window.inkbetween, skeletonAutomation(studio, skeleton, bonePose));
+  Object.assign(window.inkbetween, treeAutomation(studio, trees, models));
   // After the first frame, not before it: caching for offline use never delays start-up.
   const offline = new Promise((resolve) => setTimeout(() => goOffline(EXAMPLES.map((e) => e.url)).then(resolve), 0));
   window.inkbetween.offlineReady = () => offline;

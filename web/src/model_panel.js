@@ -1,6 +1,7 @@
 // The Models section: the project's 2.5D models (new from the selection or empty, rename,
 // delete), the parts of the selected model (add, rename, delete, assign the selection, the
-// current part for new curves) and its custom channels (add with name, range, default; remove).
+// current part for new curves), its custom channels (add with name, range, default; remove) and
+// its place in the tree repository (none, branch, foliage).
 import { $, editInline, el, fmt, Watch } from './dom.js';
 
 export class ModelPanel {
@@ -39,6 +40,7 @@ export class ModelPanel {
       this.#act(() => true);
     });
     $('channel-add').addEventListener('click', () => this.#addChannel());
+    $('model-tree-role').addEventListener('change', (e) => this.setTreeRole(e.target.value));
     $('model-blend').addEventListener('change', (e) => {
       const m = this.#model();
       if (m) this.#act(() => this.#report(this.core.setModelBlend(m.id, e.target.value)));
@@ -59,6 +61,18 @@ export class ModelPanel {
     return id;
   }
 
+  /// Makes the selected model an element of the tree repository ("branch", "foliage") or not
+  /// ("none"); refused for a tree itself.
+  setTreeRole(role) {
+    const m = this.#model();
+    if (!m) return false;
+    const ok = this.#act(() => this.#report(this.core.setTreeRole(m.id, String(role)), 'The tree repository stays as it was: '));
+    if (ok) this.studio.status.info(role === 'none' ? `“${m.name}” is no longer in the tree repository.`
+      : `“${m.name}” is a ${role} of the tree repository: every tree draws with it.`);
+    else $('model-tree-role').value = this.core.treeRole(m.id);
+    return ok;
+  }
+
   /// The models, and the selected one's parts and channels, when the document or the selection moved.
   refresh(state, changed) {
     const models = state.document.models;
@@ -72,6 +86,10 @@ export class ModelPanel {
     if (models.length === 0) $('model-list').append(el('li', { class: 'empty' }, 'No models yet'));
     for (const id of ['model-rename', 'model-delete', 'model-blend', 'part-add', 'part-assign', 'channel-add']) $(id).disabled = !m;
     $('model-blend').value = m?.blend ?? 'linear';
+    const listed = models.find((x) => x.id === selected);
+    $('model-tree-role').value = listed?.treeRole ?? 'none';
+    $('model-tree-role').disabled = !m || Boolean(listed?.tree);
+    $('model-tree-role').title = listed?.tree ? 'A tree draws with the repository; it cannot be part of it' : '';
     this.#showParts(m, state.selection.currentPart);
     this.#showChannels(m);
   }

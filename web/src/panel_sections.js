@@ -18,14 +18,15 @@ export const TOOL_SECTIONS = Object.freeze({
 
 /// What is on the paper puts a section first for every tool: with a model's drawing, Pose (it
 /// says whether the paper shows an extreme, drawn on, or an in-between, view only, and holds
-/// Create extreme here); in the camera view, Bone pose (the selected bone's pose at this frame).
-const LEAD = { camera: 'bone-pose', model: 'pose' };
+/// Create extreme here); in the camera view, Bone pose (the selected bone's pose at this frame);
+/// with a tree in view (it has no extremes to pose), Trees.
+const LEAD = { camera: 'bone-pose', model: 'pose', tree: 'trees' };
 
 /// The sections open by default and first, in order, for `tool` and what the paper shows
-/// ({model: a model selected, camera: the camera view}).
-export function toolSections(tool, { model = false, camera = false } = {}) {
+/// ({model: a model selected, camera: the camera view, tree: a tree in view}).
+export function toolSections(tool, { model = false, camera = false, tree = false } = {}) {
   const own = TOOL_SECTIONS[tool] ?? [];
-  const lead = camera ? LEAD.camera : model ? LEAD.model : null;
+  const lead = tree ? LEAD.tree : camera ? LEAD.camera : model ? LEAD.model : null;
   return lead && !own.includes(lead) ? [lead, ...own] : [...own];
 }
 
@@ -41,7 +42,7 @@ export class PanelSections {
     this.storage = storage;
     this.remembered = readRemembered(storage);
     this.tool = null;
-    this.mode = { model: false, camera: false };
+    this.mode = { model: false, camera: false, tree: false };
     this.shownFor = '';
   }
 
@@ -61,11 +62,11 @@ export class PanelSections {
 
   /// Lays the panel out for `tool` and `mode` ({model, camera}); nothing when neither changed.
   show(tool, mode) {
-    const key = `${tool} ${Boolean(mode.model)} ${Boolean(mode.camera)}`;
+    const key = `${tool} ${Boolean(mode.model)} ${Boolean(mode.camera)} ${Boolean(mode.tree)}`;
     if (key === this.shownFor) return;
     this.shownFor = key;
     this.tool = tool;
-    this.mode = { model: Boolean(mode.model), camera: Boolean(mode.camera) };
+    this.mode = { model: Boolean(mode.model), camera: Boolean(mode.camera), tree: Boolean(mode.tree) };
     const first = toolSections(tool, this.mode);
     this.#sections().forEach((section, i) => {
       const at = first.indexOf(section.dataset.section);

@@ -21,6 +21,7 @@ export function bindLayout(studio, panels, { layout }) {
   layout.onChange = () => studio.requestFrame();
   const sections = new PanelSections($('panel'));
   sections.bind();
-  studio.onFrame((state) => sections.show(panels.tool, { model: Boolean(state.selectedModel()), camera: state.playhead.cameraView }));
+  studio.onFrame((state) => sections.show(panels.tool, { model: Boolean(state.selectedModel()), camera: state.playhead.cameraView,
+    tree: Boolean(state.selectedModel()?.tree || state.model(state.timelineInstance()?.modelId)?.tree) }));
   return sections;
 }

@@ -6,6 +6,7 @@
 // diamonds on a frame ruler (click to choose, drag to retime), scrubbing on the ruler, and the
 // chosen key's interpolation.
 import { $, el, fmt, setAttr, setText, setValue, Watch } from './dom.js';
+import { TREE_KEYED } from './tree_text.js';
 import { deleteDiamond, easeDiamond, keysOfChoice, moveDiamond, rowKeys, rowProperties } from './timeline_keys.js';
 
 const HEAD_PX = 236;  // width of the row heads (label, value, key button) before the lanes
@@ -112,6 +113,8 @@ export class TimelinePanel {
       for (const b of m?.skeleton.bones ?? []) {
         rows.push({ object: inst.id, property: `bone:${b.id}`, bone: b.id, label: b.name });
       }
+      // A tree's level of detail and wind (the Trees section's sliders key the same tracks).
+      if (m?.tree) for (const r of TREE_KEYED) rows.push({ object: inst.id, property: r.property, label: r.label });
     }
     rows.push({ header: 'Camera' });
     for (const p of CAMERA_PROPS) rows.push({ object: 'camera', property: p, label: LABELS[p] });

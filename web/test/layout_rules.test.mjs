@@ -15,6 +15,8 @@ test('the pen opens the brush first, not the models; with a model Pose leads; in
   assert.deepEqual(toolSections('pose', { model: true }), ['bone-pose', 'pose'], 'no section twice');
   assert.deepEqual(toolSections('pose', { camera: true }), ['bone-pose', 'pose']);
   assert.deepEqual(toolSections('nope'), [], 'an unknown tool opens nothing');
+  assert.deepEqual(toolSections('pen', { model: true, tree: true }), ['trees', 'brush', 'drawing', 'fill'], 'a tree has no extremes to pose: Trees leads');
+  assert.deepEqual(toolSections('select', { camera: true, tree: true }), ['trees', 'selection', 'models', 'sorting']);
 });
 
 test('every tool has its own sections, named as the panel names them', async () => {
