@@ -1,0 +1,113 @@
+// Regenerates the tree examples (dissertation chapter 8) in public/examples/ through the wasm
+// core, after building the app module: `node web/tools/make_tree_examples.mjs`.
+// Each file holds a repository drawn as an animator would (tree_drawing.mjs: two branches, and
+// two foliage clouds where the trees are leafy), trees made from the presets as the Trees
+// section makes them (addTree), and their instances keyed:
+// - trees-bare: a bare tree seen regular, from the side and from above (fig. 8.8), turning;
+// - trees-leafy: a leafy tree seen from below and from behind, in wind that rises and falls;
+// - trees-pine-spruce: one skeleton (ABOP's monopodial tree, fig. 8.3(b)) twice, the pine drawn
+//   as its global foliage outline and the spruce with every foliage element outlined (fig. 8.11);
+// - trees-oak-orbit: an oak (fig. 8.13) with the camera orbiting it, in a light breeze.
+import { loadCore } from '../test/support/load_core.mjs';
+import { keys, modelProject, rad, write } from './model_drawing.mjs';
+import { repository } from './tree_drawing.mjs';
+
+const core = await loadCore();
+core.resize(1000, 800, 1);
+const FRAMES = 72;
+const need = (r, what) => { if (!r.ok) throw new Error(`${what}: ${r.error}`); return r.value; };
+
+/// Opens a project of the repository's models, each given its role (the Models section's
+/// Tree repository), the camera's output at 1280 x 720.
+function openRepository(name, { leafy }) {
+  const repo = repository(core, { leafy });
+  const project = modelProject(name, repo.map((r) => r.model), FRAMES);
+  need(core.loadProject(JSON.stringify(project)), name);
+  for (const { model, role } of repo) need(core.setTreeRole(model.id, role), `${model.id} as ${role}`);
+  need(core.setOutput(1280, 720, '#f4f1e8', false), 'output');
+  return repo;
+}
+
+/// A tree of `preset` with `settings` (setTreeSettings), and `count` instances of it (the one
+/// addTree makes first). Returns {model, instances}.
+function tree(preset, settings, count = 1) {
+  const model = need(core.addTree(preset), `tree ${preset}`);
+  if (settings) need(core.setTreeSettings(model, settings), `settings of ${preset}`);
+  const instances = core.sceneInfo().instances.filter((i) => i.modelId === model).map((i) => i.id);
+  while (instances.length < count) instances.push(need(core.addInstance(model), `instance of ${preset}`));
+  return { model, instances };
+}
+
+/// Sets each of `values` ({property: value}) of `object`, unkeyed.
+function place(object, values) {
+  for (const [property, value] of Object.entries(values)) need(core.setProperty(object, property, value), `${object}.${property}`);
+}
+
+/// The camera looking at `target` (scene px) from `distance` away, turned by yaw about the
+/// vertical and tipped by pitch (> 0: from above), as the house example's orbit does.
+function cameraAt(target, distance, yaw, pitch) {
+  const fwd = [Math.cos(rad(pitch)) * Math.sin(rad(yaw)), Math.sin(rad(pitch)), Math.cos(rad(pitch)) * Math.cos(rad(yaw))];
+  return {
+    'position.x': target[0] - distance * fwd[0], 'position.y': target[1] - distance * fwd[1], 'position.z': target[2] - distance * fwd[2],
+    yaw: -yaw, pitch: -pitch,
+  };
+}
+
+/// Keys the camera along `views(t)` (t from 0 to 1) every `every` frames.
+function keyCamera(views, every = 6) {
+  const track = {};
+  for (let f = 0; f < FRAMES; f += every) {
+    for (const [p, v] of Object.entries(views(f / (FRAMES - 1)))) (track[p] ??= []).push([f, v, 'linear']);
+  }
+  for (const [p, v] of Object.entries(views(1))) track[p].push([FRAMES - 1, v, 'linear']);
+  for (const [property, list] of Object.entries(track)) keys(core, 'camera', property, list);
+}
+
+// Fig. 8.8: one bare tree, three instances: regular, from the side (turned 90°), from above
+// (tipped 90°), side by side; all three turn a quarter round over the shot.
+{
+  openRepository('trees-bare', { leafy: false });
+  const { instances } = tree('deciduous', { trunkWidth: 22, tipWidth: 2 }, 3);
+  const views = [{ yaw: 0, pitch: 0 }, { yaw: 90, pitch: 0 }, { yaw: 0, pitch: 90 }];
+  instances.forEach((id, i) => {
+    place(id, { 'position.x': -420 + 420 * i, pitch: views[i].pitch });
+    keys(core, id, 'yaw', [[0, views[i].yaw, 'linear'], [FRAMES - 1, views[i].yaw + 90, 'linear']]);
+  });
+  write(core, 'trees-bare', '(regular, side, from above; turning)');
+}
+
+// A leafy tree seen from below (tipped -60°) and from behind (turned 180°), in wind: calm,
+// a gust at frame 30, dying down.
+{
+  openRepository('trees-leafy', { leafy: true });
+  const { instances } = tree('deciduous', { foliageOrder: 2, foliageScale: 1.2, trunkWidth: 22, tipWidth: 2, detail: 0, windGusts: 0.9 }, 2);
+  place(instances[0], { 'position.x': -320, pitch: -60 });
+  place(instances[1], { 'position.x': 320, yaw: 180 });
+  for (const id of instances) {
+    keys(core, id, 'tree:wind.strength', [[0, 0, 'ease'], [30, 14, 'ease'], [FRAMES - 1, 3, 'ease']]);
+    keys(core, id, 'tree:wind.direction', [[0, 0, 'linear'], [FRAMES - 1, 40, 'linear']]);
+  }
+  write(core, 'trees-leafy', '(from below, from behind; in wind)');
+}
+
+// Fig. 8.11: the monopodial skeleton twice with the same foliage: the pine drawn as the global
+// outline of its foliage, the spruce with every foliage element outlined.
+{
+  openRepository('trees-pine-spruce', { leafy: true });
+  const { instances } = tree('pine', { foliageOrder: 1, foliageScale: 0.9, trunkWidth: 16, tipWidth: 1.5, windStrength: 3, windGusts: 0.6 }, 2);
+  place(instances[0], { 'position.x': -300, 'tree:detail': 0 });
+  place(instances[1], { 'position.x': 300, 'tree:detail': 2 });
+  for (const id of instances) keys(core, id, 'yaw', [[0, 0, 'linear'], [FRAMES - 1, 45, 'linear']]);
+  write(core, 'trees-pine-spruce', '(pine: global outline; spruce: every element)');
+}
+
+// Fig. 8.13: an oak; the camera orbits it once, from a little above, in a light breeze.
+{
+  openRepository('trees-oak-orbit', { leafy: true });
+  const { instances } = tree('oak', { foliageOrder: 3, foliageScale: 1, trunkWidth: 26, tipWidth: 2, detail: 1, windStrength: 4, windGusts: 0.5 });
+  const [id] = instances;
+  const origin = [0, 1, 2].map((k) => need(core.propertyValue(id, ['position.x', 'position.y', 'position.z'][k]), 'tree position'));
+  const target = [origin[0], origin[1] - 250, origin[2]];
+  keyCamera((t) => cameraAt(target, 1400, 360 * t, 12));
+  write(core, 'trees-oak-orbit', '(camera orbit)');
+}
