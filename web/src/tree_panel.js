@@ -142,11 +142,10 @@ export class TreePanel {
     $('tree-rules-preset').onclick = () => { this.#showRules(revertTo, { force: true }); this.applyRules(revertTo); };
     this.#showRules(info.rules);
     for (const [id, name] of SETTINGS) {
-      const value = name === 'depth' && info.depth < 0 ? info.rulesDepth : info[name];
-      if (document.activeElement !== $(id)) $(id).value = fmt(value, 3);
+      if (document.activeElement !== $(id)) $(id).value = this.#shown(name);
     }
     this.#showOpenValues(info.open ?? []);
-    setText($('tree-counts'), countsText(info));
+    setText($('tree-counts'), info.problem ? `It does not grow: ${info.problem}` : countsText(info));
     const repo = repositoryText(info);
     setText($('tree-repository'), repo.line);
     setText($('tree-sticks'), repo.note);
@@ -217,15 +216,25 @@ export class TreePanel {
     setText($('tree-instance'), inst ? `${inst} · frame ${this.core.currentFrame()}` : '');
   }
 
+  /// A setting as its field shows it: the seed as the core's decimal text (64 bits, more than
+  /// a JS number holds), the depth as the rules' own until set.
+  #shown(name) {
+    const info = this.info;
+    if (!info) return '';
+    if (name === 'seed') return String(info.seed);
+    return fmt(name === 'depth' && info.depth < 0 ? info.rulesDepth : info[name], 3);
+  }
+
   #typed(name, input) {
-    const v = input.value.trim() === '' ? NaN : Number(input.value);
-    if (!Number.isFinite(v)) {
-      this.studio.status.error('Type a number.');
-      input.value = this.info ? fmt(this.info[name], 3) : '';
+    const text = input.value.trim();
+    const v = name === 'seed' ? (/^\d+$/.test(text) ? text : NaN) : text === '' ? NaN : Number(text);
+    if (name === 'seed' ? Number.isNaN(v) : !Number.isFinite(v)) {
+      this.studio.status.error(name === 'seed' ? 'The seed is a whole number (0 or more).' : 'Type a number.');
+      input.value = this.#shown(name);
       return false;
     }
     const ok = this.setSettings({ [name]: v });
-    if (!ok && this.info) input.value = fmt(this.info[name], 3);
+    if (!ok) input.value = this.#shown(name);
     return ok;
   }
 

@@ -70,11 +70,15 @@ function foliageCurves(yaw, pitch, v, ink) {
   return [{ id: 'cloud', points, closed: true, colour: ink.line, fill: ink.fill, width: 2.4, depth: 0 }];
 }
 
-/// A model of every view of `curvesAt(yaw, pitch)`.
+/// A model of every view of `curvesAt(yaw, pitch)` (its curve ids prefixed by the model's: a
+/// curve belongs to one model).
 function viewsModel(core, id, name, curvesAt) {
   const extremes = [];
   for (const pitch of PITCHES) {
-    for (const yaw of YAWS) extremes.push(extreme(core, `${id}-y${yaw}-x${pitch}`, [yaw, pitch], curvesAt(yaw, pitch), PAN));
+    for (const yaw of YAWS) {
+      const curves = curvesAt(yaw, pitch).map((c) => ({ ...c, id: `${id}-${c.id}` }));
+      extremes.push(extreme(core, `${id}-y${yaw}-x${pitch}`, [yaw, pitch], curves, PAN));
+    }
   }
   return { id, name, blend: 'linear', channels: CHANNELS, extremes, parts: [] };
 }
