@@ -9,9 +9,9 @@ export const DETAIL_NAMES = Object.freeze(['Global outline', 'Per branch', 'Ever
 /// unit, and the treeInfo field holding the tree's value at rest.
 export const TREE_KEYED = Object.freeze([
   { property: 'tree:detail', label: 'Level of detail', min: 0, max: 2, step: 1, unit: '', info: 'detail' },
-  { property: 'tree:wind.strength', label: 'Wind strength', min: 0, max: 45, step: 0.5, unit: '°', info: 'windStrength' },
+  { property: 'tree:wind.strength', label: 'Wind strength', min: 0, max: 90, step: 0.5, unit: '°', info: 'windStrength' },
   { property: 'tree:wind.direction', label: 'Wind direction', min: 0, max: 360, step: 1, unit: '°', info: 'windDirection' },
-  { property: 'tree:wind.gusts', label: 'Gusts', min: 0, max: 3, step: 0.05, unit: '/s', info: 'windGusts' },
+  { property: 'tree:wind.gusts', label: 'Gusts', min: 0, max: 5, step: 0.05, unit: '/s', info: 'windGusts' },
 ]);
 
 /// What a keyed value reads as: a level of detail by its name, any other with its unit.

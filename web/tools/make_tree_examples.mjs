@@ -38,6 +38,17 @@ function tree(preset, settings, count = 1) {
   return { model, instances };
 }
 
+/// Moves instance `id` (as addTree placed it: its foot a third up the field, the tree 60% of the
+/// field's height) `k` times as far from the camera along the line of sight to its foot, so it
+/// looks 1/k as large with its foot where it was, then `dx` picture px sideways.
+function stand(id, k, dx = 0) {
+  const cam = core.sceneInfo().camera;
+  const at = core.sceneInfo().instances.find((i) => i.id === id).position;
+  const far = at.map((v, i) => cam.position[i] + (v - cam.position[i]) * k);
+  const perPicturePx = (far[2] - cam.position[2]) / (1000 * cam.zoom);
+  place(id, { 'position.x': far[0] + dx * perPicturePx, 'position.y': far[1], 'position.z': far[2] });
+}
+
 /// Sets each of `values` ({property: value}) of `object`, unkeyed.
 function place(object, values) {
   for (const [property, value] of Object.entries(values)) need(core.setProperty(object, property, value), `${object}.${property}`);
@@ -70,7 +81,8 @@ function keyCamera(views, every = 6) {
   const { instances } = tree('deciduous', { trunkWidth: 22, tipWidth: 2 }, 3);
   const views = [{ yaw: 0, pitch: 0 }, { yaw: 90, pitch: 0 }, { yaw: 0, pitch: 90 }];
   instances.forEach((id, i) => {
-    place(id, { 'position.x': -420 + 420 * i, pitch: views[i].pitch });
+    stand(id, 1.7, (i - 1) * 400);
+    place(id, { pitch: views[i].pitch });
     keys(core, id, 'yaw', [[0, views[i].yaw, 'linear'], [FRAMES - 1, views[i].yaw + 90, 'linear']]);
   });
   write(core, 'trees-bare', '(regular, side, from above; turning)');
@@ -81,8 +93,10 @@ function keyCamera(views, every = 6) {
 {
   openRepository('trees-leafy', { leafy: true });
   const { instances } = tree('deciduous', { foliageOrder: 2, foliageScale: 1.2, trunkWidth: 22, tipWidth: 2, detail: 0, windGusts: 0.9 }, 2);
-  place(instances[0], { 'position.x': -320, pitch: -60 });
-  place(instances[1], { 'position.x': 320, yaw: 180 });
+  stand(instances[0], 1.5, -300);
+  stand(instances[1], 1.5, 300);
+  place(instances[0], { pitch: -60 });
+  place(instances[1], { yaw: 180 });
   for (const id of instances) {
     keys(core, id, 'tree:wind.strength', [[0, 0, 'ease'], [30, 14, 'ease'], [FRAMES - 1, 3, 'ease']]);
     keys(core, id, 'tree:wind.direction', [[0, 0, 'linear'], [FRAMES - 1, 40, 'linear']]);
@@ -95,8 +109,10 @@ function keyCamera(views, every = 6) {
 {
   openRepository('trees-pine-spruce', { leafy: true });
   const { instances } = tree('pine', { foliageOrder: 1, foliageScale: 0.9, trunkWidth: 16, tipWidth: 1.5, windStrength: 3, windGusts: 0.6 }, 2);
-  place(instances[0], { 'position.x': -300, 'tree:detail': 0 });
-  place(instances[1], { 'position.x': 300, 'tree:detail': 2 });
+  stand(instances[0], 1.3, -280);
+  stand(instances[1], 1.3, 280);
+  keys(core, instances[0], 'tree:detail', [[0, 0, 'hold']]);  // a tree's look is keyed, as channels are
+  keys(core, instances[1], 'tree:detail', [[0, 2, 'hold']]);
   for (const id of instances) keys(core, id, 'yaw', [[0, 0, 'linear'], [FRAMES - 1, 45, 'linear']]);
   write(core, 'trees-pine-spruce', '(pine: global outline; spruce: every element)');
 }
