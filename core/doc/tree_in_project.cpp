@@ -22,14 +22,6 @@ std::string outsideRange(double v, const TreeSettingRange& r) {
   return std::string(r.what) + " is " + number(r.lo) + " to " + number(r.hi) + ", not " + number(v);
 }
 
-Result<TreeSkeleton> growTree(const TreeSpec& spec) {
-  DeriveOptions options;
-  options.seed = spec.seed;
-  if (spec.depth >= 0) options.depth = spec.depth;
-  for (const auto& [name, value] : spec.open) options.open.push_back({name, value});
-  return growSkeleton(spec.rules, options);
-}
-
 RepositorySizes repositorySizes(const std::vector<DocumentModel>& models) {
   RepositorySizes n;
   for (const DocumentModel& m : models) {

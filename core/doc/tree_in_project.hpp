@@ -13,6 +13,7 @@
 #include "core/doc/document_model.hpp"
 #include "core/tree/branch.hpp"
 #include "core/tree/derivation.hpp"
+#include "core/tree/tree_growth.hpp"  // growTree: the skeleton a spec grows
 
 namespace ink {
 
@@ -34,10 +35,6 @@ inline constexpr std::uint32_t kMaxRepositoryElements = 1000;
 
 /// "" when `v` is a number inside `r`, else the refusal ("the depth (...) is -1 to 100, not 300").
 std::string outsideRange(double v, const TreeSettingRange& r);
-
-/// The skeleton the spec's rules grow with its seed, depth (-1: the rules' own) and open values,
-/// within the default module limit; or why not (a line and column for rules that do not read).
-Result<TreeSkeleton> growTree(const TreeSpec& spec);
 
 /// How many branch and foliage models the project's repository holds.
 struct RepositorySizes {
