@@ -19,8 +19,9 @@ const treeInfo = () => studio.call((ib) => ib.treeInfo());
 const cameraView = async (on) => {
   if ((await page.getByTestId('tl-camera-view').getAttribute('aria-pressed')) !== String(on)) await click('tl-camera-view');
 };
-/// Dark pixels in the middle of the canvas, where a tree standing on the paper's centre is.
-const treeInk = (img) => inkCount(img, img.width * 0.2, 0, img.width * 0.8, img.height, 170);
+/// Dark pixels of the canvas (the tree's lines; the camera view dims the paper outside its field
+/// to a light grey, above the threshold).
+const treeInk = (img) => inkCount(img, 0, 0, img.width, img.height, 150);
 
 let treeId = '', instanceId = '', sticks = null, fixedRules = '';
 
@@ -35,7 +36,7 @@ test('Add tree: a tree model and an instance on the paper, drawn as sticks while
   assert.equal(info.preset, 'deciduous');
   assert.ok(info.branches > 50, `${info.branches} branches`);
   assert.equal(info.sticks, true);
-  treeId = await studio.call((ib) => ib.selectedModel?.() ?? ib.snapshot().selection.selectedModel);
+  treeId = await studio.call((ib) => ib.selectedModel());
   instanceId = (await studio.call((ib) => ib.snapshot().document.scene.instances)).find((i) => i.modelId === treeId)?.id;
   assert.ok(instanceId, 'its instance is in the scene');
   assert.match(await page.getByTestId('tree-counts').textContent(), new RegExp(`${info.branches.toLocaleString('en')} branches`));
@@ -45,12 +46,12 @@ test('Add tree: a tree model and an instance on the paper, drawn as sticks while
   await cameraView(true);
   sticks = await studio.pixels();
   const ink = treeInk(sticks);
-  assert.ok(ink > 400 && ink > 20 * (treeInk(empty) + 1), `the tree's sticks show: ${ink} dark pixels (empty paper ${treeInk(empty)})`);
+  assert.ok(ink - treeInk(empty) > 2000, `the tree's sticks show: ${ink} dark pixels (the empty camera view ${treeInk(empty)})`);
   await shot(studio, 'trees-1-sticks');
 });
 
 test('broken rules: "line L, column C: message" under the box, the caret there, the tree kept; fixed rules grow it again', async () => {
-  const good = (await treeInfo()).rules;
+  const { rules: good, branches: branchesBefore } = await treeInfo();
   const lines = good.split('\n');
   const at = lines.findIndex((l) => l.includes('->'));
   assert.ok(at >= 0, 'the preset has a rule');
@@ -69,13 +70,16 @@ test('broken rules: "line L, column C: message" under the box, the caret there, 
   assert.equal(differingPixels(await studio.pixels(), sticks), 0, 'and looks as it did');
   await shot(studio, 'trees-2-rule-error');
 
-  // Fixed: the branching angle changed, the tree grows again and looks different.
-  fixedRules = good.replace(/angle: *([\d.]+)/, (_, a) => `angle: ${+a + 12}`);
-  if (fixedRules === good) fixedRules = `${good}\nangle: 35`;
+  // Fixed, and grown a step less deep: the tree grows again, smaller.
+  fixedRules = good.replace(/depth: *(\d+)/, (_, d) => `depth: ${+d - 1}`);
+  assert.notEqual(fixedRules, good, 'the preset states its depth');
   await page.getByTestId('tree-rules').fill(fixedRules);
   await click('tree-rules-apply');
   assert.equal(await page.getByTestId('tree-rules-error').isVisible(), false, 'the error is gone');
-  assert.equal((await treeInfo()).rules, fixedRules);
+  const fixed = await treeInfo();
+  assert.equal(fixed.rules, fixedRules);
+  assert.ok(fixed.branches < branchesBefore, `fewer branches: ${fixed.branches} < ${branchesBefore}`);
+  assert.match(await page.getByTestId('tree-counts').textContent(), new RegExp(`^${fixed.branches.toLocaleString('en')} branches`));
   const grown = await studio.pixels();
   assert.ok(differingPixels(grown, sticks) > 200, 'the tree is redrawn from the new rules');
   sticks = grown;
@@ -83,28 +87,27 @@ test('broken rules: "line L, column C: message" under the box, the caret there, 
 
 test('a branch drawn with the pen and marked Branch in the Models section: the tree is drawn with it', async () => {
   await cameraView(false);
-  await page.keyboard.press('v');
+  await click('tool-select');  // the rule box has the keys: the rail's buttons choose tools
   await studio.openSection('models');
   await click('model-new');
   const branchId = await studio.call((ib) => ib.snapshot().selection.selectedModel);
   assert.notEqual(branchId, treeId);
   await studio.openSection('pose');
   await click('extreme-create');
-  await page.keyboard.press('p');
+  await click('tool-pen');
   await studio.call((ib) => ib.setBrush({ color: '#3a2717', minWidth: 2, maxWidth: 3, fillClosed: false }));
   // Two side lines, foot at the bottom, drawn upright a little apart, slightly wavy.
   const side = (x0, x1) => line([x0, 460], [x1, 220], 40).map((p, i) => ({ ...p, x: p.x + 2 * Math.sin(i / 6) }));
   await studio.stroke(side(330, 340));
   await studio.stroke(side(370, 360));
-  const drawn = await studio.call((ib, id) => ib.modelInfo(id).extremes[0].curves.length, branchId);
+  const drawn = await studio.call((ib, id) => ib.modelInfo(id).extremes[0].curves, branchId);
   assert.equal(drawn, 2, 'two side strokes in the branch\'s extreme');
-  await page.keyboard.press('v');
+  await click('tool-select');
   await studio.openSection('models');
   await page.getByTestId('model-tree-role').selectOption('branch');
   await studio.settle();
   assert.equal(await studio.call((ib, id) => ib.treeRole(id), branchId), 'branch');
 
-  await studio.call((ib, id) => ib.selectModel?.(id), treeId);
   await page.getByTestId(`model-${treeId}`).click();
   await cameraView(true);
   const info = await treeInfo();
@@ -154,8 +157,8 @@ test('reloaded (the autosave): the rules, the wind keys, the branch role and the
   const before = await studio.pixels();
   await studio.call((ib) => ib.autosaveNow());
   await studio.reload();
-  await page.getByTestId(`model-${treeId}`).click().catch(() => {});
-  await studio.call((ib, id) => ib.selectModel?.(id), treeId);
+  await studio.openSection('models');
+  await page.getByTestId(`model-${treeId}`).click();
   await studio.call((ib) => ib.goToFrame(20));
   await cameraView(true);
   await studio.openSection('trees');

@@ -11,6 +11,10 @@ export const EXAMPLES = [
   { title: 'Hand turning over (skeleton, fingers in front of and behind the palm)', url: 'examples/hand.inkbetween.json' },
   { title: 'Runner: skeleton, far limbs behind the body', url: 'examples/runner.inkbetween.json' },
   { title: 'Airplane: eight views round, flying a circuit (dissertation figs. 3.10-3.11)', url: 'examples/airplane.inkbetween.json' },
+  { title: 'Bare tree seen regular, from the side and from above (fig. 8.8)', url: 'examples/trees-bare.inkbetween.json' },
+  { title: 'Leafy tree from below and from behind, in wind', url: 'examples/trees-leafy.inkbetween.json' },
+  { title: 'Pine and spruce: one skeleton, two levels of foliage detail (fig. 8.11)', url: 'examples/trees-pine-spruce.inkbetween.json' },
+  { title: 'Oak with the camera orbiting it (fig. 8.13)', url: 'examples/trees-oak-orbit.inkbetween.json' },
 ];
 
 const kept = () => ({ ok: false, error: 'the open project was kept' });

@@ -45,13 +45,16 @@ export class TreePanel {
   }
 
   /// Adds a tree of preset `presetId` (a model and an instance standing on the paper's centre);
-  /// it becomes the model selected. The model's id, or '' when refused.
+  /// it becomes the model selected and the camera view shows it. The model's id, or '' when
+  /// refused.
   addTree(presetId) {
     const r = this.core.addTree(String(presetId));
     if (!this.studio.report(r, 'No tree was added: ')) return '';
     this.core.selectModel(r.value);
     const added = this.core.sceneInfo().instances.find((i) => i.modelId === r.value);
     if (added) this.core.setTimelineInstance(added.id);
+    // A tree has no extremes to draw on the paper: it is seen through the camera.
+    this.animator.goToFrame(this.animator.frame);
     this.studio.status.info('New tree: its rules and look are in the Trees section. Draw a branch as a model and mark it Branch (Models → Tree repository) to draw it with your branches.');
     this.studio.requestFrame();
     return r.value;
@@ -117,7 +120,9 @@ export class TreePanel {
     const doc = state.document;
     if (!doc) return;
     const selected = state.selection.selectedModel, shown = state.selection.timelineInstance;
-    if (this.watch.changed([doc.models, doc.scene, selected, shown])) {
+    // A tree's rules and look are not in the snapshot's model list: the document's revision says
+    // when they may have changed.
+    if (this.watch.changed([doc.models, doc.scene, selected, shown, this.core.documentRevision()])) {
       this.view = treeInView(doc.models, doc.scene.instances, selected, shown);
       const r = this.view ? this.core.treeInfo(this.view.modelId) : { ok: false };
       this.info = r.ok ? r.value : null;

@@ -7,7 +7,7 @@
 // - trees-leafy: a leafy tree seen from below and from behind, in wind that rises and falls;
 // - trees-pine-spruce: one skeleton (ABOP's monopodial tree, fig. 8.3(b)) twice, the pine drawn
 //   as its global foliage outline and the spruce with every foliage element outlined (fig. 8.11);
-// - trees-oak-orbit: an oak (fig. 8.13) with the camera orbiting it, in a light breeze.
+// - trees-oak-orbit: an oak (fig. 8.13) with the camera orbiting it once, level, in a light breeze.
 import { loadCore } from '../test/support/load_core.mjs';
 import { keys, modelProject, rad, write } from './model_drawing.mjs';
 import { repository } from './tree_drawing.mjs';
@@ -24,7 +24,7 @@ function openRepository(name, { leafy }) {
   const project = modelProject(name, repo.map((r) => r.model), FRAMES);
   need(core.loadProject(JSON.stringify(project)), name);
   for (const { model, role } of repo) need(core.setTreeRole(model.id, role), `${model.id} as ${role}`);
-  need(core.setOutput(1280, 720, '#f4f1e8', false), 'output');
+  need(core.setOutput(1280, 720, 'paper', false), 'output');
   return repo;
 }
 
@@ -34,19 +34,26 @@ function tree(preset, settings, count = 1) {
   const model = need(core.addTree(preset), `tree ${preset}`);
   if (settings) need(core.setTreeSettings(model, settings), `settings of ${preset}`);
   const instances = core.sceneInfo().instances.filter((i) => i.modelId === model).map((i) => i.id);
-  while (instances.length < count) instances.push(need(core.addInstance(model), `instance of ${preset}`));
+  // More instances stand where Add tree stood the first (addInstance puts them at the origin).
+  const at = core.sceneInfo().instances.find((i) => i.id === instances[0]).position;
+  while (instances.length < count) {
+    const id = need(core.addInstance(model), `instance of ${preset}`);
+    place(id, { 'position.x': at[0], 'position.y': at[1], 'position.z': at[2] });
+    instances.push(id);
+  }
   return { model, instances };
 }
 
-/// Moves instance `id` (as addTree placed it: its foot a third up the field, the tree 60% of the
-/// field's height) `k` times as far from the camera along the line of sight to its foot, so it
-/// looks 1/k as large with its foot where it was, then `dx` picture px sideways.
+/// Stands instance `id` with its foot at picture px (640 + dx, 480) of the field (a third up from
+/// the bottom, dx from the middle), `k` times as deep as Add tree stood it (there the tree is
+/// 60% of the field's height), so it looks 1/k as large. For the unturned camera of these files.
 function stand(id, k, dx = 0) {
   const cam = core.sceneInfo().camera;
   const at = core.sceneInfo().instances.find((i) => i.id === id).position;
-  const far = at.map((v, i) => cam.position[i] + (v - cam.position[i]) * k);
-  const perPicturePx = (far[2] - cam.position[2]) / (1000 * cam.zoom);
-  place(id, { 'position.x': far[0] + dx * perPicturePx, 'position.y': far[1], 'position.z': far[2] });
+  const depth = (at[2] - cam.position[2]) * k;
+  const perPicturePx = depth / (1000 * cam.zoom);
+  place(id, { 'position.x': cam.position[0] + (640 + dx) * perPicturePx, 'position.y': cam.position[1] + 480 * perPicturePx,
+    'position.z': cam.position[2] + depth });
 }
 
 /// Sets each of `values` ({property: value}) of `object`, unkeyed.
@@ -54,14 +61,15 @@ function place(object, values) {
   for (const [property, value] of Object.entries(values)) need(core.setProperty(object, property, value), `${object}.${property}`);
 }
 
-/// The camera looking at `target` (scene px) from `distance` away, turned by yaw about the
-/// vertical and tipped by pitch (> 0: from above), as the house example's orbit does.
-function cameraAt(target, distance, yaw, pitch) {
-  const fwd = [Math.cos(rad(pitch)) * Math.sin(rad(yaw)), Math.sin(rad(pitch)), Math.cos(rad(pitch)) * Math.cos(rad(yaw))];
-  return {
-    'position.x': target[0] - distance * fwd[0], 'position.y': target[1] - distance * fwd[1], 'position.z': target[2] - distance * fwd[2],
-    yaw: -yaw, pitch: -pitch,
-  };
+/// The camera level, turned by `yaw` about the vertical, `distance` from the tree's foot `foot`
+/// (scene px) and seeing it at picture px (640, 480) of the field: the picture's origin is the
+/// field's top-left corner, on the optical axis, so the camera stands off the line of sight by
+/// the field's 640 x 480 px at that distance (its right (cos, 0, -sin), its down +y).
+function cameraAt(foot, distance, yaw) {
+  const f = [Math.sin(rad(yaw)), 0, Math.cos(rad(yaw))], right = [Math.cos(rad(yaw)), 0, -Math.sin(rad(yaw))];
+  const s = distance / 1000;
+  const p = [0, 1, 2].map((i) => foot[i] - distance * f[i] - 640 * s * right[i] - 480 * s * (i === 1 ? 1 : 0));
+  return { 'position.x': p[0], 'position.y': p[1], 'position.z': p[2], yaw: -yaw };
 }
 
 /// Keys the camera along `views(t)` (t from 0 to 1) every `every` frames.
@@ -117,13 +125,15 @@ function keyCamera(views, every = 6) {
   write(core, 'trees-pine-spruce', '(pine: global outline; spruce: every element)');
 }
 
-// Fig. 8.13: an oak; the camera orbits it once, from a little above, in a light breeze.
+// Fig. 8.13: an oak; the camera orbits it once, level, in a light breeze.
 {
   openRepository('trees-oak-orbit', { leafy: true });
-  const { instances } = tree('oak', { foliageOrder: 3, foliageScale: 1, trunkWidth: 26, tipWidth: 2, detail: 1, windStrength: 4, windGusts: 0.5 });
+  const { instances } = tree('oak', { foliageOrder: 3, foliageScale: 1, trunkWidth: 26, tipWidth: 2, detail: 2, windStrength: 4, windGusts: 0.5 });
   const [id] = instances;
-  const origin = [0, 1, 2].map((k) => need(core.propertyValue(id, ['position.x', 'position.y', 'position.z'][k]), 'tree position'));
-  const target = [origin[0], origin[1] - 250, origin[2]];
-  keyCamera((t) => cameraAt(target, 1400, 360 * t, 12));
+  // The foot at the scene's origin, the camera as far as Add tree stood the tree.
+  const cam = core.sceneInfo().camera;
+  const distance = core.sceneInfo().instances.find((i) => i.id === id).position[2] - cam.position[2];
+  place(id, { 'position.x': 0, 'position.y': 0, 'position.z': 0 });
+  keyCamera((t) => cameraAt([0, 0, 0], distance, 360 * t));
   write(core, 'trees-oak-orbit', '(camera orbit)');
 }
