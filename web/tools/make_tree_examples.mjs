@@ -100,7 +100,7 @@ function keyCamera(views, every = 6) {
 // a gust at frame 30, dying down.
 {
   openRepository('trees-leafy', { leafy: true });
-  const { instances } = tree('deciduous', { foliageOrder: 2, foliageScale: 1.2, trunkWidth: 22, tipWidth: 2, detail: 0, windGusts: 0.9 }, 2);
+  const { instances } = tree('deciduous', { depth: 5, foliageOrder: 2, foliageScale: 1.6, trunkWidth: 22, tipWidth: 2, detail: 0, windGusts: 0.9 }, 2);
   stand(instances[0], 1.5, -300);
   stand(instances[1], 1.5, 300);
   place(instances[0], { pitch: -60 });

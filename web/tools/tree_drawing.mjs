@@ -67,7 +67,7 @@ function foliageCurves(yaw, pitch, v, ink) {
     const rr = R * (0.86 + 0.16 * lobe ** 0.6);
     points.push([squash * rr * Math.cos(a), -R * 1.05 + rr * Math.sin(a)]);
   }
-  return [{ id: 'cloud', points, closed: true, colour: ink.line, fill: ink.fill, width: 2.4, depth: 0 }];
+  return [{ id: 'cloud', points, closed: true, colour: ink.line, fill: ink.fill, width: 6, depth: 0 }];  // a bold outline: clouds are drawn small
 }
 
 /// A model of every view of `curvesAt(yaw, pitch)` (its curve ids prefixed by the model's: a
