@@ -15,13 +15,14 @@ void lean(std::vector<Vec2>& side, double footX, double lean) {
   if (side.size() < 2) return;
   const Vec2 foot = side.front();
   const double vx = side.back().x - foot.x, vy = side.back().y - foot.y;
-  const double chord = std::hypot(vx, vy);
+  const double chord = std::sqrt(vx * vx + vy * vy);
   if (!(chord > 0) || !std::isfinite(chord)) return;
   const double want = std::clamp(lean / chord, -1.0, 1.0);
-  // The chord's new angle: x component `want`, pointing up the screen (y < 0).
-  const double target = -std::acos(want);
-  const double turn = target - std::atan2(vy, vx);
-  const double c = std::cos(turn), s = std::sin(turn);
+  // The chord's new direction: x component `want`, pointing up the screen (y < 0); the turn
+  // from the chord's direction to it, as its cosine and sine.
+  const double ux = want, uy = -std::sqrt(1 - want * want);
+  const double dx = vx / chord, dy = vy / chord;
+  const double c = dx * ux + dy * uy, s = dx * uy - dy * ux;
   for (Vec2& p : side) {
     const double x = p.x - foot.x, y = p.y - foot.y;
     p = {footX + c * x - s * y, foot.y + s * x + c * y};
@@ -38,10 +39,27 @@ void moveFoot(std::vector<Vec2>& side, Vec2 to, double w) {
 }
 
 // The parameter nearest `from` in [lo, hi] where the cubic's y is `y` (the cubic extended
-// past [0, 1] as the same polynomial); `from` itself when it never gets there.
+// past [0, 1] as the same polynomial); `from` itself when it never gets there. Newton's method
+// from `from` first (a side is steep near its ends: a few steps), a scan of the interval
+// where that does not settle inside it.
 double tAtHeight(const Cubic& c, double y, double from, double lo, double hi) {
+  // y(t) - y as a polynomial: ((k3 t + k2) t + k1) t + k0.
+  const double p0 = c.p[0].y, p1 = c.p[1].y, p2 = c.p[2].y, p3 = c.p[3].y;
+  const double k3 = -p0 + 3 * p1 - 3 * p2 + p3, k2 = 3 * p0 - 6 * p1 + 3 * p2, k1 = 3 * (p1 - p0), k0 = p0 - y;
+  const auto f = [&](double t) { return ((k3 * t + k2) * t + k1) * t + k0; };
+  const auto df = [&](double t) { return (3 * k3 * t + 2 * k2) * t + k1; };
+  const double scale = std::abs(k3) + std::abs(k2) + std::abs(k1) + std::abs(k0) + 1e-300;
+  double t = from;
+  for (int i = 0; i < 12; ++i) {
+    const double d = df(t);
+    if (!(std::abs(d) > 1e-12 * scale)) break;
+    const double next = t - f(t) / d;
+    if (!(next >= lo && next <= hi)) break;
+    if (std::abs(next - t) < 1e-13) return next;
+    t = next;
+  }
+  if (std::abs(f(t)) <= 1e-12 * scale && t >= lo && t <= hi) return t;
   constexpr int kSteps = 64;
-  const auto f = [&](double t) { return c.at(t).y - y; };
   double best = from, bestGap = 1e300;
   const double step = (hi - lo) / kSteps;
   for (int k = 0; k < kSteps; ++k) {
@@ -54,8 +72,8 @@ double tAtHeight(const Cubic& c, double y, double from, double lo, double hi) {
       if ((f(m) > 0) == (fa > 0)) a = m, fa = f(m);
       else b = m;
     }
-    const double t = 0.5 * (a + b);
-    if (std::abs(t - from) < bestGap) best = t, bestGap = std::abs(t - from);
+    const double r = 0.5 * (a + b);
+    if (std::abs(r - from) < bestGap) best = r, bestGap = std::abs(r - from);
   }
   return best;
 }
@@ -107,7 +125,7 @@ void connectToParent(const BranchSides& parent, std::vector<BranchSides*>& child
   // Children grow from the parent's tip, so their feet share one place: which is outermost is
   // read from where each one goes, its top's midpoint across the parent's top (its right).
   const Vec2 across = parent.upperRight() - parent.upperLeft();
-  const double topWidth = std::hypot(across.x, across.y);
+  const double topWidth = glm::length(across);
   const Vec2 right = topWidth > 0 && std::isfinite(topWidth) ? across / topWidth : Vec2{1, 0};
   const Vec2 parentTop = 0.5 * (parent.upperLeft() + parent.upperRight());
   // A child seen end-on has its top on its foot and spins about it; its foot line does not
@@ -116,9 +134,9 @@ void connectToParent(const BranchSides& parent, std::vector<BranchSides*>& child
     const Vec2 foot = 0.5 * (c->lowerLeft() + c->lowerRight());
     const Vec2 top = 0.5 * (c->upperLeft() + c->upperRight());
     const Vec2 line = c->lowerRight() - c->lowerLeft();
-    const double width = std::hypot(line.x, line.y);
+    const double width = glm::length(line);
     const Vec2 up = width > 0 && std::isfinite(width) ? Vec2{line.y, -line.x} / width : Vec2{0, 0};
-    const Vec2 along = width > 0 ? foot + std::hypot(top.x - foot.x, top.y - foot.y) * up : top;
+    const Vec2 along = width > 0 ? foot + glm::length(top - foot) * up : top;
     return glm::dot(along - parentTop, right);
   };
   double leftmost = 1e300, rightmost = -1e300;
@@ -129,7 +147,7 @@ void connectToParent(const BranchSides& parent, std::vector<BranchSides*>& child
   double height = 0;
   for (const BranchSides* c : children) {
     const Vec2 d = 0.5 * (c->upperLeft() + c->upperRight() - c->lowerLeft() - c->lowerRight());
-    height += std::hypot(d.x, d.y) / double(children.size());
+    height += glm::length(d) / double(children.size());
   }
   const double margin = 0.5 * topWidth + height / 8;
   const auto weight = [&](double gap) {
