@@ -104,5 +104,13 @@ test('trees-oak-orbit: an oak, the camera orbiting it once', () => {
   assert.equal(ok(core.treeInfo(trees[0].id)).preset, 'oak');
   const yaws = [0, 36, 71].map((f) => value('camera', 'yaw', f));
   assert.ok(Math.abs(yaws[2] - yaws[0]) >= 350, `the camera goes round: ${yaws}`);
+  // The tree stays in the middle of the field all the way round (the field is 0..1280 px).
+  for (const f of [0, 12, 24, 36, 48, 60, 71]) {
+    const xs = drawnAt(f).filter((_, k) => k % 2 === 0);
+    assert.ok(xs.length > 0, `frame ${f}: the oak is drawn`);
+    const [lo, hi] = xs.reduce(([a, b], x) => [Math.min(a, x), Math.max(b, x)], [Infinity, -Infinity]);
+    const middle = (lo + hi) / 2;
+    assert.ok(Math.abs(middle - 640) < 120, `frame ${f}: the oak's middle at ${Math.round(middle)} px`);
+  }
   assert.notDeepEqual(drawnAt(0), drawnAt(18));
 });

@@ -61,7 +61,8 @@ function place(object, values) {
   for (const [property, value] of Object.entries(values)) need(core.setProperty(object, property, value), `${object}.${property}`);
 }
 
-/// The camera level, turned by `yaw` about the vertical, `distance` from the tree's foot `foot`
+/// The camera level, turned by `yaw` about the vertical (its Y rotation: it looks along
+/// (sin, 0, cos)), `distance` from the tree's foot `foot`
 /// (scene px) and seeing it at picture px (640, 480) of the field: the picture's origin is the
 /// field's top-left corner, on the optical axis, so the camera stands off the line of sight by
 /// the field's 640 x 480 px at that distance (its right (cos, 0, -sin), its down +y).
@@ -69,7 +70,7 @@ function cameraAt(foot, distance, yaw) {
   const f = [Math.sin(rad(yaw)), 0, Math.cos(rad(yaw))], right = [Math.cos(rad(yaw)), 0, -Math.sin(rad(yaw))];
   const s = distance / 1000;
   const p = [0, 1, 2].map((i) => foot[i] - distance * f[i] - 640 * s * right[i] - 480 * s * (i === 1 ? 1 : 0));
-  return { 'position.x': p[0], 'position.y': p[1], 'position.z': p[2], yaw: -yaw };
+  return { 'position.x': p[0], 'position.y': p[1], 'position.z': p[2], yaw };
 }
 
 /// Keys the camera along `views(t)` (t from 0 to 1) every `every` frames.
