@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/anim/camera_output.hpp"
 #include "core/anim/projection.hpp"
 #include "core/doc/tree_in_project.hpp"
 #include "core/doc/tree_keyable.hpp"
@@ -53,12 +54,16 @@ glm::dvec3 standingPlace(const Camera& camera, const TreeSkeleton& skeleton) {
   for (const Branch& b : skeleton.branches)
     for (const glm::dvec3& p : {b.base, b.tip}) top = std::max(top, -p.y), side = std::max(side, std::abs(p.x));
   const CameraView view = cameraView(camera);
-  const double width = std::max(16, camera.output.width), height = std::max(16, camera.output.height);
+  // The field in picture px: kFieldHeight tall around kFieldCentre, as wide as the output's aspect.
+  const double height = kFieldHeight;
+  const double width = height * std::max(16, camera.output.width) / std::max(16, camera.output.height);
   // Depth at which the tree is 60% of the field's height (and 90% of its width at most).
   const double fit = std::max(top / (0.6 * height), 2 * side / (0.9 * width));
   const double depth = std::max(100.0, view.focalLength * fit);
   const double z = camera.position.z + depth;
-  if (auto at = pictureToPlane(view, {0, height / 6}, z)) return {at->x, at->y, z};
+  // Its foot on the field's vertical middle, a third of the field's height up from the bottom.
+  const Vec2 foot{kFieldCentre.x, kFieldCentre.y + height / 6};
+  if (auto at = pictureToPlane(view, foot, z)) return {at->x, at->y, z};
   return {camera.position.x, camera.position.y + height / 6, 0};
 }
 

@@ -3,6 +3,9 @@
 // assignment kept current by every edit that changes a skeleton or the repository's sizes.
 #include <gtest/gtest.h>
 
+#include "core/anim/camera_output.hpp"
+#include "core/anim/projection.hpp"
+
 #include "core/commands/model_edits.hpp"
 #include "core/commands/tree_edits.hpp"
 #include "core/doc/history.hpp"
@@ -72,8 +75,12 @@ TEST(TreeEdits, adding_a_tree_makes_a_tree_model_and_an_instance_in_the_field_in
   ASSERT_EQ(doc.scene.instances.size(), 1u);
   const Instance& in = doc.scene.instances[0];
   EXPECT_EQ(in.modelId, id);
-  // Below the field's centre (+y down), deeper than the rest plane so the crown fits.
-  EXPECT_GT(in.position.y, 0);
+  // Its foot on the field's vertical middle, a third of the field's height up from its bottom,
+  // deeper than the rest plane so the crown fits.
+  const ProjectedPoint foot = project(cameraView(doc.scene.camera), in.position);
+  ASSERT_TRUE(foot.inFront);
+  EXPECT_NEAR(foot.picture.x, kFieldCentre.x, 1e-6);
+  EXPECT_NEAR(foot.picture.y, kFieldCentre.y + kFieldHeight / 6, 1e-6);
   EXPECT_GT(in.position.z, 0);
   EXPECT_EQ(h.undoCount(), 1u);
   EXPECT_EQ(modelNamed(doc, addedTree(doc, h, "pine")).name, "Tree 2");
