@@ -54,6 +54,27 @@ ink_compile_cold(${INK_EXPORT_SOURCES})
 file(GLOB INK_BIND_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/wasm/bind_*.cpp)
 list(FILTER INK_BIND_SOURCES EXCLUDE REGEX "bind_(frames|snapshot)\\.cpp$")
 ink_compile_cold(${INK_BIND_SOURCES})
+# Growing a tree (chapter 8: reading its rules, deriving, the turtle, the presets, the
+# assignment): once per edit of a tree's rules or growth, never per frame; the per-frame pass
+# (seeing, ordering, drawing branches and foliage, wind) stays compiled for speed.
+get_target_property(INK_TREE_SOURCES ink_tree SOURCES)
+list(FILTER INK_TREE_SOURCES EXCLUDE REGEX
+     "core/tree/(branch_anatomy|branch_drawing|branch_placement|branch_sides|branch_widths|foliage_detail|tree_draw_order|tree_drawing|tree_look|tree_repository|tree_view|tree_wind)\\.cpp$")
+ink_compile_cold(${INK_TREE_SOURCES})
+# The studio's areas called once per user action (a button, a field, a menu): models, skeletons,
+# groups, brushes, trees, motion paths, vector export and output settings. Not the studio's
+# frame, pointer batches, snapshot or playhead (studio.cpp, snapshot.cpp, the *_info parts).
+ink_compile_cold(
+  ${CMAKE_SOURCE_DIR}/core/studio/studio_models.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_skeleton.cpp
+  ${CMAKE_SOURCE_DIR}/core/studio/studio_groups.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_brushes.cpp
+  ${CMAKE_SOURCE_DIR}/core/studio/studio_trees.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_motion_paths.cpp
+  ${CMAKE_SOURCE_DIR}/core/studio/studio_export_vector.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_output.cpp
+  ${CMAKE_SOURCE_DIR}/core/studio/brush_settings.cpp ${CMAKE_SOURCE_DIR}/core/studio/colour_pick.cpp)
+# The editor's commands that plan and commit one edit (models, skeletons, brush tips): the plans
+# and the document's edits they call are compiled for size already.
+ink_compile_cold(
+  ${CMAKE_SOURCE_DIR}/core/editor/editor_model.cpp ${CMAKE_SOURCE_DIR}/core/editor/editor_skeleton.cpp
+  ${CMAKE_SOURCE_DIR}/core/editor/editor_brush_tips.cpp)
 # The cold files of the other modules: the skeleton's checks (once per edit or open), building a
 # model's caches (once per edit of the models, before the next in-between or camera frame: the
 # per-part caches of a rig, the triangulation of the extremes, the common segments of a curve's

@@ -49,7 +49,17 @@ struct TreeSpec {
   /// the seed when the tree or the repository's sizes change (so adding foliage keeps branches).
   TreeAssignment assignment;
   std::uint32_t assignedBranches = 0, assignedFoliage = 0;  // repository sizes of `assignment`
-  bool operator==(const TreeSpec&) const = default;
+
+  // Out of line (tree_spec.cpp): every model of the document holds a TreeSpec, and a copy or
+  // comparison of a model inlined wherever models are copied would otherwise inline all of it
+  // (about 45 KB of the wasm module, gzipped).
+  TreeSpec();
+  TreeSpec(const TreeSpec&);
+  TreeSpec(TreeSpec&&) noexcept;
+  TreeSpec& operator=(const TreeSpec&);
+  TreeSpec& operator=(TreeSpec&&) noexcept;
+  ~TreeSpec();
+  bool operator==(const TreeSpec&) const;
 };
 
 }  // namespace ink
