@@ -64,6 +64,9 @@ void emitOutlines(const DrawnBranch& b, Writer& w) {
     Stroke& o = w.next();
     o = s;  // a copy: the interior pass takes the element's own stroke
     o.style.fill.reset();
+    // An open line round the ring (its path already ends where it starts): an unfilled closed
+    // stroke would cut a hole in every interior it lies in (docs/rendering.md, "Fills").
+    o.closed = false;
     for (float& x : o.path.widths) x *= 2;
   }
 }

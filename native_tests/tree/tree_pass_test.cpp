@@ -165,6 +165,31 @@ TEST(FoliageDetail, branch_outlines_draw_each_local_foliage_outlines_then_interi
     if (s.branches[i].order >= 3) EXPECT_EQ(s.branches[group[i]].order, 3);
 }
 
+// The renderer cuts a hole in a fill for every unfilled closed stroke inside it
+// (docs/rendering.md, "Fills"): outlines left closed would punch thousands of holes in the
+// interiors drawn over them (wrong, and out of memory in wasm at the oak's 5,000 elements).
+TEST(FoliageDetail, outlines_are_open_lines_so_they_never_cut_holes_in_the_interiors) {
+  const Repository repo = leafyRepository();
+  for (FoliageDetail detail : {FoliageDetail::GlobalOutline, FoliageDetail::BranchOutlines}) {
+    PassTree t(growSkeleton(treePreset("oak")->rules).value(), repo.elements, 3, detail);
+    t.draw.camera = orbitingCamera(30, -300);
+    TreeDrawing drawing;
+    std::vector<std::size_t> order;
+    std::vector<Stroke> out;
+    const std::size_t n = drawing.drawInto(t.draw, order, out, 0);
+    std::size_t outlines = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (kindOf(out[i]) != Kind::Outline) continue;
+      ++outlines;
+      EXPECT_FALSE(out[i].closed) << "outline " << i;
+      EXPECT_EQ(out[i].path.points.front(), out[i].path.points.back()) << "it still goes all the way round";
+    }
+    EXPECT_GT(outlines, 100u);
+    for (std::size_t i = 0; i < n; ++i)
+      if (out[i].closed) EXPECT_TRUE(out[i].style.fill.has_value()) << "no closed stroke without a fill, " << i;
+  }
+}
+
 TEST(FoliageDetail, every_element_draws_each_foliage_whole_right_after_its_branch) {
   const Repository repo = leafyRepository();
   PassTree t(growSkeleton("axiom: F(100) [ +(30) F(60) ] [ -(30) F(60) ]\n").value(), repo.elements, 1,
