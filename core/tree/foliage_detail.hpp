@@ -1,7 +1,8 @@
 #pragma once
 // Levels of detail (dissertation 8.4.1, 8.5) by the order strokes are emitted in, with no
 // change to the renderer. A foliage element's SILHOUETTE is its closed filled curves; drawn
-// "outline only" (fill off, width doubled, since the fill covers the inner half) and later
+// "outline only" (fill off, width doubled, since the fill covers the inner half; an open line,
+// as an unfilled closed stroke cuts holes in the fills around it) and later
 // "interior only" (the fill, width 0), the interiors cover every outline inside the union, so
 // only the union's outline shows:
 // - GlobalOutline: every branch back to front, then all foliage outlines, then all interiors

@@ -7,7 +7,9 @@
 #include <set>
 
 #include "core/anim/track_property.hpp"
+#include "core/anim/rotation.hpp"
 #include "core/frame/frame_evaluator.hpp"
+#include "core/tree/tree_presets.hpp"
 #include "core/tree/tree_growth.hpp"
 #include "core/tree/tree_look.hpp"
 #include "native_tests/tree/tree_models.hpp"
@@ -198,6 +200,105 @@ TEST(FrameTrees, playing_reuses_the_frames_memory) {
   (void)ev.evaluate(forest.scene, forest.timeline, 5);
   const auto at6 = buffers(ev.evaluate(forest.scene, forest.timeline, 6));
   EXPECT_EQ(at4, at6);
+}
+
+// Every level of detail over a camera orbit; a tree instance's orientation.
+
+
+DocumentModel oakModel(FoliageDetail detail) {
+  DocumentModel m = makeDocumentModel("oak", "Oak");
+  m.tree.isTree = true;
+  m.tree.rules = treePreset("oak")->rules;
+  m.tree.foliageOrder = 3;
+  m.tree.detail = detail;
+  m.tree.widths = {2, 26, 1};
+  return m;
+}
+
+DocumentModel stickTree() {
+  DocumentModel m = makeDocumentModel("stick", "Stick");
+  m.tree.isTree = true;
+  m.tree.rules = "axiom: F(100)\n";
+  return m;
+}
+
+Instance treeAt(std::string model, glm::dvec3 at, Orientation o = {}) {
+  Instance i;
+  i.id = "t";
+  i.modelId = std::move(model);
+  i.position = at;
+  i.orientation = o;
+  return i;
+}
+
+bool finite(const Stroke& s) {
+  for (const Vec2& p : s.path.points)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
+  for (float w : s.path.widths)
+    if (!std::isfinite(w) || w < 0) return false;
+  return true;
+}
+
+// Frames 0..30 of an orbit, the oak seen a little from above, at each level of detail: the two
+// outline levels once drew their outlines as closed unfilled strokes, each a hole in every
+// interior around it (the oak orbit example ran out of wasm memory at frame 5).
+TEST(FrameTreeDetail, every_level_draws_thirty_frames_of_an_orbit_with_no_stroke_cutting_holes) {
+  for (FoliageDetail detail : {FoliageDetail::GlobalOutline, FoliageDetail::BranchOutlines, FoliageDetail::EveryElement}) {
+    const std::vector<DocumentModel> models = {tree_test::branchModel("b0"), tree_test::branchModel("b1", 1),
+                                               tree_test::foliageModel("f0"), tree_test::foliageModel("f1", 1),
+                                               oakModel(detail)};
+    FrameEvaluator evaluator;
+    evaluator.setModels(models);
+    Scene scene;
+    scene.instances = {treeAt("oak", {0, 0, 0})};
+    Timeline timeline;
+    timeline.frameCount = 31;
+    std::size_t least = SIZE_MAX;
+    for (int f = 0; f <= 30; ++f) {
+      scene.camera.orientation = {12.0 * f, -10, 0};
+      scene.camera.position = glm::dvec3(0, -300, 0) - 1800.0 * rotationOf(scene.camera.orientation)[2];
+      const EvaluatedFrame& frame = evaluator.evaluate(scene, timeline, f);
+      least = std::min(least, frame.drawing.size());
+      for (std::size_t k = 0; k < frame.drawing.size(); ++k) {
+        const Stroke& s = frame.drawing[k];
+        ASSERT_TRUE(finite(s)) << "detail " << int(detail) << ", frame " << f << ", stroke " << k;
+        ASSERT_TRUE(!s.closed || s.style.fill.has_value())
+            << "an unfilled closed stroke cuts holes; detail " << int(detail) << ", frame " << f << ", stroke " << k;
+      }
+    }
+    EXPECT_GT(least, 2000u) << "the oak drawn with its foliage at detail " << int(detail);
+  }
+}
+
+// Base and tip of the one-branch tree's stick, seen by the rest camera.
+std::pair<Vec2, Vec2> trunkInPicture(Orientation o) {
+  Scene scene;
+  scene.instances = {treeAt("stick", {0, 0, 600}, o)};
+  const EvaluatedFrame f = evaluateFrame({stickTree()}, scene, Timeline{}, 0);
+  EXPECT_EQ(f.drawing.size(), 1u);
+  if (f.drawing.empty()) return {};
+  return {f.drawing[0].path.points.front(), f.drawing[0].path.points.back()};
+}
+
+TEST(FrameTreeDetail, pitch_tips_a_tree_towards_the_camera_and_yaw_and_roll_turn_it_as_a_model) {
+  const auto [base, tip] = trunkInPicture({});
+  EXPECT_NEAR(tip.x, base.x, 1e-9);
+  EXPECT_LT(tip.y, base.y - 50) << "upright: the tip above the foot";
+  // Tipped 45 degrees about the scene's X axis: shorter in the picture, still vertical.
+  const auto [base45, tip45] = trunkInPicture({0, 45, 0});
+  EXPECT_NEAR(tip45.x, base45.x, 1e-6) << "pitch must not lean the trunk sideways";
+  EXPECT_LT(tip45.y, base45.y - 20);
+  EXPECT_LT(base45.y - tip45.y, 0.9 * (base.y - tip.y));
+  // Tipped 90 degrees: the trunk points along the line of sight, foot and tip nearly one point.
+  const auto [base90, tip90] = trunkInPicture({0, 90, 0});
+  EXPECT_LT(glm::length(tip90 - base90), 0.2 * (base.y - tip.y));
+  // Yaw turns it about the vertical: a vertical trunk stays where it is.
+  const auto [baseYaw, tipYaw] = trunkInPicture({60, 0, 0});
+  EXPECT_NEAR(glm::length(tipYaw - tip), 0, 1e-6);
+  EXPECT_NEAR(glm::length(baseYaw - base), 0, 1e-6);
+  // Roll turns it in the picture plane, clockwise on screen (+y down): the tip goes right.
+  const auto [baseRoll, tipRoll] = trunkInPicture({0, 0, 30});
+  EXPECT_GT(tipRoll.x, baseRoll.x + 20);
 }
 
 }  // namespace
