@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/anim/track_property.hpp"
+#include "core/anim/projection.hpp"
 #include "core/anim/rotation.hpp"
 #include "core/frame/frame_evaluator.hpp"
 #include "core/tree/tree_presets.hpp"
@@ -299,6 +300,21 @@ TEST(FrameTreeDetail, pitch_tips_a_tree_towards_the_camera_and_yaw_and_roll_turn
   // Roll turns it in the picture plane, clockwise on screen (+y down): the tip goes right.
   const auto [baseRoll, tipRoll] = trunkInPicture({0, 0, 30});
   EXPECT_GT(tipRoll.x, baseRoll.x + 20);
+}
+
+// Off the optical axis a tipped trunk does lean in the picture: its top, nearer the camera,
+// spreads out from the axis (a real 3D branch in perspective; a model's flat drawing has no
+// depth to show it). The examples' cameras put the optical axis at the field's top-left
+// corner, so there a tree tipped -60 degrees leans towards that corner.
+TEST(FrameTreeDetail, off_the_optical_axis_a_tipped_trunk_leans_as_perspective_says) {
+  Scene scene;
+  scene.instances = {treeAt("stick", {300, 0, 600}, {0, 45, 0})};
+  const EvaluatedFrame f = evaluateFrame({stickTree()}, scene, Timeline{}, 0);
+  ASSERT_EQ(f.drawing.size(), 1u);
+  const CameraView view = cameraView(scene.camera);
+  const Vec2 tip = project(view, glm::dvec3(300, 0, 600) + rotateX(45) * glm::dvec3(0, -100, 0)).picture;
+  EXPECT_NEAR(glm::length(f.drawing[0].path.points.back() - tip), 0, 1e-6);
+  EXPECT_GT(tip.x, f.drawing[0].path.points.front().x + 5) << "away from the axis, at x = 0";
 }
 
 }  // namespace
