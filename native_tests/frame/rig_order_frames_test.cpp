@@ -13,9 +13,9 @@
 namespace ink {
 namespace {
 
-constexpr double kArmZ = -40;
+constexpr double kFramesArmZ = -40;
 
-double armDeeperBy(double degrees) { return kArmZ + 50 * std::sin(glm::radians(degrees)); }
+double framesArmDeeperBy(double degrees) { return kFramesArmZ + 50 * std::sin(glm::radians(degrees)); }
 
 Scene atFrame(int f) {
   Scene s;
@@ -32,8 +32,8 @@ struct Crossing {
   int crossing = -1, flip = -1;  // first frame the arm is deeper; first frame deeper by the hysteresis
   Crossing() {
     for (int f = 0; f <= 90 && flip < 0; ++f) {
-      if (crossing < 0 && armDeeperBy(f) > 0) crossing = f;
-      if (armDeeperBy(f) > kDepthHysteresis) flip = f;
+      if (crossing < 0 && framesArmDeeperBy(f) > 0) crossing = f;
+      if (framesArmDeeperBy(f) > kDepthHysteresis) flip = f;
     }
   }
 };
@@ -54,7 +54,7 @@ TEST(RiggedOrderFrames, playback_flips_at_the_crossing_plus_the_hysteresis) {
   const Crossing c;
   ASSERT_GT(c.flip, c.crossing + 1) << "the test needs frames held by the hysteresis";
   FrameEvaluator ev;
-  ev.setModels({test::character(kArmZ)});
+  ev.setModels({test::character(kFramesArmZ)});
   for (int f = 0; f < c.flip; ++f) EXPECT_TRUE(armInFront(orderAt(ev, f))) << "frame " << f;
   EXPECT_FALSE(armInFront(orderAt(ev, c.flip)));
 }
@@ -66,12 +66,12 @@ TEST(RiggedOrderFrames, a_frame_reached_by_a_jump_is_ordered_as_a_fresh_evaluati
   const Crossing c;
   const int held = c.flip - 1;  // past the crossing, within the hysteresis
   FrameEvaluator fresh;
-  fresh.setModels({test::character(kArmZ)});
+  fresh.setModels({test::character(kFramesArmZ)});
   const std::vector<std::string> opened = orderAt(fresh, held);
   ASSERT_TRUE(armInFront(opened)) << "opened there, the arm keeps the drawn order: in front";
 
   FrameEvaluator ev;
-  ev.setModels({test::character(kArmZ)});
+  ev.setModels({test::character(kFramesArmZ)});
   playBackTo(ev, c, held);
   ASSERT_FALSE(armInFront(orderAt(ev, held))) << "carried behind by the hysteresis";
   orderAt(ev, 0);  // scrub back to the start
@@ -82,7 +82,7 @@ TEST(RiggedOrderFrames, setModels_with_the_same_models_keeps_the_order_of_a_drag
   const Crossing c;
   const int held = c.flip - 1;
   FrameEvaluator ev;
-  const DocumentModel m = test::character(kArmZ);
+  const DocumentModel m = test::character(kFramesArmZ);
   ev.setModels({m});
   play(ev, held);
   ASSERT_TRUE(armInFront(orderAt(ev, held)));
@@ -94,7 +94,7 @@ TEST(RiggedOrderFrames, setModels_forgets_an_order_whose_model_lost_a_view) {
   const Crossing c;
   const int held = c.flip - 1;
   FrameEvaluator ev;
-  DocumentModel m = test::character(kArmZ);
+  DocumentModel m = test::character(kFramesArmZ);
   ev.setModels({m});
   playBackTo(ev, c, held);
   ASSERT_FALSE(armInFront(orderAt(ev, held)));
@@ -107,7 +107,7 @@ TEST(RiggedOrderFrames, onion_frames_drawn_aside_leave_the_order_of_the_frame_on
   const Crossing c;
   const int held = c.flip - 1;
   FrameEvaluator ev;
-  ev.setModels({test::character(kArmZ)});
+  ev.setModels({test::character(kFramesArmZ)});
   play(ev, held);
   for (int f : {held - 2, held - 1, held + 1, held + 2}) ev.evaluateAside(atFrame(f), {}, f);
   EXPECT_TRUE(armInFront(orderAt(ev, held)));
