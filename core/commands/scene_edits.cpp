@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string_view>
 
+#include "core/base/number_text.hpp"
 #include "core/doc/keyable.hpp"
 #include "core/doc/tree_keyable.hpp"
 
@@ -203,10 +203,6 @@ EditPlan planTimeline(const Document& doc, Timeline after, const char* label) {
   return p;
 }
 
-std::string frameText(double frame) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", frame);
-  return text;
-}
+std::string frameText(double frame) { return numberText(frame); }
 
 }  // namespace ink

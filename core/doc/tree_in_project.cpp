@@ -1,25 +1,17 @@
 #include "core/doc/tree_in_project.hpp"
 
 #include <cmath>
-#include <cstdio>
 
+#include "core/base/number_text.hpp"
 #include "core/tree/grow.hpp"
 #include "core/tree/tree_assignment.hpp"
 
 namespace ink {
 
-namespace {
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", v);
-  return text;
-}
-}  // namespace
-
 std::string outsideRange(double v, const TreeSettingRange& r) {
   if (!std::isfinite(v)) return std::string(r.what) + " must be a number";
   if (v >= r.lo && v <= r.hi) return {};
-  return std::string(r.what) + " is " + number(r.lo) + " to " + number(r.hi) + ", not " + number(v);
+  return std::string(r.what) + " is " + numberText(r.lo) + " to " + numberText(r.hi) + ", not " + numberText(v);
 }
 
 RepositorySizes repositorySizes(const std::vector<DocumentModel>& models) {

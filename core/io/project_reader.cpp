@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <utility>
 
+#include "core/base/number_text.hpp"
 #include "core/io/stroke_ids.hpp"
 
 namespace ink::io {
@@ -21,11 +22,7 @@ std::string shown(std::string_view text) {
   return text.size() <= 40 ? std::string(text) : std::string(text.substr(0, 37)) + "...";
 }
 
-std::string shownNumber(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+std::string shownNumber(double v) { return numberText(v); }
 
 ProjectReader::ProjectReader(std::string_view text, const LoadLimits& limits, const Migrations& table)
     : in_(text, limits.maxDepth), limits_(limits), table_(table) {}

@@ -1,17 +1,10 @@
 #include "core/model/channel_values.hpp"
 
 #include <cmath>
-#include <cstdio>
+
+#include "core/base/number_text.hpp"
 
 namespace ink {
-
-namespace {
-std::string shown(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
-}  // namespace
 
 std::int64_t channelSteps(double v) {
   if (!(v >= -kChannelLimit)) v = v != v ? 0.0 : -kChannelLimit;
@@ -49,15 +42,15 @@ ChannelRangeProblem channelRangeProblem(const Channel& ch) {
 }
 
 std::string describe(ChannelRangeProblem p, const Channel& ch) {
-  const std::string range = shown(ch.min) + ".." + shown(ch.max);
+  const std::string range = numberText(ch.min) + ".." + numberText(ch.max);
   switch (p) {
     case ChannelRangeProblem::None: break;
     case ChannelRangeProblem::NotFinite: return "channel values must be finite and within -1000000..1000000";
     case ChannelRangeProblem::Yaw: return "the yaw channel spans 0..360 (degrees, wrapping), got " + range;
     case ChannelRangeProblem::Pitch: return "the pitch channel must lie within -90..90 degrees, got " + range;
     case ChannelRangeProblem::MinNotBelowMax:
-      return "min " + shown(ch.min) + " is not below max " + shown(ch.max);
-    case ChannelRangeProblem::DefaultOutside: return shown(ch.defaultValue) + " is outside " + range;
+      return "min " + numberText(ch.min) + " is not below max " + numberText(ch.max);
+    case ChannelRangeProblem::DefaultOutside: return numberText(ch.defaultValue) + " is outside " + range;
   }
   return {};
 }

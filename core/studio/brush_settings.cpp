@@ -1,19 +1,15 @@
 #include "core/studio/brush_settings.hpp"
 
 #include <cmath>
-#include <cstdio>
 
+#include "core/base/number_text.hpp"
 #include "core/io/file_quantities.hpp"
 
 namespace ink {
 namespace {
 
 /// A range's end as the animator reads it: "0.005", "10", "1000".
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string number(double v) { return numberText(v, 6); }
 
 Result<> checkQuantity(double v, io::Quantity q, std::string_view what, std::string_view unit = "") {
   return checkRange(v, q.lo, q.hi, what, unit);
