@@ -15,7 +15,7 @@ StepsPlan planAddChannel(const DocumentModel& m, std::string id, std::string nam
       return refuse(describe(ChannelRangeProblem::NotFinite, {}));
   // Snapped to the file's grid and checked by the reader's rule, so it saves and loads back.
   Channel ch{id, std::move(name), ChannelKind::Custom, snapChannelValue(min), snapChannelValue(max),
-             snapChannelValue(defaultValue)};
+             snapChannelValue(defaultValue), {}};
   if (ChannelRangeProblem p = channelRangeProblem(ch); p != ChannelRangeProblem::None)
     return refuse(p == ChannelRangeProblem::DefaultOutside ? "channel default " + describe(p, ch)
                                                                    : "channel " + describe(p, ch));

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/face/emotion_group.hpp"
 #include "core/group/point_group.hpp"
 #include "core/model/model.hpp"
 #include "core/rig/bone.hpp"
@@ -29,6 +30,8 @@ struct DocumentModel : Model {
   /// may be an element of the project's tree repository (a branch or a piece of foliage).
   TreeSpec tree;
   TreeRole treeRole = TreeRole::None;
+  /// Level 3's emotion groups (chapter 6) over the model's emotion channels.
+  std::vector<EmotionGroup> emotionGroups;
   bool operator==(const DocumentModel&) const = default;
 };
 

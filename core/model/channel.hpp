@@ -1,6 +1,7 @@
 #pragma once
 // A channel of a 2.5D model: one axis of the space its extreme frames are placed in.
 #include <string>
+#include <vector>
 
 namespace ink {
 
@@ -16,6 +17,11 @@ struct Channel {
   ChannelKind kind = ChannelKind::Custom;
   double min = 0, max = 1;  // range; yaw is 0..360 and wraps
   double defaultValue = 0;
+  /// Not empty: a facial emotion channel (dissertation 6.3.1, core/face) of these parts only; it
+  /// runs 0..100 % from its neutral default 0, and the listed parts are blended over it while
+  /// every other curve ignores it. Empty: a channel of the whole model.
+  std::vector<std::string> partIds;
+  bool emotion() const { return !partIds.empty(); }
   bool periodic() const { return kind == ChannelKind::Yaw; }
   bool operator==(const Channel&) const = default;
 };

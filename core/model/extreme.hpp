@@ -1,5 +1,7 @@
 #pragma once
 // An extreme frame: the model drawn as it looks at one point of channel space.
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,14 @@ struct PartCoords {
   bool operator==(const PartCoords&) const = default;
 };
 
+/// What the expression generator (core/face, dissertation 6.3.2) made an extreme from, so that
+/// regenerating can tell its own work from an animator's edit of it.
+struct GeneratedExpression {
+  std::string channelId;         // the emotion channel whose version it is
+  std::uint64_t fingerprint = 0;  // of the channel's parts' curves as generated (core/face)
+  bool operator==(const GeneratedExpression&) const = default;
+};
+
 struct Extreme {
   std::string id;
   std::vector<double> coords;  // one value per channel of the model, in the model's channel order
@@ -27,6 +37,8 @@ struct Extreme {
   /// listed bound parts only, each at its own coords; its other curves are not used by them,
   /// and level-1 in-betweening of the whole model leaves the extreme out.
   std::vector<PartCoords> partCoords;
+  /// Set when the expression generator made this extreme; it is an ordinary extreme otherwise.
+  std::optional<GeneratedExpression> generated;
   bool operator==(const Extreme&) const = default;
 };
 

@@ -33,8 +33,8 @@ Model makeModel(std::string id, std::string name) {
   Model m;
   m.id = std::move(id);
   m.name = std::move(name);
-  m.channels.push_back({"yaw", "Y rotation", ChannelKind::Yaw, 0, 360, 0});
-  m.channels.push_back({"pitch", "X rotation", ChannelKind::Pitch, -90, 90, 0});
+  m.channels.push_back({"yaw", "Y rotation", ChannelKind::Yaw, 0, 360, 0, {}});
+  m.channels.push_back({"pitch", "X rotation", ChannelKind::Pitch, -90, 90, 0, {}});
   return m;
 }
 
