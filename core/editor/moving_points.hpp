@@ -5,7 +5,7 @@
 // a model's anchors are shared by all its extremes, so a move in one extreme leaves them.
 #include <vector>
 
-#include "core/editor/affine.hpp"
+#include "core/geom/affine.hpp"
 #include "core/editor/edit_context.hpp"
 
 namespace ink {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/doc/pending_edit.hpp"
-#include "core/editor/affine.hpp"
+#include "core/geom/affine.hpp"
 #include "core/editor/edit_context.hpp"
 #include "core/editor/selection_frame.hpp"
 #include "core/group/point_selection.hpp"

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/doc/document.hpp"
-#include "core/editor/affine.hpp"
+#include "core/geom/affine.hpp"
 #include "core/geom/box.hpp"
 #include "core/render/overlay.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
 // Moving a whole stroke through an affine map.
-#include "core/editor/affine.hpp"
+#include "core/geom/affine.hpp"
 #include "core/stroke/stroke.hpp"
 
 namespace ink {

@@ -12,21 +12,10 @@ namespace ink {
 
 namespace {
 
-// m after n.
-Affine2 compose(const Affine2& m, const Affine2& n) {
-  Affine2 r;
-  r.a = m.a * n.a + m.c * n.b;
-  r.b = m.b * n.a + m.d * n.b;
-  r.c = m.a * n.c + m.c * n.d;
-  r.d = m.b * n.c + m.d * n.d;
-  r.t = m(n.t);
-  return r;
-}
-
 // Scale by k about `pivot`.
-Affine2 scaleAbout(Vec2 pivot, double k) { return Affine2{k, 0, 0, k, {pivot.x * (1 - k), pivot.y * (1 - k)}}; }
+Affine scaleAbout(Vec2 pivot, double k) { return Affine{k, 0, 0, k, {pivot.x * (1 - k), pivot.y * (1 - k)}}; }
 
-void transform(Stroke& s, const Affine2& m, double widthScale) {
+void transform(Stroke& s, const Affine& m, double widthScale) {
   for (Vec2& p : s.path.points) p = m(p);
   const float w = float(widthScale);
   for (float& x : s.path.widths) x *= w;
@@ -60,12 +49,13 @@ bool drawable(const BranchInView& v) {
 
 // The placement of an aligned drawing, its lower midpoint `lower` and `height` tall, on the
 // branch: the midline onto base to tip exactly, the widths across `across` (its unit direction).
-Affine2 placeOn(const BranchInView& view, Vec2 lower, double height, Vec2 across) {
+Affine placeOn(const BranchInView& view, Vec2 lower, double height, Vec2 across) {
   const Vec2 along = view.tip - view.base;
   const Vec2 right{-across.y, across.x};
   const double k = height > 0 && std::isfinite(height) ? 1 / height : 0;
-  Affine2 m{right.x, right.y, -along.x * k, -along.y * k, {0, 0}};
-  m.t = view.base - Vec2{m.a * lower.x + m.c * lower.y, m.b * lower.x + m.d * lower.y};
+  // Columns: the drawing's x axis goes across the branch, its y axis (up is -y) along it.
+  Affine m{right.x, -along.x * k, right.y, -along.y * k, {0, 0}};
+  m.t = view.base - m(lower);
   return m;
 }
 
@@ -121,7 +111,7 @@ void drawBranch(const TreeElement& element, const BranchInView& view, BranchWidt
     const Vec2 lower{0.5 * (b.lo.x + b.hi.x), b.hi.y};
     const double drawnWidth = b.hi.x - b.lo.x, drawnHeight = b.hi.y - b.lo.y;
     const double k = drawnWidth > 0 && targetMean > 0 ? targetMean / drawnWidth : view.scale;
-    const Affine2 m = compose(placeOn(view, lower, k * drawnHeight, across), scaleAbout(lower, k));
+    const Affine m = placeOn(view, lower, k * drawnHeight, across) * scaleAbout(lower, k);
     const double lines = lineScale(k, view.scale);
     for (Stroke& s : drawing) transform(s, m, lines);
     out.drawn = true;
@@ -139,21 +129,21 @@ void drawBranch(const TreeElement& element, const BranchInView& view, BranchWidt
                                   glm::length(sides.upperRight() - sides.upperLeft()));
   const double k = drawnMean > 0 && std::isfinite(drawnMean) && targetMean > 0 ? targetMean / drawnMean : view.scale;
   // Alignment (a rotation about the lower midpoint) and the drawing scaled to the branch's width.
-  const Affine2 align = compose(scaleAbout(lowerMid, k), alignBranch(lowerMid, upperMid));
+  const Affine align = scaleAbout(lowerMid, k) * alignBranch(lowerMid, upperMid);
   for (Vec2& p : sides.left) p = align(p);
   for (Vec2& p : sides.right) p = align(p);
   flattenEnds(sides);
   setWidths(sides, align(lowerMid).x, widths.lower, widths.upper);
   const Vec2 foot = 0.5 * (sides.lowerLeft() + sides.lowerRight());
   const Vec2 top = 0.5 * (sides.upperLeft() + sides.upperRight());
-  const Affine2 place = placeOn(view, foot, foot.y - top.y, across);
+  const Affine place = placeOn(view, foot, foot.y - top.y, across);
   for (Vec2& p : sides.left) p = place(p);
   for (Vec2& p : sides.right) p = place(p);
-  const Affine2 whole = compose(place, align);
+  const Affine whole = place * align;
   const double lines = lineScale(k, view.scale);
   for (std::size_t i = 0; i < drawing.size(); ++i) {
     if (int(i) == out.anatomy.left || int(i) == out.anatomy.right) {
-      transform(drawing[i], Affine2{}, lines);  // their points come from the sides (finishBranch)
+      transform(drawing[i], Affine{}, lines);  // their points come from the sides (finishBranch)
     } else {
       transform(drawing[i], whole, lines);
     }
@@ -210,7 +200,7 @@ void drawFoliage(const TreeElement& element, const BranchInView& view, double br
   dir = dirLength > 0 && std::isfinite(dirLength) ? dir / dirLength : Vec2{0, -1};
   const Vec2 middle = 0.5 * (view.base + view.tip);
   const Vec2 lower{0.5 * (b.lo.x + b.hi.x), b.hi.y};
-  const Affine2 m = placeFoliage(lower, height, middle - 0.5 * length * dir, middle + 0.5 * length * dir);
+  const Affine m = placeFoliage(lower, height, middle - 0.5 * length * dir, middle + 0.5 * length * dir);
   const double lines = lineScale(length / height, view.scale);
   for (Stroke& s : drawing) transform(s, m, lines);
 }

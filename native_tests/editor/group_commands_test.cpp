@@ -3,7 +3,7 @@
 // every change one undo step.
 #include <gtest/gtest.h>
 
-#include "core/editor/affine.hpp"
+#include "core/geom/affine.hpp"
 #include "native_tests/editor/group_script.hpp"
 
 namespace ink {

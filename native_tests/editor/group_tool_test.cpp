@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/editor/affine.hpp"
+#include "core/geom/affine.hpp"
 #include "core/group/pick_ops.hpp"
 #include "core/editor/point_transform.hpp"
 #include "native_tests/editor/group_script.hpp"

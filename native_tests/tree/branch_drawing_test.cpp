@@ -14,14 +14,14 @@ namespace {
 
 TEST(BranchPlacement, alignment_turns_the_drawn_branch_upright_about_its_lower_midpoint) {
   const Vec2 lower{10, 100}, upper{30, 20};  // drawn leaning right
-  const Affine2 m = alignBranch(lower, upper);
+  const Affine m = alignBranch(lower, upper);
   const Vec2 l = m(lower), u = m(upper);
   EXPECT_NEAR(l.x, 10, 1e-12);
   EXPECT_NEAR(l.y, 100, 1e-12);
   EXPECT_NEAR(u.x, 10, 1e-9) << "straight above";
   EXPECT_NEAR(u.y, 100 - std::hypot(20, 80), 1e-9);
   EXPECT_NEAR(m.a * m.d - m.b * m.c, 1, 1e-12) << "a rotation: the animator's shape is kept";
-  const Affine2 id = alignBranch({0, 0}, {0, 0});
+  const Affine id = alignBranch({0, 0}, {0, 0});
   EXPECT_EQ(id(Vec2{3, 4}).x, 3) << "nothing to align: unchanged";
 }
 
@@ -29,7 +29,7 @@ TEST(BranchPlacement, the_aligned_branch_spans_the_projected_base_to_tip_keeping
   // An aligned drawing 50 px tall, 10 px wide at its foot; the branch projects from (200, 300)
   // to (260, 220): 100 px long, leaning right.
   const Vec2 lowerMid{0, 0};
-  const Affine2 m = placeAlignedBranch(lowerMid, 50, {200, 300}, {260, 220});
+  const Affine m = placeAlignedBranch(lowerMid, 50, {200, 300}, {260, 220});
   const Vec2 foot = m(lowerMid), top = m({0, -50});
   EXPECT_NEAR(foot.x, 200, 1e-9);
   EXPECT_NEAR(foot.y, 300, 1e-9);
@@ -41,7 +41,7 @@ TEST(BranchPlacement, the_aligned_branch_spans_the_projected_base_to_tip_keeping
   const double cross = (top.x - foot.x) * (right.y - foot.y) - (top.y - foot.y) * (right.x - foot.x);
   EXPECT_GT(cross, 0);
   // A branch seen end-on has no length: the drawing collapses onto its base, upright.
-  const Affine2 flat = placeAlignedBranch(lowerMid, 50, {5, 5}, {5, 5});
+  const Affine flat = placeAlignedBranch(lowerMid, 50, {5, 5}, {5, 5});
   EXPECT_NEAR(flat({0, -50}).y, 5, 1e-12);
   EXPECT_NEAR(flat({4, 0}).x, 9, 1e-12);
 }
@@ -162,7 +162,7 @@ TEST(BranchSides, flattening_slides_each_end_along_its_own_curve_to_a_level_foot
 
 TEST(BranchPlacement, foliage_is_scaled_whole_to_the_projected_length_and_placed) {
   // Foliage 40 px tall and 30 wide, on a branch projected 80 px long, straight up from (10, 10).
-  const Affine2 m = placeFoliage({0, 0}, 40, {10, 10}, {10, -70});
+  const Affine m = placeFoliage({0, 0}, 40, {10, 10}, {10, -70});
   const Vec2 top = m({0, -40}), right = m({15, 0});
   EXPECT_NEAR(top.x, 10, 1e-9);
   EXPECT_NEAR(top.y, -70, 1e-9);

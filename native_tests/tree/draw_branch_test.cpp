@@ -74,7 +74,7 @@ TEST(DrawBranch, each_step_on_a_real_inbetween_aligns_flattens_sets_widths_and_p
   const Vec2 lower = 0.5 * (s.lowerLeft() + s.lowerRight()), upper = 0.5 * (s.upperLeft() + s.upperRight());
   ASSERT_GT(std::abs(upper.x - lower.x), 3) << "the in-between leans: there is something to align";
   // 1. aligned: the midline is vertical.
-  const Affine2 align = alignBranch(lower, upper);
+  const Affine align = alignBranch(lower, upper);
   for (Vec2& p : s.left) p = align(p);
   for (Vec2& p : s.right) p = align(p);
   EXPECT_NEAR(0.5 * (s.upperLeft().x + s.upperRight().x), 0.5 * (s.lowerLeft().x + s.lowerRight().x), 1e-9);
@@ -89,7 +89,7 @@ TEST(DrawBranch, each_step_on_a_real_inbetween_aligns_flattens_sets_widths_and_p
   EXPECT_NEAR(s.upperRight().x - s.upperLeft().x, 7, 1e-9);
   // 4. placed: the midpoints on the projected base and tip.
   const Vec2 foot = 0.5 * (s.lowerLeft() + s.lowerRight()), top = 0.5 * (s.upperLeft() + s.upperRight());
-  const Affine2 place = placeAlignedBranch(foot, foot.y - top.y, {300, 200}, {340, 120});
+  const Affine place = placeAlignedBranch(foot, foot.y - top.y, {300, 200}, {340, 120});
   EXPECT_NEAR(glm::length(place(foot) - Vec2{300, 200}), 0, 1e-9);
   EXPECT_NEAR(glm::length(place(top) - Vec2{340, 120}), 0, 1e-9);
 }

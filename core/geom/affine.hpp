@@ -1,6 +1,6 @@
 #pragma once
-// A 2D affine map of the scene: p' = [a b; c d] p + t. Built from the transform the user asked
-// for (move, rotate, scale about a pivot).
+// A 2D affine map: p' = [a b; c d] p + t. The editor builds it from the transform the user asked
+// for (move, rotate, scale about a pivot); trees place their branch drawings with it.
 #include <cmath>
 #include <numbers>
 
