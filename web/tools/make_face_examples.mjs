@@ -1,0 +1,165 @@
+// Regenerates the facial-emotion examples (dissertation chapter 6) in public/examples/ through
+// the wasm core, after building the app module: `node web/tools/make_face_examples.mjs`.
+// The faces are face_drawing.mjs's, drawn with synthetic pen strokes (fitted by the core as a
+// hand-drawn curve is). Each model has emotion channels (custom channels 0..100 % that list the
+// parts they change); its emotional versions are whole-model extremes drawn at the front, copied
+// from the neutral with only those parts re-drawn; its hints are neutral extremes at other
+// viewpoints (the whole head turned); the studio's generator makes the rest (docs/faces.md).
+// - faces-girl (fig. 6.4): eyes, pupils, mouth; laughing, troubled, surprised; hints at Y = 45
+//   and 90; she turns from the front to profile while her expression changes.
+// - faces-boy (fig. 6.5): eyes, pupils, eyebrows, nose, mouth; happy, troubled, surprised; one
+//   hint at Y = 45; he turns to it, laughing, then worried, then astonished.
+// - faces-mixed (fig. 6.2d): both, side by side, at the front: each takes on a mixed expression
+//   through an emotion group of the model, keyed as applying the group with an amount makes it.
+import { writeFileSync } from 'node:fs';
+
+import { loadCore, root } from '../test/support/load_core.mjs';
+import { BOY_PARTS, boyCurves, GIRL_PARTS, girlCurves } from './face_drawing.mjs';
+import { CHANNELS, drawStrokes, keys, modelProject, write } from './model_drawing.mjs';
+
+const core = await loadCore();
+core.resize(1400, 900, 1);
+const need = (r, what) => { if (!r.ok) throw new Error(`${what}: ${r.error}`); return r.value; };
+
+/// An emotion channel: a custom channel 0..100 % (its degree), listing the parts it changes.
+const emotion = (id, parts) => ({ id, name: id, kind: 'custom', min: 0, max: 100, default: 0, parts });
+
+/// A face model: `curvesAt(yaw, design)` draws it; `emotions` [{channel, design, parts}] are
+/// drawn at the front at 100 %; `hints` are the yaws of the neutral hints. Ids get `prefix` so
+/// that two faces can share a project. Returns the model (format 9 fields included).
+function faceModel({ id, name, prefix, curvesAt, parts, emotions, hints }) {
+  const rename = (c) => ({ ...c, id: `${prefix}${c.id}` });
+  const drawn = (yaw, design) => {
+    const curves = curvesAt(yaw, design).map(rename);
+    const strokes = drawStrokes(core, curves);
+    return curves.map((c, i) => ({ c, s: { ...strokes[i], id: c.id, ...(c.visible === false ? { visible: false } : {}) } }));
+  };
+  const ordered = (entries) => [...entries].sort((a, b) => b.c.depth - a.c.depth).map((e) => e.s);
+  const channels = [...CHANNELS, ...emotions.map((e) => emotion(e.channel, e.parts.map((p) => `${prefix}${p}`)))];
+  const at = (yaw, degrees = {}) => [yaw, 0, ...emotions.map((e) => degrees[e.channel] ?? 0)];
+  const front = drawn(0, 'neutral');
+  const extremes = [{ id: `${prefix}neutral`, coords: at(0), curves: ordered(front) }];
+  for (const e of emotions) {
+    // Copied from the neutral, the channel's parts re-drawn (copy and re-edit).
+    const mine = new Set(e.parts.flatMap((p) => parts[p]).map((c) => `${prefix}${c}`));
+    const redrawn = new Map(drawn(0, e.design).filter((x) => mine.has(x.c.id)).map((x) => [x.c.id, x]));
+    extremes.push({ id: `${prefix}${e.channel}`, coords: at(0, { [e.channel]: 100 }), curves: ordered(front.map((x) => redrawn.get(x.c.id) ?? x)) });
+  }
+  for (const yaw of hints) extremes.push({ id: `${prefix}hint-${yaw}`, coords: at(yaw), curves: ordered(drawn(yaw, 'neutral')) });
+  return {
+    id, name, blend: 'linear', channels,
+    parts: Object.entries(parts).map(([p, curves]) => ({ id: `${prefix}${p}`, name: p, curves: curves.map((c) => `${prefix}${c}`) })),
+    extremes,
+  };
+}
+
+const girl = (centre) => faceModel({
+  id: 'girl', name: 'girl', prefix: 'g-', curvesAt: (yaw, design) => girlCurves(yaw, design, centre), parts: GIRL_PARTS,
+  emotions: ['laughing', 'troubled', 'surprised'].map((c) => ({ channel: c, design: c, parts: ['eyes', 'pupils', 'mouth'] })),
+  hints: [45, 90],
+});
+const boy = (centre) => faceModel({
+  id: 'boy', name: 'boy', prefix: 'b-', curvesAt: (yaw, design) => boyCurves(yaw, design, centre), parts: BOY_PARTS,
+  emotions: [
+    { channel: 'happy', design: 'laughing', parts: ['eyes', 'pupils', 'eyebrows', 'nose', 'mouth'] },
+    { channel: 'troubled', design: 'troubled', parts: ['eyes', 'pupils', 'eyebrows', 'mouth'] },
+    { channel: 'surprised', design: 'surprised', parts: ['eyes', 'pupils', 'eyebrows', 'mouth'] },
+  ],
+  hints: [45],
+});
+
+/// Format 9 (a channel's `parts`, a model's `emotionGroups`) is face-blend's to read: until the
+/// core reads it, each project is opened without those fields (a format 8 project: the same
+/// channels and extremes), keyed, saved, and given them back.
+const format9Fields = (model) => ({ parts: Object.fromEntries(model.channels.filter((c) => c.parts).map((c) => [c.id, c.parts])), groups: model.emotionGroups });
+function asFormat8(model) {
+  const { emotionGroups, ...rest } = model;
+  void emotionGroups;
+  return { ...rest, channels: model.channels.map(({ parts, ...c }) => (void parts, c)) };
+}
+let readsFormat9 = null;
+/// Opens `models` as a project (an instance of each), returns the instance ids.
+function openProject(name, models, frameCount) {
+  if (readsFormat9 === null) readsFormat9 = core.loadProject(JSON.stringify({ ...modelProject('probe', [models[0]]), version: 9 })).ok;
+  const project = modelProject(name, readsFormat9 ? models : models.map(asFormat8), frameCount);
+  need(core.loadProject(JSON.stringify({ ...project, ...(readsFormat9 ? { version: 9 } : {}) })), name);
+  need(core.setOutput(1280, 720, 'paper', false), 'output');
+  return models.map((m) => need(core.addInstance(m.id), `instance of ${m.id}`));
+}
+
+/// The studio's generator, run on each model once it is in the build (face-generate); until
+/// then the examples hold the drawn versions and hints, and Models -> Generate expressions makes
+/// the rest (docs/faces.md, "The examples").
+function generate(modelIds) {
+  const call = core.generateExpressions;
+  if (typeof call !== 'function' || !readsFormat9) {
+    console.log('  (no generator in this build: generated versions left to Models -> Generate expressions)');
+    return;
+  }
+  for (const m of modelIds) console.log(`  generated for ${m}: ${JSON.stringify(need(call.call(core, m, 'robust'), `generate ${m}`))}`);
+}
+
+/// Keys an emotion group on `instance` at `frame` as applying it with `amount` % does: every
+/// member at its degree x amount / 100 (the group's other channels left as they are).
+function applyGroup(instance, group, frame, amount) {
+  for (const m of group.members) keys(core, instance, `channel:${m.channel}`, [[frame, (m.degree * amount) / 100]]);
+}
+
+/// Saves the open project; without a format 9 reader, puts the format 9 fields back (channel
+/// parts, emotion groups) and writes it as the studio will save it, unchecked by the core.
+function save(name, models, note) {
+  if (readsFormat9) { write(core, name, note); return; }
+  const fields = new Map(models.map((m) => [m.id, format9Fields(m)]));
+  const project = JSON.parse(core.saveProject());
+  project.name = name;
+  project.version = 9;
+  for (const m of project.models) {
+    const f = fields.get(m.id);
+    for (const c of m.channels) if (f.parts[c.id]) c.parts = f.parts[c.id];
+    if (f.groups) m.emotionGroups = f.groups;
+  }
+  const text = JSON.stringify(project);
+  writeFileSync(`${root}public/examples/${name}.inkbetween.json`, `${text}\n`);
+  console.log(`wrote ${name}: ${text.length} bytes, ${project.models.map((m) => `${m.name}: ${m.extremes.length} extremes`).join(', ')} ` +
+    `(format 9 fields added by this tool: the core here reads format 8) ${note}`);
+}
+
+// Fig. 6.4: the girl turns from the front to profile; she laughs at the front, grows troubled
+// as she turns, and is surprised in profile, then turns back a little.
+{
+  const model = girl([640, 300]);
+  const [inst] = openProject('faces-girl', [model], 84);
+  generate(['girl']);
+  keys(core, inst, 'yaw', [[0, 0, 'hold'], [20, 0], [40, 45], [54, 90, 'hold'], [70, 90], [83, 45]]);
+  keys(core, inst, 'channel:laughing', [[0, 0], [14, 100, 'hold'], [26, 100], [40, 0]]);
+  keys(core, inst, 'channel:troubled', [[0, 0, 'hold'], [28, 0], [44, 100, 'hold'], [52, 100], [60, 0]]);
+  keys(core, inst, 'channel:surprised', [[0, 0, 'hold'], [54, 0], [62, 100, 'hold'], [74, 100], [83, 30]]);
+  save('faces-girl', [model], '(laughing, troubled, surprised; turning to profile)');
+}
+
+// Fig. 6.5: the boy, one hint at three-quarter view: he laughs, turns to it, worries, is astonished.
+{
+  const model = boy([640, 300]);
+  const [inst] = openProject('faces-boy', [model], 72);
+  generate(['boy']);
+  keys(core, inst, 'yaw', [[0, 0, 'hold'], [18, 0], [34, 45, 'hold']]);
+  keys(core, inst, 'channel:happy', [[0, 0], [10, 100, 'hold'], [22, 100], [36, 0]]);
+  keys(core, inst, 'channel:troubled', [[0, 0, 'hold'], [30, 0], [42, 100, 'hold'], [50, 100], [56, 0]]);
+  keys(core, inst, 'channel:surprised', [[0, 0, 'hold'], [52, 0], [60, 100, 'hold'], [71, 100]]);
+  save('faces-boy', [model], '(happy, troubled, surprised; turning to three-quarter view)');
+}
+
+// Fig. 6.2d: mixed emotions from emotion groups. The girl's "bittersweet" (half laughing, half
+// troubled) fades in with the group's amount; the boy's "cheeky" (happy with a little surprise)
+// comes on at once, then at half strength, and he turns to her.
+{
+  const b = boy([380, 300]), g = girl([900, 300]);
+  g.emotionGroups = [{ id: 'g-bittersweet', name: 'bittersweet', members: [{ channel: 'laughing', degree: 50 }, { channel: 'troubled', degree: 50 }] }];
+  b.emotionGroups = [{ id: 'b-cheeky', name: 'cheeky', members: [{ channel: 'happy', degree: 70 }, { channel: 'surprised', degree: 40 }] }];
+  const [bi, gi] = openProject('faces-mixed', [b, g], 72);
+  generate(['boy', 'girl']);
+  for (const [f, amount] of [[8, 0], [28, 100]]) applyGroup(gi, g.emotionGroups[0], f, amount);
+  for (const [f, amount] of [[20, 0], [24, 100], [44, 100], [56, 50]]) applyGroup(bi, b.emotionGroups[0], f, amount);
+  keys(core, bi, 'yaw', [[0, 0, 'hold'], [44, 0], [60, 45, 'hold']]);
+  save('faces-mixed', [b, g], '(emotion groups: bittersweet, cheeky)');
+}
