@@ -15,6 +15,9 @@ export const EXAMPLES = [
   { title: 'Leafy tree from below and from behind, in wind', url: 'examples/trees-leafy.inkbetween.json' },
   { title: 'Pine and spruce: one skeleton, two levels of foliage detail (fig. 8.11)', url: 'examples/trees-pine-spruce.inkbetween.json' },
   { title: 'Oak with the camera orbiting it (fig. 8.13)', url: 'examples/trees-oak-orbit.inkbetween.json' },
+  { title: 'Girl: emotions drawn at the front, turning to profile (fig. 6.4)', url: 'examples/faces-girl.inkbetween.json' },
+  { title: 'Boy: five facial parts, one hint, three expressions generated (fig. 6.5)', url: 'examples/faces-boy.inkbetween.json' },
+  { title: 'Mixed emotions from emotion groups (fig. 6.2d)', url: 'examples/faces-mixed.inkbetween.json' },
 ];
 
 const kept = () => ({ ok: false, error: 'the open project was kept' });

@@ -93,7 +93,7 @@ const BOY_FEATURES = {
     nose: { lift: -4, wide: 1.15 }, mouth: { w: 30, top: -4, bottom: 26, corners: -10 } },
   troubled: { eye: { w: 15, hu: 11, hl: 13, inner: -4, outer: 3 }, pupil: { at: [2, 3], r: [5.5, 6] }, brow: [[-18, -38], [-2, -33], [18, -25]],
     nose: { lift: 0, wide: 1 }, mouth: { w: 18, top: 3, bottom: 6, corners: 8, dip: 3 } },
-  surprised: { eye: { w: 15, hu: 20, hl: 18, outer: 0 }, pupil: { at: [0, 0], r: [4, 4.5] }, brow: [[-18, -44], [0, -54], [18, -46]],
+  surprised: { eye: { w: 15, hu: 20, hl: 18, outer: 0 }, pupil: { at: [0, 0], r: [4, 4.5] }, brow: [[-18, -40], [0, -49], [18, -42]],
     nose: { lift: 0, wide: 1 }, mouth: { w: 10, top: -12, bottom: 14, corners: 0 } },
 };
 
@@ -110,7 +110,7 @@ const GIRL = {
   fall: { c: [0, 70, 40], r: [104, 122, 62] },  // the hair falling behind, to the shoulders
   isHair: ([x, y, z]) => y < -52 + 0.0045 * x * x || Math.abs(x) > 86 || z > -20,
   skinColour: '#f8dcc6', hairColour: '#c4562b', hairInk: '#5e2312', neck: { r: [36, 40], y: [40, 190] },
-  shoulders: { c: [0, 300, 20], r: [170, 120, 90], colour: '#5f8f6a', ink: '#24402c' },
+  shoulders: { c: [0, 330, 20], r: [175, 150, 90], colour: '#5f8f6a', ink: '#24402c' },
   eyes: { x: 40, y: -6, z: -62 }, mouth: { y: 62, z: -76 }, features: GIRL_FEATURES,
 };
 const BOY = {
@@ -121,9 +121,9 @@ const BOY = {
   ],
   hairCap: { c: [0, -42, 14], r: [112, 108, 114] },
   // The hairline: low over the forehead, lower at the temples, down to the nape at the back.
-  isHair: ([x, y, z]) => y < -62 + 0.0035 * x * x + 0.55 * Math.max(0, z + 60) - 0.004 * Math.max(0, z + 60) ** 2 + 30 * Math.max(0, Math.abs(x) / 100 - 0.75),
+  isHair: ([x, y, z]) => y < -62 + 0.0035 * x * x + Math.min(100, 0.6 * Math.max(0, z + 60)) + 30 * Math.max(0, Math.abs(x) / 100 - 0.75),
   skinColour: '#f1cba8', hairColour: '#3b2a20', hairInk: '#1d130d', neck: { r: [40, 42], y: [40, 190] },
-  shoulders: { c: [0, 300, 20], r: [180, 120, 95], colour: '#d8a23a', ink: '#5a3e0e' },
+  shoulders: { c: [0, 330, 20], r: [185, 150, 95], colour: '#d8a23a', ink: '#5a3e0e' },
   ears: { y: 5, x: 96, z: 6 },
   eyes: { x: 38, y: -8, z: -64 }, nose: { y: 26, z: -90 }, mouth: { y: 62, z: -78 }, features: BOY_FEATURES,
 };
@@ -164,13 +164,15 @@ function lay(points, anchor, normal, v, least = 0.38) {
 }
 
 /// Every curve of `who` at Y rotation `yaw`, with the features of `emotion` (the neutral ones
-/// unless given): [{id, points, closed, colour, fill, width, visible, depth}], about `centre`.
-function faceCurves(who, yaw, emotion, centre) {
+/// unless given): [{id, points, closed, colour, fill, width, visible, depth}], about `centre`,
+/// `scale` picture px per model px.
+function faceCurves(who, yaw, emotion, centre, scale) {
   const v = view(yaw, 0, [0, 0]);
   const flat = (pts) => pts.map((p) => v.project(p).slice(0, 2));
   const field = unionField(who.skin.map((m) => hull(flat(ellipsoid(m.c, m.r, 32)))), 16);
   const curves = [];
-  const add = (id, points, style) => curves.push({ id, points: points.map(([x, y]) => [x + centre[0], y + centre[1]]), colour: INK, ...style });
+  const add = (id, points, style) => curves.push({ id, points: points.map(([x, y]) => [scale * x + centre[0], scale * y + centre[1]]), colour: INK, ...style,
+    width: scale * style.width });
 
   const s = who.shoulders;
   add('shoulders', hull(flat(ellipsoid(s.c, s.r, 28))), { closed: true, colour: s.ink, fill: s.colour, width: 4, depth: 400 });
@@ -227,8 +229,10 @@ function faceCurves(who, yaw, emotion, centre) {
   return curves;
 }
 
-export const girlCurves = (yaw, emotion = 'neutral', centre = [640, 300]) => faceCurves(GIRL, yaw, emotion, centre);
-export const boyCurves = (yaw, emotion = 'neutral', centre = [640, 300]) => faceCurves(BOY, yaw, emotion, centre);
+/// The girl (or the boy) at Y rotation `yaw` with the features of `emotion`, about picture
+/// point `centre` (the middle of the head), `scale` picture px per model px.
+export const girlCurves = (yaw, emotion = 'neutral', centre = [640, 300], scale = 1) => faceCurves(GIRL, yaw, emotion, centre, scale);
+export const boyCurves = (yaw, emotion = 'neutral', centre = [640, 300], scale = 1) => faceCurves(BOY, yaw, emotion, centre, scale);
 
 /// The parts of each face: which curves each holds (the rest, head outline and hair, are the
 /// whole model's).

@@ -18,7 +18,7 @@ import { BOY_PARTS, boyCurves, GIRL_PARTS, girlCurves } from './face_drawing.mjs
 import { CHANNELS, drawStrokes, keys, modelProject, write } from './model_drawing.mjs';
 
 const core = await loadCore();
-core.resize(1400, 900, 1);
+core.resize(1400, 1200, 1);  // every pen sample on the paper (the shoulders go below the picture)
 const need = (r, what) => { if (!r.ok) throw new Error(`${what}: ${r.error}`); return r.value; };
 
 /// An emotion channel: a custom channel 0..100 % (its degree), listing the parts it changes.
@@ -53,13 +53,13 @@ function faceModel({ id, name, prefix, curvesAt, parts, emotions, hints }) {
   };
 }
 
-const girl = (centre) => faceModel({
-  id: 'girl', name: 'girl', prefix: 'g-', curvesAt: (yaw, design) => girlCurves(yaw, design, centre), parts: GIRL_PARTS,
+const girl = (centre, scale = 1) => faceModel({
+  id: 'girl', name: 'girl', prefix: 'g-', curvesAt: (yaw, design) => girlCurves(yaw, design, centre, scale), parts: GIRL_PARTS,
   emotions: ['laughing', 'troubled', 'surprised'].map((c) => ({ channel: c, design: c, parts: ['eyes', 'pupils', 'mouth'] })),
   hints: [45, 90],
 });
-const boy = (centre) => faceModel({
-  id: 'boy', name: 'boy', prefix: 'b-', curvesAt: (yaw, design) => boyCurves(yaw, design, centre), parts: BOY_PARTS,
+const boy = (centre, scale = 1) => faceModel({
+  id: 'boy', name: 'boy', prefix: 'b-', curvesAt: (yaw, design) => boyCurves(yaw, design, centre, scale), parts: BOY_PARTS,
   emotions: [
     { channel: 'happy', design: 'laughing', parts: ['eyes', 'pupils', 'eyebrows', 'nose', 'mouth'] },
     { channel: 'troubled', design: 'troubled', parts: ['eyes', 'pupils', 'eyebrows', 'mouth'] },
@@ -127,7 +127,7 @@ function save(name, models, note) {
 // Fig. 6.4: the girl turns from the front to profile; she laughs at the front, grows troubled
 // as she turns, and is surprised in profile, then turns back a little.
 {
-  const model = girl([640, 300]);
+  const model = girl([640, 330], 1.4);
   const [inst] = openProject('faces-girl', [model], 84);
   generate(['girl']);
   keys(core, inst, 'yaw', [[0, 0, 'hold'], [20, 0], [40, 45], [54, 90, 'hold'], [70, 90], [83, 45]]);
@@ -139,7 +139,7 @@ function save(name, models, note) {
 
 // Fig. 6.5: the boy, one hint at three-quarter view: he laughs, turns to it, worries, is astonished.
 {
-  const model = boy([640, 300]);
+  const model = boy([640, 330], 1.4);
   const [inst] = openProject('faces-boy', [model], 72);
   generate(['boy']);
   keys(core, inst, 'yaw', [[0, 0, 'hold'], [18, 0], [34, 45, 'hold']]);
@@ -153,7 +153,7 @@ function save(name, models, note) {
 // troubled) fades in with the group's amount; the boy's "cheeky" (happy with a little surprise)
 // comes on at once, then at half strength, and he turns to her.
 {
-  const b = boy([380, 300]), g = girl([900, 300]);
+  const b = boy([370, 320]), g = girl([910, 320]);
   g.emotionGroups = [{ id: 'g-bittersweet', name: 'bittersweet', members: [{ channel: 'laughing', degree: 50 }, { channel: 'troubled', degree: 50 }] }];
   b.emotionGroups = [{ id: 'b-cheeky', name: 'cheeky', members: [{ channel: 'happy', degree: 70 }, { channel: 'surprised', degree: 40 }] }];
   const [bi, gi] = openProject('faces-mixed', [b, g], 72);
