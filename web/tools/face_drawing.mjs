@@ -53,7 +53,8 @@ function keepInside(points, field, margin) {
   });
 }
 
-// ---- Feature designs (front view, px about the feature's anchor; u toward the nose for an eye) ----
+// ---- Feature designs (front view, px about the feature's anchor; for an eye or brow, u runs
+// from the nose outwards) ----
 
 /// An eye: upper lid from the inner corner (u = -w) to the outer one, lower lid back. `hu`, `hl`:
 /// how far the lids arch above and below the corners' line (hl < 0: the lower lid pushed up, a
@@ -65,9 +66,10 @@ function eyeShape({ w, hu, hl, inner = 0, outer = -2, n = 14 }) {
   return [...upper, ...lower];
 }
 /// A mouth: the upper lip's edge from the left corner to the right, the lower one back; `top`,
-/// `bottom`: how far the edges bow (negative: up), `corners`: the corners' height.
-function mouthShape({ w, top, bottom, corners = 0, dip = 0, n = 12 }) {
-  const edge = (t, bow) => corners * (1 - Math.sin(Math.PI * t)) + bow * Math.sin(Math.PI * t) - dip * Math.sin(2 * Math.PI * t) ** 2;
+/// `bottom`: how far the edges bow (negative: up), `corners`: the corners' height, `round` < 1
+/// rounds the corners off (an O).
+function mouthShape({ w, top, bottom, corners = 0, dip = 0, round = 1, n = 12 }) {
+  const edge = (t, bow) => corners * (1 - Math.sin(Math.PI * t)) + bow * Math.sin(Math.PI * t) ** round - dip * Math.sin(2 * Math.PI * t) ** 2;
   const upper = Array.from({ length: n }, (_, i) => { const t = i / (n - 1); return [-w + 2 * w * t, edge(t, top)]; });
   const lower = Array.from({ length: n - 2 }, (_, i) => { const t = 1 - (i + 1) / (n - 1); return [-w + 2 * w * t, edge(t, bottom)]; });
   return [...upper, ...lower];
@@ -80,21 +82,21 @@ const bend = ([a, m, b], n = 9) => Array.from({ length: n }, (_, i) => {
 
 /// The girl's features per emotion (fig. 6.4): eyes with a lash, pupils with a glint, a mouth.
 const GIRL_FEATURES = {
-  neutral: { eye: { w: 22, hu: 17, hl: 10 }, pupil: { at: [3, -4], r: [9, 11] }, mouth: { w: 17, top: -1, bottom: 5, corners: -2 } },
-  laughing: { eye: { w: 23, hu: 15, hl: -8, inner: 1, outer: 0 }, pupil: { at: [1, -10], r: [7, 2.5] }, mouth: { w: 33, top: -3, bottom: 30, corners: -9 } },
-  troubled: { eye: { w: 20, hu: 9, hl: 9, inner: -5, outer: 2 }, pupil: { at: [1, 1], r: [7.5, 7] }, mouth: { w: 19, top: 2, bottom: 6, corners: 7, dip: 3 } },
-  surprised: { eye: { w: 19, hu: 23, hl: 18 }, pupil: { at: [0, -3], r: [5, 6] }, mouth: { w: 11, top: -13, bottom: 15, corners: 0 } },
+  neutral: { eye: { w: 22, hu: 17, hl: 10 }, pupil: { at: [-2, -4], r: [9, 11] }, mouth: { w: 17, top: -1, bottom: 5, corners: -2 } },
+  laughing: { eye: { w: 23, hu: 15, hl: -8, inner: 1, outer: 0 }, pupil: { at: [0, -10], r: [7, 2.5] }, mouth: { w: 33, top: -3, bottom: 30, corners: -9 } },
+  troubled: { eye: { w: 20, hu: 9, hl: 9, inner: -5, outer: 2 }, pupil: { at: [-1, 1], r: [7.5, 7] }, mouth: { w: 19, top: 2, bottom: 6, corners: 7, dip: 3 } },
+  surprised: { eye: { w: 19, hu: 23, hl: 18 }, pupil: { at: [0, -3], r: [5, 6] }, mouth: { w: 11, top: -13, bottom: 15, corners: 0, round: 0.5 } },
 };
 /// The boy's (fig. 6.5): round eyes, dot pupils, thick brows, a nose, a mouth.
 const BOY_FEATURES = {
-  neutral: { eye: { w: 16, hu: 16, hl: 14, outer: 0 }, pupil: { at: [4, 0], r: [6, 7] }, brow: [[-18, -28], [0, -34], [18, -30]],
+  neutral: { eye: { w: 16, hu: 16, hl: 14, outer: 0 }, pupil: { at: [-3, 0], r: [6, 7] }, brow: [[-18, -28], [0, -34], [18, -30]],
     nose: { lift: 0, wide: 1 }, mouth: { w: 20, top: 0, bottom: 3, corners: -1 } },
-  laughing: { eye: { w: 17, hu: 13, hl: -5, outer: 0 }, pupil: { at: [2, -7], r: [5, 2] }, brow: [[-18, -34], [0, -42], [18, -36]],
+  laughing: { eye: { w: 17, hu: 13, hl: -5, outer: 0 }, pupil: { at: [0, -7], r: [5, 2] }, brow: [[-18, -34], [0, -42], [18, -36]],
     nose: { lift: -4, wide: 1.15 }, mouth: { w: 30, top: -4, bottom: 26, corners: -10 } },
-  troubled: { eye: { w: 15, hu: 11, hl: 13, inner: -4, outer: 3 }, pupil: { at: [2, 3], r: [5.5, 6] }, brow: [[-18, -38], [-2, -33], [18, -25]],
+  troubled: { eye: { w: 15, hu: 11, hl: 13, inner: -4, outer: 3 }, pupil: { at: [-2, 3], r: [5.5, 6] }, brow: [[-18, -38], [-2, -33], [18, -25]],
     nose: { lift: 0, wide: 1 }, mouth: { w: 18, top: 3, bottom: 6, corners: 8, dip: 3 } },
   surprised: { eye: { w: 15, hu: 20, hl: 18, outer: 0 }, pupil: { at: [0, 0], r: [4, 4.5] }, brow: [[-18, -40], [0, -49], [18, -42]],
-    nose: { lift: 0, wide: 1 }, mouth: { w: 10, top: -12, bottom: 14, corners: 0 } },
+    nose: { lift: 0, wide: 1 }, mouth: { w: 10, top: -12, bottom: 14, corners: 0, round: 0.5 } },
 };
 
 // ---- The characters' solids ----
@@ -175,7 +177,9 @@ function faceCurves(who, yaw, emotion, centre, scale) {
     width: scale * style.width });
 
   const s = who.shoulders;
-  add('shoulders', hull(flat(ellipsoid(s.c, s.r, 28))), { closed: true, colour: s.ink, fill: s.colour, width: 4, depth: 400 });
+  // The top of the body, cut straight below the picture's bottom edge (the camera never sees it).
+  const cut = s.c[1] + 0.6 * s.r[1];
+  add('shoulders', hull(flat(ellipsoid(s.c, s.r, 28)).map(([x, y]) => [x, Math.min(y, cut)])), { closed: true, colour: s.ink, fill: s.colour, width: 4, depth: 400 });
   add('neck', neckOutline(who.neck, v), { closed: true, fill: who.skinColour, width: 3.5, depth: 300 });
   add('head', startAt(outline(field, [-170, -170, 170, 150], 1.5), flat([[0, 130, -40]])[0], { spacing: 3 }), { closed: true, fill: who.skinColour, width: 4, depth: 200 });
   add('hair', hairOutline(who, yaw), { closed: true, colour: who.hairInk, fill: who.hairColour, width: 3.5, depth: 100 });
@@ -191,7 +195,7 @@ function faceCurves(who, yaw, emotion, centre, scale) {
   for (const side of [-1, 1]) {
     const name = side < 0 ? 'right' : 'left';  // the model's own right is on the viewer's left at rest
     const e = who.eyes, anchor = [side * e.x, e.y, e.z], normal = [side * 0.45, 0, -1];
-    const mirror = (pts) => pts.map(([u, w]) => [-side * u, w]);  // u toward the nose
+    const mirror = (pts) => pts.map(([u, w]) => [side * u, w]);  // u away from the nose
     const eye = lay(mirror(eyeShape(design.eye)), anchor, normal, v);
     const seen = eye.facing > 0.12;
     const inside = (pts) => keepInside(pts, field, 5);
@@ -199,7 +203,8 @@ function faceCurves(who, yaw, emotion, centre, scale) {
     const p = design.pupil;
     const pupil = lay(mirror(ellipse(p.at, p.r, 16)), anchor, normal, v);
     add(`pupil-${name}`, inside(pupil.points), { closed: true, colour: '#1b1412', fill: who === GIRL ? '#3f6f3a' : '#2a1d16', width: 1.5, visible: seen, depth: 59 });
-    const glint = lay(mirror(ellipse([p.at[0] + 0.35 * p.r[0], p.at[1] - 0.4 * p.r[1]], [Math.min(2.5, p.r[0] * 0.3), Math.min(2.5, p.r[1] * 0.3)], 8)), anchor, normal, v);
+    // The glint on the same side of both pupils: the light comes from one place.
+    const glint = lay(ellipse([side * p.at[0] + 0.35 * p.r[0], p.at[1] - 0.4 * p.r[1]], [Math.min(2.5, p.r[0] * 0.3), Math.min(2.5, p.r[1] * 0.3)], 8), anchor, normal, v);
     add(`glint-${name}`, inside(glint.points), { closed: true, colour: '#ffffff', fill: '#ffffff', width: 1, visible: seen, depth: 58 });
     if (who === GIRL) {
       // A lash flicking out from the outer corner (it follows the corner in every emotion).
