@@ -157,25 +157,28 @@ for (const [name, faces] of Object.entries(FACE_EXAMPLES)) {
   });
 }
 
-test('faces-girl: her expressions change only her features; the turn changes her outline', () => {
+test('faces-girl: her expressions change only her features; the turn changes her outline and carries her nose to the front edge', () => {
   ok(core.loadProject(readFileSync(path('faces-girl'), 'utf8')));
   const inst = core.sceneInfo().instances[0].id;
-  const value = (p, f) => { core.goToFrame(f); return core.propertyValue(inst, p); };
+  const value = (p, f) => { core.goToFrame(f); return ok(core.propertyValue(inst, p)); };
   assert.equal(value('channel:laughing', 20), 100);
   assert.equal(value('yaw', 20), 0);
   const neutral = drawnAt(0), laughing = drawnAt(20), profile = drawnAt(60);
   assert.deepEqual(laughing.get('g-head'), neutral.get('g-head'), 'laughing at the front: the same head outline');
   const mouth = (d) => box(d.get('g-mouth'));
   assert.ok(mouth(laughing).y1 - mouth(laughing).y0 > 2 * (mouth(neutral).y1 - mouth(neutral).y0), 'the laughing mouth opens');
-  assert.ok(box(profile.get('g-head')).x1 - box(neutral.get('g-head')).x1 > 20, 'in profile the face comes out of the front outline');
+  // In profile the outline is another drawing, and the nose has gone to its front edge.
+  assert.notDeepEqual(profile.get('g-head'), neutral.get('g-head'), 'the outline turns');
+  const middle = (d, c) => { const b = box(d.get(c)); return (b.x0 + b.x1) / 2; };
+  assert.ok(middle(profile, 'g-nose') - middle(neutral, 'g-nose') > 80, `the nose moves ${(middle(profile, 'g-nose') - middle(neutral, 'g-nose')).toFixed(0)} px to the face's front edge`);
 });
 
 test("faces-mixed: the group's keys mix two emotions on the girl's mouth", () => {
   ok(core.loadProject(readFileSync(path('faces-mixed'), 'utf8')));
   const girl = core.sceneInfo().instances.find((i) => i.modelId === 'girl').id;
   core.goToFrame(40);
-  assert.equal(core.propertyValue(girl, 'channel:laughing'), 50);
-  assert.equal(core.propertyValue(girl, 'channel:troubled'), 50);
+  assert.equal(ok(core.propertyValue(girl, 'channel:laughing')), 50);
+  assert.equal(ok(core.propertyValue(girl, 'channel:troubled')), 50);
   const neutral = drawnAt(0).get('g-mouth'), mixed = drawnAt(40).get('g-mouth');
   assert.notDeepEqual(mixed, neutral, 'the mixed mouth is not the neutral one');
   // Half laughing, half troubled: wider and more open than the neutral mouth.
