@@ -78,7 +78,7 @@ for (const [name, faces] of Object.entries(FACE_EXAMPLES)) {
     }
   });
 
-  test(`${name}: emotions drawn at the front from copies of the neutral, neutral hints turning the whole head, one generated version per hint and emotion`, () => {
+  test(`${name}: emotions drawn at the front from copies of the neutral, neutral hints turning the whole head, one generated version per hint and drawn version`, () => {
     const project = fileOf(name);
     for (const [id, face] of Object.entries(faces)) {
       const model = project.models.find((m) => m.id === id);
@@ -87,30 +87,39 @@ for (const [name, faces] of Object.entries(FACE_EXAMPLES)) {
       const front = drawn.find((e) => neutralAt(model, e) && e.coords[0] === 0 && e.coords[1] === 0);
       assert.ok(front, `${id}: a neutral at the front`);
       const curve = (e, c) => JSON.stringify(e.curves.find((s) => s.id === c));
+      /// The one emotion channel above 0 % at an extreme, with its degree (none: neutral or mixed).
+      const single = (e) => { const up = Object.entries(at(model, e).degrees).filter(([, d]) => d > 0); return up.length === 1 ? up[0] : null; };
+      const versions = drawn.filter((e) => e.coords[0] === 0 && e.coords[1] === 0 && single(e));
       for (const c of emotions) {
-        const version = drawn.filter((e) => at(model, e).yaw === 0 && Object.entries(at(model, e).degrees).every(([k, d]) => d === (k === c.id ? 100 : 0)));
-        assert.equal(version.length, 1, `${id}: ${c.id} at 100 % drawn at the front`);
+        const mine = versions.filter((e) => single(e)[0] === c.id);
+        assert.ok(mine.some((e) => single(e)[1] === 100), `${id}: ${c.id} at 100 % drawn at the front`);
         // Only the channel's parts were re-drawn: every other curve is the neutral's, exactly.
-        const mine = new Set(model.parts.filter((p) => c.parts.includes(p.id)).flatMap((p) => p.curves));
-        let changed = 0;
-        for (const s of front.curves) {
-          if (mine.has(s.id)) changed += curve(version[0], s.id) !== curve(front, s.id);
-          else assert.equal(curve(version[0], s.id), curve(front, s.id), `${id}.${c.id}: ${s.id} is the neutral's`);
+        const curves = new Set(model.parts.filter((p) => c.parts.includes(p.id)).flatMap((p) => p.curves));
+        for (const version of mine) {
+          let changed = 0;
+          for (const s of front.curves) {
+            if (curves.has(s.id)) changed += curve(version, s.id) !== curve(front, s.id);
+            else assert.equal(curve(version, s.id), curve(front, s.id), `${id}.${c.id} ${single(version)[1]} %: ${s.id} is the neutral's`);
+          }
+          assert.ok(changed >= c.parts.length, `${id}.${c.id} ${single(version)[1]} %: its parts re-drawn (${changed} curves)`);
         }
-        assert.ok(changed >= c.parts.length, `${id}.${c.id}: its parts re-drawn (${changed} curves)`);
       }
+      assert.ok(versions.length > emotions.length || name !== 'faces-girl', 'the girl has a drawn intermediate degree');
       for (const yaw of face.hints) {
         const hint = drawn.filter((e) => neutralAt(model, e) && e.coords[0] === yaw);
         assert.equal(hint.length, 1, `${id}: a neutral hint at Y ${yaw}`);
         assert.notEqual(curve(hint[0], `${face.prefix}head`), curve(front, `${face.prefix}head`), `${id}: the head outline turns at Y ${yaw}`);
-        for (const c of emotions) {
-          const made = model.extremes.filter((e) => at(model, e).yaw === yaw && Object.entries(at(model, e).degrees).every(([k, d]) => d === (k === c.id ? 100 : 0)));
-          assert.equal(made.length, 1, `${id}: ${c.id} at Y ${yaw}`);
-          assert.equal(made[0].generated?.channel, c.id, `${id}: ${c.id} at Y ${yaw} is marked generated for its channel`);
+        // One generated version per drawn version: the same channel at the same degree.
+        for (const v of versions) {
+          const [c, degree] = single(v);
+          const made = model.extremes.filter((e) => e.coords[0] === yaw && e.coords[1] === 0 && single(e)?.[0] === c && single(e)[1] === degree);
+          assert.equal(made.length, 1, `${id}: ${c} ${degree} % at Y ${yaw}`);
+          assert.equal(made[0].generated?.channel, c, `${id}: ${c} ${degree} % at Y ${yaw} is marked generated for its channel`);
           assert.match(made[0].generated.fingerprint, /^[0-9a-f]{16}$/);
         }
       }
-      assert.equal(model.extremes.length, 1 + emotions.length * (1 + face.hints.length) + face.hints.length, `${id}: drawn ${drawn.length}, generated ${model.extremes.length - drawn.length}`);
+      assert.equal(model.extremes.length, 1 + versions.length * (1 + face.hints.length) + face.hints.length,
+        `${id}: drawn ${drawn.length}, generated ${model.extremes.length - drawn.length}`);
     }
   });
 

@@ -9,7 +9,7 @@
 import { ellipsoid, hull, outline, startAt, unionField } from './silhouette.mjs';
 import { rad, view } from './model_drawing.mjs';
 
-export const EMOTIONS = ['neutral', 'laughing', 'troubled', 'surprised'];
+export const EMOTIONS = ['neutral', 'smiling', 'laughing', 'troubled', 'surprised'];
 const INK = '#33231c';
 
 /// Where an orthographic ray through picture point (X, Y) (about the head's centre), seen at
@@ -83,6 +83,8 @@ const bend = ([a, m, b], n = 9) => Array.from({ length: n }, (_, i) => {
 /// The girl's features per emotion (fig. 6.4): eyes with a lash, pupils with a glint, a mouth.
 const GIRL_FEATURES = {
   neutral: { eye: { w: 22, hu: 17, hl: 10 }, pupil: { at: [-2, -4], r: [9, 11] }, mouth: { w: 17, top: -1, bottom: 5, corners: -2 } },
+  // Laughing at 40 %: a closed smile, not the half-open mouth the average would give.
+  smiling: { eye: { w: 22, hu: 16, hl: 3, inner: 0, outer: -2 }, pupil: { at: [-1, -6], r: [8.5, 8] }, mouth: { w: 27, top: -3, bottom: 3, corners: -9 } },
   laughing: { eye: { w: 23, hu: 15, hl: -8, inner: 1, outer: 0 }, pupil: { at: [0, -10], r: [7, 2.5] }, mouth: { w: 33, top: -3, bottom: 30, corners: -9 } },
   troubled: { eye: { w: 20, hu: 9, hl: 9, inner: -5, outer: 2 }, pupil: { at: [-1, 1], r: [7.5, 7] }, mouth: { w: 19, top: 2, bottom: 6, corners: 7, dip: 3 } },
   surprised: { eye: { w: 19, hu: 23, hl: 18 }, pupil: { at: [0, -3], r: [5, 6] }, mouth: { w: 11, top: -13, bottom: 15, corners: 0, round: 0.5 } },

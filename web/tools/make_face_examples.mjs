@@ -5,8 +5,9 @@
 // parts they change); its emotional versions are whole-model extremes drawn at the front, copied
 // from the neutral with only those parts re-drawn; its hints are neutral extremes at other
 // viewpoints (the whole head turned); the studio's generator makes the rest (docs/faces.md).
-// - faces-girl (fig. 6.4): eyes, pupils, mouth; laughing, troubled, surprised; hints at Y = 45
-//   and 90; she turns from the front to profile while her expression changes.
+// - faces-girl (fig. 6.4): eyes, pupils, mouth; laughing (with a smile drawn at 40 %), troubled,
+//   surprised; hints at Y = 45 and 90; she turns from the front to profile while her expression
+//   changes.
 // - faces-boy (fig. 6.5): eyes, pupils, eyebrows, nose, mouth; happy, troubled, surprised; one
 //   hint at Y = 45; he turns to it, laughing, then worried, then astonished.
 // - faces-mixed (fig. 6.2d): both, side by side, at the front: each takes on a mixed expression
@@ -24,14 +25,14 @@ const need = (r, what) => { if (!r.ok) throw new Error(`${what}: ${r.error}`); r
 /// An emotion channel: a custom channel 0..100 % (its degree), listing the parts it changes.
 const emotion = (id, parts) => ({ id, name: id, kind: 'custom', min: 0, max: 100, default: 0, parts });
 
-/// A face model: `curvesAt(yaw, design)` draws it; `emotions` [{channel, design, parts}] are
-/// drawn at the front at 100 %; `hints` are the yaws of the neutral hints. Ids get `prefix` so
+/// A face model: `curvesAt(yaw, design)` draws it; `emotions` [{channel, design, parts, degrees}]
+/// are drawn at the front at 100 % (and at each of `degrees` {degree: design}); `hints` are the yaws of the neutral hints. Ids get `prefix` so
 /// that two faces can share a project. Returns the model (format 9 fields included).
 function faceModel({ id, name, prefix, curvesAt, parts, emotions, hints }) {
   const rename = (c) => ({ ...c, id: `${prefix}${c.id}` });
   const drawn = (yaw, design) => {
     const curves = curvesAt(yaw, design).map(rename);
-    const strokes = drawStrokes(core, curves);
+    const strokes = drawStrokes(core, curves, [0, 0], 8);  // a pen sample every 8 px: 15 extremes in a file
     return curves.map((c, i) => ({ c, s: { ...strokes[i], id: c.id, ...(c.visible === false ? { visible: false } : {}) } }));
   };
   const ordered = (entries) => [...entries].sort((a, b) => b.c.depth - a.c.depth).map((e) => e.s);
@@ -40,10 +41,14 @@ function faceModel({ id, name, prefix, curvesAt, parts, emotions, hints }) {
   const front = drawn(0, 'neutral');
   const extremes = [{ id: `${prefix}neutral`, coords: at(0), curves: ordered(front) }];
   for (const e of emotions) {
-    // Copied from the neutral, the channel's parts re-drawn (copy and re-edit).
+    // Copied from the neutral, the channel's parts re-drawn (copy and re-edit), at 100 % and at
+    // any intermediate degree the animator wants drawn rather than blended.
     const mine = new Set(e.parts.flatMap((p) => parts[p]).map((c) => `${prefix}${c}`));
-    const redrawn = new Map(drawn(0, e.design).filter((x) => mine.has(x.c.id)).map((x) => [x.c.id, x]));
-    extremes.push({ id: `${prefix}${e.channel}`, coords: at(0, { [e.channel]: 100 }), curves: ordered(front.map((x) => redrawn.get(x.c.id) ?? x)) });
+    for (const [degree, design] of [[100, e.design], ...Object.entries(e.degrees ?? {}).map(([d, x]) => [Number(d), x])]) {
+      const redrawn = new Map(drawn(0, design).filter((x) => mine.has(x.c.id)).map((x) => [x.c.id, x]));
+      extremes.push({ id: `${prefix}${e.channel}${degree === 100 ? '' : `-${degree}`}`, coords: at(0, { [e.channel]: degree }),
+        curves: ordered(front.map((x) => redrawn.get(x.c.id) ?? x)) });
+    }
   }
   for (const yaw of hints) extremes.push({ id: `${prefix}hint-${yaw}`, coords: at(yaw), curves: ordered(drawn(yaw, 'neutral')) });
   return {
@@ -55,7 +60,7 @@ function faceModel({ id, name, prefix, curvesAt, parts, emotions, hints }) {
 
 const girl = (centre, scale = 1) => faceModel({
   id: 'girl', name: 'girl', prefix: 'g-', curvesAt: (yaw, design) => girlCurves(yaw, design, centre, scale), parts: GIRL_PARTS,
-  emotions: ['laughing', 'troubled', 'surprised'].map((c) => ({ channel: c, design: c, parts: ['eyes', 'pupils', 'mouth'] })),
+  emotions: ['laughing', 'troubled', 'surprised'].map((c) => ({ channel: c, design: c, parts: ['eyes', 'pupils', 'mouth'], ...(c === 'laughing' ? { degrees: { 40: 'smiling' } } : {}) })),
   hints: [45, 90],
 });
 const boy = (centre, scale = 1) => faceModel({
@@ -99,9 +104,15 @@ function generate(modelIds) {
   for (const m of modelIds) console.log(`  generated for ${m}: ${JSON.stringify(need(call.call(core, m, 'robust'), `generate ${m}`))}`);
 }
 
-/// Keys an emotion group on `instance` at `frame` as applying it with `amount` % does: every
-/// member at its degree x amount / 100 (the group's other channels left as they are).
+/// Applies an emotion group on `instance` at `frame` with `amount` %: the studio's Apply where the
+/// core has it (face-groups), else the keys it makes: every member at its degree x amount / 100
+/// (the model's other emotion channels left as they are).
 function applyGroup(instance, group, frame, amount) {
+  if (readsFormat9 && typeof core.applyEmotionGroup === 'function') {
+    core.goToFrame(frame);
+    need(core.applyEmotionGroup(instance, group.id, amount), `apply ${group.name}`);
+    return;
+  }
   for (const m of group.members) keys(core, instance, `channel:${m.channel}`, [[frame, (m.degree * amount) / 100]]);
 }
 
@@ -131,7 +142,7 @@ function save(name, models, note) {
   const [inst] = openProject('faces-girl', [model], 84);
   generate(['girl']);
   keys(core, inst, 'yaw', [[0, 0, 'hold'], [20, 0], [40, 45], [54, 90, 'hold'], [70, 90], [83, 45]]);
-  keys(core, inst, 'channel:laughing', [[0, 0], [14, 100, 'hold'], [26, 100], [40, 0]]);
+  keys(core, inst, 'channel:laughing', [[0, 0], [8, 40], [16, 100, 'hold'], [26, 100], [40, 0]]);
   keys(core, inst, 'channel:troubled', [[0, 0, 'hold'], [28, 0], [44, 100, 'hold'], [52, 100], [60, 0]]);
   keys(core, inst, 'channel:surprised', [[0, 0, 'hold'], [54, 0], [62, 100, 'hold'], [74, 100], [83, 30]]);
   save('faces-girl', [model], '(laughing, troubled, surprised; turning to profile)');

@@ -24,13 +24,17 @@ export function view(yaw, pitch, centre) {
 /// True when a surface of outward normal `n` faces the viewer in `v` by more than `by`.
 export const facing = (v, n, by = 0.05) => { const t = v.turn(n); return -t[2] / Math.hypot(...t) > by; };
 
-/// Pen samples every ~3 px along a polyline, pressure swelling in the middle.
-function resample(points, closed) {
+/// Pen samples every ~`spacing` px along a polyline (3 by default; a larger spacing is kept to
+/// at least 24 samples a curve), pressure swelling in the middle.
+function resample(points, closed, spacing = 3) {
   const pts = closed ? [...points, points[0]] : points;
+  let length = 0;
+  for (let i = 0; i + 1 < pts.length; i++) length += Math.hypot(pts[i + 1][0] - pts[i][0], pts[i + 1][1] - pts[i][1]);
+  const step = spacing > 3 ? Math.max(3, Math.min(spacing, length / 24)) : spacing;
   const out = [];
   for (let i = 0; i + 1 < pts.length; i++) {
     const [a, b] = [pts[i], pts[i + 1]];
-    const n = Math.max(1, Math.ceil(Math.hypot(b[0] - a[0], b[1] - a[1]) / 3));
+    const n = Math.max(1, Math.ceil(Math.hypot(b[0] - a[0], b[1] - a[1]) / step));
     for (let k = 0; k < n; k++) out.push([a[0] + ((b[0] - a[0]) * k) / n, a[1] + ((b[1] - a[1]) * k) / n]);
   }
   out.push(pts.at(-1));
@@ -42,8 +46,9 @@ const rgb = (hex) => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16) / 25
 /// Draws each of `curves` ([{id, points, closed, colour, fill, fillAlpha, width}]) alone in an empty sketch
 /// layer (so edges that coincide in this view are not taken for oversketches) and returns the
 /// saved stroke objects in the same order. With `pan`, the paper is panned by it first, so that
-/// points around the paper's origin (negative ones too) are drawn on the screen.
-export function drawStrokes(core, curves, pan = [0, 0]) {
+/// points around the paper's origin (negative ones too) are drawn on the screen; `spacing`: px
+/// between pen samples (a sparser pen keeps a file of many extremes small).
+export function drawStrokes(core, curves, pan = [0, 0], spacing = 3) {
   return curves.map((c) => {
     core.newProject();
     if (pan[0] || pan[1]) core.setView(pan[0], pan[1], 1, 0);
@@ -52,7 +57,7 @@ export function drawStrokes(core, curves, pan = [0, 0]) {
     core.setFill(Boolean(c.fill), ...(c.fill ? rgb(c.fill) : [1, 1, 1]), c.fillAlpha ?? 1);
     core.setStabiliser(0);
     const q = new RecordQueue();
-    const samples = resample(c.points.map(([x, y]) => [x + pan[0], y + pan[1]]), c.closed);
+    const samples = resample(c.points.map(([x, y]) => [x + pan[0], y + pan[1]]), c.closed, spacing);
     samples.forEach(([x, y, p], i) => q.push(i ? Phase.Move : Phase.Down, 1, 0, x, y, p, 0, 0, i * 4));
     const [x, y, p] = samples.at(-1);
     q.push(Phase.Up, 1, 0, x, y, p, 0, 0, samples.length * 4);
