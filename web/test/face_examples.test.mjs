@@ -52,8 +52,11 @@ for (const [name, faces] of Object.entries(FACE_EXAMPLES)) {
   test(`${name}: in the File menu, under 1 MB, opens in the wasm module`, () => {
     assert.ok(EXAMPLES.some((e) => e.url === `examples/${name}.inkbetween.json`), 'listed');
     assert.ok(statSync(path(name)).size < 1_000_000, `${statSync(path(name)).size} bytes`);
-    ok(core.loadProject(readFileSync(path(name), 'utf8')), name);
+    const file = readFileSync(path(name), 'utf8');
+    ok(core.loadProject(file), name);
     assert.deepEqual(core.models().map((m) => m.id).sort(), Object.keys(faces).sort());
+    // The file is what the studio saves: unchanged by save -> load.
+    assert.deepEqual(JSON.parse(core.saveProject()), JSON.parse(file));
   });
 
   test(`${name}: each facial part has its own emotion channels (0..100 %, neutral at 0), as the studio reads them`, () => {
@@ -123,7 +126,7 @@ for (const [name, faces] of Object.entries(FACE_EXAMPLES)) {
     }
   });
 
-  test(`${name}: the shot keys the emotions and the turn; every frame draws each curve once, features inside the head`, () => {
+  test(`${name}: the shot keys the emotions and the turn; every frame draws each curve once inside the camera's frame, features inside the head`, () => {
     const project = fileOf(name);
     ok(core.loadProject(JSON.stringify(project)));
     const tracks = core.timelineInfo().tracks;
@@ -157,6 +160,10 @@ for (const [name, faces] of Object.entries(FACE_EXAMPLES)) {
         assert.ok(mine.length >= everywhere.length && mine.length <= all.length, `frame ${f}: ${id} draws ${mine.length} curves (${everywhere.length}..${all.length})`);
         for (const c of mine) assert.ok(shown.get(c).every(Number.isFinite), `frame ${f}: ${c} finite`);
         const head = box(shown.get(`${face.prefix}head`));
+        for (const c of mine) {
+          const b = box(shown.get(c));
+          assert.ok(b.x0 >= 0 && b.y0 >= 0 && b.x1 <= 1280 && b.y1 <= 720, `frame ${f}: ${c} inside the camera's 1280 x 720 frame`);
+        }
         for (const c of mine.filter((k) => !NOT_FEATURES.test(k))) {
           const b = box(shown.get(c));
           assert.ok(b.x0 >= head.x0 - 2 && b.x1 <= head.x1 + 2 && b.y0 >= head.y0 - 2 && b.y1 <= head.y1 + 2, `frame ${f}: ${c} inside the head`);

@@ -11,6 +11,7 @@ import { rad, view } from './model_drawing.mjs';
 
 export const EMOTIONS = ['neutral', 'smiling', 'laughing', 'troubled', 'surprised'];
 const INK = '#33231c';
+const PICTURE_BOTTOM = 717;  // picture px: just inside the camera's 720 px high frame
 
 /// Where an orthographic ray through picture point (X, Y) (about the head's centre), seen at
 /// `yaw`, enters an ellipsoid {c, r}: the depth along the view axis (Infinity if it misses);
@@ -179,8 +180,8 @@ function faceCurves(who, yaw, emotion, centre, scale) {
     width: scale * style.width });
 
   const s = who.shoulders;
-  // The top of the body, cut straight below the picture's bottom edge (the camera never sees it).
-  const cut = s.c[1] + 0.6 * s.r[1];
+  // The top of the body, cut straight along the bottom of the camera's 1280 x 720 picture (a bust).
+  const cut = Math.min(s.c[1] + 0.6 * s.r[1], (PICTURE_BOTTOM - centre[1]) / scale);
   add('shoulders', hull(flat(ellipsoid(s.c, s.r, 28)).map(([x, y]) => [x, Math.min(y, cut)])), { closed: true, colour: s.ink, fill: s.colour, width: 4, depth: 400 });
   add('neck', neckOutline(who.neck, v), { closed: true, fill: who.skinColour, width: 3.5, depth: 300 });
   add('head', startAt(outline(field, [-170, -170, 170, 150], 1.5), flat([[0, 130, -40]])[0], { spacing: 3 }), { closed: true, fill: who.skinColour, width: 4, depth: 200 });
