@@ -9,11 +9,14 @@ namespace ink {
 
 namespace {
 
+// FNV-1a taken a 64-bit word at a time (a fingerprint, not a cryptographic hash), each word
+// mixed first so that nearby numbers spread over every bit.
 struct Fnv {
   std::uint64_t h = 14695981039346656037ull;
-  void byte(unsigned char b) { h = (h ^ b) * 1099511628211ull; }
+  void byte(unsigned char b) { word(b); }
   void word(std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) byte(static_cast<unsigned char>(v >> (8 * i)));
+    v ^= v >> 33, v *= 0xff51afd7ed558ccdull, v ^= v >> 33;
+    h = (h ^ v) * 1099511628211ull;
   }
   // On a decimal grid, halves away from zero, as the project writer rounds (core/io).
   void grid(double v, double scale) {
@@ -23,7 +26,12 @@ struct Fnv {
   }
   void text(const std::string& s) {
     word(s.size());
-    for (char c : s) byte(static_cast<unsigned char>(c));
+    std::uint64_t v = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      v = (v << 8) | static_cast<unsigned char>(s[i]);
+      if (i % 8 == 7) word(v), v = 0;
+    }
+    word(v);
   }
   void colour(const Rgba& c) {
     for (float v : {c.r, c.g, c.b, c.a}) grid(v, 1e4);

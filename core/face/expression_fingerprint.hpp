@@ -11,7 +11,7 @@
 
 namespace ink {
 
-/// 64-bit FNV-1a over the curves of the parts `partIds` in the extreme's drawing order: id,
+/// A 64-bit FNV-1a fingerprint over the curves of the parts `partIds` in the extreme's drawing order: id,
 /// visibility, closed, line and fill colour, control points, widths and opacities. Numbers are
 /// hashed on the project file's grid (1/1000 px, 1/10000 of an opacity or colour channel), so
 /// a saved and reopened project gives the same fingerprint.

@@ -2,13 +2,14 @@
 
 namespace ink {
 
-ViewpointTransfer::ViewpointTransfer(ExpressionMethod method, std::span<const Vec2> neutral, std::span<const Vec2> hint)
+ViewpointTransfer::ViewpointTransfer(ExpressionMethod method, std::span<const Vec2> neutral, std::span<const Vec2> hint,
+                                     const Neighbourhoods* around)
     : method_(method), neutral_(neutral.begin(), neutral.end()), hint_(hint.begin(), hint.end()) {
   hint_.resize(neutral_.size(), neutral_.empty() ? Vec2{0} : neutral_.back());
   frame0_ = partFrame(neutral_);
   frameK_ = partFrame(hint_);
   viewScale_ = partScale(neutral_, frame0_, hint_, frameK_);
-  if (method_ == ExpressionMethod::Robust) linear_ = localLinearMaps(neutral_, hint_);
+  if (method_ == ExpressionMethod::Robust) linear_ = around ? around->maps(hint_) : Neighbourhoods(neutral_).maps(hint_);
 }
 
 Vec2 ViewpointTransfer::scaleTo(std::span<const Vec2> to, const PartFrame& toFrame) const {

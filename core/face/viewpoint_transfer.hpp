@@ -15,7 +15,10 @@ namespace ink {
 
 class ViewpointTransfer {
  public:
-  ViewpointTransfer(ExpressionMethod method, std::span<const Vec2> neutral, std::span<const Vec2> hint);
+  /// `around`: the robust form's neighbourhoods of `neutral` (shared by the hints of one
+  /// neutral); null builds them here.
+  ViewpointTransfer(ExpressionMethod method, std::span<const Vec2> neutral, std::span<const Vec2> hint,
+                    const Neighbourhoods* around = nullptr);
   /// The emotional points at vpk from the same points at vp0 (sizes as the neutral's). Ratio:
   /// eq. 6.6, p = M[vpk] M[ej] p[en,vp0] in the part-local frames. Robust: p[en,vpk] + A (p[ej,vp0]
   /// - p[en,vp0]) with A the local linear map at the point.
