@@ -1,6 +1,7 @@
 #include "core/studio/model_info.hpp"
 
 #include "core/doc/tree_in_project.hpp"
+#include "core/face/expression_fingerprint.hpp"
 #include "core/model/channel_names.hpp"
 
 namespace ink {
@@ -18,7 +19,15 @@ ModelInfo infoOf(const DocumentModel& m) {
   for (const Channel& c : m.channels)
     info.channels.push_back({c.id, c.name, std::string(toName(c.kind)), c.min, c.max, c.defaultValue});
   for (const Part& p : m.parts) info.parts.push_back({p.id, p.name, p.curveIds});
-  for (const Extreme& e : m.extremes) info.extremes.push_back({e.id, e.coords, int(e.curves.size())});
+  for (const Extreme& e : m.extremes) {
+    ExtremeInfo x{e.id, e.coords, int(e.curves.size()), {}, false};
+    if (e.generated) {
+      x.generated = e.generated->channelId;
+      const auto c = m.channelIndex(e.generated->channelId);
+      x.edited = !c || e.generated->fingerprint != expressionFingerprint(m, e, m.channels[*c].partIds);
+    }
+    info.extremes.push_back(std::move(x));
+  }
   return info;
 }
 

@@ -48,9 +48,12 @@ struct ExtremeInfo {
   std::string id;
   std::vector<double> coords;  // one per channel
   int curves = 0;
+  std::string generated;  // the emotion channel whose version the generator made it ("" = drawn)
+  bool edited = false;    // generated, and its parts' curves changed since (regenerating keeps it)
   static constexpr auto fields() {
     return std::tuple{field("id", &ExtremeInfo::id), field("coords", &ExtremeInfo::coords),
-                      field("curves", &ExtremeInfo::curves)};
+                      field("curves", &ExtremeInfo::curves), field("generated", &ExtremeInfo::generated),
+                      field("edited", &ExtremeInfo::edited)};
   }
   bool operator==(const ExtremeInfo&) const = default;
 };

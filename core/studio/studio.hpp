@@ -39,6 +39,7 @@
 #include "core/studio/stroke_path_info.hpp"
 #include "core/studio/tree_info.hpp"
 #include "core/commands/tree_edits.hpp"
+#include "core/commands/expression_edits.hpp"
 
 namespace ink {
 
@@ -399,6 +400,13 @@ class Studio {
   Result<> setTreeRole(const std::string& modelId, std::string_view role);
   /// The model's role ("none" for a model that has none, or no such model).
   std::string treeRole(const std::string& modelId) const;
+
+  // ---- Faces: expressions for new viewpoints (studio_faces_generate.cpp, docs/faces.md) ----
+  /// Generates every missing emotional version of the model at every neutral hint's viewpoint
+  /// (method "robust", the default, or "ratio"), one undo step; regenerating replaces the
+  /// generator's own versions, keeps those the animator edited and never touches drawn ones.
+  /// The report names each; refused, with why channel by channel, when nothing can be generated.
+  Result<ExpressionReport> generateExpressions(const std::string& modelId, std::string_view method);
 
   // ---- Vector export of the camera's frames (studio_export_vector.cpp, docs/export.md) ----
   // The camera's picture at the output size, as the player shows it but without onion skins or

@@ -21,6 +21,7 @@ import { RecentColours } from './recent_colours.js';
 import { SortingPanel } from './sorting_panel.js';
 import { TimelinePanel } from './timeline_panel.js';
 import { TreePanel } from './tree_panel.js';
+import { FacesGeneratePanel } from './faces_generate_panel.js';
 import { treeAutomation } from './tree_automation.js';
 import { MotionPathButtons } from './motion_path_buttons.js';
 import { Panels } from './panels.js';
@@ -100,9 +101,11 @@ async function start() {
   bonePose.bind();
   const trees = new TreePanel(studio, animator);
   trees.bind();
+  const facesGenerate = new FacesGeneratePanel(studio);
+  facesGenerate.bind();
   // Every panel refreshes from the state's parts that changed (studio_state.js).
   const paperNote = new PaperNote(status);
-  for (const panel of [brushPanel, recents, tips, groups, deform, models, sliders, sorting, timeline, skeleton, bonePose, trees, paperNote]) {
+  for (const panel of [brushPanel, recents, tips, groups, deform, models, sliders, sorting, timeline, skeleton, bonePose, trees, facesGenerate, paperNote]) {
     studio.onFrame((state, changed) => panel.refresh(state, changed));
   }
   let hinted = -Infinity;  // the first refusal always says why, however soon after the page opened
@@ -159,6 +162,7 @@ async function start() {
     penMode, eyedropper, recents, layout, sections, theme });
   Object.assign(window.inkbetween, skeletonAutomation(studio, skeleton, bonePose));
   Object.assign(window.inkbetween, treeAutomation(studio, trees, models));
+  Object.assign(window.inkbetween, { generateExpressions: (method, modelId) => { const r = facesGenerate.generate(method, modelId); studio.renderNow(); return r; } });
   // After the first frame, not before it: caching for offline use never delays start-up.
   const offline = new Promise((resolve) => setTimeout(() => goOffline(EXAMPLES.map((e) => e.url)).then(resolve), 0));
   window.inkbetween.offlineReady = () => offline;

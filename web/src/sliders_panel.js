@@ -214,6 +214,7 @@ export class SlidersPanel {
     }, el('span', { class: 'marker' }, e.id === pose.editing ? '✎' : e.id === pose.nearest ? '·' : ''),
     el('span', { class: 'name' }, `${i + 1}`),
     el('span', { class: 'coords' }, e.coords.map((v, k) => `${fmt(v)}${k < 2 ? '°' : ''}`).join(' · ')),
+    generatedMark(m, e),
     el('button', { class: 'mini', testid: `extreme-delete-${e.id}`, title: 'Delete extreme',
       onclick: () => {
         if (window.confirm('Delete this extreme?')) { this.studio.report(this.core.deleteExtreme(e.id)); this.#changed(); }
@@ -222,6 +223,17 @@ export class SlidersPanel {
   }
 
   #changed() { this.studio.requestFrame(); }
+}
+
+/// A version the expression generator made: "generated", or "edited" once the animator changed
+/// its parts (regenerating keeps it then); nothing for a drawn extreme.
+function generatedMark(m, e) {
+  if (!e.generated) return null;
+  const channel = m.channels.find((c) => c.id === e.generated)?.name ?? e.generated;
+  return el('span', {
+    class: `generated${e.edited ? ' edited' : ''}`, testid: `extreme-generated-${e.id}`,
+    title: e.edited ? `Generated for ${channel}, edited since: Generate expressions keeps it` : `Generated for ${channel}: Generate expressions makes it again`,
+  }, e.edited ? 'edited' : 'generated');
 }
 
 /// Whether two models' sliders look alike: the same channels and extremes' places.
