@@ -56,6 +56,9 @@ StepsPlan planRemoveChannel(const DocumentModel& m, const std::string& channelId
                             ": move them to one value before removing the channel");
   ModelHeader before = headerOf(m), after = before;
   after.channels.erase(after.channels.begin() + std::ptrdiff_t(*i));
+  // An emotion group keeps its other channels (it then keys those alone).
+  for (EmotionGroup& g : after.emotionGroups)
+    std::erase_if(g.members, [&](const EmotionDegree& d) { return d.channelId == channelId; });
   std::vector<ModelStep> steps{step::SetHeader{m.id, std::move(before), std::move(after)}};
   for (const Extreme& e : m.extremes) {
     std::vector<double> c = e.coords;
