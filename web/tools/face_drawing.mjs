@@ -116,7 +116,7 @@ const GIRL = {
   isHair: ([x, y, z]) => y < -52 + 0.0045 * x * x || Math.abs(x) > 86 || z > -20,
   skinColour: '#f8dcc6', hairColour: '#c4562b', hairInk: '#5e2312', neck: { r: [36, 40], y: [40, 190] },
   shoulders: { c: [0, 330, 20], r: [175, 150, 90], colour: '#5f8f6a', ink: '#24402c' },
-  eyes: { x: 40, y: -6, z: -62 }, mouth: { y: 62, z: -76 }, features: GIRL_FEATURES,
+  eyes: { x: 40, y: -6, z: -62 }, mouth: { y: 62, z: -76 }, features: GIRL_FEATURES, iris: '#3f6f3a', lashes: true,
 };
 const BOY = {
   skin: [
@@ -130,7 +130,7 @@ const BOY = {
   skinColour: '#f1cba8', hairColour: '#3b2a20', hairInk: '#1d130d', neck: { r: [40, 42], y: [40, 190] },
   shoulders: { c: [0, 330, 20], r: [185, 150, 95], colour: '#d8a23a', ink: '#5a3e0e' },
   ears: { y: 5, x: 96, z: 6 },
-  eyes: { x: 38, y: -8, z: -64 }, nose: { y: 26, z: -90 }, mouth: { y: 62, z: -78 }, features: BOY_FEATURES,
+  eyes: { x: 38, y: -8, z: -64 }, nose: { y: 26, z: -90 }, mouth: { y: 62, z: -78 }, features: BOY_FEATURES, iris: '#2a1d16',
 };
 
 /// The hair seen at `yaw`: where the cap's hair or the fall of hair is met before the skin.
@@ -205,11 +205,11 @@ function faceCurves(who, yaw, emotion, centre, scale) {
     add(`eye-${name}`, inside(eye.points), { closed: true, fill: '#ffffff', width: 2.5, visible: seen, depth: 60 });
     const p = design.pupil;
     const pupil = lay(mirror(ellipse(p.at, p.r, 16)), anchor, normal, v);
-    add(`pupil-${name}`, inside(pupil.points), { closed: true, colour: '#1b1412', fill: who === GIRL ? '#3f6f3a' : '#2a1d16', width: 1.5, visible: seen, depth: 59 });
+    add(`pupil-${name}`, inside(pupil.points), { closed: true, colour: '#1b1412', fill: who.iris, width: 1.5, visible: seen, depth: 59 });
     // The glint on the same side of both pupils: the light comes from one place.
     const glint = lay(ellipse([side * p.at[0] + 0.35 * p.r[0], p.at[1] - 0.4 * p.r[1]], [Math.min(2.5, p.r[0] * 0.3), Math.min(2.5, p.r[1] * 0.3)], 8), anchor, normal, v);
     add(`glint-${name}`, inside(glint.points), { closed: true, colour: '#ffffff', fill: '#ffffff', width: 1, visible: seen, depth: 58 });
-    if (who === GIRL) {
+    if (who.lashes) {
       // A lash flicking out from the outer corner (it follows the corner in every emotion).
       const d = design.eye, corner = [d.w, d.outer ?? -2];
       const lash = lay(mirror(bend([corner, [corner[0] + 6, corner[1] - 3], [corner[0] + 10, corner[1] - 11]], 7)), anchor, normal, v);
