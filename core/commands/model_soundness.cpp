@@ -5,6 +5,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/face/emotion_checks.hpp"
 #include "core/model/channel_values.hpp"
 #include "core/rig/skeleton_checks.hpp"
 
@@ -95,6 +96,7 @@ std::optional<std::string> modelProblem(const DocumentModel* before, const Docum
   if (auto e = bindingProblem(m, n, parts, curves)) return e;
   if (auto e = overrideProblem(m, n, parts)) return e;
   if (auto e = partCoordsProblem(m, n, parts)) return e;
+  if (auto e = emotionProblem(m, m.emotionGroups)) return e->subject + ": " + e->message;
   if (m.skeleton.bones.empty() && m.skeleton.bindings.empty() && m.skeleton.overrides.empty()) return std::nullopt;
   SkeletonContext ctx;
   ctx.partIds.assign(parts.begin(), parts.end());

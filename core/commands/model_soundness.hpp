@@ -2,7 +2,8 @@
 // Whether an edit leaves every model it changes as a saved file must hold it: a sound skeleton
 // (bindings, overrides naming what the model has) and sound extremes drawn for parts (each part
 // bound, one value per channel, no part with two extremes at coordinates the file cannot tell
-// apart). The model operations predate skeletons, so the Editor asks this of each plan before
+// apart), and sound facial emotion channels, emotion groups and generated marks (core/face's
+// emotion_checks.hpp). The model operations predate skeletons, so the Editor asks this of each plan before
 // committing it, and refuses with what to do first.
 #include <optional>
 #include <string>

@@ -4,7 +4,9 @@
 
 namespace ink {
 
-ModelHeader headerOf(const DocumentModel& m) { return {m.name, m.channels, m.parts, m.blend, m.groups, m.skeleton}; }
+ModelHeader headerOf(const DocumentModel& m) {
+  return {m.name, m.channels, m.parts, m.blend, m.groups, m.skeleton, m.emotionGroups};
+}
 
 std::optional<std::size_t> modelIndex(const std::vector<DocumentModel>& models, const std::string& id) {
   for (std::size_t i = 0; i < models.size(); ++i)
@@ -71,6 +73,7 @@ void setHeader(DocumentModel& m, const ModelHeader& h) {
   m.blend = h.blend;
   m.groups = h.groups;
   m.skeleton = h.skeleton;
+  m.emotionGroups = h.emotionGroups;
 }
 
 // `forward` true: apply; false: revert.
@@ -180,6 +183,8 @@ std::size_t headerBytes(const ModelHeader& h) {
   n += h.skeleton.bones.capacity() * sizeof(Bone) + h.skeleton.bindings.capacity() * sizeof(BoneBinding) +
        h.skeleton.overrides.capacity() * sizeof(OrderOverride);
   for (const BoneBinding& b : h.skeleton.bindings) n += b.weights.capacity() * sizeof(WeightKnot);
+  n += h.emotionGroups.capacity() * sizeof(EmotionGroup);
+  for (const EmotionGroup& g : h.emotionGroups) n += g.members.capacity() * sizeof(EmotionDegree);
   return n;
 }
 

@@ -14,7 +14,7 @@
 namespace ink {
 
 /// The small structural part of a document model: everything but its extremes (level 1's
-/// header with the skeleton and groups attached to the model).
+/// header with the skeleton, point groups and emotion groups attached to the model).
 struct ModelHeader {
   std::string name;
   std::vector<Channel> channels;
@@ -22,6 +22,7 @@ struct ModelHeader {
   BlendMode blend = BlendMode::Linear;
   std::vector<PointGroup> groups;
   Skeleton skeleton;
+  std::vector<EmotionGroup> emotionGroups;  // chapter 6's groups over the emotion channels
   bool operator==(const ModelHeader&) const = default;
 };
 ModelHeader headerOf(const DocumentModel& m);

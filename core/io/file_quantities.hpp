@@ -75,6 +75,8 @@ inline constexpr Quantity kFoliageScale{0.01, 100, 4};    // branch lengths
 inline constexpr Quantity kOpenValue{-1e9, 1e9, 4};       // the rules' unit (a length, an angle)
 inline constexpr Quantity kWindStrength{0, 90, 3};        // degrees
 inline constexpr Quantity kWindGusts{0, 10, 4};           // per second
+// Format 9: an emotion group's degrees, % of the emotion channel (on the channels' grid).
+inline constexpr Quantity kEmotionDegree{0, 100, kChannelDecimals};
 
 /// 10^decimals as a double, for decimals 0..8.
 inline double gridScale(int decimals) {

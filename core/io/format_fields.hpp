@@ -22,6 +22,8 @@ enum class FormatField : std::uint8_t {
   MotionPaths, GroupLimits,
   // Format 8.
   ModelTree, ModelTreeRole,
+  // Format 9.
+  ChannelParts, ExtremeGenerated, ModelEmotionGroups,
 };
 
 class FieldSet {

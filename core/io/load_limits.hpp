@@ -16,6 +16,7 @@ inline constexpr int kFirstFitterVersion = 1;  // what made a stroke saved witho
 using ink::kMaxFrameCount;  // timeline length in frames (core/anim/timeline.hpp)
 inline constexpr int kMaxDeformCells = 32;          // lattice cells per axis
 inline constexpr int kMaxDeformSegments = 64;       // corresponding pieces of the two strokes
+inline constexpr std::size_t kMaxEmotionGroupsPerModel = 1000;  // format 9
 
 struct LoadLimits {
   std::size_t maxTextBytes = std::size_t(128) << 20;  // 128 MiB of JSON text

@@ -100,6 +100,10 @@ Result<> fiveToSix(Document& d) {
 // element of the tree repository. A format-7 file has neither, and a model that is no tree and
 // has no role is what a document without them holds: nothing to convert.
 Result<> sevenToEight(Document&) { return {}; }
+// 8 -> 9: format 9 adds facial emotion channels (a channel's parts), emotion groups and the
+// generator's mark on an extreme (chapter 6). A format-8 file has none: every channel is the
+// whole model's, no extreme was generated, and there is no group to fill.
+Result<> eightToNine(Document&) { return {}; }
 }  // namespace
 
 FieldSet Migrations::unknownIn(int version) const {
@@ -124,7 +128,9 @@ const Migrations& projectMigrations() {
         {F::BrushTilt, F::StrokeLean}, fiveToSix},
        {6, "point groups get joint limits; drawn arcs of motion added",
         {F::GroupLimits, F::MotionPaths}, sixToSeven},
-       {7, "trees added: tree models and the tree repository", {F::ModelTree, F::ModelTreeRole}, sevenToEight}}};
+       {7, "trees added: tree models and the tree repository", {F::ModelTree, F::ModelTreeRole}, sevenToEight},
+       {8, "facial emotion channels, emotion groups and generated expressions added",
+        {F::ChannelParts, F::ExtremeGenerated, F::ModelEmotionGroups}, eightToNine}}};
   return table;
 }
 

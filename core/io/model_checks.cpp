@@ -23,8 +23,10 @@ bool ProjectReader::failRange(double v, double lo, double hi, const std::string&
 }
 
 bool ProjectReader::checkModel(const DocumentModel& m) {
-  return checkChannels(m) && checkCoords(m) && checkCurveCorrespondence(m) && checkParts(m) && checkModelGroups(m) &&
-         checkModelSkeleton(m) && checkPartCoords(m);
+  // Emotion rules right after the channels': an emotion channel's range is named as such before
+  // the extremes' coordinates are judged against it.
+  return checkChannels(m) && checkEmotions(m) && checkCoords(m) && checkCurveCorrespondence(m) && checkParts(m) &&
+         checkModelGroups(m) && checkModelSkeleton(m) && checkPartCoords(m);
 }
 
 bool ProjectReader::checkChannels(const DocumentModel& m) {

@@ -1,6 +1,7 @@
 // Format 2: the models, with their channels, parts and extremes (whose curves are strokes read
 // exactly as the sketch layer's), from format 3 their point groups, from format 4 their skeletons
-// and from format 8 their trees (tree_reader.cpp). Each model is checked as a whole once read
+// from format 8 their trees (tree_reader.cpp) and from format 9 their emotion channels' parts,
+// generated marks and emotion groups (face_reader.cpp). Each model is checked as a whole once read
 // (model_checks.cpp): its fields may come in any order.
 #include "core/io/project_reader.hpp"
 
@@ -50,7 +51,7 @@ bool ProjectReader::readModels(std::vector<DocumentModel>& out) {
 
 bool ProjectReader::readModel(DocumentModel& m) {
   static constexpr std::string_view kNames[] = {"id",     "name",     "blend",    "channels", "parts",
-                                                "extremes", "groups", "skeleton", "tree",     "treeRole"};
+                                                "extremes", "groups", "skeleton", "tree",     "treeRole", "emotionGroups"};
   if (!expectKind(JsonKind::Object, "a model object")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
@@ -79,11 +80,13 @@ bool ProjectReader::readModel(DocumentModel& m) {
       case 6: return readGroups(m.groups);
       case 7: return readSkeleton(m.skeleton);
       case 8: return readTree(m.tree);
-      default: return readTreeRole(m.treeRole);
+      case 9: return readTreeRole(m.treeRole);
+      default: return readEmotionGroups(m.emotionGroups);
     }
   };
   const std::uint32_t unknown = unknownBit(FormatField::ModelGroups, 6) | unknownBit(FormatField::ModelSkeleton, 7) |
-                                unknownBit(FormatField::ModelTree, 8) | unknownBit(FormatField::ModelTreeRole, 9);
+                                unknownBit(FormatField::ModelTree, 8) | unknownBit(FormatField::ModelTreeRole, 9) |
+                                unknownBit(FormatField::ModelEmotionGroups, 10);
   if (!readFields(kNames, seen, onField, unknown)) return false;
   if (!(seen & 1u)) return missing("id");
   if (!(seen & (1u << 3))) return missing("channels");
@@ -98,7 +101,7 @@ bool ProjectReader::readModel(DocumentModel& m) {
 }
 
 bool ProjectReader::readChannel(Channel& c) {
-  static constexpr std::string_view kNames[] = {"id", "name", "kind", "min", "max", "default"};
+  static constexpr std::string_view kNames[] = {"id", "name", "kind", "min", "max", "default", "parts"};
   if (!expectKind(JsonKind::Object, "a channel object")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
@@ -111,10 +114,11 @@ bool ProjectReader::readChannel(Channel& c) {
       }
       case 3: return readScalar(c.min, kChannelValue);
       case 4: return readScalar(c.max, kChannelValue);
-      default: return readScalar(c.defaultValue, kChannelValue);
+      case 5: return readScalar(c.defaultValue, kChannelValue);
+      default: return readChannelParts(c.partIds);
     }
   };
-  if (!readFields(kNames, seen, onField)) return false;
+  if (!readFields(kNames, seen, onField, unknownBit(FormatField::ChannelParts, 6))) return false;
   for (int f : {0, 2, 3, 4, 5})
     if (!(seen & (1u << f))) return missing(kNames[f].data());
   return true;
@@ -140,7 +144,7 @@ bool ProjectReader::readPart(Part& p) {
 }
 
 bool ProjectReader::readExtreme(Extreme& e) {
-  static constexpr std::string_view kNames[] = {"id", "coords", "curves", "partCoords"};
+  static constexpr std::string_view kNames[] = {"id", "coords", "curves", "partCoords", "generated"};
   if (!expectKind(JsonKind::Object, "an extreme object")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
@@ -148,6 +152,7 @@ bool ProjectReader::readExtreme(Extreme& e) {
       case 0: return readIdText(e.id);
       case 1: return readNumbers(e.coords, kChannelValue, limits_.maxChannelsPerModel, "coordinates");
       case 3: return readPartCoords(e.partCoords);
+      case 4: return readGenerated(e.generated);
       default: {
         extremeIds_.clear();
         if (!expectKind(JsonKind::Array, "an array of strokes")) return false;
@@ -160,7 +165,9 @@ bool ProjectReader::readExtreme(Extreme& e) {
       }
     }
   };
-  if (!readFields(kNames, seen, onField, unknownBit(FormatField::ExtremePartCoords, 3))) return false;
+  const std::uint32_t unknown =
+      unknownBit(FormatField::ExtremePartCoords, 3) | unknownBit(FormatField::ExtremeGenerated, 4);
+  if (!readFields(kNames, seen, onField, unknown)) return false;
   if (!(seen & 1u)) return missing("id");
   if (!(seen & 2u)) return missing("coords");
   return true;

@@ -47,6 +47,7 @@ void channel(TextOut& out, const Channel& c) {
   out.quantity(c.max, kChannelValue);
   out.raw(",\"default\":");
   out.quantity(c.defaultValue, kChannelValue);
+  writeChannelParts(out, c.partIds);
   out.raw("}");
 }
 
@@ -73,6 +74,7 @@ void extreme(TextOut& out, const Extreme& e) {
   }
   out.raw("]");
   writePartCoords(out, e.partCoords);
+  writeGenerated(out, e.generated);
   out.raw(",\"curves\":[");
   for (std::size_t i = 0; i < e.curves.size(); ++i) {
     out.raw(i ? ",\n" : "\n");
@@ -103,6 +105,7 @@ void model(TextOut& out, const DocumentModel& m) {
   writeGroups(out, m.groups, m.extremes.empty() ? kNoCurves : m.extremes[0].curves);  // every extreme has the same curves
   writeSkeleton(out, m.skeleton, m.channels);
   writeTree(out, m);
+  writeEmotionGroups(out, m.emotionGroups);
   out.raw(",\n\"extremes\":[");
   for (std::size_t i = 0; i < m.extremes.size(); ++i) {
     out.raw(i ? ",\n" : "\n");

@@ -8,6 +8,7 @@
 // complete Document or an error.
 #include <cstddef>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -198,6 +199,14 @@ class ProjectReader {
   bool readAssignment(TreeSpec& out);
   /// The rules read, the open values are theirs (the scopes opened as the tree's fields).
   bool checkTree(const TreeSpec& tree);
+  // Format 9 (face_reader.cpp).
+  bool readChannelParts(std::vector<std::string>& out);
+  bool readGenerated(std::optional<GeneratedExpression>& out);
+  bool readEmotionGroups(std::vector<EmotionGroup>& out);
+  bool readEmotionGroup(EmotionGroup& g);
+  bool readEmotionDegree(EmotionDegree& d);
+  /// core/face's emotion rules (emotion_checks.hpp) with the path in the file.
+  bool checkEmotions(const DocumentModel& m);
   bool checkDocument(const Document& doc);
   bool checkIdsAcrossModels(const Document& doc);
   bool checkInstances(const Document& doc);

@@ -2,6 +2,8 @@
 // The pieces of the writer (project_writer.cpp: top level and strokes; model_writer.cpp: format
 // 2's models, scene and timeline; brush_writer.cpp, group_writer.cpp: format 3's brushes, tips,
 // groups and deformation settings; skeleton_writer.cpp: format 4's skeletons and poses), each appending compact JSON on the file grids.
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/doc/document.hpp"
@@ -40,6 +42,11 @@ void writeBonePoses(TextOut& out, const std::vector<BonePose>& poses);
 /// Format 8 (tree_writer.cpp): `,"tree":{...}` of a tree model, `,"treeRole":"..."` of a
 /// repository element; nothing for any other model.
 void writeTree(TextOut& out, const DocumentModel& m);
+/// Format 9 (face_writer.cpp): `,"parts":[...]` of an emotion channel, `,"generated":{...}` of a
+/// generated extreme, `,"emotionGroups":[...]` of a model with groups; nothing when empty.
+void writeChannelParts(TextOut& out, const std::vector<std::string>& partIds);
+void writeGenerated(TextOut& out, const std::optional<GeneratedExpression>& generated);
+void writeEmotionGroups(TextOut& out, const std::vector<EmotionGroup>& groups);
 
 /// Keys as the file holds them: in frame order on the frame grid, one per frame (of keys that
 /// land on the same frame, the later in the list wins). Also used by onFileGrid.

@@ -20,7 +20,7 @@ std::string format7WithLaterNames() {
   std::erase_if(d.timeline.tracks, [](const Track& t) { return t.target.property.starts_with("tree:"); });
   std::erase_if(d.scene.instances, [](const Instance& i) { return i.modelId == "m900"; });
   std::string text = saveProject(d);
-  text.replace(text.find("\"version\":8"), 11, "\"version\":7");
+  text.replace(text.find("\"version\":"), 11, "\"version\":7");  // the current version, one digit
   return text;
 }
 
@@ -38,7 +38,7 @@ const bool registeredFormat7 = test::registerMigrationCase({7, format7WithLaterN
 TEST(Migration7To8, is_the_seventh_step_of_the_real_table_and_reaches_format_8) {
   ASSERT_GE(io::projectMigrations().steps.size(), 7u);
   EXPECT_EQ(io::projectMigrations().steps[6].from, 7);
-  EXPECT_EQ(kFormatVersion, 8);
+  EXPECT_GE(kFormatVersion, 8);
   EXPECT_TRUE(registeredFormat7);
 }
 
@@ -59,10 +59,10 @@ TEST(Migration7To8, the_format_7_example_loads_unchanged) {
 
 TEST(Migration7To8, a_newer_file_is_still_refused) {
   std::string text = saveProject(test::formatEightDocument());
-  text.replace(text.find("\"version\":8"), 11, "\"version\":9");
+  text.replace(text.find("\"version\":"), 11, "\"version\":10");
   LoadResult r = loadProject(text);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error(), "version: file is from a newer Inkbetween (format 9); this version reads up to 8");
+  EXPECT_EQ(r.error(), "version: file is from a newer Inkbetween (format 10); this version reads up to 9");
 }
 
 }  // namespace ink

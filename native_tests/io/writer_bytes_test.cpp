@@ -104,13 +104,15 @@ class Drawing {
 TEST(WriterBytes, a_ten_thousand_stroke_drawing_saves_to_the_very_bytes_the_earlier_writer_wrote) {
   const std::string text = saveProject(Drawing().make(10'000, 200));
   EXPECT_EQ(text.size(), 110678476u);
-  EXPECT_EQ(fnv1a(text), 15760728146689879233u);
-  // Format 8 (trees) changed only the version of a file without trees: written as format 7's
-  // writer wrote it, the bytes are those pinned before.
-  std::string asFormat7 = text;
-  ASSERT_EQ(asFormat7.compare(0, 34, R"({"format":"inkbetween","version":8)"), 0);
-  asFormat7[33] = '7';
-  EXPECT_EQ(fnv1a(asFormat7), 5109382293597434368u);
+  EXPECT_EQ(fnv1a(text), 15588469220871015514u);
+  // Formats 8 (trees) and 9 (faces) changed only the version of a file without either: written
+  // as format 8's and format 7's writers wrote it, the bytes are those pinned before.
+  ASSERT_EQ(text.compare(0, 34, R"({"format":"inkbetween","version":9)"), 0);
+  std::string earlier = text;
+  earlier[33] = '8';
+  EXPECT_EQ(fnv1a(earlier), 15760728146689879233u);
+  earlier[33] = '7';
+  EXPECT_EQ(fnv1a(earlier), 5109382293597434368u);
   // And the reader gives back what the writer wrote, to the byte.
   LoadResult back = loadProject(text);
   ASSERT_TRUE(back.ok()) << back.error();
