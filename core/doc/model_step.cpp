@@ -4,7 +4,9 @@
 
 namespace ink {
 
-ModelHeader headerOf(const DocumentModel& m) { return {m.name, m.channels, m.parts, m.blend, m.groups, m.skeleton, m.emotionGroups}; }
+ModelHeader headerOf(const DocumentModel& m) {
+  return {m.name, m.channels, m.parts, m.blend, m.groups, m.skeleton, m.emotionGroups};
+}
 
 std::optional<std::size_t> modelIndex(const std::vector<DocumentModel>& models, const std::string& id) {
   for (std::size_t i = 0; i < models.size(); ++i)
