@@ -14,7 +14,7 @@ std::vector<ModelSummary> modelList(const Document& doc) {
 
 ModelInfo infoOf(const DocumentModel& m) {
   ModelInfo info{m.id,     m.name,   std::string(toName(m.blend)), {}, {}, {}, m.groups, infoOf(m.skeleton),
-                 m.tree.isTree, std::string(toName(m.treeRole))};
+                 m.tree.isTree, std::string(toName(m.treeRole)), m.emotionGroups};
   for (const Channel& c : m.channels)
     info.channels.push_back({c.id, c.name, std::string(toName(c.kind)), c.min, c.max, c.defaultValue});
   for (const Part& p : m.parts) info.parts.push_back({p.id, p.name, p.curveIds});

@@ -9,6 +9,7 @@
 #include "core/doc/document.hpp"
 #include "core/commands/skeleton_edits.hpp"  // findModel
 #include "core/studio/core_fields.hpp"
+#include "core/studio/emotion_group_fields.hpp"
 #include "core/studio/skeleton_info.hpp"
 
 namespace ink {
@@ -64,12 +65,14 @@ struct ModelInfo {
   SkeletonInfo skeleton;           // its bones (none: not rigged)
   bool tree = false;               // a tree model: its look is treeInfo's (core/studio/tree_info.hpp)
   std::string treeRole = "none";   // "none", "branch" or "foliage" (the tree repository)
+  std::vector<EmotionGroup> emotionGroups;  // named sets of emotion degrees (docs/faces.md)
   static constexpr auto fields() {
     return std::tuple{field("id", &ModelInfo::id),         field("name", &ModelInfo::name),
                       field("blend", &ModelInfo::blend),   field("channels", &ModelInfo::channels),
                       field("parts", &ModelInfo::parts),   field("extremes", &ModelInfo::extremes),
                       field("groups", &ModelInfo::groups), field("skeleton", &ModelInfo::skeleton),
-                      field("tree", &ModelInfo::tree),     field("treeRole", &ModelInfo::treeRole)};
+                      field("tree", &ModelInfo::tree),     field("treeRole", &ModelInfo::treeRole),
+                      field("emotionGroups", &ModelInfo::emotionGroups)};
   }
   bool operator==(const ModelInfo&) const = default;
 };

@@ -425,6 +425,19 @@ class Studio {
   /// from), to open with openProject; refused when a record it needs is missing.
   static Result<std::string> assembleAutosave(const std::vector<io::ProjectRecord>& records);
 
+  // ---- Faces: groups (studio_faces_groups.cpp, docs/faces.md "Emotion groups") ----
+  // Named sets of emotion-channel degrees of a model (an often used expression), each edit one
+  // undo step. The instance a face is read from or keyed on is named by id ("" = the timeline's).
+  Result<std::vector<EmotionGroup>> emotionGroups(const std::string& modelId) const;
+  /// A group `name` of the instance's model from its emotion values at the playhead (each
+  /// channel above 0 %); the group's id. Refused, saying so, when none is above 0 %.
+  Result<std::string> newEmotionGroup(const std::string& instanceId, const std::string& name);
+  Result<> renameEmotionGroup(const std::string& modelId, const std::string& groupId, const std::string& name);
+  Result<> deleteEmotionGroup(const std::string& modelId, const std::string& groupId);
+  /// Keys every member on the instance at the playhead at its degree x amount / 100 (0 .. 100 %)
+  /// and shows the camera's picture there.
+  Result<> applyEmotionGroup(const std::string& instanceId, const std::string& groupId, double amountPercent);
+
   // ---- What the panels show (snapshot.cpp) ----
   /// The snapshot's revision: moves with every change a panel shows (document, selection, tool,
   /// sliders, playhead, settings); brings the snapshot up to date to know.

@@ -46,6 +46,8 @@ export const STUDIO_METHODS = Object.freeze([
   'autosaveChanges', 'autosaveStamp', 'assembleAutosave',
   // Trees (wasm/bind_trees.cpp)
   'treePresets', 'addTree', 'treeInfo', 'setTreeRules', 'setTreeSettings', 'newTreeSeed', 'setTreeRole', 'treeRole',
+  // Faces: emotion groups (wasm/bind_faces_groups.cpp)
+  'emotionGroups', 'newEmotionGroup', 'renameEmotionGroup', 'deleteEmotionGroup', 'applyEmotionGroup',
 ]);
 
 /// Module-level names the page and the tests rely on (besides the Studio class).

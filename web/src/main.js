@@ -12,6 +12,8 @@ import { GroupsPanel } from './groups_panel.js';
 import { TipPicker } from './brush_tips.js';
 import { attachInput } from './input.js';
 import { ModelPanel } from './model_panel.js';
+import { EmotionGroupsPanel } from './emotion_groups_panel.js';
+import { emotionGroupAutomation } from './emotion_group_automation.js';
 import { BonePosePanel } from './bone_pose_panel.js';
 import { SkeletonPanel } from './skeleton_panel.js';
 import { skeletonAutomation } from './skeleton_automation.js';
@@ -89,6 +91,8 @@ async function start() {
   const timeline = new TimelinePanel(studio, animator);
   sliders.leaveCameraView = () => animator.pause();  // the core leaves the camera view itself
   models.bind();
+  const emotionGroups = new EmotionGroupsPanel(studio, () => studio.requestFrame());
+  emotionGroups.bind();
   sliders.bind();
   timeline.bind();
   const motionPaths = new MotionPathButtons(studio, animator);
@@ -102,7 +106,7 @@ async function start() {
   trees.bind();
   // Every panel refreshes from the state's parts that changed (studio_state.js).
   const paperNote = new PaperNote(status);
-  for (const panel of [brushPanel, recents, tips, groups, deform, models, sliders, sorting, timeline, skeleton, bonePose, trees, paperNote]) {
+  for (const panel of [brushPanel, recents, tips, groups, deform, models, emotionGroups, sliders, sorting, timeline, skeleton, bonePose, trees, paperNote]) {
     studio.onFrame((state, changed) => panel.refresh(state, changed));
   }
   let hinted = -Infinity;  // the first refusal always says why, however soon after the page opened
@@ -159,6 +163,7 @@ async function start() {
     penMode, eyedropper, recents, layout, sections, theme });
   Object.assign(window.inkbetween, skeletonAutomation(studio, skeleton, bonePose));
   Object.assign(window.inkbetween, treeAutomation(studio, trees, models));
+  Object.assign(window.inkbetween, emotionGroupAutomation(studio, emotionGroups));
   // After the first frame, not before it: caching for offline use never delays start-up.
   const offline = new Promise((resolve) => setTimeout(() => goOffline(EXAMPLES.map((e) => e.url)).then(resolve), 0));
   window.inkbetween.offlineReady = () => offline;
