@@ -4,7 +4,9 @@
 
 namespace ink {
 
-ModelHeader headerOf(const DocumentModel& m) { return {m.name, m.channels, m.parts, m.blend, m.groups, m.skeleton, m.emotionGroups}; }
+ModelHeader headerOf(const DocumentModel& m) {
+  return {m.name, m.channels, m.parts, m.blend, m.groups, m.skeleton, m.emotionGroups};
+}
 
 std::optional<std::size_t> modelIndex(const std::vector<DocumentModel>& models, const std::string& id) {
   for (std::size_t i = 0; i < models.size(); ++i)
@@ -182,7 +184,7 @@ std::size_t headerBytes(const ModelHeader& h) {
        h.skeleton.overrides.capacity() * sizeof(OrderOverride);
   for (const BoneBinding& b : h.skeleton.bindings) n += b.weights.capacity() * sizeof(WeightKnot);
   n += h.emotionGroups.capacity() * sizeof(EmotionGroup);
-  for (const EmotionGroup& g : h.emotionGroups) n += g.name.capacity() + g.members.capacity() * sizeof(EmotionDegree);
+  for (const EmotionGroup& g : h.emotionGroups) n += g.members.capacity() * sizeof(EmotionDegree);
   return n;
 }
 
