@@ -191,6 +191,9 @@ test('faces-girl: her expressions change only her features; the turn changes her
 
 test("faces-mixed: the group's keys mix two emotions on the girl's mouth", () => {
   ok(core.loadProject(readFileSync(path('faces-mixed'), 'utf8')));
+  // The groups as the studio reads them from the file.
+  const groups = ok(core.emotionGroups('girl'));
+  assert.deepEqual(groups.map((g) => [g.name, g.members.map((m) => [m.channelId, m.degree])]), [['bittersweet', [['laughing', 50], ['troubled', 50]]]]);
   const girl = core.sceneInfo().instances.find((i) => i.modelId === 'girl').id;
   core.goToFrame(40);
   assert.equal(ok(core.propertyValue(girl, 'channel:laughing')), 50);
