@@ -258,7 +258,13 @@ std::size_t InbetweenCache::evaluateInto(const std::vector<double>& coords, cons
   if (blend.weights.empty() || order_.empty()) return 0;
   std::vector<ExtremeWeight> smooth;
   if (smooth_) smooth = surroundings_.smooth(coords);
-  Weights weights{blend.weights, smooth_ ? smooth : blend.weights, {}, {}, {}, {}};
+  return evaluateInto(blend, smooth_ ? &smooth : nullptr, place, out, at);
+}
+
+std::size_t InbetweenCache::evaluateInto(const Blend& blend, const std::vector<ExtremeWeight>* smooth,
+                                         const DrawingTransform& place, std::vector<Stroke>& out, std::size_t at) const {
+  if (blend.weights.empty() || order_.empty()) return 0;
+  Weights weights{blend.weights, smooth ? *smooth : blend.weights, {}, {}, {}, {}};
   auto shaped = [](std::size_t) { return true; };
   restrictShape(weights.shape, weights.linear, shaped, weights.shapeAll);
   restrict(weights.linear, shaped, weights.linearAll);
@@ -281,7 +287,14 @@ void InbetweenCache::evaluateExtreme(const std::vector<double>& coords, std::vec
   if (blend.weights.empty() || order_.empty()) return;
   std::vector<ExtremeWeight> smooth;
   if (smooth_) smooth = surroundings_.smooth(coords);
-  Weights weights{blend.weights, smooth_ ? smooth : blend.weights, {}, {}, {}, {}};
+  evaluateExtreme(blend, smooth_ ? &smooth : nullptr, out);
+}
+
+void InbetweenCache::evaluateExtreme(const Blend& blend, const std::vector<ExtremeWeight>* smooth,
+                                     std::vector<Stroke>& out) const {
+  out.clear();
+  if (blend.weights.empty() || order_.empty()) return;
+  Weights weights{blend.weights, smooth ? *smooth : blend.weights, {}, {}, {}, {}};
   auto shaped = [](std::size_t) { return true; };
   restrictShape(weights.shape, weights.linear, shaped, weights.shapeAll);
   restrict(weights.linear, shaped, weights.linearAll);

@@ -35,7 +35,15 @@ class InbetweenCache {
   /// flow of its reference version. A curve no contributing extreme gives a shape keeps the
   /// reference version's style with an empty path.
   void evaluateExtreme(const std::vector<double>& coords, std::vector<Stroke>& out) const;
+  /// evaluateInto and evaluateExtreme with the blend given, its weights naming this cache's
+  /// extremes (`smooth`: the Smooth mode's shape weights, or null for the linear ones), for a
+  /// caller that blends over a subset of the extremes on a structure common to all of them
+  /// (core/face: one emotion channel of a part among several).
+  std::size_t evaluateInto(const Blend& blend, const std::vector<ExtremeWeight>* smooth, const DrawingTransform& place,
+                           std::vector<Stroke>& out, std::size_t at) const;
+  void evaluateExtreme(const Blend& blend, const std::vector<ExtremeWeight>* smooth, std::vector<Stroke>& out) const;
   Blend blend(const std::vector<double>& coords) const { return surroundings_.linear(coords); }
+  bool smooth() const { return smooth_; }
   const Surroundings& surroundings() const { return surroundings_; }
   std::size_t curveCount() const { return curves_.size(); }
 
