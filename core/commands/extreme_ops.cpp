@@ -71,7 +71,7 @@ StepsPlan planCreateExtreme(const Model& m, std::string id, std::vector<double> 
   return ModelSteps{step::InsertExtreme{m.id, m.extremes.size(), std::move(e)}};
 }
 
-StepsPlan planInbetweenExtreme(const Model& m, std::string id, std::vector<double> coords, const InbetweenCache& cache) {
+StepsPlan planInbetweenExtreme(const Model& m, std::string id, std::vector<double> coords, const ExpressionCache& cache) {
   if (m.extremes.empty()) return refuse("the model has no extremes to in-between: create one first");
   if (std::string err = normaliseCoords(m, coords); !err.empty()) return refuse(err);
   if (extremeAt(m, coords, {})) return refuse("an extreme already sits at these coordinates");

@@ -1,7 +1,7 @@
 #pragma once
 // Extremes of a model: create (copy of the nearest, or the in-between there), move, delete.
 #include "core/commands/edit_plan.hpp"
-#include "core/model/inbetween_cache.hpp"
+#include "core/face/expression_cache.hpp"
 
 namespace ink {
 
@@ -19,11 +19,12 @@ std::string normaliseCoords(const Model& m, std::vector<double>& coords);
 /// the model has none. Refused when an extreme already sits at `coords`.
 StepsPlan planCreateExtreme(const Model& m, std::string id, std::vector<double> coords);
 /// A new extreme `id` at `coords` drawn as the in-between there looks (dissertation 3.4: editing
-/// an in-between makes it an extreme): InbetweenCache::evaluateExtreme of `cache`, which the
+/// an in-between makes it an extreme): ExpressionCache::evaluateExtreme of `cache` (emotion
+/// channels mixed as they are shown), which the
 /// caller built from `m` as it is now (every curve, same ids and segment structure across the
 /// extremes, so in-betweening goes on). Refused like planCreateExtreme, and for a model without
 /// extremes (there is nothing to in-between).
-StepsPlan planInbetweenExtreme(const Model& m, std::string id, std::vector<double> coords, const InbetweenCache& cache);
+StepsPlan planInbetweenExtreme(const Model& m, std::string id, std::vector<double> coords, const ExpressionCache& cache);
 /// Refused when another extreme sits at `coords`.
 StepsPlan planMoveExtreme(const Model& m, const std::string& extremeId, std::vector<double> coords);
 /// Refused for the last extreme.

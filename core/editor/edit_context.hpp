@@ -10,7 +10,7 @@
 #include "core/editor/editor.hpp"
 #include "core/group/pick_ops.hpp"
 #include "core/editor/stroke_extents.hpp"
-#include "core/model/inbetween_cache.hpp"
+#include "core/face/expression_cache.hpp"
 
 namespace ink {
 
@@ -62,7 +62,7 @@ struct EditContext {
 
   // The in-between drawn on (see InbetweenDraft); the target is its ref while it is drawn on.
   std::optional<InbetweenDraft> draft;
-  InbetweenCache draftCache;  // of draftCacheModel at draftCacheRevision
+  ExpressionCache draftCache;  // of draftCacheModel at draftCacheRevision
   std::string draftCacheModel;
   std::uint64_t draftCacheRevision = 0;
   std::string madeExtreme;    // the extreme the last edit made of an in-between, until taken

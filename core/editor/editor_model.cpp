@@ -32,7 +32,7 @@ bool Editor::setTarget(const DrawingRef& ref) {
 
 namespace {
 /// The model's in-between cache as the document is now (built again after any change).
-const InbetweenCache& draftCache(EditContext& ctx, const DocumentModel& m) {
+const ExpressionCache& draftCache(EditContext& ctx, const DocumentModel& m) {
   if (ctx.draftCacheModel != m.id || ctx.draftCacheRevision != ctx.history.revision()) {
     ctx.draftCache.build(m);
     ctx.draftCacheModel = m.id;

@@ -16,7 +16,7 @@
 #include "core/doc/document_model.hpp"
 #include "core/frame/evaluated_frame.hpp"
 #include "core/group/group_turns.hpp"
-#include "core/model/inbetween_cache.hpp"
+#include "core/face/expression_cache.hpp"
 #include "core/rig/rigged_model.hpp"
 #include "core/tree/tree_drawing.hpp"
 #include "core/tree/tree_repository.hpp"
@@ -57,7 +57,7 @@ class FrameEvaluator {
   struct ModelEntry {
     std::vector<Channel> channels;
     std::vector<PointGroup> groups;  // the hierarchy every instance of the model turns
-    InbetweenCache cache;
+    ExpressionCache cache;  // level 1 with the facial emotion channels (core/face)
     RiggedModel rig;  // used when the model has bones
     bool rigged = false;
     bool tree = false;  // a tree model: drawn by its TreeEntry

@@ -26,7 +26,7 @@ void FrameEvaluator::setTrees(const std::vector<DocumentModel>& models) {
     if (m.treeRole == TreeRole::None) continue;
     const ModelEntry& e = *models_[modelIndex_.at(m.id)];
     const bool branch = m.treeRole == TreeRole::Branch;
-    (branch ? repository_.branches : repository_.foliage).push_back(treeElement(m, e.cache, branch));
+    (branch ? repository_.branches : repository_.foliage).push_back(treeElement(m, e.cache.base(), branch));
   }
   for (auto it = trees_.begin(); it != trees_.end();)
     it = treeIds.count(it->first) ? std::next(it) : trees_.erase(it);

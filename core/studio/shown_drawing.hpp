@@ -13,7 +13,7 @@
 #include "core/frame/frame_evaluator.hpp"
 #include "core/doc/document.hpp"
 #include "core/doc/history.hpp"
-#include "core/model/inbetween_cache.hpp"
+#include "core/face/expression_cache.hpp"
 #include "core/render/drawing_view.hpp"
 #include "core/studio/playhead.hpp"
 #include "core/studio/shown.hpp"
@@ -79,7 +79,7 @@ class ShownDrawing {
   std::uint64_t revision_ = 0;
   double evaluateMs_ = 0;
 
-  InbetweenCache inbetweens_;
+  ExpressionCache inbetweens_;
   std::string inbetweenModel_;
   std::uint64_t inbetweenRevision_ = 0;
   bool haveInbetweens_ = false;
