@@ -10,11 +10,9 @@
 //   changes.
 // - faces-boy (fig. 6.5): eyes, pupils, eyebrows, nose, mouth; happy, troubled, surprised; one
 //   hint at Y = 45; he turns to it, laughing, then worried, then astonished.
-// - faces-mixed (fig. 6.2d): both, side by side, at the front: each takes on a mixed expression
-//   through an emotion group of the model, keyed as applying the group with an amount makes it.
-import { writeFileSync } from 'node:fs';
-
-import { loadCore, root } from '../test/support/load_core.mjs';
+// - faces-mixed (fig. 6.2d): both, side by side: each takes on a mixed expression through an
+//   emotion group of its model, keyed by the studio's Apply with an amount; the boy turns to her.
+import { loadCore } from '../test/support/load_core.mjs';
 import { BOY_PARTS, boyCurves, GIRL_PARTS, girlCurves } from './face_drawing.mjs';
 import { CHANNELS, drawStrokes, keys, modelProject, write } from './model_drawing.mjs';
 
@@ -73,66 +71,29 @@ const boy = (centre, scale = 1) => faceModel({
   hints: [45],
 });
 
-/// Format 9 (a channel's `parts`, a model's `emotionGroups`) is face-blend's to read: until the
-/// core reads it, each project is opened without those fields (a format 8 project: the same
-/// channels and extremes), keyed, saved, and given them back.
-const format9Fields = (model) => ({ parts: Object.fromEntries(model.channels.filter((c) => c.parts).map((c) => [c.id, c.parts])), groups: model.emotionGroups });
-function asFormat8(model) {
-  const { emotionGroups, ...rest } = model;
-  void emotionGroups;
-  return { ...rest, channels: model.channels.map(({ parts, ...c }) => (void parts, c)) };
-}
-let readsFormat9 = null;
-/// Opens `models` as a project (an instance of each), returns the instance ids.
+/// Opens `models` as a project (an instance of each), returns the instance ids. The models carry
+/// format 9's fields (a channel's `parts`, a model's `emotionGroups`), so the skeleton project is
+/// given that version.
 function openProject(name, models, frameCount) {
-  if (readsFormat9 === null) readsFormat9 = core.loadProject(JSON.stringify({ ...modelProject('probe', [models[0]]), version: 9 })).ok;
-  const project = modelProject(name, readsFormat9 ? models : models.map(asFormat8), frameCount);
-  need(core.loadProject(JSON.stringify({ ...project, ...(readsFormat9 ? { version: 9 } : {}) })), name);
+  need(core.loadProject(JSON.stringify({ ...modelProject(name, models, frameCount), version: 9 })), name);
   need(core.setOutput(1280, 720, 'paper', false), 'output');
   return models.map((m) => need(core.addInstance(m.id), `instance of ${m.id}`));
 }
 
-/// The studio's generator, run on each model once it is in the build (face-generate); until
-/// then the examples hold the drawn versions and hints, and Models -> Generate expressions makes
-/// the rest (docs/faces.md, "The examples").
+/// Models -> Generate expressions (robust) on each model: every version of its drawn ones at
+/// every hint, marked generated.
 function generate(modelIds) {
-  const call = core.generateExpressions;
-  if (typeof call !== 'function' || !readsFormat9) {
-    console.log('  (no generator in this build: generated versions left to Models -> Generate expressions)');
-    return;
+  for (const m of modelIds) {
+    const report = need(core.generateExpressions(m, 'robust'), `generate ${m}`);
+    if (report.problems.length) throw new Error(`generate ${m}: ${report.problems.join('; ')}`);
+    console.log(`  ${m}: ${report.message}`);
   }
-  for (const m of modelIds) console.log(`  generated for ${m}: ${JSON.stringify(need(call.call(core, m, 'robust'), `generate ${m}`))}`);
 }
 
-/// Applies an emotion group on `instance` at `frame` with `amount` %: the studio's Apply where the
-/// core has it (face-groups), else the keys it makes: every member at its degree x amount / 100
-/// (the model's other emotion channels left as they are).
+/// Models -> Emotion groups -> Apply on `instance` at `frame` with the amount at `amount` %.
 function applyGroup(instance, group, frame, amount) {
-  if (readsFormat9 && typeof core.applyEmotionGroup === 'function') {
-    core.goToFrame(frame);
-    need(core.applyEmotionGroup(instance, group.id, amount), `apply ${group.name}`);
-    return;
-  }
-  for (const m of group.members) keys(core, instance, `channel:${m.channel}`, [[frame, (m.degree * amount) / 100]]);
-}
-
-/// Saves the open project; without a format 9 reader, puts the format 9 fields back (channel
-/// parts, emotion groups) and writes it as the studio will save it, unchecked by the core.
-function save(name, models, note) {
-  if (readsFormat9) { write(core, name, note); return; }
-  const fields = new Map(models.map((m) => [m.id, format9Fields(m)]));
-  const project = JSON.parse(core.saveProject());
-  project.name = name;
-  project.version = 9;
-  for (const m of project.models) {
-    const f = fields.get(m.id);
-    for (const c of m.channels) if (f.parts[c.id]) c.parts = f.parts[c.id];
-    if (f.groups) m.emotionGroups = f.groups;
-  }
-  const text = JSON.stringify(project);
-  writeFileSync(`${root}public/examples/${name}.inkbetween.json`, `${text}\n`);
-  console.log(`wrote ${name}: ${text.length} bytes, ${project.models.map((m) => `${m.name}: ${m.extremes.length} extremes`).join(', ')} ` +
-    `(format 9 fields added by this tool: the core here reads format 8) ${note}`);
+  core.goToFrame(frame);
+  need(core.applyEmotionGroup(instance, group.id, amount), `apply ${group.name} at ${frame}`);
 }
 
 // Fig. 6.4: the girl turns from the front to profile; she laughs at the front, grows troubled
@@ -145,7 +106,7 @@ function save(name, models, note) {
   keys(core, inst, 'channel:laughing', [[0, 0], [8, 40], [16, 100, 'hold'], [26, 100], [40, 0]]);
   keys(core, inst, 'channel:troubled', [[0, 0, 'hold'], [28, 0], [44, 100, 'hold'], [52, 100], [60, 0]]);
   keys(core, inst, 'channel:surprised', [[0, 0, 'hold'], [54, 0], [62, 100, 'hold'], [74, 100], [83, 30]]);
-  save('faces-girl', [model], '(laughing, troubled, surprised; turning to profile)');
+  write(core, 'faces-girl', '(laughing, troubled, surprised; turning to profile)');
 }
 
 // Fig. 6.5: the boy, one hint at three-quarter view: he laughs, turns to it, worries, is astonished.
@@ -157,7 +118,7 @@ function save(name, models, note) {
   keys(core, inst, 'channel:happy', [[0, 0], [10, 100, 'hold'], [22, 100], [36, 0]]);
   keys(core, inst, 'channel:troubled', [[0, 0, 'hold'], [30, 0], [42, 100, 'hold'], [50, 100], [56, 0]]);
   keys(core, inst, 'channel:surprised', [[0, 0, 'hold'], [52, 0], [60, 100, 'hold'], [71, 100]]);
-  save('faces-boy', [model], '(happy, troubled, surprised; turning to three-quarter view)');
+  write(core, 'faces-boy', '(happy, troubled, surprised; turning to three-quarter view)');
 }
 
 // Fig. 6.2d: mixed emotions from emotion groups. The girl's "bittersweet" (half laughing, half
@@ -172,5 +133,5 @@ function save(name, models, note) {
   for (const [f, amount] of [[8, 0], [28, 100]]) applyGroup(gi, g.emotionGroups[0], f, amount);
   for (const [f, amount] of [[20, 0], [24, 100], [44, 100], [56, 50]]) applyGroup(bi, b.emotionGroups[0], f, amount);
   keys(core, bi, 'yaw', [[0, 0, 'hold'], [44, 0], [60, 45, 'hold']]);
-  save('faces-mixed', [b, g], '(emotion groups: bittersweet, cheeky)');
+  write(core, 'faces-mixed', '(emotion groups: bittersweet, cheeky)');
 }
