@@ -23,7 +23,7 @@ const BOY = {
 };
 const FACE_EXAMPLES = { 'faces-girl': { girl: GIRL }, 'faces-boy': { boy: BOY }, 'faces-mixed': { boy: BOY, girl: GIRL } };
 /// Curves of the faces that are not features: kept out of the "inside the head" check.
-const NOT_FEATURES = /-(head|hair|neck|shoulders|ear-left|ear-right|lash-left|lash-right)$/;
+const NOT_FEATURES = /-(head|hair|hair-back|neck|shoulders|ear-left|ear-right|lash-left|lash-right)$/;
 
 const fileOf = (name) => JSON.parse(readFileSync(path(name), 'utf8'));
 const emotionChannels = (model) => model.channels.filter((c) => c.parts?.length);

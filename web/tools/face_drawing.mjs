@@ -113,7 +113,8 @@ const GIRL = {
   ],
   hairCap: { c: [0, -40, 12], r: [110, 114, 114] },
   fall: { c: [0, 70, 40], r: [104, 122, 62] },  // the hair falling behind, to the shoulders
-  isHair: ([x, y, z]) => y < -52 + 0.0045 * x * x || Math.abs(x) > 86 || z > -20,
+  // Over the head: a fringe low on the forehead, the hairline sloping down behind to the nape.
+  isHair: ([x, y, z]) => y < -52 + 0.0045 * x * x + 1.1 * Math.max(0, z + 10),
   skinColour: '#f8dcc6', hairColour: '#c4562b', hairInk: '#5e2312', neck: { r: [36, 40], y: [40, 190] },
   shoulders: { c: [0, 330, 20], r: [175, 150, 90], colour: '#5f8f6a', ink: '#24402c' },
   eyes: { x: 40, y: -6, z: -62 }, mouth: { y: 62, z: -76 }, features: GIRL_FEATURES, iris: '#3f6f3a', lashes: true,
@@ -133,15 +134,17 @@ const BOY = {
   eyes: { x: 38, y: -8, z: -64 }, nose: { y: 26, z: -90 }, mouth: { y: 62, z: -78 }, features: BOY_FEATURES, iris: '#2a1d16',
 };
 
-/// The hair seen at `yaw`: where the cap's hair or the fall of hair is met before the skin.
+/// The hair over the head seen at `yaw`: where the cap's hair is met before the skin. (A fall of
+/// hair hangs behind the head as a curve of its own: one shape of hair over the face and down the
+/// sides would change its outline too much between views for the in-betweens to follow.)
 function hairOutline(who, yaw) {
   const occluders = [...who.skin, { c: [0, 120, 0], r: [who.neck.r[0], 80, who.neck.r[1]] }];
   const field = ([X, Y]) => {
-    const hair = Math.min(entry(yaw, X, Y, who.hairCap, who.isHair), who.fall ? entry(yaw, X, Y, who.fall) : Infinity);
+    const hair = entry(yaw, X, Y, who.hairCap, who.isHair);
     if (hair === Infinity) return 0.5;
     return hair < Math.min(...occluders.map((m) => entry(yaw, X, Y, m))) ? -0.5 : 0.5;
   };
-  const loop = outline(field, [-150, -170, 150, who.fall ? 200 : 80], 1.5);
+  const loop = outline(field, [-150, -170, 150, 120], 1.5);
   const w = 3;  // a pen line over the grid's steps
   const smooth = loop.map((_, i) => [0, 1].map((k) => {
     let s = 0;
@@ -186,6 +189,11 @@ function faceCurves(who, yaw, emotion, centre, scale) {
   add('neck', neckOutline(who.neck, v), { closed: true, fill: who.skinColour, width: 3.5, depth: 300 });
   add('head', startAt(outline(field, [-170, -170, 170, 150], 1.5), flat([[0, 130, -40]])[0], { spacing: 3 }), { closed: true, fill: who.skinColour, width: 4, depth: 200 });
   add('hair', hairOutline(who, yaw), { closed: true, colour: who.hairInk, fill: who.hairColour, width: 3.5, depth: 100 });
+  if (who.fall) {
+    // The fall of hair behind the head and neck: the silhouette of the cap and the fall together.
+    const fall = unionField([who.hairCap, who.fall].map((m) => hull(flat(ellipsoid(m.c, m.r, 32)))), 20);
+    add('hair-back', startAt(outline(fall, [-170, -190, 170, 220], 2), [0, -200], { spacing: 3 }), { closed: true, colour: who.hairInk, fill: who.hairColour, width: 3.5, depth: 350 });
+  }
   if (who.ears) {
     for (const side of [-1, 1]) {
       const e = who.ears, n = [side, 0, 0.2];
