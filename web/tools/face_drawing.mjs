@@ -6,31 +6,13 @@
 // minimum), kept inside the outline. The features have one design per emotion, drawn at the
 // front only: the other viewpoints get the neutral design (the animator's hint), and the studio
 // generates the rest. Model px: x right, y down, z away from the viewer at rest.
-import { ellipsoid, hull, outline, startAt, unionField } from './silhouette.mjs';
-import { rad, view } from './model_drawing.mjs';
+import { ellipsoid, hull, keepInside, outline, rayEntry, startAt, unionField } from './silhouette.mjs';
+import { view } from './model_drawing.mjs';
 
 export const EMOTIONS = ['neutral', 'smiling', 'laughing', 'troubled', 'surprised'];
 const INK = '#33231c';
 const PICTURE_BOTTOM = 717;  // picture px: just inside the camera's 720 px high frame
 
-/// Where an orthographic ray through picture point (X, Y) (about the head's centre), seen at
-/// `yaw`, enters an ellipsoid {c, r}: the depth along the view axis (Infinity if it misses);
-/// with `inside`, the first point of the ellipsoid on the ray that passes that test (1 px steps).
-function entry(yaw, X, Y, { c, r }, inside) {
-  const cy = Math.cos(rad(yaw)), sy = Math.sin(rad(yaw));
-  const o = [X * cy, Y, -X * sy], d = [sy, 0, cy];
-  let A = 0, B = 0, C = -1;
-  for (let k = 0; k < 3; k++) {
-    const u = (o[k] - c[k]) / r[k], w = d[k] / r[k];
-    A += w * w; B += 2 * u * w; C += u * u;
-  }
-  const disc = B * B - 4 * A * C;
-  if (disc < 0) return Infinity;
-  const t0 = (-B - Math.sqrt(disc)) / (2 * A), t1 = (-B + Math.sqrt(disc)) / (2 * A);
-  if (!inside) return t0;
-  for (let t = t0; t <= t1; t += 1) if (inside(o.map((v, k) => v + t * d[k]))) return t;
-  return Infinity;
-}
 
 /// A ring of `n` points around an ellipse (centre [x, y], half-axes [rx, ry]), from the top, clockwise on screen.
 const ellipse = ([x, y], [rx, ry], n = 24) => Array.from({ length: n }, (_, i) => {
@@ -38,21 +20,6 @@ const ellipse = ([x, y], [rx, ry], n = 24) => Array.from({ length: n }, (_, i) =
   return [x + rx * Math.sin(a), y - ry * Math.cos(a)];
 });
 
-/// Pulls points that lie outside the outline (or within `margin` of it) just inside it, as a
-/// feature on the far side of the face is drawn against the contour, not past it.
-function keepInside(points, field, margin) {
-  return points.map((p) => {
-    let q = [p[0], p[1]];
-    for (let k = 0; k < 6; k++) {
-      const d = field(q);
-      if (d <= -margin) break;
-      const gx = field([q[0] + 0.5, q[1]]) - field([q[0] - 0.5, q[1]]), gy = field([q[0], q[1] + 0.5]) - field([q[0], q[1] - 0.5]);
-      const g = Math.hypot(gx, gy) || 1;
-      q = [q[0] - ((d + margin) * gx) / g, q[1] - ((d + margin) * gy) / g];
-    }
-    return q;
-  });
-}
 
 // ---- Feature designs (front view, px about the feature's anchor; for an eye or brow, u runs
 // from the nose outwards) ----
@@ -140,9 +107,9 @@ const BOY = {
 function hairOutline(who, yaw) {
   const occluders = [...who.skin, { c: [0, 120, 0], r: [who.neck.r[0], 80, who.neck.r[1]] }];
   const field = ([X, Y]) => {
-    const hair = entry(yaw, X, Y, who.hairCap, who.isHair);
+    const hair = rayEntry(yaw, X, Y, who.hairCap, who.isHair);
     if (hair === Infinity) return 0.5;
-    return hair < Math.min(...occluders.map((m) => entry(yaw, X, Y, m))) ? -0.5 : 0.5;
+    return hair < Math.min(...occluders.map((m) => rayEntry(yaw, X, Y, m))) ? -0.5 : 0.5;
   };
   const loop = outline(field, [-150, -170, 150, 120], 1.5);
   const w = 3;  // a pen line over the grid's steps

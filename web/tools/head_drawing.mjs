@@ -4,7 +4,7 @@
 // in profile, the back of the skull grows); the hair is the part of a cap that is seen in front
 // of the skin; eyes, brows, mouth and ears are curves on the head's surface, hidden where they
 // turn away, kept inside the outline. Model px: x right, y down, z away from the viewer at rest.
-import { ellipsoid, hull, outline, startAt, unionField } from './silhouette.mjs';
+import { ellipsoid, hull, keepInside, outline, rayEntry, startAt, unionField } from './silhouette.mjs';
 import { facing, rad, view } from './model_drawing.mjs';
 
 export const CENTRE = [640, 318];
@@ -32,31 +32,13 @@ const ring = (y, c, [rx, rz], n = 24) => Array.from({ length: n }, (_, i) => {
   return [c[0] + rx * Math.cos(a), y, c[1] + rz * Math.sin(a)];
 });
 
-/// Where an orthographic ray through picture point (X, Y) (relative to CENTRE), turned by
-/// `yaw`, enters an ellipsoid, as the depth t along the view axis (Infinity if it misses); with
-/// `inside`, where it first meets a point of it that passes that test (1 px steps).
-function entry(yaw, X, Y, { c, r }, inside) {
-  const cy = Math.cos(rad(yaw)), sy = Math.sin(rad(yaw));
-  const o = [X * cy, Y, -X * sy], d = [sy, 0, cy];  // model point on the ray: o + t d
-  let A = 0, B = 0, C = -1;
-  for (let k = 0; k < 3; k++) {
-    const u = (o[k] - c[k]) / r[k], w = d[k] / r[k];
-    A += w * w; B += 2 * u * w; C += u * u;
-  }
-  const disc = B * B - 4 * A * C;
-  if (disc < 0) return Infinity;
-  const t0 = (-B - Math.sqrt(disc)) / (2 * A), t1 = (-B + Math.sqrt(disc)) / (2 * A);
-  if (!inside) return t0;
-  for (let t = t0; t <= t1; t += 1) if (inside(o.map((v, k) => v + t * d[k]))) return t;
-  return Infinity;
-}
 
 /// The hair seen at `yaw`: the cap's region in front of every skin mass, traced and smoothed.
 function hairOutline(yaw) {
   const field = ([X, Y]) => {
-    const hair = entry(yaw, X, Y, HAIR_CAP, isHair);
+    const hair = rayEntry(yaw, X, Y, HAIR_CAP, isHair);
     if (hair === Infinity) return 0.5;
-    const skin = Math.min(...SKIN_MASSES.map((m) => entry(yaw, X, Y, m)));
+    const skin = Math.min(...SKIN_MASSES.map((m) => rayEntry(yaw, X, Y, m)));
     return hair < skin ? -0.5 : 0.5;
   };
   const loop = outline(field, [-140, -185, 140, 90], 1);
@@ -91,21 +73,6 @@ function clipConvex(poly, clip) {
   return out;
 }
 
-/// Pulls points that lie outside the outline (or within `margin` of it) just inside it, as a
-/// feature on the far side of the face is drawn against the contour, not past it.
-function keepInside(points, field, margin = 4) {
-  return points.map((p) => {
-    let q = [p[0], p[1]];
-    for (let k = 0; k < 6; k++) {
-      const d = field(q);
-      if (d <= -margin) break;
-      const gx = (field([q[0] + 0.5, q[1]]) - field([q[0] - 0.5, q[1]])), gy = (field([q[0], q[1] + 0.5]) - field([q[0], q[1] - 0.5]));
-      const g = Math.hypot(gx, gy) || 1;
-      q = [q[0] - ((d + margin) * gx) / g, q[1] - ((d + margin) * gy) / g];
-    }
-    return q;
-  });
-}
 
 /// A point on an eyeball (centre e, radius r) in the direction of horizontal angle a (0 ahead,
 /// + towards the side `s`) and vertical angle b (+ up).

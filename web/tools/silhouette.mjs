@@ -3,6 +3,7 @@
 // convex hulls; the union's outline, with the joins between pieces rounded a little (as a
 // draughtsman blends a jaw into a skull), is traced from a signed distance field by marching
 // squares. Points are [x, y] picture px.
+import { rad } from './model_drawing.mjs';
 
 /// Convex hull of 2D points (monotone chain), counter-clockwise with y up (clockwise on screen).
 export function hull(points) {
@@ -125,4 +126,39 @@ export function ellipsoid(c, [rx, ry, rz], n = 28) {
     }
   }
   return out;
+}
+
+/// Where an orthographic ray through picture point (X, Y) (relative to CENTRE), turned by
+/// `yaw`, enters an ellipsoid, as the depth t along the view axis (Infinity if it misses); with
+/// `inside`, where it first meets a point of it that passes that test (1 px steps).
+export function rayEntry(yaw, X, Y, { c, r }, inside) {
+  const cy = Math.cos(rad(yaw)), sy = Math.sin(rad(yaw));
+  const o = [X * cy, Y, -X * sy], d = [sy, 0, cy];  // model point on the ray: o + t d
+  let A = 0, B = 0, C = -1;
+  for (let k = 0; k < 3; k++) {
+    const u = (o[k] - c[k]) / r[k], w = d[k] / r[k];
+    A += w * w; B += 2 * u * w; C += u * u;
+  }
+  const disc = B * B - 4 * A * C;
+  if (disc < 0) return Infinity;
+  const t0 = (-B - Math.sqrt(disc)) / (2 * A), t1 = (-B + Math.sqrt(disc)) / (2 * A);
+  if (!inside) return t0;
+  for (let t = t0; t <= t1; t += 1) if (inside(o.map((v, k) => v + t * d[k]))) return t;
+  return Infinity;
+}
+
+/// Pulls points that lie outside the outline (or within `margin` of it) just inside it, as a
+/// feature on the far side of the face is drawn against the contour, not past it.
+export function keepInside(points, field, margin = 4) {
+  return points.map((p) => {
+    let q = [p[0], p[1]];
+    for (let k = 0; k < 6; k++) {
+      const d = field(q);
+      if (d <= -margin) break;
+      const gx = (field([q[0] + 0.5, q[1]]) - field([q[0] - 0.5, q[1]])), gy = (field([q[0], q[1] + 0.5]) - field([q[0], q[1] - 0.5]));
+      const g = Math.hypot(gx, gy) || 1;
+      q = [q[0] - ((d + margin) * gx) / g, q[1] - ((d + margin) * gy) / g];
+    }
+    return q;
+  });
 }
