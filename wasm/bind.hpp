@@ -24,5 +24,6 @@ void bindExport(StudioClass& c);    // bind_export.cpp
 void bindAutosave(StudioClass& c);  // bind_autosave.cpp
 void bindTrees(StudioClass& c);     // bind_trees.cpp
 void bindFacesGenerate(StudioClass& c);  // bind_faces_generate.cpp
+void bindFacesGroups(StudioClass& c);  // bind_faces_groups.cpp
 
 }  // namespace ink

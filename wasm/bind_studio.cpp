@@ -17,4 +17,5 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
   bindAutosave(c);
   bindTrees(c);
   bindFacesGenerate(c);
+  bindFacesGroups(c);
 }

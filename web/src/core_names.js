@@ -48,6 +48,8 @@ export const STUDIO_METHODS = Object.freeze([
   'treePresets', 'addTree', 'treeInfo', 'setTreeRules', 'setTreeSettings', 'newTreeSeed', 'setTreeRole', 'treeRole',
   // Faces: expressions for new viewpoints (wasm/bind_faces_generate.cpp)
   'generateExpressions',
+  // Faces: emotion groups (wasm/bind_faces_groups.cpp)
+  'emotionGroups', 'newEmotionGroup', 'renameEmotionGroup', 'deleteEmotionGroup', 'applyEmotionGroup',
 ]);
 
 /// Module-level names the page and the tests rely on (besides the Studio class).

@@ -23,7 +23,7 @@ const BOY = {
 };
 const FACE_EXAMPLES = { 'faces-girl': { girl: GIRL }, 'faces-boy': { boy: BOY }, 'faces-mixed': { boy: BOY, girl: GIRL } };
 /// Curves of the faces that are not features: kept out of the "inside the head" check.
-const NOT_FEATURES = /-(head|hair|neck|shoulders|ear-left|ear-right|lash-left|lash-right)$/;
+const NOT_FEATURES = /-(head|hair|hair-back|neck|shoulders|ear-left|ear-right|lash-left|lash-right)$/;
 
 const fileOf = (name) => JSON.parse(readFileSync(path(name), 'utf8'));
 const emotionChannels = (model) => model.channels.filter((c) => c.parts?.length);
@@ -191,6 +191,9 @@ test('faces-girl: her expressions change only her features; the turn changes her
 
 test("faces-mixed: the group's keys mix two emotions on the girl's mouth", () => {
   ok(core.loadProject(readFileSync(path('faces-mixed'), 'utf8')));
+  // The groups as the studio reads them from the file.
+  const groups = ok(core.emotionGroups('girl'));
+  assert.deepEqual(groups.map((g) => [g.name, g.members.map((m) => [m.channelId, m.degree])]), [['bittersweet', [['laughing', 50], ['troubled', 50]]]]);
   const girl = core.sceneInfo().instances.find((i) => i.modelId === 'girl').id;
   core.goToFrame(40);
   assert.equal(ok(core.propertyValue(girl, 'channel:laughing')), 50);

@@ -6,31 +6,13 @@
 // minimum), kept inside the outline. The features have one design per emotion, drawn at the
 // front only: the other viewpoints get the neutral design (the animator's hint), and the studio
 // generates the rest. Model px: x right, y down, z away from the viewer at rest.
-import { ellipsoid, hull, outline, startAt, unionField } from './silhouette.mjs';
-import { rad, view } from './model_drawing.mjs';
+import { ellipsoid, hull, keepInside, outline, rayEntry, startAt, unionField } from './silhouette.mjs';
+import { view } from './model_drawing.mjs';
 
 export const EMOTIONS = ['neutral', 'smiling', 'laughing', 'troubled', 'surprised'];
 const INK = '#33231c';
 const PICTURE_BOTTOM = 717;  // picture px: just inside the camera's 720 px high frame
 
-/// Where an orthographic ray through picture point (X, Y) (about the head's centre), seen at
-/// `yaw`, enters an ellipsoid {c, r}: the depth along the view axis (Infinity if it misses);
-/// with `inside`, the first point of the ellipsoid on the ray that passes that test (1 px steps).
-function entry(yaw, X, Y, { c, r }, inside) {
-  const cy = Math.cos(rad(yaw)), sy = Math.sin(rad(yaw));
-  const o = [X * cy, Y, -X * sy], d = [sy, 0, cy];
-  let A = 0, B = 0, C = -1;
-  for (let k = 0; k < 3; k++) {
-    const u = (o[k] - c[k]) / r[k], w = d[k] / r[k];
-    A += w * w; B += 2 * u * w; C += u * u;
-  }
-  const disc = B * B - 4 * A * C;
-  if (disc < 0) return Infinity;
-  const t0 = (-B - Math.sqrt(disc)) / (2 * A), t1 = (-B + Math.sqrt(disc)) / (2 * A);
-  if (!inside) return t0;
-  for (let t = t0; t <= t1; t += 1) if (inside(o.map((v, k) => v + t * d[k]))) return t;
-  return Infinity;
-}
 
 /// A ring of `n` points around an ellipse (centre [x, y], half-axes [rx, ry]), from the top, clockwise on screen.
 const ellipse = ([x, y], [rx, ry], n = 24) => Array.from({ length: n }, (_, i) => {
@@ -38,21 +20,6 @@ const ellipse = ([x, y], [rx, ry], n = 24) => Array.from({ length: n }, (_, i) =
   return [x + rx * Math.sin(a), y - ry * Math.cos(a)];
 });
 
-/// Pulls points that lie outside the outline (or within `margin` of it) just inside it, as a
-/// feature on the far side of the face is drawn against the contour, not past it.
-function keepInside(points, field, margin) {
-  return points.map((p) => {
-    let q = [p[0], p[1]];
-    for (let k = 0; k < 6; k++) {
-      const d = field(q);
-      if (d <= -margin) break;
-      const gx = field([q[0] + 0.5, q[1]]) - field([q[0] - 0.5, q[1]]), gy = field([q[0], q[1] + 0.5]) - field([q[0], q[1] - 0.5]);
-      const g = Math.hypot(gx, gy) || 1;
-      q = [q[0] - ((d + margin) * gx) / g, q[1] - ((d + margin) * gy) / g];
-    }
-    return q;
-  });
-}
 
 // ---- Feature designs (front view, px about the feature's anchor; for an eye or brow, u runs
 // from the nose outwards) ----
@@ -113,7 +80,8 @@ const GIRL = {
   ],
   hairCap: { c: [0, -40, 12], r: [110, 114, 114] },
   fall: { c: [0, 70, 40], r: [104, 122, 62] },  // the hair falling behind, to the shoulders
-  isHair: ([x, y, z]) => y < -52 + 0.0045 * x * x || Math.abs(x) > 86 || z > -20,
+  // Over the head: a fringe low on the forehead, the hairline sloping down behind to the nape.
+  isHair: ([x, y, z]) => y < -52 + 0.0045 * x * x + 1.1 * Math.max(0, z + 10),
   skinColour: '#f8dcc6', hairColour: '#c4562b', hairInk: '#5e2312', neck: { r: [36, 40], y: [40, 190] },
   shoulders: { c: [0, 330, 20], r: [175, 150, 90], colour: '#5f8f6a', ink: '#24402c' },
   eyes: { x: 40, y: -6, z: -62 }, mouth: { y: 62, z: -76 }, features: GIRL_FEATURES, iris: '#3f6f3a', lashes: true,
@@ -133,15 +101,17 @@ const BOY = {
   eyes: { x: 38, y: -8, z: -64 }, nose: { y: 26, z: -90 }, mouth: { y: 62, z: -78 }, features: BOY_FEATURES, iris: '#2a1d16',
 };
 
-/// The hair seen at `yaw`: where the cap's hair or the fall of hair is met before the skin.
+/// The hair over the head seen at `yaw`: where the cap's hair is met before the skin. (A fall of
+/// hair hangs behind the head as a curve of its own: one shape of hair over the face and down the
+/// sides would change its outline too much between views for the in-betweens to follow.)
 function hairOutline(who, yaw) {
   const occluders = [...who.skin, { c: [0, 120, 0], r: [who.neck.r[0], 80, who.neck.r[1]] }];
   const field = ([X, Y]) => {
-    const hair = Math.min(entry(yaw, X, Y, who.hairCap, who.isHair), who.fall ? entry(yaw, X, Y, who.fall) : Infinity);
+    const hair = rayEntry(yaw, X, Y, who.hairCap, who.isHair);
     if (hair === Infinity) return 0.5;
-    return hair < Math.min(...occluders.map((m) => entry(yaw, X, Y, m))) ? -0.5 : 0.5;
+    return hair < Math.min(...occluders.map((m) => rayEntry(yaw, X, Y, m))) ? -0.5 : 0.5;
   };
-  const loop = outline(field, [-150, -170, 150, who.fall ? 200 : 80], 1.5);
+  const loop = outline(field, [-150, -170, 150, 120], 1.5);
   const w = 3;  // a pen line over the grid's steps
   const smooth = loop.map((_, i) => [0, 1].map((k) => {
     let s = 0;
@@ -186,6 +156,11 @@ function faceCurves(who, yaw, emotion, centre, scale) {
   add('neck', neckOutline(who.neck, v), { closed: true, fill: who.skinColour, width: 3.5, depth: 300 });
   add('head', startAt(outline(field, [-170, -170, 170, 150], 1.5), flat([[0, 130, -40]])[0], { spacing: 3 }), { closed: true, fill: who.skinColour, width: 4, depth: 200 });
   add('hair', hairOutline(who, yaw), { closed: true, colour: who.hairInk, fill: who.hairColour, width: 3.5, depth: 100 });
+  if (who.fall) {
+    // The fall of hair behind the head and neck: the silhouette of the cap and the fall together.
+    const fall = unionField([who.hairCap, who.fall].map((m) => hull(flat(ellipsoid(m.c, m.r, 32)))), 20);
+    add('hair-back', startAt(outline(fall, [-170, -190, 170, 220], 2), [0, -200], { spacing: 3 }), { closed: true, colour: who.hairInk, fill: who.hairColour, width: 3.5, depth: 350 });
+  }
   if (who.ears) {
     for (const side of [-1, 1]) {
       const e = who.ears, n = [side, 0, 0.2];
