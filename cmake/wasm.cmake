@@ -68,6 +68,7 @@ ink_compile_cold(
   ${CMAKE_SOURCE_DIR}/core/studio/studio_models.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_skeleton.cpp
   ${CMAKE_SOURCE_DIR}/core/studio/studio_groups.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_brushes.cpp
   ${CMAKE_SOURCE_DIR}/core/studio/studio_trees.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_motion_paths.cpp
+  ${CMAKE_SOURCE_DIR}/core/studio/studio_faces_blend.cpp
   ${CMAKE_SOURCE_DIR}/core/studio/studio_export_vector.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_output.cpp
   ${CMAKE_SOURCE_DIR}/core/studio/brush_settings.cpp ${CMAKE_SOURCE_DIR}/core/studio/colour_pick.cpp)
 # The editor's commands that plan and commit one edit (models, skeletons, brush tips): the plans

@@ -23,5 +23,6 @@ void bindSkeleton(StudioClass& c);  // bind_skeleton.cpp
 void bindExport(StudioClass& c);    // bind_export.cpp
 void bindAutosave(StudioClass& c);  // bind_autosave.cpp
 void bindTrees(StudioClass& c);     // bind_trees.cpp
+void bindFacesBlend(StudioClass& c);  // bind_faces_blend.cpp
 
 }  // namespace ink

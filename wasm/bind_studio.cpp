@@ -16,4 +16,5 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
   bindExport(c);
   bindAutosave(c);
   bindTrees(c);
+  bindFacesBlend(c);
 }

@@ -203,6 +203,11 @@ class Editor {
                         double defaultValue);
   Result<> renameChannel(const std::string& modelId, const std::string& channelId, std::string name);
   Result<> removeChannel(const std::string& modelId, const std::string& channelId);
+  /// Facial emotion channels (editor_faces.cpp, core/commands/emotion_channel_ops.hpp): a new
+  /// one for `partIds` (0..100 %, every extreme at 0), or the parts one covers; one undo step.
+  Result<std::string> addEmotionChannel(const std::string& modelId, std::string name, std::vector<std::string> partIds);
+  Result<> setEmotionChannelParts(const std::string& modelId, const std::string& channelId,
+                                  std::vector<std::string> partIds);
 
   // Parts. Deleting a part leaves its curves part-less.
   Result<std::string> addPart(const std::string& modelId, std::string name);

@@ -16,7 +16,7 @@ ModelInfo infoOf(const DocumentModel& m) {
   ModelInfo info{m.id,     m.name,   std::string(toName(m.blend)), {}, {}, {}, m.groups, infoOf(m.skeleton),
                  m.tree.isTree, std::string(toName(m.treeRole))};
   for (const Channel& c : m.channels)
-    info.channels.push_back({c.id, c.name, std::string(toName(c.kind)), c.min, c.max, c.defaultValue});
+    info.channels.push_back({c.id, c.name, std::string(toName(c.kind)), c.min, c.max, c.defaultValue, c.partIds});
   for (const Part& p : m.parts) info.parts.push_back({p.id, p.name, p.curveIds});
   for (const Extreme& e : m.extremes) info.extremes.push_back({e.id, e.coords, int(e.curves.size())});
   return info;

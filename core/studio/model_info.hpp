@@ -27,10 +27,12 @@ struct ModelSummary {
 struct ChannelInfo {
   std::string id, name, kind;  // kind: "yaw", "pitch" or "custom"
   double min = 0, max = 0, defaultValue = 0;
+  std::vector<std::string> parts;  // an emotion channel's parts (chapter 6); empty: the whole model's
   static constexpr auto fields() {
     return std::tuple{field("id", &ChannelInfo::id),   field("name", &ChannelInfo::name),
                       field("kind", &ChannelInfo::kind), field("min", &ChannelInfo::min),
-                      field("max", &ChannelInfo::max), field("defaultValue", &ChannelInfo::defaultValue)};
+                      field("max", &ChannelInfo::max), field("defaultValue", &ChannelInfo::defaultValue),
+                      field("parts", &ChannelInfo::parts)};
   }
   bool operator==(const ChannelInfo&) const = default;
 };

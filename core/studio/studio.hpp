@@ -187,6 +187,13 @@ class Studio {
   Result<> movePart(const std::string& partId, double position);
   Result<> setCurveVisible(const std::string& curveId, bool visible);
 
+  // ---- Faces: blend (studio_faces_blend.cpp; docs/faces.md) ----
+  /// A facial emotion channel of these parts (0..100 %, every extreme its neutral at 0); its id.
+  Result<std::string> addEmotionChannel(const std::string& modelId, const std::string& name,
+                                        const std::vector<std::string>& partIds);
+  Result<> setEmotionChannelParts(const std::string& modelId, const std::string& channelId,
+                                  const std::vector<std::string>& partIds);
+
   // ---- Scene, timeline and playback (studio_timeline.cpp) ----
   SceneInfo scene() const { return infoOf(document().scene); }
   TimelineInfo timeline() const { return infoOf(document().timeline); }

@@ -99,6 +99,13 @@ export function completeAutomation(api, { studio, panels, view, commands, files,
     createModel: (name) => { const id = models.newModel(name); frame(); return id; },
     setModelBlend: (blend, id) => done(core.setModelBlend(selected(id), String(blend))),
     renameChannel: (channelId, name, id) => done(core.renameChannel(selected(id), channelId, String(name))),
+    // Facial emotion channels (docs/faces.md): the new channel's id, or '' (the reason in the status line).
+    addEmotionChannel: (name, parts, id) => {
+      const r = core.addEmotionChannel(selected(id), String(name), parts);
+      done(r);
+      return r.ok ? r.value : '';
+    },
+    setEmotionChannelParts: (channelId, parts, id) => done(core.setEmotionChannelParts(selected(id), channelId, parts)),
     selectModel: (id) => done(core.selectModel(id ?? '')),
     selectedModel: () => core.selectedModel(),
     setChannel: (id, value) => { const ok = sliders.setChannel(id, value); frame(); return ok; },

@@ -46,6 +46,8 @@ export const STUDIO_METHODS = Object.freeze([
   'autosaveChanges', 'autosaveStamp', 'assembleAutosave',
   // Trees (wasm/bind_trees.cpp)
   'treePresets', 'addTree', 'treeInfo', 'setTreeRules', 'setTreeSettings', 'newTreeSeed', 'setTreeRole', 'treeRole',
+  // Faces: blend (wasm/bind_faces_blend.cpp)
+  'addEmotionChannel', 'setEmotionChannelParts',
 ]);
 
 /// Module-level names the page and the tests rely on (besides the Studio class).

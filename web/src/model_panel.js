@@ -1,8 +1,9 @@
 // The Models section: the project's 2.5D models (new from the selection or empty, rename,
 // delete), the parts of the selected model (add, rename, delete, assign the selection, the
 // current part for new curves), its custom channels (add with name, range, default; remove) and
-// its place in the tree repository (none, branch, foliage).
+// its facial emotion channels (emotion_channels.js) and its place in the tree repository.
 import { $, editInline, el, fmt, Watch } from './dom.js';
+import { addEmotionChannel, emotionPartsEditor, showEmotionForm } from './emotion_channels.js';
 
 export class ModelPanel {
   constructor(studio, onChange) {
@@ -40,6 +41,10 @@ export class ModelPanel {
       this.#act(() => true);
     });
     $('channel-add').addEventListener('click', () => this.#addChannel());
+    $('emotion-add').addEventListener('click', () => {
+      const m = this.#model();
+      if (m) this.#act(() => this.#report(addEmotionChannel(this.core, m)).ok);
+    });
     $('model-tree-role').addEventListener('change', (e) => this.setTreeRole(e.target.value));
     $('model-blend').addEventListener('change', (e) => {
       const m = this.#model();
@@ -92,6 +97,7 @@ export class ModelPanel {
     $('model-tree-role').title = listed?.tree ? 'A tree draws with the repository; it cannot be part of it' : '';
     this.#showParts(m, state.selection.currentPart);
     this.#showChannels(m);
+    showEmotionForm(m);
   }
 
   #showParts(m, current) {
@@ -111,15 +117,28 @@ export class ModelPanel {
 
   #showChannels(m) {
     const custom = (m?.channels ?? []).filter((c) => c.kind === 'custom');
+    const partName = (id) => m.parts.find((p) => p.id === id)?.name ?? id;
     $('channel-list').replaceChildren(...custom.map((c) => {
       const name = el('span', { class: 'name' }, c.name);
-      return el('li', {
+      const emotion = c.parts?.length > 0;
+      const li = el('li', {
         testid: `channel-${c.id}`, title: 'Double-click: rename',
         ondblclick: () => editInline(name, c.name, (v) => this.#act(() => this.#report(this.core.renameChannel(m.id, c.id, v)))),
       }, name,
-      el('span', { class: 'count' }, `${fmt(c.min)}…${fmt(c.max)} (${fmt(c.defaultValue)})`),
-      el('button', { class: 'mini', testid: `channel-remove-${c.id}`, title: 'Remove channel',
+      el('span', { class: 'count', testid: `channel-range-${c.id}` }, emotion
+        ? `0…100 % · ${c.parts.map(partName).join(', ')}`
+        : `${fmt(c.min)}…${fmt(c.max)} (${fmt(c.defaultValue)})`));
+      if (emotion) {
+        li.append(el('button', { class: 'mini', testid: `channel-parts-${c.id}`, title: 'The parts this emotion channel moves',
+          onclick: () => {
+            const open = li.querySelector('.emotion-edit');
+            if (open) return open.remove();
+            li.append(emotionPartsEditor(this.core, m, c, (r) => this.#act(() => this.#report(r).ok)));
+          } }, 'parts'));
+      }
+      li.append(el('button', { class: 'mini', testid: `channel-remove-${c.id}`, title: 'Remove channel',
         onclick: () => this.#act(() => this.#report(this.core.removeChannel(m.id, c.id))) }, '×'));
+      return li;
     }));
     if (m && custom.length === 0) $('channel-list').append(el('li', { class: 'empty' }, 'None yet'));
   }

@@ -144,7 +144,8 @@ export class SlidersPanel {
       this.coords = pose.coords;
       const rows = m.channels.map((c, i) => {
         const step = c.kind === 'custom' ? (c.max - c.min) / 100 : 1;
-        const unit = c.kind === 'custom' ? '' : '°';
+        // An emotion channel's value is its degree, 0..100 % (docs/faces.md).
+        const unit = c.kind === 'custom' ? (c.parts?.length ? '%' : '') : '°';
         // The value as a number to type (Enter or leaving it sets the channel).
         const number = el('input', {
           type: 'number', min: c.min, max: c.max, step: 'any', class: 'value', testid: `channel-value-${c.id}`,
