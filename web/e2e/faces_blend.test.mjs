@@ -24,8 +24,7 @@ function boxLoop(x0, y0, x1, y1) {
 }
 
 /// The control points of curve `id` in the picture shown (the camera's, here).
-const shownPoints = (id) => studio.call((curve) => {
-  const ib = window.inkbetween;
+const shownPoints = (id) => studio.call((ib, curve) => {
   ib.renderNow();
   for (let i = 0; ; i++) {
     const p = ib.drawingPath(i);
@@ -35,6 +34,12 @@ const shownPoints = (id) => studio.call((curve) => {
 }, id);
 
 let face = {};
+
+/// Equal to the file's grid (a saved point is on 0.001 px).
+function samePoints(a, b, what) {
+  assert.ok(a && b && a.length === b.length, what);
+  for (let i = 0; i < a.length; i++) assert.ok(Math.abs(a[i] - b[i]) < 1e-3, `${what}: ${a[i]} vs ${b[i]}`);
+}
 
 test('a face drawn into two parts gets an emotion channel of the mouth in the Models panel', async () => {
   await studio.call((ib) => { ib.newProject(); ib.setBrush({ minWidth: 3, maxWidth: 6, stabiliser: 0 }); });
@@ -133,12 +138,12 @@ test('keyed at 50 % the mouth moves halfway and the eyes not at all; save and re
   await studio.call((ib) => ib.autosaveNow());
   await studio.reload();
   await studio.call((ib) => { ib.goToFrame(0); });
-  assert.deepEqual(await shownPoints(face.mouthCurve), mouth50, 'the autosave gives the same mouth');
+  samePoints(await shownPoints(face.mouthCurve), mouth50, 'the autosave gives the same mouth');
   await studio.call((ib) => ib.newProject());
   assert.ok((await studio.call((ib, t) => ib.loadProject(t), text)).ok);
   await studio.call((ib) => { ib.goToFrame(0); });
-  assert.deepEqual(await shownPoints(face.mouthCurve), mouth50, 'the opened file gives the same mouth');
-  assert.deepEqual(await shownPoints(face.eyeCurves[0]), eyes0);
+  samePoints(await shownPoints(face.mouthCurve), mouth50, 'the opened file gives the same mouth');
+  samePoints(await shownPoints(face.eyeCurves[0]), eyes0, 'and the same eyes');
   await shot('camera_50_reloaded');
   assert.ok(differingPixels(picture, await studio.pixels()) < 50, 'the same picture');
 });
