@@ -76,12 +76,12 @@ test('its 100 % version is made at the slider and re-edited with the Group tool'
   assert.ok(await studio.call((ib, c) => ib.setChannel(c, 100), face.channel));
   const smile = await studio.call((ib) => ib.createExtreme());
   assert.ok(smile, 'an extreme at smile 100');
-  // Lasso the middle of the mouth and lift it: the smile.
+  // Lasso the middle of the mouth and pull it down (y grows downwards): the smile.
   await studio.page.keyboard.press('g');
   await studio.stroke(boxLoop(400, 390, 500, 450));
   assert.ok((await studio.call((ib) => ib.pointPick())).length > 0, 'points of the mouth picked');
   await studio.openSection('groups');
-  await studio.page.getByTestId('point-dy').fill('-36');
+  await studio.page.getByTestId('point-dy').fill('36');
   await studio.page.getByTestId('point-apply').click();
   await studio.settle();
   await shot('smile_extreme');
@@ -94,12 +94,12 @@ test('its 100 % version is made at the slider and re-edited with the Group tool'
   assert.deepEqual(smiling.coords, [0, 0, 100]);
   assert.notDeepEqual(curve(smiling, face.mouthCurve).path.points, curve(neutral, face.mouthCurve).path.points);
   for (const id of face.eyeCurves) assert.deepEqual(curve(smiling, id).path.points, curve(neutral, id).path.points);
-  // Re-edit it later: back to the neutral, then to the smile again, and lift it a little more.
+  // Re-edit it later: back to the neutral, then to the smile again, and deepen it a little.
   assert.ok(await studio.call((ib, e) => ib.editExtreme(e), neutral.id));
   assert.ok(await studio.call((ib, e) => ib.editExtreme(e), smiling.id));
   await studio.page.keyboard.press('g');
-  await studio.stroke(boxLoop(400, 350, 500, 420));
-  await studio.page.getByTestId('point-dy').fill('-6');
+  await studio.stroke(boxLoop(400, 420, 500, 490));
+  await studio.page.getByTestId('point-dy').fill('6');
   await studio.page.getByTestId('point-apply').click();
   const again = (await studio.call((ib) => ib.getProject())).models[0].extremes[1];
   assert.notDeepEqual(curve(again, face.mouthCurve).path.points, curve(smiling, face.mouthCurve).path.points, 're-edited');
