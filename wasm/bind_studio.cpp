@@ -16,6 +16,7 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
   bindExport(c);
   bindAutosave(c);
   bindTrees(c);
+  bindFacesBlend(c);
   bindFacesGenerate(c);
   bindFacesGroups(c);
 }
