@@ -68,6 +68,7 @@ StepsPlan planCreateExtreme(const Model& m, std::string id, std::vector<double> 
   e.id = id;
   e.coords = std::move(coords);
   e.partCoords.clear();  // a new extreme is the whole model's, whatever it was copied from
+  e.generated.reset();   // and the animator's: a copy of a generated version is no longer the generator's
   return ModelSteps{step::InsertExtreme{m.id, m.extremes.size(), std::move(e)}};
 }
 

@@ -111,6 +111,7 @@ EditPlan planCreatePartExtreme(const Document& doc, const std::string& instanceI
   e.id = ids.newId('e');
   e.coords = coords;
   e.partCoords = {PartCoords{partId, coords}};
+  e.generated.reset();  // drawn by the animator, whatever it was copied from
   std::string id = e.id;
   PlannedEdit p{modelEdit(doc, {step::InsertExtreme{m.id, m.extremes.size(), std::move(e)}}, "New part extreme"), id};
   p.edit.nextIdAfter = ids.nextId;

@@ -37,6 +37,17 @@ TEST(ExtremeOps, a_new_extreme_is_a_copy_of_the_nearest_with_a_fresh_id) {
   EXPECT_EQ(e.coords, (std::vector<double>{80, 20}));
 }
 
+TEST(ExtremeOps, a_copy_of_a_generated_version_is_the_animators) {
+  DocumentModel m = twoExtremes();
+  m.extremes[1].generated = GeneratedExpression{"smile", 42};
+  StepsPlan p = planCreateExtreme(m, "e9", {80, 20});
+  ASSERT_TRUE(p.ok()) << p.error();
+  std::vector<DocumentModel> models{m};
+  ASSERT_TRUE(applySteps(models, p.value()));
+  EXPECT_EQ(models[0].extremes.back().curves, m.extremes[1].curves);
+  EXPECT_FALSE(models[0].extremes.back().generated.has_value());
+}
+
 TEST(ExtremeOps, duplicate_coords_and_the_last_extreme_are_refused) {
   DocumentModel m = twoExtremes();
   EXPECT_FALSE(planCreateExtreme(m, "x", {-270, 0}).ok());  // = yaw 90
