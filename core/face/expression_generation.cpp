@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "core/base/number_text.hpp"
 #include "core/face/expression_fingerprint.hpp"
@@ -198,6 +199,21 @@ std::optional<std::size_t> extremeAt(const Model& m, const std::vector<double>& 
   return std::nullopt;
 }
 
+// Whether a version made again is the one already there, as the file keeps it: the channel's
+// parts by their fingerprint (on the file's grid: a saved and reopened version is not moved by
+// rounding), everything else exactly.
+bool sameVersion(const Model& m, const Channel& ch, const Extreme& made, const Extreme& there) {
+  if (!there.generated || made.generated->fingerprint != there.generated->fingerprint || made.curves.size() != there.curves.size())
+    return false;
+  std::unordered_set<std::string> inParts;
+  for (const Part* p : partsOf(m, ch)) inParts.insert(p->curveIds.begin(), p->curveIds.end());
+  for (std::size_t i = 0; i < made.curves.size(); ++i) {
+    if (made.curves[i].id != there.curves[i].id) return false;
+    if (!inParts.count(made.curves[i].id) && !(made.curves[i] == there.curves[i])) return false;
+  }
+  return made.partCoords == there.partCoords;
+}
+
 class Generator {
  public:
   Generator(const Model& m, ExpressionMethod method, const RefinedCurves& refined, CurveIndex& curves)
@@ -305,7 +321,7 @@ ExpressionGeneration generateExpressions(const Model& m, ExpressionMethod method
         GeneratedVersion v{name, generate.version(s, drawn, hint), there, false};
         if (there) {
           v.extreme.id = m.extremes[*there].id;
-          v.unchanged = v.extreme == m.extremes[*there];
+          v.unchanged = sameVersion(m, ch, v.extreme, m.extremes[*there]);
           out.replaced.push_back(std::move(v));
         } else {
           out.made.push_back(std::move(v));

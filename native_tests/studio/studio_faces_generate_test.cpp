@@ -22,7 +22,7 @@ void openFace(Studio& s) {
   Document doc;
   doc.models.push_back(DocumentModel(m));
   doc.nextId = 10;
-  ASSERT_TRUE(s.openProject(io::saveProject(doc)).ok());
+  ASSERT_TRUE(s.openProject(saveProject(doc)).ok());
 }
 
 const ExtremeInfo* extremeAt(const ModelInfo& info, std::vector<double> coords) {

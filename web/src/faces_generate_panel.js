@@ -29,14 +29,11 @@ export class FacesGeneratePanel {
     return r.value;
   }
 
-  /// Enabled for a selected model that has an emotion channel.
+  /// Enabled for a selected model; a model without emotion channels is refused with the reason.
   refresh(state) {
     const m = state.selectedModel();
-    if (!this.watch.changed([m])) return;
-    const emotions = (m?.channels ?? []).some((c) => (c.parts ?? []).length > 0);
-    $('faces-generate').disabled = !emotions;
-    $('faces-generate').title = emotions
-      ? 'Every emotional version at every neutral hint (other Y or X rotation) from the versions drawn at one viewpoint; your edits of generated versions are kept'
-      : 'Add an emotion channel (a channel with parts) first';
+    if (!this.watch.changed([m?.id])) return;
+    $('faces-generate').disabled = !m;
+    $('faces-generate').title = 'Every emotional version at every neutral hint (the neutral at another Y or X rotation) from the versions drawn at one viewpoint; versions you edited are kept';
   }
 }
