@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include "core/face/expression_generation.hpp"
 #include "core/model/common_segments.hpp"
@@ -28,7 +27,8 @@ bool nothingGenerated(const ExpressionGeneration& g) { return g.made.empty() && 
 Stroke& curveIn(Model& m, const std::string& extreme, const std::string& curve) {
   for (Stroke& s : m.extremes[*m.extremeIndex(extreme)].curves)
     if (s.id == curve) return s;
-  throw std::logic_error("no curve");
+  ADD_FAILURE() << "no curve " << curve << " in " << extreme;
+  return m.extremes[0].curves[0];
 }
 
 TEST(ExpressionRefusals, a_channel_without_a_drawn_version_says_so) {

@@ -115,15 +115,18 @@ test('Generate expressions makes the smile and the surprise at Y 90, marked in t
     assert.equal(await studio.page.getByTestId(`extreme-generated-${e.id}`).textContent(), 'generated');
   }
   assert.equal(await studio.page.getByTestId('extreme-generated-e2').count(), 0, 'a drawn version is not marked');
-  await studio.page.screenshot({ path: `${SHOTS}/faces_generate_list.png` });
+  await studio.page.getByTestId('extreme-list').scrollIntoViewIfNeeded();
+  await studio.page.getByTestId('pose-section').screenshot({ path: `${SHOTS}/faces_generate_list.png` });
 });
 
 test('scrubbing yaw with the smile on shows the generated smile, and the in-betweens toward it', async () => {
   const saved = await studio.call((ib) => ib.getProject());
   const smileAt90 = at(await info(), [90, 0, 100, 0]).id;
-  await studio.call((ib) => { ib.setChannel('smile', 100); ib.setChannel('yaw', 90); });
+  await studio.call((ib) => { ib.setChannel('smile', 100); ib.setChannel('yaw', 90); ib.fitToDrawing(); });
   const at90 = await shownPath('lipUp');
-  assert.deepEqual(at90, curveOf(saved, smileAt90, 'lipUp'), 'at Y 90 the generated version is shown');
+  const generated = curveOf(saved, smileAt90, 'lipUp');  // as the file keeps it: to 1/1000 px
+  assert.equal(at90.length, generated.length);
+  at90.forEach((v, i) => assert.ok(Math.abs(v - generated[i]) <= 0.0005, `at Y 90 the generated version is shown: ${v} vs ${generated[i]}`));
   await studio.page.screenshot({ path: `${SHOTS}/faces_generate_smile_90.png` });
   // Part way round, the smile is still on: the in-between of the drawn and the generated smile.
   await studio.call((ib) => ib.setChannel('yaw', 45));
@@ -156,6 +159,7 @@ test('an edited version is kept by regenerating, and the status line says so', a
   assert.match(status, /Regenerated 1/);
   await studio.call((ib, id) => ib.editExtreme(id), smileAt90);
   assert.deepEqual(await shownPath('lipUp'), edited, 'the edit is still there');
+  await studio.page.getByTestId('extreme-list').scrollIntoViewIfNeeded();
   await studio.page.screenshot({ path: `${SHOTS}/faces_generate_kept.png` });
 });
 
