@@ -16,5 +16,6 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
   bindExport(c);
   bindAutosave(c);
   bindTrees(c);
+  bindFacesBlend(c);
   bindFacesGenerate(c);
 }
