@@ -73,18 +73,18 @@ DocumentModel faceModel() {
   return m;
 }
 
-static bench::Register generation("faces", [](std::vector<bench::Figure>& out) {
+static bench::Register generation("face_generate", [](std::vector<bench::Figure>& out) {
   const DocumentModel model = faceModel();
   std::size_t made = 0;
   auto robust = bench::timeRuns([&] { made = generateExpressions(model, ExpressionMethod::Robust).made.size(); }, 300, 5);
-  out.push_back({"faces.generate_robust", bench::median(robust) / 1000.0, "ms",
+  out.push_back({"face_generate.robust", bench::median(robust) / 1000.0, "ms",
                  "generateExpressions, robust: " + std::to_string(made) + " versions of a 5-part face of 60 curves (5 emotions x 4 hints), median"});
   auto ratio = bench::timeRuns([&] { made = generateExpressions(model, ExpressionMethod::Ratio).made.size(); }, 300, 5);
-  out.push_back({"faces.generate_ratio", bench::median(ratio) / 1000.0, "ms", "the same with the ratio form (eq. 6.6), median"});
+  out.push_back({"face_generate.ratio", bench::median(ratio) / 1000.0, "ms", "the same with the ratio form (eq. 6.6), median"});
   Document doc;
   doc.models.push_back(model);
   auto command = bench::timeRuns([&] { made = planGenerateExpressions(doc, "face", ExpressionMethod::Robust).value().report.made.size(); }, 300, 5);
-  out.push_back({"faces.generate_command", bench::median(command) / 1000.0, "ms",
+  out.push_back({"face_generate.command", bench::median(command) / 1000.0, "ms",
                  "planGenerateExpressions: the same as one undoable edit (" + std::to_string(made) + " extremes inserted), median"});
 });
 

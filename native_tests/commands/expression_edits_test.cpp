@@ -4,12 +4,12 @@
 
 #include "core/commands/expression_edits.hpp"
 #include "core/commands/model_soundness.hpp"
-#include "native_tests/face/face_fixtures.hpp"
+#include "native_tests/face/viewpoint_faces.hpp"
 
 namespace ink {
 namespace {
 
-using namespace test::face;
+using namespace test::viewpoints;
 
 Document faceDocument(double hintYaw = 60) {
   Model m = faceModel({{"smile", {"mouth"}}, {"surprise", {"brows"}}});

@@ -7,12 +7,12 @@
 
 #include "core/face/expression_generation.hpp"
 #include "core/face/viewpoint_transfer.hpp"
-#include "native_tests/face/face_fixtures.hpp"
+#include "native_tests/face/viewpoint_faces.hpp"
 
 namespace ink {
 namespace {
 
-using namespace test::face;
+using namespace test::viewpoints;
 
 constexpr ExpressionMethod kMethods[] = {ExpressionMethod::Robust, ExpressionMethod::Ratio};
 
@@ -42,8 +42,8 @@ TEST(ExpressionExactness, generated_at_vp0_equals_the_drawn_version) {
     ASSERT_TRUE(g.problems.empty()) << g.problems[0];
     ASSERT_EQ(g.made.size(), 1u);
     const Extreme& v = g.made[0].extreme;
-    for (const char* id : {"lipUp", "lipLow"}) expectSamePoints(curveOf(v, id)->path, curveOf(m.extremes[1], id)->path, 1e-9);
-    EXPECT_EQ(curveOf(v, "lipUp")->path.widths, curveOf(m.extremes[1], "lipUp")->path.widths);
+    for (const char* id : {"lipUp", "lipLow"}) expectSamePoints(strokeOf(v, id)->path, strokeOf(m.extremes[1], id)->path, 1e-9);
+    EXPECT_EQ(strokeOf(v, "lipUp")->path.widths, strokeOf(m.extremes[1], "lipUp")->path.widths);
   }
 }
 
@@ -53,7 +53,7 @@ TEST(ExpressionExactness, an_emotion_drawn_as_the_neutral_gives_the_hint) {
     const ExpressionGeneration g = generateExpressions(m, method);
     ASSERT_EQ(g.made.size(), 1u);
     for (const char* id : {"lipUp", "lipLow"})
-      expectSamePoints(curveOf(g.made[0].extreme, id)->path, curveOf(m.extremes[2], id)->path, 1e-9);
+      expectSamePoints(strokeOf(g.made[0].extreme, id)->path, strokeOf(m.extremes[2], id)->path, 1e-9);
   }
 }
 
@@ -67,9 +67,9 @@ TEST(ExpressionExactness, the_version_is_the_hint_with_the_channel_at_its_degree
   EXPECT_EQ(v.generated->channelId, "c1");
   EXPECT_EQ(g.made[0].name, "mouth smile 100 % at Y 60°, X 0°");
   // Curves outside the channel's parts are the hint's, untouched.
-  for (const char* id : {"head", "browL", "browR"}) EXPECT_EQ(*curveOf(v, id), *curveOf(m.extremes[2], id)) << id;
+  for (const char* id : {"head", "browL", "browR"}) EXPECT_EQ(*strokeOf(v, id), *strokeOf(m.extremes[2], id)) << id;
   // The mouth moved: the smile is carried over, not the hint copied.
-  EXPECT_NE(curveOf(v, "lipUp")->path, curveOf(m.extremes[2], "lipUp")->path);
+  EXPECT_NE(strokeOf(v, "lipUp")->path, strokeOf(m.extremes[2], "lipUp")->path);
 }
 
 TEST(ExpressionExactness, ratio_form_eqs_6_3_6_5_and_6_6_agree) {
@@ -79,7 +79,7 @@ TEST(ExpressionExactness, ratio_form_eqs_6_3_6_5_and_6_6_agree) {
   auto points = [&](const Extreme& e) {
     std::vector<Vec2> out;
     for (const char* id : {"lipUp", "lipLow"}) {
-      const StrokePath& p = curveOf(e, id)->path;
+      const StrokePath& p = strokeOf(e, id)->path;
       out.insert(out.end(), p.points.begin(), p.points.end());
     }
     return out;
@@ -126,11 +126,11 @@ TEST(ExpressionExactness, near_zero_coordinates_give_finite_bounded_points) {
     ASSERT_EQ(g.made.size(), 1u);
     const Extreme& hint = m.extremes[2];
     for (const char* id : {"lipUp", "lipLow"}) {
-      const StrokePath& p = curveOf(g.made[0].extreme, id)->path;
+      const StrokePath& p = strokeOf(g.made[0].extreme, id)->path;
       for (std::size_t i = 0; i < p.points.size(); ++i) {
         ASSERT_TRUE(std::isfinite(p.points[i].x) && std::isfinite(p.points[i].y));
         // Within a head's size of where the hint has it: bounded, not blown up.
-        EXPECT_LT(glm::length(p.points[i] - curveOf(hint, id)->path.points[i]), kHeadRadius) << id << " " << i;
+        EXPECT_LT(glm::length(p.points[i] - strokeOf(hint, id)->path.points[i]), kHeadRadius) << id << " " << i;
       }
     }
   }

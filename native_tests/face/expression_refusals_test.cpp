@@ -7,12 +7,12 @@
 
 #include "core/face/expression_generation.hpp"
 #include "core/model/common_segments.hpp"
-#include "native_tests/face/face_fixtures.hpp"
+#include "native_tests/face/viewpoint_faces.hpp"
 
 namespace ink {
 namespace {
 
-using namespace test::face;
+using namespace test::viewpoints;
 
 Model smileAndHint() {
   Model m = faceModel({{"smile", {"mouth"}}});
@@ -158,8 +158,8 @@ TEST(ExpressionRefusals, different_segment_counts_are_refined_to_one_structure) 
   addExtreme(m, "nk", at(m, 30, 0), faceCurves(0, 0));  // drawn as the neutral: the version is the smile
   const ExpressionGeneration g = generateExpressions(m);
   ASSERT_EQ(g.made.size(), 1u);
-  const StrokePath& p = curveOf(g.made[0].extreme, "lipUp")->path;
-  const StrokePath& neutral = curveOf(m.extremes[0], "lipUp")->path;
+  const StrokePath& p = strokeOf(g.made[0].extreme, "lipUp")->path;
+  const StrokePath& neutral = strokeOf(m.extremes[0], "lipUp")->path;
   const std::vector<StrokePath> common = commonSegments({&neutral, &finer, &neutral});
   ASSERT_GT(p.segmentCount(), finer.segmentCount());  // the neutral's joints joined the smile's
   ASSERT_EQ(p.segmentCount(), common[1].segmentCount());

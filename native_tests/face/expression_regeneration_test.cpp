@@ -7,12 +7,12 @@
 
 #include "core/face/expression_fingerprint.hpp"
 #include "core/face/expression_generation.hpp"
-#include "native_tests/face/face_fixtures.hpp"
+#include "native_tests/face/viewpoint_faces.hpp"
 
 namespace ink {
 namespace {
 
-using namespace test::face;
+using namespace test::viewpoints;
 
 const char* const kEmotions[] = {"smile", "frown", "surprise", "anger", "sadness"};
 

@@ -6,12 +6,12 @@
 #include <cmath>
 
 #include "core/face/expression_generation.hpp"
-#include "native_tests/face/face_fixtures.hpp"
+#include "native_tests/face/viewpoint_faces.hpp"
 
 namespace ink {
 namespace {
 
-using namespace test::face;
+using namespace test::viewpoints;
 
 // How far the curve goes outside the head outline (a circle of kHeadRadius about 0), px, and
 // at how many of its points sampled 32 to a segment.

@@ -5,12 +5,12 @@
 
 #include "core/io/project_json.hpp"
 #include "core/studio/studio.hpp"
-#include "native_tests/face/face_fixtures.hpp"
+#include "native_tests/face/viewpoint_faces.hpp"
 
 namespace ink {
 namespace {
 
-using namespace test::face;
+using namespace test::viewpoints;
 
 // A face with a smile and a surprise drawn at the front and one hint at Y 90, opened in a studio.
 void openFace(Studio& s) {

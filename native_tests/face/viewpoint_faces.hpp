@@ -11,7 +11,7 @@
 #include "core/face/emotion_channels.hpp"
 #include "core/model/model.hpp"
 
-namespace ink::test::face {
+namespace ink::test::viewpoints {
 
 inline constexpr double kHeadRadius = 100;
 
@@ -110,10 +110,10 @@ inline void addExtreme(Model& m, std::string id, std::vector<double> coords, std
   m.extremes.push_back(Extreme{std::move(id), std::move(coords), std::move(curves)});
 }
 
-inline const Stroke* curveOf(const Extreme& e, const std::string& id) {
+inline const Stroke* strokeOf(const Extreme& e, const std::string& id) {
   for (const Stroke& s : e.curves)
     if (s.id == id) return &s;
   return nullptr;
 }
 
-}  // namespace ink::test::face
+}  // namespace ink::test::viewpoints
