@@ -90,13 +90,6 @@ ink_compile_cold(
   ${CMAKE_SOURCE_DIR}/core/brush/brush_tip.cpp ${CMAKE_SOURCE_DIR}/core/brush/png_chunks.cpp
   ${CMAKE_SOURCE_DIR}/core/brush/png_decode.cpp ${CMAKE_SOURCE_DIR}/core/brush/png_pixels.cpp
   ${CMAKE_SOURCE_DIR}/core/brush/inflate.cpp ${CMAKE_SOURCE_DIR}/core/brush/huffman.cpp)
-# Expressions generated for new viewpoints (core/face, docs/faces.md): once per press of Generate
-# expressions; the fingerprint stays hot (the snapshot's model info reads it per edit).
-ink_compile_cold(
-  ${CMAKE_SOURCE_DIR}/core/face/expression_generation.cpp ${CMAKE_SOURCE_DIR}/core/face/expression_sources.cpp
-  ${CMAKE_SOURCE_DIR}/core/face/local_linear_map.cpp ${CMAKE_SOURCE_DIR}/core/face/part_frame.cpp
-  ${CMAKE_SOURCE_DIR}/core/face/ratio_map.cpp ${CMAKE_SOURCE_DIR}/core/face/viewpoint_transfer.cpp
-  ${CMAKE_SOURCE_DIR}/core/studio/studio_faces_generate.cpp)
 # The built module goes next to the page so public/ serves it as is (not committed).
 add_custom_command(TARGET inkbetween POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_SOURCE_DIR}/public/build
