@@ -90,6 +90,17 @@ ink_compile_cold(
   ${CMAKE_SOURCE_DIR}/core/brush/brush_tip.cpp ${CMAKE_SOURCE_DIR}/core/brush/png_chunks.cpp
   ${CMAKE_SOURCE_DIR}/core/brush/png_decode.cpp ${CMAKE_SOURCE_DIR}/core/brush/png_pixels.cpp
   ${CMAKE_SOURCE_DIR}/core/brush/inflate.cpp ${CMAKE_SOURCE_DIR}/core/brush/huffman.cpp)
+# Faces (chapter 6): checking emotion channels, groups and marks (once per edit or open), finding
+# a generation's sources and fingerprinting a version (once per press of Generate or per model
+# info), and their studio and editor calls. The blend (expression_cache, emotion_mix) runs per
+# frame and the generation's per-point maps per version: compiled for speed (at -Os the
+# 20-version generation ran 2.8x native against its 1.5x budget).
+ink_compile_cold(
+  ${CMAKE_SOURCE_DIR}/core/face/emotion_checks.cpp ${CMAKE_SOURCE_DIR}/core/face/emotion_groups.cpp
+  ${CMAKE_SOURCE_DIR}/core/face/expression_sources.cpp ${CMAKE_SOURCE_DIR}/core/face/expression_fingerprint.cpp
+  ${CMAKE_SOURCE_DIR}/core/face/emotion_channels.cpp
+  ${CMAKE_SOURCE_DIR}/core/studio/studio_faces_generate.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_faces_groups.cpp
+  ${CMAKE_SOURCE_DIR}/core/editor/editor_faces.cpp)
 # The built module goes next to the page so public/ serves it as is (not committed).
 add_custom_command(TARGET inkbetween POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_SOURCE_DIR}/public/build
