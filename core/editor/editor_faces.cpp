@@ -1,16 +1,9 @@
 // The editor's facial emotion channels: each one undo step (core/commands/emotion_channel_ops).
 #include "core/commands/emotion_channel_ops.hpp"
 #include "core/editor/editor_state.hpp"
+#include "core/editor/model_lookup.hpp"
 
 namespace ink {
-
-namespace {
-const DocumentModel* modelById(const Document& doc, const std::string& id) {
-  auto i = modelIndex(doc.models, id);
-  return i ? &doc.models[*i] : nullptr;
-}
-Refusal noModel(const std::string& id) { return refuse("no model " + id); }
-}  // namespace
 
 Result<std::string> Editor::addEmotionChannel(const std::string& modelId, std::string name,
                                               std::vector<std::string> partIds) {

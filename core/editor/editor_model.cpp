@@ -3,6 +3,7 @@
 #include "core/commands/model_edits.hpp"
 #include "core/commands/scene_edits.hpp"
 #include "core/editor/editor_state.hpp"
+#include "core/editor/model_lookup.hpp"
 #include "core/commands/channel_ops.hpp"
 #include "core/commands/extreme_ops.hpp"
 #include "core/commands/part_ops.hpp"
@@ -12,14 +13,6 @@
 #include <utility>
 
 namespace ink {
-
-namespace {
-const DocumentModel* modelById(const Document& doc, const std::string& id) {
-  auto i = modelIndex(doc.models, id);
-  return i ? &doc.models[*i] : nullptr;
-}
-Refusal noModel(const std::string& id) { return refuse("no model " + id); }
-}  // namespace
 
 bool Editor::setTarget(const DrawingRef& ref) {
   if (!drawingOf(s_->ctx.doc, ref)) return false;
