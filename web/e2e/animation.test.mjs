@@ -111,6 +111,32 @@ test('keys on the yaw at frames 0 and 23 play from the front to the side extreme
   assert.ok(rows(end, 300, 320) > 500);
 });
 
+test('values typed field after field (Tab between them) are all kept, though each key redraws the rows', async () => {
+  const inst = await studio.call((ib) => ib.scene().instances[0].id);
+  await typeValue('tl-frame', 12);
+  await byTestId(`prop-${inst}-yaw`).selectText();
+  // As a hand types: a key at frame 12 from the yaw, then straight on to the pitch and the roll.
+  await page.keyboard.type('40');
+  await page.keyboard.press('Tab');  // to the yaw's key button
+  await page.keyboard.press('Tab');  // the pitch's field
+  await page.keyboard.type('10');
+  await page.keyboard.press('Tab');
+  await page.keyboard.press('Tab');
+  await page.keyboard.type('5');
+  await page.keyboard.press('Enter');
+  await studio.settle();
+  const yawAt12 = await studio.call((ib, id) => ib.timeline().tracks
+    .find((t) => t.object === id && t.property === 'yaw').keys.find((k) => k.frame === 12)?.value, inst);
+  assert.equal(yawAt12, 40, 'the yaw keyed');
+  const [, pitch, roll] = await studio.call((ib) => ib.scene().instances[0].orientation);
+  assert.equal(pitch, 10, 'the pitch typed after the yaw\'s key redrew the rows');
+  assert.equal(roll, 5, 'the roll');
+  // Taken back, so the tests after this one see the two yaw keys alone.
+  for (let i = 0; i < 3; i++) await studio.call((ib) => ib.undo());
+  await studio.settle();
+  assert.equal(await byTestId(`key-${inst}-yaw-12`).count(), 0);
+});
+
 test('after a reload from the autosave the animation is the same', async () => {
   await studio.call((ib) => ib.goToFrame(12));
   await unscaled();

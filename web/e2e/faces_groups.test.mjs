@@ -44,11 +44,9 @@ test('a face set cheeky, kept as a group, renamed, applied at 50 % at another fr
   // The instance's smile 70 %, brows up 40 %, squint 30 % at frame 0, typed in the timeline.
   await typeValue('tl-frame', 0);
   for (const [channel, value] of [['c11', 70], ['c12', 40], ['c13', 30]]) {
-    // A key redraws the timeline's rows: a field filled while they are replaced is typed again.
-    for (let tries = 0; tries < 3 && (await keyAt(channel, 0)) !== value; tries++) {
-      await typeValue(`prop-i18-channel:${channel}`, value);
-      await studio.settle();
-    }
+    // Straight after the previous key (which redraws the rows, keeping the fields: no retyping).
+    await typeValue(`prop-i18-channel:${channel}`, value);
+    await studio.settle();
     assert.equal(await keyAt(channel, 0), value, `${channel} keyed at frame 0`);
   }
   if (!(await studio.call((ib) => ib.cameraView()))) await byTestId('tl-camera-view').click();

@@ -131,9 +131,36 @@ export class TimelinePanel {
     const width = this.lanesWidth - HEAD_PX;
     this.laneWidth = Math.max(50, width);
     this.#renderRuler(tl);
-    const body = rows.map((r) => (r.header ? el('div', { class: 'tl-row tl-header' }, r.header) : this.#trackRow(r, tl)));
-    $('tl-rows').replaceChildren(...body);
+    // Rows are kept and updated in place, not made anew: a key set from one row's field redraws
+    // the rows, and a field the animator has gone on to (Tab) must keep its focus and its text.
+    const kept = this.rowElements ?? new Map();
+    this.rowElements = new Map();
+    const body = rows.map((r) => {
+      const key = r.header ? `header:${r.header}` : `${r.bone ? 'bone' : 'track'}:${r.object}-${r.property}`;
+      const old = kept.get(key);
+      const row = old ? this.#updateRow(old, r, tl) : r.header ? el('div', { class: 'tl-row tl-header' }, r.header) : this.#trackRow(r, tl);
+      this.rowElements.set(key, row);
+      return row;
+    });
+    placeChildren($('tl-rows'), body);
     this.#showKeyEditor(tl);
+  }
+
+  /// A kept row brought up to date: its label, its key diamonds and whether it is animated.
+  #updateRow(row, r, tl) {
+    if (r.header) return row;
+    setText(row.label, r.label);
+    const keys = this.#laneDiamonds(r, tl);
+    row.lane.replaceChildren(...keys);
+    row.classList.toggle('animated', keys.length > 0);
+    return row;
+  }
+
+  /// The diamonds of a row's keys.
+  #laneDiamonds(r, tl) {
+    if (r.bone) return rowKeys(tl, r.object, rowProperties(r)).map((k) => this.#keyDiamond(r, k, tl));
+    const track = tl.tracks.find((t) => t.object === r.object && t.property === r.property);
+    return (track?.keys ?? []).map((k) => this.#keyDiamond(r, { frame: k.frame, keys: [{ property: r.property, key: k }] }, tl));
   }
 
   #renderRuler(tl) {
@@ -152,11 +179,10 @@ export class TimelinePanel {
       onchange: (e) => this.animator.setValue(r.object, r.property, +e.target.value) });
     const keyButton = el('button', { class: 'mini key-button', testid: `setkey-${id}`, title: 'Set a key at this frame',
       onclick: () => this.animator.setValue(r.object, r.property, +input.value, { key: true }) }, '◆');
-    const lane = el('div', { class: 'tl-lane' },
-      ...(track?.keys ?? []).map((k) => this.#keyDiamond(r, { frame: k.frame, keys: [{ property: r.property, key: k }] }, tl)));
-    const row = el('div', { class: 'tl-row', 'data-object': r.object, 'data-property': r.property },
-      el('span', { class: 'tl-label' }, r.label), input, keyButton, lane);
-    row.valueInput = input;
+    const lane = el('div', { class: 'tl-lane' }, ...this.#laneDiamonds(r, tl));
+    const label = el('span', { class: 'tl-label' }, r.label);
+    const row = el('div', { class: 'tl-row', 'data-object': r.object, 'data-property': r.property }, label, input, keyButton, lane);
+    Object.assign(row, { valueInput: input, label, lane });
     row.classList.toggle('animated', Boolean(track?.keys.length));
     return row;
   }
@@ -164,7 +190,7 @@ export class TimelinePanel {
   /// A bone's row: its pose (yaw · pitch · roll at this frame), ◆ keys all three here, and a
   /// diamond at every frame where any of its three tracks has a key.
   #boneRow(r, tl) {
-    const keys = rowKeys(tl, r.object, rowProperties(r));
+    const keys = this.#laneDiamonds(r, tl);
     const value = el('span', { class: 'tl-value tl-pose', testid: `prop-${r.object}-${r.property}`, title: 'yaw · pitch · roll (degrees from rest)' });
     const keyButton = el('button', { class: 'mini key-button', testid: `setkey-${r.object}-${r.property}`, title: 'Key the bone\'s pose at this frame',
       onclick: () => {
@@ -172,10 +198,11 @@ export class TimelinePanel {
         this.studio.report(p.ok ? this.core.poseBone(r.object, r.bone, p.value.yaw, p.value.pitch, p.value.roll) : p);
         this.studio.requestFrame();
       } }, '◆');
-    const lane = el('div', { class: 'tl-lane' }, ...keys.map((k) => this.#keyDiamond(r, k, tl)));
+    const lane = el('div', { class: 'tl-lane' }, ...keys);
+    const label = el('span', { class: 'tl-label' }, r.label);
     const row = el('div', { class: 'tl-row', 'data-object': r.object, 'data-property': r.property, 'data-bone': r.bone },
-      el('span', { class: 'tl-label' }, r.label), value, keyButton, lane);
-    row.poseValue = value;
+      label, value, keyButton, lane);
+    Object.assign(row, { poseValue: value, label, lane });
     row.classList.toggle('animated', keys.length > 0);
     return row;
   }
@@ -314,6 +341,17 @@ export class TimelinePanel {
     try { localStorage.setItem(ONION_KEY, JSON.stringify(o)); } catch { /* private mode */ }
     this.studio.requestFrame();
   }
+}
+
+/// `parent`'s children made `nodes`, in order, moving only what is out of place: a node that
+/// stays where it is is never taken out of the page (which would drop its focus).
+function placeChildren(parent, nodes) {
+  let at = parent.firstChild;
+  for (const node of nodes) {
+    if (node === at) { at = at.nextSibling; continue; }
+    parent.insertBefore(node, at);
+  }
+  while (at) { const next = at.nextSibling; at.remove(); at = next; }
 }
 
 function readOnion() {
