@@ -137,8 +137,10 @@ foreach(module ${INK_TEST_MODULES})
   list(FILTER INK_TEST_SOURCES_${module} EXCLUDE REGEX "schema_test\\.cpp$")
   ink_add_test_suite(${module} EXCLUDE_FROM_ALL)
   target_link_libraries(test_${module} PRIVATE gtest gtest_main)
+  # Linked at -O1 (the code is compiled at -O3 all the same): wasm-opt's -O3 pass over a test
+  # binary took ~35 s of each ~45 s link and made the suite run ~25% faster, a second or so each.
   target_link_options(test_${module} PRIVATE -fno-exceptions -sENVIRONMENT=node
-    -sALLOW_MEMORY_GROWTH=1 -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sTOTAL_STACK=5MB -sSINGLE_FILE=1)
+    -sALLOW_MEMORY_GROWTH=1 -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sTOTAL_STACK=5MB -sSINGLE_FILE=1 -O1)
   add_dependencies(wasm_tests test_${module})
   add_test(NAME wasm.${module} COMMAND /usr/bin/node ${CMAKE_BINARY_DIR}/test_${module}.js)
 endforeach()
