@@ -121,6 +121,8 @@ function(ink_add_test_suite module)
   add_executable(test_${module} ${ARGN} ${INK_TEST_SOURCES_${module}})
   target_link_libraries(test_${module} PRIVATE ink_test_support)
   set_target_properties(test_${module} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  # The tests' own code at -O1 (the core they test stays at -O3): a third less compile time.
+  target_compile_options(test_${module} PRIVATE -O1)
 endfunction()
 
 function(ink_add_bench)
