@@ -70,6 +70,7 @@ test('a face set cheeky, kept as a group, renamed, applied at 50 % at another fr
   await studio.settle();
   assert.equal((await studio.call((ib) => ib.emotionGroups()))[0].name, 'impish');
   assert.match(await byTestId(`emotion-group-${g}`).textContent(), /impish/);
+  assert.match(await studio.textMatching('status', /renamed/), /“cheeky” renamed “impish”/, 'the status line says so, not the old name');
 
   // Frame 24 still shows the cheeky face (the keys at 0 hold) ...
   await typeValue('tl-frame', 24);

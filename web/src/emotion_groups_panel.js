@@ -45,7 +45,12 @@ export class EmotionGroupsPanel {
 
   rename(groupId, name) {
     const m = this.#model();
-    return Boolean(m) && this.#act(this.studio.report(this.core.renameEmotionGroup(m.id, groupId, String(name))));
+    if (!m) return false;
+    const before = m.emotionGroups.find((g) => g.id === groupId)?.name;
+    const ok = this.studio.report(this.core.renameEmotionGroup(m.id, groupId, String(name)), 'The group was not renamed: ');
+    // The status line still named the group as it was made; it now says what changed.
+    if (ok) this.studio.status.info(`Emotion group “${before}” renamed “${String(name).trim()}”.`);
+    return this.#act(ok);
   }
 
   remove(groupId) {
