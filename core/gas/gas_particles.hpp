@@ -25,12 +25,18 @@ struct GasParticle {
   double yaw = 0, pitch = 0;  // degrees: its deviation of the view its component is seen from
   bool speedline = false;     // drawn on top of the regular particles
   std::uint32_t component = 0;  // index into the spec's components (or speedlines, or afterPhysics in Physics)
+  bool afterPhysics = false;  // `component` indexes afterPhysics (in Physics, when that list is not empty)
 };
 
 /// The particles alive `seconds` into the timeline, in emission order, into `out` (its memory
 /// reused). Components are chosen among `componentCount` regular ones, `speedlineCount`
-/// speedlines and `afterPhysicsCount` after-physics ones (a count of 0: index 0).
+/// speedlines and `afterPhysicsCount` after-physics ones (a count of 0: index 0). A particle is
+/// a speedline only when there are speedline components; in Physics it swaps to an
+/// after-physics component (and is no longer a speedline) only when there are some.
+/// `alive`, when given, receives how many are alive before the cut at kGasMaxParticles
+/// (core/gas/gas_emission.hpp): the panel's "more than the bound" count.
 void particlesAt(const GasSpec& spec, const GasPath& path, double seconds, std::uint32_t componentCount,
-                 std::uint32_t speedlineCount, std::uint32_t afterPhysicsCount, std::vector<GasParticle>& out);
+                 std::uint32_t speedlineCount, std::uint32_t afterPhysicsCount, std::vector<GasParticle>& out,
+                 std::uint64_t* alive = nullptr);
 
 }  // namespace ink

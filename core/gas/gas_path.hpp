@@ -51,13 +51,22 @@ class GasPath {
   double travelSeconds(double speedFactor) const;
   /// The path's middle line length, model px.
   double length() const { return length_; }
+  /// The acceleration curve's speed factor r(s) at distance fraction s (docs/gas.md,
+  /// "Acceleration curve"): 1 without a curve, never below 0.05.
+  double speedFactorAt(double s) const;
+  /// Velocity, model px per second, of a particle `u` across and `depth` off the plane at
+  /// distance fraction s travelling at `speedFactor` times the spec's speed: the path's
+  /// tangent scaled by how fast s advances (speed is measured along the middle line).
+  GasPoint3 velocityAt(double s, double u, double depth, double speedFactor) const;
 
  private:
   std::vector<Vec2> a_, b_;           // kStations points each
   std::vector<double> halfWidth_;     // per station
   std::vector<double> time_;          // seconds to reach each station at speed factor 1
+  std::vector<double> speedShare_;    // r(s) per station (the acceleration curve)
   double length_ = 0;
   double depthScale_ = 1;
+  double speed_ = 0;                  // the spec's speed, px / s (0: the particles stay put)
 };
 
 }  // namespace ink
