@@ -36,6 +36,13 @@ ink_level_probe(tree_cannot_include_doc tree core/doc/document.hpp fails)
 ink_level_probe(tree_cannot_include_frame tree core/frame/frame_evaluator.hpp fails)
 ink_level_probe(model_cannot_include_tree model core/tree/lsystem.hpp fails)
 ink_level_probe(anim_cannot_include_tree anim core/tree/branch.hpp fails)
+# Gaseous phenomena (level 3) sit on anim and model: the document and the frame read them,
+# never the reverse, and the levels below know nothing of them.
+ink_level_probe(gas_cannot_include_doc gas core/doc/document.hpp fails)
+ink_level_probe(gas_cannot_include_frame gas core/frame/frame_evaluator.hpp fails)
+ink_level_probe(model_cannot_include_gas model core/gas/gas_spec.hpp fails)
+ink_level_probe(anim_cannot_include_gas anim core/gas/gas_particles.hpp fails)
+ink_level_probe(gas_may_include_anim gas core/anim/projection.hpp builds)
 # Controls: the same mechanism builds a legal include, so the failures above are the levels'.
 ink_level_probe(render_may_include_brush render core/brush/brush_tip.hpp builds)
 ink_level_probe(studio_may_include_frame studio core/frame/frame_evaluator.hpp builds)

@@ -71,7 +71,7 @@ std::uint64_t byCount(const GasSpec& spec, const GasPath& path, double start, do
     double g = 0;
     if (spec.replaceFinished && std::isfinite(life) && life > 0) g = std::floor((since - first) / life);
     if (g > 0x1.0p46) continue;
-    const double born = first + g * life;
+    const double born = g > 0 ? first + g * life : first;  // (0 * an endless life is not 0)
     if (born > last) {
       // Not born again after the stop: the previous life ended when this one would begin.
       continue;

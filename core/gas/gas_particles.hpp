@@ -26,6 +26,7 @@ struct GasParticle {
   bool speedline = false;     // drawn on top of the regular particles
   std::uint32_t component = 0;  // index into the spec's components (or speedlines, or afterPhysics in Physics)
   bool afterPhysics = false;  // `component` indexes afterPhysics (in Physics, when that list is not empty)
+  bool operator==(const GasParticle&) const = default;
 };
 
 /// The particles alive `seconds` into the timeline, in emission order, into `out` (its memory

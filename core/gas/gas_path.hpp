@@ -22,6 +22,7 @@ struct GasSpec;
 
 struct GasPoint3 {
   double x = 0, y = 0, z = 0;
+  bool operator==(const GasPoint3&) const = default;
 };
 
 /// Where a particle is on its path and which way it travels (not normalised; zero only on a
