@@ -39,16 +39,17 @@ void particlesAt(const GasSpec& spec, const GasPath& path, double seconds, std::
     GasParticle& p = out[i];
     p = GasParticle{};
     p.number = b.number;
-    const double u = gasUniform(seed, b.number, GasDraw::Across);
-    const double depth = gasSigned(seed, b.number, GasDraw::Depth);
+    const GasDice dice(seed, b.number);
+    const double u = dice.uniform(GasDraw::Across);
+    const double depth = dice.signedUnit(GasDraw::Depth);
     // Mass pulls a particle off its trail: heavier ones drift down (+y), lighter ones up.
-    const double mass = 1 + massDeviation * gasSigned(seed, b.number, GasDraw::Mass);
+    const double mass = 1 + massDeviation * dice.signedUnit(GasDraw::Mass);
     const double drift = massInfluence * (mass - 1);  // px / s^2
-    p.roll = turn * gasSigned(seed, b.number, GasDraw::Roll);
-    p.yaw = turn * gasSigned(seed, b.number, GasDraw::Yaw);
-    p.pitch = turn * gasSigned(seed, b.number, GasDraw::Pitch);
-    p.speedline = speedlineCount > 0 && share > 0 && gasUniform(seed, b.number, GasDraw::Speedline) < share;
-    p.component = gasBelow(seed, b.number, GasDraw::Component, p.speedline ? speedlineCount : componentCount);
+    p.roll = turn * dice.signedUnit(GasDraw::Roll);
+    p.yaw = turn * dice.signedUnit(GasDraw::Yaw);
+    p.pitch = turn * dice.signedUnit(GasDraw::Pitch);
+    p.speedline = speedlineCount > 0 && share > 0 && dice.uniform(GasDraw::Speedline) < share;
+    p.component = dice.below(GasDraw::Component, p.speedline ? speedlineCount : componentCount);
 
     GasPoint3 velocity;
     if (b.seconds < b.pathSeconds) {
@@ -56,17 +57,17 @@ void particlesAt(const GasSpec& spec, const GasPath& path, double seconds, std::
       const double s = path.distanceAfter(t, b.speedFactor);
       const GasPathPoint at = path.at(s, u, depth);
       p.position = {at.position.x, at.position.y + drift * t * t / 2, at.position.z};
-      velocity = path.velocityAt(s, u, depth, b.speedFactor);
-      velocity.y += drift * t;
+      const double pace = path.pace(s, b.speedFactor);
+      velocity = {at.direction.x * pace, at.direction.y * pace + drift * t, at.direction.z * pace};
       if (!(std::abs(velocity.x) + std::abs(velocity.y) + std::abs(velocity.z) > 0)) velocity = at.direction;
       p.age = std::isfinite(b.pathSeconds) && b.pathSeconds > 0 ? t / b.pathSeconds : 0.0;
     } else {
       // Physics takes over at the exit point with the exit velocity (the drift included).
       const double t = b.pathSeconds;
-      GasPoint3 exit = path.at(1, u, depth).position;
-      exit.y += drift * t * t / 2;
-      GasPoint3 v = path.velocityAt(1, u, depth, b.speedFactor);
-      v.y += drift * t;
+      const GasPathPoint end = path.at(1, u, depth);
+      const double pace = path.pace(1, b.speedFactor);
+      const GasPoint3 exit{end.position.x, end.position.y + drift * t * t / 2, end.position.z};
+      const GasPoint3 v{end.direction.x * pace, end.direction.y * pace + drift * t, end.direction.z * pace};
       const GasFlight flight = flightAfter(spec.physics, exit, v, b.seconds - t);
       p.phase = GasPhase::Physics;
       p.position = flight.position;
@@ -75,7 +76,7 @@ void particlesAt(const GasSpec& spec, const GasPath& path, double seconds, std::
       if (afterPhysicsCount > 0) {
         p.afterPhysics = true;
         p.speedline = false;
-        p.component = gasBelow(seed, b.number, GasDraw::AfterPhysics, afterPhysicsCount);
+        p.component = dice.below(GasDraw::AfterPhysics, afterPhysicsCount);
       }
     }
     p.direction = unit(velocity);

@@ -77,10 +77,12 @@ Result<GasPath> GasPath::make(const Stroke& a, const Stroke& b, const Stroke* ac
   path.speedShare_ = speedFactorsAlong(acceleration, spec.accelerationHeight, kStations);
   path.halfWidth_.resize(kStations);
   path.time_.assign(kStations, 0.0);
+  path.stationPx_.assign(kLast, 0.0);
   for (std::size_t j = 0; j < kStations; ++j) path.halfWidth_[j] = glm::length(B[j] - A[j]) / 2;
   for (std::size_t j = 0; j < kLast; ++j) {
     const double px = glm::length((A[j + 1] + B[j + 1]) - (A[j] + B[j])) / 2;
     path.length_ += px;
+    path.stationPx_[j] = px;
     const double dt = secondsAcross(px, path.speedShare_[j], path.speedShare_[j + 1]);
     path.time_[j + 1] = path.time_[j] + (path.speed_ > 0 ? dt / path.speed_ : 0.0);
   }
@@ -116,15 +118,19 @@ double GasPath::speedFactorAt(double s) const {
   return lerp(speedShare_[j], speedShare_[j + 1], x - double(j));
 }
 
-GasPoint3 GasPath::velocityAt(double s, double u, double depth, double speedFactor) const {
-  if (a_.empty() || !(speed_ > 0) || !(speedFactor > 0) || !std::isfinite(speedFactor)) return {};
+double GasPath::pace(double s, double speedFactor) const {
+  if (a_.empty() || !(speed_ > 0) || !(speedFactor > 0) || !std::isfinite(speedFactor)) return 0.0;
   s = std::isfinite(s) ? std::clamp(s, 0.0, 1.0) : 0.0;
   const std::size_t j = std::min(std::size_t(s * double(kLast)), kLast - 1);
-  const double px = glm::length((a_[j + 1] + b_[j + 1]) - (a_[j] + b_[j])) / 2;
-  if (!(px > 0)) return {};
+  const double px = stationPx_[j];
+  if (!(px > 0)) return 0.0;
+  // The middle line advances speed * r * f px/s, one station (1 / kLast of s) per px of station.
+  return speed_ * speedFactorAt(s) * speedFactor / (px * double(kLast));
+}
+
+GasPoint3 GasPath::velocityAt(double s, double u, double depth, double speedFactor) const {
+  const double k = pace(s, speedFactor);
   const GasPoint3 d = at(s, u, depth).direction;  // per unit s
-  // ds/dt = speed * r * f / (px per station * stations per unit s)
-  const double k = speed_ * speedFactorAt(s) * speedFactor / (px * double(kLast));
   return {d.x * k, d.y * k, d.z * k};
 }
 
@@ -133,8 +139,16 @@ double GasPath::distanceAfter(double seconds, double speedFactor) const {
   if (!(seconds > 0)) return 0.0;
   const double T = seconds * speedFactor;  // seconds at factor 1
   if (T >= time_.back()) return 1.0;
-  const std::size_t j = std::size_t(std::upper_bound(time_.begin(), time_.end(), T) - time_.begin()) - 1;
-  const double px = glm::length((a_[j + 1] + b_[j + 1]) - (a_[j] + b_[j])) / 2;
+  // The last station reached by T: a branch-free halving over the 64 stations (a frame asks
+  // this for every particle, and a branching search mispredicts half its steps).
+  const double* at = time_.data();
+  for (std::size_t n = kStations; n > 1;) {
+    const std::size_t half = n / 2;
+    at = at[half] <= T ? at + half : at;
+    n -= half;
+  }
+  const std::size_t j = std::min(std::size_t(at - time_.data()), kLast - 1);
+  const double px = stationPx_[j];
   const double r0 = speedShare_[j], r1 = speedShare_[j + 1], d = r1 - r0;
   const double k = (T - time_[j]) * speed_ / px;  // px travelled at r = 1, in station lengths
   const double x = std::abs(d) < 1e-9 * r0 ? k * r0 : r0 * std::expm1(k * d) / d;

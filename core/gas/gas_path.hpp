@@ -59,12 +59,16 @@ class GasPath {
   /// distance fraction s travelling at `speedFactor` times the spec's speed: the path's
   /// tangent scaled by how fast s advances (speed is measured along the middle line).
   GasPoint3 velocityAt(double s, double u, double depth, double speedFactor) const;
+  /// How fast the distance fraction advances at s, per second, at `speedFactor`: a point's
+  /// velocity is its `at(...).direction` times this.
+  double pace(double s, double speedFactor) const;
 
  private:
   std::vector<Vec2> a_, b_;           // kStations points each
   std::vector<double> halfWidth_;     // per station
   std::vector<double> time_;          // seconds to reach each station at speed factor 1
   std::vector<double> speedShare_;    // r(s) per station (the acceleration curve)
+  std::vector<double> stationPx_;     // middle line length from each station to the next
   double length_ = 0;
   double depthScale_ = 1;
   double speed_ = 0;                  // the spec's speed, px / s (0: the particles stay put)

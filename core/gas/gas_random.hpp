@@ -30,14 +30,33 @@ inline std::uint64_t gasMix(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
+/// The random values of one particle: its hash of seed and number taken once, each value one
+/// more mix (what gasBits gives, for a frame of many particles).
+class GasDice {
+ public:
+  GasDice(std::uint64_t seed, std::uint64_t number) : base_(gasMix(gasMix(seed) ^ number)) {}
+  std::uint64_t bits(GasDraw draw) const { return gasMix(base_ ^ static_cast<std::uint64_t>(draw)); }
+  /// Uniform in [0, 1): the top 53 bits as a fraction.
+  double uniform(GasDraw draw) const { return double(bits(draw) >> 11) * 0x1.0p-53; }
+  /// Uniform in [-1, 1).
+  double signedUnit(GasDraw draw) const { return 2 * uniform(draw) - 1; }
+  /// Uniform integer in [0, n) for n > 0; 0 for n == 0.
+  std::uint32_t below(GasDraw draw, std::uint32_t n) const {
+    return std::uint32_t(((bits(draw) >> 32) * std::uint64_t(n)) >> 32);
+  }
+
+ private:
+  std::uint64_t base_;
+};
+
 /// 64 random bits of value `draw` of particle `number`.
 inline std::uint64_t gasBits(std::uint64_t seed, std::uint64_t number, GasDraw draw) {
-  return gasMix(gasMix(gasMix(seed) ^ number) ^ static_cast<std::uint64_t>(draw));
+  return GasDice(seed, number).bits(draw);
 }
 
 /// Uniform in [0, 1): the top 53 bits as a fraction.
 inline double gasUniform(std::uint64_t seed, std::uint64_t number, GasDraw draw) {
-  return double(gasBits(seed, number, draw) >> 11) * 0x1.0p-53;
+  return GasDice(seed, number).uniform(draw);
 }
 
 /// Uniform in [-1, 1).
@@ -47,7 +66,7 @@ inline double gasSigned(std::uint64_t seed, std::uint64_t number, GasDraw draw) 
 
 /// Uniform integer in [0, n) for n > 0; 0 for n == 0.
 inline std::uint32_t gasBelow(std::uint64_t seed, std::uint64_t number, GasDraw draw, std::uint32_t n) {
-  return std::uint32_t(((gasBits(seed, number, draw) >> 32) * std::uint64_t(n)) >> 32);
+  return GasDice(seed, number).below(draw, n);
 }
 
 }  // namespace ink
