@@ -44,7 +44,6 @@ TEST(GasHostileSpec, every_number_not_a_number_or_infinite_gives_finite_particle
         particlesAt(s, path.value(), t, 2, 1, 1, out, &alive);
         EXPECT_LE(out.size(), kGasMaxParticles);
         EXPECT_GE(alive, out.size());
-        if (field == 5 && !std::isfinite(bad)) continue;  // depthScale: z is the caller's to bound (checked > 0, <= 100)
         EXPECT_TRUE(allFinite(out)) << "field " << field << " = " << bad << " at " << t;
       }
     }
