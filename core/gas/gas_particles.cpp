@@ -14,7 +14,8 @@ double finiteOr(double v, double fallback) { return std::isfinite(v) ? v : fallb
 GasPoint3 unit(GasPoint3 v) {
   const double n = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
   if (!(n > 0) || !std::isfinite(n)) return {};
-  return {v.x / n, v.y / n, v.z / n};
+  const double inverse = 1 / n;
+  return {v.x * inverse, v.y * inverse, v.z * inverse};
 }
 
 }  // namespace
@@ -33,6 +34,7 @@ void particlesAt(const GasSpec& spec, const GasPath& path, double seconds, std::
   const double massInfluence = finiteOr(spec.massInfluence, 0);
   const double share = finiteOr(spec.speedlineShare, 0);
   const double afterSeconds = finiteOr(spec.physics.seconds, 0);
+  const GasGround ground(spec.physics);
 
   for (std::size_t i = 0; i < births.size(); ++i) {
     const GasBirth& b = births[i];
@@ -68,7 +70,7 @@ void particlesAt(const GasSpec& spec, const GasPath& path, double seconds, std::
       const double pace = path.pace(1, b.speedFactor);
       const GasPoint3 exit{end.position.x, end.position.y + drift * t * t / 2, end.position.z};
       const GasPoint3 v{end.direction.x * pace, end.direction.y * pace + drift * t, end.direction.z * pace};
-      const GasFlight flight = flightAfter(spec.physics, exit, v, b.seconds - t);
+      const GasFlight flight = ground.flight(exit, v, b.seconds - t);
       p.phase = GasPhase::Physics;
       p.position = flight.position;
       velocity = flight.velocity;

@@ -17,9 +17,21 @@ struct GasFlight {
   bool resting = false;  // no vertical motion left: lying (or sliding) on the ground
 };
 
-/// Where a particle that left its path at `exit` with `velocity` is `seconds` later. The ground
-/// holds only under gravity towards it (> 0); a particle leaving its path below the ground
-/// line starts on it.
+/// A phenomenon's physics made ready for many particles: its numbers made safe (not a number:
+/// none), and the logarithms of bounce and friction the bounce count needs taken once.
+class GasGround {
+ public:
+  explicit GasGround(const GasPhysics& physics);
+  /// Where a particle that left its path at `exit` with `velocity` is `seconds` later. The
+  /// ground holds only under gravity towards it (> 0); a particle leaving its path below the
+  /// ground line starts on it.
+  GasFlight flight(GasPoint3 exit, GasPoint3 velocity, double seconds) const;
+
+ private:
+  double g_, ground_, b_, f_, logB_, logF_;
+};
+
+/// One particle's flight (GasGround(physics).flight(...)).
 GasFlight flightAfter(const GasPhysics& physics, GasPoint3 exit, GasPoint3 velocity, double seconds);
 
 }  // namespace ink
