@@ -1,7 +1,7 @@
 #pragma once
 // A model as the document holds it: the level-1 model (channels, parts, extremes, blend), and
 // beside it what the higher levels attach to it: level 2's skeleton, level 3's point groups
-// and trees.
+// trees and gaseous phenomena.
 // Each level's code takes only its own part (a Model, a Skeleton, the groups); the document,
 // its edits, the file format and frame evaluation see them together.
 #include <string>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/face/emotion_group.hpp"
+#include "core/gas/gas_spec.hpp"
 #include "core/group/point_group.hpp"
 #include "core/model/model.hpp"
 #include "core/rig/bone.hpp"
@@ -32,6 +33,9 @@ struct DocumentModel : Model {
   TreeRole treeRole = TreeRole::None;
   /// Level 3's emotion groups (chapter 6) over the model's emotion channels.
   std::vector<EmotionGroup> emotionGroups;
+  /// Level 3's gaseous phenomena (chapter 9): a phenomenon model (gas.isGas) holds its
+  /// emission, deviations and components here; its extremes hold its animation path.
+  GasSpec gas;
   bool operator==(const DocumentModel&) const = default;
 };
 
