@@ -120,6 +120,12 @@ struct Runner {
     m->treeRole = forward ? s.roleAfter : s.roleBefore;
     return true;
   }
+  bool operator()(const SetGas& s) const {
+    DocumentModel* m = findModel(models, s.model);
+    if (!m) return false;
+    m->gas = forward ? s.after : s.before;
+    return true;
+  }
   bool operator()(const SetCoords& s) const {
     Extreme* e = findExtreme(models, s.model, s.extreme);
     if (!e) return false;
@@ -194,6 +200,15 @@ std::size_t treeBytes(const TreeSpec& t) {
          t.assignment.foliageElement.capacity() * sizeof(std::int32_t);
 }
 
+std::size_t gasBytes(const GasSpec& g) {
+  std::size_t n = g.boundaryA.capacity() + g.boundaryB.capacity() + g.acceleration.capacity();
+  for (const auto* list : {&g.components, &g.speedlines, &g.afterPhysics}) {
+    n += list->capacity() * sizeof(std::string);
+    for (const std::string& id : *list) n += id.capacity();
+  }
+  return n;
+}
+
 }  // namespace
 
 bool applyStep(std::vector<DocumentModel>& models, const ModelStep& s) {
@@ -224,6 +239,7 @@ std::size_t stepBytes(const ModelStep& s) {
   if (auto* h = std::get_if<SetHeader>(&s)) n += headerBytes(h->before) + headerBytes(h->after);
   if (auto* c = std::get_if<SetCoords>(&s)) n += (c->before.capacity() + c->after.capacity()) * sizeof(double);
   if (auto* t = std::get_if<SetTree>(&s)) n += treeBytes(t->before) + treeBytes(t->after);
+  if (auto* g = std::get_if<SetGas>(&s)) n += gasBytes(g->before) + gasBytes(g->after);
   if (auto* x = std::get_if<InsertExtreme>(&s)) n += strokesBytes(x->extreme.curves);
   if (auto* x = std::get_if<RemoveExtreme>(&s)) n += strokesBytes(x->extreme.curves);
   if (auto* m = std::get_if<InsertModel>(&s))

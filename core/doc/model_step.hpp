@@ -100,6 +100,12 @@ struct SetTree {
   TreeRole roleBefore = TreeRole::None, roleAfter = TreeRole::None;
   bool operator==(const SetTree&) const = default;
 };
+/// A phenomenon model's spec (chapter 9): made one, its emission, components and physics.
+struct SetGas {
+  std::string model;
+  GasSpec before, after;
+  bool operator==(const SetGas&) const = default;
+};
 struct InsertModel {
   std::size_t index = 0;
   DocumentModel model;
@@ -115,7 +121,8 @@ struct RemoveModel {
 using ModelStep = std::variant<step::InsertCurve, step::RemoveCurve, step::InsertHiddenCopy,
                                step::MoveCurve, step::SetVisible, step::JoinPart, step::LeavePart,
                                step::SetHeader, step::SetCoords, step::SetPartCoords, step::InsertExtreme,
-                               step::RemoveExtreme, step::InsertModel, step::RemoveModel, step::SetTree>;
+                               step::RemoveExtreme, step::InsertModel, step::RemoveModel, step::SetTree,
+                               step::SetGas>;
 /// A journal of steps, applied in order.
 using ModelSteps = std::vector<ModelStep>;
 
