@@ -36,7 +36,7 @@ GroupIds boneIds(const Document& doc) {
 bool ProjectReader::checkDocument(const Document& doc) {
   return checkIdsAcrossModels(doc) && checkGroups(doc.groups, ids_, "in the sketch layer") &&
          checkTipReferences(doc) && checkInstances(doc) && checkTracks(doc) &&
-         checkMotionPaths(doc);
+         checkMotionPaths(doc) && checkPhenomena(doc);
 }
 
 bool ProjectReader::checkIdsAcrossModels(const Document& doc) {

@@ -140,6 +140,7 @@ DocumentModel onGrid(DocumentModel m) {
   m.skeleton = io::onGrid(m.skeleton, m.channels);
   m.tree = treeOnFile(m.tree);
   if (m.tree.isTree) m.treeRole = TreeRole::None;  // not written: a tree is no repository element
+  m.gas = gasOnFile(m.gas);
   for (EmotionGroup& g : m.emotionGroups) {
     g.name = nameOnFile(g.name);
     for (EmotionDegree& d : g.members) d.degree = onGrid(d.degree, kEmotionDegree);

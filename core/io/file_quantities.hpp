@@ -16,6 +16,7 @@
 #include "core/model/extreme.hpp"
 #include "core/rig/bone.hpp"
 #include "core/stroke/brush_style.hpp"
+#include "core/gas/gas_spec.hpp"
 #include "core/tree/tree_spec.hpp"
 #include "core/stroke/stroke.hpp"
 #include "core/stroke/stroke_limits.hpp"
@@ -128,6 +129,9 @@ std::vector<BonePose> bonePosesOnGrid(const std::vector<BonePose>& poses);
 /// Format 8's tree as the file holds it (tree_writer.cpp): numbers on their grids, depth and
 /// foliage level clamped to their ranges; a model that is no tree holds the default spec.
 TreeSpec treeOnFile(const TreeSpec& tree);
+/// Format 10's phenomenon as the file holds it (gas_writer.cpp): numbers on their rules' grids
+/// (a stop before the start moved to the start); a model that is no phenomenon holds the default.
+GasSpec gasOnFile(const GasSpec& gas);
 
 /// The document as save-then-load returns it: every quantity on its grid and the name made
 /// valid UTF-8 of at most kMaxNameBytes. loadProject(saveProject(d)).value() == onFileGrid(d).

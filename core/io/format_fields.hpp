@@ -24,6 +24,8 @@ enum class FormatField : std::uint8_t {
   ModelTree, ModelTreeRole,
   // Format 9.
   ChannelParts, ExtremeGenerated, ModelEmotionGroups,
+  // Format 10.
+  ModelGas,
 };
 
 class FieldSet {

@@ -104,6 +104,10 @@ Result<> sevenToEight(Document&) { return {}; }
 // generator's mark on an extreme (chapter 6). A format-8 file has none: every channel is the
 // whole model's, no extreme was generated, and there is no group to fill.
 Result<> eightToNine(Document&) { return {}; }
+// 9 -> 10: format 10 adds gaseous phenomena (chapter 9): a model may be a phenomenon (its
+// extremes its animation path, its "gas" the emission, components and physics). A format-9
+// file has none, and a model without "gas" is an ordinary model: nothing to convert.
+Result<> nineToTen(Document&) { return {}; }
 }  // namespace
 
 FieldSet Migrations::unknownIn(int version) const {
@@ -130,7 +134,8 @@ const Migrations& projectMigrations() {
         {F::GroupLimits, F::MotionPaths}, sixToSeven},
        {7, "trees added: tree models and the tree repository", {F::ModelTree, F::ModelTreeRole}, sevenToEight},
        {8, "facial emotion channels, emotion groups and generated expressions added",
-        {F::ChannelParts, F::ExtremeGenerated, F::ModelEmotionGroups}, eightToNine}}};
+        {F::ChannelParts, F::ExtremeGenerated, F::ModelEmotionGroups}, eightToNine},
+       {9, "gaseous phenomena added", {F::ModelGas}, nineToTen}}};
   return table;
 }
 

@@ -106,6 +106,7 @@ void model(TextOut& out, const DocumentModel& m) {
   writeSkeleton(out, m.skeleton, m.channels);
   writeTree(out, m);
   writeEmotionGroups(out, m.emotionGroups);
+  writeGas(out, m);
   out.raw(",\n\"extremes\":[");
   for (std::size_t i = 0; i < m.extremes.size(); ++i) {
     out.raw(i ? ",\n" : "\n");

@@ -16,6 +16,7 @@
 
 #include "core/base/result.hpp"
 #include "core/doc/document.hpp"
+#include "core/gas/gas_checks.hpp"
 #include "core/io/file_quantities.hpp"
 #include "core/io/instance_fields.hpp"
 #include "core/io/json_cursor.hpp"
@@ -34,6 +35,9 @@ class ProjectReader {
 
   /// The document as the file holds it (of the file's version), or the first problem found.
   Result<Document> read();
+  /// The text as one "gas" object of the current format (every field optional) over `base`:
+  /// the settings the Gas panel sends, refused with the field's path as a file would be.
+  Result<GasSpec> readGasSettings(GasSpec base);
   /// The file's version once its header was accepted, else -1.
   int fileVersion() const { return fileVersion_; }
 
@@ -191,6 +195,13 @@ class ProjectReader {
   bool checkPartCoords(const DocumentModel& m);
   /// An instance's pose names bones of its model's skeleton, each once.
   bool checkBonePoses(const std::vector<BonePose>& poses, const DocumentModel& m);
+  // Format 10 (gas_reader.cpp): a phenomenon's spec, over the defaults `out` holds.
+  bool readGas(GasSpec& out);
+  bool readGasPhysics(GasPhysics& out);
+  /// A problem of core/gas/gas_checks at its path within the scopes open.
+  bool failGas(const GasProblem& problem);
+  /// Every phenomenon's part and component ids (opens the "models" scope itself).
+  bool checkPhenomena(const Document& doc);
   // Format 8 (tree_reader.cpp).
   bool readTree(TreeSpec& out);
   bool readTreeRole(TreeRole& out);

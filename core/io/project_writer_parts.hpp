@@ -47,6 +47,8 @@ void writeTree(TextOut& out, const DocumentModel& m);
 void writeChannelParts(TextOut& out, const std::vector<std::string>& partIds);
 void writeGenerated(TextOut& out, const std::optional<GeneratedExpression>& generated);
 void writeEmotionGroups(TextOut& out, const std::vector<EmotionGroup>& groups);
+/// Format 10 (gas_writer.cpp): `,"gas":{...}` of a phenomenon model; nothing for any other.
+void writeGas(TextOut& out, const DocumentModel& m);
 
 /// Keys as the file holds them: in frame order on the frame grid, one per frame (of keys that
 /// land on the same frame, the later in the list wins). Also used by onFileGrid.
