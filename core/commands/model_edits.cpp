@@ -4,6 +4,7 @@
 
 #include "core/anim/track_property.hpp"
 #include "core/commands/channel_ops.hpp"
+#include "core/commands/gas_edits.hpp"
 #include "core/commands/tree_edits.hpp"
 
 namespace ink {
@@ -43,6 +44,7 @@ EditPlan planDeleteModel(const Document& doc, const std::string& modelId) {
   PlannedEdit p;
   p.edit = modelEdit(doc, {step::RemoveModel{*i, doc.models[*i]}}, "Delete model");
   keepTreeAssignments(doc, p);  // a repository element gone: the trees draw with the others
+  keepGasReferences(doc, p);    // a component gone: the phenomena draw with the others
   Scene scene = doc.scene;
   std::vector<std::string> gone;
   for (const Instance& in : scene.instances)

@@ -13,7 +13,7 @@ namespace ink {
 /// copy the caller may mint ids from: the plan takes ids from doc.nextId on.
 EditPlan planCreateModel(const Document& doc, std::string name, const std::vector<std::size_t>& fromSketch);
 /// Removes the model, its instances and their tracks; the trees' assignments follow when it was
-/// an element of the tree repository.
+/// an element of the tree repository, and every phenomenon listing it as a component drops it.
 EditPlan planDeleteModel(const Document& doc, const std::string& modelId);
 /// Removes a custom channel (see planRemoveChannel), the instances' values of it and the
 /// tracks animating it.

@@ -33,6 +33,8 @@ StepsPlan planRenamePart(const DocumentModel& m, const std::string& partId, std:
 StepsPlan planDeletePart(const DocumentModel& m, const std::string& partId) {
   auto i = partIndex(m, partId);
   if (!i) return refuse("no part " + partId);
+  if (m.gas.isGas && (partId == m.gas.boundaryA || partId == m.gas.boundaryB || partId == m.gas.acceleration))
+    return refuse("the part " + m.parts[*i].name + " holds the phenomenon's path: clear its curves to draw it again");
   ModelHeader before = headerOf(m), after = before;
   after.parts.erase(after.parts.begin() + std::ptrdiff_t(*i));
   return ModelSteps{step::SetHeader{m.id, std::move(before), std::move(after)}};

@@ -199,6 +199,8 @@ EditPlan planSetTreeRole(const Document& doc, const std::string& modelId, TreeRo
   const DocumentModel& m = doc.models[*i];
   if (m.tree.isTree && role != TreeRole::None)
     return refuse("a tree cannot be an element of the tree repository: draw a branch or foliage as a model of its own");
+  if (m.gas.isGas && role != TreeRole::None)
+    return refuse("a phenomenon cannot be an element of the tree repository: its extremes are its path, not a drawing");
   PlannedEdit p;
   p.edit = modelEdit(doc, {step::SetTree{m.id, m.tree, m.tree, m.treeRole, role}}, "Tree repository");
   keepTreeAssignments(doc, p);
