@@ -9,7 +9,7 @@ namespace ink {
 std::vector<ModelSummary> modelList(const Document& doc) {
   std::vector<ModelSummary> out;
   out.reserve(doc.models.size());
-  for (const DocumentModel& m : doc.models) out.push_back({m.id, m.name, m.tree.isTree, std::string(toName(m.treeRole))});
+  for (const DocumentModel& m : doc.models) out.push_back({m.id, m.name, m.tree.isTree, std::string(toName(m.treeRole)), m.gas.isGas});
   return out;
 }
 

@@ -18,9 +18,11 @@ struct ModelSummary {
   std::string id, name;
   bool tree = false;              // a tree model (grown from rules, docs/trees.md)
   std::string treeRole = "none";  // "none", or "branch" / "foliage": an element of the tree repository
+  bool gas = false;               // a gaseous phenomenon (its extremes are its path, docs/gas.md)
   static constexpr auto fields() {
     return std::tuple{field("id", &ModelSummary::id), field("name", &ModelSummary::name),
-                      field("tree", &ModelSummary::tree), field("treeRole", &ModelSummary::treeRole)};
+                      field("tree", &ModelSummary::tree), field("treeRole", &ModelSummary::treeRole),
+                      field("gas", &ModelSummary::gas)};
   }
   bool operator==(const ModelSummary&) const = default;
 };

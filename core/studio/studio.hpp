@@ -38,6 +38,7 @@
 #include "core/studio/frame_stats.hpp"
 #include "core/studio/stroke_path_info.hpp"
 #include "core/studio/tree_info.hpp"
+#include "core/studio/gas_info.hpp"
 #include "core/commands/tree_edits.hpp"
 #include "core/commands/expression_edits.hpp"
 
@@ -408,6 +409,28 @@ class Studio {
   /// The model's role ("none" for a model that has none, or no such model).
   std::string treeRole(const std::string& modelId) const;
 
+  // ---- Gaseous phenomena (studio_gas.cpp, docs/gas.md "In the studio") ----
+  // A phenomenon is a model whose extremes hold its animation path (parts Boundary A, Boundary B
+  // and Acceleration, drawn with the ordinary pen), placed by ordinary instances; its settings
+  // cross as the file's "gas" object. Each edit is one undo step.
+  /// A phenomenon "Phenomenon N" (path parts, channel "age" 0..100, an extreme at rest) and an
+  /// instance at the middle of the camera's field; it is selected, its rest extreme edited and
+  /// Boundary A the current part, ready for the pen. Its id.
+  Result<std::string> newPhenomenon();
+  /// What the Gas panel shows of one phenomenon, with its particle count at the playhead.
+  Result<GasInfo> gasInfo(const std::string& modelId) const;
+  /// The accepted range of every number of the settings.
+  std::vector<GasRuleInfo> gasRules() const;
+  /// Any of the "gas" object's fields as JSON text ({"rate": 30, "physics": {"bounce": 0.5}}),
+  /// over the phenomenon's current settings; refused whole, with the field's path, when one is
+  /// out of range or names a part or model it may not.
+  Result<> setGasSettings(const std::string& modelId, std::string_view settings);
+  /// Selects the phenomenon, edits the extreme at its sliders and makes the part of `role`
+  /// ("boundaryA", "boundaryB", "acceleration") the current part: the pen draws into it.
+  Result<> drawGasPart(const std::string& modelId, std::string_view role);
+  /// Takes every curve of that part out of every extreme, to draw it again.
+  Result<> clearGasPart(const std::string& modelId, std::string_view role);
+
   // ---- Faces: expressions for new viewpoints (studio_faces_generate.cpp, docs/faces.md) ----
   /// Generates every missing emotional version of the model at every neutral hint's viewpoint
   /// (method "robust", the default, or "ratio"), one undo step; regenerating replaces the
@@ -527,6 +550,10 @@ class Studio {
   std::uint64_t ordersRevision_ = 0;
   bool ordersReady_ = false;
   RiggedModel rig_;  // screenBones: the last model asked about, rebuilt on edits
+  // gasInfo's path in-between: the last phenomenon asked about, rebuilt on edits.
+  mutable InbetweenCache gasPath_;
+  mutable std::string gasPathModel_;
+  mutable std::uint64_t gasPathRevision_ = 0;
   std::string rigModel_;
   std::uint64_t rigRevision_ = 0;
   std::uint64_t touched_ = 1;
