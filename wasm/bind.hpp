@@ -26,5 +26,6 @@ void bindTrees(StudioClass& c);     // bind_trees.cpp
 void bindFacesBlend(StudioClass& c);  // bind_faces_blend.cpp
 void bindFacesGenerate(StudioClass& c);  // bind_faces_generate.cpp
 void bindFacesGroups(StudioClass& c);  // bind_faces_groups.cpp
+void bindGas(StudioClass& c);       // bind_gas.cpp
 
 }  // namespace ink

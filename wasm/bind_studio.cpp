@@ -19,4 +19,5 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
   bindFacesBlend(c);
   bindFacesGenerate(c);
   bindFacesGroups(c);
+  bindGas(c);
 }

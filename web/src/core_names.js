@@ -52,6 +52,8 @@ export const STUDIO_METHODS = Object.freeze([
   'generateExpressions',
   // Faces: emotion groups (wasm/bind_faces_groups.cpp)
   'emotionGroups', 'newEmotionGroup', 'renameEmotionGroup', 'deleteEmotionGroup', 'applyEmotionGroup',
+  // Gaseous phenomena (wasm/bind_gas.cpp)
+  'newPhenomenon', 'gasInfo', 'gasRules', 'setGasSettings', 'drawGasPart', 'clearGasPart',
 ]);
 
 /// Module-level names the page and the tests rely on (besides the Studio class).

@@ -23,6 +23,8 @@ import { RecentColours } from './recent_colours.js';
 import { SortingPanel } from './sorting_panel.js';
 import { TimelinePanel } from './timeline_panel.js';
 import { TreePanel } from './tree_panel.js';
+import { GasPanel } from './gas_panel.js';
+import { gasAutomation } from './gas_automation.js';
 import { FacesGeneratePanel } from './faces_generate_panel.js';
 import { treeAutomation } from './tree_automation.js';
 import { MotionPathButtons } from './motion_path_buttons.js';
@@ -105,11 +107,13 @@ async function start() {
   bonePose.bind();
   const trees = new TreePanel(studio, animator);
   trees.bind();
+  const gas = new GasPanel(studio, animator);
+  gas.bind();
   const facesGenerate = new FacesGeneratePanel(studio);
   facesGenerate.bind();
   // Every panel refreshes from the state's parts that changed (studio_state.js).
   const paperNote = new PaperNote(status);
-  for (const panel of [brushPanel, recents, tips, groups, deform, models, emotionGroups, sliders, sorting, timeline, skeleton, bonePose, trees, facesGenerate, paperNote]) {
+  for (const panel of [brushPanel, recents, tips, groups, deform, models, emotionGroups, sliders, sorting, timeline, skeleton, bonePose, trees, gas, facesGenerate, paperNote]) {
     studio.onFrame((state, changed) => panel.refresh(state, changed));
   }
   let hinted = -Infinity;  // the first refusal always says why, however soon after the page opened
@@ -166,6 +170,7 @@ async function start() {
     penMode, eyedropper, recents, layout, sections, theme });
   Object.assign(window.inkbetween, skeletonAutomation(studio, skeleton, bonePose));
   Object.assign(window.inkbetween, treeAutomation(studio, trees, models));
+  Object.assign(window.inkbetween, gasAutomation(studio, gas));
   Object.assign(window.inkbetween, { generateExpressions: (method, modelId) => { const r = facesGenerate.generate(method, modelId); studio.renderNow(); return r; } });
   Object.assign(window.inkbetween, emotionGroupAutomation(studio, emotionGroups));
   // After the first frame, not before it: caching for offline use never delays start-up.

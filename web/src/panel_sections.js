@@ -19,15 +19,18 @@ export const TOOL_SECTIONS = Object.freeze({
 /// What is on the paper puts a section first for every tool: with a model's drawing, Pose (it
 /// says whether the paper shows an extreme, drawn on, or an in-between, view only, and holds
 /// Create extreme here); in the camera view, Bone pose (the selected bone's pose at this frame);
-/// with a tree in view (it has no extremes to pose), Trees.
-const LEAD = { camera: 'bone-pose', model: 'pose', tree: 'trees' };
+/// with a tree in view (it has no extremes to pose), Trees; with a phenomenon in view, Gas and
+/// then Pose (its extremes are its path, drawn and posed as any model's).
+const LEAD = { camera: 'bone-pose', model: 'pose', tree: 'trees', gas: 'gas' };
 
 /// The sections open by default and first, in order, for `tool` and what the paper shows
-/// ({model: a model selected, camera: the camera view, tree: a tree in view}).
-export function toolSections(tool, { model = false, camera = false, tree = false } = {}) {
+/// ({model: a model selected, camera: the camera view, tree: a tree in view, gas: a
+/// phenomenon in view}).
+export function toolSections(tool, { model = false, camera = false, tree = false, gas = false } = {}) {
   const own = TOOL_SECTIONS[tool] ?? [];
   const lead = tree ? LEAD.tree : camera ? LEAD.camera : model ? LEAD.model : null;
-  return lead && !own.includes(lead) ? [lead, ...own] : [...own];
+  const leads = (gas ? [LEAD.gas, lead] : [lead]).filter((s) => s && !own.includes(s));
+  return [...new Set([...leads, ...own])];
 }
 
 /// Whether `section` is open: the animator's remembered choice for this tool, else the default.
@@ -42,7 +45,7 @@ export class PanelSections {
     this.storage = storage;
     this.remembered = readRemembered(storage);
     this.tool = null;
-    this.mode = { model: false, camera: false, tree: false };
+    this.mode = { model: false, camera: false, tree: false, gas: false };
     this.shownFor = '';
   }
 
@@ -62,11 +65,11 @@ export class PanelSections {
 
   /// Lays the panel out for `tool` and `mode` ({model, camera}); nothing when neither changed.
   show(tool, mode) {
-    const key = `${tool} ${Boolean(mode.model)} ${Boolean(mode.camera)} ${Boolean(mode.tree)}`;
+    const key = `${tool} ${Boolean(mode.model)} ${Boolean(mode.camera)} ${Boolean(mode.tree)} ${Boolean(mode.gas)}`;
     if (key === this.shownFor) return;
     this.shownFor = key;
     this.tool = tool;
-    this.mode = { model: Boolean(mode.model), camera: Boolean(mode.camera), tree: Boolean(mode.tree) };
+    this.mode = { model: Boolean(mode.model), camera: Boolean(mode.camera), tree: Boolean(mode.tree), gas: Boolean(mode.gas) };
     const first = toolSections(tool, this.mode);
     this.#sections().forEach((section, i) => {
       const at = first.indexOf(section.dataset.section);

@@ -22,6 +22,7 @@ export function bindLayout(studio, panels, { layout }) {
   const sections = new PanelSections($('panel'));
   sections.bind();
   studio.onFrame((state) => sections.show(panels.tool, { model: Boolean(state.selectedModel()), camera: state.playhead.cameraView,
-    tree: Boolean(state.selectedModel()?.tree || state.model(state.timelineInstance()?.modelId)?.tree) }));
+    tree: Boolean(state.selectedModel()?.tree || state.model(state.timelineInstance()?.modelId)?.tree),
+    gas: Boolean(state.selectedModel()?.gas || state.model(state.timelineInstance()?.modelId)?.gas) }));
   return sections;
 }

@@ -17,6 +17,9 @@ test('the pen opens the brush first, not the models; with a model Pose leads; in
   assert.deepEqual(toolSections('nope'), [], 'an unknown tool opens nothing');
   assert.deepEqual(toolSections('pen', { model: true, tree: true }), ['trees', 'brush', 'drawing', 'fill'], 'a tree has no extremes to pose: Trees leads');
   assert.deepEqual(toolSections('select', { camera: true, tree: true }), ['trees', 'selection', 'models', 'sorting']);
+  assert.deepEqual(toolSections('pen', { model: true, gas: true }), ['gas', 'pose', 'brush', 'drawing', 'fill'],
+    'a phenomenon: Gas leads, then Pose for its path extremes');
+  assert.deepEqual(toolSections('pose', { model: true, gas: true }), ['gas', 'bone-pose', 'pose'], 'no section twice');
 });
 
 test('every tool has its own sections, named as the panel names them', async () => {
