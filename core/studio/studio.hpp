@@ -414,8 +414,8 @@ class Studio {
   // and Acceleration, drawn with the ordinary pen), placed by ordinary instances; its settings
   // cross as the file's "gas" object. Each edit is one undo step.
   /// A phenomenon "Phenomenon N" (path parts, channel "age" 0..100, an extreme at rest) and an
-  /// instance at the middle of the camera's field; it is selected, its rest extreme edited and
-  /// Boundary A the current part, ready for the pen. Its id.
+  /// instance at the middle of the camera's field; it is selected, its rest extreme edited,
+  /// Boundary A the current part and its origin at the paper's centre, ready for the pen. Its id.
   Result<std::string> newPhenomenon();
   /// What the Gas panel shows of one phenomenon, with its particle count at the playhead.
   Result<GasInfo> gasInfo(const std::string& modelId) const;

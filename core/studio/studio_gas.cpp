@@ -46,6 +46,10 @@ Result<std::string> Studio::newPhenomenon() {
   if (!r) return r;
   selectModel(r.value());
   if (const DocumentModel* m = model(r.value())) setCurrentPart(m->gas.boundaryA);
+  // The phenomenon's origin, where its instance stands in the camera's field, at the paper's
+  // centre: drawn around it, the path shows around the middle of the field.
+  const View& v = view();
+  (void)setView(v.widthCss / 2, v.heightCss / 2, v.zoom, v.rotation);
   return r;
 }
 

@@ -19,7 +19,7 @@ namespace {
 // wrong way round). The format-6 fixture as format 6 wrote it, with the fields added.
 std::string format6WithLaterNames() {
   std::string text = saveProject(test::tiltDocument());
-  text.replace(text.find("\"version\":"), 11, "\"version\":6");
+  text.replace(text.find("\"version\":"), 12, "\"version\":6");  // the current version, two digits
   text.insert(text.find("\"timeline\":{") + 12, "\"motionPaths\":\"a bee line\",");
   text.insert(text.find("\"id\":\"g25\"") + 10, ",\"limits\":{\"on\":true,\"min\":90,\"max\":-90}");
   return text;

@@ -20,7 +20,7 @@ std::string format7WithLaterNames() {
   std::erase_if(d.timeline.tracks, [](const Track& t) { return t.target.property.starts_with("tree:"); });
   std::erase_if(d.scene.instances, [](const Instance& i) { return i.modelId == "m900"; });
   std::string text = saveProject(d);
-  text.replace(text.find("\"version\":"), 11, "\"version\":7");  // the current version, one digit
+  text.replace(text.find("\"version\":"), 12, "\"version\":7");  // the current version, two digits
   return text;
 }
 
@@ -59,10 +59,10 @@ TEST(Migration7To8, the_format_7_example_loads_unchanged) {
 
 TEST(Migration7To8, a_newer_file_is_still_refused) {
   std::string text = saveProject(test::formatEightDocument());
-  text.replace(text.find("\"version\":"), 11, "\"version\":10");
+  text.replace(text.find("\"version\":"), 12, "\"version\":11");
   LoadResult r = loadProject(text);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error(), "version: file is from a newer Inkbetween (format 10); this version reads up to 9");
+  EXPECT_EQ(r.error(), "version: file is from a newer Inkbetween (format 11); this version reads up to 10");
 }
 
 }  // namespace ink

@@ -17,7 +17,7 @@ namespace {
 // "emotionGroups" of a model were unknown fields there, so they mean nothing.
 std::string format8WithLaterNames() {
   std::string text = saveProject(test::formatNineDocument());
-  text.replace(text.find("\"version\":"), 11, "\"version\":8");
+  text.replace(text.find("\"version\":"), 12, "\"version\":8");  // the current version, two digits
   return text;
 }
 
@@ -35,7 +35,7 @@ const bool registeredFormat8 = test::registerMigrationCase({8, format8WithLaterN
 TEST(Migration8To9, is_the_eighth_step_of_the_real_table_and_reaches_format_9) {
   ASSERT_GE(io::projectMigrations().steps.size(), 8u);
   EXPECT_EQ(io::projectMigrations().steps[7].from, 8);
-  EXPECT_EQ(kFormatVersion, 9);
+  EXPECT_GE(kFormatVersion, 9);
   EXPECT_TRUE(registeredFormat8);
 }
 
@@ -60,10 +60,10 @@ TEST(Migration8To9, the_format_8_example_loads_unchanged) {
 
 TEST(Migration8To9, a_newer_file_is_still_refused) {
   std::string text = saveProject(test::formatNineDocument());
-  text.replace(text.find("\"version\":9"), 11, "\"version\":10");
+  text.replace(text.find("\"version\":"), 12, "\"version\":11");
   LoadResult r = loadProject(text);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error(), "version: file is from a newer Inkbetween (format 10); this version reads up to 9");
+  EXPECT_EQ(r.error(), "version: file is from a newer Inkbetween (format 11); this version reads up to 10");
 }
 
 }  // namespace ink
