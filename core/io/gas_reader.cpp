@@ -35,9 +35,10 @@ bool ProjectReader::readGas(GasSpec& out) {
   };
   auto onField = [&](int field) {
     switch (field) {
-      case 0: return readIdText(out.boundaryA);
-      case 1: return readIdText(out.boundaryB);
-      case 2: return readIdText(out.acceleration);
+      // A part id, or "" for none yet.
+      case 0: return readText(out.boundaryA, kMaxIdBytes);
+      case 1: return readText(out.boundaryB, kMaxIdBytes);
+      case 2: return readText(out.acceleration, kMaxIdBytes);
       case 3: {
         static constexpr GasEmission kEmissions[] = {GasEmission::Rate, GasEmission::Count};
         return readName(out.emission, kEmissions);
