@@ -147,7 +147,7 @@ export class GasPanel {
     $('gas-replace').checked = s.replaceFinished;
     $('gas-physics-enabled').checked = s.physics.enabled;
     for (const l of GAS_LISTS) {
-      for (const box of document.querySelectorAll(`[data-testid^="gas-${l.list}-"]`)) {
+      for (const box of document.querySelectorAll(`input[data-testid^="gas-${l.list}-"]`)) {
         box.checked = (s[l.list] ?? []).includes(box.dataset.testid.slice(`gas-${l.list}-`.length));
       }
     }
