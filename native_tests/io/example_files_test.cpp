@@ -127,7 +127,7 @@ TEST(ExampleFiles, the_format_1_example_saves_as_the_current_format_with_the_sam
   LoadResult r = loadProject(v1);
   ASSERT_TRUE(r.ok()) << r.error();
   std::string v2 = saveProject(r.value());
-  EXPECT_EQ(v2.substr(0, 35), R"({"format":"inkbetween","version":)" + std::to_string(kFormatVersion) + ",");
+  EXPECT_EQ(v2.rfind(R"({"format":"inkbetween","version":)" + std::to_string(kFormatVersion) + ",", 0), 0u) << v2.substr(0, 40);
   // The strokes are written exactly as format 1 wrote them.
   auto strokes = [](const std::string& t) { return t.substr(t.find("\"strokes\""), t.find("\n]") - t.find("\"strokes\"")); };
   EXPECT_EQ(strokes(v2), strokes(v1));

@@ -43,7 +43,7 @@ std::vector<BadGasFile> badGasFiles() {
       {"a count as text", [](json& p) { gasOf(p)["count"] = "40"; }, "models[6].gas.count: expected an integer, got a string"},
       {"an unknown emission", [](json& p) { gasOf(p)["emission"] = "burst"; },
        "models[6].gas.emission: expected \"rate\" or \"count\", got \"burst\""},
-      {"a speed of a million", [](json& p) { gasOf(p)["speed"] = 1e6; }, "models[6].gas.speed: 1000000 is outside 0..100000"},
+      {"a speed of a million", [](json& p) { gasOf(p)["speed"] = 1e6; }, "models[6].gas.speed: 1000000... is outside 0..100000"},
       {"no acceleration height", [](json& p) { gasOf(p)["accelerationHeight"] = 0; },
        "models[6].gas.accelerationHeight: 0 is outside 0.001..100000"},
       {"a size of 0", [](json& p) { gasOf(p)["size"] = 0; }, "models[6].gas.size: 0 is outside 0.001..100"},
@@ -62,7 +62,7 @@ std::vector<BadGasFile> badGasFiles() {
       {"a seed as a JSON number", [](json& p) { gasOf(p)["seed"] = 5; }, "models[6].gas.seed: expected a string, got a number"},
       {"align to flow as a number", [](json& p) { gasOf(p)["alignToFlow"] = 1; }, "models[6].gas.alignToFlow: expected true or false, got a number"},
       {"gravity of 1e6", [](json& p) { gasOf(p)["physics"]["gravity"] = 1e6; },
-       "models[6].gas.physics.gravity: 1000000 is outside -100000..100000"},
+       "models[6].gas.physics.gravity: 1000000... is outside -100000..100000"},
       {"a bounce of 2", [](json& p) { gasOf(p)["physics"]["bounce"] = 2; }, "models[6].gas.physics.bounce: 2 is outside 0..1"},
       {"friction below 0", [](json& p) { gasOf(p)["physics"]["friction"] = -0.5; },
        "models[6].gas.physics.friction: -0.5 is outside 0..1"},
@@ -122,7 +122,12 @@ TEST(GasFile, every_field_of_a_phenomenon_round_trips) {
   LoadResult r = loadProject(text);
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(r.value(), io::onFileGrid(d));
-  EXPECT_EQ(r.value().models[kGasModel].gas, d.models[kGasModel].gas) << "every value of the fixture is on its grid already";
+  // Every value of the fixture is on its grid already (the v10 example is the fixture itself).
+  const Document grid = io::onFileGrid(d);
+  for (std::size_t i = 0; i < d.models.size(); ++i) EXPECT_EQ(grid.models[i], d.models[i]) << d.models[i].id;
+  EXPECT_EQ(grid.scene, d.scene);
+  EXPECT_EQ(grid.timeline, d.timeline);
+  EXPECT_EQ(grid.nextId, d.nextId);
   EXPECT_EQ(r.value().models[kGasModel].gas.seed, 18'446'744'073'709'551'615ull);
   EXPECT_EQ(saveProject(r.value()), text);
   // The file holds every field, named as docs/file-format.md names them.

@@ -5,7 +5,8 @@
 namespace ink::test {
 
 namespace {
-// A one-segment curve from (x, y) to (x + dx, y + dy), bowed sideways by `bow`.
+// A one-segment curve from (x, y) to (x + dx, y + dy), bowed sideways by `bow` (dx and dy
+// multiples of 3, so every point is on the file's grid).
 Stroke pathCurve(const std::string& id, double x, double y, double dx, double dy, double bow) {
   Stroke s;
   s.id = id;
@@ -52,12 +53,12 @@ DocumentModel phenomenonModel() {
     return Extreme{std::move(id),
                    {0, 0, age},
                    {pathCurve("s984", -10, 0, bend, -300, 20), pathCurve("s985", 10, 0, bend, -300, 40),
-                    pathCurve("s986", 0, 400, 200, -50 - bend / 4, 0)},
+                    pathCurve("s986", 0, 400, 210, bend == 0 ? -60 : -90, 0)},
                    {},
                    {}};
   };
   m.extremes.push_back(extreme("e987", 0, 0));
-  m.extremes.push_back(extreme("e988", 100, 80));
+  m.extremes.push_back(extreme("e988", 100, 90));
   GasSpec& g = m.gas;
   g.isGas = true;
   g.boundaryA = "p981";

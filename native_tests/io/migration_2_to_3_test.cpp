@@ -113,7 +113,7 @@ TEST(Migration2To3, saving_a_format_2_file_writes_the_current_format_with_the_sa
   LoadResult r = loadProject(v2);
   ASSERT_TRUE(r.ok()) << r.error();
   std::string v3 = saveProject(r.value());
-  EXPECT_EQ(v3.substr(0, 35), R"({"format":"inkbetween","version":)" + std::to_string(kFormatVersion) + ",");
+  EXPECT_EQ(v3.rfind(R"({"format":"inkbetween","version":)" + std::to_string(kFormatVersion) + ",", 0), 0u) << v3.substr(0, 40);
   // Solid-line strokes are written exactly as format 2 wrote them: no brush, no flow.
   auto strokes = [](const std::string& t) { return t.substr(t.find("\"strokes\""), t.find("\n]") - t.find("\"strokes\"")); };
   EXPECT_EQ(strokes(v3), strokes(v2));

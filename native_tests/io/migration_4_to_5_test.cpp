@@ -59,7 +59,7 @@ TEST(Migration4To5, the_format_4_example_opens_with_the_default_output_and_saves
   ASSERT_TRUE(r.ok()) << r.error();
   expectDefaultOutput(r.value());
   const std::string saved = saveProject(r.value());
-  EXPECT_EQ(saved.substr(0, 35), test::currentHeader());
+  EXPECT_EQ(saved.rfind(test::currentHeader(), 0), 0u) << saved.substr(0, 40);
   EXPECT_NE(saved.find(R"("output":{"width":1280,"height":720,"background":"paper","safeArea":true})"), std::string::npos);
 }
 

@@ -67,7 +67,7 @@ TEST(Migration5To6, the_format_5_example_opens_untilted_with_its_flow_as_ticks_a
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(r.value(), test::withFlowAsTicks(test::outputDocument()));
   const std::string saved = saveProject(r.value());
-  EXPECT_EQ(saved.substr(0, 35), test::currentHeader());
+  EXPECT_EQ(saved.rfind(test::currentHeader(), 0), 0u) << saved.substr(0, 40);
   EXPECT_EQ(saved.find("tiltTurns"), std::string::npos);
   EXPECT_EQ(saved.find("\"lean\""), std::string::npos);
 }

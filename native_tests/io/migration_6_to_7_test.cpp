@@ -99,7 +99,7 @@ TEST(Migration6To7, the_format_6_example_opens_without_paths_and_saves_as_format
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(r.value(), test::tiltDocument());
   const std::string saved = saveProject(r.value());
-  EXPECT_EQ(saved.substr(0, 35), test::currentHeader());
+  EXPECT_EQ(saved.rfind(test::currentHeader(), 0), 0u) << saved.substr(0, 40);
   EXPECT_EQ(saved.find("motionPaths"), std::string::npos);
   EXPECT_EQ(saved.find("\"limits\":{\"on\""), std::string::npos);
 }

@@ -158,7 +158,7 @@ TEST(SkeletonRoundTrip, values_off_the_grid_come_back_as_the_file_holds_them) {
 
 TEST(SkeletonRoundTrip, saving_a_loaded_rigged_file_gives_the_same_text) {
   std::string text = saveProject(test::riggedDocument());
-  EXPECT_EQ(text.substr(0, 35), test::currentHeader());
+  EXPECT_EQ(text.rfind(test::currentHeader(), 0), 0u) << text.substr(0, 40);
   LoadResult back = loadProject(text);
   ASSERT_TRUE(back.ok()) << back.error();
   EXPECT_EQ(saveProject(back.value()), text);
