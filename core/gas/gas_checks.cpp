@@ -72,7 +72,9 @@ std::optional<GasProblem> checkGasReferences(const GasSpec& spec, const std::vec
   }
   const std::pair<std::string_view, const std::vector<std::string>*> lists[] = {
       {"components", &spec.components}, {"speedlines", &spec.speedlines}, {"afterPhysics", &spec.afterPhysics}};
-  for (const auto& [field, list] : lists) {
+  for (const auto& entry : lists) {
+    const std::string_view field = entry.first;  // not a structured binding: the lambda below captures it (clang 14)
+    const std::vector<std::string>* list = entry.second;
     if (list->size() > kMaxGasComponents)
       return GasProblem{"", field, std::nullopt, "more than " + std::to_string(kMaxGasComponents) + " components (the limit)"};
     for (std::size_t i = 0; i < list->size(); ++i) {

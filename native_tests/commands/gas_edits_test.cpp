@@ -15,7 +15,7 @@ namespace ink {
 
 namespace {
 
-Stroke line(const std::string& id, double x) {
+Stroke gasLine(const std::string& id, double x) {
   Stroke s;
   s.id = id;
   s.path.points = {{x, 0}, {x, -10}, {x, -20}, {x, -30}};
@@ -25,18 +25,18 @@ Stroke line(const std::string& id, double x) {
 }
 
 /// Two drawn models (a puff and a drop) and nothing else.
-Document componentDocument() {
+Document gasComponentDocument() {
   Document doc;
   for (const char* id : {"m1", "m2"}) {
     DocumentModel m = makeDocumentModel(id, id == std::string("m1") ? "puff" : "drop");
-    m.extremes.push_back({std::string("e") + id, {0, 0}, {line(std::string("s") + id, 0)}});
+    m.extremes.push_back({std::string("e") + id, {0, 0}, {gasLine(std::string("s") + id, 0)}});
     doc.models.push_back(m);
   }
   doc.nextId = 10;
   return doc;
 }
 
-void commitAndCheckUndo(Document& doc, History& h, const EditPlan& plan) {
+void commitGasEdit(Document& doc, History& h, const EditPlan& plan) {
   ASSERT_TRUE(plan.ok()) << plan.error();
   const Document before = doc;
   h.commit(doc, plan.value().edit);
@@ -47,20 +47,20 @@ void commitAndCheckUndo(Document& doc, History& h, const EditPlan& plan) {
   EXPECT_EQ(doc, after);
 }
 
-const DocumentModel& modelOf(const Document& doc, const std::string& id) { return doc.models[*modelIndex(doc.models, id)]; }
+const DocumentModel& gasModelOf(const Document& doc, const std::string& id) { return doc.models[*modelIndex(doc.models, id)]; }
 
-std::string newPhenomenon(Document& doc, History& h) {
+std::string committedPhenomenon(Document& doc, History& h) {
   EditPlan p = planNewPhenomenon(doc);
   EXPECT_TRUE(p.ok()) << p.error();
   if (!p) return {};
-  commitAndCheckUndo(doc, h, p);
+  commitGasEdit(doc, h, p);
   return p.value().id;
 }
 
 /// The phenomenon's spec with `change` applied, as the edit to commit.
 template <class F>
-EditPlan withSpec(const Document& doc, const std::string& id, F&& change) {
-  GasSpec g = modelOf(doc, id).gas;
+EditPlan withGasSpec(const Document& doc, const std::string& id, F&& change) {
+  GasSpec g = gasModelOf(doc, id).gas;
   change(g);
   return planSetGasSpec(doc, id, g);
 }
@@ -68,10 +68,10 @@ EditPlan withSpec(const Document& doc, const std::string& id, F&& change) {
 }  // namespace
 
 TEST(GasEdits, a_new_phenomenon_is_a_model_ready_for_the_pen_and_an_instance_in_the_field) {
-  Document doc = componentDocument();
+  Document doc = gasComponentDocument();
   History h;
-  const std::string id = newPhenomenon(doc, h);
-  const DocumentModel& m = modelOf(doc, id);
+  const std::string id = committedPhenomenon(doc, h);
+  const DocumentModel& m = gasModelOf(doc, id);
   EXPECT_EQ(m.name, "Phenomenon 1");
   ASSERT_TRUE(m.gas.isGas);
   ASSERT_EQ(m.parts.size(), 3u);
@@ -101,22 +101,22 @@ TEST(GasEdits, a_new_phenomenon_is_a_model_ready_for_the_pen_and_an_instance_in_
   EXPECT_NEAR(at.picture.y, kFieldCentre.y, 1e-6);
   EXPECT_NEAR(at.scale, 1, 1e-9);
   EXPECT_NEAR(in.position.z - doc.scene.camera.position.z, view.focalLength, 1e-6);
-  EXPECT_EQ(newPhenomenon(doc, h).empty(), false);
+  EXPECT_EQ(committedPhenomenon(doc, h).empty(), false);
   EXPECT_EQ(doc.models.back().name, "Phenomenon 2");
 }
 
 TEST(GasEdits, the_spec_is_set_in_one_step_and_refused_with_the_fields_path) {
-  Document doc = componentDocument();
+  Document doc = gasComponentDocument();
   History h;
-  const std::string id = newPhenomenon(doc, h);
-  commitAndCheckUndo(doc, h, withSpec(doc, id, [](GasSpec& g) {
+  const std::string id = committedPhenomenon(doc, h);
+  commitGasEdit(doc, h, withGasSpec(doc, id, [](GasSpec& g) {
     g.rate = 40;
     g.components = {"m1"};
     g.afterPhysics = {"m2"};
     g.physics.enabled = true;
   }));
-  EXPECT_EQ(modelOf(doc, id).gas.rate, 40);
-  EXPECT_EQ(modelOf(doc, id).gas.components, std::vector<std::string>{"m1"});
+  EXPECT_EQ(gasModelOf(doc, id).gas.rate, 40);
+  EXPECT_EQ(gasModelOf(doc, id).gas.components, std::vector<std::string>{"m1"});
   const Document before = doc;
   struct Case {
     std::function<void(GasSpec&)> change;
@@ -137,63 +137,63 @@ TEST(GasEdits, the_spec_is_set_in_one_step_and_refused_with_the_fields_path) {
       {[](GasSpec& g) { g.boundaryB = "p999"; }, "boundaryB: the phenomenon has no part p999"},
   };
   for (const Case& c : cases) {
-    EditPlan p = withSpec(doc, id, c.change);
+    EditPlan p = withGasSpec(doc, id, c.change);
     ASSERT_FALSE(p.ok()) << c.error;
     EXPECT_EQ(p.error(), c.error);
   }
   EXPECT_EQ(doc, before) << "planning changes nothing";
   EXPECT_FALSE(planSetGasSpec(doc, "m1", GasSpec{}).ok()) << "m1 is no phenomenon";
   EXPECT_FALSE(planSetGasSpec(doc, "m404", GasSpec{}).ok());
-  EXPECT_EQ(planSetGasSpec(doc, id, modelOf(doc, id).gas).error(), "the phenomenon already has these settings");
+  EXPECT_EQ(planSetGasSpec(doc, id, gasModelOf(doc, id).gas).error(), "the phenomenon already has these settings");
 }
 
 TEST(GasEdits, a_component_cannot_be_a_tree_or_another_phenomenon) {
-  Document doc = componentDocument();
+  Document doc = gasComponentDocument();
   History h;
-  const std::string a = newPhenomenon(doc, h);
-  const std::string b = newPhenomenon(doc, h);
-  EXPECT_EQ(withSpec(doc, a, [&](GasSpec& g) { g.components = {b}; }).error(),
+  const std::string a = committedPhenomenon(doc, h);
+  const std::string b = committedPhenomenon(doc, h);
+  EXPECT_EQ(withGasSpec(doc, a, [&](GasSpec& g) { g.components = {b}; }).error(),
             "components[0]: model " + b + " is a phenomenon; a component is an ordinary drawn model");
   EditPlan tree = planAddTree(doc, "bush");
   ASSERT_TRUE(tree.ok()) << tree.error();
-  commitAndCheckUndo(doc, h, tree);
-  EXPECT_EQ(withSpec(doc, a, [&](GasSpec& g) { g.afterPhysics = {tree.value().id}; }).error(),
+  commitGasEdit(doc, h, tree);
+  EXPECT_EQ(withGasSpec(doc, a, [&](GasSpec& g) { g.afterPhysics = {tree.value().id}; }).error(),
             "afterPhysics[0]: model " + tree.value().id + " is a tree; a component is an ordinary drawn model");
   EXPECT_FALSE(planSetTreeRole(doc, a, TreeRole::Branch).ok()) << "a phenomenon is no repository element";
 }
 
 TEST(GasEdits, deleting_a_listed_model_cleans_every_list_in_the_same_step) {
-  Document doc = componentDocument();
+  Document doc = gasComponentDocument();
   History h;
-  const std::string a = newPhenomenon(doc, h);
-  const std::string b = newPhenomenon(doc, h);
-  commitAndCheckUndo(doc, h, withSpec(doc, a, [](GasSpec& g) { g.components = {"m1", "m2"}, g.speedlines = {"m1"}; }));
-  commitAndCheckUndo(doc, h, withSpec(doc, b, [](GasSpec& g) { g.afterPhysics = {"m1"}; }));
+  const std::string a = committedPhenomenon(doc, h);
+  const std::string b = committedPhenomenon(doc, h);
+  commitGasEdit(doc, h, withGasSpec(doc, a, [](GasSpec& g) { g.components = {"m1", "m2"}, g.speedlines = {"m1"}; }));
+  commitGasEdit(doc, h, withGasSpec(doc, b, [](GasSpec& g) { g.afterPhysics = {"m1"}; }));
   EditPlan del = planDeleteModel(doc, "m1");
-  commitAndCheckUndo(doc, h, del);
-  EXPECT_EQ(modelOf(doc, a).gas.components, std::vector<std::string>{"m2"});
-  EXPECT_TRUE(modelOf(doc, a).gas.speedlines.empty());
-  EXPECT_TRUE(modelOf(doc, b).gas.afterPhysics.empty());
+  commitGasEdit(doc, h, del);
+  EXPECT_EQ(gasModelOf(doc, a).gas.components, std::vector<std::string>{"m2"});
+  EXPECT_TRUE(gasModelOf(doc, a).gas.speedlines.empty());
+  EXPECT_TRUE(gasModelOf(doc, b).gas.afterPhysics.empty());
   ASSERT_TRUE(h.undo(doc));
-  EXPECT_EQ(modelOf(doc, a).gas.components, (std::vector<std::string>{"m1", "m2"})) << "one undo brings all back";
-  EXPECT_EQ(modelOf(doc, b).gas.afterPhysics, std::vector<std::string>{"m1"});
+  EXPECT_EQ(gasModelOf(doc, a).gas.components, (std::vector<std::string>{"m1", "m2"})) << "one undo brings all back";
+  EXPECT_EQ(gasModelOf(doc, b).gas.afterPhysics, std::vector<std::string>{"m1"});
 }
 
 TEST(GasEdits, the_path_parts_cannot_be_deleted_and_clearing_one_takes_its_curves_out_of_every_extreme) {
-  Document doc = componentDocument();
+  Document doc = gasComponentDocument();
   History h;
-  const std::string id = newPhenomenon(doc, h);
+  const std::string id = committedPhenomenon(doc, h);
   DocumentModel& m = doc.models[*modelIndex(doc.models, id)];
   // Two extremes (rest and age 100), each with the boundary curve and one more curve.
-  m.extremes[0].curves = {line("s20", 0), line("s21", 50)};
-  m.extremes.push_back({"e30", {0, 0, 100}, {line("s20", 10), line("s21", 60)}});
+  m.extremes[0].curves = {gasLine("s20", 0), gasLine("s21", 50)};
+  m.extremes.push_back({"e30", {0, 0, 100}, {gasLine("s20", 10), gasLine("s21", 60)}});
   m.parts[0].curveIds = {"s20"};
   const std::string boundaryA = m.parts[0].id;
-  StepsPlan del = planDeletePart(modelOf(doc, id), boundaryA);
+  StepsPlan del = planDeletePart(gasModelOf(doc, id), boundaryA);
   ASSERT_FALSE(del.ok());
   EXPECT_EQ(del.error(), "the part Boundary A holds the phenomenon's path: clear its curves to draw it again");
-  commitAndCheckUndo(doc, h, planClearGasPart(doc, id, boundaryA));
-  const DocumentModel& after = modelOf(doc, id);
+  commitGasEdit(doc, h, planClearGasPart(doc, id, boundaryA));
+  const DocumentModel& after = gasModelOf(doc, id);
   EXPECT_TRUE(after.parts[0].curveIds.empty());
   for (const Extreme& e : after.extremes) {
     ASSERT_EQ(e.curves.size(), 1u) << e.id;

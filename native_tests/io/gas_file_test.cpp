@@ -24,13 +24,13 @@ constexpr std::size_t kGasModel = 6;  // the phenomenon's index in formatTenDocu
 json gasFile() { return json::parse(saveProject(test::formatTenDocument())); }
 json& gasOf(json& p) { return p["models"][kGasModel]["gas"]; }
 
-struct BadGasFile {
+struct BadGasCase {
   const char* what;
   std::function<void(json&)> change;
   std::string error;  // the whole message, or its start when it ends with "..."
 };
 
-std::vector<BadGasFile> badGasFiles() {
+std::vector<BadGasCase> badGasCases() {
   return {
       {"gas that is no object", [](json& p) { gasOf(p) = 3; },
        "models[6].gas: expected a gas object {boundaryA, boundaryB, acceleration, emission, ...}, got a number"},
@@ -100,7 +100,7 @@ std::vector<BadGasFile> badGasFiles() {
   };
 }
 
-bool matches(const std::string& error, const std::string& expected) {
+bool matchesGasError(const std::string& error, const std::string& expected) {
   // "..." stands for any text: the parts around each must appear in order.
   std::size_t at = 0, from = 0;
   while (true) {
@@ -187,12 +187,12 @@ TEST(GasFile, values_off_their_grid_or_range_are_saved_as_the_reader_takes_them)
 }
 
 TEST(GasFile, broken_and_hostile_specs_are_refused_with_their_path) {
-  for (const BadGasFile& bad : badGasFiles()) {
+  for (const BadGasCase& bad : badGasCases()) {
     json p = gasFile();
     bad.change(p);
     LoadResult r = loadProject(p.dump());
     ASSERT_FALSE(r.ok()) << bad.what;
-    EXPECT_TRUE(matches(r.error(), bad.error)) << bad.what << ": " << r.error();
+    EXPECT_TRUE(matchesGasError(r.error(), bad.error)) << bad.what << ": " << r.error();
   }
 }
 
@@ -246,7 +246,7 @@ TEST(GasSettings, bad_settings_are_refused_with_the_fields_path) {
   for (const Case& c : cases) {
     Result<GasSpec> r = io::readGasSettings(c.text, base);
     ASSERT_FALSE(r.ok()) << c.text;
-    EXPECT_TRUE(matches(r.error(), c.error)) << c.text << ": " << r.error();
+    EXPECT_TRUE(matchesGasError(r.error(), c.error)) << c.text << ": " << r.error();
   }
   EXPECT_FALSE(io::readGasSettings(std::string(2'000'000, ' '), base).ok()) << "absurd sizes are refused at once";
 }

@@ -12,14 +12,14 @@ namespace ink {
 
 namespace {
 
-const DocumentModel& modelOf(const Studio& s, const std::string& id) {
+const DocumentModel& phenomenonOf(const Studio& s, const std::string& id) {
   for (const DocumentModel& m : s.document().models)
     if (m.id == id) return m;
   static const DocumentModel none;
   return none;
 }
 
-const Part& partOf(const DocumentModel& m, const std::string& id) {
+const Part& gasPartOf(const DocumentModel& m, const std::string& id) {
   for (const Part& p : m.parts)
     if (p.id == id) return p;
   static const Part none;
@@ -29,7 +29,7 @@ const Part& partOf(const DocumentModel& m, const std::string& id) {
 /// A studio with a phenomenon whose boundaries rise from the bottom of the paper and whose
 /// acceleration curve climbs (faster at the end), drawn with the pen through the Gas panel's
 /// calls; and a puff model. Returns the phenomenon's id.
-std::string drawnPhenomenon(Studio& s, std::string* puff = nullptr) {
+std::string studioWithDrawnPhenomenon(Studio& s, std::string* puff = nullptr) {
   (void)s.resize(800, 600, 1);
   Result<std::string> id = s.newPhenomenon();
   EXPECT_TRUE(id.ok()) << id.error();
@@ -52,7 +52,7 @@ TEST(StudioGas, new_phenomenon_is_one_undo_step_and_leaves_the_pen_on_boundary_a
   Result<std::string> id = s.newPhenomenon();
   ASSERT_TRUE(id.ok()) << id.error();
   EXPECT_EQ(s.undoLabel(), "New phenomenon");
-  const DocumentModel& m = modelOf(s, id.value());
+  const DocumentModel& m = phenomenonOf(s, id.value());
   ASSERT_TRUE(m.gas.isGas);
   EXPECT_EQ(s.selectedModel(), id.value());
   EXPECT_EQ(s.currentPart(), m.gas.boundaryA);
@@ -73,11 +73,11 @@ TEST(StudioGas, new_phenomenon_is_one_undo_step_and_leaves_the_pen_on_boundary_a
 TEST(StudioGas, the_pen_draws_the_path_into_its_parts_and_the_particles_follow) {
   Studio s;
   std::string puff;
-  const std::string id = drawnPhenomenon(s, &puff);
-  const DocumentModel& m = modelOf(s, id);
-  EXPECT_EQ(partOf(m, m.gas.boundaryA).curveIds.size(), 1u);
-  EXPECT_EQ(partOf(m, m.gas.boundaryB).curveIds.size(), 1u);
-  EXPECT_EQ(partOf(m, m.gas.acceleration).curveIds.size(), 1u);
+  const std::string id = studioWithDrawnPhenomenon(s, &puff);
+  const DocumentModel& m = phenomenonOf(s, id);
+  EXPECT_EQ(gasPartOf(m, m.gas.boundaryA).curveIds.size(), 1u);
+  EXPECT_EQ(gasPartOf(m, m.gas.boundaryB).curveIds.size(), 1u);
+  EXPECT_EQ(gasPartOf(m, m.gas.acceleration).curveIds.size(), 1u);
   ASSERT_EQ(m.extremes.size(), 1u);
   EXPECT_EQ(m.extremes[0].curves.size(), 3u);
   // Drawn but no component yet: it says so, and counts its particles all the same.
@@ -101,24 +101,24 @@ TEST(StudioGas, the_pen_draws_the_path_into_its_parts_and_the_particles_follow) 
 
 TEST(StudioGas, a_boundary_is_cleared_and_drawn_again) {
   Studio s;
-  const std::string id = drawnPhenomenon(s);
-  const std::string first = partOf(modelOf(s, id), modelOf(s, id).gas.boundaryA).curveIds.at(0);
+  const std::string id = studioWithDrawnPhenomenon(s);
+  const std::string first = gasPartOf(phenomenonOf(s, id), phenomenonOf(s, id).gas.boundaryA).curveIds.at(0);
   ASSERT_TRUE(s.clearGasPart(id, "boundaryA").ok());
   EXPECT_EQ(s.undoLabel(), "Clear Boundary A");
-  EXPECT_TRUE(partOf(modelOf(s, id), modelOf(s, id).gas.boundaryA).curveIds.empty());
+  EXPECT_TRUE(gasPartOf(phenomenonOf(s, id), phenomenonOf(s, id).gas.boundaryA).curveIds.empty());
   EXPECT_EQ(s.gasInfo(id).value().problem, "draw Boundary A and Boundary B in an extreme");
   ASSERT_TRUE(s.drawGasPart(id, "boundaryA").ok());
   ASSERT_TRUE(test::drawLine(s, {360, 520}, {300, 120}).ok());
-  const Part& again = partOf(modelOf(s, id), modelOf(s, id).gas.boundaryA);
+  const Part& again = gasPartOf(phenomenonOf(s, id), phenomenonOf(s, id).gas.boundaryA);
   ASSERT_EQ(again.curveIds.size(), 1u);
   EXPECT_NE(again.curveIds[0], first);
   EXPECT_EQ(s.clearGasPart(id, "tail").error(), "no path part \"tail\" (the parts: boundaryA, boundaryB, acceleration)");
-  EXPECT_FALSE(s.deletePart(id, modelOf(s, id).gas.boundaryB).ok()) << "a path part cannot be deleted";
+  EXPECT_FALSE(s.deletePart(id, phenomenonOf(s, id).gas.boundaryB).ok()) << "a path part cannot be deleted";
 }
 
 TEST(StudioGas, bad_settings_are_refused_whole_with_the_fields_path_and_change_nothing) {
   Studio s;
-  const std::string id = drawnPhenomenon(s);
+  const std::string id = studioWithDrawnPhenomenon(s);
   const std::string before = s.saveProject();
   const std::uint64_t revision = s.documentRevision();
   struct Case {
@@ -160,7 +160,7 @@ TEST(StudioGas, the_rules_list_every_number_with_its_range) {
 TEST(StudioGas, a_phenomenon_survives_save_and_open_and_a_bad_file_leaves_the_project_as_it_was) {
   Studio s;
   std::string puff;
-  const std::string id = drawnPhenomenon(s, &puff);
+  const std::string id = studioWithDrawnPhenomenon(s, &puff);
   ASSERT_TRUE(s.setGasSettings(id, R"({"components": [")" + puff + R"("], "emission": "count", "count": 12,
                                       "physics": {"enabled": true, "groundY": 300}})").ok());
   (void)s.goToFrame(30);
@@ -168,7 +168,7 @@ TEST(StudioGas, a_phenomenon_survives_save_and_open_and_a_bad_file_leaves_the_pr
   const std::string text = s.saveProject();
   Studio other;
   ASSERT_TRUE(other.openProject(text).ok());
-  EXPECT_EQ(modelOf(other, id).gas, modelOf(s, id).gas);
+  EXPECT_EQ(phenomenonOf(other, id).gas, phenomenonOf(s, id).gas);
   (void)other.goToFrame(30);
   EXPECT_EQ(other.gasInfo(id).value().particles, info.particles);
   EXPECT_EQ(other.gasInfo(id).value().settings, info.settings);
@@ -186,13 +186,13 @@ TEST(StudioGas, a_phenomenon_survives_save_and_open_and_a_bad_file_leaves_the_pr
 TEST(StudioGas, deleting_the_component_unticks_it_in_one_undo_step) {
   Studio s;
   std::string puff;
-  const std::string id = drawnPhenomenon(s, &puff);
+  const std::string id = studioWithDrawnPhenomenon(s, &puff);
   ASSERT_TRUE(s.setGasSettings(id, R"({"components": [")" + puff + R"("], "afterPhysics": [")" + puff + R"("]})").ok());
   ASSERT_TRUE(s.deleteModel(puff).ok());
-  EXPECT_TRUE(modelOf(s, id).gas.components.empty());
-  EXPECT_TRUE(modelOf(s, id).gas.afterPhysics.empty());
+  EXPECT_TRUE(phenomenonOf(s, id).gas.components.empty());
+  EXPECT_TRUE(phenomenonOf(s, id).gas.afterPhysics.empty());
   ASSERT_TRUE(s.undo().ok());
-  EXPECT_EQ(modelOf(s, id).gas.components, std::vector<std::string>{puff});
+  EXPECT_EQ(phenomenonOf(s, id).gas.components, std::vector<std::string>{puff});
 }
 
 }  // namespace ink
