@@ -19,7 +19,7 @@ namespace {
 // wrong way round). The format-6 fixture as format 6 wrote it, with the fields added.
 std::string format6WithLaterNames() {
   std::string text = saveProject(test::tiltDocument());
-  text.replace(text.find("\"version\":"), 11, "\"version\":6");
+  text.replace(text.find("\"version\":"), 12, "\"version\":6");  // the current version, two digits
   text.insert(text.find("\"timeline\":{") + 12, "\"motionPaths\":\"a bee line\",");
   text.insert(text.find("\"id\":\"g25\"") + 10, ",\"limits\":{\"on\":true,\"min\":90,\"max\":-90}");
   return text;
@@ -99,7 +99,7 @@ TEST(Migration6To7, the_format_6_example_opens_without_paths_and_saves_as_format
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(r.value(), test::tiltDocument());
   const std::string saved = saveProject(r.value());
-  EXPECT_EQ(saved.substr(0, 35), test::currentHeader());
+  EXPECT_EQ(saved.rfind(test::currentHeader(), 0), 0u) << saved.substr(0, 40);
   EXPECT_EQ(saved.find("motionPaths"), std::string::npos);
   EXPECT_EQ(saved.find("\"limits\":{\"on\""), std::string::npos);
 }
