@@ -18,6 +18,10 @@ export const EXAMPLES = [
   { title: 'Girl: emotions drawn at the front, turning to profile (fig. 6.4)', url: 'examples/faces-girl.inkbetween.json' },
   { title: 'Boy: five facial parts, one hint, three expressions generated (fig. 6.5)', url: 'examples/faces-boy.inkbetween.json' },
   { title: 'Mixed emotions from emotion groups (fig. 6.2d)', url: 'examples/faces-mixed.inkbetween.json' },
+  { title: 'Chimney smoke seen from several angles (fig. 9.4)', url: 'examples/gas-chimney.inkbetween.json' },
+  { title: 'Barbecue: fire and smoke (figs. 9.5-9.6)', url: 'examples/gas-barbecue.inkbetween.json' },
+  { title: 'Garden hose: water jet, speedlines and foam (fig. 9.7)', url: 'examples/gas-hose.inkbetween.json' },
+  { title: 'CARTOON: letters burning, each in its own style (fig. 9.8)', url: 'examples/gas-cartoon.inkbetween.json' },
 ];
 
 const kept = () => ({ ok: false, error: 'the open project was kept' });

@@ -40,29 +40,43 @@ export function flame({ h, w, lean = 0, lick = 0.25, phase = 0, tongues = 1.5 })
   const side = (sign) => Array.from({ length: n }, (_, i) => {
     const u = i / (n - 1);  // 0 at the foot, 1 at the tip
     const y = foot - (foot + h) * u;
-    const wave = lick * w * u ** 1.2 * Math.sin(2 * Math.PI * tongues * u + phase + (sign > 0 ? 0 : 1.7));
+    const wave = 2 * lick * w * u ** 1.2 * (1 - u) ** 0.6 * Math.sin(2 * Math.PI * tongues * u + phase + (sign > 0 ? 0 : 1.7));
     return [sign * half(u) + lean * u * u + wave, y];
   });
   const right = side(1), left = side(-1);
   return [...right.slice(0, -1), [lean, -h], ...left.slice(0, -1).reverse()];
 }
 
-/// A drop travelling up: round head ahead (-y), a tail behind; seen from `yaw` its glint moves
-/// round and its body narrows a little side-on.
+/// A loop of cloud() (from its top, clockwise) run as flame() runs (from the foot, up the right
+/// side): the smokey flame turning into a puff in-betweens point to matching point.
+const asFlame = (pts) => { const b = pts.length / 2; return [...pts.slice(0, b + 1).reverse(), ...pts.slice(b + 1).reverse()]; };
+
+/// A drop travelling up: a round head ahead (-y) drawn out into a pointed tail behind (+y),
+/// its sides bowing out a little; seen from `yaw` its glint moves round and its body narrows
+/// a little side-on.
 function dropCurves(yaw, ink) {
-  const r = 9, tail = 26, narrow = 0.82 + 0.18 * Math.abs(Math.cos((yaw * Math.PI) / 180));
-  const body = loop((a) => {
-    // a = -90 deg at the front (top): round there, drawn out into the tail below
-    const back = Math.max(0, Math.sin(a));
-    return r + (tail - r) * back ** 6;
-  }, 48, [narrow, 1], [0, 0]);
+  const r = 8.5, tail = 30, narrow = 0.82 + 0.18 * Math.abs(Math.cos((yaw * Math.PI) / 180));
+  const phi = Math.asin(r / tail);  // where the sides leave the head (tangent from the tail's tip)
+  const head = Array.from({ length: 25 }, (_, i) => {
+    const a = phi - ((Math.PI + 2 * phi) * i) / 24;  // from the right side's tangent over the top to the left's
+    return [r * Math.cos(a), r * Math.sin(a)];
+  });
+  const side = (x0, y0, sign) => Array.from({ length: 6 }, (_, i) => {
+    const t = (i + 1) / 7;
+    return [x0 * (1 - t) + sign * 1.6 * Math.sin(Math.PI * t), y0 + (tail - y0) * t];
+  });
+  const [hx, hy] = head.at(-1);
+  const body = [...side(head[0][0], head[0][1], 1).reverse(), ...head.slice(1, -1), ...side(hx, hy, -1), [0, tail]]
+    .map(([x, y]) => [narrow * x, y]);
   const g = Math.sin((yaw * Math.PI) / 180) * 3.5 - 2.5;
-  const glint = loop(() => 2.6, 12, [0.8, 1.2], [g, -3]);
+  const glint = loop(() => 2.4, 12, [0.8, 1.2], [g, -2.5]);
   return [
-    { id: 'body', points: body, closed: true, colour: ink.line, fill: ink.fill, width: 2.2, depth: 1 },
+    { id: 'body', points: startAtTail(body), closed: true, colour: ink.line, fill: ink.fill, width: 2.2, depth: 1 },
     { id: 'glint', points: glint, closed: true, colour: '#ffffff', fill: '#ffffff', width: 1, depth: 0 },
   ];
 }
+/// The loop started at its tail's tip (its last point): the pen starts and ends at the corner.
+const startAtTail = (pts) => [pts.at(-1), ...pts.slice(0, -1)];
 
 /// A model of the extremes `views` ([{yaw, pitch, age}]), each drawn by `curvesAt(view)`
 /// ([{id, points, closed, colour, fill, width, depth, alpha}]); curve ids prefixed by the model's.
@@ -118,9 +132,7 @@ export function flameComponent(core, id, name, style, variant = 0) {
     const L = life.find((l) => l.age === age);
     const phase = 2.1 * variant + age / 30, taller = 1 + 0.12 * (variant % 3);
     const shape = { h: L.h * taller, w: L.w, lean: L.lean * (variant % 2 ? -1 : 1), lick: L.lick, phase };
-    const body = s.smoke && age >= 70
-      ? cloud(L.w * 1.5, 7, phase, [1, 1.1], [0, -L.h * 0.35])  // the smokey flame ends as a puff
-      : flame(shape);
+    const body = s.smoke && age >= 70 ? asFlame(cloud(L.w * 1.5, 7, phase, [1, 1.1], [0, -L.h * 0.35])) : flame(shape);
     const coreShape = flame({ h: shape.h * 0.55, w: shape.w * 0.5, lean: shape.lean * 0.5, lick: shape.lick * 0.6, phase: phase + 0.8 });
     return [
       { id: 'body', points: body, closed: true, colour: L.ink.line, fill: L.ink.fill, width: s.width, alpha: L.alpha, depth: 1 },
@@ -151,8 +163,8 @@ export function foam(core, id, name) {
 /// both ends. Open, drawn from behind to ahead (the head at -y).
 export function speedline(core, id, name) {
   return componentModel(core, id, name, ages([0, 50, 100]), ({ age }) => {
-    const len = [16, 46, 22][age / 50], alpha = [0.5, 1, 0][age / 50];
+    const len = [22, 64, 30][age / 50], alpha = [0.6, 1, 0][age / 50];
     const points = Array.from({ length: 9 }, (_, i) => { const t = i / 8; return [1.5 * Math.sin(Math.PI * t), len * (0.6 - t)]; });
-    return [{ id: 'streak', points, closed: false, colour: '#1d5fa6', width: 2.6, alpha, depth: 0 }];
+    return [{ id: 'streak', points, closed: false, colour: '#1d5fa6', width: 3.2, alpha, depth: 0 }];
   });
 }

@@ -136,11 +136,11 @@ function writeWithGas(name, specs, extra) {
   const drop = waterDrop(core, 'drop', 'drop of water');
   const line = speedline(core, 'speedline', 'speedline');
   const froth = foam(core, 'foam', 'foam');
-  const [mx, my] = NOZZLE.mouth, land = LAWN_Y - 18;
+  const [mx, my] = NOZZLE.mouth, land = LAWN_Y - 40;
   // The arc: out of the nozzle up and to the right, over the top and down to just above the
   // lawn, where physics takes over; the jet spreads as it goes.
   const centre = along((u) => [mx + 700 * u, my - 4 * 190 * u * (1 - u) + (land - my) * u * u], 20);
-  const jet = phenomenonModel(core, 'hose-jet', 'water jet', [{ yaw: 0, pitch: 0, age: 0, ...boundariesAbout(centre, (u) => 4 + 30 * u),
+  const jet = phenomenonModel(core, 'hose-jet', 'water jet', [{ yaw: 0, pitch: 0, age: 0, ...boundariesAbout(centre, (u) => 4 + 20 * u),
     // Fast out of the nozzle, slowest over the top, faster again falling.
     acceleration: accelerationCurve(ACCELERATION_AT, 200, (s) => 45 * (2 * s - 1) ** 2 - 45) }]);
   const frames = 120;
