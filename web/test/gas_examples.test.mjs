@@ -101,8 +101,13 @@ for (const name of GAS_EXAMPLES) {
       const d = drawnAt(f);
       if (sample.includes(f)) played.set(f, d);
     }
+    // The path is the phenomenon's extremes, never drawn in the frame: what is drawn beyond the
+    // scenery is particles.
+    const pathCurves = new Set(phenomenaOf(project).flatMap((m) => m.parts.flatMap((p) => p.curves)));
     for (const f of sample) {
-      assert.ok(played.get(f).length > scenery + 5, `frame ${f}: ${played.get(f).length} curves drawn, the scenery alone has ${scenery}`);
+      const drawn = played.get(f);
+      assert.deepEqual(drawn.filter((c) => pathCurves.has(c.id)).map((c) => c.id), [], `frame ${f}: no path curve drawn`);
+      assert.ok(drawn.length > scenery + 5, `frame ${f}: ${drawn.length} curves drawn, the scenery alone has ${scenery}`);
     }
     assert.notDeepEqual(played.get(sample[0]), played.get(sample[1]), 'the particles move');
     // Cold: the project opened afresh and the playhead put straight on the frame, latest first.

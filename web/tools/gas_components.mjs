@@ -104,7 +104,7 @@ export function smokePuff(core, id, name, ink, { R = [12, 26, 40], alpha = [0.95
   return componentModel(core, id, name, ages([0, 50, 100], [0, 180]), ({ yaw, age }) => {
     const k = age / 50;
     const lobes = 6 + Math.round(2 * wobble(yaw, 3, id.length));
-    return [{ id: 'puff', points: cloud(R[k], lobes, 6.28 * wobble(yaw, age, 1), [1.05, 0.95], [0, 0], 0.12 + 0.05 * k),
+    return [{ id: 'puff', points: cloud(R[k], lobes, 6.28 * wobble(yaw, age, 1), [1.05, 0.95], [0, 0], 0.13 + 0.06 * k),
       closed: true, colour: ink.line, fill: ink.fill, width: 2.6 + 0.6 * k, alpha: alpha[k], depth: 0 }];
   });
 }

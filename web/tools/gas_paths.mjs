@@ -59,8 +59,9 @@ export function gasSpec(id, spec) {
     emission: 'rate', rate: 20, count: 50, replaceFinished: true, startSeconds: 0, stopSeconds: -1,
     speed: 200, accelerationHeight: 100, depthScale: 1, speedDeviation: 0.2, orientationDeviation: 15,
     massDeviation: 0, massInfluence: 0, size: 1, alignToFlow: false, components: [], speedlines: [],
-    speedlineShare: 0, afterPhysics: [], outlines: 'common', bucketDepth: 20, seed: 1,
+    speedlineShare: 0, afterPhysics: [], outlines: 'common', bucketDepth: 20, seed: '1',
     ...spec,
+    seed: String(spec.seed ?? 1),  // text: 64 bits do not fit a JSON reader's double (as a tree's seed)
     physics: { enabled: false, gravity: 980, groundY: 0, bounce: 0.4, friction: 0.8, seconds: 1, ...(spec.physics ?? {}) },
   };
 }

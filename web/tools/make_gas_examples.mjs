@@ -92,7 +92,7 @@ function writeWithGas(name, specs, extra) {
   for (const id of [cottage, plumeId]) keys(core, id, 'yaw', [[0, 0, 'hold'], [12, 0, 'ease'], [66, 90, 'ease'], [120, 180, 'hold']]);
   keys(core, plumeId, 'channel:age', [[0, 0, 'linear'], [frames - 1, 100, 'linear']]);
   writeWithGas('gas-chimney', {
-    'chimney-smoke': gasSpec('chimney-smoke', { rate: 5, speed: 95, startSeconds: -8, speedDeviation: 0.25, orientationDeviation: 30,
+    'chimney-smoke': gasSpec('chimney-smoke', { rate: 7, speed: 95, startSeconds: -8, speedDeviation: 0.25, orientationDeviation: 30,
       depthScale: 0.8, size: 1.15, components: puffs.map((p) => p.id), outlines: 'common', bucketDepth: 40, seed: 41 }),
   }, '(cottage turning, smoke growing)');
 }
