@@ -145,12 +145,17 @@ export const LAWN_Y = 610;  // picture px: where the water lands
 export const NOZZLE = { mouth: [268, 452], direction: [0.72, -0.69] };
 export function hoseCurves() {
   const [mx, my] = NOZZLE.mouth;
-  const hose = [[40, 640], [120, 655], [210, 640], [250, 600], [230, 560], [200, 540], [215, 510], [240, 488]];
-  const nozzle = [[mx - 30, my + 48], [mx - 40, my + 36], [mx - 6, my - 6], [mx + 6, my + 6]];
+  const hose = [[-10, 650], [90, 668], [190, 652], [240, 612], [225, 570], [196, 548], [200, 522], [mx - 58 * NOZZLE.direction[0], my - 58 * NOZZLE.direction[1]]];
+  // The nozzle: a brass barrel along the jet's direction, a darker collar where the hose joins.
+  const [dx, dy] = NOZZLE.direction, [nx, ny] = [-dy, dx];
+  const quad = (from, to, half) => [[from, -half], [to, -half], [to, half], [from, half]].map(([t, s]) => [mx + dx * t + nx * s, my + dy * t + ny * s]);
   return [
     { id: 'lawn', points: [[0, LAWN_Y - 8], [320, LAWN_Y - 14], [700, LAWN_Y - 6], [1280, LAWN_Y - 12], [1280, 720], [0, 720]], closed: true, colour: '#4f7a3a', fill: '#9cc97a', width: 3, depth: 9 },
-    { id: 'hose', points: hose, closed: false, colour: '#1f5f2a', width: 13, depth: 5 },
-    { id: 'nozzle', points: nozzle, closed: true, colour: LINE, fill: '#e2b13c', width: 3, depth: 4 },
+    // The hose: a dark edge under a lighter green body, as a rubber tube is inked.
+    { id: 'hose-edge', points: hose, closed: false, colour: '#163b1b', width: 17, depth: 6 },
+    { id: 'hose', points: hose, closed: false, colour: '#3d9a4a', width: 10, depth: 5 },
+    { id: 'collar', points: quad(-58, -40, 10), closed: true, colour: LINE, fill: '#8a5a1c', width: 2.5, depth: 4.5 },
+    { id: 'nozzle', points: quad(-42, 0, 7), closed: true, colour: LINE, fill: '#e2b13c', width: 2.5, depth: 4 },
   ];
 }
 
