@@ -21,6 +21,9 @@ struct EvaluatedInstance {
   /// A rigged model's parts as drawn, back to front (part ids; "" = the curves no bone
   /// carries); empty for a model without a skeleton.
   std::vector<std::string> partOrder;
+  /// A phenomenon's particles alive at this frame (0 for any other model); their strokes all
+  /// count as the first instance's of its block of phenomena (docs/gas.md, "Drawing a frame").
+  std::size_t particles = 0;
 };
 
 struct EvaluatedFrame {

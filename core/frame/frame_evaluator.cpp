@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iterator>
 #include <span>
+#include <unordered_set>
 
 #include "core/anim/drawing_reshape.hpp"
 #include "core/anim/scene_at_frame.hpp"
@@ -38,16 +39,23 @@ class GroupTurns final : public DrawingReshape {
 void FrameEvaluator::setModels(const std::vector<DocumentModel>& models) {
   models_.clear();
   modelIndex_.clear();
+  std::unordered_set<std::string_view> gasComponents;  // drawn whole by the phenomena, rigged or not
+  for (const DocumentModel& m : models)
+    if (m.gas.isGas)
+      for (const auto* list : {&m.gas.components, &m.gas.speedlines, &m.gas.afterPhysics})
+        gasComponents.insert(list->begin(), list->end());
   for (const DocumentModel& m : models) {
     if (!modelIndex_.emplace(m.id, models_.size()).second) continue;  // first model with an id wins
     auto entry = std::make_unique<ModelEntry>();
     entry->channels = m.channels;
     entry->groups = m.groups;
-    entry->rigged = !m.skeleton.empty() && !m.tree.isTree;
     entry->tree = m.tree.isTree;
+    entry->gas = m.gas.isGas && !entry->tree;
+    entry->rigged = !m.skeleton.empty() && !entry->tree && !entry->gas;
     if (entry->rigged) entry->rig.build(m, m.skeleton);
     // A repository element is drawn whole by the trees, rigged or not.
-    if (!entry->tree && (!entry->rigged || m.treeRole != TreeRole::None)) entry->cache.build(m);
+    if (!entry->tree && (!entry->rigged || m.treeRole != TreeRole::None || gasComponents.count(m.id)))
+      entry->cache.build(m);
     models_.push_back(std::move(entry));
   }
   // An order is kept only while it still indexes its model's views.
@@ -58,6 +66,7 @@ void FrameEvaluator::setModels(const std::vector<DocumentModel>& models) {
     it = fits ? std::next(it) : viewOrder_.erase(it);
   }
   setTrees(models);
+  setGas(models);
 }
 
 const EvaluatedFrame& FrameEvaluator::evaluate(const Scene& scene, const Timeline& timeline, double frame) {
@@ -88,6 +97,7 @@ const EvaluatedFrame& FrameEvaluator::run(const Scene& scene, const Timeline& ti
     if (seen == seen_.size()) seen_.emplace_back();
     EvaluatedInstance& one = seen_[seen++];
     one.instanceId = instance.id;
+    one.particles = 0;
     if (models_[m->second]->tree) {
       one.coords.clear();  // a tree's branches have view angles of their own
     } else {
@@ -110,6 +120,8 @@ const EvaluatedFrame& FrameEvaluator::run(const Scene& scene, const Timeline& ti
     const ModelEntry& model = *models_[seenModel_[k]];
     if (model.tree) {
       bound += trees_.at(animated.instances[seenInstance_[k]].modelId)->lastStrokes;
+    } else if (model.gas) {
+      bound += gas_.at(animated.instances[seenInstance_[k]].modelId)->lastStrokes;
     } else {
       bound += model.rigged ? model.rig.curveCount() : model.cache.curveCount();
     }
@@ -131,7 +143,16 @@ const EvaluatedFrame& FrameEvaluator::run(const Scene& scene, const Timeline& ti
     const DrawingReshape* reshape = turnsAGroup(model.groups, angles_) ? &turns : nullptr;
     one.firstStroke = strokes;
     one.partOrder.clear();
-    if (model.tree) {
+    if (model.gas) {
+      // The first phenomenon of a run of them draws the whole block; the others count none.
+      one.strokeCount = 0;
+      if (k == 0 || !models_[seenModel_[order_[k - 1]]]->gas) {
+        std::size_t last = k + 1;
+        while (last < seen && models_[seenModel_[order_[last]]]->gas) ++last;
+        const double seconds = frame / double(timeline.fps > 0 ? timeline.fps : 24);
+        one.strokeCount = drawGasBlock(k, last, animated, seconds, strokes);
+      }
+    } else if (model.tree) {
       one.strokeCount = drawTree(instance, animated.camera, timeline, frame, remember, strokes);
     } else if (model.rigged) {
       // The previous order only from a neighbouring frame (or this one again) of the same model.

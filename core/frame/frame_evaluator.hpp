@@ -2,7 +2,9 @@
 // One frame of the animation across the levels: time → the tracks applied to the scene →
 // per instance its in-between (level 1), or its rigged parts posed and ordered by depth (level
 // 2), or its tree drawn from the repository's branches and foliage (chapter 8), its group
-// hierarchy turned (level 3) → placed on the screen, instances back to front.
+// hierarchy turned (level 3) → placed on the screen, instances back to front. Consecutive
+// gaseous phenomena in that order are one block whose particles are sorted and drawn together
+// (chapter 9, frame_gas.cpp); a phenomenon model's own extremes (its path) are never drawn.
 // For playback and scrubbing the per-model caches and the output memory (every stroke and its
 // arrays) are kept from frame to frame; each in-between is written already placed, straight
 // into the output.
@@ -17,6 +19,8 @@
 #include "core/frame/evaluated_frame.hpp"
 #include "core/group/group_turns.hpp"
 #include "core/face/expression_cache.hpp"
+#include "core/gas/gas_drawing.hpp"
+#include "core/gas/gas_particles.hpp"
 #include "core/rig/rigged_model.hpp"
 #include "core/tree/tree_drawing.hpp"
 #include "core/tree/tree_repository.hpp"
@@ -30,7 +34,8 @@ class FrameEvaluator {
   /// middle of a drag does not reset the hysteresis), except those whose model no longer has
   /// as many views. A tree model's skeleton is grown here, again only when its rules, seed,
   /// depth or open values changed; its repository is every model with a tree role, in this
-  /// order, drawn from their in-between caches.
+  /// order, drawn from their in-between caches. A phenomenon model's components are the
+  /// models its spec lists (not phenomena, not trees, not itself), drawn from their caches.
   void setModels(const std::vector<DocumentModel>& models);
   /// Evaluates `frame` of the scene: all tracks at that frame applied to the instances and the
   /// camera, each instance's channel coordinates from its orientation relative to the camera,
@@ -61,7 +66,28 @@ class FrameEvaluator {
     RiggedModel rig;  // used when the model has bones
     bool rigged = false;
     bool tree = false;  // a tree model: drawn by its TreeEntry
+    bool gas = false;   // a phenomenon model: its particles drawn by its GasEntry
   };
+  // A phenomenon model: its spec, where its path's channels are, its component lists as
+  // repository indices (-1: the id names no model that can be one).
+  struct GasEntry {
+    GasSpec spec;
+    int yaw = -1, pitch = -1;
+    // The curves of its parts holding the boundaries and the acceleration curve, in part order.
+    std::vector<std::string> boundaryA, boundaryB, acceleration;
+    std::vector<std::int32_t> components, speedlines, afterPhysics;
+    std::size_t lastStrokes = 0;  // the most strokes a block it began drew, for the frame's reserve
+  };
+  std::unordered_map<std::string, std::unique_ptr<GasEntry>> gas_;
+  GasRepository gasRepository_;
+  GasDrawing gasDrawing_;  // the in-betweens of components, memoised across frames
+  std::vector<Stroke> gasPath_;  // scratch: a phenomenon's in-between (its path)
+  std::vector<std::vector<GasParticle>> gasParticles_;  // per instance of a block
+  std::vector<GasInstanceToDraw> gasBlock_;
+  void setGas(const std::vector<DocumentModel>& models);  // frame_gas.cpp
+  /// Draws the block of phenomenon instances order_[first .. last) into the drawing at `at`.
+  std::size_t drawGasBlock(std::size_t first, std::size_t last, const Scene& animated, double seconds,
+                           std::size_t at);
   // A tree model's skeleton, kept across setModels while its growth is the same.
   struct TreeEntry {
     TreeSpec spec;
