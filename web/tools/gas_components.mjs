@@ -115,7 +115,8 @@ export const FLAME_STYLES = {
   traditional: { line: '#c2410c', fill: '#f7941d', core: '#ffe27a', width: 1.8, old: { line: '#9a2a0a', fill: '#d9480f' } },
   cartoon: { line: '#2b1204', fill: '#ffb21a', core: '#fff3a0', width: 5.5, old: { line: '#2b1204', fill: '#f05a1a' } },
   smokey: { line: '#7a2e0e', fill: '#ee7a2b', core: '#ffd36b', width: 2, old: { line: '#5e5a57', fill: '#8d8985' }, smoke: true },
-  bluish: { line: '#1c4fa8', fill: '#4da3ff', core: '#e3f6ff', width: 1.8, old: { line: '#1a3c7d', fill: '#3f6fd8' } },
+  // A gas flame: taller and narrower, licking more, so it does not read as a drop of water.
+  bluish: { line: '#1c4fa8', fill: '#4da3ff', core: '#e3f6ff', width: 1.8, old: { line: '#1a3c7d', fill: '#3f6fd8' }, tall: 1.45, lick: 1.6 },
 };
 
 /// A flame through its life (fig. 9.3 a-b): born small and bright, full and licking at 35,
@@ -131,7 +132,7 @@ export function flameComponent(core, id, name, style, variant = 0) {
   return componentModel(core, id, name, life.map(({ age }) => ({ yaw: 0, pitch: 0, age })), ({ age }) => {
     const L = life.find((l) => l.age === age);
     const phase = 2.1 * variant + age / 30, taller = 1 + 0.12 * (variant % 3);
-    const shape = { h: L.h * taller, w: L.w, lean: L.lean * (variant % 2 ? -1 : 1), lick: L.lick, phase };
+    const shape = { h: L.h * taller * (s.tall ?? 1), w: L.w / Math.sqrt(s.tall ?? 1), lean: L.lean * (variant % 2 ? -1 : 1), lick: L.lick * (s.lick ?? 1), phase };
     const body = s.smoke && age >= 70 ? asFlame(cloud(L.w * 1.5, 7, phase, [1, 1.1], [0, -L.h * 0.35])) : flame(shape);
     const coreShape = flame({ h: shape.h * 0.55, w: shape.w * 0.5, lean: shape.lean * 0.5, lick: shape.lick * 0.6, phase: phase + 0.8 });
     return [

@@ -112,7 +112,7 @@ function writeWithGas(name, specs, extra) {
   });
   // The smoke: off the top of the fire, drifting up and to the left, slowing as it rises.
   const smokeViews = [{ yaw: 0, pitch: 0, age: 0 }].map((v) => {
-    const centre = along((u) => [cx + 10 - 210 * u ** 1.5 + 14 * Math.sin(5 * u), cy - 90 - 320 * u]);
+    const centre = along((u) => [cx + 10 - 210 * u ** 1.5 + 14 * Math.sin(5 * u), cy - 90 - 290 * u]);
     return { ...v, ...boundariesAbout(centre, (u) => 30 + 70 * u), acceleration: accelerationCurve(ACCELERATION_AT, 200, (s) => -55 * s) };
   });
   const fire = phenomenonModel(core, 'bbq-fire', 'barbecue fire', fireViews);
@@ -144,9 +144,13 @@ function writeWithGas(name, specs, extra) {
     // Fast out of the nozzle, slowest over the top, faster again falling.
     acceleration: accelerationCurve(ACCELERATION_AT, 200, (s) => 45 * (2 * s - 1) ** 2 - 45) }]);
   const frames = 120;
-  openProject('gas-hose', [hose, drop, line, froth, jet], frames, [{ model: 'hose' }, { model: 'hose-jet', z: -2 }]);
+  const [, jetId] = openProject('gas-hose', [hose, drop, line, froth, jet], frames, [{ model: 'hose' }, { model: 'hose-jet', z: -2 }]);
+  // The jet's view turns once round over the shot (its path is the same from every side): the
+  // drops are seen from every side, their glints going round, while each keeps pointing along
+  // the flow (a wide orientation deviation would turn them across it).
+  keys(core, jetId, 'yaw', [[0, 0, 'linear'], [frames - 1, 360, 'linear']]);
   writeWithGas('gas-hose', {
-    'hose-jet': gasSpec('hose-jet', { rate: 36, speed: 420, startSeconds: -4, speedDeviation: 0.12, orientationDeviation: 70, depthScale: 0.7, size: 1,
+    'hose-jet': gasSpec('hose-jet', { rate: 36, speed: 420, startSeconds: -4, speedDeviation: 0.12, orientationDeviation: 8, depthScale: 0.7, size: 1,
       alignToFlow: true, components: [drop.id], speedlines: [line.id], speedlineShare: 0.2, afterPhysics: [froth.id],
       outlines: 'each', bucketDepth: 20, seed: 3,
       physics: { enabled: true, gravity: 900, groundY: LAWN_Y - 6, bounce: 0.3, friction: 0.5, seconds: 0.9 } }),
