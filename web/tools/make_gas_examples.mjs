@@ -72,7 +72,7 @@ function writeWithGas(name, specs, extra) {
   // (+x of the house), a long plume bent over; drawn from four sides (the wind seen across,
   // coming at the viewer, from behind, going away).
   const plume = (age) => {
-    const k = age / 100, height = 120 + 170 * k, drift = 20 + 240 * k;
+    const k = age / 100, height = 200 + 100 * k, drift = 20 + 240 * k;
     return (u) => [CHIMNEY_TOP[0] + drift * u ** 1.7 + 12 * Math.sin(2 * Math.PI * 1.1 * u) * k,
       CHIMNEY_TOP[1] - 6 - height * u, CHIMNEY_TOP[2] + 0.3 * drift * Math.sin(Math.PI * u)];
   };
