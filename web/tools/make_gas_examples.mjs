@@ -93,7 +93,7 @@ function writeWithGas(name, specs, extra) {
   keys(core, plumeId, 'channel:age', [[0, 0, 'linear'], [frames - 1, 100, 'linear']]);
   writeWithGas('gas-chimney', {
     'chimney-smoke': gasSpec('chimney-smoke', { rate: 7, speed: 95, startSeconds: -8, speedDeviation: 0.25, orientationDeviation: 30,
-      depthScale: 0.8, size: 1.15, components: puffs.map((p) => p.id), outlines: 'common', bucketDepth: 40, seed: 41 }),
+      depthScale: 0.8, size: 1.15, components: puffs.map((p) => p.id), outlines: 'common', bucketDepth: 60, seed: 41 }),
   }, '(cottage turning, smoke growing)');
 }
 
@@ -124,9 +124,9 @@ function writeWithGas(name, specs, extra) {
   keys(core, fireId, 'channel:age', [[0, 0, 'ease'], [40, 100, 'ease'], [70, 100, 'ease'], [110, 20, 'ease']]);
   writeWithGas('gas-barbecue', {
     'bbq-fire': gasSpec('bbq-fire', { rate: 30, speed: 130, startSeconds: -3, speedDeviation: 0.3, orientationDeviation: 12, depthScale: 0.6, size: 1.1,
-      accelerationHeight: 100, components: flames.map((f) => f.id), outlines: 'common', bucketDepth: 25, seed: 7 }),
+      accelerationHeight: 100, components: flames.map((f) => f.id), outlines: 'common', bucketDepth: 80, seed: 7 }),
     'bbq-smoke': gasSpec('bbq-smoke', { rate: 4, speed: 75, startSeconds: -8, speedDeviation: 0.3, orientationDeviation: 30, size: 1.1,
-      components: [puff.id], outlines: 'common', bucketDepth: 25, seed: 8 }),
+      components: [puff.id], outlines: 'common', bucketDepth: 80, seed: 8 }),
   }, '(fire flaring, smoke)');
 }
 
