@@ -21,26 +21,35 @@ enum class Pass { AsDrawn, OutlineOnly, InteriorOnly };
 // Only a solid closed stroke with a fill has an outline and an interior to draw apart.
 bool splits(const Stroke& s) { return s.visible && s.closed && s.style.fill && s.style.brush.kind == BrushKind::Solid; }
 
+// Copies only what differs from what the slot held (last frame's stroke there, usually of the
+// same component): a frame of 10,000 particles writes tens of thousands of strokes.
+template <class T>
+void copyIfDifferent(const T& from, T& to) {
+  if (!(to == from)) to = from;
+}
+
 void placeInto(const Stroke& from, const DrawingTransform& place, Pass pass, Stroke& to) {
-  to.id = from.id;
+  copyIfDifferent(from.id, to.id);
   to.device = from.device;
   to.fit = from.fit;
-  to.style = from.style;
+  copyIfDifferent(from.style, to.style);
   to.closed = from.closed;
   to.visible = from.visible;
   to.samples.clear();
   const std::size_t n = from.path.points.size();
   to.path.points.resize(n);
-  for (std::size_t k = 0; k < n; ++k) to.path.points[k] = place(from.path.points[k]);
-  const float widen = pass == Pass::OutlineOnly ? 2.0f : 1.0f;
-  to.path.widths.resize(from.path.widths.size());
-  for (std::size_t k = 0; k < from.path.widths.size(); ++k)
-    to.path.widths[k] = from.path.widths[k] * place.widthScale * widen;
-  to.path.alphas = from.path.alphas;
-  to.flow = from.flow;
-  to.flowWeights = from.flowWeights;
-  to.flowRuns = from.flowRuns;
-  to.lean = from.lean;
+  const Vec2* q = from.path.points.data();
+  Vec2* out = to.path.points.data();
+  for (std::size_t k = 0; k < n; ++k) out[k] = place(q[k]);
+  const float scale = place.widthScale * (pass == Pass::OutlineOnly ? 2.0f : 1.0f);
+  const std::size_t w = from.path.widths.size();
+  to.path.widths.resize(w);
+  for (std::size_t k = 0; k < w; ++k) to.path.widths[k] = from.path.widths[k] * scale;
+  copyIfDifferent(from.path.alphas, to.path.alphas);
+  copyIfDifferent(from.flow, to.flow);
+  copyIfDifferent(from.flowWeights, to.flowWeights);
+  copyIfDifferent(from.flowRuns, to.flowRuns);
+  copyIfDifferent(from.lean, to.lean);
   if (pass == Pass::OutlineOnly) to.style.fill.reset();
   if (pass == Pass::InteriorOnly) to.style.color.a = 0;
 }
@@ -116,8 +125,8 @@ std::uint32_t GasDrawing::inbetween(std::int32_t component, double yaw, double p
   return it->second;
 }
 
-bool GasDrawing::prepare(const GasInstanceToDraw& instance, const GasParticle& p, const GasRepository& repository,
-                         Placed& out, double& depth) {
+bool GasDrawing::prepare(const GasInstanceToDraw& instance, const DrawingTransform& whole, const GasParticle& p,
+                         const GasRepository& repository, Placed& out, double& depth) {
   const GasSpec& spec = *instance.spec;
   // Physics took the particle over with an after-physics component (when there are any).
   const std::span<const std::int32_t> list =
@@ -130,7 +139,6 @@ bool GasDrawing::prepare(const GasInstanceToDraw& instance, const GasParticle& p
     return false;
 
   const Placement& at = instance.placement;
-  const DrawingTransform whole = drawingTransform(at);
   double roll = at.roll + p.roll;
   // A component is drawn pointing up (the drawing's -y): turned so that up is where it travels.
   if (spec.alignToFlow && (p.direction.x != 0 || p.direction.y != 0))
@@ -162,10 +170,11 @@ std::size_t GasDrawing::drawInto(std::span<const GasInstanceToDraw> block, const
   for (const GasInstanceToDraw& instance : block) {
     if (!instance.spec) continue;
     if (range == 0) range = instance.spec->bucketDepth;  // the first phenomenon's range
+    const DrawingTransform whole = drawingTransform(instance.placement);
     for (const GasParticle& p : instance.particles) {
       Placed placed;
       double depth = 0;
-      if (!prepare(instance, p, repository, placed, depth)) {
+      if (!prepare(instance, whole, p, repository, placed, depth)) {
         ++counts_.skipped;
         continue;
       }

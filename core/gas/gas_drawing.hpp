@@ -84,8 +84,8 @@ class GasDrawing {
     bool common = false;  // its phenomenon draws common outlines
     DrawingTransform place;
   };
-  bool prepare(const GasInstanceToDraw& instance, const GasParticle& p, const GasRepository& repository,
-               Placed& out, double& depth);
+  bool prepare(const GasInstanceToDraw& instance, const DrawingTransform& whole, const GasParticle& p,
+               const GasRepository& repository, Placed& out, double& depth);
   std::uint32_t inbetween(std::int32_t component, double yaw, double pitch, double age,
                           const GasRepository& repository);
   std::size_t emitSorted(const std::vector<Placed>& placed, const std::vector<double>& depth, double range,
