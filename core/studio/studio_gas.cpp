@@ -44,7 +44,8 @@ const Stroke* firstCurve(const DocumentModel& m, const std::string& id, const st
 Result<std::string> Studio::newPhenomenon() {
   Result<std::string> r = done(editor_.commitEdit(planNewPhenomenon(document())));
   if (!r) return r;
-  selectModel(r.value());
+  (void)selectModel("");  // off another model's drawing first: selecting follows the drawing edited
+  (void)selectModel(r.value());
   if (const DocumentModel* m = model(r.value())) setCurrentPart(m->gas.boundaryA);
   // The phenomenon's origin, where its instance stands in the camera's field, at the paper's
   // centre: drawn around it, the path shows around the middle of the field.
@@ -134,8 +135,11 @@ Result<> Studio::drawGasPart(const std::string& modelId, std::string_view role) 
   Result<std::string> part = partOfRole(m->gas, role);
   if (!part) return part.refusal();
   if (!partById(*m, part.value())) return refuse("the phenomenon has no " + std::string(role) + " part any more");
-  if (selected_ != modelId)
+  if (selected_ != modelId || editor_.target().modelId != modelId) {
+    // Off another model's drawing first: selecting follows the drawing edited (sync()).
+    (void)selectModel("");
     if (Result<> r = selectModel(modelId); !r) return r;
+  }
   playhead_.setCameraView(false);
   setCurrentPart(part.value());
   return {};

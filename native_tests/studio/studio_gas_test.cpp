@@ -49,6 +49,8 @@ std::string studioWithDrawnPhenomenon(Studio& s, std::string* puff = nullptr) {
 TEST(StudioGas, new_phenomenon_is_one_undo_step_and_leaves_the_pen_on_boundary_a) {
   Studio s;
   (void)s.resize(800, 600, 1);
+  ASSERT_TRUE(s.createModel("puff", false).ok()) << "made while another model's drawing is edited";
+  ASSERT_TRUE(test::drawLine(s, {100, 100}, {150, 120}).ok());
   Result<std::string> id = s.newPhenomenon();
   ASSERT_TRUE(id.ok()) << id.error();
   EXPECT_EQ(s.undoLabel(), "New phenomenon");
@@ -60,13 +62,15 @@ TEST(StudioGas, new_phenomenon_is_one_undo_step_and_leaves_the_pen_on_boundary_a
   EXPECT_EQ(s.view().panX, 400) << "its origin (where its instance stands) at the paper's centre";
   EXPECT_EQ(s.view().panY, 300);
   EXPECT_EQ(s.models().back().gas, true);
+  EXPECT_EQ(s.models().front().gas, false);
   Result<GasInfo> info = s.gasInfo(id.value());
   ASSERT_TRUE(info.ok()) << info.error();
   EXPECT_EQ(info.value().problem, "draw Boundary A and Boundary B in an extreme");
   EXPECT_EQ(info.value().instances, 1);
   EXPECT_EQ(info.value().particles, 0);
+  EXPECT_TRUE(s.canDraw());
   ASSERT_TRUE(s.undo().ok());
-  EXPECT_TRUE(s.document().models.empty());
+  EXPECT_EQ(s.document().models.size(), 1u);
   EXPECT_TRUE(s.document().scene.instances.empty());
 }
 
@@ -108,7 +112,11 @@ TEST(StudioGas, a_boundary_is_cleared_and_drawn_again) {
   EXPECT_TRUE(gasPartOf(phenomenonOf(s, id), phenomenonOf(s, id).gas.boundaryA).curveIds.empty());
   EXPECT_EQ(s.gasInfo(id).value().problem, "draw Boundary A and Boundary B in an extreme");
   ASSERT_TRUE(s.drawGasPart(id, "boundaryA").ok());
-  ASSERT_TRUE(test::drawLine(s, {360, 520}, {300, 120}).ok());
+  EXPECT_EQ(s.selectedModel(), id);
+  EXPECT_EQ(int(s.shown()), int(Shown::Extreme));
+  EXPECT_TRUE(s.canDraw());
+  const Result<> drawn = test::drawLine(s, {360, 520}, {300, 120});
+  ASSERT_TRUE(drawn.ok()) << drawn.error();
   const Part& again = gasPartOf(phenomenonOf(s, id), phenomenonOf(s, id).gas.boundaryA);
   ASSERT_EQ(again.curveIds.size(), 1u);
   EXPECT_NE(again.curveIds[0], first);
