@@ -87,7 +87,8 @@ export class GasPanel {
     const selected = state.selection?.selectedModel, shown = state.selection?.timelineInstance;
     const revision = this.core.documentRevision();
     if (this.watch.changed([doc.models, doc.scene, selected, shown, revision, state.selection?.currentPart])) {
-      this.view = gasInView(doc.models, doc.scene.instances, selected, shown);
+      // The model list carries the phenomenon flag (the snapshot's models do not).
+      this.view = gasInView(this.core.models(), doc.scene.instances, selected, shown);
       this.#readInfo();
       this.#show(doc, state.selection?.currentPart);
       this.countWatch.last = null;
@@ -122,7 +123,7 @@ export class GasPanel {
   }
 
   #showComponents(doc) {
-    const choices = componentChoices(doc.models, this.view.modelId);
+    const choices = componentChoices(this.core.models(), this.view.modelId);
     const head = el('tr', {}, el('th', {}, 'model'), ...GAS_LISTS.map((l) => el('th', { title: l.title }, l.label)));
     const rows = choices.map((m) => el('tr', { testid: `gas-component-${m.id}` }, el('td', {}, m.name),
       ...GAS_LISTS.map((l) => el('td', {}, el('input', { type: 'checkbox', testid: `gas-${l.list}-${m.id}`, 'aria-label': `${m.name}: ${l.label}`,

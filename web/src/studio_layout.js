@@ -21,8 +21,18 @@ export function bindLayout(studio, panels, { layout }) {
   layout.onChange = () => studio.requestFrame();
   const sections = new PanelSections($('panel'));
   sections.bind();
+  // The phenomena: the model list's flags (the snapshot's models do not carry them), asked again
+  // only when the models changed.
+  let listed = null, phenomena = new Set();
+  const isGas = (state, id) => {
+    if (listed !== state.document?.models) {
+      listed = state.document?.models;
+      phenomena = new Set(studio.core.models().filter((m) => m.gas).map((m) => m.id));
+    }
+    return Boolean(id) && phenomena.has(id);
+  };
   studio.onFrame((state) => sections.show(panels.tool, { model: Boolean(state.selectedModel()), camera: state.playhead.cameraView,
     tree: Boolean(state.selectedModel()?.tree || state.model(state.timelineInstance()?.modelId)?.tree),
-    gas: Boolean(state.selectedModel()?.gas || state.model(state.timelineInstance()?.modelId)?.gas) }));
+    gas: isGas(state, state.selection?.selectedModel) || isGas(state, state.timelineInstance()?.modelId) }));
   return sections;
 }
