@@ -68,7 +68,7 @@ ink_compile_cold(
   ${CMAKE_SOURCE_DIR}/core/studio/studio_models.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_skeleton.cpp
   ${CMAKE_SOURCE_DIR}/core/studio/studio_groups.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_brushes.cpp
   ${CMAKE_SOURCE_DIR}/core/studio/studio_trees.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_motion_paths.cpp
-  ${CMAKE_SOURCE_DIR}/core/studio/studio_faces_blend.cpp
+  ${CMAKE_SOURCE_DIR}/core/studio/studio_faces_blend.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_gas.cpp
   ${CMAKE_SOURCE_DIR}/core/studio/studio_export_vector.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_output.cpp
   ${CMAKE_SOURCE_DIR}/core/studio/brush_settings.cpp ${CMAKE_SOURCE_DIR}/core/studio/colour_pick.cpp)
 # The editor's commands that plan and commit one edit (models, skeletons, brush tips): the plans
@@ -95,6 +95,9 @@ ink_compile_cold(
 # info), and their studio and editor calls. The blend (expression_cache, emotion_mix) runs per
 # frame and the generation's per-point maps per version: compiled for speed (at -Os the
 # 20-version generation ran 2.8x native against its 1.5x budget).
+# A phenomenon's rule set: once per open or edit of its settings (chapter 9); its particles,
+# path, sort and drawing run per frame and stay compiled for speed.
+ink_compile_cold(${CMAKE_SOURCE_DIR}/core/gas/gas_checks.cpp ${CMAKE_SOURCE_DIR}/core/gas/gas_spec.cpp)
 ink_compile_cold(
   ${CMAKE_SOURCE_DIR}/core/face/emotion_checks.cpp ${CMAKE_SOURCE_DIR}/core/face/emotion_groups.cpp
   ${CMAKE_SOURCE_DIR}/core/face/expression_sources.cpp ${CMAKE_SOURCE_DIR}/core/face/expression_fingerprint.cpp
