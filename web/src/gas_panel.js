@@ -168,7 +168,7 @@ export class GasPanel {
   }
 
   #tick(testid, label, title, onChange) {
-    return el('label', { class: 'row', title }, el('input', { type: 'checkbox', testid, onchange: (e) => onChange(e.target.checked) }),
+    return el('label', { class: 'row check', title }, el('input', { type: 'checkbox', testid, onchange: (e) => onChange(e.target.checked) }),
       el('span', {}, label));
   }
 }

@@ -7,7 +7,7 @@
 /// The number inputs, in the panel's groups: the file's field (within "physics" when
 /// `physics`), its label and what it means (the range comes from the core's gasRules()).
 export const GAS_GROUPS = Object.freeze([
-  { title: 'Emission', fields: [
+  { title: 'Particles', fields: [
     { field: 'rate', label: 'rate /s', title: 'Particles emitted per second (emission: rate)' },
     { field: 'count', label: 'count', title: 'Particles kept alive (emission: count)' },
     { field: 'startSeconds', label: 'start s', title: 'When emission starts, seconds of the timeline (negative: already under way at frame 0)' },
