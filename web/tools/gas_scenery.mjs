@@ -4,26 +4,10 @@
 // the lawn (fig. 9.7) and the word CARTOON (fig. 9.8). Flat faces are drawn as polygons with
 // the same corners in every view (the in-between matches curves by position along them), the
 // rest with synthetic pen samples as model_drawing.mjs draws every curve.
-import { drawStrokes, extreme, view } from './model_drawing.mjs';
+import { drawStrokes, extreme, polygonPath, view } from './model_drawing.mjs';
 import { componentModel } from './gas_components.mjs';
 
 const LINE = '#2a2522';
-
-/// A face's path as a polygon: one straight cubic per edge from its first corner, widths
-/// swelling along it as the pen's pressure does.
-function polygonPath(stroke, points) {
-  const n = points.length, out = [], widths = [];
-  const { minWidth, maxWidth } = stroke.style.pressure;
-  for (let k = 0; k <= n; k++) {
-    const [a, b] = [points[k % n], points[(k + 1) % n]];
-    out.push(a[0], a[1]);
-    if (k < n) for (const t of [1 / 3, 2 / 3]) out.push(a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t);
-  }
-  const count = out.length / 2;
-  for (let i = 0; i < count; i++) widths.push(minWidth + (maxWidth - minWidth) * (0.55 + 0.3 * Math.sin((Math.PI * i) / (count - 1))));
-  const round = (v) => Math.round(v * 1000) / 1000;
-  return { points: out.map(round), widths: widths.map(round), alphas: widths.map(() => 1) };
-}
 
 /// An extreme of flat faces ([{id, points, fill, width, visible, depth}]) back to front.
 function facesExtreme(core, id, coords, faces) {

@@ -135,3 +135,25 @@ export function write(core, name, extra = '') {
   console.log(`wrote ${out}: ${saved.length} bytes, ${project.models.map((m) => `${m.name}: ${m.extremes.length} extremes`).join(', ')}, ` +
     `loads back: ${again.ok}, save -> load -> save unchanged: ${core.saveProject() === saved} ${extra}`);
 }
+
+/// The path of a face as a polygon: one straight cubic per edge, starting at its first corner.
+/// The fitter rounds a corner it turns by less than its corner angle (the wall meeting the roof's
+/// slope) into a segment of its own, and a face parked edge-on collapses into an out-and-back
+/// line; the in-between matches curves of different segment counts by position along them, so
+/// a corner of one extreme met a point along an edge of another (bevelled corners, the roof's
+/// ridge opening). So every face keeps the same corners, in the same order, in every extreme (a
+/// parked face's corners are its projected quad collapsed: some of its edges have no length);
+/// widths follow the pen's pressure swell along the control points, the same in every extreme.
+export function polygonPath(stroke, points) {
+  const n = points.length, out = [], widths = [];
+  const { minWidth, maxWidth } = stroke.style.pressure;
+  for (let k = 0; k <= n; k++) {
+    const [a, b] = [points[k % n], points[(k + 1) % n]];
+    out.push(a[0], a[1]);
+    if (k < n) for (const t of [1 / 3, 2 / 3]) out.push(a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t);
+  }
+  const count = out.length / 2;
+  for (let i = 0; i < count; i++) widths.push(minWidth + (maxWidth - minWidth) * (0.55 + 0.3 * Math.sin((Math.PI * i) / (count - 1))));
+  const round = (v) => Math.round(v * 1000) / 1000;
+  return { points: out.map(round), widths: widths.map(round), alphas: widths.map(() => 1) };
+}
