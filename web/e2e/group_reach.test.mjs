@@ -4,7 +4,8 @@
 // set in the Groups section hold on the next drag; saving and opening again keeps both.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { writeFileSync } from 'node:fs';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import path from 'node:path';
 
 import { line, startStudio } from './support/studio_page.mjs';
 
@@ -53,9 +54,12 @@ const dist = (a, b) => Math.hypot(a.x - b.x, a.y - b.y);
 /// A pen drag from a to b ({x, y} canvas CSS px) in `n` steps.
 const penDrag = (a, b, n = 30) => studio.stroke(line([a.x, a.y], [b.x, b.y], n, 0.6));
 
+// Shots to be looked at, in $INK_SHOTS (as brush_banding's): the folder is made, not assumed.
+const SHOTS = process.env.INK_SHOTS ?? '/tmp/inkbetween-shots';
 async function shot(name) {
   const png = await studio.page.screenshot({ animations: 'disabled' });
-  writeFileSync(`/tmp/gik_shots/${name}.png`, png);
+  mkdirSync(SHOTS, { recursive: true });
+  writeFileSync(path.join(SHOTS, `group-reach-${name}.png`), png);
 }
 
 test('dragging the hand with the pen turns upper arm and forearm; limits hold; save and open keep both', async () => {
