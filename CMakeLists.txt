@@ -61,6 +61,9 @@ ink_module(face DEPS ink_model)
 # drawn boundaries, timed by a drawn acceleration curve, sorted in depth buckets, each drawn as
 # the in-between of one of the animator's components.
 ink_module(gas DEPS ink_anim ink_model)
+# Level 3 for approximate 3D models (dissertation 5): rounded objects built from sketched closed
+# forms, their silhouettes fitted as curves, and paint on their surfaces in-betweened in 2D.
+ink_module(approx DEPS ink_anim ink_model)
 # Level 3: point groups and their hierarchy, free-form deformation, brushes.
 ink_module(group DEPS ink_stroke)
 ink_module(deform DEPS ink_geom)
@@ -73,16 +76,16 @@ ink_module(export DEPS ink_render ink_anim)
 # Across the levels: the document (models with what levels 2 and 3 attach to them), one frame
 # evaluated across levels 1-3, the planning of undoable commands, the file format, the editor,
 # and the studio the page talks to.
-ink_module(doc DEPS ink_anim ink_model ink_face ink_gas ink_rig ink_tree ink_group ink_deform ink_brush ink_stroke)
-ink_module(frame DEPS ink_doc ink_face ink_gas ink_rig ink_group ink_anim)
-ink_module(commands DEPS ink_doc ink_face ink_gas ink_rig ink_group ink_anim)
+ink_module(doc DEPS ink_anim ink_model ink_face ink_gas ink_approx ink_rig ink_tree ink_group ink_deform ink_brush ink_stroke)
+ink_module(frame DEPS ink_doc ink_face ink_gas ink_approx ink_rig ink_group ink_anim)
+ink_module(commands DEPS ink_doc ink_face ink_gas ink_approx ink_rig ink_group ink_anim)
 ink_module(io DEPS ink_doc)
 ink_module(editor DEPS ink_commands ink_render)
 ink_module(studio DEPS ink_editor ink_io ink_frame ink_commands ink_export ink_render ink_doc)
 
 add_library(ink_core INTERFACE)
 target_link_libraries(ink_core INTERFACE ink_studio ink_editor ink_commands ink_io ink_export ink_render ink_frame ink_doc ink_brush
-  ink_deform ink_group ink_tree ink_face ink_gas ink_rig ink_anim ink_model ink_stroke ink_geom)
+  ink_deform ink_group ink_tree ink_face ink_gas ink_approx ink_rig ink_anim ink_model ink_stroke ink_geom)
 
 # Test suites (native_tests/<module>/ for each core module that has one, plus the shared
 # support/) and benchmark kernels (bench/): compiled by both builds below.

@@ -1,13 +1,14 @@
 #pragma once
 // A model as the document holds it: the level-1 model (channels, parts, extremes, blend), and
 // beside it what the higher levels attach to it: level 2's skeleton, level 3's point groups
-// trees and gaseous phenomena.
+// trees, gaseous phenomena and approximate 3D objects.
 // Each level's code takes only its own part (a Model, a Skeleton, the groups); the document,
 // its edits, the file format and frame evaluation see them together.
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "core/approx/approx_spec.hpp"
 #include "core/face/emotion_group.hpp"
 #include "core/gas/gas_spec.hpp"
 #include "core/group/point_group.hpp"
@@ -36,6 +37,9 @@ struct DocumentModel : Model {
   /// Level 3's gaseous phenomena (chapter 9): a phenomenon model (gas.isGas) holds its
   /// emission, deviations and components here; its extremes hold its animation path.
   GasSpec gas;
+  /// Level 3's approximate 3D models (chapter 5): the rounded objects built from the animator's
+  /// sketches, how each extreme poses them, and the paint on their surfaces. Empty: none.
+  ApproxSpec approx;
   bool operator==(const DocumentModel&) const = default;
 };
 

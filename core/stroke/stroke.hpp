@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/stroke/fit_settings.hpp"
+#include "core/stroke/paint_dab.hpp"
 #include "core/stroke/sample.hpp"
 #include "core/stroke/stroke_path.hpp"
 #include "core/stroke/stroke_style.hpp"
@@ -39,6 +40,10 @@ struct Stroke {
   /// (length cos(altitude), pointing along the azimuth), scene axes. Empty: an upright pen.
   /// Made from the samples' tilt (core/stroke/pen_lean.hpp); blended in in-betweens.
   std::vector<float> lean;
+  /// Paint on an approximate 3D object (chapter 5, core/approx): when not empty, a Paint or Air
+  /// stroke paints exactly these dabs instead of spacing dabs along its path. Written by the
+  /// frame for each painted stroke at each frame; never saved.
+  std::vector<PaintDab> paintDabs;
   bool operator==(const Stroke&) const = default;
 };
 
