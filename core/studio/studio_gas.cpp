@@ -44,7 +44,6 @@ const Stroke* firstCurve(const DocumentModel& m, const std::string& id, const st
 Result<std::string> Studio::newPhenomenon() {
   Result<std::string> r = done(editor_.commitEdit(planNewPhenomenon(document())));
   if (!r) return r;
-  (void)selectModel("");  // off another model's drawing first: selecting follows the drawing edited
   (void)selectModel(r.value());
   if (const DocumentModel* m = model(r.value())) setCurrentPart(m->gas.boundaryA);
   // The phenomenon's origin, where its instance stands in the camera's field, at the paper's
@@ -136,8 +135,6 @@ Result<> Studio::drawGasPart(const std::string& modelId, std::string_view role) 
   if (!part) return part.refusal();
   if (!partById(*m, part.value())) return refuse("the phenomenon has no " + std::string(role) + " part any more");
   if (selected_ != modelId || editor_.target().modelId != modelId) {
-    // Off another model's drawing first: selecting follows the drawing edited (sync()).
-    (void)selectModel("");
     if (Result<> r = selectModel(modelId); !r) return r;
   }
   playhead_.setCameraView(false);

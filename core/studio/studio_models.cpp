@@ -114,6 +114,9 @@ Result<> Studio::selectModel(const std::string& modelId) {
   }
   const DocumentModel* m = model(modelId);
   if (!m) return refuse("no model " + modelId);
+  // Off another model's drawing first: sync() follows the drawing edited, and would take the
+  // selection back to that model.
+  if (!editor_.target().isSketch() && editor_.target().modelId != modelId) editor_.setTarget(DrawingRef{});
   selected_ = modelId;
   playhead_.setCameraView(false);
   sync();

@@ -93,4 +93,16 @@ TEST(StudioShown, undo_of_a_drawing_edit_in_an_extreme_shows_that_extreme) {
   EXPECT_EQ(s.sliders().coords.at(0), 90);
 }
 
+TEST(StudioShown, selecting_another_model_while_an_extreme_is_edited_selects_that_model_at_once) {
+  Studio s;
+  test::TwoExtremes t = test::makeTwoExtremes(s);
+  Result<std::string> other = s.createModel("other", false);
+  ASSERT_TRUE(other.ok()) << other.error();
+  ASSERT_TRUE(s.selectModel(t.model).ok());
+  ASSERT_EQ(s.shown(), Shown::Extreme);
+  ASSERT_TRUE(s.selectModel(other.value()).ok());
+  EXPECT_EQ(s.selectedModel(), other.value()) << "not taken back to the model whose extreme was edited";
+  EXPECT_NE(s.sliders().editing, t.side);
+}
+
 }  // namespace ink
