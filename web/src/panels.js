@@ -102,7 +102,7 @@ export class Panels {
   #showStats() {
     this.statsShownAt = performance.now();
     const s = this.core.stats();
-    setText($('stats'), `${s.strokes} strokes · ${s.drawCalls} draw calls · core ${s.coreFrameMs.toFixed(2)} ms`);
+    setText($('stats'), `${s.shownStrokes} strokes · ${s.drawCalls} draw calls · core ${s.coreFrameMs.toFixed(2)} ms`);
     setText($('project-name'), this.studio.name);
   }
 
