@@ -25,14 +25,24 @@ export function startServer(port = 8080, host = '127.0.0.1') {
   const server = createServer(async (req, res) => {
     const file = fileFor(req.url);
     try {
-      if (!file || !(await stat(file)).isFile()) throw new Error('not found');
-      const body = await readFile(file);
+      const info = file ? await stat(file) : null;
+      if (!info?.isFile()) throw new Error('not found');
       // Cross-origin isolated (everything is served from here): the page's clock then steps in
       // microseconds, not 0.1 ms, so its per-frame figures (stats(), scripts/bench browser) mean
-      // something.
-      res.writeHead(200, { 'Content-Type': types[extname(file)] ?? 'application/octet-stream',
-        'Cache-Control': 'no-cache', 'Cross-Origin-Opener-Policy': 'same-origin',
-        'Cross-Origin-Embedder-Policy': 'require-corp' });
+      // something. no-cache with a validator: the browser asks every time (a rebuilt module is
+      // seen at once) and an unchanged file costs a 304, which also lets Chromium reuse the
+      // module it compiled last time (its wasm code cache lives with the HTTP cache entry).
+      const etag = `"${info.size.toString(36)}-${Math.floor(info.mtimeMs).toString(36)}"`;
+      const headers = { 'Content-Type': types[extname(file)] ?? 'application/octet-stream',
+        'Cache-Control': 'no-cache', ETag: etag, 'Cross-Origin-Opener-Policy': 'same-origin',
+        'Cross-Origin-Embedder-Policy': 'require-corp' };
+      if (req.headers['if-none-match'] === etag) {
+        res.writeHead(304, headers);
+        res.end();
+        return;
+      }
+      const body = await readFile(file);
+      res.writeHead(200, headers);
       res.end(body);
     } catch {
       res.writeHead(404, { 'Content-Type': 'text/plain' });
