@@ -28,11 +28,22 @@ void copyIfDifferent(const T& from, T& to) {
   if (!(to == from)) to = from;
 }
 
+// The style as `pass` writes it. Field by field, so that a slot holding last frame's outline or
+// interior (its fill or colour changed by the pass) is not copied whole again every frame.
+void styleInto(const StrokeStyle& from, Pass pass, StrokeStyle& to) {
+  to.color = from.color;
+  if (pass == Pass::InteriorOnly) to.color.a = 0;
+  if (pass == Pass::OutlineOnly) to.fill.reset();
+  else to.fill = from.fill;
+  to.pressure = from.pressure;
+  copyIfDifferent(from.brush, to.brush);  // holds the tip's id: a string
+}
+
 void placeInto(const Stroke& from, const DrawingTransform& place, Pass pass, Stroke& to) {
   copyIfDifferent(from.id, to.id);
   to.device = from.device;
   to.fit = from.fit;
-  copyIfDifferent(from.style, to.style);
+  styleInto(from.style, pass, to.style);
   to.closed = from.closed;
   to.visible = from.visible;
   to.samples.clear();
@@ -50,8 +61,6 @@ void placeInto(const Stroke& from, const DrawingTransform& place, Pass pass, Str
   copyIfDifferent(from.flowWeights, to.flowWeights);
   copyIfDifferent(from.flowRuns, to.flowRuns);
   copyIfDifferent(from.lean, to.lean);
-  if (pass == Pass::OutlineOnly) to.style.fill.reset();
-  if (pass == Pass::InteriorOnly) to.style.color.a = 0;
 }
 
 Stroke& slot(std::vector<Stroke>& out, std::size_t i) {
