@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/approx/approx_spec.hpp"
+#include "core/approx/triangle_tree.hpp"
 #include "core/base/result.hpp"
 
 namespace ink {
@@ -21,7 +22,21 @@ struct ApproxMesh {
   std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from outside
   glm::vec3 centre{0, 0, 0};  // the centre of the source outline's bounding box (z = 0)
   bool ellipsoid = false;     // built as an ellipsoid (Auto found an ellipse, or asked)
+  // Lookups derived from the above (indexMesh; buildApproxObject fills them): per triangle,
+  // the triangle across each edge (edge k runs from corner k to k + 1; kNoNeighbour on an
+  // open edge), and the triangles' box tree for rays.
+  std::vector<std::array<std::uint32_t, 3>> neighbours;
+  TriangleTree tree;
 };
+
+inline constexpr std::uint32_t kNoNeighbour = 0xffffffffu;
+
+/// Fills a mesh's lookups (neighbours, tree) from its vertices and triangles: for a mesh made
+/// some other way than buildApproxObject (tests, tools). Rays and silhouettes index a mesh
+/// whose lookups are missing or stale on the fly, more slowly.
+void indexMesh(ApproxMesh& mesh);
+/// The `neighbours` lookup alone, for triangles as a mesh holds them.
+std::vector<std::array<std::uint32_t, 3>> neighboursOf(const std::vector<std::array<std::uint32_t, 3>>& triangles);
 
 /// Builds the object from its source stroke. Refused, with a message that says what to draw,
 /// when the stroke is not closed, has fewer than 3 distinct points or no area, crosses itself
