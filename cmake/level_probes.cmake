@@ -43,6 +43,13 @@ ink_level_probe(gas_cannot_include_frame gas core/frame/frame_evaluator.hpp fail
 ink_level_probe(model_cannot_include_gas model core/gas/gas_spec.hpp fails)
 ink_level_probe(anim_cannot_include_gas anim core/gas/gas_particles.hpp fails)
 ink_level_probe(gas_may_include_anim gas core/anim/projection.hpp builds)
+# Approximate 3D models (level 3) sit on anim and model as gas does: the document, the frame and
+# the studio read them, never the reverse, and the levels below know nothing of them.
+ink_level_probe(approx_cannot_include_doc approx core/doc/document.hpp fails)
+ink_level_probe(approx_cannot_include_frame approx core/frame/frame_evaluator.hpp fails)
+ink_level_probe(model_cannot_include_approx model core/approx/approx_spec.hpp fails)
+ink_level_probe(anim_cannot_include_approx anim core/approx/approx_mesh.hpp fails)
+ink_level_probe(approx_may_include_anim approx core/anim/rotation.hpp builds)
 # Controls: the same mechanism builds a legal include, so the failures above are the levels'.
 ink_level_probe(render_may_include_brush render core/brush/brush_tip.hpp builds)
 ink_level_probe(studio_may_include_frame studio core/frame/frame_evaluator.hpp builds)

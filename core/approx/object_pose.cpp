@@ -3,6 +3,8 @@
 //           = (MR MS OR OS) p + pivot + Mt + MR MS (c + Ot - OR OS c - pivot).
 #include "core/approx/object_pose.hpp"
 
+#include <cmath>
+
 #include <glm/matrix.hpp>
 
 #include "core/anim/rotation.hpp"
@@ -35,5 +37,14 @@ ObjectToView objectToView(const ApproxPose& pose, std::size_t index, const glm::
 }
 
 ObjectToView restToView() { return ObjectToView{}; }
+
+bool usable(const ObjectToView& place) {
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r)
+      if (!std::isfinite(place.linear[c][r]) || !std::isfinite(place.normals[c][r])) return false;
+  if (!std::isfinite(place.offset.x) || !std::isfinite(place.offset.y) || !std::isfinite(place.offset.z)) return false;
+  const double det = glm::determinant(place.linear);
+  return std::isfinite(det) && std::abs(det) > 1e-300;
+}
 
 }  // namespace ink

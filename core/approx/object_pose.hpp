@@ -23,5 +23,8 @@ ObjectToView objectToView(const ApproxPose& pose, std::size_t index, const glm::
                           const glm::dvec3& pivot);
 /// The same for an object with no pose given (identity transforms).
 ObjectToView restToView();
+/// False when a map holds a value that is not a number or cannot be undone (a zero scale):
+/// rays and silhouettes skip such an object rather than draw garbage.
+bool usable(const ObjectToView& place);
 
 }  // namespace ink

@@ -124,7 +124,7 @@ std::vector<SilhouetteRun> silhouettes(const std::vector<PosedObject>& objects, 
   std::vector<glm::dvec3> view;
   for (std::uint32_t i = 0; i < objects.size(); ++i) {
     const ApproxMesh* mesh = objects[i].mesh;
-    if (!mesh || mesh->triangles.empty()) continue;
+    if (!mesh || mesh->triangles.empty() || !usable(objects[i].place)) continue;
     view.resize(mesh->vertices.size());
     for (std::size_t k = 0; k < view.size(); ++k) view[k] = objects[i].place.point(glm::dvec3(mesh->vertices[k]));
     posed[i].loops = contourLoops(*mesh, objects[i].place);
@@ -141,7 +141,7 @@ std::vector<SilhouetteRun> silhouettes(const std::vector<PosedObject>& objects, 
   std::vector<SilhouetteRun> all;
   for (std::uint32_t i = 0; i < objects.size(); ++i) {
     std::vector<SilhouetteRun> mine;
-    if (!objects[i].mesh) continue;
+    if (!objects[i].mesh || posed[i].reach.empty()) continue;
     Runs runs{grid, i, *objects[i].mesh, posed[i], mine};
     for (const ContourLoop& loop : posed[i].loops) runs.cut(loop);
     std::vector<std::pair<double, std::size_t>> byLength;

@@ -40,8 +40,7 @@ void intersect(const ApproxMesh& mesh, std::uint32_t tri, const glm::dvec3& o, c
 }
 
 bool invertible(const ObjectToView& place, glm::dmat3& inverse) {
-  const double det = glm::determinant(place.linear);
-  if (!(std::abs(det) > 1e-300) || !std::isfinite(det)) return false;
+  if (!usable(place)) return false;
   inverse = glm::inverse(place.linear);
   return true;
 }

@@ -218,5 +218,38 @@ TEST(BuildObject, a_stroke_without_a_curve_is_built_from_its_samples) {
   EXPECT_TRUE(built.value().ellipsoid);
 }
 
+TEST(BuildObject, free_forms_of_any_size_and_place_build_closed_outward_meshes) {
+  // Lumpy loops (a few random harmonics, as hands draw them), some concave, from 3 px to
+  // 20,000 px across, near the origin and far from it.
+  std::uint32_t seed = 7;
+  auto next = [&] { return (seed = seed * 1664525u + 1013904223u) / 4294967296.0; };
+  int built = 0;
+  for (int k = 0; k < 40; ++k) {
+    const double size = std::pow(10.0, 0.5 + 3.8 * next()), far = k % 3 == 0 ? 5e5 : 0;
+    const Vec2 centre{far + 200 * next(), -far + 200 * next()};
+    double amp[4], phase[4];
+    for (int h = 0; h < 4; ++h) {
+      amp[h] = 0.12 * next();
+      phase[h] = 6.28 * next();
+    }
+    std::vector<Vec2> pts;
+    const int n = 30 + int(200 * next());
+    for (int i = 0; i < n; ++i) {
+      const double t = 2 * M_PI * i / n;
+      double r = 1;
+      for (int h = 0; h < 4; ++h) r += amp[h] * std::sin((h + 2) * t + phase[h]);
+      pts.push_back(centre + size * r * Vec2{1.4 * std::cos(t), std::sin(t)});
+    }
+    auto mesh = buildApproxObject(objectOf(closedStroke(pts), ApproxShape::Inflated), 500 + 300 * (k % 8));
+    ASSERT_TRUE(mesh) << k << ": " << mesh.error();
+    ++built;
+    EXPECT_TRUE(watertight(mesh.value())) << k;
+    EXPECT_GT(signedVolume(mesh.value()), 0) << k;
+    for (const auto& v : mesh.value().vertices) ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.z)) << k;
+    for (const auto& nrm : mesh.value().normals) ASSERT_NEAR(glm::length(glm::dvec3(nrm)), 1, 1e-4) << k;
+  }
+  EXPECT_EQ(built, 40);
+}
+
 }  // namespace
 }  // namespace ink

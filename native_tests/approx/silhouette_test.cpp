@@ -61,6 +61,17 @@ TEST(Silhouettes, a_turned_ellipsoids_outline_is_the_analytic_ellipse_of_its_pro
   }
 }
 
+TEST(Silhouettes, an_inflated_circle_looks_round_from_every_side) {
+  const ApproxMesh m =
+      buildApproxObject(objectOf(closedStroke(ellipsePoints({0, 0}, 100, 100, 0, 200)), ApproxShape::Inflated)).value();
+  for (double yaw : {0.0, 25.0, 60.0, 90.0}) {
+    const auto runs = silhouettes({{&m, objectToView(turned(yaw, 20, 0), 0, glm::dvec3(m.centre), {0, 0, 0})}});
+    ASSERT_EQ(runs.size(), 1u) << yaw;
+    EXPECT_TRUE(runs[0].closed);
+    for (const glm::dvec2& p : runs[0].points) EXPECT_NEAR(glm::length(p), 100, 2.5) << yaw;
+  }
+}
+
 TEST(Silhouettes, the_whole_models_turn_and_scale_show_in_the_outline) {
   const ApproxMesh m = outlineEllipsoid({200, 100}, 80, 80, 1);
   ApproxPose pose = turned(0, 0, 0);
@@ -141,6 +152,29 @@ TEST(Silhouettes, an_inflated_form_turned_shows_its_own_fold_hidden) {
   for (const auto& r : runs) total += lengthOf(r);
   EXPECT_FALSE(runs[0].closed && runs.size() == 1);  // something of the far lobe is hidden
   EXPECT_GT(total, 200);
+}
+
+TEST(Silhouettes, objects_that_cannot_be_shown_are_left_out_and_the_rest_still_drawn) {
+  const ApproxMesh m = outlineEllipsoid({0, 0}, 50, 40, 1);
+  ApproxPose flat = turned(0, 0, 0);
+  flat.objects[0].scale = {0, 1, 1};  // no inverse: nothing to see
+  ApproxPose nan = turned(std::nan(""), 0, 0);
+  const ApproxMesh empty;
+  const std::vector<PosedObject> objects{{&m, objectToView(flat, 0, glm::dvec3(m.centre), {0, 0, 0})},
+                                         {&m, objectToView(nan, 0, glm::dvec3(m.centre), {0, 0, 0})},
+                                         {nullptr, restToView()},
+                                         {&empty, restToView()},
+                                         {&m, restToView()}};
+  const auto runs = silhouettes(objects);
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].object, 4u);
+  EXPECT_TRUE(silhouettes({}).empty());
+  auto hit = castRay(objects, {0, 0});
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->object, 4u);
+  auto rim = nearestRim(objects, {80, 0});
+  ASSERT_TRUE(rim);
+  EXPECT_EQ(rim->object, 4u);
 }
 
 TEST(FitSilhouette, the_fitted_curve_stays_within_tolerance_of_the_run) {
