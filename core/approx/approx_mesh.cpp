@@ -17,7 +17,8 @@ namespace ink {
 
 namespace {
 
-constexpr std::size_t kMinDetail = 64, kMaxDetail = 200'000;
+// The triangulation is quadratic in the worst case: beyond this a build would take seconds.
+constexpr std::size_t kMinDetail = 64, kMaxDetail = 20'000;
 
 // Area-weighted face normals summed at the corners: the rim, shared by both sheets, then
 // faces outward in the drawing plane, as a silhouette's normal should.

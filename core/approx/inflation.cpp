@@ -31,7 +31,7 @@ struct Flat {
   std::vector<Tri> triangles;
 };
 
-void addInterior(const std::vector<glm::dvec2>& outline, double h, Flat& flat) {
+void addInterior(double h, Flat& flat) {
   const std::vector<glm::dvec2> rim(flat.points.begin(), flat.points.begin() + flat.rim);
   // A ring at a third of the spacing inside the rim: the height rises steeply there.
   const double ring = h / 3;
@@ -40,7 +40,7 @@ void addInterior(const std::vector<glm::dvec2>& outline, double h, Flat& flat) {
     const double len = glm::length(t);
     if (!(len > 0)) continue;
     const glm::dvec2 q = rim[i] + ring * glm::dvec2{-t.y, t.x} / len;
-    if (insidePolygon(outline, q) && distanceToPolygon(rim, q) > 0.8 * ring) flat.points.push_back(q);
+    if (insidePolygon(rim, q) && distanceToPolygon(rim, q) > 0.8 * ring) flat.points.push_back(q);
   }
   glm::dvec2 lo = rim[0], hi = rim[0];
   for (glm::dvec2 q : rim) {
@@ -52,7 +52,7 @@ void addInterior(const std::vector<glm::dvec2>& outline, double h, Flat& flat) {
   for (double y = lo.y + dy / 2; y < hi.y; y += dy, ++row)
     for (double x = lo.x + (row % 2 ? h / 2 : 0); x < hi.x; x += h) {
       const glm::dvec2 q{x, y};
-      if (insidePolygon(outline, q) && distanceToPolygon(rim, q) > 0.75 * h) flat.points.push_back(q);
+      if (insidePolygon(rim, q) && distanceToPolygon(rim, q) > 0.75 * h) flat.points.push_back(q);
     }
 }
 
@@ -206,7 +206,7 @@ Result<ApproxMesh> inflate(const std::vector<glm::dvec2>& outline, double depth,
   std::vector<glm::dvec2> interior;
   {
     Flat probe = flat;
-    addInterior(unit, h, probe);
+    addInterior(h, probe);
     interior.assign(probe.points.begin() + probe.rim, probe.points.end());
   }
   std::vector<std::size_t> missing;

@@ -28,15 +28,16 @@ double segmentDistance(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
   return glm::length(p - (a + t * ab));
 }
 
-// The drawn line, traced: each cubic at a few points per segment (enough for the sag of a
-// hand-drawn segment to stay far below a pixel at the sizes the checks allow through).
+// The drawn line, traced: each cubic at a few points (up to 16 a segment, about 1,200 in all:
+// a fitted stroke's segments are gentle, so their sag between points stays small beside the
+// meshing's spacing, and the checks and the ellipse fit stay cheap).
 std::vector<glm::dvec2> traced(const Stroke& s) {
   std::vector<glm::dvec2> out;
   if (s.path.segmentCount() > 0) {
-    constexpr int kPerSegment = 16;
+    const int perSegment = int(std::clamp<std::size_t>(1200 / s.path.segmentCount(), 2, 16));
     for (std::size_t i = 0; i < s.path.segmentCount(); ++i) {
       const Cubic c = s.path.segment(i);
-      for (int k = 0; k < kPerSegment; ++k) out.push_back(c.at(double(k) / kPerSegment));
+      for (int k = 0; k < perSegment; ++k) out.push_back(c.at(double(k) / perSegment));
     }
     out.push_back(s.path.points.back());
   } else if (!s.path.points.empty()) {
