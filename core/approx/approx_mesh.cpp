@@ -80,7 +80,7 @@ Result<ApproxMesh> buildApproxObject(const ApproxObject& object, std::size_t det
     if (!fit.ok) return refuse("no ellipse fits this outline: draw a rounder form");
     mesh = ellipsoidMesh(fit, fit.b * object.depth, detail);
   } else {
-    auto inflated = inflate(poly, object.depth, detail);
+    auto inflated = inflateOutline(poly, object.depth, detail);
     if (!inflated) return inflated.refusal();
     mesh = std::move(inflated.value());
     smoothNormals(mesh);

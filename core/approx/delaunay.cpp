@@ -34,7 +34,7 @@ Tri makeTri(const std::vector<glm::dvec2>& p, std::uint32_t a, std::uint32_t b, 
 
 }  // namespace
 
-std::vector<std::array<std::uint32_t, 3>> delaunay(const std::vector<glm::dvec2>& input) {
+std::vector<std::array<std::uint32_t, 3>> triangulatePoints(const std::vector<glm::dvec2>& input) {
   std::vector<std::array<std::uint32_t, 3>> out;
   const std::size_t n = input.size();
   if (n < 3) return out;

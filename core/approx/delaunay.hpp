@@ -1,5 +1,6 @@
 #pragma once
-// Delaunay triangulation of a few thousand points in the plane (Bowyer-Watson): the flat
+// Delaunay triangulation of a few thousand points in the plane (Bowyer-Watson; core/model/
+// delaunay.hpp is meant for tens of extremes and keeps more per point): the flat
 // layout an inflated object's two sheets share. Quadratic in the worst case, which at the
 // sizes an object's `detail` allows stays well inside the build budget.
 #include <array>
@@ -12,6 +13,6 @@ namespace ink {
 
 /// Triangles over `points` (indices), counter-clockwise in the points' axes (positive
 /// cross product). Points should be distinct and of moderate magnitude (scale them first).
-std::vector<std::array<std::uint32_t, 3>> delaunay(const std::vector<glm::dvec2>& points);
+std::vector<std::array<std::uint32_t, 3>> triangulatePoints(const std::vector<glm::dvec2>& points);
 
 }  // namespace ink

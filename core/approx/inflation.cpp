@@ -40,7 +40,7 @@ void addInterior(double h, Flat& flat) {
     const double len = glm::length(t);
     if (!(len > 0)) continue;
     const glm::dvec2 q = rim[i] + ring * glm::dvec2{-t.y, t.x} / len;
-    if (insidePolygon(rim, q) && distanceToPolygon(rim, q) > 0.8 * ring) flat.points.push_back(q);
+    if (insideOutline(rim, q) && distanceToOutline(rim, q) > 0.8 * ring) flat.points.push_back(q);
   }
   glm::dvec2 lo = rim[0], hi = rim[0];
   for (glm::dvec2 q : rim) {
@@ -52,7 +52,7 @@ void addInterior(double h, Flat& flat) {
   for (double y = lo.y + dy / 2; y < hi.y; y += dy, ++row)
     for (double x = lo.x + (row % 2 ? h / 2 : 0); x < hi.x; x += h) {
       const glm::dvec2 q{x, y};
-      if (insidePolygon(rim, q) && distanceToPolygon(rim, q) > 0.75 * h) flat.points.push_back(q);
+      if (insideOutline(rim, q) && distanceToOutline(rim, q) > 0.75 * h) flat.points.push_back(q);
     }
 }
 
@@ -61,12 +61,12 @@ void addInterior(double h, Flat& flat) {
 // middles of chords between rim points (the sheets share the rim: a chord would join them).
 bool keepInside(Flat& flat, std::vector<std::size_t>& missing, std::vector<glm::dvec2>& chords) {
   const std::vector<glm::dvec2> rim(flat.points.begin(), flat.points.begin() + flat.rim);
-  std::vector<Tri> all = delaunay(flat.points);
+  std::vector<Tri> all = triangulatePoints(flat.points);
   flat.triangles.clear();
   std::unordered_map<std::uint64_t, int> uses;
   for (const Tri& t : all) {
     const glm::dvec2 c = (flat.points[t[0]] + flat.points[t[1]] + flat.points[t[2]]) / 3.0;
-    if (!insidePolygon(rim, c)) continue;
+    if (!insideOutline(rim, c)) continue;
     flat.triangles.push_back(t);
     for (int e = 0; e < 3; ++e) ++uses[edgeKey(t[e], t[(e + 1) % 3])];
   }
@@ -108,7 +108,7 @@ std::vector<double> distanceHeights(const Flat& flat, double h) {
   std::vector<double> d(n, 0.0), radius(n, 0.0);
   std::vector<glm::dvec2> centre(n);
   for (std::size_t m = rim; m < n; ++m) {
-    const glm::dvec2 q = nearestOnPolygon(outline, flat.points[m]);
+    const glm::dvec2 q = nearestOnOutline(outline, flat.points[m]);
     d[m] = glm::length(flat.points[m] - q);
     radius[m] = d[m];
     centre[m] = flat.points[m];
@@ -181,7 +181,7 @@ std::vector<double> distanceHeights(const Flat& flat, double h) {
 
 }  // namespace
 
-Result<ApproxMesh> inflate(const std::vector<glm::dvec2>& outline, double depth, std::size_t detail) {
+Result<ApproxMesh> inflateOutline(const std::vector<glm::dvec2>& outline, double depth, std::size_t detail) {
   // Work in a unit-sized frame: the triangulation's tests then behave the same at any size.
   glm::dvec2 lo = outline[0], hi = outline[0];
   for (glm::dvec2 q : outline) {

@@ -18,6 +18,6 @@ namespace ink {
 
 /// The inflated mesh of a checked outline (outlineOf), its height scaled by `depth`, about
 /// `detail` triangles. Vertices, triangles and normals only.
-Result<ApproxMesh> inflate(const std::vector<glm::dvec2>& outline, double depth, std::size_t detail);
+Result<ApproxMesh> inflateOutline(const std::vector<glm::dvec2>& outline, double depth, std::size_t detail);
 
 }  // namespace ink

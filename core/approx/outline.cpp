@@ -94,7 +94,7 @@ bool crossesItself(const std::vector<glm::dvec2>& poly) {
   return false;
 }
 
-bool insidePolygon(const std::vector<glm::dvec2>& poly, glm::dvec2 p) {
+bool insideOutline(const std::vector<glm::dvec2>& poly, glm::dvec2 p) {
   bool in = false;
   for (std::size_t i = 0, n = poly.size(), j = n - 1; i < n; j = i++) {
     const glm::dvec2 a = poly[i], b = poly[j];
@@ -103,13 +103,13 @@ bool insidePolygon(const std::vector<glm::dvec2>& poly, glm::dvec2 p) {
   return in;
 }
 
-double distanceToPolygon(const std::vector<glm::dvec2>& poly, glm::dvec2 p) {
+double distanceToOutline(const std::vector<glm::dvec2>& poly, glm::dvec2 p) {
   double d = INFINITY;
   for (std::size_t i = 0, n = poly.size(); i < n; ++i) d = std::min(d, segmentDistance(p, poly[i], poly[(i + 1) % n]));
   return d;
 }
 
-glm::dvec2 nearestOnPolygon(const std::vector<glm::dvec2>& poly, glm::dvec2 p) {
+glm::dvec2 nearestOnOutline(const std::vector<glm::dvec2>& poly, glm::dvec2 p) {
   glm::dvec2 best = poly.empty() ? p : poly[0];
   double bestDistance = INFINITY;
   for (std::size_t i = 0, n = poly.size(); i < n; ++i) {

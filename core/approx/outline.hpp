@@ -31,10 +31,10 @@ std::vector<glm::dvec2> evenlySpaced(const std::vector<glm::dvec2>& polygon, std
 /// True when two non-adjacent edges of the closed polygon cross.
 bool crossesItself(const std::vector<glm::dvec2>& polygon);
 
-bool insidePolygon(const std::vector<glm::dvec2>& polygon, glm::dvec2 p);
+bool insideOutline(const std::vector<glm::dvec2>& polygon, glm::dvec2 p);
 /// Distance from p to the nearest edge of the closed polygon.
-double distanceToPolygon(const std::vector<glm::dvec2>& polygon, glm::dvec2 p);
+double distanceToOutline(const std::vector<glm::dvec2>& polygon, glm::dvec2 p);
 /// The point of the closed polygon's edges nearest to p.
-glm::dvec2 nearestOnPolygon(const std::vector<glm::dvec2>& polygon, glm::dvec2 p);
+glm::dvec2 nearestOnOutline(const std::vector<glm::dvec2>& polygon, glm::dvec2 p);
 
 }  // namespace ink
