@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "core/approx/contour.hpp"
 #include "core/approx/silhouette.hpp"
 #include "native_tests/approx/approx_fixtures.hpp"
 
@@ -141,17 +142,22 @@ TEST(Silhouettes, an_object_cut_twice_gives_runs_ranked_by_length) {
 
 TEST(Silhouettes, an_inflated_form_turned_shows_its_own_fold_hidden) {
   // The peanut yawed 70 degrees: the near lobe covers part of the far one's outline.
-  const ApproxMesh m = buildApproxObject(objectOf(closedStroke(peanutPoints(100, 105)), ApproxShape::Inflated)).value();
+  const ApproxMesh m = buildApproxObject(objectOf(closedStroke(peanutPoints(100, 102)), ApproxShape::Inflated)).value();
   const auto atRest = silhouettes({{&m, restToView()}});
   ASSERT_EQ(atRest.size(), 1u);
   EXPECT_TRUE(atRest[0].closed);
   const ObjectToView place = objectToView(turned(70, 0, 0), 0, glm::dvec3(m.centre), {0, 0, 0});
+  double contour = 0;
+  for (const ContourLoop& loop : contourLoops(m, place))
+    for (std::size_t i = 0; i < loop.points.size(); ++i)
+      contour += glm::length(glm::dvec2(loop.points[(i + 1) % loop.points.size()].view - loop.points[i].view));
   const auto runs = silhouettes({{&m, place}});
   ASSERT_GE(runs.size(), 1u);
-  double total = 0;
-  for (const auto& r : runs) total += lengthOf(r);
-  EXPECT_FALSE(runs[0].closed && runs.size() == 1);  // something of the far lobe is hidden
-  EXPECT_GT(total, 200);
+  double seen = 0;
+  for (const auto& r : runs) seen += lengthOf(r);
+  EXPECT_FALSE(runs[0].closed && runs.size() == 1);
+  EXPECT_LT(seen, 0.95 * contour);  // the fold behind the near lobe is gone
+  EXPECT_GT(seen, 0.5 * contour);   // and the rest is kept
 }
 
 TEST(Silhouettes, objects_that_cannot_be_shown_are_left_out_and_the_rest_still_drawn) {
