@@ -35,6 +35,8 @@ void tintDrawing(std::vector<Stroke>& drawing, Rgba tint, float amount, float op
   for (Stroke& s : drawing) {
     s.style.color = tinted(s.style.color, tint, amount, opacity);
     if (s.style.fill) s.style.fill = tinted(*s.style.fill, tint, amount, opacity);
+    // Paint on approximate 3D objects holds its opacity in its dabs, not in the colour.
+    for (PaintDab& d : s.paintDabs) d.opacity *= opacity;
   }
 }
 

@@ -158,11 +158,30 @@ void appendDot(const Stroke& stroke, const DabMaker& make, std::vector<Dab>& out
   out.push_back(d);
 }
 
+// Paint that lives on an approximate 3D object (core/approx): the frame placed every dab
+// already, its opacity holding the colour's alpha, the pressure and the particle's visibility,
+// so each is painted as it is, upright (stretch 1), with no spacing, jitter or flow of its own.
+// A swept stroke keeps its dabs of no opacity: the sweep fades to them (core/approx/paint_views).
+void appendPlacedDabs(const std::vector<PaintDab>& placed, bool swept, std::vector<Dab>& out) {
+  for (const PaintDab& p : placed) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.radius) || !std::isfinite(p.opacity) ||
+        !std::isfinite(p.angle) || !(p.radius > 0) || !(swept ? p.opacity >= 0 : p.opacity > 0))
+      continue;
+    Dab d;
+    d.x = p.x, d.y = p.y;
+    d.radius = p.radius;
+    d.opacity = std::min(p.opacity, 1.0f);
+    d.angle = p.angle;
+    out.push_back(d);
+  }
+}
+
 }  // namespace
 
 void appendDabs(const Stroke& stroke, std::vector<Dab>& out) {
   const BrushKind kind = stroke.style.brush.kind;
   if (kind != BrushKind::Paint && kind != BrushKind::Air) return;
+  if (!stroke.paintDabs.empty()) return appendPlacedDabs(stroke.paintDabs, sweptDabs(stroke.style.brush), out);
   if (!wellFormed(stroke)) return;
   const BrushStyle& brush = stroke.style.brush;
   DabMaker make{stroke, stroke.style.color.a, std::max(brush.jitter, 0.0f), brush.seed};

@@ -29,7 +29,9 @@ inline bool sweptDabs(const BrushStyle& b) { return b.kind == BrushKind::Paint &
 /// spans). The dab set changes continuously with the curve: a dab that appears as the curve
 /// lengthens fades in (swept dabs need not: the sweep reaches it already), jitter comes from
 /// (seed, dab index), never from positions; with tilt on, each dab's tip takes the pen's lean
-/// at its place (Stroke::lean).
+/// at its place (Stroke::lean). A stroke with `paintDabs` (paint on an approximate 3D object)
+/// paints exactly those instead, whatever its path: each as it is (stretch 1), ones that are
+/// not finite, of no size or (unless drawn swept) of no opacity left out.
 void appendDabs(const Stroke& stroke, std::vector<Dab>& out);
 
 /// The `flow` ticks of an airbrush stroke from its samples (Stroke::flow): where the pen was

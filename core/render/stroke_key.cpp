@@ -55,6 +55,12 @@ std::uint64_t strokeRenderKey(const Stroke& s) {
   if (s.style.fill) h = hashColour(mixKey(h, 3), *s.style.fill);
   // Brush strokes draw no outline; solid strokes keep the keys they always had.
   if (s.style.brush.kind != BrushKind::Solid) h = mixKey(h, 4 + std::uint64_t(s.style.brush.kind));
+  // Paint on an approximate 3D object is its dabs (a path of its own it has none); strokes
+  // without them keep their keys.
+  if (!s.paintDabs.empty()) {
+    static_assert(sizeof(PaintDab) == 5 * sizeof(float), "PaintDab hashed as its bytes: no padding");
+    h = hashBytes(mixKey(h, 0xDAB5ull), s.paintDabs.data(), s.paintDabs.size() * sizeof(PaintDab));
+  }
   return h;
 }
 

@@ -8,7 +8,8 @@
 namespace ink {
 
 /// 64-bit hash of everything that shapes a stroke's render data: path points, widths, alphas,
-/// colour, fill, closedness and whether a brush paints it (not its id, samples or fit settings).
+/// colour, fill, closedness, whether a brush paints it and the dabs placed on an approximate 3D
+/// object (Stroke::paintDabs) (not its id, samples or fit settings).
 std::uint64_t strokeRenderKey(const Stroke& s);
 
 /// Mixes `value` into the running hash `h`.

@@ -39,3 +39,18 @@ TEST(OnionSkin, tint_moves_colours_towards_the_tint_and_scales_opacity) {
 }
 
 }  // namespace ink
+
+namespace ink {
+
+TEST(OnionSkin, paint_on_objects_fades_by_its_dabs_opacity) {
+  Stroke paint;
+  paint.style.brush.kind = BrushKind::Paint;
+  paint.paintDabs = {{0, 0, 2, 1, 0}, {5, 0, 2, 0.5f, 0}};
+  std::vector<Stroke> d{paint};
+  tintDrawing(d, {1, 0, 0, 1}, 0.5f, 0.4f);
+  EXPECT_FLOAT_EQ(d[0].paintDabs[0].opacity, 0.4f);
+  EXPECT_FLOAT_EQ(d[0].paintDabs[1].opacity, 0.2f);
+  EXPECT_EQ(d[0].paintDabs[1].x, 5.0f) << "placed where the frame put it";
+}
+
+}  // namespace ink
