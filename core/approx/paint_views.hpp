@@ -24,8 +24,9 @@ class PaintViews {
  public:
   /// For every extreme of `model` (in the model's extreme order) and every particle of every
   /// paint stroke of `spec`: its dab centre projected to the view, its radius there and its
-  /// visibility (the surface normal's fade, 0 where the extreme has no pose). `meshes`: one
-  /// per spec.objects, built (a missing one: its particles are invisible).
+  /// visibility (the surface normal's fade). An extreme without a pose shows the objects at
+  /// rest. `meshes`: one per spec.objects, built (a missing or empty one: its particles are
+  /// invisible).
   void build(const Model& model, const ApproxSpec& spec, const std::vector<ApproxMesh>& meshes);
 
   std::size_t strokeCount() const { return strokes_.size(); }
@@ -33,7 +34,9 @@ class PaintViews {
   /// Stroke i's paint as one stroke of the frame: id, style and primitive from the spec, its
   /// dabs (Stroke::paintDabs) in-betweened by `blend` (weights naming the model's extremes,
   /// as InbetweenCache::blend gives them) and placed by `place`. Written into `out`, reusing
-  /// its memory. Dabs whose opacity is 0 are left out.
+  /// its memory. Dabs whose opacity is 0 are left out, except, for a brush drawn swept (Paint
+  /// with the round tip), one next to a shown dab: the sweep then fades into a hidden run of
+  /// particles instead of jumping across it.
   void evaluate(std::size_t i, const Blend& blend, const DrawingTransform& place, Stroke& out) const;
   const std::string& primitive(std::size_t i) const { return strokes_[i].primitive; }
 
