@@ -67,6 +67,7 @@ void FrameEvaluator::setModels(const std::vector<DocumentModel>& models) {
   }
   setTrees(models);
   setGas(models);
+  setApprox(models);
 }
 
 const EvaluatedFrame& FrameEvaluator::evaluate(const Scene& scene, const Timeline& timeline, double frame) {
@@ -124,6 +125,7 @@ const EvaluatedFrame& FrameEvaluator::run(const Scene& scene, const Timeline& ti
       bound += gas_.at(animated.instances[seenInstance_[k]].modelId)->lastStrokes;
     } else {
       bound += model.rigged ? model.rig.curveCount() : model.cache.curveCount();
+      if (model.approx) bound += model.approx->paint.strokeCount();
     }
   }
   frame_.drawing.reserve(bound);  // growing it moves every stroke: once, not as strokes come back
@@ -131,6 +133,10 @@ const EvaluatedFrame& FrameEvaluator::run(const Scene& scene, const Timeline& ti
     frame_.drawing.push_back(std::move(spare_.back()));
     spare_.pop_back();
   }
+  // A stroke that held paint on an approximate 3D object may be any writer's slot this frame:
+  // its dabs must not outlive it (their memory is kept for the next paint).
+  for (Stroke& s : frame_.drawing)
+    if (!s.paintDabs.empty()) s.paintDabs.clear();
   frame_.instances.resize(seen);
   std::size_t strokes = 0;
   for (std::size_t k = 0; k < seen; ++k) {
@@ -179,6 +185,8 @@ const EvaluatedFrame& FrameEvaluator::run(const Scene& scene, const Timeline& ti
     } else {
       one.strokeCount = model.cache.evaluateInto(one.coords, drawingTransform(one.placement), frame_.drawing, strokes);
     }
+    if (model.approx && !model.rigged && !model.tree && !model.gas)
+      one.strokeCount += drawPaint(*model.approx, model, one, strokes, one.strokeCount);
     strokes += one.strokeCount;
   }
   for (std::size_t k = strokes; k < frame_.drawing.size(); ++k) spare_.push_back(std::move(frame_.drawing[k]));

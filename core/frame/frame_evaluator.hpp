@@ -5,6 +5,8 @@
 // hierarchy turned (level 3) → placed on the screen, instances back to front. Consecutive
 // gaseous phenomena in that order are one block whose particles are sorted and drawn together
 // (chapter 9, frame_gas.cpp); a phenomenon model's own extremes (its path) are never drawn.
+// An ordinary model with approximate 3D objects and paint (chapter 5, frame_approx.cpp) draws
+// each stroke of paint as one stroke right after its primitive in the in-between's order.
 // For playback and scrubbing the per-model caches and the output memory (every stroke and its
 // arrays) are kept from frame to frame; each in-between is written already placed, straight
 // into the output.
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include "core/anim/scene.hpp"
+#include "core/approx/paint_views.hpp"
 #include "core/anim/timeline.hpp"
 #include "core/doc/document_model.hpp"
 #include "core/frame/evaluated_frame.hpp"
@@ -36,6 +39,9 @@ class FrameEvaluator {
   /// depth or open values changed; its repository is every model with a tree role, in this
   /// order, drawn from their in-between caches. A phenomenon model's components are the
   /// models its spec lists (not phenomena, not trees, not itself), drawn from their caches.
+  /// An ordinary model (no skeleton, not a tree or a phenomenon) with approximate 3D objects
+  /// and paint has its objects built (again only those whose source, shape or depth changed)
+  /// and its paint placed in every extreme (PaintViews).
   void setModels(const std::vector<DocumentModel>& models);
   /// Evaluates `frame` of the scene: all tracks at that frame applied to the instances and the
   /// camera, each instance's channel coordinates from its orientation relative to the camera,
@@ -57,8 +63,11 @@ class FrameEvaluator {
   }
   /// How many times a tree's skeleton has been grown (each setModels that changed its growth).
   std::size_t treesGrown() const { return treesGrown_; }
+  /// How many approximate 3D objects have been built (each setModels that changed one).
+  std::size_t objectsBuilt() const { return objectsBuilt_; }
 
  private:
+  struct ApproxEntry;
   struct ModelEntry {
     std::vector<Channel> channels;
     std::vector<PointGroup> groups;  // the hierarchy every instance of the model turns
@@ -67,7 +76,32 @@ class FrameEvaluator {
     bool rigged = false;
     bool tree = false;  // a tree model: drawn by its TreeEntry
     bool gas = false;   // a phenomenon model: its particles drawn by its GasEntry
+    ApproxEntry* approx = nullptr;  // its paint on approximate 3D objects, if it has some
   };
+  // An ordinary model's paint on its approximate 3D objects (frame_approx.cpp): the meshes,
+  // kept across setModels while their objects are the same, the paint's places per extreme,
+  // and where each stroke of paint goes in the drawing order.
+  struct ApproxEntry {
+    std::vector<ApproxObject> objects;  // as the meshes were built from
+    std::vector<ApproxMesh> meshes;     // one per object (empty: could not be built)
+    PaintViews paint;
+    std::unordered_map<std::string, std::uint32_t> curveNumber;  // the model's curves, numbered
+    std::vector<std::vector<std::uint32_t>> order;   // per extreme: curve numbers, back to front
+    std::vector<std::vector<std::uint32_t>> placeIn; // per extreme, per curve number: its place in `order`
+    std::vector<std::int32_t> primitive;  // per paint stroke: its primitive's number, -1 on top
+    bool smooth = false;                  // blended with the Smooth mode's weights
+    // Scratch for a frame.
+    std::vector<std::int32_t> drawnAt;    // per curve number: its place in the instance's strokes, or -1
+    std::vector<std::uint32_t> slot, byslot;  // per paint stroke: strokes of the in-between before it
+    std::vector<std::uint32_t> rank;          // per paint stroke: its primitive's place in the nearest extreme
+  };
+  std::unordered_map<std::string, std::unique_ptr<ApproxEntry>> approx_;
+  std::size_t objectsBuilt_ = 0;
+  void setApprox(const std::vector<DocumentModel>& models);  // frame_approx.cpp
+  /// Inserts the model's paint among its in-between's `n` strokes at frame_.drawing[at ..];
+  /// returns how many strokes it added.
+  std::size_t drawPaint(ApproxEntry& approx, const ModelEntry& model, const EvaluatedInstance& one, std::size_t at,
+                        std::size_t n);
   // A phenomenon model: its spec, where its path's channels are, its component lists as
   // repository indices (-1: the id names no model that can be one).
   struct GasEntry {
