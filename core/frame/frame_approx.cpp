@@ -118,19 +118,15 @@ std::size_t FrameEvaluator::drawPaint(ApproxEntry& e, const ModelEntry& model, c
       }
     }
   }
-  // The paint in slot order, then rank (an insertion sort, stable: few strokes).
+  // The paint in slot order, then rank, then the spec's order (a total order: std::sort, in
+  // place, is deterministic).
   e.byslot.resize(paint);
-  const auto after = [&](std::uint32_t a, std::size_t b) {
-    return e.slot[a] != e.slot[b] ? e.slot[a] > e.slot[b] : e.rank[a] > e.rank[b];
-  };
-  for (std::size_t i = 0; i < paint; ++i) {
-    std::size_t k = i;
-    while (k > 0 && after(e.byslot[k - 1], i)) {
-      e.byslot[k] = e.byslot[k - 1];
-      --k;
-    }
-    e.byslot[k] = std::uint32_t(i);
-  }
+  for (std::size_t i = 0; i < paint; ++i) e.byslot[i] = std::uint32_t(i);
+  std::sort(e.byslot.begin(), e.byslot.end(), [&](std::uint32_t a, std::uint32_t b) {
+    if (e.slot[a] != e.slot[b]) return e.slot[a] < e.slot[b];
+    if (e.rank[a] != e.rank[b]) return e.rank[a] < e.rank[b];
+    return a < b;
+  });
 
   // Merged from the back: the in-between's strokes move up (memory swapped, not copied), the
   // paint is written into the places they leave.
