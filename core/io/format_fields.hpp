@@ -26,6 +26,8 @@ enum class FormatField : std::uint8_t {
   ChannelParts, ExtremeGenerated, ModelEmotionGroups,
   // Format 10.
   ModelGas,
+  // Format 11.
+  ModelApprox,
 };
 
 class FieldSet {

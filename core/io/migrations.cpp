@@ -108,6 +108,10 @@ Result<> eightToNine(Document&) { return {}; }
 // extremes its animation path, its "gas" the emission, components and physics). A format-9
 // file has none, and a model without "gas" is an ordinary model: nothing to convert.
 Result<> nineToTen(Document&) { return {}; }
+// 10 -> 11: format 11 adds approximate 3D models (chapter 5): a model's "approx" holds its
+// objects, their pose per extreme, the paint on them and the silhouette curves copied from them.
+// A format-10 file has none, and a model without "approx" has no objects: nothing to convert.
+Result<> tenToEleven(Document&) { return {}; }
 }  // namespace
 
 FieldSet Migrations::unknownIn(int version) const {
@@ -135,7 +139,8 @@ const Migrations& projectMigrations() {
        {7, "trees added: tree models and the tree repository", {F::ModelTree, F::ModelTreeRole}, sevenToEight},
        {8, "facial emotion channels, emotion groups and generated expressions added",
         {F::ChannelParts, F::ExtremeGenerated, F::ModelEmotionGroups}, eightToNine},
-       {9, "gaseous phenomena added", {F::ModelGas}, nineToTen}}};
+       {9, "gaseous phenomena added", {F::ModelGas}, nineToTen},
+       {10, "approximate 3D models added", {F::ModelApprox}, tenToEleven}}};
   return table;
 }
 

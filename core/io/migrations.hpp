@@ -39,7 +39,8 @@ struct Migrations {
 /// airbrush's resting flow dabs into flow ticks (the same paint); 6 -> 7 gives every point group
 /// free joint limits (off) and adds no drawn arcs of motion (migration_6_to_7.hpp); 7 -> 8 adds no
 /// trees (no tree model, no element of the tree repository); 8 -> 9 adds no emotion channels,
-/// emotion groups or generated marks (chapter 6); 9 -> 10 adds no gaseous phenomena (chapter 9).
+/// emotion groups or generated marks (chapter 6); 9 -> 10 adds no gaseous phenomena (chapter 9);
+/// 10 -> 11 adds no approximate 3D objects (chapter 5).
 /// A format bump adds one step here (with its own
 /// test, migration_<k>_to_<k+1>_test.cpp) and raises kFormatVersion.
 const Migrations& projectMigrations();

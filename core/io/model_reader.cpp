@@ -2,7 +2,7 @@
 // exactly as the sketch layer's), from format 3 their point groups, from format 4 their skeletons
 // from format 8 their trees (tree_reader.cpp) and from format 9 their emotion channels' parts,
 // generated marks and emotion groups (face_reader.cpp), from format 10 their gaseous phenomena
-// (gas_reader.cpp). Each model is checked as a whole once read
+// (gas_reader.cpp), from format 11 their approximate 3D objects (approx_reader.cpp). Each model is checked as a whole once read
 // (model_checks.cpp): its fields may come in any order.
 #include "core/io/project_reader.hpp"
 
@@ -52,7 +52,7 @@ bool ProjectReader::readModels(std::vector<DocumentModel>& out) {
 
 bool ProjectReader::readModel(DocumentModel& m) {
   static constexpr std::string_view kNames[] = {"id",     "name",     "blend",    "channels", "parts",
-                                                "extremes", "groups", "skeleton", "tree",     "treeRole", "emotionGroups", "gas"};
+                                                "extremes", "groups", "skeleton", "tree",     "treeRole", "emotionGroups", "gas", "approx"};
   if (!expectKind(JsonKind::Object, "a model object")) return false;
   std::uint32_t seen = 0;
   auto onField = [&](int field) {
@@ -83,13 +83,14 @@ bool ProjectReader::readModel(DocumentModel& m) {
       case 8: return readTree(m.tree);
       case 9: return readTreeRole(m.treeRole);
       case 10: return readEmotionGroups(m.emotionGroups);
-      default: return readGas(m.gas);
+      case 11: return readGas(m.gas);
+      default: return readApprox(m.approx);
     }
   };
   const std::uint32_t unknown = unknownBit(FormatField::ModelGroups, 6) | unknownBit(FormatField::ModelSkeleton, 7) |
                                 unknownBit(FormatField::ModelTree, 8) | unknownBit(FormatField::ModelTreeRole, 9) |
                                 unknownBit(FormatField::ModelEmotionGroups, 10) |
-                                unknownBit(FormatField::ModelGas, 11);
+                                unknownBit(FormatField::ModelGas, 11) | unknownBit(FormatField::ModelApprox, 12);
   if (!readFields(kNames, seen, onField, unknown)) return false;
   if (!(seen & 1u)) return missing("id");
   if (!(seen & (1u << 3))) return missing("channels");
@@ -101,7 +102,7 @@ bool ProjectReader::readModel(DocumentModel& m) {
     Scope s(*this, m.tree.isTree ? "tree" : "treeRole");
     return fail("a phenomenon cannot be a tree or an element of the tree repository (its extremes are its path, not drawn)");
   }
-  if (!checkModel(m)) return false;
+  if (!checkModel(m) || !checkModelApprox(m)) return false;
   // A file may list bones in any order; the model keeps parents first (checkModel found no
   // missing parent and no loop, so the sort cannot fail).
   return sortBonesParentsFirst(m.skeleton.bones);

@@ -107,6 +107,7 @@ void model(TextOut& out, const DocumentModel& m) {
   writeTree(out, m);
   writeEmotionGroups(out, m.emotionGroups);
   writeGas(out, m);
+  writeApprox(out, m);
   out.raw(",\n\"extremes\":[");
   for (std::size_t i = 0; i < m.extremes.size(); ++i) {
     out.raw(i ? ",\n" : "\n");

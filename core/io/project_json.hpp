@@ -17,7 +17,7 @@ struct Migrations;
 }
 
 /// Current version of the file format (docs/file-format.md).
-inline constexpr int kFormatVersion = 10;
+inline constexpr int kFormatVersion = 11;
 
 /// The document, or why the file was refused (the message starts with the path in the file).
 using LoadResult = Result<Document>;

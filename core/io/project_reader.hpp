@@ -202,6 +202,16 @@ class ProjectReader {
   bool failGas(const GasProblem& problem);
   /// Every phenomenon's part and component ids (opens the "models" scope itself).
   bool checkPhenomena(const Document& doc);
+  // Format 11 (approx_reader.cpp): a model's approximate 3D objects, its references checked
+  // once the model is read (checkModelApprox opens the "approx" scope itself).
+  bool readApprox(ApproxSpec& out);
+  bool readApproxObject(ApproxObject& out);
+  bool readTransform3(Transform3& out);
+  bool readApproxPose(ApproxPose& out);
+  bool readPaintStroke(PaintStroke& out);
+  bool readParticles(std::vector<SurfaceParticle>& out);
+  bool readSilhouetteCurve(SilhouetteCurve& out);
+  bool checkModelApprox(const DocumentModel& m);
   // Format 8 (tree_reader.cpp).
   bool readTree(TreeSpec& out);
   bool readTreeRole(TreeRole& out);

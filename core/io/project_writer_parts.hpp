@@ -14,6 +14,8 @@ namespace ink::io {
 /// The top-level fields before the strokes: format, version, name, paper, nextId, sampleLayout.
 void writeHead(TextOut& out, const Document& doc);
 void writeStroke(TextOut& out, const Stroke& s);  // stroke_writer.cpp
+/// A stroke's style object `{"color":...,"fill":...,"pressure":{...},"brush":...}` (stroke_writer.cpp).
+void writeStyle(TextOut& out, const StrokeStyle& style);
 /// `[r,g,b,a]` on the fraction grid.
 void writeColor(TextOut& out, const Rgba& c);
 void writeModel(TextOut& out, const DocumentModel& m);
@@ -49,6 +51,9 @@ void writeGenerated(TextOut& out, const std::optional<GeneratedExpression>& gene
 void writeEmotionGroups(TextOut& out, const std::vector<EmotionGroup>& groups);
 /// Format 10 (gas_writer.cpp): `,"gas":{...}` of a phenomenon model; nothing for any other.
 void writeGas(TextOut& out, const DocumentModel& m);
+/// Format 11 (approx_writer.cpp): `,"approx":{...}` of a model with approximate 3D objects;
+/// nothing for any other.
+void writeApprox(TextOut& out, const DocumentModel& m);
 
 /// Keys as the file holds them: in frame order on the frame grid, one per frame (of keys that
 /// land on the same frame, the later in the list wins). Also used by onFileGrid.

@@ -79,21 +79,13 @@ const char* deviceName(Device d) {
 
 }  // namespace
 
-void writeStroke(TextOut& out, const Stroke& s) {
-  out.raw("{\"id\":");
-  out.string(s.id);
-  out.raw(",\"device\":\"");
-  out.raw(deviceName(s.device));
-  out.raw("\",\"closed\":");
-  boolean(out, s.closed);
-  if (!s.visible) out.raw(",\"visible\":false");  // written only when hidden: v1 strokes look the same
-
-  out.raw(",\"style\":{\"color\":");
-  writeColor(out, s.style.color);
+void writeStyle(TextOut& out, const StrokeStyle& st) {
+  out.raw("{\"color\":");
+  writeColor(out, st.color);
   out.raw(",\"fill\":");
-  if (s.style.fill) writeColor(out, *s.style.fill);
+  if (st.fill) writeColor(out, *st.fill);
   else out.raw("null");
-  const PressureCurve& pc = s.style.pressure;
+  const PressureCurve& pc = st.pressure;
   out.raw(",\"pressure\":{\"enabled\":");
   boolean(out, pc.enabled);
   out.raw(",\"minWidth\":");
@@ -107,9 +99,23 @@ void writeStroke(TextOut& out, const Stroke& s) {
   out.raw(",\"minOpacity\":");
   out.quantity(pc.minOpacity, kFraction);
   out.raw("}");
-  writeBrush(out, s.style.brush);
+  writeBrush(out, st.brush);
+  out.raw("}");
+}
 
-  out.raw("},\"fit\":{\"tolerance\":");
+void writeStroke(TextOut& out, const Stroke& s) {
+  out.raw("{\"id\":");
+  out.string(s.id);
+  out.raw(",\"device\":\"");
+  out.raw(deviceName(s.device));
+  out.raw("\",\"closed\":");
+  boolean(out, s.closed);
+  if (!s.visible) out.raw(",\"visible\":false");  // written only when hidden: v1 strokes look the same
+
+  out.raw(",\"style\":");
+  writeStyle(out, s.style);
+
+  out.raw(",\"fit\":{\"tolerance\":");
   out.quantity(s.fit.tolerance, kTolerance);
   out.raw(",\"cornerAngle\":");
   out.quantity(s.fit.cornerAngle, kAngle);

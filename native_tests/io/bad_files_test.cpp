@@ -52,7 +52,7 @@ std::vector<BrokenText> brokenTexts() {
       {"wrong format", R"({"format":"svg","version":1,"strokes":[]})", R"(format: not an Inkbetween project (expected "inkbetween", got "svg"))"},
       {"format missing", R"({"version":1,"strokes":[]})", "format: missing, so this is not an Inkbetween project"},
       {"format not a string", R"({"format":1,"version":1,"strokes":[]})", "format: not an Inkbetween project (expected \"inkbetween\", got a number)"},
-      {"newer version", R"({"format":"inkbetween","version":11,"strokes":[]})", "version: file is from a newer Inkbetween (format 11); this version reads up to 10"},
+      {"newer version", R"({"format":"inkbetween","version":12,"strokes":[]})", "version: file is from a newer Inkbetween (format 12); this version reads up to 11"},
       {"version far in the future", R"({"format":"inkbetween","version":123456789012345678901234,"strokes":[]})", "version: file is from a newer Inkbetween (format 123456789012345678901234)"},
       {"version not an integer", R"({"format":"inkbetween","version":1.5,"strokes":[]})", "version: expected an integer format version, got 1.5"},
       {"version as a string", R"({"format":"inkbetween","version":"1","strokes":[]})", "version: expected an integer format version, got a string"},
@@ -131,7 +131,7 @@ TEST(BadProjectFiles, the_cases_are_broken_only_where_they_say) {
 TEST(BadProjectFiles, format_and_version_are_judged_first_wherever_they_stand) {
   LoadResult wrongFormat = loadProject(R"({"strokes":[{"nonsense":true}],"version":1,"format":"svg"})");
   EXPECT_EQ(wrongFormat.error().substr(0, 7), "format:") << wrongFormat.error();
-  LoadResult newer = loadProject(R"({"name":7,"strokes":5,"version":11,"format":"inkbetween"})");
+  LoadResult newer = loadProject(R"({"name":7,"strokes":5,"version":12,"format":"inkbetween"})");
   EXPECT_EQ(newer.error().substr(0, 8), "version:") << newer.error();
   LoadResult late = loadProject(R"({"strokes":[{"id":"a",)" + kPath + R"(}],"version":1,"format":"inkbetween"})");
   EXPECT_TRUE(late.ok()) << late.error();

@@ -11,6 +11,7 @@
 #include "motion_path_fixtures.hpp"
 #include "skeleton_fixtures.hpp"
 #include "face_fixtures.hpp"
+#include "approx_fixtures.hpp"
 #include "gas_fixtures.hpp"
 #include "tree_fixtures.hpp"
 
@@ -37,15 +38,24 @@ TEST(ExampleFiles, the_example_opens_with_what_it_shows) {
   EXPECT_EQ(d.nextId, 3u);
 }
 
-TEST(ExampleFiles, the_format_10_example_is_what_saving_it_writes) {
+TEST(ExampleFiles, the_format_11_example_is_what_saving_it_writes) {
   // INK_REBASELINE=1 rewrites the file from the fixture (after a deliberate format change).
   if (std::getenv("INK_REBASELINE"))
-    std::ofstream(std::string(INK_SOURCE_DIR) + "/native_tests/io/files/example-v10.inkbetween.json", std::ios::binary)
-        << saveProject(test::formatTenDocument());
-  std::string text = test::readTestFile("example-v10.inkbetween.json");
+    std::ofstream(std::string(INK_SOURCE_DIR) + "/native_tests/io/files/example-v11.inkbetween.json", std::ios::binary)
+        << saveProject(test::formatElevenDocument());
+  std::string text = test::readTestFile("example-v11.inkbetween.json");
   LoadResult r = loadProject(text);
   ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(saveProject(r.value()), text);
+  EXPECT_EQ(r.value(), test::formatElevenDocument());
+}
+
+TEST(ExampleFiles, the_format_10_example_loads_through_the_10_to_11_step) {
+  // Written by format 10's writer and kept as it was (migration_10_to_11_test.cpp checks its content: no objects).
+  std::string text = test::readTestFile("example-v10.inkbetween.json");
+  ASSERT_NE(text.find(R"("version":10,)"), std::string::npos);
+  LoadResult r = loadProject(text);
+  ASSERT_TRUE(r.ok()) << r.error();
   EXPECT_EQ(r.value(), test::formatTenDocument());
 }
 
@@ -149,7 +159,7 @@ TEST(ExampleFiles, broken_files_are_refused_with_their_reason) {
     const char* error;
   };
   const Case cases[] = {
-      {"newer-version.inkbetween.json", "version: file is from a newer Inkbetween (format 11); this version reads up to 10"},
+      {"newer-version.inkbetween.json", "version: file is from a newer Inkbetween (format 12); this version reads up to 11"},
       {"not-inkbetween.json", "format: missing, so this is not an Inkbetween project (expected \"inkbetween\")"},
       {"duplicate-ids.inkbetween.json", "strokes[1].id: duplicate id \"s1\" (also strokes[0].id) (a format-1 file)"},
       {"points-not-3n+1.inkbetween.json", "strokes[1].path.points: expected 3n+1 control points (x, y pairs), got 3 points (a format-1 file)"},

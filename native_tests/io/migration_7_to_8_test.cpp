@@ -59,10 +59,10 @@ TEST(Migration7To8, the_format_7_example_loads_unchanged) {
 
 TEST(Migration7To8, a_newer_file_is_still_refused) {
   std::string text = saveProject(test::formatEightDocument());
-  text.replace(text.find("\"version\":"), 12, "\"version\":11");
+  text.replace(text.find("\"version\":"), 12, "\"version\":12");
   LoadResult r = loadProject(text);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error(), "version: file is from a newer Inkbetween (format 11); this version reads up to 10");
+  EXPECT_EQ(r.error(), "version: file is from a newer Inkbetween (format 12); this version reads up to 11");
 }
 
 }  // namespace ink

@@ -60,10 +60,10 @@ TEST(Migration8To9, the_format_8_example_loads_unchanged) {
 
 TEST(Migration8To9, a_newer_file_is_still_refused) {
   std::string text = saveProject(test::formatNineDocument());
-  text.replace(text.find("\"version\":"), 12, "\"version\":11");
+  text.replace(text.find("\"version\":"), 12, "\"version\":12");
   LoadResult r = loadProject(text);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error(), "version: file is from a newer Inkbetween (format 11); this version reads up to 10");
+  EXPECT_EQ(r.error(), "version: file is from a newer Inkbetween (format 12); this version reads up to 11");
 }
 
 }  // namespace ink

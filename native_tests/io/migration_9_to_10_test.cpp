@@ -33,7 +33,7 @@ const bool registeredFormat9 = test::registerMigrationCase({9, format9WithLaterN
 TEST(Migration9To10, is_the_ninth_step_of_the_real_table_and_reaches_format_10) {
   ASSERT_GE(io::projectMigrations().steps.size(), 9u);
   EXPECT_EQ(io::projectMigrations().steps[8].from, 9);
-  EXPECT_EQ(kFormatVersion, 10);
+  EXPECT_GE(kFormatVersion, 10);
   EXPECT_TRUE(registeredFormat9);
 }
 
@@ -65,10 +65,10 @@ TEST(Migration9To10, the_format_9_example_loads_unchanged) {
 
 TEST(Migration9To10, a_newer_file_is_still_refused) {
   std::string text = saveProject(test::formatTenDocument());
-  text.replace(text.find("\"version\":10"), 12, "\"version\":11");
+  text.replace(text.find("\"version\":"), 12, "\"version\":12");
   LoadResult r = loadProject(text);
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.error(), "version: file is from a newer Inkbetween (format 11); this version reads up to 10");
+  EXPECT_EQ(r.error(), "version: file is from a newer Inkbetween (format 12); this version reads up to 11");
 }
 
 }  // namespace ink

@@ -16,6 +16,7 @@
 #include "motion_path_fixtures.hpp"
 #include "skeleton_fixtures.hpp"
 #include "face_fixtures.hpp"
+#include "approx_fixtures.hpp"
 #include "gas_fixtures.hpp"
 #include "tree_fixtures.hpp"
 
@@ -84,17 +85,19 @@ TEST_F(ProjectSchema, saved_files_validate) {
   EXPECT_EQ(problems(saveProject(test::formatEightDocument())), "");
   EXPECT_EQ(problems(saveProject(test::formatNineDocument())), "");
   EXPECT_EQ(problems(saveProject(test::formatTenDocument())), "");
+  EXPECT_EQ(problems(saveProject(test::formatElevenDocument())), "");
   EXPECT_EQ(problems(saveProject(test::syntheticDocument(5, 200))), "");
   EXPECT_EQ(problems(saveProject(Document{})), "");
 }
 
 TEST_F(ProjectSchema, the_example_file_and_the_documented_example_validate_and_load) {
-  EXPECT_EQ(problems(test::readTestFile("example-v10.inkbetween.json")), "");
-  // Older files are not format-10 files: they open through the migrations, not as they stand.
+  EXPECT_EQ(problems(test::readTestFile("example-v11.inkbetween.json")), "");
+  // Older files are not format-11 files: they open through the migrations, not as they stand.
   for (const char* old : {"example.inkbetween.json", "example-v2.inkbetween.json", "example-v3.inkbetween.json",
                           "example-v4.inkbetween.json", "example-v5.inkbetween.json",
                           "example-v6.inkbetween.json", "example-v7.inkbetween.json",
-                          "example-v8.inkbetween.json", "example-v9.inkbetween.json"}) {
+                          "example-v8.inkbetween.json", "example-v9.inkbetween.json",
+                          "example-v10.inkbetween.json"}) {
     SCOPED_TRACE(old);
     EXPECT_NE(problems(test::readTestFile(old)), "");
     LoadResult r = loadProject(test::readTestFile(old));

@@ -103,12 +103,14 @@ class Drawing {
 
 TEST(WriterBytes, a_ten_thousand_stroke_drawing_saves_to_the_very_bytes_the_earlier_writer_wrote) {
   const std::string text = saveProject(Drawing().make(10'000, 200));
-  EXPECT_EQ(text.size(), 110678477u);
-  EXPECT_EQ(fnv1a(text), 7448279523949835510u);
-  // Formats 8 (trees), 9 (faces) and 10 (gas) changed only the version of a file without any:
-  // written as format 9's, 8's and 7's writers wrote it, the bytes are those pinned before.
-  ASSERT_EQ(text.compare(0, 35, R"({"format":"inkbetween","version":10)"), 0);
+  // Formats 8 (trees), 9 (faces), 10 (gas) and 11 (approximate 3D models) changed only the
+  // version of a file without any: written as format 10's, 9's, 8's and 7's writers wrote it,
+  // the bytes are those pinned before.
+  ASSERT_EQ(text.compare(0, 35, R"({"format":"inkbetween","version":11)"), 0);
   std::string earlier = text;
+  earlier.replace(33, 2, "10");
+  EXPECT_EQ(earlier.size(), 110678477u);
+  EXPECT_EQ(fnv1a(earlier), 7448279523949835510u);
   earlier.replace(33, 2, "9");
   EXPECT_EQ(earlier.size(), 110678476u);
   EXPECT_EQ(fnv1a(earlier), 15588469220871015514u);

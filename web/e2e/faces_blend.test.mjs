@@ -133,7 +133,7 @@ test('keyed at 50 % the mouth moves halfway and the eyes not at all; save and re
 
   const picture = await studio.pixels();
   const text = await studio.call((ib) => ib.projectText());
-  assert.match(text, /"version":10,/);
+  assert.match(text, /"version":11,/);
   assert.ok(text.includes(`"parts":["${face.mouth.id}"]`), 'the channel is saved with its part');
   await studio.call((ib) => ib.autosaveNow());
   await studio.reload();

@@ -160,7 +160,7 @@ test('where the orbiting camera turns the house (frame 50), the dot of the frame
 test('save and reload keep the path', async () => {
   const before6 = await studio.call((ib) => ib.instancePositionAt('i1000', 6));
   const text = await studio.call((ib) => ib.projectText());
-  assert.match(text, /"version":10,/);
+  assert.match(text, /"version":11,/);
   assert.match(text, /"motionPaths":\[/);
   await studio.call((ib) => ib.autosaveNow());
   await studio.reload();

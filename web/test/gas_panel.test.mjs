@@ -146,7 +146,7 @@ test('a phenomenon and its settings survive save and open', async () => {
   const { id, puff } = drawnPhenomenon(core);
   ok(core.setGasSettings(id, JSON.stringify({ components: [puff], outlines: 'each', physics: { enabled: true, groundY: 300 } })));
   const text = core.saveProject();
-  assert.match(text, /"version":10,/);
+  assert.match(text, /"version":11,/);
   assert.match(text, /"gas":\{"boundaryA":/);
   const other = await loadCore();
   ok(other.loadProject(text));

@@ -115,7 +115,7 @@ test('a tree, its role and its keys survive save and open', async () => {
   const instance = core.sceneInfo().instances.find((i) => i.modelId === id).id;
   ok(core.setValue(instance, 'tree:wind.strength', 30, true));
   const text = core.saveProject();
-  assert.match(text, /"version":10,/);
+  assert.match(text, /"version":11,/);
   const other = await loadCore();
   ok(other.loadProject(text));
   assert.deepEqual(ok(other.treeInfo(id)), ok(core.treeInfo(id)));
