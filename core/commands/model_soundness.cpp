@@ -1,5 +1,7 @@
 #include "core/commands/model_soundness.hpp"
 
+#include "core/approx/approx_checks.hpp"
+
 #include <map>
 #include <type_traits>
 #include <unordered_map>
@@ -97,6 +99,8 @@ std::optional<std::string> modelProblem(const DocumentModel* before, const Docum
   if (auto e = overrideProblem(m, n, parts)) return e;
   if (auto e = partCoordsProblem(m, n, parts)) return e;
   if (auto e = emotionProblem(m, m.emotionGroups)) return e->subject + ": " + e->message;
+  if (!m.approx.empty())
+    if (auto e = checkApprox(m.approx, m)) return "the 3D objects: approx." + e->path() + ": " + e->why;
   if (m.skeleton.bones.empty() && m.skeleton.bindings.empty() && m.skeleton.overrides.empty()) return std::nullopt;
   SkeletonContext ctx;
   ctx.partIds.assign(parts.begin(), parts.end());

@@ -1,5 +1,7 @@
 #include "core/commands/reconcile.hpp"
 
+#include "core/commands/approx_edits.hpp"
+
 #include <algorithm>
 #include <unordered_set>
 
@@ -151,6 +153,8 @@ std::vector<ModelStep> reconcile(std::vector<DocumentModel>& models, const std::
   std::unordered_map<std::string, std::string> lastPiece;
   for (const std::string& id : delta.added)
     if (!removedIds.count(id)) settleNew(j, modelId, extremeId, delta, id, currentPart, lastPiece);
+  // A curve that left the model leaves its paint on top and its silhouette record (chapter 5).
+  if (std::optional<ApproxSpec> approx = approxWithoutDangling(*m)) j.add(step::SetApprox{modelId, m->approx, std::move(*approx)});
   return std::move(j.steps);
 }
 

@@ -126,6 +126,12 @@ struct Runner {
     m->gas = forward ? s.after : s.before;
     return true;
   }
+  bool operator()(const SetApprox& s) const {
+    DocumentModel* m = findModel(models, s.model);
+    if (!m) return false;
+    m->approx = forward ? s.after : s.before;
+    return true;
+  }
   bool operator()(const SetCoords& s) const {
     Extreme* e = findExtreme(models, s.model, s.extreme);
     if (!e) return false;
@@ -209,6 +215,15 @@ std::size_t gasBytes(const GasSpec& g) {
   return n;
 }
 
+std::size_t approxBytes(const ApproxSpec& a) {
+  std::size_t n = a.objects.capacity() * sizeof(ApproxObject) + a.poses.capacity() * sizeof(ApproxPose) +
+                  a.paint.capacity() * sizeof(PaintStroke) + a.silhouettes.capacity() * sizeof(SilhouetteCurve);
+  for (const ApproxObject& o : a.objects) n += strokeBytes(o.source);
+  for (const ApproxPose& p : a.poses) n += p.objects.capacity() * sizeof(Transform3);
+  for (const PaintStroke& p : a.paint) n += p.particles.capacity() * sizeof(SurfaceParticle);
+  return n;
+}
+
 }  // namespace
 
 bool applyStep(std::vector<DocumentModel>& models, const ModelStep& s) {
@@ -240,6 +255,7 @@ std::size_t stepBytes(const ModelStep& s) {
   if (auto* c = std::get_if<SetCoords>(&s)) n += (c->before.capacity() + c->after.capacity()) * sizeof(double);
   if (auto* t = std::get_if<SetTree>(&s)) n += treeBytes(t->before) + treeBytes(t->after);
   if (auto* g = std::get_if<SetGas>(&s)) n += gasBytes(g->before) + gasBytes(g->after);
+  if (auto* a = std::get_if<SetApprox>(&s)) n += approxBytes(a->before) + approxBytes(a->after);
   if (auto* x = std::get_if<InsertExtreme>(&s)) n += strokesBytes(x->extreme.curves);
   if (auto* x = std::get_if<RemoveExtreme>(&s)) n += strokesBytes(x->extreme.curves);
   if (auto* m = std::get_if<InsertModel>(&s))

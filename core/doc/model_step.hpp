@@ -106,6 +106,12 @@ struct SetGas {
   GasSpec before, after;
   bool operator==(const SetGas&) const = default;
 };
+/// A model's approximate 3D objects (chapter 5): objects, poses, paint, silhouette records.
+struct SetApprox {
+  std::string model;
+  ApproxSpec before, after;
+  bool operator==(const SetApprox&) const = default;
+};
 struct InsertModel {
   std::size_t index = 0;
   DocumentModel model;
@@ -122,7 +128,7 @@ using ModelStep = std::variant<step::InsertCurve, step::RemoveCurve, step::Inser
                                step::MoveCurve, step::SetVisible, step::JoinPart, step::LeavePart,
                                step::SetHeader, step::SetCoords, step::SetPartCoords, step::InsertExtreme,
                                step::RemoveExtreme, step::InsertModel, step::RemoveModel, step::SetTree,
-                               step::SetGas>;
+                               step::SetGas, step::SetApprox>;
 /// A journal of steps, applied in order.
 using ModelSteps = std::vector<ModelStep>;
 
