@@ -41,6 +41,9 @@ struct EditContext {
   bool showCurveStructure = false;
   DrawingRef target;        // the drawing the tools edit (kept valid: falls back to the sketch layer)
   std::string currentPart;  // part new curves drawn in an extreme join
+  /// The pen hands its finished strokes over instead of drawing them (Editor::setCaptureStrokes).
+  bool captureStrokes = false;
+  std::optional<Stroke> captured;
   /// Pieces cut by the gesture in progress -> the curve they were cut from (for reconciliation).
   std::unordered_map<std::string, std::string> pieceOf;
   /// Where the target's strokes reach (see stroke_extents.hpp); kept up to date across the

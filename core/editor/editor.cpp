@@ -1,5 +1,7 @@
 #include "core/editor/editor.hpp"
 
+#include <utility>
+
 #include <cmath>
 
 #include "core/commands/restyle_across.hpp"
@@ -91,6 +93,13 @@ void Editor::setTool(Tool tool) {
   s_->tool = tool;
 }
 Tool Editor::tool() const { return s_->tool; }
+void Editor::setCaptureStrokes(bool on) {
+  s_->ctx.captureStrokes = on;
+  if (!on) s_->ctx.captured.reset();
+}
+bool Editor::captureStrokes() const { return s_->ctx.captureStrokes; }
+std::optional<Stroke> Editor::takeCapturedStroke() { return std::exchange(s_->ctx.captured, std::nullopt); }
+
 Brush& Editor::brush() { return s_->ctx.brush; }
 const Brush& Editor::brush() const { return s_->ctx.brush; }
 

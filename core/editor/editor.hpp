@@ -94,6 +94,12 @@ class Editor {
 
   void setTool(Tool tool);
   Tool tool() const;
+  /// While on, the pen's finished strokes are not drawn: each is kept for takeCapturedStroke
+  /// (the Object tool's outline, paint on 3D objects; chapter 5), no oversketch, no edit.
+  void setCaptureStrokes(bool on);
+  bool captureStrokes() const;
+  /// The last stroke the pen finished while capturing (id empty), once.
+  std::optional<Stroke> takeCapturedStroke();
   Brush& brush();
   const Brush& brush() const;
   void setEraser(EraserMode mode, double radiusCssPx);

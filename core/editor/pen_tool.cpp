@@ -132,7 +132,7 @@ void PenTool::down(EditContext& ctx, const PointerEvent& e) {
     live_.style.brush.seed =
         dab::seedOf("s" + std::to_string(ctx.doc.nextId + (ctx.onDraft() && !ctx.draft->inDocument ? 1 : 0)));
   live_.fit = ctx.brush.fit;
-  plain_ = e.plainStroke || !ctx.brush.oversketch;
+  plain_ = e.plainStroke || !ctx.brush.oversketch || ctx.captureStrokes;
   add(e);
 }
 
@@ -207,6 +207,10 @@ void PenTool::up(EditContext& ctx, const PointerEvent& e) {
   Stroke drawn = finishedStroke(*fitter_, raw_, ctx.brush, device_, close);
   std::vector<Sample> raw = std::move(raw_);
   reset();
+  if (ctx.captureStrokes) {  // an outline or paint for the 3D objects: the caller makes the edit
+    ctx.captured = std::move(drawn);
+    return;
+  }
   ctx.realiseDraft();  // a stroke on an in-between makes its extreme first (same undo step)
   if (o) {
     const Stroke& old = ctx.drawing()[o->strokeIndex];

@@ -15,7 +15,11 @@ const DrawingView& ShownDrawing::update(const Document& doc, const ShownState& s
   if (state.shown == Shown::Extreme) {
     key.extremeCurves = state.extremeCurves.data();
     key.extremeCount = state.extremeCurves.size();
+    if (state.approx) key.approxRevision = state.approx->revision();
   }
+  // The extreme's paint and guides go between and over its curves: a drawing of its own.
+  const bool composed = state.shown == Shown::Extreme && state.approx &&
+                        (!state.approx->paint().empty() || !state.approx->guides().empty());
   const bool inDocument = state.shown == Shown::Sketch || state.shown == Shown::Extreme;
   if (inDocument) key.drawing = state.drawing;
   if (state.shown == Shown::Inbetween) key.sliders = state.sliders;
@@ -38,7 +42,7 @@ const DrawingView& ShownDrawing::update(const Document& doc, const ShownState& s
   view_.tips = doc.tips;
   view_.revision = ++revision_;
   view_.tipsRevision = state.documentRevision;
-  if (steps) changes_.add(view_.revision, *steps);
+  if (steps && !composed && !wasComposed_) changes_.add(view_.revision, *steps);
   else changes_.reset(view_.revision);
   view_.changes = &changes_;
   switch (state.shown) {
@@ -46,7 +50,12 @@ const DrawingView& ShownDrawing::update(const Document& doc, const ShownState& s
       view_.strokes = StrokeRuns(doc.strokes);
       break;
     case Shown::Extreme:
-      view_.strokes = StrokeRuns(state.extremeCurves);
+      if (composed) {
+        state.approx->compose(state.extremeCurves, composed_);
+        view_.strokes = StrokeRuns(composed_);
+      } else {
+        view_.strokes = StrokeRuns(state.extremeCurves);
+      }
       view_.hiddenOpacity = kHiddenCurveOpacity;
       break;
     case Shown::Inbetween:
@@ -56,6 +65,7 @@ const DrawingView& ShownDrawing::update(const Document& doc, const ShownState& s
       showCameraFrame(doc, state.documentRevision, state.frame, state.onion);
       break;
   }
+  wasComposed_ = composed;
   evaluateMs_ += nowMs() - start;
   return view_;
 }

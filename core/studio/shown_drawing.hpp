@@ -15,6 +15,7 @@
 #include "core/doc/history.hpp"
 #include "core/face/expression_cache.hpp"
 #include "core/render/drawing_view.hpp"
+#include "core/studio/approx_extreme_view.hpp"
 #include "core/studio/playhead.hpp"
 #include "core/studio/shown.hpp"
 
@@ -34,6 +35,8 @@ struct ShownState {
   std::vector<double> sliders;              // Inbetween: the model's slider values
   double frame = 0;                         // Camera
   OnionSettings onion;                      // Camera
+  /// Extreme of a model with 3D objects: its paint and silhouette guides (chapter 5).
+  const ApproxExtremeView* approx = nullptr;
 };
 
 class ShownDrawing {
@@ -67,6 +70,7 @@ class ShownDrawing {
     std::vector<double> sliders;
     double frame = 0;
     OnionSettings onion;
+    std::uint64_t approxRevision = 0;
     bool operator==(const Key&) const = default;
   };
   void showInbetween(const Model& m, const std::vector<double>& sliders, std::uint64_t documentRevision);
@@ -90,6 +94,8 @@ class ShownDrawing {
   bool evaluatorReady_ = false;
   const EvaluatedFrame* camera_ = nullptr;  // the evaluator's frame on show
   std::vector<Stroke> onionSkins_;  // the onion frames, tinted, back to front
+  std::vector<Stroke> composed_;    // an extreme's curves with its paint and guides (chapter 5)
+  bool wasComposed_ = false;
 };
 
 }  // namespace ink

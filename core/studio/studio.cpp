@@ -35,14 +35,18 @@ std::string Studio::cannotDrawHere() const {
 
 Result<> Studio::pointer(const double* records, std::size_t count) {
   if (count == 0) return {};
+  if (approxMode_ == "transform") return gizmoPointer(records, count);
   if (!(canDraw() || posing() || drawingPath()) || (editor_.tool() == Tool::Path && !drawingPath()))
     return refuse(cannotDrawHere());
   const double start = nowMs();
   syncPoseContext();
   editor_.pointer(records, count);
+  // The object or paint mode's stroke, finished in this batch, makes its 3D edit (chapter 5).
+  Result<> made;
+  if (std::optional<Stroke> s = editor_.takeCapturedStroke()) made = finishApproxStroke(std::move(*s));
   pendingCoreMs_ += nowMs() - start;
   touch();
-  return {};
+  return made;
 }
 
 const DrawingView& Studio::drawingShown() {
@@ -54,6 +58,10 @@ const DrawingView& Studio::drawingShown() {
   state.model = m;
   if (state.shown == Shown::Extreme) state.extremeCurves = editor_.targetCurves();
   if (state.shown == Shown::Extreme) state.drawing = editor_.target();
+  if (state.shown == Shown::Extreme && m && m->id == editor_.target().modelId && !m->approx.empty()) {
+    approxView_.update(*m, editor_.target().extremeId, documentRevision(), showSilhouettes_);
+    state.approx = &approxView_;
+  }
   state.history = &editor_.history();
   if (state.shown == Shown::Inbetween && m) state.sliders = sliders_.valuesOf(*m);
   if (state.shown == Shown::Camera) {
@@ -264,6 +272,9 @@ void Studio::newProject() {
 
 void Studio::resetView() {
   selected_.clear();
+  approxView_.reset();
+  approxObject_.clear();
+  paintPrimitive_.clear();
   sliders_.clear();
   playhead_.reset();
   paper_.reset();

@@ -39,6 +39,9 @@
 #include "core/studio/stroke_path_info.hpp"
 #include "core/studio/tree_info.hpp"
 #include "core/studio/gas_info.hpp"
+#include "core/studio/approx_info.hpp"
+#include "core/studio/approx_extreme_view.hpp"
+#include "core/studio/approx_gizmo.hpp"
 #include "core/commands/tree_edits.hpp"
 #include "core/commands/expression_edits.hpp"
 
@@ -476,6 +479,65 @@ class Studio {
   /// and shows the camera's picture there.
   Result<> applyEmotionGroup(const std::string& instanceId, const std::string& groupId, double amountPercent);
 
+  // ---- Approximate 3D models (studio_approx.cpp, docs/approximate-3d.md "In the studio") ----
+  // Rounded 3D objects built from closed strokes, posed per extreme, shown only as silhouettes,
+  // inked from them and painted on (chapter 5). Every edit is one undo step on the model whose
+  // extreme is edited; transforms apply to that extreme. Transforms cross as nine numbers:
+  // translate x, y, z (model px), rotate yaw, pitch, roll (degrees), scale x, y, z.
+  /// The pen's 3D mode: "draw" (curves, as ever), "object" (the next closed stroke in an extreme
+  /// becomes an object of its model, or redraws the selected object's outline), "paint" (each
+  /// stroke paints on the objects with the current brush), "transform" (the canvas shows the
+  /// gizmo of the selected object, or the whole model: core/studio/approx_gizmo.hpp).
+  Result<> setApproxMode(std::string_view mode);
+  const std::string& approxMode() const { return approxMode_; }
+  /// The object transforms and outline redrawing apply to ("" = the whole model).
+  Result<> selectApproxObject(const std::string& objectId);
+  const std::string& selectedApproxObject() const { return approxObject_; }
+  /// The curve new paint is drawn right after ("" = on top of the model).
+  Result<> setPaintPrimitive(const std::string& curveId);
+  void setShowSilhouettes(bool on);
+  bool showSilhouettes() const { return showSilhouettes_; }
+  /// What the 3D section shows of a model ("" = the selected one).
+  Result<ApproxInfo> approxInfo(const std::string& modelId) const;
+  Result<> setApproxObjectName(const std::string& objectId, const std::string& name);
+  /// "auto", "ellipsoid" or "inflated".
+  Result<> setApproxObjectShape(const std::string& objectId, std::string_view shape);
+  Result<> setApproxObjectDepth(const std::string& objectId, double depth);
+  /// The object's transform (objectId "" = the whole model's) in the extreme edited.
+  Result<> setApproxTransform(const std::string& objectId, const std::vector<double>& nine);
+  Result<> deleteApproxObject(const std::string& objectId);
+  /// The posed objects' silhouettes in the extreme edited become curves of the model.
+  Result<> copySilhouettes();
+  /// At the sliders' values: a copy of the extreme edited with its pose, which becomes the one
+  /// edited (silhouette copy and re-edit). Its id.
+  Result<std::string> newExtremeFromPose();
+  Result<> deletePaintStroke(const std::string& paintId);
+
+ private:
+  /// A stroke the pen finished in the object or paint mode: the object, outline or paint it makes.
+  Result<> finishApproxStroke(Stroke stroke);
+  /// The model whose extreme is edited, and that extreme, or why there is none.
+  Result<std::pair<const DocumentModel*, std::string>> approxTarget() const;
+  /// The transform mode's pointer records: a drag of the gizmo, committed at pen-up.
+  Result<> gizmoPointer(const double* records, std::size_t count);
+  /// The gizmo of the selected object (or the whole model) in the extreme edited, if any.
+  std::optional<ApproxGizmo> gizmo() const;
+  struct GizmoDrag {
+    GizmoPart part = GizmoPart::None;
+    Vec2 from{0, 0}, to{0, 0};
+    ApproxGizmo at;
+    Transform3 start;
+    glm::dmat3 viewOfTranslate{1.0};
+    std::string objectId;
+  };
+  std::optional<GizmoDrag> gizmoDrag_;
+  std::string approxMode_ = "draw";
+  std::string approxObject_;    // selected object ("" = the whole model)
+  std::string paintPrimitive_;  // "" = on top
+  bool showSilhouettes_ = true;
+  mutable ApproxExtremeView approxView_;  // the extreme's paint, guides and the object meshes
+
+ public:
   // ---- What the panels show (snapshot.cpp) ----
   /// The snapshot's revision: moves with every change a panel shows (document, selection, tool,
   /// sliders, playhead, settings); brings the snapshot up to date to know.

@@ -1,5 +1,6 @@
 // The camera's output: its size and background, camera view framed on it, and frames rendered
 // at its size (what exporters and the command-line render draw).
+#include <algorithm>
 #include <cmath>
 
 #include "core/studio/output_framing.hpp"
@@ -57,7 +58,14 @@ void Studio::followCameraView() {
 
 const Overlay& Studio::overlayShown() {
   static const Overlay kNoOverlay;
-  if (canDraw()) return editor_.overlay();
+  if (canDraw()) {
+    std::optional<ApproxGizmo> g = approxMode_ == "transform" ? gizmo() : std::nullopt;
+    if (!g) return editor_.overlay();
+    guides_ = editor_.overlay();
+    if (gizmoDrag_ && gizmoDrag_->part == GizmoPart::Move) g->centre += gizmoDrag_->to - gizmoDrag_->from;
+    g->draw(guides_, 1 / std::max(editor_.view().zoom, 1e-9), gizmoDrag_ ? gizmoDrag_->part : GizmoPart::None);
+    return guides_;
+  }
   if (!cameraView()) return kNoOverlay;
   guides_.clear();
   addFieldGuides(output(), editor_.view(), guides_);
