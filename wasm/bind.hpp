@@ -27,5 +27,6 @@ void bindFacesBlend(StudioClass& c);  // bind_faces_blend.cpp
 void bindFacesGenerate(StudioClass& c);  // bind_faces_generate.cpp
 void bindFacesGroups(StudioClass& c);  // bind_faces_groups.cpp
 void bindGas(StudioClass& c);       // bind_gas.cpp
+void bindApprox(StudioClass& c);    // bind_approx.cpp
 
 }  // namespace ink

@@ -20,4 +20,5 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
   bindFacesGenerate(c);
   bindFacesGroups(c);
   bindGas(c);
+  bindApprox(c);
 }

@@ -54,6 +54,10 @@ export const STUDIO_METHODS = Object.freeze([
   'emotionGroups', 'newEmotionGroup', 'renameEmotionGroup', 'deleteEmotionGroup', 'applyEmotionGroup',
   // Gaseous phenomena (wasm/bind_gas.cpp)
   'newPhenomenon', 'gasInfo', 'gasRules', 'setGasSettings', 'drawGasPart', 'clearGasPart',
+  // Approximate 3D models (wasm/bind_approx.cpp)
+  'setApproxMode', 'selectApproxObject', 'setPaintPrimitive', 'setShowSilhouettes', 'approxInfo',
+  'setApproxObjectName', 'setApproxObjectShape', 'setApproxObjectDepth', 'setApproxTransform',
+  'deleteApproxObject', 'copySilhouettes', 'newExtremeFromPose', 'deletePaintStroke',
 ]);
 
 /// Module-level names the page and the tests rely on (besides the Studio class).

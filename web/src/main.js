@@ -25,6 +25,8 @@ import { TimelinePanel } from './timeline_panel.js';
 import { TreePanel } from './tree_panel.js';
 import { GasPanel } from './gas_panel.js';
 import { gasAutomation } from './gas_automation.js';
+import { ApproxPanel } from './approx_panel.js';
+import { approxAutomation } from './approx_automation.js';
 import { FacesGeneratePanel } from './faces_generate_panel.js';
 import { treeAutomation } from './tree_automation.js';
 import { MotionPathButtons } from './motion_path_buttons.js';
@@ -109,11 +111,13 @@ async function start() {
   trees.bind();
   const gas = new GasPanel(studio, animator);
   gas.bind();
+  const approx = new ApproxPanel(studio);
+  approx.bind();
   const facesGenerate = new FacesGeneratePanel(studio);
   facesGenerate.bind();
   // Every panel refreshes from the state's parts that changed (studio_state.js).
   const paperNote = new PaperNote(status);
-  for (const panel of [brushPanel, recents, tips, groups, deform, models, emotionGroups, sliders, sorting, timeline, skeleton, bonePose, trees, gas, facesGenerate, paperNote]) {
+  for (const panel of [brushPanel, recents, tips, groups, deform, models, emotionGroups, sliders, sorting, timeline, skeleton, bonePose, trees, gas, approx, facesGenerate, paperNote]) {
     studio.onFrame((state, changed) => panel.refresh(state, changed));
   }
   let hinted = -Infinity;  // the first refusal always says why, however soon after the page opened
@@ -171,6 +175,7 @@ async function start() {
   Object.assign(window.inkbetween, skeletonAutomation(studio, skeleton, bonePose));
   Object.assign(window.inkbetween, treeAutomation(studio, trees, models));
   Object.assign(window.inkbetween, gasAutomation(studio, gas));
+  Object.assign(window.inkbetween, approxAutomation(studio, approx));
   Object.assign(window.inkbetween, { generateExpressions: (method, modelId) => { const r = facesGenerate.generate(method, modelId); studio.renderNow(); return r; } });
   Object.assign(window.inkbetween, emotionGroupAutomation(studio, emotionGroups));
   // After the first frame, not before it: caching for offline use never delays start-up.
