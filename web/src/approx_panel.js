@@ -19,6 +19,7 @@ export class ApproxPanel {
   bind() {
     $('approx-new').addEventListener('click', () => this.setMode(this.info?.mode === 'object' ? 'draw' : 'object', ''));
     $('approx-paint').addEventListener('click', () => this.setMode(this.info?.mode === 'paint' ? 'draw' : 'paint'));
+    $('approx-gizmo').addEventListener('click', () => this.setMode(this.info?.mode === 'transform' ? 'draw' : 'transform'));
     $('approx-show-silhouettes').addEventListener('change', (e) => this.showSilhouettes(e.target.checked));
     $('approx-copy-silhouettes').addEventListener('click', () => this.copySilhouettes());
     $('approx-new-extreme').addEventListener('click', () => this.newExtremeFromPose());
@@ -81,6 +82,7 @@ export class ApproxPanel {
     if (!info) return;
     $('approx-new').setAttribute('aria-pressed', String(info.mode === 'object' && !info.selectedObject));
     $('approx-paint').setAttribute('aria-pressed', String(info.mode === 'paint'));
+    $('approx-gizmo').setAttribute('aria-pressed', String(info.mode === 'transform'));
     $('approx-show-silhouettes').checked = info.showSilhouettes;
     $('approx-objects').replaceChildren(...info.objects.map((o) => el('li', { testid: `approx-object-${o.id}`, 'aria-selected': String(o.id === info.selectedObject) },
       el('button', { class: 'name', testid: `approx-select-${o.id}`, title: 'Select: the transform applies to it', onclick: () => this.selectObject(o.id === info.selectedObject ? '' : o.id) }, o.name),

@@ -45,6 +45,7 @@ export function modeHint(mode, info) {
     const o = info?.objects.find((x) => x.id === info.selectedObject);
     return o ? `Draw ${o.name}’s outline again with the pen: a closed round form.` : 'Draw a closed round form with the pen: it becomes a 3D object.';
   }
+  if (mode === 'transform') return 'Drag the gizmo: its centre moves, its ring turns (Alt: in depth), its corner scales.';
   if (mode === 'paint') return 'Paint with the pen on the objects (the brush panel’s brush); only their silhouettes are shown.';
   return 'The pen draws curves.';
 }
