@@ -33,6 +33,10 @@ inline constexpr ApproxRule kApproxRadius{0, 1000, 3, "a particle's radius (obje
 inline constexpr ApproxRule kApproxOpacity{0, 1, 4, "a particle's opacity"};
 inline constexpr ApproxRule kApproxAngle{-1e6, 1e6, 4, "a particle's angle (radians)"};
 
+/// A normal this close to unit length is unit as far as the file is concerned (its four
+/// decimals round it so): read and written as it is, so a save of what was read is the same.
+inline constexpr double kUnitNormalSlack = 1e-3;
+
 inline constexpr std::size_t kMaxApproxObjects = 64;
 inline constexpr std::size_t kMaxApproxParticles = 200'000;  // every paint stroke's, per model
 inline constexpr std::size_t kMaxPaintStrokes = 10'000;

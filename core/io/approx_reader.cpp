@@ -161,7 +161,9 @@ bool ProjectReader::readParticles(std::vector<SurfaceParticle>& out) {
       Scope s(*this, "normal");
       return failAt(i * 3, "particle " + std::to_string(i) + "'s normal is zero");
     }
-    n /= length;  // renormalised: a file may round its normals
+    // Renormalised when not unit to the file's rounding (a unit normal written on the grid is
+    // kept as it is, so saving what was read writes the very same digits).
+    if (std::abs(length - 1) > kUnitNormalSlack) n /= length;
     for (int k = 0; k < 3; ++k) {
       p.position[k] = float(columns[1][i * 3 + k]);
       p.normal[k] = float(n[k]);

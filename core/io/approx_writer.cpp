@@ -57,7 +57,8 @@ void particles(TextOut& out, const std::vector<SurfaceParticle>& ps) {
   column(out, ",\"normal\":", ps, [&](const SurfaceParticle& p, bool& first) {
     glm::dvec3 n{p.normal.x, p.normal.y, p.normal.z};
     const double length = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
-    n = length > 1e-9 && std::isfinite(length) ? n / length : glm::dvec3{0, 0, -1};
+    if (!(length > 1e-9) || !std::isfinite(length)) n = {0, 0, -1};
+    else if (std::abs(length - 1) > kUnitNormalSlack) n /= length;  // unit already: its digits kept
     // A component rounded to zero on all three axes cannot happen for a unit vector (one is >= 0.57).
     for (int k = 0; k < 3; ++k) comma(first), out.quantity(n[k], quantityOf(kApproxNormal));
   });

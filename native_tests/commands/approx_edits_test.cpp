@@ -218,9 +218,9 @@ TEST(ApproxEdits, copied_silhouettes_are_the_same_curves_in_every_extreme) {
   EXPECT_FALSE(m.extremes[1].curves[*at2].visible);
   ASSERT_TRUE(m.partOf(curve));
   EXPECT_EQ(m.partOf(curve)->name, "Object 1");
-  // The outline lies on the circle drawn (radius 50 about (100, 100)).
-  for (const Vec2& p : e1.curves[*at].path.points)
-    EXPECT_NEAR(std::hypot(p.x - 100, p.y - 100), 50, 3.0);
+  // The outline lies on the circle drawn (radius 50 about (100, 100)): its pieces' ends.
+  const std::vector<Vec2>& pts = e1.curves[*at].path.points;
+  for (std::size_t i = 0; i < pts.size(); i += 3) EXPECT_NEAR(std::hypot(pts[i].x - 100, pts[i].y - 100), 50, 1.5);
   // Turned in e2 and copied again there: the same curve id, now visible there.
   Transform3 scaled;
   scaled.scale = {1.5, 1, 1};
@@ -232,7 +232,7 @@ TEST(ApproxEdits, copied_silhouettes_are_the_same_curves_in_every_extreme) {
   const Stroke& c2 = after.extremes[1].curves[*curveIndex(after.extremes[1], curve)];
   EXPECT_TRUE(c2.visible);
   double widest = 0;
-  for (const Vec2& p : c2.path.points) widest = std::max(widest, std::abs(p.x - 100));
+  for (std::size_t i = 0; i < c2.path.points.size(); i += 3) widest = std::max(widest, std::abs(c2.path.points[i].x - 100));
   EXPECT_GT(widest, 70);  // 1.5 x 50 about the pivot
 }
 

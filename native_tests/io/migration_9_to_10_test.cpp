@@ -53,7 +53,7 @@ TEST(Migration9To10, a_format_9_file_with_gas_opens_with_an_ordinary_model) {
   ten.replace(ten.find("\"version\":9"), 11, "\"version\":10");
   LoadResult refused = loadProject(ten);
   ASSERT_FALSE(refused.ok());
-  EXPECT_EQ(refused.error(), "models[6].gas.rate: 5000 is outside 0..1000");
+  EXPECT_EQ(refused.error(), "models[6].gas.rate: 5000 is outside 0..1000 (a format-10 file)");
 }
 
 TEST(Migration9To10, the_format_9_example_loads_unchanged) {
