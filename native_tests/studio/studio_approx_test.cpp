@@ -217,3 +217,40 @@ TEST(StudioApprox, the_gizmo_moves_turns_and_scales_the_selected_object_one_step
 }
 
 }  // namespace ink
+
+namespace ink {
+
+TEST(StudioApprox, paint_is_shown_right_after_its_primitive_and_the_guides_on_top) {
+  Studio s;
+  (void)s.resize(800, 600, 1);
+  Result<std::string> m = s.createModel("Head", false);
+  ASSERT_TRUE(m.ok());
+  ASSERT_TRUE(test::drawLine(s, {300, 200}, {500, 200}).ok());
+  ASSERT_TRUE(test::drawLine(s, {300, 400}, {500, 400}).ok());
+  const std::vector<Stroke>& curves = modelOf(s, m.value()).extremes[0].curves;
+  ASSERT_EQ(curves.size(), 2u);
+  const std::string first = curves[0].id, second = curves[1].id;
+  ASSERT_TRUE(s.setApproxMode("object").ok());
+  ASSERT_TRUE(test::drawThrough(s, circlePoints({400, 300}, 80)).ok());
+  ASSERT_TRUE(s.setApproxMode("paint").ok());
+  ASSERT_TRUE(s.setPaintPrimitive(first).ok());
+  ASSERT_TRUE(test::drawLine(s, {370, 300}, {430, 300}).ok());
+  ASSERT_TRUE(s.setPaintPrimitive("").ok());
+  ASSERT_TRUE(test::drawLine(s, {380, 320}, {420, 320}).ok());
+  const ApproxSpec& a = modelOf(s, m.value()).approx;
+  ASSERT_EQ(a.paint.size(), 2u);
+  std::vector<std::string> order;
+  for (std::size_t i = 0; i < s.shownStrokeCount(); ++i) order.push_back(s.shownStroke(i)->id);
+  const std::vector<std::string> expected{first, a.paint[0].id, second, a.paint[1].id, std::string(kGuideIdPrefix) + "0"};
+  EXPECT_EQ(order, expected);
+  EXPECT_FALSE(s.setPaintPrimitive("s999").ok());
+  // The primitive erased from the model: its paint goes on top in the same undo step.
+  ASSERT_TRUE(s.setApproxMode("draw").ok());
+  ASSERT_TRUE(s.selectAll().ok());
+  ASSERT_TRUE(s.deleteSelection().ok());
+  EXPECT_EQ(modelOf(s, m.value()).approx.paint[0].primitive, "");
+  ASSERT_TRUE(s.undo().ok());
+  EXPECT_EQ(modelOf(s, m.value()).approx.paint[0].primitive, first);
+}
+
+}  // namespace ink
