@@ -11,7 +11,7 @@ let run, studio, page;
 before(async () => { run = await startStudio({ width: 1280, height: 900 }); studio = run.studio; page = studio.page; });
 after(async () => { await run?.close(); });
 
-for (const name of ['bouncing-ball', 'head', 'hand', 'airplane', 'trees-oak-orbit', 'faces-girl', 'faces-mixed', 'gas-chimney', 'gas-hose']) {
+for (const name of ['bouncing-ball', 'head', 'hand', 'airplane', 'trees-oak-orbit', 'faces-girl', 'faces-mixed', 'gas-chimney', 'gas-hose', 'approx-head']) {
   test(`${name}: File → Examples, then Play: the paper shows it moving`, async () => {
     const index = EXAMPLES.findIndex((e) => e.url.endsWith(`/${name}.inkbetween.json`));
     assert.ok(index >= 0, `${name} is in the File menu`);

@@ -22,6 +22,10 @@ export const EXAMPLES = [
   { title: 'Barbecue: fire and smoke (figs. 9.5-9.6)', url: 'examples/gas-barbecue.inkbetween.json' },
   { title: 'Garden hose: water jet, speedlines and foam (fig. 9.7)', url: 'examples/gas-hose.inkbetween.json' },
   { title: 'CARTOON: letters burning, each in its own style (fig. 9.8)', url: 'examples/gas-cartoon.inkbetween.json' },
+  { title: 'Head of rounded 3D forms turning, beard painted once (fig. 5.5)', url: 'examples/approx-head.inkbetween.json' },
+  { title: 'Airplane of flattened 3D forms, painted (fig. 5.7)', url: 'examples/approx-airplane.inkbetween.json' },
+  { title: 'Exotic bird: the wing is paint only (fig. 5.9)', url: 'examples/approx-bird.inkbetween.json' },
+  { title: 'Moon painted pointillist, turning (fig. 5.11)', url: 'examples/approx-moon.inkbetween.json' },
 ];
 
 const kept = () => ({ ok: false, error: 'the open project was kept' });

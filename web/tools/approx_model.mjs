@@ -19,7 +19,7 @@ export function approxModel(core, { id, name, channels, pivot, objects, extremes
   const curveOf = (o) => o.curve ?? o.id;
   // The sources: each ellipse drawn once with the pen, hand-wobbled (its own phase), at rest.
   const sources = drawStrokes(core, objects.map((o, i) => ({ id: `src-${o.id}`, points: restOutline(forms[i], { phase: 1.3 * i }),
-    closed: true, colour: '#4a90d9', width: 2 })));
+    closed: true, colour: '#4a90d9', width: 2 })), [0, 0], 5);
   const transformsOf = (e) => objects.map((o) => transform(e.objects?.[o.id] ?? o.place ?? {}));
   const posedIn = new Map(extremes.map((e) => {
     const model = transform(e.model), ts = transformsOf(e);
@@ -28,8 +28,9 @@ export function approxModel(core, { id, name, channels, pivot, objects, extremes
 
   const modelExtremes = extremes.map((e) => {
     const shown = objects.map((o, i) => ({ o, p: posedIn.get(e.id)[i] })).filter(({ o }) => o.inked !== false);
+    // A sparser pen than the default keeps the files small (outlines are smooth).
     const drawn = drawStrokes(core, shown.map(({ o, p }) => ({ id: curveOf(o), points: outline(p, o.samples ?? 72), closed: true,
-      colour: o.colour, fill: o.fill, fillAlpha: o.fillAlpha, width: o.width ?? 3 })));
+      colour: o.colour, fill: o.fill, fillAlpha: o.fillAlpha, width: o.width ?? 3 })), [0, 0], 5);
     // Back to front by the centre's depth (z away from the viewer), with the extreme's biases.
     const entries = shown.map(({ o, p }, i) => ({ depth: p.depth + (e.order?.[o.id] ?? 0), stroke: { ...drawn[i], id: curveOf(o) } }));
     entries.sort((a, b) => b.depth - a.depth);
@@ -49,5 +50,11 @@ export function approxModel(core, { id, name, channels, pivot, objects, extremes
   const indexOf = (objectId) => objects.findIndex((o) => o.id === objectId);
   /// The objects posed in an extreme as paint targets: [{index, posed}] of the named ones.
   const targets = (extremeId, ids) => ids.map((oid) => ({ index: indexOf(oid), posed: posedIn.get(extremeId)[indexOf(oid)] }));
-  return { model, approx, forms, posedIn: (e) => posedIn.get(e), targets, indexOf };
+  /// A point of an object's rest ellipse, u along its long axis and v across (in semi-axes),
+  /// where an extreme shows it: gestures laid out on the drawn form land on its front.
+  const onForm = (extremeId, objectId) => {
+    const i = indexOf(objectId), f = forms[i], p = posedIn.get(extremeId)[i].map.point;
+    return (u, v) => p([0, 1, 2].map((k) => f.centre[k] + u * f.E[k][0] + v * f.E[k][1])).slice(0, 2);
+  };
+  return { model, approx, forms, posedIn: (e) => posedIn.get(e), targets, indexOf, onForm };
 }
