@@ -35,6 +35,7 @@ std::string Studio::cannotDrawHere() const {
 
 Result<> Studio::pointer(const double* records, std::size_t count) {
   if (count == 0) return {};
+  if (tilesActive()) return pointerInTiles(records, count);
   if (approxMode_ == "transform") return gizmoPointer(records, count);
   if (!(canDraw() || posing() || drawingPath()) || (editor_.tool() == Tool::Path && !drawingPath()))
     return refuse(cannotDrawHere());
@@ -51,6 +52,7 @@ Result<> Studio::pointer(const double* records, std::size_t count) {
 
 const DrawingView& Studio::drawingShown() {
   sync();
+  if (const DrawingView* tiles = tilesShown()) return *tiles;
   ShownState state;
   state.shown = shown();
   state.documentRevision = documentRevision();
@@ -76,8 +78,9 @@ const RenderFrame& Studio::frame() {
   followCameraView();
   const DrawingView& drawing = drawingShown();
   syncPoseContext();
-  const Stroke* live = canDraw() ? editor_.liveStroke() : nullptr;
-  const RenderFrame& f = frames_.build(drawing, live, overlayShown(), editor_.view());
+  const bool tiles = tilesActive();
+  const Stroke* live = tiles ? tilesLive(editor_.liveStroke()) : canDraw() ? editor_.liveStroke() : nullptr;
+  const RenderFrame& f = frames_.build(drawing, live, tiles ? tiles_.overlay : overlayShown(), editor_.view());
   stats_.coreFrameMs = pendingCoreMs_ + (nowMs() - start);
   stats_.evaluateMs = paper_.takeEvaluateMs();
   pendingCoreMs_ = 0;
@@ -285,6 +288,7 @@ void Studio::resetView() {
   poseContext_ = "-";
   rigModel_.clear();
   nearestModel_.clear();
+  tiles_.reset();  // All extremes is the mode of one project's model
   touch();
 }
 

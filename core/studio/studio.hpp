@@ -42,6 +42,7 @@
 #include "core/studio/approx_info.hpp"
 #include "core/studio/approx_extreme_view.hpp"
 #include "core/studio/approx_gizmo.hpp"
+#include "core/studio/tiles_shown.hpp"
 #include "core/commands/tree_edits.hpp"
 #include "core/commands/expression_edits.hpp"
 
@@ -538,6 +539,19 @@ class Studio {
   mutable ApproxExtremeView approxView_;  // the extreme's paint, guides and the object meshes
 
  public:
+  // ---- All extremes side by side (studio_extreme_tiles.cpp; approx-examples, dissertation 5.3.3) ----
+  /// On: the paper shows every extreme of the selected model in tiles (core/studio/extreme_tiles.hpp),
+  /// each drawn from the document; a pen stroke that starts in tile k edits extreme k (which
+  /// becomes the one edited), its points mapped from the tile to the extreme's model px. Refused
+  /// when no model is selected or it has no extremes. Camera view shows the camera's picture
+  /// over it; the mode holds until turned off.
+  Result<> setExtremeTiles(bool on);
+  bool extremeTilesOn() const { return tiles_.on; }
+  /// The tiles as laid out over the canvas now (none while the mode is not shown).
+  const ExtremeTiles& extremeTiles();
+  /// The same in canvas CSS px, for the page.
+  std::vector<ExtremeTileInfo> extremeTileInfo();
+
   // ---- What the panels show (snapshot.cpp) ----
   /// The snapshot's revision: moves with every change a panel shows (document, selection, tool,
   /// sliders, playhead, settings); brings the snapshot up to date to know.
@@ -588,6 +602,14 @@ class Studio {
   std::string cannotDrawHere() const;
   /// The drawing on the paper as the studio stands now (evaluated again only when it changed).
   const DrawingView& drawingShown();
+
+  // All extremes side by side (studio_extreme_tiles.cpp; approx-examples).
+  bool tilesActive() const;
+  const DrawingView* tilesShown();
+  void tileDrawingOf(const DocumentModel& m, const Extreme& e, std::vector<Stroke>& out);
+  const Stroke* tilesLive(const Stroke* live);
+  Result<> pointerInTiles(const double* records, std::size_t count);
+  TilesShown tiles_;
 
   Editor editor_;
   FrameBuilder frames_;
