@@ -28,5 +28,6 @@ void bindFacesGenerate(StudioClass& c);  // bind_faces_generate.cpp
 void bindFacesGroups(StudioClass& c);  // bind_faces_groups.cpp
 void bindGas(StudioClass& c);       // bind_gas.cpp
 void bindApprox(StudioClass& c);    // bind_approx.cpp
+void bindExtremeTiles(StudioClass& c);  // bind_extreme_tiles.cpp
 
 }  // namespace ink

@@ -21,4 +21,5 @@ EMSCRIPTEN_BINDINGS(inkbetween) {
   bindFacesGroups(c);
   bindGas(c);
   bindApprox(c);
+  bindExtremeTiles(c);
 }

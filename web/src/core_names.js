@@ -58,6 +58,8 @@ export const STUDIO_METHODS = Object.freeze([
   'setApproxMode', 'selectApproxObject', 'setPaintPrimitive', 'setShowSilhouettes', 'approxInfo',
   'setApproxObjectName', 'setApproxObjectShape', 'setApproxObjectDepth', 'setApproxTransform',
   'deleteApproxObject', 'copySilhouettes', 'newExtremeFromPose', 'deletePaintStroke',
+  // All extremes side by side (wasm/bind_extreme_tiles.cpp)
+  'setExtremeTiles', 'extremeTilesOn', 'extremeTileInfo',
 ]);
 
 /// Module-level names the page and the tests rely on (besides the Studio class).

@@ -30,6 +30,7 @@ import { approxAutomation } from './approx_automation.js';
 import { FacesGeneratePanel } from './faces_generate_panel.js';
 import { treeAutomation } from './tree_automation.js';
 import { MotionPathButtons } from './motion_path_buttons.js';
+import { ExtremeTilesToggle } from './extreme_tiles_toggle.js';
 import { Panels } from './panels.js';
 import { SlidersPanel } from './sliders_panel.js';
 import { EXAMPLES, ProjectFiles } from './project_files.js';
@@ -115,9 +116,11 @@ async function start() {
   approx.bind();
   const facesGenerate = new FacesGeneratePanel(studio);
   facesGenerate.bind();
+  const extremeTiles = new ExtremeTilesToggle(studio);
+  extremeTiles.bind();
   // Every panel refreshes from the state's parts that changed (studio_state.js).
   const paperNote = new PaperNote(status);
-  for (const panel of [brushPanel, recents, tips, groups, deform, models, emotionGroups, sliders, sorting, timeline, skeleton, bonePose, trees, gas, approx, facesGenerate, paperNote]) {
+  for (const panel of [brushPanel, recents, tips, groups, deform, models, emotionGroups, sliders, sorting, timeline, skeleton, bonePose, trees, gas, approx, facesGenerate, extremeTiles, paperNote]) {
     studio.onFrame((state, changed) => panel.refresh(state, changed));
   }
   let hinted = -Infinity;  // the first refusal always says why, however soon after the page opened
@@ -178,6 +181,11 @@ async function start() {
   Object.assign(window.inkbetween, approxAutomation(studio, approx));
   Object.assign(window.inkbetween, { generateExpressions: (method, modelId) => { const r = facesGenerate.generate(method, modelId); studio.renderNow(); return r; } });
   Object.assign(window.inkbetween, emotionGroupAutomation(studio, emotionGroups));
+  Object.assign(window.inkbetween, {
+    setExtremeTiles: (on) => { const r = extremeTiles.set(Boolean(on)); studio.renderNow(); return r; },
+    extremeTilesOn: () => core.extremeTilesOn(),
+    extremeTileInfo: () => core.extremeTileInfo(),
+  });
   // After the first frame, not before it: caching for offline use never delays start-up.
   const offline = new Promise((resolve) => setTimeout(() => goOffline(EXAMPLES.map((e) => e.url)).then(resolve), 0));
   window.inkbetween.offlineReady = () => offline;
