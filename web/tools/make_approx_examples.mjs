@@ -68,7 +68,7 @@ function sitOn(form, [x, y], out = 0) {
 
 // ---- A head turning, with a beard and moustache painted once (fig. 5.5) ----
 {
-  const C = [640, 370];
+  const C = [640, 385];
   const head = { centre: C, a: 128, b: 104, angle: 90 };
   const headForm = ellipseForm(head);
   const SKIN = '#f3d2b5', INK = '#3b2a20';
@@ -97,11 +97,15 @@ function sitOn(form, [x, y], out = 0) {
       { translate: [0, 0, 6] }),
   ];
   const place = (id) => objects.find((o) => o.id === id).place ?? {};
+  // The whole model a size up in every pose, so the head fills the camera's frame; the paint's
+  // gestures below are laid out on the head at rest and seen through that scale.
+  const K = 1.3, SIZE = [K, K, K];
+  const seen = (lines) => lines.map((l) => l.map(([x, y]) => [C[0] + K * (x - C[0]), C[1] + K * (y - C[1])]));
   // The eyes look where the head turns; the hat sits on top whatever the turn.
   const extremes = [
-    { id: 'e1', coords: [0, 0], model: {}, order: { 'hat-crown': -200, 'hat-brim': -190 } },
-    { id: 'e2', coords: [30, 0], model: { rotate: [30, 0, 0] }, order: { 'hat-crown': -200, 'hat-brim': -190 } },
-    { id: 'e3', coords: [330, 0], model: { rotate: [-30, 0, 6] }, order: { 'hat-crown': -200, 'hat-brim': -190 },
+    { id: 'e1', coords: [0, 0], model: { scale: SIZE }, order: { 'hat-crown': -200, 'hat-brim': -190 } },
+    { id: 'e2', coords: [30, 0], model: { rotate: [30, 0, 0], scale: SIZE }, order: { 'hat-crown': -200, 'hat-brim': -190 } },
+    { id: 'e3', coords: [330, 0], model: { rotate: [-30, 0, 6], scale: SIZE }, order: { 'hat-crown': -200, 'hat-brim': -190 },
       objects: { 'hat-brim': { ...place('hat-brim'), rotate: [0, 70, -4] } } },
   ];
   const built = approxModel(core, { id: 'approx-head', name: 'head', channels: CHANNELS, pivot: [C[0], C[1], 0], objects, extremes });
@@ -128,7 +132,7 @@ function sitOn(form, [x, y], out = 0) {
   const jaw = (p) => inHead(p, 0.95) && (p[1] > C[1] + 30 || (Math.abs(p[0] - C[0]) > 62 && p[1] > C[1] + 12)) && !mouthGap(p);
   const beard = [['beard-dark', '#3a2618', 110], ['beard-light', '#7a5232', 70]].map(([id, colour, count], s) =>
     painted(built, 'e1', ['head'], { id, primitive: 'head', style: paintStyle(colour, { alpha: 0.9, width: 3.4, softness: 0.4, seed: 11 + s }),
-      gestures: hairs(count, jaw, 16 + 6 * s, 1.6), radius: 1.7, opacity: 0.9 }));
+      gestures: seen(hairs(count, jaw, 16 + 6 * s, 1.6)), radius: 1.7 * K, opacity: 0.9 }));
   // The moustache: two bushy bunches from under the nose, swept out and down over the corners
   // of the mouth (kept above the mouth's middle line).
   const moustache = [-1, 1].flatMap((side) => Array.from({ length: 26 }, (_, i) => {
@@ -140,7 +144,7 @@ function sitOn(form, [x, y], out = 0) {
     });
   }));
   const tache = painted(built, 'e1', ['head'], { id: 'moustache', primitive: 'mouth', style: paintStyle('#3a2618', { alpha: 0.9, width: 3, softness: 0.4, seed: 17 }),
-    gestures: moustache, radius: 1.5, opacity: 0.9 });
+    gestures: seen(moustache), radius: 1.5 * K, opacity: 0.9 });
   writeApprox('approx-head', built, [...beard, tache], 72, (inst) => {
     // Front, a turn to our right (held), across to the left (held), and home.
     keys(core, inst, 'yaw', [[0, 0, 'hold'], [6, 0], [20, 30, 'hold'], [30, 30], [46, -30, 'hold'], [56, -30], [71, 0]]);
