@@ -4,7 +4,7 @@
 // from the document at once; refusals change nothing; New and Open leave the mode.
 #include <gtest/gtest.h>
 
-#include <limits>
+#include <algorithm>
 
 #include "core/render/view_transform.hpp"
 #include "native_tests/studio/studio_script.hpp"
@@ -98,8 +98,8 @@ TEST(StudioExtremeTiles, a_stroke_started_between_tiles_is_refused_and_changes_n
   const ExtremeTiles& tiles = s.extremeTiles();
   const Vec2 gap = sceneToScreen({0.5 * (tiles.tiles[0].frame.max.x + tiles.tiles[1].frame.min.x), tiles.tiles[0].frame.centre().y}, s.view());
   EXPECT_FALSE(test::drawLine(s, gap, gap + Vec2{0, 80}).ok());
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_FALSE(test::drawLine(s, {nan, 100}, {nan, 200}).ok());
+  // Outside every tile, in the canvas's corner.
+  EXPECT_FALSE(test::drawLine(s, {2, 2}, {8, 8}).ok());
   EXPECT_EQ(s.saveProject(), before);
 }
 
