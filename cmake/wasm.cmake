@@ -98,6 +98,15 @@ ink_compile_cold(
 # A phenomenon's rule set: once per open or edit of its settings (chapter 9); its particles,
 # path, sort and drawing run per frame and stay compiled for speed.
 ink_compile_cold(${CMAKE_SOURCE_DIR}/core/gas/gas_checks.cpp ${CMAKE_SOURCE_DIR}/core/gas/gas_spec.cpp)
+# Approximate 3D objects (chapter 5): building an object from its outline (the outline traced,
+# the ellipse fit, the triangulation, the inflation's sparse solve, the ray tree), the rule set,
+# and laying a paint stroke's particles onto the surfaces: once per stroke or edit of an object,
+# never per frame. Silhouettes, rays, poses and the paint's per-frame blend stay compiled for
+# speed (a gizmo drag recomputes silhouettes every frame).
+foreach(f approx_checks approx_mesh approx_spec delaunay ellipse_fit ellipsoid_mesh inflation outline
+          triangle_tree paint_particles surface_sheets)
+  ink_compile_cold(${CMAKE_SOURCE_DIR}/core/approx/${f}.cpp)
+endforeach()
 ink_compile_cold(
   ${CMAKE_SOURCE_DIR}/core/face/emotion_checks.cpp ${CMAKE_SOURCE_DIR}/core/face/emotion_groups.cpp
   ${CMAKE_SOURCE_DIR}/core/face/expression_sources.cpp ${CMAKE_SOURCE_DIR}/core/face/expression_fingerprint.cpp
