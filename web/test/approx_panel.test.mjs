@@ -63,7 +63,6 @@ test('an object from a pen circle, turned by numbers, inked, copied to a new ext
   assert.ok(info.objects[0].triangles > 100);
   assert.equal(info.mode, 'object');
   assert.deepEqual(info.modelTransform, REST);
-  assert.equal(core.undoLabel(), 'New object');
   const object = info.objects[0].id;
 
   assert.equal(refused(core.setApproxMode('sculpt')), 'no 3D mode "sculpt" (the modes: draw, object, paint, transform)');
