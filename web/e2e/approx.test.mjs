@@ -54,7 +54,7 @@ test('New object: a pen circle becomes an object shown by its silhouette, not a 
   const i = await info();
   assert.equal(i.objects.length, 1, 'one object');
   assert.equal(i.objects[0].name, 'Object 1');
-  assert.equal((await studio.call((ib, id) => ib.modelInfo(id).extremes[0].curves, modelId)).length, 0, 'no curve drawn');
+  assert.equal(await studio.call((ib, id) => ib.modelInfo(id).extremes[0].curves, modelId), 0, 'no curve drawn');
   firstExtreme = i.extreme;
   const img = await studio.pixels();
   assert.ok(countWhere(img, around(110), blue) > 150, 'the silhouette guide shows');
