@@ -99,7 +99,7 @@ for (const name of APPROX_EXAMPLES) {
       for (const s of painted) {
         const primitive = approx.paint.find((p) => p.id === s.id).primitive;
         if (primitive) assert.ok(order.indexOf(s.id) > order.indexOf(primitive), `frame ${f}: ${s.id} after ${primitive}`);
-        assert.ok(s.dabs.every((d) => Number.isFinite(d.x) && Number.isFinite(d.y) && d.radius > 0 && d.opacity > 0 && d.opacity <= 1), `${s.id}: dabs sound`);
+        assert.ok(s.dabs.every((d) => Number.isFinite(d.x) && Number.isFinite(d.y) && d.radius > 0 && d.opacity >= 0 && d.opacity <= 1), `${s.id}: dabs sound`);
       }
       seen.push(painted.map((s) => s.dabs));
     }
@@ -160,7 +160,8 @@ test('approx-moon: many small dabs of many colours on the sphere, turning with i
     const drawn = drawnAt(f), moon = drawn.find((s) => s.id === 'moon');
     const [x0, y0, x1, y1] = moon.box, cx = (x0 + x1) / 2, cy = (y0 + y1) / 2, r = (x1 - x0) / 2;
     const dots = drawn.filter((s) => s.id.startsWith('dots-'));
-    const dabs = dots.flatMap((s) => s.dabs);
+    // A swept Paint stroke keeps a faded-out dab next to each shown one: count the shown.
+    const dabs = dots.flatMap((s) => s.dabs).filter((d) => d.opacity > 0.05);
     assert.ok(dabs.length > 1000, `frame ${f}: ${dabs.length} dabs (the far side left out)`);
     assert.ok(dabs.length < 0.7 * total, `frame ${f}: the far side is not drawn (${dabs.length} of ${total})`);
     assert.ok(dabs.every((d) => d.radius < 12), 'small dabs');
