@@ -182,7 +182,7 @@ async function start() {
   Object.assign(window.inkbetween, { generateExpressions: (method, modelId) => { const r = facesGenerate.generate(method, modelId); studio.renderNow(); return r; } });
   Object.assign(window.inkbetween, emotionGroupAutomation(studio, emotionGroups));
   Object.assign(window.inkbetween, {
-    setExtremeTiles: (on) => { const r = extremeTiles.set(Boolean(on)); studio.renderNow(); return r; },
+    setExtremeTiles: (on) => { const r = extremeTiles.set(Boolean(on)); studio.renderNow(); return r.ok; },
     extremeTilesOn: () => core.extremeTilesOn(),
     extremeTileInfo: () => core.extremeTileInfo(),
   });
