@@ -9,7 +9,7 @@ const r1 = (v) => Math.round(v * 10) / 10, r2 = (v) => Math.round(v * 100) / 100
 const rgb = (hex) => [1, 3, 5].map((i) => Math.round((parseInt(hex.slice(i, i + 2), 16) / 255) * 10000) / 10000);
 
 /// A brush style of the file (as a model curve's): a round paint tip in `colour` at `alpha`.
-export function paintStyle(colour, { alpha = 1, width = 6, softness = 0.35, kind = 'paint', seed = 1 } = {}) {
+export function paintStyle(colour, { alpha = 1, width = 6, softness = 0.35, kind = 'air', seed = 1 } = {}) {
   return {
     color: [...rgb(colour), alpha], fill: null,
     pressure: { enabled: false, minWidth: width, maxWidth: width, gamma: 1, drivesOpacity: false, minOpacity: 0.2 },
