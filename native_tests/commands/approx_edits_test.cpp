@@ -9,6 +9,7 @@
 #include "core/commands/approx_edits.hpp"
 #include "core/commands/extreme_ops.hpp"
 #include "core/doc/history.hpp"
+#include "native_tests/commands/undo_check.hpp"
 
 namespace ink {
 
@@ -47,17 +48,6 @@ Document headDocument() {
   return doc;
 }
 
-void commitEdit(Document& doc, History& h, const EditPlan& plan) {
-  ASSERT_TRUE(plan.ok()) << plan.error();
-  const Document before = doc;
-  h.commit(doc, plan.value().edit);
-  const Document after = doc;
-  ASSERT_TRUE(h.undo(doc));
-  EXPECT_EQ(doc, before);
-  ASSERT_TRUE(h.redo(doc));
-  EXPECT_EQ(doc, after);
-}
-
 const DocumentModel& head(const Document& doc) { return doc.models[0]; }
 
 /// A paint stroke of round Paint dabs along a line (model px).
@@ -72,7 +62,7 @@ std::string withObject(Document& doc, History& h, Stroke outline = circle(100, 1
   EditPlan p = planNewApproxObject(doc, "m1", "e1", std::move(outline));
   EXPECT_TRUE(p.ok()) << p.error();
   if (!p) return {};
-  commitEdit(doc, h, p);
+  test::commitAndCheckUndo(doc, h, p);
   return p.value().id;
 }
 
@@ -117,13 +107,13 @@ TEST(ApproxEdits, a_transform_in_an_extreme_makes_its_pose_from_the_nearest_pose
   const std::string id = withObject(doc, h);
   Transform3 turn;
   turn.rotate = {30, 0, 0};
-  commitEdit(doc, h, planSetApproxTransform(doc, "m1", "e1", "", turn));
+  test::commitAndCheckUndo(doc, h, planSetApproxTransform(doc, "m1", "e1", "", turn));
   ASSERT_EQ(head(doc).approx.poses.size(), 1u);
   EXPECT_EQ(head(doc).approx.poses[0].model, turn);
   // e2 has no pose: moving its object starts from e1's (the nearest posed one).
   Transform3 moved;
   moved.translate = {10, 0, 0};
-  commitEdit(doc, h, planSetApproxTransform(doc, "m1", "e2", id, moved));
+  test::commitAndCheckUndo(doc, h, planSetApproxTransform(doc, "m1", "e2", id, moved));
   const ApproxPose* p2 = head(doc).approx.poseOf("e2");
   ASSERT_TRUE(p2);
   EXPECT_EQ(p2->model, turn);
@@ -146,7 +136,7 @@ TEST(ApproxEdits, shape_depth_and_name_are_checked_and_one_step_each) {
   ObjectMeshes meshes = buildObjectMeshes(head(doc).approx);
   ApproxObjectChange c;
   c.depth = 0.5;
-  commitEdit(doc, h, planSetApproxObject(doc, "m1", id, c, meshes.meshes));
+  test::commitAndCheckUndo(doc, h, planSetApproxObject(doc, "m1", id, c, meshes.meshes));
   EXPECT_EQ(head(doc).approx.objects[0].depth, 0.5);
   c = {};
   c.depth = 9;
@@ -155,7 +145,7 @@ TEST(ApproxEdits, shape_depth_and_name_are_checked_and_one_step_each) {
   c.shape = ApproxShape::Inflated;
   c.name = "head";
   meshes = buildObjectMeshes(head(doc).approx);
-  commitEdit(doc, h, planSetApproxObject(doc, "m1", id, c, meshes.meshes));
+  test::commitAndCheckUndo(doc, h, planSetApproxObject(doc, "m1", id, c, meshes.meshes));
   EXPECT_EQ(head(doc).approx.objects[0].shape, ApproxShape::Inflated);
   EXPECT_EQ(head(doc).approx.objects[0].name, "head");
   c = {};
@@ -172,7 +162,7 @@ TEST(ApproxEdits, paint_lands_on_the_object_and_is_refused_without_one) {
   withObject(doc, h);
   ObjectMeshes meshes = buildObjectMeshes(head(doc).approx);
   EditPlan p = planPaintOnObjects(doc, "m1", "e1", paintLine(80, 100, 120, 100, 6), "s1", meshes.meshes);
-  commitEdit(doc, h, p);
+  test::commitAndCheckUndo(doc, h, p);
   const ApproxSpec& a = head(doc).approx;
   ASSERT_EQ(a.paint.size(), 1u);
   EXPECT_EQ(a.paint[0].id, p.value().id);
@@ -193,7 +183,7 @@ TEST(ApproxEdits, paint_lands_on_the_object_and_is_refused_without_one) {
   ASSERT_TRUE(asPaint.ok()) << asPaint.error();
   EXPECT_FALSE(planPaintOnObjects(doc, "m1", "e1", solid, "s9", meshes.meshes).ok());
   // Deleting the paint stroke is one step.
-  commitEdit(doc, h, planDeletePaintStroke(doc, "m1", a.paint[0].id));
+  test::commitAndCheckUndo(doc, h, planDeletePaintStroke(doc, "m1", a.paint[0].id));
   EXPECT_TRUE(head(doc).approx.paint.empty());
   EXPECT_FALSE(planDeletePaintStroke(doc, "m1", "s999").ok());
 }
@@ -203,7 +193,7 @@ TEST(ApproxEdits, copied_silhouettes_are_the_same_curves_in_every_extreme) {
   History h;
   withObject(doc, h);
   ObjectMeshes meshes = buildObjectMeshes(head(doc).approx);
-  commitEdit(doc, h, planCopySilhouettes(doc, "m1", "e1", meshes.meshes));
+  test::commitAndCheckUndo(doc, h, planCopySilhouettes(doc, "m1", "e1", meshes.meshes));
   const DocumentModel& m = head(doc);
   ASSERT_EQ(m.approx.silhouettes.size(), 1u);
   const std::string curve = m.approx.silhouettes[0].curveId;
@@ -224,8 +214,8 @@ TEST(ApproxEdits, copied_silhouettes_are_the_same_curves_in_every_extreme) {
   // Turned in e2 and copied again there: the same curve id, now visible there.
   Transform3 scaled;
   scaled.scale = {1.5, 1, 1};
-  commitEdit(doc, h, planSetApproxTransform(doc, "m1", "e2", "", scaled));
-  commitEdit(doc, h, planCopySilhouettes(doc, "m1", "e2", meshes.meshes));
+  test::commitAndCheckUndo(doc, h, planSetApproxTransform(doc, "m1", "e2", "", scaled));
+  test::commitAndCheckUndo(doc, h, planCopySilhouettes(doc, "m1", "e2", meshes.meshes));
   const DocumentModel& after = head(doc);
   EXPECT_EQ(after.approx.silhouettes.size(), 1u);
   EXPECT_EQ(after.approx.silhouettes[0].curveId, curve);
@@ -242,9 +232,9 @@ TEST(ApproxEdits, a_new_extreme_from_the_pose_copies_curves_and_pose) {
   withObject(doc, h);
   Transform3 turn;
   turn.rotate = {20, 0, 0};
-  commitEdit(doc, h, planSetApproxTransform(doc, "m1", "e1", "", turn));
+  test::commitAndCheckUndo(doc, h, planSetApproxTransform(doc, "m1", "e1", "", turn));
   EditPlan p = planNewExtremeFromPose(doc, "m1", "e1", {45, 0});
-  commitEdit(doc, h, p);
+  test::commitAndCheckUndo(doc, h, p);
   const DocumentModel& m = head(doc);
   ASSERT_EQ(m.extremes.size(), 3u);
   EXPECT_EQ(m.extremes[2].id, p.value().id);
@@ -260,12 +250,12 @@ TEST(ApproxEdits, deleting_an_object_takes_its_transforms_particles_and_records)
   const std::string first = withObject(doc, h);
   const std::string second = withObject(doc, h, circle(300, 100, 30));
   ObjectMeshes meshes = buildObjectMeshes(head(doc).approx);
-  commitEdit(doc, h, planSetApproxTransform(doc, "m1", "e1", second, Transform3{{5, 0, 0}, {0, 0, 0}, {1, 1, 1}}));
-  commitEdit(doc, h, planPaintOnObjects(doc, "m1", "e1", paintLine(290, 100, 310, 100, 4), "", meshes.meshes));
-  commitEdit(doc, h, planPaintOnObjects(doc, "m1", "e1", paintLine(90, 100, 110, 100, 4), "", meshes.meshes));
-  commitEdit(doc, h, planCopySilhouettes(doc, "m1", "e1", meshes.meshes));
+  test::commitAndCheckUndo(doc, h, planSetApproxTransform(doc, "m1", "e1", second, Transform3{{5, 0, 0}, {0, 0, 0}, {1, 1, 1}}));
+  test::commitAndCheckUndo(doc, h, planPaintOnObjects(doc, "m1", "e1", paintLine(290, 100, 310, 100, 4), "", meshes.meshes));
+  test::commitAndCheckUndo(doc, h, planPaintOnObjects(doc, "m1", "e1", paintLine(90, 100, 110, 100, 4), "", meshes.meshes));
+  test::commitAndCheckUndo(doc, h, planCopySilhouettes(doc, "m1", "e1", meshes.meshes));
   ASSERT_EQ(head(doc).approx.paint.size(), 2u);
-  commitEdit(doc, h, planDeleteApproxObject(doc, "m1", first));
+  test::commitAndCheckUndo(doc, h, planDeleteApproxObject(doc, "m1", first));
   const ApproxSpec& a = head(doc).approx;
   ASSERT_EQ(a.objects.size(), 1u);
   EXPECT_EQ(a.objects[0].id, second);
@@ -277,7 +267,7 @@ TEST(ApproxEdits, deleting_an_object_takes_its_transforms_particles_and_records)
   for (const SilhouetteCurve& c : a.silhouettes) EXPECT_EQ(c.objectId, second);
   // The last object takes the whole spec; its silhouette curves stay as curves.
   const std::size_t curves = head(doc).extremes[0].curves.size();
-  commitEdit(doc, h, planDeleteApproxObject(doc, "m1", second));
+  test::commitAndCheckUndo(doc, h, planDeleteApproxObject(doc, "m1", second));
   EXPECT_TRUE(head(doc).approx == ApproxSpec{});
   EXPECT_EQ(head(doc).extremes[0].curves.size(), curves);
 }
@@ -287,8 +277,8 @@ TEST(ApproxEdits, what_a_deleted_curve_or_extreme_named_is_cleaned_in_the_same_s
   History h;
   withObject(doc, h);
   ObjectMeshes meshes = buildObjectMeshes(head(doc).approx);
-  commitEdit(doc, h, planSetApproxTransform(doc, "m1", "e2", "", Transform3{{0, 0, 0}, {30, 0, 0}, {1, 1, 1}}));
-  commitEdit(doc, h, planPaintOnObjects(doc, "m1", "e1", paintLine(90, 100, 110, 100, 4), "s1", meshes.meshes));
+  test::commitAndCheckUndo(doc, h, planSetApproxTransform(doc, "m1", "e2", "", Transform3{{0, 0, 0}, {30, 0, 0}, {1, 1, 1}}));
+  test::commitAndCheckUndo(doc, h, planPaintOnObjects(doc, "m1", "e1", paintLine(90, 100, 110, 100, 4), "s1", meshes.meshes));
   // The extreme goes: its pose with it.
   StepsPlan gone = planDeleteExtreme(head(doc), "e2");
   ASSERT_TRUE(gone.ok());

@@ -10,6 +10,7 @@
 #include "core/commands/part_ops.hpp"
 #include "core/commands/tree_edits.hpp"
 #include "core/doc/history.hpp"
+#include "native_tests/commands/undo_check.hpp"
 
 namespace ink {
 
@@ -36,24 +37,13 @@ Document gasComponentDocument() {
   return doc;
 }
 
-void commitGasEdit(Document& doc, History& h, const EditPlan& plan) {
-  ASSERT_TRUE(plan.ok()) << plan.error();
-  const Document before = doc;
-  h.commit(doc, plan.value().edit);
-  const Document after = doc;
-  ASSERT_TRUE(h.undo(doc));
-  EXPECT_EQ(doc, before);
-  ASSERT_TRUE(h.redo(doc));
-  EXPECT_EQ(doc, after);
-}
-
 const DocumentModel& gasModelOf(const Document& doc, const std::string& id) { return doc.models[*modelIndex(doc.models, id)]; }
 
 std::string committedPhenomenon(Document& doc, History& h) {
   EditPlan p = planNewPhenomenon(doc);
   EXPECT_TRUE(p.ok()) << p.error();
   if (!p) return {};
-  commitGasEdit(doc, h, p);
+  test::commitAndCheckUndo(doc, h, p);
   return p.value().id;
 }
 
@@ -109,7 +99,7 @@ TEST(GasEdits, the_spec_is_set_in_one_step_and_refused_with_the_fields_path) {
   Document doc = gasComponentDocument();
   History h;
   const std::string id = committedPhenomenon(doc, h);
-  commitGasEdit(doc, h, withGasSpec(doc, id, [](GasSpec& g) {
+  test::commitAndCheckUndo(doc, h, withGasSpec(doc, id, [](GasSpec& g) {
     g.rate = 40;
     g.components = {"m1"};
     g.afterPhysics = {"m2"};
@@ -156,7 +146,7 @@ TEST(GasEdits, a_component_cannot_be_a_tree_or_another_phenomenon) {
             "components[0]: model " + b + " is a phenomenon; a component is an ordinary drawn model");
   EditPlan tree = planAddTree(doc, "bush");
   ASSERT_TRUE(tree.ok()) << tree.error();
-  commitGasEdit(doc, h, tree);
+  test::commitAndCheckUndo(doc, h, tree);
   EXPECT_EQ(withGasSpec(doc, a, [&](GasSpec& g) { g.afterPhysics = {tree.value().id}; }).error(),
             "afterPhysics[0]: model " + tree.value().id + " is a tree; a component is an ordinary drawn model");
   EXPECT_FALSE(planSetTreeRole(doc, a, TreeRole::Branch).ok()) << "a phenomenon is no repository element";
@@ -167,10 +157,10 @@ TEST(GasEdits, deleting_a_listed_model_cleans_every_list_in_the_same_step) {
   History h;
   const std::string a = committedPhenomenon(doc, h);
   const std::string b = committedPhenomenon(doc, h);
-  commitGasEdit(doc, h, withGasSpec(doc, a, [](GasSpec& g) { g.components = {"m1", "m2"}, g.speedlines = {"m1"}; }));
-  commitGasEdit(doc, h, withGasSpec(doc, b, [](GasSpec& g) { g.afterPhysics = {"m1"}; }));
+  test::commitAndCheckUndo(doc, h, withGasSpec(doc, a, [](GasSpec& g) { g.components = {"m1", "m2"}, g.speedlines = {"m1"}; }));
+  test::commitAndCheckUndo(doc, h, withGasSpec(doc, b, [](GasSpec& g) { g.afterPhysics = {"m1"}; }));
   EditPlan del = planDeleteModel(doc, "m1");
-  commitGasEdit(doc, h, del);
+  test::commitAndCheckUndo(doc, h, del);
   EXPECT_EQ(gasModelOf(doc, a).gas.components, std::vector<std::string>{"m2"});
   EXPECT_TRUE(gasModelOf(doc, a).gas.speedlines.empty());
   EXPECT_TRUE(gasModelOf(doc, b).gas.afterPhysics.empty());
@@ -192,7 +182,7 @@ TEST(GasEdits, the_path_parts_cannot_be_deleted_and_clearing_one_takes_its_curve
   StepsPlan del = planDeletePart(gasModelOf(doc, id), boundaryA);
   ASSERT_FALSE(del.ok());
   EXPECT_EQ(del.error(), "the part Boundary A holds the phenomenon's path: clear its curves to draw it again");
-  commitGasEdit(doc, h, planClearGasPart(doc, id, boundaryA));
+  test::commitAndCheckUndo(doc, h, planClearGasPart(doc, id, boundaryA));
   const DocumentModel& after = gasModelOf(doc, id);
   EXPECT_TRUE(after.parts[0].curveIds.empty());
   for (const Extreme& e : after.extremes) {

@@ -9,6 +9,7 @@
 #include "core/commands/model_edits.hpp"
 #include "core/commands/tree_edits.hpp"
 #include "core/doc/history.hpp"
+#include "native_tests/commands/undo_check.hpp"
 #include "core/doc/tree_in_project.hpp"
 #include "core/tree/tree_presets.hpp"
 
@@ -37,25 +38,13 @@ Document repositoryDocument() {
   return doc;
 }
 
-/// Commits `plan` on `doc`, checks undo gives back the document before and redo the one after.
-void commitAndCheckUndo(Document& doc, History& h, const EditPlan& plan) {
-  ASSERT_TRUE(plan.ok()) << plan.error();
-  const Document before = doc;
-  h.commit(doc, plan.value().edit);
-  const Document after = doc;
-  ASSERT_TRUE(h.undo(doc));
-  EXPECT_EQ(doc, before);
-  ASSERT_TRUE(h.redo(doc));
-  EXPECT_EQ(doc, after);
-}
-
 const DocumentModel& modelNamed(const Document& doc, const std::string& id) { return doc.models[*modelIndex(doc.models, id)]; }
 
 std::string addedTree(Document& doc, History& h, const char* preset = "oak") {
   EditPlan p = planAddTree(doc, preset);
   EXPECT_TRUE(p.ok()) << p.error();
   if (!p) return {};
-  commitAndCheckUndo(doc, h, p);
+  test::commitAndCheckUndo(doc, h, p);
   return p.value().id;
 }
 
@@ -113,7 +102,7 @@ TEST(TreeEdits, new_rules_grow_again_in_one_step) {
   History h;
   const std::string id = addedTree(doc, h);
   RulesPlan ok = planSetTreeRules(doc, id, "open len = 50\naxiom: F(len) [ +F ] F");
-  commitAndCheckUndo(doc, h, ok.plan);
+  test::commitAndCheckUndo(doc, h, ok.plan);
   EXPECT_EQ(modelNamed(doc, id).tree.rules, "open len = 50\naxiom: F(len) [ +F ] F");
 }
 
@@ -151,7 +140,7 @@ TEST(TreeEdits, settings_are_each_checked_and_a_refusal_changes_nothing) {
   c = {};
   c.seed = "18446744073709551615", c.depth = 6, c.foliageOrder = 1, c.trunkWidth = 30, c.tipWidth = 1.5;
   c.widthExponent = 1.5, c.foliageScale = 0.5, c.detail = 0, c.windStrength = 20, c.windDirection = -30, c.windGusts = 2;
-  commitAndCheckUndo(doc, h, planSetTreeSettings(doc, id, c));
+  test::commitAndCheckUndo(doc, h, planSetTreeSettings(doc, id, c));
   const TreeSpec& t = modelNamed(doc, id).tree;
   EXPECT_EQ(t.seed, 18'446'744'073'709'551'615ull);
   EXPECT_EQ(t.depth, 6);
@@ -167,10 +156,10 @@ TEST(TreeEdits, a_new_seed_is_another_one_step_and_regrows_the_assignment) {
   Document doc = repositoryDocument();
   History h;
   const std::string id = addedTree(doc, h);
-  commitAndCheckUndo(doc, h, planSetTreeRole(doc, "m1", TreeRole::Branch));
+  test::commitAndCheckUndo(doc, h, planSetTreeRole(doc, "m1", TreeRole::Branch));
   const TreeSpec before = modelNamed(doc, id).tree;
   EditPlan p = planNewTreeSeed(doc, id);
-  commitAndCheckUndo(doc, h, p);
+  test::commitAndCheckUndo(doc, h, p);
   const TreeSpec& after = modelNamed(doc, id).tree;
   EXPECT_NE(after.seed, before.seed);
   EXPECT_EQ(p.value().id, seedText(after.seed));
@@ -183,7 +172,7 @@ TEST(TreeEdits, roles_make_the_repository_and_keep_every_assignment_current) {
   History h;
   const std::string id = addedTree(doc, h);
   EXPECT_TRUE(modelNamed(doc, id).tree.assignment.branchElement.empty()) << "no branch drawing yet: sticks";
-  commitAndCheckUndo(doc, h, planSetTreeRole(doc, "m1", TreeRole::Branch));
+  test::commitAndCheckUndo(doc, h, planSetTreeRole(doc, "m1", TreeRole::Branch));
   const TreeSpec withBranch = modelNamed(doc, id).tree;
   Result<TreeSkeleton> grown = growTree(withBranch);
   ASSERT_TRUE(grown.ok());
@@ -193,7 +182,7 @@ TEST(TreeEdits, roles_make_the_repository_and_keep_every_assignment_current) {
   for (std::int32_t f : withBranch.assignment.foliageElement) EXPECT_EQ(f, kNoFoliage);
 
   // Foliage added: the branch elements stay as they were (two streams of the seed).
-  commitAndCheckUndo(doc, h, planSetTreeRole(doc, "m2", TreeRole::Foliage));
+  test::commitAndCheckUndo(doc, h, planSetTreeRole(doc, "m2", TreeRole::Foliage));
   const TreeSpec withFoliage = modelNamed(doc, id).tree;
   EXPECT_EQ(withFoliage.assignment.branchElement, withBranch.assignment.branchElement);
   EXPECT_EQ(withFoliage.assignedFoliage, 1u);
@@ -202,7 +191,7 @@ TEST(TreeEdits, roles_make_the_repository_and_keep_every_assignment_current) {
   EXPECT_TRUE(assignmentFits(withFoliage, grown.value().branches.size(), repositorySizes(doc.models)));
 
   // A repository element deleted: the same edit makes the assignment again.
-  commitAndCheckUndo(doc, h, planDeleteModel(doc, "m2"));
+  test::commitAndCheckUndo(doc, h, planDeleteModel(doc, "m2"));
   EXPECT_EQ(modelNamed(doc, id).tree.assignedFoliage, 0u);
   EXPECT_EQ(modelNamed(doc, id).tree.assignment, withBranch.assignment);
 
@@ -216,7 +205,7 @@ TEST(TreeEdits, deleting_a_tree_deletes_its_instances_and_their_keys) {
   History h;
   const std::string id = addedTree(doc, h);
   doc.timeline.tracks.push_back({{doc.scene.instances[0].id, "tree:detail"}, {Key{}}});
-  commitAndCheckUndo(doc, h, planDeleteModel(doc, id));
+  test::commitAndCheckUndo(doc, h, planDeleteModel(doc, id));
   EXPECT_TRUE(doc.scene.instances.empty());
   EXPECT_TRUE(doc.timeline.tracks.empty());
 }
