@@ -1,19 +1,14 @@
 #include "core/approx/approx_checks.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <set>
 #include <unordered_set>
+
+#include "core/base/number_text.hpp"
 
 namespace ink {
 
 namespace {
-
-std::string number(double v) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.10g", v);
-  return text;
-}
 
 using Path = std::vector<ApproxPathStep>;
 
@@ -161,7 +156,7 @@ std::string ApproxProblem::path() const {
 std::string outsideApproxRule(double v, const ApproxRule& r) {
   if (!std::isfinite(v)) return std::string(r.what) + " must be a finite number";
   if (v < r.lo || v > r.hi)
-    return std::string(r.what) + " must be from " + number(r.lo) + " to " + number(r.hi) + ", not " + number(v);
+    return std::string(r.what) + " must be from " + numberText(r.lo) + " to " + numberText(r.hi) + ", not " + numberText(v);
   return {};
 }
 

@@ -1,19 +1,10 @@
 #include "core/gas/gas_checks.hpp"
 
 #include <cmath>
-#include <cstdio>
+
+#include "core/base/number_text.hpp"
 
 namespace ink {
-
-namespace {
-
-std::string number(double v) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.10g", v);
-  return text;
-}
-
-}  // namespace
 
 std::string GasProblem::path() const {
   std::string out = group.empty() ? std::string(field) : std::string(group) + "." + std::string(field);
@@ -46,8 +37,8 @@ std::vector<GasNumber> gasNumbers(const GasSpec& s) {
 std::string outsideGasRule(double v, const GasRule& r) {
   if (!std::isfinite(v)) return std::string(r.what) + " must be a finite number";
   if (v < r.lo || v > r.hi)
-    return std::string(r.what) + " must be from " + number(r.lo) + " to " + number(r.hi) + ", not " + number(v);
-  if (r.decimals == 0 && v != std::floor(v)) return std::string(r.what) + " is a whole number, not " + number(v);
+    return std::string(r.what) + " must be from " + numberText(r.lo) + " to " + numberText(r.hi) + ", not " + numberText(v);
+  if (r.decimals == 0 && v != std::floor(v)) return std::string(r.what) + " is a whole number, not " + numberText(v);
   return {};
 }
 
@@ -55,8 +46,8 @@ std::optional<GasProblem> checkGasNumbers(const GasSpec& spec) {
   for (const GasNumber& n : gasNumbers(spec))
     if (std::string why = outsideGasRule(n.value, *n.rule); !why.empty()) return GasProblem{n.rule->physics ? "physics" : "", n.rule->field, std::nullopt, why};
   if (spec.stopSeconds >= 0 && spec.stopSeconds < spec.startSeconds)
-    return GasProblem{"", "stopSeconds", std::nullopt, "the stop (" + number(spec.stopSeconds) + " s) is before the start (" +
-                                         number(spec.startSeconds) + " s); -1 never stops"};
+    return GasProblem{"", "stopSeconds", std::nullopt, "the stop (" + numberText(spec.stopSeconds) + " s) is before the start (" +
+                                         numberText(spec.startSeconds) + " s); -1 never stops"};
   return std::nullopt;
 }
 
