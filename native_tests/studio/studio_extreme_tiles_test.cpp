@@ -50,8 +50,10 @@ TEST(StudioExtremeTiles, every_extreme_of_the_model_is_shown_in_its_own_tile) {
   EXPECT_EQ(ids[0], "tile@" + t.front);
   EXPECT_EQ(ids[curves + 1], "tile@" + t.side);
   EXPECT_EQ(ids[1], extremeOf(s, t.model, t.front)->curves[0].id + "@" + t.front);
-  // The tiles lie on the canvas side by side (800 x 600: one row).
-  EXPECT_EQ(tiles.columns, 2);
+  // The tiles lie on the canvas. The two extremes' curves together are 240 x 160 px: on an 800 x
+  // 600 canvas they show larger one above the other (tiles 800 x 300) than side by side.
+  EXPECT_EQ(tiles.columns, 1);
+  EXPECT_EQ(tiles.rows, 2);
   const Vec2 a = sceneToScreen(tiles.tiles[0].frame.min, s.view()), b = sceneToScreen(tiles.tiles[1].frame.max, s.view());
   EXPECT_GE(a.x, 0);
   EXPECT_GE(a.y, 0);
@@ -96,8 +98,14 @@ TEST(StudioExtremeTiles, a_stroke_started_between_tiles_is_refused_and_changes_n
   ASSERT_TRUE(s.setExtremeTiles(true).ok());
   const std::string before = s.saveProject();
   const ExtremeTiles& tiles = s.extremeTiles();
-  const Vec2 gap = sceneToScreen({0.5 * (tiles.tiles[0].frame.max.x + tiles.tiles[1].frame.min.x), tiles.tiles[0].frame.centre().y}, s.view());
-  EXPECT_FALSE(test::drawLine(s, gap, gap + Vec2{0, 80}).ok());
+  // Between the two tiles, whichever way the layout put them, a stroke along the gap.
+  const Box& first = tiles.tiles[0].frame;
+  const Box& second = tiles.tiles[1].frame;
+  const bool sideBySide = tiles.columns == 2;
+  const Vec2 gap = sceneToScreen(sideBySide ? Vec2{0.5 * (first.max.x + second.min.x), first.centre().y}
+                                            : Vec2{first.centre().x, 0.5 * (first.max.y + second.min.y)},
+                                 s.view());
+  EXPECT_FALSE(test::drawLine(s, gap, gap + (sideBySide ? Vec2{0, 80} : Vec2{80, 0})).ok());
   // Outside every tile, in the canvas's corner.
   EXPECT_FALSE(test::drawLine(s, {2, 2}, {8, 8}).ok());
   EXPECT_EQ(s.saveProject(), before);
@@ -126,7 +134,9 @@ TEST(StudioExtremeTiles, the_tiles_follow_the_canvas) {
   Studio s;
   test::makeTwoExtremes(s);
   ASSERT_TRUE(s.setExtremeTiles(true).ok());
-  ASSERT_EQ(s.extremeTiles().columns, 2);
+  ASSERT_TRUE(s.resize(1800, 300, 1).ok());
+  EXPECT_EQ(s.extremeTiles().columns, 2) << "a wide, low canvas puts them side by side";
+  EXPECT_EQ(s.extremeTiles().rows, 1);
   ASSERT_TRUE(s.resize(400, 900, 1).ok());
   EXPECT_EQ(s.extremeTiles().columns, 1) << "a tall canvas stacks them";
   EXPECT_EQ(s.extremeTiles().rows, 2);
