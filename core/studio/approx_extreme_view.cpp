@@ -5,6 +5,7 @@
 
 #include "core/approx/posed_objects.hpp"
 #include "core/approx/silhouette.hpp"
+#include "core/model/inbetween.hpp"
 #include "core/stroke/closing.hpp"
 
 namespace ink {
@@ -86,6 +87,27 @@ void ApproxExtremeView::update(const DocumentModel& m, const std::string& extrem
   const std::vector<SilhouetteRun> runs = silhouettes(posedObjects(m.approx, ms, extremeId));
   for (std::size_t k = 0; k < runs.size(); ++k)
     if (runs[k].points.size() >= 2) guides_.push_back(guideOf(runs[k], k));
+}
+
+void ApproxExtremeView::updateInbetween(const DocumentModel& m, const std::vector<double>& coords,
+                                        std::uint64_t revision) {
+  if (shown_ && model_ == m.id && extreme_.empty() && coords_ == coords && documentRevision_ == revision) return;
+  const bool rebuild = !shown_ || model_ != m.id || documentRevision_ != revision;
+  const std::vector<ApproxMesh>& ms = meshes(m.approx);
+  shown_ = true;
+  model_ = m.id;
+  extreme_.clear();
+  coords_ = coords;
+  documentRevision_ = revision;
+  ++revision_;
+  paint_.clear();
+  guides_.clear();
+  if (m.approx.empty()) return;
+  if (rebuild) views_.build(m, m.approx, ms);
+  const Blend blend = surroundingExtremes(m, coords);
+  if (blend.weights.empty()) return;
+  paint_.resize(views_.strokeCount());
+  for (std::size_t i = 0; i < paint_.size(); ++i) views_.evaluate(i, blend, DrawingTransform{}, paint_[i]);
 }
 
 void ApproxExtremeView::compose(std::span<const Stroke> curves, std::vector<Stroke>& out) const {

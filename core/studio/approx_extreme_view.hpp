@@ -28,6 +28,10 @@ class ApproxExtremeView {
   const std::vector<ApproxMesh>& meshes(const ApproxSpec& spec);
   /// Brought up to date for extreme `extremeId` of `m` at document revision `revision`.
   void update(const DocumentModel& m, const std::string& extremeId, std::uint64_t revision, bool showSilhouettes);
+  /// Brought up to date for the in-between at `coords` (the sliders between extremes): the paint
+  /// blended from the surrounding extremes as the frame blends it; no guides (no extreme poses
+  /// the objects there).
+  void updateInbetween(const DocumentModel& m, const std::vector<double>& coords, std::uint64_t revision);
   /// One stroke per paint stroke of the spec, in its order (empty path, its paintDabs).
   const std::vector<Stroke>& paint() const { return paint_; }
   const std::vector<Stroke>& guides() const { return guides_; }
@@ -47,7 +51,8 @@ class ApproxExtremeView {
   std::vector<ApproxMesh> meshes_;
   PaintViews views_;
   std::vector<Stroke> paint_, guides_;
-  std::string model_, extreme_;
+  std::string model_, extreme_;  // extreme_ "": the in-between at coords_
+  std::vector<double> coords_;
   std::uint64_t documentRevision_ = 0, revision_ = 0;
   bool shown_ = false, silhouettes_ = true;
 };

@@ -15,10 +15,11 @@ const DrawingView& ShownDrawing::update(const Document& doc, const ShownState& s
   if (state.shown == Shown::Extreme) {
     key.extremeCurves = state.extremeCurves.data();
     key.extremeCount = state.extremeCurves.size();
-    if (state.approx) key.approxRevision = state.approx->revision();
   }
-  // The extreme's paint and guides go between and over its curves: a drawing of its own.
-  const bool composed = state.shown == Shown::Extreme && state.approx &&
+  if (state.approx) key.approxRevision = state.approx->revision();
+  // The extreme's (or the in-between's) paint and guides go between and over its curves: a
+  // drawing of its own.
+  const bool composed = (state.shown == Shown::Extreme || state.shown == Shown::Inbetween) && state.approx &&
                         (!state.approx->paint().empty() || !state.approx->guides().empty());
   const bool inDocument = state.shown == Shown::Sketch || state.shown == Shown::Extreme;
   if (inDocument) key.drawing = state.drawing;
@@ -60,6 +61,10 @@ const DrawingView& ShownDrawing::update(const Document& doc, const ShownState& s
       break;
     case Shown::Inbetween:
       if (state.model) showInbetween(*state.model, state.sliders, state.documentRevision);
+      if (state.model && composed) {
+        state.approx->compose(inbetween_, composed_);
+        view_.strokes = StrokeRuns(composed_);
+      }
       break;
     case Shown::Camera:
       showCameraFrame(doc, state.documentRevision, state.frame, state.onion);

@@ -35,7 +35,7 @@ struct ShownState {
   std::vector<double> sliders;              // Inbetween: the model's slider values
   double frame = 0;                         // Camera
   OnionSettings onion;                      // Camera
-  /// Extreme of a model with 3D objects: its paint and silhouette guides (chapter 5).
+  /// Extreme (or in-between) of a model with 3D objects: its paint and silhouette guides (chapter 5).
   const ApproxExtremeView* approx = nullptr;
 };
 

@@ -66,6 +66,11 @@ const DrawingView& Studio::drawingShown() {
   }
   state.history = &editor_.history();
   if (state.shown == Shown::Inbetween && m) state.sliders = sliders_.valuesOf(*m);
+  // The in-between's paint, blended as the frame blends it (chapter 5).
+  if (state.shown == Shown::Inbetween && m && !m->approx.paint.empty()) {
+    approxView_.updateInbetween(*m, state.sliders, documentRevision());
+    state.approx = &approxView_;
+  }
   if (state.shown == Shown::Camera) {
     state.frame = playhead_.frame();
     state.onion = playhead_.onion();

@@ -116,6 +116,39 @@ TEST(StudioApprox, paint_mode_paints_particles_that_the_extreme_shows) {
   EXPECT_TRUE(modelOf(s, id).approx.paint.empty());
 }
 
+// The sliders between two painted extremes show the paint blended from both, as the frame
+// does, so scrubbing a channel never loses it.
+TEST(StudioApprox, the_inbetween_at_the_sliders_shows_the_paint_blended_from_its_extremes) {
+  Studio s;
+  (void)studioWithObject(s);
+  ASSERT_TRUE(s.setApproxMode("paint").ok());
+  ASSERT_TRUE(test::drawLine(s, {360, 300}, {440, 300}).ok());
+  ASSERT_TRUE(s.setChannel("yaw", 60).ok());
+  ASSERT_TRUE(s.newExtremeFromPose().ok());
+  ASSERT_TRUE(s.selectApproxObject("").ok());
+  ASSERT_TRUE(s.setApproxTransform("", {0, 0, 0, 40, 0, 0, 1, 1, 1}).ok());
+  const auto firstDabX = [&] {
+    for (std::size_t i = 0; i < s.shownStrokeCount(); ++i)
+      if (!s.shownStroke(i)->paintDabs.empty()) return double(s.shownStroke(i)->paintDabs.front().x);
+    return std::nan("");
+  };
+  s.frame();
+  const double turned = firstDabX();
+  ASSERT_TRUE(s.setChannel("yaw", 0).ok());
+  s.frame();
+  const double front = firstDabX();
+  ASSERT_TRUE(s.setChannel("yaw", 30).ok());
+  ASSERT_EQ(s.shown(), Shown::Inbetween);
+  s.frame();
+  const ShownParts between = shownOf(s);
+  EXPECT_EQ(between.paint, 1);
+  EXPECT_GT(between.dabs, 3u);
+  EXPECT_EQ(between.guides, 0) << "no extreme poses the objects between extremes";
+  const double x = firstDabX();
+  ASSERT_NE(front, turned) << "the turn moved the paint";
+  EXPECT_NEAR(x, (front + turned) / 2, std::abs(turned - front) * 0.01) << "halfway, as the extremes blend";
+}
+
 TEST(StudioApprox, paint_without_objects_is_refused_and_draws_nothing) {
   Studio s;
   (void)s.resize(800, 600, 1);
