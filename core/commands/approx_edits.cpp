@@ -136,13 +136,19 @@ EditPlan planNewApproxObject(const Document& doc, const std::string& modelId, co
 }
 
 EditPlan planRedrawApproxObject(const Document& doc, const std::string& modelId, const std::string& objectId,
-                                Stroke drawn, const std::vector<ApproxMesh>& meshes) {
+                                Stroke drawn, const std::vector<ApproxMesh>& meshes, const std::string& drawnIn) {
   Result<const DocumentModel*> found = modelWithObjects(doc, modelId);
   if (!found) return found.refusal();
   const DocumentModel& m = *found.value();
   auto i = objectIndex(m.approx, objectId);
   if (!i) return refuse("no object " + objectId);
   if (meshes.size() != m.approx.objects.size()) return refuse("the objects' meshes are out of date");
+  if (const ApproxPose* pose = drawnIn.empty() ? nullptr : m.approx.poseOf(drawnIn)) {
+    const bool moved = !isIdentity(pose->model) || (*i < pose->objects.size() && !isIdentity(pose->objects[*i]));
+    if (moved)
+      return refuse("redraw " + m.approx.objects[*i].name +
+                    "'s outline in an extreme where it is at rest: this one turns, moves or scales it");
+  }
   if (!drawn.closed) return refuse("an outline is drawn as a closed form: end the stroke where it began");
   ApproxSpec after = m.approx;
   ApproxObject& o = after.objects[*i];

@@ -28,9 +28,11 @@ inline constexpr float kSilhouetteWidth = 2.0f;
 EditPlan planNewApproxObject(const Document& doc, const std::string& modelId, const std::string& extremeId,
                              Stroke drawn);
 /// The object's source replaced by `drawn`; its particles re-projected onto the new surface
-/// (same x, y at rest, same sheet), its silhouette records kept.
+/// (same x, y at rest, same sheet), its silhouette records kept. `drawnIn`: the extreme the
+/// outline was drawn in; refused where that extreme turns, moves or scales the object (the
+/// outline is its form at rest), so a redraw never lands somewhere else than it was drawn.
 EditPlan planRedrawApproxObject(const Document& doc, const std::string& modelId, const std::string& objectId,
-                                Stroke drawn, const std::vector<ApproxMesh>& meshes);
+                                Stroke drawn, const std::vector<ApproxMesh>& meshes, const std::string& drawnIn = "");
 
 /// What to change of an object (unset: kept).
 struct ApproxObjectChange {

@@ -146,7 +146,7 @@ Result<> Studio::finishApproxStroke(Stroke stroke) {
                                   [&](const ApproxObject& o) { return o.id == approxObject_; });
   if (redraw)
     return done(editor_.commitEdit(planRedrawApproxObject(document(), m->id, approxObject_, std::move(stroke),
-                                                          approxView_.meshes(m->approx))))
+                                                          approxView_.meshes(m->approx), extremeId)))
         .withoutValue();
   Result<std::string> made = done(editor_.commitEdit(planNewApproxObject(document(), m->id, extremeId, std::move(stroke))));
   if (!made) return made.refusal();

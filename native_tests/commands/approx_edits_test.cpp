@@ -129,6 +129,26 @@ TEST(ApproxEdits, a_transform_in_an_extreme_makes_its_pose_from_the_nearest_pose
   EXPECT_FALSE(planSetApproxTransform(doc, "m1", "e1", id, bad).ok());
 }
 
+TEST(ApproxEdits, an_outline_is_redrawn_at_rest_and_refused_where_the_extreme_turns_the_object) {
+  Document doc = headDocument();
+  History h;
+  const std::string id = withObject(doc, h);
+  ObjectMeshes meshes = buildObjectMeshes(head(doc).approx);
+  // In e1, at rest: the new outline is the object's source.
+  test::commitAndCheckUndo(doc, h, planRedrawApproxObject(doc, "m1", id, circle(100, 100, 60), meshes.meshes, "e1"));
+  EXPECT_NEAR(head(doc).approx.objects[0].source.path.points[0].x, 160, 1e-9);
+  // e2 turns the model: an outline drawn there is not the form at rest, so it is refused.
+  Transform3 turn;
+  turn.rotate = {40, 0, 0};
+  test::commitAndCheckUndo(doc, h, planSetApproxTransform(doc, "m1", "e2", "", turn));
+  meshes = buildObjectMeshes(head(doc).approx);
+  const Document before = doc;
+  EditPlan refused = planRedrawApproxObject(doc, "m1", id, circle(100, 100, 40), meshes.meshes, "e2");
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().find("at rest"), std::string::npos) << refused.error();
+  EXPECT_EQ(doc, before);
+}
+
 TEST(ApproxEdits, shape_depth_and_name_are_checked_and_one_step_each) {
   Document doc = headDocument();
   History h;
