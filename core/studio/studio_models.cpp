@@ -3,7 +3,9 @@
 // model is selected and where its sliders stand.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <cstdint>
+#include <string_view>
+#include <unordered_map>
 
 #include "core/studio/studio.hpp"
 #include "core/studio/studio_names.hpp"
@@ -26,15 +28,21 @@ Result<std::size_t> orderPosition(double position) {
 }
 
 /// Stroke ids are a letter and a counter ("s9", "s10"): a shorter one was drawn earlier.
-bool drawnEarlier(const std::string& a, const std::string& b) {
+bool drawnEarlier(std::string_view a, std::string_view b) {
   return a.size() != b.size() ? a.size() < b.size() : a < b;
 }
 
-/// #rrggbb of a straight sRGB colour (its alpha left out: a swatch shows the hue).
+/// #rrggbb of a straight sRGB colour (its alpha left out: a swatch shows the hue). Written by
+/// hand: the panel's order lists every curve's colour at every edit.
 std::string hexColour(const Rgba& c) {
   auto byte = [](float v) { return std::isfinite(v) ? int(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)) : 0; };
-  char text[8];
-  std::snprintf(text, sizeof text, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string text(7, '#');
+  const int bytes[3] = {byte(c.r), byte(c.g), byte(c.b)};
+  for (int i = 0; i < 3; ++i) {
+    text[std::size_t(1 + 2 * i)] = kDigits[bytes[i] >> 4];
+    text[std::size_t(2 + 2 * i)] = kDigits[bytes[i] & 15];
+  }
   return text;
 }
 
@@ -200,21 +208,33 @@ std::optional<SortingOrder> Studio::sortingOrder() const {
   if (!m || editor_.targetCurves().empty()) return std::nullopt;
   SortingOrder order;
   order.extreme = t.extremeId;
-  for (const Part& p : m->parts) order.parts.push_back({p.id, p.name});
+  // Each curve's part and place in it (the first part naming it, as Model::partOf), found once:
+  // the order is rebuilt at every edit of a model of hundreds of curves.
+  struct InPart {
+    const Part* part;
+    std::size_t at;
+  };
+  std::unordered_map<std::string_view, InPart> parts;
+  for (const Part& p : m->parts) {
+    order.parts.push_back({p.id, p.name});
+    for (std::size_t k = 0; k < p.curveIds.size(); ++k) parts.try_emplace(p.curveIds[k], InPart{&p, k});
+  }
   const std::vector<Stroke>& curves = editor_.targetCurves();
-  std::vector<std::string> loose;  // curves in no part, by when they were drawn
-  for (const Stroke& c : curves)
-    if (!m->partOf(c.id)) loose.push_back(c.id);
-  std::sort(loose.begin(), loose.end(), drawnEarlier);
-  for (const Stroke& c : curves) {
-    const Part* p = m->partOf(c.id);
-    std::string name;
-    if (p) {
-      auto at = std::find(p->curveIds.begin(), p->curveIds.end(), c.id) - p->curveIds.begin();
-      name = p->name + " " + std::to_string(at + 1);
-    } else {
-      name = "curve " + std::to_string(std::find(loose.begin(), loose.end(), c.id) - loose.begin() + 1);
-    }
+  // Curves in no part are numbered by when they were drawn: ranks from one sort of their indices.
+  std::vector<std::uint32_t> loose;
+  for (std::size_t i = 0; i < curves.size(); ++i)
+    if (parts.empty() || !parts.contains(curves[i].id)) loose.push_back(std::uint32_t(i));
+  std::sort(loose.begin(), loose.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return drawnEarlier(curves[a].id, curves[b].id); });
+  std::vector<std::uint32_t> looseRank(curves.size(), 0);
+  for (std::size_t k = 0; k < loose.size(); ++k)  // the same id twice: both take the first's number
+    looseRank[loose[k]] = k > 0 && curves[loose[k]].id == curves[loose[k - 1]].id ? looseRank[loose[k - 1]] : std::uint32_t(k);
+  order.curves.reserve(curves.size());
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    const Stroke& c = curves[i];
+    const auto in = parts.empty() ? parts.end() : parts.find(c.id);
+    const Part* p = in == parts.end() ? nullptr : in->second.part;
+    std::string name = p ? p->name + " " + std::to_string(in->second.at + 1) : "curve " + std::to_string(looseRank[i] + 1);
     order.curves.push_back({c.id, p ? p->id : std::string(), c.visible, std::move(name), hexColour(c.style.color)});
   }
   return order;

@@ -40,5 +40,28 @@ TEST(SortingNames, curves_are_named_by_their_part_and_place_and_loose_ones_by_wh
   for (const OrderedCurve& c : order->curves) EXPECT_EQ(c.name, c.id == armCurve ? "arm 1" : "curve 1");
 }
 
+TEST(SortingNames, loose_curves_count_by_when_they_were_drawn_past_nine_and_swatches_are_exact_hex) {
+  Studio s;
+  (void)s.resize(800, 600, 1);
+  // Twelve lines: ids run past one digit, so "s10" must come after "s9", not after "s1".
+  for (int i = 0; i < 12; ++i) ASSERT_TRUE(test::drawLine(s, {100, 40.0 + 40 * i}, {300, 40.0 + 40 * i}));
+  (void)s.selectAll();
+  ASSERT_TRUE(s.createModel("lines", true));
+  (void)s.setTool("select");
+  ASSERT_TRUE(test::tap(s, {200, 40.0 + 40 * 11}));  // the last line drawn
+  ASSERT_TRUE(s.setSelectionColour(1.0, 0.5, 0.0, 1.0));
+  ASSERT_TRUE(s.moveCurve(s.selectedIds()[0], 0));  // to the back: names do not follow the order
+  std::optional<SortingOrder> order = s.sortingOrder();
+  ASSERT_TRUE(order);
+  ASSERT_EQ(order->curves.size(), 12u);
+  EXPECT_EQ(order->curves[0].name, "curve 12");
+  EXPECT_EQ(order->curves[0].color, "#ff8000");  // 0.5 rounds to 128
+  std::set<std::string> names;
+  for (const OrderedCurve& c : order->curves) names.insert(c.name);
+  EXPECT_EQ(names.size(), 12u);
+  EXPECT_EQ(order->curves[1].name, "curve 1");
+  EXPECT_EQ(order->curves[11].name, "curve 11");
+}
+
 }  // namespace
 }  // namespace ink
