@@ -44,6 +44,7 @@ import { markStartup, measureReady } from './startup_marks.js';
 import { StatusLine } from './status.js';
 import { bindChrome, bindLayout } from './studio_layout.js';
 import { Studio } from './studio.js';
+import { PlaceKeeper, readPlace, returnTo } from './studio_place.js';
 import { trackCanvasSize, ViewController } from './view.js';
 
 const canvas = document.getElementById('paper');
@@ -171,6 +172,9 @@ async function start() {
   markStartup('panels');
   const restore = await restoreAutosave(saved, core, studio);
   studio.autosave.start(restore);
+  // A reload comes back to the model, pose and frame this tab was at (studio_place.js).
+  if (restore.restored) returnTo(readPlace(), core);
+  new PlaceKeeper().bind(studio);
   markStartup('autosave');
 
   completeAutomation(window.inkbetween, { studio, panels, view, commands, files, animator, sliders, models, timeline, tips, groups, deform, exporter,
