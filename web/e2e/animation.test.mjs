@@ -88,23 +88,20 @@ test('keys on the yaw at frames 0 and 23 play from the front to the side extreme
   await typeValue('tl-frame', 0);
   if ((await byTestId('tl-loop').getAttribute('aria-pressed')) === 'true') await byTestId('tl-loop').click();
   await studio.call((ib) => ib.setOutput({ safeArea: false }));
-  // At 12 fps the 24 frames take 2 s, so shots a screenshot's time apart (slow on a loaded
-  // machine) still land on different frames.
-  await byTestId('tl-fps').selectOption('12');
+  await byTestId('tl-fps').selectOption('12');  // the 24 frames take 2 s
   await byTestId('tl-play').click();
   await unscaled();
-  const shots = [];
-  for (let i = 0; i < 3; i++) {
-    await page.waitForTimeout(250);
-    shots.push({ frame: await studio.call((ib) => ib.frame()), img: await studio.pixels() });
-  }
-  const inks = shots.map((s) => rows(s.img, 0, 630));
-  const tl = await studio.call((ib) => [ib.timeline(), ib.stats(), ib.cameraView()]);
-  assert.ok(shots.some((s, i) => i > 0 && !samePixels(s.img, shots[i - 1].img)),
-    `frames ${shots.map((s) => s.frame)} differ (ink ${inks}) ${JSON.stringify(tl)}`);
+  // Held half-way in the page itself (a screenshot can take longer than the whole 2 s on a
+  // loaded machine), shot there, then played on to the end: the picture moved in between.
+  await page.waitForFunction(() => window.inkbetween.frame() >= 6 && window.inkbetween.pause() >= 0, null, { timeout: 5000 });
+  const mid = { frame: await studio.call((ib) => ib.frame()), img: await studio.pixels() };
+  assert.ok(mid.frame > 0 && mid.frame < 23, `held between the keys, at frame ${mid.frame}`);
+  await byTestId('tl-play').click();
   await page.waitForFunction(() => !window.inkbetween.playing(), null, { timeout: 5000 });
   assert.equal(await studio.call((ib) => ib.frame()), 23, 'stops on the last frame');
   const end = await studio.pixels();
+  const tl = await studio.call((ib) => [ib.timeline(), ib.stats(), ib.cameraView()]);
+  assert.ok(!samePixels(mid.img, end), `frame ${mid.frame} and the last differ (ink ${rows(mid.img, 0, 630)}, ${rows(end, 0, 630)}) ${JSON.stringify(tl)}`);
   // The field's 1.5 px frame runs along the canvas's top and left edges: compare inside them.
   const diff = differingPixels(inner(end), inner(sideImage));
   assert.ok(diff < 40, `the last frame is the side extreme (${diff} pixels differ)`);
