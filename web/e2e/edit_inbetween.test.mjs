@@ -28,16 +28,7 @@ const shot = async (name) => {
 };
 
 /// Drags the pen along the Y rotation slider from its left end to `px`.
-async function dragYawTo(px) {
-  const box = await studio.page.getByTestId('channel-slider-yaw').boundingBox();
-  const y = box.y + box.height / 2, x0 = box.x + 8;
-  const send = (type, x, buttons) => studio.cdp.send('Input.dispatchMouseEvent', {
-    type, x, y, button: 'left', buttons, clickCount: 1, pointerType: 'pen', force: 0.5 });
-  await send('mousePressed', x0, 1);
-  for (let i = 1; i <= 20; i++) await send('mouseMoved', x0 + px * i / 20, 1);
-  await send('mouseReleased', x0 + px, 0);
-  await studio.settle();
-}
+const dragYawTo = (px) => studio.slideWithPen('channel-slider-yaw', px);
 
 test('a pen stroke on an in-between makes one extreme there, says so, and draws on it', async () => {
   const box = await studio.page.getByTestId('channel-slider-yaw').boundingBox();

@@ -11,22 +11,11 @@ after(async () => { await run?.close(); });
 
 const sliders = () => studio.call((ib) => ib.snapshot().selection.sliders);
 
-async function penDrag(testId, toPx) {
-  const box = await studio.page.getByTestId(testId).boundingBox();
-  const y = box.y + box.height / 2, x0 = box.x + 8;
-  const send = (type, x, buttons) => studio.cdp.send('Input.dispatchMouseEvent', {
-    type, x, y, button: 'left', buttons, clickCount: 1, pointerType: 'pen', force: 0.5 });
-  await send('mousePressed', x0, 1);
-  for (let i = 1; i <= 20; i++) await send('mouseMoved', x0 + toPx * i / 20, 1);
-  await send('mouseReleased', x0 + toPx, 0);
-  await studio.settle();
-}
-
 test('after a reload the model is selected again, its sliders where the pen left them, the same in-between shown', async () => {
   await studio.call((ib) => ib.openExample(2));  // the head: extremes at Y 0, 45 and 90
   await studio.call((ib) => { ib.setCameraView(false); ib.selectModel(ib.models()[0].id); });
   await studio.settle();
-  await penDrag('channel-slider-yaw', 15);  // about 27 degrees: between the front and 45
+  await studio.slideWithPen('channel-slider-yaw', 15);  // about 27 degrees: between the front and 45
   const before = await sliders();
   assert.ok(before.model && before.coords[0] > 10 && before.coords[0] < 40, `an in-between: ${JSON.stringify(before)}`);
   assert.equal(before.editing, '', 'no extreme edited there');

@@ -75,6 +75,18 @@ export class StudioPage {
     if (closed) await this.page.getByTestId(`section-${name}`).click();
   }
 
+  /// Drags the pen along the slider `testId` from its left end to `px` past it, in 20 moves.
+  async slideWithPen(testId, px) {
+    const box = await this.page.getByTestId(testId).boundingBox();
+    const y = box.y + box.height / 2, x0 = box.x + 8;
+    const send = (type, x, buttons) => this.cdp.send('Input.dispatchMouseEvent', {
+      type, x, y, button: 'left', buttons, clickCount: 1, pointerType: 'pen', force: 0.5 });
+    await send('mousePressed', x0, 1);
+    for (let i = 1; i <= 20; i++) await send('mouseMoved', x0 + px * i / 20, 1);
+    await send('mouseReleased', x0 + px, 0);
+    await this.settle();
+  }
+
   /// Runs `fn` in the page with window.inkbetween as its argument.
   call(fn, arg) {
     return this.page.evaluate(`(${fn})(window.inkbetween, ${JSON.stringify(arg ?? null)})`);
