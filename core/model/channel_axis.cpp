@@ -11,7 +11,7 @@ constexpr double kTurn = 360.0;
 
 double ChannelAxis::normalised(double v) const {
   if (!periodic_) return v;
-  double r = std::fmod(v, kTurn);
+  double r = v >= 0 && v < kTurn ? v : std::fmod(v, kTurn);  // fmod gives v itself there: skip it
   if (r < 0) r += kTurn;
   if (r >= kTurn - kTolerance) r = 0;
   return r;
@@ -73,7 +73,7 @@ double ChannelAxis::unrolledValue(std::size_t node) const {
 double ChannelAxis::distance(double a, double b) const {
   double d = std::abs(a - b);
   if (!periodic_) return d;
-  d = std::fmod(d, kTurn);
+  if (!(d < kTurn)) d = std::fmod(d, kTurn);  // below a turn fmod gives d itself: skip it
   return std::min(d, kTurn - d);
 }
 

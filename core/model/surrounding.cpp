@@ -18,11 +18,10 @@ void addWeight(std::vector<ExtremeWeight>& out, std::size_t extreme, double w) {
 }
 }  // namespace
 
-std::vector<double> Surroundings::sanitised(const std::vector<double>& coords) const {
-  std::vector<double> q(defaults_);
+void Surroundings::sanitise(const std::vector<double>& coords, Point& q) const {
+  q.assign(defaults_.begin(), defaults_.end());
   for (std::size_t d = 0; d < q.size() && d < coords.size(); ++d)
     if (std::isfinite(coords[d])) q[d] = coords[d];
-  return q;
 }
 
 Vec2 Surroundings::plane(const Point& q) const {
@@ -38,39 +37,38 @@ Vec2 Surroundings::plane(const Point& q) const {
   return p;
 }
 
-std::vector<ExtremeWeight> Surroundings::weights(const Point& q, bool smooth) const {
-  if (mode_ == Mode::Empty) return {};
+void Surroundings::weights(const Point& q, bool smooth, std::vector<ExtremeWeight>& out) const {
+  out.clear();
+  if (mode_ == Mode::Empty) return;
   for (std::size_t r = 0; r < repPoints_.size(); ++r) {
     bool at = true;
     for (std::size_t d : active_) at = at && axes_[d].distance(q[d], repPoints_[r][d]) <= ChannelAxis::kTolerance;
-    if (at) return {{repExtremes_[r], 1.0}};
+    if (at) return void(out.push_back({repExtremes_[r], 1.0}));
   }
   switch (mode_) {
-    case Mode::Grid: return gridWeights(q, smooth);
-    case Mode::Triangles: return triangleWeights(q);
-    case Mode::Line: return lineWeights(q);
-    case Mode::Slices: return sliceWeights(q, smooth);
-    default: return {{repExtremes_[0], 1.0}};
+    case Mode::Grid: return gridWeights(q, smooth, out);
+    case Mode::Triangles: out = triangleWeights(q); return;
+    case Mode::Line: out = lineWeights(q); return;
+    case Mode::Slices: slices_[nearestSlice(q)].weights(q, smooth, out); return;
+    default: out.push_back({repExtremes_[0], 1.0});
   }
 }
 
-std::vector<ExtremeWeight> Surroundings::gridWeights(const Point& q, bool smooth) const {
-  std::vector<ExtremeWeight> out{{0, 1.0}};  // flat index, weight
+void Surroundings::gridWeights(const Point& q, bool smooth, std::vector<ExtremeWeight>& out) const {
+  out.assign(1, {0, 1.0});  // flat index, weight
   std::size_t stride = 1;
-  NodeWeights nodes;
   for (std::size_t d : active_) {
-    nodes.clear();
-    if (smooth) axes_[d].smooth(q[d], nodes);
-    else axes_[d].linear(q[d], nodes);
-    std::vector<ExtremeWeight> next;
+    nodes_.clear();
+    if (smooth) axes_[d].smooth(q[d], nodes_);
+    else axes_[d].linear(q[d], nodes_);
+    next_.clear();
     for (const ExtremeWeight& w : out)
-      for (auto [node, nw] : nodes)
-        if (w.weight * nw != 0.0) next.push_back({w.extreme + node * stride, w.weight * nw});
-    out = std::move(next);
+      for (auto [node, nw] : nodes_)
+        if (w.weight * nw != 0.0) next_.push_back({w.extreme + node * stride, w.weight * nw});
+    out.swap(next_);
     stride *= axes_[d].size();
   }
   for (ExtremeWeight& w : out) w.extreme = corners_[w.extreme];
-  return out;
 }
 
 std::vector<ExtremeWeight> Surroundings::triangleWeights(const Point& q) const {
@@ -113,7 +111,7 @@ std::vector<ExtremeWeight> Surroundings::lineWeights(const Point& q) const {
   return out;
 }
 
-std::vector<ExtremeWeight> Surroundings::sliceWeights(const Point& q, bool smooth) const {
+std::size_t Surroundings::nearestSlice(const Point& q) const {
   std::size_t best = 0;
   double bestDistance = INFINITY;
   for (std::size_t g = 0; g < sliceKeys_.size(); ++g) {
@@ -125,20 +123,33 @@ std::vector<ExtremeWeight> Surroundings::sliceWeights(const Point& q, bool smoot
     }
     if (sum < bestDistance) bestDistance = sum, best = g;
   }
-  return slices_[best].weights(q, smooth);
+  return best;
 }
 
 Blend Surroundings::linear(const std::vector<double>& coords) const {
   Blend b;
-  b.weights = weights(sanitised(coords), false);
-  double top = -INFINITY;
-  for (const ExtremeWeight& w : b.weights)
-    if (w.weight > top || (w.weight == top && w.extreme < b.nearest)) top = w.weight, b.nearest = w.extreme;
+  linearInto(coords, b);
   return b;
 }
 
 std::vector<ExtremeWeight> Surroundings::smooth(const std::vector<double>& coords) const {
-  return weights(sanitised(coords), true);
+  std::vector<ExtremeWeight> out;
+  smoothInto(coords, out);
+  return out;
+}
+
+void Surroundings::linearInto(const std::vector<double>& coords, Blend& b) const {
+  sanitise(coords, query_);
+  weights(query_, false, b.weights);
+  b.nearest = 0;
+  double top = -INFINITY;
+  for (const ExtremeWeight& w : b.weights)
+    if (w.weight > top || (w.weight == top && w.extreme < b.nearest)) top = w.weight, b.nearest = w.extreme;
+}
+
+void Surroundings::smoothInto(const std::vector<double>& coords, std::vector<ExtremeWeight>& out) const {
+  sanitise(coords, query_);
+  weights(query_, true, out);
 }
 
 }  // namespace ink

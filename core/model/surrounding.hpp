@@ -20,6 +20,11 @@ class Surroundings {
   /// The Smooth mode's weights: Catmull-Rom/Hermite per axis on grids (weights may be negative,
   /// still summing to 1), linear otherwise.
   std::vector<ExtremeWeight> smooth(const std::vector<double>& coords) const;
+  /// linear() and smooth() into memory the caller keeps (reused, no allocation once grown), for
+  /// callers that ask thousands of times a frame (a tree's branches). Not for concurrent use of
+  /// one Surroundings: the query's own memory is kept here too.
+  void linearInto(const std::vector<double>& coords, Blend& out) const;
+  void smoothInto(const std::vector<double>& coords, std::vector<ExtremeWeight>& out) const;
 
   const std::vector<std::size_t>& activeAxes() const { return active_; }
   bool isGrid() const { return mode_ == Mode::Grid; }
@@ -29,12 +34,12 @@ class Surroundings {
   using Point = std::vector<double>;  // one value per channel
 
   void buildFrom(const std::vector<Point>& points, const std::vector<std::size_t>& extremes);
-  std::vector<double> sanitised(const std::vector<double>& coords) const;
-  std::vector<ExtremeWeight> weights(const Point& q, bool smooth) const;
-  std::vector<ExtremeWeight> gridWeights(const Point& q, bool smooth) const;
+  void sanitise(const std::vector<double>& coords, Point& q) const;
+  void weights(const Point& q, bool smooth, std::vector<ExtremeWeight>& out) const;
+  void gridWeights(const Point& q, bool smooth, std::vector<ExtremeWeight>& out) const;
   std::vector<ExtremeWeight> triangleWeights(const Point& q) const;
   std::vector<ExtremeWeight> lineWeights(const Point& q) const;
-  std::vector<ExtremeWeight> sliceWeights(const Point& q, bool smooth) const;
+  std::size_t nearestSlice(const Point& q) const;  // Slices: the group q is nearest
   Vec2 plane(const Point& q) const;  // the two active axes, normalised, for triangles/lines
 
   Mode mode_ = Mode::Empty;
@@ -60,6 +65,10 @@ class Surroundings {
   std::vector<std::size_t> sliceAxes_;
   std::vector<Point> sliceKeys_;
   std::vector<Surroundings> slices_;
+  // Reused per query (linearInto, smoothInto).
+  mutable Point query_;
+  mutable std::vector<ExtremeWeight> next_;
+  mutable NodeWeights nodes_;
 };
 
 }  // namespace ink

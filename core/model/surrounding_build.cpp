@@ -17,7 +17,7 @@ void Surroundings::build(const Model& model) {
   std::vector<Point> points;
   std::vector<std::size_t> extremes;
   for (std::size_t e = 0; e < model.extremes.size(); ++e) {
-    points.push_back(sanitised(model.extremes[e].coords));
+    sanitise(model.extremes[e].coords, points.emplace_back());
     extremes.push_back(e);
   }
   buildFrom(points, extremes);
