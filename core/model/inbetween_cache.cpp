@@ -54,8 +54,8 @@ Rgba mix(const std::vector<ExtremeWeight>& weights, Pick pick) {
 // The brush of the reference version, its numbers (spacing above all: it sets where every dab
 // goes) blended with the linear weights so they change continuously too.
 template <class Pick>
-BrushStyle mixBrush(const BrushStyle& base, const std::vector<ExtremeWeight>& weights, Pick pick) {
-  BrushStyle out = base;
+void mixBrush(const BrushStyle& base, const std::vector<ExtremeWeight>& weights, Pick pick, BrushStyle& out) {
+  out = base;
   double softness = 0, spacing = 0, flowRate = 0, jitter = 0, tiltStretch = 0, sum = 0;
   for (const ExtremeWeight& x : weights) {
     const BrushStyle& b = *pick(x.extreme);
@@ -63,11 +63,10 @@ BrushStyle mixBrush(const BrushStyle& base, const std::vector<ExtremeWeight>& we
     flowRate += x.weight * b.flowRate, jitter += x.weight * b.jitter, sum += x.weight;
     tiltStretch += x.weight * b.tiltStretch;
   }
-  if (!(sum > 0)) return out;
+  if (!(sum > 0)) return;
   out.softness = float(softness / sum), out.spacing = float(spacing / sum);
   out.flowRate = float(flowRate / sum), out.jitter = float(jitter / sum);
   out.tiltStretch = float(tiltStretch / sum);
-  return out;
 }
 
 // Airbrush flow of an in-between: every weighted extreme's flow ticks, one run each
@@ -110,8 +109,10 @@ void mixLean(const std::vector<ExtremeWeight>& weights, Pick pick, std::vector<f
 struct InbetweenCache::Weights {
   const std::vector<ExtremeWeight>& linear;  // the blend (visibility, colours)
   const std::vector<ExtremeWeight>& shape;   // control points, widths, opacities
-  std::vector<ExtremeWeight> shapeAll, linearAll;  // restricted, for curves shaped everywhere
-  mutable std::vector<ExtremeWeight> shapeSome, linearSome;  // the same for any other curve
+  std::vector<ExtremeWeight>& shapeAll;      // restricted, for curves shaped everywhere
+  std::vector<ExtremeWeight>& linearAll;
+  std::vector<ExtremeWeight>& shapeSome;     // the same for any other curve
+  std::vector<ExtremeWeight>& linearSome;
 };
 
 // Up to kFusedSources contributing versions: one pass per array. Zero weights add nothing
@@ -221,7 +222,8 @@ bool InbetweenCache::fill(const Curve& curve, const Weights& weights, std::size_
   out.fit = base.fit;
   out.samples.clear();
   out.style.pressure = base.style.pressure;
-  out.style.brush = mixBrush(base.style.brush, *lw, [&](std::size_t e) { return &versions[e].style.brush; });
+  if (curve.oneLook) out.style.brush = base.style.brush;  // what the blend would give, exactly
+  else mixBrush(base.style.brush, *lw, [&](std::size_t e) { return &versions[e].style.brush; }, out.style.brush);
   if (base.style.brush.kind == BrushKind::Air) {
     mixFlow(*lw, [&](std::size_t e) { return &versions[e].flow; }, out);
   } else {
@@ -240,13 +242,17 @@ bool InbetweenCache::fill(const Curve& curve, const Weights& weights, std::size_
     out.flowRuns.clear();
   }
   const float fade = asExtreme ? 1.0f : float(visibility);
-  out.style.color = mix(*lw, [&](std::size_t e) { return &versions[e].style.color; });
-  out.style.color.a *= fade;
-  out.style.fill.reset();
-  if (base.style.fill) {
-    out.style.fill = mix(*lw, [&](std::size_t e) { return versions[e].style.fill ? &*versions[e].style.fill : nullptr; });
-    out.style.fill->a *= fade;
+  if (curve.oneLook) {
+    out.style.color = base.style.color;
+    out.style.fill = base.style.fill;
+  } else {
+    out.style.color = mix(*lw, [&](std::size_t e) { return &versions[e].style.color; });
+    out.style.fill.reset();
+    if (base.style.fill)
+      out.style.fill = mix(*lw, [&](std::size_t e) { return versions[e].style.fill ? &*versions[e].style.fill : nullptr; });
   }
+  out.style.color.a *= fade;
+  if (out.style.fill) out.style.fill->a *= fade;
   out.closed = base.closed;
   out.visible = asExtreme ? visibility >= 0.5 : true;
   return true;
@@ -254,22 +260,23 @@ bool InbetweenCache::fill(const Curve& curve, const Weights& weights, std::size_
 
 std::size_t InbetweenCache::evaluateInto(const std::vector<double>& coords, const DrawingTransform& place,
                                          std::vector<Stroke>& out, std::size_t at) const {
-  const Blend blend = surroundings_.linear(coords);
+  Blend& blend = scratch_.blend;
+  surroundings_.linearInto(coords, blend);
   if (blend.weights.empty() || order_.empty()) return 0;
-  std::vector<ExtremeWeight> smooth;
-  if (smooth_) smooth = surroundings_.smooth(coords);
-  return evaluateInto(blend, smooth_ ? &smooth : nullptr, place, out, at);
+  if (smooth_) surroundings_.smoothInto(coords, scratch_.smooth);
+  return evaluateInto(blend, smooth_ ? &scratch_.smooth : nullptr, place, out, at);
 }
 
 std::size_t InbetweenCache::evaluateInto(const Blend& blend, const std::vector<ExtremeWeight>* smooth,
                                          const DrawingTransform& place, std::vector<Stroke>& out, std::size_t at) const {
   if (blend.weights.empty() || order_.empty()) return 0;
-  Weights weights{blend.weights, smooth ? *smooth : blend.weights, {}, {}, {}, {}};
+  Scratch& s = scratch_;
+  Weights weights{blend.weights, smooth ? *smooth : blend.weights, s.shapeAll, s.linearAll, s.shapeSome, s.linearSome};
   auto shaped = [](std::size_t) { return true; };
   restrictShape(weights.shape, weights.linear, shaped, weights.shapeAll);
   restrict(weights.linear, shaped, weights.linearAll);
 
-  std::vector<std::size_t> order;
+  std::vector<std::size_t>& order = s.order;
   orders_.order(OrderFacts{order_, place_, seen_, hiddenRow_, overlaps_}, blend.weights, blend.nearest, order);
 
   if (out.size() < at) out.resize(at);
@@ -294,7 +301,8 @@ void InbetweenCache::evaluateExtreme(const Blend& blend, const std::vector<Extre
                                      std::vector<Stroke>& out) const {
   out.clear();
   if (blend.weights.empty() || order_.empty()) return;
-  Weights weights{blend.weights, smooth ? *smooth : blend.weights, {}, {}, {}, {}};
+  std::vector<ExtremeWeight> shapeAll, linearAll, shapeSome, linearSome;
+  Weights weights{blend.weights, smooth ? *smooth : blend.weights, shapeAll, linearAll, shapeSome, linearSome};
   auto shaped = [](std::size_t) { return true; };
   restrictShape(weights.shape, weights.linear, shaped, weights.shapeAll);
   restrict(weights.linear, shaped, weights.linearAll);

@@ -64,6 +64,10 @@ class InbetweenCache {
     std::string id;
     std::vector<Version> versions;  // one per extreme
     bool allShaped = false;         // every version has a shape: the blend's weights apply as they are
+    // Every version has the same colour, fill and brush numbers, the colours within 0..1 and
+    // the numbers finite: a weighted mean (weights >= 0) gives them back exactly, so the blend
+    // copies them (sameLook in inbetween_cache_build.cpp).
+    bool oneLook = false;
   };
   struct Weights;  // the blend's weights restricted to shaped versions (inbetween_cache.cpp)
   /// `asExtreme`: evaluateExtreme's rules (nothing left out, visibility a flag, no fading).
@@ -88,6 +92,13 @@ class InbetweenCache {
   std::vector<std::vector<char>> overlaps_;
   std::vector<std::vector<char>> seen_;
   mutable InbetweenOrderMemo orders_;  // the orders found, per key (cleared by build)
+  // Reused per evaluateInto (a tree asks thousands of times a frame): no allocation once grown.
+  struct Scratch {
+    Blend blend;
+    std::vector<ExtremeWeight> smooth, shapeAll, linearAll, shapeSome, linearSome;
+    std::vector<std::size_t> order;
+  };
+  mutable Scratch scratch_;
   std::vector<Vec2> points_;                     // every version's refined control points
   std::vector<float> widths_, alphas_;           // one per control point, as points_
 };

@@ -2,6 +2,7 @@
 // (cmake/wasm.cmake); inbetween_cache.cpp has the per-frame blending.
 #include "core/model/inbetween_cache.hpp"
 
+#include <cmath>
 #include <unordered_map>
 
 #include "core/model/common_segments.hpp"
@@ -17,6 +18,39 @@ bool hasPartExtremesToSkip(const Model& model) {
   bool part = false, whole = false;
   for (const Extreme& e : model.extremes) (e.partCoords.empty() ? whole : part) = true;
   return part && whole;
+}
+
+bool unit(const Rgba& c) {
+  const auto in = [](float v) { return v >= 0 && v <= 1; };  // false for NaN
+  return in(c.r) && in(c.g) && in(c.b) && in(c.a);
+}
+
+bool finite(const BrushStyle& b) {
+  return std::isfinite(b.softness) && std::isfinite(b.spacing) && std::isfinite(b.flowRate) &&
+         std::isfinite(b.jitter) && std::isfinite(b.tiltStretch);
+}
+
+// A weighted mean with weights >= 0 of equal floats is that float exactly (the double sums
+// err by a few parts in 1e16, far below half a float's step), and clamping to 0..1 changes
+// nothing in range: so a curve that looks the same in every extreme that shapes it can have
+// its look copied instead of blended.
+template <class Versions>
+bool sameLook(const Versions& versions) {
+  const StrokeStyle* a = nullptr;
+  for (const auto& v : versions) {
+    if (!v.shaped()) continue;
+    const StrokeStyle& b = v.style;
+    if (!a) {
+      a = &b;
+      if (!unit(b.color) || (b.fill && !unit(*b.fill)) || !finite(b.brush)) return false;
+      continue;
+    }
+    const BrushStyle &x = a->brush, &y = b.brush;
+    if (!(b.color == a->color) || !(b.fill == a->fill) || x.softness != y.softness || x.spacing != y.spacing ||
+        x.flowRate != y.flowRate || x.jitter != y.jitter || x.tiltStretch != y.tiltStretch)
+      return false;
+  }
+  return a != nullptr;
 }
 
 }  // namespace
@@ -73,6 +107,7 @@ void InbetweenCache::build(const Model& model) {
       widths_.insert(widths_.end(), p.widths.begin(), p.widths.end());
       alphas_.insert(alphas_.end(), p.alphas.begin(), p.alphas.end());
     }
+    curve.oneLook = sameLook(curve.versions);
   }
   buildOrderFacts(paths);
 }
