@@ -15,10 +15,14 @@ namespace {
 // Scale by k about `pivot`.
 Affine scaleAbout(Vec2 pivot, double k) { return Affine{k, 0, 0, k, {pivot.x * (1 - k), pivot.y * (1 - k)}}; }
 
-void transform(Stroke& s, const Affine& m, double widthScale) {
-  for (Vec2& p : s.path.points) p = m(p);
+void scaleWidths(Stroke& s, double widthScale) {
   const float w = float(widthScale);
   for (float& x : s.path.widths) x *= w;
+}
+
+void transform(Stroke& s, const Affine& m, double widthScale) {
+  for (Vec2& p : s.path.points) p = m(p);
+  scaleWidths(s, widthScale);
 }
 
 // A side's control points, foot first.
@@ -143,7 +147,7 @@ void drawBranch(const TreeElement& element, const BranchInView& view, BranchWidt
   const double lines = lineScale(k, view.scale);
   for (std::size_t i = 0; i < drawing.size(); ++i) {
     if (int(i) == out.anatomy.left || int(i) == out.anatomy.right) {
-      transform(drawing[i], Affine{}, lines);  // their points come from the sides (finishBranch)
+      scaleWidths(drawing[i], lines);  // their points come from the sides (finishBranch)
     } else {
       transform(drawing[i], whole, lines);
     }

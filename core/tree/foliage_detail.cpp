@@ -8,22 +8,31 @@ namespace {
 
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 
-// Member by member: a third of std::swap's moves through a temporary (10,000 strokes a frame).
-void swapStrokes(Stroke& a, Stroke& b) {
-  a.id.swap(b.id);
-  std::swap(a.device, b.device);
-  a.samples.swap(b.samples);
-  std::swap(a.fit, b.fit);
-  a.path.points.swap(b.path.points);
-  a.path.widths.swap(b.path.widths);
-  a.path.alphas.swap(b.path.alphas);
-  std::swap(a.style, b.style);
-  std::swap(a.closed, b.closed);
-  std::swap(a.visible, b.visible);
-  a.flow.swap(b.flow);
-  a.flowWeights.swap(b.flowWeights);
-  a.flowRuns.swap(b.flowRuns);
-  a.lean.swap(b.lean);
+// Hands a stroke over to `to`, reusing the memory of both: the buffers are swapped (the
+// branch's stroke gets `to`'s, which the next frame's in-between writes into whole), the small
+// fields copied one way (10,000 strokes a frame: a full swap moved every field three times).
+void handOver(Stroke& from, Stroke& to) {
+  if (to.id != from.id) to.id = from.id;
+  to.device = from.device;
+  to.samples.swap(from.samples);
+  to.fit = from.fit;
+  to.path.points.swap(from.path.points);
+  to.path.widths.swap(from.path.widths);
+  to.path.alphas.swap(from.path.alphas);
+  to.style.color = from.style.color;
+  to.style.fill = from.style.fill;
+  to.style.pressure = from.style.pressure;
+  BrushStyle& b = to.style.brush;
+  const BrushStyle& a = from.style.brush;
+  b.kind = a.kind, b.softness = a.softness, b.spacing = a.spacing, b.flowRate = a.flowRate, b.jitter = a.jitter;
+  b.seed = a.seed, b.tiltTurns = a.tiltTurns, b.tiltStretch = a.tiltStretch;
+  if (b.tipId != a.tipId) b.tipId = a.tipId;
+  to.closed = from.closed;
+  to.visible = from.visible;
+  to.flow.swap(from.flow);
+  to.flowWeights.swap(from.flowWeights);
+  to.flowRuns.swap(from.flowRuns);
+  to.lean.swap(from.lean);
 }
 
 class Writer {
@@ -35,7 +44,7 @@ class Writer {
     if (at_ + n_ == out_.size()) out_.emplace_back();
     return out_[at_ + n_++];
   }
-  void take(Stroke& s) { swapStrokes(next(), s); }
+  void take(Stroke& s) { handOver(s, next()); }
   std::size_t count() const { return n_; }
 
  private:
