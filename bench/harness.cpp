@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <numeric>
 #include <utility>
 
@@ -47,10 +48,14 @@ double maxOf(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_
 
 }  // namespace ink::bench
 
-// Prints one JSON object per figure, one per line; optional argv[1] filters kernels by prefix.
+// Prints one JSON object per figure, one per line; optional argv[1] filters kernels by prefix,
+// optional argv[2] runs each kernel that many times in turn (the later rounds show a kernel on
+// code already compiled: node compiles each wasm function on its first call).
 int main(int argc, char** argv) {
   using namespace ink::bench;
   std::string filter = argc > 1 ? argv[1] : "";
+  int rounds = argc > 2 ? std::max(1, std::atoi(argv[2])) : 1;
+  for (int round = 0; round < rounds; ++round)
   for (auto& [name, kernel] : registry()) {
     if (!filter.empty() && name.rfind(filter, 0) != 0) continue;
     std::vector<Figure> figures;
