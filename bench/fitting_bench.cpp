@@ -19,38 +19,57 @@ namespace {
 constexpr int kSamplesPerFrame = 4;  // a 240 Hz pen at 60 frames per second
 
 struct Timing {
-  double meanPerSample = 0;  // us, median over passes
-  double bestMean = 0;       // us, the fastest pass (the machine's least disturbed run)
+  double meanPerSample = 0;  // us, median over passes timed whole
+  double bestMean = 0;       // us, the fastest of those passes (the machine's least disturbed run)
+  double clockedMean = 0;    // us, median over passes timed sample by sample (clock reads included)
   double worstSample = 0;    // us: the slowest add() (plus the frame's current() if due)
 };
+
+// One pass: add() per sample, current() once per frame, finish(). `clock` is called around
+// every sample with its index (samples.size() for finish()).
+template <class Clock>
+double onePass(const std::vector<Sample>& samples, Clock&& clock) {
+  OnlineFitter fitter(FitSettings{}, PressureCurve{}, Device::Pen);
+  double sink = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    clock(i, true);
+    fitter.add(samples[i]);
+    if ((i + 1) % kSamplesPerFrame == 0) sink += double(fitter.current().points.size());
+    clock(i, false);
+  }
+  clock(samples.size(), true);
+  fitter.finish();
+  clock(samples.size(), false);
+  return sink;
+}
 
 // Several passes over the same samples. The fitter is deterministic, so sample i costs the same
 // work in every pass: its time is the minimum over passes, which filters out the moments the OS
 // took the core away (on a loaded machine nearly every pass has one). The mean is the median of
-// the passes' means.
+// the means of passes timed whole: a clock read costs 0.2 us natively here and about twice that
+// in wasm (a call out to JavaScript), as much as a third of the fitter's own time per sample, so
+// the passes timed sample by sample give the worst sample only (and their mean for reference).
 Timing timeOnline(const std::vector<Sample>& samples, int passes = 15) {
-  std::vector<double> means, best(samples.size() + 1, 1e300);
+  std::vector<double> means, clocked, best(samples.size() + 1, 1e300);
   double sink = 0;
   for (int pass = 0; pass < passes; ++pass) {
-    OnlineFitter fitter(FitSettings{}, PressureCurve{}, Device::Pen);
-    double total = 0;
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      double t0 = nowMicros();
-      fitter.add(samples[i]);
-      if ((i + 1) % kSamplesPerFrame == 0) sink += double(fitter.current().points.size());
+    double total = 0, t0 = 0;
+    sink += onePass(samples, [&](std::size_t i, bool start) {
+      if (start) {
+        t0 = nowMicros();
+        return;
+      }
       double dt = nowMicros() - t0;
       total += dt;
       best[i] = std::min(best[i], dt);
-    }
-    double t0 = nowMicros();
-    fitter.finish();
-    double dt = nowMicros() - t0;
-    total += dt;
-    best.back() = std::min(best.back(), dt);
-    means.push_back(total / double(samples.size()));
+    });
+    clocked.push_back(total / double(samples.size()));
+    double w0 = nowMicros();
+    sink += onePass(samples, [](std::size_t, bool) {});
+    means.push_back((nowMicros() - w0) / double(samples.size()));
   }
   if (sink < 0) std::printf("%g\n", sink);
-  return {median(means), *std::min_element(means.begin(), means.end()), maxOf(best)};
+  return {median(means), *std::min_element(means.begin(), means.end()), median(clocked), maxOf(best)};
 }
 
 // A corpus stroke repeated (shifted along) until it has about n samples.
@@ -83,6 +102,17 @@ Register online("fit.online", [](std::vector<Figure>& out) {
                  "longStroke(2000), add() per sample + current() per 4 samples"});
   out.push_back({"fit.online.long2000.mean_per_sample_best_pass", t.bestMean, "us",
                  "the same, fastest of 15 passes (least disturbed by other processes)"});
+  {
+    // What one clock read costs here (the per-sample timing pays about one per sample).
+    constexpr int kReads = 20000;
+    double sum = 0, c0 = nowMicros();
+    for (int k = 0; k < kReads; ++k) sum += nowMicros();
+    double each = (nowMicros() - c0) / kReads;
+    if (sum < 0) std::printf("%g\n", sum);
+    out.push_back({"fit.online.clock_read", each, "us", "one bench::nowMicros() call"});
+  }
+  out.push_back({"fit.online.long2000.mean_per_sample_clocked", t.clockedMean, "us",
+                 "the same timed sample by sample, two clock reads per sample included (the figure before 2026-12-25)"});
   out.push_back({"fit.online.long2000.worst_sample", t.worstSample, "us",
                  "slowest single add() (+ frame current(), or finish()), min over 15 passes"});
   for (const auto& name : test::drawnStrokeNames()) {
