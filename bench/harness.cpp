@@ -55,15 +55,16 @@ int main(int argc, char** argv) {
   using namespace ink::bench;
   std::string filter = argc > 1 ? argv[1] : "";
   int rounds = argc > 2 ? std::max(1, std::atoi(argv[2])) : 1;
-  for (int round = 0; round < rounds; ++round)
-  for (auto& [name, kernel] : registry()) {
-    if (!filter.empty() && name.rfind(filter, 0) != 0) continue;
-    std::vector<Figure> figures;
-    kernel(figures);
-    for (auto& f : figures)
-      std::printf("{\"kernel\":\"%s\",\"name\":\"%s\",\"value\":%.6g,\"unit\":\"%s\",\"note\":\"%s\"}\n",
-                  name.c_str(), f.name.c_str(), f.value, f.unit.c_str(), f.note.c_str());
-    std::fflush(stdout);
+  for (int round = 0; round < rounds; ++round) {
+    for (auto& [name, kernel] : registry()) {
+      if (!filter.empty() && name.rfind(filter, 0) != 0) continue;
+      std::vector<Figure> figures;
+      kernel(figures);
+      for (auto& f : figures)
+        std::printf("{\"kernel\":\"%s\",\"name\":\"%s\",\"value\":%.6g,\"unit\":\"%s\",\"note\":\"%s\"}\n",
+                    name.c_str(), f.name.c_str(), f.value, f.unit.c_str(), f.note.c_str());
+      std::fflush(stdout);
+    }
   }
   return 0;
 }
