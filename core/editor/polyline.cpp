@@ -8,7 +8,9 @@ namespace ink {
 Polyline::Polyline(const std::vector<Sample>& samples) : samples_(samples) { extend(); }
 
 void Polyline::extend() {
-  arc_.reserve(samples_.size());
+  // Reserved once: the stroke being drawn extends its polyline every batch, and reserving the
+  // exact size then moved the whole array each time (in wasm a call out to JavaScript's copy).
+  if (arc_.empty()) arc_.reserve(samples_.size());
   double acc = arc_.empty() ? 0.0 : arc_.back();
   for (std::size_t i = arc_.size(); i < samples_.size(); ++i) {
     if (i > 0)
