@@ -169,7 +169,7 @@ void PenTool::endBatch(EditContext& ctx) {
     previewedAt_ = raw_.size();
     preview_ = match(ctx);
   }
-  live_.path = fitter_->current();
+  fitter_->current(live_.path);
   live_.samples.clear();  // the live stroke is for drawing; raw samples stay in the tool
   makeDotIfEmpty(live_.path, raw_, pressure_);
   // The predicted tail: straight pieces from the tip, at the tip's width, dropped next batch.

@@ -157,34 +157,38 @@ void OnlineFitter::appendFit(StrokePath& path, const SegmentFit& f) const {
 }
 
 StrokePath OnlineFitter::current() const {
-  if (finished_) return committed_;
-  StrokePath out = committed_;
-  if (pts_.empty()) return out;
+  StrokePath out;
+  current(out);
+  return out;
+}
+
+void OnlineFitter::current(StrokePath& out) const {
+  out = committed_;
+  if (finished_ || pts_.empty()) return;
   if (pts_.size() == 1) {
     out.points = {pts_.origin};
     out.widths = {pts_.width[0]};
     out.alphas = {pts_.alpha[0]};
-    return out;
+    return;
   }
   std::size_t last = pts_.last();
-  if (tailStart_ == last) return out;
+  if (tailStart_ == last) return;
   double tol = settings_.tolerance, h = tangentScale(tol);
   Vec2 endTangent = leftTangent(pts_, last, h);
   SegmentFit tail;
   fitSegment(pts_, tailStart_, last, tailStartTangent(), endTangent, tol, tail);
   if (tail.within(tol) || (hasGood_ && good_.last >= last)) {
     appendFit(out, tail);
-    return out;
+    return;
   }
   // The samples run beyond what one segment can follow: show the last good fit and provisional
   // segments for the rest.
   if (!hasGood_) {
     appendProvisional(out, tailStart_, last, tailStartTangent(), endTangent);
-    return out;
+    return;
   }
   appendFit(out, good_);
   appendProvisional(out, good_.last, last, goodEndTangent_, endTangent);
-  return out;
 }
 
 void OnlineFitter::appendProvisional(StrokePath& out, std::size_t first, std::size_t last,

@@ -58,6 +58,10 @@ class OnlineFitter {
   std::size_t committedSegments() const { return committed_.segmentCount(); }
   /// Committed segments followed by the current fit of the open tail (what to draw now).
   StrokePath current() const;
+  /// The same into `out`, whose arrays are reused: a caller drawing every frame allocates
+  /// nothing once they are long enough (in wasm the copies and allocations were a fifth of the
+  /// pen's pointer batch).
+  void current(StrokePath& out) const;
   /// Samples accepted so far (after dropping bad ones), in order, as fitted: with the
   /// stabiliser on these are the smoothed positions (the caller keeps the raw ones).
   const std::vector<Sample>& samples() const { return samples_; }
