@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/anim/view_angles.hpp"
+#include "core/gas/stroke_slot.hpp"
 
 namespace ink {
 
@@ -13,61 +14,25 @@ constexpr double kDegrees = 3.14159265358979323846 / 180;
 
 bool finite(const GasPoint3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
-// How a stroke of a particle is written: as the animator drew it, or (common outlines) its
-// outline alone, widened to twice its width because the interior drawn later covers the inner
-// half, or its interior alone (the fill, the outline made transparent).
-enum class Pass { AsDrawn, OutlineOnly, InteriorOnly };
-
-// Only a solid closed stroke with a fill has an outline and an interior to draw apart.
-bool splits(const Stroke& s) { return s.visible && s.closed && s.style.fill && s.style.brush.kind == BrushKind::Solid; }
-
-// Copies only what differs from what the slot held (last frame's stroke there, usually of the
-// same component): a frame of 10,000 particles writes tens of thousands of strokes.
-template <class T>
-void copyIfDifferent(const T& from, T& to) {
-  if (!(to == from)) to = from;
+// std::llround without the library call (a frame rounds three times per particle): half away
+// from zero, exactly, for |x| < 2^52; anything else (not a number, huge) goes to the library.
+std::int64_t roundHalfAway(double x) {
+  if (!(std::abs(x) < 0x1.0p52)) return std::llround(x);
+  const std::int64_t whole = std::int64_t(x);  // toward zero
+  const double rest = x - double(whole);       // exact
+  return whole + (rest >= 0.5) - (rest <= -0.5);
 }
 
-// The style as `pass` writes it. Field by field, so that a slot holding last frame's outline or
-// interior (its fill or colour changed by the pass) is not copied whole again every frame.
-void styleInto(const StrokeStyle& from, Pass pass, StrokeStyle& to) {
-  to.color = from.color;
-  if (pass == Pass::InteriorOnly) to.color.a = 0;
-  if (pass == Pass::OutlineOnly) to.fill.reset();
-  else to.fill = from.fill;
-  to.pressure = from.pressure;
-  copyIfDifferent(from.brush, to.brush);  // holds the tip's id: a string
+// wrapDegrees360 without its call and fmod for the usual angles, within a turn of [0, 360)
+// (fmod leaves those as they are, so this is its result exactly).
+double wrapped360(double degrees) {
+  if (degrees >= 0 && degrees < 360) return degrees;
+  if (degrees < 0 && degrees > -360) {
+    const double a = degrees + 360;
+    return a >= 360 ? 0 : a;
+  }
+  return wrapDegrees360(degrees);
 }
-
-void placeInto(const Stroke& from, const DrawingTransform& place, Pass pass, Stroke& to) {
-  copyIfDifferent(from.id, to.id);
-  to.device = from.device;
-  to.fit = from.fit;
-  styleInto(from.style, pass, to.style);
-  to.closed = from.closed;
-  to.visible = from.visible;
-  to.samples.clear();
-  const std::size_t n = from.path.points.size();
-  to.path.points.resize(n);
-  const Vec2* q = from.path.points.data();
-  Vec2* out = to.path.points.data();
-  for (std::size_t k = 0; k < n; ++k) out[k] = place(q[k]);
-  const float scale = place.widthScale * (pass == Pass::OutlineOnly ? 2.0f : 1.0f);
-  const std::size_t w = from.path.widths.size();
-  to.path.widths.resize(w);
-  for (std::size_t k = 0; k < w; ++k) to.path.widths[k] = from.path.widths[k] * scale;
-  copyIfDifferent(from.path.alphas, to.path.alphas);
-  copyIfDifferent(from.flow, to.flow);
-  copyIfDifferent(from.flowWeights, to.flowWeights);
-  copyIfDifferent(from.flowRuns, to.flowRuns);
-  copyIfDifferent(from.lean, to.lean);
-}
-
-Stroke& slot(std::vector<Stroke>& out, std::size_t i) {
-  while (out.size() <= i) out.emplace_back();
-  return out[i];
-}
-
 
 // Whether the model's level-1 extremes lie at more than one value of channel `i`: if not, the
 // in-between is the same all along the channel, and it need not split the memo's key.
@@ -117,21 +82,26 @@ std::uint32_t GasDrawing::inbetween(std::int32_t component, double yaw, double p
                                     const GasRepository& repository) {
   const GasComponent& c = repository[std::size_t(component)];
   std::uint64_t qYaw = 0, qPitch = 0, qAge = 0;
-  if (c.yaw >= 0) qYaw = std::uint64_t(std::llround(wrapDegrees360(yaw) / kYawStep)) % std::uint64_t(360 / kYawStep);
-  if (c.pitch >= 0) qPitch = std::uint64_t(std::llround(std::clamp(pitch, -90.0, 90.0) / kPitchStep) + 64);
-  if (c.age >= 0) qAge = std::uint64_t(std::llround(std::clamp(age, 0.0, 1.0) * 100 / kAgeStep));
+  if (c.yaw >= 0) qYaw = std::uint64_t(roundHalfAway(wrapped360(yaw) / kYawStep)) % std::uint64_t(360 / kYawStep);
+  if (c.pitch >= 0) qPitch = std::uint64_t(roundHalfAway(std::clamp(pitch, -90.0, 90.0) / kPitchStep) + 64);
+  if (c.age >= 0) qAge = std::uint64_t(roundHalfAway(std::clamp(age, 0.0, 1.0) * 100 / kAgeStep));
   const std::uint64_t key = std::uint64_t(component) << 24 | qYaw << 16 | qPitch << 8 | qAge;
-  auto [it, fresh] = memo_.try_emplace(key, std::uint32_t(drawings_.size()));
-  if (!fresh) return it->second;
+  bool fresh = false;
+  const std::uint32_t index = memo_.find(key, std::uint32_t(drawings_.size()), fresh);
+  if (!fresh) return index;
   coords_.assign(c.rest.begin(), c.rest.end());
   if (c.yaw >= 0) coords_[std::size_t(c.yaw)] = double(qYaw) * kYawStep;
   if (c.pitch >= 0)
     coords_[std::size_t(c.pitch)] = std::clamp((double(qPitch) - 64) * kPitchStep, c.pitchMin, c.pitchMax);
   if (c.age >= 0) coords_[std::size_t(c.age)] = std::clamp(double(qAge) * kAgeStep, c.ageMin, c.ageMax);
-  drawings_.emplace_back();
-  c.cache->evaluate(coords_, drawings_.back());
+  Memoised& m = drawings_.emplace_back();
+  c.cache->evaluate(coords_, m.strokes);
+  for (const Stroke& s : m.strokes) {
+    m.looks.push_back(lookOf(s));
+    m.splitting += m.looks.back().splits;
+  }
   ++counts_.inbetweens;
-  return it->second;
+  return index;
 }
 
 bool GasDrawing::prepare(const GasInstanceToDraw& instance, const DrawingTransform& whole, const GasParticle& p,
@@ -202,7 +172,14 @@ std::size_t GasDrawing::emitSorted(const std::vector<Placed>& placed, const std:
                                    bool outlines, std::vector<Stroke>& out, std::size_t at) {
   buckets_.sort(depth, range, order_);
   const std::vector<std::uint32_t>& bucket = buckets_.bucketOf();
-  std::size_t n = 0;
+  // Every slot this pass writes, made at once (grown, never shrunk).
+  std::size_t total = 0;
+  for (const Placed& p : placed) {
+    const Memoised& m = drawings_[p.drawing];
+    total += m.strokes.size() + (outlines && p.common ? m.splitting : 0);
+  }
+  if (out.size() < at + total) out.resize(at + total);
+  Stroke* slot = out.data() + at;
   for (std::size_t first = 0; first < order_.size();) {
     std::size_t last = first + 1;
     while (last < order_.size() && bucket[last] == bucket[first]) ++last;
@@ -212,20 +189,23 @@ std::size_t GasDrawing::emitSorted(const std::vector<Placed>& placed, const std:
       for (std::size_t k = first; k < last; ++k) {
         const Placed& p = placed[order_[k]];
         if (!p.common) continue;
-        for (const Stroke& s : drawings_[p.drawing])
-          if (splits(s)) placeInto(s, p.place, Pass::OutlineOnly, slot(out, at + n++));
+        const Memoised& m = drawings_[p.drawing];
+        for (std::size_t i = 0; i < m.strokes.size(); ++i)
+          if (m.looks[i].splits) placeStrokeInto(m.strokes[i], m.looks[i], p.place, StrokePass::OutlineOnly, *slot++);
       }
     }
     for (std::size_t k = first; k < last; ++k) {
       const Placed& p = placed[order_[k]];
-      for (const Stroke& s : drawings_[p.drawing]) {
-        const Pass pass = outlines && p.common && splits(s) ? Pass::InteriorOnly : Pass::AsDrawn;
-        placeInto(s, p.place, pass, slot(out, at + n++));
+      const Memoised& m = drawings_[p.drawing];
+      const bool split = outlines && p.common;
+      for (std::size_t i = 0; i < m.strokes.size(); ++i) {
+        const StrokePass pass = split && m.looks[i].splits ? StrokePass::InteriorOnly : StrokePass::AsDrawn;
+        placeStrokeInto(m.strokes[i], m.looks[i], p.place, pass, *slot++);
       }
     }
     first = last;
   }
-  return n;
+  return total;
 }
 
 }  // namespace ink

@@ -10,13 +10,14 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 #include "core/anim/projection.hpp"
 #include "core/gas/depth_buckets.hpp"
 #include "core/gas/gas_particles.hpp"
 #include "core/gas/gas_spec.hpp"
+#include "core/gas/inbetween_memo.hpp"
+#include "core/gas/stroke_slot.hpp"
 #include "core/model/inbetween_cache.hpp"
 #include "core/model/model.hpp"
 
@@ -78,6 +79,12 @@ class GasDrawing {
   std::size_t memoised() const { return drawings_.size(); }
 
  private:
+  // A memoised in-between, unplaced (component px), with what placing each stroke needs.
+  struct Memoised {
+    std::vector<Stroke> strokes;
+    std::vector<StrokeLook> looks;
+    std::uint32_t splitting = 0;  // strokes with an outline and an interior to draw apart
+  };
   // One particle ready to draw: its in-between (index into drawings_) and its placement.
   struct Placed {
     std::uint32_t drawing = 0;
@@ -91,8 +98,8 @@ class GasDrawing {
   std::size_t emitSorted(const std::vector<Placed>& placed, const std::vector<double>& depth, double range,
                          bool outlines, std::vector<Stroke>& out, std::size_t at);
 
-  std::unordered_map<std::uint64_t, std::uint32_t> memo_;
-  std::vector<std::vector<Stroke>> drawings_;  // memoised in-betweens, unplaced (component px)
+  InbetweenMemo memo_;
+  std::vector<Memoised> drawings_;
   std::vector<double> coords_;
   std::vector<Placed> regular_, speedline_;
   std::vector<double> regularDepth_, speedlineDepth_;
