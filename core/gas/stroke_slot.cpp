@@ -1,17 +1,33 @@
 #include "core/gas/stroke_slot.hpp"
 
+#include <cstdint>
 #include <cstring>
 #include <type_traits>
 
 namespace ink {
 namespace {
 
+// Whether `count` 4-byte words at a and b are equal, read with memcpy (a load each): an
+// inlined compare, where wasm's memcmp is a library loop over bytes.
+bool sameWords(const void* a, const void* b, std::size_t count) {
+  const unsigned char* p = static_cast<const unsigned char*>(a);
+  const unsigned char* q = static_cast<const unsigned char*>(b);
+  std::uint32_t differ = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    std::uint32_t x, y;
+    std::memcpy(&x, p + 4 * i, 4);
+    std::memcpy(&y, q + 4 * i, 4);
+    differ |= x ^ y;
+  }
+  return differ == 0;
+}
+
 // Values without pointers compared and copied by their bytes: equal bytes are equal values,
 // and a copy by bytes (padding included) makes the next frame's comparison succeed.
 template <class T>
 void setBytesIfDifferent(const T& from, T& to) {
-  static_assert(std::is_trivially_copyable_v<T>);
-  if (std::memcmp(&from, &to, sizeof(T)) != 0) std::memcpy(&to, &from, sizeof(T));
+  static_assert(std::is_trivially_copyable_v<T> && sizeof(T) % 4 == 0);
+  if (!sameWords(&from, &to, sizeof(T) / 4)) std::memcpy(&to, &from, sizeof(T));
 }
 
 template <class T>
@@ -21,8 +37,9 @@ void setIfDifferent(const T& from, T& to) {
 
 template <class T>
 bool sameBytes(const std::vector<T>& a, const std::vector<T>& b) {
+  static_assert(std::is_trivially_copyable_v<T> && sizeof(T) % 4 == 0);
   const std::size_t n = a.size();
-  return n == b.size() && (n == 0 || std::memcmp(a.data(), b.data(), n * sizeof(T)) == 0);
+  return n == b.size() && sameWords(a.data(), b.data(), n * sizeof(T) / 4);
 }
 
 // Out of line: the copy is the rare case, and inlined it would crowd the common one.
