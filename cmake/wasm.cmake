@@ -62,9 +62,11 @@ list(FILTER INK_TREE_SOURCES EXCLUDE REGEX
      "core/tree/(branch_anatomy|branch_drawing|branch_placement|branch_sides|branch_widths|foliage_detail|tree_draw_order|tree_drawing|tree_look|tree_repository|tree_view|tree_wind)\\.cpp$")
 ink_compile_cold(${INK_TREE_SOURCES})
 # The studio's areas called once per user action (a button, a field, a menu): models, skeletons,
-# groups, brushes, trees, motion paths, vector export and output settings. Not the studio's
-# frame, pointer batches, snapshot or playhead (studio.cpp, snapshot.cpp, the *_info parts).
+# groups, brushes, trees, motion paths, approximate 3D objects (a gizmo drag's work is the
+# silhouettes, in core/approx, compiled for speed), vector export and output settings. Not the
+# studio's frame, pointer batches, snapshot or playhead (studio.cpp, snapshot.cpp, the *_info parts).
 ink_compile_cold(
+  ${CMAKE_SOURCE_DIR}/core/studio/studio_approx.cpp
   ${CMAKE_SOURCE_DIR}/core/studio/studio_models.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_skeleton.cpp
   ${CMAKE_SOURCE_DIR}/core/studio/studio_groups.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_brushes.cpp
   ${CMAKE_SOURCE_DIR}/core/studio/studio_trees.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_motion_paths.cpp
