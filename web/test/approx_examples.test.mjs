@@ -7,11 +7,11 @@
 // its own (fig. 5.9), the moon is many small dabs of many colours that turn with it (fig. 5.11).
 import { before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync, statSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 
-import { EXAMPLES } from '../src/project_files.js';
 import { loadCore, root } from './support/load_core.mjs';
 import { ok } from './support/results.mjs';
+import { checkShippedExample } from './support/shipped_example.mjs';
 
 let core;
 before(async () => { core = await loadCore(); core.resize(1000, 700, 1); });
@@ -41,17 +41,7 @@ const centreY = (s) => (s.box[1] + s.box[3]) / 2;
 const EXTREME_FRAMES = { 'approx-head': [0, 20, 46], 'approx-airplane': [0, 26], 'approx-bird': [0, 26], 'approx-moon': [0, 28] };
 
 for (const name of APPROX_EXAMPLES) {
-  test(`${name}: in the File menu, under 1 MB, current format, unchanged by save -> load`, () => {
-    assert.ok(EXAMPLES.some((e) => e.url === `examples/${name}.inkbetween.json`), 'listed');
-    const bytes = statSync(path(name)).size;
-    assert.ok(bytes < 1_000_000, `${bytes} bytes`);
-    core.newProject();
-    const current = JSON.parse(core.saveProject()).version;
-    const text = readFileSync(path(name), 'utf8');
-    assert.equal(JSON.parse(text).version, current, `${name} is in format ${current}`);
-    ok(core.loadProject(text), name);
-    assert.deepEqual(JSON.parse(core.saveProject()), JSON.parse(text));
-  });
+  test(`${name}: in the File menu, under 1 MB, current format, unchanged by save -> load`, () => checkShippedExample(core, name));
 
   test(`${name}: its objects, poses, paint and silhouettes are sound`, () => {
     const [model] = file(name).models;

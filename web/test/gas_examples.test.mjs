@@ -7,11 +7,11 @@
 // the same frame evaluated cold (scrub = play). Then what each example is for.
 import { before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync, statSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 
-import { EXAMPLES } from '../src/project_files.js';
 import { loadCore, root } from './support/load_core.mjs';
 import { ok } from './support/results.mjs';
+import { checkShippedExample } from './support/shipped_example.mjs';
 
 let core;
 before(async () => { core = await loadCore(); core.resize(1000, 700, 1); });
@@ -39,18 +39,7 @@ function sceneryCount(project) {
 }
 
 for (const name of GAS_EXAMPLES) {
-  test(`${name}: in the File menu, under 1 MB, current format, unchanged by save -> load`, () => {
-    assert.ok(EXAMPLES.some((e) => e.url === `examples/${name}.inkbetween.json`), 'listed');
-    const bytes = statSync(path(name)).size;
-    assert.ok(bytes < 1_000_000, `${bytes} bytes`);
-    core.newProject();
-    const current = JSON.parse(core.saveProject()).version;
-    const text = readFileSync(path(name), 'utf8');
-    assert.equal(JSON.parse(text).version, current, `${name} is in format ${current}`);
-    ok(core.loadProject(text), name);
-    const saved = core.saveProject();
-    assert.deepEqual(JSON.parse(saved), JSON.parse(text));
-  });
+  test(`${name}: in the File menu, under 1 MB, current format, unchanged by save -> load`, () => checkShippedExample(core, name));
 
   test(`${name}: its phenomena are sound`, () => {
     const project = file(name);
