@@ -56,7 +56,20 @@ struct WeightKnot {
 };
 
 /// The (first, second) weights at place `at` along the bone by those rules; (1, 0) without knots.
-std::pair<double, double> weightsAt(const std::vector<WeightKnot>& knots, double at);
+/// Inline: a two-bone part asks it for every control point of every frame.
+inline std::pair<double, double> weightsAt(const std::vector<WeightKnot>& knots, double at) {
+  if (knots.empty()) return {1, 0};
+  if (at <= knots.front().at) return {knots.front().first, knots.front().second};
+  for (std::size_t k = 1; k < knots.size(); ++k) {
+    const WeightKnot& a = knots[k - 1];
+    const WeightKnot& b = knots[k];
+    if (at > b.at) continue;
+    const double span = b.at - a.at;
+    const double u = span > 0 ? (at - a.at) / span : 1;
+    return {a.first + u * (b.first - a.first), a.second + u * (b.second - a.second)};
+  }
+  return {knots.back().first, knots.back().second};
+}
 
 /// A part (or one curve) carried by a bone. The curves stay stored in every extreme as drawn
 /// with the skeleton at rest, which is the same as storing them in the bone's local frame:

@@ -82,13 +82,23 @@ void poseRotationsInto(const Skeleton& skeleton, const Instance& instance, PoseS
   out.assign(n, glm::dquat{1, 0, 0, 0});
   scratch.angles.assign(n, BoneAngles{});
   scratch.named.assign(n, 0);
-  for (const auto& [name, value] : instance.values) {
-    auto p = parseBoneProperty(name);
-    if (!p) continue;
-    const std::size_t i = skeleton.boneIndex(p->boneId);
+  if (scratch.reads.size() < instance.values.size()) scratch.reads.resize(instance.values.size());
+  for (std::size_t k = 0; k < instance.values.size(); ++k) {
+    const auto& [name, value] = instance.values[k];
+    PoseScratch::Read& r = scratch.reads[k];
+    if (r.name != name) {
+      r.name = name;
+      const auto p = parseBoneProperty(name);
+      r.boneId = p ? std::string(p->boneId) : std::string();
+      r.axis = p ? p->axis : BoneAxis::Yaw;
+      r.bone = kNoBone;
+    }
+    if (r.boneId.empty()) continue;
+    if (r.bone >= n || skeleton.bones[r.bone].id != r.boneId) r.bone = skeleton.boneIndex(r.boneId);
+    const std::size_t i = r.bone;
     if (i == kNoBone) continue;
     BoneAngles& a = scratch.angles[i];
-    (p->axis == BoneAxis::Yaw ? a.yaw : p->axis == BoneAxis::Pitch ? a.pitch : a.roll) = value;
+    (r.axis == BoneAxis::Yaw ? a.yaw : r.axis == BoneAxis::Pitch ? a.pitch : a.roll) = value;
     scratch.named[i] = 1;
   }
   for (std::size_t i = 0; i < n; ++i) {

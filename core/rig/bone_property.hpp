@@ -49,6 +49,16 @@ void setBonePoses(Instance& instance, const std::vector<BonePose>& poses);
 struct PoseScratch {
   std::vector<BoneAngles> angles;    // by bone
   std::vector<unsigned char> named;  // by bone: the instance names it
+  /// What the instance's value at each position named last frame. The names stay the same
+  /// from frame to frame, and reading one (the prefix, the axis, the bone found by id) is a
+  /// handful of string compares: with this, one compare of the name and one of the bone id.
+  struct Read {
+    std::string name;
+    std::string boneId;  // "" when the value is not a bone's
+    BoneAxis axis = BoneAxis::Yaw;
+    std::size_t bone = kNoBone;  // a guess, checked against the skeleton each frame
+  };
+  std::vector<Read> reads;
 };
 
 /// Pose rotations by bone index from an instance's values (identity for bones it does not

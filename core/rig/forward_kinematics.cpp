@@ -26,15 +26,15 @@ std::vector<glm::dquat> poseRotations(const Skeleton& skeleton, const std::vecto
   return out;
 }
 
-void boneFrames(const Skeleton& skeleton, const std::vector<glm::dquat>& pose, std::vector<BoneFrame>& out) {
+void boneFrames(const Skeleton& skeleton, const std::vector<glm::dquat>& pose, const std::vector<std::size_t>& parents,
+                std::vector<BoneFrame>& out) {
   const std::size_t n = skeleton.bones.size();
   out.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Bone& bone = skeleton.bones[i];
     const glm::dquat local = i < pose.size() ? bone.rest * pose[i] : bone.rest;
-    // Parents come first, so the parent's frame is already done (boneIndex is linear, but
-    // skeletons are tens of bones; the evaluator caches parent indices where it matters).
-    const std::size_t parent = bone.parentId.empty() ? kNoBone : skeleton.boneIndex(bone.parentId);
+    // Parents come first, so the parent's frame is already done.
+    const std::size_t parent = i < parents.size() ? parents[i] : kNoBone;
     BoneFrame& f = out[i];
     if (parent == kNoBone || parent >= i) {
       f.rotation = local;
@@ -46,6 +46,13 @@ void boneFrames(const Skeleton& skeleton, const std::vector<glm::dquat>& pose, s
     }
     f.tail = f.head + f.rotation * glm::dvec3{bone.length, 0, 0};
   }
+}
+
+void boneFrames(const Skeleton& skeleton, const std::vector<glm::dquat>& pose, std::vector<BoneFrame>& out) {
+  std::vector<std::size_t> parents;
+  parents.reserve(skeleton.bones.size());
+  for (const Bone& b : skeleton.bones) parents.push_back(b.parentId.empty() ? kNoBone : skeleton.boneIndex(b.parentId));
+  boneFrames(skeleton, pose, parents, out);
 }
 
 std::vector<BoneFrame> restFrames(const Skeleton& skeleton) {

@@ -25,6 +25,10 @@ std::vector<glm::dquat> poseRotations(const Skeleton& skeleton, const std::vecto
 /// rotate(rest * pose). `pose` by bone index; shorter than the bones means identity for the
 /// rest. Writes into `out` (resized), so a frame allocates nothing once warm.
 void boneFrames(const Skeleton& skeleton, const std::vector<glm::dquat>& pose, std::vector<BoneFrame>& out);
+/// The same, with each bone's parent index (kNoBone for a root) found once by the caller: a
+/// frame then compares no bone ids (each lookup by id is a string compare per bone).
+void boneFrames(const Skeleton& skeleton, const std::vector<glm::dquat>& pose,
+                const std::vector<std::size_t>& parents, std::vector<BoneFrame>& out);
 /// The rest frames (every pose rotation the identity).
 std::vector<BoneFrame> restFrames(const Skeleton& skeleton);
 

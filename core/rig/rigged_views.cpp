@@ -92,7 +92,7 @@ void seeFrame(RiggedParts& parts, const Instance& instance, const Camera& camera
   // Forward kinematics in model px; the instance's yaw and pitch turn the model in 3D.
   const Skeleton& sk = parts.skeleton;
   poseRotationsInto(sk, instance, parts.poseScratch, parts.pose);
-  boneFrames(sk, parts.pose, parts.frames);
+  boneFrames(sk, parts.pose, parts.parents, parts.frames);
   const glm::dmat3 turn = rotateY(instance.orientation.yaw) * rotateX(instance.orientation.pitch);
   const glm::dmat3 cameraAxes = rotationOf(camera.orientation);
   const double rc = std::cos(glm::radians(instance.orientation.roll));
