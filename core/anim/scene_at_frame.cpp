@@ -10,11 +10,16 @@ namespace {
 
 // A property of level 1's grammar goes where it belongs; a higher level's (a bone's turn, a
 // group's angle) is held by the instance by name; any other name changes nothing.
-bool applyToInstance(Instance& instance, std::string_view property, double value) {
+bool applyToInstance(Instance& instance, std::string_view property, double value, std::size_t& from) {
   if (auto p = parseTrackProperty(property)) return writeProperty(instance, *p, value);
   if (!namesHigherLevel(property)) return false;
-  setInstanceValue(instance, property, value);
+  setInstanceValue(instance, property, value, from);
   return true;
+}
+
+bool applyToInstance(Instance& instance, std::string_view property, double value) {
+  std::size_t from = 0;
+  return applyToInstance(instance, property, value, from);
 }
 
 bool applyToCamera(Camera& camera, std::string_view property, double value) {
@@ -32,18 +37,27 @@ bool applyTrackValue(Scene& scene, const TrackTarget& target, double value) {
 }
 
 Scene sceneAtFrame(const Scene& scene, const Timeline& timeline, double frame) {
-  Scene out = scene;
+  Scene out;
+  sceneAtFrameInto(scene, timeline, frame, out);
+  return out;
+}
+
+void sceneAtFrameInto(const Scene& scene, const Timeline& timeline, double frame, Scene& out) {
+  out = scene;
   // Many instances with many tracks: look instances up by id once.
   std::unordered_map<std::string_view, Instance*> byId;
   byId.reserve(out.instances.size());
   for (Instance& i : out.instances) byId.emplace(i.id, &i);
+  // Per instance, where its next value is likely to be (a rig's bone tracks come in the
+  // order its values were keyed): a value found by one name compare, not one per value.
+  std::vector<std::size_t> nextValue(out.instances.size(), 0);
   for (const Track& track : timeline.tracks) {
     if (!track.animates()) continue;
     const double value = track.valueAt(frame);
     if (track.target.object == "camera") {
       applyToCamera(out.camera, track.target.property, value);
     } else if (auto it = byId.find(track.target.object); it != byId.end()) {
-      applyToInstance(*it->second, track.target.property, value);
+      applyToInstance(*it->second, track.target.property, value, nextValue[std::size_t(it->second - out.instances.data())]);
     }
   }
   for (const MotionPath& path : timeline.motionPaths) {
@@ -57,7 +71,6 @@ Scene sceneAtFrame(const Scene& scene, const Timeline& timeline, double frame) {
       it->second->position.y = at->y;
     }
   }
-  return out;
 }
 
 std::vector<PathPlace> pathPlacesOf(const ArcLength& arc, const Timeline& timeline, const MotionPath& path, Vec2 rest) {

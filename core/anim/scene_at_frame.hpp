@@ -18,6 +18,10 @@ namespace ink {
 /// An instance with a motion path travels along it between its position keys
 /// (core/anim/motion_path.hpp): its position.x and .y come from the path.
 Scene sceneAtFrame(const Scene& scene, const Timeline& timeline, double frame);
+/// The same into `out`, whose strings and arrays are reused: a player asking frame after frame
+/// allocates nothing once warm (in wasm most value names are past the short-string size).
+/// `out` is not `scene`.
+void sceneAtFrameInto(const Scene& scene, const Timeline& timeline, double frame, Scene& out);
 
 /// The places of `path`'s instance's position keys on it (motion_path.hpp pathPlaces), with
 /// `rest` the instance's position in the scene (untracked).

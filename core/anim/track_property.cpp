@@ -112,9 +112,23 @@ const double* instanceValue(const Instance& instance, std::string_view property)
 }
 
 void setInstanceValue(Instance& instance, std::string_view property, double value) {
-  for (auto& [name, v] : instance.values)
-    if (name == property) return void(v = value);
-  instance.values.emplace_back(std::string(property), value);
+  std::size_t from = 0;
+  setInstanceValue(instance, property, value, from);
+}
+
+void setInstanceValue(Instance& instance, std::string_view property, double value, std::size_t& from) {
+  PropertyValues& values = instance.values;
+  const std::size_t n = values.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = from + k < n ? from + k : from + k - n;
+    if (values[i].first == property) {
+      values[i].second = value;
+      from = i + 1;
+      return;
+    }
+  }
+  values.emplace_back(std::string(property), value);
+  from = values.size();
 }
 
 void eraseInstanceValue(Instance& instance, std::string_view property) {

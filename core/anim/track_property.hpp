@@ -58,6 +58,11 @@ bool namesHigherLevel(std::string_view name);
 const double* instanceValue(const Instance& instance, std::string_view property);
 /// Sets it, or adds it after the others.
 void setInstanceValue(Instance& instance, std::string_view property, double value);
+/// The same, looking first at the values from position `from` on (then the ones before it),
+/// and leaving `from` just past the one set: a frame setting values in the order the instance
+/// holds them finds each at the first compare. The same value as the search from the start,
+/// since an instance holds each name once (this never adds a second; the reader refuses one).
+void setInstanceValue(Instance& instance, std::string_view property, double value, std::size_t& from);
 /// Takes out the value of one property.
 void eraseInstanceValue(Instance& instance, std::string_view property);
 /// Takes out every value whose name starts with `prefix` ("bone:b3." takes a bone's three).

@@ -80,7 +80,8 @@ const EvaluatedFrame& FrameEvaluator::evaluateAside(const Scene& scene, const Ti
 
 const EvaluatedFrame& FrameEvaluator::run(const Scene& scene, const Timeline& timeline, double frame,
                                            bool remember) {
-  const Scene animated = sceneAtFrame(scene, timeline, frame);
+  sceneAtFrameInto(scene, timeline, frame, animated_);
+  const Scene& animated = animated_;
   const CameraView view = cameraView(animated.camera);
 
   // What each instance looks like first (cheap), so the drawing can be built back to front in

@@ -140,6 +140,7 @@ class FrameEvaluator {
   // Kept between frames so that a frame allocates nothing once the first has been drawn.
   std::vector<EvaluatedInstance> seen_;  // in scene order, before sorting by depth
   std::vector<std::size_t> seenModel_, seenInstance_, order_;
+  Scene animated_;  // the scene at the frame: its value names are strings, kept to be reused
   GroupAngles angles_;  // the instance's group angles, from its values
   // Per rigged instance id: its views' order at the last frame evaluated for it, for the hysteresis.
   struct LastOrder {
