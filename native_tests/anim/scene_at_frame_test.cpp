@@ -1,4 +1,5 @@
 #include "core/anim/scene_at_frame.hpp"
+#include "core/anim/track_property.hpp"
 
 #include <gtest/gtest.h>
 
@@ -99,6 +100,53 @@ TEST(InstanceCoords, custom_values_are_clamped_to_the_channel_range) {
   std::vector<double> c = instanceCoords(smiley().channels, i, ViewAngles{});
   EXPECT_EQ(c[2], 1);
   EXPECT_EQ(c[3], 0);
+}
+
+}  // namespace ink
+
+namespace ink {
+
+// The looked-from position is only a guess: in any order, and with names the instance lacks,
+// the values end as a search from the start leaves them.
+TEST(SetInstanceValue, from_a_remembered_position_it_sets_what_a_search_from_the_start_sets) {
+  Instance base;
+  for (int k = 0; k < 6; ++k) base.values.emplace_back("bone:b" + std::to_string(k) + ".yaw", 0.0);
+  const std::vector<std::string> order = {"bone:b3.yaw", "bone:b4.yaw", "bone:b0.yaw", "bone:new.yaw",
+                                          "bone:b5.yaw", "bone:b0.yaw", "bone:new.yaw", "bone:b2.yaw"};
+  Instance plain = base, hinted = base;
+  std::size_t from = 0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    setInstanceValue(plain, order[k], double(k + 1));
+    setInstanceValue(hinted, order[k], double(k + 1), from);
+    ASSERT_EQ(hinted.values, plain.values) << "after " << order[k];
+  }
+  EXPECT_EQ(plain.values.size(), 7u);  // "bone:new.yaw" added once
+}
+
+TEST(SceneAtFrame, into_a_scene_used_before_gives_the_same_scene_as_a_fresh_one) {
+  const Scene two = twoInstances();
+  Scene one = two;
+  one.instances.pop_back();
+  one.instances[0].values.emplace_back("bone:b1.roll", 4);
+  Timeline tl;
+  tl.tracks = {linearTrack("a", "channel:smile", 0, 1), linearTrack("b", "position.x", 5, 15),
+               linearTrack("a", "bone:b1.roll", 0, 90)};
+  Scene reused;
+  for (const Scene* s : std::vector<const Scene*>{&two, &one, &two}) {
+    for (double f : {0.0, 3.5, 10.0}) {
+      sceneAtFrameInto(*s, tl, f, reused);
+      const Scene fresh = sceneAtFrame(*s, tl, f);
+      ASSERT_EQ(reused.instances.size(), fresh.instances.size());
+      for (std::size_t i = 0; i < fresh.instances.size(); ++i) {
+        EXPECT_EQ(reused.instances[i].id, fresh.instances[i].id);
+        EXPECT_EQ(reused.instances[i].values, fresh.instances[i].values);
+        EXPECT_EQ(reused.instances[i].position.x, fresh.instances[i].position.x);
+      }
+    }
+  }
+  sceneAtFrameInto(two, tl, 5, reused);
+  EXPECT_DOUBLE_EQ(reused.instances[1].position.x, 10);
+  EXPECT_DOUBLE_EQ(*instanceValue(reused.instances[0], "channel:smile"), 0.5);
 }
 
 }  // namespace ink

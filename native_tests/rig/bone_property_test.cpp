@@ -62,6 +62,31 @@ TEST(BoneProperty, the_pose_rotations_read_the_instance_values_with_limits) {
   EXPECT_EQ(pose[1], glm::dquat(1, 0, 0, 0)) << "a bone not named is at rest";
 }
 
+// The scratch remembers what each value position named: values reordered, renamed, added or
+// taken out between frames, or another skeleton, must read as a fresh scratch reads them.
+TEST(BoneProperty, pose_rotations_from_a_kept_scratch_equal_those_from_a_fresh_one) {
+  Skeleton sk;
+  sk.bones = {Bone{"b1", "torso", "", {0, 0, 0}, {1, 0, 0, 0}, 100, {}},
+              Bone{"b2", "arm", "b1", {100, 0, 0}, {1, 0, 0, 0}, 50, {}}};
+  Skeleton renamed = sk;
+  renamed.bones[0].id = "b2", renamed.bones[1].id = "b1";
+  Instance a, b, c;
+  setBonePoses(a, {{"b1", 10, 0, 0}, {"b2", 0, 20, 0}});
+  setBonePoses(b, {{"b2", 0, 0, 30}, {"b1", 5, 0, 0}});  // the same names, other places
+  c = b;
+  c.values.insert(c.values.begin(), {"channel:smile", 0.5});
+  c.values.pop_back();
+  PoseScratch scratch;
+  std::vector<glm::dquat> kept;
+  for (const Skeleton* s : std::vector<const Skeleton*>{&sk, &renamed, &sk})
+    for (const Instance* i : std::vector<const Instance*>{&a, &b, &c, &a}) {
+      poseRotationsInto(*s, *i, scratch, kept);
+      EXPECT_EQ(kept, poseRotations(*s, *i));
+    }
+  poseRotationsInto(sk, b, scratch, kept);
+  EXPECT_EQ(kept[1], poseRotations(sk, std::vector<BonePose>{{"b2", 0, 0, 30}})[1]);
+}
+
 Track keyed(std::string property, double v0, double v1) {
   Track t;
   t.target = {"i1", std::move(property)};
