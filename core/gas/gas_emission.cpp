@@ -9,6 +9,12 @@
 namespace ink {
 namespace {
 
+// gasSpeedFactor, inline for the births' loops (a call per particle otherwise).
+inline double speedFactorOf(const GasSpec& spec, std::uint64_t number) {
+  const double dev = std::isfinite(spec.speedDeviation) ? std::max(0.0, spec.speedDeviation) : 0.0;
+  return std::max(kGasSlowest, 1 + dev * gasSigned(spec.seed, number, GasDraw::Speed));
+}
+
 double physicsSeconds(const GasSpec& spec) {
   const double s = spec.physics.seconds;
   return spec.physics.enabled && std::isfinite(s) && s > 0 ? s : 0.0;
@@ -44,7 +50,7 @@ std::uint64_t byRate(const GasSpec& spec, const GasPath& path, double start, dou
     GasBirth b;
     b.number = std::uint64_t(k);
     b.seconds = since - k / rate;
-    b.speedFactor = gasSpeedFactor(spec, b.number);
+    b.speedFactor = speedFactorOf(spec, b.number);
     if (!(b.seconds < lifeOf(spec, path, b.speedFactor, b.pathSeconds))) continue;
     ++alive;
     if (out.size() < kGasMaxParticles) out.push_back(b);
@@ -66,7 +72,7 @@ std::uint64_t byCount(const GasSpec& spec, const GasPath& path, double start, do
     const double first = double(i) * spread / double(slots);
     if (since < first || first > last) continue;
     GasBirth b;
-    b.speedFactor = gasSpeedFactor(spec, i);
+    b.speedFactor = speedFactorOf(spec, i);
     const double life = lifeOf(spec, path, b.speedFactor, b.pathSeconds);
     double g = 0;
     if (spec.replaceFinished && std::isfinite(life) && life > 0) g = std::floor((since - first) / life);
@@ -87,10 +93,7 @@ std::uint64_t byCount(const GasSpec& spec, const GasPath& path, double start, do
 
 }  // namespace
 
-double gasSpeedFactor(const GasSpec& spec, std::uint64_t number) {
-  const double dev = std::isfinite(spec.speedDeviation) ? std::max(0.0, spec.speedDeviation) : 0.0;
-  return std::max(kGasSlowest, 1 + dev * gasSigned(spec.seed, number, GasDraw::Speed));
-}
+double gasSpeedFactor(const GasSpec& spec, std::uint64_t number) { return speedFactorOf(spec, number); }
 
 std::uint64_t birthsAlive(const GasSpec& spec, const GasPath& path, double seconds, std::vector<GasBirth>& out) {
   out.clear();

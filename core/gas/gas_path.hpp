@@ -7,7 +7,10 @@
 // plane, at z = d * depthScale * halfWidth(s) * sqrt(1 - (2u - 1)^2): an elliptic cross-section
 // whose depth is the local half width, so wide areas are fat and narrow ones thin.
 // Model px, the drawing's axes (x right, y down), z toward the viewer.
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +39,7 @@ class GasPath {
  public:
   /// Stations along the path (both boundaries at the same arc-length fractions).
   static constexpr std::size_t kStations = 64;
+  static constexpr std::size_t kLast = kStations - 1;  // the last station's index
 
   /// The path between boundaries `a` and `b` (their fitted curves; the direction of travel is
   /// from each one's first point to its last), its speed profile from `acceleration` (null or
@@ -73,5 +77,79 @@ class GasPath {
   double depthScale_ = 1;
   double speed_ = 0;                  // the spec's speed, px / s (0: the particles stay put)
 };
+
+// The lookups a frame makes for every particle, inline so that the particles' loop makes no
+// call for them (the same arithmetic, so the same bits).
+
+inline GasPathPoint GasPath::at(double s, double u, double depth) const {
+  GasPathPoint out;
+  if (a_.empty()) return out;
+  s = std::isfinite(s) ? std::clamp(s, 0.0, 1.0) : 0.0;
+  u = std::isfinite(u) ? std::clamp(u, 0.0, 1.0) : 0.5;
+  depth = std::isfinite(depth) ? std::clamp(depth, -1.0, 1.0) : 0.0;
+  const double x = s * double(kLast);
+  const std::size_t j = std::min(std::size_t(x), kLast - 1);
+  const double t = x - double(j);
+  const double bulge = depth * depthScale_ * std::sqrt(std::max(0.0, 1 - (2 * u - 1) * (2 * u - 1)));
+  const Vec2 p0 = a_[j] + u * (b_[j] - a_[j]), p1 = a_[j + 1] + u * (b_[j + 1] - a_[j + 1]);
+  const double z0 = bulge * halfWidth_[j], z1 = bulge * halfWidth_[j + 1];
+  const Vec2 p = p0 + t * (p1 - p0);
+  out.position = {p.x, p.y, z0 + t * (z1 - z0)};
+  const double per = double(kLast);  // stations per unit s
+  out.direction = {(p1.x - p0.x) * per, (p1.y - p0.y) * per, (z1 - z0) * per};
+  return out;
+}
+
+inline double GasPath::speedFactorAt(double s) const {
+  if (speedShare_.empty()) return 1.0;
+  s = std::isfinite(s) ? std::clamp(s, 0.0, 1.0) : 0.0;
+  const double x = s * double(kLast);
+  const std::size_t j = std::min(std::size_t(x), kLast - 1);
+  const double t = x - double(j);
+  return speedShare_[j] + t * (speedShare_[j + 1] - speedShare_[j]);
+}
+
+inline double GasPath::pace(double s, double speedFactor) const {
+  if (a_.empty() || !(speed_ > 0) || !(speedFactor > 0) || !std::isfinite(speedFactor)) return 0.0;
+  s = std::isfinite(s) ? std::clamp(s, 0.0, 1.0) : 0.0;
+  const std::size_t j = std::min(std::size_t(s * double(kLast)), kLast - 1);
+  const double px = stationPx_[j];
+  if (!(px > 0)) return 0.0;
+  // The middle line advances speed * r * f px/s, one station (1 / kLast of s) per px of station.
+  return speed_ * speedFactorAt(s) * speedFactor / (px * double(kLast));
+}
+
+inline GasPoint3 GasPath::velocityAt(double s, double u, double depth, double speedFactor) const {
+  const double k = pace(s, speedFactor);
+  const GasPoint3 d = at(s, u, depth).direction;  // per unit s
+  return {d.x * k, d.y * k, d.z * k};
+}
+
+inline double GasPath::distanceAfter(double seconds, double speedFactor) const {
+  if (time_.empty() || !(speed_ > 0) || !(speedFactor > 0) || !std::isfinite(speedFactor)) return 0.0;
+  if (!(seconds > 0)) return 0.0;
+  const double T = seconds * speedFactor;  // seconds at factor 1
+  if (T >= time_.back()) return 1.0;
+  // The last station reached by T: a branch-free halving over the 64 stations (a frame asks
+  // this for every particle, and a branching search mispredicts half its steps).
+  const double* at = time_.data();
+  for (std::size_t n = kStations; n > 1;) {
+    const std::size_t half = n / 2;
+    at = at[half] <= T ? at + half : at;
+    n -= half;
+  }
+  const std::size_t j = std::min(std::size_t(at - time_.data()), kLast - 1);
+  const double px = stationPx_[j];
+  const double r0 = speedShare_[j], r1 = speedShare_[j + 1], d = r1 - r0;
+  const double k = (T - time_[j]) * speed_ / px;  // px travelled at r = 1, in station lengths
+  const double x = std::abs(d) < 1e-9 * r0 ? k * r0 : r0 * std::expm1(k * d) / d;
+  return (double(j) + std::clamp(x, 0.0, 1.0)) / double(kLast);
+}
+
+inline double GasPath::travelSeconds(double speedFactor) const {
+  if (time_.empty() || !(speed_ > 0) || !(speedFactor > 0) || !std::isfinite(speedFactor))
+    return std::numeric_limits<double>::infinity();
+  return time_.back() / speedFactor;
+}
 
 }  // namespace ink
