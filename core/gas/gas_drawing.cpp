@@ -185,6 +185,8 @@ std::size_t GasDrawing::emitSorted(const std::vector<Placed>& placed, const std:
     while (last < order_.size() && bucket[last] == bucket[first]) ++last;
     // Common outlines: the bucket's outlines first, then its interiors cover them where
     // particles overlap (9.3.3). Strokes that do not split are drawn as they are, in order.
+    // An interior's points are its outline's, placed the same: copied from the outline's slot.
+    const Stroke* outline = slot;
     if (outlines) {
       for (std::size_t k = first; k < last; ++k) {
         const Placed& p = placed[order_[k]];
@@ -199,8 +201,11 @@ std::size_t GasDrawing::emitSorted(const std::vector<Placed>& placed, const std:
       const Memoised& m = drawings_[p.drawing];
       const bool split = outlines && p.common;
       for (std::size_t i = 0; i < m.strokes.size(); ++i) {
-        const StrokePass pass = split && m.looks[i].splits ? StrokePass::InteriorOnly : StrokePass::AsDrawn;
-        placeStrokeInto(m.strokes[i], m.looks[i], p.place, pass, *slot++);
+        if (split && m.looks[i].splits)
+          placeStrokeInto(m.strokes[i], m.looks[i], p.place, StrokePass::InteriorOnly, *slot++,
+                          (outline++)->path.points.data());
+        else
+          placeStrokeInto(m.strokes[i], m.looks[i], p.place, StrokePass::AsDrawn, *slot++);
       }
     }
     first = last;

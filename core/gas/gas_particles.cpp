@@ -39,7 +39,9 @@ void particlesAt(const GasSpec& spec, const GasPath& path, double seconds, std::
   for (std::size_t i = 0; i < births.size(); ++i) {
     const GasBirth& b = births[i];
     GasParticle& p = out[i];
-    p = GasParticle{};
+    // Every field is written below but these two (a whole-struct reset is a rep stos: slow to start).
+    p.phase = GasPhase::OnPath;
+    p.afterPhysics = false;
     p.number = b.number;
     const GasDice dice(seed, b.number);
     const double u = dice.uniform(GasDraw::Across);

@@ -1,5 +1,6 @@
 #include "core/gas/stroke_slot.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
@@ -83,7 +84,7 @@ StrokeLook lookOf(const Stroke& s) {
 }
 
 void placeStrokeInto(const Stroke& from, StrokeLook look, const DrawingTransform& place, StrokePass pass,
-                     Stroke& to) {
+                     Stroke& to, const Vec2* placed) {
   if (to.id != from.id) to.id = from.id;
   setIfDifferent(from.device, to.device);
   setBytesIfDifferent(from.fit, to.fit);
@@ -95,10 +96,14 @@ void placeStrokeInto(const Stroke& from, StrokeLook look, const DrawingTransform
   const std::size_t n = from.path.points.size(), w = from.path.widths.size();
   if (to.path.points.size() != n) to.path.points.resize(n);
   if (to.path.widths.size() != w) to.path.widths.resize(w);
-  const Vec2 origin = place.origin, cs{place.c, place.s}, sc{-place.s, place.c};
-  const Vec2* q = from.path.points.data();
   Vec2* outPoint = to.path.points.data();
-  for (std::size_t k = 0; k < n; ++k) outPoint[k] = origin + (cs * q[k].x + sc * q[k].y);  // = place(q[k])
+  if (placed) {
+    std::copy(placed, placed + n, outPoint);
+  } else {
+    const Vec2 origin = place.origin, cs{place.c, place.s}, sc{-place.s, place.c};
+    const Vec2* q = from.path.points.data();
+    for (std::size_t k = 0; k < n; ++k) outPoint[k] = origin + (cs * q[k].x + sc * q[k].y);  // = place(q[k])
+  }
   const float scale = place.widthScale * (pass == StrokePass::OutlineOnly ? 2.0f : 1.0f);
   const float* width = from.path.widths.data();
   float* outWidth = to.path.widths.data();

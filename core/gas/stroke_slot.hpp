@@ -26,8 +26,10 @@ struct StrokeLook {
 StrokeLook lookOf(const Stroke& s);
 
 /// Makes `slot` equal to `from` (whose look is `look`) as `pass` writes it, placed by `place`
-/// (points moved, widths scaled), whatever the slot held; its memory is reused.
+/// (points moved, widths scaled), whatever the slot held; its memory is reused. `placed`, when
+/// given, holds `from`'s points placed by `place` already (its outline's slot, for an
+/// interior): they are copied, not computed again.
 void placeStrokeInto(const Stroke& from, StrokeLook look, const DrawingTransform& place, StrokePass pass,
-                     Stroke& slot);
+                     Stroke& slot, const Vec2* placed = nullptr);
 
 }  // namespace ink
