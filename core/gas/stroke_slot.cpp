@@ -1,8 +1,8 @@
 #include "core/gas/stroke_slot.hpp"
 
-#include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <string>
 #include <type_traits>
 
 namespace ink {
@@ -29,6 +29,17 @@ template <class T>
 void setBytesIfDifferent(const T& from, T& to) {
   static_assert(std::is_trivially_copyable_v<T> && sizeof(T) % 4 == 0);
   if (!sameWords(&from, &to, sizeof(T) / 4)) std::memcpy(&to, &from, sizeof(T));
+}
+
+// Strings (ids) compared inline: std::string's compare is a call into memcmp.
+bool sameText(const std::string& a, const std::string& b) {
+  const std::size_t n = a.size();
+  if (n != b.size()) return false;
+  const std::size_t words = n / 4;
+  if (!sameWords(a.data(), b.data(), words)) return false;
+  for (std::size_t i = 4 * words; i < n; ++i)
+    if (a[i] != b[i]) return false;
+  return true;
 }
 
 template <class T>
@@ -85,7 +96,7 @@ StrokeLook lookOf(const Stroke& s) {
 
 void placeStrokeInto(const Stroke& from, StrokeLook look, const DrawingTransform& place, StrokePass pass,
                      Stroke& to, const Vec2* placed) {
-  if (to.id != from.id) to.id = from.id;
+  if (!sameText(to.id, from.id)) to.id = from.id;
   setIfDifferent(from.device, to.device);
   setBytesIfDifferent(from.fit, to.fit);
   styleInto(from.style, pass, to.style);
@@ -94,16 +105,16 @@ void placeStrokeInto(const Stroke& from, StrokeLook look, const DrawingTransform
   // Points and widths change with every placement. The transform's numbers are copied out
   // first: the compiler cannot know that the stores below leave them alone.
   const std::size_t n = from.path.points.size(), w = from.path.widths.size();
-  if (to.path.points.size() != n) to.path.points.resize(n);
-  if (to.path.widths.size() != w) to.path.widths.resize(w);
-  Vec2* outPoint = to.path.points.data();
   if (placed) {
-    std::copy(placed, placed + n, outPoint);
+    to.path.points.assign(placed, placed + n);  // a copy: no zeroing first, as resize would
   } else {
+    if (to.path.points.size() != n) to.path.points.resize(n);
     const Vec2 origin = place.origin, cs{place.c, place.s}, sc{-place.s, place.c};
     const Vec2* q = from.path.points.data();
+    Vec2* outPoint = to.path.points.data();
     for (std::size_t k = 0; k < n; ++k) outPoint[k] = origin + (cs * q[k].x + sc * q[k].y);  // = place(q[k])
   }
+  if (to.path.widths.size() != w) to.path.widths.resize(w);
   const float scale = place.widthScale * (pass == StrokePass::OutlineOnly ? 2.0f : 1.0f);
   const float* width = from.path.widths.data();
   float* outWidth = to.path.widths.data();
