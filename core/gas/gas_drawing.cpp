@@ -104,7 +104,8 @@ std::uint32_t GasDrawing::inbetween(std::int32_t component, double yaw, double p
   return index;
 }
 
-bool GasDrawing::prepare(const GasInstanceToDraw& instance, const DrawingTransform& whole, const GasParticle& p,
+// Inlined into drawInto, its one caller: a call per particle otherwise (the compiler finds it too big).
+[[gnu::always_inline]] inline bool GasDrawing::prepare(const GasInstanceToDraw& instance, const DrawingTransform& whole, const GasParticle& p,
                          const GasRepository& repository, Placed& out, double& depth) {
   const GasSpec& spec = *instance.spec;
   // Physics took the particle over with an after-physics component (when there are any).
