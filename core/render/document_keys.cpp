@@ -38,13 +38,18 @@ void DocumentKeys::compute(std::span<const Stroke* const> strokes, double tolera
       if (k % 3 == 0) closedBounds_[c].second.add(pts[k]);
     }
   }
+  // Only closed strokes without a fill cut holes: a frame of foliage has thousands of fills and
+  // few such strokes, so each fill looks at those alone.
+  cutters_.clear();
+  for (std::size_t d = 0; d < closed_.size(); ++d)
+    if (!drawsFill(*strokes[closed_[d]])) cutters_.push_back(std::uint32_t(d));
+  if (cutters_.empty()) return;
   for (std::size_t c = 0; c < closed_.size(); ++c) {
     const Stroke& outer = *strokes[closed_[c]];
     if (!drawsFill(outer)) continue;
     bool ringMade = false;
-    for (std::size_t d = 0; d < closed_.size(); ++d) {
-      if (d == c || drawsFill(*strokes[closed_[d]]) || !closedBounds_[c].first.contains(closedBounds_[d].second))
-        continue;
+    for (std::uint32_t d : cutters_) {
+      if (!closedBounds_[c].first.contains(closedBounds_[d].second)) continue;
       if (!ringMade) {
         centreRing(outer, toleranceScene, ring_, flat_);
         ringMade = true;

@@ -36,6 +36,7 @@ class DocumentKeys {
   std::vector<std::pair<std::uint32_t, const Stroke*>> holes_;
   // Reused between computes.
   std::vector<std::uint32_t> closed_;
+  std::vector<std::uint32_t> cutters_;  // positions in closed_ of the strokes without a fill
   std::vector<std::pair<Box, Box>> closedBounds_;  // hull of the control points, box of the anchors
   std::vector<Vec2> ring_;
   std::vector<FlatPoint> flat_;

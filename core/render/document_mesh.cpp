@@ -97,33 +97,54 @@ bool DocumentMesh::follow(std::span<const DrawingStep> steps, std::size_t stroke
 
 // Everything laid out anew, one stroke after the other, each stroke's data copied from its
 // slot when its key was there already (a frame of an animation, where most curves changed: as
-// fast as one pass can be, and no room left loose).
+// fast as one pass can be, and no room left loose). The mesh's arrays are rewritten in place,
+// keeping their memory: only the slots taken over are copied aside first (none in a frame of an
+// animated tree, where every stroke is new).
 void DocumentMesh::relayout(std::span<const Stroke* const> strokes, const TessellationScale& scale, Mesh& mesh) {
-  std::vector<MeshSlot> oldSlots;
-  oldSlots.reserve(layout_.size());
-  for (std::size_t i = 0; i < layout_.size(); ++i) oldSlots.push_back(layout_[i]);
-  std::unordered_map<std::uint64_t, std::size_t> byKey;
-  byKey.reserve(oldSlots.size());
-  for (std::size_t i = 0; i < oldSlots.size(); ++i)
-    if (oldSlots[i].placed) byKey.emplace(oldSlots[i].key, i);
-  std::vector<InkVertex> oldVertices;
-  std::vector<std::uint32_t> oldIndices;
-  oldVertices.swap(mesh.vertices);
-  oldIndices.swap(mesh.indices);
-  layout_.clear(mesh);
-  MeshWriter::grow(mesh.vertices, oldVertices.size());
-  MeshWriter::grow(mesh.indices, oldIndices.size());
   const std::span<const std::uint64_t> keys = keys_.keys();
+  byKey_.clear();
+  for (std::size_t i = 0; i < layout_.size(); ++i)
+    if (layout_[i].placed) byKey_.emplace(layout_[i].key, i);
+  // Per stroke, the old slot it takes over (or none); per old slot, where its data was put aside.
+  constexpr std::uint32_t kNone = UINT32_MAX;
+  takesOver_.assign(strokes.size(), kNone);
+  aside_.assign(layout_.size(), {kNone, 0, 0, 0});
+  // Local: a frame that takes nothing over allocates nothing, and none of it outlives the frame.
+  std::vector<InkVertex> keptVertices;
+  std::vector<std::uint32_t> keptIndices;
+  if (!byKey_.empty()) {
+    for (std::size_t i = 0; i < strokes.size(); ++i) {
+      auto it = byKey_.find(keys[i]);
+      if (it == byKey_.end()) continue;
+      const std::uint32_t from = std::uint32_t(it->second);
+      takesOver_[i] = from;
+      if (aside_[from].vFirst != kNone) continue;
+      const MeshSlot& was = layout_[from];
+      aside_[from] = {std::uint32_t(keptVertices.size()), was.vCount, std::uint32_t(keptIndices.size()), was.iCount};
+      keptVertices.insert(keptVertices.end(), mesh.vertices.begin() + was.vFirst,
+                           mesh.vertices.begin() + was.vFirst + was.vCount);
+      // Counted from the slot's first vertex.
+      for (std::uint32_t k = 0; k < was.iCount; ++k) keptIndices.push_back(mesh.indices[was.iFirst + k] - was.vFirst);
+    }
+  }
+  // Whether stroke i keeps the place it had (for the statistics), read before the layout is cleared.
+  keptInPlace_.assign(strokes.size(), false);
+  for (std::size_t i = 0; i < strokes.size(); ++i)
+    keptInPlace_[i] = takesOver_[i] != kNone && i < layout_.size() && layout_[i].key == keys[i];
+  const std::size_t oldVertices = mesh.vertices.size(), oldIndices = mesh.indices.size();
+  layout_.clear(mesh);
+  MeshWriter::grow(mesh.vertices, oldVertices);
+  MeshWriter::grow(mesh.indices, oldIndices);
   for (std::size_t i = 0; i < strokes.size(); ++i) {
     const std::size_t verticesBefore = mesh.vertices.size(), indicesBefore = mesh.indices.size();
     const Stroke* s = strokes[i];
-    if (auto it = byKey.find(keys[i]); it != byKey.end()) {
-      const MeshSlot& was = oldSlots[it->second];
-      mesh.vertices.insert(mesh.vertices.end(), oldVertices.begin() + was.vFirst,
-                           oldVertices.begin() + was.vFirst + was.vCount);
-      const std::uint32_t shift = std::uint32_t(verticesBefore) - was.vFirst;
-      for (std::uint32_t k = 0; k < was.iCount; ++k) mesh.indices.push_back(oldIndices[was.iFirst + k] + shift);
-      ++(i < oldSlots.size() && oldSlots[i].key == keys[i] ? stats_.kept : stats_.copied);
+    if (takesOver_[i] != kNone) {
+      const Aside& was = aside_[takesOver_[i]];
+      mesh.vertices.insert(mesh.vertices.end(), keptVertices.begin() + was.vFirst,
+                           keptVertices.begin() + was.vFirst + was.vCount);
+      const std::uint32_t shift = std::uint32_t(verticesBefore);
+      for (std::uint32_t k = 0; k < was.iCount; ++k) mesh.indices.push_back(keptIndices[was.iFirst + k] + shift);
+      ++(keptInPlace_[i] ? stats_.kept : stats_.copied);
     } else if (s) {
       keys_.holesOf(i, holes_);
       MeshWriter w{mesh.vertices, mesh.indices};

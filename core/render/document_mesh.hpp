@@ -13,7 +13,7 @@
 #include "core/render/document_keys.hpp"
 #include "core/render/mesh_layout.hpp"
 #include "core/render/render_data.hpp"
-#include "core/render/stroke_mesh.hpp"
+#include "core/render/stroke_render.hpp"
 #include "core/stroke/drawing_step.hpp"
 #include "core/stroke/stroke.hpp"
 
@@ -65,8 +65,17 @@ class DocumentMesh {
   std::vector<std::uint64_t> pendingKeys_;
   std::vector<InkVertex> vertices_;
   std::vector<std::uint32_t> indices_;
-  std::vector<FlatPoint> flat_;
+  StrokeScratch flat_;
   std::vector<const Stroke*> holes_;
+  // relayout's: old slots by key, the old slot each stroke takes over, and the data of those
+  // slots put aside (indices counted from each slot's first vertex).
+  struct Aside {
+    std::uint32_t vFirst, vCount, iFirst, iCount;
+  };
+  std::unordered_map<std::uint64_t, std::size_t> byKey_;
+  std::vector<std::uint32_t> takesOver_;
+  std::vector<Aside> aside_;
+  std::vector<bool> keptInPlace_;
 };
 
 }  // namespace ink
