@@ -8,20 +8,20 @@ namespace ink {
 
 namespace {
 
-struct Edge {
-  double x0, y0, x1, y1;  // y0 < y1
-  double xAt(double y) const {
-    if (y <= y0) return x0;
-    if (y >= y1) return x1;
-    return x0 + (x1 - x0) * ((y - y0) / (y1 - y0));
-  }
-};
+using Edge = FillScratch::Edge;
+using Active = FillScratch::Active;
+
+double xAt(const Edge& e, double y) {
+  if (y <= e.y0) return e.x0;
+  if (y >= e.y1) return e.x1;
+  return e.x0 + (e.x1 - e.x0) * ((y - e.y0) / (e.y1 - e.y0));
+}
 
 bool finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
-std::vector<Edge> collectEdges(const std::vector<std::vector<Vec2>>& rings, std::size_t stride) {
-  std::vector<Edge> edges;
-  std::vector<Vec2> pts;
+void collectEdges(const std::vector<std::vector<Vec2>>& rings, std::size_t stride, std::vector<Edge>& edges,
+                  std::vector<Vec2>& pts) {
+  edges.clear();
   for (const auto& ring : rings) {
     pts.clear();
     for (std::size_t i = 0; i < ring.size(); i += stride)
@@ -36,31 +36,26 @@ std::vector<Edge> collectEdges(const std::vector<std::vector<Vec2>>& rings, std:
         edges.push_back({b.x, b.y, a.x, a.y});
     }
   }
-  return edges;
 }
 
 // Where edges a and b (both spanning [y, yTop]) cross, if they swap order before yTop.
 double crossingY(const Edge& a, const Edge& b, double y, double yTop) {
-  double da0 = a.xAt(y) - b.xAt(y), da1 = a.xAt(yTop) - b.xAt(yTop);
+  double da0 = xAt(a, y) - xAt(b, y), da1 = xAt(a, yTop) - xAt(b, yTop);
   if (da0 == da1) return yTop;
   double s = da0 / (da0 - da1);
   return y + (yTop - y) * std::clamp(s, 0.0, 1.0);
 }
 
-struct Active {
-  const Edge* e;
-  double xLow, xHigh;  // x at the bottom and top of the current slab
-};
-
 // Sweeps the slabs bottom to top. Gives up (returning false) once more than `workBudget`
 // edge-in-slab visits were needed: the slab method can cost edges x slabs on wound shapes.
-bool sweep(std::vector<Edge>& edges, std::uint32_t rgba, MeshWriter& out, std::size_t workBudget,
+bool sweep(FillScratch& scratch, std::uint32_t rgba, MeshWriter& out, std::size_t workBudget,
            std::size_t& trapezoids) {
   trapezoids = 0;
+  std::vector<Edge>& edges = scratch.edges;
   if (edges.size() < 2) return true;
   std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.y0 < b.y0; });
-  std::vector<double> ys;
-  ys.reserve(edges.size() * 2);
+  std::vector<double>& ys = scratch.ys;
+  ys.clear();
   for (const Edge& e : edges) {
     ys.push_back(e.y0);
     ys.push_back(e.y1);
@@ -71,8 +66,9 @@ bool sweep(std::vector<Edge>& edges, std::uint32_t rgba, MeshWriter& out, std::s
   // Crossing cuts are bounded too: past the budget a slab is paired by its midline order.
   std::size_t cutBudget = 8 * edges.size() + 4096;
   std::size_t next = 0, work = 0;
-  std::vector<const Edge*> live;
-  std::vector<Active> act;
+  std::vector<const Edge*>& live = scratch.live;
+  std::vector<Active>& act = scratch.active;
+  live.clear();
   for (std::size_t s = 0; s + 1 < ys.size(); ++s) {
     const double yBottom = ys[s], yEnd = ys[s + 1];
     live.erase(std::remove_if(live.begin(), live.end(), [&](const Edge* e) { return e->y1 <= yBottom; }), live.end());
@@ -83,7 +79,7 @@ bool sweep(std::vector<Edge>& edges, std::uint32_t rgba, MeshWriter& out, std::s
       work += live.size();
       if (work > workBudget) return false;
       act.clear();
-      for (const Edge* e : live) act.push_back({e, e->xAt(y), e->xAt(yEnd)});
+      for (const Edge* e : live) act.push_back({e, xAt(*e, y), xAt(*e, yEnd)});
       std::sort(act.begin(), act.end(), [](const Active& a, const Active& b) {
         return a.xLow != b.xLow ? a.xLow < b.xLow : a.xHigh < b.xHigh;
       });
@@ -100,9 +96,9 @@ bool sweep(std::vector<Edge>& edges, std::uint32_t rgba, MeshWriter& out, std::s
       }
       if (yTop < yEnd || cutBudget == 0) {
         double yMid = 0.5 * (y + yTop);
-        for (Active& a : act) a.xHigh = a.e->xAt(yTop);
-        std::sort(act.begin(), act.end(), [&](const Active& a, const Active& b) { return a.e->xAt(yMid) < b.e->xAt(yMid); });
-        for (Active& a : act) a.xLow = a.e->xAt(y);
+        for (Active& a : act) a.xHigh = xAt(*a.e, yTop);
+        std::sort(act.begin(), act.end(), [&](const Active& a, const Active& b) { return xAt(*a.e, yMid) < xAt(*b.e, yMid); });
+        for (Active& a : act) a.xLow = xAt(*a.e, y);
       }
       for (std::size_t k = 0; k + 1 < act.size(); k += 2) {
         const Active &l = act[k], &r = act[k + 1];
@@ -123,15 +119,21 @@ bool sweep(std::vector<Edge>& edges, std::uint32_t rgba, MeshWriter& out, std::s
 }  // namespace
 
 std::size_t appendEvenOddFill(const std::vector<std::vector<Vec2>>& rings, std::uint32_t rgba, MeshWriter& out) {
+  FillScratch scratch;
+  return appendEvenOddFill(rings, rgba, out, scratch);
+}
+
+std::size_t appendEvenOddFill(const std::vector<std::vector<Vec2>>& rings, std::uint32_t rgba, MeshWriter& out,
+                              FillScratch& scratch) {
   std::size_t total = 0;
   for (const auto& r : rings) total += r.size();
   std::size_t stride = total > kMaxFillEdges ? (total + kMaxFillEdges - 1) / kMaxFillEdges : 1;
   const std::size_t vertices0 = out.vertices.size(), indices0 = out.indices.size();
   for (;;) {
-    std::vector<Edge> edges = collectEdges(rings, stride);
-    bool last = edges.size() <= 64;
+    collectEdges(rings, stride, scratch.edges, scratch.points);
+    bool last = scratch.edges.size() <= 64;
     std::size_t trapezoids = 0;
-    if (sweep(edges, rgba, out, last ? SIZE_MAX : kMaxFillWork, trapezoids)) return trapezoids;
+    if (sweep(scratch, rgba, out, last ? SIZE_MAX : kMaxFillWork, trapezoids)) return trapezoids;
     // Too wound for the budget: start again from a thinner outline.
     out.vertices.resize(vertices0);
     out.indices.resize(indices0);

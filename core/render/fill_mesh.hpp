@@ -22,4 +22,25 @@ inline constexpr std::size_t kMaxFillWork = 1u << 20;
 /// degenerate rings add nothing. Returns the number of trapezoids emitted.
 std::size_t appendEvenOddFill(const std::vector<std::vector<Vec2>>& rings, std::uint32_t rgba, MeshWriter& out);
 
+/// The sweep's working memory, kept by a caller that fills many strokes (a frame of foliage
+/// fills thousands): its arrays keep their capacity between fills.
+struct FillScratch {
+  struct Edge {
+    double x0, y0, x1, y1;  // y0 < y1
+  };
+  struct Active {
+    const Edge* e;
+    double xLow, xHigh;  // x at the bottom and top of the current slab
+  };
+  std::vector<Edge> edges;
+  std::vector<Vec2> points;
+  std::vector<double> ys;
+  std::vector<const Edge*> live;
+  std::vector<Active> active;
+};
+
+/// The same with the caller's working memory.
+std::size_t appendEvenOddFill(const std::vector<std::vector<Vec2>>& rings, std::uint32_t rgba, MeshWriter& out,
+                              FillScratch& scratch);
+
 }  // namespace ink

@@ -79,7 +79,7 @@ struct FrameBuilder::Cache {
   bool haveOverlay = false;
   Overlay overlay;
   double overlayZoom = 0, overlayDpr = 0;
-  std::vector<FlatPoint> flat;  // reused between rebuilds
+  StrokeScratch flat;  // reused between rebuilds
   BrushFrame brushes;
   TipImages tipImages;
   std::uint64_t tipsRevision = 0;

@@ -117,6 +117,12 @@ void appendStrokeOutline(const StrokePath& path, bool closed, const Rgba& colour
                          MeshWriter& out, std::vector<FlatPoint>& pts) {
   if (!(scale.devicePxPerScenePx > 0) || !std::isfinite(scale.devicePxPerScenePx)) return;
   flattenPath(path, scale.toleranceScene(), pts);
+  appendFlatOutline(pts, closed, colour, scale, out);
+}
+
+void appendFlatOutline(std::vector<FlatPoint>& pts, bool closed, const Rgba& colour,
+                       const TessellationScale& scale, MeshWriter& out) {
+  if (!(scale.devicePxPerScenePx > 0) || !std::isfinite(scale.devicePxPerScenePx)) return;
   if (pts.empty()) return;
   OutlineWriter w(colour, scale, out);
   if (pts.size() == 1) {

@@ -30,5 +30,9 @@ struct TessellationScale {
 /// `scratch` is reused between calls to avoid allocation.
 void appendStrokeOutline(const StrokePath& path, bool closed, const Rgba& colour, const TessellationScale& scale,
                          MeshWriter& out, std::vector<FlatPoint>& scratch);
+/// The same from the path already flattened at `scale.toleranceScene()` (flattenPath): a filled
+/// stroke's fill and outline share one flattening. A loop's repeated end point is dropped from `pts`.
+void appendFlatOutline(std::vector<FlatPoint>& pts, bool closed, const Rgba& colour,
+                       const TessellationScale& scale, MeshWriter& out);
 
 }  // namespace ink

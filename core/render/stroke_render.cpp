@@ -33,15 +33,24 @@ bool liesInside(const Stroke& inner, const std::vector<Vec2>& ring) {
 }
 
 void appendStroke(const Stroke& s, const std::vector<const Stroke*>& holes, const TessellationScale& scale,
-                  MeshWriter& out, std::vector<FlatPoint>& scratch) {
-  if (drawsFill(s) && s.path.segmentCount() > 0) {
-    std::vector<std::vector<Vec2>> rings(1 + holes.size());
-    centreRing(s, scale.toleranceScene(), rings[0], scratch);
-    for (std::size_t k = 0; k < holes.size(); ++k) centreRing(*holes[k], scale.toleranceScene(), rings[k + 1], scratch);
-    appendEvenOddFill(rings, packPremultiplied(*s.style.fill), out);
+                  MeshWriter& out, StrokeScratch& scratch) {
+  const bool fill = drawsFill(s) && s.path.segmentCount() > 0, outline = !paintsWithDabs(s);
+  if (!fill && !outline) return;
+  // The holes' rings first, so the stroke's own flattening is left in `flat` for its outline.
+  if (fill) {
+    scratch.rings.resize(1 + holes.size());
+    for (std::size_t k = 0; k < holes.size(); ++k)
+      centreRing(*holes[k], scale.toleranceScene(), scratch.rings[k + 1], scratch.flat);
+  }
+  flattenPath(s.path, scale.toleranceScene(), scratch.flat);
+  if (fill) {
+    std::vector<Vec2>& ring = scratch.rings[0];
+    ring.clear();
+    for (const FlatPoint& p : scratch.flat) ring.push_back(p.at);
+    appendEvenOddFill(scratch.rings, packPremultiplied(*s.style.fill), out, scratch.fill);
   }
   // A paint or air brush stroke's line is its dabs (core/render/brush_dabs.hpp), not an outline.
-  if (!paintsWithDabs(s)) appendStrokeOutline(s.path, s.closed, s.style.color, scale, out, scratch);
+  if (outline) appendFlatOutline(scratch.flat, s.closed, s.style.color, scale, out);
 }
 
 }  // namespace ink

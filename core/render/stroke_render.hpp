@@ -3,6 +3,7 @@
 // cut out, even-odd) and then its outline.
 #include <vector>
 
+#include "core/render/fill_mesh.hpp"
 #include "core/render/stroke_mesh.hpp"
 #include "core/stroke/stroke.hpp"
 
@@ -20,9 +21,16 @@ bool insideRing(const std::vector<Vec2>& ring, Vec2 p);
 /// Whether every on-curve point of `inner` lies inside `ring` (the ring of another stroke).
 bool liesInside(const Stroke& inner, const std::vector<Vec2>& ring);
 
+/// Memory appendStroke works in, kept by its caller between strokes.
+struct StrokeScratch {
+  std::vector<FlatPoint> flat;
+  std::vector<std::vector<Vec2>> rings;  // a fill's ring, then its holes'
+  FillScratch fill;
+};
+
 /// Appends the fill (when the stroke draws one; `holes` are the closed strokes wholly inside
 /// it) and the outline of `s` (none for a paint or air brush stroke: its dabs draw the line).
 void appendStroke(const Stroke& s, const std::vector<const Stroke*>& holes, const TessellationScale& scale,
-                  MeshWriter& out, std::vector<FlatPoint>& scratch);
+                  MeshWriter& out, StrokeScratch& scratch);
 
 }  // namespace ink
