@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/render/mesh_room.hpp"
+
 namespace ink {
 
 namespace {
@@ -66,6 +68,7 @@ bool sweep(FillScratch& scratch, std::uint32_t rgba, MeshWriter& out, std::size_
   // Crossing cuts are bounded too: past the budget a slab is paired by its midline order.
   std::size_t cutBudget = 8 * edges.size() + 4096;
   std::size_t next = 0, work = 0;
+  MeshRoom room(out);  // closed on return, before a budget's retry trims the arrays
   std::vector<const Edge*>& live = scratch.live;
   std::vector<Active>& act = scratch.active;
   live.clear();
@@ -103,11 +106,12 @@ bool sweep(FillScratch& scratch, std::uint32_t rgba, MeshWriter& out, std::size_
       for (std::size_t k = 0; k + 1 < act.size(); k += 2) {
         const Active &l = act[k], &r = act[k + 1];
         if (r.xLow - l.xLow <= 0 && r.xHigh - l.xHigh <= 0) continue;
-        std::uint32_t a = out.vertex({l.xLow, y}, {0, 0}, rgba);
-        std::uint32_t b = out.vertex({r.xLow, y}, {0, 0}, rgba);
-        std::uint32_t c = out.vertex({r.xHigh, yTop}, {0, 0}, rgba);
-        std::uint32_t d = out.vertex({l.xHigh, yTop}, {0, 0}, rgba);
-        out.quad(a, b, c, d);
+        room.ensure(4, 6);
+        std::uint32_t a = room.vertex({l.xLow, y}, rgba);
+        std::uint32_t b = room.vertex({r.xLow, y}, rgba);
+        std::uint32_t c = room.vertex({r.xHigh, yTop}, rgba);
+        std::uint32_t d = room.vertex({l.xHigh, yTop}, rgba);
+        room.quad(a, b, c, d);
         ++trapezoids;
       }
       y = yTop;

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/render/ink_colour.hpp"
+#include "core/render/mesh_room.hpp"
 #include "core/render/outline_walk.hpp"
 
 namespace ink {
@@ -15,7 +16,7 @@ Vec2 perp(Vec2 d) { return {-d.y, d.x}; }
 
 class OutlineWriter {
  public:
-  OutlineWriter(const Rgba& colour, const TessellationScale& scale, MeshWriter& out)
+  OutlineWriter(const Rgba& colour, const TessellationScale& scale, MeshRoom& out)
       : colour_(packPremultiplied(colour)), scale_(scale), out_(out) {}
 
   // A cross-section at p with unit normal n, both sides scaled by `miter`: one vertex on each
@@ -26,6 +27,9 @@ class OutlineWriter {
 
   Section section(const FlatPoint& p, Vec2 n, double miter) { return {rim(p, n * miter, 1), rim(p, -n * miter, -1)}; }
 
+  // Room for what one point of the walk writes besides its arc: two sections and a quad.
+  void roomForPoint() { out_.ensure(4, 6); }
+
   // One quad from rim to rim.
   void connect(const Section& a, const Section& b) { out_.quad(a.left, a.right, b.right, b.left); }
 
@@ -33,8 +37,9 @@ class OutlineWriter {
   // `last`, all on one `side` (a triangle whose rims had opposite sides would be covered along
   // its outer chord).
   void arc(const FlatPoint& p, Vec2 u0, double sweep, std::uint32_t first, std::uint32_t last, float side) {
-    std::uint32_t centre = centreOf(p);
     int steps = arcSteps(p, std::abs(sweep), 2);
+    out_.ensure(std::size_t(steps) + 2, 3 * std::size_t(steps));  // centre, rims, a copy of `last`
+    std::uint32_t centre = centreOf(p);
     Vec2 u = u0;
     const double c = std::cos(sweep / steps), s = std::sin(sweep / steps);
     std::uint32_t prev = onSide(first, side);
@@ -47,8 +52,9 @@ class OutlineWriter {
   }
 
   void dot(const FlatPoint& p) {
-    std::uint32_t centre = centreOf(p);
     int steps = arcSteps(p, 2.0 * std::numbers::pi, 8);
+    out_.ensure(std::size_t(steps) + 1, 3 * std::size_t(steps));
+    std::uint32_t centre = centreOf(p);
     std::uint32_t first = rim(p, {1, 0}, 1);
     std::uint32_t prev = first;
     for (int k = 1; k <= steps; ++k) {
@@ -88,11 +94,7 @@ class OutlineWriter {
 
   // The rim vertex `v`, or a copy of it on `side`.
   std::uint32_t onSide(std::uint32_t v, float side) {
-    InkVertex copy = out_.vertices[v - out_.base];
-    if (copy.side == side) return v;
-    copy.side = side;
-    out_.vertices.push_back(copy);
-    return out_.base + std::uint32_t(out_.vertices.size() - 1);
+    return out_.sideOf(v) == side ? v : out_.copyOnSide(v, side);
   }
 
   int arcSteps(const FlatPoint& p, double sweep, int minSteps) const {
@@ -108,7 +110,7 @@ class OutlineWriter {
   const FlatPoint* lastPoint_ = nullptr;
   std::uint32_t lastColour_ = 0;
   TessellationScale scale_;
-  MeshWriter& out_;
+  MeshRoom& out_;
 };
 
 }  // namespace
@@ -124,7 +126,8 @@ void appendFlatOutline(std::vector<FlatPoint>& pts, bool closed, const Rgba& col
                        const TessellationScale& scale, MeshWriter& out) {
   if (!(scale.devicePxPerScenePx > 0) || !std::isfinite(scale.devicePxPerScenePx)) return;
   if (pts.empty()) return;
-  OutlineWriter w(colour, scale, out);
+  MeshRoom room(out);
+  OutlineWriter w(colour, scale, room);
   if (pts.size() == 1) {
     w.dot(pts[0]);
     return;
@@ -136,14 +139,16 @@ void appendFlatOutline(std::vector<FlatPoint>& pts, bool closed, const Rgba& col
   const double cosCorner = std::cos(kCornerTurnDeg * std::numbers::pi / 180.0);
   auto dirIn = [&](std::size_t i) { return dir((i + m - 1) % m); };
   auto isCorner = [&](std::size_t i) { return glm::dot(dirIn(i), dir(i)) < cosCorner; };
-  // Two rim vertices and one quad per point, plus caps and joins: room for all of it at once.
-  out.makeRoom(2 * m + 64, 6 * m + 192);
+  // Two rim vertices and one quad per point, plus caps and joins: room for the usual stroke at
+  // once (sharp corners ask for more as they come, in wasm).
+  room.reserve(2 * m + 64, 6 * m + 192);
   OutlineWriter::Section prev{}, first{};
   // Each chord's direction is computed once: `din` carries over as the next point's way in.
   Vec2 din = dir((start + m - 1) % m);
   for (std::size_t j = 0; j < count; ++j) {
     std::size_t i = (start + j) % m;
     const FlatPoint& p = pts[i];
+    w.roomForPoint();
     bool openStart = !loop && j == 0, openEnd = !loop && j == m - 1;
     if (openEnd) {
       Vec2 n = perp(din);
@@ -191,7 +196,10 @@ void appendFlatOutline(std::vector<FlatPoint>& pts, bool closed, const Rgba& col
     prev = s;
     din = dout;
   }
-  if (loop && !loopCorner) w.connect(prev, first);
+  if (loop && !loopCorner) {
+    w.roomForPoint();
+    w.connect(prev, first);
+  }
 }
 
 }  // namespace ink
