@@ -111,6 +111,7 @@ class MeshRoom {
 
 class MeshRoom {
  public:
+  // A copy of the writer (its two array references): one indirection fewer per write.
   explicit MeshRoom(MeshWriter& out) : out_(out) {}
   MeshRoom(const MeshRoom&) = delete;
   MeshRoom& operator=(const MeshRoom&) = delete;
@@ -133,7 +134,7 @@ class MeshRoom {
   void close() {}
 
  private:
-  MeshWriter& out_;
+  MeshWriter out_;
 };
 
 #endif
