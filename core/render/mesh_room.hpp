@@ -22,16 +22,15 @@
 
 namespace ink {
 
-#if defined(__wasm__)
-
-class MeshRoom {
+/// Writes into room made at the end of the arrays (wasm's MeshRoom).
+class DirectMeshRoom {
  public:
-  explicit MeshRoom(MeshWriter& out) : out_(out), vertices0_(out.vertices.size()), indices0_(out.indices.size()) {
+  explicit DirectMeshRoom(MeshWriter& out) : out_(out), vertices0_(out.vertices.size()), indices0_(out.indices.size()) {
     point(vertices0_, indices0_);
   }
-  MeshRoom(const MeshRoom&) = delete;
-  MeshRoom& operator=(const MeshRoom&) = delete;
-  ~MeshRoom() { close(); }
+  DirectMeshRoom(const DirectMeshRoom&) = delete;
+  DirectMeshRoom& operator=(const DirectMeshRoom&) = delete;
+  ~DirectMeshRoom() { close(); }
 
   /// Room for `v` more vertices and `i` more indices (the first call: for the whole stroke).
   INK_ALWAYS_INLINE void ensure(std::size_t v, std::size_t i) {
@@ -107,14 +106,13 @@ class MeshRoom {
   std::uint32_t *iData_ = nullptr, *iAt_ = nullptr, *iEnd_ = nullptr;
 };
 
-#else
-
-class MeshRoom {
+/// Writes through MeshWriter's appends (the native MeshRoom).
+class AppendingMeshRoom {
  public:
   // A copy of the writer (its two array references): one indirection fewer per write.
-  explicit MeshRoom(MeshWriter& out) : out_(out) {}
-  MeshRoom(const MeshRoom&) = delete;
-  MeshRoom& operator=(const MeshRoom&) = delete;
+  explicit AppendingMeshRoom(MeshWriter& out) : out_(out) {}
+  AppendingMeshRoom(const AppendingMeshRoom&) = delete;
+  AppendingMeshRoom& operator=(const AppendingMeshRoom&) = delete;
 
   void ensure(std::size_t, std::size_t) {}
   void reserve(std::size_t v, std::size_t i) { out_.makeRoom(v, i); }
@@ -137,6 +135,11 @@ class MeshRoom {
   MeshWriter out_;
 };
 
+// Both are compiled everywhere, so the native tests hold the wasm one to the same output.
+#if defined(__wasm__)
+using MeshRoom = DirectMeshRoom;
+#else
+using MeshRoom = AppendingMeshRoom;
 #endif
 
 }  // namespace ink
