@@ -2,6 +2,9 @@
 // depth do not flicker, and the animator's "in front of" applied on top.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <numeric>
 #include <random>
 
 #include "core/rig/depth_order.hpp"
@@ -77,6 +80,36 @@ TEST(DepthOrder, a_depth_that_is_not_a_number_is_drawn_in_front) {
   Order order;
   orderByDepth({NAN, 3, 1}, {}, kDepthHysteresis, order);
   EXPECT_EQ(order, (Order{1, 2, 0}));
+}
+
+// The passes after the first look only at pairs whose places changed: the order must be the
+// one full bubble passes give, for many items, big and small moves, ties, infinities and NaN.
+TEST(DepthOrder, looking_only_at_changed_pairs_gives_what_full_passes_give) {
+  const auto fullPasses = [](const std::vector<double>& depths, Order order, double h) {
+    const auto key = [](double d) { return std::isnan(d) ? -INFINITY : d; };
+    for (bool swapped = true; swapped;) {
+      swapped = false;
+      for (std::size_t j = 0; j + 1 < order.size(); ++j)
+        if (key(depths[order[j + 1]]) - key(depths[order[j]]) > h) std::swap(order[j], order[j + 1]), swapped = true;
+    }
+    return order;
+  };
+  std::mt19937 rng(5);
+  for (int round = 0; round < 300; ++round) {
+    const std::size_t n = 1 + rng() % 300;
+    std::vector<double> depths(n);
+    for (double& d : depths) {
+      const unsigned pick = rng() % 20;
+      d = pick == 0 ? INFINITY : pick == 1 ? NAN : pick == 2 ? -INFINITY : double(rng() % (round % 3 == 0 ? 8 : 1000));
+    }
+    Order previous(n);
+    std::iota(previous.begin(), previous.end(), std::size_t{0});
+    std::shuffle(previous.begin(), previous.end(), rng);
+    const double h = round % 4 == 0 ? 0.0 : double(rng() % 30);
+    Order order;
+    orderByDepth(depths, previous, h, order);
+    ASSERT_EQ(order, fullPasses(depths, previous, h)) << "round " << round;
+  }
 }
 
 TEST(PutInFront, moves_front_to_just_after_back_when_it_was_drawn_before_it) {
