@@ -128,6 +128,26 @@ TEST(TreeView, the_placement_moves_turns_and_scales_the_tree) {
   EXPECT_NEAR(v[0].scale, 2, 1e-12) << "picture px per tree px";
 }
 
+TEST(TreeView, the_branches_view_angles_are_viewAnglesOfs_bit_for_bit) {
+  // seeBranches computes the camera's rotation once a frame; the angles must not change by it.
+  const TreeSkeleton t = preset("oak");
+  std::vector<BranchInView> v;
+  for (double yaw : {0.0, 33.0, 90.0, 181.5, 300.0})
+    for (double pitch : {-60.0, 0.0, 25.0}) {
+      Camera c = orbit(yaw);
+      c.orientation.pitch = pitch;
+      c.orientation.roll = yaw / 10;
+      seeBranches(t, {}, c, v);
+      for (std::size_t i = 0; i < t.branches.size(); ++i) {
+        const Branch& b = t.branches[i];
+        const ViewAngles a = viewAnglesOf(branchDrawingFrame(b), 0.5 * (b.base + b.tip), c);
+        ASSERT_EQ(v[i].angles.yaw, a.yaw) << i;
+        ASSERT_EQ(v[i].angles.pitch, a.pitch) << i;
+        ASSERT_EQ(v[i].angles.roll, a.roll) << i;
+      }
+    }
+}
+
 TEST(TreeDrawOrder, in_a_camera_orbit_nothing_jumps_and_the_order_changes_only_where_depths_cross) {
   const TreeSkeleton t = preset("deciduous");
   std::vector<BranchInView> before, now;
