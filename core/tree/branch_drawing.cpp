@@ -146,7 +146,7 @@ void drawBranch(const TreeElement& element, const BranchInView& view, BranchWidt
   const Affine whole = place * align;
   const double lines = lineScale(k, view.scale);
   for (std::size_t i = 0; i < drawing.size(); ++i) {
-    if (int(i) == out.anatomy.left || int(i) == out.anatomy.right) {
+    if (int(i) == out.anatomy.left || int(i) == out.anatomy.right || int(i) == out.anatomy.body) {
       scaleWidths(drawing[i], lines);  // their points come from the sides (finishBranch)
     } else {
       transform(drawing[i], whole, lines);

@@ -47,7 +47,8 @@ Vec2 branchDirection(const BranchInView& view);
 /// out.strokes (memory reused), aligned, scaled, flattened, widths set, placed: the midline
 /// exactly on the projected base to tip, the widths across it. A drawing without two side
 /// curves is placed as a whole (its control points' box: the bottom centre on the base, the top
-/// centre on the tip). `coords` is scratch.
+/// centre on the tip). `coords` is scratch. The sides' and the body's strokes keep the
+/// in-between's points until finishBranch gives them theirs from the placed sides.
 void drawBranch(const TreeElement& element, const BranchInView& view, BranchWidths widths, DrawnBranch& out,
                 std::vector<double>& coords);
 
