@@ -1,5 +1,6 @@
 #include "core/tree/tree_drawing.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -58,6 +59,13 @@ std::size_t TreeDrawing::drawInto(const TreeToDraw& tree, std::vector<std::size_
   orderBranches(seen_, previous_, tree.hysteresis, order);
 
   const int oldest = rest.oldestAge();
+  // w_age per age once a frame rather than two powers per branch (ageWidth clamps the age).
+  ageWidths_.clear();
+  if (oldest > 0 && oldest <= 65536)
+    for (int age = 0; age <= oldest; ++age) ageWidths_.push_back(ageWidth(age, oldest, tree.widths));
+  const auto widthAt = [&](int age) {
+    return ageWidths_.empty() ? ageWidth(age, oldest, tree.widths) : ageWidths_[std::size_t(std::clamp(age, 0, oldest))];
+  };
   const bool sticks = repository.branches.empty();
   const TreeAssignment* a = tree.assignment;
   const bool assigned = a && a->branchElement.size() == n && a->foliageElement.size() == n;
@@ -71,7 +79,7 @@ std::size_t TreeDrawing::drawInto(const TreeToDraw& tree, std::vector<std::size_
     d.foliageCount = 0;
     d.anatomy = {};
     if (!v.inFront || !(b.length > 0) || !std::isfinite(b.length)) continue;
-    const BranchWidths w{ageWidth(b.age, oldest, tree.widths) * v.scale, ageWidth(b.age - 1, oldest, tree.widths) * v.scale};
+    const BranchWidths w{widthAt(b.age) * v.scale, widthAt(b.age - 1) * v.scale};
     const std::uint32_t element = assigned ? a->branchElement[i] : 0;
     if (sticks || !assigned || element >= repository.branches.size()) {
       if (d.strokes.empty()) d.strokes.emplace_back();

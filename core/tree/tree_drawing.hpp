@@ -62,6 +62,7 @@ class TreeDrawing {
   std::vector<std::uint32_t> group_, childStart_, children_;
   std::vector<BranchSides*> joined_;
   std::vector<double> coords_;
+  std::vector<double> ageWidths_;  // w_age by age, this frame
   FoliageEmitter emitter_;
 };
 
