@@ -40,9 +40,18 @@ Vec2 Surroundings::plane(const Point& q) const {
 void Surroundings::weights(const Point& q, bool smooth, std::vector<ExtremeWeight>& out) const {
   out.clear();
   if (mode_ == Mode::Empty) return;
+  // At a point of an extreme: the first one within the tolerance on every active axis. Each
+  // axis's distances are taken once per distinct value, not once per point.
+  const std::size_t axes = active_.size(), stride = axes > 0 ? atNear_.size() / axes : 0;
+  for (std::size_t k = 0; k < axes; ++k) {
+    const std::vector<double>& values = atValues_[k];
+    const double x = q[active_[k]];
+    for (std::size_t i = 0; i < values.size(); ++i)
+      atNear_[k * stride + i] = axes_[active_[k]].distance(x, values[i]) <= ChannelAxis::kTolerance;
+  }
   for (std::size_t r = 0; r < repPoints_.size(); ++r) {
     bool at = true;
-    for (std::size_t d : active_) at = at && axes_[d].distance(q[d], repPoints_[r][d]) <= ChannelAxis::kTolerance;
+    for (std::size_t k = 0; k < axes && at; ++k) at = atNear_[k * stride + atOfPoint_[r * axes + k]];
     if (at) return void(out.push_back({repExtremes_[r], 1.0}));
   }
   switch (mode_) {

@@ -4,6 +4,7 @@
 // combination of the values present: multilinear), a Delaunay triangulation (2 irregular axes:
 // barycentric) or, for irregular sets in 3+ axes, slices (see docs/inbetweening.md).
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/model/channel_axis.hpp"
@@ -65,6 +66,11 @@ class Surroundings {
   std::vector<std::size_t> sliceAxes_;
   std::vector<Point> sliceKeys_;
   std::vector<Surroundings> slices_;
+  // The at-an-extreme test: per active axis (in active_'s order) the distinct values of the
+  // points on it; per point and active axis the index of its value there.
+  std::vector<std::vector<double>> atValues_;
+  std::vector<std::uint32_t> atOfPoint_;
+  mutable std::vector<char> atNear_;  // per query: active axis x value, within the tolerance
   // Reused per query (linearInto, smoothInto).
   mutable Point query_;
   mutable std::vector<ExtremeWeight> next_;

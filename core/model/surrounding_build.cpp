@@ -44,6 +44,22 @@ void Surroundings::buildFrom(const std::vector<Point>& points, const std::vector
   }
   for (std::size_t d = 0; d < dims; ++d)
     if (axes_[d].size() > 1) active_.push_back(d);
+  // The at-an-extreme test's tables: each active axis's distinct values among the points, and
+  // per point which of them it has on each active axis.
+  atValues_.assign(active_.size(), {});
+  atOfPoint_.clear();
+  for (const Point& p : repPoints_)
+    for (std::size_t k = 0; k < active_.size(); ++k) {
+      std::vector<double>& values = atValues_[k];
+      const double v = p[active_[k]];
+      std::size_t i = 0;
+      while (i < values.size() && !(values[i] == v)) ++i;
+      if (i == values.size()) values.push_back(v);
+      atOfPoint_.push_back(std::uint32_t(i));
+    }
+  std::size_t values = 0;
+  for (const std::vector<double>& v : atValues_) values = std::max(values, v.size());
+  atNear_.assign(active_.size() * values, 0);
   if (repPoints_.size() == 1) return void(mode_ = Mode::Single);
 
   std::size_t cells = 1;
