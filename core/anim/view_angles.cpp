@@ -18,8 +18,13 @@ double wrapDegrees360(double degrees) {
 }
 
 ViewAngles viewAnglesOf(const glm::dmat3& orientation, const glm::dvec3& position, const Camera& camera) {
+  return viewAnglesOf(orientation, position, camera, rotationOf(camera.orientation));
+}
+
+ViewAngles viewAnglesOf(const glm::dmat3& orientation, const glm::dvec3& position, const Camera& camera,
+                        const glm::dmat3& cameraRotation) {
   const glm::dmat3 toInstance = glm::transpose(orientation);
-  const glm::dmat3 cameraInInstance = toInstance * rotationOf(camera.orientation);
+  const glm::dmat3 cameraInInstance = toInstance * cameraRotation;
 
   // Direction from the object to the camera, in the object's frame (at rest: -z).
   glm::dvec3 toCamera = toInstance * (camera.position - position);

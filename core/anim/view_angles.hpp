@@ -21,6 +21,10 @@ ViewAngles viewAngles(const Instance& instance, const Camera& camera);
 /// The same for any object at `position` whose frame the rotation `orientation` maps to scene
 /// axes (a posed bone's rest-relative frame, level 2); the roll is the camera's alone.
 ViewAngles viewAnglesOf(const glm::dmat3& orientation, const glm::dvec3& position, const Camera& camera);
+/// The same with the camera's rotation (rotationOf its orientation) given: a tree's thousands
+/// of branches see one camera, whose rotation is then made once a frame.
+ViewAngles viewAnglesOf(const glm::dmat3& orientation, const glm::dvec3& position, const Camera& camera,
+                        const glm::dmat3& cameraRotation);
 
 /// `degrees` wrapped to 0 <= a < 360.
 double wrapDegrees360(double degrees);

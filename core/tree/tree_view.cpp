@@ -12,23 +12,6 @@
 
 namespace ink {
 
-ViewAngles branchViewAngles(const glm::dmat3& orientation, const glm::dvec3& position, const Camera& camera,
-                            const glm::dmat3& cameraRotation) {
-  // viewAnglesOf's arithmetic step for step (a test holds them equal bit for bit).
-  const glm::dmat3 toInstance = glm::transpose(orientation);
-  const glm::dmat3 cameraInInstance = toInstance * cameraRotation;
-  glm::dvec3 toCamera = toInstance * (camera.position - position);
-  const double distance = glm::length(toCamera);
-  toCamera = distance > 1e-9 ? toCamera / distance : -cameraInInstance[2];
-  ViewAngles a;
-  a.yaw = wrapDegrees360(glm::degrees(std::atan2(toCamera.x, -toCamera.z)));
-  a.pitch = glm::degrees(std::asin(std::clamp(-toCamera.y, -1.0, 1.0)));
-  const glm::dmat3 upright = rotateY(-a.yaw) * rotateX(-a.pitch);
-  const glm::dvec3 drawingX = glm::transpose(cameraInInstance) * upright[0];
-  a.roll = glm::degrees(std::atan2(drawingX.y, drawingX.x));
-  return a;
-}
-
 glm::dmat3 branchDrawingFrame(const Branch& b) { return glm::dmat3(-b.world[1], -b.world[0], -b.world[2]); }
 
 void seeBranches(const TreeSkeleton& tree, const TreePlacement& placement, const Camera& camera,
@@ -48,7 +31,7 @@ void seeBranches(const TreeSkeleton& tree, const TreePlacement& placement, const
     v.depth = 0.5 * (pb.depth + pt.depth);
     v.inFront = pb.inFront && pt.inFront;
     v.scale = v.inFront ? view.focalLength / v.depth * placement.scale : 0;
-    v.angles = branchViewAngles(turn * branchDrawingFrame(b), 0.5 * (base + tip), camera, cameraRotation);
+    v.angles = viewAnglesOf(turn * branchDrawingFrame(b), 0.5 * (base + tip), camera, cameraRotation);
   }
 }
 

@@ -35,12 +35,6 @@ struct BranchInView {
 /// branch straight up at rest.
 glm::dmat3 branchDrawingFrame(const Branch& b);
 
-/// viewAnglesOf (core/anim/view_angles.hpp) with the camera's rotation (rotationOf its
-/// orientation) given, so a tree's thousands of branches compute it once a frame: the same
-/// angles bit for bit.
-ViewAngles branchViewAngles(const glm::dmat3& orientation, const glm::dvec3& position, const Camera& camera,
-                            const glm::dmat3& cameraRotation);
-
 /// Every branch of `tree` placed by `placement` and seen by `camera`, into `out` (one per branch).
 void seeBranches(const TreeSkeleton& tree, const TreePlacement& placement, const Camera& camera,
                  std::vector<BranchInView>& out);
