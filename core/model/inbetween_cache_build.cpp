@@ -2,7 +2,6 @@
 // (cmake/wasm.cmake); inbetween_cache.cpp has the per-frame blending.
 #include "core/model/inbetween_cache.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -135,42 +134,18 @@ void InbetweenCache::buildOrderFacts(const std::vector<std::vector<const StrokeP
   overlaps_.assign(extremes, {});
   if (rows == 0) return;
   for (std::size_t e = 0; e < extremes; ++e) {
-    auto shown = [&](std::size_t c) { return curves_[c].versions[e].present && curves_[c].versions[e].visible && paths[c][e]; };
-    // A curve lies within its control points' box: two curves whose boxes, grown by their half
-    // widths and a pixel, do not meet cannot overlap (curvesOverlap's own first test, on the
-    // outline's points). Outlines are flattened only for pairs that pass it: most curves of a
-    // big model never need one.
-    std::vector<Box> hull(n);
-    std::vector<double> halfWidth(n, 0);
-    for (std::size_t c = 0; c < n; ++c) {
-      if (!shown(c)) continue;
-      for (Vec2 p : paths[c][e]->points) hull[c].add(p);
-      for (float w : paths[c][e]->widths) halfWidth[c] = std::max(halfWidth[c], 0.5 * double(w));
-    }
-    const auto apart = [&](std::size_t a, std::size_t b) {
-      const Box& x = hull[a];
-      const Box& y = hull[b];
-      const bool finite = std::isfinite(x.min.x + x.min.y + x.max.x + x.max.y + y.min.x + y.min.y + y.max.x + y.max.y) &&
-                          std::isfinite(halfWidth[a] + halfWidth[b]);
-      return finite && !x.grown(halfWidth[a] + halfWidth[b] + 1.0).intersects(y);
-    };
     std::vector<CurveOutline> outlines(n);
-    std::vector<char> outlined(n, 0);
-    const auto outline = [&](std::size_t c) -> const CurveOutline& {
-      if (!outlined[c]) {
-        const Version& v = curves_[c].versions[e];
-        outlines[c] = curveOutline(*paths[c][e], v.closed && v.style.fill.has_value());
-        outlined[c] = 1;
-      }
-      return outlines[c];
-    };
+    auto shown = [&](std::size_t c) { return curves_[c].versions[e].present && curves_[c].versions[e].visible && paths[c][e]; };
+    for (std::size_t c = 0; c < n; ++c) {
+      const Version& v = curves_[c].versions[e];
+      if (shown(c)) outlines[c] = curveOutline(*paths[c][e], v.closed && v.style.fill.has_value());
+    }
     std::vector<char>& bits = overlaps_[e];
     bits.assign(std::size_t(rows) * n, 0);
     for (std::size_t a = 0; a < n; ++a) {
       if (hiddenRow_[a] == kNoOverlapRow || !shown(a)) continue;
       for (std::size_t b = 0; b < n; ++b)
-        if (b != a && shown(b) && !apart(a, b) && curvesOverlap(outline(a), outline(b)))
-          bits[std::size_t(hiddenRow_[a]) * n + b] = 1;
+        if (b != a && shown(b) && curvesOverlap(outlines[a], outlines[b])) bits[std::size_t(hiddenRow_[a]) * n + b] = 1;
     }
   }
 }
