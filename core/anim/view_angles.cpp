@@ -12,7 +12,8 @@
 namespace ink {
 
 double wrapDegrees360(double degrees) {
-  double a = std::fmod(degrees, 360.0);
+  // Within a turn either way fmod gives the angle itself (-0 included): skip the call there.
+  double a = degrees > -360.0 && degrees < 360.0 ? degrees : std::fmod(degrees, 360.0);
   if (a < 0) a += 360;
   return a >= 360 ? 0 : a;
 }
@@ -37,9 +38,11 @@ ViewAngles viewAnglesOf(const glm::dmat3& orientation, const glm::dvec3& positio
 
   // The camera that sees the model's drawing at (yaw, pitch) upright orbits the rest camera
   // by -yaw and -pitch. What the real camera adds is a turn about the line of sight: the
-  // drawing's x axis, seen by the real camera, gives the picture-plane roll.
-  const glm::dmat3 upright = rotateY(-a.yaw) * rotateX(-a.pitch);
-  const glm::dvec3 drawingX = glm::transpose(cameraInInstance) * upright[0];
+  // drawing's x axis, seen by the real camera, gives the picture-plane roll. That axis is
+  // column 0 of rotateY(-yaw) * rotateX(-pitch); rotateX's column 0 is exactly (1, 0, 0), so it
+  // is rotateY(-yaw) * (1, 0, 0): the sums glm's product forms, without the pitch's sin and cos.
+  const glm::dvec3 uprightX = rotateY(-a.yaw) * glm::dvec3{1, 0, 0};
+  const glm::dvec3 drawingX = glm::transpose(cameraInInstance) * uprightX;
   a.roll = glm::degrees(std::atan2(drawingX.y, drawingX.x));
   return a;
 }

@@ -7,6 +7,15 @@ namespace ink {
 
 namespace {
 constexpr double kTurn = 360.0;
+
+// std::fmod(v, kTurn), without the call where its result is known exactly: v itself within a
+// turn either way (-0 included), v - kTurn from one turn up to two (exact there, v being
+// within a factor two of kTurn). NaN and infinities go to fmod.
+double turnOf(double v) {
+  if (v > -kTurn && v < kTurn) return v;
+  if (v >= kTurn && v < 2 * kTurn) return v - kTurn;
+  return std::fmod(v, kTurn);
+}
 }
 
 double ChannelAxis::normalised(double v) const {
@@ -58,7 +67,7 @@ double ChannelAxis::spread() const {
 double ChannelAxis::unroll(double q) const {
   if (!periodic_ || unrolled_.empty()) return q;
   double u0 = unrolled_.front(), last = unrolled_.back();
-  double x = u0 + std::fmod(std::fmod(q - u0, kTurn) + kTurn, kTurn);
+  double x = u0 + turnOf(turnOf(q - u0) + kTurn);
   if (x >= u0 + kTurn) x -= kTurn;
   if (!wraps_ && x > last && x - last > u0 + kTurn - x) x -= kTurn;  // nearer the first node
   return x;

@@ -9,12 +9,20 @@ namespace ink {
 
 namespace {
 const glm::dvec3 kX{1, 0, 0}, kY{0, 1, 0}, kZ{0, 0, 1};
+
+// glm::angleAxis, without its sin and cos where their values are exact: at a half angle of ±0
+// sin gives it back and cos gives 1 (most posed bones turn about one or two of their axes).
+glm::dquat turnAbout(double radians, const glm::dvec3& axis) {
+  const double half = radians * 0.5;
+  if (half == 0) return glm::dquat(1.0, axis * half);
+  return glm::angleAxis(radians, axis);
+}
 }  // namespace
 
 glm::dquat rotationFromAngles(double yaw, double pitch, double roll) {
   // glm's angleAxis is right-handed, which is the sense of anim/rotation.hpp on every axis.
-  const glm::dquat q = glm::angleAxis(glm::radians(yaw), kY) * glm::angleAxis(glm::radians(pitch), kX) *
-                       glm::angleAxis(glm::radians(roll), kZ);
+  const glm::dquat q = turnAbout(glm::radians(yaw), kY) * turnAbout(glm::radians(pitch), kX) *
+                       turnAbout(glm::radians(roll), kZ);
   return glm::normalize(q);
 }
 

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+
 #include "core/anim/rotation.hpp"
 
 namespace ink {
@@ -75,6 +80,29 @@ TEST(ViewAngles, yaw_wraps_into_0_to_360) {
   EXPECT_NEAR(viewAngles(at({0, 0, 0}), orbiting({0, 0, 0}, 90, 0)).yaw, 270, 1e-9);
   EXPECT_EQ(wrapDegrees360(360), 0);
   EXPECT_EQ(wrapDegrees360(-720), 0);
+}
+
+TEST(ViewAngles, wrapping_gives_what_fmod_gave_bit_for_bit) {
+  // wrapDegrees360 skips std::fmod within a turn either way; this is the formula it replaced.
+  auto before = [](double degrees) {
+    double a = std::fmod(degrees, 360.0);
+    if (a < 0) a += 360;
+    return a >= 360 ? 0 : a;
+  };
+  std::vector<double> angles = {0.0, -0.0, 1e-300, -1e-300, 1e300, -1e300, std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::quiet_NaN()};
+  for (double turn = -3; turn <= 3; ++turn)
+    for (double offset : {0.0, 90.0, 180.0}) {
+      const double v = turn * 360 + offset;
+      angles.insert(angles.end(), {v, std::nextafter(v, -INFINITY), std::nextafter(v, INFINITY)});
+    }
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> any(-1000, 1000);
+  for (int k = 0; k < 2000; ++k) angles.push_back(any(rng));
+  for (double a : angles) {
+    const double now = wrapDegrees360(a), then = before(a);
+    EXPECT_TRUE(std::memcmp(&now, &then, sizeof now) == 0 || (std::isnan(now) && std::isnan(then))) << a;
+  }
 }
 
 TEST(ViewAngles, pitch_is_clamped_to_a_quarter_turn) {

@@ -1,5 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+
 #include "core/model/channel_axis.hpp"
 
 namespace ink {
@@ -10,6 +15,25 @@ double weightOf(const NodeWeights& w, const ChannelAxis& axis, double value) {
   for (auto [node, x] : w)
     if (axis.distance(axis.value(node), value) < 1e-9) sum += x;
   return sum;
+}
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b)); }
+
+// Angles where the turn arithmetic has edges: whole turns either side, one ulp off them, -0,
+// huge values, infinities, NaN; and random ones.
+std::vector<double> edgeAngles() {
+  std::vector<double> out = {0.0, -0.0, 1e-300, -1e-300, 1e9, -1e9, 1e300, -1e300,
+                             std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                             std::numeric_limits<double>::quiet_NaN()};
+  for (double turn = -4; turn <= 4; ++turn)
+    for (double offset : {0.0, 30.0, 90.0, 180.0, 270.0}) {
+      const double v = turn * 360 + offset;
+      out.insert(out.end(), {v, std::nextafter(v, -INFINITY), std::nextafter(v, INFINITY)});
+    }
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> any(-2000, 2000);
+  for (int k = 0; k < 2000; ++k) out.push_back(any(rng));
+  return out;
 }
 
 NodeWeights linearAt(const ChannelAxis& axis, double q) {
@@ -86,6 +110,24 @@ TEST(ChannelAxis, smooth_with_two_nodes_is_linear) {
   axis.linear(20, l);
   ASSERT_EQ(s.size(), 2u);
   EXPECT_NEAR(weightOf(s, axis, 50), weightOf(l, axis, 50), 1e-12);
+}
+
+TEST(ChannelAxis, unrolling_gives_what_two_fmods_gave_bit_for_bit) {
+  // unroll skips std::fmod where its result is known exactly; this is the formula it replaced.
+  for (const std::vector<double>& values : std::vector<std::vector<double>>{
+           {0, 90, 180, 270}, {0, 90}, {30, 45, 300}, {0, 45, 90, 135}, {10}, {-170, 170}, {359.5, 0.25}}) {
+    const ChannelAxis axis = ChannelAxis::make(values, true);
+    double u0 = INFINITY, last = -INFINITY;
+    for (std::size_t n = 0; n < axis.size(); ++n)
+      u0 = std::min(u0, axis.unrolledValue(n)), last = std::max(last, axis.unrolledValue(n));
+    for (double q : edgeAngles()) {
+      double x = u0 + std::fmod(std::fmod(q - u0, 360.0) + 360.0, 360.0);
+      if (x >= u0 + 360) x -= 360;
+      if (!axis.wraps() && x > last && x - last > u0 + 360 - x) x -= 360;
+      EXPECT_TRUE(sameBits(axis.unroll(q), x)) << q << " on an axis from " << values[0] << ": " << axis.unroll(q)
+                                              << " against " << x;
+    }
+  }
 }
 
 }  // namespace

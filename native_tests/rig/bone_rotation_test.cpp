@@ -1,9 +1,11 @@
 // Bone rotations: yaw / pitch / roll in the scene's senses and order, and back again.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "core/rig/bone_rotation.hpp"
 
@@ -44,6 +46,25 @@ TEST(BoneRotation, matches_glm_rotations_about_y_then_x_then_z) {
     const glm::dmat3 q = glm::mat3_cast(rotationFromAngles(yaw, pitch, roll));
     for (int c = 0; c < 3; ++c)
       for (int r = 0; r < 3; ++r) EXPECT_NEAR(q[c][r], m[c][r], 1e-12) << yaw << " " << pitch << " " << roll;
+  }
+}
+
+TEST(BoneRotation, zero_angles_give_what_glms_angle_axis_gives_bit_for_bit) {
+  // rotationFromAngles skips sin and cos at a zero angle; this is the product it replaced.
+  auto before = [](double yaw, double pitch, double roll) {
+    return glm::normalize(glm::angleAxis(glm::radians(yaw), glm::dvec3{0, 1, 0}) *
+                          glm::angleAxis(glm::radians(pitch), glm::dvec3{1, 0, 0}) *
+                          glm::angleAxis(glm::radians(roll), glm::dvec3{0, 0, 1}));
+  };
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> angle(-180, 180);
+  const double some[] = {0.0, -0.0, 1e-320, 360, -90};
+  for (int k = 0; k < 200; ++k) {
+    double a[3] = {angle(rng), angle(rng), angle(rng)};
+    for (int i = 0; i < 3; ++i)
+      if (k >> i & 1) a[i] = some[(k / 8 + i) % 5];
+    const glm::dquat now = rotationFromAngles(a[0], a[1], a[2]), then = before(a[0], a[1], a[2]);
+    EXPECT_EQ(std::memcmp(&now, &then, sizeof now), 0) << a[0] << " " << a[1] << " " << a[2];
   }
 }
 
