@@ -91,12 +91,14 @@ std::size_t RiggedModel::evaluateInto(const Instance& instance, const Camera& ca
     const RiggedView& view = s.views[v];
     if (!view.visible) continue;
     const bool weighted = view.second != kNoBone && !(s.bones[view.bone].atRest && s.bones[view.second].atRest);
+    // The blend seeFrame found at view.coords (blendAt), not found again.
+    const std::vector<ExtremeWeight>* shapes = view.cache.smooth() ? &view.shapes : nullptr;
     if (!weighted && !reshape) {
-      n += view.cache.evaluateInto(view.coords, view.place, out, at + n);
+      n += view.cache.evaluateInto(view.blend, shapes, view.place, out, at + n);
       continue;
     }
     // The reshape works on the part in bind space, before its bones move it.
-    const std::size_t k = view.cache.evaluateInto(view.coords, DrawingTransform{}, out, at + n);
+    const std::size_t k = view.cache.evaluateInto(view.blend, shapes, DrawingTransform{}, out, at + n);
     const std::span<Stroke> mine(out.data() + at + n, k);
     if (reshape) reshape->apply(mine);
     if (weighted) {

@@ -33,6 +33,8 @@ struct RiggedView {
   std::vector<Vec2> heads, secondHeads;
   // This frame:
   std::vector<double> coords;
+  Blend blend;                       // the cache's linear blend at coords (its heads and drawing use it)
+  std::vector<ExtremeWeight> shapes; // the Smooth mode's shape weights at coords, when smooth
   Vec2 drawnHead{0, 0}, drawnSecondHead{0, 0};  // where the in-between at `coords` has them: blended
   double depth = 0;
   DrawingTransform place;       // by its bone (or the instance's placement when at rest)
@@ -42,7 +44,11 @@ struct RiggedView {
 /// A posed bone as the camera sees it at one frame.
 struct BoneView {
   ViewAngles angles;            // of its rest-relative frame from the camera (roll: with the instance's)
-  glm::dmat3 toDrawing{1.0};    // rest-relative model axes to the axes of the drawing it is seen in
+  double rollCos = 1, rollSin = 0;  // of angles.roll, for every placement by this bone
+  glm::dmat3 restRelative{1.0}; // posed * rest^-1, turned by the instance: carries its bind-space drawing
+  // restRelative's model axes to the axes of the drawing it is seen in: only for a bone that
+  // shares a part with a second bone (the one use), else left as it was.
+  glm::dmat3 toDrawing{1.0};
   ProjectedPoint head, tail;    // pictures turned by the instance's roll about its origin
   double depth = 0;             // camera-space depth of its midpoint
   bool atRest = true;           // it and every ancestor unposed
@@ -110,7 +116,10 @@ void placeWeighted(std::span<Stroke> strokes, const RiggedParts& parts, const Ri
 /// The axes of a drawing at view (yaw, pitch): the front's model axes turned as the camera that
 /// sees the model at those angles upright sees them (the level-1 convention).
 glm::dmat3 drawingAxesAt(double yaw, double pitch);
-/// Sets view.drawnHead and drawnSecondHead: its heads blended at view.coords with the weights its
+/// Sets view.blend (and view.shapes, Smooth) at view.coords: what its cache's evaluateInto
+/// would find there, found once for its heads and its drawing.
+void blendAt(RiggedView& view);
+/// Sets view.drawnHead and drawnSecondHead (after blendAt): its heads blended at view.coords with the weights its
 /// cache gives the curves there, so placing relative to them is placing each extreme's drawing
 /// relative to its own head.
 void blendHeads(RiggedView& view);

@@ -39,6 +39,12 @@ ProjectedPoint seen(const CameraView& view, const glm::dvec3& point, const Vec2&
 
 glm::dmat3 drawingAxesAt(double yaw, double pitch) { return glm::transpose(rotateY(-yaw) * rotateX(-pitch)); }
 
+void blendAt(RiggedView& view) {
+  const Surroundings& around = view.cache.surroundings();
+  around.linearInto(view.coords, view.blend);
+  if (view.cache.smooth()) around.smoothInto(view.coords, view.shapes);
+}
+
 void blendHeads(RiggedView& view) {
   if (view.heads.size() <= 1) {
     view.drawnHead = view.heads.empty() ? Vec2{0, 0} : view.heads[0];
@@ -47,16 +53,15 @@ void blendHeads(RiggedView& view) {
   }
   // The weights the cache blends control points with: the shape weights (Smooth: per axis
   // splines) normalised, the linear ones if those sum to nothing.
-  const Blend linear = view.cache.blend(view.coords);
-  std::vector<ExtremeWeight> w = view.smooth ? view.cache.surroundings().smooth(view.coords) : linear.weights;
+  const std::vector<ExtremeWeight>* w = view.smooth ? &view.shapes : &view.blend.weights;
   double sum = 0;
-  for (const ExtremeWeight& x : w) sum += x.weight;
+  for (const ExtremeWeight& x : *w) sum += x.weight;
   if (!(sum > 0)) {
-    w = linear.weights, sum = 0;
-    for (const ExtremeWeight& x : w) sum += x.weight;
+    w = &view.blend.weights, sum = 0;
+    for (const ExtremeWeight& x : *w) sum += x.weight;
   }
   Vec2 h{0, 0}, h2{0, 0};
-  for (const ExtremeWeight& x : w) {
+  for (const ExtremeWeight& x : *w) {
     if (x.weight == 0 || x.extreme >= view.heads.size()) continue;
     h += view.heads[x.extreme] * (x.weight / sum);
     h2 += view.secondHeads[x.extreme] * (x.weight / sum);
@@ -68,8 +73,8 @@ DrawingTransform boneTransform(const RiggedParts& parts, std::size_t bone, Vec2 
   const BoneView& b = parts.bones[bone];
   DrawingTransform t;
   const double scale = b.head.scale;
-  t.c = std::cos(glm::radians(b.angles.roll)) * scale;
-  t.s = std::sin(glm::radians(b.angles.roll)) * scale;
+  t.c = b.rollCos * scale;
+  t.s = b.rollSin * scale;
   const Vec2 h = drawnHead;
   t.origin = b.head.picture - Vec2{t.c * h.x - t.s * h.y, t.s * h.x + t.c * h.y};
   t.widthScale = float(scale);
@@ -106,12 +111,13 @@ void seeFrame(RiggedParts& parts, const Instance& instance, const Camera& camera
     b.atRest = isIdentity(parts.pose[i]) && (parent == kNoBone || parent >= i || parts.bones[parent].atRest);
     parts.skeletonAtRest = parts.skeletonAtRest && b.atRest;
     // The frame that carries the bone's bind-space drawing: posed * rest^-1, in the scene.
-    const glm::dmat3 restRelative = turn * glm::mat3_cast(f.rotation * glm::inverse(parts.rest[i].rotation));
+    b.restRelative = turn * glm::mat3_cast(f.rotation * glm::inverse(parts.rest[i].rotation));
     const glm::dvec3 head = instance.position + turn * f.head;
     const glm::dvec3 tail = instance.position + turn * f.tail;
-    b.angles = viewAnglesOf(restRelative, head, camera);
+    b.angles = viewAnglesOf(b.restRelative, head, camera, cameraAxes);
     b.angles.roll += instance.orientation.roll;
-    b.toDrawing = drawingAxes(restRelative, cameraAxes);
+    b.rollCos = std::cos(glm::radians(b.angles.roll));
+    b.rollSin = std::sin(glm::radians(b.angles.roll));
     b.head = seen(view, head, parts.origin.picture, rc, rs);
     b.tail = seen(view, tail, parts.origin.picture, rc, rs);
     b.depth = (view.sceneToCamera * ((head + tail) * 0.5 - view.position)).z;
@@ -119,10 +125,15 @@ void seeFrame(RiggedParts& parts, const Instance& instance, const Camera& camera
 
   for (RiggedView& v : parts.views) {
     v.visible = true;
+    if (v.bone != kNoBone && v.second != kNoBone) {  // placeWeighted reads it, nothing else
+      BoneView& first = parts.bones[v.bone];
+      first.toDrawing = drawingAxes(first.restRelative, cameraAxes);
+    }
     // A part drawn from whole-model extremes with its chain at rest is its level-1 self; one
     // drawn in place is always placed by its bone (its head is only where the front has it).
     if (v.bone == kNoBone || (parts.bones[v.bone].atRest && !v.own)) {
       v.coords = parts.coords;
+      blendAt(v);
       blendHeads(v);
       v.place = drawingTransform(parts.placement);
       v.depth = v.bone == kNoBone ? parts.origin.depth : parts.bones[v.bone].depth;
@@ -130,6 +141,7 @@ void seeFrame(RiggedParts& parts, const Instance& instance, const Camera& camera
     }
     const BoneView& b = parts.bones[v.bone];
     instanceCoordsInto(parts.channels, instance, b.angles, v.coords);
+    blendAt(v);
     blendHeads(v);
     v.place = boneTransform(parts, v.bone, v.drawnHead);
     v.depth = b.depth;
