@@ -6,6 +6,7 @@
 #include "core/render/mesh_writer.hpp"
 #include "core/render/stroke_key.hpp"
 #include "core/render/stroke_render.hpp"
+#include "core/render/stroke_rewrite.hpp"
 
 namespace ink {
 
@@ -220,15 +221,15 @@ void DocumentMesh::placePending(std::span<const Stroke* const> strokes, const Te
       continue;
     }
     const Stroke* s = strokes[at];
-    vertices_.clear();
-    indices_.clear();
     if (s) {
       // Holes are known after keying everything; a stroke keyed alone takes part in no fill.
       if (keyed) keys_.holesOf(at, holes_);
       else holes_.clear();
-      MeshWriter w{vertices_, indices_};
-      appendStroke(*s, holes_, scale, w, flat_);
+      rewriteStroke(*s, holes_, scale, vertices_, indices_, flat_);  // over the last stroke placed
       ++stats_.tessellated;
+    } else {
+      vertices_.clear();
+      indices_.clear();
     }
     layout_.place(at, key, s && takesPartInFills(*s), vertices_, indices_, mesh);
   }

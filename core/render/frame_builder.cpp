@@ -9,6 +9,7 @@
 #include "core/render/overlay_mesh.hpp"
 #include "core/render/stroke_key.hpp"
 #include "core/render/stroke_render.hpp"
+#include "core/render/stroke_rewrite.hpp"
 
 namespace ink {
 
@@ -114,9 +115,8 @@ void FrameBuilder::Cache::buildLive(const Stroke* live, double scale) {
   if (key == liveKey && scale == liveScale) return;
   liveKey = key;
   liveScale = scale;
-  mesh.clear();
-  MeshWriter w{mesh.vertices, mesh.indices};
-  appendStroke(*live, {}, TessellationScale{scale, kFlattenToleranceDevicePx}, w, flat);
+  // Over the last frame's mesh of it: the stroke grows by a few samples a frame.
+  rewriteStroke(*live, {}, TessellationScale{scale, kFlattenToleranceDevicePx}, mesh.vertices, mesh.indices, flat);
   mesh.markAllDirty();
 }
 

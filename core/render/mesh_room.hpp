@@ -9,6 +9,11 @@
 // appends already and the zeroing cost more than it saved, so there `ensure` makes room once
 // (as MeshWriter::makeRoom) and the writes are MeshWriter's. Either way the same vertices and
 // indices come out, and the arrays are exact again once the room is closed.
+//
+// A room opened `over` the arrays writes from their start: what they held (an earlier stroke's
+// mesh of the same arrays, as the live stroke's each frame) is room, overwritten, and only what
+// the new mesh needs beyond it is zeroed (the zeroing of the room was wasm's memset per frame).
+// The native room empties them and appends, as before.
 #include <algorithm>
 #include <cstdint>
 
@@ -25,7 +30,8 @@ namespace ink {
 /// Writes into room made at the end of the arrays (wasm's MeshRoom).
 class DirectMeshRoom {
  public:
-  explicit DirectMeshRoom(MeshWriter& out) : out_(out), vertices0_(out.vertices.size()), indices0_(out.indices.size()) {
+  explicit DirectMeshRoom(MeshWriter& out, bool over = false)
+      : out_(out), vertices0_(over ? 0 : out.vertices.size()), indices0_(over ? 0 : out.indices.size()) {
     point(vertices0_, indices0_);
   }
   DirectMeshRoom(const DirectMeshRoom&) = delete;
@@ -110,7 +116,11 @@ class DirectMeshRoom {
 class AppendingMeshRoom {
  public:
   // A copy of the writer (its two array references): one indirection fewer per write.
-  explicit AppendingMeshRoom(MeshWriter& out) : out_(out) {}
+  explicit AppendingMeshRoom(MeshWriter& out, bool over = false) : out_(out) {
+    if (!over) return;
+    out.vertices.clear();
+    out.indices.clear();
+  }
   AppendingMeshRoom(const AppendingMeshRoom&) = delete;
   AppendingMeshRoom& operator=(const AppendingMeshRoom&) = delete;
 

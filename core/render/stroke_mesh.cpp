@@ -7,6 +7,7 @@
 #include "core/render/ink_colour.hpp"
 #include "core/render/mesh_room.hpp"
 #include "core/render/outline_walk.hpp"
+#include "core/render/stroke_rewrite.hpp"
 
 namespace ink {
 
@@ -122,11 +123,13 @@ void appendStrokeOutline(const StrokePath& path, bool closed, const Rgba& colour
   appendFlatOutline(pts, closed, colour, scale, out);
 }
 
-void appendFlatOutline(std::vector<FlatPoint>& pts, bool closed, const Rgba& colour,
-                       const TessellationScale& scale, MeshWriter& out) {
-  if (!(scale.devicePxPerScenePx > 0) || !std::isfinite(scale.devicePxPerScenePx)) return;
-  if (pts.empty()) return;
-  MeshRoom room(out);
+namespace {
+
+// The outline into a room opened `over` the arrays (stroke_rewrite.hpp) or after them. One copy
+// of the walk for both (not inlined into each: the app module's size).
+[[gnu::noinline]] void writeFlatOutline(std::vector<FlatPoint>& pts, bool closed, const Rgba& colour,
+                                        const TessellationScale& scale, MeshWriter& out, bool over) {
+  MeshRoom room(out, over);
   OutlineWriter w(colour, scale, room);
   if (pts.size() == 1) {
     w.dot(pts[0]);
@@ -200,6 +203,27 @@ void appendFlatOutline(std::vector<FlatPoint>& pts, bool closed, const Rgba& col
     w.roomForPoint();
     w.connect(prev, first);
   }
+}
+
+bool drawable(const std::vector<FlatPoint>& pts, const TessellationScale& scale) {
+  return scale.devicePxPerScenePx > 0 && std::isfinite(scale.devicePxPerScenePx) && !pts.empty();
+}
+
+}  // namespace
+
+void appendFlatOutline(std::vector<FlatPoint>& pts, bool closed, const Rgba& colour,
+                       const TessellationScale& scale, MeshWriter& out) {
+  if (drawable(pts, scale)) writeFlatOutline(pts, closed, colour, scale, out, false);
+}
+
+void rewriteFlatOutline(std::vector<FlatPoint>& pts, bool closed, const Rgba& colour,
+                        const TessellationScale& scale, MeshWriter& out) {
+  if (drawable(pts, scale)) {
+    writeFlatOutline(pts, closed, colour, scale, out, true);
+    return;
+  }
+  out.vertices.clear();
+  out.indices.clear();
 }
 
 }  // namespace ink

@@ -109,6 +109,35 @@ TEST(FrameBuilder, drawing_a_live_stroke_leaves_the_document_alone) {
   EXPECT_TRUE(f.live.vertices.empty());
 }
 
+// The live stroke's mesh is written over the last frame's (core/render/stroke_rewrite.hpp):
+// frame after frame, longer, shorter, filled, a dot, it is the mesh of the stroke drawn alone.
+TEST(FrameBuilder, a_live_stroke_redrawn_each_frame_has_the_mesh_it_has_drawn_alone) {
+  Document d = documentOf(5);
+  FrameBuilder fb;
+  std::vector<Stroke> frames = {
+      test::strokeOf(test::linePath({0, 0}, {10, 0}, 3, 3)),
+      test::strokeOf(test::curvePath({0, 0}, 4)),
+      test::strokeOf(test::curvePath({5, 5}, 1)),
+      test::strokeOf(test::linePath({0, 0}, {300, 40}, 1, 6, 1, 0.5f)),
+      test::filledSquare({10, 10}, 40, {1, 0, 0, 1}),
+      test::strokeOf(test::linePath({0, 0}, {0, 0}, 5, 5)),
+      test::strokeOf(test::curvePath({0, 0}, 3)),
+  };
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const RenderFrame& f = fb.build(drawingOf(d, 1), &frames[k], Overlay{}, View{});
+    std::vector<InkVertex> vertices;
+    std::vector<std::uint32_t> indices;
+    MeshWriter alone{vertices, indices};
+    StrokeScratch scratch;
+    appendStroke(frames[k], {}, TessellationScale{1.0, kFlattenToleranceDevicePx}, alone, scratch);
+    ASSERT_FALSE(vertices.empty()) << "frame " << k;
+    ASSERT_EQ(f.live.vertices.size(), vertices.size()) << "frame " << k;
+    EXPECT_EQ(0, std::memcmp(f.live.vertices.data(), vertices.data(), vertices.size() * sizeof(InkVertex)))
+        << "frame " << k;
+    EXPECT_EQ(f.live.indices, indices) << "frame " << k;
+  }
+}
+
 // A backend keeps the document layer's pixels while documentLayer holds: it must move with
 // every change of what that layer draws and with nothing else.
 TEST(FrameBuilder, the_document_layer_changes_only_with_what_it_draws) {

@@ -15,9 +15,9 @@ namespace {
 // is then written in one piece, as a trapezoid sweep's estimate can be), vertices of both
 // kinds, copies on the other side, triangles and quads over what is there.
 template <class Room>
-void writeStroke(MeshWriter& out, unsigned seed) {
+void writeStroke(MeshWriter& out, unsigned seed, bool over = false) {
   std::mt19937 rng(seed);
-  Room room(out);
+  Room room(out, over);
   room.reserve(4, 6);
   std::vector<std::uint32_t> made;
   for (int piece = 0; piece < 40; ++piece) {
@@ -64,6 +64,26 @@ TEST(MeshRoom, writing_into_room_gives_the_arrays_the_appends_give) {
     writeStroke<AppendingMeshRoom>(b, seed + 100);
     ASSERT_TRUE(sameVertices(va, vb)) << "seed " << seed << ", second stroke";
     ASSERT_EQ(ia, ib) << "seed " << seed << ", second stroke";
+  }
+}
+
+TEST(MeshRoom, a_room_over_an_earlier_mesh_gives_the_arrays_emptied_and_appended) {
+  for (unsigned seed = 1; seed <= 50; ++seed) {
+    // Over a longer earlier mesh, a shorter one, and none (the live stroke's, frame by frame).
+    for (std::size_t had : {0u, 7u, 400u}) {
+      std::vector<InkVertex> va(had, InkVertex{1, 2, 3, 4, 5, 6, 7}), vb = va;
+      std::vector<std::uint32_t> ia(3 * had, 9u), ib = ia;
+      MeshWriter a{va, ia, 0}, b{vb, ib, 0};
+      writeStroke<DirectMeshRoom>(a, seed, true);
+      writeStroke<AppendingMeshRoom>(b, seed, true);
+      ASSERT_TRUE(sameVertices(va, vb)) << "seed " << seed << ", over " << had;
+      ASSERT_EQ(ia, ib) << "seed " << seed << ", over " << had;
+      vb.clear();
+      ib.clear();
+      writeStroke<AppendingMeshRoom>(b, seed);
+      ASSERT_TRUE(sameVertices(va, vb)) << "seed " << seed << ", over " << had << ", appended";
+      ASSERT_EQ(ia, ib) << "seed " << seed << ", over " << had << ", appended";
+    }
   }
 }
 
