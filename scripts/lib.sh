@@ -5,8 +5,23 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export NODE_PATH=/usr/share/nodejs  # Emscripten's JS optimiser needs Debian's acorn
 JOBS="${JOBS:-2}"
 
-# Each step says how long the script has run, so a slow phase shows in CI's output.
-log() { printf '\033[1m==> [%dm%02ds] %s\033[0m\n' $((SECONDS / 60)) $((SECONDS % 60)) "$*"; }
+# Each step says how long the script has run and the processor time (user + sys) its finished
+# steps took, so a slow phase shows in CI's output, and a loaded machine (wall time far above
+# processor time / cores) shows too. The processor time is this shell's: a step run in the
+# background counts once it has been waited for.
+CLK_TCK="$(getconf CLK_TCK)"
+log() {
+  local stat cpu=0
+  local -a fields
+  # /proc/<this shell>/stat after the command's name holds fields 3 onwards: cutime and cstime
+  # (16, 17) are its waited-for children's user and sys time, in clock ticks.
+  if read -r stat 2>/dev/null < "/proc/$BASHPID/stat"; then
+    read -ra fields <<< "${stat##*) }"
+    cpu=$(( (fields[13] + fields[14]) / CLK_TCK ))
+  fi
+  printf '\033[1m==> [%dm%02ds, cpu %dm%02ds] %s\033[0m\n' $((SECONDS / 60)) $((SECONDS % 60)) \
+    $((cpu / 60)) $((cpu % 60)) "$*"
+}
 
 as_root() {
   if [ "$(id -u)" = 0 ]; then "$@"; elif command -v sudo >/dev/null; then sudo "$@"; else
