@@ -59,17 +59,19 @@ void particlesAt(const GasSpec& spec, const GasPath& path, double seconds, std::
     if (b.seconds < b.pathSeconds) {
       const double t = b.seconds;
       const double s = path.distanceAfter(t, b.speedFactor);
-      const GasPathPoint at = path.at(s, u, depth);
+      const GasPath::Station station = GasPath::stationOf(s);
+      const GasPathPoint at = path.at(station, u, depth);
       p.position = {at.position.x, at.position.y + drift * t * t / 2, at.position.z};
-      const double pace = path.pace(s, b.speedFactor);
+      const double pace = path.pace(station, b.speedFactor);
       velocity = {at.direction.x * pace, at.direction.y * pace + drift * t, at.direction.z * pace};
       if (!(std::abs(velocity.x) + std::abs(velocity.y) + std::abs(velocity.z) > 0)) velocity = at.direction;
       p.age = std::isfinite(b.pathSeconds) && b.pathSeconds > 0 ? t / b.pathSeconds : 0.0;
     } else {
       // Physics takes over at the exit point with the exit velocity (the drift included).
       const double t = b.pathSeconds;
-      const GasPathPoint end = path.at(1, u, depth);
-      const double pace = path.pace(1, b.speedFactor);
+      const GasPath::Station last = GasPath::stationOf(1);
+      const GasPathPoint end = path.at(last, u, depth);
+      const double pace = path.pace(last, b.speedFactor);
       const GasPoint3 exit{end.position.x, end.position.y + drift * t * t / 2, end.position.z};
       const GasPoint3 v{end.direction.x * pace, end.direction.y * pace + drift * t, end.direction.z * pace};
       const GasFlight flight = ground.flight(exit, v, b.seconds - t);

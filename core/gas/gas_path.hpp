@@ -67,6 +67,17 @@ class GasPath {
   /// velocity is its `at(...).direction` times this.
   double pace(double s, double speedFactor) const;
 
+  /// Where distance fraction s falls among the stations: the station before it and how far on
+  /// to the next (0..1). A particle's position and pace share it (found once, not twice).
+  struct Station {
+    std::size_t j = 0;
+    double t = 0;
+  };
+  static Station stationOf(double s);
+  /// at(s, u, depth) and pace(s, speedFactor) with s's station found once (the same numbers).
+  GasPathPoint at(Station station, double u, double depth) const;
+  double pace(Station station, double speedFactor) const;
+
  private:
   std::vector<Vec2> a_, b_;           // kStations points each
   std::vector<double> halfWidth_;     // per station
@@ -81,15 +92,22 @@ class GasPath {
 // The lookups a frame makes for every particle, inline so that the particles' loop makes no
 // call for them (the same arithmetic, so the same bits).
 
-inline GasPathPoint GasPath::at(double s, double u, double depth) const {
-  GasPathPoint out;
-  if (a_.empty()) return out;
+inline GasPath::Station GasPath::stationOf(double s) {
   s = std::isfinite(s) ? std::clamp(s, 0.0, 1.0) : 0.0;
-  u = std::isfinite(u) ? std::clamp(u, 0.0, 1.0) : 0.5;
-  depth = std::isfinite(depth) ? std::clamp(depth, -1.0, 1.0) : 0.0;
   const double x = s * double(kLast);
   const std::size_t j = std::min(std::size_t(x), kLast - 1);
-  const double t = x - double(j);
+  return {j, x - double(j)};
+}
+
+inline GasPathPoint GasPath::at(double s, double u, double depth) const { return at(stationOf(s), u, depth); }
+
+inline GasPathPoint GasPath::at(Station station, double u, double depth) const {
+  GasPathPoint out;
+  if (a_.empty()) return out;
+  u = std::isfinite(u) ? std::clamp(u, 0.0, 1.0) : 0.5;
+  depth = std::isfinite(depth) ? std::clamp(depth, -1.0, 1.0) : 0.0;
+  const std::size_t j = station.j;
+  const double t = station.t;
   const double bulge = depth * depthScale_ * std::sqrt(std::max(0.0, 1 - (2 * u - 1) * (2 * u - 1)));
   const Vec2 p0 = a_[j] + u * (b_[j] - a_[j]), p1 = a_[j + 1] + u * (b_[j + 1] - a_[j + 1]);
   const double z0 = bulge * halfWidth_[j], z1 = bulge * halfWidth_[j + 1];
@@ -102,21 +120,21 @@ inline GasPathPoint GasPath::at(double s, double u, double depth) const {
 
 inline double GasPath::speedFactorAt(double s) const {
   if (speedShare_.empty()) return 1.0;
-  s = std::isfinite(s) ? std::clamp(s, 0.0, 1.0) : 0.0;
-  const double x = s * double(kLast);
-  const std::size_t j = std::min(std::size_t(x), kLast - 1);
-  const double t = x - double(j);
-  return speedShare_[j] + t * (speedShare_[j + 1] - speedShare_[j]);
+  const Station at = stationOf(s);
+  return speedShare_[at.j] + at.t * (speedShare_[at.j + 1] - speedShare_[at.j]);
 }
 
-inline double GasPath::pace(double s, double speedFactor) const {
+inline double GasPath::pace(double s, double speedFactor) const { return pace(stationOf(s), speedFactor); }
+
+inline double GasPath::pace(Station station, double speedFactor) const {
   if (a_.empty() || !(speed_ > 0) || !(speedFactor > 0) || !std::isfinite(speedFactor)) return 0.0;
-  s = std::isfinite(s) ? std::clamp(s, 0.0, 1.0) : 0.0;
-  const std::size_t j = std::min(std::size_t(s * double(kLast)), kLast - 1);
+  const std::size_t j = station.j;
   const double px = stationPx_[j];
   if (!(px > 0)) return 0.0;
+  // r(s), as speedFactorAt gives it, at the station already found.
+  const double r = speedShare_.empty() ? 1.0 : speedShare_[j] + station.t * (speedShare_[j + 1] - speedShare_[j]);
   // The middle line advances speed * r * f px/s, one station (1 / kLast of s) per px of station.
-  return speed_ * speedFactorAt(s) * speedFactor / (px * double(kLast));
+  return speed_ * r * speedFactor / (px * double(kLast));
 }
 
 inline GasPoint3 GasPath::velocityAt(double s, double u, double depth, double speedFactor) const {
