@@ -104,6 +104,16 @@ void mixLean(const std::vector<ExtremeWeight>& weights, Pick pick, std::vector<f
   }
 }
 
+// The weighted sums of m <= kFusedSources sources into `path` (control points placed, widths,
+// opacities), the kernels inlined here once for both blendFused and fill's shared sources.
+[[gnu::noinline]] void blendSources(const Vec2* const* ps, const float* const* ws, const float* const* as,
+                                    const double* k, const float* kf, std::size_t m, std::size_t count,
+                                    const DrawingTransform& place, StrokePath& path, bool withPoints) {
+  if (withPoints) placedPoints(path.points.data(), ps, k, m, count, place);
+  blendWidths(path.widths.data(), ws, kf, m, count, place);
+  blendOpacities(path.alphas.data(), as, kf, m, count);
+}
+
 }  // namespace
 
 struct InbetweenCache::Weights {
@@ -113,12 +123,39 @@ struct InbetweenCache::Weights {
   std::vector<ExtremeWeight>& linearAll;
   std::vector<ExtremeWeight>& shapeSome;     // the same for any other curve
   std::vector<ExtremeWeight>& linearSome;
+  // What is the same for every uniform, always seen curve (Curve::uniform, alwaysSeen): the
+  // visibility, and the fused blend's sources (shapeAll's nonzero weights; fused only if at most
+  // kFusedSources), as fill and blendFused would find them curve by curve.
+  double seenAll = 0;
+  bool fused = false;
+  std::size_t sources = 0;
+  std::size_t extreme[kFusedSources] = {};
+  double k[kFusedSources] = {};
+  float kf[kFusedSources] = {};
+  void share();
 };
+
+void InbetweenCache::Weights::share() {
+  seenAll = 0;
+  for (const ExtremeWeight& w : linear) seenAll += w.weight;
+  sources = 0;
+  fused = true;
+  for (const ExtremeWeight& x : shapeAll) {
+    if (x.weight == 0) continue;
+    if (sources == kFusedSources) {
+      fused = false;
+      break;
+    }
+    extreme[sources] = x.extreme, k[sources] = x.weight, kf[sources] = float(x.weight);
+    ++sources;
+  }
+}
 
 // Up to kFusedSources contributing versions: one pass per array. Zero weights add nothing
 // (to a sum that is never -0) and are left out. False if there are more sources.
 bool InbetweenCache::blendFused(const std::vector<Version>& versions, const std::vector<ExtremeWeight>& w,
-                                std::size_t count, const DrawingTransform& place, StrokePath& path) const {
+                                std::size_t count, const DrawingTransform& place, StrokePath& path,
+                                bool withPoints) const {
   const Vec2* ps[kFusedSources];
   const float *ws[kFusedSources], *as[kFusedSources];
   double k[kFusedSources];
@@ -132,16 +169,15 @@ bool InbetweenCache::blendFused(const std::vector<Version>& versions, const std:
     k[m] = x.weight, kf[m] = float(x.weight);
     ++m;
   }
-  placedPoints(path.points.data(), ps, k, m, count, place);
-  blendWidths(path.widths.data(), ws, kf, m, count, place);
-  blendOpacities(path.alphas.data(), as, kf, m, count);
+  blendSources(ps, ws, as, k, kf, m, count, place, path, withPoints);
   return true;
 }
 
 // Any number of versions, one weighted array at a time (smooth blends on grids of 2+ axes).
 void InbetweenCache::blendEach(const std::vector<Version>& versions, const std::vector<ExtremeWeight>& w,
-                               std::size_t count, const DrawingTransform& place, StrokePath& path) const {
-  std::fill(path.points.begin(), path.points.end(), Vec2{0, 0});
+                               std::size_t count, const DrawingTransform& place, StrokePath& path,
+                               bool withPoints) const {
+  if (withPoints) std::fill(path.points.begin(), path.points.end(), Vec2{0, 0});
   std::fill(path.widths.begin(), path.widths.end(), 0.0f);
   std::fill(path.alphas.begin(), path.alphas.end(), 0.0f);
   double* points = glm::value_ptr(path.points[0]);
@@ -155,24 +191,30 @@ void InbetweenCache::blendEach(const std::vector<Version>& versions, const std::
     const double* sp = glm::value_ptr(points_[v.first]);
     const float* sw = widths_.data() + v.first;
     const float* sa = alphas_.data() + v.first;
-    for (std::size_t i = 0; i < 2 * count; ++i) points[i] += k * sp[i];
+    if (withPoints)
+      for (std::size_t i = 0; i < 2 * count; ++i) points[i] += k * sp[i];
     for (std::size_t i = 0; i < count; ++i) widths[i] += kf * sw[i];
     for (std::size_t i = 0; i < count; ++i) alphas[i] += kf * sa[i];
   }
   for (std::size_t i = 0; i < count; ++i) widths[i] = std::max(widths[i], 0.0f);
   for (std::size_t i = 0; i < count; ++i) alphas[i] = std::clamp(alphas[i], 0.0f, 1.0f);
   if (!place.identity) {
-    for (Vec2& q : path.points) q = place(q);
+    if (withPoints)
+      for (Vec2& q : path.points) q = place(q);
     for (std::size_t i = 0; i < count; ++i) widths[i] *= place.widthScale;
   }
 }
 
 bool InbetweenCache::fill(const Curve& curve, const Weights& weights, std::size_t nearest,
-                          const DrawingTransform& place, Stroke& out, bool asExtreme) const {
+                          const DrawingTransform& place, Stroke& out, bool asExtreme, bool withPoints) const {
   const auto& versions = curve.versions;
   double visibility = 0;
-  for (const ExtremeWeight& w : weights.linear)
-    if (versions[w.extreme].present && versions[w.extreme].visible) visibility += w.weight;
+  if (curve.alwaysSeen) {
+    visibility = weights.seenAll;
+  } else {
+    for (const ExtremeWeight& w : weights.linear)
+      if (versions[w.extreme].present && versions[w.extreme].visible) visibility += w.weight;
+  }
   visibility = std::min(visibility, 1.0);
   if (visibility <= 0 && !asExtreme) return false;
 
@@ -215,7 +257,19 @@ bool InbetweenCache::fill(const Curve& curve, const Weights& weights, std::size_
   path.points.resize(count);
   path.widths.resize(count);
   path.alphas.resize(count);
-  if (!blendFused(versions, *w, count, place, path)) blendEach(versions, *w, count, place, path);
+  if (curve.uniform && weights.fused) {
+    // blendFused's sum with the sources found once for the in-between.
+    const std::size_t m = weights.sources;
+    const Vec2* ps[kFusedSources];
+    const float *ws[kFusedSources], *as[kFusedSources];
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t at = curve.first + weights.extreme[j] * count;
+      ps[j] = points_.data() + at, ws[j] = widths_.data() + at, as[j] = alphas_.data() + at;
+    }
+    blendSources(ps, ws, as, weights.k, weights.kf, m, count, place, path, withPoints);
+  } else if (!blendFused(versions, *w, count, place, path, withPoints)) {
+    blendEach(versions, *w, count, place, path, withPoints);
+  }
 
   if (out.id != curve.id) out.id = curve.id;
   out.device = base.device;
@@ -260,21 +314,34 @@ bool InbetweenCache::fill(const Curve& curve, const Weights& weights, std::size_
 
 std::size_t InbetweenCache::evaluateInto(const std::vector<double>& coords, const DrawingTransform& place,
                                          std::vector<Stroke>& out, std::size_t at) const {
+  return evaluateInto(coords, place, out, at, SIZE_MAX);
+}
+
+std::size_t InbetweenCache::evaluateInto(const std::vector<double>& coords, const DrawingTransform& place,
+                                         std::vector<Stroke>& out, std::size_t at, std::size_t redrawn) const {
   Blend& blend = scratch_.blend;
   surroundings_.linearInto(coords, blend);
   if (blend.weights.empty() || order_.empty()) return 0;
   if (smooth_) surroundings_.smoothInto(coords, scratch_.smooth);
-  return evaluateInto(blend, smooth_ ? &scratch_.smooth : nullptr, place, out, at);
+  return evaluateInto(blend, smooth_ ? &scratch_.smooth : nullptr, place, out, at, redrawn);
+}
+
+std::size_t InbetweenCache::curveIndex(const std::string& id) const {
+  for (std::size_t c = 0; c < curves_.size(); ++c)
+    if (curves_[c].id == id) return c;
+  return curves_.size();
 }
 
 std::size_t InbetweenCache::evaluateInto(const Blend& blend, const std::vector<ExtremeWeight>* smooth,
-                                         const DrawingTransform& place, std::vector<Stroke>& out, std::size_t at) const {
+                                         const DrawingTransform& place, std::vector<Stroke>& out, std::size_t at,
+                                         std::size_t redrawn) const {
   if (blend.weights.empty() || order_.empty()) return 0;
   Scratch& s = scratch_;
   Weights weights{blend.weights, smooth ? *smooth : blend.weights, s.shapeAll, s.linearAll, s.shapeSome, s.linearSome};
   auto shaped = [](std::size_t) { return true; };
   restrictShape(weights.shape, weights.linear, shaped, weights.shapeAll);
   restrict(weights.linear, shaped, weights.linearAll);
+  weights.share();
 
   std::vector<std::size_t>& order = s.order;
   orders_.order(OrderFacts{order_, place_, seen_, hiddenRow_, overlaps_}, blend.weights, blend.nearest, order);
@@ -283,7 +350,7 @@ std::size_t InbetweenCache::evaluateInto(const Blend& blend, const std::vector<E
   std::size_t n = 0;
   for (std::size_t c : order) {
     if (at + n == out.size()) out.emplace_back();
-    if (fill(curves_[c], weights, blend.nearest, place, out[at + n])) ++n;
+    if (fill(curves_[c], weights, blend.nearest, place, out[at + n], false, c != redrawn)) ++n;
   }
   return n;
 }
@@ -306,6 +373,7 @@ void InbetweenCache::evaluateExtreme(const Blend& blend, const std::vector<Extre
   auto shaped = [](std::size_t) { return true; };
   restrictShape(weights.shape, weights.linear, shaped, weights.shapeAll);
   restrict(weights.linear, shaped, weights.linearAll);
+  weights.share();
   for (std::size_t c : order_[blend.nearest]) {
     out.emplace_back();
     if (!fill(curves_[c], weights, blend.nearest, DrawingTransform{}, out.back(), true)) out.pop_back();

@@ -8,6 +8,7 @@
 // three flat arrays, so a blend is a few multiply-add loops over contiguous memory, written
 // straight into the output strokes (whose memory is reused) with no allocation per curve.
 #include <cstdint>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,13 @@ class InbetweenCache {
   /// strokes were written.
   std::size_t evaluateInto(const std::vector<double>& coords, const DrawingTransform& place,
                            std::vector<Stroke>& out, std::size_t at) const;
+  /// The same, but the control points of curve `redrawn` (curveIndex: a curve the caller draws
+  /// anew from the others, as a tree's branch body) are not blended: its stroke's points are
+  /// left as they were, their count set; everything else about it is as evaluateInto gives it.
+  std::size_t evaluateInto(const std::vector<double>& coords, const DrawingTransform& place,
+                           std::vector<Stroke>& out, std::size_t at, std::size_t redrawn) const;
+  /// The index of the curve with `id`, or curveCount() when there is none.
+  std::size_t curveIndex(const std::string& id) const;
   /// The drawing at `coords` as an extreme there holds it (docs/inbetweening.md, "An
   /// in-between made an extreme"): every curve of the model once, in the in-between's drawing
   /// order, shaped and coloured as evaluate() blends it but not faded, visible where the
@@ -40,7 +48,7 @@ class InbetweenCache {
   /// caller that blends over a subset of the extremes on a structure common to all of them
   /// (core/face: one emotion channel of a part among several).
   std::size_t evaluateInto(const Blend& blend, const std::vector<ExtremeWeight>* smooth, const DrawingTransform& place,
-                           std::vector<Stroke>& out, std::size_t at) const;
+                           std::vector<Stroke>& out, std::size_t at, std::size_t redrawn = SIZE_MAX) const;
   void evaluateExtreme(const Blend& blend, const std::vector<ExtremeWeight>* smooth, std::vector<Stroke>& out) const;
   Blend blend(const std::vector<double>& coords) const { return surroundings_.linear(coords); }
   bool smooth() const { return smooth_; }
@@ -68,16 +76,22 @@ class InbetweenCache {
     // the numbers finite: a weighted mean (weights >= 0) gives them back exactly, so the blend
     // copies them (sameLook in inbetween_cache_build.cpp).
     bool oneLook = false;
+    // Every version present and shaped with the same count, side by side from `first`: the
+    // blend's sources are first + extreme x count, found once per in-between for all such curves.
+    bool uniform = false;
+    bool alwaysSeen = false;  // every version present and visible: its visibility is the blend's sum
+    std::uint32_t first = 0, count = 0;
   };
   struct Weights;  // the blend's weights restricted to shaped versions (inbetween_cache.cpp)
   /// `asExtreme`: evaluateExtreme's rules (nothing left out, visibility a flag, no fading).
+  /// `withPoints` false: the control points are left as they are (evaluateInto's `redrawn`).
   bool fill(const Curve& curve, const Weights& weights, std::size_t nearest, const DrawingTransform& place,
-            Stroke& out, bool asExtreme = false) const;
+            Stroke& out, bool asExtreme = false, bool withPoints = true) const;
   bool blendFused(const std::vector<Version>& versions, const std::vector<ExtremeWeight>& w, std::size_t count,
-                  const DrawingTransform& place, StrokePath& path) const;
+                  const DrawingTransform& place, StrokePath& path, bool withPoints) const;
   void buildOrderFacts(const std::vector<std::vector<const StrokePath*>>& paths);
   void blendEach(const std::vector<Version>& versions, const std::vector<ExtremeWeight>& w, std::size_t count,
-                 const DrawingTransform& place, StrokePath& path) const;
+                 const DrawingTransform& place, StrokePath& path, bool withPoints) const;
 
   Surroundings surroundings_;
   bool smooth_ = false;

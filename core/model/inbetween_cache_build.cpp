@@ -108,6 +108,15 @@ void InbetweenCache::build(const Model& model) {
       alphas_.insert(alphas_.end(), p.alphas.begin(), p.alphas.end());
     }
     curve.oneLook = sameLook(curve.versions);
+    const Version& v0 = curve.versions.front();
+    curve.first = v0.first, curve.count = v0.count;
+    curve.uniform = curve.allShaped && extremes > 0;
+    curve.alwaysSeen = extremes > 0;
+    for (std::size_t e = 0; e < extremes; ++e) {
+      const Version& v = curve.versions[e];
+      curve.uniform = curve.uniform && v.present && v.count == v0.count && v.first == v0.first + e * v0.count;
+      curve.alwaysSeen = curve.alwaysSeen && v.present && v.visible;
+    }
   }
   buildOrderFacts(paths);
 }

@@ -202,5 +202,27 @@ TEST(Inbetween, the_cache_gives_the_convenience_result_and_reuses_its_output) {
   EXPECT_EQ(cache.curveCount(), 3u);
 }
 
+TEST(Inbetween, a_curve_the_caller_redraws_keeps_its_points_and_gets_everything_else) {
+  Model m = test::house();
+  InbetweenCache cache;
+  cache.build(m);
+  const std::size_t walls = cache.curveIndex("walls");
+  ASSERT_LT(walls, cache.curveCount());
+  EXPECT_EQ(cache.curveIndex("no such curve"), cache.curveCount());
+  for (const std::vector<double>& at : {std::vector<double>{10, 40}, {25, 5}, {0, 0}}) {
+    std::vector<Stroke> whole, redrawn;
+    cache.evaluate(at, whole);
+    redrawn.resize(whole.size());
+    for (std::size_t i = 0; i < whole.size(); ++i)  // what the caller left there
+      redrawn[i].path.points.assign(whole[i].path.points.size(), Vec2{-7, 7});
+    ASSERT_EQ(cache.evaluateInto(at, DrawingTransform{}, redrawn, 0, walls), whole.size());
+    for (std::size_t i = 0; i < whole.size(); ++i) {
+      Stroke expected = whole[i];
+      if (whole[i].id == "walls") expected.path.points.assign(whole[i].path.points.size(), Vec2{-7, 7});
+      EXPECT_EQ(redrawn[i], expected) << whole[i].id;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ink
