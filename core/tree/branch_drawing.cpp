@@ -70,6 +70,15 @@ void straightSegment(std::vector<Vec2>& points, Vec2 to) {
   points.push_back(to);
 }
 
+// The same written after `end` (whose last point is the segment's start); returns the new end.
+Vec2* straightSegment(Vec2* end, Vec2 to) {
+  const Vec2 from = end[-1];
+  end[0] = from + (to - from) / 3.0;
+  end[1] = from + (to - from) * (2.0 / 3.0);
+  end[2] = to;
+  return end + 3;
+}
+
 }  // namespace
 
 double lineScale(double scale, double pictureScale) {
@@ -101,12 +110,18 @@ void drawBranch(const TreeElement& element, const BranchInView& view, BranchWidt
   out.anatomy = {};
   if (!element.cache || !drawable(view)) return;
   element.coordsAt(view.angles, coords);
-  out.strokeCount = element.cache->evaluateInto(coords, DrawingTransform{}, out.strokes, 0);
+  // The body's points are redrawn from the sides (finishBranch): not blended, unless this
+  // drawing lacks a side or the body, when it is placed as drawn and blended whole after all.
+  out.strokeCount = element.cache->evaluateInto(coords, DrawingTransform{}, out.strokes, 0, element.body);
+  out.anatomy = findAnatomy(element.anatomy, std::span<const Stroke>(out.strokes.data(), out.strokeCount));
+  if (element.body != SIZE_MAX && !(out.anatomy.hasSides() && out.anatomy.body >= 0)) {
+    out.strokeCount = element.cache->evaluateInto(coords, DrawingTransform{}, out.strokes, 0);
+    out.anatomy = findAnatomy(element.anatomy, std::span<const Stroke>(out.strokes.data(), out.strokeCount));
+  }
   const std::span<Stroke> drawing(out.strokes.data(), out.strokeCount);
   if (drawing.empty()) return;
   const double targetMean = 0.5 * (widths.lower + widths.upper);
   const Vec2 across = branchDirection(view);
-  out.anatomy = findAnatomy(element.anatomy, drawing);
 
   if (!out.anatomy.hasSides()) {
     // Placed as a whole: its box's bottom centre on the base, top centre on the tip.
@@ -171,11 +186,15 @@ void finishBranch(DrawnBranch& b) {
   for (float a : body.path.alphas) alpha += a;
   const std::size_t n = std::max<std::size_t>(body.path.widths.size(), 1);
   width /= double(n), alpha = body.path.alphas.empty() ? 1 : alpha / double(body.path.alphas.size());
+  // Written in place (sized once): up the left side, across the top, down the right, across the foot.
+  const std::vector<Vec2>& left = b.sides.left;
+  const std::vector<Vec2>& right = b.sides.right;
   std::vector<Vec2>& p = body.path.points;
-  p.assign(b.sides.left.begin(), b.sides.left.end());
-  straightSegment(p, b.sides.upperRight());
-  for (std::size_t k = b.sides.right.size() - 1; k-- > 0;) p.push_back(b.sides.right[k]);
-  straightSegment(p, b.sides.lowerLeft());
+  p.resize(left.size() + right.size() + 5);
+  Vec2* q = std::copy(left.begin(), left.end(), p.data());
+  q = straightSegment(q, b.sides.upperRight());
+  q = std::reverse_copy(right.begin(), right.end() - 1, q);
+  straightSegment(q, b.sides.lowerLeft());
   body.path.widths.assign(p.size(), float(width));
   body.path.alphas.assign(p.size(), float(alpha));
   body.closed = true;

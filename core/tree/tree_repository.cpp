@@ -28,6 +28,10 @@ TreeElement treeElement(const Model& model, const InbetweenCache& cache, bool br
     std::vector<Stroke> front;
     cache.evaluate(e.rest, front);
     e.anatomy = readBranchAnatomy(front);
+    if (e.anatomy.hasSides() && !e.anatomy.body.empty()) {
+      const std::size_t c = cache.curveIndex(e.anatomy.body);
+      if (c < cache.curveCount()) e.body = c;
+    }
   }
   return e;
 }

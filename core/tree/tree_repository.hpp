@@ -3,6 +3,8 @@
 // from it: each element an ordinary 2.5D model's in-between cache, with where its yaw and pitch
 // channels are (the view angles of a branch pick its in-between) and, for a branch, its
 // anatomy. The caches belong to the caller (the frame evaluation's per-model caches).
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/anim/view_angles.hpp"
@@ -18,6 +20,9 @@ struct TreeElement {
   int yaw = -1, pitch = -1;  // channel indices, -1 when the model has none
   double pitchMin = -90, pitchMax = 90;
   BranchAnatomy anatomy;     // read from the front view (channel defaults); branches only
+  /// The body's curve in the cache (InbetweenCache::curveIndex), or SIZE_MAX: its points are
+  /// redrawn from the sides, so the in-between need not blend them.
+  std::size_t body = SIZE_MAX;
   /// The element's channel coords seen at `angles` (yaw wrapped, pitch clamped to its channel).
   void coordsAt(const ViewAngles& angles, std::vector<double>& out) const;
 };
