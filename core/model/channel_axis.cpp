@@ -7,6 +7,15 @@ namespace ink {
 
 namespace {
 constexpr double kTurn = 360.0;
+
+// fmod(fmod(y, 360) + 360, 360), bit for bit, without fmod within a turn either side of 0
+// (where a tree's view angles always are): there fmod(y, 360) is y, t = y + 360 lies in
+// [0, 720], and fmod(t, 360) is t below 360, t - 360 (exact: Sterbenz) below 720, 0 at 720.
+double withinTurn(double y) {
+  if (!(std::abs(y) < kTurn)) return std::fmod(std::fmod(y, kTurn) + kTurn, kTurn);
+  const double t = y + kTurn;
+  return t < kTurn ? t : t < 2 * kTurn ? t - kTurn : 0.0;
+}
 }
 
 double ChannelAxis::normalised(double v) const {
@@ -58,7 +67,7 @@ double ChannelAxis::spread() const {
 double ChannelAxis::unroll(double q) const {
   if (!periodic_ || unrolled_.empty()) return q;
   double u0 = unrolled_.front(), last = unrolled_.back();
-  double x = u0 + std::fmod(std::fmod(q - u0, kTurn) + kTurn, kTurn);
+  double x = u0 + withinTurn(q - u0);
   if (x >= u0 + kTurn) x -= kTurn;
   if (!wraps_ && x > last && x - last > u0 + kTurn - x) x -= kTurn;  // nearer the first node
   return x;

@@ -42,14 +42,22 @@ void Surroundings::weights(const Point& q, bool smooth, std::vector<ExtremeWeigh
   if (mode_ == Mode::Empty) return;
   // At a point of an extreme: the first one within the tolerance on every active axis. Each
   // axis's distances are taken once per distinct value, not once per point.
+  // An axis with no value near the query rules every point out (the usual case: most queries
+  // fall between the extremes), so the points are looked at only when each axis has one.
   const std::size_t axes = active_.size(), stride = axes > 0 ? atNear_.size() / axes : 0;
-  for (std::size_t k = 0; k < axes; ++k) {
+  bool possible = true;
+  for (std::size_t k = 0; k < axes && possible; ++k) {
     const std::vector<double>& values = atValues_[k];
     const double x = q[active_[k]];
-    for (std::size_t i = 0; i < values.size(); ++i)
-      atNear_[k * stride + i] = axes_[active_[k]].distance(x, values[i]) <= ChannelAxis::kTolerance;
+    bool any = false;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const bool near = axes_[active_[k]].distance(x, values[i]) <= ChannelAxis::kTolerance;
+      atNear_[k * stride + i] = near;
+      any = any || near;
+    }
+    possible = any;
   }
-  for (std::size_t r = 0; r < repPoints_.size(); ++r) {
+  for (std::size_t r = 0; possible && r < repPoints_.size(); ++r) {
     bool at = true;
     for (std::size_t k = 0; k < axes && at; ++k) at = atNear_[k * stride + atOfPoint_[r * axes + k]];
     if (at) return void(out.push_back({repExtremes_[r], 1.0}));
@@ -64,6 +72,26 @@ void Surroundings::weights(const Point& q, bool smooth, std::vector<ExtremeWeigh
 }
 
 void Surroundings::gridWeights(const Point& q, bool smooth, std::vector<ExtremeWeight>& out) const {
+  if (!smooth && active_.size() == 2) {
+    // Two axes, linear (yaw and pitch, as a tree's elements have): what the loop below gives,
+    // the products in its order (1·w is w), without its lists of partial weights.
+    const std::size_t d0 = active_[0], d1 = active_[1], stride = axes_[d0].size();
+    nodes_.clear();
+    axes_[d0].linear(q[d0], nodes_);
+    std::pair<std::size_t, double> first[2];
+    const std::size_t n0 = std::min<std::size_t>(nodes_.size(), 2);  // linear gives at most two
+    std::copy_n(nodes_.begin(), n0, first);
+    nodes_.clear();
+    axes_[d1].linear(q[d1], nodes_);
+    out.clear();
+    for (std::size_t i = 0; i < n0; ++i) {
+      const double w0 = 1.0 * first[i].second;
+      if (w0 == 0.0) continue;
+      for (auto [node, nw] : nodes_)
+        if (w0 * nw != 0.0) out.push_back({corners_[first[i].first + node * stride], w0 * nw});
+    }
+    return;
+  }
   out.assign(1, {0, 1.0});  // flat index, weight
   std::size_t stride = 1;
   for (std::size_t d : active_) {
