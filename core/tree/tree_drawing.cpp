@@ -53,8 +53,11 @@ std::size_t TreeDrawing::drawInto(const TreeToDraw& tree, std::vector<std::size_
   const TreeSkeleton& rest = *tree.skeleton;
   const TreeRepository& repository = *tree.repository;
   const std::size_t n = rest.branches.size();
-  swayTree(rest, tree.look.wind, tree.seed, tree.seconds, tree.placement.orientation, swayed_);
-  seeBranches(swayed_, tree.placement, tree.camera, seen_);
+  // Still air leaves the tree as it is: drawn from the rest skeleton, not a copy of it.
+  const bool swaying = windBlows(tree.look.wind);
+  if (swaying) swayTree(rest, tree.look.wind, tree.seed, tree.seconds, tree.placement.orientation, swayed_);
+  const TreeSkeleton& shape = swaying ? swayed_ : rest;
+  seeBranches(shape, tree.placement, tree.camera, seen_);
   previous_.swap(order);
   orderBranches(seen_, previous_, tree.hysteresis, order);
 
@@ -71,7 +74,7 @@ std::size_t TreeDrawing::drawInto(const TreeToDraw& tree, std::vector<std::size_
   const bool assigned = a && a->branchElement.size() == n && a->foliageElement.size() == n;
   branches_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Branch& b = swayed_.branches[i];
+    const Branch& b = shape.branches[i];
     const BranchInView& v = seen_[i];
     DrawnBranch& d = branches_[i];
     d.drawn = false;
@@ -93,7 +96,7 @@ std::size_t TreeDrawing::drawInto(const TreeToDraw& tree, std::vector<std::size_
     if (d.drawn && leaf >= 0 && std::size_t(leaf) < repository.foliage.size())
       drawFoliage(repository.foliage[std::size_t(leaf)], v, b.length, tree.foliageScale, d, coords_);
   }
-  connect(swayed_);
+  connect(shape);
   for (DrawnBranch& d : branches_) finishBranch(d);
   localFoliage(rest, tree.foliageOrder, group_);
   return emitter_.emit(branches_, order, group_, tree.look.detail, out, at);

@@ -41,11 +41,13 @@ double gustSignal(const TreeWind& wind, std::uint64_t seed, std::size_t branch, 
   return 0.6 + 0.25 * std::sin(w * t + a) + 0.15 * std::sin(2.3 * w * t + b);
 }
 
+bool windBlows(const TreeWind& wind) { return std::isfinite(wind.strength) && wind.strength != 0; }
+
 void swayTree(const TreeSkeleton& rest, const TreeWind& wind, std::uint64_t seed, double seconds,
               const glm::dmat3& treeToScene, TreeSkeleton& out) {
   out.branches.resize(rest.branches.size());
   std::copy(rest.branches.begin(), rest.branches.end(), out.branches.begin());
-  if (!(std::isfinite(wind.strength) && wind.strength != 0) || rest.branches.empty()) return;
+  if (!windBlows(wind) || rest.branches.empty()) return;
   const double d = glm::radians(std::isfinite(wind.direction) ? wind.direction : 0.0);
   const glm::dvec3 blow = glm::transpose(treeToScene) * glm::dvec3(std::cos(d), 0, std::sin(d));
 

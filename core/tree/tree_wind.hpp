@@ -17,6 +17,9 @@ namespace ink {
 /// come from the seed and the branch's index. Smooth in time.
 double gustSignal(const TreeWind& wind, std::uint64_t seed, std::size_t branch, double seconds);
 
+/// Whether `wind` moves a tree at all: a finite strength other than 0.
+bool windBlows(const TreeWind& wind);
+
 /// `rest` swayed by `wind` at `seconds` into `out` (its memory reused): branch i turns by
 /// strength x its flexibility (0.5 at the trunk's order to 1 at the highest) x its share of the
 /// path from the root ((e^2 - s^2) / D^2, s and e the path lengths from the root to its base
