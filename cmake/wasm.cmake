@@ -73,11 +73,13 @@ ink_compile_cold(
   ${CMAKE_SOURCE_DIR}/core/studio/studio_faces_blend.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_gas.cpp
   ${CMAKE_SOURCE_DIR}/core/studio/studio_export_vector.cpp ${CMAKE_SOURCE_DIR}/core/studio/studio_output.cpp
   ${CMAKE_SOURCE_DIR}/core/studio/brush_settings.cpp ${CMAKE_SOURCE_DIR}/core/studio/colour_pick.cpp)
-# The editor's commands that plan and commit one edit (models, skeletons, brush tips): the plans
-# and the document's edits they call are compiled for size already.
+# The editor's commands that plan and commit one edit (models, skeletons, brush tips, point
+# groups and the numeric transform of picked points): the plans and the document's edits they
+# call are compiled for size already. (A drag of picked points is point_transform.cpp and
+# group_pose_drag.cpp, compiled for speed.)
 ink_compile_cold(
   ${CMAKE_SOURCE_DIR}/core/editor/editor_model.cpp ${CMAKE_SOURCE_DIR}/core/editor/editor_skeleton.cpp
-  ${CMAKE_SOURCE_DIR}/core/editor/editor_brush_tips.cpp)
+  ${CMAKE_SOURCE_DIR}/core/editor/editor_brush_tips.cpp ${CMAKE_SOURCE_DIR}/core/editor/editor_groups.cpp)
 # The cold files of the other modules: the skeleton's checks (once per edit or open), building a
 # model's caches (once per edit of the models, before the next in-between or camera frame: the
 # per-part caches of a rig, the triangulation of the extremes, the common segments of a curve's
